@@ -1,0 +1,2 @@
+add_executable(omni3d main.cpp)
+target_link_libraries(omni3d PRIVATE omni3d_runner CLI11::CLI11)

@@ -1,0 +1,21 @@
+#pragma once
+// Image files through OpenImageIO. Images are cv::Mat in memory: CV_8U, CV_16U or CV_32F, with
+// 1 or 3 channels (RGB order). Pixel values are linear; no gamma is applied on read or write.
+//
+//   cv::Mat img = read_image("frames/000000_low.png");           // InputError if unreadable/empty
+//   write_image("out/a.png", float_img, ImageBits::k16);          // [0,1] floats -> 16-bit PNG
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+
+namespace omni3d {
+
+enum class ImageBits { k8, k16, kFloat };
+
+cv::Mat read_image(const std::filesystem::path& file);
+// Reads and converts to one channel of 32-bit float in [0, 1] (integer formats are scaled).
+cv::Mat read_image_gray_float(const std::filesystem::path& file);
+// Float input is clamped to [0, 1] and scaled for 8/16-bit; EXR keeps floats (written atomically).
+void write_image(const std::filesystem::path& file, const cv::Mat& image, ImageBits bits);
+
+}  // namespace omni3d

@@ -1,0 +1,240 @@
+#include "omni3d/io/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace omni3d {
+
+struct ConfigNode::Impl {
+  YAML::Node node;
+};
+
+struct ConfigNode::Document {
+  std::string file;
+  std::set<int> used_key_positions;  // YAML::Mark::pos of every key node that was read
+};
+
+namespace {
+
+int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+std::string child_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<Document> doc, std::shared_ptr<Impl> node, std::string path)
+    : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)) {}
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
+  auto doc = std::make_shared<Document>();
+  doc->file = name;
+  try {
+    auto impl = std::make_shared<Impl>(Impl{YAML::Load(text)});
+    return ConfigNode(doc, impl, "");
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                     "malformed YAML: " + e.msg);
+  }
+}
+
+ConfigNode ConfigNode::load(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), 0, "", "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  ConfigNode root = parse(buffer.str(), file.string());
+  if (root.is_null()) throw InputError(file.string(), 0, "", "file is empty");
+  return root;
+}
+
+bool ConfigNode::is_map() const { return node_->node.IsMap(); }
+bool ConfigNode::is_sequence() const { return node_->node.IsSequence(); }
+bool ConfigNode::is_scalar() const { return node_->node.IsScalar(); }
+bool ConfigNode::is_null() const { return !node_->node.IsDefined() || node_->node.IsNull(); }
+
+const std::string& ConfigNode::file() const { return doc_->file; }
+int ConfigNode::line() const { return line_of(node_->node); }
+
+InputError ConfigNode::error(const std::string& message) const {
+  return InputError(doc_->file, line(), path_, message);
+}
+
+std::optional<ConfigNode> ConfigNode::find(const std::string& key) const {
+  if (!is_map()) throw error("expected a mapping with key '" + key + "'");
+  for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
+    if (it->first.as<std::string>() == key) {
+      doc_->used_key_positions.insert(it->first.Mark().pos);
+      return ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), child_path(path_, key));
+    }
+  }
+  return std::nullopt;
+}
+
+ConfigNode ConfigNode::at(const std::string& key) const {
+  std::optional<ConfigNode> child = find(key);
+  if (!child) {
+    throw InputError(doc_->file, line(), child_path(path_, key), "required key is missing");
+  }
+  return *child;
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  if (!is_map()) return false;
+  for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
+    if (it->first.as<std::string>() == key) return true;
+  }
+  return false;
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  std::vector<std::string> out;
+  if (!is_map()) return out;
+  for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
+    out.push_back(it->first.as<std::string>());
+  }
+  return out;
+}
+
+std::vector<ConfigNode> ConfigNode::items() const {
+  if (!is_sequence()) throw error("expected a sequence");
+  std::vector<ConfigNode> out;
+  for (size_t i = 0; i < node_->node.size(); ++i) {
+    out.push_back(ConfigNode(doc_, std::make_shared<Impl>(Impl{node_->node[i]}),
+                             path_ + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+size_t ConfigNode::size() const { return node_->node.size(); }
+
+double ConfigNode::as_double(double min, double max) const {
+  if (!is_scalar()) throw error("expected a number");
+  double value = 0.0;
+  try {
+    value = node_->node.as<double>();
+  } catch (const YAML::Exception&) {
+    throw error("expected a number, got '" + node_->node.Scalar() + "'");
+  }
+  if (!std::isfinite(value)) throw error("must be finite, got '" + node_->node.Scalar() + "'");
+  if (value < min || value > max) {
+    std::ostringstream msg;
+    msg << "must be in [" << min << ", " << max << "], got " << value;
+    throw error(msg.str());
+  }
+  return value;
+}
+
+int ConfigNode::as_int(int min, int max) const {
+  if (!is_scalar()) throw error("expected an integer");
+  long long value = 0;
+  try {
+    value = node_->node.as<long long>();
+  } catch (const YAML::Exception&) {
+    throw error("expected an integer, got '" + node_->node.Scalar() + "'");
+  }
+  if (value < min || value > max) {
+    throw error("must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                std::to_string(value));
+  }
+  return static_cast<int>(value);
+}
+
+std::string ConfigNode::as_string() const {
+  if (!is_scalar()) throw error("expected a string");
+  return node_->node.Scalar();
+}
+
+bool ConfigNode::as_bool() const {
+  if (!is_scalar()) throw error("expected true or false");
+  try {
+    return node_->node.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw error("expected true or false, got '" + node_->node.Scalar() + "'");
+  }
+}
+
+std::vector<double> ConfigNode::as_doubles(int expected_size) const {
+  if (!is_sequence()) throw error("expected a list of numbers");
+  if (expected_size >= 0 && static_cast<int>(size()) != expected_size) {
+    throw error("expected " + std::to_string(expected_size) + " numbers, got " +
+                std::to_string(size()));
+  }
+  std::vector<double> out;
+  for (const ConfigNode& item : items()) out.push_back(item.as_double());
+  return out;
+}
+
+std::string ConfigNode::as_choice(const std::vector<std::string>& choices) const {
+  std::string value = as_string();
+  std::string listed;
+  for (const std::string& c : choices) {
+    if (c == value) return value;
+    listed += (listed.empty() ? "" : ", ") + c;
+  }
+  throw error("unknown value '" + value + "' (expected one of: " + listed + ")");
+}
+
+template <>
+double ConfigNode::get_or<double>(const std::string& key, const double& fallback) const {
+  auto child = find(key);
+  return child ? child->as_double() : fallback;
+}
+template <>
+int ConfigNode::get_or<int>(const std::string& key, const int& fallback) const {
+  auto child = find(key);
+  return child ? child->as_int() : fallback;
+}
+template <>
+bool ConfigNode::get_or<bool>(const std::string& key, const bool& fallback) const {
+  auto child = find(key);
+  return child ? child->as_bool() : fallback;
+}
+template <>
+std::string ConfigNode::get_or<std::string>(const std::string& key,
+                                            const std::string& fallback) const {
+  auto child = find(key);
+  return child ? child->as_string() : fallback;
+}
+
+void ConfigNode::check_all_used() const {
+  if (is_sequence()) {
+    for (const ConfigNode& item : items()) item.check_all_used();
+    return;
+  }
+  if (!is_map()) return;
+  std::string read_here;
+  for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
+    if (doc_->used_key_positions.count(it->first.Mark().pos)) {
+      read_here += (read_here.empty() ? "" : ", ") + it->first.as<std::string>();
+    }
+  }
+  for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (!doc_->used_key_positions.count(it->first.Mark().pos)) {
+      throw InputError(doc_->file, line_of(it->first), child_path(path_, key),
+                       "unknown key" + (read_here.empty() ? std::string()
+                                                          : " (known here: " + read_here + ")"));
+    }
+    ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), child_path(path_, key))
+        .check_all_used();
+  }
+}
+
+void ConfigNode::mark_all_used() const {
+  if (is_sequence()) {
+    for (const ConfigNode& item : items()) item.mark_all_used();
+  } else if (is_map()) {
+    for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
+      doc_->used_key_positions.insert(it->first.Mark().pos);
+      ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), path_).mark_all_used();
+    }
+  }
+}
+
+}  // namespace omni3d

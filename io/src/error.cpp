@@ -1,0 +1,21 @@
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+std::string format_input_error(const std::string& file, int line, const std::string& key,
+                               const std::string& message) {
+  std::string out = file;
+  if (line > 0) out += ":" + std::to_string(line);
+  out += ": ";
+  if (!key.empty()) out += key + ": ";
+  return out + message;
+}
+}  // namespace
+
+InputError::InputError(std::string file, int line, std::string key, const std::string& message)
+    : std::runtime_error(format_input_error(file, line, key, message)),
+      file_(std::move(file)),
+      line_(line),
+      key_(std::move(key)) {}
+
+}  // namespace omni3d

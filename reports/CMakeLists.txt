@@ -1,0 +1,1 @@
+# omni3d_reports: report writers and the paper's reference values.

@@ -1,0 +1,15 @@
+// Every stage type that a scenario can name. Each line registers one stage implemented in its
+// own file in this folder.
+#include "omni3d/runner/stage.h"
+#include "stages.h"
+
+namespace omni3d {
+
+const std::map<std::string, StageFunction>& stage_registry() {
+  static const std::map<std::string, StageFunction> kRegistry = {
+      // {"mirror_fidelity", run_mirror_fidelity_stage},
+  };
+  return kRegistry;
+}
+
+}  // namespace omni3d

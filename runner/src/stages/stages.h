@@ -1,0 +1,9 @@
+#pragma once
+// Declarations of the stage functions listed in registry.cpp.
+#include "omni3d/runner/stage.h"
+
+namespace omni3d {
+
+// nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& ctx);
+
+}  // namespace omni3d
