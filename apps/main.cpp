@@ -1,12 +1,28 @@
 // omni3d: the command line. Thin: parses flags and calls the libraries.
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <iostream>
 
+#include "commands.h"
 #include "omni3d/io/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"omni3d: simulation and evaluation of omnidirectional stereo sensors"};
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
+  // omni3d::apps::add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const omni3d::InputError& e) {
+    std::cerr << "omni3d: error: " << e.what() << "\n";
+    return 2;
+  } catch (const omni3d::EstimationError& e) {
+    std::cerr << "omni3d: estimation failed: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "omni3d: error: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }

@@ -1,0 +1,10 @@
+#pragma once
+// Each subcommand lives in its own file (cmd_<name>.cpp) and adds itself to the app. Callbacks
+// throw omni3d::InputError / EstimationError on failure; main() prints them and exits non-zero.
+#include <CLI/CLI.hpp>
+
+namespace omni3d::apps {
+
+// void add_run_command(CLI::App& app);        // cmd_run.cpp
+
+}  // namespace omni3d::apps
