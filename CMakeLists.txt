@@ -30,6 +30,11 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+# GCC 12 at -O3 reports false -Wrestrict warnings inside std::string concatenation
+# (GCC bug 105329, fixed in GCC 13); it says nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(OMNI3D_WERROR)
   add_compile_options(-Werror)
 endif()

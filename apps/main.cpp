@@ -5,11 +5,12 @@
 
 #include "commands.h"
 #include "omni3d/io/error.h"
+#include "omni3d/runner/run.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"omni3d: simulation and evaluation of omnidirectional stereo sensors"};
   app.require_subcommand(1);
-  // omni3d::apps::add_run_command(app);
+  omni3d::apps::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
   } catch (const omni3d::InputError& e) {
     std::cerr << "omni3d: error: " << e.what() << "\n";
     return 2;
+  } catch (const omni3d::ChecksFailed& e) {
+    std::cerr << "omni3d: checks failed: " << e.what() << "\n";
+    return 4;
   } catch (const omni3d::EstimationError& e) {
     std::cerr << "omni3d: estimation failed: " << e.what() << "\n";
     return 3;

@@ -4,11 +4,19 @@ namespace omni3d {
 namespace {
 std::string format_input_error(const std::string& file, int line, const std::string& key,
                                const std::string& message) {
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict for `":" + std::to_string(line)`.
   std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
+  if (line > 0) {
+    out += ':';
+    out += std::to_string(line);
+  }
   out += ": ";
-  if (!key.empty()) out += key + ": ";
-  return out + message;
+  if (!key.empty()) {
+    out += key;
+    out += ": ";
+  }
+  out += message;
+  return out;
 }
 }  // namespace
 

@@ -29,12 +29,12 @@ namespace omni3d {
 
 struct StageContext {
   std::string scenario_name;
-  std::filesystem::path scenario_file;  // the YAML that defined this stage
-  std::filesystem::path repo_dir;       // relative paths in scenarios are resolved against this
-  std::filesystem::path out_dir;        // this stage's own output folder (exists, empty)
+  std::filesystem::path scenario_file;     // the YAML that defined this stage
+  std::filesystem::path repo_dir;          // relative paths in scenarios are resolved against this
+  std::filesystem::path out_dir;           // this stage's own output folder (exists, empty)
   std::filesystem::path scenario_out_dir;  // the scenario's output folder (earlier stages' outputs)
-  std::uint64_t seed = 0;               // the scenario's seed, mixed with the stage index
-  int threads = 0;                      // 0: all cores
+  std::uint64_t seed = 0;                  // the scenario's seed, mixed with the stage index
+  int threads = 0;                         // 0: all cores
   const nlohmann::json* earlier_stages = nullptr;  // {"<stage name>": <stage result>, ...}
 
   std::filesystem::path resolve(const std::string& relative) const {

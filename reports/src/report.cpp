@@ -1,0 +1,288 @@
+// The report is built once as a list of blocks (headings, paragraphs, tables) from the metrics
+// JSON, then rendered as Markdown or HTML, so both formats always say the same thing.
+#include "omni3d/reports/report.h"
+
+#include "omni3d/reports/format.h"
+
+namespace omni3d::reports {
+namespace {
+
+using nlohmann::json;
+
+struct Block {
+  enum Kind { kHeading, kParagraph, kTable } kind = kParagraph;
+  int level = 1;     // headings
+  std::string text;  // heading or paragraph text; table title
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  std::string note;  // under a table
+};
+
+Block heading(int level, std::string text) {
+  Block b;
+  b.kind = Block::kHeading;
+  b.level = level;
+  b.text = std::move(text);
+  return b;
+}
+
+Block paragraph(std::string text) {
+  Block b;
+  b.text = std::move(text);
+  return b;
+}
+
+std::string string_or(const json& object, const char* key, const std::string& fallback) {
+  auto it = object.find(key);
+  return (it != object.end() && it->is_string()) ? it->get<std::string>() : fallback;
+}
+
+// Nested metrics as "key.sub" rows; arrays of numbers are printed inline.
+void flatten_metrics(const json& value, const std::string& prefix,
+                     std::vector<std::vector<std::string>>* rows) {
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      flatten_metrics(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), rows);
+    }
+    return;
+  }
+  if (value.is_array()) {
+    std::string cells;
+    for (const json& item : value) cells += (cells.empty() ? "" : ", ") + format_cell(item);
+    rows->push_back({prefix, "[" + cells + "]"});
+    return;
+  }
+  rows->push_back({prefix, format_cell(value)});
+}
+
+Block table_block(const json& table) {
+  Block b;
+  b.kind = Block::kTable;
+  b.text = string_or(table, "title", "");
+  b.note = string_or(table, "note", "");
+  if (table.contains("columns")) {
+    for (const json& c : table["columns"]) b.columns.push_back(format_cell(c));
+  }
+  if (table.contains("rows")) {
+    for (const json& row : table["rows"]) {
+      std::vector<std::string> cells;
+      for (const json& cell : row) cells.push_back(format_cell(cell));
+      b.rows.push_back(std::move(cells));
+    }
+  }
+  return b;
+}
+
+Block checks_block(const json& checks) {
+  Block b;
+  b.kind = Block::kTable;
+  b.columns = {"metric", "threshold", "value", "result", "why"};
+  int failed = 0;
+  for (const json& c : checks) {
+    std::string threshold;
+    if (c.contains("min")) threshold += ">= " + format_cell(c["min"]);
+    if (c.contains("max"))
+      threshold += (threshold.empty() ? "" : ", ") + ("<= " + format_cell(c["max"]));
+    const bool passed = c.value("passed", false);
+    if (!passed) ++failed;
+    b.rows.push_back({string_or(c, "metric", ""), threshold,
+                      c.contains("value") ? format_cell(c["value"]) : "missing",
+                      passed ? "pass" : "FAIL", string_or(c, "why", "")});
+  }
+  b.text = std::to_string(checks.size() - failed) + " of " + std::to_string(checks.size()) +
+           " checks passed";
+  return b;
+}
+
+std::vector<std::string> stage_order(const json& metrics) {
+  std::vector<std::string> order;
+  if (metrics.contains("stage_order")) {
+    for (const json& name : metrics["stage_order"]) order.push_back(name.get<std::string>());
+  } else if (metrics.contains("stages")) {
+    for (auto it = metrics["stages"].begin(); it != metrics["stages"].end(); ++it) {
+      order.push_back(it.key());
+    }
+  }
+  return order;
+}
+
+// tables_only: the stage tables and the checks, without the metric listings (for --print).
+void scenario_blocks(const json& metrics, int level, bool tables_only, std::vector<Block>* out) {
+  out->push_back(heading(level, "Scenario " + string_or(metrics, "scenario", "?")));
+  if (!tables_only) {
+    const std::string description = string_or(metrics, "description", "");
+    if (!description.empty()) out->push_back(paragraph(description));
+    std::string origin = "File " + string_or(metrics, "file", "?");
+    if (metrics.contains("seed")) origin += ", seed " + format_cell(metrics["seed"]);
+    out->push_back(paragraph(origin + "."));
+  }
+  const json stages = metrics.value("stages", json::object());
+  for (const std::string& name : stage_order(metrics)) {
+    if (!stages.contains(name)) continue;
+    const json& stage = stages[name];
+    out->push_back(
+        heading(level + 1, "Stage " + name + " (" + string_or(stage, "type", "?") + ")"));
+    if (stage.contains("tables")) {
+      for (const json& table : stage["tables"]) out->push_back(table_block(table));
+    }
+    if (tables_only) continue;
+    Block listing;
+    listing.kind = Block::kTable;
+    listing.text = "Metrics";
+    listing.columns = {"metric", "value"};
+    flatten_metrics(stage.value("metrics", json::object()), name, &listing.rows);
+    out->push_back(listing);
+    if (stage.contains("files") && !stage["files"].empty()) {
+      std::string files;
+      for (const json& f : stage["files"]) {
+        files += (files.empty() ? "" : ", ") + name + "/" + f.get<std::string>();
+      }
+      out->push_back(paragraph("Files: " + files + "."));
+    }
+  }
+  if (metrics.contains("checks")) {
+    out->push_back(heading(level + 1, "Checks"));
+    out->push_back(checks_block(metrics["checks"]));
+  }
+}
+
+std::string escape_markdown_cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string render_markdown(const std::vector<Block>& blocks) {
+  std::string out;
+  for (const Block& b : blocks) {
+    if (b.kind == Block::kHeading) {
+      out += std::string(b.level, '#') + " " + b.text + "\n\n";
+    } else if (b.kind == Block::kParagraph) {
+      out += b.text + "\n\n";
+    } else {
+      if (!b.text.empty()) out += "**" + b.text + "**\n\n";
+      size_t width = b.columns.size();
+      for (const auto& row : b.rows) width = std::max(width, row.size());
+      if (width == 0) continue;
+      auto line = [&](const std::vector<std::string>& cells) {
+        out += "|";
+        for (size_t i = 0; i < width; ++i) {
+          out += " " + escape_markdown_cell(i < cells.size() ? cells[i] : "") + " |";
+        }
+        out += "\n";
+      };
+      line(b.columns);
+      out += "|";
+      for (size_t i = 0; i < width; ++i) out += i == 0 ? " --- |" : " ---: |";
+      out += "\n";
+      for (const auto& row : b.rows) line(row);
+      out += "\n";
+      if (!b.note.empty()) out += b.note + "\n\n";
+    }
+  }
+  return out;
+}
+
+std::string escape_html(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string render_html(const std::vector<Block>& blocks, const std::string& title) {
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
+      escape_html(title) +
+      "</title>\n<style>\nbody{font-family:sans-serif;max-width:60em;margin:2em auto;}\n"
+      "table{border-collapse:collapse;margin:0.5em 0;}\n"
+      "th,td{border:1px solid #bbb;padding:0.2em 0.6em;}\ntd{text-align:right;}\n"
+      "td:first-child{text-align:left;}\ncaption{font-weight:bold;text-align:left;}\n"
+      "</style>\n</head>\n<body>\n";
+  for (const Block& b : blocks) {
+    if (b.kind == Block::kHeading) {
+      const std::string tag = "h" + std::to_string(std::min(b.level, 6));
+      out += "<" + tag + ">" + escape_html(b.text) + "</" + tag + ">\n";
+    } else if (b.kind == Block::kParagraph) {
+      out += "<p>" + escape_html(b.text) + "</p>\n";
+    } else {
+      out += "<table>\n";
+      if (!b.text.empty()) out += "<caption>" + escape_html(b.text) + "</caption>\n";
+      out += "<tr>";
+      for (const auto& c : b.columns) out += "<th>" + escape_html(c) + "</th>";
+      out += "</tr>\n";
+      for (const auto& row : b.rows) {
+        out += "<tr>";
+        for (const auto& c : row) out += "<td>" + escape_html(c) + "</td>";
+        out += "</tr>\n";
+      }
+      out += "</table>\n";
+      if (!b.note.empty()) out += "<p><small>" + escape_html(b.note) + "</small></p>\n";
+    }
+  }
+  return out + "</body>\n</html>\n";
+}
+
+}  // namespace
+
+std::string markdown_report(const json& metrics) {
+  std::vector<Block> blocks;
+  scenario_blocks(metrics, 1, false, &blocks);
+  return render_markdown(blocks);
+}
+
+std::string html_report(const json& metrics) {
+  std::vector<Block> blocks;
+  scenario_blocks(metrics, 1, false, &blocks);
+  return render_html(blocks, string_or(metrics, "scenario", "omni3d report"));
+}
+
+std::string markdown_tables(const json& metrics) {
+  std::vector<Block> blocks;
+  scenario_blocks(metrics, 1, true, &blocks);
+  return render_markdown(blocks);
+}
+
+namespace {
+std::vector<Block> combined_blocks(const std::vector<json>& metrics, const std::string& title) {
+  std::vector<Block> blocks{heading(1, title)};
+  std::string list;
+  for (const json& m : metrics) list += (list.empty() ? "" : ", ") + string_or(m, "scenario", "?");
+  blocks.push_back(paragraph(std::to_string(metrics.size()) + " scenarios: " + list + "."));
+  for (const json& m : metrics) scenario_blocks(m, 2, false, &blocks);
+  return blocks;
+}
+}  // namespace
+
+std::string markdown_combined(const std::vector<json>& metrics, const std::string& title) {
+  return render_markdown(combined_blocks(metrics, title));
+}
+
+std::string html_combined(const std::vector<json>& metrics, const std::string& title) {
+  return render_html(combined_blocks(metrics, title), title);
+}
+
+}  // namespace omni3d::reports

@@ -1,0 +1,72 @@
+#pragma once
+// Runs scenarios: each stage in order, each into its own folder, then metrics.json, the report
+// (from metrics.json alone) and, with checks, junit.xml. The scenario's folder is built under a
+// staging name and appears only when everything was written (nothing partial on failure).
+//
+//   RunOptions options;  options.out_dir = "out";  options.check = true;
+//   RunSummary summary = run_scenarios({load_scenario("scenarios/model/mirror_fidelity.yaml")},
+//                                      options);
+//   if (summary.checks_failed > 0) ...   // out/mirror_fidelity/junit.xml says which
+//
+// Output of one scenario, out_dir/<scenario name>/:
+//   <stage name>/...   what each stage wrote
+//   metrics.json       {"scenario", "description", "file", "seed", "stage_order",
+//                       "stages": {name: stage result}, "checks" (with --check)}; same bytes for
+//                       the same scenario and seed
+//   report.md, report.html, junit.xml (with --check)
+// With several scenarios also out_dir/report.md, report.html (and junit.xml with --check).
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "omni3d/runner/scenario.h"
+
+namespace omni3d {
+
+struct RunOptions {
+  std::filesystem::path out_dir = "out";  // each scenario writes out_dir/<scenario name>/
+  std::filesystem::path repo_dir = ".";   // relative paths in scenarios resolve against this
+  bool check = false;                     // evaluate the checks, write junit.xml
+  int threads = 0;                        // passed to the stages; 0: all cores
+  bool progress = false;                  // progress lines on stderr
+};
+
+struct ScenarioOutcome {
+  std::string name;
+  std::filesystem::path out_dir;
+  nlohmann::json metrics;  // the content of metrics.json
+  int checks_run = 0;
+  int checks_failed = 0;
+};
+
+struct RunSummary {
+  std::vector<ScenarioOutcome> scenarios;
+  int checks_run = 0;
+  int checks_failed = 0;
+  std::string brief() const;  // "3 scenarios, 12 checks, 1 failed"
+};
+
+// Thrown by the command line when checks failed (the outputs are complete and committed).
+class ChecksFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options);
+// Every scenario in order; names must be unique. Writes the combined report when several.
+RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOptions& options);
+
+// The checks evaluated against a metrics JSON: one entry per check, {"metric", "max"/"min",
+// "value" (absent when missing), "passed", "why", "message"}. A missing or non-numeric metric
+// fails.
+nlohmann::json evaluate_checks(const std::vector<CheckSpec>& checks, const nlohmann::json& metrics);
+// JUnit XML: one <testsuite> per scenario, one <testcase> per check.
+std::string junit_xml(const std::vector<nlohmann::json>& metrics);
+
+// A stage's seed: the scenario seed mixed with the stage's index (splitmix64).
+std::uint64_t stage_seed(std::uint64_t scenario_seed, size_t stage_index);
+
+}  // namespace omni3d

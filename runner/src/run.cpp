@@ -1,0 +1,164 @@
+#include "omni3d/runner/run.h"
+
+#include <chrono>
+#include <iostream>
+#include <set>
+
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
+#include "omni3d/reports/report.h"
+#include "omni3d/runner/stage.h"
+
+namespace omni3d {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// The scenario file as recorded in metrics.json: relative to the repository when inside it, so
+// that the bytes do not depend on where the repository was cloned.
+std::string recorded_file_name(const fs::path& file, const fs::path& repo_dir) {
+  std::error_code ec;
+  const fs::path canonical_file = fs::weakly_canonical(file, ec);
+  const fs::path canonical_repo = fs::weakly_canonical(repo_dir, ec);
+  if (!ec) {
+    const fs::path relative = canonical_file.lexically_relative(canonical_repo);
+    if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
+  }
+  return file.generic_string();
+}
+
+// A stage's result must be an object with "metrics" (object), optional "tables" (array) and
+// "files" (array of names that exist in its folder). A violation is a bug of the stage.
+void validate_stage_result(const std::string& stage_name, const json& result,
+                           const fs::path& stage_dir) {
+  auto fail = [&](const std::string& what) {
+    throw std::logic_error("stage '" + stage_name + "' returned a malformed result: " + what);
+  };
+  if (!result.is_object()) fail("not a JSON object");
+  if (!result.contains("metrics") || !result["metrics"].is_object()) fail("no \"metrics\" object");
+  if (result.contains("tables") && !result["tables"].is_array()) fail("\"tables\" is not a list");
+  if (result.contains("files")) {
+    if (!result["files"].is_array()) fail("\"files\" is not a list");
+    for (const json& f : result["files"]) {
+      if (!f.is_string() || !fs::exists(stage_dir / f.get<std::string>())) {
+        fail("listed file " + f.dump() + " does not exist");
+      }
+    }
+  }
+}
+
+void progress(const RunOptions& options, const std::string& line) {
+  if (options.progress) std::cerr << line << std::endl;
+}
+
+json run_stages(const Scenario& scenario, const RunOptions& options, const fs::path& staging) {
+  json stages = json::object();
+  json order = json::array();
+  for (size_t i = 0; i < scenario.stages.size(); ++i) {
+    const StageSpec& spec = scenario.stages[i];
+    progress(options, "[" + scenario.name + " " + std::to_string(i + 1) + "/" +
+                          std::to_string(scenario.stages.size()) + "] " + spec.name + " (" +
+                          spec.type + ")");
+    const auto start = std::chrono::steady_clock::now();
+    StageContext ctx;
+    ctx.scenario_name = scenario.name;
+    ctx.scenario_file = scenario.file;
+    ctx.repo_dir = options.repo_dir;
+    ctx.out_dir = staging / spec.name;
+    ctx.scenario_out_dir = staging;
+    ctx.seed = stage_seed(scenario.seed, i);
+    ctx.threads = options.threads;
+    ctx.earlier_stages = &stages;
+    fs::create_directories(ctx.out_dir);
+    json result = stage_registry().at(spec.type)(spec.params, ctx);
+    spec.params.check_all_used();  // after the run: the stage reads its keys as it needs them
+    validate_stage_result(spec.name, result, ctx.out_dir);
+    result["type"] = spec.type;
+    stages[spec.name] = std::move(result);
+    order.push_back(spec.name);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress(options,
+             "[" + scenario.name + "] " + spec.name + " done in " + std::to_string(seconds) + " s");
+  }
+  return json{{"stages", stages}, {"stage_order", order}};
+}
+
+}  // namespace
+
+std::uint64_t stage_seed(std::uint64_t scenario_seed, size_t stage_index) {
+  std::uint64_t z = scenario_seed + 0x9E3779B97F4A7C15ULL * (stage_index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::string RunSummary::brief() const {
+  std::string out =
+      std::to_string(scenarios.size()) + " scenario" + (scenarios.size() == 1 ? "" : "s");
+  if (checks_run > 0) {
+    out +=
+        ", " + std::to_string(checks_run) + " checks, " + std::to_string(checks_failed) + " failed";
+  }
+  return out;
+}
+
+ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
+  ScenarioOutcome outcome;
+  outcome.name = scenario.name;
+  outcome.out_dir = options.out_dir / scenario.name;
+  StagingDir staging(outcome.out_dir);
+
+  json metrics = run_stages(scenario, options, staging.path());
+  metrics["scenario"] = scenario.name;
+  metrics["description"] = scenario.description;
+  metrics["file"] = recorded_file_name(scenario.file, options.repo_dir);
+  metrics["seed"] = scenario.seed;
+  if (options.check) {
+    metrics["checks"] = evaluate_checks(scenario.checks, metrics);
+    for (const json& c : metrics["checks"]) {
+      ++outcome.checks_run;
+      if (!c["passed"].get<bool>()) ++outcome.checks_failed;
+    }
+  }
+  write_json_atomic(staging.path() / "metrics.json", metrics);
+
+  // The report sees only what metrics.json holds.
+  outcome.metrics = json::parse(read_text_file(staging.path() / "metrics.json"));
+  write_file_atomic(staging.path() / "report.md", reports::markdown_report(outcome.metrics));
+  write_file_atomic(staging.path() / "report.html", reports::html_report(outcome.metrics));
+  if (options.check) {
+    write_file_atomic(staging.path() / "junit.xml", junit_xml({outcome.metrics}));
+  }
+  staging.commit();
+  return outcome;
+}
+
+RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOptions& options) {
+  std::set<std::string> names;
+  for (const Scenario& s : scenarios) {
+    if (!names.insert(s.name).second) {
+      throw InputError(s.file.string(), 0, "name",
+                       "another scenario of this run is also named '" + s.name + "'");
+    }
+  }
+  RunSummary summary;
+  std::vector<json> all_metrics;
+  for (const Scenario& s : scenarios) {
+    summary.scenarios.push_back(run_scenario(s, options));
+    summary.checks_run += summary.scenarios.back().checks_run;
+    summary.checks_failed += summary.scenarios.back().checks_failed;
+    all_metrics.push_back(summary.scenarios.back().metrics);
+  }
+  if (scenarios.size() > 1) {
+    const std::string title = "omni3d report";
+    write_file_atomic(options.out_dir / "report.md",
+                      reports::markdown_combined(all_metrics, title));
+    write_file_atomic(options.out_dir / "report.html", reports::html_combined(all_metrics, title));
+    if (options.check) write_file_atomic(options.out_dir / "junit.xml", junit_xml(all_metrics));
+  }
+  return summary;
+}
+
+}  // namespace omni3d
