@@ -21,8 +21,7 @@ TEST(HyperbolicMirror, ExactReflectionMatchesUnifiedModelAtSecondFocus) {
   const CatadioptricSensor sensor = make_nominal_sensor();
   const UnifiedCamera<double> unified = sensor.unified_camera();
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI), elevation(-1.2, 0.3),
-      range(0.5, 20.0);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), elevation(-1.2, 0.3), range(0.5, 20.0);
   int compared = 0;
   double worst = 0.0;
   for (int i = 0; i < 2000; ++i) {

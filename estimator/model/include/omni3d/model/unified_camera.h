@@ -22,9 +22,12 @@
 //   Eigen::Vector2d px;  Eigen::Vector3d ray;
 //   if (cam.project(point_in_sensor, &px) && cam.lift(px, &ray)) { ... }
 #include <Eigen/Core>
+#include <Eigen/LU>  // determinant() and inverse() of undistort()
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <type_traits>
 
 namespace omni3d {
 
@@ -72,14 +75,21 @@ class UnifiedCamera {
   // Empty when the parameters are usable, else the reason (names the parameter).
   std::string invalid_reason() const {
     for (int i = 0; i < N; ++i) {
-      if (!std::isfinite(scalar_value(params_[i]))) return std::string(names()[i]) + " is not finite";
+      if (!std::isfinite(scalar_value(params_[i])))
+        return std::string(names()[i]) + " is not finite";
     }
     if (scalar_value(xi()) < 0) return "xi must be >= 0";
     if (scalar_value(gamma_u()) <= 0) return "gamma_u must be > 0";
     if (scalar_value(gamma_v()) == 0) return "gamma_v must be non-zero";
     return "";
   }
-  bool is_valid() const { return invalid_reason().empty(); }
+  // The same test as invalid_reason() without building a message (project() calls it).
+  bool is_valid() const {
+    for (int i = 0; i < N; ++i) {
+      if (!std::isfinite(scalar_value(params_[i]))) return false;
+    }
+    return scalar_value(xi()) >= 0 && scalar_value(gamma_u()) > 0 && scalar_value(gamma_v()) != 0;
+  }
 
   // H then D: the distorted point on the normalised plane (eqs 2-3). False outside the domain.
   template <typename S = Scalar>
@@ -97,7 +107,7 @@ class UnifiedCamera {
 
   // The distortion D of eq 3 and its 2x2 Jacobian with respect to m.
   Vec2 distort(const Vec2& m, Eigen::Matrix<Scalar, 2, 2>* d_md_d_m = nullptr) const;
-  // Inverse of D by Newton's method; false when it fails to converge to 1e-12.
+  // Inverse of D by Newton's method; false when it does not converge (to ~1e-12 in double).
   bool undistort(const Vec2& md, Vec2* m) const;
 
   template <typename S2>
@@ -106,6 +116,13 @@ class UnifiedCamera {
   }
 
  private:
+  static double epsilon() {
+    if constexpr (std::is_arithmetic_v<Scalar>) {
+      return static_cast<double>(std::numeric_limits<Scalar>::epsilon());
+    } else {
+      return std::numeric_limits<double>::epsilon();  // ceres::Jet<double, N>
+    }
+  }
   template <typename S>
   static double scalar_value(const S& s) {
     if constexpr (std::is_arithmetic_v<S>) {
@@ -127,8 +144,11 @@ bool UnifiedCamera<Scalar>::project_to_plane(const Eigen::Matrix<S, 3, 1>& point
                                              Eigen::Matrix<S, 2, 1>* md) const {
   using std::sqrt;
   const S xi_s = S(params_[kXi]);
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(scalar_value(point[i]))) return false;  // inf / inf would give NaN below
+  }
   const S norm = sqrt(point.squaredNorm());
-  if (!(scalar_value(norm) > 1e-300)) return false;
+  if (!(scalar_value(norm) > 1e-300) || !std::isfinite(scalar_value(norm))) return false;
   const S zs = point.z() / norm;
   const double xi_d = scalar_value(xi_s);
   const double z_min = -(xi_d > 1.0 ? 1.0 / xi_d : xi_d);
@@ -169,14 +189,15 @@ typename UnifiedCamera<Scalar>::Vec2 UnifiedCamera<Scalar>::distort(
 
 template <typename Scalar>
 bool UnifiedCamera<Scalar>::undistort(const Vec2& md, Vec2* m) const {
+  if (!std::isfinite(scalar_value(md[0])) || !std::isfinite(scalar_value(md[1]))) return false;
+  // Tolerances scale with the precision of Scalar (1.4e-14 and 9e-13 for double), so that the
+  // float instantiation converges too.
+  const double converged = 64.0 * epsilon() * (1.0 + scalar_value(md.norm()));
   Vec2 estimate = md;
   for (int iteration = 0; iteration < 50; ++iteration) {
     Eigen::Matrix<Scalar, 2, 2> jac;
     const Vec2 residual = distort(estimate, &jac) - md;
-    if (scalar_value(residual.norm()) <= 1e-14 * (1.0 + scalar_value(md.norm()))) {
-      *m = estimate;
-      return true;
-    }
+    if (scalar_value(residual.norm()) <= converged) break;
     const Scalar det = jac.determinant();
     if (!(std::abs(scalar_value(det)) > 1e-12)) return false;
     estimate -= jac.inverse() * residual;
@@ -184,8 +205,15 @@ bool UnifiedCamera<Scalar>::undistort(const Vec2& md, Vec2* m) const {
       return false;
     }
   }
-  const Vec2 final_residual = distort(estimate) - md;
-  if (scalar_value(final_residual.norm()) > 1e-12 * (1.0 + scalar_value(md.norm()))) return false;
+  Eigen::Matrix<Scalar, 2, 2> jac;
+  const Vec2 final_residual = distort(estimate, &jac) - md;
+  if (!(scalar_value(final_residual.norm()) <= 64.0 * converged)) return false;
+  // Only the branch of D that contains m = 0 is physical: beyond the fold of a strong barrel
+  // distortion D has other preimages, where the radial factor or its derivative is negative.
+  // For radial D those are the eigenvalues of the Jacobian: both must be positive.
+  if (!(scalar_value(jac.determinant()) > 0.0) || !(scalar_value(jac.trace()) > 0.0)) {
+    return false;
+  }
   *m = estimate;
   return true;
 }
@@ -198,7 +226,11 @@ bool UnifiedCamera<Scalar>::project(const Vec3& point, Vec2* pixel, Mat23* d_pix
   Vec2 md;
   if (!project_to_plane<Scalar>(point, &md)) return false;
   const Scalar gu = params_[kGammaU], gv = params_[kGammaV], alpha = params_[kAlpha];
-  *pixel = Vec2(gu * (md[0] + alpha * md[1]) + params_[kU0], gv * md[1] + params_[kV0]);
+  const Vec2 projected(gu * (md[0] + alpha * md[1]) + params_[kU0], gv * md[1] + params_[kV0]);
+  if (!std::isfinite(scalar_value(projected[0])) || !std::isfinite(scalar_value(projected[1]))) {
+    return false;  // the distortion polynomial overflowed
+  }
+  *pixel = projected;
   if (!d_pixel_d_point && !d_pixel_d_params) return true;
 
   // m = (X, Y) / w with w = Z + xi |X|.
