@@ -1,2 +1,3 @@
 add_subdirectory(model)
 add_subdirectory(runner)
+add_subdirectory(camera_files)

@@ -1,0 +1,189 @@
+#include "omni3d/camera_files/files.h"
+
+#include <cstdio>
+#include <opencv2/core/persistence.hpp>
+#include <stdexcept>
+
+#include "omni3d/camera_files/conversions.h"
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace fs = std::filesystem;
+using Camera = UnifiedCamera<double>;
+
+namespace {
+
+std::string exact(double value) {  // round-trips through text
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+template <size_t K>
+std::string exact_list(const std::array<double, K>& values) {
+  std::string out = "[";
+  for (size_t i = 0; i < K; ++i) out += (i ? ", " : "") + exact(values[i]);
+  return out + "]";
+}
+
+Camera checked(const Camera& camera, const ConfigNode& node) {
+  const std::string reason = camera.invalid_reason();
+  if (!reason.empty()) throw node.error("invalid camera: " + reason);
+  return camera;
+}
+
+}  // namespace
+
+// ----- our named fields
+
+Camera read_unified_camera(const ConfigNode& node) {
+  if (!node.is_map()) throw node.error("expected a mapping with xi, gamma_u, gamma_v, u0, v0, k");
+  Camera::VecN p = Camera::VecN::Zero();
+  p[Camera::kXi] = node.at("xi").as_double(0.0);
+  p[Camera::kGammaU] = node.at("gamma_u").as_double();
+  if (!(p[Camera::kGammaU] > 0)) throw node.at("gamma_u").error("must be > 0");
+  p[Camera::kGammaV] = node.at("gamma_v").as_double();
+  if (p[Camera::kGammaV] == 0) throw node.at("gamma_v").error("must be non-zero");
+  p[Camera::kU0] = node.at("u0").as_double();
+  p[Camera::kV0] = node.at("v0").as_double();
+  p[Camera::kAlpha] = node.get_or<double>("skew", 0.0);
+  if (auto k = node.find("k")) {
+    const std::vector<double> values = k->as_doubles(5);
+    p[Camera::kK1] = values[0];
+    p[Camera::kK2] = values[1];
+    p[Camera::kK3] = values[2];
+    p[Camera::kK4] = values[3];
+    p[Camera::kK5] = values[4];
+  }
+  return checked(Camera(p), node);
+}
+
+std::string unified_camera_yaml(const Camera& camera, int indent) {
+  const std::string pad(indent, ' ');
+  const auto& p = camera.params();
+  std::string out;
+  out += pad + "xi: " + exact(p[Camera::kXi]) + "\n";
+  out += pad + "gamma_u: " + exact(p[Camera::kGammaU]) + "\n";
+  out += pad + "gamma_v: " + exact(p[Camera::kGammaV]) + "\n";
+  out += pad + "u0: " + exact(p[Camera::kU0]) + "\n";
+  out += pad + "v0: " + exact(p[Camera::kV0]) + "\n";
+  out += pad + "skew: " + exact(p[Camera::kAlpha]) + "\n";
+  out += pad + "k: " +
+         exact_list<5>(
+             {p[Camera::kK1], p[Camera::kK2], p[Camera::kK3], p[Camera::kK4], p[Camera::kK5]}) +
+         "  # k1, k2, k3, k4, k5 (eq 3)\n";
+  return out;
+}
+
+// ----- OpenCV omnidir (cv::FileStorage)
+
+CameraFile read_omnidir_file(const fs::path& file) {
+  if (!fs::is_regular_file(file)) throw InputError(file.string(), 0, "", "cannot open file");
+  cv::FileStorage storage;
+  try {
+    if (!storage.open(file.string(), cv::FileStorage::READ)) {
+      throw InputError(file.string(), 0, "", "cannot open file");
+    }
+  } catch (const cv::Exception& e) {
+    throw InputError(file.string(), 0, "", "not an OpenCV FileStorage file: " + e.msg);
+  }
+  auto matrix = [&](const char* key, int rows, int cols) {
+    cv::Mat m;
+    const cv::FileNode node = storage[key];
+    if (node.empty()) throw InputError(file.string(), 0, key, "required key is missing");
+    try {
+      node >> m;
+    } catch (const cv::Exception&) {
+    }
+    if (m.total() != static_cast<size_t>(rows * cols) || m.channels() != 1) {
+      throw InputError(
+          file.string(), 0, key,
+          "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix");
+    }
+    m.convertTo(m, CV_64F);
+    return m.reshape(1, rows);
+  };
+  OmnidirParams params;
+  params.K = cv::Matx33d(matrix("K", 3, 3));
+  const cv::Mat d = matrix("D", 1, 4);
+  params.D = cv::Vec4d(d.at<double>(0), d.at<double>(1), d.at<double>(2), d.at<double>(3));
+  const cv::FileNode xi = storage["xi"];
+  if (xi.empty() || !xi.isReal()) throw InputError(file.string(), 0, "xi", "expected a number");
+  params.xi = xi.real();
+  CameraFile out;
+  try {
+    out.camera = from_omnidir(params);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file.string(), 0, "K", e.what());
+  }
+  if (!storage["image_width"].empty()) out.width = static_cast<int>(storage["image_width"]);
+  if (!storage["image_height"].empty()) out.height = static_cast<int>(storage["image_height"]);
+  return out;
+}
+
+void write_omnidir_file(const fs::path& file, const CameraFile& camera) {
+  const OmnidirParams params = to_omnidir(camera.camera);
+  cv::FileStorage storage(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  storage << "K" << cv::Mat(params.K);
+  storage << "D" << cv::Mat(cv::Matx14d(params.D[0], params.D[1], params.D[2], params.D[3]));
+  storage << "xi" << params.xi;
+  if (camera.width > 0) storage << "image_width" << camera.width;
+  if (camera.height > 0) storage << "image_height" << camera.height;
+  write_file_atomic(file, storage.releaseAndGetString());
+}
+
+// ----- Kalibr camchain, omni-radtan
+
+CameraFile read_kalibr_file(const fs::path& file) {
+  const ConfigNode root = ConfigNode::load(file);
+  const std::vector<std::string> keys = root.keys();
+  if (keys.empty()) throw root.error("expected a camchain with cam0");
+  const ConfigNode cam = root.at(root.has("cam0") ? "cam0" : keys.front());
+  const ConfigNode model = cam.at("camera_model");
+  if (model.as_string() != "omni") {
+    throw model.error("camera_model '" + model.as_string() + "' is not supported (need omni)");
+  }
+  const ConfigNode distortion_model = cam.at("distortion_model");
+  if (distortion_model.as_string() != "radtan") {
+    throw distortion_model.error("distortion_model '" + distortion_model.as_string() +
+                                 "' is not supported (need radtan)");
+  }
+  KalibrOmniRadtan params;
+  const std::vector<double> intrinsics = cam.at("intrinsics").as_doubles(5);
+  const std::vector<double> coeffs = cam.at("distortion_coeffs").as_doubles(4);
+  std::copy(intrinsics.begin(), intrinsics.end(), params.intrinsics.begin());
+  std::copy(coeffs.begin(), coeffs.end(), params.distortion.begin());
+  CameraFile out;
+  try {
+    out.camera = from_kalibr(params);
+  } catch (const std::invalid_argument& e) {
+    throw cam.at("intrinsics").error(e.what());
+  }
+  if (auto resolution = cam.find("resolution")) {
+    const std::vector<double> wh = resolution->as_doubles(2);
+    out.width = static_cast<int>(wh[0]);
+    out.height = static_cast<int>(wh[1]);
+  }
+  // Kalibr's other per-camera keys say nothing about the intrinsics.
+  for (const char* ignored :
+       {"rostopic", "cam_overlaps", "T_cn_cnm1", "T_cam_imu", "timeshift_cam_imu"}) {
+    if (auto node = cam.find(ignored)) node->mark_all_used();
+  }
+  cam.check_all_used();
+  return out;
+}
+
+void write_kalibr_file(const fs::path& file, const CameraFile& camera) {
+  const KalibrOmniRadtan params = to_kalibr(camera.camera);
+  std::string text = "cam0:\n";
+  text += "  camera_model: omni\n";
+  text += "  intrinsics: " + exact_list<5>(params.intrinsics) + "  # xi, fu, fv, pu, pv\n";
+  text += "  distortion_model: radtan\n";
+  text += "  distortion_coeffs: " + exact_list<4>(params.distortion) + "  # k1, k2, r1, r2\n";
+  text += "  resolution: [" + std::to_string(camera.width) + ", " + std::to_string(camera.height) +
+          "]\n";
+  write_file_atomic(file, text);
+}
+
+}  // namespace omni3d
