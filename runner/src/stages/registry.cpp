@@ -8,7 +8,7 @@ namespace omni3d {
 const std::map<std::string, StageFunction>& stage_registry() {
   static const std::map<std::string, StageFunction> kRegistry = {
       {"echo", run_echo_stage},
-      // {"mirror_fidelity", run_mirror_fidelity_stage},
+      {"mirror_fidelity", run_mirror_fidelity_stage},
   };
   return kRegistry;
 }
