@@ -1,1 +1,6 @@
 # omni3d_sim: the Embree ray tracer, scenes, ground truth, POV-Ray export (issue 3, 4).
+# Only this library includes Embree (privately).
+omni3d_library(omni3d_sim
+  SOURCES src/rig.cpp
+  DEPS omni3d_model omni3d_io opencv_core
+  PRIVATE_DEPS embree opencv_imgproc Threads::Threads)

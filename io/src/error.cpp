@@ -5,7 +5,11 @@ namespace {
 std::string format_input_error(const std::string& file, int line, const std::string& key,
                                const std::string& message) {
   std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
+  if (line > 0) {
+    // Two appends: GCC 12 reports a false -Wrestrict on ":" + std::to_string(...) at -O3.
+    out += ':';
+    out += std::to_string(line);
+  }
   out += ": ";
   if (!key.empty()) out += key + ": ";
   return out + message;

@@ -1,0 +1,99 @@
+#pragma once
+// The Embree renderer of the catadioptric sensors. Per pixel sample: a ray from the camera centre
+// (PinholeCamera::ray, sensor_from_camera), the analytic hit on the hyperboloid
+// (CatadioptricSensor::pixel_to_reflected_ray), the reflected ray traced with Embree (streams),
+// Lambertian shading. Stratified n x n samples per pixel, box filter. Tiles are rendered in
+// parallel; each pixel's value depends only on its own samples and the seed, so the bytes are
+// the same for any thread count.
+//
+//   Scene scene = load_scene("scenes/calib_board.yaml");
+//   RigSpec rig = load_rig("rigs/stereo_10cm.yaml");
+//   TrajectorySpec traj = load_trajectory("scenes/calib_set_a.yaml");
+//   RenderOptions options;  options.samples_per_axis = 4;
+//   SequenceTruth truth = render_sequence(scene, rig, traj, options, "out/calib_a");
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "omni3d/io/image_io.h"
+#include "omni3d/sim/rig.h"
+#include "omni3d/sim/scene.h"
+#include "omni3d/sim/trajectory.h"
+#include "omni3d/sim/truth.h"
+
+namespace omni3d::sim {
+
+struct SensorNoise {
+  double read_sigma = 0.0;     // Gaussian read noise, std in [0, 1] image units
+  double shot_scale = 0.0;     // shot noise: std = sqrt(shot_scale * value) (0 disables)
+  double blur_sigma_px = 0.0;  // Gaussian blur applied before noise (0 disables)
+};
+
+struct RenderOptions {
+  int samples_per_axis = 4;         // n: n x n stratified samples per pixel, box filter
+  int threads = 0;                  // 0: all cores; the output does not depend on it
+  int tile_size = 32;               // pixels per tile side
+  ImageBits bits = ImageBits::k16;  // PNG depth (k8, k16) or kFloat for EXR images
+  double exposure = 1.0;            // image value = exposure * radiance, clamped to [0, 1]
+  SensorNoise noise;                // applied after rendering, seeded from `seed`
+  std::uint64_t seed = 1;           // noise and odometry
+  bool write_range = false;         // also write NNNNNN_<sensor>_range.exr (distance from F,
+                                    // metres, 0 = none) and _points.exr (xyz, sensor frame)
+  bool write_mask = true;           // write mask_<sensor>.png (255 inside the mirror disc,
+                                    // 0 outside it and on the camera body)
+  bool progress = true;             // a progress line on stderr when it is a terminal
+
+  std::string invalid_reason() const;
+};
+
+// One sensor image before noise and quantisation.
+struct RenderedImage {
+  cv::Mat radiance;  // CV_32F, exposure applied, not clamped
+  cv::Mat mask;      // CV_8U, 255 where the pixel centre sees the scene through the mirror
+  cv::Mat range;     // CV_32F distance from F to the hit of the pixel centre's ray, 0 = none
+  cv::Mat points;    // CV_32FC3 hit point in the sensor frame (pixel centre), 0 = none
+};
+
+// The scene prepared for ray queries (an Embree scene built once, shared by all frames).
+class SceneTracer;
+
+class Renderer {
+ public:
+  explicit Renderer(const Scene& scene);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders one sensor whose frame is at world_from_sensor.
+  RenderedImage render(const SensorSpec& sensor, const Rigid3d& world_from_sensor,
+                       const RenderOptions& options) const;
+  // Is the segment from `from` to `to` (world) blocked by scene geometry (excluding its ends)?
+  bool occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+
+  const SceneTracer& tracer() const { return *tracer_; }
+
+ private:
+  const Scene& scene_;
+  std::unique_ptr<SceneTracer> tracer_;
+};
+
+// Noise, blur and quantisation of a rendered image into the file's pixel type. Deterministic in
+// `seed` (the same image and seed give the same bytes).
+cv::Mat finish_image(const RenderedImage& image, const RenderOptions& options, std::uint64_t seed);
+
+// Truth of one frame for every sensor (exact corner pixels, visibility).
+FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const RigSpec& rig,
+                       const TrajectoryFrame& frame, int index);
+// The sequence-level truth (sensors, boards) without frames.
+SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig);
+
+// Renders every frame of the trajectory for every sensor of the rig into out_dir (written as a
+// whole through a StagingDir): frames/NNNNNN_<sensor>.png, truth.json, trajectory_truth.tum,
+// odometry.tum, masks. Returns the truth that truth.json holds.
+SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
+                              const TrajectorySpec& trajectory, const RenderOptions& options,
+                              const std::filesystem::path& out_dir);
+
+}  // namespace omni3d::sim
