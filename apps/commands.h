@@ -6,5 +6,6 @@
 namespace omni3d::apps {
 
 // void add_run_command(CLI::App& app);        // cmd_run.cpp
+void add_render_command(CLI::App& app);  // cmd_render.cpp
 
 }  // namespace omni3d::apps

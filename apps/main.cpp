@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"omni3d: simulation and evaluation of omnidirectional stereo sensors"};
   app.require_subcommand(1);
   // omni3d::apps::add_run_command(app);
+  omni3d::apps::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

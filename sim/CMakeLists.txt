@@ -1,6 +1,7 @@
 # omni3d_sim: the Embree ray tracer, scenes, ground truth, POV-Ray export (issue 3, 4).
 # Only this library includes Embree (privately).
 omni3d_library(omni3d_sim
-  SOURCES src/rig.cpp
+  SOURCES src/rig.cpp src/scene_io.cpp src/obj_loader.cpp src/texture.cpp src/tracer.cpp
+          src/render.cpp src/finish.cpp src/trajectory.cpp src/truth.cpp src/sequence.cpp
   DEPS omni3d_model omni3d_io opencv_core
-  PRIVATE_DEPS embree opencv_imgproc Threads::Threads)
+  PRIVATE_DEPS embree opencv_imgproc Threads::Threads nlohmann_json::nlohmann_json)

@@ -20,11 +20,12 @@ namespace omni3d::sim {
 
 struct CornerTruth {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // exact, through the real mirror
-  bool projects = false;   // the exact map has a solution (pixel is meaningful)
-  bool in_image = false;   // 0 <= u <= width-1, 0 <= v <= height-1
-  bool in_mirror = false;  // the reflection point lies inside the rim
-  bool occluded = false;   // another object or the camera body hides it
-  bool visible = false;    // projects && in_image && in_mirror && !occluded
+  // The exact map has a solution: a reflection point on the mirror inside the rim (pixel is
+  // meaningful only then).
+  bool in_mirror = false;
+  bool in_image = false;  // 0 <= u <= width-1, 0 <= v <= height-1
+  bool occluded = false;  // scene geometry or the camera body hides it
+  bool visible = false;   // in_mirror && in_image && !occluded
 };
 
 struct BoardSightTruth {

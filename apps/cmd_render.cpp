@@ -1,0 +1,81 @@
+// omni3d render SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] --out DIR: renders a sequence
+// with its ground truth (sim/README.md describes the folder).
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "omni3d/io/error.h"
+#include "omni3d/sim/render.h"
+#include "omni3d/sim/scene_io.h"
+
+namespace omni3d::apps {
+
+namespace {
+
+struct RenderFlags {
+  std::string scene, rig, trajectory, out;
+  int threads = 0;
+  int samples = 4;
+  std::string bits = "16";
+  double read_noise = 0.0, shot_noise = 0.0, blur = 0.0;
+  std::uint64_t seed = 1;
+  bool range = false;
+  bool quiet = false;
+};
+
+void run_render(const RenderFlags& flags) {
+  const sim::Scene scene = sim::load_scene(flags.scene);
+  const sim::RigSpec rig = sim::load_rig(flags.rig);
+  sim::TrajectorySpec trajectory;
+  if (!flags.trajectory.empty()) {
+    trajectory = sim::load_trajectory(flags.trajectory);
+  } else {
+    trajectory.name = "static";
+    trajectory.poses = {Rigid3d()};  // one frame, rig at the world origin
+  }
+  sim::RenderOptions options;
+  options.threads = flags.threads;
+  options.samples_per_axis = flags.samples;
+  options.bits = flags.bits == "8"    ? ImageBits::k8
+                 : flags.bits == "16" ? ImageBits::k16
+                                      : ImageBits::kFloat;
+  options.noise.read_sigma = flags.read_noise;
+  options.noise.shot_scale = flags.shot_noise;
+  options.noise.blur_sigma_px = flags.blur;
+  options.seed = flags.seed;
+  options.write_range = flags.range;
+  options.progress = !flags.quiet;
+  sim::render_sequence(scene, rig, trajectory, options, flags.out);
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto flags = std::make_shared<RenderFlags>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene seen by a rig, with ground truth");
+  cmd->add_option("scene", flags->scene, "scene YAML")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--rig", flags->rig, "rig YAML")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--trajectory", flags->trajectory,
+                  "trajectory YAML (default: one frame at the "
+                  "world origin)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", flags->out, "output folder (replaced as a whole)")->required();
+  cmd->add_option("--threads", flags->threads, "threads (0: all cores; same bytes for any)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--spp-axis", flags->samples, "n: n x n samples per pixel")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--bits", flags->bits, "8, 16 (PNG) or float (EXR)")
+      ->check(CLI::IsMember({"8", "16", "float"}));
+  cmd->add_option("--read-noise", flags->read_noise, "Gaussian read noise std (image units)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shot-noise", flags->shot_noise, "shot noise: variance = this * value")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", flags->seed, "seed of noise and odometry");
+  cmd->add_flag("--range", flags->range, "also write range and 3D point EXRs");
+  cmd->add_flag("--quiet", flags->quiet, "no progress line");
+  cmd->callback([flags]() { run_render(*flags); });
+}
+
+}  // namespace omni3d::apps

@@ -1,0 +1,102 @@
+// A rendered sequence folder: frames, masks, truth.json, trajectory_truth.tum, odometry.tum,
+// built under a StagingDir so that nothing half-written is left behind.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/sim/render.h"
+#include "omni3d/sim/texture.h"
+
+namespace omni3d::sim {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string tum_text(const std::vector<TrajectoryFrame>& frames) {
+  std::ostringstream out;
+  out.precision(9);
+  out << std::fixed;
+  for (const TrajectoryFrame& f : frames) {
+    const Eigen::Quaterniond& q = f.world_from_rig.rotation;
+    const Eigen::Vector3d& t = f.world_from_rig.translation;
+    out << f.time << ' ' << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' ' << q.y()
+        << ' ' << q.z() << ' ' << q.w() << '\n';
+  }
+  return out.str();
+}
+
+std::string frame_file(int index, const std::string& sensor, const std::string& suffix) {
+  char name[96];
+  std::snprintf(name, sizeof(name), "frames/%06d_%s%s", index, sensor.c_str(), suffix.c_str());
+  return name;
+}
+
+class Progress {
+ public:
+  Progress(bool enabled, int total) : enabled_(enabled && ::isatty(2)), total_(total) {}
+  void step(int done, const std::string& what) const {
+    if (!enabled_) return;
+    std::cerr << "\rrender: " << done << "/" << total_ << " images " << what << "   " << std::flush;
+    if (done == total_) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_;
+  int total_;
+};
+
+}  // namespace
+
+SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
+                              const TrajectorySpec& trajectory, const RenderOptions& options,
+                              const fs::path& out_dir) {
+  if (std::string reason = options.invalid_reason(); !reason.empty()) {
+    throw std::invalid_argument("RenderOptions: " + reason);
+  }
+  const std::vector<TrajectoryFrame> frames = sample_trajectory(trajectory);
+  StagingDir staging(out_dir);
+  fs::create_directories(staging.path() / "frames");
+  const Renderer renderer(scene);
+  SequenceTruth truth = sequence_truth_header(scene, rig);
+  truth.trajectory = trajectory.name;
+  const std::string extension = options.bits == ImageBits::kFloat ? ".exr" : ".png";
+  const Progress progress(options.progress, static_cast<int>(frames.size() * rig.sensors.size()));
+  int done = 0;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const int index = static_cast<int>(i);
+    FrameTruth frame = frame_truth(renderer, scene, rig, frames[i], index);
+    for (size_t s = 0; s < rig.sensors.size(); ++s) {
+      const RigSensor& sensor = rig.sensors[s];
+      const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
+      const RenderedImage image = renderer.render(sensor.spec, world_from_sensor, options);
+      const std::uint64_t seed = mix64(options.seed ^ mix64(i * 16 + s + 1));
+      frame.sensors[s].image = frame_file(index, sensor.name, extension);
+      write_image(staging.path() / frame.sensors[s].image, finish_image(image, options, seed),
+                  options.bits);
+      if (options.write_range) {
+        write_image(staging.path() / frame_file(index, sensor.name, "_range.exr"), image.range,
+                    ImageBits::kFloat);
+        write_image(staging.path() / frame_file(index, sensor.name, "_points.exr"), image.points,
+                    ImageBits::kFloat);
+      }
+      if (options.write_mask && i == 0) {
+        write_image(staging.path() / ("mask_" + sensor.name + ".png"), image.mask, ImageBits::k8);
+      }
+      progress.step(++done, "(" + sensor.name + ")");
+    }
+    truth.frames.push_back(std::move(frame));
+  }
+  write_json_atomic(staging.path() / "truth.json", to_json(truth));
+  write_file_atomic(staging.path() / "trajectory_truth.tum", tum_text(frames));
+  write_file_atomic(staging.path() / "odometry.tum",
+                    tum_text(simulate_odometry(frames, trajectory.odometry, mix64(options.seed))));
+  staging.commit();
+  return truth;
+}
+
+}  // namespace omni3d::sim

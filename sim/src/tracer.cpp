@@ -1,0 +1,257 @@
+#include "tracer.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace omni3d::sim {
+
+namespace {
+
+void throw_on_embree_error(void* /*user*/, RTCError code, const char* message) {
+  throw std::runtime_error("Embree error " + std::to_string(static_cast<int>(code)) + ": " +
+                           (message ? message : ""));
+}
+
+// Triangles of a rectangle [x0, x1] x [y0, y1] on z = 0 (object frame).
+void rectangle(double x0, double x1, double y0, double y1, std::vector<Eigen::Vector3d>* v,
+               std::vector<Eigen::Matrix<unsigned, 3, 1>>* f) {
+  const auto base = static_cast<unsigned>(v->size());
+  v->emplace_back(x0, y0, 0);
+  v->emplace_back(x1, y0, 0);
+  v->emplace_back(x1, y1, 0);
+  v->emplace_back(x0, y1, 0);
+  f->emplace_back(base, base + 1, base + 2);
+  f->emplace_back(base, base + 2, base + 3);
+}
+
+// The two in-face axes of a box face (or a mesh triangle) whose normal is along `axis`: the
+// vertical (z) axis is t on side faces so that bricks lie horizontally.
+void face_axes(int axis, int* s_axis, int* t_axis) {
+  *s_axis = axis == 0 ? 1 : 0;
+  *t_axis = axis == 2 ? 1 : 2;
+}
+
+}  // namespace
+
+SceneTracer::SceneTracer(const Scene& scene) : scene_(scene) {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw std::runtime_error("cannot create an Embree device");
+  rtcSetDeviceErrorFunction(device_, throw_on_embree_error, nullptr);
+  rtc_scene_ = rtcNewScene(device_);
+  rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    object_from_world_.push_back(object.world_from_object.inverse());
+    std::vector<Eigen::Vector3d> v;
+    std::vector<Eigen::Matrix<unsigned, 3, 1>> f;
+    const Texture* texture = nullptr;
+    static const Texture kNoTexture = ConstantTexture{};
+    if (const auto* quad = std::get_if<QuadObject>(&object.shape)) {
+      rectangle(-0.5 * quad->size_x, 0.5 * quad->size_x, -0.5 * quad->size_y, 0.5 * quad->size_y,
+                &v, &f);
+      texture = &quad->material.texture;
+    } else if (const auto* board = std::get_if<BoardObject>(&object.shape)) {
+      const CheckerboardPattern& p = board->pattern;
+      const double lo = -p.square - p.margin;
+      rectangle(lo, p.inner_cols * p.square + p.margin, lo, p.inner_rows * p.square + p.margin, &v,
+                &f);
+    } else if (const auto* box = std::get_if<BoxObject>(&object.shape)) {
+      // Face k: normal along axis k / 2, on the negative (even k) or positive (odd k) side.
+      for (int k = 0; k < 6; ++k) {
+        const int axis = k / 2;
+        int sa, ta;
+        face_axes(axis, &sa, &ta);
+        const auto base = static_cast<unsigned>(v.size());
+        for (int corner = 0; corner < 4; ++corner) {
+          Eigen::Vector3d p;
+          p[axis] = (k % 2 ? 0.5 : -0.5) * box->size[axis];
+          p[sa] = ((corner == 1 || corner == 2) ? 0.5 : -0.5) * box->size[sa];
+          p[ta] = (corner >= 2 ? 0.5 : -0.5) * box->size[ta];
+          v.push_back(p);
+        }
+        f.emplace_back(base, base + 1, base + 2);
+        f.emplace_back(base, base + 2, base + 3);
+      }
+      texture = &box->material.texture;
+    } else {
+      const auto& mesh = std::get<MeshObject>(object.shape);
+      for (const auto& vertex : mesh.vertices) v.push_back(vertex.cast<double>());
+      f = mesh.triangles;
+      texture = &mesh.material.texture;
+    }
+    samplers_.emplace_back(texture ? *texture : kNoTexture);
+    for (auto& vertex : v) vertex = object.world_from_object * vertex;
+    geometries_.push_back({static_cast<int>(i), static_cast<int>(object.shape.index())});
+    add_triangles(static_cast<int>(i), v, f);
+  }
+  rtcCommitScene(rtc_scene_);
+}
+
+SceneTracer::~SceneTracer() {
+  if (rtc_scene_) rtcReleaseScene(rtc_scene_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+void SceneTracer::add_triangles(int /*object*/, const std::vector<Eigen::Vector3d>& vertices,
+                                const std::vector<Eigen::Matrix<unsigned, 3, 1>>& triangles) {
+  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(vertices[i][k]);
+  }
+  auto* index = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(unsigned), triangles.size()));
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) index[3 * i + k] = triangles[i][k];
+  }
+  rtcCommitGeometry(geometry);
+  const unsigned id = rtcAttachGeometry(rtc_scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  if (id != geometries_.size() - 1) throw std::logic_error("Embree geometry ids out of order");
+}
+
+void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
+                            std::vector<RTCRayHit>* scratch) const {
+  scratch->resize(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) {
+    RTCRayHit& rh = (*scratch)[i];
+    const TraceRay& r = rays[i];
+    rh.ray.org_x = static_cast<float>(r.origin.x());
+    rh.ray.org_y = static_cast<float>(r.origin.y());
+    rh.ray.org_z = static_cast<float>(r.origin.z());
+    rh.ray.dir_x = static_cast<float>(r.direction.x());
+    rh.ray.dir_y = static_cast<float>(r.direction.y());
+    rh.ray.dir_z = static_cast<float>(r.direction.z());
+    rh.ray.tnear = 1e-6f;
+    rh.ray.tfar = static_cast<float>(std::min(r.max_distance, 1e30));
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.id = static_cast<unsigned>(i);
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  if (!rays.empty()) {
+    rtcIntersect1M(rtc_scene_, &context, scratch->data(), static_cast<unsigned>(rays.size()),
+                   sizeof(RTCRayHit));
+  }
+  hits->resize(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) (*hits)[i] = resolve(rays[i], (*scratch)[i]);
+}
+
+void SceneTracer::occluded(const std::vector<TraceRay>& rays, std::vector<char>* blocked,
+                           std::vector<RTCRay>* scratch) const {
+  scratch->resize(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) {
+    RTCRay& ray = (*scratch)[i];
+    const TraceRay& r = rays[i];
+    ray.org_x = static_cast<float>(r.origin.x());
+    ray.org_y = static_cast<float>(r.origin.y());
+    ray.org_z = static_cast<float>(r.origin.z());
+    ray.dir_x = static_cast<float>(r.direction.x());
+    ray.dir_y = static_cast<float>(r.direction.y());
+    ray.dir_z = static_cast<float>(r.direction.z());
+    ray.tnear = 1e-5f;
+    ray.tfar = static_cast<float>(std::min(r.max_distance, 1e30));
+    ray.time = 0.0f;
+    ray.mask = 0xFFFFFFFFu;
+    ray.id = static_cast<unsigned>(i);
+    ray.flags = 0;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  if (!rays.empty()) {
+    rtcOccluded1M(rtc_scene_, &context, scratch->data(), static_cast<unsigned>(rays.size()),
+                  sizeof(RTCRay));
+  }
+  blocked->resize(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) {
+    (*blocked)[i] = (*scratch)[i].tfar == -std::numeric_limits<float>::infinity();
+  }
+}
+
+SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) const {
+  SurfaceHit out;
+  if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
+  const Geometry& geometry = geometries_[rayhit.hit.geomID];
+  const SceneObject& object = scene_.objects[geometry.object];
+  const Rigid3d& object_from_world = object_from_world_[geometry.object];
+  // Recompute the hit in double on the exact plane for planar shapes (Embree works in float).
+  const Eigen::Vector3d o = object_from_world * ray.origin;
+  const Eigen::Vector3d d = object_from_world.rotation * ray.direction;
+  Eigen::Vector3d local_normal;
+  double distance = rayhit.ray.tfar;
+  int axis = 2;
+  if (const auto* box = std::get_if<BoxObject>(&object.shape)) {
+    const int face = static_cast<int>(rayhit.hit.primID / 2);
+    axis = face / 2;
+    const double plane = (face % 2 ? 0.5 : -0.5) * box->size[axis];
+    if (std::abs(d[axis]) > 1e-15) distance = (plane - o[axis]) / d[axis];
+    local_normal = Eigen::Vector3d::Unit(axis);
+  } else if (std::holds_alternative<MeshObject>(object.shape)) {
+    local_normal = object_from_world.rotation *
+                   Eigen::Vector3d(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z).normalized();
+    local_normal.cwiseAbs().maxCoeff(&axis);
+  } else {  // quad or board: the object's z = 0 plane
+    if (std::abs(d.z()) > 1e-15) distance = -o.z() / d.z();
+    local_normal = Eigen::Vector3d::UnitZ();
+  }
+  const Eigen::Vector3d local = o + distance * d;
+  double reflectance = 0.0;
+  if (const auto* board = std::get_if<BoardObject>(&object.shape)) {
+    reflectance = board_reflectance(board->pattern, local.x(), local.y());
+  } else {
+    double s = 0, t = 0;
+    const Material* material = nullptr;
+    if (const auto* quad = std::get_if<QuadObject>(&object.shape)) {
+      s = local.x() + 0.5 * quad->size_x;
+      t = local.y() + 0.5 * quad->size_y;
+      material = &quad->material;
+    } else {
+      int sa, ta;
+      face_axes(axis, &sa, &ta);
+      const auto* box = std::get_if<BoxObject>(&object.shape);
+      s = local[sa] + (box ? 0.5 * box->size[sa] : 0.0);
+      t = local[ta] + (box ? 0.5 * box->size[ta] : 0.0);
+      material = box ? &box->material : &std::get<MeshObject>(object.shape).material;
+    }
+    reflectance = material->albedo * samplers_[geometry.object].reflectance(s, t);
+  }
+  out.hit = true;
+  out.distance = distance;
+  out.point = ray.origin + distance * ray.direction;
+  Eigen::Vector3d normal = object.world_from_object.rotation * local_normal;
+  if (normal.dot(ray.direction) > 0) normal = -normal;
+  out.normal = normal.normalized();
+  out.reflectance = reflectance;
+  return out;
+}
+
+double SceneTracer::shade(const SurfaceHit& hit) const {
+  if (!hit.hit) return scene_.background;
+  double irradiance = scene_.lighting.ambient;
+  for (const DirectionalLight& light : scene_.lighting.directional) {
+    const double cosine = -hit.normal.dot(light.direction);
+    if (cosine <= 0) continue;
+    if (light.shadows) {
+      std::vector<TraceRay> ray(1);
+      ray[0].origin = hit.point + 1e-6 * hit.normal;
+      ray[0].direction = -light.direction;
+      std::vector<char> blocked;
+      std::vector<RTCRay> scratch;
+      occluded(ray, &blocked, &scratch);
+      if (blocked[0]) continue;
+    }
+    irradiance += light.intensity * cosine;
+  }
+  return hit.reflectance * irradiance;
+}
+
+}  // namespace omni3d::sim

@@ -1,0 +1,70 @@
+#pragma once
+// The scene prepared for Embree queries: every object's triangles in world coordinates in one
+// Embree scene, plus what shading needs to go from a hit back to the object (its pose, kind, the
+// face). Embree is wrapped here once: the device (with an error callback that throws) and the
+// scene are RAII-owned; each query makes its own intersect context. Thread-safe after
+// construction. Internal to omni3d_sim (the only place Embree is included).
+#include <embree3/rtcore.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "omni3d/sim/scene.h"
+#include "omni3d/sim/texture.h"
+
+namespace omni3d::sim {
+
+// A ray in double precision and what it hit.
+struct TraceRay {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();      // world
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // world, unit
+  double max_distance = 1e30;
+};
+
+struct SurfaceHit {
+  bool hit = false;
+  double distance = 0.0;                             // along the ray
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // world, recomputed in double
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // world, unit, facing the ray's origin
+  double reflectance = 0.0;                          // albedo * texture at the hit
+};
+
+class SceneTracer {
+ public:
+  explicit SceneTracer(const Scene& scene);
+  ~SceneTracer();
+  SceneTracer(const SceneTracer&) = delete;
+  SceneTracer& operator=(const SceneTracer&) = delete;
+
+  // Closest hits of a stream of rays (rtcIntersect1M with a coherent context). `scratch` is the
+  // caller's buffer, reused across calls.
+  void intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
+                 std::vector<RTCRayHit>* scratch) const;
+  // Which rays are blocked before their max_distance (rtcOccluded1M).
+  void occluded(const std::vector<TraceRay>& rays, std::vector<char>* blocked,
+                std::vector<RTCRay>* scratch) const;
+  // Radiance leaving a hit toward the viewer under the scene's lights (shadow rays traced for
+  // lights that ask for them, one by one).
+  double shade(const SurfaceHit& hit) const;
+
+  const Scene& scene() const { return scene_; }
+
+ private:
+  struct Geometry {
+    int object = -1;  // index in scene.objects
+    int kind = 0;     // index into the Shape variant
+  };
+  void add_triangles(int object, const std::vector<Eigen::Vector3d>& vertices,
+                     const std::vector<Eigen::Matrix<unsigned, 3, 1>>& triangles);
+  SurfaceHit resolve(const TraceRay& ray, const RTCRayHit& rayhit) const;
+
+  const Scene& scene_;
+  RTCDevice device_ = nullptr;
+  RTCScene rtc_scene_ = nullptr;
+  std::vector<Geometry> geometries_;        // by geomID
+  std::vector<TextureSampler> samplers_;    // by object
+  std::vector<Rigid3d> object_from_world_;  // by object
+};
+
+}  // namespace omni3d::sim
