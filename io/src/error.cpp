@@ -4,11 +4,13 @@ namespace omni3d {
 namespace {
 std::string format_input_error(const std::string& file, int line, const std::string& key,
                                const std::string& message) {
+  // Appended piece by piece: GCC 12 -O3 warns falsely (-Wrestrict, PR105329) on ":" + string.
   std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
-  out += ": ";
-  if (!key.empty()) out += key + ": ";
-  return out + message;
+  if (line > 0) out.append(":").append(std::to_string(line));
+  out.append(": ");
+  if (!key.empty()) out.append(key).append(": ");
+  out.append(message);
+  return out;
 }
 }  // namespace
 

@@ -1,0 +1,50 @@
+#pragma once
+// The residual of paper eq 7: observed corner pixel minus the projection of the board point
+// through the unified model, for one corner of one view.
+//
+// Parameter blocks:
+//   [0] intrinsics, 11 values in the paper's order [xi, k1..k5, alpha, gamma_u, gamma_v, u0, v0]
+//   [1] sensor_from_board rotation, Eigen quaternion storage (x, y, z, w), on
+//       ceres::EigenQuaternionManifold
+//   [2] sensor_from_board translation (x, y, z), metres
+// Residuals: 2, pixels (u, v).
+#include <ceres/autodiff_cost_function.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "omni3d/model/unified_camera.h"
+
+namespace omni3d {
+
+struct BoardReprojectionError {
+  BoardReprojectionError(const Eigen::Vector2d& observed_px, const Eigen::Vector3d& point_in_board)
+      : observed_px_(observed_px), point_in_board_(point_in_board) {}
+
+  template <typename T>
+  bool operator()(const T* intrinsics, const T* rotation_xyzw, const T* translation,
+                  T* residuals) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> sensor_from_board_rotation(rotation_xyzw);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> sensor_from_board_translation(translation);
+    const Eigen::Matrix<T, 3, 1> point_in_sensor =
+        sensor_from_board_rotation * point_in_board_.cast<T>() + sensor_from_board_translation;
+    const UnifiedCamera<T> camera{Eigen::Matrix<T, 11, 1>(intrinsics)};
+    Eigen::Matrix<T, 2, 1> pixel;
+    if (!camera.project(point_in_sensor, &pixel)) return false;
+    residuals[0] = pixel[0] - T(observed_px_[0]);
+    residuals[1] = pixel[1] - T(observed_px_[1]);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& observed_px,
+                                     const Eigen::Vector3d& point_in_board) {
+    return new ceres::AutoDiffCostFunction<BoardReprojectionError, 2, 11, 4, 3>(
+        new BoardReprojectionError(observed_px, point_in_board));
+  }
+
+ private:
+  Eigen::Vector2d observed_px_;
+  Eigen::Vector3d point_in_board_;
+};
+
+}  // namespace omni3d

@@ -1,0 +1,180 @@
+#include "omni3d/calib/board_pose.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+void check_inputs(size_t corner_count, const std::vector<Eigen::Vector3d>& board_points) {
+  if (corner_count != board_points.size()) {
+    throw EstimationError("board pose: " + std::to_string(corner_count) + " corners but " +
+                          std::to_string(board_points.size()) + " board points");
+  }
+  if (board_points.size() < 4) {
+    throw EstimationError("board pose: needs >= 4 corners, got " +
+                          std::to_string(board_points.size()));
+  }
+  for (const Eigen::Vector3d& p : board_points) {
+    if (std::abs(p.z()) > 1e-9) throw EstimationError("board pose: board points must have z = 0");
+  }
+}
+
+// Similarity that moves the board points' centroid to 0 and their mean distance to sqrt(2).
+Eigen::Matrix3d normalising_transform(const std::vector<Eigen::Vector3d>& board_points) {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector3d& p : board_points) centroid += p.head<2>();
+  centroid /= static_cast<double>(board_points.size());
+  double mean_distance = 0.0;
+  for (const Eigen::Vector3d& p : board_points) mean_distance += (p.head<2>() - centroid).norm();
+  mean_distance /= static_cast<double>(board_points.size());
+  if (!(mean_distance > 0)) throw EstimationError("board pose: all board points coincide");
+  const double s = std::sqrt(2.0) / mean_distance;
+  Eigen::Matrix3d t;
+  t << s, 0, -s * centroid.x(), 0, s, -s * centroid.y(), 0, 0, 1;
+  return t;
+}
+
+}  // namespace
+
+std::string BoardPoseOptions::invalid_reason() const {
+  if (max_iterations < 0) return "max_iterations must be >= 0";
+  if (!(huber_px >= 0)) return "huber_px must be >= 0";
+  if (!(function_tolerance > 0)) return "function_tolerance must be > 0";
+  return "";
+}
+
+std::string BoardPoseReport::brief() const {
+  std::ostringstream out;
+  out << "board pose: rms " << initial_rms_px << " px -> " << rms_px << " px in " << iterations
+      << " iterations";
+  return out.str();
+}
+
+Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,
+                                 const std::vector<Eigen::Vector3d>& board_points) {
+  check_inputs(bearings.size(), board_points);
+  const Eigen::Matrix3d normaliser = normalising_transform(board_points);
+  // Rows of b x (H' p') = 0 in the unknowns vec(H') (row-major), three per point.
+  Eigen::MatrixXd a(3 * bearings.size(), 9);
+  for (size_t k = 0; k < bearings.size(); ++k) {
+    const Eigen::Vector3d p =
+        normaliser * Eigen::Vector3d(board_points[k].x(), board_points[k].y(), 1);
+    const Eigen::Vector3d b = bearings[k].normalized();
+    Eigen::Matrix3d skew;
+    skew << 0, -b.z(), b.y(), b.z(), 0, -b.x(), -b.y(), b.x(), 0;
+    for (int r = 0; r < 3; ++r) {
+      for (int j = 0; j < 3; ++j) a.block<1, 3>(3 * k + r, 3 * j) = skew(r, j) * p.transpose();
+    }
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
+  const Eigen::VectorXd s = svd.singularValues();
+  if (!(s[7] > 1e-9 * s[0])) throw EstimationError("board pose: degenerate corners (collinear?)");
+  const Eigen::VectorXd h = svd.matrixV().col(8);
+  Eigen::Matrix3d homography;
+  homography << h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8];
+  homography = homography * normaliser;  // now maps (X, Y, 1) of the board to the sphere
+  // Choose the sign that puts the points in front of their bearings.
+  double facing = 0.0;
+  for (size_t k = 0; k < bearings.size(); ++k) {
+    facing +=
+        bearings[k].dot(homography * Eigen::Vector3d(board_points[k].x(), board_points[k].y(), 1));
+  }
+  if (facing < 0) homography = -homography;
+  const double scale = 0.5 * (homography.col(0).norm() + homography.col(1).norm());
+  if (!(scale > 0)) throw EstimationError("board pose: degenerate homography");
+  homography /= scale;
+  Eigen::Matrix3d approx;
+  approx << homography.col(0), homography.col(1), homography.col(0).cross(homography.col(1));
+  const Eigen::JacobiSVD<Eigen::Matrix3d> rot_svd(approx,
+                                                  Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d rotation = rot_svd.matrixU() * rot_svd.matrixV().transpose();
+  if (rotation.determinant() < 0) {
+    Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+    flip(2, 2) = -1;
+    rotation = rot_svd.matrixU() * flip * rot_svd.matrixV().transpose();
+  }
+  return Rigid3d(rotation, homography.col(2));
+}
+
+double board_reprojection_rms(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_board,
+                              const std::vector<Eigen::Vector2d>& corners_px,
+                              const std::vector<Eigen::Vector3d>& board_points) {
+  double sum = 0.0;
+  for (size_t k = 0; k < corners_px.size(); ++k) {
+    Eigen::Vector2d px;
+    if (!camera.project(sensor_from_board * board_points[k], &px)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    sum += (px - corners_px[k]).squaredNorm();
+  }
+  return corners_px.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(corners_px.size()));
+}
+
+Rigid3d estimate_board_pose(const UnifiedCamera<double>& camera,
+                            const std::vector<Eigen::Vector2d>& corners_px,
+                            const std::vector<Eigen::Vector3d>& board_points,
+                            const BoardPoseOptions& options, BoardPoseReport* report) {
+  if (const std::string reason = options.invalid_reason(); !reason.empty()) {
+    throw EstimationError("board pose options: " + reason);
+  }
+  if (const std::string reason = camera.invalid_reason(); !reason.empty()) {
+    throw EstimationError("board pose: camera: " + reason);
+  }
+  check_inputs(corners_px.size(), board_points);
+  std::vector<Eigen::Vector3d> bearings(corners_px.size());
+  for (size_t k = 0; k < corners_px.size(); ++k) {
+    if (!camera.lift(corners_px[k], &bearings[k])) {
+      throw EstimationError("board pose: corner " + std::to_string(k) + " does not lift to a ray");
+    }
+  }
+  Rigid3d sensor_from_board = board_pose_from_bearings(bearings, board_points);
+  BoardPoseReport local;
+  local.initial_rms_px =
+      board_reprojection_rms(camera, sensor_from_board, corners_px, board_points);
+  local.rms_px = local.initial_rms_px;
+  if (options.refine && std::isfinite(local.initial_rms_px)) {
+    Eigen::Matrix<double, 11, 1> intrinsics = camera.params();
+    Eigen::Quaterniond rotation = sensor_from_board.rotation;
+    Eigen::Vector3d translation = sensor_from_board.translation;
+    ceres::Problem problem;
+    for (size_t k = 0; k < corners_px.size(); ++k) {
+      problem.AddResidualBlock(
+          BoardReprojectionError::Create(corners_px[k], board_points[k]),
+          options.huber_px > 0 ? new ceres::HuberLoss(options.huber_px) : nullptr,
+          intrinsics.data(), rotation.coeffs().data(), translation.data());
+    }
+    problem.SetParameterBlockConstant(intrinsics.data());
+    problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.max_num_iterations = options.max_iterations;
+    solver.function_tolerance = options.function_tolerance;
+    solver.gradient_tolerance = 1e-14;
+    solver.parameter_tolerance = 1e-14;
+    solver.num_threads = 1;
+    solver.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+    if (!summary.IsSolutionUsable()) {
+      throw EstimationError("board pose: refinement failed: " + summary.message);
+    }
+    sensor_from_board = Rigid3d(rotation, translation);
+    local.iterations = static_cast<int>(summary.iterations.size()) - 1;
+    local.rms_px = board_reprojection_rms(camera, sensor_from_board, corners_px, board_points);
+  }
+  if (!std::isfinite(local.rms_px)) {
+    throw EstimationError("board pose: some corners do not project with the estimated pose");
+  }
+  if (report) *report = local;
+  return sensor_from_board;
+}
+
+}  // namespace omni3d

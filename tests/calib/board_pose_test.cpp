@@ -1,0 +1,99 @@
+#include "omni3d/calib/board_pose.h"
+
+#include <gtest/gtest.h>
+
+#include "omni3d/io/error.h"
+#include "synthetic.h"
+
+namespace omni3d {
+namespace {
+
+const BoardSpec kBoard{8, 6, 0.04};
+
+TEST(BoardSpec, PointsAreRowMajorFromTheFirstInnerCorner) {
+  const std::vector<Eigen::Vector3d> points = kBoard.points();
+  ASSERT_EQ(points.size(), 48u);
+  EXPECT_EQ(points[0], Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(points[1], Eigen::Vector3d(0.04, 0, 0));
+  EXPECT_NEAR((points[kBoard.index(1, 0)] - Eigen::Vector3d(0, 0.04, 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR((points[47] - Eigen::Vector3d(0.28, 0.20, 0)).norm(), 0, 1e-15);
+}
+
+TEST(BoardSpec, ParsesSizeAndRejectsBadText) {
+  const BoardSpec board = parse_board_size("9x7", 0.025, "--board");
+  EXPECT_EQ(board.cols, 9);
+  EXPECT_EQ(board.rows, 7);
+  EXPECT_THROW(parse_board_size("9by7", 0.025, "--board"), InputError);
+  EXPECT_THROW(parse_board_size("9x", 0.025, "--board"), InputError);
+  EXPECT_THROW(parse_board_size("1x7", 0.025, "--board"), InputError);
+  EXPECT_THROW(parse_board_size("9x7", -1.0, "--square"), InputError);
+}
+
+TEST(BoardPose, NoiseFreeRecoversEveryPoseExactly) {
+  const UnifiedCamera<double> camera = testing::distorted_test_camera();
+  std::mt19937 rng(11);
+  int tested = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Rigid3d truth = testing::random_board_pose(rng, kBoard);
+    std::vector<Eigen::Vector2d> corners;
+    if (!testing::project_board(camera, truth, kBoard, &corners)) continue;
+    BoardPoseReport report;
+    const Rigid3d estimate = estimate_board_pose(camera, corners, kBoard.points(), {}, &report);
+    EXPECT_LT(rotation_angle_between(estimate, truth), 1e-9) << i;
+    EXPECT_LT((estimate.translation - truth.translation).norm(), 1e-9) << i;
+    EXPECT_LT(report.rms_px, 1e-7) << i;
+    // The linear start alone is exact on exact bearings.
+    EXPECT_LT(report.initial_rms_px, 1e-5) << i;
+    ++tested;
+  }
+  EXPECT_GE(tested, 35);
+}
+
+TEST(BoardPose, NoisyCornersGiveAnAccuratePoseAndAnHonestRms) {
+  const UnifiedCamera<double> camera = testing::distorted_test_camera();
+  std::mt19937 rng(12);
+  double worst_angle = 0, worst_translation = 0;
+  for (int i = 0; i < 30; ++i) {
+    const Rigid3d truth = testing::random_board_pose(rng, kBoard);
+    std::vector<Eigen::Vector2d> corners;
+    if (!testing::project_board(camera, truth, kBoard, &corners)) continue;
+    testing::add_pixel_noise(rng, 0.3, &corners);
+    BoardPoseReport report;
+    const Rigid3d estimate = estimate_board_pose(camera, corners, kBoard.points(), {}, &report);
+    // Refinement never makes the fit worse than the linear start, and the residual is noise-sized:
+    // rms of the 2-D residual norm = 0.3 sqrt(2 (2n - 6) / 2n) = 0.41 px for n = 48, +-0.03.
+    EXPECT_LE(report.rms_px, report.initial_rms_px + 1e-12);
+    EXPECT_GT(report.rms_px, 0.32);
+    EXPECT_LT(report.rms_px, 0.52);
+    worst_angle = std::max(worst_angle, rotation_angle_between(estimate, truth));
+    worst_translation =
+        std::max(worst_translation,
+                 (estimate.translation - truth.translation).norm() / truth.translation.norm());
+  }
+  EXPECT_LT(worst_angle, 2.0 * M_PI / 180);
+  EXPECT_LT(worst_translation, 0.03);
+}
+
+TEST(BoardPose, RejectsBadInput) {
+  const UnifiedCamera<double> camera = testing::distorted_test_camera();
+  std::mt19937 rng(13);
+  const Rigid3d truth = testing::random_board_pose(rng, kBoard);
+  std::vector<Eigen::Vector2d> corners;
+  ASSERT_TRUE(testing::project_board(camera, truth, kBoard, &corners));
+  std::vector<Eigen::Vector3d> points = kBoard.points();
+  // Mismatched sizes, too few points, non-planar points, collinear points.
+  EXPECT_THROW(estimate_board_pose(camera, {corners.begin(), corners.end() - 1}, points),
+               EstimationError);
+  EXPECT_THROW(estimate_board_pose(camera, {corners.begin(), corners.begin() + 3},
+                                   {points.begin(), points.begin() + 3}),
+               EstimationError);
+  std::vector<Eigen::Vector3d> lifted = points;
+  lifted[5].z() = 0.01;
+  EXPECT_THROW(estimate_board_pose(camera, corners, lifted), EstimationError);
+  EXPECT_THROW(estimate_board_pose(camera, {corners.begin(), corners.begin() + 8},
+                                   {points.begin(), points.begin() + 8}),
+               EstimationError);
+}
+
+}  // namespace
+}  // namespace omni3d
