@@ -1,0 +1,122 @@
+#pragma once
+// Calibration of one omnidirectional sensor from views of a planar board (paper section 3.2):
+// all 11 unified-model intrinsics and every board pose minimise the reprojection error of eq 7,
+//   sum_views sum_corners | observed - P(V, sensor_from_board_view * point_in_board) |^2,
+// by Levenberg-Marquardt in Ceres, the rotations on ceres::EigenQuaternionManifold, any subset of
+// the intrinsics held fixed (ceres::SubsetManifold), optionally under a Huber loss; the
+// parameters' standard deviations come from ceres::Covariance scaled by the residual variance.
+//
+//   std::vector<CalibrationView> views = ...;           // named corner lists, BoardSpec order
+//   CalibrationOptions options;  options.fix("skew");
+//   CalibrationReport report = calibrate(views, board, options);   // initialise + refine
+//   std::cout << report.brief();   // rms, views used/rejected
+//   report.camera, report.std_dev[UnifiedCamera<double>::kXi], report.views[i].rms_px ...
+//
+// Views that cannot be used are listed in report.rejected with the reason, never dropped
+// silently. Throws EstimationError when no calibration is possible (fewer than 2 usable views,
+// every board in the same pose, a failed solve) and InputError-free: inputs are data, not files.
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "omni3d/calib/board.h"
+#include "omni3d/model/rigid3.h"
+#include "omni3d/model/unified_camera.h"
+
+namespace omni3d {
+
+// The corners of one board in one image, in BoardSpec order.
+struct CalibrationView {
+  std::string name;                         // image file or label, used in messages
+  std::vector<Eigen::Vector2d> corners_px;  // board.corner_count() pixels
+};
+
+struct RejectedView {
+  std::string name;
+  std::string reason;
+};
+
+struct InitialisationOptions {
+  // Principal point guess (pixels), e.g. the centre of the mirror's border circle (paper Fig 3)
+  // or the image centre. Required.
+  Eigen::Vector2d principal_point = Eigen::Vector2d::Constant(-1);
+  // The image is seen through one mirror: gamma_v starts with the opposite sign of gamma_u so
+  // that poses are proper rigid motions (COMMON.md). false for a dioptric (fisheye) camera.
+  bool mirror_reflection = true;
+  // Range of gamma (pixels) searched; 0 = derived from the principal point (0.05 to 3 times the
+  // larger principal-point coordinate).
+  double gamma_min = 0.0, gamma_max = 0.0;
+  // Values of xi tried jointly with gamma (the refinement then frees xi).
+  std::vector<double> xi_candidates = {0.6, 0.8, 1.0, 1.2};
+  // A view whose linear pose under the best model reprojects worse than this is not initialised.
+  double max_view_rms_px = 15.0;
+  std::string invalid_reason() const;
+};
+
+struct CalibrationOptions {
+  InitialisationOptions init;    // used by calibrate(); refine_calibration() ignores it
+  std::array<bool, 11> fixed{};  // true: hold that intrinsic (UnifiedCamera index) at its start
+  double huber_px = 0.0;         // > 0: Huber loss with this scale (pixels); 0: least squares
+  int max_iterations = 200;      // Levenberg-Marquardt iterations
+  double function_tolerance = 1e-15;   // Ceres' relative cost-change stopping tolerance
+  double parameter_tolerance = 1e-14;  // Ceres' relative step stopping tolerance
+  bool compute_covariance = true;      // standard deviations from ceres::Covariance
+  // After refinement, a view whose rms exceeds max(outlier_factor * median view rms,
+  // outlier_floor_px) is rejected (with its rms) and the rest refined again. 0: never.
+  double outlier_factor = 5.0;
+  double outlier_floor_px = 1.0;
+  int threads = 1;  // Ceres threads (results do not depend on it)
+
+  // Holds the named intrinsic ("xi", "k1".."k5", "skew", "gamma_u", "gamma_v", "u0", "v0") fixed;
+  // throws InputError(key "fix") for an unknown name.
+  void fix(const std::string& name);
+  std::string invalid_reason() const;
+};
+
+struct ViewResult {
+  std::string name;
+  Rigid3d sensor_from_board;
+  double rms_px = 0.0;  // sqrt of the mean squared 2-D reprojection distance of its corners
+};
+
+struct CalibrationReport {
+  UnifiedCamera<double> camera;
+  std::vector<ViewResult> views;       // the views used, in input order
+  std::vector<RejectedView> rejected;  // the views not used, with the reason
+  double rms_px = 0.0;                 // over every corner of every used view
+  double initial_rms_px = 0.0;         // at the start of the refinement
+  // Standard deviation of each intrinsic (0 for fixed ones); NaN when the covariance is
+  // rank-deficient (then covariance_message says why).
+  std::array<double, 11> std_dev{};
+  bool covariance_ok = false;
+  std::string covariance_message;
+  int iterations = 0;
+  double solve_seconds = 0.0;
+  std::string termination;  // Ceres' message
+
+  std::string brief() const;  // one line
+  std::string full() const;   // parameters with std, per-view rms, rejected views
+};
+
+// Initial intrinsics (no distortion, no skew, the given principal point, xi and gamma from a
+// search with a linear pose per view) and initial poses. Views that do not fit are returned in
+// *rejected with the reason; poses[i] is empty for them.
+UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>& views,
+                                             const BoardSpec& board,
+                                             const InitialisationOptions& options,
+                                             std::vector<std::optional<Rigid3d>>* poses,
+                                             std::vector<RejectedView>* rejected);
+
+// Eq 7 from a given start: every view must have a pose.
+CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
+                                     const std::vector<Rigid3d>& initial_poses,
+                                     const std::vector<CalibrationView>& views,
+                                     const BoardSpec& board, const CalibrationOptions& options);
+
+// Checks the views, initialises, refines, rejects outlier views and refines again.
+CalibrationReport calibrate(const std::vector<CalibrationView>& views, const BoardSpec& board,
+                            const CalibrationOptions& options);
+
+}  // namespace omni3d

@@ -1,0 +1,163 @@
+// calibrate(): checks the views, initialises, refines (eq 7), rejects outlier views, refines again.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "omni3d/calib/calibration.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+
+// Boards in the same place in every image give no information on the intrinsics.
+constexpr double kSamePoseMeanShiftPx = 2.0;
+
+double mean_corner_shift(const CalibrationView& a, const CalibrationView& b) {
+  double sum = 0.0;
+  for (size_t k = 0; k < a.corners_px.size(); ++k)
+    sum += (a.corners_px[k] - b.corners_px[k]).norm();
+  return sum / static_cast<double>(a.corners_px.size());
+}
+
+std::string list_rejected(const std::vector<RejectedView>& rejected) {
+  std::string out;
+  for (const RejectedView& r : rejected) out += "\n  " + r.name + ": " + r.reason;
+  return out;
+}
+
+// Views with the board's corner count; the others are rejected with the reason.
+std::vector<CalibrationView> usable_views(const std::vector<CalibrationView>& views,
+                                          const BoardSpec& board,
+                                          std::vector<RejectedView>* rejected) {
+  std::vector<CalibrationView> usable;
+  for (const CalibrationView& view : views) {
+    if (static_cast<int>(view.corners_px.size()) != board.corner_count()) {
+      rejected->push_back({view.name, "has " + std::to_string(view.corners_px.size()) +
+                                          " corners, the board " + std::to_string(board.cols) +
+                                          "x" + std::to_string(board.rows) + " has " +
+                                          std::to_string(board.corner_count())});
+      continue;
+    }
+    usable.push_back(view);
+  }
+  return usable;
+}
+
+}  // namespace
+
+void CalibrationOptions::fix(const std::string& name) {
+  for (int i = 0; i < Camera::N; ++i) {
+    if (name == Camera::names()[i]) {
+      fixed[i] = true;
+      return;
+    }
+  }
+  std::string known;
+  for (const char* n : Camera::names()) known += std::string(known.empty() ? "" : ", ") + n;
+  throw InputError("options", 0, "fix", "unknown parameter '" + name + "' (known: " + known + ")");
+}
+
+std::string CalibrationOptions::invalid_reason() const {
+  if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (!(huber_px >= 0)) return "huber_px must be >= 0";
+  if (!(function_tolerance > 0) || !(parameter_tolerance > 0)) return "tolerances must be > 0";
+  if (!(outlier_factor >= 0) || !(outlier_floor_px >= 0)) return "outlier limits must be >= 0";
+  if (threads < 1) return "threads must be >= 1";
+  return "";
+}
+
+std::string CalibrationReport::brief() const {
+  std::ostringstream out;
+  out << "calibration: rms " << rms_px << " px over " << views.size() << " views ("
+      << rejected.size() << " rejected), " << iterations << " iterations, " << solve_seconds
+      << " s";
+  return out.str();
+}
+
+std::string CalibrationReport::full() const {
+  std::ostringstream out;
+  out << brief() << "\n" << std::setprecision(10);
+  for (int i = 0; i < Camera::N; ++i) {
+    out << "  " << std::setw(8) << Camera::names()[i] << " = " << camera.params()[i] << "  +- "
+        << std_dev[i] << "\n";
+  }
+  if (!covariance_ok) out << "  (no standard deviations: " << covariance_message << ")\n";
+  for (const ViewResult& view : views)
+    out << "  view " << view.name << ": rms " << view.rms_px << " px\n";
+  for (const RejectedView& r : rejected) out << "  rejected " << r.name << ": " << r.reason << "\n";
+  out << "  ceres: " << termination << "\n";
+  return out.str();
+}
+
+CalibrationReport calibrate(const std::vector<CalibrationView>& views, const BoardSpec& board,
+                            const CalibrationOptions& options) {
+  if (const std::string reason = board.invalid_reason(); !reason.empty()) {
+    throw EstimationError("calibration: board: " + reason);
+  }
+  std::vector<RejectedView> rejected;
+  const std::vector<CalibrationView> usable = usable_views(views, board, &rejected);
+  if (usable.size() < 2) {
+    throw EstimationError("calibration needs boards in at least 2 images, got " +
+                          std::to_string(usable.size()) + list_rejected(rejected));
+  }
+  double largest_shift = 0.0;
+  for (const CalibrationView& view : usable) {
+    largest_shift = std::max(largest_shift, mean_corner_shift(usable.front(), view));
+  }
+  if (largest_shift < kSamePoseMeanShiftPx) {
+    throw EstimationError("calibration: every board is in the same pose (corners move by < " +
+                          std::to_string(kSamePoseMeanShiftPx) +
+                          " px between images): move the board between images");
+  }
+
+  std::vector<std::optional<Rigid3d>> start_poses;
+  const Camera start = initialise_calibration(usable, board, options.init, &start_poses, &rejected);
+  std::vector<CalibrationView> initialised;
+  std::vector<Rigid3d> poses;
+  for (size_t v = 0; v < usable.size(); ++v) {
+    if (!start_poses[v]) continue;
+    initialised.push_back(usable[v]);
+    poses.push_back(*start_poses[v]);
+  }
+  if (initialised.size() < 2) {
+    throw EstimationError("calibration: fewer than 2 views could be initialised" +
+                          list_rejected(rejected));
+  }
+  CalibrationReport report = refine_calibration(start, poses, initialised, board, options);
+
+  if (options.outlier_factor > 0) {
+    std::vector<double> rms;
+    for (const ViewResult& view : report.views) rms.push_back(view.rms_px);
+    std::nth_element(rms.begin(), rms.begin() + rms.size() / 2, rms.end());
+    const double limit =
+        std::max(options.outlier_factor * rms[rms.size() / 2], options.outlier_floor_px);
+    std::vector<CalibrationView> kept;
+    poses.clear();
+    for (size_t v = 0; v < report.views.size(); ++v) {
+      if (report.views[v].rms_px <= limit) {
+        kept.push_back(initialised[v]);
+        poses.push_back(report.views[v].sensor_from_board);
+        continue;
+      }
+      std::ostringstream reason;
+      reason << "outlier: rms " << report.views[v].rms_px << " px after refinement (limit " << limit
+             << " px = max(" << options.outlier_factor << " x median, " << options.outlier_floor_px
+             << " px))";
+      rejected.push_back({initialised[v].name, reason.str()});
+    }
+    if (kept.size() < 2) {
+      throw EstimationError("calibration: fewer than 2 views are left after outlier rejection" +
+                            list_rejected(rejected));
+    }
+    if (kept.size() < initialised.size()) {
+      report = refine_calibration(report.camera, poses, kept, board, options);
+    }
+  }
+  report.rejected = rejected;
+  return report;
+}
+
+}  // namespace omni3d

@@ -1,0 +1,134 @@
+// Initialisation with no guess of xi and gamma: a search over (xi, gamma) with a linear pose per
+// view (board_pose_from_bearings), scored by the median reprojection rms over the views.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <tuple>
+
+#include "omni3d/calib/board_pose.h"
+#include "omni3d/calib/calibration.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr size_t kMaxSearchViews = 20;  // the search uses at most this many views, evenly spread
+
+Camera candidate(double xi, double gamma, const InitialisationOptions& options) {
+  return Camera::ideal(xi, gamma, options.mirror_reflection ? -gamma : gamma,
+                       options.principal_point.x(), options.principal_point.y());
+}
+
+// Linear pose and its reprojection rms for one view; +inf when a corner does not lift or project.
+double view_fit(const Camera& camera, const CalibrationView& view,
+                const std::vector<Eigen::Vector3d>& points, Rigid3d* pose) {
+  std::vector<Eigen::Vector3d> bearings(view.corners_px.size());
+  for (size_t k = 0; k < bearings.size(); ++k) {
+    if (!camera.lift(view.corners_px[k], &bearings[k])) return kInf;
+  }
+  try {
+    *pose = board_pose_from_bearings(bearings, points);
+  } catch (const EstimationError&) {
+    return kInf;
+  }
+  return board_reprojection_rms(camera, *pose, view.corners_px, points);
+}
+
+double median_fit(const Camera& camera, const std::vector<const CalibrationView*>& views,
+                  const std::vector<Eigen::Vector3d>& points) {
+  std::vector<double> fits;
+  Rigid3d pose;
+  for (const CalibrationView* view : views) fits.push_back(view_fit(camera, *view, points, &pose));
+  std::nth_element(fits.begin(), fits.begin() + fits.size() / 2, fits.end());
+  return fits[fits.size() / 2];
+}
+
+}  // namespace
+
+std::string InitialisationOptions::invalid_reason() const {
+  if (!(principal_point.x() >= 0 && principal_point.y() >= 0)) {
+    return "a principal point guess (border circle or image centre) is required";
+  }
+  if (gamma_min < 0 || gamma_max < 0 || (gamma_max > 0 && gamma_max <= gamma_min)) {
+    return "gamma range must satisfy 0 < gamma_min < gamma_max (or both 0 for automatic)";
+  }
+  if (xi_candidates.empty()) return "xi_candidates must not be empty";
+  for (double xi : xi_candidates) {
+    if (!(xi >= 0)) return "xi candidates must be >= 0";
+  }
+  if (!(max_view_rms_px > 0)) return "max_view_rms_px must be > 0";
+  return "";
+}
+
+UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>& views,
+                                             const BoardSpec& board,
+                                             const InitialisationOptions& options,
+                                             std::vector<std::optional<Rigid3d>>* poses,
+                                             std::vector<RejectedView>* rejected) {
+  if (const std::string reason = options.invalid_reason(); !reason.empty()) {
+    throw EstimationError("initialisation: " + reason);
+  }
+  if (views.empty()) throw EstimationError("initialisation: no views");
+  const std::vector<Eigen::Vector3d> points = board.points();
+  std::vector<const CalibrationView*> search_views;
+  const size_t step = (views.size() + kMaxSearchViews - 1) / kMaxSearchViews;
+  for (size_t v = 0; v < views.size(); v += step) search_views.push_back(&views[v]);
+
+  const double scale = std::max(options.principal_point.x(), options.principal_point.y());
+  const double gamma_min = options.gamma_min > 0 ? options.gamma_min : 0.05 * scale;
+  const double gamma_max = options.gamma_max > 0 ? options.gamma_max : 3.0 * scale;
+  // Coarse log grid over gamma for each xi, then a golden-section search around the best.
+  constexpr int kGridSteps = 40;
+  double best_xi = options.xi_candidates.front(), best_gamma = gamma_min, best_fit = kInf;
+  for (double xi : options.xi_candidates) {
+    for (int i = 0; i <= kGridSteps; ++i) {
+      const double gamma = gamma_min * std::pow(gamma_max / gamma_min, double(i) / kGridSteps);
+      const double fit = median_fit(candidate(xi, gamma, options), search_views, points);
+      if (fit < best_fit) std::tie(best_xi, best_gamma, best_fit) = std::tie(xi, gamma, fit);
+    }
+  }
+  if (!std::isfinite(best_fit)) {
+    throw EstimationError(
+        "initialisation: no (xi, gamma) fits more than half of the views (check the principal "
+        "point, the board size and the mirror_reflection option)");
+  }
+  const double ratio = std::pow(gamma_max / gamma_min, 1.0 / kGridSteps);
+  double lo = std::log(best_gamma / ratio), hi = std::log(best_gamma * ratio);
+  const double golden = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 30; ++i) {
+    const double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
+    const double fit_a = median_fit(candidate(best_xi, std::exp(a), options), search_views, points);
+    const double fit_b = median_fit(candidate(best_xi, std::exp(b), options), search_views, points);
+    (fit_a < fit_b ? hi : lo) = (fit_a < fit_b ? b : a);
+  }
+  const double refined_gamma = std::exp(0.5 * (lo + hi));
+  if (median_fit(candidate(best_xi, refined_gamma, options), search_views, points) < best_fit) {
+    best_gamma = refined_gamma;
+  }
+  const Camera camera = candidate(best_xi, best_gamma, options);
+
+  poses->assign(views.size(), std::nullopt);
+  for (size_t v = 0; v < views.size(); ++v) {
+    Rigid3d pose;
+    const double fit = view_fit(camera, views[v], points, &pose);
+    if (fit <= options.max_view_rms_px) {
+      (*poses)[v] = pose;
+      continue;
+    }
+    std::ostringstream reason;
+    reason << "cannot be initialised: ";
+    if (std::isfinite(fit)) {
+      reason << "its linear pose reprojects at " << fit << " px under the initial model (limit "
+             << options.max_view_rms_px << " px)";
+    } else {
+      reason << "its corners do not lift or project under the initial model";
+    }
+    rejected->push_back({views[v].name, reason.str()});
+  }
+  return camera;
+}
+
+}  // namespace omni3d

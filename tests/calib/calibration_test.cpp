@@ -1,0 +1,169 @@
+#include "omni3d/calib/calibration.h"
+
+#include <gtest/gtest.h>
+
+#include "omni3d/calib/board_pose.h"
+#include "omni3d/io/error.h"
+#include "synthetic.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+const BoardSpec kBoard{8, 6, 0.04};
+
+struct SyntheticSet {
+  std::vector<CalibrationView> views;
+  std::vector<Rigid3d> poses;
+};
+
+SyntheticSet make_views(const Camera& camera, int count, unsigned seed, double noise_px) {
+  std::mt19937 rng(seed);
+  SyntheticSet set;
+  while (static_cast<int>(set.views.size()) < count) {
+    const Rigid3d pose = testing::random_board_pose(rng, kBoard);
+    CalibrationView view{"view" + std::to_string(set.views.size()), {}};
+    if (!testing::project_board(camera, pose, kBoard, &view.corners_px)) continue;
+    testing::add_pixel_noise(rng, noise_px, &view.corners_px);
+    set.views.push_back(view);
+    set.poses.push_back(pose);
+  }
+  return set;
+}
+
+CalibrationOptions options_with_guess(const Eigen::Vector2d& principal_point) {
+  CalibrationOptions options;
+  options.init.principal_point = principal_point;
+  return options;
+}
+
+void expect_relative(const Camera& estimate, const Camera& truth, double tolerance) {
+  for (int i = 0; i < Camera::N; ++i) {
+    const double scale = std::max(std::abs(truth.params()[i]), 1e-300);
+    EXPECT_LE(std::abs(estimate.params()[i] - truth.params()[i]) / scale, tolerance)
+        << Camera::names()[i] << ": " << estimate.params()[i] << " vs " << truth.params()[i];
+  }
+}
+
+TEST(Calibration, NoiseFreeRefinementRecoversEveryParameter) {
+  const Camera truth = testing::distorted_test_camera();
+  const SyntheticSet set = make_views(truth, 20, 21, 0.0);
+  // Start: distortion and skew zero, xi and gamma 5 % off, poses from that camera.
+  Camera start = Camera::ideal(truth.xi() * 1.05, truth.gamma_u() * 0.95, truth.gamma_v() * 0.95,
+                               truth.u0() + 4, truth.v0() - 3);
+  std::vector<Rigid3d> poses;
+  for (const CalibrationView& view : set.views) {
+    poses.push_back(estimate_board_pose(start, view.corners_px, kBoard.points()));
+  }
+  const CalibrationReport report =
+      refine_calibration(start, poses, set.views, kBoard, options_with_guess({512, 512}));
+  expect_relative(report.camera, truth, 1e-6);
+  EXPECT_LT(report.rms_px, 1e-6);
+  for (size_t v = 0; v < set.views.size(); ++v) {
+    EXPECT_LT(rotation_angle_between(report.views[v].sensor_from_board, set.poses[v]), 1e-8);
+  }
+}
+
+TEST(Calibration, NoiseFreeFromNoGuessRecoversEveryParameter) {
+  const Camera truth = testing::distorted_test_camera();
+  const SyntheticSet set = make_views(truth, 20, 22, 0.0);
+  // Only the image centre is known.
+  const CalibrationReport report = calibrate(set.views, kBoard, options_with_guess({511.5, 511.5}));
+  EXPECT_TRUE(report.rejected.empty());
+  expect_relative(report.camera, truth, 1e-6);
+}
+
+TEST(Calibration, NoisyParametersLieWithinThreeSigmaOfTheReportedStd) {
+  const Camera truth = testing::distorted_test_camera();
+  const SyntheticSet set = make_views(truth, 30, 23, 0.3);
+  const CalibrationReport report = calibrate(set.views, kBoard, options_with_guess({511.5, 511.5}));
+  ASSERT_TRUE(report.covariance_ok) << report.covariance_message;
+  for (int i = 0; i < Camera::N; ++i) {
+    const double error = std::abs(report.camera.params()[i] - truth.params()[i]);
+    EXPECT_GT(report.std_dev[i], 0.0) << Camera::names()[i];
+    EXPECT_LE(error, 3.0 * report.std_dev[i]) << Camera::names()[i] << " std " << report.std_dev[i];
+  }
+  // xi, gamma, the radial terms and (u0, v0, k3, k4 against a small tilt of the frame, which the
+  // poses absorb) are strongly correlated, so some std are large; the estimated model and poses
+  // together are accurate: they put the board corners within a fraction of the noise of the
+  // true, noise-free projections.
+  double sum = 0.0;
+  int count = 0;
+  for (size_t v = 0; v < set.views.size(); ++v) {
+    for (const Eigen::Vector3d& point : kBoard.points()) {
+      Eigen::Vector2d expected, estimated;
+      ASSERT_TRUE(truth.project(set.poses[v] * point, &expected));
+      ASSERT_TRUE(report.camera.project(report.views[v].sensor_from_board * point, &estimated));
+      sum += (expected - estimated).norm();
+      ++count;
+    }
+  }
+  EXPECT_LT(sum / count, 0.1);
+  EXPECT_LT(report.std_dev[Camera::kU0], 2.0);
+  // rms of 2-D residuals for 0.3 px per-axis noise is about 0.42 px.
+  EXPECT_GT(report.rms_px, 0.35);
+  EXPECT_LT(report.rms_px, 0.47);
+}
+
+TEST(Calibration, FixedParametersStayAtTheirStart) {
+  Camera truth = testing::distorted_test_camera();
+  truth.params()[Camera::kAlpha] = 0.0;
+  truth.params()[Camera::kK5] = 0.0;
+  const SyntheticSet set = make_views(truth, 15, 24, 0.0);
+  CalibrationOptions options = options_with_guess({511.5, 511.5});
+  options.fix("skew");
+  options.fix("k5");
+  EXPECT_THROW(options.fix("k6"), InputError);
+  const CalibrationReport report = calibrate(set.views, kBoard, options);
+  EXPECT_EQ(report.camera.params()[Camera::kAlpha], 0.0);
+  EXPECT_EQ(report.camera.params()[Camera::kK5], 0.0);
+  EXPECT_EQ(report.std_dev[Camera::kAlpha], 0.0);
+  expect_relative(report.camera, truth, 1e-6);
+}
+
+TEST(Calibration, HuberLossResistsAViewWithWrongCorners) {
+  const Camera truth = testing::distorted_test_camera();
+  SyntheticSet set = make_views(truth, 15, 25, 0.1);
+  for (int k = 0; k < 6; ++k) set.views[3].corners_px[k] += Eigen::Vector2d(8.0, -6.0);
+  CalibrationOptions plain = options_with_guess({511.5, 511.5});
+  plain.outlier_factor = 0;  // measure the loss alone
+  CalibrationOptions robust = plain;
+  robust.huber_px = 1.0;
+  const double plain_error =
+      std::abs(calibrate(set.views, kBoard, plain).camera.gamma_u() - truth.gamma_u());
+  const double robust_error =
+      std::abs(calibrate(set.views, kBoard, robust).camera.gamma_u() - truth.gamma_u());
+  EXPECT_LT(robust_error, 0.5 * plain_error);
+}
+
+TEST(Calibration, ReportsViewsThatAreNotUsedByName) {
+  const Camera truth = testing::distorted_test_camera();
+  SyntheticSet set = make_views(truth, 12, 26, 0.0);
+  set.views[4].corners_px.pop_back();  // wrong corner count
+  std::reverse(set.views[7].corners_px.begin(), set.views[7].corners_px.begin() + 20);  // scrambled
+  const CalibrationReport report = calibrate(set.views, kBoard, options_with_guess({511.5, 511.5}));
+  ASSERT_EQ(report.rejected.size(), 2u);
+  EXPECT_EQ(report.rejected[0].name, "view4");
+  EXPECT_NE(report.rejected[0].reason.find("47 corners"), std::string::npos);
+  EXPECT_EQ(report.rejected[1].name, "view7");
+  EXPECT_EQ(report.views.size(), 10u);
+  EXPECT_LT(report.rms_px, 1e-6);
+}
+
+TEST(Calibration, RejectsASingleViewAndBoardsAllInTheSamePose) {
+  const Camera truth = testing::distorted_test_camera();
+  SyntheticSet set = make_views(truth, 1, 27, 0.0);
+  EXPECT_THROW(calibrate(set.views, kBoard, options_with_guess({511.5, 511.5})), EstimationError);
+  for (int i = 0; i < 5; ++i) set.views.push_back(set.views.front());
+  try {
+    calibrate(set.views, kBoard, options_with_guess({511.5, 511.5}));
+    FAIL() << "no error for boards all in the same pose";
+  } catch (const EstimationError& e) {
+    EXPECT_NE(std::string(e.what()).find("same pose"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(calibrate(make_views(truth, 5, 28, 0).views, kBoard, CalibrationOptions{}),
+               EstimationError);  // no principal point guess
+}
+
+}  // namespace
+}  // namespace omni3d
