@@ -1,3 +1,4 @@
 add_subdirectory(model)
 add_subdirectory(calib)
 add_subdirectory(geometry)
+add_subdirectory(stereo)

@@ -1,0 +1,78 @@
+#pragma once
+// Relative pose of two calibrated sensors from boards seen by both (paper section 3.3):
+//   1. each board's pose in each sensor (calib's estimate_board_pose: spherical DLT + Ceres);
+//   2. closed form: absolute orientation (eqs 8-9) over every corner of every view, the corners
+//      expressed in both sensor frames through the two board poses;
+//   3. joint Ceres refinement of the pixel reprojection error in both images: every board pose
+//      (low_from_board) and high_from_low, optionally both sensors' intrinsics, rotations on
+//      ceres::EigenQuaternionManifold; standard deviations from ceres::Covariance scaled by the
+//      residual variance.
+// The same function measures any displacement between two sensor placements that see the same
+// boards (Table 4's rail: "low" = the first position, "high" = a later one).
+//
+//   std::vector<StereoView> views = ...;  // corners of one board in both images, board order
+//   StereoCalibrationReport r = calibrate_stereo(low_camera, high_camera, views, {});
+//   r.rig.high_from_low, r.rig.baseline_m(), r.rms_px, r.translation_std_m ...
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "omni3d/model/rigid3.h"
+#include "omni3d/model/stereo_rig.h"
+#include "omni3d/model/unified_camera.h"
+
+namespace omni3d {
+
+// One board seen in both images. corners_low[k] and corners_high[k] are the images of
+// board_points[k] (board frame, z = 0).
+struct StereoView {
+  std::string name;  // for messages
+  std::vector<Eigen::Vector3d> board_points;
+  std::vector<Eigen::Vector2d> corners_low;
+  std::vector<Eigen::Vector2d> corners_high;
+};
+
+struct StereoCalibrationOptions {
+  bool refine = true;                           // run step 3; false: closed form only
+  bool refine_intrinsics = false;               // step 3 also frees both sensors' intrinsics
+  std::array<bool, 11> fixed_intrinsics = [] {  // held when refine_intrinsics (UnifiedCamera index)
+    std::array<bool, 11> f{};
+    f[6] = true;  // skew
+    return f;
+  }();
+  double huber_px = 0.0;           // > 0: Huber loss with this scale (pixels)
+  int max_iterations = 100;        // Levenberg-Marquardt iterations
+  bool compute_covariance = true;  // standard deviations from ceres::Covariance
+  std::string invalid_reason() const;
+};
+
+struct StereoCalibrationReport {
+  StereoRig rig;                        // refined (or closed-form) cameras and high_from_low
+  Rigid3d closed_form_high_from_low;    // step 2
+  double closed_form_rms_m = 0.0;       // eq 9's residual (metres) in step 2
+  std::vector<Rigid3d> low_from_board;  // per view
+  double rms_px_low = 0.0, rms_px_high = 0.0, rms_px = 0.0;  // per-corner 2-D reprojection rms
+  int num_corners = 0;                                       // corners per image, summed over views
+  int iterations = 0;
+  // Standard deviations (1 sigma). Rotation: of the rotation vector of a left perturbation,
+  // radians. NaN when the covariance is unavailable (covariance_message says why).
+  bool covariance_ok = false;
+  std::string covariance_message;
+  Eigen::Vector3d translation_std_m = Eigen::Vector3d::Constant(NAN);
+  Eigen::Vector3d rotation_std_rad = Eigen::Vector3d::Constant(NAN);
+  double baseline_std_m = NAN;
+  std::array<double, 11> low_intrinsics_std{};  // 0 when not refined / fixed
+  std::array<double, 11> high_intrinsics_std{};
+
+  std::string brief() const;
+};
+
+// Throws EstimationError for no views, mismatched sizes, a board pose that cannot be estimated
+// or a failed refinement (the message names the view).
+StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
+                                         const UnifiedCamera<double>& high,
+                                         const std::vector<StereoView>& views,
+                                         const StereoCalibrationOptions& options);
+
+}  // namespace omni3d

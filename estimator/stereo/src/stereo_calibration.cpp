@@ -1,0 +1,225 @@
+#include "omni3d/stereo/stereo_calibration.h"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "omni3d/calib/board_pose.h"
+#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/io/error.h"
+#include "omni3d/stereo/absolute_orientation.h"
+#include "omni3d/stereo/stereo_reprojection_cost.h"
+
+namespace omni3d {
+namespace {
+
+using Intrinsics = Eigen::Matrix<double, 11, 1>;
+
+void check_views(const std::vector<StereoView>& views) {
+  if (views.empty()) throw EstimationError("stereo calibration: no view of a board");
+  for (const StereoView& v : views) {
+    if (v.corners_low.size() != v.board_points.size() ||
+        v.corners_high.size() != v.board_points.size()) {
+      throw EstimationError("stereo calibration: view '" + v.name +
+                            "': corner counts differ from the board's");
+    }
+  }
+}
+
+// Steps 1-2: board poses in each sensor, then absolute orientation over all corners.
+void closed_form(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,
+                 const std::vector<StereoView>& views, StereoCalibrationReport* report) {
+  std::vector<Eigen::Vector3d> in_low, in_high;
+  for (const StereoView& v : views) {
+    Rigid3d low_from_board, high_from_board;
+    try {
+      low_from_board = estimate_board_pose(low, v.corners_low, v.board_points);
+      high_from_board = estimate_board_pose(high, v.corners_high, v.board_points);
+    } catch (const EstimationError& e) {
+      throw EstimationError("stereo calibration: view '" + v.name + "': " + e.what());
+    }
+    report->low_from_board.push_back(low_from_board);
+    for (const Eigen::Vector3d& p : v.board_points) {
+      in_low.push_back(low_from_board * p);
+      in_high.push_back(high_from_board * p);
+    }
+  }
+  const AbsoluteOrientation fit = absolute_orientation(in_low, in_high);  // eqs 8-9
+  report->closed_form_high_from_low = fit.b_from_a;
+  report->closed_form_rms_m = fit.rms_m;
+}
+
+void set_rms(const std::vector<StereoView>& views, StereoCalibrationReport* r) {
+  double sum_low = 0.0, sum_high = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < views.size(); ++i) {
+    const Rigid3d high_from_board = r->rig.high_from_low * r->low_from_board[i];
+    const double low_rms = board_reprojection_rms(r->rig.low, r->low_from_board[i],
+                                                  views[i].corners_low, views[i].board_points);
+    const double high_rms = board_reprojection_rms(r->rig.high, high_from_board,
+                                                   views[i].corners_high, views[i].board_points);
+    const int k = static_cast<int>(views[i].board_points.size());
+    sum_low += low_rms * low_rms * k;
+    sum_high += high_rms * high_rms * k;
+    n += k;
+  }
+  r->num_corners = n;
+  r->rms_px_low = std::sqrt(sum_low / n);
+  r->rms_px_high = std::sqrt(sum_high / n);
+  r->rms_px = std::sqrt(0.5 * (sum_low + sum_high) / n);
+}
+
+void hold_intrinsics(ceres::Problem* problem, double* block, const StereoCalibrationOptions& o) {
+  if (!o.refine_intrinsics) {
+    problem->SetParameterBlockConstant(block);
+    return;
+  }
+  std::vector<int> fixed;
+  for (int i = 0; i < 11; ++i) {
+    if (o.fixed_intrinsics[i]) fixed.push_back(i);
+  }
+  if (fixed.size() == 11) {
+    problem->SetParameterBlockConstant(block);
+  } else if (!fixed.empty()) {
+    problem->SetManifold(block, new ceres::SubsetManifold(11, fixed));
+  }
+}
+
+// Standard deviations from the covariance of the solution, scaled by the residual variance.
+void set_covariance(ceres::Problem* problem, double residual_variance, double* rig_q, double* rig_t,
+                    double* low_intr, double* high_intr, const StereoCalibrationOptions& options,
+                    StereoCalibrationReport* r) {
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  cov_options.null_space_rank = -1;  // rank-deficient: report via min_reciprocal_condition
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{rig_q, rig_q}, {rig_t, rig_t}};
+  if (options.refine_intrinsics) {
+    blocks.push_back({low_intr, low_intr});
+    blocks.push_back({high_intr, high_intr});
+  }
+  if (!covariance.Compute(blocks, problem)) {
+    r->covariance_message = "ceres::Covariance failed (rank-deficient Jacobian)";
+    return;
+  }
+  Eigen::Matrix3d rot, trans;
+  covariance.GetCovarianceMatrixInTangentSpace({rig_q}, rot.data());
+  covariance.GetCovarianceMatrix({rig_t}, trans.data());
+  rot *= residual_variance;
+  trans *= residual_variance;
+  // EigenQuaternionManifold: Plus(q, d) = [cos|d|, sin|d| d/|d|] * q turns by 2|d|.
+  r->rotation_std_rad = 2.0 * rot.diagonal().cwiseSqrt();
+  r->translation_std_m = trans.diagonal().cwiseSqrt();
+  const Eigen::Vector3d direction = r->rig.high_from_low.translation.normalized();
+  r->baseline_std_m = std::sqrt(direction.dot(trans * direction));
+  if (options.refine_intrinsics) {
+    Eigen::Matrix<double, 11, 11, Eigen::RowMajor> c;
+    covariance.GetCovarianceMatrix({low_intr}, c.data());
+    for (int i = 0; i < 11; ++i) r->low_intrinsics_std[i] = std::sqrt(c(i, i) * residual_variance);
+    covariance.GetCovarianceMatrix({high_intr}, c.data());
+    for (int i = 0; i < 11; ++i) r->high_intrinsics_std[i] = std::sqrt(c(i, i) * residual_variance);
+  }
+  r->covariance_ok = true;
+}
+
+// Step 3.
+void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions& options,
+            StereoCalibrationReport* r) {
+  Intrinsics low_intr = r->rig.low.params(), high_intr = r->rig.high.params();
+  Eigen::Quaterniond rig_q = r->rig.high_from_low.rotation;
+  Eigen::Vector3d rig_t = r->rig.high_from_low.translation;
+  std::vector<Eigen::Quaterniond> board_q;
+  std::vector<Eigen::Vector3d> board_t;
+  for (const Rigid3d& p : r->low_from_board) {
+    board_q.push_back(p.rotation);
+    board_t.push_back(p.translation);
+  }
+  ceres::Problem problem;
+  auto loss = [&]() -> ceres::LossFunction* {
+    return options.huber_px > 0 ? new ceres::HuberLoss(options.huber_px) : nullptr;
+  };
+  for (size_t i = 0; i < views.size(); ++i) {
+    for (size_t k = 0; k < views[i].board_points.size(); ++k) {
+      const Eigen::Vector3d& p = views[i].board_points[k];
+      problem.AddResidualBlock(BoardReprojectionError::Create(views[i].corners_low[k], p), loss(),
+                               low_intr.data(), board_q[i].coeffs().data(), board_t[i].data());
+      problem.AddResidualBlock(StereoBoardReprojectionError::Create(views[i].corners_high[k], p),
+                               loss(), high_intr.data(), board_q[i].coeffs().data(),
+                               board_t[i].data(), rig_q.coeffs().data(), rig_t.data());
+    }
+    problem.SetManifold(board_q[i].coeffs().data(), new ceres::EigenQuaternionManifold);
+  }
+  problem.SetManifold(rig_q.coeffs().data(), new ceres::EigenQuaternionManifold);
+  hold_intrinsics(&problem, low_intr.data(), options);
+  hold_intrinsics(&problem, high_intr.data(), options);
+
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_SCHUR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = 1e-15;
+  solver.gradient_tolerance = 1e-15;
+  solver.parameter_tolerance = 1e-15;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable()) {
+    throw EstimationError("stereo calibration: refinement failed: " + summary.message);
+  }
+  r->iterations = static_cast<int>(summary.iterations.size()) - 1;
+  r->rig.low = UnifiedCamera<double>(low_intr);
+  r->rig.high = UnifiedCamera<double>(high_intr);
+  r->rig.high_from_low = Rigid3d(rig_q, rig_t);
+  for (size_t i = 0; i < views.size(); ++i) r->low_from_board[i] = Rigid3d(board_q[i], board_t[i]);
+  if (options.compute_covariance) {
+    const int dof = summary.num_residuals_reduced - summary.num_effective_parameters_reduced;
+    const double variance = dof > 0 ? 2.0 * summary.final_cost / dof : NAN;
+    set_covariance(&problem, variance, rig_q.coeffs().data(), rig_t.data(), low_intr.data(),
+                   high_intr.data(), options, r);
+  }
+}
+
+}  // namespace
+
+std::string StereoCalibrationOptions::invalid_reason() const {
+  if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (!(huber_px >= 0)) return "huber_px must be >= 0";
+  return "";
+}
+
+std::string StereoCalibrationReport::brief() const {
+  std::ostringstream s;
+  s << "stereo calibration: baseline " << rig.baseline_m() * 1e3 << " mm";
+  if (std::isfinite(baseline_std_m)) s << " +- " << baseline_std_m * 1e3;
+  s << ", rms " << rms_px << " px (low " << rms_px_low << ", high " << rms_px_high << ") over "
+    << num_corners << " corners, closed form eq 9 rms " << closed_form_rms_m * 1e3 << " mm, "
+    << iterations << " iterations";
+  return s.str();
+}
+
+StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
+                                         const UnifiedCamera<double>& high,
+                                         const std::vector<StereoView>& views,
+                                         const StereoCalibrationOptions& options) {
+  if (const std::string why = options.invalid_reason(); !why.empty()) {
+    throw EstimationError("stereo calibration options: " + why);
+  }
+  for (const UnifiedCamera<double>* c : {&low, &high}) {
+    if (const std::string why = c->invalid_reason(); !why.empty()) {
+      throw EstimationError(std::string("stereo calibration: ") + (c == &low ? "low" : "high") +
+                            " camera: " + why);
+    }
+  }
+  check_views(views);
+  StereoCalibrationReport report;
+  report.rig.low = low;
+  report.rig.high = high;
+  closed_form(low, high, views, &report);
+  report.rig.high_from_low = report.closed_form_high_from_low;
+  if (options.refine) refine(views, options, &report);
+  set_rms(views, &report);
+  return report;
+}
+
+}  // namespace omni3d

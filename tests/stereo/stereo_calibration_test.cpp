@@ -1,0 +1,122 @@
+#include "omni3d/stereo/stereo_calibration.h"
+
+#include <gtest/gtest.h>
+
+#include "../calib/synthetic.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+// The paper's rig (Table 3): two sensors stacked 10 cm apart, perfectly aligned. Both sensor
+// frames have z pointing down in the rig, so the high sensor's centre is at z = -0.1 in the low
+// frame and high_from_low = (I, (0, 0, 0.1)).
+Rigid3d table3_high_from_low() {
+  return Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.1));
+}
+
+UnifiedCamera<double> high_test_camera() {
+  UnifiedCamera<double> c = testing::distorted_test_camera();
+  c.params()[UnifiedCamera<double>::kXi] = 0.9;
+  c.params()[UnifiedCamera<double>::kU0] = 514.0;
+  return c;
+}
+
+std::vector<StereoView> make_views(const StereoRig& rig, int count, double sigma_px, unsigned seed,
+                                   std::vector<Rigid3d>* low_from_board = nullptr) {
+  std::mt19937 rng(seed);
+  const BoardSpec board{8, 6, 0.04};
+  std::vector<StereoView> views;
+  while (static_cast<int>(views.size()) < count) {
+    const Rigid3d pose = testing::random_board_pose(rng, board);
+    StereoView v;
+    v.name = "view" + std::to_string(views.size());
+    v.board_points = board.points();
+    if (!testing::project_board(rig.low, pose, board, &v.corners_low) ||
+        !testing::project_board(rig.high, rig.high_from_low * pose, board, &v.corners_high)) {
+      continue;
+    }
+    testing::add_pixel_noise(rng, sigma_px, &v.corners_low);
+    testing::add_pixel_noise(rng, sigma_px, &v.corners_high);
+    views.push_back(v);
+    if (low_from_board) low_from_board->push_back(pose);
+  }
+  return views;
+}
+
+TEST(StereoCalibration, ExactOnNoiseFreeCorners) {
+  const StereoRig truth{testing::distorted_test_camera(), high_test_camera(),
+                        table3_high_from_low()};
+  std::vector<Rigid3d> poses;
+  const auto views = make_views(truth, 6, 0.0, 1, &poses);
+  const StereoCalibrationReport r = calibrate_stereo(truth.low, truth.high, views, {});
+  // The closed form (eqs 8-9) is already exact without noise; the refinement keeps it.
+  EXPECT_LT((r.closed_form_high_from_low.translation - truth.high_from_low.translation).norm(),
+            1e-9);
+  EXPECT_LT(r.closed_form_rms_m, 1e-9);
+  EXPECT_LT((r.rig.high_from_low.translation - truth.high_from_low.translation).norm(), 1e-10);
+  EXPECT_LT(rotation_angle_between(r.rig.high_from_low, truth.high_from_low), 1e-10);
+  EXPECT_LT(r.rms_px, 1e-8) << r.brief();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_LT((r.low_from_board[i].translation - poses[i].translation).norm(), 1e-9);
+  }
+}
+
+TEST(StereoCalibration, NoisyCornersWithinTheReportedStandardDeviations) {
+  const StereoRig truth{testing::distorted_test_camera(), high_test_camera(),
+                        table3_high_from_low()};
+  const double sigma = 0.3;
+  const auto views = make_views(truth, 8, sigma, 2);
+  const StereoCalibrationReport r = calibrate_stereo(truth.low, truth.high, views, {});
+  ASSERT_TRUE(r.covariance_ok) << r.covariance_message;
+  // rms of the 2-D distance: sqrt(2) sigma for sigma per axis (less the fitted parameters).
+  EXPECT_NEAR(r.rms_px, std::sqrt(2.0) * sigma, 0.1 * sigma) << r.brief();
+  const Eigen::Vector3d error = r.rig.high_from_low.translation - truth.high_from_low.translation;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GT(r.translation_std_m[i], 0.0);
+    EXPECT_LT(std::abs(error[i]), 4.0 * r.translation_std_m[i]) << "axis " << i;
+  }
+  EXPECT_LT(std::abs(r.rig.baseline_m() - 0.1), 4.0 * r.baseline_std_m);
+  EXPECT_LT(rotation_angle_between(r.rig.high_from_low, truth.high_from_low),
+            4.0 * r.rotation_std_rad.norm());
+  // The joint refinement does not do worse than the closed form on the baseline.
+  EXPECT_LE(std::abs(r.rig.baseline_m() - 0.1),
+            std::abs(r.closed_form_high_from_low.translation.norm() - 0.1) + 2 * r.baseline_std_m);
+}
+
+TEST(StereoCalibration, RefinesIntrinsicsToo) {
+  const StereoRig truth{testing::distorted_test_camera(), high_test_camera(),
+                        table3_high_from_low()};
+  const auto views = make_views(truth, 10, 0.2, 3);
+  UnifiedCamera<double> low_start = truth.low, high_start = truth.high;
+  low_start.params()[UnifiedCamera<double>::kGammaU] += 3.0;
+  high_start.params()[UnifiedCamera<double>::kU0] -= 2.0;
+  StereoCalibrationOptions options;
+  options.refine_intrinsics = true;
+  const StereoCalibrationReport r = calibrate_stereo(low_start, high_start, views, options);
+  ASSERT_TRUE(r.covariance_ok) << r.covariance_message;
+  const int gu = UnifiedCamera<double>::kGammaU, u0 = UnifiedCamera<double>::kU0;
+  EXPECT_LT(std::abs(r.rig.low.params()[gu] - truth.low.params()[gu]),
+            4.0 * r.low_intrinsics_std[gu]);
+  EXPECT_LT(std::abs(r.rig.high.params()[u0] - truth.high.params()[u0]),
+            4.0 * r.high_intrinsics_std[u0]);
+  EXPECT_EQ(r.rig.low.params()[UnifiedCamera<double>::kAlpha], low_start.alpha());  // held
+  EXPECT_NEAR(r.rms_px, std::sqrt(2.0) * 0.2, 0.02) << r.brief();
+}
+
+TEST(StereoCalibration, BadInputIsAClearError) {
+  const StereoRig truth{testing::distorted_test_camera(), high_test_camera(),
+                        table3_high_from_low()};
+  EXPECT_THROW(calibrate_stereo(truth.low, truth.high, {}, {}), EstimationError);
+  auto views = make_views(truth, 2, 0.0, 4);
+  views[1].corners_high.pop_back();
+  try {
+    calibrate_stereo(truth.low, truth.high, views, {});
+    FAIL() << "no error";
+  } catch (const EstimationError& e) {
+    EXPECT_NE(std::string(e.what()).find("view1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace omni3d
