@@ -1,5 +1,5 @@
 # omni3d_stereo: relative pose of the two sensors from boards (paper section 3.3, eqs 8-9) and
 # its joint Ceres refinement.
 omni3d_library(omni3d_stereo
-  SOURCES src/absolute_orientation.cpp src/stereo_calibration.cpp
+  SOURCES src/absolute_orientation.cpp src/stereo_calibration.cpp src/rig_file.cpp
   DEPS omni3d_calib omni3d_model omni3d_io Ceres::ceres)

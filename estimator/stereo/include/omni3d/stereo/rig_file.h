@@ -1,0 +1,35 @@
+#pragma once
+// RIG.yaml: both calibrations and their relative pose, named fields (DESIGN.md "Files").
+//
+//   low:  {xi: .., k1: .., k2: .., k3: .., k4: .., k5: .., skew: .., gamma_u: .., gamma_v: ..,
+//          u0: .., v0: ..}
+//   high: {...}
+//   high_from_low:
+//     rotation: {w: .., x: .., y: .., z: ..}      # unit quaternion
+//     rotation_matrix: [[..], [..], [..]]          # the same rotation, row by row
+//     translation_m: [x, y, z]
+//   baseline_m: 0.1
+//   quality: {rms_px: .., rms_px_low: .., rms_px_high: .., corners: .., ...}   # optional
+//   std_dev: {translation_m: [..], rotation_rad: [..], baseline_m: .., low: {..}, high: {..}}
+//
+// Reading checks every key (unknown keys are errors naming file, line and key), that the
+// quaternion is unit, that the matrix agrees with it, and that baseline_m = |translation_m|.
+#include <filesystem>
+
+#include "omni3d/io/config.h"
+#include "omni3d/model/stereo_rig.h"
+#include "omni3d/stereo/stereo_calibration.h"
+
+namespace omni3d {
+
+// Writes atomically; `report` (optional) adds the quality and std_dev sections.
+void write_rig_yaml(const std::filesystem::path& file, const StereoRig& rig,
+                    const StereoCalibrationReport* report = nullptr);
+
+// Throws InputError naming the file, line and key for anything wrong.
+StereoRig read_rig_yaml(const std::filesystem::path& file);
+
+// The 11 named intrinsics of a map node ("xi" ... "v0"); checks UnifiedCamera::invalid_reason.
+UnifiedCamera<double> read_unified_camera(const ConfigNode& node);
+
+}  // namespace omni3d
