@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
   CLI::App app{"omni3d: simulation and evaluation of omnidirectional stereo sensors"};
   app.require_subcommand(1);
   // omni3d::apps::add_run_command(app);
+  omni3d::apps::add_epipolar_command(app);
+  // omni3d::apps::add_stereo_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,107 @@
+// omni3d epipolar: draws the epipolar curves of chosen pixels on both images (paper Fig 14).
+// Pixels of the low image get a red cross there and a green curve on the high image, and the
+// other way round for --pixels-high.
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "omni3d/geometry/epipolar_curve.h"
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
+#include "omni3d/stereo/rig_file.h"
+
+namespace omni3d::apps {
+namespace {
+
+struct EpipolarArgs {
+  std::string rig, low, high, out;
+  std::vector<std::string> pixels_low, pixels_high;
+  int thickness = 1;
+};
+
+Eigen::Vector2d parse_pixel(const std::string& text, const std::string& flag) {
+  const size_t comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    size_t used_u = 0, used_v = 0;
+    const double u = std::stod(text.substr(0, comma), &used_u);
+    const double v = std::stod(text.substr(comma + 1), &used_v);
+    if (used_u != comma || used_v != text.size() - comma - 1) throw std::invalid_argument("junk");
+    return Eigen::Vector2d(u, v);
+  } catch (const std::exception&) {
+    throw InputError("command line", 0, flag, "expected a pixel 'u,v', got '" + text + "'");
+  }
+}
+
+// 8-bit RGB copy of an image for drawing on (16-bit and float are scaled, gray is replicated).
+cv::Mat drawable(const cv::Mat& image) {
+  cv::Mat eight;
+  if (image.depth() == CV_16U) {
+    image.convertTo(eight, CV_8U, 1.0 / 257.0);
+  } else if (image.depth() == CV_32F) {
+    image.convertTo(eight, CV_8U, 255.0);
+  } else {
+    eight = image.clone();
+  }
+  if (eight.channels() == 1) cv::cvtColor(eight, eight, cv::COLOR_GRAY2RGB);
+  return eight;
+}
+
+cv::Point to_point(const Eigen::Vector2d& px) {
+  return cv::Point(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y())));
+}
+
+// Cross on `mark_on` at the pixel, its epipolar curve on `curve_on`.
+void draw(const UnifiedCamera<double>& from, const UnifiedCamera<double>& to,
+          const Rigid3d& to_from_from, const Eigen::Vector2d& px, int thickness, cv::Mat* mark_on,
+          cv::Mat* curve_on) {
+  const cv::Scalar red(255, 0, 0), green(0, 255, 0);  // RGB order (image_io.h)
+  cv::drawMarker(*mark_on, to_point(px), red, cv::MARKER_CROSS, 15, thickness + 1);
+  for (const Polyline& curve : epipolar_curve(from, to, to_from_from, px)) {
+    std::vector<cv::Point> points;
+    for (const Eigen::Vector2d& p : curve) points.push_back(to_point(p));
+    cv::polylines(*curve_on, points, false, green, thickness, cv::LINE_AA);
+  }
+}
+
+void run(const EpipolarArgs& args) {
+  const StereoRig rig = read_rig_yaml(args.rig);
+  cv::Mat low = drawable(read_image(args.low));
+  cv::Mat high = drawable(read_image(args.high));
+  const Rigid3d low_from_high = rig.high_from_low.inverse();
+  for (const std::string& text : args.pixels_low) {
+    draw(rig.low, rig.high, rig.high_from_low, parse_pixel(text, "--pixels"), args.thickness, &low,
+         &high);
+  }
+  for (const std::string& text : args.pixels_high) {
+    draw(rig.high, rig.low, low_from_high, parse_pixel(text, "--pixels-high"), args.thickness,
+         &high, &low);
+  }
+  StagingDir out(args.out);
+  write_image(out.path() / "epipolar_low.png", low, ImageBits::k8);
+  write_image(out.path() / "epipolar_high.png", high, ImageBits::k8);
+  out.commit();
+}
+
+}  // namespace
+
+void add_epipolar_command(CLI::App& app) {
+  auto args = std::make_shared<EpipolarArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "epipolar", "Draw the epipolar curves of chosen pixels on both images (paper Fig 14)");
+  cmd->add_option("--rig", args->rig, "RIG.yaml (omni3d stereo-calibrate)")->required();
+  cmd->add_option("--low", args->low, "image of the low sensor")->required();
+  cmd->add_option("--high", args->high, "image of the high sensor")->required();
+  cmd->add_option("--pixels", args->pixels_low, "pixels u,v of the low image")->required();
+  cmd->add_option("--pixels-high", args->pixels_high, "pixels u,v of the high image");
+  cmd->add_option("--thickness", args->thickness, "line thickness, pixels")
+      ->check(CLI::Range(1, 20));
+  cmd->add_option("--out", args->out, "output folder: epipolar_low.png, epipolar_high.png")
+      ->required();
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace omni3d::apps
