@@ -3,11 +3,15 @@ add_executable(omni3d
   main.cpp
   cmd_run.cpp
   cmd_render.cpp
+  cmd_epipolar.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
   omni3d_reports
   omni3d_sim
+  omni3d_geometry
+  omni3d_stereo
+  opencv_imgproc
   CLI11::CLI11
 )
 # Default for --repo: relative paths in scenarios resolve against the source tree.

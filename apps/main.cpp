@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   omni3d::apps::add_run_command(app);
   omni3d::apps::add_render_command(app);
+  omni3d::apps::add_epipolar_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
