@@ -38,8 +38,7 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
     auto impl = std::make_shared<Impl>(Impl{YAML::Load(text)});
     return ConfigNode(doc, impl, "");
   } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
-                     "malformed YAML: " + e.msg);
+    throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
   }
 }
 
@@ -99,6 +98,14 @@ std::vector<std::string> ConfigNode::keys() const {
     out.push_back(it->first.as<std::string>());
   }
   return out;
+}
+
+int ConfigNode::key_line(const std::string& key) const {
+  if (!is_map()) return 0;
+  for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
+    if (it->first.as<std::string>() == key) return line_of(it->first);
+  }
+  return 0;
 }
 
 std::vector<ConfigNode> ConfigNode::items() const {
@@ -217,9 +224,9 @@ void ConfigNode::check_all_used() const {
   for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     if (!doc_->used_key_positions.count(it->first.Mark().pos)) {
-      throw InputError(doc_->file, line_of(it->first), child_path(path_, key),
-                       "unknown key" + (read_here.empty() ? std::string()
-                                                          : " (known here: " + read_here + ")"));
+      throw InputError(
+          doc_->file, line_of(it->first), child_path(path_, key),
+          "unknown key" + (read_here.empty() ? std::string() : " (known here: " + read_here + ")"));
     }
     ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), child_path(path_, key))
         .check_all_used();

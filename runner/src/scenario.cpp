@@ -33,8 +33,8 @@ void reject_unknown_keys(const ConfigNode& node, const std::vector<std::string>&
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
     std::string listed;
     for (const std::string& k : known) listed += (listed.empty() ? "" : ", ") + k;
-    const ConfigNode value = *node.find(key);
-    throw InputError(node.file(), value.line(), value.key_path(),
+    const std::string path = node.key_path().empty() ? key : node.key_path() + "." + key;
+    throw InputError(node.file(), node.key_line(key), path,
                      "unknown key (known here: " + listed + ")");
   }
 }

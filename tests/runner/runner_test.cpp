@@ -116,6 +116,11 @@ TEST_F(RunnerTest, UnknownTopLevelKey) {
   expect_load_error("name: demo\nseed: 1\ncolour: red\nstages: []\n", 3, "colour", "unknown key");
 }
 
+TEST_F(RunnerTest, UnknownKeyWithABlockValueNamesTheKeyLine) {
+  expect_load_error("name: demo\nseed: 1\ncolour:\n  r: 1\n  g: 0\nstages: []\n", 3, "colour",
+                    "unknown key");
+}
+
 TEST_F(RunnerTest, UnknownStageKey) {
   expect_load_error("name: demo\nseed: 1\nstages:\n  - name: a\n    typ: echo\n", 5,
                     "stages[0].typ", "unknown key");

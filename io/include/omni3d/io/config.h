@@ -36,8 +36,9 @@ class ConfigNode {
   // Map access. `at` throws when the key is missing; `find` returns nullopt.
   ConfigNode at(const std::string& key) const;
   std::optional<ConfigNode> find(const std::string& key) const;
-  bool has(const std::string& key) const;  // does not mark the key as used
-  std::vector<std::string> keys() const;   // in file order; does not mark them as used
+  bool has(const std::string& key) const;      // does not mark the key as used
+  std::vector<std::string> keys() const;       // in file order; does not mark them as used
+  int key_line(const std::string& key) const;  // line of the key itself (0 when absent)
 
   // Sequence access.
   std::vector<ConfigNode> items() const;

@@ -95,9 +95,10 @@ class UnifiedCamera {
   template <typename S = Scalar>
   bool project_to_plane(const Eigen::Matrix<S, 3, 1>& point, Eigen::Matrix<S, 2, 1>* md) const;
 
-  // Full projection (eqs 2-4). Returns false (and leaves *pixel unchanged) outside the domain or
-  // for invalid parameters; never produces NaN. Jacobians are d pixel / d point (2x3) and
-  // d pixel / d params (2x11), computed analytically when the pointers are non-null.
+  // Full projection (eqs 2-4). Returns false (and leaves *pixel unchanged) outside the domain, for
+  // a non-finite point or for invalid parameters; never produces NaN. Jacobians are d pixel / d
+  // point (2x3) and d pixel / d params (2x11), computed analytically when the pointers are
+  // non-null.
   bool project(const Vec3& point, Vec2* pixel, Mat23* d_pixel_d_point = nullptr,
                Mat2N* d_pixel_d_params = nullptr) const;
 

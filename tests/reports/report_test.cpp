@@ -1,0 +1,117 @@
+// Reports from metrics JSON: one number format, tables with the paper beside ours, the checks.
+#include <gtest/gtest.h>
+
+#include "omni3d/reports/format.h"
+#include "omni3d/reports/paper_values.h"
+#include "omni3d/reports/report.h"
+
+namespace omni3d::reports {
+namespace {
+using nlohmann::json;
+
+TEST(Format, NumbersPrintAsThePaperPrintsThem) {
+  EXPECT_EQ(format_number(0.24), "0.24");
+  EXPECT_EQ(format_number(99.948), "99.948");
+  EXPECT_EQ(format_number(594.60), "594.6");
+  EXPECT_EQ(format_number(15.529), "15.529");
+  EXPECT_EQ(format_number(1.23456789e-7), "1.2346e-07");
+  EXPECT_EQ(format_number(0.0), "0");
+  EXPECT_EQ(format_number(-0.0), "0");
+  EXPECT_EQ(format_cell(json(7)), "7");
+  EXPECT_EQ(format_cell(json(nullptr)), "\u2013");
+  EXPECT_EQ(format_cell(json(true)), "yes");
+  EXPECT_EQ(format_cell(json("text")), "text");
+}
+
+TEST(PaperValues, Section5) {
+  EXPECT_EQ(paper::kTable1MeanErrorPx, 0.24);
+  EXPECT_EQ(paper::kTable2StdErrorPx, 0.26);
+  EXPECT_EQ(paper::kTable3TranslationMm[2], 99.948);
+  EXPECT_EQ(paper::kTable4EstimatedMm[5], 594.60);
+  EXPECT_EQ(paper::kTable5MeanErrorMm[1], 15.529);
+  EXPECT_EQ(paper::kTable5StdErrorMm[4], 7.485);
+  EXPECT_EQ(paper::kSlamMeanErrorPct, 12.0);
+}
+
+json example_metrics(bool with_checks) {
+  json m = {
+      {"scenario", "table1"},
+      {"description", "Calibration <synthetic>"},
+      {"file", "scenarios/paper/table1.yaml"},
+      {"seed", 3},
+      {"stage_order", {"calib", "a_first"}},
+      {"stages",
+       {{"calib",
+         {{"type", "calibrate"},
+          {"metrics", {{"mean_px", 0.2345678}, {"nested", {{"n", 150}}}}},
+          {"tables",
+           {{{"title", "Table 1"},
+             {"columns", {"", "paper", "omni3d"}},
+             {"rows",
+              {{"Mean error (px)", paper::kTable1MeanErrorPx, 0.2345678}, {"a|b", nullptr, 1}}},
+             {"note", "150 points"}}}},
+          {"files", {"calib.yaml"}}}},
+        {"a_first", {{"type", "echo"}, {"metrics", json::object()}}}}}};
+  if (with_checks) {
+    m["checks"] = {{{"metric", "calib.mean_px"},
+                    {"max", 0.3},
+                    {"value", 0.2345678},
+                    {"passed", true},
+                    {"why", "as good as the paper"}},
+                   {{"metric", "calib.std_px"},
+                    {"max", 0.2},
+                    {"passed", false},
+                    {"why", ""},
+                    {"message", "missing"}}};
+  }
+  return m;
+}
+
+TEST(Markdown, TablesMetricsAndStageOrder) {
+  const std::string md = markdown_report(example_metrics(false));
+  EXPECT_NE(md.find("# Scenario table1\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Mean error (px) | 0.24 | 0.23457 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a\\|b | \u2013 | 1 |"), std::string::npos) << md;  // escaped pipe
+  EXPECT_NE(md.find("| calib.nested.n | 150 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Files: calib/calib.yaml."), std::string::npos) << md;
+  EXPECT_LT(md.find("Stage calib"), md.find("Stage a_first"));  // scenario order, not sorted
+  EXPECT_EQ(md.find("Checks"), std::string::npos);              // no checks ran
+}
+
+TEST(Markdown, ChecksSectionWhenChecksRan) {
+  const std::string md = markdown_report(example_metrics(true));
+  EXPECT_NE(md.find("1 of 2 checks passed"), std::string::npos) << md;
+  EXPECT_NE(md.find("| calib.mean_px | <= 0.3 | 0.23457 | pass | as good as the paper |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| calib.std_px | <= 0.2 | missing | FAIL |"), std::string::npos) << md;
+}
+
+TEST(Markdown, PrintShowsTablesOnly) {
+  const std::string md = markdown_tables(example_metrics(true));
+  EXPECT_NE(md.find("**Table 1**"), std::string::npos);
+  EXPECT_EQ(md.find("calib.nested.n"), std::string::npos);
+  EXPECT_NE(md.find("checks passed"), std::string::npos);
+}
+
+TEST(Html, EscapesAndSaysTheSame) {
+  const std::string html = html_report(example_metrics(true));
+  EXPECT_NE(html.find("Calibration &lt;synthetic&gt;"), std::string::npos);
+  EXPECT_EQ(html.find("<synthetic>"), std::string::npos);
+  EXPECT_NE(html.find("<td>0.23457</td>"), std::string::npos);
+  EXPECT_NE(html.find("<caption>Table 1</caption>"), std::string::npos);
+  EXPECT_NE(html.find("1 of 2 checks passed"), std::string::npos);
+}
+
+TEST(Combined, ScenariosInOrder) {
+  json second = example_metrics(false);
+  second["scenario"] = "table2";
+  const std::string md = markdown_combined({example_metrics(false), second}, "Paper");
+  EXPECT_EQ(md.rfind("# Paper\n", 0), 0u);
+  EXPECT_NE(md.find("2 scenarios: table1, table2."), std::string::npos);
+  EXPECT_LT(md.find("## Scenario table1"), md.find("## Scenario table2"));
+  EXPECT_NE(html_combined({second}, "Paper").find("<h2>Scenario table2</h2>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace omni3d::reports
