@@ -5,10 +5,11 @@
 //    model with the mirror's exact xi and gamma (HyperbolicMirror), over a dense grid of bearings
 //    that covers the mirror from `inner_radius_fraction` of the rim out to the rim.
 // 2. For each displacement of the camera centre (along the axis, across it) and each tilt of the
-//    camera about the sensor's x axis: the exact map of the same points, and the best unified model
-//    with distortion (all 11 parameters, from the nominal model, by Ceres) fitted to it. The rms
-//    and max residual of that fit is what breaking the single viewpoint costs; the points lie at
-//    each of `distances_m`, so a non-central map cannot be absorbed by a central model.
+//    camera about the sensor's x axis: the exact map of the same points (those still seen through
+//    the mirror and inside the image), and the best unified model with distortion (all 11
+//    parameters, from the nominal model, by Ceres) fitted to it. The rms and max residual of that
+//    fit is what breaking the single viewpoint costs; the points lie at each of `distances_m`, so
+//    a non-central map cannot be absorbed by a central model.
 //
 //   params:
 //     mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.03}     # metres
@@ -144,6 +145,11 @@ Correspondences exact_map(const CatadioptricSensor& sensor,
   for (const Eigen::Vector3d& point : points) {
     Eigen::Vector2d px;
     if (!sensor.project_exact(point, &px)) continue;  // not seen through the mirror any more
+    const PinholeCamera& camera = sensor.camera();
+    if (px.x() < -0.5 || px.y() < -0.5 || px.x() >= camera.width - 0.5 ||
+        px.y() >= camera.height - 0.5) {
+      continue;  // seen through the mirror, but off the image
+    }
     out.points.push_back(point);
     out.pixels.push_back(px);
   }
@@ -263,6 +269,9 @@ json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& /*ctx*/) 
                   {"grid_points", points.size()}};
   json rows = json::array();
   for (const Placement& placement : placements(mirror, displacements, tilts)) {
+    if (metrics.contains(placement.key)) {
+      throw params.error("the placement " + placement.key + " is listed twice");
+    }
     const CatadioptricSensor sensor(mirror, pinhole, placement.sensor_from_camera);
     const Correspondences data = exact_map(sensor, points);
     if (data.points.size() < 20) {
