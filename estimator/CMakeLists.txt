@@ -1,2 +1,3 @@
 add_subdirectory(model)
 add_subdirectory(calib)
+add_subdirectory(board)

@@ -1,3 +1,3 @@
 omni3d_test(calib_tests
-  SOURCES board_pose_test.cpp calibration_test.cpp
-  DEPS omni3d_calib)
+  SOURCES board_pose_test.cpp calibration_test.cpp board_detect_test.cpp
+  DEPS omni3d_calib omni3d_board opencv_imgproc)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "omni3d/calib/board_pose.h"
 #include "omni3d/io/error.h"
 #include "synthetic.h"
@@ -29,6 +31,28 @@ SyntheticSet make_views(const Camera& camera, int count, unsigned seed, double n
     set.poses.push_back(pose);
   }
   return set;
+}
+
+// Mean distance between the true, noise-free corner pixels and those of the estimated model and
+// poses (free of the gauge between the frame's tilt and u0, v0, k3, k4), over views of `set`
+// other than `skip`.
+double mean_model_error(const CalibrationReport& report, const SyntheticSet& set,
+                        const Camera& truth, int skip = -1) {
+  double sum = 0.0;
+  int count = 0;
+  for (size_t v = 0; v < set.views.size(); ++v) {
+    if (static_cast<int>(v) == skip) continue;
+    for (const Eigen::Vector3d& point : kBoard.points()) {
+      Eigen::Vector2d expected, estimated;
+      if (!truth.project(set.poses[v] * point, &expected) ||
+          !report.camera.project(report.views[v].sensor_from_board * point, &estimated)) {
+        return std::numeric_limits<double>::infinity();
+      }
+      sum += (expected - estimated).norm();
+      ++count;
+    }
+  }
+  return sum / count;
 }
 
 CalibrationOptions options_with_guess(const Eigen::Vector2d& principal_point) {
@@ -87,18 +111,7 @@ TEST(Calibration, NoisyParametersLieWithinThreeSigmaOfTheReportedStd) {
   // poses absorb) are strongly correlated, so some std are large; the estimated model and poses
   // together are accurate: they put the board corners within a fraction of the noise of the
   // true, noise-free projections.
-  double sum = 0.0;
-  int count = 0;
-  for (size_t v = 0; v < set.views.size(); ++v) {
-    for (const Eigen::Vector3d& point : kBoard.points()) {
-      Eigen::Vector2d expected, estimated;
-      ASSERT_TRUE(truth.project(set.poses[v] * point, &expected));
-      ASSERT_TRUE(report.camera.project(report.views[v].sensor_from_board * point, &estimated));
-      sum += (expected - estimated).norm();
-      ++count;
-    }
-  }
-  EXPECT_LT(sum / count, 0.1);
+  EXPECT_LT(mean_model_error(report, set, truth), 0.1);
   EXPECT_LT(report.std_dev[Camera::kU0], 2.0);
   // rms of 2-D residuals for 0.3 px per-axis noise is about 0.42 px.
   EXPECT_GT(report.rms_px, 0.35);
@@ -129,10 +142,8 @@ TEST(Calibration, HuberLossResistsAViewWithWrongCorners) {
   plain.outlier_factor = 0;  // measure the loss alone
   CalibrationOptions robust = plain;
   robust.huber_px = 1.0;
-  const double plain_error =
-      std::abs(calibrate(set.views, kBoard, plain).camera.gamma_u() - truth.gamma_u());
-  const double robust_error =
-      std::abs(calibrate(set.views, kBoard, robust).camera.gamma_u() - truth.gamma_u());
+  const double plain_error = mean_model_error(calibrate(set.views, kBoard, plain), set, truth, 3);
+  const double robust_error = mean_model_error(calibrate(set.views, kBoard, robust), set, truth, 3);
   EXPECT_LT(robust_error, 0.5 * plain_error);
 }
 

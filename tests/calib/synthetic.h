@@ -25,18 +25,20 @@ inline UnifiedCamera<double> distorted_test_camera() {
 }
 
 // A board pose seen by the sensor: centre at a random azimuth, Zs of its direction in
-// [z_min, z_max], 0.5-1.2 m away, facing the sensor within +-40 degrees, any roll.
-inline Rigid3d random_board_pose(std::mt19937& rng, const BoardSpec& board, double z_min = -0.25,
-                                 double z_max = 0.6) {
-  std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), zs(z_min, z_max), range(0.5, 1.2),
-      tilt(-0.7, 0.7), roll(-M_PI, M_PI);
+// [z_min, z_max], range_min-range_max metres away, facing the sensor within +-max_tilt radians
+// about two axes, any roll. The board's z axis points away from the sensor (its printed face is
+// seen, board.h).
+inline Rigid3d random_board_pose(std::mt19937& rng, const BoardSpec& board, double z_min,
+                                 double z_max, double range_min, double range_max,
+                                 double max_tilt) {
+  std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), zs(z_min, z_max),
+      range(range_min, range_max), tilt(-max_tilt, max_tilt), roll(-M_PI, M_PI);
   const double az = azimuth(rng), z = zs(rng), r = std::sqrt(1 - z * z);
   const Eigen::Vector3d centre =
       range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
-  // Board z axis toward the sensor, then tilt about two axes across the line of sight and roll.
-  const Eigen::Vector3d toward = -centre.normalized();
+  const Eigen::Vector3d away = centre.normalized();
   const Eigen::Quaterniond face =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), toward);
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), away);
   const Eigen::Quaterniond rotation =
       Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitX()) *
       Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitY()) * face *
@@ -44,6 +46,11 @@ inline Rigid3d random_board_pose(std::mt19937& rng, const BoardSpec& board, doub
   const Eigen::Vector3d board_centre((board.cols - 1) * board.square_m / 2,
                                      (board.rows - 1) * board.square_m / 2, 0);
   return Rigid3d(rotation, centre - rotation * board_centre);
+}
+
+// The calibration tests' default spread: Zs in [-0.25, 0.6], 0.5-1.2 m, tilt +-40 degrees.
+inline Rigid3d random_board_pose(std::mt19937& rng, const BoardSpec& board) {
+  return random_board_pose(rng, board, -0.25, 0.6, 0.5, 1.2, 0.7);
 }
 
 // Exact pixels of every board corner; false if one does not project.

@@ -58,8 +58,8 @@ std::string BoardPoseReport::brief() const {
   return out.str();
 }
 
-Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,
-                                 const std::vector<Eigen::Vector3d>& board_points) {
+Eigen::Matrix3d sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
+                                  const std::vector<Eigen::Vector3d>& board_points) {
   check_inputs(bearings.size(), board_points);
   const Eigen::Matrix3d normaliser = normalising_transform(board_points);
   // Rows of b x (H' p') = 0 in the unknowns vec(H') (row-major), three per point.
@@ -88,6 +88,12 @@ Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,
         bearings[k].dot(homography * Eigen::Vector3d(board_points[k].x(), board_points[k].y(), 1));
   }
   if (facing < 0) homography = -homography;
+  return homography;
+}
+
+Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,
+                                 const std::vector<Eigen::Vector3d>& board_points) {
+  Eigen::Matrix3d homography = sphere_homography(bearings, board_points);
   const double scale = 0.5 * (homography.col(0).norm() + homography.col(1).norm());
   if (!(scale > 0)) throw EstimationError("board pose: degenerate homography");
   homography /= scale;

@@ -41,6 +41,12 @@ struct BoardPoseReport {
   std::string brief() const;    // one line: rms before/after, iterations
 };
 
+// The 3x3 H with bearing_k ~ H (X_k, Y_k, 1) (normalised DLT on the sphere, step 2 above), sign
+// chosen so that H (X, Y, 1) points along the bearings. Not forced to be a rigid motion: used to
+// predict a board's corners from four (board_detect.h). Needs >= 4 points not all on a line.
+Eigen::Matrix3d sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
+                                  const std::vector<Eigen::Vector3d>& board_points);
+
 // Pose from unit bearings (sensor frame) of planar board points (z = 0 in the board frame),
 // linear only (step 2 above). Needs >= 4 points not all on a line.
 Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,

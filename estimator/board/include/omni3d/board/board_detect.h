@@ -1,0 +1,95 @@
+#pragma once
+// Checkerboard detection in raw omnidirectional images (strongly distorted, small, any
+// orientation, near the rim).
+//
+// 1. An approximate unified model: principal point at the mirror circle's centre, xi = 1, gamma
+//    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
+// 2. cv::findChessboardCornersSB on perspective views rendered through that model: first views
+//    centred where checker-like saddle points (negative Hessian determinant) cluster, then a ring
+//    of views around the mirror axis, and, if all fail, the raw image itself.
+// 3. The corners are mapped back to raw pixels through the same model and refined there with
+//    cv::cornerSubPix, a window sized from the local corner spacing.
+// 4. Order (order_board_corners): corner k = row * cols + col of BoardSpec, the board frame's z
+//    pointing away from the viewer (x, y, z right-handed as seen from the front: in a non-mirrored
+//    view x -> y turns clockwise on screen; the model's sign of gamma_u * gamma_v says whether the
+//    raw image is mirrored). The 180-degree ambiguity is resolved by colour when cols + rows is
+//    odd: the square between corners 0, 1, cols and cols + 1 is DARK (the sim's boards are so);
+//    when cols + rows is even it remains (harmless for calibration, not for stereo).
+//
+//   const BoardSpec board{9, 6, 0.04};
+//   BoardDetector detector(board, {});                 // options: views, mirror_reflection, ...
+//   BoardDetection d = detector.detect(image);          // image: any cv::Mat from read_image
+//   if (!d.found) std::cerr << d.reason;  else use d.corners_px (BoardSpec order)
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "omni3d/board/mirror_circle.h"
+#include "omni3d/calib/board.h"
+#include "omni3d/model/unified_camera.h"
+
+namespace omni3d {
+
+struct BoardDetectionOptions {
+  bool mirror_reflection = true;  // the raw image is seen through one mirror (gamma_v < 0)
+  double rim_zs = -0.3;           // Zs of the rim's direction, for the approximate model
+  int candidates = 3;  // views centred on the strongest saddle-point clusters, tried first
+  double candidate_fov_deg = 70;               // their field of view
+  double candidate_zoom = 1.5;                 // their focal length / the approximate model's gamma
+  int view_count = 8;                          // then perspective views around the mirror axis
+  std::vector<double> view_zs = {0.15, 0.55};  // Zs of the views' centres, tried in order
+  double view_fov_deg = 100.0;                 // field of view of each perspective view
+  int view_size_px = 640;                      // side of each perspective view
+  bool try_raw = true;                         // also try the raw image when every view fails
+  int max_subpix_window = 7;                   // half-size limit of cornerSubPix's window, pixels
+  // When set, used instead of the approximate model from the mirror circle.
+  std::optional<UnifiedCamera<double>> camera;
+  std::string invalid_reason() const;
+};
+
+struct BoardDetection {
+  bool found = false;
+  std::vector<Eigen::Vector2d> corners_px;  // BoardSpec order, raw pixels
+  std::string method;                       // e.g. "perspective view 3 (azimuth 135 deg)"
+  std::string reason;                       // why not found (empty when found)
+  bool order_unambiguous = false;           // false when the 180-degree ambiguity remains
+};
+
+// The approximate model of step 1.
+UnifiedCamera<double> approximate_camera(const MirrorCircle& circle, double rim_zs,
+                                         bool mirror_reflection);
+
+class BoardDetector {
+ public:
+  BoardDetector(BoardSpec board, BoardDetectionOptions options);
+
+  BoardDetection detect(const cv::Mat& image) const;
+
+  // Manual mode (the paper's tool): the four outer corners in raw pixels, in the order corner 0,
+  // corner cols-1, the last corner, corner (rows-1)*cols. The grid is predicted through a
+  // homography on the sphere under `camera` and refined with cornerSubPix.
+  BoardDetection from_outer_corners(const cv::Mat& image, const UnifiedCamera<double>& camera,
+                                    const std::vector<Eigen::Vector2d>& outer_corners_px) const;
+
+  const BoardSpec& board() const { return board_; }
+
+ private:
+  BoardSpec board_;
+  BoardDetectionOptions options_;
+};
+
+// Reorders a row-major cols x rows grid (as findChessboardCornersSB returns it, from any of its
+// corners) into BoardSpec order as described above. gray: float image of the same pixels.
+// raw_mirrored: the pixels are seen through a mirror. Returns whether the 180-degree ambiguity was
+// resolved.
+bool order_board_corners(const cv::Mat& gray, const BoardSpec& board, bool raw_mirrored,
+                         std::vector<Eigen::Vector2d>* corners);
+
+// cornerSubPix on each corner with a window of ~0.35 x its distance to the nearest neighbour.
+void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
+                    std::vector<Eigen::Vector2d>* corners);
+
+}  // namespace omni3d

@@ -1,0 +1,40 @@
+#pragma once
+// The mirror's border circle in a raw catadioptric image (paper Fig 3): its centre is the
+// principal point guess of the calibration and its radius scales the approximate model used to
+// unwarp the image for board detection.
+//
+// Method: rays from the image centre; on each, the strongest bright-to-dark step outward (the
+// disc of the mirror is bright, the housing beyond its rim dark); a RANSAC circle (fixed seed)
+// through those edge points, refined by least squares on the inliers.
+//
+//   std::string why;
+//   if (auto circle = find_mirror_circle(gray, &why)) { circle->centre, circle->radius_px }
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace omni3d {
+
+struct MirrorCircle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // pixels
+  double radius_px = 0.0;
+  double inlier_fraction = 0.0;  // of the rays, whose edge lies on the circle (within 1.5 px)
+};
+
+struct MirrorCircleOptions {
+  int rays = 360;                    // rays from the image centre
+  double min_inlier_fraction = 0.5;  // fewer inliers: no circle
+  double min_radius_fraction = 0.2;  // radius >= this * half the smaller image side
+};
+
+// gray: one channel, any depth. nullopt (and *why_not) when no circle is clear.
+std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& gray, std::string* why_not = nullptr,
+                                               const MirrorCircleOptions& options = {});
+
+// One channel, 32-bit float, values scaled to [0, 1] by the image's 99.5th percentile (so linear
+// renders and 16-bit images look alike). Accepts 8U/16U/32F, 1 or 3 channels.
+cv::Mat to_gray_float(const cv::Mat& image);
+
+}  // namespace omni3d

@@ -1,0 +1,376 @@
+#include "omni3d/board/board_detect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <tuple>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "omni3d/calib/board_pose.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+
+cv::Mat to_8bit(const cv::Mat& gray_float) {
+  cv::Mat out;
+  gray_float.convertTo(out, CV_8U, 255.0);
+  return out;
+}
+
+// Mean of a few bilinear samples around a point (a square's centre).
+double patch_mean(const cv::Mat& gray, const Eigen::Vector2d& centre, double half) {
+  double sum = 0;
+  int count = 0;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      cv::Mat patch;
+      const cv::Point2f at(static_cast<float>(centre.x() + dx * half),
+                           static_cast<float>(centre.y() + dy * half));
+      cv::getRectSubPix(gray, cv::Size(1, 1), at, patch, CV_32F);
+      sum += patch.at<float>(0, 0);
+      ++count;
+    }
+  }
+  return sum / count;
+}
+
+// A perspective view of the sensor's sphere: camera frame columns x (right), y (down), z (ahead).
+struct PerspectiveView {
+  Eigen::Matrix3d sensor_from_view;
+  double focal = 0, centre = 0;
+  int size = 0;
+
+  Eigen::Vector3d ray(double x, double y) const {
+    return sensor_from_view * Eigen::Vector3d((x - centre) / focal, (y - centre) / focal, 1.0);
+  }
+};
+
+PerspectiveView make_view(const Eigen::Vector3d& ahead, double fov_deg, int size) {
+  const double zs = ahead.z();
+  // "Down" on screen is the sensor's +z (toward the camera, down in the world), so boards upright
+  // in the world look upright; x = y cross z keeps the view a proper (non-mirrored) camera.
+  const Eigen::Vector3d down = (Eigen::Vector3d::UnitZ() - zs * ahead).normalized();
+  PerspectiveView view;
+  view.sensor_from_view << down.cross(ahead), down, ahead;
+  view.size = size;
+  view.centre = (view.size - 1) / 2.0;
+  view.focal = 0.5 * view.size / std::tan(0.5 * fov_deg * M_PI / 180);
+  return view;
+}
+
+Eigen::Vector3d direction(double azimuth, double zs) {
+  const double r = std::sqrt(std::max(0.0, 1 - zs * zs));
+  return Eigen::Vector3d(r * std::cos(azimuth), r * std::sin(azimuth), zs);
+}
+
+cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const PerspectiveView& view) {
+  cv::Mat map_x(view.size, view.size, CV_32F), map_y(view.size, view.size, CV_32F);
+  for (int y = 0; y < view.size; ++y) {
+    for (int x = 0; x < view.size; ++x) {
+      Eigen::Vector2d px(-1, -1);
+      if (!camera.project(view.ray(x, y), &px)) px = Eigen::Vector2d(-1, -1);
+      map_x.at<float>(y, x) = static_cast<float>(px.x());
+      map_y.at<float>(y, x) = static_cast<float>(px.y());
+    }
+  }
+  cv::Mat out;
+  cv::remap(gray, out, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  return out;
+}
+
+bool find_grid(const cv::Mat& gray8, const BoardSpec& board, std::vector<cv::Point2f>* found) {
+  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY;
+  return cv::findChessboardCornersSB(gray8, cv::Size(board.cols, board.rows), *found, flags) &&
+         static_cast<int>(found->size()) == board.corner_count();
+}
+
+// Directions (sensor frame) where checkerboard-like saddle points cluster, strongest first: the
+// determinant of the Hessian of the blurred image is strongly negative at checker corners.
+// Responses are binned by azimuth (the boards' natural spread in these images); each peak gives
+// the mean bearing of its responses.
+std::vector<Eigen::Vector3d> candidate_directions(const cv::Mat& gray, const Camera& camera,
+                                                  int max_candidates) {
+  cv::Mat smooth, ixx, iyy, ixy;
+  cv::GaussianBlur(gray, smooth, cv::Size(0, 0), 1.0);
+  cv::Sobel(smooth, ixx, CV_32F, 2, 0, 3);
+  cv::Sobel(smooth, iyy, CV_32F, 0, 2, 3);
+  cv::Sobel(smooth, ixy, CV_32F, 1, 1, 3);
+  cv::Mat saddle = ixy.mul(ixy) - ixx.mul(iyy);  // > 0 at saddles
+  double strongest = 0;
+  cv::minMaxLoc(saddle, nullptr, &strongest);
+  if (!(strongest > 0)) return {};
+  constexpr int kBins = 36;
+  std::vector<double> weight(kBins, 0.0);
+  std::vector<Eigen::Vector3d> sum(kBins, Eigen::Vector3d::Zero());
+  for (int v = 0; v < gray.rows; ++v) {
+    const float* row = saddle.ptr<float>(v);
+    for (int u = 0; u < gray.cols; ++u) {
+      if (row[u] < 0.1 * strongest) continue;
+      Eigen::Vector3d ray;
+      if (!camera.lift(Eigen::Vector2d(u, v), &ray)) continue;
+      const double azimuth = std::atan2(ray.y(), ray.x()) + M_PI;
+      const int bin = std::min(kBins - 1, static_cast<int>(azimuth / (2 * M_PI) * kBins));
+      weight[bin] += row[u];
+      sum[bin] += row[u] * ray;
+    }
+  }
+  std::vector<Eigen::Vector3d> directions;
+  for (int c = 0; c < max_candidates; ++c) {
+    // The strongest window of three bins; then clear it (and its neighbours) for the next peak.
+    int best = -1;
+    double best_weight = 0;
+    for (int b = 0; b < kBins; ++b) {
+      const double w = weight[(b + kBins - 1) % kBins] + weight[b] + weight[(b + 1) % kBins];
+      if (w > best_weight) std::tie(best, best_weight) = std::make_pair(b, w);
+    }
+    if (best < 0) break;
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+    for (int d = -2; d <= 2; ++d) {
+      const int b = (best + d + kBins) % kBins;
+      if (std::abs(d) <= 1) direction += sum[b];
+      weight[b] = 0;
+    }
+    if (direction.norm() > 0) directions.push_back(direction.normalized());
+  }
+  return directions;
+}
+
+bool inside(const cv::Mat& image, const Eigen::Vector2d& px, double margin) {
+  return px.x() >= margin && px.y() >= margin && px.x() <= image.cols - 1 - margin &&
+         px.y() <= image.rows - 1 - margin;
+}
+
+}  // namespace
+
+std::string BoardDetectionOptions::invalid_reason() const {
+  if (!(rim_zs > -1 && rim_zs < 1)) return "rim_zs must be in (-1, 1)";
+  if (view_count < 1) return "view_count must be >= 1";
+  if (view_zs.empty()) return "view_zs must not be empty";
+  if (!(view_fov_deg > 10 && view_fov_deg < 170)) return "view_fov_deg must be in (10, 170)";
+  if (view_size_px < 64) return "view_size_px must be >= 64";
+  if (candidates < 0) return "candidates must be >= 0";
+  if (!(candidate_fov_deg > 10 && candidate_fov_deg < 170))
+    return "candidate_fov_deg must be in (10, 170)";
+  if (!(candidate_zoom > 0)) return "candidate_zoom must be > 0";
+  if (max_subpix_window < 2) return "max_subpix_window must be >= 2";
+  if (camera && !camera->is_valid()) return "camera: " + camera->invalid_reason();
+  return "";
+}
+
+Camera approximate_camera(const MirrorCircle& circle, double rim_zs, bool mirror_reflection) {
+  // xi = 1: the rim's normalised radius is sqrt(1 - z^2) / (z + 1) (eq 2).
+  const double m_rim = std::sqrt(1 - rim_zs * rim_zs) / (rim_zs + 1);
+  const double gamma = circle.radius_px / m_rim;
+  return Camera::ideal(1.0, gamma, mirror_reflection ? -gamma : gamma, circle.centre.x(),
+                       circle.centre.y());
+}
+
+bool order_board_corners(const cv::Mat& gray, const BoardSpec& board, bool raw_mirrored,
+                         std::vector<Eigen::Vector2d>* corners) {
+  const int cols = board.cols, rows = board.rows;
+  const auto at = [&](int r, int c) -> const Eigen::Vector2d& { return (*corners)[r * cols + c]; };
+  // Handedness from the cell at the middle of the grid.
+  const int r0 = (rows - 1) / 2, c0 = (cols - 1) / 2;
+  const Eigen::Vector2d along = at(r0, c0 + 1) - at(r0, c0), down = at(r0 + 1, c0) - at(r0, c0);
+  const double cross = along.x() * down.y() - along.y() * down.x();
+  if ((cross > 0) == raw_mirrored) {
+    std::vector<Eigen::Vector2d> flipped;
+    for (int r = rows - 1; r >= 0; --r) {
+      for (int c = 0; c < cols; ++c) flipped.push_back(at(r, c));
+    }
+    *corners = flipped;
+  }
+  if ((cols + rows) % 2 == 0) return false;
+  // Square (0, 0) must be dark; compare it with its neighbour along the longer side.
+  const Eigen::Vector2d square00 = (at(0, 0) + at(0, 1) + at(1, 0) + at(1, 1)) / 4;
+  const Eigen::Vector2d neighbour = cols >= 3 ? (at(0, 1) + at(0, 2) + at(1, 1) + at(1, 2)) / 4
+                                              : (at(1, 0) + at(1, 1) + at(2, 0) + at(2, 1)) / 4;
+  const double half = 0.15 * (at(0, 1) - at(0, 0)).norm();
+  if (patch_mean(gray, square00, half) > patch_mean(gray, neighbour, half)) {
+    std::reverse(corners->begin(), corners->end());
+  }
+  return true;
+}
+
+void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
+                    std::vector<Eigen::Vector2d>* corners) {
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      Eigen::Vector2d& corner = (*corners)[board.index(r, c)];
+      double nearest = 1e30;
+      for (const auto& [dr, dc] : {std::pair{0, 1}, {0, -1}, {1, 0}, {-1, 0}}) {
+        if (r + dr < 0 || r + dr >= board.rows || c + dc < 0 || c + dc >= board.cols) continue;
+        nearest = std::min(nearest, ((*corners)[board.index(r + dr, c + dc)] - corner).norm());
+      }
+      const int window = std::clamp(static_cast<int>(0.35 * nearest), 2, max_window);
+      if (!inside(gray, corner, window + 2)) continue;
+      std::vector<cv::Point2f> point = {
+          cv::Point2f(static_cast<float>(corner.x()), static_cast<float>(corner.y()))};
+      cv::cornerSubPix(gray, point, cv::Size(window, window), cv::Size(-1, -1),
+                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
+      const Eigen::Vector2d refined(point[0].x, point[0].y);
+      // cornerSubPix may run to another corner on a poor start: keep the move small.
+      if ((refined - corner).norm() < 0.5 * window) corner = refined;
+    }
+  }
+}
+
+BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
+    : board_(board), options_(std::move(options)) {
+  if (const std::string reason = board_.invalid_reason(); !reason.empty()) {
+    throw EstimationError("board detection: board: " + reason);
+  }
+  if (const std::string reason = options_.invalid_reason(); !reason.empty()) {
+    throw EstimationError("board detection options: " + reason);
+  }
+}
+
+BoardDetection BoardDetector::detect(const cv::Mat& image) const {
+  BoardDetection result;
+  const cv::Mat gray = to_gray_float(image);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(gray, mean, stddev);
+  if (stddev[0] < 0.01) {
+    result.reason = "the image has no contrast (blank or saturated)";
+    return result;
+  }
+  std::string circle_note;
+  Camera camera;
+  if (options_.camera) {
+    camera = *options_.camera;
+  } else {
+    std::string why;
+    std::optional<MirrorCircle> circle = find_mirror_circle(gray, &why);
+    if (!circle) {
+      circle = MirrorCircle{Eigen::Vector2d((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0),
+                            0.5 * std::min(gray.cols, gray.rows), 0.0};
+      circle_note = " (no mirror circle: " + why + "; image centre used)";
+    }
+    camera = approximate_camera(*circle, options_.rim_zs, options_.mirror_reflection);
+  }
+  const bool mirrored = camera.gamma_u() * camera.gamma_v() < 0;
+  std::vector<cv::Point2f> found;
+  const auto finish = [&](std::vector<Eigen::Vector2d> corners, std::string method) {
+    result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
+    refine_corners(gray, board_, options_.max_subpix_window, &corners);
+    result.found = true;
+    result.corners_px = std::move(corners);
+    result.method = std::move(method);
+    return result;
+  };
+  int outside_count = 0;
+  // A view: the grid found in it, mapped back to raw pixels; false when not found.
+  const auto try_view = [&](const PerspectiveView& view, std::vector<Eigen::Vector2d>* corners) {
+    if (!find_grid(to_8bit(render_view(gray, camera, view)), board_, &found)) return false;
+    corners->clear();
+    for (const cv::Point2f& p : found) {
+      Eigen::Vector2d px;
+      if (!camera.project(view.ray(p.x, p.y), &px) || !inside(gray, px, 1)) break;
+      corners->push_back(px);
+    }
+    if (static_cast<int>(corners->size()) == board_.corner_count()) return true;
+    ++outside_count;
+    return false;
+  };
+  std::vector<Eigen::Vector2d> corners;
+  // First where saddle points cluster, in a view sampled a little finer than the raw image.
+  const double gamma = std::abs(camera.gamma_u());
+  for (const Eigen::Vector3d& ahead : candidate_directions(gray, camera, options_.candidates)) {
+    const double fov = options_.candidate_fov_deg;
+    const int size =
+        static_cast<int>(2 * options_.candidate_zoom * gamma * std::tan(0.5 * fov * M_PI / 180));
+    if (!try_view(make_view(ahead, fov, std::clamp(size, 64, 2048)), &corners)) continue;
+    std::ostringstream method;
+    method << "view at a saddle cluster (azimuth "
+           << std::lround(std::atan2(ahead.y(), ahead.x()) * 180 / M_PI) << " deg, Zs "
+           << std::setprecision(2) << ahead.z() << ")";
+    return finish(std::move(corners), method.str());
+  }
+  // Then a ring of views around the mirror axis.
+  for (double zs : options_.view_zs) {
+    for (int i = 0; i < options_.view_count; ++i) {
+      const double azimuth = 2 * M_PI * i / options_.view_count;
+      if (!try_view(make_view(direction(azimuth, zs), options_.view_fov_deg, options_.view_size_px),
+                    &corners)) {
+        continue;
+      }
+      std::ostringstream method;
+      method << "perspective view (azimuth " << std::lround(azimuth * 180 / M_PI) << " deg, Zs "
+             << zs << ")";
+      return finish(std::move(corners), method.str());
+    }
+  }
+  if (options_.try_raw && find_grid(to_8bit(gray), board_, &found)) {
+    corners.clear();
+    for (const cv::Point2f& p : found) corners.emplace_back(p.x, p.y);
+    return finish(std::move(corners), "raw image");
+  }
+  std::ostringstream reason;
+  reason << "no checkerboard of " << board_.cols << "x" << board_.rows
+         << " inner corners found in the views at saddle-point clusters, in "
+         << options_.view_count * options_.view_zs.size() << " perspective views around the axis"
+         << (options_.try_raw ? " nor in the raw image" : "");
+  if (outside_count > 0) reason << " (" << outside_count << " found but outside the image)";
+  reason << circle_note << "; check the board size (inner corners), that the whole board is "
+         << "visible, and that it is not too small";
+  result.reason = reason.str();
+  return result;
+}
+
+BoardDetection BoardDetector::from_outer_corners(
+    const cv::Mat& image, const Camera& camera,
+    const std::vector<Eigen::Vector2d>& outer_corners_px) const {
+  if (outer_corners_px.size() != 4) {
+    throw EstimationError("manual board: 4 outer corners are needed, got " +
+                          std::to_string(outer_corners_px.size()));
+  }
+  const std::vector<Eigen::Vector3d> points = board_.points();
+  const int last = board_.corner_count() - 1;
+  const std::vector<Eigen::Vector3d> outer_points = {
+      points[0], points[board_.cols - 1], points[last], points[board_.index(board_.rows - 1, 0)]};
+  std::vector<Eigen::Vector3d> bearings(4);
+  for (int k = 0; k < 4; ++k) {
+    if (!camera.lift(outer_corners_px[k], &bearings[k])) {
+      throw EstimationError("manual board: outer corner " + std::to_string(k) +
+                            " does not lift to a ray under the camera model");
+    }
+  }
+  BoardDetection result;
+  const cv::Mat gray = to_gray_float(image);
+  // Predict from the four corners and refine; then once more from the homography of every
+  // refined corner, which corrects most of the model's error between the four.
+  std::vector<Eigen::Vector3d> fit_bearings = bearings, fit_points = outer_points;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::Matrix3d homography = sphere_homography(fit_bearings, fit_points);
+    result.corners_px.clear();
+    for (const Eigen::Vector3d& p : points) {
+      Eigen::Vector2d px;
+      if (!camera.project(homography * Eigen::Vector3d(p.x(), p.y(), 1), &px)) {
+        result.reason = "the predicted grid leaves the model's image";
+        return result;
+      }
+      result.corners_px.push_back(px);
+    }
+    refine_corners(gray, board_, options_.max_subpix_window, &result.corners_px);
+    fit_bearings.assign(points.size(), Eigen::Vector3d::Zero());
+    for (size_t k = 0; k < points.size(); ++k) {
+      if (!camera.lift(result.corners_px[k], &fit_bearings[k])) {
+        result.reason = "a refined corner does not lift under the camera model";
+        return result;
+      }
+    }
+    fit_points = points;
+  }
+  result.found = true;
+  result.method = "manual (four outer corners)";
+  result.order_unambiguous = true;  // the user's order
+  return result;
+}
+
+}  // namespace omni3d

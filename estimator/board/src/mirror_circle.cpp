@@ -1,0 +1,122 @@
+#include "omni3d/board/mirror_circle.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+namespace omni3d {
+namespace {
+
+float sample(const cv::Mat& gray, double u, double v) {
+  const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+  if (i < 0 || j < 0 || i + 1 >= gray.cols || j + 1 >= gray.rows) return -1.0f;
+  const float a = static_cast<float>(u - i), b = static_cast<float>(v - j);
+  const float* r0 = gray.ptr<float>(j);
+  const float* r1 = gray.ptr<float>(j + 1);
+  return (1 - b) * ((1 - a) * r0[i] + a * r0[i + 1]) + b * ((1 - a) * r1[i] + a * r1[i + 1]);
+}
+
+// Algebraic (Kasa) circle through points: x^2 + y^2 + D x + E y + F = 0.
+bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* centre,
+                double* radius) {
+  if (points.size() < 3) return false;
+  Eigen::MatrixXd a(points.size(), 3);
+  Eigen::VectorXd b(points.size());
+  for (size_t k = 0; k < points.size(); ++k) {
+    a.row(k) << points[k].x(), points[k].y(), 1.0;
+    b[k] = -points[k].squaredNorm();
+  }
+  const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
+  *centre = Eigen::Vector2d(-x[0] / 2, -x[1] / 2);
+  const double r2 = centre->squaredNorm() - x[2];
+  if (!(r2 > 0) || !std::isfinite(r2)) return false;
+  *radius = std::sqrt(r2);
+  return true;
+}
+
+}  // namespace
+
+cv::Mat to_gray_float(const cv::Mat& image) {
+  cv::Mat gray;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, gray, cv::COLOR_RGB2GRAY);
+  } else if (image.channels() == 4) {
+    cv::cvtColor(image, gray, cv::COLOR_RGBA2GRAY);
+  } else {
+    gray = image;
+  }
+  double scale = 1.0;
+  if (gray.depth() == CV_8U) scale = 1.0 / 255.0;
+  if (gray.depth() == CV_16U) scale = 1.0 / 65535.0;
+  cv::Mat result;
+  gray.convertTo(result, CV_32F, scale);
+  // Normalise by a high percentile, robust to a few saturated pixels.
+  std::vector<float> values(result.begin<float>(), result.end<float>());
+  if (values.empty()) return result;
+  const size_t nth = static_cast<size_t>(0.995 * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + nth, values.end());
+  const float high = values[nth];
+  if (high > 1e-6f) result = cv::min(result / high, 1.0);
+  return result;
+}
+
+std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& image, std::string* why_not,
+                                               const MirrorCircleOptions& options) {
+  const auto fail = [&](const std::string& reason) -> std::optional<MirrorCircle> {
+    if (why_not) *why_not = reason;
+    return std::nullopt;
+  };
+  cv::Mat gray = to_gray_float(image);
+  cv::GaussianBlur(gray, gray, cv::Size(0, 0), 1.5);
+  const Eigen::Vector2d image_centre((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0);
+  const double half = 0.5 * std::min(gray.cols, gray.rows);
+  const double r_min = options.min_radius_fraction * half, r_max = image_centre.norm();
+  std::vector<Eigen::Vector2d> edges;
+  for (int ray = 0; ray < options.rays; ++ray) {
+    const double angle = 2 * M_PI * ray / options.rays;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    double best_step = 0.05, best_r = -1;  // a step of 5 % of full scale at least
+    for (double r = r_min; r < r_max; r += 0.5) {
+      const Eigen::Vector2d in = image_centre + (r - 1.5) * dir,
+                            out = image_centre + (r + 1.5) * dir;
+      const float a = sample(gray, in.x(), in.y()), b = sample(gray, out.x(), out.y());
+      if (a < 0 || b < 0) break;
+      if (a - b > best_step) std::tie(best_step, best_r) = std::make_pair(a - b, r);
+    }
+    if (best_r > 0) edges.push_back(image_centre + best_r * dir);
+  }
+  if (edges.size() < static_cast<size_t>(options.rays / 4)) {
+    return fail("no bright-to-dark border found on most rays from the image centre");
+  }
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<size_t> pick(0, edges.size() - 1);
+  std::vector<Eigen::Vector2d> best_inliers;
+  for (int iteration = 0; iteration < 300; ++iteration) {
+    Eigen::Vector2d centre;
+    double radius;
+    if (!fit_circle({edges[pick(rng)], edges[pick(rng)], edges[pick(rng)]}, &centre, &radius))
+      continue;
+    std::vector<Eigen::Vector2d> inliers;
+    for (const Eigen::Vector2d& p : edges) {
+      if (std::abs((p - centre).norm() - radius) < 1.5) inliers.push_back(p);
+    }
+    if (inliers.size() > best_inliers.size()) best_inliers = inliers;
+  }
+  MirrorCircle circle;
+  if (!fit_circle(best_inliers, &circle.centre, &circle.radius_px)) {
+    return fail("no circle fits the border points");
+  }
+  circle.inlier_fraction = static_cast<double>(best_inliers.size()) / options.rays;
+  if (circle.inlier_fraction < options.min_inlier_fraction) {
+    return fail("the border points do not lie on one circle (" +
+                std::to_string(static_cast<int>(100 * circle.inlier_fraction)) + " % of rays)");
+  }
+  if (circle.radius_px < r_min) return fail("the border circle found is too small");
+  return circle;
+}
+
+}  // namespace omni3d

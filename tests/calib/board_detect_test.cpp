@@ -1,0 +1,116 @@
+#include "omni3d/board/board_detect.h"
+
+#include <gtest/gtest.h>
+
+#include "omni3d/board/mirror_circle.h"
+#include "synthetic.h"
+#include "synthetic_image.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+const BoardSpec kBoard{9, 6, 0.05};  // cols + rows odd: the order is unambiguous
+constexpr int kSize = 512;
+constexpr double kRimZs = -0.3;
+
+Camera small_camera() {
+  Camera camera = Camera::ideal(0.95, 150.0, -150.5, 256.4, 255.2);
+  camera.params()[Camera::kK1] = -0.03;
+  return camera;
+}
+
+struct Sample {
+  Rigid3d pose;
+  std::vector<Eigen::Vector2d> truth;
+  cv::Mat image;
+};
+
+std::vector<Sample> make_samples(int count, unsigned seed) {
+  const Camera camera = small_camera();
+  std::mt19937 rng(seed);
+  std::vector<Sample> samples;
+  while (static_cast<int>(samples.size()) < count) {
+    Sample s;
+    s.pose = testing::random_board_pose(rng, kBoard, -0.15, 0.5, 0.5, 0.8, 0.6);
+    if (!testing::project_board(camera, s.pose, kBoard, &s.truth)) continue;
+    bool visible = true;
+    for (const Eigen::Vector3d& p : kBoard.points()) {
+      visible = visible && (s.pose * p).normalized().z() > kRimZs + 0.04;
+    }
+    if (!visible) continue;
+    s.image = testing::render_board_image(camera, kBoard, s.pose, kSize, kRimZs);
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+double mean_error(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double sum = 0;
+  for (size_t k = 0; k < a.size(); ++k) sum += (a[k] - b[k]).norm();
+  return sum / static_cast<double>(a.size());
+}
+
+TEST(MirrorCircle, FindsTheRimOfARenderedImage) {
+  const Camera camera = small_camera();
+  const std::vector<Sample> samples = make_samples(1, 31);
+  std::string why;
+  const auto circle = find_mirror_circle(samples[0].image, &why);
+  ASSERT_TRUE(circle) << why;
+  // Radius of the rim: project a direction with Zs = rim_zs.
+  Eigen::Vector2d rim;
+  ASSERT_TRUE(camera.project(Eigen::Vector3d(std::sqrt(1 - kRimZs * kRimZs), 0, kRimZs), &rim));
+  EXPECT_NEAR(circle->centre.x(), camera.u0(), 1.0);
+  EXPECT_NEAR(circle->centre.y(), camera.v0(), 1.0);
+  EXPECT_NEAR(circle->radius_px, (rim - Eigen::Vector2d(camera.u0(), camera.v0())).norm(), 1.5);
+  EXPECT_FALSE(find_mirror_circle(cv::Mat(64, 64, CV_32F, cv::Scalar(0.5)), &why));
+  EXPECT_FALSE(why.empty());
+}
+
+TEST(BoardDetect, FindsEveryBoardInCleanRendersInTheBoardSpecOrder) {
+  const BoardDetector detector(kBoard, {});
+  for (const Sample& s : make_samples(4, 32)) {
+    const BoardDetection d = detector.detect(s.image);
+    ASSERT_TRUE(d.found) << d.reason;
+    EXPECT_TRUE(d.order_unambiguous);
+    EXPECT_LT(mean_error(d.corners_px, s.truth), 0.12) << d.method;
+  }
+}
+
+TEST(BoardDetect, FindsBoardsWithNoiseBlurAndUnevenLight) {
+  const BoardDetector detector(kBoard, {});
+  unsigned seed = 40;
+  for (const Sample& s : make_samples(4, 33)) {
+    const BoardDetection d = detector.detect(testing::degrade(s.image, 1.0, 0.02, ++seed));
+    ASSERT_TRUE(d.found) << d.reason;
+    EXPECT_LT(mean_error(d.corners_px, s.truth), 0.25) << d.method;
+  }
+}
+
+TEST(BoardDetect, SaysWhyWhenThereIsNoBoard) {
+  const std::vector<Sample> samples = make_samples(1, 34);
+  const BoardDetection wrong_size = BoardDetector({7, 5, 0.05}, {}).detect(samples[0].image);
+  EXPECT_FALSE(wrong_size.found);
+  EXPECT_NE(wrong_size.reason.find("7x5"), std::string::npos) << wrong_size.reason;
+  const BoardDetection blank =
+      BoardDetector(kBoard, {}).detect(cv::Mat(kSize, kSize, CV_8U, cv::Scalar(0)));
+  EXPECT_FALSE(blank.found);
+  EXPECT_NE(blank.reason.find("contrast"), std::string::npos) << blank.reason;
+}
+
+TEST(BoardDetect, ManualModeRefinesTheGridFromFourOuterCorners) {
+  const Sample s = make_samples(1, 35)[0];
+  std::vector<Eigen::Vector2d> outer = {s.truth[0], s.truth[kBoard.cols - 1], s.truth.back(),
+                                        s.truth[kBoard.index(kBoard.rows - 1, 0)]};
+  for (Eigen::Vector2d& p : outer) p += Eigen::Vector2d(0.7, -0.6);  // a user's clicks
+  // The calibration-free approximate model, as the paper's tool would have after the circle.
+  const auto circle = find_mirror_circle(s.image);
+  ASSERT_TRUE(circle);
+  const Camera approx = approximate_camera(*circle, kRimZs, true);
+  const BoardDetection d = BoardDetector(kBoard, {}).from_outer_corners(s.image, approx, outer);
+  ASSERT_TRUE(d.found) << d.reason;
+  EXPECT_LT(mean_error(d.corners_px, s.truth), 0.15);
+}
+
+}  // namespace
+}  // namespace omni3d
