@@ -5,6 +5,8 @@
 
 namespace omni3d::apps {
 
-// void add_run_command(CLI::App& app);        // cmd_run.cpp
+void add_run_command(CLI::App& app);  // cmd_run.cpp
+void add_render_command(CLI::App& app);  // cmd_render.cpp
+void add_epipolar_command(CLI::App& app);  // cmd_epipolar.cpp
 
 }  // namespace omni3d::apps

@@ -1,2 +1,7 @@
 add_subdirectory(model)
+add_subdirectory(runner)
+add_subdirectory(camera_files)
+add_subdirectory(e2e)
 add_subdirectory(calib)
+add_subdirectory(geometry)
+add_subdirectory(stereo)

@@ -4,12 +4,18 @@ namespace omni3d {
 namespace {
 std::string format_input_error(const std::string& file, int line, const std::string& key,
                                const std::string& message) {
-  // Appended piece by piece: GCC 12 -O3 warns falsely (-Wrestrict, PR105329) on ":" + string.
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict for `":" + std::to_string(line)`.
   std::string out = file;
-  if (line > 0) out.append(":").append(std::to_string(line));
-  out.append(": ");
-  if (!key.empty()) out.append(key).append(": ");
-  out.append(message);
+  if (line > 0) {
+    out += ':';
+    out += std::to_string(line);
+  }
+  out += ": ";
+  if (!key.empty()) {
+    out += key;
+    out += ": ";
+  }
+  out += message;
   return out;
 }
 }  // namespace
