@@ -1,5 +1,6 @@
 add_subdirectory(model)
 add_subdirectory(camera_files)
 add_subdirectory(calib)
+add_subdirectory(board)
 add_subdirectory(geometry)
 add_subdirectory(stereo)
