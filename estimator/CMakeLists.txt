@@ -1,4 +1,5 @@
 add_subdirectory(model)
 add_subdirectory(calib)
+add_subdirectory(camera_files)
 add_subdirectory(geometry)
 add_subdirectory(stereo)

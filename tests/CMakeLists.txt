@@ -1,4 +1,6 @@
 add_subdirectory(model)
 add_subdirectory(calib)
+add_subdirectory(camera_files)
 add_subdirectory(geometry)
+add_subdirectory(runner)
 add_subdirectory(stereo)

@@ -14,7 +14,7 @@ TEST(EpipolarCurve, PassesThroughTheMatchAndSatisfiesEquation11) {
                               Eigen::Vector3d(0.002, -0.001, 0.1));
   const Eigen::Matrix3d e = essential_from_pose(high_from_low);
   const Eigen::Vector3d point(1.5, -0.7, -0.4);
-  Eigen::Vector2d px_low, px_high;
+  Eigen::Vector2d px_low = Eigen::Vector2d::Zero(), px_high = Eigen::Vector2d::Zero();
   ASSERT_TRUE(low.project(point, &px_low));
   ASSERT_TRUE(high.project(high_from_low * point, &px_high));
   EpipolarCurveOptions options;
