@@ -2,5 +2,8 @@
 omni3d_library(omni3d_runner
   SOURCES src/scenario.cpp src/run.cpp src/checks.cpp
           src/stages/registry.cpp src/stages/echo.cpp
-  DEPS omni3d_io omni3d_model omni3d_reports nlohmann_json::nlohmann_json)
+          src/stages/stereo_scene.cpp src/stages/stereo_relative_pose.cpp
+          src/stages/rail_displacement.cpp src/stages/triangulation_stages.cpp
+  DEPS omni3d_io omni3d_model omni3d_reports omni3d_calib omni3d_geometry omni3d_stereo
+       nlohmann_json::nlohmann_json)
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)

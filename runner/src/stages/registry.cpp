@@ -8,6 +8,10 @@ namespace omni3d {
 const std::map<std::string, StageFunction>& stage_registry() {
   static const std::map<std::string, StageFunction> kRegistry = {
       {"echo", run_echo_stage},
+      {"rail_displacement", run_rail_displacement_stage},
+      {"stereo_relative_pose", run_stereo_relative_pose_stage},
+      {"triangulation_distance", run_triangulation_distance_stage},
+      {"triangulation_grids", run_triangulation_grids_stage},
       // {"mirror_fidelity", run_mirror_fidelity_stage},
   };
   return kRegistry;

@@ -5,6 +5,10 @@
 namespace omni3d {
 
 nlohmann::json run_echo_stage(const ConfigNode& params, StageContext& ctx);  // echo.cpp
+nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
 // nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& ctx);
 
 }  // namespace omni3d
