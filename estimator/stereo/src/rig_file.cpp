@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 
@@ -20,15 +21,6 @@ std::string vector_text(const double* v, int n) {
   std::string out = "[";
   for (int i = 0; i < n; ++i) out += (i ? ", " : "") + number(v[i]);
   return out + "]";
-}
-
-std::string camera_text(const UnifiedCamera<double>& camera) {
-  std::string out = "{";
-  for (int i = 0; i < UnifiedCamera<double>::N; ++i) {
-    out += std::string(i ? ", " : "") + UnifiedCamera<double>::names()[i] + ": " +
-           number(camera.params()[i]);
-  }
-  return out + "}";
 }
 
 std::string intrinsics_std_text(const std::array<double, 11>& std_dev) {
@@ -49,8 +41,8 @@ void write_rig_yaml(const std::filesystem::path& file, const StereoRig& rig,
   const Eigen::Vector3d t = rig.high_from_low.translation;
   std::ostringstream s;
   s << "# omni3d stereo rig: x_in_high = high_from_low * x_in_low (metres, radians, pixels)\n";
-  s << "low: " << camera_text(rig.low) << "\n";
-  s << "high: " << camera_text(rig.high) << "\n";
+  s << "low:\n" << unified_camera_yaml(rig.low, 2);
+  s << "high:\n" << unified_camera_yaml(rig.high, 2);
   s << "high_from_low:\n";
   s << "  rotation: {w: " << number(q.w()) << ", x: " << number(q.x()) << ", y: " << number(q.y())
     << ", z: " << number(q.z()) << "}\n";
@@ -77,15 +69,6 @@ void write_rig_yaml(const std::filesystem::path& file, const StereoRig& rig,
     s << "  high: " << intrinsics_std_text(report->high_intrinsics_std) << "\n";
   }
   write_file_atomic(file, s.str());
-}
-
-UnifiedCamera<double> read_unified_camera(const ConfigNode& node) {
-  UnifiedCamera<double> camera;
-  for (int i = 0; i < UnifiedCamera<double>::N; ++i) {
-    camera.params()[i] = node.at(UnifiedCamera<double>::names()[i]).as_double();
-  }
-  if (const std::string why = camera.invalid_reason(); !why.empty()) throw node.error(why);
-  return camera;
 }
 
 StereoRig read_rig_yaml(const std::filesystem::path& file) {

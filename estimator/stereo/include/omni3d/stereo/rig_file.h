@@ -1,8 +1,8 @@
 #pragma once
 // RIG.yaml: both calibrations and their relative pose, named fields (DESIGN.md "Files").
 //
-//   low:  {xi: .., k1: .., k2: .., k3: .., k4: .., k5: .., skew: .., gamma_u: .., gamma_v: ..,
-//          u0: .., v0: ..}
+//   low:                       # camera_files' named fields (files.h), as in CALIB.yaml
+//     xi: ..  gamma_u: ..  gamma_v: ..  u0: ..  v0: ..  skew: ..  k: [k1, k2, k3, k4, k5]
 //   high: {...}
 //   high_from_low:
 //     rotation: {w: .., x: .., y: .., z: ..}      # unit quaternion
@@ -28,8 +28,5 @@ void write_rig_yaml(const std::filesystem::path& file, const StereoRig& rig,
 
 // Throws InputError naming the file, line and key for anything wrong.
 StereoRig read_rig_yaml(const std::filesystem::path& file);
-
-// The 11 named intrinsics of a map node ("xi" ... "v0"); checks UnifiedCamera::invalid_reason.
-UnifiedCamera<double> read_unified_camera(const ConfigNode& node);
 
 }  // namespace omni3d
