@@ -1,5 +1,6 @@
 # The omni3d command line: one file per subcommand (cmd_<name>.cpp), registered in main.cpp.
-add_executable(omni3d main.cpp cmd_run.cpp cmd_render.cpp)
+add_executable(omni3d main.cpp cmd_run.cpp cmd_render.cpp cmd_export_pov.cpp
+  cmd_compare_renderers.cpp scene_flags.cpp)
 target_link_libraries(omni3d PRIVATE omni3d_runner omni3d_reports omni3d_sim CLI11::CLI11)
 # Default for --repo: relative paths in scenarios resolve against the source tree.
 target_compile_definitions(omni3d PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

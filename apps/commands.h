@@ -5,7 +5,9 @@
 
 namespace omni3d::apps {
 
-void add_run_command(CLI::App& app);     // cmd_run.cpp
-void add_render_command(CLI::App& app);  // cmd_render.cpp
+void add_run_command(CLI::App& app);                // cmd_run.cpp
+void add_render_command(CLI::App& app);             // cmd_render.cpp
+void add_export_pov_command(CLI::App& app);         // cmd_export_pov.cpp
+void add_compare_renderers_command(CLI::App& app);  // cmd_compare_renderers.cpp
 
 }  // namespace omni3d::apps

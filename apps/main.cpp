@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   omni3d::apps::add_run_command(app);
   omni3d::apps::add_render_command(app);
+  omni3d::apps::add_export_pov_command(app);
+  omni3d::apps::add_compare_renderers_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

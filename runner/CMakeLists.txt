@@ -1,6 +1,6 @@
 # omni3d_runner: scenario files, the stage registry, the stages themselves, checks.
 omni3d_library(omni3d_runner
   SOURCES src/scenario.cpp src/run.cpp src/checks.cpp
-          src/stages/registry.cpp src/stages/echo.cpp
-  DEPS omni3d_io omni3d_model omni3d_reports nlohmann_json::nlohmann_json)
+          src/stages/registry.cpp src/stages/echo.cpp src/stages/compare_renderers.cpp
+  DEPS omni3d_io omni3d_model omni3d_sim omni3d_reports nlohmann_json::nlohmann_json)
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)

@@ -46,7 +46,20 @@ std::string PovWriter::transform(const Rigid3d& world_from_object) const {
   for (int axis = 0; axis < 3; ++axis) {
     for (int row = 0; row < 3; ++row) text += number(r(row, axis)) + ", ";
   }
-  const Eigen::Vector3d t = world_from_object.translation * units_;
+  return finish_matrix(text, world_from_object.translation);
+}
+
+std::string PovWriter::affine(const Eigen::Matrix3d& linear,
+                              const Eigen::Vector3d& translation) const {
+  std::string text = "matrix <";
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int row = 0; row < 3; ++row) text += number(linear(row, axis) * units_) + ", ";
+  }
+  return finish_matrix(text, translation);
+}
+
+std::string PovWriter::finish_matrix(std::string text, const Eigen::Vector3d& translation) const {
+  const Eigen::Vector3d t = translation * units_;
   text.append(number(t.x())).append(", ").append(number(t.y())).append(", ");
   return text.append(number(t.z())).append(">");
 }

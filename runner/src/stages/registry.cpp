@@ -7,7 +7,7 @@ namespace omni3d {
 
 const std::map<std::string, StageFunction>& stage_registry() {
   static const std::map<std::string, StageFunction> kRegistry = {
-      {"echo", run_echo_stage},
+      {"echo", run_echo_stage}, {"compare_renderers", run_compare_renderers_stage},
       // {"mirror_fidelity", run_mirror_fidelity_stage},
   };
   return kRegistry;

@@ -5,6 +5,8 @@
 namespace omni3d {
 
 nlohmann::json run_echo_stage(const ConfigNode& params, StageContext& ctx);  // echo.cpp
+// compare_renderers.cpp
+nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContext& ctx);
 // nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& ctx);
 
 }  // namespace omni3d

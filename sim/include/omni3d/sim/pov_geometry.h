@@ -56,6 +56,8 @@ class PovWriter {
   // `matrix <...>` mapping the object's frame to the world (POV-Ray's row-vector convention:
   // the first three triples are the images of the x, y, z axes, the last the translation).
   std::string transform(const Rigid3d& world_from_object) const;
+  // `matrix <...>` of any affine map x -> linear x + translation (both in metres per unit).
+  std::string affine(const Eigen::Matrix3d& linear, const Eigen::Vector3d& translation) const;
 
   std::string camera(const PovCamera& camera) const;
   // The F-side sheet of (z - e)^2 / a^2 - r^2 / b^2 = 1 in the sensor frame, clipped (and
@@ -74,6 +76,7 @@ class PovWriter {
                           const Rigid3d& world_from_sensor) const;
 
  private:
+  std::string finish_matrix(std::string text, const Eigen::Vector3d& translation) const;
   double units_;
 };
 

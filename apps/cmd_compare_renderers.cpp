@@ -1,0 +1,56 @@
+// omni3d compare-renderers SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] [--frame N]
+//                          [--sensor S] [--samples N] --out DIR
+// Renders the same scene, sensor and frame with omni3d and with POV-Ray at matched
+// anti-aliasing; prints PSNR in the mirror disc, the board-corner agreement and both times;
+// writes DIR/agreement.json, the two renders and their difference.
+#include <iostream>
+
+#include "commands.h"
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/sim/renderer_agreement.h"
+#include "scene_flags.h"
+
+namespace omni3d::apps {
+
+void add_compare_renderers_command(CLI::App& app) {
+  struct Flags {
+    SceneFlags scene;
+    std::string out;
+    sim::AgreementOptions options;
+  };
+  auto flags = std::make_shared<Flags>();
+  flags->scene.frame = 0;
+  CLI::App* cmd = app.add_subcommand(
+      "compare-renderers", "Render with omni3d and POV-Ray; report PSNR, corner agreement, times");
+  flags->scene.add_to(cmd);
+  cmd->add_option("--out", flags->out, "output folder (replaced as a whole)")->required();
+  cmd->add_option("--samples", flags->options.samples_per_axis,
+                  "n: n x n stratified rays per pixel in both renderers")
+      ->check(CLI::Range(1, 9))
+      ->capture_default_str();
+  cmd->add_option("--threads", flags->options.threads, "omni3d threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--povray-threads", flags->options.povray.threads, "POV-Ray threads")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--povray", flags->options.povray.executable,
+                  "POV-Ray executable (default: $OMNI3D_POVRAY, else povray on the PATH)");
+  cmd->callback([flags]() {
+    const auto loaded = flags->scene.load();
+    StagingDir out(flags->out);
+    nlohmann::json result = nlohmann::json::object();
+    for (int frame : loaded->frame_indices) {
+      for (const sim::RigSensor* sensor : loaded->sensors) {
+        const sim::AgreementReport report = sim::compare_renderers(
+            loaded->scene, loaded->rig, *sensor, loaded->frames[frame], out.path(), flags->options);
+        std::cout << "frame " << frame << " " << report.brief() << "\n";
+        result[std::to_string(frame)][sensor->name] = report.to_json();
+      }
+    }
+    write_json_atomic(out.path() / "agreement.json", result);
+    out.commit();
+  });
+}
+
+}  // namespace omni3d::apps

@@ -1,0 +1,64 @@
+// omni3d export-pov SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] [--frame N] [--sensor S]
+//                   --out DIR
+// Writes, per frame and sensor, a self-contained POV-Ray 3.7 scene NNNNNN_<sensor>.pov and a
+// NNNNNN_<sensor>.ini that renders it (linear EXR, POV-Ray's own anti-aliasing), plus the image
+// maps of the procedural textures, all in one folder (POV-Ray reads only its own folder):
+//   cd DIR && povray 000000_low.ini
+#include <iostream>
+
+#include "commands.h"
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/sim/pov_export.h"
+#include "scene_flags.h"
+
+namespace omni3d::apps {
+
+void add_export_pov_command(CLI::App& app) {
+  struct Flags {
+    SceneFlags scene;
+    std::string out;
+    sim::PovExportOptions options;
+  };
+  auto flags = std::make_shared<Flags>();
+  CLI::App* cmd = app.add_subcommand(
+      "export-pov", "Export the scene as each sensor sees it to POV-Ray 3.7 (.pov + .ini)");
+  flags->scene.add_to(cmd);
+  cmd->add_option("--out", flags->out, "output folder (replaced as a whole)")->required();
+  cmd->add_option("--samples", flags->options.samples_per_axis,
+                  "anti-aliasing depth n (n x n rays per pixel) written to the .ini files")
+      ->check(CLI::Range(1, 9))
+      ->capture_default_str();
+  cmd->add_option("--texels-per-metre", flags->options.texels_per_metre,
+                  "resolution of the image maps of procedural textures")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--exposure", flags->options.exposure, "image value = exposure * radiance")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->callback([flags]() {
+    const auto loaded = flags->scene.load();
+    const sim::PovExporter exporter(loaded->scene, flags->options);
+    StagingDir out(flags->out);
+    int written = 0;
+    for (int frame : loaded->frame_indices) {
+      for (const sim::RigSensor* sensor : loaded->sensors) {
+        char stem[64];
+        std::snprintf(stem, sizeof(stem), "%06d_%s", frame, sensor->name.c_str());
+        const std::string title = "frame " + std::to_string(frame) + ", sensor " + sensor->name;
+        write_file_atomic(
+            out.path() / (std::string(stem) + ".pov"),
+            exporter.sensor_scene(*sensor, loaded->frames[frame].world_from_rig, title));
+        write_file_atomic(out.path() / (std::string(stem) + ".ini"),
+                          exporter.ini_file(*sensor, std::string(stem) + ".pov"));
+        ++written;
+      }
+    }
+    const auto textures = exporter.write_textures(out.path());
+    out.commit();
+    std::cout << "omni3d export-pov: " << written << " scene(s) and " << textures.size()
+              << " texture image(s) in " << flags->out << " (render: cd " << flags->out
+              << " && povray NNNNNN_<sensor>.ini)\n";
+  });
+}
+
+}  // namespace omni3d::apps

@@ -1,0 +1,44 @@
+#include "scene_flags.h"
+
+#include "omni3d/io/error.h"
+#include "omni3d/sim/scene_io.h"
+
+namespace omni3d::apps {
+
+void SceneFlags::add_to(CLI::App* cmd) {
+  cmd->add_option("scene", scene, "scene file (scenes/*.yaml)")->required();
+  cmd->add_option("--rig", rig, "rig file")->required();
+  cmd->add_option("--trajectory", trajectory,
+                  "trajectory file (default: one frame, rig frame = world frame)");
+  cmd->add_option("--frame", frame, "frame index (default: every frame)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--sensor", sensor, "sensor name, e.g. low (default: every sensor)");
+}
+
+std::unique_ptr<SceneFlags::Loaded> SceneFlags::load() const {
+  auto out = std::make_unique<Loaded>();
+  out->scene = sim::load_scene(scene);
+  out->rig = sim::load_rig(rig);
+  if (trajectory.empty()) {
+    out->frames.push_back(sim::TrajectoryFrame{});
+  } else {
+    out->frames = sim::sample_trajectory(sim::load_trajectory(trajectory));
+  }
+  if (frame >= static_cast<int>(out->frames.size())) {
+    throw InputError(trajectory.empty() ? "--frame" : trajectory, 0, "--frame",
+                     "frame " + std::to_string(frame) + " does not exist (" +
+                         std::to_string(out->frames.size()) + " frames)");
+  }
+  for (int i = 0; i < static_cast<int>(out->frames.size()); ++i) {
+    if (frame < 0 || i == frame) out->frame_indices.push_back(i);
+  }
+  for (const sim::RigSensor& s : out->rig.sensors) {
+    if (sensor.empty() || s.name == sensor) out->sensors.push_back(&s);
+  }
+  if (out->sensors.empty()) {
+    throw InputError(rig, 0, "--sensor", "the rig has no sensor named '" + sensor + "'");
+  }
+  return out;
+}
+
+}  // namespace omni3d::apps

@@ -1,0 +1,34 @@
+#pragma once
+// Flags shared by the commands that take a scene, a rig and an optional trajectory and frame.
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "omni3d/sim/rig.h"
+#include "omni3d/sim/scene.h"
+#include "omni3d/sim/trajectory.h"
+
+namespace omni3d::apps {
+
+struct SceneFlags {
+  std::string scene;
+  std::string rig;
+  std::string trajectory;  // empty: one frame with the rig at the world origin
+  int frame = -1;          // -1: every frame
+  std::string sensor;      // empty: every sensor of the rig
+
+  void add_to(CLI::App* cmd);
+
+  struct Loaded {
+    sim::Scene scene;
+    sim::RigSpec rig;
+    std::vector<int> frame_indices;              // the selected frames
+    std::vector<sim::TrajectoryFrame> frames;    // all frames
+    std::vector<const sim::RigSensor*> sensors;  // the selected sensors
+  };
+  // Loads and checks everything; a bad file, frame or sensor is an InputError.
+  std::unique_ptr<Loaded> load() const;
+};
+
+}  // namespace omni3d::apps

@@ -1,0 +1,79 @@
+// Stage "compare_renderers": the same scene, sensor and frame rendered by omni3d and by POV-Ray
+// at matched anti-aliasing; metrics per sensor: PSNR in the mirror disc, board-corner agreement
+// (cornerSubPix from the true corners in both images), both render times.
+//
+//   - name: pov_agreement
+//     type: compare_renderers
+//     params:
+//       scene: scenes/calib_board.yaml
+//       rig: rigs/single.yaml
+//       trajectory: scenes/trajectories/calib_set.yaml   # optional: rig at the origin
+//       frame: 0                                         # optional, default 0
+//       sensors: [low]                                   # optional, default every sensor
+//       samples_per_axis: 4                              # optional, default 4
+//       povray_threads: 1                                # optional, default 1
+//
+// Metrics: "<sensor>.psnr_db", "<sensor>.corner_rms_px", ... (AgreementReport::to_json).
+#include "omni3d/io/error.h"
+#include "omni3d/sim/renderer_agreement.h"
+#include "omni3d/sim/scene_io.h"
+#include "stages.h"
+
+namespace omni3d {
+
+nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContext& ctx) {
+  const sim::Scene scene = sim::load_scene(ctx.resolve(params.at("scene").as_string()));
+  const sim::RigSpec rig = sim::load_rig(ctx.resolve(params.at("rig").as_string()));
+  std::vector<sim::TrajectoryFrame> frames(1);
+  if (auto trajectory = params.find("trajectory")) {
+    frames = sim::sample_trajectory(sim::load_trajectory(ctx.resolve(trajectory->as_string())));
+  }
+  const int frame = params.get_or<int>("frame", 0);
+  if (frame < 0 || frame >= static_cast<int>(frames.size())) {
+    throw params.at("frame").error("no such frame (" + std::to_string(frames.size()) + " frames)");
+  }
+  std::vector<const sim::RigSensor*> sensors;
+  if (auto names = params.find("sensors")) {
+    for (const ConfigNode& name : names->items()) {
+      const sim::RigSensor* sensor = rig.find(name.as_string());
+      if (sensor == nullptr) throw name.error("the rig has no such sensor");
+      sensors.push_back(sensor);
+    }
+  } else {
+    for (const sim::RigSensor& sensor : rig.sensors) sensors.push_back(&sensor);
+  }
+  sim::AgreementOptions options;
+  if (auto n = params.find("samples_per_axis")) options.samples_per_axis = n->as_int(1, 9);
+  if (auto n = params.find("povray_threads")) options.povray.threads = n->as_int(1, 64);
+  options.threads = ctx.threads;
+
+  nlohmann::json metrics = nlohmann::json::object();
+  nlohmann::json table = {
+      {"title", "omni3d vs POV-Ray (" + std::to_string(options.samples_per_axis) + "x" +
+                    std::to_string(options.samples_per_axis) + " rays per pixel, frame " +
+                    std::to_string(frame) + ")"},
+      {"columns", {"", "target", "omni3d vs POV-Ray"}},
+      {"rows", nlohmann::json::array()},
+      {"note",
+       "PSNR inside the mirror disc; corners refined with cv::cornerSubPix from the "
+       "true corners in both images"}};
+  nlohmann::json files = nlohmann::json::array();
+  for (const sim::RigSensor* sensor : sensors) {
+    const sim::AgreementReport report =
+        sim::compare_renderers(scene, rig, *sensor, frames[frame], ctx.out_dir, options);
+    metrics[sensor->name] = report.to_json();
+    table["rows"].push_back({sensor->name + ": PSNR in the disc (dB)", ">= 30", report.psnr_db});
+    table["rows"].push_back(
+        {sensor->name + ": corner difference, rms (px)", "<= 0.05", report.corner_rms_px});
+    table["rows"].push_back({sensor->name + ": corners compared", nullptr, report.corners});
+    table["rows"].push_back(
+        {sensor->name + ": render time omni3d / POV-Ray (s)", nullptr,
+         std::to_string(report.omni3d_seconds) + " / " + std::to_string(report.povray_seconds)});
+    for (const std::string prefix : {"omni3d_", "povray_", "difference_"}) {
+      files.push_back(prefix + sensor->name + ".exr");
+    }
+  }
+  return {{"metrics", metrics}, {"tables", {table}}, {"files", files}};
+}
+
+}  // namespace omni3d
