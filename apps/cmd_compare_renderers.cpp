@@ -34,6 +34,10 @@ void add_compare_renderers_command(CLI::App& app) {
   cmd->add_option("--povray-threads", flags->options.povray.threads, "POV-Ray threads")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--texels-per-metre", flags->options.pov_export.texels_per_metre,
+                  "resolution of the POV-Ray image maps of procedural textures")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--povray", flags->options.povray.executable,
                   "POV-Ray executable (default: $OMNI3D_POVRAY, else povray on the PATH)");
   cmd->callback([flags]() {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -51,6 +52,13 @@ int run_process(const std::vector<std::string>& argv, const std::filesystem::pat
   int status = 0;
   if (::waitpid(pid, &status, 0) < 0) return 127;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+// The seconds of a "<label>: 0 hours 0 minutes 15 seconds (15.705 seconds)" line of the log.
+double logged_seconds(const std::string& log, const std::string& label) {
+  const std::regex pattern(label + R"(:[^(\n]*\(([0-9.]+) seconds\))");
+  std::smatch match;
+  return std::regex_search(log, match, pattern) ? std::stod(match[1].str()) : 0.0;
 }
 
 }  // namespace
@@ -126,6 +134,9 @@ PovrayResult render_with_povray(const std::filesystem::path& pov_file, int width
                          result.log.string() + ":\n" + tail_of_file(result.log, 1500));
   }
 
+  const std::string log = tail_of_file(result.log, 1 << 20);
+  result.parse_seconds = logged_seconds(log, "Parse Time");
+  result.trace_seconds = logged_seconds(log, "Trace Time");
   cv::Mat image = read_image(dir / image_name);
   image.convertTo(image, CV_32F);
   if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_RGBA2RGB);

@@ -48,12 +48,15 @@ void compare_pixels(const cv::Mat& ours, const cv::Mat& theirs, const cv::Mat& m
 // Refines the visible true corners in both images and compares the results.
 void compare_corners(const cv::Mat& ours, const cv::Mat& theirs, const SensorFrameTruth& truth,
                      const AgreementOptions& options, AgreementReport* report) {
-  std::vector<cv::Point2f> start;
+  std::vector<cv::Point2f> truth_pixels, start;
   for (const BoardSightTruth& board : truth.boards) {
     for (const CornerTruth& corner : board.corners) {
       if (corner.visible) {
-        start.emplace_back(static_cast<float>(corner.pixel.x()),
-                           static_cast<float>(corner.pixel.y()));
+        truth_pixels.emplace_back(static_cast<float>(corner.pixel.x()),
+                                  static_cast<float>(corner.pixel.y()));
+        start.emplace_back(
+            static_cast<float>(corner.pixel.x() + options.corner_start_offset_px.x()),
+            static_cast<float>(corner.pixel.y() + options.corner_start_offset_px.y()));
       }
     }
   }
@@ -65,7 +68,7 @@ void compare_corners(const cv::Mat& ours, const cv::Mat& theirs, const SensorFra
   cv::cornerSubPix(theirs, b, window, cv::Size(-1, -1), criteria);
   double sum_ab = 0, sum_a = 0, sum_b = 0;
   for (size_t i = 0; i < start.size(); ++i) {
-    const double da = cv::norm(a[i] - start[i]), db = cv::norm(b[i] - start[i]);
+    const double da = cv::norm(a[i] - truth_pixels[i]), db = cv::norm(b[i] - truth_pixels[i]);
     if (!(da <= options.corner_max_shift_px && db <= options.corner_max_shift_px)) {
       ++report->corners_dropped;
       continue;
@@ -99,8 +102,10 @@ std::string AgreementReport::brief() const {
       << samples_per_axis << " spp: PSNR " << psnr_db << " dB in the disc (" << disc_pixels
       << " px, rms " << rms_difference << ", max " << max_abs_difference << "); corners "
       << corner_rms_px << " px rms, " << corner_max_px << " px max over " << corners << " (dropped "
-      << corners_dropped << "); omni3d " << omni3d_seconds << " s, POV-Ray " << povray_seconds
-      << " s";
+      << corners_dropped << "); vs truth: omni3d " << omni3d_corner_rms_px << " px, POV-Ray "
+      << povray_corner_rms_px << " px rms; omni3d " << omni3d_seconds << " s, POV-Ray "
+      << povray_seconds << " s (parse " << povray_parse_seconds << ", trace "
+      << povray_trace_seconds << ")";
   return out.str();
 }
 
@@ -119,7 +124,9 @@ nlohmann::json AgreementReport::to_json() const {
           {"omni3d_corner_rms_px", omni3d_corner_rms_px},
           {"povray_corner_rms_px", povray_corner_rms_px},
           {"omni3d_seconds", omni3d_seconds},
-          {"povray_seconds", povray_seconds}};
+          {"povray_seconds", povray_seconds},
+          {"povray_parse_seconds", povray_parse_seconds},
+          {"povray_trace_seconds", povray_trace_seconds}};
 }
 
 AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const RigSensor& sensor,
@@ -147,6 +154,8 @@ AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const 
   const PovrayResult pov =
       render_with_povray(work_dir / pov_name, report.width, report.height, povray);
   report.povray_seconds = pov.seconds;
+  report.povray_parse_seconds = pov.parse_seconds;
+  report.povray_trace_seconds = pov.trace_seconds;
 
   // Ours.
   RenderOptions render_options;

@@ -12,6 +12,7 @@
 //       sensors: [low]                                   # optional, default every sensor
 //       samples_per_axis: 4                              # optional, default 4
 //       povray_threads: 1                                # optional, default 1
+//       texels_per_metre: 2000                           # optional: POV-Ray image maps
 //
 // Metrics: "<sensor>.psnr_db", "<sensor>.corner_rms_px", ... (AgreementReport::to_json).
 #include "omni3d/io/error.h"
@@ -45,6 +46,9 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
   sim::AgreementOptions options;
   if (auto n = params.find("samples_per_axis")) options.samples_per_axis = n->as_int(1, 9);
   if (auto n = params.find("povray_threads")) options.povray.threads = n->as_int(1, 64);
+  if (auto x = params.find("texels_per_metre")) {
+    options.pov_export.texels_per_metre = x->as_double(1.0, 1e5);
+  }
   options.threads = ctx.threads;
 
   nlohmann::json metrics = nlohmann::json::object();

@@ -27,9 +27,11 @@ struct PovrayOptions {
 };
 
 struct PovrayResult {
-  cv::Mat radiance;           // CV_32F, width x height, linear (mean of POV-Ray's R, G, B)
-  double seconds = 0.0;       // wall time of the POV-Ray process (parse + render + write)
-  std::filesystem::path log;  // POV-Ray's messages, beside the .pov file
+  cv::Mat radiance;            // CV_32F, width x height, linear (mean of POV-Ray's R, G, B)
+  double seconds = 0.0;        // wall time of the POV-Ray process (parse + render + write)
+  double parse_seconds = 0.0;  // POV-Ray's own "Parse Time" (reading the scene and textures)
+  double trace_seconds = 0.0;  // POV-Ray's own "Trace Time" (the rays)
+  std::filesystem::path log;   // POV-Ray's messages, beside the .pov file
 };
 
 // The POV-Ray executable that `executable` (or $OMNI3D_POVRAY, or `povray` on the PATH) names.

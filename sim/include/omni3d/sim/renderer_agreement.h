@@ -9,6 +9,7 @@
 //   AgreementReport report = compare_renderers(scene, rig, rig.sensors[0], frame, "out/cmp",
 //                                              options);
 //   std::cout << report.brief() << "\n";
+#include <Eigen/Core>
 #include <filesystem>
 #include <string>
 
@@ -24,11 +25,14 @@
 namespace omni3d::sim {
 
 struct AgreementOptions {
-  int samples_per_axis = 4;          // n: n x n rays per pixel in both renderers
-  int threads = 0;                   // our renderer's threads (0: all cores)
-  PovrayOptions povray;              // executable, POV-Ray threads (samples_per_axis is set from n)
-  PovExportOptions pov_export;       // units, texture resolution, exposure
-  int corner_half_window = 3;        // cornerSubPix window: (2 h + 1)^2 pixels
+  int samples_per_axis = 4;     // n: n x n rays per pixel in both renderers
+  int threads = 0;              // our renderer's threads (0: all cores)
+  PovrayOptions povray;         // executable, POV-Ray threads (samples_per_axis is set from n)
+  PovExportOptions pov_export;  // units, texture resolution, exposure
+  int corner_half_window = 3;   // cornerSubPix window: (2 h + 1)^2 pixels
+  // Both refinements start from the true corner plus this offset (pixels), so that they iterate
+  // rather than stop at once; the same start in both images.
+  Eigen::Vector2d corner_start_offset_px = Eigen::Vector2d(0.5, -0.3);
   double corner_max_shift_px = 1.0;  // a refined corner farther than this from the truth (in
                                      // either image) is left out as a failed refinement
   bool write_images = true;          // write both renders and their difference as EXR in work_dir
@@ -53,6 +57,8 @@ struct AgreementReport {
   double povray_corner_rms_px = 0.0;  // rms distance from the truth, POV-Ray's image
   double omni3d_seconds = 0.0;        // Renderer construction + render of this sensor
   double povray_seconds = 0.0;        // the POV-Ray process (parse + render + write)
+  double povray_parse_seconds = 0.0;  // of which POV-Ray's parse (scene and texture files)
+  double povray_trace_seconds = 0.0;  // of which POV-Ray's trace (the rays)
 
   std::string brief() const;
   nlohmann::json to_json() const;  // the numbers above, named as here
