@@ -4,6 +4,9 @@ add_executable(omni3d
   cmd_run.cpp
   cmd_render.cpp
   cmd_epipolar.cpp
+  cmd_export_pov.cpp
+  cmd_compare_renderers.cpp
+  scene_flags.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner

@@ -12,9 +12,11 @@ omni3d_library(omni3d_runner
     src/stages/stereo_relative_pose.cpp
     src/stages/rail_displacement.cpp
     src/stages/triangulation_stages.cpp
+    src/stages/compare_renderers.cpp
   DEPS
     omni3d_io
     omni3d_model
+    omni3d_sim
     omni3d_reports
     omni3d_calib
     omni3d_geometry

@@ -1,4 +1,5 @@
 add_subdirectory(model)
+add_subdirectory(sim)
 add_subdirectory(camera_files)
 add_subdirectory(runner)
 add_subdirectory(reports)

@@ -5,6 +5,8 @@
 namespace omni3d {
 
 nlohmann::json run_echo_stage(const ConfigNode& params, StageContext& ctx);  // echo.cpp
+nlohmann::json run_compare_renderers_stage(const ConfigNode& params,
+                                           StageContext& ctx);  // compare_renderers.cpp
 nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params,
                                          StageContext& ctx);  // mirror_fidelity.cpp
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);
