@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "omni3d/sim/texture.h"
 #include "tracer.h"
 
 namespace omni3d::sim {
@@ -20,6 +21,36 @@ std::string RenderOptions::invalid_reason() const {
     return "noise parameters must be >= 0";
   }
   return "";
+}
+
+namespace {
+
+// The k-th element of a hashed permutation of 0 .. n-1 (a Fisher-Yates shuffle by `seed`).
+int permuted(int k, int n, std::uint64_t seed) {
+  int order[64] = {};
+  for (int i = 0; i < n; ++i) order[i] = i;
+  for (int i = n - 1; i > 0; --i) {
+    const int j = static_cast<int>(hash_uniform(seed, i, 0) * (i + 1));
+    std::swap(order[i], order[j]);
+  }
+  return order[k];
+}
+
+}  // namespace
+
+Eigen::Vector2d pixel_sample(int x, int y, int a, int b, int n, PixelSampling sampling) {
+  if (sampling == PixelSampling::kGrid) {
+    return Eigen::Vector2d(x + (a + 0.5) / n - 0.5, y + (b + 0.5) / n - 0.5);
+  }
+  // Multi-jittered (Chiu, Shirley, Wang 1994): stratum (a, b) holds one sample whose sub-stratum
+  // along x is a per-column permutation and along y a per-row permutation, plus a jitter.
+  const std::uint64_t pixel =
+      mix64((static_cast<std::uint64_t>(y) << 32) ^ static_cast<std::uint64_t>(x));
+  const int sub_x = permuted(b, n, pixel ^ mix64(2 * a + 1));
+  const int sub_y = permuted(a, n, pixel ^ mix64(2 * b + 2));
+  const double jx = hash_uniform(pixel, a, b), jy = hash_uniform(pixel, b + 1000, a);
+  return Eigen::Vector2d(x + (a + (sub_x + jx) / n) / n - 0.5,
+                         y + (b + (sub_y + jy) / n) / n - 0.5);
 }
 
 namespace {
@@ -39,11 +70,16 @@ struct Tile {
   int x0, y0, x1, y1;
 };
 
-std::vector<Tile> make_tiles(int width, int height, int size) {
+std::vector<Tile> make_tiles(int width, int height, int size,
+                             const std::vector<cv::Rect>& regions) {
   std::vector<Tile> tiles;
   for (int y = 0; y < height; y += size) {
     for (int x = 0; x < width; x += size) {
-      tiles.push_back({x, y, std::min(x + size, width), std::min(y + size, height)});
+      const Tile tile{x, y, std::min(x + size, width), std::min(y + size, height)};
+      const cv::Rect rect(tile.x0, tile.y0, tile.x1 - tile.x0, tile.y1 - tile.y0);
+      bool wanted = regions.empty();
+      for (const cv::Rect& region : regions) wanted = wanted || (rect & region).area() > 0;
+      if (wanted) tiles.push_back(tile);
     }
   }
   return tiles;
@@ -105,9 +141,8 @@ void render_tile(const SceneTracer& tracer, const CatadioptricSensor& sensor,
       const int index = (y - tile.y0) * tile_w + (x - tile.x0);
       for (int b = 0; b < n; ++b) {
         for (int a = 0; a < n; ++a) {
-          // Stratum centres of the pixel footprint [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5].
-          const Eigen::Vector2d px(x + (a + 0.5) / n - 0.5, y + (b + 0.5) / n - 0.5);
-          add_reflected_ray(sensor, spec, world_from_sensor, px, index, &stream);
+          add_reflected_ray(sensor, spec, world_from_sensor,
+                            pixel_sample(x, y, a, b, n, options.sampling), index, &stream);
         }
       }
     }
@@ -176,7 +211,7 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
     image.range = cv::Mat::zeros(h, w, CV_32F);
     image.points = cv::Mat::zeros(h, w, CV_32FC3);
   }
-  const std::vector<Tile> tiles = make_tiles(w, h, options.tile_size);
+  const std::vector<Tile> tiles = make_tiles(w, h, options.tile_size, options.regions);
   for_each_tile(tiles.size(), thread_count(options.threads), [&](size_t i) {
     render_tile(*tracer_, sensor, spec, world_from_sensor, options, tiles[i], &image);
   });

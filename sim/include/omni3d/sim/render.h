@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -31,8 +32,16 @@ struct SensorNoise {
   double blur_sigma_px = 0.0;  // Gaussian blur applied before noise (0 disables)
 };
 
+// Where the n x n samples of a pixel fall.
+enum class PixelSampling {
+  kGrid,           // stratum centres: regular, edges near the axes see only n coverage levels
+  kMultiJittered,  // one jittered sample per stratum, also stratified in x and in y separately
+                   // (n^2 levels per axis), shuffled per pixel by a hash: no aliasing pattern
+};
+
 struct RenderOptions {
-  int samples_per_axis = 4;         // n: n x n stratified samples per pixel, box filter
+  int samples_per_axis = 4;  // n: n x n stratified samples per pixel, box filter
+  PixelSampling sampling = PixelSampling::kMultiJittered;  // sample placement in a pixel
   int threads = 0;                  // 0: all cores; the output does not depend on it
   int tile_size = 32;               // pixels per tile side
   ImageBits bits = ImageBits::k16;  // PNG depth (k8, k16) or kFloat for EXR images
@@ -44,6 +53,9 @@ struct RenderOptions {
   bool write_mask = true;           // write mask_<sensor>.png (255 inside the mirror disc,
                                     // 0 outside it and on the camera body)
   bool progress = true;             // a progress line on stderr when it is a terminal
+  // Render only the tiles that meet one of these rectangles (pixels); empty: the whole image.
+  // The other pixels stay 0. Pixel values do not depend on it.
+  std::vector<cv::Rect> regions;
 
   std::string invalid_reason() const;
 };
@@ -78,6 +90,10 @@ class Renderer {
   const Scene& scene_;
   std::unique_ptr<SceneTracer> tracer_;
 };
+
+// Sample (a, b) of the n x n samples of pixel (x, y), in image coordinates (pixel centres at
+// integers, the pixel's footprint is [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5]). Deterministic.
+Eigen::Vector2d pixel_sample(int x, int y, int a, int b, int n, PixelSampling sampling);
 
 // Noise, blur and quantisation of a rendered image into the file's pixel type. Deterministic in
 // `seed` (the same image and seed give the same bytes).
