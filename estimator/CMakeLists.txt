@@ -1,2 +1,5 @@
 add_subdirectory(model)
 add_subdirectory(camera_files)
+add_subdirectory(calib)
+add_subdirectory(geometry)
+add_subdirectory(stereo)
