@@ -109,24 +109,27 @@ std::string AgreementReport::brief() const {
   return out.str();
 }
 
-nlohmann::json AgreementReport::to_json() const {
-  return {{"width", width},
-          {"height", height},
-          {"samples_per_axis", samples_per_axis},
-          {"disc_pixels", disc_pixels},
-          {"psnr_db", psnr_db},
-          {"rms_difference", rms_difference},
-          {"max_abs_difference", max_abs_difference},
-          {"corners", corners},
-          {"corners_dropped", corners_dropped},
-          {"corner_rms_px", corner_rms_px},
-          {"corner_max_px", corner_max_px},
-          {"omni3d_corner_rms_px", omni3d_corner_rms_px},
-          {"povray_corner_rms_px", povray_corner_rms_px},
-          {"omni3d_seconds", omni3d_seconds},
-          {"povray_seconds", povray_seconds},
-          {"povray_parse_seconds", povray_parse_seconds},
-          {"povray_trace_seconds", povray_trace_seconds}};
+nlohmann::json AgreementReport::to_json(bool with_times) const {
+  nlohmann::json out = {{"width", width},
+                        {"height", height},
+                        {"samples_per_axis", samples_per_axis},
+                        {"disc_pixels", disc_pixels},
+                        {"psnr_db", psnr_db},
+                        {"rms_difference", rms_difference},
+                        {"max_abs_difference", max_abs_difference},
+                        {"corners", corners},
+                        {"corners_dropped", corners_dropped},
+                        {"corner_rms_px", corner_rms_px},
+                        {"corner_max_px", corner_max_px},
+                        {"omni3d_corner_rms_px", omni3d_corner_rms_px},
+                        {"povray_corner_rms_px", povray_corner_rms_px}};
+  if (with_times) {
+    out["omni3d_seconds"] = omni3d_seconds;
+    out["povray_seconds"] = povray_seconds;
+    out["povray_parse_seconds"] = povray_parse_seconds;
+    out["povray_trace_seconds"] = povray_trace_seconds;
+  }
+  return out;
 }
 
 AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const RigSensor& sensor,

@@ -14,7 +14,9 @@
 //       povray_threads: 1                                # optional, default 1
 //       texels_per_metre: 2000                           # optional: POV-Ray image maps
 //
-// Metrics: "<sensor>.psnr_db", "<sensor>.corner_rms_px", ... (AgreementReport::to_json).
+// Metrics: "<sensor>.psnr_db", "<sensor>.corner_rms_px", ... (AgreementReport::to_json without
+// the times, which vary from run to run: they go to timings.json beside the images).
+#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/sim/renderer_agreement.h"
 #include "omni3d/sim/scene_io.h"
@@ -61,22 +63,25 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
       {"note",
        "PSNR inside the mirror disc; corners refined with cv::cornerSubPix from the "
        "true corners in both images"}};
-  nlohmann::json files = nlohmann::json::array();
+  nlohmann::json files = nlohmann::json::array({"timings.json"});
+  nlohmann::json timings = nlohmann::json::object();
   for (const sim::RigSensor* sensor : sensors) {
     const sim::AgreementReport report =
         sim::compare_renderers(scene, rig, *sensor, frames[frame], ctx.out_dir, options);
-    metrics[sensor->name] = report.to_json();
+    metrics[sensor->name] = report.to_json(false);
+    timings[sensor->name] = {{"omni3d_seconds", report.omni3d_seconds},
+                             {"povray_seconds", report.povray_seconds},
+                             {"povray_parse_seconds", report.povray_parse_seconds},
+                             {"povray_trace_seconds", report.povray_trace_seconds}};
     table["rows"].push_back({sensor->name + ": PSNR in the disc (dB)", ">= 30", report.psnr_db});
     table["rows"].push_back(
         {sensor->name + ": corner difference, rms (px)", "<= 0.05", report.corner_rms_px});
     table["rows"].push_back({sensor->name + ": corners compared", nullptr, report.corners});
-    table["rows"].push_back(
-        {sensor->name + ": render time omni3d / POV-Ray (s)", nullptr,
-         std::to_string(report.omni3d_seconds) + " / " + std::to_string(report.povray_seconds)});
     for (const std::string prefix : {"omni3d_", "povray_", "difference_"}) {
       files.push_back(prefix + sensor->name + ".exr");
     }
   }
+  write_json_atomic(ctx.out_dir / "timings.json", timings);
   return {{"metrics", metrics}, {"tables", {table}}, {"files", files}};
 }
 

@@ -61,7 +61,9 @@ struct AgreementReport {
   double povray_trace_seconds = 0.0;  // of which POV-Ray's trace (the rays)
 
   std::string brief() const;
-  nlohmann::json to_json() const;  // the numbers above, named as here
+  // The numbers above, named as here. Times vary from run to run: `with_times` false leaves them
+  // out (scenario metrics must be the same bytes for the same input).
+  nlohmann::json to_json(bool with_times = true) const;
 };
 
 // Renders `sensor` of `rig` at `frame` with both renderers (the POV-Ray files go to work_dir,
