@@ -1,5 +1,5 @@
 # omni3d_runner: scenario files, the stage registry, the stages themselves.
 omni3d_library(omni3d_runner
-  SOURCES src/stages/registry.cpp
-  DEPS omni3d_io omni3d_model nlohmann_json::nlohmann_json)
+  SOURCES src/stages/registry.cpp src/stages/render.cpp
+  DEPS omni3d_io omni3d_model omni3d_sim nlohmann_json::nlohmann_json)
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)

@@ -8,6 +8,7 @@ namespace omni3d {
 const std::map<std::string, StageFunction>& stage_registry() {
   static const std::map<std::string, StageFunction> kRegistry = {
       // {"mirror_fidelity", run_mirror_fidelity_stage},
+      {"render", run_render_stage},
   };
   return kRegistry;
 }

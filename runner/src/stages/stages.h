@@ -5,5 +5,6 @@
 namespace omni3d {
 
 // nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 
 }  // namespace omni3d

@@ -1,0 +1,66 @@
+// Stage `render`: renders a scene seen by a rig along a trajectory (or at one pose) into the
+// stage's folder, with its ground truth (sim/README.md). Later stages find the sequence under
+// ctx.scenario_out_dir / "<this stage's name>" (truth.json, frames/...).
+//
+//   - name: render
+//     type: render
+//     params: {scene: scenes/calib_board.yaml, rig: rigs/paper_stereo_10cm.yaml,
+//              trajectory: scenes/trajectories/calib_set_a.yaml, samples_per_axis: 4,
+//              bits: 16, noise: {read_sigma: 0.002, shot_scale: 0.0, blur_sigma_px: 0.0},
+//              range: false}
+#include "omni3d/sim/render.h"
+#include "omni3d/sim/scene_io.h"
+#include "stages.h"
+
+namespace omni3d {
+
+nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
+  const sim::Scene scene = sim::load_scene(ctx.resolve(params.at("scene").as_string()));
+  const sim::RigSpec rig = sim::load_rig(ctx.resolve(params.at("rig").as_string()));
+  sim::TrajectorySpec trajectory;
+  if (auto file = params.find("trajectory")) {
+    trajectory = sim::load_trajectory(ctx.resolve(file->as_string()));
+  } else {
+    trajectory.name = "static";
+    trajectory.poses = {Rigid3d()};
+  }
+  sim::RenderOptions options;
+  if (auto v = params.find("samples_per_axis")) options.samples_per_axis = v->as_int(1, 64);
+  if (auto v = params.find("bits")) {
+    const std::string bits = v->as_choice({"8", "16", "float"});
+    options.bits = bits == "8" ? ImageBits::k8 : bits == "16" ? ImageBits::k16 : ImageBits::kFloat;
+  }
+  if (auto noise = params.find("noise")) {
+    if (auto v = noise->find("read_sigma")) options.noise.read_sigma = v->as_double(0.0, 1.0);
+    if (auto v = noise->find("shot_scale")) options.noise.shot_scale = v->as_double(0.0, 1.0);
+    if (auto v = noise->find("blur_sigma_px")) options.noise.blur_sigma_px = v->as_double(0.0, 50);
+  }
+  if (auto v = params.find("exposure")) options.exposure = v->as_double(1e-6, 1e6);
+  options.write_range = params.get_or("range", false);
+  options.seed = ctx.seed;
+  options.threads = ctx.threads;
+  const sim::SequenceTruth truth =
+      sim::render_sequence(scene, rig, trajectory, options, ctx.out_dir);
+
+  int visible = 0, corner_views = 0;
+  for (const sim::FrameTruth& frame : truth.frames) {
+    for (const sim::SensorFrameTruth& sensor : frame.sensors) {
+      for (const sim::BoardSightTruth& board : sensor.boards) {
+        visible += board.visible_count;
+        corner_views += static_cast<int>(board.corners.size());
+      }
+    }
+  }
+  nlohmann::json metrics = {{"frames", truth.frames.size()},
+                            {"sensors", truth.sensors.size()},
+                            {"corner_views", corner_views},
+                            {"visible_corner_views", visible}};
+  for (const sim::SensorTruth& sensor : truth.sensors) {
+    metrics["rim_radius_px"][sensor.name] = sensor.rim_radius_px;
+  }
+  return {{"metrics", metrics},
+          {"tables", nlohmann::json::array()},
+          {"files", {"truth.json", "trajectory_truth.tum", "odometry.tum", "frames"}}};
+}
+
+}  // namespace omni3d
