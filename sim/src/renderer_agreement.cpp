@@ -164,6 +164,7 @@ AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const 
   RenderOptions render_options;
   render_options.samples_per_axis = options.samples_per_axis;
   render_options.threads = options.threads;
+  render_options.sampling = options.sampling;
   render_options.exposure = options.pov_export.exposure;
   render_options.progress = false;
   const auto start = std::chrono::steady_clock::now();

@@ -13,6 +13,7 @@
 //       samples_per_axis: 4                              # optional, default 4
 //       povray_threads: 1                                # optional, default 1
 //       texels_per_metre: 2000                           # optional: POV-Ray image maps
+//       sampling: grid                                   # optional: grid | multi-jittered
 //
 // Metrics: "<sensor>.psnr_db", "<sensor>.corner_rms_px", ... (AgreementReport::to_json without
 // the times, which vary from run to run: they go to timings.json beside the images).
@@ -48,6 +49,11 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
   sim::AgreementOptions options;
   if (auto n = params.find("samples_per_axis")) options.samples_per_axis = n->as_int(1, 9);
   if (auto n = params.find("povray_threads")) options.povray.threads = n->as_int(1, 64);
+  if (auto sampling = params.find("sampling")) {
+    options.sampling = sampling->as_choice({"grid", "multi-jittered"}) == "grid"
+                           ? sim::PixelSampling::kGrid
+                           : sim::PixelSampling::kMultiJittered;
+  }
   if (auto x = params.find("texels_per_metre")) {
     options.pov_export.texels_per_metre = x->as_double(1.0, 1e5);
   }

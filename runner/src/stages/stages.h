@@ -8,5 +8,6 @@ nlohmann::json run_echo_stage(const ConfigNode& params, StageContext& ctx);  // 
 // compare_renderers.cpp
 nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContext& ctx);
 // nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 
 }  // namespace omni3d
