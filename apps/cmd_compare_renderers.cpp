@@ -17,6 +17,7 @@ void add_compare_renderers_command(CLI::App& app) {
     SceneFlags scene;
     std::string out;
     sim::AgreementOptions options;
+    std::string sampling = "grid";
   };
   auto flags = std::make_shared<Flags>();
   flags->scene.frame = 0;
@@ -34,6 +35,10 @@ void add_compare_renderers_command(CLI::App& app) {
   cmd->add_option("--povray-threads", flags->options.povray.threads, "POV-Ray threads")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--sampling", flags->sampling,
+                  "omni3d's sample placement: grid (POV-Ray's rays exactly) or multi-jittered")
+      ->check(CLI::IsMember({"grid", "multi-jittered"}))
+      ->capture_default_str();
   cmd->add_option("--texels-per-metre", flags->options.pov_export.texels_per_metre,
                   "resolution of the POV-Ray image maps of procedural textures")
       ->check(CLI::PositiveNumber)
@@ -41,6 +46,8 @@ void add_compare_renderers_command(CLI::App& app) {
   cmd->add_option("--povray", flags->options.povray.executable,
                   "POV-Ray executable (default: $OMNI3D_POVRAY, else povray on the PATH)");
   cmd->callback([flags]() {
+    flags->options.sampling =
+        flags->sampling == "grid" ? sim::PixelSampling::kGrid : sim::PixelSampling::kMultiJittered;
     const auto loaded = flags->scene.load();
     StagingDir out(flags->out);
     nlohmann::json result = nlohmann::json::object();

@@ -13,6 +13,7 @@ omni3d_library(omni3d_runner
     src/stages/rail_displacement.cpp
     src/stages/triangulation_stages.cpp
     src/stages/compare_renderers.cpp
+    src/stages/render.cpp
   DEPS
     omni3d_io
     omni3d_model

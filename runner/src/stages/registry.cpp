@@ -14,6 +14,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"stereo_relative_pose", run_stereo_relative_pose_stage},
       {"triangulation_distance", run_triangulation_distance_stage},
       {"triangulation_grids", run_triangulation_grids_stage},
+      {"render", run_render_stage},
   };
   return kRegistry;
 }

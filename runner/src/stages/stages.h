@@ -13,5 +13,6 @@ nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageCon
 nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 
 }  // namespace omni3d

@@ -2,9 +2,10 @@
 // Runs POV-Ray 3.7 on an exported scene and reads the image back, anti-aliased exactly like our
 // renderer: POV-Ray renders n times the resolution with its own anti-aliasing off (one ray
 // through each sub-pixel centre) and the result is box-filtered n x n. Its pixel (i', j') is then
-// our stratified sample (i' + 0.5) / n - 0.5 (see pov_camera()), so both renderers average the
-// same n x n rays per pixel. (POV-Ray's own Sampling_Method 1 at threshold 0 would add the pixel
-// centre's ray with weight 1 / (n^2 + 1), a different filter.)
+// our stratified sample (i' + 0.5) / n - 0.5 (see pov_camera()): with RenderOptions::sampling =
+// PixelSampling::kGrid both renderers average the same n x n rays per pixel. (POV-Ray's own
+// Sampling_Method 1 at threshold 0 would add the pixel centre's ray with weight 1 / (n^2 + 1), a
+// different filter.)
 //
 //   PovrayOptions options;  options.samples_per_axis = 4;
 //   PovrayResult result = render_with_povray("out/scene_low.pov", 1024, 1024, options);
