@@ -1,2 +1,5 @@
 add_subdirectory(model)
 add_subdirectory(sim)
+if(OMNI3D_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -218,6 +218,39 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
   return image;
 }
 
+std::vector<WorldRay> Renderer::reflected_rays(const SensorSpec& spec,
+                                               const Rigid3d& world_from_sensor,
+                                               const RenderOptions& options) const {
+  const CatadioptricSensor sensor = spec.make_sensor();
+  const int n = options.samples_per_axis;
+  TileRays all;
+  for (const Tile& tile :
+       make_tiles(spec.camera.width, spec.camera.height, options.tile_size, options.regions)) {
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        for (int b = 0; b < n; ++b) {
+          for (int a = 0; a < n; ++a) {
+            add_reflected_ray(sensor, spec, world_from_sensor,
+                              pixel_sample(x, y, a, b, n, options.sampling), 0, &all);
+          }
+        }
+      }
+    }
+  }
+  return all.rays;
+}
+
+size_t Renderer::trace_only(const std::vector<WorldRay>& rays, size_t stream_size) const {
+  std::vector<RTCRayHit> scratch;
+  size_t hits = 0;
+  for (size_t begin = 0; begin < rays.size(); begin += stream_size) {
+    const size_t end = std::min(rays.size(), begin + stream_size);
+    tracer_->intersect_raw(rays, begin, end, &scratch);
+    for (const RTCRayHit& rh : scratch) hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+  }
+  return hits;
+}
+
 bool Renderer::occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
   const Eigen::Vector3d d = to - from;
   const double length = d.norm();

@@ -114,11 +114,11 @@ void SceneTracer::add_triangles(int /*object*/, const std::vector<Eigen::Vector3
   if (id != geometries_.size() - 1) throw std::logic_error("Embree geometry ids out of order");
 }
 
-void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
-                            std::vector<RTCRayHit>* scratch) const {
-  scratch->resize(rays.size());
-  for (size_t i = 0; i < rays.size(); ++i) {
-    RTCRayHit& rh = (*scratch)[i];
+void SceneTracer::intersect_raw(const std::vector<TraceRay>& rays, size_t begin, size_t end,
+                                std::vector<RTCRayHit>* scratch) const {
+  scratch->resize(end - begin);
+  for (size_t i = begin; i < end; ++i) {
+    RTCRayHit& rh = (*scratch)[i - begin];
     const TraceRay& r = rays[i];
     rh.ray.org_x = static_cast<float>(r.origin.x());
     rh.ray.org_y = static_cast<float>(r.origin.y());
@@ -130,18 +130,23 @@ void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<Surfa
     rh.ray.tfar = static_cast<float>(std::min(r.max_distance, 1e30));
     rh.ray.time = 0.0f;
     rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = static_cast<unsigned>(i);
+    rh.ray.id = static_cast<unsigned>(i - begin);
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  if (!rays.empty()) {
-    rtcIntersect1M(rtc_scene_, &context, scratch->data(), static_cast<unsigned>(rays.size()),
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the reflected rays share a focus
+  if (end > begin) {
+    rtcIntersect1M(rtc_scene_, &context, scratch->data(), static_cast<unsigned>(end - begin),
                    sizeof(RTCRayHit));
   }
+}
+
+void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
+                            std::vector<RTCRayHit>* scratch) const {
+  intersect_raw(rays, 0, rays.size(), scratch);
   hits->resize(rays.size());
   for (size_t i = 0; i < rays.size(); ++i) (*hits)[i] = resolve(rays[i], (*scratch)[i]);
 }

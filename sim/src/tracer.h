@@ -10,18 +10,15 @@
 #include <memory>
 #include <vector>
 
+#include "omni3d/sim/render.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/texture.h"
 
 namespace omni3d::sim {
 
-// A ray in double precision and what it hit.
-struct TraceRay {
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();      // world
-  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // world, unit
-  double max_distance = 1e30;
-};
+using TraceRay = WorldRay;  // world frame, double precision
 
+// What a ray hit.
 struct SurfaceHit {
   bool hit = false;
   double distance = 0.0;                             // along the ray
@@ -41,6 +38,9 @@ class SceneTracer {
   // caller's buffer, reused across calls.
   void intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
                  std::vector<RTCRayHit>* scratch) const;
+  // The Embree part alone: fills `scratch` from rays[begin, end) and runs rtcIntersect1M.
+  void intersect_raw(const std::vector<TraceRay>& rays, size_t begin, size_t end,
+                     std::vector<RTCRayHit>* scratch) const;
   // Which rays are blocked before their max_distance (rtcOccluded1M).
   void occluded(const std::vector<TraceRay>& rays, std::vector<char>* blocked,
                 std::vector<RTCRay>* scratch) const;

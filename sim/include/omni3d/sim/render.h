@@ -11,6 +11,7 @@
 //   TrajectorySpec traj = load_trajectory("scenes/calib_set_a.yaml");
 //   RenderOptions options;  options.samples_per_axis = 4;
 //   SequenceTruth truth = render_sequence(scene, rig, traj, options, "out/calib_a");
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -68,6 +69,13 @@ struct RenderedImage {
   cv::Mat points;    // CV_32FC3 hit point in the sensor frame (pixel centre), 0 = none
 };
 
+// A ray in the world frame (double precision; Embree gets it in float).
+struct WorldRay {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // unit
+  double max_distance = 1e30;
+};
+
 // The scene prepared for ray queries (an Embree scene built once, shared by all frames).
 class SceneTracer;
 
@@ -84,7 +92,12 @@ class Renderer {
   // Is the segment from `from` to `to` (world) blocked by scene geometry (excluding its ends)?
   bool occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
-  const SceneTracer& tracer() const { return *tracer_; }
+  // For the benchmark: every sample's reflected ray of one image, in tile order, and the bare
+  // Embree traversal of such rays (closest hit, streams of `stream_size`, no shading). Returns
+  // the number of hits.
+  std::vector<WorldRay> reflected_rays(const SensorSpec& sensor, const Rigid3d& world_from_sensor,
+                                       const RenderOptions& options) const;
+  size_t trace_only(const std::vector<WorldRay>& rays, size_t stream_size) const;
 
  private:
   const Scene& scene_;

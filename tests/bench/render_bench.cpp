@@ -1,0 +1,74 @@
+// Rays per second of the renderer's whole pipeline (camera ray, analytic mirror hit, reflection,
+// Embree, shading, box filter) at 1024 x 1024 with 4 x 4 samples per pixel, and beside it Embree's
+// bare traversal rate for the very same reflected rays (precomputed; closest hit only, streams of
+// one 32 x 32 tile's rays, as in the renderer). Both on one thread. The scene is the shipped room
+// with five grids (scenes/room_five_grids.yaml), rig at its origin.
+//
+//   build/tests/bench/render_bench --benchmark_counters_tabular=true
+//
+// items_per_second is rays per second (CPU time). ratio = pipeline rate / traversal rate.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "omni3d/sim/render.h"
+#include "omni3d/sim/scene_io.h"
+
+namespace omni3d::sim {
+namespace {
+
+struct Setup {
+  Scene scene;
+  RigSpec rig;
+  RenderOptions options;
+  Rigid3d world_from_sensor;
+  std::unique_ptr<Renderer> renderer;
+  std::vector<WorldRay> rays;
+
+  Setup() {
+    const std::filesystem::path root(OMNI3D_SOURCE_DIR);
+    scene = load_scene(root / "scenes/room_five_grids.yaml");
+    rig = load_rig(root / "rigs/paper_stereo_10cm.yaml");
+    options.samples_per_axis = 4;
+    options.threads = 1;
+    world_from_sensor = Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.8)) *
+                        rig.sensors[0].rig_from_sensor;
+    renderer = std::make_unique<Renderer>(scene);
+    rays = renderer->reflected_rays(rig.sensors[0].spec, world_from_sensor, options);
+  }
+};
+
+Setup& setup() {
+  static Setup instance;
+  return instance;
+}
+
+void BM_RenderPipeline(benchmark::State& state) {
+  Setup& s = setup();
+  for (auto _ : state) {
+    RenderedImage image = s.renderer->render(s.rig.sensors[0].spec, s.world_from_sensor, s.options);
+    benchmark::DoNotOptimize(image.radiance.data);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.rays.size()));
+  state.counters["rays"] = static_cast<double>(s.rays.size());
+}
+
+void BM_EmbreeTraversalOnly(benchmark::State& state) {
+  Setup& s = setup();
+  size_t hits = 0;
+  for (auto _ : state) {
+    hits = s.renderer->trace_only(s.rays, 32 * 32 * 16);
+    benchmark::DoNotOptimize(hits);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.rays.size()));
+  state.counters["rays"] = static_cast<double>(s.rays.size());
+  state.counters["hit_fraction"] = static_cast<double>(hits) / s.rays.size();
+}
+
+BENCHMARK(BM_RenderPipeline)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_EmbreeTraversalOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+}  // namespace omni3d::sim
+
+BENCHMARK_MAIN();
