@@ -148,12 +148,13 @@ void render_tile(const SceneTracer& tracer, const CatadioptricSensor& sensor,
     }
   }
   tracer.intersect(stream.rays, &stream.hits, &stream.scratch);
+  std::vector<double> radiance;
+  tracer.shade(stream.hits, &radiance);
   std::vector<double> sum(static_cast<size_t>(tile_w) * (tile.y1 - tile.y0), 0.0);
   for (size_t i = 0; i < stream.rays.size(); ++i) {
-    const SurfaceHit& hit = stream.hits[i];
-    double radiance = tracer.shade(hit);
-    if (!hit.hit && stream.to_body[i]) radiance = spec.body_radiance;
-    sum[stream.pixel[i]] += radiance;
+    // In sample order within each pixel, so the sum does not depend on threads.
+    sum[stream.pixel[i]] +=
+        !stream.hits[i].hit && stream.to_body[i] ? spec.body_radiance : radiance[i];
   }
   const double scale = options.exposure / (n * n);
   for (int y = tile.y0; y < tile.y1; ++y) {

@@ -239,24 +239,39 @@ SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) co
   return out;
 }
 
-double SceneTracer::shade(const SurfaceHit& hit) const {
-  if (!hit.hit) return scene_.background;
-  double irradiance = scene_.lighting.ambient;
+void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance) const {
+  std::vector<double> irradiance(hits.size(), scene_.lighting.ambient);
+  std::vector<TraceRay> shadow_rays;
+  std::vector<size_t> shadow_hit;
+  std::vector<char> blocked;
+  std::vector<RTCRay> scratch;
   for (const DirectionalLight& light : scene_.lighting.directional) {
-    const double cosine = -hit.normal.dot(light.direction);
-    if (cosine <= 0) continue;
-    if (light.shadows) {
-      std::vector<TraceRay> ray(1);
-      ray[0].origin = hit.point + 1e-6 * hit.normal;
-      ray[0].direction = -light.direction;
-      std::vector<char> blocked;
-      std::vector<RTCRay> scratch;
-      occluded(ray, &blocked, &scratch);
-      if (blocked[0]) continue;
+    shadow_rays.clear();
+    shadow_hit.clear();
+    for (size_t i = 0; i < hits.size(); ++i) {
+      const double cosine = -hits[i].normal.dot(light.direction);
+      if (!hits[i].hit || cosine <= 0) continue;
+      if (!light.shadows) {
+        irradiance[i] += light.intensity * cosine;
+        continue;
+      }
+      TraceRay ray;
+      ray.origin = hits[i].point + 1e-6 * hits[i].normal;
+      ray.direction = -light.direction;
+      shadow_rays.push_back(ray);
+      shadow_hit.push_back(i);
     }
-    irradiance += light.intensity * cosine;
+    occluded(shadow_rays, &blocked, &scratch);
+    for (size_t k = 0; k < shadow_hit.size(); ++k) {
+      if (blocked[k]) continue;
+      const size_t i = shadow_hit[k];
+      irradiance[i] += light.intensity * -hits[i].normal.dot(light.direction);
+    }
   }
-  return hit.reflectance * irradiance;
+  radiance->resize(hits.size());
+  for (size_t i = 0; i < hits.size(); ++i) {
+    (*radiance)[i] = hits[i].hit ? hits[i].reflectance * irradiance[i] : scene_.background;
+  }
 }
 
 }  // namespace omni3d::sim

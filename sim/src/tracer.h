@@ -44,9 +44,9 @@ class SceneTracer {
   // Which rays are blocked before their max_distance (rtcOccluded1M).
   void occluded(const std::vector<TraceRay>& rays, std::vector<char>* blocked,
                 std::vector<RTCRay>* scratch) const;
-  // Radiance leaving a hit toward the viewer under the scene's lights (shadow rays traced for
-  // lights that ask for them, one by one).
-  double shade(const SurfaceHit& hit) const;
+  // Radiance of every hit toward its viewer under the scene's lights; the shadow rays of lights
+  // that cast shadows are traced as one stream per light. Misses get the background.
+  void shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance) const;
 
   const Scene& scene() const { return scene_; }
 
