@@ -68,6 +68,9 @@ void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits) {
   fs::path tmp = file.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" +
                                        file.filename().string());
   OIIO::ImageSpec spec(out.cols, out.rows, out.channels(), oiio_format_for(out.depth()));
+  // A fixed date: otherwise the EXR writer stamps the current time (capDate) and equal images
+  // would not give equal bytes.
+  spec.attribute("DateTime", "2000:01:01 00:00:00");
   auto writer = OIIO::ImageOutput::create(file.string());
   if (!writer || !writer->open(tmp.string(), spec) || !writer->write_image(spec.format, out.data)) {
     std::error_code ignored;

@@ -81,6 +81,7 @@ TEST(Sequence, WritesFramesTruthAndTrajectory) {
 TEST(Sequence, SameBytesOnOneAndTwoThreads) {
   Fixture f = small_sequence();
   const fs::path a = temp_dir("t1"), b = temp_dir("t2");
+  f.options.write_range = true;
   f.options.threads = 1;
   render_sequence(f.scene, f.rig, f.trajectory, f.options, a);
   f.options.threads = 2;
@@ -89,7 +90,7 @@ TEST(Sequence, SameBytesOnOneAndTwoThreads) {
   for (const auto& entry : fs::recursive_directory_iterator(a)) {
     if (!entry.is_regular_file()) continue;
     const fs::path relative = fs::relative(entry.path(), a);
-    EXPECT_EQ(read_text_file(entry.path()), read_text_file(b / relative)) << relative;
+    EXPECT_TRUE(read_text_file(entry.path()) == read_text_file(b / relative)) << relative;
     ++compared;
   }
   EXPECT_GE(compared, 10);
