@@ -7,8 +7,9 @@
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
 // fails or the corner order stays ambiguous are left out, with the reason on stderr. Without
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
-// from the mirror's border circle). Then calibrate_stereo: closed form (eqs 8-9) and joint
-// refinement with standard deviations.
+// guessed at the mirror's border circle, else at the image centre). Then calibrate_stereo: closed
+// form (eqs 8-9) and joint refinement with standard deviations.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -16,14 +17,13 @@
 #include <vector>
 
 #include "commands.h"
-#include "omni3d/board/board_detect.h"
 #include "omni3d/board/mirror_circle.h"
 #include "omni3d/calib/board.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
-#include "omni3d/io/image_io.h"
+#include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
 #include "omni3d/stereo/stereo_calibration.h"
 
@@ -46,51 +46,27 @@ UnifiedCamera<double> read_calibration(const std::string& file) {
   return read_unified_camera(root);
 }
 
-struct Detected {
-  std::vector<std::optional<std::vector<Eigen::Vector2d>>> corners;  // per image
-  cv::Mat first_image;
-};
-
-Detected detect_all(const std::vector<std::string>& files, const BoardSpec& board,
-                    const std::optional<UnifiedCamera<double>>& camera) {
-  BoardDetectionOptions options;
-  options.camera = camera;
-  const BoardDetector detector(board, options);
-  Detected out;
-  for (const std::string& file : files) {
-    const cv::Mat image = read_image(file);
-    if (out.first_image.empty()) out.first_image = image;
-    const BoardDetection d = detector.detect(image);
-    if (!d.found) {
-      std::cerr << "stereo-calibrate: " << file << ": no board: " << d.reason << "\n";
-      out.corners.emplace_back();
-    } else if (!d.order_unambiguous) {
-      std::cerr << "stereo-calibrate: " << file
-                << ": corner order ambiguous (use a board with cols + rows odd)\n";
-      out.corners.emplace_back();
-    } else {
-      out.corners.emplace_back(d.corners_px);
-    }
-  }
-  return out;
-}
-
 // Calibrates one sensor from its detections when no calibration file is given.
-UnifiedCamera<double> calibrate_sensor(const std::string& which, const Detected& detected,
+UnifiedCamera<double> calibrate_sensor(const std::string& which,
+                                       const std::vector<std::optional<Corners>>& corners,
+                                       const cv::Mat& first_image,
                                        const std::vector<std::string>& files,
                                        const BoardSpec& board) {
   std::vector<CalibrationView> views;
   for (size_t i = 0; i < files.size(); ++i) {
-    if (detected.corners[i]) views.push_back({files[i], *detected.corners[i]});
+    if (corners[i]) views.push_back({files[i], *corners[i]});
   }
   std::string why;
-  const auto circle = find_mirror_circle(to_gray_float(detected.first_image), &why);
-  if (!circle) {
-    throw EstimationError(which + " sensor: no mirror border circle for the principal point (" +
-                          why + "); give --calib-" + which);
-  }
+  const auto circle = find_mirror_circle(to_gray_float(first_image), &why);
   CalibrationOptions options;
-  options.init.principal_point = circle->centre;
+  if (circle) {
+    options.init.principal_point = circle->centre;
+  } else {
+    const cv::Mat& image = first_image;
+    options.init.principal_point = Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
+    std::cerr << "stereo-calibrate: " << which << " sensor: no mirror border circle (" << why
+              << "); principal point guess = image centre\n";
+  }
   const CalibrationReport report = calibrate(views, board, options);
   std::cerr << "stereo-calibrate: " << which << " sensor: " << report.brief() << "\n";
   return report.camera;
@@ -105,18 +81,15 @@ void run(const StereoCalibrateArgs& args) {
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
   if (!args.calib_low.empty()) low_cam = read_calibration(args.calib_low);
   if (!args.calib_high.empty()) high_cam = read_calibration(args.calib_high);
-  const Detected low = detect_all(args.low, board, low_cam);
-  const Detected high = detect_all(args.high, board, high_cam);
-  if (!low_cam) low_cam = calibrate_sensor("low", low, args.low, board);
-  if (!high_cam) high_cam = calibrate_sensor("high", high, args.high, board);
-
-  std::vector<StereoView> views;
-  for (size_t i = 0; i < args.low.size(); ++i) {
-    if (low.corners[i] && high.corners[i]) {
-      views.push_back(
-          {args.low[i] + " + " + args.high[i], board.points(), *low.corners[i], *high.corners[i]});
-    }
+  const std::vector<std::filesystem::path> low_files(args.low.begin(), args.low.end());
+  const std::vector<std::filesystem::path> high_files(args.high.begin(), args.high.end());
+  const BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
+  for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
+  if (!low_cam) low_cam = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
+  if (!high_cam) {
+    high_cam = calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
   }
+  const std::vector<StereoView>& views = pairs.views;
   if (views.empty()) throw EstimationError("no pair with the board detected in both images");
   StereoCalibrationOptions options;
   options.refine_intrinsics = args.refine_intrinsics;

@@ -1,5 +1,5 @@
 # Table 3's set-up: one checkerboard (9 x 6 inner corners, 40 mm) seen by both sensors of the
-# 10 cm rig from several rig poses (scenes/stereo_pairs_trajectory.yaml), giving pairs of images
+# 10 cm rig from several rig poses (scenes/trajectories/stereo_pairs.yaml), giving pairs of images
 # for stereo-calibrate. Cols + rows is odd, so the detected corner order is unambiguous.
 background: 0.2
 lighting: {ambient: 1.0}

@@ -11,9 +11,11 @@
 //   TrajectorySpec traj = load_trajectory("scenes/calib_set_a.yaml");
 //   RenderOptions options;  options.samples_per_axis = 4;
 //   SequenceTruth truth = render_sequence(scene, rig, traj, options, "out/calib_a");
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -31,8 +33,16 @@ struct SensorNoise {
   double blur_sigma_px = 0.0;  // Gaussian blur applied before noise (0 disables)
 };
 
+// Where the n x n samples of a pixel fall.
+enum class PixelSampling {
+  kGrid,           // stratum centres: regular, edges near the axes see only n coverage levels
+  kMultiJittered,  // one jittered sample per stratum, also stratified in x and in y separately
+                   // (n^2 levels per axis), shuffled per pixel by a hash: no aliasing pattern
+};
+
 struct RenderOptions {
-  int samples_per_axis = 4;         // n: n x n stratified samples per pixel, box filter
+  int samples_per_axis = 4;  // n: n x n stratified samples per pixel, box filter
+  PixelSampling sampling = PixelSampling::kMultiJittered;  // sample placement in a pixel
   int threads = 0;                  // 0: all cores; the output does not depend on it
   int tile_size = 32;               // pixels per tile side
   ImageBits bits = ImageBits::k16;  // PNG depth (k8, k16) or kFloat for EXR images
@@ -44,6 +54,9 @@ struct RenderOptions {
   bool write_mask = true;           // write mask_<sensor>.png (255 inside the mirror disc,
                                     // 0 outside it and on the camera body)
   bool progress = true;             // a progress line on stderr when it is a terminal
+  // Render only the tiles that meet one of these rectangles (pixels); empty: the whole image.
+  // The other pixels stay 0. Pixel values do not depend on it.
+  std::vector<cv::Rect> regions;
 
   std::string invalid_reason() const;
 };
@@ -54,6 +67,13 @@ struct RenderedImage {
   cv::Mat mask;      // CV_8U, 255 where the pixel centre sees the scene through the mirror
   cv::Mat range;     // CV_32F distance from F to the hit of the pixel centre's ray, 0 = none
   cv::Mat points;    // CV_32FC3 hit point in the sensor frame (pixel centre), 0 = none
+};
+
+// A ray in the world frame (double precision; Embree gets it in float).
+struct WorldRay {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // unit
+  double max_distance = 1e30;
 };
 
 // The scene prepared for ray queries (an Embree scene built once, shared by all frames).
@@ -72,12 +92,21 @@ class Renderer {
   // Is the segment from `from` to `to` (world) blocked by scene geometry (excluding its ends)?
   bool occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
-  const SceneTracer& tracer() const { return *tracer_; }
+  // For the benchmark: every sample's reflected ray of one image, in tile order, and the bare
+  // Embree traversal of such rays (closest hit, streams of `stream_size`, no shading). Returns
+  // the number of hits.
+  std::vector<WorldRay> reflected_rays(const SensorSpec& sensor, const Rigid3d& world_from_sensor,
+                                       const RenderOptions& options) const;
+  size_t trace_only(const std::vector<WorldRay>& rays, size_t stream_size) const;
 
  private:
   const Scene& scene_;
   std::unique_ptr<SceneTracer> tracer_;
 };
+
+// Sample (a, b) of the n x n samples of pixel (x, y), in image coordinates (pixel centres at
+// integers, the pixel's footprint is [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5]). Deterministic.
+Eigen::Vector2d pixel_sample(int x, int y, int a, int b, int n, PixelSampling sampling);
 
 // Noise, blur and quantisation of a rendered image into the file's pixel type. Deterministic in
 // `seed` (the same image and seed give the same bytes).

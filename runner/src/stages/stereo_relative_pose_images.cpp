@@ -1,0 +1,82 @@
+// Stage "stereo_relative_pose_images" (paper Table 3 on rendered images): the board is detected
+// in each pair of images of an earlier render stage (omni3d_board), then calibrate_stereo
+// (closed form eqs 8-9 + joint refinement). Only the scoring reads the render's truth.json.
+//
+//   - name: relpose_images
+//     type: stereo_relative_pose_images
+//     params:
+//       render_stage: render        # earlier stage: frames/NNNNNN_low.png, _high.png
+//       board: {cols: 9, rows: 6, square: 0.04}
+//       sensor: {...}               # the sensors' design (stereo_scene.h): the estimator uses
+//                                   # its exact unified model (calibration isolated)
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
+#include "omni3d/stereo/board_pairs.h"
+#include "omni3d/stereo/rig_file.h"
+#include "stages.h"
+#include "stereo_scene.h"
+#include "stereo_tables.h"
+
+namespace omni3d {
+namespace {
+
+// Scoring only: the true high_from_low of the rendered sequence.
+Rigid3d true_high_from_low(const std::filesystem::path& truth_file) {
+  const nlohmann::json truth = nlohmann::json::parse(read_text_file(truth_file));
+  if (!truth.contains("high_from_low")) {
+    throw InputError(truth_file.string(), 0, "high_from_low", "missing (a one-sensor render?)");
+  }
+  const nlohmann::json& p = truth["high_from_low"];
+  const nlohmann::json& q = p["rotation"];
+  return Rigid3d(
+      Eigen::Quaterniond(q["w"].get<double>(), q["x"].get<double>(), q["y"].get<double>(),
+                         q["z"].get<double>()),
+      Eigen::Vector3d(p["translation"][0].get<double>(), p["translation"][1].get<double>(),
+                      p["translation"][2].get<double>()));
+}
+
+}  // namespace
+
+nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, StageContext& ctx) {
+  const std::string render = params.at("render_stage").as_string();
+  const ConfigNode b = params.at("board");
+  const BoardSpec board{b.at("cols").as_int(2, 100), b.at("rows").as_int(2, 100),
+                        b.at("square").as_double(1e-3, 10.0)};
+  const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
+  const std::filesystem::path folder = ctx.scenario_out_dir / render;
+  std::vector<std::filesystem::path> low, high;
+  for (const auto& entry : std::filesystem::directory_iterator(folder / "frames")) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 8 && name.ends_with("_low.png")) {
+      low.push_back(entry.path());
+      high.push_back(folder / "frames" / (name.substr(0, name.size() - 8) + "_high.png"));
+    }
+  }
+  std::sort(low.begin(), low.end());
+  std::sort(high.begin(), high.end());
+  if (low.empty())
+    throw params.at("render_stage").error("no frames/*_low.png in " + folder.string());
+
+  const UnifiedCamera<double> unified = sensor.unified_camera();
+  const BoardPairs pairs = detect_board_pairs(low, high, board, unified, unified);
+  if (pairs.views.empty()) throw EstimationError("no pair with the board detected in both images");
+  const StereoCalibrationReport r = calibrate_stereo(unified, unified, pairs.views, {});
+  write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
+
+  std::ostringstream note;
+  note << pairs.views.size() << " of " << low.size() << " rendered pairs (" << render
+       << "), board detected in both images (omni3d_board), "
+       << "intrinsics: the exact unified model of the sensors' design (calibration isolated).";
+  for (const std::string& why : pairs.skipped) note << " Skipped " << why << ".";
+  nlohmann::json result = table3_result(r, true_high_from_low(folder / "truth.json"), note.str());
+  result["metrics"]["pairs_used"] = static_cast<int>(pairs.views.size());
+  return result;
+}
+
+}  // namespace omni3d
