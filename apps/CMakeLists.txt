@@ -7,6 +7,7 @@ add_executable(omni3d
   cmd_export_pov.cpp
   cmd_compare_renderers.cpp
   scene_flags.cpp
+  cmd_stereo_calibrate.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
@@ -14,6 +15,9 @@ target_link_libraries(omni3d PRIVATE
   omni3d_sim
   omni3d_geometry
   omni3d_stereo
+  omni3d_board
+  omni3d_calib
+  omni3d_camera_files
   opencv_imgproc
   CLI11::CLI11
 )

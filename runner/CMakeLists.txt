@@ -10,6 +10,7 @@ omni3d_library(omni3d_runner
     src/stages/mirror_fidelity.cpp
     src/stages/stereo_scene.cpp
     src/stages/stereo_relative_pose.cpp
+    src/stages/stereo_relative_pose_images.cpp
     src/stages/rail_displacement.cpp
     src/stages/triangulation_stages.cpp
     src/stages/compare_renderers.cpp

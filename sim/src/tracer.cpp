@@ -114,11 +114,11 @@ void SceneTracer::add_triangles(int /*object*/, const std::vector<Eigen::Vector3
   if (id != geometries_.size() - 1) throw std::logic_error("Embree geometry ids out of order");
 }
 
-void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
-                            std::vector<RTCRayHit>* scratch) const {
-  scratch->resize(rays.size());
-  for (size_t i = 0; i < rays.size(); ++i) {
-    RTCRayHit& rh = (*scratch)[i];
+void SceneTracer::intersect_raw(const std::vector<TraceRay>& rays, size_t begin, size_t end,
+                                std::vector<RTCRayHit>* scratch) const {
+  scratch->resize(end - begin);
+  for (size_t i = begin; i < end; ++i) {
+    RTCRayHit& rh = (*scratch)[i - begin];
     const TraceRay& r = rays[i];
     rh.ray.org_x = static_cast<float>(r.origin.x());
     rh.ray.org_y = static_cast<float>(r.origin.y());
@@ -130,18 +130,23 @@ void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<Surfa
     rh.ray.tfar = static_cast<float>(std::min(r.max_distance, 1e30));
     rh.ray.time = 0.0f;
     rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = static_cast<unsigned>(i);
+    rh.ray.id = static_cast<unsigned>(i - begin);
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  if (!rays.empty()) {
-    rtcIntersect1M(rtc_scene_, &context, scratch->data(), static_cast<unsigned>(rays.size()),
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the reflected rays share a focus
+  if (end > begin) {
+    rtcIntersect1M(rtc_scene_, &context, scratch->data(), static_cast<unsigned>(end - begin),
                    sizeof(RTCRayHit));
   }
+}
+
+void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
+                            std::vector<RTCRayHit>* scratch) const {
+  intersect_raw(rays, 0, rays.size(), scratch);
   hits->resize(rays.size());
   for (size_t i = 0; i < rays.size(); ++i) (*hits)[i] = resolve(rays[i], (*scratch)[i]);
 }
@@ -234,24 +239,39 @@ SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) co
   return out;
 }
 
-double SceneTracer::shade(const SurfaceHit& hit) const {
-  if (!hit.hit) return scene_.background;
-  double irradiance = scene_.lighting.ambient;
+void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance) const {
+  std::vector<double> irradiance(hits.size(), scene_.lighting.ambient);
+  std::vector<TraceRay> shadow_rays;
+  std::vector<size_t> shadow_hit;
+  std::vector<char> blocked;
+  std::vector<RTCRay> scratch;
   for (const DirectionalLight& light : scene_.lighting.directional) {
-    const double cosine = -hit.normal.dot(light.direction);
-    if (cosine <= 0) continue;
-    if (light.shadows) {
-      std::vector<TraceRay> ray(1);
-      ray[0].origin = hit.point + 1e-6 * hit.normal;
-      ray[0].direction = -light.direction;
-      std::vector<char> blocked;
-      std::vector<RTCRay> scratch;
-      occluded(ray, &blocked, &scratch);
-      if (blocked[0]) continue;
+    shadow_rays.clear();
+    shadow_hit.clear();
+    for (size_t i = 0; i < hits.size(); ++i) {
+      const double cosine = -hits[i].normal.dot(light.direction);
+      if (!hits[i].hit || cosine <= 0) continue;
+      if (!light.shadows) {
+        irradiance[i] += light.intensity * cosine;
+        continue;
+      }
+      TraceRay ray;
+      ray.origin = hits[i].point + 1e-6 * hits[i].normal;
+      ray.direction = -light.direction;
+      shadow_rays.push_back(ray);
+      shadow_hit.push_back(i);
     }
-    irradiance += light.intensity * cosine;
+    occluded(shadow_rays, &blocked, &scratch);
+    for (size_t k = 0; k < shadow_hit.size(); ++k) {
+      if (blocked[k]) continue;
+      const size_t i = shadow_hit[k];
+      irradiance[i] += light.intensity * -hits[i].normal.dot(light.direction);
+    }
   }
-  return hit.reflectance * irradiance;
+  radiance->resize(hits.size());
+  for (size_t i = 0; i < hits.size(); ++i) {
+    (*radiance)[i] = hits[i].hit ? hits[i].reflectance * irradiance[i] : scene_.background;
+  }
 }
 
 }  // namespace omni3d::sim

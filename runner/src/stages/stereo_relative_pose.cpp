@@ -24,8 +24,56 @@
 #include "omni3d/stereo/stereo_calibration.h"
 #include "stages.h"
 #include "stereo_scene.h"
+#include "stereo_tables.h"
 
 namespace omni3d {
+
+nlohmann::json table3_result(const StereoCalibrationReport& r, const Rigid3d& true_high_from_low,
+                             const std::string& note) {
+  const Eigen::Vector3d t_mm = r.rig.high_from_low.translation * 1e3;
+  const double true_mm = true_high_from_low.translation.norm() * 1e3;
+  const double norm_error_pct = std::abs(t_mm.norm() - true_mm) / true_mm * 100.0;
+  const Eigen::Matrix3d rot = r.rig.high_from_low.rotation.toRotationMatrix();
+  const double rot_error_deg =
+      rotation_angle_between(r.rig.high_from_low, true_high_from_low) * 180.0 / M_PI;
+  const double closed_form_error_pct =
+      std::abs(r.closed_form_high_from_low.translation.norm() * 1e3 - true_mm) / true_mm * 100.0;
+
+  nlohmann::json metrics = {
+      {"baseline_mm", t_mm.norm()},
+      {"baseline_error_pct", norm_error_pct},
+      {"closed_form_baseline_error_pct", closed_form_error_pct},
+      {"translation_mm", {{"x", t_mm.x()}, {"y", t_mm.y()}, {"z", t_mm.z()}}},
+      {"translation_error_mm", (t_mm - true_high_from_low.translation * 1e3).norm()},
+      {"rotation_error_deg", rot_error_deg},
+      {"rms_px", r.rms_px},
+      {"baseline_std_mm", std::isfinite(r.baseline_std_m) ? r.baseline_std_m * 1e3 : -1.0},
+      {"views", static_cast<int>(r.low_from_board.size())}};
+  auto row3 = [&](int i) {
+    std::ostringstream paper_row, our_row;
+    paper_row << std::fixed << std::setprecision(4) << paper::kTable3Rotation[3 * i] << " "
+              << paper::kTable3Rotation[3 * i + 1] << " " << paper::kTable3Rotation[3 * i + 2];
+    our_row << std::fixed << std::setprecision(6) << rot(i, 0) << " " << rot(i, 1) << " "
+            << rot(i, 2);
+    return nlohmann::json::array(
+        {"R row " + std::to_string(i + 1), paper_row.str(), our_row.str()});
+  };
+  nlohmann::json rows = {row3(0),
+                         row3(1),
+                         row3(2),
+                         {"T x (mm)", paper::kTable3TranslationMm[0], t_mm.x()},
+                         {"T y (mm)", paper::kTable3TranslationMm[1], t_mm.y()},
+                         {"T z (mm)", paper::kTable3TranslationMm[2], t_mm.z()},
+                         {"|T| (mm)", paper::kTable3TranslationNormMm, t_mm.norm()},
+                         {"|T| error (%)", paper::kTable3TranslationNormErrorPct, norm_error_pct},
+                         {"rotation error (deg)", nullptr, rot_error_deg},
+                         {"reprojection rms (px)", nullptr, r.rms_px}};
+  nlohmann::json table = {{"title", "Table 3: relative pose of the two sensors"},
+                          {"columns", {"", "paper", "omni3d"}},
+                          {"rows", rows},
+                          {"note", note + " " + r.brief()}};
+  return {{"metrics", metrics}, {"tables", {table}}, {"files", {"RIG.yaml"}}};
+}
 
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx) {
   const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
@@ -52,54 +100,13 @@ nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageCon
   const StereoCalibrationReport r = calibrate_stereo(unified, unified, views, options);
   write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
 
-  const Eigen::Vector3d t_mm = r.rig.high_from_low.translation * 1e3;
-  const double true_mm = true_high_from_low.translation.norm() * 1e3;
-  const double norm_error_pct = std::abs(t_mm.norm() - true_mm) / true_mm * 100.0;
-  const Eigen::Matrix3d rot = r.rig.high_from_low.rotation.toRotationMatrix();
-  const double rot_error_deg =
-      rotation_angle_between(r.rig.high_from_low, true_high_from_low) * 180.0 / M_PI;
-  const double closed_form_error_pct =
-      std::abs(r.closed_form_high_from_low.translation.norm() * 1e3 - true_mm) / true_mm * 100.0;
-
-  nlohmann::json metrics = {
-      {"baseline_mm", t_mm.norm()},
-      {"baseline_error_pct", norm_error_pct},
-      {"closed_form_baseline_error_pct", closed_form_error_pct},
-      {"translation_mm", {{"x", t_mm.x()}, {"y", t_mm.y()}, {"z", t_mm.z()}}},
-      {"translation_error_mm", (t_mm - true_high_from_low.translation * 1e3).norm()},
-      {"rotation_error_deg", rot_error_deg},
-      {"rms_px", r.rms_px},
-      {"baseline_std_mm", std::isfinite(r.baseline_std_m) ? r.baseline_std_m * 1e3 : -1.0},
-      {"views", static_cast<int>(views.size())}};
-  auto row3 = [&](int i) {
-    std::ostringstream paper_row, our_row;
-    paper_row << std::fixed << std::setprecision(4) << paper::kTable3Rotation[3 * i] << " "
-              << paper::kTable3Rotation[3 * i + 1] << " " << paper::kTable3Rotation[3 * i + 2];
-    our_row << std::fixed << std::setprecision(6) << rot(i, 0) << " " << rot(i, 1) << " "
-            << rot(i, 2);
-    return nlohmann::json::array(
-        {"R row " + std::to_string(i + 1), paper_row.str(), our_row.str()});
-  };
-  nlohmann::json rows = {row3(0),
-                         row3(1),
-                         row3(2),
-                         {"T x (mm)", paper::kTable3TranslationMm[0], t_mm.x()},
-                         {"T y (mm)", paper::kTable3TranslationMm[1], t_mm.y()},
-                         {"T z (mm)", paper::kTable3TranslationMm[2], t_mm.z()},
-                         {"|T| (mm)", paper::kTable3TranslationNormMm, t_mm.norm()},
-                         {"|T| error (%)", paper::kTable3TranslationNormErrorPct, norm_error_pct},
-                         {"rotation error (deg)", nullptr, rot_error_deg},
-                         {"reprojection rms (px)", nullptr, r.rms_px}};
   std::ostringstream note;
-  note << views.size() << " board pairs, true baseline " << true_mm
+  note << views.size() << " board pairs, true baseline "
+       << true_high_from_low.translation.norm() * 1e3
        << " mm, sensors aligned. Corners: exact projections through the real mirrors, noise "
        << noise_px << " px per axis (no rendering/detection). Intrinsics: the exact unified model"
-       << (options.refine_intrinsics ? ", refined jointly" : ", held") << ". " << r.brief();
-  nlohmann::json table = {{"title", "Table 3: relative pose of the two sensors"},
-                          {"columns", {"", "paper", "omni3d"}},
-                          {"rows", rows},
-                          {"note", note.str()}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", {"RIG.yaml"}}};
+       << (options.refine_intrinsics ? ", refined jointly" : ", held") << ".";
+  return table3_result(r, true_high_from_low, note.str());
 }
 
 }  // namespace omni3d

@@ -1,0 +1,60 @@
+#include "omni3d/stereo/board_pairs.h"
+
+#include "omni3d/board/board_detect.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
+
+namespace omni3d {
+namespace {
+
+std::vector<std::optional<Corners>> detect_all(const std::vector<std::filesystem::path>& files,
+                                               const BoardSpec& board,
+                                               const std::optional<UnifiedCamera<double>>& camera,
+                                               std::vector<std::string>* skipped, cv::Mat* first) {
+  BoardDetectionOptions options;
+  options.camera = camera;
+  const BoardDetector detector(board, options);
+  std::vector<std::optional<Corners>> out;
+  for (const std::filesystem::path& file : files) {
+    const cv::Mat image = read_image(file);
+    if (first->empty()) *first = image;
+    const BoardDetection d = detector.detect(image);
+    if (!d.found) {
+      skipped->push_back(file.string() + ": no board: " + d.reason);
+      out.emplace_back();
+    } else if (!d.order_unambiguous) {
+      skipped->push_back(file.string() +
+                         ": corner order ambiguous (use a board with cols + rows odd)");
+      out.emplace_back();
+    } else {
+      out.emplace_back(d.corners_px);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
+                              const std::vector<std::filesystem::path>& high_files,
+                              const BoardSpec& board,
+                              const std::optional<UnifiedCamera<double>>& low_camera,
+                              const std::optional<UnifiedCamera<double>>& high_camera) {
+  if (low_files.size() != high_files.size()) {
+    throw EstimationError("board pairs: " + std::to_string(low_files.size()) + " low images but " +
+                          std::to_string(high_files.size()) + " high images");
+  }
+  BoardPairs pairs;
+  pairs.low = detect_all(low_files, board, low_camera, &pairs.skipped, &pairs.first_low);
+  pairs.high = detect_all(high_files, board, high_camera, &pairs.skipped, &pairs.first_high);
+  for (size_t i = 0; i < low_files.size(); ++i) {
+    if (pairs.low[i] && pairs.high[i]) {
+      pairs.views.push_back(
+          {low_files[i].filename().string() + " + " + high_files[i].filename().string(),
+           board.points(), *pairs.low[i], *pairs.high[i]});
+    }
+  }
+  return pairs;
+}
+
+}  // namespace omni3d
