@@ -1,5 +1,14 @@
-# Google Benchmark programs (not run by ctest; see each file's header for the command).
-find_package(benchmark REQUIRED)
+# Speed is measured here (Google Benchmark), never by timed unit tests. Not run by ctest.
+# omni3d_bench(NAME SOURCES... DEPS...)
+function(omni3d_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark benchmark::benchmark_main)
+endfunction()
+
+omni3d_bench(model_bench SOURCES model_bench.cpp DEPS omni3d_model)
+
+# The renderer's whole pipeline vs bare Embree traversal of the same rays (its own main).
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE omni3d_sim benchmark::benchmark)
 target_compile_definitions(render_bench PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
