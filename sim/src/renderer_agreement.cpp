@@ -160,6 +160,8 @@ AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const 
   // Ours.
   RenderOptions render_options;
   render_options.samples_per_axis = options.samples_per_axis;
+  // Like for like: POV-Ray runs +AM1 +Rn -J, a regular n x n grid without jitter.
+  render_options.sampling = PixelSampling::kGrid;
   render_options.threads = options.threads;
   render_options.exposure = options.pov_export.exposure;
   render_options.progress = false;

@@ -3,8 +3,13 @@
 
 #include <filesystem>
 
+#include <unistd.h>
+
+#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
 #include "omni3d/sim/scene_io.h"
+#include "omni3d/sim/texture.h"
 
 namespace omni3d::sim {
 namespace {
@@ -128,6 +133,44 @@ TEST(SceneIo, ShippedFilesLoad) {
   }
   EXPECT_GT(scenes, 0);
   EXPECT_GT(rigs, 0);
+}
+
+}  // namespace
+}  // namespace omni3d::sim
+
+namespace omni3d::sim {
+namespace {
+
+// An image texture and an OBJ mesh, read from files beside the scene.
+TEST(SceneIo, ImageTextureAndObjMesh) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("omni3d_sim_io_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  cv::Mat image(2, 4, CV_32F);
+  for (int i = 0; i < 8; ++i) image.at<float>(i / 4, i % 4) = 0.1f * i;
+  write_image(dir / "tex.exr", image, ImageBits::kFloat);
+  write_file_atomic(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  write_file_atomic(dir / "scene.yaml",
+                    "objects:\n"
+                    "  - name: wall\n    type: quad\n    size: [4, 2]\n"
+                    "    material: {texture: {type: image, file: tex.exr, width: 4, height: 2}}\n"
+                    "  - name: mesh\n    type: mesh\n    file: tri.obj\n    scale: 2\n");
+  const Scene scene = load_scene(dir / "scene.yaml");
+  const auto& quad = std::get<QuadObject>(scene.objects[0].shape);
+  const TextureSampler sampler(quad.material.texture);
+  // Texel (col 2, row 1) covers s in [2, 3], t in [1, 2]; its centre reads back exactly.
+  EXPECT_NEAR(sampler.reflectance(2.5, 1.5), 0.6, 1e-6);
+  const auto& mesh = std::get<MeshObject>(scene.objects[1].shape);
+  EXPECT_EQ(mesh.vertices.size(), 4u);
+  EXPECT_EQ(mesh.triangles.size(), 2u);  // the quad face fanned
+  EXPECT_FLOAT_EQ(mesh.vertices[2].x(), 2.0f);
+  write_file_atomic(dir / "bad.obj", "v 0 0 0\nf 1 2 3\n");
+  write_file_atomic(dir / "bad_scene.yaml", "objects:\n  - {name: m, type: mesh, file: bad.obj}\n");
+  EXPECT_NE(error_of([&] {
+              load_scene(dir / "bad_scene.yaml");
+            }).find("bad.obj:2: f: vertex index out of range"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
