@@ -23,12 +23,13 @@ struct TrajectoryFrame {
   Rigid3d world_from_rig;
 };
 
-// Wheel odometry noise: each frame-to-frame motion (forward distance d, heading change dtheta)
-// gets zero-mean Gaussian errors, then is integrated from the true first pose.
+// Wheel odometry noise: each frame-to-frame motion (distance d, heading change dtheta) gets
+// zero-mean Gaussian errors whose variance grows linearly with d (and |dtheta|), so a sigma is the
+// std after 1 m (1 rad) of motion; the noisy steps are integrated from the true first pose.
 struct OdometryNoise {
-  double distance_sigma_per_m = 0.02;   // std of the distance error per metre travelled
-  double heading_sigma_per_m = 0.01;    // std of the heading error (rad) per metre travelled
-  double heading_sigma_per_rad = 0.02;  // std of the heading error (rad) per radian turned
+  double distance_sigma_per_m = 0.02;   // std of the distance error after 1 m (metres)
+  double heading_sigma_per_m = 0.01;    // std of the heading error after 1 m (rad)
+  double heading_sigma_per_rad = 0.02;  // std of the heading error after 1 rad turned (rad)
 };
 
 struct TrajectorySpec {
