@@ -7,6 +7,8 @@ function(omni3d_bench name)
 endfunction()
 
 omni3d_bench(model_bench SOURCES model_bench.cpp DEPS omni3d_model)
+
+# The renderer's whole pipeline vs bare Embree traversal of the same rays (its own main).
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE omni3d_sim benchmark::benchmark)
 target_compile_definitions(render_bench PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
