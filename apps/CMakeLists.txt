@@ -4,6 +4,7 @@ add_executable(omni3d
   cmd_run.cpp
   cmd_render.cpp
   cmd_epipolar.cpp
+  cmd_calibrate.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
@@ -11,6 +12,8 @@ target_link_libraries(omni3d PRIVATE
   omni3d_sim
   omni3d_geometry
   omni3d_stereo
+  omni3d_calib
+  omni3d_board
   opencv_imgproc
   CLI11::CLI11
 )

@@ -8,5 +8,6 @@ namespace omni3d::apps {
 void add_run_command(CLI::App& app);  // cmd_run.cpp
 void add_render_command(CLI::App& app);  // cmd_render.cpp
 void add_epipolar_command(CLI::App& app);  // cmd_epipolar.cpp
+void add_calibrate_command(CLI::App& app);  // cmd_calibrate.cpp
 
 }  // namespace omni3d::apps

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   omni3d::apps::add_run_command(app);
   omni3d::apps::add_render_command(app);
   omni3d::apps::add_epipolar_command(app);
+  omni3d::apps::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

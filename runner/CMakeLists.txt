@@ -2,6 +2,7 @@
 omni3d_library(omni3d_runner
   SOURCES src/scenario.cpp src/run.cpp src/checks.cpp
           src/stages/registry.cpp src/stages/echo.cpp src/stages/mirror_fidelity.cpp
+          src/stages/calibration.cpp
   DEPS omni3d_io omni3d_model omni3d_reports nlohmann_json::nlohmann_json
-  PRIVATE_DEPS Ceres::ceres)
+  PRIVATE_DEPS Ceres::ceres omni3d_sim omni3d_calib omni3d_board)
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)

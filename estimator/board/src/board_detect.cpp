@@ -247,6 +247,7 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   } else {
     std::string why;
     std::optional<MirrorCircle> circle = find_mirror_circle(gray, &why);
+    result.circle = circle;
     if (!circle) {
       circle = MirrorCircle{Eigen::Vector2d((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0),
                             0.5 * std::min(gray.cols, gray.rows), 0.0};

@@ -27,7 +27,7 @@ std::vector<Polyline> epipolar_curve(const UnifiedCamera<double>& camera_a,
     const Eigen::Vector3d direction =
         arc < 1e-12 ? start
                     : (std::sin((1 - s) * arc) * start + std::sin(s * arc) * end) / std::sin(arc);
-    Eigen::Vector2d px;
+    Eigen::Vector2d px = Eigen::Vector2d::Zero();  // GCC 12 -O3 false maybe-uninitialized
     const bool seen = camera_b.project(direction, &px);
     if (!seen || (!current.empty() && (px - current.back()).norm() > options.max_step_px)) {
       if (current.size() >= 2) curves.push_back(current);

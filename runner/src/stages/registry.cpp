@@ -9,6 +9,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
   static const std::map<std::string, StageFunction> kRegistry = {
       {"echo", run_echo_stage},
       {"mirror_fidelity", run_mirror_fidelity_stage},
+      {"calibration", run_calibration_stage},
   };
   return kRegistry;
 }

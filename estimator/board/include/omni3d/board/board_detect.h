@@ -56,6 +56,7 @@ struct BoardDetection {
   std::string method;                       // e.g. "perspective view 3 (azimuth 135 deg)"
   std::string reason;                       // why not found (empty when found)
   bool order_unambiguous = false;           // false when the 180-degree ambiguity remains
+  std::optional<MirrorCircle> circle;       // the mirror's border circle, when found
 };
 
 // The approximate model of step 1.

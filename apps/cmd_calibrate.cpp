@@ -1,0 +1,158 @@
+// omni3d calibrate: automatic calibration of one omnidirectional sensor (paper section 3.2).
+//   omni3d calibrate --images PATH... --board COLSxROWS --square METRES --out CALIB.yaml
+//                    [--opencv-out F] [--kalibr-out F] [--corners-out F] [--fix NAME...]
+//   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
+// A folder given to --images stands for its .png/.jpg/.tif/.exr files in name order.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "omni3d/board/detect_images.h"
+#include "omni3d/calib/calib_files.h"
+#include "omni3d/calib/calibration.h"
+#include "omni3d/camera_files/files.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using Camera = UnifiedCamera<double>;
+
+struct CalibrateArgs {
+  std::vector<std::string> images;
+  std::string corners, board, out, opencv_out, kalibr_out, corners_out, principal_point;
+  std::vector<std::string> fix;
+  double square_m = 0.0;
+  double huber_px = 0.0;
+  bool no_mirror = false;
+  bool verbose = false;
+  int threads = 1;
+};
+
+std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
+  std::vector<fs::path> images;
+  for (const std::string& arg : args) {
+    if (!fs::is_directory(arg)) {
+      images.emplace_back(arg);
+      continue;
+    }
+    std::vector<fs::path> in_folder;
+    for (const fs::directory_entry& entry : fs::directory_iterator(arg)) {
+      std::string ext = entry.path().extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
+          ext == ".exr") {
+        in_folder.push_back(entry.path());
+      }
+    }
+    if (in_folder.empty()) throw InputError(arg, 0, "--images", "the folder holds no images");
+    std::sort(in_folder.begin(), in_folder.end());
+    images.insert(images.end(), in_folder.begin(), in_folder.end());
+  }
+  return images;
+}
+
+Eigen::Vector2d parse_pixel(const std::string& text) {
+  const size_t comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    return Eigen::Vector2d(std::stod(text.substr(0, comma)), std::stod(text.substr(comma + 1)));
+  } catch (const std::exception&) {
+    throw InputError("command line", 0, "--principal-point", "expected 'u,v', got '" + text + "'");
+  }
+}
+
+CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
+  if (args.images.empty() == args.corners.empty()) {
+    throw InputError("command line", 0, "--images", "give either --images or --corners");
+  }
+  if (!args.images.empty()) {
+    BoardDetectionOptions detection;
+    detection.mirror_reflection = !args.no_mirror;
+    CornersFile corners =
+        detect_boards_in_images(expand_images(args.images), board, detection, args.threads);
+    if (!args.corners_out.empty()) write_corners_file(args.corners_out, corners);
+    return corners;
+  }
+  CornersFile corners = read_corners_file(args.corners);
+  if (corners.board && (corners.board->cols != board.cols || corners.board->rows != board.rows)) {
+    throw InputError(args.corners, 0, "board",
+                     "the file's board is " + std::to_string(corners.board->cols) + "x" +
+                         std::to_string(corners.board->rows) + ", --board says " +
+                         std::to_string(board.cols) + "x" + std::to_string(board.rows));
+  }
+  return corners;
+}
+
+std::string list_rejected(const std::vector<RejectedView>& rejected) {
+  std::string out;
+  for (const RejectedView& r : rejected) out += "\n  " + r.name + ": " + r.reason;
+  return out;
+}
+
+void run(const CalibrateArgs& args) {
+  const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
+  CalibrationOptions options;
+  for (const std::string& name : args.fix) options.fix(name);
+  // The peers' formats cannot hold k5 (OpenCV, Kalibr) or skew (Kalibr): hold them at 0.
+  if (!args.opencv_out.empty() || !args.kalibr_out.empty()) {
+    if (!options.fixed[Camera::kK5]) std::cerr << "note: k5 held at 0 for the OpenCV/Kalibr file\n";
+    options.fixed[Camera::kK5] = true;
+  }
+  if (!args.kalibr_out.empty()) {
+    if (!options.fixed[Camera::kAlpha]) std::cerr << "note: skew held at 0 for the Kalibr file\n";
+    options.fixed[Camera::kAlpha] = true;
+  }
+  options.huber_px = args.huber_px;
+  options.threads = std::max(1, args.threads);
+  options.init.mirror_reflection = !args.no_mirror;
+
+  const CornersFile corners = load_corners(args, board);
+  if (corners.views.empty()) {
+    throw EstimationError("no board found in any image" + list_rejected(corners.rejected));
+  }
+  options.init.principal_point =
+      !args.principal_point.empty() ? parse_pixel(args.principal_point)
+      : corners.principal_point
+          ? *corners.principal_point
+          : Eigen::Vector2d((corners.image_width - 1) / 2.0, (corners.image_height - 1) / 2.0);
+
+  CalibrationReport report = calibrate(corners.views, board, options);
+  report.rejected.insert(report.rejected.begin(), corners.rejected.begin(), corners.rejected.end());
+  write_calibration_yaml(args.out, report, corners.image_width, corners.image_height);
+  const CameraFile file{report.camera, corners.image_width, corners.image_height};
+  if (!args.opencv_out.empty()) write_omnidir_file(args.opencv_out, file);
+  if (!args.kalibr_out.empty()) write_kalibr_file(args.kalibr_out, file);
+  std::cout << (args.verbose ? report.full() : report.brief() + "\n");
+  for (const RejectedView& r : report.rejected) std::cout << "rejected " << r.name << ": " << r.reason << "\n";
+  std::cout << "wrote " << args.out << "\n";
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app) {
+  auto args = std::make_shared<CalibrateArgs>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "calibrate one omnidirectional sensor from board images");
+  cmd->add_option("--images", args->images, "images (or folders of images) of the board");
+  cmd->add_option("--corners", args->corners, "detected corners (YAML, see calib_files.h) instead of images");
+  cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
+  cmd->add_option("--square", args->square_m, "side of a square, metres")->required();
+  cmd->add_option("--out", args->out, "calibration YAML to write")->required();
+  cmd->add_option("--opencv-out", args->opencv_out, "also write a cv::omnidir FileStorage YAML");
+  cmd->add_option("--kalibr-out", args->kalibr_out, "also write a Kalibr omni-radtan camchain");
+  cmd->add_option("--corners-out", args->corners_out, "write the detected corners");
+  cmd->add_option("--fix", args->fix, "hold parameters fixed: xi k1 k2 k3 k4 k5 skew gamma_u gamma_v u0 v0")
+      ->delimiter(',');
+  cmd->add_option("--huber", args->huber_px, "Huber loss scale in pixels (0: least squares)");
+  cmd->add_option("--principal-point", args->principal_point, "guess 'u,v' (default: mirror circle)");
+  cmd->add_flag("--no-mirror", args->no_mirror, "the images are not seen through a mirror (fisheye)");
+  cmd->add_option("--threads", args->threads, "threads for detection and the solver");
+  cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace omni3d::apps

@@ -1,0 +1,76 @@
+#include "omni3d/board/detect_images.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+
+#include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
+
+namespace omni3d {
+
+CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,
+                                    const BoardSpec& board, const BoardDetectionOptions& options,
+                                    int threads) {
+  if (images.empty()) throw InputError("command line", 0, "--images", "no images given");
+  const BoardDetector detector(board, options);
+  std::vector<BoardDetection> detections(images.size());
+  std::vector<cv::Size> sizes(images.size());
+  std::vector<std::exception_ptr> errors(images.size());
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t i = next++; i < images.size(); i = next++) {
+      try {
+        const cv::Mat image = read_image(images[i]);
+        sizes[i] = image.size();
+        detections[i] = detector.detect(image);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);  // the first in input order
+  }
+
+  CornersFile corners;
+  corners.board = board;
+  corners.image_width = sizes[0].width;
+  corners.image_height = sizes[0].height;
+  std::vector<double> centre_u, centre_v;
+  for (size_t i = 0; i < images.size(); ++i) {
+    if (sizes[i] != sizes[0]) {
+      throw InputError(images[i].string(), 0, "",
+                       "image size " + std::to_string(sizes[i].width) + "x" +
+                           std::to_string(sizes[i].height) + " differs from the first image's " +
+                           std::to_string(sizes[0].width) + "x" + std::to_string(sizes[0].height));
+    }
+    const BoardDetection& d = detections[i];
+    if (d.circle) {
+      centre_u.push_back(d.circle->centre.x());
+      centre_v.push_back(d.circle->centre.y());
+    }
+    if (d.found) {
+      corners.views.push_back({images[i].string(), d.corners_px});
+    } else {
+      corners.rejected.push_back({images[i].string(), "no board: " + d.reason});
+    }
+  }
+  if (!centre_u.empty()) {
+    const size_t mid = centre_u.size() / 2;
+    std::nth_element(centre_u.begin(), centre_u.begin() + mid, centre_u.end());
+    std::nth_element(centre_v.begin(), centre_v.begin() + mid, centre_v.end());
+    corners.principal_point = Eigen::Vector2d(centre_u[mid], centre_v[mid]);
+  } else {
+    corners.principal_point =
+        Eigen::Vector2d((corners.image_width - 1) / 2.0, (corners.image_height - 1) / 2.0);
+  }
+  return corners;
+}
+
+}  // namespace omni3d

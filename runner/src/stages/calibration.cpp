@@ -1,0 +1,368 @@
+// Stage "calibration": paper Tables 1 and 2 on rendered images.
+//
+// 1. Two sets of board views (calibration, test) are rendered with the sim (the board fixed in
+//    the scene, the rig moved so the board is seen by `sensor` at random directions, distances,
+//    tilts and rolls; every corner inside the mirror's image).
+// 2. The estimator runs as on captured images: board detection, calibration (no guess).
+// 3. Scoring (the only part that reads truth):
+//    - Table 1 analogue: distance between the projections of board points by the estimated model
+//      (and the estimated board poses) and their exact projections through the real mirror, on
+//      `table1_points` points spread over the calibration views; and over all corners.
+//    - every parameter against the exact unified model of the rendered sensor;
+//    - true rays (sensor frame) through the estimated model vs the exact map (includes the small
+//      frame tilt that u0, v0, k3, k4 trade with the poses);
+//    - Table 2 protocol: the calibrated model on the test set (a pose per view from its detected
+//      corners): estimated projections vs the detected corners (the paper's measure) and vs the
+//      exact ones;
+//    - detection: views found, corner error vs truth, order agreement with the truth's indices.
+//
+//   params:
+//     scene: scenes/calib_board.yaml      # one board (name `board`), any clutter
+//     rig: rigs/paper_stereo_10cm.yaml
+//     sensor: low
+//     calibration_views: 20
+//     test_views: 10
+//     poses: {distance_m: [0.45, 0.9], zs: [-0.15, 0.45], max_tilt_deg: 35}
+//     render: {samples_per_axis: 3, read_sigma: 0.004, blur_sigma_px: 0.4}
+//     fix: []                              # names of intrinsics held fixed
+//     table1_points: 150
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "omni3d/board/detect_images.h"
+#include "omni3d/calib/board_pose.h"
+#include "omni3d/calib/calib_files.h"
+#include "omni3d/calib/calibration.h"
+#include "omni3d/io/error.h"
+#include "omni3d/reports/paper_values.h"
+#include "omni3d/sim/render.h"
+#include "omni3d/sim/scene_io.h"
+#include "stages.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+using nlohmann::json;
+
+struct PoseSampling {
+  double distance_min = 0.45, distance_max = 0.9;
+  double zs_min = -0.15, zs_max = 0.45;
+  double max_tilt = 35 * M_PI / 180;
+};
+
+struct RenderedSet {
+  sim::SequenceTruth truth;
+  std::vector<std::filesystem::path> images;
+};
+
+const sim::SceneObject& find_board(const sim::Scene& scene, const ConfigNode& where) {
+  for (const sim::SceneObject& object : scene.objects) {
+    if (std::holds_alternative<sim::BoardObject>(object.shape)) return object;
+  }
+  throw where.error("the scene has no board object");
+}
+
+// A sensor_from_board with the board's printed face toward the sensor (board z away from it).
+Rigid3d sample_sensor_from_board(std::mt19937& rng, const BoardSpec& board, const PoseSampling& s) {
+  std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), zs(s.zs_min, s.zs_max),
+      range(s.distance_min, s.distance_max), tilt(-s.max_tilt, s.max_tilt), roll(-M_PI, M_PI);
+  const double az = azimuth(rng), z = zs(rng), r = std::sqrt(1 - z * z);
+  const Eigen::Vector3d centre = range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
+  const Eigen::Quaterniond face =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), centre.normalized());
+  const Eigen::Quaterniond rotation = Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitX()) *
+                                      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitY()) *
+                                      face * Eigen::AngleAxisd(roll(rng), Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d middle((board.cols - 1) * board.square_m / 2,
+                               (board.rows - 1) * board.square_m / 2, 0);
+  return Rigid3d(rotation, centre - rotation * middle);
+}
+
+// Every corner seen through the mirror, inside the image, clear of the rim and the camera body.
+bool fully_visible(const CatadioptricSensor& sensor, const Rigid3d& sensor_from_board,
+                   const BoardSpec& board, double body_zs) {
+  const double margin = 4.0;
+  for (const Eigen::Vector3d& p : board.points()) {
+    const Eigen::Vector3d point = sensor_from_board * p;
+    Eigen::Vector2d px;
+    if (point.normalized().z() > body_zs || !sensor.project_exact(point, &px)) return false;
+    if (px.x() < margin || px.y() < margin || px.x() > sensor.camera().width - 1 - margin ||
+        px.y() > sensor.camera().height - 1 - margin) {
+      return false;
+    }
+  }
+  return true;
+}
+
+RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig, const sim::RigSensor& sensor,
+                       const sim::SceneObject& board_object, const BoardSpec& board, int views,
+                       const PoseSampling& sampling, const sim::RenderOptions& render,
+                       std::uint64_t seed, const std::filesystem::path& out_dir) {
+  std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
+  const CatadioptricSensor exact = sensor.spec.make_sensor();
+  sim::TrajectorySpec trajectory;
+  trajectory.name = out_dir.filename().string();
+  trajectory.kind = sim::TrajectorySpec::Kind::kPoses;
+  for (int attempts = 0; static_cast<int>(trajectory.poses.size()) < views; ++attempts) {
+    if (attempts > 1000 * views) throw EstimationError("calibration: cannot place the boards");
+    const Rigid3d sensor_from_board = sample_sensor_from_board(rng, board, sampling);
+    if (!fully_visible(exact, sensor_from_board, board, 0.8)) continue;
+    // world_from_rig = world_from_board * board_from_sensor * sensor_from_rig.
+    trajectory.poses.push_back(board_object.world_from_object * sensor_from_board.inverse() *
+                               sensor.rig_from_sensor.inverse());
+  }
+  RenderedSet set;
+  set.truth = sim::render_sequence(scene, rig, trajectory, render, out_dir);
+  for (const sim::FrameTruth& frame : set.truth.frames) {
+    for (const sim::SensorFrameTruth& s : frame.sensors) {
+      if (s.sensor == sensor.name) set.images.push_back(out_dir / s.image);
+    }
+  }
+  return set;
+}
+
+// Exact corner pixels of the frame whose image is `name`.
+const std::vector<sim::CornerTruth>& truth_corners(const RenderedSet& set, const std::string& name,
+                                                   const std::string& sensor) {
+  for (size_t f = 0; f < set.images.size(); ++f) {
+    if (set.images[f].string() != name) continue;
+    for (const sim::SensorFrameTruth& s : set.truth.frames[f].sensors) {
+      if (s.sensor == sensor) return s.boards.at(0).corners;
+    }
+  }
+  throw EstimationError("calibration stage: no truth for " + name);
+}
+
+struct Stats {
+  double mean = 0, std = 0, max = 0;
+  int count = 0;
+};
+
+Stats stats(const std::vector<double>& values) {
+  Stats s;
+  s.count = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  for (double v : values) s.mean += v, s.max = std::max(s.max, v);
+  s.mean /= s.count;
+  for (double v : values) s.std += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(s.std / std::max(1, s.count - 1));
+  return s;
+}
+
+json stats_json(const Stats& s) {
+  return {{"mean_px", s.mean}, {"std_px", s.std}, {"max_px", s.max}, {"points", s.count}};
+}
+
+// For every detected corner: its distance to the truth corner of the same index and whether the
+// nearest truth corner has that index.
+void detection_errors(const std::vector<Eigen::Vector2d>& detected,
+                      const std::vector<sim::CornerTruth>& truth, std::vector<double>* errors,
+                      int* order_mismatches) {
+  for (size_t k = 0; k < detected.size(); ++k) {
+    size_t nearest = 0;
+    for (size_t j = 1; j < truth.size(); ++j) {
+      if ((truth[j].pixel - detected[k]).norm() < (truth[nearest].pixel - detected[k]).norm()) {
+        nearest = j;
+      }
+    }
+    if (nearest != k) ++*order_mismatches;
+    errors->push_back((truth[k].pixel - detected[k]).norm());
+  }
+}
+
+PoseSampling read_sampling(const ConfigNode& params) {
+  PoseSampling s;
+  const auto node = params.find("poses");
+  if (!node) return s;
+  if (const auto d = node->find("distance_m")) {
+    const std::vector<double> v = d->as_doubles(2);
+    if (!(v[0] > 0.05 && v[1] > v[0])) throw d->error("needs 0.05 < min < max");
+    s.distance_min = v[0], s.distance_max = v[1];
+  }
+  if (const auto z = node->find("zs")) {
+    const std::vector<double> v = z->as_doubles(2);
+    if (!(v[0] > -1 && v[1] < 1 && v[1] > v[0])) throw z->error("needs -1 < min < max < 1");
+    s.zs_min = v[0], s.zs_max = v[1];
+  }
+  s.max_tilt = node->get_or<double>("max_tilt_deg", 35.0) * M_PI / 180;
+  return s;
+}
+
+sim::RenderOptions read_render(const ConfigNode& params, int threads) {
+  sim::RenderOptions render;
+  render.threads = threads;
+  render.progress = false;
+  render.write_mask = false;
+  if (const auto node = params.find("render")) {
+    render.samples_per_axis = node->get_or<int>("samples_per_axis", 3);
+    render.noise.read_sigma = node->get_or<double>("read_sigma", 0.0);
+    render.noise.blur_sigma_px = node->get_or<double>("blur_sigma_px", 0.0);
+    render.noise.shot_scale = node->get_or<double>("shot_scale", 0.0);
+    render.exposure = node->get_or<double>("exposure", 1.0);
+  }
+  if (const std::string reason = render.invalid_reason(); !reason.empty()) {
+    throw params.at("render").error(reason);
+  }
+  return render;
+}
+
+}  // namespace
+
+json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
+  const sim::Scene scene = sim::load_scene(ctx.resolve(params.at("scene").as_string()));
+  const sim::RigSpec rig = sim::load_rig(ctx.resolve(params.at("rig").as_string()));
+  const std::string sensor_name = params.get_or<std::string>("sensor", "low");
+  const sim::RigSensor* sensor = rig.find(sensor_name);
+  if (!sensor) throw params.at("sensor").error("the rig has no sensor '" + sensor_name + "'");
+  const sim::SceneObject& board_object = find_board(scene, params.at("scene"));
+  const auto& pattern = std::get<sim::BoardObject>(board_object.shape).pattern;
+  const BoardSpec board{pattern.inner_cols, pattern.inner_rows, pattern.square};
+  const int calibration_views = params.at("calibration_views").as_int(2, 1000);
+  const int test_views = params.get_or<int>("test_views", 10);
+  const int table1_points = params.get_or<int>("table1_points", paper::kTable1NumPoints);
+  const PoseSampling sampling = read_sampling(params);
+  const sim::RenderOptions render = read_render(params, ctx.threads);
+  CalibrationOptions options;
+  if (const auto fix = params.find("fix")) {
+    for (const ConfigNode& name : fix->items()) options.fix(name.as_string());
+  }
+  const int threads = ctx.threads > 0 ? ctx.threads : 2;
+
+  // 1. Render.
+  const RenderedSet calib_set = render_set(scene, rig, *sensor, board_object, board,
+                                           calibration_views, sampling, render, ctx.seed,
+                                           ctx.out_dir / "calibration_set");
+  const RenderedSet test_set = render_set(scene, rig, *sensor, board_object, board, test_views,
+                                          sampling, render, ctx.seed + 7919,
+                                          ctx.out_dir / "test_set");
+
+  // 2. Estimate, as on captured images.
+  const auto t0 = std::chrono::steady_clock::now();
+  CornersFile corners = detect_boards_in_images(calib_set.images, board, {}, threads);
+  const auto t1 = std::chrono::steady_clock::now();
+  options.init.principal_point = *corners.principal_point;
+  options.threads = 1;
+  if (corners.views.size() < 2) {
+    std::string why;
+    for (const RejectedView& r : corners.rejected) why += "\n  " + r.name + ": " + r.reason;
+    throw EstimationError("calibration stage: boards found in fewer than 2 images" + why);
+  }
+  CalibrationReport report = calibrate(corners.views, board, options);
+  const auto t2 = std::chrono::steady_clock::now();
+  report.rejected.insert(report.rejected.begin(), corners.rejected.begin(), corners.rejected.end());
+  write_corners_file(ctx.out_dir / "corners.yaml", corners);
+  write_calibration_yaml(ctx.out_dir / "calib.yaml", report, corners.image_width,
+                         corners.image_height);
+  const CornersFile test_corners = detect_boards_in_images(test_set.images, board, {}, threads);
+
+  // 3. Score.
+  const Camera& truth = calib_set.truth.sensors.at(0).name == sensor_name
+                            ? calib_set.truth.sensors.at(0).unified
+                            : calib_set.truth.sensors.at(1).unified;
+  const std::vector<Eigen::Vector3d> points = board.points();
+  std::vector<double> detection, all_points, table1, rays, test_vs_detected, test_vs_truth;
+  int order_mismatches = 0;
+  for (const CalibrationView& view : corners.views) {
+    detection_errors(view.corners_px, truth_corners(calib_set, view.name, sensor_name), &detection,
+                     &order_mismatches);
+  }
+  for (const ViewResult& view : report.views) {
+    const auto& exact = truth_corners(calib_set, view.name, sensor_name);
+    for (size_t k = 0; k < points.size(); ++k) {
+      Eigen::Vector2d px;
+      if (!report.camera.project(view.sensor_from_board * points[k], &px)) continue;
+      all_points.push_back((px - exact[k].pixel).norm());
+    }
+  }
+  const size_t step = std::max<size_t>(1, all_points.size() / std::max(1, table1_points));
+  for (size_t i = 0; i < all_points.size() && static_cast<int>(table1.size()) < table1_points;
+       i += step) {
+    table1.push_back(all_points[i]);
+  }
+  // True rays: the board corners of the calibration set in the true sensor frame.
+  for (const sim::FrameTruth& frame : calib_set.truth.frames) {
+    const Rigid3d sensor_from_world = (frame.world_from_rig * sensor->rig_from_sensor).inverse();
+    for (const Eigen::Vector3d& p : calib_set.truth.boards.at(0).corners_in_world) {
+      Eigen::Vector2d estimated, exact;
+      if (truth.project(sensor_from_world * p, &exact) &&
+          report.camera.project(sensor_from_world * p, &estimated)) {
+        rays.push_back((estimated - exact).norm());
+      }
+    }
+  }
+  int test_failures = 0;
+  for (const CalibrationView& view : test_corners.views) {
+    const auto& exact = truth_corners(test_set, view.name, sensor_name);
+    try {
+      const Rigid3d pose = estimate_board_pose(report.camera, view.corners_px, points);
+      for (size_t k = 0; k < points.size(); ++k) {
+        Eigen::Vector2d px;
+        if (!report.camera.project(pose * points[k], &px)) continue;
+        test_vs_detected.push_back((px - view.corners_px[k]).norm());
+        test_vs_truth.push_back((px - exact[k].pixel).norm());
+      }
+    } catch (const EstimationError&) {
+      ++test_failures;
+    }
+  }
+
+  json parameters = json::object();
+  json parameter_rows = json::array();
+  for (int i = 0; i < Camera::N; ++i) {
+    const double error = report.camera.params()[i] - truth.params()[i];
+    parameters[Camera::names()[i]] = {{"estimate", report.camera.params()[i]},
+                                      {"truth", truth.params()[i]},
+                                      {"error", error},
+                                      {"std", report.std_dev[i]}};
+    parameter_rows.push_back({Camera::names()[i], truth.params()[i], report.camera.params()[i],
+                              error, report.std_dev[i]});
+  }
+  const Stats t1s = stats(table1), t2s = stats(test_vs_detected);
+  json metrics = {
+      {"views", calibration_views},
+      {"views_detected", static_cast<int>(corners.views.size())},
+      {"detected_fraction", static_cast<double>(corners.views.size()) / calibration_views},
+      {"views_used", static_cast<int>(report.views.size())},
+      {"rms_px", report.rms_px},
+      {"table1", stats_json(t1s)},
+      {"all_corners", stats_json(stats(all_points))},
+      {"true_rays", stats_json(stats(rays))},
+      {"table2", stats_json(t2s)},
+      {"table2_vs_truth", stats_json(stats(test_vs_truth))},
+      {"test_views_detected", static_cast<int>(test_corners.views.size())},
+      {"test_pose_failures", test_failures},
+      {"detection", stats_json(stats(detection))},
+      {"order_mismatches", order_mismatches},
+      {"detect_seconds", std::chrono::duration<double>(t1 - t0).count()},
+      {"calibrate_seconds", std::chrono::duration<double>(t2 - t1).count()},
+      {"covariance_ok", report.covariance_ok},
+      {"parameters", parameters}};
+  json table1_table = {
+      {"title", "Table 1: calibration on synthetic images (pixels)"},
+      {"columns", {"", "paper", "omni3d"}},
+      {"rows",
+       {{"Mean error (pixels)", paper::kTable1MeanErrorPx, t1s.mean},
+        {"Standard deviation (pixels)", paper::kTable1StdErrorPx, t1s.std}}},
+      {"note", std::to_string(t1s.count) +
+                   " board points: estimated model and board poses vs the exact projection "
+                   "through the rendered mirror; " +
+                   std::to_string(report.views.size()) + " views, detected automatically"}};
+  json table2_table = {
+      {"title", "Table 2: calibration checked on a second set (pixels)"},
+      {"columns", {"", "paper (real images)", "omni3d (renders)"}},
+      {"rows",
+       {{"Mean error (pixels)", paper::kTable2MeanErrorPx, t2s.mean},
+        {"Standard deviation (pixels)", paper::kTable2StdErrorPx, t2s.std}}},
+      {"note", "calibrated on the first set; a pose per view of the second set from its detected "
+               "corners; estimated projections vs detected corners"}};
+  json parameter_table = {{"title", "Parameters against the exact unified model"},
+                          {"columns", {"parameter", "truth", "estimate", "error", "std"}},
+                          {"rows", parameter_rows}};
+  return {{"metrics", metrics},
+          {"tables", {table1_table, table2_table, parameter_table}},
+          {"files", {"calib.yaml", "corners.yaml"}}};
+}
+
+}  // namespace omni3d
