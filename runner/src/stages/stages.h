@@ -9,5 +9,9 @@ nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params,
                                          StageContext& ctx);  // mirror_fidelity.cpp
 nlohmann::json run_calibration_stage(const ConfigNode& params,
                                      StageContext& ctx);  // calibration.cpp
+nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
 
 }  // namespace omni3d
