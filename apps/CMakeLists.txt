@@ -8,6 +8,7 @@ add_executable(omni3d
   cmd_compare_renderers.cpp
   scene_flags.cpp
   cmd_stereo_calibrate.cpp
+  cmd_calibrate.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner

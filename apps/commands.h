@@ -11,5 +11,6 @@ void add_epipolar_command(CLI::App& app);           // cmd_epipolar.cpp
 void add_export_pov_command(CLI::App& app);         // cmd_export_pov.cpp
 void add_compare_renderers_command(CLI::App& app);  // cmd_compare_renderers.cpp
 void add_stereo_calibrate_command(CLI::App& app);   // cmd_stereo_calibrate.cpp
+void add_calibrate_command(CLI::App& app);          // cmd_calibrate.cpp
 
 }  // namespace omni3d::apps

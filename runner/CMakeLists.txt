@@ -15,6 +15,7 @@ omni3d_library(omni3d_runner
     src/stages/triangulation_stages.cpp
     src/stages/compare_renderers.cpp
     src/stages/render.cpp
+    src/stages/calibration.cpp
   DEPS
     omni3d_io
     omni3d_model
@@ -26,5 +27,6 @@ omni3d_library(omni3d_runner
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
     Ceres::ceres
+    omni3d_board
 )
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)

@@ -16,6 +16,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"stereo_relative_pose_images", run_stereo_relative_pose_images_stage},
       {"triangulation_distance", run_triangulation_distance_stage},
       {"triangulation_grids", run_triangulation_grids_stage},
+      {"calibration", run_calibration_stage},
   };
   return kRegistry;
 }

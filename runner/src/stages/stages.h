@@ -10,6 +10,8 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params,
 nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params,
                                          StageContext& ctx);  // mirror_fidelity.cpp
 nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
+nlohmann::json run_calibration_stage(const ConfigNode& params,
+                                     StageContext& ctx);  // calibration.cpp
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContext& ctx);
