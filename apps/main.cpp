@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   omni3d::apps::add_epipolar_command(app);
   omni3d::apps::add_export_pov_command(app);
   omni3d::apps::add_compare_renderers_command(app);
+  omni3d::apps::add_stereo_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

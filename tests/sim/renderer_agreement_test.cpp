@@ -23,12 +23,14 @@ std::filesystem::path test_dir(const std::string& name) {
   return dir;
 }
 
-AgreementReport compare(const std::string& rig_file, const std::string& name) {
+AgreementReport compare(const std::string& rig_file, const std::string& name,
+                        PixelSampling sampling = PixelSampling::kGrid) {
   const Scene scene = load_scene(kData / "pov_agreement_scene.yaml");
   const RigSpec rig = load_rig(kData / rig_file);
   AgreementOptions options;
   options.samples_per_axis = 4;
   options.threads = 2;
+  options.sampling = sampling;
   options.povray.threads = 2;
   // 5 mm texels: a tenth of a pixel's footprint on the walls at this resolution, and quick to
   // write and for POV-Ray to read.

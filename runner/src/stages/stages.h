@@ -9,10 +9,11 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params,
                                            StageContext& ctx);  // compare_renderers.cpp
 nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params,
                                          StageContext& ctx);  // mirror_fidelity.cpp
+nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
-nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 
 }  // namespace omni3d

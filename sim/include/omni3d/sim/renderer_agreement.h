@@ -18,6 +18,7 @@
 
 #include "omni3d/sim/pov_export.h"
 #include "omni3d/sim/povray_runner.h"
+#include "omni3d/sim/render.h"
 #include "omni3d/sim/rig.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/trajectory.h"
@@ -25,8 +26,12 @@
 namespace omni3d::sim {
 
 struct AgreementOptions {
-  int samples_per_axis = 4;     // n: n x n rays per pixel in both renderers
-  int threads = 0;              // our renderer's threads (0: all cores)
+  int samples_per_axis = 4;  // n: n x n rays per pixel in both renderers
+  int threads = 0;           // our renderer's threads (0: all cores)
+  // Our renderer's sample placement. kGrid (stratum centres) traces exactly POV-Ray's rays (its
+  // n-times larger image's pixel centres); the renderer's default, kMultiJittered, shows how
+  // much the jitter alone changes.
+  PixelSampling sampling = PixelSampling::kGrid;
   PovrayOptions povray;         // executable, POV-Ray threads (samples_per_axis is set from n)
   PovExportOptions pov_export;  // units, texture resolution, exposure
   int corner_half_window = 3;   // cornerSubPix window: (2 h + 1)^2 pixels
@@ -61,7 +66,9 @@ struct AgreementReport {
   double povray_trace_seconds = 0.0;  // of which POV-Ray's trace (the rays)
 
   std::string brief() const;
-  nlohmann::json to_json() const;  // the numbers above, named as here
+  // The numbers above, named as here. Times vary from run to run: `with_times` false leaves them
+  // out (scenario metrics must be the same bytes for the same input).
+  nlohmann::json to_json(bool with_times = true) const;
 };
 
 // Renders `sensor` of `rig` at `frame` with both renderers (the POV-Ray files go to work_dir,

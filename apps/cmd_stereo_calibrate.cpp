@@ -1,0 +1,125 @@
+// omni3d stereo-calibrate: the relative pose of the two sensors of a rig from pairs of images of
+// a board (paper section 3.3), written as RIG.yaml (rig_file.h).
+//
+//   omni3d stereo-calibrate --low a_low.png b_low.png --high a_high.png b_high.png
+//       --board 9x6 --square 0.04 [--calib-low L.yaml --calib-high H.yaml] --out RIG.yaml
+//
+// Each pair: the board is detected in both images (omni3d_board); pairs where either detection
+// fails or the corner order stays ambiguous are left out, with the reason on stderr. Without
+// --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
+// guessed at the mirror's border circle, else at the image centre). Then calibrate_stereo: closed
+// form (eqs 8-9) and joint refinement with standard deviations.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "omni3d/board/mirror_circle.h"
+#include "omni3d/calib/board.h"
+#include "omni3d/calib/calibration.h"
+#include "omni3d/camera_files/files.h"
+#include "omni3d/io/config.h"
+#include "omni3d/io/error.h"
+#include "omni3d/stereo/board_pairs.h"
+#include "omni3d/stereo/rig_file.h"
+#include "omni3d/stereo/stereo_calibration.h"
+
+namespace omni3d::apps {
+namespace {
+
+struct StereoCalibrateArgs {
+  std::vector<std::string> low, high;
+  std::string board, calib_low, calib_high, out;
+  double square = 0.0;
+  bool refine_intrinsics = false;
+  double huber_px = 0.0;
+};
+
+// The unified model of a calibration file: our named fields at the top level, or under
+// `camera:` (as CALIB.yaml embeds them). Other keys of the file belong to its writer.
+UnifiedCamera<double> read_calibration(const std::string& file) {
+  const ConfigNode root = ConfigNode::load(file);
+  if (root.has("camera")) return read_unified_camera(root.at("camera"));
+  return read_unified_camera(root);
+}
+
+// Calibrates one sensor from its detections when no calibration file is given.
+UnifiedCamera<double> calibrate_sensor(const std::string& which,
+                                       const std::vector<std::optional<Corners>>& corners,
+                                       const cv::Mat& first_image,
+                                       const std::vector<std::string>& files,
+                                       const BoardSpec& board) {
+  std::vector<CalibrationView> views;
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (corners[i]) views.push_back({files[i], *corners[i]});
+  }
+  std::string why;
+  const auto circle = find_mirror_circle(to_gray_float(first_image), &why);
+  CalibrationOptions options;
+  if (circle) {
+    options.init.principal_point = circle->centre;
+  } else {
+    const cv::Mat& image = first_image;
+    options.init.principal_point = Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
+    std::cerr << "stereo-calibrate: " << which << " sensor: no mirror border circle (" << why
+              << "); principal point guess = image centre\n";
+  }
+  const CalibrationReport report = calibrate(views, board, options);
+  std::cerr << "stereo-calibrate: " << which << " sensor: " << report.brief() << "\n";
+  return report.camera;
+}
+
+void run(const StereoCalibrateArgs& args) {
+  if (args.low.size() != args.high.size()) {
+    throw InputError("command line", 0, "--high",
+                     "needs as many images as --low (" + std::to_string(args.low.size()) + ")");
+  }
+  const BoardSpec board = parse_board_size(args.board, args.square, "--board");
+  std::optional<UnifiedCamera<double>> low_cam, high_cam;
+  if (!args.calib_low.empty()) low_cam = read_calibration(args.calib_low);
+  if (!args.calib_high.empty()) high_cam = read_calibration(args.calib_high);
+  const std::vector<std::filesystem::path> low_files(args.low.begin(), args.low.end());
+  const std::vector<std::filesystem::path> high_files(args.high.begin(), args.high.end());
+  const BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
+  for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
+  if (!low_cam) low_cam = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
+  if (!high_cam) {
+    high_cam = calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
+  }
+  const std::vector<StereoView>& views = pairs.views;
+  if (views.empty()) throw EstimationError("no pair with the board detected in both images");
+  StereoCalibrationOptions options;
+  options.refine_intrinsics = args.refine_intrinsics;
+  options.huber_px = args.huber_px;
+  const StereoCalibrationReport report = calibrate_stereo(*low_cam, *high_cam, views, options);
+  write_rig_yaml(args.out, report.rig, &report);
+  std::cout << report.brief() << " (" << views.size() << " of " << args.low.size()
+            << " pairs)\nwrote " << args.out << "\n";
+}
+
+}  // namespace
+
+void add_stereo_calibrate_command(CLI::App& app) {
+  auto args = std::make_shared<StereoCalibrateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "stereo-calibrate", "Relative pose of the two sensors from pairs of board images (RIG.yaml)");
+  cmd->add_option("--low", args->low, "images of the low sensor")->required();
+  cmd->add_option("--high", args->high, "images of the high sensor, same order")->required();
+  cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
+  cmd->add_option("--square", args->square, "square side, metres")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (YAML)");
+  cmd->add_option("--calib-high", args->calib_high, "calibration of the high sensor (YAML)");
+  cmd->add_flag("--refine-intrinsics", args->refine_intrinsics,
+                "also refine both sensors' intrinsics in the joint refinement");
+  cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args->out, "output RIG.yaml")->required();
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace omni3d::apps

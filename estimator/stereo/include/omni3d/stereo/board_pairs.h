@@ -1,0 +1,38 @@
+#pragma once
+// Board corners in pairs of images (low, high) for stereo calibration: the board is detected in
+// each image (omni3d_board's BoardDetector); a pair becomes a StereoView when both detections
+// succeed with an unambiguous corner order. Pairs left out are listed with the reason.
+//
+//   BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
+//   calibrate_stereo(low, high, pairs.views, {});   // pairs.skipped: "file: reason"
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "omni3d/calib/board.h"
+#include "omni3d/model/unified_camera.h"
+#include "omni3d/stereo/stereo_calibration.h"
+
+namespace omni3d {
+
+using Corners = std::vector<Eigen::Vector2d>;
+
+struct BoardPairs {
+  std::vector<StereoView> views;                  // pairs seen in both images
+  std::vector<std::optional<Corners>> low, high;  // per image, nullopt when not usable
+  std::vector<std::string> skipped;               // "file: reason" per unusable image
+  cv::Mat first_low, first_high;                  // first image of each sensor (principal point)
+};
+
+// Images are read with read_image (InputError when unreadable). The cameras, when given, guide
+// the detector (else it uses its approximate model from the mirror circle).
+BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
+                              const std::vector<std::filesystem::path>& high_files,
+                              const BoardSpec& board,
+                              const std::optional<UnifiedCamera<double>>& low_camera,
+                              const std::optional<UnifiedCamera<double>>& high_camera);
+
+}  // namespace omni3d
