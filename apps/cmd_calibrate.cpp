@@ -128,7 +128,8 @@ void run(const CalibrateArgs& args) {
   if (!args.opencv_out.empty()) write_omnidir_file(args.opencv_out, file);
   if (!args.kalibr_out.empty()) write_kalibr_file(args.kalibr_out, file);
   std::cout << (args.verbose ? report.full() : report.brief() + "\n");
-  for (const RejectedView& r : report.rejected) std::cout << "rejected " << r.name << ": " << r.reason << "\n";
+  for (const RejectedView& r : report.rejected)
+    std::cout << "rejected " << r.name << ": " << r.reason << "\n";
   std::cout << "wrote " << args.out << "\n";
 }
 
@@ -136,20 +137,25 @@ void run(const CalibrateArgs& args) {
 
 void add_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<CalibrateArgs>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "calibrate one omnidirectional sensor from board images");
+  CLI::App* cmd =
+      app.add_subcommand("calibrate", "calibrate one omnidirectional sensor from board images");
   cmd->add_option("--images", args->images, "images (or folders of images) of the board");
-  cmd->add_option("--corners", args->corners, "detected corners (YAML, see calib_files.h) instead of images");
+  cmd->add_option("--corners", args->corners,
+                  "detected corners (YAML, see calib_files.h) instead of images");
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
   cmd->add_option("--square", args->square_m, "side of a square, metres")->required();
   cmd->add_option("--out", args->out, "calibration YAML to write")->required();
   cmd->add_option("--opencv-out", args->opencv_out, "also write a cv::omnidir FileStorage YAML");
   cmd->add_option("--kalibr-out", args->kalibr_out, "also write a Kalibr omni-radtan camchain");
   cmd->add_option("--corners-out", args->corners_out, "write the detected corners");
-  cmd->add_option("--fix", args->fix, "hold parameters fixed: xi k1 k2 k3 k4 k5 skew gamma_u gamma_v u0 v0")
+  cmd->add_option("--fix", args->fix,
+                  "hold parameters fixed: xi k1 k2 k3 k4 k5 skew gamma_u gamma_v u0 v0")
       ->delimiter(',');
   cmd->add_option("--huber", args->huber_px, "Huber loss scale in pixels (0: least squares)");
-  cmd->add_option("--principal-point", args->principal_point, "guess 'u,v' (default: mirror circle)");
-  cmd->add_flag("--no-mirror", args->no_mirror, "the images are not seen through a mirror (fisheye)");
+  cmd->add_option("--principal-point", args->principal_point,
+                  "guess 'u,v' (default: mirror circle)");
+  cmd->add_flag("--no-mirror", args->no_mirror,
+                "the images are not seen through a mirror (fisheye)");
   cmd->add_option("--threads", args->threads, "threads for detection and the solver");
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
   cmd->callback([args] { run(*args); });

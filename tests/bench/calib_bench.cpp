@@ -45,7 +45,8 @@ Rigid3d random_pose(std::mt19937& rng) {
   std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), zs(-0.2, 0.5), range(0.45, 0.9),
       tilt(-0.6, 0.6), roll(-M_PI, M_PI);
   const double az = azimuth(rng), z = zs(rng), r = std::sqrt(1 - z * z);
-  const Eigen::Vector3d centre = range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
+  const Eigen::Vector3d centre =
+      range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
   const Eigen::Quaterniond face =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), centre.normalized());
   const Eigen::Quaterniond q = Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitX()) *
@@ -125,7 +126,8 @@ void BM_Omni3dCalibrate(benchmark::State& state) {
   for (size_t v = 0; v < report.views.size(); ++v) {
     for (size_t k = 0; k < d.exact[v].size(); ++k) {
       Eigen::Vector2d px;
-      if (!report.camera.project(report.views[v].sensor_from_board * kBoard.points()[k], &px)) continue;
+      if (!report.camera.project(report.views[v].sensor_from_board * kBoard.points()[k], &px))
+        continue;
       board += (px - d.exact[v][k]).norm();
       ++count;
     }
@@ -153,11 +155,9 @@ void BM_OpenCVOmnidirCalibrate(benchmark::State& state) {
   for (auto _ : state) {
     K = cv::Mat(), xi = cv::Mat(), D = cv::Mat(), idx = cv::Mat();
     try {
-      rms = cv::omnidir::calibrate(object_points, image_points, cv::Size(1024, 1024), K, xi, D,
-                                   rvecs, tvecs, 0,
-                                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS,
-                                                    200, 1e-8),
-                                   idx);
+      rms = cv::omnidir::calibrate(
+          object_points, image_points, cv::Size(1024, 1024), K, xi, D, rvecs, tvecs, 0,
+          cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-8), idx);
     } catch (const cv::Exception& e) {
       state.SkipWithError(e.what());
       return;
@@ -175,9 +175,8 @@ void BM_OpenCVOmnidirCalibrate(benchmark::State& state) {
   state.counters["views_used"] = static_cast<double>(idx.total());
   state.counters["rms_px"] = rms;
   set_parameter_counters(state, estimate);
-  state.counters["ray_px"] = ray_error(d, [&](const Eigen::Vector3d& p, Eigen::Vector2d* px) {
-    return estimate.project(p, px);
-  });
+  state.counters["ray_px"] = ray_error(
+      d, [&](const Eigen::Vector3d& p, Eigen::Vector2d* px) { return estimate.project(p, px); });
   double board = 0;
   int count = 0;
   for (size_t i = 0; i < idx.total(); ++i) {
@@ -194,8 +193,20 @@ void BM_OpenCVOmnidirCalibrate(benchmark::State& state) {
   state.counters["board_px"] = board / std::max(1, count);
 }
 
-BENCHMARK(BM_Omni3dCalibrate)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_OpenCVOmnidirCalibrate)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Omni3dCalibrate)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenCVOmnidirCalibrate)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace omni3d

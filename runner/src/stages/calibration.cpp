@@ -69,12 +69,14 @@ Rigid3d sample_sensor_from_board(std::mt19937& rng, const BoardSpec& board, cons
   std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), zs(s.zs_min, s.zs_max),
       range(s.distance_min, s.distance_max), tilt(-s.max_tilt, s.max_tilt), roll(-M_PI, M_PI);
   const double az = azimuth(rng), z = zs(rng), r = std::sqrt(1 - z * z);
-  const Eigen::Vector3d centre = range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
+  const Eigen::Vector3d centre =
+      range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
   const Eigen::Quaterniond face =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), centre.normalized());
-  const Eigen::Quaterniond rotation = Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitX()) *
-                                      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitY()) *
-                                      face * Eigen::AngleAxisd(roll(rng), Eigen::Vector3d::UnitZ());
+  const Eigen::Quaterniond rotation =
+      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitX()) *
+      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitY()) * face *
+      Eigen::AngleAxisd(roll(rng), Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d middle((board.cols - 1) * board.square_m / 2,
                                (board.rows - 1) * board.square_m / 2, 0);
   return Rigid3d(rotation, centre - rotation * middle);
@@ -96,10 +98,11 @@ bool fully_visible(const CatadioptricSensor& sensor, const Rigid3d& sensor_from_
   return true;
 }
 
-RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig, const sim::RigSensor& sensor,
-                       const sim::SceneObject& board_object, const BoardSpec& board, int views,
-                       const PoseSampling& sampling, const sim::RenderOptions& render,
-                       std::uint64_t seed, const std::filesystem::path& out_dir) {
+RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig,
+                       const sim::RigSensor& sensor, const sim::SceneObject& board_object,
+                       const BoardSpec& board, int views, const PoseSampling& sampling,
+                       const sim::RenderOptions& render, std::uint64_t seed,
+                       const std::filesystem::path& out_dir) {
   std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
   const CatadioptricSensor exact = sensor.spec.make_sensor();
   sim::TrajectorySpec trajectory;
@@ -231,12 +234,12 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   const int threads = ctx.threads > 0 ? ctx.threads : 2;
 
   // 1. Render.
-  const RenderedSet calib_set = render_set(scene, rig, *sensor, board_object, board,
-                                           calibration_views, sampling, render, ctx.seed,
-                                           ctx.out_dir / "calibration_set");
-  const RenderedSet test_set = render_set(scene, rig, *sensor, board_object, board, test_views,
-                                          sampling, render, ctx.seed + 7919,
-                                          ctx.out_dir / "test_set");
+  const RenderedSet calib_set =
+      render_set(scene, rig, *sensor, board_object, board, calibration_views, sampling, render,
+                 ctx.seed, ctx.out_dir / "calibration_set");
+  const RenderedSet test_set =
+      render_set(scene, rig, *sensor, board_object, board, test_views, sampling, render,
+                 ctx.seed + 7919, ctx.out_dir / "test_set");
 
   // 2. Estimate, as on captured images.
   const auto t0 = std::chrono::steady_clock::now();
@@ -355,8 +358,9 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       {"rows",
        {{"Mean error (pixels)", paper::kTable2MeanErrorPx, t2s.mean},
         {"Standard deviation (pixels)", paper::kTable2StdErrorPx, t2s.std}}},
-      {"note", "calibrated on the first set; a pose per view of the second set from its detected "
-               "corners; estimated projections vs detected corners"}};
+      {"note",
+       "calibrated on the first set; a pose per view of the second set from its detected "
+       "corners; estimated projections vs detected corners"}};
   json parameter_table = {{"title", "Parameters against the exact unified model"},
                           {"columns", {"parameter", "truth", "estimate", "error", "std"}},
                           {"rows", parameter_rows}};
