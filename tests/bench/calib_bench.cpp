@@ -113,7 +113,7 @@ void BM_Omni3dCalibrate(benchmark::State& state) {
   CalibrationReport report;
   for (auto _ : state) {
     report = calibrate(d.views, kBoard, options);
-    benchmark::DoNotOptimize(report.rms_px);
+    benchmark::ClobberMemory();  // (DoNotOptimize on a double lvalue garbles it with this GCC)
   }
   state.counters["views_used"] = static_cast<double>(report.views.size());
   state.counters["rms_px"] = report.rms_px;
