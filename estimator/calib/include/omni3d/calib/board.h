@@ -4,7 +4,11 @@
 // Board frame and corner order (shared by detection, calibration and stereo):
 //   - origin at the first inner corner, x along a row (increasing column index), y along a
 //     column (increasing row index), z = x cross y, so z = 0 on the board plane;
-//   - corner k = row * cols + col is at (col * square_m, row * square_m, 0), row-major.
+//   - corner k = row * cols + col is at (col * square_m, row * square_m, 0), row-major;
+//   - seen from its printed face, z points away from the viewer (as in OpenCV), and the square
+//     between corners 0, 1, cols and cols + 1 is dark (the sim's boards are so). Detection fixes
+//     the origin by that colour when cols + rows is odd (e.g. 9x6); when it is even a
+//     180-degree ambiguity remains (harmless for calibration, not for stereo).
 // The detector orders its corners to match this (see board_detect.h), so index k of detected
 // corners and of points() name the same physical corner.
 //
