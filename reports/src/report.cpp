@@ -190,33 +190,10 @@ std::string render_markdown(const std::vector<Block>& blocks) {
   return out;
 }
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string render_html(const std::vector<Block>& blocks, const std::string& title) {
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-      escape_html(title) +
+      escape_markup(title) +
       "</title>\n<style>\nbody{font-family:sans-serif;max-width:60em;margin:2em auto;}\n"
       "table{border-collapse:collapse;margin:0.5em 0;}\n"
       "th,td{border:1px solid #bbb;padding:0.2em 0.6em;}\ntd{text-align:right;}\n"
@@ -225,22 +202,22 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
   for (const Block& b : blocks) {
     if (b.kind == Block::kHeading) {
       const std::string tag = "h" + std::to_string(std::min(b.level, 6));
-      out += "<" + tag + ">" + escape_html(b.text) + "</" + tag + ">\n";
+      out += "<" + tag + ">" + escape_markup(b.text) + "</" + tag + ">\n";
     } else if (b.kind == Block::kParagraph) {
-      out += "<p>" + escape_html(b.text) + "</p>\n";
+      out += "<p>" + escape_markup(b.text) + "</p>\n";
     } else {
       out += "<table>\n";
-      if (!b.text.empty()) out += "<caption>" + escape_html(b.text) + "</caption>\n";
+      if (!b.text.empty()) out += "<caption>" + escape_markup(b.text) + "</caption>\n";
       out += "<tr>";
-      for (const auto& c : b.columns) out += "<th>" + escape_html(c) + "</th>";
+      for (const auto& c : b.columns) out += "<th>" + escape_markup(c) + "</th>";
       out += "</tr>\n";
       for (const auto& row : b.rows) {
         out += "<tr>";
-        for (const auto& c : row) out += "<td>" + escape_html(c) + "</td>";
+        for (const auto& c : row) out += "<td>" + escape_markup(c) + "</td>";
         out += "</tr>\n";
       }
       out += "</table>\n";
-      if (!b.note.empty()) out += "<p><small>" + escape_html(b.note) + "</small></p>\n";
+      if (!b.note.empty()) out += "<p><small>" + escape_markup(b.note) + "</small></p>\n";
     }
   }
   return out + "</body>\n</html>\n";

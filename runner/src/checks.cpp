@@ -27,32 +27,6 @@ const json* find_metric(const json& metrics, const std::string& name) {
   }
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string threshold_text(const json& check) {
   std::string out;
   if (check.contains("min")) out += "min " + reports::format_cell(check["min"]);
@@ -108,19 +82,19 @@ std::string junit_xml(const std::vector<json>& all_metrics) {
     const json checks = m.value("checks", json::array());
     int suite_failures = 0;
     for (const json& c : checks) suite_failures += c["passed"].get<bool>() ? 0 : 1;
-    xml << "  <testsuite name=\"" << xml_escape(scenario) << "\" tests=\"" << checks.size()
+    xml << "  <testsuite name=\"" << reports::escape_markup(scenario) << "\" tests=\"" << checks.size()
         << "\" failures=\"" << suite_failures << "\" errors=\"0\">\n";
     for (const json& c : checks) {
       const std::string name = c["metric"].get<std::string>() + " (" + threshold_text(c) + ")";
-      xml << "    <testcase classname=\"" << xml_escape(scenario) << "\" name=\""
-          << xml_escape(name) << "\"";
+      xml << "    <testcase classname=\"" << reports::escape_markup(scenario) << "\" name=\""
+          << reports::escape_markup(name) << "\"";
       if (c["passed"].get<bool>()) {
         xml << "/>\n";
         continue;
       }
       std::string why = c.value("why", std::string());
-      xml << ">\n      <failure message=\"" << xml_escape(c["message"].get<std::string>()) << "\">"
-          << xml_escape(why) << "</failure>\n    </testcase>\n";
+      xml << ">\n      <failure message=\"" << reports::escape_markup(c["message"].get<std::string>()) << "\">"
+          << reports::escape_markup(why) << "</failure>\n    </testcase>\n";
     }
     xml << "  </testsuite>\n";
   }

@@ -12,5 +12,7 @@ namespace omni3d::reports {
 
 std::string format_number(double value);
 std::string format_cell(const nlohmann::json& value);
+// Escapes &, <, >, " and ' for XML and HTML text and attribute values.
+std::string escape_markup(const std::string& text);
 
 }  // namespace omni3d::reports
