@@ -1,10 +1,16 @@
 # End-to-end: real scenario files through the real command line, with their checks.
-# omni3d_scenario_test(NAME SCENARIO): `omni3d run SCENARIO --check` must exit 0.
+# omni3d_scenario_test(NAME SCENARIO [TIMEOUT s]): `omni3d run SCENARIO --check` must exit 0.
 function(omni3d_scenario_test name scenario)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
   add_test(NAME e2e.${name}
            COMMAND omni3d run ${CMAKE_SOURCE_DIR}/${scenario}
                    --out ${CMAKE_BINARY_DIR}/e2e_out/${name} --check --threads 1)
-  set_tests_properties(e2e.${name} PROPERTIES TIMEOUT 300)
+  set_tests_properties(e2e.${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 omni3d_scenario_test(mirror_fidelity scenarios/model/mirror_fidelity.yaml)
+# Tables 1-2 on 30 rendered 1024 x 1024 views: the calibration gate of issue 5.
+omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200)
