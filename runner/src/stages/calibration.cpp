@@ -34,6 +34,7 @@
 #include "omni3d/calib/board_pose.h"
 #include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/sim/render.h"
@@ -338,8 +339,6 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       {"test_pose_failures", test_failures},
       {"detection", stats_json(stats(detection))},
       {"order_mismatches", order_mismatches},
-      {"detect_seconds", std::chrono::duration<double>(t1 - t0).count()},
-      {"calibrate_seconds", std::chrono::duration<double>(t2 - t1).count()},
       {"covariance_ok", report.covariance_ok},
       {"parameters", parameters}};
   json table1_table = {
@@ -364,9 +363,13 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   json parameter_table = {{"title", "Parameters against the exact unified model"},
                           {"columns", {"parameter", "truth", "estimate", "error", "std"}},
                           {"rows", parameter_rows}};
+  // Times vary from run to run, so they stay out of the metrics (same seed, same bytes).
+  write_json_atomic(ctx.out_dir / "timings.json",
+                    {{"detect_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                     {"calibrate_seconds", std::chrono::duration<double>(t2 - t1).count()}});
   return {{"metrics", metrics},
           {"tables", {table1_table, table2_table, parameter_table}},
-          {"files", {"calib.yaml", "corners.yaml"}}};
+          {"files", {"calib.yaml", "corners.yaml", "timings.json"}}};
 }
 
 }  // namespace omni3d
