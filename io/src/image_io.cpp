@@ -65,8 +65,8 @@ void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits) {
   }
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
   // Keep the extension last so OpenImageIO picks the format from the temporary name.
-  fs::path tmp = file.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" +
-                                       file.filename().string());
+  fs::path tmp =
+      file.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + file.filename().string());
   OIIO::ImageSpec spec(out.cols, out.rows, out.channels(), oiio_format_for(out.depth()));
   // A fixed date: otherwise the EXR writer stamps the current time (capDate) and equal images
   // would not give equal bytes.

@@ -82,8 +82,8 @@ std::string junit_xml(const std::vector<json>& all_metrics) {
     const json checks = m.value("checks", json::array());
     int suite_failures = 0;
     for (const json& c : checks) suite_failures += c["passed"].get<bool>() ? 0 : 1;
-    xml << "  <testsuite name=\"" << reports::escape_markup(scenario) << "\" tests=\"" << checks.size()
-        << "\" failures=\"" << suite_failures << "\" errors=\"0\">\n";
+    xml << "  <testsuite name=\"" << reports::escape_markup(scenario) << "\" tests=\""
+        << checks.size() << "\" failures=\"" << suite_failures << "\" errors=\"0\">\n";
     for (const json& c : checks) {
       const std::string name = c["metric"].get<std::string>() + " (" + threshold_text(c) + ")";
       xml << "    <testcase classname=\"" << reports::escape_markup(scenario) << "\" name=\""
@@ -93,7 +93,8 @@ std::string junit_xml(const std::vector<json>& all_metrics) {
         continue;
       }
       std::string why = c.value("why", std::string());
-      xml << ">\n      <failure message=\"" << reports::escape_markup(c["message"].get<std::string>()) << "\">"
+      xml << ">\n      <failure message=\""
+          << reports::escape_markup(c["message"].get<std::string>()) << "\">"
           << reports::escape_markup(why) << "</failure>\n    </testcase>\n";
     }
     xml << "  </testsuite>\n";

@@ -176,8 +176,8 @@ double CatadioptricSensor::rim_image_radius_px() const {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (int i = 0; i < kSamples; ++i) {
     const double phi = 2.0 * M_PI * i / kSamples;
-    const Eigen::Vector3d rim(mirror_.rim_radius * std::cos(phi), mirror_.rim_radius * std::sin(phi),
-                              z);
+    const Eigen::Vector3d rim(mirror_.rim_radius * std::cos(phi),
+                              mirror_.rim_radius * std::sin(phi), z);
     if (!camera_.project(sensor_from_camera_.inverse() * rim, &pixels[i])) return 0.0;
     centre += pixels[i] / kSamples;
   }

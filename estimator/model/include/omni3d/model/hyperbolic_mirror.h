@@ -12,8 +12,9 @@
 // (see unified_camera.h).
 //
 //   HyperbolicMirror mirror{.a = 0.0281, .b = 0.0234, .rim_radius = 0.03};
-//   CatadioptricSensor sensor(mirror, PinholeCamera{...}, CatadioptricSensor::nominal_placement(mirror));
-//   Eigen::Vector2d px;  sensor.project_exact(point_in_sensor, &px);
+//   CatadioptricSensor sensor(mirror, PinholeCamera{...},
+//   CatadioptricSensor::nominal_placement(mirror)); Eigen::Vector2d px;
+//   sensor.project_exact(point_in_sensor, &px);
 #include <optional>
 #include <string>
 
