@@ -47,6 +47,25 @@ EstimatorRig estimator_rig(const ConfigNode& params, const StageContext& ctx,
           "exact unified model and true relative pose (triangulation isolated)"};
 }
 
+// What both triangulation stages read first: the sensor design, the two sensors' frames in the
+// rig, and the rig the estimator triangulates with.
+struct TriangulationSetup {
+  CatadioptricSensor sensor;
+  double baseline;
+  Rigid3d rig_from_low, low_from_rig, high_from_rig;
+  EstimatorRig est;
+};
+
+TriangulationSetup read_triangulation_setup(const ConfigNode& params, const StageContext& ctx) {
+  const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
+  const double baseline = params.at("baseline").as_double(1e-3, 10.0);
+  const Rigid3d rig_from_low = stages::rig_from_sensor_at(0.0);
+  const Rigid3d high_from_rig = stages::rig_from_sensor_at(baseline).inverse();
+  return {sensor,        baseline,
+          rig_from_low,  rig_from_low.inverse(),
+          high_from_rig, estimator_rig(params, ctx, sensor, high_from_rig * rig_from_low)};
+}
+
 struct Triangulated {
   bool ok = false;
   Eigen::Vector3d midpoint_in_low, optimal_in_low;
@@ -79,14 +98,13 @@ struct Stats {
 }  // namespace
 
 nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx) {
-  const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
-  const double baseline = params.at("baseline").as_double(1e-3, 10.0);
+  const TriangulationSetup setup = read_triangulation_setup(params, ctx);
+  const CatadioptricSensor& sensor = setup.sensor;
+  const Rigid3d &low_from_rig = setup.low_from_rig, &high_from_rig = setup.high_from_rig;
+  const EstimatorRig& est = setup.est;
+  const Rigid3d& rig_from_low = setup.rig_from_low;
   const std::vector<stages::PlacedBoard> grids = stages::read_boards(params.at("grids"));
   const double noise_px = params.get_or<double>("noise_px", 0.0);
-  const Rigid3d rig_from_low = stages::rig_from_sensor_at(0.0);
-  const Rigid3d low_from_rig = rig_from_low.inverse();
-  const Rigid3d high_from_rig = stages::rig_from_sensor_at(baseline).inverse();
-  const EstimatorRig est = estimator_rig(params, ctx, sensor, high_from_rig * rig_from_low);
 
   std::mt19937_64 rng(ctx.seed);
   nlohmann::json rows = nlohmann::json::array(), per_grid = nlohmann::json::object();
@@ -147,17 +165,17 @@ nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageCont
 }
 
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx) {
-  const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
-  const double baseline = params.at("baseline").as_double(1e-3, 10.0);
+  const TriangulationSetup setup = read_triangulation_setup(params, ctx);
+  const CatadioptricSensor& sensor = setup.sensor;
+  const Rigid3d &low_from_rig = setup.low_from_rig, &high_from_rig = setup.high_from_rig;
+  const EstimatorRig& est = setup.est;
+  const double baseline = setup.baseline;
+  const Rigid3d& rig_from_low = setup.rig_from_low;
   const std::vector<double> distances = params.at("distances").as_doubles();
   const int azimuths = params.get_or<int>("azimuths", 16);
   const double elevation = params.get_or<double>("elevation_deg", 0.0) * M_PI / 180.0;
   const int trials = params.get_or<int>("trials", 20);
   const double noise_px = params.get_or<double>("noise_px", 0.0);
-  const Rigid3d rig_from_low = stages::rig_from_sensor_at(0.0);
-  const Rigid3d low_from_rig = rig_from_low.inverse();
-  const Rigid3d high_from_rig = stages::rig_from_sensor_at(baseline).inverse();
-  const EstimatorRig est = estimator_rig(params, ctx, sensor, high_from_rig * rig_from_low);
 
   std::mt19937_64 rng(ctx.seed);
   nlohmann::json rows = nlohmann::json::array(), metrics = nlohmann::json::object();
