@@ -17,6 +17,19 @@
 
 namespace omni3d {
 
+// Observed pixel minus the unified projection (eqs 2-6) of a point in the sensor frame; false
+// when the point does not project. Shared by every board-corner residual.
+template <typename T>
+bool unified_pixel_residual(const T* intrinsics, const Eigen::Matrix<T, 3, 1>& point_in_sensor,
+                            const Eigen::Vector2d& observed_px, T* residuals) {
+  const UnifiedCamera<T> camera{Eigen::Matrix<T, 11, 1>(intrinsics)};
+  Eigen::Matrix<T, 2, 1> pixel;
+  if (!camera.project(point_in_sensor, &pixel)) return false;
+  residuals[0] = pixel[0] - T(observed_px[0]);
+  residuals[1] = pixel[1] - T(observed_px[1]);
+  return true;
+}
+
 struct BoardReprojectionError {
   BoardReprojectionError(const Eigen::Vector2d& observed_px, const Eigen::Vector3d& point_in_board)
       : observed_px_(observed_px), point_in_board_(point_in_board) {}
@@ -28,12 +41,7 @@ struct BoardReprojectionError {
     const Eigen::Map<const Eigen::Matrix<T, 3, 1>> sensor_from_board_translation(translation);
     const Eigen::Matrix<T, 3, 1> point_in_sensor =
         sensor_from_board_rotation * point_in_board_.cast<T>() + sensor_from_board_translation;
-    const UnifiedCamera<T> camera{Eigen::Matrix<T, 11, 1>(intrinsics)};
-    Eigen::Matrix<T, 2, 1> pixel;
-    if (!camera.project(point_in_sensor, &pixel)) return false;
-    residuals[0] = pixel[0] - T(observed_px_[0]);
-    residuals[1] = pixel[1] - T(observed_px_[1]);
-    return true;
+    return unified_pixel_residual(intrinsics, point_in_sensor, observed_px_, residuals);
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector2d& observed_px,

@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "omni3d/model/unified_camera.h"
+#include "omni3d/calib/reprojection_cost.h"
 
 namespace omni3d {
 
@@ -34,12 +34,7 @@ struct StereoBoardReprojectionError {
     const Eigen::Map<const Vec3> high_from_low_t(rig_translation);
     const Vec3 point_in_low = low_from_board_q * point_in_board_.cast<T>() + low_from_board_t;
     const Vec3 point_in_high = high_from_low_q * point_in_low + high_from_low_t;
-    const UnifiedCamera<T> camera{Eigen::Matrix<T, 11, 1>(intrinsics)};
-    Eigen::Matrix<T, 2, 1> pixel;
-    if (!camera.project(point_in_high, &pixel)) return false;
-    residuals[0] = pixel[0] - T(observed_px_[0]);
-    residuals[1] = pixel[1] - T(observed_px_[1]);
-    return true;
+    return unified_pixel_residual(intrinsics, point_in_high, observed_px_, residuals);
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector2d& observed_px,
