@@ -12,7 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int cv_depth_for(OIIO::TypeDesc format) {
+int cv_depth_for(const OIIO::TypeDesc& format) {
   if (format == OIIO::TypeDesc::UINT8) return CV_8U;
   if (format == OIIO::TypeDesc::UINT16) return CV_16U;
   return CV_32F;

@@ -81,8 +81,10 @@ Block checks_block(const json& checks) {
   for (const json& c : checks) {
     std::string threshold;
     if (c.contains("min")) threshold += ">= " + format_cell(c["min"]);
-    if (c.contains("max"))
-      threshold += (threshold.empty() ? "" : ", ") + ("<= " + format_cell(c["max"]));
+    if (c.contains("max")) {
+      threshold += threshold.empty() ? "<= " : ", <= ";
+      threshold += format_cell(c["max"]);
+    }
     const bool passed = c.value("passed", false);
     if (!passed) ++failed;
     b.rows.push_back({string_or(c, "metric", ""), threshold,
@@ -149,12 +151,13 @@ void scenario_blocks(const json& metrics, int level, bool tables_only, std::vect
 std::string escape_markdown_cell(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '|')
+    if (c == '|') {
       out += "\\|";
-    else if (c == '\n')
+    } else if (c == '\n') {
       out += ' ';
-    else
+    } else {
       out += c;
+    }
   }
   return out;
 }
@@ -202,7 +205,8 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
   for (const Block& b : blocks) {
     if (b.kind == Block::kHeading) {
       const std::string tag = "h" + std::to_string(std::min(b.level, 6));
-      out += "<" + tag + ">" + escape_markup(b.text) + "</" + tag + ">\n";
+      out.append("<").append(tag).append(">").append(escape_markup(b.text));
+      out.append("</").append(tag).append(">\n");
     } else if (b.kind == Block::kParagraph) {
       out += "<p>" + escape_markup(b.text) + "</p>\n";
     } else {

@@ -55,7 +55,7 @@ Camera from_omnidir(const OmnidirParams& in) {
   p[Camera::kGammaV] = K(1, 1);
   p[Camera::kU0] = K(0, 2);
   p[Camera::kV0] = K(1, 2);
-  const Camera camera(p);
+  Camera camera(p);
   require_valid(camera, "OpenCV omnidir parameters");
   return camera;
 }
@@ -83,7 +83,7 @@ Camera from_kalibr(const KalibrOmniRadtan& in) {
   p[Camera::kK2] = in.distortion[1];
   p[Camera::kK3] = in.distortion[2];  // r1 = OpenCV's p1
   p[Camera::kK4] = in.distortion[3];  // r2 = OpenCV's p2
-  const Camera camera(p);
+  Camera camera(p);
   require_valid(camera, "Kalibr omni-radtan parameters");
   return camera;
 }

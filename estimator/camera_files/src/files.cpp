@@ -96,7 +96,7 @@ CameraFile read_omnidir_file(const fs::path& file) {
       node >> m;
     } catch (const cv::Exception&) {
     }
-    if (m.total() != static_cast<size_t>(rows * cols) || m.channels() != 1) {
+    if (m.total() != static_cast<size_t>(rows) * static_cast<size_t>(cols) || m.channels() != 1) {
       throw InputError(
           file.string(), 0, key,
           "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix");

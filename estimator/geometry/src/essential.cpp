@@ -86,7 +86,7 @@ void check_not_degenerate(const Bearings& low, const Bearings& high, double max_
 
 Eigen::Matrix3d enforce_essential_constraints(const Eigen::Matrix3d& e) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(e, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Vector3d s = svd.singularValues();
+  const Eigen::Vector3d& s = svd.singularValues();
   const double mean = 0.5 * (s[0] + s[1]);  // eq 15: D^ = diag((a+b)/2, (a+b)/2, 0)
   return svd.matrixU() * Eigen::Vector3d(mean, mean, 0.0).asDiagonal() * svd.matrixV().transpose();
 }
@@ -104,7 +104,7 @@ Eigen::Matrix3d essential_eight_point(const Bearings& low, const Bearings& high)
     }
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-  const Eigen::VectorXd s = svd.singularValues();
+  const Eigen::VectorXd& s = svd.singularValues();
   if (!(s[7] > kRankTolerance * s[0])) {
     throw EstimationError(
         "eight-point: degenerate bearing pairs (the system Ae = 0 of eq 14 has a null space of "
@@ -206,9 +206,10 @@ std::string RelativePoseOptions::invalid_reason() const {
 std::string RelativePoseReport::brief() const {
   std::ostringstream s;
   s << ransac.brief() << "; inlier rms " << inlier_rms_error_rad << " rad; Fig 9 errors (rad):";
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < 4; ++k) {
     s << (k == choice.chosen ? " [" : " ") << choice.mean_error_rad[k]
       << (k == choice.chosen ? "]" : "");
+  }
   return s.str();
 }
 

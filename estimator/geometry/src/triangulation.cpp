@@ -15,7 +15,7 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 // The centre of b expressed in a; throws for a zero baseline.
 Eigen::Vector3d centre_b_in_a(const Rigid3d& b_from_a) {
-  const Eigen::Vector3d centre = -(b_from_a.rotation.conjugate() * b_from_a.translation);
+  Eigen::Vector3d centre = -(b_from_a.rotation.conjugate() * b_from_a.translation);
   if (!(centre.norm() > 1e-12)) {
     throw EstimationError("triangulation: zero baseline between the two sensors");
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace omni3d {
 
@@ -66,7 +67,7 @@ std::string PinholeCamera::invalid_reason() const {
 
 CatadioptricSensor::CatadioptricSensor(HyperbolicMirror mirror, PinholeCamera camera,
                                        Rigid3d sensor_from_camera)
-    : mirror_(mirror), camera_(camera), sensor_from_camera_(sensor_from_camera) {}
+    : mirror_(mirror), camera_(camera), sensor_from_camera_(std::move(sensor_from_camera)) {}
 
 Rigid3d CatadioptricSensor::nominal_placement(const HyperbolicMirror& mirror) {
   // Camera axes in the sensor frame: x_c = x_s, y_c = -y_s, z_c = -z_s (180 degrees about x).

@@ -75,8 +75,9 @@ class UnifiedCamera {
   // Empty when the parameters are usable, else the reason (names the parameter).
   std::string invalid_reason() const {
     for (int i = 0; i < N; ++i) {
-      if (!std::isfinite(scalar_value(params_[i])))
+      if (!std::isfinite(scalar_value(params_[i]))) {
         return std::string(names()[i]) + " is not finite";
+      }
     }
     if (scalar_value(xi()) < 0) return "xi must be >= 0";
     if (scalar_value(gamma_u()) <= 0) return "gamma_u must be > 0";
