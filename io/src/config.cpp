@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -11,6 +12,10 @@ namespace omni3d {
 
 struct ConfigNode::Impl {
   YAML::Node node;
+};
+
+struct ConfigNode::Overrides {
+  std::map<std::string, ConfigNode> by_path;  // full key path -> the node read instead
 };
 
 struct ConfigNode::Document {
@@ -26,10 +31,24 @@ std::string child_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+// The value of `key` in a mapping, or an invalid node; never adds the key (unlike operator[]).
+YAML::Node child_by_key(const YAML::Node& map, const std::string& key) {
+  if (map.IsMap()) {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (it->first.as<std::string>() == key) return it->second;
+    }
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
 }  // namespace
 
-ConfigNode::ConfigNode(std::shared_ptr<Document> doc, std::shared_ptr<Impl> node, std::string path)
-    : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)) {}
+ConfigNode::ConfigNode(std::shared_ptr<Document> doc, std::shared_ptr<Impl> node, std::string path,
+                       std::shared_ptr<const Overrides> overrides)
+    : doc_(std::move(doc)),
+      node_(std::move(node)),
+      path_(std::move(path)),
+      overrides_(std::move(overrides)) {}
 
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
   auto doc = std::make_shared<Document>();
@@ -69,7 +88,12 @@ std::optional<ConfigNode> ConfigNode::find(const std::string& key) const {
   for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
     if (it->first.as<std::string>() == key) {
       doc_->used_key_positions.insert(it->first.Mark().pos);
-      return ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), child_path(path_, key));
+      const std::string path = child_path(path_, key);
+      if (overrides_) {
+        const auto replaced = overrides_->by_path.find(path);
+        if (replaced != overrides_->by_path.end()) return replaced->second;
+      }
+      return ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), path, overrides_);
     }
   }
   return std::nullopt;
@@ -113,7 +137,7 @@ std::vector<ConfigNode> ConfigNode::items() const {
   std::vector<ConfigNode> out;
   for (size_t i = 0; i < node_->node.size(); ++i) {
     out.push_back(ConfigNode(doc_, std::make_shared<Impl>(Impl{node_->node[i]}),
-                             path_ + "[" + std::to_string(i) + "]"));
+                             path_ + "[" + std::to_string(i) + "]", overrides_));
   }
   return out;
 }
@@ -231,6 +255,33 @@ void ConfigNode::check_all_used() const {
     ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), child_path(path_, key))
         .check_all_used();
   }
+}
+
+ConfigNode ConfigNode::with_overrides(
+    const std::vector<std::pair<std::string, ConfigNode>>& dotted_key_values) const {
+  auto overrides = std::make_shared<Overrides>();
+  if (overrides_) *overrides = *overrides_;
+  for (const auto& [dotted_key, value] : dotted_key_values) {
+    YAML::Node original;
+    original.reset(node_->node);  // rebinds; operator= would write into the document
+    std::string path = path_;
+    std::stringstream parts(dotted_key);
+    std::string part;
+    while (std::getline(parts, part, '.')) {
+      const YAML::Node child = child_by_key(original, part);
+      if (!child) {
+        throw value.error("sets '" + dotted_key + "', but " +
+                          (path_.empty() ? std::string("the mapping") : path_) + " has no key '" +
+                          child_path(path, part).substr(path_.empty() ? 0 : path_.size() + 1) +
+                          "'");
+      }
+      original.reset(child);
+      path = child_path(path, part);
+    }
+    ConfigNode(doc_, std::make_shared<Impl>(Impl{original}), path).mark_all_used();
+    overrides->by_path.insert_or_assign(path, value);
+  }
+  return ConfigNode(doc_, node_, path_, overrides);
 }
 
 void ConfigNode::mark_all_used() const {

@@ -1,8 +1,10 @@
 #include "omni3d/runner/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <set>
+#include <sstream>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
@@ -52,6 +54,80 @@ void progress(const RunOptions& options, const std::string& line) {
   if (options.progress) std::cerr << line << std::endl;
 }
 
+// Runs one stage (or one variant of a swept stage) into ctx.out_dir and checks its result.
+json run_one(const std::string& label, const std::string& type, const ConfigNode& params,
+             StageContext& ctx) {
+  fs::create_directories(ctx.out_dir);
+  json result = stage_registry().at(type)(params, ctx);
+  params.check_all_used();  // after the run: the stage reads its keys as it needs them
+  validate_stage_result(label, result, ctx.out_dir);
+  return result;
+}
+
+// The value at a dotted key of a stage's metrics, or null.
+json metric_at(const json& metrics, const std::string& dotted_key) {
+  const json* node = &metrics;
+  std::stringstream parts(dotted_key);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    if (!node->is_object() || !node->contains(part)) return nullptr;
+    node = &(*node)[part];
+  }
+  return *node;
+}
+
+// What a variant sets `key` to, for the sweep's table: the scalar's text, "(list)"/"(map)", or
+// null when this variant does not set it.
+json set_value_cell(const SweepVariant& v, const std::string& key) {
+  for (const auto& [k, value] : v.set) {
+    if (k != key) continue;
+    if (value.is_scalar()) return value.as_string();
+    return value.is_sequence() ? "(list)" : "(map)";
+  }
+  return nullptr;
+}
+
+// A swept stage: every variant in its own folder with the same seed; metrics by label, and one
+// table with a row per variant (the values it sets, then the chosen metrics).
+json run_sweep(const StageSpec& spec, StageContext& ctx) {
+  const fs::path stage_dir = ctx.out_dir;
+  json variants = json::object(), files = json::array(), rows = json::array();
+  std::vector<std::string> set_keys;  // every key some variant sets, in order of appearance
+  for (const SweepVariant& v : spec.sweep->variants) {
+    for (const auto& [key, unused] : v.set) {
+      if (std::find(set_keys.begin(), set_keys.end(), key) == set_keys.end())
+        set_keys.push_back(key);
+    }
+  }
+  json columns = {"variant"};
+  for (const std::string& key : set_keys) columns.push_back(key);
+  for (const std::string& metric : spec.sweep->table_metrics) columns.push_back(metric);
+  for (const SweepVariant& v : spec.sweep->variants) {
+    ctx.out_dir = stage_dir / v.label;
+    json result = run_one(spec.name + "/" + v.label, spec.type, v.params, ctx);
+    for (const auto& [key, value] : v.set) value.check_all_used();
+    for (const json& f : result.value("files", json::array())) {
+      files.push_back(v.label + "/" + f.get<std::string>());
+    }
+    json row = {v.label};
+    for (const std::string& key : set_keys) row.push_back(set_value_cell(v, key));
+    for (const std::string& metric : spec.sweep->table_metrics) {
+      row.push_back(metric_at(result["metrics"], metric));
+    }
+    rows.push_back(row);
+    variants[v.label] = result["metrics"];
+  }
+  ctx.out_dir = stage_dir;
+  json table = {{"title", "Sweep of " + spec.name + " (" + spec.type + ")"},
+                {"columns", columns},
+                {"rows", rows},
+                {"note",
+                 "One run of the stage per variant, all with the same seed. Every "
+                 "metric of every variant is in metrics.json as " +
+                     spec.name + ".variants.<label>.<key>; output in " + spec.name + "/<label>/."}};
+  return {{"metrics", {{"variants", variants}}}, {"tables", {table}}, {"files", files}};
+}
+
 json run_stages(const Scenario& scenario, const RunOptions& options, const fs::path& staging) {
   json stages = json::object();
   json order = json::array();
@@ -70,10 +146,8 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
     ctx.seed = stage_seed(scenario.seed, i);
     ctx.threads = options.threads;
     ctx.earlier_stages = &stages;
-    fs::create_directories(ctx.out_dir);
-    json result = stage_registry().at(spec.type)(spec.params, ctx);
-    spec.params.check_all_used();  // after the run: the stage reads its keys as it needs them
-    validate_stage_result(spec.name, result, ctx.out_dir);
+    json result =
+        spec.sweep ? run_sweep(spec, ctx) : run_one(spec.name, spec.type, spec.params, ctx);
     result["type"] = spec.type;
     stages[spec.name] = std::move(result);
     order.push_back(spec.name);

@@ -39,8 +39,71 @@ void reject_unknown_keys(const ConfigNode& node, const std::vector<std::string>&
   }
 }
 
+std::vector<std::string> simple_names(const ConfigNode& list) {
+  if (!list.is_sequence()) throw list.error("expected a list of names");
+  std::vector<std::string> out;
+  for (const ConfigNode& item : list.items()) out.push_back(simple_name(item));
+  return out;
+}
+
+// The variants of a sweep, either as key + values (+ labels) or as a list of {label, set}.
+std::vector<SweepVariant> load_variants(const ConfigNode& sweep) {
+  std::vector<SweepVariant> variants;
+  if (auto list = sweep.find("variants")) {
+    if (sweep.has("key") || sweep.has("values") || sweep.has("labels")) {
+      throw list->error("give either variants or key + values, not both");
+    }
+    if (!list->is_sequence() || list->size() == 0) throw list->error("expected a list of variants");
+    for (const ConfigNode& item : list->items()) {
+      reject_unknown_keys(item, {"label", "set"});
+      const ConfigNode label = item.at("label");
+      SweepVariant v{simple_name(label), {}, item};
+      for (const SweepVariant& earlier : variants) {
+        if (earlier.label == v.label)
+          throw label.error("two variants are labelled '" + v.label + "'");
+      }
+      const ConfigNode set = item.at("set");
+      if (!set.is_map() || set.keys().empty()) throw set.error("expected a mapping of params keys");
+      for (const std::string& key : set.keys()) v.set.emplace_back(key, set.at(key));
+      variants.push_back(std::move(v));
+    }
+    return variants;
+  }
+  const std::string key = sweep.at("key").as_string();
+  const ConfigNode values = sweep.at("values");
+  if (!values.is_sequence() || values.size() == 0) throw values.error("expected a list of values");
+  std::vector<std::string> labels;
+  if (auto given = sweep.find("labels")) {
+    labels = simple_names(*given);
+    if (labels.size() != values.size()) throw given->error("expected one label per value");
+    for (size_t i = 0; i < labels.size(); ++i) {
+      if (std::find(labels.begin(), labels.begin() + i, labels[i]) != labels.begin() + i) {
+        throw given->items()[i].error("two variants are labelled '" + labels[i] + "'");
+      }
+    }
+  }
+  const std::vector<ConfigNode> items = values.items();
+  for (size_t i = 0; i < items.size(); ++i) {
+    const std::string label = labels.empty() ? "v" + std::to_string(i + 1) : labels[i];
+    variants.push_back(SweepVariant{label, {{key, items[i]}}, items[i]});
+  }
+  return variants;
+}
+
+SweepSpec load_sweep(const ConfigNode& sweep, const ConfigNode& params) {
+  reject_unknown_keys(sweep, {"key", "values", "labels", "variants", "table"});
+  SweepSpec spec;
+  spec.variants = load_variants(sweep);
+  for (SweepVariant& v : spec.variants) v.params = params.with_overrides(v.set);
+  if (auto table = sweep.find("table")) {
+    if (!table->is_sequence()) throw table->error("expected a list of metric keys");
+    for (const ConfigNode& item : table->items()) spec.table_metrics.push_back(item.as_string());
+  }
+  return spec;
+}
+
 StageSpec load_stage(const ConfigNode& node, std::set<std::string>* names) {
-  reject_unknown_keys(node, {"name", "type", "params"});
+  reject_unknown_keys(node, {"name", "type", "params", "sweep"});
   const ConfigNode name_node = node.at("name");
   const std::string name = simple_name(name_node);
   if (!names->insert(name).second) throw name_node.error("duplicate stage name '" + name + "'");
@@ -57,7 +120,9 @@ StageSpec load_stage(const ConfigNode& node, std::set<std::string>* names) {
   } else {
     params = ConfigNode::parse("{}", node.file());
   }
-  return StageSpec{name, type, *params};
+  StageSpec spec{name, type, *params, std::nullopt};
+  if (auto sweep = node.find("sweep")) spec.sweep = load_sweep(*sweep, *params);
+  return spec;
 }
 
 CheckSpec load_check(const ConfigNode& node, const std::set<std::string>& stage_names) {

@@ -233,6 +233,93 @@ TEST_F(RunnerTest, SameScenarioSameBytes) {
   }
 }
 
+const char* kSweep = R"(name: sweep
+seed: 2
+stages:
+  - name: one
+    type: echo
+    params:
+      metrics: {a: 1.5, nested: {b: 2.0}}
+    sweep:
+      key: metrics.a
+      values: [1, 2, 3]
+      labels: [small, mid, large]
+      table: [a, nested.b]
+  - name: many
+    type: echo
+    params:
+      metrics: {a: 1.5, nested: {b: 2.0}}
+    sweep:
+      variants:
+        - {label: x, set: {metrics.a: 7, metrics.nested: {b: 9}}}
+        - {label: y, set: {metrics.nested.b: 4}}
+checks:
+  - metric: one.variants.mid.a
+    min: 2
+    max: 2
+)";
+
+TEST_F(RunnerTest, SweepRunsTheStageOncePerVariant) {
+  const Scenario s = load_scenario(write("sweep.yaml", kSweep));
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  options.check = true;
+  const ScenarioOutcome outcome = run_scenario(s, options);
+  EXPECT_EQ(outcome.checks_failed, 0);
+  const fs::path out = dir_ / "out" / "sweep";
+  const auto metrics = nlohmann::json::parse(read_text_file(out / "metrics.json"));
+  const auto& one = metrics["stages"]["one"]["metrics"]["variants"];
+  EXPECT_EQ(one["small"]["a"], 1.0);
+  EXPECT_EQ(one["large"]["a"], 3.0);
+  EXPECT_EQ(one["large"]["nested"]["b"], 2.0);  // what the variant does not set is unchanged
+  const auto& many = metrics["stages"]["many"]["metrics"]["variants"];
+  EXPECT_EQ(many["x"]["a"], 7.0);
+  EXPECT_EQ(many["x"]["nested"]["b"], 9.0);
+  EXPECT_EQ(many["y"]["a"], 1.5);
+  EXPECT_EQ(many["y"]["nested"]["b"], 4.0);
+  for (const char* f : {"one/small/echo.json", "one/large/echo.json", "many/y/echo.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const std::string report = read_text_file(out / "report.md");
+  EXPECT_NE(report.find("| mid | 2 | 2 | 2 |"), std::string::npos) << report;
+}
+
+TEST_F(RunnerTest, SweepOfAKeyTheParamsDoNotHave) {
+  expect_load_error(
+      "name: s\nseed: 1\nstages:\n  - name: a\n    type: echo\n    params:\n"
+      "      metrics: {x: 1}\n    sweep:\n      key: metrics.y\n      values:\n        - 2\n",
+      11, "stages[0].sweep.values[0]", "has no key 'metrics.y'");
+}
+
+TEST_F(RunnerTest, SweepWithDuplicateLabelsOrBothForms) {
+  const std::string head =
+      "name: s\nseed: 1\nstages:\n  - name: a\n    type: echo\n    params:\n"
+      "      metrics: {x: 1}\n    sweep:\n";
+  expect_load_error(head + "      key: metrics.x\n      values: [1, 2]\n      labels: [p, p]\n", 11,
+                    "stages[0].sweep.labels[1]", "two variants are labelled 'p'");
+  expect_load_error(head +
+                        "      key: metrics.x\n      values: [1]\n      variants:\n"
+                        "        - {label: p, set: {metrics.x: 2}}\n",
+                    12, "stages[0].sweep.variants", "not both");
+}
+
+TEST_F(RunnerTest, SweepValueWithAnUnknownKeyFailsAfterTheRun) {
+  const Scenario s =
+      load_scenario(write("s.yaml",
+                          "name: s\nseed: 1\nstages:\n  - name: a\n    type: echo\n    params:\n"
+                          "      metrics: {x: 1}\n      fail_not: 1\n    sweep:\n      key: "
+                          "metrics.x\n      values: [3]\n"));
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  try {
+    run_scenario(s, options);
+    FAIL() << "the unread key fail_not was not reported";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "stages[0].params.fail_not") << e.what();
+  }
+  expect_no_output("s");
+}
+
 TEST_F(RunnerTest, StageSeedsDifferPerStage) {
   EXPECT_NE(stage_seed(1, 0), stage_seed(1, 1));
   EXPECT_NE(stage_seed(1, 0), stage_seed(2, 0));

@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "omni3d/io/error.h"
@@ -65,6 +66,14 @@ class ConfigNode {
   // Marks this node and everything below it as read (for values consumed whole).
   void mark_all_used() const;
 
+  // A copy of this mapping in which each dotted key (relative to it, e.g. "sensor.camera.width")
+  // reads as the given node instead: a sweep's variant of a stage's params. Every key must exist
+  // here (else an InputError at the replacing node); the replaced values count as read. The
+  // replacing nodes keep their own file, line and key path, so errors point at them; check them
+  // with their own check_all_used().
+  ConfigNode with_overrides(
+      const std::vector<std::pair<std::string, ConfigNode>>& dotted_key_values) const;
+
   // An InputError pointing at this node (file, line, key path).
   InputError error(const std::string& message) const;
   const std::string& file() const;
@@ -74,11 +83,14 @@ class ConfigNode {
  private:
   struct Impl;
   struct Document;
-  ConfigNode(std::shared_ptr<Document> doc, std::shared_ptr<Impl> node, std::string path);
+  struct Overrides;
+  ConfigNode(std::shared_ptr<Document> doc, std::shared_ptr<Impl> node, std::string path,
+             std::shared_ptr<const Overrides> overrides = nullptr);
 
   std::shared_ptr<Document> doc_;
   std::shared_ptr<Impl> node_;
   std::string path_;
+  std::shared_ptr<const Overrides> overrides_;  // by full key path; shared with descendants
 };
 
 }  // namespace omni3d

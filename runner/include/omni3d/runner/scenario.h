@@ -8,6 +8,13 @@
 //     - name: fidelity                    # [A-Za-z0-9_-]+, unique; output in <out>/<name>/
 //       type: mirror_fidelity             # a stage of stage_registry()
 //       params: {...}                     # read by the stage; unread keys are errors
+//       sweep:                            # optional: run the stage once per variant
+//         key: baseline                   # a params key, dots for nesting (sensor.camera.width)
+//         values: [0.05, 0.10, 0.20]      # one variant per value
+//         labels: [b5cm, b10cm, b20cm]    # optional ([A-Za-z0-9_-]+; default v1, v2, ...)
+//         # or, to vary several keys at once:
+//         # variants: [{label: small, set: {mirror.a: 0.02, mirror.b: 0.017}}, ...]
+//         table: [d1m.optimal_mean_pct]   # metrics shown side by side, a row per variant
 //   checks:
 //     - metric: fidelity.nominal.max_px   # "<stage name>.<metric key>" (nested keys by dots)
 //       max: 1.0e-6                       # and/or min: ...
@@ -25,10 +32,25 @@
 
 namespace omni3d {
 
+// One run of a swept stage: its params with the variant's keys replaced.
+struct SweepVariant {
+  std::string label;                                    // output folder <stage>/<label>/
+  std::vector<std::pair<std::string, ConfigNode>> set;  // dotted params key -> value
+  ConfigNode params;                                    // the stage's params with `set` applied
+};
+
+struct SweepSpec {
+  std::vector<SweepVariant> variants;
+  std::vector<std::string> table_metrics;  // metric keys of the stage, a column each
+};
+
 struct StageSpec {
   std::string name;
   std::string type;
   ConfigNode params;  // an empty map when the scenario gives none
+  // When set, the stage runs once per variant, with the same seed (common random numbers, so
+  // designs compare on the same draws); its metrics are {"variants": {label: metrics}}.
+  std::optional<SweepSpec> sweep;
 };
 
 struct CheckSpec {
