@@ -95,8 +95,9 @@ json run_sweep(const StageSpec& spec, StageContext& ctx) {
   std::vector<std::string> set_keys;  // every key some variant sets, in order of appearance
   for (const SweepVariant& v : spec.sweep->variants) {
     for (const auto& [key, unused] : v.set) {
-      if (std::find(set_keys.begin(), set_keys.end(), key) == set_keys.end())
+      if (std::find(set_keys.begin(), set_keys.end(), key) == set_keys.end()) {
         set_keys.push_back(key);
+      }
     }
   }
   json columns = {"variant"};

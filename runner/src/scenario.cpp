@@ -18,7 +18,7 @@ bool is_simple_name(const std::string& name) {
 }
 
 std::string simple_name(const ConfigNode& node) {
-  const std::string name = node.as_string();
+  std::string name = node.as_string();
   if (!is_simple_name(name)) {
     throw node.error("'" + name + "' is not a valid name (letters, digits, '_' and '-' only)");
   }
@@ -59,8 +59,9 @@ std::vector<SweepVariant> load_variants(const ConfigNode& sweep) {
       const ConfigNode label = item.at("label");
       SweepVariant v{simple_name(label), {}, item};
       for (const SweepVariant& earlier : variants) {
-        if (earlier.label == v.label)
+        if (earlier.label == v.label) {
           throw label.error("two variants are labelled '" + v.label + "'");
+        }
       }
       const ConfigNode set = item.at("set");
       if (!set.is_map() || set.keys().empty()) throw set.error("expected a mapping of params keys");
