@@ -89,7 +89,7 @@ json set_value_cell(const SweepVariant& v, const std::string& key) {
 
 // A swept stage: every variant in its own folder with the same seed; metrics by label, and one
 // table with a row per variant (the values it sets, then the chosen metrics).
-json run_sweep(const StageSpec& spec, StageContext& ctx) {
+json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& options) {
   const fs::path stage_dir = ctx.out_dir;
   json variants = json::object(), files = json::array(), rows = json::array();
   std::vector<std::string> set_keys;  // every key some variant sets, in order of appearance
@@ -104,6 +104,7 @@ json run_sweep(const StageSpec& spec, StageContext& ctx) {
   for (const std::string& key : set_keys) columns.push_back(key);
   for (const std::string& metric : spec.sweep->table_metrics) columns.push_back(metric);
   for (const SweepVariant& v : spec.sweep->variants) {
+    progress(options, "  " + spec.name + " variant " + v.label);
     ctx.out_dir = stage_dir / v.label;
     json result = run_one(spec.name + "/" + v.label, spec.type, v.params, ctx);
     for (const auto& [key, value] : v.set) value.check_all_used();
@@ -147,8 +148,8 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
     ctx.seed = stage_seed(scenario.seed, i);
     ctx.threads = options.threads;
     ctx.earlier_stages = &stages;
-    json result =
-        spec.sweep ? run_sweep(spec, ctx) : run_one(spec.name, spec.type, spec.params, ctx);
+    json result = spec.sweep ? run_sweep(spec, ctx, options)
+                             : run_one(spec.name, spec.type, spec.params, ctx);
     result["type"] = spec.type;
     stages[spec.name] = std::move(result);
     order.push_back(spec.name);
