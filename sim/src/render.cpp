@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "omni3d/sim/reflected_rays.h"
 #include "omni3d/sim/texture.h"
 #include "tracer.h"
 
@@ -55,17 +56,6 @@ Eigen::Vector2d pixel_sample(int x, int y, int a, int b, int n, PixelSampling sa
 
 namespace {
 
-// Distance along a ray (sensor frame) to the camera body disc, or infinity when it misses.
-double body_distance(const SensorSpec& spec, const Eigen::Vector3d& camera_centre,
-                     const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
-  if (spec.camera_body_radius <= 0 || std::abs(direction.z()) < 1e-15) return INFINITY;
-  const double t = (camera_centre.z() - origin.z()) / direction.z();
-  if (!(t > 0)) return INFINITY;
-  const Eigen::Vector3d p = origin + t * direction;
-  const double r = std::hypot(p.x() - camera_centre.x(), p.y() - camera_centre.y());
-  return r <= spec.camera_body_radius ? t : INFINITY;
-}
-
 struct Tile {
   int x0, y0, x1, y1;
 };
@@ -90,16 +80,17 @@ int thread_count(int requested) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-// Runs work(tile_index) for every tile on `threads` threads. Each tile writes only its own pixels.
+// Runs work(tile_index, worker) for every tile on `threads` threads (worker in [0, threads)).
+// Each tile writes only its own pixels.
 template <typename Work>
 void for_each_tile(size_t tile_count, int threads, const Work& work) {
   std::atomic<size_t> next{0};
-  auto worker = [&]() {
-    for (size_t i = next++; i < tile_count; i = next++) work(i);
+  auto worker = [&](int id) {
+    for (size_t i = next++; i < tile_count; i = next++) work(i, id);
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
   for (auto& thread : pool) thread.join();
 }
 
@@ -110,69 +101,71 @@ struct TileRays {
   std::vector<char> to_body;  // the ray ends on the camera body
   std::vector<SurfaceHit> hits;
   std::vector<RTCRayHit> scratch;
+
+  void clear() {
+    rays.clear();
+    pixel.clear();
+    to_body.clear();
+  }
+  void add(const ReflectedRay& ray, int pixel_index) {
+    rays.push_back(ray.ray);
+    pixel.push_back(pixel_index);
+    to_body.push_back(ray.to_body);
+  }
 };
 
-// Appends the world-frame reflected ray of `pixel` (sensor image coordinates); false if the pixel
-// does not see the mirror.
-bool add_reflected_ray(const CatadioptricSensor& sensor, const SensorSpec& spec,
-                       const Rigid3d& world_from_sensor, const Eigen::Vector2d& pixel,
-                       int pixel_index, TileRays* out) {
-  const auto hit = sensor.pixel_to_reflected_ray(pixel);
-  if (!hit) return false;
-  const double body = body_distance(spec, sensor.camera_centre(), hit->point, hit->reflected);
-  TraceRay ray;
-  ray.origin = world_from_sensor * hit->point;
-  ray.direction = world_from_sensor.rotation * hit->reflected;
-  ray.max_distance = std::isfinite(body) ? body : 1e30;
-  out->rays.push_back(ray);
-  out->pixel.push_back(pixel_index);
-  out->to_body.push_back(std::isfinite(body));
-  return true;
-}
+// One thread's buffers, reused from tile to tile (no allocation once they have grown).
+struct TileWork {
+  explicit TileWork(const RenderOptions& options)
+      : samples(options.samples_per_axis, options.sampling) {}
+  PixelSamples samples;
+  TileRays stream, centres;
+  std::vector<double> radiance, sum;
+  ShadeScratch shade;
+};
 
-void render_tile(const SceneTracer& tracer, const CatadioptricSensor& sensor,
-                 const SensorSpec& spec, const Rigid3d& world_from_sensor,
-                 const RenderOptions& options, const Tile& tile, RenderedImage* image) {
+void render_tile(const SceneTracer& tracer, const ReflectedRays& mirror, const SensorSpec& spec,
+                 const Rigid3d& world_from_sensor, const RenderOptions& options, const Tile& tile,
+                 TileWork* work, RenderedImage* image) {
   const int n = options.samples_per_axis;
   const int tile_w = tile.x1 - tile.x0;
-  TileRays stream;
+  TileRays& stream = work->stream;
+  stream.clear();
+  ReflectedRay ray;
   for (int y = tile.y0; y < tile.y1; ++y) {
     for (int x = tile.x0; x < tile.x1; ++x) {
       const int index = (y - tile.y0) * tile_w + (x - tile.x0);
-      for (int b = 0; b < n; ++b) {
-        for (int a = 0; a < n; ++a) {
-          add_reflected_ray(sensor, spec, world_from_sensor,
-                            pixel_sample(x, y, a, b, n, options.sampling), index, &stream);
-        }
+      work->samples.compute(x, y);
+      for (int k = 0; k < n * n; ++k) {
+        if (mirror.trace(work->samples.u(k), work->samples.v(k), &ray)) stream.add(ray, index);
       }
     }
   }
   tracer.intersect(stream.rays, &stream.hits, &stream.scratch);
-  std::vector<double> radiance;
-  tracer.shade(stream.hits, &radiance);
-  std::vector<double> sum(static_cast<size_t>(tile_w) * (tile.y1 - tile.y0), 0.0);
+  tracer.shade(stream.hits, &work->radiance, &work->shade);
+  std::vector<double>& sum = work->sum;
+  sum.assign(static_cast<size_t>(tile_w) * (tile.y1 - tile.y0), 0.0);
   for (size_t i = 0; i < stream.rays.size(); ++i) {
     // In sample order within each pixel, so the sum does not depend on threads.
     sum[stream.pixel[i]] +=
-        !stream.hits[i].hit && stream.to_body[i] ? spec.body_radiance : radiance[i];
+        !stream.hits[i].hit && stream.to_body[i] ? spec.body_radiance : work->radiance[i];
   }
   const double scale = options.exposure / (n * n);
   for (int y = tile.y0; y < tile.y1; ++y) {
+    float* row = image->radiance.ptr<float>(y);
     for (int x = tile.x0; x < tile.x1; ++x) {
-      image->radiance.at<float>(y, x) =
-          static_cast<float>(sum[(y - tile.y0) * tile_w + (x - tile.x0)] * scale);
+      row[x] = static_cast<float>(sum[(y - tile.y0) * tile_w + (x - tile.x0)] * scale);
     }
   }
   // Pixel centres: mask, and optionally range and 3D point.
-  TileRays centres;
+  TileRays& centres = work->centres;
+  centres.clear();
   for (int y = tile.y0; y < tile.y1; ++y) {
+    unsigned char* mask = image->mask.ptr<unsigned char>(y);
     for (int x = tile.x0; x < tile.x1; ++x) {
-      const int index = (y - tile.y0) * tile_w + (x - tile.x0);
-      if (add_reflected_ray(sensor, spec, world_from_sensor, Eigen::Vector2d(x, y), index,
-                            &centres) &&
-          !centres.to_body.back()) {
-        image->mask.at<unsigned char>(y, x) = 255;
-      }
+      if (!mirror.trace(x, y, &ray)) continue;
+      if (!ray.to_body) mask[x] = 255;
+      if (options.write_range) centres.add(ray, (y - tile.y0) * tile_w + (x - tile.x0));
     }
   }
   if (!options.write_range) return;
@@ -203,7 +196,7 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
   if (std::string reason = spec.invalid_reason(); !reason.empty()) {
     throw std::invalid_argument("SensorSpec: " + reason);
   }
-  const CatadioptricSensor sensor = spec.make_sensor();
+  const ReflectedRays mirror(spec, world_from_sensor);
   const int w = spec.camera.width, h = spec.camera.height;
   RenderedImage image;
   image.radiance = cv::Mat::zeros(h, w, CV_32F);
@@ -213,8 +206,11 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
     image.points = cv::Mat::zeros(h, w, CV_32FC3);
   }
   const std::vector<Tile> tiles = make_tiles(w, h, options.tile_size, options.regions);
-  for_each_tile(tiles.size(), thread_count(options.threads), [&](size_t i) {
-    render_tile(*tracer_, sensor, spec, world_from_sensor, options, tiles[i], &image);
+  const int threads = thread_count(options.threads);
+  std::vector<TileWork> work(static_cast<size_t>(threads), TileWork(options));
+  for_each_tile(tiles.size(), threads, [&](size_t i, int worker) {
+    render_tile(*tracer_, mirror, spec, world_from_sensor, options, tiles[i], &work[worker],
+                &image);
   });
   return image;
 }
@@ -222,18 +218,17 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
 std::vector<WorldRay> Renderer::reflected_rays(const SensorSpec& spec,
                                                const Rigid3d& world_from_sensor,
                                                const RenderOptions& options) const {
-  const CatadioptricSensor sensor = spec.make_sensor();
-  const int n = options.samples_per_axis;
+  const ReflectedRays mirror(spec, world_from_sensor);
+  PixelSamples samples(options.samples_per_axis, options.sampling);
   TileRays all;
+  ReflectedRay ray;
   for (const Tile& tile :
        make_tiles(spec.camera.width, spec.camera.height, options.tile_size, options.regions)) {
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) {
-        for (int b = 0; b < n; ++b) {
-          for (int a = 0; a < n; ++a) {
-            add_reflected_ray(sensor, spec, world_from_sensor,
-                              pixel_sample(x, y, a, b, n, options.sampling), 0, &all);
-          }
+        samples.compute(x, y);
+        for (int k = 0; k < samples.count(); ++k) {
+          if (mirror.trace(samples.u(k), samples.v(k), &ray)) all.add(ray, 0);
         }
       }
     }

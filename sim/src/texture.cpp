@@ -5,19 +5,6 @@
 
 namespace omni3d::sim {
 
-std::uint64_t mix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-double hash_uniform(std::uint64_t seed, std::int64_t i, std::int64_t j) {
-  const std::uint64_t h =
-      mix64(mix64(mix64(seed) ^ static_cast<std::uint64_t>(i)) ^ static_cast<std::uint64_t>(j));
-  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
-}
-
 double board_reflectance(const CheckerboardPattern& p, double x, double y) {
   const double fx = std::floor(x / p.square) + 1.0;  // square column, 0 .. inner_cols
   const double fy = std::floor(y / p.square) + 1.0;

@@ -239,12 +239,13 @@ SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) co
   return out;
 }
 
-void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance) const {
-  std::vector<double> irradiance(hits.size(), scene_.lighting.ambient);
-  std::vector<TraceRay> shadow_rays;
-  std::vector<size_t> shadow_hit;
-  std::vector<char> blocked;
-  std::vector<RTCRay> scratch;
+void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance,
+                        ShadeScratch* scratch) const {
+  std::vector<double>& irradiance = scratch->irradiance;
+  irradiance.assign(hits.size(), scene_.lighting.ambient);
+  std::vector<TraceRay>& shadow_rays = scratch->shadow_rays;
+  std::vector<size_t>& shadow_hit = scratch->shadow_hit;
+  std::vector<char>& blocked = scratch->blocked;
   for (const DirectionalLight& light : scene_.lighting.directional) {
     shadow_rays.clear();
     shadow_hit.clear();
@@ -261,7 +262,7 @@ void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>
       shadow_rays.push_back(ray);
       shadow_hit.push_back(i);
     }
-    occluded(shadow_rays, &blocked, &scratch);
+    occluded(shadow_rays, &blocked, &scratch->rays);
     for (size_t k = 0; k < shadow_hit.size(); ++k) {
       if (blocked[k]) continue;
       const size_t i = shadow_hit[k];

@@ -27,6 +27,15 @@ struct SurfaceHit {
   double reflectance = 0.0;                          // albedo * texture at the hit
 };
 
+// Buffers of shade(), reused across calls.
+struct ShadeScratch {
+  std::vector<double> irradiance;
+  std::vector<TraceRay> shadow_rays;
+  std::vector<size_t> shadow_hit;
+  std::vector<char> blocked;
+  std::vector<RTCRay> rays;
+};
+
 class SceneTracer {
  public:
   explicit SceneTracer(const Scene& scene);
@@ -46,7 +55,8 @@ class SceneTracer {
                 std::vector<RTCRay>* scratch) const;
   // Radiance of every hit toward its viewer under the scene's lights; the shadow rays of lights
   // that cast shadows are traced as one stream per light. Misses get the background.
-  void shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance) const;
+  void shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance,
+             ShadeScratch* scratch) const;
 
   const Scene& scene() const { return scene_; }
 

@@ -12,9 +12,24 @@
 namespace omni3d::sim {
 
 // A 64-bit mix (splitmix64's finaliser): the hash behind every procedural texture and noise.
-std::uint64_t mix64(std::uint64_t x);
-// Uniform in [0, 1) from a hash of the three values.
-double hash_uniform(std::uint64_t seed, std::int64_t i, std::int64_t j);
+// Inline: the renderer's inner loops call it several times per sample.
+inline std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+// [0, 1) from the top 53 bits of a hash.
+inline double unit_from_hash(std::uint64_t h) {
+  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
+}
+// Uniform in [0, 1) from a hash of the three values:
+// unit_from_hash(mix64(mix64(mix64(seed) ^ i) ^ j)). Callers that fix seed (and i) over many
+// calls may hoist the inner mixes; the value is the same.
+inline double hash_uniform(std::uint64_t seed, std::int64_t i, std::int64_t j) {
+  return unit_from_hash(
+      mix64(mix64(mix64(seed) ^ static_cast<std::uint64_t>(i)) ^ static_cast<std::uint64_t>(j)));
+}
 
 // Reflectance of the checkerboard at board coordinates (x, y) (board frame, metres).
 double board_reflectance(const CheckerboardPattern& pattern, double x, double y);

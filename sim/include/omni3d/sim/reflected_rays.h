@@ -1,0 +1,69 @@
+#pragma once
+// The renderer's per-sample front end, in a form cheap enough for its inner loop:
+//  - PixelSamples: the n x n sample positions of one pixel at once (the same values as
+//    pixel_sample(), but each multi-jitter permutation and hash prefix computed once per pixel
+//    instead of once per sample);
+//  - ReflectedRays: pixel -> camera ray -> hyperboloid hit -> reflected ray (world frame), the
+//    same geometry as CatadioptricSensor::pixel_to_reflected_ray (any camera placement, lens
+//    distortion) with the sensor's constants precomputed, unnormalised directions where the
+//    result does not depend on their length, and one square root for the reflected direction.
+//    It agrees with pixel_to_reflected_ray to rounding (tests/sim/render_test.cpp).
+//
+//   ReflectedRays rays(spec, world_from_sensor);
+//   PixelSamples samples(n, sampling);
+//   samples.compute(x, y);
+//   for (int k = 0; k < n * n; ++k) if (rays.trace(samples.u(k), samples.v(k), &ray)) ...
+#include <Eigen/Core>
+#include <vector>
+
+#include "omni3d/sim/render.h"
+#include "omni3d/sim/rig.h"
+
+namespace omni3d::sim {
+
+class PixelSamples {
+ public:
+  PixelSamples(int samples_per_axis, PixelSampling sampling);
+  // Sample k = b * n + a (row-major over the strata (a, b)) of pixel (x, y) is
+  // pixel_sample(x, y, a, b, n, sampling).
+  void compute(int x, int y);
+  int count() const { return n_ * n_; }
+  double u(int k) const { return u_[k]; }
+  double v(int k) const { return v_[k]; }
+
+ private:
+  int n_;
+  PixelSampling sampling_;
+  std::vector<double> u_, v_;
+  std::vector<int> order_;  // scratch: one permutation
+};
+
+// One reflected ray: world frame, unit direction; `to_body` when it ends on the camera body
+// (then max_distance is the distance to it).
+struct ReflectedRay {
+  WorldRay ray;
+  bool to_body = false;
+};
+
+class ReflectedRays {
+ public:
+  ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_sensor);
+  // The reflected ray of image point (u, v); false when it does not see the mirror (outside the
+  // rim, or the mirror seen from behind).
+  bool trace(double u, double v, ReflectedRay* out) const;
+
+ private:
+  PinholeCamera camera_;
+  bool distorted_;
+  double inv_fx_, inv_fy_;
+  Eigen::Matrix3d sensor_from_camera_;  // rotation
+  Eigen::Vector3d centre_;              // camera centre, sensor frame
+  Eigen::Vector3d centre_from_vertex_;  // centre - (0, 0, e): the hyperboloid's centre at 0
+  double inv_a2_, inv_b2_, e_, rim2_;
+  double qc_;  // the constant term of the ray-quadric equation (depends on the centre only)
+  double body_radius2_;
+  Eigen::Matrix3d world_from_sensor_rotation_;
+  Eigen::Vector3d world_from_sensor_translation_;
+};
+
+}  // namespace omni3d::sim

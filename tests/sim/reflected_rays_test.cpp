@@ -1,0 +1,92 @@
+// The renderer's fast per-sample front end against the reference forms it replaces:
+// PixelSamples against pixel_sample (the same values), ReflectedRays against
+// CatadioptricSensor::pixel_to_reflected_ray (the same rays to rounding) for nominal, displaced,
+// tilted and distorted cameras.
+#include "omni3d/sim/reflected_rays.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_scenes.h"
+
+namespace omni3d::sim {
+namespace {
+
+TEST(PixelSamples, SameValuesAsPixelSample) {
+  for (const PixelSampling sampling : {PixelSampling::kGrid, PixelSampling::kMultiJittered}) {
+    for (const int n : {1, 3, 4, 7}) {
+      PixelSamples samples(n, sampling);
+      for (const auto& [x, y] : {std::pair{0, 0}, {17, 3}, {511, 1023}, {-2, 40}}) {
+        samples.compute(x, y);
+        for (int b = 0; b < n; ++b) {
+          for (int a = 0; a < n; ++a) {
+            const Eigen::Vector2d expected = pixel_sample(x, y, a, b, n, sampling);
+            EXPECT_EQ(samples.u(b * n + a), expected.x()) << n << " " << a << " " << b;
+            EXPECT_EQ(samples.v(b * n + a), expected.y()) << n << " " << a << " " << b;
+          }
+        }
+      }
+    }
+  }
+}
+
+// The reference: pixel_to_reflected_ray, the body test and the world transform.
+bool reference_ray(const SensorSpec& spec, const Rigid3d& world_from_sensor,
+                   const Eigen::Vector2d& pixel, ReflectedRay* out) {
+  const CatadioptricSensor sensor = spec.make_sensor();
+  const auto hit = sensor.pixel_to_reflected_ray(pixel);
+  if (!hit) return false;
+  out->to_body = false;
+  out->ray.max_distance = 1e30;
+  const Eigen::Vector3d c = sensor.camera_centre();
+  const double t = (c.z() - hit->point.z()) / hit->reflected.z();
+  const Eigen::Vector3d q = hit->point + t * hit->reflected;
+  if (spec.camera_body_radius > 0 && t > 0 &&
+      std::hypot(q.x() - c.x(), q.y() - c.y()) <= spec.camera_body_radius) {
+    out->to_body = true;
+    out->ray.max_distance = t;
+  }
+  out->ray.origin = world_from_sensor * hit->point;
+  out->ray.direction = world_from_sensor.rotation * hit->reflected;
+  return true;
+}
+
+TEST(ReflectedRays, AgreeWithPixelToReflectedRay) {
+  SensorSpec nominal = testing::small_sensor(128, 0.015);
+  SensorSpec displaced = nominal;
+  displaced.placement.offset = Eigen::Vector3d(0.002, -0.001, 0.003);
+  displaced.placement.tilt = Eigen::Vector3d(0.01, -0.02, 0.03);
+  SensorSpec distorted = displaced;
+  distorted.camera.k1 = -0.05;
+  distorted.camera.k2 = 0.01;
+  const Rigid3d world_from_sensor(
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())),
+      Eigen::Vector3d(0.3, -0.2, 1.1));
+  for (const SensorSpec& spec : {nominal, displaced, distorted}) {
+    const ReflectedRays rays(spec, world_from_sensor);
+    int seen = 0, body = 0;
+    for (double v = -0.5; v < spec.camera.height; v += 0.73) {
+      for (double u = -0.5; u < spec.camera.width; u += 0.61) {
+        ReflectedRay fast, reference;
+        const bool fast_sees = rays.trace(u, v, &fast);
+        const bool reference_sees = reference_ray(spec, world_from_sensor, {u, v}, &reference);
+        ASSERT_EQ(fast_sees, reference_sees) << u << " " << v;
+        if (!fast_sees) continue;
+        ++seen;
+        body += fast.to_body;
+        EXPECT_LT((fast.ray.origin - reference.ray.origin).norm(), 1e-15);
+        EXPECT_LT((fast.ray.direction - reference.ray.direction).norm(), 1e-14);
+        EXPECT_EQ(fast.to_body, reference.to_body);
+        if (fast.to_body) {
+          EXPECT_NEAR(fast.ray.max_distance, reference.ray.max_distance, 1e-14);
+        }
+      }
+    }
+    EXPECT_GT(seen, 10000);
+    EXPECT_GT(body, 100);
+  }
+}
+
+}  // namespace
+}  // namespace omni3d::sim
