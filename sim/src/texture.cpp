@@ -17,16 +17,34 @@ namespace {
 
 double smooth(double x) { return x * x * (3.0 - 2.0 * x); }
 
-double value_noise(const ValueNoiseTexture& n, double s, double t) {
+// mix64(seed) of each octave's hash_uniform(seed, i, j), hoisted out of the lookups.
+std::vector<std::uint64_t> octave_seeds(const ValueNoiseTexture& n) {
+  std::vector<std::uint64_t> seeds;
+  for (int octave = 0; octave < n.octaves; ++octave) {
+    seeds.push_back(mix64(n.seed * 0x100000001b3ull + static_cast<std::uint64_t>(octave)));
+  }
+  return seeds;
+}
+
+// hash_uniform(seed, i, j) and (seed, i, j + 1) given mixed = mix64(seed).
+inline void lattice_pair(std::uint64_t mixed, std::int64_t i, std::int64_t j, double* at_j,
+                         double* at_j1) {
+  const std::uint64_t hi = mix64(mixed ^ static_cast<std::uint64_t>(i));
+  *at_j = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j)));
+  *at_j1 = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j + 1)));
+}
+
+double value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
+                   double s, double t) {
   double sum = 0.0, amplitude = 1.0, total = 0.0, spacing = n.feature_size;
   for (int octave = 0; octave < n.octaves; ++octave) {
     const double u = s / spacing, v = t / spacing;
     const double iu = std::floor(u), iv = std::floor(v);
     const auto i = static_cast<std::int64_t>(iu), j = static_cast<std::int64_t>(iv);
     const double wu = smooth(u - iu), wv = smooth(v - iv);
-    const std::uint64_t seed = n.seed * 0x100000001b3ull + static_cast<std::uint64_t>(octave);
-    const double v00 = hash_uniform(seed, i, j), v10 = hash_uniform(seed, i + 1, j);
-    const double v01 = hash_uniform(seed, i, j + 1), v11 = hash_uniform(seed, i + 1, j + 1);
+    double v00, v10, v01, v11;  // hash_uniform(seed of the octave, lattice corner)
+    lattice_pair(mixed_seeds[octave], i, j, &v00, &v01);
+    lattice_pair(mixed_seeds[octave], i + 1, j, &v10, &v11);
     const double value = (v00 * (1 - wu) + v10 * wu) * (1 - wv) + (v01 * (1 - wu) + v11 * wu) * wv;
     sum += amplitude * (2.0 * value - 1.0);
     total += amplitude;
@@ -67,6 +85,9 @@ double image_lookup(const ImageTexture& texture, double s, double t) {
 }  // namespace
 
 TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
+  if (const auto* noise = std::get_if<ValueNoiseTexture>(&texture)) {
+    octave_seeds_ = octave_seeds(*noise);
+  }
   if (const auto* poster = std::get_if<PosterTexture>(&texture)) {
     for (int k = 0; k < poster->shape_count; ++k) {
       auto u = [&](int field) { return hash_uniform(poster->seed, k, field); };
@@ -75,10 +96,14 @@ TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
       shape.cs = u(1) * poster->extent_s;
       shape.ct = u(2) * poster->extent_t;
       shape.size = poster->min_size + u(3) * (poster->max_size - poster->min_size);
-      shape.angle = u(4) * M_PI;
+      const double angle = u(4) * M_PI;
+      shape.cos_angle = std::cos(angle);
+      shape.sin_angle = std::sin(angle);
       // Grey levels kept away from the background so that every shape has an edge.
       shape.value = 0.05 + 0.9 * u(5);
       if (std::abs(shape.value - poster->background) < 0.15) shape.value = 1.0 - shape.value;
+      // Every point of the shape is within sqrt(2) h of its centre (h = size / 2).
+      shape.bound2 = 0.5 * shape.size * shape.size * (1.0 + 1e-9);
       shapes_.push_back(shape);
     }
   }
@@ -86,13 +111,15 @@ TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
 
 double TextureSampler::reflectance(double s, double t) const {
   if (const auto* c = std::get_if<ConstantTexture>(texture_)) return c->value;
-  if (const auto* n = std::get_if<ValueNoiseTexture>(texture_)) return value_noise(*n, s, t);
+  if (const auto* n = std::get_if<ValueNoiseTexture>(texture_))
+    return value_noise(*n, octave_seeds_, s, t);
   if (const auto* b = std::get_if<BrickTexture>(texture_)) return bricks(*b, s, t);
   if (const auto* img = std::get_if<ImageTexture>(texture_)) return image_lookup(*img, s, t);
   const auto& poster = std::get<PosterTexture>(*texture_);
   for (auto it = shapes_.rbegin(); it != shapes_.rend(); ++it) {
     const double ds = s - it->cs, dt = t - it->ct;
-    const double c = std::cos(it->angle), sn = std::sin(it->angle);
+    if (ds * ds + dt * dt > it->bound2) continue;
+    const double c = it->cos_angle, sn = it->sin_angle;
     const double x = c * ds + sn * dt, y = -sn * ds + c * dt;  // shape frame
     const double h = 0.5 * it->size;
     bool inside = false;

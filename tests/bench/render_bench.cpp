@@ -6,11 +6,18 @@
 //
 //   build/tests/bench/render_bench --benchmark_counters_tabular=true
 //
-// items_per_second is rays per second (CPU time). ratio = pipeline rate / traversal rate.
+// items_per_second is rays per second (CPU time).
+//
+// Also, to see where a frame's time goes: BM_PovAgreementFrame is the omni3d side of
+// tests/bench/pov_vs_omni3d.sh on one thread (the POV-Ray agreement scene, sensor low, frame 0,
+// 1024 x 1024, 4 x 4 grid samples: Renderer construction + render); BM_SceneConstruction the
+// Embree scene alone; BM_ReflectedRaysFrontEnd the per-sample front end alone (sample positions,
+// camera ray, mirror hit, reflection) over one whole image.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "omni3d/sim/reflected_rays.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
 
@@ -34,7 +41,28 @@ struct Setup {
     world_from_sensor = Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.8)) *
                         rig.sensors[0].rig_from_sensor;
     renderer = std::make_unique<Renderer>(scene);
-    rays = renderer->reflected_rays(rig.sensors[0].spec, world_from_sensor, options);
+  }
+  // Computed on first use only (they take a while and a lot of memory).
+  const std::vector<WorldRay>& all_rays() {
+    if (rays.empty())
+      rays = renderer->reflected_rays(rig.sensors[0].spec, world_from_sensor, options);
+    return rays;
+  }
+};
+
+// The scene and frame of tests/bench/pov_vs_omni3d.sh.
+struct PovSetup {
+  Scene scene;
+  RigSpec rig;
+  RenderOptions options;
+  PovSetup() {
+    const std::filesystem::path root(OMNI3D_SOURCE_DIR);
+    scene = load_scene(root / "tests/sim/data/pov_agreement_scene.yaml");
+    rig = load_rig(root / "rigs/paper_stereo_10cm.yaml");
+    options.samples_per_axis = 4;
+    options.sampling = PixelSampling::kGrid;
+    options.threads = 1;
+    options.progress = false;
   }
 };
 
@@ -45,6 +73,7 @@ Setup& setup() {
 
 void BM_RenderPipeline(benchmark::State& state) {
   Setup& s = setup();
+  s.all_rays();
   for (auto _ : state) {
     RenderedImage image = s.renderer->render(s.rig.sensors[0].spec, s.world_from_sensor, s.options);
     benchmark::DoNotOptimize(image.radiance.data);
@@ -57,7 +86,7 @@ void BM_EmbreeTraversalOnly(benchmark::State& state) {
   Setup& s = setup();
   size_t hits = 0;
   for (auto _ : state) {
-    hits = s.renderer->trace_only(s.rays, 32 * 32 * 16);
+    hits = s.renderer->trace_only(s.all_rays(), 32 * 32 * 16);
     benchmark::DoNotOptimize(hits);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.rays.size()));
@@ -65,6 +94,48 @@ void BM_EmbreeTraversalOnly(benchmark::State& state) {
   state.counters["hit_fraction"] = static_cast<double>(hits) / s.rays.size();
 }
 
+void BM_PovAgreementFrame(benchmark::State& state) {
+  static PovSetup s;
+  const RigSensor& low = s.rig.sensors[0];
+  for (auto _ : state) {
+    const Renderer renderer(s.scene);
+    RenderedImage image = renderer.render(low.spec, low.rig_from_sensor, s.options);
+    benchmark::DoNotOptimize(image.radiance.data);
+  }
+}
+
+void BM_SceneConstruction(benchmark::State& state) {
+  static PovSetup s;
+  for (auto _ : state) {
+    const Renderer renderer(s.scene);
+    benchmark::DoNotOptimize(&renderer);
+  }
+}
+
+void BM_ReflectedRaysFrontEnd(benchmark::State& state) {
+  Setup& s = setup();
+  const SensorSpec& spec = s.rig.sensors[0].spec;
+  const ReflectedRays mirror(spec, s.world_from_sensor);
+  PixelSamples samples(s.options.samples_per_axis, s.options.sampling);
+  size_t count = 0;
+  for (auto _ : state) {
+    count = 0;
+    ReflectedRay ray;
+    for (int y = 0; y < spec.camera.height; ++y) {
+      for (int x = 0; x < spec.camera.width; ++x) {
+        samples.compute(x, y);
+        for (int k = 0; k < samples.count(); ++k)
+          count += mirror.trace(samples.u(k), samples.v(k), &ray);
+      }
+    }
+    benchmark::DoNotOptimize(count);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(count));
+}
+
+BENCHMARK(BM_PovAgreementFrame)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_SceneConstruction)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReflectedRaysFrontEnd)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RenderPipeline)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_EmbreeTraversalOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
 

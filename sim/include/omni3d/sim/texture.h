@@ -41,14 +41,16 @@ class TextureSampler {
 
  private:
   struct PosterShape {
-    int kind;       // 0 disc, 1 rectangle, 2 triangle
-    double cs, ct;  // centre
-    double size;    // extent
-    double angle;   // rotation
-    double value;   // reflectance
+    int kind;                     // 0 disc, 1 rectangle, 2 triangle
+    double cs, ct;                // centre
+    double size;                  // extent
+    double cos_angle, sin_angle;  // rotation
+    double bound2;                // squared radius of a disc around the centre holding it
+    double value;                 // reflectance
   };
   const Texture* texture_;
-  std::vector<PosterShape> shapes_;  // poster only, painted in order (later on top)
+  std::vector<PosterShape> shapes_;          // poster only, painted in order (later on top)
+  std::vector<std::uint64_t> octave_seeds_;  // value noise only: mix64 of each octave's seed
 };
 
 }  // namespace omni3d::sim

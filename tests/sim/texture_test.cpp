@@ -1,0 +1,88 @@
+// The textures' fast evaluation (hoisted hashes, precomputed rotations, culled shapes) against
+// the plain formulas they stand for: the same values, bit for bit.
+#include "omni3d/sim/texture.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace omni3d::sim {
+namespace {
+
+double reference_value_noise(const ValueNoiseTexture& n, double s, double t) {
+  double sum = 0.0, amplitude = 1.0, total = 0.0, spacing = n.feature_size;
+  for (int octave = 0; octave < n.octaves; ++octave) {
+    const double u = s / spacing, v = t / spacing;
+    const double iu = std::floor(u), iv = std::floor(v);
+    const auto i = static_cast<std::int64_t>(iu), j = static_cast<std::int64_t>(iv);
+    auto smooth = [](double x) { return x * x * (3.0 - 2.0 * x); };
+    const double wu = smooth(u - iu), wv = smooth(v - iv);
+    const std::uint64_t seed = n.seed * 0x100000001b3ull + static_cast<std::uint64_t>(octave);
+    const double v00 = hash_uniform(seed, i, j), v10 = hash_uniform(seed, i + 1, j);
+    const double v01 = hash_uniform(seed, i, j + 1), v11 = hash_uniform(seed, i + 1, j + 1);
+    const double value = (v00 * (1 - wu) + v10 * wu) * (1 - wv) + (v01 * (1 - wu) + v11 * wu) * wv;
+    sum += amplitude * (2.0 * value - 1.0);
+    total += amplitude;
+    amplitude *= 0.5;
+    spacing *= 0.5;
+  }
+  return std::clamp(n.mean + 0.5 * n.contrast * sum / total, 0.0, 1.0);
+}
+
+double reference_poster(const PosterTexture& poster, double s, double t) {
+  for (int k = poster.shape_count - 1; k >= 0; --k) {  // the last shape is on top
+    auto u = [&](int field) { return hash_uniform(poster.seed, k, field); };
+    const int kind = static_cast<int>(u(0) * 3.0);
+    const double cs = u(1) * poster.extent_s, ct = u(2) * poster.extent_t;
+    const double size = poster.min_size + u(3) * (poster.max_size - poster.min_size);
+    const double angle = u(4) * M_PI;
+    double value = 0.05 + 0.9 * u(5);
+    if (std::abs(value - poster.background) < 0.15) value = 1.0 - value;
+    const double ds = s - cs, dt = t - ct;
+    const double x = std::cos(angle) * ds + std::sin(angle) * dt;
+    const double y = -std::sin(angle) * ds + std::cos(angle) * dt;
+    const double h = 0.5 * size;
+    const bool inside = kind == 0   ? x * x + y * y <= h * h
+                        : kind == 1 ? std::abs(x) <= h && std::abs(y) <= 0.6 * h
+                                    : y >= -h && y <= h && std::abs(x) <= 0.5 * (h - y);
+    if (inside) return value;
+  }
+  return poster.background;
+}
+
+TEST(Texture, ValueNoiseIsThePlainFormula) {
+  ValueNoiseTexture noise;
+  noise.feature_size = 0.25;
+  noise.octaves = 3;
+  noise.seed = 5;
+  const Texture texture = noise;
+  const TextureSampler sampler(texture);
+  for (int k = 0; k < 20000; ++k) {
+    const double s = 6.0 * hash_uniform(11, k, 0) - 3.0, t = 6.0 * hash_uniform(11, k, 1) - 3.0;
+    ASSERT_EQ(sampler.reflectance(s, t), reference_value_noise(noise, s, t)) << s << " " << t;
+  }
+}
+
+TEST(Texture, PosterIsThePlainFormula) {
+  PosterTexture poster;
+  poster.shape_count = 25;
+  poster.min_size = 0.08;
+  poster.max_size = 0.3;
+  poster.seed = 3;
+  poster.extent_s = 1.6;
+  poster.extent_t = 1.0;
+  const Texture texture = poster;
+  const TextureSampler sampler(texture);
+  int on_shapes = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double s = 1.8 * hash_uniform(12, k, 0) - 0.1, t = 1.2 * hash_uniform(12, k, 1) - 0.1;
+    const double expected = reference_poster(poster, s, t);
+    ASSERT_EQ(sampler.reflectance(s, t), expected) << s << " " << t;
+    on_shapes += expected != poster.background;
+  }
+  EXPECT_GT(on_shapes, 2000);
+}
+
+}  // namespace
+}  // namespace omni3d::sim
