@@ -4,10 +4,19 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 namespace omni3d::sim {
 
 namespace {
+
+// Indices of the Shape variant's alternatives (scene.h).
+constexpr int kQuad = 0, kBox = 1, kMesh = 2, kBoard = 3;
+static_assert(std::is_same_v<std::variant_alternative_t<kQuad, Shape>, QuadObject>);
+static_assert(std::is_same_v<std::variant_alternative_t<kBox, Shape>, BoxObject>);
+static_assert(std::is_same_v<std::variant_alternative_t<kMesh, Shape>, MeshObject>);
+static_assert(std::is_same_v<std::variant_alternative_t<kBoard, Shape>, BoardObject>);
 
 void throw_on_embree_error(void* /*user*/, RTCError code, const char* message) {
   throw std::runtime_error("Embree error " + std::to_string(static_cast<int>(code)) + ": " +
@@ -43,7 +52,17 @@ SceneTracer::SceneTracer(const Scene& scene) : scene_(scene) {
   rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
-    object_from_world_.push_back(object.world_from_object.inverse());
+    Geometry geometry;
+    geometry.object = static_cast<int>(i);
+    geometry.kind = static_cast<int>(object.shape.index());
+    const Rigid3d object_from_world = object.world_from_object.inverse();
+    geometry.object_from_world_rotation = object_from_world.rotation.toRotationMatrix();
+    geometry.object_from_world_translation = object_from_world.translation;
+    geometry.world_from_object_rotation = object.world_from_object.rotation.toRotationMatrix();
+    for (int axis = 0; axis < 3; ++axis) {
+      geometry.world_axis[axis] =
+          (object.world_from_object.rotation * Eigen::Vector3d::Unit(axis)).normalized();
+    }
     std::vector<Eigen::Vector3d> v;
     std::vector<Eigen::Matrix<unsigned, 3, 1>> f;
     const Texture* texture = nullptr;
@@ -52,6 +71,8 @@ SceneTracer::SceneTracer(const Scene& scene) : scene_(scene) {
       rectangle(-0.5 * quad->size_x, 0.5 * quad->size_x, -0.5 * quad->size_y, 0.5 * quad->size_y,
                 &v, &f);
       texture = &quad->material.texture;
+      geometry.half_size = Eigen::Vector3d(0.5 * quad->size_x, 0.5 * quad->size_y, 0.0);
+      geometry.albedo = quad->material.albedo;
     } else if (const auto* board = std::get_if<BoardObject>(&object.shape)) {
       const CheckerboardPattern& p = board->pattern;
       const double lo = -p.square - p.margin;
@@ -75,15 +96,18 @@ SceneTracer::SceneTracer(const Scene& scene) : scene_(scene) {
         f.emplace_back(base, base + 2, base + 3);
       }
       texture = &box->material.texture;
+      geometry.half_size = 0.5 * box->size;
+      geometry.albedo = box->material.albedo;
     } else {
       const auto& mesh = std::get<MeshObject>(object.shape);
       for (const auto& vertex : mesh.vertices) v.push_back(vertex.cast<double>());
       f = mesh.triangles;
       texture = &mesh.material.texture;
+      geometry.albedo = mesh.material.albedo;
     }
     samplers_.emplace_back(texture ? *texture : kNoTexture);
     for (auto& vertex : v) vertex = object.world_from_object * vertex;
-    geometries_.push_back({static_cast<int>(i), static_cast<int>(object.shape.index())});
+    geometries_.push_back(geometry);
     add_triangles(static_cast<int>(i), v, f);
   }
   rtcCommitScene(rtc_scene_);
@@ -185,56 +209,44 @@ void SceneTracer::occluded(const std::vector<TraceRay>& rays, std::vector<char>*
 SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) const {
   SurfaceHit out;
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
-  const Geometry& geometry = geometries_[rayhit.hit.geomID];
-  const SceneObject& object = scene_.objects[geometry.object];
-  const Rigid3d& object_from_world = object_from_world_[geometry.object];
+  const Geometry& g = geometries_[rayhit.hit.geomID];
   // Recompute the hit in double on the exact plane for planar shapes (Embree works in float).
-  const Eigen::Vector3d o = object_from_world * ray.origin;
-  const Eigen::Vector3d d = object_from_world.rotation * ray.direction;
-  Eigen::Vector3d local_normal;
+  const Eigen::Vector3d o =
+      g.object_from_world_rotation * ray.origin + g.object_from_world_translation;
+  const Eigen::Vector3d d = g.object_from_world_rotation * ray.direction;
   double distance = rayhit.ray.tfar;
-  int axis = 2;
-  if (const auto* box = std::get_if<BoxObject>(&object.shape)) {
+  int axis = 2;            // of the local normal
+  Eigen::Vector3d normal;  // world
+  if (g.kind == kBox) {
     const int face = static_cast<int>(rayhit.hit.primID / 2);
     axis = face / 2;
-    const double plane = (face % 2 ? 0.5 : -0.5) * box->size[axis];
+    const double plane = face % 2 ? g.half_size[axis] : -g.half_size[axis];
     if (std::abs(d[axis]) > 1e-15) distance = (plane - o[axis]) / d[axis];
-    local_normal = Eigen::Vector3d::Unit(axis);
-  } else if (std::holds_alternative<MeshObject>(object.shape)) {
-    local_normal = object_from_world.rotation *
-                   Eigen::Vector3d(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z).normalized();
-    local_normal.cwiseAbs().maxCoeff(&axis);
+    normal = g.world_axis[axis];
+  } else if (g.kind == kMesh) {
+    const Eigen::Vector3d world_normal =
+        Eigen::Vector3d(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z).normalized();
+    (g.object_from_world_rotation * world_normal).cwiseAbs().maxCoeff(&axis);
+    normal = world_normal;
   } else {  // quad or board: the object's z = 0 plane
     if (std::abs(d.z()) > 1e-15) distance = -o.z() / d.z();
-    local_normal = Eigen::Vector3d::UnitZ();
+    normal = g.world_axis[2];
   }
   const Eigen::Vector3d local = o + distance * d;
   double reflectance = 0.0;
-  if (const auto* board = std::get_if<BoardObject>(&object.shape)) {
-    reflectance = board_reflectance(board->pattern, local.x(), local.y());
+  if (g.kind == kBoard) {
+    const auto& board = std::get<BoardObject>(scene_.objects[g.object].shape);
+    reflectance = board_reflectance(board.pattern, local.x(), local.y());
   } else {
-    double s = 0, t = 0;
-    const Material* material = nullptr;
-    if (const auto* quad = std::get_if<QuadObject>(&object.shape)) {
-      s = local.x() + 0.5 * quad->size_x;
-      t = local.y() + 0.5 * quad->size_y;
-      material = &quad->material;
-    } else {
-      int sa, ta;
-      face_axes(axis, &sa, &ta);
-      const auto* box = std::get_if<BoxObject>(&object.shape);
-      s = local[sa] + (box ? 0.5 * box->size[sa] : 0.0);
-      t = local[ta] + (box ? 0.5 * box->size[ta] : 0.0);
-      material = box ? &box->material : &std::get<MeshObject>(object.shape).material;
-    }
-    reflectance = material->albedo * samplers_[geometry.object].reflectance(s, t);
+    int sa = 0, ta = 1;  // the quad's (x, y)
+    if (g.kind != kQuad) face_axes(axis, &sa, &ta);
+    const double s = local[sa] + g.half_size[sa], t = local[ta] + g.half_size[ta];
+    reflectance = g.albedo * samplers_[g.object].reflectance(s, t);
   }
   out.hit = true;
   out.distance = distance;
   out.point = ray.origin + distance * ray.direction;
-  Eigen::Vector3d normal = object.world_from_object.rotation * local_normal;
-  if (normal.dot(ray.direction) > 0) normal = -normal;
-  out.normal = normal.normalized();
+  out.normal = normal.dot(ray.direction) > 0 ? -normal : normal;
   out.reflectance = reflectance;
   return out;
 }

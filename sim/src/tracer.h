@@ -61,9 +61,16 @@ class SceneTracer {
   const Scene& scene() const { return scene_; }
 
  private:
+  // Everything resolve() needs of one Embree geometry (= one scene object), precomputed.
   struct Geometry {
     int object = -1;  // index in scene.objects
-    int kind = 0;     // index into the Shape variant
+    int kind = 0;     // index into the Shape variant (kQuad, kBox, kMesh, kBoard in tracer.cpp)
+    Eigen::Matrix3d object_from_world_rotation;
+    Eigen::Vector3d object_from_world_translation;
+    Eigen::Matrix3d world_from_object_rotation;
+    Eigen::Vector3d half_size = Eigen::Vector3d::Zero();  // quad: (x, y, 0); box: its size / 2
+    Eigen::Vector3d world_axis[3];  // unit world directions of the object's axes (face normals)
+    double albedo = 1.0;
   };
   void add_triangles(int object, const std::vector<Eigen::Vector3d>& vertices,
                      const std::vector<Eigen::Matrix<unsigned, 3, 1>>& triangles);
@@ -72,9 +79,8 @@ class SceneTracer {
   const Scene& scene_;
   RTCDevice device_ = nullptr;
   RTCScene rtc_scene_ = nullptr;
-  std::vector<Geometry> geometries_;        // by geomID
-  std::vector<TextureSampler> samplers_;    // by object
-  std::vector<Rigid3d> object_from_world_;  // by object
+  std::vector<Geometry> geometries_;      // by geomID
+  std::vector<TextureSampler> samplers_;  // by object
 };
 
 }  // namespace omni3d::sim
