@@ -6,3 +6,7 @@ omni3d_library(omni3d_sim
           src/pov_geometry.cpp src/povray_runner.cpp src/pov_export.cpp src/renderer_agreement.cpp
   DEPS omni3d_model omni3d_io opencv_core
   PRIVATE_DEPS embree opencv_imgproc Threads::Threads nlohmann_json::nlohmann_json)
+# The batch loop of ReflectedRays vectorises only when sqrt need not set errno and selects may
+# evaluate both sides; neither option changes a computed value (no fast-math).
+set_source_files_properties(src/reflected_rays.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -86,65 +86,127 @@ ReflectedRays::ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_s
   world_from_sensor_translation_ = world_from_sensor.translation;
 }
 
+void ReflectedRayBatch::resize(int count) {
+  const auto n = static_cast<size_t>(count);
+  for (auto* v : {&valid, &to_body, &ox, &oy, &oz, &dx, &dy, &dz, &max_distance, &mx, &my, &mz})
+    v->resize(n);
+}
+
+ReflectedRay ReflectedRayBatch::ray(int k) const {
+  ReflectedRay out;
+  out.ray.origin = Eigen::Vector3d(ox[k], oy[k], oz[k]);
+  out.ray.direction = Eigen::Vector3d(dx[k], dy[k], dz[k]);
+  out.ray.max_distance = max_distance[k];
+  out.to_body = to_body[k] != 0.0;
+  return out;
+}
+
 bool ReflectedRays::trace(double u, double v, ReflectedRay* out) const {
-  // Camera ray (camera frame, z = 1; its length does not matter below) into the sensor frame.
-  Eigen::Vector3d camera_ray;
+  thread_local ReflectedRayBatch batch;
+  trace(&u, &v, 1, &batch);
+  if (!batch.valid[0]) return false;
+  *out = batch.ray(0);
+  return true;
+}
+
+void ReflectedRays::trace(const double* u, const double* v, int count,
+                          ReflectedRayBatch* out) const {
+  out->resize(count);
+  double* __restrict mx = out->mx.data();
+  double* __restrict my = out->my.data();
+  double* __restrict mz = out->mz.data();
+  // Camera rays (camera frame; their length does not matter below).
   if (distorted_) {
-    camera_ray = camera_.ray(Eigen::Vector2d(u, v));
+    for (int k = 0; k < count; ++k) {
+      const Eigen::Vector3d ray = camera_.ray(Eigen::Vector2d(u[k], v[k]));
+      mx[k] = ray.x();
+      my[k] = ray.y();
+      mz[k] = ray.z();
+    }
   } else {
-    camera_ray = Eigen::Vector3d((u - camera_.cx) * inv_fx_, (v - camera_.cy) * inv_fy_, 1.0);
-  }
-  const Eigen::Vector3d d = sensor_from_camera_ * camera_ray;
-  // The hyperboloid (z - e)^2 / a^2 - r^2 / b^2 = 1 along centre + t d: qa t^2 + qb t + qc = 0.
-  const Eigen::Vector3d& c = centre_from_vertex_;
-  const double qa = d.z() * d.z() * inv_a2_ - (d.x() * d.x() + d.y() * d.y()) * inv_b2_;
-  const double qb = 2.0 * (c.z() * d.z() * inv_a2_ - (c.x() * d.x() + c.y() * d.y()) * inv_b2_);
-  double roots[2];
-  int count = 0;
-  if (std::abs(qa) < 1e-14 * (std::abs(qb) + std::abs(qc_) + 1e-300)) {
-    if (qb != 0.0) roots[count++] = -qc_ / qb;
-  } else {
-    const double disc = qb * qb - 4.0 * qa * qc_;
-    if (disc < 0.0) return false;
-    const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));  // stable roots
-    roots[count++] = q / qa;
-    if (q != 0.0) roots[count++] = qc_ / q;
-  }
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < count; ++i) {
-    const double t = roots[i];
-    if (!(t > 1e-12) || t >= best) continue;
-    const double pz = c.z() + t * d.z();  // z - e of the hit
-    if (pz >= 0.0) continue;              // the other sheet
-    const double px = centre_.x() + t * d.x(), py = centre_.y() + t * d.y();
-    if (px * px + py * py > rim2_) continue;
-    best = t;
-  }
-  if (!(best < std::numeric_limits<double>::infinity())) return false;
-  const Eigen::Vector3d p = centre_ + best * d;
-  // Gradient of the quadric (up to a factor), facing the camera side; seen from behind: none.
-  const Eigen::Vector3d normal(p.x() * inv_b2_, p.y() * inv_b2_, -(p.z() - e_) * inv_a2_);
-  const double dn = d.dot(normal);
-  if (dn >= 0.0) return false;
-  Eigen::Vector3d r = d - (2.0 * dn / normal.squaredNorm()) * normal;  // mirror reflection
-  r /= r.norm();
-  // The camera body: a disc of body radius around the camera centre, normal to the sensor z.
-  double max_distance = 1e30;
-  out->to_body = false;
-  if (body_radius2_ > 0 && std::abs(r.z()) >= 1e-15) {
-    const double t = (centre_.z() - p.z()) / r.z();
-    if (t > 0) {
-      const double bx = p.x() + t * r.x() - centre_.x(), by = p.y() + t * r.y() - centre_.y();
-      if (bx * bx + by * by <= body_radius2_) {
-        max_distance = t;
-        out->to_body = true;
-      }
+    for (int k = 0; k < count; ++k) {
+      mx[k] = (u[k] - camera_.cx) * inv_fx_;
+      my[k] = (v[k] - camera_.cy) * inv_fy_;
+      mz[k] = 1.0;
     }
   }
-  out->ray.origin = world_from_sensor_rotation_ * p + world_from_sensor_translation_;
-  out->ray.direction = world_from_sensor_rotation_ * r;
-  out->ray.max_distance = max_distance;
-  return true;
+  // Local copies, so that the loop's stores cannot alias them (then it vectorises).
+  const Eigen::Matrix3d& rc = sensor_from_camera_;
+  const Eigen::Matrix3d& rw = world_from_sensor_rotation_;
+  const double c00 = rc(0, 0), c01 = rc(0, 1), c02 = rc(0, 2), c10 = rc(1, 0), c11 = rc(1, 1),
+               c12 = rc(1, 2), c20 = rc(2, 0), c21 = rc(2, 1), c22 = rc(2, 2);
+  const double w00 = rw(0, 0), w01 = rw(0, 1), w02 = rw(0, 2), w10 = rw(1, 0), w11 = rw(1, 1),
+               w12 = rw(1, 2), w20 = rw(2, 0), w21 = rw(2, 1), w22 = rw(2, 2);
+  const double cx = centre_.x(), cy = centre_.y(), cz = centre_.z();
+  const double vx = centre_from_vertex_.x(), vy = centre_from_vertex_.y(),
+               vz = centre_from_vertex_.z();
+  const double inv_a2 = inv_a2_, inv_b2 = inv_b2_, e = e_, rim2 = rim2_, qc = qc_;
+  const double body2 = body_radius2_;
+  const double tx = world_from_sensor_translation_.x(), ty = world_from_sensor_translation_.y(),
+               tz = world_from_sensor_translation_.z();
+  const double kInf = std::numeric_limits<double>::infinity();
+  double* __restrict valid_out = out->valid.data();
+  double* __restrict body_out = out->to_body.data();
+  double* __restrict ox = out->ox.data();
+  double* __restrict oy = out->oy.data();
+  double* __restrict oz = out->oz.data();
+  double* __restrict odx = out->dx.data();
+  double* __restrict ody = out->dy.data();
+  double* __restrict odz = out->dz.data();
+  double* __restrict max_distance = out->max_distance.data();
+  // Branch-free, every test a select, the arrays independent: it vectorises.
+#pragma GCC ivdep
+  for (int k = 0; k < count; ++k) {
+    // The camera ray in the sensor frame: centre + t d.
+    const double dx = c00 * mx[k] + c01 * my[k] + c02 * mz[k];
+    const double dy = c10 * mx[k] + c11 * my[k] + c12 * mz[k];
+    const double dz = c20 * mx[k] + c21 * my[k] + c22 * mz[k];
+    // The hyperboloid (z - e)^2 / a^2 - r^2 / b^2 = 1: qa t^2 + qb t + qc = 0.
+    const double qa = dz * dz * inv_a2 - (dx * dx + dy * dy) * inv_b2;
+    const double qb = 2.0 * (vz * dz * inv_a2 - (vx * dx + vy * dy) * inv_b2);
+    const bool linear = std::abs(qa) < 1e-14 * (std::abs(qb) + std::abs(qc) + 1e-300);
+    const double disc = qb * qb - 4.0 * qa * qc;
+    const double q = -0.5 * (qb + std::copysign(std::sqrt(std::max(disc, 0.0)), qb));
+    // Stable roots; a linear equation has the one root -qc / qb.
+    const double t0 = linear ? -qc / qb : q / qa;
+    const double t1 = qc / q;
+    const bool has0 = (linear & (qb != 0.0)) | (!linear & (disc >= 0.0));
+    const bool has1 = !linear & (disc >= 0.0) & (q != 0.0);
+    // A root counts when it is ahead, on the mirror's sheet (z < e) and inside the rim.
+    const double px0 = cx + t0 * dx, py0 = cy + t0 * dy, pz0 = vz + t0 * dz;
+    const double px1 = cx + t1 * dx, py1 = cy + t1 * dy, pz1 = vz + t1 * dz;
+    const bool ok0 = has0 & (t0 > 1e-12) & !(pz0 >= 0.0) & !(px0 * px0 + py0 * py0 > rim2);
+    const bool ok1 = has1 & (t1 > 1e-12) & !(pz1 >= 0.0) & !(px1 * px1 + py1 * py1 > rim2);
+    const double candidate0 = ok0 ? t0 : kInf, candidate1 = ok1 ? t1 : kInf;
+    const double best = candidate1 < candidate0 ? candidate1 : candidate0;
+    bool valid = best < kInf;
+    const double t = valid ? best : 0.0;
+    const double px = cx + t * dx, py = cy + t * dy, pz = cz + t * dz;
+    // Gradient of the quadric (up to a factor), facing the camera side; not seen from behind.
+    const double nx = px * inv_b2, ny = py * inv_b2, nz = -(pz - e) * inv_a2;
+    const double dn = dx * nx + dy * ny + dz * nz;
+    valid = valid & !(dn >= 0.0);
+    const double scale = 2.0 * dn / (nx * nx + ny * ny + nz * nz);
+    double rx = dx - scale * nx, ry = dy - scale * ny, rz = dz - scale * nz;  // reflection
+    const double norm = std::sqrt(rx * rx + ry * ry + rz * rz);
+    rx /= norm;
+    ry /= norm;
+    rz /= norm;
+    // The camera body: a disc of radius sqrt(body2) around the centre, normal to the sensor z.
+    const double tb = (cz - pz) / rz;
+    const double bx = px + tb * rx - cx, by = py + tb * ry - cy;
+    const bool body =
+        (body2 > 0) & (std::abs(rz) >= 1e-15) & (tb > 0) & (bx * bx + by * by <= body2);
+    valid_out[k] = valid ? 1.0 : 0.0;
+    body_out[k] = body ? 1.0 : 0.0;
+    max_distance[k] = body ? tb : 1e30;
+    ox[k] = w00 * px + w01 * py + w02 * pz + tx;
+    oy[k] = w10 * px + w11 * py + w12 * pz + ty;
+    oz[k] = w20 * px + w21 * py + w22 * pz + tz;
+    odx[k] = w00 * rx + w01 * ry + w02 * rz;
+    ody[k] = w10 * rx + w11 * ry + w12 * rz;
+    odz[k] = w20 * rx + w21 * ry + w22 * rz;
+  }
 }
 
 }  // namespace omni3d::sim

@@ -119,6 +119,8 @@ struct TileWork {
   explicit TileWork(const RenderOptions& options)
       : samples(options.samples_per_axis, options.sampling) {}
   PixelSamples samples;
+  ReflectedRayBatch batch;
+  std::vector<double> row_u, row_v;  // the pixel centres of one tile row
   TileRays stream, centres;
   std::vector<double> radiance, sum;
   ShadeScratch shade;
@@ -131,13 +133,14 @@ void render_tile(const SceneTracer& tracer, const ReflectedRays& mirror, const S
   const int tile_w = tile.x1 - tile.x0;
   TileRays& stream = work->stream;
   stream.clear();
-  ReflectedRay ray;
+  ReflectedRayBatch& batch = work->batch;
   for (int y = tile.y0; y < tile.y1; ++y) {
     for (int x = tile.x0; x < tile.x1; ++x) {
       const int index = (y - tile.y0) * tile_w + (x - tile.x0);
       work->samples.compute(x, y);
+      mirror.trace(work->samples.u(), work->samples.v(), n * n, &batch);
       for (int k = 0; k < n * n; ++k) {
-        if (mirror.trace(work->samples.u(k), work->samples.v(k), &ray)) stream.add(ray, index);
+        if (batch.valid[k] != 0.0) stream.add(batch.ray(k), index);
       }
     }
   }
@@ -160,12 +163,18 @@ void render_tile(const SceneTracer& tracer, const ReflectedRays& mirror, const S
   // Pixel centres: mask, and optionally range and 3D point.
   TileRays& centres = work->centres;
   centres.clear();
+  work->row_u.resize(tile_w);
+  work->row_v.resize(tile_w);
+  for (int x = tile.x0; x < tile.x1; ++x) work->row_u[x - tile.x0] = x;
   for (int y = tile.y0; y < tile.y1; ++y) {
+    std::fill(work->row_v.begin(), work->row_v.end(), static_cast<double>(y));
+    mirror.trace(work->row_u.data(), work->row_v.data(), tile_w, &batch);
     unsigned char* mask = image->mask.ptr<unsigned char>(y);
     for (int x = tile.x0; x < tile.x1; ++x) {
-      if (!mirror.trace(x, y, &ray)) continue;
-      if (!ray.to_body) mask[x] = 255;
-      if (options.write_range) centres.add(ray, (y - tile.y0) * tile_w + (x - tile.x0));
+      const int k = x - tile.x0;
+      if (batch.valid[k] == 0.0) continue;
+      if (batch.to_body[k] == 0.0) mask[x] = 255;
+      if (options.write_range) centres.add(batch.ray(k), (y - tile.y0) * tile_w + k);
     }
   }
   if (!options.write_range) return;
@@ -221,14 +230,15 @@ std::vector<WorldRay> Renderer::reflected_rays(const SensorSpec& spec,
   const ReflectedRays mirror(spec, world_from_sensor);
   PixelSamples samples(options.samples_per_axis, options.sampling);
   TileRays all;
-  ReflectedRay ray;
+  ReflectedRayBatch batch;
   for (const Tile& tile :
        make_tiles(spec.camera.width, spec.camera.height, options.tile_size, options.regions)) {
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) {
         samples.compute(x, y);
+        mirror.trace(samples.u(), samples.v(), samples.count(), &batch);
         for (int k = 0; k < samples.count(); ++k) {
-          if (mirror.trace(samples.u(k), samples.v(k), &ray)) all.add(ray, 0);
+          if (batch.valid[k] != 0.0) all.add(batch.ray(k), 0);
         }
       }
     }

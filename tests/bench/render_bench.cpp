@@ -10,9 +10,9 @@
 //
 // Also, to see where a frame's time goes: BM_PovAgreementFrame is the omni3d side of
 // tests/bench/pov_vs_omni3d.sh on one thread (the POV-Ray agreement scene, sensor low, frame 0,
-// 1024 x 1024, 4 x 4 grid samples: Renderer construction + render); BM_SceneConstruction the
-// Embree scene alone; BM_ReflectedRaysFrontEnd the per-sample front end alone (sample positions,
-// camera ray, mirror hit, reflection) over one whole image.
+// 1024 x 1024, 4 x 4 grid samples: Renderer construction + render; argument: threads);
+// BM_SceneConstruction the Embree scene alone; BM_ReflectedRaysFrontEnd the per-sample front end
+// alone (sample positions, camera ray, mirror hit, reflection) over one whole image.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -97,9 +97,11 @@ void BM_EmbreeTraversalOnly(benchmark::State& state) {
 void BM_PovAgreementFrame(benchmark::State& state) {
   static PovSetup s;
   const RigSensor& low = s.rig.sensors[0];
+  RenderOptions options = s.options;
+  options.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
     const Renderer renderer(s.scene);
-    RenderedImage image = renderer.render(low.spec, low.rig_from_sensor, s.options);
+    RenderedImage image = renderer.render(low.spec, low.rig_from_sensor, options);
     benchmark::DoNotOptimize(image.radiance.data);
   }
 }
@@ -120,12 +122,12 @@ void BM_ReflectedRaysFrontEnd(benchmark::State& state) {
   size_t count = 0;
   for (auto _ : state) {
     count = 0;
-    ReflectedRay ray;
+    ReflectedRayBatch batch;
     for (int y = 0; y < spec.camera.height; ++y) {
       for (int x = 0; x < spec.camera.width; ++x) {
         samples.compute(x, y);
-        for (int k = 0; k < samples.count(); ++k)
-          count += mirror.trace(samples.u(k), samples.v(k), &ray);
+        mirror.trace(samples.u(), samples.v(), samples.count(), &batch);
+        for (int k = 0; k < samples.count(); ++k) count += batch.valid[k] != 0.0;
       }
     }
     benchmark::DoNotOptimize(count);
@@ -133,7 +135,13 @@ void BM_ReflectedRaysFrontEnd(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(count));
 }
 
-BENCHMARK(BM_PovAgreementFrame)->Unit(benchmark::kMillisecond)->Iterations(2);
+// Argument: threads (wall-clock time, as the script measures it).
+BENCHMARK(BM_PovAgreementFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Arg(1)
+    ->Arg(2);
 BENCHMARK(BM_SceneConstruction)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReflectedRaysFrontEnd)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RenderPipeline)->Unit(benchmark::kMillisecond)->Iterations(2);

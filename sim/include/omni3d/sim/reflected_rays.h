@@ -12,8 +12,9 @@
 //   ReflectedRays rays(spec, world_from_sensor);
 //   PixelSamples samples(n, sampling);
 //   samples.compute(x, y);
-//   for (int k = 0; k < n * n; ++k) if (rays.trace(samples.u(k), samples.v(k), &ray)) ...
+//   rays.trace(samples.u(), samples.v(), samples.count(), &batch);  // batch.valid[k], ray(k)
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "omni3d/sim/render.h"
@@ -30,6 +31,8 @@ class PixelSamples {
   int count() const { return n_ * n_; }
   double u(int k) const { return u_[k]; }
   double v(int k) const { return v_[k]; }
+  const double* u() const { return u_.data(); }
+  const double* v() const { return v_.data(); }
 
  private:
   int n_;
@@ -45,12 +48,28 @@ struct ReflectedRay {
   bool to_body = false;
 };
 
+// The rays of a batch of image points, structure of arrays (so that the batch loop vectorises).
+struct ReflectedRayBatch {
+  void resize(int count);
+  int size() const { return static_cast<int>(valid.size()); }
+  ReflectedRay ray(int k) const;
+
+  std::vector<double> valid;       // 1 when the point sees the mirror, else 0 (doubles: vectorises)
+  std::vector<double> to_body;     // 1 when the reflected ray ends on the camera body, else 0
+  std::vector<double> ox, oy, oz;  // origin, world
+  std::vector<double> dx, dy, dz;  // unit direction, world
+  std::vector<double> max_distance;  // to the body, or 1e30
+  std::vector<double> mx, my, mz;    // scratch: camera rays
+};
+
 class ReflectedRays {
  public:
   ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_sensor);
   // The reflected ray of image point (u, v); false when it does not see the mirror (outside the
   // rim, or the mirror seen from behind).
   bool trace(double u, double v, ReflectedRay* out) const;
+  // The same for `count` points at once, branch-free (the same values as trace()).
+  void trace(const double* u, const double* v, int count, ReflectedRayBatch* out) const;
 
  private:
   PinholeCamera camera_;
