@@ -168,7 +168,7 @@ void ReflectedRays::trace(const double* u, const double* v, int count,
     const double disc = qb * qb - 4.0 * qa * qc;
     const double q = -0.5 * (qb + std::copysign(std::sqrt(std::max(disc, 0.0)), qb));
     // Stable roots; a linear equation has the one root -qc / qb.
-    const double t0 = linear ? -qc / qb : q / qa;
+    const double t0 = (linear ? -qc : q) / (linear ? qb : qa);
     const double t1 = qc / q;
     const bool has0 = (linear & (qb != 0.0)) | (!linear & (disc >= 0.0));
     const bool has1 = !linear & (disc >= 0.0) & (q != 0.0);
@@ -188,10 +188,10 @@ void ReflectedRays::trace(const double* u, const double* v, int count,
     valid = valid & !(dn >= 0.0);
     const double scale = 2.0 * dn / (nx * nx + ny * ny + nz * nz);
     double rx = dx - scale * nx, ry = dy - scale * ny, rz = dz - scale * nz;  // reflection
-    const double norm = std::sqrt(rx * rx + ry * ry + rz * rz);
-    rx /= norm;
-    ry /= norm;
-    rz /= norm;
+    const double inv_norm = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
+    rx *= inv_norm;
+    ry *= inv_norm;
+    rz *= inv_norm;
     // The camera body: a disc of radius sqrt(body2) around the centre, normal to the sensor z.
     const double tb = (cz - pz) / rz;
     const double bx = px + tb * rx - cx, by = py + tb * ry - cy;
