@@ -34,6 +34,32 @@ inline void lattice_pair(std::uint64_t mixed, std::int64_t i, std::int64_t j, do
   *at_j1 = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j + 1)));
 }
 
+// The four lattice values around the last cell looked up, per octave and thread: neighbouring
+// samples mostly fall in the same cell. Keyed by the values' inputs (mixed seed, cell), so it
+// returns exactly what the hashes give.
+struct LatticeCell {
+  std::uint64_t mixed = 0;
+  std::int64_t i = 0, j = 0;
+  bool filled = false;
+  double v00 = 0, v10 = 0, v01 = 0, v11 = 0;
+};
+constexpr int kCachedOctaves = 12;  // the loader's maximum
+thread_local LatticeCell lattice_cache[kCachedOctaves];
+
+void lattice_cell(int octave, std::uint64_t mixed, std::int64_t i, std::int64_t j,
+                  LatticeCell* out) {
+  LatticeCell* cell = octave < kCachedOctaves ? &lattice_cache[octave] : out;
+  if (!(cell->filled && cell->mixed == mixed && cell->i == i && cell->j == j)) {
+    lattice_pair(mixed, i, j, &cell->v00, &cell->v01);
+    lattice_pair(mixed, i + 1, j, &cell->v10, &cell->v11);
+    cell->mixed = mixed;
+    cell->i = i;
+    cell->j = j;
+    cell->filled = true;
+  }
+  if (cell != out) *out = *cell;
+}
+
 double value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
                    double s, double t) {
   double sum = 0.0, amplitude = 1.0, total = 0.0, spacing = n.feature_size;
@@ -42,9 +68,9 @@ double value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>&
     const double iu = std::floor(u), iv = std::floor(v);
     const auto i = static_cast<std::int64_t>(iu), j = static_cast<std::int64_t>(iv);
     const double wu = smooth(u - iu), wv = smooth(v - iv);
-    double v00, v10, v01, v11;  // hash_uniform(seed of the octave, lattice corner)
-    lattice_pair(mixed_seeds[octave], i, j, &v00, &v01);
-    lattice_pair(mixed_seeds[octave], i + 1, j, &v10, &v11);
+    LatticeCell c;  // hash_uniform(seed of the octave, lattice corner)
+    lattice_cell(octave, mixed_seeds[octave], i, j, &c);
+    const double v00 = c.v00, v10 = c.v10, v01 = c.v01, v11 = c.v11;
     const double value = (v00 * (1 - wu) + v10 * wu) * (1 - wv) + (v01 * (1 - wu) + v11 * wu) * wv;
     sum += amplitude * (2.0 * value - 1.0);
     total += amplitude;

@@ -62,6 +62,11 @@ TEST(Texture, ValueNoiseIsThePlainFormula) {
     const double s = 6.0 * hash_uniform(11, k, 0) - 3.0, t = 6.0 * hash_uniform(11, k, 1) - 3.0;
     ASSERT_EQ(sampler.reflectance(s, t), reference_value_noise(noise, s, t)) << s << " " << t;
   }
+  // Runs of nearby points (the lattice cell of the previous lookup is reused), across cells.
+  for (int k = 0; k < 20000; ++k) {
+    const double s = 0.3 + 1e-4 * k, t = -0.2 + 3e-5 * k;
+    ASSERT_EQ(sampler.reflectance(s, t), reference_value_noise(noise, s, t)) << s << " " << t;
+  }
 }
 
 TEST(Texture, PosterIsThePlainFormula) {
