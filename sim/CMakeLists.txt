@@ -7,6 +7,7 @@ omni3d_library(omni3d_sim
   DEPS omni3d_model omni3d_io opencv_core
   PRIVATE_DEPS embree opencv_imgproc Threads::Threads nlohmann_json::nlohmann_json)
 # The batch loop of ReflectedRays vectorises only when sqrt need not set errno and selects may
-# evaluate both sides; neither option changes a computed value (no fast-math).
+# evaluate both sides; it has an AVX2 clone, kept bit-identical to the baseline one by no FMA
+# contraction. None of these options changes a computed value (no fast-math).
 set_source_files_properties(src/reflected_rays.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

@@ -86,6 +86,101 @@ ReflectedRays::ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_s
   world_from_sensor_translation_ = world_from_sensor.translation;
 }
 
+namespace {
+
+// The constants of ReflectedRays::trace's batch loop.
+struct BatchConstants {
+  Eigen::Matrix3d rc, rw;  // sensor_from_camera, world_from_sensor rotations
+  Eigen::Vector3d centre, centre_from_vertex, t;
+  double inv_a2, inv_b2, e, rim2, qc, body2;
+};
+
+// The batch loop: camera rays (mx, my, mz) -> reflected rays. Compiled for AVX2 and for the
+// baseline (chosen at load time); no contraction into FMA (-ffp-contract=off for this file), so
+// both give the same bits.
+__attribute__((target_clones("avx2", "default"))) void reflect_batch(
+    const BatchConstants& k, int count, const double* __restrict mx, const double* __restrict my,
+    const double* __restrict mz, ReflectedRayBatch* out) {
+  // Local copies, so that the loop's stores cannot alias them (then it vectorises).
+  const double c00 = k.rc(0, 0), c01 = k.rc(0, 1), c02 = k.rc(0, 2), c10 = k.rc(1, 0),
+               c11 = k.rc(1, 1), c12 = k.rc(1, 2), c20 = k.rc(2, 0), c21 = k.rc(2, 1),
+               c22 = k.rc(2, 2);
+  const double w00 = k.rw(0, 0), w01 = k.rw(0, 1), w02 = k.rw(0, 2), w10 = k.rw(1, 0),
+               w11 = k.rw(1, 1), w12 = k.rw(1, 2), w20 = k.rw(2, 0), w21 = k.rw(2, 1),
+               w22 = k.rw(2, 2);
+  const double cx = k.centre.x(), cy = k.centre.y(), cz = k.centre.z();
+  const double vx = k.centre_from_vertex.x(), vy = k.centre_from_vertex.y(),
+               vz = k.centre_from_vertex.z();
+  const double inv_a2 = k.inv_a2, inv_b2 = k.inv_b2, e = k.e, rim2 = k.rim2, qc = k.qc;
+  const double body2 = k.body2;
+  const double tx = k.t.x(), ty = k.t.y(), tz = k.t.z();
+  const double kInf = std::numeric_limits<double>::infinity();
+  double* __restrict valid_out = out->valid.data();
+  double* __restrict body_out = out->to_body.data();
+  double* __restrict ox = out->ox.data();
+  double* __restrict oy = out->oy.data();
+  double* __restrict oz = out->oz.data();
+  double* __restrict odx = out->dx.data();
+  double* __restrict ody = out->dy.data();
+  double* __restrict odz = out->dz.data();
+  double* __restrict max_distance = out->max_distance.data();
+  // Branch-free, every test a select, the arrays independent: it vectorises.
+#pragma GCC ivdep
+  for (int i = 0; i < count; ++i) {
+    // The camera ray in the sensor frame: centre + t d.
+    const double dx = c00 * mx[i] + c01 * my[i] + c02 * mz[i];
+    const double dy = c10 * mx[i] + c11 * my[i] + c12 * mz[i];
+    const double dz = c20 * mx[i] + c21 * my[i] + c22 * mz[i];
+    // The hyperboloid (z - e)^2 / a^2 - r^2 / b^2 = 1: qa t^2 + qb t + qc = 0.
+    const double qa = dz * dz * inv_a2 - (dx * dx + dy * dy) * inv_b2;
+    const double qb = 2.0 * (vz * dz * inv_a2 - (vx * dx + vy * dy) * inv_b2);
+    const bool linear = std::abs(qa) < 1e-14 * (std::abs(qb) + std::abs(qc) + 1e-300);
+    const double disc = qb * qb - 4.0 * qa * qc;
+    const double q = -0.5 * (qb + std::copysign(std::sqrt(std::max(disc, 0.0)), qb));
+    // Stable roots; a linear equation has the one root -qc / qb.
+    const double t0 = (linear ? -qc : q) / (linear ? qb : qa);
+    const double t1 = qc / q;
+    const bool has0 = (linear & (qb != 0.0)) | (!linear & (disc >= 0.0));
+    const bool has1 = !linear & (disc >= 0.0) & (q != 0.0);
+    // A root counts when it is ahead, on the mirror's sheet (z < e) and inside the rim.
+    const double px0 = cx + t0 * dx, py0 = cy + t0 * dy, pz0 = vz + t0 * dz;
+    const double px1 = cx + t1 * dx, py1 = cy + t1 * dy, pz1 = vz + t1 * dz;
+    const bool ok0 = has0 & (t0 > 1e-12) & !(pz0 >= 0.0) & !(px0 * px0 + py0 * py0 > rim2);
+    const bool ok1 = has1 & (t1 > 1e-12) & !(pz1 >= 0.0) & !(px1 * px1 + py1 * py1 > rim2);
+    const double candidate0 = ok0 ? t0 : kInf, candidate1 = ok1 ? t1 : kInf;
+    const double best = candidate1 < candidate0 ? candidate1 : candidate0;
+    bool valid = best < kInf;
+    const double t = valid ? best : 0.0;
+    const double px = cx + t * dx, py = cy + t * dy, pz = cz + t * dz;
+    // Gradient of the quadric (up to a factor), facing the camera side; not seen from behind.
+    const double nx = px * inv_b2, ny = py * inv_b2, nz = -(pz - e) * inv_a2;
+    const double dn = dx * nx + dy * ny + dz * nz;
+    valid = valid & !(dn >= 0.0);
+    const double scale = 2.0 * dn / (nx * nx + ny * ny + nz * nz);
+    double rx = dx - scale * nx, ry = dy - scale * ny, rz = dz - scale * nz;  // reflection
+    const double inv_norm = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
+    rx *= inv_norm;
+    ry *= inv_norm;
+    rz *= inv_norm;
+    // The camera body: a disc of radius sqrt(body2) around the centre, normal to the sensor z.
+    const double tb = (cz - pz) / rz;
+    const double bx = px + tb * rx - cx, by = py + tb * ry - cy;
+    const bool body =
+        (body2 > 0) & (std::abs(rz) >= 1e-15) & (tb > 0) & (bx * bx + by * by <= body2);
+    valid_out[i] = valid ? 1.0 : 0.0;
+    body_out[i] = body ? 1.0 : 0.0;
+    max_distance[i] = body ? tb : 1e30;
+    ox[i] = w00 * px + w01 * py + w02 * pz + tx;
+    oy[i] = w10 * px + w11 * py + w12 * pz + ty;
+    oz[i] = w20 * px + w21 * py + w22 * pz + tz;
+    odx[i] = w00 * rx + w01 * ry + w02 * rz;
+    ody[i] = w10 * rx + w11 * ry + w12 * rz;
+    odz[i] = w20 * rx + w21 * ry + w22 * rz;
+  }
+}
+
+}  // namespace
+
 void ReflectedRayBatch::resize(int count) {
   const auto n = static_cast<size_t>(count);
   for (auto* v : {&valid, &to_body, &ox, &oy, &oz, &dx, &dy, &dz, &max_distance, &mx, &my, &mz})
@@ -130,83 +225,19 @@ void ReflectedRays::trace(const double* u, const double* v, int count,
       mz[k] = 1.0;
     }
   }
-  // Local copies, so that the loop's stores cannot alias them (then it vectorises).
-  const Eigen::Matrix3d& rc = sensor_from_camera_;
-  const Eigen::Matrix3d& rw = world_from_sensor_rotation_;
-  const double c00 = rc(0, 0), c01 = rc(0, 1), c02 = rc(0, 2), c10 = rc(1, 0), c11 = rc(1, 1),
-               c12 = rc(1, 2), c20 = rc(2, 0), c21 = rc(2, 1), c22 = rc(2, 2);
-  const double w00 = rw(0, 0), w01 = rw(0, 1), w02 = rw(0, 2), w10 = rw(1, 0), w11 = rw(1, 1),
-               w12 = rw(1, 2), w20 = rw(2, 0), w21 = rw(2, 1), w22 = rw(2, 2);
-  const double cx = centre_.x(), cy = centre_.y(), cz = centre_.z();
-  const double vx = centre_from_vertex_.x(), vy = centre_from_vertex_.y(),
-               vz = centre_from_vertex_.z();
-  const double inv_a2 = inv_a2_, inv_b2 = inv_b2_, e = e_, rim2 = rim2_, qc = qc_;
-  const double body2 = body_radius2_;
-  const double tx = world_from_sensor_translation_.x(), ty = world_from_sensor_translation_.y(),
-               tz = world_from_sensor_translation_.z();
-  const double kInf = std::numeric_limits<double>::infinity();
-  double* __restrict valid_out = out->valid.data();
-  double* __restrict body_out = out->to_body.data();
-  double* __restrict ox = out->ox.data();
-  double* __restrict oy = out->oy.data();
-  double* __restrict oz = out->oz.data();
-  double* __restrict odx = out->dx.data();
-  double* __restrict ody = out->dy.data();
-  double* __restrict odz = out->dz.data();
-  double* __restrict max_distance = out->max_distance.data();
-  // Branch-free, every test a select, the arrays independent: it vectorises.
-#pragma GCC ivdep
-  for (int k = 0; k < count; ++k) {
-    // The camera ray in the sensor frame: centre + t d.
-    const double dx = c00 * mx[k] + c01 * my[k] + c02 * mz[k];
-    const double dy = c10 * mx[k] + c11 * my[k] + c12 * mz[k];
-    const double dz = c20 * mx[k] + c21 * my[k] + c22 * mz[k];
-    // The hyperboloid (z - e)^2 / a^2 - r^2 / b^2 = 1: qa t^2 + qb t + qc = 0.
-    const double qa = dz * dz * inv_a2 - (dx * dx + dy * dy) * inv_b2;
-    const double qb = 2.0 * (vz * dz * inv_a2 - (vx * dx + vy * dy) * inv_b2);
-    const bool linear = std::abs(qa) < 1e-14 * (std::abs(qb) + std::abs(qc) + 1e-300);
-    const double disc = qb * qb - 4.0 * qa * qc;
-    const double q = -0.5 * (qb + std::copysign(std::sqrt(std::max(disc, 0.0)), qb));
-    // Stable roots; a linear equation has the one root -qc / qb.
-    const double t0 = (linear ? -qc : q) / (linear ? qb : qa);
-    const double t1 = qc / q;
-    const bool has0 = (linear & (qb != 0.0)) | (!linear & (disc >= 0.0));
-    const bool has1 = !linear & (disc >= 0.0) & (q != 0.0);
-    // A root counts when it is ahead, on the mirror's sheet (z < e) and inside the rim.
-    const double px0 = cx + t0 * dx, py0 = cy + t0 * dy, pz0 = vz + t0 * dz;
-    const double px1 = cx + t1 * dx, py1 = cy + t1 * dy, pz1 = vz + t1 * dz;
-    const bool ok0 = has0 & (t0 > 1e-12) & !(pz0 >= 0.0) & !(px0 * px0 + py0 * py0 > rim2);
-    const bool ok1 = has1 & (t1 > 1e-12) & !(pz1 >= 0.0) & !(px1 * px1 + py1 * py1 > rim2);
-    const double candidate0 = ok0 ? t0 : kInf, candidate1 = ok1 ? t1 : kInf;
-    const double best = candidate1 < candidate0 ? candidate1 : candidate0;
-    bool valid = best < kInf;
-    const double t = valid ? best : 0.0;
-    const double px = cx + t * dx, py = cy + t * dy, pz = cz + t * dz;
-    // Gradient of the quadric (up to a factor), facing the camera side; not seen from behind.
-    const double nx = px * inv_b2, ny = py * inv_b2, nz = -(pz - e) * inv_a2;
-    const double dn = dx * nx + dy * ny + dz * nz;
-    valid = valid & !(dn >= 0.0);
-    const double scale = 2.0 * dn / (nx * nx + ny * ny + nz * nz);
-    double rx = dx - scale * nx, ry = dy - scale * ny, rz = dz - scale * nz;  // reflection
-    const double inv_norm = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
-    rx *= inv_norm;
-    ry *= inv_norm;
-    rz *= inv_norm;
-    // The camera body: a disc of radius sqrt(body2) around the centre, normal to the sensor z.
-    const double tb = (cz - pz) / rz;
-    const double bx = px + tb * rx - cx, by = py + tb * ry - cy;
-    const bool body =
-        (body2 > 0) & (std::abs(rz) >= 1e-15) & (tb > 0) & (bx * bx + by * by <= body2);
-    valid_out[k] = valid ? 1.0 : 0.0;
-    body_out[k] = body ? 1.0 : 0.0;
-    max_distance[k] = body ? tb : 1e30;
-    ox[k] = w00 * px + w01 * py + w02 * pz + tx;
-    oy[k] = w10 * px + w11 * py + w12 * pz + ty;
-    oz[k] = w20 * px + w21 * py + w22 * pz + tz;
-    odx[k] = w00 * rx + w01 * ry + w02 * rz;
-    ody[k] = w10 * rx + w11 * ry + w12 * rz;
-    odz[k] = w20 * rx + w21 * ry + w22 * rz;
-  }
+  BatchConstants k;
+  k.rc = sensor_from_camera_;
+  k.rw = world_from_sensor_rotation_;
+  k.centre = centre_;
+  k.centre_from_vertex = centre_from_vertex_;
+  k.t = world_from_sensor_translation_;
+  k.inv_a2 = inv_a2_;
+  k.inv_b2 = inv_b2_;
+  k.e = e_;
+  k.rim2 = rim2_;
+  k.qc = qc_;
+  k.body2 = body_radius2_;
+  reflect_batch(k, count, mx, my, mz, out);
 }
 
 }  // namespace omni3d::sim
