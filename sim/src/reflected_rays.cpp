@@ -92,7 +92,7 @@ namespace {
 struct BatchConstants {
   Eigen::Matrix3d rc, rw;  // sensor_from_camera, world_from_sensor rotations
   Eigen::Vector3d centre, centre_from_vertex, t;
-  double inv_a2, inv_b2, e, rim2, qc, body2;
+  double inv_a2 = 0, inv_b2 = 0, e = 0, rim2 = 0, qc = 0, body2 = 0;
 };
 
 // The batch loop: camera rays (mx, my, mz) -> reflected rays. Compiled for AVX2 and for the
@@ -125,7 +125,9 @@ __attribute__((target_clones("avx2", "default"))) void reflect_batch(
   double* __restrict odz = out->dz.data();
   double* __restrict max_distance = out->max_distance.data();
   // Branch-free, every test a select, the arrays independent: it vectorises.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC ivdep
+#endif
   for (int i = 0; i < count; ++i) {
     // The camera ray in the sensor frame: centre + t d.
     const double dx = c00 * mx[i] + c01 * my[i] + c02 * mz[i];
@@ -183,8 +185,9 @@ __attribute__((target_clones("avx2", "default"))) void reflect_batch(
 
 void ReflectedRayBatch::resize(int count) {
   const auto n = static_cast<size_t>(count);
-  for (auto* v : {&valid, &to_body, &ox, &oy, &oz, &dx, &dy, &dz, &max_distance, &mx, &my, &mz})
+  for (auto* v : {&valid, &to_body, &ox, &oy, &oz, &dx, &dy, &dz, &max_distance, &mx, &my, &mz}) {
     v->resize(n);
+  }
 }
 
 ReflectedRay ReflectedRayBatch::ray(int k) const {

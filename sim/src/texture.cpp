@@ -20,6 +20,7 @@ double smooth(double x) { return x * x * (3.0 - 2.0 * x); }
 // mix64(seed) of each octave's hash_uniform(seed, i, j), hoisted out of the lookups.
 std::vector<std::uint64_t> octave_seeds(const ValueNoiseTexture& n) {
   std::vector<std::uint64_t> seeds;
+  seeds.reserve(static_cast<size_t>(n.octaves));
   for (int octave = 0; octave < n.octaves; ++octave) {
     seeds.push_back(mix64(n.seed * 0x100000001b3ull + static_cast<std::uint64_t>(octave)));
   }
@@ -117,7 +118,7 @@ TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
   if (const auto* poster = std::get_if<PosterTexture>(&texture)) {
     for (int k = 0; k < poster->shape_count; ++k) {
       auto u = [&](int field) { return hash_uniform(poster->seed, k, field); };
-      PosterShape shape;
+      PosterShape shape{};
       shape.kind = static_cast<int>(u(0) * 3.0);
       shape.cs = u(1) * poster->extent_s;
       shape.ct = u(2) * poster->extent_t;
@@ -137,8 +138,9 @@ TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
 
 double TextureSampler::reflectance(double s, double t) const {
   if (const auto* c = std::get_if<ConstantTexture>(texture_)) return c->value;
-  if (const auto* n = std::get_if<ValueNoiseTexture>(texture_))
+  if (const auto* n = std::get_if<ValueNoiseTexture>(texture_)) {
     return value_noise(*n, octave_seeds_, s, t);
+  }
   if (const auto* b = std::get_if<BrickTexture>(texture_)) return bricks(*b, s, t);
   if (const auto* img = std::get_if<ImageTexture>(texture_)) return image_lookup(*img, s, t);
   const auto& poster = std::get<PosterTexture>(*texture_);

@@ -159,7 +159,7 @@ void SceneTracer::intersect_raw(const std::vector<TraceRay>& rays, size_t begin,
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   }
-  RTCIntersectContext context;
+  RTCIntersectContext context{};
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the reflected rays share a focus
   if (end > begin) {
@@ -194,7 +194,7 @@ void SceneTracer::occluded(const std::vector<TraceRay>& rays, std::vector<char>*
     ray.id = static_cast<unsigned>(i);
     ray.flags = 0;
   }
-  RTCIntersectContext context;
+  RTCIntersectContext context{};
   rtcInitIntersectContext(&context);
   if (!rays.empty()) {
     rtcOccluded1M(rtc_scene_, &context, scratch->data(), static_cast<unsigned>(rays.size()),

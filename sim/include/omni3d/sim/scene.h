@@ -48,7 +48,8 @@ struct CheckerboardPattern {
   int corner_count() const { return inner_cols * inner_rows; }
   // Inner corner k (row-major: k = row * inner_cols + col) in the board frame, on z = 0.
   Eigen::Vector3d corner(int k) const {
-    return Eigen::Vector3d((k % inner_cols) * square, (k / inner_cols) * square, 0.0);
+    const int col = k % inner_cols, row = k / inner_cols;
+    return Eigen::Vector3d(col * square, row * square, 0.0);
   }
 };
 
