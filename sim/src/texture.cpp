@@ -5,19 +5,6 @@
 
 namespace omni3d::sim {
 
-std::uint64_t mix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-double hash_uniform(std::uint64_t seed, std::int64_t i, std::int64_t j) {
-  const std::uint64_t h =
-      mix64(mix64(mix64(seed) ^ static_cast<std::uint64_t>(i)) ^ static_cast<std::uint64_t>(j));
-  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
-}
-
 double board_reflectance(const CheckerboardPattern& p, double x, double y) {
   const double fx = std::floor(x / p.square) + 1.0;  // square column, 0 .. inner_cols
   const double fy = std::floor(y / p.square) + 1.0;
@@ -30,16 +17,61 @@ namespace {
 
 double smooth(double x) { return x * x * (3.0 - 2.0 * x); }
 
-double value_noise(const ValueNoiseTexture& n, double s, double t) {
+// mix64(seed) of each octave's hash_uniform(seed, i, j), hoisted out of the lookups.
+std::vector<std::uint64_t> octave_seeds(const ValueNoiseTexture& n) {
+  std::vector<std::uint64_t> seeds;
+  seeds.reserve(static_cast<size_t>(n.octaves));
+  for (int octave = 0; octave < n.octaves; ++octave) {
+    seeds.push_back(mix64(n.seed * 0x100000001b3ull + static_cast<std::uint64_t>(octave)));
+  }
+  return seeds;
+}
+
+// hash_uniform(seed, i, j) and (seed, i, j + 1) given mixed = mix64(seed).
+inline void lattice_pair(std::uint64_t mixed, std::int64_t i, std::int64_t j, double* at_j,
+                         double* at_j1) {
+  const std::uint64_t hi = mix64(mixed ^ static_cast<std::uint64_t>(i));
+  *at_j = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j)));
+  *at_j1 = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j + 1)));
+}
+
+// The four lattice values around the last cell looked up, per octave and thread: neighbouring
+// samples mostly fall in the same cell. Keyed by the values' inputs (mixed seed, cell), so it
+// returns exactly what the hashes give.
+struct LatticeCell {
+  std::uint64_t mixed = 0;
+  std::int64_t i = 0, j = 0;
+  bool filled = false;
+  double v00 = 0, v10 = 0, v01 = 0, v11 = 0;
+};
+constexpr int kCachedOctaves = 12;  // the loader's maximum
+thread_local LatticeCell lattice_cache[kCachedOctaves];
+
+void lattice_cell(int octave, std::uint64_t mixed, std::int64_t i, std::int64_t j,
+                  LatticeCell* out) {
+  LatticeCell* cell = octave < kCachedOctaves ? &lattice_cache[octave] : out;
+  if (!(cell->filled && cell->mixed == mixed && cell->i == i && cell->j == j)) {
+    lattice_pair(mixed, i, j, &cell->v00, &cell->v01);
+    lattice_pair(mixed, i + 1, j, &cell->v10, &cell->v11);
+    cell->mixed = mixed;
+    cell->i = i;
+    cell->j = j;
+    cell->filled = true;
+  }
+  if (cell != out) *out = *cell;
+}
+
+double value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
+                   double s, double t) {
   double sum = 0.0, amplitude = 1.0, total = 0.0, spacing = n.feature_size;
   for (int octave = 0; octave < n.octaves; ++octave) {
     const double u = s / spacing, v = t / spacing;
     const double iu = std::floor(u), iv = std::floor(v);
     const auto i = static_cast<std::int64_t>(iu), j = static_cast<std::int64_t>(iv);
     const double wu = smooth(u - iu), wv = smooth(v - iv);
-    const std::uint64_t seed = n.seed * 0x100000001b3ull + static_cast<std::uint64_t>(octave);
-    const double v00 = hash_uniform(seed, i, j), v10 = hash_uniform(seed, i + 1, j);
-    const double v01 = hash_uniform(seed, i, j + 1), v11 = hash_uniform(seed, i + 1, j + 1);
+    LatticeCell c;  // hash_uniform(seed of the octave, lattice corner)
+    lattice_cell(octave, mixed_seeds[octave], i, j, &c);
+    const double v00 = c.v00, v10 = c.v10, v01 = c.v01, v11 = c.v11;
     const double value = (v00 * (1 - wu) + v10 * wu) * (1 - wv) + (v01 * (1 - wu) + v11 * wu) * wv;
     sum += amplitude * (2.0 * value - 1.0);
     total += amplitude;
@@ -80,18 +112,25 @@ double image_lookup(const ImageTexture& texture, double s, double t) {
 }  // namespace
 
 TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
+  if (const auto* noise = std::get_if<ValueNoiseTexture>(&texture)) {
+    octave_seeds_ = octave_seeds(*noise);
+  }
   if (const auto* poster = std::get_if<PosterTexture>(&texture)) {
     for (int k = 0; k < poster->shape_count; ++k) {
       auto u = [&](int field) { return hash_uniform(poster->seed, k, field); };
-      PosterShape shape;
+      PosterShape shape{};
       shape.kind = static_cast<int>(u(0) * 3.0);
       shape.cs = u(1) * poster->extent_s;
       shape.ct = u(2) * poster->extent_t;
       shape.size = poster->min_size + u(3) * (poster->max_size - poster->min_size);
-      shape.angle = u(4) * M_PI;
+      const double angle = u(4) * M_PI;
+      shape.cos_angle = std::cos(angle);
+      shape.sin_angle = std::sin(angle);
       // Grey levels kept away from the background so that every shape has an edge.
       shape.value = 0.05 + 0.9 * u(5);
       if (std::abs(shape.value - poster->background) < 0.15) shape.value = 1.0 - shape.value;
+      // Every point of the shape is within sqrt(2) h of its centre (h = size / 2).
+      shape.bound2 = 0.5 * shape.size * shape.size * (1.0 + 1e-9);
       shapes_.push_back(shape);
     }
   }
@@ -99,13 +138,16 @@ TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
 
 double TextureSampler::reflectance(double s, double t) const {
   if (const auto* c = std::get_if<ConstantTexture>(texture_)) return c->value;
-  if (const auto* n = std::get_if<ValueNoiseTexture>(texture_)) return value_noise(*n, s, t);
+  if (const auto* n = std::get_if<ValueNoiseTexture>(texture_)) {
+    return value_noise(*n, octave_seeds_, s, t);
+  }
   if (const auto* b = std::get_if<BrickTexture>(texture_)) return bricks(*b, s, t);
   if (const auto* img = std::get_if<ImageTexture>(texture_)) return image_lookup(*img, s, t);
   const auto& poster = std::get<PosterTexture>(*texture_);
   for (auto it = shapes_.rbegin(); it != shapes_.rend(); ++it) {
     const double ds = s - it->cs, dt = t - it->ct;
-    const double c = std::cos(it->angle), sn = std::sin(it->angle);
+    if (ds * ds + dt * dt > it->bound2) continue;
+    const double c = it->cos_angle, sn = it->sin_angle;
     const double x = c * ds + sn * dt, y = -sn * ds + c * dt;  // shape frame
     const double h = 0.5 * it->size;
     bool inside = false;

@@ -27,6 +27,15 @@ struct SurfaceHit {
   double reflectance = 0.0;                          // albedo * texture at the hit
 };
 
+// Buffers of shade(), reused across calls.
+struct ShadeScratch {
+  std::vector<double> irradiance;
+  std::vector<TraceRay> shadow_rays;
+  std::vector<size_t> shadow_hit;
+  std::vector<char> blocked;
+  std::vector<RTCRay> rays;
+};
+
 class SceneTracer {
  public:
   explicit SceneTracer(const Scene& scene);
@@ -46,14 +55,22 @@ class SceneTracer {
                 std::vector<RTCRay>* scratch) const;
   // Radiance of every hit toward its viewer under the scene's lights; the shadow rays of lights
   // that cast shadows are traced as one stream per light. Misses get the background.
-  void shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance) const;
+  void shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance,
+             ShadeScratch* scratch) const;
 
   const Scene& scene() const { return scene_; }
 
  private:
+  // Everything resolve() needs of one Embree geometry (= one scene object), precomputed.
   struct Geometry {
     int object = -1;  // index in scene.objects
-    int kind = 0;     // index into the Shape variant
+    int kind = 0;     // index into the Shape variant (kQuad, kBox, kMesh, kBoard in tracer.cpp)
+    Eigen::Matrix3d object_from_world_rotation;
+    Eigen::Vector3d object_from_world_translation;
+    Eigen::Matrix3d world_from_object_rotation;
+    Eigen::Vector3d half_size = Eigen::Vector3d::Zero();  // quad: (x, y, 0); box: its size / 2
+    Eigen::Vector3d world_axis[3];  // unit world directions of the object's axes (face normals)
+    double albedo = 1.0;
   };
   void add_triangles(int object, const std::vector<Eigen::Vector3d>& vertices,
                      const std::vector<Eigen::Matrix<unsigned, 3, 1>>& triangles);
@@ -62,9 +79,8 @@ class SceneTracer {
   const Scene& scene_;
   RTCDevice device_ = nullptr;
   RTCScene rtc_scene_ = nullptr;
-  std::vector<Geometry> geometries_;        // by geomID
-  std::vector<TextureSampler> samplers_;    // by object
-  std::vector<Rigid3d> object_from_world_;  // by object
+  std::vector<Geometry> geometries_;      // by geomID
+  std::vector<TextureSampler> samplers_;  // by object
 };
 
 }  // namespace omni3d::sim
