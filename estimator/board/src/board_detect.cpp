@@ -160,6 +160,7 @@ std::string BoardDetectionOptions::invalid_reason() const {
   if (!(candidate_zoom > 0)) return "candidate_zoom must be > 0";
   if (max_subpix_window < 2) return "max_subpix_window must be >= 2";
   if (camera && !camera->is_valid()) return "camera: " + camera->invalid_reason();
+  if (const std::string why = gnomonic.invalid_reason(); !why.empty()) return "gnomonic: " + why;
   return "";
 }
 
@@ -231,6 +232,14 @@ BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
   }
 }
 
+void BoardDetector::refine_gnomonic(const cv::Mat& gray, const UnifiedCamera<double>& camera,
+                                    std::vector<Eigen::Vector2d>* corners) const {
+  if (!options_.gnomonic_refinement) return;
+  CornerRefineOptions gnomonic = options_.gnomonic;
+  gnomonic.max_window = options_.max_subpix_window;
+  refine_corners_gnomonic(gray, board_, camera, gnomonic, corners);
+}
+
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   BoardDetection result;
   const cv::Mat gray = to_gray_float(image);
@@ -260,6 +269,7 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   const auto finish = [&](std::vector<Eigen::Vector2d> corners, std::string method) {
     result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
     refine_corners(gray, board_, options_.max_subpix_window, &corners);
+    refine_gnomonic(gray, camera, &corners);
     result.found = true;
     result.corners_px = std::move(corners);
     result.method = std::move(method);
@@ -359,6 +369,7 @@ BoardDetection BoardDetector::from_outer_corners(
       result.corners_px.push_back(px);
     }
     refine_corners(gray, board_, options_.max_subpix_window, &result.corners_px);
+    refine_gnomonic(gray, camera, &result.corners_px);
     fit_bearings.assign(points.size(), Eigen::Vector3d::Zero());
     for (size_t k = 0; k < points.size(); ++k) {
       if (!camera.lift(result.corners_px[k], &fit_bearings[k])) {

@@ -8,7 +8,9 @@
 //    centred where checker-like saddle points (negative Hessian determinant) cluster, then a ring
 //    of views around the mirror axis, and, if all fail, the raw image itself.
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
-//    cv::cornerSubPix, a window sized from the local corner spacing.
+//    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
+//    local perspective patches under the same model (corner_refine.h), where the board's edges
+//    are straight.
 // 4. Order (order_board_corners): corner k = row * cols + col of BoardSpec, the board frame's z
 //    pointing away from the viewer (x, y, z right-handed as seen from the front: in a non-mirrored
 //    view x -> y turns clockwise on screen; the model's sign of gamma_u * gamma_v says whether the
@@ -27,6 +29,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/board/corner_refine.h"
 #include "omni3d/board/mirror_circle.h"
 #include "omni3d/calib/board.h"
 #include "omni3d/model/unified_camera.h"
@@ -45,6 +48,8 @@ struct BoardDetectionOptions {
   int view_size_px = 640;                      // side of each perspective view
   bool try_raw = true;                         // also try the raw image when every view fails
   int max_subpix_window = 7;                   // half-size limit of cornerSubPix's window, pixels
+  bool gnomonic_refinement = true;  // then refine_corners_gnomonic under the detection's model
+  CornerRefineOptions gnomonic;     // its options (its max_window: max_subpix_window)
   // When set, used instead of the approximate model from the mirror circle.
   std::optional<UnifiedCamera<double>> camera;
   std::string invalid_reason() const;
@@ -71,13 +76,17 @@ class BoardDetector {
 
   // Manual mode (the paper's tool): the four outer corners in raw pixels, in the order corner 0,
   // corner cols-1, the last corner, corner (rows-1)*cols. The grid is predicted through a
-  // homography on the sphere under `camera` and refined with cornerSubPix.
+  // homography on the sphere under `camera` and refined with cornerSubPix (and in gnomonic
+  // patches under `camera` when gnomonic_refinement).
   BoardDetection from_outer_corners(const cv::Mat& image, const UnifiedCamera<double>& camera,
                                     const std::vector<Eigen::Vector2d>& outer_corners_px) const;
 
   const BoardSpec& board() const { return board_; }
 
  private:
+  void refine_gnomonic(const cv::Mat& gray, const UnifiedCamera<double>& camera,
+                       std::vector<Eigen::Vector2d>* corners) const;
+
   BoardSpec board_;
   BoardDetectionOptions options_;
 };

@@ -1,0 +1,59 @@
+#pragma once
+// Sub-pixel refinement of checkerboard corners in a raw omnidirectional image, in local
+// perspective (gnomonic) patches.
+//
+// In the raw image the board's edges are arcs, not the straight lines of cv::cornerSubPix's
+// model, which biases it (~0.05-0.09 px on noise-free renders). Under a central camera model a
+// board line is a great circle of the viewing sphere, so in the gnomonic projection onto the plane
+// tangent to the sphere at the corner's bearing it is straight again (exactly with the sensor's
+// exact model; nearly so with an approximate one over a patch of a few pixels). Per corner:
+//   1. lift the pixel to its bearing d; J = d pixel / d (tangent-plane coordinates) at d;
+//   2. resample a patch of the tangent plane through J^-1 (so that it looks like the raw image
+//      locally, `oversampling` patch pixels per raw pixel) with cv::remap (bicubic);
+//   3. cv::cornerSubPix in the patch; map the result back through the same model;
+//   4. repeat from the refined corner (`iterations`).
+//
+//   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "omni3d/calib/board.h"
+#include "omni3d/model/unified_camera.h"
+
+namespace omni3d {
+
+struct CornerRefineOptions {
+  int max_window = 7;           // half-size limit of the window, raw pixels
+  double window_factor = 0.35;  // window half-size / distance to the nearest grid neighbour
+  // Corners with a smaller window keep their input: over a few pixels the arcs are straight
+  // enough, and resampling a noisy image there costs more than it gains (measured).
+  int min_window = 4;
+  double oversampling = 1.5;  // patch pixels per raw pixel (>= 1)
+  int iterations = 2;         // patches re-centred on the refined corner (>= 1)
+  // Gaussian blur of the patch before cornerSubPix (sigma in raw pixels; 0: none). An X-junction
+  // is point-symmetric, so a symmetric blur keeps its centre while smoothing the box-filtered
+  // edges that bias cornerSubPix's gradients.
+  double blur_sigma_px = 2.5;
+  double max_blur_fraction = 0.35;  // the blur's sigma is at most this fraction of the window
+  int interpolation = 4;            // cv::remap's: 1 bilinear, 2 bicubic, 4 Lanczos
+  std::string invalid_reason() const;
+};
+
+// Statistics of one refinement, for reports and tests.
+struct CornerRefineSummary {
+  int refined = 0;  // corners moved by the gnomonic refinement
+  int kept = 0;     // corners left as they were (no ray, patch off the image, or a run-away move)
+  int small = 0;    // corners left as they were because their window is below min_window
+};
+
+// Refines `corners` (BoardSpec order, raw pixels) in gnomonic patches under `camera`; corners the
+// model cannot lift, or whose patch leaves the image, keep their input position. gray: CV_32F.
+CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec& board,
+                                            const UnifiedCamera<double>& camera,
+                                            const CornerRefineOptions& options,
+                                            std::vector<Eigen::Vector2d>* corners);
+
+}  // namespace omni3d

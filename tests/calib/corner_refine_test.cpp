@@ -1,0 +1,133 @@
+// Corner accuracy on noise-free renders: cornerSubPix in the raw image (refine_corners) against
+// the gnomonic-patch refinement (refine_corners_gnomonic), both scored against the render's exact
+// corner pixels. The paper's sensor at 1024 x 1024, 3 x 3 samples per pixel (box filter, as the
+// Table 3 render), no blur; boards around the azimuth at several distances and elevations; only
+// the tiles around the boards are rendered.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "../sim/test_scenes.h"
+#include "omni3d/board/board_detect.h"
+#include "omni3d/board/corner_refine.h"
+#include "omni3d/board/mirror_circle.h"
+
+namespace omni3d {
+namespace {
+
+using sim::testing::facing_board;
+using sim::testing::mono_rig;
+using sim::testing::small_sensor;
+
+struct Errors {
+  double rms = 0, max = 0;
+};
+
+Errors errors(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  Errors e;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const double d = (a[k] - b[k]).norm();
+    e.rms += d * d;
+    e.max = std::max(e.max, d);
+  }
+  e.rms = std::sqrt(e.rms / a.size());
+  return e;
+}
+
+class CornerRefineOnRenders : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sim::CheckerboardPattern pattern;
+    pattern.inner_cols = kBoard.cols;
+    pattern.inner_rows = kBoard.rows;
+    pattern.square = kBoard.square_m;
+    sim::Scene scene;
+    scene.name = "boards";
+    scene.background = 0.3;
+    scene.lighting.ambient = 1.0;
+    scene.objects.push_back(facing_board("b0", pattern, 0.45, 0.0, -0.3));
+    scene.objects.push_back(facing_board("b1", pattern, 0.6, 1.6, 0.1));
+    scene.objects.push_back(facing_board("b2", pattern, 0.4, 3.2, -0.6));
+    scene.objects.push_back(facing_board("b3", pattern, 0.8, -1.7, 0.25));
+    const sim::SensorSpec spec = small_sensor(1024);
+    const sim::RigSpec rig = mono_rig(spec);
+    const sim::Renderer renderer(scene);
+    const sim::FrameTruth truth = sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
+    sim::RenderOptions options;
+    options.samples_per_axis = 3;
+    options.threads = 2;
+    for (const sim::BoardSightTruth& board : truth.sensors[0].boards) {
+      std::vector<Eigen::Vector2d> corners;
+      cv::Rect box;
+      for (const sim::CornerTruth& c : board.corners) {
+        if (!c.visible) break;
+        corners.push_back(c.pixel);
+        const cv::Rect around(static_cast<int>(c.pixel.x()) - 24,
+                              static_cast<int>(c.pixel.y()) - 24, 49, 49);
+        box = box.area() ? (box | around) : around;
+      }
+      if (static_cast<int>(corners.size()) != kBoard.corner_count()) continue;
+      truths_->push_back(corners);
+      options.regions.push_back(box);
+    }
+    const sim::RenderedImage image = renderer.render(spec, rig.sensors[0].rig_from_sensor, options);
+    *gray_ = to_gray_float(sim::finish_image(image, options, 1));
+    *exact_ = spec.make_sensor().unified_camera();
+    *rim_px_ = spec.make_sensor().rim_image_radius_px();
+  }
+
+  // Every board's truth displaced by ~0.7 px (as a detector's start), then refined by `refine`.
+  template <typename Refine>
+  Errors run(const Refine& refine) const {
+    std::vector<Eigen::Vector2d> all_refined, all_truth;
+    for (const auto& truth : *truths_) {
+      std::vector<Eigen::Vector2d> corners = truth;
+      for (size_t k = 0; k < corners.size(); ++k) {
+        const double angle = 0.7 * k;
+        corners[k] += 0.7 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      }
+      refine(&corners);
+      all_refined.insert(all_refined.end(), corners.begin(), corners.end());
+      all_truth.insert(all_truth.end(), truth.begin(), truth.end());
+    }
+    return errors(all_refined, all_truth);
+  }
+
+  static constexpr BoardSpec kBoard{9, 6, 0.04};
+  static inline std::vector<std::vector<Eigen::Vector2d>>* truths_ =
+      new std::vector<std::vector<Eigen::Vector2d>>;
+  static inline cv::Mat* gray_ = new cv::Mat;
+  static inline UnifiedCamera<double>* exact_ = new UnifiedCamera<double>;
+  static inline double* rim_px_ = new double(0);
+};
+
+TEST_F(CornerRefineOnRenders, GnomonicPatchesBeatRawCornerSubPix) {
+  ASSERT_GE(truths_->size(), 3u);
+  const Errors raw =
+      run([&](std::vector<Eigen::Vector2d>* c) { refine_corners(*gray_, kBoard, 7, c); });
+  const Errors exact = run([&](std::vector<Eigen::Vector2d>* c) {
+    const CornerRefineSummary s = refine_corners_gnomonic(*gray_, kBoard, *exact_, {}, c);
+    EXPECT_EQ(s.kept + s.small, 0);
+  });
+  // The detector's approximate model (xi = 1, from the mirror circle), when no model is known.
+  // (The image is rendered only around the boards, so the circle is the sensor's rim.)
+  const MirrorCircle circle{Eigen::Vector2d(511.5, 511.5), *rim_px_, 0.0};
+  const UnifiedCamera<double> approx = approximate_camera(circle, -0.3, true);
+  const Errors approximate = run([&](std::vector<Eigen::Vector2d>* c) {
+    const CornerRefineSummary s = refine_corners_gnomonic(*gray_, kBoard, approx, {}, c);
+    EXPECT_EQ(s.kept + s.small, 0);
+  });
+  const int n = static_cast<int>(truths_->size()) * kBoard.corner_count();
+  std::cout << "[ figure ] corner error vs exact pixels over " << n
+            << " corners (1024x1024, 3x3 spp, no blur): raw cornerSubPix rms " << raw.rms << " max "
+            << raw.max << " px; gnomonic (exact model) rms " << exact.rms << " max " << exact.max
+            << " px; gnomonic (approximate model) rms " << approximate.rms << " max "
+            << approximate.max << " px\n";
+  EXPECT_LT(exact.rms, 0.6 * raw.rms);
+  EXPECT_LT(exact.max, raw.max);
+  EXPECT_LT(approximate.rms, 0.8 * raw.rms);
+}
+
+}  // namespace
+}  // namespace omni3d
