@@ -92,9 +92,15 @@ void add_epipolar_command(CLI::App& app) {
   auto args = std::make_shared<EpipolarArgs>();
   CLI::App* cmd = app.add_subcommand(
       "epipolar", "Draw the epipolar curves of chosen pixels on both images (paper Fig 14)");
-  cmd->add_option("--rig", args->rig, "RIG.yaml (omni3d stereo-calibrate)")->required();
-  cmd->add_option("--low", args->low, "image of the low sensor")->required();
-  cmd->add_option("--high", args->high, "image of the high sensor")->required();
+  cmd->add_option("--rig", args->rig, "RIG.yaml (omni3d stereo-calibrate)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--low", args->low, "image of the low sensor")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--high", args->high, "image of the high sensor")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--pixels", args->pixels_low, "pixels u,v of the low image")->required();
   cmd->add_option("--pixels-high", args->pixels_high, "pixels u,v of the high image");
   cmd->add_option("--thickness", args->thickness, "line thickness, pixels")

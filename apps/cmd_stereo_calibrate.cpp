@@ -3,9 +3,12 @@
 //
 //   omni3d stereo-calibrate --low a_low.png b_low.png --high a_high.png b_high.png
 //       --board 9x6 --square 0.04 [--calib-low L.yaml --calib-high H.yaml] --out RIG.yaml
+//       [--min-pairs 2]
 //
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
-// fails or the corner order stays ambiguous are left out, with the reason on stderr. Without
+// fails or the corner order stays ambiguous are left out, with the reason on stderr; fewer than
+// --min-pairs usable pairs is an error (one pair fits the pose exactly, with nothing to check).
+// Without
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
 // guessed at the mirror's border circle, else at the image centre). Then calibrate_stereo: closed
 // form (eqs 8-9) and joint refinement with standard deviations.
@@ -36,6 +39,7 @@ struct StereoCalibrateArgs {
   double square = 0.0;
   bool refine_intrinsics = false;
   double huber_px = 0.0;
+  int min_pairs = 2;
 };
 
 // The unified model of a calibration file: our named fields at the top level, or under
@@ -85,12 +89,18 @@ void run(const StereoCalibrateArgs& args) {
   const std::vector<std::filesystem::path> high_files(args.high.begin(), args.high.end());
   const BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
   for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
+  if (static_cast<int>(pairs.views.size()) < args.min_pairs) {
+    // One pair fits the relative pose exactly (nothing checks it): refuse, before any output.
+    throw EstimationError("only " + std::to_string(pairs.views.size()) + " of " +
+                          std::to_string(args.low.size()) +
+                          " pairs have the board detected in both images; at least " +
+                          std::to_string(args.min_pairs) + " are needed (--min-pairs)");
+  }
   if (!low_cam) low_cam = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
   if (!high_cam) {
     high_cam = calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
   }
   const std::vector<StereoView>& views = pairs.views;
-  if (views.empty()) throw EstimationError("no pair with the board detected in both images");
   StereoCalibrationOptions options;
   options.refine_intrinsics = args.refine_intrinsics;
   options.huber_px = args.huber_px;
@@ -106,14 +116,23 @@ void add_stereo_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<StereoCalibrateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "stereo-calibrate", "Relative pose of the two sensors from pairs of board images (RIG.yaml)");
-  cmd->add_option("--low", args->low, "images of the low sensor")->required();
-  cmd->add_option("--high", args->high, "images of the high sensor, same order")->required();
+  cmd->add_option("--low", args->low, "images of the low sensor")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--high", args->high, "images of the high sensor, same order")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
   cmd->add_option("--square", args->square, "square side, metres")
       ->required()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (YAML)");
-  cmd->add_option("--calib-high", args->calib_high, "calibration of the high sensor (YAML)");
+  cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (YAML)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--calib-high", args->calib_high, "calibration of the high sensor (YAML)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--min-pairs", args->min_pairs,
+                  "fewest usable pairs (board found in both images) to accept, default 2")
+      ->check(CLI::Range(1, 1000));
   cmd->add_flag("--refine-intrinsics", args->refine_intrinsics,
                 "also refine both sensors' intrinsics in the joint refinement");
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")

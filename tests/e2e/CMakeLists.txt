@@ -14,3 +14,5 @@ endfunction()
 omni3d_scenario_test(mirror_fidelity scenarios/model/mirror_fidelity.yaml)
 # Tables 1-2 on 30 rendered 1024 x 1024 views: the calibration gate of issue 5.
 omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200)
+# Table 3 on six rendered 1024 x 1024 pairs (issue 6): baseline norm error <= 0.01 %.
+omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600)

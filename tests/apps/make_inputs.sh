@@ -1,0 +1,18 @@
+#!/bin/sh
+# Inputs of cli_stereo_tests: make_inputs.sh OMNI3D SOURCE_DIR OUT_DIR. Renders three pairs of
+# the Table 3 board scene with a 512 x 512 rig (2 x 2 samples per pixel) into OUT_DIR/r and
+# calibrates the rig from them (OUT_DIR/RIG_fixture.yaml, for the epipolar tests).
+set -e
+omni3d=$1
+src=$2
+out=$3
+rm -rf "$out"
+mkdir -p "$out"
+cp "$src/tests/apps/data/rig_512.yaml" "$src/tests/apps/data/poses_3.yaml" \
+   "$src/tests/apps/data/calib_512.yaml" "$out/"
+cd "$out"
+"$omni3d" render "$src/scenes/stereo_pairs_board.yaml" --rig rig_512.yaml \
+  --trajectory poses_3.yaml --out r --spp-axis 2 --quiet --threads 1
+"$omni3d" stereo-calibrate --low r/frames/00000[012]_low.png --high r/frames/00000[012]_high.png \
+  --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high calib_512.yaml \
+  --out RIG_fixture.yaml
