@@ -10,8 +10,9 @@ namespace {
 std::vector<std::optional<Corners>> detect_all(const std::vector<std::filesystem::path>& files,
                                                const BoardSpec& board,
                                                const std::optional<UnifiedCamera<double>>& camera,
+                                               const BoardDetectionOptions& detection,
                                                std::vector<std::string>* skipped, cv::Mat* first) {
-  BoardDetectionOptions options;
+  BoardDetectionOptions options = detection;
   options.camera = camera;
   const BoardDetector detector(board, options);
   std::vector<std::optional<Corners>> out;
@@ -39,14 +40,16 @@ BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_file
                               const std::vector<std::filesystem::path>& high_files,
                               const BoardSpec& board,
                               const std::optional<UnifiedCamera<double>>& low_camera,
-                              const std::optional<UnifiedCamera<double>>& high_camera) {
+                              const std::optional<UnifiedCamera<double>>& high_camera,
+                              const BoardDetectionOptions& detection) {
   if (low_files.size() != high_files.size()) {
     throw EstimationError("board pairs: " + std::to_string(low_files.size()) + " low images but " +
                           std::to_string(high_files.size()) + " high images");
   }
   BoardPairs pairs;
-  pairs.low = detect_all(low_files, board, low_camera, &pairs.skipped, &pairs.first_low);
-  pairs.high = detect_all(high_files, board, high_camera, &pairs.skipped, &pairs.first_high);
+  pairs.low = detect_all(low_files, board, low_camera, detection, &pairs.skipped, &pairs.first_low);
+  pairs.high =
+      detect_all(high_files, board, high_camera, detection, &pairs.skipped, &pairs.first_high);
   for (size_t i = 0; i < low_files.size(); ++i) {
     if (pairs.low[i] && pairs.high[i]) {
       pairs.views.push_back(

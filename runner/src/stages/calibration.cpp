@@ -26,10 +26,12 @@
 //     render: {samples_per_axis: 3, read_sigma: 0.004, blur_sigma_px: 0.4}
 //     fix: []                              # names of intrinsics held fixed
 //     table1_points: 150
+//     corner_refinement: gnomonic         # or raw: cornerSubPix in the raw image only
 #include <chrono>
 #include <cmath>
 #include <random>
 
+#include "omni3d/board/board_detect.h"
 #include "omni3d/board/detect_images.h"
 #include "omni3d/calib/board_pose.h"
 #include "omni3d/calib/calib_files.h"
@@ -225,6 +227,10 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   const BoardSpec board{pattern.inner_cols, pattern.inner_rows, pattern.square};
   const int calibration_views = params.at("calibration_views").as_int(2, 1000);
   const int test_views = params.get_or<int>("test_views", 10);
+  BoardDetectionOptions detector;  // corner_refinement: gnomonic (default) or raw
+  if (const auto node = params.find("corner_refinement")) {
+    detector.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
+  }
   const int table1_points = params.get_or<int>("table1_points", paper::kTable1NumPoints);
   const PoseSampling sampling = read_sampling(params);
   const sim::RenderOptions render = read_render(params, ctx.threads);
@@ -244,7 +250,7 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
 
   // 2. Estimate, as on captured images.
   const auto t0 = std::chrono::steady_clock::now();
-  CornersFile corners = detect_boards_in_images(calib_set.images, board, {}, threads);
+  CornersFile corners = detect_boards_in_images(calib_set.images, board, detector, threads);
   const auto t1 = std::chrono::steady_clock::now();
   options.init.principal_point = *corners.principal_point;
   options.threads = 1;
@@ -259,7 +265,8 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   write_corners_file(ctx.out_dir / "corners.yaml", corners);
   write_calibration_yaml(ctx.out_dir / "calib.yaml", report, corners.image_width,
                          corners.image_height);
-  const CornersFile test_corners = detect_boards_in_images(test_set.images, board, {}, threads);
+  const CornersFile test_corners =
+      detect_boards_in_images(test_set.images, board, detector, threads);
 
   // 3. Score.
   const Camera& truth = calib_set.truth.sensors.at(0).name == sensor_name

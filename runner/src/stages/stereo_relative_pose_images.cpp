@@ -9,7 +9,10 @@
 //       board: {cols: 9, rows: 6, square: 0.04}
 //       sensor: {...}               # the sensors' design (stereo_scene.h): the estimator uses
 //                                   # its exact unified model (calibration isolated)
+//       corner_refinement: gnomonic # or raw: cornerSubPix in the raw image only (corner_refine.h)
+// Metrics also score the detected corners against truth.json's exact pixels (corners.*).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -27,8 +30,7 @@ namespace omni3d {
 namespace {
 
 // Scoring only: the true high_from_low of the rendered sequence.
-Rigid3d true_high_from_low(const std::filesystem::path& truth_file) {
-  const nlohmann::json truth = nlohmann::json::parse(read_text_file(truth_file));
+Rigid3d true_high_from_low(const nlohmann::json& truth, const std::filesystem::path& truth_file) {
   if (!truth.contains("high_from_low")) {
     throw InputError(truth_file.string(), 0, "high_from_low", "missing (a one-sensor render?)");
   }
@@ -39,6 +41,46 @@ Rigid3d true_high_from_low(const std::filesystem::path& truth_file) {
                          q["z"].get<double>()),
       Eigen::Vector3d(p["translation"][0].get<double>(), p["translation"][1].get<double>(),
                       p["translation"][2].get<double>()));
+}
+
+// Scoring only: distance of each detected corner (every image where the board was found) to the
+// nearest exact corner pixel of truth.json's frame of the same number (NNNNNN_<sensor>.png).
+nlohmann::json corner_errors(const nlohmann::json& truth,
+                             const std::vector<std::filesystem::path>& files,
+                             const std::vector<std::optional<Corners>>& corners,
+                             const std::string& sensor) {
+  std::vector<double> errors;
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (!corners[i]) continue;
+    const int index = std::stoi(files[i].filename().string().substr(0, 6));
+    for (const nlohmann::json& frame : truth.at("frames")) {
+      if (frame.at("index").get<int>() != index) continue;
+      for (const nlohmann::json& s : frame.at("sensors")) {
+        if (s.at("sensor").get<std::string>() != sensor) continue;
+        // The nearest exact corner (the truth's index order need not be BoardSpec's).
+        std::vector<Eigen::Vector2d> exact;
+        for (const nlohmann::json& c : s.at("boards").at(0).at("corners")) {
+          exact.emplace_back(c.at("pixel")[0].get<double>(), c.at("pixel")[1].get<double>());
+        }
+        for (const Eigen::Vector2d& corner : *corners[i]) {
+          double nearest = 1e30;
+          for (const Eigen::Vector2d& px : exact) nearest = std::min(nearest, (corner - px).norm());
+          errors.push_back(nearest);
+        }
+      }
+    }
+  }
+  double sum2 = 0, sum = 0, worst = 0;
+  for (double e : errors) {
+    sum2 += e * e;
+    sum += e;
+    worst = std::max(worst, e);
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(errors.size()));
+  return {{"points", static_cast<int>(errors.size())},
+          {"mean_px", sum / n},
+          {"rms_px", std::sqrt(sum2 / n)},
+          {"max_px", worst}};
 }
 
 }  // namespace
@@ -63,8 +105,13 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   if (low.empty())
     throw params.at("render_stage").error("no frames/*_low.png in " + folder.string());
 
+  BoardDetectionOptions detection;
+  if (const auto node = params.find("corner_refinement")) {
+    detection.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
+  }
+
   const UnifiedCamera<double> unified = sensor.unified_camera();
-  const BoardPairs pairs = detect_board_pairs(low, high, board, unified, unified);
+  const BoardPairs pairs = detect_board_pairs(low, high, board, unified, unified, detection);
   if (pairs.views.empty()) throw EstimationError("no pair with the board detected in both images");
   const StereoCalibrationReport r = calibrate_stereo(unified, unified, pairs.views, {});
   write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
@@ -74,8 +121,12 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
        << "), board detected in both images (omni3d_board), "
        << "intrinsics: the exact unified model of the sensors' design (calibration isolated).";
   for (const std::string& why : pairs.skipped) note << " Skipped " << why << ".";
-  nlohmann::json result = table3_result(r, true_high_from_low(folder / "truth.json"), note.str());
+  const std::filesystem::path truth_file = folder / "truth.json";
+  const nlohmann::json truth = nlohmann::json::parse(read_text_file(truth_file));
+  nlohmann::json result = table3_result(r, true_high_from_low(truth, truth_file), note.str());
   result["metrics"]["pairs_used"] = static_cast<int>(pairs.views.size());
+  result["metrics"]["corners"] = {{"low", corner_errors(truth, low, pairs.low, "low")},
+                                  {"high", corner_errors(truth, high, pairs.high, "high")}};
   return result;
 }
 

@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/board/board_detect.h"
 #include "omni3d/calib/board.h"
 #include "omni3d/model/unified_camera.h"
 #include "omni3d/stereo/stereo_calibration.h"
@@ -28,11 +29,13 @@ struct BoardPairs {
 };
 
 // Images are read with read_image (InputError when unreadable). The cameras, when given, guide
-// the detector (else it uses its approximate model from the mirror circle).
+// the detector (else it uses its approximate model from the mirror circle). `detection`: the
+// detector's other options (its camera is replaced by low_camera / high_camera).
 BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
                               const std::vector<std::filesystem::path>& high_files,
                               const BoardSpec& board,
                               const std::optional<UnifiedCamera<double>>& low_camera,
-                              const std::optional<UnifiedCamera<double>>& high_camera);
+                              const std::optional<UnifiedCamera<double>>& high_camera,
+                              const BoardDetectionOptions& detection = {});
 
 }  // namespace omni3d
