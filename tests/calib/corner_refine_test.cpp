@@ -118,15 +118,24 @@ TEST_F(CornerRefineOnRenders, GnomonicPatchesBeatRawCornerSubPix) {
     const CornerRefineSummary s = refine_corners_gnomonic(*gray_, kBoard, approx, {}, c);
     EXPECT_EQ(s.kept + s.small, 0);
   });
+  // cornerSubPix in the same patches.
+  CornerRefineOptions subpix;
+  subpix.fit = CornerFit::kCornerSubPix;
+  const Errors patch_subpix = run([&](std::vector<Eigen::Vector2d>* c) {
+    refine_corners_gnomonic(*gray_, kBoard, *exact_, subpix, c);
+  });
   const int n = static_cast<int>(truths_->size()) * kBoard.corner_count();
   std::cout << "[ figure ] corner error vs exact pixels over " << n
             << " corners (1024x1024, 3x3 spp, no blur): raw cornerSubPix rms " << raw.rms << " max "
-            << raw.max << " px; gnomonic (exact model) rms " << exact.rms << " max " << exact.max
-            << " px; gnomonic (approximate model) rms " << approximate.rms << " max "
-            << approximate.max << " px\n";
-  EXPECT_LT(exact.rms, 0.6 * raw.rms);
-  EXPECT_LT(exact.max, raw.max);
-  EXPECT_LT(approximate.rms, 0.8 * raw.rms);
+            << raw.max << " px; gnomonic patches + cornerSubPix rms " << patch_subpix.rms << " max "
+            << patch_subpix.max << " px; gnomonic patches + symmetry fit, exact model: rms "
+            << exact.rms << " max " << exact.max << " px, approximate model: rms "
+            << approximate.rms << " max " << approximate.max << " px\n";
+  EXPECT_LT(patch_subpix.rms, 0.6 * raw.rms);
+  EXPECT_LT(exact.rms, 0.35 * raw.rms);
+  EXPECT_LT(exact.max, 0.35 * raw.max);
+  EXPECT_LT(approximate.rms, 0.35 * raw.rms);
+  EXPECT_LT(approximate.max, 0.35 * raw.max);
 }
 
 }  // namespace

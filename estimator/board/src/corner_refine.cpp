@@ -74,6 +74,57 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
   return true;
 }
 
+// Bilinear sample of a CV_32F image; false outside it.
+bool sample(const cv::Mat& m, const Eigen::Vector2d& p, double* value) {
+  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= m.cols || y0 + 1 >= m.rows) return false;
+  const double fx = p.x() - x0, fy = p.y() - y0;
+  const float* r0 = m.ptr<float>(y0);
+  const float* r1 = m.ptr<float>(y0 + 1);
+  *value =
+      (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  return true;
+}
+
+// The centre of point symmetry of `image` near *centre: the c minimising
+// sum_x w(x) (I(c + x) - I(c - x))^2 over a disc of `radius` pixels (Gauss-Newton, Gaussian
+// weights). Two straight lines crossing at c make a pattern point-symmetric about c under any
+// perspective, and a symmetric blur keeps it so. False when it does not converge near the start.
+bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre) {
+  cv::Mat gx, gy;
+  cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  const Eigen::Vector2d start = *centre;
+  const double sigma2 = 0.25 * radius * radius;
+  Eigen::Vector2d c = start;
+  for (int it = 0; it < 30; ++it) {
+    Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d g = Eigen::Vector2d::Zero();
+    for (int dy = 0; dy <= radius; ++dy) {
+      for (int dx = -radius; dx <= radius; ++dx) {
+        if ((dy == 0 && dx <= 0) || dx * dx + dy * dy > radius * radius) continue;
+        const Eigen::Vector2d x(dx, dy);
+        double a, b, ax, ay, bx, by;
+        if (!sample(image, c + x, &a) || !sample(image, c - x, &b) || !sample(gx, c + x, &ax) ||
+            !sample(gy, c + x, &ay) || !sample(gx, c - x, &bx) || !sample(gy, c - x, &by)) {
+          return false;
+        }
+        const double w = std::exp(-0.5 * (dx * dx + dy * dy) / sigma2);
+        const Eigen::Vector2d j(ax - bx, ay - by);
+        h += w * j * j.transpose();
+        g += w * j * (a - b);
+      }
+    }
+    if (!(std::abs(h.determinant()) > 1e-12)) return false;
+    const Eigen::Vector2d step = -h.ldlt().solve(g);
+    c += step;
+    if (!((c - start).norm() < 0.5 * radius)) return false;
+    if (step.norm() < 1e-4) break;
+  }
+  *centre = c;
+  return true;
+}
+
 // Half-size of the window at corner (r, c): a fraction of the distance to its nearest neighbour.
 int window_at(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corners, int r, int c,
               const CornerRefineOptions& options) {
@@ -106,12 +157,18 @@ bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
     // Start at the current estimate's place in the patch (its centre up to the lift's error).
     const Eigen::Vector2d offset =
         patch.oversampling * (estimate - patch.centre_px) + Eigen::Vector2d::Constant(patch.centre);
-    std::vector<cv::Point2f> point = {
-        cv::Point2f(static_cast<float>(offset.x()), static_cast<float>(offset.y()))};
-    cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
+    Eigen::Vector2d in_patch = offset;
+    if (options.fit == CornerFit::kSymmetry) {
+      if (!symmetric_centre(image, window_patch, &in_patch)) return false;
+    } else {
+      std::vector<cv::Point2f> point = {
+          cv::Point2f(static_cast<float>(offset.x()), static_cast<float>(offset.y()))};
+      cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
+                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
+      in_patch = Eigen::Vector2d(point[0].x, point[0].y);
+    }
     Eigen::Vector2d refined;
-    if (!patch.raw(patch.tangent(point[0].x, point[0].y), camera, &refined)) return false;
+    if (!patch.raw(patch.tangent(in_patch.x(), in_patch.y()), camera, &refined)) return false;
     estimate = refined;
   }
   if (!((estimate - *corner).norm() < 0.5 * window)) return false;

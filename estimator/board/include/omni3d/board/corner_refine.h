@@ -10,7 +10,10 @@
 //   1. lift the pixel to its bearing d; J = d pixel / d (tangent-plane coordinates) at d;
 //   2. resample a patch of the tangent plane through J^-1 (so that it looks like the raw image
 //      locally, `oversampling` patch pixels per raw pixel) with cv::remap (bicubic);
-//   3. cv::cornerSubPix in the patch; map the result back through the same model;
+//   3. find the corner in the (blurred) patch: by default the centre of point symmetry (two
+//      straight lines crossing make a pattern point-symmetric about the crossing under any
+//      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2), or cv::cornerSubPix; map the
+//      result back through the same model;
 //   4. repeat from the refined corner (`iterations`).
 //
 //   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
@@ -25,7 +28,14 @@
 
 namespace omni3d {
 
+// How the corner is found in the patch.
+enum class CornerFit {
+  kCornerSubPix,  // cv::cornerSubPix (gradients orthogonal to the corner direction)
+  kSymmetry,      // the centre of point symmetry of the patch (Gauss-Newton)
+};
+
 struct CornerRefineOptions {
+  CornerFit fit = CornerFit::kSymmetry;
   int max_window = 7;           // half-size limit of the window, raw pixels
   double window_factor = 0.35;  // window half-size / distance to the nearest grid neighbour
   // Corners with a smaller window keep their input: over a few pixels the arcs are straight
