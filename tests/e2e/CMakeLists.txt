@@ -16,3 +16,5 @@ omni3d_scenario_test(mirror_fidelity scenarios/model/mirror_fidelity.yaml)
 omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200)
 # Table 3 on six rendered 1024 x 1024 pairs (issue 6): baseline norm error <= 0.01 %.
 omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600)
+# Design sweeps (baseline, resolution, mirror): the runner's sweep on a real stage, with checks.
+omni3d_scenario_test(triangulation_designs scenarios/design/triangulation_designs.yaml)
