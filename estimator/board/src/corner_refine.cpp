@@ -61,8 +61,9 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
     for (int x = 0; x < patch.size; ++x) {
       Eigen::Vector2d px;
       if (!patch.raw(patch.tangent(x, y), camera, &px)) return false;
-      if (px.x() < 1 || px.y() < 1 || px.x() > gray.cols - 2 || px.y() > gray.rows - 2)
+      if (px.x() < 1 || px.y() < 1 || px.x() > gray.cols - 2 || px.y() > gray.rows - 2) {
         return false;
+      }
       map_x.at<float>(y, x) = static_cast<float>(px.x());
       map_y.at<float>(y, x) = static_cast<float>(px.y());
     }
@@ -185,8 +186,9 @@ std::string CornerRefineOptions::invalid_reason() const {
   if (!(oversampling >= 1 && oversampling <= 8)) return "oversampling must be in [1, 8]";
   if (iterations < 1) return "iterations must be >= 1";
   if (!(blur_sigma_px >= 0 && blur_sigma_px <= 3)) return "blur_sigma_px must be in [0, 3]";
-  if (!(max_blur_fraction >= 0 && max_blur_fraction <= 1))
+  if (!(max_blur_fraction >= 0 && max_blur_fraction <= 1)) {
     return "max_blur_fraction must be in [0, 1]";
+  }
   if (interpolation != cv::INTER_LINEAR && interpolation != cv::INTER_CUBIC &&
       interpolation != cv::INTER_LANCZOS4) {
     return "interpolation must be 1 (bilinear), 2 (bicubic) or 4 (Lanczos)";
