@@ -1,0 +1,229 @@
+#include "omni3d/board/corner_refine.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+
+// The plane tangent to the viewing sphere at bearing d: a point t = (t1, t2) is the ray
+// d + t1 e1 + t2 e2 (the gnomonic projection, which maps great circles to lines).
+struct TangentPatch {
+  Eigen::Vector3d d, e1, e2;
+  Eigen::Matrix2d raw_from_tangent;  // J = d pixel / d t at t = 0
+  Eigen::Vector2d centre_px;         // the pixel of d
+  double oversampling = 1;
+  double centre = 0;  // patch pixel of d (both axes)
+  int size = 0;
+
+  // Patch pixel -> tangent-plane point: the patch looks like the raw image near d, magnified.
+  Eigen::Vector2d tangent(double x, double y) const {
+    return raw_from_tangent.inverse() * (Eigen::Vector2d(x - centre, y - centre) / oversampling);
+  }
+  bool raw(const Eigen::Vector2d& t, const Camera& camera, Eigen::Vector2d* px) const {
+    return camera.project(d + t.x() * e1 + t.y() * e2, px);
+  }
+};
+
+bool make_patch(const Camera& camera, const Eigen::Vector2d& corner, double oversampling,
+                int half_size, TangentPatch* patch) {
+  if (!camera.lift(corner, &patch->d)) return false;
+  const Eigen::Vector3d& d = patch->d;
+  const Eigen::Vector3d helper =
+      std::abs(d.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  patch->e1 = helper.cross(d).normalized();
+  patch->e2 = d.cross(patch->e1);
+  Eigen::Vector2d px;
+  Eigen::Matrix<double, 2, 3> d_px_d_point;
+  if (!camera.project(d, &px, &d_px_d_point)) return false;
+  patch->raw_from_tangent << d_px_d_point * patch->e1, d_px_d_point * patch->e2;
+  if (!(std::abs(patch->raw_from_tangent.determinant()) > 1e-9)) return false;
+  patch->centre_px = px;
+  patch->oversampling = oversampling;
+  patch->size = 2 * half_size + 1;
+  patch->centre = half_size;
+  return true;
+}
+
+// The patch resampled from the raw image; false when a sample falls off the image or off the
+// model's domain.
+bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
+                  const CornerRefineOptions& options, double blur_sigma_px, cv::Mat* out) {
+  cv::Mat map_x(patch.size, patch.size, CV_32F), map_y(patch.size, patch.size, CV_32F);
+  for (int y = 0; y < patch.size; ++y) {
+    for (int x = 0; x < patch.size; ++x) {
+      Eigen::Vector2d px;
+      if (!patch.raw(patch.tangent(x, y), camera, &px)) return false;
+      if (px.x() < 1 || px.y() < 1 || px.x() > gray.cols - 2 || px.y() > gray.rows - 2) {
+        return false;
+      }
+      map_x.at<float>(y, x) = static_cast<float>(px.x());
+      map_y.at<float>(y, x) = static_cast<float>(px.y());
+    }
+  }
+  cv::remap(gray, *out, map_x, map_y, options.interpolation, cv::BORDER_REPLICATE);
+  if (blur_sigma_px > 0) {
+    cv::GaussianBlur(*out, *out, cv::Size(0, 0), blur_sigma_px * options.oversampling);
+  }
+  return true;
+}
+
+// Bilinear sample of a CV_32F image; false outside it.
+bool sample(const cv::Mat& m, const Eigen::Vector2d& p, double* value) {
+  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= m.cols || y0 + 1 >= m.rows) return false;
+  const double fx = p.x() - x0, fy = p.y() - y0;
+  const float* r0 = m.ptr<float>(y0);
+  const float* r1 = m.ptr<float>(y0 + 1);
+  *value =
+      (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  return true;
+}
+
+// The centre of point symmetry of `image` near *centre: the c minimising
+// sum_x w(x) (I(c + x) - I(c - x))^2 over a disc of `radius` pixels (Gauss-Newton, Gaussian
+// weights). Two straight lines crossing at c make a pattern point-symmetric about c under any
+// perspective, and a symmetric blur keeps it so. False when it does not converge near the start.
+bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre) {
+  cv::Mat gx, gy;
+  cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  const Eigen::Vector2d start = *centre;
+  const double sigma2 = 0.25 * radius * radius;
+  Eigen::Vector2d c = start;
+  for (int it = 0; it < 30; ++it) {
+    Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d g = Eigen::Vector2d::Zero();
+    for (int dy = 0; dy <= radius; ++dy) {
+      for (int dx = -radius; dx <= radius; ++dx) {
+        if ((dy == 0 && dx <= 0) || dx * dx + dy * dy > radius * radius) continue;
+        const Eigen::Vector2d x(dx, dy);
+        double a, b, ax, ay, bx, by;
+        if (!sample(image, c + x, &a) || !sample(image, c - x, &b) || !sample(gx, c + x, &ax) ||
+            !sample(gy, c + x, &ay) || !sample(gx, c - x, &bx) || !sample(gy, c - x, &by)) {
+          return false;
+        }
+        const double w = std::exp(-0.5 * (dx * dx + dy * dy) / sigma2);
+        const Eigen::Vector2d j(ax - bx, ay - by);
+        h += w * j * j.transpose();
+        g += w * j * (a - b);
+      }
+    }
+    if (!(std::abs(h.determinant()) > 1e-12)) return false;
+    const Eigen::Vector2d step = -h.ldlt().solve(g);
+    c += step;
+    if (!((c - start).norm() < 0.5 * radius)) return false;
+    if (step.norm() < 1e-4) break;
+  }
+  *centre = c;
+  return true;
+}
+
+// Half-size of the window at corner (r, c): a fraction of the distance to its nearest neighbour.
+int window_at(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corners, int r, int c,
+              const CornerRefineOptions& options) {
+  double nearest = 1e30;
+  for (const auto& [dr, dc] : {std::pair{0, 1}, {0, -1}, {1, 0}, {-1, 0}}) {
+    if (r + dr < 0 || r + dr >= board.rows || c + dc < 0 || c + dc >= board.cols) continue;
+    nearest = std::min(nearest,
+                       (corners[board.index(r + dr, c + dc)] - corners[board.index(r, c)]).norm());
+  }
+  return std::clamp(static_cast<int>(options.window_factor * nearest), 2, options.max_window);
+}
+
+// One corner: `iterations` patches, each centred on the previous estimate. False when a patch
+// cannot be built or the corner runs away (more than half a window from its start).
+bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
+                const CornerRefineOptions& options, Eigen::Vector2d* corner) {
+  const int window_patch = static_cast<int>(std::lround(window * options.oversampling));
+  // The blur stays well inside the window, away from the neighbouring corners.
+  const double blur_sigma_px = std::min(options.blur_sigma_px, options.max_blur_fraction * window);
+  const int half_size = window_patch + 2 +
+                        static_cast<int>(std::ceil(options.oversampling * (1 + 3 * blur_sigma_px)));
+  Eigen::Vector2d estimate = *corner;
+  for (int it = 0; it < options.iterations; ++it) {
+    TangentPatch patch;
+    cv::Mat image;
+    if (!make_patch(camera, estimate, options.oversampling, half_size, &patch) ||
+        !sample_patch(gray, camera, patch, options, blur_sigma_px, &image)) {
+      return false;
+    }
+    // Start at the current estimate's place in the patch (its centre up to the lift's error).
+    const Eigen::Vector2d offset =
+        patch.oversampling * (estimate - patch.centre_px) + Eigen::Vector2d::Constant(patch.centre);
+    Eigen::Vector2d in_patch = offset;
+    if (options.fit == CornerFit::kSymmetry) {
+      if (!symmetric_centre(image, window_patch, &in_patch)) return false;
+    } else {
+      std::vector<cv::Point2f> point = {
+          cv::Point2f(static_cast<float>(offset.x()), static_cast<float>(offset.y()))};
+      cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
+                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
+      in_patch = Eigen::Vector2d(point[0].x, point[0].y);
+    }
+    Eigen::Vector2d refined;
+    if (!patch.raw(patch.tangent(in_patch.x(), in_patch.y()), camera, &refined)) return false;
+    estimate = refined;
+  }
+  if (!((estimate - *corner).norm() < 0.5 * window)) return false;
+  *corner = estimate;
+  return true;
+}
+
+}  // namespace
+
+std::string CornerRefineOptions::invalid_reason() const {
+  if (max_window < 2) return "max_window must be >= 2";
+  if (min_window < 2) return "min_window must be >= 2";
+  if (!(window_factor > 0 && window_factor <= 0.5)) return "window_factor must be in (0, 0.5]";
+  if (!(oversampling >= 1 && oversampling <= 8)) return "oversampling must be in [1, 8]";
+  if (iterations < 1) return "iterations must be >= 1";
+  if (!(blur_sigma_px >= 0 && blur_sigma_px <= 3)) return "blur_sigma_px must be in [0, 3]";
+  if (!(max_blur_fraction >= 0 && max_blur_fraction <= 1)) {
+    return "max_blur_fraction must be in [0, 1]";
+  }
+  if (interpolation != cv::INTER_LINEAR && interpolation != cv::INTER_CUBIC &&
+      interpolation != cv::INTER_LANCZOS4) {
+    return "interpolation must be 1 (bilinear), 2 (bicubic) or 4 (Lanczos)";
+  }
+  return "";
+}
+
+CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec& board,
+                                            const Camera& camera,
+                                            const CornerRefineOptions& options,
+                                            std::vector<Eigen::Vector2d>* corners) {
+  if (const std::string reason = options.invalid_reason(); !reason.empty()) {
+    throw EstimationError("corner refinement options: " + reason);
+  }
+  if (gray.type() != CV_32F) throw EstimationError("corner refinement: gray must be CV_32F");
+  if (static_cast<int>(corners->size()) != board.corner_count()) {
+    throw EstimationError("corner refinement: " + std::to_string(corners->size()) +
+                          " corners for a board of " + std::to_string(board.corner_count()));
+  }
+  // Windows from the input positions, so that every corner sees the same start.
+  const std::vector<Eigen::Vector2d> start = *corners;
+  CornerRefineSummary summary;
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      const int window = window_at(board, start, r, c, options);
+      if (window < options.min_window) {
+        ++summary.small;
+      } else if (refine_one(gray, camera, window, options, &(*corners)[board.index(r, c)])) {
+        ++summary.refined;
+      } else {
+        ++summary.kept;
+      }
+    }
+  }
+  return summary;
+}
+
+}  // namespace omni3d
