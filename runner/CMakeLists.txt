@@ -12,6 +12,9 @@ omni3d_library(omni3d_runner
     src/stages/stereo_relative_pose.cpp
     src/stages/stereo_relative_pose_images.cpp
     src/stages/rail_displacement.cpp
+    src/stages/rail_displacement_images.cpp
+    src/stages/rail_table.cpp
+    src/stages/rendered_sequence.cpp
     src/stages/triangulation_stages.cpp
     src/stages/compare_renderers.cpp
     src/stages/render.cpp

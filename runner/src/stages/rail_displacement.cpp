@@ -15,13 +15,12 @@
 // Observations: exact corner pixels through the real mirror (no rendering/detection); the
 // estimator uses the sensor's exact unified model. Boards not fully seen at both positions are
 // left out of that step (counted in the metrics).
-#include <cmath>
 #include <random>
 #include <sstream>
 
 #include "omni3d/io/error.h"
 #include "omni3d/reports/paper_values.h"
-#include "omni3d/stereo/stereo_calibration.h"
+#include "rail_table.h"
 #include "stages.h"
 #include "stereo_scene.h"
 
@@ -48,9 +47,7 @@ nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContex
   for (const auto& b : boards)
     first.push_back(stages::observe_board(sensor, first_from_rig, b, noise_px, rng));
 
-  nlohmann::json estimated = nlohmann::json::array(), errors = nlohmann::json::array(),
-                 rows = nlohmann::json::array();
-  double max_error_pct = 0.0;
+  stages::RailTable table;
   for (size_t j = 0; j < steps.size(); ++j) {
     const Rigid3d here_from_rig = sensor_from_rig_at(steps[j]);
     std::vector<StereoView> views;
@@ -63,32 +60,13 @@ nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContex
       throw params.at("steps").error("no board is seen at both the first position and step " +
                                      std::to_string(j + 1));
     }
-    const StereoCalibrationReport r = calibrate_stereo(unified, unified, views, {});
-    const double est_mm = r.rig.high_from_low.translation.norm() * 1e3;
-    const double true_mm = steps[j] * 1e3;
-    const double err_pct = std::abs(est_mm - true_mm) / true_mm * 100.0;
-    max_error_pct = std::max(max_error_pct, err_pct);
-    estimated.push_back(est_mm);
-    errors.push_back(err_pct);
-    const bool paper_step = j < paper::kTable4DisplacementMm.size() &&
-                            std::abs(paper::kTable4DisplacementMm[j] - true_mm) < 1e-6;
-    rows.push_back({std::to_string(static_cast<int>(std::lround(true_mm))) + " mm (" +
-                        std::to_string(views.size()) + " boards)",
-                    paper_step ? nlohmann::json(paper::kTable4EstimatedMm[j]) : nlohmann::json(),
-                    est_mm, err_pct});
+    table.add_step(steps[j], views, unified);
   }
-  nlohmann::json metrics = {
-      {"estimated_mm", estimated}, {"error_pct", errors}, {"max_error_pct", max_error_pct}};
   std::ostringstream note;
   note << boards.size() << " boards; corners: exact projections through the real mirror, noise "
        << noise_px << " px per axis (no rendering/detection); intrinsics: the exact unified model. "
        << "Paper: real images, under " << paper::kTable4MaxErrorPct << " % error.";
-  nlohmann::json table = {
-      {"title", "Table 4: displacement along the rail"},
-      {"columns", {"true displacement", "paper (mm)", "omni3d (mm)", "omni3d error (%)"}},
-      {"rows", rows},
-      {"note", note.str()}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", nlohmann::json::array()}};
+  return table.result(note.str());
 }
 
 }  // namespace omni3d

@@ -15,7 +15,9 @@ nlohmann::json run_calibration_stage(const ConfigNode& params,
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
 
 }  // namespace omni3d

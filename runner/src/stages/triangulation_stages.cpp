@@ -26,6 +26,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/stereo/rig_file.h"
+#include "rendered_sequence.h"
 #include "stages.h"
 #include "stereo_scene.h"
 
@@ -95,73 +96,177 @@ struct Stats {
   }
 };
 
+// One grid seen by both sensors: corner pixels in BoardSpec order, and (scoring only) its true
+// corners and wall plane in the low sensor's frame.
+struct GridSight {
+  std::string name;
+  std::vector<Eigen::Vector2d> low, high;
+  std::vector<Eigen::Vector3d> truth_in_low;
+  Eigen::Vector3d normal_in_low, on_plane_in_low;
+};
+
+struct GridScore {
+  Stats plane_mid, plane_opt, point_opt, range;
+};
+
+// Triangulates every corner with the estimator's rig and scores it: distance to the TRUE wall
+// plane (as the paper's laser walls) and 3-D error. Range: from the low sensor's focus.
+GridScore score_grid(const StereoRig& rig, const GridSight& grid) {
+  GridScore s;
+  for (size_t k = 0; k < grid.truth_in_low.size(); ++k) {
+    const Triangulated t = triangulate_pixels(rig, grid.low[k], grid.high[k]);
+    if (!t.ok) throw EstimationError("grid '" + grid.name + "': a corner does not triangulate");
+    const Eigen::Vector3d& truth = grid.truth_in_low[k];
+    s.plane_mid.add(std::abs(grid.normal_in_low.dot(t.midpoint_in_low - grid.on_plane_in_low)) *
+                    1e3);
+    s.plane_opt.add(std::abs(grid.normal_in_low.dot(t.optimal_in_low - grid.on_plane_in_low)) *
+                    1e3);
+    s.point_opt.add((t.optimal_in_low - truth).norm() * 1e3);
+    s.range.add(truth.norm());
+  }
+  return s;
+}
+
+// Metrics and the Table 5 table beside the paper's values, grids in the paper's order.
+nlohmann::json table5_result(const std::vector<std::pair<std::string, GridScore>>& scores,
+                             const std::string& note) {
+  nlohmann::json rows = nlohmann::json::array(), per_grid = nlohmann::json::object();
+  bool all_below_paper = true;
+  for (size_t g = 0; g < scores.size(); ++g) {
+    const auto& [name, s] = scores[g];
+    const double paper_mean =
+        g < paper::kTable5MeanErrorMm.size() ? paper::kTable5MeanErrorMm[g] : NAN;
+    const double paper_std =
+        g < paper::kTable5StdErrorMm.size() ? paper::kTable5StdErrorMm[g] : NAN;
+    all_below_paper = all_below_paper && s.plane_opt.mean() < paper_mean;
+    per_grid[name] = {{"plane_mean_mm", s.plane_opt.mean()},
+                      {"plane_std_mm", s.plane_opt.std()},
+                      {"midpoint_plane_mean_mm", s.plane_mid.mean()},
+                      {"point_mean_mm", s.point_opt.mean()},
+                      {"range_m", s.range.mean()},
+                      {"paper_mean_mm", paper_mean}};
+    std::ostringstream label;
+    label << "grid " << g + 1 << " (" << std::setprecision(3) << s.range.mean() << " m)";
+    rows.push_back({label.str(), paper_mean, s.plane_opt.mean(), paper_std, s.plane_opt.std(),
+                    s.plane_mid.mean(), s.point_opt.mean()});
+  }
+  nlohmann::json table = {{"title", "Table 5: triangulation of five grids on three walls"},
+                          {"columns",
+                           {"", "paper mean (mm)", "omni3d mean (mm)", "paper std (mm)",
+                            "omni3d std (mm)", "midpoint mean (mm)", "3-D error mean (mm)"}},
+                          {"rows", rows},
+                          {"note", note}};
+  nlohmann::json metrics = {{"grids", per_grid}, {"all_below_paper", all_below_paper ? 1 : 0}};
+  return {{"metrics", metrics}, {"tables", {table}}, {"files", nlohmann::json::array()}};
+}
+
 }  // namespace
 
 nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx) {
   const TriangulationSetup setup = read_triangulation_setup(params, ctx);
   const CatadioptricSensor& sensor = setup.sensor;
   const Rigid3d &low_from_rig = setup.low_from_rig, &high_from_rig = setup.high_from_rig;
-  const EstimatorRig& est = setup.est;
-  const Rigid3d& rig_from_low = setup.rig_from_low;
   const std::vector<stages::PlacedBoard> grids = stages::read_boards(params.at("grids"));
   const double noise_px = params.get_or<double>("noise_px", 0.0);
 
   std::mt19937_64 rng(ctx.seed);
-  nlohmann::json rows = nlohmann::json::array(), per_grid = nlohmann::json::object();
-  bool all_below_paper = true;
-  for (size_t g = 0; g < grids.size(); ++g) {
-    const auto low = stages::observe_board(sensor, low_from_rig, grids[g], noise_px, rng);
-    const auto high = stages::observe_board(sensor, high_from_rig, grids[g], noise_px, rng);
+  std::vector<std::pair<std::string, GridScore>> scores;
+  for (const stages::PlacedBoard& grid : grids) {
+    const auto low = stages::observe_board(sensor, low_from_rig, grid, noise_px, rng);
+    const auto high = stages::observe_board(sensor, high_from_rig, grid, noise_px, rng);
     if (!low || !high) {
-      throw params.at("grids").error("grid '" + grids[g].name +
-                                     "' is not fully seen by both sensors");
+      throw params.at("grids").error("grid '" + grid.name + "' is not fully seen by both sensors");
     }
-    // Scoring: distance to the true wall plane (as the paper's laser walls), and 3-D error.
-    const Eigen::Vector3d normal = grids[g].normal_in_rig();
-    const Eigen::Vector3d on_plane = grids[g].rig_from_board.translation;
-    const std::vector<Eigen::Vector3d> points = grids[g].spec.points();
-    Stats plane_mid, plane_opt, point_opt, range;
-    for (size_t k = 0; k < points.size(); ++k) {
-      const Triangulated t = triangulate_pixels(est.rig, (*low)[k], (*high)[k]);
-      if (!t.ok)
-        throw EstimationError("grid '" + grids[g].name + "': a corner does not triangulate");
-      const Eigen::Vector3d truth = grids[g].rig_from_board * points[k];
-      const Eigen::Vector3d mid = rig_from_low * t.midpoint_in_low;
-      const Eigen::Vector3d opt = rig_from_low * t.optimal_in_low;
-      plane_mid.add(std::abs(normal.dot(mid - on_plane)) * 1e3);
-      plane_opt.add(std::abs(normal.dot(opt - on_plane)) * 1e3);
-      point_opt.add((opt - truth).norm() * 1e3);
-      range.add(truth.norm());
-    }
-    const double paper_mean =
-        g < paper::kTable5MeanErrorMm.size() ? paper::kTable5MeanErrorMm[g] : NAN;
-    const double paper_std =
-        g < paper::kTable5StdErrorMm.size() ? paper::kTable5StdErrorMm[g] : NAN;
-    all_below_paper = all_below_paper && plane_opt.mean() < paper_mean;
-    per_grid[grids[g].name] = {{"plane_mean_mm", plane_opt.mean()},
-                               {"plane_std_mm", plane_opt.std()},
-                               {"midpoint_plane_mean_mm", plane_mid.mean()},
-                               {"point_mean_mm", point_opt.mean()},
-                               {"range_m", range.mean()},
-                               {"paper_mean_mm", paper_mean}};
-    std::ostringstream label;
-    label << "grid " << g + 1 << " (" << std::setprecision(3) << range.mean() << " m)";
-    rows.push_back({label.str(), paper_mean, plane_opt.mean(), paper_std, plane_opt.std(),
-                    plane_mid.mean(), point_opt.mean()});
+    GridSight sight{grid.name,
+                    *low,
+                    *high,
+                    {},
+                    low_from_rig.rotation * grid.normal_in_rig(),
+                    low_from_rig * grid.rig_from_board.translation};
+    for (const Eigen::Vector3d& p : grid.spec.points())
+      sight.truth_in_low.push_back(low_from_rig * (grid.rig_from_board * p));
+    scores.emplace_back(grid.name, score_grid(setup.est.rig, sight));
   }
   std::ostringstream note;
   note << "Error = distance of each triangulated corner to its TRUE wall plane. Corners: exact "
           "projections through the real mirrors + "
-       << noise_px << " px Gaussian noise per axis (no rendering/detection). Rig: " << est.source
+       << noise_px
+       << " px Gaussian noise per axis (no rendering/detection). Rig: " << setup.est.source
        << ". Paper: real images, walls from a laser range-finder.";
-  nlohmann::json table = {{"title", "Table 5: triangulation of five grids on three walls"},
-                          {"columns",
-                           {"", "paper mean (mm)", "omni3d mean (mm)", "paper std (mm)",
-                            "omni3d std (mm)", "midpoint mean (mm)", "3-D error mean (mm)"}},
-                          {"rows", rows},
-                          {"note", note.str()}};
-  nlohmann::json metrics = {{"grids", per_grid}, {"all_below_paper", all_below_paper ? 1 : 0}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", nlohmann::json::array()}};
+  return table5_result(scores, note.str());
+}
+
+nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, StageContext& ctx) {
+  const TriangulationSetup setup = read_triangulation_setup(params, ctx);
+  const std::string render = params.at("render_stage").as_string();
+  const std::vector<ExpectedBoard> grids = stages::read_expected_boards(params.at("grids"));
+  const std::filesystem::path folder = ctx.scenario_out_dir / render;
+  const auto low_files = stages::frame_files(folder, "low", params.at("render_stage"));
+  const auto high_files = stages::frame_files(folder, "high", params.at("render_stage"));
+  const std::string source = params.has("rig_from_stage")
+                                 ? setup.est.source
+                                 : "the design rig (exact unified model, design baseline)";
+
+  // Estimator: every grid in the first pair of images, matched by name and corner index.
+  const std::vector<MultiBoardDetection> low =
+      stages::detect_boards({low_files[0]}, grids, setup.est.rig.low, ctx.threads);
+  const std::vector<MultiBoardDetection> high =
+      stages::detect_boards({high_files[0]}, grids, setup.est.rig.high, ctx.threads);
+
+  // Scoring: the true walls from truth.json, in the low sensor's frame.
+  const nlohmann::json truth = stages::read_truth(folder);
+  Rigid3d low_from_rig;
+  for (const nlohmann::json& s : truth.at("sensors")) {
+    if (s.at("name") == "low") low_from_rig = stages::pose_from_json(s.at("sensor_from_rig"));
+  }
+  const Rigid3d low_from_world =
+      low_from_rig *
+      stages::pose_from_json(truth.at("frames").at(0).at("world_from_rig")).inverse();
+  std::vector<std::pair<std::string, GridScore>> scores;
+  std::ostringstream missing;
+  for (size_t g = 0; g < grids.size(); ++g) {
+    const BoardDetection &l = low[0].boards[g], &h = high[0].boards[g];
+    if (!l.found || !h.found) {
+      missing << " " << grids[g].name << " not found in the "
+              << (!l.found ? "low image (" + l.reason : "high image (" + h.reason) << ").";
+      continue;
+    }
+    const nlohmann::json* board = nullptr;
+    for (const nlohmann::json& b : truth.at("boards")) {
+      if (b.at("name") == grids[g].name) board = &b;
+    }
+    if (!board) {
+      throw params.at("grids").error("no board '" + grids[g].name + "' in the render's truth");
+    }
+    const Rigid3d low_from_board =
+        low_from_world * stages::pose_from_json(board->at("world_from_board"));
+    GridSight sight{grids[g].name,
+                    l.corners_px,
+                    h.corners_px,
+                    {},
+                    low_from_board.rotation * Eigen::Vector3d::UnitZ(),
+                    low_from_board.translation};
+    for (const Eigen::Vector3d& p : grids[g].spec.points())
+      sight.truth_in_low.push_back(low_from_board * p);
+    scores.emplace_back(grids[g].name, score_grid(setup.est.rig, sight));
+  }
+  if (scores.empty()) throw EstimationError("no grid detected in both images:" + missing.str());
+  const stages::CornerAccuracy acc_low = stages::corner_accuracy(truth, "low", grids, low);
+  const stages::CornerAccuracy acc_high = stages::corner_accuracy(truth, "high", grids, high);
+  std::ostringstream note;
+  note << "Error = distance of each triangulated corner to its TRUE wall plane. Corners: detected "
+       << "in the rendered pair (" << render << ", omni3d_board, several grids per image; error "
+       << "vs the exact pixels mean " << acc_low.mean_px << " / " << acc_high.mean_px << " px, max "
+       << acc_low.max_px << " / " << acc_high.max_px
+       << " px, low / high), matched by grid and corner index. Rig: " << source
+       << ". Paper: real images, walls from a laser range-finder." << missing.str();
+  nlohmann::json result = table5_result(scores, note.str());
+  result["metrics"]["grids_found"] = static_cast<int>(scores.size());
+  result["metrics"]["corner_error_max_px"] = std::max(acc_low.max_px, acc_high.max_px);
+  result["metrics"]["corner_error_mean_px"] =
+      (acc_low.mean_px * acc_low.corners + acc_high.mean_px * acc_high.corners) /
+      std::max(1, acc_low.corners + acc_high.corners);
+  return result;
 }
 
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx) {

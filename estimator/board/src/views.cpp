@@ -1,0 +1,130 @@
+#include "views.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace omni3d::board_views {
+
+cv::Mat to_8bit(const cv::Mat& gray_float) {
+  cv::Mat out;
+  gray_float.convertTo(out, CV_8U, 255.0);
+  return out;
+}
+
+PerspectiveView make_view(const Eigen::Vector3d& ahead, double fov_deg, int size) {
+  const double zs = ahead.z();
+  // "Down" on screen is the sensor's +z (toward the camera, down in the world), so boards upright
+  // in the world look upright; x = y cross z keeps the view a proper (non-mirrored) camera.
+  const Eigen::Vector3d down = (Eigen::Vector3d::UnitZ() - zs * ahead).normalized();
+  PerspectiveView view;
+  view.sensor_from_view << down.cross(ahead), down, ahead;
+  view.size = size;
+  view.centre = (view.size - 1) / 2.0;
+  view.focal = 0.5 * view.size / std::tan(0.5 * fov_deg * M_PI / 180);
+  return view;
+}
+
+Eigen::Vector3d direction(double azimuth, double zs) {
+  const double r = std::sqrt(std::max(0.0, 1 - zs * zs));
+  return Eigen::Vector3d(r * std::cos(azimuth), r * std::sin(azimuth), zs);
+}
+
+cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const PerspectiveView& view) {
+  cv::Mat map_x(view.size, view.size, CV_32F), map_y(view.size, view.size, CV_32F);
+  for (int y = 0; y < view.size; ++y) {
+    for (int x = 0; x < view.size; ++x) {
+      Eigen::Vector2d px(-1, -1);
+      if (!camera.project(view.ray(x, y), &px)) px = Eigen::Vector2d(-1, -1);
+      map_x.at<float>(y, x) = static_cast<float>(px.x());
+      map_y.at<float>(y, x) = static_cast<float>(px.y());
+    }
+  }
+  cv::Mat out;
+  cv::remap(gray, out, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  return out;
+}
+
+bool find_grid(const cv::Mat& gray8, const BoardSpec& board, std::vector<cv::Point2f>* found) {
+  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY;
+  return cv::findChessboardCornersSB(gray8, cv::Size(board.cols, board.rows), *found, flags) &&
+         static_cast<int>(found->size()) == board.corner_count();
+}
+
+// Directions (sensor frame) where checkerboard-like saddle points cluster, strongest first: the
+// determinant of the Hessian of the blurred image is strongly negative at checker corners.
+// Responses are binned by azimuth (the boards' natural spread in these images); each peak gives
+// the mean bearing of its responses.
+std::vector<Eigen::Vector3d> candidate_directions(const cv::Mat& gray, const Camera& camera,
+                                                  int max_candidates) {
+  cv::Mat smooth, ixx, iyy, ixy;
+  cv::GaussianBlur(gray, smooth, cv::Size(0, 0), 1.0);
+  cv::Sobel(smooth, ixx, CV_32F, 2, 0, 3);
+  cv::Sobel(smooth, iyy, CV_32F, 0, 2, 3);
+  cv::Sobel(smooth, ixy, CV_32F, 1, 1, 3);
+  cv::Mat saddle = ixy.mul(ixy) - ixx.mul(iyy);  // > 0 at saddles
+  double strongest = 0;
+  cv::minMaxLoc(saddle, nullptr, &strongest);
+  if (!(strongest > 0)) return {};
+  constexpr int kBins = 36;
+  std::vector<double> weight(kBins, 0.0);
+  std::vector<Eigen::Vector3d> sum(kBins, Eigen::Vector3d::Zero());
+  for (int v = 0; v < gray.rows; ++v) {
+    const float* row = saddle.ptr<float>(v);
+    for (int u = 0; u < gray.cols; ++u) {
+      if (row[u] < 0.1 * strongest) continue;
+      Eigen::Vector3d ray;
+      if (!camera.lift(Eigen::Vector2d(u, v), &ray)) continue;
+      const double azimuth = std::atan2(ray.y(), ray.x()) + M_PI;
+      const int bin = std::min(kBins - 1, static_cast<int>(azimuth / (2 * M_PI) * kBins));
+      weight[bin] += row[u];
+      sum[bin] += row[u] * ray;
+    }
+  }
+  std::vector<Eigen::Vector3d> directions;
+  for (int c = 0; c < max_candidates; ++c) {
+    // The strongest window of three bins; then clear it (and its neighbours) for the next peak.
+    int best = -1;
+    double best_weight = 0;
+    for (int b = 0; b < kBins; ++b) {
+      const double w = weight[(b + kBins - 1) % kBins] + weight[b] + weight[(b + 1) % kBins];
+      if (w > best_weight) std::tie(best, best_weight) = std::make_pair(b, w);
+    }
+    if (best < 0) break;
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+    for (int d = -2; d <= 2; ++d) {
+      const int b = (best + d + kBins) % kBins;
+      if (std::abs(d) <= 1) direction += sum[b];
+      weight[b] = 0;
+    }
+    if (direction.norm() > 0) directions.push_back(direction.normalized());
+  }
+  return directions;
+}
+
+bool inside(const cv::Mat& image, const Eigen::Vector2d& px, double margin) {
+  return px.x() >= margin && px.y() >= margin && px.x() <= image.cols - 1 - margin &&
+         px.y() <= image.rows - 1 - margin;
+}
+
+Camera detection_camera(const cv::Mat& gray, const BoardDetectionOptions& options,
+                        std::optional<MirrorCircle>* circle, std::string* note) {
+  if (options.camera) return *options.camera;
+  std::string why;
+  *circle = find_mirror_circle(gray, &why);
+  MirrorCircle used;
+  if (*circle) {
+    used = **circle;
+  } else {
+    used = MirrorCircle{Eigen::Vector2d((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0),
+                        0.5 * std::min(gray.cols, gray.rows), 0.0};
+    *note = " (no mirror circle: " + why + "; image centre used)";
+  }
+  return approximate_camera(used, options.rim_zs, options.mirror_reflection);
+}
+
+}  // namespace omni3d::board_views
