@@ -1,3 +1,6 @@
 omni3d_test(calib_tests
   SOURCES board_pose_test.cpp calibration_test.cpp board_detect_test.cpp
   DEPS omni3d_calib omni3d_board opencv_imgproc)
+omni3d_test(multi_board_tests
+  SOURCES multi_board_test.cpp
+  DEPS omni3d_board omni3d_sim)
