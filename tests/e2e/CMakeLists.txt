@@ -14,3 +14,6 @@ endfunction()
 omni3d_scenario_test(mirror_fidelity scenarios/model/mirror_fidelity.yaml)
 # Tables 1-2 on 30 rendered 1024 x 1024 views: the calibration gate of issue 5.
 omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200)
+# Table 4 on seven rendered 1024 x 1024 positions along the rail (five boards detected in each),
+# with the exact-projection stages of the same file.
+omni3d_scenario_test(table4_rail scenarios/paper/table4_rail.yaml TIMEOUT 300)

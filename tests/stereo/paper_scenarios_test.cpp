@@ -1,5 +1,6 @@
-// The paper's stereo scenarios (Tables 3-5) run end to end and meet their checks; a bad stage
-// parameter is an InputError naming its key.
+// The paper's stereo scenarios on exact projections (Tables 3 and 5) run end to end and meet
+// their checks; a bad stage parameter is an InputError naming its key. (table4_rail renders
+// images, so it runs in tests/e2e with the other rendered scenarios.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -34,8 +35,7 @@ TEST_P(PaperScenario, MeetsItsChecks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Stereo, PaperScenario,
-                         ::testing::Values("table3_relpose", "table4_rail",
-                                           "table5_triangulation"));
+                         ::testing::Values("table3_relpose", "table5_triangulation"));
 
 TEST(PaperScenarioInput, MisspeltStageKeyIsAnError) {
   const fs::path file = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "bad_relpose.yaml";
