@@ -17,3 +17,5 @@ omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml 
 # Table 4 on seven rendered 1024 x 1024 positions along the rail (five boards detected in each),
 # with the exact-projection stages of the same file.
 omni3d_scenario_test(table4_rail scenarios/paper/table4_rail.yaml TIMEOUT 300)
+# Table 3 on six rendered 1024 x 1024 pairs (issue 6): baseline norm error <= 0.01 %.
+omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600)

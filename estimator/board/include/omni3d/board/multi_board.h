@@ -12,10 +12,10 @@
 //    `margin_check_squares` beyond its outer corners (through the grid's homography in the view)
 //    must all be light. A part of a larger board, or a board cut by the view's edge, fails this.
 // 3. The accepted board's corners go back to raw pixels, are ordered (order_board_corners) and
-//    refined by refine_corners, exactly as the single-board detector does. Its region (the
-//    board plus `blank_squares` around it) is then blanked (filled with the mean of the pixels
-//    around it) in the image the next views are sampled from, and the same view is searched
-//    again for more boards; the saddle clusters are recomputed after each round.
+//    refined by refine_corners and refine_corners_gnomonic, exactly as the single-board detector
+//    does. Its region (the board plus `blank_squares` around it) is then blanked (filled with the
+//    mean of the pixels around it) in the image the next views are sampled from, and the same
+//    view is searched again for more boards; the saddle clusters are recomputed after each round.
 //
 //   MultiBoardDetector detector({{"grid1", {9, 6, 0.1}}, {"grid2", {8, 5, 0.1}}}, {});
 //   MultiBoardDetection d = detector.detect(image);
