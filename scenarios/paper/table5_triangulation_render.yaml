@@ -5,8 +5,11 @@ description: >-
   the five grids are detected in both images (omni3d_board, several per image, named by their
   inner size), their corners matched by grid and corner index, triangulated with the DESIGN rig
   (the exact unified model of the sensors and the design 10 cm baseline: triangulation
-  isolated from calibration) and scored against the true wall planes. Noise-free renders,
-  3 x 3 samples per pixel, 16-bit.
+  isolated from calibration) and scored against the true wall planes. Noise-free renders, 16-bit,
+  8 x 8 samples per pixel: the figures are limited by the corners' accuracy (mean 0.037 px at
+  8 x 8, 0.067 px at 3 x 3 samples, where grids 2-5 are 9-24 mm), and at 2.7-3.7 m with a 10 cm
+  vertical baseline 0.04 px is already ~5-15 mm. Not in ctest: grid 4 does not meet its check
+  (and one run takes ~2.5 CPU minutes).
 seed: 5
 stages:
   - name: render
@@ -15,7 +18,7 @@ stages:
       scene: scenes/room_five_grids.yaml
       rig: rigs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/room_static.yaml
-      samples_per_axis: 3
+      samples_per_axis: 8
       bits: "16"
   - name: grids_images
     type: triangulation_grids_images

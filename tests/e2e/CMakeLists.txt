@@ -19,3 +19,6 @@ omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml 
 omni3d_scenario_test(table4_rail scenarios/paper/table4_rail.yaml TIMEOUT 300)
 # Table 3 on six rendered 1024 x 1024 pairs (issue 6): baseline norm error <= 0.01 %.
 omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600)
+# Table 5's pipeline on a rendered pair at 2 x 2 samples (detection of five grids, triangulation);
+# the figure itself (8 x 8 samples) is scenarios/paper/table5_triangulation_render.yaml, not here.
+omni3d_scenario_test(table5_grids_detection scenarios/paper/table5_grids_detection.yaml TIMEOUT 300)
