@@ -130,6 +130,7 @@ void blank_polygon(const std::vector<cv::Point>& polygon, cv::Mat* image) {
 
 std::vector<cv::Point> to_int(const std::vector<cv::Point2f>& points) {
   std::vector<cv::Point> out;
+  out.reserve(points.size());
   for (const cv::Point2f& p : points) out.emplace_back(cvRound(p.x), cvRound(p.y));
   return out;
 }
@@ -141,10 +142,12 @@ std::string MultiBoardOptions::invalid_reason() const {
   if (saddle_views < 0) return "saddle_views must be >= 0";
   if (rounds < 0) return "rounds must be >= 0";
   if (max_grids_per_view < 1) return "max_grids_per_view must be >= 1";
-  if (!(margin_check_squares > 1.0 && margin_check_squares < 3.0))
+  if (!(margin_check_squares > 1.0 && margin_check_squares < 3.0)) {
     return "margin_check_squares must be in (1, 3)";
-  if (!(blank_squares >= margin_check_squares && blank_squares < 4.0))
+  }
+  if (!(blank_squares >= margin_check_squares && blank_squares < 4.0)) {
     return "blank_squares must be in [margin_check_squares, 4)";
+  }
   return "";
 }
 
@@ -211,8 +214,10 @@ MultiBoardDetection MultiBoardDetector::detect(const cv::Mat& image) const {
     for (size_t i = 0; i < boards_.size(); ++i) {
       const BoardSpec& s = boards_[i].spec;
       if (s.cols == grid.cols && s.rows == grid.rows) which = static_cast<int>(i);
-      if (s.cols == grid.rows && s.rows == grid.cols)
-        which = static_cast<int>(i), transposed = true;
+      if (s.cols == grid.rows && s.rows == grid.cols) {
+        which = static_cast<int>(i);
+        transposed = true;
+      }
     }
     const std::string name = size_text(grid.cols, grid.rows) + " grid";
     if (which < 0) {

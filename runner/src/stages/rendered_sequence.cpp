@@ -56,8 +56,9 @@ std::vector<MultiBoardDetection> detect_boards(const std::vector<std::filesystem
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(std::max(1, threads), images.size()); ++t)
+  for (int t = 1; t < std::min<int>(std::max(1, threads), images.size()); ++t) {
     pool.emplace_back(work);
+  }
   work();
   for (std::thread& thread : pool) thread.join();
   for (const std::exception_ptr& error : errors) {
