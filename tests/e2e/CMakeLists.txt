@@ -22,3 +22,5 @@ omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render
 # Table 5's pipeline on a rendered pair at 2 x 2 samples (detection of five grids, triangulation);
 # the figure itself (8 x 8 samples) is scenarios/paper/table5_triangulation_render.yaml, not here.
 omni3d_scenario_test(table5_grids_detection scenarios/paper/table5_grids_detection.yaml TIMEOUT 300)
+# Design sweeps (baseline, resolution, mirror): the runner's sweep on a real stage, with checks.
+omni3d_scenario_test(triangulation_designs scenarios/design/triangulation_designs.yaml)
