@@ -3,7 +3,7 @@ description: >-
   The CI run of scenarios/paper/table5_triangulation_render.yaml's pipeline (same scene, rig and
   stages) at 2 x 2 samples per pixel so that it stays fast: every grid must be detected in both
   images with its corners close to the exact pixels. Its plane errors are NOT the Table 5 figure
-  (too few samples per pixel: 3-58 mm); only the nearest grid is held to the paper's value.
+  (too few samples per pixel: 2-58 mm); only the nearest grid is held to the paper's value.
 seed: 5
 stages:
   - name: render
