@@ -4,3 +4,6 @@ omni3d_test(calib_tests
 omni3d_test(corner_refine_tests
   SOURCES corner_refine_test.cpp
   DEPS omni3d_board omni3d_sim)
+omni3d_test(multi_board_tests
+  SOURCES multi_board_test.cpp
+  DEPS omni3d_board omni3d_sim)

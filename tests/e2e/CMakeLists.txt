@@ -14,7 +14,13 @@ endfunction()
 omni3d_scenario_test(mirror_fidelity scenarios/model/mirror_fidelity.yaml)
 # Tables 1-2 on 30 rendered 1024 x 1024 views: the calibration gate of issue 5.
 omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200)
+# Table 4 on seven rendered 1024 x 1024 positions along the rail (five boards detected in each),
+# with the exact-projection stages of the same file.
+omni3d_scenario_test(table4_rail scenarios/paper/table4_rail.yaml TIMEOUT 300)
 # Table 3 on six rendered 1024 x 1024 pairs (issue 6): baseline norm error <= 0.01 %.
 omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600)
+# Table 5's pipeline on a rendered pair at 2 x 2 samples (detection of five grids, triangulation);
+# the figure itself (8 x 8 samples) is scenarios/paper/table5_triangulation_render.yaml, not here.
+omni3d_scenario_test(table5_grids_detection scenarios/paper/table5_grids_detection.yaml TIMEOUT 300)
 # Design sweeps (baseline, resolution, mirror): the runner's sweep on a real stage, with checks.
 omni3d_scenario_test(triangulation_designs scenarios/design/triangulation_designs.yaml)
