@@ -63,9 +63,13 @@ void lattice_cell(int octave, std::uint64_t mixed, std::int64_t i, std::int64_t 
 
 double value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
                    double s, double t) {
-  double sum = 0.0, amplitude = 1.0, total = 0.0, spacing = n.feature_size;
+  double sum = 0.0, amplitude = 1.0, total = 0.0;
+  // Octave k has the lattice spacing feature_size / 2^k. Scaling by a power of two is exact, so
+  // (s / feature_size) * 2^k has the same bits as s / (feature_size / 2^k): one division.
+  const double s0 = s / n.feature_size, t0 = t / n.feature_size;
+  double scale = 1.0;
   for (int octave = 0; octave < n.octaves; ++octave) {
-    const double u = s / spacing, v = t / spacing;
+    const double u = s0 * scale, v = t0 * scale;
     const double iu = std::floor(u), iv = std::floor(v);
     const auto i = static_cast<std::int64_t>(iu), j = static_cast<std::int64_t>(iv);
     const double wu = smooth(u - iu), wv = smooth(v - iv);
@@ -76,7 +80,7 @@ double value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>&
     sum += amplitude * (2.0 * value - 1.0);
     total += amplitude;
     amplitude *= 0.5;
-    spacing *= 0.5;
+    scale *= 2.0;
   }
   return std::clamp(n.mean + 0.5 * n.contrast * sum / total, 0.0, 1.0);
 }
