@@ -8,8 +8,8 @@ description: >-
   isolated from calibration) and scored against the true wall planes. Noise-free renders, 16-bit,
   8 x 8 samples per pixel: the figures are limited by the corners' accuracy (mean 0.033 px at
   8 x 8; 0.10 px at 2 x 2 samples, where grids 2-5 are 12-58 mm), and at 2.7-3.7 m with a 10 cm
-  vertical baseline 0.03 px is already ~3-15 mm; grid 2 passes by a hair (15.523 mm). Not in
-  ctest: one run takes ~2.5 CPU minutes (table5_grids_detection.yaml is its fast CI run).
+  vertical baseline 0.03 px is already ~3-15 mm; grid 2 passes by a hair (15.523 mm). In ctest
+  (e2e.table5_triangulation_render, ~20 s on one thread with the faster renderer of issue 4).
 seed: 5
 stages:
   - name: render

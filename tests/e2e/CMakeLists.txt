@@ -19,8 +19,9 @@ omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml 
 omni3d_scenario_test(table4_rail scenarios/paper/table4_rail.yaml TIMEOUT 300)
 # Table 3 on six rendered 1024 x 1024 pairs (issue 6): baseline norm error <= 0.01 %.
 omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600)
-# Table 5's pipeline on a rendered pair at 2 x 2 samples (detection of five grids, triangulation);
-# the figure itself (8 x 8 samples) is scenarios/paper/table5_triangulation_render.yaml, not here.
+# Table 5's pipeline on a rendered pair at 2 x 2 samples (detection of five grids, triangulation),
+# and the figure itself at 8 x 8 samples: below the paper on every grid (issue 6).
 omni3d_scenario_test(table5_grids_detection scenarios/paper/table5_grids_detection.yaml TIMEOUT 300)
+omni3d_scenario_test(table5_triangulation_render scenarios/paper/table5_triangulation_render.yaml TIMEOUT 600)
 # Design sweeps (baseline, resolution, mirror): the runner's sweep on a real stage, with checks.
 omni3d_scenario_test(triangulation_designs scenarios/design/triangulation_designs.yaml)
