@@ -22,6 +22,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
+#include "rendered_sequence.h"
 #include "stages.h"
 #include "stereo_scene.h"
 #include "stereo_tables.h"
@@ -34,13 +35,7 @@ Rigid3d true_high_from_low(const nlohmann::json& truth, const std::filesystem::p
   if (!truth.contains("high_from_low")) {
     throw InputError(truth_file.string(), 0, "high_from_low", "missing (a one-sensor render?)");
   }
-  const nlohmann::json& p = truth["high_from_low"];
-  const nlohmann::json& q = p["rotation"];
-  return Rigid3d(
-      Eigen::Quaterniond(q["w"].get<double>(), q["x"].get<double>(), q["y"].get<double>(),
-                         q["z"].get<double>()),
-      Eigen::Vector3d(p["translation"][0].get<double>(), p["translation"][1].get<double>(),
-                      p["translation"][2].get<double>()));
+  return stages::pose_from_json(truth.at("high_from_low"));
 }
 
 // Scoring only: distance of each detected corner (every image where the board was found) to the
