@@ -163,10 +163,10 @@ AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const 
   // Ours.
   RenderOptions render_options;
   render_options.samples_per_axis = options.samples_per_axis;
-  // Like for like: POV-Ray runs +AM1 +Rn -J, a regular n x n grid without jitter.
-  render_options.sampling = PixelSampling::kGrid;
-  render_options.threads = options.threads;
+  // Like for like: POV-Ray renders n x n times the resolution without its own anti-aliasing,
+  // box-filtered, i.e. a regular n x n grid per pixel (options.sampling is kGrid by default).
   render_options.sampling = options.sampling;
+  render_options.threads = options.threads;
   render_options.exposure = options.pov_export.exposure;
   render_options.progress = false;
   const auto start = std::chrono::steady_clock::now();
