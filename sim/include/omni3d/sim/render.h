@@ -44,7 +44,7 @@ struct RenderOptions {
   int samples_per_axis = 4;  // n: n x n stratified samples per pixel, box filter
   PixelSampling sampling = PixelSampling::kMultiJittered;  // sample placement in a pixel
   int threads = 0;                  // 0: all cores; the output does not depend on it
-  int tile_size = 32;               // pixels per tile side
+  int tile_size = 16;               // pixels per tile side
   ImageBits bits = ImageBits::k16;  // PNG depth (k8, k16) or kFloat for EXR images
   double exposure = 1.0;            // image value = exposure * radiance, clamped to [0, 1]
   SensorNoise noise;                // applied after rendering, seeded from `seed`
