@@ -10,6 +10,29 @@
 
 namespace omni3d {
 
+void for_each_image_in_parallel(size_t count, int threads,
+                                const std::function<void(size_t)>& work) {
+  std::vector<std::exception_ptr> errors(count);
+  std::atomic<size_t> next{0};
+  const auto worker = [&] {
+    for (size_t i = next++; i < count; i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const size_t pool_size = std::min(static_cast<size_t>(std::max(1, threads)), count);
+  for (size_t t = 1; t < pool_size; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& thread : pool) thread.join();
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);  // the first in index order
+  }
+}
+
 CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,
                                     const BoardSpec& board, const BoardDetectionOptions& options,
                                     int threads) {
@@ -17,26 +40,11 @@ CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& im
   const BoardDetector detector(board, options);
   std::vector<BoardDetection> detections(images.size());
   std::vector<cv::Size> sizes(images.size());
-  std::vector<std::exception_ptr> errors(images.size());
-  std::atomic<size_t> next{0};
-  const auto work = [&] {
-    for (size_t i = next++; i < images.size(); i = next++) {
-      try {
-        const cv::Mat image = read_image(images[i]);
-        sizes[i] = image.size();
-        detections[i] = detector.detect(image);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& thread : pool) thread.join();
-  for (const std::exception_ptr& error : errors) {
-    if (error) std::rethrow_exception(error);  // the first in input order
-  }
+  for_each_image_in_parallel(images.size(), threads, [&](size_t i) {
+    const cv::Mat image = read_image(images[i]);
+    sizes[i] = image.size();
+    detections[i] = detector.detect(image);
+  });
 
   CornersFile corners;
   corners.board = board;

@@ -1,10 +1,8 @@
 #include "rendered_sequence.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <thread>
 
+#include "omni3d/board/detect_images.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
@@ -44,26 +42,8 @@ std::vector<MultiBoardDetection> detect_boards(const std::vector<std::filesystem
   options.views.camera = camera;
   const MultiBoardDetector detector(boards, options);
   std::vector<MultiBoardDetection> found(images.size());
-  std::vector<std::exception_ptr> errors(images.size());
-  std::atomic<size_t> next{0};
-  const auto work = [&] {
-    for (size_t i = next++; i < images.size(); i = next++) {
-      try {
-        found[i] = detector.detect(read_image(images[i]));
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(std::max(1, threads), images.size()); ++t) {
-    pool.emplace_back(work);
-  }
-  work();
-  for (std::thread& thread : pool) thread.join();
-  for (const std::exception_ptr& error : errors) {
-    if (error) std::rethrow_exception(error);
-  }
+  for_each_image_in_parallel(images.size(), threads,
+                             [&](size_t i) { found[i] = detector.detect(read_image(images[i])); });
   return found;
 }
 

@@ -87,18 +87,14 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
                         b.at("square").as_double(1e-3, 10.0)};
   const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
-  std::vector<std::filesystem::path> low, high;
-  for (const auto& entry : std::filesystem::directory_iterator(folder / "frames")) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 8 && name.ends_with("_low.png")) {
-      low.push_back(entry.path());
-      high.push_back(folder / "frames" / (name.substr(0, name.size() - 8) + "_high.png"));
-    }
+  // Pairs by frame number: NNNNNN_low.png with NNNNNN_high.png.
+  const std::vector<std::filesystem::path> low =
+      stages::frame_files(folder, "low", params.at("render_stage"));
+  std::vector<std::filesystem::path> high;
+  for (const std::filesystem::path& file : low) {
+    const std::string name = file.filename().string();
+    high.push_back(file.parent_path() / (name.substr(0, name.size() - 8) + "_high.png"));
   }
-  std::sort(low.begin(), low.end());
-  std::sort(high.begin(), high.end());
-  if (low.empty())
-    throw params.at("render_stage").error("no frames/*_low.png in " + folder.string());
 
   BoardDetectionOptions detection;
   if (const auto node = params.find("corner_refinement")) {

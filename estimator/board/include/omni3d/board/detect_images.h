@@ -6,13 +6,20 @@
 //
 //   CornersFile corners = detect_boards_in_images(paths, board, {}, /*threads=*/2);
 //   write_corners_file("corners.yaml", corners);   // calib_files.h
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calib_files.h"
 
 namespace omni3d {
+
+// Runs work(i) for every i in [0, count) on up to `threads` threads (each i once, in any order),
+// then rethrows the first exception in index order. Per-image work that stores its result at
+// index i therefore gives the same results, and the same error, for any thread count.
+void for_each_image_in_parallel(size_t count, int threads, const std::function<void(size_t)>& work);
 
 // Results do not depend on `threads` (each image is independent, results kept in input order).
 CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,
