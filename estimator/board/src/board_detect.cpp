@@ -130,12 +130,15 @@ BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
   }
 }
 
-void BoardDetector::refine_gnomonic(const cv::Mat& gray, const UnifiedCamera<double>& camera,
-                                    std::vector<Eigen::Vector2d>* corners) const {
-  if (!options_.gnomonic_refinement) return;
-  CornerRefineOptions gnomonic = options_.gnomonic;
-  gnomonic.max_window = options_.max_subpix_window;
-  refine_corners_gnomonic(gray, board_, camera, gnomonic, corners);
+void refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
+                             const BoardDetectionOptions& options,
+                             const UnifiedCamera<double>& camera,
+                             std::vector<Eigen::Vector2d>* corners) {
+  refine_corners(gray, board, options.max_subpix_window, corners);
+  if (!options.gnomonic_refinement) return;
+  CornerRefineOptions gnomonic = options.gnomonic;
+  gnomonic.max_window = options.max_subpix_window;
+  refine_corners_gnomonic(gray, board, camera, gnomonic, corners);
 }
 
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
@@ -153,8 +156,7 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   std::vector<cv::Point2f> found;
   const auto finish = [&](std::vector<Eigen::Vector2d> corners, std::string method) {
     result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
-    refine_corners(gray, board_, options_.max_subpix_window, &corners);
-    refine_gnomonic(gray, camera, &corners);
+    refine_detected_corners(gray, board_, options_, camera, &corners);
     result.found = true;
     result.corners_px = std::move(corners);
     result.method = std::move(method);
@@ -253,8 +255,7 @@ BoardDetection BoardDetector::from_outer_corners(
       }
       result.corners_px.push_back(px);
     }
-    refine_corners(gray, board_, options_.max_subpix_window, &result.corners_px);
-    refine_gnomonic(gray, camera, &result.corners_px);
+    refine_detected_corners(gray, board_, options_, camera, &result.corners_px);
     fit_bearings.assign(points.size(), Eigen::Vector3d::Zero());
     for (size_t k = 0; k < points.size(); ++k) {
       if (!camera.lift(result.corners_px[k], &fit_bearings[k])) {

@@ -251,12 +251,7 @@ MultiBoardDetection MultiBoardDetector::detect(const cv::Mat& image) const {
     }
     BoardDetection& d = result.boards[which];
     d.order_unambiguous = order_board_corners(gray, spec, mirrored, &corners);
-    refine_corners(gray, spec, vo.max_subpix_window, &corners);
-    if (vo.gnomonic_refinement) {  // as BoardDetector: then in gnomonic patches (corner_refine.h)
-      CornerRefineOptions gnomonic = vo.gnomonic;
-      gnomonic.max_window = vo.max_subpix_window;
-      refine_corners_gnomonic(gray, spec, camera, gnomonic, &corners);
-    }
+    refine_detected_corners(gray, spec, vo, camera, &corners);  // as BoardDetector
     d.found = true;
     d.corners_px = std::move(corners);
     d.method = where;

@@ -84,9 +84,6 @@ class BoardDetector {
   const BoardSpec& board() const { return board_; }
 
  private:
-  void refine_gnomonic(const cv::Mat& gray, const UnifiedCamera<double>& camera,
-                       std::vector<Eigen::Vector2d>* corners) const;
-
   BoardSpec board_;
   BoardDetectionOptions options_;
 };
@@ -101,5 +98,13 @@ bool order_board_corners(const cv::Mat& gray, const BoardSpec& board, bool raw_m
 // cornerSubPix on each corner with a window of ~0.35 x its distance to the nearest neighbour.
 void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
                     std::vector<Eigen::Vector2d>* corners);
+
+// The detectors' whole refinement of a found grid (BoardSpec order, raw pixels): refine_corners
+// with options.max_subpix_window, then, when options.gnomonic_refinement, refine_corners_gnomonic
+// under `camera` (the detection's model) with options.gnomonic.
+void refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
+                             const BoardDetectionOptions& options,
+                             const UnifiedCamera<double>& camera,
+                             std::vector<Eigen::Vector2d>* corners);
 
 }  // namespace omni3d
