@@ -17,11 +17,6 @@ namespace {
 
 using Camera = UnifiedCamera<double>;
 
-struct PoseBlock {
-  Eigen::Quaterniond rotation;  // coeffs() storage x, y, z, w
-  Eigen::Vector3d translation;
-};
-
 std::vector<int> fixed_indices(const std::array<bool, 11>& fixed) {
   std::vector<int> indices;
   for (int i = 0; i < Camera::N; ++i) {

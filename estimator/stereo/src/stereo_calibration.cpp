@@ -129,12 +129,8 @@ void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions
   Intrinsics low_intr = r->rig.low.params(), high_intr = r->rig.high.params();
   Eigen::Quaterniond rig_q = r->rig.high_from_low.rotation;
   Eigen::Vector3d rig_t = r->rig.high_from_low.translation;
-  std::vector<Eigen::Quaterniond> board_q;
-  std::vector<Eigen::Vector3d> board_t;
-  for (const Rigid3d& p : r->low_from_board) {
-    board_q.push_back(p.rotation);
-    board_t.push_back(p.translation);
-  }
+  std::vector<PoseBlock> boards;  // one buffer: see PoseBlock
+  for (const Rigid3d& p : r->low_from_board) boards.push_back({p.rotation, p.translation});
   ceres::Problem problem;
   auto loss = [&]() -> ceres::LossFunction* {
     return options.huber_px > 0 ? new ceres::HuberLoss(options.huber_px) : nullptr;
@@ -143,12 +139,13 @@ void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions
     for (size_t k = 0; k < views[i].board_points.size(); ++k) {
       const Eigen::Vector3d& p = views[i].board_points[k];
       problem.AddResidualBlock(BoardReprojectionError::Create(views[i].corners_low[k], p), loss(),
-                               low_intr.data(), board_q[i].coeffs().data(), board_t[i].data());
+                               low_intr.data(), boards[i].rotation.coeffs().data(),
+                               boards[i].translation.data());
       problem.AddResidualBlock(StereoBoardReprojectionError::Create(views[i].corners_high[k], p),
-                               loss(), high_intr.data(), board_q[i].coeffs().data(),
-                               board_t[i].data(), rig_q.coeffs().data(), rig_t.data());
+                               loss(), high_intr.data(), boards[i].rotation.coeffs().data(),
+                               boards[i].translation.data(), rig_q.coeffs().data(), rig_t.data());
     }
-    problem.SetManifold(board_q[i].coeffs().data(), new ceres::EigenQuaternionManifold);
+    problem.SetManifold(boards[i].rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   }
   problem.SetManifold(rig_q.coeffs().data(), new ceres::EigenQuaternionManifold);
   hold_intrinsics(&problem, low_intr.data(), options);
@@ -171,7 +168,8 @@ void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions
   r->rig.low = UnifiedCamera<double>(low_intr);
   r->rig.high = UnifiedCamera<double>(high_intr);
   r->rig.high_from_low = Rigid3d(rig_q, rig_t);
-  for (size_t i = 0; i < views.size(); ++i) r->low_from_board[i] = Rigid3d(board_q[i], board_t[i]);
+  for (size_t i = 0; i < views.size(); ++i)
+    r->low_from_board[i] = Rigid3d(boards[i].rotation, boards[i].translation);
   if (options.compute_covariance) {
     const int dof = summary.num_residuals_reduced - summary.num_effective_parameters_reduced;
     const double variance = dof > 0 ? 2.0 * summary.final_cost / dof : NAN;

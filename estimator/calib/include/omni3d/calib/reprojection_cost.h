@@ -30,6 +30,15 @@ bool unified_pixel_residual(const T* intrinsics, const Eigen::Matrix<T, 3, 1>& p
   return true;
 }
 
+// Parameter blocks [1] and [2] of one board pose. Keep a problem's poses in ONE vector of these:
+// ceres::Covariance orders parameter blocks by their addresses, so blocks spread over separately
+// allocated buffers would order by the heap's history and change the last digits of standard
+// deviations from run to run.
+struct PoseBlock {
+  Eigen::Quaterniond rotation;  // coeffs() storage x, y, z, w
+  Eigen::Vector3d translation;
+};
+
 struct BoardReprojectionError {
   BoardReprojectionError(const Eigen::Vector2d& observed_px, const Eigen::Vector3d& point_in_board)
       : observed_px_(observed_px), point_in_board_(point_in_board) {}
