@@ -18,7 +18,9 @@ omni3d_library(omni3d_runner
     src/stages/triangulation_stages.cpp
     src/stages/compare_renderers.cpp
     src/stages/render.cpp
+    src/stages/render_options.cpp
     src/stages/calibration.cpp
+    src/stages/corner_accuracy.cpp
   DEPS
     omni3d_io
     omni3d_model

@@ -21,6 +21,7 @@ std::string RenderOptions::invalid_reason() const {
   if (!(noise.read_sigma >= 0 && noise.shot_scale >= 0 && noise.blur_sigma_px >= 0)) {
     return "noise parameters must be >= 0";
   }
+  if (std::string reason = degradation.invalid_reason(); !reason.empty()) return reason;
   return "";
 }
 

@@ -36,6 +36,48 @@ std::string frame_file(int index, const std::string& sensor, const std::string& 
   return name;
 }
 
+// world_from_rig `offset_s` seconds after frame i's time, interpolated toward (or extrapolated
+// from) its neighbour on that side: linear in translation, slerp in rotation.
+Rigid3d pose_at_offset(const std::vector<TrajectoryFrame>& frames, size_t i, double offset_s) {
+  if (frames.size() < 2 || offset_s == 0) return frames[i].world_from_rig;
+  const size_t j = (offset_s > 0 && i + 1 < frames.size()) || i == 0 ? i + 1 : i - 1;
+  const double dt = frames[j].time - frames[i].time;
+  if (dt == 0) return frames[i].world_from_rig;
+  const double f = offset_s / dt;
+  const Rigid3d& a = frames[i].world_from_rig;
+  const Rigid3d& b = frames[j].world_from_rig;
+  return Rigid3d(a.rotation.slerp(f, b.rotation),
+                 a.translation + f * (b.translation - a.translation));
+}
+
+// One sensor's image of frame i; with motion blur, the mean radiance of renders spread over the
+// exposure (the mask and range are those at the frame's time).
+RenderedImage render_frame(const Renderer& renderer, const RigSensor& sensor,
+                           const std::vector<TrajectoryFrame>& frames, size_t i,
+                           const RenderOptions& options) {
+  const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
+  const MotionBlur& motion = options.degradation.motion;
+  if (!motion.enabled()) return renderer.render(sensor.spec, world_from_sensor, options);
+  RenderOptions sub = options;
+  sub.write_range = false;
+  RenderedImage image;
+  cv::Mat sum;
+  for (int k = 0; k < motion.samples; ++k) {
+    const double offset = motion.exposure_s * ((k + 0.5) / motion.samples - 0.5);
+    RenderedImage part = renderer.render(
+        sensor.spec, pose_at_offset(frames, i, offset) * sensor.rig_from_sensor, sub);
+    if (k == 0) {
+      image = std::move(part);
+      sum = image.radiance.clone();
+    } else {
+      sum += part.radiance;
+    }
+  }
+  if (options.write_range) image = renderer.render(sensor.spec, world_from_sensor, options);
+  image.radiance = sum / motion.samples;
+  return image;
+}
+
 class Progress {
  public:
   Progress(bool enabled, int total) : enabled_(enabled && ::isatty(2)), total_(total) {}
@@ -72,8 +114,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
     FrameTruth frame = frame_truth(renderer, scene, rig, frames[i], index);
     for (size_t s = 0; s < rig.sensors.size(); ++s) {
       const RigSensor& sensor = rig.sensors[s];
-      const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
-      const RenderedImage image = renderer.render(sensor.spec, world_from_sensor, options);
+      const RenderedImage image = render_frame(renderer, sensor, frames, i, options);
       const std::uint64_t seed = mix64(options.seed ^ mix64(i * 16 + s + 1));
       frame.sensors[s].image = frame_file(index, sensor.name, extension);
       write_image(staging.path() / frame.sensors[s].image, finish_image(image, options, seed),

@@ -7,3 +7,6 @@ omni3d_test(corner_refine_tests
 omni3d_test(multi_board_tests
   SOURCES multi_board_test.cpp
   DEPS omni3d_board omni3d_sim)
+omni3d_test(corner_refine_realdata_tests
+  SOURCES corner_refine_realdata_test.cpp
+  DEPS omni3d_board omni3d_calib omni3d_io opencv_imgproc opencv_calib3d)

@@ -25,3 +25,8 @@ omni3d_scenario_test(table5_grids_detection scenarios/paper/table5_grids_detecti
 omni3d_scenario_test(table5_triangulation_render scenarios/paper/table5_triangulation_render.yaml TIMEOUT 600)
 # Design sweeps (baseline, resolution, mirror): the runner's sweep on a real stage, with checks.
 omni3d_scenario_test(triangulation_designs scenarios/design/triangulation_designs.yaml)
+# Table 1 on degraded renders (defocus 1.5 px, noise, 8 bits, JPEG 85), 8 + 3 views at 2 x 2
+# samples (the full one: scenarios/paper/table1_degraded.yaml), and corner refinement against
+# truth on three hard points of the degradation sweep (scenarios/corners/degradation_sweep.yaml).
+omni3d_scenario_test(table1_degraded_small scenarios/corners/table1_degraded_small.yaml TIMEOUT 600)
+omni3d_scenario_test(corner_sweep_small scenarios/corners/corner_sweep_small.yaml TIMEOUT 300)

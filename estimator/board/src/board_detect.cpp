@@ -130,15 +130,21 @@ BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
   }
 }
 
-void refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
+bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
                              const BoardDetectionOptions& options,
                              const UnifiedCamera<double>& camera,
                              std::vector<Eigen::Vector2d>* corners) {
   refine_corners(gray, board, options.max_subpix_window, corners);
-  if (!options.gnomonic_refinement) return;
-  CornerRefineOptions gnomonic = options.gnomonic;
-  gnomonic.max_window = options.max_subpix_window;
-  refine_corners_gnomonic(gray, board, camera, gnomonic, corners);
+  if (!options.gnomonic_refinement) return false;
+  CornerRefineOptions gnomonic_options = options.gnomonic;
+  gnomonic_options.max_window = options.max_subpix_window;
+  std::vector<Eigen::Vector2d> gnomonic = *corners;
+  refine_corners_gnomonic(gray, board, camera, gnomonic_options, &gnomonic);
+  // gnomonic keeps its corners on a tie, or takes cornerSubPix's when they are smoother.
+  const bool subpix_kept =
+      options.choose_smoother && choose_smoother_grid(board, *corners, &gnomonic);
+  *corners = std::move(gnomonic);
+  return !subpix_kept;
 }
 
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {

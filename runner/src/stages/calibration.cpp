@@ -24,6 +24,7 @@
 //     test_views: 10
 //     poses: {distance_m: [0.45, 0.9], zs: [-0.15, 0.45], max_tilt_deg: 35}
 //     render: {samples_per_axis: 3, read_sigma: 0.004, blur_sigma_px: 0.4}
+//                                          # and degradation: {...} (render_options.h)
 //     fix: []                              # names of intrinsics held fixed
 //     table1_points: 150
 //     corner_refinement: gnomonic         # or raw: cornerSubPix in the raw image only
@@ -41,6 +42,7 @@
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
+#include "render_options.h"
 #include "stages.h"
 
 namespace omni3d {
@@ -203,9 +205,7 @@ sim::RenderOptions read_render(const ConfigNode& params, int threads) {
   render.write_mask = false;
   if (const auto node = params.find("render")) {
     render.samples_per_axis = node->get_or<int>("samples_per_axis", 3);
-    render.noise.read_sigma = node->get_or<double>("read_sigma", 0.0);
-    render.noise.blur_sigma_px = node->get_or<double>("blur_sigma_px", 0.0);
-    render.noise.shot_scale = node->get_or<double>("shot_scale", 0.0);
+    stages::read_sensor_effects(*node, &render);
     render.exposure = node->get_or<double>("exposure", 1.0);
   }
   if (const std::string reason = render.invalid_reason(); !reason.empty()) {

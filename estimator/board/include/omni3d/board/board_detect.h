@@ -50,6 +50,7 @@ struct BoardDetectionOptions {
   int max_subpix_window = 7;                   // half-size limit of cornerSubPix's window, pixels
   bool gnomonic_refinement = true;  // then refine_corners_gnomonic under the detection's model
   CornerRefineOptions gnomonic;     // its options (its max_window: max_subpix_window)
+  bool choose_smoother = true;      // keep the smoother of the two grids (choose_smoother_grid)
   // When set, used instead of the approximate model from the mirror circle.
   std::optional<UnifiedCamera<double>> camera;
   std::string invalid_reason() const;
@@ -101,8 +102,9 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
 
 // The detectors' whole refinement of a found grid (BoardSpec order, raw pixels): refine_corners
 // with options.max_subpix_window, then, when options.gnomonic_refinement, refine_corners_gnomonic
-// under `camera` (the detection's model) with options.gnomonic.
-void refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
+// under `camera` (the detection's model) with options.gnomonic, kept when options.choose_smoother
+// finds its grid the smoother (corner_refine.h). Returns whether the gnomonic corners are kept.
+bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
                              const BoardDetectionOptions& options,
                              const UnifiedCamera<double>& camera,
                              std::vector<Eigen::Vector2d>* corners);
