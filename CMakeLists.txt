@@ -12,6 +12,8 @@ endif()
 option(OMNI3D_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
 option(OMNI3D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMNI3D_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OMNI3D_SANITIZE "Build with ASan and UBSan (scripts/sanitize.sh, build-asan/)" OFF)
+option(OMNI3D_FUZZ "Build the libFuzzer target with clang (scripts/fuzz.sh, build-fuzz/)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -38,6 +40,7 @@ endif()
 if(OMNI3D_WERROR)
   add_compile_options(-Werror)
 endif()
+include(cmake/sanitizers.cmake)
 
 # omni3d_library(NAME SOURCES... DEPS...): one library per folder, public headers in include/.
 function(omni3d_library name)
@@ -66,6 +69,10 @@ if(OMNI3D_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS ${name})
   endfunction()
   add_subdirectory(tests)
+endif()
+if(OMNI3D_FUZZ AND NOT OMNI3D_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # the fuzz build: the fuzzing executable and what it links
 endif()
