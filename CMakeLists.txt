@@ -39,12 +39,15 @@ if(OMNI3D_WERROR)
   add_compile_options(-Werror)
 endif()
 
+include(cmake/omni3dInstall.cmake)
 # omni3d_library(NAME SOURCES... DEPS...): one library per folder, public headers in include/.
 function(omni3d_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  omni3d_install_library(${name})
 endfunction()
 
 add_subdirectory(io)
@@ -53,6 +56,7 @@ add_subdirectory(sim)
 add_subdirectory(reports)
 add_subdirectory(runner)
 add_subdirectory(apps)
+omni3d_install_package()
 
 if(OMNI3D_BUILD_TESTS)
   enable_testing()

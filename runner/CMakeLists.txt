@@ -5,6 +5,8 @@ omni3d_library(omni3d_runner
     src/scenario.cpp
     src/run.cpp
     src/checks.cpp
+    src/baseline.cpp
+    src/software.cpp
     src/stages/registry.cpp
     src/stages/echo.cpp
     src/stages/mirror_fidelity.cpp
@@ -19,6 +21,7 @@ omni3d_library(omni3d_runner
     src/stages/compare_renderers.cpp
     src/stages/render.cpp
     src/stages/calibration.cpp
+    src/stages/figure_data.cpp
   DEPS
     omni3d_io
     omni3d_model
@@ -33,3 +36,5 @@ omni3d_library(omni3d_runner
     omni3d_board
 )
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)
+target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(omni3d_runner PRIVATE OMNI3D_VERSION="${PROJECT_VERSION}")

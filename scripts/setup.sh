@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   clang-format clang-tidy python3
+  python3-matplotlib chromium
 )
 missing=()
 for p in "${packages[@]}"; do

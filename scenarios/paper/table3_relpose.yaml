@@ -28,6 +28,9 @@ stages:
       baseline: 0.10
       noise_px: 0.2
       boards: *pairs
+# The CI gate (omni3d run --check --baseline tests/baselines): how much worse than its stored
+# baseline each metric may get.
+baseline_tolerance: {relative: 0.2}
 checks:
   - metric: relpose.baseline_error_pct
     max: 0.01

@@ -27,10 +27,12 @@
 //     fix: []                              # names of intrinsics held fixed
 //     table1_points: 150
 //     corner_refinement: gnomonic         # or raw: cornerSubPix in the raw image only
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
 
+#include "figure_data.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/detect_images.h"
 #include "omni3d/calib/board_pose.h"
@@ -38,6 +40,7 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/reports/format.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
@@ -214,6 +217,62 @@ sim::RenderOptions read_render(const ConfigNode& params, int threads) {
   return render;
 }
 
+// The report's calibration figures (estimator outputs only): the first view used, with its
+// detected corners and their reprojections by the calibrated model; and the residual of every
+// corner of every view over the image disc.
+json calibration_figures(const std::filesystem::path& out_dir, const CornersFile& corners,
+                         const CalibrationReport& report, const BoardSpec& board) {
+  const std::vector<Eigen::Vector3d> points = board.points();
+  std::vector<Eigen::Vector2d> first_detected, first_reprojected;
+  json x = json::array(), y = json::array(), dx = json::array(), dy = json::array();
+  double largest = 0.0;
+  for (const ViewResult& view : report.views) {
+    const auto detected =
+        std::find_if(corners.views.begin(), corners.views.end(),
+                     [&](const CalibrationView& v) { return v.name == view.name; });
+    if (detected == corners.views.end()) continue;
+    const bool first = first_detected.empty();
+    for (size_t k = 0; k < points.size(); ++k) {
+      Eigen::Vector2d px;
+      if (!report.camera.project(view.sensor_from_board * points[k], &px)) continue;
+      const Eigen::Vector2d& seen = detected->corners_px[k];
+      if (first) first_detected.push_back(seen), first_reprojected.push_back(px);
+      x.push_back(seen.x()), y.push_back(seen.y());
+      dx.push_back(px.x() - seen.x()), dy.push_back(px.y() - seen.y());
+      largest = std::max(largest, (px - seen).norm());
+    }
+  }
+  if (first_detected.empty()) return json::array();
+  const std::string image = stages::relative_to(report.views[0].name, out_dir);
+  const json view_panel = {
+      {"kind", "image"},
+      {"image", image},
+      {"overlays",
+       {{{"label", "detected"}, {"points", stages::points_json(first_detected)}, {"marker", "+"}},
+        {{"label", "reprojected"},
+         {"points", stages::points_json(first_reprojected)},
+         {"marker", "x"}}}}};
+  const double scale = largest > 0 ? 0.04 * corners.image_width / largest : 1.0;
+  const json residual_panel = {{"kind", "quiver"},
+                               {"x", x},
+                               {"y", y},
+                               {"dx", dx},
+                               {"dy", dy},
+                               {"scale", scale},
+                               {"image_size", {corners.image_width, corners.image_height}},
+                               {"xlabel", "u (px)"},
+                               {"ylabel", "v (px)"}};
+  return {stages::figure(out_dir, "calibration_view", "Detected corners and reprojections",
+                         image + ": detected corners (+) and their reprojection (x) by the "
+                                 "calibrated model and the view's estimated pose.",
+                         {view_panel}),
+          stages::figure(out_dir, "residual_map", "Calibration residuals over the image",
+                         "Reprojected minus detected corner, every corner of the " +
+                             std::to_string(report.views.size()) + " views, arrows magnified " +
+                             reports::format_number(scale) + " times (colour: length in px).",
+                         {residual_panel})};
+}
+
 }  // namespace
 
 json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
@@ -376,7 +435,8 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
                      {"calibrate_seconds", std::chrono::duration<double>(t2 - t1).count()}});
   return {{"metrics", metrics},
           {"tables", {table1_table, table2_table, parameter_table}},
-          {"files", {"calib.yaml", "corners.yaml", "timings.json"}}};
+          {"files", {"calib.yaml", "corners.yaml", "timings.json"}},
+          {"figures", calibration_figures(ctx.out_dir, corners, report, board)}};
 }
 
 }  // namespace omni3d
