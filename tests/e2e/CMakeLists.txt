@@ -1,7 +1,8 @@
 # End-to-end: real scenario files through the real command line, with their checks.
 # omni3d_scenario_test(NAME SCENARIO [TIMEOUT s] [BASELINE]): `omni3d run SCENARIO --check` must
 # exit 0; with BASELINE also against its stored baseline in tests/baselines/ (the CI gate: a
-# metric worse than its baseline by more than the scenario's tolerance fails). Their reports are
+# metric worse than its baseline by more than the scenario's tolerance fails). The gate runs the
+# paper scenarios' fast variants: exact projections, 2 x 2 samples, the fast Table 1. Their reports are
 # the fixture e2e_reports, which the browser test loads (tests/reports).
 set(OMNI3D_BASELINES ${CMAKE_SOURCE_DIR}/tests/baselines)
 function(omni3d_scenario_test name scenario)
@@ -21,16 +22,16 @@ endfunction()
 
 omni3d_scenario_test(mirror_fidelity scenarios/model/mirror_fidelity.yaml)
 # Tables 1-2 on 30 rendered 1024 x 1024 views: the calibration gate of issue 5.
-omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200 BASELINE)
+omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200)
 # Table 4 on seven rendered 1024 x 1024 positions along the rail (five boards detected in each),
 # with the exact-projection stages of the same file.
 omni3d_scenario_test(table4_rail scenarios/paper/table4_rail.yaml TIMEOUT 300 BASELINE)
 # Table 3 on six rendered 1024 x 1024 pairs (issue 6): baseline norm error <= 0.01 %.
-omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600 BASELINE)
+omni3d_scenario_test(table3_relpose_render scenarios/paper/table3_relpose_render.yaml TIMEOUT 600)
 # Table 5's pipeline on a rendered pair at 2 x 2 samples (detection of five grids, triangulation),
 # and the figure itself at 8 x 8 samples: below the paper on every grid (issue 6).
 omni3d_scenario_test(table5_grids_detection scenarios/paper/table5_grids_detection.yaml TIMEOUT 300 BASELINE)
-omni3d_scenario_test(table5_triangulation_render scenarios/paper/table5_triangulation_render.yaml TIMEOUT 600 BASELINE)
+omni3d_scenario_test(table5_triangulation_render scenarios/paper/table5_triangulation_render.yaml TIMEOUT 600)
 # Design sweeps (baseline, resolution, mirror): the runner's sweep on a real stage, with checks.
 omni3d_scenario_test(triangulation_designs scenarios/design/triangulation_designs.yaml)
 # Table 1 on degraded renders (defocus 1.5 px, noise, 8 bits, JPEG 85), 8 + 3 views at 2 x 2

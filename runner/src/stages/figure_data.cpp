@@ -14,7 +14,9 @@ nlohmann::json figure(const std::filesystem::path& out_dir, const std::string& n
                       const std::string& title, const std::string& caption,
                       const nlohmann::json& panels) {
   const std::string data = "fig_" + name + ".json";
-  write_json_atomic(out_dir / data, {{"panels", panels}});
+  // A single panel given as {panel} arrives as the object itself (brace elision).
+  const nlohmann::json list = panels.is_array() ? panels : nlohmann::json::array({panels});
+  write_json_atomic(out_dir / data, {{"panels", list}});
   return {{"name", name}, {"title", title}, {"caption", caption}, {"data", data}};
 }
 

@@ -16,7 +16,8 @@ namespace omni3d::stages {
 
 // [[u, v], ...]
 nlohmann::json points_json(const std::vector<Eigen::Vector2d>& points);
-// Writes {"panels": panels} to out_dir/fig_<name>.json; returns the stage result's figure entry.
+// Writes {"panels": panels} to out_dir/fig_<name>.json (one panel or a list); returns the stage
+// result's figure entry.
 nlohmann::json figure(const std::filesystem::path& out_dir, const std::string& name,
                       const std::string& title, const std::string& caption,
                       const nlohmann::json& panels);
