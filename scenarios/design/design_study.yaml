@@ -45,7 +45,7 @@ checks:
     why: "some design meets the target"
   - metric: designs.target_met.b10cm_paper1k_n02
     max: 0
-    why: "the paper's design (3.7 % at 5 m) does not"
+    why: "the paper's design (3.9 % at 5 m) does not"
   - metric: designs.variants.b20cm_paper2k_n02.d5m.optimal_mean_pct
     max: 1.5
     why: "twice the baseline and twice the resolution quarter the error"
