@@ -9,6 +9,7 @@ add_executable(omni3d
   scene_flags.cpp
   cmd_stereo_calibrate.cpp
   cmd_calibrate.cpp
+  flag_checks.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner

@@ -6,7 +6,9 @@
 #include <iostream>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/sim/renderer_agreement.h"
 #include "scene_flags.h"
 
@@ -41,13 +43,14 @@ void add_compare_renderers_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--texels-per-metre", flags->options.pov_export.texels_per_metre,
                   "resolution of the POV-Ray image maps of procedural textures")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive)
       ->capture_default_str();
   cmd->add_option("--povray", flags->options.povray.executable,
                   "POV-Ray executable (default: $OMNI3D_POVRAY, else povray on the PATH)");
   cmd->callback([flags]() {
     flags->options.sampling =
         flags->sampling == "grid" ? sim::PixelSampling::kGrid : sim::PixelSampling::kMultiJittered;
+    check_output_folder(flags->out, "--out");
     const auto loaded = flags->scene.load();
     StagingDir out(flags->out);
     nlohmann::json result = nlohmann::json::object();

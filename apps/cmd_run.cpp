@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/reports/report.h"
 #include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
@@ -36,6 +37,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   cmd->callback([flags]() {
+    check_output_folder(flags->out, "--out");
     // Every scenario is loaded (and so validated) before any of them runs.
     std::vector<Scenario> scenarios;
     for (const auto& file : expand_scenario_paths(flags->scenarios)) {

@@ -20,12 +20,15 @@
 #include <vector>
 
 #include "commands.h"
+#include "flag_checks.h"
+#include "omni3d/board/board_detect.h"
 #include "omni3d/board/mirror_circle.h"
 #include "omni3d/calib/board.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
 #include "omni3d/stereo/stereo_calibration.h"
@@ -77,11 +80,15 @@ UnifiedCamera<double> calibrate_sensor(const std::string& which,
 }
 
 void run(const StereoCalibrateArgs& args) {
+  check_output_file(args.out, "--out");
   if (args.low.size() != args.high.size()) {
     throw InputError("command line", 0, "--high",
                      "needs as many images as --low (" + std::to_string(args.low.size()) + ")");
   }
   const BoardSpec board = parse_board_size(args.board, args.square, "--board");
+  if (const std::string why = undetectable_board_reason(board); !why.empty()) {
+    throw InputError("command line", 0, "--board", why);
+  }
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
   if (!args.calib_low.empty()) low_cam = read_calibration(args.calib_low);
   if (!args.calib_high.empty()) high_cam = read_calibration(args.calib_high);
@@ -125,7 +132,7 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
   cmd->add_option("--square", args->square, "square side, metres")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive);
   cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (YAML)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--calib-high", args->calib_high, "calibration of the high sensor (YAML)")
@@ -136,7 +143,7 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_flag("--refine-intrinsics", args->refine_intrinsics,
                 "also refine both sensors' intrinsics in the joint refinement");
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteNonNegative);
   cmd->add_option("--out", args->out, "output RIG.yaml")->required();
   cmd->callback([args] { run(*args); });
 }

@@ -8,6 +8,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/reports/report.h"
 #include "omni3d/runner/stage.h"
 
@@ -219,6 +220,10 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
                        "another scenario of this run is also named '" + s.name + "'");
     }
   }
+  // Every output folder is checked before any scenario runs.
+  check_output_folder(options.out_dir, "--out");
+  for (const Scenario& s : scenarios) check_output_folder(options.out_dir / s.name, "--out");
+  prepare_output_root(options.out_dir, "--out");
   RunSummary summary;
   std::vector<json> all_metrics;
   for (const Scenario& s : scenarios) {

@@ -12,3 +12,20 @@ add_test(NAME cli_stereo.inputs
 set_tests_properties(cli_stereo.inputs PROPERTIES FIXTURES_SETUP cli_stereo_inputs TIMEOUT 300)
 gtest_discover_tests(cli_stereo_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED cli_stereo_inputs)
+
+# Output folders, output paths, flags and exit codes through the real binary (inputs from the
+# cli_stereo fixture); the kill test SIGKILLs render, run and calibrate at random points.
+add_executable(cli_output_tests cli_output_test.cpp)
+target_link_libraries(cli_output_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(cli_output_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                    OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(cli_output_tests omni3d)
+gtest_discover_tests(cli_output_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED cli_stereo_inputs)
+add_executable(kill_tests kill_test.cpp)
+target_link_libraries(kill_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(kill_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                              OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(kill_tests omni3d)
+gtest_discover_tests(kill_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED cli_stereo_inputs)

@@ -13,6 +13,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "cli.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/image_io.h"
 
@@ -25,29 +26,10 @@ const fs::path& dir() {
   return d;
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::read_text;
+using Result = test_support::CliResult;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `omni3d ARGS` in dir(); its output goes to files named after the running test (ctest may
-// run the tests in parallel).
-Result omni3d(const std::string& args) {
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = name + ".stdout.txt", err = name + ".stderr.txt";
-  const std::string command = "cd " + dir().string() + " && " + OMNI3D_BINARY_DIR +
-                              "/apps/omni3d " + args + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir() / out),
-          read_text(dir() / err)};
-}
+Result omni3d(const std::string& args) { return test_support::run_omni3d(dir(), args); }
 
 std::string frames(int count, const std::string& sensor) {
   std::string list;

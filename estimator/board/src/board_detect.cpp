@@ -120,9 +120,19 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
   }
 }
 
+std::string undetectable_board_reason(const BoardSpec& board) {
+  if (const std::string reason = board.invalid_reason(); !reason.empty()) return reason;
+  if (board.cols < 3 || board.rows < 3) {
+    return "a board is found in images only with at least 3x3 inner corners (OpenCV's "
+           "findChessboardCornersSB), got " +
+           std::to_string(board.cols) + "x" + std::to_string(board.rows);
+  }
+  return "";
+}
+
 BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
     : board_(board), options_(std::move(options)) {
-  if (const std::string reason = board_.invalid_reason(); !reason.empty()) {
+  if (const std::string reason = undetectable_board_reason(board_); !reason.empty()) {
     throw EstimationError("board detection: board: " + reason);
   }
   if (const std::string reason = options_.invalid_reason(); !reason.empty()) {

@@ -68,8 +68,13 @@ struct BoardDetection {
 UnifiedCamera<double> approximate_camera(const MirrorCircle& circle, double rim_zs,
                                          bool mirror_reflection);
 
+// Empty when `board` can be searched for in images, else why not: OpenCV's
+// findChessboardCornersSB needs more than 2 inner corners each way.
+std::string undetectable_board_reason(const BoardSpec& board);
+
 class BoardDetector {
  public:
+  // Throws EstimationError for an invalid or undetectable board or invalid options.
   BoardDetector(BoardSpec board, BoardDetectionOptions options);
 
   BoardDetection detect(const cv::Mat& image) const;

@@ -1,0 +1,43 @@
+#pragma once
+// Runs the built `omni3d` through the shell, as a user would, for the tests of the command line.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace omni3d::test_support {
+
+struct CliResult {
+  int status = -1;  // the exit status; -1 when killed by a signal
+  std::string out, err;
+};
+
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `omni3d ARGS` run in `cwd` (after the shell words `prefix`, e.g. "HOME=/x"); its output goes to
+// files in `cwd` named after the running test (ctest may run the tests in parallel).
+inline CliResult run_omni3d(const std::filesystem::path& cwd, const std::string& args,
+                            const std::string& prefix = "") {
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path out = cwd / (name + ".stdout.txt"),
+                              err = cwd / (name + ".stderr.txt");
+  const std::string command = "cd '" + cwd.string() + "' && " + prefix + " " + OMNI3D_BINARY_DIR +
+                              "/apps/omni3d " + args + " >'" + out.string() + "' 2>'" +
+                              err.string() + "'";
+  const int status = std::system(command.c_str());
+  CliResult result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return result;
+}
+
+}  // namespace omni3d::test_support

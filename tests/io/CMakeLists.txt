@@ -1,0 +1,3 @@
+omni3d_test(io_tests
+  SOURCES output_path_test.cpp staging_dir_test.cpp
+  DEPS omni3d_io)
