@@ -10,6 +10,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/reports/figures.h"
 #include "omni3d/reports/format.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/reports/report.h"
 #include "omni3d/runner/baseline.h"
 #include "omni3d/runner/stage.h"
@@ -313,6 +314,10 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
   if (options.check && !options.baseline_dir.empty() && !options.update_baseline) {
     for (const Scenario& s : scenarios) load_baseline(options.baseline_dir, s.name);
   }
+  // Every output folder is checked before any scenario runs.
+  check_output_folder(options.out_dir, "--out");
+  for (const Scenario& s : scenarios) check_output_folder(options.out_dir / s.name, "--out");
+  prepare_output_root(options.out_dir, "--out");
   RunSummary summary;
   std::vector<json> all_metrics;
   for (const Scenario& s : scenarios) {
