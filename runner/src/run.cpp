@@ -8,9 +8,9 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/reports/figures.h"
 #include "omni3d/reports/format.h"
-#include "omni3d/io/output_path.h"
 #include "omni3d/reports/report.h"
 #include "omni3d/runner/baseline.h"
 #include "omni3d/runner/stage.h"
