@@ -40,4 +40,22 @@ inline CliResult run_omni3d(const std::filesystem::path& cwd, const std::string&
   return result;
 }
 
+// The folder of the cli_stereo fixture's inputs (make_inputs.sh): r/ (three rendered pairs of a
+// 512 x 512 rig), rig_512.yaml, poses_3.yaml, calib_512.yaml, RIG_fixture.yaml.
+inline const std::filesystem::path& cli_stereo_inputs() {
+  static const std::filesystem::path d =
+      std::filesystem::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
+  return d;
+}
+
+// Makes the inputs unless ctest's fixture cli_stereo.inputs already did (a test binary run
+// directly). For SetUpTestSuite.
+inline void make_cli_stereo_inputs() {
+  if (std::filesystem::exists(cli_stereo_inputs() / "RIG_fixture.yaml")) return;
+  const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
+                              "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR + "/apps/omni3d " +
+                              OMNI3D_SOURCE_DIR + " " + cli_stereo_inputs().string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+}
+
 }  // namespace omni3d::test_support

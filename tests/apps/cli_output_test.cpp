@@ -20,10 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::CliResult;
 
-const fs::path& inputs() {
-  static const fs::path d = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
-  return d;
-}
+const fs::path& inputs() { return test_support::cli_stereo_inputs(); }
 
 const std::string kScene = std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml";
 
@@ -57,14 +54,7 @@ std::vector<std::string> tree(const fs::path& folder) {
 
 class CliOutput : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    if (!fs::exists(inputs() / "RIG_fixture.yaml")) {
-      const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
-                                  "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR +
-                                  "/apps/omni3d " + OMNI3D_SOURCE_DIR + " " + inputs().string();
-      ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    }
-  }
+  static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 
   // Each test works in a fresh folder holding a file `a` and a folder `s` with a file in it.
   void SetUp() override {

@@ -21,10 +21,7 @@ namespace omni3d {
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path& dir() {
-  static const fs::path d = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
-  return d;
-}
+const fs::path& dir() { return test_support::cli_stereo_inputs(); }
 
 using test_support::read_text;
 using Result = test_support::CliResult;
@@ -40,14 +37,7 @@ std::string frames(int count, const std::string& sensor) {
 
 class CliStereo : public ::testing::Test {
  protected:
-  // The inputs (make_inputs.sh, normally run once by ctest's fixture cli_stereo.inputs).
-  static void SetUpTestSuite() {
-    if (fs::exists(dir() / "RIG_fixture.yaml")) return;
-    const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
-                                "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR +
-                                "/apps/omni3d " + OMNI3D_SOURCE_DIR + " " + dir().string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  }
+  static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 
   std::string calibrate_args(int pairs) const {
     return "stereo-calibrate --low" + frames(pairs, "low") + " --high" + frames(pairs, "high") +

@@ -41,10 +41,7 @@ struct KillCase {
   std::vector<std::string> outputs;         // the files and folders they write, relative
 };
 
-const fs::path& inputs() {
-  static const fs::path d = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
-  return d;
-}
+const fs::path& inputs() { return test_support::cli_stereo_inputs(); }
 
 std::string input(const std::string& name) { return (inputs() / name).string(); }
 
@@ -59,11 +56,8 @@ std::string scenario_text(int seed) {
 
 std::vector<KillCase> kill_cases() {
   const std::string scene = std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml";
-  const std::vector<std::string> render = {"render",       scene,
-                                           "--rig",        input("rig_512.yaml"),
-                                           "--trajectory", input("poses_3.yaml"),
-                                           "--spp-axis",   "1",
-                                           "--quiet",      "--out",
+  const std::vector<std::string> render = {"render",     scene, "--rig",   input("rig_512.yaml"),
+                                           "--spp-axis", "1",   "--quiet", "--out",
                                            "seq"};
   const std::vector<std::string> run = {"run", "--repo", OMNI3D_SOURCE_DIR, "--out", "runs"};
   std::vector<std::string> calibrate = {
@@ -158,13 +152,7 @@ int env_or(const char* name, int fallback) {
 
 class KillTest : public ::testing::TestWithParam<KillCase> {
  protected:
-  static void SetUpTestSuite() {
-    if (fs::exists(inputs() / "RIG_fixture.yaml")) return;
-    const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
-                                "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR +
-                                "/apps/omni3d " + OMNI3D_SOURCE_DIR + " " + inputs().string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  }
+  static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 };
 
 // Each output is one of the allowed snapshots (nullopt: absent).
