@@ -10,7 +10,7 @@
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
-//    are straight.
+//    are straight; of the two grids the smoother is kept (choose_smoother_grid).
 // 4. Order (order_board_corners): corner k = row * cols + col of BoardSpec, the board frame's z
 //    pointing away from the viewer (x, y, z right-handed as seen from the front: in a non-mirrored
 //    view x -> y turns clockwise on screen; the model's sign of gamma_u * gamma_v says whether the

@@ -74,8 +74,9 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
                                             std::vector<Eigen::Vector2d>* corners);
 
 // The roughness of a grid (BoardSpec order, pixels): the mean squared third difference
-// c[i] - 3 c[i+1] + 3 c[i+2] - c[i+3] along every row and column (px^2; its noise-only value is
-// 20 sigma^2 for independent corner errors of sigma per axis). 0 when no line has 4 corners.
+// c[i] - 3 c[i+1] + 3 c[i+2] - c[i+3] along every row and column (px^2, both axes; its
+// noise-only value is 40 sigma^2 for independent corner errors of sigma per axis). 0 when no line
+// has 4 corners.
 double grid_roughness(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corners);
 
 // Of two refinements of one grid, the smoother (grid_roughness); `first` on a tie. Returns whether
