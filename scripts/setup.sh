@@ -8,6 +8,7 @@ packages=(
   libopenimageio-dev openimageio-tools povray
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libopengv-dev
   clang-format clang-tidy python3
 )
 missing=()
