@@ -42,14 +42,6 @@ struct StereoCalibrateArgs {
   int min_pairs = 2;
 };
 
-// The unified model of a calibration file: our named fields at the top level, or under
-// `camera:` (as CALIB.yaml embeds them). Other keys of the file belong to its writer.
-UnifiedCamera<double> read_calibration(const std::string& file) {
-  const ConfigNode root = ConfigNode::load(file);
-  if (root.has("camera")) return read_unified_camera(root.at("camera"));
-  return read_unified_camera(root);
-}
-
 // Calibrates one sensor from its detections when no calibration file is given.
 UnifiedCamera<double> calibrate_sensor(const std::string& which,
                                        const std::vector<std::optional<Corners>>& corners,
@@ -83,8 +75,8 @@ void run(const StereoCalibrateArgs& args) {
   }
   const BoardSpec board = parse_board_size(args.board, args.square, "--board");
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
-  if (!args.calib_low.empty()) low_cam = read_calibration(args.calib_low);
-  if (!args.calib_high.empty()) high_cam = read_calibration(args.calib_high);
+  if (!args.calib_low.empty()) low_cam = read_calibration_file(args.calib_low);
+  if (!args.calib_high.empty()) high_cam = read_calibration_file(args.calib_high);
   const std::vector<std::filesystem::path> low_files(args.low.begin(), args.low.end());
   const std::vector<std::filesystem::path> high_files(args.high.begin(), args.high.end());
   const BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);

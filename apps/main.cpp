@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   omni3d::apps::add_compare_renderers_command(app);
   omni3d::apps::add_calibrate_command(app);
   omni3d::apps::add_stereo_calibrate_command(app);
+  omni3d::apps::add_slam_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

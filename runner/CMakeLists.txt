@@ -19,6 +19,7 @@ omni3d_library(omni3d_runner
     src/stages/compare_renderers.cpp
     src/stages/render.cpp
     src/stages/calibration.cpp
+    src/stages/slam.cpp
   DEPS
     omni3d_io
     omni3d_model
@@ -27,6 +28,8 @@ omni3d_library(omni3d_runner
     omni3d_calib
     omni3d_geometry
     omni3d_stereo
+    omni3d_slam
+    omni3d_eval
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
     Ceres::ceres

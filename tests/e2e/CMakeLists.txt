@@ -25,3 +25,5 @@ omni3d_scenario_test(table5_grids_detection scenarios/paper/table5_grids_detecti
 omni3d_scenario_test(table5_triangulation_render scenarios/paper/table5_triangulation_render.yaml TIMEOUT 600)
 # Design sweeps (baseline, resolution, mirror): the runner's sweep on a real stage, with checks.
 omni3d_scenario_test(triangulation_designs scenarios/design/triangulation_designs.yaml)
+# Section 5.4's SLAM on a 6 m, 512 x 512 rendered drive along the building front (issue 10).
+omni3d_scenario_test(slam_facade_small scenarios/paper/slam_facade_small.yaml TIMEOUT 300)

@@ -38,8 +38,9 @@ void expect_pose_near(const Rigid3d& a, const Rigid3d& b, double tol) {
 TEST(AbsolutePose, CentralNoiseFreeRecoveryToMicro) {
   std::mt19937_64 rng(3);
   const StereoRig rig = testing::synthetic_rig();
-  const Rigid3d truth(Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())),
-                      Eigen::Vector3d(1.0, -0.5, 0.2));
+  const Rigid3d truth(
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())),
+      Eigen::Vector3d(1.0, -0.5, 0.2));
   const Correspondences c = make(rng, truth, rig, 60, false, 0.0);
   const AbsolutePoseReport r = estimate_absolute_pose(c.rays, c.points, {});
   ASSERT_TRUE(r.success);
@@ -74,7 +75,8 @@ TEST(AbsolutePose, NoisyBearingsWithinTolerance) {
 }
 
 TEST(AbsolutePose, TooFewPairsIsNoPoseNotACrash) {
-  const AbsolutePoseReport r = estimate_absolute_pose({BodyRay{}, BodyRay{}}, {{1, 0, 0}, {0, 1, 0}}, {});
+  const AbsolutePoseReport r =
+      estimate_absolute_pose({BodyRay{}, BodyRay{}}, {{1, 0, 0}, {0, 1, 0}}, {});
   EXPECT_FALSE(r.success);
 }
 

@@ -43,7 +43,8 @@ Scene make_scene(std::mt19937_64& rng, int keyframes, int points) {
   return s;
 }
 
-SlamMap perturbed(std::mt19937_64& rng, const SlamMap& truth, double pose_sigma, double point_sigma) {
+SlamMap perturbed(std::mt19937_64& rng, const SlamMap& truth, double pose_sigma,
+                  double point_sigma) {
   std::normal_distribution<double> n(0.0, 1.0);
   SlamMap m = truth;
   for (std::size_t k = 1; k < m.keyframes.size(); ++k) {
@@ -52,7 +53,8 @@ SlamMap perturbed(std::mt19937_64& rng, const SlamMap& truth, double pose_sigma,
         pose_sigma * Eigen::Vector3d(n(rng), n(rng), n(rng)));
     m.keyframes[k].set_world_from_low(delta * m.keyframes[k].world_from_low());
   }
-  for (Landmark& l : m.landmarks) l.point_in_world += point_sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
+  for (Landmark& l : m.landmarks)
+    l.point_in_world += point_sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
   return m;
 }
 

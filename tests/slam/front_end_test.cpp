@@ -74,7 +74,8 @@ TEST(FrontEnd, TheEpipolarGateRejectsAnIdenticalDescriptorOffTheEpipolarPlane) {
   const std::size_t before = match_stereo(f.low, f.high, rig.high_from_low, cv::NORM_L2, {}).size();
   // Rotate every high bearing by 2 degrees about the vertical: descriptors still agree, geometry
   // does not.
-  for (Eigen::Vector3d& b : f.high.bearings) b = Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitZ()) * b;
+  for (Eigen::Vector3d& b : f.high.bearings)
+    b = Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitZ()) * b;
   const std::size_t after = match_stereo(f.low, f.high, rig.high_from_low, cv::NORM_L2, {}).size();
   EXPECT_GT(before, 100u);
   EXPECT_LT(after, before / 10);

@@ -13,7 +13,8 @@ struct TwoFrames {
 };
 
 TwoFrames make(std::mt19937_64& rng, const Rigid3d& current_from_previous, int n) {
-  const testing::BearingPairs pairs = testing::make_pairs(rng, current_from_previous, n, M_PI, 1.5, 12.0);
+  const testing::BearingPairs pairs =
+      testing::make_pairs(rng, current_from_previous, n, M_PI, 1.5, 12.0);
   TwoFrames f{pairs.low, pairs.high, {}, {}};
   for (int i = 0; i < n; i += 3) {  // a third of them were also triangulated by the stereo rig
     f.points_previous.push_back(pairs.points_in_low[i]);
@@ -36,8 +37,10 @@ TEST(MotionEssential, NoiseFreeRecoveryWithTheScaleExactFromStereoPoints) {
   // Fig 9: the chosen candidate reprojects near zero, the other three are aberrant.
   const PoseChoice& c = m.relative.choice;
   for (int i = 0; i < 4; ++i) {
-    if (i == c.chosen) EXPECT_LT(c.mean_error_rad[i], 1e-6);
-    else EXPECT_GT(c.mean_error_rad[i], 1e-2);
+    if (i == c.chosen)
+      EXPECT_LT(c.mean_error_rad[i], 1e-6);
+    else
+      EXPECT_GT(c.mean_error_rad[i], 1e-2);
   }
 }
 

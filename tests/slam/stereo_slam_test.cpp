@@ -98,7 +98,7 @@ TEST(StereoSlam, BlankWallMissingFrameAndStandingStillAreReportedAndTrackingResu
   const SlamRun run = run_slam(SlamOptions{}, path, [](int k, FrameFeatures* f) {
     if (k == 3) *f = FrameFeatures{};  // a blank wall: no features at all
     if (k == 9) f->high = SensorFeatures{};
-    return k != 5;                     // frame 5 is missing
+    return k != 5;  // frame 5 is missing
   });
   EXPECT_EQ(run.logs[3].state, TrackState::kSkipped);
   EXPECT_NE(run.logs[3].message.find("too few features"), std::string::npos);
@@ -124,6 +124,31 @@ TEST(StereoSlam, AJumpToUnseenPlaceIsLostThenReinitialised) {
   EXPECT_NE(run.logs[5].message.find("re-initialised"), std::string::npos);
   EXPECT_EQ(run.logs[6].state, TrackState::kRelocalised);  // frame 4's keyframe still matches
   EXPECT_EQ(run.trajectory.size(), path.size());
+}
+
+}  // namespace
+}  // namespace omni3d
+
+namespace omni3d {
+namespace {
+
+TEST(StereoSlam, ReturningToTheStartClosesALoopAndStaysExact) {
+  std::vector<Rigid3d> path;
+  for (int k = 0; k < 20; ++k) {
+    const bool back = k >= 10;
+    path.emplace_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(back ? M_PI : 0.0, Eigen::Vector3d::UnitZ())),
+        Eigen::Vector3d(0.5 * (back ? 19 - k : k), 0.0, 0.0));
+  }
+  SlamOptions options;
+  options.loop_closure = true;
+  options.loop_min_separation = 12;
+  const SlamRun run = run_slam(options, path, keep_all);
+  int loops = 0;
+  for (const FrameLog& log : run.logs)
+    loops += log.message.find("loop closed") != std::string::npos;
+  EXPECT_GE(loops, 1);
+  EXPECT_LT(max_position_error(run.trajectory, path), 1e-6);
 }
 
 }  // namespace

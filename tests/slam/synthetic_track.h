@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
+#include "../geometry/synthetic_bearings.h"
 #include "omni3d/model/stereo_rig.h"
 #include "omni3d/slam/stereo_slam.h"
-#include "../geometry/synthetic_bearings.h"
 
 namespace omni3d::testing {
 
@@ -77,7 +77,8 @@ inline SensorFeatures observe(const UnifiedCamera<double>& camera, const Rigid3d
 inline FrameFeatures observe_frame(const StereoRig& rig, const Rigid3d& world_from_low,
                                    const SyntheticLandmarks& lm) {
   const Rigid3d low_from_world = world_from_low.inverse();
-  return {observe(rig.low, low_from_world, lm), observe(rig.high, rig.high_from_low * low_from_world, lm)};
+  return {observe(rig.low, low_from_world, lm),
+          observe(rig.high, rig.high_from_low * low_from_world, lm)};
 }
 
 }  // namespace omni3d::testing

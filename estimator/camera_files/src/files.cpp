@@ -37,6 +37,12 @@ Camera checked(const Camera& camera, const ConfigNode& node) {
 
 // ----- our named fields
 
+UnifiedCamera<double> read_calibration_file(const std::filesystem::path& file) {
+  const ConfigNode root = ConfigNode::load(file);
+  if (root.has("camera")) return read_unified_camera(root.at("camera"));
+  return read_unified_camera(root);
+}
+
 Camera read_unified_camera(const ConfigNode& node) {
   if (!node.is_map()) throw node.error("expected a mapping with xi, gamma_u, gamma_v, u0, v0, k");
   Camera::VecN p = Camera::VecN::Zero();

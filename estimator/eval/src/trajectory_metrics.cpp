@@ -51,8 +51,8 @@ Alignment umeyama_alignment(const AssociatedPairs& pairs, bool with_scale) {
                              ? std::cbrt(m.topLeftCorner<3, 3>().determinant())
                              : 1.0
                        : 1.0;
-  a.reference_from_estimate =
-      Rigid3d(Eigen::Matrix3d(m.topLeftCorner<3, 3>() / a.scale), Eigen::Vector3d(m.topRightCorner<3, 1>()));
+  a.reference_from_estimate = Rigid3d(Eigen::Matrix3d(m.topLeftCorner<3, 3>() / a.scale),
+                                      Eigen::Vector3d(m.topRightCorner<3, 1>()));
   return a;
 }
 
@@ -60,10 +60,14 @@ Alignment umeyama_alignment(const AssociatedPairs& pairs, bool with_scale) {
 
 std::string to_string(AlignmentKind kind) {
   switch (kind) {
-    case AlignmentKind::kNone: return "none";
-    case AlignmentKind::kFirstPose: return "first_pose";
-    case AlignmentKind::kSE3: return "se3";
-    case AlignmentKind::kSim3: return "sim3";
+    case AlignmentKind::kNone:
+      return "none";
+    case AlignmentKind::kFirstPose:
+      return "first_pose";
+    case AlignmentKind::kSE3:
+      return "se3";
+    case AlignmentKind::kSim3:
+      return "sim3";
   }
   return "?";
 }

@@ -1,8 +1,8 @@
 #include "omni3d/features/features.h"
 
-#include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <numeric>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <tuple>
 
@@ -19,9 +19,12 @@ FeatureType feature_type_from_string(const std::string& name) {
 
 std::string to_string(FeatureType type) {
   switch (type) {
-    case FeatureType::kSift: return "sift";
-    case FeatureType::kOrb: return "orb";
-    case FeatureType::kAkaze: return "akaze";
+    case FeatureType::kSift:
+      return "sift";
+    case FeatureType::kOrb:
+      return "orb";
+    case FeatureType::kAkaze:
+      return "akaze";
   }
   return "?";
 }

@@ -30,9 +30,8 @@ FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high,
   if (timing) timing->convert_s = seconds_since(start);
   start = std::chrono::steady_clock::now();
   FrameFeatures f;
-  std::thread high_thread([&] {
-    f.high = detector_.detect(gray_high, usable_mask(mask_high_, gray_high), high_);
-  });
+  std::thread high_thread(
+      [&] { f.high = detector_.detect(gray_high, usable_mask(mask_high_, gray_high), high_); });
   f.low = detector_.detect(gray_low, usable_mask(mask_low_, gray_low), low_);
   high_thread.join();
   if (timing) timing->detect_s = seconds_since(start);
@@ -43,7 +42,8 @@ cv::Mat mirror_mask(const std::filesystem::path& mask_file, const cv::Mat& image
                     double margin_px) {
   if (!mask_file.empty() && std::filesystem::exists(mask_file)) {
     cv::Mat mask = read_image(mask_file);
-    if (mask.depth() != CV_8U) mask.convertTo(mask, CV_8U, mask.depth() == CV_16U ? 1.0 / 257 : 255);
+    if (mask.depth() != CV_8U)
+      mask.convertTo(mask, CV_8U, mask.depth() == CV_16U ? 1.0 / 257 : 255);
     return mask;
   }
   if (image.empty()) return cv::Mat();

@@ -63,8 +63,8 @@ StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high
     if (!t.in_front() || t.point_in_a.norm() > options.max_depth_m) continue;
     const Eigen::Vector3d high_centre_in_low = high_from_low.inverse().translation;
     const Eigen::Vector3d ray_high = t.point_in_a - high_centre_in_low;
-    const double parallax = std::acos(
-        std::clamp(t.point_in_a.normalized().dot(ray_high.normalized()), -1.0, 1.0));
+    const double parallax =
+        std::acos(std::clamp(t.point_in_a.normalized().dot(ray_high.normalized()), -1.0, 1.0));
     if (parallax < options.min_parallax_rad) continue;
     out.push_back({i, j, t.point_in_a});
   }

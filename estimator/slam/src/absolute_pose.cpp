@@ -97,8 +97,8 @@ void CentralP3PEstimator::Residuals(const std::vector<BodyRay>& rays,
   angular_residuals(rays, points, m, residuals);
 }
 
-std::vector<Rigid3d> NoncentralGP3PEstimator::Estimate(
-    const std::vector<BodyRay>& rays, const std::vector<Eigen::Vector3d>& points) {
+std::vector<Rigid3d> NoncentralGP3PEstimator::Estimate(const std::vector<BodyRay>& rays,
+                                                       const std::vector<Eigen::Vector3d>& points) {
   const NoncentralData data(rays, points);
   const NoncentralAbsoluteAdapter adapter = data.adapter();
   std::vector<Rigid3d> models;

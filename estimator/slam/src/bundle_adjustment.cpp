@@ -75,14 +75,15 @@ bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const 
 std::string BundleAdjustmentReport::brief() const {
   std::ostringstream s;
   s << "BA " << variable_keyframes << "+" << fixed_keyframes << " keyframes, " << landmarks
-    << " points, " << observations << " obs (" << linear_solver << "): " << initial_rms_px
-    << " -> " << final_rms_px << " px in " << iterations << " it, " << seconds << " s";
+    << " points, " << observations << " obs (" << linear_solver << "): " << initial_rms_px << " -> "
+    << final_rms_px << " px in " << iterations << " it, " << seconds << " s";
   return s.str();
 }
 
 BundleAdjustmentOptions global_window(const SlamMap& map) {
   BundleAdjustmentOptions o;
-  for (int k = 0; k < static_cast<int>(map.keyframes.size()); ++k) o.variable_keyframes.push_back(k);
+  for (int k = 0; k < static_cast<int>(map.keyframes.size()); ++k)
+    o.variable_keyframes.push_back(k);
   return o;
 }
 
@@ -104,11 +105,11 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
     Landmark& lm = map->landmarks[l];
     for (const Observation& o : lm.observations) {
       Keyframe& kf = map->keyframes[o.keyframe];
-      problem.AddResidualBlock(StereoRigProjectionError::Create(camera_of(rig, o.sensor),
-                                                                sensor_from_low(rig, o.sensor),
-                                                                o.pixel),
-                               &loss, kf.low_from_world.rotation.coeffs().data(),
-                               kf.low_from_world.translation.data(), lm.point_in_world.data());
+      problem.AddResidualBlock(
+          StereoRigProjectionError::Create(camera_of(rig, o.sensor), sensor_from_low(rig, o.sensor),
+                                           o.pixel),
+          &loss, kf.low_from_world.rotation.coeffs().data(), kf.low_from_world.translation.data(),
+          lm.point_in_world.data());
       ++report->observations;
       if (used_keyframes.insert(o.keyframe).second) {
         problem.SetManifold(kf.low_from_world.rotation.coeffs().data(), &quaternion_manifold);
@@ -120,7 +121,8 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
     }
   }
   report->variable_keyframes = report->fixed_keyframes = 0;
-  for (int k : used_keyframes) (variable[k] ? report->variable_keyframes : report->fixed_keyframes)++;
+  for (int k : used_keyframes)
+    (variable[k] ? report->variable_keyframes : report->fixed_keyframes)++;
   if (report->variable_keyframes == 0) return;
   ceres::Solver::Options solver;
   solver.linear_solver_type = report->variable_keyframes <= options.dense_schur_max_keyframes
@@ -160,8 +162,7 @@ BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmen
   report.outliers_removed = remove_outliers(rig, landmarks, options.max_outlier_px, map);
   if (report.outliers_removed > 0) solve(rig, options, variable, landmarks, map, &report);
   report.final_rms_px = rms_px(rig, *map, landmarks);
-  report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
 

@@ -1,6 +1,7 @@
 #include "omni3d/slam/sequence_slam.h"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "omni3d/eval/tum.h"
@@ -44,16 +45,23 @@ int SequenceSlamResult::count(TrackState s) const {
 SequenceSlamResult run_sequence_slam(
     const Sequence& sequence, const StereoRig& rig, const SequenceSlamOptions& options,
     const std::function<void(const FrameLog&, int, int)>& progress) {
-  const StereoFrontEnd front(rig.low, rig.high, options.features,
-                             mirror_mask(sequence.dir / "mask_low.png", first_image(sequence, false)),
-                             mirror_mask(sequence.dir / "mask_high.png", first_image(sequence, true)));
+  const StereoFrontEnd front(
+      rig.low, rig.high, options.features,
+      mirror_mask(sequence.dir / "mask_low.png", first_image(sequence, false)),
+      mirror_mask(sequence.dir / "mask_high.png", first_image(sequence, true)));
   SlamOptions slam_options = options.slam;
   slam_options.norm_type = front.detector().norm_type();
+  if (options.gate_px > 0) {
+    const double rad = options.gate_px / std::abs(rig.low.gamma_u());
+    slam_options.stereo.max_epipolar_angle_rad = rad;
+    slam_options.absolute.max_error_rad = rad;
+    slam_options.essential.relative.max_error_rad = rad;
+  }
   StereoSlam slam(rig, slam_options);
   SequenceSlamResult result;
-  const int total = options.max_frames > 0
-                        ? std::min<int>(options.max_frames, static_cast<int>(sequence.frames.size()))
-                        : static_cast<int>(sequence.frames.size());
+  const int total = options.max_frames > 0 ? std::min<int>(options.max_frames,
+                                                           static_cast<int>(sequence.frames.size()))
+                                           : static_cast<int>(sequence.frames.size());
   for (int i = 0; i < total; ++i) {
     const SequenceFrame& frame = sequence.frames[i];
     const double t = static_cast<double>(frame.t_ns) * 1e-9;
@@ -115,7 +123,8 @@ std::string map_ply(const SlamMap& map) {
     ++n;
   }
   return "ply\nformat ascii 1.0\ncomment omni3d slam map, world = first low sensor frame\n"
-         "element vertex " + std::to_string(n) +
+         "element vertex " +
+         std::to_string(n) +
          "\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + points.str();
 }
 

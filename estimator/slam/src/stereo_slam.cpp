@@ -21,7 +21,8 @@ std::vector<int> index_of_low(const StereoMatches& stereo, int low_size) {
 }  // namespace
 
 MotionInitialisation motion_initialisation_from_string(const std::string& name) {
-  for (MotionInitialisation m : {MotionInitialisation::kAbsolutePose, MotionInitialisation::kEssential}) {
+  for (MotionInitialisation m :
+       {MotionInitialisation::kAbsolutePose, MotionInitialisation::kEssential}) {
     if (to_string(m) == name) return m;
   }
   throw std::invalid_argument("unknown initialisation '" + name + "' (absolute_pose, essential)");
@@ -33,11 +34,16 @@ std::string to_string(MotionInitialisation m) {
 
 std::string to_string(TrackState s) {
   switch (s) {
-    case TrackState::kInitialised: return "initialised";
-    case TrackState::kTracking: return "tracking";
-    case TrackState::kRelocalised: return "relocalised";
-    case TrackState::kLost: return "lost";
-    case TrackState::kSkipped: return "skipped";
+    case TrackState::kInitialised:
+      return "initialised";
+    case TrackState::kTracking:
+      return "tracking";
+    case TrackState::kRelocalised:
+      return "relocalised";
+    case TrackState::kLost:
+      return "lost";
+    case TrackState::kSkipped:
+      return "skipped";
   }
   return "?";
 }
@@ -73,16 +79,16 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   log.features_low = features.low.size();
   log.features_high = features.high.size();
   if (std::min(log.features_low, log.features_high) < options_.min_features) {
-    return skip(frame, t, "too few features (" + std::to_string(log.features_low) + " low, " +
-                              std::to_string(log.features_high) + " high)");
+    return skip(frame, t,
+                "too few features (" + std::to_string(log.features_low) + " low, " +
+                    std::to_string(log.features_high) + " high)");
   }
-  StereoMatches stereo =
-      match_stereo(features.low, features.high, rig_.high_from_low, options_.norm_type,
-                   options_.stereo);
+  StereoMatches stereo = match_stereo(features.low, features.high, rig_.high_from_low,
+                                      options_.norm_type, options_.stereo);
   log.stereo_matches = static_cast<int>(stereo.size());
   if (log.stereo_matches < options_.min_stereo_matches) {
-    FrameLog skipped = skip(frame, t, "too few stereo matches (" +
-                                          std::to_string(log.stereo_matches) + ")");
+    FrameLog skipped =
+        skip(frame, t, "too few stereo matches (" + std::to_string(log.stereo_matches) + ")");
     skipped.features_low = log.features_low;
     skipped.features_high = log.features_high;
     skipped.stereo_matches = log.stereo_matches;
@@ -120,21 +126,26 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   log.temporal_matches = located.temporal_matches;
   log.inliers = static_cast<int>(located.associations.size());
   log.state = ref == last ? TrackState::kTracking : TrackState::kRelocalised;
-  if (ref != last) log.message = "relocalised against keyframe of frame " +
-                                 std::to_string(map_.keyframes[ref].frame);
+  if (ref != last)
+    log.message =
+        "relocalised against keyframe of frame " + std::to_string(map_.keyframes[ref].frame);
   const Rigid3d last_from_cur = world_from_keyframe(last).inverse() * located.world_from_low;
-  const bool moved = last_from_cur.translation.norm() >= options_.keyframe_min_translation_m ||
-                     Eigen::AngleAxisd(last_from_cur.rotation).angle() >=
-                         options_.keyframe_min_rotation_rad;
+  const bool moved =
+      last_from_cur.translation.norm() >= options_.keyframe_min_translation_m ||
+      Eigen::AngleAxisd(last_from_cur.rotation).angle() >= options_.keyframe_min_rotation_rad;
   if (!moved && ref == last) {
     poses_.push_back({frame, t, last, last_from_cur});
     if (log.message.empty()) log.message = "still: not a keyframe";
     return log;
   }
-  add_keyframe(frame, t, located.world_from_low, features, std::move(stereo),
-               located.associations);
+  add_keyframe(frame, t, located.world_from_low, features, std::move(stereo), located.associations);
   log.keyframe = true;
   if (options_.local_bundle_adjustment) log.ba_seconds = local_bundle_adjustment();
+  std::string loop_message;
+  if (options_.loop_closure &&
+      close_loop(static_cast<int>(map_.keyframes.size()) - 1, &loop_message)) {
+    log.message += (log.message.empty() ? "" : "; ") + loop_message;
+  }
   return log;
 }
 
@@ -161,7 +172,8 @@ StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
                                                 options_.temporal_ratio)) {
       const int l = data.landmark_of_high[m.previous];
       if (l < 0) continue;
-      rays.push_back({low_from_high.translation, low_from_high.rotation * cur.high.bearings[m.current]});
+      rays.push_back(
+          {low_from_high.translation, low_from_high.rotation * cur.high.bearings[m.current]});
       points.push_back(map_.landmarks[l].point_in_world);
       candidates.push_back({-1, l});  // high rays constrain the pose; associations are low ones
     }
@@ -243,7 +255,8 @@ void StereoSlam::add_keyframe(int frame, double t, const Rigid3d& world_from_low
   data.landmark_of_low.assign(features.low.size(), -1);
   data.landmark_of_high.assign(features.high.size(), -1);
   auto observe = [&](int l, int low_feature) {
-    map_.landmarks[l].observations.push_back({k, Sensor::kLow, pixel_of(features.low, low_feature)});
+    map_.landmarks[l].observations.push_back(
+        {k, Sensor::kLow, pixel_of(features.low, low_feature)});
     data.landmark_of_low[low_feature] = l;
     const int s = data.stereo_of_low[low_feature];
     if (s < 0) return;

@@ -13,6 +13,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"rail_displacement", run_rail_displacement_stage},
       {"rail_displacement_images", run_rail_displacement_images_stage},
       {"render", run_render_stage},
+      {"slam", run_slam_stage},
       {"stereo_relative_pose", run_stereo_relative_pose_stage},
       {"stereo_relative_pose_images", run_stereo_relative_pose_images_stage},
       {"triangulation_distance", run_triangulation_distance_stage},

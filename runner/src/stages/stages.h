@@ -19,5 +19,6 @@ nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, Stag
 nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx);  // slam.cpp
 
 }  // namespace omni3d

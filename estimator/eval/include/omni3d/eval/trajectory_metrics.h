@@ -6,7 +6,8 @@
 //   Alignment a = align(pairs, AlignmentKind::kSE3);          // Umeyama, records its kind
 //   AbsoluteError ate = absolute_trajectory_error(pairs, a);  // ate.rmse_m
 //   RelativeError rpe = relative_pose_error(pairs, {5, 10, 20});   // KITTI: % and deg/m per length
-//   Drift d = drift(pairs);                                    // the paper's % of distance travelled
+//   Drift d = drift(pairs);                                    // the paper's % of distance
+//   travelled
 //
 // Every metric reads poses as world_from_body; the reference is the truth (or any trajectory the
 // estimate is scored against). Throws EstimationError when there are too few pairs.
@@ -18,10 +19,10 @@
 namespace omni3d::eval {
 
 enum class AlignmentKind {
-  kNone,        // the estimate as it is
-  kFirstPose,   // the first estimated pose put on the first reference pose (odometry's view)
-  kSE3,         // Umeyama rotation and translation, least squares over every position
-  kSim3,        // Umeyama with scale (for monocular estimates)
+  kNone,       // the estimate as it is
+  kFirstPose,  // the first estimated pose put on the first reference pose (odometry's view)
+  kSE3,        // Umeyama rotation and translation, least squares over every position
+  kSim3,       // Umeyama with scale (for monocular estimates)
 };
 std::string to_string(AlignmentKind kind);
 // "none", "first_pose", "se3", "sim3"; throws std::invalid_argument for anything else.
@@ -55,21 +56,23 @@ AbsoluteError absolute_trajectory_error(const AssociatedPairs& pairs, const Alig
 // rotation angle(R_E) divided by that length. No alignment is needed (relative motions).
 struct RelativeErrorAtLength {
   double length_m = 0;
-  int segments = 0;                 // start poses with a long enough continuation
-  double translation_pct = 0;       // mean of |t_E| / length * 100
-  double rotation_deg_per_m = 0;    // mean of angle(R_E) / length, degrees per metre
-  double translation_rmse_m = 0;    // RMS of |t_E|
+  int segments = 0;               // start poses with a long enough continuation
+  double translation_pct = 0;     // mean of |t_E| / length * 100
+  double rotation_deg_per_m = 0;  // mean of angle(R_E) / length, degrees per metre
+  double translation_rmse_m = 0;  // RMS of |t_E|
 };
 struct RelativeError {
   std::vector<RelativeErrorAtLength> lengths;  // only the lengths with at least one segment
-  double translation_pct = 0;                  // mean over segments of every length (KITTI's figure)
+  double translation_pct = 0;  // mean over segments of every length (KITTI's figure)
   double rotation_deg_per_m = 0;
 };
-RelativeError relative_pose_error(const AssociatedPairs& pairs, const std::vector<double>& lengths_m);
+RelativeError relative_pose_error(const AssociatedPairs& pairs,
+                                  const std::vector<double>& lengths_m);
 
 // Drift in % of the distance travelled (the paper's "mean error" of section 5.4): with the first
-// estimated pose put on the first reference pose, final_pct = |p_est(end) - p_ref(end)| / path * 100
-// and mean_pct = mean over the poses k with d_k >= 10 % of the path of |p_est(k) - p_ref(k)| / d_k
+// estimated pose put on the first reference pose, final_pct = |p_est(end) - p_ref(end)| / path *
+// 100 and mean_pct = mean over the poses k with d_k >= 10 % of the path of |p_est(k) - p_ref(k)| /
+// d_k
 // * 100 (the first metres, where any error is a large share of a short distance, left out).
 struct Drift {
   double path_length_m = 0;

@@ -25,15 +25,15 @@ std::string to_string(FeatureType type);
 
 struct FeatureOptions {
   FeatureType type = FeatureType::kSift;
-  int max_features = 2000;            // strongest kept (SIFT nfeatures, ORB nfeatures)
-  double sift_contrast = 0.02;        // SIFT contrastThreshold (renders are low in contrast)
+  int max_features = 2000;      // strongest kept (SIFT nfeatures, ORB nfeatures)
+  double sift_contrast = 0.02;  // SIFT contrastThreshold (renders are low in contrast)
   std::string invalid_reason() const;
 };
 
 struct SensorFeatures {
   std::vector<cv::KeyPoint> keypoints;
-  cv::Mat descriptors;                      // one row per keypoint
-  std::vector<Eigen::Vector3d> bearings;    // unit, in the sensor frame
+  cv::Mat descriptors;                    // one row per keypoint
+  std::vector<Eigen::Vector3d> bearings;  // unit, in the sensor frame
   int size() const { return static_cast<int>(keypoints.size()); }
 };
 

@@ -53,12 +53,12 @@ struct NoncentralGP3PEstimator {  // OpenGV gp3p: rays from several origins
 };
 
 struct AbsolutePoseOptions {
-  bool noncentral = false;          // GP3P over rays of both sensors instead of P3P on one
-  double max_error_rad = 3e-3;      // RANSAC inlier threshold on ray_angular_error
+  bool noncentral = false;      // GP3P over rays of both sensors instead of P3P on one
+  double max_error_rad = 3e-3;  // RANSAC inlier threshold on ray_angular_error
   double confidence = 0.9999;
   int max_iterations = 2000;
   std::uint64_t random_seed = 0;
-  bool refine = true;               // OpenGV optimize_nonlinear on the inliers
+  bool refine = true;  // OpenGV optimize_nonlinear on the inliers
 };
 
 struct AbsolutePoseReport {

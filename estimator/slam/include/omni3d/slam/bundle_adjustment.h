@@ -28,15 +28,18 @@ namespace omni3d {
 struct StereoRigProjectionError {
   StereoRigProjectionError(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_low,
                            const Eigen::Vector2d& observed_px)
-      : intrinsics_(camera.params()), sensor_from_low_(sensor_from_low), observed_px_(observed_px) {}
+      : intrinsics_(camera.params()),
+        sensor_from_low_(sensor_from_low),
+        observed_px_(observed_px) {}
 
   template <typename T>
-  bool operator()(const T* rotation_xyzw, const T* translation, const T* point, T* residuals) const {
+  bool operator()(const T* rotation_xyzw, const T* translation, const T* point,
+                  T* residuals) const {
     using Vec3 = Eigen::Matrix<T, 3, 1>;
     const Eigen::Map<const Eigen::Quaternion<T>> low_from_world_q(rotation_xyzw);
     const Eigen::Map<const Vec3> low_from_world_t(translation);
     const Vec3 point_in_low = low_from_world_q * Eigen::Map<const Vec3>(point) + low_from_world_t;
-    const Rigid3<T> c = sensor_from_low_.cast<T>();          // C of eq 20
+    const Rigid3<T> c = sensor_from_low_.cast<T>();  // C of eq 20
     const Vec3 point_in_sensor = c.rotation * point_in_low + c.translation;
     const Eigen::Matrix<T, 11, 1> intrinsics = intrinsics_.cast<T>();
     return unified_pixel_residual(intrinsics.data(), point_in_sensor, observed_px_, residuals);
@@ -61,8 +64,8 @@ struct BundleAdjustmentOptions {
                                         // keyframe of each segment when it is variable (gauge)
   double huber_px = 1.0;                // robust loss scale, pixels
   int max_iterations = 50;
-  int dense_schur_max_keyframes = 30;   // DENSE_SCHUR up to this many poses, SPARSE_SCHUR above
-  double max_outlier_px = 4.0;          // observations above this after solving are dropped
+  int dense_schur_max_keyframes = 30;  // DENSE_SCHUR up to this many poses, SPARSE_SCHUR above
+  double max_outlier_px = 4.0;         // observations above this after solving are dropped
 };
 
 struct BundleAdjustmentReport {

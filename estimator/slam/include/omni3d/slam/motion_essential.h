@@ -25,10 +25,10 @@ struct EssentialMotionOptions {
 
 struct EssentialMotion {
   bool success = false;
-  std::string why_not;                  // when !success
-  Rigid3d current_from_previous;        // metric
-  RelativePoseReport relative;          // E, RANSAC, Fig 9 choice (unit translation)
-  double scale_m = 0;                   // |t| from eq 18
+  std::string why_not;            // when !success
+  Rigid3d current_from_previous;  // metric
+  RelativePoseReport relative;    // E, RANSAC, Fig 9 choice (unit translation)
+  double scale_m = 0;             // |t| from eq 18
   int scale_points = 0;
 };
 

@@ -20,6 +20,10 @@ struct SequenceSlamOptions {
   SlamOptions slam;
   bool global_bundle_adjustment = true;
   int max_frames = 0;  // 0: every frame
+  // The angular gates (stereo eq 16, absolute pose and essential RANSAC) in pixels: converted to
+  // radians with the low sensor's 1 / |gamma_u|, so one setting serves every resolution. <= 0
+  // keeps slam's radian values.
+  double gate_px = 1.5;
 };
 
 struct FrameTiming {

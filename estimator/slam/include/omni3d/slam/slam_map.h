@@ -4,7 +4,8 @@
 //
 //   SlamMap map;
 //   map.keyframes.push_back({.frame = 0, .t = 0.0, .low_from_world = {q, t}});
-//   map.landmarks.push_back({point_in_world, {{0, Sensor::kLow, px_low}, {0, Sensor::kHigh, px_high}}});
+//   map.landmarks.push_back({point_in_world, {{0, Sensor::kLow, px_low}, {0, Sensor::kHigh,
+//   px_high}}});
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,9 +29,9 @@ struct Landmark {
 };
 
 struct Keyframe {
-  int frame = -1;      // index of the sequence frame
-  double t = 0;        // seconds
-  int segment = 0;     // a new segment starts when tracking was lost and re-initialised
+  int frame = -1;   // index of the sequence frame
+  double t = 0;     // seconds
+  int segment = 0;  // a new segment starts when tracking was lost and re-initialised
   PoseBlock low_from_world{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
 
   Rigid3d world_from_low() const {

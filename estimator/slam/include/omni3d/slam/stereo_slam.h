@@ -35,20 +35,30 @@ std::string to_string(MotionInitialisation m);
 
 struct SlamOptions {
   StereoMatchOptions stereo;
-  double temporal_ratio = 0.8;          // ratio test of the temporal matches
-  int norm_type = 4;                    // cv::NORM_L2 (SIFT); cv::NORM_HAMMING = 6 for ORB/AKAZE
+  double temporal_ratio = 0.8;  // ratio test of the temporal matches
+  int norm_type = 4;            // cv::NORM_L2 (SIFT); cv::NORM_HAMMING = 6 for ORB/AKAZE
   MotionInitialisation initialisation = MotionInitialisation::kAbsolutePose;
   AbsolutePoseOptions absolute;
   EssentialMotionOptions essential;
-  int min_features = 40;                // per image, else the frame is skipped
-  int min_stereo_matches = 15;          // else the frame is skipped
-  int min_inliers = 15;                 // tracked landmarks needed to accept a motion
+  int min_features = 40;                     // per image, else the frame is skipped
+  int min_stereo_matches = 15;               // else the frame is skipped
+  int min_inliers = 15;                      // tracked landmarks needed to accept a motion
   double keyframe_min_translation_m = 0.05;  // a frame that moved less is not a keyframe
   double keyframe_min_rotation_rad = 0.05;
-  int local_window = 5;                 // keyframes optimised by the local BA
-  int relocalise_keyframes = 5;         // older keyframes tried when the last one fails
-  BundleAdjustmentOptions bundle;       // robust loss, iterations (variable_keyframes unused)
+  int local_window = 5;            // keyframes optimised by the local BA
+  int relocalise_keyframes = 5;    // older keyframes tried when the last one fails
+  BundleAdjustmentOptions bundle;  // robust loss, iterations (variable_keyframes unused)
   bool local_bundle_adjustment = true;
+  // Loop closure: each new keyframe votes (nearest descriptors, ratio test) among the keyframes at
+  // least loop_min_separation older; the winner with loop_min_votes is checked geometrically
+  // (absolute pose on its landmarks, loop_min_inliers); then a pose graph spreads the correction,
+  // the loop's landmarks are merged and a global BA runs.
+  bool loop_closure = false;
+  int loop_min_separation = 15;
+  int loop_min_votes = 30;
+  int loop_min_inliers = 30;
+  int loop_query_features = 500;         // strongest features of the new keyframe that vote
+  int loop_features_per_keyframe = 300;  // descriptors of each old keyframe in the vote
   std::string invalid_reason() const;
 };
 
@@ -63,9 +73,9 @@ struct FrameLog {
   int temporal_matches = 0;  // low <-> low against the keyframe tracked from
   int inliers = 0;           // landmarks consistent with the accepted motion
   bool keyframe = false;
-  double ba_seconds = 0;     // local BA after this frame (0 when none)
+  double ba_seconds = 0;  // local BA after this frame (0 when none)
   TrackState state = TrackState::kSkipped;
-  std::string message;       // why skipped / lost / relocalised
+  std::string message;  // why skipped / lost / relocalised
 };
 
 class StereoSlam {
@@ -82,6 +92,11 @@ class StereoSlam {
   eval::Trajectory trajectory() const;
   const SlamMap& map() const { return map_; }
   const std::vector<BundleAdjustmentReport>& local_reports() const { return local_reports_; }
+  struct LoopClosure {
+    int frame = -1, matched_frame = -1, inliers = 0, votes = 0;
+    BundleAdjustmentReport global;
+  };
+  const std::vector<LoopClosure>& loops() const { return loops_; }
 
  private:
   struct KeyframeData {
@@ -115,6 +130,11 @@ class StereoSlam {
   void add_keyframe(int frame, double t, const Rigid3d& world_from_low, FrameFeatures features,
                     StereoMatches stereo, const std::vector<Association>& associations);
   double local_bundle_adjustment();
+  // After keyframe k was added: place recognition, geometric check, pose graph, merge, global BA.
+  bool close_loop(int k, std::string* message);
+  int vote_loop_candidate(int k, int* votes) const;
+  void correct_with_pose_graph(int j, int k, const Rigid3d& world_from_k);
+  void merge_landmarks(int k, const std::vector<Association>& associations);
   Rigid3d world_from_keyframe(int k) const { return map_.keyframes[k].world_from_low(); }
 
   StereoRig rig_;
@@ -123,6 +143,7 @@ class StereoSlam {
   std::vector<KeyframeData> data_;
   std::vector<FramePose> poses_;
   std::vector<BundleAdjustmentReport> local_reports_;
+  std::vector<LoopClosure> loops_;
   int segment_ = 0;
   bool lost_ = false;
 };
