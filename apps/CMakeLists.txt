@@ -10,6 +10,7 @@ add_executable(omni3d
   cmd_stereo_calibrate.cpp
   cmd_calibrate.cpp
   flag_checks.cpp
+  cmd_slam.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
@@ -20,6 +21,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_board
   omni3d_calib
   omni3d_camera_files
+  omni3d_slam
   opencv_imgproc
   CLI11::CLI11
 )

@@ -24,6 +24,7 @@ omni3d_library(omni3d_runner
     src/stages/calibration.cpp
     src/stages/corner_accuracy.cpp
     src/stages/figure_data.cpp
+    src/stages/slam.cpp
   DEPS
     omni3d_io
     omni3d_model
@@ -32,6 +33,8 @@ omni3d_library(omni3d_runner
     omni3d_calib
     omni3d_geometry
     omni3d_stereo
+    omni3d_slam
+    omni3d_eval
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
     Ceres::ceres
