@@ -22,6 +22,7 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
@@ -44,6 +45,7 @@ void print_progress(const FrameLog& f, int done, int total) {
 }
 
 void run(const SlamArgs& args) {
+  check_output_folder(args.out, "--out");
   const Sequence sequence = read_sequence(args.sequence);
   StereoRig rig = read_rig_yaml(args.rig);
   if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
@@ -70,7 +72,8 @@ void run(const SlamArgs& args) {
                     << to_string(f.state) << ": " << f.message << "\n";
         }
       });
-  write_slam_outputs(args.out, result);
+  StagingDir out(args.out);  // the folder appears, or is replaced, only when complete
+  write_slam_outputs(out.path(), result);
   nlohmann::json summary = {{"frames", result.frames.size()},
                             {"poses", result.trajectory.size()},
                             {"keyframes", result.map.keyframes.size()},
@@ -84,7 +87,8 @@ void run(const SlamArgs& args) {
                             {"seconds", result.global.seconds},
                             {"solver", result.global.linear_solver}};
   }
-  write_json_atomic(std::filesystem::path(args.out) / "summary.json", summary);
+  write_json_atomic(out.path() / "summary.json", summary);
+  out.commit();
   std::cout << "slam: " << result.trajectory.size() << " poses of " << result.frames.size()
             << " frames, " << result.map.keyframes.size() << " keyframes, "
             << result.count(TrackState::kLost) << " lost, " << result.count(TrackState::kSkipped)
@@ -105,7 +109,7 @@ void add_slam_command(CLI::App& app) {
   cmd->add_option("--calib-high", args->calib_high,
                   "calibration of the high sensor (overrides RIG)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->add_option("--out", args->out, "output folder (replaced as a whole)")->required();
   cmd->add_option("--features", args->features, "sift (default), orb or akaze");
   cmd->add_option("--max-features", args->max_features, "features per image, default 2000")
       ->check(CLI::Range(8, 100000));
