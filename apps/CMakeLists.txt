@@ -7,6 +7,7 @@ add_executable(omni3d
   cmd_export_pov.cpp
   cmd_compare_renderers.cpp
   scene_flags.cpp
+  flags.cpp
   cmd_stereo_calibrate.cpp
   cmd_calibrate.cpp
 )

@@ -4,8 +4,10 @@
 //   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
 // A folder given to --images stands for its .png/.jpg/.tif/.exr files in name order.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -85,6 +87,13 @@ CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
                          std::to_string(corners.board->rows) + ", --board says " +
                          std::to_string(board.cols) + "x" + std::to_string(board.rows));
   }
+  // The file's own square size (as written, to 1e-9 relative) must be what --square says.
+  if (corners.board && std::abs(corners.board->square_m - board.square_m) > 1e-9 * board.square_m) {
+    std::ostringstream message;
+    message << "the file's square_m is " << corners.board->square_m << ", --square says "
+            << board.square_m;
+    throw InputError(args.corners, 0, "board.square_m", message.str());
+  }
   return corners;
 }
 
@@ -156,7 +165,7 @@ void add_calibrate_command(CLI::App& app) {
                   "guess 'u,v' (default: mirror circle)");
   cmd->add_flag("--no-mirror", args->no_mirror,
                 "the images are not seen through a mirror (fisheye)");
-  cmd->add_option("--threads", args->threads, "threads for detection and the solver");
+  add_threads_option(cmd, "--threads", &args->threads, "threads for detection and the solver");
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
   cmd->callback([args] { run(*args); });
 }

@@ -29,10 +29,9 @@ void add_compare_renderers_command(CLI::App& app) {
                   "n: n x n stratified rays per pixel in both renderers")
       ->check(CLI::Range(1, 9))
       ->capture_default_str();
-  cmd->add_option("--threads", flags->options.threads, "omni3d threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber)
+  add_threads_option(cmd, "--threads", &flags->options.threads, "omni3d threads (0: all cores)")
       ->capture_default_str();
-  cmd->add_option("--povray-threads", flags->options.povray.threads, "POV-Ray threads")
+  add_threads_option(cmd, "--povray-threads", &flags->options.povray.threads, "POV-Ray threads")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--sampling", flags->sampling,

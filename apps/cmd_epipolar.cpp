@@ -1,6 +1,7 @@
 // omni3d epipolar: draws the epipolar curves of chosen pixels on both images (paper Fig 14).
 // Pixels of the low image get a red cross there and a green curve on the high image, and the
 // other way round for --pixels-high.
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -30,9 +31,11 @@ Eigen::Vector2d parse_pixel(const std::string& text, const std::string& flag) {
     const double u = std::stod(text.substr(0, comma), &used_u);
     const double v = std::stod(text.substr(comma + 1), &used_v);
     if (used_u != comma || used_v != text.size() - comma - 1) throw std::invalid_argument("junk");
+    if (!std::isfinite(u) || !std::isfinite(v)) throw std::invalid_argument("not finite");
     return Eigen::Vector2d(u, v);
   } catch (const std::exception&) {
-    throw InputError("command line", 0, flag, "expected a pixel 'u,v', got '" + text + "'");
+    throw InputError("command line", 0, flag,
+                     "expected a pixel 'u,v' of two finite numbers, got '" + text + "'");
   }
 }
 

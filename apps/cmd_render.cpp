@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
 
@@ -60,10 +61,10 @@ void add_render_command(CLI::App& app) {
                   "world origin)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", flags->out, "output folder (replaced as a whole)")->required();
-  cmd->add_option("--threads", flags->threads, "threads (0: all cores; same bytes for any)")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(cmd, "--threads", &flags->threads,
+                     "threads (0: all cores; same bytes for any)");
   cmd->add_option("--spp-axis", flags->samples, "n: n x n samples per pixel")
-      ->check(CLI::Range(1, 64));
+      ->check(CLI::Range(1, limits::kMaxSamplesPerAxis));
   cmd->add_option("--bits", flags->bits, "8, 16 (PNG) or float (EXR)")
       ->check(CLI::IsMember({"8", "16", "float"}));
   cmd->add_option("--read-noise", flags->read_noise, "Gaussian read noise std (image units)")

@@ -32,8 +32,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--check", flags->check,
                 "evaluate the scenarios' checks, write junit.xml, exit non-zero on any miss");
   cmd->add_flag("--print", flags->print, "print the reports' tables to stdout");
-  cmd->add_option("--threads", flags->threads, "worker threads for the stages (0: all cores)")
-      ->check(CLI::Range(0, 1024))
+  add_threads_option(cmd, "--threads", &flags->threads,
+                     "worker threads for the stages (0: all cores)")
       ->capture_default_str();
   cmd->callback([flags]() {
     // Every scenario is loaded (and so validated) before any of them runs.

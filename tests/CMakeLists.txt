@@ -1,3 +1,4 @@
+add_subdirectory(io)
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(camera_files)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -34,11 +35,7 @@ void write_json_atomic(const fs::path& file, const nlohmann::json& value) {
 }
 
 std::string read_text_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return read_input_file(file, limits::kMaxTextFileBytes);
 }
 
 StagingDir::StagingDir(fs::path final_path) : final_(std::move(final_path)) {

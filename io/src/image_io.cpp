@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -27,12 +28,14 @@ OIIO::TypeDesc oiio_format_for(int depth) {
 }  // namespace
 
 cv::Mat read_image(const fs::path& file) {
+  check_input_file(file, limits::kMaxImageFileBytes);
   auto in = OIIO::ImageInput::open(file.string());
   if (!in) {
     throw InputError(file.string(), 0, "", "cannot read image: " + OIIO::geterror());
   }
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0) throw InputError(file.string(), 0, "", "empty image");
+  // From the header, before anything is allocated for the pixels.
+  check_image_size(spec.width, spec.height, file.string(), 0, "image size");
   const int channels = spec.nchannels >= 3 ? 3 : 1;
   const int depth = cv_depth_for(spec.format);
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));

@@ -8,6 +8,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/reports/report.h"
 #include "omni3d/runner/stage.h"
 
@@ -130,6 +131,45 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
   return {{"metrics", {{"variants", variants}}}, {"tables", {table}}, {"files", files}};
 }
 
+// The check pass of one stage (or sweep variant): runs it up to ctx.params_read(), then reports
+// its first unknown key. Nothing is written.
+void check_stage_params(const std::string& label, const std::string& type, const ConfigNode& params,
+                        StageContext ctx) {
+  ctx.check_only = true;
+  try {
+    stage_registry().at(type)(params, ctx);
+  } catch (const StageContext::ParamsChecked&) {
+    params.check_all_used();
+    return;
+  }
+  throw std::logic_error("stage '" + label + "' (" + type + ") never calls ctx.params_read()");
+}
+
+// Every stage of every scenario, before any runs: bad parameters are errors at once.
+void check_all_stage_params(const std::vector<Scenario>& scenarios, const RunOptions& options) {
+  for (const Scenario& scenario : scenarios) {
+    for (size_t i = 0; i < scenario.stages.size(); ++i) {
+      const StageSpec& spec = scenario.stages[i];
+      StageContext ctx;
+      ctx.scenario_name = scenario.name;
+      ctx.scenario_file = scenario.file;
+      ctx.repo_dir = options.repo_dir;
+      ctx.out_dir = options.out_dir / scenario.name / spec.name;
+      ctx.scenario_out_dir = options.out_dir / scenario.name;
+      ctx.seed = stage_seed(scenario.seed, i);
+      ctx.threads = options.threads;
+      if (!spec.sweep) {
+        check_stage_params(spec.name, spec.type, spec.params, ctx);
+        continue;
+      }
+      for (const SweepVariant& v : spec.sweep->variants) {
+        check_stage_params(spec.name + "/" + v.label, spec.type, v.params, ctx);
+        for (const auto& [key, value] : v.set) value.check_all_used();
+      }
+    }
+  }
+}
+
 json run_stages(const Scenario& scenario, const RunOptions& options, const fs::path& staging) {
   json stages = json::object();
   json order = json::array();
@@ -180,7 +220,10 @@ std::string RunSummary::brief() const {
   return out;
 }
 
-ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
+namespace {
+
+// run_scenario after the check pass.
+ScenarioOutcome run_checked_scenario(const Scenario& scenario, const RunOptions& options) {
   ScenarioOutcome outcome;
   outcome.name = scenario.name;
   outcome.out_dir = options.out_dir / scenario.name;
@@ -211,6 +254,14 @@ ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options
   return outcome;
 }
 
+}  // namespace
+
+ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
+  resolved_thread_count(options.threads);
+  check_all_stage_params({scenario}, options);
+  return run_checked_scenario(scenario, options);
+}
+
 RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOptions& options) {
   std::set<std::string> names;
   for (const Scenario& s : scenarios) {
@@ -219,10 +270,12 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
                        "another scenario of this run is also named '" + s.name + "'");
     }
   }
+  resolved_thread_count(options.threads);
+  check_all_stage_params(scenarios, options);
   RunSummary summary;
   std::vector<json> all_metrics;
   for (const Scenario& s : scenarios) {
-    summary.scenarios.push_back(run_scenario(s, options));
+    summary.scenarios.push_back(run_checked_scenario(s, options));
     summary.checks_run += summary.scenarios.back().checks_run;
     summary.checks_failed += summary.scenarios.back().checks_failed;
     all_metrics.push_back(summary.scenarios.back().metrics);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/texture.h"
 
@@ -50,6 +51,23 @@ class Progress {
   int total_;
 };
 
+// An upper bound of the bytes a sequence writes: its images uncompressed (PNG is never more than
+// about 1% above), plus the truth and trajectory text.
+std::uintmax_t sequence_bytes_bound(const RigSpec& rig, size_t frame_count,
+                                    const RenderOptions& options) {
+  const std::uintmax_t image_bytes = options.bits == ImageBits::k8    ? 1
+                                     : options.bits == ImageBits::k16 ? 2
+                                                                      : 4;
+  const std::uintmax_t per_pixel = image_bytes + (options.write_range ? 4 + 12 : 0);
+  std::uintmax_t bytes = 1u << 20;
+  for (const RigSensor& sensor : rig.sensors) {
+    const std::uintmax_t pixels = static_cast<std::uintmax_t>(sensor.spec.camera.width) *
+                                  static_cast<std::uintmax_t>(sensor.spec.camera.height);
+    bytes += frame_count * (pixels * per_pixel * 101 / 100 + (16u << 10)) + pixels;
+  }
+  return bytes;
+}
+
 }  // namespace
 
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
@@ -59,6 +77,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
     throw std::invalid_argument("RenderOptions: " + reason);
   }
   const std::vector<TrajectoryFrame> frames = sample_trajectory(trajectory);
+  check_disk_space(out_dir, sequence_bytes_bound(rig, frames.size(), options));
   StagingDir staging(out_dir);
   fs::create_directories(staging.path() / "frames");
   const Renderer renderer(scene);

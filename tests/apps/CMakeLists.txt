@@ -2,7 +2,7 @@
 # are made once by a ctest fixture (make_inputs.sh); run directly, the test binary makes them.
 set(CLI_STEREO_DIR ${CMAKE_BINARY_DIR}/test_out/cli_stereo)
 add_executable(cli_stereo_tests cli_stereo_test.cpp)
-target_link_libraries(cli_stereo_tests PRIVATE omni3d_io opencv_core GTest::gtest GTest::gtest_main)
+target_link_libraries(cli_stereo_tests PRIVATE omni3d_io opencv_core opencv_imgproc GTest::gtest GTest::gtest_main)
 target_compile_definitions(cli_stereo_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                     OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(cli_stereo_tests omni3d)

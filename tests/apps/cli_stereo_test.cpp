@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "omni3d/io/config.h"
 #include "omni3d/io/image_io.h"
@@ -159,6 +160,99 @@ TEST_F(CliStereo, StereoCalibrateTooFewPairsFails) {
   EXPECT_FALSE(fs::exists(dir() / "unequal.yaml"));
 }
 
+TEST_F(CliStereo, StereoCalibrateSameImagesOnBothSidesIsRefused) {
+  // Before: exit 0 with a baseline of 6e-11 mm.
+  const Result r =
+      omni3d("stereo-calibrate --low" + frames(2, "low") + " --high" + frames(2, "low") +
+             " --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
+             "calib_512.yaml --out same.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--high: has the same pixels as the --low image"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "same.yaml"));
+  // A copy under another name is the same image too.
+  fs::copy_file(dir() / "r/frames/000001_low.png", dir() / "copy_of_low1.png",
+                fs::copy_options::overwrite_existing);
+  const Result copy = omni3d("stereo-calibrate --low" + frames(2, "low") +
+                             " --high r/frames/000000_high.png copy_of_low1.png --board 9x6 "
+                             "--square 0.04 --calib-low calib_512.yaml --calib-high calib_512.yaml "
+                             "--out same.yaml");
+  EXPECT_EQ(copy.status, 2) << copy.err;
+  EXPECT_NE(copy.err.find("copy_of_low1.png"), std::string::npos) << copy.err;
+  EXPECT_FALSE(fs::exists(dir() / "same.yaml"));
+}
+
+TEST_F(CliStereo, StereoCalibrateMixedImageSizesAreRefused) {
+  cv::Mat small;
+  cv::resize(read_image(dir() / "r/frames/000002_high.png"), small, cv::Size(256, 256));
+  write_image(dir() / "small_high.png", small, ImageBits::k16);
+  const Result r =
+      omni3d("stereo-calibrate --low" + frames(3, "low") + " --high" + frames(2, "high") +
+             " small_high.png --board 9x6 --square 0.04 --calib-low calib_512.yaml "
+             "--calib-high calib_512.yaml --out mixed.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("small_high.png: image size 256x256 differs from "
+                       "r/frames/000000_high.png's 512x512"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "mixed.yaml"));
+}
+
+TEST_F(CliStereo, BoardThatCannotFitInTheImageIsRefusedAtOnce) {
+  // 200 x 150 inner corners need 201 squares of 4 pixels: more than 512 pixels.
+  const Result r = omni3d(calibrate_args(2).replace(calibrate_args(2).find("9x6"), 3, "200x150") +
+                          " --out huge_board.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("a board of 200x150 inner corners cannot be seen in a 512x512 image"),
+            std::string::npos)
+      << r.err;
+  // Beyond the stated limit of corners per side: refused from the flag alone.
+  const Result limit =
+      omni3d(calibrate_args(2).replace(calibrate_args(2).find("9x6"), 3, "100000x100000") +
+             " --out huge_board.yaml");
+  EXPECT_EQ(limit.status, 2) << limit.err;
+  EXPECT_NE(limit.err.find("--board: 100000x100000 inner corners: above the limit of 200"),
+            std::string::npos)
+      << limit.err;
+  EXPECT_FALSE(fs::exists(dir() / "huge_board.yaml"));
+}
+
+TEST_F(CliStereo, ThreadCountsAboveTheLimitAreRefusedBeforeAnythingIsStaged) {
+  // Before: 40000 aborted (SIGABRT) leaving its staging folder; 10^9 threw std::bad_alloc.
+  for (const std::string threads : {"40000", "1000000000", "-1", "4x"}) {
+    const Result r = omni3d("render " + std::string(OMNI3D_SOURCE_DIR) +
+                            "/scenes/stereo_pairs_board.yaml --rig rig_512.yaml --out thr "
+                            "--spp-axis 1 --quiet --threads " +
+                            threads);
+    EXPECT_EQ(r.status, 2) << threads << ": " << r.err;
+    EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+    for (const auto& entry : fs::directory_iterator(dir())) {
+      EXPECT_NE(entry.path().filename().string().rfind("thr", 0), 0u) << entry.path();
+    }
+  }
+  const Result big = omni3d("run " + std::string(OMNI3D_SOURCE_DIR) +
+                            "/scenarios/model/mirror_fidelity.yaml --out thr --threads 40000");
+  EXPECT_EQ(big.status, 2) << big.err;
+  EXPECT_NE(big.err.find("command line: --threads: 40000 is above the limit of 256"),
+            std::string::npos)
+      << big.err;
+}
+
+TEST_F(CliStereo, CornersFileWhoseSquareContradictsTheFlagIsRefused) {
+  std::ofstream(dir() / "corners_1000.yaml")
+      << "image_width: 512\nimage_height: 512\nboard: {cols: 9, rows: 6, square_m: 1000}\n"
+         "views: []\n";
+  const Result r = omni3d(
+      "calibrate --corners corners_1000.yaml --board 9x6 --square 0.04 "
+      "--out corners_calib.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("corners_1000.yaml: board.square_m: the file's square_m is 1000, --square "
+                       "says 0.04"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "corners_calib.yaml"));
+}
+
 // Counts pixels of `image` (8-bit RGB) that are pure green / pure red, as drawn.
 int count_colour(const cv::Mat& image, int channel) {
   int n = 0;
@@ -205,6 +299,10 @@ TEST_F(CliStereo, EpipolarBadInputNamesItAndWritesNothing) {
        "--out bad_epi",
        "nolow.png"},
       {"epipolar --rig RIG_fixture.yaml" + images + " --pixels 12x5 --out bad_epi", "--pixels"},
+      {"epipolar --rig RIG_fixture.yaml" + images + " --pixels nan,nan --out bad_epi", "--pixels"},
+      {"epipolar --rig RIG_fixture.yaml" + images +
+           " --pixels 1,2 --pixels-high inf,3 --out bad_epi",
+       "--pixels-high"},
   };
   for (const Case& c : cases) {
     const Result r = omni3d(c.args);

@@ -50,6 +50,23 @@ class RunnerTest : public ::testing::Test {
     }
   }
 
+  // Expects running `s` to fail with an InputError at `key` (and `line` when > 0).
+  void expect_run_error(const Scenario& s, int line, const std::string& key,
+                        const std::string& message_part = "") {
+    RunOptions options;
+    options.out_dir = dir_ / "out";
+    try {
+      run_scenario(s, options);
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      if (line > 0) {
+        EXPECT_EQ(e.line(), line) << e.what();
+      }
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
+    }
+  }
+
   // Runs the command line; returns its exit status.
   int run_cli(const std::string& args) {
     const std::string command = std::string(OMNI3D_BINARY_DIR) + "/apps/omni3d " + args + " >" +
@@ -181,6 +198,51 @@ TEST_F(RunnerTest, UnknownStageParamIsAnErrorAndLeavesNothing) {
     EXPECT_EQ(e.line(), 8) << e.what();
     EXPECT_EQ(e.key(), "stages[0].params.metricz") << e.what();
   }
+  expect_no_output("demo");
+}
+
+// The check pass: every stage of every scenario has its parameters read and checked first.
+TEST_F(RunnerTest, BadParamsOfALaterStageAreReportedBeforeAnyStageRuns) {
+  // Stage a would fail when run (EstimationError); stage b has a typo: the typo is reported.
+  const Scenario s =
+      load_scenario(write("s.yaml",
+                          "name: demo\nseed: 1\nstages:\n  - name: a\n    type: echo\n    params:\n"
+                          "      metrics: {x: 1}\n      fail: \"would have run\"\n"
+                          "  - name: b\n    type: echo\n    params:\n"
+                          "      metrics: {x: 1}\n      metricz: {y: 2}\n"));
+  expect_run_error(s, 13, "stages[1].params.metricz", "unknown key");
+  expect_no_output("demo");
+}
+
+TEST_F(RunnerTest, BadParamsOfALaterScenarioStopTheRunBeforeTheFirstScenarioIsWritten) {
+  const Scenario good = load_scenario(write("good.yaml", kGood));
+  const Scenario bad =
+      load_scenario(write("bad.yaml",
+                          "name: later\nseed: 1\nstages:\n  - name: a\n    type: echo\n"
+                          "    params:\n      metrics: {x: 1}\n      metricz: {y: 2}\n"));
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  EXPECT_THROW(run_scenarios({good, bad}, options), InputError);
+  expect_no_output("demo");
+  expect_no_output("later");
+}
+
+TEST_F(RunnerTest, NegativeNoiseIsRefusedBeforeAnyStageRuns) {
+  std::string text =
+      read_text_file(fs::path(OMNI3D_SOURCE_DIR) / "scenarios/paper/table3_relpose.yaml");
+  const std::string noisy = "noise_px: 0.2";
+  text.replace(text.find(noisy), noisy.size(), "noise_px: -1");
+  const Scenario s = load_scenario(write("noise.yaml", text));
+  expect_run_error(s, 0, "stages[1].params.noise_px", "must be in [0, 100], got -1");
+  expect_no_output("table3_relpose");
+}
+
+TEST_F(RunnerTest, ThreadsAboveTheLimitAreRefusedBeforeStaging) {
+  const Scenario s = load_scenario(write("good.yaml", kGood));
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  options.threads = 40000;
+  EXPECT_THROW(run_scenario(s, options), InputError);
   expect_no_output("demo");
 }
 

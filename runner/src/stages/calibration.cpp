@@ -239,6 +239,7 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
     for (const ConfigNode& name : fix->items()) options.fix(name.as_string());
   }
   const int threads = ctx.threads > 0 ? ctx.threads : 2;
+  ctx.params_read();
 
   // 1. Render.
   const RenderedSet calib_set =

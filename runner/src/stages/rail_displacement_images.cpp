@@ -47,6 +47,7 @@ nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, Stag
   const std::string sensor_name = params.get_or<std::string>("sensor_name", "low");
   const std::vector<ExpectedBoard> boards = stages::read_expected_boards(params.at("boards"));
   const UnifiedCamera<double> unified = stages::read_sensor(params.at("sensor")).unified_camera();
+  ctx.params_read();
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   const auto images = stages::frame_files(folder, sensor_name, params.at("render_stage"));
   if (images.size() < 2) throw params.at("render_stage").error("the rail needs two frames or more");

@@ -39,6 +39,7 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   options.write_range = params.get_or("range", false);
   options.seed = ctx.seed;
   options.threads = ctx.threads;
+  ctx.params_read();
   const sim::SequenceTruth truth =
       sim::render_sequence(scene, rig, trajectory, options, ctx.out_dir);
 

@@ -86,6 +86,11 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   const BoardSpec board{b.at("cols").as_int(2, 100), b.at("rows").as_int(2, 100),
                         b.at("square").as_double(1e-3, 10.0)};
   const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
+  BoardDetectionOptions detection;
+  if (const auto node = params.find("corner_refinement")) {
+    detection.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
+  }
+  ctx.params_read();
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   // Pairs by frame number: NNNNNN_low.png with NNNNNN_high.png.
   const std::vector<std::filesystem::path> low =
@@ -94,11 +99,6 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   for (const std::filesystem::path& file : low) {
     const std::string name = file.filename().string();
     high.push_back(file.parent_path() / (name.substr(0, name.size() - 8) + "_high.png"));
-  }
-
-  BoardDetectionOptions detection;
-  if (const auto node = params.find("corner_refinement")) {
-    detection.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
   }
 
   const UnifiedCamera<double> unified = sensor.unified_camera();

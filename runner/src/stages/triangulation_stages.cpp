@@ -41,6 +41,7 @@ struct EstimatorRig {
 EstimatorRig estimator_rig(const ConfigNode& params, const StageContext& ctx,
                            const CatadioptricSensor& sensor, const Rigid3d& true_high_from_low) {
   if (const auto from = params.find("rig_from_stage")) {
+    if (ctx.check_only) return {};  // the check pass: the earlier stage has not run yet
     const auto file = ctx.scenario_out_dir / from->as_string() / "RIG.yaml";
     return {read_rig_yaml(file), "estimated (" + from->as_string() + "/RIG.yaml)"};
   }
@@ -167,7 +168,8 @@ nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageCont
   const CatadioptricSensor& sensor = setup.sensor;
   const Rigid3d &low_from_rig = setup.low_from_rig, &high_from_rig = setup.high_from_rig;
   const std::vector<stages::PlacedBoard> grids = stages::read_boards(params.at("grids"));
-  const double noise_px = params.get_or<double>("noise_px", 0.0);
+  const double noise_px = stages::read_noise_px(params);
+  ctx.params_read();
 
   std::mt19937_64 rng(ctx.seed);
   std::vector<std::pair<std::string, GridScore>> scores;
@@ -200,6 +202,7 @@ nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, St
   const TriangulationSetup setup = read_triangulation_setup(params, ctx);
   const std::string render = params.at("render_stage").as_string();
   const std::vector<ExpectedBoard> grids = stages::read_expected_boards(params.at("grids"));
+  ctx.params_read();
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   const auto low_files = stages::frame_files(folder, "low", params.at("render_stage"));
   const auto high_files = stages::frame_files(folder, "high", params.at("render_stage"));
@@ -280,7 +283,8 @@ nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageC
   const int azimuths = params.get_or<int>("azimuths", 16);
   const double elevation = params.get_or<double>("elevation_deg", 0.0) * M_PI / 180.0;
   const int trials = params.get_or<int>("trials", 20);
-  const double noise_px = params.get_or<double>("noise_px", 0.0);
+  const double noise_px = stages::read_noise_px(params);
+  ctx.params_read();
 
   std::mt19937_64 rng(ctx.seed);
   nlohmann::json rows = nlohmann::json::array(), metrics = nlohmann::json::object();
