@@ -10,6 +10,8 @@ add_executable(omni3d
   flags.cpp
   cmd_stereo_calibrate.cpp
   cmd_calibrate.cpp
+  flag_checks.cpp
+  cmd_slam.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
@@ -20,6 +22,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_board
   omni3d_calib
   omni3d_camera_files
+  omni3d_slam
   opencv_imgproc
   CLI11::CLI11
 )

@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cli.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/image_io.h"
 
@@ -21,34 +22,12 @@ namespace omni3d {
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path& dir() {
-  static const fs::path d = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
-  return d;
-}
+const fs::path& dir() { return test_support::cli_stereo_inputs(); }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::read_text;
+using Result = test_support::CliResult;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `omni3d ARGS` in dir(); its output goes to files named after the running test (ctest may
-// run the tests in parallel).
-Result omni3d(const std::string& args) {
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = name + ".stdout.txt", err = name + ".stderr.txt";
-  const std::string command = "cd " + dir().string() + " && " + OMNI3D_BINARY_DIR +
-                              "/apps/omni3d " + args + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir() / out),
-          read_text(dir() / err)};
-}
+Result omni3d(const std::string& args) { return test_support::run_omni3d(dir(), args); }
 
 std::string frames(int count, const std::string& sensor) {
   std::string list;
@@ -59,14 +38,7 @@ std::string frames(int count, const std::string& sensor) {
 
 class CliStereo : public ::testing::Test {
  protected:
-  // The inputs (make_inputs.sh, normally run once by ctest's fixture cli_stereo.inputs).
-  static void SetUpTestSuite() {
-    if (fs::exists(dir() / "RIG_fixture.yaml")) return;
-    const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
-                                "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR +
-                                "/apps/omni3d " + OMNI3D_SOURCE_DIR + " " + dir().string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  }
+  static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 
   std::string calibrate_args(int pairs) const {
     return "stereo-calibrate --low" + frames(pairs, "low") + " --high" + frames(pairs, "high") +
