@@ -1,6 +1,7 @@
 // omni3d epipolar: draws the epipolar curves of chosen pixels on both images (paper Fig 14).
 // Pixels of the low image get a red cross there and a green curve on the high image, and the
 // other way round for --pixels-high.
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <string>

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
 
 namespace omni3d {
@@ -136,11 +137,7 @@ void write_json_atomic(const fs::path& file, const nlohmann::json& value) {
 }
 
 std::string read_text_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return read_input_file(file, limits::kMaxTextFileBytes);
 }
 
 namespace {

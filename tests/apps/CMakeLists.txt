@@ -18,7 +18,7 @@ function(omni3d_cli_test name source)
 endfunction()
 
 # stereo-calibrate and epipolar.
-omni3d_cli_test(cli_stereo_tests cli_stereo_test.cpp omni3d_io opencv_core)
+omni3d_cli_test(cli_stereo_tests cli_stereo_test.cpp omni3d_io opencv_core opencv_imgproc)
 # Output folders, output paths, flags and exit codes.
 omni3d_cli_test(cli_output_tests cli_output_test.cpp)
 # SIGKILL of render, run and calibrate at random points.

@@ -124,6 +124,7 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
     stages::read_sensor_effects(*node, &render);
     if (const std::string why = render.invalid_reason(); !why.empty()) throw node->error(why);
   }
+  ctx.params_read();
 
   sim::Scene scene;
   scene.name = "corner_accuracy";

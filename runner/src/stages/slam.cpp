@@ -37,9 +37,9 @@ namespace {
 
 StereoRig read_estimator_rig(const ConfigNode& params, const StageContext& ctx) {
   StereoRig rig;
-  if (auto file = params.find("rig_file")) {
-    rig = read_rig_yaml(ctx.scenario_out_dir / file->as_string());
-  } else {
+  const auto file = params.find("rig_file");
+  const auto calib_low = params.find("calib_low"), calib_high = params.find("calib_high");
+  if (!file) {
     const ConfigNode design = params.at("rig");
     const CatadioptricSensor sensor = stages::read_sensor(design.at("sensor"));
     const double baseline = design.at("baseline").as_double(1e-3, 10.0);
@@ -47,10 +47,10 @@ StereoRig read_estimator_rig(const ConfigNode& params, const StageContext& ctx) 
     rig.high_from_low =
         stages::rig_from_sensor_at(baseline).inverse() * stages::rig_from_sensor_at(0.0);
   }
-  if (auto f = params.find("calib_low"))
-    rig.low = read_calibration_file(ctx.scenario_out_dir / f->as_string());
-  if (auto f = params.find("calib_high"))
-    rig.high = read_calibration_file(ctx.scenario_out_dir / f->as_string());
+  if (ctx.check_only) return rig;  // the check pass: earlier stages' files do not exist yet
+  if (file) rig = read_rig_yaml(ctx.scenario_out_dir / file->as_string());
+  if (calib_low) rig.low = read_calibration_file(ctx.scenario_out_dir / calib_low->as_string());
+  if (calib_high) rig.high = read_calibration_file(ctx.scenario_out_dir / calib_high->as_string());
   return rig;
 }
 
@@ -108,12 +108,13 @@ nlohmann::json score(const eval::Trajectory& estimate, const eval::Trajectory& t
 
 nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   const std::filesystem::path folder = ctx.scenario_out_dir / params.at("render_stage").as_string();
-  const Sequence sequence = read_sequence(folder);
   const StereoRig rig = read_estimator_rig(params, ctx);
   const SequenceSlamOptions options = read_options(params);
   std::vector<double> lengths = {2.0, 5.0, 10.0};
   if (auto v = params.find("rpe_lengths")) lengths = v->as_doubles();
   const bool compare_init = params.get_or("compare_init", false);
+  ctx.params_read();
+  const Sequence sequence = read_sequence(folder);
 
   const SequenceSlamResult result = run_sequence_slam(sequence, rig, options);
   write_slam_outputs(ctx.out_dir, result);

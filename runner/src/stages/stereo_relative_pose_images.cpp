@@ -89,6 +89,13 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   const BoardSpec board{b.at("cols").as_int(2, 100), b.at("rows").as_int(2, 100),
                         b.at("square").as_double(1e-3, 10.0)};
   const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
+  BoardDetectionOptions detection;
+  if (const auto node = params.find("corner_refinement")) {
+    detection.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
+  }
+  // Calibrations written by earlier stages: named now, read once the check pass is over.
+  const auto calib_low = params.find("calib_low"), calib_high = params.find("calib_high");
+  ctx.params_read();
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   // Pairs by frame number: NNNNNN_low.png with NNNNNN_high.png.
   const std::vector<std::filesystem::path> low =
@@ -99,17 +106,10 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
     high.push_back(file.parent_path() / (name.substr(0, name.size() - 8) + "_high.png"));
   }
 
-  BoardDetectionOptions detection;
-  if (const auto node = params.find("corner_refinement")) {
-    detection.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
-  }
-
   UnifiedCamera<double> low_camera = sensor.unified_camera(), high_camera = low_camera;
-  if (auto f = params.find("calib_low")) {
-    low_camera = read_calibration_file(ctx.scenario_out_dir / f->as_string());
-  }
-  if (auto f = params.find("calib_high")) {
-    high_camera = read_calibration_file(ctx.scenario_out_dir / f->as_string());
+  if (calib_low) low_camera = read_calibration_file(ctx.scenario_out_dir / calib_low->as_string());
+  if (calib_high) {
+    high_camera = read_calibration_file(ctx.scenario_out_dir / calib_high->as_string());
   }
   const BoardPairs pairs = detect_board_pairs(low, high, board, low_camera, high_camera, detection);
   if (pairs.views.empty()) throw EstimationError("no pair with the board detected in both images");
