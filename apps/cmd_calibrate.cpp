@@ -128,6 +128,7 @@ void run(const CalibrateArgs& args) {
   if (!args.opencv_out.empty()) write_omnidir_file(args.opencv_out, file);
   if (!args.kalibr_out.empty()) write_kalibr_file(args.kalibr_out, file);
   std::cout << (args.verbose ? report.full() : report.brief() + "\n");
+  for (const std::string& w : report.correlation_warnings) std::cerr << "warning: " << w << "\n";
   for (const RejectedView& r : report.rejected)
     std::cout << "rejected " << r.name << ": " << r.reason << "\n";
   std::cout << "wrote " << args.out << "\n";

@@ -6,7 +6,9 @@
 //       [--min-pairs 2]
 //
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
-// fails or the corner order stays ambiguous are left out, with the reason on stderr; fewer than
+// fails are left out, with the reason on stderr; a board with cols + rows even (8x6, 9x7) may be
+// numbered from opposite ends in the two images: the order that makes the pair's relative pose
+// agree with the other pairs (or with --rig-prior's) is taken (board_order.h); fewer than
 // --min-pairs usable pairs is an error (one pair fits the pose exactly, with nothing to check).
 // Without
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
@@ -35,7 +37,7 @@ namespace {
 
 struct StereoCalibrateArgs {
   std::vector<std::string> low, high;
-  std::string board, calib_low, calib_high, out;
+  std::string board, calib_low, calib_high, rig_prior, out;
   double square = 0.0;
   bool refine_intrinsics = false;
   double huber_px = 0.0;
@@ -104,6 +106,7 @@ void run(const StereoCalibrateArgs& args) {
   StereoCalibrationOptions options;
   options.refine_intrinsics = args.refine_intrinsics;
   options.huber_px = args.huber_px;
+  if (!args.rig_prior.empty()) options.order_prior = read_rig_yaml(args.rig_prior).high_from_low;
   const StereoCalibrationReport report = calibrate_stereo(*low_cam, *high_cam, views, options);
   write_rig_yaml(args.out, report.rig, &report);
   std::cout << report.brief() << " (" << views.size() << " of " << args.low.size()
@@ -129,6 +132,10 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (YAML)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--calib-high", args->calib_high, "calibration of the high sensor (YAML)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--rig-prior", args->rig_prior,
+                  "RIG.yaml whose high_from_low decides the corner order of boards with cols + "
+                  "rows even (default: the pairs' agreement)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--min-pairs", args->min_pairs,
                   "fewest usable pairs (board found in both images) to accept, default 2")

@@ -60,7 +60,7 @@ class CliStereo : public ::testing::Test {
  protected:
   // The inputs (make_inputs.sh, normally run once by ctest's fixture cli_stereo.inputs).
   static void SetUpTestSuite() {
-    if (fs::exists(dir() / "RIG_fixture.yaml")) return;
+    if (fs::exists(dir() / "RIG_fixture.yaml") && fs::exists(dir() / "r8" / "truth.json")) return;
     const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
                                 "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR +
                                 "/apps/omni3d " + OMNI3D_SOURCE_DIR + " " + dir().string();
@@ -157,6 +157,33 @@ TEST_F(CliStereo, StereoCalibrateTooFewPairsFails) {
   EXPECT_NE(unequal.status, 0);
   EXPECT_NE(unequal.err.find("--high"), std::string::npos) << unequal.err;
   EXPECT_FALSE(fs::exists(dir() / "unequal.yaml"));
+}
+
+TEST_F(CliStereo, StereoCalibrateDecidesTheCornerOrderOfAnEvenBoard) {
+  // An 8 x 6 board looks the same turned by 180 degrees: each pair's order is decided by the
+  // pairs' agreement (or by --rig-prior), and the rig comes out as with the 9 x 6 board.
+  std::string images;
+  for (const char* sensor : {"low", "high"}) {
+    images += std::string(" --") + sensor;
+    for (int i = 0; i < 3; ++i)
+      images += " r8/frames/00000" + std::to_string(i) + "_" + sensor + ".png";
+  }
+  const std::string args = "stereo-calibrate" + images +
+                           " --board 8x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
+                           "calib_512.yaml";
+  for (const std::string& prior : {std::string(), std::string(" --rig-prior RIG_fixture.yaml")}) {
+    fs::remove(dir() / "RIG8.yaml");
+    const Result r = omni3d(args + prior + " --out RIG8.yaml");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("3 of 3 views with the 180-degree corner order ambiguous"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find(prior.empty() ? "agreement" : "prior"), std::string::npos) << r.out;
+    const ConfigNode rig = ConfigNode::load(dir() / "RIG8.yaml");
+    EXPECT_NEAR(rig.at("baseline_m").as_double(), 0.10, 1e-3);
+    EXPECT_GT(std::abs(rig.at("high_from_low").at("rotation").at("w").as_double()), 0.99999);
+    EXPECT_LT(rig.at("quality").at("rms_px").as_double(), 0.5);
+  }
 }
 
 // Counts pixels of `image` (8-bit RGB) that are pure green / pure red, as drawn.

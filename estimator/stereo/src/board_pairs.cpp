@@ -7,11 +7,14 @@
 namespace omni3d {
 namespace {
 
+// Per file: the detected corners (nullopt when not found); *ambiguous[i]: their 180-degree order
+// is not fixed by the board's colours (cols + rows even).
 std::vector<std::optional<Corners>> detect_all(const std::vector<std::filesystem::path>& files,
                                                const BoardSpec& board,
                                                const std::optional<UnifiedCamera<double>>& camera,
                                                const BoardDetectionOptions& detection,
-                                               std::vector<std::string>* skipped, cv::Mat* first) {
+                                               std::vector<std::string>* skipped, cv::Mat* first,
+                                               std::vector<bool>* ambiguous) {
   BoardDetectionOptions options = detection;
   options.camera = camera;
   const BoardDetector detector(board, options);
@@ -20,12 +23,9 @@ std::vector<std::optional<Corners>> detect_all(const std::vector<std::filesystem
     const cv::Mat image = read_image(file);
     if (first->empty()) *first = image;
     const BoardDetection d = detector.detect(image);
+    ambiguous->push_back(d.found && !d.order_unambiguous);
     if (!d.found) {
       skipped->push_back(file.string() + ": no board: " + d.reason);
-      out.emplace_back();
-    } else if (!d.order_unambiguous) {
-      skipped->push_back(file.string() +
-                         ": corner order ambiguous (use a board with cols + rows odd)");
       out.emplace_back();
     } else {
       out.emplace_back(d.corners_px);
@@ -47,14 +47,16 @@ BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_file
                           std::to_string(high_files.size()) + " high images");
   }
   BoardPairs pairs;
-  pairs.low = detect_all(low_files, board, low_camera, detection, &pairs.skipped, &pairs.first_low);
-  pairs.high =
-      detect_all(high_files, board, high_camera, detection, &pairs.skipped, &pairs.first_high);
+  std::vector<bool> low_ambiguous, high_ambiguous;
+  pairs.low = detect_all(low_files, board, low_camera, detection, &pairs.skipped, &pairs.first_low,
+                         &low_ambiguous);
+  pairs.high = detect_all(high_files, board, high_camera, detection, &pairs.skipped,
+                          &pairs.first_high, &high_ambiguous);
   for (size_t i = 0; i < low_files.size(); ++i) {
     if (pairs.low[i] && pairs.high[i]) {
       pairs.views.push_back(
           {low_files[i].filename().string() + " + " + high_files[i].filename().string(),
-           board.points(), *pairs.low[i], *pairs.high[i]});
+           board.points(), *pairs.low[i], *pairs.high[i], low_ambiguous[i] || high_ambiguous[i]});
     }
   }
   return pairs;

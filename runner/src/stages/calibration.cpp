@@ -330,6 +330,15 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
     parameter_rows.push_back({Camera::names()[i], truth.params()[i], report.camera.params()[i],
                               error, report.std_dev[i]});
   }
+  // Issue 12: parameters that the views hardly tell apart (|correlation| > 0.99) are named.
+  json correlations = json::object();
+  for (const auto& [a, b] : {std::pair{Camera::kXi, Camera::kGammaU},
+                             {Camera::kXi, Camera::kK1},
+                             {Camera::kGammaU, Camera::kK1}}) {
+    const double c = report.correlation(a, b);
+    correlations[std::string(Camera::names()[a]) + "_" + Camera::names()[b]] =
+        std::isfinite(c) ? json(c) : json(nullptr);
+  }
   const Stats t1s = stats(table1), t2s = stats(test_vs_detected);
   json metrics = {
       {"views", calibration_views},
@@ -347,6 +356,8 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       {"detection", stats_json(stats(detection))},
       {"order_mismatches", order_mismatches},
       {"covariance_ok", report.covariance_ok},
+      {"correlations", correlations},
+      {"correlation_warnings", report.correlation_warnings},
       {"parameters", parameters}};
   json table1_table = {
       {"title", "Table 1: calibration on synthetic images (pixels)"},
@@ -370,6 +381,11 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   json parameter_table = {{"title", "Parameters against the exact unified model"},
                           {"columns", {"parameter", "truth", "estimate", "error", "std"}},
                           {"rows", parameter_rows}};
+  std::string correlation_note = "correlation xi-gamma_u " + correlations["xi_gamma_u"].dump() +
+                                 ", xi-k1 " + correlations["xi_k1"].dump() + ", gamma_u-k1 " +
+                                 correlations["gamma_u_k1"].dump();
+  for (const std::string& w : report.correlation_warnings) correlation_note += "; warning: " + w;
+  parameter_table["note"] = correlation_note;
   // Times vary from run to run, so they stay out of the metrics (same seed, same bytes).
   write_json_atomic(ctx.out_dir / "timings.json",
                     {{"detect_seconds", std::chrono::duration<double>(t1 - t0).count()},

@@ -77,8 +77,8 @@ nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, Stag
     for (size_t b = 0; b < boards.size(); ++b) {
       const BoardDetection &first = found[0].boards[b], &here = found[j].boards[b];
       if (first.found && here.found) {
-        views.push_back(
-            {boards[b].name, boards[b].spec.points(), first.corners_px, here.corners_px});
+        views.push_back({boards[b].name, boards[b].spec.points(), first.corners_px, here.corners_px,
+                         !first.order_unambiguous || !here.order_unambiguous});
       }
     }
     if (views.empty()) {

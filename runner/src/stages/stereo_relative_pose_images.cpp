@@ -112,6 +112,7 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
        << "), board detected in both images (omni3d_board), "
        << "intrinsics: the exact unified model of the sensors' design (calibration isolated).";
   for (const std::string& why : pairs.skipped) note << " Skipped " << why << ".";
+  if (!r.order_note.empty()) note << " Corner order: " << r.order_note << ".";
   const std::filesystem::path truth_file = folder / "truth.json";
   const nlohmann::json truth = nlohmann::json::parse(read_text_file(truth_file));
   nlohmann::json result = table3_result(r, true_high_from_low(truth, truth_file), note.str());

@@ -25,6 +25,7 @@
 #include "omni3d/geometry/triangulation.h"
 #include "omni3d/io/error.h"
 #include "omni3d/reports/paper_values.h"
+#include "omni3d/stereo/board_order.h"
 #include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
 #include "stages.h"
@@ -240,9 +241,14 @@ nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, St
     }
     const Rigid3d low_from_board =
         low_from_world * stages::pose_from_json(board->at("world_from_board"));
+    // A grid with cols + rows even may be numbered from opposite ends in the two images: the
+    // rig decides (board_order.h).
+    std::vector<StereoView> pair = {{grids[g].name, grids[g].spec.points(), l.corners_px,
+                                     h.corners_px, !l.order_unambiguous || !h.order_unambiguous}};
+    resolve_board_orders(setup.est.rig.low, setup.est.rig.high, setup.est.rig.high_from_low, &pair);
     GridSight sight{grids[g].name,
                     l.corners_px,
-                    h.corners_px,
+                    pair[0].corners_high,
                     {},
                     low_from_board.rotation * Eigen::Vector3d::UnitZ(),
                     low_from_board.translation};

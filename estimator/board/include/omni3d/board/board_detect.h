@@ -6,7 +6,10 @@
 //    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
 // 2. cv::findChessboardCornersSB on perspective views rendered through that model: first views
 //    centred where checker-like saddle points (negative Hessian determinant) cluster, then a ring
-//    of views around the mirror axis, and, if all fail, the raw image itself.
+//    of views around the mirror axis, and, if all fail, the raw image itself. A quick pass over
+//    all of them first; then, only when it saw no grid at all, an exhaustive search of the first
+//    few views. A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its
+//    size in the reason (a wrong --board is reported in a fraction of a second).
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
@@ -47,7 +50,10 @@ struct BoardDetectionOptions {
   double view_fov_deg = 100.0;                 // field of view of each perspective view
   int view_size_px = 640;                      // side of each perspective view
   bool try_raw = true;                         // also try the raw image when every view fails
-  int max_subpix_window = 7;                   // half-size limit of cornerSubPix's window, pixels
+  // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
+  // pass finds no grid at all; it costs about a second per view (fail fast: issue 12).
+  int exhaustive_views = 3;
+  int max_subpix_window = 7;        // half-size limit of cornerSubPix's window, pixels
   bool gnomonic_refinement = true;  // then refine_corners_gnomonic under the detection's model
   CornerRefineOptions gnomonic;     // its options (its max_window: max_subpix_window)
   // When set, used instead of the approximate model from the mirror circle.
