@@ -14,3 +14,6 @@ add_executable(realdata_tests realdata_test.cpp)
 target_link_libraries(realdata_tests PRIVATE omni3d_board omni3d_calib GTest::gtest
                                              GTest::gtest_main)
 target_compile_definitions(realdata_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+omni3d_test(corner_refine_realdata_tests
+  SOURCES corner_refine_realdata_test.cpp
+  DEPS omni3d_board omni3d_calib omni3d_io opencv_imgproc opencv_calib3d)

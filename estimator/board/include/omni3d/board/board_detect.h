@@ -13,7 +13,7 @@
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
-//    are straight.
+//    are straight; of the two grids the smoother is kept (choose_smoother_grid).
 // 4. Order (order_board_corners): corner k = row * cols + col of BoardSpec, the board frame's z
 //    pointing away from the viewer (x, y, z right-handed as seen from the front: in a non-mirrored
 //    view x -> y turns clockwise on screen; the model's sign of gamma_u * gamma_v says whether the
@@ -56,6 +56,7 @@ struct BoardDetectionOptions {
   int max_subpix_window = 7;        // half-size limit of cornerSubPix's window, pixels
   bool gnomonic_refinement = true;  // then refine_corners_gnomonic under the detection's model
   CornerRefineOptions gnomonic;     // its options (its max_window: max_subpix_window)
+  bool choose_smoother = true;      // keep the smoother of the two grids (choose_smoother_grid)
   // When set, used instead of the approximate model from the mirror circle.
   std::optional<UnifiedCamera<double>> camera;
   std::string invalid_reason() const;
@@ -74,8 +75,13 @@ struct BoardDetection {
 UnifiedCamera<double> approximate_camera(const MirrorCircle& circle, double rim_zs,
                                          bool mirror_reflection);
 
+// Empty when `board` can be searched for in images, else why not: OpenCV's
+// findChessboardCornersSB needs more than 2 inner corners each way.
+std::string undetectable_board_reason(const BoardSpec& board);
+
 class BoardDetector {
  public:
+  // Throws EstimationError for an invalid or undetectable board or invalid options.
   BoardDetector(BoardSpec board, BoardDetectionOptions options);
 
   BoardDetection detect(const cv::Mat& image) const;
@@ -107,8 +113,9 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
 
 // The detectors' whole refinement of a found grid (BoardSpec order, raw pixels): refine_corners
 // with options.max_subpix_window, then, when options.gnomonic_refinement, refine_corners_gnomonic
-// under `camera` (the detection's model) with options.gnomonic.
-void refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
+// under `camera` (the detection's model) with options.gnomonic, kept when options.choose_smoother
+// finds its grid the smoother (corner_refine.h). Returns whether the gnomonic corners are kept.
+bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
                              const BoardDetectionOptions& options,
                              const UnifiedCamera<double>& camera,
                              std::vector<Eigen::Vector2d>* corners);
