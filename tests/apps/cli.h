@@ -51,7 +51,10 @@ inline const std::filesystem::path& cli_stereo_inputs() {
 // Makes the inputs unless ctest's fixture cli_stereo.inputs already did (a test binary run
 // directly). For SetUpTestSuite.
 inline void make_cli_stereo_inputs() {
-  if (std::filesystem::exists(cli_stereo_inputs() / "RIG_fixture.yaml")) return;
+  if (std::filesystem::exists(cli_stereo_inputs() / "RIG_fixture.yaml") &&
+      std::filesystem::exists(cli_stereo_inputs() / "r8" / "truth.json")) {
+    return;
+  }
   const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
                               "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR + "/apps/omni3d " +
                               OMNI3D_SOURCE_DIR + " " + cli_stereo_inputs().string();
