@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/reports/report.h"
 #include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
@@ -45,10 +46,11 @@ void add_run_command(CLI::App& app) {
                   "STAGE.KEY=VALUE: a stage parameter replaced for this run (recorded in "
                   "metrics.json), e.g. calibration.corner_refinement=raw");
   cmd->add_flag("--print", flags->print, "print the reports' tables to stdout");
-  cmd->add_option("--threads", flags->threads, "worker threads for the stages (0: all cores)")
-      ->check(CLI::Range(0, 1024))
+  add_threads_option(cmd, "--threads", &flags->threads,
+                     "worker threads for the stages (0: all cores)")
       ->capture_default_str();
   cmd->callback([flags]() {
+    check_output_folder(flags->out, "--out");
     // Every scenario is loaded (and so validated) before any of them runs.
     std::vector<Scenario> scenarios;
     for (const auto& file : expand_scenario_paths(flags->scenarios)) {

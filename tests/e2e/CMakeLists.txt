@@ -55,3 +55,5 @@ add_test(NAME e2e.gate_fails_without_corner_refinement
                  $<TARGET_FILE:omni3d> ${CMAKE_SOURCE_DIR}/scenarios/paper/fast/table1_calibration_fast.yaml)
 set_tests_properties(e2e.gate_fails_without_corner_refinement PROPERTIES TIMEOUT 600
   PASS_REGULAR_EXPRESSION "exit status 4.*calibration.table1.mean_px = [0-9.e-]+ meets max 0.05; worse than its baseline [0-9.e-]+ by [0-9.e-]+, more than the tolerance [0-9.e-]+ \\(relative 0.25")
+# Section 5.4's SLAM on a 6 m, 512 x 512 rendered drive along the building front (issue 10).
+omni3d_scenario_test(slam_facade_small scenarios/paper/slam_facade_small.yaml TIMEOUT 300)
