@@ -234,8 +234,9 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
     ++outside_count;
     return false;
   };
-  // Pass 1 searches every view quickly; pass 2 (only when pass 1 saw no grid at all: a grid of
-  // another size means the board asked for is not there) searches the first
+  // Pass 1 searches every view quickly, and stops at the first grid larger than the board (the
+  // board asked for is then not the one in view); pass 2 (only when pass 1 saw no grid at all)
+  // searches the first
   // options_.exhaustive_views views again with CALIB_CB_EXHAUSTIVE.
   const cv::Mat raw8 = options_.try_raw ? to_8bit(gray) : cv::Mat();
   for (const bool exhaustive : {false, true}) {
@@ -250,8 +251,10 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
       if (try_grid(v.pixels, &v.view, exhaustive, v.method)) {
         return finish(std::move(corners), v.method + (exhaustive ? ", exhaustive search" : ""));
       }
+      if (!other_sizes.empty()) break;  // a larger board is in view: the size asked is wrong
     }
-    if (options_.try_raw && try_grid(raw8, nullptr, exhaustive, "raw image")) {
+    if (options_.try_raw && other_sizes.empty() &&
+        try_grid(raw8, nullptr, exhaustive, "raw image")) {
       return finish(std::move(corners),
                     std::string("raw image") + (exhaustive ? ", exhaustive search" : ""));
     }
