@@ -41,6 +41,8 @@ struct KillCase {
   std::vector<std::string> outputs;         // the files and folders they write, relative
 };
 
+void PrintTo(const KillCase& c, std::ostream* os) { *os << c.name; }  // in ctest's test names
+
 const fs::path& inputs() { return test_support::cli_stereo_inputs(); }
 
 std::string input(const std::string& name) { return (inputs() / name).string(); }
@@ -71,7 +73,11 @@ std::vector<KillCase> kill_cases() {
     return args;
   };
   return {
-      {"render", with(render, {"--seed", "1"}), with(render, {"--seed", "2"}), {"seq"}},
+      // Read noise, so that the seed changes the images.
+      {"render",
+       with(render, {"--read-noise", "0.01", "--seed", "1"}),
+       with(render, {"--read-noise", "0.01", "--seed", "2"}),
+       {"seq"}},
       // runs/ itself is created (with its marker) before the scenario runs, as a parent is.
       {"run", with(run, {"a.yaml"}), with(run, {"b.yaml"}), {"runs/kill_run"}},
       {"calibrate",
@@ -189,7 +195,7 @@ TEST_P(KillTest, AKilledRunLeavesThePreviousOutputOrNothingNewAndARerunWorks) {
   ASSERT_EQ(run_to_end(dir, c.args_b).first, 0);
   const auto b = take();
   clear();
-  ASSERT_NE(a, b) << "A and B must give different outputs";
+  ASSERT_TRUE(a != b) << "A and B must give different outputs";
   const std::vector<std::optional<Snapshot>> nothing(c.outputs.size());
 
   const int kills = env_or("OMNI3D_KILLS", 6);
