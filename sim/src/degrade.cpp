@@ -67,8 +67,7 @@ cv::Mat blurred(const cv::Mat& value, DefocusPsf psf, double size) {
   if (psf == DefocusPsf::kGaussian) {
     cv::GaussianBlur(value, out, cv::Size(0, 0), size, size, cv::BORDER_REPLICATE);
   } else {
-    cv::filter2D(value, out, CV_32F, disc_kernel(size), cv::Point(-1, -1), 0,
-                 cv::BORDER_REPLICATE);
+    cv::filter2D(value, out, CV_32F, disc_kernel(size), cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   }
   return out;
 }
@@ -94,8 +93,8 @@ void apply_defocus(const Defocus& defocus, cv::Mat* value) {
   for (int y = 0; y < size.height; ++y) {
     float* out = value->ptr<float>(y);
     for (int x = 0; x < size.width; ++x) {
-      const double at = std::clamp((psf_size(normalised_radius(x, y, size)) - s0) / step, 0.0,
-                                   levels - 1.0);
+      const double at =
+          std::clamp((psf_size(normalised_radius(x, y, size)) - s0) / step, 0.0, levels - 1.0);
       const int i = std::min(static_cast<int>(at), levels - 2);
       const double f = at - i;
       out[x] = static_cast<float>((1 - f) * level[i].ptr<float>(y)[x] +

@@ -27,8 +27,8 @@ constexpr BoardSpec kBoard{7, 6, 0.03};
 
 struct View {
   std::string name;
-  cv::Mat gray;                        // float, to_gray_float
-  std::vector<Eigen::Vector2d> start;  // findChessboardCorners, BoardSpec order
+  cv::Mat gray;                         // float, to_gray_float
+  std::vector<Eigen::Vector2d> start;   // findChessboardCorners, BoardSpec order
   std::vector<Eigen::Vector2d> opencv;  // + cv::cornerSubPix 5 x 5
   MirrorCircle circle;
 };
@@ -72,9 +72,10 @@ std::vector<View> load_views() {
     // (board_detect.h).
     std::string why;
     const auto circle = find_mirror_circle(v.gray, &why);
-    v.circle = circle ? *circle
-                      : MirrorCircle{Eigen::Vector2d((v.gray.cols - 1) / 2.0, (v.gray.rows - 1) / 2.0),
-                                     0.5 * std::min(v.gray.cols, v.gray.rows), 0.0};
+    v.circle = circle
+                   ? *circle
+                   : MirrorCircle{Eigen::Vector2d((v.gray.cols - 1) / 2.0, (v.gray.rows - 1) / 2.0),
+                                  0.5 * std::min(v.gray.cols, v.gray.rows), 0.0};
     if (!circle) std::cout << v.name << ": no mirror circle (" << why << "), image centre used\n";
     views.push_back(std::move(v));
   }
@@ -84,7 +85,8 @@ std::vector<View> load_views() {
 double calibration_rms(const std::vector<View>& views,
                        const std::vector<std::vector<Eigen::Vector2d>>& corners) {
   std::vector<CalibrationView> calibration_views;
-  for (size_t i = 0; i < views.size(); ++i) calibration_views.push_back({views[i].name, corners[i]});
+  for (size_t i = 0; i < views.size(); ++i)
+    calibration_views.push_back({views[i].name, corners[i]});
   CalibrationOptions options;
   options.init.principal_point = views[0].circle.centre;
   options.threads = 1;

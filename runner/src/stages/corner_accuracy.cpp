@@ -27,9 +27,9 @@
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/corner_refine.h"
 #include "omni3d/board/mirror_circle.h"
-#include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
 #include "render_options.h"
@@ -137,8 +137,7 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
   }
   const sim::Renderer renderer(scene);
   const Rigid3d world_from_sensor = sensor->rig_from_sensor;  // the rig at the world origin
-  const sim::FrameTruth truth =
-      sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
+  const sim::FrameTruth truth = sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
   const sim::RenderedImage image = renderer.render(sensor->spec, world_from_sensor, render);
   const cv::Mat finished = sim::finish_image(image, render, render.seed);
   write_image(ctx.out_dir / "image.png", finished, ImageBits::k8);

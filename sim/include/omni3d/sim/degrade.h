@@ -17,8 +17,8 @@
 // Motion blur over an exposure time is in render_sequence (it needs the trajectory): MotionBlur.
 //
 //   RenderOptions options;
-//   options.degradation.defocus = {DefocusPsf::kGaussian, 1.0, 2.0};  // sigma 1 px -> 2 px at rho 1
-//   options.degradation.jpeg_quality = 85;
+//   options.degradation.defocus = {DefocusPsf::kGaussian, 1.0, 2.0};  // sigma 1 px -> 2 px at rho
+//   1 options.degradation.jpeg_quality = 85;
 #include <string>
 
 #include <opencv2/core.hpp>
