@@ -1,7 +1,7 @@
 // Stereo frames per second of the SLAM front end and tracking on a rendered sequence, per stage.
 //
-//   OMNI3D_SLAM_SEQUENCE=out/paper/slam_facade/render build/tests/bench/slam_bench \
-//       --benchmark_counters_tabular=true
+//   OMNI3D_SLAM_SEQUENCE=out/paper/slam_facade/render build/tests/bench/slam_bench
+//       --benchmark_counters_tabular=true      (one command line)
 //
 // BM_Features: both images to 8-bit, masked detection (one thread per sensor) and lifting;
 // BM_StereoMatch: low <-> high on the sphere (eq 16 gate, ratio, mutual) and triangulation;
