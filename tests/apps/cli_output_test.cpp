@@ -251,14 +251,15 @@ TEST_F(CliOutput, AFullDiskIsOneSentenceBeforeTheWork) {
       << r->err;
 }
 
-TEST_F(CliOutput, ADiskThatFillsUpDuringTheWorkLeavesNothing) {
-  // 200 kB free: the check passes, the first 512 x 512 16-bit PNG does not fit.
+TEST_F(CliOutput, ARenderLargerThanTheFreeDiskIsRefusedAndLeavesNothing) {
+  // 200 kB free, a render of up to 2.6 MB: refused by the disk-space check before anything is
+  // staged (io/limits.h check_disk_space). A write that fails part way is covered at the write
+  // seam (StagingDirTest.AFailedFileWriteLeavesNoTemporaryFile).
   const auto r = with_tmpfs(dir_, "size=200k", "true", render_args() + " --out mnt/seq");
   if (!r) GTEST_SKIP() << "cannot mount a tmpfs here (unshare -m)";
   EXPECT_EQ(r->status, 2) << r->err;
-  EXPECT_NE(r->err.find(": cannot write: the disk is full; free some space or choose another "
-                        "path\nleft: \n"),
-            std::string::npos)
+  EXPECT_NE(r->err.find("mnt/seq: needs up to "), std::string::npos) << r->err;
+  EXPECT_NE(r->err.find(" are free on its disk\nleft: \n"), std::string::npos)
       << r->err;  // nothing staged is left on the disk
   EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 2) << r->err;
 }
