@@ -178,7 +178,7 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
       }
     }
   }
-  json columns = {"variant"};
+  json columns = json::array({"variant"});
   for (const std::string& key : set_keys) columns.push_back(key);
   for (const std::string& metric : spec.sweep->table_metrics) columns.push_back(metric);
   for (const SweepVariant& v : spec.sweep->variants) {
@@ -189,7 +189,7 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
     for (const json& f : result.value("files", json::array())) {
       files.push_back(v.label + "/" + f.get<std::string>());
     }
-    json row = {v.label};
+    json row = json::array({v.label});
     for (const std::string& key : set_keys) row.push_back(set_value_cell(v, key));
     for (const std::string& metric : spec.sweep->table_metrics) {
       row.push_back(metric_at(result["metrics"], metric));
@@ -206,7 +206,7 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
                  "metric of every variant is in metrics.json as " +
                      spec.name + ".variants.<label>.<key>; output in " + spec.name + "/<label>/."}};
   json metrics = {{"variants", variants}};
-  json tables = {table};
+  json tables = json::array({table});  // not {table}: clang reads that as a copy of table
   if (spec.sweep->target) tables.push_back(target_table(*spec.sweep->target, variants, &metrics));
   return {{"metrics", metrics},
           {"tables", tables},

@@ -15,6 +15,7 @@ function(omni3d_cli_test name source)
   add_dependencies(${name} omni3d)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED cli_stereo_inputs)
+  set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS ${name})
 endfunction()
 
 # stereo-calibrate and epipolar.

@@ -39,10 +39,16 @@ inline Rigid3d random_board_pose(std::mt19937& rng, const BoardSpec& board, doub
   const Eigen::Vector3d away = centre.normalized();
   const Eigen::Quaterniond face =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), away);
-  const Eigen::Quaterniond rotation =
-      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitX()) *
-      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitY()) * face *
-      Eigen::AngleAxisd(roll(rng), Eigen::Vector3d::UnitZ());
+  // Drawn in sequence (roll, then the tilts about y and x: the order GCC evaluated them in when
+  // the tests were written); the operands of a product have no order of evaluation, and clang's
+  // gave other boards.
+  const double roll_angle = roll(rng);
+  const double tilt_y = tilt(rng);
+  const double tilt_x = tilt(rng);
+  const Eigen::Quaterniond rotation = Eigen::AngleAxisd(tilt_x, face * Eigen::Vector3d::UnitX()) *
+                                      Eigen::AngleAxisd(tilt_y, face * Eigen::Vector3d::UnitY()) *
+                                      face *
+                                      Eigen::AngleAxisd(roll_angle, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d board_centre((board.cols - 1) * board.square_m / 2,
                                      (board.rows - 1) * board.square_m / 2, 0);
   return Rigid3d(rotation, centre - rotation * board_centre);
@@ -67,7 +73,11 @@ inline bool project_board(const UnifiedCamera<double>& camera, const Rigid3d& se
 
 inline void add_pixel_noise(std::mt19937& rng, double sigma_px, std::vector<Eigen::Vector2d>* px) {
   std::normal_distribution<double> noise(0.0, sigma_px);
-  for (Eigen::Vector2d& p : *px) p += Eigen::Vector2d(noise(rng), noise(rng));
+  for (Eigen::Vector2d& p : *px) {
+    const double dy = noise(rng);  // sequenced, y first (as above)
+    const double dx = noise(rng);
+    p += Eigen::Vector2d(dx, dy);
+  }
 }
 
 }  // namespace omni3d::testing

@@ -8,15 +8,22 @@
 
 namespace omni3d::testing {
 
+// The draws are sequenced (z, y, x: the order GCC happened to evaluate the constructor's arguments
+// in when these tests were written): the order of a call's arguments is unspecified, and clang's
+// left-to-right order gave other test data.
 inline Eigen::Vector3d random_unit(std::mt19937_64& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
-  return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+  const double z = normal(rng);
+  const double y = normal(rng);
+  const double x = normal(rng);
+  return Eigen::Vector3d(x, y, z).normalized();
 }
 
 // A pose with a rotation of up to max_angle and a translation of length `baseline`.
 inline Rigid3d random_pose(std::mt19937_64& rng, double max_angle, double baseline) {
   std::uniform_real_distribution<double> angle(0.0, max_angle);
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(angle(rng), random_unit(rng)));
+  const Eigen::Vector3d axis = random_unit(rng);  // drawn before the angle, as above
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(angle(rng), axis));
   return Rigid3d(q, baseline * random_unit(rng));
 }
 

@@ -81,10 +81,15 @@ Rigid3d sample_sensor_from_board(std::mt19937& rng, const BoardSpec& board, cons
       range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
   const Eigen::Quaterniond face =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), centre.normalized());
-  const Eigen::Quaterniond rotation =
-      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitX()) *
-      Eigen::AngleAxisd(tilt(rng), face * Eigen::Vector3d::UnitY()) * face *
-      Eigen::AngleAxisd(roll(rng), Eigen::Vector3d::UnitZ());
+  // Sequenced draws (a product's operands have no order of evaluation: GCC drew roll first,
+  // clang last), so that a scenario gives the same boards whatever the compiler.
+  const double roll_angle = roll(rng);
+  const double tilt_y = tilt(rng);
+  const double tilt_x = tilt(rng);
+  const Eigen::Quaterniond rotation = Eigen::AngleAxisd(tilt_x, face * Eigen::Vector3d::UnitX()) *
+                                      Eigen::AngleAxisd(tilt_y, face * Eigen::Vector3d::UnitY()) *
+                                      face *
+                                      Eigen::AngleAxisd(roll_angle, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d middle((board.cols - 1) * board.square_m / 2,
                                (board.rows - 1) * board.square_m / 2, 0);
   return Rigid3d(rotation, centre - rotation * middle);

@@ -89,7 +89,7 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
     }
   }
   write_json_atomic(ctx.out_dir / "timings.json", timings);
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", files}};
+  return {{"metrics", metrics}, {"tables", nlohmann::json::array({table})}, {"files", files}};
 }
 
 }  // namespace omni3d

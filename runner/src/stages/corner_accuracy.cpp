@@ -197,7 +197,8 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
                    " corners, refined from the truth displaced by " + std::to_string(offset_px) +
                    " px; the gnomonic grid was chosen on " + std::to_string(chosen_gnomonic) +
                    " boards"}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", {"image.png"}}};
+  return {
+      {"metrics", metrics}, {"tables", nlohmann::json::array({table})}, {"files", {"image.png"}}};
 }
 
 }  // namespace omni3d

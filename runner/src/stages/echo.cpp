@@ -38,7 +38,8 @@ nlohmann::json run_echo_stage(const ConfigNode& params, StageContext& ctx) {
   for (auto it = metrics.begin(); it != metrics.end(); ++it) {
     table["rows"].push_back({it.key(), nullptr, it.value().is_number() ? it.value() : nullptr});
   }
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", {"echo.json"}}};
+  return {
+      {"metrics", metrics}, {"tables", nlohmann::json::array({table})}, {"files", {"echo.json"}}};
 }
 
 }  // namespace omni3d

@@ -308,7 +308,7 @@ json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& ctx) {
                   "refit max"}},
                 {"rows", rows},
                 {"note", note}};
-  return {{"metrics", metrics}, {"tables", {table}}};
+  return {{"metrics", metrics}, {"tables", nlohmann::json::array({table})}};
 }
 
 }  // namespace omni3d

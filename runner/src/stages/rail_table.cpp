@@ -34,7 +34,9 @@ nlohmann::json RailTable::result(const std::string& note) const {
       {"columns", {"true displacement", "paper (mm)", "omni3d (mm)", "omni3d error (%)"}},
       {"rows", rows_},
       {"note", note}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", nlohmann::json::array()}};
+  return {{"metrics", metrics},
+          {"tables", nlohmann::json::array({table})},
+          {"files", nlohmann::json::array()}};
 }
 
 }  // namespace omni3d::stages

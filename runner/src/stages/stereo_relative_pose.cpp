@@ -72,7 +72,8 @@ nlohmann::json table3_result(const StereoCalibrationReport& r, const Rigid3d& tr
                           {"columns", {"", "paper", "omni3d"}},
                           {"rows", rows},
                           {"note", note + " " + r.brief()}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", {"RIG.yaml"}}};
+  return {
+      {"metrics", metrics}, {"tables", nlohmann::json::array({table})}, {"files", {"RIG.yaml"}}};
 }
 
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx) {

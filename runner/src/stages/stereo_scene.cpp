@@ -65,7 +65,9 @@ std::optional<Eigen::Vector2d> observe_point(const CatadioptricSensor& sensor,
   if (!sensor.project_exact(point_in_sensor, &px)) return std::nullopt;
   if (noise_px > 0) {
     std::normal_distribution<double> noise(0.0, noise_px);
-    px += Eigen::Vector2d(noise(rng), noise(rng));
+    const double dy = noise(rng);  // sequenced: a call's arguments have no order of evaluation
+    const double dx = noise(rng);
+    px += Eigen::Vector2d(dx, dy);
   }
   const PinholeCamera& cam = sensor.camera();
   if (px.x() < 0 || px.y() < 0 || px.x() > cam.width - 1 || px.y() > cam.height - 1) {

@@ -244,7 +244,9 @@ nlohmann::json table5_result(const std::vector<std::pair<std::string, GridScore>
                           {"rows", rows},
                           {"note", note}};
   nlohmann::json metrics = {{"grids", per_grid}, {"all_below_paper", all_below_paper ? 1 : 0}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", nlohmann::json::array()}};
+  return {{"metrics", metrics},
+          {"tables", nlohmann::json::array({table})},
+          {"files", nlohmann::json::array()}};
 }
 
 }  // namespace
@@ -442,11 +444,11 @@ nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageC
   const nlohmann::json figure = {{"name", "error_vs_distance"},
                                  {"title", "Triangulation error against distance"},
                                  {"caption", "The table above, omni3d beside the paper's values."},
-                                 {"panels", {panel}}};
+                                 {"panels", nlohmann::json::array({panel})}};
   return {{"metrics", metrics},
-          {"tables", {table}},
+          {"tables", nlohmann::json::array({table})},
           {"files", nlohmann::json::array()},
-          {"figures", {figure}}};
+          {"figures", nlohmann::json::array({figure})}};
 }
 
 }  // namespace omni3d
