@@ -5,6 +5,7 @@
 # tests/fuzz/corpus/) for SECONDS:
 #
 #   scripts/fuzz.sh [SECONDS [TARGET...]]        # default 15 s, every target
+#   FUZZ_RUNS=100000 scripts/fuzz.sh 3600         # each target until 10^5 runs (or the time)
 #
 # Fails on any crash, sanitizer report, timeout (an input that takes > 10 s) or allocation over
 # 2 GB; the input that did it is in build-asan/fuzz/artifacts/TARGET/, the log in build-asan/fuzz/logs/.
@@ -27,7 +28,10 @@ for target in "${targets[@]}"; do
   log="build-asan/fuzz/logs/$target.log"
   dict=()
   [ "$target" = image ] || dict=(-dict=tests/fuzz/yaml.dict)
-  if build-asan/tests/fuzz/omni3d_fuzz --target="$target" -max_total_time="$seconds" \
+  runs=()
+  [ -z "${FUZZ_RUNS:-}" ] || runs=(-runs="$FUZZ_RUNS")
+  start=$SECONDS
+  if build-asan/tests/fuzz/omni3d_fuzz --target="$target" -max_total_time="$seconds" "${runs[@]}" \
       -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="build-asan/fuzz/artifacts/$target/" \
       "build-asan/fuzz/corpus/$target" "tests/fuzz/corpus/$target" >"$log" 2>&1; then
@@ -37,6 +41,7 @@ for target in "${targets[@]}"; do
     status=1
   fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  printf 'fuzz %-16s %10s executions in %s s: %s\n' "$target" "${execs:-?}" "$seconds" "$result"
+  printf 'fuzz %-16s %10s executions in %4d s: %s\n' "$target" "${execs:-?}" \
+    $((SECONDS - start)) "$result"
 done
 exit $status

@@ -6,8 +6,8 @@
 // or B's), then a last complete run must give exactly A and leave no staging folder or temporary
 // file.
 //
-// A new command joins with one row in kill_cases() (capture and slam, once they exist: their
-// args A/B and the outputs they write). OMNI3D_KILLS=N sets the kills per case (default 6, 18 in
+// A new command joins with one row in kill_cases(): its args A/B, the outputs they write and the
+// command that makes its inputs. OMNI3D_KILLS=N sets the kills per case (default 6, 18 in
 // all, to keep ctest short; the figure of 50+ is from OMNI3D_KILLS=20), OMNI3D_KILL_SEED
 // the random kill times.
 #include <fcntl.h>
@@ -20,10 +20,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -39,7 +41,31 @@ struct KillCase {
   std::string name;
   std::vector<std::string> args_a, args_b;  // omni3d's arguments for the two complete outputs
   std::vector<std::string> outputs;         // the files and folders they write, relative
+  std::vector<std::string> prepare = {};    // run once before, to make the inputs (never killed)
+  // What of a file's bytes must be the same from run to run (default: all of them).
+  std::function<std::string(const std::string& name, std::string bytes)> comparable = nullptr;
 };
+
+// SLAM's outputs without the times it measured (frames.csv's ba_ms, summary.json's seconds):
+// everything else is the same bytes from run to run.
+std::string slam_without_times(const std::string& name, std::string bytes) {
+  std::istringstream in(bytes);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    if (name == "frames.csv") {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      if (cells.size() > 8) cells.erase(cells.begin() + 8);  // frame,...,keyframe,ba_ms,state
+      line.clear();
+      for (const std::string& cell : cells) line += cell + ",";
+    } else if (name == "summary.json" && line.find("\"seconds\"") != std::string::npos) {
+      continue;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
 
 void PrintTo(const KillCase& c, std::ostream* os) { *os << c.name; }  // in ctest's test names
 
@@ -68,6 +94,23 @@ std::vector<KillCase> kill_cases() {
   for (int i = 0; i < 3; ++i) {
     calibrate.push_back(input("r/frames/00000" + std::to_string(i) + "_low.png"));
   }
+  // SLAM on the first frames of the façade drive rendered with the fixture's 512 x 512 rig, with
+  // the rig calibrated from the fixture's board pairs (RIG_fixture.yaml).
+  const std::vector<std::string> render_drive = {
+      "render",
+      std::string(OMNI3D_SOURCE_DIR) + "/scenes/building_front.yaml",
+      "--rig",
+      input("rig_512.yaml"),
+      "--trajectory",
+      std::string(OMNI3D_SOURCE_DIR) + "/scenes/trajectories/facade_drive_short.yaml",
+      "--spp-axis",
+      "1",
+      "--quiet",
+      "--out",
+      "drive"};
+  const std::vector<std::string> slam = {
+      "slam",         "drive", "--rig", input("RIG_fixture.yaml"),
+      "--max-frames", "6",     "--out", "slam_out"};
   const auto with = [](std::vector<std::string> args, const std::vector<std::string>& more) {
     args.insert(args.end(), more.begin(), more.end());
     return args;
@@ -84,20 +127,29 @@ std::vector<KillCase> kill_cases() {
        with(calibrate, {"--huber", "0"}),
        with(calibrate, {"--huber", "0.5"}),
        {"CALIB.yaml", "cv.yaml", "corners.yaml"}},
+      {"slam",
+       with(slam, {"--max-features", "800"}),
+       with(slam, {"--max-features", "600"}),
+       {"slam_out"},
+       render_drive,
+       slam_without_times},
   };
 }
 
 // Every file of an output (a file, or a folder and all below it): relative name -> bytes.
 using Snapshot = std::map<std::string, std::string>;
 
-std::optional<Snapshot> snapshot(const fs::path& output) {
-  if (fs::is_regular_file(output)) return Snapshot{{"", test_support::read_text(output)}};
+std::optional<Snapshot> snapshot(const fs::path& output, const KillCase& c) {
+  const auto bytes = [&](const fs::path& file) {
+    std::string text = test_support::read_text(file);
+    return c.comparable ? c.comparable(file.filename().string(), std::move(text)) : text;
+  };
+  if (fs::is_regular_file(output)) return Snapshot{{"", bytes(output)}};
   if (!fs::is_directory(output)) return std::nullopt;
   Snapshot files;
   for (const auto& entry : fs::recursive_directory_iterator(output)) {
-    if (entry.is_regular_file()) {
-      files[fs::relative(entry.path(), output).string()] = test_support::read_text(entry.path());
-    }
+    if (entry.is_regular_file())
+      files[fs::relative(entry.path(), output).string()] = bytes(entry.path());
   }
   return files;
 }
@@ -166,7 +218,7 @@ void expect_outputs_in(const fs::path& dir, const KillCase& c,
                        const std::vector<std::vector<std::optional<Snapshot>>>& allowed,
                        const std::string& when) {
   for (size_t i = 0; i < c.outputs.size(); ++i) {
-    const std::optional<Snapshot> now = snapshot(dir / c.outputs[i]);
+    const std::optional<Snapshot> now = snapshot(dir / c.outputs[i], c);
     bool ok = false;
     for (const auto& state : allowed) ok = ok || now == state[i];
     EXPECT_TRUE(ok) << c.outputs[i] << " is neither a complete output nor absent " << when;
@@ -182,12 +234,15 @@ TEST_P(KillTest, AKilledRunLeavesThePreviousOutputOrNothingNewAndARerunWorks) {
   std::ofstream(dir / "b.yaml") << scenario_text(2);
   const auto take = [&] {
     std::vector<std::optional<Snapshot>> all;
-    for (const std::string& output : c.outputs) all.push_back(snapshot(dir / output));
+    for (const std::string& output : c.outputs) all.push_back(snapshot(dir / output, c));
     return all;
   };
   const auto clear = [&] {
     for (const std::string& output : c.outputs) fs::remove_all(dir / output);
   };
+  if (!c.prepare.empty()) {
+    ASSERT_EQ(run_to_end(dir, c.prepare).first, 0);
+  }
   const auto [status_a, seconds] = run_to_end(dir, c.args_a);
   ASSERT_EQ(status_a, 0);
   const auto a = take();
