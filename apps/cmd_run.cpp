@@ -1,5 +1,6 @@
 // omni3d run SCENARIO.yaml|DIR ... --out DIR [--check [--baseline DIR [--update-baseline]]]
 //            [--set STAGE.KEY=VALUE ...] [--print] [--threads N]
+//            [--variant-cache DIR [--only-variant K]] [--list-variants]
 #include <unistd.h>
 
 #include <iostream>
@@ -23,6 +24,9 @@ void add_run_command(CLI::App& app) {
     std::string baseline;
     bool update_baseline = false;
     std::vector<std::string> overrides;
+    std::string variant_cache;
+    int only_variant = -1;
+    bool list_variants = false;
   };
   auto flags = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand(
@@ -45,12 +49,25 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", flags->overrides,
                   "STAGE.KEY=VALUE: a stage parameter replaced for this run (recorded in "
                   "metrics.json), e.g. calibration.corner_refinement=raw");
+  cmd->add_option("--variant-cache", flags->variant_cache,
+                  "store every swept variant's result in DIR/<scenario>/<stage>/<label>/ and reuse "
+                  "the stored ones (keyed by params and seed): a run after the tasks merges them");
+  CLI::Option* only_variant = cmd->add_option(
+      "--only-variant", flags->only_variant,
+      "with --variant-cache: run only variant K (0-based, --list-variants) into the "
+      "cache, write no scenario output (one task of a job array)");
+  cmd->add_flag("--list-variants", flags->list_variants,
+                "print the swept variants, 'K STAGE/LABEL' a line, and run nothing");
   cmd->add_flag("--print", flags->print, "print the reports' tables to stdout");
   add_threads_option(cmd, "--threads", &flags->threads,
                      "worker threads for the stages (0: all cores)")
       ->capture_default_str();
-  cmd->callback([flags]() {
-    check_output_folder(flags->out, "--out");
+  cmd->callback([flags, only_variant]() {
+    const bool task = only_variant->count() > 0;
+    if (task && flags->variant_cache.empty()) {
+      throw InputError("--only-variant", 0, "", "needs --variant-cache DIR");
+    }
+    if (!task && !flags->list_variants) check_output_folder(flags->out, "--out");
     // Every scenario is loaded (and so validated) before any of them runs.
     std::vector<Scenario> scenarios;
     for (const auto& file : expand_scenario_paths(flags->scenarios)) {
@@ -63,6 +80,15 @@ void add_run_command(CLI::App& app) {
         (!flags->check || flags->baseline.empty())) {
       throw InputError("--baseline", 0, "", "--baseline DIR and --update-baseline need --check");
     }
+    if (flags->list_variants) {
+      for (const Scenario& s : scenarios) {
+        int k = 0;
+        for (const VariantRef& v : list_variants(s)) {
+          std::cout << k++ << " " << v.stage << "/" << v.label << "\n";
+        }
+      }
+      return;
+    }
     RunOptions options;
     options.out_dir = flags->out;
     options.repo_dir = flags->repo;
@@ -70,6 +96,8 @@ void add_run_command(CLI::App& app) {
     options.threads = flags->threads;
     options.baseline_dir = flags->baseline;
     options.update_baseline = flags->update_baseline;
+    options.variant_cache = flags->variant_cache;
+    if (task) options.only_variant = flags->only_variant;
     options.progress = ::isatty(STDERR_FILENO) != 0;
     const RunSummary summary = run_scenarios(scenarios, options);
     if (flags->print) {

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -292,6 +294,31 @@ void ConfigNode::mark_all_used() const {
       ConfigNode(doc_, std::make_shared<Impl>(Impl{it->second}), path_).mark_all_used();
     }
   }
+}
+
+namespace {
+
+nlohmann::json values_below(const ConfigNode& node) {
+  if (node.is_map()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const std::string& key : node.keys()) out[key] = values_below(node.at(key));
+    return out;
+  }
+  if (node.is_sequence()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const ConfigNode& item : node.items()) out.push_back(values_below(item));
+    return out;
+  }
+  return node.is_null() ? nlohmann::json() : nlohmann::json(node.as_string());
+}
+
+}  // namespace
+
+nlohmann::json ConfigNode::to_json() const {
+  const std::set<int> used_before = doc_->used_key_positions;  // at() marks what it reads
+  nlohmann::json out = values_below(*this);
+  doc_->used_key_positions = used_before;
+  return out;
 }
 
 }  // namespace omni3d

@@ -16,6 +16,7 @@
 #include "omni3d/runner/baseline.h"
 #include "omni3d/runner/stage.h"
 #include "software.h"
+#include "variant_cache.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -68,22 +69,6 @@ void progress(const RunOptions& options, const std::string& line) {
   if (options.progress) std::cerr << line << std::endl;
 }
 
-// The params as the stage read them (scalars as written), for the report's inputs. Only once the
-// stage ran: reading marks keys as used.
-json params_json(const ConfigNode& node) {
-  if (node.is_map()) {
-    json out = json::object();
-    for (const std::string& key : node.keys()) out[key] = params_json(node.at(key));
-    return out;
-  }
-  if (node.is_sequence()) {
-    json out = json::array();
-    for (const ConfigNode& item : node.items()) out.push_back(params_json(item));
-    return out;
-  }
-  return node.is_null() ? json() : json(node.as_string());
-}
-
 // Runs one stage (or one variant of a swept stage) into ctx.out_dir and checks its result.
 json run_one(const std::string& label, const std::string& type, const ConfigNode& params,
              StageContext& ctx) {
@@ -91,7 +76,7 @@ json run_one(const std::string& label, const std::string& type, const ConfigNode
   json result = stage_registry().at(type)(params, ctx);
   params.check_all_used();  // after the run: the stage reads its keys as it needs them
   validate_stage_result(label, result, ctx.out_dir);
-  result["params"] = params_json(params);
+  result["params"] = params.to_json();
   return result;
 }
 
@@ -165,6 +150,28 @@ json target_table(const SweepTarget& target, const json& variants, json* metrics
                        " variants have " + target.metric + " " + bound + "."}};
 }
 
+// One variant of a swept stage into `dest`: run there or, with options.variant_cache, taken from
+// the cache (run and stored first when missing). An empty `dest` only fills the cache.
+json run_variant(const StageSpec& spec, const SweepVariant& v, StageContext& ctx,
+                 const RunOptions& options, const fs::path& dest) {
+  const std::string label = spec.name + "/" + v.label;
+  auto run_into = [&](const fs::path& folder) {
+    ctx.out_dir = folder;
+    json result = run_one(label, spec.type, v.params, ctx);
+    for (const auto& [key, value] : v.set) value.check_all_used();
+    return result;
+  };
+  if (options.variant_cache.empty()) return run_into(dest);
+  const VariantCache cache(options.variant_cache);
+  const json key = VariantCache::key(ctx.scenario_name, spec, v, ctx.seed);
+  if (!cache.has(ctx.scenario_name, spec.name, v.label, key)) {
+    VariantCache::Entry entry = cache.begin_entry(ctx.scenario_name, spec.name, v.label);
+    entry.commit(key, run_into(entry.output_dir()));
+  }
+  if (dest.empty()) return json();
+  return cache.restore(ctx.scenario_name, spec.name, v.label, dest);
+}
+
 // A swept stage: every variant in its own folder with the same seed; metrics by label, and one
 // table with a row per variant (the values it sets, then the chosen metrics).
 json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& options) {
@@ -183,9 +190,7 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
   for (const std::string& metric : spec.sweep->table_metrics) columns.push_back(metric);
   for (const SweepVariant& v : spec.sweep->variants) {
     progress(options, "  " + spec.name + " variant " + v.label);
-    ctx.out_dir = stage_dir / v.label;
-    json result = run_one(spec.name + "/" + v.label, spec.type, v.params, ctx);
-    for (const auto& [key, value] : v.set) value.check_all_used();
+    json result = run_variant(spec, v, ctx, options, stage_dir / v.label);
     for (const json& f : result.value("files", json::array())) {
       files.push_back(v.label + "/" + f.get<std::string>());
     }
@@ -212,7 +217,7 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
           {"tables", tables},
           {"files", files},
           {"figures", sweep_figures(spec, rows, 1 + set_keys.size())},
-          {"params", params_json(spec.params)}};
+          {"params", spec.params.to_json()}};
 }
 
 // The check pass of one stage (or sweep variant): runs it up to ctx.params_read(), then reports
@@ -254,11 +259,15 @@ void check_all_stage_params(const std::vector<Scenario>& scenarios, const RunOpt
   }
 }
 
-json run_stages(const Scenario& scenario, const RunOptions& options, const fs::path& staging) {
+// Every stage in order into `staging`. With `only` (--only-variant), the stages up to its stage
+// but no other swept one, and of its stage only that variant, into the cache.
+json run_stages(const Scenario& scenario, const RunOptions& options, const fs::path& staging,
+                const VariantRef* only = nullptr) {
   json stages = json::object();
   json order = json::array();
   for (size_t i = 0; i < scenario.stages.size(); ++i) {
     const StageSpec& spec = scenario.stages[i];
+    if (only && (i > only->stage_index || (spec.sweep && i != only->stage_index))) continue;
     progress(options, "[" + scenario.name + " " + std::to_string(i + 1) + "/" +
                           std::to_string(scenario.stages.size()) + "] " + spec.name + " (" +
                           spec.type + ")");
@@ -272,6 +281,11 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
     ctx.seed = stage_seed(scenario.seed, i);
     ctx.threads = options.threads;
     ctx.earlier_stages = &stages;
+    if (only && i == only->stage_index) {
+      progress(options, "  " + spec.name + " variant " + only->label + " (only)");
+      run_variant(spec, spec.sweep->variants[only->variant_index], ctx, options, fs::path());
+      break;
+    }
     json result = spec.sweep ? run_sweep(spec, ctx, options)
                              : run_one(spec.name, spec.type, spec.params, ctx);
     result["type"] = spec.type;
@@ -285,7 +299,42 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
   return json{{"stages", stages}, {"stage_order", order}};
 }
 
+// --only-variant: one variant of the one scenario into the cache; the earlier stages write into a
+// scratch folder that is removed.
+void run_variant_task(const std::vector<Scenario>& scenarios, const RunOptions& options) {
+  if (scenarios.size() != 1 || options.variant_cache.empty()) {
+    throw InputError("--only-variant", 0, "", "needs --variant-cache DIR and exactly one scenario");
+  }
+  const Scenario& scenario = scenarios[0];
+  const std::vector<VariantRef> variants = list_variants(scenario);
+  const int k = *options.only_variant;
+  if (k < 0 || k >= static_cast<int>(variants.size())) {
+    throw InputError("--only-variant", 0, "",
+                     std::to_string(k) + " is out of range: " + scenario.name + " has " +
+                         std::to_string(variants.size()) + " swept variants (0 to " +
+                         std::to_string(static_cast<int>(variants.size()) - 1) + ")");
+  }
+  check_all_stage_params(scenarios, options);
+  const fs::path scenario_cache = options.variant_cache / scenario.name;
+  std::error_code ec;
+  fs::create_directories(scenario_cache, ec);  // tasks racing to create it is fine
+  StagingDir scratch(scenario_cache / ("scratch-" + std::to_string(k)), "--variant-cache");
+  run_stages(scenario, options, scratch.path(), &variants[k]);
+}
+
 }  // namespace
+
+std::vector<VariantRef> list_variants(const Scenario& scenario) {
+  std::vector<VariantRef> out;
+  for (size_t i = 0; i < scenario.stages.size(); ++i) {
+    const StageSpec& spec = scenario.stages[i];
+    if (!spec.sweep) continue;
+    for (size_t v = 0; v < spec.sweep->variants.size(); ++v) {
+      out.push_back({i, v, spec.name, spec.sweep->variants[v].label});
+    }
+  }
+  return out;
+}
 
 std::uint64_t stage_seed(std::uint64_t scenario_seed, size_t stage_index) {
   std::uint64_t z = scenario_seed + 0x9E3779B97F4A7C15ULL * (stage_index + 1);
@@ -363,6 +412,10 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
     }
   }
   resolved_thread_count(options.threads);
+  if (options.only_variant) {
+    run_variant_task(scenarios, options);
+    return {};
+  }
   check_all_stage_params(scenarios, options);
   if (options.check && !options.baseline_dir.empty() && !options.update_baseline) {
     for (const Scenario& s : scenarios) load_baseline(options.baseline_dir, s.name);

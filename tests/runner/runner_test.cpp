@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 
 #include "omni3d/io/atomic_file.h"
@@ -344,6 +345,102 @@ TEST_F(RunnerTest, SweepRunsTheStageOncePerVariant) {
   }
   const std::string report = read_text_file(out / "report.md");
   EXPECT_NE(report.find("| mid | 2 | 2 | 2 |"), std::string::npos) << report;
+}
+
+// Every file below `root`, relative path -> bytes.
+std::map<std::string, std::string> folder_bytes(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = read_text_file(e.path());
+  }
+  return out;
+}
+
+// Runs every variant of `s` as a separate task into `cache` (what a job array does).
+void run_variant_tasks(const Scenario& s, const fs::path& cache, const fs::path& out) {
+  const size_t n = list_variants(s).size();
+  for (size_t k = 0; k < n; ++k) {
+    RunOptions task;
+    task.out_dir = out;
+    task.variant_cache = cache;
+    task.only_variant = static_cast<int>(k);
+    run_scenarios({s}, task);
+  }
+}
+
+TEST_F(RunnerTest, VariantTasksMergeIntoTheSameBytesAsALocalRun) {
+  const Scenario s = load_scenario(write("sweep.yaml", kSweep));
+  const std::vector<VariantRef> variants = list_variants(s);
+  ASSERT_EQ(variants.size(), 5u);
+  EXPECT_EQ(variants[3].stage, "many");
+  EXPECT_EQ(variants[3].label, "x");
+  RunOptions local;
+  local.out_dir = dir_ / "local";
+  local.check = true;
+  run_scenarios({s}, local);
+
+  const fs::path cache = dir_ / "cache";
+  run_variant_tasks(s, cache, dir_ / "merged");
+  EXPECT_FALSE(fs::exists(dir_ / "merged")) << "a task writes no scenario output";
+  for (const auto& e : fs::directory_iterator(cache / "sweep")) {
+    EXPECT_TRUE(e.path().filename() == "one" || e.path().filename() == "many") << e.path();
+  }
+  EXPECT_TRUE(fs::exists(cache / "sweep/many/y/output/echo.json"));
+
+  RunOptions merge = local;
+  merge.out_dir = dir_ / "merged";
+  merge.variant_cache = cache;
+  run_scenarios({s}, merge);
+  EXPECT_EQ(folder_bytes(dir_ / "local"), folder_bytes(dir_ / "merged"));
+
+  // The merge takes the stored variants rather than running them again.
+  write_file_atomic(cache / "sweep/one/mid/output/echo.json", "stored\n");
+  merge.out_dir = dir_ / "merged2";
+  run_scenarios({s}, merge);
+  EXPECT_EQ(read_text_file(dir_ / "merged2/sweep/one/mid/echo.json"), "stored\n");
+}
+
+TEST_F(RunnerTest, OnlyVariantOutOfRangeIsBadInput) {
+  const Scenario s = load_scenario(write("sweep.yaml", kSweep));
+  RunOptions task;
+  task.out_dir = dir_ / "out";
+  task.variant_cache = dir_ / "cache";
+  for (int k : {-1, 5}) {
+    task.only_variant = k;
+    try {
+      run_scenarios({s}, task);
+      FAIL() << k;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "--only-variant");
+      EXPECT_NE(std::string(e.what()).find("has 5 swept variants (0 to 4)"), std::string::npos)
+          << e.what();
+    }
+  }
+  task.variant_cache.clear();
+  task.only_variant = 0;
+  EXPECT_THROW(run_scenarios({s}, task), InputError);
+}
+
+TEST_F(RunnerTest, VariantCacheOfOtherParamsOrSeedIsBadInput) {
+  const Scenario s = load_scenario(write("sweep.yaml", kSweep));
+  run_variant_tasks(s, dir_ / "cache", dir_ / "out");
+  std::string other_values = kSweep;
+  other_values.replace(other_values.find("values: [1, 2, 3]"), 17, "values: [1, 2, 4]");
+  std::string other_seed = kSweep;
+  other_seed.replace(other_seed.find("seed: 2"), 7, "seed: 3");
+  for (const auto& [text, field] : {std::pair{other_values, "params"}, {other_seed, "seed"}}) {
+    RunOptions merge;
+    merge.out_dir = dir_ / "out";
+    merge.variant_cache = dir_ / "cache";
+    try {
+      run_scenarios({load_scenario(write("other.yaml", text))}, merge);
+      FAIL() << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), field) << e.what();
+      EXPECT_NE(e.file().find("key.json"), std::string::npos) << e.what();
+    }
+    expect_no_output("sweep");
+  }
 }
 
 TEST_F(RunnerTest, SweepOfAKeyTheParamsDoNotHave) {

@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "omni3d/io/error.h"
 
 namespace omni3d {
@@ -65,6 +67,9 @@ class ConfigNode {
   void check_all_used() const;
   // Marks this node and everything below it as read (for values consumed whole).
   void mark_all_used() const;
+  // The values below this node as written (scalars as their text, null as null, overrides
+  // applied, keys sorted): what a report shows and a cache keys on. Marks nothing as read.
+  nlohmann::json to_json() const;
 
   // A copy of this mapping in which each dotted key (relative to it, e.g. "sensor.camera.width")
   // reads as the given node instead: a sweep's variant of a stage's params. Every key must exist

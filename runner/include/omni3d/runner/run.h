@@ -16,6 +16,7 @@
 //   report.md, report.html, junit.xml (with --check)
 // With several scenarios also out_dir/report.md, report.html (and junit.xml with --check).
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,6 +36,14 @@ struct RunOptions {
   // With check: compare each check with the stored baseline in this folder (baseline.h) too.
   std::filesystem::path baseline_dir;
   bool update_baseline = false;  // with check: rewrite the baselines in baseline_dir instead
+  // When set, every swept variant goes through this cache (variant_cache.h): a stored one is
+  // reused (its result and folder), a missing one runs and is stored, one stored for other params
+  // or another seed is an InputError. The outputs are the same bytes as without a cache.
+  std::filesystem::path variant_cache;
+  // With variant_cache and one scenario: run only this variant (an index of list_variants(), e.g.
+  // $SLURM_ARRAY_TASK_ID) into the cache, and write no scenario output. The stages before its
+  // stage run first (into a folder that is then removed), except the other swept ones.
+  std::optional<int> only_variant;
 };
 
 struct ScenarioOutcome {
@@ -71,6 +80,14 @@ nlohmann::json evaluate_checks(const std::vector<CheckSpec>& checks, const nlohm
 // JUnit XML: one <testsuite> per scenario, one <testcase> per check, whose properties are the
 // value, the threshold and (when compared) the baseline and tolerance.
 std::string junit_xml(const std::vector<nlohmann::json>& metrics);
+
+// Every variant of every swept stage, in run order: what --only-variant K indexes.
+struct VariantRef {
+  size_t stage_index = 0;
+  size_t variant_index = 0;
+  std::string stage, label;
+};
+std::vector<VariantRef> list_variants(const Scenario& scenario);
 
 // A stage's seed: the scenario seed mixed with the stage's index (splitmix64).
 std::uint64_t stage_seed(std::uint64_t scenario_seed, size_t stage_index);
