@@ -7,6 +7,7 @@ omni3d_library(omni3d_runner
     src/checks.cpp
     src/baseline.cpp
     src/software.cpp
+    src/variant_cache.cpp
     src/stages/registry.cpp
     src/stages/echo.cpp
     src/stages/mirror_fidelity.cpp
@@ -22,6 +23,8 @@ omni3d_library(omni3d_runner
     src/stages/render.cpp
     src/stages/render_options.cpp
     src/stages/calibration.cpp
+    src/stages/calibration_projections.cpp
+    src/stages/board_views.cpp
     src/stages/corner_accuracy.cpp
     src/stages/figure_data.cpp
     src/stages/slam.cpp

@@ -2,7 +2,9 @@ name: design_study
 description: >-
   A design study to run before building a sensor: every combination of 2 baselines, 3 mirror
   shapes, 2 camera resolutions and 2 pixel noise levels (24 designs), with the triangulation error
-  at 1, 5 and 10 m of each, and the designs that meet the target "at most 2 % error at 5 m".
+  at 1, 5 and 10 m of each, and the designs that meet the target "at most 2 % error at 5 m";
+  and the Table 1 calibration error of each sensor (mirror x resolution x noise: the baseline does
+  not change one sensor's calibration), 10 board views per design.
   Pixels: exact projections through the real mirrors plus Gaussian noise per axis; the exact
   unified model and relative pose (triangulation isolated); points 10 deg below the horizon, 16
   azimuths x 40 draws, the same draws for every design. The mirror shapes are those of
@@ -27,18 +29,34 @@ stages:
         - key: baseline
           values: [0.10, 0.20]
           labels: [b10cm, b20cm]
-        - variants:
+        - &sensors
+          variants:
             - {label: narrow1k, set: {sensor.mirror.a: 0.024, sensor.mirror.b: 0.026, sensor.camera: {focal_px: 1181, width: 1024, height: 1024, principal_point: [511.5, 511.5]}}}
             - {label: paper1k, set: {sensor.mirror.a: 0.0281, sensor.mirror.b: 0.0234, sensor.camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, 511.5]}}}
             - {label: wide1k, set: {sensor.mirror.a: 0.036, sensor.mirror.b: 0.018, sensor.camera: {focal_px: 1808, width: 1024, height: 1024, principal_point: [511.5, 511.5]}}}
             - {label: narrow2k, set: {sensor.mirror.a: 0.024, sensor.mirror.b: 0.026, sensor.camera: {focal_px: 2362, width: 2048, height: 2048, principal_point: [1023.5, 1023.5]}}}
             - {label: paper2k, set: {sensor.mirror.a: 0.0281, sensor.mirror.b: 0.0234, sensor.camera: {focal_px: 2700, width: 2048, height: 2048, principal_point: [1023.5, 1023.5]}}}
             - {label: wide2k, set: {sensor.mirror.a: 0.036, sensor.mirror.b: 0.018, sensor.camera: {focal_px: 3616, width: 2048, height: 2048, principal_point: [1023.5, 1023.5]}}}
-        - key: noise_px
+        - &noise
+          key: noise_px
           values: [0.2, 0.5]
           labels: [n02, n05]
       table: [d1m.optimal_mean_pct, d5m.optimal_mean_pct, d10m.optimal_mean_pct]
       target: {metric: d5m.optimal_mean_pct, max: 2.0, name: "at most 2 % error at 5 m"}
+  - name: calibration
+    type: calibration_projections
+    params:
+      sensor:
+        mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
+        camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, 511.5]}
+      noise_px: 0.2
+      board: {cols: 9, rows: 6, square: 0.04}
+      calibration_views: 10
+      poses: {distance_m: [0.45, 0.9], zs: [-0.15, 0.45], max_tilt_deg: 35}
+      table1_points: 150
+    sweep:
+      product: [*sensors, *noise]
+      table: [table1.mean_px, table1.std_px, rms_px]
 checks:
   - metric: designs.meeting_target
     min: 1

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <random>
 
+#include "board_views.h"
 #include "figure_data.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/detect_images.h"
@@ -53,12 +54,13 @@ namespace {
 
 using Camera = UnifiedCamera<double>;
 using nlohmann::json;
-
-struct PoseSampling {
-  double distance_min = 0.45, distance_max = 0.9;
-  double zs_min = -0.15, zs_max = 0.45;
-  double max_tilt = 35 * M_PI / 180;
-};
+using stages::fully_visible;
+using stages::PoseSampling;
+using stages::read_sampling;
+using stages::sample_sensor_from_board;
+using stages::Stats;
+using stages::stats;
+using stages::stats_json;
 
 struct RenderedSet {
   sim::SequenceTruth truth;
@@ -70,45 +72,6 @@ const sim::SceneObject& find_board(const sim::Scene& scene, const ConfigNode& wh
     if (std::holds_alternative<sim::BoardObject>(object.shape)) return object;
   }
   throw where.error("the scene has no board object");
-}
-
-// A sensor_from_board with the board's printed face toward the sensor (board z away from it).
-Rigid3d sample_sensor_from_board(std::mt19937& rng, const BoardSpec& board, const PoseSampling& s) {
-  std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), zs(s.zs_min, s.zs_max),
-      range(s.distance_min, s.distance_max), tilt(-s.max_tilt, s.max_tilt), roll(-M_PI, M_PI);
-  const double az = azimuth(rng), z = zs(rng), r = std::sqrt(1 - z * z);
-  const Eigen::Vector3d centre =
-      range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
-  const Eigen::Quaterniond face =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), centre.normalized());
-  // Sequenced draws (a product's operands have no order of evaluation: GCC drew roll first,
-  // clang last), so that a scenario gives the same boards whatever the compiler.
-  const double roll_angle = roll(rng);
-  const double tilt_y = tilt(rng);
-  const double tilt_x = tilt(rng);
-  const Eigen::Quaterniond rotation = Eigen::AngleAxisd(tilt_x, face * Eigen::Vector3d::UnitX()) *
-                                      Eigen::AngleAxisd(tilt_y, face * Eigen::Vector3d::UnitY()) *
-                                      face *
-                                      Eigen::AngleAxisd(roll_angle, Eigen::Vector3d::UnitZ());
-  const Eigen::Vector3d middle((board.cols - 1) * board.square_m / 2,
-                               (board.rows - 1) * board.square_m / 2, 0);
-  return Rigid3d(rotation, centre - rotation * middle);
-}
-
-// Every corner seen through the mirror, inside the image, clear of the rim and the camera body.
-bool fully_visible(const CatadioptricSensor& sensor, const Rigid3d& sensor_from_board,
-                   const BoardSpec& board, double body_zs) {
-  const double margin = 4.0;
-  for (const Eigen::Vector3d& p : board.points()) {
-    const Eigen::Vector3d point = sensor_from_board * p;
-    Eigen::Vector2d px;
-    if (point.normalized().z() > body_zs || !sensor.project_exact(point, &px)) return false;
-    if (px.x() < margin || px.y() < margin || px.x() > sensor.camera().width - 1 - margin ||
-        px.y() > sensor.camera().height - 1 - margin) {
-      return false;
-    }
-  }
-  return true;
 }
 
 RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig,
@@ -151,26 +114,6 @@ const std::vector<sim::CornerTruth>& truth_corners(const RenderedSet& set, const
   throw EstimationError("calibration stage: no truth for " + name);
 }
 
-struct Stats {
-  double mean = 0, std = 0, max = 0;
-  int count = 0;
-};
-
-Stats stats(const std::vector<double>& values) {
-  Stats s;
-  s.count = static_cast<int>(values.size());
-  if (values.empty()) return s;
-  for (double v : values) s.mean += v, s.max = std::max(s.max, v);
-  s.mean /= s.count;
-  for (double v : values) s.std += (v - s.mean) * (v - s.mean);
-  s.std = std::sqrt(s.std / std::max(1, s.count - 1));
-  return s;
-}
-
-json stats_json(const Stats& s) {
-  return {{"mean_px", s.mean}, {"std_px", s.std}, {"max_px", s.max}, {"points", s.count}};
-}
-
 // For every detected corner: its distance to the truth corner of the same index and whether the
 // nearest truth corner has that index.
 void detection_errors(const std::vector<Eigen::Vector2d>& detected,
@@ -186,24 +129,6 @@ void detection_errors(const std::vector<Eigen::Vector2d>& detected,
     if (nearest != k) ++*order_mismatches;
     errors->push_back((truth[k].pixel - detected[k]).norm());
   }
-}
-
-PoseSampling read_sampling(const ConfigNode& params) {
-  PoseSampling s;
-  const auto node = params.find("poses");
-  if (!node) return s;
-  if (const auto d = node->find("distance_m")) {
-    const std::vector<double> v = d->as_doubles(2);
-    if (!(v[0] > 0.05 && v[1] > v[0])) throw d->error("needs 0.05 < min < max");
-    s.distance_min = v[0], s.distance_max = v[1];
-  }
-  if (const auto z = node->find("zs")) {
-    const std::vector<double> v = z->as_doubles(2);
-    if (!(v[0] > -1 && v[1] < 1 && v[1] > v[0])) throw z->error("needs -1 < min < max < 1");
-    s.zs_min = v[0], s.zs_max = v[1];
-  }
-  s.max_tilt = node->get_or<double>("max_tilt_deg", 35.0) * M_PI / 180;
-  return s;
 }
 
 sim::RenderOptions read_render(const ConfigNode& params, int threads) {
@@ -352,11 +277,7 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       all_points.push_back((px - exact[k].pixel).norm());
     }
   }
-  const size_t step = std::max<size_t>(1, all_points.size() / std::max(1, table1_points));
-  for (size_t i = 0; i < all_points.size() && static_cast<int>(table1.size()) < table1_points;
-       i += step) {
-    table1.push_back(all_points[i]);
-  }
+  table1 = stages::table1_subset(all_points, table1_points);
   // True rays: the board corners of the calibration set in the true sensor frame.
   for (const sim::FrameTruth& frame : calib_set.truth.frames) {
     const Rigid3d sensor_from_world = (frame.world_from_rig * sensor->rig_from_sensor).inverse();
@@ -424,16 +345,11 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       {"correlations", correlations},
       {"correlation_warnings", report.correlation_warnings},
       {"parameters", parameters}};
-  json table1_table = {
-      {"title", "Table 1: calibration on synthetic images (pixels)"},
-      {"columns", {"", "paper", "omni3d"}},
-      {"rows",
-       {{"Mean error (pixels)", paper::kTable1MeanErrorPx, t1s.mean},
-        {"Standard deviation (pixels)", paper::kTable1StdErrorPx, t1s.std}}},
-      {"note", std::to_string(t1s.count) +
-                   " board points: estimated model and board poses vs the exact projection "
-                   "through the rendered mirror; " +
-                   std::to_string(report.views.size()) + " views, detected automatically"}};
+  const json table1_table = stages::table1_table(
+      t1s, std::to_string(t1s.count) +
+               " board points: estimated model and board poses vs the exact projection "
+               "through the rendered mirror; " +
+               std::to_string(report.views.size()) + " views, detected automatically");
   json table2_table = {
       {"title", "Table 2: calibration checked on a second set (pixels)"},
       {"columns", {"", "paper (real images)", "omni3d (renders)"}},

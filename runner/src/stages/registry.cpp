@@ -20,6 +20,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"triangulation_grids", run_triangulation_grids_stage},
       {"triangulation_grids_images", run_triangulation_grids_images_stage},
       {"calibration", run_calibration_stage},
+      {"calibration_projections", run_calibration_projections_stage},
       {"corner_accuracy", run_corner_accuracy_stage},
   };
   return kRegistry;

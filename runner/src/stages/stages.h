@@ -12,6 +12,8 @@ nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params,
 nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 nlohmann::json run_calibration_stage(const ConfigNode& params,
                                      StageContext& ctx);  // calibration.cpp
+nlohmann::json run_calibration_projections_stage(const ConfigNode& params,
+                                                 StageContext& ctx);  // calibration_projections.cpp
 nlohmann::json run_corner_accuracy_stage(const ConfigNode& params,
                                          StageContext& ctx);  // corner_accuracy.cpp
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);

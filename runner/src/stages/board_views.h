@@ -1,0 +1,52 @@
+#pragma once
+// Board views for the calibration stages (on renders: calibration.cpp; on exact projections:
+// calibration_projections.cpp): board poses drawn around a sensor, the statistics of the errors
+// and paper Table 1 beside ours.
+//
+//   params: poses: {distance_m: [0.45, 0.9], zs: [-0.15, 0.45], max_tilt_deg: 35}
+//   const PoseSampling sampling = read_sampling(params);
+//   const Rigid3d sensor_from_board = sample_sensor_from_board(rng, board, sampling);
+//   if (fully_visible(sensor, sensor_from_board, board, 0.8)) ...
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "omni3d/calib/board.h"
+#include "omni3d/io/config.h"
+#include "omni3d/model/hyperbolic_mirror.h"
+#include "omni3d/model/rigid3.h"
+
+namespace omni3d::stages {
+
+// Board centres at a distance in [distance_min, distance_max] from the sensor, their direction's
+// z (sensor frame) in [zs_min, zs_max], tilted by up to max_tilt about two axes, any roll.
+struct PoseSampling {
+  double distance_min = 0.45, distance_max = 0.9;
+  double zs_min = -0.15, zs_max = 0.45;
+  double max_tilt = 35 * M_PI / 180;
+};
+PoseSampling read_sampling(const ConfigNode& params);  // the optional `poses` key
+
+// A sensor_from_board with the board's printed face toward the sensor (board z away from it).
+Rigid3d sample_sensor_from_board(std::mt19937& rng, const BoardSpec& board, const PoseSampling& s);
+
+// Every corner seen through the mirror, inside the image, clear of the rim and the camera body
+// (directions with z above body_zs).
+bool fully_visible(const CatadioptricSensor& sensor, const Rigid3d& sensor_from_board,
+                   const BoardSpec& board, double body_zs);
+
+struct Stats {
+  double mean = 0, std = 0, max = 0;
+  int count = 0;
+};
+Stats stats(const std::vector<double>& values);
+nlohmann::json stats_json(const Stats& s);  // {"mean_px", "std_px", "max_px", "points"}
+
+// Table 1's points: `count` of `errors`, evenly spaced.
+std::vector<double> table1_subset(const std::vector<double>& errors, int count);
+// Paper Table 1 (mean and std in pixels) beside ours.
+nlohmann::json table1_table(const Stats& ours, const std::string& note);
+
+}  // namespace omni3d::stages
