@@ -12,6 +12,7 @@ packages=(
   clang-format clang-tidy python3
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
   python3-matplotlib chromium
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

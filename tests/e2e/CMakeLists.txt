@@ -57,3 +57,11 @@ set_tests_properties(e2e.gate_fails_without_corner_refinement PROPERTIES TIMEOUT
   PASS_REGULAR_EXPRESSION "exit status 4.*calibration.table1.mean_px = [0-9.e-]+ meets max 0.05; worse than its baseline [0-9.e-]+ by [0-9.e-]+, more than the tolerance [0-9.e-]+ \\(relative 0.25")
 # Section 5.4's SLAM on a 6 m, 512 x 512 rendered drive along the building front (issue 10).
 omni3d_scenario_test(slam_facade_small scenarios/paper/slam_facade_small.yaml TIMEOUT 300)
+# Issue 13: the fast design study as a Slurm job array + merge on a private single-node Slurm,
+# compared byte for byte with the local run; skipped where slurmctld/slurmd cannot start. Label
+# `slurm` (ctest -LE slurm leaves it out).
+add_test(NAME e2e.slurm_sweep
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/e2e/slurm_sweep_test.sh $<TARGET_FILE:omni3d>
+                 ${CMAKE_SOURCE_DIR}/scenarios/design/fast/design_study_fast.yaml)
+set_tests_properties(e2e.slurm_sweep PROPERTIES TIMEOUT 120 LABELS slurm SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE)
