@@ -48,6 +48,7 @@ function(omni3d_library name)
 endfunction()
 
 add_subdirectory(io)
+add_subdirectory(capture)
 add_subdirectory(estimator)
 add_subdirectory(sim)
 add_subdirectory(reports)

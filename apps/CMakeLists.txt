@@ -9,6 +9,7 @@ add_executable(omni3d
   scene_flags.cpp
   cmd_stereo_calibrate.cpp
   cmd_calibrate.cpp
+  cmd_capture.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
@@ -19,6 +20,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_board
   omni3d_calib
   omni3d_camera_files
+  omni3d_capture
   opencv_imgproc
   CLI11::CLI11
 )

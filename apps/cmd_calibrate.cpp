@@ -2,6 +2,7 @@
 //   omni3d calibrate --images PATH... --board COLSxROWS --square METRES --out CALIB.yaml
 //                    [--opencv-out F] [--kalibr-out F] [--corners-out F] [--fix NAME...]
 //   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
+//   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
 // A folder given to --images stands for its .png/.jpg/.tif/.exr files in name order.
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/sequence.h"
 
 namespace omni3d::apps {
 namespace {
@@ -24,6 +26,7 @@ using Camera = UnifiedCamera<double>;
 
 struct CalibrateArgs {
   std::vector<std::string> images;
+  std::string sequence, sensor = "low";
   std::string corners, board, out, opencv_out, kalibr_out, corners_out, principal_point;
   std::vector<std::string> fix;
   double square_m = 0.0;
@@ -67,14 +70,19 @@ Eigen::Vector2d parse_pixel(const std::string& text) {
 }
 
 CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
-  if (args.images.empty() == args.corners.empty()) {
-    throw InputError("command line", 0, "--images", "give either --images or --corners");
+  if (args.images.empty() + args.corners.empty() + args.sequence.empty() != 2) {
+    throw InputError("command line", 0, "--images",
+                     "give one of --images, --sequence or --corners");
   }
-  if (!args.images.empty()) {
+  if (args.corners.empty()) {
     BoardDetectionOptions detection;
     detection.mirror_reflection = !args.no_mirror;
-    CornersFile corners =
-        detect_boards_in_images(expand_images(args.images), board, detection, args.threads);
+    const std::vector<fs::path> images =
+        args.sequence.empty()
+            ? expand_images(args.images)
+            : sequence_images(read_sequence(args.sequence), args.sensor == "high" ? 1 : 0);
+    if (images.empty()) throw InputError(args.sequence, 0, "--sensor", "no images of this sensor");
+    CornersFile corners = detect_boards_in_images(images, board, detection, args.threads);
     if (!args.corners_out.empty()) write_corners_file(args.corners_out, corners);
     return corners;
   }
@@ -140,6 +148,10 @@ void add_calibrate_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("calibrate", "calibrate one omnidirectional sensor from board images");
   cmd->add_option("--images", args->images, "images (or folders of images) of the board");
+  cmd->add_option("--sequence", args->sequence,
+                  "a sequence folder (io/SEQUENCE.md): a render or a capture");
+  cmd->add_option("--sensor", args->sensor, "the sequence's sensor: low (cam0) or high (cam1)")
+      ->check(CLI::IsMember({"low", "high"}));
   cmd->add_option("--corners", args->corners,
                   "detected corners (YAML, see calib_files.h) instead of images");
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();

@@ -4,6 +4,7 @@
 //   omni3d stereo-calibrate --low a_low.png b_low.png --high a_high.png b_high.png
 //       --board 9x6 --square 0.04 [--calib-low L.yaml --calib-high H.yaml] --out RIG.yaml
 //       [--min-pairs 2]
+//   omni3d stereo-calibrate --sequence SEQ ...   (the pairs of a rendered or captured sequence)
 //
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
 // fails or the corner order stays ambiguous are left out, with the reason on stderr; fewer than
@@ -26,6 +27,7 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/sequence.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
 #include "omni3d/stereo/stereo_calibration.h"
@@ -35,7 +37,7 @@ namespace {
 
 struct StereoCalibrateArgs {
   std::vector<std::string> low, high;
-  std::string board, calib_low, calib_high, out;
+  std::string board, calib_low, calib_high, out, sequence;
   double square = 0.0;
   bool refine_intrinsics = false;
   double huber_px = 0.0;
@@ -76,7 +78,18 @@ UnifiedCamera<double> calibrate_sensor(const std::string& which,
   return report.camera;
 }
 
-void run(const StereoCalibrateArgs& args) {
+void run(StereoCalibrateArgs args) {
+  if (!args.sequence.empty()) {
+    if (!args.low.empty() || !args.high.empty()) {
+      throw InputError("command line", 0, "--sequence", "give --sequence or --low/--high");
+    }
+    const Sequence sequence = read_sequence(args.sequence);
+    for (const std::filesystem::path& p : sequence_images(sequence, 0)) args.low.push_back(p);
+    for (const std::filesystem::path& p : sequence_images(sequence, 1)) args.high.push_back(p);
+  }
+  if (args.low.empty()) {
+    throw InputError("command line", 0, "--low", "give --low and --high images, or --sequence");
+  }
   if (args.low.size() != args.high.size()) {
     throw InputError("command line", 0, "--high",
                      "needs as many images as --low (" + std::to_string(args.low.size()) + ")");
@@ -116,12 +129,11 @@ void add_stereo_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<StereoCalibrateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "stereo-calibrate", "Relative pose of the two sensors from pairs of board images (RIG.yaml)");
-  cmd->add_option("--low", args->low, "images of the low sensor")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--low", args->low, "images of the low sensor")->check(CLI::ExistingFile);
   cmd->add_option("--high", args->high, "images of the high sensor, same order")
-      ->required()
       ->check(CLI::ExistingFile);
+  cmd->add_option("--sequence", args->sequence,
+                  "a stereo sequence folder (io/SEQUENCE.md) instead of --low/--high");
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
   cmd->add_option("--square", args->square, "square side, metres")
       ->required()

@@ -12,5 +12,6 @@ void add_export_pov_command(CLI::App& app);         // cmd_export_pov.cpp
 void add_compare_renderers_command(CLI::App& app);  // cmd_compare_renderers.cpp
 void add_stereo_calibrate_command(CLI::App& app);   // cmd_stereo_calibrate.cpp
 void add_calibrate_command(CLI::App& app);          // cmd_calibrate.cpp
+void add_capture_commands(CLI::App& app);           // cmd_capture.cpp: capture, devices
 
 }  // namespace omni3d::apps

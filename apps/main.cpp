@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "omni3d/capture/v4l2_device.h"
 #include "omni3d/io/error.h"
 #include "omni3d/runner/run.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   omni3d::apps::add_compare_renderers_command(app);
   omni3d::apps::add_calibrate_command(app);
   omni3d::apps::add_stereo_calibrate_command(app);
+  omni3d::apps::add_capture_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -27,6 +29,9 @@ int main(int argc, char** argv) {
   } catch (const omni3d::ChecksFailed& e) {
     std::cerr << "omni3d: checks failed: " << e.what() << "\n";
     return 4;
+  } catch (const omni3d::capture::DeviceError& e) {
+    std::cerr << "omni3d: device error: " << e.what() << "\n";
+    return 5;
   } catch (const omni3d::EstimationError& e) {
     std::cerr << "omni3d: estimation failed: " << e.what() << "\n";
     return 3;

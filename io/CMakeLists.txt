@@ -1,5 +1,5 @@
 # omni3d_io: the only library that includes yaml-cpp and OpenImageIO.
 omni3d_library(omni3d_io
-  SOURCES src/error.cpp src/config.cpp src/atomic_file.cpp src/image_io.cpp
+  SOURCES src/error.cpp src/config.cpp src/atomic_file.cpp src/image_io.cpp src/sequence.cpp
   DEPS opencv_core nlohmann_json::nlohmann_json
   PRIVATE_DEPS yaml-cpp OpenImageIO::OpenImageIO)

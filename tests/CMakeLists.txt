@@ -1,3 +1,5 @@
+add_subdirectory(io)
+add_subdirectory(capture)
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(camera_files)

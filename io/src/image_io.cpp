@@ -1,10 +1,12 @@
 #include "omni3d/io/image_io.h"
 
-#include <unistd.h>
+#include <algorithm>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <opencv2/core.hpp>
 
+#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {
@@ -53,7 +55,7 @@ cv::Mat read_image_gray_float(const fs::path& file) {
   return gray;
 }
 
-void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits) {
+void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits, int png_compression) {
   if (image.empty()) throw InputError(file.string(), 0, "", "refusing to write an empty image");
   cv::Mat out;
   if (bits == ImageBits::kFloat) {
@@ -63,22 +65,22 @@ void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits) {
     const double scale = image.depth() == CV_32F || image.depth() == CV_64F ? full : 1.0;
     image.convertTo(out, bits == ImageBits::k8 ? CV_8U : CV_16U, scale);  // saturates = clamps
   }
-  if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  // Keep the extension last so OpenImageIO picks the format from the temporary name.
-  fs::path tmp =
-      file.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + file.filename().string());
   OIIO::ImageSpec spec(out.cols, out.rows, out.channels(), oiio_format_for(out.depth()));
   // A fixed date: otherwise the EXR writer stamps the current time (capDate) and equal images
   // would not give equal bytes.
   spec.attribute("DateTime", "2000:01:01 00:00:00");
+  if (png_compression >= 0) spec.attribute("png:compressionLevel", std::min(png_compression, 9));
+  // Encoded in memory, then written and checked by write_file_atomic: the PNG writer's close()
+  // reports no failed fwrite, so a full disk would otherwise leave a truncated image.
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
   auto writer = OIIO::ImageOutput::create(file.string());
-  if (!writer || !writer->open(tmp.string(), spec) || !writer->write_image(spec.format, out.data)) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError(file.string(), 0, "", "cannot write image: " + OIIO::geterror());
+  if (!writer || !writer->supports("ioproxy") || !writer->set_ioproxy(&memory) ||
+      !writer->open(file.string(), spec) || !writer->write_image(spec.format, out.data) ||
+      !writer->close()) {
+    throw InputError(file.string(), 0, "", "cannot encode image: " + OIIO::geterror());
   }
-  writer->close();
-  fs::rename(tmp, file);
+  write_file_atomic(file, std::string(encoded.begin(), encoded.end()));
 }
 
 }  // namespace omni3d

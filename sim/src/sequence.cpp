@@ -1,5 +1,6 @@
-// A rendered sequence folder: frames, masks, truth.json, trajectory_truth.tum, odometry.tum,
-// built under a StagingDir so that nothing half-written is left behind.
+// A rendered sequence folder (io/SEQUENCE.md): cam0/cam1 images and data.csv through the
+// SequenceWriter, masks, truth.json, trajectory_truth.tum, odometry.tum, built under a StagingDir
+// so that nothing half-written is left behind.
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/texture.h"
 
@@ -30,10 +32,9 @@ std::string tum_text(const std::vector<TrajectoryFrame>& frames) {
   return out.str();
 }
 
-std::string frame_file(int index, const std::string& sensor, const std::string& suffix) {
-  char name[96];
-  std::snprintf(name, sizeof(name), "frames/%06d_%s%s", index, sensor.c_str(), suffix.c_str());
-  return name;
+// Beside cam<N>/data: cam<N>/range/<t_ns>.exr and cam<N>/points/<t_ns>.exr.
+fs::path truth_image(size_t camera, std::int64_t t_ns, const char* kind) {
+  return fs::path("cam" + std::to_string(camera)) / kind / (std::to_string(t_ns) + ".exr");
 }
 
 class Progress {
@@ -60,28 +61,26 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
   }
   const std::vector<TrajectoryFrame> frames = sample_trajectory(trajectory);
   StagingDir staging(out_dir);
-  fs::create_directories(staging.path() / "frames");
+  SequenceWriter sequence(staging.path(), rig.sensors.size() > 1);
   const Renderer renderer(scene);
   SequenceTruth truth = sequence_truth_header(scene, rig);
   truth.trajectory = trajectory.name;
-  const std::string extension = options.bits == ImageBits::kFloat ? ".exr" : ".png";
   const Progress progress(options.progress, static_cast<int>(frames.size() * rig.sensors.size()));
   int done = 0;
   for (size_t i = 0; i < frames.size(); ++i) {
-    const int index = static_cast<int>(i);
-    FrameTruth frame = frame_truth(renderer, scene, rig, frames[i], index);
+    FrameTruth frame = frame_truth(renderer, scene, rig, frames[i], static_cast<int>(i));
+    const std::int64_t t_ns = sequence_time_ns(frames[i].time);
+    cv::Mat images[2];
     for (size_t s = 0; s < rig.sensors.size(); ++s) {
       const RigSensor& sensor = rig.sensors[s];
       const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
       const RenderedImage image = renderer.render(sensor.spec, world_from_sensor, options);
       const std::uint64_t seed = mix64(options.seed ^ mix64(i * 16 + s + 1));
-      frame.sensors[s].image = frame_file(index, sensor.name, extension);
-      write_image(staging.path() / frame.sensors[s].image, finish_image(image, options, seed),
-                  options.bits);
+      frame.sensors[s].image = SequenceWriter::image_name(static_cast<int>(s), t_ns, options.bits);
+      images[s] = finish_image(image, options, seed);
       if (options.write_range) {
-        write_image(staging.path() / frame_file(index, sensor.name, "_range.exr"), image.range,
-                    ImageBits::kFloat);
-        write_image(staging.path() / frame_file(index, sensor.name, "_points.exr"), image.points,
+        write_image(staging.path() / truth_image(s, t_ns, "range"), image.range, ImageBits::kFloat);
+        write_image(staging.path() / truth_image(s, t_ns, "points"), image.points,
                     ImageBits::kFloat);
       }
       if (options.write_mask && i == 0) {
@@ -89,6 +88,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
       }
       progress.step(++done, "(" + sensor.name + ")");
     }
+    sequence.add(t_ns, images[0], images[1], options.bits);
     truth.frames.push_back(std::move(frame));
   }
   write_json_atomic(staging.path() / "truth.json", to_json(truth));

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
 
 namespace omni3d::sim {
@@ -87,12 +88,12 @@ FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const RigSp
   out.time = frame.time;
   out.world_from_rig = frame.world_from_rig;
   const SequenceTruth header = sequence_truth_header(scene, rig);
-  for (const RigSensor& rs : rig.sensors) {
+  for (size_t camera = 0; camera < rig.sensors.size(); ++camera) {
+    const RigSensor& rs = rig.sensors[camera];
     SensorFrameTruth s;
     s.sensor = rs.name;
-    char name[64];
-    std::snprintf(name, sizeof(name), "frames/%06d_%s.png", index, rs.name.c_str());
-    s.image = name;
+    s.image = SequenceWriter::image_name(static_cast<int>(camera), sequence_time_ns(frame.time),
+                                         ImageBits::k8);
     const CatadioptricSensor sensor = rs.spec.make_sensor();
     const Rigid3d world_from_sensor = frame.world_from_rig * rs.rig_from_sensor;
     for (const BoardTruth& board : header.boards) {

@@ -52,7 +52,8 @@ Result omni3d(const std::string& args) {
 std::string frames(int count, const std::string& sensor) {
   std::string list;
   for (int i = 0; i < count; ++i)
-    list += " r/frames/00000" + std::to_string(i) + "_" + sensor + ".png";
+    list += " r/cam" + std::to_string(sensor == "high") + "/data/" + std::to_string(i) +
+            (i ? "000000000" : "") + ".png";  // t_ns of frame i at 1 frame per second
   return list;
 }
 
@@ -112,11 +113,30 @@ TEST_F(CliStereo, StereoCalibrateWritesTheRigFile) {
   EXPECT_GT(rig.at("std_dev").at("baseline_m").as_double(), 0.0);
 }
 
+// The sequence folder (io/SEQUENCE.md) stands for its pairs in time order: the same rig.
+TEST_F(CliStereo, StereoCalibrateOnASequenceFolderEqualsItsImageLists) {
+  const Result r = omni3d(
+      "stereo-calibrate --sequence r --board 9x6 --square 0.04 --calib-low calib_512.yaml "
+      "--calib-high calib_512.yaml --out RIG_sequence.yaml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_text(dir() / "RIG_sequence.yaml"), read_text(dir() / "RIG_fixture.yaml"));
+  const Result both = omni3d(
+      "stereo-calibrate --sequence r --low r/cam0/data/0.png --board 9x6 "
+      "--square 0.04 --out RIG_both.yaml");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("give --sequence or --low/--high"), std::string::npos) << both.err;
+  const Result bad = omni3d(
+      "stereo-calibrate --sequence calib_512.yaml --board 9x6 --square 0.04 "
+      "--out RIG_bad.yaml");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no such sequence folder"), std::string::npos) << bad.err;
+}
+
 TEST_F(CliStereo, StereoCalibrateMissingImageNamesItAndWritesNothing) {
-  const Result r = omni3d("stereo-calibrate --low r/frames/000000_low.png nothere_low.png --high" +
-                          frames(2, "high") +
-                          " --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
-                          "calib_512.yaml --out missing.yaml");
+  const Result r =
+      omni3d("stereo-calibrate --low r/cam0/data/0.png nothere_low.png --high" + frames(2, "high") +
+             " --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
+             "calib_512.yaml --out missing.yaml");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("nothere_low.png"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir() / "missing.yaml"));
@@ -175,8 +195,8 @@ int count_colour(const cv::Mat& image, int channel) {
 TEST_F(CliStereo, EpipolarDrawsCurvesOnBothImages) {
   fs::remove_all(dir() / "epi");
   const Result r = omni3d(
-      "epipolar --rig RIG_fixture.yaml --low r/frames/000000_low.png --high "
-      "r/frames/000000_high.png "
+      "epipolar --rig RIG_fixture.yaml --low r/cam0/data/0.png --high "
+      "r/cam1/data/0.png "
       "--pixels 400,256 --pixels 256,120 --pixels-high 150,300 --out epi");
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat low = read_image(dir() / "epi" / "epipolar_low.png");
@@ -193,14 +213,14 @@ TEST_F(CliStereo, EpipolarDrawsCurvesOnBothImages) {
 }
 
 TEST_F(CliStereo, EpipolarBadInputNamesItAndWritesNothing) {
-  const std::string images = " --low r/frames/000000_low.png --high r/frames/000000_high.png";
+  const std::string images = " --low r/cam0/data/0.png --high r/cam1/data/0.png";
   struct Case {
     std::string args, must_name;
   };
   const std::vector<Case> cases = {
       {"epipolar --rig norig.yaml" + images + " --pixels 1,2 --out bad_epi", "norig.yaml"},
       {"epipolar --rig calib_512.yaml" + images + " --pixels 1,2 --out bad_epi", "calib_512.yaml"},
-      {"epipolar --rig RIG_fixture.yaml --low nolow.png --high r/frames/000000_high.png --pixels "
+      {"epipolar --rig RIG_fixture.yaml --low nolow.png --high r/cam1/data/0.png --pixels "
        "1,2 "
        "--out bad_epi",
        "nolow.png"},

@@ -13,6 +13,6 @@ cp "$src/tests/apps/data/rig_512.yaml" "$src/tests/apps/data/poses_3.yaml" \
 cd "$out"
 "$omni3d" render "$src/scenes/stereo_pairs_board.yaml" --rig rig_512.yaml \
   --trajectory poses_3.yaml --out r --spp-axis 2 --quiet --threads 1
-"$omni3d" stereo-calibrate --low r/frames/00000[012]_low.png --high r/frames/00000[012]_high.png \
+"$omni3d" stereo-calibrate --low r/cam0/data/[012]*.png --high r/cam1/data/[012]*.png \
   --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high calib_512.yaml \
   --out RIG_fixture.yaml

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
 #include "test_scenes.h"
 
@@ -59,16 +60,23 @@ TEST(Sequence, WritesFramesTruthAndTrajectory) {
   const fs::path out = temp_dir("files");
   const SequenceTruth truth = render_sequence(f.scene, f.rig, f.trajectory, f.options, out);
   ASSERT_EQ(truth.frames.size(), 3u);
-  for (const char* file : {"frames/000000_low.png", "frames/000002_high.png", "truth.json",
-                           "trajectory_truth.tum", "odometry.tum", "mask_low.png"}) {
+  for (const char* file : {"cam0/data/0.png", "cam1/data/2000000000.png", "cam0/data.csv",
+                           "truth.json", "trajectory_truth.tum", "odometry.tum", "mask_low.png"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   const nlohmann::json json = nlohmann::json::parse(read_text_file(out / "truth.json"));
   EXPECT_EQ(json["format"], "omni3d.truth/1");
   EXPECT_EQ(json["frames"].size(), 3u);
   EXPECT_EQ(json["boards"][0]["corners_in_world"].size(), 20u);
-  EXPECT_EQ(json["frames"][2]["sensors"][1]["image"], "frames/000002_high.png");
+  EXPECT_EQ(json["frames"][2]["sensors"][1]["image"], "cam1/data/2000000000.png");
   EXPECT_NEAR(json["high_from_low"]["translation"][2].get<double>(), 0.1, 1e-12);
+  // The one sequence reader pairs the frames by time, at truth.json's images.
+  const Sequence seq = read_sequence(out);
+  ASSERT_EQ(seq.frames.size(), 3u);
+  EXPECT_EQ(seq.frames[2].t_ns, 2'000'000'000);
+  EXPECT_EQ(seq.frames[2].high,
+            seq.dir / json["frames"][2]["sensors"][1]["image"].get<std::string>());
+  EXPECT_EQ(seq.truth_file, seq.dir / "truth.json");
   std::istringstream tum(read_text_file(out / "trajectory_truth.tum"));
   double t, x, y, z, qx, qy, qz, qw;
   int lines = 0;

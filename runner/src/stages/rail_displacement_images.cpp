@@ -7,7 +7,7 @@
 //   - name: rail_images
 //     type: rail_displacement_images
 //     params:
-//       render_stage: render        # frames/NNNNNN_<sensor>.png along the rail
+//       render_stage: render        # a sequence folder (io/SEQUENCE.md) along the rail
 //       sensor_name: low            # optional, default low
 //       boards: [{name: pattern1, cols: 9, rows: 6, square: 0.08}, ...]
 //       sensor: {...}               # the sensor's design (stereo_scene.h): the estimator uses

@@ -1,6 +1,6 @@
 // Stage `render`: renders a scene seen by a rig along a trajectory (or at one pose) into the
 // stage's folder, with its ground truth (sim/README.md). Later stages find the sequence under
-// ctx.scenario_out_dir / "<this stage's name>" (truth.json, frames/...).
+// ctx.scenario_out_dir / "<this stage's name>" (io/SEQUENCE.md: cam0/, cam1/, truth.json, ...).
 //
 //   - name: render
 //     type: render

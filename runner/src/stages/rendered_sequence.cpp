@@ -1,26 +1,24 @@
 #include "rendered_sequence.h"
 
-#include <algorithm>
-
 #include "omni3d/board/detect_images.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/sequence.h"
 
 namespace omni3d::stages {
 
 std::vector<std::filesystem::path> frame_files(const std::filesystem::path& folder,
                                                const std::string& sensor, const ConfigNode& key) {
-  const std::string suffix = "_" + sensor + ".png";
-  std::vector<std::filesystem::path> files;
-  if (std::filesystem::is_directory(folder / "frames")) {
-    for (const auto& entry : std::filesystem::directory_iterator(folder / "frames")) {
-      const std::string name = entry.path().filename().string();
-      if (name.size() > suffix.size() && name.ends_with(suffix)) files.push_back(entry.path());
-    }
+  if (sensor != "low" && sensor != "high") {
+    throw key.error("a sequence's sensors are 'low' (cam0) and 'high' (cam1), not '" + sensor +
+                    "'");
   }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw key.error("no frames/*" + suffix + " in " + folder.string());
+  const std::vector<std::filesystem::path> files =
+      sequence_images(read_sequence(folder), sensor == "low" ? 0 : 1);
+  if (files.empty()) {
+    throw key.error("no " + sensor + " images in the sequence " + folder.string());
+  }
   return files;
 }
 

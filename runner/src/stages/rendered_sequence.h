@@ -1,5 +1,5 @@
 #pragma once
-// What the image stages share about an earlier render stage's folder (sim/README.md): its frame
+// What the image stages share about an earlier render stage's folder (io/SEQUENCE.md): its image
 // files per sensor, the boards the estimator is told to expect, multi-board detection over the
 // frames, and (for SCORING only) the poses read back from truth.json.
 //
@@ -19,7 +19,8 @@
 
 namespace omni3d::stages {
 
-// frames/NNNNNN_<sensor>.png of the folder, sorted; InputError (naming `key`) when none.
+// The images of sensor "low" (cam0) or "high" (cam1) of the sequence folder (read_sequence),
+// in time order; InputError (naming `key`) when there are none.
 std::vector<std::filesystem::path> frame_files(const std::filesystem::path& folder,
                                                const std::string& sensor, const ConfigNode& key);
 

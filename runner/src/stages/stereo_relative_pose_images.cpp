@@ -5,7 +5,7 @@
 //   - name: relpose_images
 //     type: stereo_relative_pose_images
 //     params:
-//       render_stage: render        # earlier stage: frames/NNNNNN_low.png, _high.png
+//       render_stage: render        # earlier stage: a sequence folder (io/SEQUENCE.md)
 //       board: {cols: 9, rows: 6, square: 0.04}
 //       sensor: {...}               # the sensors' design (stereo_scene.h): the estimator uses
 //                                   # its exact unified model (calibration isolated)
@@ -87,14 +87,11 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
                         b.at("square").as_double(1e-3, 10.0)};
   const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
-  // Pairs by frame number: NNNNNN_low.png with NNNNNN_high.png.
+  // The sequence pairs them by time stamp.
   const std::vector<std::filesystem::path> low =
       stages::frame_files(folder, "low", params.at("render_stage"));
-  std::vector<std::filesystem::path> high;
-  for (const std::filesystem::path& file : low) {
-    const std::string name = file.filename().string();
-    high.push_back(file.parent_path() / (name.substr(0, name.size() - 8) + "_high.png"));
-  }
+  const std::vector<std::filesystem::path> high =
+      stages::frame_files(folder, "high", params.at("render_stage"));
 
   BoardDetectionOptions detection;
   if (const auto node = params.find("corner_refinement")) {

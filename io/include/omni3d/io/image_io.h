@@ -16,6 +16,8 @@ cv::Mat read_image(const std::filesystem::path& file);
 // Reads and converts to one channel of 32-bit float in [0, 1] (integer formats are scaled).
 cv::Mat read_image_gray_float(const std::filesystem::path& file);
 // Float input is clamped to [0, 1] and scaled for 8/16-bit; EXR keeps floats (written atomically).
-void write_image(const std::filesystem::path& file, const cv::Mat& image, ImageBits bits);
+// png_compression 0-9 trades size for speed (zlib level; -1: OpenImageIO's default, 6).
+void write_image(const std::filesystem::path& file, const cv::Mat& image, ImageBits bits,
+                 int png_compression = -1);
 
 }  // namespace omni3d

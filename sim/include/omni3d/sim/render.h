@@ -119,7 +119,8 @@ FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const RigSp
 SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig);
 
 // Renders every frame of the trajectory for every sensor of the rig into out_dir (written as a
-// whole through a StagingDir): frames/NNNNNN_<sensor>.png, truth.json, trajectory_truth.tum,
+// whole through a StagingDir): the sequence layout of io/SEQUENCE.md
+// (cam0/, cam1/ through a SequenceWriter), truth.json, trajectory_truth.tum,
 // odometry.tum, masks. Returns the truth that truth.json holds.
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
                               const TrajectorySpec& trajectory, const RenderOptions& options,

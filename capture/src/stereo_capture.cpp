@@ -1,0 +1,259 @@
+#include "omni3d/capture/stereo_capture.h"
+
+#include <poll.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/sequence.h"
+
+namespace omni3d::capture {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double cpu_seconds(int who) {
+  rusage usage{};
+  ::getrusage(who, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Pairs written on a thread of their own, so that the capture loop queues the drivers' buffers
+// again at once. The first write error stops the writing and is reported by error().
+class PairWriter {
+ public:
+  PairWriter(const std::filesystem::path& out, int png_compression, int capacity)
+      : sequence_(out, true, png_compression), capacity_(capacity), thread_([this] { run(); }) {}
+  ~PairWriter() { close(); }
+
+  // False when the queue is full (the pair is lost) or writing has failed.
+  bool push(FramePair pair) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_.empty() || static_cast<int>(queue_.size()) >= capacity_) return false;
+    queue_.push_back(std::move(pair));
+    ready_.notify_one();
+    return true;
+  }
+  // Writes what is queued, then stops.
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closing_ = true;
+      ready_.notify_one();
+    }
+    if (thread_.joinable()) thread_.join();
+  }
+  std::string error() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+  int written() const { return static_cast<int>(sequence_.size()); }
+
+ private:
+  void run() {
+    for (;;) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      ready_.wait(lock, [this] { return closing_ || !queue_.empty(); });
+      if (queue_.empty() || !error_.empty()) return;
+      FramePair pair = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();
+      try {
+        sequence_.add(pair.low.t_ns, pair.low.image, pair.high.image);
+      } catch (const std::exception& e) {
+        lock.lock();
+        error_ = e.what();
+        queue_.clear();
+        return;
+      }
+    }
+  }
+
+  SequenceWriter sequence_;
+  int capacity_;
+  mutable std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<FramePair> queue_;
+  std::string error_;
+  bool closing_ = false;
+  std::thread thread_;
+};
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled && ::isatty(2)) {}
+  void show(const CaptureReport& r, double elapsed_s, bool last = false) {
+    if (!enabled_ || (!last && Clock::now() < next_)) return;
+    next_ = Clock::now() + std::chrono::milliseconds(250);
+    const double t = std::max(elapsed_s, 1e-3);
+    std::fprintf(stderr,
+                 "\rcapture: %d pairs  %.1f / %.1f fps  skew mean %.2f max %.2f ms  dropped %d  "
+                 "lost %d   ",
+                 r.written, r.received[0] / t, r.received[1] / t, r.mean_abs_skew_ms,
+                 r.max_abs_skew_ms, r.pairing.dropped_skew,
+                 r.lost[0] + r.lost[1] + r.lost_to_writer);
+    if (last) std::fputc('\n', stderr);
+  }
+
+ private:
+  bool enabled_;
+  Clock::time_point next_ = Clock::now();
+};
+
+// Counts the driver's dropped frames from its sequence numbers.
+void count_received(CaptureReport& report, int camera, const Frame& frame,
+                    std::optional<std::uint32_t>& last_sequence) {
+  ++report.received[camera];
+  if (last_sequence && frame.sequence > *last_sequence + 1) {
+    report.lost[camera] += static_cast<int>(frame.sequence - *last_sequence - 1);
+  }
+  last_sequence = frame.sequence;
+}
+
+void record_pair(CaptureReport& report, const PairRecord& pair) {
+  report.pairs.push_back(pair);
+  const double skew_ms = std::abs(static_cast<double>(pair.high_t_ns - pair.t_ns)) * 1e-6;
+  const double n = static_cast<double>(report.pairs.size());
+  report.mean_abs_skew_ms += (skew_ms - report.mean_abs_skew_ms) / n;
+  report.max_abs_skew_ms = std::max(report.max_abs_skew_ms, skew_ms);
+}
+
+// The capture loop proper: returns why it stopped; a DeviceError propagates.
+std::string run_loop(const CaptureOptions& options, V4l2Device* devices[2], PairWriter& writer,
+                     CaptureReport& report, const std::atomic<bool>& stop) {
+  const double period_ms = 1000.0 / devices[0]->fps();
+  const double max_skew_ms = options.max_skew_ms >= 0 ? options.max_skew_ms : period_ms / 2;
+  NearestPairer pairer(std::llround(max_skew_ms * 1e6));
+  ProgressLine progress(options.progress);
+  std::optional<std::uint32_t> last_sequence[2];
+  const Clock::time_point start = Clock::now();
+  Clock::time_point last_frame[2] = {start, start};
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  for (;;) {
+    if (stop) return "signal";
+    if (options.duration_s > 0 && elapsed() >= options.duration_s) return "duration";
+    pollfd fds[2] = {{devices[0]->fd(), POLLIN, 0}, {devices[1]->fd(), POLLIN, 0}};
+    if (::poll(fds, 2, 100) < 0 && errno != EINTR) {
+      throw DeviceError(devices[0]->path(), std::string("poll: ") + std::strerror(errno));
+    }
+    // One frame per camera a round: a camera whose frames keep coming (a loaded machine) must
+    // not starve the other of its buffers.
+    for (int c = 0; c < 2; ++c) {
+      if (std::optional<Frame> frame = devices[c]->try_next()) {
+        count_received(report, c, *frame, last_sequence[c]);
+        last_frame[c] = Clock::now();
+        pairer.push(c, std::move(*frame));
+      }
+      if (Clock::now() - last_frame[c] > std::chrono::milliseconds(options.stall_ms)) {
+        throw DeviceError(devices[c]->path(), "stalled: no frame for " +
+                                                  std::to_string(options.stall_ms) + " ms");
+      }
+    }
+    while (std::optional<FramePair> pair = pairer.pop()) {
+      const PairRecord record{pair->low.t_ns, pair->high.t_ns, pair->low.sequence,
+                              pair->high.sequence};
+      if (writer.push(std::move(*pair))) {
+        record_pair(report, record);
+      } else {
+        ++report.lost_to_writer;
+      }
+      if (options.frames > 0 && static_cast<int>(report.pairs.size()) >= options.frames) {
+        return "frames";
+      }
+    }
+    if (const std::string error = writer.error(); !error.empty()) return "write failed: " + error;
+    report.written = writer.written();
+    report.pairing = pairer.counts();
+    progress.show(report, elapsed());
+  }
+}
+
+}  // namespace
+
+nlohmann::json capture_json(const CaptureOptions& options, const CaptureReport& report,
+                            const std::vector<const V4l2Device*>& devices) {
+  nlohmann::json cameras = nlohmann::json::array();
+  const char* names[2] = {"cam0", "cam1"};
+  for (size_t c = 0; c < devices.size(); ++c) {
+    const V4l2Device* d = devices[c];
+    cameras.push_back({{"camera", names[c]},
+                       {"device", d->path()},
+                       {"card", d->card()},
+                       {"driver", d->driver()},
+                       {"format", format_name(options.stream.format)},
+                       {"width", options.stream.width},
+                       {"height", options.stream.height},
+                       {"fps", d->fps()},
+                       {"timestamps", d->monotonic_timestamps() ? "monotonic" : "unknown"},
+                       {"frames_received", report.received[c]},
+                       {"frames_lost", report.lost[c]}});
+  }
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const PairRecord& p : report.pairs) {
+    pairs.push_back({{"t_ns", p.t_ns},
+                     {"high_t_ns", p.high_t_ns},
+                     {"skew_ns", p.high_t_ns - p.t_ns},
+                     {"low_sequence", p.low_sequence},
+                     {"high_sequence", p.high_sequence}});
+  }
+  return {{"format", "omni3d.capture/1"},
+          {"cameras", cameras},
+          {"pairs_written", report.written},
+          {"pairs_dropped_skew", report.pairing.dropped_skew},
+          {"pairs_lost_to_writer", report.lost_to_writer},
+          {"unmatched_low", report.pairing.unmatched_low},
+          {"unmatched_high", report.pairing.unmatched_high},
+          {"max_skew_ms", options.max_skew_ms},
+          {"skew_ms", {{"mean_abs", report.mean_abs_skew_ms}, {"max_abs", report.max_abs_skew_ms}}},
+          {"wall_s", report.wall_s},
+          {"cpu_s", report.cpu_s},
+          {"capture_thread_cpu_s", report.loop_cpu_s},
+          {"stopped_by", report.stopped_by},
+          {"pairs", pairs}};
+}
+
+CaptureReport capture_stereo(const CaptureOptions& options, const std::filesystem::path& out,
+                             const std::atomic<bool>& stop) {
+  V4l2Device low(options.low_device, options.stream);
+  V4l2Device high(options.high_device, options.stream);
+  V4l2Device* devices[2] = {&low, &high};
+  CaptureReport report;
+  std::optional<DeviceError> failure;
+  const double cpu0 = cpu_seconds(RUSAGE_SELF), loop_cpu0 = cpu_seconds(RUSAGE_THREAD);
+  const Clock::time_point start = Clock::now();
+  {
+    PairWriter writer(out, options.png_compression, options.max_queued_pairs);
+    try {
+      report.stopped_by = run_loop(options, devices, writer, report, stop);
+    } catch (const DeviceError& e) {
+      report.stopped_by = e.what();
+      failure = e;
+    }
+    report.loop_cpu_s = cpu_seconds(RUSAGE_THREAD) - loop_cpu0;
+    writer.close();
+    report.written = writer.written();
+    if (const std::string error = writer.error(); !error.empty()) {
+      report.stopped_by = "write failed: " + error;
+    }
+  }
+  report.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  report.cpu_s = cpu_seconds(RUSAGE_SELF) - cpu0;
+  report.pairs.resize(std::min<size_t>(report.pairs.size(), static_cast<size_t>(report.written)));
+  ProgressLine(options.progress).show(report, report.wall_s, true);
+  write_json_atomic(out / "capture.json", capture_json(options, report, {&low, &high}));
+  if (failure) throw *failure;
+  return report;
+}
+
+}  // namespace omni3d::capture

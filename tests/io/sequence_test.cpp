@@ -1,0 +1,286 @@
+// The sequence folder (io/SEQUENCE.md): round trip, a kill between frames, bad data.csv lines,
+// unpaired frames, a failed write, and the older render layout.
+#include "omni3d/io/sequence.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("omni3d_seq_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+// A 48 x 40 image whose every pixel says which frame and camera it is.
+cv::Mat frame_image(int index, int camera) {
+  cv::Mat image(40, 48, CV_8U);
+  for (int r = 0; r < image.rows; ++r) {
+    for (int c = 0; c < image.cols; ++c) {
+      image.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>((index * 7 + camera * 101 + r + c) % 256);
+    }
+  }
+  return image;
+}
+
+bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
+}
+
+std::int64_t time_of(int index) { return 1'000'000'000'000 + index * 33'333'333LL; }
+
+void append(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::app);
+  out << text;
+}
+
+std::string error_of(const fs::path& dir) {
+  try {
+    read_sequence(dir);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Sequence, StereoRoundTripGivesTheSameImagesAndTimes) {
+  const fs::path dir = fresh_dir("stereo");
+  {
+    SequenceWriter out(dir, true);
+    for (int i = 0; i < 4; ++i) out.add(time_of(i), frame_image(i, 0), frame_image(i, 1));
+    EXPECT_EQ(out.size(), 4u);
+  }
+  write_file_atomic(dir / "rig.yaml", "x: 1\n");
+  const Sequence seq = read_sequence(dir);
+  ASSERT_EQ(seq.frames.size(), 4u);
+  EXPECT_EQ(seq.rig_file, seq.dir / "rig.yaml");
+  EXPECT_TRUE(seq.truth_file.empty());
+  for (int i = 0; i < 4; ++i) {
+    const SequenceFrame& f = seq.frames[i];
+    EXPECT_EQ(f.t_ns, time_of(i));
+    EXPECT_TRUE(f.low.is_absolute());
+    EXPECT_EQ(f.low, seq.dir / "cam0" / "data" / (std::to_string(time_of(i)) + ".png"));
+    EXPECT_TRUE(same_pixels(read_image(f.low), frame_image(i, 0)));
+    EXPECT_TRUE(same_pixels(read_image(f.high), frame_image(i, 1)));
+  }
+  EXPECT_EQ(read_text_file(dir / "cam1" / "data.csv").substr(0, 25), "#timestamp [ns],filename\n");
+  fs::remove_all(dir);
+}
+
+TEST(Sequence, MonoHasNoHighImages) {
+  const fs::path dir = fresh_dir("mono");
+  {
+    SequenceWriter out(dir, false);
+    out.add(5, frame_image(0, 0), {});
+    EXPECT_THROW(out.add(6, frame_image(1, 0), frame_image(1, 1)), std::invalid_argument);
+    EXPECT_THROW(out.add(5, frame_image(1, 0), {}), std::invalid_argument);  // not increasing
+  }
+  EXPECT_FALSE(fs::exists(dir / "cam1"));
+  const Sequence seq = read_sequence(dir);
+  ASSERT_EQ(seq.frames.size(), 1u);
+  EXPECT_TRUE(seq.frames[0].high.empty());
+  fs::remove_all(dir);
+}
+
+TEST(Sequence, NeverAppendsToAnExistingSequence) {
+  const fs::path dir = fresh_dir("exists");
+  { SequenceWriter out(dir, true); }
+  EXPECT_THROW(SequenceWriter(dir, true), InputError);
+  EXPECT_TRUE(read_sequence(dir).frames.empty());
+  fs::remove_all(dir);
+}
+
+// A child writes pairs until it is killed; every pair listed afterwards is complete.
+TEST(Sequence, AKillBetweenOrDuringFramesLeavesEveryListedFrameComplete) {
+  for (int trial = 0; trial < 6; ++trial) {
+    const fs::path dir = fresh_dir("kill" + std::to_string(trial));
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      SequenceWriter out(dir, true);
+      for (int i = 0;; ++i) out.add(time_of(i), frame_image(i, 0), frame_image(i, 1));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(60 + 37 * trial));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    const Sequence seq = read_sequence(dir);
+    EXPECT_GT(seq.frames.size(), 0u) << "trial " << trial;
+    for (size_t i = 0; i < seq.frames.size(); ++i) {
+      ASSERT_EQ(seq.frames[i].t_ns, time_of(static_cast<int>(i)));
+      ASSERT_TRUE(same_pixels(read_image(seq.frames[i].low), frame_image(static_cast<int>(i), 0)));
+      ASSERT_TRUE(same_pixels(read_image(seq.frames[i].high), frame_image(static_cast<int>(i), 1)));
+    }
+    fs::remove_all(dir);
+  }
+}
+
+// A full disk (here a file size limit): the pair fails with an error, what was listed stays.
+TEST(Sequence, AFailedWriteListsNothingAndKeepsWhatWasWritten) {
+  const fs::path dir = fresh_dir("full");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    SequenceWriter out(dir, true);
+    out.add(time_of(0), frame_image(0, 0), frame_image(0, 1));
+    const rlimit limit{200, 200};  // bytes: too small for a PNG of noise
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    cv::Mat noise(400, 400, CV_8U);
+    cv::randu(noise, 0, 255);
+    try {
+      out.add(time_of(1), noise, noise);
+    } catch (const InputError&) {
+      std::_Exit(7);
+    }
+    std::_Exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 7);
+  const Sequence seq = read_sequence(dir);
+  ASSERT_EQ(seq.frames.size(), 1u);
+  EXPECT_TRUE(same_pixels(read_image(seq.frames[0].high), frame_image(0, 1)));
+  EXPECT_FALSE(fs::exists(dir / SequenceWriter::image_name(0, time_of(1), ImageBits::k8)));
+  fs::remove_all(dir);
+}
+
+class BadSequence : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir("bad");
+    SequenceWriter out(dir_, true);
+    for (int i = 0; i < 2; ++i) out.add(time_of(i), frame_image(i, 0), frame_image(i, 1));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path csv(int camera) const { return dir_ / ("cam" + std::to_string(camera)) / "data.csv"; }
+  fs::path dir_;
+};
+
+TEST_F(BadSequence, AMalformedLineIsNamedByFileAndLine) {
+  append(csv(0), "12x,foo.png\n");
+  const std::string e = error_of(dir_);
+  EXPECT_NE(e.find(csv(0).string() + ":4: expected '<timestamp [ns]>,<filename>'"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(BadSequence, AListedImageThatIsMissingIsNamed) {
+  fs::remove(dir_ / SequenceWriter::image_name(1, time_of(1), ImageBits::k8));
+  const std::string e = error_of(dir_);
+  EXPECT_NE(e.find(csv(1).string() + ":3: " + std::to_string(time_of(1)) + ".png: listed image is missing"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(BadSequence, UnpairedFramesAreErrors) {
+  write_file_atomic(dir_ / "cam0" / "data" / "7.png", "");
+  append(csv(0), "7,7.png\n");
+  EXPECT_NE(error_of(dir_).find(csv(0).string() + ":4: unpaired frame"), std::string::npos)
+      << error_of(dir_);
+}
+
+TEST_F(BadSequence, OneTrailingHighLineIsAnInterruptedPairButTwoAreAnError) {
+  for (int i = 2; i < 4; ++i) {
+    write_image(dir_ / SequenceWriter::image_name(1, time_of(i), ImageBits::k8), frame_image(i, 1),
+                ImageBits::k8);
+  }
+  append(csv(1), std::to_string(time_of(2)) + "," + std::to_string(time_of(2)) + ".png\n");
+  EXPECT_EQ(read_sequence(dir_).frames.size(), 2u);
+  append(csv(1), std::to_string(time_of(3)) + "," + std::to_string(time_of(3)) + ".png\n");
+  EXPECT_NE(error_of(dir_).find(csv(1).string() + ":4: unpaired frame"), std::string::npos)
+      << error_of(dir_);
+}
+
+TEST_F(BadSequence, ADuplicateTimeIsNamed) {
+  append(csv(0), std::to_string(time_of(0)) + "," + std::to_string(time_of(0)) + ".png\n");
+  EXPECT_NE(error_of(dir_).find(csv(0).string() + ":4: timestamp"), std::string::npos)
+      << error_of(dir_);
+}
+
+TEST(Sequence, AMissingOrForeignFolderIsAnError) {
+  EXPECT_NE(error_of("/nonexistent/seq").find("no such sequence folder"), std::string::npos);
+  const fs::path dir = fresh_dir("foreign");
+  fs::create_directories(dir / "images");
+  EXPECT_NE(error_of(dir).find("not a sequence folder"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// The older render layout: frames/NNNNNN_<sensor>.png with times in truth.json or the TUM file.
+class OldRenderLayout : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir("old");
+    for (int i = 0; i < 3; ++i) {
+      char name[32];
+      for (int camera = 0; camera < 2; ++camera) {
+        std::snprintf(name, sizeof(name), "frames/%06d_%s.png", i, camera ? "high" : "low");
+        write_image(dir_ / name, frame_image(i, camera), ImageBits::k8);
+      }
+    }
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void check_frames(double seconds_per_frame) const {
+    const Sequence seq = read_sequence(dir_);
+    ASSERT_EQ(seq.frames.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(seq.frames[i].t_ns, std::llround(i * seconds_per_frame * 1e9));
+      EXPECT_TRUE(same_pixels(read_image(seq.frames[i].low), frame_image(i, 0)));
+      EXPECT_TRUE(same_pixels(read_image(seq.frames[i].high), frame_image(i, 1)));
+    }
+  }
+  fs::path dir_;
+};
+
+TEST_F(OldRenderLayout, ReadsTimesAndImagesFromTruthJson) {
+  std::string frames;
+  for (int i = 0; i < 3; ++i) {
+    char item[256];
+    std::snprintf(item, sizeof(item),
+                  "%s{\"time\": %g, \"sensors\": [{\"sensor\": \"low\", \"image\": "
+                  "\"frames/%06d_low.png\"}, {\"sensor\": \"high\", \"image\": "
+                  "\"frames/%06d_high.png\"}]}",
+                  i ? "," : "", i * 0.5, i, i);
+    frames += item;
+  }
+  write_file_atomic(dir_ / "truth.json", "{\"frames\": [" + frames + "]}");
+  check_frames(0.5);
+  EXPECT_EQ(read_sequence(dir_).truth_file, read_sequence(dir_).dir / "truth.json");
+}
+
+TEST_F(OldRenderLayout, ReadsTimesFromTheTrajectoryWithoutTruth) {
+  write_file_atomic(dir_ / "trajectory_truth.tum",
+                    "0 0 0 0 0 0 0 1\n0.25 0 0 0 0 0 0 1\n0.5 0 0 0 0 0 0 1\n");
+  check_frames(0.25);
+}
+
+TEST_F(OldRenderLayout, WithoutTimesOrWithAMissingImageIsAnError) {
+  EXPECT_NE(error_of(dir_).find("needs truth.json or trajectory_truth.tum"), std::string::npos);
+  write_file_atomic(dir_ / "trajectory_truth.tum", "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n"
+                                                    "2 0 0 0 0 0 0 1\n3 0 0 0 0 0 0 1\n");
+  EXPECT_NE(error_of(dir_).find("trajectory_truth.tum:4: frames/000003_low.png: listed image is "
+                                "missing"),
+            std::string::npos)
+      << error_of(dir_);
+}
+
+}  // namespace
+}  // namespace omni3d
