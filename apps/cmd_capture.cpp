@@ -2,9 +2,9 @@
 //                 --duration S --max-skew MS]: a stereo sequence from two V4L2 cameras.
 // omni3d devices [DEV...]: the V4L2 devices with their formats, sizes and frame rates.
 #include <csignal>
-#include <sstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
 #include "omni3d/capture/stereo_capture.h"

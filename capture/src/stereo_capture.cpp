@@ -156,8 +156,8 @@ std::string run_loop(const CaptureOptions& options, V4l2Device* devices[2], Pair
         pairer.push(c, std::move(*frame));
       }
       if (Clock::now() - last_frame[c] > std::chrono::milliseconds(options.stall_ms)) {
-        throw DeviceError(devices[c]->path(), "stalled: no frame for " +
-                                                  std::to_string(options.stall_ms) + " ms");
+        throw DeviceError(devices[c]->path(),
+                          "stalled: no frame for " + std::to_string(options.stall_ms) + " ms");
       }
     }
     while (std::optional<FramePair> pair = pairer.pop()) {

@@ -82,11 +82,13 @@ std::vector<DeviceMode> device_modes(int fd) {
       if (size.type == V4L2_FRMSIZE_TYPE_DISCRETE) {
         const int w = static_cast<int>(size.discrete.width);
         const int h = static_cast<int>(size.discrete.height);
-        modes.push_back({fourcc_text(format.pixelformat), w, h,
-                         frame_rates(fd, format.pixelformat, w, h)});
+        modes.push_back(
+            {fourcc_text(format.pixelformat), w, h, frame_rates(fd, format.pixelformat, w, h)});
       } else {  // stepwise or continuous: the largest size stands for the range
-        modes.push_back({fourcc_text(format.pixelformat), static_cast<int>(size.stepwise.max_width),
-                         static_cast<int>(size.stepwise.max_height), {}});
+        modes.push_back({fourcc_text(format.pixelformat),
+                         static_cast<int>(size.stepwise.max_width),
+                         static_cast<int>(size.stepwise.max_height),
+                         {}});
         break;
       }
     }
@@ -114,9 +116,8 @@ std::string format_name(PixelFormat format) {
 
 PixelFormat parse_format(const std::string& name) {
   std::string upper = name;
-  std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) {
-    return static_cast<char>(std::toupper(c));
-  });
+  std::transform(upper.begin(), upper.end(), upper.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   for (PixelFormat f : {PixelFormat::kGrey, PixelFormat::kYuyv, PixelFormat::kMjpg}) {
     if (format_name(f) == upper) return f;
   }
@@ -237,7 +238,8 @@ void V4l2Device::map_buffers(int count) {
     buf.memory = V4L2_MEMORY_MMAP;
     buf.index = i;
     if (xioctl(fd_, VIDIOC_QUERYBUF, &buf) < 0) fail("VIDIOC_QUERYBUF", errno);
-    void* start = ::mmap(nullptr, buf.length, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, buf.m.offset);
+    void* start =
+        ::mmap(nullptr, buf.length, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, buf.m.offset);
     if (start == MAP_FAILED) fail("mmap", errno);
     buffers_.push_back({start, buf.length});
     if (xioctl(fd_, VIDIOC_QBUF, &buf) < 0) fail("VIDIOC_QBUF", errno);

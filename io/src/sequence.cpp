@@ -107,9 +107,9 @@ std::vector<SequenceFrame> read_euroc_frames(const fs::path& dir) {
     if (stereo) {
       const auto it = high.find(t_ns);
       if (it == high.end()) {
-        throw InputError(low_csv.string(), entry.line, "",
-                         "unpaired frame: no image at " + std::to_string(t_ns) + " in " +
-                             high_csv.string());
+        throw InputError(
+            low_csv.string(), entry.line, "",
+            "unpaired frame: no image at " + std::to_string(t_ns) + " in " + high_csv.string());
       }
       frame.high = it->second.image;
       high.erase(it);
@@ -121,9 +121,9 @@ std::vector<SequenceFrame> read_euroc_frames(const fs::path& dir) {
   if (high.size() == 1 && high.begin()->first > last_low) high.clear();
   if (!high.empty()) {
     const CsvEntry& extra = high.begin()->second;
-    throw InputError(high_csv.string(), extra.line, "",
-                     "unpaired frame: no image at " + std::to_string(extra.t_ns) + " in " +
-                         low_csv.string());
+    throw InputError(
+        high_csv.string(), extra.line, "",
+        "unpaired frame: no image at " + std::to_string(extra.t_ns) + " in " + low_csv.string());
   }
   return frames;
 }
@@ -169,7 +169,8 @@ std::vector<SequenceFrame> old_frames_from_tum(const fs::path& dir, const fs::pa
     if (trimmed(line).empty() || trimmed(line)[0] == '#') continue;
     std::istringstream fields(line);
     double t = 0;
-    if (!(fields >> t)) throw InputError(tum.string(), number, "", "expected 't tx ty tz qx qy qz qw'");
+    if (!(fields >> t))
+      throw InputError(tum.string(), number, "", "expected 't tx ty tz qx qy qz qw'");
     char name[32];
     const int index = static_cast<int>(frames.size());
     std::snprintf(name, sizeof(name), "frames/%06d_low.png", index);

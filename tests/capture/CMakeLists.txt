@@ -3,7 +3,7 @@ add_library(v4l2_emu SHARED v4l2_emu.cpp)
 target_link_libraries(v4l2_emu PRIVATE opencv_imgcodecs ${CMAKE_DL_LIBS})
 add_executable(capture_tests pairing_test.cpp capture_cli_test.cpp)
 target_link_libraries(capture_tests PRIVATE omni3d_capture omni3d_io nlohmann_json::nlohmann_json
-                                            GTest::gtest GTest::gtest_main)
+                                            opencv_imgcodecs GTest::gtest GTest::gtest_main)
 target_compile_definitions(capture_tests PRIVATE OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                  OMNI3D_EMU_LIB="$<TARGET_FILE:v4l2_emu>")
 add_dependencies(capture_tests omni3d v4l2_emu)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "omni3d/capture/v4l2_device.h"
@@ -35,7 +36,8 @@ struct Result {
 
 // Runs `ENV omni3d ARGS` (with the emulator preloaded) in work_dir().
 Result run(const std::string& env, const std::string& args, bool preload = true) {
-  const fs::path out = work_dir() / (test_name() + ".stdout"), err = work_dir() / (test_name() + ".stderr");
+  const fs::path out = work_dir() / (test_name() + ".stdout"),
+                 err = work_dir() / (test_name() + ".stderr");
   const std::string command = "cd " + work_dir().string() + " && env " +
                               (preload ? std::string("LD_PRELOAD=") + OMNI3D_EMU_LIB + " " : "") +
                               env + " " + OMNI3D_BINARY_DIR + "/apps/omni3d " + args + " >" +
@@ -58,7 +60,8 @@ nlohmann::json capture_json(const std::string& seq) {
 cv::Mat synthetic(int k, int width, int height) {
   cv::Mat image(height, width, CV_8U);
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) image.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>((k % 32 + x + 2 * y) & 255);
+    for (int x = 0; x < width; ++x)
+      image.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>((k % 32 + x + 2 * y) & 255);
   }
   return image;
 }
@@ -71,7 +74,8 @@ const char* kArgs = "capture --low /dev/video-emu0 --high /dev/video-emu1 --quie
 
 TEST(Capture, PairsTheTwoStreamsAndRecordsTheirSkew) {
   const std::string seq = out_dir();
-  const Result r = run("OMNI3D_EMU1_OFFSET_US=3000", std::string(kArgs) + " --frames 12 --out " + seq);
+  const Result r =
+      run("OMNI3D_EMU1_OFFSET_US=3000", std::string(kArgs) + " --frames 12 --out " + seq);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Sequence s = read_sequence(work_dir() / seq);
   ASSERT_EQ(s.frames.size(), 12u);
@@ -98,13 +102,16 @@ TEST(Capture, DecodesYuyvExactlyAndMjpgClosely) {
   for (const std::string format : {"YUYV", "MJPG"}) {
     const std::string seq = out_dir() + format;
     fs::remove_all(work_dir() / seq);
-    const Result r = run("", "capture --low /dev/video-emu0 --high /dev/video-emu1 --quiet --frames 3 "
-                             "--size 1280x1024 --format " + format + " --out " + seq);
+    const Result r = run("",
+                         "capture --low /dev/video-emu0 --high /dev/video-emu1 --quiet --frames 3 "
+                         "--size 1280x1024 --format " +
+                             format + " --out " + seq);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Sequence s = read_sequence(work_dir() / seq);
     ASSERT_EQ(s.frames.size(), 3u);
     const cv::Mat low = read_image(s.frames[0].low);
-    const double difference = mean_abs_difference(low, synthetic(low.at<std::uint8_t>(0, 0), 1280, 1024));
+    const double difference =
+        mean_abs_difference(low, synthetic(low.at<std::uint8_t>(0, 0), 1280, 1024));
     if (format == "YUYV") {
       EXPECT_EQ(difference, 0.0);
     } else {
@@ -124,6 +131,10 @@ TEST(Capture, RoundTripOfARenderedSequenceGivesTheSameImages) {
   const fs::path render = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo" / "r";
   if (!fs::exists(render / "cam0" / "data.csv")) GTEST_SKIP() << "no render at " << render;
   const Sequence rendered = read_sequence(render);
+  // The cameras are 8 bit: the render's 16-bit images as the emulator reads them.
+  auto rendered_image = [](const fs::path& file) {
+    return cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  };
   const std::string seq = out_dir();
   const std::string env = "OMNI3D_EMU0_FRAMES=" + (render / "cam0" / "data").string() +
                           " OMNI3D_EMU1_FRAMES=" + (render / "cam1" / "data").string();
@@ -136,26 +147,30 @@ TEST(Capture, RoundTripOfARenderedSequenceGivesTheSameImages) {
     const cv::Mat low = read_image(s.frames[i].low), high = read_image(s.frames[i].high);
     size_t k = rendered.frames.size();
     for (size_t j = 0; j < rendered.frames.size(); ++j) {
-      if (mean_abs_difference(low, read_image(rendered.frames[j].low)) == 0.0) k = j;
+      if (mean_abs_difference(low, rendered_image(rendered.frames[j].low)) == 0.0) k = j;
     }
     ASSERT_LT(k, rendered.frames.size()) << "captured pair " << i << " is no rendered image";
-    EXPECT_EQ(mean_abs_difference(high, read_image(rendered.frames[k].high)), 0.0) << i;
+    EXPECT_EQ(mean_abs_difference(high, rendered_image(rendered.frames[k].high)), 0.0) << i;
     if (i > 0) {
-      EXPECT_EQ(mean_abs_difference(read_image(s.frames[i - 1].low),
-                                    read_image(rendered.frames[(k + rendered.frames.size() - 1) % rendered.frames.size()].low)),
-                0.0);
+      EXPECT_EQ(
+          mean_abs_difference(
+              read_image(s.frames[i - 1].low),
+              rendered_image(
+                  rendered.frames[(k + rendered.frames.size() - 1) % rendered.frames.size()].low)),
+          0.0);
     }
   }
   // The estimator on the capture gives the render's result (the capture holds each view twice).
   const fs::path fixture = render.parent_path();
-  const Result calib = run("", "stereo-calibrate --sequence " + seq +
-                                   " --board 9x6 --square 0.04 --calib-low " +
-                                   (fixture / "calib_512.yaml").string() + " --calib-high " +
-                                   (fixture / "calib_512.yaml").string() + " --out " + seq +
-                                   "_RIG.yaml", false);
+  const Result calib =
+      run("",
+          "stereo-calibrate --sequence " + seq + " --board 9x6 --square 0.04 --calib-low " +
+              (fixture / "calib_512.yaml").string() + " --calib-high " +
+              (fixture / "calib_512.yaml").string() + " --out " + seq + "_RIG.yaml",
+          false);
   ASSERT_EQ(calib.exit_code, 0) << calib.err;
-  EXPECT_NEAR(baseline_m(work_dir() / (seq + "_RIG.yaml")), baseline_m(fixture / "RIG_fixture.yaml"),
-              1e-9);
+  EXPECT_NEAR(baseline_m(work_dir() / (seq + "_RIG.yaml")),
+              baseline_m(fixture / "RIG_fixture.yaml"), 1e-9);
 }
 
 void expect_device_error(const Result& r, const std::string& device, const std::string& what) {
@@ -166,8 +181,10 @@ void expect_device_error(const Result& r, const std::string& device, const std::
 
 TEST(CaptureFaults, AMissingOrBusyDeviceIsNamedAndNothingIsWritten) {
   const std::string seq = out_dir();
-  expect_device_error(run("", "capture --low /dev/video-missing9 --high /dev/video-emu1 --frames 2 "
-                              "--out " + seq),
+  expect_device_error(run("",
+                          "capture --low /dev/video-missing9 --high /dev/video-emu1 --frames 2 "
+                          "--out " +
+                              seq),
                       "/dev/video-missing9", "no such device");
   expect_device_error(run("OMNI3D_EMU1_FAIL=busy", std::string(kArgs) + " --frames 2 --out " + seq),
                       "/dev/video-emu1", "device busy");
@@ -178,8 +195,9 @@ TEST(CaptureFaults, AFormatSizeOrRateTheDeviceDoesNotOfferIsNamed) {
   const std::string seq = out_dir();
   expect_device_error(run("", std::string(kArgs) + " --frames 2 --size 320x200 --out " + seq),
                       "/dev/video-emu0", "does not offer GREY 320x200; it offers GREY 640x480");
-  expect_device_error(run("OMNI3D_EMU0_FAIL=einval", std::string(kArgs) + " --frames 2 --out " + seq),
-                      "/dev/video-emu0", "does not offer GREY 640x480");
+  expect_device_error(
+      run("OMNI3D_EMU0_FAIL=einval", std::string(kArgs) + " --frames 2 --out " + seq),
+      "/dev/video-emu0", "does not offer GREY 640x480");
   expect_device_error(run("", std::string(kArgs) + " --frames 2 --fps 60 --out " + seq),
                       "/dev/video-emu0", "does not offer 60");
 }
@@ -206,10 +224,10 @@ TEST(CaptureFaults, AnUnplugOrAStallMidStreamKeepsWhatWasWritten) {
 // exit, and every listed pair complete.
 TEST(CaptureFaults, AFullDiskStopsWithEveryListedPairComplete) {
   const std::string seq = out_dir();
-  const std::string command = "bash -c 'trap \"\" XFSZ; ulimit -f 2; exec env LD_PRELOAD=" +
-                              std::string(OMNI3D_EMU_LIB) +
-                              " OMNI3D_EMU_SIZES=64x48 OMNI3D_EMU_FPS=120 " + OMNI3D_BINARY_DIR +
-                              "/apps/omni3d " + kArgs + " --size 64x48 --fps 120 --frames 300 --out " + seq + "'";
+  const std::string command =
+      "bash -c 'trap \"\" XFSZ; ulimit -f 2; exec env LD_PRELOAD=" + std::string(OMNI3D_EMU_LIB) +
+      " OMNI3D_EMU_SIZES=64x48 OMNI3D_EMU_FPS=120 " + OMNI3D_BINARY_DIR + "/apps/omni3d " + kArgs +
+      " --size 64x48 --fps 120 --frames 300 --out " + seq + "'";
   const std::string full = "cd " + work_dir().string() + " && " + command + " 2>" + seq + ".err";
   const int status = std::system(full.c_str());
   ASSERT_TRUE(WIFEXITED(status));
@@ -224,9 +242,10 @@ TEST(CaptureFaults, AFullDiskStopsWithEveryListedPairComplete) {
 
 TEST(Capture, SigintStopsCleanly) {
   const std::string seq = out_dir();
-  const std::string command = "cd " + work_dir().string() + " && (env LD_PRELOAD=" + OMNI3D_EMU_LIB +
-                              " " + OMNI3D_BINARY_DIR + "/apps/omni3d " + kArgs + " --out " + seq +
-                              " >" + seq + ".out 2>&1 & pid=$!; " +
+  const std::string command = "cd " + work_dir().string() +
+                              " && (env LD_PRELOAD=" + OMNI3D_EMU_LIB + " " + OMNI3D_BINARY_DIR +
+                              "/apps/omni3d " + kArgs + " --out " + seq + " >" + seq +
+                              ".out 2>&1 & pid=$!; " +
                               // signal once it is capturing (before, SIGINT is still ignored:
                               // a background job of a non-interactive shell starts so)
                               "for i in $(seq 300); do [ $(wc -l < " + seq +
@@ -242,7 +261,8 @@ TEST(Capture, SigintStopsCleanly) {
 TEST(Devices, ListsFormatsSizesAndRates) {
   const Result r = run("", "devices /dev/video-emu0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("/dev/video-emu0: Emulated camera 0 (omni3d-emu, emu:0)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/dev/video-emu0: Emulated camera 0 (omni3d-emu, emu:0)"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("  YUYV 1280x1024 @ 30 15 fps"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("  MJPG 640x480 @ 30 15 fps"), std::string::npos) << r.out;
   const Result busy = run("OMNI3D_EMU0_FAIL=busy", "devices /dev/video-emu0");
@@ -260,8 +280,10 @@ TEST(RealDevices, CaptureFromTheFirstTwoCaptureDevices) {
   }
   if (cameras.size() < 2) GTEST_SKIP() << "fewer than two V4L2 capture devices on this machine";
   const std::string seq = out_dir();
-  const Result r = run("", "capture --quiet --frames 5 --max-skew 1000 --low " + cameras[0] +
-                               " --high " + cameras[1] + " --out " + seq, false);
+  const Result r = run("",
+                       "capture --quiet --frames 5 --max-skew 1000 --low " + cameras[0] +
+                           " --high " + cameras[1] + " --out " + seq,
+                       false);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_sequence(work_dir() / seq).frames.size(), 5u);
 }

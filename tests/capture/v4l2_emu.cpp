@@ -145,8 +145,9 @@ std::unique_ptr<Device> make_device(int index) {
   } else {
     for (const std::string& s : split(env("OMNI3D_EMU_SIZES", "640x480,1280x1024"), ',')) {
       const std::vector<std::string> wh = split(s, 'x');
-      if (wh.size() == 2) d->sizes.push_back({static_cast<std::uint32_t>(std::atoi(wh[0].c_str())),
-                                              static_cast<std::uint32_t>(std::atoi(wh[1].c_str()))});
+      if (wh.size() == 2)
+        d->sizes.push_back({static_cast<std::uint32_t>(std::atoi(wh[0].c_str())),
+                            static_cast<std::uint32_t>(std::atoi(wh[1].c_str()))});
     }
   }
   for (const std::string& r : split(env("OMNI3D_EMU_FPS", "30,15"), ',')) {
@@ -186,7 +187,8 @@ std::vector<unsigned char> encode(const Device& d, const cv::Mat& grey) {
 void prepare_frames(Device& d) {
   d.encoded.clear();
   const size_t count = d.source.empty() ? 32 : d.source.size();
-  for (size_t k = 0; k < count; ++k) d.encoded.push_back(encode(d, grey_frame(d, static_cast<long>(k))));
+  for (size_t k = 0; k < count; ++k)
+    d.encoded.push_back(encode(d, grey_frame(d, static_cast<long>(k))));
 }
 
 // Delivers every frame due by `now` into a queued buffer, or drops it when none is queued.
@@ -216,7 +218,7 @@ void fill_format(const Device& d, v4l2_format* f) {
   f->fmt.pix.height = d.size.height;
   f->fmt.pix.pixelformat = d.format;
   f->fmt.pix.field = V4L2_FIELD_NONE;
-  f->fmt.pix.bytesperline = d.format == V4L2_PIX_FMT_YUYV ? 2 * d.size.width
+  f->fmt.pix.bytesperline = d.format == V4L2_PIX_FMT_YUYV   ? 2 * d.size.width
                             : d.format == V4L2_PIX_FMT_GREY ? d.size.width
                                                             : 0;
   f->fmt.pix.sizeimage = 2 * d.size.width * d.size.height;
@@ -225,7 +227,8 @@ void fill_format(const Device& d, v4l2_format* f) {
 int set_format(Device& d, v4l2_format* f) {
   if (d.fail == "einval") return EINVAL;
   // As drivers do: an unsupported format or size is changed to one that is supported.
-  const std::uint32_t* known = std::find(std::begin(kFormats), std::end(kFormats), f->fmt.pix.pixelformat);
+  const std::uint32_t* known =
+      std::find(std::begin(kFormats), std::end(kFormats), f->fmt.pix.pixelformat);
   d.format = known != std::end(kFormats) ? *known : kFormats[0];
   d.size = d.sizes[0];
   for (const Size& s : d.sizes) {
@@ -316,8 +319,10 @@ int emulate(Device& d, unsigned long request, void* arg) {
       auto* cap = static_cast<v4l2_capability*>(arg);
       *cap = {};
       std::snprintf(reinterpret_cast<char*>(cap->driver), sizeof(cap->driver), "omni3d-emu");
-      std::snprintf(reinterpret_cast<char*>(cap->card), sizeof(cap->card), "Emulated camera %d", d.index);
-      std::snprintf(reinterpret_cast<char*>(cap->bus_info), sizeof(cap->bus_info), "emu:%d", d.index);
+      std::snprintf(reinterpret_cast<char*>(cap->card), sizeof(cap->card), "Emulated camera %d",
+                    d.index);
+      std::snprintf(reinterpret_cast<char*>(cap->bus_info), sizeof(cap->bus_info), "emu:%d",
+                    d.index);
       cap->device_caps = V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_STREAMING;
       cap->capabilities = cap->device_caps | V4L2_CAP_DEVICE_CAPS;
       return 0;
@@ -382,8 +387,10 @@ int ready_now(pollfd* fds, nfds_t n) {
     fds[i].revents = 0;
     if (Device* d = find(fds[i].fd)) {
       advance(*d, now_ns());
-      if (d->unplugged()) fds[i].revents = POLLERR | POLLHUP;
-      else if (!d->done.empty()) fds[i].revents = static_cast<short>(fds[i].events & POLLIN);
+      if (d->unplugged())
+        fds[i].revents = POLLERR | POLLHUP;
+      else if (!d->done.empty())
+        fds[i].revents = static_cast<short>(fds[i].events & POLLIN);
     } else if (fds[i].fd >= 0) {
       real<PollFn>("poll")(&fds[i], 1, 0);
     }

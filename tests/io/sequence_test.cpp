@@ -33,7 +33,8 @@ cv::Mat frame_image(int index, int camera) {
   cv::Mat image(40, 48, CV_8U);
   for (int r = 0; r < image.rows; ++r) {
     for (int c = 0; c < image.cols; ++c) {
-      image.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>((index * 7 + camera * 101 + r + c) % 256);
+      image.at<std::uint8_t>(r, c) =
+          static_cast<std::uint8_t>((index * 7 + camera * 101 + r + c) % 256);
     }
   }
   return image;
@@ -116,7 +117,18 @@ TEST(Sequence, AKillBetweenOrDuringFramesLeavesEveryListedFrameComplete) {
       SequenceWriter out(dir, true);
       for (int i = 0;; ++i) out.add(time_of(i), frame_image(i, 0), frame_image(i, 1));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(60 + 37 * trial));
+    // Once the child has listed a pair (a loaded machine may take a while), a varied delay.
+    auto listed = [&] {
+      try {
+        return !read_sequence(dir).frames.empty();
+      } catch (const InputError&) {
+        return false;
+      }
+    };
+    for (int wait = 0; wait < 1000 && !listed(); ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20 + 37 * trial));
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
@@ -186,7 +198,8 @@ TEST_F(BadSequence, AMalformedLineIsNamedByFileAndLine) {
 TEST_F(BadSequence, AListedImageThatIsMissingIsNamed) {
   fs::remove(dir_ / SequenceWriter::image_name(1, time_of(1), ImageBits::k8));
   const std::string e = error_of(dir_);
-  EXPECT_NE(e.find(csv(1).string() + ":3: " + std::to_string(time_of(1)) + ".png: listed image is missing"),
+  EXPECT_NE(e.find(csv(1).string() + ":3: " + std::to_string(time_of(1)) +
+                   ".png: listed image is missing"),
             std::string::npos)
       << e;
 }
@@ -274,8 +287,9 @@ TEST_F(OldRenderLayout, ReadsTimesFromTheTrajectoryWithoutTruth) {
 
 TEST_F(OldRenderLayout, WithoutTimesOrWithAMissingImageIsAnError) {
   EXPECT_NE(error_of(dir_).find("needs truth.json or trajectory_truth.tum"), std::string::npos);
-  write_file_atomic(dir_ / "trajectory_truth.tum", "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n"
-                                                    "2 0 0 0 0 0 0 1\n3 0 0 0 0 0 0 1\n");
+  write_file_atomic(dir_ / "trajectory_truth.tum",
+                    "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n"
+                    "2 0 0 0 0 0 0 1\n3 0 0 0 0 0 0 1\n");
   EXPECT_NE(error_of(dir_).find("trajectory_truth.tum:4: frames/000003_low.png: listed image is "
                                 "missing"),
             std::string::npos)

@@ -46,9 +46,9 @@ struct CaptureReport {
   int written = 0;           // pairs listed in the sequence
   double mean_abs_skew_ms = 0, max_abs_skew_ms = 0;
   double wall_s = 0;
-  double cpu_s = 0;          // the whole process (capture loop, decoding, PNG writing)
-  double loop_cpu_s = 0;     // the capture thread alone (poll, ioctls, decoding, pairing)
-  std::string stopped_by;    // "frames", "duration", "signal", or the error
+  double cpu_s = 0;        // the whole process (capture loop, decoding, PNG writing)
+  double loop_cpu_s = 0;   // the capture thread alone (poll, ioctls, decoding, pairing)
+  std::string stopped_by;  // "frames", "duration", "signal", or the error
   std::vector<PairRecord> pairs;
 };
 

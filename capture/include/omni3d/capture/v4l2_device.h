@@ -4,7 +4,8 @@
 // YUYV, MJPG decoded by OpenCV (libjpeg-turbo underneath).
 //
 //   V4l2Device camera("/dev/video0", {1280, 1024, 30, PixelFormat::kYuyv});  // DeviceError if not
-//   while (auto frame = camera.next(std::chrono::milliseconds(2000))) use(frame->image, frame->t_ns);
+//   while (auto frame = camera.next(std::chrono::milliseconds(2000))) use(frame->image,
+//   frame->t_ns);
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -40,8 +41,8 @@ struct StreamSettings {
 };
 
 struct Frame {
-  cv::Mat image;            // CV_8U grey, owned (the driver's buffer is queued again)
-  std::int64_t t_ns = 0;    // the driver's time stamp (CLOCK_MONOTONIC)
+  cv::Mat image;               // CV_8U grey, owned (the driver's buffer is queued again)
+  std::int64_t t_ns = 0;       // the driver's time stamp (CLOCK_MONOTONIC)
   std::uint32_t sequence = 0;  // the driver's frame counter: gaps are frames the driver dropped
 };
 

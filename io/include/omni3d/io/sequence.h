@@ -19,8 +19,8 @@
 namespace omni3d {
 
 struct SequenceFrame {
-  std::int64_t t_ns = 0;      // time stamp of the pair (the low image's)
-  std::filesystem::path low;  // absolute path of the cam0 image
+  std::int64_t t_ns = 0;       // time stamp of the pair (the low image's)
+  std::filesystem::path low;   // absolute path of the cam0 image
   std::filesystem::path high;  // absolute path of the cam1 image; empty for a mono sequence
 };
 
