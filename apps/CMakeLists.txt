@@ -7,8 +7,11 @@ add_executable(omni3d
   cmd_export_pov.cpp
   cmd_compare_renderers.cpp
   scene_flags.cpp
+  flags.cpp
   cmd_stereo_calibrate.cpp
   cmd_calibrate.cpp
+  flag_checks.cpp
+  cmd_slam.cpp
   cmd_capture.cpp
 )
 target_link_libraries(omni3d PRIVATE
@@ -20,6 +23,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_board
   omni3d_calib
   omni3d_camera_files
+  omni3d_slam
   omni3d_capture
   opencv_imgproc
   CLI11::CLI11

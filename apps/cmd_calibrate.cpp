@@ -5,17 +5,22 @@
 //   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
 // A folder given to --images stands for its .png/.jpg/.tif/.exr files in name order.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/board/detect_images.h"
 #include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 
 namespace omni3d::apps {
@@ -59,16 +64,6 @@ std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
   return images;
 }
 
-Eigen::Vector2d parse_pixel(const std::string& text) {
-  const size_t comma = text.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("no comma");
-    return Eigen::Vector2d(std::stod(text.substr(0, comma)), std::stod(text.substr(comma + 1)));
-  } catch (const std::exception&) {
-    throw InputError("command line", 0, "--principal-point", "expected 'u,v', got '" + text + "'");
-  }
-}
-
 CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
   if (args.images.empty() + args.corners.empty() + args.sequence.empty() != 2) {
     throw InputError("command line", 0, "--images",
@@ -93,6 +88,13 @@ CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
                          std::to_string(corners.board->rows) + ", --board says " +
                          std::to_string(board.cols) + "x" + std::to_string(board.rows));
   }
+  // The file's own square size (as written, to 1e-9 relative) must be what --square says.
+  if (corners.board && std::abs(corners.board->square_m - board.square_m) > 1e-9 * board.square_m) {
+    std::ostringstream message;
+    message << "the file's square_m is " << corners.board->square_m << ", --square says "
+            << board.square_m;
+    throw InputError(args.corners, 0, "board.square_m", message.str());
+  }
   return corners;
 }
 
@@ -102,8 +104,29 @@ std::string list_rejected(const std::vector<RejectedView>& rejected) {
   return out;
 }
 
+// Every output is checked before any work: a bad --opencv-out must not cost a calibration, nor
+// leave CALIB.yaml written without it.
+void check_outputs(const CalibrateArgs& args) {
+  std::vector<std::pair<std::string, fs::path>> outputs = {{"--out", args.out}};
+  if (!args.opencv_out.empty()) outputs.emplace_back("--opencv-out", args.opencv_out);
+  if (!args.kalibr_out.empty()) outputs.emplace_back("--kalibr-out", args.kalibr_out);
+  if (!args.corners_out.empty()) outputs.emplace_back("--corners-out", args.corners_out);
+  for (const auto& [flag, path] : outputs) check_output_file(path, flag);
+  check_distinct_outputs(outputs);
+}
+
 void run(const CalibrateArgs& args) {
+  check_outputs(args);
+  const std::optional<Eigen::Vector2d> principal_point =
+      args.principal_point.empty()
+          ? std::nullopt
+          : std::optional(parse_pixel_flag(args.principal_point, "--principal-point"));
   const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
+  if (!args.images.empty()) {
+    if (const std::string why = undetectable_board_reason(board); !why.empty()) {
+      throw InputError("command line", 0, "--board", why);
+    }
+  }
   CalibrationOptions options;
   for (const std::string& name : args.fix) options.fix(name);
   // The peers' formats cannot hold k5 (OpenCV, Kalibr) or skew (Kalibr): hold them at 0.
@@ -124,7 +147,7 @@ void run(const CalibrateArgs& args) {
     throw EstimationError("no board found in any image" + list_rejected(corners.rejected));
   }
   options.init.principal_point =
-      !args.principal_point.empty() ? parse_pixel(args.principal_point)
+      principal_point ? *principal_point
       : corners.principal_point
           ? *corners.principal_point
           : Eigen::Vector2d((corners.image_width - 1) / 2.0, (corners.image_height - 1) / 2.0);
@@ -136,6 +159,7 @@ void run(const CalibrateArgs& args) {
   if (!args.opencv_out.empty()) write_omnidir_file(args.opencv_out, file);
   if (!args.kalibr_out.empty()) write_kalibr_file(args.kalibr_out, file);
   std::cout << (args.verbose ? report.full() : report.brief() + "\n");
+  for (const std::string& w : report.correlation_warnings) std::cerr << "warning: " << w << "\n";
   for (const RejectedView& r : report.rejected)
     std::cout << "rejected " << r.name << ": " << r.reason << "\n";
   std::cout << "wrote " << args.out << "\n";
@@ -155,7 +179,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--corners", args->corners,
                   "detected corners (YAML, see calib_files.h) instead of images");
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
-  cmd->add_option("--square", args->square_m, "side of a square, metres")->required();
+  cmd->add_option("--square", args->square_m, "side of a square, metres")
+      ->required()
+      ->check(FinitePositive);
   cmd->add_option("--out", args->out, "calibration YAML to write")->required();
   cmd->add_option("--opencv-out", args->opencv_out, "also write a cv::omnidir FileStorage YAML");
   cmd->add_option("--kalibr-out", args->kalibr_out, "also write a Kalibr omni-radtan camchain");
@@ -163,12 +189,13 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--fix", args->fix,
                   "hold parameters fixed: xi k1 k2 k3 k4 k5 skew gamma_u gamma_v u0 v0")
       ->delimiter(',');
-  cmd->add_option("--huber", args->huber_px, "Huber loss scale in pixels (0: least squares)");
+  cmd->add_option("--huber", args->huber_px, "Huber loss scale in pixels (0: least squares)")
+      ->check(FiniteNonNegative);
   cmd->add_option("--principal-point", args->principal_point,
                   "guess 'u,v' (default: mirror circle)");
   cmd->add_flag("--no-mirror", args->no_mirror,
                 "the images are not seen through a mirror (fisheye)");
-  cmd->add_option("--threads", args->threads, "threads for detection and the solver");
+  add_threads_option(cmd, "--threads", &args->threads, "threads for detection and the solver");
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
   cmd->callback([args] { run(*args); });
 }

@@ -6,7 +6,9 @@
 #include <iostream>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/sim/renderer_agreement.h"
 #include "scene_flags.h"
 
@@ -29,10 +31,9 @@ void add_compare_renderers_command(CLI::App& app) {
                   "n: n x n stratified rays per pixel in both renderers")
       ->check(CLI::Range(1, 9))
       ->capture_default_str();
-  cmd->add_option("--threads", flags->options.threads, "omni3d threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber)
+  add_threads_option(cmd, "--threads", &flags->options.threads, "omni3d threads (0: all cores)")
       ->capture_default_str();
-  cmd->add_option("--povray-threads", flags->options.povray.threads, "POV-Ray threads")
+  add_threads_option(cmd, "--povray-threads", &flags->options.povray.threads, "POV-Ray threads")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--sampling", flags->sampling,
@@ -41,13 +42,14 @@ void add_compare_renderers_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--texels-per-metre", flags->options.pov_export.texels_per_metre,
                   "resolution of the POV-Ray image maps of procedural textures")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive)
       ->capture_default_str();
   cmd->add_option("--povray", flags->options.povray.executable,
                   "POV-Ray executable (default: $OMNI3D_POVRAY, else povray on the PATH)");
   cmd->callback([flags]() {
     flags->options.sampling =
         flags->sampling == "grid" ? sim::PixelSampling::kGrid : sim::PixelSampling::kMultiJittered;
+    check_output_folder(flags->out, "--out");
     const auto loaded = flags->scene.load();
     StagingDir out(flags->out);
     nlohmann::json result = nlohmann::json::object();

@@ -1,16 +1,19 @@
 // omni3d epipolar: draws the epipolar curves of chosen pixels on both images (paper Fig 14).
 // Pixels of the low image get a red cross there and a green curve on the high image, and the
 // other way round for --pixels-high.
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/geometry/epipolar_curve.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/stereo/rig_file.h"
 
 namespace omni3d::apps {
@@ -21,20 +24,6 @@ struct EpipolarArgs {
   std::vector<std::string> pixels_low, pixels_high;
   int thickness = 1;
 };
-
-Eigen::Vector2d parse_pixel(const std::string& text, const std::string& flag) {
-  const size_t comma = text.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("no comma");
-    size_t used_u = 0, used_v = 0;
-    const double u = std::stod(text.substr(0, comma), &used_u);
-    const double v = std::stod(text.substr(comma + 1), &used_v);
-    if (used_u != comma || used_v != text.size() - comma - 1) throw std::invalid_argument("junk");
-    return Eigen::Vector2d(u, v);
-  } catch (const std::exception&) {
-    throw InputError("command line", 0, flag, "expected a pixel 'u,v', got '" + text + "'");
-  }
-}
 
 // 8-bit RGB copy of an image for drawing on (16-bit and float are scaled, gray is replicated).
 cv::Mat drawable(const cv::Mat& image) {
@@ -68,17 +57,23 @@ void draw(const UnifiedCamera<double>& from, const UnifiedCamera<double>& to,
 }
 
 void run(const EpipolarArgs& args) {
+  check_output_folder(args.out, "--out");
+  std::vector<Eigen::Vector2d> pixels_low, pixels_high;
+  for (const std::string& text : args.pixels_low) {
+    pixels_low.push_back(parse_pixel_flag(text, "--pixels"));
+  }
+  for (const std::string& text : args.pixels_high) {
+    pixels_high.push_back(parse_pixel_flag(text, "--pixels-high"));
+  }
   const StereoRig rig = read_rig_yaml(args.rig);
   cv::Mat low = drawable(read_image(args.low));
   cv::Mat high = drawable(read_image(args.high));
   const Rigid3d low_from_high = rig.high_from_low.inverse();
-  for (const std::string& text : args.pixels_low) {
-    draw(rig.low, rig.high, rig.high_from_low, parse_pixel(text, "--pixels"), args.thickness, &low,
-         &high);
+  for (const Eigen::Vector2d& px : pixels_low) {
+    draw(rig.low, rig.high, rig.high_from_low, px, args.thickness, &low, &high);
   }
-  for (const std::string& text : args.pixels_high) {
-    draw(rig.high, rig.low, low_from_high, parse_pixel(text, "--pixels-high"), args.thickness,
-         &high, &low);
+  for (const Eigen::Vector2d& px : pixels_high) {
+    draw(rig.high, rig.low, low_from_high, px, args.thickness, &high, &low);
   }
   StagingDir out(args.out);
   write_image(out.path() / "epipolar_low.png", low, ImageBits::k8);

@@ -7,7 +7,9 @@
 #include <iostream>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/sim/pov_export.h"
 #include "scene_flags.h"
 
@@ -30,12 +32,13 @@ void add_export_pov_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--texels-per-metre", flags->options.texels_per_metre,
                   "resolution of the image maps of procedural textures")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive)
       ->capture_default_str();
   cmd->add_option("--exposure", flags->options.exposure, "image value = exposure * radiance")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive)
       ->capture_default_str();
   cmd->callback([flags]() {
+    check_output_folder(flags->out, "--out");
     const auto loaded = flags->scene.load();
     const sim::PovExporter exporter(loaded->scene, flags->options);
     StagingDir out(flags->out);

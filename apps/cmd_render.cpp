@@ -4,7 +4,10 @@
 #include <string>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
 
@@ -24,6 +27,7 @@ struct RenderFlags {
 };
 
 void run_render(const RenderFlags& flags) {
+  check_output_folder(flags.out, "--out");
   const sim::Scene scene = sim::load_scene(flags.scene);
   const sim::RigSpec rig = sim::load_rig(flags.rig);
   sim::TrajectorySpec trajectory;
@@ -60,19 +64,19 @@ void add_render_command(CLI::App& app) {
                   "world origin)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", flags->out, "output folder (replaced as a whole)")->required();
-  cmd->add_option("--threads", flags->threads, "threads (0: all cores; same bytes for any)")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(cmd, "--threads", &flags->threads,
+                     "threads (0: all cores; same bytes for any)");
   cmd->add_option("--spp-axis", flags->samples, "n: n x n samples per pixel")
-      ->check(CLI::Range(1, 64));
+      ->check(CLI::Range(1, limits::kMaxSamplesPerAxis));
   cmd->add_option("--bits", flags->bits, "8, 16 (PNG) or float (EXR)")
       ->check(CLI::IsMember({"8", "16", "float"}));
   cmd->add_option("--read-noise", flags->read_noise, "Gaussian read noise std (image units)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteNonNegative);
   cmd->add_option("--shot-noise", flags->shot_noise, "shot noise: variance = this * value")
+      ->check(FiniteNonNegative);
+  cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels")->check(FiniteNonNegative);
+  cmd->add_option("--seed", flags->seed, "seed of noise and odometry")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", flags->seed, "seed of noise and odometry");
   cmd->add_flag("--range", flags->range, "also write range and 3D point EXRs");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   cmd->callback([flags]() { run_render(*flags); });

@@ -7,7 +7,9 @@
 //   omni3d stereo-calibrate --sequence SEQ ...   (the pairs of a rendered or captured sequence)
 //
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
-// fails or the corner order stays ambiguous are left out, with the reason on stderr; fewer than
+// fails are left out, with the reason on stderr; a board with cols + rows even (8x6, 9x7) may be
+// numbered from opposite ends in the two images: the order that makes the pair's relative pose
+// agree with the other pairs (or with --rig-prior's) is taken (board_order.h); fewer than
 // --min-pairs usable pairs is an error (one pair fits the pose exactly, with nothing to check).
 // Without
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
@@ -21,12 +23,16 @@
 #include <vector>
 
 #include "commands.h"
+#include "flag_checks.h"
+#include "omni3d/board/board_detect.h"
 #include "omni3d/board/mirror_circle.h"
 #include "omni3d/calib/board.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/camera_files/calibration_file.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
@@ -37,20 +43,12 @@ namespace {
 
 struct StereoCalibrateArgs {
   std::vector<std::string> low, high;
-  std::string board, calib_low, calib_high, out, sequence;
+  std::string board, calib_low, calib_high, rig_prior, out, sequence;
   double square = 0.0;
   bool refine_intrinsics = false;
   double huber_px = 0.0;
   int min_pairs = 2;
 };
-
-// The unified model of a calibration file: our named fields at the top level, or under
-// `camera:` (as CALIB.yaml embeds them). Other keys of the file belong to its writer.
-UnifiedCamera<double> read_calibration(const std::string& file) {
-  const ConfigNode root = ConfigNode::load(file);
-  if (root.has("camera")) return read_unified_camera(root.at("camera"));
-  return read_unified_camera(root);
-}
 
 // Calibrates one sensor from its detections when no calibration file is given.
 UnifiedCamera<double> calibrate_sensor(const std::string& which,
@@ -79,6 +77,7 @@ UnifiedCamera<double> calibrate_sensor(const std::string& which,
 }
 
 void run(StereoCalibrateArgs args) {
+  check_output_file(args.out, "--out");
   if (!args.sequence.empty()) {
     if (!args.low.empty() || !args.high.empty()) {
       throw InputError("command line", 0, "--sequence", "give --sequence or --low/--high");
@@ -95,9 +94,12 @@ void run(StereoCalibrateArgs args) {
                      "needs as many images as --low (" + std::to_string(args.low.size()) + ")");
   }
   const BoardSpec board = parse_board_size(args.board, args.square, "--board");
+  if (const std::string why = undetectable_board_reason(board); !why.empty()) {
+    throw InputError("command line", 0, "--board", why);
+  }
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
-  if (!args.calib_low.empty()) low_cam = read_calibration(args.calib_low);
-  if (!args.calib_high.empty()) high_cam = read_calibration(args.calib_high);
+  if (!args.calib_low.empty()) low_cam = read_calibration_file(args.calib_low);
+  if (!args.calib_high.empty()) high_cam = read_calibration_file(args.calib_high);
   const std::vector<std::filesystem::path> low_files(args.low.begin(), args.low.end());
   const std::vector<std::filesystem::path> high_files(args.high.begin(), args.high.end());
   const BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
@@ -117,6 +119,7 @@ void run(StereoCalibrateArgs args) {
   StereoCalibrationOptions options;
   options.refine_intrinsics = args.refine_intrinsics;
   options.huber_px = args.huber_px;
+  if (!args.rig_prior.empty()) options.order_prior = read_rig_yaml(args.rig_prior).high_from_low;
   const StereoCalibrationReport report = calibrate_stereo(*low_cam, *high_cam, views, options);
   write_rig_yaml(args.out, report.rig, &report);
   std::cout << report.brief() << " (" << views.size() << " of " << args.low.size()
@@ -137,10 +140,14 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
   cmd->add_option("--square", args->square, "square side, metres")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive);
   cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (YAML)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--calib-high", args->calib_high, "calibration of the high sensor (YAML)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--rig-prior", args->rig_prior,
+                  "RIG.yaml whose high_from_low decides the corner order of boards with cols + "
+                  "rows even (default: the pairs' agreement)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--min-pairs", args->min_pairs,
                   "fewest usable pairs (board found in both images) to accept, default 2")
@@ -148,7 +155,7 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_flag("--refine-intrinsics", args->refine_intrinsics,
                 "also refine both sensors' intrinsics in the joint refinement");
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteNonNegative);
   cmd->add_option("--out", args->out, "output RIG.yaml")->required();
   cmd->callback([args] { run(*args); });
 }

@@ -2,6 +2,7 @@
 // Each subcommand lives in its own file (cmd_<name>.cpp) and adds itself to the app. Callbacks
 // throw omni3d::InputError / EstimationError on failure; main() prints them and exits non-zero.
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace omni3d::apps {
 
@@ -12,6 +13,12 @@ void add_export_pov_command(CLI::App& app);         // cmd_export_pov.cpp
 void add_compare_renderers_command(CLI::App& app);  // cmd_compare_renderers.cpp
 void add_stereo_calibrate_command(CLI::App& app);   // cmd_stereo_calibrate.cpp
 void add_calibrate_command(CLI::App& app);          // cmd_calibrate.cpp
+void add_slam_command(CLI::App& app);               // cmd_slam.cpp
 void add_capture_commands(CLI::App& app);           // cmd_capture.cpp: capture, devices
+
+// A thread-count flag of any command: 0 (all cores) to limits::kMaxThreads, refused by the
+// parser (before anything is loaded, allocated or staged) beyond that.
+CLI::Option* add_threads_option(CLI::App* cmd, const std::string& name, int* threads,
+                                const std::string& help);
 
 }  // namespace omni3d::apps

@@ -1,6 +1,7 @@
 // omni3d: the command line. Thin: parses flags and calls the libraries.
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -18,11 +19,14 @@ int main(int argc, char** argv) {
   omni3d::apps::add_compare_renderers_command(app);
   omni3d::apps::add_calibrate_command(app);
   omni3d::apps::add_stereo_calibrate_command(app);
+  omni3d::apps::add_slam_command(app);
   omni3d::apps::add_capture_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (help to stdout); a bad flag is bad input: exit 2, not CLI11's
+    // own codes (104-106 and so on), as the README promises.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const omni3d::InputError& e) {
     std::cerr << "omni3d: error: " << e.what() << "\n";
     return 2;
@@ -35,6 +39,10 @@ int main(int argc, char** argv) {
   } catch (const omni3d::EstimationError& e) {
     std::cerr << "omni3d: estimation failed: " << e.what() << "\n";
     return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the checks before the work did not foresee.
+    std::cerr << "omni3d: error: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "omni3d: error: " << e.what() << "\n";
     return 1;

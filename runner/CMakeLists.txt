@@ -5,6 +5,8 @@ omni3d_library(omni3d_runner
     src/scenario.cpp
     src/run.cpp
     src/checks.cpp
+    src/baseline.cpp
+    src/software.cpp
     src/stages/registry.cpp
     src/stages/echo.cpp
     src/stages/mirror_fidelity.cpp
@@ -18,7 +20,11 @@ omni3d_library(omni3d_runner
     src/stages/triangulation_stages.cpp
     src/stages/compare_renderers.cpp
     src/stages/render.cpp
+    src/stages/render_options.cpp
     src/stages/calibration.cpp
+    src/stages/corner_accuracy.cpp
+    src/stages/figure_data.cpp
+    src/stages/slam.cpp
   DEPS
     omni3d_io
     omni3d_model
@@ -27,9 +33,13 @@ omni3d_library(omni3d_runner
     omni3d_calib
     omni3d_geometry
     omni3d_stereo
+    omni3d_slam
+    omni3d_eval
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
     Ceres::ceres
     omni3d_board
 )
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)
+target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(omni3d_runner PRIVATE OMNI3D_VERSION="${PROJECT_VERSION}")

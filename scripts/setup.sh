@@ -8,7 +8,10 @@ packages=(
   libopenimageio-dev openimageio-tools povray
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libopengv-dev
   clang-format clang-tidy python3
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
+  python3-matplotlib chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
 #include "omni3d/io/sequence.h"
 
 namespace omni3d::capture {
@@ -251,7 +252,14 @@ CaptureReport capture_stereo(const CaptureOptions& options, const std::filesyste
   report.cpu_s = cpu_seconds(RUSAGE_SELF) - cpu0;
   report.pairs.resize(std::min<size_t>(report.pairs.size(), static_cast<size_t>(report.written)));
   ProgressLine(options.progress).show(report, report.wall_s, true);
-  write_json_atomic(out / "capture.json", capture_json(options, report, {&low, &high}));
+  try {
+    write_json_atomic(out / "capture.json", capture_json(options, report, {&low, &high}));
+  } catch (const InputError& e) {
+    // A full disk that stopped the capture stops capture.json too: the first error is the one
+    // to report (the sequence itself is intact without capture.json).
+    if (report.stopped_by.rfind("write failed", 0) != 0) throw;
+    report.stopped_by += "; capture.json not written either";
+  }
   if (failure) throw *failure;
   return report;
 }

@@ -3,10 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "omni3d/io/limits.h"
+#include "yaml_structure.h"
 
 namespace omni3d {
 
@@ -54,6 +56,7 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
   auto doc = std::make_shared<Document>();
   doc->file = name;
   try {
+    detail::check_yaml_structure(text, name);  // before yaml-cpp builds (and we walk) the tree
     auto impl = std::make_shared<Impl>(Impl{YAML::Load(text)});
     return ConfigNode(doc, impl, "");
   } catch (const YAML::Exception& e) {
@@ -62,11 +65,7 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
 }
 
 ConfigNode ConfigNode::load(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  ConfigNode root = parse(buffer.str(), file.string());
+  ConfigNode root = parse(read_input_file(file, limits::kMaxTextFileBytes), file.string());
   if (root.is_null()) throw InputError(file.string(), 0, "", "file is empty");
   return root;
 }

@@ -8,6 +8,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -29,12 +30,14 @@ OIIO::TypeDesc oiio_format_for(int depth) {
 }  // namespace
 
 cv::Mat read_image(const fs::path& file) {
+  check_input_file(file, limits::kMaxImageFileBytes);
   auto in = OIIO::ImageInput::open(file.string());
   if (!in) {
     throw InputError(file.string(), 0, "", "cannot read image: " + OIIO::geterror());
   }
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0) throw InputError(file.string(), 0, "", "empty image");
+  // From the header, before anything is allocated for the pixels.
+  check_image_size(spec.width, spec.height, file.string(), 0, "image size");
   const int channels = spec.nchannels >= 3 ? 3 : 1;
   const int depth = cv_depth_for(spec.format);
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
@@ -70,17 +73,17 @@ void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits, int
   // would not give equal bytes.
   spec.attribute("DateTime", "2000:01:01 00:00:00");
   if (png_compression >= 0) spec.attribute("png:compressionLevel", std::min(png_compression, 9));
-  // Encoded in memory, then written and checked by write_file_atomic: the PNG writer's close()
-  // reports no failed fwrite, so a full disk would otherwise leave a truncated image.
-  std::vector<unsigned char> encoded;
-  OIIO::Filesystem::IOVecOutput memory(encoded);
-  auto writer = OIIO::ImageOutput::create(file.string());
-  if (!writer || !writer->supports("ioproxy") || !writer->set_ioproxy(&memory) ||
-      !writer->open(file.string(), spec) || !writer->write_image(spec.format, out.data) ||
-      !writer->close()) {
+  // Encoded in memory, then written by write_file_atomic: one place writes files and reports
+  // their errors in words (a full disk, a read-only folder).
+  OIIO::Filesystem::IOVecOutput encoded;
+  auto writer = OIIO::ImageOutput::create(file.string(), &encoded);
+  if (!writer || !writer->supports("ioproxy") || !writer->open(file.string(), spec) ||
+      !writer->write_image(spec.format, out.data) || !writer->close()) {
     throw InputError(file.string(), 0, "", "cannot encode image: " + OIIO::geterror());
   }
-  write_file_atomic(file, std::string(encoded.begin(), encoded.end()));
+  const std::vector<unsigned char>& bytes = encoded.buffer();
+  write_file_atomic(file,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace omni3d

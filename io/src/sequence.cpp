@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -76,8 +75,7 @@ CsvEntry parse_csv_line(const std::string& line, const fs::path& csv, int number
 
 // Entries of camN/data.csv by time; duplicate times are an error.
 std::map<std::int64_t, CsvEntry> read_data_csv(const fs::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw InputError(csv.string(), 0, "", "cannot open file");
+  std::istringstream in(read_text_file(csv));  // a regular file of bounded size (io/limits.h)
   std::map<std::int64_t, CsvEntry> entries;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -162,7 +160,7 @@ std::vector<SequenceFrame> old_frames_from_truth(const fs::path& dir, const fs::
 
 // Times from trajectory_truth.tum (line k is frame k), images frames/NNNNNN_{low,high}.png.
 std::vector<SequenceFrame> old_frames_from_tum(const fs::path& dir, const fs::path& tum) {
-  std::ifstream in(tum);
+  std::istringstream in(read_text_file(tum));
   std::vector<SequenceFrame> frames;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {

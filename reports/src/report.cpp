@@ -10,12 +10,13 @@ namespace {
 using nlohmann::json;
 
 struct Block {
-  enum Kind { kHeading, kParagraph, kTable } kind = kParagraph;
+  enum Kind { kHeading, kParagraph, kTable, kFigure } kind = kParagraph;
   int level = 1;     // headings
   std::string text;  // heading or paragraph text; table title
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
-  std::string note;  // under a table
+  std::string note;   // under a table or a figure
+  std::string image;  // figures: the PNG, relative to the report
 };
 
 Block heading(int level, std::string text) {
@@ -76,7 +77,10 @@ Block table_block(const json& table) {
 Block checks_block(const json& checks) {
   Block b;
   b.kind = Block::kTable;
+  bool with_baseline = false;
+  for (const json& c : checks) with_baseline = with_baseline || c.contains("baseline");
   b.columns = {"metric", "threshold", "value", "result", "why"};
+  if (with_baseline) b.columns.insert(b.columns.begin() + 3, "baseline (tolerance)");
   int failed = 0;
   for (const json& c : checks) {
     std::string threshold;
@@ -90,6 +94,11 @@ Block checks_block(const json& checks) {
     b.rows.push_back({string_or(c, "metric", ""), threshold,
                       c.contains("value") ? format_cell(c["value"]) : "missing",
                       passed ? "pass" : "FAIL", string_or(c, "why", "")});
+    if (!with_baseline) continue;
+    const std::string base = c.contains("baseline") ? format_cell(c["baseline"]) + " (" +
+                                                          format_cell(c["tolerance"]) + ")"
+                                                    : "none";
+    b.rows.back().insert(b.rows.back().begin() + 3, base);
   }
   b.text = std::to_string(checks.size() - failed) + " of " + std::to_string(checks.size()) +
            " checks passed";
@@ -108,8 +117,47 @@ std::vector<std::string> stage_order(const json& metrics) {
   return order;
 }
 
+// A stage's figure (figures.h): <stage>/<name>.png below the report's folder.
+Block figure_block(const json& figure, const std::string& stage_path) {
+  Block b;
+  b.kind = Block::kFigure;
+  b.text = string_or(figure, "title", string_or(figure, "name", ""));
+  b.note = string_or(figure, "caption", "");
+  b.image = stage_path + "/" + string_or(figure, "name", "") + ".png";
+  return b;
+}
+
+// What the run used and what ran it: the scenario's inputs of each stage (files, sensor) and the
+// software versions.
+std::string params_text(const json& params, const std::string& prefix) {
+  std::string out;
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    std::string text;
+    if (it->is_object()) {
+      text = params_text(*it, key);
+    } else if (it->is_array()) {
+      text = key + " = (" + std::to_string(it->size()) + " items)";
+    } else {
+      text = key + " = " + format_cell(*it);
+    }
+    if (!text.empty()) out += (out.empty() ? "" : "; ") + text;
+  }
+  return out;
+}
+
+std::string software_text(const json& software) {
+  std::string out;
+  for (auto it = software.begin(); it != software.end(); ++it) {
+    out += (out.empty() ? "" : ", ") + it.key() + " " + format_cell(*it);
+  }
+  return out;
+}
+
 // tables_only: the stage tables and the checks, without the metric listings (for --print).
-void scenario_blocks(const json& metrics, int level, bool tables_only, std::vector<Block>* out) {
+// path_prefix: where the scenario's folder is relative to the report ("" or "<scenario>/").
+void scenario_blocks(const json& metrics, int level, bool tables_only,
+                     const std::string& path_prefix, std::vector<Block>* out) {
   out->push_back(heading(level, "Scenario " + string_or(metrics, "scenario", "?")));
   if (!tables_only) {
     const std::string description = string_or(metrics, "description", "");
@@ -117,6 +165,14 @@ void scenario_blocks(const json& metrics, int level, bool tables_only, std::vect
     std::string origin = "File " + string_or(metrics, "file", "?");
     if (metrics.contains("seed")) origin += ", seed " + format_cell(metrics["seed"]);
     out->push_back(paragraph(origin + "."));
+    if (metrics.contains("overrides")) {
+      std::string set;
+      for (const json& o : metrics["overrides"]) set += (set.empty() ? "" : ", ") + format_cell(o);
+      out->push_back(paragraph("Changed for this run (--set): " + set + "."));
+    }
+    if (metrics.contains("software")) {
+      out->push_back(paragraph("Software: " + software_text(metrics["software"]) + "."));
+    }
   }
   const json stages = metrics.value("stages", json::object());
   for (const std::string& name : stage_order(metrics)) {
@@ -124,10 +180,16 @@ void scenario_blocks(const json& metrics, int level, bool tables_only, std::vect
     const json& stage = stages[name];
     out->push_back(
         heading(level + 1, "Stage " + name + " (" + string_or(stage, "type", "?") + ")"));
+    if (!tables_only && stage.contains("params") && !stage["params"].empty()) {
+      out->push_back(paragraph("Inputs: " + params_text(stage["params"], "") + "."));
+    }
     if (stage.contains("tables")) {
       for (const json& table : stage["tables"]) out->push_back(table_block(table));
     }
     if (tables_only) continue;
+    for (const json& figure : stage.value("figures", json::array())) {
+      out->push_back(figure_block(figure, path_prefix + name));
+    }
     Block listing;
     listing.kind = Block::kTable;
     listing.text = "Metrics";
@@ -169,6 +231,9 @@ std::string render_markdown(const std::vector<Block>& blocks) {
       out += std::string(b.level, '#') + " " + b.text + "\n\n";
     } else if (b.kind == Block::kParagraph) {
       out += b.text + "\n\n";
+    } else if (b.kind == Block::kFigure) {
+      out += "![" + b.text + "](" + b.image + ")\n\n";
+      if (!b.note.empty()) out += "*" + b.note + "*\n\n";
     } else {
       if (!b.text.empty()) out += "**" + b.text + "**\n\n";
       size_t width = b.columns.size();
@@ -201,6 +266,7 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
       "table{border-collapse:collapse;margin:0.5em 0;}\n"
       "th,td{border:1px solid #bbb;padding:0.2em 0.6em;}\ntd{text-align:right;}\n"
       "td:first-child{text-align:left;}\ncaption{font-weight:bold;text-align:left;}\n"
+      "figure{margin:1em 0;}\nfigure img{max-width:100%;}\n"
       "</style>\n</head>\n<body>\n";
   for (const Block& b : blocks) {
     if (b.kind == Block::kHeading) {
@@ -209,6 +275,10 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
       out.append("</").append(tag).append(">\n");
     } else if (b.kind == Block::kParagraph) {
       out += "<p>" + escape_markup(b.text) + "</p>\n";
+    } else if (b.kind == Block::kFigure) {
+      out += "<figure>\n<img src=\"" + escape_markup(b.image) + "\" alt=\"" +
+             escape_markup(b.text) + "\">\n<figcaption><b>" + escape_markup(b.text) + "</b>" +
+             (b.note.empty() ? "" : " " + escape_markup(b.note)) + "</figcaption>\n</figure>\n";
     } else {
       out += "<table>\n";
       if (!b.text.empty()) out += "<caption>" + escape_markup(b.text) + "</caption>\n";
@@ -231,19 +301,19 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
 
 std::string markdown_report(const json& metrics) {
   std::vector<Block> blocks;
-  scenario_blocks(metrics, 1, false, &blocks);
+  scenario_blocks(metrics, 1, false, "", &blocks);
   return render_markdown(blocks);
 }
 
 std::string html_report(const json& metrics) {
   std::vector<Block> blocks;
-  scenario_blocks(metrics, 1, false, &blocks);
+  scenario_blocks(metrics, 1, false, "", &blocks);
   return render_html(blocks, string_or(metrics, "scenario", "omni3d report"));
 }
 
 std::string markdown_tables(const json& metrics) {
   std::vector<Block> blocks;
-  scenario_blocks(metrics, 1, true, &blocks);
+  scenario_blocks(metrics, 1, true, "", &blocks);
   return render_markdown(blocks);
 }
 
@@ -253,7 +323,9 @@ std::vector<Block> combined_blocks(const std::vector<json>& metrics, const std::
   std::string list;
   for (const json& m : metrics) list += (list.empty() ? "" : ", ") + string_or(m, "scenario", "?");
   blocks.push_back(paragraph(std::to_string(metrics.size()) + " scenarios: " + list + "."));
-  for (const json& m : metrics) scenario_blocks(m, 2, false, &blocks);
+  for (const json& m : metrics) {
+    scenario_blocks(m, 2, false, string_or(m, "scenario", "?") + "/", &blocks);
+  }
   return blocks;
 }
 }  // namespace

@@ -1,4 +1,5 @@
 // Thresholds of a scenario against its metrics, and their JUnit XML.
+#include <cmath>
 #include <sstream>
 
 #include "omni3d/reports/format.h"
@@ -36,9 +37,34 @@ std::string threshold_text(const json& check) {
   return out;
 }
 
+// The comparison of one check's value with its stored baseline: fills "baseline" and "tolerance"
+// (the allowed worsening) and returns "" when it passes, else why not.
+std::string compare_with_baseline(const CheckSpec& spec, double v, const json& baseline,
+                                  json* result) {
+  const json& values = baseline["values"];
+  if (!values.contains(spec.metric) || !values[spec.metric].is_number()) {
+    return "no stored baseline for " + spec.metric + " (write it with --update-baseline)";
+  }
+  const double base = values[spec.metric].get<double>();
+  const double allowed = spec.tolerance.allowed(base);
+  (*result)["baseline"] = values[spec.metric];
+  (*result)["tolerance"] = allowed;
+  // Worse means larger for a max, smaller for a min, either way for a range.
+  const double worse_by = spec.max && spec.min ? std::abs(v - base)
+                          : spec.max           ? v - base
+                                               : base - v;
+  if (worse_by <= allowed) return "";
+  return "worse than its baseline " + reports::format_number(base) + " by " +
+         reports::format_number(worse_by) + ", more than the tolerance " +
+         reports::format_number(allowed) + " (relative " +
+         reports::format_number(spec.tolerance.relative) + ", absolute " +
+         reports::format_number(spec.tolerance.absolute) + ")";
+}
+
 }  // namespace
 
-json evaluate_checks(const std::vector<CheckSpec>& checks, const json& metrics) {
+json evaluate_checks(const std::vector<CheckSpec>& checks, const json& metrics,
+                     const json* baseline) {
   json out = json::array();
   for (const CheckSpec& spec : checks) {
     json result = {{"metric", spec.metric}, {"why", spec.why}};
@@ -58,6 +84,16 @@ json evaluate_checks(const std::vector<CheckSpec>& checks, const json& metrics) 
       passed = (!spec.max || v <= *spec.max) && (!spec.min || v >= *spec.min);
       message = spec.metric + " = " + reports::format_number(v) +
                 (passed ? " meets " : " misses ") + threshold_text(result);
+      if (baseline != nullptr) {
+        const std::string regression = compare_with_baseline(spec, v, *baseline, &result);
+        if (regression.empty()) {
+          message +=
+              ", within the tolerance of its baseline " + reports::format_cell(result["baseline"]);
+        } else {
+          passed = false;
+          message += "; " + regression;
+        }
+      }
     }
     result["passed"] = passed;
     result["message"] = message;
@@ -65,6 +101,26 @@ json evaluate_checks(const std::vector<CheckSpec>& checks, const json& metrics) 
   }
   return out;
 }
+
+namespace {
+
+// One <testcase>'s properties: the value, the threshold and the baseline (when compared).
+void junit_properties(const json& check, std::ostringstream& xml) {
+  auto property = [&](const std::string& name, const std::string& value) {
+    xml << "        <property name=\"" << name << "\" value=\"" << reports::escape_markup(value)
+        << "\"/>\n";
+  };
+  xml << "      <properties>\n";
+  property("value", check.contains("value") ? reports::format_cell(check["value"]) : "missing");
+  property("threshold", threshold_text(check));
+  if (check.contains("baseline")) {
+    property("baseline", reports::format_cell(check["baseline"]));
+    property("tolerance", reports::format_cell(check["tolerance"]));
+  }
+  xml << "      </properties>\n";
+}
+
+}  // namespace
 
 std::string junit_xml(const std::vector<json>& all_metrics) {
   std::ostringstream xml;
@@ -87,15 +143,15 @@ std::string junit_xml(const std::vector<json>& all_metrics) {
     for (const json& c : checks) {
       const std::string name = c["metric"].get<std::string>() + " (" + threshold_text(c) + ")";
       xml << "    <testcase classname=\"" << reports::escape_markup(scenario) << "\" name=\""
-          << reports::escape_markup(name) << "\"";
-      if (c["passed"].get<bool>()) {
-        xml << "/>\n";
-        continue;
+          << reports::escape_markup(name) << "\">\n";
+      junit_properties(c, xml);
+      if (!c["passed"].get<bool>()) {
+        xml << "      <failure message=\""
+            << reports::escape_markup(c["message"].get<std::string>()) << "\">"
+            << reports::escape_markup(c.value("why", std::string())) << "</failure>\n";
       }
-      std::string why = c.value("why", std::string());
-      xml << ">\n      <failure message=\""
-          << reports::escape_markup(c["message"].get<std::string>()) << "\">"
-          << reports::escape_markup(why) << "</failure>\n    </testcase>\n";
+      xml << "      <system-out>" << reports::escape_markup(c["message"].get<std::string>())
+          << "</system-out>\n    </testcase>\n";
     }
     xml << "  </testsuite>\n";
   }

@@ -8,8 +8,14 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
+#include "omni3d/io/output_path.h"
+#include "omni3d/reports/figures.h"
+#include "omni3d/reports/format.h"
 #include "omni3d/reports/report.h"
+#include "omni3d/runner/baseline.h"
 #include "omni3d/runner/stage.h"
+#include "software.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -40,6 +46,14 @@ void validate_stage_result(const std::string& stage_name, const json& result,
   if (!result.is_object()) fail("not a JSON object");
   if (!result.contains("metrics") || !result["metrics"].is_object()) fail("no \"metrics\" object");
   if (result.contains("tables") && !result["tables"].is_array()) fail("\"tables\" is not a list");
+  for (const json& f : result.value("figures", json::array())) {
+    if (!f.is_object() || !f.contains("name") || !f["name"].is_string()) {
+      fail("a figure without a name: " + f.dump());
+    }
+    if (f.contains("data") && !fs::exists(stage_dir / f["data"].get<std::string>())) {
+      fail("figure data " + f["data"].dump() + " does not exist");
+    }
+  }
   if (result.contains("files")) {
     if (!result["files"].is_array()) fail("\"files\" is not a list");
     for (const json& f : result["files"]) {
@@ -54,6 +68,22 @@ void progress(const RunOptions& options, const std::string& line) {
   if (options.progress) std::cerr << line << std::endl;
 }
 
+// The params as the stage read them (scalars as written), for the report's inputs. Only once the
+// stage ran: reading marks keys as used.
+json params_json(const ConfigNode& node) {
+  if (node.is_map()) {
+    json out = json::object();
+    for (const std::string& key : node.keys()) out[key] = params_json(node.at(key));
+    return out;
+  }
+  if (node.is_sequence()) {
+    json out = json::array();
+    for (const ConfigNode& item : node.items()) out.push_back(params_json(item));
+    return out;
+  }
+  return node.is_null() ? json() : json(node.as_string());
+}
+
 // Runs one stage (or one variant of a swept stage) into ctx.out_dir and checks its result.
 json run_one(const std::string& label, const std::string& type, const ConfigNode& params,
              StageContext& ctx) {
@@ -61,6 +91,7 @@ json run_one(const std::string& label, const std::string& type, const ConfigNode
   json result = stage_registry().at(type)(params, ctx);
   params.check_all_used();  // after the run: the stage reads its keys as it needs them
   validate_stage_result(label, result, ctx.out_dir);
+  result["params"] = params_json(params);
   return result;
 }
 
@@ -85,6 +116,53 @@ json set_value_cell(const SweepVariant& v, const std::string& key) {
     return value.is_sequence() ? "(list)" : "(map)";
   }
   return nullptr;
+}
+
+// The sweep's figure: each table metric (from column first_metric_column on) that some variant
+// gives as a number, against the variant, a panel each.
+json sweep_figures(const StageSpec& spec, const json& rows, size_t first_metric_column) {
+  json panels = json::array();
+  for (size_t m = 0; m < spec.sweep->table_metrics.size(); ++m) {
+    const size_t column = first_metric_column + m;
+    if (std::none_of(rows.begin(), rows.end(),
+                     [&](const json& row) { return row[column].is_number(); })) {
+      continue;
+    }
+    panels.push_back({{"kind", "table"},
+                      {"table", 0},
+                      {"x", 0},
+                      {"y", {column}},
+                      {"ylabel", spec.sweep->table_metrics[m]}});
+  }
+  if (panels.empty()) return json::array();
+  return json::array({{{"name", "sweep"},
+                       {"title", "Sweep of " + spec.name},
+                       {"caption", "A point per variant (labels as in the table above)."},
+                       {"panels", panels}}});
+}
+
+// The variants that meet the sweep's target, as a table and as metrics "meeting_target" (their
+// count) and "target_met.<label>" (1 or 0).
+json target_table(const SweepTarget& target, const json& variants, json* metrics) {
+  json rows = json::array(), met = json::object();
+  int count = 0;
+  for (auto it = variants.begin(); it != variants.end(); ++it) {
+    const json value = metric_at(it.value(), target.metric);
+    const bool meets = value.is_number() && target.met_by(value.get<double>());
+    met[it.key()] = meets ? 1 : 0;
+    if (meets) ++count, rows.push_back({it.key(), value});
+  }
+  (*metrics)["meeting_target"] = count;
+  (*metrics)["target_met"] = met;
+  std::string bound;
+  if (target.min) bound += ">= " + reports::format_number(*target.min);
+  if (target.max)
+    bound += (bound.empty() ? "<= " : " and <= ") + reports::format_number(*target.max);
+  return {{"title", "Designs that meet the target: " + target.name},
+          {"columns", {"variant", target.metric}},
+          {"rows", rows},
+          {"note", std::to_string(count) + " of " + std::to_string(variants.size()) +
+                       " variants have " + target.metric + " " + bound + "."}};
 }
 
 // A swept stage: every variant in its own folder with the same seed; metrics by label, and one
@@ -127,7 +205,53 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
                  "One run of the stage per variant, all with the same seed. Every "
                  "metric of every variant is in metrics.json as " +
                      spec.name + ".variants.<label>.<key>; output in " + spec.name + "/<label>/."}};
-  return {{"metrics", {{"variants", variants}}}, {"tables", {table}}, {"files", files}};
+  json metrics = {{"variants", variants}};
+  json tables = {table};
+  if (spec.sweep->target) tables.push_back(target_table(*spec.sweep->target, variants, &metrics));
+  return {{"metrics", metrics},
+          {"tables", tables},
+          {"files", files},
+          {"figures", sweep_figures(spec, rows, 1 + set_keys.size())},
+          {"params", params_json(spec.params)}};
+}
+
+// The check pass of one stage (or sweep variant): runs it up to ctx.params_read(), then reports
+// its first unknown key. Nothing is written.
+void check_stage_params(const std::string& label, const std::string& type, const ConfigNode& params,
+                        StageContext ctx) {
+  ctx.check_only = true;
+  try {
+    stage_registry().at(type)(params, ctx);
+  } catch (const StageContext::ParamsChecked&) {
+    params.check_all_used();
+    return;
+  }
+  throw std::logic_error("stage '" + label + "' (" + type + ") never calls ctx.params_read()");
+}
+
+// Every stage of every scenario, before any runs: bad parameters are errors at once.
+void check_all_stage_params(const std::vector<Scenario>& scenarios, const RunOptions& options) {
+  for (const Scenario& scenario : scenarios) {
+    for (size_t i = 0; i < scenario.stages.size(); ++i) {
+      const StageSpec& spec = scenario.stages[i];
+      StageContext ctx;
+      ctx.scenario_name = scenario.name;
+      ctx.scenario_file = scenario.file;
+      ctx.repo_dir = options.repo_dir;
+      ctx.out_dir = options.out_dir / scenario.name / spec.name;
+      ctx.scenario_out_dir = options.out_dir / scenario.name;
+      ctx.seed = stage_seed(scenario.seed, i);
+      ctx.threads = options.threads;
+      if (!spec.sweep) {
+        check_stage_params(spec.name, spec.type, spec.params, ctx);
+        continue;
+      }
+      for (const SweepVariant& v : spec.sweep->variants) {
+        check_stage_params(spec.name + "/" + v.label, spec.type, v.params, ctx);
+        for (const auto& [key, value] : v.set) value.check_all_used();
+      }
+    }
+  }
 }
 
 json run_stages(const Scenario& scenario, const RunOptions& options, const fs::path& staging) {
@@ -180,10 +304,16 @@ std::string RunSummary::brief() const {
   return out;
 }
 
-ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
+namespace {
+
+// run_scenario after the check pass.
+ScenarioOutcome run_checked_scenario(const Scenario& scenario, const RunOptions& options) {
   ScenarioOutcome outcome;
   outcome.name = scenario.name;
   outcome.out_dir = options.out_dir / scenario.name;
+  // A missing baseline is bad input: found before anything runs.
+  const bool compare = options.check && !options.baseline_dir.empty() && !options.update_baseline;
+  const json baseline = compare ? load_baseline(options.baseline_dir, scenario.name) : json();
   StagingDir staging(outcome.out_dir);
 
   json metrics = run_stages(scenario, options, staging.path());
@@ -191,8 +321,10 @@ ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options
   metrics["description"] = scenario.description;
   metrics["file"] = recorded_file_name(scenario.file, options.repo_dir);
   metrics["seed"] = scenario.seed;
+  metrics["software"] = software_versions();
+  if (!scenario.overrides.empty()) metrics["overrides"] = scenario.overrides;
   if (options.check) {
-    metrics["checks"] = evaluate_checks(scenario.checks, metrics);
+    metrics["checks"] = evaluate_checks(scenario.checks, metrics, compare ? &baseline : nullptr);
     for (const json& c : metrics["checks"]) {
       ++outcome.checks_run;
       if (!c["passed"].get<bool>()) ++outcome.checks_failed;
@@ -202,13 +334,24 @@ ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options
 
   // The report sees only what metrics.json holds.
   outcome.metrics = json::parse(read_text_file(staging.path() / "metrics.json"));
+  reports::draw_figures(staging.path(), outcome.metrics);
   write_file_atomic(staging.path() / "report.md", reports::markdown_report(outcome.metrics));
   write_file_atomic(staging.path() / "report.html", reports::html_report(outcome.metrics));
   if (options.check) {
     write_file_atomic(staging.path() / "junit.xml", junit_xml({outcome.metrics}));
   }
   staging.commit();
+  if (options.check && options.update_baseline)
+    write_baseline(options.baseline_dir, outcome.metrics);
   return outcome;
+}
+
+}  // namespace
+
+ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
+  resolved_thread_count(options.threads);
+  check_all_stage_params({scenario}, options);
+  return run_checked_scenario(scenario, options);
 }
 
 RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOptions& options) {
@@ -219,10 +362,19 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
                        "another scenario of this run is also named '" + s.name + "'");
     }
   }
+  resolved_thread_count(options.threads);
+  check_all_stage_params(scenarios, options);
+  if (options.check && !options.baseline_dir.empty() && !options.update_baseline) {
+    for (const Scenario& s : scenarios) load_baseline(options.baseline_dir, s.name);
+  }
+  // Every output folder is checked before any scenario runs.
+  check_output_folder(options.out_dir, "--out");
+  for (const Scenario& s : scenarios) check_output_folder(options.out_dir / s.name, "--out");
+  prepare_output_root(options.out_dir, "--out");
   RunSummary summary;
   std::vector<json> all_metrics;
   for (const Scenario& s : scenarios) {
-    summary.scenarios.push_back(run_scenario(s, options));
+    summary.scenarios.push_back(run_checked_scenario(s, options));
     summary.checks_run += summary.scenarios.back().checks_run;
     summary.checks_failed += summary.scenarios.back().checks_failed;
     all_metrics.push_back(summary.scenarios.back().metrics);

@@ -1,6 +1,7 @@
 #include "omni3d/runner/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "omni3d/runner/stage.h"
@@ -46,9 +47,49 @@ std::vector<std::string> simple_names(const ConfigNode& list) {
   return out;
 }
 
-// The variants of a sweep, either as key + values (+ labels) or as a list of {label, set}.
+std::vector<SweepVariant> load_variants(const ConfigNode& sweep);
+
+// Every combination of the factors' variants (the first factor varies slowest): labels joined
+// by '_', the keys of all factors set.
+std::vector<SweepVariant> product_variants(const ConfigNode& factors) {
+  if (!factors.is_sequence() || factors.size() < 2) {
+    throw factors.error("expected a list of at least two factors");
+  }
+  using Assignments = std::vector<std::pair<std::string, ConfigNode>>;
+  std::vector<std::pair<std::string, Assignments>> combinations{{"", {}}};  // label, set
+  for (const ConfigNode& factor : factors.items()) {
+    reject_unknown_keys(factor, {"key", "values", "labels", "variants"});
+    std::vector<std::pair<std::string, Assignments>> extended;
+    for (const auto& [label, set] : combinations) {
+      for (const SweepVariant& v : load_variants(factor)) {
+        Assignments both = set;
+        for (const auto& [key, value] : v.set) {
+          for (const auto& [earlier, unused] : set) {
+            if (earlier == key) throw value.error("two factors of the product set '" + key + "'");
+          }
+          both.emplace_back(key, value);
+        }
+        extended.emplace_back(label.empty() ? v.label : label + "_" + v.label, std::move(both));
+      }
+    }
+    combinations = std::move(extended);
+  }
+  std::vector<SweepVariant> out;  // params: filled in by load_sweep
+  for (auto& [label, set] : combinations)
+    out.push_back(SweepVariant{label, std::move(set), factors});
+  return out;
+}
+
+// The variants of a sweep: key + values (+ labels), a list of {label, set}, or the product of
+// several such factors.
 std::vector<SweepVariant> load_variants(const ConfigNode& sweep) {
   std::vector<SweepVariant> variants;
+  if (auto factors = sweep.find("product")) {
+    if (sweep.has("key") || sweep.has("values") || sweep.has("labels") || sweep.has("variants")) {
+      throw factors->error("give either a product or its factors' keys, not both");
+    }
+    return product_variants(*factors);
+  }
   if (auto list = sweep.find("variants")) {
     if (sweep.has("key") || sweep.has("values") || sweep.has("labels")) {
       throw list->error("give either variants or key + values, not both");
@@ -92,9 +133,19 @@ std::vector<SweepVariant> load_variants(const ConfigNode& sweep) {
 }
 
 SweepSpec load_sweep(const ConfigNode& sweep, const ConfigNode& params) {
-  reject_unknown_keys(sweep, {"key", "values", "labels", "variants", "table"});
+  reject_unknown_keys(sweep, {"key", "values", "labels", "variants", "product", "table", "target"});
   SweepSpec spec;
   spec.variants = load_variants(sweep);
+  if (auto target = sweep.find("target")) {
+    reject_unknown_keys(*target, {"metric", "max", "min", "name"});
+    SweepTarget t;
+    t.metric = target->at("metric").as_string();
+    t.name = target->get_or<std::string>("name", t.metric);
+    if (auto max = target->find("max")) t.max = max->as_double();
+    if (auto min = target->find("min")) t.min = min->as_double();
+    if (!t.max && !t.min) throw target->error("a target needs max, min or both");
+    spec.target = t;
+  }
   for (SweepVariant& v : spec.variants) v.params = params.with_overrides(v.set);
   if (auto table = sweep.find("table")) {
     if (!table->is_sequence()) throw table->error("expected a list of metric keys");
@@ -126,8 +177,20 @@ StageSpec load_stage(const ConfigNode& node, std::set<std::string>* names) {
   return spec;
 }
 
-CheckSpec load_check(const ConfigNode& node, const std::set<std::string>& stage_names) {
-  reject_unknown_keys(node, {"metric", "max", "min", "why"});
+BaselineTolerance load_tolerance(const ConfigNode& node) {
+  reject_unknown_keys(node, {"relative", "absolute"});
+  BaselineTolerance tolerance;
+  if (auto relative = node.find("relative")) tolerance.relative = relative->as_double(0.0);
+  if (auto absolute = node.find("absolute")) tolerance.absolute = absolute->as_double(0.0);
+  if (!node.has("relative") && !node.has("absolute")) {
+    throw node.error("a tolerance needs relative, absolute or both");
+  }
+  return tolerance;
+}
+
+CheckSpec load_check(const ConfigNode& node, const std::set<std::string>& stage_names,
+                     const BaselineTolerance& default_tolerance) {
+  reject_unknown_keys(node, {"metric", "max", "min", "why", "tolerance"});
   CheckSpec check;
   const ConfigNode metric = node.at("metric");
   check.metric = metric.as_string();
@@ -145,14 +208,21 @@ CheckSpec load_check(const ConfigNode& node, const std::set<std::string>& stage_
     throw node.error("min is greater than max: no value can pass");
   }
   check.why = node.get_or<std::string>("why", "");
+  const auto tolerance = node.find("tolerance");
+  check.tolerance = tolerance ? load_tolerance(*tolerance) : default_tolerance;
   return check;
 }
 
 }  // namespace
 
+double BaselineTolerance::allowed(double baseline) const {
+  return std::max(absolute, relative * std::abs(baseline));
+}
+
 Scenario load_scenario(const fs::path& file) {
   const ConfigNode root = ConfigNode::load(file);
-  reject_unknown_keys(root, {"name", "description", "seed", "stages", "checks"});
+  reject_unknown_keys(root,
+                      {"name", "description", "seed", "stages", "baseline_tolerance", "checks"});
   Scenario scenario;
   scenario.file = file;
   scenario.name = simple_name(root.at("name"));
@@ -162,13 +232,44 @@ Scenario load_scenario(const fs::path& file) {
   if (!stages.is_sequence() || stages.size() == 0) throw stages.error("expected a list of stages");
   std::set<std::string> names;
   for (const ConfigNode& item : stages.items()) scenario.stages.push_back(load_stage(item, &names));
+  BaselineTolerance default_tolerance;
+  if (auto node = root.find("baseline_tolerance")) default_tolerance = load_tolerance(*node);
   if (auto checks = root.find("checks"); checks && !checks->is_null()) {
     if (!checks->is_sequence()) throw checks->error("expected a list of checks");
     for (const ConfigNode& item : checks->items()) {
-      scenario.checks.push_back(load_check(item, names));
+      scenario.checks.push_back(load_check(item, names, default_tolerance));
     }
   }
   return scenario;
+}
+
+void apply_param_override(std::vector<Scenario>* scenarios, const std::string& assignment) {
+  const size_t equals = assignment.find('=');
+  const size_t dot = assignment.find('.');
+  if (equals == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 >= equals) {
+    throw InputError("--set", 0, assignment, "expected STAGE.KEY=VALUE");
+  }
+  const std::string stage = assignment.substr(0, dot);
+  const std::string key = assignment.substr(dot + 1, equals - dot - 1);
+  const ConfigNode value = ConfigNode::parse(assignment.substr(equals + 1), "--set " + assignment);
+  bool found = false;
+  for (Scenario& scenario : *scenarios) {
+    bool here = false;
+    for (StageSpec& spec : scenario.stages) {
+      if (spec.name != stage) continue;
+      here = true;
+      spec.params = spec.params.with_overrides({{key, value}});
+      if (!spec.sweep) continue;
+      for (SweepVariant& v : spec.sweep->variants)
+        v.params = v.params.with_overrides({{key, value}});
+    }
+    if (here) scenario.overrides.push_back(assignment);
+    found = found || here;
+  }
+  if (!found) {
+    throw InputError("--set", 0, assignment,
+                     "no scenario of this run has a stage named '" + stage + "'");
+  }
 }
 
 std::vector<fs::path> expand_scenario_paths(const std::vector<std::string>& paths) {

@@ -20,6 +20,9 @@ stages:
       poses: {distance_m: [0.45, 0.9], zs: [-0.15, 0.45], max_tilt_deg: 35}
       render: {samples_per_axis: 3, read_sigma: 0.004, blur_sigma_px: 0.4}
       table1_points: 150
+# The CI gate (omni3d run --check --baseline tests/baselines): how much worse than its stored
+# baseline each metric may get.
+baseline_tolerance: {relative: 0.2}
 checks:
   - metric: calibration.detected_fraction
     min: 1.0

@@ -28,13 +28,18 @@ stages:
       baseline: 0.10
       noise_px: 0.2
       boards: *pairs
+# The CI gate (omni3d run --check --baseline tests/baselines): how much worse than its stored
+# baseline each metric may get.
+baseline_tolerance: {relative: 0.2}
 checks:
   - metric: relpose.baseline_error_pct
     max: 0.01
     why: "issue 6: baseline norm error <= 0.01 % on noise-free corners (paper: 0.05 %)"
+    tolerance: {absolute: 1.0e-9}    # exact corners: the baseline is rounding noise
   - metric: relpose.rotation_error_deg
     max: 0.01
     why: "the sensors are aligned: R = I"
+    tolerance: {absolute: 1.0e-9}
   - metric: relpose_noisy.baseline_error_pct
     max: 0.05
     why: "with 0.2 px corner noise, still no worse than the paper's 0.05 %"

@@ -23,6 +23,9 @@ stages:
       sensor:
         mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
         camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, 511.5]}
+# The CI gate (omni3d run --check --baseline tests/baselines): how much worse than its stored
+# baseline each metric may get.
+baseline_tolerance: {relative: 0.2}
 checks:
   - metric: relpose_images.baseline_error_pct
     max: 0.01

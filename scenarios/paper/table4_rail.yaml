@@ -54,6 +54,9 @@ stages:
       steps: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
       noise_px: 0.2
       boards: *room
+# The CI gate (omni3d run --check --baseline tests/baselines): how much worse than its stored
+# baseline each metric may get.
+baseline_tolerance: {relative: 0.2}
 checks:
   - metric: rail_images.max_error_pct
     max: 0.1

@@ -28,6 +28,9 @@ stages:
         - {name: grid3, cols: 7, rows: 6, square: 0.1}
         - {name: grid4, cols: 9, rows: 4, square: 0.1}
         - {name: grid5, cols: 6, rows: 5, square: 0.1}
+# The CI gate (omni3d run --check --baseline tests/baselines): how much worse than its stored
+# baseline each metric may get.
+baseline_tolerance: {relative: 0.2}
 checks:
   - metric: grids_images.grids_found
     min: 5

@@ -61,6 +61,9 @@ stages:
       azimuths: 16
       elevation_deg: -10
       trials: 20
+# The CI gate (omni3d run --check --baseline tests/baselines): how much worse than its stored
+# baseline each metric may get.
+baseline_tolerance: {relative: 0.2}
 checks:
   - metric: grids.grids.grid1.plane_mean_mm
     max: 5.843

@@ -1,5 +1,6 @@
-// Sensor effects after rendering: blur, Gaussian read noise plus shot noise, clamping. The noise
-// of each pixel is a hash of (seed, pixel index), so it does not depend on threads or order.
+// Sensor effects after rendering: blur, optics (degrade.h), Gaussian read noise plus shot noise,
+// gain, clamping, encoding (degrade.h). The noise of each pixel is a hash of (seed, pixel index),
+// so it does not depend on threads or order.
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -27,6 +28,8 @@ cv::Mat finish_image(const RenderedImage& image, const RenderOptions& options, s
     cv::GaussianBlur(value, value, cv::Size(0, 0), noise.blur_sigma_px, noise.blur_sigma_px,
                      cv::BORDER_REPLICATE);
   }
+  apply_optics(options.degradation, &value);
+  const double gain = options.degradation.gain;
   const bool noisy = noise.read_sigma > 0 || noise.shot_scale > 0;
   for (int y = 0; y < value.rows; ++y) {
     float* row = value.ptr<float>(y);
@@ -36,9 +39,11 @@ cv::Mat finish_image(const RenderedImage& image, const RenderOptions& options, s
         const double sigma = std::sqrt(noise.read_sigma * noise.read_sigma + noise.shot_scale * v);
         v += sigma * standard_normal(seed, static_cast<std::int64_t>(y) * value.cols + x);
       }
+      if (gain != 1.0) v *= gain;
       row[x] = static_cast<float>(std::clamp(v, 0.0, 1.0));
     }
   }
+  apply_encoding(options.degradation, &value);
   return value;  // write_image quantises to 8/16 bit (rounding) or keeps floats for EXR
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d::sim {
 
@@ -30,6 +31,7 @@ long parse_index(const std::string& token, long vertex_count, const std::string&
 void load_obj(const std::filesystem::path& file, double scale,
               std::vector<Eigen::Vector3f>* vertices,
               std::vector<Eigen::Matrix<unsigned, 3, 1>>* triangles) {
+  check_input_file(file, limits::kMaxTextFileBytes);
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), 0, "", "cannot open OBJ file");
   std::string text;

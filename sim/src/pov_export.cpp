@@ -48,10 +48,20 @@ const Material* object_material(const Shape& shape) {
   return nullptr;
 }
 
+// Every string from a scene, a rig or a caller reaches the .pov through this (names in comments,
+// file names in string literals): letters, digits, '_' and '-' only, so it can neither end a
+// comment or a string nor start a directive.
 std::string sanitized(const std::string& name) {
   std::string out;
-  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
   return out.empty() ? "object" : out;
+}
+
+// A caller's title in a comment: as sanitized(), but spaces, commas and dots stay.
+std::string comment_safe(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == ' ' || c == ',' || c == '.' ? c : sanitized(std::string(1, c))[0];
+  return out;
 }
 
 InputError object_error(const Scene& scene, size_t index, const std::string& key,
@@ -235,10 +245,11 @@ std::string PovExporter::board_text(const SceneObject& object, const BoardObject
                      -p.square - p.margin, p.inner_rows * p.square + p.margin);
   light_loops.insert(light_loops.end(), dark_loops.begin(), dark_loops.end());  // holes
   const std::string finish = " finish { Omni3d_Finish } }";
-  return "// Board '" + object.name + "': light squares and margin (dark squares are holes).\n" +
+  return "// Board '" + sanitized(object.name) +
+         "': light squares and margin (dark squares are holes).\n" +
          polygon(pov, light_loops, "texture { pigment { rgb " + pov.number(p.light) + " }" + finish,
                  object.world_from_object) +
-         "// Board '" + object.name + "': dark squares.\n" +
+         "// Board '" + sanitized(object.name) + "': dark squares.\n" +
          polygon(pov, dark_loops, "texture { pigment { rgb " + pov.number(p.dark) + " }" + finish,
                  object.world_from_object);
 }
@@ -251,7 +262,8 @@ std::string PovExporter::object_text(size_t index) const {
   const Material& material = *object_material(object.shape);
   if (const auto* mesh = std::get_if<MeshObject>(&object.shape)) {
     std::ostringstream out;
-    out << "// Mesh '" << object.name << "' (" << mesh->triangles.size() << " triangles).\n"
+    out << "// Mesh '" << sanitized(object.name) << "' (" << mesh->triangles.size()
+        << " triangles).\n"
         << "mesh {\n";
     for (const auto& tri : mesh->triangles) {
       out << "  triangle { " << pov.point(mesh->vertices[tri[0]].cast<double>()) << ", "
@@ -262,7 +274,7 @@ std::string PovExporter::object_text(size_t index) const {
         << "  no_image\n  " << pov.transform(object.world_from_object) << "\n}\n";
     return out.str();
   }
-  std::string text = "// '" + object.name + "'.\n";
+  std::string text = "// '" + sanitized(object.name) + "'.\n";
   const std::vector<Face> faces = object_faces(object.shape);
   for (size_t f = 0; f < faces.size(); ++f) {
     int sa, ta;
@@ -303,8 +315,8 @@ std::string PovExporter::sensor_scene(const RigSensor& sensor, const Rigid3d& wo
   const Rigid3d sensor_from_camera = spec.sensor_from_camera();
   const double e = options_.exposure;
   std::ostringstream out;
-  out << "// omni3d POV-Ray export: " << title << "\n"
-      << "// Scene '" << scene_.name << "', sensor '" << sensor.name
+  out << "// omni3d POV-Ray export: " << comment_safe(title) << "\n"
+      << "// Scene '" << sanitized(scene_.name) << "', sensor '" << sanitized(sensor.name)
       << "'. Units: " << pov.number(options_.units_per_metre)
       << " POV-Ray units per metre; world frame as in "
       << "omni3d (right-handed, z up; camera vectors given explicitly, nothing flipped).\n"

@@ -4,6 +4,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -15,6 +17,9 @@
 
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/limits.h"
+
+extern char** environ;
 
 namespace omni3d::sim {
 namespace {
@@ -31,12 +36,20 @@ std::string tail_of_file(const std::filesystem::path& file, size_t max_chars) {
   return all.size() <= max_chars ? all : all.substr(all.size() - max_chars);
 }
 
-// Runs `argv` in `dir` with stdout and stderr to `log`; returns the exit status (127: not run).
+// Runs `argv` in `dir` with stdout and stderr to `log` and $HOME set to `home`; returns the exit
+// status (127: not run).
 int run_process(const std::vector<std::string>& argv, const std::filesystem::path& dir,
-                const std::filesystem::path& log) {
+                const std::filesystem::path& log, const std::filesystem::path& home) {
   std::vector<char*> args;
   for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
   args.push_back(nullptr);
+  std::vector<std::string> environment = {"HOME=" + home.string()};
+  for (char** entry = environ; *entry != nullptr; ++entry) {
+    if (std::string(*entry).rfind("HOME=", 0) != 0) environment.emplace_back(*entry);
+  }
+  std::vector<char*> env;
+  for (const std::string& entry : environment) env.push_back(const_cast<char*>(entry.c_str()));
+  env.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) return 127;
   if (pid == 0) {
@@ -46,7 +59,7 @@ int run_process(const std::vector<std::string>& argv, const std::filesystem::pat
       ::dup2(fd, 2);
     }
     if (::chdir(dir.c_str()) != 0) ::_exit(127);
-    ::execv(args[0], args.data());
+    ::execve(args[0], args.data(), env.data());
     ::_exit(127);
   }
   int status = 0;
@@ -60,6 +73,50 @@ double logged_seconds(const std::string& log, const std::string& label) {
   std::smatch match;
   return std::regex_search(log, match, pattern) ? std::stod(match[1].str()) : 0.0;
 }
+
+// The .pov files we export use two directives, #version and #declare; any other (#fopen, #write,
+// #include, #macro, ...) did not come from the exporter and is refused before POV-Ray parses it.
+void check_only_exported_directives(const std::filesystem::path& pov_file) {
+  const std::string text = read_input_file(pov_file, limits::kMaxTextFileBytes);
+  for (size_t at = text.find('#'); at != std::string::npos; at = text.find('#', at + 1)) {
+    if (text.compare(at, 9, "#version ") != 0 && text.compare(at, 9, "#declare ") != 0) {
+      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+      throw InputError(pov_file.string(), line, "",
+                       "a POV-Ray directive other than #version and #declare: not an omni3d "
+                       "export, not run");
+    }
+  }
+}
+
+// A $HOME for POV-Ray whose user povray.conf permits reading and writing in `dir` only (and no
+// shell-outs). Removed on destruction. POV-Ray 3.7.0.10 (Debian 12) never applies the
+// [File I/O Security] level of a povray.conf (its parser compares with != and stops at the
+// first entry, so the level stays unset and restrictions are off): this is a second line of
+// defence for fixed builds; check_only_exported_directives() is the first.
+class RestrictedPovrayHome {
+ public:
+  explicit RestrictedPovrayHome(const std::filesystem::path& dir) {
+    static std::atomic<int> counter{0};
+    home_ = std::filesystem::temp_directory_path() /
+            ("omni3d-povray-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::create_directories(home_ / ".povray" / "3.7");
+    std::ofstream conf(home_ / ".povray" / "3.7" / "povray.conf");
+    conf << "; written by omni3d for one POV-Ray run\n"
+         << "[File I/O Security]\nrestricted\n"
+         << "[Shellout Security]\nforbidden\n"
+         << "[Permitted Paths]\nread+write = \"" << dir.string() << "\"\n";
+  }
+  ~RestrictedPovrayHome() {
+    std::error_code ignored;
+    std::filesystem::remove_all(home_, ignored);
+  }
+  RestrictedPovrayHome(const RestrictedPovrayHome&) = delete;
+  RestrictedPovrayHome& operator=(const RestrictedPovrayHome&) = delete;
+  const std::filesystem::path& path() const { return home_; }
+
+ private:
+  std::filesystem::path home_;
+};
 
 }  // namespace
 
@@ -89,10 +146,11 @@ PovrayResult render_with_povray(const std::filesystem::path& pov_file, int width
   if (options.samples_per_axis < 1 || options.samples_per_axis > 9) {
     throw InputError(pov_file.string(), 0, "samples_per_axis", "must be in 1..9");
   }
-  const std::filesystem::path povray = find_povray(options.executable);
   if (!std::filesystem::is_regular_file(pov_file)) {
     throw InputError(pov_file.string(), 0, "", "no such POV-Ray scene file");
   }
+  check_only_exported_directives(pov_file);
+  const std::filesystem::path povray = find_povray(options.executable);
   const std::filesystem::path dir = std::filesystem::absolute(pov_file).parent_path();
   const std::string stem = pov_file.stem().string();
   const std::string image_name = stem + ".povray.exr";
@@ -126,7 +184,8 @@ PovrayResult render_with_povray(const std::filesystem::path& pov_file, int width
   std::filesystem::remove(dir / image_name, ignored);
 
   const auto start = std::chrono::steady_clock::now();
-  const int status = run_process(argv, dir, result.log);
+  const RestrictedPovrayHome home(dir);
+  const int status = run_process(argv, dir, result.log, home.path());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (status != 0 || !std::filesystem::is_regular_file(dir / image_name)) {
     throw InputError(pov_file.string(), 0, "",

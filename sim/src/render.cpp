@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "omni3d/io/limits.h"
 #include "omni3d/sim/reflected_rays.h"
 #include "omni3d/sim/texture.h"
 #include "tracer.h"
@@ -14,13 +15,19 @@
 namespace omni3d::sim {
 
 std::string RenderOptions::invalid_reason() const {
-  if (samples_per_axis < 1 || samples_per_axis > 64) return "samples_per_axis must be in [1, 64]";
-  if (threads < 0) return "threads must be >= 0";
+  static_assert(limits::kMaxSamplesPerAxis <= 64, "permuted() holds 64 strata");
+  if (samples_per_axis < 1 || samples_per_axis > limits::kMaxSamplesPerAxis) {
+    return "samples_per_axis must be in [1, " + std::to_string(limits::kMaxSamplesPerAxis) + "]";
+  }
+  if (threads < 0 || threads > limits::kMaxThreads) {
+    return "threads must be in [0, " + std::to_string(limits::kMaxThreads) + "]";
+  }
   if (tile_size < 1) return "tile_size must be >= 1";
   if (!(exposure > 0)) return "exposure must be > 0";
   if (!(noise.read_sigma >= 0 && noise.shot_scale >= 0 && noise.blur_sigma_px >= 0)) {
     return "noise parameters must be >= 0";
   }
+  if (std::string reason = degradation.invalid_reason(); !reason.empty()) return reason;
   return "";
 }
 
@@ -73,11 +80,6 @@ std::vector<Tile> make_tiles(int width, int height, int size,
     }
   }
   return tiles;
-}
-
-int thread_count(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 // Runs work(tile_index, worker) for every tile on `threads` threads (worker in [0, threads)).
@@ -215,7 +217,7 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
     image.points = cv::Mat::zeros(h, w, CV_32FC3);
   }
   const std::vector<Tile> tiles = make_tiles(w, h, options.tile_size, options.regions);
-  const int threads = thread_count(options.threads);
+  const int threads = resolved_thread_count(options.threads, "threads");
   std::vector<TileWork> work(static_cast<size_t>(threads), TileWork(options));
   for_each_tile(tiles.size(), threads, [&](size_t i, int worker) {
     render_tile(*tracer_, mirror, spec, world_from_sensor, options, tiles[i], &work[worker],

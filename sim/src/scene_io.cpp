@@ -2,11 +2,14 @@
 // range checks; check_all_used() at the end turns unknown keys into file:line errors.
 #include "omni3d/sim/scene_io.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 
 #include "obj_loader.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d::sim {
 namespace fs = std::filesystem;
@@ -141,8 +144,8 @@ Material parse_material(const std::optional<ConfigNode>& node, const fs::path& b
 Shape parse_shape(const ConfigNode& node, const std::string& type, const fs::path& base_dir) {
   if (type == "board") {
     CheckerboardPattern p;
-    p.inner_cols = node.at("inner_cols").as_int(2, 1000);
-    p.inner_rows = node.at("inner_rows").as_int(2, 1000);
+    p.inner_cols = node.at("inner_cols").as_int(2, limits::kMaxBoardCornersPerSide);
+    p.inner_rows = node.at("inner_rows").as_int(2, limits::kMaxBoardCornersPerSide);
     p.square = node.at("square").as_double(1e-4, 10.0);
     if (auto v = node.find("margin")) p.margin = v->as_double(0.0, 10.0);
     if (auto v = node.find("dark")) p.dark = v->as_double(0.0, 1.0);
@@ -187,6 +190,18 @@ Shape parse_shape(const ConfigNode& node, const std::string& type, const fs::pat
   return m;
 }
 
+// Names reach file names and the POV-Ray export: letters, digits, '_' and '-' only.
+void check_object_name(const ConfigNode& node, const std::string& name) {
+  const bool allowed = std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  if (name.empty() || name.size() > 64 || !allowed) {
+    throw node.error(
+        "a name is 1 to 64 of A-Z a-z 0-9 _ - (it reaches file names and the "
+        "POV-Ray export)");
+  }
+}
+
 }  // namespace
 
 Scene parse_scene(const ConfigNode& root, const fs::path& base_dir) {
@@ -213,6 +228,7 @@ Scene parse_scene(const ConfigNode& root, const fs::path& base_dir) {
     SceneObject object;
     const ConfigNode name = item.at("name");
     object.name = name.as_string();
+    check_object_name(name, object.name);
     if (!names.insert(object.name).second) throw name.error("duplicate object name");
     const std::string type = item.at("type").as_choice({"board", "quad", "box", "mesh"});
     object.world_from_object = item.has("pose") ? parse_pose(item.at("pose")) : Rigid3d();
@@ -231,8 +247,10 @@ namespace {
 
 PinholeCamera parse_camera(const ConfigNode& node) {
   PinholeCamera c;
-  c.width = node.at("width").as_int(1, 1 << 15);
-  c.height = node.at("height").as_int(1, 1 << 15);
+  c.width = node.at("width").as_int(1, limits::kMaxImageSide);
+  c.height = node.at("height").as_int(1, limits::kMaxImageSide);
+  check_image_size(c.width, c.height, node.file(), node.line(),
+                   node.key_path() + " (width x height)");
   if (auto f = node.find("focal_px")) {
     if (node.has("fx") || node.has("fy")) throw f->error("give focal_px or fx/fy, not both");
     c.fx = c.fy = f->as_double(1e-3, 1e7);
@@ -341,6 +359,12 @@ TrajectorySpec parse_trajectory(const ConfigNode& root) {
     }
   }
   root.check_all_used();
+  const double frames = trajectory_frame_count(t);
+  if (frames > limits::kMaxFrames) {
+    throw root.error(std::to_string(static_cast<long long>(std::min(frames, 9e18))) +
+                     " frames (path length / (speed / frame_rate)), above the limit of " +
+                     std::to_string(limits::kMaxFrames));
+  }
   return t;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/texture.h"
@@ -37,6 +38,48 @@ fs::path truth_image(size_t camera, std::int64_t t_ns, const char* kind) {
   return fs::path("cam" + std::to_string(camera)) / kind / (std::to_string(t_ns) + ".exr");
 }
 
+// world_from_rig `offset_s` seconds after frame i's time, interpolated toward (or extrapolated
+// from) its neighbour on that side: linear in translation, slerp in rotation.
+Rigid3d pose_at_offset(const std::vector<TrajectoryFrame>& frames, size_t i, double offset_s) {
+  if (frames.size() < 2 || offset_s == 0) return frames[i].world_from_rig;
+  const size_t j = (offset_s > 0 && i + 1 < frames.size()) || i == 0 ? i + 1 : i - 1;
+  const double dt = frames[j].time - frames[i].time;
+  if (dt == 0) return frames[i].world_from_rig;
+  const double f = offset_s / dt;
+  const Rigid3d& a = frames[i].world_from_rig;
+  const Rigid3d& b = frames[j].world_from_rig;
+  return Rigid3d(a.rotation.slerp(f, b.rotation),
+                 a.translation + f * (b.translation - a.translation));
+}
+
+// One sensor's image of frame i; with motion blur, the mean radiance of renders spread over the
+// exposure (the mask and range are those at the frame's time).
+RenderedImage render_frame(const Renderer& renderer, const RigSensor& sensor,
+                           const std::vector<TrajectoryFrame>& frames, size_t i,
+                           const RenderOptions& options) {
+  const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
+  const MotionBlur& motion = options.degradation.motion;
+  if (!motion.enabled()) return renderer.render(sensor.spec, world_from_sensor, options);
+  RenderOptions sub = options;
+  sub.write_range = false;
+  RenderedImage image;
+  cv::Mat sum;
+  for (int k = 0; k < motion.samples; ++k) {
+    const double offset = motion.exposure_s * ((k + 0.5) / motion.samples - 0.5);
+    RenderedImage part = renderer.render(
+        sensor.spec, pose_at_offset(frames, i, offset) * sensor.rig_from_sensor, sub);
+    if (k == 0) {
+      image = std::move(part);
+      sum = image.radiance.clone();
+    } else {
+      sum += part.radiance;
+    }
+  }
+  if (options.write_range) image = renderer.render(sensor.spec, world_from_sensor, options);
+  image.radiance = sum / motion.samples;
+  return image;
+}
+
 class Progress {
  public:
   Progress(bool enabled, int total) : enabled_(enabled && ::isatty(2)), total_(total) {}
@@ -51,6 +94,23 @@ class Progress {
   int total_;
 };
 
+// An upper bound of the bytes a sequence writes: its images uncompressed (PNG is never more than
+// about 1% above), plus the truth and trajectory text.
+std::uintmax_t sequence_bytes_bound(const RigSpec& rig, size_t frame_count,
+                                    const RenderOptions& options) {
+  const std::uintmax_t image_bytes = options.bits == ImageBits::k8    ? 1
+                                     : options.bits == ImageBits::k16 ? 2
+                                                                      : 4;
+  const std::uintmax_t per_pixel = image_bytes + (options.write_range ? 4 + 12 : 0);
+  std::uintmax_t bytes = 1u << 20;
+  for (const RigSensor& sensor : rig.sensors) {
+    const std::uintmax_t pixels = static_cast<std::uintmax_t>(sensor.spec.camera.width) *
+                                  static_cast<std::uintmax_t>(sensor.spec.camera.height);
+    bytes += frame_count * (pixels * per_pixel * 101 / 100 + (16u << 10)) + pixels;
+  }
+  return bytes;
+}
+
 }  // namespace
 
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
@@ -60,6 +120,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
     throw std::invalid_argument("RenderOptions: " + reason);
   }
   const std::vector<TrajectoryFrame> frames = sample_trajectory(trajectory);
+  check_disk_space(out_dir, sequence_bytes_bound(rig, frames.size(), options));
   StagingDir staging(out_dir);
   SequenceWriter sequence(staging.path(), rig.sensors.size() > 1);
   const Renderer renderer(scene);
@@ -73,8 +134,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
     cv::Mat images[2];
     for (size_t s = 0; s < rig.sensors.size(); ++s) {
       const RigSensor& sensor = rig.sensors[s];
-      const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
-      const RenderedImage image = renderer.render(sensor.spec, world_from_sensor, options);
+      const RenderedImage image = render_frame(renderer, sensor, frames, i, options);
       const std::uint64_t seed = mix64(options.seed ^ mix64(i * 16 + s + 1));
       frame.sensors[s].image = SequenceWriter::image_name(static_cast<int>(s), t_ns, options.bits);
       images[s] = finish_image(image, options, seed);

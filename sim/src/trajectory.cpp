@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "omni3d/io/limits.h"
 #include "omni3d/sim/texture.h"
 
 namespace omni3d::sim {
@@ -67,9 +68,30 @@ std::vector<Eigen::Vector2d> path_polyline(const TrajectorySpec& spec) {
   return points;
 }
 
+std::vector<double> arc_lengths(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> arc(points.size(), 0.0);
+  for (size_t i = 1; i < points.size(); ++i)
+    arc[i] = arc[i - 1] + (points[i] - points[i - 1]).norm();
+  return arc;
+}
+
+double path_frame_count(double path_length, const TrajectorySpec& spec) {
+  return std::floor(path_length / (spec.speed / spec.frame_rate) + 1e-9) + 1;
+}
+
 }  // namespace
 
+double trajectory_frame_count(const TrajectorySpec& spec) {
+  if (spec.kind == TrajectorySpec::Kind::kPoses) return static_cast<double>(spec.poses.size());
+  return path_frame_count(arc_lengths(path_polyline(spec)).back(), spec);
+}
+
 std::vector<TrajectoryFrame> sample_trajectory(const TrajectorySpec& spec) {
+  const double frame_count = trajectory_frame_count(spec);
+  if (!(frame_count >= 1 && frame_count <= limits::kMaxFrames)) {
+    throw std::invalid_argument("trajectory " + spec.name + ": " + std::to_string(frame_count) +
+                                " frames, outside [1, " + std::to_string(limits::kMaxFrames) + "]");
+  }
   std::vector<TrajectoryFrame> frames;
   if (spec.kind == TrajectorySpec::Kind::kPoses) {
     for (size_t i = 0; i < spec.poses.size(); ++i) {
@@ -78,11 +100,9 @@ std::vector<TrajectoryFrame> sample_trajectory(const TrajectorySpec& spec) {
     return frames;
   }
   const std::vector<Eigen::Vector2d> points = path_polyline(spec);
-  std::vector<double> arc(points.size(), 0.0);
-  for (size_t i = 1; i < points.size(); ++i)
-    arc[i] = arc[i - 1] + (points[i] - points[i - 1]).norm();
+  const std::vector<double> arc = arc_lengths(points);
   const double step = spec.speed / spec.frame_rate;
-  const int count = static_cast<int>(std::floor(arc.back() / step + 1e-9)) + 1;
+  const int count = static_cast<int>(frame_count);
   size_t segment = 0;
   for (int k = 0; k < count; ++k) {
     const double s = k * step;

@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "cli.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/image_io.h"
 
@@ -20,53 +22,22 @@ namespace omni3d {
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path& dir() {
-  static const fs::path d = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
-  return d;
-}
+const fs::path& dir() { return test_support::cli_stereo_inputs(); }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::read_text;
+using Result = test_support::CliResult;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `omni3d ARGS` in dir(); its output goes to files named after the running test (ctest may
-// run the tests in parallel).
-Result omni3d(const std::string& args) {
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = name + ".stdout.txt", err = name + ".stderr.txt";
-  const std::string command = "cd " + dir().string() + " && " + OMNI3D_BINARY_DIR +
-                              "/apps/omni3d " + args + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir() / out),
-          read_text(dir() / err)};
-}
+Result omni3d(const std::string& args) { return test_support::run_omni3d(dir(), args); }
 
 std::string frames(int count, const std::string& sensor) {
   std::string list;
-  for (int i = 0; i < count; ++i)
-    list += " r/cam" + std::to_string(sensor == "high") + "/data/" + std::to_string(i) +
-            (i ? "000000000" : "") + ".png";  // t_ns of frame i at 1 frame per second
+  for (int i = 0; i < count; ++i) list += " " + test_support::rendered_frame("r", i, sensor);
   return list;
 }
 
 class CliStereo : public ::testing::Test {
  protected:
-  // The inputs (make_inputs.sh, normally run once by ctest's fixture cli_stereo.inputs).
-  static void SetUpTestSuite() {
-    if (fs::exists(dir() / "RIG_fixture.yaml")) return;
-    const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
-                                "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR +
-                                "/apps/omni3d " + OMNI3D_SOURCE_DIR + " " + dir().string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  }
+  static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 
   std::string calibrate_args(int pairs) const {
     return "stereo-calibrate --low" + frames(pairs, "low") + " --high" + frames(pairs, "high") +
@@ -179,6 +150,127 @@ TEST_F(CliStereo, StereoCalibrateTooFewPairsFails) {
   EXPECT_FALSE(fs::exists(dir() / "unequal.yaml"));
 }
 
+TEST_F(CliStereo, StereoCalibrateSameImagesOnBothSidesIsRefused) {
+  // Before: exit 0 with a baseline of 6e-11 mm.
+  const Result r =
+      omni3d("stereo-calibrate --low" + frames(2, "low") + " --high" + frames(2, "low") +
+             " --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
+             "calib_512.yaml --out same.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--high: has the same pixels as the --low image"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "same.yaml"));
+  // A copy under another name is the same image too.
+  fs::copy_file(dir() / test_support::rendered_frame("r", 1, "low"), dir() / "copy_of_low1.png",
+                fs::copy_options::overwrite_existing);
+  const Result copy = omni3d("stereo-calibrate --low" + frames(2, "low") + " --high " +
+                             test_support::rendered_frame("r", 0, "high") +
+                             " copy_of_low1.png --board 9x6 "
+                             "--square 0.04 --calib-low calib_512.yaml --calib-high calib_512.yaml "
+                             "--out same.yaml");
+  EXPECT_EQ(copy.status, 2) << copy.err;
+  EXPECT_NE(copy.err.find("copy_of_low1.png"), std::string::npos) << copy.err;
+  EXPECT_FALSE(fs::exists(dir() / "same.yaml"));
+}
+
+TEST_F(CliStereo, StereoCalibrateMixedImageSizesAreRefused) {
+  cv::Mat small;
+  cv::resize(read_image(dir() / test_support::rendered_frame("r", 2, "high")), small,
+             cv::Size(256, 256));
+  write_image(dir() / "small_high.png", small, ImageBits::k16);
+  const Result r =
+      omni3d("stereo-calibrate --low" + frames(3, "low") + " --high" + frames(2, "high") +
+             " small_high.png --board 9x6 --square 0.04 --calib-low calib_512.yaml "
+             "--calib-high calib_512.yaml --out mixed.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("small_high.png: image size 256x256 differs from " +
+                       test_support::rendered_frame("r", 0, "high") + "'s 512x512"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "mixed.yaml"));
+}
+
+TEST_F(CliStereo, BoardThatCannotFitInTheImageIsRefusedAtOnce) {
+  // 200 x 150 inner corners need 201 squares of 4 pixels: more than 512 pixels.
+  const Result r = omni3d(calibrate_args(2).replace(calibrate_args(2).find("9x6"), 3, "200x150") +
+                          " --out huge_board.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("a board of 200x150 inner corners cannot be seen in a 512x512 image"),
+            std::string::npos)
+      << r.err;
+  // Beyond the stated limit of corners per side: refused from the flag alone.
+  const Result limit =
+      omni3d(calibrate_args(2).replace(calibrate_args(2).find("9x6"), 3, "100000x100000") +
+             " --out huge_board.yaml");
+  EXPECT_EQ(limit.status, 2) << limit.err;
+  EXPECT_NE(limit.err.find("--board: 100000x100000 inner corners: above the limit of 200"),
+            std::string::npos)
+      << limit.err;
+  EXPECT_FALSE(fs::exists(dir() / "huge_board.yaml"));
+}
+
+TEST_F(CliStereo, ThreadCountsAboveTheLimitAreRefusedBeforeAnythingIsStaged) {
+  // Before: 40000 aborted (SIGABRT) leaving its staging folder; 10^9 threw std::bad_alloc.
+  for (const std::string threads : {"40000", "1000000000", "-1", "4x"}) {
+    const Result r = omni3d("render " + std::string(OMNI3D_SOURCE_DIR) +
+                            "/scenes/stereo_pairs_board.yaml --rig rig_512.yaml --out thr "
+                            "--spp-axis 1 --quiet --threads " +
+                            threads);
+    EXPECT_EQ(r.status, 2) << threads << ": " << r.err;
+    EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+    for (const auto& entry : fs::directory_iterator(dir())) {
+      EXPECT_NE(entry.path().filename().string().rfind("thr", 0), 0u) << entry.path();
+    }
+  }
+  const Result big = omni3d("run " + std::string(OMNI3D_SOURCE_DIR) +
+                            "/scenarios/model/mirror_fidelity.yaml --out thr --threads 40000");
+  EXPECT_EQ(big.status, 2) << big.err;
+  EXPECT_NE(big.err.find("command line: --threads: 40000 is above the limit of 256"),
+            std::string::npos)
+      << big.err;
+}
+
+TEST_F(CliStereo, CornersFileWhoseSquareContradictsTheFlagIsRefused) {
+  std::ofstream(dir() / "corners_1000.yaml")
+      << "image_width: 512\nimage_height: 512\nboard: {cols: 9, rows: 6, square_m: 1000}\n"
+         "views: []\n";
+  const Result r = omni3d(
+      "calibrate --corners corners_1000.yaml --board 9x6 --square 0.04 "
+      "--out corners_calib.yaml");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("corners_1000.yaml: board.square_m: the file's square_m is 1000, --square "
+                       "says 0.04"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "corners_calib.yaml"));
+}
+
+TEST_F(CliStereo, StereoCalibrateDecidesTheCornerOrderOfAnEvenBoard) {
+  // An 8 x 6 board looks the same turned by 180 degrees: each pair's order is decided by the
+  // pairs' agreement (or by --rig-prior), and the rig comes out as with the 9 x 6 board.
+  std::string images;
+  for (const char* sensor : {"low", "high"}) {
+    images += std::string(" --") + sensor;
+    for (int i = 0; i < 3; ++i) images += " " + test_support::rendered_frame("r8", i, sensor);
+  }
+  const std::string args = "stereo-calibrate" + images +
+                           " --board 8x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
+                           "calib_512.yaml";
+  for (const std::string& prior : {std::string(), std::string(" --rig-prior RIG_fixture.yaml")}) {
+    fs::remove(dir() / "RIG8.yaml");
+    const Result r = omni3d(args + prior + " --out RIG8.yaml");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("3 of 3 views with the 180-degree corner order ambiguous"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find(prior.empty() ? "agreement" : "prior"), std::string::npos) << r.out;
+    const ConfigNode rig = ConfigNode::load(dir() / "RIG8.yaml");
+    EXPECT_NEAR(rig.at("baseline_m").as_double(), 0.10, 1e-3);
+    EXPECT_GT(std::abs(rig.at("high_from_low").at("rotation").at("w").as_double()), 0.99999);
+    EXPECT_LT(rig.at("quality").at("rms_px").as_double(), 0.5);
+  }
+}
+
 // Counts pixels of `image` (8-bit RGB) that are pure green / pure red, as drawn.
 int count_colour(const cv::Mat& image, int channel) {
   int n = 0;
@@ -225,6 +317,10 @@ TEST_F(CliStereo, EpipolarBadInputNamesItAndWritesNothing) {
        "--out bad_epi",
        "nolow.png"},
       {"epipolar --rig RIG_fixture.yaml" + images + " --pixels 12x5 --out bad_epi", "--pixels"},
+      {"epipolar --rig RIG_fixture.yaml" + images + " --pixels nan,nan --out bad_epi", "--pixels"},
+      {"epipolar --rig RIG_fixture.yaml" + images +
+           " --pixels 1,2 --pixels-high inf,3 --out bad_epi",
+       "--pixels-high"},
   };
   for (const Case& c : cases) {
     const Result r = omni3d(c.args);

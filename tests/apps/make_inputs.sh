@@ -16,3 +16,7 @@ cd "$out"
 "$omni3d" stereo-calibrate --low r/cam0/data/[012]*.png --high r/cam1/data/[012]*.png \
   --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high calib_512.yaml \
   --out RIG_fixture.yaml
+# The same three pairs with an 8 x 6 board (cols + rows even: the corner order of each pair is
+# decided by the pairs' agreement, issue 12).
+"$omni3d" render "$src/scenes/stereo_pairs_board_8x6.yaml" --rig rig_512.yaml \
+  --trajectory poses_3.yaml --out r8 --spp-axis 2 --quiet --threads 1

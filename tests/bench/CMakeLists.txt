@@ -14,3 +14,11 @@ target_link_libraries(render_bench PRIVATE omni3d_sim benchmark::benchmark)
 target_compile_definitions(render_bench PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 omni3d_bench(calib_bench SOURCES calib_bench.cpp DEPS omni3d_calib omni3d_camera_files opencv_ccalib)
+
+# Boards found per real image set, ours beside OpenCV's detectors (its own main; a tool, no truth).
+add_executable(realdata_detect realdata_detect.cpp)
+target_link_libraries(realdata_detect PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d)
+target_compile_definitions(realdata_detect PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+omni3d_bench(detect_bench SOURCES detect_bench.cpp DEPS omni3d_board opencv_imgproc)
+# SLAM front end and tracking on a rendered sequence (OMNI3D_SLAM_SEQUENCE), per stage.
+omni3d_bench(slam_bench SOURCES slam_bench.cpp DEPS omni3d_slam omni3d_features)

@@ -118,6 +118,37 @@ TEST(Calibration, NoisyParametersLieWithinThreeSigmaOfTheReportedStd) {
   EXPECT_LT(report.rms_px, 0.47);
 }
 
+TEST(Calibration, ReportsCorrelationsAndWarnsOfPairsAbove099) {
+  const Camera truth = testing::distorted_test_camera();
+  const SyntheticSet set = make_views(truth, 30, 23, 0.3);
+  CalibrationOptions options = options_with_guess({511.5, 511.5});
+  options.fix("k5");
+  const CalibrationReport report = calibrate(set.views, kBoard, options);
+  ASSERT_TRUE(report.covariance_ok) << report.covariance_message;
+  size_t above = 0;
+  for (int i = 0; i < Camera::N; ++i) {
+    for (int j = 0; j < Camera::N; ++j) {
+      const double c = report.correlation(i, j);
+      if (i == Camera::kK5 || j == Camera::kK5) {
+        EXPECT_TRUE(std::isnan(c)) << "a fixed parameter has no correlation";
+        continue;
+      }
+      EXPECT_NEAR(c, report.correlation(j, i), 1e-12);
+      EXPECT_LE(std::abs(c), 1.0 + 1e-9);
+      if (i == j) {
+        EXPECT_NEAR(c, 1.0, 1e-9);
+      }
+      if (i < j && std::abs(c) > kCorrelationWarning) ++above;
+    }
+  }
+  EXPECT_EQ(report.correlation_warnings.size(), above);
+  // xi and gamma trade along the unified model's valley (section 3.1): strongly correlated.
+  EXPECT_GT(std::abs(report.correlation(Camera::kXi, Camera::kGammaU)), 0.5);
+  for (const std::string& w : report.correlation_warnings) {
+    EXPECT_NE(report.full().find(w), std::string::npos);
+  }
+}
+
 TEST(Calibration, FixedParametersStayAtTheirStart) {
   Camera truth = testing::distorted_test_camera();
   truth.params()[Camera::kAlpha] = 0.0;

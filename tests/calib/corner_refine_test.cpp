@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <random>
 
 #include "../sim/test_scenes.h"
 #include "omni3d/board/board_detect.h"
@@ -136,6 +137,53 @@ TEST_F(CornerRefineOnRenders, GnomonicPatchesBeatRawCornerSubPix) {
   EXPECT_LT(exact.max, 0.35 * raw.max);
   EXPECT_LT(approximate.rms, 0.35 * raw.rms);
   EXPECT_LT(approximate.max, 0.35 * raw.max);
+}
+
+// A grid that is quadratic in (col, row), as a board's image is to second order.
+std::vector<Eigen::Vector2d> quadratic_grid(const BoardSpec& board) {
+  std::vector<Eigen::Vector2d> grid;
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      grid.emplace_back(300 + 20.5 * c - 3.1 * r + 0.21 * c * c - 0.13 * c * r,
+                        420 + 2.2 * c + 18.7 * r + 0.07 * r * r + 0.11 * c * r);
+    }
+  }
+  return grid;
+}
+
+TEST(GridRoughness, ZeroOnQuadraticGridsFortySigmaSquaredWithNoise) {
+  const BoardSpec board{9, 6, 0.04};
+  EXPECT_LT(grid_roughness(board, quadratic_grid(board)), 1e-18);
+  // Independent errors of sigma per axis: each third difference has variance 20 sigma^2 per axis.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  double sum = 0;
+  const int boards = 400;
+  for (int b = 0; b < boards; ++b) {
+    std::vector<Eigen::Vector2d> grid = quadratic_grid(board);
+    for (Eigen::Vector2d& p : grid) p += Eigen::Vector2d(noise(rng), noise(rng));
+    sum += grid_roughness(board, grid);
+  }
+  EXPECT_NEAR(sum / boards, 40 * 0.01, 0.02);
+}
+
+TEST(GridRoughness, TheSmootherGridIsChosenAndTiesKeepTheFirst) {
+  const BoardSpec board{7, 6, 0.03};
+  std::vector<Eigen::Vector2d> clean = quadratic_grid(board), noisy = clean;
+  // An error that alternates with the corners' colour polarity (as an illumination gradient
+  // biases a point-symmetry fit): invisible to a smooth fit, plain in the third differences.
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      noisy[board.index(r, c)] += Eigen::Vector2d(0.05, -0.05) * ((r + c) % 2 ? 1 : -1);
+    }
+  }
+  EXPECT_GT(grid_roughness(board, noisy), 100 * grid_roughness(board, clean) + 1e-6);
+  std::vector<Eigen::Vector2d> chosen = noisy;
+  EXPECT_TRUE(choose_smoother_grid(board, clean, &chosen));
+  EXPECT_EQ(chosen, clean);
+  EXPECT_FALSE(choose_smoother_grid(board, noisy, &chosen));
+  EXPECT_EQ(chosen, clean);
+  EXPECT_FALSE(choose_smoother_grid(board, clean, &chosen));  // a tie keeps the first
 }
 
 }  // namespace

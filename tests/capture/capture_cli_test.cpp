@@ -160,17 +160,29 @@ TEST(Capture, RoundTripOfARenderedSequenceGivesTheSameImages) {
           0.0);
     }
   }
-  // The estimator on the capture gives the render's result (the capture holds each view twice).
+  // The estimator on the capture gives the result it gives on the render as the 8-bit cameras
+  // see it (the render itself is 16 bit: its own calibration, RIG_fixture.yaml, differs by a few
+  // micrometres), although the capture holds each view twice.
+  const std::string render_8bit = seq + "_render_8bit";
+  fs::remove_all(work_dir() / render_8bit);
+  {
+    SequenceWriter eight_bit(work_dir() / render_8bit, true);
+    for (const SequenceFrame& f : rendered.frames) {
+      eight_bit.add(f.t_ns, rendered_image(f.low), rendered_image(f.high));
+    }
+  }
   const fs::path fixture = render.parent_path();
-  const Result calib =
-      run("",
-          "stereo-calibrate --sequence " + seq + " --board 9x6 --square 0.04 --calib-low " +
-              (fixture / "calib_512.yaml").string() + " --calib-high " +
-              (fixture / "calib_512.yaml").string() + " --out " + seq + "_RIG.yaml",
-          false);
-  ASSERT_EQ(calib.exit_code, 0) << calib.err;
+  for (const std::string& input : {seq, render_8bit}) {
+    const Result calib =
+        run("",
+            "stereo-calibrate --sequence " + input + " --board 9x6 --square 0.04 --calib-low " +
+                (fixture / "calib_512.yaml").string() + " --calib-high " +
+                (fixture / "calib_512.yaml").string() + " --out " + input + "_RIG.yaml",
+            false);
+    ASSERT_EQ(calib.exit_code, 0) << calib.err;
+  }
   EXPECT_NEAR(baseline_m(work_dir() / (seq + "_RIG.yaml")),
-              baseline_m(fixture / "RIG_fixture.yaml"), 1e-9);
+              baseline_m(work_dir() / (render_8bit + "_RIG.yaml")), 1e-9);
 }
 
 void expect_device_error(const Result& r, const std::string& device, const std::string& what) {

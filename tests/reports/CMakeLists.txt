@@ -1,3 +1,20 @@
 omni3d_test(reports_tests
-  SOURCES report_test.cpp
+  SOURCES report_test.cpp figures_test.cpp
   DEPS omni3d_reports)
+
+# The report in a browser: headless Chromium must catch a console error, a missing image, a
+# blank image and a figure without one (a broken report made here), and then pass every report
+# that the end-to-end runs wrote (their fixture), keeping a screenshot of each.
+set(OMNI3D_BROWSER_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_reports_in_browser.py)
+add_test(NAME report.browser_catches_broken_reports
+         COMMAND ${OMNI3D_PYTHON} ${OMNI3D_BROWSER_CHECK}
+                 --screenshots ${CMAKE_BINARY_DIR}/report_screenshots/broken
+                 ${CMAKE_CURRENT_SOURCE_DIR}/broken_report)
+set_tests_properties(report.browser_catches_broken_reports PROPERTIES
+  TIMEOUT 180
+  PASS_REGULAR_EXPRESSION "console error: broken.*image did not load: missing.png.*single colour.*figure without an image")
+add_test(NAME report.browser_e2e_reports
+         COMMAND ${OMNI3D_PYTHON} ${OMNI3D_BROWSER_CHECK} --min-figures 5
+                 --screenshots ${CMAKE_BINARY_DIR}/report_screenshots/e2e ${CMAKE_BINARY_DIR}/e2e_out)
+set_tests_properties(report.browser_e2e_reports PROPERTIES
+  TIMEOUT 300 FIXTURES_REQUIRED e2e_reports)

@@ -50,6 +50,23 @@ class RunnerTest : public ::testing::Test {
     }
   }
 
+  // Expects running `s` to fail with an InputError at `key` (and `line` when > 0).
+  void expect_run_error(const Scenario& s, int line, const std::string& key,
+                        const std::string& message_part = "") {
+    RunOptions options;
+    options.out_dir = dir_ / "out";
+    try {
+      run_scenario(s, options);
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      if (line > 0) {
+        EXPECT_EQ(e.line(), line) << e.what();
+      }
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
+    }
+  }
+
   // Runs the command line; returns its exit status.
   int run_cli(const std::string& args) {
     const std::string command = std::string(OMNI3D_BINARY_DIR) + "/apps/omni3d " + args + " >" +
@@ -181,6 +198,51 @@ TEST_F(RunnerTest, UnknownStageParamIsAnErrorAndLeavesNothing) {
     EXPECT_EQ(e.line(), 8) << e.what();
     EXPECT_EQ(e.key(), "stages[0].params.metricz") << e.what();
   }
+  expect_no_output("demo");
+}
+
+// The check pass: every stage of every scenario has its parameters read and checked first.
+TEST_F(RunnerTest, BadParamsOfALaterStageAreReportedBeforeAnyStageRuns) {
+  // Stage a would fail when run (EstimationError); stage b has a typo: the typo is reported.
+  const Scenario s =
+      load_scenario(write("s.yaml",
+                          "name: demo\nseed: 1\nstages:\n  - name: a\n    type: echo\n    params:\n"
+                          "      metrics: {x: 1}\n      fail: \"would have run\"\n"
+                          "  - name: b\n    type: echo\n    params:\n"
+                          "      metrics: {x: 1}\n      metricz: {y: 2}\n"));
+  expect_run_error(s, 13, "stages[1].params.metricz", "unknown key");
+  expect_no_output("demo");
+}
+
+TEST_F(RunnerTest, BadParamsOfALaterScenarioStopTheRunBeforeTheFirstScenarioIsWritten) {
+  const Scenario good = load_scenario(write("good.yaml", kGood));
+  const Scenario bad =
+      load_scenario(write("bad.yaml",
+                          "name: later\nseed: 1\nstages:\n  - name: a\n    type: echo\n"
+                          "    params:\n      metrics: {x: 1}\n      metricz: {y: 2}\n"));
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  EXPECT_THROW(run_scenarios({good, bad}, options), InputError);
+  expect_no_output("demo");
+  expect_no_output("later");
+}
+
+TEST_F(RunnerTest, NegativeNoiseIsRefusedBeforeAnyStageRuns) {
+  std::string text =
+      read_text_file(fs::path(OMNI3D_SOURCE_DIR) / "scenarios/paper/table3_relpose.yaml");
+  const std::string noisy = "noise_px: 0.2";
+  text.replace(text.find(noisy), noisy.size(), "noise_px: -1");
+  const Scenario s = load_scenario(write("noise.yaml", text));
+  expect_run_error(s, 0, "stages[1].params.noise_px", "must be in [0, 100], got -1");
+  expect_no_output("table3_relpose");
+}
+
+TEST_F(RunnerTest, ThreadsAboveTheLimitAreRefusedBeforeStaging) {
+  const Scenario s = load_scenario(write("good.yaml", kGood));
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  options.threads = 40000;
+  EXPECT_THROW(run_scenario(s, options), InputError);
   expect_no_output("demo");
 }
 
@@ -386,6 +448,139 @@ TEST_F(RunnerTest, CliDirectoryRunsEveryScenarioAndPrintsTables) {
   EXPECT_NE(printed.find("Scenario demo2"), std::string::npos);
   // Not a terminal: no progress lines.
   EXPECT_EQ(read_text_file(dir_ / "stderr.txt"), "");
+}
+
+// The CI gate with baselines: a metric that got worse than its stored baseline by more than the
+// scenario's tolerance fails even under its absolute threshold.
+class BaselineGateTest : public RunnerTest {
+ protected:
+  // kGood with a relative tolerance of 10 % on every check: a's allowed worsening is 0.15.
+  fs::path scenario() {
+    std::string text = kGood;
+    text.replace(text.find("checks:"), 7, "baseline_tolerance: {relative: 0.1}\nchecks:");
+    return write("gated.yaml", text);
+  }
+  int run_gate(const std::string& extra) {
+    return run_cli("run " + scenario().string() + " --out " + (dir_ / "out").string() +
+                   " --check --baseline " + (dir_ / "baselines").string() + " " + extra);
+  }
+  void SetUp() override {
+    RunnerTest::SetUp();
+    ASSERT_EQ(run_gate("--update-baseline"), 0) << read_text_file(dir_ / "stderr.txt");
+    fs::remove_all(dir_ / "out");
+  }
+};
+
+TEST_F(BaselineGateTest, UpdateWritesEveryCheckValue) {
+  const auto baseline = nlohmann::json::parse(read_text_file(dir_ / "baselines/demo.json"));
+  EXPECT_EQ(baseline["scenario"], "demo");
+  EXPECT_EQ(baseline["values"]["numbers.a"], 1.5);
+  EXPECT_EQ(baseline["values"]["numbers.nested.b"], 2.0e-7);
+}
+
+TEST_F(BaselineGateTest, WithinTheToleranceOrBetterPasses) {
+  EXPECT_EQ(run_gate("--set numbers.metrics.a=1.64"), 0) << read_text_file(dir_ / "stderr.txt");
+  fs::remove_all(dir_ / "out");
+  EXPECT_EQ(run_gate("--set numbers.metrics.a=0.5"), 0);
+  const std::string junit = read_text_file(dir_ / "out/demo/junit.xml");
+  EXPECT_NE(junit.find("<property name=\"baseline\" value=\"1.5\"/>"), std::string::npos) << junit;
+  EXPECT_NE(junit.find("<property name=\"tolerance\" value=\"0.15\"/>"), std::string::npos);
+  EXPECT_NE(junit.find("<property name=\"value\" value=\"0.5\"/>"), std::string::npos);
+  EXPECT_NE(junit.find("<property name=\"threshold\" value=\"max 2\"/>"), std::string::npos);
+}
+
+TEST_F(BaselineGateTest, WorseThanTheToleranceFailsUnderTheThreshold) {
+  EXPECT_EQ(run_gate("--set numbers.metrics.a=1.7"), 4);  // still under max 2
+  const std::string junit = read_text_file(dir_ / "out/demo/junit.xml");
+  EXPECT_NE(junit.find("failures=\"1\""), std::string::npos) << junit;
+  EXPECT_NE(junit.find("numbers.a = 1.7 meets max 2; worse than its baseline 1.5 by 0.2, more "
+                       "than the tolerance 0.15 (relative 0.1, absolute 0)"),
+            std::string::npos)
+      << junit;
+  const auto metrics = nlohmann::json::parse(read_text_file(dir_ / "out/demo/metrics.json"));
+  EXPECT_EQ(metrics["overrides"][0], "numbers.metrics.a=1.7");
+  EXPECT_EQ(metrics["checks"][0]["baseline"], 1.5);
+  EXPECT_NE(read_text_file(dir_ / "out/demo/report.md").find("| 1.5 (0.15) | FAIL |"),
+            std::string::npos);
+}
+
+TEST_F(BaselineGateTest, ForAMinimumWorseIsSmaller) {
+  std::string text = kGood;
+  text.replace(text.find("max: 2\n"), 7, "min: 1\n    tolerance: {absolute: 0.1}\n");
+  const fs::path file = write("min.yaml", text);
+  const std::string base = "run " + file.string() + " --out " + (dir_ / "out").string() +
+                           " --check --baseline " + (dir_ / "min_baselines").string();
+  ASSERT_EQ(run_cli(base + " --update-baseline"), 0);
+  fs::remove_all(dir_ / "out");
+  EXPECT_EQ(run_cli(base + " --set numbers.metrics.a=3"), 0);  // larger is better here
+  fs::remove_all(dir_ / "out");
+  EXPECT_EQ(run_cli(base + " --set numbers.metrics.a=1.3"), 4);
+}
+
+TEST_F(BaselineGateTest, AMissingBaselineIsBadInputAndNothingRuns) {
+  fs::remove(dir_ / "baselines/demo.json");
+  EXPECT_EQ(run_gate(""), 2);
+  EXPECT_NE(read_text_file(dir_ / "stderr.txt").find("no baseline for scenario 'demo'"),
+            std::string::npos)
+      << read_text_file(dir_ / "stderr.txt");
+  expect_no_output("demo");
+}
+
+TEST_F(BaselineGateTest, ABadOverrideIsBadInput) {
+  EXPECT_EQ(run_gate("--set nostage.x=1"), 2);
+  EXPECT_NE(read_text_file(dir_ / "stderr.txt").find("no scenario of this run has a stage named"),
+            std::string::npos);
+  EXPECT_EQ(run_gate("--set numbers.metrics.zz=1"), 2);
+  EXPECT_NE(read_text_file(dir_ / "stderr.txt").find("has no key"), std::string::npos)
+      << read_text_file(dir_ / "stderr.txt");
+  EXPECT_EQ(run_gate("--set numbers"), 2);
+  expect_no_output("demo");
+}
+
+TEST_F(RunnerTest, BaselineNeedsCheck) {
+  const fs::path file = write("good.yaml", kGood);
+  EXPECT_EQ(run_cli("run " + file.string() + " --out " + (dir_ / "out").string() + " --baseline " +
+                    (dir_ / "b").string()),
+            2);
+}
+
+TEST_F(RunnerTest, ToleranceNeedsAKey) {
+  std::string text = kGood;
+  text.replace(text.find("    why: \"a is small\"\n"), 21, "    tolerance: {}\n");
+  expect_load_error(text, 12, "checks[0].tolerance", "relative, absolute or both");
+}
+
+TEST_F(RunnerTest, SweepProductRunsEveryCombinationAndListsTheTargetsMet) {
+  const Scenario s = load_scenario(write(
+      "p.yaml",
+      "name: p\nseed: 1\nstages:\n  - name: a\n    type: echo\n    params:\n"
+      "      metrics: {x: 1, y: 2}\n    sweep:\n      product:\n"
+      "        - {key: metrics.x, values: [1, 3], labels: [x1, x3]}\n"
+      "        - {variants: [{label: y5, set: {metrics.y: 5}}, {label: y7, set: {metrics.y: 7}}]}\n"
+      "      table: [x, y]\n      target: {metric: y, max: 6, name: small y}\n"));
+  ASSERT_EQ(s.stages[0].sweep->variants.size(), 4u);
+  EXPECT_EQ(s.stages[0].sweep->variants[1].label, "x1_y7");
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  const ScenarioOutcome out = run_scenario(s, options);
+  const auto& metrics = out.metrics["stages"]["a"]["metrics"];
+  EXPECT_EQ(metrics["variants"]["x3_y7"]["x"], 3.0);
+  EXPECT_EQ(metrics["variants"]["x3_y7"]["y"], 7.0);
+  EXPECT_EQ(metrics["meeting_target"], 2);
+  EXPECT_EQ(metrics["target_met"]["x3_y5"], 1);
+  EXPECT_EQ(metrics["target_met"]["x3_y7"], 0);
+  const auto& target = out.metrics["stages"]["a"]["tables"][1];
+  EXPECT_EQ(target["title"], "Designs that meet the target: small y");
+  EXPECT_EQ(target["rows"].size(), 2u);
+  EXPECT_EQ(out.metrics["stages"]["a"]["figures"][0]["name"], "sweep");
+}
+
+TEST_F(RunnerTest, SweepProductFactorsMustNotSetTheSameKey) {
+  expect_load_error(
+      "name: p\nseed: 1\nstages:\n  - name: a\n    type: echo\n    params:\n"
+      "      metrics: {x: 1}\n    sweep:\n      product:\n"
+      "        - {key: metrics.x, values: [1]}\n        - {key: metrics.x, values: [2]}\n",
+      11, "stages[0].sweep.product[1].values[0]", "two factors of the product set 'metrics.x'");
 }
 
 }  // namespace

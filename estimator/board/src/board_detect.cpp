@@ -53,6 +53,7 @@ std::string BoardDetectionOptions::invalid_reason() const {
   if (!(view_fov_deg > 10 && view_fov_deg < 170)) return "view_fov_deg must be in (10, 170)";
   if (view_size_px < 64) return "view_size_px must be >= 64";
   if (candidates < 0) return "candidates must be >= 0";
+  if (exhaustive_views < 0) return "exhaustive_views must be >= 0";
   if (!(candidate_fov_deg > 10 && candidate_fov_deg < 170))
     return "candidate_fov_deg must be in (10, 170)";
   if (!(candidate_zoom > 0)) return "candidate_zoom must be > 0";
@@ -120,9 +121,19 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
   }
 }
 
+std::string undetectable_board_reason(const BoardSpec& board) {
+  if (const std::string reason = board.invalid_reason(); !reason.empty()) return reason;
+  if (board.cols < 3 || board.rows < 3) {
+    return "a board is found in images only with at least 3x3 inner corners (OpenCV's "
+           "findChessboardCornersSB), got " +
+           std::to_string(board.cols) + "x" + std::to_string(board.rows);
+  }
+  return "";
+}
+
 BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
     : board_(board), options_(std::move(options)) {
-  if (const std::string reason = board_.invalid_reason(); !reason.empty()) {
+  if (const std::string reason = undetectable_board_reason(board_); !reason.empty()) {
     throw EstimationError("board detection: board: " + reason);
   }
   if (const std::string reason = options_.invalid_reason(); !reason.empty()) {
@@ -130,15 +141,21 @@ BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
   }
 }
 
-void refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
+bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
                              const BoardDetectionOptions& options,
                              const UnifiedCamera<double>& camera,
                              std::vector<Eigen::Vector2d>* corners) {
   refine_corners(gray, board, options.max_subpix_window, corners);
-  if (!options.gnomonic_refinement) return;
-  CornerRefineOptions gnomonic = options.gnomonic;
-  gnomonic.max_window = options.max_subpix_window;
-  refine_corners_gnomonic(gray, board, camera, gnomonic, corners);
+  if (!options.gnomonic_refinement) return false;
+  CornerRefineOptions gnomonic_options = options.gnomonic;
+  gnomonic_options.max_window = options.max_subpix_window;
+  std::vector<Eigen::Vector2d> gnomonic = *corners;
+  refine_corners_gnomonic(gray, board, camera, gnomonic_options, &gnomonic);
+  // gnomonic keeps its corners on a tie, or takes cornerSubPix's when they are smoother.
+  const bool subpix_kept =
+      options.choose_smoother && choose_smoother_grid(board, *corners, &gnomonic);
+  *corners = std::move(gnomonic);
+  return !subpix_kept;
 }
 
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
@@ -162,58 +179,96 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
     result.method = std::move(method);
     return result;
   };
-  int outside_count = 0;
-  // A view: the grid found in it, mapped back to raw pixels; false when not found.
-  const auto try_view = [&](const PerspectiveView& view, std::vector<Eigen::Vector2d>* corners) {
-    if (!find_grid(to_8bit(render_view(gray, camera, view)), board_, &found)) return false;
-    corners->clear();
-    for (const cv::Point2f& p : found) {
-      Eigen::Vector2d px;
-      if (!camera.project(view.ray(p.x, p.y), &px) || !inside(gray, px, 1)) break;
-      corners->push_back(px);
-    }
-    if (static_cast<int>(corners->size()) == board_.corner_count()) return true;
-    ++outside_count;
-    return false;
+  // The views searched, in order: centred where saddle points cluster (sampled a little finer
+  // than the raw image), then the ring around the mirror axis.
+  struct View {
+    PerspectiveView view;
+    std::string method;
+    cv::Mat pixels;  // rendered on first use
   };
-  std::vector<Eigen::Vector2d> corners;
-  // First where saddle points cluster, in a view sampled a little finer than the raw image.
+  std::vector<View> views;
   const double gamma = std::abs(camera.gamma_u());
   for (const Eigen::Vector3d& ahead : candidate_directions(gray, camera, options_.candidates)) {
     const double fov = options_.candidate_fov_deg;
     const int size =
         static_cast<int>(2 * options_.candidate_zoom * gamma * std::tan(0.5 * fov * M_PI / 180));
-    if (!try_view(make_view(ahead, fov, std::clamp(size, 64, 2048)), &corners)) continue;
     std::ostringstream method;
     method << "view at a saddle cluster (azimuth "
            << std::lround(std::atan2(ahead.y(), ahead.x()) * 180 / M_PI) << " deg, Zs "
            << std::setprecision(2) << ahead.z() << ")";
-    return finish(std::move(corners), method.str());
+    views.push_back({make_view(ahead, fov, std::clamp(size, 64, 2048)), method.str(), {}});
   }
-  // Then a ring of views around the mirror axis.
   for (double zs : options_.view_zs) {
     for (int i = 0; i < options_.view_count; ++i) {
       const double azimuth = 2 * M_PI * i / options_.view_count;
-      if (!try_view(make_view(direction(azimuth, zs), options_.view_fov_deg, options_.view_size_px),
-                    &corners)) {
-        continue;
-      }
       std::ostringstream method;
       method << "perspective view (azimuth " << std::lround(azimuth * 180 / M_PI) << " deg, Zs "
              << zs << ")";
-      return finish(std::move(corners), method.str());
+      views.push_back(
+          {make_view(direction(azimuth, zs), options_.view_fov_deg, options_.view_size_px),
+           method.str(),
+           {}});
     }
   }
-  if (options_.try_raw && find_grid(to_8bit(gray), board_, &found)) {
+  int outside_count = 0;
+  std::vector<std::string> other_sizes;  // grids of another size seen, e.g. "9x6 in view ..."
+  std::vector<Eigen::Vector2d> corners;
+  // The grid in the view (or the raw image when view is null), mapped back to raw pixels.
+  const auto try_grid = [&](const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
+                            const std::string& method) {
+    const cv::Size size = find_grid(pixels8, board_, exhaustive, &found);
+    if (size.area() == 0) return false;
+    if (size != cv::Size(board_.cols, board_.rows)) {
+      other_sizes.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
+                            " in the " + method);
+      return false;
+    }
     corners.clear();
-    for (const cv::Point2f& p : found) corners.emplace_back(p.x, p.y);
-    return finish(std::move(corners), "raw image");
+    for (const cv::Point2f& p : found) {
+      Eigen::Vector2d px(p.x, p.y);
+      if (view && !camera.project(view->ray(p.x, p.y), &px)) break;
+      if (!inside(gray, px, 1)) break;
+      corners.push_back(px);
+    }
+    if (static_cast<int>(corners.size()) == board_.corner_count()) return true;
+    ++outside_count;
+    return false;
+  };
+  // Pass 1 searches every view quickly, and stops at the first grid larger than the board (the
+  // board asked for is then not the one in view); pass 2 (only when pass 1 saw no grid at all)
+  // searches the first
+  // options_.exhaustive_views views again with CALIB_CB_EXHAUSTIVE.
+  const cv::Mat raw8 = options_.try_raw ? to_8bit(gray) : cv::Mat();
+  for (const bool exhaustive : {false, true}) {
+    if (exhaustive && !other_sizes.empty()) break;
+    const size_t count =
+        exhaustive
+            ? std::min(views.size(), static_cast<size_t>(std::max(0, options_.exhaustive_views)))
+            : views.size();
+    for (size_t i = 0; i < count; ++i) {
+      View& v = views[i];
+      if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray, camera, v.view));
+      if (try_grid(v.pixels, &v.view, exhaustive, v.method)) {
+        return finish(std::move(corners), v.method + (exhaustive ? ", exhaustive search" : ""));
+      }
+      if (!other_sizes.empty()) break;  // a larger board is in view: the size asked is wrong
+    }
+    if (options_.try_raw && other_sizes.empty() &&
+        try_grid(raw8, nullptr, exhaustive, "raw image")) {
+      return finish(std::move(corners),
+                    std::string("raw image") + (exhaustive ? ", exhaustive search" : ""));
+    }
   }
   std::ostringstream reason;
-  reason << "no checkerboard of " << board_.cols << "x" << board_.rows
-         << " inner corners found in the views at saddle-point clusters, in "
-         << options_.view_count * options_.view_zs.size() << " perspective views around the axis"
-         << (options_.try_raw ? " nor in the raw image" : "");
+  reason << "no checkerboard of " << board_.cols << "x" << board_.rows << " inner corners found";
+  if (!other_sizes.empty()) {
+    reason << ", but a checkerboard of " << other_sizes[0]
+           << ": is the board size (inner corners, --board) right?";
+    result.reason = reason.str();
+    return result;
+  }
+  reason << " in " << views.size() << " perspective views (at saddle-point clusters and around "
+         << "the axis" << (options_.try_raw ? ") nor in the raw image" : ")");
   if (outside_count > 0) reason << " (" << outside_count << " found but outside the image)";
   reason << circle_note << "; check the board size (inner corners), that the whole board is "
          << "visible, and that it is not too small";

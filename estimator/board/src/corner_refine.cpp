@@ -226,4 +226,28 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
   return summary;
 }
 
+double grid_roughness(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corners) {
+  double sum = 0;
+  int count = 0;
+  const auto add = [&](int r, int c, int dr, int dc) {
+    const auto at = [&](int i) { return corners[board.index(r + i * dr, c + i * dc)]; };
+    sum += (at(0) - 3 * at(1) + 3 * at(2) - at(3)).squaredNorm();
+    ++count;
+  };
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c + 3 < board.cols; ++c) add(r, c, 0, 1);
+  }
+  for (int c = 0; c < board.cols; ++c) {
+    for (int r = 0; r + 3 < board.rows; ++r) add(r, c, 1, 0);
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+bool choose_smoother_grid(const BoardSpec& board, const std::vector<Eigen::Vector2d>& second,
+                          std::vector<Eigen::Vector2d>* first) {
+  if (!(grid_roughness(board, second) < grid_roughness(board, *first))) return false;
+  *first = second;
+  return true;
+}
+
 }  // namespace omni3d

@@ -7,6 +7,7 @@
 
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 
@@ -23,6 +24,7 @@ void for_each_image_in_parallel(size_t count, int threads,
       }
     }
   };
+  check_limit(threads, limits::kMaxThreads, "command line", 0, "--threads");
   std::vector<std::thread> pool;
   const size_t pool_size = std::min(static_cast<size_t>(std::max(1, threads)), count);
   for (size_t t = 1; t < pool_size; ++t) pool.emplace_back(worker);
@@ -33,31 +35,60 @@ void for_each_image_in_parallel(size_t count, int threads,
   }
 }
 
+void check_view_count(size_t count, const std::string& flag) {
+  check_limit(static_cast<std::int64_t>(count), limits::kMaxViews, "command line", 0,
+              flag + " (images)");
+}
+
+void check_same_image_size(const std::vector<std::filesystem::path>& files,
+                           const std::vector<cv::Size>& sizes) {
+  for (size_t i = 1; i < sizes.size(); ++i) {
+    if (sizes[i] != sizes[0]) {
+      throw InputError(files[i].string(), 0, "",
+                       "image size " + std::to_string(sizes[i].width) + "x" +
+                           std::to_string(sizes[i].height) + " differs from " + files[0].string() +
+                           "'s " + std::to_string(sizes[0].width) + "x" +
+                           std::to_string(sizes[0].height));
+    }
+  }
+}
+
+void check_board_fits(const BoardSpec& board, const cv::Size& image_size,
+                      const std::filesystem::path& file) {
+  const int squares = std::max(board.cols, board.rows) + 1;
+  const int side = std::max(image_size.width, image_size.height);
+  if (squares * limits::kMinPixelsPerSquare > side) {
+    throw InputError(file.string(), 0, "",
+                     "a board of " + std::to_string(board.cols) + "x" + std::to_string(board.rows) +
+                         " inner corners cannot be seen in a " + std::to_string(image_size.width) +
+                         "x" + std::to_string(image_size.height) + " image (" +
+                         std::to_string(squares) + " squares of at least " +
+                         std::to_string(limits::kMinPixelsPerSquare) + " pixels)");
+  }
+}
+
 CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,
                                     const BoardSpec& board, const BoardDetectionOptions& options,
                                     int threads) {
   if (images.empty()) throw InputError("command line", 0, "--images", "no images given");
+  check_view_count(images.size(), "--images");
   const BoardDetector detector(board, options);
   std::vector<BoardDetection> detections(images.size());
   std::vector<cv::Size> sizes(images.size());
   for_each_image_in_parallel(images.size(), threads, [&](size_t i) {
     const cv::Mat image = read_image(images[i]);
     sizes[i] = image.size();
+    check_board_fits(board, image.size(), images[i]);
     detections[i] = detector.detect(image);
   });
 
+  check_same_image_size(images, sizes);
   CornersFile corners;
   corners.board = board;
   corners.image_width = sizes[0].width;
   corners.image_height = sizes[0].height;
   std::vector<double> centre_u, centre_v;
   for (size_t i = 0; i < images.size(); ++i) {
-    if (sizes[i] != sizes[0]) {
-      throw InputError(images[i].string(), 0, "",
-                       "image size " + std::to_string(sizes[i].width) + "x" +
-                           std::to_string(sizes[i].height) + " differs from the first image's " +
-                           std::to_string(sizes[0].width) + "x" + std::to_string(sizes[0].height));
-    }
     const BoardDetection& d = detections[i];
     if (d.circle) {
       centre_u.push_back(d.circle->centre.x());

@@ -161,12 +161,8 @@ MultiBoardDetector::MultiBoardDetector(std::vector<ExpectedBoard> boards, MultiB
   if (boards_.empty()) throw EstimationError("multi-board detection: no board expected");
   for (size_t i = 0; i < boards_.size(); ++i) {
     const BoardSpec& a = boards_[i].spec;
-    if (const std::string why = a.invalid_reason(); !why.empty()) {
+    if (const std::string why = undetectable_board_reason(a); !why.empty()) {
       throw EstimationError("multi-board detection: board '" + boards_[i].name + "': " + why);
-    }
-    if (std::min(a.cols, a.rows) < 3) {
-      throw EstimationError("multi-board detection: board '" + boards_[i].name +
-                            "' needs at least 3 inner corners per side");
     }
     for (size_t j = 0; j < i; ++j) {
       const BoardSpec& b = boards_[j].spec;

@@ -49,10 +49,28 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
   return out;
 }
 
-bool find_grid(const cv::Mat& gray8, const BoardSpec& board, std::vector<cv::Point2f>* found) {
-  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY;
-  return cv::findChessboardCornersSB(gray8, cv::Size(board.cols, board.rows), *found, flags) &&
-         static_cast<int>(found->size()) == board.corner_count();
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
+                   std::vector<cv::Point2f>* found) {
+  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY | cv::CALIB_CB_LARGER |
+                    (exhaustive ? cv::CALIB_CB_EXHAUSTIVE : 0);
+  cv::Mat meta;
+  if (!cv::findChessboardCornersSB(gray8, cv::Size(board.cols, board.rows), *found, flags, meta) ||
+      meta.empty()) {
+    return {0, 0};
+  }
+  const cv::Size size(meta.cols, meta.rows);
+  if (size.area() != static_cast<int>(found->size())) return {0, 0};
+  if (size == cv::Size(board.rows, board.cols) && board.rows != board.cols) {
+    // The board's rows along the grid's columns: transpose to board.cols per row
+    // (order_board_corners then fixes the handedness).
+    std::vector<cv::Point2f> transposed;
+    for (int r = 0; r < board.rows; ++r) {
+      for (int c = 0; c < board.cols; ++c) transposed.push_back((*found)[c * board.rows + r]);
+    }
+    *found = transposed;
+    return {board.cols, board.rows};
+  }
+  return size;
 }
 
 // Directions (sensor frame) where checkerboard-like saddle points cluster, strongest first: the

@@ -38,8 +38,12 @@ Eigen::Vector3d direction(double azimuth, double zs);
 // The view's pixels sampled from the raw image through the camera model (0 off the model).
 cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const PerspectiveView& view);
 
-// findChessboardCornersSB for exactly board.cols x board.rows inner corners.
-bool find_grid(const cv::Mat& gray8, const BoardSpec& board, std::vector<cv::Point2f>* found);
+// cv::findChessboardCornersSB for board.cols x board.rows inner corners, allowing a larger grid
+// (CALIB_CB_LARGER), with CALIB_CB_EXHAUSTIVE when `exhaustive` (much slower, finds more on poor
+// images). The grid's size is returned (0 x 0 when none); *found holds its corners when it is
+// exactly the board's size.
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
+                   std::vector<cv::Point2f>* found);
 
 // Directions (sensor frame) where checkerboard-like saddle points cluster, strongest first.
 std::vector<Eigen::Vector3d> candidate_directions(const cv::Mat& gray, const Camera& camera,

@@ -1,8 +1,10 @@
 #include "omni3d/calib/board.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 
@@ -20,6 +22,11 @@ std::vector<Eigen::Vector3d> BoardSpec::points() const {
 std::string BoardSpec::invalid_reason() const {
   if (cols < 2) return "cols must be >= 2 (inner corners), got " + std::to_string(cols);
   if (rows < 2) return "rows must be >= 2 (inner corners), got " + std::to_string(rows);
+  if (std::max(cols, rows) > limits::kMaxBoardCornersPerSide) {
+    return std::to_string(cols) + "x" + std::to_string(rows) +
+           " inner corners: above the limit of " + std::to_string(limits::kMaxBoardCornersPerSide) +
+           " per side";
+  }
   if (!(std::isfinite(square_m) && square_m > 0)) return "square size must be > 0 metres";
   return "";
 }

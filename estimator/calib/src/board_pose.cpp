@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
@@ -62,22 +63,31 @@ Eigen::Matrix3d sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
                                   const std::vector<Eigen::Vector3d>& board_points) {
   check_inputs(bearings.size(), board_points);
   const Eigen::Matrix3d normaliser = normalising_transform(board_points);
-  // Rows of b x (H' p') = 0 in the unknowns vec(H') (row-major), three per point.
-  Eigen::MatrixXd a(3 * bearings.size(), 9);
+  // Rows of b x (H' p') = 0 in the unknowns vec(H') (row-major), three per point, accumulated
+  // as the 9 x 9 normal matrix A^T A: its eigenvector of the smallest eigenvalue is A's right
+  // singular vector of the smallest singular value (eigenvalues = squared singular values), at a
+  // fraction of the cost of an SVD of A (the calibration's initial search calls this often).
+  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
   for (size_t k = 0; k < bearings.size(); ++k) {
     const Eigen::Vector3d p =
         normaliser * Eigen::Vector3d(board_points[k].x(), board_points[k].y(), 1);
     const Eigen::Vector3d b = bearings[k].normalized();
     Eigen::Matrix3d skew;
     skew << 0, -b.z(), b.y(), b.z(), 0, -b.x(), -b.y(), b.x(), 0;
+    Eigen::Matrix<double, 3, 9> rows;
     for (int r = 0; r < 3; ++r) {
-      for (int j = 0; j < 3; ++j) a.block<1, 3>(3 * k + r, 3 * j) = skew(r, j) * p.transpose();
+      for (int j = 0; j < 3; ++j) rows.block<1, 3>(r, 3 * j) = skew(r, j) * p.transpose();
     }
+    normal.noalias() += rows.transpose() * rows;
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-  const Eigen::VectorXd s = svd.singularValues();
-  if (!(s[7] > 1e-9 * s[0])) throw EstimationError("board pose: degenerate corners (collinear?)");
-  const Eigen::VectorXd h = svd.matrixV().col(8);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
+  const Eigen::Matrix<double, 9, 1> squared = eigen.eigenvalues();  // ascending
+  // A second null direction (collinear corners): s[7] < 1e-6 s[0], squared (above the normal
+  // matrix's rounding floor of ~1e-16 of its largest eigenvalue).
+  if (!(squared[1] > 1e-12 * squared[8])) {
+    throw EstimationError("board pose: degenerate corners (collinear?)");
+  }
+  const Eigen::Matrix<double, 9, 1> h = eigen.eigenvectors().col(0);
   Eigen::Matrix3d homography;
   homography << h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8];
   homography = homography * normaliser;  // now maps (X, Y, 1) of the board to the sphere

@@ -6,6 +6,7 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/config.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 namespace {
@@ -68,20 +69,25 @@ void write_calibration_yaml(const std::filesystem::path& file, const Calibration
 CornersFile read_corners_file(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::load(file);
   CornersFile corners;
-  corners.image_width = root.at("image_width").as_int(1, 1 << 20);
-  corners.image_height = root.at("image_height").as_int(1, 1 << 20);
+  corners.image_width = root.at("image_width").as_int(1, limits::kMaxImageSide);
+  corners.image_height = root.at("image_height").as_int(1, limits::kMaxImageSide);
+  check_image_size(corners.image_width, corners.image_height, root.file(), root.line(),
+                   "image_width x image_height");
   if (const auto pp = root.find("principal_point")) {
     const std::vector<double> v = pp->as_doubles(2);
     corners.principal_point = Eigen::Vector2d(v[0], v[1]);
   }
   if (const auto board = root.find("board")) {
     BoardSpec b;
-    b.cols = board->at("cols").as_int(2, 10000);
-    b.rows = board->at("rows").as_int(2, 10000);
+    b.cols = board->at("cols").as_int(2, limits::kMaxBoardCornersPerSide);
+    b.rows = board->at("rows").as_int(2, limits::kMaxBoardCornersPerSide);
     b.square_m = board->at("square_m").as_double(1e-9, 1e3);
     corners.board = b;
   }
-  for (const ConfigNode& item : root.at("views").items()) {
+  const ConfigNode views = root.at("views");
+  check_limit(static_cast<std::int64_t>(views.size()), limits::kMaxViews, root.file(), views.line(),
+              "views (count)");
+  for (const ConfigNode& item : views.items()) {
     CalibrationView view;
     view.name = item.at("image").as_string();
     for (const ConfigNode& corner : item.at("corners").items()) {

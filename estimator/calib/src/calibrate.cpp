@@ -85,6 +85,7 @@ std::string CalibrationReport::full() const {
         << std_dev[i] << "\n";
   }
   if (!covariance_ok) out << "  (no standard deviations: " << covariance_message << ")\n";
+  for (const std::string& w : correlation_warnings) out << "  warning: " << w << "\n";
   for (const ViewResult& view : views)
     out << "  view " << view.name << ": rms " << view.rms_px << " px\n";
   for (const RejectedView& r : rejected) out << "  rejected " << r.name << ": " << r.reason << "\n";

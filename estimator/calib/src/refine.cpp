@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -39,6 +40,29 @@ ceres::Solver::Options solver_options(const CalibrationOptions& options) {
   return solver;
 }
 
+// Correlation of the free intrinsics from their covariance; a warning per pair above
+// kCorrelationWarning (the data hardly tell them apart: their errors trade along a valley).
+void set_correlations(const Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& cov,
+                      const std::array<bool, 11>& fixed, CalibrationReport* report) {
+  report->correlation.setConstant(std::numeric_limits<double>::quiet_NaN());
+  for (int i = 0; i < Camera::N; ++i) {
+    for (int j = 0; j < Camera::N; ++j) {
+      if (fixed[i] || fixed[j] || !(cov(i, i) > 0) || !(cov(j, j) > 0)) continue;
+      report->correlation(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+    }
+  }
+  for (int i = 0; i < Camera::N; ++i) {
+    for (int j = i + 1; j < Camera::N; ++j) {
+      const double c = report->correlation(i, j);
+      if (!(std::abs(c) > kCorrelationWarning)) continue;
+      std::ostringstream text;
+      text << Camera::names()[i] << " and " << Camera::names()[j] << " correlate "
+           << std::setprecision(4) << c << " (the data hardly tell them apart)";
+      report->correlation_warnings.push_back(text.str());
+    }
+  }
+}
+
 // Standard deviations of the intrinsics: Ceres' covariance assumes unit-variance residuals, so
 // it is scaled by the residual variance estimate  sum r^2 / (residuals - free parameters).
 void compute_std_dev(ceres::Problem* problem, double* intrinsics, int free_parameters,
@@ -67,6 +91,7 @@ void compute_std_dev(ceres::Problem* problem, double* intrinsics, int free_param
     report->std_dev[i] = options.fixed[i] ? 0.0 : std::sqrt(std::max(0.0, cov(i, i)) * variance);
   }
   report->covariance_ok = true;
+  set_correlations(cov, options.fixed, report);
 }
 
 }  // namespace

@@ -37,6 +37,12 @@ Camera checked(const Camera& camera, const ConfigNode& node) {
 
 // ----- our named fields
 
+UnifiedCamera<double> read_calibration_file(const std::filesystem::path& file) {
+  const ConfigNode root = ConfigNode::load(file);
+  if (root.has("camera")) return read_unified_camera(root.at("camera"));
+  return read_unified_camera(root);
+}
+
 Camera read_unified_camera(const ConfigNode& node) {
   if (!node.is_map()) throw node.error("expected a mapping with xi, gamma_u, gamma_v, u0, v0, k");
   Camera::VecN p = Camera::VecN::Zero();
@@ -161,9 +167,12 @@ CameraFile read_kalibr_file(const fs::path& file) {
     throw cam.at("intrinsics").error(e.what());
   }
   if (auto resolution = cam.find("resolution")) {
-    const std::vector<double> wh = resolution->as_doubles(2);
-    out.width = static_cast<int>(wh[0]);
-    out.height = static_cast<int>(wh[1]);
+    // Integers read as such: a double cast to int is undefined beyond its range (fuzzing found
+    // resolution: [1e300, 512], tests/fuzz/regressions/kalibr).
+    const std::vector<ConfigNode> wh = resolution->items();
+    if (wh.size() != 2) throw resolution->error("expected [width, height]");
+    out.width = wh[0].as_int(1, 1 << 20);
+    out.height = wh[1].as_int(1, 1 << 20);
   }
   // Kalibr's other per-camera keys say nothing about the intrinsics.
   for (const char* ignored :

@@ -9,6 +9,7 @@
 #include "omni3d/calib/reprojection_cost.h"
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/absolute_orientation.h"
+#include "omni3d/stereo/board_order.h"
 #include "omni3d/stereo/stereo_reprojection_cost.h"
 
 namespace omni3d {
@@ -193,12 +194,13 @@ std::string StereoCalibrationReport::brief() const {
   s << ", rms " << rms_px << " px (low " << rms_px_low << ", high " << rms_px_high << ") over "
     << num_corners << " corners, closed form eq 9 rms " << closed_form_rms_m * 1e3 << " mm, "
     << iterations << " iterations";
+  if (!order_note.empty()) s << "; " << order_note;
   return s.str();
 }
 
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                                          const UnifiedCamera<double>& high,
-                                         const std::vector<StereoView>& views,
+                                         const std::vector<StereoView>& given_views,
                                          const StereoCalibrationOptions& options) {
   if (const std::string why = options.invalid_reason(); !why.empty()) {
     throw EstimationError("stereo calibration options: " + why);
@@ -209,8 +211,12 @@ StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                             " camera: " + why);
     }
   }
-  check_views(views);
+  check_views(given_views);
+  std::vector<StereoView> views = given_views;
+  const BoardOrderReport order = resolve_board_orders(low, high, options.order_prior, &views);
   StereoCalibrationReport report;
+  report.high_order_reversed = order.reversed;
+  report.order_note = order.note;
   report.rig.low = low;
   report.rig.high = high;
   closed_form(low, high, views, &report);

@@ -24,13 +24,16 @@
 //     test_views: 10
 //     poses: {distance_m: [0.45, 0.9], zs: [-0.15, 0.45], max_tilt_deg: 35}
 //     render: {samples_per_axis: 3, read_sigma: 0.004, blur_sigma_px: 0.4}
+//                                          # and degradation: {...} (render_options.h)
 //     fix: []                              # names of intrinsics held fixed
 //     table1_points: 150
 //     corner_refinement: gnomonic         # or raw: cornerSubPix in the raw image only
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
 
+#include "figure_data.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/detect_images.h"
 #include "omni3d/calib/board_pose.h"
@@ -38,9 +41,11 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/reports/format.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
+#include "render_options.h"
 #include "stages.h"
 
 namespace omni3d {
@@ -203,15 +208,69 @@ sim::RenderOptions read_render(const ConfigNode& params, int threads) {
   render.write_mask = false;
   if (const auto node = params.find("render")) {
     render.samples_per_axis = node->get_or<int>("samples_per_axis", 3);
-    render.noise.read_sigma = node->get_or<double>("read_sigma", 0.0);
-    render.noise.blur_sigma_px = node->get_or<double>("blur_sigma_px", 0.0);
-    render.noise.shot_scale = node->get_or<double>("shot_scale", 0.0);
+    stages::read_sensor_effects(*node, &render);
     render.exposure = node->get_or<double>("exposure", 1.0);
   }
   if (const std::string reason = render.invalid_reason(); !reason.empty()) {
     throw params.at("render").error(reason);
   }
   return render;
+}
+
+// The report's calibration figures (estimator outputs only): the first view used, with its
+// detected corners and their reprojections by the calibrated model; and the residual of every
+// corner of every view over the image disc.
+json calibration_figures(const std::filesystem::path& out_dir, const CornersFile& corners,
+                         const CalibrationReport& report, const BoardSpec& board) {
+  const std::vector<Eigen::Vector3d> points = board.points();
+  std::vector<Eigen::Vector2d> first_detected, first_reprojected;
+  json x = json::array(), y = json::array(), dx = json::array(), dy = json::array();
+  double largest = 0.0;
+  for (const ViewResult& view : report.views) {
+    const auto detected =
+        std::find_if(corners.views.begin(), corners.views.end(),
+                     [&](const CalibrationView& v) { return v.name == view.name; });
+    if (detected == corners.views.end()) continue;
+    const bool first = first_detected.empty();
+    for (size_t k = 0; k < points.size(); ++k) {
+      Eigen::Vector2d px;
+      if (!report.camera.project(view.sensor_from_board * points[k], &px)) continue;
+      const Eigen::Vector2d& seen = detected->corners_px[k];
+      if (first) first_detected.push_back(seen), first_reprojected.push_back(px);
+      x.push_back(seen.x()), y.push_back(seen.y());
+      dx.push_back(px.x() - seen.x()), dy.push_back(px.y() - seen.y());
+      largest = std::max(largest, (px - seen).norm());
+    }
+  }
+  if (first_detected.empty()) return json::array();
+  const std::string image = stages::relative_to(report.views[0].name, out_dir);
+  const json view_panel = {
+      {"kind", "image"},
+      {"image", image},
+      {"overlays",
+       {{{"label", "detected"}, {"points", stages::points_json(first_detected)}, {"marker", "+"}},
+        {{"label", "reprojected"},
+         {"points", stages::points_json(first_reprojected)},
+         {"marker", "x"}}}}};
+  const double scale = largest > 0 ? 0.04 * corners.image_width / largest : 1.0;
+  const json residual_panel = {{"kind", "quiver"},
+                               {"x", x},
+                               {"y", y},
+                               {"dx", dx},
+                               {"dy", dy},
+                               {"scale", scale},
+                               {"image_size", {corners.image_width, corners.image_height}},
+                               {"xlabel", "u (px)"},
+                               {"ylabel", "v (px)"}};
+  return {stages::figure(out_dir, "calibration_view", "Detected corners and reprojections",
+                         image + ": detected corners (+) and their reprojection (x) by the "
+                                 "calibrated model and the view's estimated pose.",
+                         {view_panel}),
+          stages::figure(out_dir, "residual_map", "Calibration residuals over the image",
+                         "Reprojected minus detected corner, every corner of the " +
+                             std::to_string(report.views.size()) + " views, arrows magnified " +
+                             reports::format_number(scale) + " times (colour: length in px).",
+                         {residual_panel})};
 }
 
 }  // namespace
@@ -239,6 +298,7 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
     for (const ConfigNode& name : fix->items()) options.fix(name.as_string());
   }
   const int threads = ctx.threads > 0 ? ctx.threads : 2;
+  ctx.params_read();
 
   // 1. Render.
   const RenderedSet calib_set =
@@ -330,6 +390,15 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
     parameter_rows.push_back({Camera::names()[i], truth.params()[i], report.camera.params()[i],
                               error, report.std_dev[i]});
   }
+  // Issue 12: parameters that the views hardly tell apart (|correlation| > 0.99) are named.
+  json correlations = json::object();
+  for (const auto& [a, b] : {std::pair{Camera::kXi, Camera::kGammaU},
+                             {Camera::kXi, Camera::kK1},
+                             {Camera::kGammaU, Camera::kK1}}) {
+    const double c = report.correlation(a, b);
+    correlations[std::string(Camera::names()[a]) + "_" + Camera::names()[b]] =
+        std::isfinite(c) ? json(c) : json(nullptr);
+  }
   const Stats t1s = stats(table1), t2s = stats(test_vs_detected);
   json metrics = {
       {"views", calibration_views},
@@ -347,6 +416,8 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       {"detection", stats_json(stats(detection))},
       {"order_mismatches", order_mismatches},
       {"covariance_ok", report.covariance_ok},
+      {"correlations", correlations},
+      {"correlation_warnings", report.correlation_warnings},
       {"parameters", parameters}};
   json table1_table = {
       {"title", "Table 1: calibration on synthetic images (pixels)"},
@@ -370,13 +441,19 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   json parameter_table = {{"title", "Parameters against the exact unified model"},
                           {"columns", {"parameter", "truth", "estimate", "error", "std"}},
                           {"rows", parameter_rows}};
+  std::string correlation_note = "correlation xi-gamma_u " + correlations["xi_gamma_u"].dump() +
+                                 ", xi-k1 " + correlations["xi_k1"].dump() + ", gamma_u-k1 " +
+                                 correlations["gamma_u_k1"].dump();
+  for (const std::string& w : report.correlation_warnings) correlation_note += "; warning: " + w;
+  parameter_table["note"] = correlation_note;
   // Times vary from run to run, so they stay out of the metrics (same seed, same bytes).
   write_json_atomic(ctx.out_dir / "timings.json",
                     {{"detect_seconds", std::chrono::duration<double>(t1 - t0).count()},
                      {"calibrate_seconds", std::chrono::duration<double>(t2 - t1).count()}});
   return {{"metrics", metrics},
           {"tables", {table1_table, table2_table, parameter_table}},
-          {"files", {"calib.yaml", "corners.yaml", "timings.json"}}};
+          {"files", {"calib.yaml", "corners.yaml", "timings.json"}},
+          {"figures", calibration_figures(ctx.out_dir, corners, report, board)}};
 }
 
 }  // namespace omni3d

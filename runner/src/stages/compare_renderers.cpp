@@ -58,6 +58,7 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
     options.pov_export.texels_per_metre = x->as_double(1.0, 1e5);
   }
   options.threads = ctx.threads;
+  ctx.params_read();
 
   nlohmann::json metrics = nlohmann::json::object();
   nlohmann::json table = {

@@ -25,7 +25,9 @@ nlohmann::json read_numbers(const ConfigNode& node) {
 nlohmann::json run_echo_stage(const ConfigNode& params, StageContext& ctx) {
   const nlohmann::json metrics = read_numbers(params.at("metrics"));
   if (!metrics.is_object()) throw params.at("metrics").error("expected a mapping of numbers");
-  if (auto fail = params.find("fail")) {
+  const auto fail = params.find("fail");
+  ctx.params_read();
+  if (fail) {
     write_file_atomic(ctx.out_dir / "partial.txt", "written before the failure\n");
     throw EstimationError(fail->as_string());
   }

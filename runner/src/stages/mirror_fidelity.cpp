@@ -239,7 +239,7 @@ std::vector<double> read_list(const ConfigNode& params, const char* key, double 
 
 }  // namespace
 
-json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& /*ctx*/) {
+json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& ctx) {
   const HyperbolicMirror mirror = read_mirror(params.at("mirror"));
   if (const std::string reason = mirror.invalid_reason(); !reason.empty()) {
     throw params.at("mirror").error(reason);
@@ -255,6 +255,7 @@ json run_mirror_fidelity_stage(const ConfigNode& params, StageContext& /*ctx*/) 
   if (distances.empty()) throw params.at("distances_m").error("needs at least one distance");
   const std::vector<double> displacements = read_list(params, "displacements_mm", 0.0, 50.0);
   const std::vector<double> tilts = read_list(params, "tilts_deg", 0.0, 20.0);
+  ctx.params_read();
 
   const std::vector<Eigen::Vector3d> points =
       mirror_grid_points(mirror, radial, azimuthal, inner, distances);

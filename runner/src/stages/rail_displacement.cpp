@@ -33,7 +33,8 @@ nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContex
   const Eigen::Vector3d direction = Eigen::Vector3d(d[0], d[1], d[2]).normalized();
   const std::vector<double> steps = params.at("steps").as_doubles();
   const std::vector<stages::PlacedBoard> boards = stages::read_boards(params.at("boards"));
-  const double noise_px = params.get_or<double>("noise_px", 0.0);
+  const double noise_px = stages::read_noise_px(params);
+  ctx.params_read();
   const UnifiedCamera<double> unified = sensor.unified_camera();
 
   std::mt19937_64 rng(ctx.seed);

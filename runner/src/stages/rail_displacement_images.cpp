@@ -47,6 +47,7 @@ nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, Stag
   const std::string sensor_name = params.get_or<std::string>("sensor_name", "low");
   const std::vector<ExpectedBoard> boards = stages::read_expected_boards(params.at("boards"));
   const UnifiedCamera<double> unified = stages::read_sensor(params.at("sensor")).unified_camera();
+  ctx.params_read();
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   const auto images = stages::frame_files(folder, sensor_name, params.at("render_stage"));
   if (images.size() < 2) throw params.at("render_stage").error("the rail needs two frames or more");
@@ -77,8 +78,8 @@ nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, Stag
     for (size_t b = 0; b < boards.size(); ++b) {
       const BoardDetection &first = found[0].boards[b], &here = found[j].boards[b];
       if (first.found && here.found) {
-        views.push_back(
-            {boards[b].name, boards[b].spec.points(), first.corners_px, here.corners_px});
+        views.push_back({boards[b].name, boards[b].spec.points(), first.corners_px, here.corners_px,
+                         !first.order_unambiguous || !here.order_unambiguous});
       }
     }
     if (views.empty()) {

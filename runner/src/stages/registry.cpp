@@ -13,12 +13,14 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"rail_displacement", run_rail_displacement_stage},
       {"rail_displacement_images", run_rail_displacement_images_stage},
       {"render", run_render_stage},
+      {"slam", run_slam_stage},
       {"stereo_relative_pose", run_stereo_relative_pose_stage},
       {"stereo_relative_pose_images", run_stereo_relative_pose_images_stage},
       {"triangulation_distance", run_triangulation_distance_stage},
       {"triangulation_grids", run_triangulation_grids_stage},
       {"triangulation_grids_images", run_triangulation_grids_images_stage},
       {"calibration", run_calibration_stage},
+      {"corner_accuracy", run_corner_accuracy_stage},
   };
   return kRegistry;
 }

@@ -8,8 +8,10 @@
 //              trajectory: scenes/trajectories/calib_set_a.yaml, samples_per_axis: 4,
 //              bits: 16, noise: {read_sigma: 0.002, shot_scale: 0.0, blur_sigma_px: 0.0},
 //              range: false}
+//   noise may also hold `degradation: {...}` (render_options.h, sim/README.md).
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
+#include "render_options.h"
 #include "stages.h"
 
 namespace omni3d {
@@ -30,15 +32,12 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
     const std::string bits = v->as_choice({"8", "16", "float"});
     options.bits = bits == "8" ? ImageBits::k8 : bits == "16" ? ImageBits::k16 : ImageBits::kFloat;
   }
-  if (auto noise = params.find("noise")) {
-    if (auto v = noise->find("read_sigma")) options.noise.read_sigma = v->as_double(0.0, 1.0);
-    if (auto v = noise->find("shot_scale")) options.noise.shot_scale = v->as_double(0.0, 1.0);
-    if (auto v = noise->find("blur_sigma_px")) options.noise.blur_sigma_px = v->as_double(0.0, 50);
-  }
+  if (auto noise = params.find("noise")) stages::read_sensor_effects(*noise, &options);
   if (auto v = params.find("exposure")) options.exposure = v->as_double(1e-6, 1e6);
   options.write_range = params.get_or("range", false);
   options.seed = ctx.seed;
   options.threads = ctx.threads;
+  ctx.params_read();
   const sim::SequenceTruth truth =
       sim::render_sequence(scene, rig, trajectory, options, ctx.out_dir);
 
@@ -58,9 +57,10 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   for (const sim::SensorTruth& sensor : truth.sensors) {
     metrics["rim_radius_px"][sensor.name] = sensor.rim_radius_px;
   }
-  return {{"metrics", metrics},
-          {"tables", nlohmann::json::array()},
-          {"files", {"truth.json", "trajectory_truth.tum", "odometry.tum", "frames"}}};
+  // The sequence folder (io/SEQUENCE.md): cam0/ for the first sensor, cam1/ for the second.
+  nlohmann::json files = {"truth.json", "trajectory_truth.tum", "odometry.tum", "cam0"};
+  if (truth.sensors.size() > 1) files.push_back("cam1");
+  return {{"metrics", metrics}, {"tables", nlohmann::json::array()}, {"files", files}};
 }
 
 }  // namespace omni3d

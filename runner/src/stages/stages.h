@@ -12,6 +12,8 @@ nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params,
 nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 nlohmann::json run_calibration_stage(const ConfigNode& params,
                                      StageContext& ctx);  // calibration.cpp
+nlohmann::json run_corner_accuracy_stage(const ConfigNode& params,
+                                         StageContext& ctx);  // corner_accuracy.cpp
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContext& ctx);
@@ -19,5 +21,6 @@ nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, Stag
 nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
+nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx);  // slam.cpp
 
 }  // namespace omni3d

@@ -79,9 +79,10 @@ nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageCon
   const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
   const double baseline = params.at("baseline").as_double(1e-3, 10.0);
   const std::vector<stages::PlacedBoard> boards = stages::read_boards(params.at("boards"));
-  const double noise_px = params.get_or<double>("noise_px", 0.0);
+  const double noise_px = stages::read_noise_px(params);
   StereoCalibrationOptions options;
   options.refine_intrinsics = params.get_or<bool>("refine_intrinsics", false);
+  ctx.params_read();
 
   const Rigid3d low_from_rig = stages::rig_from_sensor_at(0.0).inverse();
   const Rigid3d high_from_rig = stages::rig_from_sensor_at(baseline).inverse();

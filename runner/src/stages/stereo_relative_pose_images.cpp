@@ -10,6 +10,8 @@
 //       sensor: {...}               # the sensors' design (stereo_scene.h): the estimator uses
 //                                   # its exact unified model (calibration isolated)
 //       corner_refinement: gnomonic # or raw: cornerSubPix in the raw image only (corner_refine.h)
+//       calib_low: calib_low/calib.yaml   # optional: estimated intrinsics (an earlier stage's
+//       calib_high: calib_high/calib.yaml #   calib.yaml, relative to the scenario's output)
 // Metrics also score the detected corners against truth.json's exact pixels (corners.*).
 #include <algorithm>
 #include <cmath>
@@ -18,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/board_pairs.h"
@@ -86,6 +89,13 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   const BoardSpec board{b.at("cols").as_int(2, 100), b.at("rows").as_int(2, 100),
                         b.at("square").as_double(1e-3, 10.0)};
   const CatadioptricSensor sensor = stages::read_sensor(params.at("sensor"));
+  BoardDetectionOptions detection;
+  if (const auto node = params.find("corner_refinement")) {
+    detection.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
+  }
+  // Calibrations written by earlier stages: named now, read once the check pass is over.
+  const auto calib_low = params.find("calib_low"), calib_high = params.find("calib_high");
+  ctx.params_read();
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   // The sequence pairs them by time stamp.
   const std::vector<std::filesystem::path> low =
@@ -93,22 +103,24 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   const std::vector<std::filesystem::path> high =
       stages::frame_files(folder, "high", params.at("render_stage"));
 
-  BoardDetectionOptions detection;
-  if (const auto node = params.find("corner_refinement")) {
-    detection.gnomonic_refinement = node->as_choice({"gnomonic", "raw"}) == "gnomonic";
+  UnifiedCamera<double> low_camera = sensor.unified_camera(), high_camera = low_camera;
+  if (calib_low) low_camera = read_calibration_file(ctx.scenario_out_dir / calib_low->as_string());
+  if (calib_high) {
+    high_camera = read_calibration_file(ctx.scenario_out_dir / calib_high->as_string());
   }
-
-  const UnifiedCamera<double> unified = sensor.unified_camera();
-  const BoardPairs pairs = detect_board_pairs(low, high, board, unified, unified, detection);
+  const BoardPairs pairs = detect_board_pairs(low, high, board, low_camera, high_camera, detection);
   if (pairs.views.empty()) throw EstimationError("no pair with the board detected in both images");
-  const StereoCalibrationReport r = calibrate_stereo(unified, unified, pairs.views, {});
+  const StereoCalibrationReport r = calibrate_stereo(low_camera, high_camera, pairs.views, {});
   write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
 
   std::ostringstream note;
   note << pairs.views.size() << " of " << low.size() << " rendered pairs (" << render
        << "), board detected in both images (omni3d_board), "
-       << "intrinsics: the exact unified model of the sensors' design (calibration isolated).";
+       << (params.has("calib_low") ? "intrinsics: the calibration files given."
+                                   : "intrinsics: the exact unified model of the sensors' design "
+                                     "(calibration isolated).");
   for (const std::string& why : pairs.skipped) note << " Skipped " << why << ".";
+  if (!r.order_note.empty()) note << " Corner order: " << r.order_note << ".";
   const std::filesystem::path truth_file = folder / "truth.json";
   const nlohmann::json truth = nlohmann::json::parse(read_text_file(truth_file));
   nlohmann::json result = table3_result(r, true_high_from_low(truth, truth_file), note.str());

@@ -21,6 +21,11 @@ CatadioptricSensor read_sensor(const ConfigNode& node) {
   return CatadioptricSensor(mirror, camera, CatadioptricSensor::nominal_placement(mirror));
 }
 
+double read_noise_px(const ConfigNode& params) {
+  const auto node = params.find("noise_px");
+  return node ? node->as_double(0.0, 100.0) : 0.0;
+}
+
 std::vector<PlacedBoard> read_boards(const ConfigNode& list) {
   std::vector<PlacedBoard> boards;
   for (const ConfigNode& node : list.items()) {

@@ -34,6 +34,8 @@ struct PlacedBoard {
 };
 
 std::vector<PlacedBoard> read_boards(const ConfigNode& list);
+// `noise_px` (optional, default 0): the std of the Gaussian noise added to exact corner pixels.
+double read_noise_px(const ConfigNode& params);
 
 Rigid3d rig_from_sensor_at(double height);
 

@@ -22,9 +22,12 @@
 #include <random>
 #include <sstream>
 
+#include "figure_data.h"
+#include "omni3d/geometry/epipolar_curve.h"
 #include "omni3d/geometry/triangulation.h"
 #include "omni3d/io/error.h"
 #include "omni3d/reports/paper_values.h"
+#include "omni3d/stereo/board_order.h"
 #include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
 #include "stages.h"
@@ -41,6 +44,7 @@ struct EstimatorRig {
 EstimatorRig estimator_rig(const ConfigNode& params, const StageContext& ctx,
                            const CatadioptricSensor& sensor, const Rigid3d& true_high_from_low) {
   if (const auto from = params.find("rig_from_stage")) {
+    if (ctx.check_only) return {};  // the check pass: the earlier stage has not run yet
     const auto file = ctx.scenario_out_dir / from->as_string() / "RIG.yaml";
     return {read_rig_yaml(file), "estimated (" + from->as_string() + "/RIG.yaml)"};
   }
@@ -107,6 +111,8 @@ struct GridSight {
 
 struct GridScore {
   Stats plane_mid, plane_opt, point_opt, range;
+  std::vector<Eigen::Vector3d> optimal_in_low;  // per corner, for the figures
+  std::vector<double> plane_opt_mm;
 };
 
 // Triangulates every corner with the estimator's rig and scores it: distance to the TRUE wall
@@ -119,12 +125,93 @@ GridScore score_grid(const StereoRig& rig, const GridSight& grid) {
     const Eigen::Vector3d& truth = grid.truth_in_low[k];
     s.plane_mid.add(std::abs(grid.normal_in_low.dot(t.midpoint_in_low - grid.on_plane_in_low)) *
                     1e3);
-    s.plane_opt.add(std::abs(grid.normal_in_low.dot(t.optimal_in_low - grid.on_plane_in_low)) *
-                    1e3);
+    const double plane_opt_mm =
+        std::abs(grid.normal_in_low.dot(t.optimal_in_low - grid.on_plane_in_low)) * 1e3;
+    s.plane_opt.add(plane_opt_mm);
+    s.plane_opt_mm.push_back(plane_opt_mm);
+    s.optimal_in_low.push_back(t.optimal_in_low);
     s.point_opt.add((t.optimal_in_low - truth).norm() * 1e3);
     s.range.add(truth.norm());
   }
   return s;
+}
+
+// Fig 16: the triangulated corners against their true walls seen from above (the low sensor's
+// x-y plane), and the error of each corner.
+nlohmann::json grid_figures(const std::filesystem::path& out_dir,
+                            const std::vector<GridSight>& sights,
+                            const std::vector<std::pair<std::string, GridScore>>& scores) {
+  nlohmann::json top = nlohmann::json::array(), errors = nlohmann::json::array();
+  nlohmann::json wall_x = nlohmann::json::array(), wall_y = nlohmann::json::array();
+  int index = 0;
+  for (size_t g = 0; g < scores.size(); ++g) {
+    nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array();
+    nlohmann::json corner = nlohmann::json::array();
+    for (const Eigen::Vector3d& p : scores[g].second.optimal_in_low) {
+      x.push_back(p.x()), y.push_back(p.y()), corner.push_back(index++);
+    }
+    for (const Eigen::Vector3d& p : sights[g].truth_in_low) {
+      wall_x.push_back(p.x()), wall_y.push_back(p.y());
+    }
+    top.push_back({{"label", scores[g].first}, {"x", x}, {"y", y}, {"style", "points"}});
+    errors.push_back({{"label", scores[g].first},
+                      {"x", corner},
+                      {"y", scores[g].second.plane_opt_mm},
+                      {"style", "points"}});
+  }
+  top.push_back({{"label", "true corners (walls)"},
+                 {"x", wall_x},
+                 {"y", wall_y},
+                 {"style", "points"},
+                 {"marker", "."},
+                 {"color", "#999999"}});
+  const nlohmann::json top_panel = {{"kind", "xy"},      {"series", top}, {"xlabel", "x (m)"},
+                                    {"ylabel", "y (m)"}, {"equal", true}, {"title", "top view"}};
+  const nlohmann::json error_panel = {{"kind", "xy"},
+                                      {"series", errors},
+                                      {"xlabel", "corner"},
+                                      {"ylabel", "distance to the true wall (mm)"},
+                                      {"title", "error per corner"}};
+  return nlohmann::json::array(
+      {stages::figure(out_dir, "grids", "Triangulated grids against their walls (Fig 16)",
+                      "Optimal angular triangulation, in the low sensor's frame; the error is the "
+                      "distance of each corner to its true wall plane.",
+                      {top_panel, error_panel})});
+}
+
+// Fig 14 on the rendered pair: a few detected corners of the low image (the first, middle and
+// last of each grid) and their epipolar curves in the high image, through the estimator's rig,
+// with the corners detected there (each should lie on its curve).
+nlohmann::json epipolar_figure(const std::filesystem::path& out_dir, const StereoRig& rig,
+                               const std::filesystem::path& low_image,
+                               const std::filesystem::path& high_image,
+                               const std::vector<GridSight>& sights) {
+  std::vector<Eigen::Vector2d> picked_low, picked_high;
+  nlohmann::json curves = nlohmann::json::array();
+  for (const GridSight& grid : sights) {
+    for (const size_t k : {size_t{0}, grid.low.size() / 2, grid.low.size() - 1}) {
+      picked_low.push_back(grid.low[k]);
+      picked_high.push_back(grid.high[k]);
+      for (const Polyline& line : epipolar_curve(rig.low, rig.high, rig.high_from_low, grid.low[k]))
+        curves.push_back(stages::points_json(line));
+    }
+  }
+  const nlohmann::json low_panel = {
+      {"kind", "image"},
+      {"image", stages::relative_to(low_image, out_dir)},
+      {"title", "low sensor"},
+      {"overlays", {{{"label", "chosen corners"}, {"points", stages::points_json(picked_low)}}}}};
+  const nlohmann::json high_panel = {
+      {"kind", "image"},
+      {"image", stages::relative_to(high_image, out_dir)},
+      {"title", "high sensor"},
+      {"overlays",
+       {{{"label", "epipolar curves"}, {"polylines", curves}},
+        {{"label", "detected corners"}, {"points", stages::points_json(picked_high)}}}}};
+  return stages::figure(out_dir, "epipolar", "Epipolar curves on the rendered pair (Fig 14)",
+                        "Curves through the estimator's rig; each corner detected in the high "
+                        "image should lie on the curve of its match in the low one.",
+                        {low_panel, high_panel});
 }
 
 // Metrics and the Table 5 table beside the paper's values, grids in the paper's order.
@@ -167,10 +254,12 @@ nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageCont
   const CatadioptricSensor& sensor = setup.sensor;
   const Rigid3d &low_from_rig = setup.low_from_rig, &high_from_rig = setup.high_from_rig;
   const std::vector<stages::PlacedBoard> grids = stages::read_boards(params.at("grids"));
-  const double noise_px = params.get_or<double>("noise_px", 0.0);
+  const double noise_px = stages::read_noise_px(params);
+  ctx.params_read();
 
   std::mt19937_64 rng(ctx.seed);
   std::vector<std::pair<std::string, GridScore>> scores;
+  std::vector<GridSight> sights;
   for (const stages::PlacedBoard& grid : grids) {
     const auto low = stages::observe_board(sensor, low_from_rig, grid, noise_px, rng);
     const auto high = stages::observe_board(sensor, high_from_rig, grid, noise_px, rng);
@@ -186,6 +275,7 @@ nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageCont
     for (const Eigen::Vector3d& p : grid.spec.points())
       sight.truth_in_low.push_back(low_from_rig * (grid.rig_from_board * p));
     scores.emplace_back(grid.name, score_grid(setup.est.rig, sight));
+    sights.push_back(std::move(sight));
   }
   std::ostringstream note;
   note << "Error = distance of each triangulated corner to its TRUE wall plane. Corners: exact "
@@ -193,13 +283,16 @@ nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageCont
        << noise_px
        << " px Gaussian noise per axis (no rendering/detection). Rig: " << setup.est.source
        << ". Paper: real images, walls from a laser range-finder.";
-  return table5_result(scores, note.str());
+  nlohmann::json result = table5_result(scores, note.str());
+  result["figures"] = grid_figures(ctx.out_dir, sights, scores);
+  return result;
 }
 
 nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, StageContext& ctx) {
   const TriangulationSetup setup = read_triangulation_setup(params, ctx);
   const std::string render = params.at("render_stage").as_string();
   const std::vector<ExpectedBoard> grids = stages::read_expected_boards(params.at("grids"));
+  ctx.params_read();
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   const auto low_files = stages::frame_files(folder, "low", params.at("render_stage"));
   const auto high_files = stages::frame_files(folder, "high", params.at("render_stage"));
@@ -223,6 +316,7 @@ nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, St
       low_from_rig *
       stages::pose_from_json(truth.at("frames").at(0).at("world_from_rig")).inverse();
   std::vector<std::pair<std::string, GridScore>> scores;
+  std::vector<GridSight> sights;
   std::ostringstream missing;
   for (size_t g = 0; g < grids.size(); ++g) {
     const BoardDetection &l = low[0].boards[g], &h = high[0].boards[g];
@@ -240,15 +334,21 @@ nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, St
     }
     const Rigid3d low_from_board =
         low_from_world * stages::pose_from_json(board->at("world_from_board"));
+    // A grid with cols + rows even may be numbered from opposite ends in the two images: the
+    // rig decides (board_order.h).
+    std::vector<StereoView> pair = {{grids[g].name, grids[g].spec.points(), l.corners_px,
+                                     h.corners_px, !l.order_unambiguous || !h.order_unambiguous}};
+    resolve_board_orders(setup.est.rig.low, setup.est.rig.high, setup.est.rig.high_from_low, &pair);
     GridSight sight{grids[g].name,
                     l.corners_px,
-                    h.corners_px,
+                    pair[0].corners_high,
                     {},
                     low_from_board.rotation * Eigen::Vector3d::UnitZ(),
                     low_from_board.translation};
     for (const Eigen::Vector3d& p : grids[g].spec.points())
       sight.truth_in_low.push_back(low_from_board * p);
     scores.emplace_back(grids[g].name, score_grid(setup.est.rig, sight));
+    sights.push_back(std::move(sight));
   }
   if (scores.empty()) throw EstimationError("no grid detected in both images:" + missing.str());
   const stages::CornerAccuracy acc_low = stages::corner_accuracy(truth, "low", grids, low);
@@ -261,6 +361,9 @@ nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, St
        << " px, low / high), matched by grid and corner index. Rig: " << source
        << ". Paper: real images, walls from a laser range-finder." << missing.str();
   nlohmann::json result = table5_result(scores, note.str());
+  result["figures"] = grid_figures(ctx.out_dir, sights, scores);
+  result["figures"].push_back(
+      epipolar_figure(ctx.out_dir, setup.est.rig, low_files[0], high_files[0], sights));
   result["metrics"]["grids_found"] = static_cast<int>(scores.size());
   result["metrics"]["corner_error_max_px"] = std::max(acc_low.max_px, acc_high.max_px);
   result["metrics"]["corner_error_mean_px"] =
@@ -280,7 +383,8 @@ nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageC
   const int azimuths = params.get_or<int>("azimuths", 16);
   const double elevation = params.get_or<double>("elevation_deg", 0.0) * M_PI / 180.0;
   const int trials = params.get_or<int>("trials", 20);
-  const double noise_px = params.get_or<double>("noise_px", 0.0);
+  const double noise_px = stages::read_noise_px(params);
+  ctx.params_read();
 
   std::mt19937_64 rng(ctx.seed);
   nlohmann::json rows = nlohmann::json::array(), metrics = nlohmann::json::object();
@@ -332,7 +436,17 @@ nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageC
                             "omni3d midpoint (%)", "not triangulated"}},
                           {"rows", rows},
                           {"note", note.str()}};
-  return {{"metrics", metrics}, {"tables", {table}}, {"files", nlohmann::json::array()}};
+  const nlohmann::json panel = {{"kind", "table"}, {"table", 0},
+                                {"x", 0},          {"y", {2, 4, 1}},
+                                {"logx", true},    {"ylabel", "relative 3-D error (%)"}};
+  const nlohmann::json figure = {{"name", "error_vs_distance"},
+                                 {"title", "Triangulation error against distance"},
+                                 {"caption", "The table above, omni3d beside the paper's values."},
+                                 {"panels", {panel}}};
+  return {{"metrics", metrics},
+          {"tables", {table}},
+          {"files", nlohmann::json::array()},
+          {"figures", {figure}}};
 }
 
 }  // namespace omni3d

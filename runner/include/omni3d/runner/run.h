@@ -32,6 +32,9 @@ struct RunOptions {
   bool check = false;                     // evaluate the checks, write junit.xml
   int threads = 0;                        // passed to the stages; 0: all cores
   bool progress = false;                  // progress lines on stderr
+  // With check: compare each check with the stored baseline in this folder (baseline.h) too.
+  std::filesystem::path baseline_dir;
+  bool update_baseline = false;  // with check: rewrite the baselines in baseline_dir instead
 };
 
 struct ScenarioOutcome {
@@ -61,9 +64,12 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
 
 // The checks evaluated against a metrics JSON: one entry per check, {"metric", "max"/"min",
 // "value" (absent when missing), "passed", "why", "message"}. A missing or non-numeric metric
-// fails.
-nlohmann::json evaluate_checks(const std::vector<CheckSpec>& checks, const nlohmann::json& metrics);
-// JUnit XML: one <testsuite> per scenario, one <testcase> per check.
+// fails. With a baseline (load_baseline()), also "baseline" and "tolerance" (the allowed
+// worsening), and a check whose value got worse than that fails, as does one without a baseline.
+nlohmann::json evaluate_checks(const std::vector<CheckSpec>& checks, const nlohmann::json& metrics,
+                               const nlohmann::json* baseline = nullptr);
+// JUnit XML: one <testsuite> per scenario, one <testcase> per check, whose properties are the
+// value, the threshold and (when compared) the baseline and tolerance.
 std::string junit_xml(const std::vector<nlohmann::json>& metrics);
 
 // A stage's seed: the scenario seed mixed with the stage's index (splitmix64).

@@ -13,6 +13,11 @@
 // The report is written from this JSON alone; thresholds in the scenario name metrics as
 // "<stage name>.<metric key>" (nested keys joined by dots).
 //
+// A stage calls ctx.params_read() once it has read and checked every parameter, before any work
+// and before it reads earlier stages' outputs: the runner first runs every stage of every scenario
+// up to that call (check_only), so that a typo or a bad value in the last stage is an error before
+// the first stage runs.
+//
 // Stages that score against truth are the only code that reads truth files; the estimator
 // functions they call take images or observations only.
 #include <cstdint>
@@ -36,6 +41,13 @@ struct StageContext {
   std::uint64_t seed = 0;                  // the scenario's seed, mixed with the stage index
   int threads = 0;                         // 0: all cores
   const nlohmann::json* earlier_stages = nullptr;  // {"<stage name>": <stage result>, ...}
+  bool check_only = false;  // the check pass: params_read() ends the stage there
+
+  // Thrown by params_read() in the check pass (caught by the runner, never an error).
+  struct ParamsChecked {};
+  void params_read() const {
+    if (check_only) throw ParamsChecked{};
+  }
 
   std::filesystem::path resolve(const std::string& relative) const {
     std::filesystem::path p(relative);

@@ -39,9 +39,11 @@ struct PovrayResult {
 // Throws InputError ("POV-Ray not found ...") when there is none.
 std::filesystem::path find_povray(const std::string& executable = "");
 
-// Renders `pov_file` (run from its own folder: POV-Ray's default file I/O security only lets it
-// read and write there) to <stem>.povray.exr beside it, then box-filters it. Throws InputError
-// when POV-Ray is missing or fails (the message quotes the end of its log).
+// Renders `pov_file` (run from its own folder, with a povray.conf that permits file I/O in that
+// folder only) to <stem>.povray.exr beside it, then box-filters it. A file with any directive
+// other than #version and #declare (what the exporter writes) is refused unrun: POV-Ray 3.7's
+// own file I/O restrictions are not applied (see povray_runner.cpp). Throws InputError when
+// POV-Ray is missing or fails (the message quotes the end of its log).
 PovrayResult render_with_povray(const std::filesystem::path& pov_file, int width, int height,
                                 const PovrayOptions& options);
 

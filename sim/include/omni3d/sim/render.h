@@ -20,6 +20,7 @@
 #include <opencv2/core.hpp>
 
 #include "omni3d/io/image_io.h"
+#include "omni3d/sim/degrade.h"
 #include "omni3d/sim/rig.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/trajectory.h"
@@ -48,6 +49,7 @@ struct RenderOptions {
   ImageBits bits = ImageBits::k16;  // PNG depth (k8, k16) or kFloat for EXR images
   double exposure = 1.0;            // image value = exposure * radiance, clamped to [0, 1]
   SensorNoise noise;                // applied after rendering, seeded from `seed`
+  Degradation degradation;          // defocus, vignetting, gain, gamma, JPEG, motion (degrade.h)
   std::uint64_t seed = 1;           // noise and odometry
   bool write_range = false;         // also write NNNNNN_<sensor>_range.exr (distance from F,
                                     // metres, 0 = none) and _points.exr (xyz, sensor frame)
@@ -108,8 +110,8 @@ class Renderer {
 // integers, the pixel's footprint is [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5]). Deterministic.
 Eigen::Vector2d pixel_sample(int x, int y, int a, int b, int n, PixelSampling sampling);
 
-// Noise, blur and quantisation of a rendered image into the file's pixel type. Deterministic in
-// `seed` (the same image and seed give the same bytes).
+// Blur, optics, noise, gain and encoding (degrade.h) of a rendered image into [0, 1]. Deterministic
+// in `seed` (the same image and seed give the same bytes).
 cv::Mat finish_image(const RenderedImage& image, const RenderOptions& options, std::uint64_t seed);
 
 // Truth of one frame for every sensor (exact corner pixels, visibility).

@@ -55,6 +55,11 @@ struct TrajectorySpec {
   OdometryNoise odometry;
 };
 
+// The number of frames sample_trajectory gives, as a double so that an absurd path (1 km at
+// 1 um per frame) is measured rather than overflowing; at least 1.
+double trajectory_frame_count(const TrajectorySpec& spec);
+// Every frame; std::invalid_argument when there would be more than limits::kMaxFrames
+// (parse_trajectory refuses such files with their line first).
 std::vector<TrajectoryFrame> sample_trajectory(const TrajectorySpec& spec);
 // Noisy wheel odometry integrated from frames[0]'s pose (planar: x, y, heading). Seeded.
 std::vector<TrajectoryFrame> simulate_odometry(const std::vector<TrajectoryFrame>& frames,

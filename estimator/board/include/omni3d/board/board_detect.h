@@ -6,11 +6,14 @@
 //    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
 // 2. cv::findChessboardCornersSB on perspective views rendered through that model: first views
 //    centred where checker-like saddle points (negative Hessian determinant) cluster, then a ring
-//    of views around the mirror axis, and, if all fail, the raw image itself.
+//    of views around the mirror axis, and, if all fail, the raw image itself. A quick pass over
+//    all of them first; then, only when it saw no grid at all, an exhaustive search of the first
+//    few views. A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its
+//    size in the reason (a wrong --board is reported in a fraction of a second).
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
-//    are straight.
+//    are straight; of the two grids the smoother is kept (choose_smoother_grid).
 // 4. Order (order_board_corners): corner k = row * cols + col of BoardSpec, the board frame's z
 //    pointing away from the viewer (x, y, z right-handed as seen from the front: in a non-mirrored
 //    view x -> y turns clockwise on screen; the model's sign of gamma_u * gamma_v says whether the
@@ -47,9 +50,13 @@ struct BoardDetectionOptions {
   double view_fov_deg = 100.0;                 // field of view of each perspective view
   int view_size_px = 640;                      // side of each perspective view
   bool try_raw = true;                         // also try the raw image when every view fails
-  int max_subpix_window = 7;                   // half-size limit of cornerSubPix's window, pixels
+  // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
+  // pass finds no grid at all; it costs about a second per view (fail fast: issue 12).
+  int exhaustive_views = 3;
+  int max_subpix_window = 7;        // half-size limit of cornerSubPix's window, pixels
   bool gnomonic_refinement = true;  // then refine_corners_gnomonic under the detection's model
   CornerRefineOptions gnomonic;     // its options (its max_window: max_subpix_window)
+  bool choose_smoother = true;      // keep the smoother of the two grids (choose_smoother_grid)
   // When set, used instead of the approximate model from the mirror circle.
   std::optional<UnifiedCamera<double>> camera;
   std::string invalid_reason() const;
@@ -68,8 +75,13 @@ struct BoardDetection {
 UnifiedCamera<double> approximate_camera(const MirrorCircle& circle, double rim_zs,
                                          bool mirror_reflection);
 
+// Empty when `board` can be searched for in images, else why not: OpenCV's
+// findChessboardCornersSB needs more than 2 inner corners each way.
+std::string undetectable_board_reason(const BoardSpec& board);
+
 class BoardDetector {
  public:
+  // Throws EstimationError for an invalid or undetectable board or invalid options.
   BoardDetector(BoardSpec board, BoardDetectionOptions options);
 
   BoardDetection detect(const cv::Mat& image) const;
@@ -101,8 +113,9 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
 
 // The detectors' whole refinement of a found grid (BoardSpec order, raw pixels): refine_corners
 // with options.max_subpix_window, then, when options.gnomonic_refinement, refine_corners_gnomonic
-// under `camera` (the detection's model) with options.gnomonic.
-void refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
+// under `camera` (the detection's model) with options.gnomonic, kept when options.choose_smoother
+// finds its grid the smoother (corner_refine.h). Returns whether the gnomonic corners are kept.
+bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
                              const BoardDetectionOptions& options,
                              const UnifiedCamera<double>& camera,
                              std::vector<Eigen::Vector2d>* corners);

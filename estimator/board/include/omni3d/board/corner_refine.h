@@ -17,6 +17,13 @@
 //   4. repeat from the refined corner (`iterations`).
 //
 //   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
+//
+// Which refinement to trust needs no truth (choose_smoother_grid): a board's corners lie on
+// smooth curves, so the third differences of the corners along its rows and columns (zero for any
+// mapping that is quadratic along them) measure what the refinement added that is not smooth:
+// noise, and biases that alternate with the corners' colour polarity (an illumination gradient
+// across a patch, JPEG blocks). Per board the smoother of cornerSubPix's and the gnomonic grid is
+// kept. Measured against truth over blur, noise, JPEG, distance and tilt: scenarios/corners/.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -65,5 +72,16 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
                                             const UnifiedCamera<double>& camera,
                                             const CornerRefineOptions& options,
                                             std::vector<Eigen::Vector2d>* corners);
+
+// The roughness of a grid (BoardSpec order, pixels): the mean squared third difference
+// c[i] - 3 c[i+1] + 3 c[i+2] - c[i+3] along every row and column (px^2, both axes; its
+// noise-only value is 40 sigma^2 for independent corner errors of sigma per axis). 0 when no line
+// has 4 corners.
+double grid_roughness(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corners);
+
+// Of two refinements of one grid, the smoother (grid_roughness); `first` on a tie. Returns whether
+// `second` was chosen.
+bool choose_smoother_grid(const BoardSpec& board, const std::vector<Eigen::Vector2d>& second,
+                          std::vector<Eigen::Vector2d>* first);
 
 }  // namespace omni3d

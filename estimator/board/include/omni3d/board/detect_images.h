@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "omni3d/board/board_detect.h"
@@ -20,6 +21,16 @@ namespace omni3d {
 // then rethrows the first exception in index order. Per-image work that stores its result at
 // index i therefore gives the same results, and the same error, for any thread count.
 void for_each_image_in_parallel(size_t count, int threads, const std::function<void(size_t)>& work);
+
+// The checks every set of calibration images gets before any board is searched for, each an
+// InputError naming the file: at most limits::kMaxViews images; all of one size (the first
+// image's; `sizes` may hold the first images only, as they are read); a board whose squares would
+// be smaller than limits::kMinPixelsPerSquare even if it filled the image cannot be found in it.
+void check_view_count(size_t count, const std::string& flag);
+void check_same_image_size(const std::vector<std::filesystem::path>& files,
+                           const std::vector<cv::Size>& sizes);
+void check_board_fits(const BoardSpec& board, const cv::Size& image_size,
+                      const std::filesystem::path& file);
 
 // Results do not depend on `threads` (each image is independent, results kept in input order).
 CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,

@@ -17,6 +17,7 @@
 // every board in the same pose, a failed solve) and InputError-free: inputs are data, not files.
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,8 @@ struct CalibrationOptions {
   std::string invalid_reason() const;
 };
 
+inline constexpr double kCorrelationWarning = 0.99;
+
 struct ViewResult {
   std::string name;
   Rigid3d sensor_from_board;
@@ -90,6 +93,11 @@ struct CalibrationReport {
   // Standard deviation of each intrinsic (0 for fixed ones); NaN when the covariance is
   // rank-deficient (then covariance_message says why).
   std::array<double, 11> std_dev{};
+  // Correlation of the intrinsics (NaN for fixed ones or without covariance), and one warning
+  // per pair correlated above kCorrelationWarning in absolute value ("xi and gamma_u correlate
+  // 0.9953 ..."): such parameters are not separately determined by the views.
+  Eigen::Matrix<double, 11, 11> correlation = Eigen::Matrix<double, 11, 11>::Constant(NAN);
+  std::vector<std::string> correlation_warnings;
   bool covariance_ok = false;
   std::string covariance_message;
   int iterations = 0;

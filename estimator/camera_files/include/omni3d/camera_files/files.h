@@ -34,6 +34,9 @@ struct CameraFile {
 // Our named fields, read from a mapping inside any YAML (every key is read; the caller calls
 // check_all_used() on the enclosing document). The parameters must be valid.
 UnifiedCamera<double> read_unified_camera(const ConfigNode& node);
+// The unified model of a calibration file (CALIB.yaml): our named fields at the top level or
+// under `camera:`; the file's other keys belong to its writer and are not checked.
+UnifiedCamera<double> read_calibration_file(const std::filesystem::path& file);
 // The same fields as YAML text, each line indented by `indent` spaces; numbers round-trip exactly.
 std::string unified_camera_yaml(const UnifiedCamera<double>& camera, int indent = 0);
 

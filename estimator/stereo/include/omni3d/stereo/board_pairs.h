@@ -1,7 +1,9 @@
 #pragma once
 // Board corners in pairs of images (low, high) for stereo calibration: the board is detected in
 // each image (omni3d_board's BoardDetector); a pair becomes a StereoView when both detections
-// succeed with an unambiguous corner order. Pairs left out are listed with the reason.
+// succeed (with order_ambiguous set when the board's 180-degree order is not fixed by its
+// colours: calibrate_stereo resolves it, board_order.h). Pairs left out are listed with the
+// reason.
 //
 //   BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
 //   calibrate_stereo(low, high, pairs.views, {});   // pairs.skipped: "file: reason"

@@ -15,6 +15,7 @@
 //   r.rig.high_from_low, r.rig.baseline_m(), r.rms_px, r.translation_std_m ...
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct StereoView {
   std::vector<Eigen::Vector3d> board_points;
   std::vector<Eigen::Vector2d> corners_low;
   std::vector<Eigen::Vector2d> corners_high;
+  // The board's corners may be numbered from opposite ends in the two images (cols + rows even;
+  // board_order.h): calibrate_stereo resolves it before anything else.
+  bool order_ambiguous = false;
 };
 
 struct StereoCalibrationOptions {
@@ -44,6 +48,9 @@ struct StereoCalibrationOptions {
   double huber_px = 0.0;           // > 0: Huber loss with this scale (pixels)
   int max_iterations = 100;        // Levenberg-Marquardt iterations
   bool compute_covariance = true;  // standard deviations from ceres::Covariance
+  // A known high_from_low (e.g. a rig file) that decides the order of ambiguous views
+  // (board_order.h); without it the views' agreement decides.
+  std::optional<Rigid3d> order_prior;
   std::string invalid_reason() const;
 };
 
@@ -64,6 +71,8 @@ struct StereoCalibrationReport {
   double baseline_std_m = NAN;
   std::array<double, 11> low_intrinsics_std{};  // 0 when not refined / fixed
   std::array<double, 11> high_intrinsics_std{};
+  std::vector<bool> high_order_reversed;  // per view: the 180-degree ambiguity resolved by reversal
+  std::string order_note;                 // how ambiguous orders were decided (board_order.h)
 
   std::string brief() const;
 };

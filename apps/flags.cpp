@@ -1,0 +1,30 @@
+#include <string>
+
+#include "commands.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
+
+namespace omni3d::apps {
+
+CLI::Option* add_threads_option(CLI::App* cmd, const std::string& name, int* threads,
+                                const std::string& help) {
+  // Checked while the command line is parsed (an InputError: exit 2), before the command runs.
+  const auto check = [name](const std::string& text) {
+    long long value = 0;
+    size_t used = 0;
+    try {
+      value = std::stoll(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size()) {
+      throw InputError("command line", 0, name, "expected a whole number, got '" + text + "'");
+    }
+    resolved_thread_count(value, name);
+  };
+  return cmd
+      ->add_option(name, *threads, help + " (at most " + std::to_string(limits::kMaxThreads) + ")")
+      ->each(check);
+}
+
+}  // namespace omni3d::apps

@@ -1,0 +1,21 @@
+#pragma once
+// The TUM RGB-D trajectory text format (evo, rpg_trajectory_evaluation read it): one pose a line,
+// `t tx ty tz qx qy qz qw`, world_from_body; '#' starts a comment.
+//
+//   Trajectory truth = read_tum_file(dir / "trajectory_truth.tum");
+//   write_file_atomic(out / "trajectory.tum", tum_text(estimate));
+#include <filesystem>
+#include <string>
+
+#include "omni3d/eval/trajectory.h"
+
+namespace omni3d::eval {
+
+// Throws InputError naming the file and line of a malformed line or a non-unit quaternion.
+Trajectory read_tum_file(const std::filesystem::path& file);
+Trajectory parse_tum(const std::string& text, const std::string& file_name);
+
+// Nine significant digits for time, positions and quaternions (sub-micrometre at 1 km).
+std::string tum_text(const Trajectory& trajectory);
+
+}  // namespace omni3d::eval

@@ -1,0 +1,204 @@
+#include "omni3d/eval/trajectory_metrics.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "omni3d/io/error.h"
+
+namespace omni3d::eval {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+void require_pairs(const AssociatedPairs& pairs, int n, const char* what) {
+  if (pairs.size() < n) {
+    throw EstimationError(std::string(what) + ": needs at least " + std::to_string(n) +
+                          " associated poses, got " + std::to_string(pairs.size()));
+  }
+}
+
+double rms(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+  const double upper = v[mid];
+  if (v.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
+}
+
+Alignment umeyama_alignment(const AssociatedPairs& pairs, bool with_scale) {
+  Eigen::Matrix3Xd est(3, pairs.size()), ref(3, pairs.size());
+  for (int i = 0; i < pairs.size(); ++i) {
+    est.col(i) = pairs.estimate[i].translation;
+    ref.col(i) = pairs.reference[i].translation;
+  }
+  const Eigen::Matrix4d m = Eigen::umeyama(est, ref, with_scale);
+  Alignment a;
+  a.scale = with_scale ? m.topLeftCorner<3, 3>().determinant() > 0
+                             ? std::cbrt(m.topLeftCorner<3, 3>().determinant())
+                             : 1.0
+                       : 1.0;
+  a.reference_from_estimate = Rigid3d(Eigen::Matrix3d(m.topLeftCorner<3, 3>() / a.scale),
+                                      Eigen::Vector3d(m.topRightCorner<3, 1>()));
+  return a;
+}
+
+}  // namespace
+
+std::string to_string(AlignmentKind kind) {
+  switch (kind) {
+    case AlignmentKind::kNone:
+      return "none";
+    case AlignmentKind::kFirstPose:
+      return "first_pose";
+    case AlignmentKind::kSE3:
+      return "se3";
+    case AlignmentKind::kSim3:
+      return "sim3";
+  }
+  return "?";
+}
+
+AlignmentKind alignment_kind_from_string(const std::string& name) {
+  for (AlignmentKind k : {AlignmentKind::kNone, AlignmentKind::kFirstPose, AlignmentKind::kSE3,
+                          AlignmentKind::kSim3}) {
+    if (to_string(k) == name) return k;
+  }
+  throw std::invalid_argument("unknown alignment '" + name + "' (none, first_pose, se3, sim3)");
+}
+
+Rigid3d Alignment::apply(const Rigid3d& world_from_body) const {
+  const Rigid3d scaled(world_from_body.rotation, scale * world_from_body.translation);
+  return reference_from_estimate * scaled;
+}
+
+Alignment align(const AssociatedPairs& pairs, AlignmentKind kind) {
+  Alignment a;
+  switch (kind) {
+    case AlignmentKind::kNone:
+      break;
+    case AlignmentKind::kFirstPose:
+      require_pairs(pairs, 1, "first-pose alignment");
+      a.reference_from_estimate = pairs.reference.front() * pairs.estimate.front().inverse();
+      break;
+    case AlignmentKind::kSE3:
+    case AlignmentKind::kSim3:
+      require_pairs(pairs, 3, "Umeyama alignment");
+      a = umeyama_alignment(pairs, kind == AlignmentKind::kSim3);
+      break;
+  }
+  a.kind = kind;
+  return a;
+}
+
+AbsoluteError absolute_trajectory_error(const AssociatedPairs& pairs, const Alignment& alignment) {
+  require_pairs(pairs, 1, "absolute trajectory error");
+  AbsoluteError r;
+  r.alignment = alignment;
+  r.pairs = pairs.size();
+  std::vector<double> rotation_deg;
+  for (int i = 0; i < pairs.size(); ++i) {
+    const Rigid3d aligned = alignment.apply(pairs.estimate[i]);
+    r.errors_m.push_back((aligned.translation - pairs.reference[i].translation).norm());
+    rotation_deg.push_back(rotation_angle_between(aligned, pairs.reference[i]) * kRadToDeg);
+  }
+  r.rmse_m = rms(r.errors_m);
+  r.mean_m = mean(r.errors_m);
+  r.median_m = median(r.errors_m);
+  r.max_m = *std::max_element(r.errors_m.begin(), r.errors_m.end());
+  r.rotation_rmse_deg = rms(rotation_deg);
+  return r;
+}
+
+RelativeError relative_pose_error(const AssociatedPairs& pairs,
+                                  const std::vector<double>& lengths_m) {
+  require_pairs(pairs, 2, "relative pose error");
+  const std::vector<double> d = distances_travelled(pairs.reference);
+  RelativeError r;
+  std::vector<double> all_t, all_r;
+  for (double length : lengths_m) {
+    if (!(length > 0)) throw std::invalid_argument("relative_pose_error: lengths must be > 0");
+    RelativeErrorAtLength at;
+    at.length_m = length;
+    std::vector<double> t_pct, r_deg_m, t_m;
+    for (int i = 0; i < pairs.size(); ++i) {
+      const auto j_it = std::lower_bound(d.begin() + i, d.end(), d[i] + length);
+      if (j_it == d.end()) break;
+      const int j = static_cast<int>(j_it - d.begin());
+      const Rigid3d ref_ij = pairs.reference[i].inverse() * pairs.reference[j];
+      const Rigid3d est_ij = pairs.estimate[i].inverse() * pairs.estimate[j];
+      const Rigid3d e = ref_ij.inverse() * est_ij;
+      t_m.push_back(e.translation.norm());
+      t_pct.push_back(e.translation.norm() / length * 100.0);
+      r_deg_m.push_back(Eigen::AngleAxisd(e.rotation).angle() * kRadToDeg / length);
+    }
+    if (t_pct.empty()) continue;
+    at.segments = static_cast<int>(t_pct.size());
+    at.translation_pct = mean(t_pct);
+    at.rotation_deg_per_m = mean(r_deg_m);
+    at.translation_rmse_m = rms(t_m);
+    all_t.insert(all_t.end(), t_pct.begin(), t_pct.end());
+    all_r.insert(all_r.end(), r_deg_m.begin(), r_deg_m.end());
+    r.lengths.push_back(at);
+  }
+  r.translation_pct = mean(all_t);
+  r.rotation_deg_per_m = mean(all_r);
+  return r;
+}
+
+Drift drift(const AssociatedPairs& pairs) {
+  require_pairs(pairs, 2, "drift");
+  const Alignment first = align(pairs, AlignmentKind::kFirstPose);
+  const std::vector<double> d = distances_travelled(pairs.reference);
+  Drift r;
+  r.path_length_m = d.back();
+  if (!(r.path_length_m > 0)) throw EstimationError("drift: the reference does not move");
+  std::vector<double> pct;
+  for (int k = 0; k < pairs.size(); ++k) {
+    const double e =
+        (first.apply(pairs.estimate[k]).translation - pairs.reference[k].translation).norm();
+    r.max_error_m = std::max(r.max_error_m, e);
+    if (d[k] >= 0.1 * r.path_length_m) pct.push_back(e / d[k] * 100.0);
+    if (k + 1 == pairs.size()) r.final_error_m = e;
+  }
+  r.final_pct = r.final_error_m / r.path_length_m * 100.0;
+  r.mean_pct = mean(pct);
+  return r;
+}
+
+AssociatedPairs associate(const Trajectory& estimate, const Trajectory& reference, double max_dt) {
+  AssociatedPairs pairs;
+  std::size_t j = 0;
+  for (const TimedPose& e : estimate) {
+    while (j < reference.size() && reference[j].t < e.t - max_dt) ++j;
+    if (j < reference.size() && std::abs(reference[j].t - e.t) <= max_dt) {
+      pairs.t.push_back(e.t);
+      pairs.estimate.push_back(e.world_from_body);
+      pairs.reference.push_back(reference[j].world_from_body);
+    }
+  }
+  return pairs;
+}
+
+std::vector<double> distances_travelled(const std::vector<Rigid3d>& poses) {
+  std::vector<double> d(poses.size(), 0.0);
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    d[i] = d[i - 1] + (poses[i].translation - poses[i - 1].translation).norm();
+  }
+  return d;
+}
+
+}  // namespace omni3d::eval

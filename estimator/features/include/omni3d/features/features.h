@@ -1,0 +1,68 @@
+#pragma once
+// Features of one image of a catadioptric sensor, inside the mirror disc, each lifted onto the
+// equivalence sphere (eq 6). SIFT (Lowe 2004, the paper's choice) by default; ORB and AKAZE are
+// faster options.
+//
+//   FeatureDetector detector(FeatureOptions{});
+//   SensorFeatures f = detector.detect(gray8, mask, calibrated_low_camera);
+//   f.bearings[i] is the unit bearing of f.keypoints[i], f.descriptors.row(i) its descriptor
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+
+#include "omni3d/model/unified_camera.h"
+
+namespace omni3d {
+
+enum class FeatureType { kSift, kOrb, kAkaze };
+// "sift", "orb", "akaze"; std::invalid_argument otherwise.
+FeatureType feature_type_from_string(const std::string& name);
+std::string to_string(FeatureType type);
+
+struct FeatureOptions {
+  FeatureType type = FeatureType::kSift;
+  int max_features = 2000;      // strongest kept (SIFT nfeatures, ORB nfeatures)
+  double sift_contrast = 0.02;  // SIFT contrastThreshold (renders are low in contrast)
+  std::string invalid_reason() const;
+};
+
+struct SensorFeatures {
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;                    // one row per keypoint
+  std::vector<Eigen::Vector3d> bearings;  // unit, in the sensor frame
+  int size() const { return static_cast<int>(keypoints.size()); }
+};
+
+// Both images of one stereo frame.
+struct FrameFeatures {
+  SensorFeatures low, high;
+};
+
+class FeatureDetector {
+ public:
+  explicit FeatureDetector(const FeatureOptions& options);
+  // gray: 8-bit, one channel. mask: 8-bit, non-zero where features may be (the mirror disc),
+  // or empty. Keypoints whose pixel does not lift through `camera` are dropped.
+  SensorFeatures detect(const cv::Mat& gray, const cv::Mat& mask,
+                        const UnifiedCamera<double>& camera) const;
+  // Euclidean (SIFT) or Hamming (ORB, AKAZE) descriptors.
+  int norm_type() const;
+  const FeatureOptions& options() const { return options_; }
+
+ private:
+  FeatureOptions options_;
+  cv::Ptr<cv::Feature2D> feature2d_;
+};
+
+// Any image read_image() returns -> 8-bit grey, scaled by its 99.5th percentile (so linear
+// renders and 8-bit captures look alike to the detector).
+cv::Mat to_gray8(const cv::Mat& image);
+
+// 255 inside the disc (centre, radius_px), 0 elsewhere.
+cv::Mat disc_mask(int width, int height, const Eigen::Vector2d& centre, double radius_px);
+
+}  // namespace omni3d

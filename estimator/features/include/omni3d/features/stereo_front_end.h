@@ -1,0 +1,38 @@
+#pragma once
+// Features of a stereo frame: both images converted to 8-bit grey, masked to their mirror disc,
+// detected in parallel (one thread per sensor) and lifted with each sensor's calibration.
+//
+//   StereoFrontEnd front(rig.low, rig.high, FeatureOptions{}, mask_low, mask_high);
+//   StereoFrontEnd::Timing timing;
+//   FrameFeatures f = front.features(read_image(low_png), read_image(high_png), &timing);
+#include <filesystem>
+
+#include "omni3d/features/features.h"
+
+namespace omni3d {
+
+class StereoFrontEnd {
+ public:
+  StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,
+                 const FeatureOptions& options, cv::Mat mask_low, cv::Mat mask_high);
+
+  struct Timing {
+    double convert_s = 0, detect_s = 0;  // wall clock of the frame's two images
+  };
+  // Images as read_image() returns them; a mask that is empty or of another size than its image
+  // is ignored.
+  FrameFeatures features(const cv::Mat& low, const cv::Mat& high, Timing* timing = nullptr) const;
+  const FeatureDetector& detector() const { return detector_; }
+
+ private:
+  UnifiedCamera<double> low_, high_;
+  FeatureDetector detector_;
+  cv::Mat mask_low_, mask_high_;
+};
+
+// The mask of a sensor: `mask_file` (255 inside the disc) when it exists, else the mirror's
+// border circle found in `image` (find_mirror_circle) shrunk by `margin_px`, else no mask.
+cv::Mat mirror_mask(const std::filesystem::path& mask_file, const cv::Mat& image,
+                    double margin_px = 4.0);
+
+}  // namespace omni3d

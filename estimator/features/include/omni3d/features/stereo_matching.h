@@ -1,0 +1,43 @@
+#pragma once
+// Stereo matches between the low and high images of one frame, constrained by the rig's epipolar
+// geometry on the sphere: a pair is a candidate only when eq 16's angle between the high bearing
+// and the epipolar plane of the low one (E = [t]x R of the calibrated high_from_low) is small;
+// among candidates the nearest descriptor wins, with the ratio test and a mutual check. Each match
+// is triangulated (optimal angular triangulation) in the low sensor's frame.
+//
+//   StereoMatches m = match_stereo(frame_low, frame_high, rig.high_from_low, norm, {});
+//   for (const StereoMatch& s : m) s.point_in_low ...
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omni3d/features/features.h"
+#include "omni3d/model/rigid3.h"
+
+namespace omni3d {
+
+struct StereoMatchOptions {
+  double max_epipolar_angle_rad = 3e-3;  // eq 16 gate for candidates (and the triangulation)
+  double ratio = 0.8;                    // best / second best descriptor distance
+  double min_parallax_rad = 2e-3;        // angle between the two rays at the point
+  double max_depth_m = 60.0;             // farther points carry no depth at this baseline
+};
+
+struct StereoMatch {
+  int low = -1, high = -1;  // feature indices
+  Eigen::Vector3d point_in_low = Eigen::Vector3d::Zero();
+};
+using StereoMatches = std::vector<StereoMatch>;
+
+StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high,
+                           const Rigid3d& high_from_low, int norm_type,
+                           const StereoMatchOptions& options);
+
+// Ratio test and mutual check over a candidate mask (rows: query features, columns: train
+// features; non-zero where the pair may match; an empty mask allows every pair): the matches
+// (query, train) that are each other's best and pass the ratio test in both directions.
+std::vector<std::pair<int, int>> mutual_ratio_matches(const cv::Mat& query, const cv::Mat& train,
+                                                      int norm_type, double ratio,
+                                                      const cv::Mat& mask = cv::Mat());
+
+}  // namespace omni3d

@@ -1,0 +1,55 @@
+#include "omni3d/features/stereo_front_end.h"
+
+#include <chrono>
+#include <thread>
+
+#include "omni3d/board/mirror_circle.h"
+#include "omni3d/io/image_io.h"
+
+namespace omni3d {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+cv::Mat usable_mask(const cv::Mat& mask, const cv::Mat& image) {
+  return mask.size() == image.size() ? mask : cv::Mat();
+}
+
+}  // namespace
+
+StereoFrontEnd::StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,
+                               const FeatureOptions& options, cv::Mat mask_low, cv::Mat mask_high)
+    : low_(low), high_(high), detector_(options), mask_low_(mask_low), mask_high_(mask_high) {}
+
+FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high,
+                                       Timing* timing) const {
+  auto start = std::chrono::steady_clock::now();
+  const cv::Mat gray_low = to_gray8(low), gray_high = to_gray8(high);
+  if (timing) timing->convert_s = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  FrameFeatures f;
+  std::thread high_thread(
+      [&] { f.high = detector_.detect(gray_high, usable_mask(mask_high_, gray_high), high_); });
+  f.low = detector_.detect(gray_low, usable_mask(mask_low_, gray_low), low_);
+  high_thread.join();
+  if (timing) timing->detect_s = seconds_since(start);
+  return f;
+}
+
+cv::Mat mirror_mask(const std::filesystem::path& mask_file, const cv::Mat& image,
+                    double margin_px) {
+  if (!mask_file.empty() && std::filesystem::exists(mask_file)) {
+    cv::Mat mask = read_image(mask_file);
+    if (mask.depth() != CV_8U)
+      mask.convertTo(mask, CV_8U, mask.depth() == CV_16U ? 1.0 / 257 : 255);
+    return mask;
+  }
+  if (image.empty()) return cv::Mat();
+  const std::optional<MirrorCircle> circle = find_mirror_circle(to_gray_float(image));
+  if (!circle) return cv::Mat();
+  return disc_mask(image.cols, image.rows, circle->centre, circle->radius_px - margin_px);
+}
+
+}  // namespace omni3d

@@ -1,0 +1,93 @@
+#pragma once
+// Bundle adjustment of the stereo rig (paper section 4.2): eq 19's reprojection error over the
+// keyframes' poses and the landmarks, with eq 20's projection of the rig as one device,
+// P = K o D o H o C o W: W the keyframe's low_from_world, C the calibrated high_from_low (the
+// identity for the low sensor), H, D, K the unified model (eqs 2-4). Ceres' Levenberg-Marquardt
+// solves eq 21; rotations on ceres::EigenQuaternionManifold; a robust loss; the Schur complement
+// (Fig 11's structure) with DENSE_SCHUR for small problems and SPARSE_SCHUR for large ones.
+//
+//   BundleAdjustmentReport r = bundle_adjust(rig, {.variable_keyframes = {5, 6, 7}}, &map);
+//   global: bundle_adjust(rig, global_window(map), &map);
+#include <string>
+#include <vector>
+
+#include <ceres/autodiff_cost_function.h>
+
+#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/model/stereo_rig.h"
+#include "omni3d/slam/slam_map.h"
+
+namespace omni3d {
+
+// Eq 20 for one observation. Parameter blocks:
+//   [0] low_from_world rotation, Eigen quaternion storage (x, y, z, w)
+//   [1] low_from_world translation, metres
+//   [2] point in the world frame, metres
+// Residuals: 2, pixels. The sensor's intrinsics and (for the high sensor) high_from_low are
+// fixed: the sensor is calibrated (section 4.2).
+struct StereoRigProjectionError {
+  StereoRigProjectionError(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_low,
+                           const Eigen::Vector2d& observed_px)
+      : intrinsics_(camera.params()),
+        sensor_from_low_(sensor_from_low),
+        observed_px_(observed_px) {}
+
+  template <typename T>
+  bool operator()(const T* rotation_xyzw, const T* translation, const T* point,
+                  T* residuals) const {
+    using Vec3 = Eigen::Matrix<T, 3, 1>;
+    const Eigen::Map<const Eigen::Quaternion<T>> low_from_world_q(rotation_xyzw);
+    const Eigen::Map<const Vec3> low_from_world_t(translation);
+    const Vec3 point_in_low = low_from_world_q * Eigen::Map<const Vec3>(point) + low_from_world_t;
+    const Rigid3<T> c = sensor_from_low_.cast<T>();  // C of eq 20
+    const Vec3 point_in_sensor = c.rotation * point_in_low + c.translation;
+    const Eigen::Matrix<T, 11, 1> intrinsics = intrinsics_.cast<T>();
+    return unified_pixel_residual(intrinsics.data(), point_in_sensor, observed_px_, residuals);
+  }
+
+  static ceres::CostFunction* Create(const UnifiedCamera<double>& camera,
+                                     const Rigid3d& sensor_from_low,
+                                     const Eigen::Vector2d& observed_px) {
+    return new ceres::AutoDiffCostFunction<StereoRigProjectionError, 2, 4, 3, 3>(
+        new StereoRigProjectionError(camera, sensor_from_low, observed_px));
+  }
+
+ private:
+  Eigen::Matrix<double, 11, 1> intrinsics_;
+  Rigid3d sensor_from_low_;
+  Eigen::Vector2d observed_px_;
+};
+
+struct BundleAdjustmentOptions {
+  std::vector<int> variable_keyframes;  // optimised; every other keyframe that sees one of their
+                                        // landmarks is held (local BA), and so is the first
+                                        // keyframe of each segment when it is variable (gauge)
+  double huber_px = 1.0;                // robust loss scale, pixels
+  int max_iterations = 50;
+  int dense_schur_max_keyframes = 30;  // DENSE_SCHUR up to this many poses, SPARSE_SCHUR above
+  double max_outlier_px = 4.0;         // observations above this after solving are dropped
+};
+
+struct BundleAdjustmentReport {
+  int variable_keyframes = 0, fixed_keyframes = 0, landmarks = 0, observations = 0;
+  std::string linear_solver;
+  double initial_rms_px = 0, final_rms_px = 0;
+  int iterations = 0;
+  int outliers_removed = 0;
+  double seconds = 0;
+  std::string brief() const;
+};
+
+// Every keyframe variable (the first of each segment held): the global BA.
+BundleAdjustmentOptions global_window(const SlamMap& map);
+
+// Solves in place: poses of the variable keyframes and their landmarks. Deterministic (one
+// thread).
+BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmentOptions& options,
+                                     SlamMap* map);
+
+// Pixel residual of one observation (nullopt when the point does not project).
+bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const Landmark& landmark,
+                          const Observation& obs, Eigen::Vector2d* residual);
+
+}  // namespace omni3d

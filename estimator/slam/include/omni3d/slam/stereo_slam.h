@@ -1,0 +1,151 @@
+#pragma once
+// The stereo SLAM of section 4: per frame, features and stereo matches (omni3d_features), the
+// motion from the last keyframe (absolute pose from its landmarks, or the paper's essential matrix
+// with eq 18's scale), keyframes, a local bundle adjustment over a sliding window, and a global
+// one at the end. A frame that cannot be used is reported and skipped; when tracking against the
+// last keyframe fails the older keyframes are tried (relocalised), and when all fail tracking is
+// re-initialised at the last pose in a new map segment (lost). Nothing here reads truth.
+//
+//   StereoSlam slam(rig, SlamOptions{});
+//   for (frame ...) { FrameLog log = slam.track(i, t, front_end.features(low_img, high_img)); }
+//   slam.finish();                                   // global BA
+//   eval::Trajectory tum = slam.trajectory();        // world_from_low, world = first low frame
+#include <string>
+#include <vector>
+
+#include "omni3d/eval/trajectory.h"
+#include "omni3d/features/features.h"
+#include "omni3d/features/stereo_matching.h"
+#include "omni3d/features/temporal_matching.h"
+#include "omni3d/model/stereo_rig.h"
+#include "omni3d/slam/absolute_pose.h"
+#include "omni3d/slam/bundle_adjustment.h"
+#include "omni3d/slam/motion_essential.h"
+#include "omni3d/slam/slam_map.h"
+
+namespace omni3d {
+
+enum class MotionInitialisation {
+  kAbsolutePose,  // P3P / GP3P on the last keyframe's landmarks (OpenGV)
+  kEssential,     // the paper: E on bearings at k-1, k, scale from eq 18
+};
+// "absolute_pose", "essential"; std::invalid_argument otherwise.
+MotionInitialisation motion_initialisation_from_string(const std::string& name);
+std::string to_string(MotionInitialisation m);
+
+struct SlamOptions {
+  StereoMatchOptions stereo;
+  double temporal_ratio = 0.8;  // ratio test of the temporal matches
+  int norm_type = 4;            // cv::NORM_L2 (SIFT); cv::NORM_HAMMING = 6 for ORB/AKAZE
+  MotionInitialisation initialisation = MotionInitialisation::kAbsolutePose;
+  AbsolutePoseOptions absolute;
+  EssentialMotionOptions essential;
+  int min_features = 40;                     // per image, else the frame is skipped
+  int min_stereo_matches = 15;               // else the frame is skipped
+  int min_inliers = 15;                      // tracked landmarks needed to accept a motion
+  double keyframe_min_translation_m = 0.05;  // a frame that moved less is not a keyframe
+  double keyframe_min_rotation_rad = 0.05;
+  int local_window = 5;            // keyframes optimised by the local BA
+  int relocalise_keyframes = 5;    // older keyframes tried when the last one fails
+  BundleAdjustmentOptions bundle;  // robust loss, iterations (variable_keyframes unused)
+  bool local_bundle_adjustment = true;
+  // Loop closure: each new keyframe votes (nearest descriptors, ratio test) among the keyframes at
+  // least loop_min_separation older; the winner with loop_min_votes is checked geometrically
+  // (absolute pose on its landmarks, loop_min_inliers); then a pose graph spreads the correction,
+  // the loop's landmarks are merged and a global BA runs.
+  bool loop_closure = false;
+  int loop_min_separation = 15;
+  int loop_min_votes = 30;
+  int loop_min_inliers = 30;
+  int loop_query_features = 500;         // strongest features of the new keyframe that vote
+  int loop_features_per_keyframe = 300;  // descriptors of each old keyframe in the vote
+  std::string invalid_reason() const;
+};
+
+enum class TrackState { kInitialised, kTracking, kRelocalised, kLost, kSkipped };
+std::string to_string(TrackState s);
+
+struct FrameLog {
+  int frame = -1;
+  double t = 0;
+  int features_low = 0, features_high = 0;
+  int stereo_matches = 0;
+  int temporal_matches = 0;  // low <-> low against the keyframe tracked from
+  int inliers = 0;           // landmarks consistent with the accepted motion
+  bool keyframe = false;
+  double ba_seconds = 0;  // local BA after this frame (0 when none)
+  TrackState state = TrackState::kSkipped;
+  std::string message;  // why skipped / lost / relocalised
+};
+
+class StereoSlam {
+ public:
+  StereoSlam(const StereoRig& rig, const SlamOptions& options);
+
+  FrameLog track(int frame, double t, const FrameFeatures& features);
+  // A frame whose images could not be read or used at all.
+  FrameLog skip(int frame, double t, const std::string& why);
+  // The global bundle adjustment over every keyframe.
+  BundleAdjustmentReport finish();
+
+  // world_from_low of every frame that has a pose, world = the low sensor at the first one.
+  eval::Trajectory trajectory() const;
+  const SlamMap& map() const { return map_; }
+  const std::vector<BundleAdjustmentReport>& local_reports() const { return local_reports_; }
+  struct LoopClosure {
+    int frame = -1, matched_frame = -1, inliers = 0, votes = 0;
+    BundleAdjustmentReport global;
+  };
+  const std::vector<LoopClosure>& loops() const { return loops_; }
+
+ private:
+  struct KeyframeData {
+    FrameFeatures features;
+    StereoMatches stereo;
+    std::vector<int> stereo_of_low;     // index into stereo per low feature, or -1
+    std::vector<int> landmark_of_low;   // landmark per low feature, or -1
+    std::vector<int> landmark_of_high;  // landmark per high feature, or -1
+  };
+  struct FramePose {
+    int frame;
+    double t;
+    int keyframe;
+    Rigid3d keyframe_from_low;
+  };
+  struct Association {
+    int low_feature, landmark;
+  };
+  struct Located {
+    bool success = false;
+    std::string why_not;
+    Rigid3d world_from_low;
+    int temporal_matches = 0;
+    std::vector<Association> associations;  // inliers of the accepted pose
+  };
+
+  Located locate(int ref, const FrameFeatures& cur, const StereoMatches& stereo) const;
+  Rigid3d essential_motion(int ref, const KeyframeData& ref_data, const FrameFeatures& cur,
+                           const StereoMatches& stereo, const std::vector<FeatureMatch>& low,
+                           std::string* why_not, bool* ok) const;
+  void add_keyframe(int frame, double t, const Rigid3d& world_from_low, FrameFeatures features,
+                    StereoMatches stereo, const std::vector<Association>& associations);
+  double local_bundle_adjustment();
+  // After keyframe k was added: place recognition, geometric check, pose graph, merge, global BA.
+  bool close_loop(int k, std::string* message);
+  int vote_loop_candidate(int k, int* votes) const;
+  void correct_with_pose_graph(int j, int k, const Rigid3d& world_from_k);
+  void merge_landmarks(int k, const std::vector<Association>& associations);
+  Rigid3d world_from_keyframe(int k) const { return map_.keyframes[k].world_from_low(); }
+
+  StereoRig rig_;
+  SlamOptions options_;
+  SlamMap map_;
+  std::vector<KeyframeData> data_;
+  std::vector<FramePose> poses_;
+  std::vector<BundleAdjustmentReport> local_reports_;
+  std::vector<LoopClosure> loops_;
+  int segment_ = 0;
+  bool lost_ = false;
+};
+
+}  // namespace omni3d

@@ -1,0 +1,169 @@
+#include "omni3d/slam/bundle_adjustment.h"
+
+#include <ceres/ceres.h>
+#include <ceres/manifold.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace omni3d {
+namespace {
+
+const UnifiedCamera<double>& camera_of(const StereoRig& rig, Sensor s) {
+  return s == Sensor::kLow ? rig.low : rig.high;
+}
+Rigid3d sensor_from_low(const StereoRig& rig, Sensor s) {
+  return s == Sensor::kLow ? Rigid3d() : rig.high_from_low;
+}
+
+// Keyframes whose pose is optimised, and the first keyframe of each segment (held).
+std::vector<char> variable_mask(const SlamMap& map, const std::vector<int>& variable) {
+  std::vector<char> mask(map.keyframes.size(), 0);
+  for (int k : variable) mask.at(k) = 1;
+  for (std::size_t k = 0; k < map.keyframes.size(); ++k) {
+    if (k == 0 || map.keyframes[k].segment != map.keyframes[k - 1].segment) mask[k] = 0;
+  }
+  return mask;
+}
+
+double rms_px(const StereoRig& rig, const SlamMap& map, const std::vector<int>& landmarks) {
+  double sum2 = 0;
+  int n = 0;
+  for (int l : landmarks) {
+    for (const Observation& o : map.landmarks[l].observations) {
+      Eigen::Vector2d r;
+      if (!observation_residual(rig, map.keyframes[o.keyframe], map.landmarks[l], o, &r)) continue;
+      sum2 += r.squaredNorm();
+      ++n;
+    }
+  }
+  return n ? std::sqrt(sum2 / n) : 0.0;
+}
+
+int remove_outliers(const StereoRig& rig, const std::vector<int>& landmarks, double max_px,
+                    SlamMap* map) {
+  int removed = 0;
+  for (int l : landmarks) {
+    Landmark& lm = map->landmarks[l];
+    std::vector<Observation> kept;
+    for (const Observation& o : lm.observations) {
+      Eigen::Vector2d r;
+      if (observation_residual(rig, map->keyframes[o.keyframe], lm, o, &r) && r.norm() <= max_px) {
+        kept.push_back(o);
+      } else {
+        ++removed;
+      }
+    }
+    lm.observations = std::move(kept);
+  }
+  return removed;
+}
+
+}  // namespace
+
+bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const Landmark& landmark,
+                          const Observation& obs, Eigen::Vector2d* residual) {
+  const StereoRigProjectionError error(camera_of(rig, obs.sensor), sensor_from_low(rig, obs.sensor),
+                                       obs.pixel);
+  return error(keyframe.low_from_world.rotation.coeffs().data(),
+               keyframe.low_from_world.translation.data(), landmark.point_in_world.data(),
+               residual->data());
+}
+
+std::string BundleAdjustmentReport::brief() const {
+  std::ostringstream s;
+  s << "BA " << variable_keyframes << "+" << fixed_keyframes << " keyframes, " << landmarks
+    << " points, " << observations << " obs (" << linear_solver << "): " << initial_rms_px << " -> "
+    << final_rms_px << " px in " << iterations << " it, " << seconds << " s";
+  return s.str();
+}
+
+BundleAdjustmentOptions global_window(const SlamMap& map) {
+  BundleAdjustmentOptions o;
+  for (int k = 0; k < static_cast<int>(map.keyframes.size()); ++k)
+    o.variable_keyframes.push_back(k);
+  return o;
+}
+
+namespace {
+
+// One Levenberg-Marquardt solve over the landmarks seen by a variable keyframe.
+void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
+           const std::vector<char>& variable, const std::vector<int>& landmarks, SlamMap* map,
+           BundleAdjustmentReport* report) {
+  ceres::Problem::Options problem_options;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::EigenQuaternionManifold quaternion_manifold;
+  ceres::HuberLoss loss(options.huber_px);
+  std::set<int> used_keyframes;
+  report->observations = 0;
+  for (int l : landmarks) {
+    Landmark& lm = map->landmarks[l];
+    for (const Observation& o : lm.observations) {
+      Keyframe& kf = map->keyframes[o.keyframe];
+      problem.AddResidualBlock(
+          StereoRigProjectionError::Create(camera_of(rig, o.sensor), sensor_from_low(rig, o.sensor),
+                                           o.pixel),
+          &loss, kf.low_from_world.rotation.coeffs().data(), kf.low_from_world.translation.data(),
+          lm.point_in_world.data());
+      ++report->observations;
+      if (used_keyframes.insert(o.keyframe).second) {
+        problem.SetManifold(kf.low_from_world.rotation.coeffs().data(), &quaternion_manifold);
+        if (!variable[o.keyframe]) {
+          problem.SetParameterBlockConstant(kf.low_from_world.rotation.coeffs().data());
+          problem.SetParameterBlockConstant(kf.low_from_world.translation.data());
+        }
+      }
+    }
+  }
+  report->variable_keyframes = report->fixed_keyframes = 0;
+  for (int k : used_keyframes)
+    (variable[k] ? report->variable_keyframes : report->fixed_keyframes)++;
+  if (report->variable_keyframes == 0) return;
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = report->variable_keyframes <= options.dense_schur_max_keyframes
+                                  ? ceres::DENSE_SCHUR
+                                  : ceres::SPARSE_SCHUR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  report->linear_solver = ceres::LinearSolverTypeToString(solver.linear_solver_type);
+  report->iterations += static_cast<int>(summary.iterations.size());
+}
+
+}  // namespace
+
+BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmentOptions& options,
+                                     SlamMap* map) {
+  const auto start = std::chrono::steady_clock::now();
+  BundleAdjustmentReport report;
+  const std::vector<char> variable = variable_mask(*map, options.variable_keyframes);
+  std::vector<int> landmarks;
+  for (int l = 0; l < static_cast<int>(map->landmarks.size()); ++l) {
+    if (map->landmarks[l].observations.size() < 2) continue;  // no depth from one ray
+    for (const Observation& o : map->landmarks[l].observations) {
+      if (variable[o.keyframe]) {
+        landmarks.push_back(l);
+        break;
+      }
+    }
+  }
+  report.landmarks = static_cast<int>(landmarks.size());
+  report.initial_rms_px = rms_px(rig, *map, landmarks);
+  solve(rig, options, variable, landmarks, map, &report);
+  // Outliers cut after the robust solve; once any were cut, solve again without them (the
+  // robust loss still leans a little on gross errors).
+  report.outliers_removed = remove_outliers(rig, landmarks, options.max_outlier_px, map);
+  if (report.outliers_removed > 0) solve(rig, options, variable, landmarks, map, &report);
+  report.final_rms_px = rms_px(rig, *map, landmarks);
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace omni3d

@@ -1,0 +1,307 @@
+#include "omni3d/slam/stereo_slam.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "omni3d/features/temporal_matching.h"
+
+namespace omni3d {
+namespace {
+
+Eigen::Vector2d pixel_of(const SensorFeatures& f, int i) {
+  return Eigen::Vector2d(f.keypoints[i].pt.x, f.keypoints[i].pt.y);
+}
+
+std::vector<int> index_of_low(const StereoMatches& stereo, int low_size) {
+  std::vector<int> of_low(low_size, -1);
+  for (int s = 0; s < static_cast<int>(stereo.size()); ++s) of_low[stereo[s].low] = s;
+  return of_low;
+}
+
+}  // namespace
+
+MotionInitialisation motion_initialisation_from_string(const std::string& name) {
+  for (MotionInitialisation m :
+       {MotionInitialisation::kAbsolutePose, MotionInitialisation::kEssential}) {
+    if (to_string(m) == name) return m;
+  }
+  throw std::invalid_argument("unknown initialisation '" + name + "' (absolute_pose, essential)");
+}
+
+std::string to_string(MotionInitialisation m) {
+  return m == MotionInitialisation::kAbsolutePose ? "absolute_pose" : "essential";
+}
+
+std::string to_string(TrackState s) {
+  switch (s) {
+    case TrackState::kInitialised:
+      return "initialised";
+    case TrackState::kTracking:
+      return "tracking";
+    case TrackState::kRelocalised:
+      return "relocalised";
+    case TrackState::kLost:
+      return "lost";
+    case TrackState::kSkipped:
+      return "skipped";
+  }
+  return "?";
+}
+
+std::string SlamOptions::invalid_reason() const {
+  if (min_inliers < 4) return "min_inliers must be >= 4";
+  if (local_window < 1) return "local_window must be >= 1";
+  if (relocalise_keyframes < 0) return "relocalise_keyframes must be >= 0";
+  if (!(temporal_ratio > 0 && temporal_ratio <= 1)) return "temporal_ratio must be in (0, 1]";
+  return "";
+}
+
+StereoSlam::StereoSlam(const StereoRig& rig, const SlamOptions& options)
+    : rig_(rig), options_(options) {
+  if (const std::string why = options.invalid_reason(); !why.empty()) {
+    throw std::invalid_argument("SlamOptions: " + why);
+  }
+}
+
+FrameLog StereoSlam::skip(int frame, double t, const std::string& why) {
+  FrameLog log;
+  log.frame = frame;
+  log.t = t;
+  log.state = TrackState::kSkipped;
+  log.message = why;
+  return log;
+}
+
+FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
+  FrameLog log;
+  log.frame = frame;
+  log.t = t;
+  log.features_low = features.low.size();
+  log.features_high = features.high.size();
+  if (std::min(log.features_low, log.features_high) < options_.min_features) {
+    return skip(frame, t,
+                "too few features (" + std::to_string(log.features_low) + " low, " +
+                    std::to_string(log.features_high) + " high)");
+  }
+  StereoMatches stereo = match_stereo(features.low, features.high, rig_.high_from_low,
+                                      options_.norm_type, options_.stereo);
+  log.stereo_matches = static_cast<int>(stereo.size());
+  if (log.stereo_matches < options_.min_stereo_matches) {
+    FrameLog skipped =
+        skip(frame, t, "too few stereo matches (" + std::to_string(log.stereo_matches) + ")");
+    skipped.features_low = log.features_low;
+    skipped.features_high = log.features_high;
+    skipped.stereo_matches = log.stereo_matches;
+    return skipped;
+  }
+  if (map_.keyframes.empty() || lost_) {
+    const Rigid3d start = poses_.empty() ? Rigid3d()
+                                         : world_from_keyframe(poses_.back().keyframe) *
+                                               poses_.back().keyframe_from_low;
+    if (lost_) ++segment_;
+    log.state = lost_ ? TrackState::kLost : TrackState::kInitialised;
+    if (lost_) log.message = "tracking lost: re-initialised at the last pose (new map segment)";
+    lost_ = false;
+    add_keyframe(frame, t, start, features, std::move(stereo), {});
+    log.keyframe = true;
+    return log;
+  }
+  const int last = static_cast<int>(map_.keyframes.size()) - 1;
+  Located located;
+  int ref = last;
+  std::string failures;
+  for (; ref >= std::max(0, last - options_.relocalise_keyframes); --ref) {
+    located = locate(ref, features, stereo);
+    if (located.success) break;
+    failures += (failures.empty() ? "" : "; ") + std::string("keyframe ") +
+                std::to_string(map_.keyframes[ref].frame) + ": " + located.why_not;
+  }
+  if (!located.success) {
+    lost_ = true;
+    FrameLog lost = track(frame, t, features);  // re-initialises
+    lost.message += " [" + failures + "]";
+    return lost;
+  }
+  segment_ = map_.keyframes[ref].segment;  // relocalised into an older segment continues it
+  log.temporal_matches = located.temporal_matches;
+  log.inliers = static_cast<int>(located.associations.size());
+  log.state = ref == last ? TrackState::kTracking : TrackState::kRelocalised;
+  if (ref != last)
+    log.message =
+        "relocalised against keyframe of frame " + std::to_string(map_.keyframes[ref].frame);
+  const Rigid3d last_from_cur = world_from_keyframe(last).inverse() * located.world_from_low;
+  const bool moved =
+      last_from_cur.translation.norm() >= options_.keyframe_min_translation_m ||
+      Eigen::AngleAxisd(last_from_cur.rotation).angle() >= options_.keyframe_min_rotation_rad;
+  if (!moved && ref == last) {
+    poses_.push_back({frame, t, last, last_from_cur});
+    if (log.message.empty()) log.message = "still: not a keyframe";
+    return log;
+  }
+  add_keyframe(frame, t, located.world_from_low, features, std::move(stereo), located.associations);
+  log.keyframe = true;
+  if (options_.local_bundle_adjustment) log.ba_seconds = local_bundle_adjustment();
+  std::string loop_message;
+  if (options_.loop_closure &&
+      close_loop(static_cast<int>(map_.keyframes.size()) - 1, &loop_message)) {
+    log.message += (log.message.empty() ? "" : "; ") + loop_message;
+  }
+  return log;
+}
+
+StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
+                                       const StereoMatches& stereo) const {
+  Located out;
+  const KeyframeData& data = data_[ref];
+  const std::vector<FeatureMatch> low =
+      match_temporal(data.features.low, cur.low, options_.norm_type, options_.temporal_ratio);
+  out.temporal_matches = static_cast<int>(low.size());
+  std::vector<BodyRay> rays;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Association> candidates;
+  for (const FeatureMatch& m : low) {
+    const int l = data.landmark_of_low[m.previous];
+    if (l < 0) continue;
+    rays.push_back({Eigen::Vector3d::Zero(), cur.low.bearings[m.current]});
+    points.push_back(map_.landmarks[l].point_in_world);
+    candidates.push_back({m.current, l});
+  }
+  if (options_.absolute.noncentral) {
+    const Rigid3d low_from_high = rig_.high_from_low.inverse();
+    for (const FeatureMatch& m : match_temporal(data.features.high, cur.high, options_.norm_type,
+                                                options_.temporal_ratio)) {
+      const int l = data.landmark_of_high[m.previous];
+      if (l < 0) continue;
+      rays.push_back(
+          {low_from_high.translation, low_from_high.rotation * cur.high.bearings[m.current]});
+      points.push_back(map_.landmarks[l].point_in_world);
+      candidates.push_back({-1, l});  // high rays constrain the pose; associations are low ones
+    }
+  }
+  if (static_cast<int>(rays.size()) < options_.min_inliers) {
+    out.why_not = "too few tracked landmarks (" + std::to_string(rays.size()) + ")";
+    return out;
+  }
+  AbsolutePoseOptions absolute = options_.absolute;
+  absolute.random_seed = options_.absolute.random_seed + static_cast<std::uint64_t>(ref);
+  const AbsolutePoseReport pose = estimate_absolute_pose(rays, points, absolute);
+  bool have_pose = pose.success;
+  out.world_from_low = pose.world_from_body;
+  if (options_.initialisation == MotionInitialisation::kEssential) {
+    bool ok = false;
+    const Rigid3d m = essential_motion(ref, data, cur, stereo, low, &out.why_not, &ok);
+    if (ok) {
+      out.world_from_low = m;
+      have_pose = true;
+    }  // else: E degenerate (e.g. no motion): the absolute pose stands in, if any
+  }
+  if (!have_pose) {
+    if (out.why_not.empty()) out.why_not = "no absolute pose consensus";
+    return out;
+  }
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (candidates[i].low_feature < 0) continue;
+    if (ray_angular_error(out.world_from_low, rays[i], points[i]) <= absolute.max_error_rad) {
+      out.associations.push_back(candidates[i]);
+    }
+  }
+  if (static_cast<int>(out.associations.size()) < options_.min_inliers) {
+    out.why_not = "too few inliers (" + std::to_string(out.associations.size()) + ")";
+    return out;
+  }
+  out.success = true;
+  return out;
+}
+
+Rigid3d StereoSlam::essential_motion(int ref, const KeyframeData& data, const FrameFeatures& cur,
+                                     const StereoMatches& stereo,
+                                     const std::vector<FeatureMatch>& low, std::string* why_not,
+                                     bool* ok) const {
+  std::vector<Eigen::Vector3d> previous, current, points_previous, points_current;
+  const std::vector<int> cur_stereo = index_of_low(stereo, cur.low.size());
+  for (const FeatureMatch& m : low) {
+    previous.push_back(data.features.low.bearings[m.previous]);
+    current.push_back(cur.low.bearings[m.current]);
+    const int sp = data.stereo_of_low[m.previous], sc = cur_stereo[m.current];
+    if (sp >= 0 && sc >= 0) {
+      points_previous.push_back(data.stereo[sp].point_in_low);
+      points_current.push_back(stereo[sc].point_in_low);
+    }
+  }
+  EssentialMotionOptions options = options_.essential;
+  options.relative.random_seed += static_cast<std::uint64_t>(ref);
+  const EssentialMotion m =
+      estimate_motion_essential(previous, current, points_previous, points_current, options);
+  *ok = m.success;
+  if (!m.success) {
+    *why_not = "essential matrix: " + m.why_not;
+    return Rigid3d();
+  }
+  return world_from_keyframe(ref) * m.current_from_previous.inverse();
+}
+
+void StereoSlam::add_keyframe(int frame, double t, const Rigid3d& world_from_low,
+                              FrameFeatures features, StereoMatches stereo,
+                              const std::vector<Association>& associations) {
+  const int k = static_cast<int>(map_.keyframes.size());
+  Keyframe kf;
+  kf.frame = frame;
+  kf.t = t;
+  kf.segment = segment_;
+  kf.set_world_from_low(world_from_low);
+  map_.keyframes.push_back(kf);
+  KeyframeData data;
+  data.stereo_of_low = index_of_low(stereo, features.low.size());
+  data.landmark_of_low.assign(features.low.size(), -1);
+  data.landmark_of_high.assign(features.high.size(), -1);
+  auto observe = [&](int l, int low_feature) {
+    map_.landmarks[l].observations.push_back(
+        {k, Sensor::kLow, pixel_of(features.low, low_feature)});
+    data.landmark_of_low[low_feature] = l;
+    const int s = data.stereo_of_low[low_feature];
+    if (s < 0) return;
+    map_.landmarks[l].observations.push_back(
+        {k, Sensor::kHigh, pixel_of(features.high, stereo[s].high)});
+    data.landmark_of_high[stereo[s].high] = l;
+  };
+  for (const Association& a : associations) observe(a.landmark, a.low_feature);
+  for (const StereoMatch& s : stereo) {
+    if (data.landmark_of_low[s.low] >= 0) continue;
+    map_.landmarks.push_back({world_from_low * s.point_in_low, {}});
+    observe(static_cast<int>(map_.landmarks.size()) - 1, s.low);
+  }
+  data.features = std::move(features);
+  data.stereo = std::move(stereo);
+  data_.push_back(std::move(data));
+  poses_.push_back({frame, t, k, Rigid3d()});
+}
+
+double StereoSlam::local_bundle_adjustment() {
+  BundleAdjustmentOptions options = options_.bundle;
+  options.variable_keyframes.clear();
+  const int last = static_cast<int>(map_.keyframes.size()) - 1;
+  for (int k = std::max(0, last - options_.local_window + 1); k <= last; ++k) {
+    if (map_.keyframes[k].segment == segment_) options.variable_keyframes.push_back(k);
+  }
+  local_reports_.push_back(bundle_adjust(rig_, options, &map_));
+  return local_reports_.back().seconds;
+}
+
+BundleAdjustmentReport StereoSlam::finish() {
+  BundleAdjustmentOptions options = global_window(map_);
+  options.huber_px = options_.bundle.huber_px;
+  options.max_iterations = options_.bundle.max_iterations;
+  options.max_outlier_px = options_.bundle.max_outlier_px;
+  options.dense_schur_max_keyframes = options_.bundle.dense_schur_max_keyframes;
+  return bundle_adjust(rig_, options, &map_);
+}
+
+eval::Trajectory StereoSlam::trajectory() const {
+  eval::Trajectory out;
+  for (const FramePose& p : poses_) {
+    out.push_back({p.t, world_from_keyframe(p.keyframe) * p.keyframe_from_low});
+  }
+  return out;
+}
+
+}  // namespace omni3d

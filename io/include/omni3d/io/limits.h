@@ -1,0 +1,55 @@
+#pragma once
+// The stated limits of omni3d's inputs, in one place (the table in docs/LIMITS.md lists them).
+// Each is checked before anything is allocated, staged or written, and a value beyond it is an
+// InputError that names the value and the limit:
+//
+//   check_limit(spec.width, limits::kMaxImageSide, file, line, "camera.width");
+//   const int threads = resolved_thread_count(options.threads, "--threads");  // 0: all cores
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace omni3d {
+namespace limits {
+
+// Files read as input: regular files only (not a device, a FIFO or a folder), at most this big.
+inline constexpr std::uintmax_t kMaxTextFileBytes = 256ull << 20;    // YAML, JSON, OBJ
+inline constexpr std::uintmax_t kMaxImageFileBytes = 2048ull << 20;  // PNG, EXR, ...
+// YAML: nesting of maps and sequences, and the nodes that aliases may add when expanded
+// (a "billion laughs" file is refused, not expanded).
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr std::int64_t kMaxYamlAliasNodes = 100000;
+// Images read or rendered: each side and the pixel count.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr std::int64_t kMaxImagePixels = 8192ll * 8192;
+// Rendering: n x n samples per pixel.
+inline constexpr int kMaxSamplesPerAxis = 64;
+// Worker threads of any command (0 means all cores, capped at this).
+inline constexpr int kMaxThreads = 256;
+// Checkerboards: inner corners per side; each square needs at least this many pixels.
+inline constexpr int kMaxBoardCornersPerSide = 200;
+inline constexpr int kMinPixelsPerSquare = 4;
+// Images (views) in one calibration, and frames in one trajectory.
+inline constexpr int kMaxViews = 10000;
+inline constexpr int kMaxFrames = 100000;
+
+}  // namespace limits
+
+// An InputError "<what> is V, above the limit of L" when value > limit.
+void check_limit(std::int64_t value, std::int64_t limit, const std::string& file, int line,
+                 const std::string& what);
+// The thread count to use for `requested` (0: all cores, at most limits::kMaxThreads); a
+// negative value or one above the limit is an InputError naming `flag`.
+int resolved_thread_count(std::int64_t requested, const std::string& flag = "--threads");
+// An image size within kMaxImageSide and kMaxImagePixels, else an InputError naming `file`.
+void check_image_size(std::int64_t width, std::int64_t height, const std::string& file, int line,
+                      const std::string& what);
+// `file` is a regular file (following links) of at most `max_bytes`, else an InputError.
+void check_input_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
+// Refuses (an InputError naming `folder` and both sizes) when the file system that will hold
+// `folder` (its nearest existing parent) has fewer than `bytes` available.
+void check_disk_space(const std::filesystem::path& folder, std::uintmax_t bytes);
+// The whole of `file` after check_input_file.
+std::string read_input_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
+
+}  // namespace omni3d

@@ -1,0 +1,230 @@
+#include "omni3d/io/output_path.h"
+
+#include <pwd.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Room left in PATH_MAX and NAME_MAX for the suffix of a temporary name (".partial-4194304").
+constexpr size_t kSuffixRoom = 24;
+constexpr size_t kMaxPathLength = PATH_MAX - 1 - kSuffixRoom;
+constexpr size_t kMaxNameLength = NAME_MAX - kSuffixRoom;
+
+std::string quoted(const fs::path& path) {
+  const std::string text = path.string();
+  return "'" + (text.size() <= 80 ? text : text.substr(0, 60) + "...") + "'";
+}
+
+[[noreturn]] void refuse(const std::string& flag, const std::string& sentence) {
+  throw InputError("command line", 0, flag, sentence);
+}
+
+fs::path parent_of(const fs::path& path) {
+  return path.has_parent_path() ? path.parent_path() : fs::path(".");
+}
+
+fs::file_status status_of(const fs::path& path, bool follow_links) {
+  std::error_code ignored;
+  return follow_links ? fs::status(path, ignored) : fs::symlink_status(path, ignored);
+}
+
+void check_length(const fs::path& path, const std::string& flag) {
+  const size_t length = path.string().size();
+  if (length > kMaxPathLength) {
+    refuse(flag, quoted(path) + " is too long (" + std::to_string(length) +
+                     " characters; at most " + std::to_string(kMaxPathLength) +
+                     "); choose a shorter path");
+  }
+  for (const fs::path& part : path) {
+    const size_t part_length = part.string().size();
+    if (part_length > kMaxNameLength) {
+      refuse(flag, quoted(path) + " has a name of " + std::to_string(part_length) +
+                       " characters (at most " + std::to_string(kMaxNameLength) +
+                       "); choose a shorter name");
+    }
+  }
+}
+
+fs::path canonical_or_self(const fs::path& path) {
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  return ec ? path : canonical;
+}
+
+// `ancestor` equals `path` or is one of the folders above it.
+bool contains(const fs::path& ancestor, const fs::path& path) {
+  auto ancestor_end = ancestor.end();
+  if (!ancestor.empty() && !ancestor.has_filename()) --ancestor_end;  // a trailing separator
+  return std::mismatch(ancestor.begin(), ancestor_end, path.begin(), path.end()).first ==
+         ancestor_end;
+}
+
+bool is_home_folder(const fs::path& canonical) {
+  std::vector<fs::path> homes;
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+    homes.emplace_back(home);
+  }
+  if (const passwd* user = ::getpwuid(::getuid()); user != nullptr && user->pw_dir != nullptr) {
+    homes.emplace_back(user->pw_dir);
+  }
+  return std::any_of(homes.begin(), homes.end(),
+                     [&](const fs::path& home) { return canonical_or_self(home) == canonical; });
+}
+
+void check_free_space(const fs::path& target, const fs::path& folder, const std::string& flag) {
+  struct statvfs disk {};
+  if (::statvfs(folder.c_str(), &disk) != 0) return;  // unknown: the write itself will tell
+  // Some file systems (btrfs) have no inode count: f_files == 0 there.
+  if (disk.f_bavail == 0 || (disk.f_files > 0 && disk.f_favail == 0)) {
+    refuse(flag, quoted(target) + " cannot be written: the disk holding " + quoted(folder) +
+                     " is full; free some space or choose another path");
+  }
+}
+
+// The folder that will hold `target` must be a writable folder with free space. A missing one is
+// an error unless `create_missing` (then the nearest existing folder above it is checked).
+void check_parent(const fs::path& target, fs::path parent, bool create_missing,
+                  const std::string& flag) {
+  if (!fs::exists(status_of(parent, true))) {
+    if (!create_missing) {
+      refuse(flag, quoted(target) + " cannot be written: its folder " + quoted(parent) +
+                       " does not exist; create it first or choose another path");
+    }
+    while (!fs::exists(status_of(parent, true)) && parent.has_parent_path() &&
+           parent.parent_path() != parent) {
+      parent = parent.parent_path();
+    }
+    if (!fs::exists(status_of(parent, true))) parent = ".";
+  }
+  if (!fs::is_directory(status_of(parent, true))) {
+    refuse(flag, quoted(target) + " cannot be written: " + quoted(parent) +
+                     " is a file, not a folder; choose another path");
+  }
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    const std::string why = errno == EROFS
+                                ? "is on a read-only file system"
+                                : std::string("is not writable (") + std::strerror(errno) + ")";
+    refuse(flag, quoted(target) + " cannot be written: the folder " + quoted(parent) + " " + why +
+                     "; choose another path");
+  }
+  check_free_space(target, parent, flag);
+}
+
+}  // namespace
+
+fs::path output_folder_path(const fs::path& folder) {
+  fs::path path = folder.lexically_normal();
+  if (!path.empty() && !path.has_filename() && path.has_relative_path()) {
+    path = path.parent_path();
+  }
+  return path;
+}
+
+bool is_omni3d_output_folder(const fs::path& folder) {
+  return fs::is_directory(status_of(folder, false)) &&
+         fs::is_regular_file(status_of(folder / kOutputMarker, false));
+}
+
+void check_output_file(const fs::path& file, const std::string& flag) {
+  if (file.empty()) refuse(flag, "the path is empty; give the name of a file to write");
+  check_length(file, flag);
+  const std::string name = file.filename().string();
+  if (name.empty() || name == "." || name == "..") {
+    refuse(flag, quoted(file) + " names a folder; give the name of a file to write");
+  }
+  const fs::file_status status = status_of(file, true);
+  if (fs::is_directory(status)) {
+    refuse(flag, quoted(file) + " is a folder; give the name of a file to write");
+  }
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    refuse(flag, quoted(file) +
+                     " is not a regular file (a device, pipe or socket); give the name of a file "
+                     "to write");
+  }
+  check_parent(file, parent_of(file), /*create_missing=*/false, flag);
+}
+
+void check_distinct_outputs(const std::vector<std::pair<std::string, fs::path>>& outputs) {
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (canonical_or_self(outputs[i].second) == canonical_or_self(outputs[j].second)) {
+        refuse(outputs[i].first, quoted(outputs[i].second) + " is also given to " +
+                                     outputs[j].first + "; give each output its own file");
+      }
+    }
+  }
+}
+
+void check_output_folder(const fs::path& folder, const std::string& flag) {
+  if (folder.empty()) refuse(flag, "the path is empty; give the name of a folder to write");
+  const fs::path path = output_folder_path(folder);
+  check_length(path, flag);
+  const fs::path canonical = canonical_or_self(path);
+  if (contains(canonical, canonical_or_self(fs::current_path()))) {
+    refuse(flag, quoted(folder) +
+                     " is the working directory or a folder above it; omni3d replaces an output "
+                     "folder as a whole, so give a new folder, e.g. 'out'");
+  }
+  if (is_home_folder(canonical)) {
+    refuse(flag, quoted(folder) +
+                     " is the home folder; omni3d replaces an output folder as a whole, so give "
+                     "a new folder in it");
+  }
+  const fs::file_status status = status_of(path, false);
+  if (fs::is_symlink(status)) {
+    refuse(flag, quoted(folder) + " is a symbolic link; give a new folder or the real one");
+  }
+  if (fs::exists(status) && !fs::is_directory(status)) {
+    refuse(flag, quoted(folder) + " is a file, not a folder; remove it or choose another path");
+  }
+  std::error_code ec;
+  if (fs::exists(status) && !is_omni3d_output_folder(path) && !fs::is_empty(path, ec)) {
+    refuse(flag, quoted(folder) + " holds files that omni3d did not write (no " + kOutputMarker +
+                     " in it); omni3d replaces an output folder as a whole, so give a new or "
+                     "empty folder");
+  }
+  check_parent(path, parent_of(path), /*create_missing=*/true, flag);
+}
+
+void throw_write_error(const fs::path& path, int error_number, const std::string& action) {
+  std::string what;
+  switch (error_number) {
+    case ENOSPC:
+    case EDQUOT:
+      what = "the disk is full; free some space or choose another path";
+      break;
+    case EROFS:
+      what = "the file system is read-only; choose another path";
+      break;
+    case EACCES:
+    case EPERM:
+      what = "permission denied; choose another path or change the folder's permissions";
+      break;
+    case ENAMETOOLONG:
+      what = "the path is too long; choose a shorter one";
+      break;
+    case EISDIR:
+    case ENOTEMPTY:
+    case EEXIST:
+      what = "a folder has that name; choose another path";
+      break;
+    default:
+      what = std::string(std::strerror(error_number)) + "; check the path";
+  }
+  throw InputError(path.string(), 0, "", action + ": " + what);
+}
+
+}  // namespace omni3d

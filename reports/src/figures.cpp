@@ -1,0 +1,39 @@
+#include "omni3d/reports/figures.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace omni3d::reports {
+
+bool has_figures(const nlohmann::json& metrics) {
+  if (!metrics.contains("stages")) return false;
+  for (const nlohmann::json& stage : metrics["stages"]) {
+    if (stage.contains("figures") && !stage["figures"].empty()) return true;
+  }
+  return false;
+}
+
+void draw_figures(const std::filesystem::path& scenario_dir, const nlohmann::json& metrics) {
+  if (!has_figures(metrics)) return;
+  std::vector<std::string> args = {OMNI3D_PYTHON, OMNI3D_FIGURES_SCRIPT, scenario_dir.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  int status = 0;
+  const int spawned = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+  if (spawned != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("drawing the figures of " + scenario_dir.string() + " with " +
+                             args[0] + " " + args[1] + " failed" +
+                             (spawned != 0 ? " (cannot start it)" : ""));
+  }
+}
+
+}  // namespace omni3d::reports

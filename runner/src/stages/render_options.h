@@ -1,0 +1,20 @@
+#pragma once
+// The stages' YAML form of the renderer's sensor effects (sim/README.md "Degradations"): one
+// reader for the `render` and `calibration` stages, so both accept the same keys.
+//
+//   degradation: {defocus: {psf: gaussian, centre_px: 1.0, edge_px: 2.0}, vignetting: 0.3,
+//                 gain: 1.2, gamma: 2.2, quantize_bits: 8, jpeg_quality: 85,
+//                 motion_blur: {exposure_s: 0.02, samples: 5}}
+#include "omni3d/io/config.h"
+#include "omni3d/sim/render.h"
+
+namespace omni3d::stages {
+
+// Every key is optional (absent: off); a bad value is an InputError naming its file and line.
+sim::Degradation read_degradation(const ConfigNode& node);
+
+// read_sigma, shot_scale, blur_sigma_px of `node` (absent: 0) into options->noise, and its
+// `degradation` map, when present, into options->degradation.
+void read_sensor_effects(const ConfigNode& node, sim::RenderOptions* options);
+
+}  // namespace omni3d::stages

@@ -1,0 +1,244 @@
+# Corner refinement against truth over realistic degradations (issue 12): cv::cornerSubPix in
+# the raw image, the gnomonic point-symmetry refinement, and the detector's choice between them
+# (per board the smoother grid, corner_refine.h). Each stage sweeps one factor from the base
+# (Gaussian defocus 1 px, read noise 0.004, shot noise, 8 bits, boards 0.6 m away facing the
+# sensor), one image of six 9 x 6 boards per point.
+name: corner_degradation_sweep
+description: >-
+  Corner error vs the exact corner pixels on renders of the paper-like sensor (1024 x 1024, 3 x 3
+  samples) with one degradation varied at a time: defocus blur sigma 0.5-3 px, read noise,
+  JPEG quality 50-95, board distance 0.4-1.5 m, board tilt 0-65 deg, and a last sweep of
+  combined degradations (defocus growing toward the rim, vignetting, gamma, JPEG). Starts: the
+  truth displaced by 0.7 px. The chosen refinement must be no worse than cornerSubPix's, in
+  mean and 95th percentile, at every point.
+seed: 3
+stages:
+  - name: blur
+    type: corner_accuracy
+    params: &base
+      rig: rigs/paper_stereo_10cm.yaml
+      sensor: low
+      board: {cols: 9, rows: 6, square: 0.04}
+      boards: 6
+      distance_m: 0.6
+      elevations_deg: [-25, 5]
+      tilt_deg: 0
+      start_offset_px: 0.7
+      render:
+        samples_per_axis: 3
+        read_sigma: 0.004
+        shot_scale: 0.002
+        degradation:
+          defocus: {psf: gaussian, centre_px: 1.0, edge_px: 1.0}
+          quantize_bits: 8
+          jpeg_quality: 0
+          vignetting: 0.0
+          gamma: 1.0
+    sweep:
+      variants:
+        - {label: s05, set: {render.degradation.defocus.centre_px: 0.5, render.degradation.defocus.edge_px: 0.5}}
+        - {label: s10, set: {render.degradation.defocus.centre_px: 1.0, render.degradation.defocus.edge_px: 1.0}}
+        - {label: s15, set: {render.degradation.defocus.centre_px: 1.5, render.degradation.defocus.edge_px: 1.5}}
+        - {label: s20, set: {render.degradation.defocus.centre_px: 2.0, render.degradation.defocus.edge_px: 2.0}}
+        - {label: s30, set: {render.degradation.defocus.centre_px: 3.0, render.degradation.defocus.edge_px: 3.0}}
+      table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+  - name: noise
+    type: corner_accuracy
+    params: *base
+    sweep:
+      key: render.read_sigma
+      values: [0.002, 0.005, 0.01, 0.02]
+      labels: [n002, n005, n010, n020]
+      table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+  - name: jpeg
+    type: corner_accuracy
+    params: *base
+    sweep:
+      key: render.degradation.jpeg_quality
+      values: [50, 65, 80, 95]
+      labels: [q50, q65, q80, q95]
+      table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+  - name: distance
+    type: corner_accuracy
+    params: *base
+    sweep:
+      key: distance_m
+      values: [0.4, 0.6, 1.0, 1.5]
+      labels: [d04, d06, d10, d15]
+      table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+  - name: tilt
+    type: corner_accuracy
+    params: *base
+    sweep:
+      key: tilt_deg
+      values: [0, 30, 50, 65]
+      labels: [t00, t30, t50, t65]
+      table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+  - name: combined
+    type: corner_accuracy
+    params: *base
+    sweep:
+      variants:
+        - {label: radial_defocus, set: {render.degradation.defocus.centre_px: 0.8, render.degradation.defocus.edge_px: 2.5}}
+        - {label: disc_defocus, set: {render.degradation.defocus.psf: disc, render.degradation.defocus.centre_px: 2.0, render.degradation.defocus.edge_px: 2.0}}
+        - {label: vignetting_gamma, set: {render.degradation.vignetting: 0.5, render.degradation.gamma: 2.2}}
+        - {label: table1_degraded, set: {render.degradation.defocus.centre_px: 1.5, render.degradation.defocus.edge_px: 1.5, render.degradation.jpeg_quality: 85}}
+        - {label: webcam, set: {render.degradation.defocus.centre_px: 1.2, render.degradation.defocus.edge_px: 2.0, render.degradation.vignetting: 0.4, render.degradation.gamma: 2.2, render.read_sigma: 0.01, render.degradation.jpeg_quality: 70}}
+      table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+checks:
+  - metric: blur.variants.s05.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: blur.variants.s05.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: blur.variants.s10.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: blur.variants.s10.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: blur.variants.s15.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: blur.variants.s15.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: blur.variants.s20.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: blur.variants.s20.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: blur.variants.s30.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: blur.variants.s30.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: noise.variants.n002.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: noise.variants.n002.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: noise.variants.n005.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: noise.variants.n005.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: noise.variants.n010.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: noise.variants.n010.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: noise.variants.n020.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: noise.variants.n020.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: jpeg.variants.q50.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: jpeg.variants.q50.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: jpeg.variants.q65.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: jpeg.variants.q65.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: jpeg.variants.q80.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: jpeg.variants.q80.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: jpeg.variants.q95.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: jpeg.variants.q95.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: distance.variants.d04.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: distance.variants.d04.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: distance.variants.d06.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: distance.variants.d06.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: distance.variants.d10.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: distance.variants.d10.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: distance.variants.d15.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: distance.variants.d15.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: tilt.variants.t00.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: tilt.variants.t00.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: tilt.variants.t30.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: tilt.variants.t30.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: tilt.variants.t50.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: tilt.variants.t50.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: tilt.variants.t65.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: tilt.variants.t65.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: combined.variants.radial_defocus.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: combined.variants.radial_defocus.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: combined.variants.disc_defocus.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: combined.variants.disc_defocus.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: combined.variants.vignetting_gamma.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: combined.variants.vignetting_gamma.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: combined.variants.table1_degraded.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: combined.variants.table1_degraded.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: combined.variants.webcam.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: combined.variants.webcam.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"

@@ -1,0 +1,71 @@
+#pragma once
+// Runs the built `omni3d` through the shell, as a user would, for the tests of the command line.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace omni3d::test_support {
+
+struct CliResult {
+  int status = -1;  // the exit status; -1 when killed by a signal
+  std::string out, err;
+};
+
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `omni3d ARGS` run in `cwd` (after the shell words `prefix`, e.g. "HOME=/x"); its output goes to
+// files in `cwd` named after the running test (ctest may run the tests in parallel).
+inline CliResult run_omni3d(const std::filesystem::path& cwd, const std::string& args,
+                            const std::string& prefix = "") {
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path out = cwd / (name + ".stdout.txt"),
+                              err = cwd / (name + ".stderr.txt");
+  const std::string command = "cd '" + cwd.string() + "' && " + prefix + " " + OMNI3D_BINARY_DIR +
+                              "/apps/omni3d " + args + " >'" + out.string() + "' 2>'" +
+                              err.string() + "'";
+  const int status = std::system(command.c_str());
+  CliResult result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return result;
+}
+
+// The folder of the cli_stereo fixture's inputs (make_inputs.sh): r/ (three rendered pairs of a
+// 512 x 512 rig), rig_512.yaml, poses_3.yaml, calib_512.yaml, RIG_fixture.yaml.
+inline const std::filesystem::path& cli_stereo_inputs() {
+  static const std::filesystem::path d =
+      std::filesystem::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
+  return d;
+}
+
+// Frame `index` of `sensor` ("low": cam0, "high": cam1) in the fixture's render `folder` (r, r8):
+// poses_3.yaml runs at 1 frame per second, so frame i is at t_ns = i * 10^9 (io/SEQUENCE.md).
+inline std::string rendered_frame(const std::string& folder, int index, const std::string& sensor) {
+  return folder + "/cam" + (sensor == "high" ? "1" : "0") + "/data/" + std::to_string(index) +
+         (index ? "000000000" : "") + ".png";
+}
+
+// Makes the inputs unless ctest's fixture cli_stereo.inputs already did (a test binary run
+// directly). For SetUpTestSuite.
+inline void make_cli_stereo_inputs() {
+  if (std::filesystem::exists(cli_stereo_inputs() / "RIG_fixture.yaml") &&
+      std::filesystem::exists(cli_stereo_inputs() / "r8" / "truth.json")) {
+    return;
+  }
+  const std::string command = std::string("sh ") + OMNI3D_SOURCE_DIR +
+                              "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR + "/apps/omni3d " +
+                              OMNI3D_SOURCE_DIR + " " + cli_stereo_inputs().string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+}  // namespace omni3d::test_support

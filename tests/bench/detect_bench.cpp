@@ -1,0 +1,90 @@
+// Board detection speed on 1024 x 1024 synthetic raw images (tests/calib/synthetic_image.h: a
+// 9x6 board through a paper-like unified model, blur and noise):
+//   BM_DetectBoard             one image with the board, one thread
+//   BM_DetectMissingBoard      the same image searched for a 7x5 board that is not in it, one
+//                              thread (issue 12: must report "not found", with the reason, in
+//                              under 2 s)
+//   BM_DetectTwentyViews/2     20 different views on 2 threads (for_each_image_in_parallel),
+//                              issue 12: under 5 s
+//
+//   ./build/tests/bench/detect_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "../calib/synthetic.h"
+#include "../calib/synthetic_image.h"
+#include "omni3d/board/board_detect.h"
+#include "omni3d/board/detect_images.h"
+
+namespace omni3d {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+const BoardSpec kBoard{9, 6, 0.04};
+constexpr int kSize = 1024;
+constexpr double kRimZs = -0.3;
+
+Camera paper_camera() {
+  Camera camera = Camera::ideal(0.9612, 347.6, -347.6, 511.5, 511.5);
+  camera.params()[Camera::kK1] = -0.02;
+  return camera;
+}
+
+// `count` images of the board in random visible poses, lightly blurred and noisy.
+const std::vector<cv::Mat>& images(int count) {
+  static std::vector<cv::Mat> cache;
+  std::mt19937 rng(7);
+  while (static_cast<int>(cache.size()) < count) {
+    const Rigid3d pose = testing::random_board_pose(rng, kBoard, -0.15, 0.45, 0.45, 0.8, 0.6);
+    bool visible = true;
+    for (const Eigen::Vector3d& p : kBoard.points()) {
+      visible = visible && (pose * p).normalized().z() > kRimZs + 0.05;
+    }
+    if (!visible) continue;
+    const cv::Mat clean = testing::render_board_image(paper_camera(), kBoard, pose, kSize, kRimZs);
+    cache.push_back(testing::degrade(clean, 0.8, 0.01, static_cast<unsigned>(cache.size())));
+  }
+  return cache;
+}
+
+void BM_DetectBoard(benchmark::State& state) {
+  const cv::Mat& image = images(1)[0];
+  const BoardDetector detector(kBoard, {});
+  int found = 0;
+  for (auto _ : state) found = detector.detect(image).found;
+  state.counters["found"] = found;
+}
+BENCHMARK(BM_DetectBoard)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_DetectMissingBoard(benchmark::State& state) {
+  const cv::Mat& image = images(1)[0];
+  const BoardDetector detector(BoardSpec{7, 5, 0.04}, {});
+  BoardDetection d;
+  for (auto _ : state) d = detector.detect(image);
+  state.counters["found"] = d.found;
+  state.counters["reason_chars"] = static_cast<double>(d.reason.size());
+  state.SetLabel(d.reason.substr(0, 60));
+}
+BENCHMARK(BM_DetectMissingBoard)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_DetectTwentyViews(benchmark::State& state) {
+  const std::vector<cv::Mat>& views = images(20);
+  const BoardDetector detector(kBoard, {});
+  std::vector<int> found(views.size());
+  for (auto _ : state) {
+    for_each_image_in_parallel(views.size(), static_cast<int>(state.range(0)),
+                               [&](size_t i) { found[i] = detector.detect(views[i]).found; });
+  }
+  int total = 0;
+  for (int f : found) total += f;
+  state.counters["found"] = total;
+}
+BENCHMARK(BM_DetectTwentyViews)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace omni3d

@@ -1,0 +1,70 @@
+// Real catadioptric images (tests/data/realdata, README there: OCamCalib's sample sets, no
+// truth): boards found per set, at least as many as before issue 12 (12/15, 16/17, 10/10) and as
+// OpenCV's findChessboardCorners (1/15, 2/17, 10/10, the README), and each set calibrates with a
+// sub-pixel rms. tests/bench/realdata_detect compares the detectors image by image.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "omni3d/board/detect_images.h"
+#include "omni3d/calib/calibration.h"
+
+namespace omni3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RealSet {
+  const char* prefix;
+  BoardSpec board;  // README: inner corners, 30 mm squares
+  int images;
+  int found_before;  // boards found by omni3d before issue 12 (the issue's figures)
+  int found_opencv;  // findChessboardCorners + cornerSubPix (the README's figures)
+};
+
+class RealData : public ::testing::TestWithParam<RealSet> {};
+
+std::vector<fs::path> set_images(const std::string& prefix) {
+  std::vector<fs::path> images;
+  const fs::path dir = fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib";
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().rfind(prefix, 0) == 0) images.push_back(e.path());
+  }
+  std::sort(images.begin(), images.end());
+  return images;
+}
+
+TEST_P(RealData, FindsTheBoardsAndCalibrates) {
+  const RealSet& set = GetParam();
+  const std::vector<fs::path> images = set_images(set.prefix);
+  ASSERT_EQ(static_cast<int>(images.size()), set.images);
+  const CornersFile corners = detect_boards_in_images(images, set.board, {}, /*threads=*/2);
+  const int found = static_cast<int>(corners.views.size());
+  std::printf("[ figure ] %s: boards found %d / %d (before issue 12: %d, OpenCV: %d)\n", set.prefix,
+              found, set.images, set.found_before, set.found_opencv);
+  for (const RejectedView& r : corners.rejected)
+    std::printf("  %s: %s\n", r.name.c_str(), r.reason.c_str());
+  EXPECT_GE(found, std::max(set.found_before, set.found_opencv));
+
+  CalibrationOptions options;
+  options.init.principal_point = *corners.principal_point;
+  const CalibrationReport report = calibrate(corners.views, set.board, options);
+  std::printf("[ figure ] %s: %s\n", set.prefix, report.brief().c_str());
+  for (const std::string& w : report.correlation_warnings)
+    std::printf("  warning: %s\n", w.c_str());
+  EXPECT_GE(static_cast<int>(report.views.size()), found - 2) << report.full();
+  EXPECT_LT(report.rms_px, 1.0) << report.full();
+}
+
+std::string set_name(const ::testing::TestParamInfo<RealSet>& param) { return param.param.prefix; }
+
+INSTANTIATE_TEST_SUITE_P(OCamCalib, RealData,
+                         ::testing::Values(RealSet{"MiniOmni", {11, 7, 0.03}, 15, 12, 1},
+                                           RealSet{"KaidanOmni", {11, 7, 0.03}, 17, 16, 2},
+                                           RealSet{"VMRImage", {7, 6, 0.03}, 10, 10, 10}),
+                         set_name);
+
+}  // namespace
+}  // namespace omni3d

@@ -1,0 +1,1 @@
+omni3d_test(eval_tests SOURCES trajectory_metrics_test.cpp tum_test.cpp DEPS omni3d_eval)

@@ -1,0 +1,35 @@
+# Paper Tables 1 and 2 (section 5.1): calibration of one catadioptric sensor on rendered images,
+# with automatic board detection and no initial guess. Table 1: estimated vs exact projections of
+# 150 board points; Table 2 protocol: calibrate on one set, measure on a second.
+name: table1_calibration
+description: >-
+  The low sensor of the paper-like rig (hyperbolic mirror a = 28.1 mm, b = 23.4 mm, 1024 x 1024
+  camera at F') sees a 9 x 6 checkerboard in 20 calibration views and 10 test views, rendered with
+  mild noise and blur. Boards are detected in the raw images, the sensor is calibrated (all 11
+  parameters of the unified model), and the result is scored against the exact rendered geometry.
+seed: 5
+stages:
+  - name: calibration
+    type: calibration
+    params:
+      scene: scenes/calib_room.yaml
+      rig: rigs/paper_stereo_10cm.yaml
+      sensor: low
+      calibration_views: 20
+      test_views: 10
+      poses: {distance_m: [0.45, 0.9], zs: [-0.15, 0.45], max_tilt_deg: 35}
+      render: {samples_per_axis: 3, read_sigma: 0.004, blur_sigma_px: 0.4}
+      table1_points: 150
+checks:
+  - metric: calibration.detected_fraction
+    min: 1.0
+    why: "every view is detected (issue 5)"
+  - metric: calibration.table1.mean_px
+    max: 0.05
+    why: "Table 1 analogue: mean projection error at most 0.05 px (paper 0.24 px)"
+  - metric: calibration.order_mismatches
+    max: 0
+    why: "detected corners carry the truth's indices (board frame and order, board.h)"
+  - metric: calibration.table2.mean_px
+    max: 0.44
+    why: "Table 2 protocol on a held-out set: no worse than the paper's real-image figure"

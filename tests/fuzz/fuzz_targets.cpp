@@ -1,0 +1,84 @@
+#include "fuzz_targets.h"
+
+#include <unistd.h>
+
+#include <array>
+#include <fstream>
+#include <system_error>
+
+#include "omni3d/calib/calib_files.h"
+#include "omni3d/camera_files/calibration_file.h"
+#include "omni3d/camera_files/files.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
+#include "omni3d/runner/scenario.h"
+#include "omni3d/sim/scene_io.h"
+#include "omni3d/stereo/rig_file.h"
+
+namespace omni3d::fuzz {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Every loader a user's file reaches, with the file name its command would typically see.
+const std::array kTargets = {
+    Target{"scenario", "scenario.yaml", [](const fs::path& f) { load_scenario(f); }},
+    Target{"scene", "scene.yaml", [](const fs::path& f) { sim::load_scene(f); }},
+    Target{"rig", "rig.yaml", [](const fs::path& f) { sim::load_rig(f); }},
+    Target{"trajectory", "trajectory.yaml", [](const fs::path& f) { sim::load_trajectory(f); }},
+    Target{"calibration", "CALIB.yaml", [](const fs::path& f) { read_calibration_file(f); }},
+    Target{"opencv_omnidir", "omnidir.yaml", [](const fs::path& f) { read_omnidir_file(f); }},
+    Target{"kalibr", "camchain.yaml", [](const fs::path& f) { read_kalibr_file(f); }},
+    Target{"corners", "corners.yaml", [](const fs::path& f) { read_corners_file(f); }},
+    Target{"stereo_rig", "RIG.yaml", [](const fs::path& f) { read_rig_yaml(f); }},
+    // The extension does not restrict the format: OpenImageIO tries every reader it has when
+    // the one of the extension refuses the file (the seeds hold PNG, EXR, JPEG and TIFF).
+    Target{"image", "image.png", [](const fs::path& f) { read_image_gray_float(f); }},
+};
+
+// This process's folder for inputs, removed at exit.
+class InputFolder {
+ public:
+  InputFolder() : path_(fs::temp_directory_path() / ("omni3d-fuzz-" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
+  ~InputFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+}  // namespace
+
+const Target* find_target(std::string_view name) {
+  for (const Target& target : kTargets) {
+    if (name == target.name) return &target;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> target_names() {
+  std::vector<std::string> names;
+  for (const Target& target : kTargets) names.emplace_back(target.name);
+  return names;
+}
+
+void run_target(const Target& target, const std::uint8_t* data, std::size_t size) {
+  static const InputFolder folder;
+  const fs::path file = folder.path() / target.file_name;
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  try {
+    target.load(file);
+  } catch (const InputError&) {
+    // The loader refused the input with a message: what it should do.
+  }
+}
+
+}  // namespace omni3d::fuzz

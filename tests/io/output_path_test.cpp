@@ -1,0 +1,141 @@
+// The checks of output paths before any work (output_path.h): each refusal is an InputError
+// naming the flag, with one sentence naming the path and what to do.
+#include "omni3d/io/output_path.h"
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <functional>
+
+#include "omni3d/io/error.h"
+#include "temp_folder.h"
+
+namespace omni3d {
+namespace {
+namespace fs = std::filesystem;
+using OutputPath = test_support::TempFolderTest;
+
+// Expects `check` to throw an InputError for `flag` whose message holds `part`.
+void expect_refused(const std::function<void()>& check, const std::string& flag,
+                    const std::string& part) {
+  try {
+    check();
+    FAIL() << "accepted; expected an error with '" << part << "'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "command line") << e.what();
+    EXPECT_EQ(e.key(), flag) << e.what();
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+void expect_file_refused(const fs::path& file, const std::string& part) {
+  expect_refused([&] { check_output_file(file, "--out"); }, "--out", part);
+}
+
+void expect_folder_refused(const fs::path& folder, const std::string& part) {
+  expect_refused([&] { check_output_folder(folder, "--out"); }, "--out", part);
+}
+
+TEST_F(OutputPath, FileOutputsThatCannotBeFilesAreRefused) {
+  fs::create_directory("folder");
+  expect_file_refused("", "the path is empty");
+  expect_file_refused("folder", "'folder' is a folder");
+  expect_file_refused("folder/", "names a folder");
+  expect_file_refused("folder/..", "names a folder");
+  expect_file_refused("/dev/null", "not a regular file");
+}
+
+TEST_F(OutputPath, AFileNeedsAnExistingWritableParent) {
+  write("file", "x");
+  expect_file_refused("missing/calib.yaml", "its folder 'missing' does not exist; create it first");
+  expect_file_refused("file/calib.yaml", "'file' is a file, not a folder");
+  EXPECT_NO_THROW(check_output_file("calib.yaml", "--out"));
+  EXPECT_NO_THROW(check_output_file("file", "--out"));  // an existing file is replaced
+  EXPECT_NO_THROW(check_output_file(dir_ / "calib.yaml", "--out"));
+}
+
+TEST_F(OutputPath, OverLongPathsAndNamesAreRefused) {
+  expect_file_refused(std::string(5000, 'a'), "is too long (5000 characters; at most");
+  expect_folder_refused(std::string(5000, 'a'), "is too long (5000 characters; at most");
+  expect_file_refused(std::string(300, 'b') + "/c.yaml", "has a name of 300 characters");
+  expect_folder_refused("out/" + std::string(250, 'b'), "has a name of 250 characters");
+}
+
+TEST_F(OutputPath, TheWorkingDirectoryAndTheFoldersAboveItAreRefused) {
+  fs::create_directory("s");
+  write("a", "user data");
+  const std::string here = dir_.filename().string();
+  for (const std::string& folder :
+       std::vector<std::string>{".", "./", "..", "../", "../" + here, "../" + here + "/", "/",
+                                dir_.string(), dir_.parent_path().string(), "s/.."}) {
+    SCOPED_TRACE(folder);
+    expect_folder_refused(folder, "is the working directory or a folder above it");
+  }
+}
+
+TEST_F(OutputPath, TheHomeFolderIsRefusedEvenWhenEmpty) {
+  fs::create_directory("home");
+  ASSERT_EQ(::setenv("HOME", (dir_ / "home").c_str(), 1), 0);
+  expect_folder_refused(dir_ / "home", "is the home folder");
+  expect_folder_refused("home/", "is the home folder");
+  EXPECT_NO_THROW(check_output_folder("home/out", "--out"));
+}
+
+TEST_F(OutputPath, OnlyOmni3dsOwnOrEmptyFoldersMayBeReplaced) {
+  write("file", "user data");
+  write("theirs/notes.txt", "user data");
+  write(std::string("ours/") + kOutputMarker, "");
+  write("ours/metrics.json", "{}");
+  fs::create_directory("empty");
+  fs::create_directory_symlink("ours", "link");
+  expect_folder_refused("file", "'file' is a file, not a folder");
+  expect_folder_refused("theirs", "holds files that omni3d did not write");
+  expect_folder_refused("theirs/", "holds files that omni3d did not write");
+  expect_folder_refused("link", "is a symbolic link");
+  expect_folder_refused("", "the path is empty");
+  EXPECT_NO_THROW(check_output_folder("ours", "--out"));
+  EXPECT_NO_THROW(check_output_folder("ours/", "--out"));
+  EXPECT_NO_THROW(check_output_folder("empty", "--out"));
+  EXPECT_NO_THROW(check_output_folder("new/deeper/out", "--out"));  // created with its parents
+  expect_folder_refused("file/out", "'file' is a file, not a folder");
+  EXPECT_TRUE(fs::exists("theirs/notes.txt"));
+}
+
+TEST_F(OutputPath, TwoOutputsOfOneCommandMustDiffer) {
+  expect_refused(
+      [] {
+        check_distinct_outputs({{"--out", "calib.yaml"}, {"--opencv-out", "./calib.yaml"}});
+      },
+      "--opencv-out", "'./calib.yaml' is also given to --out; give each output its own file");
+  EXPECT_NO_THROW(check_distinct_outputs({{"--out", "a.yaml"}, {"--opencv-out", "b.yaml"}}));
+}
+
+TEST_F(OutputPath, TrailingSeparatorsNameTheFolderItself) {
+  EXPECT_EQ(output_folder_path("out/"), fs::path("out"));
+  EXPECT_EQ(output_folder_path("out//table1/"), fs::path("out/table1"));
+  EXPECT_EQ(output_folder_path("out/./"), fs::path("out"));
+  EXPECT_EQ(output_folder_path("/"), fs::path("/"));
+}
+
+// The write seam's errors in words (a real full and read-only disk: tests/apps/cli_output_test).
+TEST_F(OutputPath, WriteErrorsSayWhatHappenedAndWhatToDo) {
+  const auto message = [](int error) {
+    try {
+      throw_write_error("out/a.png", error, "cannot write");
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "out/a.png");
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message(ENOSPC),
+            "out/a.png: cannot write: the disk is full; free some space or choose another path");
+  EXPECT_EQ(message(EDQUOT), message(ENOSPC));
+  EXPECT_NE(message(EROFS).find("the file system is read-only"), std::string::npos);
+  EXPECT_NE(message(EACCES).find("permission denied"), std::string::npos);
+  EXPECT_NE(message(EISDIR).find("a folder has that name"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace omni3d

@@ -1,0 +1,175 @@
+// Hostile and absurd input to the sim: trajectories with too many frames, object names that try
+// to inject POV-Ray code, non-regular files as textures and meshes, renders that cannot fit on
+// the disk. Each is refused before any output exists.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "../io/input_error_of.h"
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
+#include "omni3d/sim/pov_export.h"
+#include "omni3d/sim/povray_runner.h"
+#include "omni3d/sim/render.h"
+#include "omni3d/sim/scene_io.h"
+#include "test_scenes.h"
+
+namespace omni3d::sim {
+namespace {
+namespace fs = std::filesystem;
+
+using omni3d::testing::scratch_dir;
+
+template <typename F>
+std::string error_of(F&& f) {
+  return omni3d::testing::input_error_of(f);
+}
+
+TEST(BadTrajectory, FrameCountAboveTheLimitIsRefusedNotOverflowed) {
+  // 1 km at 1e-12 m per frame: 10^15 frames (a float-to-int overflow before: 0 frames, exit 0).
+  const std::string message = error_of([] {
+    parse_trajectory(ConfigNode::parse(
+        "kind: line\nspeed: 1.0e-6\nframe_rate: 1.0e6\nstart: [0, 0]\nend: [1000, 0]\n", "t.yaml"));
+  });
+  EXPECT_EQ(message,
+            "t.yaml:1: 1000000000000001 frames (path length / (speed / frame_rate)), above "
+            "the limit of 100000");
+  // At the limit: accepted, and exactly that many frames.
+  const TrajectorySpec ok = parse_trajectory(ConfigNode::parse(
+      "kind: line\nspeed: 1\nframe_rate: 1\nstart: [0, 0]\nend: [99999, 0]\n", "t.yaml"));
+  EXPECT_EQ(sample_trajectory(ok).size(), static_cast<size_t>(limits::kMaxFrames));
+}
+
+TEST(BadTrajectory, SampleTrajectoryNeverReturnsZeroFrames) {
+  TrajectorySpec spec;
+  spec.kind = TrajectorySpec::Kind::kPoses;  // no poses: built in code, not from a file
+  EXPECT_THROW(sample_trajectory(spec), std::invalid_argument);
+  spec.kind = TrajectorySpec::Kind::kLine;
+  spec.speed = 1e-6;
+  spec.frame_rate = 1e6;
+  spec.end = Eigen::Vector2d(1000, 0);
+  EXPECT_THROW(sample_trajectory(spec), std::invalid_argument);
+}
+
+// The scene of issue 16: a name that closes the comment it is written in and opens a file.
+const char* kInjectingScene =
+    "objects:\n"
+    "  - name: \"b'\\n#fopen F \\\"pwned.txt\\\" write #write (F, \\\"x\\\") #fclose F\\n//\"\n"
+    "    type: board\n    inner_cols: 9\n    inner_rows: 6\n    square: 0.04\n";
+
+TEST(PovInjection, SceneNamesAreRestrictedAtLoad) {
+  EXPECT_EQ(error_of([] { parse_scene(ConfigNode::parse(kInjectingScene, "evil.yaml"), "."); }),
+            "evil.yaml:2: objects[0].name: a name is 1 to 64 of A-Z a-z 0-9 _ - (it reaches file "
+            "names and the POV-Ray export)");
+  EXPECT_NE(error_of([] {
+              parse_scene(ConfigNode::parse(
+                              "objects:\n  - {name: a b, type: box, size: [1, 1, 1]}\n", "s.yaml"),
+                          ".");
+            }),
+            "");
+}
+
+TEST(PovInjection, TheExporterWritesNoCallerStringRaw) {
+  // A scene built in code (not through the loader) with the injecting name, and a hostile title.
+  Scene scene;
+  scene.name = "scene\n#fopen";
+  SceneObject object;
+  object.name = "b'\n#fopen F \"pwned.txt\" write\n//";
+  object.shape = BoxObject{};
+  scene.objects.push_back(object);
+  RigSensor sensor{"low\n#write", testing::small_sensor(32), Rigid3d()};
+  const PovExporter exporter(scene, PovExportOptions{});
+  const std::string pov = exporter.sensor_scene(sensor, Rigid3d(), "t\n#fclose");
+  size_t directives = 0;
+  for (size_t at = pov.find('#'); at != std::string::npos; at = pov.find('#', at + 1)) {
+    EXPECT_TRUE(pov.compare(at, 9, "#version ") == 0 || pov.compare(at, 9, "#declare ") == 0)
+        << pov.substr(at, 40);
+    ++directives;
+  }
+  EXPECT_EQ(directives, 2u);
+  // The name survives only as letters, digits and '_' inside one-line comments.
+  std::istringstream lines(pov);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("pwned") != std::string::npos) {
+      EXPECT_EQ(line.rfind("// ", 0), 0u) << line;
+      EXPECT_EQ(line.find_first_of("\"#\\"), std::string::npos) << line;
+    }
+  }
+}
+
+TEST(PovInjection, TheRunnerRefusesAFileWithOtherDirectivesAndPovrayWritesNothing) {
+  const fs::path dir = scratch_dir("pov");
+  write_file_atomic(dir / "a.pov",
+                    "#version 3.7;\n// fine\n#fopen F \"pwned.txt\" write\n#write (F, \"x\")\n"
+                    "#fclose F\ncamera { location <0, 0, -5> look_at <0, 0, 0> }\n");
+  EXPECT_EQ(error_of([&] { render_with_povray(dir / "a.pov", 4, 4, PovrayOptions{}); }),
+            (dir / "a.pov").string() +
+                ":3: a POV-Ray directive other than #version and #declare: not an omni3d "
+                "export, not run");
+  EXPECT_FALSE(fs::exists(dir / "pwned.txt"));
+  fs::remove_all(dir);
+}
+
+TEST(NonRegularFiles, TextureAndMeshFromDevZeroFifoOrFolderAreRefused) {
+  const fs::path dir = scratch_dir("special");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  fs::create_directories(dir / "folder");
+  for (const std::string file : {"/dev/zero", "fifo", "folder"}) {
+    const std::string texture =
+        "objects:\n  - name: wall\n    type: quad\n    size: [4, 2]\n"
+        "    material: {texture: {type: image, file: " +
+        file + ", width: 4, height: 2}}\n";
+    write_file_atomic(dir / "texture.yaml", texture);
+    EXPECT_NE(error_of([&] { load_scene(dir / "texture.yaml"); }).find("texture.yaml:5: "),
+              std::string::npos)
+        << file;
+    EXPECT_NE(error_of([&] { load_scene(dir / "texture.yaml"); }).find(file), std::string::npos);
+    write_file_atomic(dir / "mesh.yaml",
+                      "objects:\n  - {name: m, type: mesh, file: " + file + "}\n");
+    const std::string mesh = error_of([&] { load_scene(dir / "mesh.yaml"); });
+    EXPECT_TRUE(mesh.find("not a regular file") != std::string::npos ||
+                mesh.find("is a folder, not a file") != std::string::npos)
+        << mesh;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RenderLimits, ARenderThatCannotFitOnTheDiskIsRefusedBeforeStaging) {
+  const fs::path dir = scratch_dir("disk");
+  Scene scene;
+  SceneObject object;
+  object.name = "box";
+  object.shape = BoxObject{};
+  scene.objects.push_back(object);
+  RigSpec rig;
+  rig.sensors.push_back({"low", testing::small_sensor(8192), Rigid3d()});
+  TrajectorySpec trajectory;
+  trajectory.poses.assign(limits::kMaxFrames, Rigid3d());  // 10^5 float frames: ~3e13 bytes
+  RenderOptions options;
+  options.bits = ImageBits::kFloat;
+  options.write_range = true;
+  const std::string message =
+      error_of([&] { render_sequence(scene, rig, trajectory, options, dir / "out"); });
+  EXPECT_NE(message.find((dir / "out").string() + ": needs up to "), std::string::npos) << message;
+  EXPECT_NE(message.find("are free on its disk"), std::string::npos) << message;
+  EXPECT_TRUE(fs::is_empty(dir));  // no staging folder
+  fs::remove_all(dir);
+}
+
+TEST(RenderLimits, ThreadsAndSamplesAboveTheLimitAreRefused) {
+  RenderOptions options;
+  options.threads = 40000;
+  EXPECT_NE(options.invalid_reason().find("threads must be in [0, 256]"), std::string::npos);
+  options.threads = 0;
+  options.samples_per_axis = limits::kMaxSamplesPerAxis + 1;
+  EXPECT_NE(options.invalid_reason().find("samples_per_axis must be in [1, 64]"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace omni3d::sim
