@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
 #include "test_scenes.h"
 
@@ -152,10 +154,14 @@ TEST(Degradation, MotionBlurAveragesRendersAlongTheTrajectory) {
   render_sequence(scene, rig, line, options, base / "sharp");
   options.degradation.motion = {4.0, 2};
   render_sequence(scene, rig, line, options, base / "blurred");
-  const cv::Mat f0 = read_image(base / "sharp/frames/000000_low.exr");
-  const cv::Mat f1 = read_image(base / "sharp/frames/000001_low.exr");
-  const cv::Mat f2 = read_image(base / "sharp/frames/000002_low.exr");
-  const cv::Mat blurred = read_image(base / "blurred/frames/000001_low.exr");
+  const std::vector<fs::path> sharp = sequence_images(read_sequence(base / "sharp"), 0);
+  const std::vector<fs::path> blurred_frames = sequence_images(read_sequence(base / "blurred"), 0);
+  ASSERT_EQ(sharp.size(), 3u);
+  ASSERT_EQ(blurred_frames.size(), 3u);
+  const cv::Mat f0 = read_image(sharp[0]);
+  const cv::Mat f1 = read_image(sharp[1]);
+  const cv::Mat f2 = read_image(sharp[2]);
+  const cv::Mat blurred = read_image(blurred_frames[1]);
   EXPECT_LT(max_difference(blurred, (f0 + f2) / 2), 1e-6);
   EXPECT_GT(max_difference(blurred, f1), 0.05);  // it did move
   fs::remove_all(base);
