@@ -12,6 +12,7 @@ add_executable(omni3d
   cmd_calibrate.cpp
   flag_checks.cpp
   cmd_slam.cpp
+  cmd_capture.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
@@ -23,6 +24,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_calib
   omni3d_camera_files
   omni3d_slam
+  omni3d_capture
   opencv_imgproc
   CLI11::CLI11
 )

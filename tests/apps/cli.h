@@ -48,6 +48,13 @@ inline const std::filesystem::path& cli_stereo_inputs() {
   return d;
 }
 
+// Frame `index` of `sensor` ("low": cam0, "high": cam1) in the fixture's render `folder` (r, r8):
+// poses_3.yaml runs at 1 frame per second, so frame i is at t_ns = i * 10^9 (io/SEQUENCE.md).
+inline std::string rendered_frame(const std::string& folder, int index, const std::string& sensor) {
+  return folder + "/cam" + (sensor == "high" ? "1" : "0") + "/data/" + std::to_string(index) +
+         (index ? "000000000" : "") + ".png";
+}
+
 // Makes the inputs unless ctest's fixture cli_stereo.inputs already did (a test binary run
 // directly). For SetUpTestSuite.
 inline void make_cli_stereo_inputs() {

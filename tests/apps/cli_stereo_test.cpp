@@ -31,8 +31,7 @@ Result omni3d(const std::string& args) { return test_support::run_omni3d(dir(), 
 
 std::string frames(int count, const std::string& sensor) {
   std::string list;
-  for (int i = 0; i < count; ++i)
-    list += " r/frames/00000" + std::to_string(i) + "_" + sensor + ".png";
+  for (int i = 0; i < count; ++i) list += " " + test_support::rendered_frame("r", i, sensor);
   return list;
 }
 
@@ -85,11 +84,30 @@ TEST_F(CliStereo, StereoCalibrateWritesTheRigFile) {
   EXPECT_GT(rig.at("std_dev").at("baseline_m").as_double(), 0.0);
 }
 
+// The sequence folder (io/SEQUENCE.md) stands for its pairs in time order: the same rig.
+TEST_F(CliStereo, StereoCalibrateOnASequenceFolderEqualsItsImageLists) {
+  const Result r = omni3d(
+      "stereo-calibrate --sequence r --board 9x6 --square 0.04 --calib-low calib_512.yaml "
+      "--calib-high calib_512.yaml --out RIG_sequence.yaml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_text(dir() / "RIG_sequence.yaml"), read_text(dir() / "RIG_fixture.yaml"));
+  const Result both = omni3d(
+      "stereo-calibrate --sequence r --low r/cam0/data/0.png --board 9x6 "
+      "--square 0.04 --out RIG_both.yaml");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("give --sequence or --low/--high"), std::string::npos) << both.err;
+  const Result bad = omni3d(
+      "stereo-calibrate --sequence calib_512.yaml --board 9x6 --square 0.04 "
+      "--out RIG_bad.yaml");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no such sequence folder"), std::string::npos) << bad.err;
+}
+
 TEST_F(CliStereo, StereoCalibrateMissingImageNamesItAndWritesNothing) {
-  const Result r = omni3d("stereo-calibrate --low r/frames/000000_low.png nothere_low.png --high" +
-                          frames(2, "high") +
-                          " --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
-                          "calib_512.yaml --out missing.yaml");
+  const Result r =
+      omni3d("stereo-calibrate --low r/cam0/data/0.png nothere_low.png --high" + frames(2, "high") +
+             " --board 9x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
+             "calib_512.yaml --out missing.yaml");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("nothere_low.png"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir() / "missing.yaml"));
@@ -143,10 +161,11 @@ TEST_F(CliStereo, StereoCalibrateSameImagesOnBothSidesIsRefused) {
       << r.err;
   EXPECT_FALSE(fs::exists(dir() / "same.yaml"));
   // A copy under another name is the same image too.
-  fs::copy_file(dir() / "r/frames/000001_low.png", dir() / "copy_of_low1.png",
+  fs::copy_file(dir() / test_support::rendered_frame("r", 1, "low"), dir() / "copy_of_low1.png",
                 fs::copy_options::overwrite_existing);
-  const Result copy = omni3d("stereo-calibrate --low" + frames(2, "low") +
-                             " --high r/frames/000000_high.png copy_of_low1.png --board 9x6 "
+  const Result copy = omni3d("stereo-calibrate --low" + frames(2, "low") + " --high " +
+                             test_support::rendered_frame("r", 0, "high") +
+                             " copy_of_low1.png --board 9x6 "
                              "--square 0.04 --calib-low calib_512.yaml --calib-high calib_512.yaml "
                              "--out same.yaml");
   EXPECT_EQ(copy.status, 2) << copy.err;
@@ -156,15 +175,16 @@ TEST_F(CliStereo, StereoCalibrateSameImagesOnBothSidesIsRefused) {
 
 TEST_F(CliStereo, StereoCalibrateMixedImageSizesAreRefused) {
   cv::Mat small;
-  cv::resize(read_image(dir() / "r/frames/000002_high.png"), small, cv::Size(256, 256));
+  cv::resize(read_image(dir() / test_support::rendered_frame("r", 2, "high")), small,
+             cv::Size(256, 256));
   write_image(dir() / "small_high.png", small, ImageBits::k16);
   const Result r =
       omni3d("stereo-calibrate --low" + frames(3, "low") + " --high" + frames(2, "high") +
              " small_high.png --board 9x6 --square 0.04 --calib-low calib_512.yaml "
              "--calib-high calib_512.yaml --out mixed.yaml");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("small_high.png: image size 256x256 differs from "
-                       "r/frames/000000_high.png's 512x512"),
+  EXPECT_NE(r.err.find("small_high.png: image size 256x256 differs from " +
+                       test_support::rendered_frame("r", 0, "high") + "'s 512x512"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir() / "mixed.yaml"));
@@ -231,8 +251,7 @@ TEST_F(CliStereo, StereoCalibrateDecidesTheCornerOrderOfAnEvenBoard) {
   std::string images;
   for (const char* sensor : {"low", "high"}) {
     images += std::string(" --") + sensor;
-    for (int i = 0; i < 3; ++i)
-      images += " r8/frames/00000" + std::to_string(i) + "_" + sensor + ".png";
+    for (int i = 0; i < 3; ++i) images += " " + test_support::rendered_frame("r8", i, sensor);
   }
   const std::string args = "stereo-calibrate" + images +
                            " --board 8x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
@@ -268,8 +287,8 @@ int count_colour(const cv::Mat& image, int channel) {
 TEST_F(CliStereo, EpipolarDrawsCurvesOnBothImages) {
   fs::remove_all(dir() / "epi");
   const Result r = omni3d(
-      "epipolar --rig RIG_fixture.yaml --low r/frames/000000_low.png --high "
-      "r/frames/000000_high.png "
+      "epipolar --rig RIG_fixture.yaml --low r/cam0/data/0.png --high "
+      "r/cam1/data/0.png "
       "--pixels 400,256 --pixels 256,120 --pixels-high 150,300 --out epi");
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat low = read_image(dir() / "epi" / "epipolar_low.png");
@@ -286,14 +305,14 @@ TEST_F(CliStereo, EpipolarDrawsCurvesOnBothImages) {
 }
 
 TEST_F(CliStereo, EpipolarBadInputNamesItAndWritesNothing) {
-  const std::string images = " --low r/frames/000000_low.png --high r/frames/000000_high.png";
+  const std::string images = " --low r/cam0/data/0.png --high r/cam1/data/0.png";
   struct Case {
     std::string args, must_name;
   };
   const std::vector<Case> cases = {
       {"epipolar --rig norig.yaml" + images + " --pixels 1,2 --out bad_epi", "norig.yaml"},
       {"epipolar --rig calib_512.yaml" + images + " --pixels 1,2 --out bad_epi", "calib_512.yaml"},
-      {"epipolar --rig RIG_fixture.yaml --low nolow.png --high r/frames/000000_high.png --pixels "
+      {"epipolar --rig RIG_fixture.yaml --low nolow.png --high r/cam1/data/0.png --pixels "
        "1,2 "
        "--out bad_epi",
        "nolow.png"},
