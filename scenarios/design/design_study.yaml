@@ -67,3 +67,6 @@ checks:
   - metric: designs.variants.b20cm_paper2k_n02.d5m.optimal_mean_pct
     max: 1.5
     why: "twice the baseline and twice the resolution quarter the error"
+  - metric: calibration.variants.paper1k_n05.table1.mean_px
+    max: 0.24
+    why: "Table 1: the paper's sensor at 0.5 px noise calibrates below the paper's 0.24 px"

@@ -2,6 +2,7 @@
 // left behind, and the same scenario gives the same bytes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -441,6 +442,26 @@ TEST_F(RunnerTest, VariantCacheOfOtherParamsOrSeedIsBadInput) {
     }
     expect_no_output("sweep");
   }
+}
+
+TEST_F(RunnerTest, CalibrationFromExactProjectionsRecoversTheModelThenMeetsTheNoise) {
+  const std::string text =
+      "name: c\nseed: 3\nstages:\n  - name: calibration\n    type: calibration_projections\n"
+      "    params:\n      sensor:\n        mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}\n"
+      "        camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, "
+      "511.5]}\n      noise_px: 0.0\n      board: {cols: 9, rows: 6, square: 0.04}\n"
+      "      calibration_views: 6\n      table1_points: 100\n"
+      "    sweep: {key: noise_px, values: [0.0, 0.5], labels: [exact, noisy]}\n";
+  RunOptions options;
+  options.out_dir = dir_ / "out";
+  const ScenarioOutcome out = run_scenario(load_scenario(write("c.yaml", text)), options);
+  const auto& v = out.metrics["stages"]["calibration"]["metrics"]["variants"];
+  EXPECT_LT(v["exact"]["table1"]["mean_px"].get<double>(), 1e-6) << v["exact"].dump();
+  EXPECT_EQ(v["exact"]["table1"]["points"], 100);
+  // 0.5 px per axis on 54 x 6 corners: the fitted model is far closer than the noise.
+  EXPECT_GT(v["noisy"]["table1"]["mean_px"].get<double>(), 0.02) << v["noisy"].dump();
+  EXPECT_LT(v["noisy"]["table1"]["mean_px"].get<double>(), 0.35) << v["noisy"].dump();
+  EXPECT_NEAR(v["noisy"]["rms_px"].get<double>(), 0.5 * std::sqrt(2.0), 0.1);
 }
 
 TEST_F(RunnerTest, SweepOfAKeyTheParamsDoNotHave) {
