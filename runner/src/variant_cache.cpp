@@ -22,12 +22,8 @@ std::string fnv1a_hex(const std::string& text) {
 
 json VariantCache::key(const std::string& scenario, const StageSpec& spec,
                        const SweepVariant& variant, std::uint64_t seed) {
-  json key = {{"scenario", scenario},
-              {"stage", spec.name},
-              {"type", spec.type},
-              {"label", variant.label},
-              {"seed", seed},
-              {"params", variant.params.to_json()}};
+  json key = {{"scenario", scenario},   {"stage", spec.name}, {"type", spec.type},
+              {"label", variant.label}, {"seed", seed},       {"params", variant.params.to_json()}};
   key["hash"] = fnv1a_hex(key.dump());
   return key;
 }

@@ -68,14 +68,15 @@ json run_calibration_projections_stage(const ConfigNode& params, StageContext& c
     CalibrationView view{"view" + std::to_string(v), {}};
     for (const Eigen::Vector3d& p : board.points()) {
       const auto px = stages::observe_point(sensor, poses[v] * p, noise_px, noise_rng);
-      if (!px) throw EstimationError("calibration_projections: noise pushed a corner off the image");
+      if (!px)
+        throw EstimationError("calibration_projections: noise pushed a corner off the image");
       view.corners_px.push_back(*px);
     }
     observed.push_back(std::move(view));
   }
   CalibrationOptions options;
-  options.init.principal_point = Eigen::Vector2d((sensor.camera().width - 1) / 2.0,
-                                                 (sensor.camera().height - 1) / 2.0);
+  options.init.principal_point =
+      Eigen::Vector2d((sensor.camera().width - 1) / 2.0, (sensor.camera().height - 1) / 2.0);
   options.compute_covariance = false;
   const CalibrationReport report = calibrate(observed, board, options);
 
