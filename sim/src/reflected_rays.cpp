@@ -95,10 +95,10 @@ struct BatchConstants {
   double inv_a2 = 0, inv_b2 = 0, e = 0, rim2 = 0, qc = 0, body2 = 0;
 };
 
-// The batch loop: camera rays (mx, my, mz) -> reflected rays. Compiled for AVX2 and for the
-// baseline (chosen at load time); no contraction into FMA (-ffp-contract=off for this file), so
-// both give the same bits.
-__attribute__((target_clones("avx2", "default"))) void reflect_batch(
+// The batch loop: camera rays (mx, my, mz) -> reflected rays. Compiled for AVX-512, AVX2 and
+// the baseline (chosen at load time); no contraction into FMA (-ffp-contract=off for this file),
+// so all three give the same bits.
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void reflect_batch(
     const BatchConstants& k, int count, const double* __restrict mx, const double* __restrict my,
     const double* __restrict mz, ReflectedRayBatch* out) {
   // Local copies, so that the loop's stores cannot alias them (then it vectorises).

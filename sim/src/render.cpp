@@ -96,96 +96,84 @@ void for_each_tile(size_t tile_count, int threads, const Work& work) {
   for (auto& thread : pool) thread.join();
 }
 
-// One tile's reflected rays: which pixel each belongs to and whether it stops at the body.
-struct TileRays {
-  std::vector<TraceRay> rays;
-  std::vector<int> pixel;     // index into the tile, row-major
-  std::vector<char> to_body;  // the ray ends on the camera body
-  std::vector<SurfaceHit> hits;
-  std::vector<RTCRayHit> scratch;
-
-  void clear() {
-    rays.clear();
-    pixel.clear();
-    to_body.clear();
-  }
-  void add(const ReflectedRay& ray, int pixel_index) {
-    rays.push_back(ray.ray);
-    pixel.push_back(pixel_index);
-    to_body.push_back(ray.to_body);
-  }
-};
-
 // One thread's buffers, reused from tile to tile (no allocation once they have grown).
 struct TileWork {
   explicit TileWork(const RenderOptions& options)
       : samples(options.samples_per_axis, options.sampling) {}
   PixelSamples samples;
+  std::vector<double> u, v;  // the tile's samples (or pixel centres), pixel by pixel, row-major
   ReflectedRayBatch batch;
-  std::vector<double> row_u, row_v;  // the pixel centres of one tile row
-  TileRays stream, centres;
-  std::vector<double> radiance, sum;
+  std::vector<SurfaceHit> hits;
+  TraceScratch trace;
+  std::vector<double> radiance;
   ShadeScratch shade;
 };
 
-void render_tile(const SceneTracer& tracer, const ReflectedRays& mirror, const SensorSpec& spec,
-                 const Rigid3d& world_from_sensor, const RenderOptions& options, const Tile& tile,
-                 TileWork* work, RenderedImage* image) {
-  const int n = options.samples_per_axis;
+// Radiance of every pixel of the tile: its n x n samples traced as one batch (the mirror front
+// end, Embree packets, textures per object, shadow packets), then the box filter.
+void render_tile_radiance(const SceneTracer& tracer, const ReflectedRays& mirror,
+                          const SensorSpec& spec, const RenderOptions& options, const Tile& tile,
+                          TileWork* work, RenderedImage* image) {
+  const int n2 = options.samples_per_axis * options.samples_per_axis;
   const int tile_w = tile.x1 - tile.x0;
-  TileRays& stream = work->stream;
-  stream.clear();
-  ReflectedRayBatch& batch = work->batch;
-  for (int y = tile.y0; y < tile.y1; ++y) {
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      const int index = (y - tile.y0) * tile_w + (x - tile.x0);
+  const auto count = static_cast<size_t>(tile_w) * (tile.y1 - tile.y0) * n2;
+  work->u.resize(count);
+  work->v.resize(count);
+  for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
+    for (int x = tile.x0; x < tile.x1; ++x, index += n2) {
       work->samples.compute(x, y);
-      mirror.trace(work->samples.u(), work->samples.v(), n * n, &batch);
-      for (int k = 0; k < n * n; ++k) {
-        if (batch.valid[k] != 0.0) stream.add(batch.ray(k), index);
-      }
+      std::copy_n(work->samples.u(), n2, work->u.begin() + index);
+      std::copy_n(work->samples.v(), n2, work->v.begin() + index);
     }
   }
-  tracer.intersect(stream.rays, &stream.hits, &stream.scratch);
-  tracer.shade(stream.hits, &work->radiance, &work->shade);
-  std::vector<double>& sum = work->sum;
-  sum.assign(static_cast<size_t>(tile_w) * (tile.y1 - tile.y0), 0.0);
-  for (size_t i = 0; i < stream.rays.size(); ++i) {
-    // In sample order within each pixel, so the sum does not depend on threads.
-    sum[stream.pixel[i]] +=
-        !stream.hits[i].hit && stream.to_body[i] ? spec.body_radiance : work->radiance[i];
-  }
-  const double scale = options.exposure / (n * n);
-  for (int y = tile.y0; y < tile.y1; ++y) {
+  const ReflectedRayBatch& batch = work->batch;
+  mirror.trace(work->u.data(), work->v.data(), static_cast<int>(count), &work->batch);
+  tracer.intersect(batch, &work->hits, &work->trace);
+  tracer.shade(work->hits, &work->radiance, &work->shade);
+  const double scale = options.exposure / n2;
+  for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
     float* row = image->radiance.ptr<float>(y);
     for (int x = tile.x0; x < tile.x1; ++x) {
-      row[x] = static_cast<float>(sum[(y - tile.y0) * tile_w + (x - tile.x0)] * scale);
+      double sum = 0.0;  // in sample order, so the sum does not depend on threads
+      for (int k = 0; k < n2; ++k, ++index) {
+        if (batch.valid[index] == 0.0) continue;
+        sum += !work->hits[index].hit && batch.to_body[index] != 0.0 ? spec.body_radiance
+                                                                     : work->radiance[index];
+      }
+      row[x] = static_cast<float>(sum * scale);
     }
   }
-  // Pixel centres: mask, and optionally range and 3D point.
-  TileRays& centres = work->centres;
-  centres.clear();
-  work->row_u.resize(tile_w);
-  work->row_v.resize(tile_w);
-  for (int x = tile.x0; x < tile.x1; ++x) work->row_u[x - tile.x0] = x;
-  for (int y = tile.y0; y < tile.y1; ++y) {
-    std::fill(work->row_v.begin(), work->row_v.end(), static_cast<double>(y));
-    mirror.trace(work->row_u.data(), work->row_v.data(), tile_w, &batch);
+}
+
+// The pixel centres of the tile: the mask, and optionally the range and 3D point.
+void render_tile_centres(const SceneTracer& tracer, const ReflectedRays& mirror,
+                         const Rigid3d& world_from_sensor, const RenderOptions& options,
+                         const Tile& tile, TileWork* work, RenderedImage* image) {
+  const int tile_w = tile.x1 - tile.x0;
+  const auto count = static_cast<size_t>(tile_w) * (tile.y1 - tile.y0);
+  work->u.resize(count);
+  work->v.resize(count);
+  for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
+    for (int x = tile.x0; x < tile.x1; ++x, ++index) {
+      work->u[index] = x;
+      work->v[index] = y;
+    }
+  }
+  const ReflectedRayBatch& batch = work->batch;
+  mirror.trace(work->u.data(), work->v.data(), static_cast<int>(count), &work->batch);
+  for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
     unsigned char* mask = image->mask.ptr<unsigned char>(y);
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      const int k = x - tile.x0;
-      if (batch.valid[k] == 0.0) continue;
-      if (batch.to_body[k] == 0.0) mask[x] = 255;
-      if (options.write_range) centres.add(batch.ray(k), (y - tile.y0) * tile_w + k);
+    for (int x = tile.x0; x < tile.x1; ++x, ++index) {
+      if (batch.valid[index] != 0.0 && batch.to_body[index] == 0.0) mask[x] = 255;
     }
   }
   if (!options.write_range) return;
-  tracer.intersect(centres.rays, &centres.hits, &centres.scratch);
+  tracer.intersect(batch, &work->hits, &work->trace);
   const Rigid3d sensor_from_world = world_from_sensor.inverse();
-  for (size_t i = 0; i < centres.rays.size(); ++i) {
-    if (!centres.hits[i].hit) continue;
-    const int x = tile.x0 + centres.pixel[i] % tile_w, y = tile.y0 + centres.pixel[i] / tile_w;
-    const Eigen::Vector3d p = sensor_from_world * centres.hits[i].point;
+  for (size_t i = 0; i < count; ++i) {
+    if (!work->hits[i].hit) continue;
+    const int x = tile.x0 + static_cast<int>(i) % tile_w, y = tile.y0 + static_cast<int>(i) / tile_w;
+    const Eigen::Vector3d p = sensor_from_world * work->hits[i].point;
     image->range.at<float>(y, x) = static_cast<float>(p.norm());
     image->points.at<cv::Vec3f>(y, x) =
         cv::Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
@@ -220,8 +208,9 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
   const int threads = resolved_thread_count(options.threads, "threads");
   std::vector<TileWork> work(static_cast<size_t>(threads), TileWork(options));
   for_each_tile(tiles.size(), threads, [&](size_t i, int worker) {
-    render_tile(*tracer_, mirror, spec, world_from_sensor, options, tiles[i], &work[worker],
-                &image);
+    render_tile_radiance(*tracer_, mirror, spec, options, tiles[i], &work[worker], &image);
+    render_tile_centres(*tracer_, mirror, world_from_sensor, options, tiles[i], &work[worker],
+                        &image);
   });
   return image;
 }
@@ -231,7 +220,7 @@ std::vector<WorldRay> Renderer::reflected_rays(const SensorSpec& spec,
                                                const RenderOptions& options) const {
   const ReflectedRays mirror(spec, world_from_sensor);
   PixelSamples samples(options.samples_per_axis, options.sampling);
-  TileRays all;
+  std::vector<WorldRay> all;
   ReflectedRayBatch batch;
   for (const Tile& tile :
        make_tiles(spec.camera.width, spec.camera.height, options.tile_size, options.regions)) {
@@ -240,21 +229,44 @@ std::vector<WorldRay> Renderer::reflected_rays(const SensorSpec& spec,
         samples.compute(x, y);
         mirror.trace(samples.u(), samples.v(), samples.count(), &batch);
         for (int k = 0; k < samples.count(); ++k) {
-          if (batch.valid[k] != 0.0) all.add(batch.ray(k), 0);
+          if (batch.valid[k] != 0.0) all.push_back(batch.ray(k).ray);
         }
       }
     }
   }
-  return all.rays;
+  return all;
 }
 
-size_t Renderer::trace_only(const std::vector<WorldRay>& rays, size_t stream_size) const {
-  std::vector<RTCRayHit> scratch;
+size_t Renderer::trace_only(const std::vector<WorldRay>& rays, size_t stream_size,
+                           bool packets) const {
+  std::vector<RTCRayHit> stream;
+  ReflectedRayBatch batch;
+  TraceScratch scratch;
   size_t hits = 0;
   for (size_t begin = 0; begin < rays.size(); begin += stream_size) {
     const size_t end = std::min(rays.size(), begin + stream_size);
-    tracer_->intersect_raw(rays, begin, end, &scratch);
-    for (const RTCRayHit& rh : scratch) hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    if (!packets) {
+      tracer_->intersect_raw(rays, begin, end, &stream);
+      for (const RTCRayHit& rh : stream) hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      continue;
+    }
+    batch.resize(static_cast<int>(end - begin));
+    for (size_t i = begin; i < end; ++i) {
+      const WorldRay& ray = rays[i];
+      const size_t k = i - begin;
+      batch.valid[k] = 1.0;
+      batch.ox[k] = ray.origin.x();
+      batch.oy[k] = ray.origin.y();
+      batch.oz[k] = ray.origin.z();
+      batch.dx[k] = ray.direction.x();
+      batch.dy[k] = ray.direction.y();
+      batch.dz[k] = ray.direction.z();
+      batch.max_distance[k] = ray.max_distance;
+    }
+    tracer_->intersect_packets(batch, &scratch);
+    for (size_t k = 0; k < end - begin; ++k) {
+      hits += scratch.packets[k / 16].hit.geomID[k % 16] != RTC_INVALID_GEOMETRY_ID;
+    }
   }
   return hits;
 }

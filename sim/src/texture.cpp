@@ -27,74 +27,75 @@ std::vector<std::uint64_t> octave_seeds(const ValueNoiseTexture& n) {
   return seeds;
 }
 
-// hash_uniform(seed, i, j) and (seed, i, j + 1) given mixed = mix64(seed).
-inline void lattice_pair(std::uint64_t mixed, std::int64_t i, std::int64_t j, double* at_j,
-                         double* at_j1) {
-  const std::uint64_t hi = mix64(mixed ^ static_cast<std::uint64_t>(i));
-  *at_j = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j)));
-  *at_j1 = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j + 1)));
-}
+// The batch loops below are branch-free over the points (every test a select) so that they
+// vectorise; each is compiled for AVX-512 (x86-64-v4: 64-bit multiplies and conversions in
+// vectors), AVX2 and the baseline, chosen at load time. No contraction into FMA
+// (-ffp-contract=off for this file), so every clone gives the bits of the scalar formula.
+#define OMNI3D_TEXTURE_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 
-// The four lattice values around the last cell looked up, per octave and thread: neighbouring
-// samples mostly fall in the same cell. Keyed by the values' inputs (mixed seed, cell), so it
-// returns exactly what the hashes give.
-struct LatticeCell {
-  std::uint64_t mixed = 0;
-  std::int64_t i = 0, j = 0;
-  bool filled = false;
-  double v00 = 0, v10 = 0, v01 = 0, v11 = 0;
-};
-constexpr int kCachedOctaves = 12;  // the loader's maximum
-thread_local LatticeCell lattice_cache[kCachedOctaves];
-
-void lattice_cell(int octave, std::uint64_t mixed, std::int64_t i, std::int64_t j,
-                  LatticeCell* out) {
-  LatticeCell* cell = octave < kCachedOctaves ? &lattice_cache[octave] : out;
-  if (!(cell->filled && cell->mixed == mixed && cell->i == i && cell->j == j)) {
-    lattice_pair(mixed, i, j, &cell->v00, &cell->v01);
-    lattice_pair(mixed, i + 1, j, &cell->v10, &cell->v11);
-    cell->mixed = mixed;
-    cell->i = i;
-    cell->j = j;
-    cell->filled = true;
-  }
-  if (cell != out) *out = *cell;
-}
-
-double value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
-                   double s, double t) {
-  double sum = 0.0, amplitude = 1.0, total = 0.0;
-  // Octave k has the lattice spacing feature_size / 2^k. Scaling by a power of two is exact, so
-  // (s / feature_size) * 2^k has the same bits as s / (feature_size / 2^k): one division.
-  const double s0 = s / n.feature_size, t0 = t / n.feature_size;
-  double scale = 1.0;
-  for (int octave = 0; octave < n.octaves; ++octave) {
-    const double u = s0 * scale, v = t0 * scale;
+// One octave of value noise added to sum[k]: lattice spacing feature_size / scale, the corner
+// values hash_uniform(octave seed, i, j) with mix64(octave seed) = `mixed`, bilinear with a
+// smoothstep. (s / feature_size) * 2^k has the bits of s / (feature_size / 2^k): one division.
+OMNI3D_TEXTURE_CLONES void value_noise_octave(double feature_size, double scale, double amplitude,
+                                              std::uint64_t mixed, const double* __restrict s,
+                                              const double* __restrict t, int count,
+                                              double* __restrict sum) {
+  for (int k = 0; k < count; ++k) {
+    const double u = s[k] / feature_size * scale, v = t[k] / feature_size * scale;
     const double iu = std::floor(u), iv = std::floor(v);
-    const auto i = static_cast<std::int64_t>(iu), j = static_cast<std::int64_t>(iv);
+    const auto i = static_cast<std::uint64_t>(static_cast<std::int64_t>(iu));
+    const auto j = static_cast<std::uint64_t>(static_cast<std::int64_t>(iv));
     const double wu = smooth(u - iu), wv = smooth(v - iv);
-    LatticeCell c;  // hash_uniform(seed of the octave, lattice corner)
-    lattice_cell(octave, mixed_seeds[octave], i, j, &c);
-    const double v00 = c.v00, v10 = c.v10, v01 = c.v01, v11 = c.v11;
+    const std::uint64_t hi0 = mix64(mixed ^ i), hi1 = mix64(mixed ^ (i + 1));
+    const double v00 = unit_from_hash(mix64(hi0 ^ j)), v01 = unit_from_hash(mix64(hi0 ^ (j + 1)));
+    const double v10 = unit_from_hash(mix64(hi1 ^ j)), v11 = unit_from_hash(mix64(hi1 ^ (j + 1)));
     const double value = (v00 * (1 - wu) + v10 * wu) * (1 - wv) + (v01 * (1 - wu) + v11 * wu) * wv;
-    sum += amplitude * (2.0 * value - 1.0);
+    sum[k] += amplitude * (2.0 * value - 1.0);
+  }
+}
+
+OMNI3D_TEXTURE_CLONES void scale_and_clamp(double mean, double half_contrast, double total,
+                                           int count, double* __restrict value) {
+  for (int k = 0; k < count; ++k) {
+    value[k] = std::clamp(mean + half_contrast * value[k] / total, 0.0, 1.0);
+  }
+}
+
+// Octaves summed with halving amplitudes, normalised by their total, scaled about the mean.
+void value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
+                 const double* s, const double* t, int count, double* out) {
+  std::fill(out, out + count, 0.0);
+  double amplitude = 1.0, total = 0.0, scale = 1.0;
+  for (int octave = 0; octave < n.octaves; ++octave) {
+    value_noise_octave(n.feature_size, scale, amplitude, mixed_seeds[octave], s, t, count, out);
     total += amplitude;
     amplitude *= 0.5;
     scale *= 2.0;
   }
-  return std::clamp(n.mean + 0.5 * n.contrast * sum / total, 0.0, 1.0);
+  scale_and_clamp(n.mean, 0.5 * n.contrast, total, count, out);
 }
 
-double bricks(const BrickTexture& b, double s, double t) {
-  const double row = std::floor(t / b.brick_height);
-  const double shifted = s + (static_cast<long>(row) % 2 != 0 ? 0.5 * b.brick_width : 0.0);
-  const double col = std::floor(shifted / b.brick_width);
-  const double ls = shifted - col * b.brick_width, lt = t - row * b.brick_height;
-  if (ls < b.mortar || lt < b.mortar) return b.mortar_value;
-  const double offset = b.variation * (2.0 * hash_uniform(b.seed, static_cast<std::int64_t>(col),
-                                                          static_cast<std::int64_t>(row)) -
-                                       1.0);
-  return std::clamp(b.brick_value + offset, 0.0, 1.0);
+// Running bond: odd rows shifted by half a brick; per-brick offset hash_uniform(seed, col, row)
+// with mix64(seed) = `mixed`.
+OMNI3D_TEXTURE_CLONES void bricks(const BrickTexture& b, std::uint64_t mixed,
+                                  const double* __restrict s, const double* __restrict t,
+                                  int count, double* __restrict out) {
+  const double width = b.brick_width, height = b.brick_height, mortar = b.mortar;
+  const double brick_value = b.brick_value, mortar_value = b.mortar_value;
+  const double variation = b.variation;
+  for (int k = 0; k < count; ++k) {
+    const double row = std::floor(t[k] / height);
+    const auto row_index = static_cast<std::int64_t>(row);
+    const double shifted = s[k] + (row_index % 2 != 0 ? 0.5 * width : 0.0);
+    const double col = std::floor(shifted / width);
+    const auto col_index = static_cast<std::int64_t>(col);
+    const double ls = shifted - col * width, lt = t[k] - row * height;
+    const double uniform = unit_from_hash(mix64(mix64(mixed ^ static_cast<std::uint64_t>(col_index)) ^
+                                                static_cast<std::uint64_t>(row_index)));
+    const double offset = variation * (2.0 * uniform - 1.0);
+    const double brick = std::clamp(brick_value + offset, 0.0, 1.0);
+    out[k] = ls < mortar || lt < mortar ? mortar_value : brick;
+  }
 }
 
 double image_lookup(const ImageTexture& texture, double s, double t) {
@@ -113,11 +114,40 @@ double image_lookup(const ImageTexture& texture, double s, double t) {
          (at(i0, j0 + 1) * (1 - wu) + at(i0 + 1, j0 + 1) * wu) * wv;
 }
 
+// Shapes painted in order over the background: a point shows the last shape that holds it.
+OMNI3D_TEXTURE_CLONES void paint_shapes(const PosterShape* shapes, int shape_count,
+                                        double background, const double* __restrict s,
+                                        const double* __restrict t, int count,
+                                        double* __restrict out) {
+  std::fill(out, out + count, background);
+  for (int n = 0; n < shape_count; ++n) {
+    const PosterShape& shape = shapes[n];
+    const double cs = shape.cs, ct = shape.ct, bound2 = shape.bound2, value = shape.value;
+    const double c = shape.cos_angle, sn = shape.sin_angle;
+    const double h = 0.5 * shape.size;
+    const int kind = shape.kind;
+    for (int k = 0; k < count; ++k) {
+      const double ds = s[k] - cs, dt = t[k] - ct;
+      const bool near = !(ds * ds + dt * dt > bound2);
+      const double x = c * ds + sn * dt, y = -sn * ds + c * dt;  // shape frame
+      const bool in_disc = x * x + y * y <= h * h;
+      const bool in_rectangle = (std::abs(x) <= h) & (std::abs(y) <= 0.6 * h);
+      // Isosceles triangle: apex at (0, h), base at y = -h.
+      const bool in_triangle = (y >= -h) & (y <= h) & (std::abs(x) <= 0.5 * (h - y));
+      const bool inside = kind == 0 ? in_disc : kind == 1 ? in_rectangle : in_triangle;
+      out[k] = near & inside ? value : out[k];
+    }
+  }
+}
+
 }  // namespace
 
 TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
   if (const auto* noise = std::get_if<ValueNoiseTexture>(&texture)) {
     octave_seeds_ = octave_seeds(*noise);
+  }
+  if (const auto* brick = std::get_if<BrickTexture>(&texture)) {
+    octave_seeds_ = {mix64(brick->seed)};
   }
   if (const auto* poster = std::get_if<PosterTexture>(&texture)) {
     for (int k = 0; k < poster->shape_count; ++k) {
@@ -141,31 +171,25 @@ TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
 }
 
 double TextureSampler::reflectance(double s, double t) const {
-  if (const auto* c = std::get_if<ConstantTexture>(texture_)) return c->value;
-  if (const auto* n = std::get_if<ValueNoiseTexture>(texture_)) {
-    return value_noise(*n, octave_seeds_, s, t);
+  double value = 0.0;
+  reflectance(&s, &t, 1, &value);
+  return value;
+}
+
+void TextureSampler::reflectance(const double* s, const double* t, int count, double* out) const {
+  if (const auto* c = std::get_if<ConstantTexture>(texture_)) {
+    std::fill(out, out + count, c->value);
+  } else if (const auto* n = std::get_if<ValueNoiseTexture>(texture_)) {
+    value_noise(*n, octave_seeds_, s, t, count, out);
+  } else if (const auto* b = std::get_if<BrickTexture>(texture_)) {
+    bricks(*b, octave_seeds_[0], s, t, count, out);
+  } else if (const auto* img = std::get_if<ImageTexture>(texture_)) {
+    for (int k = 0; k < count; ++k) out[k] = image_lookup(*img, s[k], t[k]);
+  } else {
+    const auto& poster = std::get<PosterTexture>(*texture_);
+    paint_shapes(shapes_.data(), static_cast<int>(shapes_.size()), poster.background, s, t, count,
+                 out);
   }
-  if (const auto* b = std::get_if<BrickTexture>(texture_)) return bricks(*b, s, t);
-  if (const auto* img = std::get_if<ImageTexture>(texture_)) return image_lookup(*img, s, t);
-  const auto& poster = std::get<PosterTexture>(*texture_);
-  for (auto it = shapes_.rbegin(); it != shapes_.rend(); ++it) {
-    const double ds = s - it->cs, dt = t - it->ct;
-    if (ds * ds + dt * dt > it->bound2) continue;
-    const double c = it->cos_angle, sn = it->sin_angle;
-    const double x = c * ds + sn * dt, y = -sn * ds + c * dt;  // shape frame
-    const double h = 0.5 * it->size;
-    bool inside = false;
-    if (it->kind == 0) {
-      inside = x * x + y * y <= h * h;
-    } else if (it->kind == 1) {
-      inside = std::abs(x) <= h && std::abs(y) <= 0.6 * h;
-    } else {
-      // Isosceles triangle: apex at (0, h), base at y = -h.
-      inside = y >= -h && y <= h && std::abs(x) <= 0.5 * (h - y);
-    }
-    if (inside) return it->value;
-  }
-  return poster.background;
 }
 
 }  // namespace omni3d::sim

@@ -1,5 +1,6 @@
 #include "tracer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -168,11 +169,89 @@ void SceneTracer::intersect_raw(const std::vector<TraceRay>& rays, size_t begin,
   }
 }
 
-void SceneTracer::intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
-                            std::vector<RTCRayHit>* scratch) const {
-  intersect_raw(rays, 0, rays.size(), scratch);
-  hits->resize(rays.size());
-  for (size_t i = 0; i < rays.size(); ++i) (*hits)[i] = resolve(rays[i], (*scratch)[i]);
+void SceneTracer::intersect_packets(const ReflectedRayBatch& rays, TraceScratch* scratch) const {
+  const int count = rays.size();
+  const int packet_count = (count + 15) / 16;
+  scratch->packets.resize(static_cast<size_t>(packet_count));
+  scratch->valid.resize(static_cast<size_t>(packet_count));
+  RTCIntersectContext context{};
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the reflected rays share a focus
+  for (int p = 0; p < packet_count; ++p) {
+    RTCRayHit16& packet = scratch->packets[p];
+    int* valid = scratch->valid[p].lane;
+    const int first = 16 * p, lanes = std::min(16, count - first);
+    const double* ok = rays.valid.data() + first;
+    const double *ox = rays.ox.data() + first, *oy = rays.oy.data() + first,
+                 *oz = rays.oz.data() + first;
+    const double *dx = rays.dx.data() + first, *dy = rays.dy.data() + first,
+                 *dz = rays.dz.data() + first;
+    const double* max_distance = rays.max_distance.data() + first;
+    int active = 0;
+    for (int lane = 0; lane < lanes; ++lane) {  // vectorises
+      valid[lane] = ok[lane] != 0.0 ? -1 : 0;
+      active += ok[lane] != 0.0;
+      packet.ray.org_x[lane] = static_cast<float>(ox[lane]);
+      packet.ray.org_y[lane] = static_cast<float>(oy[lane]);
+      packet.ray.org_z[lane] = static_cast<float>(oz[lane]);
+      packet.ray.dir_x[lane] = static_cast<float>(dx[lane]);
+      packet.ray.dir_y[lane] = static_cast<float>(dy[lane]);
+      packet.ray.dir_z[lane] = static_cast<float>(dz[lane]);
+      packet.ray.tnear[lane] = 1e-6f;
+      packet.ray.tfar[lane] = static_cast<float>(std::min(max_distance[lane], 1e30));
+      packet.ray.time[lane] = 0.0f;
+      packet.ray.mask[lane] = 0xFFFFFFFFu;
+      packet.ray.id[lane] = static_cast<unsigned>(first + lane);
+      packet.ray.flags[lane] = 0;
+      packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+    }
+    for (int lane = lanes; lane < 16; ++lane) {  // past the batch's end: inactive
+      valid[lane] = 0;
+      packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+    }
+    if (active > 0) rtcIntersect16(valid, rtc_scene_, &context, &packet);
+  }
+}
+
+void SceneTracer::intersect(const ReflectedRayBatch& rays, std::vector<SurfaceHit>* hits,
+                            TraceScratch* scratch) const {
+  intersect_packets(rays, scratch);
+  const int count = rays.size();
+  hits->resize(static_cast<size_t>(count));
+  scratch->textured.resize(geometries_.size());
+  for (auto& list : scratch->textured) list.clear();
+  scratch->hit_s.resize(static_cast<size_t>(count));
+  scratch->hit_t.resize(static_cast<size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    const RTCRayHit16& packet = scratch->packets[k / 16];
+    const unsigned geometry = packet.hit.geomID[k % 16];
+    if (rays.valid[k] == 0.0 || geometry == RTC_INVALID_GEOMETRY_ID) {
+      (*hits)[k].hit = false;
+      continue;
+    }
+    TraceRay ray;
+    ray.origin = Eigen::Vector3d(rays.ox[k], rays.oy[k], rays.oz[k]);
+    ray.direction = Eigen::Vector3d(rays.dx[k], rays.dy[k], rays.dz[k]);
+    (*hits)[k] = resolve(ray, packet, k % 16, &scratch->hit_s[k], &scratch->hit_t[k]);
+    if (geometries_[geometry].kind != kBoard) scratch->textured[geometry].push_back(k);
+  }
+  // Each object's texture over all its hits at once (a loop that vectorises).
+  for (size_t geometry = 0; geometry < geometries_.size(); ++geometry) {
+    const std::vector<int>& list = scratch->textured[geometry];
+    if (list.empty()) continue;
+    const auto m = static_cast<int>(list.size());
+    scratch->s.resize(list.size());
+    scratch->t.resize(list.size());
+    scratch->value.resize(list.size());
+    for (int j = 0; j < m; ++j) {
+      scratch->s[j] = scratch->hit_s[list[j]];
+      scratch->t[j] = scratch->hit_t[list[j]];
+    }
+    const Geometry& g = geometries_[geometry];
+    samplers_[g.object].reflectance(scratch->s.data(), scratch->t.data(), m, scratch->value.data());
+    for (int j = 0; j < m; ++j) (*hits)[list[j]].reflectance = g.albedo * scratch->value[j];
+  }
 }
 
 void SceneTracer::occluded(const std::vector<TraceRay>& rays, std::vector<char>* blocked,
@@ -206,26 +285,27 @@ void SceneTracer::occluded(const std::vector<TraceRay>& rays, std::vector<char>*
   }
 }
 
-SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) const {
+SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit16& packet, int lane,
+                                double* s, double* t) const {
   SurfaceHit out;
-  if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
-  const Geometry& g = geometries_[rayhit.hit.geomID];
+  const Geometry& g = geometries_[packet.hit.geomID[lane]];
   // Recompute the hit in double on the exact plane for planar shapes (Embree works in float).
   const Eigen::Vector3d o =
       g.object_from_world_rotation * ray.origin + g.object_from_world_translation;
   const Eigen::Vector3d d = g.object_from_world_rotation * ray.direction;
-  double distance = rayhit.ray.tfar;
+  double distance = packet.ray.tfar[lane];
   int axis = 2;            // of the local normal
   Eigen::Vector3d normal;  // world
   if (g.kind == kBox) {
-    const int face = static_cast<int>(rayhit.hit.primID / 2);
+    const int face = static_cast<int>(packet.hit.primID[lane] / 2);
     axis = face / 2;
     const double plane = face % 2 ? g.half_size[axis] : -g.half_size[axis];
     if (std::abs(d[axis]) > 1e-15) distance = (plane - o[axis]) / d[axis];
     normal = g.world_axis[axis];
   } else if (g.kind == kMesh) {
     const Eigen::Vector3d world_normal =
-        Eigen::Vector3d(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z).normalized();
+        Eigen::Vector3d(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])
+            .normalized();
     (g.object_from_world_rotation * world_normal).cwiseAbs().maxCoeff(&axis);
     normal = world_normal;
   } else {  // quad or board: the object's z = 0 plane
@@ -240,8 +320,8 @@ SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) co
   } else {
     int sa = 0, ta = 1;  // the quad's (x, y)
     if (g.kind != kQuad) face_axes(axis, &sa, &ta);
-    const double s = local[sa] + g.half_size[sa], t = local[ta] + g.half_size[ta];
-    reflectance = g.albedo * samplers_[g.object].reflectance(s, t);
+    *s = local[sa] + g.half_size[sa];
+    *t = local[ta] + g.half_size[ta];
   }
   out.hit = true;
   out.distance = distance;
@@ -253,32 +333,58 @@ SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit& rayhit) co
 
 void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance,
                         ShadeScratch* scratch) const {
+  const int count = static_cast<int>(hits.size());
   std::vector<double>& irradiance = scratch->irradiance;
   irradiance.assign(hits.size(), scene_.lighting.ambient);
-  std::vector<TraceRay>& shadow_rays = scratch->shadow_rays;
-  std::vector<size_t>& shadow_hit = scratch->shadow_hit;
-  std::vector<char>& blocked = scratch->blocked;
+  const int packet_count = (count + 15) / 16;
+  scratch->packets.resize(static_cast<size_t>(packet_count));
+  scratch->valid.resize(static_cast<size_t>(packet_count));
+  RTCIntersectContext context{};
+  rtcInitIntersectContext(&context);
+  std::vector<double>& cosine = scratch->cosine;
+  cosine.resize(hits.size());
   for (const DirectionalLight& light : scene_.lighting.directional) {
-    shadow_rays.clear();
-    shadow_hit.clear();
-    for (size_t i = 0; i < hits.size(); ++i) {
-      const double cosine = -hits[i].normal.dot(light.direction);
-      if (!hits[i].hit || cosine <= 0) continue;
-      if (!light.shadows) {
-        irradiance[i] += light.intensity * cosine;
-        continue;
-      }
-      TraceRay ray;
-      ray.origin = hits[i].point + 1e-6 * hits[i].normal;
-      ray.direction = -light.direction;
-      shadow_rays.push_back(ray);
-      shadow_hit.push_back(i);
+    for (int i = 0; i < count; ++i) {
+      cosine[i] = hits[i].hit ? -hits[i].normal.dot(light.direction) : 0.0;
     }
-    occluded(shadow_rays, &blocked, &scratch->rays);
-    for (size_t k = 0; k < shadow_hit.size(); ++k) {
-      if (blocked[k]) continue;
-      const size_t i = shadow_hit[k];
-      irradiance[i] += light.intensity * -hits[i].normal.dot(light.direction);
+    if (!light.shadows) {
+      for (int i = 0; i < count; ++i) {
+        if (cosine[i] > 0) irradiance[i] += light.intensity * cosine[i];
+      }
+      continue;
+    }
+    const Eigen::Vector3f direction = (-light.direction).cast<float>();
+    for (int p = 0; p < packet_count; ++p) {
+      RTCRay16& packet = scratch->packets[p];
+      int* valid = scratch->valid[p].lane;
+      bool any = false;
+      for (int lane = 0; lane < 16; ++lane) {
+        const int k = 16 * p + lane;
+        valid[lane] = k < count && cosine[k] > 0 ? -1 : 0;
+        any = any || valid[lane] != 0;
+        if (valid[lane] == 0) continue;
+        const SurfaceHit& hit = hits[k];
+        packet.org_x[lane] = static_cast<float>(hit.point.x() + 1e-6 * hit.normal.x());
+        packet.org_y[lane] = static_cast<float>(hit.point.y() + 1e-6 * hit.normal.y());
+        packet.org_z[lane] = static_cast<float>(hit.point.z() + 1e-6 * hit.normal.z());
+        packet.dir_x[lane] = direction.x();
+        packet.dir_y[lane] = direction.y();
+        packet.dir_z[lane] = direction.z();
+        packet.tnear[lane] = 1e-5f;
+        packet.tfar[lane] = static_cast<float>(1e30);
+        packet.time[lane] = 0.0f;
+        packet.mask[lane] = 0xFFFFFFFFu;
+        packet.id[lane] = static_cast<unsigned>(k);
+        packet.flags[lane] = 0;
+      }
+      if (any) rtcOccluded16(valid, rtc_scene_, &context, &packet);
+    }
+    for (int i = 0; i < count; ++i) {
+      const RTCRay16& packet = scratch->packets[i / 16];
+      const bool blocked = packet.tfar[i % 16] == -std::numeric_limits<float>::infinity();
+      if (scratch->valid[i / 16].lane[i % 16] != 0 && !blocked) {
+        irradiance[i] += light.intensity * cosine[i];
+      }
     }
   }
   radiance->resize(hits.size());

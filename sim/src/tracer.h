@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "omni3d/sim/reflected_rays.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/texture.h"
@@ -27,13 +28,26 @@ struct SurfaceHit {
   double reflectance = 0.0;                          // albedo * texture at the hit
 };
 
+// A valid mask of a packet of 16 rays (-1 active, 0 not), aligned as rtcIntersect16 needs.
+struct alignas(64) PacketMask16 {
+  int lane[16];
+};
+
+// Buffers of intersect(), reused across calls (no allocation once they have grown).
+struct TraceScratch {
+  std::vector<RTCRayHit16> packets;   // the batch's rays, 16 to a packet, filled in place
+  std::vector<PacketMask16> valid;    // which lanes hold a ray
+  std::vector<std::vector<int>> textured;  // per geometry: the hits whose texture is looked up
+  std::vector<double> hit_s, hit_t;        // every hit's texture coordinates
+  std::vector<double> s, t, value;         // one geometry's texture coordinates and values
+};
+
 // Buffers of shade(), reused across calls.
 struct ShadeScratch {
   std::vector<double> irradiance;
-  std::vector<TraceRay> shadow_rays;
-  std::vector<size_t> shadow_hit;
-  std::vector<char> blocked;
-  std::vector<RTCRay> rays;
+  std::vector<double> cosine;     // of each hit's normal with the light (0 for misses)
+  std::vector<RTCRay16> packets;  // shadow rays, lane k of packet p for hit 16 p + k
+  std::vector<PacketMask16> valid;
 };
 
 class SceneTracer {
@@ -43,18 +57,23 @@ class SceneTracer {
   SceneTracer(const SceneTracer&) = delete;
   SceneTracer& operator=(const SceneTracer&) = delete;
 
-  // Closest hits of a stream of rays (rtcIntersect1M with a coherent context). `scratch` is the
-  // caller's buffer, reused across calls.
-  void intersect(const std::vector<TraceRay>& rays, std::vector<SurfaceHit>* hits,
-                 std::vector<RTCRayHit>* scratch) const;
-  // The Embree part alone: fills `scratch` from rays[begin, end) and runs rtcIntersect1M.
+  // Closest hits of a batch of rays (rays with valid[k] == 0 get no hit): the rays go from the
+  // batch's arrays straight into packets of 16 for rtcIntersect16 (coherent context), each hit
+  // is recomputed in double and each object's texture is evaluated over all its hits at once.
+  void intersect(const ReflectedRayBatch& rays, std::vector<SurfaceHit>* hits,
+                 TraceScratch* scratch) const;
+  // The Embree part alone: fills scratch->packets from the batch and runs rtcIntersect16.
+  void intersect_packets(const ReflectedRayBatch& rays, TraceScratch* scratch) const;
+  // The Embree part of a stream of rays[begin, end) (rtcIntersect1M): the bare-traversal
+  // benchmark's baseline.
   void intersect_raw(const std::vector<TraceRay>& rays, size_t begin, size_t end,
                      std::vector<RTCRayHit>* scratch) const;
   // Which rays are blocked before their max_distance (rtcOccluded1M).
   void occluded(const std::vector<TraceRay>& rays, std::vector<char>* blocked,
                 std::vector<RTCRay>* scratch) const;
   // Radiance of every hit toward its viewer under the scene's lights; the shadow rays of lights
-  // that cast shadows are traced as one stream per light. Misses get the background.
+  // that cast shadows go in packets of 16 (rtcOccluded16), lane for lane with the hits. Misses
+  // get the background.
   void shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance,
              ShadeScratch* scratch) const;
 
@@ -74,7 +93,11 @@ class SceneTracer {
   };
   void add_triangles(int object, const std::vector<Eigen::Vector3d>& vertices,
                      const std::vector<Eigen::Matrix<unsigned, 3, 1>>& triangles);
-  SurfaceHit resolve(const TraceRay& ray, const RTCRayHit& rayhit) const;
+  // The hit of lane `lane` of `packet` (a ray of the batch) in double on the exact surface.
+  // Boards get their reflectance; other objects get their texture coordinates in (s, t) and
+  // their reflectance later, from the object's sampler.
+  SurfaceHit resolve(const TraceRay& ray, const RTCRayHit16& packet, int lane, double* s,
+                     double* t) const;
 
   const Scene& scene_;
   RTCDevice device_ = nullptr;

@@ -20,6 +20,7 @@
 #include "omni3d/sim/reflected_rays.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
+#include "omni3d/sim/trajectory.h"
 
 namespace omni3d::sim {
 namespace {
@@ -94,6 +95,58 @@ void BM_EmbreeTraversalOnly(benchmark::State& state) {
   state.counters["hit_fraction"] = static_cast<double>(hits) / s.rays.size();
 }
 
+// The same rays in the renderer's rtcIntersect16 packets (filled from structure-of-arrays
+// batches of one tile's size): which of the two Embree queries is faster.
+void BM_EmbreePackets16(benchmark::State& state) {
+  Setup& s = setup();
+  size_t hits = 0;
+  for (auto _ : state) {
+    hits = s.renderer->trace_only(s.all_rays(), 16 * 16 * 16, true);
+    benchmark::DoNotOptimize(hits);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.rays.size()));
+  state.counters["rays"] = static_cast<double>(s.rays.size());
+  state.counters["hit_fraction"] = static_cast<double>(hits) / s.rays.size();
+}
+
+// The facade drive (scenes/building_front.yaml, scenes/trajectories/facade_drive.yaml): both
+// sensors of the shipped stereo rig at 1024 x 1024, 2 x 2 multi-jittered samples, one Renderer
+// for the whole drive (as render_sequence), no image files. Every 10th of the 60 frames (6 frames
+// over the 30 m: the drive is uniform, a frame costs about the same anywhere along it).
+// Argument: threads. frames_per_second counts stereo frames (two images) by wall-clock time.
+void BM_FacadeDrive(benchmark::State& state) {
+  static const struct Drive {
+    Scene scene;
+    RigSpec rig;
+    std::vector<TrajectoryFrame> frames;
+    Drive() {
+      const std::filesystem::path root(OMNI3D_SOURCE_DIR);
+      scene = load_scene(root / "scenes/building_front.yaml");
+      rig = load_rig(root / "rigs/paper_stereo_10cm.yaml");
+      const std::vector<TrajectoryFrame> all =
+          sample_trajectory(load_trajectory(root / "scenes/trajectories/facade_drive.yaml"));
+      for (size_t i = 0; i < all.size(); i += 10) frames.push_back(all[i]);
+    }
+  } drive;
+  RenderOptions options;
+  options.samples_per_axis = 2;
+  options.threads = static_cast<int>(state.range(0));
+  options.progress = false;
+  for (auto _ : state) {
+    const Renderer renderer(drive.scene);
+    for (const TrajectoryFrame& frame : drive.frames) {
+      for (const RigSensor& sensor : drive.rig.sensors) {
+        RenderedImage image =
+            renderer.render(sensor.spec, frame.world_from_rig * sensor.rig_from_sensor, options);
+        benchmark::DoNotOptimize(image.radiance.data);
+      }
+    }
+  }
+  state.counters["frames"] = static_cast<double>(drive.frames.size());
+  state.counters["frames_per_second"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * drive.frames.size()), benchmark::Counter::kIsRate);
+}
+
 void BM_PovAgreementFrame(benchmark::State& state) {
   static PovSetup s;
   const RigSensor& low = s.rig.sensors[0];
@@ -146,6 +199,13 @@ BENCHMARK(BM_SceneConstruction)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReflectedRaysFrontEnd)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RenderPipeline)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_EmbreeTraversalOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_EmbreePackets16)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_FacadeDrive)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Arg(1)
+    ->Arg(2);
 
 }  // namespace
 }  // namespace omni3d::sim

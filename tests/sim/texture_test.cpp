@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace omni3d::sim {
 namespace {
@@ -51,6 +52,59 @@ double reference_poster(const PosterTexture& poster, double s, double t) {
   return poster.background;
 }
 
+double reference_bricks(const BrickTexture& b, double s, double t) {
+  const double row = std::floor(t / b.brick_height);
+  const double shifted = s + (static_cast<long>(row) % 2 != 0 ? 0.5 * b.brick_width : 0.0);
+  const double col = std::floor(shifted / b.brick_width);
+  if (shifted - col * b.brick_width < b.mortar || t - row * b.brick_height < b.mortar) {
+    return b.mortar_value;
+  }
+  const double u = hash_uniform(b.seed, static_cast<std::int64_t>(col), static_cast<std::int64_t>(row));
+  return std::clamp(b.brick_value + b.variation * (2.0 * u - 1.0), 0.0, 1.0);
+}
+
+// The batch form (the renderer's: one call per object and tile, loops that vectorise) against
+// the plain formula at every point, for batch sizes that leave vector remainders.
+void expect_batch_is_formula(const Texture& texture, double (*formula)(const Texture&, double,
+                                                                         double)) {
+  const TextureSampler sampler(texture);
+  for (const int count : {1, 3, 8, 17, 1000, 4099}) {
+    std::vector<double> s(count), t(count), value(count);
+    for (int k = 0; k < count; ++k) {
+      s[k] = 4.0 * hash_uniform(21, k, count) - 1.0;
+      t[k] = 3.0 * hash_uniform(22, k, count) - 1.0;
+    }
+    sampler.reflectance(s.data(), t.data(), count, value.data());
+    for (int k = 0; k < count; ++k) {
+      ASSERT_EQ(value[k], formula(texture, s[k], t[k])) << count << " " << s[k] << " " << t[k];
+    }
+  }
+}
+
+TEST(Texture, BatchesAreThePlainFormulas) {
+  ValueNoiseTexture noise;
+  noise.feature_size = 0.07;
+  noise.octaves = 6;
+  noise.seed = 9;
+  expect_batch_is_formula(noise, [](const Texture& x, double s, double t) {
+    return reference_value_noise(std::get<ValueNoiseTexture>(x), s, t);
+  });
+  BrickTexture bricks;
+  bricks.seed = 4;
+  expect_batch_is_formula(bricks, [](const Texture& x, double s, double t) {
+    return reference_bricks(std::get<BrickTexture>(x), s, t);
+  });
+  PosterTexture poster;
+  poster.shape_count = 30;
+  poster.extent_s = 3.0;
+  poster.extent_t = 2.0;
+  poster.seed = 8;
+  expect_batch_is_formula(poster, [](const Texture& x, double s, double t) {
+    return reference_poster(std::get<PosterTexture>(x), s, t);
+  });
+  expect_batch_is_formula(ConstantTexture{0.3}, [](const Texture&, double, double) { return 0.3; });
+}
+
 TEST(Texture, ValueNoiseIsThePlainFormula) {
   ValueNoiseTexture noise;
   noise.feature_size = 0.25;
@@ -62,7 +116,7 @@ TEST(Texture, ValueNoiseIsThePlainFormula) {
     const double s = 6.0 * hash_uniform(11, k, 0) - 3.0, t = 6.0 * hash_uniform(11, k, 1) - 3.0;
     ASSERT_EQ(sampler.reflectance(s, t), reference_value_noise(noise, s, t)) << s << " " << t;
   }
-  // Runs of nearby points (the lattice cell of the previous lookup is reused), across cells.
+  // Runs of nearby points, across cells.
   for (int k = 0; k < 20000; ++k) {
     const double s = 0.3 + 1e-4 * k, t = -0.2 + 3e-5 * k;
     ASSERT_EQ(sampler.reflectance(s, t), reference_value_noise(noise, s, t)) << s << " " << t;

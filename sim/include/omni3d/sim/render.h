@@ -95,11 +95,13 @@ class Renderer {
   bool occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
   // For the benchmark: every sample's reflected ray of one image, in tile order, and the bare
-  // Embree traversal of such rays (closest hit, streams of `stream_size`, no shading). Returns
-  // the number of hits.
+  // Embree traversal of such rays (closest hit, chunks of `stream_size`, no shading): one
+  // rtcIntersect1M stream per chunk, or with `packets` the renderer's rtcIntersect16 packets.
+  // Returns the number of hits.
   std::vector<WorldRay> reflected_rays(const SensorSpec& sensor, const Rigid3d& world_from_sensor,
                                        const RenderOptions& options) const;
-  size_t trace_only(const std::vector<WorldRay>& rays, size_t stream_size) const;
+  size_t trace_only(const std::vector<WorldRay>& rays, size_t stream_size,
+                    bool packets = false) const;
 
  private:
   const Scene& scene_;

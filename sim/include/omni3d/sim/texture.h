@@ -34,23 +34,29 @@ inline double hash_uniform(std::uint64_t seed, std::int64_t i, std::int64_t j) {
 // Reflectance of the checkerboard at board coordinates (x, y) (board frame, metres).
 double board_reflectance(const CheckerboardPattern& pattern, double x, double y);
 
+// One shape of a poster, precomputed by TextureSampler.
+struct PosterShape {
+  int kind;                     // 0 disc, 1 rectangle, 2 triangle
+  double cs, ct;                // centre
+  double size;                  // extent
+  double cos_angle, sin_angle;  // rotation
+  double bound2;                // squared radius of a disc around the centre holding it
+  double value;                 // reflectance
+};
+
 class TextureSampler {
  public:
   explicit TextureSampler(const Texture& texture);
   double reflectance(double s, double t) const;
+  // out[k] = reflectance(s[k], t[k]) for k < count, the same bits, in loops that vectorise (the
+  // renderer evaluates each object's texture once per tile this way).
+  void reflectance(const double* s, const double* t, int count, double* out) const;
 
  private:
-  struct PosterShape {
-    int kind;                     // 0 disc, 1 rectangle, 2 triangle
-    double cs, ct;                // centre
-    double size;                  // extent
-    double cos_angle, sin_angle;  // rotation
-    double bound2;                // squared radius of a disc around the centre holding it
-    double value;                 // reflectance
-  };
   const Texture* texture_;
-  std::vector<PosterShape> shapes_;          // poster only, painted in order (later on top)
-  std::vector<std::uint64_t> octave_seeds_;  // value noise only: mix64 of each octave's seed
+  std::vector<PosterShape> shapes_;  // poster only, painted in order (later on top)
+  // Value noise: mix64 of each octave's seed; bricks: mix64 of the seed.
+  std::vector<std::uint64_t> octave_seeds_;
 };
 
 }  // namespace omni3d::sim
