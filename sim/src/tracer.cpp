@@ -43,6 +43,46 @@ void face_axes(int axis, int* s_axis, int* t_axis) {
   *t_axis = axis == 2 ? 1 : 2;
 }
 
+// Lanes [0, lanes) of `packet` from rays first .. first + lanes - 1 of the batch (the others
+// inactive); returns how many lanes hold a ray. Compiled for AVX-512, AVX2 and the baseline:
+// the float conversions are exact roundings, the same in each.
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) int fill_packet(
+    const ReflectedRayBatch& rays, int first, int lanes, RTCRayHit16* __restrict packet,
+    int* __restrict valid) {
+  const double* __restrict ok = rays.valid.data() + first;
+  const double *__restrict ox = rays.ox.data() + first, *__restrict oy = rays.oy.data() + first,
+                          *__restrict oz = rays.oz.data() + first;
+  const double *__restrict dx = rays.dx.data() + first, *__restrict dy = rays.dy.data() + first,
+                          *__restrict dz = rays.dz.data() + first;
+  const double* __restrict max_distance = rays.max_distance.data() + first;
+  RTCRay16& ray = packet->ray;
+  int active = 0;
+  for (int lane = 0; lane < lanes; ++lane) {
+    const int on = ok[lane] != 0.0 ? 1 : 0;
+    valid[lane] = -on;
+    active += on;
+    ray.org_x[lane] = static_cast<float>(ox[lane]);
+    ray.org_y[lane] = static_cast<float>(oy[lane]);
+    ray.org_z[lane] = static_cast<float>(oz[lane]);
+    ray.dir_x[lane] = static_cast<float>(dx[lane]);
+    ray.dir_y[lane] = static_cast<float>(dy[lane]);
+    ray.dir_z[lane] = static_cast<float>(dz[lane]);
+    ray.tnear[lane] = 1e-6f;
+    ray.tfar[lane] = static_cast<float>(std::min(max_distance[lane], 1e30));
+    ray.time[lane] = 0.0f;
+    ray.mask[lane] = 0xFFFFFFFFu;
+    ray.id[lane] = static_cast<unsigned>(first + lane);
+    ray.flags[lane] = 0;
+    packet->hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+    packet->hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+  }
+  for (int lane = lanes; lane < 16; ++lane) {  // past the batch's end
+    valid[lane] = 0;
+    packet->hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+  }
+  return active;
+}
+
 }  // namespace
 
 SceneTracer::SceneTracer(const Scene& scene) : scene_(scene) {
@@ -180,36 +220,8 @@ void SceneTracer::intersect_packets(const ReflectedRayBatch& rays, TraceScratch*
   for (int p = 0; p < packet_count; ++p) {
     RTCRayHit16& packet = scratch->packets[p];
     int* valid = scratch->valid[p].lane;
-    const int first = 16 * p, lanes = std::min(16, count - first);
-    const double* ok = rays.valid.data() + first;
-    const double *ox = rays.ox.data() + first, *oy = rays.oy.data() + first,
-                 *oz = rays.oz.data() + first;
-    const double *dx = rays.dx.data() + first, *dy = rays.dy.data() + first,
-                 *dz = rays.dz.data() + first;
-    const double* max_distance = rays.max_distance.data() + first;
-    int active = 0;
-    for (int lane = 0; lane < lanes; ++lane) {  // vectorises
-      valid[lane] = ok[lane] != 0.0 ? -1 : 0;
-      active += ok[lane] != 0.0;
-      packet.ray.org_x[lane] = static_cast<float>(ox[lane]);
-      packet.ray.org_y[lane] = static_cast<float>(oy[lane]);
-      packet.ray.org_z[lane] = static_cast<float>(oz[lane]);
-      packet.ray.dir_x[lane] = static_cast<float>(dx[lane]);
-      packet.ray.dir_y[lane] = static_cast<float>(dy[lane]);
-      packet.ray.dir_z[lane] = static_cast<float>(dz[lane]);
-      packet.ray.tnear[lane] = 1e-6f;
-      packet.ray.tfar[lane] = static_cast<float>(std::min(max_distance[lane], 1e30));
-      packet.ray.time[lane] = 0.0f;
-      packet.ray.mask[lane] = 0xFFFFFFFFu;
-      packet.ray.id[lane] = static_cast<unsigned>(first + lane);
-      packet.ray.flags[lane] = 0;
-      packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-      packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-    }
-    for (int lane = lanes; lane < 16; ++lane) {  // past the batch's end: inactive
-      valid[lane] = 0;
-      packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-    }
+    const int first = 16 * p;
+    const int active = fill_packet(rays, first, std::min(16, count - first), &packet, valid);
     if (active > 0) rtcIntersect16(valid, rtc_scene_, &context, &packet);
   }
 }
@@ -341,29 +353,30 @@ void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>
   scratch->valid.resize(static_cast<size_t>(packet_count));
   RTCIntersectContext context{};
   rtcInitIntersectContext(&context);
-  std::vector<double>& cosine = scratch->cosine;
-  cosine.resize(hits.size());
   for (const DirectionalLight& light : scene_.lighting.directional) {
-    for (int i = 0; i < count; ++i) {
-      cosine[i] = hits[i].hit ? -hits[i].normal.dot(light.direction) : 0.0;
-    }
-    if (!light.shadows) {
-      for (int i = 0; i < count; ++i) {
-        if (cosine[i] > 0) irradiance[i] += light.intensity * cosine[i];
-      }
-      continue;
-    }
     const Eigen::Vector3f direction = (-light.direction).cast<float>();
-    for (int p = 0; p < packet_count; ++p) {
-      RTCRay16& packet = scratch->packets[p];
-      int* valid = scratch->valid[p].lane;
-      bool any = false;
+    // Packet by packet, so that its 16 hits stay in cache from the cosines to the irradiance.
+    for (int first = 0; first < count; first += 16) {
+      const int lanes = std::min(16, count - first);
+      double cosine[16];
+      for (int lane = 0; lane < lanes; ++lane) {
+        const SurfaceHit& hit = hits[first + lane];
+        cosine[lane] = hit.hit ? -hit.normal.dot(light.direction) : 0.0;
+      }
+      if (!light.shadows) {
+        for (int lane = 0; lane < lanes; ++lane) {
+          if (cosine[lane] > 0) irradiance[first + lane] += light.intensity * cosine[lane];
+        }
+        continue;
+      }
+      RTCRay16& packet = scratch->packets[first / 16];
+      int* valid = scratch->valid[first / 16].lane;
+      int active = 0;
       for (int lane = 0; lane < 16; ++lane) {
-        const int k = 16 * p + lane;
-        valid[lane] = k < count && cosine[k] > 0 ? -1 : 0;
-        any = any || valid[lane] != 0;
+        valid[lane] = lane < lanes && cosine[lane] > 0 ? -1 : 0;
         if (valid[lane] == 0) continue;
-        const SurfaceHit& hit = hits[k];
+        ++active;
+        const SurfaceHit& hit = hits[first + lane];
         packet.org_x[lane] = static_cast<float>(hit.point.x() + 1e-6 * hit.normal.x());
         packet.org_y[lane] = static_cast<float>(hit.point.y() + 1e-6 * hit.normal.y());
         packet.org_z[lane] = static_cast<float>(hit.point.z() + 1e-6 * hit.normal.z());
@@ -374,16 +387,14 @@ void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>
         packet.tfar[lane] = static_cast<float>(1e30);
         packet.time[lane] = 0.0f;
         packet.mask[lane] = 0xFFFFFFFFu;
-        packet.id[lane] = static_cast<unsigned>(k);
+        packet.id[lane] = static_cast<unsigned>(first + lane);
         packet.flags[lane] = 0;
       }
-      if (any) rtcOccluded16(valid, rtc_scene_, &context, &packet);
-    }
-    for (int i = 0; i < count; ++i) {
-      const RTCRay16& packet = scratch->packets[i / 16];
-      const bool blocked = packet.tfar[i % 16] == -std::numeric_limits<float>::infinity();
-      if (scratch->valid[i / 16].lane[i % 16] != 0 && !blocked) {
-        irradiance[i] += light.intensity * cosine[i];
+      if (active == 0) continue;
+      rtcOccluded16(valid, rtc_scene_, &context, &packet);
+      for (int lane = 0; lane < lanes; ++lane) {
+        const bool blocked = packet.tfar[lane] == -std::numeric_limits<float>::infinity();
+        if (valid[lane] != 0 && !blocked) irradiance[first + lane] += light.intensity * cosine[lane];
       }
     }
   }

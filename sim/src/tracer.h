@@ -45,7 +45,6 @@ struct TraceScratch {
 // Buffers of shade(), reused across calls.
 struct ShadeScratch {
   std::vector<double> irradiance;
-  std::vector<double> cosine;     // of each hit's normal with the light (0 for misses)
   std::vector<RTCRay16> packets;  // shadow rays, lane k of packet p for hit 16 p + k
   std::vector<PacketMask16> valid;
 };
