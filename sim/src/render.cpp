@@ -101,10 +101,12 @@ struct TileWork {
   explicit TileWork(const RenderOptions& options)
       : samples(options.samples_per_axis, options.sampling) {}
   PixelSamples samples;
-  std::vector<double> u, v;  // the tile's samples (or pixel centres), pixel by pixel, row-major
-  ReflectedRayBatch batch;
-  std::vector<SurfaceHit> hits;
-  TraceScratch trace;
+  // The samples and the pixel centres apart, so that no buffer changes size (and is filled
+  // anew) from one to the other: pixel by pixel, row-major.
+  std::vector<double> u, v, centre_u, centre_v;
+  ReflectedRayBatch batch, centres;
+  std::vector<SurfaceHit> hits, centre_hits;
+  TraceScratch trace, centre_trace;
   std::vector<double> radiance;
   ShadeScratch shade;
 };
@@ -151,16 +153,17 @@ void render_tile_centres(const SceneTracer& tracer, const ReflectedRays& mirror,
                          const Tile& tile, TileWork* work, RenderedImage* image) {
   const int tile_w = tile.x1 - tile.x0;
   const auto count = static_cast<size_t>(tile_w) * (tile.y1 - tile.y0);
-  work->u.resize(count);
-  work->v.resize(count);
+  work->centre_u.resize(count);
+  work->centre_v.resize(count);
   for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
     for (int x = tile.x0; x < tile.x1; ++x, ++index) {
-      work->u[index] = x;
-      work->v[index] = y;
+      work->centre_u[index] = x;
+      work->centre_v[index] = y;
     }
   }
-  const ReflectedRayBatch& batch = work->batch;
-  mirror.trace(work->u.data(), work->v.data(), static_cast<int>(count), &work->batch);
+  const ReflectedRayBatch& batch = work->centres;
+  mirror.trace(work->centre_u.data(), work->centre_v.data(), static_cast<int>(count),
+               &work->centres);
   for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
     unsigned char* mask = image->mask.ptr<unsigned char>(y);
     for (int x = tile.x0; x < tile.x1; ++x, ++index) {
@@ -168,12 +171,13 @@ void render_tile_centres(const SceneTracer& tracer, const ReflectedRays& mirror,
     }
   }
   if (!options.write_range) return;
-  tracer.intersect(batch, &work->hits, &work->trace);
+  std::vector<SurfaceHit>& hits = work->centre_hits;
+  tracer.intersect(batch, &hits, &work->centre_trace);
   const Rigid3d sensor_from_world = world_from_sensor.inverse();
   for (size_t i = 0; i < count; ++i) {
-    if (!work->hits[i].hit) continue;
+    if (!hits[i].hit) continue;
     const int x = tile.x0 + static_cast<int>(i) % tile_w, y = tile.y0 + static_cast<int>(i) / tile_w;
-    const Eigen::Vector3d p = sensor_from_world * work->hits[i].point;
+    const Eigen::Vector3d p = sensor_from_world * hits[i].point;
     image->range.at<float>(y, x) = static_cast<float>(p.norm());
     image->points.at<cv::Vec3f>(y, x) =
         cv::Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
