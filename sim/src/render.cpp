@@ -176,7 +176,8 @@ void render_tile_centres(const SceneTracer& tracer, const ReflectedRays& mirror,
   const Rigid3d sensor_from_world = world_from_sensor.inverse();
   for (size_t i = 0; i < count; ++i) {
     if (!hits[i].hit) continue;
-    const int x = tile.x0 + static_cast<int>(i) % tile_w, y = tile.y0 + static_cast<int>(i) / tile_w;
+    const int x = tile.x0 + static_cast<int>(i) % tile_w,
+              y = tile.y0 + static_cast<int>(i) / tile_w;
     const Eigen::Vector3d p = sensor_from_world * hits[i].point;
     image->range.at<float>(y, x) = static_cast<float>(p.norm());
     image->points.at<cv::Vec3f>(y, x) =
@@ -242,7 +243,7 @@ std::vector<WorldRay> Renderer::reflected_rays(const SensorSpec& spec,
 }
 
 size_t Renderer::trace_only(const std::vector<WorldRay>& rays, size_t stream_size,
-                           bool packets) const {
+                            bool packets) const {
   std::vector<RTCRayHit> stream;
   ReflectedRayBatch batch;
   TraceScratch scratch;

@@ -78,8 +78,8 @@ void value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& m
 // Running bond: odd rows shifted by half a brick; per-brick offset hash_uniform(seed, col, row)
 // with mix64(seed) = `mixed`.
 OMNI3D_TEXTURE_CLONES void bricks(const BrickTexture& b, std::uint64_t mixed,
-                                  const double* __restrict s, const double* __restrict t,
-                                  int count, double* __restrict out) {
+                                  const double* __restrict s, const double* __restrict t, int count,
+                                  double* __restrict out) {
   const double width = b.brick_width, height = b.brick_height, mortar = b.mortar;
   const double brick_value = b.brick_value, mortar_value = b.mortar_value;
   const double variation = b.variation;
@@ -90,8 +90,9 @@ OMNI3D_TEXTURE_CLONES void bricks(const BrickTexture& b, std::uint64_t mixed,
     const double col = std::floor(shifted / width);
     const auto col_index = static_cast<std::int64_t>(col);
     const double ls = shifted - col * width, lt = t[k] - row * height;
-    const double uniform = unit_from_hash(mix64(mix64(mixed ^ static_cast<std::uint64_t>(col_index)) ^
-                                                static_cast<std::uint64_t>(row_index)));
+    const double uniform =
+        unit_from_hash(mix64(mix64(mixed ^ static_cast<std::uint64_t>(col_index)) ^
+                             static_cast<std::uint64_t>(row_index)));
     const double offset = variation * (2.0 * uniform - 1.0);
     const double brick = std::clamp(brick_value + offset, 0.0, 1.0);
     out[k] = ls < mortar || lt < mortar ? mortar_value : brick;

@@ -297,8 +297,8 @@ void SceneTracer::occluded(const std::vector<TraceRay>& rays, std::vector<char>*
   }
 }
 
-SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit16& packet, int lane,
-                                double* s, double* t) const {
+SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit16& packet, int lane, double* s,
+                                double* t) const {
   SurfaceHit out;
   const Geometry& g = geometries_[packet.hit.geomID[lane]];
   // Recompute the hit in double on the exact plane for planar shapes (Embree works in float).
@@ -394,7 +394,9 @@ void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>
       rtcOccluded16(valid, rtc_scene_, &context, &packet);
       for (int lane = 0; lane < lanes; ++lane) {
         const bool blocked = packet.tfar[lane] == -std::numeric_limits<float>::infinity();
-        if (valid[lane] != 0 && !blocked) irradiance[first + lane] += light.intensity * cosine[lane];
+        if (valid[lane] != 0 && !blocked) {
+          irradiance[first + lane] += light.intensity * cosine[lane];
+        }
       }
     }
   }

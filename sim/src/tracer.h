@@ -35,8 +35,8 @@ struct alignas(64) PacketMask16 {
 
 // Buffers of intersect(), reused across calls (no allocation once they have grown).
 struct TraceScratch {
-  std::vector<RTCRayHit16> packets;   // the batch's rays, 16 to a packet, filled in place
-  std::vector<PacketMask16> valid;    // which lanes hold a ray
+  std::vector<RTCRayHit16> packets;        // the batch's rays, 16 to a packet, filled in place
+  std::vector<PacketMask16> valid;         // which lanes hold a ray
   std::vector<std::vector<int>> textured;  // per geometry: the hits whose texture is looked up
   std::vector<double> hit_s, hit_t;        // every hit's texture coordinates
   std::vector<double> s, t, value;         // one geometry's texture coordinates and values

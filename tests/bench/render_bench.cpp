@@ -111,9 +111,11 @@ void BM_EmbreePackets16(benchmark::State& state) {
 
 // The facade drive (scenes/building_front.yaml, scenes/trajectories/facade_drive.yaml): both
 // sensors of the shipped stereo rig at 1024 x 1024, 2 x 2 multi-jittered samples, one Renderer
-// for the whole drive (as render_sequence), no image files. Every 10th of the 60 frames (6 frames
-// over the 30 m: the drive is uniform, a frame costs about the same anywhere along it).
-// Argument: threads. frames_per_second counts stereo frames (two images) by wall-clock time.
+// for the whole drive (as render_sequence), no image files. Frames 0, 10, ..., 60 of its 61 (7
+// frames spread over the 30 m: the facade is the same all along, so a frame costs about the
+// same anywhere on it). Argument: threads. frames_per_second counts stereo frames (two images)
+// by wall-clock time; the CPU column is the whole process's (all threads), so on a loaded
+// machine CPU time per frame still shows what the second thread costs.
 void BM_FacadeDrive(benchmark::State& state) {
   static const struct Drive {
     Scene scene;
@@ -203,6 +205,7 @@ BENCHMARK(BM_EmbreePackets16)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FacadeDrive)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
+    ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Arg(1)
     ->Arg(2);

@@ -59,14 +59,15 @@ double reference_bricks(const BrickTexture& b, double s, double t) {
   if (shifted - col * b.brick_width < b.mortar || t - row * b.brick_height < b.mortar) {
     return b.mortar_value;
   }
-  const double u = hash_uniform(b.seed, static_cast<std::int64_t>(col), static_cast<std::int64_t>(row));
+  const double u =
+      hash_uniform(b.seed, static_cast<std::int64_t>(col), static_cast<std::int64_t>(row));
   return std::clamp(b.brick_value + b.variation * (2.0 * u - 1.0), 0.0, 1.0);
 }
 
 // The batch form (the renderer's: one call per object and tile, loops that vectorise) against
 // the plain formula at every point, for batch sizes that leave vector remainders.
-void expect_batch_is_formula(const Texture& texture, double (*formula)(const Texture&, double,
-                                                                         double)) {
+void expect_batch_is_formula(const Texture& texture,
+                             double (*formula)(const Texture&, double, double)) {
   const TextureSampler sampler(texture);
   for (const int count : {1, 3, 8, 17, 1000, 4099}) {
     std::vector<double> s(count), t(count), value(count);
