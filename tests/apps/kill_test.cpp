@@ -92,7 +92,7 @@ std::vector<KillCase> kill_cases() {
       "calibrate",  "--board",      "9x6",     "--square",      "0.04",         "--out",
       "CALIB.yaml", "--opencv-out", "cv.yaml", "--corners-out", "corners.yaml", "--images"};
   for (int i = 0; i < 3; ++i) {
-    calibrate.push_back(input("r/frames/00000" + std::to_string(i) + "_low.png"));
+    calibrate.push_back(input(test_support::rendered_frame("r", i, "low")));
   }
   // SLAM on the first frames of the façade drive rendered with the fixture's 512 x 512 rig, with
   // the rig calibrated from the fixture's board pairs (RIG_fixture.yaml).

@@ -1,6 +1,6 @@
 // Stage `render`: renders a scene seen by a rig along a trajectory (or at one pose) into the
 // stage's folder, with its ground truth (sim/README.md). Later stages find the sequence under
-// ctx.scenario_out_dir / "<this stage's name>" (truth.json, frames/...).
+// ctx.scenario_out_dir / "<this stage's name>" (io/SEQUENCE.md: cam0/, cam1/, truth.json, ...).
 //
 //   - name: render
 //     type: render
@@ -57,9 +57,10 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   for (const sim::SensorTruth& sensor : truth.sensors) {
     metrics["rim_radius_px"][sensor.name] = sensor.rim_radius_px;
   }
-  return {{"metrics", metrics},
-          {"tables", nlohmann::json::array()},
-          {"files", {"truth.json", "trajectory_truth.tum", "odometry.tum", "frames"}}};
+  // The sequence folder (io/SEQUENCE.md): cam0/ for the first sensor, cam1/ for the second.
+  nlohmann::json files = {"truth.json", "trajectory_truth.tum", "odometry.tum", "cam0"};
+  if (truth.sensors.size() > 1) files.push_back("cam1");
+  return {{"metrics", metrics}, {"tables", nlohmann::json::array()}, {"files", files}};
 }
 
 }  // namespace omni3d
