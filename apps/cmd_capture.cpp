@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/capture/stereo_capture.h"
 #include "omni3d/capture/v4l2_device.h"
 
@@ -98,16 +99,16 @@ void add_capture_commands(CLI::App& app) {
   cmd->add_option("--out", args->out, "the sequence folder to create")->required();
   cmd->add_option("--size", args->size, "WxH (default 640x480)");
   cmd->add_option("--fps", args->options.stream.fps, "frames per second (default 30)")
-      ->check(CLI::Range(0.1, 1000.0));
+      ->check(FinitePositive & CLI::Range(0.1, 1000.0));
   cmd->add_option("--format", args->format, "YUYV | MJPG | GREY (default YUYV)");
   auto* frames = cmd->add_option("--frames", args->options.frames, "stop after N pairs")
                      ->check(CLI::PositiveNumber);
   cmd->add_option("--duration", args->options.duration_s, "stop after S seconds")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive)
       ->excludes(frames);
   cmd->add_option("--max-skew", args->options.max_skew_ms,
                   "drop pairs whose time stamps differ by more, ms (default half a period)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteNonNegative);
   cmd->add_option("--stall", args->options.stall_ms, "a device silent this long has failed, ms")
       ->check(CLI::Range(10, 600000));
   cmd->add_option("--png-compression", args->options.png_compression, "zlib level 0-9 (default 1)")

@@ -26,7 +26,7 @@ for target in "${targets[@]}"; do
   mkdir -p "build-asan/fuzz/corpus/$target" "build-asan/fuzz/artifacts/$target" build-asan/fuzz/logs
   log="build-asan/fuzz/logs/$target.log"
   dict=()
-  [ "$target" = image ] || dict=(-dict=tests/fuzz/yaml.dict)
+  case $target in image | sequence_index) ;; *) dict=(-dict=tests/fuzz/yaml.dict) ;; esac
   if build-asan/tests/fuzz/omni3d_fuzz --target="$target" -max_total_time="$seconds" \
       -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="build-asan/fuzz/artifacts/$target/" \

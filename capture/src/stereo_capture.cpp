@@ -15,6 +15,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 
 namespace omni3d::capture {
@@ -31,11 +32,17 @@ double cpu_seconds(int who) {
 }
 
 // Pairs written on a thread of their own, so that the capture loop queues the drivers' buffers
-// again at once. The first write error stops the writing and is reported by error().
+// again at once. The sequence is built in a staging folder (io/atomic_file.h) that takes the
+// output's name once the first pair is in it: until then the previous output (or nothing) stays,
+// and from then on a kill leaves a sequence whose every listed pair is complete. The first write
+// error stops the writing and is reported by error().
 class PairWriter {
  public:
   PairWriter(const std::filesystem::path& out, int png_compression, int capacity)
-      : sequence_(out, true, png_compression), capacity_(capacity), thread_([this] { run(); }) {}
+      : staging_(out),
+        sequence_(staging_.path(), true, png_compression),
+        capacity_(capacity),
+        thread_([this] { run(); }) {}
   ~PairWriter() { close(); }
 
   // False when the queue is full (the pair is lost) or writing has failed.
@@ -60,8 +67,21 @@ class PairWriter {
     return error_;
   }
   int written() const { return static_cast<int>(sequence_.size()); }
+  // The output folder, once it holds a pair (after close()); empty when nothing was written.
+  std::filesystem::path folder() const {
+    return committed_ ? staging_.final_path() : std::filesystem::path();
+  }
 
  private:
+  void add(const FramePair& pair) {
+    sequence_.add(pair.low.t_ns, pair.low.image, pair.high.image);
+    if (sequence_.size() == 1) {
+      staging_.commit();
+      committed_ = true;
+      sequence_.relocate(staging_.final_path());
+    }
+  }
+
   void run() {
     for (;;) {
       std::unique_lock<std::mutex> lock(mutex_);
@@ -71,7 +91,7 @@ class PairWriter {
       queue_.pop_front();
       lock.unlock();
       try {
-        sequence_.add(pair.low.t_ns, pair.low.image, pair.high.image);
+        add(pair);
       } catch (const std::exception& e) {
         lock.lock();
         error_ = e.what();
@@ -81,13 +101,14 @@ class PairWriter {
     }
   }
 
+  StagingDir staging_;
   SequenceWriter sequence_;
   int capacity_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<FramePair> queue_;
   std::string error_;
-  bool closing_ = false;
+  bool closing_ = false, committed_ = false;
   std::thread thread_;
 };
 
@@ -226,11 +247,13 @@ nlohmann::json capture_json(const CaptureOptions& options, const CaptureReport& 
 
 CaptureReport capture_stereo(const CaptureOptions& options, const std::filesystem::path& out,
                              const std::atomic<bool>& stop) {
+  check_output_folder(out, "--out");  // before any device is opened
   V4l2Device low(options.low_device, options.stream);
   V4l2Device high(options.high_device, options.stream);
   V4l2Device* devices[2] = {&low, &high};
   CaptureReport report;
   std::optional<DeviceError> failure;
+  std::filesystem::path folder;  // the sequence, once it holds a pair
   const double cpu0 = cpu_seconds(RUSAGE_SELF), loop_cpu0 = cpu_seconds(RUSAGE_THREAD);
   const Clock::time_point start = Clock::now();
   {
@@ -244,6 +267,7 @@ CaptureReport capture_stereo(const CaptureOptions& options, const std::filesyste
     report.loop_cpu_s = cpu_seconds(RUSAGE_THREAD) - loop_cpu0;
     writer.close();
     report.written = writer.written();
+    folder = writer.folder();
     if (const std::string error = writer.error(); !error.empty()) {
       report.stopped_by = "write failed: " + error;
     }
@@ -252,9 +276,14 @@ CaptureReport capture_stereo(const CaptureOptions& options, const std::filesyste
   report.cpu_s = cpu_seconds(RUSAGE_SELF) - cpu0;
   report.pairs.resize(std::min<size_t>(report.pairs.size(), static_cast<size_t>(report.written)));
   ProgressLine(options.progress).show(report, report.wall_s, true);
+  if (folder.empty()) {
+    if (failure) throw *failure;
+    throw std::runtime_error("no pair was captured (stopped by " + report.stopped_by + "); " +
+                             out.string() + " was not written");
+  }
   try {
-    write_json_atomic(out / "capture.json", capture_json(options, report, {&low, &high}));
-  } catch (const InputError& e) {
+    write_json_atomic(folder / "capture.json", capture_json(options, report, {&low, &high}));
+  } catch (const InputError&) {
     // A full disk that stopped the capture stops capture.json too: the first error is the one
     // to report (the sequence itself is intact without capture.json).
     if (report.stopped_by.rfind("write failed", 0) != 0) throw;

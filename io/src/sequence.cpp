@@ -66,6 +66,11 @@ CsvEntry parse_csv_line(const std::string& line, const fs::path& csv, int number
     throw InputError(csv.string(), number, "",
                      "expected '<timestamp [ns]>,<filename>', got '" + trimmed(line) + "'");
   }
+  if (name.find('/') != std::string::npos || name == "." || name == "..") {
+    throw InputError(
+        csv.string(), number, name,
+        "expected a file name in " + (csv.parent_path() / "data").string() + ", not a path");
+  }
   const fs::path image = csv.parent_path() / "data" / name;
   if (!fs::is_regular_file(image)) {
     throw InputError(csv.string(), number, name, "listed image is missing: " + image.string());
@@ -265,6 +270,10 @@ SequenceWriter::~SequenceWriter() {
   for (int fd : csv_fd_) {
     if (fd >= 0) ::close(fd);
   }
+}
+
+void SequenceWriter::relocate(fs::path dir) {
+  dir_ = fs::absolute(std::move(dir)).lexically_normal();
 }
 
 fs::path SequenceWriter::image_name(int camera, std::int64_t t_ns, ImageBits bits) {

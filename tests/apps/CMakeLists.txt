@@ -21,5 +21,8 @@ endfunction()
 omni3d_cli_test(cli_stereo_tests cli_stereo_test.cpp omni3d_io opencv_core opencv_imgproc)
 # Output folders, output paths, flags and exit codes.
 omni3d_cli_test(cli_output_tests cli_output_test.cpp)
-# SIGKILL of render, run and calibrate at random points.
-omni3d_cli_test(kill_tests kill_test.cpp)
+# SIGKILL of render, run, calibrate and capture at random points.
+omni3d_cli_test(kill_tests kill_test.cpp omni3d_io)
+# ... and of capture, on the emulated cameras (tests/capture/v4l2_emu.cpp).
+target_compile_definitions(kill_tests PRIVATE OMNI3D_EMU_LIB="$<TARGET_FILE:v4l2_emu>")
+add_dependencies(kill_tests v4l2_emu)

@@ -6,8 +6,9 @@
 // or B's), then a last complete run must give exactly A and leave no staging folder or temporary
 // file.
 //
-// A new command joins with one row in kill_cases() (capture and slam, once they exist: their
-// args A/B and the outputs they write). OMNI3D_KILLS=N sets the kills per case (default 6, 18 in
+// A new command joins with one row in kill_cases() (slam, once it is added: its args A/B and the
+// outputs it writes). capture, whose output grows pair by pair with the clock's time stamps, has
+// a test of its own (KillCapture). OMNI3D_KILLS=N sets the kills per case (default 6, 24 in
 // all, to keep ctest short; the figure of 50+ is from OMNI3D_KILLS=20), OMNI3D_KILL_SEED
 // the random kill times.
 #include <fcntl.h>
@@ -29,6 +30,9 @@
 #include <vector>
 
 #include "cli.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
+#include "omni3d/io/sequence.h"
 
 namespace omni3d {
 namespace {
@@ -114,7 +118,9 @@ std::vector<std::string> leftovers(const fs::path& dir) {
   return found;
 }
 
-pid_t spawn(const fs::path& cwd, const std::vector<std::string>& args) {
+// `env`: NAME=VALUE settings for the child only (e.g. LD_PRELOAD of the emulated cameras).
+pid_t spawn(const fs::path& cwd, const std::vector<std::string>& args,
+            const std::vector<std::string>& env = {}) {
   const std::string binary = std::string(OMNI3D_BINARY_DIR) + "/apps/omni3d";
   std::vector<char*> argv = {const_cast<char*>(binary.c_str())};
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -123,6 +129,7 @@ pid_t spawn(const fs::path& cwd, const std::vector<std::string>& args) {
   if (pid == 0) {
     const int null = ::open("/dev/null", O_WRONLY);
     if (::chdir(cwd.c_str()) != 0 || null < 0) ::_exit(126);
+    for (const std::string& setting : env) ::putenv(const_cast<char*>(setting.c_str()));
     ::dup2(null, STDOUT_FILENO);
     ::dup2(null, STDERR_FILENO);
     ::execv(binary.c_str(), argv.data());
@@ -132,17 +139,19 @@ pid_t spawn(const fs::path& cwd, const std::vector<std::string>& args) {
 }
 
 // Runs to the end; returns the exit status and the time it took.
-std::pair<int, double> run_to_end(const fs::path& cwd, const std::vector<std::string>& args) {
+std::pair<int, double> run_to_end(const fs::path& cwd, const std::vector<std::string>& args,
+                                  const std::vector<std::string>& env = {}) {
   const Clock::time_point start = Clock::now();
   int status = 0;
-  ::waitpid(spawn(cwd, args), &status, 0);
+  ::waitpid(spawn(cwd, args, env), &status, 0);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, seconds};
 }
 
 // SIGKILLs the run after `seconds`; true when it was still running then.
-bool run_and_kill(const fs::path& cwd, const std::vector<std::string>& args, double seconds) {
-  const pid_t pid = spawn(cwd, args);
+bool run_and_kill(const fs::path& cwd, const std::vector<std::string>& args, double seconds,
+                  const std::vector<std::string>& env = {}) {
+  const pid_t pid = spawn(cwd, args, env);
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   int status = 0;
   if (::waitpid(pid, &status, WNOHANG) == pid) return false;  // finished before the kill
@@ -223,6 +232,77 @@ TEST_P(KillTest, AKilledRunLeavesThePreviousOutputOrNothingNewAndARerunWorks) {
   EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
   std::cout << "[ figure ] kill " << c.name << ": " << kills << " kills (" << while_running
             << " while running, full run " << seconds << " s), every output complete or absent\n";
+}
+
+// The pairs of a capture folder whose every listed image reads back whole at `width` x `height`,
+// or -1 when it is no sequence (absent, or refused by read_sequence).
+int usable_pairs(const fs::path& folder, int width, int height) {
+  if (!fs::exists(folder)) return -1;
+  const Sequence sequence = read_sequence(folder);
+  for (const SequenceFrame& f : sequence.frames) {
+    for (const fs::path& image : {f.low, f.high}) {
+      const cv::Mat pixels = read_image(image);
+      EXPECT_EQ(pixels.cols, width) << image;
+      EXPECT_EQ(pixels.rows, height) << image;
+    }
+  }
+  return static_cast<int>(sequence.frames.size());
+}
+
+// omni3d capture on the emulated cameras (tests/capture/v4l2_emu.cpp). A capture's output grows
+// pair by pair and its time stamps are the clock's, so "the previous output or nothing" becomes:
+// the previous capture, nothing (before the first pair of the first run), or a sequence whose
+// every listed pair is complete (io/SEQUENCE.md) and that read_sequence accepts. A rerun
+// replaces it and leaves no staging folder or temporary file.
+TEST(KillCapture, AKilledCaptureLeavesAUsableSequenceAndARerunWorks) {
+  const fs::path dir = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "kill" / "capture";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<std::string> env = {std::string("LD_PRELOAD=") + OMNI3D_EMU_LIB};
+  const int frames = 20;
+  const std::vector<std::string> args = {"capture",
+                                         "--low",
+                                         "/dev/video-emu0",
+                                         "--high",
+                                         "/dev/video-emu1",
+                                         "--fps",
+                                         "30",
+                                         "--format",
+                                         "GREY",
+                                         "--frames",
+                                         std::to_string(frames),
+                                         "--quiet",
+                                         "--out",
+                                         "seq"};
+  const auto [status, seconds] = run_to_end(dir, args, env);
+  ASSERT_EQ(status, 0);
+  ASSERT_EQ(usable_pairs(dir / "seq", 640, 480), frames);
+  fs::remove_all(dir / "seq");
+  const int kills = env_or("OMNI3D_KILLS", 6);
+  std::mt19937 rng(static_cast<unsigned>(env_or("OMNI3D_KILL_SEED", 1)));
+  std::uniform_real_distribution<double> when(0.0, 1.1 * seconds);
+  int while_running = 0, partial = 0;
+  for (int k = 0; k < kills; ++k) {
+    const bool from_nothing = k < kills / 3;
+    const double at = when(rng);
+    while_running += run_and_kill(dir, args, at, env) ? 1 : 0;
+    const std::string label =
+        "after kill " + std::to_string(k) + " at " + std::to_string(at) + " s";
+    int pairs = -1;
+    EXPECT_NO_THROW(pairs = usable_pairs(dir / "seq", 640, 480)) << label;
+    EXPECT_TRUE(pairs >= 1 || (from_nothing && pairs == -1)) << pairs << " pairs " << label;
+    partial += pairs >= 1 && pairs < frames ? 1 : 0;
+    if (k + 1 == kills / 3) {
+      ASSERT_EQ(run_to_end(dir, args, env).first, 0);  // the rerun works
+    }
+  }
+  ASSERT_EQ(run_to_end(dir, args, env).first, 0);
+  EXPECT_EQ(usable_pairs(dir / "seq", 640, 480), frames);
+  EXPECT_TRUE(fs::exists(dir / "seq" / "capture.json"));
+  EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
+  std::cout << "[ figure ] kill capture: " << kills << " kills (" << while_running
+            << " while running, " << partial << " left a partial sequence; full run " << seconds
+            << " s), every output a complete capture, a usable partial one or absent\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, KillTest, ::testing::ValuesIn(kill_cases()),

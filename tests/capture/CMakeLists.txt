@@ -5,6 +5,7 @@ add_executable(capture_tests pairing_test.cpp capture_cli_test.cpp)
 target_link_libraries(capture_tests PRIVATE omni3d_capture omni3d_io nlohmann_json::nlohmann_json
                                             opencv_imgcodecs GTest::gtest GTest::gtest_main)
 target_compile_definitions(capture_tests PRIVATE OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                                                 OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                  OMNI3D_EMU_LIB="$<TARGET_FILE:v4l2_emu>")
 add_dependencies(capture_tests omni3d v4l2_emu)
 # The round trip plays the cli_stereo fixture's render through the emulated cameras.

@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "omni3d/capture/v4l2_device.h"
 #include "omni3d/io/atomic_file.h"
@@ -185,6 +189,96 @@ TEST(Capture, RoundTripOfARenderedSequenceGivesTheSameImages) {
               baseline_m(work_dir() / (render_8bit + "_RIG.yaml")), 1e-9);
 }
 
+// The index in `rendered` of the frame whose low image equals `low` pixel for pixel, or -1.
+int rendered_index(const cv::Mat& low, const std::vector<cv::Mat>& rendered) {
+  for (size_t j = 0; j < rendered.size(); ++j) {
+    if (mean_abs_difference(low, rendered[j]) == 0.0) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+// The poses of a TUM file without their times ("tx ty tz qx qy qz qw" a line).
+std::vector<std::string> poses_of(const fs::path& tum) {
+  std::vector<std::string> poses;
+  std::istringstream lines(read_text_file(tum));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    poses.push_back(line.substr(line.find(' ') + 1));
+  }
+  return poses;
+}
+
+// Issue 11's round trip: a render played through the emulated cameras and captured, then SLAM
+// on the capture and on the render: the same trajectory. The render is 8 bit, so the 8-bit
+// cameras carry its pixels exactly; its mirror masks are removed so that both SLAM runs find the
+// mirror disc the same way, from the images (a capture has no mask file).
+TEST(Capture, RoundTripThroughSlamGivesTheRendersTrajectory) {
+  const fs::path fixture = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
+  if (!fs::exists(fixture / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  const fs::path dir = work_dir() / name;
+  fs::create_directories(dir);
+  // Six frames 0.5 m apart along the building front.
+  std::ofstream(dir / "drive.yaml") << "kind: spline\nframe_rate: 1\nspeed: 0.5\nheight: 0.8\n"
+                                       "waypoints: [[0, 0], [2.5, 0.1]]\n";
+  const Result render =
+      run("",
+          "render " + std::string(OMNI3D_SOURCE_DIR) + "/scenes/building_front.yaml --rig " +
+              (fixture / "rig_512.yaml").string() + " --trajectory " + name +
+              "/drive.yaml --bits 8 --spp-axis 1 --quiet --out " + name + "/render",
+          false);
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  fs::remove(dir / "render" / "mask_low.png");
+  fs::remove(dir / "render" / "mask_high.png");
+  const Sequence rendered = read_sequence(dir / "render");
+  const int m = static_cast<int>(rendered.frames.size());
+  ASSERT_GE(m, 5);
+  std::vector<cv::Mat> lows, highs;
+  for (const SequenceFrame& f : rendered.frames) {
+    lows.push_back(read_image(f.low));
+    highs.push_back(read_image(f.high));
+  }
+  // The emulated cameras loop over the render from wherever the clock is: three cycles hold a
+  // whole one from frame 0, which is cut out into a sequence of its own (the capture's times).
+  const Result captured = run("OMNI3D_EMU0_FRAMES=" + (dir / "render/cam0/data").string() +
+                                  " OMNI3D_EMU1_FRAMES=" + (dir / "render/cam1/data").string(),
+                              std::string(kArgs) + " --size 512x512 --fps 15 --frames " +
+                                  std::to_string(3 * m) + " --out " + name + "/capture");
+  ASSERT_EQ(captured.exit_code, 0) << captured.err;
+  const Sequence capture = read_sequence(dir / "capture");
+  std::vector<int> index;
+  for (const SequenceFrame& f : capture.frames) {
+    index.push_back(rendered_index(read_image(f.low), lows));
+    ASSERT_GE(index.back(), 0) << f.low << " is no rendered image";
+    EXPECT_EQ(mean_abs_difference(read_image(f.high), highs[index.back()]), 0.0) << f.high;
+  }
+  size_t start = 0;
+  while (start + m <= index.size() &&
+         !(index[start] == 0 && index[start + m - 1] == m - 1 &&
+           std::is_sorted(index.begin() + start, index.begin() + start + m))) {
+    ++start;
+  }
+  ASSERT_LE(start + m, index.size()) << "no whole cycle of the render in the capture";
+  {
+    SequenceWriter one_pass(dir / "one_pass", true);
+    for (int k = 0; k < m; ++k) {
+      const SequenceFrame& f = capture.frames[start + k];
+      one_pass.add(f.t_ns, read_image(f.low), read_image(f.high));
+    }
+  }
+  for (const std::string seq : {"render", "one_pass"}) {
+    const Result slam =
+        run("",
+            "slam " + name + "/" + seq + " --rig " + (fixture / "RIG_fixture.yaml").string() +
+                " --max-features 800 --out " + name + "/slam_" + seq,
+            false);
+    ASSERT_EQ(slam.exit_code, 0) << slam.err;
+  }
+  const std::vector<std::string> from_render = poses_of(dir / "slam_render" / "trajectory.tum");
+  EXPECT_EQ(from_render.size(), static_cast<size_t>(m));
+  EXPECT_EQ(poses_of(dir / "slam_one_pass" / "trajectory.tum"), from_render);
+}
+
 void expect_device_error(const Result& r, const std::string& device, const std::string& what) {
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_NE(r.err.find("device error: " + device + ": "), std::string::npos) << r.err;
@@ -268,6 +362,49 @@ TEST(Capture, SigintStopsCleanly) {
   EXPECT_EQ(WEXITSTATUS(status), 0) << read_text_file(work_dir() / (seq + ".out"));
   EXPECT_EQ(capture_json(seq)["stopped_by"], "signal");
   EXPECT_GT(read_sequence(work_dir() / seq).frames.size(), 5u);
+}
+
+// Bad flags and outputs are refused (exit 2) before any device is opened: with every device
+// missing, the flag is what the message names.
+TEST(CaptureFlags, MalformedFlagsAreRefusedBeforeAnyDeviceIsOpened) {
+  const std::string devices = "capture --low /dev/video-missing8 --high /dev/video-missing9 ";
+  const std::string seq = out_dir();
+  const std::pair<std::string, std::string> cases[] = {
+      {"--size 640-480 --out " + seq, "--size"},
+      {"--format RGB3 --out " + seq, "--format"},
+      {"--fps 0 --out " + seq, "--fps"},
+      {"--fps nan --out " + seq, "--fps"},
+      {"--max-skew nan --out " + seq, "--max-skew"},
+      {"--frames 0 --out " + seq, "--frames"},
+      {"--frames 3 --duration 1 --out " + seq, "--frames"},
+      {"--out .", "--out"},
+  };
+  for (const auto& [flags, named] : cases) {
+    const Result r = run("", devices + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << flags << ": " << r.err;
+    EXPECT_EQ(r.err.find("video-missing"), std::string::npos) << flags << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(work_dir() / seq));
+}
+
+// A rerun replaces a previous capture as a whole (it holds omni3d's marker); a folder omni3d did
+// not write is refused and left as it was.
+TEST(Capture, ARerunReplacesThePreviousCaptureButNotAForeignFolder) {
+  const std::string seq = out_dir();
+  for (const char* frames : {"5", "3"}) {
+    const Result r = run("", std::string(kArgs) + " --frames " + frames + " --out " + seq);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_EQ(read_sequence(work_dir() / seq).frames.size(), 3u);
+  const fs::path foreign = work_dir() / (seq + "_foreign");
+  fs::remove_all(foreign);
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine";
+  const Result r = run("", std::string(kArgs) + " --frames 3 --out " + seq + "_foreign");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(read_text_file(foreign / "notes.txt"), "mine");
+  EXPECT_FALSE(fs::exists(foreign / "cam0"));
 }
 
 TEST(Devices, ListsFormatsSizesAndRates) {

@@ -3,7 +3,8 @@
 # tests, omni3d_fuzz_replay runs each target once on every file of its seed corpus and of its
 # regression inputs (fuzz.replay.TARGET in ctest).
 set(OMNI3D_FUZZ_TARGETS
-    scenario scene rig trajectory calibration opencv_omnidir kalibr corners stereo_rig image)
+    scenario scene rig trajectory calibration opencv_omnidir kalibr corners stereo_rig image
+    sequence_index)
 
 add_library(omni3d_fuzz_targets STATIC fuzz_targets.cpp)
 target_link_libraries(omni3d_fuzz_targets PUBLIC

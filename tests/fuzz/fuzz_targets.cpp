@@ -4,6 +4,8 @@
 
 #include <array>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <system_error>
 
 #include "omni3d/calib/calib_files.h"
@@ -11,6 +13,7 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/sequence.h"
 #include "omni3d/runner/scenario.h"
 #include "omni3d/sim/scene_io.h"
 #include "omni3d/stereo/rig_file.h"
@@ -19,6 +22,32 @@ namespace omni3d::fuzz {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The sequence index (io/SEQUENCE.md), as read_sequence reads it: the input is cam0/data.csv
+// and, after its first form feed, cam1/data.csv (none without one), of a folder whose cam0/data
+// and cam1/data hold the images 0.png to 9.png (empty files: the index is checked, not the
+// pixels).
+void load_sequence_index(const fs::path& file) {
+  const fs::path dir = file.parent_path() / "sequence";
+  for (const char* camera : {"cam0", "cam1"}) {
+    fs::create_directories(dir / camera / "data");
+    for (int i = 0; i < 10; ++i) {
+      const fs::path image = dir / camera / "data" / (std::to_string(i) + ".png");
+      if (!fs::exists(image)) std::ofstream{image};
+    }
+  }
+  std::ifstream in(file, std::ios::binary);
+  const std::string input{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const size_t split = input.find('\f');
+  std::ofstream(dir / "cam0" / "data.csv", std::ios::binary | std::ios::trunc)
+      << input.substr(0, split);
+  std::error_code ignored;
+  fs::remove(dir / "cam1" / "data.csv", ignored);
+  if (split != std::string::npos) {
+    std::ofstream(dir / "cam1" / "data.csv", std::ios::binary) << input.substr(split + 1);
+  }
+  read_sequence(dir);
+}
 
 // Every loader a user's file reaches, with the file name its command would typically see.
 const std::array kTargets = {
@@ -34,6 +63,7 @@ const std::array kTargets = {
     // The extension does not restrict the format: OpenImageIO tries every reader it has when
     // the one of the extension refuses the file (the seeds hold PNG, EXR, JPEG and TIFF).
     Target{"image", "image.png", [](const fs::path& f) { read_image_gray_float(f); }},
+    Target{"sequence_index", "data.csv", load_sequence_index},
 };
 
 // This process's folder for inputs, removed at exit.

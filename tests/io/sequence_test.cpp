@@ -195,6 +195,14 @@ TEST_F(BadSequence, AMalformedLineIsNamedByFileAndLine) {
       << e;
 }
 
+TEST_F(BadSequence, AListedNameThatIsAPathIsRefused) {
+  // An image of the other camera, or anywhere else, is not an image of this one.
+  append(csv(0), "9,../../cam1/data/" + std::to_string(time_of(0)) + ".png\n");
+  const std::string e = error_of(dir_);
+  EXPECT_NE(e.find(csv(0).string() + ":4: ../../cam1/data/"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a file name in"), std::string::npos) << e;
+}
+
 TEST_F(BadSequence, AListedImageThatIsMissingIsNamed) {
   fs::remove(dir_ / SequenceWriter::image_name(1, time_of(1), ImageBits::k8));
   const std::string e = error_of(dir_);

@@ -37,7 +37,7 @@ struct StreamSettings {
   int width = 640, height = 480;
   double fps = 30;
   PixelFormat format = PixelFormat::kYuyv;
-  int buffers = 8;  // mmap buffers queued to the driver
+  int buffers = 16;  // mmap buffers queued to the driver (half a second at 30 fps)
 };
 
 struct Frame {

@@ -67,6 +67,10 @@ class SequenceWriter {
   // The image of camera 0 (low) or 1 (high) at t_ns, relative to dir (e.g. "cam0/data/5.png").
   static std::filesystem::path image_name(int camera, std::int64_t t_ns, ImageBits bits);
 
+  // The folder has been renamed to `dir` (a StagingDir committed while the writing goes on):
+  // later pairs go there. The data.csv files stay open across the rename.
+  void relocate(std::filesystem::path dir);
+
   const std::filesystem::path& dir() const { return dir_; }
   bool stereo() const { return stereo_; }
   std::size_t size() const { return count_; }
