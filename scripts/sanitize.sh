@@ -20,6 +20,6 @@ export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:strict_string_checks=1:check_
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # e2e.* and cli_stereo.* run the command line on renders (minutes under the sanitizers); the one
 # end-to-end scenario that runs is mirror_fidelity.
-SLOW='^e2e[.]|^cli_stereo'
+SLOW='^e2e[.]|^cli_stereo|^CliStereo[.]|^report[.]browser_e2e_reports$'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'

@@ -36,9 +36,13 @@ inline SyntheticLandmarks make_landmarks(std::mt19937_64& rng, int n) {
   lm.descriptors.create(n, 128, CV_32F);
   for (int i = 0; i < n; ++i) {
     const double side = u(rng);
-    Eigen::Vector3d p = side < 0.4   ? Eigen::Vector3d(x(rng), 4.0, h(rng))
-                        : side < 0.8 ? Eigen::Vector3d(x(rng), -4.0, h(rng))
-                                     : Eigen::Vector3d(x(rng), 8 * u(rng) - 4, 0.8);
+    // The second draw first, then x: the order GCC evaluated the constructor's arguments in when
+    // the tests were written (a call's arguments have none; clang's gave other points).
+    const double second = side < 0.8 ? h(rng) : 8 * u(rng) - 4;
+    const double along = x(rng);
+    const Eigen::Vector3d p = side < 0.4   ? Eigen::Vector3d(along, 4.0, second)
+                              : side < 0.8 ? Eigen::Vector3d(along, -4.0, second)
+                                           : Eigen::Vector3d(along, second, 0.8);
     lm.points_in_world.push_back(p);
     for (int j = 0; j < 128; ++j) lm.descriptors.at<float>(i, j) = static_cast<float>(d(rng));
   }
