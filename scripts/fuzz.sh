@@ -27,7 +27,7 @@ for target in "${targets[@]}"; do
   mkdir -p "build-asan/fuzz/corpus/$target" "build-asan/fuzz/artifacts/$target" build-asan/fuzz/logs
   log="build-asan/fuzz/logs/$target.log"
   dict=()
-  [ "$target" = image ] || dict=(-dict=tests/fuzz/yaml.dict)
+  case $target in image | sequence_index) ;; *) dict=(-dict=tests/fuzz/yaml.dict) ;; esac
   runs=()
   [ -z "${FUZZ_RUNS:-}" ] || runs=(-runs="$FUZZ_RUNS")
   start=$SECONDS
