@@ -80,39 +80,42 @@ double ray_angular_error(const Rigid3d& world_from_body, const BodyRay& ray,
   return std::acos(std::clamp(seen.normalized().dot(ray.direction), -1.0, 1.0));
 }
 
-std::vector<Rigid3d> CentralP3PEstimator::Estimate(const std::vector<BodyRay>& rays,
-                                                   const std::vector<Eigen::Vector3d>& points) {
-  const CentralData data(rays, points);
-  const CentralAbsoluteAdapter adapter(data.bearings, data.points);
+struct KneipP3P {
+  static opengv::transformations_t solve(const std::vector<BodyRay>& rays,
+                                         const std::vector<Eigen::Vector3d>& points) {
+    const CentralData data(rays, points);
+    return opengv::absolute_pose::p3p_kneip(CentralAbsoluteAdapter(data.bearings, data.points));
+  }
+};
+
+struct GP3P {
+  static opengv::transformations_t solve(const std::vector<BodyRay>& rays,
+                                         const std::vector<Eigen::Vector3d>& points) {
+    const NoncentralData data(rays, points);
+    return opengv::absolute_pose::gp3p(data.adapter());
+  }
+};
+
+template <typename MinimalSolver>
+std::vector<Rigid3d> AbsolutePoseEstimator<MinimalSolver>::Estimate(
+    const std::vector<BodyRay>& rays, const std::vector<Eigen::Vector3d>& points) {
   std::vector<Rigid3d> models;
-  for (const opengv::transformation_t& t : opengv::absolute_pose::p3p_kneip(adapter)) {
+  for (const opengv::transformation_t& t : MinimalSolver::solve(rays, points)) {
     if (t.allFinite()) models.push_back(from_opengv(t));
   }
   return models;
 }
 
-void CentralP3PEstimator::Residuals(const std::vector<BodyRay>& rays,
-                                    const std::vector<Eigen::Vector3d>& points, const Rigid3d& m,
-                                    std::vector<double>* residuals) {
-  angular_residuals(rays, points, m, residuals);
+template <typename MinimalSolver>
+void AbsolutePoseEstimator<MinimalSolver>::Residuals(const std::vector<BodyRay>& rays,
+                                                     const std::vector<Eigen::Vector3d>& points,
+                                                     const Rigid3d& world_from_body,
+                                                     std::vector<double>* residuals) {
+  angular_residuals(rays, points, world_from_body, residuals);
 }
 
-std::vector<Rigid3d> NoncentralGP3PEstimator::Estimate(const std::vector<BodyRay>& rays,
-                                                       const std::vector<Eigen::Vector3d>& points) {
-  const NoncentralData data(rays, points);
-  const NoncentralAbsoluteAdapter adapter = data.adapter();
-  std::vector<Rigid3d> models;
-  for (const opengv::transformation_t& t : opengv::absolute_pose::gp3p(adapter)) {
-    if (t.allFinite()) models.push_back(from_opengv(t));
-  }
-  return models;
-}
-
-void NoncentralGP3PEstimator::Residuals(const std::vector<BodyRay>& rays,
-                                        const std::vector<Eigen::Vector3d>& points,
-                                        const Rigid3d& m, std::vector<double>* residuals) {
-  angular_residuals(rays, points, m, residuals);
-}
+template struct AbsolutePoseEstimator<KneipP3P>;
+template struct AbsolutePoseEstimator<GP3P>;
 
 AbsolutePoseReport estimate_absolute_pose(const std::vector<BodyRay>& rays,
                                           const std::vector<Eigen::Vector3d>& points_in_world,

@@ -32,8 +32,15 @@ struct BodyRay {
 double ray_angular_error(const Rigid3d& world_from_body, const BodyRay& ray,
                          const Eigen::Vector3d& point_in_world);
 
-// RANSAC contracts (ransac.h). M_t is world_from_body.
-struct CentralP3PEstimator {  // OpenGV p3p_kneip: rays with origin 0
+// OpenGV's minimal solvers, the policies of AbsolutePoseEstimator (defined in absolute_pose.cpp,
+// so that OpenGV stays out of this header).
+struct KneipP3P;  // p3p_kneip: central, every ray from origin 0
+struct GP3P;      // gp3p: non-central, rays from several origins
+
+// The RANSAC contract (ransac.h) of an absolute pose over one minimal solver; M_t is
+// world_from_body, the residual is ray_angular_error. Instantiated for the two solvers above.
+template <typename MinimalSolver>
+struct AbsolutePoseEstimator {
   using X_t = BodyRay;
   using Y_t = Eigen::Vector3d;
   using M_t = Rigid3d;
@@ -42,15 +49,8 @@ struct CentralP3PEstimator {  // OpenGV p3p_kneip: rays with origin 0
   static void Residuals(const std::vector<X_t>& rays, const std::vector<Y_t>& points,
                         const M_t& world_from_body, std::vector<double>* residuals);
 };
-struct NoncentralGP3PEstimator {  // OpenGV gp3p: rays from several origins
-  using X_t = BodyRay;
-  using Y_t = Eigen::Vector3d;
-  using M_t = Rigid3d;
-  static constexpr int kMinNumSamples = 3;
-  static std::vector<M_t> Estimate(const std::vector<X_t>& rays, const std::vector<Y_t>& points);
-  static void Residuals(const std::vector<X_t>& rays, const std::vector<Y_t>& points,
-                        const M_t& world_from_body, std::vector<double>* residuals);
-};
+using CentralP3PEstimator = AbsolutePoseEstimator<KneipP3P>;
+using NoncentralGP3PEstimator = AbsolutePoseEstimator<GP3P>;
 
 struct AbsolutePoseOptions {
   bool noncentral = false;      // GP3P over rays of both sensors instead of P3P on one
