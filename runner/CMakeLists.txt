@@ -25,6 +25,7 @@ omni3d_library(omni3d_runner
     src/stages/corner_accuracy.cpp
     src/stages/figure_data.cpp
     src/stages/slam.cpp
+    src/stages/slam_figures.cpp
   DEPS
     omni3d_io
     omni3d_model

@@ -6,11 +6,16 @@
 // BM_Features: both images to 8-bit, masked detection (one thread per sensor) and lifting;
 // BM_StereoMatch: low <-> high on the sphere (eq 16 gate, ratio, mutual) and triangulation;
 // BM_TemporalMatch: low k-1 <-> k; BM_Frame: a whole frame (features + StereoSlam::track with the
-// local BA) over the sequence's frames in order, the images read beforehand. Argument: 0 SIFT,
-// 1 ORB, 2 AKAZE. items_per_second is stereo frames per second (wall clock).
+// local BA) over the sequence's frames in order, the images read beforehand; BM_Track: the same
+// StereoSlam::track alone on features computed beforehand; BM_Run: every frame of the sequence
+// tracked (features beforehand), then the global BA, with the mean local BA time per keyframe over
+// each third of the run (flat when the window bounds it) and the global BA's time as counters.
+// Argument: 0 SIFT, 1 ORB, 2 AKAZE. items_per_second is stereo frames per second (wall clock).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <map>
+#include <utility>
 
 #include "omni3d/features/stereo_front_end.h"
 #include "omni3d/features/stereo_matching.h"
@@ -18,6 +23,7 @@
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/model/hyperbolic_mirror.h"
+#include "omni3d/slam/sequence_slam.h"
 #include "omni3d/slam/stereo_slam.h"
 
 namespace omni3d {
@@ -67,6 +73,12 @@ FeatureOptions options_for(int type) {
   return o;
 }
 
+// The SLAM options of `omni3d slam` (sequence_slam.h's defaults and pixel gates).
+SlamOptions slam_options(int type) {
+  return sequence_slam_options(SequenceSlamOptions{}, frames()->rig,
+                               type == 0 ? cv::NORM_L2 : cv::NORM_HAMMING);
+}
+
 void BM_Features(benchmark::State& state) {
   const Frames* f = frames();
   if (!f) return state.SkipWithError("set OMNI3D_SLAM_SEQUENCE to a rendered sequence folder");
@@ -111,10 +123,8 @@ void BM_Frame(benchmark::State& state) {
   if (!f) return state.SkipWithError("set OMNI3D_SLAM_SEQUENCE");
   const StereoFrontEnd front(f->rig.low, f->rig.high, options_for(state.range(0)), f->mask_low,
                              f->mask_high);
-  SlamOptions options;
-  options.norm_type = front.detector().norm_type();
   for (auto _ : state) {
-    StereoSlam slam(f->rig, options);
+    StereoSlam slam(f->rig, slam_options(state.range(0)));
     for (std::size_t i = 0; i < f->images.size(); ++i) {
       slam.track(static_cast<int>(i), static_cast<double>(i),
                  front.features(f->images[i].first, f->images[i].second));
@@ -123,10 +133,65 @@ void BM_Frame(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f->images.size()));
 }
 
+// Features of the first `count` frames of the sequence (0: all), computed once per feature type.
+const std::vector<FrameFeatures>& frame_features(int type, std::size_t count) {
+  static std::map<std::pair<int, std::size_t>, std::vector<FrameFeatures>> cache;
+  auto [it, added] = cache.try_emplace({type, count});
+  if (!added) return it->second;
+  const Frames* f = frames();
+  const StereoFrontEnd front(f->rig.low, f->rig.high, options_for(type), f->mask_low, f->mask_high);
+  const Sequence seq = read_sequence(std::getenv("OMNI3D_SLAM_SEQUENCE"));
+  const std::size_t n = count ? std::min(count, seq.frames.size()) : seq.frames.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    it->second.push_back(
+        front.features(read_image(seq.frames[i].low), read_image(seq.frames[i].high)));
+  }
+  return it->second;
+}
+
+void BM_Track(benchmark::State& state) {
+  const Frames* f = frames();
+  if (!f) return state.SkipWithError("set OMNI3D_SLAM_SEQUENCE");
+  const std::vector<FrameFeatures>& features = frame_features(state.range(0), f->images.size());
+  for (auto _ : state) {
+    StereoSlam slam(f->rig, slam_options(state.range(0)));
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      slam.track(static_cast<int>(i), static_cast<double>(i), features[i]);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(features.size()));
+}
+
+void BM_Run(benchmark::State& state) {
+  const Frames* f = frames();
+  if (!f) return state.SkipWithError("set OMNI3D_SLAM_SEQUENCE");
+  const std::vector<FrameFeatures>& features = frame_features(state.range(0), 0);
+  for (auto _ : state) {
+    StereoSlam slam(f->rig, slam_options(state.range(0)));
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      slam.track(static_cast<int>(i), static_cast<double>(i), features[i]);
+    }
+    const BundleAdjustmentReport global = slam.finish();
+    state.counters["global_ba_s"] = global.seconds;
+    state.counters["keyframes"] = static_cast<double>(slam.map().keyframes.size());
+    const std::vector<BundleAdjustmentReport>& local = slam.local_reports();
+    for (int third = 0; third < 3; ++third) {
+      const std::size_t begin = local.size() * third / 3, end = local.size() * (third + 1) / 3;
+      double sum = 0;
+      for (std::size_t k = begin; k < end; ++k) sum += local[k].seconds;
+      state.counters["local_ba_ms_third" + std::to_string(third + 1)] =
+          end > begin ? sum / static_cast<double>(end - begin) * 1e3 : 0.0;
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(features.size()));
+}
+
 BENCHMARK(BM_Features)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StereoMatch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TemporalMatch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Track)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Run)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace omni3d

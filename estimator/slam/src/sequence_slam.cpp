@@ -36,6 +36,19 @@ std::string csv_field(const std::string& text) {
 
 }  // namespace
 
+SlamOptions sequence_slam_options(const SequenceSlamOptions& options, const StereoRig& rig,
+                                  int norm_type) {
+  SlamOptions slam = options.slam;
+  slam.norm_type = norm_type;
+  if (options.gate_px > 0) {
+    const double rad = options.gate_px / std::abs(rig.low.gamma_u());
+    slam.stereo.max_epipolar_angle_rad = rad;
+    slam.absolute.max_error_rad = rad;
+    slam.essential.relative.max_error_rad = rad;
+  }
+  return slam;
+}
+
 int SequenceSlamResult::count(TrackState s) const {
   int n = 0;
   for (const FrameLog& f : frames) n += f.state == s;
@@ -49,15 +62,7 @@ SequenceSlamResult run_sequence_slam(
       rig.low, rig.high, options.features,
       mirror_mask(sequence.dir / "mask_low.png", first_image(sequence, false)),
       mirror_mask(sequence.dir / "mask_high.png", first_image(sequence, true)));
-  SlamOptions slam_options = options.slam;
-  slam_options.norm_type = front.detector().norm_type();
-  if (options.gate_px > 0) {
-    const double rad = options.gate_px / std::abs(rig.low.gamma_u());
-    slam_options.stereo.max_epipolar_angle_rad = rad;
-    slam_options.absolute.max_error_rad = rad;
-    slam_options.essential.relative.max_error_rad = rad;
-  }
-  StereoSlam slam(rig, slam_options);
+  StereoSlam slam(rig, sequence_slam_options(options, rig, front.detector().norm_type()));
   SequenceSlamResult result;
   const int total = options.max_frames > 0 ? std::min<int>(options.max_frames,
                                                            static_cast<int>(sequence.frames.size()))
@@ -95,6 +100,7 @@ SequenceSlamResult run_sequence_slam(
   }
   result.trajectory = slam.trajectory();
   result.map = slam.map();
+  result.loops = slam.loops();
   return result;
 }
 

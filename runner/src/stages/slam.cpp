@@ -11,6 +11,7 @@
 //       calib_high: calib_high/calib.yaml
 //       features: sift      max_features: 2000     init: absolute_pose     noncentral: false
 //       window: 5           compare_init: true     # also run the paper's essential init
+//       loop_closure: false                        # place recognition, pose graph, global BA
 //       rpe_lengths: [2, 5, 10]
 //
 // The estimator sees the images and the rig only. Scoring reads trajectory_truth.tum, odometry.tum
@@ -29,6 +30,7 @@
 #include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
+#include "slam_figures.h"
 #include "stages.h"
 #include "stereo_scene.h"
 
@@ -66,6 +68,7 @@ SequenceSlamOptions read_options(const ConfigNode& params) {
   }
   o.slam.absolute.noncentral = params.get_or("noncentral", false);
   if (auto v = params.find("window")) o.slam.local_window = v->as_int(1, 1000);
+  o.slam.loop_closure = params.get_or("loop_closure", false);
   return o;
 }
 
@@ -104,6 +107,92 @@ nlohmann::json score(const eval::Trajectory& estimate, const eval::Trajectory& t
   return j;
 }
 
+// Scoring only: the truth of the low sensor in a render folder, and the wheel odometry the same
+// way.
+struct LowSensorTruth {
+  eval::Trajectory truth, odometry;
+};
+LowSensorTruth read_low_sensor_truth(const std::filesystem::path& folder) {
+  const nlohmann::json truth = stages::read_truth(folder);
+  Rigid3d rig_from_low;
+  for (const nlohmann::json& s : truth.at("sensors")) {
+    if (s.at("name") == "low")
+      rig_from_low = stages::pose_from_json(s.at("sensor_from_rig")).inverse();
+  }
+  return {low_sensor_trajectory(eval::read_tum_file(folder / "trajectory_truth.tum"), rig_from_low),
+          low_sensor_trajectory(eval::read_tum_file(folder / "odometry.tum"), rig_from_low)};
+}
+
+// The poses of `trajectory` up to time t_end.
+eval::Trajectory until(const eval::Trajectory& trajectory, double t_end) {
+  eval::Trajectory out;
+  for (const eval::TimedPose& p : trajectory) {
+    if (p.t <= t_end + 1e-9) out.push_back(p);
+  }
+  return out;
+}
+
+// The first loop closure: the trajectory up to the closing frame just before it corrected
+// anything, and the final one over the same frames (after the pose graph and the global BAs).
+nlohmann::json loop_metrics(const SequenceSlamResult& result, const eval::Trajectory& truth,
+                            const std::vector<double>& lengths) {
+  const StereoSlam::LoopClosure& loop = result.loops.front();
+  const double t_closure = loop.before.back().t;
+  nlohmann::json j = {{"closures", result.loops.size()},
+                      {"frame", loop.frame},
+                      {"matched_frame", loop.matched_frame},
+                      {"inliers", loop.inliers},
+                      {"votes", loop.votes},
+                      {"before", score(loop.before, truth, lengths)},
+                      {"after", score(until(result.trajectory, t_closure), truth, lengths)}};
+  j["after_ate_rmse_pct_of_path"] =
+      j["after"]["ate_rmse_m"].get<double>() / j["after"]["path_length_m"].get<double>() * 100.0;
+  return j;
+}
+
+nlohmann::json table_row(const std::string& name, const nlohmann::json& m) {
+  return nlohmann::json::array({name, m["drift_final_pct"], m["drift_mean_pct"], m["ate_rmse_m"],
+                                m["rpe_translation_pct"], m["rpe_rotation_deg_per_m"]});
+}
+
+// Wall clock, apart from the metrics (it is not deterministic): per frame, the global BA and the
+// local BA of every keyframe in order (flat as the run grows when the window bounds it).
+nlohmann::json timing_json(const SequenceSlamResult& result) {
+  nlohmann::json timing = {{"global_ba_s", result.global.seconds}};
+  double features = 0, track = 0;
+  for (const FrameTiming& t : result.timing) {
+    features += t.features_s;
+    track += t.track_s;
+  }
+  const double frames = static_cast<double>(std::max<std::size_t>(1, result.timing.size()));
+  timing["features_s_per_frame"] = features / frames;
+  timing["track_s_per_frame"] = track / frames;
+  nlohmann::json local = nlohmann::json::array();
+  for (const FrameLog& f : result.frames) {
+    if (f.keyframe && f.ba_seconds > 0) local.push_back(f.ba_seconds);
+  }
+  timing["local_ba_s_per_keyframe"] = local;
+  return timing;
+}
+
+std::string table_note(const SequenceSlamResult& result, const std::filesystem::path& folder,
+                       std::size_t lengths) {
+  std::ostringstream note;
+  note << result.frames.size() << " frames of " << folder.filename().string() << ", "
+       << result.map.keyframes.size() << " keyframes, " << result.map.landmarks.size()
+       << " landmarks; " << result.count(TrackState::kSkipped) << " skipped, "
+       << result.count(TrackState::kLost) << " lost. Drift: the first pose put on the truth's, "
+       << "end-point error over the distance travelled; mean: the same at every pose past 10 % "
+       << "of the path. ATE after SE3 (Umeyama) alignment. RPE as KITTI over " << lengths
+       << " lengths. The paper reports a mean error around 12 % on its real run.";
+  if (!result.loops.empty()) {
+    note << " Loop closed at frame " << result.loops.front().frame << " with frame "
+         << result.loops.front().matched_frame << "; 'before' is the trajectory up to it just "
+         << "before the closure corrected it.";
+  }
+  return note.str();
+}
+
 }  // namespace
 
 nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
@@ -120,19 +209,10 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   write_slam_outputs(ctx.out_dir, result);
 
   // Scoring.
-  const nlohmann::json truth = stages::read_truth(folder);
-  Rigid3d rig_from_low;
-  for (const nlohmann::json& s : truth.at("sensors")) {
-    if (s.at("name") == "low")
-      rig_from_low = stages::pose_from_json(s.at("sensor_from_rig")).inverse();
-  }
-  const eval::Trajectory truth_low =
-      low_sensor_trajectory(eval::read_tum_file(folder / "trajectory_truth.tum"), rig_from_low);
-  const eval::Trajectory odometry_low =
-      low_sensor_trajectory(eval::read_tum_file(folder / "odometry.tum"), rig_from_low);
+  const LowSensorTruth truth = read_low_sensor_truth(folder);
   nlohmann::json metrics;
-  metrics["slam"] = score(result.trajectory, truth_low, lengths);
-  metrics["odometry"] = score(odometry_low, truth_low, lengths);
+  metrics["slam"] = score(result.trajectory, truth.truth, lengths);
+  metrics["odometry"] = score(truth.odometry, truth.truth, lengths);
   metrics["odometry_over_slam_drift"] =
       metrics["odometry"]["drift_final_pct"].get<double>() /
       std::max(1e-9, metrics["slam"]["drift_final_pct"].get<double>());
@@ -144,50 +224,38 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   metrics["lost"] = result.count(TrackState::kLost);
   metrics["relocalised"] = result.count(TrackState::kRelocalised);
   if (result.global_done) metrics["global_ba_final_rms_px"] = result.global.final_rms_px;
+  if (options.slam.loop_closure) {
+    metrics["loop_closures"] = static_cast<int>(result.loops.size());
+    if (!result.loops.empty()) metrics["loop"] = loop_metrics(result, truth.truth, lengths);
+  }
 
+  const std::string ours = "SLAM (" + to_string(options.slam.initialisation) + ")";
   nlohmann::json rows = nlohmann::json::array();
-  auto row = [&](const std::string& name, const nlohmann::json& m) {
-    rows.push_back(
-        nlohmann::json::array({name, m["drift_final_pct"], m["drift_mean_pct"], m["ate_rmse_m"],
-                               m["rpe_translation_pct"], m["rpe_rotation_deg_per_m"]}));
-  };
-  row("SLAM (" + to_string(options.slam.initialisation) + ")", metrics["slam"]);
+  if (metrics.contains("loop")) {
+    rows.push_back(table_row(ours + ", before loop closure", metrics["loop"]["before"]));
+    rows.push_back(table_row(ours + ", after loop closure", metrics["loop"]["after"]));
+  }
+  rows.push_back(table_row(ours, metrics["slam"]));
+  stages::NamedTrajectories plotted = {{ours, result.trajectory}};
   if (compare_init) {
     SequenceSlamOptions other = options;
     other.slam.initialisation = options.slam.initialisation == MotionInitialisation::kEssential
                                     ? MotionInitialisation::kAbsolutePose
                                     : MotionInitialisation::kEssential;
-    const SequenceSlamResult r2 = run_sequence_slam(sequence, rig, other);
-    write_slam_outputs(ctx.out_dir / to_string(other.slam.initialisation), r2);
-    metrics["slam_" + to_string(other.slam.initialisation)] =
-        score(r2.trajectory, truth_low, lengths);
-    row("SLAM (" + to_string(other.slam.initialisation) + ")",
-        metrics["slam_" + to_string(other.slam.initialisation)]);
+    const std::string name = to_string(other.slam.initialisation);
+    SequenceSlamResult r2 = run_sequence_slam(sequence, rig, other);
+    write_slam_outputs(ctx.out_dir / name, r2);
+    metrics["slam_" + name] = score(r2.trajectory, truth.truth, lengths);
+    rows.push_back(table_row("SLAM (" + name + ")", metrics["slam_" + name]));
+    plotted.emplace_back("SLAM (" + name + ")", std::move(r2.trajectory));
   }
-  row("wheel odometry (simulated)", metrics["odometry"]);
+  rows.push_back(table_row("wheel odometry (simulated)", metrics["odometry"]));
   rows.push_back(
       nlohmann::json::array({"paper, SLAM on the real 30 m run", paper::kSlamMeanErrorPct, nullptr,
                              nullptr, nullptr, nullptr}));
+  plotted.emplace_back("wheel odometry (simulated)", truth.odometry);
+  write_json_atomic(ctx.out_dir / "timing.json", timing_json(result));
 
-  // Timing apart from the metrics: wall clock is not deterministic.
-  nlohmann::json timing = {{"global_ba_s", result.global.seconds}};
-  double features = 0, track = 0;
-  for (const FrameTiming& t : result.timing) {
-    features += t.features_s;
-    track += t.track_s;
-  }
-  timing["features_s_per_frame"] = features / std::max<std::size_t>(1, result.timing.size());
-  timing["track_s_per_frame"] = track / std::max<std::size_t>(1, result.timing.size());
-  write_json_atomic(ctx.out_dir / "timing.json", timing);
-
-  std::ostringstream note;
-  note << result.frames.size() << " frames of " << folder.filename().string() << ", "
-       << result.map.keyframes.size() << " keyframes, " << result.map.landmarks.size()
-       << " landmarks; " << result.count(TrackState::kSkipped) << " skipped, "
-       << result.count(TrackState::kLost) << " lost. Drift: the first pose put on the truth's, "
-       << "end-point error over the distance travelled; mean: the same at every pose past 10 % "
-       << "of the path. ATE after SE3 (Umeyama) alignment. RPE as KITTI over " << lengths.size()
-       << " lengths. The paper reports a mean error around 12 % on its real run.";
   return {{"metrics", metrics},
           {"tables",
            {{{"title", "Section 5.4 / Fig 18: SLAM against truth, beside the wheel odometry"},
@@ -195,7 +263,9 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
               {"", "drift (% of distance)", "mean drift (%)", "ATE RMSE (m)", "RPE (%)",
                "RPE (deg/m)"}},
              {"rows", rows},
-             {"note", note.str()}}}},
+             {"note", table_note(result, folder, lengths.size())}}}},
+          {"figures", nlohmann::json::array({stages::slam_top_view_figure(ctx.out_dir, truth.truth,
+                                                                          plotted, result.map)})},
           {"files", {"trajectory.tum", "map.ply", "frames.csv", "timing.json"}}};
 }
 

@@ -37,8 +37,14 @@ struct SequenceSlamResult {
   SlamMap map;
   BundleAdjustmentReport global;
   bool global_done = false;
+  std::vector<StereoSlam::LoopClosure> loops;
   int count(TrackState s) const;
 };
+
+// The options StereoSlam runs with: options.slam with the front end's descriptor norm and the
+// pixel gates converted to radians for this rig.
+SlamOptions sequence_slam_options(const SequenceSlamOptions& options, const StereoRig& rig,
+                                  int norm_type);
 
 // Never throws on a frame's data: an unreadable image or a frame with too few features is a
 // skipped frame with its reason. `progress` (optional) is called after each frame.
