@@ -95,5 +95,53 @@ TEST(FrontEnd, TemporalMatchesAreMutualAndPassTheRatioTest) {
   }
 }
 
+// The reference: cv::BFMatcher's masked knnMatch in both directions, as the matcher did first.
+std::vector<std::pair<int, int>> brute_force_mutual(const cv::Mat& query, const cv::Mat& train,
+                                                    int norm_type, double ratio,
+                                                    const cv::Mat& mask) {
+  auto best = [&](const cv::Mat& q, const cv::Mat& t, const cv::Mat& m) {
+    std::vector<std::vector<cv::DMatch>> knn;
+    cv::BFMatcher(norm_type).knnMatch(q, t, knn, 2, m, false);
+    std::vector<int> out(q.rows, -1);
+    for (const std::vector<cv::DMatch>& k : knn) {
+      if (!k.empty() && (k.size() == 1 || k[0].distance < ratio * k[1].distance)) {
+        out[k[0].queryIdx] = k[0].trainIdx;
+      }
+    }
+    return out;
+  };
+  const std::vector<int> forward = best(query, train, mask);
+  const std::vector<int> backward = best(train, query, mask.empty() ? mask : cv::Mat(mask.t()));
+  std::vector<std::pair<int, int>> matches;
+  for (int i = 0; i < query.rows; ++i) {
+    if (forward[i] >= 0 && backward[forward[i]] == i) matches.emplace_back(i, forward[i]);
+  }
+  return matches;
+}
+
+TEST(FrontEnd, MutualRatioMatchesAreOpenCVsBruteForceOnes) {
+  cv::RNG rng(7);
+  for (const int norm : {cv::NORM_L2, cv::NORM_HAMMING}) {
+    // Noisy copies of a shared set of descriptors, so that many pairs pass the ratio test.
+    cv::Mat base(300, norm == cv::NORM_L2 ? 128 : 32, norm == cv::NORM_L2 ? CV_32F : CV_8U);
+    rng.fill(base, cv::RNG::UNIFORM, 0, norm == cv::NORM_L2 ? 1 : 256);
+    cv::Mat query = base.rowRange(0, 250).clone(), train = base.rowRange(40, 300).clone();
+    cv::Mat noise(train.size(), train.type());
+    if (norm == cv::NORM_L2) {
+      rng.fill(noise, cv::RNG::NORMAL, 0, 0.1);
+      train += noise;
+    } else {
+      for (int r = 0; r < train.rows; ++r) train.at<uchar>(r, r % train.cols) ^= 0x5a;
+    }
+    cv::Mat band(query.rows, train.rows, CV_8U);
+    rng.fill(band, cv::RNG::UNIFORM, 0, 2);  // about half of the pairs allowed
+    for (const cv::Mat& mask : {cv::Mat(), band}) {
+      const auto ours = mutual_ratio_matches(query, train, norm, 0.8, mask);
+      EXPECT_GT(ours.size(), 50u);
+      EXPECT_EQ(ours, brute_force_mutual(query, train, norm, 0.8, mask));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace omni3d

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <limits>
+#include <stdexcept>
+
+#include <opencv2/core/hal/hal.hpp>
 #include <opencv2/features2d.hpp>
 
 #include "omni3d/geometry/essential.h"
@@ -11,32 +15,71 @@
 namespace omni3d {
 namespace {
 
-// best[i] = index of query i's best train feature, or -1 when the ratio test fails.
-std::vector<int> best_passing_ratio(const cv::Mat& query, const cv::Mat& train, int norm_type,
-                                    double ratio, const cv::Mat& mask) {
-  cv::BFMatcher matcher(norm_type);
-  std::vector<std::vector<cv::DMatch>> knn;
-  matcher.knnMatch(query, train, knn, 2, mask, false);
-  std::vector<int> best(query.rows, -1);
-  for (const std::vector<cv::DMatch>& m : knn) {
-    if (m.empty()) continue;
-    if (m.size() == 1 || m[0].distance < ratio * m[1].distance) best[m[0].queryIdx] = m[0].trainIdx;
+// The nearest and second nearest train feature of one query feature (or the reverse).
+struct NearestTwo {
+  float first = std::numeric_limits<float>::infinity();
+  float second = std::numeric_limits<float>::infinity();
+  int index = -1;
+  void offer(float d, int j) {
+    if (d < first) {
+      second = first;
+      first = d;
+      index = j;
+    } else if (d < second) {
+      second = d;
+    }
   }
-  return best;
+  // The ratio test; a single candidate passes (as cv::BFMatcher's knnMatch gives it alone).
+  bool passes(double ratio) const { return index >= 0 && first < ratio * second; }
+};
+
+// OpenCV's own distance kernels (cv::BFMatcher's), one pair at a time.
+float descriptor_distance(const cv::Mat& a, int i, const cv::Mat& b, int j, int norm_type) {
+  if (norm_type == cv::NORM_HAMMING) {
+    return static_cast<float>(cv::hal::normHamming(a.ptr<uchar>(i), b.ptr<uchar>(j), a.cols));
+  }
+  return std::sqrt(cv::hal::normL2Sqr_(a.ptr<float>(i), b.ptr<float>(j), a.cols));
 }
 
 }  // namespace
 
+// Every allowed pair's distance is computed once and offered to both directions, so that the
+// mutual check costs one pass, and a sparse mask (the epipolar band) only its candidates.
 std::vector<std::pair<int, int>> mutual_ratio_matches(const cv::Mat& query, const cv::Mat& train,
                                                       int norm_type, double ratio,
                                                       const cv::Mat& mask) {
   std::vector<std::pair<int, int>> matches;
   if (query.empty() || train.empty()) return matches;
-  const std::vector<int> forward = best_passing_ratio(query, train, norm_type, ratio, mask);
-  const cv::Mat mask_t = mask.empty() ? cv::Mat() : cv::Mat(mask.t());
-  const std::vector<int> backward = best_passing_ratio(train, query, norm_type, ratio, mask_t);
-  for (int i = 0; i < static_cast<int>(forward.size()); ++i) {
-    if (forward[i] >= 0 && backward[forward[i]] == i) matches.emplace_back(i, forward[i]);
+  const int depth = norm_type == cv::NORM_HAMMING ? CV_8U : CV_32F;
+  if (query.type() != depth || train.type() != depth || query.cols != train.cols ||
+      (norm_type != cv::NORM_HAMMING && norm_type != cv::NORM_L2)) {
+    throw std::invalid_argument(
+        "mutual_ratio_matches: descriptors must be CV_32F with NORM_L2 or CV_8U with "
+        "NORM_HAMMING, of one length");
+  }
+  // Without a mask every distance is needed: OpenCV's batched kernel computes them all at once.
+  cv::Mat all;
+  if (mask.empty()) {
+    cv::batchDistance(query, train, all, norm_type == cv::NORM_HAMMING ? CV_32S : CV_32F,
+                      cv::noArray(), norm_type);
+    all.convertTo(all, CV_32F);
+  }
+  std::vector<NearestTwo> forward(query.rows), backward(train.rows);
+  for (int i = 0; i < query.rows; ++i) {
+    const uchar* allowed = mask.empty() ? nullptr : mask.ptr<uchar>(i);
+    const float* row = mask.empty() ? all.ptr<float>(i) : nullptr;
+    for (int j = 0; j < train.rows; ++j) {
+      if (allowed && !allowed[j]) continue;
+      const float d = row ? row[j] : descriptor_distance(query, i, train, j, norm_type);
+      forward[i].offer(d, j);
+      backward[j].offer(d, i);
+    }
+  }
+  for (int i = 0; i < query.rows; ++i) {
+    const int j = forward[i].index;
+    if (forward[i].passes(ratio) && backward[j].passes(ratio) && backward[j].index == i) {
+      matches.emplace_back(i, j);
+    }
   }
   return matches;
 }
@@ -48,12 +91,13 @@ StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high
   if (low.size() == 0 || high.size() == 0) return out;
   const Eigen::Matrix3d e = essential_from_pose(high_from_low);
   cv::Mat mask(low.size(), high.size(), CV_8U, cv::Scalar(0));
+  const double max_sin = std::sin(options.max_epipolar_angle_rad);
   for (int i = 0; i < low.size(); ++i) {
     const Eigen::Vector3d normal = (e * low.bearings[i]).normalized();  // N2 of eq 16
     auto* row = mask.ptr<unsigned char>(i);
     for (int j = 0; j < high.size(); ++j) {
       // |sin| of eq 16's angle; asin is monotonic, so compare sines.
-      row[j] = std::abs(normal.dot(high.bearings[j])) <= std::sin(options.max_epipolar_angle_rad);
+      row[j] = std::abs(normal.dot(high.bearings[j])) <= max_sin;
     }
   }
   for (const auto& [i, j] :
