@@ -3,8 +3,8 @@ description: >-
   Issue 10's loop: the stereo SLAM of slam_facade on a drive that closes a loop in front of the
   building (scenes/trajectories/facade_loop.yaml: an 8 m x 3 m ellipse, about 20 m, driven 1.1
   times), the 10 cm rig at 1024 x 1024, with loop closure (descriptor voting, geometric check by
-  absolute pose, pose graph, global BA). Drift and ATE before the loop closes (the trajectory
-  just before the closure corrected it) and after (the final trajectory over the same frames).
+  absolute pose, pose graph, global BA). Drift and ATE before loop closure (the same SLAM run
+  again without it: the trajectory that no closure corrected) and after.
 seed: 13
 stages:
   - name: render

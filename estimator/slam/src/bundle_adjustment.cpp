@@ -28,6 +28,18 @@ std::vector<char> variable_mask(const SlamMap& map, const std::vector<int>& vari
   return mask;
 }
 
+// The keyframe of a landmark seen by one keyframe only (its two sensors), else -1. Such a point
+// says nothing of the poses: for any pose of its keyframe the point can follow rigidly and keep
+// its residuals, so it is left out of the solve and moved with its keyframe afterwards (the poses
+// come out the same, the problem is several times smaller).
+int single_keyframe(const Landmark& landmark) {
+  const int k = landmark.observations.front().keyframe;
+  for (const Observation& o : landmark.observations) {
+    if (o.keyframe != k) return -1;
+  }
+  return k;
+}
+
 double rms_px(const StereoRig& rig, const SlamMap& map, const std::vector<int>& landmarks) {
   double sum2 = 0;
   int n = 0;
@@ -144,15 +156,25 @@ BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmen
   const auto start = std::chrono::steady_clock::now();
   BundleAdjustmentReport report;
   const std::vector<char> variable = variable_mask(*map, options.variable_keyframes);
-  std::vector<int> landmarks;
+  std::vector<int> landmarks, rigid;
   for (int l = 0; l < static_cast<int>(map->landmarks.size()); ++l) {
-    if (map->landmarks[l].observations.size() < 2) continue;  // no depth from one ray
-    for (const Observation& o : map->landmarks[l].observations) {
+    const Landmark& lm = map->landmarks[l];
+    if (lm.observations.size() < 2) continue;  // no depth from one ray
+    const int k = single_keyframe(lm);
+    if (k >= 0) {
+      if (variable[k]) rigid.push_back(l);
+      continue;
+    }
+    for (const Observation& o : lm.observations) {
       if (variable[o.keyframe]) {
         landmarks.push_back(l);
         break;
       }
     }
+  }
+  std::vector<Rigid3d> world_from_before(map->keyframes.size());
+  for (std::size_t k = 0; k < map->keyframes.size(); ++k) {
+    world_from_before[k] = map->keyframes[k].world_from_low();
   }
   report.landmarks = static_cast<int>(landmarks.size());
   report.initial_rms_px = rms_px(rig, *map, landmarks);
@@ -162,6 +184,12 @@ BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmen
   report.outliers_removed = remove_outliers(rig, landmarks, options.max_outlier_px, map);
   if (report.outliers_removed > 0) solve(rig, options, variable, landmarks, map, &report);
   report.final_rms_px = rms_px(rig, *map, landmarks);
+  for (int l : rigid) {
+    Landmark& lm = map->landmarks[l];
+    const int k = lm.observations.front().keyframe;
+    lm.point_in_world =
+        map->keyframes[k].world_from_low() * (world_from_before[k].inverse() * lm.point_in_world);
+  }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -104,10 +104,9 @@ bool StereoSlam::close_loop(int k, std::string* message) {
   if (!loop.success || static_cast<int>(loop.associations.size()) < options_.loop_min_inliers) {
     return false;
   }
-  LoopClosure closure;
-  closure.before = trajectory();
   correct_with_pose_graph(j, k, loop.world_from_low);
   merge_landmarks(k, loop.associations);
+  LoopClosure closure;
   closure.frame = map_.keyframes[k].frame;
   closure.matched_frame = map_.keyframes[j].frame;
   closure.inliers = static_cast<int>(loop.associations.size());

@@ -123,30 +123,19 @@ LowSensorTruth read_low_sensor_truth(const std::filesystem::path& folder) {
           low_sensor_trajectory(eval::read_tum_file(folder / "odometry.tum"), rig_from_low)};
 }
 
-// The poses of `trajectory` up to time t_end.
-eval::Trajectory until(const eval::Trajectory& trajectory, double t_end) {
-  eval::Trajectory out;
-  for (const eval::TimedPose& p : trajectory) {
-    if (p.t <= t_end + 1e-9) out.push_back(p);
+// The loop: the SLAM with loop closure against the same SLAM without it ("before", the trajectory
+// that no closure corrected), and the first closure's frames.
+nlohmann::json loop_metrics(const SequenceSlamResult& with, const SequenceSlamResult& without,
+                            const eval::Trajectory& truth, const std::vector<double>& lengths) {
+  nlohmann::json j = {{"closures", with.loops.size()},
+                      {"before", score(without.trajectory, truth, lengths)},
+                      {"after", score(with.trajectory, truth, lengths)}};
+  if (!with.loops.empty()) {
+    j["first_frame"] = with.loops.front().frame;
+    j["first_matched_frame"] = with.loops.front().matched_frame;
   }
-  return out;
-}
-
-// The first loop closure: the trajectory up to the closing frame just before it corrected
-// anything, and the final one over the same frames (after the pose graph and the global BAs).
-nlohmann::json loop_metrics(const SequenceSlamResult& result, const eval::Trajectory& truth,
-                            const std::vector<double>& lengths) {
-  const StereoSlam::LoopClosure& loop = result.loops.front();
-  const double t_closure = loop.before.back().t;
-  nlohmann::json j = {{"closures", result.loops.size()},
-                      {"frame", loop.frame},
-                      {"matched_frame", loop.matched_frame},
-                      {"inliers", loop.inliers},
-                      {"votes", loop.votes},
-                      {"before", score(loop.before, truth, lengths)},
-                      {"after", score(until(result.trajectory, t_closure), truth, lengths)}};
-  j["after_ate_rmse_pct_of_path"] =
-      j["after"]["ate_rmse_m"].get<double>() / j["after"]["path_length_m"].get<double>() * 100.0;
+  j["after_ate_rmse_pct_of_path"] = j["after"]["ate_rmse_m"].get<double>() /
+                                    j["after"]["path_length_m"].get<double>() * 100.0;
   return j;
 }
 
@@ -186,9 +175,9 @@ std::string table_note(const SequenceSlamResult& result, const std::filesystem::
        << "of the path. ATE after SE3 (Umeyama) alignment. RPE as KITTI over " << lengths
        << " lengths. The paper reports a mean error around 12 % on its real run.";
   if (!result.loops.empty()) {
-    note << " Loop closed at frame " << result.loops.front().frame << " with frame "
-         << result.loops.front().matched_frame << "; 'before' is the trajectory up to it just "
-         << "before the closure corrected it.";
+    note << " " << result.loops.size() << " loop closures, the first at frame "
+         << result.loops.front().frame << " with frame " << result.loops.front().matched_frame
+         << "; 'before loop closure' is the same SLAM without loop closure.";
   }
   return note.str();
 }
@@ -225,8 +214,12 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   metrics["relocalised"] = result.count(TrackState::kRelocalised);
   if (result.global_done) metrics["global_ba_final_rms_px"] = result.global.final_rms_px;
   if (options.slam.loop_closure) {
+    SequenceSlamOptions open_loop = options;
+    open_loop.slam.loop_closure = false;
+    const SequenceSlamResult without = run_sequence_slam(sequence, rig, open_loop);
+    write_slam_outputs(ctx.out_dir / "without_loop_closure", without);
     metrics["loop_closures"] = static_cast<int>(result.loops.size());
-    if (!result.loops.empty()) metrics["loop"] = loop_metrics(result, truth.truth, lengths);
+    metrics["loop"] = loop_metrics(result, without, truth.truth, lengths);
   }
 
   const std::string ours = "SLAM (" + to_string(options.slam.initialisation) + ")";
@@ -234,8 +227,9 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   if (metrics.contains("loop")) {
     rows.push_back(table_row(ours + ", before loop closure", metrics["loop"]["before"]));
     rows.push_back(table_row(ours + ", after loop closure", metrics["loop"]["after"]));
+  } else {
+    rows.push_back(table_row(ours, metrics["slam"]));
   }
-  rows.push_back(table_row(ours, metrics["slam"]));
   stages::NamedTrajectories plotted = {{ours, result.trajectory}};
   if (compare_init) {
     SequenceSlamOptions other = options;

@@ -81,8 +81,9 @@ struct BundleAdjustmentReport {
 // Every keyframe variable (the first of each segment held): the global BA.
 BundleAdjustmentOptions global_window(const SlamMap& map);
 
-// Solves in place: poses of the variable keyframes and their landmarks. Deterministic (one
-// thread).
+// Solves in place: poses of the variable keyframes and their landmarks seen by two keyframes or
+// more (`landmarks` in the report); a landmark seen by one variable keyframe only (its two
+// sensors) constrains no pose and moves rigidly with it. Deterministic (one thread).
 BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmentOptions& options,
                                      SlamMap* map);
 

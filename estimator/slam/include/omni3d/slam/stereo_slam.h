@@ -95,7 +95,6 @@ class StereoSlam {
   struct LoopClosure {
     int frame = -1, matched_frame = -1, inliers = 0, votes = 0;
     BundleAdjustmentReport global;
-    eval::Trajectory before;  // trajectory() just before the pose graph corrected it
   };
   const std::vector<LoopClosure>& loops() const { return loops_; }
 
