@@ -134,8 +134,8 @@ nlohmann::json loop_metrics(const SequenceSlamResult& with, const SequenceSlamRe
     j["first_frame"] = with.loops.front().frame;
     j["first_matched_frame"] = with.loops.front().matched_frame;
   }
-  j["after_ate_rmse_pct_of_path"] = j["after"]["ate_rmse_m"].get<double>() /
-                                    j["after"]["path_length_m"].get<double>() * 100.0;
+  j["after_ate_rmse_pct_of_path"] =
+      j["after"]["ate_rmse_m"].get<double>() / j["after"]["path_length_m"].get<double>() * 100.0;
   return j;
 }
 
