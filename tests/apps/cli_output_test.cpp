@@ -30,8 +30,7 @@ std::string render_args() {
 }
 
 std::string frame(int index, const std::string& sensor) {
-  return (inputs() / "r" / "frames" / ("00000" + std::to_string(index) + "_" + sensor + ".png"))
-      .string();
+  return (inputs() / test_support::rendered_frame("r", index, sensor)).string();
 }
 
 std::string images(const std::string& sensor) {
