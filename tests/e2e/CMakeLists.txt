@@ -57,3 +57,7 @@ set_tests_properties(e2e.gate_fails_without_corner_refinement PROPERTIES TIMEOUT
   PASS_REGULAR_EXPRESSION "exit status 4.*calibration.table1.mean_px = [0-9.e-]+ meets max 0.05; worse than its baseline [0-9.e-]+ by [0-9.e-]+, more than the tolerance [0-9.e-]+ \\(relative 0.25")
 # Section 5.4's SLAM on a 6 m, 512 x 512 rendered drive along the building front (issue 10).
 omni3d_scenario_test(slam_facade_small scenarios/paper/slam_facade_small.yaml TIMEOUT 300)
+# Table 3 on six rendered pairs with boards whose cols + rows is even (issue 12): the corner order
+# of each pair decided by the pairs' agreement; baseline error <= 0.01 % as with odd boards.
+omni3d_scenario_test(table3_relpose_render_8x6 scenarios/paper/table3_relpose_render_8x6.yaml TIMEOUT 300)
+omni3d_scenario_test(table3_relpose_render_9x7 scenarios/paper/table3_relpose_render_9x7.yaml TIMEOUT 300)

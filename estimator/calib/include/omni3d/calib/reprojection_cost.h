@@ -8,7 +8,12 @@
 //       ceres::EigenQuaternionManifold
 //   [2] sensor_from_board translation (x, y, z), metres
 // Residuals: 2, pixels (u, v).
-#include <ceres/autodiff_cost_function.h>
+//
+// BoardReprojectionError has analytic Jacobians (UnifiedCamera::project's, chained through the
+// rotation): calibration evaluates it for every corner of every view at every iteration, where
+// automatic differentiation over 18 parameters was the largest cost (issue 12's calib_bench).
+// tests/calib/reprojection_cost_test.cpp checks them against numeric differentiation.
+#include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -18,7 +23,8 @@
 namespace omni3d {
 
 // Observed pixel minus the unified projection (eqs 2-6) of a point in the sensor frame; false
-// when the point does not project. Shared by every board-corner residual.
+// when the point does not project. Shared by the automatically differentiated corner residuals
+// (stereo, bundle adjustment).
 template <typename T>
 bool unified_pixel_residual(const T* intrinsics, const Eigen::Matrix<T, 3, 1>& point_in_sensor,
                             const Eigen::Vector2d& observed_px, T* residuals) {
@@ -39,24 +45,22 @@ struct PoseBlock {
   Eigen::Vector3d translation;
 };
 
-struct BoardReprojectionError {
+// d (q * p) / d (x, y, z, w) for a unit quaternion q in Eigen's storage order, of Eigen's
+// rotation formula q * p = p + 2 w (u x p) + 2 u x (u x p), u = (x, y, z).
+Eigen::Matrix<double, 3, 4> rotated_point_d_quaternion(const Eigen::Quaterniond& q,
+                                                       const Eigen::Vector3d& p);
+
+class BoardReprojectionError : public ceres::SizedCostFunction<2, 11, 4, 3> {
+ public:
   BoardReprojectionError(const Eigen::Vector2d& observed_px, const Eigen::Vector3d& point_in_board)
       : observed_px_(observed_px), point_in_board_(point_in_board) {}
 
-  template <typename T>
-  bool operator()(const T* intrinsics, const T* rotation_xyzw, const T* translation,
-                  T* residuals) const {
-    const Eigen::Map<const Eigen::Quaternion<T>> sensor_from_board_rotation(rotation_xyzw);
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> sensor_from_board_translation(translation);
-    const Eigen::Matrix<T, 3, 1> point_in_sensor =
-        sensor_from_board_rotation * point_in_board_.cast<T>() + sensor_from_board_translation;
-    return unified_pixel_residual(intrinsics, point_in_sensor, observed_px_, residuals);
-  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
 
   static ceres::CostFunction* Create(const Eigen::Vector2d& observed_px,
                                      const Eigen::Vector3d& point_in_board) {
-    return new ceres::AutoDiffCostFunction<BoardReprojectionError, 2, 11, 4, 3>(
-        new BoardReprojectionError(observed_px, point_in_board));
+    return new BoardReprojectionError(observed_px, point_in_board);
   }
 
  private:
