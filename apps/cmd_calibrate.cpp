@@ -1,6 +1,7 @@
 // omni3d calibrate: automatic calibration of one omnidirectional sensor (paper section 3.2).
 //   omni3d calibrate --images PATH... --board COLSxROWS --square METRES --out CALIB.yaml
 //                    [--opencv-out F] [--kalibr-out F] [--corners-out F] [--fix NAME...]
+//                    [--free k5]
 //   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
 // A folder given to --images stands for its .png/.jpg/.tif/.exr files in name order.
 #include <algorithm>
@@ -30,7 +31,7 @@ using Camera = UnifiedCamera<double>;
 struct CalibrateArgs {
   std::vector<std::string> images;
   std::string corners, board, out, opencv_out, kalibr_out, corners_out, principal_point;
-  std::vector<std::string> fix;
+  std::vector<std::string> fix, free;
   double square_m = 0.0;
   double huber_px = 0.0;
   bool no_mirror = false;
@@ -120,6 +121,7 @@ void run(const CalibrateArgs& args) {
     }
   }
   CalibrationOptions options;
+  for (const std::string& name : args.free) options.unfix(name);
   for (const std::string& name : args.fix) options.fix(name);
   // The peers' formats cannot hold k5 (OpenCV, Kalibr) or skew (Kalibr): hold them at 0.
   if (!args.opencv_out.empty() || !args.kalibr_out.empty()) {
@@ -176,6 +178,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--corners-out", args->corners_out, "write the detected corners");
   cmd->add_option("--fix", args->fix,
                   "hold parameters fixed: xi k1 k2 k3 k4 k5 skew gamma_u gamma_v u0 v0")
+      ->delimiter(',');
+  cmd->add_option("--free", args->free,
+                  "let parameters held by default vary: k5 (the sixth-order radial term)")
       ->delimiter(',');
   cmd->add_option("--huber", args->huber_px, "Huber loss scale in pixels (0: least squares)")
       ->check(FiniteNonNegative);

@@ -7,6 +7,7 @@
 //   ray_px         mean pixel distance, true rays (sensor frame) through the estimated model vs
 //                  the true model (includes the frame tilt that u0, v0 and the tangential terms
 //                  trade with the poses)
+//   iterations, solve_ms   of the last Ceres solve (omni3d)
 //   board_px       mean distance of the board corners through the estimated model and poses vs
 //                  their exact, noise-free projections (gauge-free)
 // OpenCV's model has gamma_v > 0 only: it is given the same data with the board mirrored
@@ -106,9 +107,8 @@ void set_parameter_counters(benchmark::State& state, const Camera& estimate) {
   state.counters["v0_err"] = estimate.v0() - truth.v0();
 }
 
-void BM_Omni3dCalibrate(benchmark::State& state) {
+void run_omni3d(benchmark::State& state, CalibrationOptions options) {
   const Data& d = data(static_cast<int>(state.range(0)));
-  CalibrationOptions options;
   options.init.principal_point = Eigen::Vector2d(511.5, 511.5);  // the image centre
   CalibrationReport report;
   for (auto _ : state) {
@@ -117,6 +117,8 @@ void BM_Omni3dCalibrate(benchmark::State& state) {
   }
   state.counters["views_used"] = static_cast<double>(report.views.size());
   state.counters["rms_px"] = report.rms_px;
+  state.counters["iterations"] = report.iterations;
+  state.counters["solve_ms"] = 1e3 * report.solve_seconds;
   set_parameter_counters(state, report.camera);
   state.counters["ray_px"] = ray_error(d, [&](const Eigen::Vector3d& p, Eigen::Vector2d* px) {
     return report.camera.project(p, px);
@@ -133,6 +135,31 @@ void BM_Omni3dCalibrate(benchmark::State& state) {
     }
   }
   state.counters["board_px"] = board / std::max(1, count);
+}
+
+// The default model: k5 held at 0 (calibration.h, default_fixed_intrinsics).
+void BM_Omni3dCalibrate(benchmark::State& state) { run_omni3d(state, {}); }
+
+// Every parameter free, k5 too: the xi / gamma / k1 / k2 / k5 valley.
+void BM_Omni3dCalibrateK5Free(benchmark::State& state) {
+  CalibrationOptions options;
+  options.unfix("k5");
+  run_omni3d(state, options);
+}
+
+// The initialisation alone (the (xi, gamma) search with a linear pose per view): its share of
+// BM_Omni3dCalibrate.
+void BM_Omni3dInitialise(benchmark::State& state) {
+  const Data& d = data(static_cast<int>(state.range(0)));
+  InitialisationOptions options;
+  options.principal_point = Eigen::Vector2d(511.5, 511.5);
+  std::vector<std::optional<Rigid3d>> poses;
+  std::vector<RejectedView> rejected;
+  for (auto _ : state) {
+    rejected.clear();
+    benchmark::DoNotOptimize(initialise_calibration(d.views, kBoard, options, &poses, &rejected));
+  }
+  state.counters["views_used"] = static_cast<double>(d.views.size() - rejected.size());
 }
 
 void BM_OpenCVOmnidirCalibrate(benchmark::State& state) {
@@ -200,6 +227,13 @@ BENCHMARK(BM_Omni3dCalibrate)
     ->Arg(100)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Omni3dCalibrateK5Free)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(100)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Omni3dInitialise)->Arg(10)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OpenCVOmnidirCalibrate)
     ->Arg(10)
     ->Arg(20)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 
 #include "omni3d/calib/board_pose.h"
@@ -55,8 +56,10 @@ double mean_model_error(const CalibrationReport& report, const SyntheticSet& set
   return sum / count;
 }
 
+// Every parameter free (k5 too: the test camera has one).
 CalibrationOptions options_with_guess(const Eigen::Vector2d& principal_point) {
   CalibrationOptions options;
+  options.unfix("k5");
   options.init.principal_point = principal_point;
   return options;
 }
@@ -163,6 +166,57 @@ TEST(Calibration, FixedParametersStayAtTheirStart) {
   EXPECT_EQ(report.camera.params()[Camera::kK5], 0.0);
   EXPECT_EQ(report.std_dev[Camera::kAlpha], 0.0);
   expect_relative(report.camera, truth, 1e-6);
+}
+
+TEST(Calibration, HoldsK5ByDefault) {
+  EXPECT_TRUE(CalibrationOptions{}.fixed[Camera::kK5]);
+  for (int i = 0; i < Camera::N; ++i) {
+    if (i != Camera::kK5) {
+      EXPECT_FALSE(CalibrationOptions{}.fixed[i]) << Camera::names()[i];
+    }
+  }
+  CalibrationOptions options;
+  options.unfix("k5");
+  EXPECT_FALSE(options.fixed[Camera::kK5]);
+  try {
+    options.unfix("k6");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("free"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("k6"), std::string::npos) << e.what();
+  }
+}
+
+// Issue 12: with k5 free, xi, gamma and the radial terms trade along a valley that the views
+// hardly see (correlations above 0.99, and a warning says so); with k5 held (the default, and the
+// truth's value here) xi and gamma are recovered to 1 % and 0.5 % from noisy corners.
+TEST(Calibration, WithK5HeldXiAndGammaAreToldApart) {
+  Camera truth = testing::distorted_test_camera();
+  truth.params()[Camera::kK5] = 0.0;
+  const SyntheticSet set = make_views(truth, 20, 29, 0.1);
+  CalibrationOptions held;
+  held.init.principal_point = Eigen::Vector2d(511.5, 511.5);
+  const CalibrationReport report = calibrate(set.views, kBoard, held);
+  EXPECT_LT(std::abs(report.camera.xi() / truth.xi() - 1), 0.01) << report.full();
+  EXPECT_LT(std::abs(report.camera.gamma_u() / truth.gamma_u() - 1), 0.005) << report.full();
+  EXPECT_LT(std::abs(report.camera.gamma_v() / truth.gamma_v() - 1), 0.005) << report.full();
+
+  CalibrationOptions free = held;
+  free.unfix("k5");
+  const CalibrationReport valley = calibrate(set.views, kBoard, free);
+  ASSERT_TRUE(valley.covariance_ok) << valley.covariance_message;
+  EXPECT_GT(std::abs(valley.correlation(Camera::kXi, Camera::kK5)), kCorrelationWarning);
+  EXPECT_GT(std::abs(valley.correlation(Camera::kXi, Camera::kGammaU)), kCorrelationWarning);
+  EXPECT_FALSE(valley.correlation_warnings.empty());
+  std::printf(
+      "[ figure ] xi error %.4f %% (k5 held) vs %.4f %% (k5 free); gamma_u %.4f %% vs %.4f %%\n",
+      100 * (report.camera.xi() / truth.xi() - 1), 100 * (valley.camera.xi() / truth.xi() - 1),
+      100 * (report.camera.gamma_u() / truth.gamma_u() - 1),
+      100 * (valley.camera.gamma_u() / truth.gamma_u() - 1));
+  for (const std::string& w : valley.correlation_warnings)
+    std::printf("  k5 free: %s\n", w.c_str());
+  for (const std::string& w : report.correlation_warnings)
+    std::printf("  k5 held: %s\n", w.c_str());
 }
 
 TEST(Calibration, HuberLossResistsAViewWithWrongCorners) {

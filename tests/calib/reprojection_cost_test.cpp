@@ -47,7 +47,8 @@ TEST_P(BoardReprojectionCost, ResidualIsObservedMinusProjection) {
   std::unique_ptr<ceres::CostFunction> cost(
       BoardReprojectionError::Create(observed, s.point_in_board));
   Eigen::Matrix<double, 11, 1> intrinsics = s.camera.params();
-  const double* parameters[] = {intrinsics.data(), s.rotation.coeffs().data(), s.translation.data()};
+  const double* parameters[] = {intrinsics.data(), s.rotation.coeffs().data(),
+                                s.translation.data()};
   Eigen::Vector2d residual;
   ASSERT_TRUE(cost->Evaluate(parameters, residual.data(), nullptr));
   EXPECT_NEAR(residual.x(), -0.25, 1e-9);

@@ -46,18 +46,24 @@ std::vector<CalibrationView> usable_views(const std::vector<CalibrationView>& vi
   return usable;
 }
 
-}  // namespace
-
-void CalibrationOptions::fix(const std::string& name) {
+// The UnifiedCamera index of a parameter's name; InputError(key) naming the known ones.
+int intrinsic_index(const std::string& name, const std::string& key) {
   for (int i = 0; i < Camera::N; ++i) {
-    if (name == Camera::names()[i]) {
-      fixed[i] = true;
-      return;
-    }
+    if (name == Camera::names()[i]) return i;
   }
   std::string known;
   for (const char* n : Camera::names()) known += std::string(known.empty() ? "" : ", ") + n;
-  throw InputError("options", 0, "fix", "unknown parameter '" + name + "' (known: " + known + ")");
+  throw InputError("options", 0, key, "unknown parameter '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+void CalibrationOptions::fix(const std::string& name) {
+  fixed[intrinsic_index(name, "fix")] = true;
+}
+
+void CalibrationOptions::unfix(const std::string& name) {
+  fixed[intrinsic_index(name, "free")] = false;
 }
 
 std::string CalibrationOptions::invalid_reason() const {

@@ -15,7 +15,13 @@ namespace {
 
 using Camera = UnifiedCamera<double>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr size_t kMaxSearchViews = 20;  // the search uses at most this many views, evenly spread
+// The search uses at most this many views, evenly spread: the median fit of 10 views is as sharp
+// a score as that of more, and the search's cost is proportional to them (calib_bench).
+constexpr size_t kMaxSearchViews = 10;
+// Log grid of gamma (ratio 1.23 between steps over the default range of 60), then golden-section
+// steps in the best point's two grid cells (each shrinks the bracket by 0.618: 1e-5 of gamma).
+constexpr int kGridSteps = 20;
+constexpr int kGoldenSteps = 24;
 
 Camera candidate(double xi, double gamma, const InitialisationOptions& options) {
   return Camera::ideal(xi, gamma, options.mirror_reflection ? -gamma : gamma,
@@ -81,7 +87,6 @@ UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>&
   const double gamma_min = options.gamma_min > 0 ? options.gamma_min : 0.05 * scale;
   const double gamma_max = options.gamma_max > 0 ? options.gamma_max : 3.0 * scale;
   // Coarse log grid over gamma for each xi, then a golden-section search around the best.
-  constexpr int kGridSteps = 40;
   double best_xi = options.xi_candidates.front(), best_gamma = gamma_min, best_fit = kInf;
   for (double xi : options.xi_candidates) {
     for (int i = 0; i <= kGridSteps; ++i) {
@@ -95,19 +100,29 @@ UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>&
         "initialisation: no (xi, gamma) fits more than half of the views (check the principal "
         "point, the board size and the mirror_reflection option)");
   }
+  // Golden-section search over log gamma in the grid cell on either side of the best point: one
+  // new evaluation per step (the other interior point is kept).
   const double ratio = std::pow(gamma_max / gamma_min, 1.0 / kGridSteps);
-  double lo = std::log(best_gamma / ratio), hi = std::log(best_gamma * ratio);
+  const auto fit_at = [&](double log_gamma) {
+    return median_fit(candidate(best_xi, std::exp(log_gamma), options), search_views, points);
+  };
   const double golden = (std::sqrt(5.0) - 1) / 2;
-  for (int i = 0; i < 30; ++i) {
-    const double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
-    const double fit_a = median_fit(candidate(best_xi, std::exp(a), options), search_views, points);
-    const double fit_b = median_fit(candidate(best_xi, std::exp(b), options), search_views, points);
-    (fit_a < fit_b ? hi : lo) = (fit_a < fit_b ? b : a);
+  double lo = std::log(best_gamma / ratio), hi = std::log(best_gamma * ratio);
+  double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
+  double fit_a = fit_at(a), fit_b = fit_at(b);
+  for (int i = 0; i < kGoldenSteps; ++i) {
+    if (fit_a < fit_b) {
+      std::tie(hi, b, fit_b) = std::tie(b, a, fit_a);
+      a = hi - golden * (hi - lo);
+      fit_a = fit_at(a);
+    } else {
+      std::tie(lo, a, fit_a) = std::tie(a, b, fit_b);
+      b = lo + golden * (hi - lo);
+      fit_b = fit_at(b);
+    }
   }
-  const double refined_gamma = std::exp(0.5 * (lo + hi));
-  if (median_fit(candidate(best_xi, refined_gamma, options), search_views, points) < best_fit) {
-    best_gamma = refined_gamma;
-  }
+  const double refined_log_gamma = fit_a < fit_b ? a : b;
+  if (std::min(fit_a, fit_b) < best_fit) best_gamma = std::exp(refined_log_gamma);
   const Camera camera = candidate(best_xi, best_gamma, options);
 
   poses->assign(views.size(), std::nullopt);

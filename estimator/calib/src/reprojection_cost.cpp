@@ -18,9 +18,9 @@ Eigen::Matrix<double, 3, 4> rotated_point_d_quaternion(const Eigen::Quaterniond&
   Eigen::Matrix<double, 3, 4> d;
   // d/du of 2 w (u x p) = -2 w [p]x; of 2 u x (u x p) = 2 (u (u.p) - p (u.u)): 2 (u p^T +
   // (u.p) I - 2 p u^T).
-  d.leftCols<3>() = -2.0 * q.w() * cross_matrix(p) +
-                    2.0 * (u * p.transpose() + u.dot(p) * Eigen::Matrix3d::Identity() -
-                           2.0 * p * u.transpose());
+  d.leftCols<3>() =
+      -2.0 * q.w() * cross_matrix(p) +
+      2.0 * (u * p.transpose() + u.dot(p) * Eigen::Matrix3d::Identity() - 2.0 * p * u.transpose());
   d.col(3) = 2.0 * u.cross(p);
   return d;
 }
@@ -51,8 +51,9 @@ bool BoardReprojectionError::Evaluate(double const* const* parameters, double* r
   }
   if (jacobians[1]) {
     Eigen::Map<Eigen::Matrix<double, 2, 4, Eigen::RowMajor>> d_rotation(jacobians[1]);
-    d_rotation = d_pixel_d_point * rotated_point_d_quaternion(
-                                       Eigen::Quaterniond(sensor_from_board_rotation), point_in_board_);
+    d_rotation =
+        d_pixel_d_point *
+        rotated_point_d_quaternion(Eigen::Quaterniond(sensor_from_board_rotation), point_in_board_);
   }
   if (jacobians[2]) {
     Eigen::Map<Eigen::Matrix<double, 2, 3, Eigen::RowMajor>> d_translation(jacobians[2]);

@@ -26,6 +26,7 @@
 //     render: {samples_per_axis: 3, read_sigma: 0.004, blur_sigma_px: 0.4}
 //                                          # and degradation: {...} (render_options.h)
 //     fix: []                              # names of intrinsics held fixed
+//     free: []                             # held by default but freed here: [k5]
 //     table1_points: 150
 //     corner_refinement: gnomonic         # or raw: cornerSubPix in the raw image only
 #include <algorithm>
@@ -294,6 +295,9 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   const PoseSampling sampling = read_sampling(params);
   const sim::RenderOptions render = read_render(params, ctx.threads);
   CalibrationOptions options;
+  if (const auto free = params.find("free")) {
+    for (const ConfigNode& name : free->items()) options.unfix(name.as_string());
+  }
   if (const auto fix = params.find("fix")) {
     for (const ConfigNode& name : fix->items()) options.fix(name.as_string());
   }

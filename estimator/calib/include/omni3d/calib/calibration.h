@@ -56,11 +56,24 @@ struct InitialisationOptions {
   std::string invalid_reason() const;
 };
 
+// The intrinsics held at their start unless freed: k5, the sixth-order radial term. With k5 free,
+// xi, gamma, k1, k2 and k5 trade along a valley that views of a board hardly see: on Table 1's
+// renders and calib_bench's views their correlations exceed 0.99, the errors of xi and gamma are
+// several times larger, and Levenberg-Marquardt creeps along the valley (140 iterations instead
+// of 31 at 10 views). k1 and k2 already bend the model as much as a mirror's lens needs, and
+// cv::omnidir's model has no k5 either (docs/calibration_parameters.md).
+inline std::array<bool, 11> default_fixed_intrinsics() {
+  std::array<bool, 11> fixed{};
+  fixed[UnifiedCamera<double>::kK5] = true;
+  return fixed;
+}
+
 struct CalibrationOptions {
-  InitialisationOptions init;    // used by calibrate(); refine_calibration() ignores it
-  std::array<bool, 11> fixed{};  // true: hold that intrinsic (UnifiedCamera index) at its start
-  double huber_px = 0.0;         // > 0: Huber loss with this scale (pixels); 0: least squares
-  int max_iterations = 200;      // Levenberg-Marquardt iterations
+  InitialisationOptions init;  // used by calibrate(); refine_calibration() ignores it
+  // true: hold that intrinsic (UnifiedCamera index) at its start.
+  std::array<bool, 11> fixed = default_fixed_intrinsics();
+  double huber_px = 0.0;               // > 0: Huber loss with this scale (pixels); 0: least squares
+  int max_iterations = 200;            // Levenberg-Marquardt iterations
   double function_tolerance = 1e-15;   // Ceres' relative cost-change stopping tolerance
   double parameter_tolerance = 1e-14;  // Ceres' relative step stopping tolerance
   bool compute_covariance = true;      // standard deviations from ceres::Covariance
@@ -73,6 +86,9 @@ struct CalibrationOptions {
   // Holds the named intrinsic ("xi", "k1".."k5", "skew", "gamma_u", "gamma_v", "u0", "v0") fixed;
   // throws InputError(key "fix") for an unknown name.
   void fix(const std::string& name);
+  // Lets the named intrinsic vary (e.g. "k5", held by default); InputError(key "free") for an
+  // unknown name.
+  void unfix(const std::string& name);
   std::string invalid_reason() const;
 };
 
