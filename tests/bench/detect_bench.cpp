@@ -10,6 +10,8 @@
 //   ./build/tests/bench/detect_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <random>
 
 #include "../calib/synthetic.h"
@@ -48,6 +50,13 @@ const std::vector<cv::Mat>& images(int count) {
   return cache;
 }
 
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 void BM_DetectBoard(benchmark::State& state) {
   const cv::Mat& image = images(1)[0];
   const BoardDetector detector(kBoard, {});
@@ -72,10 +81,15 @@ void BM_DetectTwentyViews(benchmark::State& state) {
   const std::vector<cv::Mat>& views = images(20);
   const BoardDetector detector(kBoard, {});
   std::vector<int> found(views.size());
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
     for_each_image_in_parallel(views.size(), static_cast<int>(state.range(0)),
                                [&](size_t i) { found[i] = detector.detect(views[i]).found; });
   }
+  // Every thread's CPU time (Google Benchmark's CPU column is the main thread's): on a loaded
+  // machine the wall time says little, and on an idle one it is about this / threads.
+  state.counters["cpu_s_all_threads"] =
+      (process_cpu_seconds() - cpu_start) / static_cast<double>(state.iterations());
   int total = 0;
   for (int f : found) total += f;
   state.counters["found"] = total;

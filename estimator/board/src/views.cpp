@@ -51,7 +51,10 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
 
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
                    std::vector<cv::Point2f>* found) {
-  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY | cv::CALIB_CB_LARGER |
+  // No CALIB_CB_ACCURACY: it upsamples the view to refine the corners, which the detector then
+  // refines again in the raw image (cornerSubPix, gnomonic patches); without it a search takes
+  // half the time (detect_bench, issue 12).
+  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER |
                     (exhaustive ? cv::CALIB_CB_EXHAUSTIVE : 0);
   cv::Mat meta;
   if (!cv::findChessboardCornersSB(gray8, cv::Size(board.cols, board.rows), *found, flags, meta) ||
