@@ -1,8 +1,10 @@
 // Boards found per real image set (tests/data/realdata, README there): our detector beside
 // OpenCV's cv::findChessboardCorners (adaptive threshold + normalisation, cornerSubPix 5 x 5, as
 // the README's peer figures) and cv::findChessboardCornersSB (normalise, exhaustive, accuracy), on
-// the raw images; their union; and the calibration rms through our solver with our corners and
-// with findChessboardCorners' on the same views. Not a test (no truth): a measuring tool.
+// the raw images; their union; the calibration rms through our solver with our corners and with
+// OpenCV's on the same views (our grid refined by cornerSubPix 5 x 5 instead; SB's corners;
+// findChessboardCorners + cornerSubPix), and the time of what `omni3d calibrate` runs. Ends with
+// a Markdown table (docs/realdata.md). Not a test (no truth): a measuring tool.
 //
 //   build/tests/bench/realdata_detect [--threads 2] [--set MiniOmni] [--dir tests/data/realdata]
 #include <algorithm>
@@ -42,6 +44,7 @@ const std::vector<RealSet> kSets = {
 struct ImageResult {
   std::string name;
   std::optional<Corners> ours, opencv, opencv_sb;
+  std::optional<Corners> ours_subpix;  // our grid refined by cv::cornerSubPix 5 x 5 instead
   std::optional<MirrorCircle> circle;
   double ours_seconds = 0, opencv_seconds = 0, opencv_sb_seconds = 0;
   std::string reason;
@@ -92,7 +95,15 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
   double start = thread_cpu_seconds();
   const BoardDetection d = BoardDetector(board, {}).detect(image);
   r.ours_seconds = thread_cpu_seconds() - start;
-  if (d.found) r.ours = d.corners_px;
+  if (d.found) {
+    r.ours = d.corners_px;
+    std::vector<cv::Point2f> grid;
+    for (const Eigen::Vector2d& p : d.corners_px) grid.emplace_back(p.x(), p.y());
+    cv::cornerSubPix(gray8, grid, cv::Size(5, 5), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+    r.ours_subpix.emplace();
+    for (const cv::Point2f& p : grid) r.ours_subpix->emplace_back(p.x, p.y);
+  }
   r.reason = d.reason;
   r.circle = d.circle;
 
@@ -134,23 +145,52 @@ double calibration_rms(const std::vector<CalibrationView>& views, const BoardSpe
   }
 }
 
-void run_set(const fs::path& dir, const RealSet& set, int threads) {
+// One set's figures, for the table at the end.
+struct SetFigures {
+  std::string name;
+  size_t images = 0;
+  int ours = 0, opencv = 0, sb = 0, either = 0;
+  double rms_ours = -1, rms_ours_subpix = -1;  // every view we found: our corners, cornerSubPix's
+  int common_sb = 0, common_fcc = 0;           // views found by us and by SB / by fCC
+  double rms_common_sb_ours = -1, rms_common_sb = -1, rms_common_fcc_ours = -1, rms_common_fcc = -1;
+  double calibrate_seconds = 0;  // detect_boards_in_images + calibrate: what omni3d calibrate runs
+};
+
+// Calibration rms of two corner sets on the views where both exist.
+void common_rms(const std::vector<ImageResult>& results, const BoardSpec& board,
+                const Eigen::Vector2d& pp, std::optional<Corners> ImageResult::*other, int* count,
+                double* rms_ours, double* rms_other) {
+  std::vector<CalibrationView> a, b;
+  for (const ImageResult& r : results) {
+    if (!r.ours || !(r.*other)) continue;
+    a.push_back({r.name, *r.ours});
+    b.push_back({r.name, *(r.*other)});
+  }
+  *count = static_cast<int>(a.size());
+  int used = 0;
+  *rms_ours = calibration_rms(a, board, pp, &used);
+  *rms_other = calibration_rms(b, board, pp, &used);
+}
+
+SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
+  SetFigures f;
+  f.name = set.prefix;
   const std::vector<fs::path> images = set_images(dir, set.prefix);
-  if (images.empty()) return;
+  f.images = images.size();
+  if (images.empty()) return f;
   std::vector<ImageResult> results(images.size());
   const auto start = std::chrono::steady_clock::now();
   for_each_image_in_parallel(images.size(), threads,
                              [&](size_t i) { results[i] = measure(images[i], set.board); });
   const double wall = seconds_since(start);
-  int ours = 0, opencv = 0, sb = 0, either = 0;
   double ours_s = 0, opencv_s = 0, sb_s = 0;
   std::vector<double> cu, cv;
-  std::vector<CalibrationView> ours_views, common_ours, common_opencv;
+  std::vector<CalibrationView> ours_views, ours_subpix_views;
   for (const ImageResult& r : results) {
-    ours += r.ours.has_value();
-    opencv += r.opencv.has_value();
-    sb += r.opencv_sb.has_value();
-    either += r.ours || r.opencv || r.opencv_sb;
+    f.ours += r.ours.has_value();
+    f.opencv += r.opencv.has_value();
+    f.sb += r.opencv_sb.has_value();
+    f.either += r.ours || r.opencv || r.opencv_sb;
     ours_s += r.ours_seconds;
     opencv_s += r.opencv_seconds;
     sb_s += r.opencv_sb_seconds;
@@ -158,10 +198,9 @@ void run_set(const fs::path& dir, const RealSet& set, int threads) {
       cu.push_back(r.circle->centre.x());
       cv.push_back(r.circle->centre.y());
     }
-    if (r.ours) ours_views.push_back({r.name, *r.ours});
-    if (r.ours && r.opencv) {
-      common_ours.push_back({r.name, *r.ours});
-      common_opencv.push_back({r.name, *r.opencv});
+    if (r.ours) {
+      ours_views.push_back({r.name, *r.ours});
+      ours_subpix_views.push_back({r.name, *r.ours_subpix});
     }
     std::printf("  %-18s ours %s (%.2f s)  findChessboardCorners %s (%.2f s)  SB %s (%.2f s)%s%s\n",
                 r.name.c_str(), r.ours ? "yes" : "no ", r.ours_seconds, r.opencv ? "yes" : "no ",
@@ -179,19 +218,53 @@ void run_set(const fs::path& dir, const RealSet& set, int threads) {
       "%s (%dx%d): boards found ours %d/%zu, findChessboardCorners %d, findChessboardCornersSB "
       "%d, union %d; CPU s per image ours %.2f, findChessboardCorners %.2f, SB %.2f; wall %.1f s "
       "on %d threads\n",
-      set.prefix.c_str(), set.board.cols, set.board.rows, ours, images.size(), opencv, sb, either,
-      ours_s / images.size(), opencv_s / images.size(), sb_s / images.size(), wall, threads);
+      set.prefix.c_str(), set.board.cols, set.board.rows, f.ours, images.size(), f.opencv, f.sb,
+      f.either, ours_s / images.size(), opencv_s / images.size(), sb_s / images.size(), wall,
+      threads);
   int used = 0;
-  const double rms_ours = calibration_rms(ours_views, set.board, pp, &used);
-  std::printf("  calibration with our corners: rms %.3f px (%d views used of %zu)\n", rms_ours,
-              used, ours_views.size());
-  const double common_a = calibration_rms(common_ours, set.board, pp, &used);
-  int used_b = 0;
-  const double common_b = calibration_rms(common_opencv, set.board, pp, &used_b);
+  f.rms_ours = calibration_rms(ours_views, set.board, pp, &used);
+  f.rms_ours_subpix = calibration_rms(ours_subpix_views, set.board, pp, &used);
+  common_rms(results, set.board, pp, &ImageResult::opencv_sb, &f.common_sb, &f.rms_common_sb_ours,
+             &f.rms_common_sb);
+  common_rms(results, set.board, pp, &ImageResult::opencv, &f.common_fcc, &f.rms_common_fcc_ours,
+             &f.rms_common_fcc);
+  // What omni3d calibrate --images ... --threads N runs, timed on its own.
+  const auto calibrate_start = std::chrono::steady_clock::now();
+  try {
+    const CornersFile corners = detect_boards_in_images(images, set.board, {}, threads);
+    CalibrationOptions options;
+    options.init.principal_point = *corners.principal_point;
+    options.threads = threads;
+    calibrate(corners.views, set.board, options);
+  } catch (const EstimationError& e) {
+    std::printf("    omni3d calibrate failed: %s\n", e.what());
+  }
+  f.calibrate_seconds = seconds_since(calibrate_start);
+  return f;
+}
+
+std::string rms_cell(double rms) {
+  if (rms < 0) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", rms);
+  return text;
+}
+
+void print_table(const std::vector<SetFigures>& sets, int threads) {
   std::printf(
-      "  same %zu views: rms with our corners %.3f px (%d used), with findChessboardCorners' "
-      "%.3f px (%d used)\n",
-      common_ours.size(), common_a, used, common_b, used_b);
+      "\n| set | boards: ours | findChessboardCorners | findChessboardCornersSB | union | rms, "
+      "our views: ours / cornerSubPix 5x5 of our grid (px) | views with SB: n, ours / SB's (px) | "
+      "views with fCC: n, ours / fCC + cornerSubPix (px) | detect + calibrate, %d threads (s) "
+      "|\n|---|---|---|---|---|---|---|---|---|\n",
+      threads);
+  for (const SetFigures& f : sets) {
+    std::printf("| %s | %d / %zu | %d | %d | %d | %s / %s | %d: %s / %s | %d: %s / %s | %.1f |\n",
+                f.name.c_str(), f.ours, f.images, f.opencv, f.sb, f.either,
+                rms_cell(f.rms_ours).c_str(), rms_cell(f.rms_ours_subpix).c_str(), f.common_sb,
+                rms_cell(f.rms_common_sb_ours).c_str(), rms_cell(f.rms_common_sb).c_str(),
+                f.common_fcc, rms_cell(f.rms_common_fcc_ours).c_str(),
+                rms_cell(f.rms_common_fcc).c_str(), f.calibrate_seconds);
+  }
 }
 
 }  // namespace
@@ -207,8 +280,12 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
   }
+  std::vector<omni3d::SetFigures> figures;
   for (const omni3d::RealSet& set : omni3d::kSets) {
-    if (only.empty() || only == set.prefix) omni3d::run_set(dir / "ocamcalib", set, threads);
+    if (only.empty() || only == set.prefix) {
+      figures.push_back(omni3d::run_set(dir / "ocamcalib", set, threads));
+    }
   }
+  omni3d::print_table(figures, threads);
   return 0;
 }

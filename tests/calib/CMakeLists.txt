@@ -7,13 +7,16 @@ omni3d_test(corner_refine_tests
 omni3d_test(multi_board_tests
   SOURCES multi_board_test.cpp
   DEPS omni3d_board omni3d_sim)
-# Real images (tests/data/realdata): boards found per set and a calibration of each. Built but
-# NOT in ctest: 42 real images take minutes of detection (several CPU seconds each; issue 12).
-# Run: build/tests/calib/realdata_tests
+# Real images (tests/data/realdata): boards found per set and a calibration of each. The whole
+# run (42 images, about a CPU second each) is build/tests/calib/realdata_tests; ctest runs the
+# VMRImage set (10 images, a few seconds on 2 threads) as realdata_vmrimage. The figures of every
+# set beside OpenCV's: build/tests/bench/realdata_detect (docs/realdata.md).
 add_executable(realdata_tests realdata_test.cpp)
 target_link_libraries(realdata_tests PRIVATE omni3d_board omni3d_calib GTest::gtest
                                              GTest::gtest_main)
 target_compile_definitions(realdata_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME realdata_vmrimage COMMAND realdata_tests --gtest_filter=*VMRImage*)
+set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
 omni3d_test(corner_refine_realdata_tests
   SOURCES corner_refine_realdata_test.cpp
   DEPS omni3d_board omni3d_calib omni3d_io opencv_imgproc opencv_calib3d)

@@ -51,11 +51,12 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
 
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
                    std::vector<cv::Point2f>* found) {
-  // No CALIB_CB_ACCURACY: it upsamples the view to refine the corners, which the detector then
-  // refines again in the raw image (cornerSubPix, gnomonic patches); without it a search takes
-  // half the time (detect_bench, issue 12).
+  // The quick search has no CALIB_CB_ACCURACY: it upsamples the view to refine the corners, which
+  // the detector refines again in the raw image (cornerSubPix, gnomonic patches), and without it
+  // a search takes half the time (detect_bench, issue 12). The exhaustive search keeps it: on
+  // small boards the upsampled image is what finds the grid (tests/data/realdata MiniOmni12).
   const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER |
-                    (exhaustive ? cv::CALIB_CB_EXHAUSTIVE : 0);
+                    (exhaustive ? cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY : 0);
   cv::Mat meta;
   if (!cv::findChessboardCornersSB(gray8, cv::Size(board.cols, board.rows), *found, flags, meta) ||
       meta.empty()) {

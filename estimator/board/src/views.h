@@ -39,9 +39,9 @@ Eigen::Vector3d direction(double azimuth, double zs);
 cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const PerspectiveView& view);
 
 // cv::findChessboardCornersSB for board.cols x board.rows inner corners, allowing a larger grid
-// (CALIB_CB_LARGER), with CALIB_CB_EXHAUSTIVE when `exhaustive` (much slower, finds more on poor
-// images). The grid's size is returned (0 x 0 when none); *found holds its corners when it is
-// exactly the board's size.
+// (CALIB_CB_LARGER), with CALIB_CB_EXHAUSTIVE and CALIB_CB_ACCURACY when `exhaustive` (much slower,
+// finds more on poor images). The grid's size is returned (0 x 0 when none); *found holds its
+// corners when it is exactly the board's size.
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
                    std::vector<cv::Point2f>* found);
 
