@@ -1,5 +1,7 @@
 #include "omni3d/io/image_io.h"
 
+#include <algorithm>
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <opencv2/core.hpp>
@@ -56,7 +58,7 @@ cv::Mat read_image_gray_float(const fs::path& file) {
   return gray;
 }
 
-void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits) {
+void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits, int png_compression) {
   if (image.empty()) throw InputError(file.string(), 0, "", "refusing to write an empty image");
   cv::Mat out;
   if (bits == ImageBits::kFloat) {
@@ -70,6 +72,7 @@ void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits) {
   // A fixed date: otherwise the EXR writer stamps the current time (capDate) and equal images
   // would not give equal bytes.
   spec.attribute("DateTime", "2000:01:01 00:00:00");
+  if (png_compression >= 0) spec.attribute("png:compressionLevel", std::min(png_compression, 9));
   // Encoded in memory, then written by write_file_atomic: one place writes files and reports
   // their errors in words (a full disk, a read-only folder).
   OIIO::Filesystem::IOVecOutput encoded;
