@@ -65,3 +65,7 @@ add_test(NAME e2e.slurm_sweep
                  ${CMAKE_SOURCE_DIR}/scenarios/design/fast/design_study_fast.yaml)
 set_tests_properties(e2e.slurm_sweep PROPERTIES TIMEOUT 120 LABELS slurm SKIP_RETURN_CODE 77
                      RUN_SERIAL TRUE)
+# Table 3 on six rendered pairs with boards whose cols + rows is even (issue 12): the corner order
+# of each pair decided by the pairs' agreement; baseline error <= 0.01 % as with odd boards.
+omni3d_scenario_test(table3_relpose_render_8x6 scenarios/paper/table3_relpose_render_8x6.yaml TIMEOUT 300)
+omni3d_scenario_test(table3_relpose_render_9x7 scenarios/paper/table3_relpose_render_9x7.yaml TIMEOUT 300)
