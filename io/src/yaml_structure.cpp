@@ -28,6 +28,7 @@ class StructureChecker : public YAML::EventHandler {
     if (documents_++ > 0) record(mark, "", "a second YAML document ('---'): one file holds one");
   }
   void OnDocumentEnd() override {}
+  int documents() const { return documents_; }
 
   // The first error found, once the whole stream has parsed (a syntax error comes first).
   void throw_first_error() const {
@@ -177,7 +178,9 @@ void check_yaml_structure(const std::string& text, const std::string& file) {
   std::istringstream in(text);
   YAML::Parser parser(in);
   StructureChecker checker(file);
-  while (parser.HandleNextDocument(checker)) {
+  // yaml-cpp 0.7 can hand out documents forever without reading on (", d" does, found by the
+  // scenario fuzzer): a file holds one document, so the second is already the error; stop there.
+  while (parser.HandleNextDocument(checker) && checker.documents() < 2) {
   }
   checker.throw_first_error();
 }

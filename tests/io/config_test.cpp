@@ -103,6 +103,13 @@ TEST(ConfigYaml, SecondDocumentIsRefused) {
   EXPECT_EQ(error_of("---\nseed: 3\n...\n"), "");
 }
 
+// Found by the scenario fuzzer: yaml-cpp 0.7 returned an empty document forever on this input, so
+// loading it hung.
+TEST(ConfigYaml, ALeadingCommaIsAnErrorNotAHang) {
+  EXPECT_NE(error_of(", d"), "");
+  EXPECT_NE(error_of("a: 1\n, d\n"), "");
+}
+
 TEST(ConfigYaml, MappingUsedAsKeyNamesFileAndLine) {
   EXPECT_EQ(error_of("a: 1\n{b: 1}: 2\n"),
             "bad.yaml:2: a mapping or a sequence used as a key; keys must be plain strings");
