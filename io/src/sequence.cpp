@@ -119,8 +119,13 @@ std::vector<SequenceFrame> read_euroc_frames(const fs::path& dir) {
     }
     frames.push_back(std::move(frame));
   }
-  // The writer lists cam1 before cam0: one trailing cam1 entry is a pair a kill interrupted.
+  // The writer lists cam1 before cam0 (cam0 is the commit log), and cam1 was read after cam0: cam1
+  // entries past cam0's last are pairs a writer is committing while we read (cam0 lists them now)
+  // or, at most one, a pair a kill interrupted between the two appends.
   const std::int64_t last_low = low.empty() ? -1 : low.rbegin()->first;
+  if (high.size() > 1 && high.begin()->first > last_low) {
+    for (const auto& [t_ns, entry] : read_data_csv(low_csv)) high.erase(t_ns);
+  }
   if (high.size() == 1 && high.begin()->first > last_low) high.clear();
   if (!high.empty()) {
     const CsvEntry& extra = high.begin()->second;

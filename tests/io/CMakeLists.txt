@@ -1,3 +1,10 @@
+# The program that the sequence tests start, kill and starve (fork + exec: no inherited threads).
+add_executable(sequence_writer_child sequence_writer_child.cpp)
+target_link_libraries(sequence_writer_child PRIVATE omni3d_io)
+
 omni3d_test(io_tests
   SOURCES output_path_test.cpp staging_dir_test.cpp config_test.cpp limits_test.cpp sequence_test.cpp
   DEPS omni3d_io)
+add_dependencies(io_tests sequence_writer_child)
+target_compile_definitions(io_tests
+  PRIVATE OMNI3D_SEQUENCE_WRITER_CHILD="$<TARGET_FILE:sequence_writer_child>")

@@ -2,11 +2,13 @@
 // unpaired frames, a failed write, and the older render layout.
 #include "omni3d/io/sequence.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <chrono>
 #include <filesystem>
@@ -15,11 +17,14 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "sequence_frames.h"
 
 namespace omni3d {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::frame_image;
+using test_support::time_of;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir =
@@ -28,23 +33,9 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-// A 48 x 40 image whose every pixel says which frame and camera it is.
-cv::Mat frame_image(int index, int camera) {
-  cv::Mat image(40, 48, CV_8U);
-  for (int r = 0; r < image.rows; ++r) {
-    for (int c = 0; c < image.cols; ++c) {
-      image.at<std::uint8_t>(r, c) =
-          static_cast<std::uint8_t>((index * 7 + camera * 101 + r + c) % 256);
-    }
-  }
-  return image;
-}
-
 bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
 }
-
-std::int64_t time_of(int index) { return 1'000'000'000'000 + index * 33'333'333LL; }
 
 void append(const fs::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::app);
@@ -107,32 +98,73 @@ TEST(Sequence, NeverAppendsToAnExistingSequence) {
   fs::remove_all(dir);
 }
 
-// A child writes pairs until it is killed; every pair listed afterwards is complete.
+// sequence_writer_child MODE DIR, forked and exec'd with its output to /dev/null (an orphan must
+// not hold ctest's pipe open). The Child is killed and reaped however the test ends.
+class Child {
+ public:
+  Child(const std::string& mode, const fs::path& dir) {
+    const std::string program = OMNI3D_SEQUENCE_WRITER_CHILD;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      if (null < 0) ::_exit(126);
+      ::dup2(null, STDOUT_FILENO);
+      ::dup2(null, STDERR_FILENO);
+      ::execl(program.c_str(), program.c_str(), mode.c_str(), dir.c_str(), nullptr);
+      ::_exit(127);
+    }
+  }
+  ~Child() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  bool started() const { return pid_ > 0; }
+  void kill() const { ::kill(pid_, SIGKILL); }
+  int wait() {  // the wait status
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    return status;
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// Whether the folder lists a pair yet; a folder being written may be half made.
+bool lists_a_pair(const fs::path& dir) {
+  try {
+    return !read_sequence(dir).frames.empty();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// A child writes pairs until it is killed; every pair listed afterwards is complete. The folder is
+// read while the child writes (the reader sees the pairs committed so far, not an error).
 TEST(Sequence, AKillBetweenOrDuringFramesLeavesEveryListedFrameComplete) {
+  using Clock = std::chrono::steady_clock;
   for (int trial = 0; trial < 6; ++trial) {
     const fs::path dir = fresh_dir("kill" + std::to_string(trial));
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      SequenceWriter out(dir, true);
-      for (int i = 0;; ++i) out.add(time_of(i), frame_image(i, 0), frame_image(i, 1));
-    }
+    Child child("until-killed", dir);
+    ASSERT_TRUE(child.started());
     // Once the child has listed a pair (a loaded machine may take a while), a varied delay.
-    auto listed = [&] {
-      try {
-        return !read_sequence(dir).frames.empty();
-      } catch (const InputError&) {
-        return false;
-      }
-    };
-    for (int wait = 0; wait < 1000 && !listed(); ++wait) {
+    const Clock::time_point deadline = Clock::now() + std::chrono::seconds(60);
+    while (!lists_a_pair(dir) && Clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20 + 37 * trial));
-    ::kill(child, SIGKILL);
-    int status = 0;
-    ::waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status));
+    child.kill();
+    const int status = child.wait();
+    ASSERT_TRUE(WIFSIGNALED(status))
+        << "trial " << trial
+        << ": the writer ended by itself (the reader saw no pair while it wrote), status "
+        << status;
     const Sequence seq = read_sequence(dir);
     EXPECT_GT(seq.frames.size(), 0u) << "trial " << trial;
     for (size_t i = 0; i < seq.frames.size(); ++i) {
@@ -147,26 +179,10 @@ TEST(Sequence, AKillBetweenOrDuringFramesLeavesEveryListedFrameComplete) {
 // A full disk (here a file size limit): the pair fails with an error, what was listed stays.
 TEST(Sequence, AFailedWriteListsNothingAndKeepsWhatWasWritten) {
   const fs::path dir = fresh_dir("full");
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::signal(SIGXFSZ, SIG_IGN);
-    SequenceWriter out(dir, true);
-    out.add(time_of(0), frame_image(0, 0), frame_image(0, 1));
-    const rlimit limit{200, 200};  // bytes: too small for a PNG of noise
-    ::setrlimit(RLIMIT_FSIZE, &limit);
-    cv::Mat noise(400, 400, CV_8U);
-    cv::randu(noise, 0, 255);
-    try {
-      out.add(time_of(1), noise, noise);
-    } catch (const InputError&) {
-      std::_Exit(7);
-    }
-    std::_Exit(0);
-  }
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
+  Child child("disk-full", dir);
+  ASSERT_TRUE(child.started());
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status)) << status;
   EXPECT_EQ(WEXITSTATUS(status), 7);
   const Sequence seq = read_sequence(dir);
   ASSERT_EQ(seq.frames.size(), 1u);
