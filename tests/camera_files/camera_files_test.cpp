@@ -182,6 +182,37 @@ TEST_F(CameraFilesTest, OmnidirFileErrorsNameTheKey) {
   EXPECT_THROW(read_omnidir_file(dir_ / "missing.yaml"), InputError);
 }
 
+// A matrix header that claims more than the file holds is refused before OpenCV allocates it
+// (the opencv_omnidir fuzz target's out-of-memory: 10^10 elements from a 100-byte file).
+TEST_F(CameraFilesTest, OmnidirMatrixHeadersAndSizesAreCheckedBeforeAllocation) {
+  const std::string d =
+      "D: !!opencv-matrix\n   rows: 1\n   cols: 4\n   dt: d\n   data: [0., 0., 0., 0.]\n";
+  const std::string k =
+      "K: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+      "   data: [300., 0., 512., 0., -300., 512., 0., 0., 1.]\n";
+  auto key_of_error = [&](const std::string& text) {
+    try {
+      read_omnidir_file(write("bad.yaml", "%YAML:1.0\n---\n" + text));
+    } catch (const InputError& e) {
+      return e.key() + ": " + e.what();
+    }
+    return std::string("(no error)");
+  };
+  const std::string huge =
+      "K: !!opencv-matrix\n   rows: 100000\n   cols: 100000\n   dt: d\n"
+      "   data: [1., 2.]\n";
+  EXPECT_EQ(key_of_error(huge + d + "xi: 1.\n").substr(0, 3), "K: ");
+  const std::string short_data =
+      "K: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+      "   data: [1., 2.]\n";
+  EXPECT_EQ(key_of_error(short_data + d + "xi: 1.\n").substr(0, 3), "K: ");
+  EXPECT_NE(key_of_error(k + d + "xi: 1.\nimage_width: 1e300\n").find("image_width: "),
+            std::string::npos);
+  EXPECT_NE(key_of_error(k + d + "xi: 1.\nimage_height: 100000\n").find("above the limit"),
+            std::string::npos);
+  EXPECT_EQ(key_of_error(k + d + "xi: 1.\nimage_width: 1024\nimage_height: 768\n"), "(no error)");
+}
+
 TEST_F(CameraFilesTest, KalibrFileRoundTripsExactly) {
   std::mt19937 rng(16);
   const CameraFile original{random_camera(rng, false), 1280, 960};

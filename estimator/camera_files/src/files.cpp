@@ -7,6 +7,7 @@
 #include "omni3d/camera_files/conversions.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -84,8 +85,29 @@ std::string unified_camera_yaml(const Camera& camera, int indent) {
 
 // ----- OpenCV omnidir (cv::FileStorage)
 
+namespace {
+
+// An !!opencv-matrix node (rows, cols, data) of exactly rows x cols elements.
+bool opencv_matrix_header_is(const cv::FileNode& node, int rows, int cols) {
+  if (!node.isMap()) return false;
+  const cv::FileNode r = node["rows"], c = node["cols"], data = node["data"];
+  return r.isInt() && c.isInt() && static_cast<int>(r) == rows && static_cast<int>(c) == cols &&
+         data.isSeq() && data.size() == static_cast<size_t>(rows) * static_cast<size_t>(cols);
+}
+
+// image_width / image_height: absent (0), or a positive integer up to limits::kMaxImageSide.
+int optional_image_side(const cv::FileNode& node, const fs::path& file, const char* key) {
+  if (node.empty()) return 0;
+  const int side = node.isInt() ? static_cast<int>(node) : 0;
+  if (side < 1) throw InputError(file.string(), 0, key, "expected a positive integer");
+  check_limit(side, limits::kMaxImageSide, file.string(), 0, key);
+  return side;
+}
+
+}  // namespace
+
 CameraFile read_omnidir_file(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError(file.string(), 0, "", "cannot open file");
+  check_input_file(file, limits::kMaxTextFileBytes);
   cv::FileStorage storage;
   try {
     if (!storage.open(file.string(), cv::FileStorage::READ)) {
@@ -98,14 +120,18 @@ CameraFile read_omnidir_file(const fs::path& file) {
     cv::Mat m;
     const cv::FileNode node = storage[key];
     if (node.empty()) throw InputError(file.string(), 0, key, "required key is missing");
+    const std::string expected =
+        "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix";
+    // The header is checked before OpenCV allocates what it claims (rows x cols of any size).
+    if (!opencv_matrix_header_is(node, rows, cols)) {
+      throw InputError(file.string(), 0, key, expected);
+    }
     try {
       node >> m;
     } catch (const cv::Exception&) {
     }
     if (m.total() != static_cast<size_t>(rows) * static_cast<size_t>(cols) || m.channels() != 1) {
-      throw InputError(
-          file.string(), 0, key,
-          "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix");
+      throw InputError(file.string(), 0, key, expected);
     }
     m.convertTo(m, CV_64F);
     return m.reshape(1, rows);
@@ -123,8 +149,8 @@ CameraFile read_omnidir_file(const fs::path& file) {
   } catch (const std::invalid_argument& e) {
     throw InputError(file.string(), 0, "K", e.what());
   }
-  if (!storage["image_width"].empty()) out.width = static_cast<int>(storage["image_width"]);
-  if (!storage["image_height"].empty()) out.height = static_cast<int>(storage["image_height"]);
+  out.width = optional_image_side(storage["image_width"], file, "image_width");
+  out.height = optional_image_side(storage["image_height"], file, "image_height");
   return out;
 }
 
