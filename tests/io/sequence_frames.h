@@ -1,5 +1,6 @@
 #pragma once
-// The frame pairs that sequence_test.cpp and its child program (sequence_writer_child.cpp) agree on.
+// The frame pairs that sequence_test.cpp and its child program (sequence_writer_child.cpp) agree
+// on.
 #include <cstdint>
 
 #include <opencv2/core.hpp>
