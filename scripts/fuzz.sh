@@ -6,6 +6,7 @@
 #
 #   scripts/fuzz.sh [SECONDS [TARGET...]]        # default 15 s, every target
 #   FUZZ_RUNS=100000 scripts/fuzz.sh 3600         # each target until 10^5 runs (or the time)
+#   FUZZ_SEED=1 FUZZ_RUNS=2000 scripts/fuzz.sh 60  # .ci/run: the same inputs on every run
 #
 # Fails on any crash, sanitizer report, timeout (an input that takes > 10 s) or allocation over
 # 2 GB; the input that did it is in build-asan/fuzz/artifacts/TARGET/, the log in build-asan/fuzz/logs/.
@@ -22,6 +23,8 @@ fi
 cmake --build build-asan -j "$(nproc)" --target omni3d_fuzz
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=print_stacktrace=1
+# Leaks inside Debian's libraries, each explained in the file.
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
 status=0
 for target in "${targets[@]}"; do
   mkdir -p "build-asan/fuzz/corpus/$target" "build-asan/fuzz/artifacts/$target" build-asan/fuzz/logs
@@ -30,6 +33,7 @@ for target in "${targets[@]}"; do
   case $target in image | sequence_index) ;; *) dict=(-dict=tests/fuzz/yaml.dict) ;; esac
   runs=()
   [ -z "${FUZZ_RUNS:-}" ] || runs=(-runs="$FUZZ_RUNS")
+  [ -z "${FUZZ_SEED:-}" ] || runs+=(-seed="$FUZZ_SEED")
   start=$SECONDS
   if build-asan/tests/fuzz/omni3d_fuzz --target="$target" -max_total_time="$seconds" "${runs[@]}" \
       -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \

@@ -18,6 +18,8 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build build-asan -j "$(nproc)" --target omni3d_unit_tests omni3d
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# Leaks inside Debian's libraries, each explained in the file.
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
 # e2e.* and cli_stereo.* run the command line on renders (minutes under the sanitizers); the one
 # end-to-end scenario that runs is mirror_fidelity.
 SLOW='^e2e[.]|^cli_stereo|^CliStereo[.]|^report[.]browser_e2e_reports$'
