@@ -13,6 +13,7 @@ add_executable(omni3d
   flag_checks.cpp
   cmd_slam.cpp
   cmd_capture.cpp
+  capture_flags.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner

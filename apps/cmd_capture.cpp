@@ -1,57 +1,29 @@
 // omni3d capture --low DEV --high DEV --out SEQ [--size WxH --fps N --format F --frames N |
 //                 --duration S --max-skew MS]: a stereo sequence from two V4L2 cameras.
 // omni3d devices [DEV...]: the V4L2 devices with their formats, sizes and frame rates.
-#include <csignal>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
+#include "capture_flags.h"
 #include "commands.h"
-#include "flag_checks.h"
 #include "omni3d/capture/stereo_capture.h"
 #include "omni3d/capture/v4l2_device.h"
 
 namespace omni3d::apps {
 namespace {
 
-std::atomic<bool> g_stop{false};
-
-extern "C" void request_stop(int) { g_stop = true; }
-
-// SIGINT and SIGTERM stop the capture after the pair in hand (no SA_RESTART: poll returns).
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = request_stop;
-  sigemptyset(&action.sa_mask);
-  ::sigaction(SIGINT, &action, nullptr);
-  ::sigaction(SIGTERM, &action, nullptr);
-}
-
 struct CaptureArgs {
   capture::CaptureOptions options;
-  std::string size = "640x480", format = "YUYV", out;
+  StreamFlags stream;
+  std::string out;
   bool quiet = false;
 };
 
-void parse_size(const std::string& text, capture::StreamSettings* stream) {
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> stream->width >> x >> stream->height) || x != 'x' || !in.eof() ||
-      stream->width <= 0 || stream->height <= 0) {
-    throw CLI::ValidationError("--size", "expected WxH, got '" + text + "'");
-  }
-}
-
 void run_capture(CaptureArgs& args) {
-  parse_size(args.size, &args.options.stream);
-  try {
-    args.options.stream.format = capture::parse_format(args.format);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--format", e.what());
-  }
+  apply_stream_flags(args.stream, &args.options);
   args.options.progress = !args.quiet;
-  install_stop_handlers();
-  const capture::CaptureReport r = capture::capture_stereo(args.options, args.out, g_stop);
+  const capture::CaptureReport r =
+      capture::capture_stereo(args.options, args.out, stop_on_signals());
   std::cout << "captured " << r.written << " pairs into " << args.out << " (stopped by "
             << r.stopped_by << "): skew mean " << r.mean_abs_skew_ms << " ms, max "
             << r.max_abs_skew_ms << " ms; dropped (skew) " << r.pairing.dropped_skew
@@ -97,22 +69,7 @@ void add_capture_commands(CLI::App& app) {
   cmd->add_option("--high", args->options.high_device, "device of the high sensor (cam1)")
       ->required();
   cmd->add_option("--out", args->out, "the sequence folder to create")->required();
-  cmd->add_option("--size", args->size, "WxH (default 640x480)");
-  cmd->add_option("--fps", args->options.stream.fps, "frames per second (default 30)")
-      ->check(FinitePositive & CLI::Range(0.1, 1000.0));
-  cmd->add_option("--format", args->format, "YUYV | MJPG | GREY (default YUYV)");
-  auto* frames = cmd->add_option("--frames", args->options.frames, "stop after N pairs")
-                     ->check(CLI::PositiveNumber);
-  cmd->add_option("--duration", args->options.duration_s, "stop after S seconds")
-      ->check(FinitePositive)
-      ->excludes(frames);
-  cmd->add_option("--max-skew", args->options.max_skew_ms,
-                  "drop pairs whose time stamps differ by more, ms (default half a period)")
-      ->check(FiniteNonNegative);
-  cmd->add_option("--stall", args->options.stall_ms, "a device silent this long has failed, ms")
-      ->check(CLI::Range(10, 600000));
-  cmd->add_option("--png-compression", args->options.png_compression, "zlib level 0-9 (default 1)")
-      ->check(CLI::Range(0, 9));
+  add_stream_flags(cmd, &args->options, &args->stream);
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->callback([args] { run_capture(*args); });
 

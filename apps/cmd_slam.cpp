@@ -3,7 +3,17 @@
 //
 //   omni3d slam SEQUENCE --rig RIG.yaml [--calib-low F --calib-high F] --out DIR
 //       [--features sift|orb|akaze] [--max-features N] [--init absolute_pose|essential]
-//       [--noncentral] [--window N] [--no-global-ba] [--max-frames N]
+//       [--noncentral] [--window N] [--no-global-ba] [--max-frames N] [--realtime]
+//   omni3d slam --live --low DEV --high DEV [--record SEQ] --rig RIG.yaml --out DIR
+//       [--size WxH --fps N --format F --frames N | --duration S --max-skew MS] ...
+//
+// --realtime replays the sequence at its recorded rate (data.csv's times, io/frame_source.h): a
+// frame that the tracker is too slow for is overtaken by the next one and dropped, as a live
+// tracker would; the late frames are counted in summary.json ("realtime") and on stdout.
+// --live tracks the pairs of two V4L2 cameras as they come (capture/live_source.h): the newest
+// pair each time the tracker is ready, the others dropped and counted ("live"); --record writes
+// every pair into a sequence folder as `omni3d capture` does. SIGINT or SIGTERM, --frames or
+// --duration end it; the outputs are written as for a sequence.
 //
 // Writes DIR/trajectory.tum (world_from_low, world = the first low sensor frame), DIR/map.ply,
 // DIR/frames.csv (features, matches, inliers, keyframe, BA time, state), DIR/summary.json; a
@@ -12,16 +22,23 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "capture_flags.h"
 #include "commands.h"
 #include "omni3d/camera_files/files.h"
+#include "omni3d/capture/live_source.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/slam/sequence_slam.h"
@@ -34,19 +51,90 @@ struct SlamArgs {
   std::string sequence, rig, calib_low, calib_high, out;
   std::string features = "sift", init = "absolute_pose";
   int max_features = 2000, window = 5, max_frames = 0;
-  bool noncentral = false, no_global_ba = false;
+  bool noncentral = false, no_global_ba = false, realtime = false;
+  bool live = false;
+  capture::CaptureOptions capture;  // --live: devices, stream, limits
+  StreamFlags stream;
+  std::string record;
 };
 
+// total 0: a live source (the line ends when the run does).
 void print_progress(const FrameLog& f, int done, int total) {
-  std::fprintf(stderr, "\rslam: frame %d/%d  %-11s features %4d/%4d  stereo %4d  inliers %4d  ",
-               done, total, to_string(f.state).c_str(), f.features_low, f.features_high,
+  const std::string of = total > 0 ? "/" + std::to_string(total) : "";
+  std::fprintf(stderr, "\rslam: frame %d%s  %-11s features %4d/%4d  stereo %4d  inliers %4d  ",
+               done, of.c_str(), to_string(f.state).c_str(), f.features_low, f.features_high,
                f.stereo_matches, f.inliers);
   if (done == total) std::fprintf(stderr, "\n");
 }
 
+void check_source_flags(const SlamArgs& args) {
+  if (args.live && (args.capture.low_device.empty() || args.capture.high_device.empty())) {
+    throw InputError("command line", 0, "--live", "needs --low DEV and --high DEV");
+  }
+  if (!args.live && args.sequence.empty()) {
+    throw InputError("command line", 0, "SEQUENCE", "give a sequence folder, or --live");
+  }
+  if (!args.record.empty()) {
+    check_distinct_outputs({{"--out", args.out}, {"--record", args.record}});
+  }
+}
+
+std::unique_ptr<FrameSource> open_source(const SlamArgs& args) {
+  if (args.live) {
+    capture::CaptureOptions options = args.capture;
+    apply_stream_flags(args.stream, &options);
+    return std::make_unique<capture::LivePairSource>(options, args.record, stop_on_signals());
+  }
+  std::unique_ptr<RealtimePacer> pacer;
+  if (args.realtime) pacer = std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop);
+  return std::make_unique<SequenceSource>(read_sequence(args.sequence), args.max_frames,
+                                          std::move(pacer));
+}
+
+nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& result,
+                            const SourceCounts& counts) {
+  nlohmann::json summary = {{"frames", result.frames.size()},
+                            {"poses", result.trajectory.size()},
+                            {"keyframes", result.map.keyframes.size()},
+                            {"landmarks", result.map.landmarks.size()},
+                            {"skipped", result.count(TrackState::kSkipped)},
+                            {"lost", result.count(TrackState::kLost)},
+                            {"relocalised", result.count(TrackState::kRelocalised)}};
+  if (result.global_done) {
+    summary["global_ba"] = {{"initial_rms_px", result.global.initial_rms_px},
+                            {"final_rms_px", result.global.final_rms_px},
+                            {"seconds", result.global.seconds},
+                            {"solver", result.global.linear_solver}};
+  }
+  if (args.realtime || args.live) {
+    summary[args.live ? "live" : "realtime"] = {
+        {"delivered", counts.delivered}, {"late", counts.late}, {"dropped", counts.dropped}};
+  }
+  return summary;
+}
+
+void print_result(const SlamArgs& args, const SequenceSlamResult& result,
+                  const SourceCounts& counts,
+                  const std::optional<capture::CaptureReport>& capture) {
+  std::cout << "slam: " << result.trajectory.size() << " poses of " << result.frames.size()
+            << " frames, " << result.map.keyframes.size() << " keyframes, "
+            << result.count(TrackState::kLost) << " lost, " << result.count(TrackState::kSkipped)
+            << " skipped";
+  if (args.realtime || args.live) {
+    std::cout << "; " << (args.live ? "live" : "realtime") << ": " << counts.late
+              << " frames late (dropped)";
+  }
+  if (capture) {
+    std::cout << "; capture stopped by " << capture->stopped_by << ", " << capture->pairs.size()
+              << " pairs" << (args.record.empty() ? "" : ", recorded in " + args.record);
+  }
+  std::cout << (result.global_done ? "; " + result.global.brief() : "") << "\n";
+}
+
 void run(const SlamArgs& args) {
+  check_source_flags(args);
   check_output_folder(args.out, "--out");
-  const Sequence sequence = read_sequence(args.sequence);
+  if (!args.record.empty()) check_output_folder(args.record, "--record");
   StereoRig rig = read_rig_yaml(args.rig);
   if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) rig.high = read_calibration_file(args.calib_high);
@@ -61,10 +149,10 @@ void run(const SlamArgs& args) {
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
   options.global_bundle_adjustment = !args.no_global_ba;
-  options.max_frames = args.max_frames;
   const bool terminal = isatty(fileno(stderr));
+  const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
   const SequenceSlamResult result =
-      run_sequence_slam(sequence, rig, options, [&](const FrameLog& f, int done, int total) {
+      run_source_slam(*source, rig, options, [&](const FrameLog& f, int done, int total) {
         if (terminal) print_progress(f, done, total);
         if (f.state == TrackState::kLost || f.state == TrackState::kRelocalised ||
             (f.state == TrackState::kSkipped)) {
@@ -72,27 +160,22 @@ void run(const SlamArgs& args) {
                     << to_string(f.state) << ": " << f.message << "\n";
         }
       });
+  // A live capture's report; its device failure is rethrown once the outputs are written.
+  std::optional<capture::CaptureReport> capture;
+  std::exception_ptr failure;
+  if (auto* live = dynamic_cast<capture::LivePairSource*>(source.get())) {
+    try {
+      capture = live->finish();
+    } catch (const capture::DeviceError&) {
+      failure = std::current_exception();
+    }
+  }
   StagingDir out(args.out);  // the folder appears, or is replaced, only when complete
   write_slam_outputs(out.path(), result);
-  nlohmann::json summary = {{"frames", result.frames.size()},
-                            {"poses", result.trajectory.size()},
-                            {"keyframes", result.map.keyframes.size()},
-                            {"landmarks", result.map.landmarks.size()},
-                            {"skipped", result.count(TrackState::kSkipped)},
-                            {"lost", result.count(TrackState::kLost)},
-                            {"relocalised", result.count(TrackState::kRelocalised)}};
-  if (result.global_done) {
-    summary["global_ba"] = {{"initial_rms_px", result.global.initial_rms_px},
-                            {"final_rms_px", result.global.final_rms_px},
-                            {"seconds", result.global.seconds},
-                            {"solver", result.global.linear_solver}};
-  }
-  write_json_atomic(out.path() / "summary.json", summary);
+  write_json_atomic(out.path() / "summary.json", summary_json(args, result, source->counts()));
   out.commit();
-  std::cout << "slam: " << result.trajectory.size() << " poses of " << result.frames.size()
-            << " frames, " << result.map.keyframes.size() << " keyframes, "
-            << result.count(TrackState::kLost) << " lost, " << result.count(TrackState::kSkipped)
-            << " skipped" << (result.global_done ? "; " + result.global.brief() : "") << "\n";
+  print_result(args, result, source->counts(), capture);
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace
@@ -100,7 +183,7 @@ void run(const SlamArgs& args) {
 void add_slam_command(CLI::App& app) {
   auto args = std::make_shared<SlamArgs>();
   CLI::App* cmd = app.add_subcommand("slam", "stereo SLAM on a sequence folder (paper section 4)");
-  cmd->add_option("sequence", args->sequence, "sequence folder")->required();
+  CLI::Option* sequence = cmd->add_option("sequence", args->sequence, "sequence folder");
   cmd->add_option("--rig", args->rig, "RIG.yaml: both calibrations and high_from_low")
       ->required()
       ->check(CLI::ExistingFile);
@@ -122,6 +205,23 @@ void add_slam_command(CLI::App& app) {
   cmd->add_flag("--no-global-ba", args->no_global_ba, "skip the global BA at the end");
   cmd->add_option("--max-frames", args->max_frames, "first N frames only (0: all)")
       ->check(CLI::NonNegativeNumber);
+  CLI::Option* live =
+      cmd->add_flag("--live", args->live,
+                    "track two V4L2 cameras (--low, --high) as their frames come; frames the "
+                    "tracker is too slow for are dropped and counted")
+          ->excludes(sequence);
+  cmd->add_flag("--realtime", args->realtime,
+                "replay at the recorded rate (data.csv times); frames the tracker is too slow "
+                "for are dropped, as live, and counted")
+      ->excludes(live);
+  std::vector<CLI::Option*> live_only = add_stream_flags(cmd, &args->capture, &args->stream);
+  live_only.push_back(
+      cmd->add_option("--low", args->capture.low_device, "--live: the low sensor's device"));
+  live_only.push_back(
+      cmd->add_option("--high", args->capture.high_device, "--live: the high sensor's device"));
+  live_only.push_back(cmd->add_option("--record", args->record,
+                                      "--live: record every pair into this sequence folder"));
+  for (CLI::Option* option : live_only) option->needs(live);
   cmd->callback([args] { run(*args); });
 }
 

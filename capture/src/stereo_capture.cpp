@@ -31,86 +31,71 @@ double cpu_seconds(int who) {
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
-// Pairs written on a thread of their own, so that the capture loop queues the drivers' buffers
-// again at once. The sequence is built in a staging folder (io/atomic_file.h) that takes the
-// output's name once the first pair is in it: until then the previous output (or nothing) stays,
-// and from then on a kill leaves a sequence whose every listed pair is complete. The first write
-// error stops the writing and is reported by error().
-class PairWriter {
- public:
-  PairWriter(const std::filesystem::path& out, int png_compression, int capacity)
-      : staging_(out),
-        sequence_(staging_.path(), true, png_compression),
-        capacity_(capacity),
-        thread_([this] { run(); }) {}
-  ~PairWriter() { close(); }
+}  // namespace
 
-  // False when the queue is full (the pair is lost) or writing has failed.
-  bool push(FramePair pair) {
+PairWriter::PairWriter(const std::filesystem::path& out, int png_compression, int capacity)
+    : staging_(out),
+      sequence_(staging_.path(), true, png_compression),
+      capacity_(capacity),
+      thread_([this] { run(); }) {}
+
+PairWriter::~PairWriter() { close(); }
+
+bool PairWriter::push(FramePair pair) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!error_.empty() || static_cast<int>(queue_.size()) >= capacity_) return false;
+  queue_.push_back(std::move(pair));
+  ready_.notify_one();
+  return true;
+}
+
+void PairWriter::close() {
+  {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_.empty() || static_cast<int>(queue_.size()) >= capacity_) return false;
-    queue_.push_back(std::move(pair));
+    closing_ = true;
     ready_.notify_one();
-    return true;
   }
-  // Writes what is queued, then stops.
-  void close() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      closing_ = true;
-      ready_.notify_one();
-    }
-    if (thread_.joinable()) thread_.join();
-  }
-  std::string error() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return error_;
-  }
-  int written() const { return static_cast<int>(sequence_.size()); }
-  // The output folder, once it holds a pair (after close()); empty when nothing was written.
-  std::filesystem::path folder() const {
-    return committed_ ? staging_.final_path() : std::filesystem::path();
-  }
+  if (thread_.joinable()) thread_.join();
+}
 
- private:
-  void add(const FramePair& pair) {
-    sequence_.add(pair.low.t_ns, pair.low.image, pair.high.image);
-    if (sequence_.size() == 1) {
-      staging_.commit();
-      committed_ = true;
-      sequence_.relocate(staging_.final_path());
-    }
-  }
+std::string PairWriter::error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_;
+}
 
-  void run() {
-    for (;;) {
-      std::unique_lock<std::mutex> lock(mutex_);
-      ready_.wait(lock, [this] { return closing_ || !queue_.empty(); });
-      if (queue_.empty() || !error_.empty()) return;
-      FramePair pair = std::move(queue_.front());
-      queue_.pop_front();
-      lock.unlock();
-      try {
-        add(pair);
-      } catch (const std::exception& e) {
-        lock.lock();
-        error_ = e.what();
-        queue_.clear();
-        return;
-      }
+std::filesystem::path PairWriter::folder() const {
+  return committed_ ? staging_.final_path() : std::filesystem::path();
+}
+
+void PairWriter::add(const FramePair& pair) {
+  sequence_.add(pair.low.t_ns, pair.low.image, pair.high.image);
+  if (sequence_.size() == 1) {
+    staging_.commit();
+    committed_ = true;
+    sequence_.relocate(staging_.final_path());
+  }
+}
+
+void PairWriter::run() {
+  for (;;) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait(lock, [this] { return closing_ || !queue_.empty(); });
+    if (queue_.empty() || !error_.empty()) return;
+    FramePair pair = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
+    try {
+      add(pair);
+    } catch (const std::exception& e) {
+      lock.lock();
+      error_ = e.what();
+      queue_.clear();
+      return;
     }
   }
+}
 
-  StagingDir staging_;
-  SequenceWriter sequence_;
-  int capacity_;
-  mutable std::mutex mutex_;
-  std::condition_variable ready_;
-  std::deque<FramePair> queue_;
-  std::string error_;
-  bool closing_ = false, committed_ = false;
-  std::thread thread_;
-};
+namespace {
 
 class ProgressLine {
  public:
@@ -151,9 +136,11 @@ void record_pair(CaptureReport& report, const PairRecord& pair) {
   report.max_abs_skew_ms = std::max(report.max_abs_skew_ms, skew_ms);
 }
 
-// The capture loop proper: returns why it stopped; a DeviceError propagates.
-std::string run_loop(const CaptureOptions& options, V4l2Device* devices[2], PairWriter& writer,
-                     CaptureReport& report, const std::atomic<bool>& stop) {
+}  // namespace
+
+std::string run_capture_loop(const CaptureOptions& options, V4l2Device* const devices[2],
+                             PairSink& writer, CaptureReport& report,
+                             const std::atomic<bool>& stop) {
   const double period_ms = 1000.0 / devices[0]->fps();
   const double max_skew_ms = options.max_skew_ms >= 0 ? options.max_skew_ms : period_ms / 2;
   NearestPairer pairer(std::llround(max_skew_ms * 1e6));
@@ -201,8 +188,6 @@ std::string run_loop(const CaptureOptions& options, V4l2Device* devices[2], Pair
   }
 }
 
-}  // namespace
-
 nlohmann::json capture_json(const CaptureOptions& options, const CaptureReport& report,
                             const std::vector<const V4l2Device*>& devices) {
   nlohmann::json cameras = nlohmann::json::array();
@@ -245,9 +230,42 @@ nlohmann::json capture_json(const CaptureOptions& options, const CaptureReport& 
           {"pairs", pairs}};
 }
 
+namespace {
+
+// The pairs go to the sequence writer (when recording) and to the tap (when there is one).
+class TeeSink : public PairSink {
+ public:
+  TeeSink(PairWriter* writer, PairSink* tap) : writer_(writer), tap_(tap) {}
+  bool push(FramePair pair) override {
+    if (tap_) tap_->push(pair);  // the images are shared, never written to
+    return writer_ ? writer_->push(std::move(pair)) : true;
+  }
+  std::string error() const override { return writer_ ? writer_->error() : std::string(); }
+  int written() const override { return writer_ ? writer_->written() : 0; }
+
+ private:
+  PairWriter* writer_;
+  PairSink* tap_;
+};
+
+// capture.json beside the pairs; after a full disk that stopped the capture, its failure is not
+// the error to report (the sequence itself is intact without capture.json).
+void write_capture_json(const std::filesystem::path& folder, const CaptureOptions& options,
+                        CaptureReport& report, const std::vector<const V4l2Device*>& devices) {
+  try {
+    write_json_atomic(folder / "capture.json", capture_json(options, report, devices));
+  } catch (const InputError&) {
+    if (report.stopped_by.rfind("write failed", 0) != 0) throw;
+    report.stopped_by += "; capture.json not written either";
+  }
+}
+
+}  // namespace
+
 CaptureReport capture_stereo(const CaptureOptions& options, const std::filesystem::path& out,
-                             const std::atomic<bool>& stop) {
-  check_output_folder(out, "--out");  // before any device is opened
+                             const std::atomic<bool>& stop, PairSink* tap) {
+  const bool recording = !out.empty();
+  if (recording) check_output_folder(out, "--out");  // before any device is opened
   V4l2Device low(options.low_device, options.stream);
   V4l2Device high(options.high_device, options.stream);
   V4l2Device* devices[2] = {&low, &high};
@@ -257,38 +275,37 @@ CaptureReport capture_stereo(const CaptureOptions& options, const std::filesyste
   const double cpu0 = cpu_seconds(RUSAGE_SELF), loop_cpu0 = cpu_seconds(RUSAGE_THREAD);
   const Clock::time_point start = Clock::now();
   {
-    PairWriter writer(out, options.png_compression, options.max_queued_pairs);
+    std::optional<PairWriter> writer;
+    if (recording) writer.emplace(out, options.png_compression, options.max_queued_pairs);
+    TeeSink sink(writer ? &*writer : nullptr, tap);
     try {
-      report.stopped_by = run_loop(options, devices, writer, report, stop);
+      report.stopped_by = run_capture_loop(options, devices, sink, report, stop);
     } catch (const DeviceError& e) {
       report.stopped_by = e.what();
       failure = e;
     }
     report.loop_cpu_s = cpu_seconds(RUSAGE_THREAD) - loop_cpu0;
-    writer.close();
-    report.written = writer.written();
-    folder = writer.folder();
-    if (const std::string error = writer.error(); !error.empty()) {
-      report.stopped_by = "write failed: " + error;
+    if (writer) {
+      writer->close();
+      report.written = writer->written();
+      folder = writer->folder();
+      if (const std::string error = writer->error(); !error.empty()) {
+        report.stopped_by = "write failed: " + error;
+      }
     }
   }
   report.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   report.cpu_s = cpu_seconds(RUSAGE_SELF) - cpu0;
-  report.pairs.resize(std::min<size_t>(report.pairs.size(), static_cast<size_t>(report.written)));
+  if (recording) {
+    report.pairs.resize(std::min<size_t>(report.pairs.size(), static_cast<size_t>(report.written)));
+  }
   ProgressLine(options.progress).show(report, report.wall_s, true);
-  if (folder.empty()) {
+  if (recording && folder.empty()) {
     if (failure) throw *failure;
     throw std::runtime_error("no pair was captured (stopped by " + report.stopped_by + "); " +
                              out.string() + " was not written");
   }
-  try {
-    write_json_atomic(folder / "capture.json", capture_json(options, report, {&low, &high}));
-  } catch (const InputError&) {
-    // A full disk that stopped the capture stops capture.json too: the first error is the one
-    // to report (the sequence itself is intact without capture.json).
-    if (report.stopped_by.rfind("write failed", 0) != 0) throw;
-    report.stopped_by += "; capture.json not written either";
-  }
+  if (recording) write_capture_json(folder, options, report, {&low, &high});
   if (failure) throw *failure;
   return report;
 }

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "capture_cli.h"
 #include "omni3d/capture/v4l2_device.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/image_io.h"
@@ -24,37 +25,6 @@ namespace omni3d {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path work_dir() {
-  const fs::path dir = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "capture";
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string test_name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
-
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-// Runs `ENV omni3d ARGS` (with the emulator preloaded) in work_dir().
-Result run(const std::string& env, const std::string& args, bool preload = true) {
-  const fs::path out = work_dir() / (test_name() + ".stdout"),
-                 err = work_dir() / (test_name() + ".stderr");
-  const std::string command = "cd " + work_dir().string() + " && env " +
-                              (preload ? std::string("LD_PRELOAD=") + OMNI3D_EMU_LIB + " " : "") +
-                              env + " " + OMNI3D_BINARY_DIR + "/apps/omni3d " + args + " >" +
-                              out.string() + " 2>" + err.string();
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text_file(out), read_text_file(err)};
-}
-
-// A fresh output folder named after the test.
-std::string out_dir() {
-  fs::remove_all(work_dir() / test_name());
-  return test_name();
-}
 
 nlohmann::json capture_json(const std::string& seq) {
   return nlohmann::json::parse(read_text_file(work_dir() / seq / "capture.json"));
@@ -197,39 +167,17 @@ int rendered_index(const cv::Mat& low, const std::vector<cv::Mat>& rendered) {
   return -1;
 }
 
-// The poses of a TUM file without their times ("tx ty tz qx qy qz qw" a line).
-std::vector<std::string> poses_of(const fs::path& tum) {
-  std::vector<std::string> poses;
-  std::istringstream lines(read_text_file(tum));
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    poses.push_back(line.substr(line.find(' ') + 1));
-  }
-  return poses;
-}
-
 // Issue 11's round trip: a render played through the emulated cameras and captured, then SLAM
 // on the capture and on the render: the same trajectory. The render is 8 bit, so the 8-bit
 // cameras carry its pixels exactly; its mirror masks are removed so that both SLAM runs find the
 // mirror disc the same way, from the images (a capture has no mask file).
 TEST(Capture, RoundTripThroughSlamGivesTheRendersTrajectory) {
-  const fs::path fixture = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
+  const fs::path fixture = stereo_fixture();
   if (!fs::exists(fixture / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
   const fs::path dir = work_dir() / name;
-  fs::create_directories(dir);
-  // Six frames 0.5 m apart along the building front.
-  std::ofstream(dir / "drive.yaml") << "kind: spline\nframe_rate: 1\nspeed: 0.5\nheight: 0.8\n"
-                                       "waypoints: [[0, 0], [2.5, 0.1]]\n";
-  const Result render =
-      run("",
-          "render " + std::string(OMNI3D_SOURCE_DIR) + "/scenes/building_front.yaml --rig " +
-              (fixture / "rig_512.yaml").string() + " --trajectory " + name +
-              "/drive.yaml --bits 8 --spp-axis 1 --quiet --out " + name + "/render",
-          false);
+  const Result render = render_drive(name);
   ASSERT_EQ(render.exit_code, 0) << render.err;
-  fs::remove(dir / "render" / "mask_low.png");
-  fs::remove(dir / "render" / "mask_high.png");
   const Sequence rendered = read_sequence(dir / "render");
   const int m = static_cast<int>(rendered.frames.size());
   ASSERT_GE(m, 5);

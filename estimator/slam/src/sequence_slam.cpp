@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "omni3d/eval/tum.h"
@@ -15,17 +16,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// The first readable image of a sensor, for its mirror circle when there is no mask file.
-cv::Mat first_image(const Sequence& sequence, bool high) {
-  for (const SequenceFrame& f : sequence.frames) {
-    try {
-      return read_image(high ? f.high : f.low);
-    } catch (const InputError&) {
-    }
-  }
-  return cv::Mat();
 }
 
 std::string csv_field(const std::string& text) {
@@ -55,44 +45,46 @@ int SequenceSlamResult::count(TrackState s) const {
   return n;
 }
 
-SequenceSlamResult run_sequence_slam(
-    const Sequence& sequence, const StereoRig& rig, const SequenceSlamOptions& options,
-    const std::function<void(const FrameLog&, int, int)>& progress) {
-  const StereoFrontEnd front(
-      rig.low, rig.high, options.features,
-      mirror_mask(sequence.dir / "mask_low.png", first_image(sequence, false)),
-      mirror_mask(sequence.dir / "mask_high.png", first_image(sequence, true)));
-  StereoSlam slam(rig, sequence_slam_options(options, rig, front.detector().norm_type()));
+SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& rig,
+                                     const SequenceSlamOptions& options,
+                                     const SlamProgress& progress) {
+  SequenceSource source(sequence, options.max_frames);
+  return run_source_slam(source, rig, options, progress);
+}
+
+SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
+                                   const SequenceSlamOptions& options,
+                                   const SlamProgress& progress) {
+  // The front end needs the mirror discs: it is made on the first frame whose images read.
+  std::optional<StereoFrontEnd> front;
+  const std::filesystem::path masks = source.mask_dir();
+  StereoSlam slam(
+      rig, sequence_slam_options(options, rig, FeatureDetector(options.features).norm_type()));
   SequenceSlamResult result;
-  const int total = options.max_frames > 0 ? std::min<int>(options.max_frames,
-                                                           static_cast<int>(sequence.frames.size()))
-                                           : static_cast<int>(sequence.frames.size());
-  for (int i = 0; i < total; ++i) {
-    const SequenceFrame& frame = sequence.frames[i];
-    const double t = static_cast<double>(frame.t_ns) * 1e-9;
+  for (;;) {
     FrameTiming timing;
     auto start = std::chrono::steady_clock::now();
-    cv::Mat low, high;
-    std::string unreadable;
-    try {
-      low = read_image(frame.low);
-      high = read_image(frame.high);
-    } catch (const InputError& e) {
-      unreadable = std::string("unreadable image: ") + e.what();
-    }
-    timing.read_s = seconds_since(start);
-    if (!unreadable.empty()) {
-      result.frames.push_back(slam.skip(i, t, unreadable));
+    const std::optional<SourceFrame> frame = source.next();
+    if (!frame) break;
+    timing.read_s = seconds_since(start);  // with a paced or live source, the wait too
+    const double t = static_cast<double>(frame->t_ns) * 1e-9;
+    if (!frame->unreadable.empty()) {
+      result.frames.push_back(slam.skip(frame->index, t, frame->unreadable));
     } else {
+      if (!front) {
+        front.emplace(rig.low, rig.high, options.features,
+                      mirror_mask(masks.empty() ? masks : masks / "mask_low.png", frame->low),
+                      mirror_mask(masks.empty() ? masks : masks / "mask_high.png", frame->high));
+      }
       start = std::chrono::steady_clock::now();
-      const FrameFeatures features = front.features(low, high);
+      const FrameFeatures features = front->features(frame->low, frame->high);
       timing.features_s = seconds_since(start);
       start = std::chrono::steady_clock::now();
-      result.frames.push_back(slam.track(i, t, features));
+      result.frames.push_back(slam.track(frame->index, t, features));
       timing.track_s = seconds_since(start);
     }
     result.timing.push_back(timing);
-    if (progress) progress(result.frames.back(), i + 1, total);
+    if (progress) progress(result.frames.back(), frame->index + 1, source.size());
   }
   if (options.global_bundle_adjustment && slam.map().keyframes.size() > 1) {
     result.global = slam.finish();

@@ -1,8 +1,11 @@
 #pragma once
-// SLAM over a whole sequence folder (io/sequence.h), as `omni3d slam` and the scenario stages
-// run it: images read pair by pair, the front end, StereoSlam, the global BA; then the files.
+// SLAM over a source of frames (io/frame_source.h: a sequence folder, replayed as fast as possible
+// or at its recorded rate, or live cameras), as `omni3d slam` and the scenario stages run it:
+// frames taken one by one, the front end, StereoSlam, the global BA; then the files.
 //
 //   SequenceSlamResult r = run_sequence_slam(read_sequence(dir), rig, SequenceSlamOptions{});
+//   SequenceSource paced(read_sequence(dir), 0, std::make_unique<RealtimePacer>(...));
+//   SequenceSlamResult live = run_source_slam(paced, rig, SequenceSlamOptions{});
 //   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv
 #include <filesystem>
 #include <functional>
@@ -10,6 +13,7 @@
 #include <vector>
 
 #include "omni3d/features/features.h"
+#include "omni3d/io/frame_source.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/slam/stereo_slam.h"
 
@@ -19,7 +23,7 @@ struct SequenceSlamOptions {
   FeatureOptions features;
   SlamOptions slam;
   bool global_bundle_adjustment = true;
-  int max_frames = 0;  // 0: every frame
+  int max_frames = 0;  // run_sequence_slam: the first N frames (0: every frame)
   // The angular gates (stereo eq 16, absolute pose and essential RANSAC) in pixels: converted to
   // radians with the low sensor's 1 / |gamma_u|, so one setting serves every resolution. <= 0
   // keeps slam's radian values.
@@ -46,11 +50,22 @@ struct SequenceSlamResult {
 SlamOptions sequence_slam_options(const SequenceSlamOptions& options, const StereoRig& rig,
                                   int norm_type);
 
+// `progress` (optional) is called after each frame with the frame's position in its source + 1
+// and the source's size (0 when unknown: a live source).
+using SlamProgress = std::function<void(const FrameLog&, int done, int total)>;
+
 // Never throws on a frame's data: an unreadable image or a frame with too few features is a
-// skipped frame with its reason. `progress` (optional) is called after each frame.
-SequenceSlamResult run_sequence_slam(
-    const Sequence& sequence, const StereoRig& rig, const SequenceSlamOptions& options,
-    const std::function<void(const FrameLog&, int done, int total)>& progress = nullptr);
+// skipped frame with its reason. The frames of the sequence as fast as they can be processed.
+SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& rig,
+                                     const SequenceSlamOptions& options,
+                                     const SlamProgress& progress = nullptr);
+
+// The same on any source (options.max_frames is the source's business). Frames the source dropped
+// are absent from the result (their numbers are skipped); the mirror masks are the source's
+// mask_dir() files, else found in the first readable frame.
+SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
+                                   const SequenceSlamOptions& options,
+                                   const SlamProgress& progress = nullptr);
 
 // trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
 // row per frame: features, matches, inliers, keyframe, BA time, state, message); atomic.
