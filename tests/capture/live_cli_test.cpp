@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "capture_cli.h"
 #include "omni3d/io/atomic_file.h"
@@ -50,6 +51,103 @@ TEST(Replay, RealtimeGivesTheSameTrajectoryWhenNothingIsLate) {
   const std::string trajectory = read_text_file(work_dir() / name / "fast" / "trajectory.tum");
   EXPECT_EQ(poses_of(work_dir() / name / "fast" / "trajectory.tum").size(), sequence.frames.size());
   EXPECT_EQ(read_text_file(work_dir() / name / "paced" / "trajectory.tum"), trajectory);
+}
+
+// The emulated cameras serving a render at 1 frame a second (a pace the tracker keeps up with).
+std::string emulated_render(const std::string& name) {
+  const fs::path render = work_dir() / name / "render";
+  return "OMNI3D_EMU_FPS=1 OMNI3D_EMU0_FRAMES=" + (render / "cam0" / "data").string() +
+         " OMNI3D_EMU1_FRAMES=" + (render / "cam1" / "data").string();
+}
+
+std::string live_slam() {
+  return "slam --live --low /dev/video-emu0 --high /dev/video-emu1 --format GREY --size 512x512 "
+         "--fps 1 --rig " +
+         (stereo_fixture() / "RIG_fixture.yaml").string() + " --max-features 800";
+}
+
+// Live SLAM on the emulated cameras, recording: offline SLAM on the recording gives the same
+// trajectory and map, byte for byte (the same frames, numbered alike, the mirror discs found in
+// the same first frame).
+TEST(LiveSlam, AgreesWithOfflineSlamOnTheRecordingItMade) {
+  if (!fs::exists(stereo_fixture() / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  const Result render = render_drive(name);
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const Result live = run(emulated_render(name), live_slam() + " --frames 6 --record " + name +
+                                                     "/rec --out " + name + "/live");
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  const nlohmann::json summary = summary_of(work_dir() / name / "live");
+  ASSERT_EQ(summary["live"]["dropped"], 0) << "a pair was overtaken: the machine is too loaded "
+                                              "for the test's premise (1 s a frame)";
+  EXPECT_EQ(summary["live"]["delivered"], 6);
+  EXPECT_NE(live.out.find("capture stopped by frames, 6 pairs"), std::string::npos) << live.out;
+  ASSERT_EQ(read_sequence(work_dir() / name / "rec").frames.size(), 6u);
+  EXPECT_TRUE(fs::exists(work_dir() / name / "rec" / "capture.json"));
+  const Result offline =
+      run("",
+          "slam " + name + "/rec --rig " + (stereo_fixture() / "RIG_fixture.yaml").string() +
+              " --max-features 800 --out " + name + "/offline",
+          false);
+  ASSERT_EQ(offline.exit_code, 0) << offline.err;
+  for (const char* file : {"trajectory.tum", "map.ply"}) {
+    EXPECT_EQ(read_text_file(work_dir() / name / "live" / file),
+              read_text_file(work_dir() / name / "offline" / file))
+        << file;
+  }
+  EXPECT_EQ(poses_of(work_dir() / name / "live" / "trajectory.tum").size(), 6u);
+}
+
+// Flags that contradict each other, and devices that cannot be had: named, exit 2 (flags) or 5
+// (devices), no output folder.
+TEST(LiveSlam, BadFlagsAndMissingOrBusyDevicesAreNamedAndWriteNothing) {
+  const std::string name = out_dir();
+  const std::string rig = " --rig " + (stereo_fixture() / "RIG_fixture.yaml").string();
+  const std::string out = " --out " + name + "/out";
+  struct Case {
+    std::string env, args, message;
+    int exit_code;
+  };
+  const std::vector<Case> cases = {
+      {"", "slam --live" + rig + out, "--live: needs --low DEV and --high DEV", 2},
+      {"", "slam" + rig + out, "SEQUENCE: give a sequence folder, or --live", 2},
+      {"", "slam seq --live --low a --high b" + rig + out, "excludes", 2},
+      {"", "slam seq --realtime --live --low a --high b" + rig + out, "excludes", 2},
+      {"", "slam seq --low /dev/video-emu0" + rig + out, "requires --live", 2},
+      {"", "slam seq --record rec" + rig + out, "requires --live", 2},
+      {"", "slam --live --low /dev/video-missing9 --high /dev/video-emu1" + rig + out,
+       "device error: /dev/video-missing9: ", 5},
+      {"OMNI3D_EMU1_FAIL=busy",
+       "slam --live --low /dev/video-emu0 --high /dev/video-emu1 --format GREY" + rig + out +
+           " --record " + name + "/rec",
+       "device error: /dev/video-emu1: ", 5},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.env, c.args);
+    EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(work_dir() / name / "out")) << c.args;
+    EXPECT_FALSE(fs::exists(work_dir() / name / "rec")) << c.args;
+  }
+}
+
+// A camera unplugged mid-stream: the pairs tracked so far give the outputs, the recording keeps
+// every pair it listed, and the exit (5) names the device.
+TEST(LiveSlam, AnUnplugMidStreamKeepsTheOutputsAndTheRecording) {
+  if (!fs::exists(stereo_fixture() / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  const Result render = render_drive(name);
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const Result live = run(emulated_render(name) + " OMNI3D_EMU0_FAIL=enodev@3",
+                          live_slam() + " --record " + name + "/rec --out " + name + "/live");
+  EXPECT_EQ(live.exit_code, 5) << live.err;
+  EXPECT_NE(live.err.find("device error: /dev/video-emu0: "), std::string::npos) << live.err;
+  const size_t recorded = read_sequence(work_dir() / name / "rec").frames.size();
+  EXPECT_GE(recorded, 1u);
+  EXPECT_LE(recorded, 3u);
+  const nlohmann::json summary = summary_of(work_dir() / name / "live");
+  EXPECT_GE(summary["frames"].get<int>(), 1);
+  EXPECT_TRUE(fs::exists(work_dir() / name / "live" / "trajectory.tum"));
 }
 
 }  // namespace
