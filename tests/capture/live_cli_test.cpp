@@ -1,7 +1,9 @@
 // Replay at the recorded rate (--realtime) and the live modes, through the real command line.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -148,6 +150,34 @@ TEST(LiveSlam, AnUnplugMidStreamKeepsTheOutputsAndTheRecording) {
   const nlohmann::json summary = summary_of(work_dir() / name / "live");
   EXPECT_GE(summary["frames"].get<int>(), 1);
   EXPECT_TRUE(fs::exists(work_dir() / name / "live" / "trajectory.tum"));
+}
+
+// SIGTERM ends a live run cleanly: the outputs are written, exit 0. The synthetic frames come at
+// 15 fps, faster than the tracker: every pair is recorded, and each was tracked or dropped.
+TEST(LiveSlam, SigtermStopsCleanlyAndEveryPairIsTrackedOrCountedAsDropped) {
+  const std::string name = out_dir();
+  fs::create_directories(work_dir() / name);
+  const std::string command =
+      "cd " + work_dir().string() + " && (env LD_PRELOAD=" + OMNI3D_EMU_LIB +
+      " OMNI3D_EMU_FPS=15 " + OMNI3D_BINARY_DIR +
+      "/apps/omni3d slam --live --low /dev/video-emu0 --high /dev/video-emu1 --format GREY "
+      "--fps 15 --rig " +
+      (stereo_fixture() / "RIG_fixture.yaml").string() + " --max-features 300 --record " + name +
+      "/rec --out " + name + "/live >" + name + "/out.txt 2>&1 & pid=$!; " +
+      "for i in $(seq 300); do [ $( (wc -l < " + name +
+      "/rec/cam0/data.csv) 2>/dev/null || echo 0) -gt 8 ] && break; sleep 0.1; "
+      "done; kill -TERM $pid; wait $pid)";
+  const int status = std::system(command.c_str());
+  const std::string out = read_text_file(work_dir() / name / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_NE(out.find("capture stopped by signal"), std::string::npos) << out;
+  const nlohmann::json live = summary_of(work_dir() / name / "live")["live"];
+  const size_t recorded = read_sequence(work_dir() / name / "rec").frames.size();
+  EXPECT_GE(recorded, 8u);
+  EXPECT_GE(live["delivered"].get<int>(), 1);
+  EXPECT_EQ(live["late"], live["dropped"]);
+  EXPECT_EQ(live["delivered"].get<size_t>() + live["dropped"].get<size_t>(), recorded);
 }
 
 }  // namespace
