@@ -14,6 +14,7 @@ add_executable(omni3d
   cmd_slam.cpp
   cmd_capture.cpp
   capture_flags.cpp
+  calibrate_live.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner

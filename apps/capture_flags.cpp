@@ -42,22 +42,25 @@ void apply_stream_flags(const StreamFlags& flags, capture::CaptureOptions* optio
 }
 
 std::vector<CLI::Option*> add_stream_flags(CLI::App* cmd, capture::CaptureOptions* options,
-                                           StreamFlags* flags) {
+                                           StreamFlags* flags, bool stereo) {
   std::vector<CLI::Option*> added;
   added.push_back(cmd->add_option("--size", flags->size, "WxH (default 640x480)"));
   added.push_back(cmd->add_option("--fps", options->stream.fps, "frames per second (default 30)")
                       ->check(FinitePositive & CLI::Range(0.1, 1000.0)));
   added.push_back(cmd->add_option("--format", flags->format, "YUYV | MJPG | GREY (default YUYV)"));
-  CLI::Option* frames = cmd->add_option("--frames", options->frames, "stop after N pairs")
+  CLI::Option* frames = cmd->add_option("--frames", options->frames,
+                                        stereo ? "stop after N pairs" : "stop after N frames")
                             ->check(CLI::PositiveNumber);
   added.push_back(frames);
   added.push_back(cmd->add_option("--duration", options->duration_s, "stop after S seconds")
                       ->check(FinitePositive)
                       ->excludes(frames));
-  added.push_back(
-      cmd->add_option("--max-skew", options->max_skew_ms,
-                      "drop pairs whose time stamps differ by more, ms (default half a period)")
-          ->check(FiniteNonNegative));
+  if (stereo) {
+    added.push_back(
+        cmd->add_option("--max-skew", options->max_skew_ms,
+                        "drop pairs whose time stamps differ by more, ms (default half a period)")
+            ->check(FiniteNonNegative));
+  }
   added.push_back(
       cmd->add_option("--stall", options->stall_ms, "a device silent this long has failed, ms")
           ->check(CLI::Range(10, 600000)));

@@ -19,9 +19,10 @@ struct StreamFlags {
 };
 
 // --size --fps --format --frames --duration --max-skew --stall --png-compression.
-// Returns the options added (a command where they need another flag says so on each).
+// Returns the options added (a command where they need another flag says so on each). Not
+// `stereo`: without --max-skew.
 std::vector<CLI::Option*> add_stream_flags(CLI::App* cmd, capture::CaptureOptions* options,
-                                           StreamFlags* flags);
+                                           StreamFlags* flags, bool stereo = true);
 
 // --size WxH and --format parsed into options; CLI::ValidationError naming the flag.
 void apply_stream_flags(const StreamFlags& flags, capture::CaptureOptions* options);

@@ -4,7 +4,12 @@
 //                    [--free k5]
 //   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
 //   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
+//   omni3d calibrate --live --device DEV [--views-out DIR] [--target-xi-std X --target-gamma-std G]
+//                    [--max-views N] [--size WxH --fps N --format F --frames N | --duration S] ...
+//     views of one V4L2 camera (calibrate_live.h), saved as a sequence and calibrated from it
 // A folder given to --images stands for its .png/.jpg/.tif/.exr files in name order.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "calibrate_live.h"
+#include "capture_flags.h"
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/board/detect_images.h"
@@ -40,6 +47,10 @@ struct CalibrateArgs {
   bool no_mirror = false;
   bool verbose = false;
   int threads = 1;
+  bool live = false;
+  LiveCalibrationOptions live_options;
+  StreamFlags stream;
+  std::string views_out;
 };
 
 std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
@@ -116,6 +127,42 @@ void check_outputs(const CalibrateArgs& args) {
   check_distinct_outputs(outputs);
 }
 
+void run(const CalibrateArgs& args);
+
+// The live views are saved (in --views-out, else a temporary folder), then calibrated as
+// `--sequence` would calibrate them.
+void run_live(CalibrateArgs args) {
+  if (args.live_options.capture.low_device.empty()) {
+    throw InputError("command line", 0, "--live", "needs --device DEV");
+  }
+  if (!args.images.empty() || !args.corners.empty() || !args.sequence.empty()) {
+    throw InputError("command line", 0, "--live", "give --live or --images/--sequence/--corners");
+  }
+  check_outputs(args);
+  const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
+  if (const std::string why = undetectable_board_reason(board); !why.empty()) {
+    throw InputError("command line", 0, "--board", why);
+  }
+  const bool keep = !args.views_out.empty();
+  const fs::path views =
+      keep ? fs::path(args.views_out)
+           : fs::temp_directory_path() / ("omni3d_live_views_" + std::to_string(::getpid()));
+  if (keep) check_output_folder(views, "--views-out");
+  apply_stream_flags(args.stream, &args.live_options.capture);
+  args.live_options.mirror_reflection = !args.no_mirror;
+  collect_live_views(args.live_options, board, views, stop_on_signals());
+  args.live = false;
+  args.sequence = views.string();
+  args.sensor = "low";
+  try {
+    run(args);
+  } catch (...) {
+    if (!keep) fs::remove_all(views);
+    throw;
+  }
+  if (!keep) fs::remove_all(views);
+}
+
 void run(const CalibrateArgs& args) {
   check_outputs(args);
   const std::optional<Eigen::Vector2d> principal_point =
@@ -167,6 +214,29 @@ void run(const CalibrateArgs& args) {
   std::cout << "wrote " << args.out << "\n";
 }
 
+void add_live_flags(CLI::App* cmd, CalibrateArgs& args) {
+  CLI::Option* live = cmd->add_flag(
+      "--live", args.live,
+      "views of one V4L2 camera (--device), kept when they add coverage or a new board "
+      "orientation, until the std devs of xi and gamma are under their targets or a signal");
+  std::vector<CLI::Option*> live_only =
+      add_stream_flags(cmd, &args.live_options.capture, &args.stream, /*stereo=*/false);
+  live_only.push_back(cmd->add_option("--device", args.live_options.capture.low_device,
+                                      "--live: the camera's device"));
+  live_only.push_back(cmd->add_option("--views-out", args.views_out,
+                                      "--live: save the kept views here (a sequence folder)"));
+  live_only.push_back(cmd->add_option("--target-xi-std", args.live_options.target_xi_std,
+                                      "--live: stop when xi's std dev is under this")
+                          ->check(FinitePositive));
+  live_only.push_back(cmd->add_option("--target-gamma-std", args.live_options.target_gamma_std,
+                                      "--live: ... and gamma's (px) under this")
+                          ->check(FinitePositive));
+  live_only.push_back(cmd->add_option("--max-views", args.live_options.max_views,
+                                      "--live: stop after keeping N views")
+                          ->check(CLI::PositiveNumber));
+  for (CLI::Option* option : live_only) option->needs(live);
+}
+
 }  // namespace
 
 void add_calibrate_command(CLI::App& app) {
@@ -202,7 +272,8 @@ void add_calibrate_command(CLI::App& app) {
                 "the images are not seen through a mirror (fisheye)");
   add_threads_option(cmd, "--threads", &args->threads, "threads for detection and the solver");
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
-  cmd->callback([args] { run(*args); });
+  add_live_flags(cmd, *args);
+  cmd->callback([args] { args->live ? run_live(*args) : run(*args); });
 }
 
 }  // namespace omni3d::apps

@@ -6,11 +6,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
 #include "capture_cli.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
 
 namespace omni3d {
@@ -178,6 +180,99 @@ TEST(LiveSlam, SigtermStopsCleanlyAndEveryPairIsTrackedOrCountedAsDropped) {
   EXPECT_GE(live["delivered"].get<int>(), 1);
   EXPECT_EQ(live["late"], live["dropped"]);
   EXPECT_EQ(live["delivered"].get<size_t>() + live["dropped"].get<size_t>(), recorded);
+}
+
+// The fixture's six board views (three pairs: both sensors share one model) in one folder, for one
+// emulated camera; returns its environment.
+std::string emulated_board_views(const std::string& name) {
+  const fs::path src = work_dir() / name / "board_views";
+  fs::create_directories(src);
+  int k = 0;
+  for (const char* camera : {"cam0", "cam1"}) {
+    for (const SequenceFrame& f : read_sequence(stereo_fixture() / "r").frames) {
+      fs::copy_file(camera == std::string("cam0") ? f.low : f.high,
+                    src / (std::to_string(++k) + ".png"));
+    }
+  }
+  return "OMNI3D_EMU_FPS=2 OMNI3D_EMU0_FRAMES=" + src.string();
+}
+
+const char* kLiveCalibrate =
+    "calibrate --live --device /dev/video-emu0 --format GREY --size 512x512 --fps 2 --board 9x6 "
+    "--square 0.04";
+
+// Each of the six views is kept once (a repeat adds nothing), the views are saved as a sequence,
+// and `calibrate --sequence` on them gives the live run's calibration byte for byte.
+TEST(LiveCalibration, KeepsViewsThatAddSomethingAndTheOfflineRerunGivesTheSameCalibration) {
+  if (!fs::exists(stereo_fixture() / "r")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  const Result live =
+      run(emulated_board_views(name), std::string(kLiveCalibrate) + " --frames 14 --views-out " +
+                                          name + "/views --out " + name + "/live.yaml");
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  EXPECT_NE(live.err.find("calibrate: views kept 3 / seen"), std::string::npos) << live.err;
+  EXPECT_NE(live.err.find("coverage"), std::string::npos);
+  const Sequence views = read_sequence(work_dir() / name / "views");
+  ASSERT_GE(views.frames.size(), 3u);
+  ASSERT_LE(views.frames.size(), 6u);
+  std::vector<cv::Mat> images;
+  for (const SequenceFrame& f : views.frames) {
+    const cv::Mat image = read_image(f.low);
+    for (const cv::Mat& other : images) {
+      EXPECT_GT(cv::norm(image, other, cv::NORM_L1), 0.0) << f.low << " was kept twice";
+    }
+    images.push_back(image);
+  }
+  const Result offline = run("",
+                             "calibrate --sequence " + name +
+                                 "/views --board 9x6 --square 0.04 "
+                                 "--out " +
+                                 name + "/offline.yaml",
+                             false);
+  ASSERT_EQ(offline.exit_code, 0) << offline.err;
+  EXPECT_EQ(read_text_file(work_dir() / name / "live.yaml"),
+            read_text_file(work_dir() / name / "offline.yaml"));
+}
+
+// Targets that the first calibration (after 3 views) meets stop the run there; --max-views stops
+// it after that many views.
+TEST(LiveCalibration, StopsAtTheStdDevTargetsOrTheViewLimit) {
+  if (!fs::exists(stereo_fixture() / "r")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  const std::string env = emulated_board_views(name);
+  const Result targets =
+      run(env, std::string(kLiveCalibrate) + " --target-xi-std 10 --target-gamma-std 1000 " +
+                   "--views-out " + name + "/targets --out " + name + "/t.yaml");
+  ASSERT_EQ(targets.exit_code, 0) << targets.err;
+  EXPECT_EQ(read_sequence(work_dir() / name / "targets").frames.size(), 3u) << targets.err;
+  const Result limit = run(env, std::string(kLiveCalibrate) + " --max-views 2 --views-out " + name +
+                                    "/limit --out " + name + "/l.yaml");
+  EXPECT_EQ(read_sequence(work_dir() / name / "limit").frames.size(), 2u) << limit.err;
+}
+
+TEST(LiveCalibration, BadFlagsAndAMissingDeviceAreNamedAndWriteNothing) {
+  const std::string name = out_dir();
+  fs::create_directories(work_dir() / name);
+  const std::string board = " --board 9x6 --square 0.04 --out " + name + "/c.yaml";
+  struct Case {
+    std::string args, message;
+    int exit_code;
+  };
+  const std::vector<Case> cases = {
+      {"calibrate --live" + board, "--live: needs --device DEV", 2},
+      {"calibrate --device /dev/video-emu0 --images x.png" + board, "requires --live", 2},
+      {"calibrate --live --device /dev/video-emu0 --images x.png" + board,
+       "--live: give --live or --images/--sequence/--corners", 2},
+      {"calibrate --live --device /dev/video-missing9 --views-out " + name + "/v" + board,
+       "device error: /dev/video-missing9: ", 5},
+  };
+  for (const Case& c : cases) {
+    const Result r = run("", c.args);
+    EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(work_dir() / name / "c.yaml")) << c.args;
+    EXPECT_FALSE(fs::exists(work_dir() / name / "v")) << c.args;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,128 @@
+#include "calibrate_live.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "omni3d/board/board_detect.h"
+#include "omni3d/calib/calibration.h"
+#include "omni3d/calib/view_coverage.h"
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/sequence.h"
+
+namespace omni3d::apps {
+namespace {
+
+using Camera = UnifiedCamera<double>;
+
+struct KeptView {
+  capture::Frame frame;
+  std::vector<Eigen::Vector2d> corners_px;
+};
+
+struct Progress {
+  int seen = 0;
+  double xi_std = NAN, gamma_std = NAN;
+  std::string calibration = "not yet";
+};
+
+// The newest frame: those queued behind it are older than the detection just done.
+capture::Frame newest_frame(capture::V4l2Device& camera, int stall_ms) {
+  capture::Frame frame = camera.next(std::chrono::milliseconds(stall_ms));
+  while (std::optional<capture::Frame> newer = camera.try_next()) frame = std::move(*newer);
+  return frame;
+}
+
+void recalibrate(const std::vector<KeptView>& kept, const BoardSpec& board,
+                 const Eigen::Vector2d& principal_point, Progress& progress) {
+  std::vector<CalibrationView> views;
+  for (const KeptView& v : kept) views.push_back({std::to_string(v.frame.t_ns), v.corners_px});
+  CalibrationOptions options;
+  options.init.principal_point = principal_point;
+  try {
+    const CalibrationReport report = calibrate(views, board, options);
+    progress.xi_std = report.std_dev[Camera::kXi];
+    progress.gamma_std = std::max(report.std_dev[Camera::kGammaU], report.std_dev[Camera::kGammaV]);
+    progress.calibration = report.brief();
+  } catch (const EstimationError& e) {
+    progress.calibration = std::string("not yet: ") + e.what();
+  }
+}
+
+bool under(double value, double target) {
+  return target > 0 && std::isfinite(value) && value < target;
+}
+
+void print_progress(size_t kept, const Progress& p, const ViewCoverage& coverage) {
+  std::fprintf(stderr,
+               "calibrate: views kept %zu / seen %d  coverage %.0f%%  std xi %.3g gamma %.3g px  "
+               "(%s)\n",
+               kept, p.seen, coverage.percent(), p.xi_std, p.gamma_std, p.calibration.c_str());
+}
+
+void save_views(const std::vector<KeptView>& kept, const std::filesystem::path& views_out,
+                int png_compression) {
+  StagingDir staging(views_out);
+  {
+    SequenceWriter out(staging.path(), /*stereo=*/false, png_compression);
+    for (const KeptView& v : kept) out.add(v.frame.t_ns, v.frame.image, cv::Mat());
+  }
+  staging.commit();
+}
+
+}  // namespace
+
+void collect_live_views(const LiveCalibrationOptions& options, const BoardSpec& board,
+                        const std::filesystem::path& views_out, const std::atomic<bool>& stop) {
+  BoardDetectionOptions detection;
+  detection.mirror_reflection = options.mirror_reflection;
+  const BoardDetector detector(board, detection);
+  capture::V4l2Device camera(options.capture.low_device, options.capture.stream);
+  std::optional<ViewCoverage> coverage;
+  Eigen::Vector2d principal_point = Eigen::Vector2d::Zero();
+  bool have_circle = false;  // the coverage's disc and the principal point guess are the mirror's
+  std::vector<KeptView> kept;
+  Progress progress;
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  while (!stop && (options.capture.frames <= 0 || progress.seen < options.capture.frames) &&
+         (options.capture.duration_s <= 0 || elapsed() < options.capture.duration_s) &&
+         (options.max_views <= 0 || static_cast<int>(kept.size()) < options.max_views) &&
+         !(under(progress.xi_std, options.target_xi_std) &&
+           under(progress.gamma_std, options.target_gamma_std))) {
+    capture::Frame frame = newest_frame(camera, options.capture.stall_ms);
+    ++progress.seen;
+    const BoardDetection found = detector.detect(frame.image);
+    if (!coverage || (found.circle && !have_circle)) {
+      have_circle = found.circle.has_value();
+      std::optional<std::pair<Eigen::Vector2d, double>> disc;
+      if (found.circle) disc = std::pair(found.circle->centre, found.circle->radius_px);
+      coverage.emplace(frame.image.cols, frame.image.rows, ViewCoverageOptions{}, disc);
+      for (const KeptView& v : kept) coverage->keep(v.corners_px, board.cols);
+      principal_point = found.circle ? found.circle->centre
+                                     : Eigen::Vector2d((frame.image.cols - 1) / 2.0,
+                                                       (frame.image.rows - 1) / 2.0);
+    }
+    if (!found.found || !coverage->adds(found.corners_px, board.cols)) continue;
+    coverage->keep(found.corners_px, board.cols);
+    kept.push_back({std::move(frame), found.corners_px});
+    const int every = std::max(1, options.recalibrate_every);
+    if (kept.size() >= 3 && (kept.size() - 3) % every == 0) {
+      recalibrate(kept, board, principal_point, progress);
+    }
+    print_progress(kept.size(), progress, *coverage);
+  }
+  if (kept.empty()) {
+    throw EstimationError("no board view kept in " + std::to_string(progress.seen) + " frames of " +
+                          options.capture.low_device);
+  }
+  save_views(kept, views_out, options.capture.png_compression);
+  std::fprintf(stderr, "calibrate: %zu views saved in %s\n", kept.size(), views_out.c_str());
+}
+
+}  // namespace omni3d::apps
