@@ -19,7 +19,8 @@ namespace {
 using Camera = UnifiedCamera<double>;
 
 struct KeptView {
-  capture::Frame frame;
+  std::int64_t t_ns;
+  cv::Mat image;
   std::vector<Eigen::Vector2d> corners_px;
 };
 
@@ -29,17 +30,10 @@ struct Progress {
   std::string calibration = "not yet";
 };
 
-// The newest frame: those queued behind it are older than the detection just done.
-capture::Frame newest_frame(capture::V4l2Device& camera, int stall_ms) {
-  capture::Frame frame = camera.next(std::chrono::milliseconds(stall_ms));
-  while (std::optional<capture::Frame> newer = camera.try_next()) frame = std::move(*newer);
-  return frame;
-}
-
 void recalibrate(const std::vector<KeptView>& kept, const BoardSpec& board,
                  const Eigen::Vector2d& principal_point, Progress& progress) {
   std::vector<CalibrationView> views;
-  for (const KeptView& v : kept) views.push_back({std::to_string(v.frame.t_ns), v.corners_px});
+  for (const KeptView& v : kept) views.push_back({std::to_string(v.t_ns), v.corners_px});
   CalibrationOptions options;
   options.init.principal_point = principal_point;
   try {
@@ -68,19 +62,24 @@ void save_views(const std::vector<KeptView>& kept, const std::filesystem::path& 
   StagingDir staging(views_out);
   {
     SequenceWriter out(staging.path(), /*stereo=*/false, png_compression);
-    for (const KeptView& v : kept) out.add(v.frame.t_ns, v.frame.image, cv::Mat());
+    for (const KeptView& v : kept) {
+      out.add(v.t_ns, v.image, cv::Mat(),
+              v.image.depth() == CV_16U   ? ImageBits::k16
+              : v.image.depth() == CV_32F ? ImageBits::kFloat
+                                          : ImageBits::k8);
+    }
   }
   staging.commit();
 }
 
 }  // namespace
 
-void collect_live_views(const LiveCalibrationOptions& options, const BoardSpec& board,
-                        const std::filesystem::path& views_out, const std::atomic<bool>& stop) {
+void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOptions& options,
+                        const BoardSpec& board, const std::filesystem::path& views_out,
+                        const std::atomic<bool>& stop) {
   BoardDetectionOptions detection;
   detection.mirror_reflection = options.mirror_reflection;
   const BoardDetector detector(board, detection);
-  capture::V4l2Device camera(options.capture.low_device, options.capture.stream);
   std::optional<ViewCoverage> coverage;
   Eigen::Vector2d principal_point = Eigen::Vector2d::Zero();
   bool have_circle = false;  // the coverage's disc and the principal point guess are the mirror's
@@ -95,22 +94,25 @@ void collect_live_views(const LiveCalibrationOptions& options, const BoardSpec& 
          (options.max_views <= 0 || static_cast<int>(kept.size()) < options.max_views) &&
          !(under(progress.xi_std, options.target_xi_std) &&
            under(progress.gamma_std, options.target_gamma_std))) {
-    capture::Frame frame = newest_frame(camera, options.capture.stall_ms);
+    std::optional<SourceFrame> source_frame = source.next();
+    if (!source_frame) break;
     ++progress.seen;
-    const BoardDetection found = detector.detect(frame.image);
+    const cv::Mat image = camera == 0 ? source_frame->low : source_frame->high;
+    if (image.empty()) continue;  // unreadable: source_frame->unreadable says why
+    const BoardDetection found = detector.detect(image);
     if (!coverage || (found.circle && !have_circle)) {
       have_circle = found.circle.has_value();
       std::optional<std::pair<Eigen::Vector2d, double>> disc;
       if (found.circle) disc = std::pair(found.circle->centre, found.circle->radius_px);
-      coverage.emplace(frame.image.cols, frame.image.rows, ViewCoverageOptions{}, disc);
+      coverage.emplace(image.cols, image.rows, ViewCoverageOptions{}, disc);
       for (const KeptView& v : kept) coverage->keep(v.corners_px, board.cols);
-      principal_point = found.circle ? found.circle->centre
-                                     : Eigen::Vector2d((frame.image.cols - 1) / 2.0,
-                                                       (frame.image.rows - 1) / 2.0);
+      principal_point = found.circle
+                            ? found.circle->centre
+                            : Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
     }
     if (!found.found || !coverage->adds(found.corners_px, board.cols)) continue;
     coverage->keep(found.corners_px, board.cols);
-    kept.push_back({std::move(frame), found.corners_px});
+    kept.push_back({source_frame->t_ns, image, found.corners_px});
     const int every = std::max(1, options.recalibrate_every);
     if (kept.size() >= 3 && (kept.size() - 3) % every == 0) {
       recalibrate(kept, board, principal_point, progress);

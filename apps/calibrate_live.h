@@ -1,5 +1,6 @@
 #pragma once
-// omni3d calibrate --live: views of a board from one V4L2 camera, kept when they add coverage of
+// omni3d calibrate --live: views of a board from one V4L2 camera (or, with --sequence SEQ
+// --realtime, from a sequence replayed at its recorded rate), kept when they add coverage of
 // the image disc or a new board orientation (ViewCoverage), a calibration every few kept views
 // for the progress line (views kept/seen, coverage, the std devs of xi and gamma from the
 // calibration's covariance); it stops when both std devs are under their targets, after
@@ -12,6 +13,7 @@
 
 #include "omni3d/calib/board.h"
 #include "omni3d/capture/stereo_capture.h"
+#include "omni3d/io/frame_source.h"
 
 namespace omni3d::apps {
 
@@ -23,9 +25,11 @@ struct LiveCalibrationOptions {
   bool mirror_reflection = true;
 };
 
-// Writes the kept views into `views_out` (a staging folder renamed in when complete); throws
-// EstimationError when no view was kept, DeviceError for the camera.
-void collect_live_views(const LiveCalibrationOptions& options, const BoardSpec& board,
-                        const std::filesystem::path& views_out, const std::atomic<bool>& stop);
+// The frames of `camera` (0: the source's low images, 1: its high ones) until a stop; writes the
+// kept views into `views_out` (a staging folder renamed in when complete). Throws
+// EstimationError when no view was kept; a source's DeviceError propagates.
+void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOptions& options,
+                        const BoardSpec& board, const std::filesystem::path& views_out,
+                        const std::atomic<bool>& stop);
 
 }  // namespace omni3d::apps

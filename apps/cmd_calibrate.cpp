@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -27,7 +28,9 @@
 #include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/camera_files/files.h"
+#include "omni3d/capture/live_source.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 
@@ -47,7 +50,7 @@ struct CalibrateArgs {
   bool no_mirror = false;
   bool verbose = false;
   int threads = 1;
-  bool live = false;
+  bool live = false, realtime = false;
   LiveCalibrationOptions live_options;
   StreamFlags stream;
   std::string views_out;
@@ -129,15 +132,34 @@ void check_outputs(const CalibrateArgs& args) {
 
 void run(const CalibrateArgs& args);
 
-// The live views are saved (in --views-out, else a temporary folder), then calibrated as
-// `--sequence` would calibrate them.
-void run_live(CalibrateArgs args) {
-  if (args.live_options.capture.low_device.empty()) {
+void check_live_flags(const CalibrateArgs& args) {
+  if (args.live && args.live_options.capture.low_device.empty()) {
     throw InputError("command line", 0, "--live", "needs --device DEV");
   }
-  if (!args.images.empty() || !args.corners.empty() || !args.sequence.empty()) {
+  if (args.live && (!args.images.empty() || !args.corners.empty() || !args.sequence.empty())) {
     throw InputError("command line", 0, "--live", "give --live or --images/--sequence/--corners");
   }
+  if (args.realtime && (args.sequence.empty() || !args.images.empty() || !args.corners.empty())) {
+    throw InputError("command line", 0, "--realtime", "replays a --sequence only");
+  }
+}
+
+// The camera (--live) or the sequence replayed at its recorded rate (--sequence --realtime).
+std::unique_ptr<FrameSource> open_live_source(CalibrateArgs& args) {
+  if (args.realtime) {
+    return std::make_unique<SequenceSource>(
+        read_sequence(args.sequence), 0,
+        std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop));
+  }
+  apply_stream_flags(args.stream, &args.live_options.capture);
+  const capture::CaptureOptions& c = args.live_options.capture;
+  return std::make_unique<capture::LiveCameraSource>(c.low_device, c.stream, c.stall_ms);
+}
+
+// The views are kept as they come and saved (in --views-out, else a temporary folder), then
+// calibrated as `--sequence` would calibrate them.
+void run_live(CalibrateArgs args) {
+  check_live_flags(args);
   check_outputs(args);
   const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
   if (const std::string why = undetectable_board_reason(board); !why.empty()) {
@@ -148,10 +170,13 @@ void run_live(CalibrateArgs args) {
       keep ? fs::path(args.views_out)
            : fs::temp_directory_path() / ("omni3d_live_views_" + std::to_string(::getpid()));
   if (keep) check_output_folder(views, "--views-out");
-  apply_stream_flags(args.stream, &args.live_options.capture);
   args.live_options.mirror_reflection = !args.no_mirror;
-  collect_live_views(args.live_options, board, views, stop_on_signals());
-  args.live = false;
+  {
+    const std::unique_ptr<FrameSource> source = open_live_source(args);
+    collect_live_views(*source, args.sensor == "high" ? 1 : 0, args.live_options, board, views,
+                       stop_on_signals());
+  }
+  args.live = args.realtime = false;
   args.sequence = views.string();
   args.sensor = "low";
   try {
@@ -223,18 +248,22 @@ void add_live_flags(CLI::App* cmd, CalibrateArgs& args) {
       add_stream_flags(cmd, &args.live_options.capture, &args.stream, /*stereo=*/false);
   live_only.push_back(cmd->add_option("--device", args.live_options.capture.low_device,
                                       "--live: the camera's device"));
-  live_only.push_back(cmd->add_option("--views-out", args.views_out,
-                                      "--live: save the kept views here (a sequence folder)"));
-  live_only.push_back(cmd->add_option("--target-xi-std", args.live_options.target_xi_std,
-                                      "--live: stop when xi's std dev is under this")
-                          ->check(FinitePositive));
-  live_only.push_back(cmd->add_option("--target-gamma-std", args.live_options.target_gamma_std,
-                                      "--live: ... and gamma's (px) under this")
-                          ->check(FinitePositive));
-  live_only.push_back(cmd->add_option("--max-views", args.live_options.max_views,
-                                      "--live: stop after keeping N views")
-                          ->check(CLI::PositiveNumber));
+  cmd->add_option("--views-out", args.views_out,
+                  "--live, --realtime: save the kept views here (a sequence folder)");
+  cmd->add_option("--target-xi-std", args.live_options.target_xi_std,
+                  "--live, --realtime: stop when xi's std dev is under this")
+      ->check(FinitePositive);
+  cmd->add_option("--target-gamma-std", args.live_options.target_gamma_std,
+                  "--live, --realtime: ... and gamma's (px) under this")
+      ->check(FinitePositive);
+  cmd->add_option("--max-views", args.live_options.max_views,
+                  "--live, --realtime: stop after keeping N views")
+      ->check(CLI::PositiveNumber);
   for (CLI::Option* option : live_only) option->needs(live);
+  cmd->add_flag("--realtime", args.realtime,
+                "with --sequence: replay it at its recorded rate through --live's view "
+                "selection (frames the detector is too slow for are dropped)")
+      ->excludes(live);
 }
 
 }  // namespace
@@ -273,7 +302,16 @@ void add_calibrate_command(CLI::App& app) {
   add_threads_option(cmd, "--threads", &args->threads, "threads for detection and the solver");
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
   add_live_flags(cmd, *args);
-  cmd->callback([args] { args->live ? run_live(*args) : run(*args); });
+  cmd->callback([args] {
+    if (args->live || args->realtime) return run_live(*args);
+    const LiveCalibrationOptions& o = args->live_options;
+    if (!args->views_out.empty() || o.target_xi_std > 0 || o.target_gamma_std > 0 ||
+        o.max_views > 0) {
+      throw InputError("command line", 0, "--views-out/--target-*-std/--max-views",
+                       "only with --live or --realtime");
+    }
+    run(*args);
+  });
 }
 
 }  // namespace omni3d::apps

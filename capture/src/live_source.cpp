@@ -1,5 +1,6 @@
 #include "omni3d/capture/live_source.h"
 
+#include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <utility>
@@ -89,6 +90,23 @@ CaptureReport LivePairSource::finish() {
   if (thread_.joinable()) thread_.join();
   if (failure_) std::rethrow_exception(failure_);
   return report_;
+}
+
+std::optional<SourceFrame> LiveCameraSource::next() {
+  Frame frame = camera_.next(std::chrono::milliseconds(stall_ms_));
+  int index = seen_++;
+  while (std::optional<Frame> newer = camera_.try_next()) {
+    frame = std::move(*newer);
+    index = seen_++;
+    ++counts_.late;
+    ++counts_.dropped;
+  }
+  ++counts_.delivered;
+  SourceFrame out;
+  out.index = index;
+  out.t_ns = frame.t_ns;
+  out.low = std::move(frame.image);
+  return out;
 }
 
 }  // namespace omni3d::capture

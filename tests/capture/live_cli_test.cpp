@@ -250,6 +250,44 @@ TEST(LiveCalibration, StopsAtTheStdDevTargetsOrTheViewLimit) {
   EXPECT_EQ(read_sequence(work_dir() / name / "limit").frames.size(), 2u) << limit.err;
 }
 
+// The text of a calibration file before its list of images (their paths differ between runs).
+std::string parameters_of(const fs::path& calib_yaml) {
+  const std::string text = read_text_file(calib_yaml);
+  return text.substr(0, text.find("images_used:"));
+}
+
+// A sequence replayed at its recorded rate (1 s a frame: the detector keeps up) through the live
+// view selection: all six distinct views kept, the calibration that of `--sequence` without
+// --realtime, and the replay took the recorded time at least.
+TEST(LiveCalibration, RealtimeReplayOfASequenceKeepsItsViewsAndGivesItsCalibration) {
+  if (!fs::exists(stereo_fixture() / "r")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  {
+    SequenceWriter views(work_dir() / name / "seq", /*stereo=*/false);
+    std::int64_t t_ns = 1'000'000'000;
+    for (const char* camera : {"cam0", "cam1"}) {
+      for (const SequenceFrame& f : read_sequence(stereo_fixture() / "r").frames) {
+        views.add(t_ns += 1'000'000'000, read_image(camera == std::string("cam0") ? f.low : f.high),
+                  cv::Mat(), ImageBits::k16);
+      }
+    }
+  }
+  const std::string calibrate = "calibrate --sequence " + name + "/seq --board 9x6 --square 0.04";
+  const auto start = std::chrono::steady_clock::now();
+  const Result paced =
+      run("", calibrate + " --realtime --views-out " + name + "/views --out " + name + "/rt.yaml",
+          false);
+  const double paced_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(paced.exit_code, 0) << paced.err;
+  EXPECT_GE(paced_s, 5.0) << "the replay did not wait for the recorded times";
+  EXPECT_EQ(read_sequence(work_dir() / name / "views").frames.size(), 6u) << paced.err;
+  const Result all = run("", calibrate + " --out " + name + "/all.yaml", false);
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_EQ(parameters_of(work_dir() / name / "rt.yaml"),
+            parameters_of(work_dir() / name / "all.yaml"));
+}
+
 TEST(LiveCalibration, BadFlagsAndAMissingDeviceAreNamedAndWriteNothing) {
   const std::string name = out_dir();
   fs::create_directories(work_dir() / name);
@@ -265,6 +303,10 @@ TEST(LiveCalibration, BadFlagsAndAMissingDeviceAreNamedAndWriteNothing) {
        "--live: give --live or --images/--sequence/--corners", 2},
       {"calibrate --live --device /dev/video-missing9 --views-out " + name + "/v" + board,
        "device error: /dev/video-missing9: ", 5},
+      {"calibrate --sequence s --realtime --live --device d" + board, "excludes", 2},
+      {"calibrate --images x.png --realtime" + board, "--realtime: replays a --sequence only", 2},
+      {"calibrate --images x.png --views-out " + name + "/v" + board,
+       "only with --live or --realtime", 2},
   };
   for (const Case& c : cases) {
     const Result r = run("", c.args);

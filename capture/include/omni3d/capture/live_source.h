@@ -52,4 +52,23 @@ class LivePairSource : public FrameSource {
   std::thread thread_;
 };
 
+// One live V4L2 camera as a mono FrameSource (the frames in `low`): next() waits for a frame and
+// gives the newest one ready; the older ones queued behind it are dropped and counted. A stall
+// (no frame for stall_ms) or another device failure is thrown as a DeviceError.
+class LiveCameraSource : public FrameSource {
+ public:
+  LiveCameraSource(const std::string& device, const StreamSettings& settings, int stall_ms)
+      : camera_(device, settings), stall_ms_(stall_ms) {}
+  std::optional<SourceFrame> next() override;
+  int size() const override { return 0; }
+  std::filesystem::path mask_dir() const override { return {}; }
+  const SourceCounts& counts() const override { return counts_; }
+
+ private:
+  V4l2Device camera_;
+  int stall_ms_;
+  int seen_ = 0;
+  SourceCounts counts_;
+};
+
 }  // namespace omni3d::capture
