@@ -250,6 +250,25 @@ TEST(LiveCalibration, StopsAtTheStdDevTargetsOrTheViewLimit) {
   EXPECT_EQ(read_sequence(work_dir() / name / "limit").frames.size(), 2u) << limit.err;
 }
 
+// SIGTERM ends a live calibration cleanly: the views kept so far are saved and calibrated.
+TEST(LiveCalibration, SigtermStopsCleanlyAndCalibratesTheViewsKept) {
+  if (!fs::exists(stereo_fixture() / "r")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  const std::string env = emulated_board_views(name);
+  const std::string command =
+      "cd " + work_dir().string() + " && (env LD_PRELOAD=" + OMNI3D_EMU_LIB + " " + env + " " +
+      OMNI3D_BINARY_DIR + "/apps/omni3d " + kLiveCalibrate + " --views-out " + name +
+      "/views --out " + name + "/c.yaml >" + name + "/out.txt 2>&1 & pid=$!; " +
+      "for i in $(seq 300); do grep -q 'views kept 3' " + name +
+      "/out.txt 2>/dev/null && break; sleep 0.1; done; kill -TERM $pid; wait $pid)";
+  const int status = std::system(command.c_str());
+  const std::string out = read_text_file(work_dir() / name / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_GE(read_sequence(work_dir() / name / "views").frames.size(), 3u) << out;
+  EXPECT_TRUE(fs::exists(work_dir() / name / "c.yaml")) << out;
+}
+
 // The text of a calibration file before its list of images (their paths differ between runs).
 std::string parameters_of(const fs::path& calib_yaml) {
   const std::string text = read_text_file(calib_yaml);
