@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,10 +24,61 @@ nlohmann::json summary_of(const fs::path& slam_out) {
   return nlohmann::json::parse(read_text_file(slam_out / "summary.json"));
 }
 
-// A tracker that keeps up with the recorded rate (frames 1 s apart) sees every frame: the same
-// trajectory, byte for byte, as the replay as fast as possible; and the replay took the recorded
-// time at least.
-TEST(Replay, RealtimeGivesTheSameTrajectoryWhenNothingIsLate) {
+// The frame numbers a SLAM run tracked (frames.csv's first column).
+std::vector<int> tracked_frames(const fs::path& slam_out) {
+  std::vector<int> numbers;
+  std::istringstream lines(read_text_file(slam_out / "frames.csv"));
+  std::string line;
+  std::getline(lines, line);  // the header
+  while (std::getline(lines, line)) numbers.push_back(std::stoi(line.substr(0, line.find(','))));
+  return numbers;
+}
+
+// Frames `numbers` of the sequence `from` as a sequence of their own (same times, same pixels).
+void copy_frames(const fs::path& from, const std::vector<int>& numbers, const fs::path& to) {
+  const Sequence sequence = read_sequence(from);
+  SequenceWriter out(to, true);
+  for (int k : numbers) {
+    const SequenceFrame& f = sequence.frames.at(k);
+    out.add(f.t_ns, read_image(f.low), read_image(f.high));
+  }
+}
+
+const std::string kSlamFlags = " --max-features 800 --rig ";
+
+// SLAM on the frames that a paced or live run tracked, offline, gives that run's trajectory and
+// map byte for byte: a frame the tracker was too slow for is dropped, and the others are tracked
+// as if it had never been there. Returns the frames tracked.
+std::vector<int> expect_same_as_offline_on_tracked_frames(const std::string& name,
+                                                          const std::string& sequence,
+                                                          const std::string& run_out) {
+  const std::vector<int> tracked = tracked_frames(work_dir() / name / run_out);
+  copy_frames(work_dir() / name / sequence, tracked, work_dir() / name / (run_out + "_frames"));
+  const Result offline = run("",
+                             "slam " + name + "/" + run_out + "_frames" + kSlamFlags +
+                                 (stereo_fixture() / "RIG_fixture.yaml").string() + " --out " +
+                                 name + "/" + run_out + "_offline",
+                             false);
+  EXPECT_EQ(offline.exit_code, 0) << offline.err;
+  for (const char* file : {"trajectory.tum", "map.ply"}) {
+    EXPECT_EQ(read_text_file(work_dir() / name / run_out / file),
+              read_text_file(work_dir() / name / (run_out + "_offline") / file))
+        << file;
+  }
+  EXPECT_EQ(poses_of(work_dir() / name / run_out / "trajectory.tum").size(), tracked.size());
+  return tracked;
+}
+
+std::vector<int> all_frames(size_t n) {
+  std::vector<int> numbers(n);
+  for (size_t k = 0; k < n; ++k) numbers[k] = static_cast<int>(k);
+  return numbers;
+}
+
+// --realtime waits for the recorded times (frames 1 s apart) and tracks the frames it delivers as
+// offline SLAM on those frames does; the frames it dropped are counted. When none was late (the
+// tracker kept up), that is the trajectory of the replay as fast as possible.
+TEST(Replay, RealtimeTracksTheFramesItDeliversAsOfflineSlamDoes) {
   if (!fs::exists(stereo_fixture() / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
   const Result render = render_drive(name);
@@ -34,9 +87,8 @@ TEST(Replay, RealtimeGivesTheSameTrajectoryWhenNothingIsLate) {
   ASSERT_GE(sequence.frames.size(), 5u);
   const double recorded_s =
       static_cast<double>(sequence.frames.back().t_ns - sequence.frames.front().t_ns) * 1e-9;
-  const std::string slam = "slam " + name + "/render --rig " +
-                           (stereo_fixture() / "RIG_fixture.yaml").string() +
-                           " --max-features 800 --out " + name;
+  const std::string slam = "slam " + name + "/render" + kSlamFlags +
+                           (stereo_fixture() / "RIG_fixture.yaml").string() + " --out " + name;
   const Result fast = run("", slam + "/fast", false);
   ASSERT_EQ(fast.exit_code, 0) << fast.err;
   const auto start = std::chrono::steady_clock::now();
@@ -45,16 +97,22 @@ TEST(Replay, RealtimeGivesTheSameTrajectoryWhenNothingIsLate) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(paced.exit_code, 0) << paced.err;
   EXPECT_GE(paced_s, recorded_s) << "the replay did not wait for the recorded times";
-  const nlohmann::json summary = summary_of(work_dir() / name / "paced");
-  ASSERT_EQ(summary["realtime"]["late"], 0) << "a frame was late: the machine is too loaded for "
-                                               "the test's premise (1 s a frame)";
-  EXPECT_EQ(summary["realtime"]["dropped"], 0);
-  EXPECT_EQ(summary["realtime"]["delivered"], sequence.frames.size());
+  const nlohmann::json realtime = summary_of(work_dir() / name / "paced")["realtime"];
   EXPECT_FALSE(summary_of(work_dir() / name / "fast").contains("realtime"));
-  EXPECT_NE(paced.out.find("realtime: 0 frames late (dropped)"), std::string::npos) << paced.out;
-  const std::string trajectory = read_text_file(work_dir() / name / "fast" / "trajectory.tum");
-  EXPECT_EQ(poses_of(work_dir() / name / "fast" / "trajectory.tum").size(), sequence.frames.size());
-  EXPECT_EQ(read_text_file(work_dir() / name / "paced" / "trajectory.tum"), trajectory);
+  const int late = realtime["late"].get<int>();
+  EXPECT_EQ(realtime["dropped"], late);
+  EXPECT_EQ(realtime["delivered"].get<size_t>() + late, sequence.frames.size());
+  EXPECT_NE(paced.out.find("realtime: " + std::to_string(late) + " frames late (dropped)"),
+            std::string::npos)
+      << paced.out;
+  const std::vector<int> tracked =
+      expect_same_as_offline_on_tracked_frames(name, "render", "paced");
+  EXPECT_EQ(tracked.size(), realtime["delivered"].get<size_t>());
+  if (late == 0) {
+    EXPECT_EQ(tracked, all_frames(sequence.frames.size()));
+    EXPECT_EQ(read_text_file(work_dir() / name / "paced" / "trajectory.tum"),
+              read_text_file(work_dir() / name / "fast" / "trajectory.tum"));
+  }
 }
 
 // The emulated cameras serving a render at 1 frame a second (a pace the tracker keeps up with).
@@ -70,9 +128,10 @@ std::string live_slam() {
          (stereo_fixture() / "RIG_fixture.yaml").string() + " --max-features 800";
 }
 
-// Live SLAM on the emulated cameras, recording: offline SLAM on the recording gives the same
-// trajectory and map, byte for byte (the same frames, numbered alike, the mirror discs found in
-// the same first frame).
+// Live SLAM on the emulated cameras, recording: the recording holds every pair, and offline SLAM
+// on the pairs the live run tracked gives its trajectory and map byte for byte (the same pairs,
+// the mirror discs found in the same first pair). When the tracker kept up (1 s a frame), those
+// are all the pairs of the recording.
 TEST(LiveSlam, AgreesWithOfflineSlamOnTheRecordingItMade) {
   if (!fs::exists(stereo_fixture() / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
@@ -81,25 +140,15 @@ TEST(LiveSlam, AgreesWithOfflineSlamOnTheRecordingItMade) {
   const Result live = run(emulated_render(name), live_slam() + " --frames 6 --record " + name +
                                                      "/rec --out " + name + "/live");
   ASSERT_EQ(live.exit_code, 0) << live.err;
-  const nlohmann::json summary = summary_of(work_dir() / name / "live");
-  ASSERT_EQ(summary["live"]["dropped"], 0) << "a pair was overtaken: the machine is too loaded "
-                                              "for the test's premise (1 s a frame)";
-  EXPECT_EQ(summary["live"]["delivered"], 6);
+  const nlohmann::json counts = summary_of(work_dir() / name / "live")["live"];
+  EXPECT_EQ(counts["delivered"].get<int>() + counts["dropped"].get<int>(), 6);
   EXPECT_NE(live.out.find("capture stopped by frames, 6 pairs"), std::string::npos) << live.out;
   ASSERT_EQ(read_sequence(work_dir() / name / "rec").frames.size(), 6u);
   EXPECT_TRUE(fs::exists(work_dir() / name / "rec" / "capture.json"));
-  const Result offline =
-      run("",
-          "slam " + name + "/rec --rig " + (stereo_fixture() / "RIG_fixture.yaml").string() +
-              " --max-features 800 --out " + name + "/offline",
-          false);
-  ASSERT_EQ(offline.exit_code, 0) << offline.err;
-  for (const char* file : {"trajectory.tum", "map.ply"}) {
-    EXPECT_EQ(read_text_file(work_dir() / name / "live" / file),
-              read_text_file(work_dir() / name / "offline" / file))
-        << file;
+  const std::vector<int> tracked = expect_same_as_offline_on_tracked_frames(name, "rec", "live");
+  if (counts["dropped"] == 0) {
+    EXPECT_EQ(tracked, all_frames(6));
   }
-  EXPECT_EQ(poses_of(work_dir() / name / "live" / "trajectory.tum").size(), 6u);
 }
 
 // Flags that contradict each other, and devices that cannot be had: named, exit 2 (flags) or 5
@@ -275,9 +324,10 @@ std::string parameters_of(const fs::path& calib_yaml) {
   return text.substr(0, text.find("images_used:"));
 }
 
-// A sequence replayed at its recorded rate (1 s a frame: the detector keeps up) through the live
-// view selection: all six distinct views kept, the calibration that of `--sequence` without
-// --realtime, and the replay took the recorded time at least.
+// A sequence replayed at its recorded rate (2 s a frame) through the live view selection: the
+// replay takes the recorded time at least, keeps distinct views of the sequence (a view the
+// detector was too slow for is dropped), and when it kept all six, its calibration is that of
+// `--sequence` without --realtime.
 TEST(LiveCalibration, RealtimeReplayOfASequenceKeepsItsViewsAndGivesItsCalibration) {
   if (!fs::exists(stereo_fixture() / "r")) GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
@@ -286,7 +336,7 @@ TEST(LiveCalibration, RealtimeReplayOfASequenceKeepsItsViewsAndGivesItsCalibrati
     std::int64_t t_ns = 1'000'000'000;
     for (const char* camera : {"cam0", "cam1"}) {
       for (const SequenceFrame& f : read_sequence(stereo_fixture() / "r").frames) {
-        views.add(t_ns += 1'000'000'000, read_image(camera == std::string("cam0") ? f.low : f.high),
+        views.add(t_ns += 2'000'000'000, read_image(camera == std::string("cam0") ? f.low : f.high),
                   cv::Mat(), ImageBits::k16);
       }
     }
@@ -299,12 +349,21 @@ TEST(LiveCalibration, RealtimeReplayOfASequenceKeepsItsViewsAndGivesItsCalibrati
   const double paced_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(paced.exit_code, 0) << paced.err;
-  EXPECT_GE(paced_s, 5.0) << "the replay did not wait for the recorded times";
-  EXPECT_EQ(read_sequence(work_dir() / name / "views").frames.size(), 6u) << paced.err;
-  const Result all = run("", calibrate + " --out " + name + "/all.yaml", false);
-  ASSERT_EQ(all.exit_code, 0) << all.err;
-  EXPECT_EQ(parameters_of(work_dir() / name / "rt.yaml"),
-            parameters_of(work_dir() / name / "all.yaml"));
+  EXPECT_GE(paced_s, 10.0) << "the replay did not wait for the recorded times";
+  const Sequence kept = read_sequence(work_dir() / name / "views");
+  const Sequence all_views = read_sequence(work_dir() / name / "seq");
+  for (const SequenceFrame& f : kept.frames) {
+    const auto same_time = [&](const SequenceFrame& g) { return g.t_ns == f.t_ns; };
+    const auto original = std::find_if(all_views.frames.begin(), all_views.frames.end(), same_time);
+    ASSERT_NE(original, all_views.frames.end()) << f.low;
+    EXPECT_EQ(cv::norm(read_image(f.low), read_image(original->low), cv::NORM_L1), 0.0) << f.low;
+  }
+  if (kept.frames.size() == all_views.frames.size()) {
+    const Result all = run("", calibrate + " --out " + name + "/all.yaml", false);
+    ASSERT_EQ(all.exit_code, 0) << all.err;
+    EXPECT_EQ(parameters_of(work_dir() / name / "rt.yaml"),
+              parameters_of(work_dir() / name / "all.yaml"));
+  }
 }
 
 TEST(LiveCalibration, BadFlagsAndAMissingDeviceAreNamedAndWriteNothing) {
