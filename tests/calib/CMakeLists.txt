@@ -18,6 +18,7 @@ target_link_libraries(realdata_tests PRIVATE omni3d_board omni3d_calib GTest::gt
 target_compile_definitions(realdata_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME realdata_vmrimage COMMAND realdata_tests --gtest_filter=*VMRImage*)
 set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
+set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS realdata_tests)
 omni3d_test(corner_refine_realdata_tests
   SOURCES corner_refine_realdata_test.cpp
   DEPS omni3d_board omni3d_calib omni3d_io opencv_imgproc opencv_calib3d)

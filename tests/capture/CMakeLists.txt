@@ -8,6 +8,7 @@ target_compile_definitions(capture_tests PRIVATE OMNI3D_BINARY_DIR="${CMAKE_BINA
                                                  OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                  OMNI3D_EMU_LIB="$<TARGET_FILE:v4l2_emu>")
 add_dependencies(capture_tests omni3d v4l2_emu)
+set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS capture_tests)
 # The round trip plays the cli_stereo fixture's render through the emulated cameras.
 gtest_discover_tests(capture_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED cli_stereo_inputs)
