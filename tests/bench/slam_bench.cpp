@@ -9,7 +9,8 @@
 // local BA) over the sequence's frames in order, the images read beforehand; BM_Track: the same
 // StereoSlam::track alone on features computed beforehand; BM_Run: every frame of the sequence
 // tracked (features beforehand), then the global BA, with the mean local BA time per keyframe over
-// each third of the run (flat when the window bounds it) and the global BA's time as counters.
+// each third of the run (flat when the window bounds it) and the global BA's time as counters;
+// BM_GlobalBA: the global BA alone over the keyframes of the tracked run (1 and 2 Ceres threads).
 // Argument: 0 SIFT, 1 ORB, 2 AKAZE. items_per_second is stereo frames per second (wall clock).
 #include <benchmark/benchmark.h>
 
@@ -186,12 +187,53 @@ void BM_Run(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(features.size()));
 }
 
+// The global BA of the whole run alone: the sequence tracked once (features beforehand, local BA
+// as `omni3d slam` runs it), then bundle_adjust over every keyframe of a fresh copy of that map
+// per iteration. Arguments: feature type, Ceres threads. Process CPU time beside wall time.
+void BM_GlobalBA(benchmark::State& state) {
+  const Frames* f = frames();
+  if (!f) return state.SkipWithError("set OMNI3D_SLAM_SEQUENCE");
+  const int type = static_cast<int>(state.range(0));
+  static std::map<int, SlamMap> tracked;
+  if (!tracked.count(type)) {
+    StereoSlam slam(f->rig, slam_options(type));
+    const std::vector<FrameFeatures>& features = frame_features(type, 0);
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      slam.track(static_cast<int>(i), static_cast<double>(i), features[i]);
+    }
+    tracked[type] = slam.map();
+  }
+  BundleAdjustmentOptions options = slam_options(type).bundle;
+  options.variable_keyframes = global_window(tracked[type]).variable_keyframes;
+  options.threads = static_cast<int>(state.range(1));
+  BundleAdjustmentReport report;
+  for (auto _ : state) {
+    state.PauseTiming();
+    SlamMap map = tracked[type];
+    state.ResumeTiming();
+    report = bundle_adjust(f->rig, options, &map);
+  }
+  state.counters["keyframes"] = report.variable_keyframes + report.fixed_keyframes;
+  state.counters["points"] = report.landmarks;
+  state.counters["observations"] = report.observations;
+  state.counters["iterations"] = report.iterations;
+  state.counters["final_rms_px"] = report.final_rms_px;
+  state.SetLabel(report.linear_solver);
+}
+
 BENCHMARK(BM_Features)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StereoMatch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TemporalMatch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Track)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Run)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_GlobalBA)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(3);
 
 }  // namespace
 }  // namespace omni3d

@@ -99,6 +99,50 @@ TEST(BundleAdjustment, SparseSchurAboveTheDenseLimitAndLocalWindowHoldsOlderKeyf
   }
 }
 
+// Landmarks that only one keyframe saw (the low and high views of one stereo frame, the newest
+// points of every keyframe) say nothing of the poses: they keep their place in their keyframe,
+// rigidly, whatever their own (noisy) pixels and however the poses move; no depth shrinks toward
+// the sensor (no scale collapse). The poses still come back to the truth from the shared points.
+TEST(BundleAdjustment, LandmarksOfOneStereoFrameStayRigidWithTheirKeyframe) {
+  std::mt19937_64 rng(24);
+  Scene s = make_scene(rng, 6, 300);
+  const std::size_t shared = s.truth.landmarks.size();
+  std::normal_distribution<double> pixel_noise(0.0, 0.7);
+  for (const Eigen::Vector3d& p : testing::make_landmarks(rng, 200).points_in_world) {
+    const int k = static_cast<int>(s.truth.landmarks.size() % 6);
+    const Eigen::Vector3d in_low = s.path[k].inverse() * p;
+    Eigen::Vector2d px_low, px_high;
+    if (in_low.norm() > 12 || !s.rig.low.project(in_low, &px_low) ||
+        !s.rig.high.project(s.rig.high_from_low * in_low, &px_high)) {
+      continue;
+    }
+    const Eigen::Vector2d noise_low(pixel_noise(rng), pixel_noise(rng));
+    const Eigen::Vector2d noise_high(pixel_noise(rng), pixel_noise(rng));
+    s.truth.landmarks.push_back(
+        {p, {{k, Sensor::kLow, px_low + noise_low}, {k, Sensor::kHigh, px_high + noise_high}}});
+  }
+  ASSERT_GT(s.truth.landmarks.size(), shared + 100);
+  SlamMap map = perturbed(rng, s.truth, 0.02, 0.0);
+  // As the SLAM places them: triangulated in the keyframe, put in the world by its (wrong) pose.
+  std::vector<Eigen::Vector3d> in_keyframe;
+  for (std::size_t l = shared; l < map.landmarks.size(); ++l) {
+    const int k = map.landmarks[l].observations.front().keyframe;
+    in_keyframe.push_back(s.path[k].inverse() * s.truth.landmarks[l].point_in_world);
+    map.landmarks[l].point_in_world = map.keyframes[k].world_from_low() * in_keyframe.back();
+  }
+  BundleAdjustmentOptions options = global_window(map);
+  options.max_iterations = 100;
+  const BundleAdjustmentReport r = bundle_adjust(s.rig, options, &map);
+  EXPECT_EQ(r.landmarks, static_cast<int>(shared));  // the one-frame points are not solved
+  EXPECT_LT(r.final_rms_px, 1e-6);
+  for (std::size_t l = shared; l < map.landmarks.size(); ++l) {
+    const Landmark& lm = map.landmarks[l];
+    const Rigid3d world_from_k = map.keyframes[lm.observations.front().keyframe].world_from_low();
+    EXPECT_LT((world_from_k.inverse() * lm.point_in_world - in_keyframe[l - shared]).norm(), 1e-9);
+    EXPECT_LT((lm.point_in_world - s.truth.landmarks[l].point_in_world).norm(), 1e-6) << l;
+  }
+}
+
 TEST(BundleAdjustment, GrossOutliersAreDroppedByTheRobustLossAndTheCut) {
   std::mt19937_64 rng(23);
   Scene s = make_scene(rng, 6, 300);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "omni3d/eval/trajectory_metrics.h"
 #include "synthetic_track.h"
 
@@ -18,14 +20,15 @@ struct SlamRun {
 
 // Frames of the path; `hook` may replace a frame's features (a blank wall, ...).
 template <typename Hook>
-SlamRun run_slam(const SlamOptions& options, const std::vector<Rigid3d>& path, Hook hook) {
+SlamRun run_slam(const SlamOptions& options, const std::vector<Rigid3d>& path, Hook hook,
+                 double max_range_m = 15.0) {
   std::mt19937_64 rng(31);
   const StereoRig rig = testing::synthetic_rig();
   const testing::SyntheticLandmarks lm = testing::make_landmarks(rng, 1200);
   StereoSlam slam(rig, options);
   SlamRun run;
   for (int k = 0; k < static_cast<int>(path.size()); ++k) {
-    FrameFeatures f = testing::observe_frame(rig, path[k], lm);
+    FrameFeatures f = testing::observe_frame(rig, path[k], lm, max_range_m);
     if (!hook(k, &f)) {
       run.logs.push_back(slam.skip(k, k, "missing frame"));
       continue;
@@ -49,6 +52,11 @@ double max_position_error(const eval::Trajectory& est, const std::vector<Rigid3d
 
 bool keep_all(int, FrameFeatures*) { return true; }
 
+int keyframes(const SlamRun& run) {
+  return static_cast<int>(std::count_if(run.logs.begin(), run.logs.end(),
+                                        [](const FrameLog& f) { return f.keyframe; }));
+}
+
 TEST(StereoSlam, NoiseFreeRecoveryToMicroWithAbsolutePose) {
   const std::vector<Rigid3d> path = testing::make_path(12);
   const SlamRun run = run_slam(SlamOptions{}, path, keep_all);
@@ -56,12 +64,48 @@ TEST(StereoSlam, NoiseFreeRecoveryToMicroWithAbsolutePose) {
   EXPECT_EQ(run.logs[0].state, TrackState::kInitialised);
   for (std::size_t k = 1; k < run.logs.size(); ++k) {
     EXPECT_EQ(run.logs[k].state, TrackState::kTracking) << k << " " << run.logs[k].message;
-    EXPECT_TRUE(run.logs[k].keyframe);
     EXPECT_GT(run.logs[k].inliers, 100);
   }
+  // 0.5 m a frame, a keyframe at 1 m: the frames between are tracked against the map only.
+  EXPECT_EQ(keyframes(run), 6);
   // The scale comes from the baseline alone: no alignment of any kind.
   EXPECT_LT(max_position_error(run.trajectory, path), 1e-6);
   EXPECT_LT(run.global.final_rms_px, 1e-3);
+}
+
+// Only the translation criterion: 1.2 m from the last keyframe at 0.5 m a frame (and the path's
+// small sway) makes every third frame a keyframe; the others are tracked, exact, and no keyframe.
+TEST(StereoSlam, KeyframeWhenTheRobotMovedFarEnough) {
+  const std::vector<Rigid3d> path = testing::make_path(12);
+  SlamOptions options;
+  options.keyframe_max_translation_m = 1.2;
+  options.keyframe_min_tracked = 0;
+  options.keyframe_tracked_ratio = 0.0;
+  const SlamRun run = run_slam(options, path, keep_all);
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(run.logs[k].keyframe, k % 3 == 0) << k;
+    EXPECT_NE(run.logs[k].state, TrackState::kLost) << k;
+  }
+  EXPECT_LT(max_position_error(run.trajectory, path), 1e-6);
+}
+
+// Only the tracked-landmark criterion: sensors that see 6 m far lose the last keyframe's
+// landmarks as the robot goes; a keyframe comes when fewer than 60 % of them are tracked, never
+// at every frame, and the run stays exact.
+TEST(StereoSlam, KeyframeWhenTheTrackedShareOfTheLastKeyframesLandmarksFalls) {
+  const std::vector<Rigid3d> path = testing::make_path(16);
+  SlamOptions options;
+  options.keyframe_max_translation_m = 100;
+  options.keyframe_max_rotation_rad = 10;
+  options.keyframe_min_tracked = 0;
+  options.keyframe_tracked_ratio = 0.6;
+  const SlamRun run = run_slam(options, path, keep_all, 6.0);
+  EXPECT_GT(keyframes(run), 2);
+  EXPECT_LT(keyframes(run), 12);
+  for (const FrameLog& log : run.logs) EXPECT_EQ(log.state == TrackState::kLost, false);
+  EXPECT_LT(max_position_error(run.trajectory, path), 1e-6);
+  options.keyframe_tracked_ratio = 0.9;  // a higher bar: more keyframes
+  EXPECT_GT(keyframes(run_slam(options, path, keep_all, 6.0)), keyframes(run));
 }
 
 TEST(StereoSlam, NoiseFreeRecoveryWithThePapersEssentialInitialisation) {
@@ -142,7 +186,7 @@ TEST(StereoSlam, ReturningToTheStartClosesALoopAndStaysExact) {
   }
   SlamOptions options;
   options.loop_closure = true;
-  options.loop_min_separation = 12;
+  options.loop_min_separation = 6;  // keyframes: about every other frame
   const SlamRun run = run_slam(options, path, keep_all);
   int loops = 0;
   for (const FrameLog& log : run.logs)

@@ -79,10 +79,10 @@ inline SensorFeatures observe(const UnifiedCamera<double>& camera, const Rigid3d
 }
 
 inline FrameFeatures observe_frame(const StereoRig& rig, const Rigid3d& world_from_low,
-                                   const SyntheticLandmarks& lm) {
+                                   const SyntheticLandmarks& lm, double max_range = 15.0) {
   const Rigid3d low_from_world = world_from_low.inverse();
-  return {observe(rig.low, low_from_world, lm),
-          observe(rig.high, rig.high_from_low * low_from_world, lm)};
+  return {observe(rig.low, low_from_world, lm, max_range),
+          observe(rig.high, rig.high_from_low * low_from_world, lm, max_range)};
 }
 
 }  // namespace omni3d::testing

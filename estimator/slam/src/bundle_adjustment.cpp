@@ -101,6 +101,25 @@ BundleAdjustmentOptions global_window(const SlamMap& map) {
 
 namespace {
 
+// The Schur solver by size (Fig 11's structure: points eliminated first, Ceres' automatic
+// ordering), the tolerances and threads of the options.
+ceres::Solver::Options solver_options(const BundleAdjustmentOptions& options, int poses) {
+  ceres::Solver::Options solver;
+  if (poses <= options.dense_schur_max_keyframes) {
+    solver.linear_solver_type = ceres::DENSE_SCHUR;
+  } else if (poses < options.iterative_schur_min_keyframes) {
+    solver.linear_solver_type = ceres::SPARSE_SCHUR;
+  } else {
+    solver.linear_solver_type = ceres::ITERATIVE_SCHUR;
+    solver.preconditioner_type = ceres::SCHUR_JACOBI;
+  }
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.num_threads = options.threads;
+  solver.logging_type = ceres::SILENT;
+  return solver;
+}
+
 // One Levenberg-Marquardt solve over the landmarks seen by a variable keyframe.
 void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
            const std::vector<char>& variable, const std::vector<int>& landmarks, SlamMap* map,
@@ -136,20 +155,64 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
   for (int k : used_keyframes)
     (variable[k] ? report->variable_keyframes : report->fixed_keyframes)++;
   if (report->variable_keyframes == 0) return;
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = report->variable_keyframes <= options.dense_schur_max_keyframes
-                                  ? ceres::DENSE_SCHUR
-                                  : ceres::SPARSE_SCHUR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.num_threads = 1;
-  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Options solver = solver_options(options, report->variable_keyframes);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   report->linear_solver = ceres::LinearSolverTypeToString(solver.linear_solver_type);
+  if (solver.linear_solver_type == ceres::ITERATIVE_SCHUR) {
+    report->linear_solver +=
+        std::string(" + ") + ceres::PreconditionerTypeToString(solver.preconditioner_type);
+  }
   report->iterations += static_cast<int>(summary.iterations.size());
 }
 
 }  // namespace
+
+bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
+                       const std::vector<FrameObservation>& observations,
+                       const BundleAdjustmentOptions& options, const std::vector<char>& use,
+                       Rigid3d* world_from_low) {
+  Keyframe frame;
+  frame.set_world_from_low(*world_from_low);
+  std::vector<Eigen::Vector3d> points;  // copies: the landmarks are held
+  points.reserve(observations.size());
+  ceres::Problem::Options problem_options;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::EigenQuaternionManifold quaternion_manifold;
+  ceres::HuberLoss loss(options.huber_px);
+  for (const FrameObservation& o : observations) {
+    if (!use.empty() && !use[o.landmark]) continue;
+    points.push_back(map.landmarks[o.landmark].point_in_world);
+    problem.AddResidualBlock(
+        StereoRigProjectionError::Create(camera_of(rig, o.sensor), sensor_from_low(rig, o.sensor),
+                                         o.pixel),
+        &loss, frame.low_from_world.rotation.coeffs().data(),
+        frame.low_from_world.translation.data(), points.back().data());
+    problem.SetParameterBlockConstant(points.back().data());
+  }
+  if (points.size() < 4) return false;
+  problem.SetManifold(frame.low_from_world.rotation.coeffs().data(), &quaternion_manifold);
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return false;
+  *world_from_low = frame.world_from_low();
+  return true;
+}
+
+std::vector<char> seen_by_two_keyframes(const SlamMap& map) {
+  std::vector<char> out(map.landmarks.size(), 0);
+  for (std::size_t l = 0; l < map.landmarks.size(); ++l) {
+    out[l] = !map.landmarks[l].observations.empty() && single_keyframe(map.landmarks[l]) < 0;
+  }
+  return out;
+}
 
 BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmentOptions& options,
                                      SlamMap* map) {

@@ -20,6 +20,20 @@ std::vector<int> index_of_low(const StereoMatches& stereo, int low_size) {
 
 }  // namespace
 
+template <typename Associations>
+std::vector<FrameObservation> frame_observations(const FrameFeatures& features,
+                                                 const StereoMatches& stereo,
+                                                 const Associations& associations) {
+  const std::vector<int> stereo_of_low = index_of_low(stereo, features.low.size());
+  std::vector<FrameObservation> out;
+  for (const auto& a : associations) {
+    out.push_back({a.landmark, Sensor::kLow, pixel_of(features.low, a.low_feature)});
+    const int s = stereo_of_low[a.low_feature];
+    if (s >= 0) out.push_back({a.landmark, Sensor::kHigh, pixel_of(features.high, stereo[s].high)});
+  }
+  return out;
+}
+
 MotionInitialisation motion_initialisation_from_string(const std::string& name) {
   for (MotionInitialisation m :
        {MotionInitialisation::kAbsolutePose, MotionInitialisation::kEssential}) {
@@ -53,6 +67,9 @@ std::string SlamOptions::invalid_reason() const {
   if (local_window < 1) return "local_window must be >= 1";
   if (relocalise_keyframes < 0) return "relocalise_keyframes must be >= 0";
   if (!(temporal_ratio > 0 && temporal_ratio <= 1)) return "temporal_ratio must be in (0, 1]";
+  if (!(keyframe_tracked_ratio >= 0 && keyframe_tracked_ratio <= 1)) {
+    return "keyframe_tracked_ratio must be in [0, 1]";
+  }
   return "";
 }
 
@@ -130,12 +147,12 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
     log.message =
         "relocalised against keyframe of frame " + std::to_string(map_.keyframes[ref].frame);
   const Rigid3d last_from_cur = world_from_keyframe(last).inverse() * located.world_from_low;
-  const bool moved =
-      last_from_cur.translation.norm() >= options_.keyframe_min_translation_m ||
-      Eigen::AngleAxisd(last_from_cur.rotation).angle() >= options_.keyframe_min_rotation_rad;
-  if (!moved && ref == last) {
-    poses_.push_back({frame, t, last, last_from_cur});
-    if (log.message.empty()) log.message = "still: not a keyframe";
+  if (!needs_keyframe(ref, last_from_cur, log.inliers)) {
+    poses_.push_back({frame, t, last, last_from_cur,
+                      frame_observations(features, stereo, located.associations)});
+    refine_frame(&poses_.back(), {});
+    if (log.message.empty() && last_from_cur.translation.norm() < options_.keyframe_min_translation_m)
+      log.message = "still: not a keyframe";
     return log;
   }
   add_keyframe(frame, t, located.world_from_low, features, std::move(stereo), located.associations);
@@ -270,10 +287,27 @@ void StereoSlam::add_keyframe(int frame, double t, const Rigid3d& world_from_low
     map_.landmarks.push_back({world_from_low * s.point_in_low, {}});
     observe(static_cast<int>(map_.landmarks.size()) - 1, s.low);
   }
+  data.landmarks = static_cast<int>(
+      std::count_if(data.landmark_of_low.begin(), data.landmark_of_low.end(),
+                    [](int l) { return l >= 0; }));
   data.features = std::move(features);
   data.stereo = std::move(stereo);
   data_.push_back(std::move(data));
-  poses_.push_back({frame, t, k, Rigid3d()});
+  poses_.push_back({frame, t, k, Rigid3d(), {}});
+}
+
+bool StereoSlam::needs_keyframe(int ref, const Rigid3d& last_from_cur, int inliers) const {
+  if (ref != static_cast<int>(map_.keyframes.size()) - 1) return true;  // relocalised
+  const double moved = last_from_cur.translation.norm();
+  const double turned = Eigen::AngleAxisd(last_from_cur.rotation).angle();
+  if (moved < options_.keyframe_min_translation_m && turned < options_.keyframe_min_rotation_rad) {
+    return false;
+  }
+  if (moved >= options_.keyframe_max_translation_m || turned >= options_.keyframe_max_rotation_rad) {
+    return true;
+  }
+  return inliers < options_.keyframe_min_tracked ||
+         inliers < options_.keyframe_tracked_ratio * data_[ref].landmarks;
 }
 
 double StereoSlam::local_bundle_adjustment() {
@@ -288,12 +322,21 @@ double StereoSlam::local_bundle_adjustment() {
 }
 
 BundleAdjustmentReport StereoSlam::finish() {
-  BundleAdjustmentOptions options = global_window(map_);
-  options.huber_px = options_.bundle.huber_px;
-  options.max_iterations = options_.bundle.max_iterations;
-  options.max_outlier_px = options_.bundle.max_outlier_px;
-  options.dense_schur_max_keyframes = options_.bundle.dense_schur_max_keyframes;
-  return bundle_adjust(rig_, options, &map_);
+  BundleAdjustmentOptions options = options_.bundle;
+  options.variable_keyframes = global_window(map_).variable_keyframes;
+  const BundleAdjustmentReport report = bundle_adjust(rig_, options, &map_);
+  // The frames between keyframes on the adjusted map: the landmarks the global BA solved.
+  const std::vector<char> solved = seen_by_two_keyframes(map_);
+  for (FramePose& pose : poses_) refine_frame(&pose, solved);
+  return report;
+}
+
+void StereoSlam::refine_frame(FramePose* pose, const std::vector<char>& use) const {
+  if (pose->observations.empty()) return;
+  Rigid3d world_from_low = world_from_keyframe(pose->keyframe) * pose->keyframe_from_low;
+  if (refine_frame_pose(rig_, map_, pose->observations, options_.bundle, use, &world_from_low)) {
+    pose->keyframe_from_low = world_from_keyframe(pose->keyframe).inverse() * world_from_low;
+  }
 }
 
 eval::Trajectory StereoSlam::trajectory() const {

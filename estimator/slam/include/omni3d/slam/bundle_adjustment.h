@@ -65,12 +65,19 @@ struct BundleAdjustmentOptions {
   double huber_px = 1.0;                // robust loss scale, pixels
   int max_iterations = 50;
   int dense_schur_max_keyframes = 30;  // DENSE_SCHUR up to this many poses, SPARSE_SCHUR above
-  double max_outlier_px = 4.0;         // observations above this after solving are dropped
+  // ITERATIVE_SCHUR (conjugate gradients, SCHUR_JACOBI preconditioner) from this many poses: the
+  // reduced camera matrix of a long run is too big to factor each iteration.
+  int iterative_schur_min_keyframes = 500;
+  double function_tolerance = 1e-6;  // Ceres' relative cost change that ends the solve
+  double max_outlier_px = 4.0;       // observations above this after solving are dropped
+  // Ceres' num_threads (Jacobians and the Schur elimination). Ceres sums in thread order, so the
+  // result is bit-identical only for a fixed count: the runs that must be reproducible keep 1.
+  int threads = 1;
 };
 
 struct BundleAdjustmentReport {
   int variable_keyframes = 0, fixed_keyframes = 0, landmarks = 0, observations = 0;
-  std::string linear_solver;
+  std::string linear_solver;  // and its preconditioner for ITERATIVE_SCHUR
   double initial_rms_px = 0, final_rms_px = 0;
   int iterations = 0;
   int outliers_removed = 0;
@@ -86,6 +93,24 @@ BundleAdjustmentOptions global_window(const SlamMap& map);
 // sensors) constrains no pose and moves rigidly with it. Deterministic (one thread).
 BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmentOptions& options,
                                      SlamMap* map);
+
+// Motion-only BA (ORB-SLAM's pose optimisation): the pose of a frame that is not a keyframe from
+// its observations of map landmarks, the landmarks held. `landmark` of each observation indexes
+// map.landmarks (Observation::keyframe is unused). Huber loss as options.huber_px; observations
+// of landmarks that `use` rejects are left out. Returns false (pose unchanged) with fewer than
+// 4 observations.
+struct FrameObservation {
+  int landmark = -1;
+  Sensor sensor = Sensor::kLow;
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+};
+bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
+                       const std::vector<FrameObservation>& observations,
+                       const BundleAdjustmentOptions& options, const std::vector<char>& use,
+                       Rigid3d* world_from_low);
+
+// Whether each landmark is seen by two keyframes or more (solved by the global BA).
+std::vector<char> seen_by_two_keyframes(const SlamMap& map);
 
 // Pixel residual of one observation (nullopt when the point does not project).
 bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const Landmark& landmark,

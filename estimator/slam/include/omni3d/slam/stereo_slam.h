@@ -43,8 +43,18 @@ struct SlamOptions {
   int min_features = 40;                     // per image, else the frame is skipped
   int min_stereo_matches = 15;               // else the frame is skipped
   int min_inliers = 15;                      // tracked landmarks needed to accept a motion
-  double keyframe_min_translation_m = 0.05;  // a frame that moved less is not a keyframe
+  // Keyframes, after ORB-SLAM's and basalt's criteria: a tracked frame that moved less than the
+  // minimum since the last keyframe (standing still) is never one; otherwise it is one when it
+  // moved or turned beyond the maximum, when it tracks fewer than keyframe_min_tracked landmarks,
+  // or when it tracks less than keyframe_tracked_ratio of the last keyframe's landmarks (the view
+  // has changed). Other frames are tracked against the last keyframe's landmarks and keep their
+  // pose relative to it; they add nothing to the map and to the BA.
+  double keyframe_min_translation_m = 0.05;
   double keyframe_min_rotation_rad = 0.05;
+  double keyframe_max_translation_m = 1.0;
+  double keyframe_max_rotation_rad = 0.25;
+  int keyframe_min_tracked = 100;
+  double keyframe_tracked_ratio = 0.5;
   int local_window = 5;            // keyframes optimised by the local BA
   int relocalise_keyframes = 5;    // older keyframes tried when the last one fails
   BundleAdjustmentOptions bundle;  // robust loss, iterations (variable_keyframes unused)
@@ -105,12 +115,14 @@ class StereoSlam {
     std::vector<int> stereo_of_low;     // index into stereo per low feature, or -1
     std::vector<int> landmark_of_low;   // landmark per low feature, or -1
     std::vector<int> landmark_of_high;  // landmark per high feature, or -1
+    int landmarks = 0;                  // low features with a landmark
   };
   struct FramePose {
     int frame;
     double t;
     int keyframe;
     Rigid3d keyframe_from_low;
+    std::vector<FrameObservation> observations;  // a frame that is no keyframe: what it tracked
   };
   struct Association {
     int low_feature, landmark;
@@ -129,7 +141,12 @@ class StereoSlam {
                            std::string* why_not, bool* ok) const;
   void add_keyframe(int frame, double t, const Rigid3d& world_from_low, FrameFeatures features,
                     StereoMatches stereo, const std::vector<Association>& associations);
+  // Whether a frame tracked against keyframe `ref` at last_from_cur with `inliers` becomes one.
+  bool needs_keyframe(int ref, const Rigid3d& last_from_cur, int inliers) const;
   double local_bundle_adjustment();
+  // Motion-only BA of a frame that is no keyframe, held to landmarks that `use` accepts (all when
+  // empty); its pose is kept relative to its keyframe.
+  void refine_frame(FramePose* pose, const std::vector<char>& use) const;
   // After keyframe k was added: place recognition, geometric check, pose graph, merge, global BA.
   bool close_loop(int k, std::string* message);
   int vote_loop_candidate(int k, int* votes) const;
