@@ -73,15 +73,22 @@ TEST(StereoSlam, NoiseFreeRecoveryToMicroWithAbsolutePose) {
   EXPECT_LT(run.global.final_rms_px, 1e-3);
 }
 
+// Keyframe options with the translation and tracked-share criteria as given, the others out of
+// reach.
+SlamOptions keyframe_criterion(double max_translation_m, double tracked_ratio) {
+  SlamOptions o;
+  o.keyframe_max_translation_m = max_translation_m;
+  o.keyframe_max_rotation_rad = 10;
+  o.keyframe_min_tracked = 0;
+  o.keyframe_tracked_ratio = tracked_ratio;
+  return o;
+}
+
 // Only the translation criterion: 1.2 m from the last keyframe at 0.5 m a frame (and the path's
 // small sway) makes every third frame a keyframe; the others are tracked, exact, and no keyframe.
 TEST(StereoSlam, KeyframeWhenTheRobotMovedFarEnough) {
   const std::vector<Rigid3d> path = testing::make_path(12);
-  SlamOptions options;
-  options.keyframe_max_translation_m = 1.2;
-  options.keyframe_min_tracked = 0;
-  options.keyframe_tracked_ratio = 0.0;
-  const SlamRun run = run_slam(options, path, keep_all);
+  const SlamRun run = run_slam(keyframe_criterion(1.2, 0.0), path, keep_all);
   for (int k = 0; k < 12; ++k) {
     EXPECT_EQ(run.logs[k].keyframe, k % 3 == 0) << k;
     EXPECT_NE(run.logs[k].state, TrackState::kLost) << k;
@@ -94,18 +101,13 @@ TEST(StereoSlam, KeyframeWhenTheRobotMovedFarEnough) {
 // at every frame, and the run stays exact.
 TEST(StereoSlam, KeyframeWhenTheTrackedShareOfTheLastKeyframesLandmarksFalls) {
   const std::vector<Rigid3d> path = testing::make_path(16);
-  SlamOptions options;
-  options.keyframe_max_translation_m = 100;
-  options.keyframe_max_rotation_rad = 10;
-  options.keyframe_min_tracked = 0;
-  options.keyframe_tracked_ratio = 0.6;
-  const SlamRun run = run_slam(options, path, keep_all, 6.0);
+  const SlamRun run = run_slam(keyframe_criterion(100, 0.6), path, keep_all, 6.0);
   EXPECT_GT(keyframes(run), 2);
   EXPECT_LT(keyframes(run), 12);
-  for (const FrameLog& log : run.logs) EXPECT_EQ(log.state == TrackState::kLost, false);
+  for (const FrameLog& log : run.logs) EXPECT_NE(log.state, TrackState::kLost) << log.frame;
   EXPECT_LT(max_position_error(run.trajectory, path), 1e-6);
-  options.keyframe_tracked_ratio = 0.9;  // a higher bar: more keyframes
-  EXPECT_GT(keyframes(run_slam(options, path, keep_all, 6.0)), keyframes(run));
+  // A higher bar: more keyframes.
+  EXPECT_GT(keyframes(run_slam(keyframe_criterion(100, 0.9), path, keep_all, 6.0)), keyframes(run));
 }
 
 TEST(StereoSlam, NoiseFreeRecoveryWithThePapersEssentialInitialisation) {

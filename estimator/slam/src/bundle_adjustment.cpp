@@ -120,27 +120,42 @@ ceres::Solver::Options solver_options(const BundleAdjustmentOptions& options, in
   return solver;
 }
 
+// A Ceres problem of eq 20's residuals under one Huber loss; the manifold and the loss outlive
+// the problem's use of them.
+struct RigProblem {
+  explicit RigProblem(double huber_px) : loss(huber_px), problem(problem_options()) {}
+  static ceres::Problem::Options problem_options() {
+    ceres::Problem::Options o;
+    o.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    return o;
+  }
+  void add(const StereoRig& rig, Sensor sensor, const Eigen::Vector2d& pixel,
+           PoseBlock* low_from_world, Eigen::Vector3d* point_in_world) {
+    problem.AddResidualBlock(StereoRigProjectionError::Create(camera_of(rig, sensor),
+                                                              sensor_from_low(rig, sensor), pixel),
+                             &loss, low_from_world->rotation.coeffs().data(),
+                             low_from_world->translation.data(), point_in_world->data());
+  }
+  ceres::EigenQuaternionManifold quaternion_manifold;
+  ceres::HuberLoss loss;
+  ceres::Problem problem;
+};
+
 // One Levenberg-Marquardt solve over the landmarks seen by a variable keyframe.
 void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
            const std::vector<char>& variable, const std::vector<int>& landmarks, SlamMap* map,
            BundleAdjustmentReport* report) {
-  ceres::Problem::Options problem_options;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  ceres::EigenQuaternionManifold quaternion_manifold;
-  ceres::HuberLoss loss(options.huber_px);
+  RigProblem rig_problem(options.huber_px);
+  ceres::Problem& problem = rig_problem.problem;
+  ceres::EigenQuaternionManifold& quaternion_manifold = rig_problem.quaternion_manifold;
   std::set<int> used_keyframes;
   report->observations = 0;
   for (int l : landmarks) {
     Landmark& lm = map->landmarks[l];
     for (const Observation& o : lm.observations) {
       Keyframe& kf = map->keyframes[o.keyframe];
-      problem.AddResidualBlock(
-          StereoRigProjectionError::Create(camera_of(rig, o.sensor), sensor_from_low(rig, o.sensor),
-                                           o.pixel),
-          &loss, kf.low_from_world.rotation.coeffs().data(), kf.low_from_world.translation.data(),
-          lm.point_in_world.data());
+      rig_problem.add(rig, o.sensor, o.pixel, &kf.low_from_world, &lm.point_in_world);
       ++report->observations;
       if (used_keyframes.insert(o.keyframe).second) {
         problem.SetManifold(kf.low_from_world.rotation.coeffs().data(), &quaternion_manifold);
@@ -176,24 +191,17 @@ bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
   frame.set_world_from_low(*world_from_low);
   std::vector<Eigen::Vector3d> points;  // copies: the landmarks are held
   points.reserve(observations.size());
-  ceres::Problem::Options problem_options;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  ceres::EigenQuaternionManifold quaternion_manifold;
-  ceres::HuberLoss loss(options.huber_px);
+  RigProblem rig_problem(options.huber_px);
   for (const FrameObservation& o : observations) {
     if (!use.empty() && !use[o.landmark]) continue;
     points.push_back(map.landmarks[o.landmark].point_in_world);
-    problem.AddResidualBlock(
-        StereoRigProjectionError::Create(camera_of(rig, o.sensor), sensor_from_low(rig, o.sensor),
-                                         o.pixel),
-        &loss, frame.low_from_world.rotation.coeffs().data(),
-        frame.low_from_world.translation.data(), points.back().data());
-    problem.SetParameterBlockConstant(points.back().data());
+    rig_problem.add(rig, o.sensor, o.pixel, &frame.low_from_world, &points.back());
+    rig_problem.problem.SetParameterBlockConstant(points.back().data());
   }
   if (points.size() < 4) return false;
-  problem.SetManifold(frame.low_from_world.rotation.coeffs().data(), &quaternion_manifold);
+  ceres::Problem& problem = rig_problem.problem;
+  problem.SetManifold(frame.low_from_world.rotation.coeffs().data(),
+                      &rig_problem.quaternion_manifold);
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.max_num_iterations = options.max_iterations;

@@ -104,14 +104,17 @@ bool StereoSlam::close_loop(int k, std::string* message) {
   if (!loop.success || static_cast<int>(loop.associations.size()) < options_.loop_min_inliers) {
     return false;
   }
-  correct_with_pose_graph(j, k, loop.world_from_low);
-  merge_landmarks(k, loop.associations);
   LoopClosure closure;
+  closure.before = trajectory();
+  correct_with_pose_graph(j, k, loop.world_from_low);
+  closure.after_pose_graph = trajectory();
+  merge_landmarks(k, loop.associations);
   closure.frame = map_.keyframes[k].frame;
   closure.matched_frame = map_.keyframes[j].frame;
   closure.inliers = static_cast<int>(loop.associations.size());
   closure.votes = votes;
   closure.global = finish();
+  closure.after = trajectory();
   loops_.push_back(closure);
   *message = "loop closed with the keyframe of frame " + std::to_string(closure.matched_frame) +
              " (" + std::to_string(votes) + " votes, " + std::to_string(closure.inliers) +

@@ -151,7 +151,8 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
     poses_.push_back({frame, t, last, last_from_cur,
                       frame_observations(features, stereo, located.associations)});
     refine_frame(&poses_.back(), {});
-    if (log.message.empty() && last_from_cur.translation.norm() < options_.keyframe_min_translation_m)
+    if (log.message.empty() &&
+        last_from_cur.translation.norm() < options_.keyframe_min_translation_m)
       log.message = "still: not a keyframe";
     return log;
   }
@@ -287,9 +288,8 @@ void StereoSlam::add_keyframe(int frame, double t, const Rigid3d& world_from_low
     map_.landmarks.push_back({world_from_low * s.point_in_low, {}});
     observe(static_cast<int>(map_.landmarks.size()) - 1, s.low);
   }
-  data.landmarks = static_cast<int>(
-      std::count_if(data.landmark_of_low.begin(), data.landmark_of_low.end(),
-                    [](int l) { return l >= 0; }));
+  data.landmarks = static_cast<int>(std::count_if(
+      data.landmark_of_low.begin(), data.landmark_of_low.end(), [](int l) { return l >= 0; }));
   data.features = std::move(features);
   data.stereo = std::move(stereo);
   data_.push_back(std::move(data));
@@ -303,7 +303,8 @@ bool StereoSlam::needs_keyframe(int ref, const Rigid3d& last_from_cur, int inlie
   if (moved < options_.keyframe_min_translation_m && turned < options_.keyframe_min_rotation_rad) {
     return false;
   }
-  if (moved >= options_.keyframe_max_translation_m || turned >= options_.keyframe_max_rotation_rad) {
+  if (moved >= options_.keyframe_max_translation_m ||
+      turned >= options_.keyframe_max_rotation_rad) {
     return true;
   }
   return inliers < options_.keyframe_min_tracked ||

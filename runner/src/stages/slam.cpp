@@ -131,8 +131,12 @@ nlohmann::json loop_metrics(const SequenceSlamResult& with, const SequenceSlamRe
                       {"before", score(without.trajectory, truth, lengths)},
                       {"after", score(with.trajectory, truth, lengths)}};
   if (!with.loops.empty()) {
-    j["first_frame"] = with.loops.front().frame;
-    j["first_matched_frame"] = with.loops.front().matched_frame;
+    const StereoSlam::LoopClosure& first = with.loops.front();
+    j["first_frame"] = first.frame;
+    j["first_matched_frame"] = first.matched_frame;
+    j["first_closure"] = {{"before", score(first.before, truth, lengths)},
+                          {"after_pose_graph", score(first.after_pose_graph, truth, lengths)},
+                          {"after", score(first.after, truth, lengths)}};
   }
   j["after_ate_rmse_pct_of_path"] =
       j["after"]["ate_rmse_m"].get<double>() / j["after"]["path_length_m"].get<double>() * 100.0;
@@ -177,7 +181,9 @@ std::string table_note(const SequenceSlamResult& result, const std::filesystem::
   if (!result.loops.empty()) {
     note << " " << result.loops.size() << " loop closures, the first at frame "
          << result.loops.front().frame << " with frame " << result.loops.front().matched_frame
-         << "; 'before loop closure' is the same SLAM without loop closure.";
+         << "; 'before loop closure' is the same SLAM without loop closure; the rows 'up to the "
+         << "first closure' score the trajectory of the frames up to it as it was just before, "
+         << "after the pose graph, and after the global BA that follows.";
   }
   return note.str();
 }
@@ -227,6 +233,14 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   if (metrics.contains("loop")) {
     rows.push_back(table_row(ours + ", before loop closure", metrics["loop"]["before"]));
     rows.push_back(table_row(ours + ", after loop closure", metrics["loop"]["after"]));
+    if (metrics["loop"].contains("first_closure")) {
+      const nlohmann::json& first = metrics["loop"]["first_closure"];
+      const std::string at = "up to the first closure (frame " +
+                             std::to_string(metrics["loop"]["first_frame"].get<int>()) + "): ";
+      rows.push_back(table_row(at + "before it", first["before"]));
+      rows.push_back(table_row(at + "after the pose graph", first["after_pose_graph"]));
+      rows.push_back(table_row(at + "after pose graph + global BA", first["after"]));
+    }
   } else {
     rows.push_back(table_row(ours, metrics["slam"]));
   }

@@ -40,9 +40,9 @@ struct SlamOptions {
   MotionInitialisation initialisation = MotionInitialisation::kAbsolutePose;
   AbsolutePoseOptions absolute;
   EssentialMotionOptions essential;
-  int min_features = 40;                     // per image, else the frame is skipped
-  int min_stereo_matches = 15;               // else the frame is skipped
-  int min_inliers = 15;                      // tracked landmarks needed to accept a motion
+  int min_features = 40;        // per image, else the frame is skipped
+  int min_stereo_matches = 15;  // else the frame is skipped
+  int min_inliers = 15;         // tracked landmarks needed to accept a motion
   // Keyframes, after ORB-SLAM's and basalt's criteria: a tracked frame that moved less than the
   // minimum since the last keyframe (standing still) is never one; otherwise it is one when it
   // moved or turned beyond the maximum, when it tracks fewer than keyframe_min_tracked landmarks,
@@ -105,6 +105,8 @@ class StereoSlam {
   struct LoopClosure {
     int frame = -1, matched_frame = -1, inliers = 0, votes = 0;
     BundleAdjustmentReport global;
+    // trajectory() up to this closure's frame: as it was, after the pose graph, after the BA.
+    eval::Trajectory before, after_pose_graph, after;
   };
   const std::vector<LoopClosure>& loops() const { return loops_; }
 
