@@ -143,6 +143,22 @@ TEST(BundleAdjustment, LandmarksOfOneStereoFrameStayRigidWithTheirKeyframe) {
   }
 }
 
+// The solver for long runs: conjugate gradients on the reduced camera system, SCHUR_JACOBI.
+TEST(BundleAdjustment, IterativeSchurAboveItsLimitRecoversTheTruth) {
+  std::mt19937_64 rng(25);
+  const Scene s = make_scene(rng, 8, 300);
+  SlamMap map = perturbed(rng, s.truth, 0.02, 0.02);
+  BundleAdjustmentOptions options = global_window(map);
+  options.max_iterations = 100;
+  options.dense_schur_max_keyframes = 2;
+  options.iterative_schur_min_keyframes = 3;
+  const BundleAdjustmentReport r = bundle_adjust(s.rig, options, &map);
+  EXPECT_EQ(r.linear_solver, "ITERATIVE_SCHUR + SCHUR_JACOBI");
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_LT((map.keyframes[k].world_from_low().translation - s.path[k].translation).norm(), 1e-6);
+  }
+}
+
 TEST(BundleAdjustment, GrossOutliersAreDroppedByTheRobustLossAndTheCut) {
   std::mt19937_64 rng(23);
   Scene s = make_scene(rng, 6, 300);
