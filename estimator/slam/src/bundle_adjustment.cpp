@@ -101,27 +101,61 @@ BundleAdjustmentOptions global_window(const SlamMap& map) {
 
 namespace {
 
+// The Schur solver by size (Fig 11's structure: points eliminated first, Ceres' automatic
+// ordering), the tolerances and threads of the options.
+ceres::Solver::Options solver_options(const BundleAdjustmentOptions& options, int poses) {
+  ceres::Solver::Options solver;
+  if (poses <= options.dense_schur_max_keyframes) {
+    solver.linear_solver_type = ceres::DENSE_SCHUR;
+  } else if (poses < options.iterative_schur_min_keyframes) {
+    solver.linear_solver_type = ceres::SPARSE_SCHUR;
+  } else {
+    solver.linear_solver_type = ceres::ITERATIVE_SCHUR;
+    solver.preconditioner_type = ceres::SCHUR_JACOBI;
+  }
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.num_threads = options.threads;
+  solver.logging_type = ceres::SILENT;
+  return solver;
+}
+
+// A Ceres problem of eq 20's residuals under one Huber loss; the manifold and the loss outlive
+// the problem's use of them.
+struct RigProblem {
+  explicit RigProblem(double huber_px) : loss(huber_px), problem(problem_options()) {}
+  static ceres::Problem::Options problem_options() {
+    ceres::Problem::Options o;
+    o.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    return o;
+  }
+  void add(const StereoRig& rig, Sensor sensor, const Eigen::Vector2d& pixel,
+           PoseBlock* low_from_world, Eigen::Vector3d* point_in_world) {
+    problem.AddResidualBlock(StereoRigProjectionError::Create(camera_of(rig, sensor),
+                                                              sensor_from_low(rig, sensor), pixel),
+                             &loss, low_from_world->rotation.coeffs().data(),
+                             low_from_world->translation.data(), point_in_world->data());
+  }
+  ceres::EigenQuaternionManifold quaternion_manifold;
+  ceres::HuberLoss loss;
+  ceres::Problem problem;
+};
+
 // One Levenberg-Marquardt solve over the landmarks seen by a variable keyframe.
 void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
            const std::vector<char>& variable, const std::vector<int>& landmarks, SlamMap* map,
            BundleAdjustmentReport* report) {
-  ceres::Problem::Options problem_options;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  ceres::EigenQuaternionManifold quaternion_manifold;
-  ceres::HuberLoss loss(options.huber_px);
+  RigProblem rig_problem(options.huber_px);
+  ceres::Problem& problem = rig_problem.problem;
+  ceres::EigenQuaternionManifold& quaternion_manifold = rig_problem.quaternion_manifold;
   std::set<int> used_keyframes;
   report->observations = 0;
   for (int l : landmarks) {
     Landmark& lm = map->landmarks[l];
     for (const Observation& o : lm.observations) {
       Keyframe& kf = map->keyframes[o.keyframe];
-      problem.AddResidualBlock(
-          StereoRigProjectionError::Create(camera_of(rig, o.sensor), sensor_from_low(rig, o.sensor),
-                                           o.pixel),
-          &loss, kf.low_from_world.rotation.coeffs().data(), kf.low_from_world.translation.data(),
-          lm.point_in_world.data());
+      rig_problem.add(rig, o.sensor, o.pixel, &kf.low_from_world, &lm.point_in_world);
       ++report->observations;
       if (used_keyframes.insert(o.keyframe).second) {
         problem.SetManifold(kf.low_from_world.rotation.coeffs().data(), &quaternion_manifold);
@@ -136,20 +170,57 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
   for (int k : used_keyframes)
     (variable[k] ? report->variable_keyframes : report->fixed_keyframes)++;
   if (report->variable_keyframes == 0) return;
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = report->variable_keyframes <= options.dense_schur_max_keyframes
-                                  ? ceres::DENSE_SCHUR
-                                  : ceres::SPARSE_SCHUR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.num_threads = 1;
-  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Options solver = solver_options(options, report->variable_keyframes);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   report->linear_solver = ceres::LinearSolverTypeToString(solver.linear_solver_type);
+  if (solver.linear_solver_type == ceres::ITERATIVE_SCHUR) {
+    report->linear_solver +=
+        std::string(" + ") + ceres::PreconditionerTypeToString(solver.preconditioner_type);
+  }
   report->iterations += static_cast<int>(summary.iterations.size());
 }
 
 }  // namespace
+
+bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
+                       const std::vector<FrameObservation>& observations,
+                       const BundleAdjustmentOptions& options, const std::vector<char>& use,
+                       Rigid3d* world_from_low) {
+  Keyframe frame;
+  frame.set_world_from_low(*world_from_low);
+  std::vector<Eigen::Vector3d> points;  // copies: the landmarks are held
+  points.reserve(observations.size());
+  RigProblem rig_problem(options.huber_px);
+  for (const FrameObservation& o : observations) {
+    if (!use.empty() && !use[o.landmark]) continue;
+    points.push_back(map.landmarks[o.landmark].point_in_world);
+    rig_problem.add(rig, o.sensor, o.pixel, &frame.low_from_world, &points.back());
+    rig_problem.problem.SetParameterBlockConstant(points.back().data());
+  }
+  if (points.size() < 4) return false;
+  ceres::Problem& problem = rig_problem.problem;
+  problem.SetManifold(frame.low_from_world.rotation.coeffs().data(),
+                      &rig_problem.quaternion_manifold);
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return false;
+  *world_from_low = frame.world_from_low();
+  return true;
+}
+
+std::vector<char> seen_by_two_keyframes(const SlamMap& map) {
+  std::vector<char> out(map.landmarks.size(), 0);
+  for (std::size_t l = 0; l < map.landmarks.size(); ++l) {
+    out[l] = !map.landmarks[l].observations.empty() && single_keyframe(map.landmarks[l]) < 0;
+  }
+  return out;
+}
 
 BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmentOptions& options,
                                      SlamMap* map) {
