@@ -14,6 +14,7 @@ option(OMNI3D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMNI3D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(OMNI3D_SANITIZE "Build with ASan and UBSan (scripts/sanitize.sh)" OFF)
 option(OMNI3D_FUZZ "Also build the libFuzzer executable, with clang (scripts/fuzz.sh)" OFF)
+option(OMNI3D_TSAN "Build with ThreadSanitizer (scripts/tsan.sh)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -59,8 +59,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--list-variants", flags->list_variants,
                 "print the swept variants, 'K STAGE/LABEL' a line, and run nothing");
   cmd->add_flag("--print", flags->print, "print the reports' tables to stdout");
-  add_threads_option(cmd, "--threads", &flags->threads,
-                     "worker threads for the stages (0: all cores)")
+  add_threads_option(
+      cmd, "--threads", &flags->threads,
+      "worker threads (0: all cores): a stage uses them all, a swept stage runs that many "
+      "variants at once; the outputs are the same for any count")
       ->capture_default_str();
   cmd->callback([flags, only_variant]() {
     const bool task = only_variant->count() > 0;

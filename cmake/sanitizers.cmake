@@ -3,6 +3,8 @@
 #     every target, halting on the first report.
 #   OMNI3D_FUZZ (clang only; implies OMNI3D_SANITIZE): libFuzzer's coverage instrumentation on
 #     every target too, and tests/fuzz builds the fuzzing executable omni3d_fuzz.
+#   OMNI3D_TSAN: ThreadSanitizer on every target (not with OMNI3D_SANITIZE: TSan excludes ASan);
+#     scripts/tsan.sh builds the threaded tests with it in build-tsan/.
 # scripts/sanitize.sh and scripts/fuzz.sh share one such build in build-asan/ (clang, both on), so
 # CI compiles the libraries with the sanitizers once for the tests and the fuzzer alike.
 if(OMNI3D_FUZZ)
@@ -25,6 +27,13 @@ if(OMNI3D_SANITIZE)
   # aligned allocator, while Debian's (uninstrumented) Ceres still assumes it: memory allocated
   # on one side and freed on the other was a bad-free in Eigen::BDCSVD (issue 16's note).
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+if(OMNI3D_TSAN)
+  if(OMNI3D_SANITIZE)
+    message(FATAL_ERROR "OMNI3D_TSAN and OMNI3D_SANITIZE exclude each other")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_compile_options(-Wno-unknown-warning-option)  # the GCC-only -Wshadow=local

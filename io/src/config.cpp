@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -22,8 +23,13 @@ struct ConfigNode::Overrides {
   std::map<std::string, ConfigNode> by_path;  // full key path -> the node read instead
 };
 
+// yaml-cpp's nodes are not safe to read from two threads at once (a read caches a sequence's size
+// and a node's type in the tree), and the variants of a sweep, which run on several threads, read
+// one document and mark its keys: every access to the tree or to used_key_positions holds `mutex`.
+// Recursive because the reads call one another; never held while another document's is taken.
 struct ConfigNode::Document {
   std::string file;
+  std::recursive_mutex mutex;
   std::set<int> used_key_positions;  // YAML::Mark::pos of every key node that was read
 };
 
@@ -43,6 +49,27 @@ YAML::Node child_by_key(const YAML::Node& map, const std::string& key) {
     }
   }
   return YAML::Node(YAML::NodeType::Undefined);
+}
+
+// The node at a dotted key below `node`, its full key path in *path; an invalid node, and in
+// *missing the first part that is absent (relative to `node`), when there is none.
+YAML::Node node_at_dotted_key(const YAML::Node& node, const std::string& dotted_key,
+                              std::string* path, std::string* missing) {
+  const std::string base = *path;
+  YAML::Node at;
+  at.reset(node);  // rebinds; operator= would write into the document
+  std::stringstream parts(dotted_key);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    const YAML::Node child = child_by_key(at, part);
+    *path = child_path(*path, part);
+    if (!child) {
+      *missing = path->substr(base.empty() ? 0 : base.size() + 1);
+      return child;
+    }
+    at.reset(child);
+  }
+  return at;
 }
 
 }  // namespace
@@ -72,23 +99,43 @@ ConfigNode ConfigNode::load(const std::filesystem::path& file) {
   return root;
 }
 
-bool ConfigNode::is_map() const { return node_->node.IsMap(); }
-bool ConfigNode::is_sequence() const { return node_->node.IsSequence(); }
-bool ConfigNode::is_scalar() const { return node_->node.IsScalar(); }
-bool ConfigNode::is_null() const { return !node_->node.IsDefined() || node_->node.IsNull(); }
+bool ConfigNode::is_map() const {
+  const std::lock_guard lock(doc_->mutex);
+  return node_->node.IsMap();
+}
+bool ConfigNode::is_sequence() const {
+  const std::lock_guard lock(doc_->mutex);
+  return node_->node.IsSequence();
+}
+bool ConfigNode::is_scalar() const {
+  const std::lock_guard lock(doc_->mutex);
+  return node_->node.IsScalar();
+}
+bool ConfigNode::is_null() const {
+  const std::lock_guard lock(doc_->mutex);
+  return !node_->node.IsDefined() || node_->node.IsNull();
+}
 
 const std::string& ConfigNode::file() const { return doc_->file; }
-int ConfigNode::line() const { return line_of(node_->node); }
+int ConfigNode::line() const {
+  const std::lock_guard lock(doc_->mutex);
+  return line_of(node_->node);
+}
 
 InputError ConfigNode::error(const std::string& message) const {
   return InputError(doc_->file, line(), path_, message);
 }
 
 std::optional<ConfigNode> ConfigNode::find(const std::string& key) const {
+  return child(key, /*mark_used=*/true);
+}
+
+std::optional<ConfigNode> ConfigNode::child(const std::string& key, bool mark_used) const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_map()) throw error("expected a mapping with key '" + key + "'");
   for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
     if (it->first.as<std::string>() == key) {
-      doc_->used_key_positions.insert(it->first.Mark().pos);
+      if (mark_used) doc_->used_key_positions.insert(it->first.Mark().pos);
       const std::string path = child_path(path_, key);
       if (overrides_) {
         const auto replaced = overrides_->by_path.find(path);
@@ -109,6 +156,7 @@ ConfigNode ConfigNode::at(const std::string& key) const {
 }
 
 bool ConfigNode::has(const std::string& key) const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_map()) return false;
   for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
     if (it->first.as<std::string>() == key) return true;
@@ -117,6 +165,7 @@ bool ConfigNode::has(const std::string& key) const {
 }
 
 std::vector<std::string> ConfigNode::keys() const {
+  const std::lock_guard lock(doc_->mutex);
   std::vector<std::string> out;
   if (!is_map()) return out;
   for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
@@ -126,6 +175,7 @@ std::vector<std::string> ConfigNode::keys() const {
 }
 
 int ConfigNode::key_line(const std::string& key) const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_map()) return 0;
   for (auto it = node_->node.begin(); it != node_->node.end(); ++it) {
     if (it->first.as<std::string>() == key) return line_of(it->first);
@@ -134,6 +184,7 @@ int ConfigNode::key_line(const std::string& key) const {
 }
 
 std::vector<ConfigNode> ConfigNode::items() const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_sequence()) throw error("expected a sequence");
   std::vector<ConfigNode> out;
   for (size_t i = 0; i < node_->node.size(); ++i) {
@@ -143,9 +194,13 @@ std::vector<ConfigNode> ConfigNode::items() const {
   return out;
 }
 
-size_t ConfigNode::size() const { return node_->node.size(); }
+size_t ConfigNode::size() const {
+  const std::lock_guard lock(doc_->mutex);
+  return node_->node.size();
+}
 
 double ConfigNode::as_double(double min, double max) const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_scalar()) throw error("expected a number");
   double value = 0.0;
   try {
@@ -163,6 +218,7 @@ double ConfigNode::as_double(double min, double max) const {
 }
 
 int ConfigNode::as_int(int min, int max) const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_scalar()) throw error("expected an integer");
   long long value = 0;
   try {
@@ -178,11 +234,13 @@ int ConfigNode::as_int(int min, int max) const {
 }
 
 std::string ConfigNode::as_string() const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_scalar()) throw error("expected a string");
   return node_->node.Scalar();
 }
 
 bool ConfigNode::as_bool() const {
+  const std::lock_guard lock(doc_->mutex);
   if (!is_scalar()) throw error("expected true or false");
   try {
     return node_->node.as<bool>();
@@ -235,6 +293,7 @@ std::string ConfigNode::get_or<std::string>(const std::string& key,
 }
 
 void ConfigNode::check_all_used() const {
+  const std::lock_guard lock(doc_->mutex);
   if (is_sequence()) {
     for (const ConfigNode& item : items()) item.check_all_used();
     return;
@@ -263,29 +322,26 @@ ConfigNode ConfigNode::with_overrides(
   auto overrides = std::make_shared<Overrides>();
   if (overrides_) *overrides = *overrides_;
   for (const auto& [dotted_key, value] : dotted_key_values) {
-    YAML::Node original;
-    original.reset(node_->node);  // rebinds; operator= would write into the document
-    std::string path = path_;
-    std::stringstream parts(dotted_key);
-    std::string part;
-    while (std::getline(parts, part, '.')) {
-      const YAML::Node child = child_by_key(original, part);
-      if (!child) {
-        throw value.error("sets '" + dotted_key + "', but " +
-                          (path_.empty() ? std::string("the mapping") : path_) + " has no key '" +
-                          child_path(path, part).substr(path_.empty() ? 0 : path_.size() + 1) +
-                          "'");
+    std::string path = path_, missing;
+    {
+      const std::lock_guard lock(doc_->mutex);
+      const YAML::Node original = node_at_dotted_key(node_->node, dotted_key, &path, &missing);
+      if (missing.empty()) {
+        ConfigNode(doc_, std::make_shared<Impl>(Impl{original}), path).mark_all_used();
       }
-      original.reset(child);
-      path = child_path(path, part);
     }
-    ConfigNode(doc_, std::make_shared<Impl>(Impl{original}), path).mark_all_used();
+    if (!missing.empty()) {  // value's document has its own lock: taken after this one's
+      throw value.error("sets '" + dotted_key + "', but " +
+                        (path_.empty() ? std::string("the mapping") : path_) + " has no key '" +
+                        missing + "'");
+    }
     overrides->by_path.insert_or_assign(path, value);
   }
   return ConfigNode(doc_, node_, path_, overrides);
 }
 
 void ConfigNode::mark_all_used() const {
+  const std::lock_guard lock(doc_->mutex);
   if (is_sequence()) {
     for (const ConfigNode& item : items()) item.mark_all_used();
   } else if (is_map()) {
@@ -296,29 +352,18 @@ void ConfigNode::mark_all_used() const {
   }
 }
 
-namespace {
-
-nlohmann::json values_below(const ConfigNode& node) {
-  if (node.is_map()) {
-    nlohmann::json out = nlohmann::json::object();
-    for (const std::string& key : node.keys()) out[key] = values_below(node.at(key));
-    return out;
-  }
-  if (node.is_sequence()) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const ConfigNode& item : node.items()) out.push_back(values_below(item));
-    return out;
-  }
-  return node.is_null() ? nlohmann::json() : nlohmann::json(node.as_string());
-}
-
-}  // namespace
-
 nlohmann::json ConfigNode::to_json() const {
-  const std::set<int> used_before = doc_->used_key_positions;  // at() marks what it reads
-  nlohmann::json out = values_below(*this);
-  doc_->used_key_positions = used_before;
-  return out;
+  if (is_map()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const std::string& key : keys()) out[key] = child(key, /*mark_used=*/false)->to_json();
+    return out;
+  }
+  if (is_sequence()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const ConfigNode& item : items()) out.push_back(item.to_json());
+    return out;
+  }
+  return is_null() ? nlohmann::json() : nlohmann::json(as_string());
 }
 
 }  // namespace omni3d

@@ -10,6 +10,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/io/parallel.h"
 #include "omni3d/reports/figures.h"
 #include "omni3d/reports/format.h"
 #include "omni3d/reports/report.h"
@@ -65,8 +66,9 @@ void validate_stage_result(const std::string& stage_name, const json& result,
   }
 }
 
+// One write per line: the variants of a sweep report from several threads.
 void progress(const RunOptions& options, const std::string& line) {
-  if (options.progress) std::cerr << line << std::endl;
+  if (options.progress) std::cerr << line + "\n" << std::flush;
 }
 
 // Runs one stage (or one variant of a swept stage) into ctx.out_dir and checks its result.
@@ -172,10 +174,31 @@ json run_variant(const StageSpec& spec, const SweepVariant& v, StageContext& ctx
   return cache.restore(ctx.scenario_name, spec.name, v.label, dest);
 }
 
+// Every variant of a swept stage, into ctx.out_dir/<label>, on up to options.threads workers at
+// once, each stage run with its share of the threads; the results in variant order. A variant
+// shares nothing with another but its read-only inputs (params, earlier stages), so the results,
+// and the error when one fails (for_each_index_in_parallel), are those of a run on one thread.
+std::vector<json> run_variants(const StageSpec& spec, const StageContext& ctx,
+                               const RunOptions& options) {
+  const std::vector<SweepVariant>& variants = spec.sweep->variants;
+  const int threads = resolved_thread_count(options.threads);
+  const int workers = static_cast<int>(std::min(static_cast<size_t>(threads), variants.size()));
+  StageContext shared = ctx;
+  if (workers > 1) shared.threads = threads / workers;
+  fs::create_directories(ctx.out_dir);  // before the variants create their folders in it
+  std::vector<json> results(variants.size());
+  for_each_index_in_parallel(variants.size(), workers, [&](size_t k) {
+    StageContext variant_ctx = shared;  // run_variant sets its out_dir
+    progress(options, "  " + spec.name + " variant " + variants[k].label);
+    results[k] =
+        run_variant(spec, variants[k], variant_ctx, options, ctx.out_dir / variants[k].label);
+  });
+  return results;
+}
+
 // A swept stage: every variant in its own folder with the same seed; metrics by label, and one
 // table with a row per variant (the values it sets, then the chosen metrics).
-json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& options) {
-  const fs::path stage_dir = ctx.out_dir;
+json run_sweep(const StageSpec& spec, const StageContext& ctx, const RunOptions& options) {
   json variants = json::object(), files = json::array(), rows = json::array();
   std::vector<std::string> set_keys;  // every key some variant sets, in order of appearance
   for (const SweepVariant& v : spec.sweep->variants) {
@@ -188,9 +211,10 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
   json columns = json::array({"variant"});
   for (const std::string& key : set_keys) columns.push_back(key);
   for (const std::string& metric : spec.sweep->table_metrics) columns.push_back(metric);
-  for (const SweepVariant& v : spec.sweep->variants) {
-    progress(options, "  " + spec.name + " variant " + v.label);
-    json result = run_variant(spec, v, ctx, options, stage_dir / v.label);
+  const std::vector<json> results = run_variants(spec, ctx, options);
+  for (size_t k = 0; k < results.size(); ++k) {
+    const SweepVariant& v = spec.sweep->variants[k];
+    const json& result = results[k];
     for (const json& f : result.value("files", json::array())) {
       files.push_back(v.label + "/" + f.get<std::string>());
     }
@@ -202,7 +226,6 @@ json run_sweep(const StageSpec& spec, StageContext& ctx, const RunOptions& optio
     rows.push_back(row);
     variants[v.label] = result["metrics"];
   }
-  ctx.out_dir = stage_dir;
   json table = {{"title", "Sweep of " + spec.name + " (" + spec.type + ")"},
                 {"columns", columns},
                 {"rows", rows},

@@ -401,6 +401,89 @@ TEST_F(RunnerTest, VariantTasksMergeIntoTheSameBytesAsALocalRun) {
   EXPECT_EQ(read_text_file(dir_ / "merged2/sweep/one/mid/echo.json"), "stored\n");
 }
 
+// Two swept stages of 5 and 4 variants: the echo, and triangulation on exact projections (a real
+// stage with random draws), then a target and checks.
+const char* kThreadsSweep = R"(name: threads
+seed: 5
+stages:
+  - name: echo
+    type: echo
+    params:
+      metrics: {a: 1.5, nested: {b: 2.0}}
+    sweep:
+      key: metrics.a
+      values: [1, 2, 3, 4, 5]
+      table: [a, nested.b]
+  - name: designs
+    type: triangulation_distance
+    params:
+      sensor:
+        mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
+        camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, 511.5]}
+      baseline: 0.10
+      noise_px: 0.2
+      distances: [1, 5]
+      azimuths: 4
+      elevation_deg: -10
+      trials: 3
+    sweep:
+      product:
+        - {key: baseline, values: [0.10, 0.20], labels: [b10, b20]}
+        - {key: noise_px, values: [0.2, 0.5], labels: [n02, n05]}
+      table: [d1m.optimal_mean_pct, d5m.optimal_mean_pct]
+      target: {metric: d5m.optimal_mean_pct, max: 3.0}
+checks:
+  - metric: designs.variants.b20_n02.d5m.optimal_mean_pct
+    max: 3
+)";
+
+TEST_F(RunnerTest, SweepOnTwoThreadsWritesTheSameBytesAsOnOne) {
+  const Scenario s = load_scenario(write("threads.yaml", kThreadsSweep));
+  RunOptions options;
+  options.check = true;
+  std::map<int, std::map<std::string, std::string>> bytes;
+  for (int threads : {1, 2}) {
+    options.threads = threads;
+    options.out_dir = dir_ / ("t" + std::to_string(threads));
+    run_scenarios({s}, options);
+    bytes[threads] = folder_bytes(options.out_dir);
+  }
+  EXPECT_EQ(bytes[1], bytes[2]);
+  EXPECT_EQ(bytes[2].count("threads/echo/v5/echo.json"), 1u);
+  const auto metrics = nlohmann::json::parse(bytes[2].at("threads/metrics.json"));
+  const auto& designs = metrics["stages"]["designs"]["metrics"]["variants"];
+  ASSERT_EQ(designs.size(), 4u);
+  // The same draws for every design: twice the baseline gives a smaller error at 5 m.
+  EXPECT_LT(designs["b20_n02"]["d5m"]["optimal_mean_pct"].get<double>(),
+            designs["b10_n02"]["d5m"]["optimal_mean_pct"].get<double>());
+
+  // Through the variant cache (filled on 2 threads): the same bytes again.
+  options.variant_cache = dir_ / "cache";
+  options.out_dir = dir_ / "cached";
+  run_scenarios({s}, options);
+  EXPECT_EQ(folder_bytes(dir_ / "cached"), bytes[1]);
+}
+
+TEST_F(RunnerTest, SweepOnTwoThreadsFailsWithTheErrorOfOneThread) {
+  const Scenario s = load_scenario(
+      write("fail.yaml",
+            "name: fails\nseed: 1\nstages:\n  - name: e\n    type: echo\n    params:\n"
+            "      metrics: {a: 1}\n      fail: ''\n    sweep:\n      key: fail\n"
+            "      values: ['', 'variant 1 failed', '', 'variant 3 failed', '']\n"));
+  for (int threads : {1, 2}) {
+    RunOptions options;
+    options.threads = threads;
+    options.out_dir = dir_ / "out";
+    try {
+      run_scenarios({s}, options);
+      FAIL() << threads;
+    } catch (const EstimationError& e) {
+      EXPECT_STREQ(e.what(), "variant 1 failed") << threads;
+    }
+    expect_no_output("fails");
+  }
+}
+
 TEST_F(RunnerTest, OnlyVariantOutOfRangeIsBadInput) {
   const Scenario s = load_scenario(write("sweep.yaml", kSweep));
   RunOptions task;

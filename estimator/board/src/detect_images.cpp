@@ -1,38 +1,17 @@
 #include "omni3d/board/detect_images.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <thread>
 
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/limits.h"
+#include "omni3d/io/parallel.h"
 
 namespace omni3d {
 
 void for_each_image_in_parallel(size_t count, int threads,
                                 const std::function<void(size_t)>& work) {
-  std::vector<std::exception_ptr> errors(count);
-  std::atomic<size_t> next{0};
-  const auto worker = [&] {
-    for (size_t i = next++; i < count; i = next++) {
-      try {
-        work(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  check_limit(threads, limits::kMaxThreads, "command line", 0, "--threads");
-  std::vector<std::thread> pool;
-  const size_t pool_size = std::min(static_cast<size_t>(std::max(1, threads)), count);
-  for (size_t t = 1; t < pool_size; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& thread : pool) thread.join();
-  for (const std::exception_ptr& error : errors) {
-    if (error) std::rethrow_exception(error);  // the first in index order
-  }
+  for_each_index_in_parallel(count, threads, work);
 }
 
 void check_view_count(size_t count, const std::string& flag) {

@@ -6,6 +6,7 @@
 //     params:
 //       metrics: {a: 1.5, nested: {b: 2}}   # numbers, possibly nested
 //       fail: "message"                      # optional: the stage throws an EstimationError
+//                                            # (none when empty: a sweep can fail some variants)
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "stages.h"
@@ -27,7 +28,7 @@ nlohmann::json run_echo_stage(const ConfigNode& params, StageContext& ctx) {
   if (!metrics.is_object()) throw params.at("metrics").error("expected a mapping of numbers");
   const auto fail = params.find("fail");
   ctx.params_read();
-  if (fail) {
+  if (fail && !fail->as_string().empty()) {
     write_file_atomic(ctx.out_dir / "partial.txt", "written before the failure\n");
     throw EstimationError(fail->as_string());
   }

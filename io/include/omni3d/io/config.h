@@ -9,6 +9,9 @@
 //   for (const ConfigNode& obj : root.at("objects").items()) { ... }
 //   root.check_all_used();                                   // unknown keys are errors
 //
+// Safe to use from several threads at once, also on copies of one node (the variants of a sweep
+// read one document): each document has a lock.
+//
 // yaml-cpp stays behind this interface: nothing outside omni3d_io includes it.
 #include <filesystem>
 #include <limits>
@@ -91,6 +94,8 @@ class ConfigNode {
   struct Overrides;
   ConfigNode(std::shared_ptr<Document> doc, std::shared_ptr<Impl> node, std::string path,
              std::shared_ptr<const Overrides> overrides = nullptr);
+  // find(), marking the key as read only with `mark_used`.
+  std::optional<ConfigNode> child(const std::string& key, bool mark_used) const;
 
   std::shared_ptr<Document> doc_;
   std::shared_ptr<Impl> node_;

@@ -31,8 +31,10 @@ struct RunOptions {
   std::filesystem::path out_dir = "out";  // each scenario writes out_dir/<scenario name>/
   std::filesystem::path repo_dir = ".";   // relative paths in scenarios resolve against this
   bool check = false;                     // evaluate the checks, write junit.xml
-  int threads = 0;                        // passed to the stages; 0: all cores
-  bool progress = false;                  // progress lines on stderr
+  // 0: all cores. A stage runs with them all; a swept stage runs its variants on this many
+  // workers at once (each variant's stage with its share), and writes the same bytes as on 1.
+  int threads = 0;
+  bool progress = false;  // progress lines on stderr
   // With check: compare each check with the stored baseline in this folder (baseline.h) too.
   std::filesystem::path baseline_dir;
   bool update_baseline = false;  // with check: rewrite the baselines in baseline_dir instead

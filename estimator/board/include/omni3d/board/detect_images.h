@@ -17,9 +17,9 @@
 
 namespace omni3d {
 
-// Runs work(i) for every i in [0, count) on up to `threads` threads (each i once, in any order),
-// then rethrows the first exception in index order. Per-image work that stores its result at
-// index i therefore gives the same results, and the same error, for any thread count.
+// for_each_index_in_parallel (io/parallel.h): work(i) for every image i on up to `threads`
+// threads; per-image work that stores its result at index i gives the same results, and the same
+// error (the first in index order), for any thread count.
 void for_each_image_in_parallel(size_t count, int threads, const std::function<void(size_t)>& work);
 
 // The checks every set of calibration images gets before any board is searched for, each an
