@@ -12,3 +12,8 @@ omni3d_library(omni3d_sim
 # texture.cpp's batch loops likewise (AVX-512 and AVX2 clones), and tracer.cpp's packet filling.
 set_source_files_properties(src/reflected_rays.cpp src/texture.cpp src/tracer.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+if(OMNI3D_TSAN)
+  # No clones under ThreadSanitizer, which breaks their load-time resolver (src/target_clones.h).
+  set_property(SOURCE src/reflected_rays.cpp src/texture.cpp src/tracer.cpp APPEND PROPERTY
+    COMPILE_DEFINITIONS OMNI3D_TSAN)
+endif()

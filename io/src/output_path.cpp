@@ -72,14 +72,28 @@ bool contains(const fs::path& ancestor, const fs::path& path) {
          ancestor_end;
 }
 
+// The user's home folder in the password database, empty when unknown. getpwuid_r, not getpwuid
+// (a static buffer): the variants of a sweep check their output folders on several threads.
+fs::path home_in_passwd() {
+  std::vector<char> buffer(16384);
+  passwd entry{};
+  passwd* user = nullptr;
+  int error = 0;
+  while ((error = ::getpwuid_r(::getuid(), &entry, buffer.data(), buffer.size(), &user)) ==
+             ERANGE &&
+         buffer.size() < (1u << 20)) {
+    buffer.resize(2 * buffer.size());
+  }
+  if (error != 0 || user == nullptr || user->pw_dir == nullptr) return {};
+  return user->pw_dir;
+}
+
 bool is_home_folder(const fs::path& canonical) {
   std::vector<fs::path> homes;
   if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
     homes.emplace_back(home);
   }
-  if (const passwd* user = ::getpwuid(::getuid()); user != nullptr && user->pw_dir != nullptr) {
-    homes.emplace_back(user->pw_dir);
-  }
+  if (fs::path home = home_in_passwd(); !home.empty()) homes.push_back(std::move(home));
   return std::any_of(homes.begin(), homes.end(),
                      [&](const fs::path& home) { return canonical_or_self(home) == canonical; });
 }

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "omni3d/sim/texture.h"
+#include "target_clones.h"
 
 namespace omni3d::sim {
 
@@ -98,9 +99,9 @@ struct BatchConstants {
 // The batch loop: camera rays (mx, my, mz) -> reflected rays. Compiled for AVX-512, AVX2 and
 // the baseline (chosen at load time); no contraction into FMA (-ffp-contract=off for this file),
 // so all three give the same bits.
-__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void reflect_batch(
-    const BatchConstants& k, int count, const double* __restrict mx, const double* __restrict my,
-    const double* __restrict mz, ReflectedRayBatch* out) {
+OMNI3D_TARGET_CLONES void reflect_batch(const BatchConstants& k, int count,
+                                        const double* __restrict mx, const double* __restrict my,
+                                        const double* __restrict mz, ReflectedRayBatch* out) {
   // Local copies, so that the loop's stores cannot alias them (then it vectorises).
   const double c00 = k.rc(0, 0), c01 = k.rc(0, 1), c02 = k.rc(0, 2), c10 = k.rc(1, 0),
                c11 = k.rc(1, 1), c12 = k.rc(1, 2), c20 = k.rc(2, 0), c21 = k.rc(2, 1),

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "target_clones.h"
+
 namespace omni3d::sim {
 
 double board_reflectance(const CheckerboardPattern& p, double x, double y) {
@@ -31,7 +33,7 @@ std::vector<std::uint64_t> octave_seeds(const ValueNoiseTexture& n) {
 // vectorise; each is compiled for AVX-512 (x86-64-v4: 64-bit multiplies and conversions in
 // vectors), AVX2 and the baseline, chosen at load time. No contraction into FMA
 // (-ffp-contract=off for this file), so every clone gives the bits of the scalar formula.
-#define OMNI3D_TEXTURE_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#define OMNI3D_TEXTURE_CLONES OMNI3D_TARGET_CLONES
 
 // One octave of value noise added to sum[k]: lattice spacing feature_size / scale, the corner
 // values hash_uniform(octave seed, i, j) with mix64(octave seed) = `mixed`, bilinear with a

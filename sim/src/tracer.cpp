@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <variant>
 
+#include "target_clones.h"
+
 namespace omni3d::sim {
 
 namespace {
@@ -46,9 +48,8 @@ void face_axes(int axis, int* s_axis, int* t_axis) {
 // Lanes [0, lanes) of `packet` from rays first .. first + lanes - 1 of the batch (the others
 // inactive); returns how many lanes hold a ray. Compiled for AVX-512, AVX2 and the baseline:
 // the float conversions are exact roundings, the same in each.
-__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) int fill_packet(
-    const ReflectedRayBatch& rays, int first, int lanes, RTCRayHit16* __restrict packet,
-    int* __restrict valid) {
+OMNI3D_TARGET_CLONES int fill_packet(const ReflectedRayBatch& rays, int first, int lanes,
+                                     RTCRayHit16* __restrict packet, int* __restrict valid) {
   const double* __restrict ok = rays.valid.data() + first;
   const double *__restrict ox = rays.ox.data() + first, *__restrict oy = rays.oy.data() + first,
                           *__restrict oz = rays.oz.data() + first;
