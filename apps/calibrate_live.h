@@ -1,0 +1,35 @@
+#pragma once
+// omni3d calibrate --live: views of a board from one V4L2 camera (or, with --sequence SEQ
+// --realtime, from a sequence replayed at its recorded rate), kept when they add coverage of
+// the image disc or a new board orientation (ViewCoverage), a calibration every few kept views
+// for the progress line (views kept/seen, coverage, the std devs of xi and gamma from the
+// calibration's covariance); it stops when both std devs are under their targets, after
+// --max-views, --frames or --duration, or on SIGINT/SIGTERM. The kept views are saved as a mono
+// sequence folder (io/SEQUENCE.md), from which `calibrate --sequence` makes the calibration: the
+// result of the live run is that of the offline rerun by construction.
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "omni3d/calib/board.h"
+#include "omni3d/capture/stereo_capture.h"
+#include "omni3d/io/frame_source.h"
+
+namespace omni3d::apps {
+
+struct LiveCalibrationOptions {
+  capture::CaptureOptions capture;  // low_device: the camera; stream; frames; duration_s
+  double target_xi_std = 0, target_gamma_std = 0;  // 0: no target
+  int max_views = 0;                               // 0: no limit
+  int recalibrate_every = 3;                       // kept views between two calibrations
+  bool mirror_reflection = true;
+};
+
+// The frames of `camera` (0: the source's low images, 1: its high ones) until a stop; writes the
+// kept views into `views_out` (a staging folder renamed in when complete). Throws
+// EstimationError when no view was kept; a source's DeviceError propagates.
+void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOptions& options,
+                        const BoardSpec& board, const std::filesystem::path& views_out,
+                        const std::atomic<bool>& stop);
+
+}  // namespace omni3d::apps
