@@ -3,7 +3,10 @@
 # cores): `omni3d run` with --threads 1, then --threads N, REPEAT times alternately, each timed by
 # /usr/bin/time (wall, and CPU = user + system), and the two output folders compared byte for byte
 # (diff -r; the script fails when they differ). Prints the median wall and CPU time of each, the
-# speed-up of the medians, and the load before and after. Not part of ctest.
+# speed-up of the medians, and the load before and after. Not part of ctest. With the kernel's
+# autogroup scheduling (Debian's default) a session gets a fair share of the CPU against the
+# other busy sessions, not of its threads: on a shared machine N threads then get no more CPU than
+# one, and only a quiet machine shows the speed-up.
 #
 #   tests/bench/sweep_threads.sh [SCENARIO] [OUT_DIR]   # default: the 24-design study
 #   env: OMNI3D_BUILD (default build/), THREADS (default: the number of cores), REPEAT (default 3)
@@ -27,6 +30,12 @@ for ((run = 1; run <= repeat; ++run)); do
   done
 done
 echo "load after       $(cut -d' ' -f1-3 /proc/loadavg)"
+if [[ "$(cat /proc/sys/kernel/sched_autogroup_enabled 2>/dev/null)" == 1 ]] &&
+  awk -v c="$(nproc)" '{ exit !($1 > c / 2) }' /proc/loadavg; then
+  echo "note             autogroup scheduling is on and other sessions are busy: this session" \
+    "gets its share of the cores whatever its thread count, so the wall times compare only on" \
+    "a quiet machine"
+fi
 if ! diff -r "$out/threads1" "$out/threads$threads" >/dev/null; then
   echo "FAIL: the outputs of --threads 1 and --threads $threads differ (diff -r $out/threads1" \
     "$out/threads$threads)" >&2
