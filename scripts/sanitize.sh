@@ -20,10 +20,12 @@ export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:strict_string_checks=1:check_
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Leaks inside Debian's libraries, each explained in the file.
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
-# e2e.* run the paper's scenarios on 1024 x 1024 renders and CliStereo.* stereo-calibrate them
-# (minutes each under the sanitizers); the one end-to-end scenario that runs is mirror_fidelity.
-# cli_stereo.inputs (the small render the command-line tests share, ~15 s) runs: without it ctest
-# skips every test that needs it (CliOutput, KillTest, the capture tests).
-SLOW='^e2e[.]|^CliStereo[.]|^report[.]browser_e2e_reports$'
+# Left out by time (tests/fuzz/README.md has the measured times): e2e.* run the paper's scenarios
+# on 1024 x 1024 renders and CliStereo.* stereo-calibrate them (minutes each under the
+# sanitizers); the kill tests (KillTest, KillCapture, Sequence.AKill...: about 6 of the 11
+# minutes, the same code paths as the tests that run, killed) run in the Release suite. The one
+# end-to-end scenario that runs is mirror_fidelity. cli_stereo.inputs (the small render the
+# command-line tests share, ~15 s) runs: without it ctest skips the tests that need it.
+SLOW='^e2e[.]|^CliStereo[.]|^report[.]browser_e2e_reports$|KillTest[.]|^KillCapture[.]|^Sequence[.]AKill'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'
