@@ -104,43 +104,34 @@ int optional_image_side(const cv::FileNode& node, const fs::path& file, const ch
   return side;
 }
 
-}  // namespace
-
-CameraFile read_omnidir_file(const fs::path& file) {
-  check_input_file(file, limits::kMaxTextFileBytes);
-  cv::FileStorage storage;
+// The rows x cols matrix under `key` of an OpenCV FileStorage map, as doubles.
+cv::Mat omnidir_matrix(const cv::FileNode& root, const fs::path& file, const char* key, int rows,
+                       int cols) {
+  const cv::FileNode node = root[key];
+  if (node.empty()) throw InputError(file.string(), 0, key, "required key is missing");
+  const std::string expected =
+      "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix";
+  // The header is checked before OpenCV allocates what it claims (rows x cols of any size).
+  if (!opencv_matrix_header_is(node, rows, cols)) throw InputError(file.string(), 0, key, expected);
+  cv::Mat m;
   try {
-    if (!storage.open(file.string(), cv::FileStorage::READ)) {
-      throw InputError(file.string(), 0, "", "cannot open file");
-    }
-  } catch (const cv::Exception& e) {
-    throw InputError(file.string(), 0, "", "not an OpenCV FileStorage file: " + e.msg);
+    node >> m;
+  } catch (const cv::Exception&) {
   }
-  auto matrix = [&](const char* key, int rows, int cols) {
-    cv::Mat m;
-    const cv::FileNode node = storage[key];
-    if (node.empty()) throw InputError(file.string(), 0, key, "required key is missing");
-    const std::string expected =
-        "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix";
-    // The header is checked before OpenCV allocates what it claims (rows x cols of any size).
-    if (!opencv_matrix_header_is(node, rows, cols)) {
-      throw InputError(file.string(), 0, key, expected);
-    }
-    try {
-      node >> m;
-    } catch (const cv::Exception&) {
-    }
-    if (m.total() != static_cast<size_t>(rows) * static_cast<size_t>(cols) || m.channels() != 1) {
-      throw InputError(file.string(), 0, key, expected);
-    }
-    m.convertTo(m, CV_64F);
-    return m.reshape(1, rows);
-  };
+  if (m.total() != static_cast<size_t>(rows) * static_cast<size_t>(cols) || m.channels() != 1) {
+    throw InputError(file.string(), 0, key, expected);
+  }
+  m.convertTo(m, CV_64F);
+  return m.reshape(1, rows);
+}
+
+// The camera of an OpenCV omnidir file's top-level map (K, D, xi, image_width, image_height).
+CameraFile omnidir_camera_file(const cv::FileNode& root, const fs::path& file) {
   OmnidirParams params;
-  params.K = cv::Matx33d(matrix("K", 3, 3));
-  const cv::Mat d = matrix("D", 1, 4);
+  params.K = cv::Matx33d(omnidir_matrix(root, file, "K", 3, 3));
+  const cv::Mat d = omnidir_matrix(root, file, "D", 1, 4);
   params.D = cv::Vec4d(d.at<double>(0), d.at<double>(1), d.at<double>(2), d.at<double>(3));
-  const cv::FileNode xi = storage["xi"];
+  const cv::FileNode xi = root["xi"];
   if (xi.empty() || !xi.isReal()) throw InputError(file.string(), 0, "xi", "expected a number");
   params.xi = xi.real();
   CameraFile out;
@@ -149,9 +140,29 @@ CameraFile read_omnidir_file(const fs::path& file) {
   } catch (const std::invalid_argument& e) {
     throw InputError(file.string(), 0, "K", e.what());
   }
-  out.width = optional_image_side(storage["image_width"], file, "image_width");
-  out.height = optional_image_side(storage["image_height"], file, "image_height");
+  out.width = optional_image_side(root["image_width"], file, "image_width");
+  out.height = optional_image_side(root["image_height"], file, "image_height");
   return out;
+}
+
+}  // namespace
+
+CameraFile read_omnidir_file(const fs::path& file) {
+  check_input_file(file, limits::kMaxTextFileBytes);
+  try {
+    cv::FileStorage storage;
+    if (!storage.open(file.string(), cv::FileStorage::READ)) {
+      throw InputError(file.string(), 0, "", "cannot open file");
+    }
+    // OpenCV asserts (throws) when a key is looked up in anything but a map.
+    const cv::FileNode root = storage.root();
+    if (!root.isMap()) {
+      throw InputError(file.string(), 0, "", "expected a map of keys (K, D, xi) at the top");
+    }
+    return omnidir_camera_file(root, file);
+  } catch (const cv::Exception& e) {
+    throw InputError(file.string(), 0, "", "not an OpenCV FileStorage file: " + e.msg);
+  }
 }
 
 void write_omnidir_file(const fs::path& file, const CameraFile& camera) {
