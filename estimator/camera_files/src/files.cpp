@@ -1,5 +1,6 @@
 #include "omni3d/camera_files/files.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <opencv2/core/persistence.hpp>
 #include <stdexcept>
@@ -148,7 +149,14 @@ CameraFile omnidir_camera_file(const cv::FileNode& root, const fs::path& file) {
 }  // namespace
 
 CameraFile read_omnidir_file(const fs::path& file) {
-  check_input_file(file, limits::kMaxTextFileBytes);
+  // YAML, XML and JSON are text: OpenCV 4.6's XML parser reads past a NUL byte (a SEGV found by
+  // the fuzzer, tests/fuzz/regressions/opencv_omnidir/), so a NUL is refused before it parses.
+  const std::string text = read_input_file(file, limits::kMaxTextFileBytes);
+  const size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n'));
+    throw InputError(file.string(), line, "", "not a text file: a NUL byte");
+  }
   try {
     cv::FileStorage storage;
     if (!storage.open(file.string(), cv::FileStorage::READ)) {
