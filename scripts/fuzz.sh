@@ -6,7 +6,7 @@
 #
 #   scripts/fuzz.sh [SECONDS [TARGET...]]        # default 15 s, every target
 #   FUZZ_RUNS=100000 scripts/fuzz.sh 3600         # each target until 10^5 runs (or the time)
-#   FUZZ_SEED=1 FUZZ_RUNS=2000 scripts/fuzz.sh 60  # .ci/run: the same inputs on every run
+#   FUZZ_SEED=1 FUZZ_RUNS=10000 scripts/fuzz.sh 10 # .ci/run: the same inputs on every run
 #
 # Fails on any crash, sanitizer report, timeout (an input that takes > 10 s) or allocation over
 # 2 GB; the input that did it is in build-asan/fuzz/artifacts/TARGET/, the log in build-asan/fuzz/logs/.
