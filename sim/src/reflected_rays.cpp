@@ -1,5 +1,6 @@
 #include "omni3d/sim/reflected_rays.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -12,56 +13,107 @@ PixelSamples::PixelSamples(int samples_per_axis, PixelSampling sampling)
     : n_(samples_per_axis),
       sampling_(sampling),
       u_(static_cast<size_t>(n_) * n_),
-      v_(static_cast<size_t>(n_) * n_),
-      order_(static_cast<size_t>(n_)) {}
+      v_(static_cast<size_t>(n_) * n_) {}
 
 namespace {
 
-// The hashed Fisher-Yates permutation of 0 .. n-1 of pixel_sample (render.cpp), all of it:
-// swap j of step i is hash_uniform(seed, i, 0) * (i + 1), with mix64(seed) hoisted.
-void permutation(int n, std::uint64_t seed, int* order) {
-  for (int i = 0; i < n; ++i) order[i] = i;
-  const std::uint64_t mixed = mix64(seed);
-  for (int i = n - 1; i > 0; --i) {
-    const double uniform = unit_from_hash(mix64(mix64(mixed ^ static_cast<std::uint64_t>(i))));
-    const int j = static_cast<int>(uniform * (i + 1));
-    std::swap(order[i], order[j]);
+// The loops of the multi-jittered samples over a tile's pixels, compiled for AVX-512 (64-bit
+// multiplies and conversions in vectors), AVX2 and the baseline; integer hashes and exact
+// conversions, then the arithmetic of pixel_sample in its order: every clone gives its bits.
+
+// out[p] = mix64(in[p] ^ salt).
+OMNI3D_TARGET_CLONES void mix_all(const std::uint64_t* __restrict in, std::uint64_t salt, int count,
+                                  std::uint64_t* __restrict out) {
+  for (int p = 0; p < count; ++p) out[p] = mix64(in[p] ^ salt);
+}
+
+// Swap j of step i of the hashed Fisher-Yates permutation of pixel_sample (render.cpp):
+// hash_uniform(seed, i, 0) * (i + 1), with mixed[p] = mix64(seed of pixel p).
+OMNI3D_TARGET_CLONES void swap_indices(const std::uint64_t* __restrict mixed, int i, int count,
+                                       int* __restrict swap) {
+  const auto step = static_cast<std::uint64_t>(i);
+  for (int p = 0; p < count; ++p) {
+    const double uniform = unit_from_hash(mix64(mix64(mixed[p] ^ step)));
+    swap[p] = static_cast<int>(uniform * (i + 1));
+  }
+}
+
+// out[p] = coordinate[p] + (line + (order[p] + jitter) / n) / n - 0.5, the jitter
+// unit_from_hash(mix64(hash[p] ^ element)).
+OMNI3D_TARGET_CLONES void jittered(const double* __restrict coordinate,
+                                   const std::uint64_t* __restrict hash, std::uint64_t element,
+                                   const int* __restrict order, double line, double n, int count,
+                                   double* __restrict out) {
+  for (int p = 0; p < count; ++p) {
+    const double jitter = unit_from_hash(mix64(hash[p] ^ element));
+    out[p] = coordinate[p] + (line + (order[p] + jitter) / n) / n - 0.5;
   }
 }
 
 }  // namespace
 
-void PixelSamples::compute(int x, int y) {
-  const int n = n_;
+void PixelSamples::compute(int x, int y) { compute(x, y, x + 1, y + 1, u_.data(), v_.data()); }
+
+void PixelSamples::jittered_axis(const double* coordinate, std::uint64_t salt, std::uint64_t key,
+                                 bool along_x, double* out) {
+  const int n = n_, count = pixels_;
+  order_.resize(static_cast<size_t>(n) * count);
+  swap_.resize(static_cast<size_t>(count));
+  for (int line = 0; line < n; ++line) {
+    const auto l = static_cast<std::uint64_t>(line);
+    mix_all(pixel_hash_.data(), mix64(2 * l + salt), count, hash_.data());
+    int* order = order_.data();
+    for (int e = 0; e < n; ++e) std::fill_n(order + e * count, count, e);
+    for (int i = n - 1; i > 0; --i) {
+      swap_indices(hash_.data(), i, count, swap_.data());
+      for (int p = 0; p < count; ++p) std::swap(order[i * count + p], order[swap_[p] * count + p]);
+    }
+    mix_all(mixed_pixel_.data(), l + key, count, hash_.data());
+    for (int e = 0; e < n; ++e) {
+      const int sample = along_x ? e * n + line : line * n + e;
+      jittered(coordinate, hash_.data(), static_cast<std::uint64_t>(e), order + e * count, line, n,
+               count, out + static_cast<size_t>(sample) * count);
+    }
+  }
+}
+
+void PixelSamples::compute(int x0, int y0, int x1, int y1, double* u, double* v) {
+  const int n = n_, n2 = n * n, width = x1 - x0;
+  pixels_ = width * (y1 - y0);
+  const auto pixels = static_cast<size_t>(pixels_);
   if (sampling_ == PixelSampling::kGrid) {
-    for (int b = 0; b < n; ++b) {
-      for (int a = 0; a < n; ++a) {
-        u_[b * n + a] = x + (a + 0.5) / n - 0.5;
-        v_[b * n + a] = y + (b + 0.5) / n - 0.5;
+    for (size_t p = 0; p < pixels; ++p) {
+      const int x = x0 + static_cast<int>(p) % width, y = y0 + static_cast<int>(p) / width;
+      for (int b = 0; b < n; ++b) {
+        for (int a = 0; a < n; ++a) {
+          u[p * n2 + b * n + a] = x + (a + 0.5) / n - 0.5;
+          v[p * n2 + b * n + a] = y + (b + 0.5) / n - 0.5;
+        }
       }
     }
     return;
   }
   // Multi-jittered, as pixel_sample: sub-stratum along x of stratum (a, b) is element b of the
   // permutation of column a; along y element a of the permutation of row b.
-  const std::uint64_t pixel =
-      mix64((static_cast<std::uint64_t>(y) << 32) ^ static_cast<std::uint64_t>(x));
-  const std::uint64_t mixed_pixel = mix64(pixel);
-  int* order = order_.data();
-  for (int a = 0; a < n; ++a) {  // column a: sub_x and the jitter jx = hash_uniform(pixel, a, b)
-    permutation(n, pixel ^ mix64(2 * static_cast<std::uint64_t>(a) + 1), order);
-    const std::uint64_t ha = mix64(mixed_pixel ^ static_cast<std::uint64_t>(a));
-    for (int b = 0; b < n; ++b) {
-      const double jx = unit_from_hash(mix64(ha ^ static_cast<std::uint64_t>(b)));
-      u_[b * n + a] = x + (a + (order[b] + jx) / n) / n - 0.5;
-    }
+  for (auto* buffer : {&pixel_hash_, &mixed_pixel_, &hash_}) buffer->resize(pixels);
+  x_.resize(pixels);
+  y_.resize(pixels);
+  for (size_t p = 0; p < pixels; ++p) {
+    const int x = x0 + static_cast<int>(p) % width, y = y0 + static_cast<int>(p) / width;
+    x_[p] = x;
+    y_[p] = y;
+    hash_[p] = (static_cast<std::uint64_t>(y) << 32) ^ static_cast<std::uint64_t>(x);
   }
-  for (int b = 0; b < n; ++b) {  // row b: sub_y and jy = hash_uniform(pixel, b + 1000, a)
-    permutation(n, pixel ^ mix64(2 * static_cast<std::uint64_t>(b) + 2), order);
-    const std::uint64_t hb = mix64(mixed_pixel ^ static_cast<std::uint64_t>(b + 1000));
-    for (int a = 0; a < n; ++a) {
-      const double jy = unit_from_hash(mix64(hb ^ static_cast<std::uint64_t>(a)));
-      v_[b * n + a] = y + (b + (order[a] + jy) / n) / n - 0.5;
+  mix_all(hash_.data(), 0, pixels_, pixel_hash_.data());
+  mix_all(pixel_hash_.data(), 0, pixels_, mixed_pixel_.data());
+  sample_u_.resize(pixels * n2);
+  sample_v_.resize(pixels * n2);
+  jittered_axis(x_.data(), 1, 0, true, sample_u_.data());
+  jittered_axis(y_.data(), 2, 1000, false, sample_v_.data());
+  for (size_t p = 0; p < pixels; ++p) {  // sample-major to pixel-major
+    for (int k = 0; k < n2; ++k) {
+      u[p * n2 + k] = sample_u_[k * pixels + p];
+      v[p * n2 + k] = sample_v_[k * pixels + p];
     }
   }
 }
@@ -182,6 +234,19 @@ OMNI3D_TARGET_CLONES void reflect_batch(const BatchConstants& k, int count,
   }
 }
 
+// Camera rays of an undistorted pinhole camera (camera frame, z = 1): ((u - cx) / fx,
+// (v - cy) / fy, 1) with the reciprocals of fx and fy.
+OMNI3D_TARGET_CLONES void pinhole_rays(double cx, double cy, double inv_fx, double inv_fy,
+                                       const double* __restrict u, const double* __restrict v,
+                                       int count, double* __restrict mx, double* __restrict my,
+                                       double* __restrict mz) {
+  for (int k = 0; k < count; ++k) {
+    mx[k] = (u[k] - cx) * inv_fx;
+    my[k] = (v[k] - cy) * inv_fy;
+    mz[k] = 1.0;
+  }
+}
+
 }  // namespace
 
 void ReflectedRayBatch::resize(int count) {
@@ -223,11 +288,7 @@ void ReflectedRays::trace(const double* u, const double* v, int count,
       mz[k] = ray.z();
     }
   } else {
-    for (int k = 0; k < count; ++k) {
-      mx[k] = (u[k] - camera_.cx) * inv_fx_;
-      my[k] = (v[k] - camera_.cy) * inv_fy_;
-      mz[k] = 1.0;
-    }
+    pinhole_rays(camera_.cx, camera_.cy, inv_fx_, inv_fy_, u, v, count, mx, my, mz);
   }
   BatchConstants k;
   k.rc = sensor_from_camera_;

@@ -105,7 +105,7 @@ struct TileWork {
   // anew) from one to the other: pixel by pixel, row-major.
   std::vector<double> u, v, centre_u, centre_v;
   ReflectedRayBatch batch, centres;
-  std::vector<SurfaceHit> hits, centre_hits;
+  HitBatch hits, centre_hits;
   TraceScratch trace, centre_trace;
   std::vector<double> radiance;
   ShadeScratch shade;
@@ -121,17 +121,15 @@ void render_tile_radiance(const SceneTracer& tracer, const ReflectedRays& mirror
   const auto count = static_cast<size_t>(tile_w) * (tile.y1 - tile.y0) * n2;
   work->u.resize(count);
   work->v.resize(count);
-  for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
-    for (int x = tile.x0; x < tile.x1; ++x, index += n2) {
-      work->samples.compute(x, y);
-      std::copy_n(work->samples.u(), n2, work->u.begin() + index);
-      std::copy_n(work->samples.v(), n2, work->v.begin() + index);
-    }
-  }
+  work->samples.compute(tile.x0, tile.y0, tile.x1, tile.y1, work->u.data(), work->v.data());
   const ReflectedRayBatch& batch = work->batch;
   mirror.trace(work->u.data(), work->v.data(), static_cast<int>(count), &work->batch);
-  tracer.intersect(batch, &work->hits, &work->trace);
-  tracer.shade(work->hits, &work->radiance, &work->shade);
+  // A tile outside the mirror's image (a quarter of them with the shipped sensor) has nothing
+  // to trace.
+  if (std::any_of(batch.valid.begin(), batch.valid.end(), [](double v) { return v != 0.0; })) {
+    tracer.intersect(batch, &work->hits, &work->trace);
+    tracer.shade(work->hits, &work->radiance, &work->shade);
+  }
   const double scale = options.exposure / n2;
   for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
     float* row = image->radiance.ptr<float>(y);
@@ -139,8 +137,8 @@ void render_tile_radiance(const SceneTracer& tracer, const ReflectedRays& mirror
       double sum = 0.0;  // in sample order, so the sum does not depend on threads
       for (int k = 0; k < n2; ++k, ++index) {
         if (batch.valid[index] == 0.0) continue;
-        sum += !work->hits[index].hit && batch.to_body[index] != 0.0 ? spec.body_radiance
-                                                                     : work->radiance[index];
+        sum += work->hits.hit[index] == 0.0 && batch.to_body[index] != 0.0 ? spec.body_radiance
+                                                                           : work->radiance[index];
       }
       row[x] = static_cast<float>(sum * scale);
     }
@@ -171,14 +169,15 @@ void render_tile_centres(const SceneTracer& tracer, const ReflectedRays& mirror,
     }
   }
   if (!options.write_range) return;
-  std::vector<SurfaceHit>& hits = work->centre_hits;
+  HitBatch& hits = work->centre_hits;
   tracer.intersect(batch, &hits, &work->centre_trace);
   const Rigid3d sensor_from_world = world_from_sensor.inverse();
   for (size_t i = 0; i < count; ++i) {
-    if (!hits[i].hit) continue;
+    if (hits.hit[i] == 0.0) continue;
     const int x = tile.x0 + static_cast<int>(i) % tile_w,
               y = tile.y0 + static_cast<int>(i) / tile_w;
-    const Eigen::Vector3d p = sensor_from_world * hits[i].point;
+    const Eigen::Vector3d p =
+        sensor_from_world * Eigen::Vector3d(hits.px[i], hits.py[i], hits.pz[i]);
     image->range.at<float>(y, x) = static_cast<float>(p.norm());
     image->points.at<cv::Vec3f>(y, x) =
         cv::Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));

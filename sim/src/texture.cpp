@@ -2,18 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "target_clones.h"
 
 namespace omni3d::sim {
-
-double board_reflectance(const CheckerboardPattern& p, double x, double y) {
-  const double fx = std::floor(x / p.square) + 1.0;  // square column, 0 .. inner_cols
-  const double fy = std::floor(y / p.square) + 1.0;
-  if (fx < 0 || fy < 0 || fx > p.inner_cols || fy > p.inner_rows) return p.light;  // margin
-  const long sum = static_cast<long>(fx) + static_cast<long>(fy);
-  return sum % 2 == 0 ? p.dark : p.light;
-}
 
 namespace {
 
@@ -35,25 +28,68 @@ std::vector<std::uint64_t> octave_seeds(const ValueNoiseTexture& n) {
 // (-ffp-contract=off for this file), so every clone gives the bits of the scalar formula.
 #define OMNI3D_TEXTURE_CLONES OMNI3D_TARGET_CLONES
 
-// One octave of value noise added to sum[k]: lattice spacing feature_size / scale, the corner
-// values hash_uniform(octave seed, i, j) with mix64(octave seed) = `mixed`, bilinear with a
-// smoothstep. (s / feature_size) * 2^k has the bits of s / (feature_size / 2^k): one division.
-OMNI3D_TEXTURE_CLONES void value_noise_octave(double feature_size, double scale, double amplitude,
-                                              std::uint64_t mixed, const double* __restrict s,
-                                              const double* __restrict t, int count,
+// The bilinear blend of a lattice cell's corner values with smoothstep weights.
+inline double blend(double v00, double v01, double v10, double v11, double wu, double wv) {
+  return (v00 * (1 - wu) + v10 * wu) * (1 - wv) + (v01 * (1 - wu) + v11 * wu) * wv;
+}
+
+// One octave of value noise added to sum[k] at lattice coordinates (s, t) / feature_size (in
+// `lattice_s`, `lattice_t`): lattice spacing feature_size / scale, the corner values
+// hash_uniform(octave seed, i, j) with mix64(octave seed) = `mixed`, bilinear with a
+// smoothstep. (s / feature_size) * 2^k has the bits of s / (feature_size / 2^k): one division
+// per coordinate for all octaves.
+OMNI3D_TEXTURE_CLONES void value_noise_octave(double scale, double amplitude, std::uint64_t mixed,
+                                              const double* __restrict lattice_s,
+                                              const double* __restrict lattice_t, int count,
                                               double* __restrict sum) {
   for (int k = 0; k < count; ++k) {
-    const double u = s[k] / feature_size * scale, v = t[k] / feature_size * scale;
+    const double u = lattice_s[k] * scale, v = lattice_t[k] * scale;
     const double iu = std::floor(u), iv = std::floor(v);
     const auto i = static_cast<std::uint64_t>(static_cast<std::int64_t>(iu));
     const auto j = static_cast<std::uint64_t>(static_cast<std::int64_t>(iv));
-    const double wu = smooth(u - iu), wv = smooth(v - iv);
     const std::uint64_t hi0 = mix64(mixed ^ i), hi1 = mix64(mixed ^ (i + 1));
     const double v00 = unit_from_hash(mix64(hi0 ^ j)), v01 = unit_from_hash(mix64(hi0 ^ (j + 1)));
     const double v10 = unit_from_hash(mix64(hi1 ^ j)), v11 = unit_from_hash(mix64(hi1 ^ (j + 1)));
-    const double value = (v00 * (1 - wu) + v10 * wu) * (1 - wv) + (v01 * (1 - wu) + v11 * wu) * wv;
-    sum[k] += amplitude * (2.0 * value - 1.0);
+    sum[k] += amplitude * (2.0 * blend(v00, v01, v10, v11, smooth(u - iu), smooth(v - iv)) - 1.0);
   }
+}
+
+// The corner values of one octave over the lattice cells [i0, i0 + ni) x [j0, j0 + nj):
+// table[a * nj + b] = hash_uniform(octave seed, i0 + a, j0 + b), mix64(octave seed) = `mixed`.
+OMNI3D_TEXTURE_CLONES void lattice_values(std::uint64_t mixed, std::int64_t i0, int ni,
+                                          std::int64_t j0, int nj, double* __restrict table) {
+  for (int a = 0; a < ni; ++a) {
+    const std::uint64_t hi = mix64(mixed ^ static_cast<std::uint64_t>(i0 + a));
+    double* __restrict row = table + a * nj;
+    for (int b = 0; b < nj; ++b) {
+      row[b] = unit_from_hash(mix64(hi ^ static_cast<std::uint64_t>(j0 + b)));
+    }
+  }
+}
+
+// value_noise_octave with the corner values looked up in a lattice_values table of nj columns
+// from cell (i0, i0) holding every point's cell and its neighbours: the same values.
+OMNI3D_TEXTURE_CLONES void value_noise_octave_table(double scale, double amplitude,
+                                                    const double* __restrict table, double i0,
+                                                    double j0, int nj,
+                                                    const double* __restrict lattice_s,
+                                                    const double* __restrict lattice_t, int count,
+                                                    double* __restrict sum) {
+  const double columns = nj;
+  for (int k = 0; k < count; ++k) {
+    const double u = lattice_s[k] * scale, v = lattice_t[k] * scale;
+    const double iu = std::floor(u), iv = std::floor(v);
+    const int cell = static_cast<int>((iu - i0) * columns + (iv - j0));  // exact: small whole
+    const double v00 = table[cell], v01 = table[cell + 1];
+    const double v10 = table[cell + nj], v11 = table[cell + nj + 1];
+    sum[k] += amplitude * (2.0 * blend(v00, v01, v10, v11, smooth(u - iu), smooth(v - iv)) - 1.0);
+  }
+}
+
+// out[k] = in[k] / divisor.
+OMNI3D_TEXTURE_CLONES void divide(const double* __restrict in, double divisor, int count,
+                                  double* __restrict out) {
+  for (int k = 0; k < count; ++k) out[k] = in[k] / divisor;
 }
 
 OMNI3D_TEXTURE_CLONES void scale_and_clamp(double mean, double half_contrast, double total,
@@ -63,18 +99,77 @@ OMNI3D_TEXTURE_CLONES void scale_and_clamp(double mean, double half_contrast, do
   }
 }
 
-// Octaves summed with halving amplitudes, normalised by their total, scaled about the mean.
+// The checkerboard: square column fx in [0, inner_cols] and row fy in [0, inner_rows] on the
+// board (corner 0 at the origin), the light margin outside; dark where fx + fy is even.
+OMNI3D_TEXTURE_CLONES void checkerboard(const CheckerboardPattern& p, const double* __restrict x,
+                                        const double* __restrict y, int count,
+                                        double* __restrict out) {
+  const double square = p.square, dark = p.dark, light = p.light;
+  const double cols = p.inner_cols, rows = p.inner_rows;
+  for (int k = 0; k < count; ++k) {
+    const double fx = std::floor(x[k] / square) + 1.0;
+    const double fy = std::floor(y[k] / square) + 1.0;
+    const bool board = (fx >= 0) & (fy >= 0) & (fx <= cols) & (fy <= rows);
+    // On the board fx + fy is a whole number (at most 2 limits::kMaxBoardCornersPerSide + 2):
+    // its parity in double is exact.
+    const double sum = fx + fy;
+    const bool even = std::floor(0.5 * sum) * 2.0 == sum;
+    out[k] = board & even ? dark : light;
+  }
+}
+
+// The smallest and largest of x[0, count); false when one of them is not finite.
+bool lattice_bounds(const double* x, int count, double* lo, double* hi) {
+  *lo = std::numeric_limits<double>::infinity();
+  *hi = -*lo;
+  bool finite = true;
+  for (int k = 0; k < count; ++k) {
+    *lo = std::min(*lo, x[k]);
+    *hi = std::max(*hi, x[k]);
+    finite = finite && std::isfinite(x[k]);
+  }
+  return finite;
+}
+
+// Octaves summed with halving amplitudes, normalised by their total, scaled about the mean; in
+// chunks whose lattice coordinates stay on the stack. A chunk's points lie close together (a
+// tile's hits on one object), so an octave's corner values are hashed once per lattice cell
+// of the chunk's bounding box into a table when it has fewer cells than the chunk has points
+// (floor is monotonic: every point's cell and its +1 neighbours are in the box's table).
 void value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
                  const double* s, const double* t, int count, double* out) {
-  std::fill(out, out + count, 0.0);
-  double amplitude = 1.0, total = 0.0, scale = 1.0;
-  for (int octave = 0; octave < n.octaves; ++octave) {
-    value_noise_octave(n.feature_size, scale, amplitude, mixed_seeds[octave], s, t, count, out);
-    total += amplitude;
-    amplitude *= 0.5;
-    scale *= 2.0;
+  constexpr int kChunk = 512;
+  double lattice_s[kChunk], lattice_t[kChunk], table[kChunk];
+  for (int first = 0; first < count; first += kChunk) {
+    const int m = std::min(kChunk, count - first);
+    double* sum = out + first;
+    divide(s + first, n.feature_size, m, lattice_s);
+    divide(t + first, n.feature_size, m, lattice_t);
+    double s_lo = 0, s_hi = 0, t_lo = 0, t_hi = 0;
+    const bool bounded =
+        lattice_bounds(lattice_s, m, &s_lo, &s_hi) && lattice_bounds(lattice_t, m, &t_lo, &t_hi);
+    std::fill(sum, sum + m, 0.0);
+    double amplitude = 1.0, total = 0.0, scale = 1.0;
+    for (int octave = 0; octave < n.octaves; ++octave) {
+      const double i0 = std::floor(s_lo * scale), j0 = std::floor(t_lo * scale);
+      const double i1 = std::floor(s_hi * scale), j1 = std::floor(t_hi * scale);
+      const double ni = i1 - i0 + 2, nj = j1 - j0 + 2;
+      constexpr double kExact = 4503599627370496.0;  // 2^52: lattice indices exact in double
+      const bool exact = std::max({-i0, -j0, i1, j1}) < kExact;
+      if (bounded && exact && ni * nj <= m) {
+        lattice_values(mixed_seeds[octave], static_cast<std::int64_t>(i0), static_cast<int>(ni),
+                       static_cast<std::int64_t>(j0), static_cast<int>(nj), table);
+        value_noise_octave_table(scale, amplitude, table, i0, j0, static_cast<int>(nj), lattice_s,
+                                 lattice_t, m, sum);
+      } else {
+        value_noise_octave(scale, amplitude, mixed_seeds[octave], lattice_s, lattice_t, m, sum);
+      }
+      total += amplitude;
+      amplitude *= 0.5;
+      scale *= 2.0;
+    }
+    scale_and_clamp(n.mean, 0.5 * n.contrast, total, m, sum);
   }
-  scale_and_clamp(n.mean, 0.5 * n.contrast, total, count, out);
 }
 
 // Running bond: odd rows shifted by half a brick; per-brick offset hash_uniform(seed, col, row)
@@ -118,14 +213,27 @@ double image_lookup(const ImageTexture& texture, double s, double t) {
 }
 
 // Shapes painted in order over the background: a point shows the last shape that holds it.
+// A shape whose bounding disc misses the points' bounding box is skipped: rounding is monotonic,
+// so each point's ds^2 + dt^2 is then above bound2 too (the same bits as testing them all).
 OMNI3D_TEXTURE_CLONES void paint_shapes(const PosterShape* shapes, int shape_count,
                                         double background, const double* __restrict s,
                                         const double* __restrict t, int count,
                                         double* __restrict out) {
   std::fill(out, out + count, background);
+  double s_min = std::numeric_limits<double>::infinity(), s_max = -s_min, t_min = s_min,
+         t_max = -s_min;
+  for (int k = 0; k < count; ++k) {
+    s_min = std::min(s_min, s[k]);
+    s_max = std::max(s_max, s[k]);
+    t_min = std::min(t_min, t[k]);
+    t_max = std::max(t_max, t[k]);
+  }
   for (int n = 0; n < shape_count; ++n) {
     const PosterShape& shape = shapes[n];
     const double cs = shape.cs, ct = shape.ct, bound2 = shape.bound2, value = shape.value;
+    const double gap_s = std::max({s_min - cs, 0.0, cs - s_max});
+    const double gap_t = std::max({t_min - ct, 0.0, ct - t_max});
+    if (gap_s * gap_s + gap_t * gap_t > bound2) continue;
     const double c = shape.cos_angle, sn = shape.sin_angle;
     const double h = 0.5 * shape.size;
     const int kind = shape.kind;
@@ -144,6 +252,17 @@ OMNI3D_TEXTURE_CLONES void paint_shapes(const PosterShape* shapes, int shape_cou
 }
 
 }  // namespace
+
+double board_reflectance(const CheckerboardPattern& pattern, double x, double y) {
+  double value = 0.0;
+  checkerboard(pattern, &x, &y, 1, &value);
+  return value;
+}
+
+void board_reflectance(const CheckerboardPattern& pattern, const double* x, const double* y,
+                       int count, double* out) {
+  checkerboard(pattern, x, y, count, out);
+}
 
 TextureSampler::TextureSampler(const Texture& texture) : texture_(&texture) {
   if (const auto* noise = std::get_if<ValueNoiseTexture>(&texture)) {

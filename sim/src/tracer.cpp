@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 #include "target_clones.h"
@@ -82,6 +83,172 @@ OMNI3D_TARGET_CLONES int fill_packet(const ReflectedRayBatch& rays, int first, i
     packet->hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
   }
   return active;
+}
+
+// What resolving a planar object's hits needs: a quad's or board's z = 0 plane, or a box's faces.
+struct PlanarConstants {
+  double r[9];     // object_from_world rotation, row-major
+  double t[3];     // object_from_world translation
+  double half[3];  // half sizes (a board's are 0: its frame's origin is its corner 0)
+  double axis[9];  // world directions of the object's axes, axis a at 3 a
+  bool box;
+};
+
+// Rays [first, first + count) of a batch and where their resolved hits go (HitBatch, TileHits).
+struct PlanarRun {
+  int first = 0, count = 0;
+  const ReflectedRayBatch* rays = nullptr;
+  TileHits* tile = nullptr;
+  HitBatch* hits = nullptr;
+};
+
+// A run of one geometry's hits in double on the exact plane (Embree works in float): distance,
+// point, normal facing the ray's origin, texture coordinates. Branch-free, so that it
+// vectorises; compiled for AVX-512, AVX2 and the baseline. The rotations are summed in the
+// association of Eigen's Matrix3d * Vector3d (rows 0 and 1 from the left, row 2 as
+// m20 x + (m21 y + m22 z)) and the dot product from the left, as the Eigen code before it did:
+// the same bits.
+OMNI3D_TARGET_CLONES void resolve_planar(const PlanarConstants& c, const PlanarRun& run) {
+  const double r0 = c.r[0], r1 = c.r[1], r2 = c.r[2], r3 = c.r[3], r4 = c.r[4], r5 = c.r[5],
+               r6 = c.r[6], r7 = c.r[7], r8 = c.r[8];
+  const double t0 = c.t[0], t1 = c.t[1], t2 = c.t[2];
+  const double h0 = c.half[0], h1 = c.half[1], h2 = c.half[2];
+  const double a00 = c.axis[0], a01 = c.axis[1], a02 = c.axis[2], a10 = c.axis[3], a11 = c.axis[4],
+               a12 = c.axis[5], a20 = c.axis[6], a21 = c.axis[7], a22 = c.axis[8];
+  const bool box = c.box;
+  const int first = run.first, count = run.count;
+  const ReflectedRayBatch& rays = *run.rays;
+  const double *__restrict ox = rays.ox.data() + first, *__restrict oy = rays.oy.data() + first,
+                          *__restrict oz = rays.oz.data() + first;
+  const double *__restrict dx = rays.dx.data() + first, *__restrict dy = rays.dy.data() + first,
+                          *__restrict dz = rays.dz.data() + first;
+  TileHits& tile = *run.tile;
+  HitBatch& hits = *run.hits;
+  const double* __restrict embree_distance = tile.distance.data() + first;
+  const double* __restrict face = tile.face.data() + first;
+  double *__restrict px = hits.px.data() + first, *__restrict py = hits.py.data() + first,
+                    *__restrict pz = hits.pz.data() + first;
+  double *__restrict nx = hits.nx.data() + first, *__restrict ny = hits.ny.data() + first,
+                    *__restrict nz = hits.nz.data() + first;
+  double* __restrict s = tile.s.data() + first, * __restrict t = tile.t.data() + first;
+  // The arrays are distinct (GCC does not take the restrict of pointers from vectors).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC ivdep
+#endif
+  for (int j = 0; j < count; ++j) {
+    const double wx = ox[j], wy = oy[j], wz = oz[j], vx = dx[j], vy = dy[j], vz = dz[j];
+    const double embree = embree_distance[j];  // loaded unconditionally: the selects vectorise
+    const double hit_face = face[j];
+    const double o0 = ((r0 * wx + r1 * wy) + r2 * wz) + t0;  // the ray in the object frame
+    const double o1 = ((r3 * wx + r4 * wy) + r5 * wz) + t1;
+    const double o2 = (r6 * wx + (r7 * wy + r8 * wz)) + t2;
+    const double d0 = (r0 * vx + r1 * vy) + r2 * vz;
+    const double d1 = (r3 * vx + r4 * vy) + r5 * vz;
+    const double d2 = r6 * vx + (r7 * vy + r8 * vz);
+    // Box face f: normal along axis f / 2, on the negative (even f) or positive side; a quad's
+    // or board's plane is a face 4's: z = -0, and -0 - oa has the bits of -oa.
+    const double f = box ? hit_face : 4.0;
+    const bool x_axis = f < 2.0, z_axis = f >= 4.0;
+    const double side = 2.0 * (f - 2.0 * std::floor(0.5 * f)) - 1.0;  // -1 even f, 1 odd
+    const double oa = x_axis ? o0 : z_axis ? o2 : o1;
+    const double da = x_axis ? d0 : z_axis ? d2 : d1;
+    const double ha = x_axis ? h0 : z_axis ? h2 : h1;
+    const double numerator = side * ha - oa;  // side * ha: exactly -ha or ha
+    const double distance = std::abs(da) > 1e-15 ? numerator / da : embree;
+    const double l0 = o0 + distance * d0, l1 = o1 + distance * d1, l2 = o2 + distance * d2;
+    // The in-face axes of face_axes(): (y, z) on x faces, (x, z) on y faces, (x, y) on z.
+    s[j] = (x_axis ? l1 : l0) + (x_axis ? h1 : h0);
+    t[j] = (z_axis ? l1 : l2) + (z_axis ? h1 : h2);
+    const double n0 = x_axis ? a00 : z_axis ? a20 : a10;
+    const double n1 = x_axis ? a01 : z_axis ? a21 : a11;
+    const double n2 = x_axis ? a02 : z_axis ? a22 : a12;
+    const bool away = ((n0 * vx + n1 * vy) + n2 * vz) > 0;
+    nx[j] = away ? -n0 : n0;
+    ny[j] = away ? -n1 : n1;
+    nz[j] = away ? -n2 : n2;
+    px[j] = wx + distance * vx;
+    py[j] = wy + distance * vy;
+    pz[j] = wz + distance * vz;
+  }
+}
+
+// What Embree answered for rays [16 p, 16 p + 16) of a batch (packet p), contiguous: the
+// geometry hit (-1 for none or an invalid ray), its distance, the face (primID / 2), hit or not.
+OMNI3D_TARGET_CLONES void embree_answers(const RTCRayHit16* __restrict packets,
+                                         const double* __restrict valid, int count,
+                                         int* __restrict geometry, double* __restrict distance,
+                                         double* __restrict face, double* __restrict hit) {
+  for (int first = 0; first < count; first += 16) {
+    const RTCRayHit16& packet = packets[first / 16];
+    const int lanes = std::min(16, count - first);
+    for (int lane = 0; lane < lanes; ++lane) {
+      const unsigned id = packet.hit.geomID[lane];
+      const bool on = (valid[first + lane] != 0.0) & (id != RTC_INVALID_GEOMETRY_ID);
+      geometry[first + lane] = on ? static_cast<int>(id) : -1;
+      distance[first + lane] = packet.ray.tfar[lane];
+      face[first + lane] = packet.hit.primID[lane] / 2;
+      hit[first + lane] = on ? 1.0 : 0.0;
+    }
+  }
+}
+
+// The cosines of a light's incidence at hits [first, first + lanes) (0 at misses).
+OMNI3D_TARGET_CLONES void light_cosines(const HitBatch& hits, int first, int lanes,
+                                        const Eigen::Vector3d& light_direction,
+                                        double* __restrict cosine) {
+  const double lx = light_direction.x(), ly = light_direction.y(), lz = light_direction.z();
+  const double* __restrict hit = hits.hit.data() + first;
+  const double *__restrict nx = hits.nx.data() + first, *__restrict ny = hits.ny.data() + first,
+                          *__restrict nz = hits.nz.data() + first;
+  for (int lane = 0; lane < lanes; ++lane) {
+    const double c = -((nx[lane] * lx + ny[lane] * ly) + nz[lane] * lz);
+    cosine[lane] = hit[lane] != 0.0 ? c : 0.0;
+  }
+}
+
+// The shadow rays of hits [first, first + lanes) toward the light (`toward`), active in the
+// lanes whose cosine is positive; returns how many are.
+OMNI3D_TARGET_CLONES int fill_shadow_packet(const HitBatch& hits, int first, int lanes,
+                                            const double* __restrict cosine,
+                                            const Eigen::Vector3f& toward,
+                                            RTCRay16* __restrict packet, int* __restrict valid) {
+  const float tx = toward.x(), ty = toward.y(), tz = toward.z();
+  const double *__restrict px = hits.px.data() + first, *__restrict py = hits.py.data() + first,
+                          *__restrict pz = hits.pz.data() + first;
+  const double *__restrict nx = hits.nx.data() + first, *__restrict ny = hits.ny.data() + first,
+                          *__restrict nz = hits.nz.data() + first;
+  int active = 0;
+  for (int lane = 0; lane < lanes; ++lane) {
+    const int on = cosine[lane] > 0 ? 1 : 0;
+    valid[lane] = -on;
+    active += on;
+    packet->org_x[lane] = static_cast<float>(px[lane] + 1e-6 * nx[lane]);
+    packet->org_y[lane] = static_cast<float>(py[lane] + 1e-6 * ny[lane]);
+    packet->org_z[lane] = static_cast<float>(pz[lane] + 1e-6 * nz[lane]);
+    packet->dir_x[lane] = tx;
+    packet->dir_y[lane] = ty;
+    packet->dir_z[lane] = tz;
+    packet->tnear[lane] = 1e-5f;
+    packet->tfar[lane] = static_cast<float>(1e30);
+    packet->time[lane] = 0.0f;
+    packet->mask[lane] = 0xFFFFFFFFu;
+    packet->id[lane] = static_cast<unsigned>(first + lane);
+    packet->flags[lane] = 0;
+  }
+  for (int lane = lanes; lane < 16; ++lane) valid[lane] = 0;
+  return active;
+}
+
+// irradiance[lane] += intensity * cosine[lane] where the light reaches the hit: a positive
+// cosine and, with `shadows`, a shadow ray that Embree did not find blocked (tfar = -inf).
+OMNI3D_TARGET_CLONES void add_light(double intensity, const double* __restrict cosine, bool shadows,
+                                    const float* __restrict tfar, int lanes,
+                                    double* __restrict irradiance) {
+  const float kBlocked = -std::numeric_limits<float>::infinity();
+  for (int lane = 0; lane < lanes; ++lane) {
+    const bool lit = (cosine[lane] > 0) & !(shadows & (tfar[lane] == kBlocked));
+    irradiance[lane] = lit ? irradiance[lane] + intensity * cosine[lane] : irradiance[lane];
+  }
 }
 
 }  // namespace
@@ -227,43 +394,39 @@ void SceneTracer::intersect_packets(const ReflectedRayBatch& rays, TraceScratch*
   }
 }
 
-void SceneTracer::intersect(const ReflectedRayBatch& rays, std::vector<SurfaceHit>* hits,
+void HitBatch::resize(int count) {
+  const auto n = static_cast<size_t>(count);
+  for (auto* v : {&hit, &px, &py, &pz, &nx, &ny, &nz, &reflectance}) v->resize(n);
+}
+
+void TileHits::resize(int count) {
+  const auto n = static_cast<size_t>(count);
+  geometry.resize(n);
+  for (auto* v : {&distance, &face, &s, &t, &s_of, &t_of, &value}) v->resize(n);
+}
+
+void SceneTracer::intersect(const ReflectedRayBatch& rays, HitBatch* hits,
                             TraceScratch* scratch) const {
   intersect_packets(rays, scratch);
   const int count = rays.size();
-  hits->resize(static_cast<size_t>(count));
-  scratch->textured.resize(geometries_.size());
-  for (auto& list : scratch->textured) list.clear();
-  scratch->hit_s.resize(static_cast<size_t>(count));
-  scratch->hit_t.resize(static_cast<size_t>(count));
-  for (int k = 0; k < count; ++k) {
-    const RTCRayHit16& packet = scratch->packets[k / 16];
-    const unsigned geometry = packet.hit.geomID[k % 16];
-    if (rays.valid[k] == 0.0 || geometry == RTC_INVALID_GEOMETRY_ID) {
-      (*hits)[k].hit = false;
-      continue;
-    }
-    TraceRay ray;
-    ray.origin = Eigen::Vector3d(rays.ox[k], rays.oy[k], rays.oz[k]);
-    ray.direction = Eigen::Vector3d(rays.dx[k], rays.dy[k], rays.dz[k]);
-    (*hits)[k] = resolve(ray, packet, k % 16, &scratch->hit_s[k], &scratch->hit_t[k]);
-    if (geometries_[geometry].kind != kBoard) scratch->textured[geometry].push_back(k);
+  hits->resize(count);
+  TileHits& tile = scratch->tile;
+  tile.resize(count);
+  embree_answers(scratch->packets.data(), rays.valid.data(), count, tile.geometry.data(),
+                 tile.distance.data(), tile.face.data(), hits->hit.data());
+  scratch->runs.resize(geometries_.size());
+  for (auto& list : scratch->runs) list.clear();
+  // Runs of consecutive rays on one object (a pixel's samples, neighbouring pixels): resolved
+  // in place, without gathering them.
+  for (int first = 0, end = 0; first < count; first = end) {
+    const int geometry = tile.geometry[first];
+    for (end = first + 1; end < count && tile.geometry[end] == geometry;) ++end;
+    if (geometry < 0) continue;
+    resolve(geometry, first, end, rays, scratch, hits);
+    scratch->runs[geometry].emplace_back(first, end);
   }
-  // Each object's texture over all its hits at once (a loop that vectorises).
   for (size_t geometry = 0; geometry < geometries_.size(); ++geometry) {
-    const std::vector<int>& list = scratch->textured[geometry];
-    if (list.empty()) continue;
-    const auto m = static_cast<int>(list.size());
-    scratch->s.resize(list.size());
-    scratch->t.resize(list.size());
-    scratch->value.resize(list.size());
-    for (int j = 0; j < m; ++j) {
-      scratch->s[j] = scratch->hit_s[list[j]];
-      scratch->t[j] = scratch->hit_t[list[j]];
-    }
-    const Geometry& g = geometries_[geometry];
-    samplers_[g.object].reflectance(scratch->s.data(), scratch->t.data(), m, scratch->value.data());
-    for (int j = 0; j < m; ++j) (*hits)[list[j]].reflectance = g.albedo * scratch->value[j];
+    if (!scratch->runs[geometry].empty()) texture(static_cast<int>(geometry), scratch, hits);
   }
 }
 
@@ -298,113 +461,122 @@ void SceneTracer::occluded(const std::vector<TraceRay>& rays, std::vector<char>*
   }
 }
 
-SurfaceHit SceneTracer::resolve(const TraceRay& ray, const RTCRayHit16& packet, int lane, double* s,
-                                double* t) const {
-  SurfaceHit out;
-  const Geometry& g = geometries_[packet.hit.geomID[lane]];
-  // Recompute the hit in double on the exact plane for planar shapes (Embree works in float).
-  const Eigen::Vector3d o =
-      g.object_from_world_rotation * ray.origin + g.object_from_world_translation;
-  const Eigen::Vector3d d = g.object_from_world_rotation * ray.direction;
-  double distance = packet.ray.tfar[lane];
-  int axis = 2;            // of the local normal
-  Eigen::Vector3d normal;  // world
-  if (g.kind == kBox) {
-    const int face = static_cast<int>(packet.hit.primID[lane] / 2);
-    axis = face / 2;
-    const double plane = face % 2 ? g.half_size[axis] : -g.half_size[axis];
-    if (std::abs(d[axis]) > 1e-15) distance = (plane - o[axis]) / d[axis];
-    normal = g.world_axis[axis];
-  } else if (g.kind == kMesh) {
-    const Eigen::Vector3d world_normal =
-        Eigen::Vector3d(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])
-            .normalized();
-    (g.object_from_world_rotation * world_normal).cwiseAbs().maxCoeff(&axis);
-    normal = world_normal;
-  } else {  // quad or board: the object's z = 0 plane
-    if (std::abs(d.z()) > 1e-15) distance = -o.z() / d.z();
-    normal = g.world_axis[2];
+void SceneTracer::resolve(int index, int first, int end, const ReflectedRayBatch& rays,
+                          TraceScratch* scratch, HitBatch* hits) const {
+  const Geometry& g = geometries_[index];
+  if (g.kind == kMesh) {
+    resolve_mesh(g, first, end, rays, scratch, hits);
+    return;
   }
-  const Eigen::Vector3d local = o + distance * d;
-  double reflectance = 0.0;
-  if (g.kind == kBoard) {
-    const auto& board = std::get<BoardObject>(scene_.objects[g.object].shape);
-    reflectance = board_reflectance(board.pattern, local.x(), local.y());
-  } else {
-    int sa = 0, ta = 1;  // the quad's (x, y)
-    if (g.kind != kQuad) face_axes(axis, &sa, &ta);
-    *s = local[sa] + g.half_size[sa];
-    *t = local[ta] + g.half_size[ta];
+  PlanarConstants c{};
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      c.r[3 * row + col] = g.object_from_world_rotation(row, col);
+      c.axis[3 * row + col] = g.world_axis[row][col];
+    }
+    c.t[row] = g.object_from_world_translation[row];
+    c.half[row] = g.half_size[row];
   }
-  out.hit = true;
-  out.distance = distance;
-  out.point = ray.origin + distance * ray.direction;
-  out.normal = normal.dot(ray.direction) > 0 ? -normal : normal;
-  out.reflectance = reflectance;
-  return out;
+  c.box = g.kind == kBox;
+  PlanarRun run;
+  run.first = first;
+  run.count = end - first;
+  run.rays = &rays;
+  run.tile = &scratch->tile;
+  run.hits = hits;
+  resolve_planar(c, run);
 }
 
-void SceneTracer::shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance,
+void SceneTracer::resolve_mesh(const Geometry& g, int first, int end, const ReflectedRayBatch& rays,
+                               TraceScratch* scratch, HitBatch* hits) const {
+  TileHits& tile = scratch->tile;
+  for (int k = first; k < end; ++k) {
+    const RTCRayHit16& packet = scratch->packets[k / 16];
+    const int lane = k % 16;
+    const Eigen::Vector3d origin(rays.ox[k], rays.oy[k], rays.oz[k]);
+    const Eigen::Vector3d direction(rays.dx[k], rays.dy[k], rays.dz[k]);
+    const Eigen::Vector3d o =
+        g.object_from_world_rotation * origin + g.object_from_world_translation;
+    const Eigen::Vector3d d = g.object_from_world_rotation * direction;
+    const Eigen::Vector3d normal =
+        Eigen::Vector3d(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])
+            .normalized();
+    int axis = 2;  // the object axis closest to the normal
+    (g.object_from_world_rotation * normal).cwiseAbs().maxCoeff(&axis);
+    const double distance = tile.distance[k];
+    const Eigen::Vector3d local = o + distance * d;
+    int sa = 0, ta = 1;
+    face_axes(axis, &sa, &ta);
+    tile.s[k] = local[sa] + g.half_size[sa];
+    tile.t[k] = local[ta] + g.half_size[ta];
+    const Eigen::Vector3d point = origin + distance * direction;
+    const Eigen::Vector3d facing = normal.dot(direction) > 0 ? -normal : normal;
+    hits->px[k] = point.x();
+    hits->py[k] = point.y();
+    hits->pz[k] = point.z();
+    hits->nx[k] = facing.x();
+    hits->ny[k] = facing.y();
+    hits->nz[k] = facing.z();
+  }
+}
+
+void SceneTracer::texture(int index, TraceScratch* scratch, HitBatch* hits) const {
+  const Geometry& g = geometries_[index];
+  const std::vector<std::pair<int, int>>& runs = scratch->runs[index];
+  TileHits& tile = scratch->tile;
+  int count = 0;  // the runs' texture coordinates, contiguous
+  for (const auto& [first, end] : runs) {
+    std::copy(tile.s.begin() + first, tile.s.begin() + end, tile.s_of.begin() + count);
+    std::copy(tile.t.begin() + first, tile.t.begin() + end, tile.t_of.begin() + count);
+    count += end - first;
+  }
+  if (g.kind == kBoard) {
+    const auto& board = std::get<BoardObject>(scene_.objects[g.object].shape);
+    board_reflectance(board.pattern, tile.s_of.data(), tile.t_of.data(), count, tile.value.data());
+  } else {
+    samplers_[g.object].reflectance(tile.s_of.data(), tile.t_of.data(), count, tile.value.data());
+  }
+  const double* value = tile.value.data();
+  for (const auto& [first, end] : runs) {
+    for (int k = first; k < end; ++k) hits->reflectance[k] = g.albedo * *value++;
+  }
+}
+
+void SceneTracer::shade(const HitBatch& hits, std::vector<double>* radiance,
                         ShadeScratch* scratch) const {
-  const int count = static_cast<int>(hits.size());
+  const int count = hits.size();
   std::vector<double>& irradiance = scratch->irradiance;
-  irradiance.assign(hits.size(), scene_.lighting.ambient);
+  irradiance.assign(static_cast<size_t>(count), scene_.lighting.ambient);
   const int packet_count = (count + 15) / 16;
   scratch->packets.resize(static_cast<size_t>(packet_count));
   scratch->valid.resize(static_cast<size_t>(packet_count));
   RTCIntersectContext context{};
   rtcInitIntersectContext(&context);
   for (const DirectionalLight& light : scene_.lighting.directional) {
-    const Eigen::Vector3f direction = (-light.direction).cast<float>();
+    const Eigen::Vector3f toward = (-light.direction).cast<float>();
     // Packet by packet, so that its 16 hits stay in cache from the cosines to the irradiance.
     for (int first = 0; first < count; first += 16) {
       const int lanes = std::min(16, count - first);
       double cosine[16];
-      for (int lane = 0; lane < lanes; ++lane) {
-        const SurfaceHit& hit = hits[first + lane];
-        cosine[lane] = hit.hit ? -hit.normal.dot(light.direction) : 0.0;
-      }
-      if (!light.shadows) {
-        for (int lane = 0; lane < lanes; ++lane) {
-          if (cosine[lane] > 0) irradiance[first + lane] += light.intensity * cosine[lane];
-        }
-        continue;
-      }
+      light_cosines(hits, first, lanes, light.direction, cosine);
       RTCRay16& packet = scratch->packets[first / 16];
-      int* valid = scratch->valid[first / 16].lane;
-      int active = 0;
-      for (int lane = 0; lane < 16; ++lane) {
-        valid[lane] = lane < lanes && cosine[lane] > 0 ? -1 : 0;
-        if (valid[lane] == 0) continue;
-        ++active;
-        const SurfaceHit& hit = hits[first + lane];
-        packet.org_x[lane] = static_cast<float>(hit.point.x() + 1e-6 * hit.normal.x());
-        packet.org_y[lane] = static_cast<float>(hit.point.y() + 1e-6 * hit.normal.y());
-        packet.org_z[lane] = static_cast<float>(hit.point.z() + 1e-6 * hit.normal.z());
-        packet.dir_x[lane] = direction.x();
-        packet.dir_y[lane] = direction.y();
-        packet.dir_z[lane] = direction.z();
-        packet.tnear[lane] = 1e-5f;
-        packet.tfar[lane] = static_cast<float>(1e30);
-        packet.time[lane] = 0.0f;
-        packet.mask[lane] = 0xFFFFFFFFu;
-        packet.id[lane] = static_cast<unsigned>(first + lane);
-        packet.flags[lane] = 0;
-      }
-      if (active == 0) continue;
-      rtcOccluded16(valid, rtc_scene_, &context, &packet);
-      for (int lane = 0; lane < lanes; ++lane) {
-        const bool blocked = packet.tfar[lane] == -std::numeric_limits<float>::infinity();
-        if (valid[lane] != 0 && !blocked) {
-          irradiance[first + lane] += light.intensity * cosine[lane];
+      if (light.shadows) {
+        int* valid = scratch->valid[first / 16].lane;
+        if (fill_shadow_packet(hits, first, lanes, cosine, toward, &packet, valid) > 0) {
+          rtcOccluded16(valid, rtc_scene_, &context, &packet);
         }
       }
+      add_light(light.intensity, cosine, light.shadows, packet.tfar, lanes,
+                irradiance.data() + first);
     }
   }
-  radiance->resize(hits.size());
-  for (size_t i = 0; i < hits.size(); ++i) {
-    (*radiance)[i] = hits[i].hit ? hits[i].reflectance * irradiance[i] : scene_.background;
-  }
+  radiance->resize(static_cast<size_t>(count));
+  const double background = scene_.background;
+  const double* __restrict hit = hits.hit.data(), * __restrict reflectance =
+                                                      hits.reflectance.data();
+  const double* __restrict lit = irradiance.data();
+  double* __restrict out = radiance->data();
+  for (int k = 0; k < count; ++k) out[k] = hit[k] != 0.0 ? reflectance[k] * lit[k] : background;
 }
 
 }  // namespace omni3d::sim

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "omni3d/sim/reflected_rays.h"
@@ -19,13 +20,27 @@ namespace omni3d::sim {
 
 using TraceRay = WorldRay;  // world frame, double precision
 
-// What a ray hit.
-struct SurfaceHit {
-  bool hit = false;
-  double distance = 0.0;                             // along the ray
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // world, recomputed in double
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // world, unit, facing the ray's origin
-  double reflectance = 0.0;                          // albedo * texture at the hit
+// The closest hits of a batch of rays, structure of arrays (the loops over them vectorise).
+struct HitBatch {
+  void resize(int count);
+  int size() const { return static_cast<int>(hit.size()); }
+
+  std::vector<double> hit;          // 1 when the ray hit the scene, else 0 (doubles: vectorises)
+  std::vector<double> px, py, pz;   // the hit, world, recomputed in double
+  std::vector<double> nx, ny, nz;   // unit world normal, facing the ray's origin
+  std::vector<double> reflectance;  // albedo * texture at the hit
+};
+
+// Embree's answers for a batch, contiguous, and the texture coordinates of the hits.
+struct TileHits {
+  void resize(int count);
+
+  std::vector<int> geometry;       // Embree's geomID of the hit, -1 for none
+  std::vector<double> distance;    // Embree's, in float
+  std::vector<double> face;        // Embree's primID / 2 (a box's face; doubles: vectorises)
+  std::vector<double> s, t;        // texture coordinates, resolved in double
+  std::vector<double> s_of, t_of;  // one geometry's (gathered), room for count
+  std::vector<double> value;       // its texture there
 };
 
 // A valid mask of a packet of 16 rays (-1 active, 0 not), aligned as rtcIntersect16 needs.
@@ -35,11 +50,11 @@ struct alignas(64) PacketMask16 {
 
 // Buffers of intersect(), reused across calls (no allocation once they have grown).
 struct TraceScratch {
-  std::vector<RTCRayHit16> packets;        // the batch's rays, 16 to a packet, filled in place
-  std::vector<PacketMask16> valid;         // which lanes hold a ray
-  std::vector<std::vector<int>> textured;  // per geometry: the hits whose texture is looked up
-  std::vector<double> hit_s, hit_t;        // every hit's texture coordinates
-  std::vector<double> s, t, value;         // one geometry's texture coordinates and values
+  std::vector<RTCRayHit16> packets;  // the batch's rays, 16 to a packet, filled in place
+  std::vector<PacketMask16> valid;   // which lanes hold a ray
+  // Per geometry: the runs [first, end) of consecutive rays of the batch that hit it.
+  std::vector<std::vector<std::pair<int, int>>> runs;
+  TileHits tile;
 };
 
 // Buffers of shade(), reused across calls.
@@ -57,10 +72,10 @@ class SceneTracer {
   SceneTracer& operator=(const SceneTracer&) = delete;
 
   // Closest hits of a batch of rays (rays with valid[k] == 0 get no hit): the rays go from the
-  // batch's arrays straight into packets of 16 for rtcIntersect16 (coherent context), each hit
-  // is recomputed in double and each object's texture is evaluated over all its hits at once.
-  void intersect(const ReflectedRayBatch& rays, std::vector<SurfaceHit>* hits,
-                 TraceScratch* scratch) const;
+  // batch's arrays straight into packets of 16 for rtcIntersect16 (coherent context); each run
+  // of consecutive rays on one object is recomputed in double at once, and each object's
+  // texture is evaluated over all its hits at once.
+  void intersect(const ReflectedRayBatch& rays, HitBatch* hits, TraceScratch* scratch) const;
   // The Embree part alone: fills scratch->packets from the batch and runs rtcIntersect16.
   void intersect_packets(const ReflectedRayBatch& rays, TraceScratch* scratch) const;
   // The Embree part of a stream of rays[begin, end) (rtcIntersect1M): the bare-traversal
@@ -73,8 +88,7 @@ class SceneTracer {
   // Radiance of every hit toward its viewer under the scene's lights; the shadow rays of lights
   // that cast shadows go in packets of 16 (rtcOccluded16), lane for lane with the hits. Misses
   // get the background.
-  void shade(const std::vector<SurfaceHit>& hits, std::vector<double>* radiance,
-             ShadeScratch* scratch) const;
+  void shade(const HitBatch& hits, std::vector<double>* radiance, ShadeScratch* scratch) const;
 
   const Scene& scene() const { return scene_; }
 
@@ -92,11 +106,15 @@ class SceneTracer {
   };
   void add_triangles(int object, const std::vector<Eigen::Vector3d>& vertices,
                      const std::vector<Eigen::Matrix<unsigned, 3, 1>>& triangles);
-  // The hit of lane `lane` of `packet` (a ray of the batch) in double on the exact surface.
-  // Boards get their reflectance; other objects get their texture coordinates in (s, t) and
-  // their reflectance later, from the object's sampler.
-  SurfaceHit resolve(const TraceRay& ray, const RTCRayHit16& packet, int lane, double* s,
-                     double* t) const;
+  // The hits of rays [first, end) of the batch, all on geometry `g`: in double on the exact
+  // surface (meshes: Embree's normal), into `hits` and scratch->tile's s, t.
+  void resolve(int g, int first, int end, const ReflectedRayBatch& rays, TraceScratch* scratch,
+               HitBatch* hits) const;
+  // resolve() of a mesh's hits, one by one.
+  void resolve_mesh(const Geometry& g, int first, int end, const ReflectedRayBatch& rays,
+                    TraceScratch* scratch, HitBatch* hits) const;
+  // The reflectance of geometry g's hits (scratch->runs[g]): its texture over them at once.
+  void texture(int g, TraceScratch* scratch, HitBatch* hits) const;
 
   const Scene& scene_;
   RTCDevice device_ = nullptr;

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "test_scenes.h"
 
@@ -24,6 +26,32 @@ TEST(PixelSamples, SameValuesAsPixelSample) {
             const Eigen::Vector2d expected = pixel_sample(x, y, a, b, n, sampling);
             EXPECT_EQ(samples.u(b * n + a), expected.x()) << n << " " << a << " " << b;
             EXPECT_EQ(samples.v(b * n + a), expected.y()) << n << " " << a << " " << b;
+          }
+        }
+      }
+    }
+  }
+}
+
+// A rectangle's samples at once (the renderer's tiles) are pixel_sample's, pixel by pixel; one
+// PixelSamples over rectangles of different sizes, as a thread's from tile to tile.
+TEST(PixelSamples, RectangleGivesEachPixelsSamples) {
+  for (const PixelSampling sampling : {PixelSampling::kGrid, PixelSampling::kMultiJittered}) {
+    for (const int n : {1, 2, 4, 7}) {
+      PixelSamples tile(n, sampling);
+      const int n2 = n * n;
+      for (const auto& [x0, y0, x1, y1] :
+           {std::array{0, 0, 16, 16}, {-3, 5, 2, 9}, {500, 7, 501, 8}, {1000, 1010, 1024, 1024}}) {
+        const int pixels = (x1 - x0) * (y1 - y0);
+        std::vector<double> u(static_cast<size_t>(pixels) * n2), v(u.size());
+        tile.compute(x0, y0, x1, y1, u.data(), v.data());
+        for (int y = y0, p = 0; y < y1; ++y) {
+          for (int x = x0; x < x1; ++x, ++p) {
+            for (int k = 0; k < n2; ++k) {
+              const Eigen::Vector2d expected = pixel_sample(x, y, k % n, k / n, n, sampling);
+              ASSERT_EQ(u[p * n2 + k], expected.x()) << n << " " << x << " " << y << " " << k;
+              ASSERT_EQ(v[p * n2 + k], expected.y()) << n << " " << x << " " << y << " " << k;
+            }
           }
         }
       }

@@ -65,19 +65,23 @@ double reference_bricks(const BrickTexture& b, double s, double t) {
 }
 
 // The batch form (the renderer's: one call per object and tile, loops that vectorise) against
-// the plain formula at every point, for batch sizes that leave vector remainders.
+// the plain formula at every point, for batch sizes that leave vector remainders; the points
+// spread over 4 x 3 m, or clustered in 0.3 x 0.2 m across the origin as a tile's hits (the
+// value noise's per-cell table and the posters' shape culling then apply).
 void expect_batch_is_formula(const Texture& texture,
                              double (*formula)(const Texture&, double, double)) {
   const TextureSampler sampler(texture);
-  for (const int count : {1, 3, 8, 17, 1000, 4099}) {
-    std::vector<double> s(count), t(count), value(count);
-    for (int k = 0; k < count; ++k) {
-      s[k] = 4.0 * hash_uniform(21, k, count) - 1.0;
-      t[k] = 3.0 * hash_uniform(22, k, count) - 1.0;
-    }
-    sampler.reflectance(s.data(), t.data(), count, value.data());
-    for (int k = 0; k < count; ++k) {
-      ASSERT_EQ(value[k], formula(texture, s[k], t[k])) << count << " " << s[k] << " " << t[k];
+  for (const double size : {1.0, 0.075}) {
+    for (const int count : {1, 3, 8, 17, 1000, 4099}) {
+      std::vector<double> s(count), t(count), value(count);
+      for (int k = 0; k < count; ++k) {
+        s[k] = size * (4.0 * hash_uniform(21, k, count) - 1.0) - 0.01;
+        t[k] = size * (3.0 * hash_uniform(22, k, count) - 1.0) + 0.02;
+      }
+      sampler.reflectance(s.data(), t.data(), count, value.data());
+      for (int k = 0; k < count; ++k) {
+        ASSERT_EQ(value[k], formula(texture, s[k], t[k])) << count << " " << s[k] << " " << t[k];
+      }
     }
   }
 }
@@ -104,6 +108,35 @@ TEST(Texture, BatchesAreThePlainFormulas) {
     return reference_poster(std::get<PosterTexture>(x), s, t);
   });
   expect_batch_is_formula(ConstantTexture{0.3}, [](const Texture&, double, double) { return 0.3; });
+}
+
+// The checkerboard's batch (the renderer's, per board and tile) against its formula: margin
+// outside the corners' span, dark where the square's column + row is even.
+TEST(Texture, BoardBatchIsThePlainFormula) {
+  CheckerboardPattern pattern;
+  pattern.inner_cols = 9;
+  pattern.inner_rows = 6;
+  pattern.square = 0.04;
+  pattern.dark = 0.05;
+  pattern.light = 0.95;
+  const int count = 4099;
+  std::vector<double> x(count), y(count), value(count);
+  for (int k = 0; k < count; ++k) {
+    x[k] = 0.5 * hash_uniform(31, k, 0) - 0.08;
+    y[k] = 0.4 * hash_uniform(31, k, 1) - 0.08;
+  }
+  board_reflectance(pattern, x.data(), y.data(), count, value.data());
+  int dark = 0;
+  for (int k = 0; k < count; ++k) {
+    const double fx = std::floor(x[k] / pattern.square) + 1.0;
+    const double fy = std::floor(y[k] / pattern.square) + 1.0;
+    const bool margin = fx < 0 || fy < 0 || fx > pattern.inner_cols || fy > pattern.inner_rows;
+    const bool even = (static_cast<long>(fx) + static_cast<long>(fy)) % 2 == 0;
+    ASSERT_EQ(value[k], !margin && even ? pattern.dark : pattern.light) << x[k] << " " << y[k];
+    ASSERT_EQ(value[k], board_reflectance(pattern, x[k], y[k]));
+    dark += value[k] == pattern.dark;
+  }
+  EXPECT_GT(dark, count / 5);  // the points cover the board, not only its margin (~28 %)
 }
 
 TEST(Texture, ValueNoiseIsThePlainFormula) {

@@ -1,8 +1,8 @@
 #pragma once
 // The renderer's per-sample front end, in a form cheap enough for its inner loop:
-//  - PixelSamples: the n x n sample positions of one pixel at once (the same values as
-//    pixel_sample(), but each multi-jitter permutation and hash prefix computed once per pixel
-//    instead of once per sample);
+//  - PixelSamples: the n x n sample positions of one pixel, or of a tile's pixels, at once (the
+//    same values as pixel_sample(), but each multi-jitter permutation and hash prefix computed
+//    once per pixel instead of once per sample, and over a tile's pixels together);
 //  - ReflectedRays: pixel -> camera ray -> hyperboloid hit -> reflected ray (world frame), the
 //    same geometry as CatadioptricSensor::pixel_to_reflected_ray (any camera placement, lens
 //    distortion) with the sensor's constants precomputed, unnormalised directions where the
@@ -33,12 +33,27 @@ class PixelSamples {
   double v(int k) const { return v_[k]; }
   const double* u() const { return u_.data(); }
   const double* v() const { return v_.data(); }
+  // The samples of every pixel of [x0, x1) x [y0, y1), pixel by pixel (row-major), each pixel's
+  // as compute() orders them: sample k of pixel p at u[p * count() + k], v[...]. The hashes of
+  // all the pixels go through loops that vectorise.
+  void compute(int x0, int y0, int x1, int y1, double* u, double* v);
 
  private:
+  // One axis of the multi-jittered samples of the rectangle's pixels (pixel_sample): line L
+  // (column a along x, row b along y) has the permutation seeded by pixel ^ mix64(2 L + salt)
+  // and the jitters hash_uniform(pixel, L + key, e) of its elements e; element e of line L at
+  // out[sample * pixels + p], sample e n + L along x, L n + e along y.
+  void jittered_axis(const double* coordinate, std::uint64_t salt, std::uint64_t key, bool along_x,
+                     double* out);
+
   int n_;
   PixelSampling sampling_;
   std::vector<double> u_, v_;
-  std::vector<int> order_;  // scratch: one permutation
+  // Scratch of compute(rectangle), pixel p at [p] (orders: element e at [e * pixels + p]).
+  int pixels_ = 0;
+  std::vector<double> x_, y_, sample_u_, sample_v_;
+  std::vector<std::uint64_t> pixel_hash_, mixed_pixel_, hash_;
+  std::vector<int> order_, swap_;
 };
 
 // One reflected ray: world frame, unit direction; `to_body` when it ends on the camera body

@@ -33,6 +33,9 @@ inline double hash_uniform(std::uint64_t seed, std::int64_t i, std::int64_t j) {
 
 // Reflectance of the checkerboard at board coordinates (x, y) (board frame, metres).
 double board_reflectance(const CheckerboardPattern& pattern, double x, double y);
+// out[k] = board_reflectance(pattern, x[k], y[k]) for k < count, in a loop that vectorises.
+void board_reflectance(const CheckerboardPattern& pattern, const double* x, const double* y,
+                       int count, double* out);
 
 // One shape of a poster, precomputed by TextureSampler.
 struct PosterShape {
