@@ -1,7 +1,7 @@
 // omni3d calibrate: automatic calibration of one omnidirectional sensor (paper section 3.2).
 //   omni3d calibrate --images PATH... --board COLSxROWS --square METRES --out CALIB.yaml
 //                    [--opencv-out F] [--kalibr-out F] [--corners-out F] [--fix NAME...]
-//                    [--free k5]
+//                    [--free k5] [--radial-terms auto|all]
 //   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
 //   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
 //   omni3d calibrate --live --device DEV [--views-out DIR] [--target-xi-std X --target-gamma-std G]
@@ -45,6 +45,7 @@ struct CalibrateArgs {
   std::string sequence, sensor = "low";
   std::string corners, board, out, opencv_out, kalibr_out, corners_out, principal_point;
   std::vector<std::string> fix, free;
+  std::string radial_terms = "auto";
   double square_m = 0.0;
   double huber_px = 0.0;
   bool no_mirror = false;
@@ -203,6 +204,7 @@ void run(const CalibrateArgs& args) {
   CalibrationOptions options;
   for (const std::string& name : args.free) options.unfix(name);
   for (const std::string& name : args.fix) options.fix(name);
+  options.select_radial_terms = args.radial_terms == "auto";
   // The peers' formats cannot hold k5 (OpenCV, Kalibr) or skew (Kalibr): hold them at 0.
   if (!args.opencv_out.empty() || !args.kalibr_out.empty()) {
     if (!options.fixed[Camera::kK5]) std::cerr << "note: k5 held at 0 for the OpenCV/Kalibr file\n";
@@ -293,6 +295,10 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--free", args->free,
                   "let parameters held by default vary: k5 (the sixth-order radial term)")
       ->delimiter(',');
+  cmd->add_option("--radial-terms", args->radial_terms,
+                  "auto: the Bayesian information criterion chooses how many of k1, k2 (k5 if "
+                  "freed) the views support, the others held at 0; all: estimate every free one")
+      ->check(CLI::IsMember({"auto", "all"}));
   cmd->add_option("--huber", args->huber_px, "Huber loss scale in pixels (0: least squares)")
       ->check(FiniteNonNegative);
   cmd->add_option("--principal-point", args->principal_point,

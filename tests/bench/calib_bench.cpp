@@ -7,7 +7,8 @@
 //   ray_px         mean pixel distance, true rays (sensor frame) through the estimated model vs
 //                  the true model (includes the frame tilt that u0, v0 and the tangential terms
 //                  trade with the poses)
-//   iterations, solve_ms   of the last Ceres solve (omni3d)
+//   iterations, solve_ms   of the Ceres solves (omni3d; summed over the radial models compared)
+//   radial_terms           how many of k1, k2 the information criterion kept (-1: not compared)
 //   board_px       mean distance of the board corners through the estimated model and poses vs
 //                  their exact, noise-free projections (gauge-free)
 // OpenCV's model has gamma_v > 0 only: it is given the same data with the board mirrored
@@ -118,6 +119,8 @@ void run_omni3d(benchmark::State& state, CalibrationOptions options) {
   state.counters["views_used"] = static_cast<double>(report.views.size());
   state.counters["rms_px"] = report.rms_px;
   state.counters["iterations"] = report.iterations;
+  state.counters["radial_terms"] =  // how many of k1, k2 the criterion kept (-1: no comparison)
+      static_cast<double>(report.radial_choice);
   state.counters["solve_ms"] = 1e3 * report.solve_seconds;
   set_parameter_counters(state, report.camera);
   state.counters["ray_px"] = ray_error(d, [&](const Eigen::Vector3d& p, Eigen::Vector2d* px) {
@@ -137,13 +140,22 @@ void run_omni3d(benchmark::State& state, CalibrationOptions options) {
   state.counters["board_px"] = board / std::max(1, count);
 }
 
-// The default model: k5 held at 0 (calibration.h, default_fixed_intrinsics).
+// The default: k5 held at 0 (calibration.h, default_fixed_intrinsics), the radial terms k1, k2
+// chosen by the information criterion (none, k1, k1 + k2 compared).
 void BM_Omni3dCalibrate(benchmark::State& state) { run_omni3d(state, {}); }
+
+// k1 and k2 estimated without the comparison (k5 held).
+void BM_Omni3dCalibrateAllRadial(benchmark::State& state) {
+  CalibrationOptions options;
+  options.select_radial_terms = false;
+  run_omni3d(state, options);
+}
 
 // Every parameter free, k5 too: the xi / gamma / k1 / k2 / k5 valley.
 void BM_Omni3dCalibrateK5Free(benchmark::State& state) {
   CalibrationOptions options;
   options.unfix("k5");
+  options.select_radial_terms = false;
   run_omni3d(state, options);
 }
 
@@ -224,6 +236,12 @@ BENCHMARK(BM_Omni3dCalibrate)
     ->Arg(10)
     ->Arg(20)
     ->Arg(50)
+    ->Arg(100)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Omni3dCalibrateAllRadial)
+    ->Arg(10)
+    ->Arg(20)
     ->Arg(100)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);

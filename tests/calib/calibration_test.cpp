@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <ceres/ceres.h>
+
 #include <cstdio>
 #include <limits>
 
 #include "omni3d/calib/board_pose.h"
+#include "omni3d/calib/reprojection_cost.h"
 #include "omni3d/io/error.h"
 #include "synthetic.h"
 
@@ -56,12 +59,27 @@ double mean_model_error(const CalibrationReport& report, const SyntheticSet& set
   return sum / count;
 }
 
-// Every parameter free (k5 too: the test camera has one).
+// Every parameter free (k5 too: the test camera has one), no radial-term selection.
 CalibrationOptions options_with_guess(const Eigen::Vector2d& principal_point) {
   CalibrationOptions options;
   options.unfix("k5");
+  options.select_radial_terms = false;
   options.init.principal_point = principal_point;
   return options;
+}
+
+// The default options (k5 held, radial terms chosen) with the image centre as the guess.
+CalibrationOptions default_options() {
+  CalibrationOptions options;
+  options.init.principal_point = Eigen::Vector2d(511.5, 511.5);
+  return options;
+}
+
+// The test camera without k5 (held by default).
+Camera distorted_without_k5() {
+  Camera camera = testing::distorted_test_camera();
+  camera.params()[Camera::kK5] = 0.0;
+  return camera;
 }
 
 void expect_relative(const Camera& estimate, const Camera& truth, double tolerance) {
@@ -191,11 +209,9 @@ TEST(Calibration, HoldsK5ByDefault) {
 // hardly see (correlations above 0.99, and a warning says so); with k5 held (the default, and the
 // truth's value here) xi and gamma are recovered to 1 % and 0.5 % from noisy corners.
 TEST(Calibration, WithK5HeldXiAndGammaAreToldApart) {
-  Camera truth = testing::distorted_test_camera();
-  truth.params()[Camera::kK5] = 0.0;
+  const Camera truth = distorted_without_k5();
   const SyntheticSet set = make_views(truth, 20, 29, 0.1);
-  CalibrationOptions held;
-  held.init.principal_point = Eigen::Vector2d(511.5, 511.5);
+  const CalibrationOptions held = default_options();
   const CalibrationReport report = calibrate(set.views, kBoard, held);
   EXPECT_LT(std::abs(report.camera.xi() / truth.xi() - 1), 0.01) << report.full();
   EXPECT_LT(std::abs(report.camera.gamma_u() / truth.gamma_u() - 1), 0.005) << report.full();
@@ -203,6 +219,7 @@ TEST(Calibration, WithK5HeldXiAndGammaAreToldApart) {
 
   CalibrationOptions free = held;
   free.unfix("k5");
+  free.select_radial_terms = false;  // every radial term estimated
   const CalibrationReport valley = calibrate(set.views, kBoard, free);
   ASSERT_TRUE(valley.covariance_ok) << valley.covariance_message;
   EXPECT_GT(std::abs(valley.correlation(Camera::kXi, Camera::kK5)), kCorrelationWarning);
@@ -217,6 +234,132 @@ TEST(Calibration, WithK5HeldXiAndGammaAreToldApart) {
     std::printf("  k5 free: %s\n", w.c_str());
   for (const std::string& w : report.correlation_warnings)
     std::printf("  k5 held: %s\n", w.c_str());
+}
+
+// Issue 12: views in a narrow band of elevations (as Table 1's renders) of a sensor with no
+// distortion: with k1 and k2 free, xi, gamma_u, k1 and k2 trade along the valley (correlations
+// above 0.99) and xi and gamma drift; the default compares none, k1, k1 + k2 by the Bayesian
+// information criterion, finds that the terms do not pay for themselves, holds them at 0 and
+// recovers xi and gamma.
+TEST(Calibration, HoldsRadialTermsThatTheViewsDoNotSupport) {
+  const Camera truth = Camera::ideal(0.95, 300.0, -301.0, 512.3, 509.7);
+  std::mt19937 rng(31);
+  SyntheticSet set;
+  while (set.views.size() < 20) {
+    const Rigid3d pose = testing::random_board_pose(rng, kBoard, -0.15, 0.3, 0.6, 1.0, 0.5);
+    CalibrationView view{"view" + std::to_string(set.views.size()), {}};
+    if (!testing::project_board(truth, pose, kBoard, &view.corners_px)) continue;
+    testing::add_pixel_noise(rng, 0.1, &view.corners_px);
+    set.views.push_back(view);
+    set.poses.push_back(pose);
+  }
+  const CalibrationOptions automatic = default_options();
+  const CalibrationReport report = calibrate(set.views, kBoard, automatic);
+  ASSERT_EQ(report.radial_models.size(), 3u);
+  EXPECT_EQ(report.radial_models[0].terms, "none");
+  EXPECT_EQ(report.radial_models[2].terms, "k1 k2");
+  EXPECT_EQ(report.radial_choice, 0) << report.full();
+  EXPECT_TRUE(report.fixed[Camera::kK1] && report.fixed[Camera::kK2]);
+  EXPECT_EQ(report.camera.params()[Camera::kK1], 0.0);
+  EXPECT_EQ(report.std_dev[Camera::kK1], 0.0);
+  EXPECT_LT(std::abs(report.camera.xi() / truth.xi() - 1), 0.01) << report.full();
+  EXPECT_LT(std::abs(report.camera.gamma_u() / truth.gamma_u() - 1), 0.005) << report.full();
+  EXPECT_NE(report.full().find("radial terms none"), std::string::npos);
+
+  CalibrationOptions all = automatic;
+  all.select_radial_terms = false;
+  const CalibrationReport valley = calibrate(set.views, kBoard, all);
+  EXPECT_TRUE(valley.radial_models.empty());
+  EXPECT_EQ(valley.radial_choice, -1);
+  ASSERT_TRUE(valley.covariance_ok) << valley.covariance_message;
+  EXPECT_GT(std::abs(valley.correlation(Camera::kXi, Camera::kK1)), kCorrelationWarning);
+  // The full model fits the noise a little better (the criterion's penalty is what it pays).
+  EXPECT_LE(valley.rms_px, report.rms_px);
+  EXPECT_GT(valley.std_dev[Camera::kXi], 5.0 * report.std_dev[Camera::kXi]);
+  std::printf(
+      "[ figure ] narrow band, no distortion: xi error %.4f %% (auto: none) vs %.4f %% "
+      "(k1 k2 free), gamma_u %.4f %% vs %.4f %%; std of xi %.2g vs %.2g\n",
+      100 * (report.camera.xi() / truth.xi() - 1), 100 * (valley.camera.xi() / truth.xi() - 1),
+      100 * (report.camera.gamma_u() / truth.gamma_u() - 1),
+      100 * (valley.camera.gamma_u() / truth.gamma_u() - 1), report.std_dev[Camera::kXi],
+      valley.std_dev[Camera::kXi]);
+}
+
+// A lens's distortion is far above the noise: the criterion keeps k1 and k2.
+TEST(Calibration, KeepsTheRadialTermsOfADistortedSensor) {
+  const Camera truth = distorted_without_k5();
+  const SyntheticSet set = make_views(truth, 15, 32, 0.1);
+  const CalibrationOptions automatic = default_options();
+  const CalibrationReport report = calibrate(set.views, kBoard, automatic);
+  ASSERT_EQ(report.radial_models.size(), 3u);
+  EXPECT_EQ(report.radial_choice, 2) << report.full();
+  EXPECT_GT(report.radial_models[0].bic, report.radial_models[2].bic);
+  EXPECT_FALSE(report.fixed[Camera::kK1] || report.fixed[Camera::kK2]);
+  EXPECT_NEAR(report.camera.params()[Camera::kK1], truth.params()[Camera::kK1],
+              3 * report.std_dev[Camera::kK1]);
+  // k5 freed: a fourth model; noise-free data with a k5 choose it.
+  Camera with_k5 = testing::distorted_test_camera();
+  CalibrationOptions k5 = automatic;
+  k5.unfix("k5");
+  const CalibrationReport exact = calibrate(make_views(with_k5, 15, 33, 0.0).views, kBoard, k5);
+  ASSERT_EQ(exact.radial_models.size(), 4u);
+  EXPECT_EQ(exact.radial_models[3].terms, "k1 k2 k5");
+  EXPECT_EQ(exact.radial_choice, 3) << exact.full();
+  expect_relative(exact.camera, with_k5, 1e-6);
+}
+
+// The standard deviations (the normal matrix with the poses eliminated) agree with
+// ceres::Covariance on the same problem, the rotation and translation in separate blocks.
+TEST(Calibration, CovarianceAgreesWithCeresCovariance) {
+  const Camera truth = testing::distorted_test_camera();
+  const SyntheticSet set = make_views(truth, 12, 34, 0.2);
+  CalibrationOptions options = options_with_guess({511.5, 511.5});
+  options.fix("k5");
+  const CalibrationReport report = calibrate(set.views, kBoard, options);
+  ASSERT_TRUE(report.covariance_ok) << report.covariance_message;
+  ASSERT_EQ(report.views.size(), set.views.size());
+
+  Eigen::Matrix<double, 11, 1> intrinsics = report.camera.params();
+  std::vector<Eigen::Quaterniond> rotations;
+  std::vector<Eigen::Vector3d> translations;
+  for (const ViewResult& view : report.views) {
+    rotations.push_back(view.sensor_from_board.rotation);
+    translations.push_back(view.sensor_from_board.translation);
+  }
+  ceres::Problem problem;
+  const std::vector<Eigen::Vector3d> points = kBoard.points();
+  for (size_t v = 0; v < set.views.size(); ++v) {
+    for (size_t k = 0; k < points.size(); ++k) {
+      problem.AddResidualBlock(
+          BoardReprojectionError::Create(set.views[v].corners_px[k], points[k]), nullptr,
+          intrinsics.data(), rotations[v].coeffs().data(), translations[v].data());
+    }
+    problem.SetManifold(rotations[v].coeffs().data(), new ceres::EigenQuaternionManifold);
+  }
+  problem.SetManifold(intrinsics.data(), new ceres::SubsetManifold(Camera::N, {Camera::kK5}));
+  ceres::Covariance::Options covariance_options;
+  covariance_options.algorithm_type = ceres::DENSE_SVD;
+  ceres::Covariance covariance(covariance_options);
+  const std::vector<std::pair<const double*, const double*>> blocks = {
+      {intrinsics.data(), intrinsics.data()}};
+  ASSERT_TRUE(covariance.Compute(blocks, &problem));
+  Eigen::Matrix<double, 11, 11, Eigen::RowMajor> cov;
+  covariance.GetCovarianceBlock(intrinsics.data(), intrinsics.data(), cov.data());
+  const double corners = static_cast<double>(set.views.size() * points.size());
+  const double free_parameters = 10 + 6 * static_cast<double>(set.views.size());
+  const double variance = report.rms_px * report.rms_px * corners / (2 * corners - free_parameters);
+  for (int i = 0; i < Camera::N; ++i) {
+    if (i == Camera::kK5) {
+      EXPECT_EQ(report.std_dev[i], 0.0);
+      continue;
+    }
+    EXPECT_NEAR(report.std_dev[i], std::sqrt(cov(i, i) * variance), 1e-6 * report.std_dev[i])
+        << Camera::names()[i];
+  }
+  EXPECT_NEAR(report.correlation(Camera::kXi, Camera::kGammaU),
+              cov(Camera::kXi, Camera::kGammaU) /
+                  std::sqrt(cov(Camera::kXi, Camera::kXi) * cov(Camera::kGammaU, Camera::kGammaU)),
+              1e-6);
 }
 
 TEST(Calibration, HuberLossResistsAViewWithWrongCorners) {

@@ -39,7 +39,7 @@ std::string calibration_yaml(const CalibrationReport& report, int image_width, i
   out += "image_height: " + std::to_string(image_height) + "\n";
   out += "rms_px: " + number(report.rms_px) + "\n";
   const auto& s = report.std_dev;
-  out += "std:  # standard deviations from ceres::Covariance (0: held fixed)\n";
+  out += "std:  # standard deviations from the inverse normal matrix (0: held fixed)\n";
   out += "  xi: " + number(s[Camera::kXi]) + "\n";
   out += "  gamma_u: " + number(s[Camera::kGammaU]) + "\n";
   out += "  gamma_v: " + number(s[Camera::kGammaV]) + "\n";
@@ -50,6 +50,16 @@ std::string calibration_yaml(const CalibrationReport& report, int image_width, i
          number(s[Camera::kK3]) + ", " + number(s[Camera::kK4]) + ", " + number(s[Camera::kK5]) +
          "]\n";
   if (!report.covariance_ok) out += "std_note: " + quoted(report.covariance_message) + "\n";
+  if (report.radial_choice >= 0) {
+    out += "radial_terms:  # chosen by the Bayesian information criterion (the others held at 0)\n";
+    out += "  chosen: " +
+           quoted(report.radial_models[static_cast<size_t>(report.radial_choice)].terms) + "\n";
+    out += "  compared:\n";
+    for (const RadialModel& model : report.radial_models) {
+      out += "    - {terms: " + quoted(model.terms) + ", rms_px: " + number(model.rms_px) +
+             ", bic: " + number(model.bic) + "}\n";
+    }
+  }
   out += "images_used:\n";
   for (const ViewResult& view : report.views) {
     out += "  - {image: " + quoted(view.name) + ", rms_px: " + number(view.rms_px) + "}\n";

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "omni3d/calib/calibration.h"
@@ -56,6 +57,89 @@ int intrinsic_index(const std::string& name, const std::string& key) {
   throw InputError("options", 0, key, "unknown parameter '" + name + "' (known: " + known + ")");
 }
 
+constexpr double kComparisonTolerance = 1e-10;
+
+// Bayesian information criterion of a refined model whose residuals are Gaussian of unknown
+// variance: n ln(RSS / n) + p ln n. The rms is floored far below any corner noise so that
+// noise-free data (RSS ~ 0) compare by the penalty.
+double information_criterion(const CalibrationReport& report, size_t corners) {
+  const double n = 2.0 * static_cast<double>(corners * report.views.size());
+  int free_parameters = 6 * static_cast<int>(report.views.size());
+  for (bool held : report.fixed) free_parameters += held ? 0 : 1;
+  const double rms = std::max(report.rms_px, 1e-12);
+  return n * std::log(rms * rms / 2.0) + free_parameters * std::log(n);
+}
+
+std::string radial_terms_name(const std::vector<int>& terms) {
+  std::string name;
+  for (int i : terms) name += std::string(name.empty() ? "" : " ") + Camera::names()[i];
+  return name.empty() ? "none" : name;
+}
+
+std::vector<Rigid3d> solved_poses(const CalibrationReport& report) {
+  std::vector<Rigid3d> poses;
+  for (const ViewResult& view : report.views) poses.push_back(view.sensor_from_board);
+  return poses;
+}
+
+// Eq 7 with none, then k1, k1 + k2, ... of the free radial terms (CalibrationOptions::
+// select_radial_terms), each model refined from the one before; the smallest criterion wins.
+// Without the selection, one refinement.
+CalibrationReport refine_selecting_radial_terms(const Camera& start,
+                                                const std::vector<Rigid3d>& start_poses,
+                                                const std::vector<CalibrationView>& views,
+                                                const BoardSpec& board,
+                                                const CalibrationOptions& options) {
+  std::vector<int> radial;
+  for (int i : {Camera::kK1, Camera::kK2, Camera::kK5}) {
+    if (!options.fixed[i]) radial.push_back(i);
+  }
+  if (!options.select_radial_terms || radial.empty()) {
+    return refine_calibration(start, start_poses, views, board, options);
+  }
+  // The comparison needs each model's cost to a few digits (a criterion difference of 0.01 is
+  // a relative cost change of 0.01 / residuals), not the last digits of its parameters: the
+  // models stop at looser tolerances and the chosen one is refined on to the options' own.
+  CalibrationOptions trial = options;
+  trial.compute_covariance = false;
+  trial.function_tolerance = std::max(options.function_tolerance, kComparisonTolerance);
+  trial.parameter_tolerance = std::max(options.parameter_tolerance, kComparisonTolerance);
+  for (int i : radial) trial.fixed[i] = true;
+  std::vector<RadialModel> models;
+  std::optional<CalibrationReport> best;
+  Camera camera = start;
+  std::vector<Rigid3d> poses = start_poses;
+  int iterations = 0;
+  double seconds = 0.0, initial_rms_px = 0.0;
+  for (size_t terms = 0; terms <= radial.size(); ++terms) {
+    if (terms > 0) trial.fixed[radial[terms - 1]] = false;
+    CalibrationReport model = refine_calibration(camera, poses, views, board, trial);
+    iterations += model.iterations;
+    seconds += model.solve_seconds;
+    if (terms == 0) initial_rms_px = model.initial_rms_px;
+    const RadialModel row{
+        radial_terms_name({radial.begin(), radial.begin() + static_cast<long>(terms)}),
+        model.rms_px, information_criterion(model, board.points().size()), model.iterations};
+    if (!best || row.bic < models[static_cast<size_t>(best->radial_choice)].bic) {
+      best = model;
+      best->radial_choice = static_cast<int>(models.size());
+    }
+    models.push_back(row);
+    camera = model.camera;
+    poses = solved_poses(model);
+  }
+  CalibrationOptions chosen = options;
+  chosen.fixed = best->fixed;
+  CalibrationReport report =
+      refine_calibration(best->camera, solved_poses(*best), views, board, chosen);
+  report.radial_models = models;
+  report.radial_choice = best->radial_choice;
+  report.iterations += iterations;  // of every model compared
+  report.solve_seconds += seconds;
+  report.initial_rms_px = initial_rms_px;
+  return report;
+}
+
 }  // namespace
 
 void CalibrationOptions::fix(const std::string& name) {
@@ -91,6 +175,11 @@ std::string CalibrationReport::full() const {
         << std_dev[i] << "\n";
   }
   if (!covariance_ok) out << "  (no standard deviations: " << covariance_message << ")\n";
+  for (size_t m = 0; m < radial_models.size(); ++m) {
+    out << "  radial terms " << radial_models[m].terms << ": rms " << radial_models[m].rms_px
+        << " px, BIC " << radial_models[m].bic
+        << (static_cast<int>(m) == radial_choice ? "  (chosen)" : "") << "\n";
+  }
   for (const std::string& w : correlation_warnings) out << "  warning: " << w << "\n";
   for (const ViewResult& view : views)
     out << "  view " << view.name << ": rms " << view.rms_px << " px\n";
@@ -133,7 +222,8 @@ CalibrationReport calibrate(const std::vector<CalibrationView>& views, const Boa
     throw EstimationError("calibration: fewer than 2 views could be initialised" +
                           list_rejected(rejected));
   }
-  CalibrationReport report = refine_calibration(start, poses, initialised, board, options);
+  CalibrationReport report =
+      refine_selecting_radial_terms(start, poses, initialised, board, options);
 
   if (options.outlier_factor > 0) {
     std::vector<double> rms;
@@ -160,7 +250,15 @@ CalibrationReport calibrate(const std::vector<CalibrationView>& views, const Boa
                             list_rejected(rejected));
     }
     if (kept.size() < initialised.size()) {
-      report = refine_calibration(report.camera, poses, kept, board, options);
+      // The chosen radial terms, refined on the views kept.
+      CalibrationOptions chosen = options;
+      chosen.fixed = report.fixed;
+      chosen.select_radial_terms = false;
+      const std::vector<RadialModel> models = report.radial_models;
+      const int choice = report.radial_choice;
+      report = refine_calibration(report.camera, poses, kept, board, chosen);
+      report.radial_models = models;
+      report.radial_choice = choice;
     }
   }
   report.rejected = rejected;

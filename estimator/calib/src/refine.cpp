@@ -1,6 +1,8 @@
 // Eq 7 in Ceres: intrinsics + every board pose, Levenberg-Marquardt, covariance.
 #include <ceres/ceres.h>
+#include <ceres/product_manifold.h>
 
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -17,6 +19,14 @@ namespace omni3d {
 namespace {
 
 using Camera = UnifiedCamera<double>;
+// A board pose [qx qy qz qw tx ty tz], tangent (rotation 3, translation 3).
+using Pose = Eigen::Matrix<double, 7, 1>;
+using PoseManifold =
+    ceres::ProductManifold<ceres::EigenQuaternionManifold, ceres::EuclideanManifold<3>>;
+
+Rigid3d pose_of(const Pose& pose) {
+  return Rigid3d(Eigen::Quaterniond(pose[3], pose[0], pose[1], pose[2]), pose.tail<3>());
+}
 
 std::vector<int> fixed_indices(const std::array<bool, 11>& fixed) {
   std::vector<int> indices;
@@ -63,36 +73,153 @@ void set_correlations(const Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& cov,
   }
 }
 
-// Standard deviations of the intrinsics: Ceres' covariance assumes unit-variance residuals, so
-// it is scaled by the residual variance estimate  sum r^2 / (residuals - free parameters).
-void compute_std_dev(ceres::Problem* problem, double* intrinsics, int free_parameters,
+// The normal matrix J^T J of the free intrinsics with the poses eliminated (its Schur
+// complement), whose inverse is their covariance for unit-variance residuals. J is Ceres' own
+// (loss and manifolds applied) at the solution, its columns the intrinsics' free parameters
+// then 6 per view; each row (one residual) touches the intrinsics and one view.
+Eigen::MatrixXd reduced_normal_matrix(const ceres::CRSMatrix& jacobian, int free_intrinsics,
+                                      int views, bool* poses_determined) {
+  const int f = free_intrinsics;
+  Eigen::MatrixXd reduced = Eigen::MatrixXd::Zero(f, f);
+  std::vector<Eigen::MatrixXd> intrinsics_pose(views, Eigen::MatrixXd::Zero(f, 6));
+  std::vector<Eigen::Matrix<double, 6, 6>> pose_pose(views, Eigen::Matrix<double, 6, 6>::Zero());
+  Eigen::VectorXd a(f);
+  Eigen::Matrix<double, 6, 1> p;
+  for (int row = 0; row < jacobian.num_rows; ++row) {
+    a.setZero();
+    p.setZero();
+    int view = -1;
+    for (int k = jacobian.rows[row]; k < jacobian.rows[row + 1]; ++k) {
+      const int col = jacobian.cols[k];
+      if (col < f) {
+        a[col] = jacobian.values[k];
+        continue;
+      }
+      view = (col - f) / 6;
+      p[(col - f) % 6] = jacobian.values[k];
+    }
+    reduced.noalias() += a * a.transpose();
+    if (view < 0) continue;
+    intrinsics_pose[view].noalias() += a * p.transpose();
+    pose_pose[view].noalias() += p * p.transpose();
+  }
+  *poses_determined = true;
+  for (int v = 0; v < views; ++v) {
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> pose(pose_pose[v]);
+    if (pose.info() != Eigen::Success || !pose.isPositive() ||
+        !(pose.vectorD().minCoeff() > 1e-12 * pose.vectorD().maxCoeff())) {
+      *poses_determined = false;
+      continue;
+    }
+    reduced.noalias() -= intrinsics_pose[v] * pose.solve(intrinsics_pose[v].transpose());
+  }
+  return reduced;
+}
+
+// Covariance of the free intrinsics for unit-variance residuals; false when the data do not
+// determine them (the normal matrix, scaled to unit diagonal, has a condition number above
+// 1e14: Ceres' rank tolerance for its dense covariance).
+bool free_intrinsics_covariance(ceres::Problem* problem, double* intrinsics,
+                                std::vector<Pose>& poses, int free_intrinsics,
+                                Eigen::MatrixXd* covariance) {
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.parameter_blocks.push_back(intrinsics);
+  for (Pose& pose : poses) evaluate.parameter_blocks.push_back(pose.data());
+  evaluate.apply_loss_function = true;
+  ceres::CRSMatrix jacobian;
+  if (!problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian)) return false;
+  bool poses_determined = false;
+  const Eigen::MatrixXd reduced = reduced_normal_matrix(
+      jacobian, free_intrinsics, static_cast<int>(poses.size()), &poses_determined);
+  if (!poses_determined || !(reduced.diagonal().minCoeff() > 0)) return false;
+  const Eigen::VectorXd scale = reduced.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scale.asDiagonal() * reduced *
+                                                             scale.asDiagonal());
+  const Eigen::VectorXd& values = eigen.eigenvalues();  // ascending
+  if (eigen.info() != Eigen::Success || !(values[0] > 1e-14 * values[values.size() - 1])) {
+    return false;
+  }
+  *covariance = scale.asDiagonal() * eigen.eigenvectors() * values.cwiseInverse().asDiagonal() *
+                eigen.eigenvectors().transpose() * scale.asDiagonal();
+  return true;
+}
+
+// Standard deviations of the intrinsics: the covariance above scaled by the residual variance
+// estimate  sum r^2 / (residuals - free parameters).
+void compute_std_dev(ceres::Problem* problem, double* intrinsics, std::vector<Pose>& poses,
                      const CalibrationOptions& options, CalibrationReport* report) {
-  report->std_dev.fill(std::numeric_limits<double>::quiet_NaN());
-  ceres::Covariance::Options covariance_options;
-  covariance_options.algorithm_type =
-      ceres::SPARSE_QR;  // fails (not a wrong answer) when rank-deficient
-  covariance_options.num_threads = options.threads;
-  covariance_options.apply_loss_function = true;
-  ceres::Covariance covariance(covariance_options);
-  const std::vector<std::pair<const double*, const double*>> blocks = {{intrinsics, intrinsics}};
-  if (!covariance.Compute(blocks, problem)) {
+  const std::vector<int> held = fixed_indices(options.fixed);
+  const int free_intrinsics = Camera::N - static_cast<int>(held.size());
+  report->std_dev.fill(0.0);
+  report->covariance_ok = true;
+  report->covariance_message.clear();
+  report->correlation_warnings.clear();
+  if (free_intrinsics == 0) return;
+  Eigen::MatrixXd free_covariance;
+  if (!free_intrinsics_covariance(problem, intrinsics, poses, free_intrinsics, &free_covariance)) {
+    report->std_dev.fill(std::numeric_limits<double>::quiet_NaN());
     report->covariance_ok = false;
     report->covariance_message = "the Jacobian is rank-deficient (parameters not observable)";
     return;
   }
-  Eigen::Matrix<double, 11, 11, Eigen::RowMajor> cov;
-  covariance.GetCovarianceBlock(intrinsics, intrinsics, cov.data());
+  std::vector<int> free;
+  for (int i = 0; i < Camera::N; ++i) {
+    if (!options.fixed[i]) free.push_back(i);
+  }
+  Eigen::Matrix<double, 11, 11, Eigen::RowMajor> cov = Eigen::Matrix<double, 11, 11>::Zero();
+  for (int i = 0; i < free_intrinsics; ++i) {
+    for (int j = 0; j < free_intrinsics; ++j) cov(free[i], free[j]) = free_covariance(i, j);
+  }
   double cost = 0.0;
   problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
   const int residuals = problem->NumResiduals();
+  const int free_parameters = free_intrinsics + 6 * static_cast<int>(poses.size());
   const double variance = residuals > free_parameters ? 2.0 * cost / (residuals - free_parameters)
                                                       : std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < Camera::N; ++i) {
     report->std_dev[i] = options.fixed[i] ? 0.0 : std::sqrt(std::max(0.0, cov(i, i)) * variance);
   }
-  report->covariance_ok = true;
   set_correlations(cov, options.fixed, report);
 }
+
+// Eq 7 over every corner of every view: the intrinsics (the held ones on a SubsetManifold) and
+// one pose block per view (BoardViewReprojectionError), in one buffer.
+struct Eq7Problem {
+  Eigen::Matrix<double, 11, 1> intrinsics;
+  std::vector<Pose> poses;
+  ceres::Problem problem;
+
+  Eq7Problem(const Camera& camera, const std::vector<Rigid3d>& sensor_from_board,
+             const std::vector<CalibrationView>& views, const std::vector<Eigen::Vector3d>& points,
+             const CalibrationOptions& options)
+      : intrinsics(camera.params()), poses(views.size()) {
+    for (size_t v = 0; v < views.size(); ++v) {
+      if (views[v].corners_px.size() != points.size()) {
+        throw EstimationError("calibration: view '" + views[v].name + "' has " +
+                              std::to_string(views[v].corners_px.size()) + " corners, the board " +
+                              std::to_string(points.size()));
+      }
+      poses[v] << sensor_from_board[v].rotation.coeffs(), sensor_from_board[v].translation;
+      if (options.huber_px > 0) {
+        for (size_t k = 0; k < points.size(); ++k) {
+          problem.AddResidualBlock(
+              new BoardViewReprojectionError({views[v].corners_px[k]}, {points[k]}),
+              new ceres::HuberLoss(options.huber_px), intrinsics.data(), poses[v].data());
+        }
+      } else {
+        problem.AddResidualBlock(new BoardViewReprojectionError(views[v].corners_px, points),
+                                 nullptr, intrinsics.data(), poses[v].data());
+      }
+      problem.SetManifold(poses[v].data(), new PoseManifold);
+    }
+    const std::vector<int> fixed = fixed_indices(options.fixed);
+    if (fixed.size() == static_cast<size_t>(Camera::N)) {
+      problem.SetParameterBlockConstant(intrinsics.data());
+    } else if (!fixed.empty()) {
+      problem.SetManifold(intrinsics.data(), new ceres::SubsetManifold(Camera::N, fixed));
+    }
+  }
+};
 
 }  // namespace
 
@@ -110,30 +237,8 @@ CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
     throw EstimationError("calibration: one start pose per view is needed");
   }
   const std::vector<Eigen::Vector3d> points = board.points();
-  Eigen::Matrix<double, 11, 1> intrinsics = initial.params();
-  std::vector<PoseBlock> poses(views.size());
-  ceres::Problem problem;
-  for (size_t v = 0; v < views.size(); ++v) {
-    if (views[v].corners_px.size() != points.size()) {
-      throw EstimationError("calibration: view '" + views[v].name + "' has " +
-                            std::to_string(views[v].corners_px.size()) + " corners, the board " +
-                            std::to_string(points.size()));
-    }
-    poses[v] = {initial_poses[v].rotation, initial_poses[v].translation};
-    for (size_t k = 0; k < points.size(); ++k) {
-      problem.AddResidualBlock(
-          BoardReprojectionError::Create(views[v].corners_px[k], points[k]),
-          options.huber_px > 0 ? new ceres::HuberLoss(options.huber_px) : nullptr,
-          intrinsics.data(), poses[v].rotation.coeffs().data(), poses[v].translation.data());
-    }
-    problem.SetManifold(poses[v].rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
-  }
-  const std::vector<int> fixed = fixed_indices(options.fixed);
-  if (fixed.size() == static_cast<size_t>(Camera::N)) {
-    problem.SetParameterBlockConstant(intrinsics.data());
-  } else if (!fixed.empty()) {
-    problem.SetManifold(intrinsics.data(), new ceres::SubsetManifold(Camera::N, fixed));
-  }
+  Eq7Problem eq7(initial, initial_poses, views, points, options);
+  ceres::Problem& problem = eq7.problem;
 
   CalibrationReport report;
   ceres::Solver::Summary summary;
@@ -144,7 +249,8 @@ CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
   if (!summary.IsSolutionUsable()) {
     throw EstimationError("calibration: Ceres failed: " + summary.message);
   }
-  report.camera = Camera(intrinsics);
+  report.camera = Camera(eq7.intrinsics);
+  report.fixed = options.fixed;
   if (const std::string reason = report.camera.invalid_reason(); !reason.empty()) {
     throw EstimationError("calibration converged to unusable intrinsics: " + reason);
   }
@@ -154,7 +260,7 @@ CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
   report.initial_rms_px = std::sqrt(2.0 * summary.initial_cost / corner_count);
   double sum_squares = 0.0;
   for (size_t v = 0; v < views.size(); ++v) {
-    ViewResult view{views[v].name, Rigid3d(poses[v].rotation, poses[v].translation), 0.0};
+    ViewResult view{views[v].name, pose_of(eq7.poses[v]), 0.0};
     view.rms_px =
         board_reprojection_rms(report.camera, view.sensor_from_board, views[v].corners_px, points);
     sum_squares += view.rms_px * view.rms_px * static_cast<double>(points.size());
@@ -162,9 +268,7 @@ CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
   }
   report.rms_px = std::sqrt(sum_squares / corner_count);
   if (options.compute_covariance) {
-    const int free_parameters =
-        Camera::N - static_cast<int>(fixed.size()) + 6 * static_cast<int>(views.size());
-    compute_std_dev(&problem, intrinsics.data(), free_parameters, options, &report);
+    compute_std_dev(&problem, eq7.intrinsics.data(), eq7.poses, options, &report);
   } else {
     report.std_dev.fill(std::numeric_limits<double>::quiet_NaN());
     report.covariance_message = "not computed (compute_covariance: false)";

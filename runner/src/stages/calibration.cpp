@@ -27,6 +27,7 @@
 //                                          # and degradation: {...} (render_options.h)
 //     fix: []                              # names of intrinsics held fixed
 //     free: []                             # held by default but freed here: [k5]
+//     radial_terms: auto                   # or all (CalibrationOptions::select_radial_terms)
 //     table1_points: 150
 //     corner_refinement: gnomonic         # or raw: cornerSubPix in the raw image only
 #include <algorithm>
@@ -204,6 +205,19 @@ json calibration_figures(const std::filesystem::path& out_dir, const CornersFile
                          {residual_panel})};
 }
 
+// The radial models compared (CalibrationOptions::select_radial_terms) and the chosen one.
+json radial_terms_json(const CalibrationReport& report) {
+  json compared = json::array();
+  for (const RadialModel& model : report.radial_models) {
+    compared.push_back({{"terms", model.terms}, {"rms_px", model.rms_px}, {"bic", model.bic}});
+  }
+  return {
+      {"chosen", report.radial_choice >= 0
+                     ? json(report.radial_models[static_cast<size_t>(report.radial_choice)].terms)
+                     : json("all free")},
+      {"compared", compared}};
+}
+
 }  // namespace
 
 json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
@@ -230,6 +244,9 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   }
   if (const auto fix = params.find("fix")) {
     for (const ConfigNode& name : fix->items()) options.fix(name.as_string());
+  }
+  if (const auto node = params.find("radial_terms")) {
+    options.select_radial_terms = node->as_choice({"auto", "all"}) == "auto";
   }
   const int threads = ctx.threads > 0 ? ctx.threads : 2;
   ctx.params_read();
@@ -348,6 +365,7 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       {"covariance_ok", report.covariance_ok},
       {"correlations", correlations},
       {"correlation_warnings", report.correlation_warnings},
+      {"radial_terms", radial_terms_json(report)},
       {"parameters", parameters}};
   const json table1_table = stages::table1_table(
       t1s, std::to_string(t1s.count) +
@@ -370,6 +388,12 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
                                  ", xi-k1 " + correlations["xi_k1"].dump() + ", gamma_u-k1 " +
                                  correlations["gamma_u_k1"].dump();
   for (const std::string& w : report.correlation_warnings) correlation_note += "; warning: " + w;
+  for (size_t m = 0; m < report.radial_models.size(); ++m) {
+    const RadialModel& model = report.radial_models[m];
+    correlation_note += (m == 0 ? "; radial terms by BIC: " : ", ") + model.terms + " " +
+                        reports::format_number(model.bic) +
+                        (static_cast<int>(m) == report.radial_choice ? " (chosen)" : "");
+  }
   parameter_table["note"] = correlation_note;
   // Times vary from run to run, so they stay out of the metrics (same seed, same bytes).
   write_json_atomic(ctx.out_dir / "timings.json",

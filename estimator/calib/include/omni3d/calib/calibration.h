@@ -4,7 +4,8 @@
 //   sum_views sum_corners | observed - P(V, sensor_from_board_view * point_in_board) |^2,
 // by Levenberg-Marquardt in Ceres, the rotations on ceres::EigenQuaternionManifold, any subset of
 // the intrinsics held fixed (ceres::SubsetManifold), optionally under a Huber loss; the
-// parameters' standard deviations come from ceres::Covariance scaled by the residual variance.
+// parameters' standard deviations come from the inverse normal matrix (the poses eliminated)
+// scaled by the residual variance.
 //
 //   std::vector<CalibrationView> views = ...;           // named corner lists, BoardSpec order
 //   CalibrationOptions options;  options.fix("skew");
@@ -76,12 +77,20 @@ struct CalibrationOptions {
   int max_iterations = 200;            // Levenberg-Marquardt iterations
   double function_tolerance = 1e-15;   // Ceres' relative cost-change stopping tolerance
   double parameter_tolerance = 1e-14;  // Ceres' relative step stopping tolerance
-  bool compute_covariance = true;      // standard deviations from ceres::Covariance
+  bool compute_covariance = true;      // standard deviations and correlations
   // After refinement, a view whose rms exceeds max(outlier_factor * median view rms,
   // outlier_floor_px) is rejected (with its rms) and the rest refined again. 0: never.
   double outlier_factor = 5.0;
   double outlier_floor_px = 1.0;
   int threads = 1;  // Ceres threads (results do not depend on it)
+  // How many of the free radial terms (k1, k2, then k5 when freed) are estimated. true: the
+  // Bayesian information criterion chooses among none, k1, k1 + k2, ... (each model refined from
+  // the one before; the terms left out stay at their start, 0 after the initialisation). Where
+  // the views cannot tell xi and gamma from the radial terms (Table 1's renders, whose true
+  // distortion is 0: docs/calibration_parameters.md) the terms lower the cost by less than their
+  // penalty and are held, which determines xi and gamma; a lens's distortion lowers the cost by
+  // far more and keeps them. false: every term not in `fixed` is estimated.
+  bool select_radial_terms = true;
 
   // Holds the named intrinsic ("xi", "k1".."k5", "skew", "gamma_u", "gamma_v", "u0", "v0") fixed;
   // throws InputError(key "fix") for an unknown name.
@@ -100,8 +109,23 @@ struct ViewResult {
   double rms_px = 0.0;  // sqrt of the mean squared 2-D reprojection distance of its corners
 };
 
+// One model of the radial-term selection (CalibrationOptions::select_radial_terms).
+struct RadialModel {
+  std::string terms;  // the radial terms estimated: "none", "k1", "k1 k2", ...
+  double rms_px = 0.0;
+  // n ln(RSS / n) + p ln n over n residuals (2 per corner) and p free parameters (intrinsics and
+  // 6 per view): the smallest is chosen.
+  double bic = 0.0;
+  int iterations = 0;
+};
+
 struct CalibrationReport {
   UnifiedCamera<double> camera;
+  std::array<bool, 11> fixed{};  // the intrinsics held at their start in this solution
+  // The radial models compared, in order, and the index of the chosen one (empty and -1 when
+  // no selection ran).
+  std::vector<RadialModel> radial_models;
+  int radial_choice = -1;
   std::vector<ViewResult> views;       // the views used, in input order
   std::vector<RejectedView> rejected;  // the views not used, with the reason
   double rms_px = 0.0;                 // over every corner of every used view
@@ -116,9 +140,10 @@ struct CalibrationReport {
   std::vector<std::string> correlation_warnings;
   bool covariance_ok = false;
   std::string covariance_message;
+  // Levenberg-Marquardt iterations and solve time, summed over the radial models compared.
   int iterations = 0;
   double solve_seconds = 0.0;
-  std::string termination;  // Ceres' message
+  std::string termination;  // Ceres' message (of the chosen model)
 
   std::string brief() const;  // one line
   std::string full() const;   // parameters with std, per-view rms, rejected views

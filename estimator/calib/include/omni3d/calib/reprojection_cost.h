@@ -13,10 +13,12 @@
 // rotation): calibration evaluates it for every corner of every view at every iteration, where
 // automatic differentiation over 18 parameters was the largest cost (issue 12's calib_bench).
 // tests/calib/reprojection_cost_test.cpp checks them against numeric differentiation.
+#include <ceres/cost_function.h>
 #include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "omni3d/model/unified_camera.h"
 
@@ -50,6 +52,17 @@ struct PoseBlock {
 Eigen::Matrix<double, 3, 4> rotated_point_d_quaternion(const Eigen::Quaterniond& q,
                                                        const Eigen::Vector3d& p);
 
+// One corner's residual (observed_px minus the projection of point_in_board through the
+// intrinsics and the pose) and, for the non-null ones, its Jacobians with respect to the
+// intrinsics, the rotation's (x, y, z, w) and the translation; false when the point does not
+// project. The two cost functions below lay these out in their parameter blocks.
+bool board_corner_residual(const double* intrinsics, const double* rotation_xyzw,
+                           const double* translation, const Eigen::Vector2d& observed_px,
+                           const Eigen::Vector3d& point_in_board, double* residual,
+                           UnifiedCamera<double>::Mat2N* d_intrinsics,
+                           Eigen::Matrix<double, 2, 4>* d_rotation,
+                           Eigen::Matrix<double, 2, 3>* d_translation);
+
 class BoardReprojectionError : public ceres::SizedCostFunction<2, 11, 4, 3> {
  public:
   BoardReprojectionError(const Eigen::Vector2d& observed_px, const Eigen::Vector3d& point_in_board)
@@ -66,6 +79,27 @@ class BoardReprojectionError : public ceres::SizedCostFunction<2, 11, 4, 3> {
  private:
   Eigen::Vector2d observed_px_;
   Eigen::Vector3d point_in_board_;
+};
+
+// The residuals of several corners of one view (2 per corner, in order) with the pose in ONE
+// parameter block [qx qy qz qw tx ty tz] (on ceres::ProductManifold<EigenQuaternionManifold,
+// EuclideanManifold<3>>): calibration's residual blocks. With the rotation and the translation
+// of a view in two blocks, both sit in the same residuals, so a Schur solver can eliminate only
+// one of them per view and keeps the other (3 per view) in its reduced system; as one block,
+// every pose is eliminated and only the intrinsics remain. A whole view per residual block also
+// spares Ceres its per-block work (a Huber loss needs one corner per block: it applies to a
+// block's squared norm).
+class BoardViewReprojectionError : public ceres::CostFunction {
+ public:
+  BoardViewReprojectionError(std::vector<Eigen::Vector2d> observed_px,
+                             std::vector<Eigen::Vector3d> points_in_board);
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  std::vector<Eigen::Vector2d> observed_px_;
+  std::vector<Eigen::Vector3d> points_in_board_;
 };
 
 }  // namespace omni3d
