@@ -16,7 +16,8 @@
 // --duration end it; the outputs are written as for a sequence.
 //
 // Writes DIR/trajectory.tum (world_from_low, world = the first low sensor frame), DIR/map.ply,
-// DIR/frames.csv (features, matches, inliers, keyframe, BA time, state), DIR/summary.json; a
+// DIR/frames.csv (features, matches, inliers, keyframe, state), DIR/summary.json (the same bytes
+// from run to run), DIR/timing.json (the times measured, which are not); a
 // progress line on stderr when it is a terminal. Lost tracking is re-initialised and said so;
 // the run goes on.
 #include <unistd.h>
@@ -51,7 +52,7 @@ struct SlamArgs {
   std::string sequence, rig, calib_low, calib_high, out;
   std::string features = "sift", init = "absolute_pose";
   int max_features = 2000, window = 5, max_frames = 0;
-  bool noncentral = false, no_global_ba = false, realtime = false;
+  bool noncentral = false, sift_upsample = false, no_global_ba = false, realtime = false;
   bool live = false;
   capture::CaptureOptions capture;  // --live: devices, stream, limits
   StreamFlags stream;
@@ -103,7 +104,6 @@ nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& resu
   if (result.global_done) {
     summary["global_ba"] = {{"initial_rms_px", result.global.initial_rms_px},
                             {"final_rms_px", result.global.final_rms_px},
-                            {"seconds", result.global.seconds},
                             {"solver", result.global.linear_solver}};
   }
   if (args.realtime || args.live) {
@@ -146,6 +146,7 @@ void run(const SlamArgs& args) {
     throw InputError("command line", 0, "--features/--init", e.what());
   }
   options.features.max_features = args.max_features;
+  options.features.sift_upsample = args.sift_upsample;
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
   options.global_bundle_adjustment = !args.no_global_ba;
@@ -196,6 +197,8 @@ void add_slam_command(CLI::App& app) {
   cmd->add_option("--features", args->features, "sift (default), orb or akaze");
   cmd->add_option("--max-features", args->max_features, "features per image, default 2000")
       ->check(CLI::Range(8, 100000));
+  cmd->add_flag("--sift-upsample", args->sift_upsample,
+                "SIFT's first octave on the image doubled (OpenCV's choice; about 3x slower)");
   cmd->add_option(
       "--init", args->init,
       "motion initialisation: absolute_pose (default, OpenGV) or essential (the paper)");

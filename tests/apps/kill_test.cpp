@@ -31,6 +31,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.h"
 #include "cli.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
@@ -50,25 +51,10 @@ struct KillCase {
   std::function<std::string(const std::string& name, std::string bytes)> comparable = nullptr;
 };
 
-// SLAM's outputs without the times it measured (frames.csv's ba_ms, summary.json's seconds):
-// everything else is the same bytes from run to run.
+// SLAM's outputs without the times it measured (timing.json): everything else is the same bytes
+// from run to run.
 std::string slam_without_times(const std::string& name, std::string bytes) {
-  std::istringstream in(bytes);
-  std::string out, line;
-  while (std::getline(in, line)) {
-    if (name == "frames.csv") {
-      std::vector<std::string> cells;
-      std::stringstream row(line);
-      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-      if (cells.size() > 8) cells.erase(cells.begin() + 8);  // frame,...,keyframe,ba_ms,state
-      line.clear();
-      for (const std::string& cell : cells) line += cell + ",";
-    } else if (name == "summary.json" && line.find("\"seconds\"") != std::string::npos) {
-      continue;
-    }
-    out += line + "\n";
-  }
-  return out;
+  return name == "timing.json" ? std::string() : bytes;
 }
 
 void PrintTo(const KillCase& c, std::ostream* os) { *os << c.name; }  // in ctest's test names
@@ -132,8 +118,10 @@ std::vector<KillCase> kill_cases() {
        with(calibrate, {"--huber", "0.5"}),
        {"CALIB.yaml", "cv.yaml", "corners.yaml"}},
       {"slam",
+       // At 512 x 512 SIFT finds fewer than 600 features an image at the image's resolution, so a
+       // budget below 800 would change nothing: B doubles the image as OpenCV does.
        with(slam, {"--max-features", "800"}),
-       with(slam, {"--max-features", "600"}),
+       with(slam, {"--max-features", "800", "--sift-upsample"}),
        {"slam_out"},
        render_drive,
        slam_without_times},
@@ -170,32 +158,17 @@ std::vector<std::string> leftovers(const fs::path& dir) {
   return found;
 }
 
-// `env`: NAME=VALUE settings for the child only (e.g. LD_PRELOAD of the emulated cameras).
-pid_t spawn(const fs::path& cwd, const std::vector<std::string>& args,
-            const std::vector<std::string>& env = {}) {
-  const std::string binary = std::string(OMNI3D_BINARY_DIR) + "/apps/omni3d";
-  std::vector<char*> argv = {const_cast<char*>(binary.c_str())};
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (::chdir(cwd.c_str()) != 0 || null < 0) ::_exit(126);
-    for (const std::string& setting : env) ::putenv(const_cast<char*>(setting.c_str()));
-    ::dup2(null, STDOUT_FILENO);
-    ::dup2(null, STDERR_FILENO);
-    ::execv(binary.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
+const std::string& omni3d_binary() {
+  static const std::string binary = std::string(OMNI3D_BINARY_DIR) + "/apps/omni3d";
+  return binary;
 }
 
-// Runs to the end; returns the exit status and the time it took.
+// Runs to the end; returns the exit status and the time it took. `env`: NAME=VALUE settings for
+// the child only (e.g. LD_PRELOAD of the emulated cameras).
 std::pair<int, double> run_to_end(const fs::path& cwd, const std::vector<std::string>& args,
                                   const std::vector<std::string>& env = {}) {
   const Clock::time_point start = Clock::now();
-  int status = 0;
-  ::waitpid(spawn(cwd, args, env), &status, 0);
+  const int status = omni3d::testing::ChildProcess(omni3d_binary(), args, cwd, env).wait();
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, seconds};
 }
@@ -203,12 +176,11 @@ std::pair<int, double> run_to_end(const fs::path& cwd, const std::vector<std::st
 // SIGKILLs the run after `seconds`; true when it was still running then.
 bool run_and_kill(const fs::path& cwd, const std::vector<std::string>& args, double seconds,
                   const std::vector<std::string>& env = {}) {
-  const pid_t pid = spawn(cwd, args, env);
+  omni3d::testing::ChildProcess child(omni3d_binary(), args, cwd, env);
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  int status = 0;
-  if (::waitpid(pid, &status, WNOHANG) == pid) return false;  // finished before the kill
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
+  if (child.ended()) return false;  // finished before the kill
+  child.kill();
+  child.wait();
   return true;
 }
 

@@ -6,22 +6,31 @@
 // BM_Features: both images to 8-bit, masked detection (one thread per sensor) and lifting;
 // BM_StereoMatch: low <-> high on the sphere (eq 16 gate, ratio, mutual) and triangulation;
 // BM_TemporalMatch: low k-1 <-> k; BM_Frame: a whole frame (features + StereoSlam::track with the
-// local BA) over the sequence's frames in order, the images read beforehand; BM_Track: the same
-// StereoSlam::track alone on features computed beforehand; BM_Run: every frame of the sequence
+// local BA) over the sequence's frames in order, the images read beforehand, one after the other
+// or the next frame's features beside this one's tracking (as `omni3d slam` runs), with the mean
+// time per frame of each stage as counters: wall clock of the 8-bit conversion, the detection
+// (both images at once) and the local BA; CPU time of the tracking thread in the stereo match, the
+// temporal match, the pose and the motion-only BA of frames that are no keyframes; BM_Track: the
+// same StereoSlam::track alone on features computed beforehand; BM_Run: every frame of the sequence
 // tracked (features beforehand), then the global BA, with the mean local BA time per keyframe over
 // each third of the run (flat when the window bounds it) and the global BA's time as counters;
 // BM_GlobalBA: the global BA alone over the keyframes of the tracked run (1 and 2 Ceres threads).
-// Argument: 0 SIFT, 1 ORB, 2 AKAZE. items_per_second is stereo frames per second (wall clock).
+// Argument: 0 SIFT (the default front end), 1 ORB, 2 AKAZE, 3 SIFT with its first octave on the
+// image doubled (OpenCV's own choice, the default front end before; FeatureOptions::sift_upsample).
+// items_per_second is stereo frames per second (wall clock); CPU time is the process's.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "omni3d/features/stereo_front_end.h"
 #include "omni3d/features/stereo_matching.h"
 #include "omni3d/features/temporal_matching.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/parallel.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/slam/sequence_slam.h"
@@ -70,15 +79,42 @@ const Frames* frames() {
 
 FeatureOptions options_for(int type) {
   FeatureOptions o;
-  o.type = type == 0 ? FeatureType::kSift : type == 1 ? FeatureType::kOrb : FeatureType::kAkaze;
+  o.type = type == 1 ? FeatureType::kOrb : type == 2 ? FeatureType::kAkaze : FeatureType::kSift;
+  o.sift_upsample = type == 3;
   return o;
 }
 
 // The SLAM options of `omni3d slam` (sequence_slam.h's defaults and pixel gates).
 SlamOptions slam_options(int type) {
   return sequence_slam_options(SequenceSlamOptions{}, frames()->rig,
-                               type == 0 ? cv::NORM_L2 : cv::NORM_HAMMING);
+                               FeatureDetector(options_for(type)).norm_type());
 }
+
+// Time per stage summed over frames, reported per frame (FrameLog: wall or thread CPU).
+struct StageTimes {
+  double convert = 0, detect = 0, stereo = 0, temporal = 0, pose = 0, refine = 0, local_ba = 0;
+  std::int64_t frames = 0;
+  void add(const StereoFrontEnd::Timing& front, const FrameLog& log) {
+    convert += front.convert_s;
+    detect += front.detect_s;
+    stereo += log.stereo_seconds;
+    temporal += log.temporal_seconds;
+    pose += log.pose_seconds;
+    refine += log.refine_seconds;
+    local_ba += log.ba_seconds;
+    ++frames;
+  }
+  void report(benchmark::State& state) const {
+    const double ms = 1e3 / static_cast<double>(std::max<std::int64_t>(frames, 1));
+    state.counters["convert_ms"] = convert * ms;
+    state.counters["detect_ms"] = detect * ms;
+    state.counters["stereo_cpu_ms"] = stereo * ms;
+    state.counters["temporal_cpu_ms"] = temporal * ms;
+    state.counters["pose_cpu_ms"] = pose * ms;
+    state.counters["refine_cpu_ms"] = refine * ms;
+    state.counters["local_ba_ms"] = local_ba * ms;
+  }
+};
 
 void BM_Features(benchmark::State& state) {
   const Frames* f = frames();
@@ -119,18 +155,35 @@ void BM_TemporalMatch(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Arguments: feature type; 1: the next frame's features on a second thread while this one is
+// tracked (run_pipelined, as `omni3d slam` runs), 0: one after the other.
 void BM_Frame(benchmark::State& state) {
   const Frames* f = frames();
   if (!f) return state.SkipWithError("set OMNI3D_SLAM_SEQUENCE");
   const StereoFrontEnd front(f->rig.low, f->rig.high, options_for(state.range(0)), f->mask_low,
                              f->mask_high);
+  struct Item {
+    int frame;
+    FrameFeatures features;
+    StereoFrontEnd::Timing timing;
+  };
+  StageTimes stages;
   for (auto _ : state) {
     StereoSlam slam(f->rig, slam_options(state.range(0)));
-    for (std::size_t i = 0; i < f->images.size(); ++i) {
-      slam.track(static_cast<int>(i), static_cast<double>(i),
-                 front.features(f->images[i].first, f->images[i].second));
-    }
+    std::size_t next = 0;
+    const auto prepare = [&]() -> std::optional<Item> {
+      if (next == f->images.size()) return std::nullopt;
+      Item item{static_cast<int>(next), {}, {}};
+      const auto& [low, high] = f->images[next++];
+      item.features = front.features(low, high, &item.timing);
+      return item;
+    };
+    const auto track = [&](Item& item) {
+      stages.add(item.timing, slam.track(item.frame, item.frame, item.features));
+    };
+    run_pipelined<Item>(prepare, track, state.range(1) != 0);
   }
+  stages.report(state);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f->images.size()));
 }
 
@@ -221,11 +274,38 @@ void BM_GlobalBA(benchmark::State& state) {
   state.SetLabel(report.linear_solver);
 }
 
-BENCHMARK(BM_Features)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_StereoMatch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TemporalMatch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_Track)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Features)
+    ->Arg(3)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+// The matching benchmarks: SIFT on the doubled image (before), SIFT, ORB; process CPU (OpenCV's
+// batched distances run on its worker threads).
+void matching_arguments(benchmark::internal::Benchmark* b) {
+  b->Arg(3)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+}
+BENCHMARK(BM_StereoMatch)->Apply(matching_arguments);
+BENCHMARK(BM_TemporalMatch)->Apply(matching_arguments);
+BENCHMARK(BM_Frame)
+    ->Args({3, 0})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Track)
+    ->Arg(3)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_Run)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_GlobalBA)
     ->Args({0, 1})

@@ -1,9 +1,14 @@
-// The front end: features only inside the mirror disc, nothing (and no crash) on a blank image,
-// stereo matches gated by eq 16 and triangulated exactly, temporal matches mutual.
+// The front end: features only inside the mirror disc (searched in its window), nothing (and no
+// crash) on a blank image, SIFT at the image's resolution placed as OpenCV places it, the 8-bit
+// conversion, stereo matches gated by eq 16 and triangulated exactly, temporal matches mutual.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
+#include "omni3d/board/mirror_circle.h"
 #include "omni3d/features/features.h"
 #include "omni3d/features/stereo_matching.h"
 #include "omni3d/features/temporal_matching.h"
@@ -36,6 +41,76 @@ TEST(FrontEnd, SiftFeaturesStayInsideTheMirrorDisc) {
       EXPECT_LE(std::hypot(k.pt.x - 256, k.pt.y - 256), 151.0) << to_string(type);
     }
   }
+}
+
+TEST(FrontEnd, FeaturesOfAnOffCentreDiscAreFoundInItsWindowAndPlacedInTheImage) {
+  const cv::Mat img = textured_image(512, 2);
+  const cv::Mat mask = disc_mask(512, 512, {140, 330}, 100);
+  const UnifiedCamera<double> camera = UnifiedCamera<double>::ideal(0.96, 220, -220, 255.5, 255.5);
+  for (const bool upsample : {false, true}) {
+    FeatureOptions options;
+    options.sift_upsample = upsample;
+    const SensorFeatures f = FeatureDetector(options).detect(img, mask, camera);
+    EXPECT_GT(f.size(), 50) << upsample;
+    for (const cv::KeyPoint& k : f.keypoints) {
+      EXPECT_LE(std::hypot(k.pt.x - 140, k.pt.y - 330), 101.0) << upsample;
+    }
+  }
+  const cv::Mat empty_disc(512, 512, CV_8U, cv::Scalar(0));
+  EXPECT_EQ(FeatureDetector(FeatureOptions{}).detect(img, empty_disc, camera).size(), 0);
+  EXPECT_THROW(
+      FeatureDetector(FeatureOptions{}).detect(img, disc_mask(256, 256, {128, 128}, 50), camera),
+      std::invalid_argument);
+}
+
+// SIFT at the image's resolution (the halved image doubled back by OpenCV) finds a round blob at
+// its centre: a convention error of the halving would shift every keypoint by half a pixel or
+// more (OpenCV's own doubling of the whole image places them a quarter pixel off).
+TEST(FrontEnd, SiftAtTheImageResolutionFindsRoundBlobsAtTheirCentres) {
+  cv::Mat img(512, 512, CV_8U, cv::Scalar(40));
+  cv::RNG rng(3);
+  std::vector<cv::Point> centres;
+  for (int y = 32; y < 500; y += 40) {
+    for (int x = 32; x < 500; x += 40) {
+      centres.emplace_back(x + rng.uniform(-6, 7), y + rng.uniform(-6, 7));
+      cv::circle(img, centres.back(), rng.uniform(3, 7), cv::Scalar(220), cv::FILLED);
+    }
+  }
+  const UnifiedCamera<double> camera = UnifiedCamera<double>::ideal(0.96, 220, -220, 255.5, 255.5);
+  const SensorFeatures f = FeatureDetector(FeatureOptions{}).detect(img, cv::Mat(), camera);
+  std::vector<double> dx, dy;
+  for (const cv::KeyPoint& k : f.keypoints) {
+    for (const cv::Point& c : centres) {
+      if (std::hypot(k.pt.x - c.x, k.pt.y - c.y) < 2.0) {
+        dx.push_back(k.pt.x - c.x);
+        dy.push_back(k.pt.y - c.y);
+      }
+    }
+  }
+  ASSERT_GT(dx.size(), centres.size() / 2);
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(std::abs(median(dx)), 0.1);
+  EXPECT_LT(std::abs(median(dy)), 0.1);
+}
+
+TEST(FrontEnd, Gray8OfAnIntegerImageIsToGrayFloatsScaling) {
+  cv::Mat img16(300, 400, CV_16U);
+  cv::RNG(9).fill(img16, cv::RNG::UNIFORM, 0, 40000);
+  cv::Mat img8;
+  img16.convertTo(img8, CV_8U, 1.0 / 200);
+  for (const cv::Mat& img : {img16, img8}) {
+    cv::Mat reference;
+    to_gray_float(img).convertTo(reference, CV_8U, 255.0);
+    const cv::Mat ours = to_gray8(img);
+    ASSERT_EQ(ours.type(), CV_8U);
+    EXPECT_LE(cv::norm(ours, reference, cv::NORM_INF), 1.0);  // rounding of float vs double
+    EXPECT_GT(cv::countNonZero(ours == 255), 0);              // the 99.5th percentile is white
+  }
+  cv::Mat black(10, 10, CV_16U, cv::Scalar(0));
+  EXPECT_EQ(cv::countNonZero(to_gray8(black)), 0);
 }
 
 TEST(FrontEnd, BlankImageGivesNoFeaturesAndNoMatches) {
@@ -117,6 +192,26 @@ std::vector<std::pair<int, int>> brute_force_mutual(const cv::Mat& query, const 
     if (forward[i] >= 0 && backward[forward[i]] == i) matches.emplace_back(i, forward[i]);
   }
   return matches;
+}
+
+// SIFT's descriptors (whole numbers 0..255 in floats) take the matrix-product distances: the
+// matches are still cv::BFMatcher's, exactly.
+TEST(FrontEnd, MutualRatioMatchesOfWholeByteDescriptorsAreOpenCVsBruteForceOnes) {
+  cv::RNG rng(8);
+  cv::Mat base(400, 128, CV_32F);
+  rng.fill(base, cv::RNG::UNIFORM, 0, 256);
+  cv::Mat query = base.rowRange(0, 350).clone(), train = base.rowRange(50, 400).clone();
+  cv::Mat noise(train.size(), CV_32F);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 20);
+  train = cv::min(cv::max(train + noise, 0), 255);
+  for (cv::Mat* d : {&query, &train}) {
+    for (int r = 0; r < d->rows; ++r) {
+      for (int c = 0; c < d->cols; ++c) d->at<float>(r, c) = std::floor(d->at<float>(r, c));
+    }
+  }
+  const auto ours = mutual_ratio_matches(query, train, cv::NORM_L2, 0.8);
+  EXPECT_GT(ours.size(), 200u);
+  EXPECT_EQ(ours, brute_force_mutual(query, train, cv::NORM_L2, 0.8, cv::Mat()));
 }
 
 TEST(FrontEnd, MutualRatioMatchesAreOpenCVsBruteForceOnes) {

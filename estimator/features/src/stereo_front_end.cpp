@@ -1,17 +1,13 @@
 #include "omni3d/features/stereo_front_end.h"
 
-#include <chrono>
 #include <thread>
 
 #include "omni3d/board/mirror_circle.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/stopwatch.h"
 
 namespace omni3d {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 cv::Mat usable_mask(const cv::Mat& mask, const cv::Mat& image) {
   return mask.size() == image.size() ? mask : cv::Mat();
@@ -25,16 +21,15 @@ StereoFrontEnd::StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCa
 
 FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high,
                                        Timing* timing) const {
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   const cv::Mat gray_low = to_gray8(low), gray_high = to_gray8(high);
-  if (timing) timing->convert_s = seconds_since(start);
-  start = std::chrono::steady_clock::now();
+  if (timing) timing->convert_s = watch.lap();
   FrameFeatures f;
   std::thread high_thread(
       [&] { f.high = detector_.detect(gray_high, usable_mask(mask_high_, gray_high), high_); });
   f.low = detector_.detect(gray_low, usable_mask(mask_low_, gray_low), low_);
   high_thread.join();
-  if (timing) timing->detect_s = seconds_since(start);
+  if (timing) timing->detect_s = watch.lap();
   return f;
 }
 

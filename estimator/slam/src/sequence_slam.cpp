@@ -1,6 +1,5 @@
 #include "omni3d/slam/sequence_slam.h"
 
-#include <chrono>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -10,13 +9,18 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/parallel.h"
+#include "omni3d/io/stopwatch.h"
 
 namespace omni3d {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+// A frame of the source with its features (none when its images are unreadable).
+struct PreparedFrame {
+  SourceFrame frame;
+  FrameFeatures features;
+  FrameTiming timing;
+};
 
 std::string csv_field(const std::string& text) {
   std::string quoted = "\"";
@@ -58,34 +62,41 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
   // The front end needs the mirror discs: it is made on the first frame whose images read.
   std::optional<StereoFrontEnd> front;
   const std::filesystem::path masks = source.mask_dir();
+  const int total = source.size();
   StereoSlam slam(
       rig, sequence_slam_options(options, rig, FeatureDetector(options.features).norm_type()));
   SequenceSlamResult result;
-  for (;;) {
-    FrameTiming timing;
-    auto start = std::chrono::steady_clock::now();
-    const std::optional<SourceFrame> frame = source.next();
-    if (!frame) break;
-    timing.read_s = seconds_since(start);  // with a paced or live source, the wait too
-    const double t = static_cast<double>(frame->t_ns) * 1e-9;
-    if (!frame->unreadable.empty()) {
-      result.frames.push_back(slam.skip(frame->index, t, frame->unreadable));
-    } else {
-      if (!front) {
-        front.emplace(rig.low, rig.high, options.features,
-                      mirror_mask(masks.empty() ? masks : masks / "mask_low.png", frame->low),
-                      mirror_mask(masks.empty() ? masks : masks / "mask_high.png", frame->high));
-      }
-      start = std::chrono::steady_clock::now();
-      const FrameFeatures features = front->features(frame->low, frame->high);
-      timing.features_s = seconds_since(start);
-      start = std::chrono::steady_clock::now();
-      result.frames.push_back(slam.track(frame->index, t, features));
-      timing.track_s = seconds_since(start);
+  // The first stage (on its own thread): the next frame read and its features.
+  const auto prepare = [&]() -> std::optional<PreparedFrame> {
+    Stopwatch watch;
+    std::optional<SourceFrame> frame = source.next();
+    if (!frame) return std::nullopt;
+    PreparedFrame p{std::move(*frame), {}, {}};
+    p.timing.read_s = watch.lap();  // with a paced or live source, the wait too
+    if (!p.frame.unreadable.empty()) return p;
+    if (!front) {
+      front.emplace(rig.low, rig.high, options.features,
+                    mirror_mask(masks.empty() ? masks : masks / "mask_low.png", p.frame.low),
+                    mirror_mask(masks.empty() ? masks : masks / "mask_high.png", p.frame.high));
     }
-    result.timing.push_back(timing);
-    if (progress) progress(result.frames.back(), frame->index + 1, source.size());
-  }
+    p.features = front->features(p.frame.low, p.frame.high);
+    p.timing.features_s = watch.lap();
+    return p;
+  };
+  // The second (on this thread, frame after frame): tracking.
+  const auto track = [&](PreparedFrame& p) {
+    const double t = static_cast<double>(p.frame.t_ns) * 1e-9;
+    if (!p.frame.unreadable.empty()) {
+      result.frames.push_back(slam.skip(p.frame.index, t, p.frame.unreadable));
+    } else {
+      Stopwatch watch;
+      result.frames.push_back(slam.track(p.frame.index, t, p.features));
+      p.timing.track_s = watch.lap();
+    }
+    result.timing.push_back(p.timing);
+    if (progress) progress(result.frames.back(), p.frame.index + 1, total);
+  };
+  run_pipelined<PreparedFrame>(prepare, track, options.pipelined);
   if (options.global_bundle_adjustment && slam.map().keyframes.size() > 1) {
     result.global = slam.finish();
     result.global_done = true;
@@ -99,12 +110,11 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
 std::string frames_csv(const SequenceSlamResult& result) {
   std::ostringstream out;
   out << "frame,t,features_low,features_high,stereo_matches,temporal_matches,inliers,keyframe,"
-         "ba_ms,state,message\n";
+         "state,message\n";
   for (const FrameLog& f : result.frames) {
     out << f.frame << ',' << f.t << ',' << f.features_low << ',' << f.features_high << ','
         << f.stereo_matches << ',' << f.temporal_matches << ',' << f.inliers << ','
-        << (f.keyframe ? 1 : 0) << ',' << f.ba_seconds * 1e3 << ',' << to_string(f.state) << ','
-        << csv_field(f.message) << '\n';
+        << (f.keyframe ? 1 : 0) << ',' << to_string(f.state) << ',' << csv_field(f.message) << '\n';
   }
   return out.str();
 }
@@ -126,11 +136,30 @@ std::string map_ply(const SlamMap& map) {
          "\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + points.str();
 }
 
+nlohmann::json timing_json(const SequenceSlamResult& result) {
+  nlohmann::json timing = {{"global_ba_s", result.global_done ? result.global.seconds : 0.0}};
+  double features = 0, track = 0;
+  for (const FrameTiming& t : result.timing) {
+    features += t.features_s;
+    track += t.track_s;
+  }
+  const double frames = static_cast<double>(std::max<std::size_t>(1, result.timing.size()));
+  timing["features_s_per_frame"] = features / frames;
+  timing["track_s_per_frame"] = track / frames;
+  nlohmann::json local = nlohmann::json::array();
+  for (const FrameLog& f : result.frames) {
+    if (f.keyframe && f.ba_seconds > 0) local.push_back(f.ba_seconds);
+  }
+  timing["local_ba_s_per_keyframe"] = local;
+  return timing;
+}
+
 void write_slam_outputs(const std::filesystem::path& dir, const SequenceSlamResult& result) {
   std::filesystem::create_directories(dir);
   write_file_atomic(dir / "trajectory.tum", eval::tum_text(result.trajectory));
   write_file_atomic(dir / "map.ply", map_ply(result.map));
   write_file_atomic(dir / "frames.csv", frames_csv(result));
+  write_json_atomic(dir / "timing.json", timing_json(result));
 }
 
 }  // namespace omni3d

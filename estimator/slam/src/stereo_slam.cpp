@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "omni3d/features/temporal_matching.h"
+#include "omni3d/io/stopwatch.h"
 
 namespace omni3d {
 namespace {
@@ -100,8 +101,10 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
                 "too few features (" + std::to_string(log.features_low) + " low, " +
                     std::to_string(log.features_high) + " high)");
   }
+  Stopwatch watch(Stopwatch::kThreadCpu);
   StereoMatches stereo = match_stereo(features.low, features.high, rig_.high_from_low,
                                       options_.norm_type, options_.stereo);
+  log.stereo_seconds = watch.lap();
   log.stereo_matches = static_cast<int>(stereo.size());
   if (log.stereo_matches < options_.min_stereo_matches) {
     FrameLog skipped =
@@ -128,7 +131,10 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   int ref = last;
   std::string failures;
   for (; ref >= std::max(0, last - options_.relocalise_keyframes); --ref) {
+    watch.lap();
     located = locate(ref, features, stereo);
+    log.pose_seconds += watch.lap() - located.temporal_seconds;
+    log.temporal_seconds += located.temporal_seconds;
     if (located.success) break;
     failures += (failures.empty() ? "" : "; ") + std::string("keyframe ") +
                 std::to_string(map_.keyframes[ref].frame) + ": " + located.why_not;
@@ -137,6 +143,8 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
     lost_ = true;
     FrameLog lost = track(frame, t, features);  // re-initialises
     lost.message += " [" + failures + "]";
+    lost.temporal_seconds = log.temporal_seconds;
+    lost.pose_seconds = log.pose_seconds;
     return lost;
   }
   segment_ = map_.keyframes[ref].segment;  // relocalised into an older segment continues it
@@ -150,7 +158,9 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   if (!needs_keyframe(ref, last_from_cur, log.inliers)) {
     poses_.push_back({frame, t, last, last_from_cur,
                       frame_observations(features, stereo, located.associations)});
+    watch.lap();
     refine_frame(&poses_.back(), {});
+    log.refine_seconds = watch.lap();
     if (log.message.empty() &&
         last_from_cur.translation.norm() < options_.keyframe_min_translation_m)
       log.message = "still: not a keyframe";
@@ -170,6 +180,7 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
 StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
                                        const StereoMatches& stereo) const {
   Located out;
+  Stopwatch watch(Stopwatch::kThreadCpu);
   const KeyframeData& data = data_[ref];
   const std::vector<FeatureMatch> low =
       match_temporal(data.features.low, cur.low, options_.norm_type, options_.temporal_ratio);
@@ -196,6 +207,7 @@ StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
       candidates.push_back({-1, l});  // high rays constrain the pose; associations are low ones
     }
   }
+  out.temporal_seconds = watch.lap();
   if (static_cast<int>(rays.size()) < options_.min_inliers) {
     out.why_not = "too few tracked landmarks (" + std::to_string(rays.size()) + ")";
     return out;

@@ -10,6 +10,7 @@
 //       calib_low: calib_low/calib.yaml  # optional estimated intrinsics (ditto)
 //       calib_high: calib_high/calib.yaml
 //       features: sift      max_features: 2000     init: absolute_pose     noncentral: false
+//       sift_upsample: false                       # SIFT's first octave on the image doubled
 //       window: 5           compare_init: true     # also run the paper's essential init
 //       loop_closure: false                        # place recognition, pose graph, global BA
 //       rpe_lengths: [2, 5, 10]
@@ -62,6 +63,7 @@ SequenceSlamOptions read_options(const ConfigNode& params) {
     o.features.type = feature_type_from_string(v->as_choice({"sift", "orb", "akaze"}));
   }
   if (auto v = params.find("max_features")) o.features.max_features = v->as_int(8, 100000);
+  o.features.sift_upsample = params.get_or("sift_upsample", false);
   if (auto v = params.find("init")) {
     o.slam.initialisation =
         motion_initialisation_from_string(v->as_choice({"absolute_pose", "essential"}));
@@ -146,26 +148,6 @@ nlohmann::json loop_metrics(const SequenceSlamResult& with, const SequenceSlamRe
 nlohmann::json table_row(const std::string& name, const nlohmann::json& m) {
   return nlohmann::json::array({name, m["drift_final_pct"], m["drift_mean_pct"], m["ate_rmse_m"],
                                 m["rpe_translation_pct"], m["rpe_rotation_deg_per_m"]});
-}
-
-// Wall clock, apart from the metrics (it is not deterministic): per frame, the global BA and the
-// local BA of every keyframe in order (flat as the run grows when the window bounds it).
-nlohmann::json timing_json(const SequenceSlamResult& result) {
-  nlohmann::json timing = {{"global_ba_s", result.global.seconds}};
-  double features = 0, track = 0;
-  for (const FrameTiming& t : result.timing) {
-    features += t.features_s;
-    track += t.track_s;
-  }
-  const double frames = static_cast<double>(std::max<std::size_t>(1, result.timing.size()));
-  timing["features_s_per_frame"] = features / frames;
-  timing["track_s_per_frame"] = track / frames;
-  nlohmann::json local = nlohmann::json::array();
-  for (const FrameLog& f : result.frames) {
-    if (f.keyframe && f.ba_seconds > 0) local.push_back(f.ba_seconds);
-  }
-  timing["local_ba_s_per_keyframe"] = local;
-  return timing;
 }
 
 std::string table_note(const SequenceSlamResult& result, const std::filesystem::path& folder,
@@ -262,7 +244,6 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
       nlohmann::json::array({"paper, SLAM on the real 30 m run", paper::kSlamMeanErrorPct, nullptr,
                              nullptr, nullptr, nullptr}));
   plotted.emplace_back("wheel odometry (simulated)", truth.odometry);
-  write_json_atomic(ctx.out_dir / "timing.json", timing_json(result));
 
   return {{"metrics", metrics},
           {"tables",

@@ -27,6 +27,10 @@ struct FeatureOptions {
   FeatureType type = FeatureType::kSift;
   int max_features = 2000;      // strongest kept (SIFT nfeatures, ORB nfeatures)
   double sift_contrast = 0.02;  // SIFT contrastThreshold (renders are low in contrast)
+  // SIFT's first octave on the image doubled (OpenCV 4.6's only choice, firstOctave = -1, Lowe's
+  // default) instead of at the image's own resolution: 4x the pixels of the first octave, about
+  // 3x the detection time, for features finer than a pixel.
+  bool sift_upsample = false;
   std::string invalid_reason() const;
 };
 
@@ -46,7 +50,8 @@ class FeatureDetector {
  public:
   explicit FeatureDetector(const FeatureOptions& options);
   // gray: 8-bit, one channel. mask: 8-bit, non-zero where features may be (the mirror disc),
-  // or empty. Keypoints whose pixel does not lift through `camera` are dropped.
+  // or empty. Keypoints whose pixel does not lift through `camera` are dropped. Only the mask's
+  // bounding box (and a margin) is searched.
   SensorFeatures detect(const cv::Mat& gray, const cv::Mat& mask,
                         const UnifiedCamera<double>& camera) const;
   // Euclidean (SIFT) or Hamming (ORB, AKAZE) descriptors.

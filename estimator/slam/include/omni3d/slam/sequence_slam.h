@@ -6,9 +6,10 @@
 //   SequenceSlamResult r = run_sequence_slam(read_sequence(dir), rig, SequenceSlamOptions{});
 //   SequenceSource paced(read_sequence(dir), 0, std::make_unique<RealtimePacer>(...));
 //   SequenceSlamResult live = run_source_slam(paced, rig, SequenceSlamOptions{});
-//   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv
+//   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,13 @@ struct SequenceSlamOptions {
   // radians with the low sensor's 1 / |gamma_u|, so one setting serves every resolution. <= 0
   // keeps slam's radian values.
   double gate_px = 1.5;
+  // The next frame read and its features computed on a second thread while this one is tracked
+  // (the same results; frames read one ahead of the tracker). false: one after the other.
+  bool pipelined = true;
 };
 
 struct FrameTiming {
-  double read_s = 0, features_s = 0, track_s = 0;
+  double read_s = 0, features_s = 0, track_s = 0;  // pipelined: the first two overlap tracking
 };
 
 struct SequenceSlamResult {
@@ -68,8 +72,14 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
                                    const SlamProgress& progress = nullptr);
 
 // trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
-// row per frame: features, matches, inliers, keyframe, BA time, state, message); atomic.
+// row per frame: features, matches, inliers, keyframe, state, message), all three the same bytes
+// from run to run; and timing.json, the wall-clock times measured (timing_json), which are not;
+// atomic.
 void write_slam_outputs(const std::filesystem::path& dir, const SequenceSlamResult& result);
+// Per frame, the global BA and the local BA of every keyframe in order (flat as the run grows
+// when the window bounds it): global_ba_s, features_s_per_frame, track_s_per_frame,
+// local_ba_s_per_keyframe.
+nlohmann::json timing_json(const SequenceSlamResult& result);
 std::string frames_csv(const SequenceSlamResult& result);
 std::string map_ply(const SlamMap& map);
 

@@ -84,6 +84,11 @@ struct FrameLog {
   int inliers = 0;           // landmarks consistent with the accepted motion
   bool keyframe = false;
   double ba_seconds = 0;  // local BA after this frame (0 when none)
+  // CPU time of the tracking thread in the other stages (reported, never in a file; a loaded
+  // machine does not inflate it): stereo matching; temporal matching and the motion (absolute pose
+  // or essential matrix), over every keyframe tried; the motion-only BA of a frame that is no
+  // keyframe.
+  double stereo_seconds = 0, temporal_seconds = 0, pose_seconds = 0, refine_seconds = 0;
   TrackState state = TrackState::kSkipped;
   std::string message;  // why skipped / lost / relocalised
 };
@@ -135,6 +140,7 @@ class StereoSlam {
     Rigid3d world_from_low;
     int temporal_matches = 0;
     std::vector<Association> associations;  // inliers of the accepted pose
+    double temporal_seconds = 0;            // of the matching (the rest of locate() is the motion)
   };
 
   Located locate(int ref, const FrameFeatures& cur, const StereoMatches& stereo) const;
