@@ -1,6 +1,10 @@
 #include "omni3d/io/image_io.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <string_view>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -14,6 +18,7 @@ namespace omni3d {
 namespace fs = std::filesystem;
 
 namespace {
+using namespace std::string_view_literals;
 
 int cv_depth_for(const OIIO::TypeDesc& format) {
   if (format == OIIO::TypeDesc::UINT8) return CV_8U;
@@ -27,13 +32,122 @@ OIIO::TypeDesc oiio_format_for(int depth) {
   return OIIO::TypeDesc::FLOAT;
 }
 
+// The OpenImageIO reader of the format that a file's first bytes name, or "" when they name none
+// of the formats omni3d reads. The content decides, not the name (a JPEG named .png reads), and
+// only that reader opens the file: OpenImageIO's own fallback tries every reader it has on a file
+// that the first refuses (about 0.1 s a file under the sanitizers; the image fuzz target's speed).
+std::string oiio_reader_for(std::istream& in) {
+  char head[8] = {};
+  in.read(head, sizeof(head));
+  const std::string_view bytes(head, sizeof(head));
+  struct Magic {
+    std::string_view bytes;
+    const char* reader;
+  };
+  // sv literals: the TIFF signatures hold NUL bytes.
+  static constexpr Magic kMagics[] = {{"\x89PNG\r\n\x1a\n"sv, "png"},
+                                      {"\xff\xd8\xff"sv, "jpeg"},
+                                      {"\x76\x2f\x31\x01"sv, "openexr"},
+                                      {"II*\0"sv, "tiff"},
+                                      {"MM\0*"sv, "tiff"},
+                                      {"BM"sv, "bmp"},
+                                      {"P5"sv, "pnm"},
+                                      {"P6"sv, "pnm"}};
+  for (const Magic& magic : kMagics) {
+    if (bytes.substr(0, magic.bytes.size()) == magic.bytes) return magic.reader;
+  }
+  return "";
+}
+
+// A NUL-terminated string of at most `max` characters; empty with the stream failed when longer.
+std::string read_c_string(std::istream& in, size_t max) {
+  std::string out;
+  for (char c; in.get(c) && c != '\0';) {
+    if (out.size() == max) {
+      in.setstate(std::ios::failbit);
+      return "";
+    }
+    out += c;
+  }
+  return out;
+}
+
+// The bytes a header claims (and `trailing` bytes after them), checked against what is left of
+// the file from the stream's position.
+void check_claim(std::istream& in, std::int64_t file_bytes, std::int64_t claimed,
+                 const fs::path& file, const std::string& what, std::int64_t trailing = 0) {
+  const std::int64_t left = file_bytes - static_cast<std::int64_t>(in.tellg());
+  if (claimed < 0 || claimed + trailing > left) {
+    throw InputError(file.string(), 0, "",
+                     "cannot read image: " + what + " claims " + std::to_string(claimed) +
+                         " bytes, the file has " + std::to_string(left) + " left");
+  }
+}
+
+// OpenEXR 3.1 allocates what a header attribute claims before it reads the value (1.9 GB from a
+// 150-byte file: the image fuzz target, tests/fuzz/regressions/image/): every attribute's size
+// is checked against what is left of the file first. After the 8 bytes of magic and version:
+// headers of attributes (name, type, int32 size, value) up to an empty name; a multi-part file
+// has headers up to an empty one. What cannot be walked (a truncated header) is left for the
+// reader to refuse.
+void check_exr_attribute_sizes(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
+  in.seekg(5);
+  const bool multipart = (in.get() & 0x10) != 0;  // bit 12 of the version field
+  in.seekg(8);
+  for (;;) {
+    int attributes = 0;
+    for (std::string name; in && !(name = read_c_string(in, 255)).empty(); ++attributes) {
+      const std::string type = read_c_string(in, 255);
+      unsigned char size_le[4] = {};
+      if (!in.read(reinterpret_cast<char*>(size_le), sizeof(size_le))) return;
+      const std::int64_t size =
+          static_cast<std::int32_t>(size_le[0] | size_le[1] << 8 | size_le[2] << 16 |
+                                    static_cast<std::uint32_t>(size_le[3]) << 24);
+      check_claim(in, file_bytes, size, file,
+                  "OpenEXR header attribute '" + name + "' (" + type + ")");
+      in.seekg(size, std::ios::cur);
+    }
+    if (!in || !multipart || attributes == 0) return;
+  }
+}
+
+// libpng allocates a chunk's buffer from its claimed length before reading it (1.85 GB from a
+// 272-byte file: the image fuzz target, tests/fuzz/regressions/image/): every chunk's length,
+// up to IEND, is checked against what is left of the file first. After the 8-byte signature,
+// chunks: big-endian uint32 length, 4-byte type, data, CRC.
+void check_png_chunk_lengths(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
+  in.seekg(8);
+  for (unsigned char head[8]; in.read(reinterpret_cast<char*>(head), sizeof(head));) {
+    const std::int64_t length =
+        static_cast<std::int64_t>(head[0]) << 24 | head[1] << 16 | head[2] << 8 | head[3];
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    check_claim(in, file_bytes, length, file, "PNG chunk '" + type + "'", /*CRC*/ 4);
+    if (type == "IEND") return;
+    in.seekg(length + 4, std::ios::cur);
+  }
+}
+
 }  // namespace
 
 cv::Mat read_image(const fs::path& file) {
   check_input_file(file, limits::kMaxImageFileBytes);
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) {
-    throw InputError(file.string(), 0, "", "cannot read image: " + OIIO::geterror());
+  std::ifstream head(file, std::ios::binary);
+  const std::string reader = oiio_reader_for(head);
+  if (reader.empty()) {
+    throw InputError(file.string(), 0, "",
+                     "cannot read image: not a PNG, JPEG, OpenEXR, TIFF, BMP or PNM (P5/P6) file");
+  }
+  // Where a library would allocate what a header claims before reading it, the claims are
+  // checked against the file first.
+  const auto file_bytes = static_cast<std::int64_t>(fs::file_size(file));
+  if (reader == "openexr") check_exr_attribute_sizes(head, file_bytes, file);
+  if (reader == "png") check_png_chunk_lengths(head, file_bytes, file);
+  head.close();
+  auto in = OIIO::ImageInput::create(reader);
+  OIIO::ImageSpec opened;
+  if (!in || !in->open(file.string(), opened)) {
+    throw InputError(file.string(), 0, "",
+                     "cannot read image: " + (in ? in->geterror() : OIIO::geterror()));
   }
   const OIIO::ImageSpec& spec = in->spec();
   // From the header, before anything is allocated for the pixels.

@@ -213,6 +213,50 @@ TEST_F(CameraFilesTest, OmnidirMatrixHeadersAndSizesAreCheckedBeforeAllocation) 
   EXPECT_EQ(key_of_error(k + d + "xi: 1.\nimage_width: 1024\nimage_height: 768\n"), "(no error)");
 }
 
+// XML and JSON as OpenCV writes them read back through cv::FileStorage; YAML through yaml-cpp.
+TEST_F(CameraFilesTest, OmnidirFileReadsEveryFormatOpenCvWrites) {
+  std::mt19937 rng(17);
+  const CameraFile original{random_camera(rng, true), 800, 600};
+  write_omnidir_file(dir_ / "omnidir.yaml", original);
+  const CameraFile from_yaml = read_omnidir_file(dir_ / "omnidir.yaml");
+  for (const char* name : {"omnidir.xml", "omnidir.json"}) {
+    const OmnidirParams params = to_omnidir(original.camera);
+    {
+      cv::FileStorage storage((dir_ / name).string(), cv::FileStorage::WRITE);
+      storage << "K" << cv::Mat(params.K) << "D" << cv::Mat(params.D.t()) << "xi" << params.xi;
+      storage << "image_width" << 800 << "image_height" << 600 << "rms" << 0.25;
+    }
+    const CameraFile back = read_omnidir_file(dir_ / name);
+    EXPECT_EQ(back.camera.params(), from_yaml.camera.params()) << name;
+    EXPECT_EQ(back.width, 800) << name;
+    EXPECT_EQ(back.height, 600) << name;
+  }
+}
+
+// OpenCV 4.6's YAML parser never returned on this file (the opencv_omnidir fuzz target's hang,
+// tests/fuzz/regressions/opencv_omnidir/); yaml-cpp reads the YAML now and names the line.
+TEST_F(CameraFilesTest, OmnidirYamlSyntaxErrorsNameTheLine) {
+  const fs::path file = write("loops.yaml",
+                              "%YAML:1.02.54\n   cols:\xa0"
+                              "4\n @[ -1.0et: 512\n");
+  try {
+    read_omnidir_file(file);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(e.line(), 3) << e.what();
+  }
+  const fs::path bad_rows =
+      write("rows.yaml", "%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: three\n");
+  try {
+    read_omnidir_file(bad_rows);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4) << e.what();
+    EXPECT_EQ(e.key(), "K.rows") << e.what();
+  }
+}
+
 TEST_F(CameraFilesTest, KalibrFileRoundTripsExactly) {
   std::mt19937 rng(16);
   const CameraFile original{random_camera(rng, false), 1280, 960};

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <thread>
 
+#include "child_process.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "sequence_frames.h"
@@ -100,40 +101,11 @@ TEST(Sequence, NeverAppendsToAnExistingSequence) {
 
 // sequence_writer_child MODE DIR, forked and exec'd with its output to /dev/null (an orphan must
 // not hold ctest's pipe open). The Child is killed and reaped however the test ends.
-class Child {
+// The writer child of these tests (sequence_writer_child.cpp) in `mode` on `dir`.
+class Child : public omni3d::testing::ChildProcess {
  public:
-  Child(const std::string& mode, const fs::path& dir) {
-    const std::string program = OMNI3D_SEQUENCE_WRITER_CHILD;
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      const int null = ::open("/dev/null", O_WRONLY);
-      if (null < 0) ::_exit(126);
-      ::dup2(null, STDOUT_FILENO);
-      ::dup2(null, STDERR_FILENO);
-      ::execl(program.c_str(), program.c_str(), mode.c_str(), dir.c_str(), nullptr);
-      ::_exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      wait();
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  bool started() const { return pid_ > 0; }
-  void kill() const { ::kill(pid_, SIGKILL); }
-  int wait() {  // the wait status
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-    return status;
-  }
-
- private:
-  pid_t pid_ = -1;
+  Child(const std::string& mode, const fs::path& dir)
+      : ChildProcess(OMNI3D_SEQUENCE_WRITER_CHILD, {mode, dir.string()}) {}
 };
 
 // Whether the folder lists a pair yet; a folder being written may be half made.

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <opencv2/core/persistence.hpp>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "omni3d/camera_files/conversions.h"
 #include "omni3d/io/atomic_file.h"
@@ -146,6 +148,75 @@ CameraFile omnidir_camera_file(const cv::FileNode& root, const fs::path& file) {
   return out;
 }
 
+// ----- the same file read by yaml-cpp (OpenCV's YAML dialect)
+
+// A rows x cols !!opencv-matrix (rows, cols, dt, data) under `key`, as row-major doubles.
+std::vector<double> omnidir_yaml_matrix(const ConfigNode& root, const char* key, int rows,
+                                        int cols) {
+  const ConfigNode node = root.at(key);
+  const std::string expected =
+      "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix";
+  if (!node.is_map()) throw node.error(expected);
+  if (node.at("rows").as_int() != rows || node.at("cols").as_int() != cols) {
+    throw node.error(expected);
+  }
+  if (auto dt = node.find("dt")) dt->as_string();  // the element type: read as doubles
+  const ConfigNode data = node.at("data");
+  if (!data.is_sequence() || data.size() != static_cast<size_t>(rows) * cols) {
+    throw node.error(expected);
+  }
+  return data.as_doubles(rows * cols);
+}
+
+// OpenCV's YAML files read by yaml-cpp: OpenCV 4.6's own YAML parser can loop for ever on a
+// malformed file (found by the fuzzer: tests/fuzz/regressions/opencv_omnidir/), and yaml-cpp's
+// errors name the line. OpenCV's "%YAML:1.0" directive is not YAML 1.2: it becomes a comment.
+// Keys other than the camera's (a calibration script's rms, rvecs...) are left unread, as
+// OpenCV's reader leaves them.
+CameraFile read_omnidir_yaml(std::string text, const fs::path& file) {
+  if (text.rfind("%YAML", 0) == 0) text[0] = '#';
+  const ConfigNode root = ConfigNode::parse(text, file.string());
+  if (!root.is_map()) throw root.error("expected a map of keys (K, D, xi) at the top");
+  const std::vector<double> k = omnidir_yaml_matrix(root, "K", 3, 3);
+  const std::vector<double> d = omnidir_yaml_matrix(root, "D", 1, 4);
+  OmnidirParams params;
+  params.K = cv::Matx33d(k.data());
+  params.D = cv::Vec4d(d[0], d[1], d[2], d[3]);
+  params.xi = root.at("xi").as_double();
+  CameraFile out;
+  try {
+    out.camera = from_omnidir(params);
+  } catch (const std::invalid_argument& e) {
+    throw root.at("K").error(e.what());
+  }
+  auto optional_side = [&root](const char* key) {
+    const std::optional<ConfigNode> side = root.find(key);
+    if (!side) return 0;
+    const int value = side->as_int(1);
+    check_limit(value, limits::kMaxImageSide, side->file(), side->line(), key);
+    return value;
+  };
+  out.width = optional_side("image_width");
+  out.height = optional_side("image_height");
+  return out;
+}
+
+// XML and JSON, through cv::FileStorage from the text already read.
+CameraFile read_omnidir_storage(const std::string& text, const fs::path& file) {
+  try {
+    cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!storage.isOpened()) throw InputError(file.string(), 0, "", "cannot parse the file");
+    // OpenCV asserts (throws) when a key is looked up in anything but a map.
+    const cv::FileNode root = storage.root();
+    if (!root.isMap()) {
+      throw InputError(file.string(), 0, "", "expected a map of keys (K, D, xi) at the top");
+    }
+    return omnidir_camera_file(root, file);
+  } catch (const cv::Exception& e) {
+    throw InputError(file.string(), 0, "", "not an OpenCV FileStorage file: " + e.msg);
+  }
+}
+
 }  // namespace
 
 CameraFile read_omnidir_file(const fs::path& file) {
@@ -157,20 +228,11 @@ CameraFile read_omnidir_file(const fs::path& file) {
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n'));
     throw InputError(file.string(), line, "", "not a text file: a NUL byte");
   }
-  try {
-    cv::FileStorage storage;
-    if (!storage.open(file.string(), cv::FileStorage::READ)) {
-      throw InputError(file.string(), 0, "", "cannot open file");
-    }
-    // OpenCV asserts (throws) when a key is looked up in anything but a map.
-    const cv::FileNode root = storage.root();
-    if (!root.isMap()) {
-      throw InputError(file.string(), 0, "", "expected a map of keys (K, D, xi) at the top");
-    }
-    return omnidir_camera_file(root, file);
-  } catch (const cv::Exception& e) {
-    throw InputError(file.string(), 0, "", "not an OpenCV FileStorage file: " + e.msg);
-  }
+  // OpenCV tells the formats apart by the first character: '<' XML, '{' JSON, else YAML.
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  const char lead = first == std::string::npos ? '\0' : text[first];
+  if (lead == '<' || lead == '{') return read_omnidir_storage(text, file);
+  return read_omnidir_yaml(text, file);
 }
 
 void write_omnidir_file(const fs::path& file, const CameraFile& camera) {

@@ -12,6 +12,9 @@ namespace omni3d {
 
 enum class ImageBits { k8, k16, kFloat };
 
+// PNG, JPEG, OpenEXR, TIFF, BMP and PNM (P5/P6), told apart by the file's first bytes (not its
+// name), each opened by that format's reader alone; the sizes its header claims are checked
+// (docs/LIMITS.md) before anything is allocated for them.
 cv::Mat read_image(const std::filesystem::path& file);
 // Reads and converts to one channel of 32-bit float in [0, 1] (integer formats are scaled).
 cv::Mat read_image_gray_float(const std::filesystem::path& file);

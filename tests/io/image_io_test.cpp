@@ -1,0 +1,100 @@
+// read_image picks the reader from the file's first bytes: the content decides, not the name, and
+// a file that is no image of a format we read is refused at once with the formats named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "input_error_of.h"
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/io/image_io.h"
+
+namespace omni3d {
+namespace {
+namespace fs = std::filesystem;
+
+using omni3d::testing::input_error_of;
+using omni3d::testing::scratch_dir;
+
+cv::Mat gradient() {
+  cv::Mat image(6, 8, CV_8UC1);
+  for (int r = 0; r < image.rows; ++r) {
+    for (int c = 0; c < image.cols; ++c) image.at<uint8_t>(r, c) = static_cast<uint8_t>(30 * r + c);
+  }
+  return image;
+}
+
+TEST(ReadImage, TheContentDecidesTheFormatNotTheName) {
+  const fs::path dir = scratch_dir("image_format");
+  for (const char* ext : {"png", "tif", "exr", "pgm"}) {
+    const fs::path written = dir / (std::string("a.") + ext);
+    write_image(written, gradient(), ext == std::string("exr") ? ImageBits::kFloat : ImageBits::k8);
+    const fs::path misnamed = dir / (std::string("misnamed_") + ext + ".jpg");
+    fs::copy_file(written, misnamed);
+    const cv::Mat back = read_image(misnamed);
+    EXPECT_EQ(back.size(), cv::Size(8, 6)) << ext;
+    cv::Mat as_8bit;
+    back.convertTo(as_8bit, CV_8U);  // the float image holds the 8-bit values as written
+    EXPECT_EQ(cv::norm(as_8bit, gradient(), cv::NORM_INF), 0.0) << ext;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ReadImage, AFileOfNoImageFormatIsRefusedWithTheFormatsNamed) {
+  const fs::path dir = scratch_dir("image_not");
+  const std::string formats = "not a PNG, JPEG, OpenEXR, TIFF, BMP or PNM (P5/P6) file";
+  for (const std::string& text : {std::string("GIF89a..."), std::string("hello"), std::string()}) {
+    const fs::path file = dir / "x.png";
+    write_file_atomic(file, text);
+    EXPECT_EQ(input_error_of([&] { read_image(file); }),
+              file.string() + ": cannot read image: " + formats)
+        << text;
+  }
+  // A PNG signature on a truncated file: the PNG reader's own reason, no other reader tried.
+  const fs::path truncated = dir / "t.png";
+  write_file_atomic(truncated, std::string("\x89PNG\r\n\x1a\n\0\0", 10));
+  const std::string error = input_error_of([&] { read_image(truncated); });
+  EXPECT_EQ(error.rfind(truncated.string() + ": cannot read image: ", 0), 0u) << error;
+  EXPECT_EQ(error.find(formats), std::string::npos) << error;
+  fs::remove_all(dir);
+}
+
+// OpenEXR 3.1 would allocate the gigabyte that a header attribute claims before reading it (the
+// image fuzz target's out-of-memory): the claim is checked against the file's length first.
+TEST(ReadImage, AnExrHeaderAttributeLargerThanTheFileIsRefusedBeforeAllocation) {
+  const fs::path dir = scratch_dir("image_exr");
+  const fs::path file = dir / "claims.exr";
+  const std::string header("\x76\x2f\x31\x01\x02\0\0\0comments\0string\0\0\0\0\x40", 28);
+  write_file_atomic(file, header + "a few bytes");
+  EXPECT_EQ(input_error_of([&] { read_image(file); }),
+            file.string() +
+                ": cannot read image: OpenEXR header attribute 'comments' (string) claims "
+                "1073741824 bytes, the file has 11 left");
+  // A real EXR (attributes that fit) still reads.
+  write_image(dir / "ok.exr", gradient(), ImageBits::kFloat);
+  EXPECT_EQ(read_image(dir / "ok.exr").size(), cv::Size(8, 6));
+  fs::remove_all(dir);
+}
+
+// libpng would allocate the chunk length it reads before the chunk (the image fuzz target's
+// out-of-memory): a chunk that claims more than the file holds is refused; a truncated PNG whose
+// chunks fit still gets libpng's own reason.
+TEST(ReadImage, APngChunkLargerThanTheFileIsRefusedBeforeAllocation) {
+  const fs::path dir = scratch_dir("image_png");
+  write_image(dir / "ok.png", gradient(), ImageBits::k8);
+  std::string png = read_text_file(dir / "ok.png");
+  const std::string ihdr_end = png.substr(0, 8 + 8 + 13 + 4);  // signature, IHDR chunk
+  const fs::path file = dir / "claims.png";
+  write_file_atomic(file, ihdr_end + std::string("\x6e\x61\x69\x6etEXtabc", 11));
+  EXPECT_EQ(input_error_of([&] { read_image(file); }),
+            file.string() +
+                ": cannot read image: PNG chunk 'tEXt' claims 1851877742 bytes, the file has 3 "
+                "left");
+  EXPECT_EQ(read_image(dir / "ok.png").size(), cv::Size(8, 6));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace omni3d
