@@ -5,6 +5,12 @@
 //       --board 9x6 --square 0.04 [--calib-low L.yaml --calib-high H.yaml] --out RIG.yaml
 //       [--min-pairs 2]
 //   omni3d stereo-calibrate --sequence SEQ ...   (the pairs of a rendered or captured sequence)
+//   omni3d stereo-calibrate --sequence SEQ --realtime ...   (replayed at its recorded rate)
+//
+// --realtime: the pairs come at their recorded times (io/frame_source.h's RealtimePacer) and each
+// is detected as it comes; a pair that comes while the detector is still busy with an earlier
+// one is dropped, as a live stereo calibration would drop it (counted on stdout). The pairs it
+// detected are then calibrated as without --realtime.
 //
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
 // fails are left out, with the reason on stderr; a board with cols + rows even (8x6, 9x7) may be
@@ -32,6 +38,7 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/stereo/board_pairs.h"
@@ -48,6 +55,7 @@ struct StereoCalibrateArgs {
   bool refine_intrinsics = false;
   double huber_px = 0.0;
   int min_pairs = 2;
+  bool realtime = false;
 };
 
 // Calibrates one sensor from its detections when no calibration file is given.
@@ -76,17 +84,60 @@ UnifiedCamera<double> calibrate_sensor(const std::string& which,
   return report.camera;
 }
 
+// The pairs of `sequence` at its recorded rate, each detected as it comes (--realtime); the
+// images of the pairs it delivered are appended to low_files / high_files.
+BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec& board,
+                                       const std::optional<UnifiedCamera<double>>& low_camera,
+                                       const std::optional<UnifiedCamera<double>>& high_camera,
+                                       std::vector<std::string>& low_files,
+                                       std::vector<std::string>& high_files) {
+  RealtimePacer pacer(steady_clock(), LateFrames::kDrop);
+  BoardPairs all;
+  int late = 0;
+  const std::vector<SequenceFrame>& frames = sequence.frames;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const std::optional<std::int64_t> next =
+        k + 1 < frames.size() ? std::optional<std::int64_t>(frames[k + 1].t_ns) : std::nullopt;
+    if (pacer.pace(frames[k].t_ns, next) == RealtimePacer::Verdict::kDropped) {
+      ++late;
+      continue;
+    }
+    BoardPairs one =
+        detect_board_pairs({frames[k].low}, {frames[k].high}, board, low_camera, high_camera);
+    low_files.push_back(frames[k].low);
+    high_files.push_back(frames[k].high);
+    if (all.first_low.empty()) {
+      all.first_low = one.first_low;
+      all.first_high = one.first_high;
+    }
+    for (StereoView& view : one.views) all.views.push_back(std::move(view));
+    all.low.push_back(one.low.front());
+    all.high.push_back(one.high.front());
+    for (std::string& why : one.skipped) all.skipped.push_back(std::move(why));
+  }
+  std::cout << "realtime: " << late << " of " << frames.size()
+            << " pairs late (dropped: the detector was busy)\n";
+  return all;
+}
+
 void run(StereoCalibrateArgs args) {
   check_output_file(args.out, "--out");
+  std::optional<Sequence> sequence;
   if (!args.sequence.empty()) {
     if (!args.low.empty() || !args.high.empty()) {
       throw InputError("command line", 0, "--sequence", "give --sequence or --low/--high");
     }
-    const Sequence sequence = read_sequence(args.sequence);
-    for (const std::filesystem::path& p : sequence_images(sequence, 0)) args.low.push_back(p);
-    for (const std::filesystem::path& p : sequence_images(sequence, 1)) args.high.push_back(p);
+    sequence = read_sequence(args.sequence);
+    if (!args.realtime) {
+      for (const std::filesystem::path& p : sequence_images(*sequence, 0)) args.low.push_back(p);
+      for (const std::filesystem::path& p : sequence_images(*sequence, 1)) args.high.push_back(p);
+    } else if (sequence->frames.empty() || sequence->frames.front().high.empty()) {
+      throw InputError(args.sequence, 0, "--sequence", "is not a stereo sequence (no cam1)");
+    }
+  } else if (args.realtime) {
+    throw InputError("command line", 0, "--realtime", "replays a --sequence only");
   }
-  if (args.low.empty()) {
+  if (args.low.empty() && !args.realtime) {
     throw InputError("command line", 0, "--low", "give --low and --high images, or --sequence");
   }
   if (args.low.size() != args.high.size()) {
@@ -100,9 +151,11 @@ void run(StereoCalibrateArgs args) {
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
   if (!args.calib_low.empty()) low_cam = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) high_cam = read_calibration_file(args.calib_high);
-  const std::vector<std::filesystem::path> low_files(args.low.begin(), args.low.end());
-  const std::vector<std::filesystem::path> high_files(args.high.begin(), args.high.end());
-  const BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
+  const BoardPairs pairs =
+      args.realtime
+          ? detect_board_pairs_realtime(*sequence, board, low_cam, high_cam, args.low, args.high)
+          : detect_board_pairs({args.low.begin(), args.low.end()},
+                               {args.high.begin(), args.high.end()}, board, low_cam, high_cam);
   for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
   if (static_cast<int>(pairs.views.size()) < args.min_pairs) {
     // One pair fits the relative pose exactly (nothing checks it): refuse, before any output.
@@ -137,6 +190,9 @@ void add_stereo_calibrate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--sequence", args->sequence,
                   "a stereo sequence folder (io/SEQUENCE.md) instead of --low/--high");
+  cmd->add_flag("--realtime", args->realtime,
+                "with --sequence: replay it at its recorded rate, detecting each pair as it comes "
+                "(pairs that come while the detector is busy are dropped)");
   cmd->add_option("--board", args->board, "inner corners COLSxROWS, e.g. 9x6")->required();
   cmd->add_option("--square", args->square, "square side, metres")
       ->required()

@@ -10,6 +10,7 @@ set_tests_properties(cli_stereo.inputs PROPERTIES FIXTURES_SETUP cli_stereo_inpu
 function(omni3d_cli_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} omni3d)

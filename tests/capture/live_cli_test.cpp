@@ -366,6 +366,53 @@ TEST(LiveCalibration, RealtimeReplayOfASequenceKeepsItsViewsAndGivesItsCalibrati
   }
 }
 
+// A stereo sequence replayed at its recorded rate (2 s a pair) through stereo-calibrate: the
+// replay takes the recorded time at least, counts the pairs it dropped, and when it dropped none,
+// its rig is that of `--sequence` without --realtime, byte for byte.
+TEST(Replay, RealtimeStereoCalibrationDetectsThePairsAsTheyComeAndGivesTheSameRig) {
+  if (!fs::exists(stereo_fixture() / "r")) GTEST_SKIP() << "no cli_stereo fixture";
+  const std::string name = out_dir();
+  const std::vector<SequenceFrame> fixture = read_sequence(stereo_fixture() / "r").frames;
+  {
+    SequenceWriter pairs(work_dir() / name / "seq", /*stereo=*/true);
+    std::int64_t t_ns = 1'000'000'000;
+    for (const SequenceFrame& f : fixture) {
+      pairs.add(t_ns += 2'000'000'000, read_image(f.low), read_image(f.high), ImageBits::k16);
+    }
+  }
+  const std::string calib = (stereo_fixture() / "calib_512.yaml").string();
+  const std::string stereo = "stereo-calibrate --sequence " + name + "/seq --board 9x6 " +
+                             "--square 0.04 --calib-low " + calib + " --calib-high " + calib;
+  const auto start = std::chrono::steady_clock::now();
+  const Result paced = run("", stereo + " --realtime --out " + name + "/rt.yaml", false);
+  const double paced_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(paced.exit_code, 0) << paced.err;
+  EXPECT_GE(paced_s, 2.0 * static_cast<double>(fixture.size() - 1))
+      << "the replay did not wait for the recorded times";
+  const std::string counted = "realtime: ";
+  const size_t at = paced.out.find(counted);
+  ASSERT_NE(at, std::string::npos) << paced.out;
+  const int late = std::stoi(paced.out.substr(at + counted.size()));
+  EXPECT_NE(paced.out.find(" of " + std::to_string(fixture.size()) + " pairs late"),
+            std::string::npos)
+      << paced.out;
+  if (late == 0) {
+    const Result all = run("", stereo + " --out " + name + "/all.yaml", false);
+    ASSERT_EQ(all.exit_code, 0) << all.err;
+    EXPECT_EQ(read_text_file(work_dir() / name / "rt.yaml"),
+              read_text_file(work_dir() / name / "all.yaml"));
+  }
+  const Result images =
+      run("", "stereo-calibrate --low " + fixture[0].low.string() + " --high " +
+                  fixture[0].high.string() + " --realtime --board 9x6 --square 0.04 --out " + name +
+                  "/x.yaml");
+  EXPECT_EQ(images.exit_code, 2);
+  EXPECT_NE(images.err.find("--realtime: replays a --sequence only"), std::string::npos)
+      << images.err;
+  EXPECT_FALSE(fs::exists(work_dir() / name / "x.yaml"));
+}
+
 TEST(LiveCalibration, BadFlagsAndAMissingDeviceAreNamedAndWriteNothing) {
   const std::string name = out_dir();
   fs::create_directories(work_dir() / name);

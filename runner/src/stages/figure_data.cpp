@@ -21,7 +21,13 @@ nlohmann::json figure(const std::filesystem::path& out_dir, const std::string& n
 }
 
 std::string relative_to(const std::filesystem::path& file, const std::filesystem::path& out_dir) {
-  return file.lexically_normal().lexically_relative(out_dir.lexically_normal()).generic_string();
+  // Both made absolute first: a sequence lists its images by absolute paths, `--out` is often
+  // relative, and lexically_relative of the two is empty (./scripts/reproduce.sh's Fig 14 failed).
+  const std::filesystem::path from = std::filesystem::absolute(out_dir).lexically_normal();
+  return std::filesystem::absolute(file)
+      .lexically_normal()
+      .lexically_relative(from)
+      .generic_string();
 }
 
 }  // namespace omni3d::stages

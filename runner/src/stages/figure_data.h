@@ -21,7 +21,7 @@ nlohmann::json points_json(const std::vector<Eigen::Vector2d>& points);
 nlohmann::json figure(const std::filesystem::path& out_dir, const std::string& name,
                       const std::string& title, const std::string& caption,
                       const nlohmann::json& panels);
-// A file of the stage's folder as the plotter finds it (relative to out_dir).
+// A file as the plotter finds it: relative to out_dir, whether either path is absolute or not.
 std::string relative_to(const std::filesystem::path& file, const std::filesystem::path& out_dir);
 
 }  // namespace omni3d::stages
