@@ -92,7 +92,7 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
                                        std::vector<std::string>& low_files,
                                        std::vector<std::string>& high_files) {
   RealtimePacer pacer(steady_clock(), LateFrames::kDrop);
-  BoardPairs all;
+  BoardPairDetector detector(board, low_camera, high_camera);
   int late = 0;
   const std::vector<SequenceFrame>& frames = sequence.frames;
   for (size_t k = 0; k < frames.size(); ++k) {
@@ -102,22 +102,13 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
       ++late;
       continue;
     }
-    BoardPairs one =
-        detect_board_pairs({frames[k].low}, {frames[k].high}, board, low_camera, high_camera);
+    detector.add(frames[k].low, frames[k].high);
     low_files.push_back(frames[k].low);
     high_files.push_back(frames[k].high);
-    if (all.first_low.empty()) {
-      all.first_low = one.first_low;
-      all.first_high = one.first_high;
-    }
-    for (StereoView& view : one.views) all.views.push_back(std::move(view));
-    all.low.push_back(one.low.front());
-    all.high.push_back(one.high.front());
-    for (std::string& why : one.skipped) all.skipped.push_back(std::move(why));
   }
   std::cout << "realtime: " << late << " of " << frames.size()
             << " pairs late (dropped: the detector was busy)\n";
-  return all;
+  return detector.pairs();
 }
 
 void run(StereoCalibrateArgs args) {

@@ -1,6 +1,5 @@
 #include "omni3d/sim/renderer_agreement.h"
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -9,14 +8,11 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/stopwatch.h"
 #include "omni3d/sim/render.h"
 
 namespace omni3d::sim {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 cv::Mat clamped(const cv::Mat& image) {
   cv::Mat out;
@@ -169,11 +165,11 @@ AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const 
   render_options.threads = options.threads;
   render_options.exposure = options.pov_export.exposure;
   render_options.progress = false;
-  const auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   const Renderer renderer(scene);
   const Rigid3d world_from_sensor = frame.world_from_rig * sensor.rig_from_sensor;
   const RenderedImage ours = renderer.render(sensor.spec, world_from_sensor, render_options);
-  report.omni3d_seconds = seconds_since(start);
+  report.omni3d_seconds = watch.lap();
 
   const cv::Mat a = clamped(ours.radiance), b = clamped(pov.radiance);
   compare_pixels(a, b, ours.mask, &report);

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string_view>
+#include <tuple>
 
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/detect_images.h"
@@ -19,55 +20,82 @@ std::size_t pixel_hash(const cv::Mat& image) {
 
 // A stereo pair is two sensors' images: the same image (or an identical copy) on both sides
 // would give a baseline of zero, silently.
-void check_no_image_on_both_sides(const std::vector<std::filesystem::path>& low_files,
-                                  const std::vector<std::filesystem::path>& high_files,
-                                  const std::vector<std::size_t>& low_hashes,
-                                  const std::vector<std::size_t>& high_hashes) {
-  for (size_t i = 0; i < low_files.size(); ++i) {
-    for (size_t j = 0; j < high_files.size(); ++j) {
-      if (low_hashes[i] == high_hashes[j]) {
-        throw InputError(high_files[j].string(), 0, "--high",
-                         "has the same pixels as the --low image " + low_files[i].string() +
-                             ": a stereo pair needs one image from each sensor");
-      }
-    }
+void check_not_on_the_other_side(const std::filesystem::path& file, std::size_t hash,
+                                 const std::vector<std::filesystem::path>& other_files,
+                                 const std::vector<std::size_t>& other_hashes, bool file_is_high) {
+  for (size_t i = 0; i < other_files.size(); ++i) {
+    if (other_hashes[i] != hash) continue;
+    const std::filesystem::path& high = file_is_high ? file : other_files[i];
+    const std::filesystem::path& low = file_is_high ? other_files[i] : file;
+    throw InputError(high.string(), 0, "--high",
+                     "has the same pixels as the --low image " + low.string() +
+                         ": a stereo pair needs one image from each sensor");
   }
 }
 
-// Per file: the detected corners (nullopt when not found); *ambiguous[i]: their 180-degree order
-// is not fixed by the board's colours (cols + rows even).
-std::vector<std::optional<Corners>> detect_all(const std::vector<std::filesystem::path>& files,
-                                               const BoardSpec& board,
-                                               const std::optional<UnifiedCamera<double>>& camera,
-                                               const BoardDetectionOptions& detection,
-                                               std::vector<std::string>* skipped, cv::Mat* first,
-                                               std::vector<std::size_t>* image_hashes,
-                                               std::vector<bool>* ambiguous) {
-  BoardDetectionOptions options = detection;
+BoardDetectionOptions with_camera(BoardDetectionOptions options,
+                                  const std::optional<UnifiedCamera<double>>& camera) {
   options.camera = camera;
-  const BoardDetector detector(board, options);
-  std::vector<std::optional<Corners>> out;
-  std::vector<cv::Size> sizes;
-  for (const std::filesystem::path& file : files) {
-    const cv::Mat image = read_image(file);
-    if (first->empty()) *first = image;
-    sizes.push_back(image.size());
-    if (sizes.back() != sizes.front()) check_same_image_size(files, sizes);  // before detecting
-    check_board_fits(board, image.size(), file);
-    image_hashes->push_back(pixel_hash(image));
-    const BoardDetection d = detector.detect(image);
-    ambiguous->push_back(d.found && !d.order_unambiguous);
-    if (!d.found) {
-      skipped->push_back(file.string() + ": no board: " + d.reason);
-      out.emplace_back();
-    } else {
-      out.emplace_back(d.corners_px);
-    }
-  }
-  return out;
+  return options;
 }
 
 }  // namespace
+
+BoardPairDetector::BoardPairDetector(const BoardSpec& board,
+                                     const std::optional<UnifiedCamera<double>>& low_camera,
+                                     const std::optional<UnifiedCamera<double>>& high_camera,
+                                     const BoardDetectionOptions& detection)
+    : board_(board),
+      low_(BoardDetector(board, with_camera(detection, low_camera))),
+      high_(BoardDetector(board, with_camera(detection, high_camera))) {}
+
+void BoardPairDetector::add(const std::filesystem::path& low_file,
+                            const std::filesystem::path& high_file) {
+  check_view_count(low_.files.size() + 1, "--low");
+  const cv::Mat low_image = read_image(low_file);
+  const cv::Mat high_image = read_image(high_file);
+  for (auto [side, file, image] :
+       {std::tuple{&low_, &low_file, &low_image}, std::tuple{&high_, &high_file, &high_image}}) {
+    side->files.push_back(*file);
+    side->sizes.push_back(image->size());
+    if (side->sizes.back() != side->sizes.front()) check_same_image_size(side->files, side->sizes);
+    check_board_fits(board_, image->size(), *file);
+    side->hashes.push_back(pixel_hash(*image));
+  }
+  check_not_on_the_other_side(low_file, low_.hashes.back(), high_.files, high_.hashes, false);
+  check_not_on_the_other_side(high_file, high_.hashes.back(), low_.files, low_.hashes, true);
+  detect(low_, low_image);
+  detect(high_, high_image);
+  if (low_.corners.back() && high_.corners.back()) {
+    views_.push_back({low_file.filename().string() + " + " + high_file.filename().string(),
+                      board_.points(), *low_.corners.back(), *high_.corners.back(),
+                      low_.ambiguous.back() || high_.ambiguous.back()});
+  }
+}
+
+void BoardPairDetector::detect(Side& side, const cv::Mat& image) {
+  if (side.first.empty()) side.first = image;
+  const BoardDetection d = side.detector.detect(image);
+  side.ambiguous.push_back(d.found && !d.order_unambiguous);
+  if (!d.found) {
+    side.skipped.push_back(side.files.back().string() + ": no board: " + d.reason);
+    side.corners.emplace_back();
+  } else {
+    side.corners.emplace_back(d.corners_px);
+  }
+}
+
+BoardPairs BoardPairDetector::pairs() const {
+  BoardPairs pairs;
+  pairs.views = views_;
+  pairs.low = low_.corners;
+  pairs.high = high_.corners;
+  pairs.skipped = low_.skipped;
+  pairs.skipped.insert(pairs.skipped.end(), high_.skipped.begin(), high_.skipped.end());
+  pairs.first_low = low_.first;
+  pairs.first_high = high_.first;
+  return pairs;
+}
 
 BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
                               const std::vector<std::filesystem::path>& high_files,
@@ -80,22 +108,9 @@ BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_file
                           std::to_string(high_files.size()) + " high images");
   }
   check_view_count(low_files.size(), "--low");
-  BoardPairs pairs;
-  std::vector<std::size_t> low_hashes, high_hashes;
-  std::vector<bool> low_ambiguous, high_ambiguous;
-  pairs.low = detect_all(low_files, board, low_camera, detection, &pairs.skipped, &pairs.first_low,
-                         &low_hashes, &low_ambiguous);
-  pairs.high = detect_all(high_files, board, high_camera, detection, &pairs.skipped,
-                          &pairs.first_high, &high_hashes, &high_ambiguous);
-  check_no_image_on_both_sides(low_files, high_files, low_hashes, high_hashes);
-  for (size_t i = 0; i < low_files.size(); ++i) {
-    if (pairs.low[i] && pairs.high[i]) {
-      pairs.views.push_back(
-          {low_files[i].filename().string() + " + " + high_files[i].filename().string(),
-           board.points(), *pairs.low[i], *pairs.high[i], low_ambiguous[i] || high_ambiguous[i]});
-    }
-  }
-  return pairs;
+  BoardPairDetector detector(board, low_camera, high_camera, detection);
+  for (size_t i = 0; i < low_files.size(); ++i) detector.add(low_files[i], high_files[i]);
+  return detector.pairs();
 }
 
 }  // namespace omni3d
