@@ -50,6 +50,19 @@ OMNI3D_TARGET_CLONES void jittered(const double* __restrict coordinate,
   }
 }
 
+// jittered() for n a power of two: x / n and x * (1 / n) are then the same double (both the
+// exact quotient, rounded once), and the two divisions per sample become multiplications.
+OMNI3D_TARGET_CLONES void jittered_power_of_two(const double* __restrict coordinate,
+                                                const std::uint64_t* __restrict hash,
+                                                std::uint64_t element, const int* __restrict order,
+                                                double line, double inv_n, int count,
+                                                double* __restrict out) {
+  for (int p = 0; p < count; ++p) {
+    const double jitter = unit_from_hash(mix64(hash[p] ^ element));
+    out[p] = coordinate[p] + (line + (order[p] + jitter) * inv_n) * inv_n - 0.5;
+  }
+}
+
 }  // namespace
 
 void PixelSamples::compute(int x, int y) { compute(x, y, x + 1, y + 1, u_.data(), v_.data()); }
@@ -69,10 +82,17 @@ void PixelSamples::jittered_axis(const double* coordinate, std::uint64_t salt, s
       for (int p = 0; p < count; ++p) std::swap(order[i * count + p], order[swap_[p] * count + p]);
     }
     mix_all(mixed_pixel_.data(), l + key, count, hash_.data());
+    const bool power_of_two = (n & (n - 1)) == 0;
     for (int e = 0; e < n; ++e) {
       const int sample = along_x ? e * n + line : line * n + e;
-      jittered(coordinate, hash_.data(), static_cast<std::uint64_t>(e), order + e * count, line, n,
-               count, out + static_cast<size_t>(sample) * count);
+      double* element_out = out + static_cast<size_t>(sample) * count;
+      if (power_of_two) {
+        jittered_power_of_two(coordinate, hash_.data(), static_cast<std::uint64_t>(e),
+                              order + e * count, line, 1.0 / n, count, element_out);
+      } else {
+        jittered(coordinate, hash_.data(), static_cast<std::uint64_t>(e), order + e * count, line,
+                 n, count, element_out);
+      }
     }
   }
 }
@@ -137,6 +157,53 @@ ReflectedRays::ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_s
       spec.camera_body_radius > 0 ? spec.camera_body_radius * spec.camera_body_radius : -1.0;
   world_from_sensor_rotation_ = world_from_sensor.rotation.toRotationMatrix();
   world_from_sensor_translation_ = world_from_sensor.translation;
+  // The mirror's sheet z = e - a sqrt(1 + r^2 / b^2) (r <= rim) falls from its vertex to the
+  // rim's plane; its slope a r / (b^2 sqrt(1 + r^2 / b^2)) grows with r. Margins (1e-6 relative)
+  // cover the rounding of trace()'s hit, which may pass the rim test a few ulps outside.
+  const double rim = m.rim_radius * (1.0 + 1e-6);
+  const double root = std::sqrt(1.0 + rim * rim * inv_b2_);
+  rim_z_ = e_ - m.a * std::sqrt(1.0 + m.rim_radius * m.rim_radius * inv_b2_);
+  cull_radius2_ = rim * rim;
+  cull_steepness_ = m.a * rim * inv_b2_ / root * (1.0 + 1e-6) + 1e-9;
+  can_cull_ = !distorted_ && std::isfinite(cull_steepness_) && centre_.z() > rim_z_ + 1e-9;
+}
+
+bool ReflectedRays::may_see_mirror(double u0, double v0, double u1, double v1) const {
+  if (!can_cull_) return true;
+  // The four corners' rays (the rectangle's rays are their convex combinations: the camera ray
+  // is affine in (u, v)) cross the rim's plane at q[i], in order around the quadrilateral.
+  const double us[4] = {u0, u1, u1, u0}, vs[4] = {v0, v0, v1, v1};
+  double qx[4], qy[4];
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d d =
+        sensor_from_camera_ *
+        Eigen::Vector3d((us[i] - camera_.cx) * inv_fx_, (vs[i] - camera_.cy) * inv_fy_, 1.0);
+    // Steep downward rays only (a convex cone: their combinations are steep too).
+    if (!(-d.z() > cull_steepness_ * std::hypot(d.x(), d.y()))) return true;
+    const double t = (rim_z_ - centre_.z()) / d.z();
+    qx[i] = centre_.x() + t * d.x();
+    qy[i] = centre_.y() + t * d.y();
+  }
+  // The axis (0, 0) inside the quadrilateral: it may see the mirror.
+  int positive = 0, negative = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    const double cross = (qx[j] - qx[i]) * (0 - qy[i]) - (qy[j] - qy[i]) * (0 - qx[i]);
+    positive += cross >= 0;
+    negative += cross <= 0;
+  }
+  if (positive == 4 || negative == 4) return true;
+  // Otherwise its distance to the quadrilateral is the least distance to an edge.
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    const double ex = qx[j] - qx[i], ey = qy[j] - qy[i];
+    const double length2 = ex * ex + ey * ey;
+    const double along =
+        length2 > 0 ? std::clamp(-(qx[i] * ex + qy[i] * ey) / length2, 0.0, 1.0) : 0.0;
+    const double cx = qx[i] + along * ex, cy = qy[i] + along * ey;
+    if (!(cx * cx + cy * cy > cull_radius2_)) return true;
+  }
+  return false;
 }
 
 namespace {

@@ -212,6 +212,14 @@ RenderedImage Renderer::render(const SensorSpec& spec, const Rigid3d& world_from
   const int threads = resolved_thread_count(options.threads, "threads");
   std::vector<TileWork> work(static_cast<size_t>(threads), TileWork(options));
   for_each_tile(tiles.size(), threads, [&](size_t i, int worker) {
+    // A tile none of whose samples (within half a pixel of its pixels' centres) can see the
+    // mirror stays as it is: no radiance, outside the mask, no range.
+    const Tile& tile = tiles[i];
+    const double kHalf = 0.5 + 1e-6;
+    if (!mirror.may_see_mirror(tile.x0 - kHalf, tile.y0 - kHalf, tile.x1 - 1 + kHalf,
+                               tile.y1 - 1 + kHalf)) {
+      return;
+    }
     render_tile_radiance(*tracer_, mirror, spec, options, tiles[i], &work[worker], &image);
     render_tile_centres(*tracer_, mirror, world_from_sensor, options, tiles[i], &work[worker],
                         &image);

@@ -116,5 +116,58 @@ TEST(ReflectedRays, AgreeWithPixelToReflectedRay) {
   }
 }
 
+// may_see_mirror() is conservative: no point of a rectangle it culls sees the mirror (points on
+// a grid over each rectangle, its edges and corners included); it culls the corners of the
+// image outside the mirror's disc, and nothing for a distorted lens.
+TEST(ReflectedRays, CulledRectanglesSeeNothing) {
+  SensorSpec nominal = testing::small_sensor(128, 0.015);
+  SensorSpec displaced = nominal;
+  displaced.placement.offset = Eigen::Vector3d(0.002, -0.001, 0.003);
+  displaced.placement.tilt = Eigen::Vector3d(0.01, -0.02, 0.03);
+  SensorSpec distorted = displaced;
+  distorted.camera.k1 = -0.05;
+  const Rigid3d world_from_sensor(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 1));
+  for (const SensorSpec& spec : {nominal, displaced, distorted}) {
+    const ReflectedRays rays(spec, world_from_sensor);
+    int culled = 0, total = 0, culled_seeing = 0;
+    for (const int size : {4, 8, 16}) {
+      for (int y0 = 0; y0 < spec.camera.height; y0 += size) {
+        for (int x0 = 0; x0 < spec.camera.width; x0 += size) {
+          const double u0 = x0 - 0.5, v0 = y0 - 0.5, u1 = x0 + size - 0.5, v1 = y0 + size - 0.5;
+          ++total;
+          if (rays.may_see_mirror(u0, v0, u1, v1)) continue;
+          ++culled;
+          for (double v = v0; v <= v1; v += (v1 - v0) / 32) {
+            for (double u = u0; u <= u1; u += (u1 - u0) / 32) {
+              ReflectedRay ray;
+              culled_seeing += rays.trace(u, v, &ray);
+            }
+          }
+        }
+      }
+    }
+    EXPECT_EQ(culled_seeing, 0);
+    if (spec.camera.k1 != 0.0) {
+      EXPECT_EQ(culled, 0);
+    } else {
+      EXPECT_GT(culled, total / 20) << total;
+    }
+  }
+  // Rectangles hugging the mirror's image: culled only when outside it by more than the margin.
+  const ReflectedRays rays(nominal, world_from_sensor);
+  int near_culled = 0;
+  for (double x0 = 0; x0 < nominal.camera.width; x0 += 0.37) {
+    const double y0 = 0.5 * nominal.camera.height;
+    if (rays.may_see_mirror(x0, y0, x0 + 0.5, y0 + 0.5)) continue;
+    ++near_culled;
+    for (double u = x0; u <= x0 + 0.5; u += 0.01) {
+      ReflectedRay ray;
+      EXPECT_FALSE(rays.trace(u, y0, &ray)) << u;
+      EXPECT_FALSE(rays.trace(u, y0 + 0.5, &ray)) << u;
+    }
+  }
+  EXPECT_GT(near_culled, 0);
+}
+
 }  // namespace
 }  // namespace omni3d::sim

@@ -85,6 +85,14 @@ class ReflectedRays {
   bool trace(double u, double v, ReflectedRay* out) const;
   // The same for `count` points at once, branch-free (the same values as trace()).
   void trace(const double* u, const double* v, int count, ReflectedRayBatch* out) const;
+  // False only when no image point of [u0, u1] x [v0, v1] sees the mirror (trace() would find
+  // every one invalid), so that a tile outside the mirror's image skips its samples and front
+  // end; true when it may. Exact and conservative: when every camera ray of the rectangle goes
+  // down steeper than the mirror's steepest slope inside the rim, a ray that meets the mirror
+  // inside the rim crosses the rim's plane inside the rim, so a rectangle whose rays cross that
+  // plane (a quadrilateral: the corners' rays) farther than the rim radius from the axis (with
+  // a margin far above rounding) sees nothing. Always true for a distorted lens.
+  bool may_see_mirror(double u0, double v0, double u1, double v1) const;
 
  private:
   PinholeCamera camera_;
@@ -96,6 +104,11 @@ class ReflectedRays {
   double inv_a2_, inv_b2_, e_, rim2_;
   double qc_;  // the constant term of the ray-quadric equation (depends on the centre only)
   double body_radius2_;
+  // may_see_mirror(): whether it can cull (undistorted, camera above the rim's plane), the rim's
+  // plane z, the squared rim radius with a margin, and the least steepness (-d_z / |d_xy|) of
+  // the rays it culls.
+  bool can_cull_ = false;
+  double rim_z_ = 0, cull_radius2_ = 0, cull_steepness_ = 0;
   Eigen::Matrix3d world_from_sensor_rotation_;
   Eigen::Vector3d world_from_sensor_translation_;
 };
