@@ -66,12 +66,12 @@ double reference_bricks(const BrickTexture& b, double s, double t) {
 
 // The batch form (the renderer's: one call per object and tile, loops that vectorise) against
 // the plain formula at every point, for batch sizes that leave vector remainders; the points
-// spread over 4 x 3 m, or clustered in 0.3 x 0.2 m across the origin as a tile's hits (the
-// value noise's per-cell table and the posters' shape culling then apply).
+// spread over 4 x 3 m, or clustered in 0.3 x 0.2 m or 0.04 x 0.03 m across the origin as a tile's
+// hits (the value noise's per-cell table and the posters' shape culling then apply).
 void expect_batch_is_formula(const Texture& texture,
                              double (*formula)(const Texture&, double, double)) {
   const TextureSampler sampler(texture);
-  for (const double size : {1.0, 0.075}) {
+  for (const double size : {1.0, 0.075, 0.01}) {
     for (const int count : {1, 3, 8, 17, 1000, 4099}) {
       std::vector<double> s(count), t(count), value(count);
       for (int k = 0; k < count; ++k) {
