@@ -40,14 +40,35 @@ OMNI3D_TARGET_CLONES void swap_indices(const std::uint64_t* __restrict mixed, in
 
 // out[p] = coordinate[p] + (line + (order[p] + jitter) / n) / n - 0.5, the jitter
 // unit_from_hash(mix64(hash[p] ^ element)).
+// out[p * stride] = ..., straight into the pixel-major samples.
 OMNI3D_TARGET_CLONES void jittered(const double* __restrict coordinate,
                                    const std::uint64_t* __restrict hash, std::uint64_t element,
                                    const int* __restrict order, double line, double n, int count,
-                                   double* __restrict out) {
+                                   int stride, double* __restrict out) {
   for (int p = 0; p < count; ++p) {
     const double jitter = unit_from_hash(mix64(hash[p] ^ element));
-    out[p] = coordinate[p] + (line + (order[p] + jitter) / n) / n - 0.5;
+    out[static_cast<size_t>(p) * stride] =
+        coordinate[p] + (line + (order[p] + jitter) / n) / n - 0.5;
   }
+}
+
+// Step i of the Fisher-Yates shuffles of all the pixels (permutation p's element e at
+// order[e * count + p]): elements i and swap[p] <= i exchanged, as selects over the elements
+// e < i (for small n: it vectorises, where the swaps through a computed index do not).
+OMNI3D_TARGET_CLONES void swap_step(int i, const int* __restrict swap, int count,
+                                    int* __restrict order, int* __restrict other) {
+  int* __restrict row_i = order + static_cast<size_t>(i) * count;
+  for (int p = 0; p < count; ++p) other[p] = row_i[p];
+  for (int e = 0; e < i; ++e) {
+    int* __restrict row = order + static_cast<size_t>(e) * count;
+    for (int p = 0; p < count; ++p) {
+      const bool chosen = swap[p] == e;
+      const int value = row[p];
+      row[p] = chosen ? row_i[p] : value;
+      other[p] = chosen ? value : other[p];
+    }
+  }
+  for (int p = 0; p < count; ++p) row_i[p] = other[p];
 }
 
 // jittered() for n a power of two: x / n and x * (1 / n) are then the same double (both the
@@ -55,11 +76,12 @@ OMNI3D_TARGET_CLONES void jittered(const double* __restrict coordinate,
 OMNI3D_TARGET_CLONES void jittered_power_of_two(const double* __restrict coordinate,
                                                 const std::uint64_t* __restrict hash,
                                                 std::uint64_t element, const int* __restrict order,
-                                                double line, double inv_n, int count,
+                                                double line, double inv_n, int count, int stride,
                                                 double* __restrict out) {
   for (int p = 0; p < count; ++p) {
     const double jitter = unit_from_hash(mix64(hash[p] ^ element));
-    out[p] = coordinate[p] + (line + (order[p] + jitter) * inv_n) * inv_n - 0.5;
+    out[static_cast<size_t>(p) * stride] =
+        coordinate[p] + (line + (order[p] + jitter) * inv_n) * inv_n - 0.5;
   }
 }
 
@@ -72,6 +94,8 @@ void PixelSamples::jittered_axis(const double* coordinate, std::uint64_t salt, s
   const int n = n_, count = pixels_;
   order_.resize(static_cast<size_t>(n) * count);
   swap_.resize(static_cast<size_t>(count));
+  other_.resize(static_cast<size_t>(count));
+  const int n2 = n * n;
   for (int line = 0; line < n; ++line) {
     const auto l = static_cast<std::uint64_t>(line);
     mix_all(pixel_hash_.data(), mix64(2 * l + salt), count, hash_.data());
@@ -79,19 +103,25 @@ void PixelSamples::jittered_axis(const double* coordinate, std::uint64_t salt, s
     for (int e = 0; e < n; ++e) std::fill_n(order + e * count, count, e);
     for (int i = n - 1; i > 0; --i) {
       swap_indices(hash_.data(), i, count, swap_.data());
-      for (int p = 0; p < count; ++p) std::swap(order[i * count + p], order[swap_[p] * count + p]);
+      if (n <= 8) {
+        swap_step(i, swap_.data(), count, order, other_.data());
+      } else {
+        for (int p = 0; p < count; ++p) {
+          std::swap(order[i * count + p], order[swap_[p] * count + p]);
+        }
+      }
     }
     mix_all(mixed_pixel_.data(), l + key, count, hash_.data());
     const bool power_of_two = (n & (n - 1)) == 0;
     for (int e = 0; e < n; ++e) {
       const int sample = along_x ? e * n + line : line * n + e;
-      double* element_out = out + static_cast<size_t>(sample) * count;
+      double* element_out = out + sample;  // sample k of pixel p at out[p * n2 + k]
       if (power_of_two) {
         jittered_power_of_two(coordinate, hash_.data(), static_cast<std::uint64_t>(e),
-                              order + e * count, line, 1.0 / n, count, element_out);
+                              order + e * count, line, 1.0 / n, count, n2, element_out);
       } else {
         jittered(coordinate, hash_.data(), static_cast<std::uint64_t>(e), order + e * count, line,
-                 n, count, element_out);
+                 n, count, n2, element_out);
       }
     }
   }
@@ -126,16 +156,8 @@ void PixelSamples::compute(int x0, int y0, int x1, int y1, double* u, double* v)
   }
   mix_all(hash_.data(), 0, pixels_, pixel_hash_.data());
   mix_all(pixel_hash_.data(), 0, pixels_, mixed_pixel_.data());
-  sample_u_.resize(pixels * n2);
-  sample_v_.resize(pixels * n2);
-  jittered_axis(x_.data(), 1, 0, true, sample_u_.data());
-  jittered_axis(y_.data(), 2, 1000, false, sample_v_.data());
-  for (size_t p = 0; p < pixels; ++p) {  // sample-major to pixel-major
-    for (int k = 0; k < n2; ++k) {
-      u[p * n2 + k] = sample_u_[k * pixels + p];
-      v[p * n2 + k] = sample_v_[k * pixels + p];
-    }
-  }
+  jittered_axis(x_.data(), 1, 0, true, u);
+  jittered_axis(y_.data(), 2, 1000, false, v);
 }
 
 ReflectedRays::ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_sensor)

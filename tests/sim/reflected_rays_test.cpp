@@ -37,7 +37,7 @@ TEST(PixelSamples, SameValuesAsPixelSample) {
 // PixelSamples over rectangles of different sizes, as a thread's from tile to tile.
 TEST(PixelSamples, RectangleGivesEachPixelsSamples) {
   for (const PixelSampling sampling : {PixelSampling::kGrid, PixelSampling::kMultiJittered}) {
-    for (const int n : {1, 2, 4, 7}) {
+    for (const int n : {1, 2, 4, 7, 9}) {
       PixelSamples tile(n, sampling);
       const int n2 = n * n;
       for (const auto& [x0, y0, x1, y1] :

@@ -42,7 +42,7 @@ class PixelSamples {
   // One axis of the multi-jittered samples of the rectangle's pixels (pixel_sample): line L
   // (column a along x, row b along y) has the permutation seeded by pixel ^ mix64(2 L + salt)
   // and the jitters hash_uniform(pixel, L + key, e) of its elements e; element e of line L at
-  // out[sample * pixels + p], sample e n + L along x, L n + e along y.
+  // out[p * n^2 + sample], sample e n + L along x, L n + e along y.
   void jittered_axis(const double* coordinate, std::uint64_t salt, std::uint64_t key, bool along_x,
                      double* out);
 
@@ -51,9 +51,9 @@ class PixelSamples {
   std::vector<double> u_, v_;
   // Scratch of compute(rectangle), pixel p at [p] (orders: element e at [e * pixels + p]).
   int pixels_ = 0;
-  std::vector<double> x_, y_, sample_u_, sample_v_;
+  std::vector<double> x_, y_;
   std::vector<std::uint64_t> pixel_hash_, mixed_pixel_, hash_;
-  std::vector<int> order_, swap_;
+  std::vector<int> order_, swap_, other_;
 };
 
 // One reflected ray: world frame, unit direction; `to_body` when it ends on the camera body
