@@ -10,6 +10,7 @@
 #include "omni3d/io/limits.h"
 #include "omni3d/sim/reflected_rays.h"
 #include "omni3d/sim/texture.h"
+#include "target_clones.h"
 #include "tracer.h"
 
 namespace omni3d::sim {
@@ -96,6 +97,21 @@ void for_each_tile(size_t tile_count, int threads, const Work& work) {
   for (auto& thread : pool) thread.join();
 }
 
+// Each sample's share of its pixel's sum: its radiance, the camera body's where its ray ends
+// on the body without hitting the scene, and 0 where it sees no mirror. Adding 0 instead of
+// skipping the sample changes no bits: a sum that starts at +0 is never -0 (x + -x is +0). A
+// branch-free loop (AVX-512, AVX2 and baseline clones: selects only, no arithmetic).
+OMNI3D_TARGET_CLONES void sample_values(const double* __restrict valid,
+                                        const double* __restrict hit,
+                                        const double* __restrict to_body,
+                                        const double* __restrict radiance, double body_radiance,
+                                        int count, double* __restrict out) {
+  for (int k = 0; k < count; ++k) {
+    const double seen = hit[k] == 0.0 && to_body[k] != 0.0 ? body_radiance : radiance[k];
+    out[k] = valid[k] != 0.0 ? seen : 0.0;
+  }
+}
+
 // One thread's buffers, reused from tile to tile (no allocation once they have grown).
 struct TileWork {
   explicit TileWork(const RenderOptions& options)
@@ -107,7 +123,7 @@ struct TileWork {
   ReflectedRayBatch batch, centres;
   HitBatch hits, centre_hits;
   TraceScratch trace, centre_trace;
-  std::vector<double> radiance;
+  std::vector<double> radiance, values;
   ShadeScratch shade;
 };
 
@@ -126,20 +142,23 @@ void render_tile_radiance(const SceneTracer& tracer, const ReflectedRays& mirror
   mirror.trace(work->u.data(), work->v.data(), static_cast<int>(count), &work->batch);
   // A tile outside the mirror's image (a quarter of them with the shipped sensor) has nothing
   // to trace.
+  std::vector<double>& values = work->values;
+  values.resize(count);
   if (std::any_of(batch.valid.begin(), batch.valid.end(), [](double v) { return v != 0.0; })) {
     tracer.intersect(batch, &work->hits, &work->trace);
     tracer.shade(work->hits, &work->radiance, &work->shade);
+    sample_values(batch.valid.data(), work->hits.hit.data(), batch.to_body.data(),
+                  work->radiance.data(), spec.body_radiance, static_cast<int>(count),
+                  values.data());
+  } else {
+    std::fill(values.begin(), values.end(), 0.0);
   }
   const double scale = options.exposure / n2;
   for (int y = tile.y0, index = 0; y < tile.y1; ++y) {
     float* row = image->radiance.ptr<float>(y);
     for (int x = tile.x0; x < tile.x1; ++x) {
       double sum = 0.0;  // in sample order, so the sum does not depend on threads
-      for (int k = 0; k < n2; ++k, ++index) {
-        if (batch.valid[index] == 0.0) continue;
-        sum += work->hits.hit[index] == 0.0 && batch.to_body[index] != 0.0 ? spec.body_radiance
-                                                                           : work->radiance[index];
-      }
+      for (int k = 0; k < n2; ++k, ++index) sum += values[index];
       row[x] = static_cast<float>(sum * scale);
     }
   }

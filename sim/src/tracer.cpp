@@ -251,6 +251,18 @@ OMNI3D_TARGET_CLONES void add_light(double intensity, const double* __restrict c
   }
 }
 
+// out[k] = reflectance[k] * irradiance[k] for a hit, else the background: the product taken in
+// every lane (a miss's is discarded), so that the loop vectorises.
+OMNI3D_TARGET_CLONES void hit_radiance(const double* __restrict hit,
+                                       const double* __restrict reflectance,
+                                       const double* __restrict irradiance, double background,
+                                       int count, double* __restrict out) {
+  for (int k = 0; k < count; ++k) {
+    const double lit = reflectance[k] * irradiance[k];
+    out[k] = hit[k] != 0.0 ? lit : background;
+  }
+}
+
 }  // namespace
 
 SceneTracer::SceneTracer(const Scene& scene) : scene_(scene) {
@@ -571,12 +583,8 @@ void SceneTracer::shade(const HitBatch& hits, std::vector<double>* radiance,
     }
   }
   radiance->resize(static_cast<size_t>(count));
-  const double background = scene_.background;
-  const double* __restrict hit = hits.hit.data(), * __restrict reflectance =
-                                                      hits.reflectance.data();
-  const double* __restrict lit = irradiance.data();
-  double* __restrict out = radiance->data();
-  for (int k = 0; k < count; ++k) out[k] = hit[k] != 0.0 ? reflectance[k] * lit[k] : background;
+  hit_radiance(hits.hit.data(), hits.reflectance.data(), irradiance.data(), scene_.background,
+               count, radiance->data());
 }
 
 }  // namespace omni3d::sim
