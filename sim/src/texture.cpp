@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "target_clones.h"
@@ -199,12 +200,33 @@ OMNI3D_TEXTURE_CLONES void checkerboard(const CheckerboardPattern& p, const doub
   }
 }
 
-// The smallest and largest of x[0, count); false when one of them is not finite.
-bool lattice_bounds(const double* x, int count, double* lo, double* hi) {
-  *lo = std::numeric_limits<double>::infinity();
-  *hi = -*lo;
+// The smallest and largest of x[0, count); false when one of them is not finite. Eight running
+// bounds in a vector (x[k] in lane k % 8), then those eight. With every value finite the bounds
+// do not depend on the order; only the sign of a zero bound may, and the lattice cells do not
+// (floor(+-0 * scale) is +-0, the cells' whole numbers and indices the same either way).
+typedef double Double8 __attribute__((vector_size(64)));
+typedef long long Long8 __attribute__((vector_size(64)));
+OMNI3D_TEXTURE_CLONES bool lattice_bounds(const double* x, int count, double* lo, double* hi) {
+  const double kInf = std::numeric_limits<double>::infinity();
+  Double8 low = {kInf, kInf, kInf, kInf, kInf, kInf, kInf, kInf}, high = -low;
+  Long8 bad = {0, 0, 0, 0, 0, 0, 0, 0};
+  int k = 0;
+  for (; k + 8 <= count; k += 8) {
+    Double8 value;
+    std::memcpy(&value, x + k, sizeof(value));
+    low = value < low ? value : low;
+    high = value > high ? value : high;
+    bad |= value - value != 0.0;  // inf - inf and NaN - NaN are NaN
+  }
+  *lo = kInf;
+  *hi = -kInf;
   bool finite = true;
-  for (int k = 0; k < count; ++k) {
+  for (int j = 0; j < 8; ++j) {
+    *lo = std::min(*lo, low[j]);
+    *hi = std::max(*hi, high[j]);
+    finite = finite && bad[j] == 0;
+  }
+  for (; k < count; ++k) {
     *lo = std::min(*lo, x[k]);
     *hi = std::max(*hi, x[k]);
     finite = finite && std::isfinite(x[k]);
