@@ -108,14 +108,18 @@ struct PlanarRun {
 // association of Eigen's Matrix3d * Vector3d (rows 0 and 1 from the left, row 2 as
 // m20 x + (m21 y + m22 z)) and the dot product from the left, as the Eigen code before it did:
 // the same bits.
-OMNI3D_TARGET_CLONES void resolve_planar(const PlanarConstants& c, const PlanarRun& run) {
+// kBox: a box's faces (the face from Embree's primID), else a quad's or board's plane (face 4
+// as a constant: the compiler folds the selects on it, the operations left are the same).
+template <bool kBox>
+inline __attribute__((always_inline)) void resolve_planar_run(const PlanarConstants& c,
+                                                              const PlanarRun& run) {
   const double r0 = c.r[0], r1 = c.r[1], r2 = c.r[2], r3 = c.r[3], r4 = c.r[4], r5 = c.r[5],
                r6 = c.r[6], r7 = c.r[7], r8 = c.r[8];
   const double t0 = c.t[0], t1 = c.t[1], t2 = c.t[2];
   const double h0 = c.half[0], h1 = c.half[1], h2 = c.half[2];
   const double a00 = c.axis[0], a01 = c.axis[1], a02 = c.axis[2], a10 = c.axis[3], a11 = c.axis[4],
                a12 = c.axis[5], a20 = c.axis[6], a21 = c.axis[7], a22 = c.axis[8];
-  const bool box = c.box;
+  const bool box = kBox;
   const int first = run.first, count = run.count;
   const ReflectedRayBatch& rays = *run.rays;
   const double *__restrict ox = rays.ox.data() + first, *__restrict oy = rays.oy.data() + first,
@@ -170,6 +174,14 @@ OMNI3D_TARGET_CLONES void resolve_planar(const PlanarConstants& c, const PlanarR
     py[j] = wy + distance * vy;
     pz[j] = wz + distance * vz;
   }
+}
+
+OMNI3D_TARGET_CLONES void resolve_planar_box(const PlanarConstants& c, const PlanarRun& run) {
+  resolve_planar_run<true>(c, run);
+}
+
+OMNI3D_TARGET_CLONES void resolve_planar_plane(const PlanarConstants& c, const PlanarRun& run) {
+  resolve_planar_run<false>(c, run);
 }
 
 // What Embree answered for rays [16 p, 16 p + 16) of a batch (packet p), contiguous: the
@@ -496,7 +508,11 @@ void SceneTracer::resolve(int index, int first, int end, const ReflectedRayBatch
   run.rays = &rays;
   run.tile = &scratch->tile;
   run.hits = hits;
-  resolve_planar(c, run);
+  if (c.box) {
+    resolve_planar_box(c, run);
+  } else {
+    resolve_planar_plane(c, run);
+  }
 }
 
 void SceneTracer::resolve_mesh(const Geometry& g, int first, int end, const ReflectedRayBatch& rays,
@@ -536,17 +552,24 @@ void SceneTracer::texture(int index, TraceScratch* scratch, HitBatch* hits) cons
   const Geometry& g = geometries_[index];
   const std::vector<std::pair<int, int>>& runs = scratch->runs[index];
   TileHits& tile = scratch->tile;
-  int count = 0;  // the runs' texture coordinates, contiguous
-  for (const auto& [first, end] : runs) {
-    std::copy(tile.s.begin() + first, tile.s.begin() + end, tile.s_of.begin() + count);
-    std::copy(tile.t.begin() + first, tile.t.begin() + end, tile.t_of.begin() + count);
-    count += end - first;
+  int count = 0;  // the runs' texture coordinates, contiguous (one run: where they are)
+  const double *s = tile.s.data() + runs[0].first, *t = tile.t.data() + runs[0].first;
+  if (runs.size() == 1) {
+    count = runs[0].second - runs[0].first;
+  } else {
+    for (const auto& [first, end] : runs) {
+      std::copy(tile.s.begin() + first, tile.s.begin() + end, tile.s_of.begin() + count);
+      std::copy(tile.t.begin() + first, tile.t.begin() + end, tile.t_of.begin() + count);
+      count += end - first;
+    }
+    s = tile.s_of.data();
+    t = tile.t_of.data();
   }
   if (g.kind == kBoard) {
     const auto& board = std::get<BoardObject>(scene_.objects[g.object].shape);
-    board_reflectance(board.pattern, tile.s_of.data(), tile.t_of.data(), count, tile.value.data());
+    board_reflectance(board.pattern, s, t, count, tile.value.data());
   } else {
-    samplers_[g.object].reflectance(tile.s_of.data(), tile.t_of.data(), count, tile.value.data());
+    samplers_[g.object].reflectance(s, t, count, tile.value.data());
   }
   const double* value = tile.value.data();
   for (const auto& [first, end] : runs) {
