@@ -42,7 +42,7 @@ class PixelSamples {
   // One axis of the multi-jittered samples of the rectangle's pixels (pixel_sample): line L
   // (column a along x, row b along y) has the permutation seeded by pixel ^ mix64(2 L + salt)
   // and the jitters hash_uniform(pixel, L + key, e) of its elements e; element e of line L at
-  // out[sample * pixels + p], sample e n + L along x, L n + e along y.
+  // out[p * n^2 + sample], sample e n + L along x, L n + e along y.
   void jittered_axis(const double* coordinate, std::uint64_t salt, std::uint64_t key, bool along_x,
                      double* out);
 
@@ -51,9 +51,9 @@ class PixelSamples {
   std::vector<double> u_, v_;
   // Scratch of compute(rectangle), pixel p at [p] (orders: element e at [e * pixels + p]).
   int pixels_ = 0;
-  std::vector<double> x_, y_, sample_u_, sample_v_;
+  std::vector<double> x_, y_;
   std::vector<std::uint64_t> pixel_hash_, mixed_pixel_, hash_;
-  std::vector<int> order_, swap_;
+  std::vector<int> order_, swap_, other_;
 };
 
 // One reflected ray: world frame, unit direction; `to_body` when it ends on the camera body
@@ -85,6 +85,14 @@ class ReflectedRays {
   bool trace(double u, double v, ReflectedRay* out) const;
   // The same for `count` points at once, branch-free (the same values as trace()).
   void trace(const double* u, const double* v, int count, ReflectedRayBatch* out) const;
+  // False only when no image point of [u0, u1] x [v0, v1] sees the mirror (trace() would find
+  // every one invalid), so that a tile outside the mirror's image skips its samples and front
+  // end; true when it may. Exact and conservative: when every camera ray of the rectangle goes
+  // down steeper than the mirror's steepest slope inside the rim, a ray that meets the mirror
+  // inside the rim crosses the rim's plane inside the rim, so a rectangle whose rays cross that
+  // plane (a quadrilateral: the corners' rays) farther than the rim radius from the axis (with
+  // a margin far above rounding) sees nothing. Always true for a distorted lens.
+  bool may_see_mirror(double u0, double v0, double u1, double v1) const;
 
  private:
   PinholeCamera camera_;
@@ -96,6 +104,11 @@ class ReflectedRays {
   double inv_a2_, inv_b2_, e_, rim2_;
   double qc_;  // the constant term of the ray-quadric equation (depends on the centre only)
   double body_radius2_;
+  // may_see_mirror(): whether it can cull (undistorted, camera above the rim's plane), the rim's
+  // plane z, the squared rim radius with a margin, and the least steepness (-d_z / |d_xy|) of
+  // the rays it culls.
+  bool can_cull_ = false;
+  double rim_z_ = 0, cull_radius2_ = 0, cull_steepness_ = 0;
   Eigen::Matrix3d world_from_sensor_rotation_;
   Eigen::Vector3d world_from_sensor_translation_;
 };
