@@ -5,6 +5,7 @@
 // the tiles around the boards are rendered.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -137,6 +138,49 @@ TEST_F(CornerRefineOnRenders, GnomonicPatchesBeatRawCornerSubPix) {
   EXPECT_LT(exact.max, 0.35 * raw.max);
   EXPECT_LT(approximate.rms, 0.35 * raw.rms);
   EXPECT_LT(approximate.max, 0.35 * raw.max);
+}
+
+// A few starts off by more than cornerSubPix's window (as the quick search's corners at a board's
+// end on tests/data/realdata MiniOmni): cornerSubPix refuses to run so far and leaves them;
+// repair_grid_outliers refines them again from their neighbours' prediction, and touches no
+// other corner.
+TEST_F(CornerRefineOnRenders, OutlyingStartsAreRefinedAgainFromTheNeighboursPrediction) {
+  ASSERT_GE(truths_->size(), 3u);
+  const MirrorCircle circle{Eigen::Vector2d(511.5, 511.5), *rim_px_, 0.0};
+  const UnifiedCamera<double> approx = approximate_camera(circle, -0.3, true);
+  const std::vector<int> displaced = {0, kBoard.index(2, 4), kBoard.corner_count() - 1};
+  int repaired = 0, clean_repaired = 0;
+  double before_max = 0;
+  std::vector<Eigen::Vector2d> all_repaired, all_plain, all_truth;
+  for (const auto& truth : *truths_) {
+    std::vector<Eigen::Vector2d> start = truth;
+    for (int k : displaced) start[k] += Eigen::Vector2d(6.0, -4.5);  // 7.5 px off
+    std::vector<Eigen::Vector2d> plain = start;
+    refine_corners(*gray_, kBoard, 7, &plain);
+    for (int k : displaced) before_max = std::max(before_max, (plain[k] - truth[k]).norm());
+    std::vector<Eigen::Vector2d> fixed = plain;
+    repaired += repair_grid_outliers(*gray_, kBoard, approx, 7, &fixed);
+    for (size_t k = 0; k < fixed.size(); ++k) {
+      if (std::find(displaced.begin(), displaced.end(), static_cast<int>(k)) == displaced.end()) {
+        EXPECT_EQ(fixed[k], plain[k]) << "corner " << k << " is not an outlier";
+      }
+    }
+    all_repaired.insert(all_repaired.end(), fixed.begin(), fixed.end());
+    all_plain.insert(all_plain.end(), plain.begin(), plain.end());
+    all_truth.insert(all_truth.end(), truth.begin(), truth.end());
+    // The undisturbed grid: nothing to repair.
+    std::vector<Eigen::Vector2d> clean = truth;
+    refine_corners(*gray_, kBoard, 7, &clean);
+    clean_repaired += repair_grid_outliers(*gray_, kBoard, approx, 7, &clean);
+  }
+  const Errors plain = errors(all_plain, all_truth), fixed = errors(all_repaired, all_truth);
+  std::cout << "[ figure ] " << displaced.size() << " starts per board 7.5 px off: after "
+            << "cornerSubPix max error " << plain.max << " px; after the repair rms " << fixed.rms
+            << " max " << fixed.max << " px (" << repaired << " corners moved)\n";
+  EXPECT_GT(before_max, 3.0);  // cornerSubPix alone leaves them
+  EXPECT_EQ(repaired, static_cast<int>(displaced.size() * truths_->size()));
+  EXPECT_EQ(clean_repaired, 0);
+  EXPECT_LT(fixed.max, 0.5);
 }
 
 // A grid that is quadratic in (col, row), as a board's image is to second order.

@@ -98,27 +98,108 @@ bool order_board_corners(const cv::Mat& gray, const BoardSpec& board, bool raw_m
   return true;
 }
 
+namespace {
+
+// cornerSubPix on corner (r, c) with a window of ~0.35 x its distance to the nearest neighbour;
+// false (the corner unchanged) when the window leaves the image or the corner runs more than half
+// the window (cornerSubPix may run to another corner on a poor start).
+bool refine_corner(const cv::Mat& gray, const BoardSpec& board, int max_window, int r, int c,
+                   std::vector<Eigen::Vector2d>* corners) {
+  Eigen::Vector2d& corner = (*corners)[board.index(r, c)];
+  double nearest = 1e30;
+  for (const auto& [dr, dc] : {std::pair{0, 1}, {0, -1}, {1, 0}, {-1, 0}}) {
+    if (r + dr < 0 || r + dr >= board.rows || c + dc < 0 || c + dc >= board.cols) continue;
+    nearest = std::min(nearest, ((*corners)[board.index(r + dr, c + dc)] - corner).norm());
+  }
+  const int window = std::clamp(static_cast<int>(0.35 * nearest), 2, max_window);
+  if (!inside(gray, corner, window + 2)) return false;
+  std::vector<cv::Point2f> point = {
+      cv::Point2f(static_cast<float>(corner.x()), static_cast<float>(corner.y()))};
+  cv::cornerSubPix(gray, point, cv::Size(window, window), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
+  const Eigen::Vector2d refined(point[0].x, point[0].y);
+  if (!((refined - corner).norm() < 0.5 * window)) return false;
+  corner = refined;
+  return true;
+}
+
+// Each corner's distance to its prediction from its neighbours (repair_grid_outliers; -1 where
+// there is no prediction), and the predictions.
+std::vector<double> neighbour_deviations(const BoardSpec& board, const Camera& camera,
+                                         const std::vector<Eigen::Vector3d>& points,
+                                         const std::vector<Eigen::Vector2d>& corners,
+                                         std::vector<Eigen::Vector2d>* predicted) {
+  std::vector<Eigen::Vector3d> bearings(corners.size());
+  std::vector<bool> lifted(corners.size());
+  for (size_t k = 0; k < corners.size(); ++k) lifted[k] = camera.lift(corners[k], &bearings[k]);
+  std::vector<double> deviation(corners.size(), -1.0);
+  predicted->assign(corners.size(), Eigen::Vector2d::Zero());
+  std::vector<Eigen::Vector3d> near_bearings, near_points;
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      near_bearings.clear();
+      near_points.clear();
+      for (int rr = std::max(0, r - 2); rr <= std::min(board.rows - 1, r + 2); ++rr) {
+        for (int cc = std::max(0, c - 2); cc <= std::min(board.cols - 1, c + 2); ++cc) {
+          const int j = board.index(rr, cc);
+          if ((rr == r && cc == c) || !lifted[j]) continue;
+          near_bearings.push_back(bearings[j]);
+          near_points.push_back(points[j]);
+        }
+      }
+      if (near_points.size() < 6) continue;
+      const int k = board.index(r, c);
+      const Eigen::Matrix3d h = sphere_homography(near_bearings, near_points);
+      Eigen::Vector2d px = Eigen::Vector2d::Zero();
+      if (!camera.project(h * Eigen::Vector3d(points[k].x(), points[k].y(), 1), &px)) continue;
+      (*predicted)[k] = px;
+      deviation[k] = (px - corners[k]).norm();
+    }
+  }
+  return deviation;
+}
+
+}  // namespace
+
 void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
                     std::vector<Eigen::Vector2d>* corners) {
   for (int r = 0; r < board.rows; ++r) {
-    for (int c = 0; c < board.cols; ++c) {
-      Eigen::Vector2d& corner = (*corners)[board.index(r, c)];
-      double nearest = 1e30;
-      for (const auto& [dr, dc] : {std::pair{0, 1}, {0, -1}, {1, 0}, {-1, 0}}) {
-        if (r + dr < 0 || r + dr >= board.rows || c + dc < 0 || c + dc >= board.cols) continue;
-        nearest = std::min(nearest, ((*corners)[board.index(r + dr, c + dc)] - corner).norm());
+    for (int c = 0; c < board.cols; ++c) refine_corner(gray, board, max_window, r, c, corners);
+  }
+}
+
+int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
+                         int max_window, std::vector<Eigen::Vector2d>* corners) {
+  const std::vector<Eigen::Vector3d> points = board.points();
+  std::vector<bool> tried(corners->size(), false);
+  std::vector<Eigen::Vector2d> predicted;
+  int moved = 0;
+  for (int attempt = 0; attempt < board.corner_count() / 4; ++attempt) {
+    const std::vector<double> deviation =
+        neighbour_deviations(board, camera, points, *corners, &predicted);
+    std::vector<double> valid;
+    for (double d : deviation) {
+      if (d >= 0) valid.push_back(d);
+    }
+    if (valid.empty()) return moved;
+    std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+    const double threshold = std::max(kRepairMinPx, kRepairFactor * valid[valid.size() / 2]);
+    int worst = -1;
+    for (size_t k = 0; k < deviation.size(); ++k) {
+      if (!tried[k] && deviation[k] > threshold && (worst < 0 || deviation[k] > deviation[worst])) {
+        worst = static_cast<int>(k);
       }
-      const int window = std::clamp(static_cast<int>(0.35 * nearest), 2, max_window);
-      if (!inside(gray, corner, window + 2)) continue;
-      std::vector<cv::Point2f> point = {
-          cv::Point2f(static_cast<float>(corner.x()), static_cast<float>(corner.y()))};
-      cv::cornerSubPix(gray, point, cv::Size(window, window), cv::Size(-1, -1),
-                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
-      const Eigen::Vector2d refined(point[0].x, point[0].y);
-      // cornerSubPix may run to another corner on a poor start: keep the move small.
-      if ((refined - corner).norm() < 0.5 * window) corner = refined;
+    }
+    if (worst < 0) return moved;
+    tried[worst] = true;
+    std::vector<Eigen::Vector2d> trial = *corners;
+    trial[worst] = predicted[worst];
+    if (refine_corner(gray, board, max_window, worst / board.cols, worst % board.cols, &trial)) {
+      (*corners)[worst] = trial[worst];
+      ++moved;
     }
   }
+  return moved;
 }
 
 std::string undetectable_board_reason(const BoardSpec& board) {
@@ -146,6 +227,9 @@ bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
                              const UnifiedCamera<double>& camera,
                              std::vector<Eigen::Vector2d>* corners) {
   refine_corners(gray, board, options.max_subpix_window, corners);
+  if (options.repair_outliers) {
+    repair_grid_outliers(gray, board, camera, options.max_subpix_window, corners);
+  }
   if (!options.gnomonic_refinement) return false;
   CornerRefineOptions gnomonic_options = options.gnomonic;
   gnomonic_options.max_window = options.max_subpix_window;

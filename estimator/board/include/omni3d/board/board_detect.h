@@ -13,7 +13,10 @@
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
-//    are straight; of the two grids the smoother is kept (choose_smoother_grid).
+//    are straight; of the two grids the smoother is kept (choose_smoother_grid). Between the two,
+//    a corner far from its neighbours' prediction (a start off by more than cornerSubPix's window:
+//    the quick search's corners are not always good) is refined again from that prediction
+//    (repair_grid_outliers).
 // 4. Order (order_board_corners): corner k = row * cols + col of BoardSpec, the board frame's z
 //    pointing away from the viewer (x, y, z right-handed as seen from the front: in a non-mirrored
 //    view x -> y turns clockwise on screen; the model's sign of gamma_u * gamma_v says whether the
@@ -54,6 +57,7 @@ struct BoardDetectionOptions {
   // pass finds no grid at all; it costs about a second per view (fail fast: issue 12).
   int exhaustive_views = 3;
   int max_subpix_window = 7;        // half-size limit of cornerSubPix's window, pixels
+  bool repair_outliers = true;      // repair_grid_outliers after cornerSubPix
   bool gnomonic_refinement = true;  // then refine_corners_gnomonic under the detection's model
   CornerRefineOptions gnomonic;     // its options (its max_window: max_subpix_window)
   bool choose_smoother = true;      // keep the smoother of the two grids (choose_smoother_grid)
@@ -111,8 +115,25 @@ bool order_board_corners(const cv::Mat& gray, const BoardSpec& board, bool raw_m
 void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
                     std::vector<Eigen::Vector2d>* corners);
 
+// Corners (BoardSpec order, raw pixels, refined by refine_corners) that are far from where their
+// neighbours put them are refined again by cornerSubPix from there, worst first. The prediction
+// of corner (r, c): the homography on the sphere under `camera` (the detection's approximate
+// model) through the corners within 2 rows and 2 columns of it, itself left out. Far: more than
+// kRepairFactor times the grid's median distance to the predictions and more than kRepairMinPx.
+// A corner whose cornerSubPix from the prediction is refused (it runs more than half its window)
+// keeps its position: a corner is moved only to where cornerSubPix finds one, never to a
+// prediction. At most a quarter of the corners; returns how many were moved. Needs no truth: on
+// tests/data/realdata MiniOmni the quick search's start of a corner at a board's end is off by up
+// to 8 px (docs/realdata.md).
+inline constexpr double kRepairFactor = 3.0;
+inline constexpr double kRepairMinPx = 2.0;
+int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board,
+                         const UnifiedCamera<double>& camera, int max_window,
+                         std::vector<Eigen::Vector2d>* corners);
+
 // The detectors' whole refinement of a found grid (BoardSpec order, raw pixels): refine_corners
-// with options.max_subpix_window, then, when options.gnomonic_refinement, refine_corners_gnomonic
+// with options.max_subpix_window, repair_grid_outliers when options.repair_outliers, then, when
+// options.gnomonic_refinement, refine_corners_gnomonic
 // under `camera` (the detection's model) with options.gnomonic, kept when options.choose_smoother
 // finds its grid the smoother (corner_refine.h). Returns whether the gnomonic corners are kept.
 bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
