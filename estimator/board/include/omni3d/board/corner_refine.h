@@ -45,9 +45,11 @@ struct CornerRefineOptions {
   CornerFit fit = CornerFit::kSymmetry;
   int max_window = 7;           // half-size limit of the window, raw pixels
   double window_factor = 0.35;  // window half-size / distance to the nearest grid neighbour
-  // Corners with a smaller window keep their input: over a few pixels the arcs are straight
-  // enough, and resampling a noisy image there costs more than it gains (measured).
-  int min_window = 4;
+  // Corners with a smaller window keep their input. 2 (every window): the point-symmetry fit
+  // gains on small boards too (issue 12: degradation_sweep at 1.0 / 1.5 m, mean 0.083 -> 0.044 /
+  // 0.206 -> 0.068 px against truth; tilt 65 deg p95 0.70 -> 0.14 px; real MiniOmni calibration
+  // rms 0.469 -> 0.444 px). 4 was measured when the patch fit was cornerSubPix's.
+  int min_window = 2;
   double oversampling = 1.5;  // patch pixels per raw pixel (>= 1)
   int iterations = 2;         // patches re-centred on the refined corner (>= 1)
   // Gaussian blur of the patch before cornerSubPix (sigma in raw pixels; 0: none). An X-junction
