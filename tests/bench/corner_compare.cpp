@@ -224,62 +224,46 @@ int main(int argc, char** argv) {
     for (const auto& [w, n] : windows) std::printf(" %d:%d", w, n);
     std::printf("\n");
 
-    const auto gnomonic = [](CornerRefineOptions o, bool choose) -> Refinement {
-      return [o, choose](const Image& im, const BoardSpec& b, const Corners& s, Corners* out) {
-        *out = s;
-        refine_corners_gnomonic(im.gray, b, im.camera, o, out);
-        if (choose) choose_smoother_grid(b, s, out);
-      };
-    };
     CornerRefineOptions base;
     base.max_window = 7;
     std::vector<std::pair<std::string, Refinement>> refinements;
-    refinements.push_back({"subpix", [](const Image&, const BoardSpec&, const Corners& s,
-                                        Corners* out) { *out = s; }});
-    refinements.push_back({"gnomonic", gnomonic(base, false)});
-    refinements.push_back({"chosen (ours)", gnomonic(base, true)});
+    // Without the repair of outlying corners (repair_grid_outliers) and with it; gnomonic on
+    // windows >= min_window (4 before issue 12's last figure, 2 now).
+    for (const bool repair : {false, true}) {
+      for (const int mw : {4, 2}) {
+        CornerRefineOptions o = base;
+        o.min_window = mw;
+        const std::string tag =
+            std::string(repair ? "repaired" : "unrepaired") + ", min_window " + std::to_string(mw);
+        refinements.push_back({"subpix " + tag, [=](const Image& im, const BoardSpec& b,
+                                                    const Corners& s, Corners* out) {
+                                 *out = s;
+                                 if (repair) repair_grid_outliers(im.gray, b, im.camera, 7, out);
+                               }});
+        refinements.push_back({"chosen " + tag, [=](const Image& im, const BoardSpec& b,
+                                                    const Corners& s, Corners* out) {
+                                 Corners fixed = s;
+                                 if (repair) repair_grid_outliers(im.gray, b, im.camera, 7, &fixed);
+                                 *out = fixed;
+                                 refine_corners_gnomonic(im.gray, b, im.camera, o, out);
+                                 choose_smoother_grid(b, fixed, out);
+                               }});
+      }
+    }
     refinements.push_back({"SB", [](const Image& im, const BoardSpec&, const Corners&,
                                     Corners* out) { *out = *im.sb; }});
-    for (int mw : {2, 3}) {
-      CornerRefineOptions o = base;
-      o.min_window = mw;
-      refinements.push_back({"gnomonic min_window " + std::to_string(mw), gnomonic(o, false)});
-      refinements.push_back({"chosen min_window " + std::to_string(mw), gnomonic(o, true)});
-    }
-    for (double f : {0.25, 0.45}) {
-      CornerRefineOptions o = base;
-      o.window_factor = f;
-      o.min_window = 2;
-      refinements.push_back({"gnomonic mw2 factor " + std::to_string(f), gnomonic(o, false)});
-    }
-    for (double bl : {1.0, 1.5}) {
-      CornerRefineOptions o = base;
-      o.blur_sigma_px = bl;
-      o.min_window = 2;
-      refinements.push_back({"gnomonic mw2 blur " + std::to_string(bl), gnomonic(o, false)});
-    }
-    for (double os : {2.0, 3.0}) {
-      CornerRefineOptions o = base;
-      o.oversampling = os;
-      o.min_window = 2;
-      refinements.push_back(
-          {"gnomonic mw2 oversampling " + std::to_string(os), gnomonic(o, false)});
-    }
-    for (double sigma : {1.0, 1.5, 2.0}) {
-      refinements.push_back(
-          {"saddle blur " + std::to_string(sigma),
-           [sigma](const Image& im, const BoardSpec& b, const Corners& s, Corners* out) {
-             cv::Mat blurred;
-             cv::GaussianBlur(im.gray, blurred, cv::Size(0, 0), sigma);
-             *out = s;
-             for (int r = 0; r < b.rows; ++r) {
-               for (int c = 0; c < b.cols; ++c) {
-                 const int w = nearest_window(b, s, r, c, 0.35, 7);
-                 saddle_fit(blurred, std::max(w, 3), &(*out)[b.index(r, c)]);
-               }
-             }
-           }});
-    }
+    refinements.push_back({"saddle fit (quadratic, blur 1.5)",
+                           [](const Image& im, const BoardSpec& b, const Corners& s, Corners* out) {
+                             cv::Mat blurred;
+                             cv::GaussianBlur(im.gray, blurred, cv::Size(0, 0), 1.5);
+                             *out = s;
+                             for (int r = 0; r < b.rows; ++r) {
+                               for (int c = 0; c < b.cols; ++c) {
+                                 const int w = nearest_window(b, s, r, c, 0.35, 7);
+                                 saddle_fit(blurred, std::max(w, 3), &(*out)[b.index(r, c)]);
+                               }
+                             }
+                           }});
     refinements.push_back({"find4QuadCornerSubpix 5",
                            [](const Image& im, const BoardSpec&, const Corners& s, Corners* out) {
                              std::vector<cv::Point2f> p;
@@ -288,21 +272,6 @@ int main(int argc, char** argv) {
                              out->clear();
                              for (const auto& q : p) out->emplace_back(q.x, q.y);
                            }});
-    for (int mw : {4, 3, 2}) {
-      CornerRefineOptions o = base;
-      o.min_window = mw;
-      refinements.push_back(
-          {"repaired, chosen, min_window " + std::to_string(mw),
-           [=](const Image& im, const BoardSpec& b, const Corners& s, Corners* out) {
-             Corners fixed = s;
-             const int moved = repair_grid_outliers(im.gray, b, im.camera, 7, &fixed);
-             if (moved && mw == 4)
-               std::printf("    %s: %d corners repaired\n", im.name.c_str(), moved);
-             *out = fixed;
-             refine_corners_gnomonic(im.gray, b, im.camera, o, out);
-             choose_smoother_grid(b, fixed, out);
-           }});
-    }
     refinements.push_back({"gnomonic from SB start", [base](const Image& im, const BoardSpec& b,
                                                             const Corners&, Corners* out) {
                              *out = *im.sb;
