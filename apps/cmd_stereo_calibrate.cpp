@@ -59,11 +59,10 @@ struct StereoCalibrateArgs {
 };
 
 // Calibrates one sensor from its detections when no calibration file is given.
-UnifiedCamera<double> calibrate_sensor(const std::string& which,
-                                       const std::vector<std::optional<Corners>>& corners,
-                                       const cv::Mat& first_image,
-                                       const std::vector<std::string>& files,
-                                       const BoardSpec& board) {
+CalibrationReport calibrate_sensor(const std::string& which,
+                                   const std::vector<std::optional<Corners>>& corners,
+                                   const cv::Mat& first_image,
+                                   const std::vector<std::string>& files, const BoardSpec& board) {
   std::vector<CalibrationView> views;
   for (size_t i = 0; i < files.size(); ++i) {
     if (corners[i]) views.push_back({files[i], *corners[i]});
@@ -81,7 +80,7 @@ UnifiedCamera<double> calibrate_sensor(const std::string& which,
   }
   const CalibrationReport report = calibrate(views, board, options);
   std::cerr << "stereo-calibrate: " << which << " sensor: " << report.brief() << "\n";
-  return report.camera;
+  return report;
 }
 
 // The pairs of `sequence` at its recorded rate, each detected as it comes (--realtime); the
@@ -164,12 +163,23 @@ void run(StereoCalibrateArgs args) {
                           " pairs have the board detected in both images; at least " +
                           std::to_string(args.min_pairs) + " are needed (--min-pairs)");
   }
-  if (!low_cam) low_cam = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
+  // The joint refinement (--refine-intrinsics) holds what each sensor's calibration held (k5;
+  // k1 / k2 when the information criterion left them out); for a --calib file, its radial terms
+  // at exactly 0.
+  StereoCalibrationOptions options;
+  if (!low_cam) {
+    const CalibrationReport r =
+        calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
+    low_cam = r.camera;
+    options.low_held = r.fixed;
+  }
   if (!high_cam) {
-    high_cam = calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
+    const CalibrationReport r =
+        calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
+    high_cam = r.camera;
+    options.high_held = r.fixed;
   }
   const std::vector<StereoView>& views = pairs.views;
-  StereoCalibrationOptions options;
   options.refine_intrinsics = args.refine_intrinsics;
   options.huber_px = args.huber_px;
   if (!args.rig_prior.empty()) options.order_prior = read_rig_yaml(args.rig_prior).high_from_low;
@@ -209,7 +219,9 @@ void add_stereo_calibrate_command(CLI::App& app) {
                   "fewest usable pairs (board found in both images) to accept, default 2")
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--refine-intrinsics", args->refine_intrinsics,
-                "also refine both sensors' intrinsics in the joint refinement");
+                "also refine both sensors' intrinsics in the joint refinement (holding what each "
+                "sensor's calibration held: k5, and k1 / k2 when left out by the information "
+                "criterion)");
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
       ->check(FiniteNonNegative);
   cmd->add_option("--out", args->out, "output RIG.yaml")->required();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "../calib/synthetic.h"
 #include "omni3d/io/error.h"
 
@@ -102,6 +104,52 @@ TEST(StereoCalibration, RefinesIntrinsicsToo) {
             4.0 * r.high_intrinsics_std[u0]);
   EXPECT_EQ(r.rig.low.params()[UnifiedCamera<double>::kAlpha], low_start.alpha());  // held
   EXPECT_NEAR(r.rms_px, std::sqrt(2.0) * 0.2, 0.02) << r.brief();
+}
+
+// The joint refinement holds what each sensor's calibration held: by default the radial terms
+// at exactly 0 (what the information criterion held, docs/calibration_parameters.md), or the
+// mask given (CalibrationReport::fixed); an explicit mask that holds nothing frees them.
+TEST(StereoCalibration, JointRefinementHoldsWhatTheMonoCalibrationsHeld) {
+  using C = UnifiedCamera<double>;
+  UnifiedCamera<double> low = testing::distorted_test_camera(), high = high_test_camera();
+  for (int i : {C::kK1, C::kK2, C::kK5}) low.params()[i] = 0.0;  // held by the low calibration
+  high.params()[C::kK5] = 0.0;                                   // k5 held (the default)
+  const StereoRig truth{low, high, table3_high_from_low()};
+  const auto views = make_views(truth, 10, 0.2, 5);
+  UnifiedCamera<double> low_start = truth.low;
+  low_start.params()[C::kGammaU] += 3.0;
+  StereoCalibrationOptions options;
+  options.refine_intrinsics = true;
+  const StereoCalibrationReport held = calibrate_stereo(low_start, truth.high, views, options);
+  for (int i : {C::kK1, C::kK2, C::kK5}) {
+    EXPECT_EQ(held.rig.low.params()[i], 0.0) << "intrinsic " << i;
+    EXPECT_TRUE(held.low_fixed[i]);
+    EXPECT_EQ(held.low_intrinsics_std[i], 0.0);
+  }
+  EXPECT_EQ(held.rig.high.params()[C::kK5], 0.0);
+  EXPECT_NE(held.rig.high.params()[C::kK1], truth.high.params()[C::kK1]);  // estimated: freed
+  EXPECT_FALSE(held.high_fixed[C::kK1]);
+  EXPECT_NE(held.rig.low.params()[C::kGammaU], low_start.params()[C::kGammaU]);
+  EXPECT_TRUE(held.covariance_ok) << held.covariance_message;
+
+  // The masks of the two calibrations given: the low one held nothing, the high one held k1.
+  std::array<bool, 11> none{}, k1{};
+  k1[C::kK1] = true;
+  options.low_held = none;
+  options.high_held = k1;
+  const StereoCalibrationReport given = calibrate_stereo(low_start, truth.high, views, options);
+  EXPECT_NE(given.rig.low.params()[C::kK1], 0.0);
+  EXPECT_NE(given.rig.low.params()[C::kK5], 0.0);
+  EXPECT_FALSE(given.low_fixed[C::kK1]);
+  EXPECT_EQ(given.rig.high.params()[C::kK1], truth.high.params()[C::kK1]);
+  EXPECT_NE(given.rig.high.params()[C::kK5], 0.0);
+  EXPECT_TRUE(given.low_fixed[C::kAlpha]);  // options.fixed_intrinsics still held
+  EXPECT_EQ(given.rig.low.params()[C::kAlpha], low_start.params()[C::kAlpha]);
+
+  // Without refine_intrinsics every intrinsic is held.
+  options.refine_intrinsics = false;
+  const StereoCalibrationReport pose_only = calibrate_stereo(low_start, truth.high, views, options);
+  for (int i = 0; i < 11; ++i) EXPECT_TRUE(pose_only.low_fixed[i] && pose_only.high_fixed[i]);
 }
 
 TEST(StereoCalibration, BadInputIsAClearError) {

@@ -2,7 +2,9 @@
 
 #include <ceres/ceres.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "omni3d/calib/board_pose.h"
@@ -71,14 +73,27 @@ void set_rms(const std::vector<StereoView>& views, StereoCalibrationReport* r) {
   r->rms_px = std::sqrt(0.5 * (sum_low + sum_high) / n);
 }
 
-void hold_intrinsics(ceres::Problem* problem, double* block, const StereoCalibrationOptions& o) {
-  if (!o.refine_intrinsics) {
-    problem->SetParameterBlockConstant(block);
-    return;
+// The intrinsics held in step 3 for one sensor: all without refine_intrinsics; else
+// options.fixed_intrinsics and what the sensor's calibration held (`held`, or its radial terms
+// at exactly 0).
+std::array<bool, 11> held_intrinsics(const StereoCalibrationOptions& o,
+                                     const std::optional<std::array<bool, 11>>& held,
+                                     const UnifiedCamera<double>& camera) {
+  std::array<bool, 11> fixed;
+  fixed.fill(true);
+  if (!o.refine_intrinsics) return fixed;
+  using C = UnifiedCamera<double>;
+  for (int i = 0; i < 11; ++i) {
+    const bool radial = i == C::kK1 || i == C::kK2 || i == C::kK5;
+    fixed[i] = o.fixed_intrinsics[i] || (held ? (*held)[i] : radial && camera.params()[i] == 0.0);
   }
+  return fixed;
+}
+
+void hold_intrinsics(ceres::Problem* problem, double* block, const std::array<bool, 11>& held) {
   std::vector<int> fixed;
   for (int i = 0; i < 11; ++i) {
-    if (o.fixed_intrinsics[i]) fixed.push_back(i);
+    if (held[i]) fixed.push_back(i);
   }
   if (fixed.size() == 11) {
     problem->SetParameterBlockConstant(block);
@@ -149,8 +164,10 @@ void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions
     problem.SetManifold(boards[i].rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   }
   problem.SetManifold(rig_q.coeffs().data(), new ceres::EigenQuaternionManifold);
-  hold_intrinsics(&problem, low_intr.data(), options);
-  hold_intrinsics(&problem, high_intr.data(), options);
+  r->low_fixed = held_intrinsics(options, options.low_held, r->rig.low);
+  r->high_fixed = held_intrinsics(options, options.high_held, r->rig.high);
+  hold_intrinsics(&problem, low_intr.data(), r->low_fixed);
+  hold_intrinsics(&problem, high_intr.data(), r->high_fixed);
 
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_SCHUR;
@@ -219,6 +236,8 @@ StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
   report.order_note = order.note;
   report.rig.low = low;
   report.rig.high = high;
+  report.low_fixed.fill(true);
+  report.high_fixed.fill(true);
   closed_form(low, high, views, &report);
   report.rig.high_from_low = report.closed_form_high_from_low;
   if (options.refine) refine(views, options, &report);

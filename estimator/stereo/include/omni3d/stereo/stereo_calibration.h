@@ -45,6 +45,13 @@ struct StereoCalibrationOptions {
     f[6] = true;  // skew
     return f;
   }();
+  // Also held when refine_intrinsics, per sensor: what that sensor's own calibration held
+  // (CalibrationReport::fixed), so that the joint refinement frees no term the mono calibration
+  // chose to hold (k5 by default, k1 / k2 when the information criterion left them out:
+  // docs/calibration_parameters.md). Unset: the radial terms k1, k2, k5 that are exactly 0 in the
+  // sensor's start are held (a calibration file keeps only the values; a term that was
+  // estimated is never exactly 0).
+  std::optional<std::array<bool, 11>> low_held, high_held;
   double huber_px = 0.0;           // > 0: Huber loss with this scale (pixels)
   int max_iterations = 100;        // Levenberg-Marquardt iterations
   bool compute_covariance = true;  // standard deviations from ceres::Covariance
@@ -69,7 +76,8 @@ struct StereoCalibrationReport {
   Eigen::Vector3d translation_std_m = Eigen::Vector3d::Constant(NAN);
   Eigen::Vector3d rotation_std_rad = Eigen::Vector3d::Constant(NAN);
   double baseline_std_m = NAN;
-  std::array<double, 11> low_intrinsics_std{};  // 0 when not refined / fixed
+  std::array<bool, 11> low_fixed{}, high_fixed{};  // held in step 3 (all when !refine_intrinsics)
+  std::array<double, 11> low_intrinsics_std{};     // 0 when not refined / fixed
   std::array<double, 11> high_intrinsics_std{};
   std::vector<bool> high_order_reversed;  // per view: the 180-degree ambiguity resolved by reversal
   std::string order_note;                 // how ambiguous orders were decided (board_order.h)
