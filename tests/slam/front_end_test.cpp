@@ -238,5 +238,45 @@ TEST(FrontEnd, MutualRatioMatchesAreOpenCVsBruteForceOnes) {
   }
 }
 
+// The matches of a subset of the query features (a keyframe's features with a landmark) are the
+// all-against-all matches of those features, exactly: for whole-byte SIFT descriptors (the matrix
+// product), other floats and binary descriptors (OpenCV's kernels), with duplicates (ties).
+TEST(FrontEnd, MutualRatioMatchesOfASubsetAreTheWholeSetsMatchesOfIt) {
+  cv::RNG rng(9);
+  for (const int kind : {0, 1, 2}) {  // whole-byte floats, floats, bits
+    const int norm = kind == 2 ? cv::NORM_HAMMING : cv::NORM_L2;
+    cv::Mat base(400, kind == 2 ? 32 : 128, kind == 2 ? CV_8U : CV_32F);
+    rng.fill(base, cv::RNG::UNIFORM, 0, kind == 1 ? 1 : 256);
+    cv::Mat query = base.rowRange(0, 350).clone(), train = base.rowRange(50, 400).clone();
+    if (kind == 2) {
+      for (int r = 0; r < train.rows; ++r) train.at<uchar>(r, r % train.cols) ^= 0x5a;
+    } else {
+      cv::Mat noise(train.size(), CV_32F);
+      rng.fill(noise, cv::RNG::NORMAL, 0, kind == 0 ? 20 : 0.1);
+      train += noise;
+      if (kind == 0) {
+        train = cv::min(cv::max(train, 0), 255);
+        for (cv::Mat* d : {&query, &train}) {
+          for (int r = 0; r < d->rows; ++r) {
+            for (int c = 0; c < d->cols; ++c) d->at<float>(r, c) = std::floor(d->at<float>(r, c));
+          }
+        }
+      }
+    }
+    query.row(3).copyTo(query.row(4));  // a tie: the lower index wins in both
+    std::vector<int> subset;
+    for (int i = 0; i < query.rows; ++i) {
+      if (rng.uniform(0, 5) < 2 || i == 3 || i == 4) subset.push_back(i);
+    }
+    std::vector<std::pair<int, int>> expected;
+    for (const auto& m : mutual_ratio_matches(query, train, norm, 0.8)) {
+      if (std::binary_search(subset.begin(), subset.end(), m.first)) expected.push_back(m);
+    }
+    EXPECT_GT(expected.size(), 50u) << kind;
+    EXPECT_EQ(mutual_ratio_matches_of(query, subset, train, norm, 0.8), expected) << kind;
+    EXPECT_TRUE(mutual_ratio_matches_of(query, {}, train, norm, 0.8).empty());
+  }
+}
+
 }  // namespace
 }  // namespace omni3d

@@ -1,5 +1,8 @@
 #include "omni3d/features/stereo_front_end.h"
 
+#include <malloc.h>
+
+#include <mutex>
 #include <thread>
 
 #include "omni3d/board/mirror_circle.h"
@@ -15,9 +18,25 @@ cv::Mat usable_mask(const cv::Mat& mask, const cv::Mat& image) {
 
 }  // namespace
 
+void keep_freed_memory_for_reuse() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+#if defined(__GLIBC__)
+    // 32 MiB is the largest threshold glibc accepts (half its heap size): every pyramid level
+    // below it comes from the heap; the heap's top is given back only beyond 512 MiB, and grows
+    // by 64 MiB at a time.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    mallopt(M_TOP_PAD, 64 << 20);
+#endif
+  });
+}
+
 StereoFrontEnd::StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,
                                const FeatureOptions& options, cv::Mat mask_low, cv::Mat mask_high)
-    : low_(low), high_(high), detector_(options), mask_low_(mask_low), mask_high_(mask_high) {}
+    : low_(low), high_(high), detector_(options), mask_low_(mask_low), mask_high_(mask_high) {
+  keep_freed_memory_for_reuse();
+}
 
 FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high,
                                        Timing* timing) const {

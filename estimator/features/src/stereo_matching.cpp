@@ -128,6 +128,62 @@ std::vector<std::pair<int, int>> mutual_ratio_matches(const cv::Mat& query, cons
   return matches;
 }
 
+std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
+                                                         const std::vector<int>& query_subset,
+                                                         const cv::Mat& train, int norm_type,
+                                                         double ratio) {
+  std::vector<std::pair<int, int>> matches;
+  if (query.empty() || train.empty() || query_subset.empty()) return matches;
+  const int depth = norm_type == cv::NORM_HAMMING ? CV_8U : CV_32F;
+  if (query.type() != depth || train.type() != depth || query.cols != train.cols ||
+      (norm_type != cv::NORM_HAMMING && norm_type != cv::NORM_L2)) {
+    throw std::invalid_argument(
+        "mutual_ratio_matches_of: descriptors must be CV_32F with NORM_L2 or CV_8U with "
+        "NORM_HAMMING, of one length");
+  }
+  const auto rows_of = [](const cv::Mat& m, const std::vector<int>& rows) {
+    cv::Mat out(static_cast<int>(rows.size()), m.cols, m.type());
+    for (int r = 0; r < out.rows; ++r) m.row(rows[r]).copyTo(out.row(r));
+    return out;
+  };
+  // Forward: each listed query feature's nearest two among all train features, in the order
+  // mutual_ratio_matches offers them (train index ascending).
+  const cv::Mat forward_d = all_distances(rows_of(query, query_subset), train, norm_type);
+  std::vector<NearestTwo> forward(query_subset.size());
+  std::vector<char> picked(train.rows, 0);
+  for (int s = 0; s < forward_d.rows; ++s) {
+    const float* row = forward_d.ptr<float>(s);
+    for (int j = 0; j < train.rows; ++j) forward[s].offer(row[j], j);
+    if (forward[s].passes(ratio)) picked[forward[s].index] = 1;
+  }
+  // Backward: each picked train feature's nearest two among all query features (query index
+  // ascending). The distances are those of the forward pass to the bit: |a - b| is symmetric in
+  // OpenCV's kernels and exact in the whole-byte product.
+  std::vector<int> picked_train, slot(train.rows, -1);
+  for (int j = 0; j < train.rows; ++j) {
+    if (picked[j]) {
+      slot[j] = static_cast<int>(picked_train.size());
+      picked_train.push_back(j);
+    }
+  }
+  if (picked_train.empty()) return matches;
+  const cv::Mat backward_d = all_distances(rows_of(train, picked_train), query, norm_type);
+  std::vector<NearestTwo> backward(picked_train.size());
+  for (int b = 0; b < backward_d.rows; ++b) {
+    const float* row = backward_d.ptr<float>(b);
+    for (int i = 0; i < query.rows; ++i) backward[b].offer(row[i], i);
+  }
+  for (std::size_t s = 0; s < query_subset.size(); ++s) {
+    if (!forward[s].passes(ratio)) continue;
+    const int j = forward[s].index;
+    const NearestTwo& back = backward[slot[j]];
+    if (back.passes(ratio) && back.index == query_subset[s]) {
+      matches.emplace_back(query_subset[s], j);
+    }
+  }
+  return matches;
+}
+
 StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high,
                            const Rigid3d& high_from_low, int norm_type,
                            const StereoMatchOptions& options) {

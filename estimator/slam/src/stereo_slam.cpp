@@ -182,8 +182,12 @@ StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
   Located out;
   Stopwatch watch(Stopwatch::kThreadCpu);
   const KeyframeData& data = data_[ref];
+  // The essential matrix takes every match; the absolute pose only those of landmarks.
   const std::vector<FeatureMatch> low =
-      match_temporal(data.features.low, cur.low, options_.norm_type, options_.temporal_ratio);
+      options_.initialisation == MotionInitialisation::kEssential
+          ? match_temporal(data.features.low, cur.low, options_.norm_type, options_.temporal_ratio)
+          : match_temporal(data.features.low, data.low_with_landmark, cur.low, options_.norm_type,
+                           options_.temporal_ratio);
   out.temporal_matches = static_cast<int>(low.size());
   std::vector<BodyRay> rays;
   std::vector<Eigen::Vector3d> points;
@@ -197,8 +201,9 @@ StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
   }
   if (options_.absolute.noncentral) {
     const Rigid3d low_from_high = rig_.high_from_low.inverse();
-    for (const FeatureMatch& m : match_temporal(data.features.high, cur.high, options_.norm_type,
-                                                options_.temporal_ratio)) {
+    for (const FeatureMatch& m :
+         match_temporal(data.features.high, data.high_with_landmark, cur.high, options_.norm_type,
+                        options_.temporal_ratio)) {
       const int l = data.landmark_of_high[m.previous];
       if (l < 0) continue;
       rays.push_back(
@@ -300,8 +305,13 @@ void StereoSlam::add_keyframe(int frame, double t, const Rigid3d& world_from_low
     map_.landmarks.push_back({world_from_low * s.point_in_low, {}});
     observe(static_cast<int>(map_.landmarks.size()) - 1, s.low);
   }
-  data.landmarks = static_cast<int>(std::count_if(
-      data.landmark_of_low.begin(), data.landmark_of_low.end(), [](int l) { return l >= 0; }));
+  for (int i = 0; i < static_cast<int>(data.landmark_of_low.size()); ++i) {
+    if (data.landmark_of_low[i] >= 0) data.low_with_landmark.push_back(i);
+  }
+  for (int i = 0; i < static_cast<int>(data.landmark_of_high.size()); ++i) {
+    if (data.landmark_of_high[i] >= 0) data.high_with_landmark.push_back(i);
+  }
+  data.landmarks = static_cast<int>(data.low_with_landmark.size());
   data.features = std::move(features);
   data.stereo = std::move(stereo);
   data_.push_back(std::move(data));

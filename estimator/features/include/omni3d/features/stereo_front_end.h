@@ -11,6 +11,14 @@
 
 namespace omni3d {
 
+// Keeps the memory that the process frees for its next allocations instead of handing it back to
+// the kernel (glibc's mallopt: large blocks from the heap, trimmed only above 512 MiB). SIFT
+// allocates and frees its pyramids, tens of MB, on every image; with glibc's defaults each
+// frame faults them in again page by page, which on this VM cost about a fifth of the front
+// end's CPU. Once per process, from the first StereoFrontEnd; the results are the same bytes.
+void keep_freed_memory_for_reuse();
+
+// The front end calls keep_freed_memory_for_reuse() when made.
 class StereoFrontEnd {
  public:
   StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,

@@ -40,4 +40,13 @@ std::vector<std::pair<int, int>> mutual_ratio_matches(const cv::Mat& query, cons
                                                       int norm_type, double ratio,
                                                       const cv::Mat& mask = cv::Mat());
 
+// Exactly the matches of mutual_ratio_matches(query, train, norm_type, ratio) whose query feature
+// is listed in `query_subset` (indices, ascending), at the cost of the distances from those
+// features to every train feature and from the train features that they pick to every query
+// feature (the backward ratio test and mutual check still see all of `query`).
+std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
+                                                         const std::vector<int>& query_subset,
+                                                         const cv::Mat& train, int norm_type,
+                                                         double ratio);
+
 }  // namespace omni3d

@@ -17,4 +17,13 @@ std::vector<FeatureMatch> match_temporal(const SensorFeatures& previous,
                                          const SensorFeatures& current, int norm_type,
                                          double ratio);
 
+// The matches of match_temporal(previous, current, ...) whose previous feature is listed in
+// `previous_subset` (indices, ascending), the same ones (the ratio test and mutual check still
+// see every previous feature) at a fraction of the cost: e.g. a keyframe's features with a
+// landmark, all that tracking against it can use.
+std::vector<FeatureMatch> match_temporal(const SensorFeatures& previous,
+                                         const std::vector<int>& previous_subset,
+                                         const SensorFeatures& current, int norm_type,
+                                         double ratio);
+
 }  // namespace omni3d

@@ -80,8 +80,10 @@ struct FrameLog {
   double t = 0;
   int features_low = 0, features_high = 0;
   int stereo_matches = 0;
-  int temporal_matches = 0;  // low <-> low against the keyframe tracked from
-  int inliers = 0;           // landmarks consistent with the accepted motion
+  // low <-> low against the keyframe tracked from: of its features with a landmark (absolute
+  // pose), of all of them (essential matrix)
+  int temporal_matches = 0;
+  int inliers = 0;  // landmarks consistent with the accepted motion
   bool keyframe = false;
   double ba_seconds = 0;  // local BA after this frame (0 when none)
   // CPU time of the tracking thread in the other stages (reported, never in a file; a loaded
@@ -123,6 +125,9 @@ class StereoSlam {
     std::vector<int> landmark_of_low;   // landmark per low feature, or -1
     std::vector<int> landmark_of_high;  // landmark per high feature, or -1
     int landmarks = 0;                  // low features with a landmark
+    // The features with a landmark, ascending: all that tracking against this keyframe can use
+    // (the absolute pose), so the only ones its temporal matching takes.
+    std::vector<int> low_with_landmark, high_with_landmark;
   };
   struct FramePose {
     int frame;
