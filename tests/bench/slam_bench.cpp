@@ -229,6 +229,14 @@ void BM_Run(benchmark::State& state) {
     state.counters["global_ba_s"] = global.seconds;
     state.counters["keyframes"] = static_cast<double>(slam.map().keyframes.size());
     const std::vector<BundleAdjustmentReport>& local = slam.local_reports();
+    double iterations = 0, observations = 0;
+    for (const BundleAdjustmentReport& r : local) {
+      iterations += r.iterations;
+      observations += r.observations;
+    }
+    const double solves = static_cast<double>(std::max<std::size_t>(local.size(), 1));
+    state.counters["local_ba_iterations"] = iterations / solves;
+    state.counters["local_ba_observations"] = observations / solves;
     for (int third = 0; third < 3; ++third) {
       const std::size_t begin = local.size() * third / 3, end = local.size() * (third + 1) / 3;
       double sum = 0;

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+#include <random>
+
 #include "synthetic_track.h"
 
 namespace omni3d {
@@ -172,6 +176,52 @@ TEST(BundleAdjustment, GrossOutliersAreDroppedByTheRobustLossAndTheCut) {
   for (int k = 0; k < 6; ++k) {
     EXPECT_LT((map.keyframes[k].world_from_low().translation - s.path[k].translation).norm(), 1e-4);
   }
+}
+
+// The analytic cost is the automatically differentiated one: residuals and Jacobians (both
+// sensors, the quaternion slightly off unit length as a solver step leaves it before the manifold
+// normalises it), and both fail where the point does not project.
+TEST(BundleAdjustment, AnalyticCostIsTheAutomaticallyDifferentiatedOne) {
+  const StereoRig rig = testing::synthetic_rig();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Sensor sensor = trial % 2 ? Sensor::kHigh : Sensor::kLow;
+    const UnifiedCamera<double>& camera = sensor == Sensor::kLow ? rig.low : rig.high;
+    const Rigid3d c = sensor == Sensor::kLow ? Rigid3d() : rig.high_from_low;
+    Eigen::Vector4d q(u(rng), u(rng), u(rng), u(rng));
+    q *= (1.0 + 1e-3 * u(rng)) / q.norm();
+    const Eigen::Vector3d t(u(rng), u(rng), u(rng));
+    // A point 2-10 m out in a random direction from the sensor, seen through the rotation.
+    const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const Eigen::Quaterniond qq(q[3], q[0], q[1], q[2]);
+    const Eigen::Vector3d point = qq.inverse() * ((5.0 + 4.0 * u(rng)) * dir - t);
+    const Eigen::Vector2d observed(500 + 50 * u(rng), 500 + 50 * u(rng));
+    const std::unique_ptr<ceres::CostFunction> autodiff(
+        StereoRigProjectionError::CreateAutoDiff(camera, c, observed));
+    const StereoRigProjectionCost analytic(camera, c, observed);
+    const double* params[3] = {q.data(), t.data(), point.data()};
+    double r_auto[2], r_ana[2], j_auto[3][12], j_ana[3][12];
+    double* jac_auto[3] = {j_auto[0], j_auto[1], j_auto[2]};
+    double* jac_ana[3] = {j_ana[0], j_ana[1], j_ana[2]};
+    const bool ok_auto = autodiff->Evaluate(params, r_auto, jac_auto);
+    ASSERT_EQ(analytic.Evaluate(params, r_ana, jac_ana), ok_auto) << trial;
+    if (!ok_auto) continue;
+    ++compared;
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(r_ana[i], r_auto[i], 1e-9) << trial;
+    const int sizes[3] = {8, 6, 6};
+    for (int b = 0; b < 3; ++b) {
+      for (int i = 0; i < sizes[b]; ++i) {
+        EXPECT_NEAR(j_ana[b][i], j_auto[b][i], 1e-7 * (1.0 + std::abs(j_auto[b][i])))
+            << "trial " << trial << " block " << b << " entry " << i;
+      }
+    }
+    double r_only[2];
+    EXPECT_TRUE(analytic.Evaluate(params, r_only, nullptr));
+    EXPECT_EQ(r_only[0], r_ana[0]);
+  }
+  EXPECT_GT(compared, 20);
 }
 
 }  // namespace

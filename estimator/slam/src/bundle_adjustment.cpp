@@ -84,6 +84,41 @@ bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const 
                residual->data());
 }
 
+bool StereoRigProjectionCost::Evaluate(double const* const* parameters, double* residuals,
+                                       double** jacobians) const {
+  const Eigen::Map<const Eigen::Quaterniond> q(parameters[0]);
+  const Eigen::Map<const Eigen::Vector3d> t(parameters[1]), point(parameters[2]);
+  const Eigen::Vector3d point_in_sensor =
+      sensor_from_low_.rotation * (q * point + t) + sensor_from_low_.translation;
+  Eigen::Vector2d pixel;
+  Eigen::Matrix<double, 2, 3> d_pixel_d_sensor;
+  const bool want = jacobians && (jacobians[0] || jacobians[1] || jacobians[2]);
+  if (!camera_.project(point_in_sensor, &pixel, want ? &d_pixel_d_sensor : nullptr)) return false;
+  residuals[0] = pixel[0] - observed_px_[0];
+  residuals[1] = pixel[1] - observed_px_[1];
+  if (!want) return true;
+  const Eigen::Matrix<double, 2, 3> d_pixel_d_low = d_pixel_d_sensor * c_;
+  using RowMajor23 = Eigen::Matrix<double, 2, 3, Eigen::RowMajor>;
+  if (jacobians[0]) {
+    Eigen::Map<Eigen::Matrix<double, 2, 4, Eigen::RowMajor>> d_rotation(jacobians[0]);
+    d_rotation = d_pixel_d_low * rotated_point_d_quaternion(Eigen::Quaterniond(q), point);
+  }
+  if (jacobians[1]) {
+    Eigen::Map<RowMajor23> d_translation(jacobians[1]);
+    d_translation = d_pixel_d_low;
+  }
+  if (jacobians[2]) {
+    // q * p = p + 2 w (u x p) + 2 u x (u x p) is linear in p: I + 2 w [u]x + 2 [u]x^2.
+    Eigen::Matrix3d u_cross;
+    u_cross << 0, -q.z(), q.y(), q.z(), 0, -q.x(), -q.y(), q.x(), 0;
+    const Eigen::Matrix3d rotation =
+        Eigen::Matrix3d::Identity() + 2.0 * q.w() * u_cross + 2.0 * u_cross * u_cross;
+    Eigen::Map<RowMajor23> d_point(jacobians[2]);
+    d_point = d_pixel_d_low * rotation;
+  }
+  return true;
+}
+
 std::string BundleAdjustmentReport::brief() const {
   std::ostringstream s;
   s << "BA " << variable_keyframes << "+" << fixed_keyframes << " keyframes, " << landmarks
@@ -132,10 +167,10 @@ struct RigProblem {
   }
   void add(const StereoRig& rig, Sensor sensor, const Eigen::Vector2d& pixel,
            PoseBlock* low_from_world, Eigen::Vector3d* point_in_world) {
-    problem.AddResidualBlock(StereoRigProjectionError::Create(camera_of(rig, sensor),
-                                                              sensor_from_low(rig, sensor), pixel),
-                             &loss, low_from_world->rotation.coeffs().data(),
-                             low_from_world->translation.data(), point_in_world->data());
+    problem.AddResidualBlock(
+        new StereoRigProjectionCost(camera_of(rig, sensor), sensor_from_low(rig, sensor), pixel),
+        &loss, low_from_world->rotation.coeffs().data(), low_from_world->translation.data(),
+        point_in_world->data());
   }
   ceres::EigenQuaternionManifold quaternion_manifold;
   ceres::HuberLoss loss;

@@ -45,9 +45,11 @@ struct StereoRigProjectionError {
     return unified_pixel_residual(intrinsics.data(), point_in_sensor, observed_px_, residuals);
   }
 
-  static ceres::CostFunction* Create(const UnifiedCamera<double>& camera,
-                                     const Rigid3d& sensor_from_low,
-                                     const Eigen::Vector2d& observed_px) {
+  // The automatically differentiated cost (tests compare StereoRigProjectionCost's Jacobians
+  // with it).
+  static ceres::CostFunction* CreateAutoDiff(const UnifiedCamera<double>& camera,
+                                             const Rigid3d& sensor_from_low,
+                                             const Eigen::Vector2d& observed_px) {
     return new ceres::AutoDiffCostFunction<StereoRigProjectionError, 2, 4, 3, 3>(
         new StereoRigProjectionError(camera, sensor_from_low, observed_px));
   }
@@ -55,6 +57,29 @@ struct StereoRigProjectionError {
  private:
   Eigen::Matrix<double, 11, 1> intrinsics_;
   Rigid3d sensor_from_low_;
+  Eigen::Vector2d observed_px_;
+};
+
+// StereoRigProjectionError's residual with analytic Jacobians (UnifiedCamera::project's d pixel /
+// d point, chained through C and W; the rotation's as Eigen's formula q * p differentiates, for
+// the (x, y, z, w) that the quaternion manifold works on). The bundle adjustments evaluate it for
+// every observation at every iteration, where automatic differentiation over 10 parameters was
+// about a third of the tracking thread's CPU (slam_bench).
+class StereoRigProjectionCost : public ceres::SizedCostFunction<2, 4, 3, 3> {
+ public:
+  StereoRigProjectionCost(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_low,
+                          const Eigen::Vector2d& observed_px)
+      : camera_(camera),
+        sensor_from_low_(sensor_from_low),
+        c_(sensor_from_low.rotation.toRotationMatrix()),
+        observed_px_(observed_px) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  UnifiedCamera<double> camera_;
+  Rigid3d sensor_from_low_;
+  Eigen::Matrix3d c_;  // sensor_from_low_'s rotation
   Eigen::Vector2d observed_px_;
 };
 
