@@ -16,7 +16,8 @@
 // each third of the run (flat when the window bounds it) and the global BA's time as counters;
 // BM_GlobalBA: the global BA alone over the keyframes of the tracked run (1 and 2 Ceres threads).
 // Argument: 0 SIFT (the default front end), 1 ORB, 2 AKAZE, 3 SIFT with its first octave on the
-// image doubled (OpenCV's own choice, the default front end before; FeatureOptions::sift_upsample).
+// image doubled (OpenCV's own choice, the default front end before; FeatureOptions::sift_upsample),
+// 4 SIFT with 2 scales per octave instead of 3 (FeatureOptions::sift_octave_layers).
 // items_per_second is stereo frames per second (wall clock); CPU time is the process's.
 #include <benchmark/benchmark.h>
 
@@ -81,6 +82,7 @@ FeatureOptions options_for(int type) {
   FeatureOptions o;
   o.type = type == 1 ? FeatureType::kOrb : type == 2 ? FeatureType::kAkaze : FeatureType::kSift;
   o.sift_upsample = type == 3;
+  if (type == 4) o.sift_octave_layers = 2;
   return o;
 }
 
@@ -301,6 +303,7 @@ BENCHMARK(BM_Frame)
     ->Args({3, 0})
     ->Args({0, 0})
     ->Args({0, 1})
+    ->Args({4, 1})
     ->Args({1, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()

@@ -34,6 +34,8 @@ std::string to_string(FeatureType type) {
 std::string FeatureOptions::invalid_reason() const {
   if (max_features < 8) return "max_features must be >= 8";
   if (!(sift_contrast > 0.0 && sift_contrast < 1.0)) return "sift_contrast must be in (0, 1)";
+  if (sift_octave_layers < 1 || sift_octave_layers > 8)
+    return "sift_octave_layers must be in [1, 8]";
   return "";
 }
 
@@ -43,7 +45,8 @@ FeatureDetector::FeatureDetector(const FeatureOptions& options) : options_(optio
   }
   switch (options.type) {
     case FeatureType::kSift:
-      feature2d_ = cv::SIFT::create(options.max_features, 3, options.sift_contrast);
+      feature2d_ =
+          cv::SIFT::create(options.max_features, options.sift_octave_layers, options.sift_contrast);
       break;
     case FeatureType::kOrb:
       feature2d_ = cv::ORB::create(options.max_features);

@@ -31,6 +31,7 @@ struct FeatureOptions {
   // default) instead of at the image's own resolution: 4x the pixels of the first octave, about
   // 3x the detection time, for features finer than a pixel.
   bool sift_upsample = false;
+  int sift_octave_layers = 3;  // SIFT nOctaveLayers (Lowe's 3): scales sampled per octave
   std::string invalid_reason() const;
 };
 
