@@ -1,9 +1,10 @@
 #include "omni3d/features/stereo_front_end.h"
 
-#include <malloc.h>
-
 #include <mutex>
 #include <thread>
+#if __has_include(<malloc.h>)
+#include <malloc.h>
+#endif
 
 #include "omni3d/board/mirror_circle.h"
 #include "omni3d/io/image_io.h"
@@ -21,7 +22,7 @@ cv::Mat usable_mask(const cv::Mat& mask, const cv::Mat& image) {
 void keep_freed_memory_for_reuse() {
   static std::once_flag once;
   std::call_once(once, [] {
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && defined(M_TOP_PAD)
     // 32 MiB is the largest threshold glibc accepts (half its heap size): every pyramid level
     // below it comes from the heap; the heap's top is given back only beyond 512 MiB, and grows
     // by 64 MiB at a time.
