@@ -2,6 +2,7 @@
 //
 //   OMNI3D_SLAM_SEQUENCE=out/paper/slam_facade/render build/tests/bench/slam_bench
 //       --benchmark_counters_tabular=true      (one command line)
+//   OMNI3D_SLAM_FRAMES=61 ...: the sequence's first 61 frames instead of 20 (read beforehand)
 //
 // BM_Features: both images to 8-bit, masked detection (one thread per sensor) and lifting;
 // BM_StereoMatch: low <-> high on the sphere (eq 16 gate, ratio, mutual) and triangulation;
@@ -67,7 +68,10 @@ const Frames* frames() {
     if (!dir) return static_cast<Frames*>(nullptr);
     auto* out = new Frames;
     const Sequence seq = read_sequence(dir);
-    for (std::size_t i = 0; i < std::min<std::size_t>(seq.frames.size(), 20); ++i) {
+    // The first 20 frames, or OMNI3D_SLAM_FRAMES of them.
+    const char* count = std::getenv("OMNI3D_SLAM_FRAMES");
+    const std::size_t wanted = count ? std::stoul(count) : 20;
+    for (std::size_t i = 0; i < std::min<std::size_t>(seq.frames.size(), wanted); ++i) {
       out->images.emplace_back(read_image(seq.frames[i].low), read_image(seq.frames[i].high));
     }
     out->rig = design_rig(out->images.front().first.cols);
