@@ -24,19 +24,13 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "real_sets.h"
 
 namespace omni3d {
 namespace {
 
 namespace fs = std::filesystem;
 using Corners = std::vector<Eigen::Vector2d>;
-
-struct RealSet {
-  std::string prefix;
-  BoardSpec board;
-};
-const std::vector<RealSet> kSets = {
-    {"MiniOmni", {11, 7, 0.03}}, {"KaidanOmni", {11, 7, 0.03}}, {"VMRImage", {7, 6, 0.03}}};
 
 struct Image {
   std::string name;
@@ -158,16 +152,10 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
   }
-  for (const RealSet& set : kSets) {
+  for (const RealSet& set : kRealSets) {
     if (!only.empty() && only != set.prefix) continue;
     const BoardSpec& board = set.board;
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir)) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind(set.prefix, 0) == 0 && e.path().extension() == ".jpg")
-        files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
+    const std::vector<fs::path> files = real_set_images(dir, set.prefix);
     std::vector<Image> images(files.size());
     BoardDetectionOptions plain;
     plain.gnomonic_refinement = false;  // corners_px: cornerSubPix's

@@ -25,21 +25,13 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "real_sets.h"
 
 namespace omni3d {
 namespace {
 
 namespace fs = std::filesystem;
 using Corners = std::vector<Eigen::Vector2d>;
-
-struct RealSet {
-  std::string prefix;
-  BoardSpec board;
-};
-
-// tests/data/realdata/README.md.
-const std::vector<RealSet> kSets = {
-    {"MiniOmni", {11, 7, 0.03}}, {"KaidanOmni", {11, 7, 0.03}}, {"VMRImage", {7, 6, 0.03}}};
 
 struct ImageResult {
   std::string name;
@@ -50,16 +42,6 @@ struct ImageResult {
   std::string reason;
   int width = 0, height = 0;
 };
-
-std::vector<fs::path> set_images(const fs::path& dir, const std::string& prefix) {
-  std::vector<fs::path> images;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(prefix, 0) == 0 && e.path().extension() == ".jpg") images.push_back(e.path());
-  }
-  std::sort(images.begin(), images.end());
-  return images;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -175,7 +157,7 @@ void common_rms(const std::vector<ImageResult>& results, const BoardSpec& board,
 SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
   SetFigures f;
   f.name = set.prefix;
-  const std::vector<fs::path> images = set_images(dir, set.prefix);
+  const std::vector<fs::path> images = real_set_images(dir, set.prefix);
   f.images = images.size();
   if (images.empty()) return f;
   std::vector<ImageResult> results(images.size());
@@ -281,7 +263,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
   }
   std::vector<omni3d::SetFigures> figures;
-  for (const omni3d::RealSet& set : omni3d::kSets) {
+  for (const omni3d::RealSet& set : omni3d::kRealSets) {
     if (only.empty() || only == set.prefix) {
       figures.push_back(omni3d::run_set(dir / "ocamcalib", set, threads));
     }
