@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Core>
 #include <opencv2/core/hal/hal.hpp>
@@ -90,6 +91,19 @@ cv::Mat all_distances(const cv::Mat& query, const cv::Mat& train, int norm_type)
   return all;
 }
 
+// The descriptor types the matchers take: CV_32F with NORM_L2 or CV_8U with NORM_HAMMING, both
+// sets of one length; std::invalid_argument naming `who` otherwise.
+void check_descriptors(const cv::Mat& query, const cv::Mat& train, int norm_type,
+                       const std::string& who) {
+  const int depth = norm_type == cv::NORM_HAMMING ? CV_8U : CV_32F;
+  if (query.type() != depth || train.type() != depth || query.cols != train.cols ||
+      (norm_type != cv::NORM_HAMMING && norm_type != cv::NORM_L2)) {
+    throw std::invalid_argument(who +
+                                ": descriptors must be CV_32F with NORM_L2 or CV_8U with "
+                                "NORM_HAMMING, of one length");
+  }
+}
+
 }  // namespace
 
 // Every allowed pair's distance is computed once and offered to both directions, so that the
@@ -99,13 +113,7 @@ std::vector<std::pair<int, int>> mutual_ratio_matches(const cv::Mat& query, cons
                                                       const cv::Mat& mask) {
   std::vector<std::pair<int, int>> matches;
   if (query.empty() || train.empty()) return matches;
-  const int depth = norm_type == cv::NORM_HAMMING ? CV_8U : CV_32F;
-  if (query.type() != depth || train.type() != depth || query.cols != train.cols ||
-      (norm_type != cv::NORM_HAMMING && norm_type != cv::NORM_L2)) {
-    throw std::invalid_argument(
-        "mutual_ratio_matches: descriptors must be CV_32F with NORM_L2 or CV_8U with "
-        "NORM_HAMMING, of one length");
-  }
+  check_descriptors(query, train, norm_type, "mutual_ratio_matches");
   // Without a mask every distance is needed: computed all at once.
   const cv::Mat all = mask.empty() ? all_distances(query, train, norm_type) : cv::Mat();
   std::vector<NearestTwo> forward(query.rows), backward(train.rows);
@@ -134,13 +142,7 @@ std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
                                                          double ratio) {
   std::vector<std::pair<int, int>> matches;
   if (query.empty() || train.empty() || query_subset.empty()) return matches;
-  const int depth = norm_type == cv::NORM_HAMMING ? CV_8U : CV_32F;
-  if (query.type() != depth || train.type() != depth || query.cols != train.cols ||
-      (norm_type != cv::NORM_HAMMING && norm_type != cv::NORM_L2)) {
-    throw std::invalid_argument(
-        "mutual_ratio_matches_of: descriptors must be CV_32F with NORM_L2 or CV_8U with "
-        "NORM_HAMMING, of one length");
-  }
+  check_descriptors(query, train, norm_type, "mutual_ratio_matches_of");
   const auto rows_of = [](const cv::Mat& m, const std::vector<int>& rows) {
     cv::Mat out(static_cast<int>(rows.size()), m.cols, m.type());
     for (int r = 0; r < out.rows; ++r) m.row(rows[r]).copyTo(out.row(r));
