@@ -41,14 +41,6 @@ struct Image {
   UnifiedCamera<double> camera;
 };
 
-Corners in_board_order(const cv::Mat& gray, const BoardSpec& board,
-                       const std::vector<cv::Point2f>& found) {
-  Corners corners;
-  for (const cv::Point2f& p : found) corners.emplace_back(p.x, p.y);
-  order_board_corners(gray, board, true, &corners);
-  return corners;
-}
-
 using Refinement =
     std::function<void(const Image&, const BoardSpec&, const Corners& subpix, Corners* out)>;
 

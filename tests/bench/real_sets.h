@@ -1,11 +1,16 @@
 #pragma once
 // The three real catadioptric sets of tests/data/realdata (board sizes from its README), shared
-// by the benchmarks that run on them (realdata_detect, corner_compare).
+// by the benchmarks that run on them (realdata_detect, corner_compare), and OpenCV's corners
+// put in our board order.
 #include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "omni3d/board/board_detect.h"
 #include "omni3d/calib/board.h"
 
 namespace omni3d {
@@ -28,6 +33,16 @@ inline std::vector<std::filesystem::path> real_set_images(const std::filesystem:
   }
   std::sort(images.begin(), images.end());
   return images;
+}
+
+// OpenCV's corners (findChessboardCorners, findChessboardCornersSB) in BoardSpec order
+// (order_board_corners: the raw image is mirrored).
+inline std::vector<Eigen::Vector2d> in_board_order(const cv::Mat& gray, const BoardSpec& board,
+                                                   const std::vector<cv::Point2f>& found) {
+  std::vector<Eigen::Vector2d> corners;
+  for (const cv::Point2f& p : found) corners.emplace_back(p.x, p.y);
+  order_board_corners(gray, board, true, &corners);
+  return corners;
 }
 
 }  // namespace omni3d

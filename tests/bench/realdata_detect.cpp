@@ -8,10 +8,8 @@
 //
 //   build/tests/bench/realdata_detect [--threads 2] [--set MiniOmni] [--dir tests/data/realdata]
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -25,6 +23,7 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/stopwatch.h"
 #include "real_sets.h"
 
 namespace omni3d {
@@ -43,26 +42,6 @@ struct ImageResult {
   int width = 0, height = 0;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// CPU seconds of the calling thread (the machine may be loaded: wall times say little).
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// OpenCV's corners in BoardSpec order (order_board_corners: the raw image is mirrored).
-Corners in_board_order(const cv::Mat& gray, const BoardSpec& board,
-                       const std::vector<cv::Point2f>& found) {
-  Corners corners;
-  for (const cv::Point2f& p : found) corners.emplace_back(p.x, p.y);
-  order_board_corners(gray, board, true, &corners);
-  return corners;
-}
-
 ImageResult measure(const fs::path& file, const BoardSpec& board) {
   ImageResult r;
   r.name = file.filename().string();
@@ -74,9 +53,10 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
   gray.convertTo(gray8, CV_8U, 255.0);
   const cv::Size size(board.cols, board.rows);
 
-  double start = thread_cpu_seconds();
+  // CPU seconds of this thread (the machine may be loaded: wall times say little).
+  Stopwatch cpu(Stopwatch::kThreadCpu);
   const BoardDetection d = BoardDetector(board, {}).detect(image);
-  r.ours_seconds = thread_cpu_seconds() - start;
+  r.ours_seconds = cpu.lap();
   if (d.found) {
     r.ours = d.corners_px;
     std::vector<cv::Point2f> grid;
@@ -89,7 +69,7 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
   r.reason = d.reason;
   r.circle = d.circle;
 
-  start = thread_cpu_seconds();
+  cpu.lap();
   std::vector<cv::Point2f> found;
   if (cv::findChessboardCorners(gray8, size, found,
                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
@@ -97,15 +77,14 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
     r.opencv = in_board_order(gray, board, found);
   }
-  r.opencv_seconds = thread_cpu_seconds() - start;
+  r.opencv_seconds = cpu.lap();
 
-  start = thread_cpu_seconds();
   if (cv::findChessboardCornersSB(
           gray8, size, found,
           cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY)) {
     r.opencv_sb = in_board_order(gray, board, found);
   }
-  r.opencv_sb_seconds = thread_cpu_seconds() - start;
+  r.opencv_sb_seconds = cpu.lap();
   return r;
 }
 
@@ -161,10 +140,10 @@ SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
   f.images = images.size();
   if (images.empty()) return f;
   std::vector<ImageResult> results(images.size());
-  const auto start = std::chrono::steady_clock::now();
+  Stopwatch wall_clock;
   for_each_image_in_parallel(images.size(), threads,
                              [&](size_t i) { results[i] = measure(images[i], set.board); });
-  const double wall = seconds_since(start);
+  const double wall = wall_clock.lap();
   double ours_s = 0, opencv_s = 0, sb_s = 0;
   std::vector<double> cu, cv;
   std::vector<CalibrationView> ours_views, ours_subpix_views;
@@ -211,7 +190,7 @@ SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
   common_rms(results, set.board, pp, &ImageResult::opencv, &f.common_fcc, &f.rms_common_fcc_ours,
              &f.rms_common_fcc);
   // What omni3d calibrate --images ... --threads N runs, timed on its own.
-  const auto calibrate_start = std::chrono::steady_clock::now();
+  Stopwatch calibrate_clock;
   try {
     const CornersFile corners = detect_boards_in_images(images, set.board, {}, threads);
     CalibrationOptions options;
@@ -221,7 +200,7 @@ SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
   } catch (const EstimationError& e) {
     std::printf("    omni3d calibrate failed: %s\n", e.what());
   }
-  f.calibrate_seconds = seconds_since(calibrate_start);
+  f.calibrate_seconds = calibrate_clock.lap();
   return f;
 }
 
