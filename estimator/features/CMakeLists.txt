@@ -2,6 +2,6 @@
 # bearings; stereo matches low <-> high on the sphere (eq 16); temporal matches with the ratio
 # test and a mutual check.
 omni3d_library(omni3d_features
-  SOURCES src/features.cpp src/stereo_matching.cpp src/temporal_matching.cpp src/stereo_front_end.cpp
+  SOURCES src/features.cpp src/sift.cpp src/stereo_matching.cpp src/temporal_matching.cpp src/stereo_front_end.cpp
   DEPS omni3d_geometry omni3d_model omni3d_io opencv_core opencv_features2d Threads::Threads
   PRIVATE_DEPS omni3d_board opencv_imgproc)

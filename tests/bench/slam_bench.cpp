@@ -18,9 +18,11 @@
 // BM_GlobalBA: the global BA alone over the keyframes of the tracked run (1 and 2 Ceres threads).
 // Argument: 0 SIFT (the default front end), 1 ORB, 2 AKAZE, 3 SIFT with its first octave on the
 // image doubled (OpenCV's own choice, the default front end before; FeatureOptions::sift_upsample),
-// 4 SIFT with 2 scales per octave instead of 3 (FeatureOptions::sift_octave_layers).
+// 4 SIFT with 2 scales per octave instead of 3 (FeatureOptions::sift_octave_layers), 5 SIFT by
+// OpenCV's cv::SIFT instead of omni3d's detect_sift (the same features; FeatureOptions::opencv_sift).
 // items_per_second is stereo frames per second (wall clock); CPU time is the process's.
 #include <benchmark/benchmark.h>
+#include <opencv2/core/utility.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -66,6 +68,7 @@ const Frames* frames() {
   static Frames* f = [] {
     const char* dir = std::getenv("OMNI3D_SLAM_SEQUENCE");
     if (!dir) return static_cast<Frames*>(nullptr);
+    if (const char* t = std::getenv("HACK_CV_THREADS")) cv::setNumThreads(std::atoi(t));
     auto* out = new Frames;
     const Sequence seq = read_sequence(dir);
     // The first 20 frames, or OMNI3D_SLAM_FRAMES of them.
@@ -87,6 +90,7 @@ FeatureOptions options_for(int type) {
   o.type = type == 1 ? FeatureType::kOrb : type == 2 ? FeatureType::kAkaze : FeatureType::kSift;
   o.sift_upsample = type == 3;
   if (type == 4) o.sift_octave_layers = 2;
+  o.opencv_sift = type == 5;
   return o;
 }
 
@@ -291,6 +295,7 @@ void BM_GlobalBA(benchmark::State& state) {
 BENCHMARK(BM_Features)
     ->Arg(3)
     ->Arg(0)
+    ->Arg(5)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
@@ -307,6 +312,7 @@ BENCHMARK(BM_Frame)
     ->Args({3, 0})
     ->Args({0, 0})
     ->Args({0, 1})
+    ->Args({5, 1})
     ->Args({4, 1})
     ->Args({1, 1})
     ->Unit(benchmark::kMillisecond)

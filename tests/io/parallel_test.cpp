@@ -1,9 +1,11 @@
 // for_each_index_in_parallel: every item once, results by index, and on failure the error that a
 // run on one thread gives (the lowest failing index), even when a later item fails first.
+// run_pipelined: see its tests below.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -61,6 +63,89 @@ TEST(ParallelIndex, TheLowestFailingIndexIsRethrownOnTwoThreads) {
 
 TEST(ParallelIndex, TooManyThreadsIsBadInput) {
   EXPECT_THROW(for_each_index_in_parallel(1, 1 << 20, [](size_t) {}), InputError);
+}
+
+// run_pipelined: the items of a run on one thread, in order, with the producer up to `ahead` items
+// ahead of the consumer, and each stage's error where a run on one thread meets it.
+std::vector<int> pipelined_run(int count, bool two_threads, std::size_t ahead) {
+  std::vector<int> consumed;
+  int next = 0;
+  run_pipelined<int>(
+      [&]() -> std::optional<int> {
+        if (next == count) return std::nullopt;
+        return next++ * 10;
+      },
+      [&](int& item) { consumed.push_back(item); }, two_threads, ahead);
+  return consumed;
+}
+
+TEST(Pipelined, GivesTheItemsOfARunOnOneThreadInOrder) {
+  const std::vector<int> one_thread = pipelined_run(40, false, 1);
+  ASSERT_EQ(one_thread.size(), 40u);
+  for (std::size_t ahead : {0u, 1u, 2u, 5u}) {
+    EXPECT_EQ(pipelined_run(40, true, ahead), one_thread) << ahead;
+  }
+  EXPECT_TRUE(pipelined_run(0, true, 2).empty());
+}
+
+TEST(Pipelined, ProducesUpToAheadItemsWhileOneIsConsumed) {
+  for (std::size_t ahead : {1u, 3u}) {
+    std::atomic<int> produced{0}, consumed{0};
+    std::atomic<bool> too_far{false};
+    bool went_ahead = true;
+    run_pipelined<int>(
+        [&]() -> std::optional<int> {
+          const int k = produced.load();
+          if (k == 12) return std::nullopt;
+          // Item k starts only once item k - ahead has been taken, so every item before it is done.
+          if (consumed.load() < k - static_cast<int>(ahead)) too_far = true;
+          return produced++;
+        },
+        [&](int& item) {
+          struct Done {
+            std::atomic<int>& count;
+            ~Done() { ++count; }
+          } done{consumed};
+          if (item != 0) return;
+          // The first item is held until the producer has made `ahead` more (or 10 s pass).
+          const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+          while (produced.load() < 1 + static_cast<int>(ahead) &&
+                 std::chrono::steady_clock::now() < give_up) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          }
+          went_ahead = produced.load() == 1 + static_cast<int>(ahead);
+        },
+        true, ahead);
+    EXPECT_TRUE(went_ahead) << ahead;
+    EXPECT_FALSE(too_far) << ahead;
+    EXPECT_EQ(consumed.load(), 12);
+  }
+}
+
+TEST(Pipelined, AProducerErrorIsRethrownWhereItsItemWouldBeConsumed) {
+  std::vector<int> consumed;
+  int next = 0;
+  const auto produce = [&]() -> std::optional<int> {
+    if (next == 3) throw EstimationError("item 3");
+    return next++;
+  };
+  EXPECT_THROW(run_pipelined<int>(produce, [&](int& i) { consumed.push_back(i); }, true, 2),
+               EstimationError);
+  EXPECT_EQ(consumed, (std::vector<int>{0, 1, 2}));
+}
+
+TEST(Pipelined, AConsumerErrorStopsTheProducer) {
+  std::atomic<int> produced{0};
+  const auto produce = [&]() -> std::optional<int> { return produced++; };  // endless
+  EXPECT_THROW(run_pipelined<int>(
+                   produce,
+                   [](int& i) {
+                     if (i == 4) throw EstimationError("item 4");
+                   },
+                   true, 2),
+               EstimationError);
+  // Items 5 and 6 at most were made ahead of item 4 (and one more may have been under way).
+  EXPECT_LE(produced.load(), 8);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "omni3d/board/mirror_circle.h"
+#include "omni3d/features/sift.h"
 
 namespace omni3d {
 
@@ -108,6 +109,16 @@ void detect_sift_at_resolution(cv::Feature2D& sift, const cv::Mat& gray, const c
   }
 }
 
+// detect_sift's parameters for the front end's options.
+SiftParameters sift_parameters(const FeatureOptions& options) {
+  SiftParameters p;
+  p.max_features = options.max_features;
+  p.octave_layers = options.sift_octave_layers;
+  p.contrast_threshold = options.sift_contrast;
+  p.first_octave_at_resolution = !options.sift_upsample;
+  return p;
+}
+
 }  // namespace
 
 SensorFeatures FeatureDetector::detect(const cv::Mat& gray, const cv::Mat& mask,
@@ -124,7 +135,11 @@ SensorFeatures FeatureDetector::detect(const cv::Mat& gray, const cv::Mat& mask,
   const cv::Mat image = gray(window), window_mask = mask.empty() ? mask : mask(window);
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
-  if (options_.type == FeatureType::kSift && !options_.sift_upsample) {
+  if (options_.type == FeatureType::kSift && !options_.opencv_sift) {
+    SiftFeatures sift = detect_sift(image, window_mask, sift_parameters(options_));
+    keypoints = std::move(sift.keypoints);
+    descriptors = sift.descriptors;
+  } else if (options_.type == FeatureType::kSift && !options_.sift_upsample) {
     detect_sift_at_resolution(*feature2d_, image, window_mask, &keypoints, &descriptors);
   } else {
     feature2d_->detectAndCompute(image, window_mask, keypoints, descriptors);

@@ -32,6 +32,9 @@ struct FeatureOptions {
   // 3x the detection time, for features finer than a pixel.
   bool sift_upsample = false;
   int sift_octave_layers = 3;  // SIFT nOctaveLayers (Lowe's 3): scales sampled per octave
+  // SIFT by OpenCV's cv::SIFT instead of omni3d's detect_sift (sift.h): the same keypoints and
+  // descriptors (tests/slam/sift_test.cpp), ours in about half the time; kept for comparison.
+  bool opencv_sift = false;
   std::string invalid_reason() const;
 };
 
