@@ -22,7 +22,6 @@
 // OpenCV's cv::SIFT instead of omni3d's detect_sift (the same features; FeatureOptions::opencv_sift).
 // items_per_second is stereo frames per second (wall clock); CPU time is the process's.
 #include <benchmark/benchmark.h>
-#include <opencv2/core/utility.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -68,7 +67,6 @@ const Frames* frames() {
   static Frames* f = [] {
     const char* dir = std::getenv("OMNI3D_SLAM_SEQUENCE");
     if (!dir) return static_cast<Frames*>(nullptr);
-    if (const char* t = std::getenv("HACK_CV_THREADS")) cv::setNumThreads(std::atoi(t));
     auto* out = new Frames;
     const Sequence seq = read_sequence(dir);
     // The first 20 frames, or OMNI3D_SLAM_FRAMES of them.

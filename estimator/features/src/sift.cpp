@@ -166,6 +166,18 @@ bool refine_extremum(const ScaleSpace& s, const SiftParameters& p, int octave, i
   return true;
 }
 
+// The central differences of row y of a Gaussian image at columns x .. x + count - 1.
+void gradient_row(const cv::Mat& image, int y, int x, int count, float* __restrict dx,
+                  float* __restrict dy) {
+  const float* __restrict above = image.ptr<float>(y - 1) + x;
+  const float* __restrict row = image.ptr<float>(y) + x;
+  const float* __restrict below = image.ptr<float>(y + 1) + x;
+  for (int t = 0; t < count; ++t) {
+    dx[t] = row[t + 1] - row[t - 1];
+    dy[t] = above[t] - below[t];
+  }
+}
+
 // The gradient orientation histogram of section 5 around (r, c) of a Gaussian image: 36 bins of
 // magnitude x a Gaussian weight (sigma), smoothed by [1 4 6 4 1] / 16; returns the highest bin.
 float orientation_histogram(const cv::Mat& image, cv::Point pt, int radius, float sigma,
@@ -179,16 +191,15 @@ float orientation_histogram(const cv::Mat& image, cv::Point pt, int radius, floa
   for (int i = -radius; i <= radius; ++i) {
     const int y = pt.y + i;
     if (y <= 0 || y >= image.rows - 1) continue;
-    const float *above = image.ptr<float>(y - 1), *row = image.ptr<float>(y),
-                *below = image.ptr<float>(y + 1);
-    const int j_first = std::max(-radius, 1 - pt.x),
-              j_last = std::min(radius, image.cols - 2 - pt.x);
-    for (int j = j_first; j <= j_last; ++j, ++k) {
-      const int x = pt.x + j;
-      X[k] = row[x + 1] - row[x - 1];
-      Y[k] = above[x] - below[x];
-      W[k] = static_cast<float>(i * i + j * j) * exp_scale;
+    const int j_first = std::max(-radius, 1 - pt.x);
+    const int count = std::min(radius, image.cols - 2 - pt.x) - j_first + 1;
+    if (count <= 0) continue;
+    gradient_row(image, y, pt.x + j_first, count, X.data() + k, Y.data() + k);
+    for (int t = 0; t < count; ++t) {
+      const int j = j_first + t;
+      W[k + t] = static_cast<float>(i * i + j * j) * exp_scale;
     }
+    k += count;
   }
   cv::hal::exp32f(W.data(), W.data(), k);
   cv::hal::fastAtan2(Y.data(), X.data(), angle.data(), k, true);
@@ -237,21 +248,13 @@ void add_oriented(const ScaleSpace& s, int octave, int layer, cv::Point at, cv::
   }
 }
 
-// Per column of one row, the highest and lowest of the 3 x 3 samples of three DoG images (one
-// pass per row of samples, so that the compiler vectorises it).
-void column_extremes(const float* const rows[9], int first, int last, float* __restrict highest,
-                     float* __restrict lowest) {
-  const float* __restrict r0 = rows[0], * __restrict r1 = rows[1], * __restrict r2 = rows[2], * __restrict r3 = rows[3], * __restrict r4 = rows[4], * __restrict r5 = rows[5], * __restrict r6 = rows[6], * __restrict r7 = rows[7], * __restrict r8 = rows[8];
-  const auto high = [](float a, float b) { return a > b ? a : b; };
-  const auto low = [](float a, float b) { return a < b ? a : b; };
-  for (int c = first; c < last; ++c) {
-    highest[c] = high(high(high(high(r0[c], r1[c]), high(r2[c], r3[c])),
-                           high(high(r4[c], r5[c]), high(r6[c], r7[c]))),
-                      r8[c]);
-    lowest[c] = low(
-        low(low(low(r0[c], r1[c]), low(r2[c], r3[c])), low(low(r4[c], r5[c]), low(r6[c], r7[c]))),
-        r8[c]);
-  }
+// Per column, the highest (or lowest) of three rows: of three DoG images, or of three rows of
+// those. Plain loops over columns, which the compiler vectorises.
+template <bool kHighest>
+void extreme_of_three(const float* __restrict a, const float* __restrict b,
+                      const float* __restrict c, int first, int last, float* __restrict out) {
+  const auto pick = [](float x, float y) { return kHighest ? (x > y ? x : y) : (x < y ? x : y); };
+  for (int k = first; k < last; ++k) out[k] = pick(pick(a[k], b[k]), c[k]);
 }
 
 // Per column, whether the sample is the highest of its 27 (and above the threshold) or the
@@ -275,16 +278,30 @@ void extrema_of_layer(const ScaleSpace& s, const SiftParameters& p, int octave, 
   const cv::Mat &below = s.D(octave, layer - 1), &at = s.D(octave, layer),
                 &above = s.D(octave, layer + 1);
   if (at.rows <= 2 * kBorder || at.cols <= 2 * kBorder) return;
+  // The three layers' extremes of rows r - 1, r and r + 1, in a ring of three; then those of the
+  // three rows; mark_extrema takes those of three columns.
+  std::vector<float> layers_high[3], layers_low[3];
+  const int first = kBorder - 1, last = at.cols - kBorder + 1;
+  const auto add_row = [&](int row) {
+    std::vector<float>&hi = layers_high[row % 3], &lo = layers_low[row % 3];
+    hi.resize(at.cols);
+    lo.resize(at.cols);
+    const float *b = below.ptr<float>(row), *a = at.ptr<float>(row), *u = above.ptr<float>(row);
+    extreme_of_three<true>(b, a, u, first, last, hi.data());
+    extreme_of_three<false>(b, a, u, first, last, lo.data());
+  };
+  add_row(kBorder - 1);
+  add_row(kBorder);
   std::vector<float> highest(at.cols), lowest(at.cols);
   std::vector<unsigned char> candidate(at.cols);
   for (int r = kBorder; r < at.rows - kBorder; ++r) {
-    const float* const rows[9] = {
-        below.ptr<float>(r - 1), below.ptr<float>(r), below.ptr<float>(r + 1),
-        at.ptr<float>(r - 1),    at.ptr<float>(r),    at.ptr<float>(r + 1),
-        above.ptr<float>(r - 1), above.ptr<float>(r), above.ptr<float>(r + 1)};
-    column_extremes(rows, kBorder - 1, at.cols - kBorder + 1, highest.data(), lowest.data());
-    mark_extrema(rows[4], highest.data(), lowest.data(), threshold, kBorder, at.cols - kBorder,
-                 candidate.data());
+    add_row(r + 1);
+    extreme_of_three<true>(layers_high[0].data(), layers_high[1].data(), layers_high[2].data(),
+                           first, last, highest.data());
+    extreme_of_three<false>(layers_low[0].data(), layers_low[1].data(), layers_low[2].data(), first,
+                            last, lowest.data());
+    mark_extrema(at.ptr<float>(r), highest.data(), lowest.data(), threshold, kBorder,
+                 at.cols - kBorder, candidate.data());
     for (int c = kBorder; c < at.cols - kBorder; ++c) {
       if (!candidate[c]) continue;
       int l = layer, r1 = r, c1 = c;
@@ -321,9 +338,7 @@ struct WindowSamples {
 void window_row(const cv::Mat& image, int r, int x, int i, int first, int count, float cos_t,
                 float sin_t, float exp_scale, const WindowSamples& out) {
   constexpr int d = kWidth;
-  const float* __restrict above = image.ptr<float>(r - 1) + x + first;
-  const float* __restrict row = image.ptr<float>(r) + x + first;
-  const float* __restrict below = image.ptr<float>(r + 1) + x + first;
+  gradient_row(image, r, x + first, count, out.dx, out.dy);
   const auto fi = static_cast<float>(i);
   const float fi_sin = fi * sin_t, fi_cos = fi * cos_t;
   int t = 0;
@@ -343,8 +358,6 @@ void window_row(const cv::Mat& image, int r, int x, int i, int first, int count,
     const cv::v_float32 rbin = r_rot + v_half - v_point5, cbin = c_rot + v_half - v_point5;
     const cv::v_float32 in = (rbin > v_low) & (rbin < v_high) & (cbin > v_low) & (cbin < v_high);
     cv::v_store(out.inside + t, v_one & in);
-    cv::v_store(out.dx + t, cv::vx_load(row + t + 1) - cv::vx_load(row + t - 1));
-    cv::v_store(out.dy + t, cv::vx_load(above + t) - cv::vx_load(below + t));
     cv::v_store(out.row_bin + t, rbin);
     cv::v_store(out.col_bin + t, cbin);
     cv::v_store(out.weight + t, (c_rot * c_rot + r_rot * r_rot) * v_scale);
@@ -355,8 +368,6 @@ void window_row(const cv::Mat& image, int r, int x, int i, int first, int count,
     const float c_rot = j * cos_t - fi_sin, r_rot = j * sin_t + fi_cos;
     const float rbin = r_rot + d / 2 - 0.5f, cbin = c_rot + d / 2 - 0.5f;
     out.inside[t] = (rbin > -1) & (rbin < d) & (cbin > -1) & (cbin < d) ? 1.f : 0.f;
-    out.dx[t] = row[t + 1] - row[t - 1];
-    out.dy[t] = above[t] - below[t];
     out.row_bin[t] = rbin;
     out.col_bin[t] = cbin;
     out.weight[t] = (c_rot * c_rot + r_rot * r_rot) * exp_scale;
