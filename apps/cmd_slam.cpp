@@ -52,7 +52,8 @@ struct SlamArgs {
   std::string sequence, rig, calib_low, calib_high, out;
   std::string features = "sift", init = "absolute_pose";
   int max_features = 2000, window = 5, max_frames = 0;
-  bool noncentral = false, sift_upsample = false, no_global_ba = false, realtime = false;
+  bool noncentral = false, sift_upsample = false, opencv_sift = false, no_global_ba = false;
+  bool realtime = false;
   bool live = false;
   capture::CaptureOptions capture;  // --live: devices, stream, limits
   StreamFlags stream;
@@ -147,6 +148,7 @@ void run(const SlamArgs& args) {
   }
   options.features.max_features = args.max_features;
   options.features.sift_upsample = args.sift_upsample;
+  options.features.opencv_sift = args.opencv_sift;
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
   options.global_bundle_adjustment = !args.no_global_ba;
@@ -199,6 +201,8 @@ void add_slam_command(CLI::App& app) {
       ->check(CLI::Range(8, 100000));
   cmd->add_flag("--sift-upsample", args->sift_upsample,
                 "SIFT's first octave on the image doubled (OpenCV's choice; about 3x slower)");
+  cmd->add_flag("--opencv-sift", args->opencv_sift,
+                "OpenCV's cv::SIFT instead of omni3d's (the same features, slower)");
   cmd->add_option(
       "--init", args->init,
       "motion initialisation: absolute_pose (default, OpenGV) or essential (the paper)");

@@ -12,6 +12,7 @@
 //       features: sift      max_features: 2000     init: absolute_pose     noncentral: false
 //       sift_upsample: false                       # SIFT's first octave on the image doubled
 //       sift_octave_layers: 3                      # SIFT's scales per octave (2: faster, worse)
+//       opencv_sift: false                         # cv::SIFT instead of omni3d's (the same, slower)
 //       window: 5           compare_init: true     # also run the paper's essential init
 //       loop_closure: false                        # place recognition, pose graph, global BA
 //       rpe_lengths: [2, 5, 10]
@@ -66,6 +67,7 @@ SequenceSlamOptions read_options(const ConfigNode& params) {
   if (auto v = params.find("max_features")) o.features.max_features = v->as_int(8, 100000);
   o.features.sift_upsample = params.get_or("sift_upsample", false);
   if (auto v = params.find("sift_octave_layers")) o.features.sift_octave_layers = v->as_int(1, 8);
+  o.features.opencv_sift = params.get_or("opencv_sift", false);
   if (auto v = params.find("init")) {
     o.slam.initialisation =
         motion_initialisation_from_string(v->as_choice({"absolute_pose", "essential"}));
