@@ -11,6 +11,7 @@
 #include <opencv2/core/hal/hal.hpp>
 #include <opencv2/features2d.hpp>
 
+#include "omni3d/features/descriptor_distance.h"
 #include "omni3d/geometry/essential.h"
 #include "omni3d/geometry/triangulation.h"
 
@@ -43,43 +44,7 @@ float descriptor_distance(const cv::Mat& a, int i, const cv::Mat& b, int j, int 
   return std::sqrt(cv::hal::normL2Sqr_(a.ptr<float>(i), b.ptr<float>(j), a.cols));
 }
 
-// Whether descriptors are SIFT's as OpenCV 4.6 gives them: whole numbers 0..255 stored as floats,
-// at most 128 of them (so that the sums below stay under 2^24).
-bool whole_byte_descriptors(const cv::Mat& d) {
-  if (d.type() != CV_32F || d.cols > 128) return false;
-  for (int r = 0; r < d.rows; ++r) {
-    const float* row = d.ptr<float>(r);
-    for (int c = 0; c < d.cols; ++c) {
-      if (!(row[c] >= 0.0f && row[c] <= 255.0f && row[c] == std::floor(row[c]))) return false;
-    }
-  }
-  return true;
-}
-
-// Every distance between two sets of whole-byte descriptors from one matrix product,
-// |a - b|^2 = |a|^2 + |b|^2 - 2 a.b: each product and partial sum is a whole number below 2^24,
-// exact in float in any order, so the distances are cv::batchDistance's to the bit (at about half
-// its cost).
-cv::Mat whole_byte_distances(const cv::Mat& query, const cv::Mat& train) {
-  using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  using Map = Eigen::Map<const Rows, 0, Eigen::OuterStride<>>;
-  const Map q(query.ptr<float>(), query.rows, query.cols,
-              Eigen::OuterStride<>(static_cast<Eigen::Index>(query.step1())));
-  const Map t(train.ptr<float>(), train.rows, train.cols,
-              Eigen::OuterStride<>(static_cast<Eigen::Index>(train.step1())));
-  Rows dot = q * t.transpose();
-  const Eigen::VectorXf q2 = q.rowwise().squaredNorm(), t2 = t.rowwise().squaredNorm();
-  cv::Mat all(query.rows, train.rows, CV_32F);
-  for (int i = 0; i < query.rows; ++i) {
-    float* row = all.ptr<float>(i);
-    for (int j = 0; j < train.rows; ++j) {
-      row[j] = std::sqrt(std::max(q2[i] + t2[j] - 2.0f * dot(i, j), 0.0f));
-    }
-  }
-  return all;
-}
-
-// Every distance (OpenCV's batched kernel, or the product above for whole-byte descriptors).
+// Every distance (OpenCV's batched kernel, or whole_byte_distances for SIFT's descriptors).
 cv::Mat all_distances(const cv::Mat& query, const cv::Mat& train, int norm_type) {
   if (norm_type == cv::NORM_L2 && whole_byte_descriptors(query) && whole_byte_descriptors(train)) {
     return whole_byte_distances(query, train);

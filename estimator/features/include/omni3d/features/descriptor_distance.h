@@ -1,0 +1,34 @@
+#pragma once
+// Every Euclidean distance between two sets of SIFT descriptors as OpenCV 4.6 gives them (whole
+// numbers 0..255 stored as floats, at most 128 of them), from |a|^2 + |b|^2 - 2 a.b: each product
+// and partial sum is a whole number below 2^24, exact in float in any order, so every kernel below
+// gives cv::batchDistance's distances to the bit. The kernel is chosen at run time from the CPU's
+// instructions (AVX-512F, AVX2 with FMA, or the portable Eigen product).
+//
+//   if (whole_byte_descriptors(q) && whole_byte_descriptors(t)) {
+//     cv::Mat d = whole_byte_distances(q, t);  // d.at<float>(i, j) = |q.row(i) - t.row(j)|
+//   }
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace omni3d {
+
+enum class DistanceKernel { kPortable, kAvx2, kAvx512 };
+std::string to_string(DistanceKernel kernel);
+
+// The kernels this CPU runs, the portable one first.
+std::vector<DistanceKernel> available_distance_kernels();
+// The fastest of them (the last).
+DistanceKernel best_distance_kernel();
+
+// Whether `d` is CV_32F, at most 128 columns, every value a whole number in 0..255.
+bool whole_byte_descriptors(const cv::Mat& d);
+
+// query.rows x train.rows CV_32F distances; both whole_byte_descriptors(), of one length (not
+// checked here). `kernel` must be one of available_distance_kernels().
+cv::Mat whole_byte_distances(const cv::Mat& query, const cv::Mat& train,
+                             DistanceKernel kernel = best_distance_kernel());
+
+}  // namespace omni3d

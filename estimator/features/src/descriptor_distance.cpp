@@ -1,0 +1,143 @@
+#include "omni3d/features/descriptor_distance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "distance_kernels.h"
+
+namespace omni3d {
+namespace {
+
+namespace dk = distance_kernels;
+
+// The product in Eigen (as compiled for the library's baseline instructions).
+cv::Mat portable_distances(const cv::Mat& query, const cv::Mat& train) {
+  using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  using Map = Eigen::Map<const Rows, 0, Eigen::OuterStride<>>;
+  const Map q(query.ptr<float>(), query.rows, query.cols,
+              Eigen::OuterStride<>(static_cast<Eigen::Index>(query.step1())));
+  const Map t(train.ptr<float>(), train.rows, train.cols,
+              Eigen::OuterStride<>(static_cast<Eigen::Index>(train.step1())));
+  Rows dot = q * t.transpose();
+  const Eigen::VectorXf q2 = q.rowwise().squaredNorm(), t2 = t.rowwise().squaredNorm();
+  cv::Mat all(query.rows, train.rows, CV_32F);
+  for (int i = 0; i < query.rows; ++i) {
+    float* row = all.ptr<float>(i);
+    for (int j = 0; j < train.rows; ++j) {
+      row[j] = std::sqrt(std::max(q2[i] + t2[j] - 2.0f * dot(i, j), 0.0f));
+    }
+  }
+  return all;
+}
+
+float squared_norm(const float* row, int cols) {
+  float s = 0.0f;
+  for (int c = 0; c < cols; ++c) s += row[c] * row[c];
+  return s;
+}
+
+std::vector<float> squared_norms(const cv::Mat& d, std::size_t padded_rows) {
+  std::vector<float> norms(padded_rows, 0.0f);
+  for (int r = 0; r < d.rows; ++r) norms[r] = squared_norm(d.ptr<float>(r), d.cols);
+  return norms;
+}
+
+// The train descriptors in dk's blocks (distance_kernels.h), zero-padded to whole blocks.
+std::vector<float> packed_blocks(const cv::Mat& train) {
+  const int blocks = (train.rows + dk::kLanes - 1) / dk::kLanes;
+  std::vector<float> packed(static_cast<std::size_t>(blocks) * train.cols * dk::kLanes, 0.0f);
+  for (int r = 0; r < train.rows; ++r) {
+    const float* row = train.ptr<float>(r);
+    float* lane = packed.data() +
+                  static_cast<std::size_t>(r / dk::kLanes) * train.cols * dk::kLanes +
+                  r % dk::kLanes;
+    for (int c = 0; c < train.cols; ++c) lane[c * dk::kLanes] = row[c];
+  }
+  return packed;
+}
+
+cv::Mat simd_distances(const cv::Mat& query, const cv::Mat& train, DistanceKernel kernel) {
+  cv::Mat all(query.rows, train.rows, CV_32F);
+  if (all.empty()) return all;
+  const std::size_t padded = (train.rows + dk::kLanes - 1) / dk::kLanes * dk::kLanes;
+  const std::vector<float> packed = packed_blocks(train);
+  const std::vector<float> q2 = squared_norms(query, query.rows), t2 = squared_norms(train, padded);
+  dk::Problem p;
+  p.query = query.ptr<float>();
+  p.query_step = query.step1();
+  p.query_norms = q2.data();
+  p.query_rows = query.rows;
+  p.packed_train = packed.data();
+  p.train_norms = t2.data();
+  p.train_rows = train.rows;
+  p.cols = train.cols;
+  p.out = all.ptr<float>();
+  p.out_step = all.step1();
+  if (kernel == DistanceKernel::kAvx512) {
+    dk::distances_avx512(p);
+  } else {
+    dk::distances_avx2(p);
+  }
+  return all;
+}
+
+std::vector<DistanceKernel> detect_kernels() {
+  std::vector<DistanceKernel> kernels{DistanceKernel::kPortable};
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    kernels.push_back(DistanceKernel::kAvx2);
+  }
+  if (__builtin_cpu_supports("avx512f")) kernels.push_back(DistanceKernel::kAvx512);
+  return kernels;
+}
+
+}  // namespace
+
+std::string to_string(DistanceKernel kernel) {
+  switch (kernel) {
+    case DistanceKernel::kAvx2:
+      return "avx2";
+    case DistanceKernel::kAvx512:
+      return "avx512";
+    case DistanceKernel::kPortable:
+      break;
+  }
+  return "portable";
+}
+
+std::vector<DistanceKernel> available_distance_kernels() {
+  static const std::vector<DistanceKernel> kernels = detect_kernels();
+  return kernels;
+}
+
+DistanceKernel best_distance_kernel() {
+  static const DistanceKernel best = available_distance_kernels().back();
+  return best;
+}
+
+// Branch-free (so that it vectorises): a value is clamped to 0..255 (NaN to 0) and must equal both
+// its clamp and its clamp's whole part.
+bool whole_byte_descriptors(const cv::Mat& d) {
+  if (d.type() != CV_32F || d.cols > 128) return false;
+  for (int r = 0; r < d.rows; ++r) {
+    const float* row = d.ptr<float>(r);
+    bool whole = true;
+    for (int c = 0; c < d.cols; ++c) {
+      const float v = row[c];
+      float clamped = v > 0.0f ? v : 0.0f;
+      clamped = clamped < 255.0f ? clamped : 255.0f;
+      whole &= (clamped == v) & (clamped == static_cast<float>(static_cast<int>(clamped)));
+    }
+    if (!whole) return false;
+  }
+  return true;
+}
+
+cv::Mat whole_byte_distances(const cv::Mat& query, const cv::Mat& train, DistanceKernel kernel) {
+  if (kernel == DistanceKernel::kPortable) return portable_distances(query, train);
+  return simd_distances(query, train, kernel);
+}
+
+}  // namespace omni3d

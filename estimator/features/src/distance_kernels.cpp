@@ -1,0 +1,104 @@
+#include "distance_kernels.h"
+
+#include <immintrin.h>
+
+#include <algorithm>
+
+namespace omni3d::distance_kernels {
+namespace {
+
+// Train blocks per panel: 16 blocks of 128 floats x 16 (128 KiB) stay in L2 while every group of
+// query rows passes over them.
+constexpr int kPanelBlocks = 16;
+
+// Pointers to query rows i .. i + R - 1; rows past the last repeat it (computed, never stored).
+template <int R>
+void query_rows(const Problem& p, int i, const float* (&rows)[R]) {
+  for (int r = 0; r < R; ++r) rows[r] = p.query + std::min(i + r, p.query_rows - 1) * p.query_step;
+}
+
+// sqrt(max(|q|^2 + |t|^2 - 2 q.t, 0)), lane by lane.
+__attribute__((target("avx2,fma"))) __m256 distance_avx2(__m256 q2, __m256 t2, __m256 dot) {
+  const __m256 d2 = _mm256_sub_ps(_mm256_add_ps(q2, t2), _mm256_add_ps(dot, dot));
+  return _mm256_sqrt_ps(_mm256_max_ps(d2, _mm256_setzero_ps()));
+}
+
+// (The masked forms with every lane set: GCC 12's unmasked ones pass _mm512_undefined_ps, which
+// -Wmaybe-uninitialized rejects.)
+__attribute__((target("avx512f"))) __m512 distance_avx512(__m512 q2, __m512 t2, __m512 dot) {
+  const __m512 zero = _mm512_setzero_ps();
+  const __m512 d2 = _mm512_sub_ps(_mm512_add_ps(q2, t2), _mm512_add_ps(dot, dot));
+  return _mm512_mask_sqrt_ps(zero, 0xffff, _mm512_mask_max_ps(zero, 0xffff, d2, zero));
+}
+
+// One block of R query rows x 16 train rows, in 2 registers of 8 per query row.
+template <int R>
+__attribute__((target("avx2,fma"))) void block_avx2(const Problem& p, int i, int block) {
+  const float* q[R];
+  query_rows<R>(p, i, q);
+  __m256 lo[R], hi[R];
+  for (int r = 0; r < R; ++r) lo[r] = hi[r] = _mm256_setzero_ps();
+  const float* t = p.packed_train + static_cast<std::size_t>(block) * p.cols * kLanes;
+  for (int k = 0; k < p.cols; ++k, t += kLanes) {
+    const __m256 t_lo = _mm256_loadu_ps(t), t_hi = _mm256_loadu_ps(t + 8);
+    for (int r = 0; r < R; ++r) {
+      const __m256 qk = _mm256_broadcast_ss(q[r] + k);
+      lo[r] = _mm256_fmadd_ps(qk, t_lo, lo[r]);
+      hi[r] = _mm256_fmadd_ps(qk, t_hi, hi[r]);
+    }
+  }
+  const int first = block * kLanes, valid = std::min(kLanes, p.train_rows - first);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i keep_lo = _mm256_cmpgt_epi32(_mm256_set1_epi32(valid), lane);
+  const __m256i keep_hi = _mm256_cmpgt_epi32(_mm256_set1_epi32(valid - 8), lane);
+  const __m256 t2_lo = _mm256_loadu_ps(p.train_norms + first);
+  const __m256 t2_hi = _mm256_loadu_ps(p.train_norms + first + 8);
+  for (int r = 0; r < R && i + r < p.query_rows; ++r) {
+    const __m256 q2 = _mm256_set1_ps(p.query_norms[i + r]);
+    float* out = p.out + (i + r) * p.out_step + first;
+    _mm256_maskstore_ps(out, keep_lo, distance_avx2(q2, t2_lo, lo[r]));
+    _mm256_maskstore_ps(out + 8, keep_hi, distance_avx2(q2, t2_hi, hi[r]));
+  }
+}
+
+// One block of R query rows x 16 train rows, one register per query row.
+template <int R>
+__attribute__((target("avx512f"))) void block_avx512(const Problem& p, int i, int block) {
+  const float* q[R];
+  query_rows<R>(p, i, q);
+  __m512 acc[R];
+  for (int r = 0; r < R; ++r) acc[r] = _mm512_setzero_ps();
+  const float* t = p.packed_train + static_cast<std::size_t>(block) * p.cols * kLanes;
+  for (int k = 0; k < p.cols; ++k, t += kLanes) {
+    const __m512 tk = _mm512_loadu_ps(t);
+    for (int r = 0; r < R; ++r) acc[r] = _mm512_fmadd_ps(_mm512_set1_ps(q[r][k]), tk, acc[r]);
+  }
+  const int first = block * kLanes, valid = std::min(kLanes, p.train_rows - first);
+  const __mmask16 keep = static_cast<__mmask16>((1u << valid) - 1u);
+  const __m512 t2 = _mm512_loadu_ps(p.train_norms + first);
+  for (int r = 0; r < R && i + r < p.query_rows; ++r) {
+    const __m512 q2 = _mm512_set1_ps(p.query_norms[i + r]);
+    _mm512_mask_storeu_ps(p.out + (i + r) * p.out_step + first, keep,
+                          distance_avx512(q2, t2, acc[r]));
+  }
+}
+
+// Panels of train blocks, each swept by every group of R query rows.
+template <int R, typename Block>
+void sweep(const Problem& p, Block block) {
+  const int blocks = (p.train_rows + kLanes - 1) / kLanes;
+  for (int b0 = 0; b0 < blocks; b0 += kPanelBlocks) {
+    const int b1 = std::min(blocks, b0 + kPanelBlocks);
+    for (int i = 0; i < p.query_rows; i += R) {
+      for (int b = b0; b < b1; ++b) block(p, i, b);
+    }
+  }
+}
+
+}  // namespace
+
+void distances_avx2(const Problem& p) { sweep<4>(p, block_avx2<4>); }
+
+void distances_avx512(const Problem& p) { sweep<8>(p, block_avx512<8>); }
+
+}  // namespace omni3d::distance_kernels

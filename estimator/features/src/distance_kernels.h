@@ -1,0 +1,31 @@
+#pragma once
+// The SIMD distance kernels behind whole_byte_distances (descriptor_distance.h), in a TU of their
+// own with no Eigen in it: each function carries its own target attribute, so that nothing
+// inline is compiled for two instruction sets.
+#include <cstddef>
+
+namespace omni3d::distance_kernels {
+
+// Train descriptors go in blocks of kLanes, element-interleaved: element k of the block's lane l
+// (train row block * kLanes + l) is at packed_train[(block * cols + k) * kLanes + l]; the rows past
+// the last are zeros.
+constexpr int kLanes = 16;
+
+struct Problem {
+  const float* query = nullptr;  // query_rows rows of cols floats, query_step apart
+  std::size_t query_step = 0;
+  const float* query_norms = nullptr;  // |q|^2 of each query row
+  int query_rows = 0;
+  const float* packed_train = nullptr;  // as above
+  const float* train_norms = nullptr;   // |t|^2 of each train row, zeros up to the last block's end
+  int train_rows = 0;
+  int cols = 0;
+  float* out = nullptr;  // query_rows rows of train_rows distances, out_step floats apart
+  std::size_t out_step = 0;
+};
+
+// out(i, j) = sqrt(max(|q_i|^2 + |t_j|^2 - 2 q_i.t_j, 0)), the dot products in float.
+void distances_avx2(const Problem& p);    // needs AVX2 and FMA
+void distances_avx512(const Problem& p);  // needs AVX-512F
+
+}  // namespace omni3d::distance_kernels
