@@ -6,7 +6,8 @@
 //
 // BM_Features: both images to 8-bit, masked detection (one thread per sensor) and lifting;
 // BM_StereoMatch: low <-> high on the sphere (eq 16 gate, ratio, mutual) and triangulation;
-// BM_TemporalMatch: low k-1 <-> k; BM_Frame: a whole frame (features + StereoSlam::track with the
+// BM_TemporalMatch: low k-1 <-> k; BM_WholeByteDistances: the distance kernels side by side on
+// random SIFT-like descriptors; BM_Frame: a whole frame (features + StereoSlam::track with the
 // local BA) over the sequence's frames in order, the images read beforehand, one after the other
 // or the next frame's features beside this one's tracking (as `omni3d slam` runs), with the mean
 // time per frame of each stage as counters: wall clock of the 8-bit conversion, the detection
@@ -28,6 +29,7 @@
 #include <optional>
 #include <utility>
 
+#include "omni3d/features/descriptor_distance.h"
 #include "omni3d/features/stereo_front_end.h"
 #include "omni3d/features/stereo_matching.h"
 #include "omni3d/features/temporal_matching.h"
@@ -159,6 +161,27 @@ void BM_TemporalMatch(benchmark::State& state) {
     benchmark::DoNotOptimize(match_temporal(a.low, b.low, front.detector().norm_type(), 0.8));
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+// Arguments: kernel (DistanceKernel: 0 portable, 1 AVX2, 2 AVX-512), descriptors per set: every
+// distance between two sets of random whole-byte descriptors of 128 (SIFT's), no sequence needed.
+void BM_WholeByteDistances(benchmark::State& state) {
+  const auto kernel = static_cast<DistanceKernel>(state.range(0));
+  const std::vector<DistanceKernel> kernels = available_distance_kernels();
+  if (std::find(kernels.begin(), kernels.end(), kernel) == kernels.end()) {
+    return state.SkipWithError("this CPU lacks the kernel");
+  }
+  const int n = static_cast<int>(state.range(1));
+  cv::Mat query(n, 128, CV_32F), train(n, 128, CV_32F);
+  cv::RNG rng(1);
+  for (cv::Mat* m : {&query, &train}) {
+    rng.fill(*m, cv::RNG::UNIFORM, 0, 256);
+    m->convertTo(*m, CV_8U);
+    m->convertTo(*m, CV_32F);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(whole_byte_distances(query, train, kernel));
+  state.SetLabel(to_string(kernel));
+  state.SetItemsProcessed(state.iterations() * n * n);
 }
 
 // Arguments: feature type; 1: the next frame's features on a second thread while this one is
@@ -303,6 +326,11 @@ void matching_arguments(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_StereoMatch)->Apply(matching_arguments);
 BENCHMARK(BM_TemporalMatch)->Apply(matching_arguments);
+BENCHMARK(BM_WholeByteDistances)
+    ->ArgsProduct({{0, 1, 2}, {500, 2000}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK(BM_Frame)
     ->Args({3, 0})
     ->Args({0, 0})

@@ -1,7 +1,7 @@
 // The whole-byte distance kernels: every kernel this CPU runs gives the portable product's
 // distances, and cv::batchDistance's, bit for bit, on sizes that end inside a block of rows or of
 // train descriptors, on fewer than 128 columns and on views of larger matrices; the check of
-// whole-byte descriptors rejects anything else.
+// whole-byte descriptors (by each kernel) rejects anything else.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,23 +95,31 @@ TEST(DescriptorDistance, EmptySetsGiveAnEmptyMatrixOfTheirShape) {
   }
 }
 
+// Every kernel's check, with the bad value at each place of a row (so in every lane and past the
+// last whole register).
 TEST(DescriptorDistance, OnlyWholeBytesInFloatsOfAtMost128ColumnsAreWholeByteDescriptors) {
   cv::RNG rng(14);
-  cv::Mat d = whole_bytes(20, 128, rng);
-  EXPECT_TRUE(whole_byte_descriptors(d));
-  d.at<float>(3, 0) = -0.0f;
-  EXPECT_TRUE(whole_byte_descriptors(d));
-  for (const float bad :
-       {0.5f, 255.5f, 256.0f, -1.0f, 1e9f, -1e9f, std::numeric_limits<float>::quiet_NaN(),
-        std::numeric_limits<float>::infinity()}) {
-    cv::Mat e = d.clone();
-    e.at<float>(19, 127) = bad;
-    EXPECT_FALSE(whole_byte_descriptors(e)) << bad;
+  for (const DistanceKernel k : available_distance_kernels()) {
+    for (const int cols : {128, 61, 1}) {
+      cv::Mat d = whole_bytes(3, cols, rng);
+      d.at<float>(0, 0) = -0.0f;
+      d.at<float>(1, cols - 1) = 255.0f;
+      EXPECT_TRUE(whole_byte_descriptors(d, k)) << to_string(k);
+      for (const float bad :
+           {0.5f, 254.5f, 256.0f, -1.0f, 1e9f, -1e9f, std::numeric_limits<float>::quiet_NaN(),
+            std::numeric_limits<float>::infinity()}) {
+        for (int c = 0; c < cols; ++c) {
+          cv::Mat e = d.clone();
+          e.at<float>(2, c) = bad;
+          EXPECT_FALSE(whole_byte_descriptors(e, k)) << to_string(k) << " " << bad << " at " << c;
+        }
+      }
+    }
+    EXPECT_FALSE(whole_byte_descriptors(whole_bytes(2, 129, rng), k));
+    cv::Mat bytes;
+    whole_bytes(2, 128, rng).convertTo(bytes, CV_8U);
+    EXPECT_FALSE(whole_byte_descriptors(bytes, k));
   }
-  EXPECT_FALSE(whole_byte_descriptors(whole_bytes(2, 129, rng)));
-  cv::Mat bytes;
-  d.convertTo(bytes, CV_8U);
-  EXPECT_FALSE(whole_byte_descriptors(bytes));
 }
 
 }  // namespace

@@ -33,6 +33,13 @@ cv::Mat portable_distances(const cv::Mat& query, const cv::Mat& train) {
   return all;
 }
 
+bool portable_whole_bytes(const float* row, int cols) {
+  for (int c = 0; c < cols; ++c) {
+    if (!(row[c] >= 0.0f && row[c] <= 255.0f && row[c] == std::floor(row[c]))) return false;
+  }
+  return true;
+}
+
 float squared_norm(const float* row, int cols) {
   float s = 0.0f;
   for (int c = 0; c < cols; ++c) s += row[c] * row[c];
@@ -117,19 +124,13 @@ DistanceKernel best_distance_kernel() {
   return best;
 }
 
-// Branch-free (so that it vectorises): a value is clamped to 0..255 (NaN to 0) and must equal both
-// its clamp and its clamp's whole part.
-bool whole_byte_descriptors(const cv::Mat& d) {
+bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel) {
   if (d.type() != CV_32F || d.cols > 128) return false;
   for (int r = 0; r < d.rows; ++r) {
     const float* row = d.ptr<float>(r);
-    bool whole = true;
-    for (int c = 0; c < d.cols; ++c) {
-      const float v = row[c];
-      float clamped = v > 0.0f ? v : 0.0f;
-      clamped = clamped < 255.0f ? clamped : 255.0f;
-      whole &= (clamped == v) & (clamped == static_cast<float>(static_cast<int>(clamped)));
-    }
+    const bool whole = kernel == DistanceKernel::kAvx512 ? dk::whole_bytes_avx512(row, d.cols)
+                       : kernel == DistanceKernel::kAvx2 ? dk::whole_bytes_avx2(row, d.cols)
+                                                         : portable_whole_bytes(row, d.cols);
     if (!whole) return false;
   }
   return true;

@@ -83,6 +83,21 @@ __attribute__((target("avx512f"))) void block_avx512(const Problem& p, int i, in
   }
 }
 
+// Whether every lane of v holds a whole number in 0..255 (ordered comparisons: NaN fails).
+__attribute__((target("avx2"))) bool whole_byte_lanes_avx2(__m256 v) {
+  const __m256 whole = _mm256_cmp_ps(v, _mm256_round_ps(v, _MM_FROUND_TO_ZERO), _CMP_EQ_OQ);
+  const __m256 low = _mm256_cmp_ps(v, _mm256_setzero_ps(), _CMP_GE_OQ);
+  const __m256 high = _mm256_cmp_ps(v, _mm256_set1_ps(255.0f), _CMP_LE_OQ);
+  return _mm256_movemask_ps(_mm256_and_ps(whole, _mm256_and_ps(low, high))) == 0xff;
+}
+
+__attribute__((target("avx512f"))) bool whole_byte_lanes_avx512(__m512 v) {
+  const __m512 truncated = _mm512_mask_roundscale_ps(v, 0xffff, v, _MM_FROUND_TO_ZERO);
+  __mmask16 ok = _mm512_cmp_ps_mask(v, truncated, _CMP_EQ_OQ);
+  ok = _mm512_mask_cmp_ps_mask(ok, v, _mm512_setzero_ps(), _CMP_GE_OQ);
+  return _mm512_mask_cmp_ps_mask(ok, v, _mm512_set1_ps(255.0f), _CMP_LE_OQ) == 0xffff;
+}
+
 // Panels of train blocks, each swept by every group of R query rows.
 template <int R, typename Block>
 void sweep(const Problem& p, Block block) {
@@ -100,5 +115,24 @@ void sweep(const Problem& p, Block block) {
 void distances_avx2(const Problem& p) { sweep<4>(p, block_avx2<4>); }
 
 void distances_avx512(const Problem& p) { sweep<8>(p, block_avx512<8>); }
+
+// The values past the last are loaded as zeros, which pass.
+__attribute__((target("avx2"))) bool whole_bytes_avx2(const float* row, int cols) {
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int c = 0; c < cols; c += 8) {
+    const __m256i load = _mm256_cmpgt_epi32(_mm256_set1_epi32(cols - c), lane);
+    if (!whole_byte_lanes_avx2(_mm256_maskload_ps(row + c, load))) return false;
+  }
+  return true;
+}
+
+__attribute__((target("avx512f"))) bool whole_bytes_avx512(const float* row, int cols) {
+  for (int c = 0; c < cols; c += 16) {
+    const int left = cols - c;
+    const auto load = static_cast<__mmask16>(left >= 16 ? 0xffffu : (1u << left) - 1u);
+    if (!whole_byte_lanes_avx512(_mm512_maskz_loadu_ps(load, row + c))) return false;
+  }
+  return true;
+}
 
 }  // namespace omni3d::distance_kernels

@@ -28,4 +28,8 @@ struct Problem {
 void distances_avx2(const Problem& p);    // needs AVX2 and FMA
 void distances_avx512(const Problem& p);  // needs AVX-512F
 
+// Whether every one of `cols` values is a whole number in 0..255 (NaN is not).
+bool whole_bytes_avx2(const float* row, int cols);    // needs AVX2
+bool whole_bytes_avx512(const float* row, int cols);  // needs AVX-512F
+
 }  // namespace omni3d::distance_kernels

@@ -23,8 +23,9 @@ std::vector<DistanceKernel> available_distance_kernels();
 // The fastest of them (the last).
 DistanceKernel best_distance_kernel();
 
-// Whether `d` is CV_32F, at most 128 columns, every value a whole number in 0..255.
-bool whole_byte_descriptors(const cv::Mat& d);
+// Whether `d` is CV_32F, at most 128 columns, every value a whole number in 0..255 (checked with
+// `kernel`'s instructions, one of available_distance_kernels()).
+bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel = best_distance_kernel());
 
 // query.rows x train.rows CV_32F distances; both whole_byte_descriptors(), of one length (not
 // checked here). `kernel` must be one of available_distance_kernels().
