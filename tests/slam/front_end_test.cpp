@@ -238,6 +238,60 @@ TEST(FrontEnd, MutualRatioMatchesAreOpenCVsBruteForceOnes) {
   }
 }
 
+cv::Mat random_whole_bytes(int rows, cv::RNG& rng) {
+  cv::Mat d(rows, 128, CV_32F);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < 128; ++c) d.at<float>(r, c) = static_cast<float>(rng.uniform(0, 256));
+  }
+  return d;
+}
+
+// A query feature with two nearly as near train features fails the ratio test wherever the two sit
+// (the same block of 16, neighbouring ones, the last, partial one): distances 10 and sqrt(104); and
+// the reverse, two query features nearly as near one train feature. The rest are random, far.
+TEST(FrontEnd, AnAmbiguousNearestFailsTheRatioTestWhereverTheTwoCandidatesSit) {
+  cv::RNG rng(21);
+  const int n = 70;  // 4 whole blocks of 16 and 6 more
+  for (const auto& [a, b] : {std::pair{0, 1}, {0, 16}, {5, 37}, {17, 66}, {64, 69}, {69, 2}}) {
+    for (const bool reverse : {false, true}) {
+      cv::Mat query = random_whole_bytes(n, rng), train = random_whole_bytes(n, rng);
+      cv::Mat& pair_side = reverse ? query : train;
+      cv::Mat& single_side = reverse ? train : query;
+      pair_side.row(a).copyTo(single_side.row(40));
+      pair_side.row(a).copyTo(pair_side.row(b));
+      pair_side.at<float>(b, 3) = pair_side.at<float>(a, 3) < 128 ? pair_side.at<float>(a, 3) + 2
+                                                                  : pair_side.at<float>(a, 3) - 2;
+      single_side.at<float>(40, 7) = single_side.at<float>(40, 7) < 128
+                                         ? single_side.at<float>(40, 7) + 10
+                                         : single_side.at<float>(40, 7) - 10;
+      const auto expected = brute_force_mutual(query, train, cv::NORM_L2, 0.8, cv::Mat());
+      for (const auto& m : expected) EXPECT_NE(reverse ? m.second : m.first, 40);
+      EXPECT_EQ(mutual_ratio_matches(query, train, cv::NORM_L2, 0.8), expected) << a << " " << b;
+      std::vector<int> all(n);
+      for (int i = 0; i < n; ++i) all[i] = i;
+      EXPECT_EQ(mutual_ratio_matches_of(query, all, train, cv::NORM_L2, 0.8), expected)
+          << a << " " << b;
+    }
+  }
+}
+
+// A mask that allows one train feature per query feature, a permutation: every pair is a match
+// (a lone candidate passes), wherever it sits in the mask's row (its first and last byte, either
+// side of eight-byte words).
+TEST(FrontEnd, AMaskOfOneCandidatePerFeatureMatchesEachPairWhereverItSits) {
+  cv::RNG rng(22);
+  const int n = 37;
+  const cv::Mat query = random_whole_bytes(n, rng), train = random_whole_bytes(n, rng);
+  cv::Mat mask(n, n, CV_8U, cv::Scalar(0));
+  std::vector<std::pair<int, int>> expected;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i * 5 + 3) % n;
+    mask.at<uchar>(i, j) = 1;
+    expected.emplace_back(i, j);
+  }
+  EXPECT_EQ(mutual_ratio_matches(query, train, cv::NORM_L2, 0.8, mask), expected);
+}
+
 // The matches of a subset of the query features (a keyframe's features with a landmark) are the
 // all-against-all matches of those features, exactly: for whole-byte SIFT descriptors (the matrix
 // product), other floats and binary descriptors (OpenCV's kernels), with duplicates (ties).

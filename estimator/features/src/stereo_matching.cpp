@@ -1,8 +1,10 @@
 #include "omni3d/features/stereo_matching.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -35,6 +37,74 @@ struct NearestTwo {
   // The ratio test; a single candidate passes (as cv::BFMatcher's knnMatch gives it alone).
   bool passes(double ratio) const { return index >= 0 && first < ratio * second; }
 };
+
+// The NearestTwo of each of many features at once, one array per field so that offering a row of
+// distances (one to each feature) vectorises; the same result as NearestTwo::offer one by one.
+struct ManyNearestTwo {
+  std::vector<float> first, second;
+  std::vector<int> index;
+  explicit ManyNearestTwo(int n)
+      : first(n, std::numeric_limits<float>::infinity()),
+        second(n, std::numeric_limits<float>::infinity()),
+        index(n, -1) {}
+  // d[k] offered to feature k (k < size) as the distance of candidate `i`.
+  void offer_to_each(const float* d, int i) {
+    const int n = static_cast<int>(first.size());
+    float* __restrict f = first.data();
+    float* __restrict s = second.data();
+    int* __restrict x = index.data();
+    for (int k = 0; k < n; ++k) {
+      // Written so that GCC's if-conversion takes it (a mask of all ones or none, a minimum).
+      const float v = d[k], fk = f[k], sk = s[k];
+      const int xk = x[k];
+      const int nearer = -static_cast<int>(v < fk);
+      const float nearer_of_v_and_second = v < sk ? v : sk;
+      s[k] = nearer ? fk : nearer_of_v_and_second;
+      f[k] = nearer ? v : fk;
+      x[k] = (i & nearer) | (xk & ~nearer);
+    }
+  }
+  NearestTwo of(int k) const { return {first[k], second[k], index[k]}; }
+};
+
+// The NearestTwo of d[0], ..., d[n - 1] offered in order, from kLanes interleaved NearestTwo (lane
+// l takes d[l], d[l + kLanes], ...) merged: the nearest is the lanes' nearest (the lowest index of
+// a tie, as in order), the second the nearer of its lane's second and the other lanes' nearest.
+NearestTwo nearest_two_of_row(const float* d, int n) {
+  constexpr int kLanes = 16;
+  ManyNearestTwo lanes(kLanes);
+  int j = 0;
+  for (; j + kLanes <= n; j += kLanes) lanes.offer_to_each(d + j, j);
+  // offer_to_each gave a whole block's start index: each lane's own is start + lane.
+  NearestTwo best;
+  int best_lane = -1;
+  for (int l = 0; l < kLanes; ++l) {
+    if (lanes.index[l] < 0) continue;
+    const int index = lanes.index[l] + l;
+    if (lanes.first[l] < best.first || (lanes.first[l] == best.first && index < best.index)) {
+      best = {lanes.first[l], lanes.second[l], index};
+      best_lane = l;
+    }
+  }
+  for (int l = 0; l < kLanes; ++l) {
+    if (l != best_lane) best.second = std::min(best.second, lanes.first[l]);
+  }
+  for (; j < n; ++j) best.offer(d[j], j);
+  return best;
+}
+
+// The first k >= j with allowed[k] != 0, or n: eight bytes at a time over the sparse epipolar band.
+int next_allowed(const uchar* allowed, int j, int n) {
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; j + 8 <= n; j += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, allowed + j, sizeof word);
+      if (word != 0) return j + std::countr_zero(word) / 8;
+    }
+  }
+  while (j < n && !allowed[j]) ++j;
+  return j;
+}
 
 // OpenCV's own distance kernels (cv::BFMatcher's), one pair at a time.
 float descriptor_distance(const cv::Mat& a, int i, const cv::Mat& b, int j, int norm_type) {
@@ -69,6 +139,34 @@ void check_descriptors(const cv::Mat& query, const cv::Mat& train, int norm_type
   }
 }
 
+// Non-zero where eq 16's angle between the high bearing (column) and the epipolar plane of the low
+// one (row) is at most `max_angle`: |sin| of it, as asin is monotonic. The high bearings'
+// coordinates in one array each, so that the rows vectorise; the dot product in Eigen's order, (x +
+// y) + z.
+cv::Mat epipolar_candidates(const SensorFeatures& low, const SensorFeatures& high,
+                            const Rigid3d& high_from_low, double max_angle) {
+  const Eigen::Matrix3d e = essential_from_pose(high_from_low);
+  const double max_sin = std::sin(max_angle);
+  const int n = high.size();
+  std::vector<double> x(n), y(n), z(n);
+  for (int j = 0; j < n; ++j) {
+    x[j] = high.bearings[j].x();
+    y[j] = high.bearings[j].y();
+    z[j] = high.bearings[j].z();
+  }
+  cv::Mat mask(low.size(), high.size(), CV_8U);
+  for (int i = 0; i < low.size(); ++i) {
+    const Eigen::Vector3d normal = (e * low.bearings[i]).normalized();  // N2 of eq 16
+    const double nx = normal.x(), ny = normal.y(), nz = normal.z();
+    unsigned char* __restrict row = mask.ptr<unsigned char>(i);
+    const double *xs = x.data(), *ys = y.data(), *zs = z.data();
+    for (int j = 0; j < n; ++j) {
+      row[j] = std::abs((nx * xs[j] + ny * ys[j]) + nz * zs[j]) <= max_sin;
+    }
+  }
+  return mask;
+}
+
 }  // namespace
 
 // Every allowed pair's distance is computed once and offered to both directions, so that the
@@ -79,17 +177,25 @@ std::vector<std::pair<int, int>> mutual_ratio_matches(const cv::Mat& query, cons
   std::vector<std::pair<int, int>> matches;
   if (query.empty() || train.empty()) return matches;
   check_descriptors(query, train, norm_type, "mutual_ratio_matches");
-  // Without a mask every distance is needed: computed all at once.
-  const cv::Mat all = mask.empty() ? all_distances(query, train, norm_type) : cv::Mat();
   std::vector<NearestTwo> forward(query.rows), backward(train.rows);
-  for (int i = 0; i < query.rows; ++i) {
-    const uchar* allowed = mask.empty() ? nullptr : mask.ptr<uchar>(i);
-    const float* row = mask.empty() ? all.ptr<float>(i) : nullptr;
-    for (int j = 0; j < train.rows; ++j) {
-      if (allowed && !allowed[j]) continue;
-      const float d = row ? row[j] : descriptor_distance(query, i, train, j, norm_type);
-      forward[i].offer(d, j);
-      backward[j].offer(d, i);
+  if (mask.empty()) {
+    // Every distance is needed: computed all at once, offered by rows.
+    const cv::Mat all = all_distances(query, train, norm_type);
+    ManyNearestTwo columns(train.rows);
+    for (int i = 0; i < query.rows; ++i) {
+      forward[i] = nearest_two_of_row(all.ptr<float>(i), train.rows);
+      columns.offer_to_each(all.ptr<float>(i), i);
+    }
+    for (int j = 0; j < train.rows; ++j) backward[j] = columns.of(j);
+  } else {
+    for (int i = 0; i < query.rows; ++i) {
+      const uchar* allowed = mask.ptr<uchar>(i);
+      for (int j = next_allowed(allowed, 0, train.rows); j < train.rows;
+           j = next_allowed(allowed, j + 1, train.rows)) {
+        const float d = descriptor_distance(query, i, train, j, norm_type);
+        forward[i].offer(d, j);
+        backward[j].offer(d, i);
+      }
     }
   }
   for (int i = 0; i < query.rows; ++i) {
@@ -119,8 +225,7 @@ std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
   std::vector<NearestTwo> forward(query_subset.size());
   std::vector<char> picked(train.rows, 0);
   for (int s = 0; s < forward_d.rows; ++s) {
-    const float* row = forward_d.ptr<float>(s);
-    for (int j = 0; j < train.rows; ++j) forward[s].offer(row[j], j);
+    forward[s] = nearest_two_of_row(forward_d.ptr<float>(s), train.rows);
     if (forward[s].passes(ratio)) picked[forward[s].index] = 1;
   }
   // Backward: each picked train feature's nearest two among all query features (query index
@@ -137,8 +242,7 @@ std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
   const cv::Mat backward_d = all_distances(rows_of(train, picked_train), query, norm_type);
   std::vector<NearestTwo> backward(picked_train.size());
   for (int b = 0; b < backward_d.rows; ++b) {
-    const float* row = backward_d.ptr<float>(b);
-    for (int i = 0; i < query.rows; ++i) backward[b].offer(row[i], i);
+    backward[b] = nearest_two_of_row(backward_d.ptr<float>(b), query.rows);
   }
   for (std::size_t s = 0; s < query_subset.size(); ++s) {
     if (!forward[s].passes(ratio)) continue;
@@ -156,17 +260,8 @@ StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high
                            const StereoMatchOptions& options) {
   StereoMatches out;
   if (low.size() == 0 || high.size() == 0) return out;
-  const Eigen::Matrix3d e = essential_from_pose(high_from_low);
-  cv::Mat mask(low.size(), high.size(), CV_8U, cv::Scalar(0));
-  const double max_sin = std::sin(options.max_epipolar_angle_rad);
-  for (int i = 0; i < low.size(); ++i) {
-    const Eigen::Vector3d normal = (e * low.bearings[i]).normalized();  // N2 of eq 16
-    auto* row = mask.ptr<unsigned char>(i);
-    for (int j = 0; j < high.size(); ++j) {
-      // |sin| of eq 16's angle; asin is monotonic, so compare sines.
-      row[j] = std::abs(normal.dot(high.bearings[j])) <= max_sin;
-    }
-  }
+  const cv::Mat mask =
+      epipolar_candidates(low, high, high_from_low, options.max_epipolar_angle_rad);
   for (const auto& [i, j] :
        mutual_ratio_matches(low.descriptors, high.descriptors, norm_type, options.ratio, mask)) {
     const Triangulation t =
