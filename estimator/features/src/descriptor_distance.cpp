@@ -52,10 +52,16 @@ std::vector<float> squared_norms(const cv::Mat& d, std::size_t padded_rows) {
   return norms;
 }
 
-// The train descriptors in dk's blocks (distance_kernels.h), zero-padded to whole blocks.
+// Train rows padded to dk's packing (distance_kernels.h).
+std::size_t padded_rows(int rows) {
+  constexpr int kRows = dk::kLanes * dk::kBlockMultiple;
+  return static_cast<std::size_t>((rows + kRows - 1) / kRows * kRows);
+}
+
+// The train descriptors in dk's blocks, zero-padded.
 std::vector<float> packed_blocks(const cv::Mat& train) {
-  const int blocks = (train.rows + dk::kLanes - 1) / dk::kLanes;
-  std::vector<float> packed(static_cast<std::size_t>(blocks) * train.cols * dk::kLanes, 0.0f);
+  const std::size_t blocks = padded_rows(train.rows) / dk::kLanes;
+  std::vector<float> packed(blocks * train.cols * dk::kLanes, 0.0f);
   for (int r = 0; r < train.rows; ++r) {
     const float* row = train.ptr<float>(r);
     float* lane = packed.data() +
@@ -69,9 +75,9 @@ std::vector<float> packed_blocks(const cv::Mat& train) {
 cv::Mat simd_distances(const cv::Mat& query, const cv::Mat& train, DistanceKernel kernel) {
   cv::Mat all(query.rows, train.rows, CV_32F);
   if (all.empty()) return all;
-  const std::size_t padded = (train.rows + dk::kLanes - 1) / dk::kLanes * dk::kLanes;
   const std::vector<float> packed = packed_blocks(train);
-  const std::vector<float> q2 = squared_norms(query, query.rows), t2 = squared_norms(train, padded);
+  const std::vector<float> q2 = squared_norms(query, query.rows);
+  const std::vector<float> t2 = squared_norms(train, padded_rows(train.rows));
   dk::Problem p;
   p.query = query.ptr<float>();
   p.query_step = query.step1();

@@ -61,25 +61,40 @@ __attribute__((target("avx2,fma"))) void block_avx2(const Problem& p, int i, int
   }
 }
 
-// One block of R query rows x 16 train rows, one register per query row.
-template <int R>
-__attribute__((target("avx512f"))) void block_avx512(const Problem& p, int i, int block) {
+// The lanes of the block starting at train row `first` that hold a train row.
+__mmask16 valid_lanes(const Problem& p, int first) {
+  const int valid = std::clamp(p.train_rows - first, 0, kLanes);
+  return static_cast<__mmask16>((1u << valid) - 1u);
+}
+
+// B blocks of R query rows x 16 train rows, one register per query row and block.
+template <int R, int B>
+__attribute__((target("avx512f"))) void blocks_avx512(const Problem& p, int i, int block) {
   const float* q[R];
   query_rows<R>(p, i, q);
-  __m512 acc[R];
-  for (int r = 0; r < R; ++r) acc[r] = _mm512_setzero_ps();
-  const float* t = p.packed_train + static_cast<std::size_t>(block) * p.cols * kLanes;
-  for (int k = 0; k < p.cols; ++k, t += kLanes) {
-    const __m512 tk = _mm512_loadu_ps(t);
-    for (int r = 0; r < R; ++r) acc[r] = _mm512_fmadd_ps(_mm512_set1_ps(q[r][k]), tk, acc[r]);
+  __m512 acc[R][B];
+  for (int r = 0; r < R; ++r) {
+    for (int b = 0; b < B; ++b) acc[r][b] = _mm512_setzero_ps();
   }
-  const int first = block * kLanes, valid = std::min(kLanes, p.train_rows - first);
-  const __mmask16 keep = static_cast<__mmask16>((1u << valid) - 1u);
-  const __m512 t2 = _mm512_loadu_ps(p.train_norms + first);
-  for (int r = 0; r < R && i + r < p.query_rows; ++r) {
-    const __m512 q2 = _mm512_set1_ps(p.query_norms[i + r]);
-    _mm512_mask_storeu_ps(p.out + (i + r) * p.out_step + first, keep,
-                          distance_avx512(q2, t2, acc[r]));
+  const std::size_t block_size = static_cast<std::size_t>(p.cols) * kLanes;
+  const float* t = p.packed_train + block * block_size;
+  for (int k = 0; k < p.cols; ++k, t += kLanes) {
+    __m512 tk[B];
+    for (int b = 0; b < B; ++b) tk[b] = _mm512_loadu_ps(t + b * block_size);
+    for (int r = 0; r < R; ++r) {
+      const __m512 qk = _mm512_set1_ps(q[r][k]);
+      for (int b = 0; b < B; ++b) acc[r][b] = _mm512_fmadd_ps(qk, tk[b], acc[r][b]);
+    }
+  }
+  for (int b = 0; b < B; ++b) {
+    const int first = (block + b) * kLanes;
+    const __mmask16 keep = valid_lanes(p, first);
+    const __m512 t2 = _mm512_loadu_ps(p.train_norms + first);
+    for (int r = 0; r < R && i + r < p.query_rows; ++r) {
+      const __m512 q2 = _mm512_set1_ps(p.query_norms[i + r]);
+      _mm512_mask_storeu_ps(p.out + (i + r) * p.out_step + first, keep,
+                            distance_avx512(q2, t2, acc[r][b]));
+    }
   }
 }
 
@@ -98,23 +113,24 @@ __attribute__((target("avx512f"))) bool whole_byte_lanes_avx512(__m512 v) {
   return _mm512_mask_cmp_ps_mask(ok, v, _mm512_set1_ps(255.0f), _CMP_LE_OQ) == 0xffff;
 }
 
-// Panels of train blocks, each swept by every group of R query rows.
-template <int R, typename Block>
-void sweep(const Problem& p, Block block) {
+// Panels of train blocks, each swept by every group of R query rows, B blocks at a time.
+template <int R, int B, typename Blocks>
+void sweep(const Problem& p, Blocks blocks_at) {
   const int blocks = (p.train_rows + kLanes - 1) / kLanes;
   for (int b0 = 0; b0 < blocks; b0 += kPanelBlocks) {
     const int b1 = std::min(blocks, b0 + kPanelBlocks);
     for (int i = 0; i < p.query_rows; i += R) {
-      for (int b = b0; b < b1; ++b) block(p, i, b);
+      for (int b = b0; b < b1; b += B) blocks_at(p, i, b);
     }
   }
 }
 
 }  // namespace
 
-void distances_avx2(const Problem& p) { sweep<4>(p, block_avx2<4>); }
+void distances_avx2(const Problem& p) { sweep<4, 1>(p, block_avx2<4>); }
 
-void distances_avx512(const Problem& p) { sweep<8>(p, block_avx512<8>); }
+// 6 x 32: 12 accumulators hide the FMA latency, 8 loads per 12 FMAs keep within the load ports.
+void distances_avx512(const Problem& p) { sweep<6, 2>(p, blocks_avx512<6, 2>); }
 
 // The values past the last are loaded as zeros, which pass.
 __attribute__((target("avx2"))) bool whole_bytes_avx2(const float* row, int cols) {

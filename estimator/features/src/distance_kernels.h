@@ -8,8 +8,9 @@ namespace omni3d::distance_kernels {
 
 // Train descriptors go in blocks of kLanes, element-interleaved: element k of the block's lane l
 // (train row block * kLanes + l) is at packed_train[(block * cols + k) * kLanes + l]; the rows past
-// the last are zeros.
+// the last are zeros, up to a whole number of kBlockMultiple blocks.
 constexpr int kLanes = 16;
+constexpr int kBlockMultiple = 2;
 
 struct Problem {
   const float* query = nullptr;  // query_rows rows of cols floats, query_step apart
@@ -17,7 +18,7 @@ struct Problem {
   const float* query_norms = nullptr;  // |q|^2 of each query row
   int query_rows = 0;
   const float* packed_train = nullptr;  // as above
-  const float* train_norms = nullptr;   // |t|^2 of each train row, zeros up to the last block's end
+  const float* train_norms = nullptr;   // |t|^2 of each train row, zeros to the packing's end
   int train_rows = 0;
   int cols = 0;
   float* out = nullptr;  // query_rows rows of train_rows distances, out_step floats apart
