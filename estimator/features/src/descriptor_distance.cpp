@@ -1,0 +1,150 @@
+#include "omni3d/features/descriptor_distance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "distance_kernels.h"
+
+namespace omni3d {
+namespace {
+
+namespace dk = distance_kernels;
+
+// The product in Eigen (as compiled for the library's baseline instructions).
+cv::Mat portable_distances(const cv::Mat& query, const cv::Mat& train) {
+  using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  using Map = Eigen::Map<const Rows, 0, Eigen::OuterStride<>>;
+  const Map q(query.ptr<float>(), query.rows, query.cols,
+              Eigen::OuterStride<>(static_cast<Eigen::Index>(query.step1())));
+  const Map t(train.ptr<float>(), train.rows, train.cols,
+              Eigen::OuterStride<>(static_cast<Eigen::Index>(train.step1())));
+  Rows dot = q * t.transpose();
+  const Eigen::VectorXf q2 = q.rowwise().squaredNorm(), t2 = t.rowwise().squaredNorm();
+  cv::Mat all(query.rows, train.rows, CV_32F);
+  for (int i = 0; i < query.rows; ++i) {
+    float* row = all.ptr<float>(i);
+    for (int j = 0; j < train.rows; ++j) {
+      row[j] = std::sqrt(std::max(q2[i] + t2[j] - 2.0f * dot(i, j), 0.0f));
+    }
+  }
+  return all;
+}
+
+bool portable_whole_bytes(const float* row, int cols) {
+  for (int c = 0; c < cols; ++c) {
+    if (!(row[c] >= 0.0f && row[c] <= 255.0f && row[c] == std::floor(row[c]))) return false;
+  }
+  return true;
+}
+
+float squared_norm(const float* row, int cols) {
+  float s = 0.0f;
+  for (int c = 0; c < cols; ++c) s += row[c] * row[c];
+  return s;
+}
+
+std::vector<float> squared_norms(const cv::Mat& d, std::size_t padded_rows) {
+  std::vector<float> norms(padded_rows, 0.0f);
+  for (int r = 0; r < d.rows; ++r) norms[r] = squared_norm(d.ptr<float>(r), d.cols);
+  return norms;
+}
+
+// Train rows padded to dk's packing (distance_kernels.h).
+std::size_t padded_rows(int rows) {
+  constexpr int kRows = dk::kLanes * dk::kBlockMultiple;
+  return static_cast<std::size_t>((rows + kRows - 1) / kRows * kRows);
+}
+
+// The train descriptors in dk's blocks, zero-padded.
+std::vector<float> packed_blocks(const cv::Mat& train) {
+  const std::size_t blocks = padded_rows(train.rows) / dk::kLanes;
+  std::vector<float> packed(blocks * train.cols * dk::kLanes, 0.0f);
+  for (int r = 0; r < train.rows; ++r) {
+    const float* row = train.ptr<float>(r);
+    float* lane = packed.data() +
+                  static_cast<std::size_t>(r / dk::kLanes) * train.cols * dk::kLanes +
+                  r % dk::kLanes;
+    for (int c = 0; c < train.cols; ++c) lane[c * dk::kLanes] = row[c];
+  }
+  return packed;
+}
+
+cv::Mat simd_distances(const cv::Mat& query, const cv::Mat& train, DistanceKernel kernel) {
+  cv::Mat all(query.rows, train.rows, CV_32F);
+  if (all.empty()) return all;
+  const std::vector<float> packed = packed_blocks(train);
+  const std::vector<float> q2 = squared_norms(query, query.rows);
+  const std::vector<float> t2 = squared_norms(train, padded_rows(train.rows));
+  dk::Problem p;
+  p.query = query.ptr<float>();
+  p.query_step = query.step1();
+  p.query_norms = q2.data();
+  p.query_rows = query.rows;
+  p.packed_train = packed.data();
+  p.train_norms = t2.data();
+  p.train_rows = train.rows;
+  p.cols = train.cols;
+  p.out = all.ptr<float>();
+  p.out_step = all.step1();
+  if (kernel == DistanceKernel::kAvx512) {
+    dk::distances_avx512(p);
+  } else {
+    dk::distances_avx2(p);
+  }
+  return all;
+}
+
+std::vector<DistanceKernel> detect_kernels() {
+  std::vector<DistanceKernel> kernels{DistanceKernel::kPortable};
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    kernels.push_back(DistanceKernel::kAvx2);
+  }
+  if (__builtin_cpu_supports("avx512f")) kernels.push_back(DistanceKernel::kAvx512);
+  return kernels;
+}
+
+}  // namespace
+
+std::string to_string(DistanceKernel kernel) {
+  switch (kernel) {
+    case DistanceKernel::kAvx2:
+      return "avx2";
+    case DistanceKernel::kAvx512:
+      return "avx512";
+    case DistanceKernel::kPortable:
+      break;
+  }
+  return "portable";
+}
+
+std::vector<DistanceKernel> available_distance_kernels() {
+  static const std::vector<DistanceKernel> kernels = detect_kernels();
+  return kernels;
+}
+
+DistanceKernel best_distance_kernel() {
+  static const DistanceKernel best = available_distance_kernels().back();
+  return best;
+}
+
+bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel) {
+  if (d.type() != CV_32F || d.cols > 128) return false;
+  for (int r = 0; r < d.rows; ++r) {
+    const float* row = d.ptr<float>(r);
+    const bool whole = kernel == DistanceKernel::kAvx512 ? dk::whole_bytes_avx512(row, d.cols)
+                       : kernel == DistanceKernel::kAvx2 ? dk::whole_bytes_avx2(row, d.cols)
+                                                         : portable_whole_bytes(row, d.cols);
+    if (!whole) return false;
+  }
+  return true;
+}
+
+cv::Mat whole_byte_distances(const cv::Mat& query, const cv::Mat& train, DistanceKernel kernel) {
+  if (kernel == DistanceKernel::kPortable) return portable_distances(query, train);
+  return simd_distances(query, train, kernel);
+}
+
+}  // namespace omni3d
