@@ -20,8 +20,9 @@
 // Argument: 0 SIFT (the default front end), 1 ORB, 2 AKAZE, 3 SIFT with its first octave on the
 // image doubled (OpenCV's own choice, the default front end before; FeatureOptions::sift_upsample),
 // 4 SIFT with 2 scales per octave instead of 3 (FeatureOptions::sift_octave_layers), 5 SIFT by
-// OpenCV's cv::SIFT instead of omni3d's detect_sift (the same features; FeatureOptions::opencv_sift).
-// items_per_second is stereo frames per second (wall clock); CPU time is the process's.
+// OpenCV's cv::SIFT instead of omni3d's detect_sift (the same features;
+// FeatureOptions::opencv_sift). items_per_second is stereo frames per second (wall clock); CPU time
+// is the process's.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

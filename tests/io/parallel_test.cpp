@@ -129,7 +129,8 @@ TEST(Pipelined, AProducerErrorIsRethrownWhereItsItemWouldBeConsumed) {
     if (next == 3) throw EstimationError("item 3");
     return next++;
   };
-  EXPECT_THROW(run_pipelined<int>(produce, [&](int& i) { consumed.push_back(i); }, true, 2),
+  EXPECT_THROW(run_pipelined<int>(
+                   produce, [&](int& i) { consumed.push_back(i); }, true, 2),
                EstimationError);
   EXPECT_EQ(consumed, (std::vector<int>{0, 1, 2}));
 }

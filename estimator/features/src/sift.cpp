@@ -27,6 +27,9 @@ constexpr float kCellScale = 3.f;  // a cell is 3 keypoint scales wide [SIFT_DES
 constexpr float kClip = 0.2f;      // of the norm, each value's cap [SIFT_DESCR_MAG_THR]
 constexpr float kToByte = 512.f;   // [SIFT_INT_DESCR_FCTR]
 constexpr int kDescriptorSize = kWidth * kWidth * kBins;
+// d / 2 as cv::SIFT adds it to the rotated coordinates (a whole number: 2).
+constexpr int kHalfCells = kWidth / 2;
+constexpr auto kHalfWidth = static_cast<float>(kHalfCells);
 
 // The Gaussian scale space L(x, y, sigma) and its differences D (eq 1 of Lowe 2004): per octave
 // s + 3 Gaussian images and s + 2 differences, each octave half the size of the one before.
@@ -130,7 +133,7 @@ bool refine_extremum(const ScaleSpace& s, const SiftParameters& p, int octave, i
     xr = -X[1];
     xc = -X[0];
     if (std::abs(xi) < 0.5f && std::abs(xr) < 0.5f && std::abs(xc) < 0.5f) break;
-    constexpr float kFar = static_cast<float>(std::numeric_limits<int>::max() / 3);
+    constexpr float kFar = static_cast<float>(std::numeric_limits<int>::max()) / 3;
     if (std::abs(xi) > kFar || std::abs(xr) > kFar || std::abs(xc) > kFar) return false;
     c += cvRound(xc);
     r += cvRound(xr);
@@ -322,7 +325,9 @@ void slab(float a, float b, int* first, int* last) {
     if (!(b > lo - 1 && b < hi + 1)) *last = *first - 1;
     return;
   }
-  float j0 = (lo - b) / a, j1 = (hi - b) / a;
+  // Clamped far beyond any window (radius <= the image's diagonal) so that the casts are defined.
+  constexpr float kFar = 1 << 24;
+  float j0 = std::clamp((lo - b) / a, -kFar, kFar), j1 = std::clamp((hi - b) / a, -kFar, kFar);
   if (j0 > j1) std::swap(j0, j1);
   *first = std::max(*first, static_cast<int>(std::floor(j0)) - 1);
   *last = std::min(*last, static_cast<int>(std::ceil(j1)) + 1);
@@ -332,8 +337,8 @@ void slab(float a, float b, int* first, int* last) {
 // the gradient, the rotated cell coordinates and the Gaussian weight's exponent, and whether the
 // sample falls inside the 4 x 4 cells (one pass, vectorised; the outside ones are skipped later).
 struct WindowSamples {
-  float* __restrict dx, * __restrict dy, * __restrict weight, * __restrict row_bin, * __restrict col_bin;
-  float* __restrict inside;  // 1 inside, 0 outside
+  float *dx, *dy, *weight, *row_bin, *col_bin;
+  float* inside;  // 1 inside, 0 outside
 };
 void window_row(const cv::Mat& image, int r, int x, int i, int first, int count, float cos_t,
                 float sin_t, float exp_scale, const WindowSamples& out) {
@@ -346,7 +351,7 @@ void window_row(const cv::Mat& image, int r, int x, int i, int first, int count,
   constexpr int lanes = cv::v_float32::nlanes;
   const cv::v_float32 v_cos = cv::vx_setall_f32(cos_t), v_sin = cv::vx_setall_f32(sin_t);
   const cv::v_float32 v_fi_sin = cv::vx_setall_f32(fi_sin), v_fi_cos = cv::vx_setall_f32(fi_cos);
-  const cv::v_float32 v_half = cv::vx_setall_f32(d / 2), v_point5 = cv::vx_setall_f32(0.5f);
+  const cv::v_float32 v_half = cv::vx_setall_f32(kHalfWidth), v_point5 = cv::vx_setall_f32(0.5f);
   const cv::v_float32 v_low = cv::vx_setall_f32(-1), v_high = cv::vx_setall_f32(d);
   const cv::v_float32 v_scale = cv::vx_setall_f32(exp_scale), v_one = cv::vx_setall_f32(1);
   int steps[lanes];
@@ -366,8 +371,8 @@ void window_row(const cv::Mat& image, int r, int x, int i, int first, int count,
   for (; t < count; ++t) {
     const auto j = static_cast<float>(first + t);
     const float c_rot = j * cos_t - fi_sin, r_rot = j * sin_t + fi_cos;
-    const float rbin = r_rot + d / 2 - 0.5f, cbin = c_rot + d / 2 - 0.5f;
-    out.inside[t] = (rbin > -1) & (rbin < d) & (cbin > -1) & (cbin < d) ? 1.f : 0.f;
+    const float rbin = r_rot + kHalfWidth - 0.5f, cbin = c_rot + kHalfWidth - 0.5f;
+    out.inside[t] = ((rbin > -1) & (rbin < d) & (cbin > -1) & (cbin < d)) ? 1.f : 0.f;
     out.row_bin[t] = rbin;
     out.col_bin[t] = cbin;
     out.weight[t] = (c_rot * c_rot + r_rot * r_rot) * exp_scale;
@@ -410,7 +415,7 @@ Spread spread(float rbin, float cbin, float obin, float mag) {
   obin -= static_cast<float>(o0);
   if (o0 < 0) o0 += n;
   if (o0 >= n) o0 -= n;
-  Spread s;
+  Spread s{};
   const float v_r1 = mag * rbin, v_r0 = mag - v_r1;
   const float v_rc11 = v_r1 * cbin, v_rc10 = v_r1 - v_rc11;
   const float v_rc01 = v_r0 * cbin, v_rc00 = v_r0 - v_rc01;
@@ -470,8 +475,9 @@ void accumulate(const Samples& in, int count, float ori, float* hist) {
     cv::v_store(idx, ((r0 + v_one) * v_d2 + c0 + v_one) * v_n2 + o0);
     for (int l = 0; l < lanes; ++l) {
       for (int b = 0; b < 4; ++b) {
-        float* bins = hist + idx[l] + kSpreadOffsets[2 * b];
-        cv::v_store_low(bins, cv::v_load_low(bins) + cv::v_load_low(pairs[b] + 2 * l));
+        float* bins = hist + idx[l] + kSpreadOffsets[static_cast<std::size_t>(2 * b)];
+        cv::v_store_low(bins, cv::v_load_low(bins) +
+                                  cv::v_load_low(pairs[b] + static_cast<std::ptrdiff_t>(2 * l)));
       }
     }
   }
@@ -511,8 +517,8 @@ void describe(const cv::Mat& image, cv::Point2f ptf, float ori, float scl, float
     const int r = pt.y + i;
     if (r <= 0 || r >= image.rows - 1) continue;
     int first = std::max(-radius, 1 - pt.x), last = std::min(radius, image.cols - 2 - pt.x);
-    slab(sin_t, static_cast<float>(i) * cos_t + d / 2 - 0.5f, &first, &last);
-    slab(cos_t, -static_cast<float>(i) * sin_t + d / 2 - 0.5f, &first, &last);
+    slab(sin_t, static_cast<float>(i) * cos_t + kHalfWidth - 0.5f, &first, &last);
+    slab(cos_t, -static_cast<float>(i) * sin_t + kHalfWidth - 0.5f, &first, &last);
     if (last < first) continue;
     window_row(image, r, pt.x, i, first, last - first + 1, cos_t, sin_t, exp_scale,
                WindowSamples{X.data() + k, Y.data() + k, W.data() + k, row_bin.data() + k,
@@ -552,8 +558,9 @@ void describe(const cv::Mat& image, cv::Point2f ptf, float ori, float scl, float
 std::string SiftParameters::invalid_reason() const {
   if (max_features < 0) return "max_features must be >= 0";
   if (octave_layers < 1 || octave_layers > 8) return "octave_layers must be in [1, 8]";
-  if (!(contrast_threshold >= 0 && contrast_threshold < 1))
+  if (!(contrast_threshold >= 0 && contrast_threshold < 1)) {
     return "contrast_threshold must be in [0, 1)";
+  }
   if (!(edge_threshold > 0)) return "edge_threshold must be > 0";
   if (!(sigma > 0 && sigma < 16)) return "sigma must be in (0, 16)";
   return "";

@@ -12,7 +12,7 @@
 //       features: sift      max_features: 2000     init: absolute_pose     noncentral: false
 //       sift_upsample: false                       # SIFT's first octave on the image doubled
 //       sift_octave_layers: 3                      # SIFT's scales per octave (2: faster, worse)
-//       opencv_sift: false                         # cv::SIFT instead of omni3d's (the same, slower)
+//       opencv_sift: false                         # cv::SIFT (the same features, slower)
 //       window: 5           compare_init: true     # also run the paper's essential init
 //       loop_closure: false                        # place recognition, pose graph, global BA
 //       rpe_lengths: [2, 5, 10]
