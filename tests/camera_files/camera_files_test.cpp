@@ -1,6 +1,7 @@
 // Conversions to OpenCV omnidir and Kalibr: the same point gives the same pixel as
 // cv::omnidir::projectPoints, files round-trip exactly, and what cannot be converted is an error.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -137,7 +138,8 @@ class CameraFilesTest : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            ("omni3d_camera_files_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }

@@ -1,6 +1,7 @@
 #pragma once
 // A fresh folder per test under the system's temporary folder, made the working directory for
-// the test's duration (each test runs in its own process under ctest).
+// the test's duration (each test runs in its own process under ctest; the PID in its name keeps
+// two checkouts' runs of one test apart).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,7 +18,8 @@ class TempFolderTest : public ::testing::Test {
     previous_ = std::filesystem::current_path();
     dir_ = std::filesystem::temp_directory_path() /
            ("omni3d_io_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     std::filesystem::current_path(dir_);

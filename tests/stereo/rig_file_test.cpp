@@ -1,6 +1,7 @@
 #include "omni3d/stereo/rig_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,7 +12,8 @@ namespace omni3d {
 namespace {
 
 std::filesystem::path temp_file(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "omni3d_rig_file_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("omni3d_rig_file_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }
