@@ -163,7 +163,8 @@ void BM_TemporalMatch(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// Arguments: kernel (DistanceKernel: 0 portable, 1 AVX2, 2 AVX-512), descriptors per set: every
+// Arguments: kernel (DistanceKernel: 0 portable, 1 AVX2, 2 AVX-512, 3 AVX-512 VNNI), descriptors
+// per set: every
 // distance between two sets of random whole-byte descriptors of 128 (SIFT's), no sequence needed.
 void BM_WholeByteDistances(benchmark::State& state) {
   const auto kernel = static_cast<DistanceKernel>(state.range(0));
@@ -327,7 +328,7 @@ void matching_arguments(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_StereoMatch)->Apply(matching_arguments);
 BENCHMARK(BM_TemporalMatch)->Apply(matching_arguments);
 BENCHMARK(BM_WholeByteDistances)
-    ->ArgsProduct({{0, 1, 2}, {500, 2000}})
+    ->ArgsProduct({{0, 1, 2, 3}, {500, 2000}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

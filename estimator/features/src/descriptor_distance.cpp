@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -97,12 +98,72 @@ cv::Mat simd_distances(const cv::Mat& query, const cv::Mat& train, DistanceKerne
   return all;
 }
 
+// The train descriptors as dk's byte quads (distance_kernels.h), and 128 sum(t) of each.
+std::vector<std::uint8_t> packed_byte_blocks(const cv::Mat& train, int quads,
+                                             std::vector<std::int32_t>& offsets) {
+  const std::size_t padded = padded_rows(train.rows);
+  std::vector<std::uint8_t> packed(padded * quads * 4, 0);
+  offsets.assign(padded, 0);
+  for (int r = 0; r < train.rows; ++r) {
+    const float* row = train.ptr<float>(r);
+    std::uint8_t* lane =
+        packed.data() +
+        (static_cast<std::size_t>(r / dk::kLanes) * quads * dk::kLanes + r % dk::kLanes) * 4;
+    for (int c = 0; c < train.cols; ++c) {
+      const auto value = static_cast<std::uint8_t>(row[c]);
+      lane[(c / 4) * dk::kLanes * 4 + c % 4] = value;
+      offsets[r] += 128 * value;
+    }
+  }
+  return packed;
+}
+
+// The query descriptors less 128 as signed bytes, four to an int32 (zeros past the last).
+std::vector<std::int32_t> query_byte_quads(const cv::Mat& query, int quads) {
+  std::vector<std::int32_t> out(static_cast<std::size_t>(query.rows) * quads, 0);
+  for (int r = 0; r < query.rows; ++r) {
+    const float* row = query.ptr<float>(r);
+    auto* bytes = reinterpret_cast<std::int8_t*>(out.data() + static_cast<std::size_t>(r) * quads);
+    for (int c = 0; c < query.cols; ++c) {
+      bytes[c] = static_cast<std::int8_t>(static_cast<int>(row[c]) - 128);
+    }
+  }
+  return out;
+}
+
+cv::Mat byte_distances(const cv::Mat& query, const cv::Mat& train) {
+  cv::Mat all(query.rows, train.rows, CV_32F);
+  if (all.empty()) return all;
+  const int quads = (train.cols + 3) / 4;
+  std::vector<std::int32_t> offsets;
+  const std::vector<std::uint8_t> packed = packed_byte_blocks(train, quads, offsets);
+  const std::vector<std::int32_t> q = query_byte_quads(query, quads);
+  const std::vector<float> q2 = squared_norms(query, query.rows);
+  const std::vector<float> t2 = squared_norms(train, padded_rows(train.rows));
+  dk::ByteProblem p;
+  p.query_quads = q.data();
+  p.query_norms = q2.data();
+  p.query_rows = query.rows;
+  p.packed_train = packed.data();
+  p.train_offsets = offsets.data();
+  p.train_norms = t2.data();
+  p.train_rows = train.rows;
+  p.quads = quads;
+  p.out = all.ptr<float>();
+  p.out_step = all.step1();
+  dk::distances_avx512_vnni(p);
+  return all;
+}
+
 std::vector<DistanceKernel> detect_kernels() {
   std::vector<DistanceKernel> kernels{DistanceKernel::kPortable};
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
     kernels.push_back(DistanceKernel::kAvx2);
   }
-  if (__builtin_cpu_supports("avx512f")) kernels.push_back(DistanceKernel::kAvx512);
+  if (__builtin_cpu_supports("avx512f")) {
+    kernels.push_back(DistanceKernel::kAvx512);
+    if (__builtin_cpu_supports("avx512vnni")) kernels.push_back(DistanceKernel::kAvx512Vnni);
+  }
   return kernels;
 }
 
@@ -114,6 +175,8 @@ std::string to_string(DistanceKernel kernel) {
       return "avx2";
     case DistanceKernel::kAvx512:
       return "avx512";
+    case DistanceKernel::kAvx512Vnni:
+      return "avx512vnni";
     case DistanceKernel::kPortable:
       break;
   }
@@ -134,7 +197,8 @@ bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel) {
   if (d.type() != CV_32F || d.cols > 128) return false;
   for (int r = 0; r < d.rows; ++r) {
     const float* row = d.ptr<float>(r);
-    const bool whole = kernel == DistanceKernel::kAvx512 ? dk::whole_bytes_avx512(row, d.cols)
+    const bool whole = kernel == DistanceKernel::kAvx512 || kernel == DistanceKernel::kAvx512Vnni
+                           ? dk::whole_bytes_avx512(row, d.cols)
                        : kernel == DistanceKernel::kAvx2 ? dk::whole_bytes_avx2(row, d.cols)
                                                          : portable_whole_bytes(row, d.cols);
     if (!whole) return false;
@@ -143,8 +207,14 @@ bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel) {
 }
 
 cv::Mat whole_byte_distances(const cv::Mat& query, const cv::Mat& train, DistanceKernel kernel) {
-  if (kernel == DistanceKernel::kPortable) return portable_distances(query, train);
-  return simd_distances(query, train, kernel);
+  switch (kernel) {
+    case DistanceKernel::kPortable:
+      return portable_distances(query, train);
+    case DistanceKernel::kAvx512Vnni:
+      return byte_distances(query, train);
+    default:
+      return simd_distances(query, train, kernel);
+  }
 }
 
 }  // namespace omni3d

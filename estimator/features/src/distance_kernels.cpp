@@ -62,8 +62,8 @@ __attribute__((target("avx2,fma"))) void block_avx2(const Problem& p, int i, int
 }
 
 // The lanes of the block starting at train row `first` that hold a train row.
-__mmask16 valid_lanes(const Problem& p, int first) {
-  const int valid = std::clamp(p.train_rows - first, 0, kLanes);
+__mmask16 valid_lanes(int train_rows, int first) {
+  const int valid = std::clamp(train_rows - first, 0, kLanes);
   return static_cast<__mmask16>((1u << valid) - 1u);
 }
 
@@ -88,12 +88,47 @@ __attribute__((target("avx512f"))) void blocks_avx512(const Problem& p, int i, i
   }
   for (int b = 0; b < B; ++b) {
     const int first = (block + b) * kLanes;
-    const __mmask16 keep = valid_lanes(p, first);
+    const __mmask16 keep = valid_lanes(p.train_rows, first);
     const __m512 t2 = _mm512_loadu_ps(p.train_norms + first);
     for (int r = 0; r < R && i + r < p.query_rows; ++r) {
       const __m512 q2 = _mm512_set1_ps(p.query_norms[i + r]);
       _mm512_mask_storeu_ps(p.out + (i + r) * p.out_step + first, keep,
                             distance_avx512(q2, t2, acc[r][b]));
+    }
+  }
+}
+
+// B blocks of R query rows x 16 train rows from byte products, one register per row and block.
+template <int R, int B>
+__attribute__((target("avx512f,avx512vnni"))) void byte_blocks_avx512(const ByteProblem& p, int i,
+                                                                      int block) {
+  const std::int32_t* q[R];
+  for (int r = 0; r < R; ++r) q[r] = p.query_quads + std::min(i + r, p.query_rows - 1) * p.quads;
+  __m512i acc[R][B];
+  for (int r = 0; r < R; ++r) {
+    for (int b = 0; b < B; ++b) acc[r][b] = _mm512_setzero_si512();
+  }
+  const std::size_t block_size = static_cast<std::size_t>(p.quads) * kLanes * 4;
+  const std::uint8_t* t = p.packed_train + block * block_size;
+  for (int kk = 0; kk < p.quads; ++kk, t += kLanes * 4) {
+    __m512i tk[B];
+    for (int b = 0; b < B; ++b) tk[b] = _mm512_loadu_si512(t + b * block_size);
+    for (int r = 0; r < R; ++r) {
+      const __m512i qk = _mm512_set1_epi32(q[r][kk]);
+      for (int b = 0; b < B; ++b) acc[r][b] = _mm512_dpbusd_epi32(acc[r][b], tk[b], qk);
+    }
+  }
+  const __m512 zero = _mm512_setzero_ps();
+  for (int b = 0; b < B; ++b) {
+    const int first = (block + b) * kLanes;
+    const __mmask16 keep = valid_lanes(p.train_rows, first);
+    const __m512 t2 = _mm512_loadu_ps(p.train_norms + first);
+    const __m512i offset = _mm512_loadu_si512(p.train_offsets + first);
+    for (int r = 0; r < R && i + r < p.query_rows; ++r) {
+      const __m512 q2 = _mm512_set1_ps(p.query_norms[i + r]);
+      const __m512 dot = _mm512_mask_cvtepi32_ps(zero, 0xffff, _mm512_add_epi32(acc[r][b], offset));
+      _mm512_mask_storeu_ps(p.out + (i + r) * p.out_step + first, keep,
+                            distance_avx512(q2, t2, dot));
     }
   }
 }
@@ -114,8 +149,8 @@ __attribute__((target("avx512f"))) bool whole_byte_lanes_avx512(__m512 v) {
 }
 
 // Panels of train blocks, each swept by every group of R query rows, B blocks at a time.
-template <int R, int B, typename Blocks>
-void sweep(const Problem& p, Blocks blocks_at) {
+template <int R, int B, typename Task, typename Blocks>
+void sweep(const Task& p, Blocks blocks_at) {
   const int blocks = (p.train_rows + kLanes - 1) / kLanes;
   for (int b0 = 0; b0 < blocks; b0 += kPanelBlocks) {
     const int b1 = std::min(blocks, b0 + kPanelBlocks);
@@ -131,6 +166,8 @@ void distances_avx2(const Problem& p) { sweep<4, 1>(p, block_avx2<4>); }
 
 // 6 x 32: 12 accumulators hide the FMA latency, 8 loads per 12 FMAs keep within the load ports.
 void distances_avx512(const Problem& p) { sweep<6, 2>(p, blocks_avx512<6, 2>); }
+
+void distances_avx512_vnni(const ByteProblem& p) { sweep<6, 2>(p, byte_blocks_avx512<6, 2>); }
 
 // The values past the last are loaded as zeros, which pass.
 __attribute__((target("avx2"))) bool whole_bytes_avx2(const float* row, int cols) {

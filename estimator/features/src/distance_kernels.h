@@ -3,6 +3,7 @@
 // own with no Eigen in it: each function carries its own target attribute, so that nothing
 // inline is compiled for two instruction sets.
 #include <cstddef>
+#include <cstdint>
 
 namespace omni3d::distance_kernels {
 
@@ -25,9 +26,28 @@ struct Problem {
   std::size_t out_step = 0;
 };
 
+// The same for AVX-512 VNNI's byte products (vpdpbusd: unsigned bytes times signed bytes, four
+// to a 32-bit lane): q.t = t.(q - 128) + 128 sum(t), every term a whole number, so the same dots.
+// Train rows as bytes in blocks of kLanes, four elements (a quad) to a lane: quad kk of the block's
+// lane l at packed_train[((block * quads + kk) * kLanes + l) * 4], zeros past the last row and
+// element, whole kBlockMultiple blocks.
+struct ByteProblem {
+  const std::int32_t* query_quads = nullptr;  // query_rows x quads: (q - 128) as 4 signed bytes
+  const float* query_norms = nullptr;
+  int query_rows = 0;
+  const std::uint8_t* packed_train = nullptr;
+  const std::int32_t* train_offsets = nullptr;  // 128 sum(t) of each train row, zeros to the end
+  const float* train_norms = nullptr;           // as in Problem
+  int train_rows = 0;
+  int quads = 0;  // elements / 4, rounded up
+  float* out = nullptr;
+  std::size_t out_step = 0;
+};
+
 // out(i, j) = sqrt(max(|q_i|^2 + |t_j|^2 - 2 q_i.t_j, 0)), the dot products in float.
-void distances_avx2(const Problem& p);    // needs AVX2 and FMA
-void distances_avx512(const Problem& p);  // needs AVX-512F
+void distances_avx2(const Problem& p);             // needs AVX2 and FMA
+void distances_avx512(const Problem& p);           // needs AVX-512F
+void distances_avx512_vnni(const ByteProblem& p);  // needs AVX-512F and AVX-512 VNNI
 
 // Whether every one of `cols` values is a whole number in 0..255 (NaN is not).
 bool whole_bytes_avx2(const float* row, int cols);    // needs AVX2

@@ -3,7 +3,8 @@
 // numbers 0..255 stored as floats, at most 128 of them), from |a|^2 + |b|^2 - 2 a.b: each product
 // and partial sum is a whole number below 2^24, exact in float in any order, so every kernel below
 // gives cv::batchDistance's distances to the bit. The kernel is chosen at run time from the CPU's
-// instructions (AVX-512F, AVX2 with FMA, or the portable Eigen product).
+// instructions (AVX-512 VNNI's byte products, AVX-512F, AVX2 with FMA, or the portable Eigen
+// product).
 //
 //   if (whole_byte_descriptors(q) && whole_byte_descriptors(t)) {
 //     cv::Mat d = whole_byte_distances(q, t);  // d.at<float>(i, j) = |q.row(i) - t.row(j)|
@@ -15,7 +16,8 @@
 
 namespace omni3d {
 
-enum class DistanceKernel { kPortable, kAvx2, kAvx512 };
+// kAvx512Vnni: the dot products from byte products in 32-bit whole numbers (as exact).
+enum class DistanceKernel { kPortable, kAvx2, kAvx512, kAvx512Vnni };
 std::string to_string(DistanceKernel kernel);
 
 // The kernels this CPU runs, the portable one first.
