@@ -12,6 +12,7 @@
 #include "omni3d/features/features.h"
 #include "omni3d/features/stereo_matching.h"
 #include "omni3d/features/temporal_matching.h"
+#include "omni3d/geometry/essential.h"
 #include "synthetic_track.h"
 
 namespace omni3d {
@@ -290,6 +291,43 @@ TEST(FrontEnd, AMaskOfOneCandidatePerFeatureMatchesEachPairWhereverItSits) {
     expected.emplace_back(i, j);
   }
   EXPECT_EQ(mutual_ratio_matches(query, train, cv::NORM_L2, 0.8, mask), expected);
+}
+
+SensorFeatures random_bearings(int n, std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  SensorFeatures f;
+  f.keypoints.resize(n);
+  for (int i = 0; i < n; ++i)
+    f.bearings.push_back(Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized());
+  return f;
+}
+
+// The candidates of every kernel are eq 16's gate as first written (Eigen's dot product of the
+// plane's normal and the bearing), for counts that end inside and on an 8-lane register.
+TEST(FrontEnd, EveryKernelsEpipolarCandidatesAreTheGateAsWritten) {
+  std::mt19937_64 rng(23);
+  const Rigid3d high_from_low(
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d(1, 2, 3).normalized())),
+      Eigen::Vector3d(0.01, -0.02, 0.1));
+  const double max_angle = 0.2;  // wide: many pairs either side of the gate
+  for (const int n : {1, 7, 8, 9, 333}) {
+    const SensorFeatures low = random_bearings(40, rng), high = random_bearings(n, rng);
+    const Eigen::Matrix3d e = essential_from_pose(high_from_low);
+    cv::Mat expected(low.size(), high.size(), CV_8U);
+    for (int i = 0; i < low.size(); ++i) {
+      const Eigen::Vector3d normal = (e * low.bearings[i]).normalized();
+      for (int j = 0; j < high.size(); ++j) {
+        expected.at<uchar>(i, j) = std::abs(normal.dot(high.bearings[j])) <= std::sin(max_angle);
+      }
+    }
+    const int allowed = cv::countNonZero(expected);
+    EXPECT_GT(allowed, 0);
+    EXPECT_LT(allowed, expected.total());
+    for (const DistanceKernel k : available_distance_kernels()) {
+      const cv::Mat mask = epipolar_candidates(low, high, high_from_low, max_angle, k);
+      EXPECT_EQ(cv::countNonZero(mask != expected), 0) << to_string(k) << " " << n;
+    }
+  }
 }
 
 // The matches of a subset of the query features (a keyframe's features with a landmark) are the

@@ -160,7 +160,8 @@ std::vector<DistanceKernel> detect_kernels() {
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
     kernels.push_back(DistanceKernel::kAvx2);
   }
-  if (__builtin_cpu_supports("avx512f")) {
+  // (BMI2 for the epipolar band's bytes, distance_kernels.h; every AVX-512 CPU has it.)
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("bmi2")) {
     kernels.push_back(DistanceKernel::kAvx512);
     if (__builtin_cpu_supports("avx512vnni")) kernels.push_back(DistanceKernel::kAvx512Vnni);
   }

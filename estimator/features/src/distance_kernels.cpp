@@ -3,6 +3,8 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace omni3d::distance_kernels {
 namespace {
@@ -186,6 +188,34 @@ __attribute__((target("avx512f"))) bool whole_bytes_avx512(const float* row, int
     if (!whole_byte_lanes_avx512(_mm512_maskz_loadu_ps(load, row + c))) return false;
   }
   return true;
+}
+
+// a * b and a + b rounded to nearest by the rounding forms of the intrinsics, which the compiler
+// never fuses into a multiply-add (masked, every lane set: see distance_avx512).
+constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+__attribute__((target("avx512f"))) __m512d mul_avx512(__m512d a, __m512d b) {
+  return _mm512_mask_mul_round_pd(_mm512_setzero_pd(), 0xff, a, b, kNearest);
+}
+__attribute__((target("avx512f"))) __m512d add_avx512(__m512d a, __m512d b) {
+  return _mm512_mask_add_round_pd(_mm512_setzero_pd(), 0xff, a, b, kNearest);
+}
+
+__attribute__((target("avx512f,bmi2"))) void plane_band_avx512(const double normal[3],
+                                                               const double* x, const double* y,
+                                                               const double* z, int n,
+                                                               double max_abs, unsigned char* row) {
+  const __m512d nx = _mm512_set1_pd(normal[0]), ny = _mm512_set1_pd(normal[1]);
+  const __m512d nz = _mm512_set1_pd(normal[2]), limit = _mm512_set1_pd(max_abs);
+  for (int j = 0; j < n; j += 8) {
+    const int left = std::min(8, n - j);
+    const auto load = static_cast<__mmask8>((1u << left) - 1u);
+    const __m512d xy = add_avx512(mul_avx512(nx, _mm512_maskz_loadu_pd(load, x + j)),
+                                  mul_avx512(ny, _mm512_maskz_loadu_pd(load, y + j)));
+    const __m512d d = add_avx512(xy, mul_avx512(nz, _mm512_maskz_loadu_pd(load, z + j)));
+    const __mmask8 in = _mm512_mask_cmp_pd_mask(load, _mm512_abs_pd(d), limit, _CMP_LE_OQ);
+    const std::uint64_t bytes = _pdep_u64(in, 0x0101010101010101ull);  // bit k -> byte k
+    std::memcpy(row + j, &bytes, left);
+  }
 }
 
 }  // namespace omni3d::distance_kernels

@@ -49,6 +49,11 @@ void distances_avx2(const Problem& p);             // needs AVX2 and FMA
 void distances_avx512(const Problem& p);           // needs AVX-512F
 void distances_avx512_vnni(const ByteProblem& p);  // needs AVX-512F and AVX-512 VNNI
 
+// row[j] = |(normal[0] x[j] + normal[1] y[j]) + normal[2] z[j]| <= max_abs, j < n, in doubles
+// rounded as written (no fused multiply-add): the bits of the portable loop.
+void plane_band_avx512(const double normal[3], const double* x, const double* y, const double* z,
+                       int n, double max_abs, unsigned char* row);  // needs AVX-512F and BMI2
+
 // Whether every one of `cols` values is a whole number in 0..255 (NaN is not).
 bool whole_bytes_avx2(const float* row, int cols);    // needs AVX2
 bool whole_bytes_avx512(const float* row, int cols);  // needs AVX-512F

@@ -17,6 +17,8 @@
 #include "omni3d/geometry/essential.h"
 #include "omni3d/geometry/triangulation.h"
 
+#include "distance_kernels.h"
+
 namespace omni3d {
 namespace {
 
@@ -139,34 +141,6 @@ void check_descriptors(const cv::Mat& query, const cv::Mat& train, int norm_type
   }
 }
 
-// Non-zero where eq 16's angle between the high bearing (column) and the epipolar plane of the low
-// one (row) is at most `max_angle`: |sin| of it, as asin is monotonic. The high bearings'
-// coordinates in one array each, so that the rows vectorise; the dot product in Eigen's order, (x +
-// y) + z.
-cv::Mat epipolar_candidates(const SensorFeatures& low, const SensorFeatures& high,
-                            const Rigid3d& high_from_low, double max_angle) {
-  const Eigen::Matrix3d e = essential_from_pose(high_from_low);
-  const double max_sin = std::sin(max_angle);
-  const int n = high.size();
-  std::vector<double> x(n), y(n), z(n);
-  for (int j = 0; j < n; ++j) {
-    x[j] = high.bearings[j].x();
-    y[j] = high.bearings[j].y();
-    z[j] = high.bearings[j].z();
-  }
-  cv::Mat mask(low.size(), high.size(), CV_8U);
-  for (int i = 0; i < low.size(); ++i) {
-    const Eigen::Vector3d normal = (e * low.bearings[i]).normalized();  // N2 of eq 16
-    const double nx = normal.x(), ny = normal.y(), nz = normal.z();
-    unsigned char* __restrict row = mask.ptr<unsigned char>(i);
-    const double *xs = x.data(), *ys = y.data(), *zs = z.data();
-    for (int j = 0; j < n; ++j) {
-      row[j] = std::abs((nx * xs[j] + ny * ys[j]) + nz * zs[j]) <= max_sin;
-    }
-  }
-  return mask;
-}
-
 }  // namespace
 
 // Every allowed pair's distance is computed once and offered to both directions, so that the
@@ -253,6 +227,38 @@ std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
     }
   }
   return matches;
+}
+
+// The high bearings' coordinates in one array each, so that the rows vectorise; the dot product in
+// Eigen's order, (x + y) + z.
+cv::Mat epipolar_candidates(const SensorFeatures& low, const SensorFeatures& high,
+                            const Rigid3d& high_from_low, double max_angle, DistanceKernel kernel) {
+  const Eigen::Matrix3d e = essential_from_pose(high_from_low);
+  const double max_sin = std::sin(max_angle);  // |sin| of eq 16's angle: asin is monotonic
+  const int n = high.size();
+  std::vector<double> x(n), y(n), z(n);
+  for (int j = 0; j < n; ++j) {
+    x[j] = high.bearings[j].x();
+    y[j] = high.bearings[j].y();
+    z[j] = high.bearings[j].z();
+  }
+  const bool avx512 = kernel == DistanceKernel::kAvx512 || kernel == DistanceKernel::kAvx512Vnni;
+  cv::Mat mask(low.size(), n, CV_8U);
+  for (int i = 0; i < low.size(); ++i) {
+    const Eigen::Vector3d normal = (e * low.bearings[i]).normalized();  // N2 of eq 16
+    unsigned char* __restrict row = mask.ptr<unsigned char>(i);
+    if (avx512) {
+      distance_kernels::plane_band_avx512(normal.data(), x.data(), y.data(), z.data(), n, max_sin,
+                                          row);
+      continue;
+    }
+    const double nx = normal.x(), ny = normal.y(), nz = normal.z();
+    const double *xs = x.data(), *ys = y.data(), *zs = z.data();
+    for (int j = 0; j < n; ++j) {
+      row[j] = std::abs((nx * xs[j] + ny * ys[j]) + nz * zs[j]) <= max_sin;
+    }
+  }
+  return mask;
 }
 
 StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high,

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "omni3d/features/descriptor_distance.h"
 #include "omni3d/features/features.h"
 #include "omni3d/model/rigid3.h"
 
@@ -28,6 +29,13 @@ struct StereoMatch {
   Eigen::Vector3d point_in_low = Eigen::Vector3d::Zero();
 };
 using StereoMatches = std::vector<StereoMatch>;
+
+// match_stereo's candidates: rows low features, columns high ones, 1 where eq 16's angle is at most
+// max_angle, else 0; by `kernel`'s instructions (one of available_distance_kernels()), the same
+// from each.
+cv::Mat epipolar_candidates(const SensorFeatures& low, const SensorFeatures& high,
+                            const Rigid3d& high_from_low, double max_angle,
+                            DistanceKernel kernel = best_distance_kernel());
 
 StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high,
                            const Rigid3d& high_from_low, int norm_type,
