@@ -200,22 +200,32 @@ __attribute__((target("avx512f"))) __m512d add_avx512(__m512d a, __m512d b) {
   return _mm512_mask_add_round_pd(_mm512_setzero_pd(), 0xff, a, b, kNearest);
 }
 
+// The band's bits of 8 bearings (those of `load`) as 0 / 1 bytes.
+__attribute__((target("avx512f,bmi2"))) std::uint64_t plane_band_bytes(
+    __m512d nx, __m512d ny, __m512d nz, __m512d limit, const double* x, const double* y,
+    const double* z, __mmask8 load) {
+  const __m512d xy = add_avx512(mul_avx512(nx, _mm512_maskz_loadu_pd(load, x)),
+                                mul_avx512(ny, _mm512_maskz_loadu_pd(load, y)));
+  const __m512d d = add_avx512(xy, mul_avx512(nz, _mm512_maskz_loadu_pd(load, z)));
+  const __mmask8 in = _mm512_mask_cmp_pd_mask(load, _mm512_abs_pd(d), limit, _CMP_LE_OQ);
+  return _pdep_u64(in, 0x0101010101010101ull);  // bit k -> byte k
+}
+
 __attribute__((target("avx512f,bmi2"))) void plane_band_avx512(const double normal[3],
                                                                const double* x, const double* y,
                                                                const double* z, int n,
                                                                double max_abs, unsigned char* row) {
   const __m512d nx = _mm512_set1_pd(normal[0]), ny = _mm512_set1_pd(normal[1]);
   const __m512d nz = _mm512_set1_pd(normal[2]), limit = _mm512_set1_pd(max_abs);
-  for (int j = 0; j < n; j += 8) {
-    const int left = std::min(8, n - j);
-    const auto load = static_cast<__mmask8>((1u << left) - 1u);
-    const __m512d xy = add_avx512(mul_avx512(nx, _mm512_maskz_loadu_pd(load, x + j)),
-                                  mul_avx512(ny, _mm512_maskz_loadu_pd(load, y + j)));
-    const __m512d d = add_avx512(xy, mul_avx512(nz, _mm512_maskz_loadu_pd(load, z + j)));
-    const __mmask8 in = _mm512_mask_cmp_pd_mask(load, _mm512_abs_pd(d), limit, _CMP_LE_OQ);
-    const std::uint64_t bytes = _pdep_u64(in, 0x0101010101010101ull);  // bit k -> byte k
-    std::memcpy(row + j, &bytes, left);
+  int j = 0;
+  for (; j + 8 <= n; j += 8) {
+    const std::uint64_t bytes = plane_band_bytes(nx, ny, nz, limit, x + j, y + j, z + j, 0xff);
+    std::memcpy(row + j, &bytes, sizeof bytes);
   }
+  if (j == n) return;
+  const auto load = static_cast<__mmask8>((1u << (n - j)) - 1u);
+  const std::uint64_t bytes = plane_band_bytes(nx, ny, nz, limit, x + j, y + j, z + j, load);
+  std::memcpy(row + j, &bytes, n - j);
 }
 
 }  // namespace omni3d::distance_kernels
