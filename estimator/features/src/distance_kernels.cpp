@@ -9,8 +9,8 @@
 namespace omni3d::distance_kernels {
 namespace {
 
-// Train blocks per panel: 16 blocks of 128 floats x 16 (128 KiB) stay in L2 while every group of
-// query rows passes over them.
+// Train blocks per panel: 16 blocks of 16 descriptors of 128 (128 KiB as floats, 32 KiB as bytes)
+// stay in L2 while every group of query rows passes over them.
 constexpr int kPanelBlocks = 16;
 
 // Pointers to query rows i .. i + R - 1; rows past the last repeat it (computed, never stored).
