@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "omni3d/features/descriptor_distance.h"
 
@@ -83,6 +84,18 @@ TEST(DescriptorDistance, EveryKernelGivesThePortableBitsOnExtremesAndViews) {
   EXPECT_TRUE(same_bits(portable, opencv_distances(query, train)));
   for (const DistanceKernel k : available_distance_kernels()) {
     EXPECT_TRUE(same_bits(whole_byte_distances(query, train, k), portable)) << to_string(k);
+  }
+}
+
+TEST(DescriptorDistance, AKernelThisCPULacksIsAnErrorNotACrash) {
+  cv::RNG rng(15);
+  const cv::Mat some = whole_bytes(5, 128, rng);
+  const auto unknown = static_cast<DistanceKernel>(99);
+  EXPECT_THROW(check_distance_kernel(unknown, "test"), std::invalid_argument);
+  EXPECT_THROW(whole_byte_distances(some, some, unknown), std::invalid_argument);
+  EXPECT_THROW(whole_byte_descriptors(some, unknown), std::invalid_argument);
+  for (const DistanceKernel k : available_distance_kernels()) {
+    EXPECT_NO_THROW(check_distance_kernel(k, "test")) << to_string(k);
   }
 }
 

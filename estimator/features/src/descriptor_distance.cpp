@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 
 #include <Eigen/Core>
 
@@ -168,6 +169,12 @@ std::vector<DistanceKernel> detect_kernels() {
   return kernels;
 }
 
+// The kernels this CPU runs, found once.
+const std::vector<DistanceKernel>& cpu_kernels() {
+  static const std::vector<DistanceKernel> kernels = detect_kernels();
+  return kernels;
+}
+
 }  // namespace
 
 std::string to_string(DistanceKernel kernel) {
@@ -184,17 +191,23 @@ std::string to_string(DistanceKernel kernel) {
   return "portable";
 }
 
-std::vector<DistanceKernel> available_distance_kernels() {
-  static const std::vector<DistanceKernel> kernels = detect_kernels();
-  return kernels;
+std::vector<DistanceKernel> available_distance_kernels() { return cpu_kernels(); }
+
+void check_distance_kernel(DistanceKernel kernel, const std::string& who) {
+  const std::vector<DistanceKernel>& kernels = cpu_kernels();
+  if (std::find(kernels.begin(), kernels.end(), kernel) == kernels.end()) {
+    throw std::invalid_argument(who + ": this CPU lacks the " + to_string(kernel) +
+                                " distance kernel");
+  }
 }
 
 DistanceKernel best_distance_kernel() {
-  static const DistanceKernel best = available_distance_kernels().back();
+  static const DistanceKernel best = cpu_kernels().back();
   return best;
 }
 
 bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel) {
+  check_distance_kernel(kernel, "whole_byte_descriptors");
   if (d.type() != CV_32F || d.cols > 128) return false;
   for (int r = 0; r < d.rows; ++r) {
     const float* row = d.ptr<float>(r);
@@ -208,6 +221,7 @@ bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel) {
 }
 
 cv::Mat whole_byte_distances(const cv::Mat& query, const cv::Mat& train, DistanceKernel kernel) {
+  check_distance_kernel(kernel, "whole_byte_distances");
   switch (kernel) {
     case DistanceKernel::kPortable:
       return portable_distances(query, train);

@@ -233,6 +233,7 @@ std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
 // Eigen's order, (x + y) + z.
 cv::Mat epipolar_candidates(const SensorFeatures& low, const SensorFeatures& high,
                             const Rigid3d& high_from_low, double max_angle, DistanceKernel kernel) {
+  check_distance_kernel(kernel, "epipolar_candidates");
   const Eigen::Matrix3d e = essential_from_pose(high_from_low);
   const double max_sin = std::sin(max_angle);  // |sin| of eq 16's angle: asin is monotonic
   const int n = high.size();

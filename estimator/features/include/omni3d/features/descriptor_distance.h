@@ -24,13 +24,16 @@ std::string to_string(DistanceKernel kernel);
 std::vector<DistanceKernel> available_distance_kernels();
 // The fastest of them (the last).
 DistanceKernel best_distance_kernel();
+// std::invalid_argument naming `who` unless `kernel` is one of them (the functions below call it:
+// an instruction the CPU lacks would end the process).
+void check_distance_kernel(DistanceKernel kernel, const std::string& who);
 
 // Whether `d` is CV_32F, at most 128 columns, every value a whole number in 0..255 (checked with
-// `kernel`'s instructions, one of available_distance_kernels()).
+// `kernel`'s instructions).
 bool whole_byte_descriptors(const cv::Mat& d, DistanceKernel kernel = best_distance_kernel());
 
 // query.rows x train.rows CV_32F distances; both whole_byte_descriptors(), of one length (not
-// checked here). `kernel` must be one of available_distance_kernels().
+// checked here).
 cv::Mat whole_byte_distances(const cv::Mat& query, const cv::Mat& train,
                              DistanceKernel kernel = best_distance_kernel());
 

@@ -31,8 +31,7 @@ struct StereoMatch {
 using StereoMatches = std::vector<StereoMatch>;
 
 // match_stereo's candidates: rows low features, columns high ones, 1 where eq 16's angle is at most
-// max_angle, else 0; by `kernel`'s instructions (one of available_distance_kernels()), the same
-// from each.
+// max_angle, else 0; by `kernel`'s instructions (check_distance_kernel), the same from each.
 cv::Mat epipolar_candidates(const SensorFeatures& low, const SensorFeatures& high,
                             const Rigid3d& high_from_low, double max_angle,
                             DistanceKernel kernel = best_distance_kernel());
