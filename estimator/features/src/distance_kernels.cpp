@@ -3,12 +3,14 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace omni3d::distance_kernels {
 namespace {
 
-// Train blocks per panel: 16 blocks of 128 floats x 16 (128 KiB) stay in L2 while every group of
-// query rows passes over them.
+// Train blocks per panel: 16 blocks of 16 descriptors of 128 (128 KiB as floats, 32 KiB as bytes)
+// stay in L2 while every group of query rows passes over them.
 constexpr int kPanelBlocks = 16;
 
 // Pointers to query rows i .. i + R - 1; rows past the last repeat it (computed, never stored).
@@ -62,8 +64,8 @@ __attribute__((target("avx2,fma"))) void block_avx2(const Problem& p, int i, int
 }
 
 // The lanes of the block starting at train row `first` that hold a train row.
-__mmask16 valid_lanes(const Problem& p, int first) {
-  const int valid = std::clamp(p.train_rows - first, 0, kLanes);
+__mmask16 valid_lanes(int train_rows, int first) {
+  const int valid = std::clamp(train_rows - first, 0, kLanes);
   return static_cast<__mmask16>((1u << valid) - 1u);
 }
 
@@ -88,12 +90,47 @@ __attribute__((target("avx512f"))) void blocks_avx512(const Problem& p, int i, i
   }
   for (int b = 0; b < B; ++b) {
     const int first = (block + b) * kLanes;
-    const __mmask16 keep = valid_lanes(p, first);
+    const __mmask16 keep = valid_lanes(p.train_rows, first);
     const __m512 t2 = _mm512_loadu_ps(p.train_norms + first);
     for (int r = 0; r < R && i + r < p.query_rows; ++r) {
       const __m512 q2 = _mm512_set1_ps(p.query_norms[i + r]);
       _mm512_mask_storeu_ps(p.out + (i + r) * p.out_step + first, keep,
                             distance_avx512(q2, t2, acc[r][b]));
+    }
+  }
+}
+
+// B blocks of R query rows x 16 train rows from byte products, one register per row and block.
+template <int R, int B>
+__attribute__((target("avx512f,avx512vnni"))) void byte_blocks_avx512(const ByteProblem& p, int i,
+                                                                      int block) {
+  const std::int32_t* q[R];
+  for (int r = 0; r < R; ++r) q[r] = p.query_quads + std::min(i + r, p.query_rows - 1) * p.quads;
+  __m512i acc[R][B];
+  for (int r = 0; r < R; ++r) {
+    for (int b = 0; b < B; ++b) acc[r][b] = _mm512_setzero_si512();
+  }
+  const std::size_t block_size = static_cast<std::size_t>(p.quads) * kLanes * 4;
+  const std::uint8_t* t = p.packed_train + block * block_size;
+  for (int kk = 0; kk < p.quads; ++kk, t += kLanes * 4) {
+    __m512i tk[B];
+    for (int b = 0; b < B; ++b) tk[b] = _mm512_loadu_si512(t + b * block_size);
+    for (int r = 0; r < R; ++r) {
+      const __m512i qk = _mm512_set1_epi32(q[r][kk]);
+      for (int b = 0; b < B; ++b) acc[r][b] = _mm512_dpbusd_epi32(acc[r][b], tk[b], qk);
+    }
+  }
+  const __m512 zero = _mm512_setzero_ps();
+  for (int b = 0; b < B; ++b) {
+    const int first = (block + b) * kLanes;
+    const __mmask16 keep = valid_lanes(p.train_rows, first);
+    const __m512 t2 = _mm512_loadu_ps(p.train_norms + first);
+    const __m512i offset = _mm512_loadu_si512(p.train_offsets + first);
+    for (int r = 0; r < R && i + r < p.query_rows; ++r) {
+      const __m512 q2 = _mm512_set1_ps(p.query_norms[i + r]);
+      const __m512 dot = _mm512_mask_cvtepi32_ps(zero, 0xffff, _mm512_add_epi32(acc[r][b], offset));
+      _mm512_mask_storeu_ps(p.out + (i + r) * p.out_step + first, keep,
+                            distance_avx512(q2, t2, dot));
     }
   }
 }
@@ -114,8 +151,8 @@ __attribute__((target("avx512f"))) bool whole_byte_lanes_avx512(__m512 v) {
 }
 
 // Panels of train blocks, each swept by every group of R query rows, B blocks at a time.
-template <int R, int B, typename Blocks>
-void sweep(const Problem& p, Blocks blocks_at) {
+template <int R, int B, typename Task, typename Blocks>
+void sweep(const Task& p, Blocks blocks_at) {
   const int blocks = (p.train_rows + kLanes - 1) / kLanes;
   for (int b0 = 0; b0 < blocks; b0 += kPanelBlocks) {
     const int b1 = std::min(blocks, b0 + kPanelBlocks);
@@ -131,6 +168,8 @@ void distances_avx2(const Problem& p) { sweep<4, 1>(p, block_avx2<4>); }
 
 // 6 x 32: 12 accumulators hide the FMA latency, 8 loads per 12 FMAs keep within the load ports.
 void distances_avx512(const Problem& p) { sweep<6, 2>(p, blocks_avx512<6, 2>); }
+
+void distances_avx512_vnni(const ByteProblem& p) { sweep<6, 2>(p, byte_blocks_avx512<6, 2>); }
 
 // The values past the last are loaded as zeros, which pass.
 __attribute__((target("avx2"))) bool whole_bytes_avx2(const float* row, int cols) {
@@ -149,6 +188,44 @@ __attribute__((target("avx512f"))) bool whole_bytes_avx512(const float* row, int
     if (!whole_byte_lanes_avx512(_mm512_maskz_loadu_ps(load, row + c))) return false;
   }
   return true;
+}
+
+// a * b and a + b rounded to nearest by the rounding forms of the intrinsics, which the compiler
+// never fuses into a multiply-add (masked, every lane set: see distance_avx512).
+constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+__attribute__((target("avx512f"))) __m512d mul_avx512(__m512d a, __m512d b) {
+  return _mm512_mask_mul_round_pd(_mm512_setzero_pd(), 0xff, a, b, kNearest);
+}
+__attribute__((target("avx512f"))) __m512d add_avx512(__m512d a, __m512d b) {
+  return _mm512_mask_add_round_pd(_mm512_setzero_pd(), 0xff, a, b, kNearest);
+}
+
+// The band's bits of 8 bearings (those of `load`) as 0 / 1 bytes.
+__attribute__((target("avx512f,bmi2"))) std::uint64_t plane_band_bytes(
+    __m512d nx, __m512d ny, __m512d nz, __m512d limit, const double* x, const double* y,
+    const double* z, __mmask8 load) {
+  const __m512d xy = add_avx512(mul_avx512(nx, _mm512_maskz_loadu_pd(load, x)),
+                                mul_avx512(ny, _mm512_maskz_loadu_pd(load, y)));
+  const __m512d d = add_avx512(xy, mul_avx512(nz, _mm512_maskz_loadu_pd(load, z)));
+  const __mmask8 in = _mm512_mask_cmp_pd_mask(load, _mm512_abs_pd(d), limit, _CMP_LE_OQ);
+  return _pdep_u64(in, 0x0101010101010101ull);  // bit k -> byte k
+}
+
+__attribute__((target("avx512f,bmi2"))) void plane_band_avx512(const double normal[3],
+                                                               const double* x, const double* y,
+                                                               const double* z, int n,
+                                                               double max_abs, unsigned char* row) {
+  const __m512d nx = _mm512_set1_pd(normal[0]), ny = _mm512_set1_pd(normal[1]);
+  const __m512d nz = _mm512_set1_pd(normal[2]), limit = _mm512_set1_pd(max_abs);
+  int j = 0;
+  for (; j + 8 <= n; j += 8) {
+    const std::uint64_t bytes = plane_band_bytes(nx, ny, nz, limit, x + j, y + j, z + j, 0xff);
+    std::memcpy(row + j, &bytes, sizeof bytes);
+  }
+  if (j == n) return;
+  const auto load = static_cast<__mmask8>((1u << (n - j)) - 1u);
+  const std::uint64_t bytes = plane_band_bytes(nx, ny, nz, limit, x + j, y + j, z + j, load);
+  std::memcpy(row + j, &bytes, n - j);
 }
 
 }  // namespace omni3d::distance_kernels
