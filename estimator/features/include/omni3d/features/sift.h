@@ -3,9 +3,11 @@
 // the difference-of-Gaussian scale space, its extrema refined by the quadratic fit of section 4,
 // the contrast and edge tests (4.1), the orientation histogram (5) and the 4 x 4 x 8 descriptor
 // (6.1). The parameters, the keypoints' fields and the descriptors' scaling (whole numbers 0..255
-// stored as floats) are those of OpenCV 4.6's cv::SIFT, on which this is checked
-// (tests/slam/sift_test.cpp); it is about twice as fast on one thread (slam_bench BM_Sift), mostly
-// because the descriptor visits only the pixels of its rotated window.
+// stored as floats) are those of OpenCV 4.6's cv::SIFT, against which it is checked
+// (tests/slam/sift_test.cpp: the same keypoints, the same descriptors but for rounding). It takes
+// about three quarters of cv::SIFT's CPU (slam_bench BM_Features/0 vs /5: 97 vs 127 ms for both
+// images of a frame), mostly because its descriptor visits only the samples of the rotated window
+// and works a vector at a time (docs/slam.md).
 //
 //   SiftFeatures f = detect_sift(gray8, mask, SiftParameters{});
 //   f.keypoints[i] (pixel coordinates of gray8), f.descriptors.row(i) (CV_32F, 128 values)
