@@ -91,11 +91,37 @@ ScaleSpace scale_space(const cv::Mat& first, const SiftParameters& p) {
   return s;
 }
 
-// A sample of D and its neighbours in space and scale, for the derivatives of section 4.
+// Three DoG images of an octave around a layer, and the derivatives of D at a sample of the
+// middle one by central differences (section 4), in units of the image's range (1 / 255).
 struct DogCube {
   const cv::Mat &below, &at, &above;
   float v(const cv::Mat& m, int r, int c) const { return m.at<float>(r, c); }
 };
+struct DogDerivatives {
+  cv::Vec3f gradient;                  // dD/dx, dD/dy, dD/dsigma
+  float dxx, dyy, dss, dxy, dxs, dys;  // the Hessian
+};
+DogDerivatives derivatives(const DogCube& q, int r, int c) {
+  constexpr float scale = 1.f / 255, first = scale * 0.5f, second = scale, cross = scale * 0.25f;
+  DogDerivatives d{};
+  d.gradient = cv::Vec3f((q.v(q.at, r, c + 1) - q.v(q.at, r, c - 1)) * first,
+                         (q.v(q.at, r + 1, c) - q.v(q.at, r - 1, c)) * first,
+                         (q.v(q.above, r, c) - q.v(q.below, r, c)) * first);
+  const float v2 = q.v(q.at, r, c) * 2;
+  d.dxx = (q.v(q.at, r, c + 1) + q.v(q.at, r, c - 1) - v2) * second;
+  d.dyy = (q.v(q.at, r + 1, c) + q.v(q.at, r - 1, c) - v2) * second;
+  d.dss = (q.v(q.above, r, c) + q.v(q.below, r, c) - v2) * second;
+  d.dxy = (q.v(q.at, r + 1, c + 1) - q.v(q.at, r + 1, c - 1) - q.v(q.at, r - 1, c + 1) +
+           q.v(q.at, r - 1, c - 1)) *
+          cross;
+  d.dxs = (q.v(q.above, r, c + 1) - q.v(q.above, r, c - 1) - q.v(q.below, r, c + 1) +
+           q.v(q.below, r, c - 1)) *
+          cross;
+  d.dys = (q.v(q.above, r + 1, c) - q.v(q.above, r - 1, c) - q.v(q.below, r + 1, c) +
+           q.v(q.below, r - 1, c)) *
+          cross;
+  return d;
+}
 
 // The quadratic fit of section 4 (eqs 2-3) at (layer, r, c) of an octave, moved to the
 // neighbouring sample while the offset exceeds half a sample in any dimension; then the
@@ -103,32 +129,15 @@ struct DogCube {
 // (eq 4, r = edge_threshold). Fills the keypoint as cv::SIFT does.
 bool refine_extremum(const ScaleSpace& s, const SiftParameters& p, int octave, int& layer, int& r,
                      int& c, cv::KeyPoint* keypoint) {
-  const float scale = 1.f / 255, first = scale * 0.5f, second = scale, cross = scale * 0.25f;
-  float xi = 0, xr = 0, xc = 0;
-  const auto gradient = [&](const DogCube& q) {
-    return cv::Vec3f((q.v(q.at, r, c + 1) - q.v(q.at, r, c - 1)) * first,
-                     (q.v(q.at, r + 1, c) - q.v(q.at, r - 1, c)) * first,
-                     (q.v(q.above, r, c) - q.v(q.below, r, c)) * first);
+  const auto cube = [&] {
+    return DogCube{s.D(octave, layer - 1), s.D(octave, layer), s.D(octave, layer + 1)};
   };
+  float xi = 0, xr = 0, xc = 0;
   int step = 0;
   for (; step < kMaxRefineSteps; ++step) {
-    const DogCube q{s.D(octave, layer - 1), s.D(octave, layer), s.D(octave, layer + 1)};
-    const cv::Vec3f dD = gradient(q);
-    const float v2 = q.v(q.at, r, c) * 2;
-    const float dxx = (q.v(q.at, r, c + 1) + q.v(q.at, r, c - 1) - v2) * second;
-    const float dyy = (q.v(q.at, r + 1, c) + q.v(q.at, r - 1, c) - v2) * second;
-    const float dss = (q.v(q.above, r, c) + q.v(q.below, r, c) - v2) * second;
-    const float dxy = (q.v(q.at, r + 1, c + 1) - q.v(q.at, r + 1, c - 1) - q.v(q.at, r - 1, c + 1) +
-                       q.v(q.at, r - 1, c - 1)) *
-                      cross;
-    const float dxs = (q.v(q.above, r, c + 1) - q.v(q.above, r, c - 1) - q.v(q.below, r, c + 1) +
-                       q.v(q.below, r, c - 1)) *
-                      cross;
-    const float dys = (q.v(q.above, r + 1, c) - q.v(q.above, r - 1, c) - q.v(q.below, r + 1, c) +
-                       q.v(q.below, r - 1, c)) *
-                      cross;
-    const cv::Matx33f H(dxx, dxy, dxs, dxy, dyy, dys, dxs, dys, dss);
-    const cv::Vec3f X = H.solve(dD, cv::DECOMP_LU);
+    const DogDerivatives d = derivatives(cube(), r, c);
+    const cv::Matx33f H(d.dxx, d.dxy, d.dxs, d.dxy, d.dyy, d.dys, d.dxs, d.dys, d.dss);
+    const cv::Vec3f X = H.solve(d.gradient, cv::DECOMP_LU);
     xi = -X[2];
     xr = -X[1];
     xc = -X[0];
@@ -145,18 +154,12 @@ bool refine_extremum(const ScaleSpace& s, const SiftParameters& p, int octave, i
     }
   }
   if (step >= kMaxRefineSteps) return false;
-  const DogCube q{s.D(octave, layer - 1), s.D(octave, layer), s.D(octave, layer + 1)};
-  const cv::Vec3f dD = gradient(q);
-  const float t = dD.dot(cv::Vec3f(xc, xr, xi));
-  const float contrast = q.v(q.at, r, c) * scale + t * 0.5f;  // D(x^), eq 3
+  const DogCube q = cube();
+  const DogDerivatives d = derivatives(q, r, c);
+  const float t = d.gradient.dot(cv::Vec3f(xc, xr, xi));
+  const float contrast = q.v(q.at, r, c) * (1.f / 255) + t * 0.5f;  // D(x^), eq 3
   if (std::abs(contrast) * s.layers < p.contrast_threshold) return false;
-  const float v2 = q.v(q.at, r, c) * 2.f;
-  const float dxx = (q.v(q.at, r, c + 1) + q.v(q.at, r, c - 1) - v2) * second;
-  const float dyy = (q.v(q.at, r + 1, c) + q.v(q.at, r - 1, c) - v2) * second;
-  const float dxy = (q.v(q.at, r + 1, c + 1) - q.v(q.at, r + 1, c - 1) - q.v(q.at, r - 1, c + 1) +
-                     q.v(q.at, r - 1, c - 1)) *
-                    cross;
-  const float trace = dxx + dyy, det = dxx * dyy - dxy * dxy;
+  const float trace = d.dxx + d.dyy, det = d.dxx * d.dyy - d.dxy * d.dxy;
   const auto edge = static_cast<float>(p.edge_threshold);
   if (det <= 0 || trace * trace * edge >= (edge + 1) * (edge + 1) * det) return false;
   keypoint->pt.x = (static_cast<float>(c) + xc) * static_cast<float>(1 << octave);
