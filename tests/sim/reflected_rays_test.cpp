@@ -80,18 +80,24 @@ bool reference_ray(const SensorSpec& spec, const Rigid3d& world_from_sensor,
   return true;
 }
 
-TEST(ReflectedRays, AgreeWithPixelToReflectedRay) {
+// The small test sensor three ways: nominal, its camera displaced and tilted, and that one with
+// a distorted lens (k1 = -0.05 and the given k2).
+std::array<SensorSpec, 3> nominal_displaced_distorted(double k2) {
   SensorSpec nominal = testing::small_sensor(128, 0.015);
   SensorSpec displaced = nominal;
   displaced.placement.offset = Eigen::Vector3d(0.002, -0.001, 0.003);
   displaced.placement.tilt = Eigen::Vector3d(0.01, -0.02, 0.03);
   SensorSpec distorted = displaced;
   distorted.camera.k1 = -0.05;
-  distorted.camera.k2 = 0.01;
+  distorted.camera.k2 = k2;
+  return {nominal, displaced, distorted};
+}
+
+TEST(ReflectedRays, AgreeWithPixelToReflectedRay) {
   const Rigid3d world_from_sensor(
       Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())),
       Eigen::Vector3d(0.3, -0.2, 1.1));
-  for (const SensorSpec& spec : {nominal, displaced, distorted}) {
+  for (const SensorSpec& spec : nominal_displaced_distorted(0.01)) {
     const ReflectedRays rays(spec, world_from_sensor);
     int seen = 0, body = 0;
     for (double v = -0.5; v < spec.camera.height; v += 0.73) {
@@ -120,14 +126,9 @@ TEST(ReflectedRays, AgreeWithPixelToReflectedRay) {
 // a grid over each rectangle, its edges and corners included); it culls the corners of the
 // image outside the mirror's disc, and nothing for a distorted lens.
 TEST(ReflectedRays, CulledRectanglesSeeNothing) {
-  SensorSpec nominal = testing::small_sensor(128, 0.015);
-  SensorSpec displaced = nominal;
-  displaced.placement.offset = Eigen::Vector3d(0.002, -0.001, 0.003);
-  displaced.placement.tilt = Eigen::Vector3d(0.01, -0.02, 0.03);
-  SensorSpec distorted = displaced;
-  distorted.camera.k1 = -0.05;
   const Rigid3d world_from_sensor(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 1));
-  for (const SensorSpec& spec : {nominal, displaced, distorted}) {
+  const std::array<SensorSpec, 3> specs = nominal_displaced_distorted(0.0);
+  for (const SensorSpec& spec : specs) {
     const ReflectedRays rays(spec, world_from_sensor);
     int culled = 0, total = 0, culled_seeing = 0;
     for (const int size : {4, 8, 16}) {
@@ -154,6 +155,7 @@ TEST(ReflectedRays, CulledRectanglesSeeNothing) {
     }
   }
   // Rectangles hugging the mirror's image: culled only when outside it by more than the margin.
+  const SensorSpec& nominal = specs[0];
   const ReflectedRays rays(nominal, world_from_sensor);
   int near_culled = 0;
   for (double x0 = 0; x0 < nominal.camera.width; x0 += 0.37) {
