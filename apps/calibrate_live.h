@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "omni3d/calib/board.h"
+#include "omni3d/board/board.h"
 #include "omni3d/capture/stereo_capture.h"
 #include "omni3d/io/frame_source.h"
 

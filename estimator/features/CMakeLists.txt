@@ -5,4 +5,4 @@ omni3d_library(omni3d_features
   SOURCES src/features.cpp src/sift.cpp src/stereo_matching.cpp src/temporal_matching.cpp
           src/stereo_front_end.cpp src/descriptor_distance.cpp src/distance_kernels.cpp
   DEPS omni3d_geometry omni3d_model omni3d_io opencv_core opencv_features2d Threads::Threads
-  PRIVATE_DEPS omni3d_board opencv_imgproc)
+  PRIVATE_DEPS omni3d_image opencv_imgproc)

@@ -17,11 +17,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "omni3d/board/board_detect.h"
+#include "omni3d/board/board_pose.h"
 #include "omni3d/board/corner_refine.h"
-#include "omni3d/board/detect_images.h"
-#include "omni3d/board/mirror_circle.h"
-#include "omni3d/calib/board_pose.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/calib/detect_images.h"
+#include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "real_sets.h"

@@ -17,7 +17,7 @@
 #include "../calib/synthetic.h"
 #include "../calib/synthetic_image.h"
 #include "omni3d/board/board_detect.h"
-#include "omni3d/board/detect_images.h"
+#include "omni3d/calib/detect_images.h"
 
 namespace omni3d {
 namespace {

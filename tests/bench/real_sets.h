@@ -10,8 +10,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "omni3d/board/board.h"
 #include "omni3d/board/board_detect.h"
-#include "omni3d/calib/board.h"
 
 namespace omni3d {
 

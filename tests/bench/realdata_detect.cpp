@@ -18,9 +18,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "omni3d/board/board_detect.h"
-#include "omni3d/board/detect_images.h"
-#include "omni3d/board/mirror_circle.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/calib/detect_images.h"
+#include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/stopwatch.h"

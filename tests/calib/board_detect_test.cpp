@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "omni3d/board/mirror_circle.h"
+#include "omni3d/image/mirror_circle.h"
 #include "synthetic.h"
 #include "synthetic_image.h"
 

@@ -1,4 +1,4 @@
-#include "omni3d/calib/board_pose.h"
+#include "omni3d/board/board_pose.h"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "omni3d/calib/board_pose.h"
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/board/board_pose.h"
+#include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/io/error.h"
 #include "synthetic.h"
 

@@ -13,8 +13,8 @@
 
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/corner_refine.h"
-#include "omni3d/board/mirror_circle.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/image_io.h"
 
 namespace omni3d {

@@ -13,7 +13,7 @@
 #include "../sim/test_scenes.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/corner_refine.h"
-#include "omni3d/board/mirror_circle.h"
+#include "omni3d/image/mirror_circle.h"
 
 namespace omni3d {
 namespace {

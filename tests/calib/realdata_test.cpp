@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "omni3d/board/detect_images.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/calib/detect_images.h"
 
 namespace omni3d {
 namespace {

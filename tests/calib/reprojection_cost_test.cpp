@@ -1,7 +1,7 @@
-// Eq 7's corner residual (calib/reprojection_cost.h): the residual is the observed pixel minus the
+// Eq 7's corner residual (costs/reprojection_cost.h): the residual is the observed pixel minus the
 // projection, and its analytic Jacobians agree with numeric differentiation (ceres::
 // GradientChecker, the rotation on its quaternion manifold) for distorted, skewed models.
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/costs/reprojection_cost.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "omni3d/calib/board.h"
+#include "omni3d/board/board.h"
 #include "omni3d/model/rigid3.h"
 #include "omni3d/model/unified_camera.h"
 

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "omni3d/calib/board.h"
+#include "omni3d/board/board.h"
 #include "omni3d/model/rigid3.h"
 #include "omni3d/model/unified_camera.h"
 

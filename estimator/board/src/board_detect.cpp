@@ -9,7 +9,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "omni3d/calib/board_pose.h"
+#include "omni3d/board/board_pose.h"
 #include "omni3d/io/error.h"
 #include "views.h"
 

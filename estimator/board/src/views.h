@@ -9,8 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/board/board.h"
 #include "omni3d/board/board_detect.h"
-#include "omni3d/calib/board.h"
 #include "omni3d/model/unified_camera.h"
 
 namespace omni3d::board_views {

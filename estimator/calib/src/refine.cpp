@@ -10,9 +10,9 @@
 #include <memory>
 #include <sstream>
 
-#include "omni3d/calib/board_pose.h"
+#include "omni3d/board/board_pose.h"
 #include "omni3d/calib/calibration.h"
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {

@@ -8,8 +8,8 @@
 #include <tuple>
 #include <vector>
 
-#include "omni3d/board/mirror_circle.h"
 #include "omni3d/features/sift.h"
+#include "omni3d/image/mirror_circle.h"
 
 namespace omni3d {
 

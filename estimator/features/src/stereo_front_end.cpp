@@ -6,7 +6,7 @@
 #include <malloc.h>
 #endif
 
-#include "omni3d/board/mirror_circle.h"
+#include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/stopwatch.h"
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "omni3d/calib/board_pose.h"
+#include "omni3d/board/board_pose.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {

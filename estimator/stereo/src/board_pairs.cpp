@@ -5,7 +5,7 @@
 #include <tuple>
 
 #include "omni3d/board/board_detect.h"
-#include "omni3d/board/detect_images.h"
+#include "omni3d/calib/detect_images.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 

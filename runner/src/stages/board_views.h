@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "omni3d/calib/board.h"
+#include "omni3d/board/board.h"
 #include "omni3d/io/config.h"
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/model/rigid3.h"

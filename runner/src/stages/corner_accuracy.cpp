@@ -26,7 +26,7 @@
 
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/corner_refine.h"
-#include "omni3d/board/mirror_circle.h"
+#include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/model/hyperbolic_mirror.h"

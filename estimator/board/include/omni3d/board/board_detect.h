@@ -35,9 +35,9 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/board/board.h"
 #include "omni3d/board/corner_refine.h"
-#include "omni3d/board/mirror_circle.h"
-#include "omni3d/calib/board.h"
+#include "omni3d/image/mirror_circle.h"
 #include "omni3d/model/unified_camera.h"
 
 namespace omni3d {

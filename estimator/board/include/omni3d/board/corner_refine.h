@@ -30,7 +30,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "omni3d/calib/board.h"
+#include "omni3d/board/board.h"
 #include "omni3d/model/unified_camera.h"
 
 namespace omni3d {

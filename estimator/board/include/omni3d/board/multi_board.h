@@ -25,8 +25,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/board/board.h"
 #include "omni3d/board/board_detect.h"
-#include "omni3d/calib/board.h"
 
 namespace omni3d {
 

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "omni3d/calib/board.h"
+#include "omni3d/board/board.h"
 #include "omni3d/calib/calibration.h"
 
 namespace omni3d {

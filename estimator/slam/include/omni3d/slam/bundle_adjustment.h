@@ -13,7 +13,7 @@
 
 #include <ceres/autodiff_cost_function.h>
 
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/model/stereo_rig.h"
 #include "omni3d/slam/slam_map.h"
 

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/model/rigid3.h"
 
 namespace omni3d {

@@ -1,5 +1,5 @@
 #pragma once
-// The 180-degree order ambiguity of a board with cols + rows even (8x6, 9x7; calib/board.h): the
+// The 180-degree order ambiguity of a board with cols + rows even (8x6, 9x7; board/board.h): the
 // pattern looks the same turned by half a turn about its normal, so the detector may number a
 // board's corners from either end, independently in each image. Calibration of one sensor does
 // not care (each view has its own pose); a pair of images does: when the two images number the

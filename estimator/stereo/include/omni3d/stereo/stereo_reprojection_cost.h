@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/costs/reprojection_cost.h"
 
 namespace omni3d {
 

@@ -1,4 +1,4 @@
-#include "omni3d/calib/board_pose.h"
+#include "omni3d/board/board_pose.h"
 
 #include <ceres/ceres.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {

@@ -1,5 +1,5 @@
 // Eq 7's corner residual with analytic Jacobians (reprojection_cost.h).
-#include "omni3d/calib/reprojection_cost.h"
+#include "omni3d/costs/reprojection_cost.h"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "omni3d/board/mirror_circle.h"
+#include "omni3d/image/mirror_circle.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "omni3d/board/detect_images.h"
+#include "omni3d/calib/detect_images.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "omni3d/calib/board.h"
+#include "omni3d/board/board.h"
 
 #include <algorithm>
 #include <cmath>

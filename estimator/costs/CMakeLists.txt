@@ -1,0 +1,5 @@
+# omni3d_costs: the unified model's Ceres residuals (paper eq 7), shared by calibration, stereo
+# and bundle adjustment.
+omni3d_library(omni3d_costs
+  SOURCES src/reprojection_cost.cpp
+  DEPS omni3d_model Eigen3::Eigen Ceres::ceres)
