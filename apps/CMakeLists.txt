@@ -28,6 +28,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_camera_files
   omni3d_slam
   omni3d_capture
+  omni3d_io
   opencv_imgproc
   CLI11::CLI11
 )

@@ -35,6 +35,7 @@ omni3d_library(omni3d_runner
     omni3d_sim
     omni3d_reports
     omni3d_calib
+    omni3d_camera_files
     omni3d_geometry
     omni3d_stereo
     omni3d_slam

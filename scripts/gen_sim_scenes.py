@@ -4,9 +4,9 @@
 The files are checked in; this script documents how their poses were chosen and regenerates them
 byte for byte (python3 scripts/gen_sim_scenes.py). Standard library only.
 
-Frames (DESIGN.md): rig x forward, y left, z up; the low sensor's focus is the rig origin, the high
-one is `baseline` above. A board's frame has its origin at inner corner 0, x along the corner
-columns, y along the rows, z its normal.
+Frames (docs/ARCHITECTURE.md): rig x forward, y left, z up; the low sensor's focus is the rig
+origin, the high one is `baseline` above. A board's frame has its origin at inner corner 0, x along
+the corner columns, y along the rows, z its normal.
 """
 import math
 import os

@@ -1,6 +1,6 @@
 #pragma once
 // Synthetic calibration data for the calib tests: a known unified camera, board poses around
-// the sensor, exact corner projections; noise is a separate step (STYLE.md).
+// the sensor, exact corner projections; noise is a separate step.
 #include <Eigen/Geometry>
 #include <random>
 #include <vector>

@@ -6,8 +6,8 @@
 //     type: compare_renderers
 //     params:
 //       scene: scenes/calib_board.yaml
-//       rig: rigs/single.yaml
-//       trajectory: scenes/trajectories/calib_set.yaml   # optional: rig at the origin
+//       rig: rigs/paper_mono.yaml
+//       trajectory: scenes/trajectories/calib_set_a.yaml # optional: rig at the origin
 //       frame: 0                                         # optional, default 0
 //       sensors: [low]                                   # optional, default every sensor
 //       samples_per_axis: 4                              # optional, default 4

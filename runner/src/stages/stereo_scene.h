@@ -7,8 +7,8 @@
 //   sensor: {mirror: {a, b, rim_radius}, camera: {focal_px, width, height, principal_point}}
 //   boards: [{cols, rows, square, centre: [x, y, z], facing: [x, y, z]}]   # rig frame; facing
 //            defaults to the rig origin; the board's x axis is horizontal
-// Rig frame (DESIGN.md): x forward, y left, z up; a sensor at height h has rig_from_sensor =
-// (180 degrees about x, (0, 0, h)).
+// Rig frame (docs/ARCHITECTURE.md): x forward, y left, z up; a sensor at height h has
+// rig_from_sensor = (180 degrees about x, (0, 0, h)).
 #include <Eigen/Core>
 #include <optional>
 #include <random>

@@ -57,7 +57,7 @@ struct StageContext {
 
 using StageFunction = std::function<nlohmann::json(const ConfigNode& params, StageContext& ctx)>;
 
-// Name -> stage. Built once by register_all_stages() (runner/src/stages/registry.cpp).
+// Name -> stage: the table of runner/src/stages/registry.cpp, built on first use.
 const std::map<std::string, StageFunction>& stage_registry();
 
 }  // namespace omni3d

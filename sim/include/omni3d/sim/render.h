@@ -7,8 +7,8 @@
 // the same for any thread count.
 //
 //   Scene scene = load_scene("scenes/calib_board.yaml");
-//   RigSpec rig = load_rig("rigs/stereo_10cm.yaml");
-//   TrajectorySpec traj = load_trajectory("scenes/calib_set_a.yaml");
+//   RigSpec rig = load_rig("rigs/paper_stereo_10cm.yaml");
+//   TrajectorySpec traj = load_trajectory("scenes/trajectories/calib_set_a.yaml");
 //   RenderOptions options;  options.samples_per_axis = 4;
 //   SequenceTruth truth = render_sequence(scene, rig, traj, options, "out/calib_a");
 #include <Eigen/Core>

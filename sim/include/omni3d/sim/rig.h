@@ -3,11 +3,12 @@
 // displaced and tilted by given amounts: a broken single viewpoint), a camera body that occludes
 // the image centre; and a rig of one or two of them stacked vertically.
 //
-// Frames (DESIGN.md): sensor frame at the mirror focus F, z from F toward the camera. Rig frame:
-// x forward, y left, z up; the mirror is above its camera, so rig_from_sensor is 180 degrees
-// about x; the high sensor is `baseline` metres above the low one, whose F is the rig origin.
+// Frames (docs/ARCHITECTURE.md): sensor frame at the mirror focus F, z from F toward the camera.
+// Rig frame: x forward, y left, z up; the mirror is above its camera, so rig_from_sensor is 180
+// degrees about x; the high sensor is `baseline` metres above the low one, whose F is the rig
+// origin.
 //
-//   RigSpec rig = load_rig("rigs/stereo_10cm.yaml");          // rig_io.h
+//   RigSpec rig = load_rig("rigs/paper_stereo_10cm.yaml");  // scene_io.h
 //   CatadioptricSensor low = rig.sensors[0].spec.make_sensor();
 //   Rigid3d high_from_low = rig.high_from_low();
 #include <Eigen/Core>

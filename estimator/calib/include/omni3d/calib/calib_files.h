@@ -2,7 +2,7 @@
 // The calibration's files.
 //
 // CALIB.yaml (write_calibration_yaml), top-level named fields:
-//   xi, gamma_u, gamma_v, u0, v0, skew, k: [k1..k5]   (camera_files.h's named form)
+//   xi, gamma_u, gamma_v, u0, v0, skew, k: [k1..k5]   (camera_files/files.h's named form)
 //   image_width, image_height
 //   rms_px                                             over every corner of every used image
 //   std: {xi, gamma_u, gamma_v, u0, v0, skew, k: [..]} standard deviations (0: held fixed;

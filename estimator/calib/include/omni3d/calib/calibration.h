@@ -45,7 +45,8 @@ struct InitialisationOptions {
   // or the image centre. Required.
   Eigen::Vector2d principal_point = Eigen::Vector2d::Constant(-1);
   // The image is seen through one mirror: gamma_v starts with the opposite sign of gamma_u so
-  // that poses are proper rigid motions (COMMON.md). false for a dioptric (fisheye) camera.
+  // that poses are proper rigid motions (docs/ARCHITECTURE.md, "Conventions"). false for a dioptric
+  // (fisheye) camera.
   bool mirror_reflection = true;
   // Range of gamma (pixels) searched; 0 = derived from the principal point (0.05 to 3 times the
   // larger principal-point coordinate).

@@ -2,9 +2,9 @@
 // The real catadioptric sensor: a hyperbolic mirror and a perspective (pinhole) camera looking
 // into it, with the exact reflection geometry, for any camera placement.
 //
-// Sensor frame (shared by every module, DESIGN.md "The model"): origin at the mirror focus F,
-// z axis from F toward the camera, right-handed. The second focus F' is at (0, 0, 2e). The mirror
-// is the sheet of the hyperboloid (z - e)^2 / a^2 - r^2 / b^2 = 1 around F,
+// Sensor frame (shared by every module, docs/ARCHITECTURE.md "Conventions"): origin at the mirror
+// focus F, z axis from F toward the camera, right-handed. The second focus F' is at (0, 0, 2e). The
+// mirror is the sheet of the hyperboloid (z - e)^2 / a^2 - r^2 / b^2 = 1 around F,
 //   z(r) = e - a sqrt(1 + r^2 / b^2),  0 <= r <= rim_radius,   e = sqrt(a^2 + b^2).
 // With the camera centre at F' on the axis (the single-viewpoint placement), the sensor obeys the
 // unified model exactly with d = 2e, p = b^2 / (2a), xi = d / sqrt(d^2 + 4p^2),

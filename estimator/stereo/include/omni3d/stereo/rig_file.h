@@ -1,5 +1,6 @@
 #pragma once
-// RIG.yaml: both calibrations and their relative pose, named fields (DESIGN.md "Files").
+// RIG.yaml: both calibrations and their relative pose, named fields (docs/ARCHITECTURE.md "File
+// formats").
 //
 //   low:                       # camera_files' named fields (files.h), as in CALIB.yaml
 //     xi: ..  gamma_u: ..  gamma_v: ..  u0: ..  v0: ..  skew: ..  k: [k1, k2, k3, k4, k5]

@@ -1,0 +1,6 @@
+#include "omni3d/low/low.h"
+
+#include <embree3/rtcore.h>
+#include "omni3d/high/high.h"
+
+int low() { return 1; }
