@@ -121,14 +121,20 @@ std::string list_rejected(const std::vector<RejectedView>& rejected) {
 }
 
 // Every output is checked before any work: a bad --opencv-out must not cost a calibration, nor
-// leave CALIB.yaml written without it.
+// leave CALIB.yaml written without it; none may be, hold or lie inside an input.
 void check_outputs(const CalibrateArgs& args) {
-  std::vector<std::pair<std::string, fs::path>> outputs = {{"--out", args.out}};
+  FlagPaths outputs = {{"--out", args.out}};
   if (!args.opencv_out.empty()) outputs.emplace_back("--opencv-out", args.opencv_out);
   if (!args.kalibr_out.empty()) outputs.emplace_back("--kalibr-out", args.kalibr_out);
   if (!args.corners_out.empty()) outputs.emplace_back("--corners-out", args.corners_out);
   for (const auto& [flag, path] : outputs) check_output_file(path, flag);
   check_distinct_outputs(outputs);
+  outputs.emplace_back("--views-out", args.views_out);
+  FlagPaths inputs = {{"--corners", args.corners},
+                      {"--sequence", args.sequence},
+                      {"--device", args.live_options.capture.low_device}};
+  for (const std::string& image : args.images) inputs.emplace_back("--images", image);
+  check_outputs_against_inputs(outputs, inputs);
 }
 
 void run(const CalibrateArgs& args);
@@ -179,6 +185,7 @@ void run_live(CalibrateArgs args) {
   }
   args.live = args.realtime = false;
   args.sequence = views.string();
+  args.views_out.clear();  // now the input
   args.sensor = "low";
   try {
     run(args);

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "omni3d/capture/stereo_capture.h"
 #include "omni3d/capture/v4l2_device.h"
+#include "omni3d/io/output_path.h"
 
 namespace omni3d::apps {
 namespace {
@@ -20,6 +21,8 @@ struct CaptureArgs {
 };
 
 void run_capture(CaptureArgs& args) {
+  check_outputs_against_inputs({{"--out", args.out}}, {{"--low", args.options.low_device},
+                                                       {"--high", args.options.high_device}});
   apply_stream_flags(args.stream, &args.options);
   args.options.progress = !args.quiet;
   const capture::CaptureReport r =

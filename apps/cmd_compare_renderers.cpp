@@ -50,6 +50,7 @@ void add_compare_renderers_command(CLI::App& app) {
     flags->options.sampling =
         flags->sampling == "grid" ? sim::PixelSampling::kGrid : sim::PixelSampling::kMultiJittered;
     check_output_folder(flags->out, "--out");
+    check_outputs_against_inputs({{"--out", flags->out}}, flags->scene.inputs());
     const auto loaded = flags->scene.load();
     StagingDir out(flags->out);
     nlohmann::json result = nlohmann::json::object();

@@ -58,6 +58,8 @@ void draw(const UnifiedCamera<double>& from, const UnifiedCamera<double>& to,
 
 void run(const EpipolarArgs& args) {
   check_output_folder(args.out, "--out");
+  check_outputs_against_inputs({{"--out", args.out}},
+                               {{"--rig", args.rig}, {"--low", args.low}, {"--high", args.high}});
   std::vector<Eigen::Vector2d> pixels_low, pixels_high;
   for (const std::string& text : args.pixels_low) {
     pixels_low.push_back(parse_pixel_flag(text, "--pixels"));

@@ -39,6 +39,7 @@ void add_export_pov_command(CLI::App& app) {
       ->capture_default_str();
   cmd->callback([flags]() {
     check_output_folder(flags->out, "--out");
+    check_outputs_against_inputs({{"--out", flags->out}}, flags->scene.inputs());
     const auto loaded = flags->scene.load();
     const sim::PovExporter exporter(loaded->scene, flags->options);
     StagingDir out(flags->out);

@@ -10,6 +10,7 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
+#include "scene_flags.h"
 
 namespace omni3d::apps {
 
@@ -28,6 +29,8 @@ struct RenderFlags {
 
 void run_render(const RenderFlags& flags) {
   check_output_folder(flags.out, "--out");
+  check_outputs_against_inputs({{"--out", flags.out}},
+                               scene_inputs(flags.scene, flags.rig, flags.trajectory));
   const sim::Scene scene = sim::load_scene(flags.scene);
   const sim::RigSpec rig = sim::load_rig(flags.rig);
   sim::TrajectorySpec trajectory;

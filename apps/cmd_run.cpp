@@ -12,6 +12,32 @@
 #include "omni3d/runner/scenario.h"
 
 namespace omni3d::apps {
+namespace {
+
+// Every output of a run against what it reads: the scenarios, the files their stages name (in
+// every variant), a --baseline compared with; and --out against the cache and baselines written.
+void check_run_outputs(const std::vector<Scenario>& scenarios, const std::string& repo,
+                       const std::string& out, const std::string& cache,
+                       const std::string& baseline, bool update_baseline) {
+  FlagPaths inputs = {{"--baseline", update_baseline ? "" : baseline}};
+  for (const Scenario& s : scenarios) {
+    inputs.emplace_back("SCENARIO", s.file);
+    for (const StageSpec& stage : s.stages) {
+      add_files_named_in(stage.params, repo, s.file.string(), &inputs);
+      if (!stage.sweep) continue;
+      for (const SweepVariant& v : stage.sweep->variants) {
+        add_files_named_in(v.params, repo, s.file.string(), &inputs);
+      }
+    }
+  }
+  const std::string written_baseline = update_baseline ? baseline : "";
+  check_outputs_against_inputs(
+      {{"--out", out}, {"--variant-cache", cache}, {"--baseline", written_baseline}}, inputs);
+  check_outputs_against_inputs({{"--out", out}},
+                               {{"--variant-cache", cache}, {"--baseline", written_baseline}});
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app) {
   struct Flags {
@@ -69,7 +95,7 @@ void add_run_command(CLI::App& app) {
     if (task && flags->variant_cache.empty()) {
       throw InputError("--only-variant", 0, "", "needs --variant-cache DIR");
     }
-    if (!task && !flags->list_variants) check_output_folder(flags->out, "--out");
+    if (!task && !flags->list_variants) check_output_root(flags->out, "--out");
     // Every scenario is loaded (and so validated) before any of them runs.
     std::vector<Scenario> scenarios;
     for (const auto& file : expand_scenario_paths(flags->scenarios)) {
@@ -91,6 +117,8 @@ void add_run_command(CLI::App& app) {
       }
       return;
     }
+    check_run_outputs(scenarios, flags->repo, task ? "" : flags->out, flags->variant_cache,
+                      flags->baseline, flags->update_baseline);
     RunOptions options;
     options.out_dir = flags->out;
     options.repo_dir = flags->repo;

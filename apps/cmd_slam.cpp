@@ -136,6 +136,13 @@ void run(const SlamArgs& args) {
   check_source_flags(args);
   check_output_folder(args.out, "--out");
   if (!args.record.empty()) check_output_folder(args.record, "--record");
+  check_outputs_against_inputs({{"--out", args.out}, {"--record", args.record}},
+                               {{"SEQUENCE", args.sequence},
+                                {"--rig", args.rig},
+                                {"--calib-low", args.calib_low},
+                                {"--calib-high", args.calib_high},
+                                {"--low", args.capture.low_device},
+                                {"--high", args.capture.high_device}});
   StereoRig rig = read_rig_yaml(args.rig);
   if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) rig.high = read_calibration_file(args.calib_high);

@@ -110,8 +110,20 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
   return detector.pairs();
 }
 
+// --out against every file and folder read.
+void check_against_inputs(const StereoCalibrateArgs& args) {
+  FlagPaths inputs = {{"--sequence", args.sequence},
+                      {"--calib-low", args.calib_low},
+                      {"--calib-high", args.calib_high},
+                      {"--rig-prior", args.rig_prior}};
+  for (const std::string& image : args.low) inputs.emplace_back("--low", image);
+  for (const std::string& image : args.high) inputs.emplace_back("--high", image);
+  check_outputs_against_inputs({{"--out", args.out}}, inputs);
+}
+
 void run(StereoCalibrateArgs args) {
   check_output_file(args.out, "--out");
+  check_against_inputs(args);
   std::optional<Sequence> sequence;
   if (!args.sequence.empty()) {
     if (!args.low.empty() || !args.high.empty()) {

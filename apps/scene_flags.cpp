@@ -15,6 +15,15 @@ void SceneFlags::add_to(CLI::App* cmd) {
   cmd->add_option("--sensor", sensor, "sensor name, e.g. low (default: every sensor)");
 }
 
+FlagPaths scene_inputs(const std::string& scene, const std::string& rig,
+                       const std::string& trajectory) {
+  FlagPaths inputs = {{"SCENE", scene}, {"--rig", rig}, {"--trajectory", trajectory}};
+  add_files_named_in(scene, "SCENE", &inputs);
+  return inputs;
+}
+
+FlagPaths SceneFlags::inputs() const { return scene_inputs(scene, rig, trajectory); }
+
 std::unique_ptr<SceneFlags::Loaded> SceneFlags::load() const {
   auto out = std::make_unique<Loaded>();
   out->scene = sim::load_scene(scene);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "omni3d/io/output_path.h"
 #include "omni3d/sim/rig.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/trajectory.h"
@@ -29,6 +30,12 @@ struct SceneFlags {
   };
   // Loads and checks everything; a bad file, frame or sensor is an InputError.
   std::unique_ptr<Loaded> load() const;
+  FlagPaths inputs() const;  // scene_inputs(scene, rig, trajectory)
 };
+
+// The files read for a scene: SCENE with the textures and meshes it names, --rig, --trajectory
+// (for check_outputs_against_inputs).
+FlagPaths scene_inputs(const std::string& scene, const std::string& rig,
+                       const std::string& trajectory);
 
 }  // namespace omni3d::apps

@@ -1,17 +1,22 @@
 #include "omni3d/io/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc >= 2.28)
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <random>
 #include <sstream>
+#include <vector>
 
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
@@ -112,7 +117,8 @@ bool write_unnamed_then_link(const fs::path& file, std::string_view contents) {
 
 void write_named_then_rename(const fs::path& file, std::string_view contents) {
   const fs::path tmp = temporary_name(file);
-  FileDescriptor fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
+  ::unlink(tmp.c_str());  // a link of that name goes, never what it points to
+  FileDescriptor fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666));
   if (fd.get() < 0) throw_write_error(file, errno, "cannot write");
   if (!write_all(fd, contents) || !fd.close()) {
     const int error = errno;
@@ -150,14 +156,43 @@ bool process_is_running(long pid) {
   return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
-// Removes an output folder with its marker last, so that a kill part way leaves a folder that is
-// still recognisably omni3d's.
-void remove_output_folder(const fs::path& folder) {
-  std::error_code ignored;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ignored)) {
-    if (entry.path().filename() != kOutputMarker) fs::remove_all(entry.path(), ignored);
+// The names in the open folder `dir_fd` but `.` and `..`.
+std::vector<std::string> entry_names(int dir_fd) {
+  std::vector<std::string> names;
+  const int fd = ::dup(dir_fd);
+  DIR* dir = fd < 0 ? nullptr : ::fdopendir(fd);
+  if (dir == nullptr) {
+    if (fd >= 0) ::close(fd);
+    return names;
   }
-  fs::remove_all(folder, ignored);
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name != "." && name != "..") names.push_back(name);
+  }
+  ::closedir(dir);
+  return names;
+}
+
+// Removes the entry `name` of the open folder `dir_fd`: a folder with everything in it (the
+// marker last), anything else unlinked: a link goes, never what it points to (every folder is
+// opened with O_NOFOLLOW). Best effort: what cannot be removed stays.
+void remove_entry_at(int dir_fd, const std::string& name) {
+  if (::unlinkat(dir_fd, name.c_str(), 0) == 0 || errno != EISDIR) return;
+  FileDescriptor folder(
+      ::openat(dir_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+  if (folder.get() < 0) return;
+  for (const std::string& entry : entry_names(folder.get())) {
+    if (entry != kOutputMarker) remove_entry_at(folder.get(), entry);
+  }
+  ::unlinkat(folder.get(), kOutputMarker, 0);
+  ::unlinkat(dir_fd, name.c_str(), AT_REMOVEDIR);
+}
+
+// Removes an output folder with its marker last, so that a kill part way leaves a folder that is
+// still recognisably omni3d's. A link of that name is unlinked; nothing is removed through one.
+void remove_output_folder(const fs::path& folder) {
+  FileDescriptor parent(::open(folder_of(folder).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (parent.get() >= 0) remove_entry_at(parent.get(), folder.filename().string());
 }
 
 struct StaleStaging {
@@ -172,10 +207,16 @@ std::optional<StaleStaging> parse_staging_name(const fs::path& entry, const fs::
   for (const bool is_old : {false, true}) {
     const std::string prefix = base + (is_old ? ".old-" : ".partial-");
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    // NAME.partial-PID-RANDOM (make_staging_folder), or NAME.partial-PID of older versions.
     long pid = 0;
     const char* end = name.data() + name.size();
     const auto [ptr, error] = std::from_chars(name.data() + prefix.size(), end, pid);
-    if (error == std::errc() && ptr == end && pid > 0) return StaleStaging{entry, is_old, pid};
+    const bool random_part =
+        !is_old && ptr != end && *ptr == '-' && ptr + 1 != end &&
+        name.find_first_not_of("0123456789abcdef", ptr + 1 - name.data()) == std::string::npos;
+    if (error == std::errc() && (ptr == end || random_part) && pid > 0) {
+      return StaleStaging{entry, is_old, pid};
+    }
   }
   return std::nullopt;
 }
@@ -191,7 +232,8 @@ void clean_up_after_killed_runs(const fs::path& final) {
     if (process_is_running(stale->pid)) {
       std::cerr << "omni3d: note: " << stale->path.string() << " belongs to process " << stale->pid
                 << ", which is still running; left alone\n";
-    } else if (!is_omni3d_output_folder(stale->path) && !fs::is_empty(stale->path, ec)) {
+    } else if (!fs::is_directory(fs::symlink_status(stale->path, ec)) ||
+               (!is_omni3d_output_folder(stale->path) && !fs::is_empty(stale->path, ec))) {
       std::cerr << "omni3d: note: " << stale->path.string()
                 << " is named like a staging folder but omni3d did not write it; left alone\n";
     } else if (stale->is_old_output && !fs::exists(fs::symlink_status(final, ec))) {
@@ -222,6 +264,25 @@ void swap_in(const fs::path& staging, const fs::path& final) {
   remove_output_folder(aside);
 }
 
+// A new folder beside `final`, NAME.partial-PID-RANDOM: mkdir creates it or fails, so nothing
+// that was there (a planted link, another's folder) is ever used or removed, and its name cannot
+// be guessed in advance. The PID lets the next run tell whether its owner is still running.
+fs::path make_staging_folder(const fs::path& final) {
+  std::random_device random;
+  for (int attempt = 1;; ++attempt) {
+    char suffix[16];
+    const unsigned long long bits =
+        (static_cast<unsigned long long>(random()) << 32 | random()) & 0xffffffffffffULL;
+    std::snprintf(suffix, sizeof(suffix), "%012llx", bits);
+    const fs::path staging =
+        sibling(final, ".partial-" + std::to_string(::getpid()) + "-" + suffix);
+    if (::mkdir(staging.c_str(), 0777) == 0) return staging;
+    if (errno != EEXIST || attempt == 16) {
+      throw_write_error(staging, errno, "cannot create the folder");
+    }
+  }
+}
+
 }  // namespace
 
 StagingDir::StagingDir(fs::path final_path, std::string flag)
@@ -229,11 +290,7 @@ StagingDir::StagingDir(fs::path final_path, std::string flag)
   check_output_folder(final_, flag_);
   make_folders(folder_of(final_));
   clean_up_after_killed_runs(final_);
-  staging_ = sibling(final_, ".partial-" + std::to_string(::getpid()));
-  remove_output_folder(staging_);
-  std::error_code ec;
-  fs::create_directory(staging_, ec);
-  if (ec) throw_write_error(staging_, ec.value(), "cannot create the folder");
+  staging_ = make_staging_folder(final_);
   try {
     write_file_atomic(staging_ / kOutputMarker, kMarkerText);
   } catch (...) {
@@ -260,7 +317,7 @@ void StagingDir::commit() {
 }
 
 void prepare_output_root(const fs::path& folder, const std::string& flag) {
-  check_output_folder(folder, flag);
+  check_output_root(folder, flag);
   make_folders(folder);
   if (!is_omni3d_output_folder(folder)) write_file_atomic(folder / kOutputMarker, kMarkerText);
 }

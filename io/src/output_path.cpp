@@ -1,6 +1,8 @@
 #include "omni3d/io/output_path.h"
 
+#include <fcntl.h>
 #include <pwd.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -9,8 +11,10 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <vector>
 
+#include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {
@@ -18,8 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Room left in PATH_MAX and NAME_MAX for the suffix of a temporary name (".partial-4194304").
-constexpr size_t kSuffixRoom = 24;
+// Room left in PATH_MAX and NAME_MAX for the suffix of a temporary name
+// (".partial-4194304-0123456789ab", atomic_file.cpp).
+constexpr size_t kSuffixRoom = 32;
 constexpr size_t kMaxPathLength = PATH_MAX - 1 - kSuffixRoom;
 constexpr size_t kMaxNameLength = NAME_MAX - kSuffixRoom;
 
@@ -144,7 +149,37 @@ fs::path output_folder_path(const fs::path& folder) {
   if (!path.empty() && !path.has_filename() && path.has_relative_path()) {
     path = path.parent_path();
   }
+  // `link/../x` is where the kernel goes (above the link's target), not the text's `x`.
+  fs::path as_given;  // without `.` parts and a trailing separator, `..` kept
+  bool has_dot_dot = false;
+  for (const fs::path& part : folder) {
+    if (part.empty() || part == ".") continue;
+    has_dot_dot = has_dot_dot || part == "..";
+    as_given /= part;
+  }
+  if (has_dot_dot && canonical_or_self(as_given) != canonical_or_self(path)) {
+    return canonical_or_self(as_given);
+  }
   return path;
+}
+
+bool is_mount_point(const fs::path& path) {
+  struct stat self {};
+  struct stat parent {};
+  if (::stat(path.c_str(), &self) != 0 || !S_ISDIR(self.st_mode)) return false;
+  const fs::path canonical = canonical_or_self(path);
+  if (::stat(parent_of(canonical).c_str(), &parent) == 0 && parent.st_dev != self.st_dev) {
+    return true;
+  }
+#ifdef STATX_ATTR_MOUNT_ROOT
+  // A bind mount of the same file system: same device, but the kernel knows (Linux >= 5.8).
+  struct statx x {};
+  if (::statx(AT_FDCWD, path.c_str(), 0, STATX_BASIC_STATS, &x) == 0 &&
+      (x.stx_attributes_mask & STATX_ATTR_MOUNT_ROOT) != 0) {
+    return (x.stx_attributes & STATX_ATTR_MOUNT_ROOT) != 0;
+  }
+#endif
+  return false;
 }
 
 bool is_omni3d_output_folder(const fs::path& folder) {
@@ -171,7 +206,7 @@ void check_output_file(const fs::path& file, const std::string& flag) {
   check_parent(file, parent_of(file), /*create_missing=*/false, flag);
 }
 
-void check_distinct_outputs(const std::vector<std::pair<std::string, fs::path>>& outputs) {
+void check_distinct_outputs(const FlagPaths& outputs) {
   for (size_t i = 0; i < outputs.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
       if (canonical_or_self(outputs[i].second) == canonical_or_self(outputs[j].second)) {
@@ -182,7 +217,10 @@ void check_distinct_outputs(const std::vector<std::pair<std::string, fs::path>>&
   }
 }
 
-void check_output_folder(const fs::path& folder, const std::string& flag) {
+namespace {
+
+// check_output_folder, and when `replaced` (a StagingDir's target) no mount point either.
+void check_folder(const fs::path& folder, const std::string& flag, bool replaced) {
   if (folder.empty()) refuse(flag, "the path is empty; give the name of a folder to write");
   const fs::path path = output_folder_path(folder);
   check_length(path, flag);
@@ -204,6 +242,12 @@ void check_output_folder(const fs::path& folder, const std::string& flag) {
   if (fs::exists(status) && !fs::is_directory(status)) {
     refuse(flag, quoted(folder) + " is a file, not a folder; remove it or choose another path");
   }
+  if (replaced && fs::exists(status) && is_mount_point(path)) {
+    refuse(flag, quoted(folder) +
+                     " is a mount point, which omni3d cannot replace (it swaps a finished folder "
+                     "in by renaming); give a new folder in it, e.g. " +
+                     quoted(path / "out"));
+  }
   std::error_code ec;
   if (fs::exists(status) && !is_omni3d_output_folder(path) && !fs::is_empty(path, ec)) {
     refuse(flag, quoted(folder) + " holds files that omni3d did not write (no " + kOutputMarker +
@@ -211,6 +255,72 @@ void check_output_folder(const fs::path& folder, const std::string& flag) {
                      "empty folder");
   }
   check_parent(path, parent_of(path), /*create_missing=*/true, flag);
+}
+
+// How `output` and `input` (both resolved) overlap, as the words of a sentence; empty when not.
+std::string overlap(const fs::path& output, const fs::path& input) {
+  if (output == input) return "is the input";
+  if (contains(input, output)) return "lies inside the input folder";
+  if (contains(output, input)) return "holds the input";
+  return "";
+}
+
+}  // namespace
+
+void check_output_folder(const fs::path& folder, const std::string& flag) {
+  check_folder(folder, flag, /*replaced=*/true);
+}
+
+void check_output_root(const fs::path& folder, const std::string& flag) {
+  check_folder(folder, flag, /*replaced=*/false);
+}
+
+void check_outputs_against_inputs(const FlagPaths& outputs, const FlagPaths& inputs) {
+  std::vector<fs::path> resolved_inputs;
+  for (const auto& input : inputs) resolved_inputs.push_back(canonical_or_self(input.second));
+  for (const auto& [flag, output] : outputs) {
+    if (output.empty()) continue;
+    const fs::path resolved = canonical_or_self(output_folder_path(output));
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      if (inputs[i].second.empty()) continue;
+      const std::string how = overlap(resolved, resolved_inputs[i]);
+      if (!how.empty()) {
+        refuse(flag, quoted(output) + " " + how + " " + quoted(inputs[i].second) + " (" +
+                         inputs[i].first +
+                         "); omni3d never writes over or beside what it reads, so choose an "
+                         "output outside every input");
+      }
+    }
+  }
+}
+
+namespace {
+
+void add_named_files(const nlohmann::json& value, const fs::path& base_dir, const std::string& flag,
+                     FlagPaths* inputs) {
+  if (value.is_structured()) {
+    for (const nlohmann::json& item : value) add_named_files(item, base_dir, flag, inputs);
+    return;
+  }
+  if (!value.is_string() || value.get_ref<const std::string&>().empty()) return;
+  const fs::path named(value.get<std::string>());
+  const fs::path file = named.is_absolute() ? named : base_dir / named;
+  if (fs::is_regular_file(status_of(file, true))) inputs->emplace_back(flag, file);
+}
+
+}  // namespace
+
+void add_files_named_in(const ConfigNode& node, const fs::path& base_dir, const std::string& flag,
+                        FlagPaths* inputs) {
+  add_named_files(node.to_json(), base_dir, flag, inputs);
+}
+
+void add_files_named_in(const fs::path& yaml, const std::string& flag, FlagPaths* inputs) {
+  try {
+    add_files_named_in(ConfigNode::load(yaml), parent_of(yaml), flag, inputs);
+  } catch (const InputError&) {
+    // Its loader says what is wrong with it, where it reads it.
+  }
 }
 
 void throw_write_error(const fs::path& path, int error_number, const std::string& action) {

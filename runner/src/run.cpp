@@ -444,7 +444,7 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
     for (const Scenario& s : scenarios) load_baseline(options.baseline_dir, s.name);
   }
   // Every output folder is checked before any scenario runs.
-  check_output_folder(options.out_dir, "--out");
+  check_output_root(options.out_dir, "--out");
   for (const Scenario& s : scenarios) check_output_folder(options.out_dir / s.name, "--out");
   prepare_output_root(options.out_dir, "--out");
   RunSummary summary;

@@ -28,3 +28,5 @@ omni3d_cli_test(kill_tests kill_test.cpp omni3d_io)
 # ... and of capture, on the emulated cameras (tests/capture/v4l2_emu.cpp).
 target_compile_definitions(kill_tests PRIVATE OMNI3D_EMU_LIB="$<TARGET_FILE:v4l2_emu>")
 add_dependencies(kill_tests v4l2_emu)
+# Outputs against inputs, links at staging names, mount points (issue 22 items 1, 2 and 7).
+omni3d_cli_test(cli_inputs_tests cli_inputs_test.cpp)

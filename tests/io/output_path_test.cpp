@@ -3,6 +3,7 @@
 #include "omni3d/io/output_path.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -116,6 +117,86 @@ TEST_F(OutputPath, TrailingSeparatorsNameTheFolderItself) {
   EXPECT_EQ(output_folder_path("out//table1/"), fs::path("out/table1"));
   EXPECT_EQ(output_folder_path("out/./"), fs::path("out"));
   EXPECT_EQ(output_folder_path("/"), fs::path("/"));
+}
+
+// Issue 22 item 1: an output that is, holds or lies inside an input is refused, naming both.
+TEST_F(OutputPath, AnOutputThatIsHoldsOrLiesInsideAnInputIsRefused) {
+  write("seq/cam0/data/0.png", "pixels");
+  write("rig.yaml", "rig");
+  fs::create_directory_symlink("seq", "seq_link");
+  const auto refused = [](const fs::path& out, const FlagPaths& inputs, const std::string& part) {
+    SCOPED_TRACE(out);
+    expect_refused([&] { check_outputs_against_inputs({{"--out", out}}, inputs); }, "--out", part);
+  };
+  const FlagPaths seq = {{"--rig", "rig.yaml"}, {"SEQUENCE", "seq"}};
+  refused("seq", seq, "'seq' is the input 'seq' (SEQUENCE); omni3d never writes over");
+  refused("seq/", seq, "'seq/' is the input 'seq' (SEQUENCE)");
+  refused("./seq/cam0/../", seq, "is the input 'seq' (SEQUENCE)");
+  refused("seq_link", seq, "'seq_link' is the input 'seq' (SEQUENCE)");  // through a link
+  refused(dir_ / "seq", seq, "is the input 'seq'");
+  refused("seq/cam1", seq, "'seq/cam1' lies inside the input folder 'seq' (SEQUENCE)");
+  refused("rig.yaml", seq, "'rig.yaml' is the input 'rig.yaml' (--rig)");
+  refused("seq_link/cam0/data/0.png", {{"--low", "seq/cam0/data/0.png"}},
+          "is the input 'seq/cam0/data/0.png' (--low)");
+  refused("seq", {{"--low", "seq/cam0/data/0.png"}},
+          "'seq' holds the input 'seq/cam0/data/0.png' (--low)");
+  expect_refused(
+      [&] {
+        check_outputs_against_inputs({{"--out", "out"}, {"--views-out", "seq"}}, seq);
+      },
+      "--views-out", "'seq' is the input 'seq'");
+  // Names that merely start alike, and empty (absent) paths, are no clash.
+  EXPECT_NO_THROW(check_outputs_against_inputs(
+      {{"--out", "seq2"}, {"--corners-out", "seq.yaml"}, {"--record", ""}},
+      {{"SEQUENCE", "seq"}, {"--rig", "rig.yaml"}, {"--calib-low", ""}}));
+  EXPECT_TRUE(fs::exists("seq/cam0/data/0.png"));
+}
+
+// The last Low bullet of issue 22: `link/../x` is where the kernel goes, not the text's `x`.
+TEST_F(OutputPath, ALinkBeforeDotDotIsFollowedAsTheKernelDoes) {
+  fs::create_directories("deep/er");
+  fs::create_directory_symlink("deep/er", "link");
+  EXPECT_EQ(output_folder_path("link/../x"), fs::canonical("deep") / "x");
+  EXPECT_EQ(output_folder_path("link/../x/"), fs::canonical("deep") / "x");
+  EXPECT_EQ(output_folder_path("deep/er/../x"), fs::path("deep/x"));  // no link: as written
+  EXPECT_EQ(output_folder_path("../" + dir_.filename().string() + "/x"),
+            fs::path("../" + dir_.filename().string() + "/x"));
+  expect_refused(
+      [] {
+        check_outputs_against_inputs({{"--out", "link/.."}}, {{"--rig", "deep/r.yaml"}});
+      },
+      "--out", "'link/..' holds the input 'deep/r.yaml'");  // "deep", not "."
+}
+
+// Issue 22 item 7: a mount point cannot be renamed over, so it is refused before any work as a
+// folder to replace, but may hold a run's outputs (written one by one into it).
+TEST_F(OutputPath, AMountPointIsRefusedAsAFolderToReplace) {
+  struct stat root {};
+  struct stat proc {};
+  fs::create_directory("empty");
+  EXPECT_FALSE(is_mount_point("empty"));
+  EXPECT_FALSE(is_mount_point("missing"));
+  if (::stat("/", &root) != 0 || ::stat("/proc", &proc) != 0 || root.st_dev == proc.st_dev) {
+    GTEST_SKIP() << "/proc is not a mount point here";
+  }
+  EXPECT_TRUE(is_mount_point("/proc"));
+  EXPECT_TRUE(is_mount_point("/proc/"));
+  expect_folder_refused("/proc", "'/proc' is a mount point, which omni3d cannot replace");
+  expect_refused([] { check_output_root("/proc", "--out"); }, "--out",
+                 "holds files that omni3d did not write");
+}
+
+TEST_F(OutputPath, TheFilesThatAYamlFileNamesAreItsInputs) {
+  write("scene/tex.png", "pixels");
+  write("scene/room.yaml",
+        "objects:\n  - texture: {type: image, file: tex.png}\n  - mesh: missing.obj\n"
+        "  - size: [1, 2]\n");
+  write("bad.yaml", "objects: [\n");
+  FlagPaths inputs;
+  add_files_named_in(fs::path("scene/room.yaml"), "SCENE", &inputs);
+  EXPECT_EQ(inputs, (FlagPaths{{"SCENE", fs::path("scene") / "tex.png"}}));
+  add_files_named_in(fs::path("bad.yaml"), "SCENE", &inputs);  // its loader reports it
+  EXPECT_EQ(inputs.size(), 1u);
 }
 
 // The write seam's errors in words (a real full and read-only disk: tests/apps/cli_output_test).

@@ -103,6 +103,57 @@ TEST_F(StagingDirTest, StagingFoldersOfRunningProcessesAndOfOthersAreLeftAlone) 
   EXPECT_EQ(names_in("."), expected);
 }
 
+// Issue 22 item 2: a link (or a folder without the marker) at OUT.partial-<own PID>, the name of
+// older versions' own staging folder, was walked through and emptied.
+TEST_F(StagingDirTest, NothingAtTheOwnStagingNameIsFollowedOrRemoved) {
+  write("victim/notes.txt", "user data");
+  write("victim/deep/more.txt", "user data");
+  fs::create_directory_symlink("victim", "out.partial-" + std::to_string(::getpid()));
+  write("other.partial-" + std::to_string(::getpid()) + "/notes.txt", "user data");
+  build("out", "new");
+  build("other", "new");
+  EXPECT_EQ(read("victim/notes.txt"), "user data");
+  EXPECT_EQ(read("victim/deep/more.txt"), "user data");
+  EXPECT_TRUE(fs::is_symlink("out.partial-" + std::to_string(::getpid())));
+  EXPECT_EQ(read("other.partial-" + std::to_string(::getpid()) + "/notes.txt"), "user data");
+  EXPECT_EQ(read("out/result.txt"), "new");
+}
+
+TEST_F(StagingDirTest, TheStagingFolderIsNewUnderANameThatCannotBeGuessed) {
+  const std::string prefix = "out.partial-" + std::to_string(::getpid()) + "-";
+  std::vector<std::string> names;
+  for (int i = 0; i < 2; ++i) {
+    StagingDir out("out");
+    const std::string name = out.path().filename().string();
+    ASSERT_EQ(name.substr(0, prefix.size()), prefix);
+    EXPECT_EQ(name.size(), prefix.size() + 12) << name;  // 48 random bits in hex
+    EXPECT_EQ(name.find_first_not_of("0123456789abcdef", prefix.size()), std::string::npos);
+    names.push_back(name);
+  }
+  EXPECT_NE(names[0], names[1]);
+  EXPECT_EQ(names_in("."), std::vector<std::string>{});
+}
+
+TEST_F(StagingDirTest, RemovingAStaleStagingFolderNeverFollowsALink) {
+  write("victim/notes.txt", "user data");
+  const std::string dead = std::to_string(dead_pid());
+  const std::string stale = "out.partial-" + dead + "-00000000beef";
+  write(stale + "/" + kOutputMarker, "");
+  fs::create_directory_symlink(dir_ / "victim", stale + "/frames");
+  fs::create_symlink(dir_ / "victim" / "notes.txt", stale + "/truth.json");
+  // A stale name that is itself a link to a folder of omni3d's is left alone (omni3d makes none).
+  write(std::string("theirs/") + kOutputMarker, "");
+  write("theirs/result.txt", "user data");
+  fs::create_directory_symlink("theirs", "out.partial-" + dead);
+  build("out", "new");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(stale)));
+  EXPECT_EQ(read("victim/notes.txt"), "user data");
+  EXPECT_EQ(read("theirs/result.txt"), "user data");
+  EXPECT_TRUE(fs::is_symlink("out.partial-" + dead));
+  std::vector<std::string> expected = {"out", "out.partial-" + dead, "theirs", "victim"};
+  EXPECT_EQ(names_in("."), expected);
+}
+
 TEST_F(StagingDirTest, AnOutputSetAsideByAKilledCommitIsPutBack) {
   // Killed between "old output aside" and "new output in" (file systems without an atomic
   // exchange): the previous complete output comes back, the new one is rebuilt.

@@ -3,11 +3,13 @@
 // Files are written unnamed (O_TMPFILE) or under a temporary name beside the target and linked or
 // renamed into place. Output folders are built under a staging name beside the target, with the
 // marker kOutputMarker (output_path.h) in them, and swapped in on commit by rename: the previous
-// output is whole until the new one has taken its name. A staging folder that is never committed
-// is removed; one left by a killed run (its process is gone) is removed by the next StagingDir
-// of the same folder.
+// output is whole until the new one has taken its name. The staging folder is new (mkdir, which
+// fails on anything already there) under a name with a random part that cannot be guessed. One
+// that is never committed is removed; one left by a killed run (its process is gone) is removed
+// by the next StagingDir of the same folder when it holds the marker or nothing. Nothing is ever
+// removed through a symbolic link: a link is unlinked, its target left alone.
 //
-//   StagingDir out("out/table1", "--out");   // checks; builds in out/table1.partial-<pid>
+//   StagingDir out("out/table1", "--out");   // checks; builds in out/table1.partial-<pid>-<random>
 //   write_file_atomic(out.path() / "metrics.json", text);
 //   out.commit();                            // replaces out/table1 as a whole
 #include <filesystem>
