@@ -39,6 +39,20 @@ double median(std::vector<double> v) {
   return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
 }
 
+// The first pose j >= i whose path length from pose i reaches `length` (d: distances_travelled),
+// or -1 when the path ends before.
+int segment_end(const std::vector<double>& d, int i, double length) {
+  const auto j = std::lower_bound(d.begin() + i, d.end(), d[i] + length);
+  return j == d.end() ? -1 : static_cast<int>(j - d.begin());
+}
+
+// E = (ref_i^-1 ref_j)^-1 (est_i^-1 est_j): the error of the estimated motion from i to j.
+Rigid3d relative_error(const AssociatedPairs& pairs, int i, int j) {
+  const Rigid3d ref_ij = pairs.reference[i].inverse() * pairs.reference[j];
+  const Rigid3d est_ij = pairs.estimate[i].inverse() * pairs.estimate[j];
+  return ref_ij.inverse() * est_ij;
+}
+
 Alignment umeyama_alignment(const AssociatedPairs& pairs, bool with_scale) {
   Eigen::Matrix3Xd est(3, pairs.size()), ref(3, pairs.size());
   for (int i = 0; i < pairs.size(); ++i) {
@@ -57,6 +71,23 @@ Alignment umeyama_alignment(const AssociatedPairs& pairs, bool with_scale) {
 }
 
 }  // namespace
+
+ErrorStatistics error_statistics(const std::vector<double>& values) {
+  ErrorStatistics s;
+  if (values.empty()) return s;
+  s.count = static_cast<int>(values.size());
+  s.rmse = rms(values);
+  s.mean = mean(values);
+  s.median = median(values);
+  for (double v : values) s.sse += v * v;
+  double variance = 0;
+  for (double v : values) variance += (v - s.mean) * (v - s.mean);
+  s.std_dev = std::sqrt(variance / static_cast<double>(values.size()));
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  s.min = *lo;
+  s.max = *hi;
+  return s;
+}
 
 std::string to_string(AlignmentKind kind) {
   switch (kind) {
@@ -109,17 +140,17 @@ AbsoluteError absolute_trajectory_error(const AssociatedPairs& pairs, const Alig
   AbsoluteError r;
   r.alignment = alignment;
   r.pairs = pairs.size();
-  std::vector<double> rotation_deg;
   for (int i = 0; i < pairs.size(); ++i) {
     const Rigid3d aligned = alignment.apply(pairs.estimate[i]);
     r.errors_m.push_back((aligned.translation - pairs.reference[i].translation).norm());
-    rotation_deg.push_back(rotation_angle_between(aligned, pairs.reference[i]) * kRadToDeg);
+    r.rotation_errors_deg.push_back(rotation_angle_between(aligned, pairs.reference[i]) *
+                                    kRadToDeg);
   }
   r.rmse_m = rms(r.errors_m);
   r.mean_m = mean(r.errors_m);
   r.median_m = median(r.errors_m);
   r.max_m = *std::max_element(r.errors_m.begin(), r.errors_m.end());
-  r.rotation_rmse_deg = rms(rotation_deg);
+  r.rotation_rmse_deg = rms(r.rotation_errors_deg);
   return r;
 }
 
@@ -135,12 +166,9 @@ RelativeError relative_pose_error(const AssociatedPairs& pairs,
     at.length_m = length;
     std::vector<double> t_pct, r_deg_m, t_m;
     for (int i = 0; i < pairs.size(); ++i) {
-      const auto j_it = std::lower_bound(d.begin() + i, d.end(), d[i] + length);
-      if (j_it == d.end()) break;
-      const int j = static_cast<int>(j_it - d.begin());
-      const Rigid3d ref_ij = pairs.reference[i].inverse() * pairs.reference[j];
-      const Rigid3d est_ij = pairs.estimate[i].inverse() * pairs.estimate[j];
-      const Rigid3d e = ref_ij.inverse() * est_ij;
+      const int j = segment_end(d, i, length);
+      if (j < 0) break;
+      const Rigid3d e = relative_error(pairs, i, j);
       t_m.push_back(e.translation.norm());
       t_pct.push_back(e.translation.norm() / length * 100.0);
       r_deg_m.push_back(Eigen::AngleAxisd(e.rotation).angle() * kRadToDeg / length);
@@ -156,6 +184,40 @@ RelativeError relative_pose_error(const AssociatedPairs& pairs,
   }
   r.translation_pct = mean(all_t);
   r.rotation_deg_per_m = mean(all_r);
+  return r;
+}
+
+std::string to_string(DeltaUnit unit) { return unit == DeltaUnit::kFrames ? "frames" : "m"; }
+
+RelativePairErrors relative_pose_errors(const AssociatedPairs& pairs, double delta,
+                                        DeltaUnit unit) {
+  if (!(delta > 0) || (unit == DeltaUnit::kFrames && delta != std::floor(delta))) {
+    throw std::invalid_argument("relative_pose_errors: delta must be > 0 (whole in frames)");
+  }
+  require_pairs(pairs, 2, "relative pose error");
+  const std::vector<double> d = distances_travelled(pairs.reference);
+  RelativePairErrors r;
+  r.delta = delta;
+  r.unit = unit;
+  const int frames = unit == DeltaUnit::kFrames ? static_cast<int>(std::min(delta, 1e9)) : 0;
+  for (int i = 0; i < pairs.size(); ++i) {
+    const int j = unit == DeltaUnit::kMetres  ? segment_end(d, i, delta)
+                  : frames < pairs.size() - i ? i + frames
+                                              : -1;
+    if (j < 0) break;
+    const Rigid3d e = relative_error(pairs, i, j);
+    r.first.push_back(i);
+    r.second.push_back(j);
+    r.translation_m.push_back(e.translation.norm());
+    r.rotation_deg.push_back(Eigen::AngleAxisd(e.rotation).angle() * kRadToDeg);
+  }
+  if (r.first.empty()) {
+    throw EstimationError("relative pose error: no two poses are " + std::to_string(delta) + " " +
+                          to_string(unit) + " apart (" + std::to_string(pairs.size()) +
+                          " poses, path " + std::to_string(d.back()) + " m)");
+  }
+  r.translation = error_statistics(r.translation_m);
+  r.rotation = error_statistics(r.rotation_deg);
   return r;
 }
 
@@ -184,6 +246,11 @@ AssociatedPairs associate(const Trajectory& estimate, const Trajectory& referenc
   std::size_t j = 0;
   for (const TimedPose& e : estimate) {
     while (j < reference.size() && reference[j].t < e.t - max_dt) ++j;
+    // The nearest reference stamp (both lists increase, so the search only moves forward).
+    while (j + 1 < reference.size() &&
+           std::abs(reference[j + 1].t - e.t) < std::abs(reference[j].t - e.t)) {
+      ++j;
+    }
     if (j < reference.size() && std::abs(reference[j].t - e.t) <= max_dt) {
       pairs.t.push_back(e.t);
       pairs.estimate.push_back(e.world_from_body);

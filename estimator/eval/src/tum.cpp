@@ -1,41 +1,28 @@
 #include "omni3d/eval/tum.h"
 
-#include <cmath>
 #include <sstream>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "pose_lines.h"
 
 namespace omni3d::eval {
 
 Trajectory parse_tum(const std::string& text, const std::string& file_name) {
   Trajectory trajectory;
-  std::istringstream lines(text);
-  std::string line;
-  int line_number = 0;
-  while (std::getline(lines, line)) {
-    ++line_number;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream fields(line);
-    double v[8];
-    for (double& x : v) {
-      if (!(fields >> x) || !std::isfinite(x)) {
-        throw InputError(file_name, line_number, "",
-                         "expected 8 numbers 't tx ty tz qx qy qz qw', got '" + line + "'");
-      }
+  detail::for_each_data_line(text, [&](const std::string& line, int number) {
+    const std::string expected = "8 numbers 't tx ty tz qx qy qz qw'";
+    const std::vector<double> v = detail::numbers_of(line, ' ', file_name, number, expected);
+    if (v.size() != 8) {
+      throw InputError(
+          file_name, number, "",
+          "expected " + expected + ", got " + std::to_string(v.size()) + " in '" + line + "'");
     }
-    std::string extra;
-    if (fields >> extra) throw InputError(file_name, line_number, "", "more than 8 fields");
-    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    if (std::abs(q.norm() - 1.0) > 1e-6) {
-      throw InputError(file_name, line_number, "qx qy qz qw", "quaternion is not unit");
-    }
-    if (!trajectory.empty() && !(v[0] > trajectory.back().t)) {
-      throw InputError(file_name, line_number, "t", "time stamps must increase");
-    }
-    trajectory.push_back({v[0], Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3]))});
-  }
+    const Eigen::Quaterniond q =
+        detail::unit_quaternion(v[7], v[4], v[5], v[6], file_name, number, "qx qy qz qw");
+    detail::append_pose(trajectory, v[0], Rigid3d(q, Eigen::Vector3d(v[1], v[2], v[3])), file_name,
+                        number);
+  });
   return trajectory;
 }
 

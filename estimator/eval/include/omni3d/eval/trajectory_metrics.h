@@ -41,12 +41,21 @@ struct Alignment {
 // Needs >= 3 pairs for SE3 and Sim3.
 Alignment align(const AssociatedPairs& pairs, AlignmentKind kind);
 
+// The statistics evo prints for a list of errors (evo/core/metrics.py get_all_statistics): std is
+// the population's (numpy's default: evo's "std"), sse the sum of squares; all 0 for an empty list.
+struct ErrorStatistics {
+  int count = 0;
+  double rmse = 0, mean = 0, median = 0, std_dev = 0, min = 0, max = 0, sse = 0;
+};
+ErrorStatistics error_statistics(const std::vector<double>& values);
+
 struct AbsoluteError {
   Alignment alignment;
   int pairs = 0;
   double rmse_m = 0, mean_m = 0, median_m = 0, max_m = 0;  // position error after alignment
   double rotation_rmse_deg = 0;                            // angle of R_ref^T R_aligned
   std::vector<double> errors_m;                            // one per pair
+  std::vector<double> rotation_errors_deg;                 // one per pair
 };
 AbsoluteError absolute_trajectory_error(const AssociatedPairs& pairs, const Alignment& alignment);
 
@@ -68,6 +77,23 @@ struct RelativeError {
 };
 RelativeError relative_pose_error(const AssociatedPairs& pairs,
                                   const std::vector<double>& lengths_m);
+
+// Relative pose error per pair of poses `delta` apart (evo_rpe's --delta D --delta_unit m|f with
+// --all_pairs): for every start pose i, j = i + delta (frames) or the first j whose reference path
+// length from i reaches delta metres (the segments of relative_pose_error); the same error E as
+// above, |t_E| in metres and angle(R_E) in degrees, not divided by the length.
+enum class DeltaUnit { kFrames, kMetres };
+std::string to_string(DeltaUnit unit);  // "frames", "m"
+struct RelativePairErrors {
+  double delta = 1;
+  DeltaUnit unit = DeltaUnit::kFrames;
+  std::vector<int> first, second;  // pose indices of each pair
+  std::vector<double> translation_m, rotation_deg;
+  ErrorStatistics translation, rotation;
+};
+// Throws std::invalid_argument for delta <= 0 (or not whole in frames), EstimationError when no
+// pair is delta apart.
+RelativePairErrors relative_pose_errors(const AssociatedPairs& pairs, double delta, DeltaUnit unit);
 
 // Drift in % of the distance travelled (the paper's "mean error" of section 5.4): with the first
 // estimated pose put on the first reference pose, final_pct = |p_est(end) - p_ref(end)| / path *
