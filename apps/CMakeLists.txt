@@ -15,6 +15,8 @@ add_executable(omni3d
   cmd_capture.cpp
   capture_flags.cpp
   calibrate_live.cpp
+  cmd_eval.cpp
+  eval_report.cpp
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
@@ -27,6 +29,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_camera_files
   omni3d_slam
   omni3d_capture
+  omni3d_eval
   opencv_imgproc
   CLI11::CLI11
 )

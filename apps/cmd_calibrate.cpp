@@ -32,6 +32,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 
 namespace omni3d::apps {
@@ -49,7 +50,7 @@ struct CalibrateArgs {
   double square_m = 0.0;
   double huber_px = 0.0;
   bool no_mirror = false;
-  bool verbose = false;
+  bool verbose = false, quiet = false;
   int threads = 1;
   bool live = false, realtime = false;
   LiveCalibrationOptions live_options;
@@ -93,7 +94,11 @@ CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
             ? expand_images(args.images)
             : sequence_images(read_sequence(args.sequence), args.sensor == "high" ? 1 : 0);
     if (images.empty()) throw InputError(args.sequence, 0, "--sensor", "no images of this sensor");
-    CornersFile corners = detect_boards_in_images(images, board, detection, args.threads);
+    ProgressLine progress("calibrate", static_cast<std::int64_t>(images.size()), "images searched",
+                          !args.quiet);
+    CornersFile corners = detect_boards_in_images(images, board, detection, args.threads,
+                                                  [&progress] { progress.step(); });
+    progress.finish();
     if (!args.corners_out.empty()) write_corners_file(args.corners_out, corners);
     return corners;
   }
@@ -307,6 +312,7 @@ void add_calibrate_command(CLI::App& app) {
                 "the images are not seen through a mirror (fisheye)");
   add_threads_option(cmd, "--threads", &args->threads, "threads for detection and the solver");
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
+  cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   add_live_flags(cmd, *args);
   cmd->callback([args] {
     if (args->live || args->realtime) return run_live(*args);

@@ -17,10 +17,9 @@
 //
 // Writes DIR/trajectory.tum (world_from_low, world = the first low sensor frame), DIR/map.ply,
 // DIR/frames.csv (features, matches, inliers, keyframe, state), DIR/summary.json (the same bytes
-// from run to run), DIR/timing.json (the times measured, which are not); a
-// progress line on stderr when it is a terminal. Lost tracking is re-initialised and said so;
-// the run goes on.
-#include <unistd.h>
+// from run to run), DIR/timing.json (the times measured, which are not); a progress line on
+// stderr when it is a terminal (io/progress.h; --quiet: none). Lost tracking is re-initialised and
+// said so; the run goes on.
 
 #include <cstdio>
 #include <exception>
@@ -41,6 +40,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
@@ -53,20 +53,20 @@ struct SlamArgs {
   std::string features = "sift", init = "absolute_pose";
   int max_features = 2000, window = 5, max_frames = 0;
   bool noncentral = false, sift_upsample = false, opencv_sift = false, no_global_ba = false;
-  bool realtime = false;
+  bool realtime = false, quiet = false;
   bool live = false;
   capture::CaptureOptions capture;  // --live: devices, stream, limits
   StreamFlags stream;
   std::string record;
 };
 
-// total 0: a live source (the line ends when the run does).
-void print_progress(const FrameLog& f, int done, int total) {
-  const std::string of = total > 0 ? "/" + std::to_string(total) : "";
-  std::fprintf(stderr, "\rslam: frame %d%s  %-11s features %4d/%4d  stereo %4d  inliers %4d  ",
-               done, of.c_str(), to_string(f.state).c_str(), f.features_low, f.features_high,
-               f.stereo_matches, f.inliers);
-  if (done == total) std::fprintf(stderr, "\n");
+// What the progress line says of the last frame.
+std::string frame_detail(const FrameLog& f) {
+  char text[128];
+  std::snprintf(text, sizeof text, "%-11s features %4d/%4d  stereo %4d  inliers %4d",
+                to_string(f.state).c_str(), f.features_low, f.features_high, f.stereo_matches,
+                f.inliers);
+  return text;
 }
 
 void check_source_flags(const SlamArgs& args) {
@@ -152,17 +152,20 @@ void run(const SlamArgs& args) {
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
   options.global_bundle_adjustment = !args.no_global_ba;
-  const bool terminal = isatty(fileno(stderr));
+  std::unique_ptr<ProgressLine> progress;  // made at the first frame, which knows the total
   const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
   const SequenceSlamResult result =
-      run_source_slam(*source, rig, options, [&](const FrameLog& f, int done, int total) {
-        if (terminal) print_progress(f, done, total);
+      run_source_slam(*source, rig, options, [&](const FrameLog& f, int, int total) {
+        if (!progress)
+          progress = std::make_unique<ProgressLine>("slam", total, "frames", !args.quiet);
+        progress->step(frame_detail(f));
         if (f.state == TrackState::kLost || f.state == TrackState::kRelocalised ||
             (f.state == TrackState::kSkipped)) {
-          std::cerr << (terminal ? "\n" : "") << "slam: frame " << f.frame << " "
-                    << to_string(f.state) << ": " << f.message << "\n";
+          progress->note("slam: frame " + std::to_string(f.frame) + " " + to_string(f.state) +
+                         ": " + f.message);
         }
       });
+  if (progress) progress->finish();
   // A live capture's report; its device failure is rethrown once the outputs are written.
   std::optional<capture::CaptureReport> capture;
   std::exception_ptr failure;
@@ -210,6 +213,7 @@ void add_slam_command(CLI::App& app) {
   cmd->add_option("--window", args->window, "keyframes in the local BA, default 5")
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--no-global-ba", args->no_global_ba, "skip the global BA at the end");
+  cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   cmd->add_option("--max-frames", args->max_frames, "first N frames only (0: all)")
       ->check(CLI::NonNegativeNumber);
   CLI::Option* live =

@@ -40,6 +40,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
@@ -52,7 +53,7 @@ struct StereoCalibrateArgs {
   std::vector<std::string> low, high;
   std::string board, calib_low, calib_high, rig_prior, out, sequence;
   double square = 0.0;
-  bool refine_intrinsics = false;
+  bool refine_intrinsics = false, quiet = false;
   double huber_px = 0.0;
   int min_pairs = 2;
   bool realtime = false;
@@ -89,8 +90,10 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
                                        const std::optional<UnifiedCamera<double>>& low_camera,
                                        const std::optional<UnifiedCamera<double>>& high_camera,
                                        std::vector<std::string>& low_files,
-                                       std::vector<std::string>& high_files) {
+                                       std::vector<std::string>& high_files, bool quiet) {
   RealtimePacer pacer(steady_clock(), LateFrames::kDrop);
+  ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(sequence.frames.size()),
+                        "pairs", !quiet);
   BoardPairDetector detector(board, low_camera, high_camera);
   int late = 0;
   const std::vector<SequenceFrame>& frames = sequence.frames;
@@ -99,12 +102,15 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
         k + 1 < frames.size() ? std::optional<std::int64_t>(frames[k + 1].t_ns) : std::nullopt;
     if (pacer.pace(frames[k].t_ns, next) == RealtimePacer::Verdict::kDropped) {
       ++late;
+      progress.step("(late: dropped)");
       continue;
     }
     detector.add(frames[k].low, frames[k].high);
+    progress.step();
     low_files.push_back(frames[k].low);
     high_files.push_back(frames[k].high);
   }
+  progress.finish();
   std::cout << "realtime: " << late << " of " << frames.size()
             << " pairs late (dropped: the detector was busy)\n";
   return detector.pairs();
@@ -141,11 +147,15 @@ void run(StereoCalibrateArgs args) {
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
   if (!args.calib_low.empty()) low_cam = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) high_cam = read_calibration_file(args.calib_high);
+  ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(args.low.size()), "pairs",
+                        !args.quiet && !args.realtime);
   const BoardPairs pairs =
-      args.realtime
-          ? detect_board_pairs_realtime(*sequence, board, low_cam, high_cam, args.low, args.high)
-          : detect_board_pairs({args.low.begin(), args.low.end()},
-                               {args.high.begin(), args.high.end()}, board, low_cam, high_cam);
+      args.realtime ? detect_board_pairs_realtime(*sequence, board, low_cam, high_cam, args.low,
+                                                  args.high, args.quiet)
+                    : detect_board_pairs({args.low.begin(), args.low.end()},
+                                         {args.high.begin(), args.high.end()}, board, low_cam,
+                                         high_cam, {}, [&progress] { progress.step(); });
+  progress.finish();
   for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
   if (static_cast<int>(pairs.views.size()) < args.min_pairs) {
     // One pair fits the relative pose exactly (nothing checks it): refuse, before any output.
@@ -216,6 +226,7 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
       ->check(FiniteNonNegative);
   cmd->add_option("--out", args->out, "output RIG.yaml")->required();
+  cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   cmd->callback([args] { run(*args); });
 }
 

@@ -15,6 +15,7 @@ void add_stereo_calibrate_command(CLI::App& app);   // cmd_stereo_calibrate.cpp
 void add_calibrate_command(CLI::App& app);          // cmd_calibrate.cpp
 void add_slam_command(CLI::App& app);               // cmd_slam.cpp
 void add_capture_commands(CLI::App& app);           // cmd_capture.cpp: capture, devices
+void add_eval_command(CLI::App& app);               // cmd_eval.cpp
 
 // A thread-count flag of any command: 0 (all cores) to limits::kMaxThreads, refused by the
 // parser (before anything is loaded, allocated or staged) beyond that.

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   omni3d::apps::add_stereo_calibrate_command(app);
   omni3d::apps::add_slam_command(app);
   omni3d::apps::add_capture_commands(app);
+  omni3d::apps::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

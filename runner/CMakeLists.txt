@@ -17,6 +17,7 @@ omni3d_library(omni3d_runner
     src/stages/rail_displacement.cpp
     src/stages/rail_displacement_images.cpp
     src/stages/rail_table.cpp
+    src/stages/pair_figures.cpp
     src/stages/rendered_sequence.cpp
     src/stages/triangulation_stages.cpp
     src/stages/compare_renderers.cpp

@@ -1,7 +1,6 @@
 // A rendered sequence folder (io/SEQUENCE.md): cam0/cam1 images and data.csv through the
 // SequenceWriter, masks, truth.json, trajectory_truth.tum, odometry.tum, built under a StagingDir
 // so that nothing half-written is left behind.
-#include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
@@ -11,6 +10,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/limits.h"
+#include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/texture.h"
@@ -80,20 +80,6 @@ RenderedImage render_frame(const Renderer& renderer, const RigSensor& sensor,
   return image;
 }
 
-class Progress {
- public:
-  Progress(bool enabled, int total) : enabled_(enabled && ::isatty(2)), total_(total) {}
-  void step(int done, const std::string& what) const {
-    if (!enabled_) return;
-    std::cerr << "\rrender: " << done << "/" << total_ << " images " << what << "   " << std::flush;
-    if (done == total_) std::cerr << "\n";
-  }
-
- private:
-  bool enabled_;
-  int total_;
-};
-
 // An upper bound of the bytes a sequence writes: its images uncompressed (PNG is never more than
 // about 1% above), plus the truth and trajectory text.
 std::uintmax_t sequence_bytes_bound(const RigSpec& rig, size_t frame_count,
@@ -126,8 +112,8 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
   const Renderer renderer(scene);
   SequenceTruth truth = sequence_truth_header(scene, rig);
   truth.trajectory = trajectory.name;
-  const Progress progress(options.progress, static_cast<int>(frames.size() * rig.sensors.size()));
-  int done = 0;
+  ProgressLine progress("render", static_cast<std::int64_t>(frames.size() * rig.sensors.size()),
+                        "images", options.progress);
   for (size_t i = 0; i < frames.size(); ++i) {
     FrameTruth frame = frame_truth(renderer, scene, rig, frames[i], static_cast<int>(i));
     const std::int64_t t_ns = sequence_time_ns(frames[i].time);
@@ -146,7 +132,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
       if (options.write_mask && i == 0) {
         write_image(staging.path() / ("mask_" + sensor.name + ".png"), image.mask, ImageBits::k8);
       }
-      progress.step(++done, "(" + sensor.name + ")");
+      progress.step("(" + sensor.name + ")");
     }
     sequence.add(t_ns, images[0], images[1], options.bits);
     truth.frames.push_back(std::move(frame));

@@ -6,16 +6,22 @@ add_test(NAME cli_stereo.inputs
                  ${CMAKE_SOURCE_DIR} ${CLI_STEREO_DIR})
 set_tests_properties(cli_stereo.inputs PROPERTIES FIXTURES_SETUP cli_stereo_inputs TIMEOUT 300)
 
-# omni3d_cli_test(NAME SOURCE [DEPS...]): a GoogleTest binary that drives the built omni3d.
+# omni3d_cli_test(NAME SOURCE [NO_INPUTS] [DEPS...]): a GoogleTest binary that drives the built
+# omni3d; NO_INPUTS: without the cli_stereo fixture.
 function(omni3d_cli_test name source)
+  cmake_parse_arguments(ARG "NO_INPUTS" "" "" ${ARGN})
+  set(fixture FIXTURES_REQUIRED cli_stereo_inputs)
+  if(ARG_NO_INPUTS)
+    set(fixture)
+  endif()
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              OMNI3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} omni3d)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED cli_stereo_inputs)
+                       PROPERTIES TIMEOUT 300 ${fixture})
   set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS ${name})
 endfunction()
 
@@ -28,3 +34,7 @@ omni3d_cli_test(kill_tests kill_test.cpp omni3d_io)
 # ... and of capture, on the emulated cameras (tests/capture/v4l2_emu.cpp).
 target_compile_definitions(kill_tests PRIVATE OMNI3D_EMU_LIB="$<TARGET_FILE:v4l2_emu>")
 add_dependencies(kill_tests v4l2_emu)
+# omni3d eval (issue 24) on trajectories written by the test.
+omni3d_cli_test(cli_eval_tests cli_eval_test.cpp NO_INPUTS nlohmann_json::nlohmann_json)
+# Progress lines on a terminal and their absence elsewhere (issue 24).
+omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)

@@ -57,6 +57,17 @@ set_tests_properties(e2e.gate_fails_without_corner_refinement PROPERTIES TIMEOUT
   PASS_REGULAR_EXPRESSION "exit status 4.*calibration.table1.mean_px = [0-9.e-]+ meets max 0.05; worse than its baseline [0-9.e-]+ by [0-9.e-]+, more than the tolerance [0-9.e-]+ \\(relative 0.25")
 # Section 5.4's SLAM on a 6 m, 512 x 512 rendered drive along the building front (issue 10).
 omni3d_scenario_test(slam_facade_small scenarios/paper/slam_facade_small.yaml TIMEOUT 300)
+# Issue 24: `omni3d eval` on that run's truth and SLAM trajectory gives the scenario's ATE, drift
+# and RPE, and numpy's APE and RPE from the same files; its report (with figures) is one of those
+# the browser test loads.
+set_tests_properties(e2e.slam_facade_small PROPERTIES
+                     FIXTURES_SETUP "e2e_reports;e2e_slam_facade_small")
+add_test(NAME e2e.eval_slam_facade_small
+         COMMAND ${OMNI3D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval_matches_scenario.py
+                 $<TARGET_FILE:omni3d> ${CMAKE_BINARY_DIR}/e2e_out/slam_facade_small/slam_facade_small
+                 ${CMAKE_BINARY_DIR}/e2e_out/eval_slam_facade_small)
+set_tests_properties(e2e.eval_slam_facade_small PROPERTIES TIMEOUT 120
+                     FIXTURES_REQUIRED e2e_slam_facade_small FIXTURES_SETUP e2e_reports)
 # Issue 13: the fast design study as a Slurm job array + merge on a private single-node Slurm,
 # compared byte for byte with the local run; skipped where slurmctld/slurmd cannot start. Label
 # `slurm` (ctest -LE slurm leaves it out).

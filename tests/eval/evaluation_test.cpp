@@ -18,8 +18,8 @@ Trajectory reference(int n) {
   for (int k = 0; k < n; ++k) {
     const double a = 2 * M_PI * k / n;
     const Eigen::Vector3d p(6 * std::cos(a), 3 * std::sin(a), 0.5 * std::sin(2 * a));
-    t.push_back({0.1 * k, Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ())),
-                                  p)});
+    t.push_back(
+        {0.1 * k, Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ())), p)});
   }
   return t;
 }
@@ -27,7 +27,8 @@ Trajectory reference(int n) {
 Trajectory moved(const Trajectory& t, const Rigid3d& left, double scale = 1.0) {
   Trajectory out = t;
   for (TimedPose& p : out) {
-    p.world_from_body = left * Rigid3d(p.world_from_body.rotation, scale * p.world_from_body.translation);
+    p.world_from_body =
+        left * Rigid3d(p.world_from_body.rotation, scale * p.world_from_body.translation);
   }
   return out;
 }
@@ -87,7 +88,8 @@ TEST(Evaluate, RotatedWorldMovesEachPositionByTheChordOfItsAngle) {
                      Eigen::Vector3d::Zero());
   const Evaluation none = evaluate(truth, moved(truth, turn), with(AlignmentKind::kNone));
   for (int k = 0; k < none.pairs.size(); ++k) {
-    const double chord = 2 * std::sin(angle / 2) * truth[k].world_from_body.translation.head<2>().norm();
+    const double chord =
+        2 * std::sin(angle / 2) * truth[k].world_from_body.translation.head<2>().norm();
     EXPECT_NEAR(none.ape.errors_m[k], chord, 1e-12) << k;
     EXPECT_NEAR(none.ape.rotation_errors_deg[k], angle * 180 / M_PI, 1e-9) << k;
   }

@@ -48,17 +48,16 @@ TEST(EurocCsv, TimesInNanosecondsAndTheQuaternionScalarFirst) {
 
 TEST(EurocCsv, BadLinesAreNamedByFileAndLine) {
   std::string message;
-  EXPECT_EQ(error_of(kEuroc, TrajectoryFormat::kEuroc, &message), std::make_pair(std::string("traj.txt"), 3));
-  EXPECT_NE(message.find("field 4 '0.787x3' is not a finite number"), std::string::npos)
-      << message;
+  EXPECT_EQ(error_of(kEuroc, TrajectoryFormat::kEuroc, &message),
+            std::make_pair(std::string("traj.txt"), 3));
+  EXPECT_NE(message.find("field 4 '0.787x3' is not a finite number"), std::string::npos) << message;
   EXPECT_EQ(error_of("1,2,3,4,1,0,0\n", TrajectoryFormat::kEuroc, &message).second, 1);
   EXPECT_NE(message.find("at least 8"), std::string::npos) << message;
   EXPECT_EQ(error_of("1,0,0,0,1,0,0,0\n2,0,0,0,2,0,0,0\n", TrajectoryFormat::kEuroc, &message),
             std::make_pair(std::string("traj.txt"), 2));
   EXPECT_NE(message.find("not unit"), std::string::npos) << message;
-  EXPECT_EQ(error_of("2,0,0,0,1,0,0,0\n1,0,0,0,1,0,0,0\n", TrajectoryFormat::kEuroc, &message)
-                .second,
-            2);
+  EXPECT_EQ(
+      error_of("2,0,0,0,1,0,0,0\n1,0,0,0,1,0,0,0\n", TrajectoryFormat::kEuroc, &message).second, 2);
   EXPECT_NE(message.find("must increase"), std::string::npos) << message;
   EXPECT_EQ(error_of("1,0,0,nan,1,0,0,0\n", TrajectoryFormat::kEuroc).second, 1);
   EXPECT_EQ(error_of("1,0,0,0,1,0,0,0,\n", TrajectoryFormat::kEuroc).second, 1);  // empty field
@@ -78,8 +77,8 @@ TEST(KittiPoses, MatrixRowByRowAndFrameIndexTimes) {
 
 TEST(KittiPoses, AMatrixThatIsNoRotationOrAShortLineIsNamed) {
   std::string message;
-  EXPECT_EQ(error_of("1 0 0 0 0 1 0 0 0 0 1 0\n2 0 0 0 0 1 0 0 0 0 1 0\n",
-                     TrajectoryFormat::kKitti, &message)
+  EXPECT_EQ(error_of("1 0 0 0 0 1 0 0 0 0 1 0\n2 0 0 0 0 1 0 0 0 0 1 0\n", TrajectoryFormat::kKitti,
+                     &message)
                 .second,
             2);
   EXPECT_NE(message.find("not a rotation"), std::string::npos) << message;

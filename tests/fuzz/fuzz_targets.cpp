@@ -11,6 +11,7 @@
 #include "omni3d/calib/calib_files.h"
 #include "omni3d/camera_files/calibration_file.h"
 #include "omni3d/camera_files/files.h"
+#include "omni3d/eval/trajectory_files.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
@@ -64,6 +65,9 @@ const std::array kTargets = {
     // the one of the extension refuses the file (the seeds hold PNG, EXR, JPEG and TIFF).
     Target{"image", "image.png", [](const fs::path& f) { read_image_gray_float(f); }},
     Target{"sequence_index", "data.csv", load_sequence_index},
+    // TUM, EuRoC CSV and KITTI poses, the format detected from the content (omni3d eval).
+    Target{"trajectory_file", "trajectory.txt",
+           [](const fs::path& f) { eval::read_trajectory_file(f); }},
 };
 
 // This process's folder for inputs, removed at exit.

@@ -48,7 +48,7 @@ void check_board_fits(const BoardSpec& board, const cv::Size& image_size,
 
 CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,
                                     const BoardSpec& board, const BoardDetectionOptions& options,
-                                    int threads) {
+                                    int threads, const std::function<void()>& on_image) {
   if (images.empty()) throw InputError("command line", 0, "--images", "no images given");
   check_view_count(images.size(), "--images");
   const BoardDetector detector(board, options);
@@ -59,6 +59,7 @@ CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& im
     sizes[i] = image.size();
     check_board_fits(board, image.size(), images[i]);
     detections[i] = detector.detect(image);
+    if (on_image) on_image();
   });
 
   check_same_image_size(images, sizes);

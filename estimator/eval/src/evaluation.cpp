@@ -17,8 +17,7 @@ std::string time_range(const Trajectory& t) {
   return out.str();
 }
 
-AssociatedPairs associated(const Trajectory& reference, const Trajectory& estimate,
-                           double max_dt) {
+AssociatedPairs associated(const Trajectory& reference, const Trajectory& estimate, double max_dt) {
   if (!(max_dt >= 0) || !std::isfinite(max_dt)) {
     throw std::invalid_argument("evaluate: the time tolerance must be finite and >= 0");
   }

@@ -50,8 +50,7 @@ TrajectoryFormat trajectory_format_from_string(const std::string& name) {
                              TrajectoryFormat::kEuroc, TrajectoryFormat::kKitti}) {
     if (to_string(f) == name) return f;
   }
-  throw std::invalid_argument("unknown trajectory format '" + name +
-                              "' (auto, tum, euroc, kitti)");
+  throw std::invalid_argument("unknown trajectory format '" + name + "' (auto, tum, euroc, kitti)");
 }
 
 Trajectory parse_euroc_csv(const std::string& text, const std::string& file_name) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 #include "omni3d/io/error.h"
@@ -212,9 +213,10 @@ RelativePairErrors relative_pose_errors(const AssociatedPairs& pairs, double del
     r.rotation_deg.push_back(Eigen::AngleAxisd(e.rotation).angle() * kRadToDeg);
   }
   if (r.first.empty()) {
-    throw EstimationError("relative pose error: no two poses are " + std::to_string(delta) + " " +
-                          to_string(unit) + " apart (" + std::to_string(pairs.size()) +
-                          " poses, path " + std::to_string(d.back()) + " m)");
+    std::ostringstream message;
+    message << "relative pose error: no two poses are " << delta << " " << to_string(unit)
+            << " apart (" << pairs.size() << " poses, path " << d.back() << " m)";
+    throw EstimationError(message.str());
   }
   r.translation = error_statistics(r.translation_m);
   r.rotation = error_statistics(r.rotation_deg);

@@ -102,14 +102,18 @@ BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_file
                               const BoardSpec& board,
                               const std::optional<UnifiedCamera<double>>& low_camera,
                               const std::optional<UnifiedCamera<double>>& high_camera,
-                              const BoardDetectionOptions& detection) {
+                              const BoardDetectionOptions& detection,
+                              const std::function<void()>& on_pair) {
   if (low_files.size() != high_files.size()) {
     throw EstimationError("board pairs: " + std::to_string(low_files.size()) + " low images but " +
                           std::to_string(high_files.size()) + " high images");
   }
   check_view_count(low_files.size(), "--low");
   BoardPairDetector detector(board, low_camera, high_camera, detection);
-  for (size_t i = 0; i < low_files.size(); ++i) detector.add(low_files[i], high_files[i]);
+  for (size_t i = 0; i < low_files.size(); ++i) {
+    detector.add(low_files[i], high_files[i]);
+    if (on_pair) on_pair();
+  }
   return detector.pairs();
 }
 

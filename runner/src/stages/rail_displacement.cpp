@@ -67,7 +67,7 @@ nlohmann::json run_rail_displacement_stage(const ConfigNode& params, StageContex
   note << boards.size() << " boards; corners: exact projections through the real mirror, noise "
        << noise_px << " px per axis (no rendering/detection); intrinsics: the exact unified model. "
        << "Paper: real images, under " << paper::kTable4MaxErrorPct << " % error.";
-  return table.result(note.str());
+  return table.result(note.str(), ctx.out_dir);
 }
 
 }  // namespace omni3d

@@ -106,7 +106,7 @@ nlohmann::json run_rail_displacement_images_stage(const ConfigNode& params, Stag
        << "mean " << accuracy.mean_px << " px, max " << accuracy.max_px
        << " px; intrinsics: the exact unified model of the design (calibration isolated). "
        << "Paper: real images, under " << paper::kTable4MaxErrorPct << " % error." << missing.str();
-  return table.result(note.str());
+  return table.result(note.str(), ctx.out_dir);
 }
 
 }  // namespace omni3d

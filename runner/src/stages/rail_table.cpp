@@ -18,13 +18,16 @@ void RailTable::add_step(double true_m, const std::vector<StereoView>& views,
   errors_.push_back(err_pct);
   const bool paper_step = j < paper::kTable4DisplacementMm.size() &&
                           std::abs(paper::kTable4DisplacementMm[j] - true_mm) < 1e-6;
-  rows_.push_back({std::to_string(static_cast<int>(std::lround(true_mm))) + " mm (" +
-                       std::to_string(views.size()) + " boards)",
+  const std::string label = std::to_string(static_cast<int>(std::lround(true_mm))) + " mm";
+  rows_.push_back({label + " (" + std::to_string(views.size()) + " boards)",
                    paper_step ? nlohmann::json(paper::kTable4EstimatedMm[j]) : nlohmann::json(),
                    est_mm, err_pct});
+  steps_.push_back(
+      {label, true_mm, est_mm, paper_step ? paper::kTable4EstimatedMm[j] : NAN, r.rms_px});
 }
 
-nlohmann::json RailTable::result(const std::string& note) const {
+nlohmann::json RailTable::result(const std::string& note,
+                                 const std::filesystem::path& out_dir) const {
   nlohmann::json metrics = metrics_;
   metrics["estimated_mm"] = estimated_;
   metrics["error_pct"] = errors_;
@@ -36,6 +39,7 @@ nlohmann::json RailTable::result(const std::string& note) const {
       {"note", note}};
   return {{"metrics", metrics},
           {"tables", nlohmann::json::array({table})},
+          {"figures", nlohmann::json::array({rail_displacement_figure(out_dir, steps_)})},
           {"files", nlohmann::json::array()}};
 }
 

@@ -6,7 +6,8 @@
 //
 //   RailTable table;
 //   table.add_step(true_m, views, camera);   // per position after the first
-//   return table.result(note);               // {"metrics", "tables", "files"}
+//   return table.result(note, ctx.out_dir);  // {"metrics", "tables", "figures", "files"}
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 
 #include "omni3d/model/unified_camera.h"
 #include "omni3d/stereo/stereo_calibration.h"
+#include "pair_figures.h"
 
 namespace omni3d::stages {
 
@@ -22,13 +24,15 @@ class RailTable {
   // views: the boards seen at the first position (low) and at this one (high).
   void add_step(double true_m, const std::vector<StereoView>& views,
                 const UnifiedCamera<double>& camera);
-  nlohmann::json result(const std::string& note) const;
+  // The figure (pair_figures.h) is written into out_dir.
+  nlohmann::json result(const std::string& note, const std::filesystem::path& out_dir) const;
   nlohmann::json& metrics() { return metrics_; }  // extra metrics to add before result()
 
  private:
   nlohmann::json estimated_ = nlohmann::json::array(), errors_ = nlohmann::json::array(),
                  rows_ = nlohmann::json::array(), metrics_ = nlohmann::json::object();
   double max_error_pct_ = 0.0;
+  std::vector<RailStep> steps_;
 };
 
 }  // namespace omni3d::stages

@@ -19,7 +19,9 @@
 //
 // The estimator sees the images and the rig only. Scoring reads trajectory_truth.tum, odometry.tum
 // and truth.json's rig_from_sensor of the low sensor (the estimate is the low sensor's
-// trajectory, world = its first frame).
+// trajectory, world = its first frame), and writes that truth of the low sensor beside the
+// estimate (trajectory_truth_low.tum): `omni3d eval slam/trajectory_truth_low.tum
+// slam/trajectory.tum --out DIR` gives the ATE of metrics.json.
 #include <sstream>
 
 #include "omni3d/calib/calib_files.h"
@@ -191,6 +193,8 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
 
   // Scoring.
   const LowSensorTruth truth = read_low_sensor_truth(folder);
+  // The truth of the body that trajectory.tum holds, for `omni3d eval` (scoring's file only).
+  write_file_atomic(ctx.out_dir / "trajectory_truth_low.tum", eval::tum_text(truth.truth));
   nlohmann::json metrics;
   metrics["slam"] = score(result.trajectory, truth.truth, lengths);
   metrics["odometry"] = score(truth.odometry, truth.truth, lengths);
@@ -259,7 +263,8 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
              {"note", table_note(result, folder, lengths.size())}}}},
           {"figures", nlohmann::json::array({stages::slam_top_view_figure(ctx.out_dir, truth.truth,
                                                                           plotted, result.map)})},
-          {"files", {"trajectory.tum", "map.ply", "frames.csv", "timing.json"}}};
+          {"files",
+           {"trajectory.tum", "trajectory_truth_low.tum", "map.ply", "frames.csv", "timing.json"}}};
 }
 
 }  // namespace omni3d

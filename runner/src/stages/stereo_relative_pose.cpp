@@ -22,6 +22,7 @@
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/stereo/rig_file.h"
 #include "omni3d/stereo/stereo_calibration.h"
+#include "pair_figures.h"
 #include "stages.h"
 #include "stereo_scene.h"
 #include "stereo_tables.h"
@@ -108,7 +109,11 @@ nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageCon
        << " mm, sensors aligned. Corners: exact projections through the real mirrors, noise "
        << noise_px << " px per axis (no rendering/detection). Intrinsics: the exact unified model"
        << (options.refine_intrinsics ? ", refined jointly" : ", held") << ".";
-  return table3_result(r, true_high_from_low, note.str());
+  nlohmann::json result = table3_result(r, true_high_from_low, note.str());
+  const Eigen::Vector2i size(sensor.camera().width, sensor.camera().height);
+  result["figures"] =
+      nlohmann::json::array({stages::stereo_residuals_figure(ctx.out_dir, r, views, size)});
+  return result;
 }
 
 }  // namespace omni3d

@@ -25,6 +25,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
+#include "pair_figures.h"
 #include "rendered_sequence.h"
 #include "stages.h"
 #include "stereo_scene.h"
@@ -127,6 +128,9 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   result["metrics"]["pairs_used"] = static_cast<int>(pairs.views.size());
   result["metrics"]["corners"] = {{"low", corner_errors(truth, low, pairs.low, "low")},
                                   {"high", corner_errors(truth, high, pairs.high, "high")}};
+  const Eigen::Vector2i size(pairs.first_low.cols, pairs.first_low.rows);
+  result["figures"] =
+      nlohmann::json::array({stages::stereo_residuals_figure(ctx.out_dir, r, pairs.views, size)});
   return result;
 }
 

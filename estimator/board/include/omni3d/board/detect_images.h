@@ -33,8 +33,11 @@ void check_board_fits(const BoardSpec& board, const cv::Size& image_size,
                       const std::filesystem::path& file);
 
 // Results do not depend on `threads` (each image is independent, results kept in input order).
+// `on_image`, when given, is called once per image searched (from the worker threads: it must be
+// thread-safe, as omni3d::ProgressLine::step is).
 CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,
                                     const BoardSpec& board, const BoardDetectionOptions& options,
-                                    int threads = 1);
+                                    int threads = 1,
+                                    const std::function<void()>& on_image = nullptr);
 
 }  // namespace omni3d

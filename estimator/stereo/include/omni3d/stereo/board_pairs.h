@@ -11,6 +11,7 @@
 // Pairs that come one at a time (a replay, a live rig) go through BoardPairDetector, which
 // detect_board_pairs is a loop over: the same checks, the same views.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -68,12 +69,14 @@ class BoardPairDetector {
 
 // Images are read with read_image (InputError when unreadable). The cameras, when given, guide
 // the detector (else it uses its approximate model from the mirror circle). `detection`: the
-// detector's other options (its camera is replaced by low_camera / high_camera).
+// detector's other options (its camera is replaced by low_camera / high_camera). `on_pair`, when
+// given, is called after each pair (a progress line).
 BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
                               const std::vector<std::filesystem::path>& high_files,
                               const BoardSpec& board,
                               const std::optional<UnifiedCamera<double>>& low_camera,
                               const std::optional<UnifiedCamera<double>>& high_camera,
-                              const BoardDetectionOptions& detection = {});
+                              const BoardDetectionOptions& detection = {},
+                              const std::function<void()>& on_pair = nullptr);
 
 }  // namespace omni3d
