@@ -112,7 +112,7 @@ def main(argv):
     failed = 0
     for what, got, expected in comparisons:
         # The files hold 9 decimals; metrics.json was scored on the poses before they were written.
-        ok = abs(got - expected) <= 1e-6 * max(1.0, abs(expected))
+        ok = abs(got - expected) <= 1e-6 * abs(expected) + 1e-10
         print("%-50s %.9g vs %.9g %s" % (what, got, expected, "ok" if ok else "DIFFERS"))
         failed += not ok
     for png in ("trajectories", "translation_errors", "rotation_errors"):
