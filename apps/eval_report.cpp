@@ -13,8 +13,8 @@ using nlohmann::json;
 using reports::format_number;
 
 json statistics_json(const eval::ErrorStatistics& s) {
-  return {{"count", s.count},   {"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median},
-          {"std", s.std_dev},   {"min", s.min},   {"max", s.max},   {"sse", s.sse}};
+  return {{"count", s.count}, {"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median},
+          {"std", s.std_dev}, {"min", s.min},   {"max", s.max},   {"sse", s.sse}};
 }
 
 json statistics_row(const std::string& what, const eval::ErrorStatistics& s) {
@@ -34,8 +34,8 @@ json alignment_json(const eval::Alignment& a) {
   const Eigen::Vector3d& t = a.reference_from_estimate.translation;
   return {{"kind", eval::to_string(a.kind)},
           {"scale", a.scale},
-          {"rotation_deg", Eigen::AngleAxisd(a.reference_from_estimate.rotation).angle() * 180.0 /
-                               M_PI},
+          {"rotation_deg",
+           Eigen::AngleAxisd(a.reference_from_estimate.rotation).angle() * 180.0 / M_PI},
           {"translation_m", {t.x(), t.y(), t.z()}}};
 }
 
@@ -61,10 +61,12 @@ json tables(const eval::Evaluation& e, const json& params) {
   if (e.drift) {
     out.push_back({{"title", "Drift"},
                    {"columns", {"path (m)", "final error (m)", "final (% of path)", "mean (%)"}},
-                   {"rows", {{e.drift->path_length_m, e.drift->final_error_m, e.drift->final_pct,
-                              e.drift->mean_pct}}},
-                   {"note", "The first estimated pose put on the reference's; mean: the error "
-                            "over the distance travelled at every pose past 10 % of the path."}});
+                   {"rows",
+                    {{e.drift->path_length_m, e.drift->final_error_m, e.drift->final_pct,
+                      e.drift->mean_pct}}},
+                   {"note",
+                    "The first estimated pose put on the reference's; mean: the error "
+                    "over the distance travelled at every pose past 10 % of the path."}});
   }
   return out;
 }
@@ -80,19 +82,21 @@ json top_view(const eval::Trajectory& reference, const eval::Evaluation& e) {
     rx.push_back(p.world_from_body.translation.x());
     ry.push_back(p.world_from_body.translation.y());
   }
-  for (const Rigid3d& p : e.aligned) ex.push_back(p.translation.x()), ey.push_back(p.translation.y());
-  return {{"kind", "xy"},
-          {"series", {xy("reference", rx, ry, "#000000"), xy("estimate (aligned)", ex, ey, "#d62728")}},
-          {"xlabel", "x (m)"},
-          {"ylabel", "y (m)"},
-          {"equal", true},
-          {"title", "top view"}};
+  for (const Rigid3d& p : e.aligned)
+    ex.push_back(p.translation.x()), ey.push_back(p.translation.y());
+  return {
+      {"kind", "xy"},
+      {"series", {xy("reference", rx, ry, "#000000"), xy("estimate (aligned)", ex, ey, "#d62728")}},
+      {"xlabel", "x (m)"},
+      {"ylabel", "y (m)"},
+      {"equal", true},
+      {"title", "top view"}};
 }
 
 json panel(const std::string& title, const std::string& xlabel, const std::string& ylabel,
            const json& series) {
-  return {{"kind", "xy"}, {"series", series}, {"xlabel", xlabel}, {"ylabel", ylabel},
-          {"title", title}};
+  return {
+      {"kind", "xy"}, {"series", series}, {"xlabel", xlabel}, {"ylabel", ylabel}, {"title", title}};
 }
 
 json figure(const std::filesystem::path& stage_dir, const std::string& name,
@@ -105,16 +109,19 @@ json figure(const std::filesystem::path& stage_dir, const std::string& name,
 }  // namespace
 
 json eval_metrics(const eval::Evaluation& e, const json& params) {
-  return {{"poses", {{"associated", e.pairs.size()},
-                     {"reference", params.at("reference_poses")},
-                     {"estimate", params.at("estimate_poses")}}},
+  return {{"poses",
+           {{"associated", e.pairs.size()},
+            {"reference", params.at("reference_poses")},
+            {"estimate", params.at("estimate_poses")}}},
           {"alignment", alignment_json(e.ape.alignment)},
-          {"ape", {{"translation_m", statistics_json(e.ape_translation)},
-                   {"rotation_deg", statistics_json(e.ape_rotation)}}},
-          {"rpe", {{"delta", e.rpe.delta},
-                   {"delta_unit", eval::to_string(e.rpe.unit)},
-                   {"translation_m", statistics_json(e.rpe.translation)},
-                   {"rotation_deg", statistics_json(e.rpe.rotation)}}},
+          {"ape",
+           {{"translation_m", statistics_json(e.ape_translation)},
+            {"rotation_deg", statistics_json(e.ape_rotation)}}},
+          {"rpe",
+           {{"delta", e.rpe.delta},
+            {"delta_unit", eval::to_string(e.rpe.unit)},
+            {"translation_m", statistics_json(e.rpe.translation)},
+            {"rotation_deg", statistics_json(e.rpe.rotation)}}},
           {"drift", drift_json(e)}};
 }
 
@@ -126,8 +133,8 @@ json eval_document(const json& params, const eval::Evaluation& e) {
                 {"files", json::array()}};
   const std::string estimate = params.at("estimate").get<std::string>();
   return {{"scenario", "eval"},
-          {"description", "omni3d eval: " + estimate + " against " +
-                              params.at("reference").get<std::string>()},
+          {"description",
+           "omni3d eval: " + estimate + " against " + params.at("reference").get<std::string>()},
           {"file", estimate},
           {"stage_order", json::array({kEvalStage})},
           {"stages", {{kEvalStage, stage}}}};
@@ -144,23 +151,26 @@ json eval_figures(const std::filesystem::path& stage_dir, const eval::Trajectory
             json::array({xy("APE translation", e.distance_m, e.ape.errors_m, red)}));
   const json ape_t = panel("APE along time", "time (s)", "position error (m)",
                            json::array({xy("APE translation", e.pairs.t, e.ape.errors_m, red)}));
-  const json rpe_t = panel(rpe_name(e) + " along time", "time of the first pose (s)",
-                           "translation error (m)",
-                           json::array({xy("RPE translation", start_t, e.rpe.translation_m, blue)}));
-  const json ape_r = panel("APE rotation along time", "time (s)", "rotation error (deg)",
-                           json::array({xy("APE rotation", e.pairs.t, e.ape.rotation_errors_deg, red)}));
-  const json rpe_r = panel(rpe_name(e) + ": rotation", "time of the first pose (s)",
-                           "rotation error (deg)",
-                           json::array({xy("RPE rotation", start_t, e.rpe.rotation_deg, blue)}));
+  const json rpe_t =
+      panel(rpe_name(e) + " along time", "time of the first pose (s)", "translation error (m)",
+            json::array({xy("RPE translation", start_t, e.rpe.translation_m, blue)}));
+  const json ape_r =
+      panel("APE rotation along time", "time (s)", "rotation error (deg)",
+            json::array({xy("APE rotation", e.pairs.t, e.ape.rotation_errors_deg, red)}));
+  const json rpe_r =
+      panel(rpe_name(e) + ": rotation", "time of the first pose (s)", "rotation error (deg)",
+            json::array({xy("RPE rotation", start_t, e.rpe.rotation_deg, blue)}));
   return {figure(stage_dir, "trajectories", "Reference and estimate from above",
                  "The estimate after " + aligned +
                      " alignment over the reference (x, y), and its position error along the "
                      "reference's path.",
                  {top_view(reference, e), along_path}),
           figure(stage_dir, "translation_errors", "Translation errors along time",
-                 "Absolute position error after " + aligned + " alignment, and the relative "
-                 "translation error of each pair of poses " + format_number(e.rpe.delta) + " " +
-                     eval::to_string(e.rpe.unit) + " apart, at the time of its first pose.",
+                 "Absolute position error after " + aligned +
+                     " alignment, and the relative "
+                     "translation error of each pair of poses " +
+                     format_number(e.rpe.delta) + " " + eval::to_string(e.rpe.unit) +
+                     " apart, at the time of its first pose.",
                  {ape_t, rpe_t}),
           figure(stage_dir, "rotation_errors", "Rotation errors along time",
                  "Angle of R_ref^T R_est after the alignment (APE) and of the relative rotation "
@@ -173,11 +183,12 @@ std::string eval_summary(const eval::Evaluation& e) {
   auto line = [&](const std::string& what, const eval::ErrorStatistics& s) {
     out << what << ": rmse " << format_number(s.rmse) << "  mean " << format_number(s.mean)
         << "  median " << format_number(s.median) << "  std " << format_number(s.std_dev)
-        << "  min " << format_number(s.min) << "  max " << format_number(s.max) << "  ("
-        << s.count << ")\n";
+        << "  min " << format_number(s.min) << "  max " << format_number(s.max) << "  (" << s.count
+        << ")\n";
   };
-  out << "eval: " << e.pairs.size() << " associated poses, " << eval::to_string(e.ape.alignment.kind)
-      << " alignment (scale " << format_number(e.ape.alignment.scale) << ")\n";
+  out << "eval: " << e.pairs.size() << " associated poses, "
+      << eval::to_string(e.ape.alignment.kind) << " alignment (scale "
+      << format_number(e.ape.alignment.scale) << ")\n";
   line("APE translation (m)", e.ape_translation);
   line("APE rotation (deg)", e.ape_rotation);
   line(rpe_name(e) + ": translation (m)", e.rpe.translation);

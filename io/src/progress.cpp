@@ -11,8 +11,7 @@ namespace omni3d {
 namespace {
 
 double steady_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::string rate_text(double per_second) {
@@ -57,8 +56,8 @@ ProgressLine::ProgressLine(std::string label, std::int64_t total, std::string un
     : ProgressLine(std::move(label), total, std::move(unit),
                    enabled && ::isatty(STDERR_FILENO) ? stderr : nullptr, steady_seconds) {}
 
-ProgressLine::ProgressLine(std::string label, std::int64_t total, std::string unit,
-                           std::FILE* out, std::function<double()> clock)
+ProgressLine::ProgressLine(std::string label, std::int64_t total, std::string unit, std::FILE* out,
+                           std::function<double()> clock)
     : label_(std::move(label)),
       unit_(std::move(unit)),
       total_(total),

@@ -24,8 +24,14 @@ struct Pose {
 };
 Pose pose(int k, double dx = 0, double dy = 0, double dz = 0, double scale = 1) {
   const double yaw = k / 10.0;
-  return {double(k),           scale * (k / 2.0) + dx,     scale * std::sin(k / 5.0) + dy,
-          scale * 0.1 * k + dz, 0, 0, std::sin(yaw / 2), std::cos(yaw / 2)};
+  return {double(k),
+          scale * (k / 2.0) + dx,
+          scale * std::sin(k / 5.0) + dy,
+          scale * 0.1 * k + dz,
+          0,
+          0,
+          std::sin(yaw / 2),
+          std::cos(yaw / 2)};
 }
 
 std::string tum(int n, double dx = 0, double dy = 0, double dz = 0, double scale = 1) {
@@ -46,8 +52,8 @@ std::string euroc(int n, double dx) {
   out << "#timestamp [ns],p_x,p_y,p_z,q_w,q_x,q_y,q_z,v_x,v_y,v_z\n";
   for (int k = 0; k < n; ++k) {
     const Pose p = pose(k, dx);
-    out << k << "000000000," << p.x << ',' << p.y << ',' << p.z << ',' << p.qw << ',' << p.qx
-        << ',' << p.qy << ',' << p.qz << ",0,0,0\n";
+    out << k << "000000000," << p.x << ',' << p.y << ',' << p.z << ',' << p.qw << ',' << p.qx << ','
+        << p.qy << ',' << p.qz << ",0,0,0\n";
   }
   return out.str();
 }
@@ -169,8 +175,7 @@ TEST_F(CliEval, BadInputNamesTheFileAndLineAndWritesNothing) {
                  "truth.tum:2: expected 12 numbers");
   write("later.tum", "100 0 0 0 0 0 0 1\n101 1 0 0 0 0 0 1\n");
   expect_refused("eval truth.tum later.tum --out o", 3, "within 0.01 s");
-  expect_refused("eval truth.tum truth.tum --out o --delta 100 --delta-unit m", 3,
-                 "100 m apart");
+  expect_refused("eval truth.tum truth.tum --out o --delta 100 --delta-unit m", 3, "100 m apart");
   // An input inside --out (an earlier output of omni3d's, which it may replace) would go with
   // the folder.
   ASSERT_EQ(omni3d("eval truth.tum truth.tum --out o").status, 0);

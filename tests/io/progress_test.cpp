@@ -19,7 +19,8 @@ TEST(ProgressText, DoneTotalRateAndTimeLeft) {
             "calibrate: 40/40 images  2.00/s  0:00 left");
   EXPECT_EQ(progress_text("slam", 250, 0, "frames", 10.0, "tracking"),
             "slam: 250 frames  25.0/s  tracking");  // a live source: no total, no time left
-  EXPECT_EQ(progress_text("render", 0, 40, "images", 0.0, ""), "render: 0/40 images  --/s  --:-- left");
+  EXPECT_EQ(progress_text("render", 0, 40, "images", 0.0, ""),
+            "render: 0/40 images  --/s  --:-- left");
 }
 
 TEST(ProgressText, Durations) {

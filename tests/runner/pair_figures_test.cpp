@@ -38,7 +38,8 @@ TEST_F(PairFigures, ResidualsAreReprojectedMinusObservedInBothImages) {
   const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}};
   std::vector<StereoView> views;
   for (int v = 0; v < 2; ++v) {
-    const Rigid3d low_from_board(Eigen::Quaterniond::Identity(), Eigen::Vector3d(2.0, 0.3 * v, 0.2));
+    const Rigid3d low_from_board(Eigen::Quaterniond::Identity(),
+                                 Eigen::Vector3d(2.0, 0.3 * v, 0.2));
     r.low_from_board.push_back(low_from_board);
     StereoView view{"pair" + std::to_string(v), points, {}, {}};
     for (const Eigen::Vector3d& p : points) {
@@ -70,13 +71,14 @@ TEST_F(PairFigures, ResidualsAreReprojectedMinusObservedInBothImages) {
 }
 
 TEST_F(PairFigures, RailPointsAreTheMeasuredAndTrueDisplacements) {
-  const std::vector<RailStep> steps = {{"100 mm", 100, 101, 99.5, 0.1}, {"200 mm", 200, 198, 203, 0.2}};
+  const std::vector<RailStep> steps = {{"100 mm", 100, 101, 99.5, 0.1},
+                                       {"200 mm", 200, 198, 203, 0.2}};
   const json p = panels(rail_displacement_figure(dir_, steps));
   ASSERT_EQ(p.size(), 3u);
   const json& omni3d = p[0]["series"][1];
   EXPECT_EQ(omni3d["x"], json::array({100.0, 200.0}));
   EXPECT_EQ(omni3d["y"], json::array({101.0, 198.0}));
-  EXPECT_EQ(p[0]["series"][2]["y"], json::array({99.5, 203.0}));  // the paper's
+  EXPECT_EQ(p[0]["series"][2]["y"], json::array({99.5, 203.0}));          // the paper's
   EXPECT_NEAR(p[1]["series"][0]["values"][0].get<double>(), 1.0, 1e-12);  // |101 - 100| / 100
   EXPECT_NEAR(p[1]["series"][1]["values"][1].get<double>(), 1.5, 1e-12);  // |203 - 200| / 200
   EXPECT_EQ(p[2]["series"][0]["values"], json::array({0.1, 0.2}));

@@ -36,9 +36,16 @@ struct Residuals {
   }
 
   json panel(const std::string& title, const Eigen::Vector2i& size, double scale) const {
-    return {{"kind", "quiver"}, {"x", x},   {"y", y},   {"dx", dx},
-            {"dy", dy},         {"scale", scale},      {"image_size", {size.x(), size.y()}},
-            {"xlabel", "u (px)"}, {"ylabel", "v (px)"}, {"title", title}};
+    return {{"kind", "quiver"},
+            {"x", x},
+            {"y", y},
+            {"dx", dx},
+            {"dy", dy},
+            {"scale", scale},
+            {"image_size", {size.x(), size.y()}},
+            {"xlabel", "u (px)"},
+            {"ylabel", "v (px)"},
+            {"title", title}};
   }
 };
 
@@ -73,8 +80,11 @@ json stereo_residuals_figure(const std::filesystem::path& out_dir,
                     {"title", "rms per pair"}};
   return figure(out_dir, "pair_residuals", "Reprojection residuals of the board pairs",
                 "Reprojected (calibrated rig and board poses) minus observed corner, every corner "
-                "of the " + std::to_string(views.size()) + " pairs in the low and the high "
-                "image, arrows magnified " + reports::format_number(scale) +
+                "of the " +
+                    std::to_string(views.size()) +
+                    " pairs in the low and the high "
+                    "image, arrows magnified " +
+                    reports::format_number(scale) +
                     " times (colour: length in px); and each pair's rms in both images.",
                 {low.panel("low sensor", image_size, scale),
                  high.panel("high sensor", image_size, scale), rms});
@@ -94,13 +104,21 @@ json rail_displacement_figure(const std::filesystem::path& out_dir,
     paper_error.push_back(std::abs(s.paper_mm - s.true_mm) / s.true_mm * 100.0);
     paper_true.push_back(s.true_mm), paper.push_back(s.paper_mm);
   }
-  json series = {{{"label", "true (measured = true)"}, {"x", truth}, {"y", truth},
-                  {"color", "#888888"}},
-                 {{"label", "omni3d"}, {"x", truth}, {"y", ours}, {"style", "points"},
-                  {"marker", "o"}, {"color", "#d62728"}}};
+  json series = {
+      {{"label", "true (measured = true)"}, {"x", truth}, {"y", truth}, {"color", "#888888"}},
+      {{"label", "omni3d"},
+       {"x", truth},
+       {"y", ours},
+       {"style", "points"},
+       {"marker", "o"},
+       {"color", "#d62728"}}};
   if (!paper.empty()) {
-    series.push_back({{"label", "paper"}, {"x", paper_true}, {"y", paper}, {"style", "points"},
-                      {"marker", "x"}, {"color", "#1f77b4"}});
+    series.push_back({{"label", "paper"},
+                      {"x", paper_true},
+                      {"y", paper},
+                      {"style", "points"},
+                      {"marker", "x"},
+                      {"color", "#1f77b4"}});
   }
   const json measured = {{"kind", "xy"},
                          {"series", series},
@@ -122,13 +140,14 @@ json rail_displacement_figure(const std::filesystem::path& out_dir,
                           {"series", json::array({{{"label", "omni3d"}, {"values", rms}}})},
                           {"ylabel", "reprojection rms (px)"},
                           {"title", "residuals of each position's pairs"}};
-  return figure(out_dir, "rail_displacements", "Displacements along the rail (Table 4)",
-                "Each position's displacement from the first, measured by the stereo calibration "
-                "of the two placements, against the true one (grey: equality), with the paper's "
-                "measurements where its table has the step; and the error of each in % of the "
-                "true displacement; the reprojection rms of the boards' pairs (first position, this one) "
-                "after each calibration.",
-                {measured, errors, residuals});
+  return figure(
+      out_dir, "rail_displacements", "Displacements along the rail (Table 4)",
+      "Each position's displacement from the first, measured by the stereo calibration "
+      "of the two placements, against the true one (grey: equality), with the paper's "
+      "measurements where its table has the step; and the error of each in % of the "
+      "true displacement; the reprojection rms of the boards' pairs (first position, this one) "
+      "after each calibration.",
+      {measured, errors, residuals});
 }
 
 }  // namespace omni3d::stages
