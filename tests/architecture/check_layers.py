@@ -5,8 +5,9 @@ included outside the libraries that own it.
 
 The allowed graph is read from the document itself (the tables between the
 <!-- layers:begin --> / <!-- layers:end --> and <!-- exclusive:begin --> / <!-- exclusive:end -->
-markers), so the document and the check cannot drift. A library may include itself, the
-libraries its row names, and, transitively, everything those may include.
+markers), so the document and the check cannot drift; the drawing by levels between
+<!-- levels:begin --> / <!-- levels:end --> must agree with the table. A library may include
+itself, the libraries its row names, and, transitively, everything those may include.
 
   check_layers.py --root SRC --doc SRC/docs/ARCHITECTURE.md [--targets BUILD/architecture/targets.txt]
 
@@ -73,6 +74,33 @@ def closure(layers, problems):
     for name in layers:
         visit(name, [])
     return allowed
+
+
+def check_levels(text, layers, problems):
+    """The drawing by levels, if the document has one, against the levels the table gives."""
+    match = re.search(r"<!-- levels:begin -->(.*?)<!-- levels:end -->", text, re.S)
+    if not match:
+        return
+    level = {}
+
+    def depth(name):
+        if name not in level:
+            level[name] = 0  # a cycle is reported by closure()
+            level[name] = 1 + max((depth(d) for d in layers[name]["deps"] if d in layers),
+                                  default=-1)
+        return level[name]
+
+    drawn = {}
+    for line in match.group(1).splitlines():
+        cells = line.split()
+        if cells and cells[0].isdigit():
+            drawn.update({name: int(cells[0]) for name in cells[1:]})
+    for name in layers:
+        if drawn.get(name) != depth(name):
+            problems.append(f"the levels drawing puts {name} on line {drawn.get(name)}, "
+                            f"the table on level {depth(name)}")
+    for name in sorted(set(drawn) - set(layers)):
+        problems.append(f"the levels drawing names {name}, which is not a row of the table")
 
 
 def sources(root, folder):
@@ -153,6 +181,7 @@ def main():
     layers, exclusive = read_graph(args.doc)
     problems = []
     allowed = closure(layers, problems)
+    check_levels(args.doc.read_text(), layers, problems)
     check_folders(args.root, layers, problems)
     used = check_includes(args.root, layers, allowed, exclusive, problems)
     if args.targets:
