@@ -24,6 +24,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_stereo
   omni3d_board
   omni3d_calib
+  omni3d_calib_report
   omni3d_camera_files
   omni3d_slam
   omni3d_capture

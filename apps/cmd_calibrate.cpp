@@ -3,6 +3,7 @@
 //                    [--opencv-out F] [--kalibr-out F] [--corners-out F] [--fix NAME...]
 //                    [--free k5] [--radial-terms auto|all]
 //   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
+//   ... [--report DIR]   the calibration report (calib_report.h): residuals, coverage, std devs
 //   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
 //   omni3d calibrate --live --device DEV [--views-out DIR] [--target-xi-std X --target-gamma-std G]
 //                    [--max-views N] [--size WxH --fps N --format F --frames N | --duration S] ...
@@ -27,10 +28,12 @@
 #include "omni3d/board/detect_images.h"
 #include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/calib_report/calib_report.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/capture/live_source.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
+#include "omni3d/io/image_io.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 
@@ -55,6 +58,7 @@ struct CalibrateArgs {
   LiveCalibrationOptions live_options;
   StreamFlags stream;
   std::string views_out;
+  std::string report;
 };
 
 std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
@@ -128,7 +132,35 @@ void check_outputs(const CalibrateArgs& args) {
   if (!args.kalibr_out.empty()) outputs.emplace_back("--kalibr-out", args.kalibr_out);
   if (!args.corners_out.empty()) outputs.emplace_back("--corners-out", args.corners_out);
   for (const auto& [flag, path] : outputs) check_output_file(path, flag);
+  if (!args.report.empty()) {
+    check_output_folder(args.report, "--report");
+    outputs.emplace_back("--report", args.report);
+  }
   check_distinct_outputs(outputs);
+}
+
+// --report DIR: the report of this calibration, from its outputs (the disc: the mirror's border
+// in the first image used, when it can be read).
+void write_report(const CalibrateArgs& args, const CalibrationReport& report,
+                  const CornersFile& corners, const BoardSpec& board) {
+  const std::string first = report.views.front().name;
+  const cv::Mat image = fs::is_regular_file(first) ? read_image(first) : cv::Mat();
+  const calib_report::Disc disc = calib_report::image_disc(
+      image, first, report.camera, corners.image_width, corners.image_height);
+  calib_report::write_calibration_report(args.report, [&](const fs::path& staging) {
+    const calib_report::SensorData data =
+        calib_report::sensor_data("calibration", report, corners.views, board, corners.image_width,
+                                  corners.image_height, disc);
+    nlohmann::json stage = calib_report::sensor_stage(data, staging / "calibration");
+    stage["params"] = {
+        {"board", args.board},
+        {"square_m", args.square_m},
+        {"images", static_cast<int>(corners.views.size() + corners.rejected.size())}};
+    return calib_report::report_metrics("Calibration report",
+                                        "omni3d calibrate: " + report.brief() + ".", args.out,
+                                        {{"calibration", stage}});
+  });
+  std::cout << "wrote " << args.report << "/report.html\n";
 }
 
 void run(const CalibrateArgs& args);
@@ -239,6 +271,7 @@ void run(const CalibrateArgs& args) {
   for (const RejectedView& r : report.rejected)
     std::cout << "rejected " << r.name << ": " << r.reason << "\n";
   std::cout << "wrote " << args.out << "\n";
+  if (!args.report.empty()) write_report(args, report, corners, board);
 }
 
 void add_live_flags(CLI::App* cmd, CalibrateArgs& args) {
@@ -289,6 +322,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--opencv-out", args->opencv_out, "also write a cv::omnidir FileStorage YAML");
   cmd->add_option("--kalibr-out", args->kalibr_out, "also write a Kalibr omni-radtan camchain");
   cmd->add_option("--corners-out", args->corners_out, "write the detected corners");
+  cmd->add_option("--report", args->report,
+                  "write the calibration report in this folder (report.html: residuals per view, "
+                  "coverage of the disc, every parameter with its std and correlations)");
   cmd->add_option("--fix", args->fix,
                   "hold parameters fixed: xi k1 k2 k3 k4 k5 skew gamma_u gamma_v u0 v0")
       ->delimiter(',');

@@ -6,6 +6,7 @@
 //       [--min-pairs 2]
 //   omni3d stereo-calibrate --sequence SEQ ...   (the pairs of a rendered or captured sequence)
 //   omni3d stereo-calibrate --sequence SEQ --realtime ...   (replayed at its recorded rate)
+//   ... [--report DIR]   the calibration report (calib_report.h): per sensor and for the rig
 //
 // --realtime: the pairs come at their recorded times (io/frame_source.h's RealtimePacer) and each
 // is detected as it comes; a pair that comes while the detector is still busy with an earlier
@@ -21,6 +22,7 @@
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
 // guessed at the mirror's border circle, else at the image centre). Then calibrate_stereo: closed
 // form (eqs 8-9) and joint refinement with standard deviations.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -34,6 +36,7 @@
 #include "omni3d/board/mirror_circle.h"
 #include "omni3d/calib/board.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/calib_report/calib_report.h"
 #include "omni3d/camera_files/calibration_file.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/config.h"
@@ -56,6 +59,7 @@ struct StereoCalibrateArgs {
   double huber_px = 0.0;
   int min_pairs = 2;
   bool realtime = false;
+  std::string report;
 };
 
 // Calibrates one sensor from its detections when no calibration file is given.
@@ -110,8 +114,65 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
   return detector.pairs();
 }
 
+// The report's part of one sensor: its residuals under the rig; its parameters' std devs and
+// correlations from its own calibration when it was calibrated here and not refined jointly.
+calib_report::SensorData report_sensor(const calib_report::RigData& rig, bool high,
+                                       const cv::Mat& first_image,
+                                       const std::optional<CalibrationReport>& own,
+                                       const std::string& calib_file) {
+  const UnifiedCamera<double>& camera = high ? rig.report.rig.high : rig.report.rig.low;
+  const std::string first = high ? rig.high_images.front() : rig.low_images.front();
+  calib_report::SensorData data = calib_report::rig_sensor_data(
+      rig, high, calib_report::image_disc(first_image, first, camera, rig.width, rig.height));
+  const bool refined = !std::all_of(data.held.begin(), data.held.end(), [](bool h) { return h; });
+  if (own && !refined) {
+    data.held = own->fixed;
+    data.std_dev = own->std_dev;
+    data.correlation = own->correlation;
+    data.notes = own->correlation_warnings;
+    data.notes.push_back("intrinsics from this sensor's own calibration: " + own->brief());
+  } else if (!refined) {
+    data.notes.push_back("intrinsics from " + calib_file + ", held");
+  } else {
+    data.notes.push_back("intrinsics refined jointly with the relative pose");
+  }
+  return data;
+}
+
+// --report DIR: the rig (pose, baseline, pairs, epipolar curves) and each sensor.
+void write_report(const StereoCalibrateArgs& args, const BoardPairs& pairs,
+                  const StereoCalibrationReport& report,
+                  const std::optional<CalibrationReport>& low_own,
+                  const std::optional<CalibrationReport>& high_own) {
+  calib_report::RigData rig{
+      report, pairs.views, {}, {}, pairs.skipped, pairs.first_low.cols, pairs.first_low.rows};
+  for (size_t i = 0; i < pairs.low.size() && i < args.low.size(); ++i) {
+    if (!pairs.low[i] || !pairs.high[i]) continue;
+    rig.low_images.push_back(args.low[i]);
+    rig.high_images.push_back(args.high[i]);
+  }
+  calib_report::write_calibration_report(args.report, [&](const std::filesystem::path& staging) {
+    std::vector<std::pair<std::string, nlohmann::json>> stages;
+    stages.emplace_back("rig", calib_report::rig_stage(rig, staging / "rig"));
+    for (const bool high : {false, true}) {
+      const calib_report::SensorData data =
+          report_sensor(rig, high, high ? pairs.first_high : pairs.first_low,
+                        high ? high_own : low_own, high ? args.calib_high : args.calib_low);
+      stages.emplace_back(data.name, calib_report::sensor_stage(data, staging / data.name));
+    }
+    return calib_report::report_metrics("Stereo calibration report",
+                                        "omni3d stereo-calibrate: " + report.brief() + ".",
+                                        args.out, stages);
+  });
+  std::cout << "wrote " << args.report << "/report.html\n";
+}
+
 void run(StereoCalibrateArgs args) {
   check_output_file(args.out, "--out");
+  if (!args.report.empty()) {
+    check_output_folder(args.report, "--report");
+    check_distinct_outputs({{"--out", args.out}, {"--report", args.report}});
+  }
   std::optional<Sequence> sequence;
   if (!args.sequence.empty()) {
     if (!args.low.empty() || !args.high.empty()) {
@@ -158,17 +219,16 @@ void run(StereoCalibrateArgs args) {
   // k1 / k2 when the information criterion left them out); for a --calib file, its radial terms
   // at exactly 0.
   StereoCalibrationOptions options;
+  std::optional<CalibrationReport> low_own, high_own;
   if (!low_cam) {
-    const CalibrationReport r =
-        calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
-    low_cam = r.camera;
-    options.low_held = r.fixed;
+    low_own = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
+    low_cam = low_own->camera;
+    options.low_held = low_own->fixed;
   }
   if (!high_cam) {
-    const CalibrationReport r =
-        calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
-    high_cam = r.camera;
-    options.high_held = r.fixed;
+    high_own = calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
+    high_cam = high_own->camera;
+    options.high_held = high_own->fixed;
   }
   const std::vector<StereoView>& views = pairs.views;
   options.refine_intrinsics = args.refine_intrinsics;
@@ -178,6 +238,7 @@ void run(StereoCalibrateArgs args) {
   write_rig_yaml(args.out, report.rig, &report);
   std::cout << report.brief() << " (" << views.size() << " of " << args.low.size()
             << " pairs)\nwrote " << args.out << "\n";
+  if (!args.report.empty()) write_report(args, pairs, report, low_own, high_own);
 }
 
 }  // namespace
@@ -216,6 +277,9 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
       ->check(FiniteNonNegative);
   cmd->add_option("--out", args->out, "output RIG.yaml")->required();
+  cmd->add_option("--report", args->report,
+                  "write the calibration report in this folder (report.html: the pose and "
+                  "baseline with their std, residuals per pair and sensor, epipolar curves)");
   cmd->callback([args] { run(*args); });
 }
 

@@ -26,9 +26,10 @@ omni3d_library(omni3d_runner
     src/stages/calibration_projections.cpp
     src/stages/board_views.cpp
     src/stages/corner_accuracy.cpp
-    src/stages/figure_data.cpp
     src/stages/slam.cpp
     src/stages/slam_figures.cpp
+    src/stages/design_answer.cpp
+    src/stages/pareto.cpp
   DEPS
     omni3d_io
     omni3d_model

@@ -12,11 +12,13 @@ Every stage result in metrics.json may list figures:
 and each becomes <stage folder>/<name>.png, its panels side by side. Panel kinds:
 
     {"kind": "image", "image": "render/low.png", "overlays": [OVERLAY...], "circle": [u, v, r]}
+        or, without an image, its frame: "image_size": [w, h]
         OVERLAY: {"label", "points": [[u, v], ...], "marker": "+"} or {"label", "polyline": [...]}
         or {"label", "polylines": [[[u, v], ...], ...]}
     {"kind": "xy", "series": [{"label", "x": [...], "y": [...], "style": "line|points"}],
      "xlabel", "ylabel", "equal": false, "logx": false, "logy": false}
     {"kind": "quiver", "x", "y", "dx", "dy": [...], "scale": 100, "circle": [u, v, r], "xlabel", ...}
+        optionally over "image": "view.png"
     {"kind": "bars", "labels": [...], "series": [{"label", "values": [...]}], "ylabel"}
     {"kind": "table", "table": 0, "x": 0, "y": [2, 3], "logx": false, "xlabel", "ylabel"}
         columns of that stage's table in metrics.json; a non-numeric x column is categorical
@@ -61,11 +63,20 @@ def draw_circle(ax, circle):
                                 linestyle="--", linewidth=0.8))
 
 
-def draw_image(ax, panel, stage_dir):
+def show_image(ax, panel, stage_dir):
+    """The panel's image under its overlays, or only its frame ("image_size": [w, h])."""
+    if "image" not in panel:
+        ax.set_aspect("equal")
+        return panel["image_size"][1], panel["image_size"][0]
     path = os.path.join(stage_dir, panel["image"])
     need(os.path.isfile(path), "image " + path + " does not exist")
     image = mpimg.imread(path)
     ax.imshow(image, cmap="gray", interpolation="nearest")
+    return image.shape[0], image.shape[1]
+
+
+def draw_image(ax, panel, stage_dir):
+    height, width = show_image(ax, panel, stage_dir)
     drawn = 0
     for i, overlay in enumerate(panel.get("overlays", [])):
         colour = overlay.get("color", COLOURS[i % len(COLOURS)])
@@ -86,8 +97,8 @@ def draw_image(ax, panel, stage_dir):
             drawn += len(u)
     need(drawn > 0 or not panel.get("overlays"), "image panel with empty overlays")
     draw_circle(ax, panel.get("circle"))
-    ax.set_xlim(-0.5, image.shape[1] - 0.5)
-    ax.set_ylim(image.shape[0] - 0.5, -0.5)
+    ax.set_xlim(-0.5, width - 0.5)
+    ax.set_ylim(height - 0.5, -0.5)
     ax.grid(False)
     ax.set_xlabel("u (px)")
     ax.set_ylabel("v (px)")
@@ -120,8 +131,11 @@ def draw_xy(ax, panel):
     apply_axes(ax, panel)
 
 
-def draw_quiver(ax, panel):
+def draw_quiver(ax, panel, stage_dir):
     need(len(panel["x"]) > 0, "quiver panel without vectors")
+    if "image" in panel:
+        show_image(ax, panel, stage_dir)
+        ax.grid(False)
     magnitude = [math.hypot(a, b) for a, b in zip(panel["dx"], panel["dy"])]
     q = ax.quiver(panel["x"], panel["y"], panel["dx"], panel["dy"], magnitude, angles="xy",
                   scale_units="xy", scale=1.0 / panel.get("scale", 100.0), cmap="viridis",
@@ -187,7 +201,7 @@ def draw_panel(ax, panel, stage, stage_dir):
     elif kind == "xy":
         draw_xy(ax, panel)
     elif kind == "quiver":
-        draw_quiver(ax, panel)
+        draw_quiver(ax, panel, stage_dir)
     elif kind == "bars":
         draw_bars(ax, panel)
     elif kind == "table":

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "omni3d/io/atomic_file.h"
+#include "omni3d/reports/report.h"
+
 extern char** environ;
 
 namespace omni3d::reports {
@@ -34,6 +37,16 @@ void draw_figures(const std::filesystem::path& scenario_dir, const nlohmann::jso
                              args[0] + " " + args[1] + " failed" +
                              (spawned != 0 ? " (cannot start it)" : ""));
   }
+}
+
+nlohmann::json write_report_folder(const std::filesystem::path& dir,
+                                   const nlohmann::json& metrics) {
+  write_json_atomic(dir / "metrics.json", metrics);
+  const nlohmann::json written = nlohmann::json::parse(read_text_file(dir / "metrics.json"));
+  draw_figures(dir, written);
+  write_file_atomic(dir / "report.md", markdown_report(written));
+  write_file_atomic(dir / "report.html", html_report(written));
+  return written;
 }
 
 }  // namespace omni3d::reports

@@ -158,7 +158,9 @@ std::string software_text(const json& software) {
 // path_prefix: where the scenario's folder is relative to the report ("" or "<scenario>/").
 void scenario_blocks(const json& metrics, int level, bool tables_only,
                      const std::string& path_prefix, std::vector<Block>* out) {
-  out->push_back(heading(level, "Scenario " + string_or(metrics, "scenario", "?")));
+  // A report that is not a scenario's (the calibration report) has its own title.
+  out->push_back(heading(
+      level, string_or(metrics, "title", "Scenario " + string_or(metrics, "scenario", "?"))));
   if (!tables_only) {
     const std::string description = string_or(metrics, "description", "");
     if (!description.empty()) out->push_back(paragraph(description));

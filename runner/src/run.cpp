@@ -200,7 +200,8 @@ std::vector<json> run_variants(const StageSpec& spec, const StageContext& ctx,
 // table with a row per variant (the values it sets, then the chosen metrics).
 json run_sweep(const StageSpec& spec, const StageContext& ctx, const RunOptions& options) {
   json variants = json::object(), files = json::array(), rows = json::array();
-  std::vector<std::string> set_keys;  // every key some variant sets, in order of appearance
+  json variant_params = json::object();  // each variant's params, for a later design_answer
+  std::vector<std::string> set_keys;     // every key some variant sets, in order of appearance
   for (const SweepVariant& v : spec.sweep->variants) {
     for (const auto& [key, unused] : v.set) {
       if (std::find(set_keys.begin(), set_keys.end(), key) == set_keys.end()) {
@@ -225,6 +226,7 @@ json run_sweep(const StageSpec& spec, const StageContext& ctx, const RunOptions&
     }
     rows.push_back(row);
     variants[v.label] = result["metrics"];
+    variant_params[v.label] = result["params"];
   }
   json table = {{"title", "Sweep of " + spec.name + " (" + spec.type + ")"},
                 {"columns", columns},
@@ -240,7 +242,8 @@ json run_sweep(const StageSpec& spec, const StageContext& ctx, const RunOptions&
           {"tables", tables},
           {"files", files},
           {"figures", sweep_figures(spec, rows, 1 + set_keys.size())},
-          {"params", spec.params.to_json()}};
+          {"params", spec.params.to_json()},
+          {"variant_params", variant_params}};
 }
 
 // The check pass of one stage (or sweep variant): runs it up to ctx.params_read(), then reports
@@ -402,13 +405,8 @@ ScenarioOutcome run_checked_scenario(const Scenario& scenario, const RunOptions&
       if (!c["passed"].get<bool>()) ++outcome.checks_failed;
     }
   }
-  write_json_atomic(staging.path() / "metrics.json", metrics);
-
   // The report sees only what metrics.json holds.
-  outcome.metrics = json::parse(read_text_file(staging.path() / "metrics.json"));
-  reports::draw_figures(staging.path(), outcome.metrics);
-  write_file_atomic(staging.path() / "report.md", reports::markdown_report(outcome.metrics));
-  write_file_atomic(staging.path() / "report.html", reports::html_report(outcome.metrics));
+  outcome.metrics = reports::write_report_folder(staging.path(), metrics);
   if (options.check) {
     write_file_atomic(staging.path() / "junit.xml", junit_xml({outcome.metrics}));
   }

@@ -4,7 +4,9 @@ description: >-
   shapes, 2 camera resolutions and 2 pixel noise levels (24 designs), with the triangulation error
   at 1, 5 and 10 m of each, and the designs that meet the target "at most 2 % error at 5 m";
   and the Table 1 calibration error of each sensor (mirror x resolution x noise: the baseline does
-  not change one sensor's calibration), 10 board views per design.
+  not change one sensor's calibration), 10 board views per design; then the answer to the target
+  "at most 2 % error at 5 m at every azimuth and at most 0.05 px calibration error": the designs
+  that meet it and the Pareto front of baseline x mirror x resolution against its two figures.
   Pixels: exact projections through the real mirrors plus Gaussian noise per axis; the exact
   unified model and relative pose (triangulation isolated); points 10 deg below the horizon, 16
   azimuths x 40 draws, the same draws for every design. The mirror shapes are those of
@@ -57,6 +59,22 @@ stages:
     sweep:
       product: [*sensors, *noise]
       table: [table1.mean_px, table1.std_px, rms_px]
+  # The answer to a target of two figures: the designs that meet both, and the Pareto front of
+  # baseline x mirror x resolution (smaller baseline and image width are better) against them,
+  # per noise level. It reads the two sweeps' results only (a Slurm merge computes it too).
+  - name: answer
+    type: design_answer
+    params:
+      designs: designs
+      figures:
+        - {name: "triangulation error at 5 m, worst azimuth (%)", stage: designs, metric: d5m.optimal_worst_azimuth_pct, max: 2.0}
+        - {name: "calibration error (px)", stage: calibration, metric: table1.mean_px, max: 0.05}
+      parameters:
+        - {name: "baseline (m)", key: baseline, minimise: true}
+        - {name: "mirror a (m)", key: sensor.mirror.a}
+        - {name: "mirror b (m)", key: sensor.mirror.b}
+        - {name: "image width (px)", key: sensor.camera.width, minimise: true}
+      conditions: [n02, n05]
 checks:
   - metric: designs.meeting_target
     min: 1

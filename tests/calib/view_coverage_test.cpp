@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace omni3d {
@@ -39,6 +40,21 @@ TEST(ViewCoverage, OnlyTheCellsInsideTheMirrorDiscAreToCover) {
   EXPECT_NEAR(coverage.percent(), 100.0 * 2 / 12, 1e-9);
   coverage.keep(grid({5, 5}, 10, 0), 3);  // a cell outside the disc counts for nothing
   EXPECT_NEAR(coverage.percent(), 100.0 * 2 / 12, 1e-9);
+}
+
+TEST(ViewCoverage, TheUncoveredCellsOfTheDiscAreListedWithTheirBoxes) {
+  ViewCoverage coverage(400, 400, {}, std::pair(Eigen::Vector2d(200, 200), 100.0));
+  EXPECT_EQ(coverage.cells_to_cover(), 12);
+  EXPECT_EQ(coverage.uncovered_cells().size(), 12u);
+  coverage.keep(grid({160, 160}, 30, 0), 3);  // cells (row 3, cols 3 and 4): 27 and 28
+  const std::vector<int> uncovered = coverage.uncovered_cells();
+  ASSERT_EQ(uncovered.size(), 10u);
+  EXPECT_EQ(std::count(uncovered.begin(), uncovered.end(), 27), 0);
+  EXPECT_EQ(std::count(uncovered.begin(), uncovered.end(), 28), 0);
+  EXPECT_EQ(std::count(uncovered.begin(), uncovered.end(), 36), 1);  // row 4, col 4
+  const auto [low, high] = coverage.cell_box(36);
+  EXPECT_EQ(low, Eigen::Vector2d(200, 200));
+  EXPECT_EQ(high, Eigen::Vector2d(250, 250));
 }
 
 }  // namespace

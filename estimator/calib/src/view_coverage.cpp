@@ -64,4 +64,19 @@ double ViewCoverage::percent() const {
   return 100.0 * n / static_cast<double>(to_cover_.size());
 }
 
+std::vector<int> ViewCoverage::uncovered_cells() const {
+  std::vector<int> out;
+  for (int cell : to_cover_) {
+    if (!covered_.count(cell)) out.push_back(cell);
+  }
+  return out;
+}
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> ViewCoverage::cell_box(int cell) const {
+  const int n = options_.cells;
+  const double w = static_cast<double>(width_) / n, h = static_cast<double>(height_) / n;
+  const Eigen::Vector2d low((cell % n) * w, (cell / n) * h);
+  return {low, low + Eigen::Vector2d(w, h)};
+}
+
 }  // namespace omni3d

@@ -22,6 +22,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"calibration", run_calibration_stage},
       {"calibration_projections", run_calibration_projections_stage},
       {"corner_accuracy", run_corner_accuracy_stage},
+      {"design_answer", run_design_answer_stage},
   };
   return kRegistry;
 }

@@ -24,5 +24,7 @@ nlohmann::json run_triangulation_grids_stage(const ConfigNode& params, StageCont
 nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageContext& ctx);
 nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx);  // slam.cpp
+nlohmann::json run_design_answer_stage(const ConfigNode& params,
+                                       StageContext& ctx);  // design_answer.cpp
 
 }  // namespace omni3d

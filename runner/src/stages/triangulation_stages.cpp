@@ -392,8 +392,10 @@ nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageC
   nlohmann::json rows = nlohmann::json::array(), metrics = nlohmann::json::object();
   for (double distance : distances) {
     Stats mid_pct, opt_pct;
+    double worst_azimuth_pct = 0.0;  // the largest of the azimuths' mean optimal errors
     int failed = 0;
     for (int a = 0; a < azimuths; ++a) {
+      Stats azimuth_pct;
       const double az = 2.0 * M_PI * a / azimuths;
       // From the middle of the baseline, so both sensors see the point alike.
       const Eigen::Vector3d point(distance * std::cos(elevation) * std::cos(az),
@@ -410,8 +412,12 @@ nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageC
         }
         const double range = (point - rig_from_low.translation).norm();
         mid_pct.add(((rig_from_low * tri.midpoint_in_low) - point).norm() / range * 100.0);
-        opt_pct.add(((rig_from_low * tri.optimal_in_low) - point).norm() / range * 100.0);
+        const double optimal_pct =
+            ((rig_from_low * tri.optimal_in_low) - point).norm() / range * 100.0;
+        opt_pct.add(optimal_pct);
+        azimuth_pct.add(optimal_pct);
       }
+      if (azimuth_pct.n > 0) worst_azimuth_pct = std::max(worst_azimuth_pct, azimuth_pct.mean());
     }
     std::ostringstream key;
     key << "d" << distance << "m";
@@ -419,6 +425,7 @@ nlohmann::json run_triangulation_distance_stage(const ConfigNode& params, StageC
     std::replace(k.begin(), k.end(), '.', '_');
     metrics[k] = {{"optimal_mean_pct", opt_pct.mean()},
                   {"midpoint_mean_pct", mid_pct.mean()},
+                  {"optimal_worst_azimuth_pct", worst_azimuth_pct},
                   {"failed", failed}};
     nlohmann::json paper_value;
     if (std::abs(distance - 1.0) < 1e-9) paper_value = paper::kTriangulationErrorPctAt1m;

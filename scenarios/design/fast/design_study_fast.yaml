@@ -41,3 +41,13 @@ stages:
     sweep:
       variants: *sensors
       table: [table1.mean_px, table1.std_px, rms_px]
+  - name: answer
+    type: design_answer
+    params:
+      designs: designs
+      figures:
+        - {name: "triangulation error at 5 m, worst azimuth (%)", stage: designs, metric: d5m.optimal_worst_azimuth_pct, max: 2.0}
+        - {name: "calibration error (px)", stage: calibration, metric: table1.mean_px, max: 0.05}
+      parameters:
+        - {name: "baseline (m)", key: baseline, minimise: true}
+        - {name: "image width (px)", key: sensor.camera.width, minimise: true}

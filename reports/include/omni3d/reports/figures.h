@@ -21,5 +21,8 @@ bool has_figures(const nlohmann::json& metrics);
 // Runs the plotter on the scenario folder that holds metrics.json (nothing when no figure is
 // listed); std::runtime_error naming the folder when it fails (its reason is on stderr).
 void draw_figures(const std::filesystem::path& scenario_dir, const nlohmann::json& metrics);
+// A report's folder from its data: dir/metrics.json, then, from what that file holds alone, the
+// figures and report.md / report.html (report.h). Returns the content of metrics.json.
+nlohmann::json write_report_folder(const std::filesystem::path& dir, const nlohmann::json& metrics);
 
 }  // namespace omni3d::reports

@@ -31,6 +31,11 @@ class ViewCoverage {
   bool adds(const std::vector<Eigen::Vector2d>& corners_px, int cols) const;
   void keep(const std::vector<Eigen::Vector2d>& corners_px, int cols);
   double percent() const;  // of the cells to cover, those covered, 0-100
+  // The cells to cover that no kept view covers (row * cells + col, ascending), and a cell's
+  // pixel box (its smallest and largest corner): where more views are needed.
+  std::vector<int> uncovered_cells() const;
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> cell_box(int cell) const;
+  int cells_to_cover() const { return static_cast<int>(to_cover_.size()); }
 
  private:
   std::set<int> cells_of(const std::vector<Eigen::Vector2d>& corners_px) const;

@@ -1,8 +1,8 @@
-#include "figure_data.h"
+#include "omni3d/reports/figure_data.h"
 
 #include "omni3d/io/atomic_file.h"
 
-namespace omni3d::stages {
+namespace omni3d::reports {
 
 nlohmann::json points_json(const std::vector<Eigen::Vector2d>& points) {
   nlohmann::json out = nlohmann::json::array();
@@ -30,4 +30,4 @@ std::string relative_to(const std::filesystem::path& file, const std::filesystem
       .generic_string();
 }
 
-}  // namespace omni3d::stages
+}  // namespace omni3d::reports
