@@ -18,13 +18,13 @@ add_executable(omni3d
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
+  omni3d_calib_report
   omni3d_reports
   omni3d_sim
   omni3d_geometry
   omni3d_stereo
   omni3d_board
   omni3d_calib
-  omni3d_calib_report
   omni3d_camera_files
   omni3d_slam
   omni3d_capture

@@ -8,4 +8,3 @@ set(OMNI3D_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with matplotlib, for
 target_compile_definitions(omni3d_reports PRIVATE
   OMNI3D_PYTHON="${OMNI3D_PYTHON}"
   OMNI3D_FIGURES_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plots/figures.py")
-add_subdirectory(calib_report)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -108,6 +109,13 @@ TEST(DesignAnswer, FrontAndTargetOfASyntheticStudyAreTheBruteForces) {
   EXPECT_EQ(metrics["metrics"]["meeting_target"], meeting);
   EXPECT_EQ(metrics["metrics"]["front_size"], on_front);
   EXPECT_EQ(metrics["tables"][1]["rows"].size(), static_cast<size_t>(on_front));
+  // Every design: label, size, err, px, the largest figure over its bound, meets, on the front.
+  const auto& every = metrics["tables"][2]["rows"];
+  ASSERT_EQ(every.size(), labels.size());
+  for (size_t i = 0; i < labels.size(); ++i) {
+    EXPECT_EQ(every[i][0], labels[i]);
+    EXPECT_DOUBLE_EQ(every[i][4].get<double>(), std::max(table[i][0] / 3, table[i][1] / 0.5));
+  }
   EXPECT_TRUE(fs::is_regular_file(dir / "out/study/answer/pareto_front.png"));
   fs::remove_all(dir);
 }

@@ -47,6 +47,7 @@ struct Parameter {
 struct Design {
   std::string label, condition;
   std::vector<double> figures, parameters;
+  double worst_ratio = NAN;  // the largest of figure / its max: at most 1 meets the target
   bool meets = false, on_front = false;
 };
 
@@ -111,7 +112,7 @@ std::vector<Figure> read_figures(const ConfigNode& params) {
   for (const ConfigNode& f : params.at("figures").items()) {
     figures.push_back({f.get_or<std::string>("name", f.at("metric").as_string()),
                        f.at("stage").as_string(), f.at("metric").as_string(),
-                       f.at("max").as_double()});
+                       f.at("max").as_double(1e-300)});
   }
   if (figures.empty()) throw params.at("figures").error("give at least one figure");
   return figures;
@@ -160,8 +161,11 @@ std::vector<Design> read_designs(const ConfigNode& params, const Answer& a, cons
         designs.value("variant_params", json::object()).value(d.label, json());
     for (const Parameter& p : a.parameters) d.parameters.push_back(value_at(variant_params, p.key));
     d.meets = true;
+    d.worst_ratio = -INFINITY;
     for (size_t k = 0; k < a.figures.size(); ++k) {
       d.meets = d.meets && std::isfinite(d.figures[k]) && d.figures[k] <= a.figures[k].max;
+      const double ratio = d.figures[k] / a.figures[k].max;
+      d.worst_ratio = std::isnan(ratio) ? ratio : std::max(d.worst_ratio, ratio);
     }
     out.push_back(std::move(d));
   }
@@ -200,6 +204,7 @@ json design_row(const Design& d, bool with_condition) {
   if (with_condition) row.push_back(d.condition);
   for (double p : d.parameters) row.push_back(number(p));
   for (double f : d.figures) row.push_back(number(f));
+  row.push_back(number(d.worst_ratio));
   row.push_back(d.meets);
   row.push_back(d.on_front);
   return row;
@@ -215,6 +220,7 @@ json answer_tables(const Answer& a) {
     columns.push_back(f.name);
     target += (target.empty() ? "" : " and ") + f.name + " <= " + reports::format_number(f.max);
   }
+  columns.push_back("largest figure / its max");
   columns.push_back("meets the target");
   columns.push_back("on the Pareto front");
   json meeting = json::array(), front = json::array(), all = json::array();
@@ -223,24 +229,34 @@ json answer_tables(const Answer& a) {
     if (d.meets) meeting.push_back(all.back());
     if (d.on_front) front.push_back(all.back());
   }
+  const auto closest =
+      std::min_element(a.designs.begin(), a.designs.end(), [](const Design& x, const Design& y) {
+        return x.worst_ratio < y.worst_ratio ||
+               (std::isnan(y.worst_ratio) && !std::isnan(x.worst_ratio));
+      });
+  std::string meeting_note = std::to_string(meeting.size()) + " of " +
+                             std::to_string(a.designs.size()) +
+                             " designs meet every figure of the target.";
+  if (meeting.empty() && closest != a.designs.end() && std::isfinite(closest->worst_ratio)) {
+    meeting_note += " The closest is " + closest->label + ": its largest figure is " +
+                    reports::format_number(closest->worst_ratio) + " times its bound.";
+  }
   std::string minimised;
   for (const Parameter& p : a.parameters) {
     if (p.minimise) minimised += ", " + p.name;
   }
-  return json::array(
-      {{{"title", "Designs that meet the target: " + target},
-        {"columns", columns},
-        {"rows", meeting},
-        {"note", std::to_string(meeting.size()) + " of " + std::to_string(a.designs.size()) +
-                     " designs meet every figure of the target."}},
-       {{"title", "Pareto front"},
-        {"columns", columns},
-        {"rows", front},
-        {"note", "The designs that no other design" +
-                     std::string(with_condition ? " of the same condition" : "") +
-                     " matches or beats in every one of: the target's figures" + minimised +
-                     " (all smaller is better), and beats in one."}},
-       {{"title", "Every design"}, {"columns", columns}, {"rows", all}}});
+  return json::array({{{"title", "Designs that meet the target: " + target},
+                       {"columns", columns},
+                       {"rows", meeting},
+                       {"note", meeting_note}},
+                      {{"title", "Pareto front"},
+                       {"columns", columns},
+                       {"rows", front},
+                       {"note", "The designs that no other design" +
+                                    std::string(with_condition ? " of the same condition" : "") +
+                                    " matches or beats in every one of: the target's figures" +
+                                    minimised + " (all smaller is better), and beats in one."}},
+                      {{"title", "Every design"}, {"columns", columns}, {"rows", all}}});
 }
 
 }  // namespace

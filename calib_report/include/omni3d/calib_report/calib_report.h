@@ -30,7 +30,6 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include "omni3d/calib/board.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/stereo/stereo_calibration.h"
 
