@@ -297,7 +297,7 @@ json front_panel(const Answer& a, const std::string& condition) {
           {"title", condition.empty() ? "every design" : "condition " + condition},
           {"xlabel", a.figures[0].name},
           {"ylabel", two ? a.figures[1].name : a.parameters[0].name},
-          {"legend", "upper right"}};
+          {"legend", "best"}};
 }
 
 json answer_metrics(const Answer& a) {
