@@ -163,7 +163,7 @@ json sensor_figures(const SensorData& s, const std::vector<double>& lengths,
   if (!lengths.empty()) figures.push_back(histogram_figure(lengths, stage_dir));
   if (!s.views.empty()) figures.push_back(rms_figure(s, stage_dir));
   figures.push_back(coverage_figure(s, coverage, stage_dir));
-  for (size_t k = 0; k < s.views.size(); ++k) {
+  for (size_t k : views_with_figures(s.views)) {
     figures.push_back(view_figure(s.views[k], k, s, stage_dir));
   }
   return figures;

@@ -42,6 +42,19 @@ void flag_high_views(std::vector<ViewResiduals>* views) {
   for (ViewResiduals& v : *views) v.high = v.used && v.rms_px > kHighViewRmsFactor * median;
 }
 
+std::vector<size_t> views_with_figures(const std::vector<ViewResiduals>& views) {
+  std::vector<size_t> order(views.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  if (order.size() <= kMaxViewFigures) return order;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return views[a].rms_px > views[b].rms_px ||
+           (std::isnan(views[b].rms_px) && !std::isnan(views[a].rms_px));
+  });
+  order.resize(kMaxViewFigures);
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
 Histogram histogram(const std::vector<double>& values, int bins) {
   Histogram h;
   double largest = 0.0;

@@ -155,7 +155,11 @@ json view_table(const SensorData& s) {
           {"rows", rows},
           {"note",
            "rms: of the corners' reprojection residuals under the calibrated model and "
-           "the view's pose (a left-out view: a pose from its own corners)."}};
+           "the view's pose (a left-out view: a pose from its own corners)." +
+               std::string(s.views.size() > kMaxViewFigures
+                               ? " Figures below: the " + std::to_string(kMaxViewFigures) +
+                                     " views with the largest rms."
+                               : "")}};
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -144,6 +145,26 @@ TEST(CalibReport, CoverageSaysWhereTheBoardNeverWas) {
   for (const auto& [low, high] : c.uncovered) EXPECT_GE(low.x(), 200.0);
   EXPECT_NE(c.where.find("near the rim at the right"), std::string::npos) << c.where;
   EXPECT_EQ(c.where.find("left"), std::string::npos) << c.where;
+}
+
+TEST(CalibReport, ManyViewsGetFiguresForTheLargestRmsOnly) {
+  std::vector<ViewResiduals> views(kMaxViewFigures + 5);
+  for (size_t k = 0; k < views.size(); ++k) views[k].rms_px = 1.0 + (k % 7);
+  views[3].rms_px = 100.0;
+  const std::vector<size_t> chosen = views_with_figures(views);
+  ASSERT_EQ(chosen.size(), kMaxViewFigures);
+  EXPECT_TRUE(std::is_sorted(chosen.begin(), chosen.end()));
+  EXPECT_EQ(std::count(chosen.begin(), chosen.end(), 3u), 1);
+  double smallest_chosen = 1e9, largest_left = 0.0;
+  for (size_t k = 0; k < views.size(); ++k) {
+    if (std::count(chosen.begin(), chosen.end(), k) > 0) {
+      smallest_chosen = std::min(smallest_chosen, views[k].rms_px);
+    } else {
+      largest_left = std::max(largest_left, views[k].rms_px);
+    }
+  }
+  EXPECT_GE(smallest_chosen, largest_left);
+  EXPECT_EQ(views_with_figures(std::vector<ViewResiduals>(3)).size(), 3u);
 }
 
 class CalibReportFolder : public ::testing::Test {

@@ -61,6 +61,11 @@ struct ViewResiduals {
 };
 
 inline constexpr double kHighViewRmsFactor = 3.0;
+// At most this many views get a figure of their own (a matplotlib figure costs about a CPU
+// second): with more, the views with the largest rms, the others in the table only.
+inline constexpr size_t kMaxViewFigures = 40;
+// The views that get a figure: every one, or the kMaxViewFigures with the largest rms, in order.
+std::vector<size_t> views_with_figures(const std::vector<ViewResiduals>& views);
 
 // The residuals of the corners of one board in one image under a camera and pose.
 ViewResiduals view_residuals(const std::string& name, const UnifiedCamera<double>& camera,
