@@ -20,6 +20,7 @@ add_executable(omni3d
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
+  omni3d_calib_report
   omni3d_reports
   omni3d_sim
   omni3d_geometry
