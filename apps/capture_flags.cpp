@@ -50,7 +50,7 @@ std::vector<CLI::Option*> add_stream_flags(CLI::App* cmd, capture::CaptureOption
   added.push_back(cmd->add_option("--format", flags->format, "YUYV | MJPG | GREY (default YUYV)"));
   CLI::Option* frames = cmd->add_option("--frames", options->frames,
                                         stereo ? "stop after N pairs" : "stop after N frames")
-                            ->check(CLI::PositiveNumber);
+                            ->check(FinitePositive);
   added.push_back(frames);
   added.push_back(cmd->add_option("--duration", options->duration_s, "stop after S seconds")
                       ->check(FinitePositive)

@@ -7,7 +7,8 @@
 //   omni3d calibrate --live --device DEV [--views-out DIR] [--target-xi-std X --target-gamma-std G]
 //                    [--max-views N] [--size WxH --fps N --format F --frames N | --duration S] ...
 //     views of one V4L2 camera (calibrate_live.h), saved as a sequence and calibrated from it
-// A folder given to --images stands for its .png/.jpg/.tif/.exr files in name order.
+// A folder given to --images stands for its image files in name order: every format that
+// read_image reads (is_image_file_name).
 #include <unistd.h>
 
 #include <algorithm>
@@ -31,6 +32,7 @@
 #include "omni3d/capture/live_source.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
+#include "omni3d/io/image_io.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 
@@ -66,12 +68,7 @@ std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
     }
     std::vector<fs::path> in_folder;
     for (const fs::directory_entry& entry : fs::directory_iterator(arg)) {
-      std::string ext = entry.path().extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
-          ext == ".exr") {
-        in_folder.push_back(entry.path());
-      }
+      if (is_image_file_name(entry.path())) in_folder.push_back(entry.path());
     }
     if (in_folder.empty()) throw InputError(arg, 0, "--images", "the folder holds no images");
     std::sort(in_folder.begin(), in_folder.end());
@@ -260,7 +257,7 @@ void add_live_flags(CLI::App* cmd, CalibrateArgs& args) {
       ->check(FinitePositive);
   cmd->add_option("--max-views", args.live_options.max_views,
                   "--live, --realtime: stop after keeping N views")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive);
   for (CLI::Option* option : live_only) option->needs(live);
   cmd->add_flag("--realtime", args.realtime,
                 "with --sequence: replay it at its recorded rate through --live's view "

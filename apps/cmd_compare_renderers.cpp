@@ -34,7 +34,7 @@ void add_compare_renderers_command(CLI::App& app) {
   add_threads_option(cmd, "--threads", &flags->options.threads, "omni3d threads (0: all cores)")
       ->capture_default_str();
   add_threads_option(cmd, "--povray-threads", &flags->options.povray.threads, "POV-Ray threads")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive)
       ->capture_default_str();
   cmd->add_option("--sampling", flags->sampling,
                   "omni3d's sample placement: grid (POV-Ray's rays exactly) or multi-jittered")

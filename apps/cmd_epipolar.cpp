@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,22 @@ void draw(const UnifiedCamera<double>& from, const UnifiedCamera<double>& to,
   }
 }
 
+// A pixel of --pixels / --pixels-high must lie on its image (pixel centres 0 .. side - 1, so
+// -0.5 .. side - 0.5 covers every pixel).
+void check_on_image(const std::vector<Eigen::Vector2d>& pixels, const cv::Mat& image,
+                    const std::string& file, const std::string& flag) {
+  for (const Eigen::Vector2d& px : pixels) {
+    if (px.x() >= -0.5 && px.x() <= image.cols - 0.5 && px.y() >= -0.5 &&
+        px.y() <= image.rows - 0.5) {
+      continue;
+    }
+    std::ostringstream message;
+    message << px.x() << "," << px.y() << " is outside " << file << " (" << image.cols << " x "
+            << image.rows << " pixels)";
+    throw InputError("command line", 0, flag, message.str());
+  }
+}
+
 void run(const EpipolarArgs& args) {
   check_output_folder(args.out, "--out");
   std::vector<Eigen::Vector2d> pixels_low, pixels_high;
@@ -68,6 +85,8 @@ void run(const EpipolarArgs& args) {
   const StereoRig rig = read_rig_yaml(args.rig);
   cv::Mat low = drawable(read_image(args.low));
   cv::Mat high = drawable(read_image(args.high));
+  check_on_image(pixels_low, low, args.low, "--pixels");
+  check_on_image(pixels_high, high, args.high, "--pixels-high");
   const Rigid3d low_from_high = rig.high_from_low.inverse();
   for (const Eigen::Vector2d& px : pixels_low) {
     draw(rig.low, rig.high, rig.high_from_low, px, args.thickness, &low, &high);

@@ -75,8 +75,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--shot-noise", flags->shot_noise, "shot noise: variance = this * value")
       ->check(FiniteNonNegative);
   cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels")->check(FiniteNonNegative);
-  cmd->add_option("--seed", flags->seed, "seed of noise and odometry")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", flags->seed, "seed of noise and odometry")->check(FiniteNonNegative);
   cmd->add_flag("--range", flags->range, "also write range and 3D point EXRs");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   cmd->callback([flags]() { run_render(*flags); });

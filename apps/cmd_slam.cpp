@@ -34,6 +34,7 @@
 
 #include "capture_flags.h"
 #include "commands.h"
+#include "flag_checks.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/capture/live_source.h"
 #include "omni3d/io/atomic_file.h"
@@ -132,6 +133,18 @@ void print_result(const SlamArgs& args, const SequenceSlamResult& result,
   std::cout << (result.global_done ? "; " + result.global.brief() : "") << "\n";
 }
 
+// A --calib-low / --calib-high file must be of the sequence's images (its first pair).
+void check_calibration_sizes(const SlamArgs& args) {
+  if (args.sequence.empty() || (args.calib_low.empty() && args.calib_high.empty())) return;
+  const Sequence sequence = read_sequence(args.sequence);
+  if (sequence.frames.empty()) return;
+  const SequenceFrame& first = sequence.frames.front();
+  if (!args.calib_low.empty()) check_calibration_image_size(args.calib_low, first.low);
+  if (!args.calib_high.empty() && !first.high.empty()) {
+    check_calibration_image_size(args.calib_high, first.high);
+  }
+}
+
 void run(const SlamArgs& args) {
   check_source_flags(args);
   check_output_folder(args.out, "--out");
@@ -139,6 +152,7 @@ void run(const SlamArgs& args) {
   StereoRig rig = read_rig_yaml(args.rig);
   if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) rig.high = read_calibration_file(args.calib_high);
+  check_calibration_sizes(args);
   SequenceSlamOptions options;
   try {
     options.features.type = feature_type_from_string(args.features);
@@ -211,7 +225,7 @@ void add_slam_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--no-global-ba", args->no_global_ba, "skip the global BA at the end");
   cmd->add_option("--max-frames", args->max_frames, "first N frames only (0: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteNonNegative);
   CLI::Option* live =
       cmd->add_flag("--live", args->live,
                     "track two V4L2 cameras (--low, --high) as their frames come; frames the "

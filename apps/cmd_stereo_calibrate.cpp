@@ -139,8 +139,17 @@ void run(StereoCalibrateArgs args) {
     throw InputError("command line", 0, "--board", why);
   }
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
-  if (!args.calib_low.empty()) low_cam = read_calibration_file(args.calib_low);
-  if (!args.calib_high.empty()) high_cam = read_calibration_file(args.calib_high);
+  const bool listed = !args.low.empty();  // else the realtime replay of a stereo sequence
+  if (!args.calib_low.empty()) {
+    low_cam = read_calibration_file(args.calib_low);
+    check_calibration_image_size(args.calib_low, listed ? std::filesystem::path(args.low.front())
+                                                        : sequence->frames.front().low);
+  }
+  if (!args.calib_high.empty()) {
+    high_cam = read_calibration_file(args.calib_high);
+    check_calibration_image_size(args.calib_high, listed ? std::filesystem::path(args.high.front())
+                                                         : sequence->frames.front().high);
+  }
   const BoardPairs pairs =
       args.realtime
           ? detect_board_pairs_realtime(*sequence, board, low_cam, high_cam, args.low, args.high)
@@ -175,6 +184,9 @@ void run(StereoCalibrateArgs args) {
   options.huber_px = args.huber_px;
   if (!args.rig_prior.empty()) options.order_prior = read_rig_yaml(args.rig_prior).high_from_low;
   const StereoCalibrationReport report = calibrate_stereo(*low_cam, *high_cam, views, options);
+  if (const std::string why = implausible_stereo_calibration(report); !why.empty()) {
+    throw EstimationError(why + "; no " + args.out + " written");
+  }
   write_rig_yaml(args.out, report.rig, &report);
   std::cout << report.brief() << " (" << views.size() << " of " << args.low.size()
             << " pairs)\nwrote " << args.out << "\n";

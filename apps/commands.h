@@ -16,6 +16,10 @@ void add_calibrate_command(CLI::App& app);          // cmd_calibrate.cpp
 void add_slam_command(CLI::App& app);               // cmd_slam.cpp
 void add_capture_commands(CLI::App& app);           // cmd_capture.cpp: capture, devices
 
+// An InputError naming the first argument when it is neither a flag nor one of app's commands
+// (CLI11 itself would say "A subcommand is required").
+void check_command_name(CLI::App& app, int argc, char** argv);
+
 // A thread-count flag of any command: 0 (all cores) to limits::kMaxThreads, refused by the
 // parser (before anything is loaded, allocated or staged) beyond that.
 CLI::Option* add_threads_option(CLI::App* cmd, const std::string& name, int* threads,

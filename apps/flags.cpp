@@ -6,6 +6,19 @@
 
 namespace omni3d::apps {
 
+void check_command_name(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string name = argv[1];
+  std::string names;
+  const CLI::App& commands = app;
+  for (const CLI::App* command : commands.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->get_name() == name) return;
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  throw InputError("command line", 0, "",
+                   "unknown command '" + name + "'; the commands are " + names);
+}
+
 CLI::Option* add_threads_option(CLI::App* cmd, const std::string& name, int* threads,
                                 const std::string& help) {
   // Checked while the command line is parsed (an InputError: exit 2), before the command runs.

@@ -21,7 +21,13 @@ int main(int argc, char** argv) {
   omni3d::apps::add_stereo_calibrate_command(app);
   omni3d::apps::add_slam_command(app);
   omni3d::apps::add_capture_commands(app);
+  // CLI11's errors as ours: "omni3d: error: command line: <what>", then how to get help.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "omni3d: error: command line: " + std::string(e.what()) +
+           "\nRun with --help for more information.\n";
+  });
   try {
+    omni3d::apps::check_command_name(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // CLI11 prints the message (help to stdout); a bad flag is bad input: exit 2, not CLI11's

@@ -1,5 +1,6 @@
 #include "scene_flags.h"
 
+#include "flag_checks.h"
 #include "omni3d/io/error.h"
 #include "omni3d/sim/scene_io.h"
 
@@ -10,8 +11,7 @@ void SceneFlags::add_to(CLI::App* cmd) {
   cmd->add_option("--rig", rig, "rig file")->required();
   cmd->add_option("--trajectory", trajectory,
                   "trajectory file (default: one frame, rig frame = world frame)");
-  cmd->add_option("--frame", frame, "frame index (default: every frame)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--frame", frame, "frame index (default: every frame)")->check(FiniteNonNegative);
   cmd->add_option("--sensor", sensor, "sensor name, e.g. low (default: every sensor)");
 }
 

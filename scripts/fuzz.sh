@@ -30,7 +30,11 @@ for target in "${targets[@]}"; do
   mkdir -p "build-asan/fuzz/corpus/$target" "build-asan/fuzz/artifacts/$target" build-asan/fuzz/logs
   log="build-asan/fuzz/logs/$target.log"
   dict=()
-  case $target in image | sequence_index) ;; *) dict=(-dict=tests/fuzz/yaml.dict) ;; esac
+  case $target in
+    image | sequence_index) ;;
+    baseline | variant_result) dict=(-dict=tests/fuzz/json.dict) ;;
+    *) dict=(-dict=tests/fuzz/yaml.dict) ;;
+  esac
   runs=()
   [ -z "${FUZZ_RUNS:-}" ] || runs=(-runs="$FUZZ_RUNS")
   [ -z "${FUZZ_SEED:-}" ] || runs+=(-seed="$FUZZ_SEED")

@@ -247,8 +247,15 @@ StagingDir::~StagingDir() {
 }
 
 void StagingDir::commit() {
-  check_output_folder(final_, flag_);  // nothing else has taken the name in the meantime
+  // Nothing else has taken the name in the meantime. Only the name: the free space was checked
+  // before the work, and a disk that this very output filled needs none for the rename.
   std::error_code ec;
+  const fs::file_status taken = fs::symlink_status(final_, ec);
+  if (fs::exists(taken) && (fs::is_symlink(taken) || !is_omni3d_output_folder(final_))) {
+    throw InputError(final_.string(), 0, "",
+                     "cannot replace: something that omni3d did not write took this name during "
+                     "the run; nothing was written");
+  }
   if (!fs::exists(fs::symlink_status(final_, ec))) {
     if (::rename(staging_.c_str(), final_.c_str()) != 0) {
       throw_write_error(final_, errno, "cannot create");

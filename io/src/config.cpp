@@ -249,14 +249,14 @@ bool ConfigNode::as_bool() const {
   }
 }
 
-std::vector<double> ConfigNode::as_doubles(int expected_size) const {
+std::vector<double> ConfigNode::as_doubles(int expected_size, double min, double max) const {
   if (!is_sequence()) throw error("expected a list of numbers");
   if (expected_size >= 0 && static_cast<int>(size()) != expected_size) {
     throw error("expected " + std::to_string(expected_size) + " numbers, got " +
                 std::to_string(size()));
   }
   std::vector<double> out;
-  for (const ConfigNode& item : items()) out.push_back(item.as_double());
+  for (const ConfigNode& item : items()) out.push_back(item.as_double(min, max));
   return out;
 }
 

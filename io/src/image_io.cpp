@@ -1,8 +1,12 @@
 #include "omni3d/io/image_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 
@@ -114,7 +118,7 @@ void check_exr_attribute_sizes(std::istream& in, std::int64_t file_bytes, const 
 // libpng allocates a chunk's buffer from its claimed length before reading it (1.85 GB from a
 // 272-byte file: the image fuzz target, tests/fuzz/regressions/image/): every chunk's length,
 // up to IEND, is checked against what is left of the file first. After the 8-byte signature,
-// chunks: big-endian uint32 length, 4-byte type, data, CRC.
+// chunks: big-endian uint32 length, 4-byte type, data, CRC, up to IEND.
 void check_png_chunk_lengths(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
   in.seekg(8);
   for (unsigned char head[8]; in.read(reinterpret_cast<char*>(head), sizeof(head));) {
@@ -125,11 +129,100 @@ void check_png_chunk_lengths(std::istream& in, std::int64_t file_bytes, const fs
     if (type == "IEND") return;
     in.seekg(length + 4, std::ios::cur);
   }
+  // Cut short between chunks: said here, once, rather than by libpng on stderr and then again.
+  throw InputError(file.string(), 0, "", "cannot read image: the PNG data is cut short (no IEND)");
+}
+
+// libjpeg decodes a JPEG that is cut short with a warning only, filling the missing rows with
+// grey: the file must end with the end-of-image marker (FF D9), after any zero padding.
+void check_jpeg_end(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
+  const std::int64_t tail = std::min<std::int64_t>(file_bytes, 4096);
+  std::string bytes(static_cast<size_t>(tail), '\0');
+  in.clear();
+  in.seekg(file_bytes - tail);
+  in.read(bytes.data(), tail);
+  const size_t end = bytes.find_last_not_of('\0');
+  if (!in || end == std::string::npos || end < 1 || bytes.compare(end - 1, 2, "\xff\xd9") != 0) {
+    throw InputError(file.string(), 0, "",
+                     "cannot read image: the JPEG data is cut short (no end-of-image marker)");
+  }
+}
+
+// The maximum value of a PNM (P5/P6) header, "P5 <width> <height> <maxval>" with whitespace and
+// # comments between: 1 to 65535 (the netpbm rule); OpenImageIO takes 0 and divides by it.
+void check_pnm_maxval(std::istream& in, const fs::path& file) {
+  in.clear();
+  in.seekg(2);
+  long long value = -1;
+  for (int field = 0; field < 3 && in; ++field) {
+    while (in && (std::isspace(in.peek()) != 0 || in.peek() == '#')) {
+      if (in.get() == '#') in.ignore(1 << 20, '\n');
+    }
+    if (!(in >> value)) return;  // a malformed header: the reader's own reason
+  }
+  if (value < 1 || value > 65535) {
+    throw InputError(
+        file.string(), 0, "",
+        "cannot read image: PNM maxval " + std::to_string(value) + " (it must be 1 to 65535)");
+  }
 }
 
 }  // namespace
 
-cv::Mat read_image(const fs::path& file) {
+bool is_image_file_name(const fs::path& file) {
+  // One per format of oiio_reader_for.
+  static constexpr std::string_view kExtensions[] = {".png",  ".jpg", ".jpeg", ".exr", ".tif",
+                                                     ".tiff", ".bmp", ".pgm",  ".ppm", ".pnm"};
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return std::find(std::begin(kExtensions), std::end(kExtensions), ext) != std::end(kExtensions);
+}
+
+namespace {
+
+// libpng prints "libpng error: <reason>" with fprintf(stderr, ...) when OpenImageIO's PNG error
+// handler returns (OpenImageIO 2.4's rderr_handler does), and the reason is in the reader's own
+// error too: while a PNG is opened or decoded, C's `stderr` names /dev/null. omni3d's messages
+// go to std::cerr, whose buffer holds the stream it was made with, not the `stderr` variable, so
+// they still show. Decodes on several threads share one swap: the first in swaps, the last out
+// puts it back.
+class QuietLibpng {
+ public:
+  explicit QuietLibpng(bool png) : active_(png) {
+    if (!active_) return;
+    const std::lock_guard lock(mutex_);
+    if (users_++ == 0) {
+      saved_ = stderr;
+      null_ = std::fopen("/dev/null", "w");
+      if (null_ != nullptr) stderr = null_;
+    }
+  }
+  ~QuietLibpng() {
+    if (!active_) return;
+    const std::lock_guard lock(mutex_);
+    if (--users_ == 0) {
+      stderr = saved_;
+      if (null_ != nullptr) std::fclose(null_);
+    }
+  }
+  QuietLibpng(const QuietLibpng&) = delete;
+  QuietLibpng& operator=(const QuietLibpng&) = delete;
+
+ private:
+  bool active_;
+  static inline std::mutex mutex_;
+  static inline int users_ = 0;
+  static inline FILE* saved_ = nullptr;
+  static inline FILE* null_ = nullptr;
+};
+
+// The first line of a reader's error (OpenImageIO appends its own "PNG library error").
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// The file opened by its format's reader, its header checked (sizes it claims, the image size)
+// before anything is allocated for the pixels.
+std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file) {
   check_input_file(file, limits::kMaxImageFileBytes);
   std::ifstream head(file, std::ios::binary);
   const std::string reader = oiio_reader_for(head);
@@ -142,21 +235,37 @@ cv::Mat read_image(const fs::path& file) {
   const auto file_bytes = static_cast<std::int64_t>(fs::file_size(file));
   if (reader == "openexr") check_exr_attribute_sizes(head, file_bytes, file);
   if (reader == "png") check_png_chunk_lengths(head, file_bytes, file);
+  if (reader == "jpeg") check_jpeg_end(head, file_bytes, file);
+  if (reader == "pnm") check_pnm_maxval(head, file);
   head.close();
   auto in = OIIO::ImageInput::create(reader);
   OIIO::ImageSpec opened;
+  const QuietLibpng quiet(reader == "png");
   if (!in || !in->open(file.string(), opened)) {
     throw InputError(file.string(), 0, "",
-                     "cannot read image: " + (in ? in->geterror() : OIIO::geterror()));
+                     "cannot read image: " + first_line(in ? in->geterror() : OIIO::geterror()));
   }
   const OIIO::ImageSpec& spec = in->spec();
-  // From the header, before anything is allocated for the pixels.
   check_image_size(spec.width, spec.height, file.string(), 0, "image size");
+  return in;
+}
+
+}  // namespace
+
+cv::Size read_image_size(const fs::path& file) {
+  const auto in = open_image(file);
+  return {in->spec().width, in->spec().height};
+}
+
+cv::Mat read_image(const fs::path& file) {
+  const auto in = open_image(file);
+  const OIIO::ImageSpec& spec = in->spec();
   const int channels = spec.nchannels >= 3 ? 3 : 1;
   const int depth = cv_depth_for(spec.format);
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
+  const QuietLibpng quiet(in->format_name() == std::string("png"));
   if (!in->read_image(0, 0, 0, channels, oiio_format_for(depth), image.data)) {
-    throw InputError(file.string(), 0, "", "cannot decode image: " + in->geterror());
+    throw InputError(file.string(), 0, "", "cannot decode image: " + first_line(in->geterror()));
   }
   return image;
 }

@@ -21,6 +21,7 @@ and each becomes <stage folder>/<name>.png, its panels side by side. Panel kinds
     {"kind": "table", "table": 0, "x": 0, "y": [2, 3], "logx": false, "xlabel", "ylabel"}
         columns of that stage's table in metrics.json; a non-numeric x column is categorical
 
+Every text (titles, labels, legends, ticks) is drawn as plain text: "$" is never mathtext.
 A panel without data is an error: a figure is never drawn empty. The PNGs are deterministic
 (fixed size, DejaVu Sans, no date or software version in the metadata).
 """
@@ -41,6 +42,9 @@ matplotlib.rcParams.update({
     "axes.grid": True,
     "grid.alpha": 0.3,
     "savefig.dpi": 100,
+    # Labels, titles and tick texts come from metric keys and sweep labels: plain text, never
+    # TeX ("$\frac{$" is a label, not a formula that fails to parse after the whole run).
+    "text.parse_math": False,
 })
 PNG_METADATA = {"Software": None}
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf"]

@@ -2,6 +2,9 @@
 // JSON, then rendered as Markdown or HTML, so both formats always say the same thing.
 #include "omni3d/reports/report.h"
 
+#include <cctype>
+#include <string_view>
+
 #include "omni3d/reports/format.h"
 
 namespace omni3d::reports {
@@ -210,16 +213,34 @@ void scenario_blocks(const json& metrics, int level, bool tables_only,
   }
 }
 
-std::string escape_markdown_cell(const std::string& text) {
+// Text that Markdown renders as itself, on one line: no raw HTML or entity (a '<' before a tag
+// name, '&' before a name), no link, image, code, emphasis or table cell break ('|').
+std::string escape_markdown(const std::string& text) {
+  const auto alnum = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; };
   std::string out;
-  for (char c : text) {
-    if (c == '|') {
-      out += "\\|";
-    } else if (c == '\n') {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const char prev = i > 0 ? text[i - 1] : ' ', next = i + 1 < text.size() ? text[i + 1] : ' ';
+    if (c == '\n' || c == '\r') {
       out += ' ';
-    } else {
-      out += c;
+      continue;
     }
+    const bool tag = c == '<' && (alnum(next) || next == '/' || next == '!' || next == '?');
+    const bool entity = c == '&' && (alnum(next) || next == '#');
+    const bool emphasis = c == '_' && !(alnum(prev) && alnum(next));  // mean_px stays as it is
+    if (tag || entity || emphasis || std::string_view("\\`*[]|~").find(c) != std::string::npos) {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out;
+}
+
+// A paragraph's text, escaped, that cannot open a heading, list, quote or rule either.
+std::string escape_markdown_paragraph(const std::string& text) {
+  const std::string out = escape_markdown(text);
+  if (!out.empty() && std::string_view("#-+=>").find(out[0]) != std::string::npos) {
+    return "\\" + out;
   }
   return out;
 }
@@ -228,21 +249,21 @@ std::string render_markdown(const std::vector<Block>& blocks) {
   std::string out;
   for (const Block& b : blocks) {
     if (b.kind == Block::kHeading) {
-      out += std::string(b.level, '#') + " " + b.text + "\n\n";
+      out += std::string(b.level, '#') + " " + escape_markdown(b.text) + "\n\n";
     } else if (b.kind == Block::kParagraph) {
-      out += b.text + "\n\n";
+      out += escape_markdown_paragraph(b.text) + "\n\n";
     } else if (b.kind == Block::kFigure) {
-      out += "![" + b.text + "](" + b.image + ")\n\n";
-      if (!b.note.empty()) out += "*" + b.note + "*\n\n";
+      out += "![" + escape_markdown(b.text) + "](" + b.image + ")\n\n";
+      if (!b.note.empty()) out += "*" + escape_markdown(b.note) + "*\n\n";
     } else {
-      if (!b.text.empty()) out += "**" + b.text + "**\n\n";
+      if (!b.text.empty()) out += "**" + escape_markdown(b.text) + "**\n\n";
       size_t width = b.columns.size();
       for (const auto& row : b.rows) width = std::max(width, row.size());
       if (width == 0) continue;
       auto line = [&](const std::vector<std::string>& cells) {
         out += "|";
         for (size_t i = 0; i < width; ++i) {
-          out += " " + escape_markdown_cell(i < cells.size() ? cells[i] : "") + " |";
+          out += " " + escape_markdown(i < cells.size() ? cells[i] : "") + " |";
         }
         out += "\n";
       };
@@ -252,7 +273,7 @@ std::string render_markdown(const std::vector<Block>& blocks) {
       out += "\n";
       for (const auto& row : b.rows) line(row);
       out += "\n";
-      if (!b.note.empty()) out += b.note + "\n\n";
+      if (!b.note.empty()) out += escape_markdown_paragraph(b.note) + "\n\n";
     }
   }
   return out;

@@ -2,6 +2,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/json_file.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -18,16 +19,18 @@ json load_baseline(const fs::path& dir, const std::string& scenario) {
         file.string(), 0, "",
         "no baseline for scenario '" + scenario + "' (write it with --update-baseline)");
   }
-  json baseline;
-  try {
-    baseline = json::parse(read_text_file(file));
-  } catch (const json::parse_error& e) {
-    throw InputError(file.string(), 0, "", std::string("not valid JSON: ") + e.what());
-  }
+  const json baseline = read_json_file(file);
   if (!baseline.is_object() || !baseline.contains("values") || !baseline["values"].is_object()) {
     throw InputError(file.string(), 0, "values", "expected an object of metric values");
   }
-  if (baseline.value("scenario", std::string()) != scenario) {
+  for (auto it = baseline["values"].begin(); it != baseline["values"].end(); ++it) {
+    if (!it->is_number()) {
+      throw InputError(file.string(), 0, "values." + it.key(),
+                       "expected a number, got " + it->dump());
+    }
+  }
+  const auto name = baseline.find("scenario");
+  if (name == baseline.end() || !name->is_string() || *name != scenario) {
     throw InputError(file.string(), 0, "scenario", "expected '" + scenario + "'");
   }
   return baseline;

@@ -5,9 +5,11 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/json_file.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/parallel.h"
@@ -38,31 +40,46 @@ std::string recorded_file_name(const fs::path& file, const fs::path& repo_dir) {
   return file.generic_string();
 }
 
-// A stage's result must be an object with "metrics" (object), optional "tables" (array) and
-// "files" (array of names that exist in its folder). A violation is a bug of the stage.
-void validate_stage_result(const std::string& stage_name, const json& result,
-                           const fs::path& stage_dir) {
-  auto fail = [&](const std::string& what) {
-    throw std::logic_error("stage '" + stage_name + "' returned a malformed result: " + what);
-  };
-  if (!result.is_object()) fail("not a JSON object");
-  if (!result.contains("metrics") || !result["metrics"].is_object()) fail("no \"metrics\" object");
-  if (result.contains("tables") && !result["tables"].is_array()) fail("\"tables\" is not a list");
+// What is wrong with a stage's result, as {key, problem}; an empty problem when nothing. It must be
+// an object with "metrics" (object), optional "tables" (array), "figures" (array of objects with
+// a "name" and maybe a "data" file) and "files" (array of names that exist in its folder).
+std::pair<std::string, std::string> stage_result_problem(const json& result,
+                                                         const fs::path& stage_dir) {
+  if (!result.is_object()) return {"", "not a JSON object"};
+  if (!result.contains("metrics") || !result["metrics"].is_object()) {
+    return {"metrics", "no \"metrics\" object"};
+  }
+  if (result.contains("tables") && !result["tables"].is_array()) {
+    return {"tables", "\"tables\" is not a list"};
+  }
+  if (result.contains("figures") && !result["figures"].is_array()) {
+    return {"figures", "\"figures\" is not a list"};
+  }
   for (const json& f : result.value("figures", json::array())) {
     if (!f.is_object() || !f.contains("name") || !f["name"].is_string()) {
-      fail("a figure without a name: " + f.dump());
+      return {"figures", "a figure without a name: " + f.dump()};
     }
-    if (f.contains("data") && !fs::exists(stage_dir / f["data"].get<std::string>())) {
-      fail("figure data " + f["data"].dump() + " does not exist");
+    if (f.contains("data") &&
+        (!f["data"].is_string() || !fs::exists(stage_dir / f["data"].get<std::string>()))) {
+      return {"figures", "figure data " + f["data"].dump() + " does not exist"};
     }
   }
-  if (result.contains("files")) {
-    if (!result["files"].is_array()) fail("\"files\" is not a list");
-    for (const json& f : result["files"]) {
-      if (!f.is_string() || !fs::exists(stage_dir / f.get<std::string>())) {
-        fail("listed file " + f.dump() + " does not exist");
-      }
+  if (!result.contains("files")) return {};
+  if (!result["files"].is_array()) return {"files", "\"files\" is not a list"};
+  for (const json& f : result["files"]) {
+    if (!f.is_string() || !fs::exists(stage_dir / f.get<std::string>())) {
+      return {"files", "listed file " + f.dump() + " does not exist"};
     }
+  }
+  return {};
+}
+
+// A violation by a stage that just ran is a bug of the stage.
+void validate_stage_result(const std::string& stage_name, const json& result,
+                           const fs::path& stage_dir) {
+  const auto [key, problem] = stage_result_problem(result, stage_dir);
+  if (!problem.empty()) {
+    throw std::logic_error("stage '" + stage_name + "' returned a malformed result: " + problem);
   }
 }
 
@@ -419,6 +436,13 @@ ScenarioOutcome run_checked_scenario(const Scenario& scenario, const RunOptions&
 }
 
 }  // namespace
+
+json load_stage_result(const fs::path& file, const fs::path& stage_dir) {
+  const json result = read_json_file(file);
+  const auto [key, problem] = stage_result_problem(result, stage_dir);
+  if (!problem.empty()) throw InputError(file.string(), 0, key, "not a stage result: " + problem);
+  return result;
+}
 
 ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   resolved_thread_count(options.threads);

@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "omni3d/io/error.h"
+#include "omni3d/io/json_file.h"
+#include "omni3d/runner/run.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -33,13 +35,9 @@ bool VariantCache::has(const std::string& scenario, const std::string& stage,
   const fs::path dir = folder(scenario, stage, label);
   if (!fs::exists(dir / "result.json")) return false;
   const fs::path key_file = dir / "key.json";
-  json stored;
-  try {
-    stored = json::parse(read_text_file(key_file));
-  } catch (const json::exception& e) {
-    throw InputError(key_file.string(), 0, "", std::string("not a variant cache key: ") + e.what());
-  }
+  const json stored = read_json_file(key_file);
   if (stored == key) return true;
+  if (!stored.is_object()) throw InputError(key_file.string(), 0, "", "not a variant cache key");
   for (const char* field : {"scenario", "stage", "type", "label", "seed", "params"}) {
     if (stored.value(field, json()) == key[field]) continue;
     throw InputError(key_file.string(), 0, field,
@@ -76,9 +74,10 @@ VariantCache::Entry VariantCache::begin_entry(const std::string& scenario, const
 json VariantCache::restore(const std::string& scenario, const std::string& stage,
                            const std::string& label, const fs::path& dest) const {
   const fs::path dir = folder(scenario, stage, label);
+  json result = load_stage_result(dir / "result.json", dir / "output");
   fs::create_directories(dest);
   fs::copy(dir / "output", dest, fs::copy_options::recursive);
-  return json::parse(read_text_file(dir / "result.json"));
+  return result;
 }
 
 }  // namespace omni3d

@@ -253,21 +253,23 @@ PinholeCamera parse_camera(const ConfigNode& node) {
                    node.key_path() + " (width x height)");
   if (auto f = node.find("focal_px")) {
     if (node.has("fx") || node.has("fy")) throw f->error("give focal_px or fx/fy, not both");
-    c.fx = c.fy = f->as_double(1e-3, 1e7);
+    c.fx = c.fy = f->as_double(1e-3, limits::kMaxFocalPx);
   } else {
-    c.fx = node.at("fx").as_double(1e-3, 1e7);
-    c.fy = node.at("fy").as_double(1e-3, 1e7);
+    c.fx = node.at("fx").as_double(1e-3, limits::kMaxFocalPx);
+    c.fy = node.at("fy").as_double(1e-3, limits::kMaxFocalPx);
   }
+  // Within the plausibility bounds of limits.h (docs/LIMITS.md).
+  using limits::kMaxDistortion, limits::kMaxPrincipalPointPx;
   if (auto pp = node.find("principal_point")) {
-    const Eigen::Vector2d p = vec2(*pp);
-    c.cx = p.x();
-    c.cy = p.y();
+    const std::vector<double> p = pp->as_doubles(2, -kMaxPrincipalPointPx, kMaxPrincipalPointPx);
+    c.cx = p[0];
+    c.cy = p[1];
   } else {
     c.cx = 0.5 * (c.width - 1);
     c.cy = 0.5 * (c.height - 1);
   }
-  c.k1 = node.get_or("k1", 0.0);
-  c.k2 = node.get_or("k2", 0.0);
+  if (auto k1 = node.find("k1")) c.k1 = k1->as_double(-kMaxDistortion, kMaxDistortion);
+  if (auto k2 = node.find("k2")) c.k2 = k2->as_double(-kMaxDistortion, kMaxDistortion);
   return c;
 }
 
@@ -279,7 +281,11 @@ SensorSpec parse_sensor(const ConfigNode& node) {
   s.mirror.rim_radius = mirror.at("rim_radius").as_double(1e-6, 10.0);
   s.camera = parse_camera(node.at("camera"));
   if (auto placement = node.find("placement")) {
-    if (auto v = placement->find("offset")) s.placement.offset = vec3(*v);
+    if (auto v = placement->find("offset")) {
+      const std::vector<double> offset =
+          v->as_doubles(3, -limits::kMaxCameraOffsetM, limits::kMaxCameraOffsetM);
+      s.placement.offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
+    }
     if (auto v = placement->find("tilt_deg")) s.placement.tilt = vec3(*v) * kDeg;
   }
   if (auto v = node.find("camera_body_radius")) s.camera_body_radius = v->as_double(0.0, 10.0);

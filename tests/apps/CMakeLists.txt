@@ -23,6 +23,9 @@ endfunction()
 omni3d_cli_test(cli_stereo_tests cli_stereo_test.cpp omni3d_io opencv_core opencv_imgproc)
 # Output folders, output paths, flags and exit codes.
 omni3d_cli_test(cli_output_tests cli_output_test.cpp)
+# Issue 22's low items: image folders, calibration sizes and plausibility, epipolar pixels, the
+# stereo sanity gate, CLI11's messages, a disk filled during a run.
+omni3d_cli_test(cli_input_tests cli_input_test.cpp omni3d_io opencv_core)
 # SIGKILL of render, run, calibrate and capture at random points.
 omni3d_cli_test(kill_tests kill_test.cpp omni3d_io)
 # ... and of capture, on the emulated cameras (tests/capture/v4l2_emu.cpp).

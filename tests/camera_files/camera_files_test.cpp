@@ -338,5 +338,62 @@ TEST_F(CameraFilesTest, NamedFieldsErrorsNameLineAndKey) {
   }
 }
 
+// Issue 22: finite values that no real sensor has (a principal point of 1e9 px, k1 1e300) are
+// refused naming file, line and key, in our files and in the peers' (docs/LIMITS.md).
+TEST_F(CameraFilesTest, ImplausibleValuesNameTheKey) {
+  const std::string good =
+      "xi: 0.9\ngamma_u: 300\ngamma_v: -300\nu0: 512\nv0: 512\nskew: 0\n"
+      "k: [0, 0, 0, 0, 0]\n";
+  struct Case {
+    std::string from, to, key;
+    int line;
+    std::string message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"u0: 512", "u0: 1e9", "u0", 4, "u0 is 1000000000, beyond the plausible bound of 65536"},
+           {"v0: 512", "v0: -70000", "v0", 5, "v0 is -70000, beyond the plausible bound of 65536"},
+           {"k: [0, 0, 0, 0, 0]", "k: [1e300, 0, 0, 0, 0]", "k", 7,
+            "k1 is 1.0000000000000001e+300"},
+           {"k: [0, 0, 0, 0, 0]", "k: [0, 0, 0, 0, -101]", "k", 7, "k5 is -101"},
+           {"gamma_u: 300", "gamma_u: 2e7", "gamma_u", 2, "bound of 10000000"},
+           {"xi: 0.9", "xi: 150", "xi", 1, "xi is 150"},
+           {"skew: 0", "skew: 2", "skew", 6, "skew is 2, beyond the plausible bound of 1"},
+       }) {
+    std::string text = good;
+    text.replace(text.find(c.from), c.from.size(), c.to);
+    try {
+      read_unified_camera(ConfigNode::parse(text, "c.yaml"));
+      FAIL() << c.to;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  const std::string kalibr =
+      "cam0:\n  camera_model: omni\n  intrinsics: [0.9, 300, -300, 512, 1e9]\n"
+      "  distortion_model: radtan\n  distortion_coeffs: [0, 0, 0, 0]\n";
+  try {
+    read_kalibr_file(write("far.yaml", kalibr));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "cam0.intrinsics") << e.what();
+    EXPECT_EQ(e.line(), 3) << e.what();
+  }
+  const fs::path omnidir =
+      write("d.yaml",
+            "%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 3\n   cols: 3\n"
+            "   dt: d\n   data: [300., 0., 512., 0., -300., 512., 0., 0., 1.]\n"
+            "D: !!opencv-matrix\n   rows: 1\n   cols: 4\n   dt: d\n"
+            "   data: [1e300, 0., 0., 0.]\nxi: 0.9\n");
+  try {
+    read_omnidir_file(omnidir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "D") << e.what();
+    EXPECT_NE(std::string(e.what()).find("k1 is 1.0000000000000001e+300"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace omni3d

@@ -4,7 +4,7 @@
 # regression inputs (fuzz.replay.TARGET in ctest).
 set(OMNI3D_FUZZ_TARGETS
     scenario scene rig trajectory calibration opencv_omnidir kalibr corners stereo_rig image
-    sequence_index)
+    sequence_index baseline variant_result)
 
 add_library(omni3d_fuzz_targets STATIC fuzz_targets.cpp)
 target_link_libraries(omni3d_fuzz_targets PUBLIC

@@ -14,6 +14,8 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/runner/baseline.h"
+#include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
 #include "omni3d/sim/scene_io.h"
 #include "omni3d/stereo/rig_file.h"
@@ -64,6 +66,12 @@ const std::array kTargets = {
     // the one of the extension refuses the file (the seeds hold PNG, EXR, JPEG and TIFF).
     Target{"image", "image.png", [](const fs::path& f) { read_image_gray_float(f); }},
     Target{"sequence_index", "data.csv", load_sequence_index},
+    // `run --check --baseline DIR`: DIR/<scenario>.json.
+    Target{"baseline", "demo.json",
+           [](const fs::path& f) { load_baseline(f.parent_path(), "demo"); }},
+    // A variant cache entry's result.json (its files listed relative to the entry's output/).
+    Target{"variant_result", "result.json",
+           [](const fs::path& f) { load_stage_result(f, f.parent_path() / "output"); }},
 };
 
 // This process's folder for inputs, removed at exit.

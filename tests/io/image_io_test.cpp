@@ -96,5 +96,52 @@ TEST(ReadImage, APngChunkLargerThanTheFileIsRefusedBeforeAllocation) {
   fs::remove_all(dir);
 }
 
+// Issue 22: a folder of images (calibrate --images DIR) stands for every format that a file named
+// one by one would be read as.
+TEST(ImageFileName, EveryFormatReadIsAnImageName) {
+  for (const char* name : {"a.png", "a.jpg", "a.jpeg", "a.exr", "a.tif", "a.tiff", "a.bmp", "a.pgm",
+                           "a.ppm", "a.pnm", "B.PGM", "c.Ppm"}) {
+    EXPECT_TRUE(is_image_file_name(name)) << name;
+  }
+  for (const char* name : {"a.txt", "a.yaml", "a.gif", "png", "a.png.partial"}) {
+    EXPECT_FALSE(is_image_file_name(name)) << name;
+  }
+}
+
+// Issue 22: libjpeg decodes a JPEG that is cut short with grey rows and a warning only; it is
+// refused, as a truncated PNG, EXR or TIFF is. A whole JPEG still reads.
+TEST(ReadImage, ATruncatedJpegIsRefused) {
+  const fs::path dir = scratch_dir("image_jpeg");
+  cv::Mat big(64, 80, CV_8UC1);
+  cv::randu(big, 0, 255);
+  write_image(dir / "ok.jpg", big, ImageBits::k8);
+  EXPECT_EQ(read_image(dir / "ok.jpg").size(), cv::Size(80, 64));
+  const std::string whole = read_text_file(dir / "ok.jpg");
+  write_file_atomic(dir / "ok_padded.jpg", whole + std::string(5, '\0'));
+  EXPECT_EQ(read_image(dir / "ok_padded.jpg").size(), cv::Size(80, 64));
+  const fs::path cut = dir / "cut.jpg";
+  write_file_atomic(cut, whole.substr(0, whole.size() * 2 / 3));
+  EXPECT_EQ(input_error_of([&] { read_image(cut); }),
+            cut.string() +
+                ": cannot read image: the JPEG data is cut short (no end-of-image "
+                "marker)");
+  fs::remove_all(dir);
+}
+
+// Issue 22: a PGM whose maxval is 0 (OpenImageIO divides by it) or above 65535 is refused.
+TEST(ReadImage, APnmMaxvalOutsideOneTo65535IsRefused) {
+  const fs::path dir = scratch_dir("image_pnm");
+  const fs::path file = dir / "a.pgm";
+  for (const std::string& maxval : {std::string("0"), std::string("70000")}) {
+    write_file_atomic(file, "P5\n# a comment\n2 2\n" + maxval + "\n" + std::string(8, '\x10'));
+    EXPECT_EQ(
+        input_error_of([&] { read_image(file); }),
+        file.string() + ": cannot read image: PNM maxval " + maxval + " (it must be 1 to 65535)");
+  }
+  write_file_atomic(file, "P5\n# a comment\n2 2\n255\n" + std::string(4, '\x10'));
+  EXPECT_EQ(read_image(file).size(), cv::Size(2, 2));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace omni3d

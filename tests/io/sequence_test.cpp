@@ -18,6 +18,8 @@
 #include "child_process.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/frame_source.h"
+#include "omni3d/io/image_io.h"
 #include "sequence_frames.h"
 
 namespace omni3d {
@@ -198,6 +200,24 @@ TEST_F(BadSequence, AListedImageThatIsMissingIsNamed) {
                    ".png: listed image is missing"),
             std::string::npos)
       << e;
+}
+
+// Issue 22: a frame that is a JPEG cut short is refused when it is read, naming the file.
+TEST_F(BadSequence, ATruncatedJpegFrameIsDeliveredAsUnreadable) {
+  const fs::path jpeg = dir_ / "full.jpg";
+  write_image(jpeg, frame_image(1, 0), ImageBits::k8);
+  const std::string whole = read_text_file(jpeg);
+  const fs::path frame = dir_ / SequenceWriter::image_name(0, time_of(1), ImageBits::k8);
+  write_file_atomic(frame, whole.substr(0, whole.size() / 2));
+  SequenceSource source(read_sequence(dir_));
+  ASSERT_TRUE(source.next().has_value());
+  // Delivered without images and with the reason (the consumer skips it), not with grey rows.
+  const std::optional<SourceFrame> cut = source.next();
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_TRUE(cut->low.empty());
+  EXPECT_EQ(cut->unreadable, "unreadable image: " + frame.string() +
+                                 ": cannot read image: the JPEG data is cut short (no "
+                                 "end-of-image marker)");
 }
 
 TEST_F(BadSequence, UnpairedFramesAreErrors) {

@@ -112,6 +112,25 @@ TEST_F(FiguresTest, AMissingImageFails) {
   EXPECT_THROW(draw(metrics_with(missing)), std::runtime_error);
 }
 
+// Issue 22: a label, title or sweep label holding "$" is drawn as text, not parsed as mathtext
+// (which failed on "$\\frac{$" after every stage of the run had finished).
+TEST_F(FiguresTest, DollarsInLabelsAreText) {
+  const std::string tex = "$\\frac{$";
+  json table = metrics_with(json::array());
+  table["stages"]["s"]["tables"][0]["columns"] = {"variant", tex};
+  table["stages"]["s"]["tables"][0]["rows"] = {{tex, 0.5}, {"$x_{", 2.5}};
+  table["stages"]["s"]["figures"] = {
+      {{"name", "tex"},
+       {"title", tex},
+       {"panels",
+        {{{"kind", "table"}, {"table", 0}, {"x", 0}, {"y", {1}}, {"ylabel", tex}},
+         {{"kind", "xy"},
+          {"xlabel", tex},
+          {"series", {{{"label", tex}, {"x", {0, 1}}, {"y", {1, 2}}}}}}}}}};
+  draw(table);
+  EXPECT_TRUE(fs::exists(dir_ / "s/tex.png"));
+}
+
 TEST(FigureReport, LinkedFromBothFormatsWithInputsAndSoftware) {
   const json metrics = metrics_with(kEveryKind);
   const std::string md = markdown_report(metrics);

@@ -94,6 +94,30 @@ TEST(Markdown, PrintShowsTablesOnly) {
   EXPECT_NE(md.find("checks passed"), std::string::npos);
 }
 
+// Issue 22: report.md gives the description, keys and cells as text, as report.html does: no raw
+// HTML, entity, link or emphasis gets through, and plain keys such as mean_px stay as they are.
+TEST(Markdown, EscapesHtmlAndMarkdown) {
+  json m = example_metrics(false);
+  m["description"] = "# <img src=x onerror=alert(1)> &amp; [a](javascript:x)\n- *b* `c` _d_";
+  m["stages"]["calib"]["metrics"]["<script>"] = 1;
+  m["stages"]["calib"]["tables"][0]["note"] = "<b>bold</b>";
+  const std::string md = markdown_report(m);
+  // Each of these only ever after a backslash.
+  for (const std::string raw : {"<img", "<script", "<b>", "&amp;", "[a]", "*b*", "`c`", "_d_"}) {
+    for (size_t at = md.find(raw); at != std::string::npos; at = md.find(raw, at + 1)) {
+      EXPECT_TRUE(at > 0 && md[at - 1] == '\\') << raw << " in\n" << md;
+    }
+  }
+  EXPECT_EQ(md.find("\n- "), std::string::npos) << md;
+  EXPECT_NE(md.find("\\# \\<img src=x onerror=alert(1)> \\&amp; \\[a\\](javascript:x) - \\*b\\* "
+                    "\\`c\\` \\_d\\_\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| calib.\\<script> | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("\\<b>bold\\</b>"), std::string::npos) << md;
+  EXPECT_NE(md.find("| calib.mean_px | 0.23457 |"), std::string::npos) << md;
+}
+
 TEST(Html, EscapesAndSaysTheSame) {
   const std::string html = html_report(example_metrics(true));
   EXPECT_NE(html.find("Calibration &lt;synthetic&gt;"), std::string::npos);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <tuple>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
@@ -529,6 +530,37 @@ TEST_F(RunnerTest, VariantCacheOfOtherParamsOrSeedIsBadInput) {
   }
 }
 
+// Issue 22: a variant cache's result.json that is cut short or is not a stage's result is bad
+// input naming the file (and the line or key), found before anything is merged.
+TEST_F(RunnerTest, AMalformedCachedResultIsBadInputNamingTheFile) {
+  const Scenario s = load_scenario(write("sweep.yaml", kSweep));
+  run_variant_tasks(s, dir_ / "cache", dir_ / "out");
+  const fs::path result = dir_ / "cache/sweep/one/mid/result.json";
+  const std::string whole = read_text_file(result);
+  for (const auto& [text, line, key, part] :
+       {std::tuple{whole.substr(0, whole.size() / 2), -1, "", "not valid JSON"},
+        {"{\"metrics\": 5}", 0, "metrics", "not a stage result"},
+        {"{\"metrics\": {}, \"files\": [\"../../../x\"]}", 0, "files", "does not exist"},
+        {"{\"metrics\": {},\n \"a\": 1e999}", 2, "", "number overflow"}}) {
+    SCOPED_TRACE(text);
+    write_file_atomic(result, text);
+    RunOptions merge;
+    merge.out_dir = dir_ / "out";
+    merge.variant_cache = dir_ / "cache";
+    try {
+      run_scenarios({s}, merge);
+      FAIL() << "merged";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), result.string()) << e.what();
+      EXPECT_EQ(e.key(), key) << e.what();
+      if (line >= 0) EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+    }
+    expect_no_output("sweep");
+  }
+}
+
 TEST_F(RunnerTest, CalibrationFromExactProjectionsRecoversTheModelThenMeetsTheNoise) {
   const std::string text =
       "name: c\nseed: 3\nstages:\n  - name: calibration\n    type: calibration_projections\n"
@@ -727,6 +759,28 @@ TEST_F(BaselineGateTest, AMissingBaselineIsBadInputAndNothingRuns) {
             std::string::npos)
       << read_text_file(dir_ / "stderr.txt");
   expect_no_output("demo");
+}
+
+// Issue 22: a baseline file that is not JSON, holds a number no double can hold, or a value that
+// is not a number is bad input naming the file and the line or key; nothing runs.
+TEST_F(BaselineGateTest, AMalformedBaselineIsBadInputNamingTheFile) {
+  const fs::path file = dir_ / "baselines/demo.json";
+  for (const auto& [text, part] :
+       {std::pair{"{\"scenario\": \"demo\",\n \"values\": {\"numbers.a\": 1e999}}",
+                  ":2: not valid JSON: number overflow parsing '1e999'"},
+        {"{\"scenario\": \"demo\", \"values\": {\"numbers.a\": 1.5", ":1: not valid JSON"},
+        {"{\"scenario\": \"demo\", \"values\": {\"numbers.a\": \"1.5\"}}",
+         ": values.numbers.a: expected a number"},
+        {"{\"scenario\": 5, \"values\": {}}", ": scenario: expected 'demo'"},
+        {"{\"metrics\": 5}", ": values: expected an object"}}) {
+    SCOPED_TRACE(text);
+    write_file_atomic(file, text);
+    EXPECT_EQ(run_gate(""), 2);
+    const std::string err = read_text_file(dir_ / "stderr.txt");
+    EXPECT_NE(err.find(file.string() + part), std::string::npos) << err;
+    EXPECT_EQ(err.find("json.exception"), std::string::npos) << err;
+    expect_no_output("demo");
+  }
 }
 
 TEST_F(BaselineGateTest, ABadOverrideIsBadInput) {

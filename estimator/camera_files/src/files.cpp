@@ -1,15 +1,18 @@
 #include "omni3d/camera_files/files.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <opencv2/core/persistence.hpp>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "omni3d/camera_files/conversions.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
 #include "omni3d/io/limits.h"
 
 namespace omni3d {
@@ -37,6 +40,26 @@ Camera checked(const Camera& camera, const ConfigNode& node) {
   return camera;
 }
 
+// The first parameter beyond its plausibility bound (limits.h, docs/LIMITS.md) as {index, what};
+// index -1 when every one is within.
+std::pair<int, std::string> implausible_parameter(const Camera& camera) {
+  using namespace limits;
+  for (int i = 0; i < Camera::N; ++i) {
+    const double value = camera.params()[i];
+    const double bound = i == Camera::kXi                               ? kMaxXi
+                         : i >= Camera::kK1 && i <= Camera::kK5         ? kMaxDistortion
+                         : i == Camera::kAlpha                          ? kMaxSkew
+                         : i == Camera::kGammaU || i == Camera::kGammaV ? kMaxFocalPx
+                                                                        : kMaxPrincipalPointPx;
+    if (std::abs(value) > bound) {
+      return {i, std::string(Camera::names()[i]) + " is " + exact(value) +
+                     ", beyond the plausible bound of " + exact(bound) +
+                     " (docs/LIMITS.md): no real sensor's calibration"};
+    }
+  }
+  return {-1, ""};
+}
+
 }  // namespace
 
 // ----- our named fields
@@ -45,6 +68,22 @@ UnifiedCamera<double> read_calibration_file(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::load(file);
   if (root.has("camera")) return read_unified_camera(root.at("camera"));
   return read_unified_camera(root);
+}
+
+void check_calibration_image_size(const fs::path& calib_file, const fs::path& image) {
+  const ConfigNode root = ConfigNode::load(calib_file);
+  const cv::Size size = read_image_size(image);
+  for (const auto& [key, pixels] :
+       {std::pair{"image_width", size.width}, {"image_height", size.height}}) {
+    const auto node = root.find(key);
+    if (!node) continue;
+    const int side = node->as_int(1, limits::kMaxImageSide);
+    if (side != pixels) {
+      throw node->error("is " + std::to_string(side) + ", but " + image.string() + " is " +
+                        std::to_string(size.width) + " x " + std::to_string(size.height) +
+                        " pixels: a calibration of other images");
+    }
+  }
 }
 
 Camera read_unified_camera(const ConfigNode& node) {
@@ -66,7 +105,12 @@ Camera read_unified_camera(const ConfigNode& node) {
     p[Camera::kK4] = values[3];
     p[Camera::kK5] = values[4];
   }
-  return checked(Camera(p), node);
+  const Camera camera = checked(Camera(p), node);
+  if (const auto [index, why] = implausible_parameter(camera); index >= 0) {
+    const bool distortion = index >= Camera::kK1 && index <= Camera::kK5;
+    throw node.at(distortion ? "k" : Camera::names()[index]).error(why);  // names: the keys
+  }
+  return camera;
 }
 
 std::string unified_camera_yaml(const Camera& camera, int indent) {
@@ -143,6 +187,13 @@ CameraFile omnidir_camera_file(const cv::FileNode& root, const fs::path& file) {
   } catch (const std::invalid_argument& e) {
     throw InputError(file.string(), 0, "K", e.what());
   }
+  if (const auto [index, why] = implausible_parameter(out.camera); index >= 0) {
+    throw InputError(file.string(), 0,
+                     index == Camera::kXi   ? "xi"
+                     : index <= Camera::kK4 ? "D"
+                                            : "K",
+                     why);
+  }
   out.width = optional_image_side(root["image_width"], file, "image_width");
   out.height = optional_image_side(root["image_height"], file, "image_height");
   return out;
@@ -188,6 +239,9 @@ CameraFile read_omnidir_yaml(std::string text, const fs::path& file) {
     out.camera = from_omnidir(params);
   } catch (const std::invalid_argument& e) {
     throw root.at("K").error(e.what());
+  }
+  if (const auto [index, why] = implausible_parameter(out.camera); index >= 0) {
+    throw root.at(index == Camera::kXi ? "xi" : index <= Camera::kK4 ? "D" : "K").error(why);
   }
   auto optional_side = [&root](const char* key) {
     const std::optional<ConfigNode> side = root.find(key);
@@ -272,6 +326,10 @@ CameraFile read_kalibr_file(const fs::path& file) {
     out.camera = from_kalibr(params);
   } catch (const std::invalid_argument& e) {
     throw cam.at("intrinsics").error(e.what());
+  }
+  if (const auto [index, why] = implausible_parameter(out.camera); index >= 0) {
+    const bool distortion = index >= Camera::kK1 && index <= Camera::kK4;
+    throw cam.at(distortion ? "distortion_coeffs" : "intrinsics").error(why);
   }
   if (auto resolution = cam.find("resolution")) {
     // Integers read as such: a double cast to int is undefined beyond its range (fuzzing found

@@ -7,6 +7,7 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 namespace {
@@ -81,7 +82,9 @@ StereoRig read_rig_yaml(const std::filesystem::path& file) {
   const Eigen::Quaterniond q(rotation.at("w").as_double(), rotation.at("x").as_double(),
                              rotation.at("y").as_double(), rotation.at("z").as_double());
   if (std::abs(q.norm() - 1.0) > 1e-6) throw rotation.error("the quaternion is not unit");
-  const std::vector<double> t = pose.at("translation_m").as_doubles(3);
+  const std::vector<double> t = pose.at("translation_m")
+                                    .as_doubles(3, -limits::kMaxRigTranslationM,
+                                                limits::kMaxRigTranslationM);  // docs/LIMITS.md
   rig.high_from_low = Rigid3d(q, Eigen::Vector3d(t[0], t[1], t[2]));
   if (const auto matrix = pose.find("rotation_matrix")) {
     const std::vector<ConfigNode> rows = matrix->items();

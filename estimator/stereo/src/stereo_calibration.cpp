@@ -215,6 +215,24 @@ std::string StereoCalibrationReport::brief() const {
   return s.str();
 }
 
+std::string implausible_stereo_calibration(const StereoCalibrationReport& report) {
+  std::ostringstream s;
+  if (!(report.rms_px <= kMaxPlausibleStereoRmsPx)) {
+    s << "the rig leaves an rms reprojection error of " << report.rms_px << " px (low "
+      << report.rms_px_low << ", high " << report.rms_px_high << "), above the "
+      << kMaxPlausibleStereoRmsPx
+      << " px that any real rig stays under: are the two images of each view a pair (the same "
+         "order on both sides), and the calibrations those of these sensors?";
+  } else if (const double baseline = report.rig.baseline_m();
+             std::isfinite(report.baseline_std_m) &&
+             report.baseline_std_m > kMaxPlausibleBaselineRelativeStd * baseline) {
+    s << "the pairs do not determine the rig: baseline " << baseline * 1e3 << " mm +- "
+      << report.baseline_std_m * 1e3 << " mm, a standard deviation above "
+      << kMaxPlausibleBaselineRelativeStd * 100 << " % of the baseline";
+  }
+  return s.str();
+}
+
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                                          const UnifiedCamera<double>& high,
                                          const std::vector<StereoView>& given_views,

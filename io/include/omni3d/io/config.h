@@ -57,8 +57,10 @@ class ConfigNode {
              int max = std::numeric_limits<int>::max()) const;
   std::string as_string() const;
   bool as_bool() const;
-  // A sequence of numbers; `expected_size` < 0 accepts any length.
-  std::vector<double> as_doubles(int expected_size = -1) const;
+  // A sequence of numbers, each in [min, max]; `expected_size` < 0 accepts any length.
+  std::vector<double> as_doubles(int expected_size = -1,
+                                 double min = -std::numeric_limits<double>::infinity(),
+                                 double max = std::numeric_limits<double>::infinity()) const;
   // One of `choices`, else an error listing them.
   std::string as_choice(const std::vector<std::string>& choices) const;
 

@@ -16,6 +16,11 @@ enum class ImageBits { k8, k16, kFloat };
 // name), each opened by that format's reader alone; the sizes its header claims are checked
 // (docs/LIMITS.md) before anything is allocated for them.
 cv::Mat read_image(const std::filesystem::path& file);
+// The width and height from the file's header alone (the same checks as read_image's).
+cv::Size read_image_size(const std::filesystem::path& file);
+// Whether a file's name says it is one of the formats read_image reads (.png, .jpg, .jpeg, .exr,
+// .tif, .tiff, .bmp, .pgm, .ppm, .pnm, any case): what a folder of images stands for.
+bool is_image_file_name(const std::filesystem::path& file);
 // Reads and converts to one channel of 32-bit float in [0, 1] (integer formats are scaled).
 cv::Mat read_image_gray_float(const std::filesystem::path& file);
 // Float input is clamped to [0, 1] and scaled for 8/16-bit; EXR keeps floats (written atomically).

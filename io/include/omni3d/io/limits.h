@@ -19,6 +19,8 @@ inline constexpr std::uintmax_t kMaxImageFileBytes = 2048ull << 20;  // PNG, EXR
 // (a "billion laughs" file is refused, not expanded).
 inline constexpr int kMaxYamlDepth = 64;
 inline constexpr std::int64_t kMaxYamlAliasNodes = 100000;
+// JSON read back (baselines, variant caches): nesting of objects and arrays.
+inline constexpr int kMaxJsonDepth = 64;
 // Images read or rendered: each side and the pixel count.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::int64_t kMaxImagePixels = 8192ll * 8192;
@@ -32,6 +34,27 @@ inline constexpr int kMinPixelsPerSquare = 4;
 // Images (views) in one calibration, and frames in one trajectory.
 inline constexpr int kMaxViews = 10000;
 inline constexpr int kMaxFrames = 100000;
+
+// Plausibility of calibrations (CALIB.yaml, RIG.yaml: camera_files' named fields) and sensor
+// designs (sim rig files): finite values that no real sensor has are refused when the file is
+// read, naming file, line and key. Each bound is far beyond any real sensor yet small enough
+// that the projections stay well inside double precision.
+// Focal lengths (gamma_u, |gamma_v|, fx, fy), pixels: a 1e7 px focal length sees 0.1 degree
+// across the largest image.
+inline constexpr double kMaxFocalPx = 1e7;
+// Principal point (u0, v0; a sim camera's principal_point), pixels: within 4 image sides of the
+// largest image's origin either way.
+inline constexpr double kMaxPrincipalPointPx = 4.0 * kMaxImageSide;
+// Distortion coefficients (k1 ... k5; a sim camera's k1, k2): real lenses stay below 10.
+inline constexpr double kMaxDistortion = 100.0;
+// The unified model's xi (0 pinhole, 1 parabolic; hyperbolic mirrors lie between) and skew.
+inline constexpr double kMaxXi = 100.0;
+inline constexpr double kMaxSkew = 1.0;  // 45 degrees of pixel skew
+// A sim camera's placement offset from the mirror's focus, metres (the mirror itself is at most
+// 10 m: sim rig files' mirror a, b and rim_radius).
+inline constexpr double kMaxCameraOffsetM = 10.0;
+// Each component of a stereo rig's translation (RIG.yaml's translation_m), metres.
+inline constexpr double kMaxRigTranslationM = 1000.0;
 
 }  // namespace limits
 

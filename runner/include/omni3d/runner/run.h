@@ -83,6 +83,11 @@ nlohmann::json evaluate_checks(const std::vector<CheckSpec>& checks, const nlohm
 // value, the threshold and (when compared) the baseline and tolerance.
 std::string junit_xml(const std::vector<nlohmann::json>& metrics);
 
+// A stored stage result (a variant cache's result.json, whose "files" are in `stage_dir`): an
+// InputError naming the file, and the line or key, when it is not JSON or not a stage's result.
+nlohmann::json load_stage_result(const std::filesystem::path& file,
+                                 const std::filesystem::path& stage_dir);
+
 // Every variant of every swept stage, in run order: what --only-variant K indexes.
 struct VariantRef {
   size_t stage_index = 0;

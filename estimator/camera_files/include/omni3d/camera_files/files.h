@@ -37,6 +37,11 @@ UnifiedCamera<double> read_unified_camera(const ConfigNode& node);
 // The unified model of a calibration file (CALIB.yaml): our named fields at the top level or
 // under `camera:`; the file's other keys belong to its writer and are not checked.
 UnifiedCamera<double> read_calibration_file(const std::filesystem::path& file);
+// Refuses, with an InputError naming the calibration file, line and key, a calibration file
+// whose image_width or image_height (CALIB.yaml's; a file without them passes) is not the size
+// of `image`, an image it is used with, or is beyond limits::kMaxImageSide.
+void check_calibration_image_size(const std::filesystem::path& calib_file,
+                                  const std::filesystem::path& image);
 // The same fields as YAML text, each line indented by `indent` spaces; numbers round-trip exactly.
 std::string unified_camera_yaml(const UnifiedCamera<double>& camera, int indent = 0);
 

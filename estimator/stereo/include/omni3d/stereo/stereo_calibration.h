@@ -85,6 +85,18 @@ struct StereoCalibrationReport {
   std::string brief() const;
 };
 
+// The sanity gate of a stereo calibration (stereo-calibrate refuses what it names, exit 3): why
+// no real rig gives this result, "" when one could.
+//   - rms_px above kMaxPlausibleStereoRmsPx: board corners are found to a fraction of a pixel
+//     (the paper's 0.24 px), so a rig that leaves several pixels is fitting pairs that do not
+//     belong together (given in the wrong order), a calibration of other sensors, or a board that
+//     moved between the two exposures;
+//   - a baseline standard deviation above kMaxPlausibleBaselineRelativeStd of the baseline: the
+//     pairs do not determine the rig (its baseline is not known to within a fifth of itself).
+inline constexpr double kMaxPlausibleStereoRmsPx = 3.0;
+inline constexpr double kMaxPlausibleBaselineRelativeStd = 0.2;
+std::string implausible_stereo_calibration(const StereoCalibrationReport& report);
+
 // Throws EstimationError for no views, mismatched sizes, a board pose that cannot be estimated
 // or a failed refinement (the message names the view).
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
