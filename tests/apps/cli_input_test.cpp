@@ -181,11 +181,11 @@ TEST_F(CliInput, FlagErrorsReadAsOmni3dErrors) {
   const std::string scene = std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml";
   expect_refused("render " + scene + " --out x",
                  "omni3d: error: command line: --rig is required\nRun with --help", 2);
-  const std::string render =
-      "render " + scene + " --rig " + (inputs() / "rig_512.yaml").string() + " --out x";
-  for (const std::string& flag : {" --seed -5", " --frame -1"}) {
-    SCOPED_TRACE(flag);
-    const CliResult r = omni3d(render + flag);
+  const std::string scene_rig = scene + " --rig " + (inputs() / "rig_512.yaml").string();
+  for (const std::string& command : {"render " + scene_rig + " --out x --seed -5",
+                                    "export-pov " + scene_rig + " --out x --frame -1"}) {
+    SCOPED_TRACE(command);
+    const CliResult r = omni3d(command);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.err.rfind("omni3d: error: command line: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find("must be >= 0, got -"), std::string::npos) << r.err;

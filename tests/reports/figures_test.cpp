@@ -118,7 +118,8 @@ TEST_F(FiguresTest, DollarsInLabelsAreText) {
   const std::string tex = "$\\frac{$";
   json table = metrics_with(json::array());
   table["stages"]["s"]["tables"][0]["columns"] = {"variant", tex};
-  table["stages"]["s"]["tables"][0]["rows"] = {{tex, 0.5}, {"$x_{", 2.5}};
+  table["stages"]["s"]["tables"][0]["rows"] =
+      json::array({json::array({tex, 0.5}), json::array({"$x_{", 2.5})});  // not an object
   table["stages"]["s"]["figures"] = {
       {{"name", "tex"},
        {"title", tex},

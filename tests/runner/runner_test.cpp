@@ -553,7 +553,9 @@ TEST_F(RunnerTest, AMalformedCachedResultIsBadInputNamingTheFile) {
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), result.string()) << e.what();
       EXPECT_EQ(e.key(), key) << e.what();
-      if (line >= 0) EXPECT_EQ(e.line(), line) << e.what();
+      if (line >= 0) {
+        EXPECT_EQ(e.line(), line) << e.what();
+      }
       EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
       EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
     }
