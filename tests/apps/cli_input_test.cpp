@@ -183,7 +183,7 @@ TEST_F(CliInput, FlagErrorsReadAsOmni3dErrors) {
                  "omni3d: error: command line: --rig is required\nRun with --help", 2);
   const std::string scene_rig = scene + " --rig " + (inputs() / "rig_512.yaml").string();
   for (const std::string& command : {"render " + scene_rig + " --out x --seed -5",
-                                    "export-pov " + scene_rig + " --out x --frame -1"}) {
+                                     "export-pov " + scene_rig + " --out x --frame -1"}) {
     SCOPED_TRACE(command);
     const CliResult r = omni3d(command);
     EXPECT_EQ(r.status, 2) << r.err;
