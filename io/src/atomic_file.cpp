@@ -247,11 +247,14 @@ StagingDir::~StagingDir() {
 }
 
 void StagingDir::commit() {
-  // Nothing else has taken the name in the meantime. Only the name: the free space was checked
-  // before the work, and a disk that this very output filled needs none for the rename.
+  // Nothing else has taken the name in the meantime (it is free, empty or omni3d's output, as
+  // check_output_folder requires). Only the name: the free space was checked before the work,
+  // and a disk that this very output filled needs none for the rename.
   std::error_code ec;
   const fs::file_status taken = fs::symlink_status(final_, ec);
-  if (fs::exists(taken) && (fs::is_symlink(taken) || !is_omni3d_output_folder(final_))) {
+  const bool replaceable = fs::is_directory(taken) && (is_omni3d_output_folder(final_) ||
+                                                       fs::is_empty(final_, ec));
+  if (fs::exists(taken) && !replaceable) {
     throw InputError(final_.string(), 0, "",
                      "cannot replace: something that omni3d did not write took this name during "
                      "the run; nothing was written");
