@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace omni3d::test_support {
 
@@ -21,6 +23,21 @@ inline std::string read_text(const std::filesystem::path& file) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Every name in `folder` and below, sorted, without the per-test stdout/stderr files (what a
+// refused command must leave as it was).
+inline std::vector<std::string> tree(const std::filesystem::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
+    const std::string name = std::filesystem::relative(entry.path(), folder).string();
+    if (name.find(".stdout.txt") == std::string::npos &&
+        name.find(".stderr.txt") == std::string::npos) {
+      names.push_back(name);
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 // `omni3d ARGS` run in `cwd` (after the shell words `prefix`, e.g. "HOME=/x"); its output goes to

@@ -34,19 +34,7 @@ std::string images(const std::string& sensor, const std::vector<int>& order = {0
 std::string calib() { return (inputs() / "calib_512.yaml").string(); }
 std::string rig() { return (inputs() / "RIG_fixture.yaml").string(); }
 
-// Every name in `folder` and below, sorted, without the per-test stdout/stderr files.
-std::vector<std::string> tree(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
-    const std::string name = fs::relative(entry.path(), folder).string();
-    if (name.find(".stdout.txt") == std::string::npos &&
-        name.find(".stderr.txt") == std::string::npos) {
-      names.push_back(name);
-    }
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using test_support::tree;
 
 class CliInput : public ::testing::Test {
  protected:

@@ -317,39 +317,16 @@ TEST_F(CameraFilesTest, NamedFieldsErrorsNameLineAndKey) {
   struct Case {
     std::string from, to, key;
     int line;
+    std::string message;  // a part of the error's text
   };
   for (const Case& c : std::vector<Case>{
-           {"gamma_v: -300\n", "", "gamma_v", 1},
-           {"gamma_u: 300", "gamma_u: -300", "gamma_u", 2},
-           {"gamma_v: -300", "gamma_v: 0", "gamma_v", 3},
-           {"xi: 0.9", "xi: -0.1", "xi", 1},
-           {"k: [0, 0, 0, 0, 0]", "k: [0, 0, 0, 0]", "k", 7},
-           {"u0: 512", "u0: .nan", "u0", 4},
-       }) {
-    std::string text = good;
-    text.replace(text.find(c.from), c.from.size(), c.to);
-    try {
-      read_unified_camera(ConfigNode::parse(text, "c.yaml"));
-      FAIL() << c.to;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.key(), c.key) << e.what();
-      EXPECT_EQ(e.line(), c.line) << e.what();
-    }
-  }
-}
-
-// Issue 22: finite values that no real sensor has (a principal point of 1e9 px, k1 1e300) are
-// refused naming file, line and key, in our files and in the peers' (docs/LIMITS.md).
-TEST_F(CameraFilesTest, ImplausibleValuesNameTheKey) {
-  const std::string good =
-      "xi: 0.9\ngamma_u: 300\ngamma_v: -300\nu0: 512\nv0: 512\nskew: 0\n"
-      "k: [0, 0, 0, 0, 0]\n";
-  struct Case {
-    std::string from, to, key;
-    int line;
-    std::string message;
-  };
-  for (const Case& c : std::vector<Case>{
+           {"gamma_v: -300\n", "", "gamma_v", 1, ""},
+           {"gamma_u: 300", "gamma_u: -300", "gamma_u", 2, ""},
+           {"gamma_v: -300", "gamma_v: 0", "gamma_v", 3, ""},
+           {"xi: 0.9", "xi: -0.1", "xi", 1, ""},
+           {"k: [0, 0, 0, 0, 0]", "k: [0, 0, 0, 0]", "k", 7, ""},
+           {"u0: 512", "u0: .nan", "u0", 4, ""},
+           // Issue 22: finite values that no real sensor has (docs/LIMITS.md).
            {"u0: 512", "u0: 1e9", "u0", 4, "u0 is 1000000000, beyond the plausible bound of 65536"},
            {"v0: 512", "v0: -70000", "v0", 5, "v0 is -70000, beyond the plausible bound of 65536"},
            {"k: [0, 0, 0, 0, 0]", "k: [1e300, 0, 0, 0, 0]", "k", 7,
@@ -370,6 +347,11 @@ TEST_F(CameraFilesTest, ImplausibleValuesNameTheKey) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
   }
+}
+
+// Issue 22: finite values that no real sensor has are refused in the peers' files too, naming
+// the key (our named fields: NamedFieldsErrorsNameLineAndKey).
+TEST_F(CameraFilesTest, ImplausibleValuesNameTheKey) {
   const std::string kalibr =
       "cam0:\n  camera_model: omni\n  intrinsics: [0.9, 300, -300, 512, 1e9]\n"
       "  distortion_model: radtan\n  distortion_coeffs: [0, 0, 0, 0]\n";
