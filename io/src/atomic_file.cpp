@@ -252,8 +252,8 @@ void StagingDir::commit() {
   // and a disk that this very output filled needs none for the rename.
   std::error_code ec;
   const fs::file_status taken = fs::symlink_status(final_, ec);
-  const bool replaceable = fs::is_directory(taken) && (is_omni3d_output_folder(final_) ||
-                                                       fs::is_empty(final_, ec));
+  const bool replaceable =
+      fs::is_directory(taken) && (is_omni3d_output_folder(final_) || fs::is_empty(final_, ec));
   if (fs::exists(taken) && !replaceable) {
     throw InputError(final_.string(), 0, "",
                      "cannot replace: something that omni3d did not write took this name during "
