@@ -317,14 +317,24 @@ TEST_F(CameraFilesTest, NamedFieldsErrorsNameLineAndKey) {
   struct Case {
     std::string from, to, key;
     int line;
+    std::string message;  // a part of the error's text
   };
   for (const Case& c : std::vector<Case>{
-           {"gamma_v: -300\n", "", "gamma_v", 1},
-           {"gamma_u: 300", "gamma_u: -300", "gamma_u", 2},
-           {"gamma_v: -300", "gamma_v: 0", "gamma_v", 3},
-           {"xi: 0.9", "xi: -0.1", "xi", 1},
-           {"k: [0, 0, 0, 0, 0]", "k: [0, 0, 0, 0]", "k", 7},
-           {"u0: 512", "u0: .nan", "u0", 4},
+           {"gamma_v: -300\n", "", "gamma_v", 1, ""},
+           {"gamma_u: 300", "gamma_u: -300", "gamma_u", 2, ""},
+           {"gamma_v: -300", "gamma_v: 0", "gamma_v", 3, ""},
+           {"xi: 0.9", "xi: -0.1", "xi", 1, ""},
+           {"k: [0, 0, 0, 0, 0]", "k: [0, 0, 0, 0]", "k", 7, ""},
+           {"u0: 512", "u0: .nan", "u0", 4, ""},
+           // Issue 22: finite values that no real sensor has (docs/LIMITS.md).
+           {"u0: 512", "u0: 1e9", "u0", 4, "u0 is 1000000000, beyond the plausible bound of 65536"},
+           {"v0: 512", "v0: -70000", "v0", 5, "v0 is -70000, beyond the plausible bound of 65536"},
+           {"k: [0, 0, 0, 0, 0]", "k: [1e300, 0, 0, 0, 0]", "k", 7,
+            "k1 is 1.0000000000000001e+300"},
+           {"k: [0, 0, 0, 0, 0]", "k: [0, 0, 0, 0, -101]", "k", 7, "k5 is -101"},
+           {"gamma_u: 300", "gamma_u: 2e7", "gamma_u", 2, "bound of 10000000"},
+           {"xi: 0.9", "xi: 150", "xi", 1, "xi is 150"},
+           {"skew: 0", "skew: 2", "skew", 6, "skew is 2, beyond the plausible bound of 1"},
        }) {
     std::string text = good;
     text.replace(text.find(c.from), c.from.size(), c.to);
@@ -334,7 +344,36 @@ TEST_F(CameraFilesTest, NamedFieldsErrorsNameLineAndKey) {
     } catch (const InputError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();
       EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
+  }
+}
+
+// Issue 22: finite values that no real sensor has are refused in the peers' files too, naming
+// the key (our named fields: NamedFieldsErrorsNameLineAndKey).
+TEST_F(CameraFilesTest, ImplausibleValuesNameTheKey) {
+  const std::string kalibr =
+      "cam0:\n  camera_model: omni\n  intrinsics: [0.9, 300, -300, 512, 1e9]\n"
+      "  distortion_model: radtan\n  distortion_coeffs: [0, 0, 0, 0]\n";
+  try {
+    read_kalibr_file(write("far.yaml", kalibr));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "cam0.intrinsics") << e.what();
+    EXPECT_EQ(e.line(), 3) << e.what();
+  }
+  const fs::path omnidir =
+      write("d.yaml",
+            "%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 3\n   cols: 3\n"
+            "   dt: d\n   data: [300., 0., 512., 0., -300., 512., 0., 0., 1.]\n"
+            "D: !!opencv-matrix\n   rows: 1\n   cols: 4\n   dt: d\n"
+            "   data: [1e300, 0., 0., 0.]\nxi: 0.9\n");
+  try {
+    read_omnidir_file(omnidir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "D") << e.what();
+    EXPECT_NE(std::string(e.what()).find("k1 is 1.0000000000000001e+300"), std::string::npos);
   }
 }
 

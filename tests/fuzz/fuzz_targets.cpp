@@ -15,6 +15,8 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/runner/baseline.h"
+#include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
 #include "omni3d/sim/scene_io.h"
 #include "omni3d/stereo/rig_file.h"
@@ -68,6 +70,12 @@ const std::array kTargets = {
     // TUM, EuRoC CSV and KITTI poses, the format detected from the content (omni3d eval).
     Target{"trajectory_file", "trajectory.txt",
            [](const fs::path& f) { eval::read_trajectory_file(f); }},
+    // `run --check --baseline DIR`: DIR/<scenario>.json.
+    Target{"baseline", "demo.json",
+           [](const fs::path& f) { load_baseline(f.parent_path(), "demo"); }},
+    // A variant cache entry's result.json (its files listed relative to the entry's output/).
+    Target{"variant_result", "result.json",
+           [](const fs::path& f) { load_stage_result(f, f.parent_path() / "output"); }},
 };
 
 // This process's folder for inputs, removed at exit.
