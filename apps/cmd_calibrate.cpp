@@ -150,7 +150,7 @@ std::unique_ptr<FrameSource> open_live_source(CalibrateArgs& args) {
   if (args.realtime) {
     return std::make_unique<SequenceSource>(
         read_sequence(args.sequence), 0,
-        std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop));
+        std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop, &stop_on_signals()));
   }
   apply_stream_flags(args.stream, &args.live_options.capture);
   const capture::CaptureOptions& c = args.live_options.capture;

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/sim/renderer_agreement.h"
 #include "scene_flags.h"
@@ -42,7 +43,7 @@ void add_compare_renderers_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--texels-per-metre", flags->options.pov_export.texels_per_metre,
                   "resolution of the POV-Ray image maps of procedural textures")
-      ->check(FinitePositive)
+      ->check(FinitePositive & CLI::Range(1.0, limits::kMaxTexelsPerMetre))
       ->capture_default_str();
   cmd->add_option("--povray", flags->options.povray.executable,
                   "POV-Ray executable (default: $OMNI3D_POVRAY, else povray on the PATH)");
@@ -51,6 +52,10 @@ void add_compare_renderers_command(CLI::App& app) {
         flags->sampling == "grid" ? sim::PixelSampling::kGrid : sim::PixelSampling::kMultiJittered;
     check_output_folder(flags->out, "--out");
     const auto loaded = flags->scene.load();
+    check_disk_space(
+        flags->out,
+        sim::agreement_disk_bytes(loaded->scene, loaded->sensors,
+                                  loaded->frames[loaded->frame_indices.front()], flags->options));
     StagingDir out(flags->out);
     nlohmann::json result = nlohmann::json::object();
     for (int frame : loaded->frame_indices) {

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/sim/pov_export.h"
 #include "scene_flags.h"
@@ -32,7 +33,7 @@ void add_export_pov_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--texels-per-metre", flags->options.texels_per_metre,
                   "resolution of the image maps of procedural textures")
-      ->check(FinitePositive)
+      ->check(FinitePositive & CLI::Range(1.0, limits::kMaxTexelsPerMetre))
       ->capture_default_str();
   cmd->add_option("--exposure", flags->options.exposure, "image value = exposure * radiance")
       ->check(FinitePositive)

@@ -74,7 +74,8 @@ void add_render_command(CLI::App& app) {
       ->check(FiniteNonNegative);
   cmd->add_option("--shot-noise", flags->shot_noise, "shot noise: variance = this * value")
       ->check(FiniteNonNegative);
-  cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels")->check(FiniteNonNegative);
+  cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels (at most 50)")
+      ->check(FiniteNonNegative & CLI::Range(0.0, limits::kMaxBlurSigmaPx));
   cmd->add_option("--seed", flags->seed, "seed of noise and odometry")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--range", flags->range, "also write range and 3D point EXRs");

@@ -9,7 +9,9 @@
 //
 // --realtime replays the sequence at its recorded rate (data.csv's times, io/frame_source.h): a
 // frame that the tracker is too slow for is overtaken by the next one and dropped, as a live
-// tracker would; the late frames are counted in summary.json ("realtime") and on stdout.
+// tracker would; the late frames are counted in summary.json ("realtime") and on stdout. SIGINT
+// or SIGTERM ends the replay (at once, also while it waits for a frame's time); the outputs of
+// the frames tracked are written.
 // --live tracks the pairs of two V4L2 cameras as they come (capture/live_source.h): the newest
 // pair each time the tracker is ready, the others dropped and counted ("live"); --record writes
 // every pair into a sequence folder as `omni3d capture` does. SIGINT or SIGTERM, --frames or
@@ -19,7 +21,8 @@
 // DIR/frames.csv (features, matches, inliers, keyframe, state), DIR/summary.json (the same bytes
 // from run to run), DIR/timing.json (the times measured, which are not); a
 // progress line on stderr when it is a terminal. Lost tracking is re-initialised and said so;
-// the run goes on.
+// the run goes on. A run that gave a pose to fewer than kMinTrackedShare of its frames (none, at
+// worst) is a failed estimation: its outputs are written, then exit 3 with the reason.
 #include <unistd.h>
 
 #include <cstdio>
@@ -87,10 +90,13 @@ std::unique_ptr<FrameSource> open_source(const SlamArgs& args) {
     apply_stream_flags(args.stream, &options);
     return std::make_unique<capture::LivePairSource>(options, args.record, stop_on_signals());
   }
+  Sequence sequence = read_sequence(args.sequence);
+  require_stereo_sequence(sequence, args.sequence, "SEQUENCE");
   std::unique_ptr<RealtimePacer> pacer;
-  if (args.realtime) pacer = std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop);
-  return std::make_unique<SequenceSource>(read_sequence(args.sequence), args.max_frames,
-                                          std::move(pacer));
+  if (args.realtime) {
+    pacer = std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop, &stop_on_signals());
+  }
+  return std::make_unique<SequenceSource>(std::move(sequence), args.max_frames, std::move(pacer));
 }
 
 nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& result,
@@ -125,6 +131,7 @@ void print_result(const SlamArgs& args, const SequenceSlamResult& result,
     std::cout << "; " << (args.live ? "live" : "realtime") << ": " << counts.late
               << " frames late (dropped)";
   }
+  if (counts.stopped) std::cout << "; replay stopped by a signal";
   if (capture) {
     std::cout << "; capture stopped by " << capture->stopped_by << ", " << capture->pairs.size()
               << " pairs" << (args.record.empty() ? "" : ", recorded in " + args.record);
@@ -179,6 +186,7 @@ void run(const SlamArgs& args) {
   out.commit();
   print_result(args, result, source->counts(), capture);
   if (failure) std::rethrow_exception(failure);
+  if (const std::string why = tracking_failure(result); !why.empty()) throw EstimationError(why);
 }
 
 }  // namespace

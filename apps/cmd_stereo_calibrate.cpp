@@ -10,7 +10,8 @@
 // --realtime: the pairs come at their recorded times (io/frame_source.h's RealtimePacer) and each
 // is detected as it comes; a pair that comes while the detector is still busy with an earlier
 // one is dropped, as a live stereo calibration would drop it (counted on stdout). The pairs it
-// detected are then calibrated as without --realtime.
+// detected are then calibrated as without --realtime. SIGINT or SIGTERM ends the replay (at once,
+// also while it waits for a pair's time) and the pairs detected until then are calibrated.
 //
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
 // fails are left out, with the reason on stderr; a board with cols + rows even (8x6, 9x7) may be
@@ -28,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "capture_flags.h"
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/board/board_detect.h"
@@ -90,14 +92,20 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
                                        const std::optional<UnifiedCamera<double>>& high_camera,
                                        std::vector<std::string>& low_files,
                                        std::vector<std::string>& high_files) {
-  RealtimePacer pacer(steady_clock(), LateFrames::kDrop);
+  RealtimePacer pacer(steady_clock(), LateFrames::kDrop, &stop_on_signals());
   BoardPairDetector detector(board, low_camera, high_camera);
   int late = 0;
   const std::vector<SequenceFrame>& frames = sequence.frames;
   for (size_t k = 0; k < frames.size(); ++k) {
     const std::optional<std::int64_t> next =
         k + 1 < frames.size() ? std::optional<std::int64_t>(frames[k + 1].t_ns) : std::nullopt;
-    if (pacer.pace(frames[k].t_ns, next) == RealtimePacer::Verdict::kDropped) {
+    const RealtimePacer::Verdict verdict = pacer.pace(frames[k].t_ns, next);
+    if (verdict == RealtimePacer::Verdict::kStopped) {
+      std::cout << "realtime: replay stopped by a signal after " << k << " of " << frames.size()
+                << " pairs\n";
+      break;
+    }
+    if (verdict == RealtimePacer::Verdict::kDropped) {
       ++late;
       continue;
     }
@@ -118,11 +126,10 @@ void run(StereoCalibrateArgs args) {
       throw InputError("command line", 0, "--sequence", "give --sequence or --low/--high");
     }
     sequence = read_sequence(args.sequence);
+    require_stereo_sequence(*sequence, args.sequence, "--sequence");
     if (!args.realtime) {
       for (const std::filesystem::path& p : sequence_images(*sequence, 0)) args.low.push_back(p);
       for (const std::filesystem::path& p : sequence_images(*sequence, 1)) args.high.push_back(p);
-    } else if (sequence->frames.empty() || sequence->frames.front().high.empty()) {
-      throw InputError(args.sequence, 0, "--sequence", "is not a stereo sequence (no cam1)");
     }
   } else if (args.realtime) {
     throw InputError("command line", 0, "--realtime", "replays a --sequence only");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <thread>
 
 #include "omni3d/io/error.h"
@@ -17,9 +18,15 @@ class SteadyClock : public Clock {
                std::chrono::steady_clock::now().time_since_epoch())
         .count();
   }
-  void sleep_until_ns(std::int64_t t_ns) override {
-    std::this_thread::sleep_until(
-        std::chrono::steady_clock::time_point(std::chrono::nanoseconds(t_ns)));
+  // In steps of at most 10 ms, the stop flag read between them: a signal handler can only set a
+  // flag, and std::this_thread::sleep_until resumes its sleep after the handler has run.
+  bool sleep_until_ns(std::int64_t t_ns, const std::atomic<bool>* stop) override {
+    constexpr std::int64_t kStepNs = 10'000'000;
+    for (std::int64_t now = now_ns(); now < t_ns; now = now_ns()) {
+      if (stop != nullptr && *stop) return false;
+      std::this_thread::sleep_for(std::chrono::nanoseconds(std::min(t_ns - now, kStepNs)));
+    }
+    return stop == nullptr || !*stop;
   }
 };
 
@@ -30,8 +37,17 @@ Clock& steady_clock() {
   return clock;
 }
 
+// start + (t - first), saturated: the stamps of a data.csv may span most of the int64 range.
+std::int64_t RealtimePacer::due_ns(std::int64_t t_ns) const {
+  const std::int64_t after = t_ns - first_t_ns_;  // >= 0: stamps increase
+  return after > std::numeric_limits<std::int64_t>::max() - start_ns_
+             ? std::numeric_limits<std::int64_t>::max()
+             : start_ns_ + after;
+}
+
 RealtimePacer::Verdict RealtimePacer::pace(std::int64_t t_ns,
                                            std::optional<std::int64_t> next_t_ns) {
+  if (stop_ != nullptr && *stop_) return Verdict::kStopped;
   const std::int64_t now = clock_.now_ns();
   if (!started_) {
     started_ = true;
@@ -41,7 +57,7 @@ RealtimePacer::Verdict RealtimePacer::pace(std::int64_t t_ns,
   if (next_t_ns && now >= due_ns(*next_t_ns)) {
     return late_ == LateFrames::kDrop ? Verdict::kDropped : Verdict::kLate;
   }
-  if (now < due_ns(t_ns)) clock_.sleep_until_ns(due_ns(t_ns));
+  if (now < due_ns(t_ns) && !clock_.sleep_until_ns(due_ns(t_ns), stop_)) return Verdict::kStopped;
   return Verdict::kOnTime;
 }
 
@@ -59,6 +75,11 @@ std::optional<SourceFrame> SequenceSource::next() {
     const std::optional<std::int64_t> next_t =
         next_ + 1 < total_ ? std::optional(sequence_.frames[next_ + 1].t_ns) : std::nullopt;
     const RealtimePacer::Verdict verdict = pacer_->pace(frame.t_ns, next_t);
+    if (verdict == RealtimePacer::Verdict::kStopped) {
+      counts_.stopped = true;
+      total_ = next_;  // the source ends here
+      return std::nullopt;
+    }
     counts_.late += verdict != RealtimePacer::Verdict::kOnTime;
     if (verdict != RealtimePacer::Verdict::kDropped) break;
     ++counts_.dropped;

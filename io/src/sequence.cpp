@@ -15,6 +15,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -30,6 +31,19 @@ fs::path camera_dir(const fs::path& dir, int camera) {
 fs::path beside(const fs::path& dir, const char* name) {
   const fs::path file = dir / name;
   return fs::is_regular_file(file) ? file : fs::path();
+}
+
+// Frame t_ns (listed in file:line) at most limits::kMaxFrameGapNs after the previous frame: a
+// realtime replay sleeps for the gap. t_ns >= previous_ns (frames in time order).
+void check_frame_gap(std::int64_t previous_ns, std::int64_t t_ns, const fs::path& file, int line) {
+  const std::uint64_t gap =
+      static_cast<std::uint64_t>(t_ns) - static_cast<std::uint64_t>(previous_ns);
+  if (gap <= static_cast<std::uint64_t>(limits::kMaxFrameGapNs)) return;
+  std::ostringstream message;
+  message << "the frame at " << t_ns << " ns comes " << static_cast<double>(gap) * 1e-9
+          << " s after the previous one (" << previous_ns << " ns), above the limit of "
+          << static_cast<double>(limits::kMaxFrameGapNs) * 1e-9 << " s between frames";
+  throw InputError(file.string(), line, "", message.str());
 }
 
 // ---- EuRoC layout ---------------------------------------------------------------------------
@@ -106,6 +120,7 @@ std::vector<SequenceFrame> read_euroc_frames(const fs::path& dir) {
   if (stereo) high = read_data_csv(high_csv);
   std::vector<SequenceFrame> frames;
   for (const auto& [t_ns, entry] : low) {
+    if (!frames.empty()) check_frame_gap(frames.back().t_ns, t_ns, low_csv, entry.line);
     SequenceFrame frame{t_ns, entry.image, {}};
     if (stereo) {
       const auto it = high.find(t_ns);
@@ -212,6 +227,7 @@ void check_frames(const fs::path& dir, std::vector<SequenceFrame>& frames) {
     if (i > 0 && frames[i].t_ns == frames[i - 1].t_ns) {
       throw InputError(dir.string(), 0, "", "two frames at " + std::to_string(frames[i].t_ns));
     }
+    if (i > 0) check_frame_gap(frames[i - 1].t_ns, frames[i].t_ns, frames[i].low, 0);
   }
 }
 
@@ -224,6 +240,14 @@ std::vector<fs::path> sequence_images(const Sequence& sequence, int camera) {
     if (!image.empty()) images.push_back(image);
   }
   return images;
+}
+
+void require_stereo_sequence(const Sequence& sequence, const std::string& given,
+                             const std::string& flag) {
+  if (!sequence.stereo) {
+    throw InputError("command line", 0, flag,
+                     "a stereo sequence is needed: " + given + " has no cam1");
+  }
 }
 
 std::int64_t sequence_time_ns(double seconds) { return std::llround(seconds * 1e9); }
@@ -242,6 +266,8 @@ Sequence read_sequence(const fs::path& dir) {
                      "nor frames/ (older render layout)");
   }
   check_frames(seq.dir, seq.frames);
+  seq.stereo = fs::exists(camera_dir(seq.dir, 1) / "data.csv") ||
+               (!seq.frames.empty() && !seq.frames.front().high.empty());
   seq.rig_file = beside(seq.dir, "rig.yaml");
   seq.truth_file = beside(seq.dir, "truth.json");
   seq.trajectory_truth_file = beside(seq.dir, "trajectory_truth.tum");

@@ -1,5 +1,7 @@
 #include "obj_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -44,6 +46,13 @@ void load_obj(const std::filesystem::path& file, double scale,
     if (tag == "v") {
       double x, y, z;
       if (!(line >> x >> y >> z)) throw InputError(file.string(), line_number, "v", "bad vertex");
+      const double largest = std::max({std::abs(x), std::abs(y), std::abs(z)}) * scale;
+      if (!(largest <= limits::kMaxCoordinateMetres)) {
+        std::ostringstream message;
+        message << "a coordinate of " << largest << " m (scale " << scale
+                << "), above the limit of " << limits::kMaxCoordinateMetres << " m";
+        throw InputError(file.string(), line_number, "v", message.str());
+      }
       vertices->emplace_back(Eigen::Vector3d(x, y, z).cast<float>() * static_cast<float>(scale));
     } else if (tag == "f") {
       std::vector<long> polygon;

@@ -6,6 +6,7 @@
 
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/sim/pov_geometry.h"
 #include "omni3d/sim/texture.h"
 
@@ -103,7 +104,11 @@ std::string polygon(const PovWriter& pov, const std::vector<Eigen::Vector3d>& po
 
 std::string PovExportOptions::invalid_reason() const {
   if (!(units_per_metre > 0)) return "units_per_metre must be > 0";
-  if (!(texels_per_metre > 0)) return "texels_per_metre must be > 0";
+  if (!(texels_per_metre > 0 && texels_per_metre <= limits::kMaxTexelsPerMetre)) {
+    std::ostringstream reason;
+    reason << "texels_per_metre must be in (0, " << limits::kMaxTexelsPerMetre << "]";
+    return reason.str();
+  }
   if (max_texture_size < 2) return "max_texture_size must be >= 2";
   if (!(exposure > 0)) return "exposure must be > 0";
   if (samples_per_axis < 1 || samples_per_axis > 9) return "samples_per_axis must be in 1..9";
@@ -143,6 +148,20 @@ PovExporter::PovExporter(const Scene& scene, PovExportOptions options)
     throw std::invalid_argument("PovExportOptions: " + reason);
   }
   plan_textures();
+  if (const std::int64_t texels = texture_texels(); texels > limits::kMaxPovTextureTexels) {
+    std::ostringstream message;
+    message << "the POV-Ray image maps of its " << textures_.size() << " textured faces at "
+            << options_.texels_per_metre << " texels per metre hold " << texels
+            << " texels, above the limit of " << limits::kMaxPovTextureTexels
+            << "; give fewer texels per metre";
+    throw InputError(scene_.name, 0, "texels_per_metre", message.str());
+  }
+}
+
+std::int64_t PovExporter::texture_texels() const {
+  std::int64_t texels = 0;
+  for (const auto& [key, map] : textures_) texels += std::int64_t{map.width} * map.height;
+  return texels;
 }
 
 void PovExporter::plan_textures() {

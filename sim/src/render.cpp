@@ -28,6 +28,9 @@ std::string RenderOptions::invalid_reason() const {
   if (!(noise.read_sigma >= 0 && noise.shot_scale >= 0 && noise.blur_sigma_px >= 0)) {
     return "noise parameters must be >= 0";
   }
+  if (!(noise.blur_sigma_px <= limits::kMaxBlurSigmaPx)) {
+    return "blur_sigma_px must be at most " + std::to_string(int(limits::kMaxBlurSigmaPx)) + " px";
+  }
   if (std::string reason = degradation.invalid_reason(); !reason.empty()) return reason;
   return "";
 }

@@ -128,6 +128,21 @@ nlohmann::json AgreementReport::to_json(bool with_times) const {
   return out;
 }
 
+std::uintmax_t agreement_disk_bytes(const Scene& scene,
+                                    const std::vector<const RigSensor*>& sensors,
+                                    const TrajectoryFrame& frame, const AgreementOptions& options) {
+  const PovExporter exporter(scene, options.pov_export);
+  std::uintmax_t bytes = exporter.texture_bytes();
+  const auto n = static_cast<std::uintmax_t>(options.samples_per_axis);
+  for (const RigSensor* sensor : sensors) {
+    const auto pixels = static_cast<std::uintmax_t>(sensor->spec.camera.width) *
+                        static_cast<std::uintmax_t>(sensor->spec.camera.height);
+    bytes += exporter.sensor_scene(*sensor, frame.world_from_rig, "").size() +
+             pixels * (16 * n * n + 3 * 4);
+  }
+  return bytes;
+}
+
 AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const RigSensor& sensor,
                                   const TrajectoryFrame& frame,
                                   const std::filesystem::path& work_dir,

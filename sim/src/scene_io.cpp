@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include "obj_loader.h"
 #include "omni3d/io/image_io.h"
@@ -28,14 +29,36 @@ Eigen::Vector2d vec2(const ConfigNode& node) {
   return Eigen::Vector2d(v[0], v[1]);
 }
 
+// `value` (a coordinate or a size, metres, of `node`) within limits::kMaxCoordinateMetres.
+void check_metres(const ConfigNode& node, double value) {
+  if (std::abs(value) <= limits::kMaxCoordinateMetres) return;
+  std::ostringstream message;
+  message << value << " m is above the limit of " << limits::kMaxCoordinateMetres
+          << " m of a coordinate or size";
+  throw node.error(message.str());
+}
+
+// vec3 / vec2 of positions or sizes in metres, each component checked by check_metres.
+Eigen::Vector3d metres3(const ConfigNode& node) {
+  const Eigen::Vector3d v = vec3(node);
+  for (double c : v) check_metres(node, c);
+  return v;
+}
+
+Eigen::Vector2d metres2(const ConfigNode& node) {
+  const Eigen::Vector2d v = vec2(node);
+  for (double c : v) check_metres(node, c);
+  return v;
+}
+
 std::uint64_t read_seed(const ConfigNode& node, const std::string& key) {
   auto child = node.find(key);
   return child ? static_cast<std::uint64_t>(child->as_int(0)) : 1u;
 }
 
 Rigid3d look_at_pose(const ConfigNode& node) {
-  const Eigen::Vector3d from = vec3(node.at("look_from"));
-  const Eigen::Vector3d to = vec3(node.at("look_at"));
+  const Eigen::Vector3d from = metres3(node.at("look_from"));
+  const Eigen::Vector3d to = metres3(node.at("look_at"));
   const Eigen::Vector3d up = node.has("up") ? vec3(node.at("up")) : Eigen::Vector3d(0, 0, 1);
   const Eigen::Vector3d z = to - from;
   if (z.norm() < 1e-12) throw node.error("look_from and look_at must differ");
@@ -56,7 +79,7 @@ Rigid3d parse_pose(const ConfigNode& node) {
   if (!node.is_map()) throw node.error("expected a pose mapping");
   if (node.has("look_from")) return look_at_pose(node);
   const Eigen::Vector3d t =
-      node.has("translation") ? vec3(node.at("translation")) : Eigen::Vector3d::Zero();
+      node.has("translation") ? metres3(node.at("translation")) : Eigen::Vector3d::Zero();
   if (node.has("rotation") && node.has("rpy_deg")) {
     throw node.error("give either rotation or rpy_deg, not both");
   }
@@ -155,7 +178,7 @@ Shape parse_shape(const ConfigNode& node, const std::string& type, const fs::pat
   if (type == "quad") {
     QuadObject q;
     const ConfigNode size = node.at("size");
-    const Eigen::Vector2d s = vec2(size);
+    const Eigen::Vector2d s = metres2(size);
     if (!(s.minCoeff() > 0)) throw size.error("sizes must be > 0");
     q.size_x = s.x();
     q.size_y = s.y();
@@ -165,7 +188,7 @@ Shape parse_shape(const ConfigNode& node, const std::string& type, const fs::pat
   if (type == "box") {
     BoxObject b;
     const ConfigNode size = node.at("size");
-    b.size = vec3(size);
+    b.size = metres3(size);
     if (!(b.size.minCoeff() > 0)) throw size.error("sizes must be > 0");
     b.material = parse_material(node.find("material"), base_dir,
                                 Eigen::Vector2d(b.size.maxCoeff(), b.size.maxCoeff()));
@@ -224,7 +247,11 @@ Scene parse_scene(const ConfigNode& root, const fs::path& base_dir) {
     }
   }
   std::set<std::string> names;
-  for (const ConfigNode& item : root.at("objects").items()) {
+  const ConfigNode objects = root.at("objects");
+  const std::vector<ConfigNode> items = objects.items();
+  check_limit(static_cast<std::int64_t>(items.size()), limits::kMaxSceneObjects, objects.file(),
+              objects.line(), "objects (count)");
+  for (const ConfigNode& item : items) {
     SceneObject object;
     const ConfigNode name = item.at("name");
     object.name = name.as_string();
@@ -321,7 +348,10 @@ TrajectorySpec parse_trajectory(const ConfigNode& root) {
   TrajectorySpec t;
   t.name = fs::path(root.file()).stem().string();
   const std::string kind = root.at("kind").as_choice({"poses", "line", "loop", "spline"});
-  if (auto v = root.find("frame_rate")) t.frame_rate = v->as_double(1e-6, 1e6);
+  // At least one frame per limits::kMaxFrameGapNs: read_sequence refuses a longer gap.
+  if (auto v = root.find("frame_rate")) {
+    t.frame_rate = v->as_double(1e9 / static_cast<double>(limits::kMaxFrameGapNs), 1e6);
+  }
   if (kind == "poses") {
     t.kind = TrajectorySpec::Kind::kPoses;
     for (const ConfigNode& item : root.at("poses").items()) t.poses.push_back(parse_pose(item));
@@ -331,20 +361,20 @@ TrajectorySpec parse_trajectory(const ConfigNode& root) {
     if (auto v = root.find("height")) t.height = v->as_double(-1e3, 1e3);
     if (kind == "line") {
       t.kind = TrajectorySpec::Kind::kLine;
-      t.start = vec2(root.at("start"));
-      t.end = vec2(root.at("end"));
+      t.start = metres2(root.at("start"));
+      t.end = metres2(root.at("end"));
       if ((t.end - t.start).norm() < 1e-9) throw root.at("end").error("must differ from start");
     } else if (kind == "loop") {
       t.kind = TrajectorySpec::Kind::kLoop;
-      t.centre = vec2(root.at("centre"));
+      t.centre = metres2(root.at("centre"));
       const ConfigNode radii = root.at("radii");
-      t.radii = vec2(radii);
+      t.radii = metres2(radii);
       if (!(t.radii.minCoeff() > 0)) throw radii.error("radii must be > 0");
       if (auto v = root.find("laps")) t.laps = v->as_double(1e-3, 1e3);
     } else {
       t.kind = TrajectorySpec::Kind::kSpline;
       const ConfigNode waypoints = root.at("waypoints");
-      for (const ConfigNode& item : waypoints.items()) t.waypoints.push_back(vec2(item));
+      for (const ConfigNode& item : waypoints.items()) t.waypoints.push_back(metres2(item));
       if (t.waypoints.size() < 2) throw waypoints.error("needs at least two waypoints");
       t.closed = root.get_or("closed", false);
     }

@@ -28,3 +28,6 @@ omni3d_cli_test(kill_tests kill_test.cpp omni3d_io)
 # ... and of capture, on the emulated cameras (tests/capture/v4l2_emu.cpp).
 target_compile_definitions(kill_tests PRIVATE OMNI3D_EMU_LIB="$<TARGET_FILE:v4l2_emu>")
 add_dependencies(kill_tests v4l2_emu)
+# Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
+# SLAM that tracks nothing, object counts and POV-Ray texture sizes.
+omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp)

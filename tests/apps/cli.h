@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -66,6 +67,23 @@ inline void make_cli_stereo_inputs() {
                               "/tests/apps/make_inputs.sh " + OMNI3D_BINARY_DIR + "/apps/omni3d " +
                               OMNI3D_SOURCE_DIR + " " + cli_stereo_inputs().string();
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+// Runs `omni3d ARGS` in `dir` with a fresh tmpfs mounted at dir/mnt (mount options `options`),
+// after the shell commands `setup`; stderr ends with "left: " and what mnt then holds (the mount
+// ends with the command). nullopt when mounting is not allowed here.
+inline std::optional<CliResult> with_tmpfs(const std::filesystem::path& dir,
+                                           const std::string& options, const std::string& setup,
+                                           const std::string& args) {
+  std::filesystem::create_directories(dir / "mnt");
+  const std::string probe = "unshare -m sh -c 'mount -t tmpfs -o size=64k tmpfs " +
+                            (dir / "mnt").string() + "' 2>/dev/null";
+  if (std::system(probe.c_str()) != 0) return std::nullopt;
+  const std::string script =
+      "mount -t tmpfs -o " + options + " tmpfs mnt && " + setup +
+      " && { \"$0\" \"$@\"; s=$?; echo \"left: $(ls -A mnt | tr \"\\n\" \" \")\" >&2;"
+      " exit $s; }";
+  return test_support::run_omni3d(dir, args, "unshare -m sh -c '" + script + "'");
 }
 
 }  // namespace omni3d::test_support

@@ -19,6 +19,7 @@ namespace omni3d {
 namespace {
 namespace fs = std::filesystem;
 using test_support::CliResult;
+using test_support::with_tmpfs;
 
 const fs::path& inputs() { return test_support::cli_stereo_inputs(); }
 
@@ -210,22 +211,6 @@ TEST_F(CliOutput, OverLongOutputsAreOneSentence) {
   expect_refused("calibrate --images " + images("low") + " --board 9x6 --square 0.04 --out " +
                      std::string(3000, 'p') + "/" + std::string(2000, 'q'),
                  "is too long (5001 characters");
-}
-
-// Runs `omni3d ARGS` in `dir` with a fresh tmpfs mounted at dir/mnt (mount options `options`),
-// after the shell commands `setup`; stderr ends with "left: " and what mnt then holds (the mount
-// ends with the command). nullopt when mounting is not allowed here.
-std::optional<CliResult> with_tmpfs(const fs::path& dir, const std::string& options,
-                                    const std::string& setup, const std::string& args) {
-  fs::create_directories(dir / "mnt");
-  const std::string probe = "unshare -m sh -c 'mount -t tmpfs -o size=64k tmpfs " +
-                            (dir / "mnt").string() + "' 2>/dev/null";
-  if (std::system(probe.c_str()) != 0) return std::nullopt;
-  const std::string script =
-      "mount -t tmpfs -o " + options + " tmpfs mnt && " + setup +
-      " && { \"$0\" \"$@\"; s=$?; echo \"left: $(ls -A mnt | tr \"\\n\" \" \")\" >&2;"
-      " exit $s; }";
-  return test_support::run_omni3d(dir, args, "unshare -m sh -c '" + script + "'");
 }
 
 TEST_F(CliOutput, AReadOnlyOutputIsOneSentence) {

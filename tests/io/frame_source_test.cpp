@@ -5,7 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <limits>
+#include <thread>
 #include <vector>
 
 #include "sequence_frames.h"
@@ -16,18 +20,28 @@ namespace {
 namespace fs = std::filesystem;
 
 // Time moves only when the pacer sleeps (to the time asked for) or the test says the consumer
-// worked for a while. Every sleep is recorded.
+// worked for a while. Every sleep is recorded. A signal at `signal_at_ns` sets the stop flag of
+// a sleep that reaches that time, which then ends there.
 class FakeClock : public Clock {
  public:
   explicit FakeClock(std::int64_t start) : now_(start) {}
   std::int64_t now_ns() override { return now_; }
-  void sleep_until_ns(std::int64_t t_ns) override {
+  bool sleep_until_ns(std::int64_t t_ns, const std::atomic<bool>* stop) override {
     EXPECT_GT(t_ns, now_) << "a sleep into the past";
     sleeps.push_back(t_ns);
+    if (signal && t_ns >= signal_at_ns) {
+      *signal = true;
+      now_ = signal_at_ns;
+      EXPECT_EQ(stop, signal) << "the sleep does not watch the stop flag";
+      return stop == nullptr;
+    }
     now_ = t_ns;
+    return true;
   }
   void work(std::int64_t ns) { now_ += ns; }
   std::vector<std::int64_t> sleeps;
+  std::atomic<bool>* signal = nullptr;
+  std::int64_t signal_at_ns = 0;
 
  private:
   std::int64_t now_;
@@ -148,6 +162,60 @@ TEST(SequenceSource, ALateFrameIsDeliveredAndCountedWhenToldTo) {
   EXPECT_EQ(source.counts().late, 1);
   EXPECT_EQ(source.counts().dropped, 0);
   fs::remove_all(dir);
+}
+
+// Issue 22 item 5: a signal (the stop flag its handler sets) ends a realtime replay while it
+// sleeps: the sleep returns at the signal, the frame it waited for is not delivered and the
+// source ends, with the frames before it delivered.
+TEST(SequenceSource, ASignalDuringASleepEndsTheReplayThere) {
+  // Frames 1000 s apart: frame 1 is due 1000 s after frame 0; the signal comes 2 s in.
+  const fs::path dir = stereo_sequence("signal", {0, 1000'000 * kMs, 2000'000 * kMs});
+  FakeClock clock(kStart);
+  std::atomic<bool> stop{false};
+  clock.signal = &stop;
+  clock.signal_at_ns = kStart + 2000 * kMs;
+  SequenceSource source(read_sequence(dir), 0,
+                        std::make_unique<RealtimePacer>(clock, LateFrames::kDrop, &stop));
+  EXPECT_EQ(consume(source, clock, {10}), (std::vector<int>{0}));
+  EXPECT_EQ(clock.now_ns(), kStart + 2000 * kMs) << "the sleep went on after the signal";
+  EXPECT_EQ(clock.sleeps, (std::vector<std::int64_t>{kStart + 1000'000 * kMs}));
+  EXPECT_TRUE(source.counts().stopped);
+  EXPECT_EQ(source.counts().delivered, 1);
+  EXPECT_FALSE(source.next()) << "a stopped source stays ended";
+  fs::remove_all(dir);
+}
+
+TEST(RealtimePacer, AStopFlagSetBeforehandStopsWithoutSleeping) {
+  FakeClock clock(kStart);
+  std::atomic<bool> stop{true};
+  RealtimePacer pacer(clock, LateFrames::kDrop, &stop);
+  EXPECT_EQ(pacer.pace(0, 100 * kMs), RealtimePacer::Verdict::kStopped);
+  EXPECT_TRUE(clock.sleeps.empty());
+}
+
+// Stamps that span most of the int64 range (a hostile data.csv) give a due time at the end of the
+// clock's range, not one that wrapped into the past (which would deliver at once).
+TEST(RealtimePacer, ADueTimeBeyondTheClocksRangeSaturates) {
+  FakeClock clock(kStart);
+  RealtimePacer pacer(clock, LateFrames::kDrop);
+  const std::int64_t last = std::numeric_limits<std::int64_t>::max() - 5;
+  EXPECT_EQ(pacer.pace(0, last), RealtimePacer::Verdict::kOnTime);
+  EXPECT_EQ(pacer.pace(last, std::nullopt), RealtimePacer::Verdict::kOnTime);
+  EXPECT_EQ(clock.sleeps, (std::vector<std::int64_t>{std::numeric_limits<std::int64_t>::max()}));
+}
+
+// The real clock: a sleep of an hour returns when another thread (as a signal handler would)
+// sets the stop flag. Without the stop it would outlast ctest's timeout.
+TEST(SteadyClock, ASleepReturnsWhenTheStopFlagIsSet) {
+  std::atomic<bool> stop{false};
+  std::thread signal([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    stop = true;
+  });
+  Clock& clock = steady_clock();
+  EXPECT_FALSE(clock.sleep_until_ns(clock.now_ns() + 3600'000 * kMs, &stop));
+  signal.join();
+  EXPECT_TRUE(clock.sleep_until_ns(clock.now_ns() + kMs, nullptr));
 }
 
 }  // namespace

@@ -16,8 +16,10 @@
 #include <thread>
 
 #include "child_process.h"
+#include "input_error_of.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 #include "sequence_frames.h"
 
 namespace omni3d {
@@ -88,6 +90,21 @@ TEST(Sequence, MonoHasNoHighImages) {
   const Sequence seq = read_sequence(dir);
   ASSERT_EQ(seq.frames.size(), 1u);
   EXPECT_TRUE(seq.frames[0].high.empty());
+  EXPECT_FALSE(seq.stereo);
+  // Issue 22 item 3: what needs a stereo pair says so, naming the folder as the user gave it.
+  const std::string e =
+      testing::input_error_of([&] { require_stereo_sequence(seq, "seq", "SEQ"); });
+  EXPECT_EQ(e, "command line: SEQ: a stereo sequence is needed: seq has no cam1");
+  fs::remove_all(dir);
+}
+
+TEST(Sequence, AStereoSequenceIsStereoEvenWithoutFrames) {
+  const fs::path dir = fresh_dir("stereo_empty");
+  { SequenceWriter out(dir, true); }
+  const Sequence seq = read_sequence(dir);
+  EXPECT_TRUE(seq.frames.empty());
+  EXPECT_TRUE(seq.stereo);
+  EXPECT_NO_THROW(require_stereo_sequence(seq, "seq", "SEQ"));
   fs::remove_all(dir);
 }
 
@@ -219,6 +236,26 @@ TEST_F(BadSequence, OneTrailingHighLineIsAnInterruptedPairButTwoAreAnError) {
       << error_of(dir_);
 }
 
+// Issue 22 item 5: a realtime replay sleeps for the gap between two frames; one longer than
+// limits::kMaxFrameGapNs (10^6 s) is refused where it is listed. The limit itself is accepted.
+TEST_F(BadSequence, AGapBetweenFramesAboveTheLimitIsNamedByFileAndLine) {
+  const std::int64_t last = time_of(1);
+  for (const std::int64_t t :
+       {last + limits::kMaxFrameGapNs, 2 * limits::kMaxFrameGapNs + last + 1}) {
+    for (int camera = 0; camera < 2; ++camera) {
+      write_image(dir_ / SequenceWriter::image_name(camera, t, ImageBits::k8),
+                  frame_image(2, camera), ImageBits::k8);
+      append(csv(camera), std::to_string(t) + "," + std::to_string(t) + ".png\n");
+    }
+  }
+  const std::string e = error_of(dir_);
+  EXPECT_NE(e.find(csv(0).string() + ":5: the frame at " +
+                   std::to_string(2 * limits::kMaxFrameGapNs + last + 1) + " ns comes 1e+06 s"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("above the limit of 1e+06 s between frames"), std::string::npos) << e;
+}
+
 TEST_F(BadSequence, ADuplicateTimeIsNamed) {
   append(csv(0), std::to_string(time_of(0)) + "," + std::to_string(time_of(0)) + ".png\n");
   EXPECT_NE(error_of(dir_).find(csv(0).string() + ":4: timestamp"), std::string::npos)
@@ -289,6 +326,15 @@ TEST_F(OldRenderLayout, WithoutTimesOrWithAMissingImageIsAnError) {
   EXPECT_NE(error_of(dir_).find("trajectory_truth.tum:4: frames/000003_low.png: listed image is "
                                 "missing"),
             std::string::npos)
+      << error_of(dir_);
+}
+
+TEST_F(OldRenderLayout, AGapBetweenFramesAboveTheLimitIsRefused) {
+  write_file_atomic(dir_ / "trajectory_truth.tum",
+                    "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n9e9 0 0 0 0 0 0 1\n");
+  EXPECT_NE(
+      error_of(dir_).find("000002_low.png: the frame at 9000000000000000000 ns comes 9e+09 s"),
+      std::string::npos)
       << error_of(dir_);
 }
 

@@ -171,5 +171,108 @@ TEST(RenderLimits, ThreadsAndSamplesAboveTheLimitAreRefused) {
             std::string::npos);
 }
 
+TEST(RenderLimits, ABlurAboveTheLimitIsRefused) {
+  // Issue 22: --blur 1e30 was a raw OpenCV assertion, --blur 1e5 took 93 s.
+  RenderOptions options;
+  options.noise.blur_sigma_px = limits::kMaxBlurSigmaPx;
+  EXPECT_EQ(options.invalid_reason(), "");
+  for (const double sigma : {50.5, 1e5, 1e30}) {
+    options.noise.blur_sigma_px = sigma;
+    EXPECT_EQ(options.invalid_reason(), "blur_sigma_px must be at most 50 px") << sigma;
+  }
+}
+
+// Issue 22 item 4: a trajectory pose at 1e20 m aborted inside Embree. Every coordinate and size
+// that a scene, rig or trajectory file gives is within limits::kMaxCoordinateMetres (100 km),
+// else an InputError at its line and key; the limit itself is accepted.
+TEST(Coordinates, BeyondTheLimitAreRefusedAtTheirLineAndKey) {
+  const std::string over = " m is above the limit of 100000 m of a coordinate or size";
+  const auto trajectory = [](const std::string& yaml) {
+    return error_of([&] { parse_trajectory(ConfigNode::parse(yaml, "t.yaml")); });
+  };
+  EXPECT_EQ(trajectory("kind: poses\nposes:\n  - {translation: [1.0e20, 0, 0]}\n"),
+            "t.yaml:3: poses[0].translation: 1e+20" + over);
+  EXPECT_EQ(trajectory("kind: line\nstart: [0, 0]\nend: [0, -200000]\n"),
+            "t.yaml:3: end: -200000" + over);
+  EXPECT_EQ(trajectory("kind: loop\ncentre: [0, 0]\nradii: [1, 1.0e300]\n"),
+            "t.yaml:3: radii: 1e+300" + over);
+  EXPECT_EQ(trajectory("kind: spline\nwaypoints: [[0, 0], [1.0e6, 0]]\n"),
+            "t.yaml:2: waypoints[1]: 1e+06" + over);
+  EXPECT_EQ(trajectory("kind: poses\nposes:\n  - {translation: [1.0e5, -1.0e5, 0]}\n"), "");
+  const auto scene = [](const std::string& yaml) {
+    return error_of([&] { parse_scene(ConfigNode::parse(yaml, "s.yaml"), "."); });
+  };
+  EXPECT_EQ(scene("objects:\n  - {name: q, type: quad, size: [1, 2.0e5]}\n"),
+            "s.yaml:2: objects[0].size: 200000" + over);
+  EXPECT_EQ(scene("objects:\n  - {name: b, type: box, size: [1, 1, 1],\n"
+                  "     pose: {look_from: [0, 0, 1.0e20], look_at: [0, 0, 0]}}\n"),
+            "s.yaml:3: objects[0].pose.look_from: 1e+20" + over);
+  EXPECT_EQ(error_of([] {
+              parse_rig(
+                  ConfigNode::parse("sensor:\n  mirror: {a: 0.03, b: 0.02, rim_radius: 0.03}\n"
+                                    "  camera: {focal_px: 100, width: 64, height: 64}\n"
+                                    "high_from_low: {translation: [0, 0, 1.0e20]}\n",
+                                    "r.yaml"));
+            }),
+            "r.yaml:4: high_from_low.translation: 1e+20" + over);
+}
+
+TEST(Coordinates, AMeshVertexBeyondTheLimitIsRefusedAtItsLine) {
+  const fs::path dir = scratch_dir("far_mesh");
+  write_file_atomic(dir / "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  write_file_atomic(dir / "scaled.yaml",
+                    "objects:\n  - {name: m, type: mesh, file: m.obj, scale: 1.0e6}\n");
+  EXPECT_EQ(error_of([&] { load_scene(dir / "scaled.yaml"); }),
+            (dir / "m.obj").string() +
+                ":2: v: a coordinate of 1e+06 m (scale 1e+06), above the "
+                "limit of 100000 m");
+  write_file_atomic(dir / "far.obj", "v 0 0 0\nv 1 0 0\nv 0 -2e5 0\nf 1 2 3\n");
+  write_file_atomic(dir / "far.yaml", "objects:\n  - {name: m, type: mesh, file: far.obj}\n");
+  EXPECT_NE(error_of([&] {
+              load_scene(dir / "far.yaml");
+            }).find("far.obj:3: v: a coordinate of 200000 m"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Issue 22: a scene of 10^6 objects ended in std::bad_alloc after 51 s. The count is checked
+// before any object is read (a bad last object is not reached); the limit itself loads.
+TEST(SceneLimits, MoreObjectsThanTheLimitAreRefusedBeforeAnyIsRead) {
+  std::string objects = "objects:\n";
+  for (int i = 0; i < limits::kMaxSceneObjects; ++i) {
+    objects += "  - {name: q" + std::to_string(i) + ", type: quad, size: [1, 1]}\n";
+  }
+  EXPECT_EQ(parse_scene(ConfigNode::parse(objects, "s.yaml"), ".").objects.size(),
+            static_cast<size_t>(limits::kMaxSceneObjects));
+  objects += "  - {name: last, type: sphere}\n";
+  EXPECT_EQ(error_of([&] { parse_scene(ConfigNode::parse(objects, "s.yaml"), "."); }),
+            "s.yaml:2: objects (count): 10001 is above the limit of 10000");
+}
+
+// Issue 22: the POV-Ray image maps are bounded per metre and together, before any is sampled.
+TEST(PovLimits, TexelsPerMetreAndAllTheTexelsTogetherAreBounded) {
+  PovExportOptions options;
+  options.texels_per_metre = 1e9;
+  EXPECT_EQ(options.invalid_reason(), "texels_per_metre must be in (0, 100000]");
+  Scene scene;
+  scene.name = "boxes";
+  SceneObject box;
+  box.name = "box";
+  box.shape = BoxObject{Eigen::Vector3d(1, 1, 1), Material{ValueNoiseTexture{}, 1.0}};
+  scene.objects.push_back(box);
+  options.texels_per_metre = 1000;  // six faces of 1000 x 1000 texels
+  EXPECT_EQ(PovExporter(scene, options).texture_texels(), 6'000'000);
+  EXPECT_EQ(PovExporter(scene, options).texture_bytes(), 12'000'000u);
+  for (int i = 1; i < 3; ++i) {
+    box.name = "box" + std::to_string(i);
+    scene.objects.push_back(box);
+  }
+  options.texels_per_metre = 4096;  // 18 faces of 4096 x 4096: 302 M texels
+  EXPECT_EQ(error_of([&] { PovExporter(scene, options); }),
+            "boxes: texels_per_metre: the POV-Ray image maps of its 18 textured faces at 4096 "
+            "texels per metre hold 301989888 texels, above the limit of 134217728; give fewer "
+            "texels per metre");
+}
+
 }  // namespace
 }  // namespace omni3d::sim

@@ -45,7 +45,11 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   bool started() const { return pid_ > 0; }
-  void kill() const { ::kill(pid_, SIGKILL); }
+  pid_t pid() const { return pid_; }
+  void kill() const { signal(SIGKILL); }
+  void signal(int number) const {
+    if (pid_ > 0) ::kill(pid_, number);  // never kill(-1, ...): every process
+  }
   // True once it has ended (then reaped; wait() returns its status).
   bool ended() {
     if (pid_ <= 0) return true;

@@ -73,6 +73,10 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
     if (!frame) return std::nullopt;
     PreparedFrame p{std::move(*frame), {}, {}};
     p.timing.read_s = watch.lap();  // with a paced or live source, the wait too
+    if (p.frame.unreadable.empty() && p.frame.high.empty()) {
+      p.frame.low = cv::Mat();
+      p.frame.unreadable = "no high image (SLAM needs a stereo pair)";
+    }
     if (!p.frame.unreadable.empty()) return p;
     if (!front) {
       front.emplace(rig.low, rig.high, options.features,
@@ -105,6 +109,26 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
   result.map = slam.map();
   result.loops = slam.loops();
   return result;
+}
+
+std::string tracking_failure(const SequenceSlamResult& result) {
+  const std::size_t frames = result.frames.size(), poses = result.trajectory.size();
+  if (poses > 0 && static_cast<double>(poses) >= kMinTrackedShare * static_cast<double>(frames)) {
+    return "";
+  }
+  std::ostringstream why;
+  why << poses << " poses of " << frames << " frames (" << result.count(TrackState::kSkipped)
+      << " skipped, " << result.count(TrackState::kLost) << " lost): "
+      << (poses == 0 ? "no frame was tracked"
+                     : "fewer than " + std::to_string(std::lround(100 * kMinTrackedShare)) +
+                           " % of the frames were tracked");
+  for (const FrameLog& f : result.frames) {  // the first reason given
+    if ((f.state == TrackState::kSkipped || f.state == TrackState::kLost) && !f.message.empty()) {
+      why << "; frame " << f.frame << ": " << f.message;
+      break;
+    }
+  }
+  return why.str();
 }
 
 std::string frames_csv(const SequenceSlamResult& result) {

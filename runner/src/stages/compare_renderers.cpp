@@ -19,6 +19,7 @@
 // the times, which vary from run to run: they go to timings.json beside the images).
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/sim/renderer_agreement.h"
 #include "omni3d/sim/scene_io.h"
 #include "stages.h"
@@ -55,7 +56,7 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
                            : sim::PixelSampling::kMultiJittered;
   }
   if (auto x = params.find("texels_per_metre")) {
-    options.pov_export.texels_per_metre = x->as_double(1.0, 1e5);
+    options.pov_export.texels_per_metre = x->as_double(1.0, limits::kMaxTexelsPerMetre);
   }
   options.threads = ctx.threads;
   ctx.params_read();

@@ -1,5 +1,7 @@
 #include "render_options.h"
 
+#include "omni3d/io/limits.h"
+
 namespace omni3d::stages {
 
 sim::Degradation read_degradation(const ConfigNode& node) {
@@ -29,7 +31,7 @@ void read_sensor_effects(const ConfigNode& node, sim::RenderOptions* options) {
   if (const auto v = node.find("read_sigma")) options->noise.read_sigma = v->as_double(0.0, 1.0);
   if (const auto v = node.find("shot_scale")) options->noise.shot_scale = v->as_double(0.0, 1.0);
   if (const auto v = node.find("blur_sigma_px")) {
-    options->noise.blur_sigma_px = v->as_double(0.0, 50.0);
+    options->noise.blur_sigma_px = v->as_double(0.0, limits::kMaxBlurSigmaPx);
   }
   if (const auto v = node.find("degradation")) options->degradation = read_degradation(*v);
 }

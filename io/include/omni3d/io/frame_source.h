@@ -12,7 +12,10 @@
 // at t0 + (t_ns_k - t_ns_0). A consumer that asks early sleeps until the frame is due. A frame
 // asked for when the next frame is already due has been overtaken, as a live camera's would be:
 // it is late, and either delivered all the same (LateFrames::kDeliver) or dropped
-// (LateFrames::kDrop, what a live tracker does: it goes on with the newest frame).
+// (LateFrames::kDrop, what a live tracker does: it goes on with the newest frame). A stop flag
+// (set by a SIGINT / SIGTERM handler) wakes every sleep and ends the source: the frames before it
+// are what the consumer gets, as when a live capture is stopped.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -29,31 +32,36 @@ class Clock {
  public:
   virtual ~Clock() = default;
   virtual std::int64_t now_ns() = 0;
-  virtual void sleep_until_ns(std::int64_t t_ns) = 0;
+  // Sleeps until t_ns; returns false at once when `stop` (may be null) is or becomes true first.
+  virtual bool sleep_until_ns(std::int64_t t_ns, const std::atomic<bool>* stop) = 0;
 };
 
-// std::chrono::steady_clock.
+// std::chrono::steady_clock; a sleep looks at its stop flag every 10 ms.
 Clock& steady_clock();
 
 enum class LateFrames { kDeliver, kDrop };
 
 class RealtimePacer {
  public:
-  RealtimePacer(Clock& clock, LateFrames late) : clock_(clock), late_(late) {}
+  // `stop` (may be null) outlives the pacer.
+  RealtimePacer(Clock& clock, LateFrames late, const std::atomic<bool>* stop = nullptr)
+      : clock_(clock), late_(late), stop_(stop) {}
 
-  enum class Verdict { kOnTime, kLate, kDropped };
+  enum class Verdict { kOnTime, kLate, kDropped, kStopped };
   // The frame stamped t_ns is asked for; next_t_ns is the following frame's stamp (nullopt for
   // the last frame, which is never late). Sleeps until the frame is due when it is early; a
-  // dropped frame returns at once. Stamps must increase.
+  // dropped frame returns at once. Stamps must increase. kStopped: the stop flag was set before
+  // or during the sleep (the frame is not delivered).
   Verdict pace(std::int64_t t_ns, std::optional<std::int64_t> next_t_ns);
 
   LateFrames late_frames() const { return late_; }
 
  private:
-  std::int64_t due_ns(std::int64_t t_ns) const { return start_ns_ + (t_ns - first_t_ns_); }
+  std::int64_t due_ns(std::int64_t t_ns) const;
 
   Clock& clock_;
   LateFrames late_;
+  const std::atomic<bool>* stop_;
   bool started_ = false;
   std::int64_t start_ns_ = 0, first_t_ns_ = 0;
 };
@@ -67,8 +75,9 @@ struct SourceFrame {
 
 struct SourceCounts {
   int delivered = 0;
-  int late = 0;     // frames the consumer was too slow for (delivered or dropped)
-  int dropped = 0;  // late frames not delivered (LateFrames::kDrop)
+  int late = 0;          // frames the consumer was too slow for (delivered or dropped)
+  int dropped = 0;       // late frames not delivered (LateFrames::kDrop)
+  bool stopped = false;  // a stop flag ended the source before its last frame
 };
 
 class FrameSource {

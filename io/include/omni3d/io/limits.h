@@ -22,8 +22,9 @@ inline constexpr std::int64_t kMaxYamlAliasNodes = 100000;
 // Images read or rendered: each side and the pixel count.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::int64_t kMaxImagePixels = 8192ll * 8192;
-// Rendering: n x n samples per pixel.
+// Rendering: n x n samples per pixel; the sigma of the Gaussian blur of a render, pixels.
 inline constexpr int kMaxSamplesPerAxis = 64;
+inline constexpr double kMaxBlurSigmaPx = 50;
 // Worker threads of any command (0 means all cores, capped at this).
 inline constexpr int kMaxThreads = 256;
 // Checkerboards: inner corners per side; each square needs at least this many pixels.
@@ -32,6 +33,20 @@ inline constexpr int kMinPixelsPerSquare = 4;
 // Images (views) in one calibration, and frames in one trajectory.
 inline constexpr int kMaxViews = 10000;
 inline constexpr int kMaxFrames = 100000;
+// Coordinates, metres: every component of a position in a scene, rig or trajectory file (pose
+// translations, look_from / look_at, path points and radii) and of an object's extent from its
+// origin. Embree works in single precision, whose spacing at 100 km is 8 mm.
+inline constexpr double kMaxCoordinateMetres = 1e5;
+// Objects in one scene (checked before any is built).
+inline constexpr std::int64_t kMaxSceneObjects = 10000;
+// POV-Ray export: the resolution of the image maps of procedural textures, and their texels
+// together (each is sampled and written as a 16-bit PNG, about 4 M texels per second of one core:
+// 128 Mi texels are half a minute and at most 256 MiB; a 4096 x 4096 map is 16 Mi).
+inline constexpr double kMaxTexelsPerMetre = 1e5;
+inline constexpr std::int64_t kMaxPovTextureTexels = 128ll << 20;
+// Time between two consecutive frames of a sequence (what a realtime replay may sleep), and so
+// the lowest frame rate of a trajectory: 10^6 s (11.6 days).
+inline constexpr std::int64_t kMaxFrameGapNs = 1'000'000'000'000'000;
 
 }  // namespace limits
 

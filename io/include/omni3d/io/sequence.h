@@ -27,6 +27,7 @@ struct SequenceFrame {
 struct Sequence {
   std::filesystem::path dir;
   std::vector<SequenceFrame> frames;  // sorted by t_ns, paired low/high
+  bool stereo = false;                // cam1 is there (the high images), even with no frame
   // Files beside the images; empty path when absent.
   std::filesystem::path rig_file, truth_file, trajectory_truth_file, odometry_file, capture_file;
 };
@@ -35,12 +36,18 @@ struct Sequence {
 // sequence are left out.
 std::vector<std::filesystem::path> sequence_images(const Sequence& sequence, int camera);
 
+// An InputError "a stereo sequence is needed: GIVEN has no cam1" (naming `flag`) unless
+// `sequence` is stereo; `given` is the folder as the user named it.
+void require_stereo_sequence(const Sequence& sequence, const std::string& given,
+                             const std::string& flag);
+
 // A time in seconds (trajectories, truth.json) as the sequence's integer nanoseconds.
 std::int64_t sequence_time_ns(double seconds);
 
 // Reads a sequence folder: the EuRoC layout, or the older render layout (frames/NNNNNN_low.png ...,
 // times from truth.json / trajectory_truth.tum). InputError naming the file and line on bad input
-// (missing folder, malformed data.csv, a listed image that is missing, unpaired frames).
+// (missing folder, malformed data.csv, a listed image that is missing, unpaired frames, two
+// consecutive frames further apart than limits::kMaxFrameGapNs).
 Sequence read_sequence(const std::filesystem::path& dir);
 
 // Writes a sequence folder frame pair by frame pair. Each pair is committed in this order: both

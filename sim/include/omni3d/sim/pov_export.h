@@ -25,6 +25,7 @@
 //   exporter.write_textures(out_dir);                   // once, shared by sensors and frames
 //   write_file_atomic(out_dir / "f0_low.pov",
 //                     exporter.sensor_scene(rig.sensors[0], world_from_rig, "frame 0, low"));
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -46,10 +47,15 @@ struct PovExportOptions {
   std::string invalid_reason() const;
 };
 
-// Throws InputError for a scene or sensor feature that has no POV-Ray equivalent.
+// Throws InputError for a scene or sensor feature that has no POV-Ray equivalent, and for image
+// maps of more than limits::kMaxPovTextureTexels texels together (before any is sampled).
 class PovExporter {
  public:
   PovExporter(const Scene& scene, PovExportOptions options);
+
+  // The texels of all the image maps, and the bytes of their PNGs at most (uncompressed).
+  std::int64_t texture_texels() const;
+  std::uintmax_t texture_bytes() const { return 2 * static_cast<std::uintmax_t>(texture_texels()); }
 
   // The image maps of the non-constant textures, as 16-bit linear PNGs in `dir` (POV-Ray's file
   // security lets a scene read only its own folder). Returns their file names.

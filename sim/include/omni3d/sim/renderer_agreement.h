@@ -10,8 +10,10 @@
 //                                              options);
 //   std::cout << report.brief() << "\n";
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -70,6 +72,14 @@ struct AgreementReport {
   // out (scenario metrics must be the same bytes for the same input).
   nlohmann::json to_json(bool with_times = true) const;
 };
+
+// At most the bytes that compare_renderers leaves in its work_dir for `sensors` at `frame` (other
+// frames rewrite the same files): the image maps (uncompressed), and per sensor its .pov, POV-Ray's
+// image (n x n times larger, RGBA float) and the three EXRs. Throws as PovExporter does (too
+// many texels), before anything is sampled or written.
+std::uintmax_t agreement_disk_bytes(const Scene& scene,
+                                    const std::vector<const RigSensor*>& sensors,
+                                    const TrajectoryFrame& frame, const AgreementOptions& options);
 
 // Renders `sensor` of `rig` at `frame` with both renderers (the POV-Ray files go to work_dir,
 // which must exist) and compares them. Throws InputError when the scene cannot be exported or

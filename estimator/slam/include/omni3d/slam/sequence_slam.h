@@ -58,8 +58,9 @@ SlamOptions sequence_slam_options(const SequenceSlamOptions& options, const Ster
 // and the source's size (0 when unknown: a live source).
 using SlamProgress = std::function<void(const FrameLog&, int done, int total)>;
 
-// Never throws on a frame's data: an unreadable image or a frame with too few features is a
-// skipped frame with its reason. The frames of the sequence as fast as they can be processed.
+// Never throws on a frame's data: an unreadable image, a frame without its high image or a frame
+// with too few features is a skipped frame with its reason. The frames of the sequence as fast as
+// they can be processed.
 SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& rig,
                                      const SequenceSlamOptions& options,
                                      const SlamProgress& progress = nullptr);
@@ -70,6 +71,12 @@ SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& 
 SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
                                    const SequenceSlamOptions& options,
                                    const SlamProgress& progress = nullptr);
+
+// A run that gave a pose to fewer than this share of the frames it was given has failed.
+inline constexpr double kMinTrackedShare = 0.5;
+// Why `result` is a failed estimation ("3 poses of 13 frames (10 skipped, 0 lost): fewer than
+// half ..."), or "" when at least one pose and kMinTrackedShare of its frames have a pose.
+std::string tracking_failure(const SequenceSlamResult& result);
 
 // trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
 // row per frame: features, matches, inliers, keyframe, state, message), all three the same bytes
