@@ -68,7 +68,8 @@ class CliBadInput : public ::testing::Test {
         fs::copy_file(image, data / image.filename());
         csv << times_ns[k] << "," << image.filename().string() << "\n";
       }
-      fs::copy_file(inputs() / "r" / ("mask_" + sensor + ".png"), seq / ("mask_" + sensor + ".png"));
+      fs::copy_file(inputs() / "r" / ("mask_" + sensor + ".png"),
+                    seq / ("mask_" + sensor + ".png"));
     }
     return seq;
   }
@@ -81,7 +82,8 @@ class CliBadInput : public ::testing::Test {
     const auto catches_sigint = [&] {
       std::ifstream status("/proc/" + std::to_string(child.pid()) + "/status");
       for (std::string line; std::getline(status, line);) {
-        if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) & 2) != 0;
+        if (line.rfind("SigCgt:", 0) == 0)
+          return (std::stoull(line.substr(7), nullptr, 16) & 2) != 0;
       }
       return false;
     };
@@ -155,8 +157,7 @@ TEST_F(CliBadInput, AGapBetweenFramesAboveTheLimitIsRefusedWhenTheSequenceIsRead
   sequence("gap", {0, kSecond, 9'000'000'000'000'000'000});
   const std::string where = "gap/cam0/data.csv:4: the frame at 9000000000000000000 ns comes";
   expect_error("slam gap --realtime --rig " + input("RIG_fixture.yaml") + " --out out", 2, where);
-  expect_error("calibrate --sequence gap --realtime --board 9x6 --square 0.04 --out out", 2,
-               where);
+  expect_error("calibrate --sequence gap --realtime --board 9x6 --square 0.04 --out out", 2, where);
   expect_error("stereo-calibrate --sequence gap --realtime --board 9x6 --square 0.04 --out out", 2,
                where);
 }
@@ -168,9 +169,9 @@ TEST_F(CliBadInput, AGapBetweenFramesAboveTheLimitIsRefusedWhenTheSequenceIsRead
 // died of the signal.
 TEST_F(CliBadInput, ASignalEndsARealtimeReplayWhileItSleeps) {
   sequence("slow", {0, 1000 * kSecond, 1001 * kSecond});
-  const int slam = status_after_signal({"slam", "slow", "--realtime", "--rig",
-                                        input("RIG_fixture.yaml"), "--out", "slam_out"},
-                                       SIGINT);
+  const int slam = status_after_signal(
+      {"slam", "slow", "--realtime", "--rig", input("RIG_fixture.yaml"), "--out", "slam_out"},
+      SIGINT);
   EXPECT_TRUE(slam == 0 || slam == 3) << slam;
   for (const char* file : {"trajectory.tum", "frames.csv", "summary.json"}) {
     EXPECT_TRUE(fs::is_regular_file(dir_ / "slam_out" / file)) << file;
@@ -179,10 +180,9 @@ TEST_F(CliBadInput, ASignalEndsARealtimeReplayWhileItSleeps) {
                                  "--square", "0.04", "--out", "calib.yaml"},
                                 SIGTERM),
             3);
-  EXPECT_EQ(status_after_signal({"stereo-calibrate", "--sequence", "slow", "--realtime",
-                                 "--board", "9x6", "--square", "0.04", "--calib-low",
-                                 input("calib_512.yaml"), "--calib-high", input("calib_512.yaml"),
-                                 "--out", "rig.yaml"},
+  EXPECT_EQ(status_after_signal({"stereo-calibrate", "--sequence", "slow", "--realtime", "--board",
+                                 "9x6", "--square", "0.04", "--calib-low", input("calib_512.yaml"),
+                                 "--calib-high", input("calib_512.yaml"), "--out", "rig.yaml"},
                                 SIGINT),
             3);
   EXPECT_FALSE(fs::exists(dir_ / "calib.yaml"));
@@ -192,8 +192,9 @@ TEST_F(CliBadInput, ASignalEndsARealtimeReplayWhileItSleeps) {
 // Low: `compare-renderers --texels-per-metre 1e9` ran past 120 s sampling 46 image maps of
 // 4096^2. The flag is bounded, the texels of all the maps together too, both before any work.
 TEST_F(CliBadInput, CompareRenderersRefusesTooManyTexelsAtOnce) {
-  const std::string compare = "compare-renderers " + kSource + "/scenes/building_front.yaml --rig " +
-                              input("rig_512.yaml") + " --out out --texels-per-metre ";
+  const std::string compare = "compare-renderers " + kSource +
+                              "/scenes/building_front.yaml --rig " + input("rig_512.yaml") +
+                              " --out out --texels-per-metre ";
   expect_error(compare + "1e9", 2, "--texels-per-metre");
   expect_error(compare + "100000", 2,
                "building_front: texels_per_metre: the POV-Ray image maps of its ");
@@ -202,10 +203,10 @@ TEST_F(CliBadInput, CompareRenderersRefusesTooManyTexelsAtOnce) {
 // Low: compare-renderers checked no disk space. 200 kB free, 140 MB of images for two 512 x 512
 // sensors at 4 x 4 rays: refused before anything is staged.
 TEST_F(CliBadInput, CompareRenderersThatCannotFitOnTheDiskIsRefusedBeforeStaging) {
-  const auto r = test_support::with_tmpfs(
-      dir_, "size=200k", "true",
-      "compare-renderers " + kSource + "/scenes/stereo_pairs_board.yaml --rig " +
-          input("rig_512.yaml") + " --out mnt/cmp");
+  const auto r = test_support::with_tmpfs(dir_, "size=200k", "true",
+                                          "compare-renderers " + kSource +
+                                              "/scenes/stereo_pairs_board.yaml --rig " +
+                                              input("rig_512.yaml") + " --out mnt/cmp");
   if (!r) GTEST_SKIP() << "cannot mount a tmpfs here (unshare -m)";
   EXPECT_EQ(r->status, 2) << r->err;
   EXPECT_NE(r->err.find("mnt/cmp: needs up to "), std::string::npos) << r->err;

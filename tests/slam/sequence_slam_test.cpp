@@ -33,8 +33,9 @@ TEST(TrackingFailure, NoPoseIsAFailureThatSaysWhy) {
   EXPECT_EQ(tracking_failure(run_of({kSkip, kSkip, kSkip})),
             "0 poses of 3 frames (3 skipped, 0 lost): no frame was tracked; frame 0: too few "
             "features");
-  EXPECT_EQ(tracking_failure(run_of({})), "0 poses of 0 frames (0 skipped, 0 lost): no frame was "
-                                          "tracked");
+  EXPECT_EQ(tracking_failure(run_of({})),
+            "0 poses of 0 frames (0 skipped, 0 lost): no frame was "
+            "tracked");
 }
 
 TEST(TrackingFailure, FewerThanHalfTheFramesWithAPoseIsAFailure) {
