@@ -11,7 +11,8 @@
 // --realtime: the pairs come at their recorded times (io/frame_source.h's RealtimePacer) and each
 // is detected as it comes; a pair that comes while the detector is still busy with an earlier
 // one is dropped, as a live stereo calibration would drop it (counted on stdout). The pairs it
-// detected are then calibrated as without --realtime.
+// detected are then calibrated as without --realtime. SIGINT or SIGTERM ends the replay (at once,
+// also while it waits for a pair's time) and the pairs detected until then are calibrated.
 //
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
 // fails are left out, with the reason on stderr; a board with cols + rows even (8x6, 9x7) may be
@@ -30,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "capture_flags.h"
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/board/board.h"
@@ -95,7 +97,7 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
                                        const std::optional<UnifiedCamera<double>>& high_camera,
                                        std::vector<std::string>& low_files,
                                        std::vector<std::string>& high_files, bool quiet) {
-  RealtimePacer pacer(steady_clock(), LateFrames::kDrop);
+  RealtimePacer pacer(steady_clock(), LateFrames::kDrop, &stop_on_signals());
   ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(sequence.frames.size()),
                         "pairs", !quiet);
   BoardPairDetector detector(board, low_camera, high_camera);
@@ -104,7 +106,13 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
   for (size_t k = 0; k < frames.size(); ++k) {
     const std::optional<std::int64_t> next =
         k + 1 < frames.size() ? std::optional<std::int64_t>(frames[k + 1].t_ns) : std::nullopt;
-    if (pacer.pace(frames[k].t_ns, next) == RealtimePacer::Verdict::kDropped) {
+    const RealtimePacer::Verdict verdict = pacer.pace(frames[k].t_ns, next);
+    if (verdict == RealtimePacer::Verdict::kStopped) {
+      std::cout << "realtime: replay stopped by a signal after " << k << " of " << frames.size()
+                << " pairs\n";
+      break;
+    }
+    if (verdict == RealtimePacer::Verdict::kDropped) {
       ++late;
       progress.step("(late: dropped)");
       continue;
@@ -199,11 +207,10 @@ void run(StereoCalibrateArgs args) {
       throw InputError("command line", 0, "--sequence", "give --sequence or --low/--high");
     }
     sequence = read_sequence(args.sequence);
+    require_stereo_sequence(*sequence, args.sequence, "--sequence");
     if (!args.realtime) {
       for (const std::filesystem::path& p : sequence_images(*sequence, 0)) args.low.push_back(p);
       for (const std::filesystem::path& p : sequence_images(*sequence, 1)) args.high.push_back(p);
-    } else if (sequence->frames.empty() || sequence->frames.front().high.empty()) {
-      throw InputError(args.sequence, 0, "--sequence", "is not a stereo sequence (no cam1)");
     }
   } else if (args.realtime) {
     throw InputError("command line", 0, "--realtime", "replays a --sequence only");

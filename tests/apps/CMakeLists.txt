@@ -43,3 +43,6 @@ omni3d_cli_test(cli_inputs_tests cli_inputs_test.cpp)
 omni3d_cli_test(cli_eval_tests cli_eval_test.cpp NO_INPUTS nlohmann_json::nlohmann_json)
 # Progress lines on a terminal and their absence elsewhere (issue 24).
 omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)
+# Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
+# SLAM that tracks nothing, object counts and POV-Ray texture sizes.
+omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp)
