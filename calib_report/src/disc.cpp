@@ -1,7 +1,7 @@
 #include <algorithm>
 
-#include "omni3d/image/mirror_circle.h"
 #include "omni3d/calib_report/calib_report.h"
+#include "omni3d/image/mirror_circle.h"
 
 namespace omni3d::calib_report {
 
