@@ -1,18 +1,19 @@
 #include "omni3d/io/image_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <opencv2/core.hpp>
+#include <zlib.h>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
@@ -115,19 +116,46 @@ void check_exr_attribute_sizes(std::istream& in, std::int64_t file_bytes, const 
   }
 }
 
+// The CRC-32 (zlib's) of a PNG chunk's type and `length` bytes of data read from `in`, in blocks.
+std::uint32_t chunk_crc(std::istream& in, const unsigned char* type, std::int64_t length) {
+  uLong crc = crc32(crc32(0L, Z_NULL, 0), type, 4);
+  std::array<char, 65536> block{};
+  for (std::int64_t left = length; left > 0 && in;) {
+    const auto n = static_cast<std::streamsize>(std::min<std::int64_t>(left, block.size()));
+    if (!in.read(block.data(), n)) break;
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(block.data()), static_cast<uInt>(n));
+    left -= n;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+std::uint32_t big_endian_u32(const unsigned char* b) {
+  return static_cast<std::uint32_t>(b[0]) << 24 | static_cast<std::uint32_t>(b[1]) << 16 |
+         static_cast<std::uint32_t>(b[2]) << 8 | b[3];
+}
+
 // libpng allocates a chunk's buffer from its claimed length before reading it (1.85 GB from a
 // 272-byte file: the image fuzz target, tests/fuzz/regressions/image/): every chunk's length,
-// up to IEND, is checked against what is left of the file first. After the 8-byte signature,
-// chunks: big-endian uint32 length, 4-byte type, data, CRC, up to IEND.
-void check_png_chunk_lengths(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
+// up to IEND, is checked against what is left of the file first. Every chunk's CRC is checked
+// too, so that a damaged file is refused here, in one line, and never reaches libpng, which
+// would print its own "libpng error: ..." on stderr (OpenImageIO 2.4's error handler returns to
+// it). After the 8-byte signature, chunks: big-endian uint32 length, 4-byte type, data, CRC, up
+// to IEND.
+void check_png_chunks(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
   in.seekg(8);
   for (unsigned char head[8]; in.read(reinterpret_cast<char*>(head), sizeof(head));) {
-    const std::int64_t length =
-        static_cast<std::int64_t>(head[0]) << 24 | head[1] << 16 | head[2] << 8 | head[3];
+    const std::int64_t length = big_endian_u32(head);
     const std::string type(reinterpret_cast<const char*>(head + 4), 4);
     check_claim(in, file_bytes, length, file, "PNG chunk '" + type + "'", /*CRC*/ 4);
+    const std::uint32_t computed = chunk_crc(in, head + 4, length);
+    unsigned char stored[4];
+    if (!in.read(reinterpret_cast<char*>(stored), sizeof(stored))) break;
+    if (computed != big_endian_u32(stored)) {
+      throw InputError(file.string(), 0, "",
+                       "cannot read image: the PNG chunk '" + type +
+                           "' is damaged (its CRC does not match its data)");
+    }
     if (type == "IEND") return;
-    in.seekg(length + 4, std::ios::cur);
   }
   // Cut short between chunks: said here, once, rather than by libpng on stderr and then again.
   throw InputError(file.string(), 0, "", "cannot read image: the PNG data is cut short (no IEND)");
@@ -181,42 +209,6 @@ bool is_image_file_name(const fs::path& file) {
 
 namespace {
 
-// libpng prints "libpng error: <reason>" with fprintf(stderr, ...) when OpenImageIO's PNG error
-// handler returns (OpenImageIO 2.4's rderr_handler does), and the reason is in the reader's own
-// error too: while a PNG is opened or decoded, C's `stderr` names /dev/null. omni3d's messages
-// go to std::cerr, whose buffer holds the stream it was made with, not the `stderr` variable, so
-// they still show. Decodes on several threads share one swap: the first in swaps, the last out
-// puts it back.
-class QuietLibpng {
- public:
-  explicit QuietLibpng(bool png) : active_(png) {
-    if (!active_) return;
-    const std::lock_guard lock(mutex_);
-    if (users_++ == 0) {
-      saved_ = stderr;
-      null_ = std::fopen("/dev/null", "w");
-      if (null_ != nullptr) stderr = null_;
-    }
-  }
-  ~QuietLibpng() {
-    if (!active_) return;
-    const std::lock_guard lock(mutex_);
-    if (--users_ == 0) {
-      stderr = saved_;
-      if (null_ != nullptr) std::fclose(null_);
-    }
-  }
-  QuietLibpng(const QuietLibpng&) = delete;
-  QuietLibpng& operator=(const QuietLibpng&) = delete;
-
- private:
-  bool active_;
-  static inline std::mutex mutex_;
-  static inline int users_ = 0;
-  static inline FILE* saved_ = nullptr;
-  static inline FILE* null_ = nullptr;
-};
-
 // The first line of a reader's error (OpenImageIO appends its own "PNG library error").
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
@@ -234,13 +226,12 @@ std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file) {
   // checked against the file first.
   const auto file_bytes = static_cast<std::int64_t>(fs::file_size(file));
   if (reader == "openexr") check_exr_attribute_sizes(head, file_bytes, file);
-  if (reader == "png") check_png_chunk_lengths(head, file_bytes, file);
+  if (reader == "png") check_png_chunks(head, file_bytes, file);
   if (reader == "jpeg") check_jpeg_end(head, file_bytes, file);
   if (reader == "pnm") check_pnm_maxval(head, file);
   head.close();
   auto in = OIIO::ImageInput::create(reader);
   OIIO::ImageSpec opened;
-  const QuietLibpng quiet(reader == "png");
   if (!in || !in->open(file.string(), opened)) {
     throw InputError(file.string(), 0, "",
                      "cannot read image: " + first_line(in ? in->geterror() : OIIO::geterror()));
@@ -263,7 +254,6 @@ cv::Mat read_image(const fs::path& file) {
   const int channels = spec.nchannels >= 3 ? 3 : 1;
   const int depth = cv_depth_for(spec.format);
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
-  const QuietLibpng quiet(in->format_name() == std::string("png"));
   if (!in->read_image(0, 0, 0, channels, oiio_format_for(depth), image.data)) {
     throw InputError(file.string(), 0, "", "cannot decode image: " + first_line(in->geterror()));
   }

@@ -58,6 +58,16 @@ inline CliResult run_omni3d(const std::filesystem::path& cwd, const std::string&
   return result;
 }
 
+// A fresh, empty folder for the running test: OMNI3D_BINARY_DIR/test_out/SUITE/TEST (ctest may run
+// the tests of one suite in parallel, each in its own folder).
+inline std::filesystem::path fresh_test_folder(const std::string& suite) {
+  const std::filesystem::path dir = std::filesystem::path(OMNI3D_BINARY_DIR) / "test_out" / suite /
+                                    ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // The folder of the cli_stereo fixture's inputs (make_inputs.sh): r/ (three rendered pairs of a
 // 512 x 512 rig), rig_512.yaml, poses_3.yaml, calib_512.yaml, RIG_fixture.yaml.
 inline const std::filesystem::path& cli_stereo_inputs() {

@@ -34,10 +34,7 @@ class CliBadInput : public ::testing::Test {
   static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 
   void SetUp() override {
-    dir_ = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_bad_input" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_support::fresh_test_folder("cli_bad_input");
   }
 
   CliResult omni3d(const std::string& args) const { return test_support::run_omni3d(dir_, args); }

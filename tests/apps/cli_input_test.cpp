@@ -41,10 +41,7 @@ class CliInput : public ::testing::Test {
   static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 
   void SetUp() override {
-    dir_ = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_input" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_support::fresh_test_folder("cli_input");
   }
 
   CliResult omni3d(const std::string& args, const std::string& prefix = "") const {
@@ -181,8 +178,9 @@ TEST_F(CliInput, FlagErrorsReadAsOmni3dErrors) {
   }
 }
 
-// A PNG cut short, or with its compressed data damaged, is one error line: libpng's own
-// "libpng error: ..." (printed after OpenImageIO's handler returns) does not reach the terminal.
+// A PNG cut short, or with its compressed data damaged, is one error line: the chunks' lengths and
+// CRCs are checked before libpng sees the file, so its own "libpng error: ..." (printed after
+// OpenImageIO's handler returns) does not reach the terminal.
 TEST_F(CliInput, ADamagedPngIsOneErrorWithoutLibpngLines) {
   const std::string png = test_support::read_text(frame(0, "low"));
   std::string damaged = png;
@@ -191,7 +189,7 @@ TEST_F(CliInput, ADamagedPngIsOneErrorWithoutLibpngLines) {
        {write("cut.png", png.substr(0, png.size() / 2)), write("damaged.png", damaged)}) {
     expect_refused("epipolar --rig " + rig() + " --low " + file + " --high " + frame(0, "high") +
                        " --pixels 300,200 --out e",
-                   file + ": cannot ");  // one line: no "libpng error: ..." before it
+                   file + ": cannot read image: the PNG ");  // no "libpng error: ..." first
   }
 }
 

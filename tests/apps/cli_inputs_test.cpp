@@ -57,9 +57,7 @@ class CliInputs : public ::testing::Test {
   // A fresh folder holding in/: the fixture's render r/, its rig, poses and calibrations, a copy
   // of the scene, a scenario naming them, two files standing for camera devices, the marker.
   void SetUp() override {
-    dir_ = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_inputs" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
+    dir_ = test_support::fresh_test_folder("cli_inputs");
     fs::create_directories(dir_ / "in");
     const fs::path& fixture = test_support::cli_stereo_inputs();
     fs::copy(fixture / "r", dir_ / "in" / "r", fs::copy_options::recursive);

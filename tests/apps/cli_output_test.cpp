@@ -46,9 +46,7 @@ class CliOutput : public ::testing::Test {
 
   // Each test works in a fresh folder holding a file `a` and a folder `s` with a file in it.
   void SetUp() override {
-    dir_ = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_output" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
+    dir_ = test_support::fresh_test_folder("cli_output");
     fs::create_directories(dir_ / "s");
     std::ofstream(dir_ / "a") << "user data\n";
     std::ofstream(dir_ / "s" / "notes.txt") << "user data\n";

@@ -59,10 +59,7 @@ class CliProgress : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
   void SetUp() override {
-    dir_ = fs::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_progress" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_support::fresh_test_folder("cli_progress");
   }
   // `omni3d ARGS` on a pseudo-terminal (script -q -c), what the terminal showed.
   std::string on_terminal(const std::string& args) const {

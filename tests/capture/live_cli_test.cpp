@@ -203,8 +203,9 @@ TEST(LiveSlam, AnUnplugMidStreamKeepsTheOutputsAndTheRecording) {
   EXPECT_TRUE(fs::exists(work_dir() / name / "live" / "trajectory.tum"));
 }
 
-// SIGTERM ends a live run cleanly: the outputs are written, exit 0. The synthetic frames come at
-// 15 fps, faster than the tracker: every pair is recorded, and each was tracked or dropped.
+// SIGTERM ends a live run cleanly: the outputs are written. The synthetic frames come at 15 fps,
+// faster than the tracker: every pair is recorded, and each was tracked or dropped. They hold no
+// features, so no pose is tracked: exit 3, a failed estimation (docs/bad_input.md), not a crash.
 TEST(LiveSlam, SigtermStopsCleanlyAndEveryPairIsTrackedOrCountedAsDropped) {
   const std::string name = out_dir();
   fs::create_directories(work_dir() / name);
@@ -221,8 +222,9 @@ TEST(LiveSlam, SigtermStopsCleanlyAndEveryPairIsTrackedOrCountedAsDropped) {
   const int status = std::system(command.c_str());
   const std::string out = read_text_file(work_dir() / name / "out.txt");
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 3) << out;
   EXPECT_NE(out.find("capture stopped by signal"), std::string::npos) << out;
+  EXPECT_NE(out.find("no frame was tracked"), std::string::npos) << out;
   const nlohmann::json live = summary_of(work_dir() / name / "live")["live"];
   const size_t recorded = read_sequence(work_dir() / name / "rec").frames.size();
   EXPECT_GE(recorded, 8u);

@@ -96,6 +96,23 @@ TEST(ReadImage, APngChunkLargerThanTheFileIsRefusedBeforeAllocation) {
   fs::remove_all(dir);
 }
 
+// Issue 22: a PNG whose data was damaged (one flipped byte in a chunk) is refused before libpng
+// reads it, by the chunk's CRC, naming the chunk; the intact file still reads.
+TEST(ReadImage, APngChunkWhoseCrcDoesNotMatchIsRefusedNamingTheChunk) {
+  const fs::path dir = scratch_dir("image_png_crc");
+  write_image(dir / "ok.png", gradient(), ImageBits::k8);
+  std::string png = read_text_file(dir / "ok.png");
+  png[png.find("IDAT") + 6] ^= '\x01';
+  const fs::path file = dir / "damaged.png";
+  write_file_atomic(file, png);
+  EXPECT_EQ(input_error_of([&] { read_image(file); }),
+            file.string() +
+                ": cannot read image: the PNG chunk 'IDAT' is damaged (its CRC does not match its "
+                "data)");
+  EXPECT_EQ(read_image(dir / "ok.png").size(), cv::Size(8, 6));
+  fs::remove_all(dir);
+}
+
 // Issue 22: a folder of images (calibrate --images DIR) stands for every format that a file named
 // one by one would be read as.
 TEST(ImageFileName, EveryFormatReadIsAnImageName) {
