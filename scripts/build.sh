@@ -1,9 +1,29 @@
 #!/usr/bin/env bash
-# Configures and builds omni3d in build/ (Release). OMNI3D_WERROR=ON makes warnings errors; when it
-# is unset the previous setting stays, so the test and reproduce commands share one build.
+# Configures and builds omni3d in build/ (Release, Ninja). `build.sh main` builds only the omni3d
+# command line (what scripts/reproduce.sh runs); a first configure of build/ then leaves the tests
+# and benchmarks out, so that it needs none of their packages. `build.sh all` (the default, what
+# scripts/test.sh runs) configures them in and builds every target. The two share build/: the
+# libraries and omni3d are built once, and `main` after `all` keeps the tests configured (and
+# rebuilds nothing). OMNI3D_WERROR=ON makes warnings errors; when it is unset the previous
+# setting stays.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+what=${1:-all}
 args=(-S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release)
 if [ -n "${OMNI3D_WERROR:-}" ]; then args+=(-DOMNI3D_WERROR="${OMNI3D_WERROR}"); fi
+case "$what" in
+  main)
+    [ -f build/CMakeCache.txt ] || args+=(-DOMNI3D_BUILD_TESTS=OFF -DOMNI3D_BUILD_BENCH=OFF)
+    targets=(--target omni3d)
+    ;;
+  all)
+    args+=(-DOMNI3D_BUILD_TESTS=ON -DOMNI3D_BUILD_BENCH=ON)
+    targets=()
+    ;;
+  *)
+    echo "usage: build.sh [main|all]" >&2
+    exit 2
+    ;;
+esac
 cmake "${args[@]}" >/dev/null
-cmake --build build -j "$(nproc)"
+cmake --build build -j "$(nproc)" "${targets[@]}"

@@ -18,6 +18,7 @@ if(OMNI3D_BUILD_BENCH)
 endif()
 add_subdirectory(fuzz)
 add_subdirectory(slam)
+add_subdirectory(walkthrough)
 # Every GoogleTest binary and the fuzz replayer (what scripts/sanitize.sh builds and runs).
 get_property(omni3d_test_targets GLOBAL PROPERTY OMNI3D_TEST_TARGETS)
 add_custom_target(omni3d_unit_tests DEPENDS ${omni3d_test_targets})

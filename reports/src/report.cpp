@@ -17,7 +17,16 @@ struct Block {
   std::vector<std::vector<std::string>> rows;
   std::string note;   // under a table or a figure
   std::string image;  // figures: the PNG, relative to the report
+  std::string link;   // headings: the heading links there
+  // Tables: row i's cell in link_column links to row_links[i] (when row_links is not empty).
+  std::vector<std::string> row_links;
+  size_t link_column = 0;
 };
+
+// A table cell's link ("" when none).
+std::string cell_link(const Block& b, size_t row, size_t column) {
+  return column == b.link_column && row < b.row_links.size() ? b.row_links[row] : "";
+}
 
 Block heading(int level, std::string text) {
   Block b;
@@ -228,7 +237,8 @@ std::string render_markdown(const std::vector<Block>& blocks) {
   std::string out;
   for (const Block& b : blocks) {
     if (b.kind == Block::kHeading) {
-      out += std::string(b.level, '#') + " " + b.text + "\n\n";
+      const std::string text = b.link.empty() ? b.text : "[" + b.text + "](" + b.link + ")";
+      out += std::string(b.level, '#') + " " + text + "\n\n";
     } else if (b.kind == Block::kParagraph) {
       out += b.text + "\n\n";
     } else if (b.kind == Block::kFigure) {
@@ -239,23 +249,31 @@ std::string render_markdown(const std::vector<Block>& blocks) {
       size_t width = b.columns.size();
       for (const auto& row : b.rows) width = std::max(width, row.size());
       if (width == 0) continue;
-      auto line = [&](const std::vector<std::string>& cells) {
+      auto line = [&](const std::vector<std::string>& cells, size_t row) {
         out += "|";
         for (size_t i = 0; i < width; ++i) {
-          out += " " + escape_markdown_cell(i < cells.size() ? cells[i] : "") + " |";
+          const std::string cell = escape_markdown_cell(i < cells.size() ? cells[i] : "");
+          const std::string link = cell_link(b, row, i);
+          out += " " + (link.empty() ? cell : "[" + cell + "](" + link + ")") + " |";
         }
         out += "\n";
       };
-      line(b.columns);
+      line(b.columns, b.rows.size());
       out += "|";
       for (size_t i = 0; i < width; ++i) out += i == 0 ? " --- |" : " ---: |";
       out += "\n";
-      for (const auto& row : b.rows) line(row);
+      for (size_t r = 0; r < b.rows.size(); ++r) line(b.rows[r], r);
       out += "\n";
       if (!b.note.empty()) out += b.note + "\n\n";
     }
   }
   return out;
+}
+
+// Escaped text, inside <a href> when there is a link.
+std::string linked_html(const std::string& text, const std::string& link) {
+  if (link.empty()) return escape_markup(text);
+  return "<a href=\"" + escape_markup(link) + "\">" + escape_markup(text) + "</a>";
 }
 
 std::string render_html(const std::vector<Block>& blocks, const std::string& title) {
@@ -271,7 +289,7 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
   for (const Block& b : blocks) {
     if (b.kind == Block::kHeading) {
       const std::string tag = "h" + std::to_string(std::min(b.level, 6));
-      out.append("<").append(tag).append(">").append(escape_markup(b.text));
+      out.append("<").append(tag).append(">").append(linked_html(b.text, b.link));
       out.append("</").append(tag).append(">\n");
     } else if (b.kind == Block::kParagraph) {
       out += "<p>" + escape_markup(b.text) + "</p>\n";
@@ -285,9 +303,11 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
       out += "<tr>";
       for (const auto& c : b.columns) out += "<th>" + escape_markup(c) + "</th>";
       out += "</tr>\n";
-      for (const auto& row : b.rows) {
+      for (size_t r = 0; r < b.rows.size(); ++r) {
         out += "<tr>";
-        for (const auto& c : row) out += "<td>" + escape_markup(c) + "</td>";
+        for (size_t i = 0; i < b.rows[r].size(); ++i) {
+          out += "<td>" + linked_html(b.rows[r][i], cell_link(b, r, i)) + "</td>";
+        }
         out += "</tr>\n";
       }
       out += "</table>\n";
@@ -336,6 +356,62 @@ std::string markdown_combined(const std::vector<json>& metrics, const std::strin
 
 std::string html_combined(const std::vector<json>& metrics, const std::string& title) {
   return render_html(combined_blocks(metrics, title), title);
+}
+
+namespace {
+// "3 of 4 passed, 1 FAILED", "2 of 2 passed" or "not run".
+std::string checks_summary(const json& metrics) {
+  if (!metrics.contains("checks")) return "not run";
+  size_t passed = 0;
+  for (const json& c : metrics["checks"]) passed += c.value("passed", false) ? 1 : 0;
+  const size_t failed = metrics["checks"].size() - passed;
+  return std::to_string(passed) + " of " + std::to_string(metrics["checks"].size()) + " passed" +
+         (failed > 0 ? ", " + std::to_string(failed) + " FAILED" : "");
+}
+
+// What the front page says first: how many scenarios and checks, and how many of these passed.
+std::string run_summary(const std::vector<json>& metrics) {
+  size_t checks = 0, passed = 0;
+  bool any = false;
+  for (const json& m : metrics) {
+    if (!m.contains("checks")) continue;
+    any = true;
+    for (const json& c : m["checks"]) {
+      ++checks;
+      passed += c.value("passed", false) ? 1 : 0;
+    }
+  }
+  std::string text =
+      std::to_string(metrics.size()) + (metrics.size() == 1 ? " scenario; " : " scenarios; ");
+  if (!any) return text + "no checks were run (omni3d run --check runs them).";
+  text += std::to_string(passed) + " of " + std::to_string(checks) + " checks passed";
+  return text + (passed < checks ? " (" + std::to_string(checks - passed) + " failed)." : ".");
+}
+
+Block contents_block(const std::vector<json>& metrics) {
+  Block b;
+  b.kind = Block::kTable;
+  b.text = "Scenarios";
+  b.columns = {"scenario", "description", "checks"};
+  for (const json& m : metrics) {
+    const std::string name = string_or(m, "scenario", "?");
+    b.rows.push_back({name, string_or(m, "description", ""), checks_summary(m)});
+    b.row_links.push_back(name + "/report.html");
+  }
+  return b;
+}
+}  // namespace
+
+std::string html_index(const std::vector<json>& metrics, const std::string& title) {
+  std::vector<Block> blocks{heading(1, title), paragraph(run_summary(metrics)),
+                            contents_block(metrics)};
+  for (const json& m : metrics) {
+    const size_t first = blocks.size();
+    const std::string name = string_or(m, "scenario", "?");
+    scenario_blocks(m, 2, true, name + "/", &blocks);
+    blocks[first].link = name + "/report.html";  // the scenario's heading
+  }
+  return render_html(blocks, title);
 }
 
 }  // namespace omni3d::reports

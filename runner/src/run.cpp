@@ -460,6 +460,7 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
     write_file_atomic(options.out_dir / "report.md",
                       reports::markdown_combined(all_metrics, title));
     write_file_atomic(options.out_dir / "report.html", reports::html_combined(all_metrics, title));
+    write_file_atomic(options.out_dir / "index.html", reports::html_index(all_metrics, title));
     if (options.check) write_file_atomic(options.out_dir / "junit.xml", junit_xml(all_metrics));
   }
   return summary;

@@ -9,6 +9,9 @@
 //                                 frames: pixel (x, y) of frame k is (k + x + 2y) mod 256, 32
 //                                 a cycle. Frame k of the cycle is shown at the k-th tick of the
 //                                 frame period on CLOCK_MONOTONIC, whatever the device.
+//   OMNI3D_EMU_FROM_START=1      the cycle starts at the first STREAMON of the process (one tick
+//                                 for every device): a capture that starts its devices together
+//                                 sees frame 0 (or 1) first, not wherever the clock is.
 //   OMNI3D_EMU_SIZES=WxH,...     sizes offered (default 640x480,1280x1024)
 //   OMNI3D_EMU_FPS=30,15         frame rates offered (default 30,15)
 //   OMNI3D_EMU<N>_OFFSET_US=U    time stamp offset from the frame grid (a skew between devices)
@@ -109,6 +112,8 @@ struct Device {
 
 std::mutex g_mutex;
 std::map<int, std::unique_ptr<Device>> g_devices;  // by fd
+// With OMNI3D_EMU_FROM_START: the grid time of the first STREAMON, frame 0 of every cycle.
+std::int64_t g_cycle_start_ns = -1;
 
 int emulated_index(const char* path) {
   const char* prefix = "/dev/video-emu";
@@ -200,7 +205,8 @@ void advance(Device& d, std::int64_t now) {
     Buffer& b = d.buffers[d.queued.front()];
     // Which frame of the cycle is shown follows the clock, not the device: two devices show the
     // same source frame at the same time, like two cameras filming one scene.
-    const std::int64_t tick = (d.t0 - d.offset_ns) / d.period() + k;
+    const std::int64_t start = g_cycle_start_ns < 0 ? 0 : g_cycle_start_ns / d.period();
+    const std::int64_t tick = (d.t0 - d.offset_ns) / d.period() + k - start;
     const std::vector<unsigned char>& frame =
         d.encoded[static_cast<size_t>(tick) % d.encoded.size()];
     std::memcpy(b.start, frame.data(), std::min(frame.size(), b.length));
@@ -277,6 +283,8 @@ int stream_on(Device& d) {
   prepare_frames(d);
   const std::int64_t p = d.period();
   d.t0 = (now_ns() / p + 1) * p + d.offset_ns;  // the grid of the frame period: a fixed skew
+  if (g_cycle_start_ns < 0 && env("OMNI3D_EMU_FROM_START") == "1")
+    g_cycle_start_ns = d.t0 - d.offset_ns;
   d.next_frame = 0;
   d.streaming = true;
   return 0;

@@ -69,3 +69,11 @@ set_tests_properties(e2e.slurm_sweep PROPERTIES TIMEOUT 120 LABELS slurm SKIP_RE
 # of each pair decided by the pairs' agreement; baseline error <= 0.01 % as with odd boards.
 omni3d_scenario_test(table3_relpose_render_8x6 scenarios/paper/table3_relpose_render_8x6.yaml TIMEOUT 300)
 omni3d_scenario_test(table3_relpose_render_9x7 scenarios/paper/table3_relpose_render_9x7.yaml TIMEOUT 300)
+# Several scenarios into one --out (as scripts/reproduce.sh runs scenarios/paper): the front page
+# index.html, which the browser tests load (fixture paper_index, tests/reports).
+add_test(NAME e2e.paper_index
+         COMMAND omni3d run ${CMAKE_SOURCE_DIR}/scenarios/paper/table3_relpose.yaml
+                 ${CMAKE_SOURCE_DIR}/scenarios/paper/table5_triangulation.yaml
+                 --out ${CMAKE_BINARY_DIR}/e2e_out/paper_index --check --threads 1)
+set_tests_properties(e2e.paper_index PROPERTIES TIMEOUT 300
+                     FIXTURES_SETUP "e2e_reports;paper_index")

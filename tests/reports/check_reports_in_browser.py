@@ -3,12 +3,13 @@
 
     check_reports_in_browser.py [--screenshots DIR] [--chromium PATH] REPORT.html|DIR ...
 
-A directory stands for every report.html below it. For each report: a console error, an
-uncaught exception or a failed load (Chromium logs a missing image as an error) fails; so does
-an <img> that did not load, a <figure> without a loaded image, or an image whose pixels are all
-one colour (an empty figure). A full-page screenshot is kept per report (DIR/<name>.png, the
-report's folder names joined by '_'). Chromium is driven over --remote-debugging-pipe with the
-DevTools protocol, so nothing beyond Debian's chromium and Python's standard library is needed.
+A directory stands for every report.html and index.html (a run's front page) below it. For each
+report: a console error, an uncaught exception or a failed load (Chromium logs a missing image as
+an error) fails; so does an <img> that did not load, a <figure> without a loaded image, an image
+whose pixels are all one colour (an empty figure), or a link to a file that does not exist. A
+full-page screenshot is kept per report (DIR/<name>.png, the report's folder names joined by '_',
+then _index for a front page). Chromium is driven over --remote-debugging-pipe with the DevTools
+protocol, so nothing beyond Debian's chromium and Python's standard library is needed.
 Exit status: 0 all reports fine, 1 some report failed (each problem printed), 2 bad usage.
 """
 import argparse
@@ -19,6 +20,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import urllib.parse
 
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -57,6 +59,7 @@ PAGE_CHECK = r"""
                                                    figure.textContent.slice(0, 80));
   }
   return JSON.stringify({problems: problems, images: images.length,
+                         links: Array.from(document.links).map(a => a.href),
                          figures: document.querySelectorAll('figure').length,
                          title: document.title});
 })()
@@ -133,6 +136,16 @@ class DevTools:
         os.close(self.from_child)
 
 
+def link_problems(links):
+    """Links to local files (a front page's links to the scenarios' reports) that do not exist."""
+    out = []
+    for link in links:
+        url = urllib.parse.urlparse(link)
+        if url.scheme == "file" and not os.path.exists(urllib.parse.unquote(url.path)):
+            out.append("link to a missing file: " + urllib.parse.unquote(url.path))
+    return out
+
+
 def event_problems(events):
     out = []
     for e in events:
@@ -175,7 +188,8 @@ class Browser:
                                session=self.session)
         with open(screenshot, "wb") as f:
             f.write(base64.b64decode(shot["data"]))
-        return event_problems(self.tools.events) + state["problems"], state
+        problems = event_problems(self.tools.events) + state["problems"]
+        return problems + link_problems(state["links"]), state
 
     def close(self):
         self.tools.close()
@@ -187,8 +201,9 @@ def reports_in(paths):
     for path in paths:
         if os.path.isdir(path):
             for root, _, files in sorted(os.walk(path)):
-                if "report.html" in files and ".staging" not in root:
-                    found.append(os.path.join(root, "report.html"))
+                for page in ("index.html", "report.html"):
+                    if page in files and ".staging" not in root:
+                        found.append(os.path.join(root, page))
         else:
             found.append(path)
     return sorted(found)
@@ -212,6 +227,8 @@ def main():
     try:
         for report in reports:
             name = "_".join(os.path.dirname(os.path.abspath(report)).split(os.sep)[-2:])
+            if os.path.basename(report) != "report.html":  # a front page beside its report
+                name += "_" + os.path.splitext(os.path.basename(report))[0]
             screenshot = os.path.join(args.screenshots, name + ".png")
             problems, state = ["no such file"], {}
             if os.path.isfile(report):

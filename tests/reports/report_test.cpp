@@ -113,5 +113,45 @@ TEST(Combined, ScenariosInOrder) {
   EXPECT_NE(html_combined({second}, "Paper").find("<h2>Scenario table2</h2>"), std::string::npos);
 }
 
+// The front page of a run of several scenarios: a contents table linking each scenario's report
+// with its checks, then every table (the paper's value beside ours) and every check.
+TEST(Index, EveryTableEveryCheckAndALinkToEachReport) {
+  json second = example_metrics(true);
+  second["scenario"] = "table<2>";
+  second["stages"]["calib"]["tables"][0]["title"] = "Table 2";
+  const std::string html = html_index({example_metrics(false), second}, "The paper");
+  EXPECT_NE(html.find("<h1>The paper</h1>"), std::string::npos) << html;
+  EXPECT_NE(html.find("2 scenarios; 1 of 2 checks passed (1 failed)."), std::string::npos) << html;
+  // The contents: one row per scenario, in the run's order, each linking its report.
+  const size_t first = html.find("<td><a href=\"table1/report.html\">table1</a></td>");
+  const size_t second_row =
+      html.find("<td><a href=\"table&lt;2&gt;/report.html\">table&lt;2&gt;</a></td>");
+  ASSERT_NE(first, std::string::npos) << html;
+  ASSERT_NE(second_row, std::string::npos) << html;
+  EXPECT_LT(first, second_row);
+  EXPECT_NE(html.find("<td>not run</td>"), std::string::npos) << html;  // table1 ran no checks
+  EXPECT_NE(html.find("<td>1 of 2 passed, 1 FAILED</td>"), std::string::npos) << html;
+  // Each scenario's tables with the paper's figure beside ours, and its checks.
+  EXPECT_NE(html.find("<caption>Table 1</caption>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<caption>Table 2</caption>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>Mean error (px)</td><td>0.24</td><td>0.23457</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>calib.std_px</td><td>&lt;= 0.2</td><td>missing</td><td>FAIL</td>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<h2><a href=\"table1/report.html\">Scenario table1</a></h2>"),
+            std::string::npos)
+      << html;
+  // Tables only: the metric listings and the figures stay in the scenarios' reports.
+  EXPECT_EQ(html.find("calib.nested.n"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+}
+
+TEST(Index, SaysWhenNoCheckRan) {
+  const std::string html = html_index({example_metrics(false)}, "Paper");
+  EXPECT_NE(html.find("1 scenario; no checks were run (omni3d run --check runs them)."),
+            std::string::npos)
+      << html;
+}
+
 }  // namespace
 }  // namespace omni3d::reports

@@ -12,6 +12,7 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/reports/report.h"
 #include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
 
@@ -640,10 +641,16 @@ TEST_F(RunnerTest, CliDirectoryRunsEveryScenarioAndPrintsTables) {
   EXPECT_EQ(run_cli("run " + (dir_ / "scenarios").string() + " --out " + (dir_ / "out").string() +
                     " --check --print"),
             0);
-  for (const char* f :
-       {"demo/metrics.json", "demo2/metrics.json", "report.md", "report.html", "junit.xml"}) {
+  for (const char* f : {"demo/metrics.json", "demo2/metrics.json", "report.md", "report.html",
+                        "junit.xml", "index.html"}) {
     EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
   }
+  // The front page is written from the metrics.json files alone.
+  std::vector<nlohmann::json> written;
+  for (const char* s : {"demo", "demo2"}) {
+    written.push_back(nlohmann::json::parse(read_text_file(dir_ / "out" / s / "metrics.json")));
+  }
+  EXPECT_EQ(read_text_file(dir_ / "out/index.html"), reports::html_index(written, "omni3d report"));
   const std::string combined = read_text_file(dir_ / "out/report.md");
   EXPECT_LT(combined.find("Scenario demo\n"), combined.find("Scenario demo2\n"));
   const std::string printed = read_text_file(dir_ / "stdout.txt");

@@ -27,5 +27,9 @@ std::string markdown_combined(const std::vector<nlohmann::json>& metrics, const 
 std::string html_combined(const std::vector<nlohmann::json>& metrics, const std::string& title);
 // Only the tables (and the checks) of one scenario, as Markdown: what `omni3d run --print` shows.
 std::string markdown_tables(const nlohmann::json& metrics);
+// The front page of a run of several scenarios (index.html): how many checks passed, a contents
+// table linking each scenario's report (<scenario>/report.html) with its checks, then each
+// scenario's tables (the paper's values beside ours) and checks, in the given order.
+std::string html_index(const std::vector<nlohmann::json>& metrics, const std::string& title);
 
 }  // namespace omni3d::reports

@@ -14,7 +14,8 @@
 //                       "stages": {name: stage result}, "checks" (with --check)}; same bytes for
 //                       the same scenario and seed
 //   report.md, report.html, junit.xml (with --check)
-// With several scenarios also out_dir/report.md, report.html (and junit.xml with --check).
+// With several scenarios also out_dir/report.md, report.html (and junit.xml with --check), and
+// out_dir/index.html, the front page: every table and check, linking each scenario's report.
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
