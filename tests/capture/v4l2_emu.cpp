@@ -9,9 +9,9 @@
 //                                 frames: pixel (x, y) of frame k is (k + x + 2y) mod 256, 32
 //                                 a cycle. Frame k of the cycle is shown at the k-th tick of the
 //                                 frame period on CLOCK_MONOTONIC, whatever the device.
-//   OMNI3D_EMU_FROM_START=1      the cycle starts at the first STREAMON of the process (one tick
-//                                 for every device): a capture that starts its devices together
-//                                 sees frame 0 (or 1) first, not wherever the clock is.
+//   OMNI3D_EMU_FROM_START=1      the cycle starts at the first tick of the latest STREAMON of the
+//                                 process (every device alike): a capture, which pairs frames
+//                                 from when both of its devices stream, starts at frame 0.
 //   OMNI3D_EMU_SIZES=WxH,...     sizes offered (default 640x480,1280x1024)
 //   OMNI3D_EMU_FPS=30,15         frame rates offered (default 30,15)
 //   OMNI3D_EMU<N>_OFFSET_US=U    time stamp offset from the frame grid (a skew between devices)
@@ -112,7 +112,7 @@ struct Device {
 
 std::mutex g_mutex;
 std::map<int, std::unique_ptr<Device>> g_devices;  // by fd
-// With OMNI3D_EMU_FROM_START: the grid time of the first STREAMON, frame 0 of every cycle.
+// With OMNI3D_EMU_FROM_START: the first grid time of the latest STREAMON, frame 0 of every cycle.
 std::int64_t g_cycle_start_ns = -1;
 
 int emulated_index(const char* path) {
@@ -283,8 +283,7 @@ int stream_on(Device& d) {
   prepare_frames(d);
   const std::int64_t p = d.period();
   d.t0 = (now_ns() / p + 1) * p + d.offset_ns;  // the grid of the frame period: a fixed skew
-  if (g_cycle_start_ns < 0 && env("OMNI3D_EMU_FROM_START") == "1")
-    g_cycle_start_ns = d.t0 - d.offset_ns;
+  if (env("OMNI3D_EMU_FROM_START") == "1") g_cycle_start_ns = d.t0 - d.offset_ns;
   d.next_frame = 0;
   d.streaming = true;
   return 0;

@@ -206,7 +206,7 @@ def reports_in(paths):
                         found.append(os.path.join(root, page))
         else:
             found.append(path)
-    return sorted(found)
+    return sorted(set(os.path.abspath(f) for f in found))
 
 
 def main():

@@ -37,7 +37,7 @@ import matplotlib.image
 USER_VARIABLES = {"LOW": "/dev/video-emu0", "HIGH": "/dev/video-emu1",
                   "STREAM": "--size 512x512 --fps 15 --format GREY",
                   "BOARD_PAIRS": "3", "DRIVE_PAIRS": "5"}
-DRIVE_FRAMES = 8  # rendered; the capture of DRIVE_PAIRS from frame 0 or 1 never wraps round
+DRIVE_FRAMES = 6  # rendered: one more than DRIVE_PAIRS, so that the capture never wraps round
 TRUE_BASELINE_M = 0.10  # tests/apps/data/rig_512.yaml
 MAX_DISTANCE_ERROR = 0.10  # the score against truth (the paper's SLAM: about 12 %)
 MAX_BASELINE_ERROR = 0.01
@@ -189,6 +189,8 @@ def main():
     for flag in ("--omni3d", "--emu", "--fixture", "--work", "--source"):
         parser.add_argument(flag, required=True)
     args = parser.parse_args()
+    for name in ("omni3d", "emu", "fixture", "work", "source"):
+        setattr(args, name, os.path.abspath(getattr(args, name)))
     steps = parse_steps(args.doc)
     if not any("omni3d slam" in s["run"] for s in steps):
         print("FAIL: %s marks no `omni3d slam` step" % args.doc)
