@@ -392,10 +392,10 @@ Block contents_block(const std::vector<json>& metrics) {
   Block b;
   b.kind = Block::kTable;
   b.text = "Scenarios";
-  b.columns = {"scenario", "description", "checks"};
+  b.columns = {"scenario", "checks"};  // the descriptions are in the reports it links
   for (const json& m : metrics) {
     const std::string name = string_or(m, "scenario", "?");
-    b.rows.push_back({name, string_or(m, "description", ""), checks_summary(m)});
+    b.rows.push_back({name, checks_summary(m)});
     b.row_links.push_back(name + "/report.html");
   }
   return b;

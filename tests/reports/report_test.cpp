@@ -129,8 +129,8 @@ TEST(Index, EveryTableEveryCheckAndALinkToEachReport) {
   ASSERT_NE(first, std::string::npos) << html;
   ASSERT_NE(second_row, std::string::npos) << html;
   EXPECT_LT(first, second_row);
-  EXPECT_NE(html.find("<td>not run</td>"), std::string::npos) << html;  // table1 ran no checks
-  EXPECT_NE(html.find("<td>1 of 2 passed, 1 FAILED</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("table1</a></td><td>not run</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("&gt;</a></td><td>1 of 2 passed, 1 FAILED</td>"), std::string::npos) << html;
   // Each scenario's tables with the paper's figure beside ours, and its checks.
   EXPECT_NE(html.find("<caption>Table 1</caption>"), std::string::npos) << html;
   EXPECT_NE(html.find("<caption>Table 2</caption>"), std::string::npos) << html;
