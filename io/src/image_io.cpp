@@ -12,8 +12,8 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <opencv2/core.hpp>
 #include <zlib.h>
+#include <opencv2/core.hpp>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"

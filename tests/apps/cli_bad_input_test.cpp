@@ -33,9 +33,7 @@ class CliBadInput : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
 
-  void SetUp() override {
-    dir_ = test_support::fresh_test_folder("cli_bad_input");
-  }
+  void SetUp() override { dir_ = test_support::fresh_test_folder("cli_bad_input"); }
 
   CliResult omni3d(const std::string& args) const { return test_support::run_omni3d(dir_, args); }
 

@@ -58,9 +58,7 @@ std::vector<Command> commands(const fs::path& dir) {
 class CliProgress : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { test_support::make_cli_stereo_inputs(); }
-  void SetUp() override {
-    dir_ = test_support::fresh_test_folder("cli_progress");
-  }
+  void SetUp() override { dir_ = test_support::fresh_test_folder("cli_progress"); }
   // `omni3d ARGS` on a pseudo-terminal (script -q -c), what the terminal showed.
   std::string on_terminal(const std::string& args) const {
     const fs::path shown = dir_ / "terminal.txt";
