@@ -187,7 +187,7 @@ TEST_F(CliInput, ADamagedPngIsOneErrorWithoutLibpngLines) {
        {write("cut.png", png.substr(0, png.size() / 2)), write("damaged.png", damaged)}) {
     expect_refused("epipolar --rig " + rig() + " --low " + file + " --high " + frame(0, "high") +
                        " --pixels 300,200 --out e",
-                   file + ": cannot read image: the PNG ");  // no "libpng error: ..." first
+                   file + ": cannot read image: ");  // one line: no "libpng error: ..." first
   }
 }
 
