@@ -26,6 +26,11 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 # minutes, the same code paths as the tests that run, killed) run in the Release suite. The one
 # end-to-end scenario that runs is mirror_fidelity. cli_stereo.inputs (the small render the
 # command-line tests share, ~15 s) runs: without it ctest skips the tests that need it.
-SLOW='^e2e[.]|^CliStereo[.]|^report[.]browser_e2e_reports$|KillTest[.]|^KillCapture[.]|^Sequence[.]AKill'
+# Also left out: the browser checks (Chromium loads reports; no omni3d code runs), the walkthrough
+# (a render and a SLAM run as e2e's), the calibration reports' command lines (CliStereo's
+# stereo-calibrate) and the output-against-input property test (72 runs of the command line; the
+# other CliInputs cases run).
+SLOW='^e2e[.]|^CliStereo[.]|^report[.]browser_|KillTest[.]|^KillCapture[.]|^Sequence[.]AKill'
+SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyCommand'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'
