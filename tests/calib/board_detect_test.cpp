@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "omni3d/calib/detect_images.h"
 #include "omni3d/image/mirror_circle.h"
+#include "omni3d/io/error.h"
+#include "omni3d/io/limits.h"
 #include "synthetic.h"
 #include "synthetic_image.h"
 
@@ -110,6 +113,23 @@ TEST(BoardDetect, ManualModeRefinesTheGridFromFourOuterCorners) {
   const BoardDetection d = BoardDetector(kBoard, {}).from_outer_corners(s.image, approx, outer);
   ASSERT_TRUE(d.found) << d.reason;
   EXPECT_LT(mean_error(d.corners_px, s.truth), 0.15);
+}
+
+// Issue 22: one 8192 x 8192 image (inside the pixel limit of reading) ran the detector out of
+// memory; a board is searched for in at most limits::kMaxBoardSearchPixels, refused by name
+// before the search (a size check: no image of that size is made here).
+TEST(BoardSearchLimit, AnImageAboveTheSearchLimitIsRefusedBeforeTheSearch) {
+  const BoardSpec board{9, 6, 0.04};
+  EXPECT_NO_THROW(check_board_fits(board, cv::Size(4096, 4096), "a.png"));
+  try {
+    check_board_fits(board, cv::Size(8192, 8192), "big.png");
+    FAIL() << "an 8192 x 8192 image was accepted for the board search";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pixels searched for a board"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(check_board_fits(board, cv::Size(4097, 4096), "a.png"), InputError);
 }
 
 }  // namespace

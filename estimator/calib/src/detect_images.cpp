@@ -34,6 +34,8 @@ void check_same_image_size(const std::vector<std::filesystem::path>& files,
 
 void check_board_fits(const BoardSpec& board, const cv::Size& image_size,
                       const std::filesystem::path& file) {
+  check_limit(static_cast<std::int64_t>(image_size.area()), limits::kMaxBoardSearchPixels,
+              file.string(), 0, "image size (pixels searched for a board)");
   const int squares = std::max(board.cols, board.rows) + 1;
   const int side = std::max(image_size.width, image_size.height);
   if (squares * limits::kMinPixelsPerSquare > side) {

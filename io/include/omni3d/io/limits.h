@@ -24,6 +24,10 @@ inline constexpr int kMaxJsonDepth = 64;
 // Images read or rendered: each side and the pixel count.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::int64_t kMaxImagePixels = 8192ll * 8192;
+// Images searched for a board (calibrate, stereo-calibrate): the detector's peak memory on the
+// worst content (uniform noise, measured with /usr/bin/time -v, one thread) is 3.8 GB at 4096^2
+// and past 8.8 GB at 8192^2, so a board is searched for in images of at most 4096^2 pixels.
+inline constexpr std::int64_t kMaxBoardSearchPixels = 4096ll * 4096;
 // Rendering: n x n samples per pixel; the sigma of the Gaussian blur of a render, pixels.
 inline constexpr int kMaxSamplesPerAxis = 64;
 inline constexpr double kMaxBlurSigmaPx = 50;

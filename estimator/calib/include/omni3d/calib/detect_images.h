@@ -25,7 +25,8 @@ void for_each_image_in_parallel(size_t count, int threads, const std::function<v
 // The checks every set of calibration images gets before any board is searched for, each an
 // InputError naming the file: at most limits::kMaxViews images; all of one size (the first
 // image's; `sizes` may hold the first images only, as they are read); a board whose squares would
-// be smaller than limits::kMinPixelsPerSquare even if it filled the image cannot be found in it.
+// be smaller than limits::kMinPixelsPerSquare even if it filled the image cannot be found in it;
+// a board is searched for in images of at most limits::kMaxBoardSearchPixels.
 void check_view_count(size_t count, const std::string& flag);
 void check_same_image_size(const std::vector<std::filesystem::path>& files,
                            const std::vector<cv::Size>& sizes);
