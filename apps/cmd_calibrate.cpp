@@ -83,8 +83,7 @@ std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
 
 CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
   if (args.images.empty() + args.corners.empty() + args.sequence.empty() != 2) {
-    throw InputError("command line", 0, "--images",
-                     "give one of --images, --sequence or --corners");
+    throw FlagError("--images", "give one of --images, --sequence or --corners");
   }
   if (args.corners.empty()) {
     BoardDetectionOptions detection;
@@ -174,13 +173,13 @@ void run(const CalibrateArgs& args);
 
 void check_live_flags(const CalibrateArgs& args) {
   if (args.live && args.live_options.capture.low_device.empty()) {
-    throw InputError("command line", 0, "--live", "needs --device DEV");
+    throw FlagError("--live", "needs --device DEV");
   }
   if (args.live && (!args.images.empty() || !args.corners.empty() || !args.sequence.empty())) {
-    throw InputError("command line", 0, "--live", "give --live or --images/--sequence/--corners");
+    throw FlagError("--live", "give --live or --images/--sequence/--corners");
   }
   if (args.realtime && (args.sequence.empty() || !args.images.empty() || !args.corners.empty())) {
-    throw InputError("command line", 0, "--realtime", "replays a --sequence only");
+    throw FlagError("--realtime", "replays a --sequence only");
   }
 }
 
@@ -203,7 +202,7 @@ void run_live(CalibrateArgs args) {
   check_outputs(args);
   const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
   if (const std::string why = undetectable_board_reason(board); !why.empty()) {
-    throw InputError("command line", 0, "--board", why);
+    throw FlagError("--board", why);
   }
   const bool keep = !args.views_out.empty();
   const fs::path views =
@@ -238,7 +237,7 @@ void run(const CalibrateArgs& args) {
   const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
   if (!args.images.empty()) {
     if (const std::string why = undetectable_board_reason(board); !why.empty()) {
-      throw InputError("command line", 0, "--board", why);
+      throw FlagError("--board", why);
     }
   }
   CalibrationOptions options;
@@ -358,8 +357,7 @@ void add_calibrate_command(CLI::App& app) {
     const LiveCalibrationOptions& o = args->live_options;
     if (!args->views_out.empty() || o.target_xi_std > 0 || o.target_gamma_std > 0 ||
         o.max_views > 0) {
-      throw InputError("command line", 0, "--views-out/--target-*-std/--max-views",
-                       "only with --live or --realtime");
+      throw FlagError("--views-out/--target-*-std/--max-views", "only with --live or --realtime");
     }
     run(*args);
   });

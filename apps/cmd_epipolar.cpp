@@ -69,7 +69,7 @@ void check_on_image(const std::vector<Eigen::Vector2d>& pixels, const cv::Mat& i
     std::ostringstream message;
     message << px.x() << "," << px.y() << " is outside " << file << " (" << image.cols << " x "
             << image.rows << " pixels)";
-    throw InputError("command line", 0, flag, message.str());
+    throw FlagError(flag, message.str());
   }
 }
 

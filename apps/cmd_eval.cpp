@@ -45,9 +45,8 @@ void check_input_outside(const fs::path& input, const fs::path& out, const std::
   const fs::path folder = fs::weakly_canonical(fs::absolute(output_folder_path(out)));
   const auto [f, i] = std::mismatch(folder.begin(), folder.end(), in.begin(), in.end());
   if (f == folder.end()) {
-    throw InputError("command line", 0, "--out",
-                     "'" + out.string() + "' holds the " + what + " '" + input.string() +
-                         "', which replacing the folder would remove; give another --out");
+    throw FlagError("--out", "'" + out.string() + "' holds the " + what + " '" + input.string() +
+                                 "', which replacing the folder would remove; give another --out");
   }
 }
 
@@ -60,9 +59,8 @@ eval::EvaluationOptions options_of(const EvalArgs& args) {
   o.delta_unit = args.delta_unit == "m" ? eval::DeltaUnit::kMetres : eval::DeltaUnit::kFrames;
   if (o.delta_unit == eval::DeltaUnit::kFrames &&
       (args.delta != std::floor(args.delta) || args.delta > 1e9)) {
-    throw InputError("command line", 0, "--delta",
-                     "must be a whole number of frames with --delta-unit frames, got " +
-                         std::to_string(args.delta));
+    throw FlagError("--delta", "must be a whole number of frames with --delta-unit frames, got " +
+                                   std::to_string(args.delta));
   }
   return o;
 }

@@ -93,7 +93,7 @@ void add_run_command(CLI::App& app) {
   cmd->callback([flags, only_variant]() {
     const bool task = only_variant->count() > 0;
     if (task && flags->variant_cache.empty()) {
-      throw InputError("--only-variant", 0, "", "needs --variant-cache DIR");
+      throw FlagError("--only-variant", "needs --variant-cache DIR");
     }
     if (!task && !flags->list_variants) check_output_root(flags->out, "--out");
     // Every scenario is loaded (and so validated) before any of them runs.
@@ -106,7 +106,7 @@ void add_run_command(CLI::App& app) {
     }
     if ((flags->update_baseline || !flags->baseline.empty()) &&
         (!flags->check || flags->baseline.empty())) {
-      throw InputError("--baseline", 0, "", "--baseline DIR and --update-baseline need --check");
+      throw FlagError("--baseline", "--baseline DIR and --update-baseline need --check");
     }
     if (flags->list_variants) {
       for (const Scenario& s : scenarios) {

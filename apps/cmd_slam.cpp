@@ -76,10 +76,10 @@ std::string frame_detail(const FrameLog& f) {
 
 void check_source_flags(const SlamArgs& args) {
   if (args.live && (args.capture.low_device.empty() || args.capture.high_device.empty())) {
-    throw InputError("command line", 0, "--live", "needs --low DEV and --high DEV");
+    throw FlagError("--live", "needs --low DEV and --high DEV");
   }
   if (!args.live && args.sequence.empty()) {
-    throw InputError("command line", 0, "SEQUENCE", "give a sequence folder, or --live");
+    throw FlagError("SEQUENCE", "give a sequence folder, or --live");
   }
   if (!args.record.empty()) {
     check_distinct_outputs({{"--out", args.out}, {"--record", args.record}});
@@ -173,7 +173,7 @@ void run(const SlamArgs& args) {
     options.features.type = feature_type_from_string(args.features);
     options.slam.initialisation = motion_initialisation_from_string(args.init);
   } catch (const std::invalid_argument& e) {
-    throw InputError("command line", 0, "--features/--init", e.what());
+    throw FlagError("--features/--init", e.what());
   }
   options.features.max_features = args.max_features;
   options.features.sift_upsample = args.sift_upsample;

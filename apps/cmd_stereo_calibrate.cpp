@@ -204,7 +204,7 @@ void run(StereoCalibrateArgs args) {
   std::optional<Sequence> sequence;
   if (!args.sequence.empty()) {
     if (!args.low.empty() || !args.high.empty()) {
-      throw InputError("command line", 0, "--sequence", "give --sequence or --low/--high");
+      throw FlagError("--sequence", "give --sequence or --low/--high");
     }
     sequence = read_sequence(args.sequence);
     require_stereo_sequence(*sequence, args.sequence, "--sequence");
@@ -213,18 +213,18 @@ void run(StereoCalibrateArgs args) {
       for (const std::filesystem::path& p : sequence_images(*sequence, 1)) args.high.push_back(p);
     }
   } else if (args.realtime) {
-    throw InputError("command line", 0, "--realtime", "replays a --sequence only");
+    throw FlagError("--realtime", "replays a --sequence only");
   }
   if (args.low.empty() && !args.realtime) {
-    throw InputError("command line", 0, "--low", "give --low and --high images, or --sequence");
+    throw FlagError("--low", "give --low and --high images, or --sequence");
   }
   if (args.low.size() != args.high.size()) {
-    throw InputError("command line", 0, "--high",
-                     "needs as many images as --low (" + std::to_string(args.low.size()) + ")");
+    throw FlagError("--high",
+                    "needs as many images as --low (" + std::to_string(args.low.size()) + ")");
   }
   const BoardSpec board = parse_board_size(args.board, args.square, "--board");
   if (const std::string why = undetectable_board_reason(board); !why.empty()) {
-    throw InputError("command line", 0, "--board", why);
+    throw FlagError("--board", why);
   }
   std::optional<UnifiedCamera<double>> low_cam, high_cam;
   const bool listed = !args.low.empty();  // else the realtime replay of a stereo sequence

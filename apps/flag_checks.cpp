@@ -51,8 +51,7 @@ Eigen::Vector2d parse_pixel_flag(const std::string& text, const std::string& fla
     if (!pixel.allFinite()) throw std::invalid_argument("not finite");
     return pixel;
   } catch (const std::exception&) {
-    throw InputError("command line", 0, flag,
-                     "expected a pixel 'u,v' of two finite numbers, got '" + text + "'");
+    throw FlagError(flag, "expected a pixel 'u,v' of two finite numbers, got '" + text + "'");
   }
 }
 

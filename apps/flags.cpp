@@ -15,8 +15,7 @@ void check_command_name(CLI::App& app, int argc, char** argv) {
     if (command->get_name() == name) return;
     names += (names.empty() ? "" : ", ") + command->get_name();
   }
-  throw InputError("command line", 0, "",
-                   "unknown command '" + name + "'; the commands are " + names);
+  throw FlagError("", "unknown command '" + name + "'; the commands are " + names);
 }
 
 CLI::Option* add_threads_option(CLI::App* cmd, const std::string& name, int* threads,
@@ -31,7 +30,7 @@ CLI::Option* add_threads_option(CLI::App* cmd, const std::string& name, int* thr
       used = 0;
     }
     if (used == 0 || used != text.size()) {
-      throw InputError("command line", 0, name, "expected a whole number, got '" + text + "'");
+      throw FlagError(name, "expected a whole number, got '" + text + "'");
     }
     resolved_thread_count(value, name);
   };

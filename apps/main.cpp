@@ -3,6 +3,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "commands.h"
 #include "omni3d/capture/v4l2_device.h"
@@ -50,6 +51,12 @@ int main(int argc, char** argv) {
     // A path the user gave that the checks before the work did not foresee.
     std::cerr << "omni3d: error: " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
+  } catch (const std::logic_error& e) {
+    // A library's contract broken by its caller (io/include/omni3d/io/error.h): user input is
+    // checked before it reaches a library, so this is a bug of omni3d, not of the input.
+    std::cerr << "omni3d: internal error (a bug of omni3d; please report it with the command): "
+              << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "omni3d: error: " << e.what() << "\n";
     return 1;

@@ -5,7 +5,7 @@ namespace {
 std::string format_input_error(const std::string& file, int line, const std::string& key,
                                const std::string& message) {
   // Appended piece by piece: GCC 12 reports a false -Wrestrict for `":" + std::to_string(line)`.
-  std::string out = file;
+  std::string out = file.empty() ? "command line" : file;  // a FlagError has no file
   if (line > 0) {
     out += ':';
     out += std::to_string(line);
@@ -25,5 +25,8 @@ InputError::InputError(std::string file, int line, std::string key, const std::s
       file_(std::move(file)),
       line_(line),
       key_(std::move(key)) {}
+
+FlagError::FlagError(const std::string& flag, const std::string& message)
+    : InputError("", 0, flag, message) {}
 
 }  // namespace omni3d

@@ -20,8 +20,8 @@ void check_limit(std::int64_t value, std::int64_t limit, const std::string& file
 
 int resolved_thread_count(std::int64_t requested, const std::string& flag) {
   if (requested < 0) {
-    throw InputError("command line", 0, flag,
-                     "must be 0 (all cores) or a positive count, got " + std::to_string(requested));
+    throw FlagError(flag,
+                    "must be 0 (all cores) or a positive count, got " + std::to_string(requested));
   }
   check_limit(requested, limits::kMaxThreads, "command line", 0, flag);
   if (requested > 0) return static_cast<int>(requested);

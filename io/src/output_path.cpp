@@ -34,7 +34,7 @@ std::string quoted(const fs::path& path) {
 }
 
 [[noreturn]] void refuse(const std::string& flag, const std::string& sentence) {
-  throw InputError("command line", 0, flag, sentence);
+  throw FlagError(flag, sentence);
 }
 
 fs::path parent_of(const fs::path& path) {

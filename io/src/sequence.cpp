@@ -245,8 +245,7 @@ std::vector<fs::path> sequence_images(const Sequence& sequence, int camera) {
 void require_stereo_sequence(const Sequence& sequence, const std::string& given,
                              const std::string& flag) {
   if (!sequence.stereo) {
-    throw InputError("command line", 0, flag,
-                     "a stereo sequence is needed: " + given + " has no cam1");
+    throw FlagError(flag, "a stereo sequence is needed: " + given + " has no cam1");
   }
 }
 

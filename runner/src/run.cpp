@@ -346,7 +346,7 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
 // scratch folder that is removed.
 void run_variant_task(const std::vector<Scenario>& scenarios, const RunOptions& options) {
   if (scenarios.size() != 1 || options.variant_cache.empty()) {
-    throw InputError("--only-variant", 0, "", "needs --variant-cache DIR and exactly one scenario");
+    throw FlagError("--only-variant", "needs --variant-cache DIR and exactly one scenario");
   }
   const Scenario& scenario = scenarios[0];
   const std::vector<VariantRef> variants = list_variants(scenario);

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "omni3d/board/board_pose.h"
 #include "omni3d/costs/reprojection_cost.h"
@@ -400,8 +401,10 @@ TEST(Calibration, RejectsASingleViewAndBoardsAllInTheSamePose) {
   } catch (const EstimationError& e) {
     EXPECT_NE(std::string(e.what()).find("same pose"), std::string::npos) << e.what();
   }
+  // No principal point guess: a caller's mistake (the command line always gives one), not a failed
+  // estimation (io/include/omni3d/io/error.h).
   EXPECT_THROW(calibrate(make_views(truth, 5, 28, 0).views, kBoard, CalibrationOptions{}),
-               EstimationError);  // no principal point guess
+               std::invalid_argument);
 }
 
 }  // namespace

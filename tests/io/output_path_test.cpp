@@ -17,15 +17,16 @@ namespace {
 namespace fs = std::filesystem;
 using OutputPath = test_support::TempFolderTest;
 
-// Expects `check` to throw an InputError for `flag` whose message holds `part`.
+// Expects `check` to throw a FlagError for `flag` whose message holds `part`.
 void expect_refused(const std::function<void()>& check, const std::string& flag,
                     const std::string& part) {
   try {
     check();
     FAIL() << "accepted; expected an error with '" << part << "'";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "command line") << e.what();
-    EXPECT_EQ(e.key(), flag) << e.what();
+  } catch (const FlagError& e) {
+    EXPECT_TRUE(e.file().empty()) << e.what();
+    EXPECT_EQ(e.flag(), flag) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("command line: " + flag + ": ", 0), 0) << e.what();
     EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   }
 }

@@ -498,8 +498,8 @@ TEST_F(RunnerTest, OnlyVariantOutOfRangeIsBadInput) {
     try {
       run_scenarios({s}, task);
       FAIL() << k;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), "--only-variant");
+    } catch (const FlagError& e) {
+      EXPECT_EQ(e.flag(), "--only-variant");
       EXPECT_NE(std::string(e.what()).find("has 5 swept variants (0 to 4)"), std::string::npos)
           << e.what();
     }

@@ -42,11 +42,10 @@ BoardSpec parse_board_size(const std::string& text, double square_m, const std::
     board.rows = std::stoi(text.substr(x + 1), &used_rows);
     if (used_cols != x || used_rows != text.size() - x - 1) throw std::invalid_argument("junk");
   } catch (const std::exception&) {
-    throw InputError("command line", 0, key,
-                     "expected COLSxROWS of inner corners (e.g. 8x6), got '" + text + "'");
+    throw FlagError(key, "expected COLSxROWS of inner corners (e.g. 8x6), got '" + text + "'");
   }
   const std::string reason = board.invalid_reason();
-  if (!reason.empty()) throw InputError("command line", 0, key, reason);
+  if (!reason.empty()) throw FlagError(key, reason);
   return board;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include <opencv2/calib3d.hpp>
@@ -218,7 +219,7 @@ BoardDetector::BoardDetector(BoardSpec board, BoardDetectionOptions options)
     throw EstimationError("board detection: board: " + reason);
   }
   if (const std::string reason = options_.invalid_reason(); !reason.empty()) {
-    throw EstimationError("board detection options: " + reason);
+    throw std::invalid_argument("board detection options: " + reason);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/io/error.h"
@@ -139,10 +140,10 @@ Rigid3d estimate_board_pose(const UnifiedCamera<double>& camera,
                             const std::vector<Eigen::Vector3d>& board_points,
                             const BoardPoseOptions& options, BoardPoseReport* report) {
   if (const std::string reason = options.invalid_reason(); !reason.empty()) {
-    throw EstimationError("board pose options: " + reason);
+    throw std::invalid_argument("board pose options: " + reason);
   }
   if (const std::string reason = camera.invalid_reason(); !reason.empty()) {
-    throw EstimationError("board pose: camera: " + reason);
+    throw std::invalid_argument("board pose: camera: " + reason);
   }
   check_inputs(corners_px.size(), board_points);
   std::vector<Eigen::Vector3d> bearings(corners_px.size());

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
@@ -201,9 +202,9 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
                                             const CornerRefineOptions& options,
                                             std::vector<Eigen::Vector2d>* corners) {
   if (const std::string reason = options.invalid_reason(); !reason.empty()) {
-    throw EstimationError("corner refinement options: " + reason);
+    throw std::invalid_argument("corner refinement options: " + reason);
   }
-  if (gray.type() != CV_32F) throw EstimationError("corner refinement: gray must be CV_32F");
+  if (gray.type() != CV_32F) throw std::invalid_argument("corner refinement: gray must be CV_32F");
   if (static_cast<int>(corners->size()) != board.corner_count()) {
     throw EstimationError("corner refinement: " + std::to_string(corners->size()) +
                           " corners for a board of " + std::to_string(board.corner_count()));

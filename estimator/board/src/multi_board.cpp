@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -175,7 +176,7 @@ MultiBoardDetector::MultiBoardDetector(std::vector<ExpectedBoard> boards, MultiB
     }
   }
   if (const std::string why = options_.invalid_reason(); !why.empty()) {
-    throw EstimationError("multi-board detection options: " + why);
+    throw std::invalid_argument("multi-board detection options: " + why);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/error.h"
@@ -191,7 +192,7 @@ std::string CalibrationReport::full() const {
 CalibrationReport calibrate(const std::vector<CalibrationView>& views, const BoardSpec& board,
                             const CalibrationOptions& options) {
   if (const std::string reason = board.invalid_reason(); !reason.empty()) {
-    throw EstimationError("calibration: board: " + reason);
+    throw std::invalid_argument("calibration: board: " + reason);
   }
   std::vector<RejectedView> rejected;
   const std::vector<CalibrationView> usable = usable_views(views, board, &rejected);

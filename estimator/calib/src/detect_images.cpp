@@ -51,7 +51,7 @@ void check_board_fits(const BoardSpec& board, const cv::Size& image_size,
 CornersFile detect_boards_in_images(const std::vector<std::filesystem::path>& images,
                                     const BoardSpec& board, const BoardDetectionOptions& options,
                                     int threads, const std::function<void()>& on_image) {
-  if (images.empty()) throw InputError("command line", 0, "--images", "no images given");
+  if (images.empty()) throw FlagError("--images", "no images given");
   check_view_count(images.size(), "--images");
   const BoardDetector detector(board, options);
   std::vector<BoardDetection> detections(images.size());

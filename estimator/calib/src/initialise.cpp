@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include "omni3d/board/board_pose.h"
@@ -75,7 +76,7 @@ UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>&
                                              std::vector<std::optional<Rigid3d>>* poses,
                                              std::vector<RejectedView>* rejected) {
   if (const std::string reason = options.invalid_reason(); !reason.empty()) {
-    throw EstimationError("initialisation: " + reason);
+    throw std::invalid_argument("initialisation: " + reason);
   }
   if (views.empty()) throw EstimationError("initialisation: no views");
   const std::vector<Eigen::Vector3d> points = board.points();

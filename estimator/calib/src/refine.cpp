@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "omni3d/board/board_pose.h"
 #include "omni3d/calib/calibration.h"
@@ -228,10 +229,10 @@ CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
                                      const std::vector<CalibrationView>& views,
                                      const BoardSpec& board, const CalibrationOptions& options) {
   if (const std::string reason = options.invalid_reason(); !reason.empty()) {
-    throw EstimationError("calibration options: " + reason);
+    throw std::invalid_argument("calibration options: " + reason);
   }
   if (const std::string reason = initial.invalid_reason(); !reason.empty()) {
-    throw EstimationError("calibration start: " + reason);
+    throw std::invalid_argument("calibration start: " + reason);
   }
   if (initial_poses.size() != views.size()) {
     throw EstimationError("calibration: one start pose per view is needed");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "omni3d/board/board_pose.h"
 #include "omni3d/costs/reprojection_cost.h"
@@ -238,12 +239,12 @@ StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                                          const std::vector<StereoView>& given_views,
                                          const StereoCalibrationOptions& options) {
   if (const std::string why = options.invalid_reason(); !why.empty()) {
-    throw EstimationError("stereo calibration options: " + why);
+    throw std::invalid_argument("stereo calibration options: " + why);
   }
   for (const UnifiedCamera<double>* c : {&low, &high}) {
     if (const std::string why = c->invalid_reason(); !why.empty()) {
-      throw EstimationError(std::string("stereo calibration: ") + (c == &low ? "low" : "high") +
-                            " camera: " + why);
+      throw std::invalid_argument(std::string("stereo calibration: ") +
+                                  (c == &low ? "low" : "high") + " camera: " + why);
     }
   }
   check_views(given_views);

@@ -85,7 +85,8 @@ std::string undetectable_board_reason(const BoardSpec& board);
 
 class BoardDetector {
  public:
-  // Throws EstimationError for an invalid or undetectable board or invalid options.
+  // Throws EstimationError for an invalid or undetectable board, std::invalid_argument for
+  // invalid options (io/include/omni3d/io/error.h).
   BoardDetector(BoardSpec board, BoardDetectionOptions options);
 
   BoardDetection detect(const cv::Mat& image) const;

@@ -58,7 +58,8 @@ struct MultiBoardDetection {
 
 class MultiBoardDetector {
  public:
-  // Throws EstimationError when two boards share an inner size or an option is invalid.
+  // Throws EstimationError when two boards share an inner size, std::invalid_argument when an
+  // option is invalid.
   MultiBoardDetector(std::vector<ExpectedBoard> boards, MultiBoardOptions options);
 
   MultiBoardDetection detect(const cv::Mat& image) const;
