@@ -324,6 +324,13 @@ std::string PovExporter::lights_text(double extent) const {
 std::string PovExporter::sensor_scene(const RigSensor& sensor, const Rigid3d& world_from_rig,
                                       const std::string& title) const {
   const SensorSpec& spec = sensor.spec;
+  if (spec.lens) {
+    // POV-Ray's fisheye and ultra_wide_angle cameras have their own fixed mappings, with no
+    // xi, distortion or principal point: the export would not be the same sensor.
+    throw InputError(sensor.name, 0, "lens",
+                     std::string("a wide-angle lens (law ") + lens_law_name(spec.lens->law) +
+                         ") cannot be exported: POV-Ray's cameras do not have its projection");
+  }
   if (spec.camera.k1 != 0.0 || spec.camera.k2 != 0.0) {
     throw InputError(sensor.name, 0, "camera.k1",
                      "radial lens distortion (k1, k2) cannot be exported: POV-Ray's perspective "

@@ -162,6 +162,12 @@ void PixelSamples::compute(int x0, int y0, int x1, int y1, double* u, double* v)
 
 ReflectedRays::ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_sensor)
     : camera_(spec.camera), distorted_(spec.camera.k1 != 0.0 || spec.camera.k2 != 0.0) {
+  world_from_sensor_rotation_ = world_from_sensor.rotation.toRotationMatrix();
+  world_from_sensor_translation_ = world_from_sensor.translation;
+  if (spec.has_lens()) {
+    lens_ = spec.make_lens();
+    return;  // no mirror: can_cull_ stays false
+  }
   const Rigid3d sensor_from_camera = spec.sensor_from_camera();
   inv_fx_ = 1.0 / camera_.fx;
   inv_fy_ = 1.0 / camera_.fy;
@@ -177,8 +183,6 @@ ReflectedRays::ReflectedRays(const SensorSpec& spec, const Rigid3d& world_from_s
   qc_ = c.z() * c.z() * inv_a2_ - (c.x() * c.x() + c.y() * c.y()) * inv_b2_ - 1.0;
   body_radius2_ =
       spec.camera_body_radius > 0 ? spec.camera_body_radius * spec.camera_body_radius : -1.0;
-  world_from_sensor_rotation_ = world_from_sensor.rotation.toRotationMatrix();
-  world_from_sensor_translation_ = world_from_sensor.translation;
   // The mirror's sheet z = e - a sqrt(1 + r^2 / b^2) (r <= rim) falls from its vertex to the
   // rim's plane; its slope a r / (b^2 sqrt(1 + r^2 / b^2)) grows with r. Margins (1e-6 relative)
   // cover the rounding of trace()'s hit, which may pass the rim test a few ulps outside.
@@ -362,9 +366,33 @@ bool ReflectedRays::trace(double u, double v, ReflectedRay* out) const {
   return true;
 }
 
+void ReflectedRays::trace_lens(const double* u, const double* v, int count,
+                               ReflectedRayBatch* out) const {
+  const Eigen::Vector3d& t = world_from_sensor_translation_;
+  for (int k = 0; k < count; ++k) {
+    Eigen::Vector3d bearing;
+    const bool valid = lens_->ray(Eigen::Vector2d(u[k], v[k]), &bearing);
+    const Eigen::Vector3d d =
+        world_from_sensor_rotation_ * (valid ? bearing : Eigen::Vector3d::UnitZ());
+    out->valid[k] = valid ? 1.0 : 0.0;
+    out->to_body[k] = 0.0;
+    out->max_distance[k] = 1e30;
+    out->ox[k] = t.x();
+    out->oy[k] = t.y();
+    out->oz[k] = t.z();
+    out->dx[k] = d.x();
+    out->dy[k] = d.y();
+    out->dz[k] = d.z();
+  }
+}
+
 void ReflectedRays::trace(const double* u, const double* v, int count,
                           ReflectedRayBatch* out) const {
   out->resize(count);
+  if (lens_) {
+    trace_lens(u, v, count, out);
+    return;
+  }
   double* __restrict mx = out->mx.data();
   double* __restrict my = out->my.data();
   double* __restrict mz = out->mz.data();

@@ -300,8 +300,35 @@ PinholeCamera parse_camera(const ConfigNode& node) {
   return c;
 }
 
+// A wide-angle lens without a mirror: lens: {law: unified|equidistant|equisolid, xi, fov_deg}.
+LensSpec parse_lens(const ConfigNode& node) {
+  LensSpec lens;
+  const std::string law = node.at("law").as_choice({"unified", "equidistant", "equisolid"});
+  lens.law = law == "unified"       ? LensLaw::kUnified
+             : law == "equidistant" ? LensLaw::kEquidistant
+                                    : LensLaw::kEquisolid;
+  if (lens.law == LensLaw::kUnified) {
+    lens.xi = node.at("xi").as_double(0.0, limits::kMaxXi);
+  } else if (auto xi = node.find("xi")) {
+    throw xi->error("xi belongs to the unified lens law only");
+  }
+  lens.fov_deg = node.at("fov_deg").as_double(1.0, limits::kMaxLensFovDeg);
+  return lens;
+}
+
 SensorSpec parse_sensor(const ConfigNode& node) {
   SensorSpec s;
+  if (auto lens = node.find("lens")) {
+    if (auto mirror = node.find("mirror")) throw mirror->error("give mirror or lens, not both");
+    for (const char* key : {"placement", "camera_body_radius", "body_radiance"}) {
+      if (auto v = node.find(key))
+        throw v->error("a wide-angle lens has no mirror: no " + std::string(key));
+    }
+    s.lens = parse_lens(*lens);
+    s.camera = parse_camera(node.at("camera"));
+    if (std::string reason = s.invalid_reason(); !reason.empty()) throw node.error(reason);
+    return s;
+  }
   const ConfigNode mirror = node.at("mirror");
   s.mirror.a = mirror.at("a").as_double(1e-6, 10.0);
   s.mirror.b = mirror.at("b").as_double(1e-6, 10.0);
@@ -329,14 +356,21 @@ RigSpec parse_rig(const ConfigNode& root) {
   const bool separate = root.has("low");
   if (separate && root.has("sensor")) throw root.error("give `sensor` or `low`/`high`, not both");
   const SensorSpec low = parse_sensor(separate ? root.at("low") : root.at("sensor"));
-  rig.sensors.push_back({"low", low, stacked_rig_from_sensor(0.0)});
+  // Mirrors stacked vertically, lenses side by side (rig.h).
+  const auto place = [&](double offset) {
+    return low.has_lens() ? rig_from_lens(offset) : stacked_rig_from_sensor(offset);
+  };
+  rig.sensors.push_back({"low", low, place(0.0)});
   const bool stereo = separate || root.has("baseline") || root.has("high_from_low");
   if (stereo) {
     const SensorSpec high = separate ? parse_sensor(root.at("high")) : low;
+    if (high.has_lens() != low.has_lens()) {
+      throw root.at("high").error("low and high must both have a mirror or both a lens");
+    }
     Rigid3d rig_from_high;
     if (auto baseline = root.find("baseline")) {
       if (root.has("high_from_low")) throw baseline->error("give baseline or high_from_low");
-      rig_from_high = stacked_rig_from_sensor(baseline->as_double(1e-4, 100.0));
+      rig_from_high = place(baseline->as_double(1e-4, 100.0));
     } else if (auto pose = root.find("high_from_low")) {
       rig_from_high = rig.sensors[0].rig_from_sensor * parse_pose(*pose).inverse();
     } else {

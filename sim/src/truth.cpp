@@ -41,25 +41,70 @@ CornerTruth corner_truth(const Renderer& renderer, const CatadioptricSensor& sen
   return c;
 }
 
+// The same through a wide-angle lens: the ray from the camera centre (the sensor origin).
+CornerTruth lens_corner_truth(const Renderer& renderer, const WideAngleLens& lens,
+                              const SensorSpec& spec, const Rigid3d& world_from_sensor,
+                              const Eigen::Vector3d& corner_in_world) {
+  CornerTruth c;
+  const Eigen::Vector3d point = world_from_sensor.inverse() * corner_in_world;
+  Eigen::Vector2d pixel;
+  if (!lens.project(point, &pixel)) return c;
+  c.in_mirror = true;  // in the lens's field of view
+  c.pixel = pixel;
+  c.in_image = pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() <= spec.camera.width - 1 &&
+               pixel.y() <= spec.camera.height - 1;
+  c.occluded = renderer.occluded(world_from_sensor.translation, corner_in_world);
+  c.visible = c.in_image && !c.occluded;
+  return c;
+}
+
+// The header's sensor: its unified model (exact or near the axis) and its image circle.
+SensorTruth sensor_truth(const RigSensor& rs) {
+  SensorTruth s;
+  s.name = rs.name;
+  s.spec = rs.spec;
+  s.sensor_from_rig = rs.rig_from_sensor.inverse();
+  s.sensor_from_camera = rs.spec.sensor_from_camera();
+  if (rs.spec.has_lens()) {
+    const WideAngleLens lens = rs.spec.make_lens();
+    s.unified = lens.unified_camera();
+    s.unified_is_exact = lens.unified_is_exact();
+    s.rim_radius_px = lens.image_circle_radius_px();
+    return s;
+  }
+  const CatadioptricSensor sensor = rs.spec.make_sensor();
+  s.unified = sensor.unified_camera();
+  s.unified_is_exact =
+      rs.spec.placement.is_nominal() && rs.spec.camera.k1 == 0 && rs.spec.camera.k2 == 0;
+  s.rim_radius_px = sensor.rim_image_radius_px();
+  return s;
+}
+
+// The truth of every corner of one board in one sensor.
+BoardSightTruth board_sight(const Renderer& renderer, const RigSensor& rs,
+                            const Rigid3d& world_from_sensor, const BoardTruth& board) {
+  BoardSightTruth sight;
+  sight.board = board.name;
+  const std::optional<WideAngleLens> lens =
+      rs.spec.has_lens() ? std::optional(rs.spec.make_lens()) : std::nullopt;
+  const std::optional<CatadioptricSensor> sensor =
+      lens ? std::nullopt : std::optional(rs.spec.make_sensor());
+  for (const Eigen::Vector3d& corner : board.corners_in_world) {
+    sight.corners.push_back(
+        lens ? lens_corner_truth(renderer, *lens, rs.spec, world_from_sensor, corner)
+             : corner_truth(renderer, *sensor, rs.spec, world_from_sensor, corner));
+    sight.visible_count += sight.corners.back().visible;
+  }
+  return sight;
+}
+
 }  // namespace
 
 SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig) {
   SequenceTruth truth;
   truth.scene = scene.name;
   truth.rig = rig.name;
-  for (const RigSensor& rs : rig.sensors) {
-    SensorTruth s;
-    s.name = rs.name;
-    s.spec = rs.spec;
-    s.sensor_from_rig = rs.rig_from_sensor.inverse();
-    const CatadioptricSensor sensor = rs.spec.make_sensor();
-    s.sensor_from_camera = sensor.sensor_from_camera();
-    s.unified = sensor.unified_camera();
-    s.unified_is_exact =
-        rs.spec.placement.is_nominal() && rs.spec.camera.k1 == 0 && rs.spec.camera.k2 == 0;
-    s.rim_radius_px = sensor.rim_image_radius_px();
-    truth.sensors.push_back(s);
-  }
+  for (const RigSensor& rs : rig.sensors) truth.sensors.push_back(sensor_truth(rs));
   if (rig.sensors.size() == 2) {
     truth.has_high_from_low = true;
     truth.high_from_low = rig.high_from_low();
@@ -94,16 +139,9 @@ FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const RigSp
     s.sensor = rs.name;
     s.image = SequenceWriter::image_name(static_cast<int>(camera), sequence_time_ns(frame.time),
                                          ImageBits::k8);
-    const CatadioptricSensor sensor = rs.spec.make_sensor();
     const Rigid3d world_from_sensor = frame.world_from_rig * rs.rig_from_sensor;
     for (const BoardTruth& board : header.boards) {
-      BoardSightTruth sight;
-      sight.board = board.name;
-      for (const Eigen::Vector3d& corner : board.corners_in_world) {
-        sight.corners.push_back(corner_truth(renderer, sensor, rs.spec, world_from_sensor, corner));
-        sight.visible_count += sight.corners.back().visible;
-      }
-      s.boards.push_back(std::move(sight));
+      s.boards.push_back(board_sight(renderer, rs, world_from_sensor, board));
     }
     out.sensors.push_back(std::move(s));
   }
@@ -128,7 +166,7 @@ namespace {
 
 nlohmann::json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-nlohmann::json sensor_json(const SensorTruth& s) {
+nlohmann::json sensor_fields_json(const SensorTruth& s) {
   const SensorSpec& spec = s.spec;
   const PinholeCamera& c = spec.camera;
   return {{"name", s.name},
@@ -151,6 +189,15 @@ nlohmann::json sensor_json(const SensorTruth& s) {
            {{"offset", vec_json(spec.placement.offset)}, {"tilt", vec_json(spec.placement.tilt)}}},
           {"camera_body_radius", spec.camera_body_radius},
           {"rim_radius_px", s.rim_radius_px}};
+}
+
+// A wide-angle lens adds its law (its mirror fields are zeros, rim_radius_px its image circle).
+nlohmann::json sensor_json(const SensorTruth& s) {
+  nlohmann::json out = sensor_fields_json(s);
+  if (const std::optional<LensSpec>& lens = s.spec.lens) {
+    out["lens"] = {{"law", lens_law_name(lens->law)}, {"xi", lens->xi}, {"fov_deg", lens->fov_deg}};
+  }
+  return out;
 }
 
 nlohmann::json frame_json(const FrameTruth& f) {

@@ -26,3 +26,8 @@ omni3d_bench(slam_bench SOURCES slam_bench.cpp DEPS omni3d_slam omni3d_features)
 add_executable(corner_compare corner_compare.cpp)
 target_link_libraries(corner_compare PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d)
 target_compile_definitions(corner_compare PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The real fisheye sets through cv::omnidir and omni3d's calibrate on OpenCV's corners (a tool).
+add_executable(fisheye_calib fisheye_calib.cpp)
+target_link_libraries(fisheye_calib PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d
+                                            opencv_ccalib)
+target_compile_definitions(fisheye_calib PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

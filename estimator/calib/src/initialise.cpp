@@ -52,7 +52,46 @@ double median_fit(const Camera& camera, const std::vector<const CalibrationView*
   return fits[fits.size() / 2];
 }
 
+// The median of the finite values; +inf when there are none.
+double finite_median(std::vector<double> values) {
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
+  if (values.empty()) return kInf;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
 }  // namespace
+
+void pose_views(const UnifiedCamera<double>& camera, const std::vector<CalibrationView>& views,
+                const std::vector<Eigen::Vector3d>& points, double max_fit_factor,
+                std::vector<std::optional<Rigid3d>>* poses, std::vector<RejectedView>* rejected) {
+  std::vector<Rigid3d> linear(views.size());
+  std::vector<double> fits(views.size());
+  for (size_t v = 0; v < views.size(); ++v)
+    fits[v] = view_fit(camera, views[v], points, &linear[v]);
+  // The limit scales with the model's own fit: an undistorted start fits a wide-angle lens's
+  // views at several pixels, a mirror's at a fraction of one; a view far worse than the others
+  // has corners the model cannot explain.
+  const double limit = max_fit_factor * finite_median(fits);
+  poses->assign(views.size(), std::nullopt);
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (fits[v] <= limit) {
+      (*poses)[v] = linear[v];
+      continue;
+    }
+    std::ostringstream reason;
+    reason << "cannot be initialised: ";
+    if (std::isfinite(fits[v])) {
+      reason << "its linear pose reprojects at " << fits[v] << " px under the initial model (limit "
+             << limit << " px = " << max_fit_factor << " x the views' median)";
+    } else {
+      reason << "its corners do not lift or project under the initial model";
+    }
+    rejected->push_back({views[v].name, reason.str()});
+  }
+}
 
 std::string InitialisationOptions::invalid_reason() const {
   if (!(principal_point.x() >= 0 && principal_point.y() >= 0)) {
@@ -65,7 +104,7 @@ std::string InitialisationOptions::invalid_reason() const {
   for (double xi : xi_candidates) {
     if (!(xi >= 0)) return "xi candidates must be >= 0";
   }
-  if (!(max_view_rms_px > 0)) return "max_view_rms_px must be > 0";
+  if (!(max_view_rms_factor >= 1)) return "max_view_rms_factor must be >= 1";
   return "";
 }
 
@@ -125,24 +164,7 @@ UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>&
   if (std::min(fit_a, fit_b) < best_fit) best_gamma = std::exp(refined_log_gamma);
   const Camera camera = candidate(best_xi, best_gamma, options);
 
-  poses->assign(views.size(), std::nullopt);
-  for (size_t v = 0; v < views.size(); ++v) {
-    Rigid3d pose;
-    const double fit = view_fit(camera, views[v], points, &pose);
-    if (fit <= options.max_view_rms_px) {
-      (*poses)[v] = pose;
-      continue;
-    }
-    std::ostringstream reason;
-    reason << "cannot be initialised: ";
-    if (std::isfinite(fit)) {
-      reason << "its linear pose reprojects at " << fit << " px under the initial model (limit "
-             << options.max_view_rms_px << " px)";
-    } else {
-      reason << "its corners do not lift or project under the initial model";
-    }
-    rejected->push_back({views[v].name, reason.str()});
-  }
+  pose_views(camera, views, points, options.max_view_rms_factor, poses, rejected);
   return camera;
 }
 

@@ -72,6 +72,9 @@ inline constexpr double kMaxSkew = 1.0;  // 45 degrees of pixel skew
 // A sim camera's placement offset from the mirror's focus, metres (the mirror itself is at most
 // 10 m: sim rig files' mirror a, b and rim_radius).
 inline constexpr double kMaxCameraOffsetM = 10.0;
+// A sim wide-angle lens's field of view (lens.fov_deg, full angle), degrees: 200, the widest
+// fisheye lenses made; the unified model needs xi >= 0.18 to reach it.
+inline constexpr double kMaxLensFovDeg = 200.0;
 // Each component of a stereo rig's translation (RIG.yaml's translation_m), metres.
 inline constexpr double kMaxRigTranslationM = 1000.0;
 

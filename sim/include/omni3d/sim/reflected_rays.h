@@ -7,7 +7,9 @@
 //    same geometry as CatadioptricSensor::pixel_to_reflected_ray (any camera placement, lens
 //    distortion) with the sensor's constants precomputed, unnormalised directions where the
 //    result does not depend on their length, and one square root for the reflected direction.
-//    It agrees with pixel_to_reflected_ray to rounding (tests/sim/render_test.cpp).
+//    It agrees with pixel_to_reflected_ray to rounding (tests/sim/render_test.cpp). For a
+//    wide-angle lens (SensorSpec::lens) the rays leave the camera centre along the lens law's
+//    ray, valid inside its field of view (no mirror, no body).
 //
 //   ReflectedRays rays(spec, world_from_sensor);
 //   PixelSamples samples(n, sampling);
@@ -15,6 +17,7 @@
 //   rays.trace(samples.u(), samples.v(), samples.count(), &batch);  // batch.valid[k], ray(k)
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "omni3d/sim/render.h"
@@ -95,6 +98,8 @@ class ReflectedRays {
   bool may_see_mirror(double u0, double v0, double u1, double v1) const;
 
  private:
+  void trace_lens(const double* u, const double* v, int count, ReflectedRayBatch* out) const;
+  std::optional<WideAngleLens> lens_;
   PinholeCamera camera_;
   bool distorted_;
   double inv_fx_, inv_fy_;

@@ -1,22 +1,27 @@
 #pragma once
 // The simulated sensors: a hyperbolic mirror, a perspective camera looking into it from F' (or
 // displaced and tilted by given amounts: a broken single viewpoint), a camera body that occludes
-// the image centre; and a rig of one or two of them stacked vertically.
+// the image centre; or a wide-angle camera without a mirror (`lens`, wide_angle_lens.h); and a
+// rig of one or two of them, stacked vertically (mirrors) or side by side (lenses).
 //
 // Frames (docs/ARCHITECTURE.md): sensor frame at the mirror focus F, z from F toward the camera.
 // Rig frame: x forward, y left, z up; the mirror is above its camera, so rig_from_sensor is 180
 // degrees about x; the high sensor is `baseline` metres above the low one, whose F is the rig
-// origin.
+// origin. A lens's sensor frame is its camera frame (z forward, x right, y down), looking along
+// rig x (rig_from_lens); a lens rig's `baseline` puts the second camera that far to the first's
+// right (rig -y), so high_from_low = (-baseline, 0, 0) in the camera frame.
 //
 //   RigSpec rig = load_rig("rigs/paper_stereo_10cm.yaml");  // scene_io.h
 //   CatadioptricSensor low = rig.sensors[0].spec.make_sensor();
 //   Rigid3d high_from_low = rig.high_from_low();
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/model/rigid3.h"
+#include "omni3d/sim/wide_angle_lens.h"
 
 namespace omni3d::sim {
 
@@ -40,10 +45,15 @@ struct SensorSpec {
   // hides scene points behind it from the truth. 0 disables it.
   double camera_body_radius = 0.0;
   double body_radiance = 0.0;
+  // A wide-angle camera without a mirror when set: `mirror`, `placement` and the body are unused,
+  // rays leave the camera centre (the sensor frame's origin) through the lens law.
+  std::optional<LensSpec> lens;
 
-  Rigid3d sensor_from_camera() const;
-  CatadioptricSensor make_sensor() const;
-  std::string invalid_reason() const;  // empty when usable; names the bad field
+  bool has_lens() const { return lens.has_value(); }
+  WideAngleLens make_lens() const;         // requires has_lens()
+  Rigid3d sensor_from_camera() const;      // the identity for a lens
+  CatadioptricSensor make_sensor() const;  // requires !has_lens()
+  std::string invalid_reason() const;      // empty when usable; names the bad field
 };
 
 struct RigSensor {
@@ -64,5 +74,8 @@ struct RigSpec {
 
 // The rig_from_sensor of a sensor whose focus is `height` metres above the rig origin, mirror up.
 Rigid3d stacked_rig_from_sensor(double height);
+// The rig_from_sensor of a lens looking along rig x (x right = rig -y, y down = rig -z) whose
+// centre is `right` metres to the right of the rig origin.
+Rigid3d rig_from_lens(double right);
 
 }  // namespace omni3d::sim

@@ -53,8 +53,10 @@ struct InitialisationOptions {
   double gamma_min = 0.0, gamma_max = 0.0;
   // Values of xi tried jointly with gamma (the refinement then frees xi).
   std::vector<double> xi_candidates = {0.6, 0.8, 1.0, 1.2};
-  // A view whose linear pose under the best model reprojects worse than this is not initialised.
-  double max_view_rms_px = 15.0;
+  // A view whose linear pose under the best model reprojects worse than this factor times the
+  // views' median is not initialised (a limit relative to the fit's own scale, not in pixels:
+  // an undistorted start fits a wide-angle lens at several pixels, a mirror at a fraction of one).
+  double max_view_rms_factor = 5.0;
   std::string invalid_reason() const;
 };
 
@@ -158,6 +160,13 @@ UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>&
                                              const InitialisationOptions& options,
                                              std::vector<std::optional<Rigid3d>>* poses,
                                              std::vector<RejectedView>* rejected);
+
+// A linear pose per view under `camera` (initialise_calibration's last step); a view whose pose
+// reprojects worse than max_fit_factor times the views' median gets no pose and is returned in
+// *rejected with the reason.
+void pose_views(const UnifiedCamera<double>& camera, const std::vector<CalibrationView>& views,
+                const std::vector<Eigen::Vector3d>& points, double max_fit_factor,
+                std::vector<std::optional<Rigid3d>>* poses, std::vector<RejectedView>* rejected);
 
 // Eq 7 from a given start: every view must have a pose.
 CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
