@@ -3,7 +3,7 @@
 //
 //   omni3d slam SEQUENCE --rig RIG.yaml [--calib-low F --calib-high F] --out DIR
 //       [--features sift|orb|akaze] [--max-features N] [--init absolute_pose|essential]
-//       [--noncentral] [--window N] [--no-global-ba] [--max-frames N] [--realtime]
+//       [--noncentral] [--window N] [--no-global-ba] [--max-frames N] [--realtime] [--no-mirror]
 //   omni3d slam --live --low DEV --high DEV [--record SEQ] --rig RIG.yaml --out DIR
 //       [--size WxH --fps N --format F --frames N | --duration S --max-skew MS] ...
 //
@@ -60,6 +60,7 @@ struct SlamArgs {
   bool noncentral = false, sift_upsample = false, opencv_sift = false, no_global_ba = false;
   bool realtime = false, quiet = false;
   bool live = false;
+  bool no_mirror = false;           // wide-angle lenses: no mirror circle for the features' mask
   capture::CaptureOptions capture;  // --live: devices, stream, limits
   StreamFlags stream;
   std::string record;
@@ -181,6 +182,7 @@ void run(const SlamArgs& args) {
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
   options.global_bundle_adjustment = !args.no_global_ba;
+  options.no_mirror = args.no_mirror;
   std::unique_ptr<ProgressLine> progress;  // made at the first frame, which knows the total
   const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
   const SequenceSlamResult result =
@@ -243,6 +245,9 @@ void add_slam_command(CLI::App& app) {
   cmd->add_option("--window", args->window, "keyframes in the local BA, default 5")
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--no-global-ba", args->no_global_ba, "skip the global BA at the end");
+  cmd->add_flag("--no-mirror", args->no_mirror,
+                "wide-angle lenses without a mirror: features in the whole image, or in the "
+                "sequence's mask files (a render's: the lens's image circle)");
   cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   cmd->add_option("--max-frames", args->max_frames, "first N frames only (0: all)")
       ->check(FiniteNonNegative);

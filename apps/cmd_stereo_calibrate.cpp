@@ -3,7 +3,7 @@
 //
 //   omni3d stereo-calibrate --low a_low.png b_low.png --high a_high.png b_high.png
 //       --board 9x6 --square 0.04 [--calib-low L.yaml --calib-high H.yaml] --out RIG.yaml
-//       [--min-pairs 2]
+//       [--min-pairs 2] [--no-mirror]
 //   omni3d stereo-calibrate --sequence SEQ ...   (the pairs of a rendered or captured sequence)
 //   omni3d stereo-calibrate --sequence SEQ --realtime ...   (replayed at its recorded rate)
 //   ... [--report DIR]   the calibration report (calib_report.h): per sensor and for the rig
@@ -21,7 +21,8 @@
 // --min-pairs usable pairs is an error (one pair fits the pose exactly, with nothing to check).
 // Without
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
-// guessed at the mirror's border circle, else at the image centre). Then calibrate_stereo: closed
+// guessed at the mirror's border circle, else at the image centre; --no-mirror: wide-angle lenses,
+// raw images not mirrored, the image centre). Then calibrate_stereo: closed
 // form (eqs 8-9) and joint refinement with standard deviations.
 #include <algorithm>
 #include <filesystem>
@@ -62,6 +63,7 @@ struct StereoCalibrateArgs {
   double huber_px = 0.0;
   int min_pairs = 2;
   bool realtime = false;
+  bool no_mirror = false;  // wide-angle lenses: no mirror reflection, no mirror circle
   std::string report;
 };
 
@@ -69,21 +71,26 @@ struct StereoCalibrateArgs {
 CalibrationReport calibrate_sensor(const std::string& which,
                                    const std::vector<std::optional<Corners>>& corners,
                                    const cv::Mat& first_image,
-                                   const std::vector<std::string>& files, const BoardSpec& board) {
+                                   const std::vector<std::string>& files, const BoardSpec& board,
+                                   bool no_mirror) {
   std::vector<CalibrationView> views;
   for (size_t i = 0; i < files.size(); ++i) {
     if (corners[i]) views.push_back({files[i], *corners[i]});
   }
-  std::string why;
-  const auto circle = find_mirror_circle(to_gray_float(first_image), &why);
+  std::string why = "--no-mirror";
+  const auto circle =
+      no_mirror ? std::nullopt : find_mirror_circle(to_gray_float(first_image), &why);
   CalibrationOptions options;
+  options.init.mirror_reflection = !no_mirror;
   if (circle) {
     options.init.principal_point = circle->centre;
   } else {
     const cv::Mat& image = first_image;
     options.init.principal_point = Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
-    std::cerr << "stereo-calibrate: " << which << " sensor: no mirror border circle (" << why
-              << "); principal point guess = image centre\n";
+    if (!no_mirror) {
+      std::cerr << "stereo-calibrate: " << which << " sensor: no mirror border circle (" << why
+                << "); principal point guess = image centre\n";
+    }
   }
   const CalibrationReport report = calibrate(views, board, options);
   std::cerr << "stereo-calibrate: " << which << " sensor: " << report.brief() << "\n";
@@ -96,11 +103,12 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
                                        const std::optional<UnifiedCamera<double>>& low_camera,
                                        const std::optional<UnifiedCamera<double>>& high_camera,
                                        std::vector<std::string>& low_files,
-                                       std::vector<std::string>& high_files, bool quiet) {
+                                       std::vector<std::string>& high_files, bool quiet,
+                                       const BoardDetectionOptions& detection) {
   RealtimePacer pacer(steady_clock(), LateFrames::kDrop, &stop_on_signals());
   ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(sequence.frames.size()),
                         "pairs", !quiet);
-  BoardPairDetector detector(board, low_camera, high_camera);
+  BoardPairDetector detector(board, low_camera, high_camera, detection);
   int late = 0;
   const std::vector<SequenceFrame>& frames = sequence.frames;
   for (size_t k = 0; k < frames.size(); ++k) {
@@ -240,12 +248,14 @@ void run(StereoCalibrateArgs args) {
   }
   ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(args.low.size()), "pairs",
                         !args.quiet && !args.realtime);
+  BoardDetectionOptions detection;
+  detection.mirror_reflection = !args.no_mirror;
   const BoardPairs pairs =
       args.realtime ? detect_board_pairs_realtime(*sequence, board, low_cam, high_cam, args.low,
-                                                  args.high, args.quiet)
+                                                  args.high, args.quiet, detection)
                     : detect_board_pairs({args.low.begin(), args.low.end()},
                                          {args.high.begin(), args.high.end()}, board, low_cam,
-                                         high_cam, {}, [&progress] { progress.step(); });
+                                         high_cam, detection, [&progress] { progress.step(); });
   progress.finish();
   for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
   if (static_cast<int>(pairs.views.size()) < args.min_pairs) {
@@ -261,12 +271,13 @@ void run(StereoCalibrateArgs args) {
   StereoCalibrationOptions options;
   std::optional<CalibrationReport> low_own, high_own;
   if (!low_cam) {
-    low_own = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board);
+    low_own = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board, args.no_mirror);
     low_cam = low_own->camera;
     options.low_held = low_own->fixed;
   }
   if (!high_cam) {
-    high_own = calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board);
+    high_own =
+        calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board, args.no_mirror);
     high_cam = high_own->camera;
     options.high_held = high_own->fixed;
   }
@@ -313,6 +324,9 @@ void add_stereo_calibrate_command(CLI::App& app) {
   cmd->add_option("--min-pairs", args->min_pairs,
                   "fewest usable pairs (board found in both images) to accept, default 2")
       ->check(CLI::Range(1, 1000));
+  cmd->add_flag("--no-mirror", args->no_mirror,
+                "wide-angle (fisheye) lenses without a mirror: the raw images are not mirrored and "
+                "the principal point guess is the image centre (as calibrate --no-mirror)");
   cmd->add_flag("--refine-intrinsics", args->refine_intrinsics,
                 "also refine both sensors' intrinsics in the joint refinement (holding what each "
                 "sensor's calibration held: k5, and k1 / k2 when left out by the information "

@@ -32,5 +32,7 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 # other CliInputs cases run).
 SLOW='^e2e[.]|^CliStereo[.]|^report[.]browser_|KillTest[.]|^KillCapture[.]|^Sequence[.]AKill'
 SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyCommand'
+# Two wide-angle renders, a stereo calibration and a SLAM run (about 8 s of CPU in Release).
+SLOW+='|^CliWideAngle[.]'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'

@@ -46,3 +46,5 @@ omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)
 # Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
 # SLAM that tracks nothing, object counts and POV-Ray texture sizes.
 omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp)
+# Wide-angle lenses without a mirror (issue 26 part 5): render, stereo-calibrate, slam.
+omni3d_cli_test(cli_wide_angle_tests cli_wide_angle_test.cpp NO_INPUTS omni3d_io)

@@ -127,7 +127,8 @@ double omni3d_rms(const CornersFile& corners, const BoardSpec& board, int* used)
     std::printf("    omni3d: xi %.4f gamma_u %.2f gamma_v %.2f u0 %.2f v0 %.2f k1 %.4f k2 %.4f\n",
                 p[0], p[7], p[8], p[9], p[10], p[1], p[2]);
     for (const RadialModel& m : report.radial_models) {
-      std::printf("      radial terms %s: rms %.4f px, BIC %.1f\n", m.terms.c_str(), m.rms_px, m.bic);
+      std::printf("      radial terms %s: rms %.4f px, BIC %.1f\n", m.terms.c_str(), m.rms_px,
+                  m.bic);
     }
     std::printf("      initial rms %.3f px, %d iterations\n", report.initial_rms_px,
                 report.iterations);
@@ -145,8 +146,8 @@ double omni3d_rms(const CornersFile& corners, const BoardSpec& board, int* used)
 }
 
 void run_set(const fs::path& dir, const RealSet& set, const fs::path& corners_out) {
-  const std::string folder = set.prefix.back() == '_' ? set.prefix.substr(0, set.prefix.size() - 1)
-                                                      : set.prefix;
+  const std::string folder =
+      set.prefix.back() == '_' ? set.prefix.substr(0, set.prefix.size() - 1) : set.prefix;
   const std::vector<fs::path> images = real_set_images(dir / folder, set.prefix);
   double seconds = 0;
   const CornersFile corners = opencv_corners(images, set.board, &seconds);

@@ -46,7 +46,8 @@ Scene room() {
   box.material.texture = ConstantTexture{0.5};
   SceneObject object;
   object.name = "room";
-  object.world_from_object = Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.3, -0.2, 0.1));
+  object.world_from_object =
+      Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.3, -0.2, 0.1));
   object.shape = box;
   scene.objects.push_back(object);
   return scene;
@@ -62,17 +63,18 @@ void expect_rays_match_projection(LensLaw law, double fov_deg, double tolerance_
   RenderOptions options;
   options.samples_per_axis = 1;
   options.write_range = true;
-  const Rigid3d world_from_sensor(Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 0.5).normalized())),
-                                  Eigen::Vector3d(0.1, 0.2, -0.1));
+  const Rigid3d world_from_sensor(
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 0.5).normalized())),
+      Eigen::Vector3d(0.1, 0.2, -0.1));
   const RenderedImage image = renderer.render(spec, world_from_sensor, options);
   double worst = 0.0;
   int seen = 0, mask_errors = 0;
   const double edge = lens.image_circle_radius_px();
   for (int y = 0; y < 128; ++y) {
     for (int x = 0; x < 128; ++x) {
-      const double r = std::hypot((x - spec.camera.cx) / spec.camera.fx,
-                                  (y - spec.camera.cy) / spec.camera.fy) *
-                       spec.camera.fx;
+      const double r =
+          std::hypot((x - spec.camera.cx) / spec.camera.fx, (y - spec.camera.cy) / spec.camera.fy) *
+          spec.camera.fx;
       const bool masked = image.mask.at<unsigned char>(y, x) != 0;
       if (r < edge - 1.0) mask_errors += !masked;
       if (r > edge + 1.0) mask_errors += masked;
@@ -195,9 +197,9 @@ TEST(WideAngle, DesignFile) {
   EXPECT_NE(rig_error("sensor:\n  lens: {law: equidistant, xi: 1, fov_deg: 180}\n" + camera)
                 .find("sensor.lens.xi: xi belongs to the unified lens law only"),
             std::string::npos);
-  EXPECT_NE(rig_error("sensor:\n  lens: {law: fisheye, fov_deg: 180}\n" + camera)
-                .find("sensor.lens.law"),
-            std::string::npos);
+  EXPECT_NE(
+      rig_error("sensor:\n  lens: {law: fisheye, fov_deg: 180}\n" + camera).find("sensor.lens.law"),
+      std::string::npos);
   EXPECT_NE(rig_error("sensor:\n  lens: {law: equidistant, fov_deg: 180}\n"
                       "  mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.03}\n" +
                       camera)

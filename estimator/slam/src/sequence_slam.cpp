@@ -79,9 +79,13 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
     }
     if (!p.frame.unreadable.empty()) return p;
     if (!front) {
+      // No image to search for a mirror circle in: the mask files, else the whole image.
+      const cv::Mat none;
+      const cv::Mat& low = options.no_mirror ? none : p.frame.low;
+      const cv::Mat& high = options.no_mirror ? none : p.frame.high;
       front.emplace(rig.low, rig.high, options.features,
-                    mirror_mask(masks.empty() ? masks : masks / "mask_low.png", p.frame.low),
-                    mirror_mask(masks.empty() ? masks : masks / "mask_high.png", p.frame.high));
+                    mirror_mask(masks.empty() ? masks : masks / "mask_low.png", low),
+                    mirror_mask(masks.empty() ? masks : masks / "mask_high.png", high));
     }
     p.features = front->features(p.frame.low, p.frame.high);
     p.timing.features_s = watch.lap();

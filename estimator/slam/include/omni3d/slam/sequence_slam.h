@@ -32,6 +32,10 @@ struct SequenceSlamOptions {
   // The next frame read and its features computed on a second thread while this one is tracked
   // (the same results; frames read one ahead of the tracker). false: one after the other.
   bool pipelined = true;
+  // Wide-angle lenses without a mirror: no mirror border circle is searched for; the features'
+  // mask is the sequence's mask files when it has them (a render's: the lens's image circle),
+  // else the whole image.
+  bool no_mirror = false;
 };
 
 struct FrameTiming {
