@@ -55,9 +55,10 @@ TEST(CliWideAngle, StereoCalibrateRecoversTheBaselineAndSlamTracks) {
   render(dir, "stereo_pairs_board.yaml", "lens_poses_5.yaml", "r");
   const std::string calib = std::string(OMNI3D_SOURCE_DIR) + "/tests/apps/data/calib_lens_320.yaml";
   const CliResult stereo =
-      run_omni3d(dir, "stereo-calibrate --no-mirror --low r/cam0/data/*.png --high "
-                      "r/cam1/data/*.png --board 9x6 --square 0.04 --calib-low " +
-                          calib + " --calib-high " + calib + " --out RIG.yaml --quiet");
+      run_omni3d(dir,
+                 "stereo-calibrate --no-mirror --low r/cam0/data/*.png --high "
+                 "r/cam1/data/*.png --board 9x6 --square 0.04 --calib-low " +
+                     calib + " --calib-high " + calib + " --out RIG.yaml --quiet");
   ASSERT_EQ(stereo.status, 0) << stereo.out << stereo.err;
   const ConfigNode rig = ConfigNode::load(dir / "RIG.yaml");
   const std::vector<double> t = rig.at("high_from_low").at("translation_m").as_doubles(3);

@@ -6,10 +6,11 @@
 // test (no truth): a measuring tool.
 //
 //   build/tests/bench/fisheye_calib [--set Fisheye1] [--dir tests/data/realdata/fisheye]
-//                                   [--corners-out DIR]
+//                                   [--corners-out DIR] [--radial-terms-all]
+// --radial-terms-all: k1 and k2 estimated (as calibrate --radial-terms all, and as cv::omnidir
+// does) instead of chosen by the information criterion.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -112,9 +113,10 @@ double omnidir_rms(const CornersFile& corners, const BoardSpec& board, int* used
 }
 
 // omni3d's calibrate on the same views, as `omni3d calibrate --no-mirror --corners FILE` runs it.
-double omni3d_rms(const CornersFile& corners, const BoardSpec& board, int* used) {
+double omni3d_rms(const CornersFile& corners, const BoardSpec& board, bool all_radial_terms,
+                  int* used) {
   CalibrationOptions options;
-  if (std::getenv("NOSEL")) options.select_radial_terms = false;
+  options.select_radial_terms = !all_radial_terms;
   options.init.mirror_reflection = false;
   options.init.principal_point =
       Eigen::Vector2d((corners.image_width - 1) / 2.0, (corners.image_height - 1) / 2.0);
@@ -145,7 +147,8 @@ double omni3d_rms(const CornersFile& corners, const BoardSpec& board, int* used)
   }
 }
 
-void run_set(const fs::path& dir, const RealSet& set, const fs::path& corners_out) {
+void run_set(const fs::path& dir, const RealSet& set, const fs::path& corners_out,
+             bool all_radial_terms) {
   const std::string folder =
       set.prefix.back() == '_' ? set.prefix.substr(0, set.prefix.size() - 1) : set.prefix;
   const std::vector<fs::path> images = real_set_images(dir / folder, set.prefix);
@@ -160,7 +163,7 @@ void run_set(const fs::path& dir, const RealSet& set, const fs::path& corners_ou
   }
   int cv_used = 0, ours_used = 0;
   const double cv_rms = omnidir_rms(corners, set.board, &cv_used);
-  const double ours = omni3d_rms(corners, set.board, &ours_used);
+  const double ours = omni3d_rms(corners, set.board, all_radial_terms, &ours_used);
   std::printf("| %s | %zu | cv::omnidir %d views, rms %.5f px | omni3d %d views, rms %.5f px |\n",
               folder.c_str(), corners.views.size(), cv_used, cv_rms, ours_used, ours);
 }
@@ -174,6 +177,10 @@ int main(int argc, char** argv) {
       std::filesystem::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/fisheye";
   std::filesystem::path corners_out;
   std::string only;
+  bool all_radial_terms = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--radial-terms-all")) all_radial_terms = true;
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
@@ -181,7 +188,7 @@ int main(int argc, char** argv) {
   }
   for (const omni3d::RealSet& set : omni3d::kFisheyeSets) {
     if (only.empty() || set.prefix.rfind(only, 0) == 0) {
-      omni3d::run_set(dir, set, corners_out);
+      omni3d::run_set(dir, set, corners_out, all_radial_terms);
     }
   }
   return 0;

@@ -406,3 +406,56 @@ TEST(Calibration, RejectsASingleViewAndBoardsAllInTheSamePose) {
 
 }  // namespace
 }  // namespace omni3d
+
+namespace omni3d {
+namespace {
+
+// A wide-angle lens without a mirror like the real Fisheye1 set's (xi 1.29, strong barrel k1, on
+// 1032 x 778 images), boards close and toward the edges: the undistorted initial model fits
+// some views' linear poses at more than 15 px (the former fixed limit, which refused them); the
+// limit relative to the views' own median keeps every view and the refinement recovers the lens.
+TEST(Calibration, AWideAngleLensIsInitialisedFromEveryView) {
+  Camera truth = Camera::ideal(1.29, 770.0, 769.0, 544.1, 378.3);
+  truth.params()[Camera::kK1] = -0.264;
+  truth.params()[Camera::kK2] = 0.022;
+  std::mt19937 rng(26);
+  std::vector<CalibrationView> views;
+  while (views.size() < 12) {
+    const Rigid3d pose = testing::random_board_pose(rng, kBoard, 0.1, 0.9, 0.2, 0.35, 0.7);
+    CalibrationView view{"view" + std::to_string(views.size()), {}};
+    if (!testing::project_board(truth, pose, kBoard, &view.corners_px)) continue;
+    const bool inside =
+        std::all_of(view.corners_px.begin(), view.corners_px.end(), [](const Eigen::Vector2d& p) {
+          return p.x() >= 0 && p.y() >= 0 && p.x() <= 1031 && p.y() <= 777;
+        });
+    if (inside) views.push_back(view);
+  }
+  CalibrationOptions options;
+  options.init.mirror_reflection = false;
+  options.init.principal_point = Eigen::Vector2d(515.5, 388.5);
+  options.select_radial_terms = false;
+  // The worst view's linear pose under the initial model: beyond the former 15 px.
+  std::vector<std::optional<Rigid3d>> poses;
+  std::vector<RejectedView> over_median;
+  InitialisationOptions strict = options.init;
+  strict.max_view_rms_factor = 1.0;
+  strict.min_view_rms_limit = 0.0;
+  initialise_calibration(views, kBoard, strict, &poses, &over_median);
+  double worst = 0.0;
+  for (const RejectedView& r : over_median) {
+    worst = std::max(worst, std::stod(r.reason.substr(r.reason.find("reprojects at ") + 14)));
+  }
+  const CalibrationReport report = calibrate(views, kBoard, options);
+  std::printf(
+      "[ figure ] wide-angle: worst initial view %.2f px, start rms %.2f px, final %.2e px, "
+      "%zu views\n",
+      worst, report.initial_rms_px, report.rms_px, report.views.size());
+  EXPECT_GT(worst, 15.0) << "the start must be one the former limit refused";
+  EXPECT_TRUE(report.rejected.empty()) << report.full();
+  EXPECT_EQ(report.views.size(), views.size());
+  EXPECT_LT(report.rms_px, 1e-3);
+  EXPECT_NEAR(report.camera.xi(), truth.xi(), 1e-3);
+}
+
+}  // namespace
+}  // namespace omni3d

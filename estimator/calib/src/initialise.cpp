@@ -66,15 +66,17 @@ double finite_median(std::vector<double> values) {
 
 void pose_views(const UnifiedCamera<double>& camera, const std::vector<CalibrationView>& views,
                 const std::vector<Eigen::Vector3d>& points, double max_fit_factor,
-                std::vector<std::optional<Rigid3d>>* poses, std::vector<RejectedView>* rejected) {
+                double min_limit_px, std::vector<std::optional<Rigid3d>>* poses,
+                std::vector<RejectedView>* rejected) {
   std::vector<Rigid3d> linear(views.size());
   std::vector<double> fits(views.size());
   for (size_t v = 0; v < views.size(); ++v)
     fits[v] = view_fit(camera, views[v], points, &linear[v]);
-  // The limit scales with the model's own fit: an undistorted start fits a wide-angle lens's
-  // views at several pixels, a mirror's at a fraction of one; a view far worse than the others
-  // has corners the model cannot explain.
-  const double limit = max_fit_factor * finite_median(fits);
+  // The limit scales with the model's own fit (an undistorted start fits a wide-angle lens's
+  // views at several pixels, a mirror's at a fraction of one: a view far worse than the others
+  // has corners the model cannot explain), and never under a fraction of the image.
+  const double median = finite_median(fits);
+  const double limit = std::max(max_fit_factor * median, min_limit_px);
   poses->assign(views.size(), std::nullopt);
   for (size_t v = 0; v < views.size(); ++v) {
     if (fits[v] <= limit) {
@@ -85,7 +87,8 @@ void pose_views(const UnifiedCamera<double>& camera, const std::vector<Calibrati
     reason << "cannot be initialised: ";
     if (std::isfinite(fits[v])) {
       reason << "its linear pose reprojects at " << fits[v] << " px under the initial model (limit "
-             << limit << " px = " << max_fit_factor << " x the views' median)";
+             << limit << " px = max(" << max_fit_factor << " x the views' median " << median
+             << " px, " << min_limit_px << " px of the image))";
     } else {
       reason << "its corners do not lift or project under the initial model";
     }
@@ -105,6 +108,7 @@ std::string InitialisationOptions::invalid_reason() const {
     if (!(xi >= 0)) return "xi candidates must be >= 0";
   }
   if (!(max_view_rms_factor >= 1)) return "max_view_rms_factor must be >= 1";
+  if (!(min_view_rms_limit >= 0)) return "min_view_rms_limit must be >= 0";
   return "";
 }
 
@@ -164,7 +168,8 @@ UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>&
   if (std::min(fit_a, fit_b) < best_fit) best_gamma = std::exp(refined_log_gamma);
   const Camera camera = candidate(best_xi, best_gamma, options);
 
-  pose_views(camera, views, points, options.max_view_rms_factor, poses, rejected);
+  pose_views(camera, views, points, options.max_view_rms_factor, options.min_view_rms_limit * scale,
+             poses, rejected);
   return camera;
 }
 

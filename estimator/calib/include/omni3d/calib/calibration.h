@@ -57,6 +57,9 @@ struct InitialisationOptions {
   // views' median is not initialised (a limit relative to the fit's own scale, not in pixels:
   // an undistorted start fits a wide-angle lens at several pixels, a mirror at a fraction of one).
   double max_view_rms_factor = 5.0;
+  // ... and never under this fraction of the larger principal-point coordinate (about half the
+  // image's side: 10 px for a 1024-pixel image), however well the other views fit.
+  double min_view_rms_limit = 0.02;
   std::string invalid_reason() const;
 };
 
@@ -162,11 +165,12 @@ UnifiedCamera<double> initialise_calibration(const std::vector<CalibrationView>&
                                              std::vector<RejectedView>* rejected);
 
 // A linear pose per view under `camera` (initialise_calibration's last step); a view whose pose
-// reprojects worse than max_fit_factor times the views' median gets no pose and is returned in
-// *rejected with the reason.
+// reprojects worse than max(max_fit_factor times the views' median, min_limit_px) gets no pose
+// and is returned in *rejected with the reason.
 void pose_views(const UnifiedCamera<double>& camera, const std::vector<CalibrationView>& views,
                 const std::vector<Eigen::Vector3d>& points, double max_fit_factor,
-                std::vector<std::optional<Rigid3d>>* poses, std::vector<RejectedView>* rejected);
+                double min_limit_px, std::vector<std::optional<Rigid3d>>* poses,
+                std::vector<RejectedView>* rejected);
 
 // Eq 7 from a given start: every view must have a pose.
 CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
