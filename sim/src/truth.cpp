@@ -23,17 +23,24 @@ bool body_blocks(const SensorSpec& spec, const Eigen::Vector3d& camera_centre,
          spec.camera_body_radius;
 }
 
-CornerTruth corner_truth(const Renderer& renderer, const CatadioptricSensor& sensor,
-                         const SensorSpec& spec, const Rigid3d& world_from_sensor,
-                         const Eigen::Vector3d& corner_in_world) {
+// A corner whose exact map has a solution at `pixel`: in the mirror (or the lens's field), and
+// in the image or not.
+CornerTruth projected_corner(const SensorSpec& spec, const Eigen::Vector2d& pixel) {
   CornerTruth c;
-  const Eigen::Vector3d point = world_from_sensor.inverse() * corner_in_world;
-  Eigen::Vector2d pixel;
-  if (!sensor.project_exact(point, &pixel)) return c;
   c.in_mirror = true;
   c.pixel = pixel;
   c.in_image = pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() <= spec.camera.width - 1 &&
                pixel.y() <= spec.camera.height - 1;
+  return c;
+}
+
+CornerTruth corner_truth(const Renderer& renderer, const CatadioptricSensor& sensor,
+                         const SensorSpec& spec, const Rigid3d& world_from_sensor,
+                         const Eigen::Vector3d& corner_in_world) {
+  const Eigen::Vector3d point = world_from_sensor.inverse() * corner_in_world;
+  Eigen::Vector2d pixel;
+  if (!sensor.project_exact(point, &pixel)) return CornerTruth();
+  CornerTruth c = projected_corner(spec, pixel);
   const auto hit = sensor.pixel_to_reflected_ray(pixel);
   c.occluded = !hit || body_blocks(spec, sensor.camera_centre(), hit->point, point) ||
                renderer.occluded(world_from_sensor * hit->point, corner_in_world);
@@ -45,14 +52,9 @@ CornerTruth corner_truth(const Renderer& renderer, const CatadioptricSensor& sen
 CornerTruth lens_corner_truth(const Renderer& renderer, const WideAngleLens& lens,
                               const SensorSpec& spec, const Rigid3d& world_from_sensor,
                               const Eigen::Vector3d& corner_in_world) {
-  CornerTruth c;
-  const Eigen::Vector3d point = world_from_sensor.inverse() * corner_in_world;
   Eigen::Vector2d pixel;
-  if (!lens.project(point, &pixel)) return c;
-  c.in_mirror = true;  // in the lens's field of view
-  c.pixel = pixel;
-  c.in_image = pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() <= spec.camera.width - 1 &&
-               pixel.y() <= spec.camera.height - 1;
+  if (!lens.project(world_from_sensor.inverse() * corner_in_world, &pixel)) return CornerTruth();
+  CornerTruth c = projected_corner(spec, pixel);
   c.occluded = renderer.occluded(world_from_sensor.translation, corner_in_world);
   c.visible = c.in_image && !c.occluded;
   return c;
