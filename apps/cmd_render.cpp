@@ -1,5 +1,6 @@
 // omni3d render SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] --out DIR: renders a sequence
 // with its ground truth (sim/README.md describes the folder).
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
+#include "omni3d/stereo/rig_file.h"
 #include "scene_flags.h"
 
 namespace omni3d::apps {
@@ -26,6 +28,16 @@ struct RenderFlags {
   bool range = false;
   bool quiet = false;
 };
+
+// A stereo render's rig.yaml (RIG.yaml format): the unified models of its sensors and the rig's
+// high_from_low, what `omni3d slam SEQ` takes by default.
+void write_sequence_rig(const std::filesystem::path& folder, const sim::SequenceTruth& truth) {
+  if (truth.sensors.size() != 2) return;
+  const Rigid3d high_from_low =
+      truth.sensors[1].sensor_from_rig * truth.sensors[0].sensor_from_rig.inverse();
+  write_rig_yaml(folder / "rig.yaml",
+                 StereoRig{truth.sensors[0].unified, truth.sensors[1].unified, high_from_low});
+}
 
 void run_render(const RenderFlags& flags) {
   check_output_folder(flags.out, "--out");
@@ -52,7 +64,7 @@ void run_render(const RenderFlags& flags) {
   options.seed = flags.seed;
   options.write_range = flags.range;
   options.progress = !flags.quiet;
-  sim::render_sequence(scene, rig, trajectory, options, flags.out);
+  sim::render_sequence(scene, rig, trajectory, options, flags.out, write_sequence_rig);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // omni3d slam: the stereo SLAM of paper section 4 on a sequence folder (renders and captures
 // alike, io/sequence.h).
 //
-//   omni3d slam SEQUENCE --rig RIG.yaml [--calib-low F --calib-high F] --out DIR
+//   omni3d slam SEQUENCE [--rig RIG.yaml] [--calib-low F --calib-high F] --out DIR
 //       [--features sift|orb|akaze] [--max-features N] [--init absolute_pose|essential]
 //       [--noncentral] [--window N] [--no-global-ba] [--max-frames N] [--realtime]
 //   omni3d slam --live --low DEV --high DEV [--record SEQ] --rig RIG.yaml --out DIR
@@ -60,6 +60,11 @@ struct SlamArgs {
   bool noncentral = false, sift_upsample = false, opencv_sift = false, no_global_ba = false;
   bool realtime = false, quiet = false;
   bool live = false;
+  std::string odometry;  // --odometry, else SEQUENCE/odometry.tum when there
+  bool no_odometry = false;
+  // --odometry-*-sigma flags; < 0: not given (the file's header, else OdometryNoise's defaults)
+  double distance_sigma = -1, heading_sigma_per_m = -1, heading_sigma_per_rad = -1,
+         out_of_plane_sigma = -1;
   capture::CaptureOptions capture;  // --live: devices, stream, limits
   StreamFlags stream;
   std::string record;
@@ -109,7 +114,8 @@ nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& resu
                             {"landmarks", result.map.landmarks.size()},
                             {"skipped", result.count(TrackState::kSkipped)},
                             {"lost", result.count(TrackState::kLost)},
-                            {"relocalised", result.count(TrackState::kRelocalised)}};
+                            {"relocalised", result.count(TrackState::kRelocalised)},
+                            {"odometry_prior", result.odometry_prior}};
   if (result.global_done) {
     summary["global_ba"] = {{"initial_rms_px", result.global.initial_rms_px},
                             {"final_rms_px", result.global.final_rms_px},
@@ -153,6 +159,36 @@ void check_calibration_sizes(const SlamArgs& args) {
   }
 }
 
+// --rig, else the sequence's own rig.yaml.
+std::filesystem::path rig_file(const SlamArgs& args) {
+  if (!args.rig.empty()) return args.rig;
+  if (!args.live) read_sequence(args.sequence);  // a missing folder named as such
+  const std::filesystem::path own = std::filesystem::path(args.sequence) / "rig.yaml";
+  if (!args.live && std::filesystem::is_regular_file(own)) return own;
+  throw InputError("command line", 0, "--rig",
+                   args.live ? "--live needs --rig RIG.yaml"
+                             : "give --rig RIG.yaml: " + args.sequence +
+                                   " has no rig.yaml (omni3d render writes one)");
+}
+
+// The motion prior: --odometry FILE, else the sequence's odometry.tum; the noise flags given
+// override the file's header.
+std::optional<Odometry> odometry(const SlamArgs& args) {
+  std::filesystem::path file = args.odometry;
+  if (file.empty() && !args.live) file = read_sequence(args.sequence).odometry_file;
+  if (args.no_odometry || file.empty()) return std::nullopt;
+  Odometry odometry = read_odometry(file);
+  const std::pair<double, double*> flags[] = {
+      {args.distance_sigma, &odometry.noise.distance_sigma_per_m},
+      {args.heading_sigma_per_m, &odometry.noise.heading_sigma_per_m},
+      {args.heading_sigma_per_rad, &odometry.noise.heading_sigma_per_rad},
+      {args.out_of_plane_sigma, &odometry.noise.out_of_plane_sigma_per_m}};
+  for (const auto& [flag, value] : flags) {
+    if (flag >= 0) *value = flag;
+  }
+  return odometry;
+}
+
 void run(const SlamArgs& args) {
   check_source_flags(args);
   check_output_folder(args.out, "--out");
@@ -160,11 +196,12 @@ void run(const SlamArgs& args) {
   check_outputs_against_inputs({{"--out", args.out}, {"--record", args.record}},
                                {{"SEQUENCE", args.sequence},
                                 {"--rig", args.rig},
+                                {"--odometry", args.odometry},
                                 {"--calib-low", args.calib_low},
                                 {"--calib-high", args.calib_high},
                                 {"--low", args.capture.low_device},
                                 {"--high", args.capture.high_device}});
-  StereoRig rig = read_rig_yaml(args.rig);
+  StereoRig rig = read_rig_yaml(rig_file(args));
   if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) rig.high = read_calibration_file(args.calib_high);
   check_calibration_sizes(args);
@@ -181,6 +218,7 @@ void run(const SlamArgs& args) {
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
   options.global_bundle_adjustment = !args.no_global_ba;
+  options.odometry = odometry(args);
   std::unique_ptr<ProgressLine> progress;  // made at the first frame, which knows the total
   const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
   const SequenceSlamResult result =
@@ -220,8 +258,9 @@ void add_slam_command(CLI::App& app) {
   auto args = std::make_shared<SlamArgs>();
   CLI::App* cmd = app.add_subcommand("slam", "stereo SLAM on a sequence folder (paper section 4)");
   CLI::Option* sequence = cmd->add_option("sequence", args->sequence, "sequence folder");
-  cmd->add_option("--rig", args->rig, "RIG.yaml: both calibrations and high_from_low")
-      ->required()
+  cmd->add_option("--rig", args->rig,
+                  "RIG.yaml: both calibrations and high_from_low (default: SEQUENCE/rig.yaml, "
+                  "which omni3d render writes)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (overrides RIG)")
       ->check(CLI::ExistingFile);
@@ -243,6 +282,24 @@ void add_slam_command(CLI::App& app) {
   cmd->add_option("--window", args->window, "keyframes in the local BA, default 5")
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--no-global-ba", args->no_global_ba, "skip the global BA at the end");
+  CLI::Option* odometry =
+      cmd->add_option("--odometry", args->odometry,
+                      "wheel odometry, TUM (world_from_body; noise and body_from_low in its "
+                      "header, docs/slam.md): the motion prior (default: SEQUENCE/odometry.tum)")
+          ->check(CLI::ExistingFile);
+  cmd->add_flag("--no-odometry", args->no_odometry, "vision alone, even with odometry.tum")
+      ->excludes(odometry);
+  const std::pair<const char*, double*> sigmas[] = {
+      {"--odometry-distance-sigma", &args->distance_sigma},
+      {"--odometry-heading-sigma-per-m", &args->heading_sigma_per_m},
+      {"--odometry-heading-sigma-per-rad", &args->heading_sigma_per_rad},
+      {"--odometry-out-of-plane-sigma", &args->out_of_plane_sigma}};
+  for (const auto& [flag, value] : sigmas) {
+    cmd->add_option(flag, *value,
+                    "odometry noise per sqrt(m) or sqrt(rad) of a step (default: the file's "
+                    "header, else 0.02, 0.01, 0.02, 0.01)")
+        ->check(FiniteNonNegative);
+  }
   cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   cmd->add_option("--max-frames", args->max_frames, "first N frames only (0: all)")
       ->check(FiniteNonNegative);

@@ -99,9 +99,23 @@ std::uintmax_t sequence_bytes_bound(const RigSpec& rig, size_t frame_count,
 
 }  // namespace
 
+std::string odometry_header(const OdometryNoise& noise, const Rigid3d& body_from_low) {
+  std::ostringstream out;
+  out.precision(9);
+  const Eigen::Vector3d& t = body_from_low.translation;
+  const Eigen::Quaterniond& q = body_from_low.rotation;
+  out << "# omni3d odometry: world_from_body of the rig body; its noise per frame-to-frame step\n"
+      << "# distance_sigma_per_m: " << noise.distance_sigma_per_m << "\n"
+      << "# heading_sigma_per_m: " << noise.heading_sigma_per_m << "\n"
+      << "# heading_sigma_per_rad: " << noise.heading_sigma_per_rad << "\n"
+      << "# body_from_low: " << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' '
+      << q.y() << ' ' << q.z() << ' ' << q.w() << "\n";
+  return out.str();
+}
+
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
                               const TrajectorySpec& trajectory, const RenderOptions& options,
-                              const fs::path& out_dir) {
+                              const fs::path& out_dir, const SequenceExtraFiles& extra) {
   if (std::string reason = options.invalid_reason(); !reason.empty()) {
     throw std::invalid_argument("RenderOptions: " + reason);
   }
@@ -140,7 +154,9 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
   write_json_atomic(staging.path() / "truth.json", to_json(truth));
   write_file_atomic(staging.path() / "trajectory_truth.tum", tum_text(frames));
   write_file_atomic(staging.path() / "odometry.tum",
-                    tum_text(simulate_odometry(frames, trajectory.odometry, mix64(options.seed))));
+                    odometry_header(trajectory.odometry, rig.sensors.front().rig_from_sensor) +
+                        tum_text(simulate_odometry(frames, trajectory.odometry, mix64(options.seed))));
+  if (extra) extra(staging.path(), truth);
   staging.commit();
   return truth;
 }

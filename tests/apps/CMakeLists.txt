@@ -45,4 +45,4 @@ omni3d_cli_test(cli_eval_tests cli_eval_test.cpp NO_INPUTS nlohmann_json::nlohma
 omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)
 # Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
 # SLAM that tracks nothing, object counts and POV-Ray texture sizes.
-omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp)
+omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp omni3d_stereo omni3d_camera_files)

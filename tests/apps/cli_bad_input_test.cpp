@@ -17,6 +17,8 @@
 
 #include "child_process.h"
 #include "cli.h"
+#include "omni3d/camera_files/files.h"
+#include "omni3d/stereo/rig_file.h"
 
 namespace omni3d {
 namespace {
@@ -111,6 +113,26 @@ TEST_F(CliBadInput, WhatNeedsAStereoSequenceSaysSoForAMonoOne) {
   const std::string stereo = "stereo-calibrate --sequence mono --board 9x6 --square 0.04 --out out";
   expect_error(stereo, 2, "--sequence: " + message);
   expect_error(stereo + " --realtime", 2, "--sequence: " + message);
+}
+
+// Issue 23 part 5: a stereo render writes rig.yaml (its sensors' unified models, the rig's
+// high_from_low), and `omni3d slam SEQ` takes it when --rig is not given; without either, a clear
+// error.
+TEST_F(CliBadInput, SlamTakesTheRendersOwnRigYaml) {
+  const StereoRig own = read_rig_yaml(inputs() / "r" / "rig.yaml");
+  // calib_512.yaml is the render's unified model written by hand (cli_stereo_test.cpp).
+  const UnifiedCamera<double> truth = read_calibration_file(inputs() / "calib_512.yaml");
+  EXPECT_LT((own.low.params() - truth.params()).norm(), 1e-6) << own.low.params().transpose();
+  EXPECT_LT((own.high.params() - truth.params()).norm(), 1e-6);
+  EXPECT_NEAR(own.baseline_m(), 0.10, 1e-12);  // tests/apps/data/rig_512.yaml
+  EXPECT_NEAR(own.high_from_low.rotation.angularDistance(Eigen::Quaterniond::Identity()), 0, 1e-12);
+  const CliResult r = omni3d("slam " + input("r") + " --max-features 8 --out tracked");
+  EXPECT_EQ(r.status, 3) << r.err;  // read the rig and ran: the board scene tracks nothing
+  EXPECT_NE(r.out.find("slam: 0 poses of 3 frames"), std::string::npos) << r.out;
+  sequence("norig", {0, kSecond});
+  expect_error("slam norig --out out", 2,
+               "command line: --rig: give --rig RIG.yaml: norig has no rig.yaml");
+  expect_error("slam nosuch --out out", 2, "nosuch: no such sequence folder");
 }
 
 // Item 6: SLAM that tracked nothing said "0 poses of 3 frames" and exited 0. Now exit 3 with the

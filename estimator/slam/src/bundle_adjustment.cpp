@@ -18,12 +18,17 @@ Rigid3d sensor_from_low(const StereoRig& rig, Sensor s) {
   return s == Sensor::kLow ? Rigid3d() : rig.high_from_low;
 }
 
-// Keyframes whose pose is optimised, and the first keyframe of each segment (held).
-std::vector<char> variable_mask(const SlamMap& map, const std::vector<int>& variable) {
-  std::vector<char> mask(map.keyframes.size(), 0);
-  for (int k : variable) mask.at(k) = 1;
+// Keyframes whose pose is optimised, and the first keyframe of each segment (held, unless an
+// odometry factor ties it to an earlier keyframe).
+std::vector<char> variable_mask(const SlamMap& map, const BundleAdjustmentOptions& options) {
+  std::vector<char> mask(map.keyframes.size(), 0), tied(map.keyframes.size(), 0);
+  for (int k : options.variable_keyframes) mask.at(k) = 1;
+  for (const RelativeMotion& m : options.motions) {
+    if (m.from >= 0 && m.from < m.to) tied.at(m.to) = 1;
+  }
   for (std::size_t k = 0; k < map.keyframes.size(); ++k) {
-    if (k == 0 || map.keyframes[k].segment != map.keyframes[k - 1].segment) mask[k] = 0;
+    const bool starts = k == 0 || map.keyframes[k].segment != map.keyframes[k - 1].segment;
+    if (starts && (k == 0 || !tied[k])) mask[k] = 0;
   }
   return mask;
 }
@@ -201,6 +206,23 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
       }
     }
   }
+  for (const RelativeMotion& m : options.motions) {
+    if (!variable[m.from] && !variable[m.to]) continue;
+    for (int k : {m.from, m.to}) {
+      PoseBlock& pose = map->keyframes[k].low_from_world;
+      if (!used_keyframes.insert(k).second) continue;
+      problem.AddParameterBlock(pose.rotation.coeffs().data(), 4, &quaternion_manifold);
+      problem.AddParameterBlock(pose.translation.data(), 3);
+      if (!variable[k]) {
+        problem.SetParameterBlockConstant(pose.rotation.coeffs().data());
+        problem.SetParameterBlockConstant(pose.translation.data());
+      }
+    }
+    PoseBlock &a = map->keyframes[m.from].low_from_world, &b = map->keyframes[m.to].low_from_world;
+    problem.AddResidualBlock(RelativeMotionError::Create(m), nullptr, a.rotation.coeffs().data(),
+                             a.translation.data(), b.rotation.coeffs().data(),
+                             b.translation.data());
+  }
   report->variable_keyframes = report->fixed_keyframes = 0;
   for (int k : used_keyframes)
     (variable[k] ? report->variable_keyframes : report->fixed_keyframes)++;
@@ -249,6 +271,17 @@ bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
   return true;
 }
 
+Eigen::Matrix<double, 6, 1> relative_motion_residual(const RelativeMotion& m,
+                                                     const Rigid3d& world_from_a,
+                                                     const Rigid3d& world_from_b) {
+  const Rigid3d a = world_from_a.inverse(), b = world_from_b.inverse();
+  Eigen::Matrix<double, 6, 1> r;
+  const RelativeMotionError error(m);
+  error(a.rotation.coeffs().data(), a.translation.data(),
+        b.rotation.coeffs().data(), b.translation.data(), r.data());
+  return r;
+}
+
 std::vector<char> seen_by_two_keyframes(const SlamMap& map) {
   std::vector<char> out(map.landmarks.size(), 0);
   for (std::size_t l = 0; l < map.landmarks.size(); ++l) {
@@ -261,7 +294,7 @@ BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmen
                                      SlamMap* map) {
   const auto start = std::chrono::steady_clock::now();
   BundleAdjustmentReport report;
-  const std::vector<char> variable = variable_mask(*map, options.variable_keyframes);
+  const std::vector<char> variable = variable_mask(*map, options);
   std::vector<int> landmarks, rigid;
   for (int l = 0; l < static_cast<int>(map->landmarks.size()); ++l) {
     const Landmark& lm = map->landmarks[l];

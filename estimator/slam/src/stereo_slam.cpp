@@ -68,6 +68,7 @@ std::string SlamOptions::invalid_reason() const {
   if (local_window < 1) return "local_window must be >= 1";
   if (relocalise_keyframes < 0) return "relocalise_keyframes must be >= 0";
   if (!(temporal_ratio > 0 && temporal_ratio <= 1)) return "temporal_ratio must be in (0, 1]";
+  if (!(odometry_gate > 0)) return "odometry_gate must be > 0";
   if (!(keyframe_tracked_ratio >= 0 && keyframe_tracked_ratio <= 1)) {
     return "keyframe_tracked_ratio must be in [0, 1]";
   }
@@ -87,7 +88,39 @@ FrameLog StereoSlam::skip(int frame, double t, const std::string& why) {
   log.t = t;
   log.state = TrackState::kSkipped;
   log.message = why;
+  Rigid3d predicted;
+  if (!lost_ && predict(t, &predicted)) {  // no pose from vision: the odometry's
+    const int k = poses_.back().keyframe;
+    poses_.push_back({frame, t, k, world_from_keyframe(k).inverse() * predicted, {}});
+    log.message += "; pose from the odometry";
+  }
   return log;
+}
+
+void StereoSlam::set_odometry(Odometry odometry) {
+  if (const std::string why = odometry.noise.invalid_reason(); !why.empty()) {
+    throw std::invalid_argument("Odometry: " + why);
+  }
+  odometry_ = std::move(odometry);
+}
+
+bool StereoSlam::predict(double t, Rigid3d* world_from_low) const {
+  if (poses_.empty() || odometry_.empty()) return false;
+  const FramePose& last = poses_.back();
+  RelativeMotion m;
+  if (!odometry_.motion(last.t, t, &m)) return false;
+  *world_from_low = world_from_keyframe(last.keyframe) * last.keyframe_from_low * low_motion(m);
+  return true;
+}
+
+std::string StereoSlam::odometry_disagreement(int ref, double t,
+                                              const Rigid3d& world_from_low) const {
+  RelativeMotion m;
+  if (odometry_.empty() || !odometry_.motion(map_.keyframes[ref].t, t, &m)) return "";
+  const double distance =
+      relative_motion_residual(m, world_from_keyframe(ref), world_from_low).norm();
+  if (distance <= options_.odometry_gate) return "";
+  return "disagrees with the odometry (Mahalanobis distance " + std::to_string(distance) + ")";
 }
 
 FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
@@ -115,12 +148,15 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
     return skipped;
   }
   if (map_.keyframes.empty() || lost_) {
-    const Rigid3d start = poses_.empty() ? Rigid3d()
-                                         : world_from_keyframe(poses_.back().keyframe) *
-                                               poses_.back().keyframe_from_low;
+    Rigid3d start = poses_.empty() ? Rigid3d()
+                                   : world_from_keyframe(poses_.back().keyframe) *
+                                         poses_.back().keyframe_from_low;
+    const bool odometry = predict(t, &start);
     if (lost_) ++segment_;
     log.state = lost_ ? TrackState::kLost : TrackState::kInitialised;
-    if (lost_) log.message = "tracking lost: re-initialised at the last pose (new map segment)";
+    if (lost_)
+      log.message = std::string("tracking lost: re-initialised at the ") +
+                    (odometry ? "odometry's pose" : "last pose") + " (new map segment)";
     lost_ = false;
     add_keyframe(frame, t, start, features, std::move(stereo), {});
     log.keyframe = true;
@@ -133,6 +169,8 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   for (; ref >= std::max(0, last - options_.relocalise_keyframes); --ref) {
     watch.lap();
     located = locate(ref, features, stereo);
+    if (located.success) located.why_not = odometry_disagreement(ref, t, located.world_from_low);
+    located.success = located.success && located.why_not.empty();
     log.pose_seconds += watch.lap() - located.temporal_seconds;
     log.temporal_seconds += located.temporal_seconds;
     if (located.success) break;
@@ -316,6 +354,12 @@ void StereoSlam::add_keyframe(int frame, double t, const Rigid3d& world_from_low
   data.stereo = std::move(stereo);
   data_.push_back(std::move(data));
   poses_.push_back({frame, t, k, Rigid3d(), {}});
+  RelativeMotion motion;
+  if (k > 0 && odometry_.motion(map_.keyframes[k - 1].t, t, &motion)) {
+    motion.from = k - 1;
+    motion.to = k;
+    motions_.push_back(motion);
+  }
 }
 
 bool StereoSlam::needs_keyframe(int ref, const Rigid3d& last_from_cur, int inliers) const {
@@ -335,6 +379,7 @@ bool StereoSlam::needs_keyframe(int ref, const Rigid3d& last_from_cur, int inlie
 
 double StereoSlam::local_bundle_adjustment() {
   BundleAdjustmentOptions options = options_.bundle;
+  options.motions = motions_;
   options.variable_keyframes.clear();
   const int last = static_cast<int>(map_.keyframes.size()) - 1;
   for (int k = std::max(0, last - options_.local_window + 1); k <= last; ++k) {
@@ -347,6 +392,7 @@ double StereoSlam::local_bundle_adjustment() {
 BundleAdjustmentReport StereoSlam::finish() {
   BundleAdjustmentOptions options = options_.bundle;
   options.variable_keyframes = global_window(map_).variable_keyframes;
+  options.motions = motions_;
   const BundleAdjustmentReport report = bundle_adjust(rig_, options, &map_);
   // The frames between keyframes on the adjusted map: the landmarks the global BA solved.
   const std::vector<char> solved = seen_by_two_keyframes(map_);

@@ -15,6 +15,7 @@
 //       opencv_sift: false                         # cv::SIFT (the same features, slower)
 //       window: 5           compare_init: true     # also run the paper's essential init
 //       loop_closure: false                        # place recognition, pose graph, global BA
+//       odometry: true                             # the render's odometry.tum as motion prior
 //       rpe_lengths: [2, 5, 10]
 //
 // The estimator sees the images and the rig only. Scoring reads trajectory_truth.tum, odometry.tum
@@ -181,12 +182,16 @@ std::string table_note(const SequenceSlamResult& result, const std::filesystem::
 nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   const std::filesystem::path folder = ctx.scenario_out_dir / params.at("render_stage").as_string();
   const StereoRig rig = read_estimator_rig(params, ctx);
-  const SequenceSlamOptions options = read_options(params);
   std::vector<double> lengths = {2.0, 5.0, 10.0};
   if (auto v = params.find("rpe_lengths")) lengths = v->as_doubles();
   const bool compare_init = params.get_or("compare_init", false);
+  const bool use_odometry = params.get_or("odometry", true);
+  SequenceSlamOptions options = read_options(params);
   ctx.params_read();
   const Sequence sequence = read_sequence(folder);
+  if (use_odometry && !sequence.odometry_file.empty()) {
+    options.odometry = read_odometry(sequence.odometry_file);
+  }
 
   const SequenceSlamResult result = run_sequence_slam(sequence, rig, options);
   write_slam_outputs(ctx.out_dir, result);
@@ -208,6 +213,7 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   metrics["skipped"] = result.count(TrackState::kSkipped);
   metrics["lost"] = result.count(TrackState::kLost);
   metrics["relocalised"] = result.count(TrackState::kRelocalised);
+  metrics["odometry_prior"] = result.odometry_prior;
   if (result.global_done) metrics["global_ba_final_rms_px"] = result.global.final_rms_px;
   if (options.slam.loop_closure) {
     SequenceSlamOptions open_loop = options;

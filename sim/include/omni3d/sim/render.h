@@ -14,7 +14,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -125,9 +127,19 @@ SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig);
 // Renders every frame of the trajectory for every sensor of the rig into out_dir (written as a
 // whole through a StagingDir): the sequence layout of io/SEQUENCE.md
 // (cam0/, cam1/ through a SequenceWriter), truth.json, trajectory_truth.tum,
-// odometry.tum, masks. Returns the truth that truth.json holds.
+// odometry.tum (its noise and body_from_low in its header, odometry_header), masks. Returns the
+// truth that truth.json holds. `extra` (optional) writes more files into the folder before it is
+// committed (the command line's rig.yaml: sim does not know the RIG.yaml writer).
+using SequenceExtraFiles =
+    std::function<void(const std::filesystem::path& folder, const SequenceTruth& truth)>;
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
                               const TrajectorySpec& trajectory, const RenderOptions& options,
-                              const std::filesystem::path& out_dir);
+                              const std::filesystem::path& out_dir,
+                              const SequenceExtraFiles& extra = nullptr);
+
+// The comment lines that open a render's odometry.tum: the noise it was simulated with and the
+// pose of the low sensor in the rig body (the frame of the odometry), as `omni3d slam` reads them
+// (estimator/slam sequence_slam.h, read_odometry).
+std::string odometry_header(const OdometryNoise& noise, const Rigid3d& body_from_low);
 
 }  // namespace omni3d::sim

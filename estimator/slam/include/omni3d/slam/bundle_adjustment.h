@@ -83,6 +83,59 @@ class StereoRigProjectionCost : public ceres::SizedCostFunction<2, 4, 3, 3> {
   Eigen::Vector2d observed_px_;
 };
 
+// A relative-motion factor (odometry, issue 23) between keyframes `from` and `to`: the measured
+// motion of the odometry's body (the pose of the body at `to` in the body at `from`), the low
+// sensor's fixed pose in that body, and the standard deviations of a diagonal covariance:
+// translation x, y, z in the body at `from` (metres), rotation about x, y, z (radians).
+struct RelativeMotion {
+  int from = -1, to = -1;
+  Rigid3d from_body_to_body;
+  Rigid3d body_from_low;
+  Eigen::Matrix<double, 6, 1> sigma = Eigen::Matrix<double, 6, 1>::Ones();
+};
+
+// Its whitened residual (6: translation, then 2 x the rotation error quaternion's vector part,
+// each over its sigma) on the keyframes' low_from_world blocks [0, 1] (from) and [2, 3] (to),
+// as the bundle adjustments' parameter blocks hold them.
+struct RelativeMotionError {
+  explicit RelativeMotionError(const RelativeMotion& m) : m_(m) {}
+  template <typename T>
+  bool operator()(const T* q_from, const T* t_from, const T* q_to, const T* t_to,
+                  T* residuals) const {
+    using Vec3 = Eigen::Matrix<T, 3, 1>;
+    using Quat = Eigen::Quaternion<T>;
+    const Eigen::Map<const Quat> qa(q_from), qb(q_to);
+    const Eigen::Map<const Vec3> ta(t_from), tb(t_to);
+    const Quat q_ab = qa * qb.conjugate();  // low_from: L_a L_b^-1
+    const Vec3 t_ab = ta - q_ab * tb;
+    const Quat qB = m_.body_from_low.rotation.cast<T>();
+    const Vec3 tB = m_.body_from_low.translation.cast<T>();
+    const Quat q_body = qB * q_ab * qB.conjugate();  // B M B^-1
+    const Vec3 t_body = qB * (t_ab - q_ab * (qB.conjugate() * tB)) + tB;
+    Quat dq = m_.from_body_to_body.rotation.cast<T>().conjugate() * q_body;
+    if (dq.w() < T(0)) dq.coeffs() *= T(-1);
+    const Vec3 dt = t_body - m_.from_body_to_body.translation.cast<T>();
+    for (int i = 0; i < 3; ++i) {
+      residuals[i] = dt[i] / T(m_.sigma[i]);
+      residuals[3 + i] = T(2) * dq.vec()[i] / T(m_.sigma[3 + i]);
+    }
+    return true;
+  }
+  static ceres::CostFunction* Create(const RelativeMotion& m) {
+    return new ceres::AutoDiffCostFunction<RelativeMotionError, 6, 4, 3, 4, 3>(
+        new RelativeMotionError(m));
+  }
+
+ private:
+  RelativeMotion m_;
+};
+
+// The whitened residual of `m` for keyframe poses world_from_low a and b (the gate of a
+// prediction: its norm is a Mahalanobis distance).
+Eigen::Matrix<double, 6, 1> relative_motion_residual(const RelativeMotion& m,
+                                                     const Rigid3d& world_from_a,
+                                                     const Rigid3d& world_from_b);
+
 struct BundleAdjustmentOptions {
   std::vector<int> variable_keyframes;  // optimised; every other keyframe that sees one of their
                                         // landmarks is held (local BA), and so is the first
@@ -98,6 +151,9 @@ struct BundleAdjustmentOptions {
   // Ceres' num_threads (Jacobians and the Schur elimination). Ceres sums in thread order, so the
   // result is bit-identical only for a fixed count: the runs that must be reproducible keep 1.
   int threads = 1;
+  // Odometry factors between keyframes (issue 23), added where either keyframe is variable; a
+  // segment's first keyframe that one ties to an earlier keyframe is not held.
+  std::vector<RelativeMotion> motions;
 };
 
 struct BundleAdjustmentReport {

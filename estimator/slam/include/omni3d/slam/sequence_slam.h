@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,17 @@ struct SequenceSlamOptions {
   // The next frame read and its features computed on a second thread while this one is tracked
   // (the same results; frames read one ahead of the tracker). false: one after the other.
   bool pipelined = true;
+  // The wheel odometry of the sequence's frames (read_odometry), StereoSlam's motion prior.
+  std::optional<Odometry> odometry;
 };
+
+// An odometry file: TUM (world_from_body), opened by comment lines `# KEY: VALUE` that state its
+// noise (OdometryNoise's fields: distance_sigma_per_m, heading_sigma_per_m,
+// heading_sigma_per_rad, out_of_plane_sigma_per_m, floor_m, floor_rad) and `# body_from_low: tx
+// ty tz qx qy qz qw` (sim's odometry_header writes them); what it does not state is taken from
+// `defaults` (identity body_from_low). Other comments are ignored. InputError naming the file,
+// line and key for a malformed or out-of-range value.
+Odometry read_odometry(const std::filesystem::path& file, const OdometryNoise& defaults = {});
 
 struct FrameTiming {
   double read_s = 0, features_s = 0, track_s = 0;  // pipelined: the first two overlap tracking
@@ -45,6 +56,7 @@ struct SequenceSlamResult {
   SlamMap map;
   BundleAdjustmentReport global;
   bool global_done = false;
+  bool odometry_prior = false;  // options.odometry was given
   std::vector<StereoSlam::LoopClosure> loops;
   int count(TrackState s) const;
 };

@@ -21,6 +21,7 @@
 #include "omni3d/slam/absolute_pose.h"
 #include "omni3d/slam/bundle_adjustment.h"
 #include "omni3d/slam/motion_essential.h"
+#include "omni3d/slam/odometry.h"
 #include "omni3d/slam/slam_map.h"
 
 namespace omni3d {
@@ -69,6 +70,9 @@ struct SlamOptions {
   int loop_min_inliers = 30;
   int loop_query_features = 500;         // strongest features of the new keyframe that vote
   int loop_features_per_keyframe = 300;  // descriptors of each old keyframe in the vote
+  // With odometry (set_odometry): a pose from vision whose motion from its keyframe differs from
+  // the odometry's by more than this Mahalanobis distance (odometry_sigma) is refused.
+  double odometry_gate = 8.0;
   std::string invalid_reason() const;
 };
 
@@ -104,6 +108,10 @@ class StereoSlam {
   FrameLog skip(int frame, double t, const std::string& why);
   // The global bundle adjustment over every keyframe.
   BundleAdjustmentReport finish();
+  // Wheel odometry as the motion prior (issue 23), before the first frame: it gates the poses
+  // from vision, gives a pose to the frames that vision cannot (skipped, lost: the new segment
+  // starts there), and ties consecutive keyframes in the local and global BA.
+  void set_odometry(Odometry odometry);
 
   // world_from_low of every frame that has a pose, world = the low sensor at the first one.
   eval::Trajectory trajectory() const;
@@ -166,6 +174,13 @@ class StereoSlam {
   void correct_with_pose_graph(int j, int k, const Rigid3d& world_from_k);
   void merge_landmarks(int k, const std::vector<Association>& associations);
   Rigid3d world_from_keyframe(int k) const { return map_.keyframes[k].world_from_low(); }
+  // The last pose moved by the odometry to time t; false without odometry there or a pose.
+  bool predict(double t, Rigid3d* world_from_low) const;
+  // "" when the pose from vision agrees with the odometry's motion from keyframe ref (or there
+  // is no odometry), else why not.
+  std::string odometry_disagreement(int ref, double t, const Rigid3d& world_from_low) const;
+  Odometry odometry_;
+  std::vector<RelativeMotion> motions_;  // between consecutive keyframes
 
   StereoRig rig_;
   SlamOptions options_;
