@@ -23,7 +23,7 @@ struct RenderFlags {
   int threads = 0;
   int samples = 4;
   std::string bits = "16";
-  double read_noise = 0.0, shot_noise = 0.0, blur = 0.0;
+  double read_noise = 0.0, shot_noise = 0.0, blur = 0.0, frame_gain_change = 0.0;
   std::uint64_t seed = 1;
   bool range = false;
   bool quiet = false;
@@ -61,6 +61,7 @@ void run_render(const RenderFlags& flags) {
   options.noise.read_sigma = flags.read_noise;
   options.noise.shot_scale = flags.shot_noise;
   options.noise.blur_sigma_px = flags.blur;
+  options.degradation.frame_gain_change = flags.frame_gain_change;
   options.seed = flags.seed;
   options.write_range = flags.range;
   options.progress = !flags.quiet;
@@ -91,6 +92,9 @@ void add_render_command(CLI::App& app) {
       ->check(FiniteNonNegative);
   cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels (at most 50)")
       ->check(FiniteNonNegative & CLI::Range(0.0, limits::kMaxBlurSigmaPx));
+  cmd->add_option("--frame-gain-change", flags->frame_gain_change,
+                  "exposure change between frames: consecutive frames' gains differ by 1 + this")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--seed", flags->seed, "seed of noise and odometry")->check(FiniteNonNegative);
   cmd->add_flag("--range", flags->range, "also write range and 3D point EXRs");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");

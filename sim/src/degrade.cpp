@@ -17,6 +17,9 @@ std::string Degradation::invalid_reason() const {
   }
   if (!(vignetting >= 0 && vignetting < 1)) return "vignetting must be in [0, 1)";
   if (!(gain > 0 && gain <= 100)) return "gain must be in (0, 100]";
+  if (!(frame_gain_change >= 0 && frame_gain_change <= 10)) {
+    return "frame_gain_change must be in [0, 10]";
+  }
   if (!(gamma > 0 && gamma <= 10)) return "gamma must be in (0, 10]";
   if (quantize_bits < 0 || quantize_bits > 16) return "quantize_bits must be in [0, 16]";
   if (jpeg_quality < 0 || jpeg_quality > 100) return "jpeg_quality must be in [0, 100]";
@@ -25,6 +28,11 @@ std::string Degradation::invalid_reason() const {
     return "motion blur samples must be in [2, 64]";
   }
   return "";
+}
+
+double Degradation::gain_of_frame(std::size_t i) const {
+  const double half = std::sqrt(1.0 + frame_gain_change);
+  return i % 2 ? gain * half : gain / half;
 }
 
 double normalised_radius(int x, int y, cv::Size size) {

@@ -132,12 +132,14 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
     FrameTruth frame = frame_truth(renderer, scene, rig, frames[i], static_cast<int>(i));
     const std::int64_t t_ns = sequence_time_ns(frames[i].time);
     cv::Mat images[2];
+    sim::RenderOptions frame_options = options;  // the frame's own gain (an exposure change)
+    frame_options.degradation.gain = options.degradation.gain_of_frame(i);
     for (size_t s = 0; s < rig.sensors.size(); ++s) {
       const RigSensor& sensor = rig.sensors[s];
       const RenderedImage image = render_frame(renderer, sensor, frames, i, options);
       const std::uint64_t seed = mix64(options.seed ^ mix64(i * 16 + s + 1));
       frame.sensors[s].image = SequenceWriter::image_name(static_cast<int>(s), t_ns, options.bits);
-      images[s] = finish_image(image, options, seed);
+      images[s] = finish_image(image, frame_options, seed);
       if (options.write_range) {
         write_image(staging.path() / truth_image(s, t_ns, "range"), image.range, ImageBits::kFloat);
         write_image(staging.path() / truth_image(s, t_ns, "points"), image.points,
@@ -153,9 +155,10 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
   }
   write_json_atomic(staging.path() / "truth.json", to_json(truth));
   write_file_atomic(staging.path() / "trajectory_truth.tum", tum_text(frames));
-  write_file_atomic(staging.path() / "odometry.tum",
-                    odometry_header(trajectory.odometry, rig.sensors.front().rig_from_sensor) +
-                        tum_text(simulate_odometry(frames, trajectory.odometry, mix64(options.seed))));
+  write_file_atomic(
+      staging.path() / "odometry.tum",
+      odometry_header(trajectory.odometry, rig.sensors.front().rig_from_sensor) +
+          tum_text(simulate_odometry(frames, trajectory.odometry, mix64(options.seed))));
   if (extra) extra(staging.path(), truth);
   staging.commit();
   return truth;

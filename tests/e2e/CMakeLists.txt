@@ -57,6 +57,10 @@ set_tests_properties(e2e.gate_fails_without_corner_refinement PROPERTIES TIMEOUT
   PASS_REGULAR_EXPRESSION "exit status 4.*calibration.table1.mean_px = [0-9.e-]+ meets max 0.05; worse than its baseline [0-9.e-]+ by [0-9.e-]+, more than the tolerance [0-9.e-]+ \\(relative 0.25")
 # Section 5.4's SLAM on a 6 m, 512 x 512 rendered drive along the building front (issue 10).
 omni3d_scenario_test(slam_facade_small scenarios/paper/slam_facade_small.yaml TIMEOUT 300)
+# Issue 23: the SLAM with the wheel odometry as motion prior over harder drives (3 m steps with
+# heavy noise, an exposure change, little texture), never worse than the odometry; the full sweep
+# is scenarios/slam/robustness.yaml.
+omni3d_scenario_test(slam_robustness_small scenarios/slam/robustness_small.yaml TIMEOUT 300)
 # Issue 24: `omni3d eval` on that run's truth and SLAM trajectory gives the scenario's ATE, drift
 # and RPE, and numpy's APE and RPE from the same files; its report (with figures) is one of those
 # the browser test loads.

@@ -106,5 +106,37 @@ TEST(Sequence, SameBytesOnOneAndTwoThreads) {
   fs::remove_all(b);
 }
 
+// Issue 23: an exposure change between frames (consecutive frames' gains differ by 1 + change),
+// and the odometry's noise and body_from_low stated in odometry.tum's header.
+TEST(Sequence, FrameGainChangeAndTheOdometrysHeader) {
+  Fixture f = small_sequence();
+  f.options.noise = {};
+  f.options.degradation.gain = 0.5;  // nothing clamped at 1
+  f.options.degradation.frame_gain_change = 0.5;
+  f.trajectory.odometry.distance_sigma_per_m = 0.03;
+  EXPECT_NEAR(f.options.degradation.gain_of_frame(1) / f.options.degradation.gain_of_frame(0), 1.5,
+              1e-12);
+  EXPECT_NEAR(f.options.degradation.gain_of_frame(2), f.options.degradation.gain_of_frame(0), 0);
+  // The ratio of the second frame's mean to the first's, with the gain change and without.
+  const auto ratio = [&](double change) {
+    f.options.degradation.frame_gain_change = change;
+    const fs::path dir = temp_dir("gain" + std::to_string(change));
+    render_sequence(f.scene, f.rig, f.trajectory, f.options, dir);
+    const Sequence seq = read_sequence(dir);
+    const double r =
+        cv::mean(read_image(seq.frames[1].low))[0] / cv::mean(read_image(seq.frames[0].low))[0];
+    fs::remove_all(dir);
+    return r;
+  };
+  EXPECT_NEAR(ratio(0.5) / ratio(0.0), 1.5, 0.01);
+  const fs::path out = temp_dir("gain");
+  render_sequence(f.scene, f.rig, f.trajectory, f.options, out);
+  const std::string odometry = read_text_file(out / "odometry.tum");
+  EXPECT_EQ(odometry.rfind("# omni3d odometry:", 0), 0u) << odometry;
+  EXPECT_NE(odometry.find("\n# distance_sigma_per_m: 0.03\n"), std::string::npos) << odometry;
+  EXPECT_NE(odometry.find("\n# body_from_low: 0 0 0 1 0 0 "), std::string::npos) << odometry;
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace omni3d::sim

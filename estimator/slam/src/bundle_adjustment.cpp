@@ -277,8 +277,8 @@ Eigen::Matrix<double, 6, 1> relative_motion_residual(const RelativeMotion& m,
   const Rigid3d a = world_from_a.inverse(), b = world_from_b.inverse();
   Eigen::Matrix<double, 6, 1> r;
   const RelativeMotionError error(m);
-  error(a.rotation.coeffs().data(), a.translation.data(),
-        b.rotation.coeffs().data(), b.translation.data(), r.data());
+  error(a.rotation.coeffs().data(), a.translation.data(), b.rotation.coeffs().data(),
+        b.translation.data(), r.data());
   return r;
 }
 

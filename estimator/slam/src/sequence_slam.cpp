@@ -124,9 +124,8 @@ std::vector<double> header_numbers(const std::string& rest, std::size_t count,
   for (double x; in >> x;) v.push_back(x);
   in.clear();
   std::string extra;
-  if (v.size() != count || (in >> extra) || !std::all_of(v.begin(), v.end(), [](double x) {
-        return std::isfinite(x);
-      })) {
+  if (v.size() != count || (in >> extra) ||
+      !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) {
     throw InputError(file, line, key,
                      "expected " + std::to_string(count) + " finite number(s), got '" + rest + "'");
   }
@@ -151,7 +150,8 @@ Odometry read_odometry(const std::filesystem::path& file, const OdometryNoise& d
   for (std::string line; std::getline(lines, line);) {
     ++number;
     if (line.rfind("# ", 0) != 0 || line.find(':') == std::string::npos) continue;
-    const std::string key = line.substr(2, line.find(':') - 2), rest = line.substr(line.find(':') + 1);
+    const std::string key = line.substr(2, line.find(':') - 2),
+                      rest = line.substr(line.find(':') + 1);
     if (key == "body_from_low") {
       const std::vector<double> v = header_numbers(rest, 7, file.string(), number, key);
       const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);

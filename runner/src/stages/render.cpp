@@ -7,7 +7,9 @@
 //     params: {scene: scenes/calib_board.yaml, rig: rigs/paper_stereo_10cm.yaml,
 //              trajectory: scenes/trajectories/calib_set_a.yaml, samples_per_axis: 4,
 //              bits: 16, noise: {read_sigma: 0.002, shot_scale: 0.0, blur_sigma_px: 0.0},
-//              range: false}
+//              range: false, step_m: 0.5}
+//   step_m (optional): the distance between frames on a path trajectory (its speed set to
+//   step_m x frame_rate), the frames' spacing a sweep varies.
 //   noise may also hold `degradation: {...}` (render_options.h, sim/README.md).
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
@@ -22,6 +24,9 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   sim::TrajectorySpec trajectory;
   if (auto file = params.find("trajectory")) {
     trajectory = sim::load_trajectory(ctx.resolve(file->as_string()));
+    if (auto step = params.find("step_m")) {
+      trajectory.speed = step->as_double(1e-3, 100.0) * trajectory.frame_rate;
+    }
   } else {
     trajectory.name = "static";
     trajectory.poses = {Rigid3d()};

@@ -16,6 +16,7 @@ sim::Degradation read_degradation(const ConfigNode& node) {
   }
   if (const auto v = node.find("vignetting")) d.vignetting = v->as_double(0.0, 0.99);
   if (const auto v = node.find("gain")) d.gain = v->as_double(1e-3, 100.0);
+  if (const auto v = node.find("frame_gain_change")) d.frame_gain_change = v->as_double(0.0, 10.0);
   if (const auto v = node.find("gamma")) d.gamma = v->as_double(0.1, 10.0);
   if (const auto v = node.find("quantize_bits")) d.quantize_bits = v->as_int(0, 16);
   if (const auto v = node.find("jpeg_quality")) d.jpeg_quality = v->as_int(0, 100);

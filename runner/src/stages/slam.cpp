@@ -4,7 +4,10 @@
 //   - name: slam
 //     type: slam
 //     params:
-//       render_stage: render
+//       render_stage: render             # an earlier render stage's sequence, or
+//       render: {scene: ..., rig: ..., trajectory: ..., step_m: ..., noise: {...}}
+//                                        # the render stage's params: this stage renders its own
+//                                        # sequence into render/ (a sweep varies its keys)
 //       rig: {sensor: {mirror: {...}, camera: {...}}, baseline: 0.10}   # the design rig, or
 //       rig_file: stereo/RIG.yaml        # an estimated rig (relative to the scenario's output)
 //       calib_low: calib_low/calib.yaml  # optional estimated intrinsics (ditto)
@@ -179,14 +182,31 @@ std::string table_note(const SequenceSlamResult& result, const std::filesystem::
 
 }  // namespace
 
+// The stage's sequence: an earlier render stage's folder, or its own `render` (rendered after
+// every other key is read: the render stage's params_read ends the check pass).
+std::filesystem::path slam_sequence(const ConfigNode& params, const StageContext& ctx) {
+  if (auto render = params.find("render")) {
+    if (params.find("render_stage")) {
+      throw InputError(ctx.scenario_file.string(), render->line(), "render",
+                       "give render_stage or render, not both");
+    }
+    StageContext own = ctx;
+    own.out_dir = ctx.out_dir / "render";
+    if (!ctx.check_only) std::filesystem::create_directories(own.out_dir);
+    run_render_stage(*render, own);
+    return own.out_dir;
+  }
+  return ctx.scenario_out_dir / params.at("render_stage").as_string();
+}
+
 nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
-  const std::filesystem::path folder = ctx.scenario_out_dir / params.at("render_stage").as_string();
   const StereoRig rig = read_estimator_rig(params, ctx);
   std::vector<double> lengths = {2.0, 5.0, 10.0};
   if (auto v = params.find("rpe_lengths")) lengths = v->as_doubles();
   const bool compare_init = params.get_or("compare_init", false);
   const bool use_odometry = params.get_or("odometry", true);
   SequenceSlamOptions options = read_options(params);
+  const std::filesystem::path folder = slam_sequence(params, ctx);
   ctx.params_read();
   const Sequence sequence = read_sequence(folder);
   if (use_odometry && !sequence.odometry_file.empty()) {
@@ -203,6 +223,9 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   nlohmann::json metrics;
   metrics["slam"] = score(result.trajectory, truth.truth, lengths);
   metrics["odometry"] = score(truth.odometry, truth.truth, lengths);
+  metrics["slam_over_odometry_ate"] =
+      metrics["slam"]["ate_rmse_m"].get<double>() /
+      std::max(1e-12, metrics["odometry"]["ate_rmse_m"].get<double>());
   metrics["odometry_over_slam_drift"] =
       metrics["odometry"]["drift_final_pct"].get<double>() /
       std::max(1e-9, metrics["slam"]["drift_final_pct"].get<double>());

@@ -50,12 +50,16 @@ struct Degradation {
   Defocus defocus;
   double vignetting = 0.0;  // fraction of light lost at rho = 1, in [0, 1)
   double gain = 1.0;        // multiplies the signal after noise, before clamping (> 0)
-  double gamma = 1.0;       // encoded = value^(1 / gamma) (> 0; 2.2 as sRGB-like cameras)
-  int quantize_bits = 0;    // 0: keep the file's depth; 1-16: rounded to 2^bits - 1 levels
-  int jpeg_quality = 0;     // 0: off; 1-100: JPEG round trip at this quality (8-bit values)
+  // An exposure change between frames (render_sequence): frame i's gain is gain * (1 + this)^(1/2)
+  // for odd i and gain / (1 + this)^(1/2) for even i, so consecutive frames differ by 1 + this.
+  double frame_gain_change = 0.0;  // in [0, 10]
+  double gamma = 1.0;              // encoded = value^(1 / gamma) (> 0; 2.2 as sRGB-like cameras)
+  int quantize_bits = 0;           // 0: keep the file's depth; 1-16: rounded to 2^bits - 1 levels
+  int jpeg_quality = 0;            // 0: off; 1-100: JPEG round trip at this quality (8-bit values)
   MotionBlur motion;
 
   std::string invalid_reason() const;
+  double gain_of_frame(std::size_t i) const;
 };
 
 // Steps 1-2 on a CV_32F image in place.
