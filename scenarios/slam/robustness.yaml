@@ -73,23 +73,23 @@ stages:
         - {label: plain, set: {render.scene: scenes/plain_front.yaml}}
       table: [slam.ate_rmse_m, odometry.ate_rmse_m, slam_over_odometry_ate, lost, relocalised, keyframes, frames]
 checks:
-  - {metric: step.variants.s05.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step.variants.s10.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step.variants.s20.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step.variants.s30.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step.variants.s40.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: noise.variants.low.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: noise.variants.moderate.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: noise.variants.heavy.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step_heavy.variants.s10.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step_heavy.variants.s20.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step_heavy.variants.s30.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: step_heavy.variants.s40.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: gain.variants.g00.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: gain.variants.g30.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: gain.variants.g60.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: texture.variants.facade.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: texture.variants.plain.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
+  - {metric: step.variants.s05.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step.variants.s10.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step.variants.s20.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step.variants.s30.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step.variants.s40.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: noise.variants.low.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: noise.variants.moderate.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: noise.variants.heavy.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step_heavy.variants.s10.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step_heavy.variants.s20.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step_heavy.variants.s30.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: step_heavy.variants.s40.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: gain.variants.g00.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: gain.variants.g30.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: gain.variants.g60.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: texture.variants.facade.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: texture.variants.plain.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
   - {metric: step.variants.s05.slam.ate_rmse_m, max: 0.1, why: "issue 23: ATE <= 0.1 m with steps <= 2 m and moderate noise"}
   - {metric: step.variants.s10.slam.ate_rmse_m, max: 0.1, why: "issue 23: ATE <= 0.1 m with steps <= 2 m and moderate noise"}
   - {metric: step.variants.s20.slam.ate_rmse_m, max: 0.1, why: "issue 23: ATE <= 0.1 m with steps <= 2 m and moderate noise"}

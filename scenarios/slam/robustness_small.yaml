@@ -36,8 +36,8 @@ stages:
         - {label: plain, set: {render.scene: scenes/plain_front.yaml}}
       table: [slam.ate_rmse_m, odometry.ate_rmse_m, slam_over_odometry_ate, lost, relocalised, keyframes]
 checks:
-  - {metric: sweep.variants.step1_moderate.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: sweep.variants.step3_heavy.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: sweep.variants.gain60.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
-  - {metric: sweep.variants.plain.slam_over_odometry_ate, max: 1.0, why: "issue 23: SLAM never worse than the odometry"}
+  - {metric: sweep.variants.step1_moderate.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: sweep.variants.step3_heavy.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: sweep.variants.gain60.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
+  - {metric: sweep.variants.plain.slam_over_odometry_ate, max: 1.000001, why: "issue 23: SLAM never worse than the odometry (1e-6: the rounding where vision lost every frame and the trajectory is the odometry)"}
   - {metric: sweep.variants.step1_moderate.slam.ate_rmse_m, max: 0.1, why: "issue 23: ATE <= 0.1 m with steps <= 2 m and moderate noise"}

@@ -45,8 +45,8 @@ TEST(OdometryPrior, TheFactorIsZeroAtTheMeasuredMotionAndWhitenedInTheBodyFrame)
   EXPECT_LT((low_motion(m).translation - (path[0].inverse() * path[1]).translation).norm(), 1e-12);
   // Frame 1 moved 1 cm along the body x (forward) of frame 0, the frame of the residual: residual
   // x = 0.01 / sigma_x, the rest 0.
-  const Eigen::Vector3d forward = path[0].rotation * body_from_low().inverse().rotation *
-                                  Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d forward =
+      path[0].rotation * body_from_low().inverse().rotation * Eigen::Vector3d::UnitX();
   Rigid3d moved = path[1];
   moved.translation += 0.01 * forward;
   const Eigen::Matrix<double, 6, 1> r = relative_motion_residual(m, path[0], moved);
@@ -64,8 +64,8 @@ TEST(OdometryPrior, TheFactorIsZeroAtTheMeasuredMotionAndWhitenedInTheBodyFrame)
   const OdometryNoise noise;
   const auto still = odometry_sigma(Rigid3d(), noise);
   EXPECT_NEAR(still[0], noise.floor_m, 1e-15);
-  const auto metre = odometry_sigma(Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d::UnitX()),
-                                    noise);
+  const auto metre =
+      odometry_sigma(Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d::UnitX()), noise);
   EXPECT_NEAR(metre[0], std::hypot(noise.distance_sigma_per_m, noise.floor_m), 1e-12);
 }
 
@@ -115,7 +115,8 @@ TEST(OdometryPrior, FramesVisionCannotUseFollowTheOdometryAndTheMapResumesThere)
 }
 
 // An odometry that jumped 1 m at frame 6: vision's (exact) pose there differs from it by far more
-// than its noise, so it is refused ("disagrees with the odometry"); with a gate that wide it is not.
+// than its noise, so it is refused ("disagrees with the odometry"); with a gate that wide it is
+// not.
 TEST(OdometryPrior, AVisionPoseFarFromTheOdometryIsRefused) {
   const std::vector<Rigid3d> path = testing::make_path(8);
   std::mt19937_64 rng(31);

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/manifold.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -206,6 +207,7 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
       }
     }
   }
+  const double pixel_sigma = std::clamp(report->initial_rms_px, 0.1, 1.0);
   for (const RelativeMotion& m : options.motions) {
     if (!variable[m.from] && !variable[m.to]) continue;
     for (int k : {m.from, m.to}) {
@@ -219,9 +221,9 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
       }
     }
     PoseBlock &a = map->keyframes[m.from].low_from_world, &b = map->keyframes[m.to].low_from_world;
-    problem.AddResidualBlock(RelativeMotionError::Create(m), nullptr, a.rotation.coeffs().data(),
-                             a.translation.data(), b.rotation.coeffs().data(),
-                             b.translation.data());
+    problem.AddResidualBlock(RelativeMotionError::Create(m, pixel_sigma), nullptr,
+                             a.rotation.coeffs().data(), a.translation.data(),
+                             b.rotation.coeffs().data(), b.translation.data());
   }
   report->variable_keyframes = report->fixed_keyframes = 0;
   for (int k : used_keyframes)

@@ -95,10 +95,13 @@ struct RelativeMotion {
 };
 
 // Its whitened residual (6: translation, then 2 x the rotation error quaternion's vector part,
-// each over its sigma) on the keyframes' low_from_world blocks [0, 1] (from) and [2, 3] (to),
-// as the bundle adjustments' parameter blocks hold them.
+// each over its sigma), times `scale`, on the keyframes' low_from_world blocks [0, 1] (from) and
+// [2, 3] (to), as the bundle adjustments' parameter blocks hold them. The BA's pixel residuals
+// have unit weight, so it scales the whitened motion by the pixel noise (their rms): each then
+// weighs as its noise says.
 struct RelativeMotionError {
-  explicit RelativeMotionError(const RelativeMotion& m) : m_(m) {}
+  explicit RelativeMotionError(const RelativeMotion& m, double scale = 1.0)
+      : m_(m), scale_(scale) {}
   template <typename T>
   bool operator()(const T* q_from, const T* t_from, const T* q_to, const T* t_to,
                   T* residuals) const {
@@ -116,18 +119,19 @@ struct RelativeMotionError {
     if (dq.w() < T(0)) dq.coeffs() *= T(-1);
     const Vec3 dt = t_body - m_.from_body_to_body.translation.cast<T>();
     for (int i = 0; i < 3; ++i) {
-      residuals[i] = dt[i] / T(m_.sigma[i]);
-      residuals[3 + i] = T(2) * dq.vec()[i] / T(m_.sigma[3 + i]);
+      residuals[i] = dt[i] * T(scale_ / m_.sigma[i]);
+      residuals[3 + i] = T(2) * dq.vec()[i] * T(scale_ / m_.sigma[3 + i]);
     }
     return true;
   }
-  static ceres::CostFunction* Create(const RelativeMotion& m) {
+  static ceres::CostFunction* Create(const RelativeMotion& m, double scale) {
     return new ceres::AutoDiffCostFunction<RelativeMotionError, 6, 4, 3, 4, 3>(
-        new RelativeMotionError(m));
+        new RelativeMotionError(m, scale));
   }
 
  private:
   RelativeMotion m_;
+  double scale_;
 };
 
 // The whitened residual of `m` for keyframe poses world_from_low a and b (the gate of a
@@ -152,7 +156,9 @@ struct BundleAdjustmentOptions {
   // result is bit-identical only for a fixed count: the runs that must be reproducible keep 1.
   int threads = 1;
   // Odometry factors between keyframes (issue 23), added where either keyframe is variable; a
-  // segment's first keyframe that one ties to an earlier keyframe is not held.
+  // segment's first keyframe that one ties to an earlier keyframe is not held. Their whitened
+  // residuals are scaled by the pixel noise, estimated as the observations' rms before the solve
+  // (kept in [0.1, 1] px: 1 px is the robust loss's scale).
   std::vector<RelativeMotion> motions;
 };
 
