@@ -1,5 +1,6 @@
 // omni3d render SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] --out DIR: renders a sequence
 // with its ground truth (sim/README.md describes the folder).
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
+#include "omni3d/stereo/rig_file.h"
 #include "scene_flags.h"
 
 namespace omni3d::apps {
@@ -21,11 +23,21 @@ struct RenderFlags {
   int threads = 0;
   int samples = 4;
   std::string bits = "16";
-  double read_noise = 0.0, shot_noise = 0.0, blur = 0.0;
+  double read_noise = 0.0, shot_noise = 0.0, blur = 0.0, frame_gain_change = 0.0;
   std::uint64_t seed = 1;
   bool range = false;
   bool quiet = false;
 };
+
+// A stereo render's rig.yaml (RIG.yaml format): the unified models of its sensors and the rig's
+// high_from_low, what `omni3d slam SEQ` takes by default.
+void write_sequence_rig(const std::filesystem::path& folder, const sim::SequenceTruth& truth) {
+  if (truth.sensors.size() != 2) return;
+  const Rigid3d high_from_low =
+      truth.sensors[1].sensor_from_rig * truth.sensors[0].sensor_from_rig.inverse();
+  write_rig_yaml(folder / "rig.yaml",
+                 StereoRig{truth.sensors[0].unified, truth.sensors[1].unified, high_from_low});
+}
 
 void run_render(const RenderFlags& flags) {
   check_output_folder(flags.out, "--out");
@@ -49,10 +61,11 @@ void run_render(const RenderFlags& flags) {
   options.noise.read_sigma = flags.read_noise;
   options.noise.shot_scale = flags.shot_noise;
   options.noise.blur_sigma_px = flags.blur;
+  options.degradation.frame_gain_change = flags.frame_gain_change;
   options.seed = flags.seed;
   options.write_range = flags.range;
   options.progress = !flags.quiet;
-  sim::render_sequence(scene, rig, trajectory, options, flags.out);
+  sim::render_sequence(scene, rig, trajectory, options, flags.out, write_sequence_rig);
 }
 
 }  // namespace
@@ -79,6 +92,9 @@ void add_render_command(CLI::App& app) {
       ->check(FiniteNonNegative);
   cmd->add_option("--blur", flags->blur, "Gaussian blur sigma, pixels (at most 50)")
       ->check(FiniteNonNegative & CLI::Range(0.0, limits::kMaxBlurSigmaPx));
+  cmd->add_option("--frame-gain-change", flags->frame_gain_change,
+                  "exposure change between frames: consecutive frames' gains differ by 1 + this")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--seed", flags->seed, "seed of noise and odometry")->check(FiniteNonNegative);
   cmd->add_flag("--range", flags->range, "also write range and 3D point EXRs");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");

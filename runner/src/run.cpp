@@ -352,10 +352,10 @@ void run_variant_task(const std::vector<Scenario>& scenarios, const RunOptions& 
   const std::vector<VariantRef> variants = list_variants(scenario);
   const int k = *options.only_variant;
   if (k < 0 || k >= static_cast<int>(variants.size())) {
-    throw InputError("--only-variant", 0, "",
-                     std::to_string(k) + " is out of range: " + scenario.name + " has " +
-                         std::to_string(variants.size()) + " swept variants (0 to " +
-                         std::to_string(static_cast<int>(variants.size()) - 1) + ")");
+    throw FlagError("--only-variant",
+                    std::to_string(k) + " is out of range: " + scenario.name + " has " +
+                        std::to_string(variants.size()) + " swept variants (0 to " +
+                        std::to_string(static_cast<int>(variants.size()) - 1) + ")");
   }
   check_all_stage_params(scenarios, options);
   const fs::path scenario_cache = options.variant_cache / scenario.name;
