@@ -404,5 +404,61 @@ TEST(Calibration, RejectsASingleViewAndBoardsAllInTheSamePose) {
                EstimationError);  // no principal point guess
 }
 
+// One view's corners moved by `shift_px` away from the image centre, by the sign of its square's
+// colour: the bias that alternates with the corners' polarity, as a refinement biased near the
+// rim moves them. (A shift of every corner alike, or of the half of the board nearer the rim only,
+// is mostly absorbed by the view's pose: its rms stays within 1.6 x the others', which no limit of
+// several times the median tells apart from real views.)
+void shift_view(const BoardSpec& board, double shift_px, CalibrationView* view) {
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      Eigen::Vector2d& p = view->corners_px[board.index(r, c)];
+      const double sign = (r + c) % 2 ? -1.0 : 1.0;
+      p += sign * shift_px * (p - Eigen::Vector2d(511.5, 511.5)).normalized();
+    }
+  }
+}
+
+// Issue 26: one view's corners off by 0.1 px (the cornerSubPix grid near the rim) moved the
+// parameters by about a standard deviation (the former limit, max(5 x median, 1 px), kept it).
+// The view stands out of the others' residuals (5 x the median rms): it is named with its reason,
+// kept out, and the parameters stay within a tenth of their spread without it.
+TEST(Calibration, AViewShiftedByATenthOfAPixelIsKeptOutByName) {
+  const Camera truth = distorted_without_k5();
+  SyntheticSet set = make_views(truth, 12, 31, 0.015);
+  std::vector<CalibrationView> without = set.views;
+  without.erase(without.begin() + 5);
+  const CalibrationReport reference = calibrate(without, kBoard, default_options());
+  ASSERT_TRUE(reference.covariance_ok);
+  ASSERT_TRUE(reference.rejected.empty());
+  shift_view(kBoard, 0.1, &set.views[5]);
+  const CalibrationReport report = calibrate(set.views, kBoard, default_options());
+  ASSERT_EQ(report.rejected.size(), 1u) << report.full();
+  EXPECT_EQ(report.rejected[0].name, "view5");
+  EXPECT_NE(report.rejected[0].reason.find("outlier"), std::string::npos);
+  EXPECT_NE(report.rejected[0].reason.find("refined again alone"), std::string::npos);
+  EXPECT_NE(report.full().find("rejected view5: outlier"), std::string::npos);
+  ASSERT_EQ(report.views.size(), 11u);
+  for (int i = 0; i < Camera::N; ++i) {
+    EXPECT_LE(std::abs(report.camera.params()[i] - reference.camera.params()[i]),
+              0.1 * reference.std_dev[i])
+        << Camera::names()[i];
+  }
+}
+
+// The limit (3 x the median view rms, at least 0.02 px) keeps every view of a set whose corners
+// have one noise level: exact corners, and Gaussian noise of 0.015 and 0.3 px per axis.
+TEST(Calibration, ViewsOfOneNoiseLevelAreAllKept) {
+  const Camera truth = testing::distorted_test_camera();
+  for (const double noise_px : {0.0, 0.015, 0.3}) {
+    for (unsigned seed : {32u, 33u}) {
+      const SyntheticSet set = make_views(truth, 12, seed, noise_px);
+      const CalibrationReport report = calibrate(set.views, kBoard, default_options());
+      EXPECT_TRUE(report.rejected.empty()) << noise_px << " " << seed << "\n" << report.full();
+      EXPECT_EQ(report.views.size(), 12u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace omni3d

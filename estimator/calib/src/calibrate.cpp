@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "omni3d/board/board_pose.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/error.h"
 
@@ -140,6 +141,89 @@ CalibrationReport refine_selecting_radial_terms(const Camera& start,
   return report;
 }
 
+double median_view_rms(const CalibrationReport& report) {
+  std::vector<double> rms;
+  for (const ViewResult& view : report.views) rms.push_back(view.rms_px);
+  std::nth_element(rms.begin(), rms.begin() + static_cast<long>(rms.size() / 2), rms.end());
+  return rms[rms.size() / 2];
+}
+
+double outlier_limit(const CalibrationReport& report, const CalibrationOptions& options) {
+  return std::max(options.outlier_factor * median_view_rms(report), options.outlier_floor_px);
+}
+
+// The chosen radial terms, refined on `views` from `report`'s camera.
+CalibrationReport refine_chosen(const CalibrationReport& report,
+                                const std::vector<CalibrationView>& views,
+                                const std::vector<Rigid3d>& poses, const BoardSpec& board,
+                                const CalibrationOptions& options) {
+  CalibrationOptions chosen = options;
+  chosen.fixed = report.fixed;
+  chosen.select_radial_terms = false;
+  CalibrationReport refined = refine_calibration(report.camera, poses, views, board, chosen);
+  refined.radial_models = report.radial_models;
+  refined.radial_choice = report.radial_choice;
+  return refined;
+}
+
+// A view outside the others' fit: its rms after the refinement with it, and refined again alone
+// (its pose under the intrinsics refined without it).
+struct Suspect {
+  size_t index;
+  double rms_with, rms_without;
+};
+
+// Rejects the views whose rms exceeds outlier_limit; the rest are refined again, and each
+// rejected view is refined again alone (its pose under the intrinsics of the others). A view that
+// then fits within the new limit is taken back (and everything refined once more); the others stay
+// out, in *rejected with both figures.
+CalibrationReport reject_outlier_views(const CalibrationReport& report,
+                                       const std::vector<CalibrationView>& views,
+                                       const BoardSpec& board, const CalibrationOptions& options,
+                                       std::vector<RejectedView>* rejected) {
+  const double limit = outlier_limit(report, options);
+  std::vector<CalibrationView> kept;
+  std::vector<Rigid3d> poses;
+  std::vector<Suspect> suspects;
+  for (size_t v = 0; v < report.views.size(); ++v) {
+    const ViewResult& view = report.views[v];
+    if (view.rms_px <= limit) {
+      kept.push_back(views[v]);
+      poses.push_back(view.sensor_from_board);
+    } else {
+      suspects.push_back({v, view.rms_px, 0.0});
+    }
+  }
+  if (suspects.empty()) return report;
+  if (kept.size() < 2) {
+    throw EstimationError("calibration: fewer than 2 views are left after outlier rejection" +
+                          list_rejected(*rejected));
+  }
+  CalibrationReport without = refine_chosen(report, kept, poses, board, options);
+  const double new_limit = outlier_limit(without, options);
+  const std::vector<Eigen::Vector3d> points = board.points();
+  bool taken_back = false;
+  for (Suspect& s : suspects) {
+    const CalibrationView& view = views[s.index];
+    const Rigid3d pose = estimate_board_pose(without.camera, view.corners_px, points);
+    s.rms_without = board_reprojection_rms(without.camera, pose, view.corners_px, points);
+    if (s.rms_without <= new_limit) {
+      kept.push_back(view);
+      poses.push_back(pose);
+      taken_back = true;
+      continue;
+    }
+    std::ostringstream reason;
+    reason << "outlier: rms " << s.rms_with << " px after refinement, "
+           << s.rms_with / median_view_rms(report) << " x the median view's (limit " << limit
+           << " px = max(" << options.outlier_factor << " x median, " << options.outlier_floor_px
+           << " px)); refined again alone under the intrinsics of the other views: rms "
+           << s.rms_without << " px (limit " << new_limit << " px)";
+    rejected->push_back({view.name, reason.str()});
+  }
+  return taken_back ? refine_chosen(without, kept, poses, board, options) : without;
+}
+
 }  // namespace
 
 void CalibrationOptions::fix(const std::string& name) {
@@ -226,40 +310,7 @@ CalibrationReport calibrate(const std::vector<CalibrationView>& views, const Boa
       refine_selecting_radial_terms(start, poses, initialised, board, options);
 
   if (options.outlier_factor > 0) {
-    std::vector<double> rms;
-    for (const ViewResult& view : report.views) rms.push_back(view.rms_px);
-    std::nth_element(rms.begin(), rms.begin() + rms.size() / 2, rms.end());
-    const double limit =
-        std::max(options.outlier_factor * rms[rms.size() / 2], options.outlier_floor_px);
-    std::vector<CalibrationView> kept;
-    poses.clear();
-    for (size_t v = 0; v < report.views.size(); ++v) {
-      if (report.views[v].rms_px <= limit) {
-        kept.push_back(initialised[v]);
-        poses.push_back(report.views[v].sensor_from_board);
-        continue;
-      }
-      std::ostringstream reason;
-      reason << "outlier: rms " << report.views[v].rms_px << " px after refinement (limit " << limit
-             << " px = max(" << options.outlier_factor << " x median, " << options.outlier_floor_px
-             << " px))";
-      rejected.push_back({initialised[v].name, reason.str()});
-    }
-    if (kept.size() < 2) {
-      throw EstimationError("calibration: fewer than 2 views are left after outlier rejection" +
-                            list_rejected(rejected));
-    }
-    if (kept.size() < initialised.size()) {
-      // The chosen radial terms, refined on the views kept.
-      CalibrationOptions chosen = options;
-      chosen.fixed = report.fixed;
-      chosen.select_radial_terms = false;
-      const std::vector<RadialModel> models = report.radial_models;
-      const int choice = report.radial_choice;
-      report = refine_calibration(report.camera, poses, kept, board, chosen);
-      report.radial_models = models;
-      report.radial_choice = choice;
-    }
+    report = reject_outlier_views(report, initialised, board, options, &rejected);
   }
   report.rejected = rejected;
   return report;

@@ -80,9 +80,14 @@ struct CalibrationOptions {
   double parameter_tolerance = 1e-14;  // Ceres' relative step stopping tolerance
   bool compute_covariance = true;      // standard deviations and correlations
   // After refinement, a view whose rms exceeds max(outlier_factor * median view rms,
-  // outlier_floor_px) is rejected (with its rms) and the rest refined again. 0: never.
-  double outlier_factor = 5.0;
-  double outlier_floor_px = 1.0;
+  // outlier_floor_px) is set aside and the rest refined again; the view is then refined again
+  // alone (its pose under the new intrinsics) and taken back if it fits within the new limit, else
+  // rejected with both figures. 0: never. Issue 26: one view of 12 whose corners were 0.1 px off
+  // (rms 5 x the median's) moved the parameters by a standard deviation and stayed in under the
+  // former limit max(5 x median, 1 px); the floor is far below any real corner noise (0.2-0.5 px)
+  // and far above the solver's residual on exact corners.
+  double outlier_factor = 3.0;
+  double outlier_floor_px = 0.02;
   int threads = 1;  // Ceres threads (results do not depend on it)
   // How many of the free radial terms (k1, k2, then k5 when freed) are estimated. true: the
   // Bayesian information criterion chooses among none, k1, k1 + k2, ... (each model refined from
