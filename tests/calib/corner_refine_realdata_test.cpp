@@ -117,7 +117,7 @@ TEST(CornerRefineRealData, NoWorseThanCornerSubPixOnVmrImage) {
   std::cout << "[ figure ] VMRImage, 10 views, calibration rms through our solver: OpenCV "
                "cornerSubPix 5x5 "
             << rms_opencv << " px; our raw cornerSubPix " << rms_subpix << " px; gnomonic "
-            << rms_gnomonic << " px; chosen (smoother grid, gnomonic on " << chosen_gnomonic
+            << rms_gnomonic << " px; the detector's default (gnomonic on " << chosen_gnomonic
             << "/10 boards) " << rms_chosen << " px\n";
   EXPECT_LE(rms_chosen, rms_opencv);
 }

@@ -8,8 +8,10 @@
 // start) are refined by
 //   - subpix:   cv::cornerSubPix in the raw image (refine_corners, the detector's first step),
 //   - gnomonic: then the point-symmetry fit in gnomonic patches (refine_corners_gnomonic),
-//   - chosen:   the detector's default: per board the smoother of the two grids (corner_refine.h).
-// Scoring: distance to the exact corner pixels (truth), mean and 95th percentile per method.
+//   - chosen:   the detector's default (refine_detected_corners: the gnomonic grid since issue 26),
+//   - smoother: the former default, per board the smoother of the two grids (choose_smoother_grid).
+// Scoring: distance to the exact corner pixels (truth), mean and 95th percentile per method, and
+// per board its mean: the largest, the median and their ratio (`boards_mean`).
 //
 //   params:
 //     rig: rigs/paper_stereo_10cm.yaml
@@ -70,6 +72,22 @@ sim::SceneObject placed_board(const std::string& name, const sim::CheckerboardPa
 struct ErrorStats {
   double mean = 0, p95 = 0, max = 0;
 };
+
+double mean_of(const std::vector<double>& values) {
+  double sum = 0;
+  for (double v : values) sum += v;
+  return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
+}
+
+// Per board its mean error: the largest, the median (the upper one of an even count) and their
+// ratio.
+json board_means_json(std::vector<double> means) {
+  std::sort(means.begin(), means.end());
+  const double median = means[means.size() / 2];
+  return {{"max_px", means.back()},
+          {"median_px", median},
+          {"max_over_median", median > 0 ? means.back() / median : 0.0}};
+}
 
 ErrorStats error_stats(std::vector<double> errors) {
   ErrorStats s;
@@ -149,11 +167,13 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
   const MirrorCircle circle{Eigen::Vector2d(sensor->spec.camera.cx, sensor->spec.camera.cy),
                             sensor->spec.make_sensor().rim_image_radius_px(), 1.0};
   const UnifiedCamera<double> camera = approximate_camera(circle, -0.3, true);
-  BoardDetectionOptions gnomonic, chosen;
+  BoardDetectionOptions gnomonic, chosen, smoother;
   gnomonic.choose_smoother = false;
+  smoother.choose_smoother = true;
 
-  std::vector<double> subpix_errors, gnomonic_errors, chosen_errors;
-  int boards_used = 0, chosen_gnomonic = 0;
+  std::vector<double> subpix_errors, gnomonic_errors, chosen_errors, smoother_errors;
+  std::vector<double> subpix_means, chosen_means;
+  int boards_used = 0, chosen_gnomonic = 0, smoother_gnomonic = 0;
   const size_t s = static_cast<size_t>(sensor - rig.sensors.data());
   for (const sim::BoardSightTruth& sight : truth.sensors.at(s).boards) {
     if (sight.visible_count != board.corner_count()) continue;  // the whole board only
@@ -163,21 +183,29 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
       const double angle = 0.7 * static_cast<double>(k);  // directions all around
       start.push_back(exact.back() + offset_px * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
     }
-    std::vector<Eigen::Vector2d> subpix = start, by_symmetry = start, by_choice = start;
+    std::vector<Eigen::Vector2d> subpix = start, by_symmetry = start, by_default = start,
+                                 by_smoothness = start;
     refine_corners(gray, board, gnomonic.max_subpix_window, &subpix);
     refine_detected_corners(gray, board, gnomonic, camera, &by_symmetry);
-    chosen_gnomonic += refine_detected_corners(gray, board, chosen, camera, &by_choice);
+    chosen_gnomonic += refine_detected_corners(gray, board, chosen, camera, &by_default);
+    smoother_gnomonic += refine_detected_corners(gray, board, smoother, camera, &by_smoothness);
+    std::vector<double> subpix_board, chosen_board;
     for (size_t k = 0; k < exact.size(); ++k) {
-      subpix_errors.push_back((subpix[k] - exact[k]).norm());
+      subpix_board.push_back((subpix[k] - exact[k]).norm());
       gnomonic_errors.push_back((by_symmetry[k] - exact[k]).norm());
-      chosen_errors.push_back((by_choice[k] - exact[k]).norm());
+      chosen_board.push_back((by_default[k] - exact[k]).norm());
+      smoother_errors.push_back((by_smoothness[k] - exact[k]).norm());
     }
+    subpix_errors.insert(subpix_errors.end(), subpix_board.begin(), subpix_board.end());
+    chosen_errors.insert(chosen_errors.end(), chosen_board.begin(), chosen_board.end());
+    subpix_means.push_back(mean_of(subpix_board));
+    chosen_means.push_back(mean_of(chosen_board));
     ++boards_used;
   }
   if (boards_used == 0) throw EstimationError("corner_accuracy: no board is wholly visible");
 
   const ErrorStats sub = error_stats(subpix_errors), gno = error_stats(gnomonic_errors),
-                   cho = error_stats(chosen_errors);
+                   cho = error_stats(chosen_errors), smo = error_stats(smoother_errors);
   const json metrics = {
       {"boards", boards_used},
       {"corners", static_cast<int>(subpix_errors.size())},
@@ -185,6 +213,10 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
       {"subpix", stats_json(sub)},
       {"gnomonic", stats_json(gno)},
       {"chosen", stats_json(cho)},
+      {"smoother", stats_json(smo)},
+      {"smoother_gnomonic_boards", smoother_gnomonic},
+      {"boards_mean",
+       {{"subpix", board_means_json(subpix_means)}, {"chosen", board_means_json(chosen_means)}}},
       {"chosen_minus_subpix", {{"mean_px", cho.mean - sub.mean}, {"p95_px", cho.p95 - sub.p95}}}};
   const json table = {
       {"title", "Corner error vs truth (pixels)"},
@@ -192,7 +224,8 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
       {"rows",
        {{"cv::cornerSubPix (raw image)", sub.mean, sub.p95, sub.max},
         {"gnomonic point symmetry", gno.mean, gno.p95, gno.max},
-        {"chosen (smoother grid per board)", cho.mean, cho.p95, cho.max}}},
+        {"chosen (the detector's default)", cho.mean, cho.p95, cho.max},
+        {"smoother grid per board (former default)", smo.mean, smo.p95, smo.max}}},
       {"note", std::to_string(boards_used) + " boards, " + std::to_string(subpix_errors.size()) +
                    " corners, refined from the truth displaced by " + std::to_string(offset_px) +
                    " px; the gnomonic grid was chosen on " + std::to_string(chosen_gnomonic) +

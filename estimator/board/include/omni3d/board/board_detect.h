@@ -13,7 +13,11 @@
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
-//    are straight; of the two grids the smoother is kept (choose_smoother_grid). Between the two,
+//    are straight, and the gnomonic grid is kept (measured better at every point of
+//    scenarios/corners/degradation_sweep.yaml; the former choice of the smoother grid,
+//    choose_smoother_grid, is an option: near the rim the third differences of raw pixels measure
+//    the mirror's curvature, and it kept cornerSubPix's grid on a board where it was 4 x worse,
+//    issue 26). Between the two,
 //    a corner far from its neighbours' prediction (a start off by more than cornerSubPix's window:
 //    the quick search's corners are not always good) is refined again from that prediction
 //    (repair_grid_outliers).
@@ -60,7 +64,7 @@ struct BoardDetectionOptions {
   bool repair_outliers = true;      // repair_grid_outliers after cornerSubPix
   bool gnomonic_refinement = true;  // then refine_corners_gnomonic under the detection's model
   CornerRefineOptions gnomonic;     // its options (its max_window: max_subpix_window)
-  bool choose_smoother = true;      // keep the smoother of the two grids (choose_smoother_grid)
+  bool choose_smoother = false;     // keep the smoother of the two grids (choose_smoother_grid)
   // When set, used instead of the approximate model from the mirror circle.
   std::optional<UnifiedCamera<double>> camera;
   std::string invalid_reason() const;

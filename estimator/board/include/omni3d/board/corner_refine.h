@@ -18,12 +18,16 @@
 //
 //   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
 //
-// Which refinement to trust needs no truth (choose_smoother_grid): a board's corners lie on
+// An optional choice between refinements (choose_smoother_grid; off in the detector since issue
+// 26: the gnomonic grid measured better against truth at every point of the degradation sweep, and
+// on a board near the rim of a mirror unlike ours the smoother grid was cornerSubPix's, 0.064 px
+// from the truth against 0.015): a board's corners lie on
 // smooth curves, so the third differences of the corners along its rows and columns (zero for any
 // mapping that is quadratic along them) measure what the refinement added that is not smooth:
 // noise, and biases that alternate with the corners' colour polarity (an illumination gradient
-// across a patch, JPEG blocks). Per board the smoother of cornerSubPix's and the gnomonic grid is
-// kept. Measured against truth over blur, noise, JPEG, distance and tilt: scenarios/corners/.
+// across a patch, JPEG blocks); but a bias that varies smoothly along the board (cornerSubPix's on
+// curved edges) is invisible to them. Measured against truth over blur, noise, JPEG, distance,
+// tilt and mirrors: scenarios/corners/.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
