@@ -22,8 +22,13 @@
 // Without
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
 // guessed at the mirror's border circle, else at the image centre). Then calibrate_stereo: closed
-// form (eqs 8-9) and joint refinement with standard deviations.
+// form (eqs 8-9) and joint refinement with standard deviations, of the intrinsics too for a sensor
+// calibrated here (set_joint_refinement). A rig that no real rig is
+// (implausible_stereo_calibration: pairs in the wrong order) or whose high sensor is below the low
+// one (swapped_sensors_reason:
+// --low and --high swapped) is refused, exit 3, nothing written.
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -126,6 +131,20 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
   std::cout << "realtime: " << late << " of " << frames.size()
             << " pairs late (dropped: the detector was busy)\n";
   return detector.pairs();
+}
+
+// The joint refinement of the intrinsics with the rig is the default when a sensor was calibrated
+// here (issue 26: on 6 pairs of an unseen mirror its own calibration alone left 0.18 % baseline
+// error, the joint refinement 0.017 %); a sensor read from --calib-* is then held as given, and
+// refined too only with --refine-intrinsics.
+void set_joint_refinement(bool refine_intrinsics, bool low_from_file, bool high_from_file,
+                          StereoCalibrationOptions* options) {
+  options->refine_intrinsics = refine_intrinsics || !low_from_file || !high_from_file;
+  if (refine_intrinsics) return;
+  std::array<bool, 11> all;
+  all.fill(true);
+  if (low_from_file) options->low_held = all;
+  if (high_from_file) options->high_held = all;
 }
 
 // --out against every file and folder read.
@@ -271,12 +290,13 @@ void run(StereoCalibrateArgs args) {
     options.high_held = high_own->fixed;
   }
   const std::vector<StereoView>& views = pairs.views;
-  options.refine_intrinsics = args.refine_intrinsics;
+  set_joint_refinement(args.refine_intrinsics, !low_own, !high_own, &options);
   options.huber_px = args.huber_px;
   if (!args.rig_prior.empty()) options.order_prior = read_rig_yaml(args.rig_prior).high_from_low;
   const StereoCalibrationReport report = calibrate_stereo(*low_cam, *high_cam, views, options);
-  if (const std::string why = implausible_stereo_calibration(report); !why.empty()) {
-    throw EstimationError(why + "; no " + args.out + " written");
+  for (const std::string& why :
+       {implausible_stereo_calibration(report), swapped_sensors_reason(report.rig)}) {
+    if (!why.empty()) throw EstimationError(why + "; no " + args.out + " written");
   }
   write_rig_yaml(args.out, report.rig, &report);
   std::cout << report.brief() << " (" << views.size() << " of " << args.low.size()
@@ -314,8 +334,9 @@ void add_stereo_calibrate_command(CLI::App& app) {
                   "fewest usable pairs (board found in both images) to accept, default 2")
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--refine-intrinsics", args->refine_intrinsics,
-                "also refine both sensors' intrinsics in the joint refinement (holding what each "
-                "sensor's calibration held: k5, and k1 / k2 when left out by the information "
+                "also refine the intrinsics of a sensor given by --calib-low / --calib-high in the "
+                "joint refinement (a sensor calibrated here is always refined jointly, holding "
+                "what its calibration held: k5, and k1 / k2 when left out by the information "
                 "criterion)");
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
       ->check(FiniteNonNegative);

@@ -84,6 +84,46 @@ TEST_F(CliStereo, StereoCalibrateWritesTheRigFile) {
   EXPECT_GT(rig.at("std_dev").at("baseline_m").as_double(), 0.0);
 }
 
+// Issue 26: without --calib-*, each sensor is calibrated from its own images and its intrinsics
+// are then refined jointly with the rig (their standard deviations in RIG.yaml); a sensor read from
+// a calibration file is held as given (the fixture's RIG_fixture.yaml).
+TEST_F(CliStereo, StereoCalibrateWithoutCalibrationsRefinesTheIntrinsicsJointly) {
+  const Result r = omni3d("stereo-calibrate --low" + frames(3, "low") + " --high" +
+                          frames(3, "high") + " --board 9x6 --square 0.04 --out RIG_joint.yaml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const ConfigNode joint = ConfigNode::load(dir() / "RIG_joint.yaml");
+  const ConfigNode held = ConfigNode::load(dir() / "RIG_fixture.yaml");
+  for (const char* sensor : {"low", "high"}) {
+    EXPECT_GT(joint.at("std_dev").at(sensor).at("xi").as_double(), 0.0) << sensor;
+    EXPECT_GT(joint.at("std_dev").at(sensor).at("u0").as_double(), 0.0) << sensor;
+    EXPECT_EQ(held.at("std_dev").at(sensor).at("xi").as_double(), 0.0) << sensor;
+  }
+  EXPECT_NEAR(joint.at("baseline_m").as_double(), 0.10, 2e-3);
+}
+
+// Issue 26: --low and --high exchanged fit a rig as well as the true one, upside down; and pairs
+// in the wrong order without calibration files. Both exit 3 with the reason, no RIG.yaml.
+TEST_F(CliStereo, StereoCalibrateOfSwappedSensorsOrMismatchedPairsIsRefused) {
+  const std::string board = " --board 9x6 --square 0.04";
+  const std::string calibs = " --calib-low calib_512.yaml --calib-high calib_512.yaml";
+  const std::string swapped =
+      "stereo-calibrate --low" + frames(3, "high") + " --high" + frames(3, "low") + board;
+  std::string shuffled = "stereo-calibrate --low" + frames(3, "low") + " --high";
+  for (int i : {1, 2, 0}) shuffled += " " + test_support::rendered_frame("r", i, "high");
+  shuffled += board;
+  for (const std::string& command : {swapped + calibs, swapped, shuffled}) {
+    SCOPED_TRACE(command);
+    fs::remove(dir() / "RIG_refused.yaml");
+    const Result r = omni3d(command + " --out RIG_refused.yaml");
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_NE(r.err.find("no RIG_refused.yaml written"), std::string::npos) << r.err;
+    if (command != shuffled) {
+      EXPECT_NE(r.err.find("are --low and --high swapped?"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir() / "RIG_refused.yaml"));
+  }
+}
+
 // The sequence folder (io/SEQUENCE.md) stands for its pairs in time order: the same rig.
 TEST_F(CliStereo, StereoCalibrateOnASequenceFolderEqualsItsImageLists) {
   const Result r = omni3d(

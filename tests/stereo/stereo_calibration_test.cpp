@@ -166,5 +166,25 @@ TEST(StereoCalibration, BadInputIsAClearError) {
   }
 }
 
+// Issue 26: --low and --high exchanged give a rig as good as the true one, upside down: named
+// (the low sensor above the high one); the true rig and a side-by-side one are not.
+TEST(StereoCalibration, SwappedSensorsAreNamedFromTheRigAlone) {
+  const StereoRig truth{testing::distorted_test_camera(), high_test_camera(),
+                        table3_high_from_low()};
+  std::vector<StereoView> views = make_views(truth, 6, 0.1, 5);
+  const StereoCalibrationReport right = calibrate_stereo(truth.low, truth.high, views, {});
+  EXPECT_EQ(swapped_sensors_reason(right.rig), "");
+  for (StereoView& v : views) std::swap(v.corners_low, v.corners_high);
+  const StereoCalibrationReport swapped = calibrate_stereo(truth.high, truth.low, views, {});
+  EXPECT_EQ(implausible_stereo_calibration(swapped), "");  // it fits as well as the true rig
+  EXPECT_NEAR(swapped.rig.baseline_m(), 0.1, 1e-3);
+  const std::string why = swapped_sensors_reason(swapped.rig);
+  EXPECT_NE(why.find("100"), std::string::npos) << why;
+  EXPECT_NE(why.find("swapped"), std::string::npos) << why;
+  StereoRig side_by_side = truth;
+  side_by_side.high_from_low.translation = Eigen::Vector3d(0.12, 0.0, -0.01);
+  EXPECT_EQ(swapped_sensors_reason(side_by_side), "");
+}
+
 }  // namespace
 }  // namespace omni3d

@@ -233,6 +233,17 @@ std::string implausible_stereo_calibration(const StereoCalibrationReport& report
   return s.str();
 }
 
+std::string swapped_sensors_reason(const StereoRig& rig) {
+  const Eigen::Vector3d& t = rig.high_from_low.translation;
+  if (!(t.z() < -kSwappedSensorsUpFraction * t.norm())) return "";
+  std::ostringstream s;
+  s << "the low sensor's centre is " << -t.z() * 1e3
+    << " mm above the high sensor (high_from_low translation " << t.x() * 1e3 << ", " << t.y() * 1e3
+    << ", " << t.z() * 1e3
+    << " mm; z points down in the high sensor's frame): are --low and --high swapped?";
+  return s.str();
+}
+
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                                          const UnifiedCamera<double>& high,
                                          const std::vector<StereoView>& given_views,

@@ -97,6 +97,14 @@ inline constexpr double kMaxPlausibleStereoRmsPx = 3.0;
 inline constexpr double kMaxPlausibleBaselineRelativeStd = 0.2;
 std::string implausible_stereo_calibration(const StereoCalibrationReport& report);
 
+// Why the rig's sensors look swapped (--low and --high exchanged), "" when they do not: in a
+// stacked rig the high sensor is above the low one, so in the high sensor's frame (z toward its
+// camera, down) the low sensor's centre high_from_low.translation points down; a translation whose
+// z is below -kSwappedSensorsUpFraction of the baseline points up. A side-by-side rig (z ~ 0) is
+// never named.
+inline constexpr double kSwappedSensorsUpFraction = 0.5;
+std::string swapped_sensors_reason(const StereoRig& rig);
+
 // Throws EstimationError for no views, mismatched sizes, a board pose that cannot be estimated
 // or a failed refinement (the message names the view).
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
