@@ -23,34 +23,46 @@ std::vector<int> strongest(const SensorFeatures& f, int n) {
 
 }  // namespace
 
-int StereoSlam::vote_loop_candidate(int k, int* votes) const {
-  const int last_candidate = k - options_.loop_min_separation;
+int StereoSlam::vote_keyframe(const SensorFeatures& cur, int last_candidate, int* votes,
+                              bool within_each) const {
+  *votes = 0;
   if (last_candidate < 0) return -1;
+  cv::Mat query;
+  for (int i : strongest(cur, options_.loop_query_features))
+    query.push_back(cur.descriptors.row(i));
+  std::vector<int> count(last_candidate + 1, 0);
   cv::Mat train;
   std::vector<int> owner;
+  // Each query descriptor votes for the keyframe of its nearest one when that passes the ratio
+  // test: against the whole map, or within each keyframe.
+  const auto vote = [&] {
+    if (train.rows < 2 || query.empty()) return;
+    std::vector<std::vector<cv::DMatch>> knn;
+    cv::BFMatcher(options_.norm_type).knnMatch(query, train, knn, 2);
+    for (const std::vector<cv::DMatch>& m : knn) {
+      if (m.size() == 2 && m[0].distance < options_.temporal_ratio * m[1].distance) {
+        ++count[owner[m[0].trainIdx]];
+      }
+    }
+    train = cv::Mat();
+    owner.clear();
+  };
   for (int j = 0; j <= last_candidate; ++j) {
     const SensorFeatures& f = data_[j].features.low;
     for (int i : strongest(f, options_.loop_features_per_keyframe)) {
       train.push_back(f.descriptors.row(i));
       owner.push_back(j);
     }
+    if (within_each) vote();
   }
-  const SensorFeatures& cur = data_[k].features.low;
-  cv::Mat query;
-  for (int i : strongest(cur, options_.loop_query_features))
-    query.push_back(cur.descriptors.row(i));
-  if (train.rows < 2 || query.empty()) return -1;
-  std::vector<std::vector<cv::DMatch>> knn;
-  cv::BFMatcher(options_.norm_type).knnMatch(query, train, knn, 2);
-  std::vector<int> count(last_candidate + 1, 0);
-  for (const std::vector<cv::DMatch>& m : knn) {
-    if (m.size() == 2 && m[0].distance < options_.temporal_ratio * m[1].distance) {
-      ++count[owner[m[0].trainIdx]];
-    }
-  }
+  vote();
   const auto best = std::max_element(count.begin(), count.end());
   *votes = *best;
   return *best >= options_.loop_min_votes ? static_cast<int>(best - count.begin()) : -1;
+}
+
+int StereoSlam::vote_loop_candidate(int k, int* votes) const {
+  return vote_keyframe(data_[k].features.low, k - options_.loop_min_separation, votes, false);
 }
 
 void StereoSlam::correct_with_pose_graph(int j, int k, const Rigid3d& world_from_k) {

@@ -63,8 +63,10 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
   std::optional<StereoFrontEnd> front;
   const std::filesystem::path masks = source.mask_dir();
   const int total = source.size();
-  StereoSlam slam(
-      rig, sequence_slam_options(options, rig, FeatureDetector(options.features).norm_type()));
+  const SlamOptions slam_options =
+      sequence_slam_options(options, rig, FeatureDetector(options.features).norm_type());
+  StereoSlam slam = options.fixed_map ? StereoSlam(rig, slam_options, *options.fixed_map)
+                                      : StereoSlam(rig, slam_options);
   SequenceSlamResult result;
   // The first stage (on its own thread): the next frame read and its features.
   const auto prepare = [&]() -> std::optional<PreparedFrame> {
@@ -101,13 +103,14 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
     if (progress) progress(result.frames.back(), p.frame.index + 1, total);
   };
   run_pipelined<PreparedFrame>(prepare, track, options.pipelined);
-  if (options.global_bundle_adjustment && slam.map().keyframes.size() > 1) {
+  if (options.global_bundle_adjustment && !slam.localising() && slam.map().keyframes.size() > 1) {
     result.global = slam.finish();
     result.global_done = true;
   }
   result.trajectory = slam.trajectory();
   result.map = slam.map();
   result.loops = slam.loops();
+  if (options.keep_keyframe_features) result.keyframe_features = slam.keyframe_features();
   return result;
 }
 

@@ -114,6 +114,7 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
     skipped.stereo_matches = log.stereo_matches;
     return skipped;
   }
+  if (localise_) return localise(std::move(log), features, stereo);
   if (map_.keyframes.empty() || lost_) {
     const Rigid3d start = poses_.empty() ? Rigid3d()
                                          : world_from_keyframe(poses_.back().keyframe) *
@@ -139,6 +140,14 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
     failures += (failures.empty() ? "" : "; ") + std::string("keyframe ") +
                 std::to_string(map_.keyframes[ref].frame) + ": " + located.why_not;
   }
+  std::string recognised;
+  if (!located.success && options_.relocalise_in_map) {
+    watch.lap();
+    ref = relocalise_in_map(features, stereo, std::max(0, last - options_.relocalise_keyframes),
+                            &located, &recognised);
+    log.pose_seconds += watch.lap();
+    if (!located.success) failures += "; the map: " + recognised;
+  }
   if (!located.success) {
     lost_ = true;
     FrameLog lost = track(frame, t, features);  // re-initialises
@@ -152,8 +161,9 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   log.inliers = static_cast<int>(located.associations.size());
   log.state = ref == last ? TrackState::kTracking : TrackState::kRelocalised;
   if (ref != last)
-    log.message =
-        "relocalised against keyframe of frame " + std::to_string(map_.keyframes[ref].frame);
+    log.message = "relocalised against keyframe of frame " +
+                  std::to_string(map_.keyframes[ref].frame) +
+                  (recognised.empty() ? "" : " (" + recognised + ")");
   const Rigid3d last_from_cur = world_from_keyframe(last).inverse() * located.world_from_low;
   if (!needs_keyframe(ref, last_from_cur, log.inliers)) {
     poses_.push_back({frame, t, last, last_from_cur,
@@ -305,17 +315,23 @@ void StereoSlam::add_keyframe(int frame, double t, const Rigid3d& world_from_low
     map_.landmarks.push_back({world_from_low * s.point_in_low, {}});
     observe(static_cast<int>(map_.landmarks.size()) - 1, s.low);
   }
-  for (int i = 0; i < static_cast<int>(data.landmark_of_low.size()); ++i) {
-    if (data.landmark_of_low[i] >= 0) data.low_with_landmark.push_back(i);
-  }
-  for (int i = 0; i < static_cast<int>(data.landmark_of_high.size()); ++i) {
-    if (data.landmark_of_high[i] >= 0) data.high_with_landmark.push_back(i);
-  }
-  data.landmarks = static_cast<int>(data.low_with_landmark.size());
+  index_landmarks(&data);
   data.features = std::move(features);
   data.stereo = std::move(stereo);
   data_.push_back(std::move(data));
   poses_.push_back({frame, t, k, Rigid3d(), {}});
+}
+
+void StereoSlam::index_landmarks(KeyframeData* data) {
+  data->low_with_landmark.clear();
+  data->high_with_landmark.clear();
+  for (int i = 0; i < static_cast<int>(data->landmark_of_low.size()); ++i) {
+    if (data->landmark_of_low[i] >= 0) data->low_with_landmark.push_back(i);
+  }
+  for (int i = 0; i < static_cast<int>(data->landmark_of_high.size()); ++i) {
+    if (data->landmark_of_high[i] >= 0) data->high_with_landmark.push_back(i);
+  }
+  data->landmarks = static_cast<int>(data->low_with_landmark.size());
 }
 
 bool StereoSlam::needs_keyframe(int ref, const Rigid3d& last_from_cur, int inliers) const {
@@ -345,6 +361,7 @@ double StereoSlam::local_bundle_adjustment() {
 }
 
 BundleAdjustmentReport StereoSlam::finish() {
+  if (localise_) return {};  // the map is fixed; each frame was refined as it was located
   BundleAdjustmentOptions options = options_.bundle;
   options.variable_keyframes = global_window(map_).variable_keyframes;
   const BundleAdjustmentReport report = bundle_adjust(rig_, options, &map_);
@@ -368,6 +385,58 @@ eval::Trajectory StereoSlam::trajectory() const {
     out.push_back({p.t, world_from_keyframe(p.keyframe) * p.keyframe_from_low});
   }
   return out;
+}
+
+}  // namespace omni3d
+
+namespace omni3d {
+
+FrameLog StereoSlam::localise(FrameLog log, const FrameFeatures& features,
+                              const StereoMatches& stereo) {
+  Stopwatch watch(Stopwatch::kThreadCpu);
+  Located located;
+  int ref = -1;
+  std::string why;
+  if (localise_ref_ >= 0) {
+    located = locate(localise_ref_, features, stereo);
+    if (located.success) ref = localise_ref_;
+    if (ref < 0) {
+      why = "keyframe of frame " + std::to_string(map_.keyframes[localise_ref_].frame) + ": " +
+            located.why_not + "; ";
+    }
+  }
+  if (ref < 0 || static_cast<int>(located.associations.size()) < options_.keyframe_min_tracked) {
+    Located other;
+    std::string recognised;
+    const int candidate = relocalise_in_map(
+        features, stereo, static_cast<int>(map_.keyframes.size()), &other, &recognised);
+    if (candidate >= 0 && (ref < 0 || other.associations.size() > located.associations.size())) {
+      ref = candidate;
+      located = std::move(other);
+    }
+    why += recognised;
+  }
+  log.pose_seconds = watch.lap();
+  if (ref < 0) {
+    localise_ref_ = -1;
+    log.state = TrackState::kLost;
+    log.message = "not located in the map: " + why;
+    return log;
+  }
+  log.state = localise_ref_ >= 0 ? TrackState::kTracking : TrackState::kRelocalised;
+  if (localise_ref_ < 0) {
+    log.message = "located in the map at the keyframe of frame " +
+                  std::to_string(map_.keyframes[ref].frame) + " (" + why + ")";
+  }
+  localise_ref_ = ref;
+  log.temporal_matches = located.temporal_matches;
+  log.inliers = static_cast<int>(located.associations.size());
+  poses_.push_back({log.frame, log.t, ref,
+                    world_from_keyframe(ref).inverse() * located.world_from_low,
+                    frame_observations(features, stereo, located.associations)});
+  refine_frame(&poses_.back(), {});
+  log.refine_seconds = watch.lap();
+  return log;
 }
 
 }  // namespace omni3d

@@ -9,6 +9,7 @@
 //   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -32,6 +33,10 @@ struct SequenceSlamOptions {
   // The next frame read and its features computed on a second thread while this one is tracked
   // (the same results; frames read one ahead of the tracker). false: one after the other.
   bool pipelined = true;
+  // Localisation in this fixed map (StereoSlam's second constructor) instead of mapping; no
+  // global BA then.
+  std::shared_ptr<const FixedSlamMap> fixed_map;
+  bool keep_keyframe_features = false;  // the result's keyframe_features (to save the map)
 };
 
 struct FrameTiming {
@@ -46,6 +51,7 @@ struct SequenceSlamResult {
   BundleAdjustmentReport global;
   bool global_done = false;
   std::vector<StereoSlam::LoopClosure> loops;
+  std::vector<SlamKeyframeFeatures> keyframe_features;  // options.keep_keyframe_features
   int count(TrackState s) const;
 };
 

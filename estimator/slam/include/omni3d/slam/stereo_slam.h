@@ -55,8 +55,11 @@ struct SlamOptions {
   double keyframe_max_rotation_rad = 0.25;
   int keyframe_min_tracked = 100;
   double keyframe_tracked_ratio = 0.5;
-  int local_window = 5;            // keyframes optimised by the local BA
-  int relocalise_keyframes = 5;    // older keyframes tried when the last one fails
+  int local_window = 5;          // keyframes optimised by the local BA
+  int relocalise_keyframes = 5;  // older keyframes tried when the last one fails
+  // When those fail too: place recognition (the loop closure's vote, loop_min_votes) over the rest
+  // of the map, then the absolute pose on the winner's landmarks, before a new segment is begun.
+  bool relocalise_in_map = true;
   BundleAdjustmentOptions bundle;  // robust loss, iterations (variable_keyframes unused)
   bool local_bundle_adjustment = true;
   // Loop closure: each new keyframe votes (nearest descriptors, ratio test) among the keyframes at
@@ -95,9 +98,31 @@ struct FrameLog {
   std::string message;  // why skipped / lost / relocalised
 };
 
+// A keyframe's features and the landmark each one observes (-1: none), as a saved map holds them.
+struct SlamKeyframeFeatures {
+  FrameFeatures features;
+  std::vector<int> landmark_of_low, landmark_of_high;  // per feature of each sensor
+};
+// A map to localise in: its keyframes (poses), landmarks and the keyframes' features.
+struct FixedSlamMap {
+  SlamMap map;
+  std::vector<SlamKeyframeFeatures> keyframes;  // one per map.keyframes
+  // std::invalid_argument's text when the parts disagree (sizes, indices out of range), else "".
+  std::string invalid_reason() const;
+};
+
 class StereoSlam {
  public:
   StereoSlam(const StereoRig& rig, const SlamOptions& options);
+  // Localisation in a fixed map: each frame is located against the keyframe the last frame was
+  // (its landmarks), and by place recognition over the whole map when that fails or tracks fewer
+  // than keyframe_min_tracked; nothing is added to the map and nothing adjusted (no BA, no loop
+  // closure); a frame not located is lost and has no pose. The absolute pose initialisation is
+  // used whatever `options` says (a saved map has no stereo matches for the essential matrix).
+  StereoSlam(const StereoRig& rig, const SlamOptions& options, FixedSlamMap map);
+  bool localising() const { return localise_; }
+  // Every keyframe's features and landmarks, for saving the map.
+  std::vector<SlamKeyframeFeatures> keyframe_features() const;
 
   FrameLog track(int frame, double t, const FrameFeatures& features);
   // A frame whose images could not be read or used at all.
@@ -163,6 +188,19 @@ class StereoSlam {
   // After keyframe k was added: place recognition, geometric check, pose graph, merge, global BA.
   bool close_loop(int k, std::string* message);
   int vote_loop_candidate(int k, int* votes) const;
+  // Place recognition: the keyframe among 0..last_candidate that the strongest low descriptors
+  // of `cur` vote for (at least loop_min_votes), or -1; *votes = the best count. The ratio test
+  // against the descriptors of all those keyframes (the loop closure's), or within each keyframe
+  // (relocalisation: neighbouring keyframes share landmarks, whose descriptors would fail it).
+  int vote_keyframe(const SensorFeatures& cur, int last_candidate, int* votes,
+                    bool within_each) const;
+  // Place recognition over the keyframes older than `older_than`, then the absolute pose on the
+  // winner's landmarks: the keyframe located against (*located), or -1 and *why.
+  int relocalise_in_map(const FrameFeatures& cur, const StereoMatches& stereo, int older_than,
+                        Located* located, std::string* why) const;
+  // track() of a localising StereoSlam (log has the features and stereo matches).
+  FrameLog localise(FrameLog log, const FrameFeatures& features, const StereoMatches& stereo);
+  static void index_landmarks(KeyframeData* data);
   void correct_with_pose_graph(int j, int k, const Rigid3d& world_from_k);
   void merge_landmarks(int k, const std::vector<Association>& associations);
   Rigid3d world_from_keyframe(int k) const { return map_.keyframes[k].world_from_low(); }
@@ -176,6 +214,8 @@ class StereoSlam {
   std::vector<LoopClosure> loops_;
   int segment_ = 0;
   bool lost_ = false;
+  bool localise_ = false;
+  int localise_ref_ = -1;  // localising: the keyframe the last frame was located against
 };
 
 }  // namespace omni3d
