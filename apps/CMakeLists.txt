@@ -12,6 +12,7 @@ add_executable(omni3d
   cmd_calibrate.cpp
   flag_checks.cpp
   cmd_slam.cpp
+  slam_map_file.cpp
   cmd_capture.cpp
   capture_flags.cpp
   calibrate_live.cpp

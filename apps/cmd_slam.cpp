@@ -4,6 +4,7 @@
 //   omni3d slam SEQUENCE --rig RIG.yaml [--calib-low F --calib-high F] --out DIR
 //       [--features sift|orb|akaze] [--max-features N] [--init absolute_pose|essential]
 //       [--noncentral] [--window N] [--no-global-ba] [--max-frames N] [--realtime]
+//       [--no-loop-closure] [--save-map MAP | --map MAP --localise]
 //   omni3d slam --live --low DEV --high DEV [--record SEQ] --rig RIG.yaml --out DIR
 //       [--size WxH --fps N --format F --frames N | --duration S --max-skew MS] ...
 //
@@ -21,10 +22,13 @@
 // DIR/frames.csv (features, matches, inliers, keyframe, state), DIR/summary.json (the same bytes
 // from run to run), DIR/timing.json (the times measured, which are not); a progress line on
 // stderr when it is a terminal (io/progress.h; --quiet: none). Lost tracking is re-initialised and
-// said so; the run goes on. A run that gave a pose to fewer than kMinTrackedShare of its frames
+// said so; the run goes on. Loop closure is on unless --no-loop-closure. --save-map writes the
+// map (slam_map_file.h); --map MAP --localise tracks against that fixed map instead of mapping.
+// A run that gave a pose to fewer than kMinTrackedShare of its frames
 // (none, at worst) is a failed estimation: its outputs are written, then exit 3 with the reason.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -49,6 +53,7 @@
 #include "omni3d/io/sequence.h"
 #include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
+#include "slam_map_file.h"
 
 namespace omni3d::apps {
 namespace {
@@ -63,6 +68,8 @@ struct SlamArgs {
   capture::CaptureOptions capture;  // --live: devices, stream, limits
   StreamFlags stream;
   std::string record;
+  bool loop_closure = true, localise = false;
+  std::string save_map, map;
 };
 
 // What the progress line says of the last frame.
@@ -101,6 +108,30 @@ std::unique_ptr<FrameSource> open_source(const SlamArgs& args) {
   return std::make_unique<SequenceSource>(std::move(sequence), args.max_frames, std::move(pacer));
 }
 
+int segment_count(const SlamMap& map) {
+  std::vector<int> segments;
+  for (const Keyframe& k : map.keyframes) segments.push_back(k.segment);
+  std::sort(segments.begin(), segments.end());
+  return static_cast<int>(std::unique(segments.begin(), segments.end()) - segments.begin());
+}
+
+nlohmann::json loop_closures_json(const SequenceSlamResult& result) {
+  nlohmann::json loops = nlohmann::json::array();
+  for (const StereoSlam::LoopClosure& l : result.loops) {
+    loops.push_back({{"frame", l.frame},
+                     {"matched_frame", l.matched_frame},
+                     {"votes", l.votes},
+                     {"inliers", l.inliers}});
+  }
+  return loops;
+}
+
+// --map: the saved map, checked against the run's rig and features.
+std::shared_ptr<const FixedSlamMap> read_fixed_map(const SlamArgs& args, const StereoRig& rig) {
+  if (args.map.empty()) return nullptr;
+  return std::make_shared<const FixedSlamMap>(read_slam_map(args.map, rig, args.features).map);
+}
+
 nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& result,
                             const SourceCounts& counts) {
   nlohmann::json summary = {{"frames", result.frames.size()},
@@ -109,7 +140,10 @@ nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& resu
                             {"landmarks", result.map.landmarks.size()},
                             {"skipped", result.count(TrackState::kSkipped)},
                             {"lost", result.count(TrackState::kLost)},
-                            {"relocalised", result.count(TrackState::kRelocalised)}};
+                            {"relocalised", result.count(TrackState::kRelocalised)},
+                            {"segments", segment_count(result.map)},
+                            {"localised_in_map", !args.map.empty()}};
+  summary["loop_closures"] = loop_closures_json(result);
   if (result.global_done) {
     summary["global_ba"] = {{"initial_rms_px", result.global.initial_rms_px},
                             {"final_rms_px", result.global.final_rms_px},
@@ -156,14 +190,20 @@ void check_calibration_sizes(const SlamArgs& args) {
 void run(const SlamArgs& args) {
   check_source_flags(args);
   check_output_folder(args.out, "--out");
+  if (!args.save_map.empty()) {
+    check_output_folder(args.save_map, "--save-map");
+    check_distinct_outputs({{"--out", args.out}, {"--save-map", args.save_map}});
+  }
   if (!args.record.empty()) check_output_folder(args.record, "--record");
-  check_outputs_against_inputs({{"--out", args.out}, {"--record", args.record}},
-                               {{"SEQUENCE", args.sequence},
-                                {"--rig", args.rig},
-                                {"--calib-low", args.calib_low},
-                                {"--calib-high", args.calib_high},
-                                {"--low", args.capture.low_device},
-                                {"--high", args.capture.high_device}});
+  check_outputs_against_inputs(
+      {{"--out", args.out}, {"--record", args.record}, {"--save-map", args.save_map}},
+      {{"SEQUENCE", args.sequence},
+       {"--map", args.map},
+       {"--rig", args.rig},
+       {"--calib-low", args.calib_low},
+       {"--calib-high", args.calib_high},
+       {"--low", args.capture.low_device},
+       {"--high", args.capture.high_device}});
   StereoRig rig = read_rig_yaml(args.rig);
   if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) rig.high = read_calibration_file(args.calib_high);
@@ -181,6 +221,9 @@ void run(const SlamArgs& args) {
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
   options.global_bundle_adjustment = !args.no_global_ba;
+  options.slam.loop_closure = args.loop_closure;
+  options.fixed_map = read_fixed_map(args, rig);
+  options.keep_keyframe_features = !args.save_map.empty();
   std::unique_ptr<ProgressLine> progress;  // made at the first frame, which knows the total
   const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
   const SequenceSlamResult result =
@@ -209,6 +252,10 @@ void run(const SlamArgs& args) {
   write_slam_outputs(out.path(), result);
   write_json_atomic(out.path() / "summary.json", summary_json(args, result, source->counts()));
   out.commit();
+  if (!args.save_map.empty()) {
+    write_slam_map(args.save_map, {{result.map, result.keyframe_features}, rig, args.features},
+                   "--save-map");
+  }
   print_result(args, result, source->counts(), capture);
   if (failure) std::rethrow_exception(failure);
   if (const std::string why = tracking_failure(result); !why.empty()) throw EstimationError(why);
@@ -243,6 +290,20 @@ void add_slam_command(CLI::App& app) {
   cmd->add_option("--window", args->window, "keyframes in the local BA, default 5")
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--no-global-ba", args->no_global_ba, "skip the global BA at the end");
+  cmd->add_flag("--loop-closure,!--no-loop-closure", args->loop_closure,
+                "loop closure (place recognition, pose graph, global BA): on by default");
+  CLI::Option* map =
+      cmd->add_option("--map", args->map, "a map folder of --save-map to localise in (--localise)")
+          ->check(CLI::ExistingDirectory);
+  CLI::Option* localise = cmd->add_flag(
+      "--localise", args->localise,
+      "track against the fixed --map: no new landmarks, no map change, the map searched on "
+      "every frame that loses track");
+  map->needs(localise);
+  localise->needs(map);
+  cmd->add_option("--save-map", args->save_map,
+                  "write the map (keyframes, landmarks, descriptors, rig) into this folder")
+      ->excludes(map);
   cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   cmd->add_option("--max-frames", args->max_frames, "first N frames only (0: all)")
       ->check(FiniteNonNegative);

@@ -6,13 +6,16 @@ add_test(NAME cli_stereo.inputs
                  ${CMAKE_SOURCE_DIR} ${CLI_STEREO_DIR})
 set_tests_properties(cli_stereo.inputs PROPERTIES FIXTURES_SETUP cli_stereo_inputs TIMEOUT 300)
 
-# omni3d_cli_test(NAME SOURCE [NO_INPUTS] [DEPS...]): a GoogleTest binary that drives the built
-# omni3d; NO_INPUTS: without the cli_stereo fixture.
+# omni3d_cli_test(NAME SOURCE [NO_INPUTS | FIXTURE F] [DEPS...]): a GoogleTest binary that drives
+# the built omni3d; NO_INPUTS: without the cli_stereo fixture; FIXTURE: with fixture F instead.
 function(omni3d_cli_test name source)
-  cmake_parse_arguments(ARG "NO_INPUTS" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INPUTS" "FIXTURE" "" ${ARGN})
   set(fixture FIXTURES_REQUIRED cli_stereo_inputs)
   if(ARG_NO_INPUTS)
     set(fixture)
+  endif()
+  if(ARG_FIXTURE)
+    set(fixture FIXTURES_REQUIRED ${ARG_FIXTURE})
   endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
@@ -46,3 +49,11 @@ omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)
 # Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
 # SLAM that tracks nothing, object counts and POV-Ray texture sizes.
 omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp)
+# Issue 23: a map saved from one drive and a second drive localised in it (make_slam_map_inputs.sh
+# renders both once, the fixture cli_slam_map.inputs).
+add_test(NAME cli_slam_map.inputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_slam_map_inputs.sh $<TARGET_FILE:omni3d>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_out/cli_slam_map)
+set_tests_properties(cli_slam_map.inputs PROPERTIES FIXTURES_SETUP cli_slam_map_inputs TIMEOUT 300)
+omni3d_cli_test(cli_slam_map_tests cli_slam_map_test.cpp FIXTURE cli_slam_map_inputs omni3d_eval
+                nlohmann_json::nlohmann_json)

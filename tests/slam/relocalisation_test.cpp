@@ -100,8 +100,9 @@ TEST(Localisation, ASecondDriveIsLocatedInTheFixedMapWhichStaysAsItWas) {
 
   std::vector<Rigid3d> second;
   for (int k = 0; k < 12; ++k) {
-    second.emplace_back(Eigen::Quaterniond(Eigen::AngleAxisd(0.2 - 0.03 * k, Eigen::Vector3d::UnitZ())),
-                        Eigen::Vector3d(12.5 - 0.8 * k, 0.6, 0.05));
+    second.emplace_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.2 - 0.03 * k, Eigen::Vector3d::UnitZ())),
+        Eigen::Vector3d(12.5 - 0.8 * k, 0.6, 0.05));
   }
   // Frame 5: another place entirely (nothing matches): lost, no pose; frame 6 is located again.
   StereoSlam slam(testing::synthetic_rig(), SlamOptions{}, fixed);

@@ -17,11 +17,11 @@ std::string FixedSlamMap::invalid_reason() const {
   for (int k = 0; k < keyframe_count; ++k) {
     const SlamKeyframeFeatures& f = keyframes[k];
     const std::string at = "keyframe " + std::to_string(k) + ": ";
-    for (const auto& [sensor, landmarks] :
-         {std::pair{&f.features.low, &f.landmark_of_low}, {&f.features.high, &f.landmark_of_high}}) {
+    for (const auto& [sensor, landmarks] : {std::pair{&f.features.low, &f.landmark_of_low},
+                                            {&f.features.high, &f.landmark_of_high}}) {
       const int n = sensor->size();
-      if (static_cast<int>(landmarks->size()) != n || static_cast<int>(sensor->bearings.size()) != n ||
-          sensor->descriptors.rows != n) {
+      if (static_cast<int>(landmarks->size()) != n ||
+          static_cast<int>(sensor->bearings.size()) != n || sensor->descriptors.rows != n) {
         return at + "keypoints, bearings, descriptors and landmarks differ in number";
       }
       for (int l : *landmarks) {
@@ -76,9 +76,9 @@ int StereoSlam::relocalise_in_map(const FrameFeatures& cur, const StereoMatches&
     return -1;
   }
   *located = locate(candidate, cur, stereo);
-  *why = "place recognition: keyframe of frame " +
-         std::to_string(map_.keyframes[candidate].frame) + ", " + std::to_string(votes) +
-         " votes" + (located->success ? "" : ": " + located->why_not);
+  *why = "place recognition: keyframe of frame " + std::to_string(map_.keyframes[candidate].frame) +
+         ", " + std::to_string(votes) + " votes" +
+         (located->success ? "" : ": " + located->why_not);
   return located->success ? candidate : -1;
 }
 

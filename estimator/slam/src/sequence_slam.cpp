@@ -137,11 +137,13 @@ std::string tracking_failure(const SequenceSlamResult& result) {
 std::string frames_csv(const SequenceSlamResult& result) {
   std::ostringstream out;
   out << "frame,t,features_low,features_high,stereo_matches,temporal_matches,inliers,keyframe,"
-         "state,message\n";
+         "state,loop_frame,message\n";
   for (const FrameLog& f : result.frames) {
     out << f.frame << ',' << f.t << ',' << f.features_low << ',' << f.features_high << ','
         << f.stereo_matches << ',' << f.temporal_matches << ',' << f.inliers << ','
-        << (f.keyframe ? 1 : 0) << ',' << to_string(f.state) << ',' << csv_field(f.message) << '\n';
+        << (f.keyframe ? 1 : 0) << ',' << to_string(f.state) << ','
+        << (f.loop_frame >= 0 ? std::to_string(f.loop_frame) : "") << ',' << csv_field(f.message)
+        << '\n';
   }
   return out.str();
 }

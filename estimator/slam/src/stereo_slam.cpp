@@ -183,6 +183,7 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   if (options_.loop_closure &&
       close_loop(static_cast<int>(map_.keyframes.size()) - 1, &loop_message)) {
     log.message += (log.message.empty() ? "" : "; ") + loop_message;
+    log.loop_frame = loops_.back().matched_frame;
   }
   return log;
 }

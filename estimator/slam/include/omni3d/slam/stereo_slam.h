@@ -95,6 +95,7 @@ struct FrameLog {
   // keyframe.
   double stereo_seconds = 0, temporal_seconds = 0, pose_seconds = 0, refine_seconds = 0;
   TrackState state = TrackState::kSkipped;
+  int loop_frame = -1;  // a loop closed at this keyframe: the frame of the keyframe it matched
   std::string message;  // why skipped / lost / relocalised
 };
 
