@@ -56,8 +56,9 @@ class CliSlamMap : public ::testing::Test {
   void SetUp() override { dir_ = test_support::fresh_test_folder("cli_slam_map"); }
   CliResult omni3d(const std::string& args) const { return test_support::run_omni3d(dir_, args); }
   std::string localise(const std::string& map, const std::string& rig = "") const {
-    return "slam " + input("drive_b") + " --rig " + (rig.empty() ? input("RIG_design_512.yaml") : rig) +
-           " --max-features 1500 --map " + map + " --localise --out out --quiet";
+    return "slam " + input("drive_b") + " --rig " +
+           (rig.empty() ? input("RIG_design_512.yaml") : rig) + " --max-features 1500 --map " +
+           map + " --localise --out out --quiet";
   }
   // A copy of the fixture's map that a test may damage.
   fs::path map_copy() const {
@@ -87,14 +88,15 @@ TEST_F(CliSlamMap, TheSavedMapHoldsTheFirstDrivesKeyframesAndLandmarks) {
 }
 
 TEST_F(CliSlamMap, TheSecondDriveIsLocalisedInTheFirstDrivesMapWhichStaysAsItWas) {
-  const std::string before = read_text(inputs() / "map_a" / "map.json") +
-                             read_text(inputs() / "map_a" / "features.yml");
+  const std::string before =
+      read_text(inputs() / "map_a" / "map.json") + read_text(inputs() / "map_a" / "features.yml");
   const CliResult r = omni3d(localise(input("map_a")));
   ASSERT_EQ(r.status, 0) << r.err;
   const json summary = json::parse(read_text(dir_ / "out" / "summary.json"));
   EXPECT_TRUE(summary["localised_in_map"].get<bool>());
   EXPECT_EQ(summary["poses"], summary["frames"]);
-  EXPECT_EQ(summary["keyframes"], json::parse(read_text(input("slam_a/summary.json")))["keyframes"]);
+  EXPECT_EQ(summary["keyframes"],
+            json::parse(read_text(input("slam_a/summary.json")))["keyframes"]);
   EXPECT_EQ(before, read_text(inputs() / "map_a" / "map.json") +
                         read_text(inputs() / "map_a" / "features.yml"));
   // The first drive's world is its first low frame: the second drive's truth put there.
@@ -109,8 +111,8 @@ TEST_F(CliSlamMap, TheSecondDriveIsLocalisedInTheFirstDrivesMapWhichStaysAsItWas
       eval::absolute_trajectory_error(pairs, eval::align(pairs, eval::AlignmentKind::kNone));
   EXPECT_LT(ate.rmse_m, 0.03);
   EXPECT_LT(ate.rotation_rmse_deg, 0.5);
-  std::cout << "second drive in the first one's map: ATE " << ate.rmse_m << " m (max "
-            << ate.max_m << " m, rotation " << ate.rotation_rmse_deg << " deg)\n";
+  std::cout << "second drive in the first one's map: ATE " << ate.rmse_m << " m (max " << ate.max_m
+            << " m, rotation " << ate.rotation_rmse_deg << " deg)\n";
 }
 
 TEST_F(CliSlamMap, AMissingCorruptOrNewerMapIsRefusedNamingTheFileAndKey) {
@@ -139,7 +141,8 @@ TEST_F(CliSlamMap, AMapOfAnotherRigOrOtherFeaturesIsRefused) {
   std::ofstream(dir_ / "RIG_other.yaml") << rig;
   expect_refused(localise(input("map_a"), (dir_ / "RIG_other.yaml").string()),
                  input("map_a/rig.yaml") + ": low: differs");
-  expect_refused(localise(input("map_a")) + " --features orb", input("map_a/map.json") + ": features");
+  expect_refused(localise(input("map_a")) + " --features orb",
+                 input("map_a/map.json") + ": features");
   expect_refused("slam " + input("drive_b") + " --rig " + input("RIG_design_512.yaml") +
                      " --localise --out out",
                  "--map");

@@ -145,3 +145,44 @@ TEST(Localisation, AMapWhoseFeaturesDisagreeWithItsKeyframesIsRefused) {
 
 }  // namespace
 }  // namespace omni3d
+
+namespace omni3d {
+namespace {
+
+// Out along the corridor, then a jump into a part the map never saw (lost: a new segment begun at
+// the last pose, 12 m off), driven back toward the mapped part: a keyframe of the new segment
+// recognises the map, and the whole segment is moved into it.
+std::vector<Rigid3d> out_jump_and_back(int back_frames) {
+  std::vector<Rigid3d> path = testing::make_path(11, 1.0, 0.0);
+  for (int k = 0; k < back_frames; ++k) {
+    path.push_back(Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(22.0 - k, 0.3, 0.0)));
+  }
+  return path;
+}
+
+TEST(Relocalisation, ASegmentBegunByALossRejoinsTheMapWhenItsKeyframeRecognisesIt) {
+  const testing::SyntheticLandmarks lm = landmarks();
+  const std::vector<Rigid3d> path = out_jump_and_back(10);
+  StereoSlam slam(testing::synthetic_rig(), SlamOptions{});
+  const Drive d = drive(&slam, path, lm);
+  EXPECT_EQ(d.logs[11].state, TrackState::kLost);
+  int rejoined = 0;
+  for (const FrameLog& log : d.logs) rejoined += log.message.find("rejoined") != std::string::npos;
+  EXPECT_EQ(rejoined, 1);
+  for (const Keyframe& kf : slam.map().keyframes) EXPECT_EQ(kf.segment, 0);
+  EXPECT_EQ(d.trajectory.size(), path.size());
+  EXPECT_LT(max_position_error(d.trajectory, path), 1e-6);
+}
+
+TEST(Relocalisation, ASegmentThatNeverSeesTheMapAgainStaysApart) {
+  const testing::SyntheticLandmarks lm = landmarks();
+  const std::vector<Rigid3d> path = out_jump_and_back(3);  // 22 to 20 m: nothing of the map
+  StereoSlam slam(testing::synthetic_rig(), SlamOptions{});
+  const Drive d = drive(&slam, path, lm);
+  EXPECT_EQ(d.logs[11].state, TrackState::kLost);
+  EXPECT_EQ(slam.map().keyframes.back().segment, 1);
+  EXPECT_GT(max_position_error(d.trajectory, path), 5.0);
+}
+
+}  // namespace
+}  // namespace omni3d

@@ -83,3 +83,35 @@ int StereoSlam::relocalise_in_map(const FrameFeatures& cur, const StereoMatches&
 }
 
 }  // namespace omni3d
+
+namespace omni3d {
+
+bool StereoSlam::rejoin_segment(int k, std::string* message) {
+  int first = k;
+  while (first > 0 && map_.keyframes[first - 1].segment == segment_) --first;
+  Located located;
+  std::string why;
+  const int j = relocalise_in_map(data_[k].features, data_[k].stereo, first, &located, &why);
+  if (j < 0) return false;
+  // The segment's frame -> the map's: from where k is in each.
+  const Rigid3d map_from_segment = located.world_from_low * world_from_keyframe(k).inverse();
+  std::vector<char> in_segment(map_.keyframes.size(), 0);
+  for (int i = first; i <= k; ++i) {
+    in_segment[i] = map_.keyframes[i].segment == segment_;
+    if (!in_segment[i]) continue;
+    map_.keyframes[i].set_world_from_low(map_from_segment * world_from_keyframe(i));
+    map_.keyframes[i].segment = map_.keyframes[j].segment;
+  }
+  for (Landmark& l : map_.landmarks) {
+    if (!l.observations.empty() && in_segment[l.observations.front().keyframe]) {
+      l.point_in_world = map_from_segment * l.point_in_world;
+    }
+  }
+  merge_landmarks(k, located.associations);
+  segment_ = map_.keyframes[j].segment;
+  *message = "segment rejoined the map at the keyframe of frame " +
+             std::to_string(map_.keyframes[j].frame) + " (" + why + ")";
+  return true;
+}
+
+}  // namespace omni3d

@@ -179,6 +179,11 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   add_keyframe(frame, t, located.world_from_low, features, std::move(stereo), located.associations);
   log.keyframe = true;
   if (options_.local_bundle_adjustment) log.ba_seconds = local_bundle_adjustment();
+  if (std::string rejoined;
+      options_.relocalise_in_map && segment_ > 0 &&
+      rejoin_segment(static_cast<int>(map_.keyframes.size()) - 1, &rejoined)) {
+    log.message += (log.message.empty() ? "" : "; ") + rejoined;
+  }
   std::string loop_message;
   if (options_.loop_closure &&
       close_loop(static_cast<int>(map_.keyframes.size()) - 1, &loop_message)) {

@@ -58,7 +58,8 @@ struct SlamOptions {
   int local_window = 5;          // keyframes optimised by the local BA
   int relocalise_keyframes = 5;  // older keyframes tried when the last one fails
   // When those fail too: place recognition (the loop closure's vote, loop_min_votes) over the rest
-  // of the map, then the absolute pose on the winner's landmarks, before a new segment is begun.
+  // of the map, then the absolute pose on the winner's landmarks, before a new segment is begun;
+  // and each keyframe of a segment begun so searches the map before it (rejoin_segment).
   bool relocalise_in_map = true;
   BundleAdjustmentOptions bundle;  // robust loss, iterations (variable_keyframes unused)
   bool local_bundle_adjustment = true;
@@ -199,6 +200,11 @@ class StereoSlam {
   // winner's landmarks: the keyframe located against (*located), or -1 and *why.
   int relocalise_in_map(const FrameFeatures& cur, const StereoMatches& stereo, int older_than,
                         Located* located, std::string* why) const;
+  // A segment begun by a loss (segment_ > 0) rejoins the map when its new keyframe k is located
+  // by place recognition among the keyframes before the segment: the segment's keyframes and
+  // landmarks are moved rigidly into the map's frame, the loop's landmarks merged, and the
+  // segment takes the matched keyframe's.
+  bool rejoin_segment(int k, std::string* message);
   // track() of a localising StereoSlam (log has the features and stereo matches).
   FrameLog localise(FrameLog log, const FrameFeatures& features, const StereoMatches& stereo);
   static void index_landmarks(KeyframeData* data);
