@@ -20,23 +20,26 @@ void write_sensor(cv::FileStorage& fs, const SensorFeatures& f, const std::vecto
   for (int i = 0; i < f.size(); ++i) {
     if (landmark[i] < 0) continue;
     const cv::KeyPoint& k = f.keypoints[i];
-    keypoints.push_back(cv::Mat(cv::Matx<double, 1, 7>(k.pt.x, k.pt.y, k.size, k.angle, k.response,
-                                                       k.octave, k.class_id)));
+    keypoints.push_back(cv::Mat(
+        cv::Matx<double, 1, 7>(k.pt.x, k.pt.y, k.size, k.angle, k.response, k.octave, k.class_id)));
     landmarks.push_back(landmark[i]);
     const Eigen::Vector3d& b = f.bearings[i];
     bearings.push_back(cv::Mat(cv::Matx13d(b.x(), b.y(), b.z())));
     descriptors.push_back(f.descriptors.row(i));
   }
-  fs << "{" << "keypoints" << keypoints << "bearings" << bearings << "descriptors" << descriptors
+  fs << "{"
+     << "keypoints" << keypoints << "bearings" << bearings << "descriptors" << descriptors
      << "landmarks" << landmarks << "}";
 }
 
 std::string features_yml(const FixedSlamMap& map) {
   cv::FileStorage fs(".yml",
                      cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::BASE64);
-  fs << "version" << kSlamMapVersion << "keyframes" << "[";
+  fs << "version" << kSlamMapVersion << "keyframes"
+     << "[";
   for (const SlamKeyframeFeatures& k : map.keyframes) {
-    fs << "{" << "low";
+    fs << "{"
+       << "low";
     write_sensor(fs, k.features.low, k.landmark_of_low);
     fs << "high";
     write_sensor(fs, k.features.high, k.landmark_of_high);
@@ -51,25 +54,26 @@ json map_json(const SlamMapFolder& folder) {
   for (const Keyframe& k : folder.map.map.keyframes) {
     const Eigen::Quaterniond& q = k.low_from_world.rotation;
     const Eigen::Vector3d& t = k.low_from_world.translation;
-    keyframes.push_back({{"frame", k.frame},
-                         {"t", k.t},
-                         {"segment", k.segment},
-                         {"low_from_world",
-                          {{"rotation", {q.w(), q.x(), q.y(), q.z()}},
-                           {"translation", {t.x(), t.y(), t.z()}}}}});
+    keyframes.push_back(
+        {{"frame", k.frame},
+         {"t", k.t},
+         {"segment", k.segment},
+         {"low_from_world",
+          {{"rotation", {q.w(), q.x(), q.y(), q.z()}}, {"translation", {t.x(), t.y(), t.z()}}}}});
   }
   for (const Landmark& l : folder.map.map.landmarks) {
     json observations = json::array();
     for (const Observation& o : l.observations) {
-      observations.push_back(
-          {o.keyframe, static_cast<int>(o.sensor), o.pixel.x(), o.pixel.y()});
+      observations.push_back({o.keyframe, static_cast<int>(o.sensor), o.pixel.x(), o.pixel.y()});
     }
-    landmarks.push_back({{"point", {l.point_in_world.x(), l.point_in_world.y(),
-                                    l.point_in_world.z()}},
-                         {"observations", observations}});
+    landmarks.push_back(
+        {{"point", {l.point_in_world.x(), l.point_in_world.y(), l.point_in_world.z()}},
+         {"observations", observations}});
   }
-  return {{"format", "omni3d slam map"}, {"version", kSlamMapVersion},
-          {"features", folder.features}, {"keyframes", keyframes},
+  return {{"format", "omni3d slam map"},
+          {"version", kSlamMapVersion},
+          {"features", folder.features},
+          {"keyframes", keyframes},
           {"landmarks", landmarks}};
 }
 
@@ -205,7 +209,8 @@ void read_features_yml(const std::filesystem::path& file, SlamMapFolder* out) {
     for (const cv::FileNode& kf : keyframes) {
       const std::string at = "keyframes[" + std::to_string(k++) + "].";
       SlamKeyframeFeatures f;
-      f.features.low = read_sensor(node(kf, "low", at, file), at + "low.", file, &f.landmark_of_low);
+      f.features.low =
+          read_sensor(node(kf, "low", at, file), at + "low.", file, &f.landmark_of_low);
       f.features.high =
           read_sensor(node(kf, "high", at, file), at + "high.", file, &f.landmark_of_high);
       out->map.keyframes.push_back(std::move(f));
@@ -238,9 +243,9 @@ SlamMapFolder read_slam_map(const std::filesystem::path& folder, const StereoRig
   }
   read_map_json(folder / "map.json", &out);
   if (out.features != features) {
-    throw InputError((folder / "map.json").string(), 0, "features",
-                     "is '" + out.features + "', --features is '" + features +
-                         "' (descriptors of one kind)");
+    throw InputError(
+        (folder / "map.json").string(), 0, "features",
+        "is '" + out.features + "', --features is '" + features + "' (descriptors of one kind)");
   }
   out.rig = read_rig_yaml(folder / "rig.yaml");
   check_same_rig(folder, out.rig, rig);
@@ -255,8 +260,9 @@ SlamMapFolder read_slam_map(const std::filesystem::path& folder, const StereoRig
 void check_same_rig(const std::filesystem::path& folder, const StereoRig& map_rig,
                     const StereoRig& rig) {
   const std::string file = (folder / "rig.yaml").string();
-  const std::string why = "differs from the run's rig (--rig, --calib-low, --calib-high): a map "
-                          "is used with the rig it was made with";
+  const std::string why =
+      "differs from the run's rig (--rig, --calib-low, --calib-high): a map "
+      "is used with the rig it was made with";
   if (!near(map_rig.low.params(), rig.low.params())) throw InputError(file, 0, "low", why);
   if (!near(map_rig.high.params(), rig.high.params())) throw InputError(file, 0, "high", why);
   const Rigid3d d = map_rig.high_from_low.inverse() * rig.high_from_low;

@@ -3,12 +3,8 @@
 # drives through scenes/building_front.yaml at 512 x 512 (one sample per pixel): a (5 frames) and b
 # (4 frames, on another line); maps a (OUT_DIR/slam_a, OUT_DIR/map_a).
 set -e
-omni3d=$1
-src=$2
-out=$3
-rm -rf "$out"
-mkdir -p "$out"
-cp "$src/tests/apps/data/RIG_design_512.yaml" "$out/"
+omni3d=$1 src=$2 out=$3
+rm -rf "$out" && mkdir -p "$out" && cp "$src/tests/apps/data/RIG_design_512.yaml" "$out/"
 cd "$out"
 for d in a b; do
   "$omni3d" render "$src/scenes/building_front.yaml" --rig "$src/rigs/paper_stereo_10cm_512.yaml" \

@@ -85,9 +85,9 @@ inline constexpr double kMinTrackedShare = 0.5;
 std::string tracking_failure(const SequenceSlamResult& result);
 
 // trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
-// row per frame: features, matches, inliers, keyframe, state, message), all three the same bytes
-// from run to run; and timing.json, the wall-clock times measured (timing_json), which are not;
-// atomic.
+// row per frame: features, matches, inliers, keyframe, state, loop_frame, message), all three the
+// same bytes from run to run; and timing.json, the wall-clock times measured (timing_json), which
+// are not; atomic.
 void write_slam_outputs(const std::filesystem::path& dir, const SequenceSlamResult& result);
 // Per frame, the global BA and the local BA of every keyframe in order (flat as the run grows
 // when the window bounds it): global_ba_s, features_s_per_frame, track_s_per_frame,
