@@ -34,5 +34,6 @@ SLOW='^e2e[.]|^CliStereo[.]|^report[.]browser_|KillTest[.]|^KillCapture[.]|^Sequ
 SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyCommand'
 # Two wide-angle renders, a stereo calibration and a SLAM run (about 8 s of CPU in Release).
 SLOW+='|^CliWideAngle[.]'
+SLOW+='|^cli_slam_map[.]|^CliSlamMap[.]'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'

@@ -64,8 +64,10 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
   std::optional<StereoFrontEnd> front;
   const std::filesystem::path masks = source.mask_dir();
   const int total = source.size();
-  StereoSlam slam(
-      rig, sequence_slam_options(options, rig, FeatureDetector(options.features).norm_type()));
+  const SlamOptions slam_options =
+      sequence_slam_options(options, rig, FeatureDetector(options.features).norm_type());
+  StereoSlam slam = options.fixed_map ? StereoSlam(rig, slam_options, *options.fixed_map)
+                                      : StereoSlam(rig, slam_options);
   if (options.odometry) slam.set_odometry(*options.odometry);
   SequenceSlamResult result;
   // The first stage (on its own thread): the next frame read and its features.
@@ -107,7 +109,7 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
     if (progress) progress(result.frames.back(), p.frame.index + 1, total);
   };
   run_pipelined<PreparedFrame>(prepare, track, options.pipelined);
-  if (options.global_bundle_adjustment && slam.map().keyframes.size() > 1) {
+  if (options.global_bundle_adjustment && !slam.localising() && slam.map().keyframes.size() > 1) {
     result.global = slam.finish();
     result.global_done = true;
   }
@@ -115,6 +117,7 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
   result.map = slam.map();
   result.loops = slam.loops();
   result.odometry_prior = options.odometry.has_value();
+  if (options.keep_keyframe_features) result.keyframe_features = slam.keyframe_features();
   return result;
 }
 
@@ -198,11 +201,13 @@ std::string tracking_failure(const SequenceSlamResult& result) {
 std::string frames_csv(const SequenceSlamResult& result) {
   std::ostringstream out;
   out << "frame,t,features_low,features_high,stereo_matches,temporal_matches,inliers,keyframe,"
-         "state,message\n";
+         "state,loop_frame,message\n";
   for (const FrameLog& f : result.frames) {
     out << f.frame << ',' << f.t << ',' << f.features_low << ',' << f.features_high << ','
         << f.stereo_matches << ',' << f.temporal_matches << ',' << f.inliers << ','
-        << (f.keyframe ? 1 : 0) << ',' << to_string(f.state) << ',' << csv_field(f.message) << '\n';
+        << (f.keyframe ? 1 : 0) << ',' << to_string(f.state) << ','
+        << (f.loop_frame >= 0 ? std::to_string(f.loop_frame) : "") << ',' << csv_field(f.message)
+        << '\n';
   }
   return out.str();
 }

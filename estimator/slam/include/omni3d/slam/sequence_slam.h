@@ -9,6 +9,7 @@
 //   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -39,6 +40,10 @@ struct SequenceSlamOptions {
   bool no_mirror = false;
   // The wheel odometry of the sequence's frames (read_odometry), StereoSlam's motion prior.
   std::optional<Odometry> odometry;
+  // Localisation in this fixed map (StereoSlam's second constructor) instead of mapping; no
+  // global BA then.
+  std::shared_ptr<const FixedSlamMap> fixed_map;
+  bool keep_keyframe_features = false;  // the result's keyframe_features (to save the map)
 };
 
 // An odometry file: TUM (world_from_body), opened by comment lines `# KEY: VALUE` that state its
@@ -62,6 +67,7 @@ struct SequenceSlamResult {
   bool global_done = false;
   bool odometry_prior = false;  // options.odometry was given
   std::vector<StereoSlam::LoopClosure> loops;
+  std::vector<SlamKeyframeFeatures> keyframe_features;  // options.keep_keyframe_features
   int count(TrackState s) const;
 };
 
@@ -95,9 +101,9 @@ inline constexpr double kMinTrackedShare = 0.5;
 std::string tracking_failure(const SequenceSlamResult& result);
 
 // trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
-// row per frame: features, matches, inliers, keyframe, state, message), all three the same bytes
-// from run to run; and timing.json, the wall-clock times measured (timing_json), which are not;
-// atomic.
+// row per frame: features, matches, inliers, keyframe, state, loop_frame, message), all three the
+// same bytes from run to run; and timing.json, the wall-clock times measured (timing_json), which
+// are not; atomic.
 void write_slam_outputs(const std::filesystem::path& dir, const SequenceSlamResult& result);
 // Per frame, the global BA and the local BA of every keyframe in order (flat as the run grows
 // when the window bounds it): global_ba_s, features_s_per_frame, track_s_per_frame,
