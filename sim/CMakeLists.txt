@@ -2,7 +2,7 @@
 # Only this library includes Embree (privately).
 omni3d_library(omni3d_sim
   SOURCES src/rig.cpp src/scene_io.cpp src/obj_loader.cpp src/texture.cpp src/tracer.cpp
-          src/render.cpp src/reflected_rays.cpp src/finish.cpp src/degrade.cpp src/trajectory.cpp src/truth.cpp src/sequence.cpp
+          src/render.cpp src/render_cache.cpp src/reflected_rays.cpp src/finish.cpp src/degrade.cpp src/trajectory.cpp src/truth.cpp src/sequence.cpp
           src/pov_geometry.cpp src/povray_runner.cpp src/pov_export.cpp src/renderer_agreement.cpp
   DEPS omni3d_model omni3d_io opencv_core
   PRIVATE_DEPS embree opencv_imgproc opencv_imgcodecs Threads::Threads nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include "omni3d/reports/report.h"
 #include "omni3d/runner/baseline.h"
 #include "omni3d/runner/stage.h"
+#include "omni3d/sim/render_cache.h"
 #include "software.h"
 #include "variant_cache.h"
 
@@ -305,7 +307,7 @@ void check_all_stage_params(const std::vector<Scenario>& scenarios, const RunOpt
 // Every stage in order into `staging`. With `only` (--only-variant), the stages up to its stage
 // but no other swept one, and of its stage only that variant, into the cache.
 json run_stages(const Scenario& scenario, const RunOptions& options, const fs::path& staging,
-                const VariantRef* only = nullptr) {
+                sim::RenderCache* cache, const VariantRef* only = nullptr) {
   json stages = json::object();
   json order = json::array();
   for (size_t i = 0; i < scenario.stages.size(); ++i) {
@@ -315,6 +317,7 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
                           std::to_string(scenario.stages.size()) + "] " + spec.name + " (" +
                           spec.type + ")");
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     StageContext ctx;
     ctx.scenario_name = scenario.name;
     ctx.scenario_file = scenario.file;
@@ -324,6 +327,7 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
     ctx.seed = stage_seed(scenario.seed, i);
     ctx.threads = options.threads;
     ctx.earlier_stages = &stages;
+    ctx.render_cache = cache;
     if (only && i == only->stage_index) {
       progress(options, "  " + spec.name + " variant " + only->label + " (only)");
       run_variant(spec, spec.sweep->variants[only->variant_index], ctx, options, fs::path());
@@ -336,8 +340,10 @@ json run_stages(const Scenario& scenario, const RunOptions& options, const fs::p
     order.push_back(spec.name);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    progress(options,
-             "[" + scenario.name + "] " + spec.name + " done in " + std::to_string(seconds) + " s");
+    const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    progress(options, "[" + scenario.name + "] " + spec.name + " done in " +
+                          reports::format_number(seconds) + " s (CPU " +
+                          reports::format_number(cpu_seconds) + " s, all threads)");
   }
   return json{{"stages", stages}, {"stage_order", order}};
 }
@@ -362,7 +368,7 @@ void run_variant_task(const std::vector<Scenario>& scenarios, const RunOptions& 
   std::error_code ec;
   fs::create_directories(scenario_cache, ec);  // tasks racing to create it is fine
   StagingDir scratch(scenario_cache / ("scratch-" + std::to_string(k)), "--variant-cache");
-  run_stages(scenario, options, scratch.path(), &variants[k]);
+  run_stages(scenario, options, scratch.path(), nullptr, &variants[k]);
 }
 
 }  // namespace
@@ -399,7 +405,8 @@ std::string RunSummary::brief() const {
 namespace {
 
 // run_scenario after the check pass.
-ScenarioOutcome run_checked_scenario(const Scenario& scenario, const RunOptions& options) {
+ScenarioOutcome run_checked_scenario(const Scenario& scenario, const RunOptions& options,
+                                     sim::RenderCache* cache) {
   ScenarioOutcome outcome;
   outcome.name = scenario.name;
   outcome.out_dir = options.out_dir / scenario.name;
@@ -408,7 +415,7 @@ ScenarioOutcome run_checked_scenario(const Scenario& scenario, const RunOptions&
   const json baseline = compare ? load_baseline(options.baseline_dir, scenario.name) : json();
   StagingDir staging(outcome.out_dir);
 
-  json metrics = run_stages(scenario, options, staging.path());
+  json metrics = run_stages(scenario, options, staging.path(), cache);
   metrics["scenario"] = scenario.name;
   metrics["description"] = scenario.description;
   metrics["file"] = recorded_file_name(scenario.file, options.repo_dir);
@@ -445,7 +452,7 @@ json load_stage_result(const fs::path& file, const fs::path& stage_dir) {
 ScenarioOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
   resolved_thread_count(options.threads);
   check_all_stage_params({scenario}, options);
-  return run_checked_scenario(scenario, options);
+  return run_checked_scenario(scenario, options, nullptr);
 }
 
 RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOptions& options) {
@@ -471,11 +478,18 @@ RunSummary run_scenarios(const std::vector<Scenario>& scenarios, const RunOption
   prepare_output_root(options.out_dir, "--out");
   RunSummary summary;
   std::vector<json> all_metrics;
+  sim::RenderCache cache(options.render_cache_bytes);
+  sim::RenderCache* shared = options.render_cache_bytes > 0 ? &cache : nullptr;
   for (const Scenario& s : scenarios) {
-    summary.scenarios.push_back(run_checked_scenario(s, options));
+    summary.scenarios.push_back(run_checked_scenario(s, options, shared));
     summary.checks_run += summary.scenarios.back().checks_run;
     summary.checks_failed += summary.scenarios.back().checks_failed;
     all_metrics.push_back(summary.scenarios.back().metrics);
+  }
+  if (cache.hits() > 0) {
+    progress(options, "render cache: " + std::to_string(cache.hits()) + " of " +
+                          std::to_string(cache.hits() + cache.misses()) +
+                          " views were traced before");
   }
   if (scenarios.size() > 1) {
     const std::string title = "omni3d report";

@@ -13,6 +13,7 @@
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
+#include "omni3d/sim/render_cache.h"
 #include "omni3d/sim/texture.h"
 
 namespace omni3d::sim {
@@ -52,22 +53,30 @@ Rigid3d pose_at_offset(const std::vector<TrajectoryFrame>& frames, size_t i, dou
                  a.translation + f * (b.translation - a.translation));
 }
 
+// renderer.render of the sensor at a pose, through the cache when there is one.
+RenderedImage render_view(const Renderer& renderer, const RigSensor& sensor,
+                          const Rigid3d& world_from_sensor, const RenderOptions& options,
+                          const RenderCacheUse& cache) {
+  if (cache.cache == nullptr) return renderer.render(sensor.spec, world_from_sensor, options);
+  return cache.cache->render(renderer, cache.inputs, sensor, world_from_sensor, options);
+}
+
 // One sensor's image of frame i; with motion blur, the mean radiance of renders spread over the
 // exposure (the mask and range are those at the frame's time).
 RenderedImage render_frame(const Renderer& renderer, const RigSensor& sensor,
                            const std::vector<TrajectoryFrame>& frames, size_t i,
-                           const RenderOptions& options) {
+                           const RenderOptions& options, const RenderCacheUse& cache) {
   const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
   const MotionBlur& motion = options.degradation.motion;
-  if (!motion.enabled()) return renderer.render(sensor.spec, world_from_sensor, options);
+  if (!motion.enabled()) return render_view(renderer, sensor, world_from_sensor, options, cache);
   RenderOptions sub = options;
   sub.write_range = false;
   RenderedImage image;
   cv::Mat sum;
   for (int k = 0; k < motion.samples; ++k) {
     const double offset = motion.exposure_s * ((k + 0.5) / motion.samples - 0.5);
-    RenderedImage part = renderer.render(
-        sensor.spec, pose_at_offset(frames, i, offset) * sensor.rig_from_sensor, sub);
+    RenderedImage part = render_view(
+        renderer, sensor, pose_at_offset(frames, i, offset) * sensor.rig_from_sensor, sub, cache);
     if (k == 0) {
       image = std::move(part);
       sum = image.radiance.clone();
@@ -75,7 +84,7 @@ RenderedImage render_frame(const Renderer& renderer, const RigSensor& sensor,
       sum += part.radiance;
     }
   }
-  if (options.write_range) image = renderer.render(sensor.spec, world_from_sensor, options);
+  if (options.write_range) image = render_view(renderer, sensor, world_from_sensor, options, cache);
   image.radiance = sum / motion.samples;
   return image;
 }
@@ -101,7 +110,7 @@ std::uintmax_t sequence_bytes_bound(const RigSpec& rig, size_t frame_count,
 
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
                               const TrajectorySpec& trajectory, const RenderOptions& options,
-                              const fs::path& out_dir) {
+                              const fs::path& out_dir, const RenderCacheUse& cache) {
   if (std::string reason = options.invalid_reason(); !reason.empty()) {
     throw std::invalid_argument("RenderOptions: " + reason);
   }
@@ -120,7 +129,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
     cv::Mat images[2];
     for (size_t s = 0; s < rig.sensors.size(); ++s) {
       const RigSensor& sensor = rig.sensors[s];
-      const RenderedImage image = render_frame(renderer, sensor, frames, i, options);
+      const RenderedImage image = render_frame(renderer, sensor, frames, i, options, cache);
       const std::uint64_t seed = mix64(options.seed ^ mix64(i * 16 + s + 1));
       frame.sensors[s].image = SequenceWriter::image_name(static_cast<int>(s), t_ns, options.bits);
       images[s] = finish_image(image, options, seed);

@@ -1,4 +1,5 @@
-// A rendered sequence folder: files, truth, TUM, and the same bytes on one and two threads.
+// A rendered sequence folder: files, truth, TUM, and the same bytes on one and two threads; the
+// render cache (render_cache.h): views traced once, the same bytes with and without it.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,8 +9,10 @@
 #include <sstream>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/sim/render.h"
+#include "omni3d/sim/render_cache.h"
 #include "test_scenes.h"
 
 namespace omni3d::sim {
@@ -21,6 +24,18 @@ using testing::small_sensor;
 
 fs::path temp_dir(const std::string& name) {
   return fs::temp_directory_path() / ("omni3d_sim_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+// Every file under `a` has the same bytes under `b`; returns how many were compared.
+int expect_same_files(const fs::path& a, const fs::path& b) {
+  int compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path relative = fs::relative(entry.path(), a);
+    EXPECT_TRUE(read_text_file(entry.path()) == read_text_file(b / relative)) << relative;
+    ++compared;
+  }
+  return compared;
 }
 
 struct Fixture {
@@ -94,16 +109,96 @@ TEST(Sequence, SameBytesOnOneAndTwoThreads) {
   render_sequence(f.scene, f.rig, f.trajectory, f.options, a);
   f.options.threads = 2;
   render_sequence(f.scene, f.rig, f.trajectory, f.options, b);
-  int compared = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(a)) {
-    if (!entry.is_regular_file()) continue;
-    const fs::path relative = fs::relative(entry.path(), a);
-    EXPECT_TRUE(read_text_file(entry.path()) == read_text_file(b / relative)) << relative;
-    ++compared;
-  }
-  EXPECT_GE(compared, 10);
+  EXPECT_GE(expect_same_files(a, b), 10);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+TEST(RenderCache, ViewsAreTracedOnceAndEveryRenderKeepsItsBytes) {
+  Fixture f = small_sequence();
+  RenderCache cache(std::size_t{1} << 30);
+  const RenderCacheUse use{&cache, "scene and rig"};
+  const fs::path direct = temp_dir("direct"), cached = temp_dir("cached");
+  render_sequence(f.scene, f.rig, f.trajectory, f.options, direct);
+  render_sequence(f.scene, f.rig, f.trajectory, f.options, cached, use);
+  EXPECT_EQ(cache.hits(), 0u);
+  EXPECT_EQ(cache.misses(), 6u);  // 3 frames, 2 sensors
+  EXPECT_GE(expect_same_files(direct, cached), 10);
+  // Another seed, noise and depth: the traced views are reused, the outputs are those of a
+  // render without the cache.
+  f.options.seed = 99;
+  f.options.noise.read_sigma = 0.03;
+  f.options.bits = ImageBits::k8;
+  const fs::path direct2 = temp_dir("direct2"), cached2 = temp_dir("cached2");
+  render_sequence(f.scene, f.rig, f.trajectory, f.options, direct2);
+  render_sequence(f.scene, f.rig, f.trajectory, f.options, cached2, use);
+  EXPECT_EQ(cache.hits(), 6u);
+  EXPECT_GE(expect_same_files(direct2, cached2), 10);
+  EXPECT_FALSE(read_text_file(direct / "cam0/data/0.png") ==
+               read_text_file(direct2 / "cam0/data/0.png"));
+  // Other samples per pixel or other inputs are traced again.
+  const fs::path more = temp_dir("more"), other = temp_dir("other");
+  f.options.samples_per_axis = 3;
+  render_sequence(f.scene, f.rig, f.trajectory, f.options, more, use);
+  render_sequence(f.scene, f.rig, f.trajectory, f.options, other, {&cache, "another scene"});
+  EXPECT_EQ(cache.hits(), 6u);
+  EXPECT_EQ(cache.misses(), 18u);
+  for (const fs::path& dir : {direct, cached, direct2, cached2, more, other}) fs::remove_all(dir);
+}
+
+TEST(RenderCache, KeepsAtMostItsBytesDroppingTheLeastRecentlyUsed) {
+  const Fixture f = small_sequence();
+  const Renderer renderer(f.scene);
+  const std::size_t image_bytes = 64 * 64 * (4 + 1);  // radiance (float) and mask
+  RenderCache cache(2 * image_bytes + 100);
+  const RigSensor& sensor = f.rig.sensors[0];
+  const Rigid3d a, b(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.01, 0, 0)),
+      c(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.02, 0, 0));
+  const RenderedImage first = cache.render(renderer, "in", sensor, a, f.options);
+  cache.render(renderer, "in", sensor, b, f.options);
+  cache.render(renderer, "in", sensor, a, f.options);  // a is now the most recently used
+  cache.render(renderer, "in", sensor, c, f.options);  // b goes
+  EXPECT_EQ(cache.bytes(), 2 * image_bytes);
+  EXPECT_EQ(cache.hits(), 1u);
+  const RenderedImage again = cache.render(renderer, "in", sensor, a, f.options);
+  EXPECT_EQ(cache.hits(), 2u);
+  EXPECT_EQ(cv::norm(again.radiance, first.radiance, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(again.radiance, cv::NORM_INF), 0.0);
+  cache.render(renderer, "in", sensor, b, f.options);
+  EXPECT_EQ(cache.misses(), 4u);
+  // A copy is returned: writing into it leaves the kept image as it was.
+  RenderedImage written = cache.render(renderer, "in", sensor, a, f.options);
+  written.radiance.setTo(0.0);
+  EXPECT_EQ(cv::norm(cache.render(renderer, "in", sensor, a, f.options).radiance, first.radiance,
+                     cv::NORM_INF),
+            0.0);
+}
+
+TEST(RenderCache, TheInputsDigestFollowsTheContentOfEveryFile) {
+  const fs::path dir = temp_dir("digest");
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const fs::path scene = write("scene.yaml", "background: 0.5\n"),
+                 copy = write("copy.yaml", "background: 0.5\n"),
+                 rig = write("rig.yaml", "sensors: []\n"), mesh = write("m.obj", "v 0 0 0\n");
+  Scene with_mesh;
+  MeshObject shape;
+  shape.file = mesh;
+  SceneObject object;
+  object.shape = shape;
+  with_mesh.objects.push_back(object);
+  const std::string digest = render_inputs_digest(scene, with_mesh, rig);
+  EXPECT_EQ(render_inputs_digest(copy, with_mesh, rig), digest);  // the contents, not the path
+  write("m.obj", "v 0 0 1\n");
+  const std::string other_mesh = render_inputs_digest(scene, with_mesh, rig);
+  EXPECT_NE(other_mesh, digest);
+  write("rig.yaml", "sensors: [] \n");
+  EXPECT_NE(render_inputs_digest(scene, with_mesh, rig), other_mesh);
+  EXPECT_THROW(render_inputs_digest(dir / "missing.yaml", with_mesh, rig), InputError);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig,
                        const sim::RigSensor& sensor, const sim::SceneObject& board_object,
                        const BoardSpec& board, int views, const PoseSampling& sampling,
                        const sim::RenderOptions& render, std::uint64_t seed,
-                       const std::filesystem::path& out_dir) {
+                       const std::filesystem::path& out_dir, const sim::RenderCacheUse& cache) {
   std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
   const CatadioptricSensor exact = sensor.spec.make_sensor();
   sim::TrajectorySpec trajectory;
@@ -95,7 +95,7 @@ RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig,
                                sensor.rig_from_sensor.inverse());
   }
   RenderedSet set;
-  set.truth = sim::render_sequence(scene, rig, trajectory, render, out_dir);
+  set.truth = sim::render_sequence(scene, rig, trajectory, render, out_dir, cache);
   for (const sim::FrameTruth& frame : set.truth.frames) {
     for (const sim::SensorFrameTruth& s : frame.sensors) {
       if (s.sensor == sensor.name) set.images.push_back(out_dir / s.image);
@@ -221,8 +221,10 @@ json radial_terms_json(const CalibrationReport& report) {
 }  // namespace
 
 json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
-  const sim::Scene scene = sim::load_scene(ctx.resolve(params.at("scene").as_string()));
-  const sim::RigSpec rig = sim::load_rig(ctx.resolve(params.at("rig").as_string()));
+  const std::filesystem::path scene_file = ctx.resolve(params.at("scene").as_string());
+  const std::filesystem::path rig_file = ctx.resolve(params.at("rig").as_string());
+  const sim::Scene scene = sim::load_scene(scene_file);
+  const sim::RigSpec rig = sim::load_rig(rig_file);
   const std::string sensor_name = params.get_or<std::string>("sensor", "low");
   const sim::RigSensor* sensor = rig.find(sensor_name);
   if (!sensor) throw params.at("sensor").error("the rig has no sensor '" + sensor_name + "'");
@@ -252,12 +254,13 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   ctx.params_read();
 
   // 1. Render.
+  const sim::RenderCacheUse cache = stages::render_cache_use(ctx, scene_file, scene, rig_file);
   const RenderedSet calib_set =
       render_set(scene, rig, *sensor, board_object, board, calibration_views, sampling, render,
-                 ctx.seed, ctx.out_dir / "calibration_set");
+                 ctx.seed, ctx.out_dir / "calibration_set", cache);
   const RenderedSet test_set =
       render_set(scene, rig, *sensor, board_object, board, test_views, sampling, render,
-                 ctx.seed + 7919, ctx.out_dir / "test_set");
+                 ctx.seed + 7919, ctx.out_dir / "test_set", cache);
 
   // 2. Estimate, as on captured images.
   const auto t0 = std::chrono::steady_clock::now();

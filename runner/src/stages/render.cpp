@@ -17,8 +17,10 @@
 namespace omni3d {
 
 nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
-  const sim::Scene scene = sim::load_scene(ctx.resolve(params.at("scene").as_string()));
-  const sim::RigSpec rig = sim::load_rig(ctx.resolve(params.at("rig").as_string()));
+  const std::filesystem::path scene_file = ctx.resolve(params.at("scene").as_string());
+  const std::filesystem::path rig_file = ctx.resolve(params.at("rig").as_string());
+  const sim::Scene scene = sim::load_scene(scene_file);
+  const sim::RigSpec rig = sim::load_rig(rig_file);
   sim::TrajectorySpec trajectory;
   if (auto file = params.find("trajectory")) {
     trajectory = sim::load_trajectory(ctx.resolve(file->as_string()));
@@ -39,7 +41,8 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   options.threads = ctx.threads;
   ctx.params_read();
   const sim::SequenceTruth truth =
-      sim::render_sequence(scene, rig, trajectory, options, ctx.out_dir);
+      sim::render_sequence(scene, rig, trajectory, options, ctx.out_dir,
+                           stages::render_cache_use(ctx, scene_file, scene, rig_file));
 
   int visible = 0, corner_views = 0;
   for (const sim::FrameTruth& frame : truth.frames) {

@@ -1,6 +1,7 @@
 #include "render_options.h"
 
 #include "omni3d/io/limits.h"
+#include "omni3d/sim/render_cache.h"
 
 namespace omni3d::stages {
 
@@ -34,6 +35,14 @@ void read_sensor_effects(const ConfigNode& node, sim::RenderOptions* options) {
     options->noise.blur_sigma_px = v->as_double(0.0, limits::kMaxBlurSigmaPx);
   }
   if (const auto v = node.find("degradation")) options->degradation = read_degradation(*v);
+}
+
+sim::RenderCacheUse render_cache_use(const StageContext& ctx,
+                                     const std::filesystem::path& scene_file,
+                                     const sim::Scene& scene,
+                                     const std::filesystem::path& rig_file) {
+  if (ctx.render_cache == nullptr) return {};
+  return {ctx.render_cache, sim::render_inputs_digest(scene_file, scene, rig_file)};
 }
 
 }  // namespace omni3d::stages

@@ -5,7 +5,10 @@
 //   degradation: {defocus: {psf: gaussian, centre_px: 1.0, edge_px: 2.0}, vignetting: 0.3,
 //                 gain: 1.2, gamma: 2.2, quantize_bits: 8, jpeg_quality: 85,
 //                 motion_blur: {exposure_s: 0.02, samples: 5}}
+#include <filesystem>
+
 #include "omni3d/io/config.h"
+#include "omni3d/runner/stage.h"
 #include "omni3d/sim/render.h"
 
 namespace omni3d::stages {
@@ -16,5 +19,12 @@ sim::Degradation read_degradation(const ConfigNode& node);
 // read_sigma, shot_scale, blur_sigma_px of `node` (absent: 0) into options->noise, and its
 // `degradation` map, when present, into options->degradation.
 void read_sensor_effects(const ConfigNode& node, sim::RenderOptions* options);
+
+// The run's render cache (ctx.render_cache) for renders of this scene and rig file; none (and no
+// file read) when the run has none.
+sim::RenderCacheUse render_cache_use(const StageContext& ctx,
+                                     const std::filesystem::path& scene_file,
+                                     const sim::Scene& scene,
+                                     const std::filesystem::path& rig_file);
 
 }  // namespace omni3d::stages

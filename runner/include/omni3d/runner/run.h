@@ -16,6 +16,7 @@
 //   report.md, report.html, junit.xml (with --check)
 // With several scenarios also out_dir/report.md, report.html (and junit.xml with --check), and
 // out_dir/index.html, the front page: every table and check, linking each scenario's report.
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -47,6 +48,9 @@ struct RunOptions {
   // $SLURM_ARRAY_TASK_ID) into the cache, and write no scenario output. The stages before its
   // stage run first (into a folder that is then removed), except the other swept ones.
   std::optional<int> only_variant;
+  // The scenarios of one run_scenarios() share their renders (sim/render_cache.h: views traced
+  // once, every output the same bytes): at most this many bytes of images kept; 0: no sharing.
+  std::size_t render_cache_bytes = std::size_t{1} << 30;
 };
 
 struct ScenarioOutcome {

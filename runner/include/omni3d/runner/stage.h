@@ -31,6 +31,9 @@
 #include "omni3d/io/config.h"
 
 namespace omni3d {
+namespace sim {
+class RenderCache;
+}
 
 struct StageContext {
   std::string scenario_name;
@@ -42,6 +45,8 @@ struct StageContext {
   int threads = 0;                         // 0: all cores
   const nlohmann::json* earlier_stages = nullptr;  // {"<stage name>": <stage result>, ...}
   bool check_only = false;  // the check pass: params_read() ends the stage there
+  // The renders shared by the scenarios of one run (sim/render_cache.h); null: none.
+  sim::RenderCache* render_cache = nullptr;
 
   // Thrown by params_read() in the check pass (caught by the runner, never an error).
   struct ParamsChecked {};

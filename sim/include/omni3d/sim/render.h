@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -125,9 +126,16 @@ SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig);
 // Renders every frame of the trajectory for every sensor of the rig into out_dir (written as a
 // whole through a StagingDir): the sequence layout of io/SEQUENCE.md
 // (cam0/, cam1/ through a SequenceWriter), truth.json, trajectory_truth.tum,
-// odometry.tum, masks. Returns the truth that truth.json holds.
+// odometry.tum, masks. Returns the truth that truth.json holds. With a cache
+// (render_cache.h), views traced before with the same inputs are not traced again (same bytes).
+class RenderCache;
+struct RenderCacheUse {
+  RenderCache* cache = nullptr;  // none: every view is traced
+  std::string inputs;            // render_inputs_digest() of the scene and the rig
+};
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
                               const TrajectorySpec& trajectory, const RenderOptions& options,
-                              const std::filesystem::path& out_dir);
+                              const std::filesystem::path& out_dir,
+                              const RenderCacheUse& cache = {});
 
 }  // namespace omni3d::sim
