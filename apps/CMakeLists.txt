@@ -30,6 +30,7 @@ target_link_libraries(omni3d PRIVATE
   omni3d_calib
   omni3d_camera_files
   omni3d_slam
+  omni3d_features
   omni3d_capture
   omni3d_io
   omni3d_eval

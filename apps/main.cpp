@@ -6,10 +6,13 @@
 
 #include "commands.h"
 #include "omni3d/capture/v4l2_device.h"
+#include "omni3d/features/stereo_front_end.h"
 #include "omni3d/io/error.h"
 #include "omni3d/runner/run.h"
 
 int main(int argc, char** argv) {
+  // Process-wide, so here rather than in a library: SIFT's freed pyramids stay in the heap.
+  omni3d::keep_freed_memory_for_reuse();
   CLI::App app{"omni3d: simulation and evaluation of omnidirectional stereo sensors"};
   app.require_subcommand(1);
   omni3d::apps::add_run_command(app);

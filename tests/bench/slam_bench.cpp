@@ -70,6 +70,7 @@ const Frames* frames() {
   static Frames* f = [] {
     const char* dir = std::getenv("OMNI3D_SLAM_SEQUENCE");
     if (!dir) return static_cast<Frames*>(nullptr);
+    keep_freed_memory_for_reuse();  // as omni3d does at its start (apps/main.cpp)
     auto* out = new Frames;
     const Sequence seq = read_sequence(dir);
     // The first 20 frames, or OMNI3D_SLAM_FRAMES of them.

@@ -19,6 +19,33 @@ TEST(BoardSpec, PointsAreRowMajorFromTheFirstInnerCorner) {
   EXPECT_NEAR((points[47] - Eigen::Vector3d(0.28, 0.20, 0)).norm(), 0, 1e-15);
 }
 
+// The sampled poses keep to their ranges, and the board faces the sensor with its printed side.
+TEST(PoseSampling, BoardsStayInTheirRangesFacingTheSensor) {
+  const PoseSampling s{0.5, 1.0, -0.2, 0.4, 0.3};
+  std::mt19937 rng(7), same(7);
+  const Eigen::Vector3d middle(3.5 * 0.04, 2.5 * 0.04, 0);
+  double largest_tilt = 0, lowest_zs = 1, highest_zs = -1;
+  for (int i = 0; i < 500; ++i) {
+    const Rigid3d pose = sample_sensor_from_board(rng, kBoard, s);
+    EXPECT_EQ(pose.translation, sample_sensor_from_board(same, kBoard, s).translation);
+    const Eigen::Vector3d centre = pose * middle;
+    EXPECT_GE(centre.norm(), s.distance_min - 1e-12);
+    EXPECT_LE(centre.norm(), s.distance_max + 1e-12);
+    const double zs = centre.normalized().z();
+    EXPECT_GE(zs, s.zs_min - 1e-12);
+    EXPECT_LE(zs, s.zs_max + 1e-12);
+    lowest_zs = std::min(lowest_zs, zs), highest_zs = std::max(highest_zs, zs);
+    // The board's z axis points away from the sensor, within the two tilts.
+    const double tilt =
+        std::acos((pose.rotation * Eigen::Vector3d::UnitZ()).dot(centre.normalized()));
+    EXPECT_LE(tilt, 2 * s.max_tilt + 1e-9);
+    largest_tilt = std::max(largest_tilt, tilt);
+  }
+  EXPECT_GT(largest_tilt, s.max_tilt);  // both tilts are drawn
+  EXPECT_LT(lowest_zs, -0.15);
+  EXPECT_GT(highest_zs, 0.35);
+}
+
 TEST(BoardSpec, ParsesSizeAndRejectsBadText) {
   const BoardSpec board = parse_board_size("9x7", 0.025, "--board");
   EXPECT_EQ(board.cols, 9);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "omni3d/board/board.h"
+#include "omni3d/board/pose_sampling.h"
 #include "omni3d/model/rigid3.h"
 #include "omni3d/model/unified_camera.h"
 
@@ -24,34 +25,14 @@ inline UnifiedCamera<double> distorted_test_camera() {
   return camera;
 }
 
-// A board pose seen by the sensor: centre at a random azimuth, Zs of its direction in
-// [z_min, z_max], range_min-range_max metres away, facing the sensor within +-max_tilt radians
-// about two axes, any roll. The board's z axis points away from the sensor (its printed face is
-// seen, board.h).
+// A board pose seen by the sensor (pose_sampling.h): centre at a random azimuth, Zs of its
+// direction in [z_min, z_max], range_min-range_max metres away, facing the sensor within
+// +-max_tilt radians about two axes, any roll.
 inline Rigid3d random_board_pose(std::mt19937& rng, const BoardSpec& board, double z_min,
                                  double z_max, double range_min, double range_max,
                                  double max_tilt) {
-  std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), zs(z_min, z_max),
-      range(range_min, range_max), tilt(-max_tilt, max_tilt), roll(-M_PI, M_PI);
-  const double az = azimuth(rng), z = zs(rng), r = std::sqrt(1 - z * z);
-  const Eigen::Vector3d centre =
-      range(rng) * Eigen::Vector3d(r * std::cos(az), r * std::sin(az), z);
-  const Eigen::Vector3d away = centre.normalized();
-  const Eigen::Quaterniond face =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), away);
-  // Drawn in sequence (roll, then the tilts about y and x: the order GCC evaluated them in when
-  // the tests were written); the operands of a product have no order of evaluation, and clang's
-  // gave other boards.
-  const double roll_angle = roll(rng);
-  const double tilt_y = tilt(rng);
-  const double tilt_x = tilt(rng);
-  const Eigen::Quaterniond rotation = Eigen::AngleAxisd(tilt_x, face * Eigen::Vector3d::UnitX()) *
-                                      Eigen::AngleAxisd(tilt_y, face * Eigen::Vector3d::UnitY()) *
-                                      face *
-                                      Eigen::AngleAxisd(roll_angle, Eigen::Vector3d::UnitZ());
-  const Eigen::Vector3d board_centre((board.cols - 1) * board.square_m / 2,
-                                     (board.rows - 1) * board.square_m / 2, 0);
-  return Rigid3d(rotation, centre - rotation * board_centre);
+  return sample_sensor_from_board(rng, board,
+                                  PoseSampling{range_min, range_max, z_min, z_max, max_tilt});
 }
 
 // The calibration tests' default spread: Zs in [-0.25, 0.6], 0.5-1.2 m, tilt +-40 degrees.

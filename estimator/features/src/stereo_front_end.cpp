@@ -35,9 +35,7 @@ void keep_freed_memory_for_reuse() {
 
 StereoFrontEnd::StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,
                                const FeatureOptions& options, cv::Mat mask_low, cv::Mat mask_high)
-    : low_(low), high_(high), detector_(options), mask_low_(mask_low), mask_high_(mask_high) {
-  keep_freed_memory_for_reuse();
-}
+    : low_(low), high_(high), detector_(options), mask_low_(mask_low), mask_high_(mask_high) {}
 
 FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high,
                                        Timing* timing) const {

@@ -14,23 +14,16 @@
 #include <nlohmann/json.hpp>
 
 #include "omni3d/board/board.h"
+#include "omni3d/board/pose_sampling.h"
 #include "omni3d/io/config.h"
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/model/rigid3.h"
 
 namespace omni3d::stages {
 
-// Board centres at a distance in [distance_min, distance_max] from the sensor, their direction's
-// z (sensor frame) in [zs_min, zs_max], tilted by up to max_tilt about two axes, any roll.
-struct PoseSampling {
-  double distance_min = 0.45, distance_max = 0.9;
-  double zs_min = -0.15, zs_max = 0.45;
-  double max_tilt = 35 * M_PI / 180;
-};
+using PoseSampling = omni3d::PoseSampling;             // omni3d/board/pose_sampling.h
 PoseSampling read_sampling(const ConfigNode& params);  // the optional `poses` key
-
-// A sensor_from_board with the board's printed face toward the sensor (board z away from it).
-Rigid3d sample_sensor_from_board(std::mt19937& rng, const BoardSpec& board, const PoseSampling& s);
+using omni3d::sample_sensor_from_board;
 
 // Every corner seen through the mirror, inside the image, clear of the rim and the camera body
 // (directions with z above body_zs).

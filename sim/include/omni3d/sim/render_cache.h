@@ -30,9 +30,8 @@ class RenderCache {
 
   // renderer.render(sensor.spec, world_from_sensor, options), or the copy kept from an earlier
   // call with the same inputs, sensor name, pose and tracer options.
-  RenderedImage render(const Renderer& renderer, const std::string& inputs,
-                       const RigSensor& sensor, const Rigid3d& world_from_sensor,
-                       const RenderOptions& options);
+  RenderedImage render(const Renderer& renderer, const std::string& inputs, const RigSensor& sensor,
+                       const Rigid3d& world_from_sensor, const RenderOptions& options);
 
   std::size_t hits() const;
   std::size_t misses() const;

@@ -15,10 +15,11 @@ namespace omni3d {
 // the kernel (glibc's mallopt: large blocks from the heap, trimmed only above 512 MiB). SIFT
 // allocates and frees its pyramids, tens of MB, on every image; with glibc's defaults each
 // frame faults them in again page by page, which on this VM cost about a fifth of the front
-// end's CPU. Once per process, from the first StereoFrontEnd; the results are the same bytes.
+// end's CPU. A process-wide setting, so no library call makes it: the application calls it at its
+// start (apps/main.cpp; the benchmarks before their first frame). The results are the same bytes
+// with or without it. Calls after the first do nothing.
 void keep_freed_memory_for_reuse();
 
-// The front end calls keep_freed_memory_for_reuse() when made.
 class StereoFrontEnd {
  public:
   StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,
