@@ -37,5 +37,17 @@ target_link_libraries(omni3d PRIVATE
   opencv_imgproc
   CLI11::CLI11
 )
-# Default for --repo: relative paths in scenarios resolve against the source tree.
-target_compile_definitions(omni3d PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Default for --repo: the data folder, found from the executable (no absolute path compiled in).
+# Installed: <prefix>/share/omni3d (scenarios, scenes, rigs; cmake/omni3dInstall.cmake). In the
+# build tree the same place beside build/apps/ is a link to the source tree.
+include(GNUInstallDirs)
+file(RELATIVE_PATH OMNI3D_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/omni3d)
+target_compile_definitions(omni3d PRIVATE OMNI3D_DATA_FROM_BIN="${OMNI3D_DATA_FROM_BIN}")
+cmake_path(ABSOLUTE_PATH OMNI3D_DATA_FROM_BIN BASE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+           NORMALIZE OUTPUT_VARIABLE build_data_dir)
+if(NOT EXISTS ${build_data_dir})
+  cmake_path(GET build_data_dir PARENT_PATH build_data_parent)
+  file(MAKE_DIRECTORY ${build_data_parent})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR} ${build_data_dir} SYMBOLIC)
+endif()

@@ -3,6 +3,7 @@
 //            [--variant-cache DIR [--only-variant K]] [--list-variants]
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -37,13 +38,24 @@ void check_run_outputs(const std::vector<Scenario>& scenarios, const std::string
                                {{"--variant-cache", cache}, {"--baseline", written_baseline}});
 }
 
+// Where relative paths in scenarios resolve by default: the data folder at OMNI3D_DATA_FROM_BIN
+// from the executable's folder (../share/omni3d): in an install its scenarios/, scenes/ and
+// rigs/; in a build tree a link to the source tree (apps/CMakeLists.txt). No path of the machine
+// that built omni3d is compiled in.
+std::string default_data_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return ".";
+  return (exe.parent_path() / OMNI3D_DATA_FROM_BIN).lexically_normal().string();
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app) {
   struct Flags {
     std::vector<std::string> scenarios;
     std::string out = "out";
-    std::string repo = OMNI3D_SOURCE_DIR;
+    std::string repo = default_data_dir();
     bool check = false;
     bool print = false;
     int threads = 0;
@@ -62,7 +74,9 @@ void add_run_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", flags->out, "output folder; each scenario writes OUT/<name>/")
       ->capture_default_str();
-  cmd->add_option("--repo", flags->repo, "folder against which relative paths in scenarios resolve")
+  cmd->add_option("--repo", flags->repo,
+                  "folder against which relative paths in scenarios resolve (default: the data "
+                  "folder of this omni3d, the source tree of its build or its installed copy)")
       ->capture_default_str();
   cmd->add_flag("--check", flags->check,
                 "evaluate the scenarios' checks, write junit.xml, exit non-zero on any miss");

@@ -32,5 +32,8 @@ function(omni3d_install_package)
                 ${PROJECT_BINARY_DIR}/omni3dConfigVersion.cmake DESTINATION ${dir})
   if(TARGET omni3d)
     install(TARGETS omni3d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    # What `omni3d run` resolves scenarios' relative paths against (apps/cmd_run.cpp).
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/scenes
+                      ${PROJECT_SOURCE_DIR}/rigs DESTINATION ${CMAKE_INSTALL_DATADIR}/omni3d)
   endif()
 endfunction()

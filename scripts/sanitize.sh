@@ -32,5 +32,6 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 # other CliInputs cases run).
 SLOW='^e2e[.]|^CliStereo[.]|^report[.]browser_|KillTest[.]|^KillCapture[.]|^Sequence[.]AKill'
 SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyCommand'
+SLOW+='|^install[.]runs_from_prefix$'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "figures_script.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/reports/report.h"
 
@@ -24,7 +25,7 @@ bool has_figures(const nlohmann::json& metrics) {
 
 void draw_figures(const std::filesystem::path& scenario_dir, const nlohmann::json& metrics) {
   if (!has_figures(metrics)) return;
-  std::vector<std::string> args = {OMNI3D_PYTHON, OMNI3D_FIGURES_SCRIPT, scenario_dir.string()};
+  std::vector<std::string> args = {OMNI3D_PYTHON, "-c", kFiguresScript, scenario_dir.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -34,7 +35,7 @@ void draw_figures(const std::filesystem::path& scenario_dir, const nlohmann::jso
   if (spawned != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) ||
       WEXITSTATUS(status) != 0) {
     throw std::runtime_error("drawing the figures of " + scenario_dir.string() + " with " +
-                             args[0] + " " + args[1] + " failed" +
+                             args[0] + " (reports/plots/figures.py) failed" +
                              (spawned != 0 ? " (cannot start it)" : ""));
   }
 }
