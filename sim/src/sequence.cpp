@@ -117,7 +117,9 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
   const std::vector<TrajectoryFrame> frames = sample_trajectory(trajectory);
   check_disk_space(out_dir, sequence_bytes_bound(rig, frames.size(), options));
   StagingDir staging(out_dir);
-  SequenceWriter sequence(staging.path(), rig.sensors.size() > 1);
+  // zlib level 1: on a 1024 x 1024 16-bit render with sensor noise, 90 ms a PNG instead of
+  // 150 ms at the default 6, for files 1.5 % (4 % noise-free) larger; the pixels are the same.
+  SequenceWriter sequence(staging.path(), rig.sensors.size() > 1, 1);
   const Renderer renderer(scene);
   SequenceTruth truth = sequence_truth_header(scene, rig);
   truth.trajectory = trajectory.name;
