@@ -40,13 +40,14 @@ void check_run_outputs(const std::vector<Scenario>& scenarios, const std::string
 
 // Where relative paths in scenarios resolve by default: the data folder at OMNI3D_DATA_FROM_BIN
 // from the executable's folder (../share/omni3d): in an install its scenarios/, scenes/ and
-// rigs/; in a build tree a link to the source tree (apps/CMakeLists.txt). No path of the machine
-// that built omni3d is compiled in.
+// rigs/; in a build tree a link to the source tree (apps/CMakeLists.txt); the current folder
+// when there is none (a copied executable). No path of the build machine is compiled in.
 std::string default_data_dir() {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return ".";
-  return (exe.parent_path() / OMNI3D_DATA_FROM_BIN).lexically_normal().string();
+  const std::filesystem::path data = (exe.parent_path() / OMNI3D_DATA_FROM_BIN).lexically_normal();
+  return std::filesystem::is_directory(data, ec) ? data.string() : ".";
 }
 
 }  // namespace
@@ -76,7 +77,8 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--repo", flags->repo,
                   "folder against which relative paths in scenarios resolve (default: the data "
-                  "folder of this omni3d, the source tree of its build or its installed copy)")
+                  "folder of this omni3d, the source tree of its build or its installed copy; "
+                  "else the current folder)")
       ->capture_default_str();
   cmd->add_flag("--check", flags->check,
                 "evaluate the scenarios' checks, write junit.xml, exit non-zero on any miss");
