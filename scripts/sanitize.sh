@@ -35,5 +35,6 @@ SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyC
 # Two wide-angle renders, a stereo calibration and a SLAM run (about 8 s of CPU in Release).
 SLOW+='|^CliWideAngle[.]'
 SLOW+='|^cli_slam_map[.]|^CliSlamMap[.]'
+SLOW+='|^install[.]runs_from_prefix$'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'

@@ -129,13 +129,20 @@ SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig);
 // (cam0/, cam1/ through a SequenceWriter), truth.json, trajectory_truth.tum,
 // odometry.tum (its noise and body_from_low in its header, odometry_header), masks. Returns the
 // truth that truth.json holds. `extra` (optional) writes more files into the folder before it is
-// committed (the command line's rig.yaml: sim does not know the RIG.yaml writer).
+// committed (the command line's rig.yaml: sim does not know the RIG.yaml writer). With a cache
+// (render_cache.h), views traced before with the same inputs are not traced again (same bytes).
 using SequenceExtraFiles =
     std::function<void(const std::filesystem::path& folder, const SequenceTruth& truth)>;
+class RenderCache;
+struct RenderCacheUse {
+  RenderCache* cache = nullptr;  // none: every view is traced
+  std::string inputs;            // render_inputs_digest() of the scene and the rig
+};
 SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
                               const TrajectorySpec& trajectory, const RenderOptions& options,
                               const std::filesystem::path& out_dir,
-                              const SequenceExtraFiles& extra = nullptr);
+                              const SequenceExtraFiles& extra = nullptr,
+                              const RenderCacheUse& cache = {});
 
 // The comment lines that open a render's odometry.tum: the noise it was simulated with and the
 // pose of the low sensor in the rig body (the frame of the odometry), as `omni3d slam` reads them
