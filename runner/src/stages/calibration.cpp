@@ -54,6 +54,7 @@
 namespace omni3d {
 namespace {
 
+namespace fs = std::filesystem;
 using Camera = UnifiedCamera<double>;
 using nlohmann::json;
 using stages::fully_visible;
@@ -105,6 +106,21 @@ RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig,
 }
 
 // Exact corner pixels of the frame whose image is `name`.
+// The stage's files name each view by its image relative to the stage's folder: the folder's
+// absolute path is a staging folder (OUT.partial-PID-RANDOM) that differs from run to run.
+std::string name_within(const std::string& name, const fs::path& folder) {
+  return fs::path(name).lexically_relative(folder).generic_string();
+}
+
+void write_stage_files(const fs::path& folder, CornersFile corners, CalibrationReport report) {
+  for (CalibrationView& v : corners.views) v.name = name_within(v.name, folder);
+  for (RejectedView& v : corners.rejected) v.name = name_within(v.name, folder);
+  for (ViewResult& v : report.views) v.name = name_within(v.name, folder);
+  for (RejectedView& v : report.rejected) v.name = name_within(v.name, folder);
+  write_corners_file(folder / "corners.yaml", corners);
+  write_calibration_yaml(folder / "calib.yaml", report, corners.image_width, corners.image_height);
+}
+
 const std::vector<sim::CornerTruth>& truth_corners(const RenderedSet& set, const std::string& name,
                                                    const std::string& sensor) {
   for (size_t f = 0; f < set.images.size(); ++f) {
@@ -276,9 +292,7 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   CalibrationReport report = calibrate(corners.views, board, options);
   const auto t2 = std::chrono::steady_clock::now();
   report.rejected.insert(report.rejected.begin(), corners.rejected.begin(), corners.rejected.end());
-  write_corners_file(ctx.out_dir / "corners.yaml", corners);
-  write_calibration_yaml(ctx.out_dir / "calib.yaml", report, corners.image_width,
-                         corners.image_height);
+  write_stage_files(ctx.out_dir, corners, report);
   const CornersFile test_corners =
       detect_boards_in_images(test_set.images, board, detector, threads);
 
