@@ -1,7 +1,7 @@
 #pragma once
-// The three real catadioptric sets of tests/data/realdata (board sizes from its README), shared
-// by the benchmarks that run on them (realdata_detect, corner_compare), and OpenCV's corners
-// put in our board order.
+// The real sets of tests/data/realdata (board sizes from its README): three catadioptric ones,
+// shared by the benchmarks that run on them (realdata_detect, corner_compare), two fisheye ones
+// (no mirror, realdata_detect), and OpenCV's corners put in our board order.
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -18,10 +18,15 @@ namespace omni3d {
 struct RealSet {
   std::string prefix;  // the set's images are PREFIX*.jpg
   BoardSpec board;
+  std::string folder = "ocamcalib";  // under tests/data/realdata
+  bool mirror = true;                // seen through a mirror (false: calibrate --no-mirror)
 };
 
 inline const std::vector<RealSet> kRealSets = {
     {"MiniOmni", {11, 7, 0.03}}, {"KaidanOmni", {11, 7, 0.03}}, {"VMRImage", {7, 6, 0.03}}};
+inline const std::vector<RealSet> kFisheyeSets = {
+    {"Fisheye1_", {8, 6, 0.03}, "fisheye/Fisheye1", false},
+    {"Fisheye190deg", {7, 6, 0.03}, "fisheye/Fisheye190deg", false}};
 
 // The set's images in `dir`, sorted by name.
 inline std::vector<std::filesystem::path> real_set_images(const std::filesystem::path& dir,
@@ -36,12 +41,13 @@ inline std::vector<std::filesystem::path> real_set_images(const std::filesystem:
 }
 
 // OpenCV's corners (findChessboardCorners, findChessboardCornersSB) in BoardSpec order
-// (order_board_corners: the raw image is mirrored).
+// (order_board_corners; `mirrored`: the raw image is seen through a mirror).
 inline std::vector<Eigen::Vector2d> in_board_order(const cv::Mat& gray, const BoardSpec& board,
-                                                   const std::vector<cv::Point2f>& found) {
+                                                   const std::vector<cv::Point2f>& found,
+                                                   bool mirrored = true) {
   std::vector<Eigen::Vector2d> corners;
   for (const cv::Point2f& p : found) corners.emplace_back(p.x, p.y);
-  order_board_corners(gray, board, true, &corners);
+  order_board_corners(gray, board, mirrored, &corners);
   return corners;
 }
 

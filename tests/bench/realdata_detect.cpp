@@ -1,12 +1,17 @@
-// Boards found per real image set (tests/data/realdata, README there): our detector beside
-// OpenCV's cv::findChessboardCorners (adaptive threshold + normalisation, cornerSubPix 5 x 5, as
-// the README's peer figures) and cv::findChessboardCornersSB (normalise, exhaustive, accuracy), on
-// the raw images; their union; the calibration rms through our solver with our corners and with
-// OpenCV's on the same views (our grid refined by cornerSubPix 5 x 5 instead; SB's corners;
-// findChessboardCorners + cornerSubPix), and the time of what `omni3d calibrate` runs. Ends with
-// a Markdown table (docs/realdata.md). Not a test (no truth): a measuring tool.
+// Boards found per real image set (tests/data/realdata, README there: the catadioptric sets and,
+// without a mirror, the fisheye ones) and per set of renders (tests/calib/synthetic_image.h): our
+// detector beside OpenCV's cv::findChessboardCorners (adaptive threshold + normalisation,
+// cornerSubPix 5 x 5, as the README's peer figures) and cv::findChessboardCornersSB (normalise,
+// exhaustive, accuracy), on the raw images, in one process, CPU seconds of each per image; their
+// union; with --absent, each set again searched for a board that is not in it (a wrong --board:
+// two more columns and one more row than the set's). Without --detect-only, also the
+// calibration rms through our solver with our corners and with OpenCV's on the same views (our
+// grid refined by cornerSubPix 5 x 5 instead; SB's corners; findChessboardCorners +
+// cornerSubPix), and the time of what `omni3d calibrate` runs. Ends with Markdown tables
+// (docs/realdata.md). Not a test (no truth): a measuring tool.
 //
 //   build/tests/bench/realdata_detect [--threads 2] [--set MiniOmni] [--dir tests/data/realdata]
+//                                     [--detect-only 1] [--absent 1] [--renders 6]
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +22,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "../calib/synthetic.h"
+#include "../calib/synthetic_image.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/calib/detect_images.h"
@@ -38,14 +45,14 @@ struct ImageResult {
   std::optional<Corners> ours_subpix;  // our grid refined by cv::cornerSubPix 5 x 5 instead
   std::optional<MirrorCircle> circle;
   double ours_seconds = 0, opencv_seconds = 0, opencv_sb_seconds = 0;
-  std::string reason;
+  std::string reason, method;
   int width = 0, height = 0;
 };
 
-ImageResult measure(const fs::path& file, const BoardSpec& board) {
+ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSpec& board,
+                    bool mirror) {
   ImageResult r;
-  r.name = file.filename().string();
-  const cv::Mat image = read_image(file);
+  r.name = name;
   r.width = image.cols;
   r.height = image.rows;
   const cv::Mat gray = to_gray_float(image);
@@ -55,7 +62,9 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
 
   // CPU seconds of this thread (the machine may be loaded: wall times say little).
   Stopwatch cpu(Stopwatch::kThreadCpu);
-  const BoardDetection d = BoardDetector(board, {}).detect(image);
+  BoardDetectionOptions options;
+  options.mirror_reflection = mirror;
+  const BoardDetection d = BoardDetector(board, options).detect(image);
   r.ours_seconds = cpu.lap();
   if (d.found) {
     r.ours = d.corners_px;
@@ -67,6 +76,7 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
     for (const cv::Point2f& p : grid) r.ours_subpix->emplace_back(p.x, p.y);
   }
   r.reason = d.reason;
+  r.method = d.method;
   r.circle = d.circle;
 
   cpu.lap();
@@ -75,14 +85,14 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
     cv::cornerSubPix(gray8, found, cv::Size(5, 5), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
-    r.opencv = in_board_order(gray, board, found);
+    r.opencv = in_board_order(gray, board, found, mirror);
   }
   r.opencv_seconds = cpu.lap();
 
   if (cv::findChessboardCornersSB(
           gray8, size, found,
           cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY)) {
-    r.opencv_sb = in_board_order(gray, board, found);
+    r.opencv_sb = in_board_order(gray, board, found, mirror);
   }
   r.opencv_sb_seconds = cpu.lap();
   return r;
@@ -90,11 +100,12 @@ ImageResult measure(const fs::path& file, const BoardSpec& board) {
 
 // Our solver on the given views; rms, or -1 when it cannot calibrate.
 double calibration_rms(const std::vector<CalibrationView>& views, const BoardSpec& board,
-                       const Eigen::Vector2d& principal_point, int* used) {
+                       const Eigen::Vector2d& principal_point, int* used, bool mirror = true) {
   *used = 0;
   if (views.size() < 2) return -1;
   CalibrationOptions options;
   options.init.principal_point = principal_point;
+  options.init.mirror_reflection = mirror;
   options.compute_covariance = false;
   try {
     const CalibrationReport report = calibrate(views, board, options);
@@ -115,12 +126,25 @@ struct SetFigures {
   int common_sb = 0, common_fcc = 0;           // views found by us and by SB / by fCC
   double rms_common_sb_ours = -1, rms_common_sb = -1, rms_common_fcc_ours = -1, rms_common_fcc = -1;
   double calibrate_seconds = 0;  // detect_boards_in_images + calibrate: what omni3d calibrate runs
+  int width = 0, height = 0;
+  double ours_cpu = 0, fcc_cpu = 0, sb_cpu = 0;  // CPU seconds per image
+  int missed = 0;  // views findChessboardCorners or findChessboardCornersSB finds and we do not
+  // On the views findChessboardCorners finds: our CPU over its (fCC + cornerSubPix), in all and
+  // at the worst view.
+  double fcc_views_ratio = -1, worst_view_ratio = -1;
+};
+
+// An image of a set: its name, the file (empty for a render) and its pixels.
+struct Input {
+  std::string name;
+  fs::path file;
+  cv::Mat image;
 };
 
 // Calibration rms of two corner sets on the views where both exist.
 void common_rms(const std::vector<ImageResult>& results, const BoardSpec& board,
                 const Eigen::Vector2d& pp, std::optional<Corners> ImageResult::*other, int* count,
-                double* rms_ours, double* rms_other) {
+                double* rms_ours, double* rms_other, bool mirror) {
   std::vector<CalibrationView> a, b;
   for (const ImageResult& r : results) {
     if (!r.ours || !(r.*other)) continue;
@@ -129,32 +153,61 @@ void common_rms(const std::vector<ImageResult>& results, const BoardSpec& board,
   }
   *count = static_cast<int>(a.size());
   int used = 0;
-  *rms_ours = calibration_rms(a, board, pp, &used);
-  *rms_other = calibration_rms(b, board, pp, &used);
+  *rms_ours = calibration_rms(a, board, pp, &used, mirror);
+  *rms_other = calibration_rms(b, board, pp, &used, mirror);
 }
 
-SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
-  SetFigures f;
-  f.name = set.prefix;
-  const std::vector<fs::path> images = real_set_images(dir, set.prefix);
-  f.images = images.size();
-  if (images.empty()) return f;
-  std::vector<ImageResult> results(images.size());
-  Stopwatch wall_clock;
-  for_each_image_in_parallel(images.size(), threads,
-                             [&](size_t i) { results[i] = measure(images[i], set.board); });
-  const double wall = wall_clock.lap();
-  double ours_s = 0, opencv_s = 0, sb_s = 0;
-  std::vector<double> cu, cv;
-  std::vector<CalibrationView> ours_views, ours_subpix_views;
+// The detection figures of one set (recall, CPU per image, ratios), one line per image.
+void detection_figures(const std::vector<ImageResult>& results, SetFigures* f) {
+  double fcc_views_ours = 0, fcc_views_fcc = 0;
   for (const ImageResult& r : results) {
-    f.ours += r.ours.has_value();
-    f.opencv += r.opencv.has_value();
-    f.sb += r.opencv_sb.has_value();
-    f.either += r.ours || r.opencv || r.opencv_sb;
-    ours_s += r.ours_seconds;
-    opencv_s += r.opencv_seconds;
-    sb_s += r.opencv_sb_seconds;
+    f->ours += r.ours.has_value();
+    f->opencv += r.opencv.has_value();
+    f->sb += r.opencv_sb.has_value();
+    f->either += r.ours || r.opencv || r.opencv_sb;
+    f->missed += !r.ours && (r.opencv || r.opencv_sb);
+    f->ours_cpu += r.ours_seconds / static_cast<double>(results.size());
+    f->fcc_cpu += r.opencv_seconds / static_cast<double>(results.size());
+    f->sb_cpu += r.opencv_sb_seconds / static_cast<double>(results.size());
+    if (r.opencv) {
+      fcc_views_ours += r.ours_seconds;
+      fcc_views_fcc += r.opencv_seconds;
+      f->worst_view_ratio =
+          std::max(f->worst_view_ratio, r.ours_seconds / std::max(1e-4, r.opencv_seconds));
+    }
+    std::printf("  %-18s ours %s (%.3f s)  findChessboardCorners %s (%.3f s)  SB %s (%.3f s)  %s\n",
+                r.name.c_str(), r.ours ? "yes" : "no ", r.ours_seconds, r.opencv ? "yes" : "no ",
+                r.opencv_seconds, r.opencv_sb ? "yes" : "no ", r.opencv_sb_seconds,
+                r.ours ? r.method.c_str() : r.reason.substr(0, 90).c_str());
+  }
+  if (fcc_views_fcc > 0) f->fcc_views_ratio = fcc_views_ours / fcc_views_fcc;
+  f->width = results.empty() ? 0 : results[0].width;
+  f->height = results.empty() ? 0 : results[0].height;
+}
+
+SetFigures run_set(const std::string& name, const std::vector<Input>& inputs,
+                   const BoardSpec& board, bool mirror, int threads, bool detect_only) {
+  SetFigures f;
+  f.name = name;
+  f.images = inputs.size();
+  if (inputs.empty()) return f;
+  std::vector<ImageResult> results(inputs.size());
+  Stopwatch wall_clock;
+  for_each_image_in_parallel(inputs.size(), threads, [&](size_t i) {
+    results[i] = measure(inputs[i].name, inputs[i].image, board, mirror);
+  });
+  const double wall = wall_clock.lap();
+  detection_figures(results, &f);
+  std::printf(
+      "%s (%dx%d): boards found ours %d/%zu, findChessboardCorners %d, findChessboardCornersSB "
+      "%d, union %d; CPU s per image ours %.3f, findChessboardCorners %.3f, SB %.3f; wall %.1f s "
+      "on %d threads\n",
+      name.c_str(), board.cols, board.rows, f.ours, inputs.size(), f.opencv, f.sb, f.either,
+      f.ours_cpu, f.fcc_cpu, f.sb_cpu, wall, threads);
+  if (detect_only || inputs[0].file.empty()) return f;
+  std::vector<CalibrationView> ours_views, ours_subpix_views;
+  std::vector<double> cu, cv;
+  for (const ImageResult& r : results) {
     if (r.circle) {
       cu.push_back(r.circle->centre.x());
       cv.push_back(r.circle->centre.y());
@@ -163,10 +216,6 @@ SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
       ours_views.push_back({r.name, *r.ours});
       ours_subpix_views.push_back({r.name, *r.ours_subpix});
     }
-    std::printf("  %-18s ours %s (%.2f s)  findChessboardCorners %s (%.2f s)  SB %s (%.2f s)%s%s\n",
-                r.name.c_str(), r.ours ? "yes" : "no ", r.ours_seconds, r.opencv ? "yes" : "no ",
-                r.opencv_seconds, r.opencv_sb ? "yes" : "no ", r.opencv_sb_seconds,
-                r.ours ? "" : "  ", r.ours ? "" : r.reason.substr(0, 90).c_str());
   }
   // As detect_boards_in_images: the median mirror-circle centre, else the image centre.
   Eigen::Vector2d pp((results[0].width - 1) / 2.0, (results[0].height - 1) / 2.0);
@@ -175,28 +224,26 @@ SetFigures run_set(const fs::path& dir, const RealSet& set, int threads) {
     std::nth_element(cv.begin(), cv.begin() + cv.size() / 2, cv.end());
     pp = Eigen::Vector2d(cu[cu.size() / 2], cv[cv.size() / 2]);
   }
-  std::printf(
-      "%s (%dx%d): boards found ours %d/%zu, findChessboardCorners %d, findChessboardCornersSB "
-      "%d, union %d; CPU s per image ours %.2f, findChessboardCorners %.2f, SB %.2f; wall %.1f s "
-      "on %d threads\n",
-      set.prefix.c_str(), set.board.cols, set.board.rows, f.ours, images.size(), f.opencv, f.sb,
-      f.either, ours_s / images.size(), opencv_s / images.size(), sb_s / images.size(), wall,
-      threads);
   int used = 0;
-  f.rms_ours = calibration_rms(ours_views, set.board, pp, &used);
-  f.rms_ours_subpix = calibration_rms(ours_subpix_views, set.board, pp, &used);
-  common_rms(results, set.board, pp, &ImageResult::opencv_sb, &f.common_sb, &f.rms_common_sb_ours,
-             &f.rms_common_sb);
-  common_rms(results, set.board, pp, &ImageResult::opencv, &f.common_fcc, &f.rms_common_fcc_ours,
-             &f.rms_common_fcc);
+  f.rms_ours = calibration_rms(ours_views, board, pp, &used, mirror);
+  f.rms_ours_subpix = calibration_rms(ours_subpix_views, board, pp, &used, mirror);
+  common_rms(results, board, pp, &ImageResult::opencv_sb, &f.common_sb, &f.rms_common_sb_ours,
+             &f.rms_common_sb, mirror);
+  common_rms(results, board, pp, &ImageResult::opencv, &f.common_fcc, &f.rms_common_fcc_ours,
+             &f.rms_common_fcc, mirror);
   // What omni3d calibrate --images ... --threads N runs, timed on its own.
   Stopwatch calibrate_clock;
   try {
-    const CornersFile corners = detect_boards_in_images(images, set.board, {}, threads);
+    std::vector<fs::path> images;
+    for (const Input& in : inputs) images.push_back(in.file);
+    BoardDetectionOptions detection;
+    detection.mirror_reflection = mirror;
+    const CornersFile corners = detect_boards_in_images(images, board, detection, threads);
     CalibrationOptions options;
     options.init.principal_point = *corners.principal_point;
+    options.init.mirror_reflection = mirror;
     options.threads = threads;
-    calibrate(corners.views, set.board, options);
+    calibrate(corners.views, board, options);
   } catch (const EstimationError& e) {
     std::printf("    omni3d calibrate failed: %s\n", e.what());
   }
@@ -228,25 +275,103 @@ void print_table(const std::vector<SetFigures>& sets, int threads) {
   }
 }
 
+std::string ratio_cell(double ratio) {
+  if (ratio < 0) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", ratio);
+  return text;
+}
+
+// Recall and CPU per image of the three detectors (issue 26's goals: ours at most 2x fCC +
+// cornerSubPix where fCC finds the board, at most SB on the catadioptric sets, the union found).
+void print_speed_table(const std::vector<SetFigures>& sets) {
+  std::printf(
+      "\n| set | size | boards: ours / fCC / SB / union (missed) | CPU s per image: ours / fCC + "
+      "cornerSubPix / SB | views fCC finds: ours / fCC CPU, all (worst view) |\n"
+      "|---|---|---|---|---|\n");
+  for (const SetFigures& f : sets) {
+    std::printf("| %s | %dx%d | %d / %d / %d / %d of %zu (%d) | %.3f / %.3f / %.3f | %s (%s) |\n",
+                f.name.c_str(), f.width, f.height, f.ours, f.opencv, f.sb, f.either, f.images,
+                f.missed, f.ours_cpu, f.fcc_cpu, f.sb_cpu, ratio_cell(f.fcc_views_ratio).c_str(),
+                ratio_cell(f.worst_view_ratio).c_str());
+  }
+}
+
+std::vector<Input> file_inputs(const fs::path& dir, const std::string& prefix) {
+  std::vector<Input> inputs;
+  for (const fs::path& file : real_set_images(dir, prefix)) {
+    inputs.push_back({file.filename().string(), file, read_image(file)});
+  }
+  return inputs;
+}
+
+// `count` renders of a 9x6 board through the paper-like model (as detect_bench: 1024 x 1024,
+// blur 0.8 px, noise 0.01), random visible poses.
+std::vector<Input> render_inputs(int count, const BoardSpec& board) {
+  UnifiedCamera<double> camera = UnifiedCamera<double>::ideal(0.9612, 347.6, -347.6, 511.5, 511.5);
+  camera.params()[UnifiedCamera<double>::kK1] = -0.02;
+  constexpr double kRimZs = -0.3;
+  std::mt19937 rng(7);
+  std::vector<Input> inputs;
+  while (static_cast<int>(inputs.size()) < count) {
+    const Rigid3d pose = testing::random_board_pose(rng, board, -0.15, 0.45, 0.45, 0.8, 0.6);
+    bool visible = true;
+    for (const Eigen::Vector3d& p : board.points()) {
+      visible = visible && (pose * p).normalized().z() > kRimZs + 0.05;
+    }
+    if (!visible) continue;
+    const cv::Mat clean = testing::render_board_image(camera, board, pose, 1024, kRimZs);
+    const unsigned seed = static_cast<unsigned>(inputs.size());
+    inputs.push_back(
+        {"render" + std::to_string(inputs.size()), {}, testing::degrade(clean, 0.8, 0.01, seed)});
+  }
+  return inputs;
+}
+
+// A board that is not in the set's images: two more columns and one more row.
+BoardSpec absent_board(const BoardSpec& board) {
+  return BoardSpec{board.cols + 2, board.rows + 1, board.square_m};
+}
+
 }  // namespace
 }  // namespace omni3d
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line at a time: the sets take minutes
   std::filesystem::path dir = std::filesystem::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata";
-  int threads = 2;
+  int threads = 2, renders = 6;
+  bool detect_only = false, absent = false;
   std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--detect-only")) detect_only = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--renders")) renders = std::atoi(argv[i + 1]);
   }
+  using omni3d::Input;
   std::vector<omni3d::SetFigures> figures;
-  for (const omni3d::RealSet& set : omni3d::kRealSets) {
+  const auto run = [&](const std::string& name, const std::vector<Input>& inputs,
+                       const omni3d::BoardSpec& board, bool mirror) {
+    figures.push_back(omni3d::run_set(name, inputs, board, mirror, threads, detect_only));
+    if (absent) {
+      figures.push_back(omni3d::run_set(name + " (absent board)", inputs,
+                                        omni3d::absent_board(board), mirror, threads, true));
+    }
+  };
+  std::vector<omni3d::RealSet> sets = omni3d::kRealSets;
+  sets.insert(sets.end(), omni3d::kFisheyeSets.begin(), omni3d::kFisheyeSets.end());
+  for (const omni3d::RealSet& set : sets) {
     if (only.empty() || only == set.prefix) {
-      figures.push_back(omni3d::run_set(dir / "ocamcalib", set, threads));
+      run(set.prefix, omni3d::file_inputs(dir / set.folder, set.prefix), set.board, set.mirror);
     }
   }
-  omni3d::print_table(figures, threads);
+  if (renders > 0 && (only.empty() || only == "renders")) {
+    const omni3d::BoardSpec board{9, 6, 0.04};
+    run("renders", omni3d::render_inputs(renders, board), board, true);
+  }
+  if (!detect_only) omni3d::print_table(figures, threads);
+  omni3d::print_speed_table(figures);
   return 0;
 }

@@ -13,11 +13,15 @@ omni3d_test(multi_board_tests
 # VMRImage set (10 images, a few seconds on 2 threads) as realdata_vmrimage. The figures of every
 # set beside OpenCV's: build/tests/bench/realdata_detect (docs/realdata.md).
 add_executable(realdata_tests realdata_test.cpp)
-target_link_libraries(realdata_tests PRIVATE omni3d_board omni3d_calib GTest::gtest
-                                             GTest::gtest_main)
+target_link_libraries(realdata_tests PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d
+                                             GTest::gtest GTest::gtest_main)
 target_compile_definitions(realdata_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME realdata_vmrimage COMMAND realdata_tests --gtest_filter=*VMRImage*)
 set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
+# Issue 26: every board OpenCV's findChessboardCorners finds in the fisheye set Fisheye1 (15
+# images, no mirror) is found (about 0.1 CPU s per image).
+add_test(NAME realdata_fisheye COMMAND realdata_tests --gtest_filter=FisheyeRealData.*)
+set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
 set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS realdata_tests)
 omni3d_test(corner_refine_realdata_tests
   SOURCES corner_refine_realdata_test.cpp

@@ -101,6 +101,45 @@ TEST(BoardDetect, SaysWhyWhenThereIsNoBoard) {
   EXPECT_NE(blank.reason.find("contrast"), std::string::npos) << blank.reason;
 }
 
+// Issue 26: OpenCV's classic detector runs first on the raw image. It may return a part of a
+// larger board when the board asked for is smaller (it keeps as many quads as the size asks):
+// such a grid, whose checker pattern goes on beyond it, is never a detection.
+TEST(BoardDetect, NeverReturnsAPartOfALargerBoard) {
+  for (const Sample& s : make_samples(2, 36)) {
+    for (const BoardSpec& part : {BoardSpec{8, 5, 0.05}}) {
+      const BoardDetection d = BoardDetector(part, {}).detect(s.image);
+      EXPECT_FALSE(d.found) << part.cols << "x" << part.rows << ": " << d.method;
+    }
+  }
+}
+
+// Issue 26: a --board larger than the board in view (so no grid of that size or larger exists)
+// is reported with the size of the whole board seen at a saddle cluster (its light margin all
+// around), without the exhaustive search.
+TEST(BoardDetect, NamesTheWholeBoardSeenWhenTheBoardAskedIsLarger) {
+  const Sample s = make_samples(1, 37)[0];
+  const BoardDetection d = BoardDetector({11, 7, 0.05}, {}).detect(s.image);
+  EXPECT_FALSE(d.found);
+  EXPECT_NE(d.reason.find("a checkerboard of 9x6"), std::string::npos) << d.reason;
+}
+
+// The classic detector finds these clean renders' boards first; the corners are then refined as
+// every detection's (refine_detected_corners), as accurate as through the views.
+TEST(BoardDetect, TheClassicDetectorFirstKeepsTheCornerAccuracy) {
+  BoardDetectionOptions without;
+  without.try_classic = false;
+  for (const Sample& s : make_samples(2, 38)) {
+    const BoardDetection with_classic = BoardDetector(kBoard, {}).detect(s.image);
+    const BoardDetection views_only = BoardDetector(kBoard, without).detect(s.image);
+    ASSERT_TRUE(with_classic.found) << with_classic.reason;
+    ASSERT_TRUE(views_only.found) << views_only.reason;
+    EXPECT_LT(mean_error(with_classic.corners_px, s.truth), 0.12) << with_classic.method;
+    EXPECT_LT(mean_error(with_classic.corners_px, s.truth),
+              mean_error(views_only.corners_px, s.truth) + 0.01)
+        << with_classic.method << " vs " << views_only.method;
+  }
+}
+
 TEST(BoardDetect, ManualModeRefinesTheGridFromFourOuterCorners) {
   const Sample s = make_samples(1, 35)[0];
   std::vector<Eigen::Vector2d> outer = {s.truth[0], s.truth[kBoard.cols - 1], s.truth.back(),

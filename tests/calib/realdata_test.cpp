@@ -8,8 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "omni3d/calib/calibration.h"
 #include "omni3d/calib/detect_images.h"
+#include "omni3d/image/mirror_circle.h"
+#include "omni3d/io/image_io.h"
 
 namespace omni3d {
 namespace {
@@ -26,9 +31,10 @@ struct RealSet {
 
 class RealData : public ::testing::TestWithParam<RealSet> {};
 
-std::vector<fs::path> set_images(const std::string& prefix) {
+std::vector<fs::path> set_images(const std::string& prefix,
+                                 const std::string& folder = "ocamcalib") {
   std::vector<fs::path> images;
-  const fs::path dir = fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib";
+  const fs::path dir = fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata" / folder;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     if (e.path().filename().string().rfind(prefix, 0) == 0) images.push_back(e.path());
   }
@@ -65,6 +71,34 @@ INSTANTIATE_TEST_SUITE_P(OCamCalib, RealData,
                                            RealSet{"KaidanOmni", {11, 7, 0.03}, 17, 16, 2},
                                            RealSet{"VMRImage", {7, 6, 0.03}, 10, 10, 10}),
                          set_name);
+
+// Issue 26 part 5: on the fisheye set Fisheye1 (tests/data/realdata/fisheye, no mirror),
+// `calibrate --no-mirror` reported "no board" on 4 views where cv::findChessboardCorners finds
+// the board in the raw image (the raw image was searched after 19 perspective views). Every view
+// OpenCV's classic detector finds is found.
+TEST(FisheyeRealData, FindsEveryBoardOpenCvFindsInFisheye1) {
+  const BoardSpec board{8, 6, 0.03};
+  const std::vector<fs::path> images = set_images("Fisheye1_", "fisheye/Fisheye1");
+  ASSERT_EQ(images.size(), 15u);
+  BoardDetectionOptions options;
+  options.mirror_reflection = false;
+  const BoardDetector detector(board, options);
+  int opencv_found = 0;
+  for (const fs::path& file : images) {
+    const cv::Mat image = read_image(file);
+    cv::Mat gray8;
+    to_gray_float(image).convertTo(gray8, CV_8U, 255.0);
+    std::vector<cv::Point2f> found;
+    if (!cv::findChessboardCorners(gray8, cv::Size(board.cols, board.rows), found,
+                                   cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+      continue;
+    }
+    ++opencv_found;
+    const BoardDetection d = detector.detect(image);
+    EXPECT_TRUE(d.found) << file << ": " << d.reason;
+  }
+  EXPECT_EQ(opencv_found, 15);  // the README's figure
+}
 
 }  // namespace
 }  // namespace omni3d

@@ -103,14 +103,22 @@ namespace {
 // cornerSubPix on corner (r, c) with a window of ~0.35 x its distance to the nearest neighbour;
 // false (the corner unchanged) when the window leaves the image or the corner runs more than half
 // the window (cornerSubPix may run to another corner on a poor start).
-bool refine_corner(const cv::Mat& gray, const BoardSpec& board, int max_window, int r, int c,
-                   std::vector<Eigen::Vector2d>* corners) {
-  Eigen::Vector2d& corner = (*corners)[board.index(r, c)];
+// Corner (r, c)'s distance to its nearest neighbour in the grid.
+double nearest_spacing(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corners, int r,
+                       int c) {
   double nearest = 1e30;
   for (const auto& [dr, dc] : {std::pair{0, 1}, {0, -1}, {1, 0}, {-1, 0}}) {
     if (r + dr < 0 || r + dr >= board.rows || c + dc < 0 || c + dc >= board.cols) continue;
-    nearest = std::min(nearest, ((*corners)[board.index(r + dr, c + dc)] - corner).norm());
+    nearest = std::min(nearest,
+                       (corners[board.index(r + dr, c + dc)] - corners[board.index(r, c)]).norm());
   }
+  return nearest;
+}
+
+bool refine_corner(const cv::Mat& gray, const BoardSpec& board, int max_window, int r, int c,
+                   std::vector<Eigen::Vector2d>* corners) {
+  Eigen::Vector2d& corner = (*corners)[board.index(r, c)];
+  const double nearest = nearest_spacing(board, *corners, r, c);
   const int window = std::clamp(static_cast<int>(0.35 * nearest), 2, max_window);
   if (!inside(gray, corner, window + 2)) return false;
   std::vector<cv::Point2f> point = {
@@ -194,7 +202,12 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
     tried[worst] = true;
     std::vector<Eigen::Vector2d> trial = *corners;
     trial[worst] = predicted[worst];
-    if (refine_corner(gray, board, max_window, worst / board.cols, worst % board.cols, &trial)) {
+    // A corner found there but more than half a spacing from where the grid had it is another
+    // saddle (under a poor approximate model the prediction can be far off: the fisheye set
+    // Fisheye1 without a mirror moved corners by 70 px).
+    if (refine_corner(gray, board, max_window, worst / board.cols, worst % board.cols, &trial) &&
+        (trial[worst] - (*corners)[worst]).norm() <
+            0.5 * nearest_spacing(board, *corners, worst / board.cols, worst % board.cols)) {
       (*corners)[worst] = trial[worst];
       ++moved;
     }
@@ -242,6 +255,260 @@ bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
   return !subpix_kept;
 }
 
+namespace {
+
+struct NamedView {
+  PerspectiveView view;
+  std::string method;
+  cv::Mat pixels;  // rendered on first use
+};
+
+// The views searched, in order: centred where saddle points cluster (sampled a little finer than
+// the raw image; *candidates of them), then the ring around the mirror axis.
+std::vector<NamedView> search_views(const cv::Mat& gray, const Camera& camera,
+                                    const BoardDetectionOptions& options, size_t* candidates) {
+  std::vector<NamedView> views;
+  const double gamma = std::abs(camera.gamma_u());
+  for (const Eigen::Vector3d& ahead : candidate_directions(gray, camera, options.candidates)) {
+    const double fov = options.candidate_fov_deg;
+    const int size =
+        static_cast<int>(2 * options.candidate_zoom * gamma * std::tan(0.5 * fov * M_PI / 180));
+    std::ostringstream method;
+    method << "view at a saddle cluster (azimuth "
+           << std::lround(std::atan2(ahead.y(), ahead.x()) * 180 / M_PI) << " deg, Zs "
+           << std::setprecision(2) << ahead.z() << ")";
+    views.push_back({make_view(ahead, fov, std::clamp(size, 64, 2048)), method.str(), {}});
+  }
+  *candidates = views.size();
+  for (double zs : options.view_zs) {
+    for (int i = 0; i < options.view_count; ++i) {
+      const double azimuth = 2 * M_PI * i / options.view_count;
+      std::ostringstream method;
+      method << "perspective view (azimuth " << std::lround(azimuth * 180 / M_PI) << " deg, Zs "
+             << zs << ")";
+      views.push_back(
+          {make_view(direction(azimuth, zs), options.view_fov_deg, options.view_size_px),
+           method.str(),
+           {}});
+    }
+  }
+  return views;
+}
+
+// One detection's search (BoardDetector::detect): the grids tried and what was seen.
+class GridSearch {
+ public:
+  GridSearch(const cv::Mat& gray, const Camera& camera, const BoardSpec& board,
+             const BoardDetectionOptions& options)
+      : gray_(gray), camera_(camera), board_(board), options_(options), raw8_(to_8bit(gray)) {}
+
+  // The method of the grid found (corners() holds it, raw pixels), or empty.
+  std::string run();
+  std::vector<Eigen::Vector2d>& corners() { return corners_; }
+  bool found_by_classic() const { return found_by_classic_; }
+  std::string failure_reason(const std::string& circle_note) const;
+
+ private:
+  // The views, made on first use (the classic detector needs none).
+  std::vector<NamedView>& views() {
+    if (!views_made_) views_ = search_views(gray_, camera_, options_, &candidates_);
+    views_made_ = true;
+    return views_;
+  }
+  bool try_grid(const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
+                const std::string& method);
+  bool try_classic();
+  void start_from_classic();
+  bool try_view(size_t i, bool exhaustive);
+  bool try_raw(bool exhaustive);
+  bool whole_board_of_other_size(size_t i);
+
+  const cv::Mat& gray_;
+  const Camera& camera_;
+  const BoardSpec& board_;
+  const BoardDetectionOptions& options_;
+  cv::Mat raw8_;
+  std::vector<NamedView> views_;
+  bool views_made_ = false;
+  size_t candidates_ = 0;  // the first views_, at saddle clusters
+  std::vector<cv::Point2f> found_;
+  std::vector<Eigen::Vector2d> corners_;
+  int outside_count_ = 0;
+  int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
+  bool found_by_classic_ = false;
+  std::vector<std::string> other_sizes_;  // grids of another size seen, e.g. "9x6 in view ..."
+};
+
+// The grid in the view (or the raw image when view is null), mapped back to raw pixels.
+bool GridSearch::try_grid(const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
+                          const std::string& method) {
+  const cv::Size size = find_grid(pixels8, board_, exhaustive, &found_);
+  if (size.area() == 0) return false;
+  if (size != cv::Size(board_.cols, board_.rows)) {
+    other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
+                           " in the " + method);
+    return false;
+  }
+  corners_.clear();
+  for (const cv::Point2f& p : found_) {
+    Eigen::Vector2d px(p.x, p.y);
+    if (view && !camera_.project(view->ray(p.x, p.y), &px)) break;
+    if (!inside(gray_, px, 1)) break;
+    corners_.push_back(px);
+  }
+  if (static_cast<int>(corners_.size()) != board_.corner_count()) {
+    ++outside_count_;
+    return false;
+  }
+  // A part of a larger board (cut by the view's edge): the board asked for may be smaller.
+  if (board_views::grid_continues(gray_, board_, corners_)) {
+    ++parts_count_;
+    return false;
+  }
+  return true;
+}
+
+// cv::findChessboardCorners on the raw image (OpenCV's classic detector: hundredths of a second
+// where the board is large and the distortion mild), its grid refused when the checker pattern
+// continues beyond it (a part of a larger board: board_views::grid_continues).
+bool GridSearch::try_classic() {
+  if (!options_.try_classic) return false;
+  if (!cv::findChessboardCorners(raw8_, cv::Size(board_.cols, board_.rows), found_,
+                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+    return false;
+  }
+  if (static_cast<int>(found_.size()) != board_.corner_count()) return false;
+  start_from_classic();
+  if (!board_views::grid_continues(gray_, board_, corners_)) return true;
+  ++parts_count_;
+  return false;
+}
+
+// findChessboardCorners' corners sit where its dilated quads meet, up to a pixel or more from the
+// corner on small blurred squares: farther than refine_corners lets a corner move (half its
+// window). One cornerSubPix over the whole grid, its window ~0.35 x the smallest corner spacing,
+// brings them to the saddle first (as OpenCV's users do); a corner that runs more than half a
+// spacing keeps its start.
+void GridSearch::start_from_classic() {
+  double spacing = 1e30;
+  for (int r = 0; r < board_.rows; ++r) {
+    for (int c = 0; c + 1 < board_.cols; ++c) {
+      spacing =
+          std::min(spacing, cv::norm(found_[board_.index(r, c + 1)] - found_[board_.index(r, c)]));
+    }
+  }
+  for (int r = 0; r + 1 < board_.rows; ++r) {
+    for (int c = 0; c < board_.cols; ++c) {
+      spacing =
+          std::min(spacing, cv::norm(found_[board_.index(r + 1, c)] - found_[board_.index(r, c)]));
+    }
+  }
+  const int window = std::clamp(static_cast<int>(0.35 * spacing), 2, options_.max_subpix_window);
+  std::vector<cv::Point2f> refined = found_;
+  cv::cornerSubPix(gray_, refined, cv::Size(window, window), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
+  corners_.clear();
+  for (size_t k = 0; k < found_.size(); ++k) {
+    const cv::Point2f& p =
+        cv::norm(refined[k] - found_[k]) < 0.5 * spacing ? refined[k] : found_[k];
+    corners_.emplace_back(p.x, p.y);
+  }
+}
+
+bool GridSearch::try_view(size_t i, bool exhaustive) {
+  NamedView& v = views()[i];
+  if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
+  return try_grid(v.pixels, &v.view, exhaustive, v.method);
+}
+
+bool GridSearch::try_raw(bool exhaustive) {
+  return options_.try_raw && try_grid(raw8_, nullptr, exhaustive, "raw image");
+}
+
+// Where the light margin of a whole board is looked for, squares beyond its outer corners
+// (MultiBoardOptions::margin_check_squares' default).
+constexpr double kWholeBoardMargin = 1.25;
+
+// A whole board (its light margin all around) of another size than the one asked, in view i
+// (findChessboardCornersSB for any grid of at least 3 x 3): the size asked is then wrong.
+bool GridSearch::whole_board_of_other_size(size_t i) {
+  NamedView& v = views()[i];
+  if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
+  cv::Mat meta;
+  std::vector<cv::Point2f> grid;
+  if (!cv::findChessboardCornersSB(v.pixels, cv::Size(3, 3), grid,
+                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER, meta) ||
+      meta.empty() || meta.total() != grid.size()) {
+    return false;
+  }
+  const cv::Size size(meta.cols, meta.rows);
+  if (size == cv::Size(board_.cols, board_.rows) || size == cv::Size(board_.rows, board_.cols)) {
+    return false;
+  }
+  const cv::Mat h = board_views::grid_homography(size.width, size.height, grid);
+  if (h.empty() ||
+      !board_views::margin_problem(v.pixels, size.width, size.height, h, kWholeBoardMargin)
+           .empty()) {
+    return false;
+  }
+  other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
+                         " with its margin all around in the " + v.method);
+  return true;
+}
+
+std::string GridSearch::run() {
+  // 1. OpenCV's classic detector on the raw image; 2. the quick search (findChessboardCornersSB)
+  // in the views at saddle clusters, 3. in the raw image, 4. in the ring of views; each stops at
+  // the first grid larger than the board (the board asked for is not the one in view).
+  if (try_classic()) {
+    found_by_classic_ = true;
+    return "raw image (findChessboardCorners)";
+  }
+  const size_t candidates = (views(), candidates_);
+  for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
+    if (try_view(i, false)) return views_[i].method;
+  }
+  if (other_sizes_.empty() && try_raw(false)) return "raw image";
+  for (size_t i = candidates; i < views_.size() && other_sizes_.empty(); ++i) {
+    if (try_view(i, false)) return views_[i].method;
+  }
+  if (!other_sizes_.empty()) return "";
+  // 5. A whole board of another size at a saddle cluster ends the search (a wrong --board is
+  // reported without the exhaustive search); else 6. the exhaustive search of the first
+  // exhaustive_views views and of the raw image.
+  for (size_t i = 0; i < candidates; ++i) {
+    if (whole_board_of_other_size(i)) return "";
+  }
+  const size_t count = std::min(views_.size(), static_cast<size_t>(options_.exhaustive_views));
+  for (size_t i = 0; i < count && other_sizes_.empty(); ++i) {
+    if (try_view(i, true)) return views_[i].method + ", exhaustive search";
+  }
+  if (other_sizes_.empty() && try_raw(true)) return "raw image, exhaustive search";
+  return "";
+}
+
+std::string GridSearch::failure_reason(const std::string& circle_note) const {
+  std::ostringstream reason;
+  reason << "no checkerboard of " << board_.cols << "x" << board_.rows << " inner corners found";
+  if (!other_sizes_.empty()) {
+    reason << ", but a checkerboard of " << other_sizes_[0]
+           << ": is the board size (inner corners, --board) right?";
+    return reason.str();
+  }
+  reason << " in " << views_.size() << " perspective views (at saddle-point clusters and around "
+         << "the axis" << (options_.try_raw ? ") nor in the raw image" : ")");
+  if (outside_count_ > 0) reason << " (" << outside_count_ << " found but outside the image)";
+  if (parts_count_ > 0) {
+    reason << " (" << parts_count_
+           << " found as part of a larger checker pattern: is the board size right?)";
+  }
+  reason << circle_note << "; check the board size (inner corners), that the whole board is "
+         << "visible, and that it is not too small";
+  return reason.str();
+}
+
+}  // namespace
+
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   BoardDetection result;
   const cv::Mat gray = to_gray_float(image);
@@ -254,109 +521,23 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   std::string circle_note;
   const Camera camera = detection_camera(gray, options_, &result.circle, &circle_note);
   const bool mirrored = camera.gamma_u() * camera.gamma_v() < 0;
-  std::vector<cv::Point2f> found;
-  const auto finish = [&](std::vector<Eigen::Vector2d> corners, std::string method) {
-    result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
-    refine_detected_corners(gray, board_, options_, camera, &corners);
-    result.found = true;
-    result.corners_px = std::move(corners);
-    result.method = std::move(method);
-    return result;
-  };
-  // The views searched, in order: centred where saddle points cluster (sampled a little finer
-  // than the raw image), then the ring around the mirror axis.
-  struct View {
-    PerspectiveView view;
-    std::string method;
-    cv::Mat pixels;  // rendered on first use
-  };
-  std::vector<View> views;
-  const double gamma = std::abs(camera.gamma_u());
-  for (const Eigen::Vector3d& ahead : candidate_directions(gray, camera, options_.candidates)) {
-    const double fov = options_.candidate_fov_deg;
-    const int size =
-        static_cast<int>(2 * options_.candidate_zoom * gamma * std::tan(0.5 * fov * M_PI / 180));
-    std::ostringstream method;
-    method << "view at a saddle cluster (azimuth "
-           << std::lround(std::atan2(ahead.y(), ahead.x()) * 180 / M_PI) << " deg, Zs "
-           << std::setprecision(2) << ahead.z() << ")";
-    views.push_back({make_view(ahead, fov, std::clamp(size, 64, 2048)), method.str(), {}});
-  }
-  for (double zs : options_.view_zs) {
-    for (int i = 0; i < options_.view_count; ++i) {
-      const double azimuth = 2 * M_PI * i / options_.view_count;
-      std::ostringstream method;
-      method << "perspective view (azimuth " << std::lround(azimuth * 180 / M_PI) << " deg, Zs "
-             << zs << ")";
-      views.push_back(
-          {make_view(direction(azimuth, zs), options_.view_fov_deg, options_.view_size_px),
-           method.str(),
-           {}});
-    }
-  }
-  int outside_count = 0;
-  std::vector<std::string> other_sizes;  // grids of another size seen, e.g. "9x6 in view ..."
-  std::vector<Eigen::Vector2d> corners;
-  // The grid in the view (or the raw image when view is null), mapped back to raw pixels.
-  const auto try_grid = [&](const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
-                            const std::string& method) {
-    const cv::Size size = find_grid(pixels8, board_, exhaustive, &found);
-    if (size.area() == 0) return false;
-    if (size != cv::Size(board_.cols, board_.rows)) {
-      other_sizes.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
-                            " in the " + method);
-      return false;
-    }
-    corners.clear();
-    for (const cv::Point2f& p : found) {
-      Eigen::Vector2d px(p.x, p.y);
-      if (view && !camera.project(view->ray(p.x, p.y), &px)) break;
-      if (!inside(gray, px, 1)) break;
-      corners.push_back(px);
-    }
-    if (static_cast<int>(corners.size()) == board_.corner_count()) return true;
-    ++outside_count;
-    return false;
-  };
-  // Pass 1 searches every view quickly, and stops at the first grid larger than the board (the
-  // board asked for is then not the one in view); pass 2 (only when pass 1 saw no grid at all)
-  // searches the first
-  // options_.exhaustive_views views again with CALIB_CB_EXHAUSTIVE.
-  const cv::Mat raw8 = options_.try_raw ? to_8bit(gray) : cv::Mat();
-  for (const bool exhaustive : {false, true}) {
-    if (exhaustive && !other_sizes.empty()) break;
-    const size_t count =
-        exhaustive
-            ? std::min(views.size(), static_cast<size_t>(std::max(0, options_.exhaustive_views)))
-            : views.size();
-    for (size_t i = 0; i < count; ++i) {
-      View& v = views[i];
-      if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray, camera, v.view));
-      if (try_grid(v.pixels, &v.view, exhaustive, v.method)) {
-        return finish(std::move(corners), v.method + (exhaustive ? ", exhaustive search" : ""));
-      }
-      if (!other_sizes.empty()) break;  // a larger board is in view: the size asked is wrong
-    }
-    if (options_.try_raw && other_sizes.empty() &&
-        try_grid(raw8, nullptr, exhaustive, "raw image")) {
-      return finish(std::move(corners),
-                    std::string("raw image") + (exhaustive ? ", exhaustive search" : ""));
-    }
-  }
-  std::ostringstream reason;
-  reason << "no checkerboard of " << board_.cols << "x" << board_.rows << " inner corners found";
-  if (!other_sizes.empty()) {
-    reason << ", but a checkerboard of " << other_sizes[0]
-           << ": is the board size (inner corners, --board) right?";
-    result.reason = reason.str();
+  GridSearch search(gray, camera, board_, options_);
+  std::string method = search.run();
+  if (method.empty()) {
+    result.reason = search.failure_reason(circle_note);
     return result;
   }
-  reason << " in " << views.size() << " perspective views (at saddle-point clusters and around "
-         << "the axis" << (options_.try_raw ? ") nor in the raw image" : ")");
-  if (outside_count > 0) reason << " (" << outside_count << " found but outside the image)";
-  reason << circle_note << "; check the board size (inner corners), that the whole board is "
-         << "visible, and that it is not too small";
-  result.reason = reason.str();
+  std::vector<Eigen::Vector2d>& corners = search.corners();
+  result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
+  // The classic detector's corners are found in the raw image, each by cornerSubPix: none is a
+  // prediction to repair (repair_grid_outliers predicts through the approximate model, far off
+  // without a mirror: the fisheye set Fisheye1 moved corners by up to 70 px to other saddles).
+  BoardDetectionOptions refine_options = options_;
+  if (search.found_by_classic()) refine_options.repair_outliers = false;
+  refine_detected_corners(gray, board_, refine_options, camera, &corners);
+  result.found = true;
+  result.corners_px = std::move(corners);
+  result.method = std::move(method);
   return result;
 }
 

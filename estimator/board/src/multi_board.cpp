@@ -15,8 +15,10 @@
 namespace omni3d {
 namespace {
 
+using board_views::apply;
 using board_views::Camera;
 using board_views::PerspectiveView;
+using board_views::ring;
 
 std::string size_text(int cols, int rows) {
   return std::to_string(cols) + "x" + std::to_string(rows);
@@ -40,81 +42,6 @@ bool find_any_grid(const cv::Mat& gray8, int min_side, ViewGrid* grid) {
   grid->cols = meta.cols;
   grid->rows = meta.rows;
   return grid->cols * grid->rows == static_cast<int>(grid->corners.size()) && grid->cols > 0;
-}
-
-// The grid's homography from board units (one unit = one square; corner (r, c) at (c, r)) to
-// view pixels.
-cv::Mat grid_homography(const ViewGrid& grid) {
-  std::vector<cv::Point2f> units;
-  for (int r = 0; r < grid.rows; ++r) {
-    for (int c = 0; c < grid.cols; ++c) units.emplace_back(static_cast<float>(c), r);
-  }
-  return cv::findHomography(units, grid.corners, 0);
-}
-
-cv::Point2f apply(const cv::Mat& h, double x, double y) {
-  const double w = h.at<double>(2, 0) * x + h.at<double>(2, 1) * y + h.at<double>(2, 2);
-  return cv::Point2f(
-      static_cast<float>((h.at<double>(0, 0) * x + h.at<double>(0, 1) * y + h.at<double>(0, 2)) /
-                         w),
-      static_cast<float>((h.at<double>(1, 0) * x + h.at<double>(1, 1) * y + h.at<double>(1, 2)) /
-                         w));
-}
-
-double sample(const cv::Mat& gray, const cv::Point2f& at) {
-  cv::Mat patch;
-  cv::getRectSubPix(gray, cv::Size(1, 1), at, patch, CV_32F);
-  return patch.at<float>(0, 0);
-}
-
-// Points (board units) on the rectangle `out` squares beyond the outer corners, about
-// `per_square` per square side.
-std::vector<cv::Point2d> ring(int cols, int rows, double out, int per_square) {
-  std::vector<cv::Point2d> points;
-  const double x0 = -out, y0 = -out, x1 = cols - 1 + out, y1 = rows - 1 + out;
-  const auto side = [&](double ax, double ay, double bx, double by) {
-    const int n =
-        std::max(1, static_cast<int>(std::ceil(std::hypot(bx - ax, by - ay))) * per_square);
-    for (int i = 0; i < n; ++i) {
-      const double t = static_cast<double>(i) / n;
-      points.emplace_back(ax + t * (bx - ax), ay + t * (by - ay));
-    }
-  };
-  side(x0, y0, x1, y0);
-  side(x1, y0, x1, y1);
-  side(x1, y1, x0, y1);
-  side(x0, y1, x0, y0);
-  return points;
-}
-
-// Empty when the board's light margin surrounds the grid in the view, else why not. The light
-// and dark levels are those of the squares inside the grid.
-std::string margin_problem(const cv::Mat& view, const ViewGrid& grid, const cv::Mat& h,
-                           double out) {
-  double light = 0, dark = 0;
-  int n_light = 0, n_dark = 0;
-  for (int r = 0; r + 1 < grid.rows; ++r) {
-    for (int c = 0; c + 1 < grid.cols; ++c) {
-      const double v = sample(view, apply(h, c + 0.5, r + 0.5));
-      if ((r + c) % 2 == 0) {
-        light += v, ++n_light;
-      } else {
-        dark += v, ++n_dark;
-      }
-    }
-  }
-  if (n_light == 0 || n_dark == 0) return "too small to check its margin";
-  light /= n_light, dark /= n_dark;
-  if (light < dark) std::swap(light, dark);
-  const double threshold = 0.5 * (light + dark);
-  for (const cv::Point2d& p : ring(grid.cols, grid.rows, out, 2)) {
-    const cv::Point2f at = apply(h, p.x, p.y);
-    if (!(at.x >= 0 && at.y >= 0 && at.x <= view.cols - 1 && at.y <= view.rows - 1)) {
-      return "its margin leaves the view";
-    }
-    if (sample(view, at) < threshold) return "no light margin around it (part of a larger board?)";
-  }
-  return "";
 }
 
 // Fills a polygon of `image` with the mean of the pixels in a band around it.
@@ -224,9 +151,10 @@ MultiBoardDetection MultiBoardDetector::detect(const cv::Mat& image) const {
       ++rejected[name + ": '" + boards_[which].name + "' was already found"];
       return false;
     }
-    const cv::Mat h = grid_homography(grid);
+    const cv::Mat h = board_views::grid_homography(grid.cols, grid.rows, grid.corners);
     if (h.empty()) return false;
-    if (const std::string why = margin_problem(view_gray, grid, h, options_.margin_check_squares);
+    if (const std::string why = board_views::margin_problem(view_gray, grid.cols, grid.rows, h,
+                                                            options_.margin_check_squares);
         !why.empty()) {
       ++rejected[name + ": " + why];
       return false;
@@ -274,7 +202,7 @@ MultiBoardDetection MultiBoardDetector::detect(const cv::Mat& image) const {
       if (!find_any_grid(board_views::to_8bit(view_gray), min_side, &grid)) break;
       if (accept(view, view_gray, grid, where)) ++accepted;
       // Blank the grid in the view (accepted or not) to look for another one.
-      const cv::Mat h = grid_homography(grid);
+      const cv::Mat h = board_views::grid_homography(grid.cols, grid.rows, grid.corners);
       if (h.empty()) break;
       std::vector<cv::Point2f> outline;
       for (const cv::Point2d& q : ring(grid.cols, grid.rows, options_.blank_squares, 3)) {

@@ -149,4 +149,128 @@ Camera detection_camera(const cv::Mat& gray, const BoardDetectionOptions& option
   return approximate_camera(used, options.rim_zs, options.mirror_reflection);
 }
 
+cv::Mat grid_homography(int cols, int rows, const std::vector<cv::Point2f>& corners) {
+  std::vector<cv::Point2f> units;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) units.emplace_back(static_cast<float>(c), r);
+  }
+  return cv::findHomography(units, corners, 0);
+}
+
+cv::Point2f apply(const cv::Mat& h, double x, double y) {
+  const double w = h.at<double>(2, 0) * x + h.at<double>(2, 1) * y + h.at<double>(2, 2);
+  return cv::Point2f(
+      static_cast<float>((h.at<double>(0, 0) * x + h.at<double>(0, 1) * y + h.at<double>(0, 2)) /
+                         w),
+      static_cast<float>((h.at<double>(1, 0) * x + h.at<double>(1, 1) * y + h.at<double>(1, 2)) /
+                         w));
+}
+
+double sample(const cv::Mat& gray, const cv::Point2f& at) {
+  cv::Mat patch;
+  cv::getRectSubPix(gray, cv::Size(1, 1), at, patch, CV_32F);
+  return patch.at<float>(0, 0);
+}
+
+std::vector<cv::Point2d> ring(int cols, int rows, double out, int per_square) {
+  std::vector<cv::Point2d> points;
+  const double x0 = -out, y0 = -out, x1 = cols - 1 + out, y1 = rows - 1 + out;
+  const auto side = [&](double ax, double ay, double bx, double by) {
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::hypot(bx - ax, by - ay))) * per_square);
+    for (int i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      points.emplace_back(ax + t * (bx - ax), ay + t * (by - ay));
+    }
+  };
+  side(x0, y0, x1, y0);
+  side(x1, y0, x1, y1);
+  side(x1, y1, x0, y1);
+  side(x0, y1, x0, y0);
+  return points;
+}
+
+std::string margin_problem(const cv::Mat& view, int cols, int rows, const cv::Mat& h, double out) {
+  double light = 0, dark = 0;
+  int n_light = 0, n_dark = 0;
+  for (int r = 0; r + 1 < rows; ++r) {
+    for (int c = 0; c + 1 < cols; ++c) {
+      const double v = sample(view, apply(h, c + 0.5, r + 0.5));
+      if ((r + c) % 2 == 0) {
+        light += v, ++n_light;
+      } else {
+        dark += v, ++n_dark;
+      }
+    }
+  }
+  if (n_light == 0 || n_dark == 0) return "too small to check its margin";
+  light /= n_light, dark /= n_dark;
+  if (light < dark) std::swap(light, dark);
+  const double threshold = 0.5 * (light + dark);
+  for (const cv::Point2d& p : ring(cols, rows, out, 2)) {
+    const cv::Point2f at = apply(h, p.x, p.y);
+    if (!(at.x >= 0 && at.y >= 0 && at.x <= view.cols - 1 && at.y <= view.rows - 1)) {
+      return "its margin leaves the view";
+    }
+    if (sample(view, at) < threshold) return "no light margin around it (part of a larger board?)";
+  }
+  return "";
+}
+
+namespace {
+
+// Mean of the pixels within `half` of `at` (a 3 x 3 pattern of bilinear samples).
+double spot(const cv::Mat& gray, const Eigen::Vector2d& at, double half) {
+  double sum = 0;
+  for (int k = 0; k < 9; ++k) {
+    sum += sample(gray, cv::Point2f(static_cast<float>(at.x() + (k % 3 - 1) * half),
+                                    static_cast<float>(at.y() + (k / 3 - 1) * half)));
+  }
+  return sum / 9;
+}
+
+}  // namespace
+
+bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
+                    const std::vector<Eigen::Vector2d>& corners) {
+  const auto at = [&](int r, int c) { return corners[board.index(r, c)]; };
+  // Each side: its first corner, the step inward, the step along it, and its squares.
+  struct Side {
+    int r0, c0, dr_in, dc_in, dr_along, dc_along, squares;
+  };
+  const int last_r = board.rows - 1, last_c = board.cols - 1;
+  const Side sides[] = {{0, 0, 1, 0, 0, 1, last_c},
+                        {last_r, 0, -1, 0, 0, 1, last_c},
+                        {0, 0, 0, 1, 1, 0, last_r},
+                        {0, last_c, 0, -1, 1, 0, last_r}};
+  for (const Side& s : sides) {
+    // The squares along the edge inside the grid, and those two rows out: beyond the board's
+    // border squares (which lie outside its inner corners), corners extrapolated.
+    std::vector<double> in(s.squares, -1), out(s.squares, -1);
+    for (int k = 0; k < s.squares; ++k) {
+      const int ra = s.r0 + k * s.dr_along, ca = s.c0 + k * s.dc_along;
+      const Eigen::Vector2d a = at(ra, ca), b = at(ra + s.dr_along, ca + s.dc_along);
+      const Eigen::Vector2d a_in = at(ra + s.dr_in, ca + s.dc_in);
+      const Eigen::Vector2d b_in = at(ra + s.dr_along + s.dr_in, ca + s.dc_along + s.dc_in);
+      const Eigen::Vector2d inner = 0.25 * (a + b + a_in + b_in);
+      const Eigen::Vector2d outer = 0.25 * (5 * a + 5 * b - 3 * a_in - 3 * b_in);
+      const double half = 0.15 * (b - a).norm();
+      if (!inside(gray, outer, 2 * half + 1)) continue;
+      in[k] = spot(gray, inner, half);
+      out[k] = spot(gray, outer, half);
+    }
+    // The checker goes on when the squares there alternate as those inside do, in the same phase
+    // (a light margin or a background does not alternate so).
+    int alternating = 0, compared = 0;
+    for (int k = 0; k + 1 < s.squares; ++k) {
+      if (out[k] < 0 || out[k + 1] < 0) continue;
+      const double d_in = in[k + 1] - in[k], d_out = out[k + 1] - out[k];
+      ++compared;
+      if (d_in * d_out > 0 && std::abs(d_out) > 0.5 * std::abs(d_in)) ++alternating;
+    }
+    if (compared >= 2 && 2 * alternating > compared) return true;
+  }
+  return false;
+}
+
 }  // namespace omni3d::board_views

@@ -55,6 +55,30 @@ std::vector<Eigen::Vector3d> candidate_directions(const cv::Mat& gray, const Cam
 Camera detection_camera(const cv::Mat& gray, const BoardDetectionOptions& options,
                         std::optional<MirrorCircle>* circle, std::string* note);
 
+// The homography from board units (one unit = one square; corner (r, c) at (c, r)) to the pixels
+// of a row-major cols x rows grid.
+cv::Mat grid_homography(int cols, int rows, const std::vector<cv::Point2f>& corners);
+cv::Point2f apply(const cv::Mat& h, double x, double y);
+// The image's value at `at` (bilinear).
+double sample(const cv::Mat& gray, const cv::Point2f& at);
+
+// Points (board units) on the rectangle `out` squares beyond the outer corners, about
+// `per_square` per square side.
+std::vector<cv::Point2d> ring(int cols, int rows, double out, int per_square);
+
+// Empty when the board's light margin surrounds a cols x rows grid (homography h from board units
+// to the view's pixels) in the view, else why not: every sample `out` squares beyond the outer
+// corners must be lighter than the middle of the squares' light and dark levels inside the grid.
+std::string margin_problem(const cv::Mat& view, int cols, int rows, const cv::Mat& h, double out);
+
+// Whether the checker pattern goes on beyond a grid (BoardSpec size, any corner order, raw
+// pixels): on some side, the squares two rows beyond the outer corners (past the board's border
+// squares; corners extrapolated from the outer two rows) alternate as the squares inside along
+// that side do. A board's margin (light) or the background beyond it does not alternate so; a
+// part of a larger board does.
+bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
+                    const std::vector<Eigen::Vector2d>& corners);
+
 // px lies at least `margin` pixels inside the image.
 bool inside(const cv::Mat& image, const Eigen::Vector2d& px, double margin);
 

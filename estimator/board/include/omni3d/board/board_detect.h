@@ -4,12 +4,16 @@
 //
 // 1. An approximate unified model: principal point at the mirror circle's centre, xi = 1, gamma
 //    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
-// 2. cv::findChessboardCornersSB on perspective views rendered through that model: first views
-//    centred where checker-like saddle points (negative Hessian determinant) cluster, then a ring
-//    of views around the mirror axis, and, if all fail, the raw image itself. A quick pass over
-//    all of them first; then, only when it saw no grid at all, an exhaustive search of the first
-//    few views. A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its
-//    size in the reason (a wrong --board is reported in a fraction of a second).
+// 2. The search, in order (GridSearch in board_detect.cpp): cv::findChessboardCorners on the raw
+//    image (OpenCV's classic detector; its grid refused when the checker pattern goes on beyond
+//    it, board_views::grid_continues); then cv::findChessboardCornersSB, quickly, on perspective
+//    views rendered through that model centred where checker-like saddle points (negative
+//    Hessian determinant) cluster, on the raw image itself, and on a ring of views around the
+//    mirror axis. A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its
+//    size in the reason (a wrong --board is reported in a fraction of a second). When the quick
+//    search saw no grid at all: a whole board of another size (its light margin all around) in a
+//    view at a saddle cluster ends it too (a --board larger than the board); else an exhaustive
+//    search of the first few views and of the raw image.
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
@@ -52,7 +56,10 @@ struct BoardDetectionOptions {
   std::vector<double> view_zs = {0.15, 0.55};  // Zs of the views' centres, tried in order
   double view_fov_deg = 100.0;                 // field of view of each perspective view
   int view_size_px = 640;                      // side of each perspective view
-  bool try_raw = true;                         // also try the raw image when every view fails
+  bool try_raw = true;  // also search the raw image (after the views at saddle clusters)
+  // First of all, cv::findChessboardCorners on the raw image (fast where the board is large and
+  // the distortion mild: every board OpenCV's classic detector finds is found at its speed).
+  bool try_classic = true;
   // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
   // pass finds no grid at all; it costs about a second per view (fail fast: issue 12).
   int exhaustive_views = 3;
