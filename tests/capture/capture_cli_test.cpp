@@ -214,11 +214,12 @@ TEST(Capture, RoundTripThroughSlamGivesTheRendersTrajectory) {
       one_pass.add(f.t_ns, read_image(f.low), read_image(f.high));
     }
   }
+  // Vision alone on both: the capture has no odometry.tum (the render's would be its prior).
   for (const std::string seq : {"render", "one_pass"}) {
     const Result slam =
         run("",
             "slam " + name + "/" + seq + " --rig " + (fixture / "RIG_fixture.yaml").string() +
-                " --max-features 800 --out " + name + "/slam_" + seq,
+                " --max-features 800 --no-odometry --out " + name + "/slam_" + seq,
             false);
     ASSERT_EQ(slam.exit_code, 0) << slam.err;
   }

@@ -34,14 +34,18 @@ std::vector<int> tracked_frames(const fs::path& slam_out) {
   return numbers;
 }
 
-// Frames `numbers` of the sequence `from` as a sequence of their own (same times, same pixels).
+// Frames `numbers` of the sequence `from` as a sequence of their own (same times, same pixels),
+// with its odometry (poses by time: the frames left out leave it as it is).
 void copy_frames(const fs::path& from, const std::vector<int>& numbers, const fs::path& to) {
   const Sequence sequence = read_sequence(from);
-  SequenceWriter out(to, true);
-  for (int k : numbers) {
-    const SequenceFrame& f = sequence.frames.at(k);
-    out.add(f.t_ns, read_image(f.low), read_image(f.high));
+  {
+    SequenceWriter out(to, true);
+    for (int k : numbers) {
+      const SequenceFrame& f = sequence.frames.at(k);
+      out.add(f.t_ns, read_image(f.low), read_image(f.high));
+    }
   }
+  if (fs::exists(from / "odometry.tum")) fs::copy_file(from / "odometry.tum", to / "odometry.tum");
 }
 
 const std::string kSlamFlags = " --max-features 800 --rig ";

@@ -101,9 +101,6 @@ bool order_board_corners(const cv::Mat& gray, const BoardSpec& board, bool raw_m
 
 namespace {
 
-// cornerSubPix on corner (r, c) with a window of ~0.35 x its distance to the nearest neighbour;
-// false (the corner unchanged) when the window leaves the image or the corner runs more than half
-// the window (cornerSubPix may run to another corner on a poor start).
 // Corner (r, c)'s distance to its nearest neighbour in the grid.
 double nearest_spacing(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corners, int r,
                        int c) {
@@ -116,6 +113,9 @@ double nearest_spacing(const BoardSpec& board, const std::vector<Eigen::Vector2d
   return nearest;
 }
 
+// cornerSubPix on corner (r, c) with a window of ~0.35 x its distance to the nearest neighbour;
+// false (the corner unchanged) when the window leaves the image or the corner runs more than half
+// the window (cornerSubPix may run to another corner on a poor start).
 bool refine_corner(const cv::Mat& gray, const BoardSpec& board, int max_window, int r, int c,
                    std::vector<Eigen::Vector2d>* corners) {
   Eigen::Vector2d& corner = (*corners)[board.index(r, c)];
@@ -203,12 +203,14 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
     tried[worst] = true;
     std::vector<Eigen::Vector2d> trial = *corners;
     trial[worst] = predicted[worst];
-    // A corner found there but more than half a spacing from where the grid had it is another
-    // saddle (under a poor approximate model the prediction can be far off: the fisheye set
-    // Fisheye1 without a mirror moved corners by 70 px).
+    // A corner found there but more than 0.6 of a spacing (its distance to its nearest neighbour,
+    // at the corner found: the outlier itself may sit close to a neighbour) from where the grid
+    // had it is another saddle, which lies a whole spacing away (under a poor approximate model
+    // the prediction can be far off: the fisheye set Fisheye1 without a mirror moved corners by
+    // 70 px).
     if (refine_corner(gray, board, max_window, worst / board.cols, worst % board.cols, &trial) &&
         (trial[worst] - (*corners)[worst]).norm() <
-            0.5 * nearest_spacing(board, *corners, worst / board.cols, worst % board.cols)) {
+            0.6 * nearest_spacing(board, trial, worst / board.cols, worst % board.cols)) {
       (*corners)[worst] = trial[worst];
       ++moved;
     }
@@ -373,7 +375,7 @@ bool GridSearch::try_grid(const cv::Mat& pixels8, const PerspectiveView* view, b
 // where the board is large and the distortion mild), its grid refused when the checker pattern
 // continues beyond it (a part of a larger board: board_views::grid_continues).
 bool GridSearch::try_classic() {
-  if (!options_.try_classic) return false;
+  if (!options_.try_classic || options_.mirror_reflection) return false;
   if (!cv::findChessboardCorners(raw8_, cv::Size(board_.cols, board_.rows), found_,
                                  cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
     return false;
@@ -530,11 +532,14 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   }
   std::vector<Eigen::Vector2d>& corners = search.corners();
   result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
-  // The classic detector's corners are found in the raw image, each by cornerSubPix: none is a
-  // prediction to repair (repair_grid_outliers predicts through the approximate model, far off
-  // without a mirror: the fisheye set Fisheye1 moved corners by up to 70 px to other saddles).
+  // Without a mirror the approximate model is far off, and repair_grid_outliers' predictions
+  // through it moved the classic detector's corners of the fisheye set Fisheye1 by up to 70 px
+  // to other saddles: they are not repaired there. Through a mirror the classic detector's
+  // corners are repaired as the others (a render's corner 10 px off was kept otherwise).
   BoardDetectionOptions refine_options = options_;
-  if (search.found_by_classic()) refine_options.repair_outliers = false;
+  if (search.found_by_classic() && !options_.mirror_reflection) {
+    refine_options.repair_outliers = false;
+  }
   refine_detected_corners(gray, board_, refine_options, camera, &corners);
   result.found = true;
   result.corners_px = std::move(corners);

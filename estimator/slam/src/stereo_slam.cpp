@@ -1,6 +1,7 @@
 #include "omni3d/slam/stereo_slam.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "omni3d/features/temporal_matching.h"
@@ -69,6 +70,9 @@ std::string SlamOptions::invalid_reason() const {
   if (relocalise_keyframes < 0) return "relocalise_keyframes must be >= 0";
   if (!(temporal_ratio > 0 && temporal_ratio <= 1)) return "temporal_ratio must be in (0, 1]";
   if (!(odometry_gate > 0)) return "odometry_gate must be > 0";
+  if (!(odometry_gate_vision_m >= 0 && odometry_gate_vision_rad >= 0)) {
+    return "odometry_gate_vision_m and odometry_gate_vision_rad must be >= 0";
+  }
   if (!(keyframe_tracked_ratio >= 0 && keyframe_tracked_ratio <= 1)) {
     return "keyframe_tracked_ratio must be in [0, 1]";
   }
@@ -117,6 +121,11 @@ std::string StereoSlam::odometry_disagreement(int ref, double t,
                                               const Rigid3d& world_from_low) const {
   RelativeMotion m;
   if (odometry_.empty() || !odometry_.motion(map_.keyframes[ref].t, t, &m)) return "";
+  for (int i = 0; i < 6; ++i) {
+    const double vision =
+        i < 3 ? options_.odometry_gate_vision_m : options_.odometry_gate_vision_rad;
+    m.sigma[i] = std::hypot(m.sigma[i], vision);
+  }
   const double distance =
       relative_motion_residual(m, world_from_keyframe(ref), world_from_low).norm();
   if (distance <= options_.odometry_gate) return "";

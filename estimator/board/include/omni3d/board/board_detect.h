@@ -61,8 +61,10 @@ struct BoardDetectionOptions {
   double view_fov_deg = 100.0;                 // field of view of each perspective view
   int view_size_px = 640;                      // side of each perspective view
   bool try_raw = true;  // also search the raw image (after the views at saddle clusters)
-  // First of all, cv::findChessboardCorners on the raw image (fast where the board is large and
-  // the distortion mild: every board OpenCV's classic detector finds is found at its speed).
+  // First of all, for a lens without a mirror (mirror_reflection false),
+  // cv::findChessboardCorners on the raw image (fast where the board is large and the distortion
+  // mild: every board OpenCV's classic detector finds is found at its speed). Not through a
+  // mirror: there a render's classic grid kept a corner 10 px off (CliStereo's renders).
   bool try_classic = true;
   // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
   // pass finds no grid at all; it costs about a second per view (fail fast: issue 12).

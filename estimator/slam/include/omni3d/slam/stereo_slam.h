@@ -77,6 +77,12 @@ struct SlamOptions {
   // With odometry (set_odometry): a pose from vision whose motion from its keyframe differs from
   // the odometry's by more than this Mahalanobis distance (odometry_sigma) is refused.
   double odometry_gate = 8.0;
+  // The gate's allowance for the error of the vision pose itself (before any refinement), added
+  // in quadrature to the odometry's sigmas: the gate refuses gross errors (a pose 0.9 m off on
+  // a 1 m step), not a vision pose a centimetre off a step whose odometry is good to a
+  // millimetre sideways (a forward-looking wide-angle lens lost frames so).
+  double odometry_gate_vision_m = 0.02;
+  double odometry_gate_vision_rad = 0.01;
   std::string invalid_reason() const;
 };
 
