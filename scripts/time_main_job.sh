@@ -20,7 +20,7 @@ CCACHE_DIR=$(mktemp -d)
 export CCACHE_DIR
 (while :; do uptime >>"$timing/load.txt"; sleep 10; done) &
 sampler=$!
-trap 'kill "$sampler" 2>/dev/null; rm -rf "$CCACHE_DIR"' EXIT
+trap 'kill "$sampler" 2>/dev/null || true; rm -rf "$CCACHE_DIR"' EXIT
 cd "$clone"
 phase() {  # NAME COMMAND...: the command under /usr/bin/time -v into $timing/NAME.txt
   local name=$1
