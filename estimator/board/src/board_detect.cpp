@@ -532,14 +532,11 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   }
   std::vector<Eigen::Vector2d>& corners = search.corners();
   result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
-  // Without a mirror the approximate model is far off, and repair_grid_outliers' predictions
-  // through it moved the classic detector's corners of the fisheye set Fisheye1 by up to 70 px
-  // to other saddles: they are not repaired there. Through a mirror the classic detector's
-  // corners are repaired as the others (a render's corner 10 px off was kept otherwise).
+  // The classic detector runs only without a mirror (try_classic), where the approximate model is
+  // far off: repair_grid_outliers' predictions through it moved the classic corners of the
+  // fisheye set Fisheye1 by up to 70 px to other saddles, so they are not repaired.
   BoardDetectionOptions refine_options = options_;
-  if (search.found_by_classic() && !options_.mirror_reflection) {
-    refine_options.repair_outliers = false;
-  }
+  if (search.found_by_classic()) refine_options.repair_outliers = false;
   refine_detected_corners(gray, board_, refine_options, camera, &corners);
   result.found = true;
   result.corners_px = std::move(corners);
