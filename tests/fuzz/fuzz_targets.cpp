@@ -19,6 +19,7 @@
 #include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
 #include "omni3d/sim/scene_io.h"
+#include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
 
 namespace omni3d::fuzz {
@@ -70,6 +71,8 @@ const std::array kTargets = {
     // TUM, EuRoC CSV and KITTI poses, the format detected from the content (omni3d eval).
     Target{"trajectory_file", "trajectory.txt",
            [](const fs::path& f) { eval::read_trajectory_file(f); }},
+    // A sequence's wheel odometry: TUM poses after `# KEY: VALUE` noise and body_from_low lines.
+    Target{"odometry", "odometry.tum", [](const fs::path& f) { read_odometry(f); }},
     // `run --check --baseline DIR`: DIR/<scenario>.json.
     Target{"baseline", "demo.json",
            [](const fs::path& f) { load_baseline(f.parent_path(), "demo"); }},

@@ -167,7 +167,8 @@ TEST(ReadOdometry, AMalformedOrOutOfRangeValueNamesItsLineAndKey) {
       {"# floor_m: abc\n0 0 0 0 0 0 0 1\n", ":1: floor_m: expected 1 finite number(s)"},
       {"#\n# body_from_low: 0 0 0 1 0 0\n0 0 0 0 0 0 0 1\n", ":2: body_from_low: expected 7"},
       {"# body_from_low: 0 0 0 2 0 0 0\n0 0 0 0 0 0 0 1\n", ":1: body_from_low: the quaternion"},
-      {"# heading_sigma_per_m: -1\n0 0 0 0 0 0 0 1\n", "sigmas must be finite and >= 0"},
+      {"# heading_sigma_per_m: -1\n0 0 0 0 0 0 0 1\n",
+       ":1: heading_sigma_per_m: a sigma must be >= 0"},
       {"# only a comment\n", "no pose in the odometry"}};
   for (const auto& [text, expected] : cases) {
     const auto file = odometry_file("bad.tum", text);

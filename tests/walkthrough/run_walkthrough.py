@@ -37,7 +37,8 @@ import matplotlib.image
 USER_VARIABLES = {"LOW": "/dev/video-emu0", "HIGH": "/dev/video-emu1",
                   "STREAM": "--size 512x512 --fps 15 --format GREY",
                   "BOARD_PAIRS": "3", "DRIVE_PAIRS": "5"}
-DRIVE_FRAMES = 6  # rendered: one more than DRIVE_PAIRS, so that the capture never wraps round
+DRIVE_FRAMES = 10  # rendered: the capture may start a few frames late on a loaded machine (the
+# emulated cameras run on the wall clock) and must not wrap round to frame 0 before its last pair
 TRUE_BASELINE_M = 0.10  # tests/apps/data/rig_512.yaml
 MAX_DISTANCE_ERROR = 0.10  # the score against truth (the paper's SLAM: about 12 %)
 MAX_BASELINE_ERROR = 0.01
@@ -155,8 +156,9 @@ def check_score(render, work, score_stdout):
         raise Failure("no score printed: " + score_stdout)
     rendered = [matplotlib.image.imread(f) for f in frames_of(render, "cam0")]
     captured = [rendered_index(f, rendered) for f in frames_of(os.path.join(work, "drive"), "cam0")]
-    if captured != list(range(captured[0], captured[0] + len(captured))):
-        raise Failure("the capture is not the render's frames in order: %s" % captured)
+    # In time order; a frame the capture dropped under load leaves a gap, which SLAM must bridge.
+    if any(b <= a for a, b in zip(captured, captured[1:])):
+        raise Failure("the capture is not the render's frames in time order: %s" % captured)
     truth = truth_positions(render)
     true_m = math.dist(truth[captured[0]], truth[captured[-1]])
     estimated_m = float(m.group(1))

@@ -168,7 +168,9 @@ Odometry read_odometry(const std::filesystem::path& file, const OdometryNoise& d
       odometry.body_from_low = Rigid3d(q.normalized(), Eigen::Vector3d(v[0], v[1], v[2]));
     }
     for (const auto& [name, value] : sigmas) {
-      if (key == name) *value = header_numbers(rest, 1, file.string(), number, key)[0];
+      if (key != name) continue;
+      *value = header_numbers(rest, 1, file.string(), number, key)[0];
+      if (*value < 0) throw InputError(file.string(), number, key, "a sigma must be >= 0");
     }
   }
   if (const std::string why = n.invalid_reason(); !why.empty()) {
