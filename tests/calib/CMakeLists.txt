@@ -1,6 +1,6 @@
 omni3d_test(calib_tests
   SOURCES board_pose_test.cpp calibration_test.cpp board_detect_test.cpp reprojection_cost_test.cpp
-          view_coverage_test.cpp
+          view_coverage_test.cpp physical_calibration_test.cpp
   DEPS omni3d_calib omni3d_board opencv_imgproc)
 omni3d_test(corner_refine_tests
   SOURCES corner_refine_test.cpp

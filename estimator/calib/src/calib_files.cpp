@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "omni3d/calib/physical_calibration.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/config.h"
@@ -28,6 +29,12 @@ std::string quoted(const std::string& text) {
     out += c;
   }
   return out + "\"";
+}
+
+std::string fit_yaml(const ModelFit& fit) {
+  return "{rms_px: " + number(fit.rms_px) + ", residuals: " + std::to_string(fit.residuals) +
+         ", parameters: " + std::to_string(fit.parameters) + ", bic: " + number(fit.bic) +
+         ", aic: " + number(fit.aic) + "}";
 }
 
 }  // namespace
@@ -67,6 +74,35 @@ std::string calibration_yaml(const CalibrationReport& report, int image_width, i
   out += report.rejected.empty() ? "images_rejected: []\n" : "images_rejected:\n";
   for (const RejectedView& r : report.rejected) {
     out += "  - {image: " + quoted(r.name) + ", reason: " + quoted(r.reason) + "}\n";
+  }
+  return out;
+}
+
+std::string physical_calibration_yaml(const PhysicalCalibrationReport& report, int image_width,
+                                      int image_height) {
+  std::string out =
+      "# omni3d calibration (physical model: mirror, camera pose, pinhole; "
+      "estimator/model/include/omni3d/model/physical_camera.h)\n";
+  out += "model: physical\n";
+  out += "rim_radius: " + number(report.camera.rim_radius()) + "\n";
+  for (int i = 0; i < physical::kParams; ++i) {
+    out += std::string(physical::names()[i]) + ": " + number(report.camera.params()[i]) + "\n";
+  }
+  out += "image_width: " + std::to_string(image_width) + "\n";
+  out += "image_height: " + std::to_string(image_height) + "\n";
+  out += "rms_px: " + number(report.rms_px) + "\n";
+  out += "std:  # standard deviations from the inverse normal matrix (0: held fixed)\n";
+  for (int i = 0; i < physical::kParams; ++i) {
+    out += "  " + std::string(physical::names()[i]) + ": " + number(report.std_dev[i]) + "\n";
+  }
+  if (!report.covariance_ok) out += "std_note: " + quoted(report.covariance_message) + "\n";
+  out += "comparison:  # the same corners, n residuals, p free parameters (6 per view)\n";
+  out += "  unified: " + fit_yaml(report.unified) + "\n";
+  out += "  physical: " + fit_yaml(report.physical) + "\n";
+  out += "  verdict: " + quoted(report.verdict) + "\n";
+  out += "images_used:\n";
+  for (const ViewResult& view : report.views) {
+    out += "  - {image: " + quoted(view.name) + ", rms_px: " + number(view.rms_px) + "}\n";
   }
   return out;
 }

@@ -15,6 +15,7 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/io/error.h"
+#include "intrinsics_covariance.h"
 
 namespace omni3d {
 namespace {
@@ -117,9 +118,8 @@ Eigen::MatrixXd reduced_normal_matrix(const ceres::CRSMatrix& jacobian, int free
   return reduced;
 }
 
-// Covariance of the free intrinsics for unit-variance residuals; false when the data do not
-// determine them (the normal matrix, scaled to unit diagonal, has a condition number above
-// 1e14: Ceres' rank tolerance for its dense covariance).
+}  // namespace
+
 bool free_intrinsics_covariance(ceres::Problem* problem, double* intrinsics,
                                 std::vector<Pose>& poses, int free_intrinsics,
                                 Eigen::MatrixXd* covariance) {
@@ -144,6 +144,8 @@ bool free_intrinsics_covariance(ceres::Problem* problem, double* intrinsics,
                 eigen.eigenvectors().transpose() * scale.asDiagonal();
   return true;
 }
+
+namespace {
 
 // Standard deviations of the intrinsics: the covariance above scaled by the residual variance
 // estimate  sum r^2 / (residuals - free parameters).

@@ -1,0 +1,97 @@
+#pragma once
+// Calibration of the physical (non-central) sensor (issue 25): the real mirror's a and b, the
+// camera's pose relative to the mirror and its pinhole intrinsics with radial distortion
+// (model/physical_camera.h), refined with every board pose by Levenberg-Marquardt in Ceres from
+// a unified calibration of the same views (calibration.h), the parameters' standard deviations
+// from the inverse normal matrix (the poses eliminated) scaled by the residual variance.
+//
+// Start: a and b are the mirror's nominal dimensions (its drawing), the camera at F' looking
+// along the axis, fx and fy from the unified gamma_u, gamma_v through the mirror's p and d
+// (hyperbolic_mirror.h), the principal point the unified one, k1 = k2 = 0, the board poses the
+// unified calibration's.
+//
+// Which model the data support: the Bayesian information criterion n ln(RSS / n) + p ln n of both
+// fits over the same corners (n residuals, p free parameters with 6 per view) and Akaike's
+// n ln(RSS / n) + 2p; a BIC lower by more than 10 is strong evidence (Kass and Raftery 1995).
+//
+//   PhysicalCalibrationOptions options;  options.mirror = {0.0281, 0.0234, 0.03};
+//   PhysicalCalibrationReport physical = calibrate_physical(unified_report, views, board, options);
+//   std::cout << physical.full();   // parameters with std, both criteria, the verdict in words
+#include <array>
+#include <string>
+#include <vector>
+
+#include "omni3d/board/board.h"
+#include "omni3d/calib/calibration.h"
+#include "omni3d/model/physical_camera.h"
+
+namespace omni3d {
+
+// Held by default: skew (a modern sensor has none) and tilt_z (the rotation about the mirror's
+// axis is a gauge of the sensor frame: physical_camera.h).
+inline std::array<bool, physical::kParams> default_fixed_physical() {
+  std::array<bool, physical::kParams> fixed{};
+  fixed[physical::kSkew] = true;
+  fixed[physical::kTiltZ] = true;
+  return fixed;
+}
+
+struct PhysicalCalibrationOptions {
+  HyperbolicMirror mirror;  // the nominal a, b (the start) and the rim radius (held)
+  std::array<bool, physical::kParams> fixed = default_fixed_physical();
+  int max_iterations = 200;
+  int threads = 1;  // Ceres threads (results do not depend on it)
+
+  // Holds the named parameter (physical::names()) fixed; InputError (key "fix") for an unknown
+  // name.
+  void fix(const std::string& name);
+  std::string invalid_reason() const;
+};
+
+// One model's fit over the corners for the information criteria.
+struct ModelFit {
+  std::string model;  // "unified", "physical"
+  double rms_px = 0.0;
+  int residuals = 0;   // 2 per corner
+  int parameters = 0;  // free intrinsics + 6 per view
+  double bic = 0.0;
+  double aic = 0.0;
+};
+
+struct PhysicalCalibrationReport {
+  PhysicalCamera<double> camera;
+  std::array<bool, physical::kParams> fixed{};
+  // Standard deviation of each parameter (0 for fixed ones); NaN when the covariance is
+  // rank-deficient (then covariance_message says why).
+  std::array<double, physical::kParams> std_dev{};
+  bool covariance_ok = false;
+  std::string covariance_message;
+  std::vector<ViewResult> views;  // the unified calibration's views, in its order
+  double rms_px = 0.0;
+  double initial_rms_px = 0.0;
+  int iterations = 0;
+  std::string termination;
+  ModelFit unified, physical;  // the two fits compared
+  std::string verdict;         // which model the data support, in words
+
+  std::string brief() const;  // one line
+  std::string full() const;   // every parameter with its std, both fits, the verdict
+};
+
+// The start described above.
+PhysicalCamera<double> initial_physical_camera(const UnifiedCamera<double>& unified,
+                                               const HyperbolicMirror& mirror);
+
+// The physical model refined from the unified calibration `unified` of `views` (the views it
+// used, matched by name). Throws EstimationError when the solve fails or a view does not
+// project, std::invalid_argument for options that fail invalid_reason().
+PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
+                                             const std::vector<CalibrationView>& views,
+                                             const BoardSpec& board,
+                                             const PhysicalCalibrationOptions& options);
+
+// The report as YAML (the physical model's parameters, std, both fits, the verdict).
+std::string physical_calibration_yaml(const PhysicalCalibrationReport& report, int image_width,
+                                      int image_height);
+
+}  // namespace omni3d

@@ -1,0 +1,243 @@
+// The physical (non-central) model refined from a unified calibration (issue 25).
+#include "omni3d/calib/physical_calibration.h"
+
+#include <ceres/ceres.h>
+#include <ceres/product_manifold.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "intrinsics_covariance.h"
+#include "omni3d/io/error.h"
+
+namespace omni3d {
+namespace {
+
+using namespace physical;
+using Model = PhysicalCamera<double>;
+using Pose = Eigen::Matrix<double, 7, 1>;  // [qx qy qz qw tx ty tz]
+using PoseManifold =
+    ceres::ProductManifold<ceres::EigenQuaternionManifold, ceres::EuclideanManifold<3>>;
+
+// Observed corner minus the physical projection of its board point.
+struct PhysicalCornerError {
+  Eigen::Vector3d point_in_board;
+  Eigen::Vector2d observed_px;
+  double rim_radius;
+
+  template <typename T>
+  bool operator()(const T* model, const T* pose, T* residuals) const {
+    const Eigen::Quaternion<T> rotation(pose[3], pose[0], pose[1], pose[2]);
+    const Eigen::Matrix<T, 3, 1> translation(pose[4], pose[5], pose[6]);
+    const Eigen::Matrix<T, 3, 1> point = rotation * point_in_board.cast<T>() + translation;
+    const PhysicalCamera<T> camera(Eigen::Matrix<T, kParams, 1>(model), rim_radius);
+    Eigen::Matrix<T, 2, 1> pixel;
+    if (!camera.project(point, &pixel)) return false;
+    residuals[0] = pixel[0] - T(observed_px[0]);
+    residuals[1] = pixel[1] - T(observed_px[1]);
+    return true;
+  }
+};
+
+Rigid3d pose_of(const Pose& pose) {
+  return Rigid3d(Eigen::Quaterniond(pose[3], pose[0], pose[1], pose[2]), pose.tail<3>());
+}
+
+// The view rms of a pose under the model; infinity when a corner does not project.
+double view_rms(const Model& model, const Rigid3d& sensor_from_board, const CalibrationView& view,
+                const std::vector<Eigen::Vector3d>& points) {
+  double sum = 0.0;
+  for (size_t k = 0; k < points.size(); ++k) {
+    Eigen::Vector2d px;
+    if (!model.project(sensor_from_board * points[k], &px)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    sum += (px - view.corners_px[k]).squaredNorm();
+  }
+  return std::sqrt(sum / static_cast<double>(points.size()));
+}
+
+// n ln(RSS / n) + p ln n and n ln(RSS / n) + 2p (the rms floored as calibrate()'s criterion does
+// so that noise-free fits compare by their penalties).
+ModelFit model_fit(const std::string& name, double rms_px, int corners, int parameters) {
+  ModelFit fit{name, rms_px, 2 * corners, parameters, 0.0, 0.0};
+  const double n = fit.residuals;
+  const double rms = std::max(rms_px, 1e-12);
+  const double log_likelihood_term = n * std::log(rms * rms / 2.0);
+  fit.bic = log_likelihood_term + parameters * std::log(n);
+  fit.aic = log_likelihood_term + 2.0 * parameters;
+  return fit;
+}
+
+std::string verdict_of(const ModelFit& unified, const ModelFit& physical) {
+  const double delta = unified.bic - physical.bic;
+  char text[400];
+  if (delta > 10.0) {
+    std::snprintf(text, sizeof(text),
+                  "the data support the physical (non-central) model: its BIC is %.1f lower than "
+                  "the unified model's (strong evidence above 10)",
+                  delta);
+  } else if (delta < -10.0) {
+    std::snprintf(text, sizeof(text),
+                  "the data do not support the physical model: the unified (central) model "
+                  "explains them as well with fewer parameters (its BIC is %.1f lower)",
+                  -delta);
+  } else {
+    std::snprintf(text, sizeof(text),
+                  "the data cannot tell the physical model from the unified one (BIC difference "
+                  "%.1f, under 10): the unified model suffices",
+                  delta);
+  }
+  return text;
+}
+
+int free_count(const std::array<bool, kParams>& fixed) {
+  int count = 0;
+  for (bool held : fixed) count += held ? 0 : 1;
+  return count;
+}
+
+void compute_std_dev(ceres::Problem* problem, Model::VecN* params, std::vector<Pose>& poses,
+                     double rms_px, int corners, PhysicalCalibrationReport* report) {
+  const int free = free_count(report->fixed);
+  report->std_dev.fill(0.0);
+  Eigen::MatrixXd covariance;
+  if (!free_intrinsics_covariance(problem, params->data(), poses, free, &covariance)) {
+    report->std_dev.fill(std::numeric_limits<double>::quiet_NaN());
+    report->covariance_message = "the Jacobian is rank-deficient (parameters not observable)";
+    return;
+  }
+  report->covariance_ok = true;
+  const int dof = 2 * corners - (free + 6 * static_cast<int>(poses.size()));
+  const double variance = dof > 0 ? rms_px * rms_px * corners / dof : NAN;
+  for (int i = 0, k = 0; i < kParams; ++i) {
+    if (report->fixed[i]) continue;
+    report->std_dev[i] = std::sqrt(std::max(0.0, covariance(k, k)) * variance);
+    ++k;
+  }
+}
+
+}  // namespace
+
+void PhysicalCalibrationOptions::fix(const std::string& name) {
+  for (int i = 0; i < kParams; ++i) {
+    if (name == names()[i]) {
+      fixed[i] = true;
+      return;
+    }
+  }
+  std::string known;
+  for (const char* n : names()) known += std::string(known.empty() ? "" : ", ") + n;
+  throw InputError("options", 0, "fix", "unknown parameter '" + name + "' (known: " + known + ")");
+}
+
+std::string PhysicalCalibrationOptions::invalid_reason() const {
+  if (auto reason = mirror.invalid_reason(); !reason.empty()) return reason;
+  if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (threads < 1) return "threads must be >= 1";
+  return "";
+}
+
+PhysicalCamera<double> initial_physical_camera(const UnifiedCamera<double>& unified,
+                                               const HyperbolicMirror& mirror) {
+  // gamma = 2 p f / sqrt(d^2 + 4 p^2) (hyperbolic_mirror.h), gamma_v = -gamma fy / fx.
+  const double scale = std::sqrt(mirror.d() * mirror.d() + 4.0 * mirror.p() * mirror.p()) /
+                       (2.0 * mirror.p());
+  Model::VecN p = Model::VecN::Zero();
+  p[kA] = mirror.a;
+  p[kB] = mirror.b;
+  p[kFx] = unified.gamma_u() * scale;
+  p[kFy] = -unified.gamma_v() * scale;
+  p[kCx] = unified.u0();
+  p[kCy] = unified.v0();
+  return Model(p, mirror.rim_radius);
+}
+
+PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
+                                             const std::vector<CalibrationView>& views,
+                                             const BoardSpec& board,
+                                             const PhysicalCalibrationOptions& options) {
+  if (const std::string reason = options.invalid_reason(); !reason.empty()) {
+    throw std::invalid_argument("physical calibration options: " + reason);
+  }
+  std::map<std::string, const CalibrationView*> by_name;
+  for (const CalibrationView& view : views) by_name[view.name] = &view;
+  const std::vector<Eigen::Vector3d> points = board.points();
+  PhysicalCalibrationReport report;
+  report.fixed = options.fixed;
+  Model::VecN params = initial_physical_camera(unified.camera, options.mirror).params();
+  std::vector<Pose> poses(unified.views.size());
+  std::vector<const CalibrationView*> used;
+  ceres::Problem problem;
+  for (size_t v = 0; v < unified.views.size(); ++v) {
+    const auto found = by_name.find(unified.views[v].name);
+    if (found == by_name.end() || found->second->corners_px.size() != points.size()) {
+      throw EstimationError("physical calibration: the view '" + unified.views[v].name +
+                            "' of the unified calibration has no corners here");
+    }
+    used.push_back(found->second);
+    const Rigid3d& start = unified.views[v].sensor_from_board;
+    poses[v] << start.rotation.coeffs(), start.translation;
+    for (size_t k = 0; k < points.size(); ++k) {
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<PhysicalCornerError, 2, kParams, 7>(
+              new PhysicalCornerError{points[k], found->second->corners_px[k],
+                                      options.mirror.rim_radius}),
+          nullptr, params.data(), poses[v].data());
+    }
+    problem.SetManifold(poses[v].data(), new PoseManifold);
+  }
+  std::vector<int> held;
+  for (int i = 0; i < kParams; ++i) {
+    if (options.fixed[i]) held.push_back(i);
+  }
+  if (held.size() == static_cast<size_t>(kParams)) {
+    problem.SetParameterBlockConstant(params.data());
+  } else if (!held.empty()) {
+    problem.SetManifold(params.data(), new ceres::SubsetManifold(kParams, held));
+  }
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_SCHUR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = 1e-15;
+  solver.parameter_tolerance = 1e-14;
+  solver.gradient_tolerance = 1e-16;
+  solver.num_threads = options.threads;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable()) {
+    throw EstimationError("physical calibration: Ceres failed: " + summary.message);
+  }
+  report.camera = Model(params, options.mirror.rim_radius);
+  if (const std::string reason = report.camera.invalid_reason(); !reason.empty()) {
+    throw EstimationError("physical calibration converged to an unusable model: " + reason);
+  }
+  report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  report.termination = summary.message;
+  const int corners = static_cast<int>(used.size() * points.size());
+  report.initial_rms_px = std::sqrt(2.0 * summary.initial_cost / corners);
+  double sum_squares = 0.0;
+  for (size_t v = 0; v < used.size(); ++v) {
+    ViewResult view{used[v]->name, pose_of(poses[v]), 0.0};
+    view.rms_px = view_rms(report.camera, view.sensor_from_board, *used[v], points);
+    sum_squares += view.rms_px * view.rms_px * static_cast<double>(points.size());
+    report.views.push_back(view);
+  }
+  report.rms_px = std::sqrt(sum_squares / corners);
+  compute_std_dev(&problem, &params, poses, report.rms_px, corners, &report);
+  const int view_parameters = 6 * static_cast<int>(used.size());
+  int unified_free = view_parameters;
+  for (bool held_unified : unified.fixed) unified_free += held_unified ? 0 : 1;
+  report.unified = model_fit("unified", unified.rms_px, corners, unified_free);
+  report.physical =
+      model_fit("physical", report.rms_px, corners, view_parameters + free_count(options.fixed));
+  report.verdict = verdict_of(report.unified, report.physical);
+  return report;
+}
+
+}  // namespace omni3d
