@@ -121,6 +121,17 @@ TEST(PhysicalCamera, IsTheUnifiedModelAtTheSecondFocus) {
   EXPECT_LT(worst, 1e-9);
 }
 
+TEST(PhysicalCamera, RimImageIsTheSensorsBorderCircle) {
+  const CatadioptricSensor sensor = displaced_sensor();
+  const Model model = Model::from_sensor(sensor);
+  Eigen::Vector2d centre;
+  double radius = 0.0;
+  ASSERT_TRUE(model.rim_image(&centre, &radius));
+  EXPECT_NEAR(radius, sensor.rim_image_radius_px(), 1e-9);
+  // The rim's image is centred near the image of the axis: cx + fx * offset / depth and the tilt.
+  EXPECT_LT((centre - Eigen::Vector2d(514.7, 509.8)).norm(), 60.0);
+}
+
 TEST(PhysicalCamera, PointsBeyondTheRimAreNotSeen) {
   const Model model = Model::from_sensor(displaced_sensor());
   Eigen::Vector2d px;

@@ -43,6 +43,29 @@ struct PhysicalCornerError {
   }
 };
 
+// The rim's image against the border circle, in corner units (weight = corner noise / sigma).
+struct RimCircleError {
+  RimObservation observed;
+  double weight;
+  double rim_radius;
+
+  template <typename T>
+  bool operator()(const T* model, T* residuals) const {
+    const PhysicalCamera<T> camera(Eigen::Matrix<T, kParams, 1>(model), rim_radius);
+    Eigen::Matrix<T, 2, 1> centre;
+    T radius;
+    if (!camera.rim_image(&centre, &radius)) return false;
+    residuals[0] = T(weight) * (centre[0] - T(observed.centre[0]));
+    residuals[1] = T(weight) * (centre[1] - T(observed.centre[1]));
+    residuals[2] = T(weight) * (radius - T(observed.radius_px));
+    return true;
+  }
+};
+
+// The rim bounds what is seen, not the geometry: the fit projects through the whole hyperboloid
+// so that a start whose rim falls short of a corner does not stop the solver.
+constexpr double kUnboundedRim = 1e3;
+
 Rigid3d pose_of(const Pose& pose) {
   return Rigid3d(Eigen::Quaterniond(pose[3], pose[0], pose[1], pose[2]), pose.tail<3>());
 }
@@ -138,6 +161,9 @@ void PhysicalCalibrationOptions::fix(const std::string& name) {
 std::string PhysicalCalibrationOptions::invalid_reason() const {
   if (auto reason = mirror.invalid_reason(); !reason.empty()) return reason;
   if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (rim && !(rim->radius_px > 0 && rim->sigma_px > 0 && rim->centre.allFinite())) {
+    return "the rim's image needs a finite centre, a radius > 0 and sigma_px > 0";
+  }
   if (threads < 1) return "threads must be >= 1";
   return "";
 }
@@ -145,8 +171,8 @@ std::string PhysicalCalibrationOptions::invalid_reason() const {
 PhysicalCamera<double> initial_physical_camera(const UnifiedCamera<double>& unified,
                                                const HyperbolicMirror& mirror) {
   // gamma = 2 p f / sqrt(d^2 + 4 p^2) (hyperbolic_mirror.h), gamma_v = -gamma fy / fx.
-  const double scale = std::sqrt(mirror.d() * mirror.d() + 4.0 * mirror.p() * mirror.p()) /
-                       (2.0 * mirror.p());
+  const double scale =
+      std::sqrt(mirror.d() * mirror.d() + 4.0 * mirror.p() * mirror.p()) / (2.0 * mirror.p());
   Model::VecN p = Model::VecN::Zero();
   p[kA] = mirror.a;
   p[kB] = mirror.b;
@@ -186,10 +212,17 @@ PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<PhysicalCornerError, 2, kParams, 7>(
               new PhysicalCornerError{points[k], found->second->corners_px[k],
-                                      options.mirror.rim_radius}),
+                                      kUnboundedRim * options.mirror.rim_radius}),
           nullptr, params.data(), poses[v].data());
     }
     problem.SetManifold(poses[v].data(), new PoseManifold);
+  }
+  if (options.rim) {
+    const double corner_sigma = std::max(unified.rms_px / std::sqrt(2.0), 1e-6);
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<RimCircleError, 3, kParams>(new RimCircleError{
+            *options.rim, corner_sigma / options.rim->sigma_px, options.mirror.rim_radius}),
+        nullptr, params.data());
   }
   std::vector<int> held;
   for (int i = 0; i < kParams; ++i) {
@@ -224,7 +257,8 @@ PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
   double sum_squares = 0.0;
   for (size_t v = 0; v < used.size(); ++v) {
     ViewResult view{used[v]->name, pose_of(poses[v]), 0.0};
-    view.rms_px = view_rms(report.camera, view.sensor_from_board, *used[v], points);
+    view.rms_px = view_rms(Model(params, kUnboundedRim * options.mirror.rim_radius),
+                           view.sensor_from_board, *used[v], points);
     sum_squares += view.rms_px * view.rms_px * static_cast<double>(points.size());
     report.views.push_back(view);
   }

@@ -21,7 +21,8 @@ std::string PhysicalCalibrationReport::full() const {
   char line[160];
   for (int i = 0; i < kParams; ++i) {
     std::snprintf(line, sizeof(line), "  %-9s %.10g", names()[i], camera.params()[i]);
-    out << line << (fixed[i] ? std::string("  (held)") : "  std " + std::to_string(std_dev[i])) << "\n";
+    out << line << (fixed[i] ? std::string("  (held)") : "  std " + std::to_string(std_dev[i]))
+        << "\n";
   }
   if (!covariance_ok) out << "  std: " << covariance_message << "\n";
   for (const ModelFit* fit : {&unified, &physical}) {

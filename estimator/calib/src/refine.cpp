@@ -11,11 +11,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "intrinsics_covariance.h"
 #include "omni3d/board/board_pose.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/io/error.h"
-#include "intrinsics_covariance.h"
 
 namespace omni3d {
 namespace {

@@ -6,8 +6,8 @@ namespace omni3d::physical {
 
 const std::array<const char*, kParams>& names() {
   static const std::array<const char*, kParams> kNames = {
-      "a",        "b",        "fx",       "fy",     "cx",     "cy",     "k1",    "k2",
-      "skew",     "offset_x", "offset_y", "offset_z", "tilt_x", "tilt_y", "tilt_z"};
+      "a",    "b",        "fx",       "fy",       "cx",     "cy",     "k1",    "k2",
+      "skew", "offset_x", "offset_y", "offset_z", "tilt_x", "tilt_y", "tilt_z"};
   return kNames;
 }
 
@@ -48,8 +48,7 @@ bool solve_reflection_point(const Eigen::Vector3d& centre, const Eigen::Vector3d
   if (!centre.allFinite() || !point.allFinite() || !(point.norm() > 0.0)) return false;
   // The central solution: the mirror point on the ray from F toward the point (any radius: the
   // rim is checked at the solution).
-  const CatadioptricSensor unbounded(HyperbolicMirror{a, b, 1e3 * rim}, PinholeCamera{},
-                                     Rigid3d());
+  const CatadioptricSensor unbounded(HyperbolicMirror{a, b, 1e3 * rim}, PinholeCamera{}, Rigid3d());
   const std::optional<MirrorHit> central =
       unbounded.intersect(Eigen::Vector3d::Zero(), point.normalized());
   if (!central) return false;

@@ -18,6 +18,7 @@
 //   PhysicalCalibrationReport physical = calibrate_physical(unified_report, views, board, options);
 //   std::cout << physical.full();   // parameters with std, both criteria, the verdict in words
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,23 @@ inline std::array<bool, physical::kParams> default_fixed_physical() {
   return fixed;
 }
 
+// The rim's image (the border circle, image/mirror_circle.h): its centre and radius in pixels
+// and their standard deviation. Board views alone hardly tell the mirror's scale (a, b and the
+// camera's distance scaled together about F leave a central sensor's image unchanged, and a
+// displaced camera's changes only by the parallax of a few centimetres at the boards' distance)
+// nor the camera's offset across the axis from its tilt; the rim, of known radius and seen
+// directly, fixes the camera's distance to it and its centre's image.
+struct RimObservation {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius_px = 0.0;
+  double sigma_px = 0.1;
+};
+
 struct PhysicalCalibrationOptions {
   HyperbolicMirror mirror;  // the nominal a, b (the start) and the rim radius (held)
+  // The border circle, weighted against the corners by their noise (the unified fit's rms per
+  // axis) over sigma_px. Without it the fit rests on the corners alone.
+  std::optional<RimObservation> rim;
   std::array<bool, physical::kParams> fixed = default_fixed_physical();
   int max_iterations = 200;
   int threads = 1;  // Ceres threads (results do not depend on it)

@@ -36,6 +36,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/model/rigid3.h"
@@ -151,6 +152,10 @@ class PhysicalCamera {
   // The reflected ray of a pixel: origin on the mirror, unit direction (the renderer's
   // CatadioptricSensor::pixel_to_reflected_ray). nullopt when the pixel does not see the mirror.
   std::optional<MirrorHit> lift(const Eigen::Vector2d& pixel) const;
+  // The image of the rim seen directly by the camera (the border circle of paper Fig 3): the mean
+  // of `samples` projected rim points and their mean distance from it (the definition of
+  // CatadioptricSensor::rim_image_radius_px). False when the rim is behind the camera.
+  bool rim_image(Vec2* centre, Scalar* radius, int samples = 64) const;
 
   template <typename S2>
   PhysicalCamera<S2> cast() const {
@@ -210,8 +215,8 @@ bool PhysicalCamera<Scalar>::project(const Vec3& point, Vec2* pixel) const {
   }
   Eigen::Vector2d xy;
   Eigen::Matrix2d jacobian;
-  if (!solve_reflection_point(centre_d, point_d, value_of(params_[kA]), value_of(params_[kB]),
-                              rim_, &xy, &jacobian)) {
+  if (!solve_reflection_point(centre_d, point_d, value_of(params_[kA]), value_of(params_[kB]), rim_,
+                              &xy, &jacobian)) {
     return false;
   }
   // One Newton step in Scalar from the converged point: its value moves by rounding only, its
@@ -227,6 +232,32 @@ bool PhysicalCamera<Scalar>::project(const Vec3& point, Vec2* pixel) const {
   if (!(value_of(in_camera.z()) > 1e-12)) return false;
   *pixel = pinhole(in_camera);
   return std::isfinite(value_of((*pixel)[0])) && std::isfinite(value_of((*pixel)[1]));
+}
+
+template <typename Scalar>
+bool PhysicalCamera<Scalar>::rim_image(Vec2* centre, Scalar* radius, int samples) const {
+  using std::sqrt;
+  using namespace physical;
+  const Rigid3<Scalar> sensor_from_cam = sensor_from_camera();
+  const Scalar rim(rim_);
+  Scalar zx, zy;
+  const Scalar z = surface_z(params_[kA], params_[kB], rim, Scalar(0), &zx, &zy);
+  std::vector<Vec2> pixels;
+  Vec2 sum = Vec2::Zero();
+  for (int i = 0; i < samples; ++i) {
+    const double phi = 2.0 * M_PI * i / samples;
+    const Vec3 point(rim * Scalar(std::cos(phi)), rim * Scalar(std::sin(phi)), z);
+    const Vec3 in_camera =
+        sensor_from_cam.rotation.conjugate() * (point - sensor_from_cam.translation);
+    if (!(value_of(in_camera.z()) > 1e-12)) return false;
+    pixels.push_back(pinhole(in_camera));
+    sum += pixels.back();
+  }
+  *centre = sum / Scalar(samples);
+  Scalar total(0);
+  for (const Vec2& px : pixels) total += sqrt((px - *centre).squaredNorm());
+  *radius = total / Scalar(samples);
+  return true;
 }
 
 template <typename Scalar>
