@@ -16,6 +16,7 @@ add_executable(omni3d
   cmd_capture.cpp
   capture_flags.cpp
   calibrate_live.cpp
+  calibrate_physical.cpp
   cmd_eval.cpp
   eval_report.cpp
 )

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "calibrate_live.h"
+#include "calibrate_physical.h"
 #include "capture_flags.h"
 #include "commands.h"
 #include "flag_checks.h"
@@ -61,6 +62,7 @@ struct CalibrateArgs {
   StreamFlags stream;
   std::string views_out;
   std::string report;
+  PhysicalFlags physical;
 };
 
 std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
@@ -230,6 +232,9 @@ void run_live(CalibrateArgs args) {
 
 void run(const CalibrateArgs& args) {
   check_outputs(args);
+  check_physical_flags(
+      args.physical, args.no_mirror,
+      !args.report.empty() || !args.opencv_out.empty() || !args.kalibr_out.empty());
   const std::optional<Eigen::Vector2d> principal_point =
       args.principal_point.empty()
           ? std::nullopt
@@ -256,6 +261,8 @@ void run(const CalibrateArgs& args) {
   options.huber_px = args.huber_px;
   options.threads = std::max(1, args.threads);
   options.init.mirror_reflection = !args.no_mirror;
+  // The physical model is compared with the unified one on the same views.
+  if (args.physical.physical()) options.outlier_factor = 0.0;
 
   const CornersFile corners = load_corners(args, board);
   if (corners.views.empty()) {
@@ -269,6 +276,11 @@ void run(const CalibrateArgs& args) {
 
   CalibrationReport report = calibrate(corners.views, board, options);
   report.rejected.insert(report.rejected.begin(), corners.rejected.begin(), corners.rejected.end());
+  if (args.physical.physical()) {
+    std::cout << "unified model: " << report.brief() << "\n";
+    return run_physical_calibration(args.physical, report, corners, board, args.out,
+                                    options.threads, args.verbose);
+  }
   write_calibration_yaml(args.out, report, corners.image_width, corners.image_height);
   const CameraFile file{report.camera, corners.image_width, corners.image_height};
   if (!args.opencv_out.empty()) write_omnidir_file(args.opencv_out, file);
@@ -352,6 +364,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
   cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   add_live_flags(cmd, *args);
+  add_physical_flags(cmd, &args->physical);
   cmd->callback([args] {
     if (args->live || args->realtime) return run_live(*args);
     const LiveCalibrationOptions& o = args->live_options;

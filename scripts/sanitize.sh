@@ -36,5 +36,8 @@ SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyC
 SLOW+='|^CliWideAngle[.]'
 SLOW+='|^cli_slam_map[.]|^CliSlamMap[.]'
 SLOW+='|^install[.]runs_from_prefix$'
+# The physical model's noise-free calibration with a and b free (3.5 s in Release: the
+# solver creeps along the mirror-scale valley) and five refused command lines (4 s).
+SLOW+='|^PhysicalCalibration[.]NoiseFree|^CliPhysical[.]BadFlags'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'

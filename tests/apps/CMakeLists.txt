@@ -44,6 +44,8 @@ add_dependencies(kill_tests v4l2_emu)
 omni3d_cli_test(cli_inputs_tests cli_inputs_test.cpp)
 # omni3d eval (issue 24) on trajectories written by the test.
 omni3d_cli_test(cli_eval_tests cli_eval_test.cpp NO_INPUTS nlohmann_json::nlohmann_json)
+# Issue 25: calibrate --model physical on corners projected through the exact reflection.
+omni3d_cli_test(cli_physical_tests cli_physical_test.cpp NO_INPUTS omni3d_calib omni3d_board omni3d_io)
 # Progress lines on a terminal and their absence elsewhere (issue 24).
 omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)
 # Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
