@@ -73,8 +73,10 @@ void check_physical_flags(const PhysicalFlags& flags, bool no_mirror, bool unifi
                     "the unified model's outputs: not with --model physical");
   }
   if (flags.mirror.size() != 3) {
-    throw FlagError("--mirror", "--model physical needs the mirror's a,b,rim_radius (3 numbers, "
-                                "metres), got " + std::to_string(flags.mirror.size()));
+    throw FlagError("--mirror",
+                    "--model physical needs the mirror's a,b,rim_radius (3 numbers, "
+                    "metres), got " +
+                        std::to_string(flags.mirror.size()));
   }
   if (!flags.rim_circle.empty() && (flags.rim_circle.size() != 3 || !(flags.rim_circle[2] > 0))) {
     throw FlagError("--rim-circle", "expected u,v,radius with a radius > 0 (pixels)");
@@ -105,8 +107,8 @@ void run_physical_calibration(const PhysicalFlags& flags, const CalibrationRepor
   options.rim = rim_observation(flags, unified);
   const PhysicalCalibrationReport report =
       calibrate_physical(unified, corners.views, board, options);
-  write_file_atomic(out, physical_calibration_yaml(report, corners.image_width,
-                                                   corners.image_height));
+  write_file_atomic(out,
+                    physical_calibration_yaml(report, corners.image_width, corners.image_height));
   std::cout << (verbose ? report.full() : report.brief() + "\n");
   if (!report.covariance_ok) std::cerr << "warning: " << report.covariance_message << "\n";
   std::cout << "wrote " << out << "\n";

@@ -11,6 +11,8 @@ omni3d_library(omni3d_runner
     src/stages/registry.cpp
     src/stages/echo.cpp
     src/stages/mirror_fidelity.cpp
+    src/stages/mirror_grid.cpp
+    src/stages/physical_calibration.cpp
     src/stages/stereo_scene.cpp
     src/stages/stereo_relative_pose.cpp
     src/stages/stereo_relative_pose_images.cpp

@@ -78,7 +78,8 @@ class CliPhysical : public ::testing::Test {
     EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "p.yaml"));
   }
-  const std::string kCalibrate = "calibrate --corners c.yaml --board 8x6 --square 0.04 --out p.yaml";
+  const std::string kCalibrate =
+      "calibrate --corners c.yaml --board 8x6 --square 0.04 --out p.yaml";
   fs::path dir_;
   std::string rim_;
 };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "omni3d/io/error.h"
 #include "omni3d/reports/paper_values.h"
 
 namespace omni3d::stages {
@@ -21,6 +22,19 @@ bool fully_visible(const CatadioptricSensor& sensor, const Rigid3d& sensor_from_
     }
   }
   return true;
+}
+
+std::vector<Rigid3d> draw_board_poses(const CatadioptricSensor& sensor, const BoardSpec& board,
+                                      int count, const PoseSampling& sampling, std::uint64_t seed,
+                                      const std::string& stage) {
+  std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
+  std::vector<Rigid3d> poses;
+  for (int attempts = 0; static_cast<int>(poses.size()) < count; ++attempts) {
+    if (attempts > 1000 * count) throw EstimationError(stage + ": cannot place the boards");
+    const Rigid3d sensor_from_board = sample_sensor_from_board(rng, board, sampling);
+    if (fully_visible(sensor, sensor_from_board, board, 0.8)) poses.push_back(sensor_from_board);
+  }
+  return poses;
 }
 
 Stats stats(const std::vector<double>& values) {

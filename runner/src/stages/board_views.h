@@ -7,6 +7,7 @@
 //   const PoseSampling sampling = read_sampling(params);
 //   const Rigid3d sensor_from_board = sample_sensor_from_board(rng, board, sampling);
 //   if (fully_visible(sensor, sensor_from_board, board, 0.8)) ...
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -29,6 +30,12 @@ using omni3d::sample_sensor_from_board;
 // (directions with z above body_zs).
 bool fully_visible(const CatadioptricSensor& sensor, const Rigid3d& sensor_from_board,
                    const BoardSpec& board, double body_zs);
+
+// `count` views of `board` fully seen by `sensor` (fully_visible with body_zs 0.8), the board
+// poses drawn from `seed`; EstimationError (naming `stage`) when they cannot be placed.
+std::vector<Rigid3d> draw_board_poses(const CatadioptricSensor& sensor, const BoardSpec& board,
+                                      int count, const PoseSampling& sampling, std::uint64_t seed,
+                                      const std::string& stage);
 
 struct Stats {
   double mean = 0, std = 0, max = 0;

@@ -30,24 +30,6 @@ namespace {
 
 using nlohmann::json;
 
-// `count` views of `board` fully seen by `sensor`, the board poses drawn from `seed`.
-std::vector<Rigid3d> draw_board_poses(const CatadioptricSensor& sensor, const BoardSpec& board,
-                                      int count, const stages::PoseSampling& sampling,
-                                      std::uint64_t seed) {
-  std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
-  std::vector<Rigid3d> poses;
-  for (int attempts = 0; static_cast<int>(poses.size()) < count; ++attempts) {
-    if (attempts > 1000 * count) {
-      throw EstimationError("calibration_projections: cannot place the boards");
-    }
-    const Rigid3d sensor_from_board = stages::sample_sensor_from_board(rng, board, sampling);
-    if (stages::fully_visible(sensor, sensor_from_board, board, 0.8)) {
-      poses.push_back(sensor_from_board);
-    }
-  }
-  return poses;
-}
-
 }  // namespace
 
 json run_calibration_projections_stage(const ConfigNode& params, StageContext& ctx) {
@@ -61,7 +43,8 @@ json run_calibration_projections_stage(const ConfigNode& params, StageContext& c
   const int table1_points = params.get_or<int>("table1_points", paper::kTable1NumPoints);
   ctx.params_read();
 
-  const std::vector<Rigid3d> poses = draw_board_poses(sensor, board, views, sampling, ctx.seed);
+  const std::vector<Rigid3d> poses =
+      stages::draw_board_poses(sensor, board, views, sampling, ctx.seed, "calibration_projections");
   std::mt19937_64 noise_rng(ctx.seed + 1);
   std::vector<CalibrationView> observed;
   for (size_t v = 0; v < poses.size(); ++v) {

@@ -10,6 +10,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"echo", run_echo_stage},
       {"compare_renderers", run_compare_renderers_stage},
       {"mirror_fidelity", run_mirror_fidelity_stage},
+      {"physical_calibration", run_physical_calibration_stage},
       {"rail_displacement", run_rail_displacement_stage},
       {"rail_displacement_images", run_rail_displacement_images_stage},
       {"render", run_render_stage},
