@@ -2,6 +2,7 @@
 // left behind, and the same scenario gives the same bytes.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <cmath>
 #include <cstdlib>
@@ -241,6 +242,36 @@ TEST_F(RunnerTest, NegativeNoiseIsRefusedBeforeAnyStageRuns) {
   const Scenario s = load_scenario(write("noise.yaml", text));
   expect_run_error(s, 0, "stages[1].params.noise_px", "must be in [0, 100], got -1");
   expect_no_output("table3_relpose");
+}
+
+// Issue 25's stage: its placements and keys are checked before any stage runs, naming file, line
+// and key.
+TEST_F(RunnerTest, PhysicalCalibrationParamsAreCheckedBeforeAnyStageRuns) {
+  const std::string good = read_text_file(fs::path(OMNI3D_SOURCE_DIR) /
+                                          "scenarios/model/physical_calibration_small.yaml");
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return text;
+  };
+  const auto line_of = [&](const std::string& text, const std::string& part) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find(part), '\n'));
+  };
+  const std::string far = with("offset_mm: [3, 0, 0]", "offset_mm: [30, 0, 0]");
+  expect_run_error(load_scenario(write("far.yaml", far)), line_of(far, "[30, 0, 0]"),
+                   "stages[0].params.placements[2].offset_mm", "each must be in [-10, 10]");
+  const std::string twice = with("name: across_3mm,", "name: nominal,");
+  expect_run_error(load_scenario(write("twice.yaml", twice)), 0,
+                   "stages[0].params.placements[2].name", "listed twice");
+  expect_run_error(load_scenario(write("tilt.yaml", with("tilt_deg: [0.5, 0]", "tilt_deg: [0.5]"))),
+                   0, "stages[0].params.placements[1].tilt_deg");
+  expect_run_error(load_scenario(write("sigma.yaml", with("rim_sigma_px: 0.1", "rim_sigma_px: 0"))),
+                   0, "stages[0].params.rim_sigma_px", "must be in (0, 100]");
+  expect_run_error(load_scenario(write("typo.yaml", with("views: 24", "view: 24"))), 0,
+                   "stages[0].params.views");
+  expect_no_output("physical_calibration_small");
 }
 
 TEST_F(RunnerTest, ThreadsAboveTheLimitAreRefusedBeforeStaging) {

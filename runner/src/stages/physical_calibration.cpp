@@ -199,11 +199,10 @@ double noise_floor_px(const Setup& setup, const std::vector<Rigid3d>& poses, std
                                    CatadioptricSensor::nominal_placement(setup.mirror));
   std::mt19937_64 rng(seed + 1);
   const CalibrationReport unified = calibrate_unified(setup, observe(central, setup, poses, rng));
-  const json error = grid_error(stages::exact_map(central, setup.grid_points),
-                                est_from_true(unified.views, poses, setup.board),
-                                [&](const Eigen::Vector3d& p, Eigen::Vector2d* px) {
-                                  return unified.camera.project(p, px);
-                                });
+  const json error = grid_error(
+      stages::exact_map(central, setup.grid_points),
+      est_from_true(unified.views, poses, setup.board),
+      [&](const Eigen::Vector3d& p, Eigen::Vector2d* px) { return unified.camera.project(p, px); });
   return error["rms_px"].get<double>();
 }
 
@@ -225,10 +224,10 @@ json placement_metrics(const Setup& setup, const Placement& placement, std::uint
   const auto physical_project = [&](const Eigen::Vector3d& p, Eigen::Vector2d* px) {
     return unbounded.project(p, px);
   };
-  json unified_error = grid_error(grid, est_from_true(unified.views, poses, setup.board),
-                                  unified_project);
-  json physical_error = grid_error(grid, est_from_true(physical.views, poses, setup.board),
-                                   physical_project);
+  json unified_error =
+      grid_error(grid, est_from_true(unified.views, poses, setup.board), unified_project);
+  json physical_error =
+      grid_error(grid, est_from_true(physical.views, poses, setup.board), physical_project);
   physical_error["mirror_frame"] = grid_error(grid, Rigid3d(), physical_project);
   const double floor = noise_floor_px(setup, poses, seed);
   unified_error["over_floor"] = unified_error["rms_px"].get<double>() / floor;
@@ -305,12 +304,13 @@ json run_physical_calibration_stage(const ConfigNode& params, StageContext& ctx)
       "each calibrated model (frames aligned on the board corners); floor: the unified model at F' "
       "calibrated from the same boards and noise. delta BIC > 10: the data "
       "support the physical model.";
-  json table = {{"title", "Unified and physical calibration against the exact reflection"},
-                {"columns",
-                 {"camera placement", "floor rms px", "unified rms px", "unified max px", "physical rms px",
-                  "physical max px", "offset error mm", "tilt error deg", "delta BIC"}},
-                {"rows", rows},
-                {"note", note}};
+  json table = {
+      {"title", "Unified and physical calibration against the exact reflection"},
+      {"columns",
+       {"camera placement", "floor rms px", "unified rms px", "unified max px", "physical rms px",
+        "physical max px", "offset error mm", "tilt error deg", "delta BIC"}},
+      {"rows", rows},
+      {"note", note}};
   return {{"metrics", metrics}, {"tables", json::array({table})}};
 }
 
