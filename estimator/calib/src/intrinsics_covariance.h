@@ -1,12 +1,19 @@
 #pragma once
 // Shared by the unified (refine.cpp) and the physical (physical_calibration.cpp) refinements:
-// the covariance of a calibration's free intrinsics with the board poses eliminated.
+// their solver and the covariance of a calibration's free intrinsics with the board poses
+// eliminated.
 #include <ceres/ceres.h>
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "omni3d/calib/calibration.h"
+
 namespace omni3d {
+
+// Levenberg-Marquardt with the poses eliminated (DENSE_SCHUR), the options' iterations, tolerances
+// and threads, silent.
+ceres::Solver::Options calibration_solver_options(const CalibrationOptions& options);
 
 // Covariance of the free intrinsics for unit-variance residuals; false when the data do not
 // determine them (the normal matrix, scaled to unit diagonal, has a condition number above

@@ -144,6 +144,79 @@ void compute_std_dev(ceres::Problem* problem, Model::VecN* params, std::vector<P
   }
 }
 
+// The views of the unified calibration (matched by name), their corners' residuals on the model
+// block and one pose block per view, the rim's image on the model block, the held parameters on
+// a SubsetManifold.
+struct PhysicalProblem {
+  Model::VecN params;
+  std::vector<Pose> poses;
+  std::vector<const CalibrationView*> used;
+  ceres::Problem problem;
+
+  PhysicalProblem(const CalibrationReport& unified, const std::vector<CalibrationView>& views,
+                  const std::vector<Eigen::Vector3d>& points,
+                  const PhysicalCalibrationOptions& options)
+      : params(initial_physical_camera(unified.camera, options.mirror).params()),
+        poses(unified.views.size()) {
+    std::map<std::string, const CalibrationView*> by_name;
+    for (const CalibrationView& view : views) by_name[view.name] = &view;
+    for (size_t v = 0; v < unified.views.size(); ++v) {
+      const auto found = by_name.find(unified.views[v].name);
+      if (found == by_name.end() || found->second->corners_px.size() != points.size()) {
+        throw EstimationError("physical calibration: the view '" + unified.views[v].name +
+                              "' of the unified calibration has no corners here");
+      }
+      used.push_back(found->second);
+      const Rigid3d& start = unified.views[v].sensor_from_board;
+      poses[v] << start.rotation.coeffs(), start.translation;
+      for (size_t k = 0; k < points.size(); ++k) {
+        problem.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<PhysicalCornerError, 2, kParams, 7>(
+                new PhysicalCornerError{points[k], found->second->corners_px[k],
+                                        kUnboundedRim * options.mirror.rim_radius}),
+            nullptr, params.data(), poses[v].data());
+      }
+      problem.SetManifold(poses[v].data(), new PoseManifold);
+    }
+    if (options.rim) add_rim(unified, options);
+    hold(options.fixed);
+  }
+
+  void add_rim(const CalibrationReport& unified, const PhysicalCalibrationOptions& options) {
+    const double corner_sigma = std::max(unified.rms_px / std::sqrt(2.0), 1e-6);
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<RimCircleError, 3, kParams>(new RimCircleError{
+            *options.rim, corner_sigma / options.rim->sigma_px, options.mirror.rim_radius}),
+        nullptr, params.data());
+  }
+
+  void hold(const std::array<bool, kParams>& fixed) {
+    std::vector<int> held;
+    for (int i = 0; i < kParams; ++i) {
+      if (fixed[i]) held.push_back(i);
+    }
+    if (held.size() == static_cast<size_t>(kParams)) {
+      problem.SetParameterBlockConstant(params.data());
+    } else if (!held.empty()) {
+      problem.SetManifold(params.data(), new ceres::SubsetManifold(kParams, held));
+    }
+  }
+};
+
+// Each view's pose and rms, and the rms over every corner.
+void set_views(const PhysicalProblem& fit, const std::vector<Eigen::Vector3d>& points,
+               double rim_radius, PhysicalCalibrationReport* report) {
+  double sum_squares = 0.0;
+  for (size_t v = 0; v < fit.used.size(); ++v) {
+    ViewResult view{fit.used[v]->name, pose_of(fit.poses[v]), 0.0};
+    view.rms_px = view_rms(Model(fit.params, kUnboundedRim * rim_radius), view.sensor_from_board,
+                           *fit.used[v], points);
+    sum_squares += view.rms_px * view.rms_px * static_cast<double>(points.size());
+    report->views.push_back(view);
+  }
+  report->rms_px = std::sqrt(sum_squares / static_cast<double>(fit.used.size() * points.size()));
+}
+
 }  // namespace
 
 void PhysicalCalibrationOptions::fix(const std::string& name) {
@@ -190,83 +263,31 @@ PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
   if (const std::string reason = options.invalid_reason(); !reason.empty()) {
     throw std::invalid_argument("physical calibration options: " + reason);
   }
-  std::map<std::string, const CalibrationView*> by_name;
-  for (const CalibrationView& view : views) by_name[view.name] = &view;
   const std::vector<Eigen::Vector3d> points = board.points();
-  PhysicalCalibrationReport report;
-  report.fixed = options.fixed;
-  Model::VecN params = initial_physical_camera(unified.camera, options.mirror).params();
-  std::vector<Pose> poses(unified.views.size());
-  std::vector<const CalibrationView*> used;
-  ceres::Problem problem;
-  for (size_t v = 0; v < unified.views.size(); ++v) {
-    const auto found = by_name.find(unified.views[v].name);
-    if (found == by_name.end() || found->second->corners_px.size() != points.size()) {
-      throw EstimationError("physical calibration: the view '" + unified.views[v].name +
-                            "' of the unified calibration has no corners here");
-    }
-    used.push_back(found->second);
-    const Rigid3d& start = unified.views[v].sensor_from_board;
-    poses[v] << start.rotation.coeffs(), start.translation;
-    for (size_t k = 0; k < points.size(); ++k) {
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<PhysicalCornerError, 2, kParams, 7>(
-              new PhysicalCornerError{points[k], found->second->corners_px[k],
-                                      kUnboundedRim * options.mirror.rim_radius}),
-          nullptr, params.data(), poses[v].data());
-    }
-    problem.SetManifold(poses[v].data(), new PoseManifold);
-  }
-  if (options.rim) {
-    const double corner_sigma = std::max(unified.rms_px / std::sqrt(2.0), 1e-6);
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<RimCircleError, 3, kParams>(new RimCircleError{
-            *options.rim, corner_sigma / options.rim->sigma_px, options.mirror.rim_radius}),
-        nullptr, params.data());
-  }
-  std::vector<int> held;
-  for (int i = 0; i < kParams; ++i) {
-    if (options.fixed[i]) held.push_back(i);
-  }
-  if (held.size() == static_cast<size_t>(kParams)) {
-    problem.SetParameterBlockConstant(params.data());
-  } else if (!held.empty()) {
-    problem.SetManifold(params.data(), new ceres::SubsetManifold(kParams, held));
-  }
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = 1e-15;
-  solver.parameter_tolerance = 1e-14;
-  solver.gradient_tolerance = 1e-16;
-  solver.num_threads = options.threads;
-  solver.logging_type = ceres::SILENT;
+  PhysicalProblem fit(unified, views, points, options);
+  CalibrationOptions solve_options;
+  solve_options.max_iterations = options.max_iterations;
+  solve_options.threads = options.threads;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
+  ceres::Solve(calibration_solver_options(solve_options), &fit.problem, &summary);
   if (!summary.IsSolutionUsable()) {
     throw EstimationError("physical calibration: Ceres failed: " + summary.message);
   }
-  report.camera = Model(params, options.mirror.rim_radius);
+  PhysicalCalibrationReport report;
+  report.fixed = options.fixed;
+  report.camera = Model(fit.params, options.mirror.rim_radius);
   if (const std::string reason = report.camera.invalid_reason(); !reason.empty()) {
     throw EstimationError("physical calibration converged to an unusable model: " + reason);
   }
   report.iterations = static_cast<int>(summary.iterations.size()) - 1;
   report.termination = summary.message;
-  const int corners = static_cast<int>(used.size() * points.size());
+  const int corners = static_cast<int>(fit.used.size() * points.size());
   report.initial_rms_px = std::sqrt(2.0 * summary.initial_cost / corners);
-  double sum_squares = 0.0;
-  for (size_t v = 0; v < used.size(); ++v) {
-    ViewResult view{used[v]->name, pose_of(poses[v]), 0.0};
-    view.rms_px = view_rms(Model(params, kUnboundedRim * options.mirror.rim_radius),
-                           view.sensor_from_board, *used[v], points);
-    sum_squares += view.rms_px * view.rms_px * static_cast<double>(points.size());
-    report.views.push_back(view);
-  }
-  report.rms_px = std::sqrt(sum_squares / corners);
-  compute_std_dev(&problem, &params, poses, report.rms_px, corners, &report);
-  const int view_parameters = 6 * static_cast<int>(used.size());
+  set_views(fit, points, options.mirror.rim_radius, &report);
+  compute_std_dev(&fit.problem, &fit.params, fit.poses, report.rms_px, corners, &report);
+  const int view_parameters = 6 * static_cast<int>(fit.used.size());
   int unified_free = view_parameters;
-  for (bool held_unified : unified.fixed) unified_free += held_unified ? 0 : 1;
+  for (bool held : unified.fixed) unified_free += held ? 0 : 1;
   report.unified = model_fit("unified", unified.rms_px, corners, unified_free);
   report.physical =
       model_fit("physical", report.rms_px, corners, view_parameters + free_count(options.fixed));

@@ -38,20 +38,6 @@ std::vector<int> fixed_indices(const std::array<bool, 11>& fixed) {
   return indices;
 }
 
-ceres::Solver::Options solver_options(const CalibrationOptions& options) {
-  ceres::Solver::Options solver;
-  solver.minimizer_type = ceres::TRUST_REGION;
-  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;  // poses eliminated, intrinsics kept
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.parameter_tolerance = options.parameter_tolerance;
-  solver.gradient_tolerance = 1e-16;
-  solver.num_threads = options.threads;
-  solver.logging_type = ceres::SILENT;
-  return solver;
-}
-
 // Correlation of the free intrinsics from their covariance; a warning per pair above
 // kCorrelationWarning (the data hardly tell them apart: their errors trade along a valley).
 void set_correlations(const Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& cov,
@@ -143,6 +129,20 @@ bool free_intrinsics_covariance(ceres::Problem* problem, double* intrinsics,
   *covariance = scale.asDiagonal() * eigen.eigenvectors() * values.cwiseInverse().asDiagonal() *
                 eigen.eigenvectors().transpose() * scale.asDiagonal();
   return true;
+}
+
+ceres::Solver::Options calibration_solver_options(const CalibrationOptions& options) {
+  ceres::Solver::Options solver;
+  solver.minimizer_type = ceres::TRUST_REGION;
+  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver.linear_solver_type = ceres::DENSE_SCHUR;  // poses eliminated, intrinsics kept
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.parameter_tolerance = options.parameter_tolerance;
+  solver.gradient_tolerance = 1e-16;
+  solver.num_threads = options.threads;
+  solver.logging_type = ceres::SILENT;
+  return solver;
 }
 
 namespace {
@@ -246,7 +246,7 @@ CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
   CalibrationReport report;
   ceres::Solver::Summary summary;
   const auto start = std::chrono::steady_clock::now();
-  ceres::Solve(solver_options(options), &problem, &summary);
+  ceres::Solve(calibration_solver_options(options), &problem, &summary);
   report.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!summary.IsSolutionUsable()) {
