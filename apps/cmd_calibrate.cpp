@@ -173,6 +173,13 @@ void write_report(const CalibrateArgs& args, const CalibrationReport& report,
 
 void run(const CalibrateArgs& args);
 
+// --model physical and its flags, before any work (the unified model's outputs are refused).
+void check_model_flags(const CalibrateArgs& args) {
+  check_physical_flags(
+      args.physical, args.no_mirror,
+      !args.report.empty() || !args.opencv_out.empty() || !args.kalibr_out.empty());
+}
+
 void check_live_flags(const CalibrateArgs& args) {
   if (args.live && args.live_options.capture.low_device.empty()) {
     throw FlagError("--live", "needs --device DEV");
@@ -202,6 +209,7 @@ std::unique_ptr<FrameSource> open_live_source(CalibrateArgs& args) {
 void run_live(CalibrateArgs args) {
   check_live_flags(args);
   check_outputs(args);
+  check_model_flags(args);
   const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
   if (const std::string why = undetectable_board_reason(board); !why.empty()) {
     throw FlagError("--board", why);
@@ -232,9 +240,7 @@ void run_live(CalibrateArgs args) {
 
 void run(const CalibrateArgs& args) {
   check_outputs(args);
-  check_physical_flags(
-      args.physical, args.no_mirror,
-      !args.report.empty() || !args.opencv_out.empty() || !args.kalibr_out.empty());
+  check_model_flags(args);
   const std::optional<Eigen::Vector2d> principal_point =
       args.principal_point.empty()
           ? std::nullopt
