@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "intrinsics_covariance.h"
 #include "omni3d/board/board_pose.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/costs/reprojection_cost.h"
@@ -35,20 +36,6 @@ std::vector<int> fixed_indices(const std::array<bool, 11>& fixed) {
     if (fixed[i]) indices.push_back(i);
   }
   return indices;
-}
-
-ceres::Solver::Options solver_options(const CalibrationOptions& options) {
-  ceres::Solver::Options solver;
-  solver.minimizer_type = ceres::TRUST_REGION;
-  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;  // poses eliminated, intrinsics kept
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.parameter_tolerance = options.parameter_tolerance;
-  solver.gradient_tolerance = 1e-16;
-  solver.num_threads = options.threads;
-  solver.logging_type = ceres::SILENT;
-  return solver;
 }
 
 // Correlation of the free intrinsics from their covariance; a warning per pair above
@@ -117,9 +104,8 @@ Eigen::MatrixXd reduced_normal_matrix(const ceres::CRSMatrix& jacobian, int free
   return reduced;
 }
 
-// Covariance of the free intrinsics for unit-variance residuals; false when the data do not
-// determine them (the normal matrix, scaled to unit diagonal, has a condition number above
-// 1e14: Ceres' rank tolerance for its dense covariance).
+}  // namespace
+
 bool free_intrinsics_covariance(ceres::Problem* problem, double* intrinsics,
                                 std::vector<Pose>& poses, int free_intrinsics,
                                 Eigen::MatrixXd* covariance) {
@@ -144,6 +130,22 @@ bool free_intrinsics_covariance(ceres::Problem* problem, double* intrinsics,
                 eigen.eigenvectors().transpose() * scale.asDiagonal();
   return true;
 }
+
+ceres::Solver::Options calibration_solver_options(const CalibrationOptions& options) {
+  ceres::Solver::Options solver;
+  solver.minimizer_type = ceres::TRUST_REGION;
+  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver.linear_solver_type = ceres::DENSE_SCHUR;  // poses eliminated, intrinsics kept
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.parameter_tolerance = options.parameter_tolerance;
+  solver.gradient_tolerance = 1e-16;
+  solver.num_threads = options.threads;
+  solver.logging_type = ceres::SILENT;
+  return solver;
+}
+
+namespace {
 
 // Standard deviations of the intrinsics: the covariance above scaled by the residual variance
 // estimate  sum r^2 / (residuals - free parameters).
@@ -244,7 +246,7 @@ CalibrationReport refine_calibration(const UnifiedCamera<double>& initial,
   CalibrationReport report;
   ceres::Solver::Summary summary;
   const auto start = std::chrono::steady_clock::now();
-  ceres::Solve(solver_options(options), &problem, &summary);
+  ceres::Solve(calibration_solver_options(options), &problem, &summary);
   report.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!summary.IsSolutionUsable()) {
