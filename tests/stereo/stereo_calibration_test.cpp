@@ -95,6 +95,7 @@ TEST(StereoCalibration, RefinesIntrinsicsToo) {
   high_start.params()[UnifiedCamera<double>::kU0] -= 2.0;
   StereoCalibrationOptions options;
   options.refine_intrinsics = true;
+  options.select_tangential = false;  // the skew held at its start (the selection: below)
   const StereoCalibrationReport r = calibrate_stereo(low_start, high_start, views, options);
   ASSERT_TRUE(r.covariance_ok) << r.covariance_message;
   const int gu = UnifiedCamera<double>::kGammaU, u0 = UnifiedCamera<double>::kU0;
@@ -120,6 +121,7 @@ TEST(StereoCalibration, JointRefinementHoldsWhatTheMonoCalibrationsHeld) {
   low_start.params()[C::kGammaU] += 3.0;
   StereoCalibrationOptions options;
   options.refine_intrinsics = true;
+  options.select_tangential = false;  // the masks alone (the selection: below)
   const StereoCalibrationReport held = calibrate_stereo(low_start, truth.high, views, options);
   for (int i : {C::kK1, C::kK2, C::kK5}) {
     EXPECT_EQ(held.rig.low.params()[i], 0.0) << "intrinsic " << i;
@@ -150,6 +152,64 @@ TEST(StereoCalibration, JointRefinementHoldsWhatTheMonoCalibrationsHeld) {
   options.refine_intrinsics = false;
   const StereoCalibrationReport pose_only = calibrate_stereo(low_start, truth.high, views, options);
   for (int i = 0; i < 11; ++i) EXPECT_TRUE(pose_only.low_fixed[i] && pose_only.high_fixed[i]);
+}
+
+// Issue 26: two sensors calibrated from 6 views each start the joint refinement with a skew and
+// tangential terms of their own that the truth does not have; held at those estimates (the skew)
+// or free, they trade with the principal points and the baseline. The information criterion
+// holds them at 0, which brings the baseline back within its standard deviation.
+TEST(StereoCalibration, SkewAndTangentialTermsTheDataDoNotShowAreHeldAtZero) {
+  using C = UnifiedCamera<double>;
+  UnifiedCamera<double> low = testing::distorted_test_camera(), high = high_test_camera();
+  for (UnifiedCamera<double>* c : {&low, &high}) {
+    for (int i : {C::kK3, C::kK4, C::kAlpha, C::kK5}) c->params()[i] = 0.0;
+  }
+  const StereoRig truth{low, high, table3_high_from_low()};
+  const auto views = make_views(truth, 6, 0.05, 7);
+  UnifiedCamera<double> low_start = low, high_start = high;  // as 6-view calibrations left them
+  low_start.params()[C::kAlpha] = 4e-4;
+  low_start.params()[C::kK3] = 3e-4;
+  high_start.params()[C::kAlpha] = -4e-4;
+  high_start.params()[C::kK4] = -3e-4;
+  std::array<bool, 11> calibrated{};  // what their calibrations held: k5
+  calibrated[C::kK5] = true;
+  StereoCalibrationOptions options;
+  options.refine_intrinsics = true;
+  options.low_held = options.high_held = calibrated;
+  const StereoCalibrationReport r = calibrate_stereo(low_start, high_start, views, options);
+  for (int i : {C::kK3, C::kK4, C::kAlpha}) {
+    EXPECT_EQ(r.rig.low.params()[i], 0.0) << i;
+    EXPECT_EQ(r.rig.high.params()[i], 0.0) << i;
+    EXPECT_TRUE(r.low_fixed[i] && r.high_fixed[i]) << i;
+  }
+  EXPECT_NE(r.model_note.find("held at 0"), std::string::npos) << r.model_note;
+  ASSERT_TRUE(r.covariance_ok) << r.covariance_message;
+  const double error = std::abs(r.rig.baseline_m() - 0.1);
+  EXPECT_LT(error, 3.0 * r.baseline_std_m) << r.brief();
+  // Without the selection (the skews held at their starts, the tangential terms free): worse.
+  options.select_tangential = false;
+  const StereoCalibrationReport kept = calibrate_stereo(low_start, high_start, views, options);
+  EXPECT_GT(std::abs(kept.rig.baseline_m() - 0.1), 2.0 * error) << kept.brief();
+}
+
+// Tangential terms that the corners do show are kept (as the sensors' calibrations).
+TEST(StereoCalibration, TangentialTermsTheDataShowAreKept) {
+  using C = UnifiedCamera<double>;
+  UnifiedCamera<double> low = testing::distorted_test_camera(), high = high_test_camera();
+  low.params()[C::kK3] = 3e-3;
+  high.params()[C::kK4] = -3e-3;
+  const StereoRig truth{low, high, table3_high_from_low()};
+  const auto views = make_views(truth, 6, 0.05, 8);
+  std::array<bool, 11> calibrated{};
+  calibrated[C::kK5] = true;
+  StereoCalibrationOptions options;
+  options.refine_intrinsics = true;
+  options.low_held = options.high_held = calibrated;
+  const StereoCalibrationReport r = calibrate_stereo(low, high, views, options);
+  EXPECT_NE(r.model_note.find("as the sensors' calibrations"), std::string::npos) << r.model_note;
+  EXPECT_NEAR(r.rig.low.params()[C::kK3], 3e-3, 3.0 * r.low_intrinsics_std[C::kK3]);
+  EXPECT_NEAR(r.rig.high.params()[C::kK4], -3e-3, 3.0 * r.high_intrinsics_std[C::kK4]);
+  EXPECT_EQ(r.rig.low.params()[C::kAlpha], low.params()[C::kAlpha]);  // held (fixed_intrinsics)
 }
 
 TEST(StereoCalibration, BadInputIsAClearError) {

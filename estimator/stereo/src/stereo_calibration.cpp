@@ -184,6 +184,9 @@ void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions
     throw EstimationError("stereo calibration: refinement failed: " + summary.message);
   }
   r->iterations = static_cast<int>(summary.iterations.size()) - 1;
+  const double n = summary.num_residuals_reduced;
+  r->bic = n * std::log(2.0 * summary.final_cost / n) +
+           summary.num_effective_parameters_reduced * std::log(n);
   r->rig.low = UnifiedCamera<double>(low_intr);
   r->rig.high = UnifiedCamera<double>(high_intr);
   r->rig.high_from_low = Rigid3d(rig_q, rig_t);
@@ -195,6 +198,44 @@ void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions
     set_covariance(&problem, variance, rig_q.coeffs().data(), rig_t.data(), low_intr.data(),
                    high_intr.data(), options, r);
   }
+}
+
+// `held` with the skew and the tangential terms held too, at 0 (`camera`'s are zeroed); false
+// when the sensor held its tangential terms already (a calibration file's sensor held whole).
+bool hold_skew_and_tangential(std::optional<std::array<bool, 11>>* held,
+                              UnifiedCamera<double>* camera,
+                              const std::array<bool, 11>& fixed_now) {
+  using C = UnifiedCamera<double>;
+  if (fixed_now[C::kK3] && fixed_now[C::kK4]) return false;
+  std::array<bool, 11> h = fixed_now;
+  h[C::kK3] = h[C::kK4] = h[C::kAlpha] = true;
+  *held = h;
+  Intrinsics p = camera->params();
+  p[C::kK3] = p[C::kK4] = p[C::kAlpha] = 0.0;
+  *camera = C(p);
+  return true;
+}
+
+// Step 3 with the selection of the skew and tangential terms
+// (StereoCalibrationOptions::select_tangential).
+void refine_selecting(const std::vector<StereoView>& views, const StereoCalibrationOptions& options,
+                      StereoCalibrationReport* r) {
+  const StereoCalibrationReport start = *r;
+  refine(views, options, r);
+  if (!options.refine_intrinsics || !options.select_tangential) return;
+  StereoCalibrationOptions held = options;
+  StereoCalibrationReport other = start;
+  const bool low = hold_skew_and_tangential(&held.low_held, &other.rig.low, r->low_fixed);
+  const bool high = hold_skew_and_tangential(&held.high_held, &other.rig.high, r->high_fixed);
+  if (!low && !high) return;
+  refine(views, held, &other);
+  std::ostringstream s;
+  s << "skew and tangential terms (k3, k4) "
+    << (other.bic <= r->bic ? "held at 0" : "as the sensors' calibrations")
+    << " by the information criterion (BIC " << r->bic << " as calibrated, " << other.bic
+    << " at 0)";
+  if (other.bic <= r->bic) *r = std::move(other);
+  r->model_note = s.str();
 }
 
 }  // namespace
@@ -212,6 +253,7 @@ std::string StereoCalibrationReport::brief() const {
   s << ", rms " << rms_px << " px (low " << rms_px_low << ", high " << rms_px_high << ") over "
     << num_corners << " corners, closed form eq 9 rms " << closed_form_rms_m * 1e3 << " mm, "
     << iterations << " iterations";
+  if (!model_note.empty()) s << "; " << model_note;
   if (!order_note.empty()) s << "; " << order_note;
   return s.str();
 }
@@ -270,7 +312,7 @@ StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
   report.high_fixed.fill(true);
   closed_form(low, high, views, &report);
   report.rig.high_from_low = report.closed_form_high_from_low;
-  if (options.refine) refine(views, options, &report);
+  if (options.refine) refine_selecting(views, options, &report);
   set_rms(views, &report);
   return report;
 }

@@ -52,6 +52,14 @@ struct StereoCalibrationOptions {
   // sensor's start are held (a calibration file keeps only the values; a term that was
   // estimated is never exactly 0).
   std::optional<std::array<bool, 11>> low_held, high_held;
+  // When refine_intrinsics: the joint refinement is run twice, with the skew and tangential terms
+  // (kAlpha, k3, k4) of the sensors as above (held or free) and with them held at 0, and the one
+  // with the smaller Bayesian information criterion n ln(RSS / n) + p ln n is kept (as calib's
+  // radial-term selection; a sensor that holds its tangential terms is left as it is). Issue 26:
+  // on 6 pairs of an unseen mirror, the skews (held at their estimates) and tangential terms of
+  // two 6-view calibrations traded with the principal points and left 0.197 % baseline error;
+  // held at 0, 0.015 % (docs/calibration_parameters.md).
+  bool select_tangential = true;
   double huber_px = 0.0;           // > 0: Huber loss with this scale (pixels)
   int max_iterations = 100;        // Levenberg-Marquardt iterations
   bool compute_covariance = true;  // standard deviations from ceres::Covariance
@@ -81,6 +89,10 @@ struct StereoCalibrationReport {
   std::array<double, 11> high_intrinsics_std{};
   std::vector<bool> high_order_reversed;  // per view: the 180-degree ambiguity resolved by reversal
   std::string order_note;                 // how ambiguous orders were decided (board_order.h)
+  // The joint refinement's information criterion (NaN when not refined) and, with
+  // select_tangential, which model was kept and both criteria.
+  double bic = NAN;
+  std::string model_note;
 
   std::string brief() const;
 };
