@@ -24,8 +24,10 @@
 // guessed at the mirror's border circle, else at the image centre; --no-mirror: wide-angle lenses,
 // raw images not mirrored, the image centre). Then calibrate_stereo: closed form (eqs 8-9) and
 // joint refinement with standard deviations, of the intrinsics too for a sensor calibrated here
-// (set_joint_refinement). A rig that no real rig is (implausible_stereo_calibration: pairs in the
-// wrong order) or whose high sensor is below the low one (swapped_sensors_reason: --low and
+// (set_joint_refinement; its skew and tangential terms held at 0 when the information criterion
+// says the pairs do not show them). A rig that no real rig is (implausible_stereo_calibration:
+// pairs in the wrong order) or whose high sensor is below the low one (swapped_sensors_reason:
+// --low and
 // --high swapped) is refused, exit 3, nothing written.
 #include <algorithm>
 #include <array>
@@ -141,9 +143,12 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
 }
 
 // The joint refinement of the intrinsics with the rig is the default when a sensor was calibrated
-// here (issue 26: on 6 pairs of an unseen mirror its own calibration alone left 0.18 % baseline
-// error, the joint refinement 0.017 %); a sensor read from --calib-* is then held as given, and
-// refined too only with --refine-intrinsics.
+// here, with its skew and tangential terms chosen by the information criterion
+// (StereoCalibrationOptions::select_tangential; issue 26: on 6 pairs of an unseen mirror, 0.12 %
+// baseline error with the sensors' own calibrations held, 0.197 % refined jointly with their
+// 6-view skews held and tangential terms free, 0.015 % with the selection:
+// tests/stereo/stereo_unseen.sh); a sensor read from --calib-* is then held as given, and refined
+// too only with --refine-intrinsics.
 void set_joint_refinement(bool refine_intrinsics, bool low_from_file, bool high_from_file,
                           StereoCalibrationOptions* options) {
   options->refine_intrinsics = refine_intrinsics || !low_from_file || !high_from_file;
@@ -350,7 +355,7 @@ void add_stereo_calibrate_command(CLI::App& app) {
                 "also refine the intrinsics of a sensor given by --calib-low / --calib-high in the "
                 "joint refinement (a sensor calibrated here is always refined jointly, holding "
                 "what its calibration held: k5, and k1 / k2 when left out by the information "
-                "criterion)");
+                "criterion; skew and tangential terms held at 0 when the criterion prefers it)");
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
       ->check(FiniteNonNegative);
   cmd->add_option("--out", args->out, "output RIG.yaml")->required();

@@ -39,7 +39,7 @@ struct Args {
   fs::path render, rig;
   BoardSpec board{8, 6, 0.04};
   double max_pct = -1;  // < 0: no check
-  bool omnidir = true;   // --omnidir 0: the default's check alone (ctest)
+  bool omnidir = true;  // --omnidir 0: the default's check alone (ctest)
 };
 
 Args parse(int argc, char** argv) {
@@ -106,7 +106,8 @@ double omnidir_baseline_m(const std::vector<StereoView>& views, const cv::Size& 
 // cv::omnidir on the pairs of the render, ordered by the default's rig.
 void run_omnidir(const Args& a, const StereoRig& rig, double truth) {
   const Sequence sequence = read_sequence(a.render);
-  const std::vector<fs::path> low = sequence_images(sequence, 0), high = sequence_images(sequence, 1);
+  const std::vector<fs::path> low = sequence_images(sequence, 0),
+                              high = sequence_images(sequence, 1);
   BoardPairs pairs = detect_board_pairs(low, high, a.board, std::nullopt, std::nullopt, {});
   resolve_board_orders(rig.low, rig.high, std::nullopt, &pairs.views);
   const cv::Size size(pairs.first_low.cols, pairs.first_low.rows);
@@ -115,8 +116,9 @@ void run_omnidir(const Args& a, const StereoRig& rig, double truth) {
   const double omnidir = pct(omnidir_baseline_m(pairs.views, size, 0));
   const double omnidir_no_skew =
       pct(omnidir_baseline_m(pairs.views, size, cv::omnidir::CALIB_FIX_SKEW));
-  std::printf("baseline error: cv::omnidir::stereoCalibrate %+.4f %%, with CALIB_FIX_SKEW %+.4f %%\n",
-              omnidir, omnidir_no_skew);
+  std::printf(
+      "baseline error: cv::omnidir::stereoCalibrate %+.4f %%, with CALIB_FIX_SKEW %+.4f %%\n",
+      omnidir, omnidir_no_skew);
 }
 
 int run(const Args& a) {

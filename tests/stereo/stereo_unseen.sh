@@ -7,20 +7,27 @@
 # pairs (stereo_unseen); both baseline errors printed. Then the pairs with --low and --high
 # swapped, and in the wrong order, must be refused (exit 3, no RIG file).
 #
-#   tests/stereo/stereo_unseen.sh OMNI3D STEREO_UNSEEN SOURCE_DIR OUT_DIR [stereo_unseen flags]
+#   tests/stereo/stereo_unseen.sh OMNI3D STEREO_UNSEEN SOURCE_DIR OUT_DIR [--trajectory POSES.yaml]
+#                                 [stereo_unseen flags]
 #   e.g. tests/stereo/stereo_unseen.sh build/apps/omni3d build/tests/stereo/stereo_unseen . \
 #        /tmp/unseen --max-pct 0.02
+# --trajectory: other rig poses (default scenes/trajectories/stereo_pairs.yaml).
 set -e
 omni3d=$1
 tool=$2
 src=$3
 out=$4
 shift 4
+trajectory="$src/scenes/trajectories/stereo_pairs.yaml"
+if [ "$1" = --trajectory ]; then
+  trajectory=$2
+  shift 2
+fi
 rm -rf "$out"
 mkdir -p "$out"
 "$omni3d" render "$src/scenes/stereo_pairs_board_8x6.yaml" \
   --rig "$src/scenarios/corners/rigs/unseen_stereo.yaml" \
-  --trajectory "$src/scenes/trajectories/stereo_pairs.yaml" --out "$out/r" --spp-axis 3 \
+  --trajectory "$trajectory" --out "$out/r" --spp-axis 3 \
   --quiet --threads 1
 low=$(ls "$out"/r/cam0/data/*.png)
 high=$(ls "$out"/r/cam1/data/*.png)
