@@ -10,8 +10,8 @@
 // calibration), orders the corners of each pair by the default rig's cameras (board_order.h:
 // estimated, not true), and gives them to cv::omnidir::stereoCalibrate (the board mirrored,
 // y -> -y, for its gamma_v > 0: the baseline's length is the same). Prints the baseline error of
-// each; exit 4 when the default's exceeds --max-pct (a check), 3 when cv::omnidir fails is not
-// an exit: its line says so.
+// each; exit 4 when the default's exceeds --max-pct (the check), 2 for unreadable inputs. A
+// failure of cv::omnidir is printed, not an exit.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
