@@ -25,8 +25,10 @@
 // raw images not mirrored, the image centre). Then calibrate_stereo: closed form (eqs 8-9) and
 // joint refinement with standard deviations, of the intrinsics too for a sensor calibrated here
 // (set_joint_refinement; its skew and tangential terms held at 0 when the information criterion
-// says the pairs do not show them). A rig that no real rig is (implausible_stereo_calibration:
-// pairs in the wrong order) or whose high sensor is below the low one (swapped_sensors_reason:
+// says the pairs do not show them; the boards found in one image of a pair only refine that
+// sensor's intrinsics too, single_sensor_views). A rig that no real rig is
+// (implausible_stereo_calibration: pairs in the wrong order) or whose high sensor is below the low
+// one (swapped_sensors_reason:
 // --low and
 // --high swapped) is refused, exit 3, nothing written.
 #include <algorithm>
@@ -157,6 +159,22 @@ void set_joint_refinement(bool refine_intrinsics, bool low_from_file, bool high_
   all.fill(true);
   if (low_from_file) options->low_held = all;
   if (high_from_file) options->high_held = all;
+}
+
+// The boards found in one image of a pair only: they refine that sensor's intrinsics in the joint
+// refinement (every board view of both sensors counts, as in their own calibrations).
+std::vector<SingleSensorView> single_sensor_views(const BoardPairs& pairs,
+                                                  const std::vector<std::string>& low,
+                                                  const std::vector<std::string>& high,
+                                                  const BoardSpec& board) {
+  std::vector<SingleSensorView> single;
+  for (size_t i = 0; i < pairs.low.size() && i < pairs.high.size(); ++i) {
+    if (pairs.low[i] && !pairs.high[i])
+      single.push_back({low[i], false, board.points(), *pairs.low[i]});
+    if (!pairs.low[i] && pairs.high[i])
+      single.push_back({high[i], true, board.points(), *pairs.high[i]});
+  }
+  return single;
 }
 
 // --out against every file and folder read.
@@ -308,7 +326,8 @@ void run(StereoCalibrateArgs args) {
   set_joint_refinement(args.refine_intrinsics, !low_own, !high_own, &options);
   options.huber_px = args.huber_px;
   if (!args.rig_prior.empty()) options.order_prior = read_rig_yaml(args.rig_prior).high_from_low;
-  const StereoCalibrationReport report = calibrate_stereo(*low_cam, *high_cam, views, options);
+  const StereoCalibrationReport report = calibrate_stereo(
+      *low_cam, *high_cam, views, options, single_sensor_views(pairs, args.low, args.high, board));
   for (const std::string& why :
        {implausible_stereo_calibration(report), swapped_sensors_reason(report.rig)}) {
     if (!why.empty()) throw EstimationError(why + "; no " + args.out + " written");

@@ -212,6 +212,46 @@ TEST(StereoCalibration, TangentialTermsTheDataShowAreKept) {
   EXPECT_EQ(r.rig.low.params()[C::kAlpha], low.params()[C::kAlpha]);  // held (fixed_intrinsics)
 }
 
+// Boards seen by one sensor only join that sensor's intrinsics in the joint refinement (through
+// poses of their own): every board view of both sensors counts, as in their own calibrations.
+TEST(StereoCalibration, BoardsSeenByOneSensorOnlyRefineItsIntrinsicsToo) {
+  using C = UnifiedCamera<double>;
+  const StereoRig truth{testing::distorted_test_camera(), high_test_camera(),
+                        table3_high_from_low()};
+  const auto views = make_views(truth, 4, 0.1, 9);
+  const auto others = make_views(truth, 12, 0.1, 10);
+  std::vector<SingleSensorView> single;
+  for (size_t i = 0; i < others.size(); ++i) {
+    const bool high = i % 2 == 1;
+    single.push_back({others[i].name, high, others[i].board_points,
+                      high ? others[i].corners_high : others[i].corners_low});
+  }
+  std::array<bool, 11> calibrated{};  // what the calibrations held by default: k5
+  calibrated[C::kK5] = true;
+  StereoCalibrationOptions options;
+  options.refine_intrinsics = true;
+  options.select_tangential = false;
+  options.low_held = options.high_held = calibrated;
+  const StereoCalibrationReport pairs_only =
+      calibrate_stereo(truth.low, truth.high, views, options);
+  const StereoCalibrationReport all =
+      calibrate_stereo(truth.low, truth.high, views, options, single);
+  EXPECT_EQ(pairs_only.single_views, 0);
+  EXPECT_EQ(all.single_views, 12);
+  ASSERT_TRUE(all.covariance_ok && pairs_only.covariance_ok) << all.covariance_message;
+  for (int i : {C::kXi, C::kGammaU, C::kU0, C::kV0}) {
+    EXPECT_LT(all.low_intrinsics_std[i], 0.8 * pairs_only.low_intrinsics_std[i]) << i;
+    EXPECT_LT(all.high_intrinsics_std[i], 0.8 * pairs_only.high_intrinsics_std[i]) << i;
+    EXPECT_LT(std::abs(all.rig.low.params()[i] - truth.low.params()[i]),
+              4.0 * all.low_intrinsics_std[i])
+        << i;
+  }
+  EXPECT_LT(all.baseline_std_m, pairs_only.baseline_std_m) << all.brief();
+  // Without refine_intrinsics they say nothing about the rig: not used.
+  options.refine_intrinsics = false;
+  EXPECT_EQ(calibrate_stereo(truth.low, truth.high, views, options, single).single_views, 0);
+}
+
 TEST(StereoCalibration, BadInputIsAClearError) {
   const StereoRig truth{testing::distorted_test_camera(), high_test_camera(),
                         table3_high_from_low()};

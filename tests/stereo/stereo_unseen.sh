@@ -5,7 +5,8 @@
 # scenes/trajectories/stereo_pairs.yaml) rendered, calibrated by `omni3d stereo-calibrate` without
 # --calib-low/--calib-high (the default path), and by cv::omnidir::stereoCalibrate on the same
 # pairs (stereo_unseen); both baseline errors printed. Then the pairs with --low and --high
-# swapped, and in the wrong order, must be refused (exit 3, no RIG file).
+# swapped, and in the wrong order, must be refused (exit 3, no RIG file), and a board seen by one
+# sensor only must join the joint refinement.
 #
 #   tests/stereo/stereo_unseen.sh OMNI3D STEREO_UNSEEN SOURCE_DIR OUT_DIR [--trajectory POSES.yaml]
 #                                 [stereo_unseen flags]
@@ -52,4 +53,14 @@ refused --low $high --high $low
 shifted="$(echo "$high" | tail -n +2) $(echo "$high" | head -n 1)"
 # shellcheck disable=SC2086
 refused --low $low --high $shifted
+# A seventh pair whose high image has no board (the render's mask): its low board refines the
+# low sensor's intrinsics in the joint refinement too.
+# shellcheck disable=SC2086
+"$omni3d" stereo-calibrate --low $low "$(echo "$low" | head -n 1)" --high $high \
+  "$out/r/mask_high.png" $board --out "$out/RIG_single.yaml" >"$out/single.out" 2>/dev/null
+if ! grep -q "1 boards seen by one sensor only" "$out/single.out"; then
+  echo "CHECK MISSED: the board seen by the low sensor only is not in the joint refinement:"
+  cat "$out/single.out"
+  exit 4
+fi
 exec "$tool" "$out/r" "$out/RIG.yaml" "$@"

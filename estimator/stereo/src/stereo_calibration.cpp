@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -140,16 +141,51 @@ void set_covariance(ceres::Problem* problem, double residual_variance, double* r
   r->covariance_ok = true;
 }
 
+// The board poses of the single-sensor views under the sensors' starts (they join the joint
+// refinement only when it refines the intrinsics).
+std::vector<PoseBlock> single_view_poses(const std::vector<SingleSensorView>& single,
+                                         const StereoCalibrationOptions& options,
+                                         const StereoRig& rig) {
+  std::vector<PoseBlock> poses;
+  if (!options.refine_intrinsics) return poses;
+  for (const SingleSensorView& v : single) {
+    try {
+      const Rigid3d p = estimate_board_pose(v.high ? rig.high : rig.low, v.corners, v.board_points);
+      poses.push_back({p.rotation, p.translation});
+    } catch (const EstimationError& e) {
+      throw EstimationError("stereo calibration: view '" + v.name + "': " + e.what());
+    }
+  }
+  return poses;
+}
+
+// The single-sensor views' residuals, each through its own pose (`poses`: one buffer).
+void add_single_views(const std::vector<SingleSensorView>& single, std::vector<PoseBlock>* poses,
+                      double* low_intr, double* high_intr, ceres::Problem* problem,
+                      const std::function<ceres::LossFunction*()>& loss) {
+  for (size_t i = 0; i < poses->size(); ++i) {
+    const SingleSensorView& v = single[i];
+    PoseBlock& pose = (*poses)[i];
+    for (size_t k = 0; k < v.board_points.size(); ++k) {
+      problem->AddResidualBlock(BoardReprojectionError::Create(v.corners[k], v.board_points[k]),
+                                loss(), v.high ? high_intr : low_intr,
+                                pose.rotation.coeffs().data(), pose.translation.data());
+    }
+    problem->SetManifold(pose.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+  }
+}
+
 // Step 3.
-void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions& options,
-            StereoCalibrationReport* r) {
+void refine(const std::vector<StereoView>& views, const std::vector<SingleSensorView>& single,
+            const StereoCalibrationOptions& options, StereoCalibrationReport* r) {
   Intrinsics low_intr = r->rig.low.params(), high_intr = r->rig.high.params();
   Eigen::Quaterniond rig_q = r->rig.high_from_low.rotation;
   Eigen::Vector3d rig_t = r->rig.high_from_low.translation;
   std::vector<PoseBlock> boards;  // one buffer: see PoseBlock
   for (const Rigid3d& p : r->low_from_board) boards.push_back({p.rotation, p.translation});
+  std::vector<PoseBlock> single_poses = single_view_poses(single, options, r->rig);
   ceres::Problem problem;
-  auto loss = [&]() -> ceres::LossFunction* {
+  const std::function<ceres::LossFunction*()> loss = [&]() -> ceres::LossFunction* {
     return options.huber_px > 0 ? new ceres::HuberLoss(options.huber_px) : nullptr;
   };
   for (size_t i = 0; i < views.size(); ++i) {
@@ -164,6 +200,8 @@ void refine(const std::vector<StereoView>& views, const StereoCalibrationOptions
     }
     problem.SetManifold(boards[i].rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   }
+  add_single_views(single, &single_poses, low_intr.data(), high_intr.data(), &problem, loss);
+  r->single_views = static_cast<int>(single_poses.size());
   problem.SetManifold(rig_q.coeffs().data(), new ceres::EigenQuaternionManifold);
   r->low_fixed = held_intrinsics(options, options.low_held, r->rig.low);
   r->high_fixed = held_intrinsics(options, options.high_held, r->rig.high);
@@ -218,17 +256,18 @@ bool hold_skew_and_tangential(std::optional<std::array<bool, 11>>* held,
 
 // Step 3 with the selection of the skew and tangential terms
 // (StereoCalibrationOptions::select_tangential).
-void refine_selecting(const std::vector<StereoView>& views, const StereoCalibrationOptions& options,
-                      StereoCalibrationReport* r) {
+void refine_selecting(const std::vector<StereoView>& views,
+                      const std::vector<SingleSensorView>& single,
+                      const StereoCalibrationOptions& options, StereoCalibrationReport* r) {
   const StereoCalibrationReport start = *r;
-  refine(views, options, r);
+  refine(views, single, options, r);
   if (!options.refine_intrinsics || !options.select_tangential) return;
   StereoCalibrationOptions held = options;
   StereoCalibrationReport other = start;
   const bool low = hold_skew_and_tangential(&held.low_held, &other.rig.low, r->low_fixed);
   const bool high = hold_skew_and_tangential(&held.high_held, &other.rig.high, r->high_fixed);
   if (!low && !high) return;
-  refine(views, held, &other);
+  refine(views, single, held, &other);
   std::ostringstream s;
   s << "skew and tangential terms (k3, k4) "
     << (other.bic <= r->bic ? "held at 0" : "as the sensors' calibrations")
@@ -253,6 +292,7 @@ std::string StereoCalibrationReport::brief() const {
   s << ", rms " << rms_px << " px (low " << rms_px_low << ", high " << rms_px_high << ") over "
     << num_corners << " corners, closed form eq 9 rms " << closed_form_rms_m * 1e3 << " mm, "
     << iterations << " iterations";
+  if (single_views > 0) s << "; " << single_views << " boards seen by one sensor only";
   if (!model_note.empty()) s << "; " << model_note;
   if (!order_note.empty()) s << "; " << order_note;
   return s.str();
@@ -290,7 +330,8 @@ std::string swapped_sensors_reason(const StereoRig& rig) {
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                                          const UnifiedCamera<double>& high,
                                          const std::vector<StereoView>& given_views,
-                                         const StereoCalibrationOptions& options) {
+                                         const StereoCalibrationOptions& options,
+                                         const std::vector<SingleSensorView>& single) {
   if (const std::string why = options.invalid_reason(); !why.empty()) {
     throw std::invalid_argument("stereo calibration options: " + why);
   }
@@ -312,7 +353,13 @@ StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
   report.high_fixed.fill(true);
   closed_form(low, high, views, &report);
   report.rig.high_from_low = report.closed_form_high_from_low;
-  if (options.refine) refine_selecting(views, options, &report);
+  for (const SingleSensorView& v : single) {
+    if (v.corners.size() != v.board_points.size()) {
+      throw EstimationError("stereo calibration: view '" + v.name +
+                            "': corner count differs from the board's");
+    }
+  }
+  if (options.refine) refine_selecting(views, single, options, &report);
   set_rms(views, &report);
   return report;
 }

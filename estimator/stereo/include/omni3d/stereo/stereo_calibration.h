@@ -37,6 +37,17 @@ struct StereoView {
   bool order_ambiguous = false;
 };
 
+// A board seen by one sensor only (the other image of its pair had none). With
+// refine_intrinsics its corners join that sensor's intrinsics in the joint refinement through a
+// board pose of its own (they say nothing about the rig): every board view of both sensors
+// counts, as in their own calibrations.
+struct SingleSensorView {
+  std::string name;
+  bool high = false;  // seen by the high sensor (else the low one)
+  std::vector<Eigen::Vector3d> board_points;
+  std::vector<Eigen::Vector2d> corners;
+};
+
 struct StereoCalibrationOptions {
   bool refine = true;                           // run step 3; false: closed form only
   bool refine_intrinsics = false;               // step 3 also frees both sensors' intrinsics
@@ -93,6 +104,7 @@ struct StereoCalibrationReport {
   // select_tangential, which model was kept and both criteria.
   double bic = NAN;
   std::string model_note;
+  int single_views = 0;  // SingleSensorViews in the joint refinement (refine_intrinsics only)
 
   std::string brief() const;
 };
@@ -122,6 +134,7 @@ std::string swapped_sensors_reason(const StereoRig& rig);
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                                          const UnifiedCamera<double>& high,
                                          const std::vector<StereoView>& views,
-                                         const StereoCalibrationOptions& options);
+                                         const StereoCalibrationOptions& options,
+                                         const std::vector<SingleSensorView>& single = {});
 
 }  // namespace omni3d
