@@ -36,7 +36,7 @@ SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyC
 SLOW+='|^CliWideAngle[.]'
 SLOW+='|^cli_slam_map[.]|^CliSlamMap[.]'
 SLOW+='|^install[.]runs_from_prefix$'
-# A 1024 x 1024 stereo render and three stereo calibrations (about 8 s of CPU in Release).
+# A 1024 x 1024 stereo render and four stereo calibrations (about 14 s of CPU in Release).
 SLOW+='|^stereo[.]unseen_mirror_default$'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'
