@@ -8,7 +8,8 @@ omni3d_test(stereo_scenario_tests
 
 # Issue 26 part 3: stereo-calibrate's default (no --calib-*) on 6 renders of an unseen mirror
 # (cv::omnidir beside it by hand: stereo_unseen.sh without --omnidir 0); the goal, baseline error
-# <= 0.02 %, is the check, and swapped or shifted pairs must be refused, and a board seen by one sensor only used. About 14 s of CPU.
+# <= 0.02 %, is the check; swapped or shifted pairs must be refused, and a board seen by one
+# sensor only used. About 14 s of CPU.
 add_executable(stereo_unseen stereo_unseen.cpp)
 target_link_libraries(stereo_unseen PRIVATE omni3d_stereo omni3d_io opencv_ccalib)
 add_test(NAME stereo.unseen_mirror_default
