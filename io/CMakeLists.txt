@@ -4,4 +4,4 @@ omni3d_library(omni3d_io
           src/sequence.cpp src/frame_source.cpp src/limits.cpp src/yaml_structure.cpp
           src/parallel.cpp src/progress.cpp src/json_file.cpp
   DEPS opencv_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS yaml-cpp OpenImageIO::OpenImageIO ZLIB::ZLIB)
+  PRIVATE_DEPS yaml-cpp OpenImageIO::OpenImageIO ZLIB::ZLIB opencv_imgcodecs)

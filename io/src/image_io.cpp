@@ -14,6 +14,7 @@
 #include <OpenImageIO/imageio.h>
 #include <zlib.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
@@ -134,18 +135,38 @@ std::uint32_t big_endian_u32(const unsigned char* b) {
          static_cast<std::uint32_t>(b[2]) << 8 | b[3];
 }
 
+// The chunks of a plain PNG: pixels, and what neither reader turns into pixels or warnings.
+constexpr std::string_view kPlainPngChunks[] = {"IHDR", "IDAT", "IEND", "oFFs",
+                                                "tIME", "pHYs", "tEXt", "zTXt"};
+
+// Whether the IHDR data at `in`'s position (its position kept) is 8 or 16 bits of grey (colour
+// type 0) or RGB (2), not interlaced: the images whose pixels OpenCV's and OpenImageIO's PNG
+// readers give alike, whatever their libpng options (no palette, no bit depth below 8).
+bool plain_png_header(std::istream& in) {
+  const std::streampos at = in.tellg();
+  unsigned char ihdr[13];
+  const bool read = static_cast<bool>(in.read(reinterpret_cast<char*>(ihdr), sizeof(ihdr)));
+  in.clear();
+  in.seekg(at);
+  return read && (ihdr[8] == 8 || ihdr[8] == 16) && (ihdr[9] == 0 || ihdr[9] == 2) && ihdr[12] == 0;
+}
+
 // libpng allocates a chunk's buffer from its claimed length before reading it (1.85 GB from a
 // 272-byte file: the image fuzz target, tests/fuzz/regressions/image/): every chunk's length,
 // up to IEND, is checked against what is left of the file first. Every chunk's CRC is checked
 // too, so that a damaged file is refused here, in one line, and never reaches libpng, which
 // would print its own "libpng error: ..." on stderr (OpenImageIO 2.4's error handler returns to
 // it). After the 8-byte signature, chunks: big-endian uint32 length, 4-byte type, data, CRC, up
-// to IEND.
-void check_png_chunks(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
+// to IEND. Returns whether the file is a plain PNG (plain_png).
+bool check_png_chunks(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
   in.seekg(8);
+  bool plain = true;
   for (unsigned char head[8]; in.read(reinterpret_cast<char*>(head), sizeof(head));) {
     const std::int64_t length = big_endian_u32(head);
     const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (type == "IHDR" && length == 13) plain = plain && plain_png_header(in);
+    plain = plain && std::find(std::begin(kPlainPngChunks), std::end(kPlainPngChunks), type) !=
+                         std::end(kPlainPngChunks);
     check_claim(in, file_bytes, length, file, "PNG chunk '" + type + "'", /*CRC*/ 4);
     const std::uint32_t computed = chunk_crc(in, head + 4, length);
     unsigned char stored[4];
@@ -155,7 +176,7 @@ void check_png_chunks(std::istream& in, std::int64_t file_bytes, const fs::path&
                        "cannot read image: the PNG chunk '" + type +
                            "' is damaged (its CRC does not match its data)");
     }
-    if (type == "IEND") return;
+    if (type == "IEND") return plain;
   }
   // Cut short between chunks: said here, once, rather than by libpng on stderr and then again.
   throw InputError(file.string(), 0, "", "cannot read image: the PNG data is cut short (no IEND)");
@@ -214,7 +235,7 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 
 // The file opened by its format's reader, its header checked (sizes it claims, the image size)
 // before anything is allocated for the pixels.
-std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file) {
+std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file, bool* plain_png = nullptr) {
   check_input_file(file, limits::kMaxImageFileBytes);
   std::ifstream head(file, std::ios::binary);
   const std::string reader = oiio_reader_for(head);
@@ -226,7 +247,8 @@ std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file) {
   // checked against the file first.
   const auto file_bytes = static_cast<std::int64_t>(fs::file_size(file));
   if (reader == "openexr") check_exr_attribute_sizes(head, file_bytes, file);
-  if (reader == "png") check_png_chunks(head, file_bytes, file);
+  const bool plain = reader == "png" && check_png_chunks(head, file_bytes, file);
+  if (plain_png) *plain_png = plain;
   if (reader == "jpeg") check_jpeg_end(head, file_bytes, file);
   if (reader == "pnm") check_pnm_maxval(head, file);
   head.close();
@@ -249,10 +271,25 @@ cv::Size read_image_size(const fs::path& file) {
 }
 
 cv::Mat read_image(const fs::path& file) {
-  const auto in = open_image(file);
+  bool plain_png = false;
+  const auto in = open_image(file, &plain_png);
   const OIIO::ImageSpec& spec = in->spec();
   const int channels = spec.nchannels >= 3 ? 3 : 1;
   const int depth = cv_depth_for(spec.format);
+  if (plain_png) {
+    // OpenCV's PNG reader decodes into the image itself, where OpenImageIO's copies every row
+    // through a buffer of its own: 15 instead of 22 ms CPU for a 1024 x 1024 16-bit render
+    // (slam reads two a frame). The same pixels (ReadImage.PlainPngsReadAsOpenImageIOReadsThem).
+    cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    if (image.type() == CV_MAKETYPE(depth, channels) && image.rows == spec.height &&
+        image.cols == spec.width) {
+      if (channels == 1) return image;
+      cv::Mat rgb(image.size(), image.type());
+      const int bgr_to_rgb[] = {0, 2, 1, 1, 2, 0};
+      cv::mixChannels(&image, 1, &rgb, 1, bgr_to_rgb, 3);
+      return rgb;
+    }  // else (never seen): OpenImageIO's reader
+  }
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
   if (!in->read_image(0, 0, 0, channels, oiio_format_for(depth), image.data)) {
     throw InputError(file.string(), 0, "", "cannot decode image: " + first_line(in->geterror()));

@@ -42,6 +42,27 @@ TEST(ReadImage, TheContentDecidesTheFormatNotTheName) {
   fs::remove_all(dir);
 }
 
+// A plain PNG (8 or 16 bits, grey or RGB) is decoded by OpenCV, any other image by OpenImageIO:
+// the PNG's pixels are those written (channel 0 first, not OpenCV's BGR), and those of the same
+// image read back from a TIFF (OpenImageIO's reader), for every depth and channel count.
+TEST(ReadImage, PlainPngsReadAsOpenImageIOReadsThem) {
+  const fs::path dir = scratch_dir("image_plain_png");
+  cv::RNG rng(7);
+  for (const int type : {CV_8UC1, CV_16UC1, CV_8UC3, CV_16UC3}) {
+    cv::Mat image(37, 53, type);
+    rng.fill(image, cv::RNG::UNIFORM, 0, CV_MAT_DEPTH(type) == CV_8U ? 256 : 65536);
+    const ImageBits bits = CV_MAT_DEPTH(type) == CV_8U ? ImageBits::k8 : ImageBits::k16;
+    write_image(dir / "a.png", image, bits);
+    write_image(dir / "a.tif", image, bits);
+    const cv::Mat png = read_image(dir / "a.png"), tif = read_image(dir / "a.tif");
+    ASSERT_EQ(png.type(), type);
+    ASSERT_EQ(tif.type(), type);
+    EXPECT_EQ(cv::norm(png, image, cv::NORM_INF), 0.0) << type;
+    EXPECT_EQ(cv::norm(png, tif, cv::NORM_INF), 0.0) << type;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(ReadImage, AFileOfNoImageFormatIsRefusedWithTheFormatsNamed) {
   const fs::path dir = scratch_dir("image_not");
   const std::string formats = "not a PNG, JPEG, OpenEXR, TIFF, BMP or PNM (P5/P6) file";
