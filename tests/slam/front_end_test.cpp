@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -367,6 +368,42 @@ TEST(FrontEnd, MutualRatioMatchesOfASubsetAreTheWholeSetsMatchesOfIt) {
     EXPECT_GT(expected.size(), 50u) << kind;
     EXPECT_EQ(mutual_ratio_matches_of(query, subset, train, norm, 0.8), expected) << kind;
     EXPECT_TRUE(mutual_ratio_matches_of(query, {}, train, norm, 0.8).empty());
+  }
+}
+
+// The ratio test's verdict (nearest train feature, or -1) is cv::BFMatcher's knnMatch's, k = 2,
+// for whole-byte SIFT descriptors, other floats and bits, with ties (the lower index), and on more
+// train features than one block of distances (4096), whose nearest two are merged across blocks.
+TEST(FrontEnd, RatioTestNearestIsBFMatchersKnnVerdict) {
+  cv::RNG rng(11);
+  for (const int kind : {0, 1, 2}) {  // whole-byte floats, floats, bits
+    const int norm = kind == 2 ? cv::NORM_HAMMING : cv::NORM_L2;
+    cv::Mat query(300, kind == 2 ? 32 : 128, kind == 2 ? CV_8U : CV_32F);
+    cv::Mat train(9000, query.cols, query.type());
+    rng.fill(query, cv::RNG::UNIFORM, 0, kind == 1 ? 1 : 256);
+    rng.fill(train, cv::RNG::UNIFORM, 0, kind == 1 ? 1 : 256);
+    if (kind == 0) {
+      for (cv::Mat* d : {&query, &train}) {
+        for (int r = 0; r < d->rows; ++r) {
+          for (int c = 0; c < d->cols; ++c) d->at<float>(r, c) = std::floor(d->at<float>(r, c));
+        }
+      }
+    }
+    for (int i = 0; i < 60; ++i) query.row(i).copyTo(train.row(97 * i + 40));  // clear nearest
+    query.row(0).copyTo(train.row(4100));  // a tie across blocks: the lower index, not passing
+    query.row(1).copyTo(train.row(8191));  // ... and within one
+    query.row(1).copyTo(train.row(8200));
+    std::vector<std::vector<cv::DMatch>> knn;
+    cv::BFMatcher(norm).knnMatch(query, train, knn, 2);
+    std::vector<int> expected;
+    for (const std::vector<cv::DMatch>& m : knn) {
+      expected.push_back(m[0].distance < 0.8 * m[1].distance ? m[0].trainIdx : -1);
+    }
+    EXPECT_GT(std::count_if(expected.begin(), expected.end(), [](int j) { return j >= 0; }), 50)
+        << kind;
+    EXPECT_EQ(ratio_test_nearest(query, train, norm, 0.8), expected) << kind;
+    EXPECT_EQ(ratio_test_nearest(query, train.rowRange(0, 1), norm, 0.8),
+              std::vector<int>(query.rows, 0));  // one train feature passes
   }
 }
 

@@ -1,6 +1,5 @@
 // StereoSlam's loop closure (stereo_slam.h): descriptor voting, geometric check, pose graph,
 // landmark merge, global BA.
-#include <opencv2/features2d.hpp>
 
 #include <algorithm>
 #include <numeric>
@@ -37,12 +36,9 @@ int StereoSlam::vote_keyframe(const SensorFeatures& cur, int last_candidate, int
   // test: against the whole map, or within each keyframe.
   const auto vote = [&] {
     if (train.rows < 2 || query.empty()) return;
-    std::vector<std::vector<cv::DMatch>> knn;
-    cv::BFMatcher(options_.norm_type).knnMatch(query, train, knn, 2);
-    for (const std::vector<cv::DMatch>& m : knn) {
-      if (m.size() == 2 && m[0].distance < options_.temporal_ratio * m[1].distance) {
-        ++count[owner[m[0].trainIdx]];
-      }
+    for (const int j :
+         ratio_test_nearest(query, train, options_.norm_type, options_.temporal_ratio)) {
+      if (j >= 0) ++count[owner[j]];
     }
     train = cv::Mat();
     owner.clear();
