@@ -3,8 +3,8 @@
 //
 //   omni3d slam SEQUENCE [--rig RIG.yaml] [--calib-low F --calib-high F] --out DIR
 //       [--features sift|orb|akaze] [--max-features N] [--init absolute_pose|essential]
-//       [--noncentral] [--window N] [--no-global-ba] [--max-frames N] [--realtime] [--no-mirror]
-//       [--no-loop-closure] [--save-map MAP | --map MAP --localise]
+//       [--noncentral] [--window N] [--keyframe-tracked-ratio R] [--no-global-ba] [--max-frames N]
+//       [--realtime] [--no-mirror] [--no-loop-closure] [--save-map MAP | --map MAP --localise]
 //   omni3d slam --live --low DEV --high DEV [--record SEQ] --rig RIG.yaml --out DIR
 //       [--size WxH --fps N --format F --frames N | --duration S --max-skew MS] ...
 //
@@ -62,6 +62,7 @@ struct SlamArgs {
   std::string sequence, rig, calib_low, calib_high, out;
   std::string features = "sift", init = "absolute_pose";
   int max_features = 2000, window = 5, max_frames = 0;
+  double keyframe_tracked_ratio = SlamOptions{}.keyframe_tracked_ratio;
   bool noncentral = false, sift_upsample = false, opencv_sift = false, no_global_ba = false;
   bool realtime = false, quiet = false;
   bool live = false;
@@ -257,6 +258,7 @@ void run(const SlamArgs& args) {
   options.features.opencv_sift = args.opencv_sift;
   options.slam.absolute.noncentral = args.noncentral;
   options.slam.local_window = args.window;
+  options.slam.keyframe_tracked_ratio = args.keyframe_tracked_ratio;
   options.global_bundle_adjustment = !args.no_global_ba;
   options.no_mirror = args.no_mirror;
   options.odometry = odometry(args);
@@ -329,6 +331,10 @@ void add_slam_command(CLI::App& app) {
   cmd->add_flag("--noncentral", args->noncentral, "absolute pose from rays of both sensors (GP3P)");
   cmd->add_option("--window", args->window, "keyframes in the local BA, default 5")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--keyframe-tracked-ratio", args->keyframe_tracked_ratio,
+                  "a frame tracking less than this share of its keyframe's landmarks becomes "
+                  "one, default 0.5 (docs/slam.md: the façade's ATE against it)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-global-ba", args->no_global_ba, "skip the global BA at the end");
   cmd->add_flag("--no-mirror", args->no_mirror,
                 "wide-angle lenses without a mirror: features in the whole image, or in the "
