@@ -114,6 +114,42 @@ TEST(OdometryPrior, FramesVisionCannotUseFollowTheOdometryAndTheMapResumesThere)
   EXPECT_GT(worst_alone, 0.4);  // at least a step lost
 }
 
+// Where vision ties consecutive keyframes by many landmarks the local BA is vision's alone, so that
+// the odometry cannot change which frames become keyframes there: with an odometry 3 cm off from
+// frame 6 (within its gate), the poses before the global BA are vision's to the bit; with its
+// factors in every local BA (a threshold no pair reaches) they are not.
+TEST(OdometryPrior, WhereKeyframesShareManyLandmarksTheLocalBAIsVisionsAlone) {
+  const std::vector<Rigid3d> path = testing::make_path(10);
+  std::mt19937_64 rng(37);
+  const StereoRig rig = testing::synthetic_rig();
+  const testing::SyntheticLandmarks lm = testing::make_landmarks(rng, 1200);
+  const auto run = [&](bool with_odometry, int below_shared) {
+    SlamOptions options;
+    options.odometry_local_ba_below_shared = below_shared;
+    StereoSlam slam(rig, options);
+    if (with_odometry) slam.set_odometry(odometry_of(path, 6, Eigen::Vector3d(0.03, 0, 0)));
+    for (int k = 0; k < 10; ++k) {
+      const FrameLog log = slam.track(k, k, testing::observe_frame(rig, path[k], lm));
+      EXPECT_TRUE(log.state == TrackState::kTracking || k == 0) << k << ": " << log.message;
+    }
+    return std::make_pair(slam.trajectory(), slam.map().keyframes.size());
+  };
+  const auto [alone, keyframes] = run(false, 200);
+  ASSERT_GE(keyframes, 4u);
+  const auto same = [](const eval::Trajectory& a, const eval::Trajectory& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i].world_from_body.translation != b[i].world_from_body.translation ||
+          a[i].world_from_body.rotation.coeffs() != b[i].world_from_body.rotation.coeffs()) {
+        return false;
+      }
+    }
+    return true;
+  };
+  EXPECT_TRUE(same(run(true, 200).first, alone));
+  EXPECT_FALSE(same(run(true, 1 << 30).first, alone));
+}
+
 // An odometry that jumped 1 m at frame 6: vision's (exact) pose there differs from it by far more
 // than its noise, so it is refused ("disagrees with the odometry"); with a gate that wide it is
 // not.

@@ -70,6 +70,7 @@ std::string SlamOptions::invalid_reason() const {
   if (relocalise_keyframes < 0) return "relocalise_keyframes must be >= 0";
   if (!(temporal_ratio > 0 && temporal_ratio <= 1)) return "temporal_ratio must be in (0, 1]";
   if (!(odometry_gate > 0)) return "odometry_gate must be > 0";
+  if (odometry_local_ba_below_shared < 0) return "odometry_local_ba_below_shared must be >= 0";
   if (!(odometry_gate_vision_m >= 0 && odometry_gate_vision_rad >= 0)) {
     return "odometry_gate_vision_m and odometry_gate_vision_rad must be >= 0";
   }
@@ -410,7 +411,12 @@ bool StereoSlam::needs_keyframe(int ref, const Rigid3d& last_from_cur, int inlie
 
 double StereoSlam::local_bundle_adjustment() {
   BundleAdjustmentOptions options = options_.bundle;
-  options.motions = motions_;
+  options.motions.clear();
+  for (const RelativeMotion& m : motions_) {
+    if (shared_landmarks(m.from, m.to) < options_.odometry_local_ba_below_shared) {
+      options.motions.push_back(m);
+    }
+  }
   options.variable_keyframes.clear();
   const int last = static_cast<int>(map_.keyframes.size()) - 1;
   for (int k = std::max(0, last - options_.local_window + 1); k <= last; ++k) {
@@ -418,6 +424,18 @@ double StereoSlam::local_bundle_adjustment() {
   }
   local_reports_.push_back(bundle_adjust(rig_, options, &map_));
   return local_reports_.back().seconds;
+}
+
+int StereoSlam::shared_landmarks(int a, int b) const {
+  int shared = 0;
+  for (const int feature : data_[b].low_with_landmark) {
+    const int id = data_[b].landmark_of_low[feature];
+    if (id < 0) continue;
+    const Landmark& l = map_.landmarks[id];
+    shared += std::any_of(l.observations.begin(), l.observations.end(),
+                          [&](const Observation& o) { return o.keyframe == a; });
+  }
+  return shared;
 }
 
 BundleAdjustmentReport StereoSlam::finish() {

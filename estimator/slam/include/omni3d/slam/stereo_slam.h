@@ -83,6 +83,13 @@ struct SlamOptions {
   // millimetre sideways (a forward-looking wide-angle lens lost frames so).
   double odometry_gate_vision_m = 0.02;
   double odometry_gate_vision_rad = 0.01;
+  // The odometry's factor between consecutive keyframes enters the local BA only where vision
+  // ties them weakly: when they share fewer landmarks than this (a new segment shares none); the
+  // global BA takes every factor. Where vision is good the local BA, and so which frames become
+  // keyframes, is then that of vision alone: the odometry's weight there is negligible, yet its
+  // factors nudged the map enough to change a borderline keyframe, and the façade's ATE moves by
+  // millimetres with any such change (docs/slam.md). 0: never in the local BA.
+  int odometry_local_ba_below_shared = 200;
   std::string invalid_reason() const;
 };
 
@@ -198,6 +205,8 @@ class StereoSlam {
   // Whether a frame tracked against keyframe `ref` at last_from_cur with `inliers` becomes one.
   bool needs_keyframe(int ref, const Rigid3d& last_from_cur, int inliers) const;
   double local_bundle_adjustment();
+  // Landmarks that keyframes a and b both observe.
+  int shared_landmarks(int a, int b) const;
   // Motion-only BA of a frame that is no keyframe, held to landmarks that `use` accepts (all when
   // empty); its pose is kept relative to its keyframe.
   void refine_frame(FramePose* pose, const std::vector<char>& use) const;
