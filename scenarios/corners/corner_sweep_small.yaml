@@ -41,6 +41,25 @@ stages:
         - {label: jpeg50, set: {render.degradation.jpeg_quality: 50}}
         - {label: webcam, set: {render.degradation.defocus.centre_px: 1.2, render.degradation.defocus.edge_px: 2.0, render.degradation.vignetting: 0.4, render.degradation.gamma: 2.2, render.read_sigma: 0.01, render.degradation.jpeg_quality: 70}}
       table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+  # Issue 26: the hardest clean point of degradation_sweep.yaml's mirrors unlike ours: the deep
+  # mirror (scenarios/corners/rigs/unseen_deep.yaml), boards tilted 60 deg, 8 x 8 samples (at 3 x 3
+  # the render's own coverage error is about 0.02 px per corner).
+  - name: mirror
+    type: corner_accuracy
+    params:
+      rig: scenarios/corners/rigs/unseen_deep.yaml
+      sensor: low
+      board: {cols: 8, rows: 6, square: 0.04}
+      boards: 6
+      distance_m: 0.6
+      elevations_deg: [0, 15]
+      tilt_deg: 60
+      start_offset_px: 0.7
+      render:
+        samples_per_axis: 8
+        read_sigma: 0.0
+        shot_scale: 0.0
+        degradation: {quantize_bits: 0}
 checks:
   - metric: hard.variants.blur3.chosen_minus_subpix.mean_px
     max: 0.0
@@ -60,3 +79,15 @@ checks:
   - metric: hard.variants.webcam.chosen_minus_subpix.p95_px
     max: 0.0
     why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: mirror.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "issue 26: on a mirror unlike ours, chosen corners no worse than cornerSubPix (mean)"
+  - metric: mirror.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "issue 26: on a mirror unlike ours, chosen corners no worse than cornerSubPix (p95)"
+  - metric: mirror.boards_mean.chosen.max_over_median
+    max: 2.0
+    why: "issue 26: no board's mean error above 2 x the set's median"
+  - metric: mirror.boards_mean.chosen.max_px
+    max: 0.02
+    why: "issue 26: on clean renders every board's mean corner error <= 0.02 px"

@@ -1,7 +1,10 @@
 # Corner refinement against truth over realistic degradations (issue 12): cv::cornerSubPix in
 # the raw image, the gnomonic point-symmetry refinement, the detector's default (the gnomonic grid
 # since issue 26) and the former default (per board the smoother grid, corner_refine.h); the
-# mirror_* stages: clean renders of mirrors and cameras unlike ours (scenarios/corners/rigs/).
+# mirror_* stages: clean renders of mirrors and cameras unlike ours (scenarios/corners/rigs/), at
+# 8 x 8 samples per pixel: at 3 x 3 the render's own pixel coverage is off by about 0.02 px per
+# corner (stage render_samples: mirror_wide t00 at 3 to 8 samples per axis), the size of the
+# 0.02 px goal itself.
 # Each other stage sweeps one factor from the base (Gaussian defocus 1 px, read noise 0.004, shot
 # noise, 8 bits, boards 0.6 m away facing the sensor), one image of six 9 x 6 boards per point.
 name: corner_degradation_sweep
@@ -11,8 +14,8 @@ description: >-
   JPEG quality 50-95, board distance 0.4-1.5 m, board tilt 0-65 deg, and a last sweep of
   combined degradations (defocus growing toward the rim, vignetting, gamma, JPEG). Starts: the
   truth displaced by 0.7 px. Then three mirrors and cameras unlike the paper's (other a, b, rim,
-  focal length, a displaced camera), clean renders of an 8 x 6 board at tilts 0-60 deg, near the
-  rim and at 1 m. The chosen refinement must be no worse than cornerSubPix's, in mean and 95th
+  focal length, a displaced camera), clean renders (8 x 8 samples) of an 8 x 6 board at tilts
+  0-60 deg, near the rim and at 1 m. The chosen refinement must be no worse than cornerSubPix's, in mean and 95th
   percentile, at every point; on the mirrors no board's mean error above 0.02 px or 2 x the
   median board's.
 seed: 3
@@ -89,9 +92,92 @@ stages:
         - {label: table1_degraded, set: {render.degradation.defocus.centre_px: 1.5, render.degradation.defocus.edge_px: 1.5, render.degradation.jpeg_quality: 85}}
         - {label: webcam, set: {render.degradation.defocus.centre_px: 1.2, render.degradation.defocus.edge_px: 2.0, render.degradation.vignetting: 0.4, render.degradation.gamma: 2.2, render.read_sigma: 0.01, render.degradation.jpeg_quality: 70}}
       table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
-  # Issue 26: flatter mirror (a 20 mm, b 30 mm), wide rim, focal 800 px. Clean renders (3 x 3 samples, no blur, no noise, float pixels) of an
+  # Issue 26: flatter mirror (a 20 mm, b 30 mm), wide rim, focal 800 px. Clean renders (8 x 8 samples, no blur, no noise, float pixels) of an
   # 8 x 6 board at several tilts, distances and near the rim.
   - name: mirror_wide
+    type: corner_accuracy
+    params:
+      rig: scenarios/corners/rigs/unseen_wide.yaml
+      sensor: low
+      board: {cols: 8, rows: 6, square: 0.04}
+      boards: 6
+      distance_m: 0.6
+      elevations_deg: [-30, -45]
+      tilt_deg: 0
+      start_offset_px: 0.7
+      render:
+        samples_per_axis: 8
+        read_sigma: 0.0
+        shot_scale: 0.0
+        degradation: {quantize_bits: 0}
+    sweep:
+      variants:
+        - {label: t00, set: {tilt_deg: 0}}
+        - {label: t40, set: {tilt_deg: 40}}
+        - {label: t60, set: {tilt_deg: 60}}
+        - {label: rim, set: {elevations_deg: [-24]}}
+        - {label: rim_t40, set: {elevations_deg: [-24], tilt_deg: 40}}
+        - {label: d10, set: {distance_m: 1.0}}
+      table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, boards_mean.chosen.max_px, boards_mean.chosen.median_px, boards_mean.chosen.max_over_median, boards_mean.subpix.max_px, smoother_gnomonic_boards]
+  # Issue 26: deep mirror (a 35 mm, b 18 mm), small rim, focal 2000 px, principal point off centre. Clean renders (8 x 8 samples, no blur, no noise, float pixels) of an
+  # 8 x 6 board at several tilts, distances and near the rim.
+  - name: mirror_deep
+    type: corner_accuracy
+    params:
+      rig: scenarios/corners/rigs/unseen_deep.yaml
+      sensor: low
+      board: {cols: 8, rows: 6, square: 0.04}
+      boards: 6
+      distance_m: 0.6
+      elevations_deg: [0, 15]
+      tilt_deg: 0
+      start_offset_px: 0.7
+      render:
+        samples_per_axis: 8
+        read_sigma: 0.0
+        shot_scale: 0.0
+        degradation: {quantize_bits: 0}
+    sweep:
+      variants:
+        - {label: t00, set: {tilt_deg: 0}}
+        - {label: t40, set: {tilt_deg: 40}}
+        - {label: t60, set: {tilt_deg: 60}}
+        - {label: rim, set: {elevations_deg: [22]}}
+        - {label: rim_t40, set: {elevations_deg: [22], tilt_deg: 40}}
+        - {label: d10, set: {distance_m: 1.0}}
+      table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, boards_mean.chosen.max_px, boards_mean.chosen.median_px, boards_mean.chosen.max_over_median, boards_mean.subpix.max_px, smoother_gnomonic_boards]
+  # Issue 26: a 25 mm, b 27 mm, focal 1150 px, camera 0.4 mm / 1 mm off the focus and tilted 0.3 deg. Clean renders (8 x 8 samples, no blur, no noise, float pixels) of an
+  # 8 x 6 board at several tilts, distances and near the rim.
+  - name: mirror_displaced
+    type: corner_accuracy
+    params:
+      rig: scenarios/corners/rigs/unseen_displaced.yaml
+      sensor: low
+      board: {cols: 8, rows: 6, square: 0.04}
+      boards: 6
+      distance_m: 0.6
+      elevations_deg: [-20, -5]
+      tilt_deg: 0
+      start_offset_px: 0.7
+      render:
+        samples_per_axis: 8
+        read_sigma: 0.0
+        shot_scale: 0.0
+        degradation: {quantize_bits: 0}
+    sweep:
+      variants:
+        - {label: t00, set: {tilt_deg: 0}}
+        - {label: t40, set: {tilt_deg: 40}}
+        - {label: t60, set: {tilt_deg: 60}}
+        - {label: rim, set: {elevations_deg: [-12]}}
+        - {label: rim_t40, set: {elevations_deg: [-12], tilt_deg: 40}}
+        - {label: d10, set: {distance_m: 1.0}}
+      table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, boards_mean.chosen.max_px, boards_mean.chosen.median_px, boards_mean.chosen.max_over_median, boards_mean.subpix.max_px, smoother_gnomonic_boards]
+  # Issue 26: the render's own error. mirror_wide t00 at 3, 4, 5, 6 and 8 samples per axis (pixel
+  # coverage from multi-jittered samples): the same refinement's error against the exact corners
+  # falls with the samples, to the refinement's own below 0.01 px. No checks: a measure of the
+  # render.
+  - name: render_samples
     type: corner_accuracy
     params:
       rig: scenarios/corners/rigs/unseen_wide.yaml
@@ -108,68 +194,10 @@ stages:
         shot_scale: 0.0
         degradation: {quantize_bits: 0}
     sweep:
-      variants:
-        - {label: t00, set: {tilt_deg: 0}}
-        - {label: t40, set: {tilt_deg: 40}}
-        - {label: t60, set: {tilt_deg: 60}}
-        - {label: rim, set: {elevations_deg: [-24]}}
-        - {label: rim_t40, set: {elevations_deg: [-24], tilt_deg: 40}}
-        - {label: d10, set: {distance_m: 1.0}}
-      table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, boards_mean.chosen.max_px, boards_mean.chosen.median_px, boards_mean.chosen.max_over_median, boards_mean.subpix.max_px, smoother_gnomonic_boards]
-  # Issue 26: deep mirror (a 35 mm, b 18 mm), small rim, focal 2000 px, principal point off centre. Clean renders (3 x 3 samples, no blur, no noise, float pixels) of an
-  # 8 x 6 board at several tilts, distances and near the rim.
-  - name: mirror_deep
-    type: corner_accuracy
-    params:
-      rig: scenarios/corners/rigs/unseen_deep.yaml
-      sensor: low
-      board: {cols: 8, rows: 6, square: 0.04}
-      boards: 6
-      distance_m: 0.6
-      elevations_deg: [0, 15]
-      tilt_deg: 0
-      start_offset_px: 0.7
-      render:
-        samples_per_axis: 3
-        read_sigma: 0.0
-        shot_scale: 0.0
-        degradation: {quantize_bits: 0}
-    sweep:
-      variants:
-        - {label: t00, set: {tilt_deg: 0}}
-        - {label: t40, set: {tilt_deg: 40}}
-        - {label: t60, set: {tilt_deg: 60}}
-        - {label: rim, set: {elevations_deg: [22]}}
-        - {label: rim_t40, set: {elevations_deg: [22], tilt_deg: 40}}
-        - {label: d10, set: {distance_m: 1.0}}
-      table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, boards_mean.chosen.max_px, boards_mean.chosen.median_px, boards_mean.chosen.max_over_median, boards_mean.subpix.max_px, smoother_gnomonic_boards]
-  # Issue 26: a 25 mm, b 27 mm, focal 1150 px, camera 0.4 mm / 1 mm off the focus and tilted 0.3 deg. Clean renders (3 x 3 samples, no blur, no noise, float pixels) of an
-  # 8 x 6 board at several tilts, distances and near the rim.
-  - name: mirror_displaced
-    type: corner_accuracy
-    params:
-      rig: scenarios/corners/rigs/unseen_displaced.yaml
-      sensor: low
-      board: {cols: 8, rows: 6, square: 0.04}
-      boards: 6
-      distance_m: 0.6
-      elevations_deg: [-20, -5]
-      tilt_deg: 0
-      start_offset_px: 0.7
-      render:
-        samples_per_axis: 3
-        read_sigma: 0.0
-        shot_scale: 0.0
-        degradation: {quantize_bits: 0}
-    sweep:
-      variants:
-        - {label: t00, set: {tilt_deg: 0}}
-        - {label: t40, set: {tilt_deg: 40}}
-        - {label: t60, set: {tilt_deg: 60}}
-        - {label: rim, set: {elevations_deg: [-12]}}
-        - {label: rim_t40, set: {elevations_deg: [-12], tilt_deg: 40}}
-        - {label: d10, set: {distance_m: 1.0}}
-      table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, boards_mean.chosen.max_px, boards_mean.chosen.median_px, boards_mean.chosen.max_over_median, boards_mean.subpix.max_px, smoother_gnomonic_boards]
+      key: render.samples_per_axis
+      values: [3, 4, 5, 6, 8]
+      labels: [s3, s4, s5, s6, s8]
+      table: [subpix.mean_px, chosen.mean_px, chosen.p95_px, boards_mean.chosen.max_px]
   # Issue 26, part 4: the displaced camera of mirror_displaced with the degradations of real
   # optics (defocus growing toward the rim, vignetting, gamma, sensor noise, JPEG, 8 bits).
   - name: displaced_degraded

@@ -37,6 +37,59 @@ Errors errors(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Ve
   return e;
 }
 
+// The truth of every wholly visible board of `scene` in `spec`'s image, and that image rendered
+// with `samples` x `samples` samples per pixel, only in tiles around those boards.
+struct BoardRender {
+  std::vector<std::vector<Eigen::Vector2d>> truths;
+  cv::Mat gray;
+};
+
+BoardRender render_boards(const sim::Scene& scene, const sim::SensorSpec& spec, int corner_count,
+                          int samples) {
+  const sim::RigSpec rig = mono_rig(spec);
+  const sim::Renderer renderer(scene);
+  const sim::FrameTruth truth = sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
+  sim::RenderOptions options;
+  options.samples_per_axis = samples;
+  options.threads = 2;
+  BoardRender out;
+  for (const sim::BoardSightTruth& board : truth.sensors[0].boards) {
+    std::vector<Eigen::Vector2d> corners;
+    cv::Rect box;
+    for (const sim::CornerTruth& c : board.corners) {
+      if (!c.visible) break;
+      corners.push_back(c.pixel);
+      const cv::Rect around(static_cast<int>(c.pixel.x()) - 24, static_cast<int>(c.pixel.y()) - 24,
+                            49, 49);
+      box = box.area() ? (box | around) : around;
+    }
+    if (static_cast<int>(corners.size()) != corner_count) continue;
+    out.truths.push_back(corners);
+    options.regions.push_back(box);
+  }
+  const sim::RenderedImage image = renderer.render(spec, rig.sensors[0].rig_from_sensor, options);
+  out.gray = to_gray_float(sim::finish_image(image, options, 1));
+  return out;
+}
+
+// Every board's truth displaced by ~0.7 px (as a detector's start), then refined by `refine`.
+template <typename Refine>
+Errors refine_from_displaced(const std::vector<std::vector<Eigen::Vector2d>>& truths,
+                             const Refine& refine) {
+  std::vector<Eigen::Vector2d> all_refined, all_truth;
+  for (const auto& truth : truths) {
+    std::vector<Eigen::Vector2d> corners = truth;
+    for (size_t k = 0; k < corners.size(); ++k) {
+      const double angle = 0.7 * k;
+      corners[k] += 0.7 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    }
+    refine(&corners);
+    all_refined.insert(all_refined.end(), corners.begin(), corners.end());
+    all_truth.insert(all_truth.end(), truth.begin(), truth.end());
+  }
+  return errors(all_refined, all_truth);
+}
+
 class CornerRefineOnRenders : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -53,47 +106,16 @@ class CornerRefineOnRenders : public ::testing::Test {
     scene.objects.push_back(facing_board("b2", pattern, 0.4, 3.2, -0.6));
     scene.objects.push_back(facing_board("b3", pattern, 0.8, -1.7, 0.25));
     const sim::SensorSpec spec = small_sensor(1024);
-    const sim::RigSpec rig = mono_rig(spec);
-    const sim::Renderer renderer(scene);
-    const sim::FrameTruth truth = sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
-    sim::RenderOptions options;
-    options.samples_per_axis = 3;
-    options.threads = 2;
-    for (const sim::BoardSightTruth& board : truth.sensors[0].boards) {
-      std::vector<Eigen::Vector2d> corners;
-      cv::Rect box;
-      for (const sim::CornerTruth& c : board.corners) {
-        if (!c.visible) break;
-        corners.push_back(c.pixel);
-        const cv::Rect around(static_cast<int>(c.pixel.x()) - 24,
-                              static_cast<int>(c.pixel.y()) - 24, 49, 49);
-        box = box.area() ? (box | around) : around;
-      }
-      if (static_cast<int>(corners.size()) != kBoard.corner_count()) continue;
-      truths_->push_back(corners);
-      options.regions.push_back(box);
-    }
-    const sim::RenderedImage image = renderer.render(spec, rig.sensors[0].rig_from_sensor, options);
-    *gray_ = to_gray_float(sim::finish_image(image, options, 1));
+    BoardRender render = render_boards(scene, spec, kBoard.corner_count(), 3);
+    *truths_ = std::move(render.truths);
+    *gray_ = std::move(render.gray);
     *exact_ = spec.make_sensor().unified_camera();
     *rim_px_ = spec.make_sensor().rim_image_radius_px();
   }
 
-  // Every board's truth displaced by ~0.7 px (as a detector's start), then refined by `refine`.
   template <typename Refine>
   Errors run(const Refine& refine) const {
-    std::vector<Eigen::Vector2d> all_refined, all_truth;
-    for (const auto& truth : *truths_) {
-      std::vector<Eigen::Vector2d> corners = truth;
-      for (size_t k = 0; k < corners.size(); ++k) {
-        const double angle = 0.7 * k;
-        corners[k] += 0.7 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      }
-      refine(&corners);
-      all_refined.insert(all_refined.end(), corners.begin(), corners.end());
-      all_truth.insert(all_truth.end(), truth.begin(), truth.end());
-    }
-    return errors(all_refined, all_truth);
+    return refine_from_displaced(*truths_, refine);
   }
 
   static constexpr BoardSpec kBoard{9, 6, 0.04};
@@ -181,6 +203,56 @@ TEST_F(CornerRefineOnRenders, OutlyingStartsAreRefinedAgainFromTheNeighboursPred
   EXPECT_EQ(repaired, static_cast<int>(displaced.size() * truths_->size()));
   EXPECT_EQ(clean_repaired, 0);
   EXPECT_LT(fixed.max, 0.5);
+}
+
+// Issue 26: under the detector's approximate model (xi = 1 from the mirror circle) a board line
+// stays curved in the tangent plane of a mirror unlike ours (xi 0.85: a 20 mm, b 30 mm, rim
+// 36 mm, focal 800 px, as scenarios/corners/rigs/unseen_wide.yaml), and the curve biases the
+// point-symmetry fit. Bending each patch along the parabolas through the neighbouring corners
+// takes it out: close to the exact model's error. Rendered at 8 x 8 samples per pixel, since at
+// 3 x 3 the render's own coverage error (about 0.02 px per corner) hides the difference.
+TEST(CornerRefineBend, BentPatchesTakeOutTheApproximateModelsCurvature) {
+  constexpr BoardSpec board{8, 6, 0.04};
+  sim::SensorSpec spec;
+  spec.mirror = HyperbolicMirror{0.020, 0.030, 0.036};
+  spec.camera.fx = spec.camera.fy = 800.0;
+  spec.camera.cx = spec.camera.cy = 511.5;
+  spec.camera.width = spec.camera.height = 1024;
+  spec.camera_body_radius = 0.015;
+  sim::CheckerboardPattern pattern;
+  pattern.inner_cols = board.cols;
+  pattern.inner_rows = board.rows;
+  pattern.square = board.square_m;
+  sim::Scene scene;
+  scene.name = "boards";
+  scene.background = 0.75;
+  scene.lighting.ambient = 1.0;
+  scene.objects.push_back(facing_board("b0", pattern, 0.6, 0.0, -30 * M_PI / 180));
+  scene.objects.push_back(facing_board("b1", pattern, 0.6, 2.1, -45 * M_PI / 180));
+  scene.objects.push_back(facing_board("b2", pattern, 0.6, -2.1, -30 * M_PI / 180));
+  const BoardRender render = render_boards(scene, spec, board.corner_count(), 8);
+  ASSERT_EQ(render.truths.size(), 3u);
+  const CatadioptricSensor sensor = spec.make_sensor();
+  const MirrorCircle circle{Eigen::Vector2d(511.5, 511.5), sensor.rim_image_radius_px(), 1.0};
+  const UnifiedCamera<double> approx = approximate_camera(circle, -0.3, true);
+  const auto refined = [&](const UnifiedCamera<double>& camera, bool bend) {
+    CornerRefineOptions options;
+    options.bend_lines = bend;
+    return refine_from_displaced(render.truths, [&](std::vector<Eigen::Vector2d>* c) {
+      const CornerRefineSummary s = refine_corners_gnomonic(render.gray, board, camera, options, c);
+      EXPECT_EQ(s.kept + s.small, 0);
+    });
+  };
+  const Errors straight = refined(approx, false), bent = refined(approx, true);
+  const Errors exact = refined(sensor.unified_camera(), false);
+  std::cout << "[ figure ] corner error vs exact pixels, mirror unlike ours, 8x8 spp: approximate "
+               "model, straight patches rms "
+            << straight.rms << " max " << straight.max << " px; bent patches rms " << bent.rms
+            << " max " << bent.max << " px; exact model, straight patches rms " << exact.rms
+            << " max " << exact.max << " px\n";
+  EXPECT_LT(bent.rms, 0.75 * straight.rms);
+  EXPECT_LT(bent.rms, 1.25 * exact.rms);
+  EXPECT_LT(bent.max, straight.max);
 }
 
 // A grid that is quadratic in (col, row), as a board's image is to second order.

@@ -31,7 +31,54 @@ struct TangentPatch {
   bool raw(const Eigen::Vector2d& t, const Camera& camera, Eigen::Vector2d* px) const {
     return camera.project(d + t.x() * e1 + t.y() * e2, px);
   }
+  // Raw pixel -> patch pixel, through its ray's point in the tangent plane; false off the
+  // model's domain or behind the plane.
+  bool in_patch(const Eigen::Vector2d& pixel, const Camera& camera, Eigen::Vector2d* q) const {
+    Eigen::Vector3d ray;
+    if (!camera.lift(pixel, &ray) || !(ray.dot(d) > 1e-6)) return false;
+    const Eigen::Vector3d t = ray / ray.dot(d) - d;
+    *q = oversampling * raw_from_tangent * Eigen::Vector2d(t.dot(e1), t.dot(e2)) +
+         Eigen::Vector2d::Constant(centre);
+    return true;
+  }
 };
+
+// The bend of the board's two lines through a corner in its patch, from the neighbouring corners
+// (the model's residual curvature: an approximate model, a camera off the mirror's focus). A
+// board line is a great circle only under the exact central model; otherwise it stays curved in
+// the tangent plane, and a curve breaks the point symmetry the fit relies on (a bias of about
+// the curvature x the window squared). The patch is then sampled through
+//   q -> q + sum_lines alpha_i^2 bend_i,
+// alpha_i the coordinate along line i in the basis of the two lines' directions at the corner:
+// each line's parabola through its corners becomes straight again.
+struct PatchBend {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // the corner's estimate, patch pixels
+  Eigen::Matrix2d to_line_coordinates = Eigen::Matrix2d::Identity();  // q - centre -> alpha
+  Eigen::Vector2d bend[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // per alpha^2
+
+  Eigen::Vector2d warp(const Eigen::Vector2d& q) const {
+    const Eigen::Vector2d alpha = to_line_coordinates * (q - centre);
+    return q + alpha.x() * alpha.x() * bend[0] + alpha.y() * alpha.y() * bend[1];
+  }
+};
+
+// Three corners of one board line at board steps s (one of them 0, the corner refined), in patch
+// pixels: the parabola p(s) = p0 + a s + b s^2 through them; its direction a and its bend (the
+// part of b across a) per squared patch pixel along the line.
+void line_parabola(const int s[3], const Eigen::Vector2d p[3], Eigen::Vector2d* a,
+                   Eigen::Vector2d* bend) {
+  Eigen::Matrix3d v;
+  for (int i = 0; i < 3; ++i) v.row(i) << 1.0, s[i], static_cast<double>(s[i]) * s[i];
+  const Eigen::Matrix3d inv = v.inverse();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  *a = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    *a += inv(1, i) * p[i];
+    b += inv(2, i) * p[i];
+  }
+  const Eigen::Vector2d along = a->normalized();
+  *bend = (b - b.dot(along) * along) / a->squaredNorm();
+}
 
 bool make_patch(const Camera& camera, const Eigen::Vector2d& corner, double oversampling,
                 int half_size, TangentPatch* patch) {
@@ -53,15 +100,58 @@ bool make_patch(const Camera& camera, const Eigen::Vector2d& corner, double over
   return true;
 }
 
+// A corner's place in its board: the grid the neighbours are read from and its row and column.
+struct GridPlace {
+  const BoardSpec& board;
+  const std::vector<Eigen::Vector2d>& grid;
+  int row, col;
+};
+
+// The bend of the patch at corner `place` (PatchBend), from its current estimate (patch pixel
+// `here`) and two neighbours along each line (both sides, or two on one side at the board's
+// edge). No bend (the plain tangent patch) when a neighbour cannot be put in the patch.
+PatchBend make_bend(const TangentPatch& patch, const Camera& camera, const GridPlace& place,
+                    const Eigen::Vector2d& here) {
+  PatchBend bend;
+  bend.centre = here;
+  Eigen::Matrix2d directions;
+  for (int line = 0; line < 2; ++line) {
+    const int dr = line == 1 ? 1 : 0, dc = line == 0 ? 1 : 0;
+    const int at = line == 0 ? place.col : place.row;
+    const int size = line == 0 ? place.board.cols : place.board.rows;
+    const int first = std::clamp(at - 1, 0, size - 3) - at;  // steps -1..1, 0..2 or -2..0
+    int steps[3];
+    Eigen::Vector2d points[3];
+    for (int i = 0; i < 3; ++i) {
+      steps[i] = first + i;
+      if (steps[i] == 0) {
+        points[i] = here;
+      } else if (!patch.in_patch(place.grid[place.board.index(place.row + dr * steps[i],
+                                                              place.col + dc * steps[i])],
+                                 camera, &points[i])) {
+        return PatchBend{here};
+      }
+    }
+    Eigen::Vector2d a;
+    line_parabola(steps, points, &a, &bend.bend[line]);
+    directions.col(line) = a.normalized();
+  }
+  if (!(std::abs(directions.determinant()) > 0.05)) return PatchBend{here};
+  bend.to_line_coordinates = directions.inverse();
+  return bend;
+}
+
 // The patch resampled from the raw image; false when a sample falls off the image or off the
 // model's domain.
 bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
-                  const CornerRefineOptions& options, double blur_sigma_px, cv::Mat* out) {
+                  const PatchBend& bend, const CornerRefineOptions& options, double blur_sigma_px,
+                  cv::Mat* out) {
   cv::Mat map_x(patch.size, patch.size, CV_32F), map_y(patch.size, patch.size, CV_32F);
   for (int y = 0; y < patch.size; ++y) {
     for (int x = 0; x < patch.size; ++x) {
       Eigen::Vector2d px;
-      if (!patch.raw(patch.tangent(x, y), camera, &px)) return false;
+      const Eigen::Vector2d q = bend.warp(Eigen::Vector2d(x, y));
+      if (!patch.raw(patch.tangent(q.x(), q.y()), camera, &px)) return false;
       if (px.x() < 1 || px.y() < 1 || px.x() > gray.cols - 2 || px.y() > gray.rows - 2) {
         return false;
       }
@@ -139,43 +229,66 @@ int window_at(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corner
   return std::clamp(static_cast<int>(options.window_factor * nearest), 2, options.max_window);
 }
 
-// One corner: `iterations` patches, each centred on the previous estimate. False when a patch
-// cannot be built or the corner runs away (more than half a window from its start).
+// The corner in the patch from the start *in_patch, by `fit`; false when it does not converge.
+bool fit_in_patch(const cv::Mat& image, int window_patch, CornerFit fit,
+                  Eigen::Vector2d* in_patch) {
+  if (fit == CornerFit::kSymmetry) return symmetric_centre(image, window_patch, in_patch);
+  std::vector<cv::Point2f> point = {
+      cv::Point2f(static_cast<float>(in_patch->x()), static_cast<float>(in_patch->y()))};
+  cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
+  *in_patch = Eigen::Vector2d(point[0].x, point[0].y);
+  return true;
+}
+
+// One corner: `iterations` patches, each centred on the previous estimate, and bent along the
+// board's lines through it (PatchBend) when `place` names the grid its neighbours are read from.
+// False when a patch cannot be built or the corner runs away (more than half a window from its
+// start).
 bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
-                const CornerRefineOptions& options, Eigen::Vector2d* corner) {
+                const CornerRefineOptions& options, int iterations, const GridPlace* place,
+                Eigen::Vector2d* corner) {
   const int window_patch = static_cast<int>(std::lround(window * options.oversampling));
   // The blur stays well inside the window, away from the neighbouring corners.
   const double blur_sigma_px = std::min(options.blur_sigma_px, options.max_blur_fraction * window);
   const int half_size = window_patch + 2 +
                         static_cast<int>(std::ceil(options.oversampling * (1 + 3 * blur_sigma_px)));
   Eigen::Vector2d estimate = *corner;
-  for (int it = 0; it < options.iterations; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     TangentPatch patch;
-    cv::Mat image;
-    if (!make_patch(camera, estimate, options.oversampling, half_size, &patch) ||
-        !sample_patch(gray, camera, patch, options, blur_sigma_px, &image)) {
-      return false;
-    }
+    if (!make_patch(camera, estimate, options.oversampling, half_size, &patch)) return false;
     // Start at the current estimate's place in the patch (its centre up to the lift's error).
     const Eigen::Vector2d offset =
         patch.oversampling * (estimate - patch.centre_px) + Eigen::Vector2d::Constant(patch.centre);
+    const PatchBend bend = place ? make_bend(patch, camera, *place, offset) : PatchBend{offset};
+    cv::Mat image;
+    if (!sample_patch(gray, camera, patch, bend, options, blur_sigma_px, &image)) return false;
     Eigen::Vector2d in_patch = offset;
-    if (options.fit == CornerFit::kSymmetry) {
-      if (!symmetric_centre(image, window_patch, &in_patch)) return false;
-    } else {
-      std::vector<cv::Point2f> point = {
-          cv::Point2f(static_cast<float>(offset.x()), static_cast<float>(offset.y()))};
-      cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
-                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
-      in_patch = Eigen::Vector2d(point[0].x, point[0].y);
-    }
-    Eigen::Vector2d refined;
-    if (!patch.raw(patch.tangent(in_patch.x(), in_patch.y()), camera, &refined)) return false;
-    estimate = refined;
+    if (!fit_in_patch(image, window_patch, options.fit, &in_patch)) return false;
+    const Eigen::Vector2d q = bend.warp(in_patch);
+    if (!patch.raw(patch.tangent(q.x(), q.y()), camera, &estimate)) return false;
   }
   if (!((estimate - *corner).norm() < 0.5 * window)) return false;
   *corner = estimate;
   return true;
+}
+
+// The bent pass (CornerRefineOptions::bend_lines): every corner the straight pass refined, once
+// more in a patch bent along the lines through the straight pass's neighbours (a start's errors,
+// up to cornerSubPix's window, would bend it wrongly). A corner whose bent patch fails keeps its
+// straight result.
+void refine_bent(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
+                 const CornerRefineOptions& options, const std::vector<int>& windows,
+                 const std::vector<bool>& refined, std::vector<Eigen::Vector2d>* corners) {
+  const std::vector<Eigen::Vector2d> straight = *corners;
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c) {
+      const int k = board.index(r, c);
+      if (!refined[k]) continue;
+      const GridPlace place{board, straight, r, c};
+      refine_one(gray, camera, windows[k], options, 1, &place, &(*corners)[k]);
+    }
+  }
 }
 
 }  // namespace
@@ -212,18 +325,24 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
   // Windows from the input positions, so that every corner sees the same start.
   const std::vector<Eigen::Vector2d> start = *corners;
   CornerRefineSummary summary;
+  std::vector<int> windows(corners->size());
+  std::vector<bool> refined(corners->size(), false);
   for (int r = 0; r < board.rows; ++r) {
     for (int c = 0; c < board.cols; ++c) {
-      const int window = window_at(board, start, r, c, options);
-      if (window < options.min_window) {
+      const int k = board.index(r, c);
+      windows[k] = window_at(board, start, r, c, options);
+      if (windows[k] < options.min_window) {
         ++summary.small;
-      } else if (refine_one(gray, camera, window, options, &(*corners)[board.index(r, c)])) {
+      } else if (refine_one(gray, camera, windows[k], options, options.iterations, nullptr,
+                            &(*corners)[k])) {
         ++summary.refined;
+        refined[k] = true;
       } else {
         ++summary.kept;
       }
     }
   }
+  if (options.bend_lines) refine_bent(gray, board, camera, options, windows, refined, corners);
   return summary;
 }
 

@@ -14,7 +14,12 @@
 //      straight lines crossing make a pattern point-symmetric about the crossing under any
 //      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2), or cv::cornerSubPix; map the
 //      result back through the same model;
-//   4. repeat from the refined corner (`iterations`).
+//   4. repeat from the refined corner (`iterations`);
+//   5. (bend_lines) once more in a patch bent so that the board's two lines through the corner,
+//      parabolas through it and two neighbours each (from step 4's grid), are straight in it: a
+//      board line is straight in the tangent plane only under the exact central model, and its
+//      curve under the detector's approximate one (xi = 1 from the mirror circle) biased the fit
+//      by about 0.007 px on clean renders of mirrors unlike ours (issue 26; CornerRefineBend).
 //
 //   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
 //
@@ -47,8 +52,13 @@ enum class CornerFit {
 
 struct CornerRefineOptions {
   CornerFit fit = CornerFit::kSymmetry;
-  int max_window = 7;           // half-size limit of the window, raw pixels
-  double window_factor = 0.35;  // window half-size / distance to the nearest grid neighbour
+  int max_window = 7;  // half-size limit of the window, raw pixels
+  // Window half-size / distance to the nearest grid neighbour. 0.5 (was 0.35, issue 26): the
+  // whole checkerboard is point-symmetric about each corner, so the window may reach halfway to
+  // the neighbours; on boards tilted 60 deg (whose nearest neighbour is the foreshortened one)
+  // the worst board's mean error fell from 0.027 to 0.020 px, and the mean error was lower at 44
+  // of the 46 points of scenarios/corners/degradation_sweep.yaml (0.0007 px higher at most).
+  double window_factor = 0.5;
   // Corners with a smaller window keep their input. 2 (every window): the point-symmetry fit
   // gains on small boards too (issue 12: degradation_sweep at 1.0 / 1.5 m, mean 0.083 -> 0.044 /
   // 0.206 -> 0.068 px against truth; tilt 65 deg p95 0.70 -> 0.14 px; real MiniOmni calibration
@@ -62,6 +72,9 @@ struct CornerRefineOptions {
   double blur_sigma_px = 2.5;
   double max_blur_fraction = 0.35;  // the blur's sigma is at most this fraction of the window
   int interpolation = 4;            // cv::remap's: 1 bilinear, 2 bicubic, 4 Lanczos
+  // Then the bent pass (step 5 above): the model's residual curvature (an approximate model, a
+  // camera off the mirror's focus) taken out along the board's lines.
+  bool bend_lines = true;
   std::string invalid_reason() const;
 };
 
