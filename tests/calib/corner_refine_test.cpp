@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -35,6 +36,24 @@ Errors errors(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Ve
   }
   e.rms = std::sqrt(e.rms / a.size());
   return e;
+}
+
+// Boards facing the sensor, one per {distance m, azimuth rad, elevation rad}, on `background`.
+sim::Scene board_scene(const BoardSpec& board, double background,
+                       const std::vector<std::array<double, 3>>& placements) {
+  sim::CheckerboardPattern pattern;
+  pattern.inner_cols = board.cols;
+  pattern.inner_rows = board.rows;
+  pattern.square = board.square_m;
+  sim::Scene scene;
+  scene.name = "boards";
+  scene.background = background;
+  scene.lighting.ambient = 1.0;
+  for (const auto& [distance, azimuth, elevation] : placements) {
+    const std::string name = "b" + std::to_string(scene.objects.size());
+    scene.objects.push_back(facing_board(name, pattern, distance, azimuth, elevation));
+  }
+  return scene;
 }
 
 // The truth of every wholly visible board of `scene` in `spec`'s image, and that image rendered
@@ -93,18 +112,8 @@ Errors refine_from_displaced(const std::vector<std::vector<Eigen::Vector2d>>& tr
 class CornerRefineOnRenders : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    sim::CheckerboardPattern pattern;
-    pattern.inner_cols = kBoard.cols;
-    pattern.inner_rows = kBoard.rows;
-    pattern.square = kBoard.square_m;
-    sim::Scene scene;
-    scene.name = "boards";
-    scene.background = 0.3;
-    scene.lighting.ambient = 1.0;
-    scene.objects.push_back(facing_board("b0", pattern, 0.45, 0.0, -0.3));
-    scene.objects.push_back(facing_board("b1", pattern, 0.6, 1.6, 0.1));
-    scene.objects.push_back(facing_board("b2", pattern, 0.4, 3.2, -0.6));
-    scene.objects.push_back(facing_board("b3", pattern, 0.8, -1.7, 0.25));
+    const sim::Scene scene = board_scene(
+        kBoard, 0.3, {{0.45, 0.0, -0.3}, {0.6, 1.6, 0.1}, {0.4, 3.2, -0.6}, {0.8, -1.7, 0.25}});
     const sim::SensorSpec spec = small_sensor(1024);
     BoardRender render = render_boards(scene, spec, kBoard.corner_count(), 3);
     *truths_ = std::move(render.truths);
@@ -219,17 +228,9 @@ TEST(CornerRefineBend, BentPatchesTakeOutTheApproximateModelsCurvature) {
   spec.camera.cx = spec.camera.cy = 511.5;
   spec.camera.width = spec.camera.height = 1024;
   spec.camera_body_radius = 0.015;
-  sim::CheckerboardPattern pattern;
-  pattern.inner_cols = board.cols;
-  pattern.inner_rows = board.rows;
-  pattern.square = board.square_m;
-  sim::Scene scene;
-  scene.name = "boards";
-  scene.background = 0.75;
-  scene.lighting.ambient = 1.0;
-  scene.objects.push_back(facing_board("b0", pattern, 0.6, 0.0, -30 * M_PI / 180));
-  scene.objects.push_back(facing_board("b1", pattern, 0.6, 2.1, -45 * M_PI / 180));
-  scene.objects.push_back(facing_board("b2", pattern, 0.6, -2.1, -30 * M_PI / 180));
+  const double deg = M_PI / 180;
+  const sim::Scene scene = board_scene(
+      board, 0.75, {{0.6, 0.0, -30 * deg}, {0.6, 2.1, -45 * deg}, {0.6, -2.1, -30 * deg}});
   const BoardRender render = render_boards(scene, spec, board.corner_count(), 8);
   ASSERT_EQ(render.truths.size(), 3u);
   const CatadioptricSensor sensor = spec.make_sensor();
