@@ -249,6 +249,11 @@ bool refine_detected_corners(const cv::Mat& gray, const BoardSpec& board,
   if (!options.gnomonic_refinement) return false;
   CornerRefineOptions gnomonic_options = options.gnomonic;
   gnomonic_options.max_window = options.max_subpix_window;
+  // The bent pass only through a mirror: on clean renders of mirrors unlike ours it halved the
+  // corner error (degradation_sweep.yaml), but without one (the real fisheye set Fisheye1, whose
+  // lines the approximate lens model leaves far from straight) its calibration rms rose from 0.564
+  // to 0.641 px (build/tests/bench/realdata_detect --set Fisheye1_).
+  gnomonic_options.bend_lines = options.gnomonic.bend_lines && options.mirror_reflection;
   std::vector<Eigen::Vector2d> gnomonic = *corners;
   refine_corners_gnomonic(gray, board, camera, gnomonic_options, &gnomonic);
   // gnomonic keeps its corners on a tie, or takes cornerSubPix's when they are smoother.
