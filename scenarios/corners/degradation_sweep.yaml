@@ -173,31 +173,6 @@ stages:
         - {label: rim_t40, set: {elevations_deg: [-12], tilt_deg: 40}}
         - {label: d10, set: {distance_m: 1.0}}
       table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, boards_mean.chosen.max_px, boards_mean.chosen.median_px, boards_mean.chosen.max_over_median, boards_mean.subpix.max_px, smoother_gnomonic_boards]
-  # Issue 26: the render's own error. mirror_wide t00 at 3, 4, 5, 6 and 8 samples per axis (pixel
-  # coverage from multi-jittered samples): the same refinement's error against the exact corners
-  # falls with the samples, to the refinement's own below 0.01 px. No checks: a measure of the
-  # render.
-  - name: render_samples
-    type: corner_accuracy
-    params:
-      rig: scenarios/corners/rigs/unseen_wide.yaml
-      sensor: low
-      board: {cols: 8, rows: 6, square: 0.04}
-      boards: 6
-      distance_m: 0.6
-      elevations_deg: [-30, -45]
-      tilt_deg: 0
-      start_offset_px: 0.7
-      render:
-        samples_per_axis: 3
-        read_sigma: 0.0
-        shot_scale: 0.0
-        degradation: {quantize_bits: 0}
-    sweep:
-      key: render.samples_per_axis
-      values: [3, 4, 5, 6, 8]
-      labels: [s3, s4, s5, s6, s8]
-      table: [subpix.mean_px, chosen.mean_px, chosen.p95_px, boards_mean.chosen.max_px]
   # Issue 26, part 4: the displaced camera of mirror_displaced with the degradations of real
   # optics (defocus growing toward the rim, vignetting, gamma, sensor noise, JPEG, 8 bits).
   - name: displaced_degraded
@@ -228,6 +203,31 @@ stages:
         - {label: jpeg70_noise, set: {render.read_sigma: 0.01, render.degradation.jpeg_quality: 70}}
         - {label: webcam_t40, set: {tilt_deg: 40, render.degradation.vignetting: 0.4, render.degradation.gamma: 2.2, render.read_sigma: 0.01, render.degradation.jpeg_quality: 70}}
       table: [boards, subpix.mean_px, gnomonic.mean_px, chosen.mean_px, smoother.mean_px, subpix.p95_px, chosen.p95_px, boards_mean.chosen.max_over_median]
+  # Issue 26: the render's own error. mirror_wide t00 at 3, 4, 5, 6 and 8 samples per axis (pixel
+  # coverage from multi-jittered samples): the same refinement's error against the exact corners
+  # falls with the samples, to the refinement's own below 0.01 px. No checks: a measure of the
+  # render.
+  - name: render_samples
+    type: corner_accuracy
+    params:
+      rig: scenarios/corners/rigs/unseen_wide.yaml
+      sensor: low
+      board: {cols: 8, rows: 6, square: 0.04}
+      boards: 6
+      distance_m: 0.6
+      elevations_deg: [-30, -45]
+      tilt_deg: 0
+      start_offset_px: 0.7
+      render:
+        samples_per_axis: 3
+        read_sigma: 0.0
+        shot_scale: 0.0
+        degradation: {quantize_bits: 0}
+    sweep:
+      key: render.samples_per_axis
+      values: [3, 4, 5, 6, 8]
+      labels: [s3, s4, s5, s6, s8]
+      table: [subpix.mean_px, chosen.mean_px, chosen.p95_px, boards_mean.chosen.max_px]
 checks:
   - metric: blur.variants.s05.chosen_minus_subpix.mean_px
     max: 0.0

@@ -56,8 +56,8 @@ struct CornerRefineOptions {
   // Window half-size / distance to the nearest grid neighbour. 0.5 (was 0.35, issue 26): the
   // whole checkerboard is point-symmetric about each corner, so the window may reach halfway to
   // the neighbours; on boards tilted 60 deg (whose nearest neighbour is the foreshortened one)
-  // the worst board's mean error fell from 0.027 to 0.020 px, and the mean error was lower at 44
-  // of the 46 points of scenarios/corners/degradation_sweep.yaml (0.0007 px higher at most).
+  // the worst board's mean error fell from 0.025 to 0.020 px; with the bent pass, against main
+  // in degradation_sweep.yaml: lower at 34 of 48 points, 0.0023 px higher at most (vignetting).
   double window_factor = 0.5;
   // Corners with a smaller window keep their input. 2 (every window): the point-symmetry fit
   // gains on small boards too (issue 12: degradation_sweep at 1.0 / 1.5 m, mean 0.083 -> 0.044 /
