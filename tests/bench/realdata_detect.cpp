@@ -4,14 +4,16 @@
 // cornerSubPix 5 x 5, as the README's peer figures) and cv::findChessboardCornersSB (normalise,
 // exhaustive, accuracy), on the raw images, in one process, CPU seconds of each per image; their
 // union; with --absent, each set again searched for a board that is not in it (a wrong --board:
-// two more columns and one more row than the set's). Without --detect-only, also the
+// two more columns and one more row than the set's; --absent 2: that alone). OpenCV runs on the
+// calling thread (cv::setNumThreads(0)), so the thread CPU times count all of each detector's
+// work. Without --detect-only, also the
 // calibration rms through our solver with our corners and with OpenCV's on the same views (our
 // grid refined by cornerSubPix 5 x 5 instead; SB's corners; findChessboardCorners +
 // cornerSubPix), and the time of what `omni3d calibrate` runs. Ends with Markdown tables
 // (docs/realdata.md). Not a test (no truth): a measuring tool.
 //
 //   build/tests/bench/realdata_detect [--threads 2] [--set MiniOmni] [--dir tests/data/realdata]
-//                                     [--detect-only 1] [--absent 1] [--renders 6]
+//                                     [--detect-only 1] [--absent 1|2] [--renders 6]
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -338,24 +340,30 @@ BoardSpec absent_board(const BoardSpec& board) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line at a time: the sets take minutes
+  // OpenCV's own worker threads (TBB) would run parts of every detector on threads whose CPU
+  // the per-image thread CPU times below do not count: none (OpenCV runs on the calling thread).
+  cv::setNumThreads(0);
   std::filesystem::path dir = std::filesystem::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata";
   int threads = 2, renders = 6;
-  bool detect_only = false, absent = false;
+  bool detect_only = false;
+  int absent = 0;  // 1: each set and its absent board; 2: the absent board alone
   std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--detect-only")) detect_only = std::atoi(argv[i + 1]) != 0;
-    if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--renders")) renders = std::atoi(argv[i + 1]);
   }
   using omni3d::Input;
   std::vector<omni3d::SetFigures> figures;
   const auto run = [&](const std::string& name, const std::vector<Input>& inputs,
                        const omni3d::BoardSpec& board, bool mirror) {
-    figures.push_back(omni3d::run_set(name, inputs, board, mirror, threads, detect_only));
-    if (absent) {
+    if (absent != 2) {
+      figures.push_back(omni3d::run_set(name, inputs, board, mirror, threads, detect_only));
+    }
+    if (absent != 0) {
       figures.push_back(omni3d::run_set(name + " (absent board)", inputs,
                                         omni3d::absent_board(board), mirror, threads, true));
     }

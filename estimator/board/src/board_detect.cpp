@@ -324,6 +324,8 @@ class GridSearch {
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
   bool try_raw(bool exhaustive);
+  std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
+                                 std::vector<cv::Point2f>* grid) const;
   bool whole_board_of_other_size(size_t i);
 
   const cv::Mat& gray_;
@@ -432,37 +434,55 @@ bool GridSearch::try_raw(bool exhaustive) {
 // (MultiBoardOptions::margin_check_squares' default).
 constexpr double kWholeBoardMargin = 1.25;
 
-// A whole board (its light margin all around) of another size than the one asked, in view i
-// (findChessboardCornersSB for any grid of at least 3 x 3): the size asked is then wrong.
+// Why the largest grid in the view (findChessboardCornersSB for any grid of at least 3 x 3) is not
+// a whole board (its light margin all around) of another size than the one asked; empty when it
+// is (*size, *grid: the grid; its size is empty when there is none).
+std::string GridSearch::other_size_problem(const cv::Mat& pixels8, cv::Size* size,
+                                           std::vector<cv::Point2f>* grid) const {
+  cv::Mat meta;
+  *size = cv::Size();
+  if (!cv::findChessboardCornersSB(pixels8, cv::Size(3, 3), *grid,
+                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER, meta) ||
+      meta.empty() || meta.total() != grid->size()) {
+    return "no grid";
+  }
+  *size = cv::Size(meta.cols, meta.rows);
+  if (*size == cv::Size(board_.cols, board_.rows) || *size == cv::Size(board_.rows, board_.cols)) {
+    return "the board's size";
+  }
+  const cv::Mat h = board_views::grid_homography(size->width, size->height, *grid);
+  if (h.empty()) return "no homography";
+  return board_views::margin_problem(pixels8, size->width, size->height, h, kWholeBoardMargin);
+}
+
+// A whole board of another size than the one asked, in view i: the size asked is then wrong. A
+// grid whose margin leaves the view (the views at saddle clusters are narrow) is looked at again
+// in a view as wide as the ring's centred on it.
 bool GridSearch::whole_board_of_other_size(size_t i) {
   NamedView& v = views()[i];
   if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
-  cv::Mat meta;
+  cv::Size size;
   std::vector<cv::Point2f> grid;
-  if (!cv::findChessboardCornersSB(v.pixels, cv::Size(3, 3), grid,
-                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER, meta) ||
-      meta.empty() || meta.total() != grid.size()) {
-    return false;
+  std::string problem = other_size_problem(v.pixels, &size, &grid);
+  std::string where = "the " + v.method;
+  if (problem == board_views::kMarginLeavesView) {
+    cv::Point2f middle(0, 0);
+    for (const cv::Point2f& p : grid) middle += p / static_cast<float>(grid.size());
+    const PerspectiveView wide = make_view(v.view.ray(middle.x, middle.y).normalized(),
+                                           options_.view_fov_deg, options_.view_size_px);
+    problem = other_size_problem(to_8bit(render_view(gray_, camera_, wide)), &size, &grid);
+    where = "view centred on the grid seen in the " + v.method;
   }
-  const cv::Size size(meta.cols, meta.rows);
-  if (size == cv::Size(board_.cols, board_.rows) || size == cv::Size(board_.rows, board_.cols)) {
-    return false;
-  }
-  const cv::Mat h = board_views::grid_homography(size.width, size.height, grid);
-  if (h.empty() ||
-      !board_views::margin_problem(v.pixels, size.width, size.height, h, kWholeBoardMargin)
-           .empty()) {
-    return false;
-  }
+  if (!problem.empty()) return false;
   other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
-                         " with its margin all around in the " + v.method);
+                         " with its margin all around in the " + where);
   return true;
 }
 
 std::string GridSearch::run() {
   // 1. OpenCV's classic detector on the raw image; 2. the quick search (findChessboardCornersSB)
-  // in the views at saddle clusters, 3. in the raw image, 4. in the ring of views; each stops at
-  // the first grid larger than the board (the board asked for is not the one in view).
+  // in the views at saddle clusters, 3. in the raw image; each stops at the first grid larger
+  // than the board (the board asked for is not the one in view).
   if (try_classic()) {
     found_by_classic_ = true;
     return "raw image (findChessboardCorners)";
@@ -472,16 +492,18 @@ std::string GridSearch::run() {
     if (try_view(i, false)) return views_[i].method;
   }
   if (other_sizes_.empty() && try_raw(false)) return "raw image";
+  // 4. A whole board of another size at a saddle cluster ends the search (a --board larger than
+  // the board is reported without the ring of views and the exhaustive search: issue 26; the same
+  // probe of the raw image named no more boards on tests/data/realdata VMRImage).
+  for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
+    if (whole_board_of_other_size(i)) return "";
+  }
+  // 5. The quick search in the ring of views; 6. the exhaustive search of the first
+  // exhaustive_views views and of the raw image.
   for (size_t i = candidates; i < views_.size() && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
   if (!other_sizes_.empty()) return "";
-  // 5. A whole board of another size at a saddle cluster ends the search (a wrong --board is
-  // reported without the exhaustive search); else 6. the exhaustive search of the first
-  // exhaustive_views views and of the raw image.
-  for (size_t i = 0; i < candidates; ++i) {
-    if (whole_board_of_other_size(i)) return "";
-  }
   const size_t count = std::min(views_.size(), static_cast<size_t>(options_.exhaustive_views));
   for (size_t i = 0; i < count && other_sizes_.empty(); ++i) {
     if (try_view(i, true)) return views_[i].method + ", exhaustive search";

@@ -210,7 +210,7 @@ std::string margin_problem(const cv::Mat& view, int cols, int rows, const cv::Ma
   for (const cv::Point2d& p : ring(cols, rows, out, 2)) {
     const cv::Point2f at = apply(h, p.x, p.y);
     if (!(at.x >= 0 && at.y >= 0 && at.x <= view.cols - 1 && at.y <= view.rows - 1)) {
-      return "its margin leaves the view";
+      return kMarginLeavesView;
     }
     if (sample(view, at) < threshold) return "no light margin around it (part of a larger board?)";
   }

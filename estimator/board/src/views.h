@@ -70,6 +70,7 @@ std::vector<cv::Point2d> ring(int cols, int rows, double out, int per_square);
 // to the view's pixels) in the view, else why not: every sample `out` squares beyond the outer
 // corners must be lighter than the middle of the squares' light and dark levels inside the grid.
 std::string margin_problem(const cv::Mat& view, int cols, int rows, const cv::Mat& h, double out);
+inline constexpr const char* kMarginLeavesView = "its margin leaves the view";  // one such reason
 
 // Whether the checker pattern goes on beyond a grid (BoardSpec size, any corner order, raw
 // pixels): on some side, the squares two rows beyond the outer corners (past the board's border
