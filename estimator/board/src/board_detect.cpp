@@ -457,7 +457,7 @@ std::string GridSearch::other_size_problem(const cv::Mat& pixels8, cv::Size* siz
 
 // A whole board of another size than the one asked, in view i: the size asked is then wrong. A
 // grid whose margin leaves the view (the views at saddle clusters are narrow) is looked at again
-// in a view as wide as the ring's centred on it.
+// in a view as wide as the ring's centred on it, through a mirror.
 bool GridSearch::whole_board_of_other_size(size_t i) {
   NamedView& v = views()[i];
   if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
@@ -465,7 +465,9 @@ bool GridSearch::whole_board_of_other_size(size_t i) {
   std::vector<cv::Point2f> grid;
   std::string problem = other_size_problem(v.pixels, &size, &grid);
   std::string where = "the " + v.method;
-  if (problem == board_views::kMarginLeavesView) {
+  // Through a mirror only: without one the wide views of the approximate model cost more than
+  // they name (tests/data/realdata Fisheye190deg: an absent board 2.8 -> 3.7 s, none named).
+  if (problem == board_views::kMarginLeavesView && options_.mirror_reflection) {
     cv::Point2f middle(0, 0);
     for (const cv::Point2f& p : grid) middle += p / static_cast<float>(grid.size());
     const PerspectiveView wide = make_view(v.view.ray(middle.x, middle.y).normalized(),
@@ -495,7 +497,9 @@ std::string GridSearch::run() {
   // 4. A whole board of another size at a saddle cluster ends the search (a --board larger than
   // the board is reported without the ring of views and the exhaustive search: issue 26; the same
   // probe of the raw image named no more boards on tests/data/realdata VMRImage).
-  for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
+  // Without a mirror it stays after the ring (before it, Fisheye190deg's unfound views cost more).
+  const bool probe_first = options_.mirror_reflection;
+  for (size_t i = 0; i < candidates && other_sizes_.empty() && probe_first; ++i) {
     if (whole_board_of_other_size(i)) return "";
   }
   // 5. The quick search in the ring of views; 6. the exhaustive search of the first
@@ -504,6 +508,9 @@ std::string GridSearch::run() {
     if (try_view(i, false)) return views_[i].method;
   }
   if (!other_sizes_.empty()) return "";
+  for (size_t i = 0; i < candidates && !probe_first; ++i) {
+    if (whole_board_of_other_size(i)) return "";
+  }
   const size_t count = std::min(views_.size(), static_cast<size_t>(options_.exhaustive_views));
   for (size_t i = 0; i < count && other_sizes_.empty(); ++i) {
     if (try_view(i, true)) return views_[i].method + ", exhaustive search";

@@ -10,12 +10,12 @@
 //    views rendered through that model centred where checker-like saddle points (negative
 //    Hessian determinant) cluster, on the raw image itself, and on a ring of views around the
 //    mirror axis. A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its
-//    size in the reason (a wrong --board is reported in a fraction of a second). Before the ring
-//    of views, a whole board of another size (its light margin all around) in a view at a saddle
-//    cluster (looked at again in a wider view centred on it when its margin leaves the view) ends
-//    it too (a --board larger than the board, without the ring and the
-//    exhaustive search: issue 26). When the quick search saw no grid at all: an exhaustive search
-//    of the first few views and of the raw image.
+//    size in the reason (a wrong --board is reported in a fraction of a second). A whole board of
+//    another size (its light margin all around) in a view at a saddle cluster ends it too: through
+//    a mirror before the ring of views, the grid looked at again in a wider view centred on it
+//    when its margin leaves the view (without a mirror after the ring) (a --board larger than the
+//    board, without the ring and the exhaustive search: issue 26). When the quick search saw no
+//    grid at all: an exhaustive search of the first few views and of the raw image.
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
