@@ -121,20 +121,6 @@ Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,
   return Rigid3d(rotation, homography.col(2));
 }
 
-double board_reprojection_rms(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_board,
-                              const std::vector<Eigen::Vector2d>& corners_px,
-                              const std::vector<Eigen::Vector3d>& board_points) {
-  double sum = 0.0;
-  for (size_t k = 0; k < corners_px.size(); ++k) {
-    Eigen::Vector2d px;
-    if (!camera.project(sensor_from_board * board_points[k], &px)) {
-      return std::numeric_limits<double>::infinity();
-    }
-    sum += (px - corners_px[k]).squaredNorm();
-  }
-  return corners_px.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(corners_px.size()));
-}
-
 Rigid3d estimate_board_pose(const UnifiedCamera<double>& camera,
                             const std::vector<Eigen::Vector2d>& corners_px,
                             const std::vector<Eigen::Vector3d>& board_points,

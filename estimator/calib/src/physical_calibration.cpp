@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "intrinsics_covariance.h"
+#include "omni3d/board/board_pose.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {
@@ -68,20 +69,6 @@ constexpr double kUnboundedRim = 1e3;
 
 Rigid3d pose_of(const Pose& pose) {
   return Rigid3d(Eigen::Quaterniond(pose[3], pose[0], pose[1], pose[2]), pose.tail<3>());
-}
-
-// The view rms of a pose under the model; infinity when a corner does not project.
-double view_rms(const Model& model, const Rigid3d& sensor_from_board, const CalibrationView& view,
-                const std::vector<Eigen::Vector3d>& points) {
-  double sum = 0.0;
-  for (size_t k = 0; k < points.size(); ++k) {
-    Eigen::Vector2d px;
-    if (!model.project(sensor_from_board * points[k], &px)) {
-      return std::numeric_limits<double>::infinity();
-    }
-    sum += (px - view.corners_px[k]).squaredNorm();
-  }
-  return std::sqrt(sum / static_cast<double>(points.size()));
 }
 
 // n ln(RSS / n) + p ln n and n ln(RSS / n) + 2p (the rms floored as calibrate()'s criterion does
@@ -209,8 +196,8 @@ void set_views(const PhysicalProblem& fit, const std::vector<Eigen::Vector3d>& p
   double sum_squares = 0.0;
   for (size_t v = 0; v < fit.used.size(); ++v) {
     ViewResult view{fit.used[v]->name, pose_of(fit.poses[v]), 0.0};
-    view.rms_px = view_rms(Model(fit.params, kUnboundedRim * rim_radius), view.sensor_from_board,
-                           *fit.used[v], points);
+    view.rms_px = board_reprojection_rms(Model(fit.params, kUnboundedRim * rim_radius),
+                                         view.sensor_from_board, fit.used[v]->corners_px, points);
     sum_squares += view.rms_px * view.rms_px * static_cast<double>(points.size());
     report->views.push_back(view);
   }

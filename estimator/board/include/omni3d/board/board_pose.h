@@ -18,6 +18,8 @@
 // Throws EstimationError (with the reason) for fewer than 4 corners, mismatched sizes, non-planar
 // board points, corners that do not lift, degenerate geometry or a failed refinement.
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,9 +62,22 @@ Rigid3d estimate_board_pose(const UnifiedCamera<double>& camera,
                             BoardPoseReport* report = nullptr);
 
 // Reprojection rms (pixels, sqrt of the mean squared 2-D distance per corner) of board points
-// through a camera and pose; +inf when any point does not project.
-double board_reprojection_rms(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_board,
+// through a camera and pose; +inf when any point does not project. Any camera with
+// `bool project(const Eigen::Vector3d&, Eigen::Vector2d*) const` (the unified model, the physical
+// one).
+template <typename Camera>
+double board_reprojection_rms(const Camera& camera, const Rigid3d& sensor_from_board,
                               const std::vector<Eigen::Vector2d>& corners_px,
-                              const std::vector<Eigen::Vector3d>& board_points);
+                              const std::vector<Eigen::Vector3d>& board_points) {
+  double sum = 0.0;
+  for (size_t k = 0; k < corners_px.size(); ++k) {
+    Eigen::Vector2d px;
+    if (!camera.project(sensor_from_board * board_points[k], &px)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    sum += (px - corners_px[k]).squaredNorm();
+  }
+  return corners_px.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(corners_px.size()));
+}
 
 }  // namespace omni3d
