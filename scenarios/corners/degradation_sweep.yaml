@@ -12,7 +12,8 @@ description: >-
   Corner error vs the exact corner pixels on renders of the paper-like sensor (1024 x 1024, 3 x 3
   samples) with one degradation varied at a time: defocus blur sigma 0.5-3 px, read noise,
   JPEG quality 50-95, board distance 0.4-1.5 m, board tilt 0-65 deg, and a last sweep of
-  combined degradations (defocus growing toward the rim, vignetting, gamma, JPEG). Starts: the
+  combined degradations (defocus growing toward the rim, vignetting, gamma, JPEG), chromatic
+  aberration (lateral and axial colour of a colour camera read as grey). Starts: the
   truth displaced by 0.7 px. Then three mirrors and cameras unlike the paper's (other a, b, rim,
   focal length, a displaced camera), clean renders (8 x 8 samples) of an 8 x 6 board at tilts
   0-60 deg, near the rim and at 1 m. The chosen refinement must be no worse than cornerSubPix's, in mean and 95th
@@ -37,6 +38,7 @@ stages:
         shot_scale: 0.002
         degradation:
           defocus: {psf: gaussian, centre_px: 1.0, edge_px: 1.0}
+          chromatic: {lateral_px: 0.0, axial_px: 0.0}
           quantize_bits: 8
           jpeg_quality: 0
           vignetting: 0.0
@@ -91,6 +93,21 @@ stages:
         - {label: vignetting_gamma, set: {render.degradation.vignetting: 0.5, render.degradation.gamma: 2.2}}
         - {label: table1_degraded, set: {render.degradation.defocus.centre_px: 1.5, render.degradation.defocus.edge_px: 1.5, render.degradation.jpeg_quality: 85}}
         - {label: webcam, set: {render.degradation.defocus.centre_px: 1.2, render.degradation.defocus.edge_px: 2.0, render.degradation.vignetting: 0.4, render.degradation.gamma: 2.2, render.read_sigma: 0.01, render.degradation.jpeg_quality: 70}}
+      table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
+  # Issue 26, part 4: chromatic aberration of a colour camera read as grey (sim/README.md): lateral
+  # colour (red out and blue in by lateral_px at rho = 1) and axial colour (red's and blue's
+  # defocus axial_px larger than green's), on the base's 1 px defocus and noise.
+  - name: chromatic
+    type: corner_accuracy
+    params: *base
+    sweep:
+      variants:
+        - {label: lat05, set: {render.degradation.chromatic.lateral_px: 0.5}}
+        - {label: lat10, set: {render.degradation.chromatic.lateral_px: 1.0}}
+        - {label: lat20, set: {render.degradation.chromatic.lateral_px: 2.0}}
+        - {label: ax05, set: {render.degradation.chromatic.axial_px: 0.5}}
+        - {label: ax10, set: {render.degradation.chromatic.axial_px: 1.0}}
+        - {label: lat10_ax05, set: {render.degradation.chromatic.lateral_px: 1.0, render.degradation.chromatic.axial_px: 0.5}}
       table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
   # Issue 26: flatter mirror (a 20 mm, b 30 mm), wide rim, focal 800 px. Clean renders (8 x 8 samples, no blur, no noise, float pixels) of an
   # 8 x 6 board at several tilts, distances and near the rim.
@@ -229,6 +246,42 @@ stages:
       labels: [s3, s4, s5, s6, s8]
       table: [subpix.mean_px, chosen.mean_px, chosen.p95_px, boards_mean.chosen.max_px]
 checks:
+  - metric: chromatic.variants.lat05.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: chromatic.variants.lat05.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: chromatic.variants.lat10.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: chromatic.variants.lat10.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: chromatic.variants.lat20.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: chromatic.variants.lat20.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: chromatic.variants.ax05.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: chromatic.variants.ax05.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: chromatic.variants.ax10.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: chromatic.variants.ax10.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
+  - metric: chromatic.variants.lat10_ax05.chosen_minus_subpix.mean_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (mean)"
+  - metric: chromatic.variants.lat10_ax05.chosen_minus_subpix.p95_px
+    max: 0.0
+    why: "chosen corners no worse than cornerSubPix (p95)"
   - metric: blur.variants.s05.chosen_minus_subpix.mean_px
     max: 0.0
     why: "chosen corners no worse than cornerSubPix (mean)"

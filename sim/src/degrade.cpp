@@ -1,4 +1,5 @@
-// Image degradations (degrade.h): defocus, vignetting, gamma, quantisation, JPEG.
+// Image degradations (degrade.h): defocus, chromatic aberration, vignetting, gamma, quantisation,
+// JPEG.
 #include "omni3d/sim/degrade.h"
 
 #include <algorithm>
@@ -14,6 +15,10 @@ std::string Degradation::invalid_reason() const {
   if (!(defocus.centre_px >= 0 && defocus.edge_px >= 0 && defocus.centre_px <= 20 &&
         defocus.edge_px <= 20)) {
     return "defocus sizes must be in [0, 20] px";
+  }
+  if (!(chromatic.lateral_px >= 0 && chromatic.lateral_px <= 10 && chromatic.axial_px >= 0 &&
+        chromatic.axial_px <= 10)) {
+    return "chromatic lateral_px and axial_px must be in [0, 10]";
   }
   if (!(vignetting >= 0 && vignetting < 1)) return "vignetting must be in [0, 1)";
   if (!(gain > 0 && gain <= 100)) return "gain must be in (0, 100]";
@@ -111,6 +116,34 @@ void apply_defocus(const Defocus& defocus, cv::Mat* value) {
   }
 }
 
+// `value` magnified by `scale` about the image centre of normalised_radius (bicubic).
+cv::Mat magnified(const cv::Mat& value, double scale) {
+  const double cx = (value.cols - 1) / 2.0, cy = (value.rows - 1) / 2.0;
+  const cv::Matx23d to_output(scale, 0, cx * (1 - scale), 0, scale, cy * (1 - scale));
+  cv::Mat out;
+  cv::warpAffine(value, out, to_output, value.size(), cv::INTER_CUBIC, cv::BORDER_REPLICATE);
+  return out;
+}
+
+// Chromatic: red and blue through their own magnification and defocus, green through the
+// defocus alone, mixed to luma.
+void apply_chromatic(const Degradation& degradation, cv::Mat* value) {
+  const double half_side = std::min(value->cols, value->rows) / 2.0;
+  const double shift = degradation.chromatic.lateral_px / half_side;
+  Defocus colour_defocus = degradation.defocus;
+  colour_defocus.centre_px += degradation.chromatic.axial_px;
+  colour_defocus.edge_px += degradation.chromatic.axial_px;
+  const auto channel = [&](double scale, const Defocus& defocus) {
+    cv::Mat c = scale == 1.0 ? value->clone() : magnified(*value, scale);
+    if (defocus.enabled()) apply_defocus(defocus, &c);
+    return c;
+  };
+  const cv::Mat red = channel(1.0 + shift, colour_defocus);
+  const cv::Mat green = channel(1.0, degradation.defocus);
+  const cv::Mat blue = channel(1.0 - shift, colour_defocus);
+  *value = 0.299 * red + 0.587 * green + 0.114 * blue;
+}
+
 void apply_vignetting(double vignetting, cv::Mat* value) {
   const double k = 1.0 / std::sqrt(1.0 - vignetting) - 1.0;  // (1 + k)^-2 = 1 - vignetting
   for (int y = 0; y < value->rows; ++y) {
@@ -132,7 +165,11 @@ cv::Mat to_8bit(const cv::Mat& value) {
 }  // namespace
 
 void apply_optics(const Degradation& degradation, cv::Mat* value) {
-  if (degradation.defocus.enabled()) apply_defocus(degradation.defocus, value);
+  if (degradation.chromatic.enabled()) {
+    apply_chromatic(degradation, value);
+  } else if (degradation.defocus.enabled()) {
+    apply_defocus(degradation.defocus, value);
+  }
   if (degradation.vignetting > 0) apply_vignetting(degradation.vignetting, value);
 }
 

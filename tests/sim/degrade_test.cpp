@@ -126,6 +126,58 @@ TEST(Degradation, InvalidValuesAreNamed) {
   d.motion.exposure_s = 0.1;
   d.motion.samples = 1;
   EXPECT_NE(d.invalid_reason().find("samples"), std::string::npos);
+  d = Degradation();
+  d.chromatic.lateral_px = -0.5;
+  EXPECT_NE(d.invalid_reason().find("chromatic"), std::string::npos);
+}
+
+// The centroid (x) of a Gaussian spot of sigma 2 px at (x0, y0), after apply_optics.
+double spot_centroid_x(const Degradation& d, int size, double x0, int y0) {
+  cv::Mat image(size, size, CV_32F);
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      image.at<float>(y, x) = static_cast<float>(
+          std::exp(-((x - x0) * (x - x0) + (y - y0) * (y - y0)) / (2.0 * 2.0 * 2.0)));
+    }
+  }
+  apply_optics(d, &image);
+  double sum = 0, first = 0;
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      sum += image.at<float>(y, x);
+      first += image.at<float>(y, x) * x;
+    }
+  }
+  return first / sum;
+}
+
+// Lateral colour: red out by lateral_px * rho, blue in by as much, so the luma's centroid moves
+// out by (0.299 (1 + s)^2 - 0.114 (1 - s)^2) / (0.299 (1 + s)^2 + 0.587 + 0.114 (1 - s)^2) times
+// the shift, s = the magnification step (a magnified spot's energy grows with its area).
+TEST(Degradation, LateralChromaticMovesTheLumaOutwardInProportionToRho) {
+  Degradation d;
+  d.chromatic.lateral_px = 2.0;
+  const int size = 101;
+  const double centre = 50.0, half_side = 50.5;
+  for (const double offset : {0.0, 20.0, 40.0}) {
+    const double rho = offset / half_side, s = d.chromatic.lateral_px / half_side;
+    const double shift = d.chromatic.lateral_px * rho;
+    const double red = 0.299 * (1 + s) * (1 + s), blue = 0.114 * (1 - s) * (1 - s);
+    const double expected = (red - blue) * shift / (red + 0.587 + blue);
+    EXPECT_NEAR(spot_centroid_x(d, size, centre + offset, 50) - (centre + offset), expected, 0.01)
+        << "offset " << offset;
+  }
+}
+
+// Axial colour: red and blue blurred by sigma + axial_px, green by sigma; the luma's PSF variance
+// is the luma-weighted mean of the three variances.
+TEST(Degradation, AxialChromaticBlursRedAndBlueMore) {
+  Degradation d;
+  d.defocus = {DefocusPsf::kGaussian, 1.0, 1.0};
+  d.chromatic.axial_px = 1.0;
+  EXPECT_NEAR(psf_sigma(d, 41, 20, 20), std::sqrt(0.587 * 1.0 + 0.413 * 4.0), 0.03);
+  d.defocus = Defocus();  // no defocus: green stays sharp, red and blue at sigma 1
+  EXPECT_NEAR(psf_sigma(d, 41, 20, 20), std::sqrt(0.413 * 1.0), 0.03);
 }
 
 // Motion blur: with 2 samples over a 4 s exposure the middle frame of a 1 fps line is the mean of

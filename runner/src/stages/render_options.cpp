@@ -15,6 +15,11 @@ sim::Degradation read_degradation(const ConfigNode& node) {
     d.defocus.centre_px = defocus->at("centre_px").as_double(0.0, 20.0);
     d.defocus.edge_px = defocus->get_or<double>("edge_px", d.defocus.centre_px);
   }
+  if (const auto chromatic = node.find("chromatic")) {
+    if (const auto v = chromatic->find("lateral_px"))
+      d.chromatic.lateral_px = v->as_double(0.0, 10.0);
+    if (const auto v = chromatic->find("axial_px")) d.chromatic.axial_px = v->as_double(0.0, 10.0);
+  }
   if (const auto v = node.find("vignetting")) d.vignetting = v->as_double(0.0, 0.99);
   if (const auto v = node.find("gain")) d.gain = v->as_double(1e-3, 100.0);
   if (const auto v = node.find("frame_gain_change")) d.frame_gain_change = v->as_double(0.0, 10.0);

@@ -2,7 +2,8 @@
 // The stages' YAML form of the renderer's sensor effects (sim/README.md "Degradations"): one
 // reader for the `render` and `calibration` stages, so both accept the same keys.
 //
-//   degradation: {defocus: {psf: gaussian, centre_px: 1.0, edge_px: 2.0}, vignetting: 0.3,
+//   degradation: {defocus: {psf: gaussian, centre_px: 1.0, edge_px: 2.0},
+//                 chromatic: {lateral_px: 1.0, axial_px: 0.5}, vignetting: 0.3,
 //                 gain: 1.2, gamma: 2.2, quantize_bits: 8, jpeg_quality: 85,
 //                 motion_blur: {exposure_s: 0.02, samples: 5}}
 #include <filesystem>

@@ -5,6 +5,7 @@
 //   1. defocus: a Gaussian or disc (pill-box) PSF whose size varies with the distance from the
 //      image centre, as a mirror's does (its virtual image of the scene is curved, so one focus
 //      setting cannot hold it all): size(rho) = centre + (edge - centre) * rho^2;
+//      with chromatic aberration (Chromatic below), per colour channel, then read as grey;
 //   2. vignetting: cos^4 fall-off, 1 / (1 + k rho^2)^2 with k such that it is 1 - vignetting at
 //      rho = 1;
 //   (then SensorNoise: read and shot noise, render.h)
@@ -30,6 +31,19 @@ enum class DefocusPsf {
   kDisc,      // size = radius of the blur circle (circle of confusion), pixels; anti-aliased
 };
 
+// Chromatic aberration of a colour camera whose image is read as grey: the scene is grey, so
+// each of R, G, B sees the same image through its own optics, and the grey value is the luma
+// 0.299 R + 0.587 G + 0.114 B (OpenCV's cvtColor, which a user's detector applies).
+//   lateral: red is magnified about the image centre so that a point at rho = 1 moves outward by
+//            lateral_px, blue shrunk by the same (a lens's transverse colour: linear in rho);
+//   axial:   red's and blue's defocus PSF sizes are green's plus axial_px (longitudinal colour:
+//            one focus setting cannot hold all three).
+struct Chromatic {
+  double lateral_px = 0.0;  // in [0, 10]
+  double axial_px = 0.0;    // in [0, 10]
+  bool enabled() const { return lateral_px > 0 || axial_px > 0; }
+};
+
 struct Defocus {
   DefocusPsf psf = DefocusPsf::kGaussian;
   double centre_px = 0.0;  // PSF size at the image centre (0 and edge_px 0: off)
@@ -48,6 +62,7 @@ struct MotionBlur {
 
 struct Degradation {
   Defocus defocus;
+  Chromatic chromatic;
   double vignetting = 0.0;  // fraction of light lost at rho = 1, in [0, 1)
   double gain = 1.0;        // multiplies the signal after noise, before clamping (> 0)
   // An exposure change between frames (render_sequence): frame i's gain is gain * (1 + this)^(1/2)
