@@ -111,6 +111,10 @@ void run_physical_calibration(const PhysicalFlags& flags, const CalibrationRepor
                     physical_calibration_yaml(report, corners.image_width, corners.image_height));
   std::cout << (verbose ? report.full() : report.brief() + "\n");
   if (!report.covariance_ok) std::cerr << "warning: " << report.covariance_message << "\n";
+  if (report.scale_held) {
+    std::cerr << "note: a held at its nominal value: without the rim circle the corners do not "
+                 "tell the mirror's scale, so only its shape (b / a) was fitted\n";
+  }
   std::cout << "wrote " << out << "\n";
 }
 

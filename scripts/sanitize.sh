@@ -38,7 +38,7 @@ SLOW+='|^cli_slam_map[.]|^CliSlamMap[.]'
 SLOW+='|^install[.]runs_from_prefix$'
 # The physical model's noise-free calibration with a and b free (3.5 s in Release: the
 # solver creeps along the mirror-scale valley) and five refused command lines (4 s).
-SLOW+='|^PhysicalCalibration[.]NoiseFree|^CliPhysical[.]BadFlags'
+SLOW+='|^PhysicalCalibration[.]NoiseFree|^PhysicalCalibration[.]WithoutTheRim|^CliPhysical[.]BadFlags'
 # A 1024 x 1024 stereo render and four stereo calibrations (about 14 s of CPU in Release).
 SLOW+='|^stereo[.]unseen_mirror_default$'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"

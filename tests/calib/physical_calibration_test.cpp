@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 #include "omni3d/board/pose_sampling.h"
@@ -66,7 +67,16 @@ struct Calibrated {
   PhysicalCalibrationReport physical;
 };
 
-Calibrated calibrate_both(const std::vector<CalibrationView>& views) {
+// The exact rim image of `truth` as the border circle's observation.
+RimObservation exact_rim(const CatadioptricSensor& truth) {
+  RimObservation rim;
+  EXPECT_TRUE(PhysicalCamera<double>::from_sensor(truth).rim_image(&rim.centre, &rim.radius_px));
+  return rim;
+}
+
+Calibrated calibrate_both(const std::vector<CalibrationView>& views,
+                          const std::optional<RimObservation>& rim,
+                          const HyperbolicMirror& nominal = kMirror) {
   CalibrationOptions options;
   options.init.principal_point = Eigen::Vector2d(511.5, 511.5);
   // Both models on the same views: the unified model's misfit is what is measured, not outliers.
@@ -74,7 +84,8 @@ Calibrated calibrate_both(const std::vector<CalibrationView>& views) {
   Calibrated out;
   out.unified = calibrate(views, kBoard, options);
   PhysicalCalibrationOptions physical_options;
-  physical_options.mirror = kMirror;
+  physical_options.mirror = nominal;
+  physical_options.rim = rim;
   out.physical = calibrate_physical(out.unified, views, kBoard, physical_options);
   return out;
 }
@@ -82,8 +93,11 @@ Calibrated calibrate_both(const std::vector<CalibrationView>& views) {
 TEST(PhysicalCalibration, NoiseFreeCornersGiveTheTrueSensor) {
   const CatadioptricSensor truth =
       true_sensor(Eigen::Vector3d(2e-3, -0.5e-3, 1e-3), Eigen::Vector2d(0.0087, -0.004));
-  const Calibrated fit = calibrate_both(exact_views(truth, 16, 0.0, 1));
+  const Calibrated fit = calibrate_both(exact_views(truth, 16, 0.0, 1), exact_rim(truth));
   ASSERT_EQ(fit.physical.views.size(), 16u);
+  EXPECT_FALSE(fit.physical.scale_held);
+  EXPECT_FALSE(fit.physical.fixed[kA]);
+  EXPECT_FALSE(fit.physical.fixed[kB]);
   const PhysicalCamera<double> expected = PhysicalCamera<double>::from_sensor(truth);
   for (int i = 0; i < kParams; ++i) {
     const double scale = i == kA || i == kB ? expected.params()[i] : i <= kCy ? 1.0 : 1e-3;
@@ -93,6 +107,26 @@ TEST(PhysicalCalibration, NoiseFreeCornersGiveTheTrueSensor) {
   EXPECT_GT(fit.unified.rms_px, 100.0 * fit.physical.rms_px);
   EXPECT_NE(fit.physical.verdict.find("support the physical"), std::string::npos)
       << fit.physical.verdict;
+}
+
+// Without the border circle the corners do not tell the mirror's scale: a is held at its nominal
+// value (here 2 % off the truth) and reported so, b / a is fitted; the start a 2 % too large,
+// with a and b both asked free, gives a sensor that reprojects the noise-free corners to
+// within the scale's small parallax, with a exactly the nominal.
+TEST(PhysicalCalibration, WithoutTheRimTheMirrorsScaleIsHeldAndSaidSo) {
+  const CatadioptricSensor truth =
+      true_sensor(Eigen::Vector3d(2e-3, -0.5e-3, 1e-3), Eigen::Vector2d(0.0087, -0.004));
+  const HyperbolicMirror nominal{1.02 * kMirror.a, kMirror.b, kMirror.rim_radius};
+  const Calibrated fit = calibrate_both(exact_views(truth, 12, 0.0, 1), std::nullopt, nominal);
+  EXPECT_TRUE(fit.physical.scale_held);
+  EXPECT_TRUE(fit.physical.fixed[kA]);
+  EXPECT_FALSE(fit.physical.fixed[kB]);
+  EXPECT_EQ(fit.physical.camera.params()[kA], nominal.a);
+  EXPECT_EQ(fit.physical.std_dev[kA], 0.0);
+  EXPECT_NE(fit.physical.full().find("the mirror's scale"), std::string::npos);
+  EXPECT_NE(physical_calibration_yaml(fit.physical, 1024, 1024).find("scale_note"),
+            std::string::npos);
+  EXPECT_LT(fit.physical.rms_px, 0.05);
 }
 
 // With 0.1 px of noise the corners alone hardly determine the mirror's scale

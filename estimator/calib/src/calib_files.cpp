@@ -96,6 +96,11 @@ std::string physical_calibration_yaml(const PhysicalCalibrationReport& report, i
     out += "  " + std::string(physical::names()[i]) + ": " + number(report.std_dev[i]) + "\n";
   }
   if (!report.covariance_ok) out += "std_note: " + quoted(report.covariance_message) + "\n";
+  if (report.scale_held) {
+    out +=
+        "scale_note: \"a held at its nominal value: without the rim circle the corners do not "
+        "tell the mirror's scale\"\n";
+  }
   out += "comparison:  # the same corners, n residuals, p free parameters (6 per view)\n";
   out += "  unified: " + fit_yaml(report.unified) + "\n";
   out += "  physical: " + fit_yaml(report.physical) + "\n";

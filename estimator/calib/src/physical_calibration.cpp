@@ -198,6 +198,13 @@ void set_views(const PhysicalProblem& fit, const std::vector<Eigen::Vector3d>& p
     ViewResult view{fit.used[v]->name, pose_of(fit.poses[v]), 0.0};
     view.rms_px = board_reprojection_rms(Model(fit.params, kUnboundedRim * rim_radius),
                                          view.sensor_from_board, fit.used[v]->corners_px, points);
+    if (!std::isfinite(view.rms_px)) {
+      std::ostringstream why;
+      why << "physical calibration: the fitted model (a " << 1e3 * fit.params[kA] << " mm, b "
+          << 1e3 * fit.params[kB] << " mm) does not see every corner of the view '" << view.name
+          << "' (a corner lies on or behind the mirror): the fit is unusable";
+      throw EstimationError(why.str());
+    }
     sum_squares += view.rms_px * view.rms_px * static_cast<double>(points.size());
     report->views.push_back(view);
   }
@@ -243,13 +250,26 @@ PhysicalCamera<double> initial_physical_camera(const UnifiedCamera<double>& unif
   return Model(p, mirror.rim_radius);
 }
 
+// Without the rim's image the corners hardly tell the mirror's scale (a, b and the camera's
+// distance scaled together), so a free a and b would wander along that direction (on the real
+// KaidanOmni set to a mirror 3 times too large that reached the board): a is then held at its
+// nominal value and only the mirror's shape b / a is fitted.
+PhysicalCalibrationOptions scale_gauge(const PhysicalCalibrationOptions& options, bool* held) {
+  PhysicalCalibrationOptions out = options;
+  *held = !options.rim && !options.fixed[kA] && !options.fixed[kB];
+  if (*held) out.fixed[kA] = true;
+  return out;
+}
+
 PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
                                              const std::vector<CalibrationView>& views,
                                              const BoardSpec& board,
-                                             const PhysicalCalibrationOptions& options) {
-  if (const std::string reason = options.invalid_reason(); !reason.empty()) {
+                                             const PhysicalCalibrationOptions& requested) {
+  if (const std::string reason = requested.invalid_reason(); !reason.empty()) {
     throw std::invalid_argument("physical calibration options: " + reason);
   }
+  bool scale_held = false;
+  const PhysicalCalibrationOptions options = scale_gauge(requested, &scale_held);
   const std::vector<Eigen::Vector3d> points = board.points();
   PhysicalProblem fit(unified, views, points, options);
   CalibrationOptions solve_options;
@@ -262,6 +282,7 @@ PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
   }
   PhysicalCalibrationReport report;
   report.fixed = options.fixed;
+  report.scale_held = scale_held;
   report.camera = Model(fit.params, options.mirror.rim_radius);
   if (const std::string reason = report.camera.invalid_reason(); !reason.empty()) {
     throw EstimationError("physical calibration converged to an unusable model: " + reason);

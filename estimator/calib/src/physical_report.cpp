@@ -21,7 +21,11 @@ std::string PhysicalCalibrationReport::full() const {
   char line[160];
   for (int i = 0; i < kParams; ++i) {
     std::snprintf(line, sizeof(line), "  %-9s %.10g", names()[i], camera.params()[i]);
-    out << line << (fixed[i] ? std::string("  (held)") : "  std " + std::to_string(std_dev[i]))
+    const bool gauge = scale_held && i == kA;
+    out << line
+        << (gauge      ? std::string("  (held: no rim circle, the mirror's scale)")
+            : fixed[i] ? std::string("  (held)")
+                       : "  std " + std::to_string(std_dev[i]))
         << "\n";
   }
   if (!covariance_ok) out << "  std: " << covariance_message << "\n";

@@ -77,6 +77,9 @@ struct ModelFit {
 struct PhysicalCalibrationReport {
   PhysicalCamera<double> camera;
   std::array<bool, physical::kParams> fixed{};
+  // True when a was held because no rim observation fixes the mirror's scale and both a and b
+  // were asked free (calibrate_physical).
+  bool scale_held = false;
   // Standard deviation of each parameter (0 for fixed ones); NaN when the covariance is
   // rank-deficient (then covariance_message says why).
   std::array<double, physical::kParams> std_dev{};
@@ -99,8 +102,10 @@ PhysicalCamera<double> initial_physical_camera(const UnifiedCamera<double>& unif
                                                const HyperbolicMirror& mirror);
 
 // The physical model refined from the unified calibration `unified` of `views` (the views it
-// used, matched by name). Throws EstimationError when the solve fails or a view does not
-// project, std::invalid_argument for options that fail invalid_reason().
+// used, matched by name). Without options.rim, a free a and b are not both fitted: a is held at
+// its nominal value (the corners do not tell the mirror's scale) and report.scale_held says so.
+// Throws EstimationError when the solve fails or a corner of a view does not project through
+// the fitted model, std::invalid_argument for options that fail invalid_reason().
 PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
                                              const std::vector<CalibrationView>& views,
                                              const BoardSpec& board,
