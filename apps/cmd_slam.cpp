@@ -48,6 +48,7 @@
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
+#include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
@@ -62,6 +63,7 @@ struct SlamArgs {
   std::string sequence, rig, calib_low, calib_high, out;
   std::string features = "sift", init = "absolute_pose";
   int max_features = 2000, window = 5, max_frames = 0;
+  int threads = 0;  // --threads: 0 all cores, 1 everything in turn on one thread
   double keyframe_tracked_ratio = SlamOptions{}.keyframe_tracked_ratio;
   bool noncentral = false, sift_upsample = false, opencv_sift = false, no_global_ba = false;
   bool realtime = false, quiet = false;
@@ -265,6 +267,8 @@ void run(const SlamArgs& args) {
   options.slam.loop_closure = args.loop_closure;
   options.fixed_map = read_fixed_map(args, rig);
   options.keep_keyframe_features = !args.save_map.empty();
+  options.prepare_threads = resolved_thread_count(args.threads, "--threads");
+  options.pipelined = options.prepare_threads > 1;
   std::unique_ptr<ProgressLine> progress;  // made at the first frame, which knows the total
   const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
   const SequenceSlamResult result =
@@ -374,6 +378,9 @@ void add_slam_command(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   cmd->add_option("--max-frames", args->max_frames, "first N frames only (0: all)")
       ->check(FiniteNonNegative);
+  add_threads_option(cmd, "--threads", &args->threads,
+                     "threads (0: all cores; 1: in turn on one; features of N frames at once "
+                     "while one is tracked; same bytes for any)");
   CLI::Option* live =
       cmd->add_flag("--live", args->live,
                     "track two V4L2 cameras (--low, --high) as their frames come; frames the "

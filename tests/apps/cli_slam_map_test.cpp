@@ -87,6 +87,24 @@ TEST_F(CliSlamMap, TheSavedMapHoldsTheFirstDrivesKeyframesAndLandmarks) {
   }
 }
 
+// Issue 23 part 7: the frames are read and their features computed on other threads, several
+// frames at once, while one is tracked. On one thread (everything in turn) and on three the
+// outputs are the bytes of the fixture's run (default threads).
+TEST_F(CliSlamMap, OneThreadOrThreeGiveTheSameBytes) {
+  for (const char* threads : {"1", "3"}) {
+    SCOPED_TRACE(threads);
+    const std::string out = std::string("out") + threads;
+    const CliResult r =
+        omni3d("slam " + input("drive_a") + " --rig " + input("RIG_design_512.yaml") +
+               " --max-features 1500 --out " + out + " --threads " + threads + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* file : {"trajectory.tum", "map.ply", "frames.csv", "summary.json"}) {
+      EXPECT_EQ(read_text(dir_ / out / file), read_text(inputs() / "slam_a" / file)) << file;
+    }
+  }
+  EXPECT_FALSE(read_text(inputs() / "slam_a" / "trajectory.tum").empty());
+}
+
 TEST_F(CliSlamMap, TheSecondDriveIsLocalisedInTheFirstDrivesMapWhichStaysAsItWas) {
   const std::string before =
       read_text(inputs() / "map_a" / "map.json") + read_text(inputs() / "map_a" / "features.yml");

@@ -1,6 +1,7 @@
 #include "omni3d/features/stereo_front_end.h"
 
 #include <mutex>
+#include <optional>
 #include <thread>
 #if __has_include(<malloc.h>)
 #include <malloc.h>
@@ -37,16 +38,23 @@ StereoFrontEnd::StereoFrontEnd(const UnifiedCamera<double>& low, const UnifiedCa
                                const FeatureOptions& options, cv::Mat mask_low, cv::Mat mask_high)
     : low_(low), high_(high), detector_(options), mask_low_(mask_low), mask_high_(mask_high) {}
 
-FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high,
-                                       Timing* timing) const {
+FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high, Timing* timing,
+                                       bool two_threads) const {
   Stopwatch watch;
   const cv::Mat gray_low = to_gray8(low), gray_high = to_gray8(high);
   if (timing) timing->convert_s = watch.lap();
   FrameFeatures f;
-  std::thread high_thread(
-      [&] { f.high = detector_.detect(gray_high, usable_mask(mask_high_, gray_high), high_); });
+  const auto detect_high = [&] {
+    f.high = detector_.detect(gray_high, usable_mask(mask_high_, gray_high), high_);
+  };
+  std::optional<std::thread> high_thread;
+  if (two_threads) high_thread.emplace(detect_high);
   f.low = detector_.detect(gray_low, usable_mask(mask_low_, gray_low), low_);
-  high_thread.join();
+  if (high_thread) {
+    high_thread->join();
+  } else {
+    detect_high();
+  }
   if (timing) timing->detect_s = watch.lap();
   return f;
 }

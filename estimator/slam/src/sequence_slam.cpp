@@ -70,8 +70,9 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
                                       : StereoSlam(rig, slam_options);
   if (options.odometry) slam.set_odometry(*options.odometry);
   SequenceSlamResult result;
-  // The first stage (on its own thread): the next frame read and its features.
-  const auto prepare = [&]() -> std::optional<PreparedFrame> {
+  // The first stage (one frame at a time, in order): the next frame read, and the front end made
+  // on the first frame that has images.
+  const auto take = [&]() -> std::optional<PreparedFrame> {
     Stopwatch watch;
     std::optional<SourceFrame> frame = source.next();
     if (!frame) return std::nullopt;
@@ -81,21 +82,24 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
       p.frame.low = cv::Mat();
       p.frame.unreadable = "no high image (SLAM needs a stereo pair)";
     }
-    if (!p.frame.unreadable.empty()) return p;
-    if (!front) {
-      // No image to search for a mirror circle in: the mask files, else the whole image.
-      const cv::Mat none;
-      const cv::Mat& low = options.no_mirror ? none : p.frame.low;
-      const cv::Mat& high = options.no_mirror ? none : p.frame.high;
-      front.emplace(rig.low, rig.high, options.features,
-                    mirror_mask(masks.empty() ? masks : masks / "mask_low.png", low),
-                    mirror_mask(masks.empty() ? masks : masks / "mask_high.png", high));
-    }
-    p.features = front->features(p.frame.low, p.frame.high);
-    p.timing.features_s = watch.lap();
+    if (!p.frame.unreadable.empty() || front) return p;
+    // No image to search for a mirror circle in: the mask files, else the whole image.
+    const cv::Mat none;
+    const cv::Mat& low = options.no_mirror ? none : p.frame.low;
+    const cv::Mat& high = options.no_mirror ? none : p.frame.high;
+    front.emplace(rig.low, rig.high, options.features,
+                  mirror_mask(masks.empty() ? masks : masks / "mask_low.png", low),
+                  mirror_mask(masks.empty() ? masks : masks / "mask_high.png", high));
     return p;
   };
-  // The second (on this thread, frame after frame): tracking.
+  // The second (several frames at once): the frame's features.
+  const auto prepare = [&](PreparedFrame& p) {
+    if (!p.frame.unreadable.empty()) return;
+    Stopwatch watch;
+    p.features = front->features(p.frame.low, p.frame.high, nullptr, options.pipelined);
+    p.timing.features_s = watch.lap();
+  };
+  // The third (on this thread, frame after frame): tracking.
   const auto track = [&](PreparedFrame& p) {
     const double t = static_cast<double>(p.frame.t_ns) * 1e-9;
     if (!p.frame.unreadable.empty()) {
@@ -108,7 +112,8 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
     result.timing.push_back(p.timing);
     if (progress) progress(result.frames.back(), p.frame.index + 1, total);
   };
-  run_pipelined<PreparedFrame>(prepare, track, options.pipelined);
+  run_pipelined<PreparedFrame>(take, prepare, track, options.prepare_threads,
+                               options.prepare_threads + 2, options.pipelined);
   if (options.global_bundle_adjustment && !slam.localising() && slam.map().keyframes.size() > 1) {
     result.global = slam.finish();
     result.global_done = true;

@@ -29,8 +29,10 @@ class StereoFrontEnd {
     double convert_s = 0, detect_s = 0;  // wall clock of the frame's two images
   };
   // Images as read_image() returns them; a mask that is empty or of another size than its image
-  // is ignored.
-  FrameFeatures features(const cv::Mat& low, const cv::Mat& high, Timing* timing = nullptr) const;
+  // is ignored. two_threads = false: the two images one after the other on this thread (the same
+  // features).
+  FrameFeatures features(const cv::Mat& low, const cv::Mat& high, Timing* timing = nullptr,
+                         bool two_threads = true) const;
   const FeatureDetector& detector() const { return detector_; }
 
  private:

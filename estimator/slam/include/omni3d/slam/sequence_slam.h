@@ -31,9 +31,12 @@ struct SequenceSlamOptions {
   // radians with the low sensor's 1 / |gamma_u|, so one setting serves every resolution. <= 0
   // keeps slam's radian values.
   double gate_px = 1.5;
-  // The next frame read and its features computed on a second thread while this one is tracked
-  // (the same results; frames read one ahead of the tracker). false: one after the other.
+  // Frames read and their features computed on other threads while this one is tracked, the
+  // features of `prepare_threads` frames at once (the same results; frames read up to
+  // prepare_threads + 2 ahead of the tracker). false: everything in turn on this thread, the two
+  // images of a frame too.
   bool pipelined = true;
+  int prepare_threads = 2;
   // Wide-angle lenses without a mirror: no mirror border circle is searched for; the features'
   // mask is the sequence's mask files when it has them (a render's: the lens's image circle),
   // else the whole image.
