@@ -92,11 +92,15 @@ SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
                   mirror_mask(masks.empty() ? masks : masks / "mask_high.png", high));
     return p;
   };
-  // The second (several frames at once): the frame's features.
+  // The second (several frames at once): the frame's features. Its two images one after the
+  // other when frames are prepared at once: 0.3 s less wall clock and CPU for the façade's 61
+  // frames on two cores than with a thread per image too (fewer threads competing for the
+  // caches, fewer pages faulted in).
+  const bool two_images_at_once = options.pipelined && options.prepare_threads < 2;
   const auto prepare = [&](PreparedFrame& p) {
     if (!p.frame.unreadable.empty()) return;
     Stopwatch watch;
-    p.features = front->features(p.frame.low, p.frame.high, nullptr, options.pipelined);
+    p.features = front->features(p.frame.low, p.frame.high, nullptr, two_images_at_once);
     p.timing.features_s = watch.lap();
   };
   // The third (on this thread, frame after frame): tracking.

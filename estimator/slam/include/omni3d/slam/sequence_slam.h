@@ -32,9 +32,10 @@ struct SequenceSlamOptions {
   // keeps slam's radian values.
   double gate_px = 1.5;
   // Frames read and their features computed on other threads while this one is tracked, the
-  // features of `prepare_threads` frames at once (the same results; frames read up to
-  // prepare_threads + 2 ahead of the tracker). false: everything in turn on this thread, the two
-  // images of a frame too.
+  // features of `prepare_threads` frames at once, each frame's two images one after the other
+  // (with one: its two images at once); the same results; frames read up to prepare_threads + 2
+  // ahead of the tracker. false: everything in turn on this thread, the two images of a frame
+  // too.
   bool pipelined = true;
   int prepare_threads = 2;
   // Wide-angle lenses without a mirror: no mirror border circle is searched for; the features'
