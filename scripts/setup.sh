@@ -9,6 +9,7 @@ main=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libembree-dev
   libopenimageio-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libopengv-dev zlib1g-dev
+  libdeflate-dev
   python3 python3-matplotlib
 )
 rest=(

@@ -1,24 +1,24 @@
 #include "omni3d/io/image_io.h"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <zlib.h>
+#include <libdeflate.h>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
+#include "png_decode.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -117,17 +117,22 @@ void check_exr_attribute_sizes(std::istream& in, std::int64_t file_bytes, const 
   }
 }
 
-// The CRC-32 (zlib's) of a PNG chunk's type and `length` bytes of data read from `in`, in blocks.
-std::uint32_t chunk_crc(std::istream& in, const unsigned char* type, std::int64_t length) {
-  uLong crc = crc32(crc32(0L, Z_NULL, 0), type, 4);
-  std::array<char, 65536> block{};
+// The CRC-32 (PNG's, zlib's, libdeflate's) of a PNG chunk's type and `length` bytes of data read
+// from `in`, in blocks of at most 64 KiB; the data appended to `keep` when it is not null.
+std::uint32_t chunk_crc(std::istream& in, const unsigned char* type, std::int64_t length,
+                        std::string* keep) {
+  std::uint32_t crc = libdeflate_crc32(0, type, 4);
+  std::string scratch;
+  std::string& into = keep ? *keep : scratch;
   for (std::int64_t left = length; left > 0 && in;) {
-    const auto n = static_cast<std::streamsize>(std::min<std::int64_t>(left, block.size()));
-    if (!in.read(block.data(), n)) break;
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(block.data()), static_cast<uInt>(n));
-    left -= n;
+    const auto n = static_cast<std::size_t>(std::min<std::int64_t>(left, 65536));
+    const std::size_t at = keep ? into.size() : 0;
+    into.resize(at + n);
+    if (!in.read(into.data() + at, static_cast<std::streamsize>(n))) break;
+    crc = libdeflate_crc32(crc, into.data() + at, n);
+    left -= static_cast<std::int64_t>(n);
   }
-  return static_cast<std::uint32_t>(crc);
+  return crc;
 }
 
 std::uint32_t big_endian_u32(const unsigned char* b) {
@@ -135,20 +140,35 @@ std::uint32_t big_endian_u32(const unsigned char* b) {
          static_cast<std::uint32_t>(b[2]) << 8 | b[3];
 }
 
-// The chunks of a plain PNG: pixels, and what neither reader turns into pixels or warnings.
+// The chunks of a plain PNG: pixels, and what no reader turns into pixels or warnings.
 constexpr std::string_view kPlainPngChunks[] = {"IHDR", "IDAT", "IEND", "oFFs",
                                                 "tIME", "pHYs", "tEXt", "zTXt"};
 
-// Whether the IHDR data at `in`'s position (its position kept) is 8 or 16 bits of grey (colour
-// type 0) or RGB (2), not interlaced: the images whose pixels OpenCV's and OpenImageIO's PNG
-// readers give alike, whatever their libpng options (no palette, no bit depth below 8).
-bool plain_png_header(std::istream& in) {
-  const std::streampos at = in.tellg();
-  unsigned char ihdr[13];
-  const bool read = static_cast<bool>(in.read(reinterpret_cast<char*>(ihdr), sizeof(ihdr)));
-  in.clear();
-  in.seekg(at);
-  return read && (ihdr[8] == 8 || ihdr[8] == 16) && (ihdr[9] == 0 || ihdr[9] == 2) && ihdr[12] == 0;
+// The fields of IHDR data when they are a plain PNG's: 8 or 16 bits of grey (colour type 0) or RGB
+// (2), deflate (compression method 0), adaptive filtering (filter method 0), not interlaced: the
+// images whose pixels png::decode, OpenCV's and OpenImageIO's PNG readers give alike, whatever
+// their libpng options (no palette, no bit depth below 8).
+std::optional<png::PlainPng> plain_png_header(const std::string& ihdr) {
+  const auto* b = reinterpret_cast<const unsigned char*>(ihdr.data());
+  if (ihdr.size() != 13 || (b[8] != 8 && b[8] != 16) || (b[9] != 0 && b[9] != 2) || b[10] != 0 ||
+      b[11] != 0 || b[12] != 0) {
+    return std::nullopt;
+  }
+  png::PlainPng png;
+  png.width = big_endian_u32(b);
+  png.height = big_endian_u32(b + 4);
+  png.bit_depth = b[8];
+  png.colour_type = b[9];
+  return png;
+}
+
+// Whether a chunk `type` after those before it keeps the file a plain PNG: IHDR first (and only
+// there), the IDAT chunks one after the other, only chunks of kPlainPngChunks.
+bool plain_png_next(const std::string& type, const std::string& previous, bool* idat_ended) {
+  const bool known = std::find(std::begin(kPlainPngChunks), std::end(kPlainPngChunks), type) !=
+                     std::end(kPlainPngChunks);
+  if (type != "IDAT" && previous == "IDAT") *idat_ended = true;
+  return known && (type == "IHDR") == previous.empty() && !(type == "IDAT" && *idat_ended);
 }
 
 // libpng allocates a chunk's buffer from its claimed length before reading it (1.85 GB from a
@@ -157,18 +177,22 @@ bool plain_png_header(std::istream& in) {
 // too, so that a damaged file is refused here, in one line, and never reaches libpng, which
 // would print its own "libpng error: ..." on stderr (OpenImageIO 2.4's error handler returns to
 // it). After the 8-byte signature, chunks: big-endian uint32 length, 4-byte type, data, CRC, up
-// to IEND. Returns whether the file is a plain PNG (plain_png).
-bool check_png_chunks(std::istream& in, std::int64_t file_bytes, const fs::path& file) {
+// to IEND. Returns the IHDR fields and IDAT data of a plain PNG (plain_png_header,
+// plain_png_next; the data only when `keep_pixels`), nullopt for any other PNG.
+std::optional<png::PlainPng> check_png_chunks(std::istream& in, std::int64_t file_bytes,
+                                              const fs::path& file, bool keep_pixels) {
   in.seekg(8);
-  bool plain = true;
+  bool plain = true, idat_ended = false, idat_seen = false;
+  std::string previous, ihdr, idat;
+  if (keep_pixels) idat.reserve(static_cast<std::size_t>(file_bytes));
   for (unsigned char head[8]; in.read(reinterpret_cast<char*>(head), sizeof(head));) {
     const std::int64_t length = big_endian_u32(head);
     const std::string type(reinterpret_cast<const char*>(head + 4), 4);
-    if (type == "IHDR" && length == 13) plain = plain && plain_png_header(in);
-    plain = plain && std::find(std::begin(kPlainPngChunks), std::end(kPlainPngChunks), type) !=
-                         std::end(kPlainPngChunks);
+    plain = plain && plain_png_next(type, previous, &idat_ended);
     check_claim(in, file_bytes, length, file, "PNG chunk '" + type + "'", /*CRC*/ 4);
-    const std::uint32_t computed = chunk_crc(in, head + 4, length);
+    std::string* keep =
+        type == "IHDR" ? &ihdr : (type == "IDAT" && plain && keep_pixels ? &idat : nullptr);
+    const std::uint32_t computed = chunk_crc(in, head + 4, length, keep);
     unsigned char stored[4];
     if (!in.read(reinterpret_cast<char*>(stored), sizeof(stored))) break;
     if (computed != big_endian_u32(stored)) {
@@ -176,7 +200,14 @@ bool check_png_chunks(std::istream& in, std::int64_t file_bytes, const fs::path&
                        "cannot read image: the PNG chunk '" + type +
                            "' is damaged (its CRC does not match its data)");
     }
-    if (type == "IEND") return plain;
+    if (type == "IEND") {
+      // No IDAT: not plain, libpng's own reason.
+      std::optional<png::PlainPng> png = plain && idat_seen ? plain_png_header(ihdr) : std::nullopt;
+      if (png) png->zlib_data = std::move(idat);
+      return png;
+    }
+    idat_seen = idat_seen || type == "IDAT";
+    previous = type;
   }
   // Cut short between chunks: said here, once, rather than by libpng on stderr and then again.
   throw InputError(file.string(), 0, "", "cannot read image: the PNG data is cut short (no IEND)");
@@ -234,8 +265,10 @@ namespace {
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
 // The file opened by its format's reader, its header checked (sizes it claims, the image size)
-// before anything is allocated for the pixels.
-std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file, bool* plain_png = nullptr) {
+// before anything is allocated for the pixels. With `plain_png`, a plain PNG is not opened by a
+// reader: nullptr, its header and pixel data in *plain_png (check_png_chunks).
+std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file,
+                                             std::optional<png::PlainPng>* plain_png = nullptr) {
   check_input_file(file, limits::kMaxImageFileBytes);
   std::ifstream head(file, std::ios::binary);
   const std::string reader = oiio_reader_for(head);
@@ -247,8 +280,15 @@ std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file, bool* plain_p
   // checked against the file first.
   const auto file_bytes = static_cast<std::int64_t>(fs::file_size(file));
   if (reader == "openexr") check_exr_attribute_sizes(head, file_bytes, file);
-  const bool plain = reader == "png" && check_png_chunks(head, file_bytes, file);
-  if (plain_png) *plain_png = plain;
+  if (reader == "png") {
+    std::optional<png::PlainPng> plain =
+        check_png_chunks(head, file_bytes, file, plain_png != nullptr);
+    if (plain && plain_png) {
+      check_image_size(plain->width, plain->height, file.string(), 0, "image size");
+      *plain_png = std::move(plain);
+      return nullptr;
+    }
+  }
   if (reader == "jpeg") check_jpeg_end(head, file_bytes, file);
   if (reader == "pnm") check_pnm_maxval(head, file);
   head.close();
@@ -271,25 +311,15 @@ cv::Size read_image_size(const fs::path& file) {
 }
 
 cv::Mat read_image(const fs::path& file) {
-  bool plain_png = false;
+  // A plain PNG (renders', most captures') decoded by png::decode: 8 instead of 15 ms CPU (libpng
+  // through OpenCV) or 22 ms (through OpenImageIO) for a 1024 x 1024 16-bit render, of which
+  // slam reads two a frame. The same pixels (ReadImage.PlainPngsReadAsOpenImageIOReadsThem).
+  std::optional<png::PlainPng> plain_png;
   const auto in = open_image(file, &plain_png);
+  if (!in) return png::decode(*plain_png, file);
   const OIIO::ImageSpec& spec = in->spec();
   const int channels = spec.nchannels >= 3 ? 3 : 1;
   const int depth = cv_depth_for(spec.format);
-  if (plain_png) {
-    // OpenCV's PNG reader decodes into the image itself, where OpenImageIO's copies every row
-    // through a buffer of its own: 15 instead of 22 ms CPU for a 1024 x 1024 16-bit render
-    // (slam reads two a frame). The same pixels (ReadImage.PlainPngsReadAsOpenImageIOReadsThem).
-    cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-    if (image.type() == CV_MAKETYPE(depth, channels) && image.rows == spec.height &&
-        image.cols == spec.width) {
-      if (channels == 1) return image;
-      cv::Mat rgb(image.size(), image.type());
-      const int bgr_to_rgb[] = {0, 2, 1, 1, 2, 0};
-      cv::mixChannels(&image, 1, &rgb, 1, bgr_to_rgb, 3);
-      return rgb;
-    }  // else (never seen): OpenImageIO's reader
-  }
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
   if (!in->read_image(0, 0, 0, channels, oiio_format_for(depth), image.data)) {
     throw InputError(file.string(), 0, "", "cannot decode image: " + first_line(in->geterror()));
