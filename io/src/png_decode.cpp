@@ -63,9 +63,8 @@ void inflate(const PlainPng& png, std::vector<unsigned char>* filtered,
       libdeflate_zlib_decompress(inflater.get(), png.zlib_data.data(), png.zlib_data.size(),
                                  filtered->data(), filtered->size(), nullptr);
   if (result == LIBDEFLATE_SUCCESS) return;
-  const std::string image =
-      " bytes than the " + std::to_string(png.width) + " x " + std::to_string(png.height) +
-      " image of its IHDR";
+  const std::string image = " bytes than the " + std::to_string(png.width) + " x " +
+                            std::to_string(png.height) + " image of its IHDR";
   throw InputError(file.string(), 0, "",
                    "cannot decode image: the PNG's pixel data " +
                        (result == LIBDEFLATE_SHORT_OUTPUT ? "is cut short: fewer" + image

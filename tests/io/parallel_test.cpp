@@ -38,23 +38,26 @@ TEST(ParallelIndex, OnOneThreadNothingStartsAfterAFailure) {
   EXPECT_EQ(runs, (std::vector<int>{1, 1, 1, 0, 0, 0}));
 }
 
+// The work of the "lowest failing item" tests: item 1 fails only once item 3 has failed (waiting at
+// most 10 s, so that a machine that cannot start a second thread does not hang), item 3 at once.
+void fail_one_after_three(std::size_t item, std::atomic<bool>& three_failed) {
+  if (item == 1) {
+    for (int k = 0; k < 10000 && !three_failed; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    throw EstimationError("1");
+  }
+  if (item == 3) {
+    three_failed = true;
+    throw EstimationError("3");
+  }
+}
+
 // Item 1 fails only after item 3 has failed (on the other thread): the error is still item 1's.
 TEST(ParallelIndex, TheLowestFailingIndexIsRethrownOnTwoThreads) {
   std::atomic<bool> three_failed{false};
   try {
-    for_each_index_in_parallel(6, 2, [&](size_t i) {
-      if (i == 1) {
-        // Bounded, so that a machine that cannot start the second thread does not hang here.
-        for (int k = 0; k < 10000 && !three_failed; ++k) {
-          std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        }
-        throw EstimationError("1");
-      }
-      if (i == 3) {
-        three_failed = true;
-        throw EstimationError("3");
-      }
-    });
+    for_each_index_in_parallel(6, 2, [&](size_t i) { fail_one_after_three(i, three_failed); });
     FAIL() << "no error";
   } catch (const EstimationError& e) {
     EXPECT_STREQ(e.what(), "1");
@@ -237,18 +240,7 @@ TEST(Pipelined, ThePrepareErrorOfTheFirstFailingItemIsRethrownWhereItWouldBeCons
   int next = 0;
   try {
     run_pipelined<int>([&]() -> std::optional<int> { return next++; },  // endless
-                       [&](int& item) {
-                         if (item == 1) {
-                           for (int k = 0; k < 10000 && !three_failed; ++k) {
-                             std::this_thread::sleep_for(std::chrono::milliseconds(1));
-                           }
-                           throw EstimationError("1");
-                         }
-                         if (item == 3) {
-                           three_failed = true;
-                           throw EstimationError("3");
-                         }
-                       },
+                       [&](int& item) { fail_one_after_three(item, three_failed); },
                        [&](int& item) { consumed.push_back(item); }, 4, 4);
     FAIL() << "no error";
   } catch (const EstimationError& e) {

@@ -36,7 +36,8 @@ std::string chunk(const std::string& type, const std::string& data) {
   put_u32(&out, static_cast<std::uint32_t>(data.size()));
   out += type + data;
   uLong crc = crc32(0L, Z_NULL, 0);
-  crc = crc32(crc, reinterpret_cast<const Bytef*>(out.data() + 4), static_cast<uInt>(4 + data.size()));
+  crc = crc32(crc, reinterpret_cast<const Bytef*>(out.data() + 4),
+              static_cast<uInt>(4 + data.size()));
   put_u32(&out, static_cast<std::uint32_t>(crc));
   return out;
 }
@@ -44,9 +45,10 @@ std::string chunk(const std::string& type, const std::string& data) {
 std::string zlib(const std::string& raw) {
   uLongf size = compressBound(static_cast<uLong>(raw.size()));
   std::string out(size, '\0');
-  EXPECT_EQ(compress2(reinterpret_cast<Bytef*>(out.data()), &size,
-                      reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()), 6),
-            Z_OK);
+  EXPECT_EQ(
+      compress2(reinterpret_cast<Bytef*>(out.data()), &size,
+                reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()), 6),
+      Z_OK);
   out.resize(size);
   return out;
 }
@@ -61,7 +63,8 @@ std::string png_file(const cv::Mat& image, const std::string& idat) {
   ihdr.push_back(static_cast<char>(image.channels() == 3 ? 2 : 0));
   ihdr += std::string(3, '\0');  // deflate, adaptive filtering, not interlaced
   std::string out = "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr);
-  for (std::size_t at = 0; at < idat.size(); at += 1000) out += chunk("IDAT", idat.substr(at, 1000));
+  for (std::size_t at = 0; at < idat.size(); at += 1000)
+    out += chunk("IDAT", idat.substr(at, 1000));
   return out + chunk("IEND", "");
 }
 
@@ -125,15 +128,15 @@ TEST(PngDecode, EveryRowFilterReadsAsLibpngReadsIt) {
   const fs::path dir = scratch_dir("png_filters");
   for (const int type : {CV_8UC1, CV_16UC1, CV_8UC3, CV_16UC3}) {
     for (const int values : {0, 3, 300}) {
-    SCOPED_TRACE(std::to_string(type) + " " + std::to_string(values));
-    const cv::Mat image = random_image(type, type, values);
-    const fs::path file = dir / "filters.png";
-    write_file_atomic(file, png_file(image, zlib(filtered_rows(image, {0, 1, 2, 3, 4, 4, 3}))));
-    const cv::Mat ours = read_image(file), libpng = libpng_read(file);
-    ASSERT_EQ(ours.type(), type);
-    ASSERT_EQ(libpng.type(), type);
-    EXPECT_EQ(cv::norm(ours, image, cv::NORM_INF), 0.0);
-    EXPECT_EQ(cv::norm(libpng, image, cv::NORM_INF), 0.0);
+      SCOPED_TRACE(std::to_string(type) + " " + std::to_string(values));
+      const cv::Mat image = random_image(type, type, values);
+      const fs::path file = dir / "filters.png";
+      write_file_atomic(file, png_file(image, zlib(filtered_rows(image, {0, 1, 2, 3, 4, 4, 3}))));
+      const cv::Mat ours = read_image(file), libpng = libpng_read(file);
+      ASSERT_EQ(ours.type(), type);
+      ASSERT_EQ(libpng.type(), type);
+      EXPECT_EQ(cv::norm(ours, image, cv::NORM_INF), 0.0);
+      EXPECT_EQ(cv::norm(libpng, image, cv::NORM_INF), 0.0);
     }
   }
   fs::remove_all(dir);
