@@ -1,6 +1,7 @@
 #pragma once
 // Features of a stereo frame: both images converted to 8-bit grey, masked to their mirror disc,
-// detected in parallel (one thread per sensor) and lifted with each sensor's calibration.
+// detected in parallel (one thread per sensor) or in turn, and lifted with each sensor's
+// calibration.
 //
 //   StereoFrontEnd front(rig.low, rig.high, FeatureOptions{}, mask_low, mask_high);
 //   StereoFrontEnd::Timing timing;
