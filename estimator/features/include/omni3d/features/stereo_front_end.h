@@ -1,6 +1,7 @@
 #pragma once
 // Features of a stereo frame: both images converted to 8-bit grey, masked to their mirror disc,
-// detected in parallel (one thread per sensor) and lifted with each sensor's calibration.
+// detected in parallel (one thread per sensor) or in turn, and lifted with each sensor's
+// calibration.
 //
 //   StereoFrontEnd front(rig.low, rig.high, FeatureOptions{}, mask_low, mask_high);
 //   StereoFrontEnd::Timing timing;
@@ -29,8 +30,10 @@ class StereoFrontEnd {
     double convert_s = 0, detect_s = 0;  // wall clock of the frame's two images
   };
   // Images as read_image() returns them; a mask that is empty or of another size than its image
-  // is ignored.
-  FrameFeatures features(const cv::Mat& low, const cv::Mat& high, Timing* timing = nullptr) const;
+  // is ignored. two_threads = false: the two images one after the other on this thread (the same
+  // features).
+  FrameFeatures features(const cv::Mat& low, const cv::Mat& high, Timing* timing = nullptr,
+                         bool two_threads = true) const;
   const FeatureDetector& detector() const { return detector_; }
 
  private:
