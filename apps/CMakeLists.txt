@@ -12,7 +12,6 @@ add_executable(omni3d
   cmd_calibrate.cpp
   flag_checks.cpp
   cmd_slam.cpp
-  slam_map_file.cpp
   cmd_capture.cpp
   capture_flags.cpp
   calibrate_live.cpp
@@ -22,6 +21,7 @@ add_executable(omni3d
 )
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
+  omni3d_pipelines
   omni3d_calib_report
   omni3d_reports
   omni3d_sim

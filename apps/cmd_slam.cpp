@@ -23,9 +23,9 @@
 // from run to run), DIR/timing.json (the times measured, which are not); a progress line on
 // stderr when it is a terminal (io/progress.h; --quiet: none). Lost tracking is re-initialised and
 // said so; the run goes on. Loop closure is on unless --no-loop-closure. --save-map writes the
-// map (slam_map_file.h); --map MAP --localise tracks against that fixed map instead of mapping.
-// A run that gave a pose to fewer than kMinTrackedShare of its frames
-// (none, at worst) is a failed estimation: its outputs are written, then exit 3 with the reason.
+// map (pipelines/slam_map_file.h); --map MAP --localise tracks against that fixed map instead of
+// mapping. A run that gave a pose to fewer than kMinTrackedShare of its frames (none, at worst) is
+// a failed estimation: its outputs are written, then exit 3 with the reason.
 #include <unistd.h>
 
 #include <algorithm>
@@ -51,9 +51,10 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/odometry_file.h"
+#include "omni3d/pipelines/slam_map_file.h"
 #include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
-#include "slam_map_file.h"
 
 namespace omni3d::apps {
 namespace {
@@ -136,7 +137,8 @@ nlohmann::json loop_closures_json(const SequenceSlamResult& result) {
 // --map: the saved map, checked against the run's rig and features.
 std::shared_ptr<const FixedSlamMap> read_fixed_map(const SlamArgs& args, const StereoRig& rig) {
   if (args.map.empty()) return nullptr;
-  return std::make_shared<const FixedSlamMap>(read_slam_map(args.map, rig, args.features).map);
+  return std::make_shared<const FixedSlamMap>(
+      pipelines::read_slam_map(args.map, rig, args.features).map);
 }
 
 nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& result,
@@ -212,7 +214,7 @@ std::optional<Odometry> odometry(const SlamArgs& args) {
   std::filesystem::path file = args.odometry;
   if (file.empty() && !args.live) file = read_sequence(args.sequence).odometry_file;
   if (args.no_odometry || file.empty()) return std::nullopt;
-  Odometry odometry = read_odometry(file);
+  Odometry odometry = pipelines::read_odometry(file);
   const std::pair<double, double*> flags[] = {
       {args.distance_sigma, &odometry.noise.distance_sigma_per_m},
       {args.heading_sigma_per_m, &odometry.noise.heading_sigma_per_m},
@@ -294,8 +296,8 @@ void run(const SlamArgs& args) {
   write_json_atomic(out.path() / "summary.json", summary_json(args, result, source->counts()));
   out.commit();
   if (!args.save_map.empty()) {
-    write_slam_map(args.save_map, {{result.map, result.keyframe_features}, rig, args.features},
-                   "--save-map");
+    pipelines::write_slam_map(
+        args.save_map, {{result.map, result.keyframe_features}, rig, args.features}, "--save-map");
   }
   print_result(args, result, source->counts(), capture);
   if (failure) std::rethrow_exception(failure);

@@ -43,6 +43,7 @@ omni3d_library(omni3d_runner
     omni3d_geometry
     omni3d_stereo
     omni3d_slam
+    omni3d_pipelines
     omni3d_eval
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS

@@ -8,7 +8,7 @@ set(OMNI3D_FUZZ_TARGETS
 
 add_library(omni3d_fuzz_targets STATIC fuzz_targets.cpp)
 target_link_libraries(omni3d_fuzz_targets PUBLIC
-  omni3d_runner omni3d_sim omni3d_slam omni3d_stereo omni3d_calib omni3d_camera_files omni3d_eval omni3d_io)
+  omni3d_runner omni3d_pipelines omni3d_sim omni3d_slam omni3d_stereo omni3d_calib omni3d_camera_files omni3d_eval omni3d_io)
 
 if(OMNI3D_FUZZ)
   add_executable(omni3d_fuzz fuzz_main.cpp)

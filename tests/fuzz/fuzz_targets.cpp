@@ -15,6 +15,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/runner/baseline.h"
 #include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
@@ -72,7 +73,7 @@ const std::array kTargets = {
     Target{"trajectory_file", "trajectory.txt",
            [](const fs::path& f) { eval::read_trajectory_file(f); }},
     // A sequence's wheel odometry: TUM poses after `# KEY: VALUE` noise and body_from_low lines.
-    Target{"odometry", "odometry.tum", [](const fs::path& f) { read_odometry(f); }},
+    Target{"odometry", "odometry.tum", [](const fs::path& f) { pipelines::read_odometry(f); }},
     // `run --check --baseline DIR`: DIR/<scenario>.json.
     Target{"baseline", "demo.json",
            [](const fs::path& f) { load_baseline(f.parent_path(), "demo"); }},

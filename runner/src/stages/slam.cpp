@@ -35,6 +35,7 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
@@ -210,7 +211,7 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   ctx.params_read();
   const Sequence sequence = read_sequence(folder);
   if (use_odometry && !sequence.odometry_file.empty()) {
-    options.odometry = read_odometry(sequence.odometry_file);
+    options.odometry = pipelines::read_odometry(sequence.odometry_file);
   }
 
   const SequenceSlamResult result = run_sequence_slam(sequence, rig, options);

@@ -146,7 +146,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
 
 // The comment lines that open a render's odometry.tum: the noise it was simulated with and the
 // pose of the low sensor in the rig body (the frame of the odometry), as `omni3d slam` reads them
-// (estimator/slam sequence_slam.h, read_odometry).
+// (pipelines/odometry_file.h, read_odometry).
 std::string odometry_header(const OdometryNoise& noise, const Rigid3d& body_from_low);
 
 }  // namespace omni3d::sim

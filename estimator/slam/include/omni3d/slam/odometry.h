@@ -3,7 +3,7 @@
 // the pose of the low sensor in that body, and the noise of its frame-to-frame steps. StereoSlam
 // predicts each frame's pose from it, follows it where vision fails, and ties consecutive
 // keyframes by its relative motions in the bundle adjustments (RelativeMotion). Data only: the
-// file is read by the sequence driver (sequence_slam.h, read_odometry).
+// file is read by the pipelines layer (pipelines/odometry_file.h, read_odometry).
 //
 //   Odometry odo{read_tum_file("odometry.tum"), body_from_low, OdometryNoise{}};
 //   RelativeMotion m;

@@ -38,21 +38,14 @@ struct SequenceSlamOptions {
   // mask is the sequence's mask files when it has them (a render's: the lens's image circle),
   // else the whole image.
   bool no_mirror = false;
-  // The wheel odometry of the sequence's frames (read_odometry), StereoSlam's motion prior.
+  // The wheel odometry of the sequence's frames (pipelines::read_odometry), StereoSlam's motion
+  // prior.
   std::optional<Odometry> odometry;
   // Localisation in this fixed map (StereoSlam's second constructor) instead of mapping; no
   // global BA then.
   std::shared_ptr<const FixedSlamMap> fixed_map;
   bool keep_keyframe_features = false;  // the result's keyframe_features (to save the map)
 };
-
-// An odometry file: TUM (world_from_body), opened by comment lines `# KEY: VALUE` that state its
-// noise (OdometryNoise's fields: distance_sigma_per_m, heading_sigma_per_m,
-// heading_sigma_per_rad, out_of_plane_sigma_per_m, floor_m, floor_rad) and `# body_from_low: tx
-// ty tz qx qy qz qw` (sim's odometry_header writes them); what it does not state is taken from
-// `defaults` (identity body_from_low). Other comments are ignored. InputError naming the file,
-// line and key for a malformed or out-of-range value.
-Odometry read_odometry(const std::filesystem::path& file, const OdometryNoise& defaults = {});
 
 struct FrameTiming {
   double read_s = 0, features_s = 0, track_s = 0;  // pipelined: the first two overlap tracking

@@ -27,7 +27,7 @@
 #include "omni3d/model/stereo_rig.h"
 #include "omni3d/slam/stereo_slam.h"
 
-namespace omni3d::apps {
+namespace omni3d::pipelines {
 
 inline constexpr int kSlamMapVersion = 1;
 
@@ -49,4 +49,4 @@ SlamMapFolder read_slam_map(const std::filesystem::path& folder, const StereoRig
 void check_same_rig(const std::filesystem::path& folder, const StereoRig& map_rig,
                     const StereoRig& rig);
 
-}  // namespace omni3d::apps
+}  // namespace omni3d::pipelines

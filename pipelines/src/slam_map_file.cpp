@@ -1,4 +1,4 @@
-#include "slam_map_file.h"
+#include "omni3d/pipelines/slam_map_file.h"
 
 #include <opencv2/core.hpp>
 
@@ -8,7 +8,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/rig_file.h"
 
-namespace omni3d::apps {
+namespace omni3d::pipelines {
 namespace {
 
 using nlohmann::json;
@@ -271,4 +271,4 @@ void check_same_rig(const std::filesystem::path& folder, const StereoRig& map_ri
   }
 }
 
-}  // namespace omni3d::apps
+}  // namespace omni3d::pipelines

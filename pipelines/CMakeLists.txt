@@ -1,0 +1,17 @@
+# omni3d_pipelines: what the commands and the scenario stages run from end to end, on files,
+# sequences and devices (as COLMAP's controllers/): the estimator's libraries take data and do no
+# file I/O; this layer reads their inputs and writes their outputs. One source per line.
+omni3d_library(omni3d_pipelines
+  SOURCES
+    src/odometry_file.cpp
+    src/slam_map_file.cpp
+  DEPS
+    omni3d_slam
+    omni3d_stereo
+    omni3d_eval
+    omni3d_model
+    omni3d_io
+  PRIVATE_DEPS
+    opencv_core
+    nlohmann_json::nlohmann_json
+)

@@ -1,0 +1,4 @@
+omni3d_test(pipelines_tests
+  SOURCES
+    odometry_file_test.cpp
+  DEPS omni3d_pipelines omni3d_io)
