@@ -52,8 +52,8 @@
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/odometry_file.h"
+#include "omni3d/pipelines/slam.h"
 #include "omni3d/pipelines/slam_map_file.h"
-#include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
 
 namespace omni3d::apps {
@@ -270,7 +270,7 @@ void run(const SlamArgs& args) {
   std::unique_ptr<ProgressLine> progress;  // made at the first frame, which knows the total
   const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
   const SequenceSlamResult result =
-      run_source_slam(*source, rig, options, [&](const FrameLog& f, int, int total) {
+      pipelines::run_source_slam(*source, rig, options, [&](const FrameLog& f, int, int total) {
         if (!progress)
           progress = std::make_unique<ProgressLine>("slam", total, "frames", !args.quiet);
         progress->step(frame_detail(f));
@@ -292,7 +292,7 @@ void run(const SlamArgs& args) {
     }
   }
   StagingDir out(args.out);  // the folder appears, or is replaced, only when complete
-  write_slam_outputs(out.path(), result);
+  pipelines::write_slam_outputs(out.path(), result);
   write_json_atomic(out.path() / "summary.json", summary_json(args, result, source->counts()));
   out.commit();
   if (!args.save_map.empty()) {

@@ -5,8 +5,10 @@ omni3d_library(omni3d_pipelines
   SOURCES
     src/odometry_file.cpp
     src/slam_map_file.cpp
+    src/slam.cpp
   DEPS
     omni3d_slam
+    omni3d_features
     omni3d_stereo
     omni3d_eval
     omni3d_model

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "omni3d/eval/tum.h"
-#include "omni3d/io/error.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/error.h"
 
 namespace omni3d::pipelines {
 namespace {

@@ -36,8 +36,8 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/odometry_file.h"
+#include "omni3d/pipelines/slam.h"
 #include "omni3d/reports/paper_values.h"
-#include "omni3d/slam/sequence_slam.h"
 #include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
 #include "slam_figures.h"
@@ -214,8 +214,8 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
     options.odometry = pipelines::read_odometry(sequence.odometry_file);
   }
 
-  const SequenceSlamResult result = run_sequence_slam(sequence, rig, options);
-  write_slam_outputs(ctx.out_dir, result);
+  const SequenceSlamResult result = pipelines::run_sequence_slam(sequence, rig, options);
+  pipelines::write_slam_outputs(ctx.out_dir, result);
 
   // Scoring.
   const LowSensorTruth truth = read_low_sensor_truth(folder);
@@ -242,8 +242,8 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   if (options.slam.loop_closure) {
     SequenceSlamOptions open_loop = options;
     open_loop.slam.loop_closure = false;
-    const SequenceSlamResult without = run_sequence_slam(sequence, rig, open_loop);
-    write_slam_outputs(ctx.out_dir / "without_loop_closure", without);
+    const SequenceSlamResult without = pipelines::run_sequence_slam(sequence, rig, open_loop);
+    pipelines::write_slam_outputs(ctx.out_dir / "without_loop_closure", without);
     metrics["loop_closures"] = static_cast<int>(result.loops.size());
     metrics["loop"] = loop_metrics(result, without, truth.truth, lengths);
   }
@@ -271,8 +271,8 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
                                     ? MotionInitialisation::kAbsolutePose
                                     : MotionInitialisation::kEssential;
     const std::string name = to_string(other.slam.initialisation);
-    SequenceSlamResult r2 = run_sequence_slam(sequence, rig, other);
-    write_slam_outputs(ctx.out_dir / name, r2);
+    SequenceSlamResult r2 = pipelines::run_sequence_slam(sequence, rig, other);
+    pipelines::write_slam_outputs(ctx.out_dir / name, r2);
     metrics["slam_" + name] = score(r2.trajectory, truth.truth, lengths);
     rows.push_back(table_row("SLAM (" + name + ")", metrics["slam_" + name]));
     plotted.emplace_back("SLAM (" + name + ")", std::move(r2.trajectory));

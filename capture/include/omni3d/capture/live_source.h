@@ -7,7 +7,7 @@
 // options.duration_s, or a device's failure.
 //
 //   LivePairSource live(options, "rec", stop);   // "" records nothing
-//   SequenceSlamResult r = run_source_slam(live, rig, {});
+//   SequenceSlamResult r = pipelines::run_source_slam(live, rig, {});  // pipelines/slam.h
 //   const CaptureReport report = live.finish();  // rethrows a DeviceError, after r is safe
 #include <atomic>
 #include <exception>

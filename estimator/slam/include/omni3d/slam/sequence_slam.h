@@ -1,23 +1,23 @@
 #pragma once
-// SLAM over a source of frames (io/frame_source.h: a sequence folder, replayed as fast as possible
-// or at its recorded rate, or live cameras), as `omni3d slam` and the scenario stages run it:
-// frames taken one by one, the front end, StereoSlam, the global BA; then the files.
+// SLAM over a run of stereo frames, as `omni3d slam` and the scenario stages run it: frames taken
+// one by one, the front end, StereoSlam, the global BA; the trajectory and the map out as data.
+// The frames come from a callback, so this library reads and writes no file: the pipelines layer
+// (pipelines/slam.h) gives it a FrameSource's frames (a sequence folder, replayed as fast as
+// possible or at its recorded rate, or live cameras) and writes trajectory.tum and map.ply.
 //
-//   SequenceSlamResult r = run_sequence_slam(read_sequence(dir), rig, SequenceSlamOptions{});
-//   SequenceSource paced(read_sequence(dir), 0, std::make_unique<RealtimePacer>(...));
-//   SequenceSlamResult live = run_source_slam(paced, rig, SequenceSlamOptions{});
-//   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
-#include <filesystem>
+//   SequenceSlamResult r = run_frames_slam(next_frame, total, masks, rig, SequenceSlamOptions{});
+//   if (const std::string why = tracking_failure(r); !why.empty()) ...   // a failed estimation
+#include <opencv2/core.hpp>
+
+#include <cstdint>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "omni3d/features/features.h"
-#include "omni3d/io/frame_source.h"
-#include "omni3d/io/sequence.h"
 #include "omni3d/slam/stereo_slam.h"
 
 namespace omni3d {
@@ -26,7 +26,7 @@ struct SequenceSlamOptions {
   FeatureOptions features;
   SlamOptions slam;
   bool global_bundle_adjustment = true;
-  int max_frames = 0;  // run_sequence_slam: the first N frames (0: every frame)
+  int max_frames = 0;  // pipelines::run_sequence_slam: the first N frames (0: every frame)
   // The angular gates (stereo eq 16, absolute pose and essential RANSAC) in pixels: converted to
   // radians with the low sensor's 1 / |gamma_u|, so one setting serves every resolution. <= 0
   // keeps slam's radian values.
@@ -69,22 +69,33 @@ struct SequenceSlamResult {
 SlamOptions sequence_slam_options(const SequenceSlamOptions& options, const StereoRig& rig,
                                   int norm_type);
 
+// One stereo frame as its source gives it: its position in the source (frames the source
+// dropped are skipped numbers), its time stamp (the low image's), both images as read_image()
+// returns them, or `unreadable` saying why they are not there.
+struct SlamFrame {
+  int index = 0;
+  std::int64_t t_ns = 0;
+  cv::Mat low, high;
+  std::string unreadable;
+};
+
+// The next frame, std::nullopt at the end (called on a second thread with options.pipelined,
+// one call at a time).
+using NextSlamFrame = std::function<std::optional<SlamFrame>()>;
+// The feature masks of the low and high sensors (255 inside the mirror disc; empty: no mask),
+// asked once, with the first frame whose images read (empty images with options.no_mirror).
+using SlamMasks =
+    std::function<std::pair<cv::Mat, cv::Mat>(const cv::Mat& low, const cv::Mat& high)>;
+
 // `progress` (optional) is called after each frame with the frame's position in its source + 1
 // and the source's size (0 when unknown: a live source).
 using SlamProgress = std::function<void(const FrameLog&, int done, int total)>;
 
 // Never throws on a frame's data: an unreadable image, a frame without its high image or a frame
-// with too few features is a skipped frame with its reason. The frames of the sequence as fast as
-// they can be processed.
-SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& rig,
-                                     const SequenceSlamOptions& options,
-                                     const SlamProgress& progress = nullptr);
-
-// The same on any source (options.max_frames is the source's business). Frames the source dropped
-// are absent from the result (their numbers are skipped); the mirror masks are the source's
-// mask_dir() files, else found in the first readable frame.
-SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
-                                   const SequenceSlamOptions& options,
+// with too few features is a skipped frame with its reason. `total`: the frames `next` will give
+// (0: unknown), for `progress`.
+SequenceSlamResult run_frames_slam(const NextSlamFrame& next, int total, const SlamMasks& masks,
+                                   const StereoRig& rig, const SequenceSlamOptions& options,
                                    const SlamProgress& progress = nullptr);
 
 // A run that gave a pose to fewer than this share of the frames it was given has failed.
@@ -92,17 +103,5 @@ inline constexpr double kMinTrackedShare = 0.5;
 // Why `result` is a failed estimation ("3 poses of 13 frames (10 skipped, 0 lost): fewer than
 // half ..."), or "" when at least one pose and kMinTrackedShare of its frames have a pose.
 std::string tracking_failure(const SequenceSlamResult& result);
-
-// trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
-// row per frame: features, matches, inliers, keyframe, state, loop_frame, message), all three the
-// same bytes from run to run; and timing.json, the wall-clock times measured (timing_json), which
-// are not; atomic.
-void write_slam_outputs(const std::filesystem::path& dir, const SequenceSlamResult& result);
-// Per frame, the global BA and the local BA of every keyframe in order (flat as the run grows
-// when the window bounds it): global_ba_s, features_s_per_frame, track_s_per_frame,
-// local_ba_s_per_keyframe.
-nlohmann::json timing_json(const SequenceSlamResult& result);
-std::string frames_csv(const SequenceSlamResult& result);
-std::string map_ply(const SlamMap& map);
 
 }  // namespace omni3d

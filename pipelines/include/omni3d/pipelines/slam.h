@@ -1,0 +1,45 @@
+#pragma once
+// SLAM on a source of frames (io/frame_source.h: a sequence folder, replayed as fast as possible
+// or at its recorded rate, or live cameras), as `omni3d slam` and the scenario's slam stage run it:
+// the estimator's run_frames_slam (slam/sequence_slam.h) on the source's frames and mask files;
+// then the files.
+//
+//   SequenceSlamResult r = run_sequence_slam(read_sequence(dir), rig, SequenceSlamOptions{});
+//   SequenceSource paced(read_sequence(dir), 0, std::make_unique<RealtimePacer>(...));
+//   SequenceSlamResult live = run_source_slam(paced, rig, SequenceSlamOptions{});
+//   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "omni3d/io/frame_source.h"
+#include "omni3d/io/sequence.h"
+#include "omni3d/slam/sequence_slam.h"
+
+namespace omni3d::pipelines {
+
+// The frames of the sequence as fast as they can be processed (options.max_frames: the first N).
+SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& rig,
+                                     const SequenceSlamOptions& options,
+                                     const SlamProgress& progress = nullptr);
+
+// The same on any source (options.max_frames is the source's business). Frames the source dropped
+// are absent from the result (their numbers are skipped); the mirror masks are the source's
+// mask_dir() files, else found in the first readable frame.
+SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
+                                   const SequenceSlamOptions& options,
+                                   const SlamProgress& progress = nullptr);
+
+// trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
+// row per frame: features, matches, inliers, keyframe, state, loop_frame, message), all three the
+// same bytes from run to run; and timing.json, the wall-clock times measured (timing_json), which
+// are not; atomic.
+void write_slam_outputs(const std::filesystem::path& dir, const SequenceSlamResult& result);
+// Per frame, the global BA and the local BA of every keyframe in order (flat as the run grows
+// when the window bounds it): global_ba_s, features_s_per_frame, track_s_per_frame,
+// local_ba_s_per_keyframe.
+nlohmann::json timing_json(const SequenceSlamResult& result);
+std::string frames_csv(const SequenceSlamResult& result);
+std::string map_ply(const SlamMap& map);
+
+}  // namespace omni3d::pipelines
