@@ -14,7 +14,6 @@ add_executable(omni3d
   cmd_slam.cpp
   cmd_capture.cpp
   capture_flags.cpp
-  calibrate_live.cpp
   calibrate_physical.cpp
   cmd_eval.cpp
   eval_report.cpp

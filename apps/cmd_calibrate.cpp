@@ -7,7 +7,8 @@
 //   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
 //   omni3d calibrate --live --device DEV [--views-out DIR] [--target-xi-std X --target-gamma-std G]
 //                    [--max-views N] [--size WxH --fps N --format F --frames N | --duration S] ...
-//     views of one V4L2 camera (calibrate_live.h), saved as a sequence and calibrated from it
+//     views of one V4L2 camera (pipelines/calibrate_live.h), saved as a sequence and calibrated
+//     from it
 // A folder given to --images stands for its image files in name order: every format that
 // read_image reads (is_image_file_name).
 #include <unistd.h>
@@ -22,7 +23,6 @@
 #include <string>
 #include <vector>
 
-#include "calibrate_live.h"
 #include "calibrate_physical.h"
 #include "capture_flags.h"
 #include "commands.h"
@@ -39,6 +39,7 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/calibrate_live.h"
 
 namespace omni3d::apps {
 namespace {
@@ -58,7 +59,7 @@ struct CalibrateArgs {
   bool verbose = false, quiet = false;
   int threads = 1;
   bool live = false, realtime = false;
-  LiveCalibrationOptions live_options;
+  pipelines::LiveCalibrationOptions live_options;
   StreamFlags stream;
   std::string views_out;
   std::string report;
@@ -222,8 +223,8 @@ void run_live(CalibrateArgs args) {
   args.live_options.mirror_reflection = !args.no_mirror;
   {
     const std::unique_ptr<FrameSource> source = open_live_source(args);
-    collect_live_views(*source, args.sensor == "high" ? 1 : 0, args.live_options, board, views,
-                       stop_on_signals());
+    pipelines::collect_live_views(*source, args.sensor == "high" ? 1 : 0, args.live_options, board,
+                                  views, stop_on_signals());
   }
   args.live = args.realtime = false;
   args.sequence = views.string();
@@ -373,7 +374,7 @@ void add_calibrate_command(CLI::App& app) {
   add_physical_flags(cmd, &args->physical);
   cmd->callback([args] {
     if (args->live || args->realtime) return run_live(*args);
-    const LiveCalibrationOptions& o = args->live_options;
+    const pipelines::LiveCalibrationOptions& o = args->live_options;
     if (!args->views_out.empty() || o.target_xi_std > 0 || o.target_gamma_std > 0 ||
         o.max_views > 0) {
       throw FlagError("--views-out/--target-*-std/--max-views", "only with --live or --realtime");

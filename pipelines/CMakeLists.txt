@@ -3,6 +3,7 @@
 # file I/O; this layer reads their inputs and writes their outputs. One source per line.
 omni3d_library(omni3d_pipelines
   SOURCES
+    src/calibrate_live.cpp
     src/odometry_file.cpp
     src/slam_map_file.cpp
     src/slam.cpp
@@ -10,6 +11,9 @@ omni3d_library(omni3d_pipelines
     omni3d_slam
     omni3d_features
     omni3d_stereo
+    omni3d_calib
+    omni3d_board
+    omni3d_capture
     omni3d_eval
     omni3d_model
     omni3d_io

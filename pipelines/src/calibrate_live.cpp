@@ -1,4 +1,4 @@
-#include "calibrate_live.h"
+#include "omni3d/pipelines/calibrate_live.h"
 
 #include <chrono>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/sequence.h"
 
-namespace omni3d::apps {
+namespace omni3d::pipelines {
 namespace {
 
 using Camera = UnifiedCamera<double>;
@@ -127,4 +127,4 @@ void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOp
   std::fprintf(stderr, "calibrate: %zu views saved in %s\n", kept.size(), views_out.c_str());
 }
 
-}  // namespace omni3d::apps
+}  // namespace omni3d::pipelines

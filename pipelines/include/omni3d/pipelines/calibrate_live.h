@@ -15,7 +15,7 @@
 #include "omni3d/capture/stereo_capture.h"
 #include "omni3d/io/frame_source.h"
 
-namespace omni3d::apps {
+namespace omni3d::pipelines {
 
 struct LiveCalibrationOptions {
   capture::CaptureOptions capture;  // low_device: the camera; stream; frames; duration_s
@@ -32,4 +32,4 @@ void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOp
                         const BoardSpec& board, const std::filesystem::path& views_out,
                         const std::atomic<bool>& stop);
 
-}  // namespace omni3d::apps
+}  // namespace omni3d::pipelines
