@@ -30,7 +30,9 @@
 // (implausible_stereo_calibration: pairs in the wrong order) or whose high sensor is below the low
 // one (swapped_sensors_reason:
 // --low and
-// --high swapped) is refused, exit 3, nothing written.
+// --high swapped) is refused, exit 3, nothing written. The detection and the estimation are the
+// pipelines layer's (pipelines/stereo_calibrate.h); this file parses the flags, checks the paths
+// and writes RIG.yaml and the report.
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -49,13 +51,13 @@
 #include "omni3d/calib_report/calib_report.h"
 #include "omni3d/camera_files/calibration_file.h"
 #include "omni3d/camera_files/files.h"
-#include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/stereo_calibrate.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
 #include "omni3d/stereo/stereo_calibration.h"
@@ -74,108 +76,6 @@ struct StereoCalibrateArgs {
   bool no_mirror = false;  // wide-angle lenses: no mirror reflection, no mirror circle
   std::string report;
 };
-
-// Calibrates one sensor from its detections when no calibration file is given.
-CalibrationReport calibrate_sensor(const std::string& which,
-                                   const std::vector<std::optional<Corners>>& corners,
-                                   const cv::Mat& first_image,
-                                   const std::vector<std::string>& files, const BoardSpec& board,
-                                   bool no_mirror) {
-  std::vector<CalibrationView> views;
-  for (size_t i = 0; i < files.size(); ++i) {
-    if (corners[i]) views.push_back({files[i], *corners[i]});
-  }
-  std::string why = "--no-mirror";
-  const auto circle =
-      no_mirror ? std::nullopt : find_mirror_circle(to_gray_float(first_image), &why);
-  CalibrationOptions options;
-  options.init.mirror_reflection = !no_mirror;
-  if (circle) {
-    options.init.principal_point = circle->centre;
-  } else {
-    const cv::Mat& image = first_image;
-    options.init.principal_point = Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
-    if (!no_mirror) {
-      std::cerr << "stereo-calibrate: " << which << " sensor: no mirror border circle (" << why
-                << "); principal point guess = image centre\n";
-    }
-  }
-  const CalibrationReport report = calibrate(views, board, options);
-  std::cerr << "stereo-calibrate: " << which << " sensor: " << report.brief() << "\n";
-  return report;
-}
-
-// The pairs of `sequence` at its recorded rate, each detected as it comes (--realtime); the
-// images of the pairs it delivered are appended to low_files / high_files.
-BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec& board,
-                                       const std::optional<UnifiedCamera<double>>& low_camera,
-                                       const std::optional<UnifiedCamera<double>>& high_camera,
-                                       std::vector<std::string>& low_files,
-                                       std::vector<std::string>& high_files, bool quiet,
-                                       const BoardDetectionOptions& detection) {
-  RealtimePacer pacer(steady_clock(), LateFrames::kDrop, &stop_on_signals());
-  ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(sequence.frames.size()),
-                        "pairs", !quiet);
-  BoardPairDetector detector(board, low_camera, high_camera, detection);
-  int late = 0;
-  const std::vector<SequenceFrame>& frames = sequence.frames;
-  for (size_t k = 0; k < frames.size(); ++k) {
-    const std::optional<std::int64_t> next =
-        k + 1 < frames.size() ? std::optional<std::int64_t>(frames[k + 1].t_ns) : std::nullopt;
-    const RealtimePacer::Verdict verdict = pacer.pace(frames[k].t_ns, next);
-    if (verdict == RealtimePacer::Verdict::kStopped) {
-      std::cout << "realtime: replay stopped by a signal after " << k << " of " << frames.size()
-                << " pairs\n";
-      break;
-    }
-    if (verdict == RealtimePacer::Verdict::kDropped) {
-      ++late;
-      progress.step("(late: dropped)");
-      continue;
-    }
-    detector.add(frames[k].low, frames[k].high);
-    progress.step();
-    low_files.push_back(frames[k].low);
-    high_files.push_back(frames[k].high);
-  }
-  progress.finish();
-  std::cout << "realtime: " << late << " of " << frames.size()
-            << " pairs late (dropped: the detector was busy)\n";
-  return detector.pairs();
-}
-
-// The joint refinement of the intrinsics with the rig is the default when a sensor was calibrated
-// here, with its skew and tangential terms chosen by the information criterion
-// (StereoCalibrationOptions::select_tangential; issue 26: on 6 pairs of an unseen mirror, 0.12 %
-// baseline error with the sensors' own calibrations held, 0.197 % refined jointly with their
-// 6-view skews held and tangential terms free, 0.015 % with the selection:
-// tests/stereo/stereo_unseen.sh); a sensor read from --calib-* is then held as given, and refined
-// too only with --refine-intrinsics.
-void set_joint_refinement(bool refine_intrinsics, bool low_from_file, bool high_from_file,
-                          StereoCalibrationOptions* options) {
-  options->refine_intrinsics = refine_intrinsics || !low_from_file || !high_from_file;
-  if (refine_intrinsics) return;
-  std::array<bool, 11> all;
-  all.fill(true);
-  if (low_from_file) options->low_held = all;
-  if (high_from_file) options->high_held = all;
-}
-
-// The boards found in one image of a pair only: they refine that sensor's intrinsics in the joint
-// refinement (every board view of both sensors counts, as in their own calibrations).
-std::vector<SingleSensorView> single_sensor_views(const BoardPairs& pairs,
-                                                  const std::vector<std::string>& low,
-                                                  const std::vector<std::string>& high,
-                                                  const BoardSpec& board) {
-  std::vector<SingleSensorView> single;
-  for (size_t i = 0; i < pairs.low.size() && i < pairs.high.size(); ++i) {
-    if (pairs.low[i] && !pairs.high[i])
-      single.push_back({low[i], false, board.points(), *pairs.low[i]});
-    if (!pairs.low[i] && pairs.high[i])
-      single.push_back({high[i], true, board.points(), *pairs.high[i]});
-  }
-  return single;
-}
 
 // --out against every file and folder read.
 void check_against_inputs(const StereoCalibrateArgs& args) {
@@ -243,6 +143,18 @@ void write_report(const StereoCalibrateArgs& args, const BoardPairs& pairs,
   std::cout << "wrote " << args.report << "/report.html\n";
 }
 
+// The pipeline's options from the flags.
+pipelines::StereoCalibratePipelineOptions pipeline_options(const StereoCalibrateArgs& args) {
+  pipelines::StereoCalibratePipelineOptions o;
+  o.min_pairs = args.min_pairs;
+  o.refine_intrinsics = args.refine_intrinsics;
+  o.no_mirror = args.no_mirror;
+  o.huber_px = args.huber_px;
+  o.rig_prior = args.rig_prior;
+  o.out = args.out;
+  return o;
+}
+
 void run(StereoCalibrateArgs args) {
   check_output_file(args.out, "--out");
   if (!args.report.empty()) {
@@ -292,50 +204,23 @@ void run(StereoCalibrateArgs args) {
   BoardDetectionOptions detection;
   detection.mirror_reflection = !args.no_mirror;
   const BoardPairs pairs =
-      args.realtime ? detect_board_pairs_realtime(*sequence, board, low_cam, high_cam, args.low,
-                                                  args.high, args.quiet, detection)
+      args.realtime ? pipelines::detect_board_pairs_realtime(*sequence, board, low_cam, high_cam,
+                                                             args.low, args.high, args.quiet,
+                                                             detection, stop_on_signals())
                     : detect_board_pairs({args.low.begin(), args.low.end()},
                                          {args.high.begin(), args.high.end()}, board, low_cam,
                                          high_cam, detection, [&progress] { progress.step(); });
   progress.finish();
   for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
-  if (static_cast<int>(pairs.views.size()) < args.min_pairs) {
-    // One pair fits the relative pose exactly (nothing checks it): refuse, before any output.
-    throw EstimationError("only " + std::to_string(pairs.views.size()) + " of " +
-                          std::to_string(args.low.size()) +
-                          " pairs have the board detected in both images; at least " +
-                          std::to_string(args.min_pairs) + " are needed (--min-pairs)");
-  }
-  // The joint refinement (--refine-intrinsics) holds what each sensor's calibration held (k5;
-  // k1 / k2 when the information criterion left them out); for a --calib file, its radial terms
-  // at exactly 0.
-  StereoCalibrationOptions options;
-  std::optional<CalibrationReport> low_own, high_own;
-  if (!low_cam) {
-    low_own = calibrate_sensor("low", pairs.low, pairs.first_low, args.low, board, args.no_mirror);
-    low_cam = low_own->camera;
-    options.low_held = low_own->fixed;
-  }
-  if (!high_cam) {
-    high_own =
-        calibrate_sensor("high", pairs.high, pairs.first_high, args.high, board, args.no_mirror);
-    high_cam = high_own->camera;
-    options.high_held = high_own->fixed;
-  }
-  const std::vector<StereoView>& views = pairs.views;
-  set_joint_refinement(args.refine_intrinsics, !low_own, !high_own, &options);
-  options.huber_px = args.huber_px;
-  if (!args.rig_prior.empty()) options.order_prior = read_rig_yaml(args.rig_prior).high_from_low;
-  const StereoCalibrationReport report = calibrate_stereo(
-      *low_cam, *high_cam, views, options, single_sensor_views(pairs, args.low, args.high, board));
-  for (const std::string& why :
-       {implausible_stereo_calibration(report), swapped_sensors_reason(report.rig)}) {
-    if (!why.empty()) throw EstimationError(why + "; no " + args.out + " written");
-  }
+  const pipelines::StereoCalibrationRun calibrated = pipelines::calibrate_stereo_pairs(
+      pairs, args.low, args.high, board, low_cam, high_cam, pipeline_options(args));
+  const StereoCalibrationReport& report = calibrated.report;
   write_rig_yaml(args.out, report.rig, &report);
-  std::cout << report.brief() << " (" << views.size() << " of " << args.low.size()
+  std::cout << report.brief() << " (" << pairs.views.size() << " of " << args.low.size()
             << " pairs)\nwrote " << args.out << "\n";
-  if (!args.report.empty()) write_report(args, pairs, report, low_own, high_own);
+  if (!args.report.empty()) {
+    write_report(args, pairs, report, calibrated.low_own, calibrated.high_own);
+  }
 }
 
 }  // namespace

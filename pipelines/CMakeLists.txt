@@ -7,12 +7,14 @@ omni3d_library(omni3d_pipelines
     src/odometry_file.cpp
     src/slam_map_file.cpp
     src/slam.cpp
+    src/stereo_calibrate.cpp
   DEPS
     omni3d_slam
     omni3d_features
     omni3d_stereo
     omni3d_calib
     omni3d_board
+    omni3d_image
     omni3d_capture
     omni3d_eval
     omni3d_model

@@ -1,0 +1,63 @@
+#pragma once
+// The stereo calibration of `omni3d stereo-calibrate` (apps/cmd_stereo_calibrate.cpp states the
+// whole behaviour): the board pairs detected offline (detect_board_pairs) or as a sequence
+// replayed at its recorded rate delivers them (detect_board_pairs_realtime), then each sensor
+// without a calibration file calibrated from its own images, the joint refinement, and the
+// refusals of a rig no real rig is.
+//
+//   const BoardPairs pairs = detect_board_pairs_realtime(seq, board, {}, {}, low, high, quiet,
+//                                                        detection, stop);
+//   const StereoCalibrationRun run = calibrate_stereo_pairs(pairs, low, high, board, {}, {}, o);
+//   write_rig_yaml(out, run.report.rig, &run.report);
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "omni3d/board/board.h"
+#include "omni3d/board/board_detect.h"
+#include "omni3d/calib/calibration.h"
+#include "omni3d/io/sequence.h"
+#include "omni3d/stereo/board_pairs.h"
+#include "omni3d/stereo/stereo_calibration.h"
+
+namespace omni3d::pipelines {
+
+// The pairs of `sequence` at its recorded rate, each detected as it comes (--realtime: a pair that
+// comes while the detector is still busy is dropped and counted on stdout; `stop`, a signal's
+// flag, ends the replay); the images of the pairs it delivered are appended to low_files /
+// high_files.
+BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec& board,
+                                       const std::optional<UnifiedCamera<double>>& low_camera,
+                                       const std::optional<UnifiedCamera<double>>& high_camera,
+                                       std::vector<std::string>& low_files,
+                                       std::vector<std::string>& high_files, bool quiet,
+                                       const BoardDetectionOptions& detection,
+                                       const std::atomic<bool>& stop);
+
+struct StereoCalibratePipelineOptions {
+  int min_pairs = 2;               // fewer pairs with the board in both images: EstimationError
+  bool refine_intrinsics = false;  // also refine a sensor given by its calibration file
+  bool no_mirror = false;          // wide-angle lenses: no mirror circle, image centre
+  double huber_px = 0.0;
+  std::string rig_prior;  // a RIG.yaml whose high_from_low orders boards with cols + rows even
+  std::string out;        // the output named in a refusal ("no OUT written")
+};
+
+struct StereoCalibrationRun {
+  StereoCalibrationReport report;
+  std::optional<CalibrationReport> low_own, high_own;  // sensors calibrated here
+};
+
+// The rig from the detected pairs (`low`, `high`: their image files, in order). A sensor whose
+// camera is not given is calibrated from its own images first (its report on stderr) and refined
+// jointly with the pose; EstimationError for too few pairs, an implausible rig or swapped sensors.
+StereoCalibrationRun calibrate_stereo_pairs(const BoardPairs& pairs,
+                                            const std::vector<std::string>& low,
+                                            const std::vector<std::string>& high,
+                                            const BoardSpec& board,
+                                            std::optional<UnifiedCamera<double>> low_cam,
+                                            std::optional<UnifiedCamera<double>> high_cam,
+                                            const StereoCalibratePipelineOptions& options);
+
+}  // namespace omni3d::pipelines
