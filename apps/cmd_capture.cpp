@@ -1,6 +1,7 @@
 // omni3d capture --low DEV --high DEV --out SEQ [--size WxH --fps N --format F --frames N |
 //                 --duration S --max-skew MS]: a stereo sequence from two V4L2 cameras.
 // omni3d devices [DEV...]: the V4L2 devices with their formats, sizes and frame rates.
+// The capture itself is the pipelines layer's (pipelines/capture.h).
 #include <iostream>
 #include <memory>
 
@@ -9,6 +10,7 @@
 #include "omni3d/capture/stereo_capture.h"
 #include "omni3d/capture/v4l2_device.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/pipelines/capture.h"
 
 namespace omni3d::apps {
 namespace {
@@ -25,14 +27,7 @@ void run_capture(CaptureArgs& args) {
                                                        {"--high", args.options.high_device}});
   apply_stream_flags(args.stream, &args.options);
   args.options.progress = !args.quiet;
-  const capture::CaptureReport r =
-      capture::capture_stereo(args.options, args.out, stop_on_signals());
-  std::cout << "captured " << r.written << " pairs into " << args.out << " (stopped by "
-            << r.stopped_by << "): skew mean " << r.mean_abs_skew_ms << " ms, max "
-            << r.max_abs_skew_ms << " ms; dropped (skew) " << r.pairing.dropped_skew
-            << "; frames lost " << r.lost[0] << " + " << r.lost[1] << "; lost to the writer "
-            << r.lost_to_writer << "\n";
-  if (r.stopped_by.rfind("write failed", 0) == 0) throw std::runtime_error(r.stopped_by);
+  pipelines::capture_sequence(args.options, args.out, stop_on_signals(), std::cout);
 }
 
 void print_device(const capture::DeviceInfo& info) {

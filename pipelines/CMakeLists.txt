@@ -4,6 +4,7 @@
 omni3d_library(omni3d_pipelines
   SOURCES
     src/calibrate_live.cpp
+    src/capture.cpp
     src/odometry_file.cpp
     src/slam_map_file.cpp
     src/slam.cpp
