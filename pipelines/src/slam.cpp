@@ -7,8 +7,21 @@
 #include "omni3d/eval/tum.h"
 #include "omni3d/features/stereo_front_end.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/image_io.h"
 
 namespace omni3d::pipelines {
+
+cv::Mat mirror_mask(const std::filesystem::path& mask_file, const cv::Mat& image,
+                    double margin_px) {
+  if (!mask_file.empty() && std::filesystem::exists(mask_file)) {
+    cv::Mat mask = read_image(mask_file);
+    if (mask.depth() != CV_8U)
+      mask.convertTo(mask, CV_8U, mask.depth() == CV_16U ? 1.0 / 257 : 255);
+    return mask;
+  }
+  return mirror_circle_mask(image, margin_px);
+}
+
 namespace {
 
 std::string csv_field(const std::string& text) {

@@ -32,11 +32,11 @@ add_test(NAME architecture.layers
          COMMAND ${Python3_EXECUTABLE} ${check} --root ${CMAKE_SOURCE_DIR}
                  --doc ${CMAKE_SOURCE_DIR}/docs/ARCHITECTURE.md
                  --targets ${CMAKE_CURRENT_BINARY_DIR}/targets.txt)
-# The check itself: on a small tree whose library includes one it may not, and links one it may
-# not, it must name both and fail.
+# The check itself: on a small tree whose library includes one it may not, links one it may not
+# and, doing no file I/O, includes <fstream>, it must name all three and fail.
 add_test(NAME architecture.layers_catches_violations
          COMMAND ${Python3_EXECUTABLE} ${check} --root ${CMAKE_CURRENT_SOURCE_DIR}/violations
                  --doc ${CMAKE_CURRENT_SOURCE_DIR}/violations/ARCHITECTURE.md
                  --targets ${CMAKE_CURRENT_SOURCE_DIR}/violations/targets.txt)
 set_tests_properties(architecture.layers_catches_violations PROPERTIES
-  PASS_REGULAR_EXPRESSION "low/src/low.cpp:[0-9]+: low includes <embree3/rtcore.h>; only high may include embree3/.*low/src/low.cpp:[0-9]+: low includes <omni3d/high/high.h>, but low may include only: nothing.*low/CMakeLists.txt: omni3d_low links omni3d_high, but low may not include high")
+  PASS_REGULAR_EXPRESSION "low/src/low.cpp:[0-9]+: low includes <embree3/rtcore.h>; only high may include embree3/.*low/src/low.cpp:[0-9]+: low includes <omni3d/high/high.h>, but low may include only: nothing.*low/src/low.cpp:[0-9]+: low includes <fstream>, which reads or writes files.*low/CMakeLists.txt: omni3d_low links omni3d_high, but low may not include high")

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """The layering check of docs/ARCHITECTURE.md: fails when a library includes a header of a
 library it may not include, when its CMake target links one, or when a third-party header is
-included outside the libraries that own it.
+included outside the libraries that own it, or when a library that does no file I/O includes a
+header that reads or writes files.
 
 The allowed graph is read from the document itself (the tables between the
 <!-- layers:begin --> / <!-- layers:end --> and <!-- exclusive:begin --> / <!-- exclusive:end -->
-markers), so the document and the check cannot drift; the drawing by levels between
+markers, and the optional <!-- no_file_io --> and <!-- file_io --> tables: the libraries that do
+no file I/O and the headers that do it), so the document and the check cannot drift; the drawing by levels between
 <!-- levels:begin --> / <!-- levels:end --> must agree with the table. A library may include
 itself, the libraries its row names, and, transitively, everything those may include.
 
@@ -24,10 +26,12 @@ SOURCE_SUFFIXES = {".h", ".hpp", ".cpp", ".cc", ".inc"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 
 
-def table_rows(text, marker, doc):
+def table_rows(text, marker, doc, optional=False):
     """The cells of each body row of the Markdown table between the marker comments."""
     match = re.search(rf"<!-- {marker}:begin -->(.*?)<!-- {marker}:end -->", text, re.S)
     if not match:
+        if optional:
+            return []
         sys.exit(f"{doc}: no <!-- {marker}:begin --> ... <!-- {marker}:end --> table")
     rows = []
     for line in match.group(1).splitlines():
@@ -49,7 +53,9 @@ def read_graph(doc):
         name, folder, target, may_include = row[:4]
         layers[name] = {"folder": folder, "target": target, "deps": names(may_include)}
     exclusive = [(row[0], names(row[1])) for row in table_rows(text, "exclusive", doc)]
-    return layers, exclusive
+    no_file_io = [row[0] for row in table_rows(text, "no_file_io", doc, optional=True)]
+    file_io = [row[0] for row in table_rows(text, "file_io", doc, optional=True)]
+    return layers, exclusive, (no_file_io, file_io)
 
 
 def closure(layers, problems):
@@ -147,6 +153,22 @@ def check_includes(root, layers, allowed, exclusive, problems):
     return used
 
 
+def check_file_io(root, layers, file_io, problems):
+    """The libraries that do no file I/O against the headers that read or write files."""
+    no_file_io, headers = file_io
+    for name in no_file_io:
+        if name not in layers:
+            problems.append(f"the no-file-I/O table names {name}, which is not a row of the table")
+            continue
+        for path in sources(root, layers[name]["folder"]):
+            for number, header in includes(path):
+                for prefix in headers:
+                    if header.startswith(prefix):
+                        problems.append(f"{path.relative_to(root)}:{number}: {name} includes "
+                                        f"<{header}>, which reads or writes files; {name} does no "
+                                        "file I/O (the pipelines layer does it)")
+
+
 def check_targets(targets_file, layers, allowed, used, problems):
     """The CMake link dependencies: within the graph, and naming every library included."""
     links = {}
@@ -178,12 +200,13 @@ def main():
     parser.add_argument("--doc", required=True, type=pathlib.Path)
     parser.add_argument("--targets")
     args = parser.parse_args()
-    layers, exclusive = read_graph(args.doc)
+    layers, exclusive, file_io = read_graph(args.doc)
     problems = []
     allowed = closure(layers, problems)
     check_levels(args.doc.read_text(), layers, problems)
     check_folders(args.root, layers, problems)
     used = check_includes(args.root, layers, allowed, exclusive, problems)
+    check_file_io(args.root, layers, file_io, problems)
     if args.targets:
         check_targets(args.targets, layers, allowed, used, problems)
     for problem in problems:

@@ -21,7 +21,7 @@ target_link_libraries(realdata_detect PRIVATE omni3d_board omni3d_calib omni3d_i
 target_compile_definitions(realdata_detect PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 omni3d_bench(detect_bench SOURCES detect_bench.cpp DEPS omni3d_board omni3d_calib opencv_imgproc)
 # SLAM front end and tracking on a rendered sequence (OMNI3D_SLAM_SEQUENCE), per stage.
-omni3d_bench(slam_bench SOURCES slam_bench.cpp DEPS omni3d_slam omni3d_features)
+omni3d_bench(slam_bench SOURCES slam_bench.cpp DEPS omni3d_pipelines omni3d_slam omni3d_features)
 # Corner refinements compared on the real sets through our solver (its own main; a tool, no truth).
 add_executable(corner_compare corner_compare.cpp)
 target_link_libraries(corner_compare PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d)

@@ -39,6 +39,7 @@
 #include "omni3d/io/parallel.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/model/hyperbolic_mirror.h"
+#include "omni3d/pipelines/slam.h"
 #include "omni3d/slam/sequence_slam.h"
 #include "omni3d/slam/stereo_slam.h"
 
@@ -80,8 +81,8 @@ const Frames* frames() {
       out->images.emplace_back(read_image(seq.frames[i].low), read_image(seq.frames[i].high));
     }
     out->rig = design_rig(out->images.front().first.cols);
-    out->mask_low = mirror_mask(seq.dir / "mask_low.png", out->images.front().first);
-    out->mask_high = mirror_mask(seq.dir / "mask_high.png", out->images.front().second);
+    out->mask_low = pipelines::mirror_mask(seq.dir / "mask_low.png", out->images.front().first);
+    out->mask_high = pipelines::mirror_mask(seq.dir / "mask_high.png", out->images.front().second);
     return out;
   }();
   return f;

@@ -7,7 +7,6 @@
 #endif
 
 #include "omni3d/image/mirror_circle.h"
-#include "omni3d/io/image_io.h"
 #include "omni3d/io/stopwatch.h"
 
 namespace omni3d {
@@ -51,14 +50,7 @@ FrameFeatures StereoFrontEnd::features(const cv::Mat& low, const cv::Mat& high,
   return f;
 }
 
-cv::Mat mirror_mask(const std::filesystem::path& mask_file, const cv::Mat& image,
-                    double margin_px) {
-  if (!mask_file.empty() && std::filesystem::exists(mask_file)) {
-    cv::Mat mask = read_image(mask_file);
-    if (mask.depth() != CV_8U)
-      mask.convertTo(mask, CV_8U, mask.depth() == CV_16U ? 1.0 / 257 : 255);
-    return mask;
-  }
+cv::Mat mirror_circle_mask(const cv::Mat& image, double margin_px) {
   if (image.empty()) return cv::Mat();
   const std::optional<MirrorCircle> circle = find_mirror_circle(to_gray_float(image));
   if (!circle) return cv::Mat();

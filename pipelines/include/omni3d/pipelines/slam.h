@@ -8,6 +8,8 @@
 //   SequenceSource paced(read_sequence(dir), 0, std::make_unique<RealtimePacer>(...));
 //   SequenceSlamResult live = run_source_slam(paced, rig, SequenceSlamOptions{});
 //   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
+#include <opencv2/core.hpp>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,6 +19,12 @@
 #include "omni3d/slam/sequence_slam.h"
 
 namespace omni3d::pipelines {
+
+// The mask of a sensor: `mask_file` (255 inside the disc) when it exists, else the mirror's
+// border circle found in `image` (mirror_circle_mask, features/stereo_front_end.h) shrunk by
+// `margin_px`, else no mask.
+cv::Mat mirror_mask(const std::filesystem::path& mask_file, const cv::Mat& image,
+                    double margin_px = 4.0);
 
 // The frames of the sequence as fast as they can be processed (options.max_frames: the first N).
 SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& rig,

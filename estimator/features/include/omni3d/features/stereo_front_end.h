@@ -5,8 +5,6 @@
 //   StereoFrontEnd front(rig.low, rig.high, FeatureOptions{}, mask_low, mask_high);
 //   StereoFrontEnd::Timing timing;
 //   FrameFeatures f = front.features(read_image(low_png), read_image(high_png), &timing);
-#include <filesystem>
-
 #include "omni3d/features/features.h"
 
 namespace omni3d {
@@ -39,9 +37,9 @@ class StereoFrontEnd {
   cv::Mat mask_low_, mask_high_;
 };
 
-// The mask of a sensor: `mask_file` (255 inside the disc) when it exists, else the mirror's
-// border circle found in `image` (find_mirror_circle) shrunk by `margin_px`, else no mask.
-cv::Mat mirror_mask(const std::filesystem::path& mask_file, const cv::Mat& image,
-                    double margin_px = 4.0);
+// The mask of a sensor (255 inside the disc): the mirror's border circle found in `image`
+// (find_mirror_circle) shrunk by `margin_px`, else (or for an empty image) no mask. A render's
+// mask file is read instead by pipelines::mirror_mask (pipelines/slam.h).
+cv::Mat mirror_circle_mask(const cv::Mat& image, double margin_px = 4.0);
 
 }  // namespace omni3d
