@@ -26,15 +26,14 @@
 // map (pipelines/slam_map_file.h); --map MAP --localise tracks against that fixed map instead of
 // mapping. A run that gave a pose to fewer than kMinTrackedShare of its frames (none, at worst) is
 // a failed estimation: its outputs are written, then exit 3 with the reason.
+// The source, the run and the outputs are the pipelines layer's (pipelines/slam.h:
+// open_slam_source, run_slam_to_folder); this file parses the flags and reads the rig, the
+// odometry and the map.
 #include <unistd.h>
 
-#include <algorithm>
-#include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,13 +42,10 @@
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/camera_files/files.h"
-#include "omni3d/capture/live_source.h"
-#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/pipelines/slam.h"
@@ -80,15 +76,6 @@ struct SlamArgs {
   std::string save_map, map;
 };
 
-// What the progress line says of the last frame.
-std::string frame_detail(const FrameLog& f) {
-  char text[128];
-  std::snprintf(text, sizeof text, "%-11s features %4d/%4d  stereo %4d  inliers %4d",
-                to_string(f.state).c_str(), f.features_low, f.features_high, f.stereo_matches,
-                f.inliers);
-  return text;
-}
-
 void check_source_flags(const SlamArgs& args) {
   if (args.live && (args.capture.low_device.empty() || args.capture.high_device.empty())) {
     throw FlagError("--live", "needs --low DEV and --high DEV");
@@ -101,88 +88,11 @@ void check_source_flags(const SlamArgs& args) {
   }
 }
 
-std::unique_ptr<FrameSource> open_source(const SlamArgs& args) {
-  if (args.live) {
-    capture::CaptureOptions options = args.capture;
-    apply_stream_flags(args.stream, &options);
-    return std::make_unique<capture::LivePairSource>(options, args.record, stop_on_signals());
-  }
-  Sequence sequence = read_sequence(args.sequence);
-  require_stereo_sequence(sequence, args.sequence, "SEQUENCE");
-  std::unique_ptr<RealtimePacer> pacer;
-  if (args.realtime) {
-    pacer = std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop, &stop_on_signals());
-  }
-  return std::make_unique<SequenceSource>(std::move(sequence), args.max_frames, std::move(pacer));
-}
-
-int segment_count(const SlamMap& map) {
-  std::vector<int> segments;
-  for (const Keyframe& k : map.keyframes) segments.push_back(k.segment);
-  std::sort(segments.begin(), segments.end());
-  return static_cast<int>(std::unique(segments.begin(), segments.end()) - segments.begin());
-}
-
-nlohmann::json loop_closures_json(const SequenceSlamResult& result) {
-  nlohmann::json loops = nlohmann::json::array();
-  for (const StereoSlam::LoopClosure& l : result.loops) {
-    loops.push_back({{"frame", l.frame},
-                     {"matched_frame", l.matched_frame},
-                     {"votes", l.votes},
-                     {"inliers", l.inliers}});
-  }
-  return loops;
-}
-
 // --map: the saved map, checked against the run's rig and features.
 std::shared_ptr<const FixedSlamMap> read_fixed_map(const SlamArgs& args, const StereoRig& rig) {
   if (args.map.empty()) return nullptr;
   return std::make_shared<const FixedSlamMap>(
       pipelines::read_slam_map(args.map, rig, args.features).map);
-}
-
-nlohmann::json summary_json(const SlamArgs& args, const SequenceSlamResult& result,
-                            const SourceCounts& counts) {
-  nlohmann::json summary = {{"frames", result.frames.size()},
-                            {"poses", result.trajectory.size()},
-                            {"keyframes", result.map.keyframes.size()},
-                            {"landmarks", result.map.landmarks.size()},
-                            {"skipped", result.count(TrackState::kSkipped)},
-                            {"lost", result.count(TrackState::kLost)},
-                            {"relocalised", result.count(TrackState::kRelocalised)},
-                            {"odometry_prior", result.odometry_prior},
-                            {"segments", segment_count(result.map)},
-                            {"localised_in_map", !args.map.empty()}};
-  summary["loop_closures"] = loop_closures_json(result);
-  if (result.global_done) {
-    summary["global_ba"] = {{"initial_rms_px", result.global.initial_rms_px},
-                            {"final_rms_px", result.global.final_rms_px},
-                            {"solver", result.global.linear_solver}};
-  }
-  if (args.realtime || args.live) {
-    summary[args.live ? "live" : "realtime"] = {
-        {"delivered", counts.delivered}, {"late", counts.late}, {"dropped", counts.dropped}};
-  }
-  return summary;
-}
-
-void print_result(const SlamArgs& args, const SequenceSlamResult& result,
-                  const SourceCounts& counts,
-                  const std::optional<capture::CaptureReport>& capture) {
-  std::cout << "slam: " << result.trajectory.size() << " poses of " << result.frames.size()
-            << " frames, " << result.map.keyframes.size() << " keyframes, "
-            << result.count(TrackState::kLost) << " lost, " << result.count(TrackState::kSkipped)
-            << " skipped";
-  if (args.realtime || args.live) {
-    std::cout << "; " << (args.live ? "live" : "realtime") << ": " << counts.late
-              << " frames late (dropped)";
-  }
-  if (counts.stopped) std::cout << "; replay stopped by a signal";
-  if (capture) {
-    std::cout << "; capture stopped by " << capture->stopped_by << ", " << capture->pairs.size()
-              << " pairs" << (args.record.empty() ? "" : ", recorded in " + args.record);
-  }
-  std::cout << (result.global_done ? "; " + result.global.brief() : "") << "\n";
 }
 
 // A --calib-low / --calib-high file must be of the sequence's images (its first pair).
@@ -267,41 +177,14 @@ void run(const SlamArgs& args) {
   options.slam.loop_closure = args.loop_closure;
   options.fixed_map = read_fixed_map(args, rig);
   options.keep_keyframe_features = !args.save_map.empty();
-  std::unique_ptr<ProgressLine> progress;  // made at the first frame, which knows the total
-  const std::unique_ptr<FrameSource> source = open_source(args);  // a live capture starts here
-  const SequenceSlamResult result =
-      pipelines::run_source_slam(*source, rig, options, [&](const FrameLog& f, int, int total) {
-        if (!progress)
-          progress = std::make_unique<ProgressLine>("slam", total, "frames", !args.quiet);
-        progress->step(frame_detail(f));
-        if (f.state == TrackState::kLost || f.state == TrackState::kRelocalised ||
-            (f.state == TrackState::kSkipped)) {
-          progress->note("slam: frame " + std::to_string(f.frame) + " " + to_string(f.state) +
-                         ": " + f.message);
-        }
-      });
-  if (progress) progress->finish();
-  // A live capture's report; its device failure is rethrown once the outputs are written.
-  std::optional<capture::CaptureReport> capture;
-  std::exception_ptr failure;
-  if (auto* live = dynamic_cast<capture::LivePairSource*>(source.get())) {
-    try {
-      capture = live->finish();
-    } catch (const capture::DeviceError&) {
-      failure = std::current_exception();
-    }
-  }
-  StagingDir out(args.out);  // the folder appears, or is replaced, only when complete
-  pipelines::write_slam_outputs(out.path(), result);
-  write_json_atomic(out.path() / "summary.json", summary_json(args, result, source->counts()));
-  out.commit();
-  if (!args.save_map.empty()) {
-    pipelines::write_slam_map(
-        args.save_map, {{result.map, result.keyframe_features}, rig, args.features}, "--save-map");
-  }
-  print_result(args, result, source->counts(), capture);
-  if (failure) std::rethrow_exception(failure);
-  if (const std::string why = tracking_failure(result); !why.empty()) throw EstimationError(why);
+  pipelines::SlamSource from{args.sequence, args.max_frames, args.realtime,
+                             args.live,     args.capture,    args.record};
+  if (args.live) apply_stream_flags(args.stream, &from.capture);
+  const std::unique_ptr<FrameSource> source =
+      pipelines::open_slam_source(from, stop_on_signals());  // a live capture starts here
+  pipelines::run_slam_to_folder(
+      from, *source, rig, options,
+      {args.out, args.save_map, args.features, !args.map.empty(), args.quiet}, std::cout);
 }
 
 }  // namespace

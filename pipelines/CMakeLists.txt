@@ -8,6 +8,7 @@ omni3d_library(omni3d_pipelines
     src/odometry_file.cpp
     src/slam_map_file.cpp
     src/slam.cpp
+    src/slam_run.cpp
     src/stereo_calibrate.cpp
   DEPS
     omni3d_slam

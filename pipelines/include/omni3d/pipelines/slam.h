@@ -10,10 +10,14 @@
 //   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
 #include <opencv2/core.hpp>
 
+#include <atomic>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 
+#include "omni3d/capture/stereo_capture.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/slam/sequence_slam.h"
@@ -37,6 +41,35 @@ SequenceSlamResult run_sequence_slam(const Sequence& sequence, const StereoRig& 
 SequenceSlamResult run_source_slam(FrameSource& source, const StereoRig& rig,
                                    const SequenceSlamOptions& options,
                                    const SlamProgress& progress = nullptr);
+
+// Where the frames of `omni3d slam` come from: a stereo sequence folder (the first max_frames;
+// realtime: paced at its recorded times, the frames the tracker is too slow for dropped), or, live,
+// two V4L2 cameras (capture: devices, stream, limits; record: every pair also written into this
+// sequence folder). `stop` (a signal's flag) ends a paced or live source.
+struct SlamSource {
+  std::string sequence;
+  int max_frames = 0;
+  bool realtime = false, live = false;
+  capture::CaptureOptions capture;
+  std::string record;
+};
+std::unique_ptr<FrameSource> open_slam_source(const SlamSource& source, std::atomic<bool>& stop);
+
+// What `omni3d slam` writes: `out` (trajectory.tum, map.ply, frames.csv, timing.json and
+// summary.json, through a staging folder), and the map folder `save_map` when not empty
+// (slam_map_file.h; `features`: the detector's name). `localised`: the run tracked in a --map.
+struct SlamOutputs {
+  std::string out, save_map, features;
+  bool localised = false;
+  bool quiet = false;  // no progress line
+};
+
+// `omni3d slam` from the opened source on: the SLAM with its progress line on stderr, the
+// outputs, the summary line on `log`. A live source's device failure is rethrown once the outputs
+// are written; then a run that tracked too few frames (tracking_failure) is an EstimationError.
+void run_slam_to_folder(const SlamSource& from, FrameSource& source, const StereoRig& rig,
+                        const SequenceSlamOptions& options, const SlamOutputs& outputs,
+                        std::ostream& log);
 
 // trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
 // row per frame: features, matches, inliers, keyframe, state, loop_frame, message), all three the
