@@ -39,6 +39,7 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/calibrate.h"
 #include "omni3d/pipelines/calibrate_live.h"
 
 namespace omni3d::apps {
@@ -66,24 +67,6 @@ struct CalibrateArgs {
   PhysicalFlags physical;
 };
 
-std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
-  std::vector<fs::path> images;
-  for (const std::string& arg : args) {
-    if (!fs::is_directory(arg)) {
-      images.emplace_back(arg);
-      continue;
-    }
-    std::vector<fs::path> in_folder;
-    for (const fs::directory_entry& entry : fs::directory_iterator(arg)) {
-      if (is_image_file_name(entry.path())) in_folder.push_back(entry.path());
-    }
-    if (in_folder.empty()) throw InputError(arg, 0, "--images", "the folder holds no images");
-    std::sort(in_folder.begin(), in_folder.end());
-    images.insert(images.end(), in_folder.begin(), in_folder.end());
-  }
-  return images;
-}
-
 CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
   if (args.images.empty() + args.corners.empty() + args.sequence.empty() != 2) {
     throw FlagError("--images", "give one of --images, --sequence or --corners");
@@ -93,7 +76,7 @@ CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
     detection.mirror_reflection = !args.no_mirror;
     const std::vector<fs::path> images =
         args.sequence.empty()
-            ? expand_images(args.images)
+            ? pipelines::expand_images(args.images)
             : sequence_images(read_sequence(args.sequence), args.sensor == "high" ? 1 : 0);
     if (images.empty()) throw InputError(args.sequence, 0, "--sensor", "no images of this sensor");
     ProgressLine progress("calibrate", static_cast<std::int64_t>(images.size()), "images searched",
@@ -275,14 +258,8 @@ void run(const CalibrateArgs& args) {
   if (corners.views.empty()) {
     throw EstimationError("no board found in any image" + list_rejected(corners.rejected));
   }
-  options.init.principal_point =
-      principal_point ? *principal_point
-      : corners.principal_point
-          ? *corners.principal_point
-          : Eigen::Vector2d((corners.image_width - 1) / 2.0, (corners.image_height - 1) / 2.0);
-
-  CalibrationReport report = calibrate(corners.views, board, options);
-  report.rejected.insert(report.rejected.begin(), corners.rejected.begin(), corners.rejected.end());
+  const CalibrationReport report =
+      pipelines::calibrate_corners(corners, board, options, principal_point);
   if (args.physical.physical()) {
     std::cout << "unified model: " << report.brief() << "\n";
     return run_physical_calibration(args.physical, report, corners, board, args.out,

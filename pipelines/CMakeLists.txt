@@ -3,6 +3,7 @@
 # file I/O; this layer reads their inputs and writes their outputs. One source per line.
 omni3d_library(omni3d_pipelines
   SOURCES
+    src/calibrate.cpp
     src/calibrate_live.cpp
     src/capture.cpp
     src/odometry_file.cpp

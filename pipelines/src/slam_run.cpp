@@ -45,8 +45,7 @@ nlohmann::json loop_closures_json(const SequenceSlamResult& result) {
 }
 
 nlohmann::json summary_json(const SlamSource& args, const SlamOutputs& outputs,
-                            const SequenceSlamResult& result,
-                            const SourceCounts& counts) {
+                            const SequenceSlamResult& result, const SourceCounts& counts) {
   nlohmann::json summary = {{"frames", result.frames.size()},
                             {"poses", result.trajectory.size()},
                             {"keyframes", result.map.keyframes.size()},
@@ -71,28 +70,26 @@ nlohmann::json summary_json(const SlamSource& args, const SlamOutputs& outputs,
 }
 
 void print_result(const SlamSource& args, const SequenceSlamResult& result,
-                  const SourceCounts& counts,
-                  const std::optional<capture::CaptureReport>& capture, std::ostream& log) {
-  log << "slam: " << result.trajectory.size() << " poses of " << result.frames.size()
-            << " frames, " << result.map.keyframes.size() << " keyframes, "
-            << result.count(TrackState::kLost) << " lost, " << result.count(TrackState::kSkipped)
-            << " skipped";
+                  const SourceCounts& counts, const std::optional<capture::CaptureReport>& capture,
+                  std::ostream& log) {
+  log << "slam: " << result.trajectory.size() << " poses of " << result.frames.size() << " frames, "
+      << result.map.keyframes.size() << " keyframes, " << result.count(TrackState::kLost)
+      << " lost, " << result.count(TrackState::kSkipped) << " skipped";
   if (args.realtime || args.live) {
     log << "; " << (args.live ? "live" : "realtime") << ": " << counts.late
-              << " frames late (dropped)";
+        << " frames late (dropped)";
   }
   if (counts.stopped) log << "; replay stopped by a signal";
   if (capture) {
     log << "; capture stopped by " << capture->stopped_by << ", " << capture->pairs.size()
-              << " pairs" << (args.record.empty() ? "" : ", recorded in " + args.record);
+        << " pairs" << (args.record.empty() ? "" : ", recorded in " + args.record);
   }
   log << (result.global_done ? "; " + result.global.brief() : "") << "\n";
 }
 
 }  // namespace
 
-std::unique_ptr<FrameSource> open_slam_source(const SlamSource& args,
-                                              std::atomic<bool>& stop) {
+std::unique_ptr<FrameSource> open_slam_source(const SlamSource& args, std::atomic<bool>& stop) {
   if (args.live) {
     return std::make_unique<capture::LivePairSource>(args.capture, args.record, stop);
   }
@@ -133,11 +130,12 @@ void run_slam_to_folder(const SlamSource& args, FrameSource& source, const Stere
   }
   StagingDir out(outputs.out);  // the folder appears, or is replaced, only when complete
   write_slam_outputs(out.path(), result);
-  write_json_atomic(out.path() / "summary.json", summary_json(args, outputs, result, source.counts()));
+  write_json_atomic(out.path() / "summary.json",
+                    summary_json(args, outputs, result, source.counts()));
   out.commit();
   if (!outputs.save_map.empty()) {
-    write_slam_map(
-        outputs.save_map, {{result.map, result.keyframe_features}, rig, outputs.features}, "--save-map");
+    write_slam_map(outputs.save_map,
+                   {{result.map, result.keyframe_features}, rig, outputs.features}, "--save-map");
   }
   print_result(args, result, source.counts(), capture, log);
   if (failure) std::rethrow_exception(failure);

@@ -44,6 +44,7 @@
 #include "omni3d/calib/detect_images.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/calibrate.h"
 #include "omni3d/reports/format.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/sim/render.h"
@@ -282,16 +283,16 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   CornersFile corners = detect_boards_in_images(calib_set.images, board, detector, threads);
   const auto t1 = std::chrono::steady_clock::now();
-  options.init.principal_point = *corners.principal_point;
   options.threads = 1;
   if (corners.views.size() < 2) {
     std::string why;
     for (const RejectedView& r : corners.rejected) why += "\n  " + r.name + ": " + r.reason;
     throw EstimationError("calibration stage: boards found in fewer than 2 images" + why);
   }
-  CalibrationReport report = calibrate(corners.views, board, options);
+  // From the mirror circle's principal point, as `omni3d calibrate` on the same images.
+  const CalibrationReport report =
+      pipelines::calibrate_corners(corners, board, options, corners.principal_point);
   const auto t2 = std::chrono::steady_clock::now();
-  report.rejected.insert(report.rejected.begin(), corners.rejected.begin(), corners.rejected.end());
   write_stage_files(ctx.out_dir, corners, report);
   const CornersFile test_corners =
       detect_boards_in_images(test_set.images, board, detector, threads);
