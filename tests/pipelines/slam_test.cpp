@@ -14,8 +14,8 @@ namespace omni3d::pipelines {
 namespace {
 
 TEST(MirrorMask, AMaskFileIsReadAsEightBitsElseTheImageIsSearched) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("omni3d_mirror_mask_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("omni3d_mirror_mask_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   cv::Mat disc(32, 48, CV_16UC1, cv::Scalar(0));
   disc(cv::Rect(8, 4, 16, 20)).setTo(65535);
