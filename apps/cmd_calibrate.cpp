@@ -7,7 +7,8 @@
 //   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
 //   omni3d calibrate --live --device DEV [--views-out DIR] [--target-xi-std X --target-gamma-std G]
 //                    [--max-views N] [--size WxH --fps N --format F --frames N | --duration S] ...
-//     views of one V4L2 camera (calibrate_live.h), saved as a sequence and calibrated from it
+//     views of one V4L2 camera (pipelines/calibrate_live.h), saved as a sequence and calibrated
+//     from it
 // A folder given to --images stands for its image files in name order: every format that
 // read_image reads (is_image_file_name).
 #include <unistd.h>
@@ -22,7 +23,6 @@
 #include <string>
 #include <vector>
 
-#include "calibrate_live.h"
 #include "calibrate_physical.h"
 #include "capture_flags.h"
 #include "commands.h"
@@ -39,6 +39,8 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/calibrate.h"
+#include "omni3d/pipelines/calibrate_live.h"
 
 namespace omni3d::apps {
 namespace {
@@ -58,30 +60,12 @@ struct CalibrateArgs {
   bool verbose = false, quiet = false;
   int threads = 1;
   bool live = false, realtime = false;
-  LiveCalibrationOptions live_options;
+  pipelines::LiveCalibrationOptions live_options;
   StreamFlags stream;
   std::string views_out;
   std::string report;
   PhysicalFlags physical;
 };
-
-std::vector<fs::path> expand_images(const std::vector<std::string>& args) {
-  std::vector<fs::path> images;
-  for (const std::string& arg : args) {
-    if (!fs::is_directory(arg)) {
-      images.emplace_back(arg);
-      continue;
-    }
-    std::vector<fs::path> in_folder;
-    for (const fs::directory_entry& entry : fs::directory_iterator(arg)) {
-      if (is_image_file_name(entry.path())) in_folder.push_back(entry.path());
-    }
-    if (in_folder.empty()) throw InputError(arg, 0, "--images", "the folder holds no images");
-    std::sort(in_folder.begin(), in_folder.end());
-    images.insert(images.end(), in_folder.begin(), in_folder.end());
-  }
-  return images;
-}
 
 CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
   if (args.images.empty() + args.corners.empty() + args.sequence.empty() != 2) {
@@ -92,7 +76,7 @@ CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
     detection.mirror_reflection = !args.no_mirror;
     const std::vector<fs::path> images =
         args.sequence.empty()
-            ? expand_images(args.images)
+            ? pipelines::expand_images(args.images)
             : sequence_images(read_sequence(args.sequence), args.sensor == "high" ? 1 : 0);
     if (images.empty()) throw InputError(args.sequence, 0, "--sensor", "no images of this sensor");
     ProgressLine progress("calibrate", static_cast<std::int64_t>(images.size()), "images searched",
@@ -222,8 +206,8 @@ void run_live(CalibrateArgs args) {
   args.live_options.mirror_reflection = !args.no_mirror;
   {
     const std::unique_ptr<FrameSource> source = open_live_source(args);
-    collect_live_views(*source, args.sensor == "high" ? 1 : 0, args.live_options, board, views,
-                       stop_on_signals());
+    pipelines::collect_live_views(*source, args.sensor == "high" ? 1 : 0, args.live_options, board,
+                                  views, stop_on_signals());
   }
   args.live = args.realtime = false;
   args.sequence = views.string();
@@ -274,14 +258,8 @@ void run(const CalibrateArgs& args) {
   if (corners.views.empty()) {
     throw EstimationError("no board found in any image" + list_rejected(corners.rejected));
   }
-  options.init.principal_point =
-      principal_point ? *principal_point
-      : corners.principal_point
-          ? *corners.principal_point
-          : Eigen::Vector2d((corners.image_width - 1) / 2.0, (corners.image_height - 1) / 2.0);
-
-  CalibrationReport report = calibrate(corners.views, board, options);
-  report.rejected.insert(report.rejected.begin(), corners.rejected.begin(), corners.rejected.end());
+  const CalibrationReport report =
+      pipelines::calibrate_corners(corners, board, options, principal_point);
   if (args.physical.physical()) {
     std::cout << "unified model: " << report.brief() << "\n";
     return run_physical_calibration(args.physical, report, corners, board, args.out,
@@ -373,7 +351,7 @@ void add_calibrate_command(CLI::App& app) {
   add_physical_flags(cmd, &args->physical);
   cmd->callback([args] {
     if (args->live || args->realtime) return run_live(*args);
-    const LiveCalibrationOptions& o = args->live_options;
+    const pipelines::LiveCalibrationOptions& o = args->live_options;
     if (!args->views_out.empty() || o.target_xi_std > 0 || o.target_gamma_std > 0 ||
         o.max_views > 0) {
       throw FlagError("--views-out/--target-*-std/--max-views", "only with --live or --realtime");
