@@ -13,6 +13,7 @@
 
 #include "intrinsics_covariance.h"
 #include "omni3d/board/board_pose.h"
+#include "omni3d/calib/physical_cost.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {
@@ -23,26 +24,6 @@ using Model = PhysicalCamera<double>;
 using Pose = Eigen::Matrix<double, 7, 1>;  // [qx qy qz qw tx ty tz]
 using PoseManifold =
     ceres::ProductManifold<ceres::EigenQuaternionManifold, ceres::EuclideanManifold<3>>;
-
-// Observed corner minus the physical projection of its board point.
-struct PhysicalCornerError {
-  Eigen::Vector3d point_in_board;
-  Eigen::Vector2d observed_px;
-  double rim_radius;
-
-  template <typename T>
-  bool operator()(const T* model, const T* pose, T* residuals) const {
-    const Eigen::Quaternion<T> rotation(pose[3], pose[0], pose[1], pose[2]);
-    const Eigen::Matrix<T, 3, 1> translation(pose[4], pose[5], pose[6]);
-    const Eigen::Matrix<T, 3, 1> point = rotation * point_in_board.cast<T>() + translation;
-    const PhysicalCamera<T> camera(Eigen::Matrix<T, kParams, 1>(model), rim_radius);
-    Eigen::Matrix<T, 2, 1> pixel;
-    if (!camera.project(point, &pixel)) return false;
-    residuals[0] = pixel[0] - T(observed_px[0]);
-    residuals[1] = pixel[1] - T(observed_px[1]);
-    return true;
-  }
-};
 
 // The rim's image against the border circle, in corner units (weight = corner noise / sigma).
 struct RimCircleError {
