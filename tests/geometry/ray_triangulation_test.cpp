@@ -19,7 +19,8 @@ TEST(RayTriangulation, MeetingRaysGiveTheirCommonPointAndDepths) {
     const Eigen::Vector3d point(3 * u(rng), 3 * u(rng), 3 * u(rng));
     const Eigen::Vector3d oa(0.01 * u(rng), 0.01 * u(rng), 0.0);
     const Eigen::Vector3d ob(0.01 * u(rng), 0.01 * u(rng), -0.1);
-    const RayTriangulation t = triangulate_rays_midpoint(ray_through(oa, point), ray_through(ob, point));
+    const RayTriangulation t =
+        triangulate_rays_midpoint(ray_through(oa, point), ray_through(ob, point));
     ASSERT_TRUE(t.in_front());
     EXPECT_LT((t.point - point).norm(), 1e-10);
     EXPECT_NEAR(t.depth_a, (point - oa).norm(), 1e-10);
@@ -43,7 +44,8 @@ TEST(RayTriangulation, SkewRaysGiveTheMidpointOfTheCommonPerpendicular) {
 
 TEST(RayTriangulation, ParallelRaysAreInvalidAndBehindIsNotInFront) {
   const Ray3 a{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
-  EXPECT_FALSE(triangulate_rays_midpoint(a, {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d::UnitX()}).valid);
+  EXPECT_FALSE(
+      triangulate_rays_midpoint(a, {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d::UnitX()}).valid);
   const RayTriangulation behind = triangulate_rays_midpoint(
       a, ray_through(Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(-2, 0, 0)));
   EXPECT_TRUE(behind.valid);

@@ -32,14 +32,17 @@ PinholeCamera camera() {
 // The camera centre `offset_mm` from F', tilted by `tilt_deg` about the camera's x axis.
 CatadioptricSensor placed(const Eigen::Vector3d& offset_mm, double tilt_deg) {
   const Rigid3d nominal = CatadioptricSensor::nominal_placement(mirror());
-  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()));
-  return CatadioptricSensor(mirror(), camera(),
-                            Rigid3d(nominal.rotation * tilt, nominal.translation + 1e-3 * offset_mm));
+  const Eigen::Quaterniond tilt(
+      Eigen::AngleAxisd(tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()));
+  return CatadioptricSensor(
+      mirror(), camera(), Rigid3d(nominal.rotation * tilt, nominal.translation + 1e-3 * offset_mm));
 }
 
 // The paper's stacked rig: the high sensor 10 cm above, both sensor frames z down (the rig's
 // sensors at heights 0 and 0.1 with rig_from_sensor = (180 degrees about x, (0, 0, h))).
-Rigid3d high_from_low() { return Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.1)); }
+Rigid3d high_from_low() {
+  return Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.1));
+}
 
 // A 9 x 6 board at `centre` (low frame) facing the sensors' axis.
 Rigid3d low_from_board(const Eigen::Vector3d& centre) {
@@ -86,8 +89,9 @@ TEST(PhysicalStereo, BoardPoseIsExactOnNoiseFreeCorners) {
   const Pair pair;
   std::mt19937_64 rng(1);
   const Rigid3d truth = low_from_board(Eigen::Vector3d(0.5, -0.4, 0.2));
-  const Rigid3d pose = estimate_board_pose_physical(
-      Model::from_sensor(pair.low), corners(pair.low, truth, 0.0, rng), BoardSpec{9, 6, 0.04}.points());
+  const Rigid3d pose =
+      estimate_board_pose_physical(Model::from_sensor(pair.low), corners(pair.low, truth, 0.0, rng),
+                                   BoardSpec{9, 6, 0.04}.points());
   EXPECT_LT((pose.translation - truth.translation).norm(), 1e-9);
   EXPECT_LT(pose.rotation.angularDistance(truth.rotation), 1e-9);
 }
@@ -119,7 +123,8 @@ TEST(PhysicalStereo, BaselineWithinThreeSigmaAtATenthOfAPixel) {
 // misses by more than 1e-4.
 TEST(PhysicalStereo, TriangulatesExactPixelsWhereTheUnifiedModelCannot) {
   const Pair pair;
-  const PhysicalRig rig{Model::from_sensor(pair.low), Model::from_sensor(pair.high), high_from_low()};
+  const PhysicalRig rig{Model::from_sensor(pair.low), Model::from_sensor(pair.high),
+                        high_from_low()};
   const UnifiedCamera<double> unified = pair.low.unified_camera();
   double worst_physical = 0.0, worst_unified = 0.0;
   for (double range : {0.5, 2.0, 10.0}) {
@@ -147,7 +152,8 @@ TEST(PhysicalStereo, TriangulatesExactPixelsWhereTheUnifiedModelCannot) {
 // (the midpoint of two nearly symmetric rays is already close to the optimum: by about 0.5 %).
 TEST(PhysicalStereo, RefinementLowersTheMidpointsReprojectionError) {
   const Pair pair;
-  const PhysicalRig rig{Model::from_sensor(pair.low), Model::from_sensor(pair.high), high_from_low()};
+  const PhysicalRig rig{Model::from_sensor(pair.low), Model::from_sensor(pair.high),
+                        high_from_low()};
   std::mt19937_64 rng(5);
   std::normal_distribution<double> noise(0.0, 0.5);
   double mid_sum = 0.0, refined_sum = 0.0;

@@ -53,14 +53,15 @@ struct HeldModelCornerError {
 
   template <typename T>
   bool operator()(const T* board_q, const T* board_t, T* residuals) const {
-    return physical_pixel_residual(camera.cast<T>(),
-                                   apply(board_q, board_t, Eigen::Matrix<T, 3, 1>(point_in_board.cast<T>())), observed_px,
-                                   residuals);
+    return physical_pixel_residual(
+        camera.cast<T>(), apply(board_q, board_t, Eigen::Matrix<T, 3, 1>(point_in_board.cast<T>())),
+        observed_px, residuals);
   }
   template <typename T>
   bool operator()(const T* board_q, const T* board_t, const T* rig_q, const T* rig_t,
                   T* residuals) const {
-    const Eigen::Matrix<T, 3, 1> in_low = apply(board_q, board_t, Eigen::Matrix<T, 3, 1>(point_in_board.cast<T>()));
+    const Eigen::Matrix<T, 3, 1> in_low =
+        apply(board_q, board_t, Eigen::Matrix<T, 3, 1>(point_in_board.cast<T>()));
     return physical_pixel_residual(camera.cast<T>(), apply(rig_q, rig_t, in_low), observed_px,
                                    residuals);
   }
@@ -130,8 +131,8 @@ Rigid3d closed_form_board_pose(const Model& camera, const std::vector<Eigen::Vec
   if (bearings.size() < 6) {
     throw EstimationError("fewer than 6 corners lift to rays through the physical model");
   }
-  const opengv::absolute_pose::NoncentralAbsoluteAdapter adapter(bearings, cameras, points,
-                                                                 offsets, rotations);
+  const opengv::absolute_pose::NoncentralAbsoluteAdapter adapter(bearings, cameras, points, offsets,
+                                                                 rotations);
   const Model whole = unbounded(camera);
   std::vector<Rigid3d> candidates;
   for (const opengv::transformation_t& t : opengv::absolute_pose::upnp(adapter)) {
@@ -224,10 +225,10 @@ void set_rms(const std::vector<StereoView>& views, PhysicalStereoReport* r) {
     low += k * std::pow(board_reprojection_rms(whole_low, r->low_from_board[i],
                                                views[i].corners_low, views[i].board_points),
                         2);
-    high += k * std::pow(board_reprojection_rms(whole_high,
-                                                r->rig.high_from_low * r->low_from_board[i],
-                                                views[i].corners_high, views[i].board_points),
-                         2);
+    high +=
+        k * std::pow(board_reprojection_rms(whole_high, r->rig.high_from_low * r->low_from_board[i],
+                                            views[i].corners_high, views[i].board_points),
+                     2);
     n += static_cast<int>(k);
   }
   r->rms_px_low = std::sqrt(low / n);
@@ -306,8 +307,8 @@ PhysicalStereoReport calibrate_stereo_physical(const PhysicalCamera<double>& low
   report.rig.high_from_low = rig.pose();
   for (size_t i = 0; i < views.size(); ++i) report.low_from_board[i] = boards[i].pose();
   set_rms(views, &report);
-  rig_covariance(&problem, &rig, report.rms_px, residuals,
-                 6 + 6 * static_cast<int>(views.size()), &report);
+  rig_covariance(&problem, &rig, report.rms_px, residuals, 6 + 6 * static_cast<int>(views.size()),
+                 &report);
   return report;
 }
 
@@ -324,10 +325,9 @@ PhysicalPoint triangulate_physical(const PhysicalRig& rig, const Eigen::Vector2d
   out.midpoint_in_low = mid.point;
   Eigen::Vector3d point = mid.point;
   ceres::Problem problem;
-  problem.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<HeldModelPointError, 2, 3>(
-          new HeldModelPointError{unbounded(rig.low), Rigid3d(), px_low}),
-      nullptr, point.data());
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HeldModelPointError, 2, 3>(
+                               new HeldModelPointError{unbounded(rig.low), Rigid3d(), px_low}),
+                           nullptr, point.data());
   problem.AddResidualBlock(
       new ceres::AutoDiffCostFunction<HeldModelPointError, 2, 3>(
           new HeldModelPointError{unbounded(rig.high), rig.high_from_low, px_high}),

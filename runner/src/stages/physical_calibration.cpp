@@ -30,6 +30,7 @@
 #include "mirror_grid.h"
 #include "omni3d/calib/physical_calibration.h"
 #include "omni3d/io/error.h"
+#include "physical_setup.h"
 #include "stages.h"
 #include "stereo_scene.h"
 
@@ -37,87 +38,17 @@ namespace omni3d {
 namespace {
 
 using nlohmann::json;
+using Placement = stages::PhysicalPlacement;
+using stages::calibrate_unified;
+using stages::est_from_true;
+using stages::observe;
+using stages::physical_options;
+using stages::placed_sensor;
 
-struct Placement {
-  std::string name;
-  Eigen::Vector3d offset_m;
-  Eigen::Vector2d tilt_rad;  // about the camera's x and y axes
-};
-
-struct Setup {
-  HyperbolicMirror mirror;
-  PinholeCamera camera;
-  BoardSpec board;
-  int views = 0;
-  double noise_px = 0, rim_sigma_px = 0;
-  bool known_mirror = true;
-  stages::PoseSampling sampling;
-  stages::Correspondences grid;  // filled per placement
+// The mono calibration's setup and the test points over the whole mirror.
+struct Setup : stages::PhysicalSetup {
   std::vector<Eigen::Vector3d> grid_points;
 };
-
-std::vector<Placement> read_placements(const ConfigNode& list) {
-  std::vector<Placement> out;
-  std::set<std::string> names;
-  for (const ConfigNode& node : list.items()) {
-    Placement p;
-    p.name = node.at("name").as_string();
-    if (!names.insert(p.name).second) throw node.at("name").error("listed twice");
-    const std::vector<double> offset = node.at("offset_mm").as_doubles(3);
-    const std::vector<double> tilt = node.at("tilt_deg").as_doubles(2);
-    for (double v : offset) {
-      if (!(std::abs(v) <= 10.0)) throw node.at("offset_mm").error("each must be in [-10, 10]");
-    }
-    for (double v : tilt) {
-      if (!(std::abs(v) <= 5.0)) throw node.at("tilt_deg").error("each must be in [-5, 5]");
-    }
-    p.offset_m = 1e-3 * Eigen::Vector3d(offset[0], offset[1], offset[2]);
-    p.tilt_rad = M_PI / 180.0 * Eigen::Vector2d(tilt[0], tilt[1]);
-    out.push_back(p);
-  }
-  if (out.empty()) throw list.error("needs at least one placement");
-  return out;
-}
-
-CatadioptricSensor placed_sensor(const Setup& setup, const Placement& placement) {
-  const Rigid3d nominal = CatadioptricSensor::nominal_placement(setup.mirror);
-  const Eigen::Vector3d tilt(placement.tilt_rad.x(), placement.tilt_rad.y(), 0.0);
-  const Eigen::Quaterniond rotation(physical::rotation_from_vector(tilt));
-  return CatadioptricSensor(
-      setup.mirror, setup.camera,
-      Rigid3d(nominal.rotation * rotation, nominal.translation + placement.offset_m));
-}
-
-std::vector<CalibrationView> observe(const CatadioptricSensor& sensor, const Setup& setup,
-                                     const std::vector<Rigid3d>& poses, std::mt19937_64& rng) {
-  std::vector<CalibrationView> views;
-  for (size_t v = 0; v < poses.size(); ++v) {
-    CalibrationView view{"view" + std::to_string(v), {}};
-    for (const Eigen::Vector3d& p : setup.board.points()) {
-      const auto px = stages::observe_point(sensor, poses[v] * p, setup.noise_px, rng);
-      if (!px) throw EstimationError("physical_calibration: noise pushed a corner off the image");
-      view.corners_px.push_back(*px);
-    }
-    views.push_back(std::move(view));
-  }
-  return views;
-}
-
-// est_from_true: the rigid motion (no scale) that best maps the true corners onto the estimated.
-Rigid3d est_from_true(const std::vector<ViewResult>& estimated, const std::vector<Rigid3d>& truth,
-                      const BoardSpec& board) {
-  const std::vector<Eigen::Vector3d> points = board.points();
-  Eigen::Matrix3Xd from(3, estimated.size() * points.size()), to(3, from.cols());
-  for (size_t v = 0; v < estimated.size(); ++v) {
-    const size_t index = std::stoul(estimated[v].name.substr(4));
-    for (size_t k = 0; k < points.size(); ++k) {
-      from.col(v * points.size() + k) = truth[index] * points[k];
-      to.col(v * points.size() + k) = estimated[v].sensor_from_board * points[k];
-    }
-  }
-  const Eigen::Matrix4d t = Eigen::umeyama(from, to, false);
-  return Rigid3d(Eigen::Matrix3d(t.topLeftCorner<3, 3>()), t.topRightCorner<3, 1>());
-}
 
 // rms and max pixel error of `project` on the exact map; a point it cannot project counts as
 // `unseen`.
@@ -137,27 +68,6 @@ json grid_error(const stages::Correspondences& grid, const Rigid3d& est_from_tru
   return {{"rms_px", seen > 0 ? std::sqrt(sum / seen) : NAN},
           {"max_px", worst},
           {"unseen", static_cast<int>(grid.points.size()) - seen}};
-}
-
-PhysicalCalibrationOptions physical_options(const Setup& setup, const CatadioptricSensor& truth,
-                                            std::mt19937_64& rng) {
-  PhysicalCalibrationOptions options;
-  options.mirror = setup.mirror;
-  if (setup.known_mirror) {
-    options.fix("a");
-    options.fix("b");
-  }
-  RimObservation rim;
-  rim.sigma_px = setup.rim_sigma_px;
-  if (!PhysicalCamera<double>::from_sensor(truth).rim_image(&rim.centre, &rim.radius_px)) {
-    throw EstimationError("physical_calibration: the rim is not in front of the camera");
-  }
-  std::normal_distribution<double> noise(0.0, setup.rim_sigma_px);
-  const double du = noise(rng), dv = noise(rng), dr = noise(rng);
-  rim.centre += Eigen::Vector2d(du, dv);
-  rim.radius_px += dr;
-  options.rim = rim;
-  return options;
 }
 
 // The physical fit's errors against the truth, also in units of its reported std.
@@ -182,14 +92,6 @@ json physical_placement_metrics(const PhysicalCalibrationReport& physical,
           {"tilt_error_sigmas", tilt_rad / tilt_std_rad},
           {"a_error_pct", 100.0 * std::abs(p[kA] / expected.params()[kA] - 1.0)},
           {"b_error_pct", 100.0 * std::abs(p[kB] / expected.params()[kB] - 1.0)}};
-}
-
-CalibrationReport calibrate_unified(const Setup& setup, const std::vector<CalibrationView>& views) {
-  CalibrationOptions options;
-  options.init.principal_point =
-      Eigen::Vector2d((setup.camera.width - 1) / 2.0, (setup.camera.height - 1) / 2.0);
-  options.outlier_factor = 0.0;  // both models on the same views
-  return calibrate(views, setup.board, options);
 }
 
 // The noise floor: the unified model, exact at F', calibrated from the same board poses and
@@ -241,24 +143,9 @@ json placement_metrics(const Setup& setup, const Placement& placement, std::uint
           {"verdict", physical.verdict}};
 }
 
-Setup read_setup(const ConfigNode& params) {
-  Setup setup;
-  setup.mirror = stages::read_mirror(params.at("mirror"));
-  if (const std::string why = setup.mirror.invalid_reason(); !why.empty()) {
-    throw params.at("mirror").error(why);
-  }
-  setup.camera = stages::read_camera(params.at("camera"), setup.mirror);
-  const ConfigNode board = params.at("board");
-  setup.board = BoardSpec{board.at("cols").as_int(2, 100), board.at("rows").as_int(2, 100),
-                          board.at("square").as_double(1e-3, 10.0)};
-  setup.views = params.at("views").as_int(3, 1000);
-  setup.noise_px = stages::read_noise_px(params);
-  setup.rim_sigma_px = params.get_or<double>("rim_sigma_px", 0.1);
-  if (!(setup.rim_sigma_px > 0 && setup.rim_sigma_px <= 100)) {
-    throw params.at("rim_sigma_px").error("must be in (0, 100]");
-  }
-  setup.known_mirror = params.get_or<bool>("known_mirror", true);
-  setup.sampling = stages::read_sampling(params);
+// The test points over the whole mirror (the `grid` and `distances_m` keys).
+std::vector<Eigen::Vector3d> read_grid_points(const ConfigNode& params,
+                                              const HyperbolicMirror& mirror) {
   const ConfigNode grid = params.at("grid");
   const double inner = grid.get_or<double>("inner_radius_fraction", 0.1);
   if (!(inner > 0.0 && inner < 1.0)) {
@@ -266,10 +153,8 @@ Setup read_setup(const ConfigNode& params) {
   }
   const std::vector<double> distances = stages::read_list(params, "distances_m", 0.05, 1e4);
   if (distances.empty()) throw params.at("distances_m").error("needs at least one distance");
-  setup.grid_points =
-      stages::mirror_grid_points(setup.mirror, grid.at("radial").as_int(2, 2000),
-                                 grid.at("azimuthal").as_int(3, 4000), inner, distances);
-  return setup;
+  return stages::mirror_grid_points(mirror, grid.at("radial").as_int(2, 2000),
+                                    grid.at("azimuthal").as_int(3, 4000), inner, distances);
 }
 
 json table_row(const Placement& placement, const json& m) {
@@ -283,8 +168,11 @@ json table_row(const Placement& placement, const json& m) {
 }  // namespace
 
 json run_physical_calibration_stage(const ConfigNode& params, StageContext& ctx) {
-  const Setup setup = read_setup(params);
-  const std::vector<Placement> placements = read_placements(params.at("placements"));
+  Setup setup;
+  static_cast<stages::PhysicalSetup&>(setup) = stages::read_physical_setup(params);
+  setup.grid_points = read_grid_points(params, setup.mirror);
+  const std::vector<Placement> placements =
+      stages::read_physical_placements(params.at("placements"));
   ctx.params_read();
   json metrics = json::object();
   json rows = json::array();

@@ -40,8 +40,9 @@ struct PhysicalCornerError {
   template <typename T>
   bool operator()(const T* model, const T* pose, T* residuals) const {
     const PhysicalCamera<T> camera(Eigen::Matrix<T, physical::kParams, 1>(model), rim_radius);
-    return physical_pixel_residual(camera, apply_pose_block(pose, Eigen::Matrix<T, 3, 1>(point_in_board.cast<T>())),
-                                   observed_px, residuals);
+    return physical_pixel_residual(
+        camera, apply_pose_block(pose, Eigen::Matrix<T, 3, 1>(point_in_board.cast<T>())),
+        observed_px, residuals);
   }
 };
 

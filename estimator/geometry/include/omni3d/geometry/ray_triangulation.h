@@ -2,8 +2,8 @@
 // Triangulation of two rays that have their own origins (a non-central sensor: each pixel's ray
 // starts on the mirror, PhysicalCamera::lift), in one frame.
 //
-//   const RayTriangulation t = triangulate_rays_midpoint(ray_low, transformed(low_from_high, ray_high));
-//   if (t.in_front()) use(t.point);
+//   const RayTriangulation t = triangulate_rays_midpoint(ray_low, transformed(low_from_high,
+//   ray_high)); if (t.in_front()) use(t.point);
 //
 // The midpoint of the common perpendicular is the point that minimises the sum of squared
 // distances to the two lines (least squares); depths are signed distances from each origin along
