@@ -14,6 +14,7 @@ omni3d_library(omni3d_runner
     src/stages/mirror_grid.cpp
     src/stages/physical_calibration.cpp
     src/stages/physical_setup.cpp
+    src/stages/physical_triangulation.cpp
     src/stages/stereo_scene.cpp
     src/stages/stereo_relative_pose.cpp
     src/stages/stereo_relative_pose_images.cpp

@@ -73,7 +73,6 @@ Rigid3d est_from_true(const std::vector<ViewResult>& estimated, const std::vecto
   return Rigid3d(Eigen::Matrix3d(t.topLeftCorner<3, 3>()), t.topRightCorner<3, 1>());
 }
 
-
 PhysicalSetup read_physical_setup(const ConfigNode& params) {
   PhysicalSetup setup;
   setup.mirror = read_mirror(params.at("mirror"));
@@ -95,8 +94,8 @@ PhysicalSetup read_physical_setup(const ConfigNode& params) {
   return setup;
 }
 
-PhysicalCalibrationOptions physical_options(const PhysicalSetup& setup, const CatadioptricSensor& truth,
-                                            std::mt19937_64& rng) {
+PhysicalCalibrationOptions physical_options(const PhysicalSetup& setup,
+                                            const CatadioptricSensor& truth, std::mt19937_64& rng) {
   PhysicalCalibrationOptions options;
   options.mirror = setup.mirror;
   if (setup.known_mirror) {
@@ -116,7 +115,8 @@ PhysicalCalibrationOptions physical_options(const PhysicalSetup& setup, const Ca
   return options;
 }
 
-CalibrationReport calibrate_unified(const PhysicalSetup& setup, const std::vector<CalibrationView>& views) {
+CalibrationReport calibrate_unified(const PhysicalSetup& setup,
+                                    const std::vector<CalibrationView>& views) {
   CalibrationOptions options;
   options.init.principal_point =
       Eigen::Vector2d((setup.camera.width - 1) / 2.0, (setup.camera.height - 1) / 2.0);

@@ -11,6 +11,8 @@ nlohmann::json run_mirror_fidelity_stage(const ConfigNode& params,
                                          StageContext& ctx);  // mirror_fidelity.cpp
 nlohmann::json run_physical_calibration_stage(const ConfigNode& params,
                                               StageContext& ctx);  // physical_calibration.cpp
+nlohmann::json run_physical_triangulation_stage(const ConfigNode& params,
+                                                StageContext& ctx);  // physical_triangulation.cpp
 nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp
 nlohmann::json run_calibration_stage(const ConfigNode& params,
                                      StageContext& ctx);  // calibration.cpp
