@@ -12,6 +12,7 @@ omni3d_library(omni3d_runner
     src/stages/echo.cpp
     src/stages/mirror_fidelity.cpp
     src/stages/mirror_grid.cpp
+    src/stages/unified_refit.cpp
     src/stages/physical_calibration.cpp
     src/stages/physical_setup.cpp
     src/stages/physical_triangulation.cpp
@@ -34,6 +35,7 @@ omni3d_library(omni3d_runner
     src/stages/slam.cpp
     src/stages/slam_figures.cpp
     src/stages/design_answer.cpp
+    src/stages/design_tolerances.cpp
     src/stages/pareto.cpp
   DEPS
     omni3d_io

@@ -32,7 +32,7 @@ stages:
           values: [0.10, 0.20]
           labels: [b10cm, b20cm]
         - &sensors
-          variants:
+          variants: &sensor_list
             - {label: narrow1k, set: {sensor.mirror.a: 0.024, sensor.mirror.b: 0.026, sensor.camera: {focal_px: 1181, width: 1024, height: 1024, principal_point: [511.5, 511.5]}}}
             - {label: paper1k, set: {sensor.mirror.a: 0.0281, sensor.mirror.b: 0.0234, sensor.camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, 511.5]}}}
             - {label: wide1k, set: {sensor.mirror.a: 0.036, sensor.mirror.b: 0.018, sensor.camera: {focal_px: 1808, width: 1024, height: 1024, principal_point: [511.5, 511.5]}}}
@@ -59,6 +59,27 @@ stages:
     sweep:
       product: [*sensors, *noise]
       table: [table1.mean_px, table1.std_px, rms_px]
+  # Issue 25 part 4: the tolerances of each sensor's camera placement for a target projection
+  # error: how far from F' (across, along the axis) and how much tilted the camera may be before
+  # the unified model's floor exceeds the target, the model in the true sensor frame
+  # (mirror_fidelity's floor). With the model's frame fitted too (what a calibration reaches):
+  # scenarios/design/design_tolerances.yaml.
+  - name: tolerances
+    type: design_tolerances
+    params:
+      sensor:
+        mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
+        camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, 511.5]}
+      grid: {radial: 8, azimuthal: 16, inner_radius_fraction: 0.1}
+      distances_m: [1, 10]
+      targets_px: [0.05, 0.25]
+      max_offset_mm: 10
+      max_tilt_deg: 5
+      frames: [fixed]
+      steps: 7
+    sweep:
+      variants: *sensor_list
+      table: [t0p05px.frame_fixed.across_mm, t0p05px.frame_fixed.along_mm, t0p05px.frame_fixed.tilt_deg, t0p25px.frame_fixed.across_mm, t0p25px.frame_fixed.along_mm, t0p25px.frame_fixed.tilt_deg]
   # The answer to a target of two figures: the designs that meet both, and the Pareto front of
   # baseline x mirror x resolution (smaller baseline and image width are better) against them,
   # per noise level. It reads the two sweeps' results only (a Slurm merge computes it too).
@@ -88,3 +109,17 @@ checks:
   - metric: calibration.variants.paper1k_n05.table1.mean_px
     max: 0.24
     why: "Table 1: the paper's sensor at 0.5 px noise calibrates below the paper's 0.24 px"
+  - metric: tolerances.variants.paper1k.t0p05px.frame_fixed.across_mm
+    min: 0.025
+    max: 0.045
+    why: "issue 25: mirror_fidelity's refit floor grows by 0.146 px per 0.1 mm across: 0.05 px allows about 0.034 mm"
+  - metric: tolerances.variants.paper2k.t0p05px.frame_fixed.across_mm
+    max: 0.025
+    why: "twice the pixels per radian, half the tolerance in millimetres"
+  - metric: tolerances.variants.paper1k.t0p25px.frame_fixed.tilt_deg
+    min: 0.6
+    max: 1.2
+    why: "mirror_fidelity: a 0.5 degree tilt costs 0.14 px, 1 degree 0.28 px"
+  - metric: tolerances.variants.paper1k.t0p05px.frame_fixed.along_mm
+    min: 1.0
+    why: "along the axis the central model absorbs millimetres (mirror_fidelity: 0.025 px at 2 mm)"

@@ -28,101 +28,25 @@
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/reports/paper_values.h"
 #include "stages.h"
+#include "unified_refit.h"
 
 namespace omni3d {
 namespace {
 
 using stages::Correspondences;
 using stages::exact_map;
+using stages::fit_unified;
 using stages::label_number;
 using stages::mirror_grid_points;
 using stages::read_camera;
 using stages::read_list;
 using stages::read_mirror;
+using stages::Residuals;
+using stages::residuals_of;
+using Fit = stages::UnifiedFit;
 
 using Camera = UnifiedCamera<double>;
 using nlohmann::json;
-
-// Residual of one point for a fit of all 11 parameters [xi, k1..k5, alpha, gamma_u, gamma_v, u0,
-// v0] (one block), with UnifiedCamera's analytic Jacobian.
-class UnifiedReprojection : public ceres::SizedCostFunction<2, Camera::N> {
- public:
-  UnifiedReprojection(Eigen::Vector3d point, Eigen::Vector2d observed)
-      : point_(std::move(point)), observed_(std::move(observed)) {}
-
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
-    const Camera camera{Eigen::Map<const Camera::VecN>(parameters[0])};
-    Eigen::Vector2d pixel;
-    Camera::Mat2N d_pixel_d_params;
-    const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
-    if (!camera.project(point_, &pixel, nullptr, want_jacobian ? &d_pixel_d_params : nullptr)) {
-      return false;  // outside the model's domain: Ceres rejects the step
-    }
-    Eigen::Map<Eigen::Vector2d> residual(residuals);
-    residual = pixel - observed_;
-    if (want_jacobian) {
-      Eigen::Map<Eigen::Matrix<double, 2, Camera::N, Eigen::RowMajor>> jacobian(jacobians[0]);
-      jacobian = d_pixel_d_params;
-    }
-    return true;
-  }
-
- private:
-  Eigen::Vector3d point_;
-  Eigen::Vector2d observed_;
-};
-
-struct Residuals {
-  double rms_px = 0.0;
-  double max_px = 0.0;
-};
-
-Residuals residuals_of(const Camera& camera, const Correspondences& data) {
-  Residuals out;
-  double sum2 = 0.0;
-  for (size_t i = 0; i < data.points.size(); ++i) {
-    Eigen::Vector2d px;
-    const double error = camera.project(data.points[i], &px)
-                             ? (px - data.pixels[i]).norm()
-                             : std::numeric_limits<double>::infinity();
-    sum2 += error * error;
-    out.max_px = std::max(out.max_px, error);
-  }
-  out.rms_px = data.points.empty() ? 0.0 : std::sqrt(sum2 / data.points.size());
-  return out;
-}
-
-struct Fit {
-  Camera camera;
-  Residuals residuals;
-  int iterations = 0;
-  bool converged = false;
-};
-
-Fit fit_unified(const Camera& start, const Correspondences& data) {
-  Camera::VecN params = start.params();
-  ceres::Problem problem;
-  for (size_t i = 0; i < data.points.size(); ++i) {
-    problem.AddResidualBlock(new UnifiedReprojection(data.points[i], data.pixels[i]), nullptr,
-                             params.data());
-  }
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = 2000;
-  options.function_tolerance = 1e-12;  // relative change of the cost
-  options.gradient_tolerance = 1e-16;
-  options.parameter_tolerance = 1e-16;
-  options.num_threads = 1;  // the per-thread cost sums would make the bytes depend on threads
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  Fit fit{Camera(params),
-          {},
-          static_cast<int>(summary.iterations.size()),
-          summary.termination_type == ceres::CONVERGENCE};
-  fit.residuals = residuals_of(fit.camera, data);
-  return fit;
-}
 
 // "0.5" -> "0p5": metric keys are joined by dots, so numbers in keys use 'p'.
 std::string key_number(double value) {

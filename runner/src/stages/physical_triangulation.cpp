@@ -48,8 +48,8 @@ struct MonoCalibrations {
   PhysicalCalibrationReport physical;
 };
 
-MonoCalibrations calibrate_mono(const stages::PhysicalSetup& setup,
-                                const CatadioptricSensor& truth, std::uint64_t seed) {
+MonoCalibrations calibrate_mono(const stages::PhysicalSetup& setup, const CatadioptricSensor& truth,
+                                std::uint64_t seed) {
   const std::vector<Rigid3d> poses = stages::draw_board_poses(
       truth, setup.board, setup.views, setup.sampling, seed, "physical_triangulation");
   std::mt19937_64 rng(seed + 1);
@@ -150,17 +150,15 @@ json unified_metrics(const Sensors& sensors, const Rig& rig, const MonoCalibrati
   const StereoCalibrationReport stereo =
       calibrate_stereo(low.unified.camera, high.unified.camera, pairs, options);
   const Rigid3d est_from_true = low_est_from_true(rig, stereo.low_from_board);
-  const Errors errors =
-      grid_errors(sensors, rig, est_from_true, seed,
-                  [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
-                    Eigen::Vector3d bl, bh;
-                    std::optional<Eigen::Vector3d> out;
-                    if (!stereo.rig.low.lift(l, &bl) || !stereo.rig.high.lift(h, &bh)) return out;
-                    const Triangulation t =
-                        triangulate_optimal_angular(stereo.rig.high_from_low, bl, bh);
-                    if (t.in_front()) out = t.point_in_a;
-                    return out;
-                  });
+  const Errors errors = grid_errors(
+      sensors, rig, est_from_true, seed, [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
+        Eigen::Vector3d bl, bh;
+        std::optional<Eigen::Vector3d> out;
+        if (!stereo.rig.low.lift(l, &bl) || !stereo.rig.high.lift(h, &bh)) return out;
+        const Triangulation t = triangulate_optimal_angular(stereo.rig.high_from_low, bl, bh);
+        if (t.in_front()) out = t.point_in_a;
+        return out;
+      });
   json m = errors.to_json();
   m["baseline_error_mm"] = 1e3 * std::abs(stereo.rig.baseline_m() - rig.baseline);
   m["stereo_rms_px"] = stereo.rms_px;
@@ -173,15 +171,16 @@ json physical_metrics(const Sensors& sensors, const Rig& rig, const MonoCalibrat
   const PhysicalStereoReport stereo =
       calibrate_stereo_physical(low.physical.camera, high.physical.camera, pairs);
   const Rigid3d est_from_true = low_est_from_true(rig, stereo.low_from_board);
-  const Errors errors = grid_errors(sensors, rig, est_from_true, seed,
-                                    [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
-                                      const PhysicalPoint p = triangulate_physical(stereo.rig, l, h);
-                                      std::optional<Eigen::Vector3d> out;
-                                      if (p.ok) out = p.refined_in_low;
-                                      return out;
-                                    });
+  const Errors errors = grid_errors(
+      sensors, rig, est_from_true, seed, [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
+        const PhysicalPoint p = triangulate_physical(stereo.rig, l, h);
+        std::optional<Eigen::Vector3d> out;
+        if (p.ok) out = p.refined_in_low;
+        return out;
+      });
   json m = errors.to_json();
-  m["baseline_error_mm"] = 1e3 * std::abs(stereo.rig.high_from_low.translation.norm() - rig.baseline);
+  m["baseline_error_mm"] =
+      1e3 * std::abs(stereo.rig.high_from_low.translation.norm() - rig.baseline);
   m["baseline_std_mm"] = 1e3 * stereo.baseline_std_m;
   m["stereo_rms_px"] = stereo.rms_px;
   return m;
@@ -258,13 +257,14 @@ json run_physical_triangulation_stage(const ConfigNode& params, StageContext& ct
       " px. Unified: optimal angular triangulation of the unified bearings; physical: midpoint of "
       "the two rays with their own origins, refined by reprojection. 3-D error against the true "
       "corners in the low sensor's frame, each model's frame aligned on the pair boards.";
-  const json table = {{"title", "Table 5's grids triangulated with the unified and the physical model"},
-                      {"columns",
-                       {"camera placement", "unified 3-D error mm", "physical 3-D error mm",
-                        "unified / physical", "unified plane mm", "physical plane mm",
-                        "unified baseline error mm", "physical baseline error mm"}},
-                      {"rows", rows},
-                      {"note", note}};
+  const json table = {
+      {"title", "Table 5's grids triangulated with the unified and the physical model"},
+      {"columns",
+       {"camera placement", "unified 3-D error mm", "physical 3-D error mm", "unified / physical",
+        "unified plane mm", "physical plane mm", "unified baseline error mm",
+        "physical baseline error mm"}},
+      {"rows", rows},
+      {"note", note}};
   return {{"metrics", metrics}, {"tables", json::array({table})}};
 }
 
