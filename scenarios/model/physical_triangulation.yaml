@@ -70,3 +70,9 @@ checks:
   - metric: triangulation.across_3mm.physical.failed
     max: 0
     why: "every corner triangulates"
+  - metric: triangulation.across_3mm.physical.epipolar_miss_px
+    max: 0.05
+    why: "the true matches lie on the physical model's (non-central) epipolar curves to the calibrations' noise"
+  - metric: triangulation.across_3mm.unified.epipolar_miss_px
+    min: 0.1
+    why: "... and off the unified model's central curves by its floor"

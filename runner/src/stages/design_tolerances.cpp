@@ -45,18 +45,20 @@ CatadioptricSensor moved(const Design& design, Direction direction, double amoun
   if (direction == Direction::kAcross) placement.translation.x() += amount;
   if (direction == Direction::kAlong) placement.translation.z() += amount;
   if (direction == Direction::kTilt) {
-    placement.rotation =
-        placement.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(amount, Eigen::Vector3d::UnitX()));
+    placement.rotation = placement.rotation *
+                         Eigen::Quaterniond(Eigen::AngleAxisd(amount, Eigen::Vector3d::UnitX()));
   }
   return CatadioptricSensor(mirror, design.sensor.camera(), placement);
 }
 
 double floor_px(const Design& design, Direction direction, double amount, bool free_frame) {
-  const stages::Correspondences data = stages::exact_map(moved(design, direction, amount), design.points);
+  const stages::Correspondences data =
+      stages::exact_map(moved(design, direction, amount), design.points);
   if (data.points.size() < 20) {
     throw EstimationError("design_tolerances: fewer than 20 grid points seen at a placement");
   }
-  if (!free_frame) return stages::fit_unified(design.sensor.unified_camera(), data).residuals.rms_px;
+  if (!free_frame)
+    return stages::fit_unified(design.sensor.unified_camera(), data).residuals.rms_px;
   Rigid3d model_from_sensor;
   return stages::fit_unified_free_frame(design.sensor.unified_camera(), data, &model_from_sensor)
       .residuals.rms_px;
@@ -107,8 +109,9 @@ Design read_design(const ConfigNode& params) {
   }
   const std::vector<double> distances = stages::read_list(params, "distances_m", 0.05, 1e4);
   if (distances.empty()) throw params.at("distances_m").error("needs at least one distance");
-  design.points = stages::mirror_grid_points(design.sensor.mirror(), grid.at("radial").as_int(2, 2000),
-                                             grid.at("azimuthal").as_int(3, 4000), inner, distances);
+  design.points =
+      stages::mirror_grid_points(design.sensor.mirror(), grid.at("radial").as_int(2, 2000),
+                                 grid.at("azimuthal").as_int(3, 4000), inner, distances);
   design.max_offset_m = 1e-3 * params.get_or<double>("max_offset_mm", 10.0);
   design.max_tilt_rad = M_PI / 180.0 * params.get_or<double>("max_tilt_deg", 5.0);
   if (!(design.max_offset_m > 0 && design.max_offset_m <= 0.05)) {
@@ -130,7 +133,8 @@ json run_design_tolerances_stage(const ConfigNode& params, StageContext& ctx) {
   if (targets.empty()) throw params.at("targets_px").error("needs at least one target");
   std::vector<bool> frames;  // free_frame per pass
   if (const auto list = params.find("frames")) {
-    for (const ConfigNode& f : list->items()) frames.push_back(f.as_choice({"fixed", "free"}) == "free");
+    for (const ConfigNode& f : list->items())
+      frames.push_back(f.as_choice({"fixed", "free"}) == "free");
     if (frames.empty()) throw list->error("needs fixed, free or both");
   } else {
     frames.push_back(false);
@@ -144,7 +148,8 @@ json run_design_tolerances_stage(const ConfigNode& params, StageContext& ctx) {
           bisect(design, Direction::kAcross, design.max_offset_m, target, free_frame);
       const Tolerance along =
           bisect(design, Direction::kAlong, design.max_offset_m, target, free_frame);
-      const Tolerance tilt = bisect(design, Direction::kTilt, design.max_tilt_rad, target, free_frame);
+      const Tolerance tilt =
+          bisect(design, Direction::kTilt, design.max_tilt_rad, target, free_frame);
       const char* frame = free_frame ? "frame_free" : "frame_fixed";
       metrics[target_key(target)][frame] = {
           {"across_mm", 1e3 * across.amount},
@@ -162,15 +167,19 @@ json run_design_tolerances_stage(const ConfigNode& params, StageContext& ctx) {
       "The largest camera displacement from F' (across, along the mirror's axis) and tilt (about "
       "the camera's x axis), one at a time, at which the best unified model fitted to the exact "
       "reflection (mirror_fidelity's refit, " +
-      std::to_string(design.points.size()) + " points over the whole mirror) stays at or under "
-      "the target rms; bisection of its logarithm in " + std::to_string(design.steps) +
-      " steps from the range / 10^4. Frame fixed: the model in the true sensor frame (mirror_fidelity's floor); free: "
+      std::to_string(design.points.size()) +
+      " points over the whole mirror) stays at or under "
+      "the target rms; bisection of its logarithm in " +
+      std::to_string(design.steps) +
+      " steps from the range / 10^4. Frame fixed: the model in the true sensor frame "
+      "(mirror_fidelity's floor); free: "
       "its frame fitted too, as a calibration's board poses let it (the viewpoint moves with a "
       "camera moved across the axis).";
-  const json table = {{"title", "Tolerances of the camera's placement for a target projection error"},
-                      {"columns", {"target rms px", "model's frame", "across mm", "along mm", "tilt deg"}},
-                      {"rows", rows},
-                      {"note", note}};
+  const json table = {
+      {"title", "Tolerances of the camera's placement for a target projection error"},
+      {"columns", {"target rms px", "model's frame", "across mm", "along mm", "tilt deg"}},
+      {"rows", rows},
+      {"note", note}};
   return {{"metrics", metrics}, {"tables", json::array({table})}};
 }
 

@@ -4,7 +4,8 @@
 // (physical_setup.h) with the unified model and with the physical one, the rig's relative pose
 // from the pairs with each (calibrate_stereo; calibrate_stereo_physical), and the grids' corners
 // triangulated with each (optimal angular on the unified bearings; rays with their own origins,
-// refined by reprojection). Scored against the true corners in the low sensor's frame, after the
+// refined by reprojection), and the epipolar curve of every 9th corner with each (epipolar_curve.h)
+// against its true match. Scored against the true corners in the low sensor's frame, after the
 // rigid motion that best maps the true pair boards onto the estimated ones (each model's sensor
 // frame is its own: the unified one's effective viewpoint is not F).
 //
@@ -16,8 +17,12 @@
 //     grids: [{name, cols, rows, square, centre, facing}, ...]
 //     placements: [...]             # both sensors' cameras moved alike
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <limits>
 #include <random>
 
+#include "figure_data.h"
+#include "omni3d/geometry/epipolar_curve.h"
 #include "omni3d/geometry/triangulation.h"
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/physical_stereo.h"
@@ -109,14 +114,16 @@ struct Errors {
   }
 };
 
-// Every grid corner's exact pixels (plus grid noise) triangulated by `triangulate` (a point in
-// the estimated low frame or nullopt), mapped into the true one, against its true position.
-template <typename Triangulate>
-Errors grid_errors(const Sensors& sensors, const Rig& rig, const Rigid3d& est_from_true,
-                   std::uint64_t seed, const Triangulate& triangulate) {
-  std::mt19937_64 rng(seed + 3);  // the same pixels for both models
-  const Rigid3d true_from_est = est_from_true.inverse();
-  Errors errors;
+// Every grid corner: its pixels in both images (exact plus grid noise) and, for scoring, its
+// true position and wall plane in the low sensor's frame.
+struct GridCorner {
+  Eigen::Vector2d low, high;
+  Eigen::Vector3d truth, normal, on_plane;
+};
+
+std::vector<GridCorner> observe_grids(const Sensors& sensors, const Rig& rig, std::uint64_t seed) {
+  std::mt19937_64 rng(seed + 3);
+  std::vector<GridCorner> corners;
   for (const stages::PlacedBoard& grid : rig.grids) {
     const auto low =
         stages::observe_board(sensors.low, rig.low_from_rig, grid, rig.grid_noise_px, rng);
@@ -127,31 +134,68 @@ Errors grid_errors(const Sensors& sensors, const Rig& rig, const Rigid3d& est_fr
                             "' is not fully seen by both sensors");
     }
     const Rigid3d low_from_board = rig.low_from_rig * grid.rig_from_board;
-    const Eigen::Vector3d normal = low_from_board.rotation * Eigen::Vector3d::UnitZ();
     const std::vector<Eigen::Vector3d> points = grid.spec.points();
     for (size_t k = 0; k < points.size(); ++k) {
-      const std::optional<Eigen::Vector3d> p = triangulate((*low)[k], (*high)[k]);
-      if (!p) {
-        ++errors.failed;
-        continue;
-      }
-      errors.add(true_from_est * *p, low_from_board * points[k], normal,
-                 low_from_board.translation);
+      corners.push_back({(*low)[k], (*high)[k], low_from_board * points[k],
+                         low_from_board.rotation * Eigen::Vector3d::UnitZ(),
+                         low_from_board.translation});
     }
+  }
+  return corners;
+}
+
+// Every corner triangulated by `triangulate` (a point in the estimated low frame or nullopt),
+// mapped into the true one, against its true position.
+template <typename Triangulate>
+Errors grid_errors(const std::vector<GridCorner>& corners, const Rigid3d& est_from_true,
+                   const Triangulate& triangulate) {
+  const Rigid3d true_from_est = est_from_true.inverse();
+  Errors errors;
+  for (const GridCorner& c : corners) {
+    const std::optional<Eigen::Vector3d> p = triangulate(c.low, c.high);
+    if (!p) {
+      ++errors.failed;
+      continue;
+    }
+    errors.add(true_from_est * *p, c.truth, c.normal, c.on_plane);
   }
   return errors;
 }
 
-json unified_metrics(const Sensors& sensors, const Rig& rig, const MonoCalibrations& low,
-                     const MonoCalibrations& high, const std::vector<StereoView>& pairs,
-                     std::uint64_t seed) {
+// How far each picked corner's pixel in the high image lies from the epipolar curve (`curves`
+// of its low pixel): every kEpipolarStride-th corner.
+constexpr size_t kEpipolarStride = 9;
+template <typename Curves>
+std::vector<double> epipolar_misses(const std::vector<GridCorner>& corners, const Curves& curves) {
+  std::vector<double> out;
+  for (size_t k = 0; k < corners.size(); k += kEpipolarStride) {
+    out.push_back(distance_to_polylines(curves(corners[k].low), corners[k].high));
+  }
+  return out;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? NAN : sum / v.size();
+}
+
+EpipolarCurveOptions curve_options() {
+  EpipolarCurveOptions options;
+  options.samples = 2000;
+  return options;
+}
+
+json unified_metrics(const std::vector<GridCorner>& corners, const Rig& rig,
+                     const MonoCalibrations& low, const MonoCalibrations& high,
+                     const std::vector<StereoView>& pairs, std::vector<double>* misses) {
   StereoCalibrationOptions options;
   options.refine_intrinsics = false;  // the mono calibrations held, as for the physical rig
   const StereoCalibrationReport stereo =
       calibrate_stereo(low.unified.camera, high.unified.camera, pairs, options);
   const Rigid3d est_from_true = low_est_from_true(rig, stereo.low_from_board);
-  const Errors errors = grid_errors(
-      sensors, rig, est_from_true, seed, [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
+  const Errors errors =
+      grid_errors(corners, est_from_true, [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
         Eigen::Vector3d bl, bh;
         std::optional<Eigen::Vector3d> out;
         if (!stereo.rig.low.lift(l, &bl) || !stereo.rig.high.lift(h, &bh)) return out;
@@ -159,26 +203,36 @@ json unified_metrics(const Sensors& sensors, const Rig& rig, const MonoCalibrati
         if (t.in_front()) out = t.point_in_a;
         return out;
       });
+  *misses = epipolar_misses(corners, [&](const Eigen::Vector2d& px) {
+    return epipolar_curve(stereo.rig.low, stereo.rig.high, stereo.rig.high_from_low, px,
+                          curve_options());
+  });
   json m = errors.to_json();
+  m["epipolar_miss_px"] = mean_of(*misses);
   m["baseline_error_mm"] = 1e3 * std::abs(stereo.rig.baseline_m() - rig.baseline);
   m["stereo_rms_px"] = stereo.rms_px;
   return m;
 }
 
-json physical_metrics(const Sensors& sensors, const Rig& rig, const MonoCalibrations& low,
-                      const MonoCalibrations& high, const std::vector<StereoView>& pairs,
-                      std::uint64_t seed) {
+json physical_metrics(const std::vector<GridCorner>& corners, const Rig& rig,
+                      const MonoCalibrations& low, const MonoCalibrations& high,
+                      const std::vector<StereoView>& pairs, std::vector<double>* misses) {
   const PhysicalStereoReport stereo =
       calibrate_stereo_physical(low.physical.camera, high.physical.camera, pairs);
   const Rigid3d est_from_true = low_est_from_true(rig, stereo.low_from_board);
-  const Errors errors = grid_errors(
-      sensors, rig, est_from_true, seed, [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
+  const Errors errors =
+      grid_errors(corners, est_from_true, [&](const Eigen::Vector2d& l, const Eigen::Vector2d& h) {
         const PhysicalPoint p = triangulate_physical(stereo.rig, l, h);
         std::optional<Eigen::Vector3d> out;
         if (p.ok) out = p.refined_in_low;
         return out;
       });
+  *misses = epipolar_misses(corners, [&](const Eigen::Vector2d& px) {
+    return epipolar_curve_noncentral(stereo.rig.low, stereo.rig.high, stereo.rig.high_from_low, px,
+                                     curve_options());
+  });
   json m = errors.to_json();
+  m["epipolar_miss_px"] = mean_of(*misses);
   m["baseline_error_mm"] =
       1e3 * std::abs(stereo.rig.high_from_low.translation.norm() - rig.baseline);
   m["baseline_std_mm"] = 1e3 * stereo.baseline_std_m;
@@ -186,16 +240,23 @@ json physical_metrics(const Sensors& sensors, const Rig& rig, const MonoCalibrat
   return m;
 }
 
+// The per-corner epipolar misses of both models, for the figure.
+struct Misses {
+  std::vector<double> unified, physical;
+};
+
 json placement_metrics(const stages::PhysicalSetup& setup, const Rig& rig,
-                       const stages::PhysicalPlacement& placement, std::uint64_t seed) {
+                       const stages::PhysicalPlacement& placement, std::uint64_t seed,
+                       Misses* misses) {
   const Sensors sensors{stages::placed_sensor(setup, placement),
                         stages::placed_sensor(setup, placement)};
   const MonoCalibrations low = calibrate_mono(setup, sensors.low, seed);
   const MonoCalibrations high = calibrate_mono(setup, sensors.high, seed + 100);
   std::mt19937_64 rng(seed + 2);
   const std::vector<StereoView> pairs = observe_pairs(sensors, rig, rng);
-  json unified = unified_metrics(sensors, rig, low, high, pairs, seed);
-  json physical = physical_metrics(sensors, rig, low, high, pairs, seed);
+  const std::vector<GridCorner> corners = observe_grids(sensors, rig, seed);
+  json unified = unified_metrics(corners, rig, low, high, pairs, &misses->unified);
+  json physical = physical_metrics(corners, rig, low, high, pairs, &misses->physical);
   const double ratio =
       unified["point_mean_mm"].get<double>() / physical["point_mean_mm"].get<double>();
   return {{"unified", unified},
@@ -226,12 +287,44 @@ Rig read_rig(const ConfigNode& params) {
   return rig;
 }
 
+// The distance of each picked corner from its epipolar curve, both models, one placement.
+json epipolar_figure(const std::filesystem::path& out_dir, const std::string& placement,
+                     const Misses& misses) {
+  json series = json::array();
+  for (const auto& [label, values] :
+       {std::pair{"unified model (central curve)", &misses.unified},
+        std::pair{"physical model (non-central curve)", &misses.physical}}) {
+    json x = json::array(), y = json::array();
+    for (size_t i = 0; i < values->size(); ++i) {
+      x.push_back(static_cast<int>(i * kEpipolarStride));
+      y.push_back(std::max((*values)[i], 1e-6));
+    }
+    series.push_back({{"label", label}, {"x", x}, {"y", y}, {"style", "points"}});
+  }
+  const json panel = {{"kind", "xy"},
+                      {"series", series},
+                      {"logy", true},
+                      {"xlabel", "grid corner"},
+                      {"ylabel", "distance of the corner from its epipolar curve (px)"},
+                      {"title", placement}};
+  return stages::figure(out_dir, "epipolar_misses",
+                        "Epipolar curves of the non-central pair against the true matches",
+                        "Each picked grid corner of the low image gives its epipolar curve in the "
+                        "high image through each model's estimated rig (the unified model's "
+                        "central curve; the physical model's pixels whose rays meet the corner's "
+                        "ray); the distance of the corner's true pixel in the high image from it. "
+                        "Placement: " +
+                            placement + " (the last listed).",
+                        {panel});
+}
+
 json table_row(const stages::PhysicalPlacement& placement, const json& m) {
   const json& u = m["unified"];
   const json& p = m["physical"];
   return json::array({placement.name, u["point_mean_mm"], p["point_mean_mm"],
                       m["unified_over_physical"], u["plane_mean_mm"], p["plane_mean_mm"],
-                      u["baseline_error_mm"], p["baseline_error_mm"]});
+                      u["baseline_error_mm"], p["baseline_error_mm"], u["epipolar_miss_px"],
+                      p["epipolar_miss_px"]});
 }
 
 }  // namespace
@@ -243,8 +336,9 @@ json run_physical_triangulation_stage(const ConfigNode& params, StageContext& ct
       stages::read_physical_placements(params.at("placements"));
   ctx.params_read();
   json metrics = json::object(), rows = json::array();
+  Misses misses;
   for (const stages::PhysicalPlacement& placement : placements) {
-    const json m = placement_metrics(setup, rig, placement, ctx.seed);
+    const json m = placement_metrics(setup, rig, placement, ctx.seed, &misses);
     rows.push_back(table_row(placement, m));
     metrics[placement.name] = m;
   }
@@ -256,16 +350,21 @@ json run_physical_triangulation_stage(const ConfigNode& params, StageContext& ct
       " px), the grids' corners exact + " + stages::label_number(rig.grid_noise_px) +
       " px. Unified: optimal angular triangulation of the unified bearings; physical: midpoint of "
       "the two rays with their own origins, refined by reprojection. 3-D error against the true "
-      "corners in the low sensor's frame, each model's frame aligned on the pair boards.";
+      "corners in the low sensor's frame, each model's frame aligned on the pair boards. "
+      "Epipolar miss: the mean distance of every 9th grid corner's pixel in the high image from "
+      "the epipolar curve of its pixel in the low one (the physical model's: the pixels whose "
+      "rays meet its ray).";
   const json table = {
       {"title", "Table 5's grids triangulated with the unified and the physical model"},
       {"columns",
        {"camera placement", "unified 3-D error mm", "physical 3-D error mm", "unified / physical",
         "unified plane mm", "physical plane mm", "unified baseline error mm",
-        "physical baseline error mm"}},
+        "physical baseline error mm", "unified epipolar miss px", "physical epipolar miss px"}},
       {"rows", rows},
       {"note", note}};
-  return {{"metrics", metrics}, {"tables", json::array({table})}};
+  return {{"metrics", metrics},
+          {"tables", json::array({table})},
+          {"figures", json::array({epipolar_figure(ctx.out_dir, placements.back().name, misses)})}};
 }
 
 }  // namespace omni3d

@@ -50,10 +50,11 @@ struct FramedReprojection {
   Eigen::Vector2d observed;
 
   template <typename T>
-  bool operator()(const T* intrinsics, const T* rotation, const T* translation, T* residuals) const {
+  bool operator()(const T* intrinsics, const T* rotation, const T* translation,
+                  T* residuals) const {
     const Eigen::Map<const Eigen::Quaternion<T>> q(rotation);
-    const Eigen::Matrix<T, 3, 1> p =
-        q * Eigen::Matrix<T, 3, 1>(point.cast<T>()) + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation);
+    const Eigen::Matrix<T, 3, 1> p = q * Eigen::Matrix<T, 3, 1>(point.cast<T>()) +
+                                     Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation);
     const UnifiedCamera<T> camera{Eigen::Map<const Eigen::Matrix<T, Camera::N, 1>>(intrinsics)};
     Eigen::Matrix<T, 2, 1> px;
     if (!camera.project(p, &px)) return false;
@@ -91,7 +92,6 @@ Residuals residuals_of(const Camera& camera, const Correspondences& data) {
   return out;
 }
 
-
 UnifiedFit fit_unified(const Camera& start, const Correspondences& data) {
   Camera::VecN params = start.params();
   ceres::Problem problem;
@@ -102,9 +102,9 @@ UnifiedFit fit_unified(const Camera& start, const Correspondences& data) {
   ceres::Solver::Summary summary;
   ceres::Solve(refit_options(), &problem, &summary);
   UnifiedFit fit{Camera(params),
-          {},
-          static_cast<int>(summary.iterations.size()),
-          summary.termination_type == ceres::CONVERGENCE};
+                 {},
+                 static_cast<int>(summary.iterations.size()),
+                 summary.termination_type == ceres::CONVERGENCE};
   fit.residuals = residuals_of(fit.camera, data);
   return fit;
 }
@@ -127,7 +127,9 @@ UnifiedFit fit_unified_free_frame(const Camera& start, const Correspondences& da
   // is 18 parameters by automatic differentiation, about 20 times the cost of the fixed one).
   ceres::Solve(refit_options(1e-8), &problem, &summary);
   *model_from_sensor = Rigid3d(rotation.normalized(), translation);
-  UnifiedFit fit{Camera(params), {}, static_cast<int>(summary.iterations.size()),
+  UnifiedFit fit{Camera(params),
+                 {},
+                 static_cast<int>(summary.iterations.size()),
                  summary.termination_type == ceres::CONVERGENCE};
   Correspondences moved = data;
   for (Eigen::Vector3d& p : moved.points) p = *model_from_sensor * p;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "omni3d/model/physical_camera.h"
 #include "omni3d/model/rigid3.h"
 #include "omni3d/model/unified_camera.h"
 
@@ -28,5 +29,19 @@ std::vector<Polyline> epipolar_curve(const UnifiedCamera<double>& camera_a,
                                      const UnifiedCamera<double>& camera_b, const Rigid3d& b_from_a,
                                      const Eigen::Vector2d& pixel_in_a,
                                      const EpipolarCurveOptions& options = {});
+
+// The distance of a pixel from the nearest of the polylines' segments (+inf when there are none):
+// how far a match lies from its epipolar curve.
+double distance_to_polylines(const std::vector<Polyline>& polylines, const Eigen::Vector2d& pixel);
+
+// The same for a non-central pair (the physical model, issue 25): the pixels of sensor b whose
+// rays meet the ray of `pixel_in_a` (origin on a's mirror; the generalised epipolar constraint),
+// i.e. b's images of the points of that ray from its origin (depth 0) to infinity, sampled evenly
+// in the angle under which b's focus F sees them. Empty when the pixel does not lift.
+std::vector<Polyline> epipolar_curve_noncentral(const PhysicalCamera<double>& camera_a,
+                                                const PhysicalCamera<double>& camera_b,
+                                                const Rigid3d& b_from_a,
+                                                const Eigen::Vector2d& pixel_in_a,
+                                                const EpipolarCurveOptions& options = {});
 
 }  // namespace omni3d
