@@ -274,6 +274,41 @@ TEST_F(RunnerTest, PhysicalCalibrationParamsAreCheckedBeforeAnyStageRuns) {
   expect_no_output("physical_calibration_small");
 }
 
+// Issue 25 parts 3 and 4: the triangulation and tolerance stages' keys are checked before any
+// stage runs, naming the key.
+TEST_F(RunnerTest, PhysicalTriangulationAndToleranceParamsAreCheckedBeforeAnyStageRuns) {
+  const auto with = [&](const char* file, const std::string& from, const std::string& to) {
+    std::string text = read_text_file(fs::path(OMNI3D_SOURCE_DIR) / file);
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return text;
+  };
+  const char* triangulation = "scenarios/model/physical_triangulation_small.yaml";
+  expect_run_error(
+      load_scenario(
+          write("even.yaml", with(triangulation, "{cols: 9, rows: 6, square: 0.04, centre: [0.80",
+                                  "{cols: 8, rows: 6, square: 0.04, centre: [0.80"))),
+      0, "stages[0].params.pairs", "ambiguous order");
+  expect_run_error(load_scenario(write("noise.yaml", with(triangulation, "grid_noise_px: 0.0",
+                                                          "grid_noise_px: -1"))),
+                   0, "stages[0].params.grid_noise_px", "must be in [0, 100]");
+  expect_run_error(
+      load_scenario(write("base.yaml", with(triangulation, "baseline: 0.10", "baseline: 0"))), 0,
+      "stages[0].params.baseline");
+  expect_no_output("physical_triangulation_small");
+  const char* design = "scenarios/design/design_tolerances.yaml";
+  expect_run_error(load_scenario(write("frames.yaml", with(design, "frames: [fixed, free]",
+                                                           "frames: [fixed, loose]"))),
+                   0, "stages[0].params.frames[1]");
+  expect_run_error(load_scenario(write("steps.yaml", with(design, "steps: 10", "steps: 0"))), 0,
+                   "stages[0].params.steps", "must be in [1, 40]");
+  expect_run_error(
+      load_scenario(write("tilt.yaml", with(design, "max_tilt_deg: 5", "max_tilt_deg: 30"))), 0,
+      "stages[0].params.max_tilt_deg", "must be in (0, 10]");
+  expect_no_output("design_tolerances");
+}
+
 TEST_F(RunnerTest, ThreadsAboveTheLimitAreRefusedBeforeStaging) {
   const Scenario s = load_scenario(write("good.yaml", kGood));
   RunOptions options;
