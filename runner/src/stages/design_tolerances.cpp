@@ -102,16 +102,7 @@ std::string target_key(double px) {
 
 Design read_design(const ConfigNode& params) {
   Design design{stages::read_sensor(params.at("sensor")), {}, 0, 0, 0};
-  const ConfigNode grid = params.at("grid");
-  const double inner = grid.get_or<double>("inner_radius_fraction", 0.1);
-  if (!(inner > 0.0 && inner < 1.0)) {
-    throw grid.at("inner_radius_fraction").error("must be in (0, 1)");
-  }
-  const std::vector<double> distances = stages::read_list(params, "distances_m", 0.05, 1e4);
-  if (distances.empty()) throw params.at("distances_m").error("needs at least one distance");
-  design.points =
-      stages::mirror_grid_points(design.sensor.mirror(), grid.at("radial").as_int(2, 2000),
-                                 grid.at("azimuthal").as_int(3, 4000), inner, distances);
+  design.points = stages::read_grid_points(params, design.sensor.mirror());
   design.max_offset_m = 1e-3 * params.get_or<double>("max_offset_mm", 10.0);
   design.max_tilt_rad = M_PI / 180.0 * params.get_or<double>("max_tilt_deg", 5.0);
   if (!(design.max_offset_m > 0 && design.max_offset_m <= 0.05)) {

@@ -85,4 +85,17 @@ std::vector<double> read_list(const ConfigNode& params, const char* key, double 
   return values;
 }
 
+std::vector<Eigen::Vector3d> read_grid_points(const ConfigNode& params,
+                                              const HyperbolicMirror& mirror) {
+  const ConfigNode grid = params.at("grid");
+  const double inner = grid.get_or<double>("inner_radius_fraction", 0.1);
+  if (!(inner > 0.0 && inner < 1.0)) {
+    throw grid.at("inner_radius_fraction").error("must be in (0, 1)");
+  }
+  const std::vector<double> distances = read_list(params, "distances_m", 0.05, 1e4);
+  if (distances.empty()) throw params.at("distances_m").error("needs at least one distance");
+  return mirror_grid_points(mirror, grid.at("radial").as_int(2, 2000),
+                            grid.at("azimuthal").as_int(3, 4000), inner, distances);
+}
+
 }  // namespace omni3d::stages

@@ -31,6 +31,10 @@ Correspondences exact_map(const CatadioptricSensor& sensor,
                           const std::vector<Eigen::Vector3d>& points);
 
 HyperbolicMirror read_mirror(const ConfigNode& node);
+// mirror_grid_points from the `grid: {radial, azimuthal, inner_radius_fraction}` and
+// `distances_m` keys of params.
+std::vector<Eigen::Vector3d> read_grid_points(const ConfigNode& params,
+                                              const HyperbolicMirror& mirror);
 // The camera looking into the mirror, principal point at the image centre.
 PinholeCamera read_camera(const ConfigNode& node, const HyperbolicMirror& mirror);
 

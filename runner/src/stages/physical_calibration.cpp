@@ -143,20 +143,6 @@ json placement_metrics(const Setup& setup, const Placement& placement, std::uint
           {"verdict", physical.verdict}};
 }
 
-// The test points over the whole mirror (the `grid` and `distances_m` keys).
-std::vector<Eigen::Vector3d> read_grid_points(const ConfigNode& params,
-                                              const HyperbolicMirror& mirror) {
-  const ConfigNode grid = params.at("grid");
-  const double inner = grid.get_or<double>("inner_radius_fraction", 0.1);
-  if (!(inner > 0.0 && inner < 1.0)) {
-    throw grid.at("inner_radius_fraction").error("must be in (0, 1)");
-  }
-  const std::vector<double> distances = stages::read_list(params, "distances_m", 0.05, 1e4);
-  if (distances.empty()) throw params.at("distances_m").error("needs at least one distance");
-  return stages::mirror_grid_points(mirror, grid.at("radial").as_int(2, 2000),
-                                    grid.at("azimuthal").as_int(3, 4000), inner, distances);
-}
-
 json table_row(const Placement& placement, const json& m) {
   const json& u = m["unified"];
   const json& p = m["physical"];
@@ -170,7 +156,7 @@ json table_row(const Placement& placement, const json& m) {
 json run_physical_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   Setup setup;
   static_cast<stages::PhysicalSetup&>(setup) = stages::read_physical_setup(params);
-  setup.grid_points = read_grid_points(params, setup.mirror);
+  setup.grid_points = stages::read_grid_points(params, setup.mirror);
   const std::vector<Placement> placements =
       stages::read_physical_placements(params.at("placements"));
   ctx.params_read();

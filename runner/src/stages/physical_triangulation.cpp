@@ -65,19 +65,26 @@ MonoCalibrations calibrate_mono(const stages::PhysicalSetup& setup, const Catadi
   return out;
 }
 
+// A board's corners in both images (exact plus noise); EstimationError when one sensor does not
+// see every corner.
+std::pair<std::vector<Eigen::Vector2d>, std::vector<Eigen::Vector2d>> observe_both(
+    const Sensors& sensors, const Rig& rig, const stages::PlacedBoard& board, double noise_px,
+    std::mt19937_64& rng) {
+  const auto low = stages::observe_board(sensors.low, rig.low_from_rig, board, noise_px, rng);
+  const auto high = stages::observe_board(sensors.high, rig.high_from_rig, board, noise_px, rng);
+  if (!low || !high) {
+    throw EstimationError("physical_triangulation: board '" + board.name +
+                          "' is not fully seen by both sensors");
+  }
+  return {*low, *high};
+}
+
 std::vector<StereoView> observe_pairs(const Sensors& sensors, const Rig& rig,
                                       std::mt19937_64& rng) {
   std::vector<StereoView> views;
   for (const stages::PlacedBoard& board : rig.pairs) {
-    const auto low =
-        stages::observe_board(sensors.low, rig.low_from_rig, board, rig.pair_noise_px, rng);
-    const auto high =
-        stages::observe_board(sensors.high, rig.high_from_rig, board, rig.pair_noise_px, rng);
-    if (!low || !high) {
-      throw EstimationError("physical_triangulation: pair board '" + board.name +
-                            "' is not fully seen by both sensors");
-    }
-    views.push_back({board.name, board.spec.points(), *low, *high, false});
+    auto [low, high] = observe_both(sensors, rig, board, rig.pair_noise_px, rng);
+    views.push_back({board.name, board.spec.points(), std::move(low), std::move(high), false});
   }
   return views;
 }
@@ -125,18 +132,11 @@ std::vector<GridCorner> observe_grids(const Sensors& sensors, const Rig& rig, st
   std::mt19937_64 rng(seed + 3);
   std::vector<GridCorner> corners;
   for (const stages::PlacedBoard& grid : rig.grids) {
-    const auto low =
-        stages::observe_board(sensors.low, rig.low_from_rig, grid, rig.grid_noise_px, rng);
-    const auto high =
-        stages::observe_board(sensors.high, rig.high_from_rig, grid, rig.grid_noise_px, rng);
-    if (!low || !high) {
-      throw EstimationError("physical_triangulation: grid '" + grid.name +
-                            "' is not fully seen by both sensors");
-    }
+    const auto [low, high] = observe_both(sensors, rig, grid, rig.grid_noise_px, rng);
     const Rigid3d low_from_board = rig.low_from_rig * grid.rig_from_board;
     const std::vector<Eigen::Vector3d> points = grid.spec.points();
     for (size_t k = 0; k < points.size(); ++k) {
-      corners.push_back({(*low)[k], (*high)[k], low_from_board * points[k],
+      corners.push_back({low[k], high[k], low_from_board * points[k],
                          low_from_board.rotation * Eigen::Vector3d::UnitZ(),
                          low_from_board.translation});
     }
