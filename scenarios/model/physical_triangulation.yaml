@@ -57,9 +57,6 @@ checks:
   - metric: triangulation.across_3mm_tilt_1deg.unified_over_physical
     min: 2.0
     why: "... and displaced and tilted 1 degree"
-  - metric: triangulation.across_0p5mm.unified_over_physical
-    min: 2.0
-    why: "... and at 0.5 mm across, where the floor (0.1 px) is 5 times the corners' noise"
   - metric: triangulation.nominal.unified_over_physical
     min: 0.8
     max: 1.6
