@@ -37,6 +37,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker as ticker  # noqa: E402
 
 matplotlib.rcParams.update({
     "font.family": "DejaVu Sans",
@@ -111,10 +112,16 @@ def draw_image(ax, panel, stage_dir):
 def apply_axes(ax, panel):
     ax.set_xlabel(panel.get("xlabel", ""))
     ax.set_ylabel(panel.get("ylabel", ""))
+    # A log axis's default tick labels are mathtext ("$\\mathdefault{10^{-1}}$"), which
+    # text.parse_math = False would print as it is: plain numbers instead.
     if panel.get("logx"):
         ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(ticker.LogFormatter())
+        ax.xaxis.set_minor_formatter(ticker.NullFormatter())
     if panel.get("logy"):
         ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(ticker.LogFormatter())
+        ax.yaxis.set_minor_formatter(ticker.NullFormatter())
     if panel.get("equal"):
         ax.set_aspect("equal", adjustable="datalim")
 
