@@ -9,7 +9,9 @@
 //     two physical models held as their mono calibrations gave them: board poses in each sensor,
 //     absolute orientation over every corner (eqs 8-9), then the joint Ceres refinement of every
 //     board pose and high_from_low on the pixel reprojection error in both images, with the
-//     standard deviation of high_from_low's translation;
+//     standard deviation of high_from_low's translation (given the two models: their own
+//     calibrations' uncertainty is not propagated, so it understates the error: on
+//     scenarios/model/physical_triangulation.yaml 0.005 mm against errors of 0.016-0.076 mm);
 //   - triangulate_physical: a pair of pixels to the 3-D point: the midpoint of the two lifted rays
 //     (geometry/ray_triangulation.h), then Ceres on the point's reprojection error in both images.
 //
