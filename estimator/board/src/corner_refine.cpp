@@ -19,6 +19,7 @@ using Camera = UnifiedCamera<double>;
 struct TangentPatch {
   Eigen::Vector3d d, e1, e2;
   Eigen::Matrix2d raw_from_tangent;  // J = d pixel / d t at t = 0
+  Eigen::Matrix2d tangent_from_raw;  // its inverse
   Eigen::Vector2d centre_px;         // the pixel of d
   double oversampling = 1;
   double centre = 0;  // patch pixel of d (both axes)
@@ -26,7 +27,7 @@ struct TangentPatch {
 
   // Patch pixel -> tangent-plane point: the patch looks like the raw image near d, magnified.
   Eigen::Vector2d tangent(double x, double y) const {
-    return raw_from_tangent.inverse() * (Eigen::Vector2d(x - centre, y - centre) / oversampling);
+    return tangent_from_raw * (Eigen::Vector2d(x - centre, y - centre) / oversampling);
   }
   bool raw(const Eigen::Vector2d& t, const Camera& camera, Eigen::Vector2d* px) const {
     return camera.project(d + t.x() * e1 + t.y() * e2, px);
@@ -93,6 +94,7 @@ bool make_patch(const Camera& camera, const Eigen::Vector2d& corner, double over
   if (!camera.project(d, &px, &d_px_d_point)) return false;
   patch->raw_from_tangent << d_px_d_point * patch->e1, d_px_d_point * patch->e2;
   if (!(std::abs(patch->raw_from_tangent.determinant()) > 1e-9)) return false;
+  patch->tangent_from_raw = patch->raw_from_tangent.inverse();
   patch->centre_px = px;
   patch->oversampling = oversampling;
   patch->size = 2 * half_size + 1;
@@ -182,30 +184,43 @@ bool sample(const cv::Mat& m, const Eigen::Vector2d& p, double* value) {
 // sum_x w(x) (I(c + x) - I(c - x))^2 over a disc of `radius` pixels (Gauss-Newton, Gaussian
 // weights). Two straight lines crossing at c make a pattern point-symmetric about c under any
 // perspective, and a symmetric blur keeps it so. False when it does not converge near the start.
+// The offsets x of a half disc of `radius` pixels (x and -x pair up) and their Gaussian weights
+// (symmetric_centre's, the same at every iteration).
+struct DiscOffset {
+  Eigen::Vector2d x;
+  double w;
+};
+std::vector<DiscOffset> half_disc(int radius) {
+  const double sigma2 = 0.25 * radius * radius;
+  std::vector<DiscOffset> offsets;
+  for (int dy = 0; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      if ((dy == 0 && dx <= 0) || dx * dx + dy * dy > radius * radius) continue;
+      offsets.push_back({Eigen::Vector2d(dx, dy), std::exp(-0.5 * (dx * dx + dy * dy) / sigma2)});
+    }
+  }
+  return offsets;
+}
+
 bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre) {
   cv::Mat gx, gy;
   cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8);
   cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8);
   const Eigen::Vector2d start = *centre;
-  const double sigma2 = 0.25 * radius * radius;
+  const std::vector<DiscOffset> offsets = half_disc(radius);
   Eigen::Vector2d c = start;
   for (int it = 0; it < 30; ++it) {
     Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
     Eigen::Vector2d g = Eigen::Vector2d::Zero();
-    for (int dy = 0; dy <= radius; ++dy) {
-      for (int dx = -radius; dx <= radius; ++dx) {
-        if ((dy == 0 && dx <= 0) || dx * dx + dy * dy > radius * radius) continue;
-        const Eigen::Vector2d x(dx, dy);
-        double a, b, ax, ay, bx, by;
-        if (!sample(image, c + x, &a) || !sample(image, c - x, &b) || !sample(gx, c + x, &ax) ||
-            !sample(gy, c + x, &ay) || !sample(gx, c - x, &bx) || !sample(gy, c - x, &by)) {
-          return false;
-        }
-        const double w = std::exp(-0.5 * (dx * dx + dy * dy) / sigma2);
-        const Eigen::Vector2d j(ax - bx, ay - by);
-        h += w * j * j.transpose();
-        g += w * j * (a - b);
+    for (const auto& [x, w] : offsets) {
+      double a, b, ax, ay, bx, by;
+      if (!sample(image, c + x, &a) || !sample(image, c - x, &b) || !sample(gx, c + x, &ax) ||
+          !sample(gy, c + x, &ay) || !sample(gx, c - x, &bx) || !sample(gy, c - x, &by)) {
+        return false;
       }
+      const Eigen::Vector2d j(ax - bx, ay - by);
+      h += w * j * j.transpose();
+      g += w * j * (a - b);
     }
     if (!(std::abs(h.determinant()) > 1e-12)) return false;
     const Eigen::Vector2d step = -h.ldlt().solve(g);
