@@ -329,6 +329,7 @@ class GridSearch {
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
   bool try_raw(bool exhaustive);
+  std::string again_in_view_on_grid();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
                                  std::vector<cv::Point2f>* grid) const;
   bool whole_board_of_other_size(size_t i);
@@ -435,6 +436,29 @@ bool GridSearch::try_raw(bool exhaustive) {
   return options_.try_raw && try_grid(raw8_, nullptr, exhaustive, "raw image");
 }
 
+// The grid found in the raw image (corners_) looked for again, quickly, in a view as wide as the
+// ring's centred on it, where its squares are larger and its lines straight: its corners are then
+// the view's (the raw image's exhaustive search left a corner of tests/data/realdata KaidanOmni17,
+// squares of 7 px, 1.5 px off, where the refinement's window cannot reach). Returns the method's
+// suffix when the view's grid is kept, else keeps the raw grid.
+std::string GridSearch::again_in_view_on_grid() {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector2d& px : corners_) {
+    Eigen::Vector3d ray;
+    if (!camera_.lift(px, &ray)) return "";
+    sum += ray.normalized();
+  }
+  const PerspectiveView view =
+      make_view(sum.normalized(), options_.view_fov_deg, options_.view_size_px);
+  const std::vector<Eigen::Vector2d> raw = corners_;
+  const std::string method = "view centred on it";
+  if (try_grid(to_8bit(render_view(gray_, camera_, view)), &view, false, method)) {
+    return ", then the " + method;
+  }
+  corners_ = raw;
+  return "";
+}
+
 // Where the light margin of a whole board is looked for, squares beyond its outer corners
 // (MultiBoardOptions::margin_check_squares' default).
 constexpr double kWholeBoardMargin = 1.25;
@@ -507,8 +531,15 @@ std::string GridSearch::run() {
   for (size_t i = 0; i < candidates && other_sizes_.empty() && probe_first; ++i) {
     if (whole_board_of_other_size(i)) return "";
   }
-  // 5. The quick search in the ring of views; 6. the exhaustive search of the first
-  // exhaustive_views views and of the raw image.
+  // 5. Through a mirror, the raw image's exhaustive search: it finds every board of
+  // tests/data/realdata's catadioptric sets that the quick search misses, in a fifth of the
+  // ring's CPU (KaidanOmni: 0.3 s against 1.5 s, issue 26).
+  const bool raw_exhaustive_first = options_.mirror_reflection;
+  if (raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
+    return "raw image, exhaustive search" + again_in_view_on_grid();
+  }
+  // 6. The quick search in the ring of views; 7. the exhaustive search of the first
+  // exhaustive_views views and (without a mirror) of the raw image.
   for (size_t i = candidates; i < views_.size() && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
@@ -520,7 +551,9 @@ std::string GridSearch::run() {
   for (size_t i = 0; i < count && other_sizes_.empty(); ++i) {
     if (try_view(i, true)) return views_[i].method + ", exhaustive search";
   }
-  if (other_sizes_.empty() && try_raw(true)) return "raw image, exhaustive search";
+  if (!raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
+    return "raw image, exhaustive search";
+  }
   return "";
 }
 

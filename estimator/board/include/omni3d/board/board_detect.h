@@ -14,8 +14,11 @@
 //    another size (its light margin all around) in a view at a saddle cluster ends it too: through
 //    a mirror before the ring of views, the grid looked at again in a wider view centred on it
 //    when its margin leaves the view (without a mirror after the ring) (a --board larger than the
-//    board, without the ring and the exhaustive search: issue 26). When the quick search saw no
-//    grid at all: an exhaustive search of the first few views and of the raw image.
+//    board, without the ring and the exhaustive search: issue 26). Through a mirror the raw
+//    image's exhaustive search then comes before the ring (a grid it finds is looked for again,
+//    quickly, in a view centred on it, whose corners are kept when it is found there). When the
+//    quick search saw no grid at all: an exhaustive search of the first few views (and, without a
+//    mirror, of the raw image).
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
