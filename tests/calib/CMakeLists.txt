@@ -22,6 +22,10 @@ set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
 # images, no mirror) is found (about 0.1 CPU s per image).
 add_test(NAME realdata_fisheye COMMAND realdata_tests --gtest_filter=FisheyeRealData.*)
 set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
+# Issue 26 part 1: a grid of the raw image's exhaustive search, through a mirror, gives the corners
+# of a perspective view (KaidanOmni17, about 2 CPU s).
+add_test(NAME realdata_kaidan_exhaustive COMMAND realdata_tests --gtest_filter=RealDataKaidanOmni.*)
+set_tests_properties(realdata_kaidan_exhaustive PROPERTIES TIMEOUT 120)
 set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS realdata_tests)
 omni3d_test(corner_refine_realdata_tests
   SOURCES corner_refine_realdata_test.cpp

@@ -119,5 +119,41 @@ TEST(RealDataVMRImage, ABoardLargerThanTheOneInViewNamesTheBoardSeen) {
   }
 }
 
+// The largest distance between two grids of the same board, in either corner order (the
+// 180-degree ambiguity of a board whose cols + rows is even).
+double grid_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double forward = 0, reversed = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    forward = std::max(forward, (a[k] - b[k]).norm());
+    reversed = std::max(reversed, (a[k] - b[b.size() - 1 - k]).norm());
+  }
+  return std::min(forward, reversed);
+}
+
+// Issue 26 part 1: through a mirror the raw image's exhaustive search runs before the ring of
+// views. On KaidanOmni17 (squares of about 7 px near the rim) its grid left a corner 1.5 px from
+// where the ring's view put it, too far for the refinement's window, so the grid is looked for
+// again in a view centred on it: the corners then agree with the ring's (without the raw image,
+// try_raw false) to a few hundredths of a pixel.
+TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspectiveView) {
+  const std::vector<fs::path> images = set_images("KaidanOmni17");
+  ASSERT_EQ(images.size(), 1u);
+  const cv::Mat image = read_image(images[0]);
+  const BoardSpec board{11, 7, 0.03};
+  const BoardDetection raw_first = BoardDetector(board, {}).detect(image);
+  BoardDetectionOptions ring_only;
+  ring_only.try_raw = false;
+  const BoardDetection ring = BoardDetector(board, ring_only).detect(image);
+  ASSERT_TRUE(raw_first.found) << raw_first.reason;
+  ASSERT_TRUE(ring.found) << ring.reason;
+  EXPECT_NE(raw_first.method.find("raw image, exhaustive search"), std::string::npos)
+      << raw_first.method;
+  EXPECT_EQ(ring.method.find("raw image"), std::string::npos) << ring.method;
+  const double distance = grid_distance(raw_first.corners_px, ring.corners_px);
+  std::printf("[ figure ] KaidanOmni17: %s against %s: corners at most %.4f px apart\n",
+              raw_first.method.c_str(), ring.method.c_str(), distance);
+  EXPECT_LT(distance, 0.1);
+}
+
 }  // namespace
 }  // namespace omni3d
