@@ -48,6 +48,7 @@ omni3d_library(omni3d_runner
   PRIVATE_DEPS
     Ceres::ceres
     omni3d_board
+    omni3d_costs
     omni3d_image
 )
 target_include_directories(omni3d_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/stages)

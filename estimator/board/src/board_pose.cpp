@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "omni3d/costs/reprojection_cost.h"
+#include "omni3d/costs/solver_options.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {
@@ -156,14 +157,12 @@ Rigid3d estimate_board_pose(const UnifiedCamera<double>& camera,
     }
     problem.SetParameterBlockConstant(intrinsics.data());
     problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
-    ceres::Solver::Options solver;
-    solver.linear_solver_type = ceres::DENSE_QR;
-    solver.max_num_iterations = options.max_iterations;
-    solver.function_tolerance = options.function_tolerance;
-    solver.gradient_tolerance = 1e-14;
-    solver.parameter_tolerance = 1e-14;
-    solver.num_threads = 1;
-    solver.logging_type = ceres::SILENT;
+    const ceres::Solver::Options solver =
+        solver_options({.linear_solver = ceres::DENSE_QR,
+                        .max_iterations = options.max_iterations,
+                        .function_tolerance = options.function_tolerance,
+                        .gradient_tolerance = 1e-14,
+                        .parameter_tolerance = 1e-14});
     ceres::Solver::Summary summary;
     ceres::Solve(solver, &problem, &summary);
     if (!summary.IsSolutionUsable()) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "omni3d/calib/calibration.h"
+#include "omni3d/costs/solver_options.h"
 
 namespace omni3d {
 

@@ -132,17 +132,12 @@ bool free_intrinsics_covariance(ceres::Problem* problem, double* intrinsics,
 }
 
 ceres::Solver::Options calibration_solver_options(const CalibrationOptions& options) {
-  ceres::Solver::Options solver;
-  solver.minimizer_type = ceres::TRUST_REGION;
-  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;  // poses eliminated, intrinsics kept
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.parameter_tolerance = options.parameter_tolerance;
-  solver.gradient_tolerance = 1e-16;
-  solver.num_threads = options.threads;
-  solver.logging_type = ceres::SILENT;
-  return solver;
+  return solver_options({.linear_solver = ceres::DENSE_SCHUR,  // poses eliminated, intrinsics kept
+                         .max_iterations = options.max_iterations,
+                         .function_tolerance = options.function_tolerance,
+                         .gradient_tolerance = 1e-16,
+                         .parameter_tolerance = options.parameter_tolerance,
+                         .threads = options.threads});
 }
 
 namespace {

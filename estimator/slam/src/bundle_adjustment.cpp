@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "omni3d/costs/solver_options.h"
+
 namespace omni3d {
 namespace {
 
@@ -144,21 +146,19 @@ namespace {
 
 // The Schur solver by size (Fig 11's structure: points eliminated first, Ceres' automatic
 // ordering), the tolerances and threads of the options.
-ceres::Solver::Options solver_options(const BundleAdjustmentOptions& options, int poses) {
-  ceres::Solver::Options solver;
+ceres::Solver::Options ba_solver_options(const BundleAdjustmentOptions& options, int poses) {
+  SolverSettings settings{.max_iterations = options.max_iterations,
+                          .function_tolerance = options.function_tolerance,
+                          .threads = options.threads};
   if (poses <= options.dense_schur_max_keyframes) {
-    solver.linear_solver_type = ceres::DENSE_SCHUR;
+    settings.linear_solver = ceres::DENSE_SCHUR;
   } else if (poses < options.iterative_schur_min_keyframes) {
-    solver.linear_solver_type = ceres::SPARSE_SCHUR;
+    settings.linear_solver = ceres::SPARSE_SCHUR;
   } else {
-    solver.linear_solver_type = ceres::ITERATIVE_SCHUR;
-    solver.preconditioner_type = ceres::SCHUR_JACOBI;
+    settings.linear_solver = ceres::ITERATIVE_SCHUR;
+    settings.preconditioner = ceres::SCHUR_JACOBI;
   }
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.num_threads = options.threads;
-  solver.logging_type = ceres::SILENT;
-  return solver;
+  return solver_options(settings);
 }
 
 // A Ceres problem of eq 20's residuals under one Huber loss; the manifold and the loss outlive
@@ -229,7 +229,7 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
   for (int k : used_keyframes)
     (variable[k] ? report->variable_keyframes : report->fixed_keyframes)++;
   if (report->variable_keyframes == 0) return;
-  ceres::Solver::Options solver = solver_options(options, report->variable_keyframes);
+  ceres::Solver::Options solver = ba_solver_options(options, report->variable_keyframes);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   report->linear_solver = ceres::LinearSolverTypeToString(solver.linear_solver_type);
@@ -261,11 +261,10 @@ bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
   ceres::Problem& problem = rig_problem.problem;
   problem.SetManifold(frame.low_from_world.rotation.coeffs().data(),
                       &rig_problem.quaternion_manifold);
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.logging_type = ceres::SILENT;
+  const ceres::Solver::Options solver =
+      solver_options({.linear_solver = ceres::DENSE_QR,
+                      .max_iterations = options.max_iterations,
+                      .function_tolerance = options.function_tolerance});
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   if (!summary.IsSolutionUsable()) return false;

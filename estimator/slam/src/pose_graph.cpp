@@ -4,6 +4,8 @@
 #include <ceres/ceres.h>
 #include <ceres/manifold.h>
 
+#include "omni3d/costs/solver_options.h"
+
 namespace omni3d {
 namespace {
 
@@ -64,13 +66,10 @@ double optimise_pose_graph(const std::vector<PoseGraphEdge>& edges, std::vector<
     problem.SetParameterBlockConstant(q[0].coeffs().data());
     problem.SetParameterBlockConstant(t[0].data());
   }
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = 100;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  ceres::Solve(
+      solver_options({.linear_solver = ceres::SPARSE_NORMAL_CHOLESKY, .max_iterations = 100}),
+      &problem, &summary);
   for (std::size_t i = 0; i < q.size(); ++i) (*poses)[i] = Rigid3d(q[i], t[i]);
   return summary.final_cost;
 }

@@ -11,6 +11,7 @@
 
 #include "omni3d/board/board_pose.h"
 #include "omni3d/costs/reprojection_cost.h"
+#include "omni3d/costs/solver_options.h"
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/absolute_orientation.h"
 #include "omni3d/stereo/board_order.h"
@@ -208,16 +209,13 @@ void refine(const std::vector<StereoView>& views, const std::vector<SingleSensor
   hold_intrinsics(&problem, low_intr.data(), r->low_fixed);
   hold_intrinsics(&problem, high_intr.data(), r->high_fixed);
 
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = 1e-15;
-  solver.gradient_tolerance = 1e-15;
-  solver.parameter_tolerance = 1e-15;
-  solver.num_threads = 1;
-  solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
+  ceres::Solve(solver_options({.linear_solver = ceres::DENSE_SCHUR,
+                               .max_iterations = options.max_iterations,
+                               .function_tolerance = 1e-15,
+                               .gradient_tolerance = 1e-15,
+                               .parameter_tolerance = 1e-15}),
+               &problem, &summary);
   if (!summary.IsSolutionUsable()) {
     throw EstimationError("stereo calibration: refinement failed: " + summary.message);
   }

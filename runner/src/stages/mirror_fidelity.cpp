@@ -24,6 +24,7 @@
 #include <cstdio>
 
 #include "mirror_grid.h"
+#include "omni3d/costs/solver_options.h"
 #include "omni3d/io/error.h"
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/reports/paper_values.h"
@@ -107,15 +108,13 @@ Fit fit_unified(const Camera& start, const Correspondences& data) {
     problem.AddResidualBlock(new UnifiedReprojection(data.points[i], data.pixels[i]), nullptr,
                              params.data());
   }
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = 2000;
-  options.function_tolerance = 1e-12;  // relative change of the cost
-  options.gradient_tolerance = 1e-16;
-  options.parameter_tolerance = 1e-16;
-  options.num_threads = 1;  // the per-thread cost sums would make the bytes depend on threads
   ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  ceres::Solve(solver_options({.linear_solver = ceres::DENSE_NORMAL_CHOLESKY,
+                               .max_iterations = 2000,
+                               .function_tolerance = 1e-12,
+                               .gradient_tolerance = 1e-16,
+                               .parameter_tolerance = 1e-16}),
+               &problem, &summary);
   Fit fit{Camera(params),
           {},
           static_cast<int>(summary.iterations.size()),
