@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/enum_names.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/sim/renderer_agreement.h"
@@ -39,7 +40,7 @@ void add_compare_renderers_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sampling", flags->sampling,
                   "omni3d's sample placement: grid (POV-Ray's rays exactly) or multi-jittered")
-      ->check(CLI::IsMember({"grid", "multi-jittered"}))
+      ->check(CLI::IsMember(sim::pixel_sampling_names().names()))
       ->capture_default_str();
   cmd->add_option("--texels-per-metre", flags->options.pov_export.texels_per_metre,
                   "resolution of the POV-Ray image maps of procedural textures")
@@ -48,8 +49,7 @@ void add_compare_renderers_command(CLI::App& app) {
   cmd->add_option("--povray", flags->options.povray.executable,
                   "POV-Ray executable (default: $OMNI3D_POVRAY, else povray on the PATH)");
   cmd->callback([flags]() {
-    flags->options.sampling =
-        flags->sampling == "grid" ? sim::PixelSampling::kGrid : sim::PixelSampling::kMultiJittered;
+    flags->options.sampling = sim::pixel_sampling_names().parse(flags->sampling, "sampling");
     check_output_folder(flags->out, "--out");
     check_outputs_against_inputs({{"--out", flags->out}}, flags->scene.inputs());
     const auto loaded = flags->scene.load();

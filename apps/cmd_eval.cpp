@@ -56,7 +56,7 @@ eval::EvaluationOptions options_of(const EvalArgs& args) {
                                        : eval::alignment_kind_from_string(args.align);
   o.max_time_difference_s = args.max_time_diff_s;
   o.delta = args.delta;
-  o.delta_unit = args.delta_unit == "m" ? eval::DeltaUnit::kMetres : eval::DeltaUnit::kFrames;
+  o.delta_unit = eval::delta_unit_names().parse(args.delta_unit, "delta unit");
   if (o.delta_unit == eval::DeltaUnit::kFrames &&
       (args.delta != std::floor(args.delta) || args.delta > 1e9)) {
     throw FlagError("--delta", "must be a whole number of frames with --delta-unit frames, got " +
@@ -122,14 +122,14 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--delta", args->delta, "RPE: poses this far apart (default 1)")
       ->check(FinitePositive);
   cmd->add_option("--delta-unit", args->delta_unit, "frames (default) or m (reference path)")
-      ->check(CLI::IsMember({"frames", "m"}));
+      ->check(CLI::IsMember(eval::delta_unit_names().names()));
   cmd->add_option("--max-time-diff", args->max_time_diff_s,
                   "association: largest time difference of two poses, seconds (default 0.01)")
       ->check(FiniteNonNegative);
   for (auto [flag, value] : {std::pair{"--truth-format", &args->truth_format},
                              std::pair{"--est-format", &args->est_format}}) {
     cmd->add_option(flag, *value, "auto (default: from the file), tum, euroc or kitti")
-        ->check(CLI::IsMember({"auto", "tum", "euroc", "kitti"}));
+        ->check(CLI::IsMember(eval::trajectory_format_names().names()));
   }
   cmd->add_flag("--plot", args->plot, "draw the figures (DIR/eval/*.png, in report.html)");
   cmd->callback([args] { run(*args); });

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "flag_checks.h"
+#include "omni3d/io/enum_names.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
@@ -55,9 +56,7 @@ void run_render(const RenderFlags& flags) {
   sim::RenderOptions options;
   options.threads = flags.threads;
   options.samples_per_axis = flags.samples;
-  options.bits = flags.bits == "8"    ? ImageBits::k8
-                 : flags.bits == "16" ? ImageBits::k16
-                                      : ImageBits::kFloat;
+  options.bits = image_bits_names().parse(flags.bits, "bits");
   options.noise.read_sigma = flags.read_noise;
   options.noise.shot_scale = flags.shot_noise;
   options.noise.blur_sigma_px = flags.blur;
@@ -85,7 +84,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--spp-axis", flags->samples, "n: n x n samples per pixel")
       ->check(CLI::Range(1, limits::kMaxSamplesPerAxis));
   cmd->add_option("--bits", flags->bits, "8, 16 (PNG) or float (EXR)")
-      ->check(CLI::IsMember({"8", "16", "float"}));
+      ->check(CLI::IsMember(image_bits_names().names()));
   cmd->add_option("--read-noise", flags->read_noise, "Gaussian read noise std (image units)")
       ->check(FiniteNonNegative);
   cmd->add_option("--shot-noise", flags->shot_noise, "shot noise: variance = this * value")

@@ -102,26 +102,20 @@ std::uint32_t capabilities(const v4l2_capability& cap) {
 
 }  // namespace
 
-std::string format_name(PixelFormat format) {
-  switch (format) {
-    case PixelFormat::kGrey:
-      return "GREY";
-    case PixelFormat::kYuyv:
-      return "YUYV";
-    case PixelFormat::kMjpg:
-      return "MJPG";
-  }
-  return "?";
+const EnumNames<PixelFormat>& pixel_format_names() {
+  static const EnumNames<PixelFormat> names{
+      {PixelFormat::kYuyv, "YUYV"}, {PixelFormat::kMjpg, "MJPG"}, {PixelFormat::kGrey, "GREY"}};
+  return names;
 }
+
+std::string format_name(PixelFormat format) { return pixel_format_names().name(format); }
 
 PixelFormat parse_format(const std::string& name) {
   std::string upper = name;
   std::transform(upper.begin(), upper.end(), upper.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  for (PixelFormat f : {PixelFormat::kGrey, PixelFormat::kYuyv, PixelFormat::kMjpg}) {
-    if (format_name(f) == upper) return f;
-  }
-  throw std::invalid_argument("format must be YUYV, MJPG or GREY, got '" + name + "'");
+  if (std::optional<PixelFormat> f = pixel_format_names().find(upper)) return *f;
+  throw std::invalid_argument(unknown_choice("format", name, pixel_format_names().names()));
 }
 
 std::uint32_t fourcc(PixelFormat format) {

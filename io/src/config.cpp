@@ -4,12 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
 
+#include "omni3d/io/enum_names.h"
 #include "omni3d/io/limits.h"
 #include "yaml_structure.h"
 
@@ -262,12 +264,8 @@ std::vector<double> ConfigNode::as_doubles(int expected_size, double min, double
 
 std::string ConfigNode::as_choice(const std::vector<std::string>& choices) const {
   std::string value = as_string();
-  std::string listed;
-  for (const std::string& c : choices) {
-    if (c == value) return value;
-    listed += (listed.empty() ? "" : ", ") + c;
-  }
-  throw error("unknown value '" + value + "' (expected one of: " + listed + ")");
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  throw error(unknown_choice("value", value, choices));
 }
 
 template <>

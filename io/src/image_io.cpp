@@ -17,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/enum_names.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 
@@ -334,6 +335,12 @@ void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits, int
   const std::vector<unsigned char>& bytes = encoded.buffer();
   write_file_atomic(file,
                     std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+const EnumNames<ImageBits>& image_bits_names() {
+  static const EnumNames<ImageBits> names{
+      {ImageBits::k8, "8"}, {ImageBits::k16, "16"}, {ImageBits::kFloat, "float"}};
+  return names;
 }
 
 }  // namespace omni3d

@@ -155,4 +155,10 @@ void apply_encoding(const Degradation& degradation, cv::Mat* value) {
   }
 }
 
+const EnumNames<DefocusPsf>& defocus_psf_names() {
+  static const EnumNames<DefocusPsf> names{{DefocusPsf::kGaussian, "gaussian"},
+                                           {DefocusPsf::kDisc, "disc"}};
+  return names;
+}
+
 }  // namespace omni3d::sim

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "omni3d/io/enum_names.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/sim/reflected_rays.h"
 #include "omni3d/sim/texture.h"
@@ -319,6 +320,12 @@ bool Renderer::occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) 
   std::vector<RTCRay> scratch;
   tracer_->occluded(ray, &blocked, &scratch);
   return blocked[0] != 0;
+}
+
+const EnumNames<PixelSampling>& pixel_sampling_names() {
+  static const EnumNames<PixelSampling> names{{PixelSampling::kGrid, "grid"},
+                                              {PixelSampling::kMultiJittered, "multi-jittered"}};
+  return names;
 }
 
 }  // namespace omni3d::sim

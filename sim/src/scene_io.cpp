@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "obj_loader.h"
+#include "omni3d/io/enum_names.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/limits.h"
 
@@ -303,10 +304,7 @@ PinholeCamera parse_camera(const ConfigNode& node) {
 // A wide-angle lens without a mirror: lens: {law: unified|equidistant|equisolid, xi, fov_deg}.
 LensSpec parse_lens(const ConfigNode& node) {
   LensSpec lens;
-  const std::string law = node.at("law").as_choice({"unified", "equidistant", "equisolid"});
-  lens.law = law == "unified"       ? LensLaw::kUnified
-             : law == "equidistant" ? LensLaw::kEquidistant
-                                    : LensLaw::kEquisolid;
+  lens.law = lens_law_names().parse(node.at("law"));
   if (lens.law == LensLaw::kUnified) {
     lens.xi = node.at("xi").as_double(0.0, limits::kMaxXi);
   } else if (auto xi = node.find("xi")) {
@@ -385,34 +383,35 @@ RigSpec parse_rig(const ConfigNode& root) {
 RigSpec load_rig(const fs::path& file) { return parse_rig(ConfigNode::load(file)); }
 
 TrajectorySpec parse_trajectory(const ConfigNode& root) {
+  using Kind = TrajectorySpec::Kind;
+  static const EnumNames<Kind> kinds{{Kind::kPoses, "poses"},
+                                     {Kind::kLine, "line"},
+                                     {Kind::kLoop, "loop"},
+                                     {Kind::kSpline, "spline"}};
   TrajectorySpec t;
   t.name = fs::path(root.file()).stem().string();
-  const std::string kind = root.at("kind").as_choice({"poses", "line", "loop", "spline"});
+  t.kind = kinds.parse(root.at("kind"));
   // At least one frame per limits::kMaxFrameGapNs: read_sequence refuses a longer gap.
   if (auto v = root.find("frame_rate")) {
     t.frame_rate = v->as_double(1e9 / static_cast<double>(limits::kMaxFrameGapNs), 1e6);
   }
-  if (kind == "poses") {
-    t.kind = TrajectorySpec::Kind::kPoses;
+  if (t.kind == Kind::kPoses) {
     for (const ConfigNode& item : root.at("poses").items()) t.poses.push_back(parse_pose(item));
     if (t.poses.empty()) throw root.at("poses").error("needs at least one pose");
   } else {
     if (auto v = root.find("speed")) t.speed = v->as_double(1e-6, 1e3);
     if (auto v = root.find("height")) t.height = v->as_double(-1e3, 1e3);
-    if (kind == "line") {
-      t.kind = TrajectorySpec::Kind::kLine;
+    if (t.kind == Kind::kLine) {
       t.start = metres2(root.at("start"));
       t.end = metres2(root.at("end"));
       if ((t.end - t.start).norm() < 1e-9) throw root.at("end").error("must differ from start");
-    } else if (kind == "loop") {
-      t.kind = TrajectorySpec::Kind::kLoop;
+    } else if (t.kind == Kind::kLoop) {
       t.centre = metres2(root.at("centre"));
       const ConfigNode radii = root.at("radii");
       t.radii = metres2(radii);
       if (!(t.radii.minCoeff() > 0)) throw radii.error("radii must be > 0");
       if (auto v = root.find("laps")) t.laps = v->as_double(1e-3, 1e3);
     } else {
-      t.kind = TrajectorySpec::Kind::kSpline;
       const ConfigNode waypoints = root.at("waypoints");
       for (const ConfigNode& item : waypoints.items()) t.waypoints.push_back(metres2(item));
       if (t.waypoints.size() < 2) throw waypoints.error("needs at least two waypoints");

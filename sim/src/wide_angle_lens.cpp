@@ -12,17 +12,14 @@ constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
-const char* lens_law_name(LensLaw law) {
-  switch (law) {
-    case LensLaw::kUnified:
-      return "unified";
-    case LensLaw::kEquidistant:
-      return "equidistant";
-    case LensLaw::kEquisolid:
-      return "equisolid";
-  }
-  return "?";
+const EnumNames<LensLaw>& lens_law_names() {
+  static const EnumNames<LensLaw> names{{LensLaw::kUnified, "unified"},
+                                        {LensLaw::kEquidistant, "equidistant"},
+                                        {LensLaw::kEquisolid, "equisolid"}};
+  return names;
 }
+
+std::string lens_law_name(LensLaw law) { return lens_law_names().name(law); }
 
 WideAngleLens::WideAngleLens(const LensSpec& spec, const PinholeCamera& camera)
     : spec_(spec), camera_(camera), max_theta_(0.5 * spec.fov_deg * kPi / 180.0) {

@@ -4,7 +4,7 @@ target_link_libraries(sequence_writer_child PRIVATE omni3d_io)
 
 omni3d_test(io_tests
   SOURCES output_path_test.cpp staging_dir_test.cpp config_test.cpp config_threads_test.cpp limits_test.cpp
-          image_io_test.cpp json_file_test.cpp error_test.cpp
+          image_io_test.cpp json_file_test.cpp error_test.cpp enum_names_test.cpp
           sequence_test.cpp frame_source_test.cpp parallel_test.cpp progress_test.cpp
   DEPS omni3d_io)
 add_dependencies(io_tests sequence_writer_child)

@@ -31,26 +31,18 @@ Eigen::Matrix3d rotation_of(const std::vector<double>& v, const std::string& fil
 
 }  // namespace
 
-std::string to_string(TrajectoryFormat format) {
-  switch (format) {
-    case TrajectoryFormat::kAuto:
-      return "auto";
-    case TrajectoryFormat::kTum:
-      return "tum";
-    case TrajectoryFormat::kEuroc:
-      return "euroc";
-    case TrajectoryFormat::kKitti:
-      return "kitti";
-  }
-  return "?";
+const EnumNames<TrajectoryFormat>& trajectory_format_names() {
+  static const EnumNames<TrajectoryFormat> names{{TrajectoryFormat::kAuto, "auto"},
+                                                 {TrajectoryFormat::kTum, "tum"},
+                                                 {TrajectoryFormat::kEuroc, "euroc"},
+                                                 {TrajectoryFormat::kKitti, "kitti"}};
+  return names;
 }
 
+std::string to_string(TrajectoryFormat format) { return trajectory_format_names().name(format); }
+
 TrajectoryFormat trajectory_format_from_string(const std::string& name) {
-  for (TrajectoryFormat f : {TrajectoryFormat::kAuto, TrajectoryFormat::kTum,
-                             TrajectoryFormat::kEuroc, TrajectoryFormat::kKitti}) {
-    if (to_string(f) == name) return f;
-  }
-  throw std::invalid_argument("unknown trajectory format '" + name + "' (auto, tum, euroc, kitti)");
+  return trajectory_format_names().parse(name, "trajectory format");
 }
 
 Trajectory parse_euroc_csv(const std::string& text, const std::string& file_name) {

@@ -90,26 +90,18 @@ ErrorStatistics error_statistics(const std::vector<double>& values) {
   return s;
 }
 
-std::string to_string(AlignmentKind kind) {
-  switch (kind) {
-    case AlignmentKind::kNone:
-      return "none";
-    case AlignmentKind::kFirstPose:
-      return "first_pose";
-    case AlignmentKind::kSE3:
-      return "se3";
-    case AlignmentKind::kSim3:
-      return "sim3";
-  }
-  return "?";
+const EnumNames<AlignmentKind>& alignment_kind_names() {
+  static const EnumNames<AlignmentKind> names{{AlignmentKind::kNone, "none"},
+                                              {AlignmentKind::kFirstPose, "first_pose"},
+                                              {AlignmentKind::kSE3, "se3"},
+                                              {AlignmentKind::kSim3, "sim3"}};
+  return names;
 }
 
+std::string to_string(AlignmentKind kind) { return alignment_kind_names().name(kind); }
+
 AlignmentKind alignment_kind_from_string(const std::string& name) {
-  for (AlignmentKind k : {AlignmentKind::kNone, AlignmentKind::kFirstPose, AlignmentKind::kSE3,
-                          AlignmentKind::kSim3}) {
-    if (to_string(k) == name) return k;
-  }
-  throw std::invalid_argument("unknown alignment '" + name + "' (none, first_pose, se3, sim3)");
+  return alignment_kind_names().parse(name, "alignment");
 }
 
 Rigid3d Alignment::apply(const Rigid3d& world_from_body) const {
@@ -188,7 +180,13 @@ RelativeError relative_pose_error(const AssociatedPairs& pairs,
   return r;
 }
 
-std::string to_string(DeltaUnit unit) { return unit == DeltaUnit::kFrames ? "frames" : "m"; }
+const EnumNames<DeltaUnit>& delta_unit_names() {
+  static const EnumNames<DeltaUnit> names{{DeltaUnit::kFrames, "frames"},
+                                          {DeltaUnit::kMetres, "m"}};
+  return names;
+}
+
+std::string to_string(DeltaUnit unit) { return delta_unit_names().name(unit); }
 
 RelativePairErrors relative_pose_errors(const AssociatedPairs& pairs, double delta,
                                         DeltaUnit unit) {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "distance_kernels.h"
+#include "omni3d/io/enum_names.h"
 
 namespace omni3d {
 namespace {
@@ -178,17 +179,11 @@ const std::vector<DistanceKernel>& cpu_kernels() {
 }  // namespace
 
 std::string to_string(DistanceKernel kernel) {
-  switch (kernel) {
-    case DistanceKernel::kAvx2:
-      return "avx2";
-    case DistanceKernel::kAvx512:
-      return "avx512";
-    case DistanceKernel::kAvx512Vnni:
-      return "avx512vnni";
-    case DistanceKernel::kPortable:
-      break;
-  }
-  return "portable";
+  static const EnumNames<DistanceKernel> names{{DistanceKernel::kPortable, "portable"},
+                                               {DistanceKernel::kAvx2, "avx2"},
+                                               {DistanceKernel::kAvx512, "avx512"},
+                                               {DistanceKernel::kAvx512Vnni, "avx512vnni"}};
+  return names.name(kernel);
 }
 
 std::vector<DistanceKernel> available_distance_kernels() { return cpu_kernels(); }

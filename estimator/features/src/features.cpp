@@ -13,24 +13,17 @@
 
 namespace omni3d {
 
-FeatureType feature_type_from_string(const std::string& name) {
-  for (FeatureType t : {FeatureType::kSift, FeatureType::kOrb, FeatureType::kAkaze}) {
-    if (to_string(t) == name) return t;
-  }
-  throw std::invalid_argument("unknown feature type '" + name + "' (sift, orb, akaze)");
+const EnumNames<FeatureType>& feature_type_names() {
+  static const EnumNames<FeatureType> names{
+      {FeatureType::kSift, "sift"}, {FeatureType::kOrb, "orb"}, {FeatureType::kAkaze, "akaze"}};
+  return names;
 }
 
-std::string to_string(FeatureType type) {
-  switch (type) {
-    case FeatureType::kSift:
-      return "sift";
-    case FeatureType::kOrb:
-      return "orb";
-    case FeatureType::kAkaze:
-      return "akaze";
-  }
-  return "?";
+FeatureType feature_type_from_string(const std::string& name) {
+  return feature_type_names().parse(name, "feature type");
 }
+
+std::string to_string(FeatureType type) { return feature_type_names().name(type); }
 
 std::string FeatureOptions::invalid_reason() const {
   if (max_features < 8) return "max_features must be >= 8";

@@ -36,32 +36,26 @@ std::vector<FrameObservation> frame_observations(const FrameFeatures& features,
   return out;
 }
 
-MotionInitialisation motion_initialisation_from_string(const std::string& name) {
-  for (MotionInitialisation m :
-       {MotionInitialisation::kAbsolutePose, MotionInitialisation::kEssential}) {
-    if (to_string(m) == name) return m;
-  }
-  throw std::invalid_argument("unknown initialisation '" + name + "' (absolute_pose, essential)");
+const EnumNames<MotionInitialisation>& motion_initialisation_names() {
+  static const EnumNames<MotionInitialisation> names{
+      {MotionInitialisation::kAbsolutePose, "absolute_pose"},
+      {MotionInitialisation::kEssential, "essential"}};
+  return names;
 }
 
-std::string to_string(MotionInitialisation m) {
-  return m == MotionInitialisation::kAbsolutePose ? "absolute_pose" : "essential";
+MotionInitialisation motion_initialisation_from_string(const std::string& name) {
+  return motion_initialisation_names().parse(name, "initialisation");
 }
+
+std::string to_string(MotionInitialisation m) { return motion_initialisation_names().name(m); }
 
 std::string to_string(TrackState s) {
-  switch (s) {
-    case TrackState::kInitialised:
-      return "initialised";
-    case TrackState::kTracking:
-      return "tracking";
-    case TrackState::kRelocalised:
-      return "relocalised";
-    case TrackState::kLost:
-      return "lost";
-    case TrackState::kSkipped:
-      return "skipped";
-  }
-  return "?";
+  static const EnumNames<TrackState> names{{TrackState::kInitialised, "initialised"},
+                                           {TrackState::kTracking, "tracking"},
+                                           {TrackState::kRelocalised, "relocalised"},
+                                           {TrackState::kLost, "lost"},
+                                           {TrackState::kSkipped, "skipped"}};
+  return names.name(s);
 }
 
 std::string SlamOptions::invalid_reason() const {

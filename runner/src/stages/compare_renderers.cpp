@@ -18,6 +18,7 @@
 // Metrics: "<sensor>.psnr_db", "<sensor>.corner_rms_px", ... (AgreementReport::to_json without
 // the times, which vary from run to run: they go to timings.json beside the images).
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/enum_names.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/sim/renderer_agreement.h"
@@ -51,9 +52,7 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
   if (auto n = params.find("samples_per_axis")) options.samples_per_axis = n->as_int(1, 9);
   if (auto n = params.find("povray_threads")) options.povray.threads = n->as_int(1, 64);
   if (auto sampling = params.find("sampling")) {
-    options.sampling = sampling->as_choice({"grid", "multi-jittered"}) == "grid"
-                           ? sim::PixelSampling::kGrid
-                           : sim::PixelSampling::kMultiJittered;
+    options.sampling = sim::pixel_sampling_names().parse(*sampling);
   }
   if (auto x = params.find("texels_per_metre")) {
     options.pov_export.texels_per_metre = x->as_double(1.0, limits::kMaxTexelsPerMetre);

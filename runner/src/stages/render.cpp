@@ -12,6 +12,7 @@
 //   step_m x frame_rate), the frames' spacing a sweep varies.
 //   noise may also hold `degradation: {...}` (render_options.h, sim/README.md).
 #include "omni3d/sim/render.h"
+#include "omni3d/io/enum_names.h"
 #include "omni3d/sim/scene_io.h"
 #include "render_options.h"
 #include "stages.h"
@@ -36,8 +37,7 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   sim::RenderOptions options;
   if (auto v = params.find("samples_per_axis")) options.samples_per_axis = v->as_int(1, 64);
   if (auto v = params.find("bits")) {
-    const std::string bits = v->as_choice({"8", "16", "float"});
-    options.bits = bits == "8" ? ImageBits::k8 : bits == "16" ? ImageBits::k16 : ImageBits::kFloat;
+    options.bits = image_bits_names().parse(*v);
   }
   if (auto noise = params.find("noise")) stages::read_sensor_effects(*noise, &options);
   if (auto v = params.find("exposure")) options.exposure = v->as_double(1e-6, 1e6);

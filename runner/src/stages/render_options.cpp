@@ -9,8 +9,7 @@ sim::Degradation read_degradation(const ConfigNode& node) {
   sim::Degradation d;
   if (const auto defocus = node.find("defocus")) {
     if (const auto psf = defocus->find("psf")) {
-      d.defocus.psf = psf->as_choice({"gaussian", "disc"}) == "disc" ? sim::DefocusPsf::kDisc
-                                                                     : sim::DefocusPsf::kGaussian;
+      d.defocus.psf = sim::defocus_psf_names().parse(*psf);
     }
     d.defocus.centre_px = defocus->at("centre_px").as_double(0.0, 20.0);
     d.defocus.edge_px = defocus->get_or<double>("edge_px", d.defocus.centre_px);

@@ -68,15 +68,14 @@ StereoRig read_estimator_rig(const ConfigNode& params, const StageContext& ctx) 
 SequenceSlamOptions read_options(const ConfigNode& params) {
   SequenceSlamOptions o;
   if (auto v = params.find("features")) {
-    o.features.type = feature_type_from_string(v->as_choice({"sift", "orb", "akaze"}));
+    o.features.type = feature_type_names().parse(*v);
   }
   if (auto v = params.find("max_features")) o.features.max_features = v->as_int(8, 100000);
   o.features.sift_upsample = params.get_or("sift_upsample", false);
   if (auto v = params.find("sift_octave_layers")) o.features.sift_octave_layers = v->as_int(1, 8);
   o.features.opencv_sift = params.get_or("opencv_sift", false);
   if (auto v = params.find("init")) {
-    o.slam.initialisation =
-        motion_initialisation_from_string(v->as_choice({"absolute_pose", "essential"}));
+    o.slam.initialisation = motion_initialisation_names().parse(*v);
   }
   o.slam.absolute.noncentral = params.get_or("noncentral", false);
   if (auto v = params.find("window")) o.slam.local_window = v->as_int(1, 1000);

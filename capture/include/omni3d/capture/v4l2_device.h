@@ -15,10 +15,13 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/io/enum_names.h"
+
 namespace omni3d::capture {
 
 enum class PixelFormat { kGrey, kYuyv, kMjpg };
-std::string format_name(PixelFormat format);  // "GREY", "YUYV", "MJPG"
+const EnumNames<PixelFormat>& pixel_format_names();  // "YUYV", "MJPG", "GREY"
+std::string format_name(PixelFormat format);
 // "GREY" | "YUYV" | "MJPG" (case-insensitive); std::invalid_argument otherwise.
 PixelFormat parse_format(const std::string& name);
 std::uint32_t fourcc(PixelFormat format);

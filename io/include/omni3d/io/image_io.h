@@ -11,6 +11,9 @@
 namespace omni3d {
 
 enum class ImageBits { k8, k16, kFloat };
+template <typename E>
+class EnumNames;                                 // omni3d/io/enum_names.h
+const EnumNames<ImageBits>& image_bits_names();  // "8", "16" (PNG), "float" (EXR)
 
 // PNG, JPEG, OpenEXR, TIFF, BMP and PNM (P5/P6), told apart by the file's first bytes (not its
 // name), each opened by that format's reader alone; the sizes its header claims are checked

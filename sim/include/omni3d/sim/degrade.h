@@ -23,12 +23,15 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/io/enum_names.h"
+
 namespace omni3d::sim {
 
 enum class DefocusPsf {
   kGaussian,  // size = sigma, pixels
   kDisc,      // size = radius of the blur circle (circle of confusion), pixels; anti-aliased
 };
+const EnumNames<DefocusPsf>& defocus_psf_names();  // "gaussian", "disc"
 
 struct Defocus {
   DefocusPsf psf = DefocusPsf::kGaussian;

@@ -42,6 +42,7 @@ enum class PixelSampling {
   kMultiJittered,  // one jittered sample per stratum, also stratified in x and in y separately
                    // (n^2 levels per axis), shuffled per pixel by a hash: no aliasing pattern
 };
+const EnumNames<PixelSampling>& pixel_sampling_names();  // "grid", "multi-jittered"
 
 struct RenderOptions {
   int samples_per_axis = 4;  // n: n x n stratified samples per pixel, box filter

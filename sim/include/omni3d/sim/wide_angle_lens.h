@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "omni3d/io/enum_names.h"
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/model/unified_camera.h"
 
@@ -31,7 +32,8 @@ struct LensSpec {
   double fov_deg = 180.0;
 };
 
-const char* lens_law_name(LensLaw law);
+const EnumNames<LensLaw>& lens_law_names();  // "unified", "equidistant", "equisolid"
+std::string lens_law_name(LensLaw law);
 
 class WideAngleLens {
  public:

@@ -8,7 +8,7 @@
 namespace omni3d {
 
 struct SolverSettings {
-  ceres::LinearSolverType linear_solver = ceres::DENSE_QR;  // Ceres' default depends on its build
+  ceres::LinearSolverType linear_solver = ceres::DENSE_QR;   // Ceres' default depends on its build
   ceres::PreconditionerType preconditioner = ceres::JACOBI;  // used by the iterative solvers
   // The defaults are Ceres' own (tests/costs/solver_options_test.cpp holds them to it).
   int max_iterations = 50;

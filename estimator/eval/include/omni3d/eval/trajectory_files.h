@@ -17,12 +17,14 @@
 #include <string>
 
 #include "omni3d/eval/trajectory.h"
+#include "omni3d/io/enum_names.h"
 
 namespace omni3d::eval {
 
 enum class TrajectoryFormat { kAuto, kTum, kEuroc, kKitti };
-std::string to_string(TrajectoryFormat format);  // "auto", "tum", "euroc", "kitti"
-// Throws std::invalid_argument for anything else.
+const EnumNames<TrajectoryFormat>& trajectory_format_names();  // "auto", "tum", "euroc", "kitti"
+std::string to_string(TrajectoryFormat format);
+// Throws std::invalid_argument for a name not in the table.
 TrajectoryFormat trajectory_format_from_string(const std::string& name);
 
 Trajectory parse_euroc_csv(const std::string& text, const std::string& file_name);

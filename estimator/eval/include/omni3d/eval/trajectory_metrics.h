@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "omni3d/eval/trajectory.h"
+#include "omni3d/io/enum_names.h"
 
 namespace omni3d::eval {
 
@@ -24,8 +25,9 @@ enum class AlignmentKind {
   kSE3,        // Umeyama rotation and translation, least squares over every position
   kSim3,       // Umeyama with scale (for monocular estimates)
 };
+const EnumNames<AlignmentKind>& alignment_kind_names();  // "none", "first_pose", "se3", "sim3"
 std::string to_string(AlignmentKind kind);
-// "none", "first_pose", "se3", "sim3"; throws std::invalid_argument for anything else.
+// Throws std::invalid_argument for a name not in the table.
 AlignmentKind alignment_kind_from_string(const std::string& name);
 
 // reference_from_estimate: x_ref = scale * R x_est + t.
@@ -83,7 +85,8 @@ RelativeError relative_pose_error(const AssociatedPairs& pairs,
 // length from i reaches delta metres (the segments of relative_pose_error); the same error E as
 // above, |t_E| in metres and angle(R_E) in degrees, not divided by the length.
 enum class DeltaUnit { kFrames, kMetres };
-std::string to_string(DeltaUnit unit);  // "frames", "m"
+const EnumNames<DeltaUnit>& delta_unit_names();  // "frames", "m"
+std::string to_string(DeltaUnit unit);
 struct RelativePairErrors {
   double delta = 1;
   DeltaUnit unit = DeltaUnit::kFrames;

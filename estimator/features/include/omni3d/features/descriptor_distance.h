@@ -18,7 +18,7 @@ namespace omni3d {
 
 // kAvx512Vnni: the dot products from byte products in 32-bit whole numbers (as exact).
 enum class DistanceKernel { kPortable, kAvx2, kAvx512, kAvx512Vnni };
-std::string to_string(DistanceKernel kernel);
+std::string to_string(DistanceKernel kernel);  // "portable", "avx2", "avx512", "avx512vnni"
 
 // The kernels this CPU runs, the portable one first.
 std::vector<DistanceKernel> available_distance_kernels();

@@ -14,12 +14,14 @@
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
+#include "omni3d/io/enum_names.h"
 #include "omni3d/model/unified_camera.h"
 
 namespace omni3d {
 
 enum class FeatureType { kSift, kOrb, kAkaze };
-// "sift", "orb", "akaze"; std::invalid_argument otherwise.
+const EnumNames<FeatureType>& feature_type_names();  // "sift", "orb", "akaze"
+// std::invalid_argument for a name not in the table.
 FeatureType feature_type_from_string(const std::string& name);
 std::string to_string(FeatureType type);
 

@@ -17,6 +17,7 @@
 #include "omni3d/features/features.h"
 #include "omni3d/features/stereo_matching.h"
 #include "omni3d/features/temporal_matching.h"
+#include "omni3d/io/enum_names.h"
 #include "omni3d/model/stereo_rig.h"
 #include "omni3d/slam/absolute_pose.h"
 #include "omni3d/slam/bundle_adjustment.h"
@@ -30,7 +31,9 @@ enum class MotionInitialisation {
   kAbsolutePose,  // P3P / GP3P on the last keyframe's landmarks (OpenGV)
   kEssential,     // the paper: E on bearings at k-1, k, scale from eq 18
 };
-// "absolute_pose", "essential"; std::invalid_argument otherwise.
+const EnumNames<MotionInitialisation>&
+motion_initialisation_names();  // "absolute_pose", "essential"
+// std::invalid_argument for a name not in the table.
 MotionInitialisation motion_initialisation_from_string(const std::string& name);
 std::string to_string(MotionInitialisation m);
 
@@ -94,7 +97,7 @@ struct SlamOptions {
 };
 
 enum class TrackState { kInitialised, kTracking, kRelocalised, kLost, kSkipped };
-std::string to_string(TrackState s);
+std::string to_string(TrackState s);  // "initialised", "tracking", "relocalised", "lost", "skipped"
 
 struct FrameLog {
   int frame = -1;
