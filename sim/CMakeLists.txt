@@ -10,8 +10,8 @@ omni3d_library(omni3d_sim
 # The batch loop of ReflectedRays vectorises only when sqrt need not set errno and selects may
 # evaluate both sides; it has an AVX2 clone, kept bit-identical to the baseline one by no FMA
 # contraction. None of these options changes a computed value (no fast-math).
-# texture.cpp's batch loops likewise (AVX-512 and AVX2 clones; value noise's small tables also by
-# AVX-512 permutes, chosen at run time), tracer.cpp's packet filling, render.cpp's box filter.
+# texture.cpp's batch loops likewise (AVX-512 and AVX2 clones), tracer.cpp's packet filling,
+# render.cpp's box filter.
 set_source_files_properties(src/reflected_rays.cpp src/texture.cpp src/tracer.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 if(OMNI3D_TSAN)

@@ -7,10 +7,6 @@
 
 #include "target_clones.h"
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#endif
-
 namespace omni3d::sim {
 
 namespace {
@@ -91,83 +87,6 @@ OMNI3D_TEXTURE_CLONES void value_noise_octave_table(double scale, double amplitu
   }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(OMNI3D_TSAN)
-#define OMNI3D_NOISE_PERMUTE 1
-// value_noise_octave_table for a table of at most 16 * kPairs entries (padded with zeros), with
-// AVX-512: the table in 2 * kPairs registers, each corner value picked by vpermt2pd (16 entries
-// per pair of registers) instead of a load per point and corner (GCC emulates the gather with
-// scalar loads). The same operations in the same order per point (no contraction: this file is
-// compiled with -ffp-contract=off, and the intrinsics are plain vector arithmetic), so the same
-// bits as value_noise_octave_table.
-#define OMNI3D_AVX512 __attribute__((target("avx512f,avx512dq"), always_inline)) inline
-
-// Entry index[lane] of a table in kPairs pairs of registers (entries [16 q, 16 q + 16) in
-// lo[q], hi[q]).
-template <int kPairs>
-OMNI3D_AVX512 __m512d table_lookup(const __m512d* lo, const __m512d* hi, __m512i index) {
-  __m512d value = _mm512_permutex2var_pd(lo[0], index, hi[0]);
-  for (int q = 1; q < kPairs; ++q) {
-    const __mmask8 in_pair = _mm512_cmpge_epi64_mask(index, _mm512_set1_epi64(16 * q));
-    value = _mm512_mask_blend_pd(in_pair, value, _mm512_permutex2var_pd(lo[q], index, hi[q]));
-  }
-  return value;
-}
-
-// x * x * (3 - 2 x), as smooth().
-OMNI3D_AVX512 __m512d smooth8(__m512d x) {
-  return _mm512_mul_pd(_mm512_mul_pd(x, x),
-                       _mm512_sub_pd(_mm512_set1_pd(3.0), _mm512_mul_pd(_mm512_set1_pd(2.0), x)));
-}
-
-template <int kPairs>
-__attribute__((target("avx512f,avx512dq"))) void value_noise_octave_permute(
-    double scale, double amplitude, const double* table, double i0, double j0, int nj,
-    const double* lattice_s, const double* lattice_t, int count, double* sum) {
-  __m512d lo[kPairs], hi[kPairs];
-  for (int q = 0; q < kPairs; ++q) {
-    lo[q] = _mm512_loadu_pd(table + 16 * q);
-    hi[q] = _mm512_loadu_pd(table + 16 * q + 8);
-  }
-  const __m512d vscale = _mm512_set1_pd(scale), vamplitude = _mm512_set1_pd(amplitude);
-  const __m512d vi0 = _mm512_set1_pd(i0), vj0 = _mm512_set1_pd(j0);
-  const __m512d columns = _mm512_set1_pd(static_cast<double>(nj));
-  const __m512d one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0);
-  const __m512i step_nj = _mm512_set1_epi64(nj), step_one = _mm512_set1_epi64(1);
-  for (int k = 0; k < count; k += 8) {
-    const __mmask8 lanes = count - k >= 8 ? 0xFF : static_cast<__mmask8>((1u << (count - k)) - 1);
-    const __m512d u = _mm512_mul_pd(_mm512_maskz_loadu_pd(lanes, lattice_s + k), vscale);
-    const __m512d v = _mm512_mul_pd(_mm512_maskz_loadu_pd(lanes, lattice_t + k), vscale);
-    const __m512d iu =
-        _mm512_mask_roundscale_pd(u, 0xFF, u, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    const __m512d iv =
-        _mm512_mask_roundscale_pd(v, 0xFF, v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    const __m512i cell = _mm512_cvttpd_epi64(
-        _mm512_add_pd(_mm512_mul_pd(_mm512_sub_pd(iu, vi0), columns), _mm512_sub_pd(iv, vj0)));
-    const __m512i below = _mm512_add_epi64(cell, step_nj);
-    const __m512d v00 = table_lookup<kPairs>(lo, hi, cell);
-    const __m512d v01 = table_lookup<kPairs>(lo, hi, _mm512_add_epi64(cell, step_one));
-    const __m512d v10 = table_lookup<kPairs>(lo, hi, below);
-    const __m512d v11 = table_lookup<kPairs>(lo, hi, _mm512_add_epi64(below, step_one));
-    const __m512d wu = smooth8(_mm512_sub_pd(u, iu)), wv = smooth8(_mm512_sub_pd(v, iv));
-    const __m512d one_wu = _mm512_sub_pd(one, wu), one_wv = _mm512_sub_pd(one, wv);
-    const __m512d blend = _mm512_add_pd(
-        _mm512_mul_pd(_mm512_add_pd(_mm512_mul_pd(v00, one_wu), _mm512_mul_pd(v10, wu)), one_wv),
-        _mm512_mul_pd(_mm512_add_pd(_mm512_mul_pd(v01, one_wu), _mm512_mul_pd(v11, wu)), wv));
-    const __m512d octave = _mm512_mul_pd(vamplitude, _mm512_sub_pd(_mm512_mul_pd(two, blend), one));
-    _mm512_mask_storeu_pd(sum + k, lanes,
-                          _mm512_add_pd(_mm512_maskz_loadu_pd(lanes, sum + k), octave));
-  }
-}
-
-bool has_avx512() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
-  }();
-  return has;
-}
-#endif
-
 // out[k] = in[k] / divisor.
 OMNI3D_TEXTURE_CLONES void divide(const double* __restrict in, double divisor, int count,
                                   double* __restrict out) {
@@ -246,10 +165,16 @@ inline void continue_octave(double* amplitude, double* total, double* scale) {
 // tile's hits on one object), so an octave's corner values are hashed once per lattice cell
 // of the chunk's bounding box into a table when it has fewer cells than the chunk has points
 // (floor is monotonic: every point's cell and its +1 neighbours are in the box's table).
+// (Tables of at most 64 values were once looked up by AVX-512 permutes, vpermt2pd, written by
+// hand; they gained 3.6 % of the render's CPU on building_front, the scene with the most value
+// noise, under the 10 % hand-written vector code must gain (issue 28), and were removed: the
+// same bytes. `omni3d render scenes/building_front.yaml --rig rigs/paper_stereo_10cm.yaml
+// --trajectory scenes/trajectories/facade_drive_short.yaml --threads 1 --spp-axis 3`, three runs
+// each: 5.83-5.91 s user with them, 6.01-6.16 s without.)
 void value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,
                  const double* s, const double* t, int count, double* out) {
   constexpr int kChunk = 512;
-  double lattice_s[kChunk], lattice_t[kChunk], table[kChunk + 64];
+  double lattice_s[kChunk], lattice_t[kChunk], table[kChunk];
   for (int first = 0; first < count; first += kChunk) {
     const int m = std::min(kChunk, count - first);
     double* sum = out + first;
@@ -269,25 +194,6 @@ void value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& m
       if (bounded && exact && ni * nj <= m) {
         lattice_values(mixed_seeds[octave], static_cast<std::int64_t>(i0), static_cast<int>(ni),
                        static_cast<std::int64_t>(j0), static_cast<int>(nj), table);
-        const int cells = static_cast<int>(ni * nj);
-#ifdef OMNI3D_NOISE_PERMUTE
-        if (cells <= 64 && has_avx512()) {
-          std::fill(table + cells, table + 64, 0.0);
-          const int nj_int = static_cast<int>(nj);
-          if (cells <= 16) {
-            value_noise_octave_permute<1>(scale, amplitude, table, i0, j0, nj_int, lattice_s,
-                                          lattice_t, m, sum);
-          } else if (cells <= 32) {
-            value_noise_octave_permute<2>(scale, amplitude, table, i0, j0, nj_int, lattice_s,
-                                          lattice_t, m, sum);
-          } else {
-            value_noise_octave_permute<4>(scale, amplitude, table, i0, j0, nj_int, lattice_s,
-                                          lattice_t, m, sum);
-          }
-          continue_octave(&amplitude, &total, &scale);
-          continue;
-        }
-#endif
         value_noise_octave_table(scale, amplitude, table, i0, j0, static_cast<int>(nj), lattice_s,
                                  lattice_t, m, sum);
       } else {

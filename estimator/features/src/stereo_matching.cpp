@@ -148,26 +148,13 @@ std::vector<int> ratio_test_nearest(const cv::Mat& query, const cv::Mat& train, 
   std::vector<int> out(query.rows, -1);
   if (query.empty() || train.empty()) return out;
   check_descriptors(query, train, norm_type, "ratio_test_nearest");
-  constexpr int kBlock = 4096;  // train rows a block: 8 MB of distances for 500 query rows
-  std::vector<NearestTwo> nearest(query.rows);
-  for (int start = 0; start < train.rows; start += kBlock) {
-    const int n = std::min(kBlock, train.rows - start);
-    const cv::Mat d = all_distances(query, train.rowRange(start, start + n), norm_type);
-    for (int i = 0; i < query.rows; ++i) {
-      // The block's nearest two after the earlier blocks': a tie keeps the earlier (lower) index.
-      const NearestTwo b = nearest_two_of_row(d.ptr<float>(i), n);
-      NearestTwo& a = nearest[i];
-      if (b.first < a.first) {
-        a.second = std::min(a.first, b.second);
-        a.first = b.first;
-        a.index = start + b.index;
-      } else {
-        a.second = std::min(a.second, b.first);
-      }
-    }
-  }
+  std::vector<std::vector<cv::DMatch>> knn;
+  cv::BFMatcher(norm_type).knnMatch(query, train, knn, 2);
   for (int i = 0; i < query.rows; ++i) {
-    if (nearest[i].passes(ratio)) out[i] = nearest[i].index;
+    const std::vector<cv::DMatch>& m = knn[i];
+    if (m.size() == 1 || (m.size() == 2 && m[0].distance < ratio * m[1].distance)) {
+      out[i] = m[0].trainIdx;
+    }
   }
   return out;
 }

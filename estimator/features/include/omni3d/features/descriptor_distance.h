@@ -4,7 +4,10 @@
 // and partial sum is a whole number below 2^24, exact in float in any order, so every kernel below
 // gives cv::batchDistance's distances to the bit. The kernel is chosen at run time from the CPU's
 // instructions (AVX-512 VNNI's byte products, AVX-512F, AVX2 with FMA, or the portable Eigen
-// product).
+// product, the reference every kernel is tested against). What a user sees (issue 28): the
+// facade's SLAM, 61 frames at 1024^2, `omni3d slam SEQ --out D --quiet`, 12.2 s of CPU (user +
+// sys) with the best kernel against 14.5 s with best_distance_kernel() made to return kPortable
+// (the same trajectory.tum and map.ply bytes): about 19 % more frames/s on two cores.
 //
 //   if (whole_byte_descriptors(q) && whole_byte_descriptors(t)) {
 //     cv::Mat d = whole_byte_distances(q, t);  // d.at<float>(i, j) = |q.row(i) - t.row(j)|

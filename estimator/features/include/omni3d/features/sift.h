@@ -7,7 +7,11 @@
 // (tests/slam/sift_test.cpp: the same keypoints, the same descriptors but for rounding). It takes
 // about three quarters of cv::SIFT's CPU (slam_bench BM_Features/0 vs /5: 97 vs 127 ms for both
 // images of a frame), mostly because its descriptor visits only the samples of the rotated window
-// and works a vector at a time (docs/slam.md).
+// and works a vector at a time (docs/slam.md). The reference is cv::SIFT itself
+// (FeatureOptions::opencv_sift, `omni3d slam --opencv-sift`). What a user sees (issue 28): the
+// facade's SLAM, 61 frames at 1024^2, `omni3d slam SEQ --out D --quiet` beside the same with
+// --opencv-sift, 12.4 s against 14.2 s of CPU (user + sys): about 14 % more frames/s on two
+// cores, where the run is bound by its CPU.
 //
 //   SiftFeatures f = detect_sift(gray8, mask, SiftParameters{});
 //   f.keypoints[i] (pixel coordinates of gray8), f.descriptors.row(i) (CV_32F, 128 values)

@@ -57,10 +57,10 @@ std::vector<std::pair<int, int>> mutual_ratio_matches_of(const cv::Mat& query,
                                                          double ratio);
 
 // For each query feature, its nearest train feature when that passes the ratio test against the
-// second nearest (nearest < ratio x second), else -1: the verdict of cv::BFMatcher's
-// knnMatch(query, train, k = 2) to the bit (the same distances, the lower index of a tie) when
-// train has two rows or more; with one, it passes. The distances by blocks of train rows (a long
-// run's place recognition compares with every keyframe's).
+// second nearest (nearest < ratio x second), else -1: cv::BFMatcher's knnMatch(query, train,
+// k = 2) (the lower index of a tie); with one train row, it passes. (It was a blocked loop over
+// the whole-byte distance kernels, the same verdicts to the bit, for 1.7 % of the facade's SLAM
+// CPU: under the 10 % that hand-written vector code must gain, issue 28.)
 std::vector<int> ratio_test_nearest(const cv::Mat& query, const cv::Mat& train, int norm_type,
                                     double ratio);
 
