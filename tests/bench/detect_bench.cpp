@@ -1,4 +1,4 @@
-// Board detection speed on 1024 x 1024 synthetic raw images (tests/calib/synthetic_image.h: a
+// Board detection speed on 1024 x 1024 synthetic raw images (tests/board/synthetic_image.h: a
 // 9x6 board through a paper-like unified model, blur and noise):
 //   BM_DetectBoard             one image with the board, one thread
 //   BM_DetectMissingBoard      the same image searched for a 7x5 board that is not in it, one
@@ -14,8 +14,8 @@
 
 #include <random>
 
-#include "../calib/synthetic.h"
-#include "../calib/synthetic_image.h"
+#include "../board/synthetic.h"
+#include "../board/synthetic_image.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/detect_images.h"
 

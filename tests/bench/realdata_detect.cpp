@@ -1,5 +1,5 @@
 // Boards found per real image set (tests/data/realdata, README there: the catadioptric sets and,
-// without a mirror, the fisheye ones) and per set of renders (tests/calib/synthetic_image.h): our
+// without a mirror, the fisheye ones) and per set of renders (tests/board/synthetic_image.h): our
 // detector beside OpenCV's cv::findChessboardCorners (adaptive threshold + normalisation,
 // cornerSubPix 5 x 5, as the README's peer figures) and cv::findChessboardCornersSB (normalise,
 // exhaustive, accuracy), on the raw images, in one process, CPU seconds of each per image; their
@@ -24,8 +24,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "../calib/synthetic.h"
-#include "../calib/synthetic_image.h"
+#include "../board/synthetic.h"
+#include "../board/synthetic_image.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/calib/detect_images.h"

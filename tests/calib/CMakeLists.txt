@@ -1,13 +1,6 @@
 omni3d_test(calib_tests
-  SOURCES board_pose_test.cpp calibration_test.cpp board_detect_test.cpp reprojection_cost_test.cpp
-          view_coverage_test.cpp physical_calibration_test.cpp
+  SOURCES calibration_test.cpp view_coverage_test.cpp physical_calibration_test.cpp
   DEPS omni3d_calib omni3d_board opencv_imgproc)
-omni3d_test(corner_refine_tests
-  SOURCES corner_refine_test.cpp
-  DEPS omni3d_board omni3d_sim)
-omni3d_test(multi_board_tests
-  SOURCES multi_board_test.cpp
-  DEPS omni3d_board omni3d_sim)
 # Real images (tests/data/realdata): boards found per set and a calibration of each. The whole
 # run (42 images, about a CPU second each) is build/tests/calib/realdata_tests; ctest runs the
 # VMRImage set (10 images, a few seconds on 2 threads) as realdata_vmrimage. The figures of every
@@ -23,6 +16,3 @@ set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
 add_test(NAME realdata_fisheye COMMAND realdata_tests --gtest_filter=FisheyeRealData.*)
 set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
 set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS realdata_tests)
-omni3d_test(corner_refine_realdata_tests
-  SOURCES corner_refine_realdata_test.cpp
-  DEPS omni3d_board omni3d_calib omni3d_io opencv_imgproc opencv_calib3d)

@@ -8,10 +8,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "../board/synthetic.h"
 #include "omni3d/board/board_pose.h"
 #include "omni3d/costs/reprojection_cost.h"
 #include "omni3d/io/error.h"
-#include "synthetic.h"
 
 namespace omni3d {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <random>
 
+#include "../board/synthetic.h"
 #include "omni3d/board/pose_sampling.h"
 #include "omni3d/io/error.h"
-#include "synthetic.h"
 
 namespace omni3d {
 namespace {

@@ -24,7 +24,7 @@ set_tests_properties(report.browser_e2e_reports PROPERTIES
 omni3d_test(calib_report_tests
   SOURCES calib_report_test.cpp
   DEPS omni3d_calib_report)
-target_include_directories(calib_report_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/calib)
+target_include_directories(calib_report_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/board)
 # The reports of `calibrate --report` and `stereo-calibrate --report` on the cli_stereo fixture's
 # renders, then in the browser (each of their figures loaded and not blank).
 set(OMNI3D_CALIB_REPORTS ${CMAKE_BINARY_DIR}/test_out/calib_reports)

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "../calib/synthetic.h"
+#include "../board/synthetic.h"
 #include "omni3d/stereo/stereo_calibration.h"
 
 namespace omni3d {

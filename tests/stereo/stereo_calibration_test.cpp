@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "../calib/synthetic.h"
+#include "../board/synthetic.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {

@@ -1,6 +1,6 @@
 #pragma once
 // Board poses drawn around a sensor, for synthetic views: the calibration stages' board views
-// (runner/src/stages/board_views.h) and the calibration tests (tests/calib/synthetic.h) draw
+// (runner/src/stages/board_views.h) and the calibration tests (tests/board/synthetic.h) draw
 // them here, so the two place boards alike.
 //
 //   std::mt19937 rng(seed);

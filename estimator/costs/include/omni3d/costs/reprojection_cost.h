@@ -12,7 +12,7 @@
 // BoardReprojectionError has analytic Jacobians (UnifiedCamera::project's, chained through the
 // rotation): calibration evaluates it for every corner of every view at every iteration, where
 // automatic differentiation over 18 parameters was the largest cost (issue 12's calib_bench).
-// tests/calib/reprojection_cost_test.cpp checks them against numeric differentiation.
+// tests/costs/reprojection_cost_test.cpp checks them against numeric differentiation.
 #include <ceres/cost_function.h>
 #include <ceres/sized_cost_function.h>
 

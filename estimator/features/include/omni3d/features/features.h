@@ -35,7 +35,7 @@ struct FeatureOptions {
   bool sift_upsample = false;
   int sift_octave_layers = 3;  // SIFT nOctaveLayers (Lowe's 3): scales sampled per octave
   // SIFT by OpenCV's cv::SIFT instead of omni3d's detect_sift (sift.h): the same keypoints and
-  // descriptors (tests/slam/sift_test.cpp), ours in about three quarters of its CPU time
+  // descriptors (tests/features/sift_test.cpp), ours in about three quarters of its CPU time
   // (slam_bench BM_Features/0 vs /5); kept for comparison.
   bool opencv_sift = false;
   std::string invalid_reason() const;

@@ -4,10 +4,10 @@
 // the contrast and edge tests (4.1), the orientation histogram (5) and the 4 x 4 x 8 descriptor
 // (6.1). The parameters, the keypoints' fields and the descriptors' scaling (whole numbers 0..255
 // stored as floats) are those of OpenCV 4.6's cv::SIFT, against which it is checked
-// (tests/slam/sift_test.cpp: the same keypoints, the same descriptors but for rounding). It takes
-// about three quarters of cv::SIFT's CPU (slam_bench BM_Features/0 vs /5: 97 vs 127 ms for both
-// images of a frame), mostly because its descriptor visits only the samples of the rotated window
-// and works a vector at a time (docs/slam.md). The reference is cv::SIFT itself
+// (tests/features/sift_test.cpp: the same keypoints, the same descriptors but for rounding). It
+// takes about three quarters of cv::SIFT's CPU (slam_bench BM_Features/0 vs /5: 97 vs 127 ms for
+// both images of a frame), mostly because its descriptor visits only the samples of the rotated
+// window and works a vector at a time (docs/slam.md). The reference is cv::SIFT itself
 // (FeatureOptions::opencv_sift, `omni3d slam --opencv-sift`). What a user sees (issue 28): the
 // facade's SLAM, 61 frames at 1024^2, `omni3d slam SEQ --out D --quiet` beside the same with
 // --opencv-sift, 12.4 s against 14.2 s of CPU (user + sys): about 14 % more frames/s on two

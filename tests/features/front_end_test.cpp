@@ -9,12 +9,12 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "../slam/synthetic_track.h"
 #include "omni3d/features/features.h"
 #include "omni3d/features/stereo_matching.h"
 #include "omni3d/features/temporal_matching.h"
 #include "omni3d/geometry/essential.h"
 #include "omni3d/image/mirror_circle.h"
-#include "synthetic_track.h"
 
 namespace omni3d {
 namespace {
