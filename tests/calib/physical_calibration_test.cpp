@@ -8,9 +8,9 @@
 #include <optional>
 #include <random>
 
+#include "../board/synthetic.h"
 #include "omni3d/board/pose_sampling.h"
 #include "omni3d/io/error.h"
-#include "synthetic.h"
 
 namespace omni3d {
 namespace {

@@ -11,6 +11,7 @@
 
 #include "omni3d/board/board_pose.h"
 #include "omni3d/calib/physical_cost.h"
+#include "omni3d/costs/solver_options.h"
 #include "omni3d/geometry/ray_triangulation.h"
 #include "omni3d/io/error.h"
 #include "omni3d/stereo/absolute_orientation.h"
@@ -93,15 +94,14 @@ struct HeldModelPointError {
   }
 };
 
-ceres::Solver::Options solver_options(int max_iterations) {
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_SCHUR;
-  options.max_num_iterations = max_iterations;
-  options.function_tolerance = 1e-12;
-  options.gradient_tolerance = 1e-14;
-  options.parameter_tolerance = 1e-12;
-  options.num_threads = 1;  // the bytes must not depend on threads
-  return options;
+ceres::Solver::Options physical_solver_options(
+    int max_iterations, ceres::LinearSolverType linear_solver = ceres::DENSE_SCHUR) {
+  // One thread (solver_options' default): the bytes must not depend on threads.
+  return solver_options({.linear_solver = linear_solver,
+                         .max_iterations = max_iterations,
+                         .function_tolerance = 1e-12,
+                         .gradient_tolerance = 1e-14,
+                         .parameter_tolerance = 1e-12});
 }
 
 // Of the UPnP solutions (board_from_sensor) and the board's linear pose from the rays' directions
@@ -253,7 +253,7 @@ Rigid3d estimate_board_pose_physical(const PhysicalCamera<double>& camera,
                              pose.rotation.coeffs().data(), pose.translation.data());
   }
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options(50), &problem, &summary);
+  ceres::Solve(physical_solver_options(50), &problem, &summary);
   if (!summary.IsSolutionUsable()) {
     throw EstimationError("board pose refinement failed: " + summary.message);
   }
@@ -299,7 +299,7 @@ PhysicalStereoReport calibrate_stereo_physical(const PhysicalCamera<double>& low
     }
   }
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options(100), &problem, &summary);
+  ceres::Solve(physical_solver_options(100), &problem, &summary);
   if (!summary.IsSolutionUsable()) {
     throw EstimationError("physical stereo calibration: the refinement failed: " + summary.message);
   }
@@ -332,10 +332,8 @@ PhysicalPoint triangulate_physical(const PhysicalRig& rig, const Eigen::Vector2d
       new ceres::AutoDiffCostFunction<HeldModelPointError, 2, 3>(
           new HeldModelPointError{unbounded(rig.high), rig.high_from_low, px_high}),
       nullptr, point.data());
-  ceres::Solver::Options options = solver_options(50);
-  options.linear_solver_type = ceres::DENSE_QR;
   ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  ceres::Solve(physical_solver_options(50, ceres::DENSE_QR), &problem, &summary);
   if (!summary.IsSolutionUsable() || !point.allFinite()) return out;
   out.ok = true;
   out.refined_in_low = point;

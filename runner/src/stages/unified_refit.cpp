@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "omni3d/costs/solver_options.h"
 #include "omni3d/model/rigid3.h"
 
 namespace omni3d::stages {
@@ -65,16 +66,14 @@ struct FramedReprojection {
 };
 
 ceres::Solver::Options refit_options(double function_tolerance = 1e-12) {
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = 2000;
-  options.function_tolerance = function_tolerance;  // relative change of the cost
-  options.gradient_tolerance = 1e-16;
-  options.parameter_tolerance = 1e-16;
-  options.num_threads = 1;  // the per-thread cost sums would make the bytes depend on threads
-  return options;
+  // One thread (solver_options' default): the per-thread cost sums would make the bytes depend
+  // on threads.
+  return solver_options({.linear_solver = ceres::DENSE_NORMAL_CHOLESKY,
+                         .max_iterations = 2000,
+                         .function_tolerance = function_tolerance,  // relative change of the cost
+                         .gradient_tolerance = 1e-16,
+                         .parameter_tolerance = 1e-16});
 }
-
 }  // namespace
 
 Residuals residuals_of(const Camera& camera, const Correspondences& data) {

@@ -24,12 +24,15 @@
 
 #include <opencv2/core.hpp>
 
+#include "omni3d/io/enum_names.h"
+
 namespace omni3d::sim {
 
 enum class DefocusPsf {
   kGaussian,  // size = sigma, pixels
   kDisc,      // size = radius of the blur circle (circle of confusion), pixels; anti-aliased
 };
+const EnumNames<DefocusPsf>& defocus_psf_names();  // "gaussian", "disc"
 
 // Chromatic aberration of a colour camera whose image is read as grey: the scene is grey, so
 // each of R, G, B sees the same image through its own optics, and the grey value is the luma
