@@ -16,6 +16,7 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
+#include "omni3d/io/parallel.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -277,10 +278,11 @@ Sequence read_sequence(const fs::path& dir) {
 
 // ---- SequenceWriter -------------------------------------------------------------------------
 
-SequenceWriter::SequenceWriter(fs::path dir, bool stereo, int png_compression)
+SequenceWriter::SequenceWriter(fs::path dir, bool stereo, int png_compression, int threads)
     : dir_(fs::absolute(std::move(dir)).lexically_normal()),
       stereo_(stereo),
-      png_compression_(png_compression) {
+      png_compression_(png_compression),
+      threads_(threads) {
   if (fs::exists(camera_dir(dir_, 0) / "data.csv")) {
     throw InputError((camera_dir(dir_, 0) / "data.csv").string(), 0, "",
                      "a sequence is already there; choose another folder");
@@ -343,11 +345,11 @@ SequenceFrame SequenceWriter::add(std::int64_t t_ns, const cv::Mat& low, const c
   if (stereo_) frame.high = dir_ / image_name(1, t_ns, bits);
   const off_t high_csv_size = stereo_ ? ::lseek(csv_fd_[1], 0, SEEK_END) : 0;
   try {
-    write_image(frame.low, low, bits, png_compression_);
-    if (stereo_) {
-      write_image(frame.high, high, bits, png_compression_);
-      append_line(1, t_ns, bits);
-    }
+    // The two images at once on two threads; a failure is low's when both fail, as on one.
+    for_each_index_in_parallel(stereo_ ? 2 : 1, threads_, [&](size_t k) {
+      write_image(k == 0 ? frame.low : frame.high, k == 0 ? low : high, bits, png_compression_);
+    });
+    if (stereo_) append_line(1, t_ns, bits);
     append_line(0, t_ns, bits);
   } catch (...) {
     // Unlist and remove this pair's pieces, so the next pair (if any) commits cleanly.

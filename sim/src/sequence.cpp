@@ -134,7 +134,9 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
   StagingDir staging(out_dir);
   // zlib level 1: on a 1024 x 1024 16-bit render with sensor noise, 90 ms a PNG instead of
   // 150 ms at the default 6, for files 1.5 % (4 % noise-free) larger; the pixels are the same.
-  SequenceWriter sequence(staging.path(), rig.sensors.size() > 1, 1);
+  // Each pair's two PNGs are encoded at once (half the time of a render the cache answers).
+  SequenceWriter sequence(staging.path(), rig.sensors.size() > 1, 1,
+                          resolved_thread_count(options.threads, "threads"));
   const Renderer renderer(scene);
   SequenceTruth truth = sequence_truth_header(scene, rig);
   truth.trajectory = trajectory.name;

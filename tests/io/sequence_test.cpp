@@ -182,6 +182,52 @@ TEST(Sequence, AFailedWriteListsNothingAndKeepsWhatWasWritten) {
   fs::remove_all(dir);
 }
 
+// Two threads encode a pair's images at once: the same files, byte for byte, as one thread.
+TEST(Sequence, TwoThreadsWriteTheSameBytesAsOne) {
+  const fs::path one = fresh_dir("one_thread");
+  const fs::path two = fresh_dir("two_threads");
+  for (const auto& [dir, threads] : {std::pair{one, 1}, std::pair{two, 2}}) {
+    SequenceWriter out(dir, true, 1, threads);
+    for (int i = 0; i < 3; ++i) {
+      out.add(time_of(i), frame_image(i, 0), frame_image(i, 1), ImageBits::k16);
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int camera = 0; camera < 2; ++camera) {
+      const fs::path name = SequenceWriter::image_name(camera, time_of(i), ImageBits::k16);
+      EXPECT_EQ(read_text_file(one / name), read_text_file(two / name)) << name;
+    }
+  }
+  for (const char* csv : {"cam0/data.csv", "cam1/data.csv"}) {
+    EXPECT_EQ(read_text_file(one / csv), read_text_file(two / csv)) << csv;
+  }
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
+// A pair whose low image fails while its high one is written beside it: the error is low's, as on
+// one thread, and neither image nor a data.csv line of that pair is left.
+TEST(Sequence, AFailedImageOnTwoThreadsLeavesNothingOfItsPair) {
+  const fs::path dir = fresh_dir("two_threads_fail");
+  {
+    SequenceWriter out(dir, true, 1, 2);
+    out.add(time_of(0), frame_image(0, 0), frame_image(0, 1));
+    const std::string e =
+        testing::input_error_of([&] { out.add(time_of(1), cv::Mat(), frame_image(1, 1)); });
+    EXPECT_NE(e.find(SequenceWriter::image_name(0, time_of(1), ImageBits::k8).string()),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find("empty image"), std::string::npos) << e;
+    EXPECT_FALSE(fs::exists(dir / SequenceWriter::image_name(1, time_of(1), ImageBits::k8)));
+    out.add(time_of(2), frame_image(2, 0), frame_image(2, 1));
+  }
+  const Sequence seq = read_sequence(dir);
+  ASSERT_EQ(seq.frames.size(), 2u);
+  EXPECT_EQ(seq.frames[1].t_ns, time_of(2));
+  EXPECT_TRUE(same_pixels(read_image(seq.frames[1].high), frame_image(2, 1)));
+  fs::remove_all(dir);
+}
+
 class BadSequence : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -1,6 +1,7 @@
 #include "omni3d/stereo/absolute_orientation.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
 #include <string>
@@ -23,9 +24,16 @@ AbsoluteOrientation absolute_orientation(const std::vector<Eigen::Vector3d>& poi
     a.col(i) = points_in_a[i];
     b.col(i) = points_in_b[i];
   }
-  // Collinear points leave the rotation about their line free.
-  const Eigen::Matrix3Xd centred = a.colwise() - a.rowwise().mean();
-  const Eigen::Vector3d spread = Eigen::JacobiSVD<Eigen::Matrix3Xd>(centred).singularValues();
+  // Collinear points leave the rotation about their line free. The spread is the singular values
+  // of the centred points, taken from the 3 x 3 triangle of their QR factors (the same values,
+  // without squaring the condition number): a fixed-size SVD, far cheaper to compile than the
+  // dynamic-size one.
+  const Eigen::MatrixX3d centred = (a.colwise() - a.rowwise().mean()).transpose();
+  const Eigen::Matrix3d r = Eigen::HouseholderQR<Eigen::MatrixX3d>(centred)
+                                .matrixQR()
+                                .topRows<3>()
+                                .triangularView<Eigen::Upper>();
+  const Eigen::Vector3d spread = Eigen::JacobiSVD<Eigen::Matrix3d>(r).singularValues();
   if (!(spread[1] > 1e-9 * std::max(spread[0], 1e-300))) {
     throw EstimationError("absolute orientation: the points are collinear (or coincide)");
   }

@@ -60,7 +60,8 @@ class SequenceWriter {
   // Creates dir/cam0/data (and dir/cam1/data when `stereo`) with data.csv headers. A folder that
   // already holds a cam0/data.csv is an InputError: a sequence is never appended to by accident.
   // png_compression: write_image's zlib level (-1: the default; 1 keeps up with live capture).
-  SequenceWriter(std::filesystem::path dir, bool stereo, int png_compression = -1);
+  // threads: 2 encodes a pair's two images at once (the bytes do not depend on it).
+  SequenceWriter(std::filesystem::path dir, bool stereo, int png_compression = -1, int threads = 1);
   ~SequenceWriter();
   SequenceWriter(const SequenceWriter&) = delete;
   SequenceWriter& operator=(const SequenceWriter&) = delete;
@@ -88,6 +89,7 @@ class SequenceWriter {
   std::filesystem::path dir_;
   bool stereo_;
   int png_compression_;
+  int threads_;
   int csv_fd_[2] = {-1, -1};
   std::int64_t last_t_ns_ = 0;
   std::size_t count_ = 0;
