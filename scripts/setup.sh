@@ -10,6 +10,9 @@ main=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libembree-dev
   libopenimageio-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libopengv-dev zlib1g-dev
   python3 python3-matplotlib
+  # python3-fonttools (matplotlib's) needs python3-scipy or python3-munkres: with munkres, apt
+  # leaves out scipy, pythran and Boost's headers (11 packages, 25 MB, 19,000 files fewer).
+  python3-munkres
 )
 rest=(
   openimageio-tools povray

@@ -1,7 +1,7 @@
 #pragma once
 // A calibration file as `stereo-calibrate --calib-low/--calib-high` reads it: our named fields
 // (files.h) at the top level, or under `camera:` as CALIB.yaml embeds them. Other keys belong to
-// the file's writer and are not checked.
+// the file's writer and are not checked. Defined in files.cpp (files.h declares it too).
 //
 //   UnifiedCamera<double> low = read_calibration_file("CALIB_low.yaml");   // InputError if bad
 #include <filesystem>
