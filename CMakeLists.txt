@@ -15,6 +15,9 @@ option(OMNI3D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(OMNI3D_SANITIZE "Build with ASan and UBSan (scripts/sanitize.sh)" OFF)
 option(OMNI3D_FUZZ "Also build the libFuzzer executable, with clang (scripts/fuzz.sh)" OFF)
 option(OMNI3D_TSAN "Build with ThreadSanitizer (scripts/tsan.sh)" OFF)
+# scripts/build.sh main turns it on for a fresh build/: 8 sources a compiler run, so the headers
+# they share (Eigen, OpenCV, Ceres, json) are parsed once a batch. Same results.
+option(OMNI3D_UNITY "Compile the libraries and the omni3d command line as unity files" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -52,6 +55,7 @@ function(omni3d_library name)
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${OMNI3D_UNITY})
   omni3d_install_library(${name})
 endfunction()
 
@@ -63,6 +67,21 @@ add_subdirectory(reports)
 add_subdirectory(calib_report)
 add_subdirectory(runner)
 add_subdirectory(apps)
+# Files that repeat a name of another file of their library in an anonymous namespace (a helper
+# function, a struct) stay out of the unity files. (Files with their own compile options, as
+# sim's vectorised ones, are left out by CMake.)
+foreach(entry IN ITEMS
+        "omni3d_calib;estimator/calib/src/physical_calibration.cpp"
+        "omni3d_geometry;estimator/geometry/src/triangulation.cpp"
+        "omni3d_calib_report;calib_report/src/rig_stage.cpp"
+        "omni3d_runner;runner/src/stages/calibration.cpp"
+        "omni3d_runner;runner/src/stages/mirror_fidelity.cpp"
+        "omni3d_runner;runner/src/stages/physical_calibration.cpp")
+  list(GET entry 0 target)
+  list(GET entry 1 file)
+  set_source_files_properties(${file} TARGET_DIRECTORY ${target}
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
 omni3d_install_package()
 
 if(OMNI3D_BUILD_TESTS)

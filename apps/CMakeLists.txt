@@ -20,6 +20,7 @@ add_executable(omni3d
   cmd_eval.cpp
   eval_report.cpp
 )
+set_target_properties(omni3d PROPERTIES UNITY_BUILD ${OMNI3D_UNITY})
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
   omni3d_calib_report

@@ -13,7 +13,10 @@ args=(-S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release)
 if [ -n "${OMNI3D_WERROR:-}" ]; then args+=(-DOMNI3D_WERROR="${OMNI3D_WERROR}"); fi
 case "$what" in
   main)
-    [ -f build/CMakeCache.txt ] || args+=(-DOMNI3D_BUILD_TESTS=OFF -DOMNI3D_BUILD_BENCH=OFF)
+    # A fresh build/ also compiles the libraries as unity files (OMNI3D_UNITY): 8 sources a
+    # compiler run, so the headers they share (Eigen, OpenCV, Ceres, json) are parsed once.
+    [ -f build/CMakeCache.txt ] ||
+      args+=(-DOMNI3D_BUILD_TESTS=OFF -DOMNI3D_BUILD_BENCH=OFF -DOMNI3D_UNITY=ON)
     targets=(--target omni3d)
     # ccache's depend mode: a miss (every file, on a fresh machine) runs only the compiler, not
     # also the preprocessor; 0.3 s less CPU a file. CCACHE_DEPEND=false turns it off.
