@@ -9,13 +9,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
-args=(-S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release)
+dir=${OMNI3D_BUILD_DIR:-build}  # another folder for a second configuration (.ci/run)
+args=(-S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release)
 if [ -n "${OMNI3D_WERROR:-}" ]; then args+=(-DOMNI3D_WERROR="${OMNI3D_WERROR}"); fi
 case "$what" in
   main)
     # A fresh build/ also compiles the libraries as unity files (OMNI3D_UNITY): 8 sources a
     # compiler run, so the headers they share (Eigen, OpenCV, Ceres, json) are parsed once.
-    [ -f build/CMakeCache.txt ] ||
+    [ -f "$dir/CMakeCache.txt" ] ||
       args+=(-DOMNI3D_BUILD_TESTS=OFF -DOMNI3D_BUILD_BENCH=OFF -DOMNI3D_UNITY=ON)
     targets=(--target omni3d)
     # ccache's depend mode: a miss (every file, on a fresh machine) runs only the compiler, not
@@ -32,4 +33,4 @@ case "$what" in
     ;;
 esac
 cmake "${args[@]}" >/dev/null
-cmake --build build -j "$(nproc)" "${targets[@]}"
+cmake --build "$dir" -j "$(nproc)" "${targets[@]}"

@@ -158,7 +158,7 @@ Rigid3d closed_form_board_pose(const Model& camera, const std::vector<Eigen::Vec
   return out;
 }
 
-void check_views(const std::vector<StereoView>& views) {
+void check_physical_views(const std::vector<StereoView>& views) {
   if (views.empty()) throw EstimationError("physical stereo calibration: no view of a board");
   for (const StereoView& v : views) {
     if (v.corners_low.size() != v.board_points.size() ||
@@ -272,7 +272,7 @@ std::string PhysicalStereoReport::brief() const {
 PhysicalStereoReport calibrate_stereo_physical(const PhysicalCamera<double>& low,
                                                const PhysicalCamera<double>& high,
                                                const std::vector<StereoView>& views) {
-  check_views(views);
+  check_physical_views(views);
   PhysicalStereoReport report;
   report.rig = {low, high, Rigid3d()};
   closed_form(low, high, views, &report);
