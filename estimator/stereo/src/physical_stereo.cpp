@@ -158,14 +158,10 @@ Rigid3d closed_form_board_pose(const Model& camera, const std::vector<Eigen::Vec
   return out;
 }
 
+// The shared checks (stereo_calibration.h), and a board order that must be resolved first.
 void check_physical_views(const std::vector<StereoView>& views) {
-  if (views.empty()) throw EstimationError("physical stereo calibration: no view of a board");
+  check_stereo_views(views, "physical stereo calibration");
   for (const StereoView& v : views) {
-    if (v.corners_low.size() != v.board_points.size() ||
-        v.corners_high.size() != v.board_points.size()) {
-      throw EstimationError("physical stereo calibration: view '" + v.name +
-                            "': corner counts differ from the board's");
-    }
     if (v.order_ambiguous) {
       throw EstimationError("physical stereo calibration: view '" + v.name +
                             "': the board's order is ambiguous (resolve it first)");

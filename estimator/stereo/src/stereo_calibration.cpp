@@ -22,17 +22,6 @@ namespace {
 
 using Intrinsics = Eigen::Matrix<double, 11, 1>;
 
-void check_views(const std::vector<StereoView>& views) {
-  if (views.empty()) throw EstimationError("stereo calibration: no view of a board");
-  for (const StereoView& v : views) {
-    if (v.corners_low.size() != v.board_points.size() ||
-        v.corners_high.size() != v.board_points.size()) {
-      throw EstimationError("stereo calibration: view '" + v.name +
-                            "': corner counts differ from the board's");
-    }
-  }
-}
-
 // Steps 1-2: board poses in each sensor, then absolute orientation over all corners.
 void closed_form(const UnifiedCamera<double>& low, const UnifiedCamera<double>& high,
                  const std::vector<StereoView>& views, StereoCalibrationReport* report) {
@@ -277,6 +266,17 @@ void refine_selecting(const std::vector<StereoView>& views,
 
 }  // namespace
 
+void check_stereo_views(const std::vector<StereoView>& views, const std::string& what) {
+  if (views.empty()) throw EstimationError(what + ": no view of a board");
+  for (const StereoView& v : views) {
+    if (v.corners_low.size() != v.board_points.size() ||
+        v.corners_high.size() != v.board_points.size()) {
+      throw EstimationError(what + ": view '" + v.name +
+                            "': corner counts differ from the board's");
+    }
+  }
+}
+
 std::string StereoCalibrationOptions::invalid_reason() const {
   if (max_iterations < 1) return "max_iterations must be >= 1";
   if (!(huber_px >= 0)) return "huber_px must be >= 0";
@@ -339,7 +339,7 @@ StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
                                   (c == &low ? "low" : "high") + " camera: " + why);
     }
   }
-  check_views(given_views);
+  check_stereo_views(given_views, "stereo calibration");
   std::vector<StereoView> views = given_views;
   const BoardOrderReport order = resolve_board_orders(low, high, options.order_prior, &views);
   StereoCalibrationReport report;

@@ -129,6 +129,10 @@ std::string implausible_stereo_calibration(const StereoCalibrationReport& report
 inline constexpr double kSwappedSensorsUpFraction = 0.5;
 std::string swapped_sensors_reason(const StereoRig& rig);
 
+// EstimationError, its message opening with `what` ("stereo calibration"), for no views or a view
+// whose corner counts differ from its board's (the message names the view).
+void check_stereo_views(const std::vector<StereoView>& views, const std::string& what);
+
 // Throws EstimationError for no views, mismatched sizes, a board pose that cannot be estimated
 // or a failed refinement (the message names the view).
 StereoCalibrationReport calibrate_stereo(const UnifiedCamera<double>& low,
