@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "omni3d/board/board_pose.h"
+#include "omni3d/board/opencv_sb.h"
 #include "omni3d/io/error.h"
 #include "views.h"
 
@@ -470,8 +471,8 @@ std::string GridSearch::other_size_problem(const cv::Mat& pixels8, cv::Size* siz
                                            std::vector<cv::Point2f>* grid) const {
   cv::Mat meta;
   *size = cv::Size();
-  if (!cv::findChessboardCornersSB(pixels8, cv::Size(3, 3), *grid,
-                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER, meta) ||
+  if (!find_chessboard_corners_sb(pixels8, cv::Size(3, 3), grid,
+                                  cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER, &meta) ||
       meta.empty() || meta.total() != grid->size()) {
     return "no grid";
   }

@@ -10,6 +10,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "omni3d/board/opencv_sb.h"
 #include "omni3d/io/error.h"
 #include "views.h"
 
@@ -36,8 +37,8 @@ bool find_any_grid(const cv::Mat& gray8, int min_side, ViewGrid* grid) {
                     cv::CALIB_CB_LARGER;
   cv::Mat meta;
   grid->corners.clear();
-  if (!cv::findChessboardCornersSB(gray8, cv::Size(min_side, min_side), grid->corners, flags,
-                                   meta)) {
+  if (!find_chessboard_corners_sb(gray8, cv::Size(min_side, min_side), &grid->corners, flags,
+                                  &meta)) {
     return false;
   }
   grid->cols = meta.cols;

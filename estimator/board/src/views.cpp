@@ -8,6 +8,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "omni3d/board/opencv_sb.h"
+
 namespace omni3d::board_views {
 
 cv::Mat to_8bit(const cv::Mat& gray_float) {
@@ -58,7 +60,7 @@ cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive
   const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER |
                     (exhaustive ? cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY : 0);
   cv::Mat meta;
-  if (!cv::findChessboardCornersSB(gray8, cv::Size(board.cols, board.rows), *found, flags, meta) ||
+  if (!find_chessboard_corners_sb(gray8, cv::Size(board.cols, board.rows), found, flags, &meta) ||
       meta.empty()) {
     return {0, 0};
   }
