@@ -4,14 +4,15 @@
 # and benchmarks out, so that it needs none of their packages. `build.sh all` (the default, what
 # scripts/test.sh runs) configures them in and builds every target. The two share build/: the
 # libraries and omni3d are built once, and `main` after `all` keeps the tests configured (and
-# rebuilds nothing). OMNI3D_WERROR=ON makes warnings errors; when it is unset the previous
-# setting stays.
+# rebuilds nothing). OMNI3D_WERROR=ON makes warnings errors, and OMNI3D_UNITY=ON compiles the
+# libraries as unity files (.ci/run sets both); when one is unset its previous setting stays.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
 dir=${OMNI3D_BUILD_DIR:-build}  # another folder for a second configuration (.ci/run)
 args=(-S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release)
 if [ -n "${OMNI3D_WERROR:-}" ]; then args+=(-DOMNI3D_WERROR="${OMNI3D_WERROR}"); fi
+if [ -n "${OMNI3D_UNITY:-}" ]; then args+=(-DOMNI3D_UNITY="${OMNI3D_UNITY}"); fi
 case "$what" in
   main)
     # A fresh build/ also compiles the libraries as unity files (OMNI3D_UNITY): 8 sources a
