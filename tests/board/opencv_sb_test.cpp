@@ -34,8 +34,8 @@ SbResult search_with_rng_state(const cv::Mat& gray8, uint64_t state) {
 }
 
 TEST(OpenCvSb, ResultDoesNotDependOnTheThreadsRng) {
-  const fs::path image = fs::path(OMNI3D_SOURCE_DIR) /
-                         "tests/data/realdata/fisheye/Fisheye190deg/Fisheye190deg5.jpg";
+  const fs::path image =
+      fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/fisheye/Fisheye190deg/Fisheye190deg5.jpg";
   const cv::Mat gray8 = cv::imread(image.string(), cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(gray8.empty()) << image;
   // With cv::findChessboardCornersSB itself, seeds 1 and 23 disagree on this image (measured
