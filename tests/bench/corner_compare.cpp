@@ -2,7 +2,7 @@
 // detector and findChessboardCornersSB found, several refinements of our grid, calibrated through
 // our solver on the same views. A measuring tool (no truth), for issue 12's last figure.
 //
-//   build/tests/bench/corner_compare [--set MiniOmni] [--threads 2]
+//   build/tests/bench/corner_compare [--set MiniOmni] [--threads 2] [--crops DIR]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -36,7 +36,7 @@ struct Image {
   std::string name;
   cv::Mat gray;  // float
   cv::Mat gray8;
-  std::optional<Corners> subpix, sb;
+  std::optional<Corners> subpix, sb, ours;
   std::optional<MirrorCircle> circle;
   UnifiedCamera<double> camera;
 };
@@ -120,6 +120,51 @@ bool saddle_fit(const cv::Mat& blurred, int half, Eigen::Vector2d* corner) {
   return true;
 }
 
+// A grid turned by 180 degrees (cols + rows even) into the order of `reference`.
+void in_order_of(const Corners& reference, Corners* grid) {
+  double direct = 0, turned = 0;
+  for (size_t k = 0; k < grid->size(); ++k) {
+    direct += ((*grid)[k] - reference[k]).norm();
+    turned += ((*grid)[grid->size() - 1 - k] - reference[k]).norm();
+  }
+  if (turned < direct) std::reverse(grid->begin(), grid->end());
+}
+
+// Every corner's distance between ours (the detector's), SB's and cornerSubPix's, and its
+// distance to the mirror circle's centre; crops (x12) in `dir` around the corners where ours and
+// SB's differ by more than 0.7 px: ours red, SB's green, cornerSubPix's blue.
+void write_crops(const Image& im, const BoardSpec& board, const std::string& dir) {
+  const double cx = im.circle ? im.circle->centre.x() : im.gray.cols / 2.0;
+  const double cy = im.circle ? im.circle->centre.y() : im.gray.rows / 2.0;
+  for (size_t k = 0; k < im.ours->size(); ++k) {
+    const Eigen::Vector2d o = (*im.ours)[k], b = (*im.sb)[k], s = (*im.subpix)[k];
+    const double d = (o - b).norm();
+    std::printf("    corner %s (%zu,%zu) ours-SB %.2f  ours-subpix %.2f  radius %.1f\n",
+                im.name.c_str(), k / board.cols, k % board.cols, d, (o - s).norm(),
+                std::hypot(o.x() - cx, o.y() - cy));
+    if (d < 0.7) continue;
+    constexpr int kHalf = 12, kScale = 12;
+    const int x0 = static_cast<int>(o.x()) - kHalf, y0 = static_cast<int>(o.y()) - kHalf;
+    if (x0 < 0 || y0 < 0 || x0 + 2 * kHalf >= im.gray.cols || y0 + 2 * kHalf >= im.gray.rows) {
+      continue;
+    }
+    cv::Mat crop;
+    cv::resize(im.gray8(cv::Rect(x0, y0, 2 * kHalf, 2 * kHalf)), crop, cv::Size(), kScale, kScale,
+               cv::INTER_NEAREST);
+    cv::cvtColor(crop, crop, cv::COLOR_GRAY2BGR);
+    const auto mark = [&](const Eigen::Vector2d& p, cv::Scalar colour) {
+      cv::circle(crop, cv::Point((p.x() - x0 + 0.5) * kScale, (p.y() - y0 + 0.5) * kScale), 4,
+                 colour, -1);
+    };
+    mark(s, {255, 0, 0});
+    mark(b, {0, 255, 0});
+    mark(o, {0, 0, 255});
+    write_image(dir + "/" + im.name + "_" + std::to_string(k / board.cols) + "_" +
+                    std::to_string(k % board.cols) + ".png",
+                crop, ImageBits::k8);
+  }
+}
+
 int nearest_window(const BoardSpec& board, const Corners& corners, int r, int c, double factor,
                    int max_window) {
   double nearest = 1e30;
@@ -139,10 +184,11 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   fs::path dir = fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib";
   int threads = 2;
-  std::string only;
+  std::string only, crops;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--crops")) crops = argv[i + 1];
   }
   for (const RealSet& set : kRealSets) {
     if (!only.empty() && only != set.prefix) continue;
@@ -167,6 +213,8 @@ int main(int argc, char** argv) {
                              0.5 * std::min(im.gray.cols, im.gray.rows), 0.0};
       im.camera = approximate_camera(used, plain.rim_zs, true);
       if (d.found) im.subpix = d.corners_px;
+      const BoardDetection full = BoardDetector(board, BoardDetectionOptions{}).detect(image);
+      if (full.found) im.ours = full.corners_px;
       std::vector<cv::Point2f> found;
       if (cv::findChessboardCornersSB(
               im.gray8, cv::Size(board.cols, board.rows), found,
@@ -189,7 +237,7 @@ int main(int argc, char** argv) {
     }
     std::vector<const Image*> common;
     for (const Image& im : images) {
-      if (im.subpix && im.sb) common.push_back(&im);
+      if (im.subpix && im.sb && im.ours) common.push_back(&im);
     }
     std::printf("%s: %zu views with ours and SB\n", set.prefix.c_str(), common.size());
 
@@ -230,6 +278,9 @@ int main(int argc, char** argv) {
                                }});
       }
     }
+    refinements.push_back(
+        {"ours (the detector)",
+         [](const Image& im, const BoardSpec&, const Corners&, Corners* out) { *out = *im.ours; }});
     refinements.push_back({"SB", [](const Image& im, const BoardSpec&, const Corners&,
                                     Corners* out) { *out = *im.sb; }});
     refinements.push_back({"saddle fit (quadratic, blur 1.5)",
@@ -261,12 +312,9 @@ int main(int argc, char** argv) {
     // Our grid in SB's order when it is SB's turned by 180 degrees (cols + rows even).
     for (const Image* im : common) {
       Corners& s = const_cast<Corners&>(*im->subpix);
-      double direct = 0, turned = 0;
-      for (size_t k = 0; k < s.size(); ++k) {
-        direct += (s[k] - (*im->sb)[k]).norm();
-        turned += (s[s.size() - 1 - k] - (*im->sb)[k]).norm();
-      }
-      if (turned < direct) std::reverse(s.begin(), s.end());
+      in_order_of(*im->sb, &s);
+      in_order_of(*im->sb, &const_cast<Corners&>(*im->ours));
+      if (!crops.empty()) write_crops(*im, board, crops);
       std::printf("  %s: subpix - SB per corner, largest:", im->name.c_str());
       std::vector<std::pair<double, int>> d;
       for (size_t k = 0; k < s.size(); ++k) d.push_back({(s[k] - (*im->sb)[k]).norm(), (int)k});

@@ -214,6 +214,44 @@ TEST_F(CornerRefineOnRenders, OutlyingStartsAreRefinedAgainFromTheNeighboursPred
   EXPECT_LT(fixed.max, 0.5);
 }
 
+// A start in the middle of a square next to its corner (the quick search's corner (0, 0) of
+// tests/data/realdata MiniOmni9, 7.2 px off with squares of 11 px): 0.71 of a spacing from its
+// corner, farther than a corner found from the prediction may move from a real saddle (0.6 of a
+// spacing, else it is another saddle), yet no saddle is there, so the repair takes the corner
+// found (issue 26; it was kept, and that view's calibration rms was 0.76 px against SB's 0.32).
+TEST_F(CornerRefineOnRenders, AStartInTheMiddleOfASquareIsRepaired) {
+  ASSERT_GE(truths_->size(), 3u);
+  const MirrorCircle circle{Eigen::Vector2d(511.5, 511.5), *rim_px_, 0.0};
+  const UnifiedCamera<double> approx = approximate_camera(circle, -0.3, true);
+  const int cols = kBoard.cols;
+  const std::vector<int> displaced = {0, kBoard.index(2, 4), kBoard.index(kBoard.rows - 2, 0)};
+  int repaired = 0;
+  double worst = 0;
+  for (const auto& truth : *truths_) {
+    std::vector<Eigen::Vector2d> plain = truth;
+    for (int k : displaced) {
+      // The centre of the square between corners k, k + 1, k + cols and k + cols + 1.
+      plain[k] = (truth[k] + truth[k + 1] + truth[k + cols] + truth[k + cols + 1]) / 4;
+      const double spacing =
+          std::min((truth[k + 1] - truth[k]).norm(), (truth[k + cols] - truth[k]).norm());
+      EXPECT_GT((plain[k] - truth[k]).norm(), 0.6 * spacing) << "corner " << k;
+    }
+    std::vector<Eigen::Vector2d> fixed = plain;
+    repaired += repair_grid_outliers(*gray_, kBoard, approx, 7, &fixed);
+    for (size_t k = 0; k < fixed.size(); ++k) {
+      if (std::find(displaced.begin(), displaced.end(), static_cast<int>(k)) == displaced.end()) {
+        EXPECT_EQ(fixed[k], plain[k]) << "corner " << k << " is not an outlier";
+      }
+    }
+    for (int k : displaced) worst = std::max(worst, (fixed[k] - truth[k]).norm());
+  }
+  std::cout << "[ figure ] " << displaced.size() << " starts per board in the middle of a "
+            << "square: after the repair max error " << worst << " px (" << repaired
+            << " corners moved)\n";
+  EXPECT_EQ(repaired, static_cast<int>(displaced.size() * truths_->size()));
+  EXPECT_LT(worst, 0.5);
+}
+
 // Issue 26: under the detector's approximate model (xi = 1 from the mirror circle) a board line
 // stays curved in the tangent plane of a mirror unlike ours (xi 0.85: a 20 mm, b 30 mm, rim
 // 36 mm, focal 800 px, as scenarios/corners/rigs/unseen_wide.yaml), and the curve biases the

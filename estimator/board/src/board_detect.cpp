@@ -132,6 +132,50 @@ bool refine_corner(const cv::Mat& gray, const BoardSpec& board, int max_window, 
   return true;
 }
 
+// The saddle response of the image at `px` at scale sigma: Ixy^2 - Ixx Iyy of the image blurred
+// by sigma (the determinant of the Hessian, negated: positive at a checker corner, where the
+// intensity rises along one diagonal and falls along the other; about 0 or negative inside a
+// square, where the blurred intensity has an extremum or a plateau). 0 when the patch leaves the
+// image.
+double saddle_response(const cv::Mat& gray, const Eigen::Vector2d& px, double sigma) {
+  const int half = static_cast<int>(std::ceil(3 * sigma)) + 3;
+  if (!inside(gray, px, half + 1)) return 0;
+  const int x0 = static_cast<int>(std::lround(px.x())) - half;
+  const int y0 = static_cast<int>(std::lround(px.y())) - half;
+  cv::Mat patch, ixx, iyy, ixy;
+  cv::GaussianBlur(gray(cv::Rect(x0, y0, 2 * half + 1, 2 * half + 1)), patch, cv::Size(0, 0),
+                   sigma);
+  cv::Sobel(patch, ixx, CV_32F, 2, 0, 3);
+  cv::Sobel(patch, iyy, CV_32F, 0, 2, 3);
+  cv::Sobel(patch, ixy, CV_32F, 1, 1, 3);
+  const cv::Mat response = ixy.mul(ixy) - ixx.mul(iyy);
+  cv::Mat value;
+  cv::getRectSubPix(response, cv::Size(1, 1),
+                    cv::Point2f(static_cast<float>(px.x() - x0), static_cast<float>(px.y() - y0)),
+                    value, CV_32F);
+  return value.at<float>(0, 0);
+}
+
+// Whether a corner found from the prediction (`found`) may replace the grid's corner (`grid`):
+// either it lies within 0.6 of a spacing of the grid's corner, or the grid's corner is at no
+// saddle (its response under a quarter of the found corner's: a start in the middle of a square
+// lies 0.71 of a spacing from its corner, tests/data/realdata MiniOmni9) and the found corner is
+// no other corner of the grid (farther than half a spacing from each). Otherwise the found corner
+// is another saddle, which lies a whole spacing away (under a poor approximate model the
+// prediction can be far off: the fisheye set Fisheye1 without a mirror moved corners by 70 px).
+bool repair_accepted(const cv::Mat& gray, const BoardSpec& board,
+                     const std::vector<Eigen::Vector2d>& trial, const Eigen::Vector2d& grid,
+                     int k) {
+  const Eigen::Vector2d& found = trial[k];
+  const double spacing = nearest_spacing(board, trial, k / board.cols, k % board.cols);
+  if ((found - grid).norm() < 0.6 * spacing) return true;
+  for (size_t j = 0; j < trial.size(); ++j) {
+    if (static_cast<int>(j) != k && (trial[j] - found).norm() < 0.5 * spacing) return false;
+  }
+  const double sigma = 0.25 * spacing;
+  return saddle_response(gray, grid, sigma) < 0.25 * saddle_response(gray, found, sigma);
+}
+
 // Each corner's distance to its prediction from its neighbours (repair_grid_outliers; -1 where
 // there is no prediction), and the predictions.
 std::vector<double> neighbour_deviations(const BoardSpec& board, const Camera& camera,
@@ -203,14 +247,10 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
     tried[worst] = true;
     std::vector<Eigen::Vector2d> trial = *corners;
     trial[worst] = predicted[worst];
-    // A corner found there but more than 0.6 of a spacing (its distance to its nearest neighbour,
-    // at the corner found: the outlier itself may sit close to a neighbour) from where the grid
-    // had it is another saddle, which lies a whole spacing away (under a poor approximate model
-    // the prediction can be far off: the fisheye set Fisheye1 without a mirror moved corners by
-    // 70 px).
+    // The spacing is the distance to the nearest neighbour at the corner found (the outlier
+    // itself may sit close to a neighbour).
     if (refine_corner(gray, board, max_window, worst / board.cols, worst % board.cols, &trial) &&
-        (trial[worst] - (*corners)[worst]).norm() <
-            0.6 * nearest_spacing(board, trial, worst / board.cols, worst % board.cols)) {
+        repair_accepted(gray, board, trial, (*corners)[worst], worst)) {
       (*corners)[worst] = trial[worst];
       ++moved;
     }

@@ -141,7 +141,9 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
 // kRepairFactor times the grid's median distance to the predictions and more than kRepairMinPx.
 // A corner whose cornerSubPix from the prediction is refused (it runs more than half its window)
 // keeps its position: a corner is moved only to where cornerSubPix finds one, never to a
-// prediction. At most a quarter of the corners; returns how many were moved. Needs no truth: on
+// prediction; and not to another saddle: a corner found more than 0.6 of a spacing from the
+// grid's is taken only where the grid's had no saddle (a start in the middle of a square, 0.71 of
+// a spacing off). At most a quarter of the corners; returns how many were moved. Needs no truth: on
 // tests/data/realdata MiniOmni the quick search's start of a corner at a board's end is off by up
 // to 8 px (docs/realdata.md).
 inline constexpr double kRepairFactor = 3.0;
