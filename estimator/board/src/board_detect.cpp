@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -135,11 +136,11 @@ bool refine_corner(const cv::Mat& gray, const BoardSpec& board, int max_window, 
 // The saddle response of the image at `px` at scale sigma: Ixy^2 - Ixx Iyy of the image blurred
 // by sigma (the determinant of the Hessian, negated: positive at a checker corner, where the
 // intensity rises along one diagonal and falls along the other; about 0 or negative inside a
-// square, where the blurred intensity has an extremum or a plateau). 0 when the patch leaves the
-// image.
+// square, where the blurred intensity has an extremum or a plateau). NaN when the patch leaves
+// the image (so that no comparison with it holds).
 double saddle_response(const cv::Mat& gray, const Eigen::Vector2d& px, double sigma) {
   const int half = static_cast<int>(std::ceil(3 * sigma)) + 3;
-  if (!inside(gray, px, half + 1)) return 0;
+  if (!inside(gray, px, half + 1)) return std::numeric_limits<double>::quiet_NaN();
   const int x0 = static_cast<int>(std::lround(px.x())) - half;
   const int y0 = static_cast<int>(std::lround(px.y())) - half;
   cv::Mat patch, ixx, iyy, ixy;
@@ -159,8 +160,10 @@ double saddle_response(const cv::Mat& gray, const Eigen::Vector2d& px, double si
 // Whether a corner found from the prediction (`found`) may replace the grid's corner (`grid`):
 // either it lies within 0.6 of a spacing of the grid's corner, or the grid's corner is at no
 // saddle (its response under a quarter of the found corner's: a start in the middle of a square
-// lies 0.71 of a spacing from its corner, tests/data/realdata MiniOmni9) and the found corner is
-// no other corner of the grid (farther than half a spacing from each). Otherwise the found corner
+// lies 0.71 of a spacing from its corner; on tests/data/realdata MiniOmni9, 7.4 px with squares of
+// 11 px, the responses were -0.0023 there and 0.0054 at the corner found: of opposite signs, so
+// the quarter is no fine setting) and the found corner is no other corner of the grid (farther
+// than half a spacing from each). Otherwise the found corner
 // is another saddle, which lies a whole spacing away (under a poor approximate model the
 // prediction can be far off: the fisheye set Fisheye1 without a mirror moved corners by 70 px).
 bool repair_accepted(const cv::Mat& gray, const BoardSpec& board,
