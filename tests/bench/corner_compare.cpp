@@ -4,6 +4,7 @@
 //
 //   build/tests/bench/corner_compare [--set MiniOmni] [--threads 2] [--crops DIR]
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -176,6 +177,48 @@ int nearest_window(const BoardSpec& board, const Corners& corners, int r, int c,
   return std::clamp(static_cast<int>(factor * nearest), 2, max_window);
 }
 
+// Where ours lose to SB's: each calibration's residuals (each through its own fit) per corner,
+// binned by the corner's window (half the distance to its nearest neighbour, as the gnomonic
+// refinement's) and by its distance to the mirror circle's centre over the circle's radius (in
+// tenths).
+void print_residuals_by_corner(const std::vector<const Image*>& common, const BoardSpec& board,
+                               const Fit& ours, const Fit& sb) {
+  if (ours.residuals.size() != common.size() || sb.residuals.size() != common.size()) return;
+  std::map<int, std::array<double, 3>> by_window, by_radius;  // n, sum ours^2, sum SB^2
+  for (size_t v = 0; v < common.size(); ++v) {
+    const Image& im = *common[v];
+    // As the detector's approximate camera: the image's inscribed circle when none is found.
+    const Eigen::Vector2d centre =
+        im.circle ? im.circle->centre
+                  : Eigen::Vector2d((im.gray.cols - 1) / 2.0, (im.gray.rows - 1) / 2.0);
+    const double radius =
+        im.circle ? im.circle->radius_px : 0.5 * std::min(im.gray.cols, im.gray.rows);
+    for (int r = 0; r < board.rows; ++r) {
+      for (int c = 0; c < board.cols; ++c) {
+        const int k = board.index(r, c);
+        const double o = ours.residuals[v][k].squaredNorm(), b = sb.residuals[v][k].squaredNorm();
+        const int w = nearest_window(board, *im.ours, r, c, 0.5, 7);
+        const double rho = ((*im.ours)[k] - centre).norm() / radius;
+        for (auto* bins : {&by_window, &by_radius}) {
+          const int key = bins == &by_window ? w : static_cast<int>(10 * rho);
+          auto& bin = (*bins)[key];
+          bin[0] += 1;
+          bin[1] += o;
+          bin[2] += b;
+        }
+      }
+    }
+  }
+  for (const auto* bins : {&by_window, &by_radius}) {
+    std::printf("  residual rms, ours / SB's, by %s:", bins == &by_window ? "window px" : "radius");
+    for (const auto& [key, bin] : *bins) {
+      std::printf(" %s%d: %.3f / %.3f (%d)", bins == &by_window ? "w" : "r", key,
+                  std::sqrt(bin[1] / bin[0]), std::sqrt(bin[2] / bin[0]), static_cast<int>(bin[0]));
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 }  // namespace omni3d
 
@@ -330,6 +373,7 @@ int main(int argc, char** argv) {
     for (const Image* im : common) names.push_back(im->name);
     std::vector<Corners> sb_corners;
     for (const Image* im : common) sb_corners.push_back(*im->sb);
+    std::map<std::string, Fit> fits;
     for (const auto& [label, refine] : refinements) {
       std::vector<Corners> corners;
       double roughness = 0, diff_sb = 0;
@@ -347,7 +391,9 @@ int main(int argc, char** argv) {
                   roughness / common.size(), diff_sb / n);
       for (double v : fit.view_rms) std::printf(" %.2f", v);
       std::printf("\n");
+      fits[label] = fit;
     }
+    print_residuals_by_corner(common, board, fits["ours (the detector)"], fits["SB"]);
   }
   return 0;
 }

@@ -215,7 +215,7 @@ TEST_F(CornerRefineOnRenders, OutlyingStartsAreRefinedAgainFromTheNeighboursPred
 }
 
 // A start in the middle of a square next to its corner (the quick search's corner (0, 0) of
-// tests/data/realdata MiniOmni9, 7.2 px off with squares of 11 px): 0.71 of a spacing from its
+// tests/data/realdata MiniOmni9, 7.4 px off with squares of 11 px): 0.71 of a spacing from its
 // corner, farther than a corner found from the prediction may move from a real saddle (0.6 of a
 // spacing, else it is another saddle), yet no saddle is there, so the repair takes the corner
 // found (issue 26; it was kept, and that view's calibration rms was 0.76 px against SB's 0.32).
