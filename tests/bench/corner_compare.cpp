@@ -2,8 +2,9 @@
 // detector and findChessboardCornersSB found, several refinements of our grid, calibrated through
 // our solver on the same views. A measuring tool (no truth), for issue 12's last figure.
 //
-//   build/tests/bench/corner_compare [--set MiniOmni] [--threads 2]
+//   build/tests/bench/corner_compare [--set MiniOmni] [--threads 2] [--crops DIR]
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -36,7 +37,7 @@ struct Image {
   std::string name;
   cv::Mat gray;  // float
   cv::Mat gray8;
-  std::optional<Corners> subpix, sb;
+  std::optional<Corners> subpix, sb, ours;
   std::optional<MirrorCircle> circle;
   UnifiedCamera<double> camera;
 };
@@ -120,6 +121,51 @@ bool saddle_fit(const cv::Mat& blurred, int half, Eigen::Vector2d* corner) {
   return true;
 }
 
+// A grid turned by 180 degrees (cols + rows even) into the order of `reference`.
+void in_order_of(const Corners& reference, Corners* grid) {
+  double direct = 0, turned = 0;
+  for (size_t k = 0; k < grid->size(); ++k) {
+    direct += ((*grid)[k] - reference[k]).norm();
+    turned += ((*grid)[grid->size() - 1 - k] - reference[k]).norm();
+  }
+  if (turned < direct) std::reverse(grid->begin(), grid->end());
+}
+
+// Every corner's distance between ours (the detector's), SB's and cornerSubPix's, and its
+// distance to the mirror circle's centre; crops (x12) in `dir` around the corners where ours and
+// SB's differ by more than 0.7 px: ours red, SB's green, cornerSubPix's blue.
+void write_crops(const Image& im, const BoardSpec& board, const std::string& dir) {
+  const double cx = im.circle ? im.circle->centre.x() : im.gray.cols / 2.0;
+  const double cy = im.circle ? im.circle->centre.y() : im.gray.rows / 2.0;
+  for (size_t k = 0; k < im.ours->size(); ++k) {
+    const Eigen::Vector2d o = (*im.ours)[k], b = (*im.sb)[k], s = (*im.subpix)[k];
+    const double d = (o - b).norm();
+    std::printf("    corner %s (%zu,%zu) ours-SB %.2f  ours-subpix %.2f  radius %.1f\n",
+                im.name.c_str(), k / board.cols, k % board.cols, d, (o - s).norm(),
+                std::hypot(o.x() - cx, o.y() - cy));
+    if (d < 0.7) continue;
+    constexpr int kHalf = 12, kScale = 12;
+    const int x0 = static_cast<int>(o.x()) - kHalf, y0 = static_cast<int>(o.y()) - kHalf;
+    if (x0 < 0 || y0 < 0 || x0 + 2 * kHalf >= im.gray.cols || y0 + 2 * kHalf >= im.gray.rows) {
+      continue;
+    }
+    cv::Mat crop;
+    cv::resize(im.gray8(cv::Rect(x0, y0, 2 * kHalf, 2 * kHalf)), crop, cv::Size(), kScale, kScale,
+               cv::INTER_NEAREST);
+    cv::cvtColor(crop, crop, cv::COLOR_GRAY2BGR);
+    const auto mark = [&](const Eigen::Vector2d& p, cv::Scalar colour) {
+      cv::circle(crop, cv::Point((p.x() - x0 + 0.5) * kScale, (p.y() - y0 + 0.5) * kScale), 4,
+                 colour, -1);
+    };
+    mark(s, {255, 0, 0});
+    mark(b, {0, 255, 0});
+    mark(o, {0, 0, 255});
+    write_image(dir + "/" + im.name + "_" + std::to_string(k / board.cols) + "_" +
+                    std::to_string(k % board.cols) + ".png",
+                crop, ImageBits::k8);
+  }
+}
+
 int nearest_window(const BoardSpec& board, const Corners& corners, int r, int c, double factor,
                    int max_window) {
   double nearest = 1e30;
@@ -131,6 +177,48 @@ int nearest_window(const BoardSpec& board, const Corners& corners, int r, int c,
   return std::clamp(static_cast<int>(factor * nearest), 2, max_window);
 }
 
+// Where ours lose to SB's: each calibration's residuals (each through its own fit) per corner,
+// binned by the corner's window (half the distance to its nearest neighbour, as the gnomonic
+// refinement's) and by its distance to the mirror circle's centre over the circle's radius (in
+// tenths).
+void print_residuals_by_corner(const std::vector<const Image*>& common, const BoardSpec& board,
+                               const Fit& ours, const Fit& sb) {
+  if (ours.residuals.size() != common.size() || sb.residuals.size() != common.size()) return;
+  std::map<int, std::array<double, 3>> by_window, by_radius;  // n, sum ours^2, sum SB^2
+  for (size_t v = 0; v < common.size(); ++v) {
+    const Image& im = *common[v];
+    // As the detector's approximate camera: the image's inscribed circle when none is found.
+    const Eigen::Vector2d centre =
+        im.circle ? im.circle->centre
+                  : Eigen::Vector2d((im.gray.cols - 1) / 2.0, (im.gray.rows - 1) / 2.0);
+    const double radius =
+        im.circle ? im.circle->radius_px : 0.5 * std::min(im.gray.cols, im.gray.rows);
+    for (int r = 0; r < board.rows; ++r) {
+      for (int c = 0; c < board.cols; ++c) {
+        const int k = board.index(r, c);
+        const double o = ours.residuals[v][k].squaredNorm(), b = sb.residuals[v][k].squaredNorm();
+        const int w = nearest_window(board, *im.ours, r, c, 0.5, 7);
+        const double rho = ((*im.ours)[k] - centre).norm() / radius;
+        for (auto* bins : {&by_window, &by_radius}) {
+          const int key = bins == &by_window ? w : static_cast<int>(10 * rho);
+          auto& bin = (*bins)[key];
+          bin[0] += 1;
+          bin[1] += o;
+          bin[2] += b;
+        }
+      }
+    }
+  }
+  for (const auto* bins : {&by_window, &by_radius}) {
+    std::printf("  residual rms, ours / SB's, by %s:", bins == &by_window ? "window px" : "radius");
+    for (const auto& [key, bin] : *bins) {
+      std::printf(" %s%d: %.3f / %.3f (%d)", bins == &by_window ? "w" : "r", key,
+                  std::sqrt(bin[1] / bin[0]), std::sqrt(bin[2] / bin[0]), static_cast<int>(bin[0]));
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 }  // namespace omni3d
 
@@ -139,10 +227,11 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   fs::path dir = fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib";
   int threads = 2;
-  std::string only;
+  std::string only, crops;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--crops")) crops = argv[i + 1];
   }
   for (const RealSet& set : kRealSets) {
     if (!only.empty() && only != set.prefix) continue;
@@ -167,6 +256,8 @@ int main(int argc, char** argv) {
                              0.5 * std::min(im.gray.cols, im.gray.rows), 0.0};
       im.camera = approximate_camera(used, plain.rim_zs, true);
       if (d.found) im.subpix = d.corners_px;
+      const BoardDetection full = BoardDetector(board, BoardDetectionOptions{}).detect(image);
+      if (full.found) im.ours = full.corners_px;
       std::vector<cv::Point2f> found;
       if (cv::findChessboardCornersSB(
               im.gray8, cv::Size(board.cols, board.rows), found,
@@ -189,7 +280,7 @@ int main(int argc, char** argv) {
     }
     std::vector<const Image*> common;
     for (const Image& im : images) {
-      if (im.subpix && im.sb) common.push_back(&im);
+      if (im.subpix && im.sb && im.ours) common.push_back(&im);
     }
     std::printf("%s: %zu views with ours and SB\n", set.prefix.c_str(), common.size());
 
@@ -230,6 +321,9 @@ int main(int argc, char** argv) {
                                }});
       }
     }
+    refinements.push_back(
+        {"ours (the detector)",
+         [](const Image& im, const BoardSpec&, const Corners&, Corners* out) { *out = *im.ours; }});
     refinements.push_back({"SB", [](const Image& im, const BoardSpec&, const Corners&,
                                     Corners* out) { *out = *im.sb; }});
     refinements.push_back({"saddle fit (quadratic, blur 1.5)",
@@ -261,12 +355,9 @@ int main(int argc, char** argv) {
     // Our grid in SB's order when it is SB's turned by 180 degrees (cols + rows even).
     for (const Image* im : common) {
       Corners& s = const_cast<Corners&>(*im->subpix);
-      double direct = 0, turned = 0;
-      for (size_t k = 0; k < s.size(); ++k) {
-        direct += (s[k] - (*im->sb)[k]).norm();
-        turned += (s[s.size() - 1 - k] - (*im->sb)[k]).norm();
-      }
-      if (turned < direct) std::reverse(s.begin(), s.end());
+      in_order_of(*im->sb, &s);
+      in_order_of(*im->sb, &const_cast<Corners&>(*im->ours));
+      if (!crops.empty()) write_crops(*im, board, crops);
       std::printf("  %s: subpix - SB per corner, largest:", im->name.c_str());
       std::vector<std::pair<double, int>> d;
       for (size_t k = 0; k < s.size(); ++k) d.push_back({(s[k] - (*im->sb)[k]).norm(), (int)k});
@@ -282,6 +373,7 @@ int main(int argc, char** argv) {
     for (const Image* im : common) names.push_back(im->name);
     std::vector<Corners> sb_corners;
     for (const Image* im : common) sb_corners.push_back(*im->sb);
+    std::map<std::string, Fit> fits;
     for (const auto& [label, refine] : refinements) {
       std::vector<Corners> corners;
       double roughness = 0, diff_sb = 0;
@@ -299,7 +391,9 @@ int main(int argc, char** argv) {
                   roughness / common.size(), diff_sb / n);
       for (double v : fit.view_rms) std::printf(" %.2f", v);
       std::printf("\n");
+      fits[label] = fit;
     }
+    print_residuals_by_corner(common, board, fits["ours (the detector)"], fits["SB"]);
   }
   return 0;
 }
