@@ -1,4 +1,5 @@
-# The ctest size of physical_calibration.yaml (24 views, three placements, a coarser grid).
+# The ctest size of physical_calibration.yaml (24 views, three placements, a coarser grid; its
+# header says why each stage samples as it does).
 # Issue 25: calibrate the real (non-central) mirror and camera. For a camera displaced off F' and
 # tilted, board corners projected through the exact reflection, calibrated with the unified
 # model and with the physical one; both scored against the exact reflection over the whole mirror
@@ -23,6 +24,40 @@ stages:
       rim_sigma_px: 0.1
       known_mirror: true
       poses: {distance_m: [0.3, 1.2], zs: [-0.25, 0.7], max_tilt_deg: 35}
+      grid: {radial: 10, azimuthal: 24, inner_radius_fraction: 0.1}
+      distances_m: [1.0, 10.0]
+      placements:
+        - {name: nominal, offset_mm: [0, 0, 0], tilt_deg: [0, 0]}
+        - {name: across_2mm_along_1mm_tilt_0p5deg, offset_mm: [2, 0, 1], tilt_deg: [0.5, 0]}
+        - {name: across_3mm, offset_mm: [3, 0, 0], tilt_deg: [0, 0]}
+  - name: corner_accuracy
+    type: physical_calibration
+    params:
+      mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.03}
+      camera: {width: 1024, height: 1024, rim_fill: 0.95}
+      board: {cols: 8, rows: 6, square: 0.04}
+      views: 24
+      noise_px: 0.02
+      rim_sigma_px: 0.02
+      known_mirror: true
+      poses: {distance_m: [0.15, 0.4], zs: [-0.25, 0.7], max_tilt_deg: 35}
+      grid: {radial: 10, azimuthal: 24, inner_radius_fraction: 0.1}
+      distances_m: [1.0, 10.0]
+      placements:
+        - {name: nominal, offset_mm: [0, 0, 0], tilt_deg: [0, 0]}
+        - {name: across_2mm_along_1mm_tilt_0p5deg, offset_mm: [2, 0, 1], tilt_deg: [0.5, 0]}
+        - {name: across_3mm, offset_mm: [3, 0, 0], tilt_deg: [0, 0]}
+  - name: mirror_free
+    type: physical_calibration
+    params:
+      mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.03}
+      camera: {width: 1024, height: 1024, rim_fill: 0.95}
+      board: {cols: 8, rows: 6, square: 0.04}
+      views: 24
+      noise_px: 0.02
+      rim_sigma_px: 0.02
+      known_mirror: false
+      poses: {distance_m: [0.15, 0.4], zs: [-0.25, 0.7], max_tilt_deg: 35}
       grid: {radial: 10, azimuthal: 24, inner_radius_fraction: 0.1}
       distances_m: [1.0, 10.0]
       placements:
@@ -57,3 +92,48 @@ checks:
   - metric: physical.across_3mm.physical.tilt_error_sigmas
     max: 3
     why: "the recovered tilt lies within 3 of its reported std devs of the truth"
+  - metric: corner_accuracy.nominal.physical.grid.rms_px
+    max: 0.05
+    why: "issue 25: the physical model's projection error at 1-10 m over the whole mirror at most 0.05 px"
+  - metric: corner_accuracy.nominal.physical.offset_error_mm
+    max: 0.1
+    why: "issue 25: the camera's position relative to the mirror within 0.1 mm"
+  - metric: corner_accuracy.nominal.physical.tilt_error_deg
+    max: 0.05
+    why: "issue 25: the camera's orientation relative to the mirror within 0.05 degree"
+  - metric: mirror_free.nominal.physical.grid.rms_px
+    max: 0.05
+    why: "the projection goal needs no drawing: it holds in rms with a and b estimated"
+  - metric: corner_accuracy.across_2mm_along_1mm_tilt_0p5deg.physical.grid.rms_px
+    max: 0.05
+    why: "issue 25: the physical model's projection error at 1-10 m over the whole mirror at most 0.05 px"
+  - metric: corner_accuracy.across_2mm_along_1mm_tilt_0p5deg.physical.offset_error_mm
+    max: 0.1
+    why: "issue 25: the camera's position relative to the mirror within 0.1 mm"
+  - metric: corner_accuracy.across_2mm_along_1mm_tilt_0p5deg.physical.tilt_error_deg
+    max: 0.05
+    why: "issue 25: the camera's orientation relative to the mirror within 0.05 degree"
+  - metric: mirror_free.across_2mm_along_1mm_tilt_0p5deg.physical.grid.rms_px
+    max: 0.05
+    why: "the projection goal needs no drawing: it holds in rms with a and b estimated"
+  - metric: corner_accuracy.across_3mm.physical.grid.rms_px
+    max: 0.05
+    why: "issue 25: the physical model's projection error at 1-10 m over the whole mirror at most 0.05 px"
+  - metric: corner_accuracy.across_3mm.physical.offset_error_mm
+    max: 0.1
+    why: "issue 25: the camera's position relative to the mirror within 0.1 mm"
+  - metric: corner_accuracy.across_3mm.physical.tilt_error_deg
+    max: 0.05
+    why: "issue 25: the camera's orientation relative to the mirror within 0.05 degree"
+  - metric: mirror_free.across_3mm.physical.grid.rms_px
+    max: 0.05
+    why: "the projection goal needs no drawing: it holds in rms with a and b estimated"
+  - metric: mirror_free.across_2mm_along_1mm_tilt_0p5deg.physical.a_error_sigmas
+    max: 3
+    why: "off F' the reported std of a is honest: the error lies within 3 of it"
+  - metric: mirror_free.across_3mm.physical.a_error_sigmas
+    max: 3
+    why: "off F' the reported std of a is honest: the error lies within 3 of it"
+  - metric: mirror_free.nominal.physical.a_std_pct
+    min: 10
+    why: "at F' the corners and the border circle do not tell the mirror's scale, and the std says so"

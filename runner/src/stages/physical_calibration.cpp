@@ -94,6 +94,22 @@ json physical_placement_metrics(const PhysicalCalibrationReport& physical,
           {"b_error_pct", 100.0 * std::abs(p[kB] / expected.params()[kB] - 1.0)}};
 }
 
+// Where a and b were estimated, their std (the inverse Fisher information scaled by the
+// residual variance, calibrate_physical) and their errors in units of it: what tells whether
+// the data determine the mirror's scale.
+void add_mirror_std(const PhysicalCalibrationReport& physical, const CatadioptricSensor& truth,
+                    json* metrics) {
+  using namespace physical;
+  const PhysicalCamera<double> expected = PhysicalCamera<double>::from_sensor(truth);
+  for (const auto& [index, name] : {std::pair{kA, "a"}, std::pair{kB, "b"}}) {
+    if (physical.fixed[index]) continue;
+    const double value = physical.camera.params()[index], std = physical.std_dev[index];
+    (*metrics)[std::string(name) + "_std_pct"] = 100.0 * std / value;
+    (*metrics)[std::string(name) + "_error_sigmas"] =
+        std::abs(value - expected.params()[index]) / std;
+  }
+}
+
 // The noise floor: the unified model, exact at F', calibrated from the same board poses and
 // noise with the camera at F', against the exact reflection at F'.
 double noise_floor_px(const Setup& setup, const std::vector<Rigid3d>& poses, std::uint64_t seed) {
@@ -134,10 +150,12 @@ json placement_metrics(const Setup& setup, const Placement& placement, std::uint
   const double floor = noise_floor_px(setup, poses, seed);
   unified_error["over_floor"] = unified_error["rms_px"].get<double>() / floor;
   physical_error["over_floor"] = physical_error["rms_px"].get<double>() / floor;
+  json physical_metrics = physical_placement_metrics(physical, truth, physical_error);
+  add_mirror_std(physical, truth, &physical_metrics);
   return {{"grid_points", grid.points.size()},
           {"noise_floor_px", floor},
           {"unified", {{"calibration_rms_px", unified.rms_px}, {"grid", unified_error}}},
-          {"physical", physical_placement_metrics(physical, truth, physical_error)},
+          {"physical", physical_metrics},
           {"delta_bic", physical.unified.bic - physical.physical.bic},
           {"supports_physical", physical.unified.bic - physical.physical.bic > 10.0},
           {"verdict", physical.verdict}};
@@ -146,9 +164,11 @@ json placement_metrics(const Setup& setup, const Placement& placement, std::uint
 json table_row(const Placement& placement, const json& m) {
   const json& u = m["unified"];
   const json& p = m["physical"];
+  const json held = "held";
   return json::array({placement.name, m["noise_floor_px"], u["grid"]["rms_px"], u["grid"]["max_px"],
                       p["grid"]["rms_px"], p["grid"]["max_px"], p["offset_error_mm"],
-                      p["tilt_error_deg"], m["delta_bic"]});
+                      p["tilt_error_deg"], p["a_error_pct"], p.value("a_std_pct", held),
+                      m["delta_bic"]});
 }
 
 }  // namespace
@@ -178,13 +198,13 @@ json run_physical_calibration_stage(const ConfigNode& params, StageContext& ctx)
       "each calibrated model (frames aligned on the board corners); floor: the unified model at F' "
       "calibrated from the same boards and noise. delta BIC > 10: the data "
       "support the physical model.";
-  json table = {
-      {"title", "Unified and physical calibration against the exact reflection"},
-      {"columns",
-       {"camera placement", "floor rms px", "unified rms px", "unified max px", "physical rms px",
-        "physical max px", "offset error mm", "tilt error deg", "delta BIC"}},
-      {"rows", rows},
-      {"note", note}};
+  json table = {{"title", "Unified and physical calibration against the exact reflection"},
+                {"columns",
+                 {"camera placement", "floor rms px", "unified rms px", "unified max px",
+                  "physical rms px", "physical max px", "offset error mm", "tilt error deg",
+                  "a error %", "a std %", "delta BIC"}},
+                {"rows", rows},
+                {"note", note}};
   return {{"metrics", metrics}, {"tables", json::array({table})}};
 }
 
