@@ -121,6 +121,54 @@ TEST(PhysicalCamera, IsTheUnifiedModelAtTheSecondFocus) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// Why the corners cannot give the mirror's a and b (scenarios/model/physical_calibration.yaml,
+// stage mirror_free): the whole sensor scaled by 5 % about F (a, b and the camera's offset from
+// F') sees a point X where the original sees X / 1.05. At F' the sensor is central, so every
+// point at 0.15-10 m keeps its pixel to 1e-9 px, and only the rim's image (the rim, of fixed
+// radius 0.03 m, seen directly) moves, by 15 px. 2 mm across the axis the pixels move by the
+// caustic's parallax, the only other information on the scale: 0.08 px at 0.15 m, 0.014 px at
+// 1 m, 0.0015 px at 10 m for the 5 % (0.002 px at 0.15 m for 0.1 %, a tenth of the corners'
+// noise, and partly taken up by the board's pose).
+TEST(PhysicalCamera, AtTheSecondFocusTheMirrorsScaleMovesOnlyTheRimsImage) {
+  const HyperbolicMirror mirror = test_mirror();
+  const CatadioptricSensor sensor(mirror, test_camera(mirror, -0.02, 0.004),
+                                  CatadioptricSensor::nominal_placement(mirror));
+  const auto largest_move = [](const Model& model, double distance) {
+    Model scaled = model;
+    for (int i : {kA, kB, kOffsetX, kOffsetY, kOffsetZ}) scaled.params()[i] *= 1.05;
+    const Model unbounded(model.params(), 10.0), scaled_unbounded(scaled.params(), 10.0);
+    double worst = 0.0;
+    for (int i = 1; i <= 9; ++i) {
+      for (int j = 0; j < 12; ++j) {
+        const double radius = 45.0 * i, phi = 2.0 * M_PI * j / 12.0;
+        const Eigen::Vector2d px(514.7 + radius * std::cos(phi), 509.8 + radius * std::sin(phi));
+        const std::optional<MirrorHit> hit = model.lift(px);
+        EXPECT_TRUE(hit) << px.transpose();
+        if (!hit) continue;
+        Eigen::Vector2d before, after;
+        const Eigen::Vector3d point = hit->point + distance * hit->reflected;
+        EXPECT_TRUE(unbounded.project(point, &before) && scaled_unbounded.project(point, &after));
+        worst = std::max(worst, (after - before).norm());
+      }
+    }
+    return worst;
+  };
+  const Model central = Model::from_sensor(sensor);
+  for (double distance : {0.15, 1.0, 10.0}) EXPECT_LT(largest_move(central, distance), 1e-9);
+  Model scaled = central;
+  scaled.params()[kA] *= 1.05;
+  scaled.params()[kB] *= 1.05;
+  Eigen::Vector2d centre, scaled_centre;
+  double radius = 0.0, scaled_radius = 0.0;
+  ASSERT_TRUE(central.rim_image(&centre, &radius) &&
+              scaled.rim_image(&scaled_centre, &scaled_radius));
+  EXPECT_GT(std::abs(scaled_radius - radius), 10.0);
+  Model across = central;
+  across.params()[kOffsetX] = 2e-3;
+  EXPECT_GT(largest_move(across, 0.15), 0.05);
+  EXPECT_LT(largest_move(across, 10.0), 0.01);
+}
+
 TEST(PhysicalCamera, RimImageIsTheSensorsBorderCircle) {
   const CatadioptricSensor sensor = displaced_sensor();
   const Model model = Model::from_sensor(sensor);
