@@ -36,8 +36,9 @@ SLOW+='|^walkthrough[.]|^calib_report[.]cli_reports$|^CliInputs[.]NoOutputOfAnyC
 SLOW+='|^CliWideAngle[.]'
 SLOW+='|^cli_slam_map[.]|^CliSlamMap[.]'
 SLOW+='|^install[.]runs_from_prefix$'
-# The physical model's noise-free calibration with a and b free (3.5 s in Release: the
-# solver creeps along the mirror-scale valley) and five refused command lines (4 s).
+# The physical model's noise-free calibration with a and b free (0.6-0.9 s of test in Release
+# plus the binary's 1 s start under load: 35 iterations, 20 of them creeping along the valley
+# where the principal point, the tilt and k1, k2 trade) and five refused command lines (4 s).
 SLOW+='|^PhysicalCalibration[.]NoiseFree|^PhysicalCalibration[.]WithoutTheRim|^CliPhysical[.]BadFlags'
 # A 1024 x 1024 stereo render and four stereo calibrations (about 14 s of CPU in Release).
 SLOW+='|^stereo[.]unseen_mirror_default$'
