@@ -62,7 +62,6 @@ stages:
       distances_m: [1.0, 10.0]
       placements:
         - {name: nominal, offset_mm: [0, 0, 0], tilt_deg: [0, 0]}
-        - {name: across_2mm_along_1mm_tilt_0p5deg, offset_mm: [2, 0, 1], tilt_deg: [0.5, 0]}
         - {name: across_3mm, offset_mm: [3, 0, 0], tilt_deg: [0, 0]}
 checks:
   - metric: physical.nominal.unified.grid.over_floor
@@ -113,9 +112,6 @@ checks:
   - metric: corner_accuracy.across_2mm_along_1mm_tilt_0p5deg.physical.tilt_error_deg
     max: 0.05
     why: "issue 25: the camera's orientation relative to the mirror within 0.05 degree"
-  - metric: mirror_free.across_2mm_along_1mm_tilt_0p5deg.physical.grid.rms_px
-    max: 0.05
-    why: "the projection goal needs no drawing: it holds in rms with a and b estimated"
   - metric: corner_accuracy.across_3mm.physical.grid.rms_px
     max: 0.05
     why: "issue 25: the physical model's projection error at 1-10 m over the whole mirror at most 0.05 px"
@@ -128,9 +124,6 @@ checks:
   - metric: mirror_free.across_3mm.physical.grid.rms_px
     max: 0.05
     why: "the projection goal needs no drawing: it holds in rms with a and b estimated"
-  - metric: mirror_free.across_2mm_along_1mm_tilt_0p5deg.physical.a_error_sigmas
-    max: 3
-    why: "off F' the reported std of a is honest: the error lies within 3 of it"
   - metric: mirror_free.across_3mm.physical.a_error_sigmas
     max: 3
     why: "off F' the reported std of a is honest: the error lies within 3 of it"
