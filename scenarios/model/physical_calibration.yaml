@@ -13,28 +13,30 @@
 #                     and 0.05 degree.
 #                     The boards are at 0.15-0.4 m. The score is an extrapolation: points at 1 and
 #                     10 m over the whole mirror, from corners that cover only part of it. Boards
-#                     at 0.3-1.2 m fill a small patch of the image each: 40 of them left the floor
-#                     (the unified model at F' on the same boards) at 0.051 px and the physical
-#                     model at 0.049-0.062 px rms. Boards at 0.15-0.4 m span the mirror's radius:
-#                     floor 0.010-0.029 px, the physical model within 5 % of it (at most 0.028 px
-#                     rms). Its largest error over the grid (0.03-0.06 px) is a tail of 1,440
-#                     points that moves with the draw of the 40 poses, so it is reported, not
-#                     checked.
+#                     at 0.3-1.2 m (the first stage's) fill a small patch of the image each: with
+#                     them this stage's floor (the unified model at F' on the same boards) was
+#                     0.039-0.040 px, the physical model 0.035-0.046 px rms and 0.10-0.14 px at
+#                     worst (0.062-0.072 px rms with a and b free). Boards at 0.15-0.4 m span the
+#                     mirror's radius: floor 0.010-0.029 px, the physical model 0.88-1.01 times
+#                     it (at most 0.028 px rms). Its largest error over the grid (0.02-0.06 px) is a
+#                     tail of 1,440 points that moves with the draw of the 40 poses, so it is
+#                     reported, not checked.
 #   mirror_free:      the same with a and b estimated too. The reported std of a is the inverse
 #                     Fisher information (scaled by the residual variance), and it says that the
 #                     corners and the border circle cannot give a, b to 0.1 %:
 #                     - at F' the sensor is central. Scaling a, b and the camera's distance
 #                       about F leaves every pixel of every point unchanged, at any distance and
-#                       for any board size. Only the border circle (the rim, of known radius, seen
+#                       for any board size (ctest PhysicalCamera.AtTheSecondFocusTheMirrorsScale
+#                       MovesOnlyTheRimsImage). Only the border circle (the rim, of known radius, seen
 #                       directly) ties the scale to the camera's height above the rim; that height
 #                       against F' is a move of the camera along the axis, which the image shows
 #                       almost only as a change of the mirror's profile. std(a) is 245 % at F',
 #                       82 % 1 mm along the axis, 11 % tilted by 1 degree;
 #                     - across the axis the caustic's parallax on the near boards adds
 #                       information: std(a) 0.5-2.5 % at 0.5-3 mm across;
-#                     - other samplings do no better: boards at 0.3-1.2 m (std(a) 1.4-8 %
-#                       displaced, 198 % at F'), 0.1-2 m, looking down or up (0.7-0.9 % at the
-#                       issue's placement);
+#                     - other samplings do no better: boards at 0.3-1.2 m (std(a) 1.6-6.2 %
+#                       displaced, 54 % at F'), at 0.1-2 m (2.5 % at the issue's placement), at
+#                       0.15-0.4 m looking down or up (0.7-0.9 % there);
 #                     - std scales as noise / sqrt(views), so 0.1 % at the issue's placement
 #                       (0.77 % here) needs about 60 times the information: 0.0026 px corners,
 #                       or 2,400 views.
