@@ -15,6 +15,7 @@ omni3d_library(omni3d_runner
     src/stages/unified_refit.cpp
     src/stages/physical_calibration.cpp
     src/stages/physical_setup.cpp
+    src/stages/physical_slam.cpp
     src/stages/physical_triangulation.cpp
     src/stages/stereo_scene.cpp
     src/stages/stereo_relative_pose.cpp

@@ -13,7 +13,7 @@
 
 #include "intrinsics_covariance.h"
 #include "omni3d/board/board_pose.h"
-#include "omni3d/calib/physical_cost.h"
+#include "omni3d/costs/physical_cost.h"
 #include "omni3d/io/error.h"
 
 namespace omni3d {

@@ -278,6 +278,27 @@ cv::Mat epipolar_candidates(const SensorFeatures& low, const SensorFeatures& hig
   return mask;
 }
 
+namespace {
+
+// Optimal angular triangulation of low feature i and high feature j; with their rays' own origins,
+// between cameras at those origins (aligned with their sensors), the point in the low frame.
+Triangulation triangulate_features(const SensorFeatures& low, int i, const SensorFeatures& high,
+                                   int j, const Rigid3d& high_from_low) {
+  if (low.origins.empty() && high.origins.empty()) {
+    return triangulate_optimal_angular(high_from_low, low.bearings[i], high.bearings[j]);
+  }
+  const Eigen::Vector3d o_low = ray_origin(low, i), o_high = ray_origin(high, j);
+  // x - o_high = R (y + o_low) + t - o_high for y = x_in_low - o_low
+  const Rigid3d ray_high_from_ray_low(
+      high_from_low.rotation, high_from_low.rotation * o_low + high_from_low.translation - o_high);
+  Triangulation t =
+      triangulate_optimal_angular(ray_high_from_ray_low, low.bearings[i], high.bearings[j]);
+  t.point_in_a += o_low;
+  return t;
+}
+
+}  // namespace
+
 StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high,
                            const Rigid3d& high_from_low, int norm_type,
                            const StereoMatchOptions& options) {
@@ -287,10 +308,11 @@ StereoMatches match_stereo(const SensorFeatures& low, const SensorFeatures& high
       epipolar_candidates(low, high, high_from_low, options.max_epipolar_angle_rad);
   for (const auto& [i, j] :
        mutual_ratio_matches(low.descriptors, high.descriptors, norm_type, options.ratio, mask)) {
-    const Triangulation t =
-        triangulate_optimal_angular(high_from_low, low.bearings[i], high.bearings[j]);
+    const Triangulation t = triangulate_features(low, i, high, j, high_from_low);
     if (!t.in_front() || t.point_in_a.norm() > options.max_depth_m) continue;
-    const Eigen::Vector3d high_centre_in_low = high_from_low.inverse().translation;
+    const Eigen::Vector3d high_centre_in_low = high.origins.empty()
+                                                   ? high_from_low.inverse().translation
+                                                   : high_from_low.inverse() * high.origins[j];
     const Eigen::Vector3d ray_high = t.point_in_a - high_centre_in_low;
     const double parallax =
         std::acos(std::clamp(t.point_in_a.normalized().dot(ray_high.normalized()), -1.0, 1.0));

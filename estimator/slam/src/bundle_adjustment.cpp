@@ -20,6 +20,12 @@ const UnifiedCamera<double>& camera_of(const StereoRig& rig, Sensor s) {
 Rigid3d sensor_from_low(const StereoRig& rig, Sensor s) {
   return s == Sensor::kLow ? Rigid3d() : rig.high_from_low;
 }
+const PhysicalCamera<double>& camera_of(const PhysicalRig& rig, Sensor s) {
+  return s == Sensor::kLow ? rig.low : rig.high;
+}
+Rigid3d sensor_from_low(const PhysicalRig& rig, Sensor s) {
+  return s == Sensor::kLow ? Rigid3d() : rig.high_from_low;
+}
 
 // Keyframes whose pose is optimised, and the first keyframe of each segment (held, unless an
 // odometry factor ties it to an earlier keyframe).
@@ -48,13 +54,15 @@ int single_keyframe(const Landmark& landmark) {
   return k;
 }
 
-double rms_px(const StereoRig& rig, const SlamMap& map, const std::vector<int>& landmarks) {
+double rms_px(const StereoRig& rig, const PhysicalRig* physical, const SlamMap& map,
+              const std::vector<int>& landmarks) {
   double sum2 = 0;
   int n = 0;
   for (int l : landmarks) {
     for (const Observation& o : map.landmarks[l].observations) {
       Eigen::Vector2d r;
-      if (!observation_residual(rig, map.keyframes[o.keyframe], map.landmarks[l], o, &r)) continue;
+      if (!observation_residual(rig, map.keyframes[o.keyframe], map.landmarks[l], o, &r, physical))
+        continue;
       sum2 += r.squaredNorm();
       ++n;
     }
@@ -62,15 +70,16 @@ double rms_px(const StereoRig& rig, const SlamMap& map, const std::vector<int>& 
   return n ? std::sqrt(sum2 / n) : 0.0;
 }
 
-int remove_outliers(const StereoRig& rig, const std::vector<int>& landmarks, double max_px,
-                    SlamMap* map) {
+int remove_outliers(const StereoRig& rig, const PhysicalRig* physical,
+                    const std::vector<int>& landmarks, double max_px, SlamMap* map) {
   int removed = 0;
   for (int l : landmarks) {
     Landmark& lm = map->landmarks[l];
     std::vector<Observation> kept;
     for (const Observation& o : lm.observations) {
       Eigen::Vector2d r;
-      if (observation_residual(rig, map->keyframes[o.keyframe], lm, o, &r) && r.norm() <= max_px) {
+      if (observation_residual(rig, map->keyframes[o.keyframe], lm, o, &r, physical) &&
+          r.norm() <= max_px) {
         kept.push_back(o);
       } else {
         ++removed;
@@ -84,7 +93,15 @@ int remove_outliers(const StereoRig& rig, const std::vector<int>& landmarks, dou
 }  // namespace
 
 bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const Landmark& landmark,
-                          const Observation& obs, Eigen::Vector2d* residual) {
+                          const Observation& obs, Eigen::Vector2d* residual,
+                          const PhysicalRig* physical) {
+  if (physical) {
+    const PhysicalRigProjectionError error(camera_of(*physical, obs.sensor),
+                                           sensor_from_low(*physical, obs.sensor), obs.pixel);
+    return error(keyframe.low_from_world.rotation.coeffs().data(),
+                 keyframe.low_from_world.translation.data(), landmark.point_in_world.data(),
+                 residual->data());
+  }
   const StereoRigProjectionError error(camera_of(rig, obs.sensor), sensor_from_low(rig, obs.sensor),
                                        obs.pixel);
   return error(keyframe.low_from_world.rotation.coeffs().data(),
@@ -92,8 +109,24 @@ bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const 
                residual->data());
 }
 
-bool StereoRigProjectionCost::Evaluate(double const* const* parameters, double* residuals,
-                                       double** jacobians) const {
+bool PhysicalProjection::project(const Eigen::Vector3d& point, Eigen::Vector2d* pixel,
+                                 Eigen::Matrix<double, 2, 3>* d_pixel_d_point) const {
+  if (!d_pixel_d_point) return camera.project(point, pixel);
+  using Jet3 = ceres::Jet<double, 3>;
+  Eigen::Matrix<Jet3, 3, 1> p;
+  for (int i = 0; i < 3; ++i) p[i] = Jet3(point[i], i);
+  Eigen::Matrix<Jet3, 2, 1> px;
+  if (!camera.cast<Jet3>().project(p, &px)) return false;
+  for (int r = 0; r < 2; ++r) {
+    (*pixel)[r] = px[r].a;
+    d_pixel_d_point->row(r) = px[r].v.transpose();
+  }
+  return true;
+}
+
+template <typename Camera>
+bool RigProjectionCost<Camera>::Evaluate(double const* const* parameters, double* residuals,
+                                         double** jacobians) const {
   const Eigen::Map<const Eigen::Quaterniond> q(parameters[0]);
   const Eigen::Map<const Eigen::Vector3d> t(parameters[1]), point(parameters[2]);
   const Eigen::Vector3d point_in_sensor =
@@ -126,6 +159,9 @@ bool StereoRigProjectionCost::Evaluate(double const* const* parameters, double* 
   }
   return true;
 }
+
+template class RigProjectionCost<UnifiedCamera<double>>;
+template class RigProjectionCost<PhysicalProjection>;
 
 std::string BundleAdjustmentReport::brief() const {
   std::ostringstream s;
@@ -171,12 +207,18 @@ struct RigProblem {
     o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     return o;
   }
-  void add(const StereoRig& rig, Sensor sensor, const Eigen::Vector2d& pixel,
-           PoseBlock* low_from_world, Eigen::Vector3d* point_in_world) {
-    problem.AddResidualBlock(
-        new StereoRigProjectionCost(camera_of(rig, sensor), sensor_from_low(rig, sensor), pixel),
-        &loss, low_from_world->rotation.coeffs().data(), low_from_world->translation.data(),
-        point_in_world->data());
+  // Through the physical models when `physical` is given.
+  void add(const StereoRig& rig, const PhysicalRig* physical, Sensor sensor,
+           const Eigen::Vector2d& pixel, PoseBlock* low_from_world,
+           Eigen::Vector3d* point_in_world) {
+    problem.AddResidualBlock(physical
+                                 ? static_cast<ceres::CostFunction*>(new PhysicalRigProjectionCost(
+                                       PhysicalProjection(camera_of(*physical, sensor)),
+                                       sensor_from_low(*physical, sensor), pixel))
+                                 : new StereoRigProjectionCost(camera_of(rig, sensor),
+                                                               sensor_from_low(rig, sensor), pixel),
+                             &loss, low_from_world->rotation.coeffs().data(),
+                             low_from_world->translation.data(), point_in_world->data());
   }
   ceres::EigenQuaternionManifold quaternion_manifold;
   ceres::HuberLoss loss;
@@ -196,7 +238,8 @@ void solve(const StereoRig& rig, const BundleAdjustmentOptions& options,
     Landmark& lm = map->landmarks[l];
     for (const Observation& o : lm.observations) {
       Keyframe& kf = map->keyframes[o.keyframe];
-      rig_problem.add(rig, o.sensor, o.pixel, &kf.low_from_world, &lm.point_in_world);
+      rig_problem.add(rig, options.physical.get(), o.sensor, o.pixel, &kf.low_from_world,
+                      &lm.point_in_world);
       ++report->observations;
       if (used_keyframes.insert(o.keyframe).second) {
         problem.SetManifold(kf.low_from_world.rotation.coeffs().data(), &quaternion_manifold);
@@ -254,7 +297,8 @@ bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
   for (const FrameObservation& o : observations) {
     if (!use.empty() && !use[o.landmark]) continue;
     points.push_back(map.landmarks[o.landmark].point_in_world);
-    rig_problem.add(rig, o.sensor, o.pixel, &frame.low_from_world, &points.back());
+    rig_problem.add(rig, options.physical.get(), o.sensor, o.pixel, &frame.low_from_world,
+                    &points.back());
     rig_problem.problem.SetParameterBlockConstant(points.back().data());
   }
   if (points.size() < 4) return false;
@@ -317,13 +361,14 @@ BundleAdjustmentReport bundle_adjust(const StereoRig& rig, const BundleAdjustmen
     world_from_before[k] = map->keyframes[k].world_from_low();
   }
   report.landmarks = static_cast<int>(landmarks.size());
-  report.initial_rms_px = rms_px(rig, *map, landmarks);
+  const PhysicalRig* physical = options.physical.get();
+  report.initial_rms_px = rms_px(rig, physical, *map, landmarks);
   solve(rig, options, variable, landmarks, map, &report);
   // Outliers cut after the robust solve; once any were cut, solve again without them (the
   // robust loss still leans a little on gross errors).
-  report.outliers_removed = remove_outliers(rig, landmarks, options.max_outlier_px, map);
+  report.outliers_removed = remove_outliers(rig, physical, landmarks, options.max_outlier_px, map);
   if (report.outliers_removed > 0) solve(rig, options, variable, landmarks, map, &report);
-  report.final_rms_px = rms_px(rig, *map, landmarks);
+  report.final_rms_px = rms_px(rig, physical, *map, landmarks);
   for (int l : rigid) {
     Landmark& lm = map->landmarks[l];
     const int k = lm.observations.front().keyframe;

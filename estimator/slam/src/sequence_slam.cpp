@@ -50,6 +50,7 @@ SequenceSlamResult run_frames_slam(const NextSlamFrame& next, int total, const S
   StereoSlam slam = options.fixed_map ? StereoSlam(rig, slam_options, *options.fixed_map)
                                       : StereoSlam(rig, slam_options);
   if (options.odometry) slam.set_odometry(*options.odometry);
+  if (options.physical) slam.set_physical(*options.physical);
   SequenceSlamResult result;
   // The first stage (one frame at a time, in order): the next frame read, and the front end made
   // on the first frame that has images.
@@ -81,6 +82,7 @@ SequenceSlamResult run_frames_slam(const NextSlamFrame& next, int total, const S
     if (!p.frame.unreadable.empty()) return;
     Stopwatch watch;
     p.features = front->features(p.frame.low, p.frame.high, nullptr, two_images_at_once);
+    if (options.physical) p.features = lift_physical(*options.physical, p.features);
     p.timing.features_s = watch.lap();
   };
   // The third (on this thread, frame after frame): tracking.

@@ -127,7 +127,40 @@ std::string StereoSlam::odometry_disagreement(int ref, double t,
   return "disagrees with the odometry (Mahalanobis distance " + std::to_string(distance) + ")";
 }
 
+SensorFeatures lift_physical(const PhysicalCamera<double>& camera, const SensorFeatures& features) {
+  if (!features.origins.empty()) return features;
+  SensorFeatures out;
+  for (int i = 0; i < features.size(); ++i) {
+    const cv::Point2f& pt = features.keypoints[i].pt;
+    const std::optional<MirrorHit> ray = camera.lift(Eigen::Vector2d(pt.x, pt.y));
+    if (!ray) continue;
+    out.keypoints.push_back(features.keypoints[i]);
+    out.descriptors.push_back(features.descriptors.row(i));
+    out.bearings.push_back(ray->reflected);
+    out.origins.push_back(ray->point);
+  }
+  return out;
+}
+
+FrameFeatures lift_physical(const PhysicalRig& rig, const FrameFeatures& features) {
+  return {lift_physical(rig.low, features.low), lift_physical(rig.high, features.high)};
+}
+
+void StereoSlam::set_physical(const PhysicalRig& rig) {
+  if (const std::string why = rig.low.invalid_reason() + rig.high.invalid_reason(); !why.empty()) {
+    throw std::invalid_argument("PhysicalRig: " + why);
+  }
+  rig_.high_from_low = rig.high_from_low;
+  options_.bundle.physical = std::make_shared<const PhysicalRig>(rig);
+  options_.absolute.noncentral = true;  // GP3P: the rays have their own origins
+}
+
 FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
+  if (!physical()) return track_lifted(frame, t, features);
+  return track_lifted(frame, t, lift_physical(*options_.bundle.physical, features));
+}
+
+FrameLog StereoSlam::track_lifted(int frame, double t, const FrameFeatures& features) {
   FrameLog log;
   log.frame = frame;
   log.t = t;
@@ -192,7 +225,7 @@ FrameLog StereoSlam::track(int frame, double t, const FrameFeatures& features) {
   }
   if (!located.success) {
     lost_ = true;
-    FrameLog lost = track(frame, t, features);  // re-initialises
+    FrameLog lost = track_lifted(frame, t, features);  // re-initialises
     lost.message += " [" + failures + "]";
     lost.temporal_seconds = log.temporal_seconds;
     lost.pose_seconds = log.pose_seconds;
@@ -253,7 +286,7 @@ StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
   for (const FeatureMatch& m : low) {
     const int l = data.landmark_of_low[m.previous];
     if (l < 0) continue;
-    rays.push_back({Eigen::Vector3d::Zero(), cur.low.bearings[m.current]});
+    rays.push_back({ray_origin(cur.low, m.current), cur.low.bearings[m.current]});
     points.push_back(map_.landmarks[l].point_in_world);
     candidates.push_back({m.current, l});
   }
@@ -265,7 +298,8 @@ StereoSlam::Located StereoSlam::locate(int ref, const FrameFeatures& cur,
       const int l = data.landmark_of_high[m.previous];
       if (l < 0) continue;
       rays.push_back(
-          {low_from_high.translation, low_from_high.rotation * cur.high.bearings[m.current]});
+          {low_from_high.translation + low_from_high.rotation * ray_origin(cur.high, m.current),
+           low_from_high.rotation * cur.high.bearings[m.current]});
       points.push_back(map_.landmarks[l].point_in_world);
       candidates.push_back({-1, l});  // high rays constrain the pose; associations are low ones
     }

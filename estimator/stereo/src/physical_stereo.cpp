@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "omni3d/board/board_pose.h"
-#include "omni3d/calib/physical_cost.h"
+#include "omni3d/costs/physical_cost.h"
 #include "omni3d/costs/solver_options.h"
 #include "omni3d/geometry/ray_triangulation.h"
 #include "omni3d/io/error.h"
@@ -20,11 +20,6 @@ namespace omni3d {
 namespace {
 
 using Model = PhysicalCamera<double>;
-
-// The rim bounds what is seen, not the geometry (as in the physical calibration): the refinements
-// project through the whole hyperboloid so that a step that moves a corner past the rim is not
-// rejected.
-Model unbounded(const Model& camera) { return Model(camera.params(), 1e3 * camera.rim_radius()); }
 
 // A rotation and a translation as Ceres blocks (Eigen quaternion storage x, y, z, w).
 struct PoseBlocks {
@@ -133,7 +128,7 @@ Rigid3d closed_form_board_pose(const Model& camera, const std::vector<Eigen::Vec
   }
   const opengv::absolute_pose::NoncentralAbsoluteAdapter adapter(bearings, cameras, points, offsets,
                                                                  rotations);
-  const Model whole = unbounded(camera);
+  const Model whole = without_rim(camera);
   std::vector<Rigid3d> candidates;
   for (const opengv::transformation_t& t : opengv::absolute_pose::upnp(adapter)) {
     if (!t.allFinite()) continue;
@@ -215,7 +210,7 @@ void rig_covariance(ceres::Problem* problem, PoseBlocks* rig, double rms_px, int
 void set_rms(const std::vector<StereoView>& views, PhysicalStereoReport* r) {
   double low = 0.0, high = 0.0;
   int n = 0;
-  const Model whole_low = unbounded(r->rig.low), whole_high = unbounded(r->rig.high);
+  const Model whole_low = without_rim(r->rig.low), whole_high = without_rim(r->rig.high);
   for (size_t i = 0; i < views.size(); ++i) {
     const double k = static_cast<double>(views[i].board_points.size());
     low += k * std::pow(board_reprojection_rms(whole_low, r->low_from_board[i],
@@ -243,7 +238,7 @@ Rigid3d estimate_board_pose_physical(const PhysicalCamera<double>& camera,
   PoseBlocks pose(closed_form_board_pose(camera, corners_px, board_points));
   ceres::Problem problem;
   pose.add_to(&problem);
-  const Model whole = unbounded(camera);
+  const Model whole = without_rim(camera);
   for (size_t k = 0; k < board_points.size(); ++k) {
     problem.AddResidualBlock(low_corner_cost(whole, board_points[k], corners_px[k]), nullptr,
                              pose.rotation.coeffs().data(), pose.translation.data());
@@ -279,7 +274,7 @@ PhysicalStereoReport calibrate_stereo_physical(const PhysicalCamera<double>& low
   std::vector<PoseBlocks> boards;
   boards.reserve(views.size());
   for (const Rigid3d& pose : report.low_from_board) boards.emplace_back(pose);
-  const Model whole_low = unbounded(low), whole_high = unbounded(high);
+  const Model whole_low = without_rim(low), whole_high = without_rim(high);
   int residuals = 0;
   for (size_t i = 0; i < views.size(); ++i) {
     boards[i].add_to(&problem);
@@ -322,11 +317,11 @@ PhysicalPoint triangulate_physical(const PhysicalRig& rig, const Eigen::Vector2d
   Eigen::Vector3d point = mid.point;
   ceres::Problem problem;
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HeldModelPointError, 2, 3>(
-                               new HeldModelPointError{unbounded(rig.low), Rigid3d(), px_low}),
+                               new HeldModelPointError{without_rim(rig.low), Rigid3d(), px_low}),
                            nullptr, point.data());
   problem.AddResidualBlock(
       new ceres::AutoDiffCostFunction<HeldModelPointError, 2, 3>(
-          new HeldModelPointError{unbounded(rig.high), rig.high_from_low, px_high}),
+          new HeldModelPointError{without_rim(rig.high), rig.high_from_low, px_high}),
       nullptr, point.data());
   ceres::Solver::Summary summary;
   ceres::Solve(physical_solver_options(50, ceres::DENSE_QR), &problem, &summary);

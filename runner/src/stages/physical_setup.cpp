@@ -124,4 +124,42 @@ CalibrationReport calibrate_unified(const PhysicalSetup& setup,
   return calibrate(views, setup.board, options);
 }
 
+MonoCalibrations calibrate_mono(const PhysicalSetup& setup, const CatadioptricSensor& truth,
+                                std::uint64_t seed, const std::string& stage) {
+  const std::vector<Rigid3d> poses =
+      draw_board_poses(truth, setup.board, setup.views, setup.sampling, seed, stage);
+  std::mt19937_64 rng(seed + 1);
+  const std::vector<CalibrationView> views = observe(truth, setup, poses, rng);
+  MonoCalibrations out{calibrate_unified(setup, views), {}};
+  out.physical =
+      calibrate_physical(out.unified, views, setup.board, physical_options(setup, truth, rng));
+  return out;
+}
+
+std::pair<std::vector<Eigen::Vector2d>, std::vector<Eigen::Vector2d>> observe_both(
+    const CatadioptricSensor& low, const CatadioptricSensor& high, const Rigid3d& low_from_rig,
+    const Rigid3d& high_from_rig, const PlacedBoard& board, double noise_px, std::mt19937_64& rng,
+    const std::string& stage) {
+  const auto in_low = observe_board(low, low_from_rig, board, noise_px, rng);
+  const auto in_high = observe_board(high, high_from_rig, board, noise_px, rng);
+  if (!in_low || !in_high) {
+    throw EstimationError(stage + ": board '" + board.name + "' is not fully seen by both sensors");
+  }
+  return {*in_low, *in_high};
+}
+
+std::vector<StereoView> observe_pairs(const CatadioptricSensor& low, const CatadioptricSensor& high,
+                                      const Rigid3d& low_from_rig, const Rigid3d& high_from_rig,
+                                      const std::vector<PlacedBoard>& pairs, double noise_px,
+                                      std::mt19937_64& rng, const std::string& stage) {
+  std::vector<StereoView> views;
+  for (const PlacedBoard& board : pairs) {
+    auto [in_low, in_high] =
+        observe_both(low, high, low_from_rig, high_from_rig, board, noise_px, rng, stage);
+    views.push_back(
+        {board.name, board.spec.points(), std::move(in_low), std::move(in_high), false});
+  }
+  return views;
+}
+
 }  // namespace omni3d::stages

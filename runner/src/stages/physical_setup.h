@@ -16,8 +16,10 @@
 //     placements:                   # offset of the camera centre from F' (sensor frame, mm)
 //       - {name: across_2mm, offset_mm: [2, 0, 0], tilt_deg: [0, 0]}   # tilt about camera x, y
 #include <Eigen/Core>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "board_views.h"
@@ -25,6 +27,8 @@
 #include "omni3d/calib/calibration.h"
 #include "omni3d/calib/physical_calibration.h"
 #include "omni3d/io/config.h"
+#include "omni3d/stereo/stereo_calibration.h"
+#include "stereo_scene.h"
 
 namespace omni3d::stages {
 
@@ -62,5 +66,26 @@ CalibrationReport calibrate_unified(const PhysicalSetup& setup,
 // with rim_sigma_px of noise.
 PhysicalCalibrationOptions physical_options(const PhysicalSetup& setup,
                                             const CatadioptricSensor& truth, std::mt19937_64& rng);
+
+// A sensor's unified and physical calibration from its own board views, drawn from `seed`
+// (`stage` names the draw and its errors).
+struct MonoCalibrations {
+  CalibrationReport unified;
+  PhysicalCalibrationReport physical;
+};
+MonoCalibrations calibrate_mono(const PhysicalSetup& setup, const CatadioptricSensor& truth,
+                                std::uint64_t seed, const std::string& stage);
+
+// A board's corners in both images of a rig (exact plus noise); EstimationError (naming `stage`)
+// when one sensor does not see every corner.
+std::pair<std::vector<Eigen::Vector2d>, std::vector<Eigen::Vector2d>> observe_both(
+    const CatadioptricSensor& low, const CatadioptricSensor& high, const Rigid3d& low_from_rig,
+    const Rigid3d& high_from_rig, const PlacedBoard& board, double noise_px, std::mt19937_64& rng,
+    const std::string& stage);
+// The pair boards as stereo views (the rig's relative pose), in the order given.
+std::vector<StereoView> observe_pairs(const CatadioptricSensor& low, const CatadioptricSensor& high,
+                                      const Rigid3d& low_from_rig, const Rigid3d& high_from_rig,
+                                      const std::vector<PlacedBoard>& pairs, double noise_px,
+                                      std::mt19937_64& rng, const std::string& stage);
 
 }  // namespace omni3d::stages

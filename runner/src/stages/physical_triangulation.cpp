@@ -47,47 +47,8 @@ struct Sensors {
   CatadioptricSensor low, high;
 };
 
-// Each sensor's unified and physical calibration from its own board views (seed apart).
-struct MonoCalibrations {
-  CalibrationReport unified;
-  PhysicalCalibrationReport physical;
-};
-
-MonoCalibrations calibrate_mono(const stages::PhysicalSetup& setup, const CatadioptricSensor& truth,
-                                std::uint64_t seed) {
-  const std::vector<Rigid3d> poses = stages::draw_board_poses(
-      truth, setup.board, setup.views, setup.sampling, seed, "physical_triangulation");
-  std::mt19937_64 rng(seed + 1);
-  const std::vector<CalibrationView> views = stages::observe(truth, setup, poses, rng);
-  MonoCalibrations out{stages::calibrate_unified(setup, views), {}};
-  out.physical = calibrate_physical(out.unified, views, setup.board,
-                                    stages::physical_options(setup, truth, rng));
-  return out;
-}
-
-// A board's corners in both images (exact plus noise); EstimationError when one sensor does not
-// see every corner.
-std::pair<std::vector<Eigen::Vector2d>, std::vector<Eigen::Vector2d>> observe_both(
-    const Sensors& sensors, const Rig& rig, const stages::PlacedBoard& board, double noise_px,
-    std::mt19937_64& rng) {
-  const auto low = stages::observe_board(sensors.low, rig.low_from_rig, board, noise_px, rng);
-  const auto high = stages::observe_board(sensors.high, rig.high_from_rig, board, noise_px, rng);
-  if (!low || !high) {
-    throw EstimationError("physical_triangulation: board '" + board.name +
-                          "' is not fully seen by both sensors");
-  }
-  return {*low, *high};
-}
-
-std::vector<StereoView> observe_pairs(const Sensors& sensors, const Rig& rig,
-                                      std::mt19937_64& rng) {
-  std::vector<StereoView> views;
-  for (const stages::PlacedBoard& board : rig.pairs) {
-    auto [low, high] = observe_both(sensors, rig, board, rig.pair_noise_px, rng);
-    views.push_back({board.name, board.spec.points(), std::move(low), std::move(high), false});
-  }
-  return views;
-}
+using stages::MonoCalibrations;
+constexpr const char* kStage = "physical_triangulation";
 
 // est_from_true of the low sensor: from the true pair boards onto the estimated ones.
 Rigid3d low_est_from_true(const Rig& rig, const std::vector<Rigid3d>& low_from_board) {
@@ -132,7 +93,9 @@ std::vector<GridCorner> observe_grids(const Sensors& sensors, const Rig& rig, st
   std::mt19937_64 rng(seed + 3);
   std::vector<GridCorner> corners;
   for (const stages::PlacedBoard& grid : rig.grids) {
-    const auto [low, high] = observe_both(sensors, rig, grid, rig.grid_noise_px, rng);
+    const auto [low, high] =
+        stages::observe_both(sensors.low, sensors.high, rig.low_from_rig, rig.high_from_rig, grid,
+                             rig.grid_noise_px, rng, kStage);
     const Rigid3d low_from_board = rig.low_from_rig * grid.rig_from_board;
     const std::vector<Eigen::Vector3d> points = grid.spec.points();
     for (size_t k = 0; k < points.size(); ++k) {
@@ -250,10 +213,12 @@ json placement_metrics(const stages::PhysicalSetup& setup, const Rig& rig,
                        Misses* misses) {
   const Sensors sensors{stages::placed_sensor(setup, placement),
                         stages::placed_sensor(setup, placement)};
-  const MonoCalibrations low = calibrate_mono(setup, sensors.low, seed);
-  const MonoCalibrations high = calibrate_mono(setup, sensors.high, seed + 100);
+  const MonoCalibrations low = stages::calibrate_mono(setup, sensors.low, seed, kStage);
+  const MonoCalibrations high = stages::calibrate_mono(setup, sensors.high, seed + 100, kStage);
   std::mt19937_64 rng(seed + 2);
-  const std::vector<StereoView> pairs = observe_pairs(sensors, rig, rng);
+  const std::vector<StereoView> pairs =
+      stages::observe_pairs(sensors.low, sensors.high, rig.low_from_rig, rig.high_from_rig,
+                            rig.pairs, rig.pair_noise_px, rng, kStage);
   const std::vector<GridCorner> corners = observe_grids(sensors, rig, seed);
   json unified = unified_metrics(corners, rig, low, high, pairs, &misses->unified);
   json physical = physical_metrics(corners, rig, low, high, pairs, &misses->physical);

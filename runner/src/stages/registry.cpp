@@ -12,6 +12,7 @@ const std::map<std::string, StageFunction>& stage_registry() {
       {"mirror_fidelity", run_mirror_fidelity_stage},
       {"physical_calibration", run_physical_calibration_stage},
       {"physical_triangulation", run_physical_triangulation_stage},
+      {"physical_slam", run_physical_slam_stage},
       {"design_tolerances", run_design_tolerances_stage},
       {"rail_displacement", run_rail_displacement_stage},
       {"rail_displacement_images", run_rail_displacement_images_stage},

@@ -19,31 +19,44 @@
 
 namespace omni3d {
 
-nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
-  const std::filesystem::path scene_file = ctx.resolve(params.at("scene").as_string());
-  const std::filesystem::path rig_file = ctx.resolve(params.at("rig").as_string());
-  const sim::Scene scene = sim::load_scene(scene_file);
-  const sim::RigSpec rig = sim::load_rig(rig_file);
-  sim::TrajectorySpec trajectory;
+namespace stages {
+
+RenderParams read_render_params(const ConfigNode& params, const StageContext& ctx) {
+  RenderParams r;
+  r.scene_file = ctx.resolve(params.at("scene").as_string());
+  r.scene = sim::load_scene(r.scene_file);
   if (auto file = params.find("trajectory")) {
-    trajectory = sim::load_trajectory(ctx.resolve(file->as_string()));
+    r.trajectory = sim::load_trajectory(ctx.resolve(file->as_string()));
     if (auto step = params.find("step_m")) {
-      trajectory.speed = step->as_double(1e-3, 100.0) * trajectory.frame_rate;
+      r.trajectory.speed = step->as_double(1e-3, 100.0) * r.trajectory.frame_rate;
     }
   } else {
-    trajectory.name = "static";
-    trajectory.poses = {Rigid3d()};
+    r.trajectory.name = "static";
+    r.trajectory.poses = {Rigid3d()};
   }
-  sim::RenderOptions options;
+  sim::RenderOptions& options = r.options;
   if (auto v = params.find("samples_per_axis")) options.samples_per_axis = v->as_int(1, 64);
   if (auto v = params.find("bits")) {
     options.bits = image_bits_names().parse(*v);
   }
-  if (auto noise = params.find("noise")) stages::read_sensor_effects(*noise, &options);
+  if (auto noise = params.find("noise")) read_sensor_effects(*noise, &options);
   if (auto v = params.find("exposure")) options.exposure = v->as_double(1e-6, 1e6);
   options.write_range = params.get_or("range", false);
   options.seed = ctx.seed;
   options.threads = ctx.threads;
+  return r;
+}
+
+}  // namespace stages
+
+nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
+  const std::filesystem::path rig_file = ctx.resolve(params.at("rig").as_string());
+  const stages::RenderParams r = stages::read_render_params(params, ctx);
+  const sim::RigSpec rig = sim::load_rig(rig_file);
+  const sim::Scene& scene = r.scene;
+  const sim::TrajectorySpec& trajectory = r.trajectory;
+  const sim::RenderOptions& options = r.options;
+  const std::filesystem::path& scene_file = r.scene_file;
   ctx.params_read();
   const sim::SequenceTruth truth =
       sim::render_sequence(scene, rig, trajectory, options, ctx.out_dir, nullptr,

@@ -11,6 +11,7 @@
 #include "omni3d/io/config.h"
 #include "omni3d/runner/stage.h"
 #include "omni3d/sim/render.h"
+#include "omni3d/sim/scene_io.h"
 
 namespace omni3d::stages {
 
@@ -27,5 +28,15 @@ sim::RenderCacheUse render_cache_use(const StageContext& ctx,
                                      const std::filesystem::path& scene_file,
                                      const sim::Scene& scene,
                                      const std::filesystem::path& rig_file);
+
+// The render stage's params but its rig (render.cpp): scene, trajectory and step_m,
+// samples_per_axis, bits, noise, exposure, range; the seed and the threads are ctx's.
+struct RenderParams {
+  std::filesystem::path scene_file;
+  sim::Scene scene;
+  sim::TrajectorySpec trajectory;
+  sim::RenderOptions options;
+};
+RenderParams read_render_params(const ConfigNode& params, const StageContext& ctx);
 
 }  // namespace omni3d::stages

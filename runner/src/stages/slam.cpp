@@ -41,11 +41,66 @@
 #include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
 #include "slam_figures.h"
+#include "slam_scoring.h"
 #include "stages.h"
 #include "stereo_scene.h"
 
 namespace omni3d {
+namespace stages {
+
+// Scoring only: a trajectory of the rig (TUM) as the trajectory of the low sensor.
+eval::Trajectory low_sensor_trajectory(const eval::Trajectory& rig, const Rigid3d& rig_from_low) {
+  eval::Trajectory out = rig;
+  for (eval::TimedPose& p : out) p.world_from_body = p.world_from_body * rig_from_low;
+  return out;
+}
+
+nlohmann::json score_trajectory(const eval::Trajectory& estimate, const eval::Trajectory& truth,
+                                const std::vector<double>& lengths) {
+  const eval::AssociatedPairs pairs = eval::associate(estimate, truth);
+  const eval::AbsoluteError ate =
+      eval::absolute_trajectory_error(pairs, eval::align(pairs, eval::AlignmentKind::kSE3));
+  const eval::Drift drift = eval::drift(pairs);
+  const eval::RelativeError rpe = eval::relative_pose_error(pairs, lengths);
+  nlohmann::json j = {{"poses", pairs.size()},
+                      {"ate_rmse_m", ate.rmse_m},
+                      {"ate_max_m", ate.max_m},
+                      {"ate_alignment", eval::to_string(ate.alignment.kind)},
+                      {"ate_rotation_rmse_deg", ate.rotation_rmse_deg},
+                      {"drift_final_pct", drift.final_pct},
+                      {"drift_mean_pct", drift.mean_pct},
+                      {"final_error_m", drift.final_error_m},
+                      {"path_length_m", drift.path_length_m},
+                      {"rpe_translation_pct", rpe.translation_pct},
+                      {"rpe_rotation_deg_per_m", rpe.rotation_deg_per_m}};
+  for (const eval::RelativeErrorAtLength& at : rpe.lengths) {
+    std::ostringstream key;
+    key << "rpe_" << at.length_m << "m";
+    j[key.str()] = {{"translation_pct", at.translation_pct},
+                    {"rotation_deg_per_m", at.rotation_deg_per_m},
+                    {"segments", at.segments}};
+  }
+  return j;
+}
+
+LowSensorTruth read_low_sensor_truth(const std::filesystem::path& folder) {
+  const nlohmann::json truth = stages::read_truth(folder);
+  Rigid3d rig_from_low;
+  for (const nlohmann::json& s : truth.at("sensors")) {
+    if (s.at("name") == "low")
+      rig_from_low = stages::pose_from_json(s.at("sensor_from_rig")).inverse();
+  }
+  return {low_sensor_trajectory(eval::read_tum_file(folder / "trajectory_truth.tum"), rig_from_low),
+          low_sensor_trajectory(eval::read_tum_file(folder / "odometry.tum"), rig_from_low)};
+}
+
+}  // namespace stages
+
 namespace {
+
+using stages::LowSensorTruth;
+using stages::read_low_sensor_truth;
+using stages::score_trajectory;
 
 StereoRig read_estimator_rig(const ConfigNode& params, const StageContext& ctx) {
   StereoRig rig;
@@ -84,71 +139,21 @@ SequenceSlamOptions read_options(const ConfigNode& params) {
   return o;
 }
 
-// Scoring only: a trajectory of the rig (TUM) as the trajectory of the low sensor.
-eval::Trajectory low_sensor_trajectory(const eval::Trajectory& rig, const Rigid3d& rig_from_low) {
-  eval::Trajectory out = rig;
-  for (eval::TimedPose& p : out) p.world_from_body = p.world_from_body * rig_from_low;
-  return out;
-}
-
-nlohmann::json score(const eval::Trajectory& estimate, const eval::Trajectory& truth,
-                     const std::vector<double>& lengths) {
-  const eval::AssociatedPairs pairs = eval::associate(estimate, truth);
-  const eval::AbsoluteError ate =
-      eval::absolute_trajectory_error(pairs, eval::align(pairs, eval::AlignmentKind::kSE3));
-  const eval::Drift drift = eval::drift(pairs);
-  const eval::RelativeError rpe = eval::relative_pose_error(pairs, lengths);
-  nlohmann::json j = {{"poses", pairs.size()},
-                      {"ate_rmse_m", ate.rmse_m},
-                      {"ate_max_m", ate.max_m},
-                      {"ate_alignment", eval::to_string(ate.alignment.kind)},
-                      {"ate_rotation_rmse_deg", ate.rotation_rmse_deg},
-                      {"drift_final_pct", drift.final_pct},
-                      {"drift_mean_pct", drift.mean_pct},
-                      {"final_error_m", drift.final_error_m},
-                      {"path_length_m", drift.path_length_m},
-                      {"rpe_translation_pct", rpe.translation_pct},
-                      {"rpe_rotation_deg_per_m", rpe.rotation_deg_per_m}};
-  for (const eval::RelativeErrorAtLength& at : rpe.lengths) {
-    std::ostringstream key;
-    key << "rpe_" << at.length_m << "m";
-    j[key.str()] = {{"translation_pct", at.translation_pct},
-                    {"rotation_deg_per_m", at.rotation_deg_per_m},
-                    {"segments", at.segments}};
-  }
-  return j;
-}
-
-// Scoring only: the truth of the low sensor in a render folder, and the wheel odometry the same
-// way.
-struct LowSensorTruth {
-  eval::Trajectory truth, odometry;
-};
-LowSensorTruth read_low_sensor_truth(const std::filesystem::path& folder) {
-  const nlohmann::json truth = stages::read_truth(folder);
-  Rigid3d rig_from_low;
-  for (const nlohmann::json& s : truth.at("sensors")) {
-    if (s.at("name") == "low")
-      rig_from_low = stages::pose_from_json(s.at("sensor_from_rig")).inverse();
-  }
-  return {low_sensor_trajectory(eval::read_tum_file(folder / "trajectory_truth.tum"), rig_from_low),
-          low_sensor_trajectory(eval::read_tum_file(folder / "odometry.tum"), rig_from_low)};
-}
-
 // The loop: the SLAM with loop closure against the same SLAM without it ("before", the trajectory
 // that no closure corrected), and the first closure's frames.
 nlohmann::json loop_metrics(const SequenceSlamResult& with, const SequenceSlamResult& without,
                             const eval::Trajectory& truth, const std::vector<double>& lengths) {
   nlohmann::json j = {{"closures", with.loops.size()},
-                      {"before", score(without.trajectory, truth, lengths)},
-                      {"after", score(with.trajectory, truth, lengths)}};
+                      {"before", score_trajectory(without.trajectory, truth, lengths)},
+                      {"after", score_trajectory(with.trajectory, truth, lengths)}};
   if (!with.loops.empty()) {
     const StereoSlam::LoopClosure& first = with.loops.front();
     j["first_frame"] = first.frame;
     j["first_matched_frame"] = first.matched_frame;
-    j["first_closure"] = {{"before", score(first.before, truth, lengths)},
-                          {"after_pose_graph", score(first.after_pose_graph, truth, lengths)},
-                          {"after", score(first.after, truth, lengths)}};
+    j["first_closure"] = {
+        {"before", score_trajectory(first.before, truth, lengths)},
+        {"after_pose_graph", score_trajectory(first.after_pose_graph, truth, lengths)},
+        {"after", score_trajectory(first.after, truth, lengths)}};
   }
   j["after_ate_rmse_pct_of_path"] =
       j["after"]["ate_rmse_m"].get<double>() / j["after"]["path_length_m"].get<double>() * 100.0;
@@ -221,8 +226,8 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   // The truth of the body that trajectory.tum holds, for `omni3d eval` (scoring's file only).
   write_file_atomic(ctx.out_dir / "trajectory_truth_low.tum", eval::tum_text(truth.truth));
   nlohmann::json metrics;
-  metrics["slam"] = score(result.trajectory, truth.truth, lengths);
-  metrics["odometry"] = score(truth.odometry, truth.truth, lengths);
+  metrics["slam"] = score_trajectory(result.trajectory, truth.truth, lengths);
+  metrics["odometry"] = score_trajectory(truth.odometry, truth.truth, lengths);
   metrics["slam_over_odometry_ate"] =
       metrics["slam"]["ate_rmse_m"].get<double>() /
       std::max(1e-12, metrics["odometry"]["ate_rmse_m"].get<double>());
@@ -272,7 +277,7 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
     const std::string name = to_string(other.slam.initialisation);
     SequenceSlamResult r2 = pipelines::run_sequence_slam(sequence, rig, other);
     pipelines::write_slam_outputs(ctx.out_dir / name, r2);
-    metrics["slam_" + name] = score(r2.trajectory, truth.truth, lengths);
+    metrics["slam_" + name] = score_trajectory(r2.trajectory, truth.truth, lengths);
     rows.push_back(table_row("SLAM (" + name + ")", metrics["slam_" + name]));
     plotted.emplace_back("SLAM (" + name + ")", std::move(r2.trajectory));
   }

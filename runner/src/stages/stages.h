@@ -13,6 +13,8 @@ nlohmann::json run_physical_calibration_stage(const ConfigNode& params,
                                               StageContext& ctx);  // physical_calibration.cpp
 nlohmann::json run_physical_triangulation_stage(const ConfigNode& params,
                                                 StageContext& ctx);  // physical_triangulation.cpp
+nlohmann::json run_physical_slam_stage(const ConfigNode& params,
+                                       StageContext& ctx);  // physical_slam.cpp
 nlohmann::json run_design_tolerances_stage(const ConfigNode& params,
                                            StageContext& ctx);  // design_tolerances.cpp
 nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx);  // render.cpp

@@ -45,8 +45,17 @@ struct SensorFeatures {
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;                    // one row per keypoint
   std::vector<Eigen::Vector3d> bearings;  // unit, in the sensor frame
+  // Each ray's own origin in the sensor frame (a non-central model's, on the mirror: the SLAM
+  // with the physical model, slam/stereo_slam.h), bearings[i] its direction; empty: every ray
+  // leaves the sensor frame's origin (the unified model, central).
+  std::vector<Eigen::Vector3d> origins;
   int size() const { return static_cast<int>(keypoints.size()); }
 };
+
+// The origin of feature i's ray (zero for a central model).
+inline Eigen::Vector3d ray_origin(const SensorFeatures& f, int i) {
+  return f.origins.empty() ? Eigen::Vector3d::Zero() : f.origins[i];
+}
 
 // Both images of one stereo frame.
 struct FrameFeatures {

@@ -3,7 +3,11 @@
 // geometry on the sphere: a pair is a candidate only when eq 16's angle between the high bearing
 // and the epipolar plane of the low one (E = [t]x R of the calibrated high_from_low) is small;
 // among candidates the nearest descriptor wins, with the ratio test and a mutual check. Each match
-// is triangulated (optimal angular triangulation) in the low sensor's frame.
+// is triangulated (optimal angular triangulation) in the low sensor's frame. Rays with their own
+// origins (SensorFeatures::origins, the physical model) are triangulated as two cameras at those
+// origins, aligned with their sensors; the epipolar gate still takes the directions as bearings
+// from the sensors' origins (off by the rays' distance from F over the point's distance: below
+// a milliradian for a camera a few millimetres off F' and points beyond a metre).
 //
 //   StereoMatches m = match_stereo(frame_low, frame_high, rig.high_from_low, norm, {});
 //   for (const StereoMatch& s : m) s.point_in_low ...

@@ -5,15 +5,21 @@
 // identity for the low sensor), H, D, K the unified model (eqs 2-4). Ceres' Levenberg-Marquardt
 // solves eq 21; rotations on ceres::EigenQuaternionManifold; a robust loss; the Schur complement
 // (Fig 11's structure) with DENSE_SCHUR for small problems and SPARSE_SCHUR for large ones.
+// With the physical (non-central) models (BundleAdjustmentOptions::physical, issue 25) H, D, K
+// are the physical model's projection instead: the reflection point solved on the real mirror
+// (physical_pixel_residual, costs/physical_cost.h, the calibration's own residual).
 //
 //   BundleAdjustmentReport r = bundle_adjust(rig, {.variable_keyframes = {5, 6, 7}}, &map);
 //   global: bundle_adjust(rig, global_window(map), &map);
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <ceres/autodiff_cost_function.h>
 
+#include "omni3d/costs/physical_cost.h"
 #include "omni3d/costs/reprojection_cost.h"
+#include "omni3d/model/physical_rig.h"
 #include "omni3d/model/stereo_rig.h"
 #include "omni3d/slam/slam_map.h"
 
@@ -60,15 +66,64 @@ struct StereoRigProjectionError {
   Eigen::Vector2d observed_px_;
 };
 
-// StereoRigProjectionError's residual with analytic Jacobians (UnifiedCamera::project's d pixel /
-// d point, chained through C and W; the rotation's as Eigen's formula q * p differentiates, for
-// the (x, y, z, w) that the quaternion manifold works on). The bundle adjustments evaluate it for
+// Eq 20 through the physical model (the same blocks and residuals as StereoRigProjectionError):
+// the model held, its derivatives by automatic differentiation of physical_pixel_residual (its
+// last Newton step carries the implicit function theorem's derivatives).
+struct PhysicalRigProjectionError {
+  PhysicalRigProjectionError(const PhysicalCamera<double>& camera, const Rigid3d& sensor_from_low,
+                             const Eigen::Vector2d& observed_px)
+      : camera_(without_rim(camera)),
+        sensor_from_low_(sensor_from_low),
+        observed_px_(observed_px) {}
+
+  template <typename T>
+  bool operator()(const T* rotation_xyzw, const T* translation, const T* point,
+                  T* residuals) const {
+    using Vec3 = Eigen::Matrix<T, 3, 1>;
+    const Eigen::Map<const Eigen::Quaternion<T>> low_from_world_q(rotation_xyzw);
+    const Vec3 point_in_low =
+        low_from_world_q * Eigen::Map<const Vec3>(point) + Eigen::Map<const Vec3>(translation);
+    const Rigid3<T> c = sensor_from_low_.cast<T>();
+    return physical_pixel_residual(camera_.cast<T>(),
+                                   Vec3(c.rotation * point_in_low + c.translation), observed_px_,
+                                   residuals);
+  }
+  // The automatically differentiated cost (tests compare PhysicalRigProjectionCost's Jacobians
+  // with it).
+  static ceres::CostFunction* CreateAutoDiff(const PhysicalCamera<double>& camera,
+                                             const Rigid3d& sensor_from_low,
+                                             const Eigen::Vector2d& observed_px) {
+    return new ceres::AutoDiffCostFunction<PhysicalRigProjectionError, 2, 4, 3, 3>(
+        new PhysicalRigProjectionError(camera, sensor_from_low, observed_px));
+  }
+
+ private:
+  PhysicalCamera<double> camera_;  // without its rim (physical_cost.h)
+  Rigid3d sensor_from_low_;
+  Eigen::Vector2d observed_px_;
+};
+
+// The physical model's projection with d pixel / d point (the model held): PhysicalCamera::project
+// on a ceres::Jet over the point alone, the projection that physical_pixel_residual evaluates.
+struct PhysicalProjection {
+  explicit PhysicalProjection(const PhysicalCamera<double>& camera) : camera(without_rim(camera)) {}
+  bool project(const Eigen::Vector3d& point, Eigen::Vector2d* pixel,
+               Eigen::Matrix<double, 2, 3>* d_pixel_d_point) const;
+  PhysicalCamera<double> camera;  // without its rim (physical_cost.h)
+};
+
+// StereoRigProjectionError's residual with analytic Jacobians (Camera::project's d pixel / d point,
+// chained through C and W; the rotation's as Eigen's formula q * p differentiates, for the
+// (x, y, z, w) that the quaternion manifold works on). The bundle adjustments evaluate it for
 // every observation at every iteration, where automatic differentiation over 10 parameters was
-// about a third of the tracking thread's CPU (slam_bench).
-class StereoRigProjectionCost : public ceres::SizedCostFunction<2, 4, 3, 3> {
+// about a third of the tracking thread's CPU (slam_bench). Camera: UnifiedCamera<double>
+// (StereoRigProjectionCost) or PhysicalProjection (PhysicalRigProjectionCost, whose reference is
+// PhysicalRigProjectionError).
+template <typename Camera>
+class RigProjectionCost : public ceres::SizedCostFunction<2, 4, 3, 3> {
  public:
-  StereoRigProjectionCost(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_low,
-                          const Eigen::Vector2d& observed_px)
+  RigProjectionCost(const Camera& camera, const Rigid3d& sensor_from_low,
+                    const Eigen::Vector2d& observed_px)
       : camera_(camera),
         sensor_from_low_(sensor_from_low),
         c_(sensor_from_low.rotation.toRotationMatrix()),
@@ -77,11 +132,13 @@ class StereoRigProjectionCost : public ceres::SizedCostFunction<2, 4, 3, 3> {
                 double** jacobians) const override;
 
  private:
-  UnifiedCamera<double> camera_;
+  Camera camera_;
   Rigid3d sensor_from_low_;
   Eigen::Matrix3d c_;  // sensor_from_low_'s rotation
   Eigen::Vector2d observed_px_;
 };
+using StereoRigProjectionCost = RigProjectionCost<UnifiedCamera<double>>;
+using PhysicalRigProjectionCost = RigProjectionCost<PhysicalProjection>;
 
 // A relative-motion factor (odometry, issue 23) between keyframes `from` and `to`: the measured
 // motion of the odometry's body (the pose of the body at `to` in the body at `from`), the low
@@ -160,6 +217,9 @@ struct BundleAdjustmentOptions {
   // residuals are scaled by the pixel noise, estimated as the observations' rms before the solve
   // (kept in [0.1, 1] px: 1 px is the robust loss's scale).
   std::vector<RelativeMotion> motions;
+  // The physical (non-central) models to project through instead of the rig's unified ones (its
+  // high_from_low then takes the rig's place too); null: the unified models.
+  std::shared_ptr<const PhysicalRig> physical;
 };
 
 struct BundleAdjustmentReport {
@@ -199,8 +259,10 @@ bool refine_frame_pose(const StereoRig& rig, const SlamMap& map,
 // Whether each landmark is seen by two keyframes or more (solved by the global BA).
 std::vector<char> seen_by_two_keyframes(const SlamMap& map);
 
-// Pixel residual of one observation (nullopt when the point does not project).
+// Pixel residual of one observation (false when the point does not project), through the
+// physical models when `physical` is given.
 bool observation_residual(const StereoRig& rig, const Keyframe& keyframe, const Landmark& landmark,
-                          const Observation& obs, Eigen::Vector2d* residual);
+                          const Observation& obs, Eigen::Vector2d* residual,
+                          const PhysicalRig* physical = nullptr);
 
 }  // namespace omni3d

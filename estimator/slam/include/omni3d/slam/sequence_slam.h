@@ -49,6 +49,10 @@ struct SequenceSlamOptions {
   // global BA then.
   std::shared_ptr<const FixedSlamMap> fixed_map;
   bool keep_keyframe_features = false;  // the result's keyframe_features (to save the map)
+  // The physical (non-central) models of both sensors (StereoSlam::set_physical): the features
+  // lifted through them on the front end's threads; the unified rig then gives the gates' pixel
+  // scale, the mirror discs and the features' unified bearings that the lift replaces.
+  std::shared_ptr<const PhysicalRig> physical;
 };
 
 struct FrameTiming {

@@ -10,6 +10,13 @@
 //   for (frame ...) { FrameLog log = slam.track(i, t, front_end.features(low_img, high_img)); }
 //   slam.finish();                                   // global BA
 //   eval::Trajectory tum = slam.trajectory();        // world_from_low, world = first low frame
+//
+// With the physical (non-central) models (set_physical, issue 25) every bearing is a ray with its
+// own origin on the mirror: the stereo matches are triangulated between the rays' origins, the
+// motion is OpenGV's GP3P on rays of both sensors and both origins, and the BA reprojects through
+// the physical models. The paper's essential-matrix initialisation still takes the rays'
+// directions as central bearings.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +25,7 @@
 #include "omni3d/features/stereo_matching.h"
 #include "omni3d/features/temporal_matching.h"
 #include "omni3d/io/enum_names.h"
+#include "omni3d/model/physical_rig.h"
 #include "omni3d/model/stereo_rig.h"
 #include "omni3d/slam/absolute_pose.h"
 #include "omni3d/slam/bundle_adjustment.h"
@@ -155,6 +163,12 @@ class StereoSlam {
   // from vision, gives a pose to the frames that vision cannot (skipped, lost: the new segment
   // starts there), and ties consecutive keyframes in the local and global BA.
   void set_odometry(Odometry odometry);
+  // The physical models of both sensors and their relative pose, before the first frame: each
+  // frame's features are lifted through them (lift_physical; those that do not lift are dropped),
+  // and the rig of the constructor then serves only for its unified models' gates (pixels to
+  // radians); its high_from_low is this rig's.
+  void set_physical(const PhysicalRig& rig);
+  bool physical() const { return options_.bundle.physical != nullptr; }
 
   // world_from_low of every frame that has a pose, world = the low sensor at the first one.
   eval::Trajectory trajectory() const;
@@ -243,7 +257,10 @@ class StereoSlam {
   // is no odometry), else why not.
   std::string odometry_disagreement(int ref, double t, const Rigid3d& world_from_low) const;
   Odometry odometry_;
-  std::vector<RelativeMotion> motions_;  // between consecutive keyframes
+  std::vector<RelativeMotion> motions_;
+  // track() on features already lifted (lift_physical) when physical().
+  FrameLog track_lifted(int frame, double t,
+                        const FrameFeatures& features);  // between consecutive keyframes
 
   StereoRig rig_;
   SlamOptions options_;
@@ -257,5 +274,12 @@ class StereoSlam {
   bool localise_ = false;
   int localise_ref_ = -1;  // localising: the keyframe the last frame was located against
 };
+
+// Each feature's pixel lifted through the physical model: bearings = its reflected ray's
+// direction, origins = the ray's point on the mirror (sensor frame); a feature whose pixel does not
+// see the mirror is dropped (keypoint, descriptor, bearing). Features that already have origins
+// are returned as they are.
+SensorFeatures lift_physical(const PhysicalCamera<double>& camera, const SensorFeatures& features);
+FrameFeatures lift_physical(const PhysicalRig& rig, const FrameFeatures& features);
 
 }  // namespace omni3d

@@ -23,15 +23,11 @@
 #include <vector>
 
 #include "omni3d/model/physical_camera.h"
+#include "omni3d/model/physical_rig.h"
 #include "omni3d/model/rigid3.h"
 #include "omni3d/stereo/stereo_calibration.h"
 
 namespace omni3d {
-
-struct PhysicalRig {
-  PhysicalCamera<double> low, high;
-  Rigid3d high_from_low;
-};
 
 // Throws EstimationError when fewer than 6 corners lift to rays or no pose is found.
 Rigid3d estimate_board_pose_physical(const PhysicalCamera<double>& camera,

@@ -1,7 +1,8 @@
 #pragma once
 // Ceres residuals of the physical (non-central) model (model/physical_camera.h): the observed
 // pixel minus the projection of a point, for the physical calibration (the model and a board
-// pose free) and for what uses a calibrated model (stereo/physical_stereo.h: the model held).
+// pose free) and for what uses a calibrated model (stereo/physical_stereo.h and the SLAM's
+// bundle adjustment, slam/bundle_adjustment.h: the model held).
 //
 //   PhysicalCornerError{point_in_board, observed_px, rim}(model, pose [qx qy qz qw tx ty tz], r)
 //   physical_pixel_residual(camera, point_in_sensor, observed_px, r)
@@ -11,6 +12,13 @@
 #include "omni3d/model/physical_camera.h"
 
 namespace omni3d {
+
+// The model without its rim: the refinements that hold a calibrated model project through the
+// whole hyperboloid, so that a step that moves a point past the rim is not rejected (the rim
+// bounds what is seen, not the geometry).
+inline PhysicalCamera<double> without_rim(const PhysicalCamera<double>& camera) {
+  return PhysicalCamera<double>(camera.params(), 1e3 * camera.rim_radius());
+}
 
 // residuals = P(point) - observed; false when the point does not project (Ceres rejects the step).
 template <typename T>
