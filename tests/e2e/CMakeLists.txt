@@ -25,7 +25,7 @@ omni3d_scenario_test(mirror_fidelity scenarios/model/mirror_fidelity.yaml)
 omni3d_scenario_test(physical_calibration_small scenarios/model/physical_calibration_small.yaml)
 # ... and Table 5's triangulation with both models (issue 25 part 3), three placements.
 omni3d_scenario_test(physical_triangulation_small scenarios/model/physical_triangulation_small.yaml)
-# ... and the SLAM's ATE with both models on a rendered drive (issue 25 part 3), two placements.
+# ... and the SLAM's ATE with both models on a rendered drive (issue 25 part 3), one placement.
 omni3d_scenario_test(physical_slam_small scenarios/model/physical_slam_small.yaml)
 # Tables 1-2 on 30 rendered 1024 x 1024 views: the calibration gate of issue 5.
 omni3d_scenario_test(table1_calibration scenarios/paper/table1_calibration.yaml TIMEOUT 1200)

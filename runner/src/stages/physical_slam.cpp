@@ -16,7 +16,7 @@
 //     pair_noise_px: 0.02           # on the pairs' corners (the rig's relative pose)
 //     pairs: [{cols, rows, square, centre, facing}, ...]   # rig frame (stereo_scene.h)
 //     render: {scene, trajectory, step_m, samples_per_axis, bits, noise}   # render.cpp
-//     max_features: 1500
+//     features: sift    max_features: 1500
 //     rpe_lengths: [1, 2]
 //     placements: [...]
 #include "omni3d/io/sequence.h"
@@ -57,6 +57,7 @@ Params read_params(const ConfigNode& params, const StageContext& ctx) {
   p.pairs = stages::read_boards(params.at("pairs"));
   if (p.pairs.size() < 2) throw params.at("pairs").error("needs at least two boards");
   p.render = stages::read_render_params(params.at("render"), ctx);
+  if (auto v = params.find("features")) p.slam.features.type = feature_type_names().parse(*v);
   if (auto v = params.find("max_features")) p.slam.features.max_features = v->as_int(8, 100000);
   if (auto v = params.find("rpe_lengths")) p.rpe_lengths = v->as_doubles();
   p.placements = stages::read_physical_placements(params.at("placements"));
@@ -155,8 +156,10 @@ json run_physical_slam_stage(const ConfigNode& params, StageContext& ctx) {
       std::to_string(p.setup.views) + " board views (corners exact + " +
       stages::label_number(p.setup.noise_px) + " px), the rig from " +
       std::to_string(p.pairs.size()) + " pairs (+ " + stages::label_number(p.pair_noise_px) +
-      " px). The sequence rendered with that placement; the SLAM (SIFT, absolute pose, local and "
-      "global BA, no odometry) with the unified rig, and with the physical one: the same "
+      " px). The sequence rendered with that placement; the SLAM (" +
+      to_string(p.slam.features.type) +
+      ", absolute pose, local and global BA, no odometry) with the unified rig, and with the "
+      "physical one: the same "
       "features, each lifted to a ray with its own origin on the mirror (stereo triangulation, "
       "GP3P, BA through the physical projection). ATE RMSE after SE3 alignment against the low "
       "sensor's true trajectory.";
