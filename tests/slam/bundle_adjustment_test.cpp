@@ -8,6 +8,7 @@
 #include <memory>
 #include <random>
 
+#include "cost_check.h"
 #include "synthetic_track.h"
 
 namespace omni3d {
@@ -202,22 +203,12 @@ TEST(BundleAdjustment, AnalyticCostIsTheAutomaticallyDifferentiatedOne) {
         StereoRigProjectionError::CreateAutoDiff(camera, c, observed));
     const StereoRigProjectionCost analytic(camera, c, observed);
     const double* params[3] = {q.data(), t.data(), point.data()};
-    double r_auto[2], r_ana[2], j_auto[3][12], j_ana[3][12];
-    double* jac_auto[3] = {j_auto[0], j_auto[1], j_auto[2]};
-    double* jac_ana[3] = {j_ana[0], j_ana[1], j_ana[2]};
-    const bool ok_auto = autodiff->Evaluate(params, r_auto, jac_auto);
-    ASSERT_EQ(analytic.Evaluate(params, r_ana, jac_ana), ok_auto) << trial;
-    if (!ok_auto) continue;
+    if (!testing::expect_same_cost(*autodiff, analytic, params, trial)) continue;
     ++compared;
-    for (int i = 0; i < 2; ++i) EXPECT_NEAR(r_ana[i], r_auto[i], 1e-9) << trial;
-    const int sizes[3] = {8, 6, 6};
-    for (int b = 0; b < 3; ++b) {
-      for (int i = 0; i < sizes[b]; ++i) {
-        EXPECT_NEAR(j_ana[b][i], j_auto[b][i], 1e-7 * (1.0 + std::abs(j_auto[b][i])))
-            << "trial " << trial << " block " << b << " entry " << i;
-      }
-    }
-    double r_only[2];
+    // Without Jacobians the same residual.
+    double r_ana[2], j_ana[3][12], r_only[2];
+    double* jac_ana[3] = {j_ana[0], j_ana[1], j_ana[2]};
+    ASSERT_TRUE(analytic.Evaluate(params, r_ana, jac_ana));
     EXPECT_TRUE(analytic.Evaluate(params, r_only, nullptr));
     EXPECT_EQ(r_only[0], r_ana[0]);
   }

@@ -9,32 +9,18 @@
 #include <memory>
 #include <random>
 
+#include "cost_check.h"
 #include "omni3d/slam/bundle_adjustment.h"
 #include "omni3d/slam/stereo_slam.h"
+#include "placed_sensor.h"
 #include "synthetic_track.h"
 
 namespace omni3d {
 namespace {
 
-HyperbolicMirror mirror() { return HyperbolicMirror{0.0281, 0.0234, 0.03}; }
-
-PinholeCamera camera() {
-  const HyperbolicMirror m = mirror();
-  PinholeCamera c;
-  c.width = c.height = 1024;
-  c.fx = c.fy = 0.95 * 512.0 * (m.d() - m.surface_z(m.rim_radius)) / m.rim_radius;
-  c.cx = c.cy = 511.5;
-  return c;
-}
-
-// The camera centre `offset_mm` from F', tilted by `tilt_deg` about the camera's x axis.
-CatadioptricSensor placed(const Eigen::Vector3d& offset_mm, double tilt_deg) {
-  const Rigid3d nominal = CatadioptricSensor::nominal_placement(mirror());
-  const Eigen::Quaterniond tilt(
-      Eigen::AngleAxisd(tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()));
-  return CatadioptricSensor(
-      mirror(), camera(), Rigid3d(nominal.rotation * tilt, nominal.translation + 1e-3 * offset_mm));
-}
+using testing::camera;
+using testing::mirror;
+using testing::placed;
 
 // Both models of one placement of both cameras, the high sensor as synthetic_rig's.
 struct Rigs {
@@ -189,21 +175,7 @@ TEST(PhysicalSlam, AnalyticJacobiansMatchAutomaticDifferentiation) {
         PhysicalRigProjectionError::CreateAutoDiff(camera, c, observed));
     const PhysicalRigProjectionCost analytic(PhysicalProjection(camera), c, observed);
     const double* params[3] = {q.data(), t.data(), point.data()};
-    double r_auto[2], r_ana[2], j_auto[3][12], j_ana[3][12];
-    double* jac_auto[3] = {j_auto[0], j_auto[1], j_auto[2]};
-    double* jac_ana[3] = {j_ana[0], j_ana[1], j_ana[2]};
-    const bool ok_auto = autodiff->Evaluate(params, r_auto, jac_auto);
-    ASSERT_EQ(analytic.Evaluate(params, r_ana, jac_ana), ok_auto) << trial;
-    if (!ok_auto) continue;
-    ++compared;
-    for (int i = 0; i < 2; ++i) EXPECT_NEAR(r_ana[i], r_auto[i], 1e-9) << trial;
-    const int sizes[3] = {8, 6, 6};
-    for (int b = 0; b < 3; ++b) {
-      for (int i = 0; i < sizes[b]; ++i) {
-        EXPECT_NEAR(j_ana[b][i], j_auto[b][i], 1e-7 * (1.0 + std::abs(j_auto[b][i])))
-            << "trial " << trial << " block " << b << " entry " << i;
-      }
-    }
+    compared += testing::expect_same_cost(*autodiff, analytic, params, trial);
   }
   EXPECT_GT(compared, 15);
 }

@@ -3,6 +3,7 @@
 // (CatadioptricSensor::project_exact), the board poses, the relative pose and triangulated points
 // recovered; the unified model of the same sensors cannot do as well.
 #include "omni3d/stereo/physical_stereo.h"
+#include "placed_sensor.h"
 
 #include <gtest/gtest.h>
 
@@ -18,25 +19,9 @@ namespace {
 
 using Model = PhysicalCamera<double>;
 
-HyperbolicMirror mirror() { return HyperbolicMirror{0.0281, 0.0234, 0.03}; }
-
-PinholeCamera camera() {
-  const HyperbolicMirror m = mirror();
-  PinholeCamera c;
-  c.width = c.height = 1024;
-  c.fx = c.fy = 0.95 * 512.0 * (m.d() - m.surface_z(m.rim_radius)) / m.rim_radius;
-  c.cx = c.cy = 511.5;
-  return c;
-}
-
-// The camera centre `offset_mm` from F', tilted by `tilt_deg` about the camera's x axis.
-CatadioptricSensor placed(const Eigen::Vector3d& offset_mm, double tilt_deg) {
-  const Rigid3d nominal = CatadioptricSensor::nominal_placement(mirror());
-  const Eigen::Quaterniond tilt(
-      Eigen::AngleAxisd(tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()));
-  return CatadioptricSensor(
-      mirror(), camera(), Rigid3d(nominal.rotation * tilt, nominal.translation + 1e-3 * offset_mm));
-}
+using testing::camera;
+using testing::mirror;
+using testing::placed;
 
 // The paper's stacked rig: the high sensor 10 cm above, both sensor frames z down (the rig's
 // sensors at heights 0 and 0.1 with rig_from_sensor = (180 degrees about x, (0, 0, h))).

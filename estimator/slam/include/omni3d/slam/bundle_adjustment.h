@@ -25,6 +25,19 @@
 
 namespace omni3d {
 
+// C o W of eq 20: a world point (block [2]) in the sensor's frame, through the keyframe's
+// low_from_world (blocks [0], [1]) and the sensor's fixed sensor_from_low.
+template <typename T>
+Eigen::Matrix<T, 3, 1> rig_point_in_sensor(const T* rotation_xyzw, const T* translation,
+                                           const T* point, const Rigid3d& sensor_from_low) {
+  using Vec3 = Eigen::Matrix<T, 3, 1>;
+  const Eigen::Map<const Eigen::Quaternion<T>> low_from_world_q(rotation_xyzw);
+  const Eigen::Map<const Vec3> low_from_world_t(translation);
+  const Vec3 point_in_low = low_from_world_q * Eigen::Map<const Vec3>(point) + low_from_world_t;
+  const Rigid3<T> c = sensor_from_low.cast<T>();  // C of eq 20
+  return c.rotation * point_in_low + c.translation;
+}
+
 // Eq 20 for one observation. Parameter blocks:
 //   [0] low_from_world rotation, Eigen quaternion storage (x, y, z, w)
 //   [1] low_from_world translation, metres
@@ -41,12 +54,8 @@ struct StereoRigProjectionError {
   template <typename T>
   bool operator()(const T* rotation_xyzw, const T* translation, const T* point,
                   T* residuals) const {
-    using Vec3 = Eigen::Matrix<T, 3, 1>;
-    const Eigen::Map<const Eigen::Quaternion<T>> low_from_world_q(rotation_xyzw);
-    const Eigen::Map<const Vec3> low_from_world_t(translation);
-    const Vec3 point_in_low = low_from_world_q * Eigen::Map<const Vec3>(point) + low_from_world_t;
-    const Rigid3<T> c = sensor_from_low_.cast<T>();  // C of eq 20
-    const Vec3 point_in_sensor = c.rotation * point_in_low + c.translation;
+    const Eigen::Matrix<T, 3, 1> point_in_sensor =
+        rig_point_in_sensor(rotation_xyzw, translation, point, sensor_from_low_);
     const Eigen::Matrix<T, 11, 1> intrinsics = intrinsics_.cast<T>();
     return unified_pixel_residual(intrinsics.data(), point_in_sensor, observed_px_, residuals);
   }
@@ -79,14 +88,9 @@ struct PhysicalRigProjectionError {
   template <typename T>
   bool operator()(const T* rotation_xyzw, const T* translation, const T* point,
                   T* residuals) const {
-    using Vec3 = Eigen::Matrix<T, 3, 1>;
-    const Eigen::Map<const Eigen::Quaternion<T>> low_from_world_q(rotation_xyzw);
-    const Vec3 point_in_low =
-        low_from_world_q * Eigen::Map<const Vec3>(point) + Eigen::Map<const Vec3>(translation);
-    const Rigid3<T> c = sensor_from_low_.cast<T>();
-    return physical_pixel_residual(camera_.cast<T>(),
-                                   Vec3(c.rotation * point_in_low + c.translation), observed_px_,
-                                   residuals);
+    return physical_pixel_residual(
+        camera_.cast<T>(), rig_point_in_sensor(rotation_xyzw, translation, point, sensor_from_low_),
+        observed_px_, residuals);
   }
   // The automatically differentiated cost (tests compare PhysicalRigProjectionCost's Jacobians
   // with it).
