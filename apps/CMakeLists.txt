@@ -22,7 +22,6 @@ set_target_properties(omni3d PROPERTIES UNITY_BUILD ${OMNI3D_UNITY})
 target_link_libraries(omni3d PRIVATE
   omni3d_runner
   omni3d_pipelines
-  omni3d_calib_report
   omni3d_reports
   omni3d_sim
   omni3d_geometry

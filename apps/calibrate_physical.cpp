@@ -9,6 +9,7 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/pipelines/calib_files.h"
 
 namespace omni3d::apps {
 namespace {
@@ -101,14 +102,14 @@ PhysicalCalibrationOptions physical_options(const PhysicalFlags& flags, int thre
 }
 
 void run_physical_calibration(const PhysicalFlags& flags, const CalibrationReport& unified,
-                              const CornersFile& corners, const BoardSpec& board,
+                              const pipelines::CornersFile& corners, const BoardSpec& board,
                               const std::string& out, int threads, bool verbose) {
   PhysicalCalibrationOptions options = physical_options(flags, threads);
   options.rim = rim_observation(flags, unified);
   const PhysicalCalibrationReport report =
       calibrate_physical(unified, corners.views, board, options);
-  write_file_atomic(out,
-                    physical_calibration_yaml(report, corners.image_width, corners.image_height));
+  write_file_atomic(
+      out, pipelines::physical_calibration_yaml(report, corners.image_width, corners.image_height));
   std::cout << (verbose ? report.full() : report.brief() + "\n");
   if (!report.covariance_ok) std::cerr << "warning: " << report.covariance_message << "\n";
   if (report.scale_held) {

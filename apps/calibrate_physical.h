@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/calib/physical_calibration.h"
+#include "omni3d/pipelines/calib_files.h"
 
 namespace omni3d::apps {
 
@@ -34,7 +34,7 @@ void check_physical_flags(const PhysicalFlags& flags, bool no_mirror, bool unifi
 PhysicalCalibrationOptions physical_options(const PhysicalFlags& flags, int threads);
 // The physical model from the unified calibration `unified` of `corners`, written to `out`.
 void run_physical_calibration(const PhysicalFlags& flags, const CalibrationReport& unified,
-                              const CornersFile& corners, const BoardSpec& board,
+                              const pipelines::CornersFile& corners, const BoardSpec& board,
                               const std::string& out, int threads, bool verbose);
 
 }  // namespace omni3d::apps

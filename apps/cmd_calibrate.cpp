@@ -3,7 +3,8 @@
 //                    [--opencv-out F] [--kalibr-out F] [--corners-out F] [--fix NAME...]
 //                    [--free k5] [--radial-terms auto|all]
 //   omni3d calibrate --corners FILE --board COLSxROWS --square METRES --out CALIB.yaml
-//   ... [--report DIR]   the calibration report (calib_report.h): residuals, coverage, std devs
+//   ... [--report DIR]   the calibration report (pipelines/calibration_reports.h): residuals,
+//                        coverage, std devs
 //   omni3d calibrate --sequence SEQ [--sensor low|high] ...   (a rendered or captured sequence)
 //   omni3d calibrate --live --device DEV [--views-out DIR] [--target-xi-std X --target-gamma-std G]
 //                    [--max-views N] [--size WxH --fps N --format F --frames N | --duration S] ...
@@ -27,20 +28,17 @@
 #include "capture_flags.h"
 #include "commands.h"
 #include "flag_checks.h"
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
-#include "omni3d/calib/detect_images.h"
-#include "omni3d/calib_report/calib_report.h"
 #include "omni3d/camera_files/files.h"
-#include "omni3d/capture/live_source.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
-#include "omni3d/io/image_io.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/calibrate.h"
 #include "omni3d/pipelines/calibrate_live.h"
+#include "omni3d/pipelines/calibration_reports.h"
+#include "omni3d/pipelines/detect_images.h"
 
 namespace omni3d::apps {
 namespace {
@@ -67,7 +65,7 @@ struct CalibrateArgs {
   PhysicalFlags physical;
 };
 
-CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
+pipelines::CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
   if (args.images.empty() + args.corners.empty() + args.sequence.empty() != 2) {
     throw FlagError("--images", "give one of --images, --sequence or --corners");
   }
@@ -81,13 +79,13 @@ CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
     if (images.empty()) throw InputError(args.sequence, 0, "--sensor", "no images of this sensor");
     ProgressLine progress("calibrate", static_cast<std::int64_t>(images.size()), "images searched",
                           !args.quiet);
-    CornersFile corners = detect_boards_in_images(images, board, detection, args.threads,
-                                                  [&progress] { progress.step(); });
+    pipelines::CornersFile corners = pipelines::detect_boards_in_images(
+        images, board, detection, args.threads, [&progress] { progress.step(); });
     progress.finish();
-    if (!args.corners_out.empty()) write_corners_file(args.corners_out, corners);
+    if (!args.corners_out.empty()) pipelines::write_corners_file(args.corners_out, corners);
     return corners;
   }
-  CornersFile corners = read_corners_file(args.corners);
+  pipelines::CornersFile corners = pipelines::read_corners_file(args.corners);
   if (corners.board && (corners.board->cols != board.cols || corners.board->rows != board.rows)) {
     throw InputError(args.corners, 0, "board",
                      "the file's board is " + std::to_string(corners.board->cols) + "x" +
@@ -131,30 +129,6 @@ void check_outputs(const CalibrateArgs& args) {
   check_outputs_against_inputs(outputs, inputs);
 }
 
-// --report DIR: the report of this calibration, from its outputs (the disc: the mirror's border
-// in the first image used, when it can be read).
-void write_report(const CalibrateArgs& args, const CalibrationReport& report,
-                  const CornersFile& corners, const BoardSpec& board) {
-  const std::string first = report.views.front().name;
-  const cv::Mat image = fs::is_regular_file(first) ? read_image(first) : cv::Mat();
-  const calib_report::Disc disc = calib_report::image_disc(
-      image, first, report.camera, corners.image_width, corners.image_height);
-  calib_report::write_calibration_report(args.report, [&](const fs::path& staging) {
-    const calib_report::SensorData data =
-        calib_report::sensor_data("calibration", report, corners.views, board, corners.image_width,
-                                  corners.image_height, disc);
-    nlohmann::json stage = calib_report::sensor_stage(data, staging / "calibration");
-    stage["params"] = {
-        {"board", args.board},
-        {"square_m", args.square_m},
-        {"images", static_cast<int>(corners.views.size() + corners.rejected.size())}};
-    return calib_report::report_metrics("Calibration report",
-                                        "omni3d calibrate: " + report.brief() + ".", args.out,
-                                        {{"calibration", stage}});
-  });
-  std::cout << "wrote " << args.report << "/report.html\n";
-}
-
 void run(const CalibrateArgs& args);
 
 // --model physical and its flags, before any work (the unified model's outputs are refused).
@@ -176,18 +150,6 @@ void check_live_flags(const CalibrateArgs& args) {
   }
 }
 
-// The camera (--live) or the sequence replayed at its recorded rate (--sequence --realtime).
-std::unique_ptr<FrameSource> open_live_source(CalibrateArgs& args) {
-  if (args.realtime) {
-    return std::make_unique<SequenceSource>(
-        read_sequence(args.sequence), 0,
-        std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop, &stop_on_signals()));
-  }
-  apply_stream_flags(args.stream, &args.live_options.capture);
-  const capture::CaptureOptions& c = args.live_options.capture;
-  return std::make_unique<capture::LiveCameraSource>(c.low_device, c.stream, c.stall_ms);
-}
-
 // The views are kept as they come and saved (in --views-out, else a temporary folder), then
 // calibrated as `--sequence` would calibrate them.
 void run_live(CalibrateArgs args) {
@@ -204,8 +166,10 @@ void run_live(CalibrateArgs args) {
            : fs::temp_directory_path() / ("omni3d_live_views_" + std::to_string(::getpid()));
   if (keep) check_output_folder(views, "--views-out");
   args.live_options.mirror_reflection = !args.no_mirror;
+  if (!args.realtime) apply_stream_flags(args.stream, &args.live_options.capture);
   {
-    const std::unique_ptr<FrameSource> source = open_live_source(args);
+    const std::unique_ptr<FrameSource> source = pipelines::open_live_calibration_source(
+        args.realtime ? args.sequence : "", args.live_options.capture, stop_on_signals());
     pipelines::collect_live_views(*source, args.sensor == "high" ? 1 : 0, args.live_options, board,
                                   views, stop_on_signals());
   }
@@ -254,7 +218,7 @@ void run(const CalibrateArgs& args) {
   // The physical model is compared with the unified one on the same views.
   if (args.physical.physical()) options.outlier_factor = 0.0;
 
-  const CornersFile corners = load_corners(args, board);
+  const pipelines::CornersFile corners = load_corners(args, board);
   if (corners.views.empty()) {
     throw EstimationError("no board found in any image" + list_rejected(corners.rejected));
   }
@@ -265,7 +229,7 @@ void run(const CalibrateArgs& args) {
     return run_physical_calibration(args.physical, report, corners, board, args.out,
                                     options.threads, args.verbose);
   }
-  write_calibration_yaml(args.out, report, corners.image_width, corners.image_height);
+  pipelines::write_calibration_yaml(args.out, report, corners.image_width, corners.image_height);
   const CameraFile file{report.camera, corners.image_width, corners.image_height};
   if (!args.opencv_out.empty()) write_omnidir_file(args.opencv_out, file);
   if (!args.kalibr_out.empty()) write_kalibr_file(args.kalibr_out, file);
@@ -274,7 +238,11 @@ void run(const CalibrateArgs& args) {
   for (const RejectedView& r : report.rejected)
     std::cout << "rejected " << r.name << ": " << r.reason << "\n";
   std::cout << "wrote " << args.out << "\n";
-  if (!args.report.empty()) write_report(args, report, corners, board);
+  if (!args.report.empty()) {
+    pipelines::write_calibrate_report(args.report, report, corners, board,
+                                      {args.board, args.square_m, args.out});
+    std::cout << "wrote " << args.report << "/report.html\n";
+  }
 }
 
 void add_live_flags(CLI::App* cmd, CalibrateArgs& args) {

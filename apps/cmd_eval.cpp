@@ -20,10 +20,10 @@
 #include "commands.h"
 #include "eval_report.h"
 #include "flag_checks.h"
-#include "omni3d/eval/trajectory_files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/pipelines/trajectory_files.h"
 #include "omni3d/reports/figures.h"
 #include "omni3d/reports/report.h"
 
@@ -84,10 +84,10 @@ void run(const EvalArgs& args) {
   check_input_outside(args.truth, args.out, "reference");
   check_input_outside(args.estimate, args.out, "estimate");
   const eval::EvaluationOptions options = options_of(args);
-  const eval::Trajectory truth = eval::read_trajectory_file(
-      args.truth, eval::trajectory_format_from_string(args.truth_format));
-  const eval::Trajectory estimate = eval::read_trajectory_file(
-      args.estimate, eval::trajectory_format_from_string(args.est_format));
+  const eval::Trajectory truth = pipelines::read_trajectory_file(
+      args.truth, pipelines::trajectory_format_from_string(args.truth_format));
+  const eval::Trajectory estimate = pipelines::read_trajectory_file(
+      args.estimate, pipelines::trajectory_format_from_string(args.est_format));
   const eval::Evaluation e = eval::evaluate(truth, estimate, options);
 
   StagingDir out(args.out);  // the folder appears, or is replaced, only when complete
@@ -129,7 +129,7 @@ void add_eval_command(CLI::App& app) {
   for (auto [flag, value] : {std::pair{"--truth-format", &args->truth_format},
                              std::pair{"--est-format", &args->est_format}}) {
     cmd->add_option(flag, *value, "auto (default: from the file), tum, euroc or kitti")
-        ->check(CLI::IsMember(eval::trajectory_format_names().names()));
+        ->check(CLI::IsMember(pipelines::trajectory_format_names().names()));
   }
   cmd->add_flag("--plot", args->plot, "draw the figures (DIR/eval/*.png, in report.html)");
   cmd->callback([args] { run(*args); });

@@ -6,7 +6,8 @@
 //       [--min-pairs 2] [--no-mirror]
 //   omni3d stereo-calibrate --sequence SEQ ...   (the pairs of a rendered or captured sequence)
 //   omni3d stereo-calibrate --sequence SEQ --realtime ...   (replayed at its recorded rate)
-//   ... [--report DIR]   the calibration report (calib_report.h): per sensor and for the rig
+//   ... [--report DIR]   the calibration report (pipelines/calibration_reports.h): per sensor and
+//                        for the rig
 //
 // --realtime: the pairs come at their recorded times (io/frame_source.h's RealtimePacer) and each
 // is detected as it comes; a pair that comes while the detector is still busy with an earlier
@@ -48,7 +49,6 @@
 #include "omni3d/board/board.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calibration.h"
-#include "omni3d/calib_report/calib_report.h"
 #include "omni3d/camera_files/calibration_file.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/config.h"
@@ -57,6 +57,7 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/calibration_reports.h"
 #include "omni3d/pipelines/stereo_calibrate.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
@@ -88,59 +89,6 @@ void check_against_inputs(const StereoCalibrateArgs& args) {
   FlagPaths outputs = {{"--out", args.out}};
   if (!args.report.empty()) outputs.emplace_back("--report", args.report);
   check_outputs_against_inputs(outputs, inputs);
-}
-
-// The report's part of one sensor: its residuals under the rig; its parameters' std devs and
-// correlations from its own calibration when it was calibrated here and not refined jointly.
-calib_report::SensorData report_sensor(const calib_report::RigData& rig, bool high,
-                                       const cv::Mat& first_image,
-                                       const std::optional<CalibrationReport>& own,
-                                       const std::string& calib_file) {
-  const UnifiedCamera<double>& camera = high ? rig.report.rig.high : rig.report.rig.low;
-  const std::string first = high ? rig.high_images.front() : rig.low_images.front();
-  calib_report::SensorData data = calib_report::rig_sensor_data(
-      rig, high, calib_report::image_disc(first_image, first, camera, rig.width, rig.height));
-  const bool refined = !std::all_of(data.held.begin(), data.held.end(), [](bool h) { return h; });
-  if (own && !refined) {
-    data.held = own->fixed;
-    data.std_dev = own->std_dev;
-    data.correlation = own->correlation;
-    data.notes = own->correlation_warnings;
-    data.notes.push_back("intrinsics from this sensor's own calibration: " + own->brief());
-  } else if (!refined) {
-    data.notes.push_back("intrinsics from " + calib_file + ", held");
-  } else {
-    data.notes.push_back("intrinsics refined jointly with the relative pose");
-  }
-  return data;
-}
-
-// --report DIR: the rig (pose, baseline, pairs, epipolar curves) and each sensor.
-void write_report(const StereoCalibrateArgs& args, const BoardPairs& pairs,
-                  const StereoCalibrationReport& report,
-                  const std::optional<CalibrationReport>& low_own,
-                  const std::optional<CalibrationReport>& high_own) {
-  calib_report::RigData rig{
-      report, pairs.views, {}, {}, pairs.skipped, pairs.first_low.cols, pairs.first_low.rows};
-  for (size_t i = 0; i < pairs.low.size() && i < args.low.size(); ++i) {
-    if (!pairs.low[i] || !pairs.high[i]) continue;
-    rig.low_images.push_back(args.low[i]);
-    rig.high_images.push_back(args.high[i]);
-  }
-  calib_report::write_calibration_report(args.report, [&](const std::filesystem::path& staging) {
-    std::vector<std::pair<std::string, nlohmann::json>> stages;
-    stages.emplace_back("rig", calib_report::rig_stage(rig, staging / "rig"));
-    for (const bool high : {false, true}) {
-      const calib_report::SensorData data =
-          report_sensor(rig, high, high ? pairs.first_high : pairs.first_low,
-                        high ? high_own : low_own, high ? args.calib_high : args.calib_low);
-      stages.emplace_back(data.name, calib_report::sensor_stage(data, staging / data.name));
-    }
-    return calib_report::report_metrics("Stereo calibration report",
-                                        "omni3d stereo-calibrate: " + report.brief() + ".",
-                                        args.out, stages);
-  });
-  std::cout << "wrote " << args.report << "/report.html\n";
 }
 
 // The pipeline's options from the flags.
@@ -219,7 +167,10 @@ void run(StereoCalibrateArgs args) {
   std::cout << report.brief() << " (" << pairs.views.size() << " of " << args.low.size()
             << " pairs)\nwrote " << args.out << "\n";
   if (!args.report.empty()) {
-    write_report(args, pairs, report, calibrated.low_own, calibrated.high_own);
+    pipelines::write_stereo_calibrate_report(
+        args.report, pairs, calibrated,
+        {args.low, args.high, args.calib_low, args.calib_high, args.out});
+    std::cout << "wrote " << args.report << "/report.html\n";
   }
 }
 

@@ -1,7 +1,6 @@
 add_subdirectory(model)
 add_subdirectory(image)
 add_subdirectory(costs)
-add_subdirectory(camera_files)
 add_subdirectory(board)
 add_subdirectory(calib)
 add_subdirectory(geometry)

@@ -9,6 +9,7 @@
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/calib/view_coverage.h"
+#include "omni3d/capture/live_source.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/sequence.h"
@@ -125,6 +126,18 @@ void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOp
   }
   save_views(kept, views_out, options.capture.png_compression);
   std::fprintf(stderr, "calibrate: %zu views saved in %s\n", kept.size(), views_out.c_str());
+}
+
+std::unique_ptr<FrameSource> open_live_calibration_source(const std::string& realtime_sequence,
+                                                          const capture::CaptureOptions& capture,
+                                                          const std::atomic<bool>& stop) {
+  if (!realtime_sequence.empty()) {
+    return std::make_unique<SequenceSource>(
+        read_sequence(realtime_sequence), 0,
+        std::make_unique<RealtimePacer>(steady_clock(), LateFrames::kDrop, &stop));
+  }
+  return std::make_unique<capture::LiveCameraSource>(capture.low_device, capture.stream,
+                                                     capture.stall_ms);
 }
 
 }  // namespace omni3d::pipelines

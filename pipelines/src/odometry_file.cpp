@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "omni3d/eval/tum.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/tum.h"
 
 namespace omni3d::pipelines {
 namespace {
@@ -33,7 +33,7 @@ std::vector<double> header_numbers(const std::string& rest, std::size_t count,
 
 Odometry read_odometry(const std::filesystem::path& file, const OdometryNoise& defaults) {
   const std::string text = read_text_file(file);
-  Odometry odometry{eval::parse_tum(text, file.string()), Rigid3d(), defaults};
+  Odometry odometry{parse_tum(text, file.string()), Rigid3d(), defaults};
   OdometryNoise& n = odometry.noise;
   const std::pair<const char*, double*> sigmas[] = {
       {"distance_sigma_per_m", &n.distance_sigma_per_m},

@@ -4,10 +4,10 @@
 #include <sstream>
 #include <utility>
 
-#include "omni3d/eval/tum.h"
 #include "omni3d/features/stereo_front_end.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/pipelines/tum.h"
 
 namespace omni3d::pipelines {
 
@@ -112,7 +112,7 @@ nlohmann::json timing_json(const SequenceSlamResult& result) {
 
 void write_slam_outputs(const std::filesystem::path& dir, const SequenceSlamResult& result) {
   std::filesystem::create_directories(dir);
-  write_file_atomic(dir / "trajectory.tum", eval::tum_text(result.trajectory));
+  write_file_atomic(dir / "trajectory.tum", tum_text(result.trajectory));
   write_file_atomic(dir / "map.ply", map_ply(result.map));
   write_file_atomic(dir / "frames.csv", frames_csv(result));
   write_json_atomic(dir / "timing.json", timing_json(result));

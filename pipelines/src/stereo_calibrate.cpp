@@ -159,6 +159,7 @@ StereoCalibrationRun calibrate_stereo_pairs(const BoardPairs& pairs,
                                             single_sensor_views(pairs, low, high, board)),
                            low_own, high_own};
   const StereoCalibrationReport& report = run.report;
+  if (!options_in.refuse_implausible) return run;
   for (const std::string& why :
        {implausible_stereo_calibration(report), swapped_sensors_reason(report.rig)}) {
     if (!why.empty()) throw EstimationError(why + "; no " + options_in.out + " written");

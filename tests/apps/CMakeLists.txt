@@ -45,7 +45,7 @@ omni3d_cli_test(cli_inputs_tests cli_inputs_test.cpp)
 # omni3d eval (issue 24) on trajectories written by the test.
 omni3d_cli_test(cli_eval_tests cli_eval_test.cpp NO_INPUTS nlohmann_json::nlohmann_json)
 # Issue 25: calibrate --model physical on corners projected through the exact reflection.
-omni3d_cli_test(cli_physical_tests cli_physical_test.cpp NO_INPUTS omni3d_calib omni3d_board omni3d_io)
+omni3d_cli_test(cli_physical_tests cli_physical_test.cpp NO_INPUTS omni3d_calib omni3d_board omni3d_pipelines omni3d_io)
 # Progress lines on a terminal and their absence elsewhere (issue 24).
 omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)
 # Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
@@ -59,5 +59,5 @@ add_test(NAME cli_slam_map.inputs
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_slam_map_inputs.sh $<TARGET_FILE:omni3d>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_out/cli_slam_map)
 set_tests_properties(cli_slam_map.inputs PROPERTIES FIXTURES_SETUP cli_slam_map_inputs TIMEOUT 300)
-omni3d_cli_test(cli_slam_map_tests cli_slam_map_test.cpp FIXTURE cli_slam_map_inputs omni3d_eval
+omni3d_cli_test(cli_slam_map_tests cli_slam_map_test.cpp FIXTURE cli_slam_map_inputs omni3d_eval omni3d_pipelines
                 nlohmann_json::nlohmann_json)

@@ -10,9 +10,9 @@
 
 #include "cli.h"
 #include "omni3d/board/pose_sampling.h"
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/io/config.h"
 #include "omni3d/model/physical_camera.h"
+#include "omni3d/pipelines/calib_files.h"
 
 namespace omni3d {
 namespace {
@@ -35,8 +35,8 @@ CatadioptricSensor displaced_sensor() {
               nominal.translation + Eigen::Vector3d(1.5e-3, 0.0, 1e-3)));
 }
 
-CornersFile exact_corners(const CatadioptricSensor& sensor, int count) {
-  CornersFile file;
+pipelines::CornersFile exact_corners(const CatadioptricSensor& sensor, int count) {
+  pipelines::CornersFile file;
   file.image_width = file.image_height = 1024;
   file.board = kBoard;
   std::mt19937 rng(11);
@@ -63,7 +63,7 @@ class CliPhysical : public ::testing::Test {
   void SetUp() override {
     dir_ = test_support::fresh_test_folder("cli_physical");
     const CatadioptricSensor sensor = displaced_sensor();
-    write_corners_file(dir_ / "c.yaml", exact_corners(sensor, 14));
+    pipelines::write_corners_file(dir_ / "c.yaml", exact_corners(sensor, 14));
     Eigen::Vector2d centre;
     double radius = 0.0;
     ASSERT_TRUE(PhysicalCamera<double>::from_sensor(sensor).rim_image(&centre, &radius));

@@ -12,7 +12,7 @@
 
 #include "cli.h"
 #include "omni3d/eval/trajectory_metrics.h"
-#include "omni3d/eval/tum.h"
+#include "omni3d/pipelines/tum.h"
 
 namespace omni3d {
 namespace {
@@ -39,7 +39,7 @@ eval::Trajectory low_truth(const fs::path& render) {
     const auto t = r["translation"].get<std::vector<double>>();
     rig_from_low = Rigid3d(q, Eigen::Vector3d(t[0], t[1], t[2])).inverse();
   }
-  eval::Trajectory out = eval::read_tum_file(render / "trajectory_truth.tum");
+  eval::Trajectory out = pipelines::read_tum_file(render / "trajectory_truth.tum");
   for (eval::TimedPose& p : out) p.world_from_body = p.world_from_body * rig_from_low;
   return out;
 }
@@ -123,7 +123,7 @@ TEST_F(CliSlamMap, TheSecondDriveIsLocalisedInTheFirstDrivesMapWhichStaysAsItWas
   const Rigid3d map_from_world = a.front().world_from_body.inverse();
   for (eval::TimedPose& p : truth) p.world_from_body = map_from_world * p.world_from_body;
   const eval::AssociatedPairs pairs =
-      eval::associate(eval::read_tum_file(dir_ / "out" / "trajectory.tum"), truth);
+      eval::associate(pipelines::read_tum_file(dir_ / "out" / "trajectory.tum"), truth);
   ASSERT_EQ(pairs.size(), truth.size());
   const eval::AbsoluteError ate =
       eval::absolute_trajectory_error(pairs, eval::align(pairs, eval::AlignmentKind::kNone));

@@ -17,7 +17,7 @@ omni3d_bench(calib_bench SOURCES calib_bench.cpp DEPS omni3d_calib omni3d_camera
 
 # Boards found per real image set, ours beside OpenCV's detectors (its own main; a tool, no truth).
 add_executable(realdata_detect realdata_detect.cpp)
-target_link_libraries(realdata_detect PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d)
+target_link_libraries(realdata_detect PRIVATE omni3d_board omni3d_calib omni3d_pipelines omni3d_io opencv_calib3d)
 target_compile_definitions(realdata_detect PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 omni3d_bench(detect_bench SOURCES detect_bench.cpp DEPS omni3d_board omni3d_calib opencv_imgproc)
 # SLAM front end and tracking on a rendered sequence (OMNI3D_SLAM_SEQUENCE), per stage.
@@ -28,6 +28,6 @@ target_link_libraries(corner_compare PRIVATE omni3d_board omni3d_calib omni3d_io
 target_compile_definitions(corner_compare PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The real fisheye sets through cv::omnidir and omni3d's calibrate on OpenCV's corners (a tool).
 add_executable(fisheye_calib fisheye_calib.cpp)
-target_link_libraries(fisheye_calib PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d
+target_link_libraries(fisheye_calib PRIVATE omni3d_board omni3d_calib omni3d_pipelines omni3d_io opencv_calib3d
                                             opencv_ccalib)
 target_compile_definitions(fisheye_calib PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -20,7 +20,7 @@
 #include "omni3d/board/board_pose.h"
 #include "omni3d/board/corner_refine.h"
 #include "omni3d/calib/calibration.h"
-#include "omni3d/calib/detect_images.h"
+#include "omni3d/calib/view_checks.h"
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"

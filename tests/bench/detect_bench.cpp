@@ -17,7 +17,7 @@
 #include "../board/synthetic.h"
 #include "../board/synthetic_image.h"
 #include "omni3d/board/board_detect.h"
-#include "omni3d/calib/detect_images.h"
+#include "omni3d/calib/view_checks.h"
 
 namespace omni3d {
 namespace {

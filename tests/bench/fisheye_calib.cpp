@@ -21,11 +21,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "omni3d/board/board_detect.h"
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/stopwatch.h"
+#include "omni3d/pipelines/calib_files.h"
 #include "real_sets.h"
 
 namespace omni3d {
@@ -38,9 +38,9 @@ const std::vector<RealSet> kFisheyeSets = {{"Fisheye1_", {8, 6, 0.03}},
 
 // OpenCV's corners of every image where findChessboardCorners finds the board (BoardSpec order,
 // not mirrored), and the image size.
-CornersFile opencv_corners(const std::vector<fs::path>& images, const BoardSpec& board,
-                           double* seconds) {
-  CornersFile out;
+pipelines::CornersFile opencv_corners(const std::vector<fs::path>& images, const BoardSpec& board,
+                                      double* seconds) {
+  pipelines::CornersFile out;
   Stopwatch cpu(Stopwatch::kThreadCpu);
   for (const fs::path& file : images) {
     const cv::Mat gray = to_gray_float(read_image(file));
@@ -66,7 +66,7 @@ CornersFile opencv_corners(const std::vector<fs::path>& images, const BoardSpec&
 }
 
 // cv::omnidir::calibrate on the views: rms, and the number of views it kept.
-double omnidir_rms(const CornersFile& corners, const BoardSpec& board, int* used) {
+double omnidir_rms(const pipelines::CornersFile& corners, const BoardSpec& board, int* used) {
   std::vector<cv::Mat> object_points, image_points;
   const std::vector<Eigen::Vector3d> points = board.points();
   for (const CalibrationView& view : corners.views) {
@@ -113,8 +113,8 @@ double omnidir_rms(const CornersFile& corners, const BoardSpec& board, int* used
 }
 
 // omni3d's calibrate on the same views, as `omni3d calibrate --no-mirror --corners FILE` runs it.
-double omni3d_rms(const CornersFile& corners, const BoardSpec& board, bool all_radial_terms,
-                  int* used) {
+double omni3d_rms(const pipelines::CornersFile& corners, const BoardSpec& board,
+                  bool all_radial_terms, int* used) {
   CalibrationOptions options;
   options.select_radial_terms = !all_radial_terms;
   options.init.mirror_reflection = false;
@@ -153,13 +153,13 @@ void run_set(const fs::path& dir, const RealSet& set, const fs::path& corners_ou
       set.prefix.back() == '_' ? set.prefix.substr(0, set.prefix.size() - 1) : set.prefix;
   const std::vector<fs::path> images = real_set_images(dir / folder, set.prefix);
   double seconds = 0;
-  const CornersFile corners = opencv_corners(images, set.board, &seconds);
+  const pipelines::CornersFile corners = opencv_corners(images, set.board, &seconds);
   std::printf("%s (%dx%d): findChessboardCorners + cornerSubPix finds %zu / %zu (%.2f s CPU)\n",
               folder.c_str(), set.board.cols, set.board.rows, corners.views.size(), images.size(),
               seconds);
   if (!corners_out.empty()) {
     fs::create_directories(corners_out);
-    write_corners_file(corners_out / (folder + "_opencv_corners.yaml"), corners);
+    pipelines::write_corners_file(corners_out / (folder + "_opencv_corners.yaml"), corners);
   }
   int cv_used = 0, ours_used = 0;
   const double cv_rms = omnidir_rms(corners, set.board, &cv_used);

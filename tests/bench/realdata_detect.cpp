@@ -28,11 +28,12 @@
 #include "../board/synthetic_image.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calibration.h"
-#include "omni3d/calib/detect_images.h"
+#include "omni3d/calib/view_checks.h"
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/stopwatch.h"
+#include "omni3d/pipelines/detect_images.h"
 #include "real_sets.h"
 
 namespace omni3d {
@@ -127,7 +128,8 @@ struct SetFigures {
   double rms_ours = -1, rms_ours_subpix = -1;  // every view we found: our corners, cornerSubPix's
   int common_sb = 0, common_fcc = 0;           // views found by us and by SB / by fCC
   double rms_common_sb_ours = -1, rms_common_sb = -1, rms_common_fcc_ours = -1, rms_common_fcc = -1;
-  double calibrate_seconds = 0;  // detect_boards_in_images + calibrate: what omni3d calibrate runs
+  double calibrate_seconds =
+      0;  // pipelines::detect_boards_in_images + calibrate: what omni3d calibrate runs
   int width = 0, height = 0;
   double ours_cpu = 0, fcc_cpu = 0, sb_cpu = 0;  // CPU seconds per image
   int missed = 0;  // views findChessboardCorners or findChessboardCornersSB finds and we do not
@@ -219,7 +221,7 @@ SetFigures run_set(const std::string& name, const std::vector<Input>& inputs,
       ours_subpix_views.push_back({r.name, *r.ours_subpix});
     }
   }
-  // As detect_boards_in_images: the median mirror-circle centre, else the image centre.
+  // As pipelines::detect_boards_in_images: the median mirror-circle centre, else the image centre.
   Eigen::Vector2d pp((results[0].width - 1) / 2.0, (results[0].height - 1) / 2.0);
   if (!cu.empty()) {
     std::nth_element(cu.begin(), cu.begin() + cu.size() / 2, cu.end());
@@ -240,7 +242,8 @@ SetFigures run_set(const std::string& name, const std::vector<Input>& inputs,
     for (const Input& in : inputs) images.push_back(in.file);
     BoardDetectionOptions detection;
     detection.mirror_reflection = mirror;
-    const CornersFile corners = detect_boards_in_images(images, board, detection, threads);
+    const pipelines::CornersFile corners =
+        pipelines::detect_boards_in_images(images, board, detection, threads);
     CalibrationOptions options;
     options.init.principal_point = *corners.principal_point;
     options.init.mirror_reflection = mirror;

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "omni3d/calib/detect_images.h"
+#include "omni3d/calib/view_checks.h"
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"

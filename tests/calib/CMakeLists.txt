@@ -1,12 +1,12 @@
 omni3d_test(calib_tests
   SOURCES calibration_test.cpp view_coverage_test.cpp physical_calibration_test.cpp
-  DEPS omni3d_calib omni3d_board opencv_imgproc)
+  DEPS omni3d_calib omni3d_board omni3d_pipelines opencv_imgproc)
 # Real images (tests/data/realdata): boards found per set and a calibration of each. The whole
 # run (42 images, about a CPU second each) is build/tests/calib/realdata_tests; ctest runs the
 # VMRImage set (10 images, a few seconds on 2 threads) as realdata_vmrimage. The figures of every
 # set beside OpenCV's: build/tests/bench/realdata_detect (docs/realdata.md).
 add_executable(realdata_tests realdata_test.cpp)
-target_link_libraries(realdata_tests PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d
+target_link_libraries(realdata_tests PRIVATE omni3d_board omni3d_calib omni3d_pipelines omni3d_io opencv_calib3d
                                              GTest::gtest GTest::gtest_main)
 target_compile_definitions(realdata_tests PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME realdata_vmrimage COMMAND realdata_tests --gtest_filter=*VMRImage*)

@@ -11,6 +11,7 @@
 #include "../board/synthetic.h"
 #include "omni3d/board/pose_sampling.h"
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/calib_files.h"
 
 namespace omni3d {
 namespace {
@@ -124,7 +125,7 @@ TEST(PhysicalCalibration, WithoutTheRimTheMirrorsScaleIsHeldAndSaidSo) {
   EXPECT_EQ(fit.physical.camera.params()[kA], nominal.a);
   EXPECT_EQ(fit.physical.std_dev[kA], 0.0);
   EXPECT_NE(fit.physical.full().find("the mirror's scale"), std::string::npos);
-  EXPECT_NE(physical_calibration_yaml(fit.physical, 1024, 1024).find("scale_note"),
+  EXPECT_NE(pipelines::physical_calibration_yaml(fit.physical, 1024, 1024).find("scale_note"),
             std::string::npos);
   EXPECT_LT(fit.physical.rms_px, 0.05);
 }

@@ -13,9 +13,9 @@
 
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calibration.h"
-#include "omni3d/calib/detect_images.h"
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/pipelines/detect_images.h"
 
 namespace omni3d {
 namespace {
@@ -47,7 +47,8 @@ TEST_P(RealData, FindsTheBoardsAndCalibrates) {
   const RealSet& set = GetParam();
   const std::vector<fs::path> images = set_images(set.prefix);
   ASSERT_EQ(static_cast<int>(images.size()), set.images);
-  const CornersFile corners = detect_boards_in_images(images, set.board, {}, /*threads=*/2);
+  const pipelines::CornersFile corners =
+      pipelines::detect_boards_in_images(images, set.board, {}, /*threads=*/2);
   const int found = static_cast<int>(corners.views.size());
   std::printf("[ figure ] %s: boards found %d / %d (before issue 12: %d, OpenCV: %d)\n", set.prefix,
               found, set.images, set.found_before, set.found_opencv);

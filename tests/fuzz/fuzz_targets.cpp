@@ -8,14 +8,14 @@
 #include <string>
 #include <system_error>
 
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/camera_files/calibration_file.h"
 #include "omni3d/camera_files/files.h"
-#include "omni3d/eval/trajectory_files.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/calib_files.h"
 #include "omni3d/pipelines/odometry_file.h"
+#include "omni3d/pipelines/trajectory_files.h"
 #include "omni3d/runner/baseline.h"
 #include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
@@ -63,7 +63,7 @@ const std::array kTargets = {
     Target{"calibration", "CALIB.yaml", [](const fs::path& f) { read_calibration_file(f); }},
     Target{"opencv_omnidir", "omnidir.yaml", [](const fs::path& f) { read_omnidir_file(f); }},
     Target{"kalibr", "camchain.yaml", [](const fs::path& f) { read_kalibr_file(f); }},
-    Target{"corners", "corners.yaml", [](const fs::path& f) { read_corners_file(f); }},
+    Target{"corners", "corners.yaml", [](const fs::path& f) { pipelines::read_corners_file(f); }},
     Target{"stereo_rig", "RIG.yaml", [](const fs::path& f) { read_rig_yaml(f); }},
     // The extension does not restrict the format: OpenImageIO tries every reader it has when
     // the one of the extension refuses the file (the seeds hold PNG, EXR, JPEG and TIFF).
@@ -71,7 +71,7 @@ const std::array kTargets = {
     Target{"sequence_index", "data.csv", load_sequence_index},
     // TUM, EuRoC CSV and KITTI poses, the format detected from the content (omni3d eval).
     Target{"trajectory_file", "trajectory.txt",
-           [](const fs::path& f) { eval::read_trajectory_file(f); }},
+           [](const fs::path& f) { pipelines::read_trajectory_file(f); }},
     // A sequence's wheel odometry: TUM poses after `# KEY: VALUE` noise and body_from_low lines.
     Target{"odometry", "odometry.tum", [](const fs::path& f) { pipelines::read_odometry(f); }},
     // `run --check --baseline DIR`: DIR/<scenario>.json.

@@ -5,7 +5,7 @@
 #include <tuple>
 
 #include "omni3d/board/board_detect.h"
-#include "omni3d/calib/detect_images.h"
+#include "omni3d/calib/view_checks.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 
@@ -58,7 +58,7 @@ void BoardPairDetector::add(const std::filesystem::path& low_file,
        {std::tuple{&low_, &low_file, &low_image}, std::tuple{&high_, &high_file, &high_image}}) {
     side->files.push_back(*file);
     side->sizes.push_back(image->size());
-    if (side->sizes.back() != side->sizes.front()) check_same_image_size(side->files, side->sizes);
+    check_same_image_size(*file, side->sizes.back(), side->files.front(), side->sizes.front());
     check_board_fits(board_, image->size(), *file);
     side->hashes.push_back(pixel_hash(*image));
   }

@@ -39,12 +39,11 @@
 #include "figure_data.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/board_pose.h"
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
-#include "omni3d/calib/detect_images.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/pipelines/calibrate.h"
+#include "omni3d/pipelines/detect_images.h"
 #include "omni3d/reports/format.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/sim/render.h"
@@ -113,13 +112,15 @@ std::string name_within(const std::string& name, const fs::path& folder) {
   return fs::path(name).lexically_relative(folder).generic_string();
 }
 
-void write_stage_files(const fs::path& folder, CornersFile corners, CalibrationReport report) {
+void write_stage_files(const fs::path& folder, pipelines::CornersFile corners,
+                       CalibrationReport report) {
   for (CalibrationView& v : corners.views) v.name = name_within(v.name, folder);
   for (RejectedView& v : corners.rejected) v.name = name_within(v.name, folder);
   for (ViewResult& v : report.views) v.name = name_within(v.name, folder);
   for (RejectedView& v : report.rejected) v.name = name_within(v.name, folder);
-  write_corners_file(folder / "corners.yaml", corners);
-  write_calibration_yaml(folder / "calib.yaml", report, corners.image_width, corners.image_height);
+  pipelines::write_corners_file(folder / "corners.yaml", corners);
+  pipelines::write_calibration_yaml(folder / "calib.yaml", report, corners.image_width,
+                                    corners.image_height);
 }
 
 const std::vector<sim::CornerTruth>& truth_corners(const RenderedSet& set, const std::string& name,
@@ -169,8 +170,9 @@ sim::RenderOptions read_render(const ConfigNode& params, int threads) {
 // The report's calibration figures (estimator outputs only): the first view used, with its
 // detected corners and their reprojections by the calibrated model; and the residual of every
 // corner of every view over the image disc.
-json calibration_figures(const std::filesystem::path& out_dir, const CornersFile& corners,
-                         const CalibrationReport& report, const BoardSpec& board) {
+json calibration_figures(const std::filesystem::path& out_dir,
+                         const pipelines::CornersFile& corners, const CalibrationReport& report,
+                         const BoardSpec& board) {
   const std::vector<Eigen::Vector3d> points = board.points();
   std::vector<Eigen::Vector2d> first_detected, first_reprojected;
   json x = json::array(), y = json::array(), dx = json::array(), dy = json::array();
@@ -281,7 +283,8 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
 
   // 2. Estimate, as on captured images.
   const auto t0 = std::chrono::steady_clock::now();
-  CornersFile corners = detect_boards_in_images(calib_set.images, board, detector, threads);
+  pipelines::CornersFile corners =
+      pipelines::detect_boards_in_images(calib_set.images, board, detector, threads);
   const auto t1 = std::chrono::steady_clock::now();
   options.threads = 1;
   if (corners.views.size() < 2) {
@@ -294,8 +297,8 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       pipelines::calibrate_corners(corners, board, options, corners.principal_point);
   const auto t2 = std::chrono::steady_clock::now();
   write_stage_files(ctx.out_dir, corners, report);
-  const CornersFile test_corners =
-      detect_boards_in_images(test_set.images, board, detector, threads);
+  const pipelines::CornersFile test_corners =
+      pipelines::detect_boards_in_images(test_set.images, board, detector, threads);
 
   // 3. Score.
   const Camera& truth = calib_set.truth.sensors.at(0).name == sensor_name

@@ -1,6 +1,6 @@
 #include "rendered_sequence.h"
 
-#include "omni3d/calib/detect_images.h"
+#include "omni3d/calib/view_checks.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"

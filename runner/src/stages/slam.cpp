@@ -28,15 +28,14 @@
 // slam/trajectory.tum --out DIR` gives the ATE of metrics.json.
 #include <sstream>
 
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/eval/trajectory_metrics.h"
-#include "omni3d/eval/tum.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/pipelines/slam.h"
+#include "omni3d/pipelines/tum.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
@@ -131,8 +130,9 @@ LowSensorTruth read_low_sensor_truth(const std::filesystem::path& folder) {
     if (s.at("name") == "low")
       rig_from_low = stages::pose_from_json(s.at("sensor_from_rig")).inverse();
   }
-  return {low_sensor_trajectory(eval::read_tum_file(folder / "trajectory_truth.tum"), rig_from_low),
-          low_sensor_trajectory(eval::read_tum_file(folder / "odometry.tum"), rig_from_low)};
+  return {low_sensor_trajectory(pipelines::read_tum_file(folder / "trajectory_truth.tum"),
+                                rig_from_low),
+          low_sensor_trajectory(pipelines::read_tum_file(folder / "odometry.tum"), rig_from_low)};
 }
 
 // The loop: the SLAM with loop closure against the same SLAM without it ("before", the trajectory
@@ -219,7 +219,7 @@ nlohmann::json run_slam_stage(const ConfigNode& params, StageContext& ctx) {
   // Scoring.
   const LowSensorTruth truth = read_low_sensor_truth(folder);
   // The truth of the body that trajectory.tum holds, for `omni3d eval` (scoring's file only).
-  write_file_atomic(ctx.out_dir / "trajectory_truth_low.tum", eval::tum_text(truth.truth));
+  write_file_atomic(ctx.out_dir / "trajectory_truth_low.tum", pipelines::tum_text(truth.truth));
   nlohmann::json metrics;
   metrics["slam"] = score(result.trajectory, truth.truth, lengths);
   metrics["odometry"] = score(truth.odometry, truth.truth, lengths);

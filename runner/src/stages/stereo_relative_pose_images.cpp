@@ -1,6 +1,8 @@
 // Stage "stereo_relative_pose_images" (paper Table 3 on rendered images): the board is detected
-// in each pair of images of an earlier render stage (omni3d_board), then calibrate_stereo
-// (closed form eqs 8-9 + joint refinement). Only the scoring reads the render's truth.json.
+// in each pair of images of an earlier render stage (omni3d_board), then the stereo calibration
+// of `omni3d stereo-calibrate` with both sensors' cameras given (pipelines/stereo_calibrate.h:
+// closed form eqs 8-9 + joint refinement), except that a rig the command refuses is scored, not
+// refused. Only the scoring reads the render's truth.json.
 //
 //   - name: relpose_images
 //     type: stereo_relative_pose_images
@@ -23,6 +25,7 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/stereo_calibrate.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "omni3d/stereo/rig_file.h"
 #include "pair_figures.h"
@@ -111,7 +114,13 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   }
   const BoardPairs pairs = detect_board_pairs(low, high, board, low_camera, high_camera, detection);
   if (pairs.views.empty()) throw EstimationError("no pair with the board detected in both images");
-  const StereoCalibrationReport r = calibrate_stereo(low_camera, high_camera, pairs.views, {});
+  pipelines::StereoCalibratePipelineOptions options;
+  options.min_pairs = 1;
+  options.refuse_implausible = false;  // scored: the metrics say how wrong it is
+  const StereoCalibrationReport r =
+      pipelines::calibrate_stereo_pairs(pairs, {low.begin(), low.end()}, {high.begin(), high.end()},
+                                        board, low_camera, high_camera, options)
+          .report;
   write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
 
   std::ostringstream note;

@@ -2,7 +2,7 @@
 // The calibration of one sensor from images, a sequence's images or a corners file, as
 // `omni3d calibrate` and the scenario's calibration stage run it: the images (a folder stands for
 // its image files in name order), the boards detected in them (detect_boards_in_images,
-// calib/detect_images.h), then calibrate() from the principal point guess.
+// pipelines/detect_images.h), then calibrate() from the principal point guess.
 //
 //   const CornersFile corners = detect_boards_in_images(expand_images(args), board, {}, threads);
 //   const CalibrationReport report = calibrate_corners(corners, board, options, std::nullopt);
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "omni3d/calib/calib_files.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/pipelines/calib_files.h"
 
 namespace omni3d::pipelines {
 

@@ -9,6 +9,7 @@
 // result of the live run is that of the offline rerun by construction.
 #include <atomic>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "omni3d/board/board.h"
@@ -24,6 +25,13 @@ struct LiveCalibrationOptions {
   int recalibrate_every = 3;                       // kept views between two calibrations
   bool mirror_reflection = true;
 };
+
+// The frames `calibrate --live` keeps views from: `realtime_sequence`, when not empty, replayed at
+// its recorded rate (--sequence --realtime: frames that come while the detector is busy are
+// dropped; `stop` ends the replay), else the camera `capture.low_device` with its stream settings.
+std::unique_ptr<FrameSource> open_live_calibration_source(const std::string& realtime_sequence,
+                                                          const capture::CaptureOptions& capture,
+                                                          const std::atomic<bool>& stop);
 
 // The frames of `camera` (0: the source's low images, 1: its high ones) until a stop; writes the
 // kept views into `views_out` (a staging folder renamed in when complete). Throws

@@ -42,6 +42,9 @@ struct StereoCalibratePipelineOptions {
   double huber_px = 0.0;
   std::string rig_prior;  // a RIG.yaml whose high_from_low orders boards with cols + rows even
   std::string out;        // the output named in a refusal ("no OUT written")
+  // false: a rig no real rig is (implausible_stereo_calibration, swapped_sensors_reason) is
+  // returned as estimated, not refused: the scenario's stage scores what the estimator gives.
+  bool refuse_implausible = true;
 };
 
 struct StereoCalibrationRun {
@@ -51,7 +54,8 @@ struct StereoCalibrationRun {
 
 // The rig from the detected pairs (`low`, `high`: their image files, in order). A sensor whose
 // camera is not given is calibrated from its own images first (its report on stderr) and refined
-// jointly with the pose; EstimationError for too few pairs, an implausible rig or swapped sensors.
+// jointly with the pose; EstimationError for too few pairs, and (refuse_implausible) for an
+// implausible rig or swapped sensors.
 StereoCalibrationRun calibrate_stereo_pairs(const BoardPairs& pairs,
                                             const std::vector<std::string>& low,
                                             const std::vector<std::string>& high,

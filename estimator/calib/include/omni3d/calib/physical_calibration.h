@@ -111,8 +111,4 @@ PhysicalCalibrationReport calibrate_physical(const CalibrationReport& unified,
                                              const BoardSpec& board,
                                              const PhysicalCalibrationOptions& options);
 
-// The report as YAML (the physical model's parameters, std, both fits, the verdict).
-std::string physical_calibration_yaml(const PhysicalCalibrationReport& report, int image_width,
-                                      int image_height);
-
 }  // namespace omni3d

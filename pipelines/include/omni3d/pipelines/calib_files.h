@@ -1,5 +1,6 @@
 #pragma once
-// The calibration's files.
+// The calibration's files: the estimator (omni3d/calib/calibration.h) takes views and returns a
+// report as data; these write and read them.
 //
 // CALIB.yaml (write_calibration_yaml), top-level named fields:
 //   xi, gamma_u, gamma_v, u0, v0, skew, k: [k1..k5]   (camera_files/files.h's named form)
@@ -27,8 +28,9 @@
 
 #include "omni3d/board/board.h"
 #include "omni3d/calib/calibration.h"
+#include "omni3d/calib/physical_calibration.h"
 
-namespace omni3d {
+namespace omni3d::pipelines {
 
 struct CornersFile {
   int image_width = 0, image_height = 0;
@@ -42,7 +44,12 @@ std::string calibration_yaml(const CalibrationReport& report, int image_width, i
 void write_calibration_yaml(const std::filesystem::path& file, const CalibrationReport& report,
                             int image_width, int image_height);
 
+// The physical model's report as YAML (its parameters, std, both fits, the verdict), the --out of
+// `calibrate --model physical`.
+std::string physical_calibration_yaml(const PhysicalCalibrationReport& report, int image_width,
+                                      int image_height);
+
 CornersFile read_corners_file(const std::filesystem::path& file);
 void write_corners_file(const std::filesystem::path& file, const CornersFile& corners);
 
-}  // namespace omni3d
+}  // namespace omni3d::pipelines

@@ -7,7 +7,7 @@
 
 #include "omni3d/eval/trajectory.h"
 
-namespace omni3d::eval::detail {
+namespace omni3d::pipelines::detail {
 
 // Calls `line(text, number)` for every line that is neither blank nor a '#' comment (a trailing
 // '\r' removed); numbers start at 1.
@@ -29,7 +29,7 @@ Eigen::Quaterniond unit_quaternion(double w, double x, double y, double z, const
                                    int number, const std::string& key);
 
 // Appends the pose at time t, an InputError when t does not increase.
-void append_pose(Trajectory& trajectory, double t, const Rigid3d& pose, const std::string& file,
-                 int number);
+void append_pose(eval::Trajectory& trajectory, double t, const Rigid3d& pose,
+                 const std::string& file, int number);
 
-}  // namespace omni3d::eval::detail
+}  // namespace omni3d::pipelines::detail

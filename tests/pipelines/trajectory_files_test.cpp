@@ -1,15 +1,16 @@
 // The trajectory files of other tools (EuRoC CSV, KITTI poses) and the format's detection: poses
 // as written, and every bad line named by file and line.
-#include "omni3d/eval/trajectory_files.h"
+#include "omni3d/pipelines/trajectory_files.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "omni3d/eval/tum.h"
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/tum.h"
 
-namespace omni3d::eval {
+namespace omni3d::pipelines {
+using eval::Trajectory;
 namespace {
 
 // The error's file and line, or a failure when `parse` does not throw an InputError.
@@ -115,4 +116,4 @@ TEST(TrajectoryFormat, TumRgbdGroundTruthWithFourDecimalQuaternionsIsRead) {
 }
 
 }  // namespace
-}  // namespace omni3d::eval
+}  // namespace omni3d::pipelines

@@ -1,18 +1,17 @@
-#include "omni3d/calib/calib_files.h"
+#include "omni3d/pipelines/calib_files.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "omni3d/calib/physical_calibration.h"
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/config.h"
 #include "omni3d/io/limits.h"
 
-namespace omni3d {
+namespace omni3d::pipelines {
 namespace {
 
-using Camera = UnifiedCamera<double>;
+using Unified = UnifiedCamera<double>;
 
 std::string number(double x) {
   if (std::isnan(x)) return ".nan";
@@ -47,14 +46,14 @@ std::string calibration_yaml(const CalibrationReport& report, int image_width, i
   out += "rms_px: " + number(report.rms_px) + "\n";
   const auto& s = report.std_dev;
   out += "std:  # standard deviations from the inverse normal matrix (0: held fixed)\n";
-  out += "  xi: " + number(s[Camera::kXi]) + "\n";
-  out += "  gamma_u: " + number(s[Camera::kGammaU]) + "\n";
-  out += "  gamma_v: " + number(s[Camera::kGammaV]) + "\n";
-  out += "  u0: " + number(s[Camera::kU0]) + "\n";
-  out += "  v0: " + number(s[Camera::kV0]) + "\n";
-  out += "  skew: " + number(s[Camera::kAlpha]) + "\n";
-  out += "  k: [" + number(s[Camera::kK1]) + ", " + number(s[Camera::kK2]) + ", " +
-         number(s[Camera::kK3]) + ", " + number(s[Camera::kK4]) + ", " + number(s[Camera::kK5]) +
+  out += "  xi: " + number(s[Unified::kXi]) + "\n";
+  out += "  gamma_u: " + number(s[Unified::kGammaU]) + "\n";
+  out += "  gamma_v: " + number(s[Unified::kGammaV]) + "\n";
+  out += "  u0: " + number(s[Unified::kU0]) + "\n";
+  out += "  v0: " + number(s[Unified::kV0]) + "\n";
+  out += "  skew: " + number(s[Unified::kAlpha]) + "\n";
+  out += "  k: [" + number(s[Unified::kK1]) + ", " + number(s[Unified::kK2]) + ", " +
+         number(s[Unified::kK3]) + ", " + number(s[Unified::kK4]) + ", " + number(s[Unified::kK5]) +
          "]\n";
   if (!report.covariance_ok) out += "std_note: " + quoted(report.covariance_message) + "\n";
   if (report.radial_choice >= 0) {
@@ -185,4 +184,4 @@ void write_corners_file(const std::filesystem::path& file, const CornersFile& co
   write_file_atomic(file, out);
 }
 
-}  // namespace omni3d
+}  // namespace omni3d::pipelines

@@ -1,4 +1,4 @@
-#include "omni3d/eval/tum.h"
+#include "omni3d/pipelines/tum.h"
 
 #include <sstream>
 
@@ -6,10 +6,10 @@
 #include "omni3d/io/error.h"
 #include "pose_lines.h"
 
-namespace omni3d::eval {
+namespace omni3d::pipelines {
 
-Trajectory parse_tum(const std::string& text, const std::string& file_name) {
-  Trajectory trajectory;
+eval::Trajectory parse_tum(const std::string& text, const std::string& file_name) {
+  eval::Trajectory trajectory;
   detail::for_each_data_line(text, [&](const std::string& line, int number) {
     const std::string expected = "8 numbers 't tx ty tz qx qy qz qw'";
     const std::vector<double> v = detail::numbers_of(line, ' ', file_name, number, expected);
@@ -26,15 +26,15 @@ Trajectory parse_tum(const std::string& text, const std::string& file_name) {
   return trajectory;
 }
 
-Trajectory read_tum_file(const std::filesystem::path& file) {
+eval::Trajectory read_tum_file(const std::filesystem::path& file) {
   return parse_tum(read_text_file(file), file.string());
 }
 
-std::string tum_text(const Trajectory& trajectory) {
+std::string tum_text(const eval::Trajectory& trajectory) {
   std::ostringstream out;
   out.precision(9);
   out << std::fixed;
-  for (const TimedPose& p : trajectory) {
+  for (const eval::TimedPose& p : trajectory) {
     const Eigen::Quaterniond& q = p.world_from_body.rotation;
     const Eigen::Vector3d& t = p.world_from_body.translation;
     out << p.t << ' ' << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' ' << q.y()
@@ -43,4 +43,4 @@ std::string tum_text(const Trajectory& trajectory) {
   return out.str();
 }
 
-}  // namespace omni3d::eval
+}  // namespace omni3d::pipelines

@@ -1,15 +1,15 @@
-#include "omni3d/eval/trajectory_files.h"
+#include "omni3d/pipelines/trajectory_files.h"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "omni3d/eval/tum.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/tum.h"
 #include "pose_lines.h"
 
-namespace omni3d::eval {
+namespace omni3d::pipelines {
 namespace {
 
 // A 3 x 3 matrix this far from orthonormal (max |R R^T - I|) or with det <= 0 is not a rotation;
@@ -45,8 +45,8 @@ TrajectoryFormat trajectory_format_from_string(const std::string& name) {
   return trajectory_format_names().parse(name, "trajectory format");
 }
 
-Trajectory parse_euroc_csv(const std::string& text, const std::string& file_name) {
-  Trajectory trajectory;
+eval::Trajectory parse_euroc_csv(const std::string& text, const std::string& file_name) {
+  eval::Trajectory trajectory;
   detail::for_each_data_line(text, [&](const std::string& line, int number) {
     const std::string expected = "'timestamp [ns], p_x, p_y, p_z, q_w, q_x, q_y, q_z, ...'";
     const std::vector<double> v = detail::numbers_of(line, ',', file_name, number, expected);
@@ -63,8 +63,8 @@ Trajectory parse_euroc_csv(const std::string& text, const std::string& file_name
   return trajectory;
 }
 
-Trajectory parse_kitti_poses(const std::string& text, const std::string& file_name) {
-  Trajectory trajectory;
+eval::Trajectory parse_kitti_poses(const std::string& text, const std::string& file_name) {
+  eval::Trajectory trajectory;
   detail::for_each_data_line(text, [&](const std::string& line, int number) {
     const std::string expected = "12 numbers (the 3 x 4 matrix [R | t] row by row)";
     const std::vector<double> v = detail::numbers_of(line, ' ', file_name, number, expected);
@@ -97,18 +97,19 @@ TrajectoryFormat detect_trajectory_format(const std::string& text, const std::st
                        "CSV is comma-separated (or give the format)");
 }
 
-Trajectory parse_trajectory(const std::string& text, const std::string& file_name,
-                            TrajectoryFormat format) {
+eval::Trajectory parse_trajectory(const std::string& text, const std::string& file_name,
+                                  TrajectoryFormat format) {
   if (format == TrajectoryFormat::kAuto) format = detect_trajectory_format(text, file_name);
-  const Trajectory t = format == TrajectoryFormat::kTum     ? parse_tum(text, file_name)
-                       : format == TrajectoryFormat::kEuroc ? parse_euroc_csv(text, file_name)
-                                                            : parse_kitti_poses(text, file_name);
+  const eval::Trajectory t = format == TrajectoryFormat::kTum ? parse_tum(text, file_name)
+                             : format == TrajectoryFormat::kEuroc
+                                 ? parse_euroc_csv(text, file_name)
+                                 : parse_kitti_poses(text, file_name);
   if (t.empty()) throw InputError(file_name, 0, "", "holds no poses (only blank or '#' lines)");
   return t;
 }
 
-Trajectory read_trajectory_file(const std::filesystem::path& file, TrajectoryFormat format) {
+eval::Trajectory read_trajectory_file(const std::filesystem::path& file, TrajectoryFormat format) {
   return parse_trajectory(read_text_file(file), file.string(), format);
 }
 
-}  // namespace omni3d::eval
+}  // namespace omni3d::pipelines

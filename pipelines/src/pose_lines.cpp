@@ -6,7 +6,7 @@
 
 #include "omni3d/io/error.h"
 
-namespace omni3d::eval::detail {
+namespace omni3d::pipelines::detail {
 
 namespace {
 
@@ -89,8 +89,8 @@ Eigen::Quaterniond unit_quaternion(double w, double x, double y, double z, const
   return q.normalized();
 }
 
-void append_pose(Trajectory& trajectory, double t, const Rigid3d& pose, const std::string& file,
-                 int number) {
+void append_pose(eval::Trajectory& trajectory, double t, const Rigid3d& pose,
+                 const std::string& file, int number) {
   if (!trajectory.empty() && !(t > trajectory.back().t)) {
     std::ostringstream message;
     message.precision(17);
@@ -100,4 +100,4 @@ void append_pose(Trajectory& trajectory, double t, const Rigid3d& pose, const st
   trajectory.push_back({t, pose});
 }
 
-}  // namespace omni3d::eval::detail
+}  // namespace omni3d::pipelines::detail

@@ -1,10 +1,11 @@
-#include "omni3d/eval/tum.h"
+#include "omni3d/pipelines/tum.h"
 
 #include <gtest/gtest.h>
 
 #include "omni3d/io/error.h"
 
-namespace omni3d::eval {
+namespace omni3d::pipelines {
+using eval::Trajectory;
 namespace {
 
 TEST(Tum, RoundTripsThroughText) {
@@ -32,4 +33,4 @@ TEST(Tum, MalformedLineNamesFileAndLine) {
 }
 
 }  // namespace
-}  // namespace omni3d::eval
+}  // namespace omni3d::pipelines
