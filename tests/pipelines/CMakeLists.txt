@@ -2,6 +2,7 @@ omni3d_test(pipelines_tests
   SOURCES
     odometry_file_test.cpp
     slam_test.cpp
+    stereo_calibrate_test.cpp
     trajectory_files_test.cpp
     tum_test.cpp
   DEPS omni3d_pipelines omni3d_io)

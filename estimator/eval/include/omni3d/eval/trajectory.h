@@ -1,8 +1,10 @@
 #pragma once
 // A timed trajectory: world_from_body per time stamp (TUM's convention: the pose of the body in
-// the world). Trajectories to compare are first associated by time stamp.
+// the world). Trajectories to compare are first associated by time stamp. Data only: their files
+// (TUM, EuRoC, KITTI) are read and written by the pipelines layer (pipelines/tum.h,
+// pipelines/trajectory_files.h).
 //
-//   Trajectory truth = read_tum_file("trajectory_truth.tum"), estimate = read_tum_file("slam.tum");
+//   Trajectory truth = ..., estimate = ...;   // e.g. pipelines::read_tum_file("slam.tum")
 //   AssociatedPairs pairs = associate(estimate, truth, 1e-3);   // same-time poses, in order
 #include <vector>
 

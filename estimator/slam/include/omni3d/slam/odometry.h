@@ -5,7 +5,7 @@
 // keyframes by its relative motions in the bundle adjustments (RelativeMotion). Data only: the
 // file is read by the pipelines layer (pipelines/odometry_file.h, read_odometry).
 //
-//   Odometry odo{read_tum_file("odometry.tum"), body_from_low, OdometryNoise{}};
+//   Odometry odo{poses, body_from_low, OdometryNoise{}};   // poses: an eval::Trajectory
 //   RelativeMotion m;
 //   if (odo.motion(t_a, t_b, &m)) { m.from = ka; m.to = kb; ... }
 #include <Eigen/Core>
