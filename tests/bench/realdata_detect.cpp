@@ -14,6 +14,7 @@
 //
 //   build/tests/bench/realdata_detect [--threads 2] [--set MiniOmni] [--dir tests/data/realdata]
 //                                     [--detect-only 1] [--absent 1|2] [--renders 6]
+//                                     [--opencv 0 (ours alone, to profile it)]
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -51,6 +52,9 @@ struct ImageResult {
   int width = 0, height = 0;
 };
 
+// --opencv 0 (profiling ours alone: perf record -g): OpenCV's detectors are not run.
+bool g_run_opencv = true;
+
 ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSpec& board,
                     bool mirror) {
   ImageResult r;
@@ -81,6 +85,7 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
   r.method = d.method;
   r.circle = d.circle;
 
+  if (!g_run_opencv) return r;
   cpu.lap();
   std::vector<cv::Point2f> found;
   if (cv::findChessboardCorners(gray8, size, found,
@@ -355,6 +360,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--detect-only")) detect_only = std::atoi(argv[i + 1]) != 0;
     if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--renders")) renders = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--opencv")) omni3d::g_run_opencv = std::atoi(argv[i + 1]) != 0;
   }
   using omni3d::Input;
   std::vector<omni3d::SetFigures> figures;

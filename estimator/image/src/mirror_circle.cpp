@@ -2,7 +2,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -38,6 +40,43 @@ bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* cen
   return true;
 }
 
+// The value of rank `nth` (0-based, ascending) among the pixels of `result`, the float image that
+// convertTo made of the 8-bit `gray`: from gray's histogram (convertTo maps each 8-bit value to one
+// float, in order), read back at a pixel of that value. The same value as std::nth_element over
+// result's pixels, without copying and partially sorting them.
+float nth_value_8bit(const cv::Mat& gray, const cv::Mat& result, size_t nth) {
+  std::array<size_t, 256> count{};
+  for (int v = 0; v < gray.rows; ++v) {
+    const uint8_t* row = gray.ptr<uint8_t>(v);
+    for (int u = 0; u < gray.cols; ++u) ++count[row[u]];
+  }
+  int level = 0;
+  size_t below = 0;  // pixels darker than level
+  while (below + count[level] <= nth) below += count[level++];
+  for (int v = 0; v < gray.rows; ++v) {
+    const uint8_t* row = gray.ptr<uint8_t>(v);
+    for (int u = 0; u < gray.cols; ++u) {
+      if (row[u] == level) return result.at<float>(v, u);
+    }
+  }
+  return 0.0f;  // not reached: some pixel has that level
+}
+
+// Whether a float image is already to_gray_float's output, so that it would map it onto itself:
+// no value above 1 and at least values - nth of them exactly 1 (its 99.5th percentile is then 1,
+// and x / 1 and min(x, 1) leave every pixel as it is).
+bool already_normalised(const cv::Mat& result, size_t nth) {
+  size_t ones = 0;
+  for (int v = 0; v < result.rows; ++v) {
+    const float* row = result.ptr<float>(v);
+    for (int u = 0; u < result.cols; ++u) {
+      if (!(row[u] <= 1.0f)) return false;
+      ones += row[u] == 1.0f;
+    }
+  }
+  return ones >= result.total() - nth;
+}
+
 }  // namespace
 
 cv::Mat to_gray_float(const cv::Mat& image) {
@@ -55,11 +94,18 @@ cv::Mat to_gray_float(const cv::Mat& image) {
   cv::Mat result;
   gray.convertTo(result, CV_32F, scale);
   // Normalise by a high percentile, robust to a few saturated pixels.
-  std::vector<float> values(result.begin<float>(), result.end<float>());
-  if (values.empty()) return result;
-  const size_t nth = static_cast<size_t>(0.995 * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + nth, values.end());
-  const float high = values[nth];
+  if (result.empty()) return result;
+  const size_t nth = static_cast<size_t>(0.995 * static_cast<double>(result.total() - 1));
+  float high = 0;
+  if (gray.depth() == CV_8U) {
+    high = nth_value_8bit(gray, result, nth);
+  } else if (gray.depth() == CV_32F && already_normalised(result, nth)) {
+    return result;  // (the detectors pass their own gray images on to find_mirror_circle)
+  } else {
+    std::vector<float> values(result.begin<float>(), result.end<float>());
+    std::nth_element(values.begin(), values.begin() + nth, values.end());
+    high = values[nth];
+  }
   if (high > 1e-6f) result = cv::min(result / high, 1.0);
   return result;
 }
