@@ -155,5 +155,23 @@ TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspective
   EXPECT_LT(distance, 0.1);
 }
 
+// Issue 26 part 1: a --board larger than the real board (13x8 on KaidanOmni's 11x7), through a
+// mirror, is reported with the size of the largest grid of the raw image's exhaustive search when
+// the checker pattern ends there on every side: before, after the ring of 16 views and the
+// exhaustive search of three more (about 2.6 CPU s per image, 1.2 now: docs/realdata.md), as "no
+// checkerboard" (these boards have no light margin, which the views' probe needs).
+TEST(RealDataKaidanOmni, ABoardLargerThanTheOneInViewIsNamedFromTheRawImage) {
+  const BoardDetector detector({13, 8, 0.03}, {});
+  for (const char* name : {"KaidanOmni1.jpg", "KaidanOmni10.jpg"}) {
+    const BoardDetection d = detector.detect(
+        read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib" / name));
+    EXPECT_FALSE(d.found) << name;
+    const bool named = d.reason.find("a checkerboard of 11x7") != std::string::npos ||
+                       d.reason.find("a checkerboard of 7x11") != std::string::npos;
+    EXPECT_TRUE(named) << name << ": " << d.reason;
+    EXPECT_NE(d.reason.find("ending there on every side"), std::string::npos) << d.reason;
+  }
+}
+
 }  // namespace
 }  // namespace omni3d

@@ -1,6 +1,7 @@
 #include "omni3d/board/board_detect.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -331,8 +332,10 @@ class GridSearch {
   bool try_raw(bool exhaustive);
   std::string again_in_view_on_grid();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
-                                 std::vector<cv::Point2f>* grid) const;
+                                 std::vector<cv::Point2f>* grid, int extra_flags = 0) const;
   bool whole_board_of_other_size(size_t i);
+  bool clear_of_rim(const BoardSpec& grid, const std::vector<Eigen::Vector2d>& corners) const;
+  bool whole_board_of_other_size_in_raw();
 
   const cv::Mat& gray_;
   const Camera& camera_;
@@ -467,11 +470,12 @@ constexpr double kWholeBoardMargin = 1.25;
 // a whole board (its light margin all around) of another size than the one asked; empty when it
 // is (*size, *grid: the grid; its size is empty when there is none).
 std::string GridSearch::other_size_problem(const cv::Mat& pixels8, cv::Size* size,
-                                           std::vector<cv::Point2f>* grid) const {
+                                           std::vector<cv::Point2f>* grid, int extra_flags) const {
   cv::Mat meta;
   *size = cv::Size();
   if (!cv::findChessboardCornersSB(pixels8, cv::Size(3, 3), *grid,
-                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER, meta) ||
+                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER | extra_flags,
+                                   meta) ||
       meta.empty() || meta.total() != grid->size()) {
     return "no grid";
   }
@@ -510,6 +514,51 @@ bool GridSearch::whole_board_of_other_size(size_t i) {
   return true;
 }
 
+// Whether a grid (raw pixels, BoardSpec order) lies clear of the rim: 1.5 squares beyond each of
+// its outer corners, diagonally (as far out as grid_ends_on_every_side looks), the model still sees
+// a direction inside the mirror's field (Zs above rim_zs). A checker pattern seen to end at the rim
+// may go on beyond it.
+bool GridSearch::clear_of_rim(const BoardSpec& grid,
+                              const std::vector<Eigen::Vector2d>& corners) const {
+  const int last_r = grid.rows - 1, last_c = grid.cols - 1;
+  for (const auto& [r, c, dr, dc] :
+       {std::array{0, 0, 1, 1}, std::array{0, last_c, 1, -1}, std::array{last_r, 0, -1, 1},
+        std::array{last_r, last_c, -1, -1}}) {
+    const Eigen::Vector2d corner = corners[grid.index(r, c)];
+    const Eigen::Vector2d beyond = corner + 1.5 * (corner - corners[grid.index(r + dr, c + dc)]);
+    Eigen::Vector3d ray;
+    if (!inside(gray_, beyond, 1) || !camera_.lift(beyond, &ray) ||
+        !(ray.normalized().z() > options_.rim_zs)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Through a mirror, after the raw image's exhaustive search for the board failed: the largest grid
+// in the raw image (findChessboardCornersSB's exhaustive search for any grid of at least 3 x 3).
+// When it lies clear of the rim and the checker pattern surely ends at it on every side
+// (board_views::grid_ends_on_every_side), it is a whole board of another size, and the search
+// ends: a wrong --board is then reported without the ring of views (tests/data/realdata
+// KaidanOmni and MiniOmni show no light margin around their boards, which the views' probe needs:
+// whole_board_of_other_size). Not without a mirror: there the raw image's exhaustive search comes
+// last, and Fisheye190deg's boards cut by the image circle looked whole.
+bool GridSearch::whole_board_of_other_size_in_raw() {
+  cv::Size size;
+  std::vector<cv::Point2f> grid;
+  const std::string problem = other_size_problem(raw8_, &size, &grid, cv::CALIB_CB_EXHAUSTIVE);
+  if (size.area() == 0 || problem == "the board's size") return false;
+  const BoardSpec seen{size.width, size.height, 1.0};
+  std::vector<Eigen::Vector2d> corners;
+  for (const cv::Point2f& p : grid) corners.emplace_back(p.x, p.y);
+  if (!clear_of_rim(seen, corners) || !board_views::grid_ends_on_every_side(gray_, seen, corners)) {
+    return false;
+  }
+  other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
+                         ", the checker pattern ending there on every side, in the raw image");
+  return true;
+}
+
 std::string GridSearch::run() {
   // 1. OpenCV's classic detector on the raw image; 2. the quick search (findChessboardCornersSB)
   // in the views at saddle clusters, 3. in the raw image; each stops at the first grid larger
@@ -537,6 +586,10 @@ std::string GridSearch::run() {
   const bool raw_exhaustive_first = options_.mirror_reflection;
   if (raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
     return "raw image, exhaustive search" + again_in_view_on_grid();
+  }
+  if (raw_exhaustive_first && options_.try_raw && other_sizes_.empty() &&
+      whole_board_of_other_size_in_raw()) {
+    return "";
   }
   // 6. The quick search in the ring of views; 7. the exhaustive search of the first
   // exhaustive_views views and (without a mirror) of the raw image.

@@ -231,8 +231,19 @@ double spot(const cv::Mat& gray, const Eigen::Vector2d& at, double half) {
 
 }  // namespace
 
-bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
-                    const std::vector<Eigen::Vector2d>& corners) {
+namespace {
+
+// What the squares beyond each side of a grid show (grid_continues, grid_ends_on_every_side):
+// per side, how many pairs of neighbouring squares two rows out could be compared with those
+// inside (both inside the image), and how many of them alternate as those inside do, in the same
+// phase and with at least half their contrast (a light margin or a background does not alternate
+// so; a larger board does), or at least a quarter of it (weakly: a larger board blurred there).
+struct SideCount {
+  int compared = 0, alternating = 0, weakly_alternating = 0;
+};
+
+std::vector<SideCount> beyond_sides(const cv::Mat& gray, const BoardSpec& board,
+                                    const std::vector<Eigen::Vector2d>& corners) {
   const auto at = [&](int r, int c) { return corners[board.index(r, c)]; };
   // Each side: its first corner, the step inward, the step along it, and its squares.
   struct Side {
@@ -243,6 +254,7 @@ bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
                         {last_r, 0, -1, 0, 0, 1, last_c},
                         {0, 0, 0, 1, 1, 0, last_r},
                         {0, last_c, 0, -1, 1, 0, last_r}};
+  std::vector<SideCount> counts;
   for (const Side& s : sides) {
     // The squares along the edge inside the grid, and those two rows out: beyond the board's
     // border squares (which lie outside its inner corners), corners extrapolated.
@@ -259,18 +271,36 @@ bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
       in[k] = spot(gray, inner, half);
       out[k] = spot(gray, outer, half);
     }
-    // The checker goes on when the squares there alternate as those inside do, in the same phase
-    // (a light margin or a background does not alternate so).
-    int alternating = 0, compared = 0;
+    SideCount count;
     for (int k = 0; k + 1 < s.squares; ++k) {
       if (out[k] < 0 || out[k + 1] < 0) continue;
       const double d_in = in[k + 1] - in[k], d_out = out[k + 1] - out[k];
-      ++compared;
-      if (d_in * d_out > 0 && std::abs(d_out) > 0.5 * std::abs(d_in)) ++alternating;
+      ++count.compared;
+      if (d_in * d_out <= 0) continue;
+      if (std::abs(d_out) > 0.5 * std::abs(d_in)) ++count.alternating;
+      if (std::abs(d_out) > 0.25 * std::abs(d_in)) ++count.weakly_alternating;
     }
-    if (compared >= 2 && 2 * alternating > compared) return true;
+    counts.push_back(count);
+  }
+  return counts;
+}
+
+}  // namespace
+
+bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
+                    const std::vector<Eigen::Vector2d>& corners) {
+  for (const SideCount& side : beyond_sides(gray, board, corners)) {
+    if (side.compared >= 2 && 2 * side.alternating > side.compared) return true;
   }
   return false;
+}
+
+bool grid_ends_on_every_side(const cv::Mat& gray, const BoardSpec& board,
+                             const std::vector<Eigen::Vector2d>& corners) {
+  for (const SideCount& side : beyond_sides(gray, board, corners)) {
+    if (side.compared < 2 || side.weakly_alternating > 0) return false;
+  }
+  return true;
 }
 
 }  // namespace omni3d::board_views

@@ -80,6 +80,13 @@ inline constexpr const char* kMarginLeavesView = "its margin leaves the view";  
 bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
                     const std::vector<Eigen::Vector2d>& corners);
 
+// Whether the checker pattern surely ends at a grid's outer corners (BoardSpec size as above): on
+// every side at least two pairs of the squares two rows beyond lie in the image, and none of them
+// alternates as the squares inside do, even with a quarter of their contrast. The grid is then a
+// whole board of that size.
+bool grid_ends_on_every_side(const cv::Mat& gray, const BoardSpec& board,
+                             const std::vector<Eigen::Vector2d>& corners);
+
 // px lies at least `margin` pixels inside the image.
 bool inside(const cv::Mat& image, const Eigen::Vector2d& px, double margin);
 
