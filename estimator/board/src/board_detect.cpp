@@ -587,6 +587,8 @@ std::string GridSearch::run() {
   if (raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
     return "raw image, exhaustive search" + again_in_view_on_grid();
   }
+  // 5b. Else the raw image's largest grid, a whole board of another size, ends it too (a wrong
+  // --board on boards without a light margin; the search order of board_detect.h otherwise).
   if (raw_exhaustive_first && options_.try_raw && other_sizes_.empty() &&
       whole_board_of_other_size_in_raw()) {
     return "";
