@@ -515,9 +515,9 @@ bool GridSearch::whole_board_of_other_size(size_t i) {
 }
 
 // Whether a grid (raw pixels, BoardSpec order) lies clear of the rim: 1.5 squares beyond each of
-// its outer corners, diagonally (as far out as grid_ends_on_every_side looks), the model still sees
-// a direction inside the mirror's field (Zs above rim_zs). A checker pattern seen to end at the rim
-// may go on beyond it.
+// its outer corners, along both of its lines (the farthest that grid_ends_on_every_side looks),
+// the model still sees a direction inside the mirror's field (Zs above rim_zs). A checker pattern
+// seen to end at the rim may go on beyond it.
 bool GridSearch::clear_of_rim(const BoardSpec& grid,
                               const std::vector<Eigen::Vector2d>& corners) const {
   const int last_r = grid.rows - 1, last_c = grid.cols - 1;
@@ -525,11 +525,14 @@ bool GridSearch::clear_of_rim(const BoardSpec& grid,
        {std::array{0, 0, 1, 1}, std::array{0, last_c, 1, -1}, std::array{last_r, 0, -1, 1},
         std::array{last_r, last_c, -1, -1}}) {
     const Eigen::Vector2d corner = corners[grid.index(r, c)];
-    const Eigen::Vector2d beyond = corner + 1.5 * (corner - corners[grid.index(r + dr, c + dc)]);
-    Eigen::Vector3d ray;
-    if (!inside(gray_, beyond, 1) || !camera_.lift(beyond, &ray) ||
-        !(ray.normalized().z() > options_.rim_zs)) {
-      return false;
+    for (const Eigen::Vector2d& inward :
+         {corners[grid.index(r + dr, c)], corners[grid.index(r, c + dc)]}) {
+      const Eigen::Vector2d beyond = corner + 1.5 * (corner - inward);
+      Eigen::Vector3d ray;
+      if (!inside(gray_, beyond, 1) || !camera_.lift(beyond, &ray) ||
+          !(ray.normalized().z() > options_.rim_zs)) {
+        return false;
+      }
     }
   }
   return true;
