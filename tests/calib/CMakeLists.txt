@@ -16,8 +16,12 @@ set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
 add_test(NAME realdata_fisheye COMMAND realdata_tests --gtest_filter=FisheyeRealData.*)
 set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: a grid of the raw image's exhaustive search, through a mirror, gives the corners
-# of a perspective view (KaidanOmni17, about 2 CPU s); a --board larger than KaidanOmni's is named
-# from the raw image's largest grid (two images, about 1 CPU s each).
+# of a perspective view (KaidanOmni17, about 2 CPU s).
 add_test(NAME realdata_kaidan_exhaustive COMMAND realdata_tests --gtest_filter=RealDataKaidanOmni.*)
 set_tests_properties(realdata_kaidan_exhaustive PROPERTIES TIMEOUT 120)
+# Issue 26 part 1: a --board larger than KaidanOmni's is named from the raw image's largest grid
+# (two images, about 2 CPU s in all).
+add_test(NAME realdata_kaidan_wrong_board
+         COMMAND realdata_tests --gtest_filter=RealDataKaidanOmniWrongBoard.*)
+set_tests_properties(realdata_kaidan_wrong_board PROPERTIES TIMEOUT 120)
 set_property(GLOBAL APPEND PROPERTY OMNI3D_TEST_TARGETS realdata_tests)

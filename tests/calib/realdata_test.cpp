@@ -160,7 +160,7 @@ TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspective
 // the checker pattern ends there on every side: before, after the ring of 16 views and the
 // exhaustive search of three more (about 2.6 CPU s per image, 1.2 now: docs/realdata.md), as "no
 // checkerboard" (these boards have no light margin, which the views' probe needs).
-TEST(RealDataKaidanOmni, ABoardLargerThanTheOneInViewIsNamedFromTheRawImage) {
+TEST(RealDataKaidanOmniWrongBoard, ABoardLargerThanTheOneInViewIsNamedFromTheRawImage) {
   const BoardDetector detector({13, 8, 0.03}, {});
   for (const char* name : {"KaidanOmni1.jpg", "KaidanOmni10.jpg"}) {
     const BoardDetection d = detector.detect(
