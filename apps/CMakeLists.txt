@@ -41,7 +41,7 @@ target_link_libraries(omni3d PRIVATE
   CLI11::CLI11
 )
 # Default for --repo: the data folder, found from the executable (no absolute path compiled in).
-# Installed: <prefix>/share/omni3d (scenarios, scenes, rigs; cmake/omni3dInstall.cmake). In the
+# Installed: <prefix>/share/omni3d (scenarios, scenes, designs; cmake/omni3dInstall.cmake). In the
 # build tree the same place beside build/apps/ is a link to the source tree.
 include(GNUInstallDirs)
 file(RELATIVE_PATH OMNI3D_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}

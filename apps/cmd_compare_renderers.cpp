@@ -1,4 +1,4 @@
-// omni3d compare-renderers SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] [--frame N]
+// omni3d compare-renderers SCENE.yaml --design DESIGN.yaml [--trajectory T.yaml] [--frame N]
 //                          [--sensor S] [--samples N] --out DIR
 // Renders the same scene, sensor and frame with omni3d and with POV-Ray at matched
 // anti-aliasing; prints PSNR in the mirror disc, the board-corner agreement and both times;
@@ -60,9 +60,10 @@ void add_compare_renderers_command(CLI::App& app) {
     StagingDir out(flags->out);
     nlohmann::json result = nlohmann::json::object();
     for (int frame : loaded->frame_indices) {
-      for (const sim::RigSensor* sensor : loaded->sensors) {
-        const sim::AgreementReport report = sim::compare_renderers(
-            loaded->scene, loaded->rig, *sensor, loaded->frames[frame], out.path(), flags->options);
+      for (const sim::DesignSensor* sensor : loaded->sensors) {
+        const sim::AgreementReport report =
+            sim::compare_renderers(loaded->scene, loaded->design, *sensor, loaded->frames[frame],
+                                   out.path(), flags->options);
         std::cout << "frame " << frame << " " << report.brief() << "\n";
         result[std::to_string(frame)][sensor->name] = report.to_json();
       }

@@ -15,13 +15,13 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/stereo/rig_file.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 
 namespace omni3d::apps {
 namespace {
 
 struct EpipolarArgs {
-  std::string rig, low, high, out;
+  std::string stereo_calib, low, high, out;
   std::vector<std::string> pixels_low, pixels_high;
   int thickness = 1;
 };
@@ -75,8 +75,9 @@ void check_on_image(const std::vector<Eigen::Vector2d>& pixels, const cv::Mat& i
 
 void run(const EpipolarArgs& args) {
   check_output_folder(args.out, "--out");
-  check_outputs_against_inputs({{"--out", args.out}},
-                               {{"--rig", args.rig}, {"--low", args.low}, {"--high", args.high}});
+  check_outputs_against_inputs(
+      {{"--out", args.out}},
+      {{"--stereo-calib", args.stereo_calib}, {"--low", args.low}, {"--high", args.high}});
   std::vector<Eigen::Vector2d> pixels_low, pixels_high;
   for (const std::string& text : args.pixels_low) {
     pixels_low.push_back(parse_pixel_flag(text, "--pixels"));
@@ -84,7 +85,7 @@ void run(const EpipolarArgs& args) {
   for (const std::string& text : args.pixels_high) {
     pixels_high.push_back(parse_pixel_flag(text, "--pixels-high"));
   }
-  const StereoRig rig = read_rig_yaml(args.rig);
+  const StereoRig rig = pipelines::read_stereo_calib(args.stereo_calib);
   cv::Mat low = drawable(read_image(args.low));
   cv::Mat high = drawable(read_image(args.high));
   check_on_image(pixels_low, low, args.low, "--pixels");
@@ -108,7 +109,8 @@ void add_epipolar_command(CLI::App& app) {
   auto args = std::make_shared<EpipolarArgs>();
   CLI::App* cmd = app.add_subcommand(
       "epipolar", "Draw the epipolar curves of chosen pixels on both images (paper Fig 14)");
-  cmd->add_option("--rig", args->rig, "RIG.yaml (omni3d stereo-calibrate)")
+  cmd->add_option("--stereo-calib", args->stereo_calib,
+                  "STEREO_CALIB.yaml (omni3d stereo-calibrate)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--low", args->low, "image of the low sensor")

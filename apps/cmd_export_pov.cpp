@@ -1,4 +1,4 @@
-// omni3d export-pov SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] [--frame N] [--sensor S]
+// omni3d export-pov SCENE.yaml --design DESIGN.yaml [--trajectory T.yaml] [--frame N] [--sensor S]
 //                   --out DIR
 // Writes, per frame and sensor, a self-contained POV-Ray 3.7 scene NNNNNN_<sensor>.pov and a
 // NNNNNN_<sensor>.ini that renders it (linear EXR, POV-Ray's own anti-aliasing), plus the image
@@ -46,7 +46,7 @@ void add_export_pov_command(CLI::App& app) {
     StagingDir out(flags->out);
     int written = 0;
     for (int frame : loaded->frame_indices) {
-      for (const sim::RigSensor* sensor : loaded->sensors) {
+      for (const sim::DesignSensor* sensor : loaded->sensors) {
         char stem[64];
         std::snprintf(stem, sizeof(stem), "%06d_%s", frame, sensor->name.c_str());
         const std::string title = "frame " + std::to_string(frame) + ", sensor " + sensor->name;

@@ -1,4 +1,4 @@
-// omni3d render SCENE.yaml --rig RIG.yaml [--trajectory T.yaml] --out DIR: renders a sequence
+// omni3d render SCENE.yaml --design DESIGN.yaml [--trajectory T.yaml] --out DIR: renders a sequence
 // with its ground truth (sim/README.md describes the folder).
 #include <filesystem>
 #include <memory>
@@ -10,9 +10,9 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
-#include "omni3d/stereo/rig_file.h"
 #include "scene_flags.h"
 
 namespace omni3d::apps {
@@ -20,7 +20,7 @@ namespace omni3d::apps {
 namespace {
 
 struct RenderFlags {
-  std::string scene, rig, trajectory, out;
+  std::string scene, design, trajectory, out;
   int threads = 0;
   int samples = 4;
   std::string bits = "16";
@@ -30,22 +30,24 @@ struct RenderFlags {
   bool quiet = false;
 };
 
-// A stereo render's rig.yaml (RIG.yaml format): the unified models of its sensors and the rig's
-// high_from_low, what `omni3d slam SEQ` takes by default.
-void write_sequence_rig(const std::filesystem::path& folder, const sim::SequenceTruth& truth) {
+// A stereo render's stereo_calib.yaml (pipelines/stereo_calib_file.h): the unified models of its
+// sensors and their high_from_low, what `omni3d slam SEQ` takes by default.
+void write_sequence_stereo_calib(const std::filesystem::path& folder,
+                                 const sim::SequenceTruth& truth) {
   if (truth.sensors.size() != 2) return;
   const Rigid3d high_from_low =
       truth.sensors[1].sensor_from_rig * truth.sensors[0].sensor_from_rig.inverse();
-  write_rig_yaml(folder / "rig.yaml",
-                 StereoRig{truth.sensors[0].unified, truth.sensors[1].unified, high_from_low});
+  pipelines::write_stereo_calib(
+      folder / "stereo_calib.yaml",
+      StereoRig{truth.sensors[0].unified, truth.sensors[1].unified, high_from_low});
 }
 
 void run_render(const RenderFlags& flags) {
   check_output_folder(flags.out, "--out");
   check_outputs_against_inputs({{"--out", flags.out}},
-                               scene_inputs(flags.scene, flags.rig, flags.trajectory));
+                               scene_inputs(flags.scene, flags.design, flags.trajectory));
   const sim::Scene scene = sim::load_scene(flags.scene);
-  const sim::RigSpec rig = sim::load_rig(flags.rig);
+  const sim::SensorDesign design = sim::load_design(flags.design);
   sim::TrajectorySpec trajectory;
   if (!flags.trajectory.empty()) {
     trajectory = sim::load_trajectory(flags.trajectory);
@@ -64,16 +66,19 @@ void run_render(const RenderFlags& flags) {
   options.seed = flags.seed;
   options.write_range = flags.range;
   options.progress = !flags.quiet;
-  sim::render_sequence(scene, rig, trajectory, options, flags.out, write_sequence_rig);
+  sim::render_sequence(scene, design, trajectory, options, flags.out, write_sequence_stereo_calib);
 }
 
 }  // namespace
 
 void add_render_command(CLI::App& app) {
   auto flags = std::make_shared<RenderFlags>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a scene seen by a rig, with ground truth");
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render a scene seen by a sensor design, with ground truth");
   cmd->add_option("scene", flags->scene, "scene YAML")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--rig", flags->rig, "rig YAML")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--design", flags->design, "sensor design YAML (designs/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--trajectory", flags->trajectory,
                   "trajectory YAML (default: one frame at the "
                   "world origin)")

@@ -40,7 +40,7 @@ void check_run_outputs(const std::vector<Scenario>& scenarios, const std::string
 
 // Where relative paths in scenarios resolve by default: the data folder at OMNI3D_DATA_FROM_BIN
 // from the executable's folder (../share/omni3d): in an install its scenarios/, scenes/ and
-// rigs/; in a build tree a link to the source tree (apps/CMakeLists.txt); the current folder
+// designs/; in a build tree a link to the source tree (apps/CMakeLists.txt); the current folder
 // when there is none (a copied executable). No path of the build machine is compiled in.
 std::string default_data_dir() {
   std::error_code ec;

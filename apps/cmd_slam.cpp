@@ -1,11 +1,13 @@
 // omni3d slam: the stereo SLAM of paper section 4 on a sequence folder (renders and captures
 // alike, io/sequence.h).
 //
-//   omni3d slam SEQUENCE [--rig RIG.yaml] [--calib-low F --calib-high F] --out DIR
+//   omni3d slam SEQUENCE [--stereo-calib STEREO_CALIB.yaml] [--calib-low F --calib-high F]
+//       --out DIR
 //       [--features sift|orb|akaze] [--max-features N] [--init absolute_pose|essential]
 //       [--noncentral] [--window N] [--keyframe-tracked-ratio R] [--no-global-ba] [--max-frames N]
 //       [--realtime] [--no-mirror] [--no-loop-closure] [--save-map MAP | --map MAP --localise]
-//   omni3d slam --live --low DEV --high DEV [--record SEQ] --rig RIG.yaml --out DIR
+//   omni3d slam --live --low DEV --high DEV [--record SEQ] --stereo-calib STEREO_CALIB.yaml
+//       --out DIR
 //       [--size WxH --fps N --format F --frames N | --duration S --max-skew MS] ...
 //
 // --realtime replays the sequence at its recorded rate (data.csv's times, io/frame_source.h): a
@@ -51,13 +53,13 @@
 #include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/pipelines/slam.h"
 #include "omni3d/pipelines/slam_map_file.h"
-#include "omni3d/stereo/rig_file.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 
 namespace omni3d::apps {
 namespace {
 
 struct SlamArgs {
-  std::string sequence, rig, calib_low, calib_high, out;
+  std::string sequence, stereo_calib, calib_low, calib_high, out;
   std::string features = "sift", init = "absolute_pose";
   int max_features = 2000, window = 5, max_frames = 0;
   int threads = 0;  // --threads: 0 all cores, 1 everything in turn on one thread
@@ -109,15 +111,17 @@ void check_calibration_sizes(const SlamArgs& args) {
   }
 }
 
-// --rig, else the sequence's own rig.yaml.
-std::filesystem::path rig_file(const SlamArgs& args) {
-  if (!args.rig.empty()) return args.rig;
-  if (!args.live) read_sequence(args.sequence);  // a missing folder named as such
-  const std::filesystem::path own = std::filesystem::path(args.sequence) / "rig.yaml";
-  if (!args.live && std::filesystem::is_regular_file(own)) return own;
-  throw FlagError("--rig", args.live ? "--live needs --rig RIG.yaml"
-                                     : "give --rig RIG.yaml: " + args.sequence +
-                                           " has no rig.yaml (omni3d render writes one)");
+// --stereo-calib, else the sequence's own stereo_calib.yaml (or rig.yaml, its old name).
+std::filesystem::path stereo_calib_file(const SlamArgs& args) {
+  if (!args.stereo_calib.empty()) return args.stereo_calib;
+  if (!args.live) {
+    const std::filesystem::path own = read_sequence(args.sequence).stereo_calib_file;
+    if (!own.empty()) return own;
+  }
+  throw FlagError("--stereo-calib",
+                  args.live ? "--live needs --stereo-calib STEREO_CALIB.yaml"
+                            : "give --stereo-calib STEREO_CALIB.yaml: " + args.sequence +
+                                  " has no stereo_calib.yaml (omni3d render writes one)");
 }
 
 // The motion prior: --odometry FILE, else the sequence's odometry.tum; the noise flags given
@@ -150,13 +154,13 @@ void run(const SlamArgs& args) {
       {{"--out", args.out}, {"--record", args.record}, {"--save-map", args.save_map}},
       {{"SEQUENCE", args.sequence},
        {"--map", args.map},
-       {"--rig", args.rig},
+       {"--stereo-calib", args.stereo_calib},
        {"--odometry", args.odometry},
        {"--calib-low", args.calib_low},
        {"--calib-high", args.calib_high},
        {"--low", args.capture.low_device},
        {"--high", args.capture.high_device}});
-  StereoRig rig = read_rig_yaml(rig_file(args));
+  StereoRig rig = pipelines::read_stereo_calib(stereo_calib_file(args));
   if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
   if (!args.calib_high.empty()) rig.high = read_calibration_file(args.calib_high);
   check_calibration_sizes(args);
@@ -197,14 +201,16 @@ void add_slam_command(CLI::App& app) {
   auto args = std::make_shared<SlamArgs>();
   CLI::App* cmd = app.add_subcommand("slam", "stereo SLAM on a sequence folder (paper section 4)");
   CLI::Option* sequence = cmd->add_option("sequence", args->sequence, "sequence folder");
-  cmd->add_option("--rig", args->rig,
-                  "RIG.yaml: both calibrations and high_from_low (default: SEQUENCE/rig.yaml, "
+  cmd->add_option("--stereo-calib", args->stereo_calib,
+                  "STEREO_CALIB.yaml: both calibrations and high_from_low (default: "
+                  "SEQUENCE/stereo_calib.yaml, "
                   "which omni3d render writes)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--calib-low", args->calib_low, "calibration of the low sensor (overrides RIG)")
+  cmd->add_option("--calib-low", args->calib_low,
+                  "calibration of the low sensor (overrides STEREO_CALIB)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--calib-high", args->calib_high,
-                  "calibration of the high sensor (overrides RIG)")
+                  "calibration of the high sensor (overrides STEREO_CALIB)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "output folder (replaced as a whole)")->required();
   cmd->add_option("--features", args->features, "sift (default), orb or akaze");

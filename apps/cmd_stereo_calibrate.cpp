@@ -1,8 +1,9 @@
 // omni3d stereo-calibrate: the relative pose of the two sensors of a rig from pairs of images of
-// a board (paper section 3.3), written as RIG.yaml (rig_file.h).
+// a board (paper section 3.3), written as a stereo calibration file
+// (pipelines/stereo_calib_file.h).
 //
 //   omni3d stereo-calibrate --low a_low.png b_low.png --high a_high.png b_high.png
-//       --board 9x6 --square 0.04 [--calib-low L.yaml --calib-high H.yaml] --out RIG.yaml
+//       --board 9x6 --square 0.04 [--calib-low L.yaml --calib-high H.yaml] --out STEREO_CALIB.yaml
 //       [--min-pairs 2] [--no-mirror]
 //   omni3d stereo-calibrate --sequence SEQ ...   (the pairs of a rendered or captured sequence)
 //   omni3d stereo-calibrate --sequence SEQ --realtime ...   (replayed at its recorded rate)
@@ -17,7 +18,7 @@
 // Each pair: the board is detected in both images (omni3d_board); pairs where either detection
 // fails are left out, with the reason on stderr; a board with cols + rows even (8x6, 9x7) may be
 // numbered from opposite ends in the two images: the order that makes the pair's relative pose
-// agree with the other pairs (or with --rig-prior's) is taken (board_order.h); fewer than
+// agree with the other pairs (or with --stereo-calib-prior's) is taken (board_order.h); fewer than
 // --min-pairs usable pairs is an error (one pair fits the pose exactly, with nothing to check).
 // Without
 // --calib-*, each sensor is first calibrated from its own images (omni3d_calib, principal point
@@ -57,9 +58,9 @@
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/pipelines/stereo_calibrate.h"
 #include "omni3d/stereo/board_pairs.h"
-#include "omni3d/stereo/rig_file.h"
 #include "omni3d/stereo/stereo_calibration.h"
 
 namespace omni3d::apps {
@@ -67,7 +68,7 @@ namespace {
 
 struct StereoCalibrateArgs {
   std::vector<std::string> low, high;
-  std::string board, calib_low, calib_high, rig_prior, out, sequence;
+  std::string board, calib_low, calib_high, stereo_calib_prior, out, sequence;
   double square = 0.0;
   bool refine_intrinsics = false, quiet = false;
   double huber_px = 0.0;
@@ -82,7 +83,7 @@ void check_against_inputs(const StereoCalibrateArgs& args) {
   FlagPaths inputs = {{"--sequence", args.sequence},
                       {"--calib-low", args.calib_low},
                       {"--calib-high", args.calib_high},
-                      {"--rig-prior", args.rig_prior}};
+                      {"--stereo-calib-prior", args.stereo_calib_prior}};
   for (const std::string& image : args.low) inputs.emplace_back("--low", image);
   for (const std::string& image : args.high) inputs.emplace_back("--high", image);
   FlagPaths outputs = {{"--out", args.out}};
@@ -150,7 +151,7 @@ pipelines::StereoCalibratePipelineOptions pipeline_options(const StereoCalibrate
   o.refine_intrinsics = args.refine_intrinsics;
   o.no_mirror = args.no_mirror;
   o.huber_px = args.huber_px;
-  o.rig_prior = args.rig_prior;
+  o.stereo_calib_prior = args.stereo_calib_prior;
   o.out = args.out;
   return o;
 }
@@ -215,7 +216,7 @@ void run(StereoCalibrateArgs args) {
   const pipelines::StereoCalibrationRun calibrated = pipelines::calibrate_stereo_pairs(
       pairs, args.low, args.high, board, low_cam, high_cam, pipeline_options(args));
   const StereoCalibrationReport& report = calibrated.report;
-  write_rig_yaml(args.out, report.rig, &report);
+  pipelines::write_stereo_calib(args.out, report.rig, &report);
   std::cout << report.brief() << " (" << pairs.views.size() << " of " << args.low.size()
             << " pairs)\nwrote " << args.out << "\n";
   if (!args.report.empty()) {
@@ -228,7 +229,8 @@ void run(StereoCalibrateArgs args) {
 void add_stereo_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<StereoCalibrateArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "stereo-calibrate", "Relative pose of the two sensors from pairs of board images (RIG.yaml)");
+      "stereo-calibrate",
+      "Relative pose of the two sensors from pairs of board images (STEREO_CALIB.yaml)");
   cmd->add_option("--low", args->low, "images of the low sensor")->check(CLI::ExistingFile);
   cmd->add_option("--high", args->high, "images of the high sensor, same order")
       ->check(CLI::ExistingFile);
@@ -245,9 +247,10 @@ void add_stereo_calibrate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--calib-high", args->calib_high, "calibration of the high sensor (YAML)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--rig-prior", args->rig_prior,
-                  "RIG.yaml whose high_from_low decides the corner order of boards with cols + "
-                  "rows even (default: the pairs' agreement)")
+  cmd->add_option(
+         "--stereo-calib-prior", args->stereo_calib_prior,
+         "STEREO_CALIB.yaml whose high_from_low decides the corner order of boards with cols + "
+         "rows even (default: the pairs' agreement)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--min-pairs", args->min_pairs,
                   "fewest usable pairs (board found in both images) to accept, default 2")
@@ -262,7 +265,7 @@ void add_stereo_calibrate_command(CLI::App& app) {
                 "criterion; skew and tangential terms held at 0 when the criterion prefers it)");
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: least squares)")
       ->check(FiniteNonNegative);
-  cmd->add_option("--out", args->out, "output RIG.yaml")->required();
+  cmd->add_option("--out", args->out, "output STEREO_CALIB.yaml")->required();
   cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   cmd->add_option("--report", args->report,
                   "write the calibration report in this folder (report.html: the pose and "

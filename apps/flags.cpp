@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
+#include "omni3d/io/renamed.h"
 
 namespace omni3d::apps {
 
@@ -16,6 +17,32 @@ void check_command_name(CLI::App& app, int argc, char** argv) {
     names += (names.empty() ? "" : ", ") + command->get_name();
   }
   throw FlagError("", "unknown command '" + name + "'; the commands are " + names);
+}
+
+const std::vector<RenamedFlag>& renamed_flags() {
+  static const std::vector<RenamedFlag> kFlags = {
+      {"render", "--rig", "--design"},
+      {"export-pov", "--rig", "--design"},
+      {"compare-renderers", "--rig", "--design"},
+      {"slam", "--rig", "--stereo-calib"},
+      {"epipolar", "--rig", "--stereo-calib"},
+      {"stereo-calibrate", "--rig-prior", "--stereo-calib-prior"},
+  };
+  return kFlags;
+}
+
+std::vector<std::string> renamed_arguments(int argc, char** argv) {
+  std::vector<std::string> args(argv, argv + argc);
+  for (size_t i = 2; i < args.size(); ++i) {
+    for (const RenamedFlag& flag : renamed_flags()) {
+      const std::string old_name = flag.old_name;
+      if (args[1] != flag.command || args[i].rfind(old_name, 0) != 0) continue;
+      if (args[i].size() != old_name.size() && args[i][old_name.size()] != '=') continue;
+      warn_renamed(args[1] + " " + old_name, flag.name);
+      args[i] = flag.name + args[i].substr(old_name.size());
+    }
+  }
+  return args;
 }
 
 CLI::Option* add_threads_option(CLI::App* cmd, const std::string& name, int* threads,

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "omni3d/capture/v4l2_device.h"
@@ -33,7 +35,10 @@ int main(int argc, char** argv) {
   });
   try {
     omni3d::apps::check_command_name(app, argc, argv);
-    app.parse(argc, argv);
+    std::vector<std::string> args = omni3d::apps::renamed_arguments(argc, argv);
+    std::vector<char*> arg_pointers;
+    for (std::string& arg : args) arg_pointers.push_back(arg.data());
+    app.parse(static_cast<int>(arg_pointers.size()), arg_pointers.data());
   } catch (const CLI::ParseError& e) {
     // CLI11 prints the message (help to stdout); a bad flag is bad input: exit 2, not CLI11's
     // own codes (104-106 and so on), as the README promises.

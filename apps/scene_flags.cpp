@@ -8,26 +8,26 @@ namespace omni3d::apps {
 
 void SceneFlags::add_to(CLI::App* cmd) {
   cmd->add_option("scene", scene, "scene file (scenes/*.yaml)")->required();
-  cmd->add_option("--rig", rig, "rig file")->required();
+  cmd->add_option("--design", design, "sensor design file (designs/*.yaml)")->required();
   cmd->add_option("--trajectory", trajectory,
                   "trajectory file (default: one frame, rig frame = world frame)");
   cmd->add_option("--frame", frame, "frame index (default: every frame)")->check(FiniteNonNegative);
   cmd->add_option("--sensor", sensor, "sensor name, e.g. low (default: every sensor)");
 }
 
-FlagPaths scene_inputs(const std::string& scene, const std::string& rig,
+FlagPaths scene_inputs(const std::string& scene, const std::string& design,
                        const std::string& trajectory) {
-  FlagPaths inputs = {{"SCENE", scene}, {"--rig", rig}, {"--trajectory", trajectory}};
+  FlagPaths inputs = {{"SCENE", scene}, {"--design", design}, {"--trajectory", trajectory}};
   add_files_named_in(scene, "SCENE", &inputs);
   return inputs;
 }
 
-FlagPaths SceneFlags::inputs() const { return scene_inputs(scene, rig, trajectory); }
+FlagPaths SceneFlags::inputs() const { return scene_inputs(scene, design, trajectory); }
 
 std::unique_ptr<SceneFlags::Loaded> SceneFlags::load() const {
   auto out = std::make_unique<Loaded>();
   out->scene = sim::load_scene(scene);
-  out->rig = sim::load_rig(rig);
+  out->design = sim::load_design(design);
   if (trajectory.empty()) {
     out->frames.push_back(sim::TrajectoryFrame{});
   } else {
@@ -41,11 +41,11 @@ std::unique_ptr<SceneFlags::Loaded> SceneFlags::load() const {
   for (int i = 0; i < static_cast<int>(out->frames.size()); ++i) {
     if (frame < 0 || i == frame) out->frame_indices.push_back(i);
   }
-  for (const sim::RigSensor& s : out->rig.sensors) {
+  for (const sim::DesignSensor& s : out->design.sensors) {
     if (sensor.empty() || s.name == sensor) out->sensors.push_back(&s);
   }
   if (out->sensors.empty()) {
-    throw InputError(rig, 0, "--sensor", "the rig has no sensor named '" + sensor + "'");
+    throw InputError(design, 0, "--sensor", "the design has no sensor named '" + sensor + "'");
   }
   return out;
 }

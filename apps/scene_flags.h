@@ -1,12 +1,13 @@
 #pragma once
-// Flags shared by the commands that take a scene, a rig and an optional trajectory and frame.
+// Flags shared by the commands that take a scene, a sensor design and an optional trajectory and
+// frame.
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "omni3d/io/output_path.h"
-#include "omni3d/sim/rig.h"
+#include "omni3d/sim/design.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/trajectory.h"
 
@@ -14,28 +15,28 @@ namespace omni3d::apps {
 
 struct SceneFlags {
   std::string scene;
-  std::string rig;
+  std::string design;
   std::string trajectory;  // empty: one frame with the rig at the world origin
   int frame = -1;          // -1: every frame
-  std::string sensor;      // empty: every sensor of the rig
+  std::string sensor;      // empty: every sensor of the design
 
   void add_to(CLI::App* cmd);
 
   struct Loaded {
     sim::Scene scene;
-    sim::RigSpec rig;
-    std::vector<int> frame_indices;              // the selected frames
-    std::vector<sim::TrajectoryFrame> frames;    // all frames
-    std::vector<const sim::RigSensor*> sensors;  // the selected sensors
+    sim::SensorDesign design;
+    std::vector<int> frame_indices;                 // the selected frames
+    std::vector<sim::TrajectoryFrame> frames;       // all frames
+    std::vector<const sim::DesignSensor*> sensors;  // the selected sensors
   };
   // Loads and checks everything; a bad file, frame or sensor is an InputError.
   std::unique_ptr<Loaded> load() const;
-  FlagPaths inputs() const;  // scene_inputs(scene, rig, trajectory)
+  FlagPaths inputs() const;  // scene_inputs(scene, design, trajectory)
 };
 
-// The files read for a scene: SCENE with the textures and meshes it names, --rig, --trajectory
+// The files read for a scene: SCENE with the textures and meshes it names, --design, --trajectory
 // (for check_outputs_against_inputs).
-FlagPaths scene_inputs(const std::string& scene, const std::string& rig,
+FlagPaths scene_inputs(const std::string& scene, const std::string& design,
                        const std::string& trajectory);
 
 }  // namespace omni3d::apps

@@ -34,6 +34,6 @@ function(omni3d_install_package)
     install(TARGETS omni3d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     # What `omni3d run` resolves scenarios' relative paths against (apps/cmd_run.cpp).
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/scenes
-                      ${PROJECT_SOURCE_DIR}/rigs DESTINATION ${CMAKE_INSTALL_DATADIR}/omni3d)
+                      ${PROJECT_SOURCE_DIR}/designs DESTINATION ${CMAKE_INSTALL_DATADIR}/omni3d)
   endif()
 endfunction()

@@ -11,11 +11,13 @@ omni3d_library(omni3d_pipelines
     src/slam.cpp
     src/slam_run.cpp
     src/stereo_calibrate.cpp
+    src/stereo_calib_file.cpp
   DEPS
     omni3d_slam
     omni3d_features
     omni3d_stereo
     omni3d_calib
+    omni3d_camera_files
     omni3d_board
     omni3d_image
     omni3d_capture

@@ -1,7 +1,7 @@
 # omni3d_sim: the Embree ray tracer, scenes, ground truth, POV-Ray export (issue 3, 4).
 # Only this library includes Embree (privately).
 omni3d_library(omni3d_sim
-  SOURCES src/rig.cpp src/scene_io.cpp src/obj_loader.cpp src/texture.cpp src/tracer.cpp
+  SOURCES src/design.cpp src/scene_io.cpp src/obj_loader.cpp src/texture.cpp src/tracer.cpp
           src/render.cpp src/render_cache.cpp src/reflected_rays.cpp src/finish.cpp src/degrade.cpp src/trajectory.cpp src/truth.cpp src/sequence.cpp
           src/pov_geometry.cpp src/povray_runner.cpp src/pov_export.cpp src/renderer_agreement.cpp
           src/wide_angle_lens.cpp

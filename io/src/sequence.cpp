@@ -17,6 +17,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/parallel.h"
+#include "omni3d/io/renamed.h"
 
 namespace omni3d {
 namespace fs = std::filesystem;
@@ -268,7 +269,7 @@ Sequence read_sequence(const fs::path& dir) {
   check_frames(seq.dir, seq.frames);
   seq.stereo = fs::exists(camera_dir(seq.dir, 1) / "data.csv") ||
                (!seq.frames.empty() && !seq.frames.front().high.empty());
-  seq.rig_file = beside(seq.dir, "rig.yaml");
+  seq.stereo_calib_file = renamed_file_in(seq.dir, "stereo_calib.yaml", "rig.yaml");
   seq.truth_file = beside(seq.dir, "truth.json");
   seq.trajectory_truth_file = beside(seq.dir, "trajectory_truth.tum");
   seq.odometry_file = beside(seq.dir, "odometry.tum");

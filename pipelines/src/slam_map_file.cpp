@@ -6,7 +6,8 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
-#include "omni3d/stereo/rig_file.h"
+#include "omni3d/io/renamed.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 
 namespace omni3d::pipelines {
 namespace {
@@ -224,6 +225,12 @@ bool near(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).cwiseAbs().maxCoeff() <= 1e-6 * std::max(1.0, b.cwiseAbs().maxCoeff());
 }
 
+// MAP/stereo_calib.yaml, or MAP/rig.yaml of a map saved before issue 28 (with a warning).
+std::filesystem::path stereo_calib_in(const std::filesystem::path& folder) {
+  const std::filesystem::path file = renamed_file_in(folder, "stereo_calib.yaml", "rig.yaml");
+  return file.empty() ? folder / "stereo_calib.yaml" : file;
+}
+
 }  // namespace
 
 void write_slam_map(const std::filesystem::path& folder, const SlamMapFolder& map,
@@ -231,7 +238,7 @@ void write_slam_map(const std::filesystem::path& folder, const SlamMapFolder& ma
   StagingDir out(folder, flag);
   write_file_atomic(out.path() / "map.json", map_json(map).dump(1) + "\n");
   write_file_atomic(out.path() / "features.yml", features_yml(map.map));
-  write_rig_yaml(out.path() / "rig.yaml", map.rig);
+  write_stereo_calib(out.path() / "stereo_calib.yaml", map.rig);
   out.commit();
 }
 
@@ -247,7 +254,7 @@ SlamMapFolder read_slam_map(const std::filesystem::path& folder, const StereoRig
         (folder / "map.json").string(), 0, "features",
         "is '" + out.features + "', --features is '" + features + "' (descriptors of one kind)");
   }
-  out.rig = read_rig_yaml(folder / "rig.yaml");
+  out.rig = read_stereo_calib(stereo_calib_in(folder));
   check_same_rig(folder, out.rig, rig);
   read_features_yml(folder / "features.yml", &out);
   if (const std::string why = out.map.invalid_reason(); !why.empty()) {
@@ -259,10 +266,10 @@ SlamMapFolder read_slam_map(const std::filesystem::path& folder, const StereoRig
 
 void check_same_rig(const std::filesystem::path& folder, const StereoRig& map_rig,
                     const StereoRig& rig) {
-  const std::string file = (folder / "rig.yaml").string();
+  const std::string file = stereo_calib_in(folder).string();
   const std::string why =
-      "differs from the run's rig (--rig, --calib-low, --calib-high): a map "
-      "is used with the rig it was made with";
+      "differs from the run's stereo calibration (--stereo-calib, --calib-low, --calib-high): a "
+      "map is used with the calibration it was made with";
   if (!near(map_rig.low.params(), rig.low.params())) throw InputError(file, 0, "low", why);
   if (!near(map_rig.high.params(), rig.high.params())) throw InputError(file, 0, "high", why);
   const Rigid3d d = map_rig.high_from_low.inverse() * rig.high_from_low;

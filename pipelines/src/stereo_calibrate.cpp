@@ -9,7 +9,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/progress.h"
-#include "omni3d/stereo/rig_file.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 
 namespace omni3d::pipelines {
 namespace {
@@ -152,8 +152,8 @@ StereoCalibrationRun calibrate_stereo_pairs(const BoardPairs& pairs,
   const std::vector<StereoView>& views = pairs.views;
   set_joint_refinement(options_in.refine_intrinsics, !low_own, !high_own, &options);
   options.huber_px = options_in.huber_px;
-  if (!options_in.rig_prior.empty()) {
-    options.order_prior = read_rig_yaml(options_in.rig_prior).high_from_low;
+  if (!options_in.stereo_calib_prior.empty()) {
+    options.order_prior = read_stereo_calib(options_in.stereo_calib_prior).high_from_low;
   }
   StereoCalibrationRun run{calibrate_stereo(*low_cam, *high_cam, views, options,
                                             single_sensor_views(pairs, low, high, board)),

@@ -17,7 +17,7 @@ stages:
   - name: hard
     type: corner_accuracy
     params: &base
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: low
       board: {cols: 9, rows: 6, square: 0.04}
       boards: 6
@@ -42,12 +42,12 @@ stages:
         - {label: webcam, set: {render.degradation.defocus.centre_px: 1.2, render.degradation.defocus.edge_px: 2.0, render.degradation.vignetting: 0.4, render.degradation.gamma: 2.2, render.read_sigma: 0.01, render.degradation.jpeg_quality: 70}}
       table: [subpix.mean_px, gnomonic.mean_px, chosen.mean_px, subpix.p95_px, gnomonic.p95_px, chosen.p95_px, chosen_gnomonic_boards]
   # Issue 26: the hardest clean point of degradation_sweep.yaml's mirrors unlike ours: the deep
-  # mirror (scenarios/corners/rigs/unseen_deep.yaml), boards tilted 60 deg, 8 x 8 samples (at 3 x 3
+  # mirror (scenarios/corners/designs/unseen_deep.yaml), boards tilted 60 deg, 8 x 8 samples (at 3 x 3
   # the render's own coverage error is about 0.02 px per corner).
   - name: mirror
     type: corner_accuracy
     params:
-      rig: scenarios/corners/rigs/unseen_deep.yaml
+      design: scenarios/corners/designs/unseen_deep.yaml
       sensor: low
       board: {cols: 8, rows: 6, square: 0.04}
       boards: 6

@@ -1,7 +1,7 @@
 # Corner refinement against truth over realistic degradations (issue 12): cv::cornerSubPix in
 # the raw image, the gnomonic point-symmetry refinement, the detector's default (the gnomonic grid
 # since issue 26) and the former default (per board the smoother grid, corner_refine.h); the
-# mirror_* stages: clean renders of mirrors and cameras unlike ours (scenarios/corners/rigs/), at
+# mirror_* stages: clean renders of mirrors and cameras unlike ours (scenarios/corners/designs/), at
 # 8 x 8 samples per pixel: at 3 x 3 the render's own pixel coverage is off by about 0.02 px per
 # corner (stage render_samples: mirror_wide t00 at 3 to 8 samples per axis), the size of the
 # 0.02 px goal itself.
@@ -24,7 +24,7 @@ stages:
   - name: blur
     type: corner_accuracy
     params: &base
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: low
       board: {cols: 9, rows: 6, square: 0.04}
       boards: 6
@@ -114,7 +114,7 @@ stages:
   - name: mirror_wide
     type: corner_accuracy
     params:
-      rig: scenarios/corners/rigs/unseen_wide.yaml
+      design: scenarios/corners/designs/unseen_wide.yaml
       sensor: low
       board: {cols: 8, rows: 6, square: 0.04}
       boards: 6
@@ -141,7 +141,7 @@ stages:
   - name: mirror_deep
     type: corner_accuracy
     params:
-      rig: scenarios/corners/rigs/unseen_deep.yaml
+      design: scenarios/corners/designs/unseen_deep.yaml
       sensor: low
       board: {cols: 8, rows: 6, square: 0.04}
       boards: 6
@@ -168,7 +168,7 @@ stages:
   - name: mirror_displaced
     type: corner_accuracy
     params:
-      rig: scenarios/corners/rigs/unseen_displaced.yaml
+      design: scenarios/corners/designs/unseen_displaced.yaml
       sensor: low
       board: {cols: 8, rows: 6, square: 0.04}
       boards: 6
@@ -195,7 +195,7 @@ stages:
   - name: displaced_degraded
     type: corner_accuracy
     params:
-      rig: scenarios/corners/rigs/unseen_displaced.yaml
+      design: scenarios/corners/designs/unseen_displaced.yaml
       sensor: low
       board: {cols: 8, rows: 6, square: 0.04}
       boards: 6
@@ -227,7 +227,7 @@ stages:
   - name: render_samples
     type: corner_accuracy
     params:
-      rig: scenarios/corners/rigs/unseen_wide.yaml
+      design: scenarios/corners/designs/unseen_wide.yaml
       sensor: low
       board: {cols: 8, rows: 6, square: 0.04}
       boards: 6

@@ -16,7 +16,7 @@ stages:
     type: calibration
     params:
       scene: scenes/calib_room.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: low
       calibration_views: 8
       test_views: 3

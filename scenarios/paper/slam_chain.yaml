@@ -11,7 +11,7 @@ stages:
     type: calibration
     params:
       scene: scenes/calib_room.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: low
       calibration_views: 16
       test_views: 4
@@ -21,7 +21,7 @@ stages:
     type: calibration
     params:
       scene: scenes/calib_room.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: high
       calibration_views: 16
       test_views: 4
@@ -31,7 +31,7 @@ stages:
     type: render
     params:
       scene: scenes/stereo_pairs_board.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/stereo_pairs.yaml
       samples_per_axis: 3
       bits: "16"
@@ -49,7 +49,7 @@ stages:
     type: render
     params:
       scene: scenes/building_front.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/facade_drive.yaml
       samples_per_axis: 2
       bits: "16"
@@ -58,7 +58,7 @@ stages:
     type: slam
     params:
       render_stage: render
-      rig_file: stereo/RIG.yaml
+      stereo_calib: stereo/stereo_calib.yaml
       rpe_lengths: [2, 5, 10]
 checks:
   - metric: slam.slam.drift_final_pct

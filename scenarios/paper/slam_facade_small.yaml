@@ -2,7 +2,7 @@ name: slam_facade_small
 description: >-
   The SLAM of section 5.4 at a size for ctest: the first 6 m of the building front
   (scenes/trajectories/facade_drive_short.yaml, 13 frames 0.5 m apart) at 512 x 512
-  (rigs/paper_stereo_10cm_512.yaml), one sample per pixel; SIFT, absolute pose (OpenGV), local
+  (designs/paper_stereo_10cm_512.yaml), one sample per pixel; SIFT, absolute pose (OpenGV), local
   and global BA with the design rig; scored against the truth and beside the wheel odometry.
   The full run is slam_facade.yaml.
 seed: 11
@@ -11,7 +11,7 @@ stages:
     type: render
     params:
       scene: scenes/building_front.yaml
-      rig: rigs/paper_stereo_10cm_512.yaml
+      design: designs/paper_stereo_10cm_512.yaml
       trajectory: scenes/trajectories/facade_drive_short.yaml
       samples_per_axis: 1
       bits: "16"
@@ -19,7 +19,7 @@ stages:
     type: slam
     params:
       render_stage: render
-      rig:
+      design:
         sensor:
           mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
           camera: {focal_px: 675, width: 512, height: 512, principal_point: [255.5, 255.5]}

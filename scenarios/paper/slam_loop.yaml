@@ -11,7 +11,7 @@ stages:
     type: render
     params:
       scene: scenes/building_front.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/facade_loop.yaml
       samples_per_axis: 2
       bits: "16"
@@ -20,7 +20,7 @@ stages:
     type: slam
     params:
       render_stage: render
-      rig:
+      design:
         sensor:
           mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
           camera: {focal_px: 1350, width: 1024, height: 1024, principal_point: [511.5, 511.5]}

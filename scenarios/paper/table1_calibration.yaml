@@ -13,7 +13,7 @@ stages:
     type: calibration
     params:
       scene: scenes/calib_room.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: low
       calibration_views: 20
       test_views: 10

@@ -1,6 +1,6 @@
 name: table3_relpose_render_8x6
 description: >-
-  Paper Table 3 on rendered images: the 10 cm rig (rigs/paper_stereo_10cm.yaml) sees one 8 x 6 board
+  Paper Table 3 on rendered images: the 10 cm rig (designs/paper_stereo_10cm.yaml) sees one 8 x 6 board
   from six rig poses; the board is detected in both images of each pair, then the relative pose
   comes from the closed form (eqs 8-9) and the joint refinement. The estimator uses the exact
   unified model of the sensors' design (calibration isolated); noise-free renders, 3 x 3 samples
@@ -12,7 +12,7 @@ stages:
     type: render
     params:
       scene: scenes/stereo_pairs_board_8x6.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/stereo_pairs.yaml
       samples_per_axis: 3
       bits: "16"

@@ -14,7 +14,7 @@ stages:
     type: render
     params:
       scene: scenes/rail_five_patterns.yaml
-      rig: rigs/paper_mono.yaml
+      design: designs/paper_mono.yaml
       trajectory: scenes/trajectories/rail_steps.yaml
       samples_per_axis: 3
       bits: "16"

@@ -10,7 +10,7 @@ stages:
     type: render
     params:
       scene: scenes/room_five_grids.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/room_static.yaml
       samples_per_axis: 2
       bits: "16"

@@ -29,7 +29,7 @@ stages:
       sensor: *sensor
       baseline: 0.10
       noise_px: 0.0
-      rig_from_stage: relpose
+      stereo_calib_from_stage: relpose
       grids: &walls   # front wall x = 1.8, left wall y = 1.4, right wall y = -1.4
         - {name: grid1, cols: 9, rows: 6, square: 0.06, centre: [1.8, 0.5, -0.20], facing: [0, 0.5, -0.20]}
         - {name: grid2, cols: 9, rows: 6, square: 0.06, centre: [1.8, -0.7, -0.25], facing: [0, -0.7, -0.25]}
@@ -49,7 +49,7 @@ stages:
       sensor: *sensor
       baseline: 0.10
       noise_px: 0.2
-      rig_from_stage: relpose_noisy
+      stereo_calib_from_stage: relpose_noisy
       grids: *walls
   - name: distance
     type: triangulation_distance

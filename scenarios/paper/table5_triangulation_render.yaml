@@ -1,6 +1,6 @@
 name: table5_triangulation_render
 description: >-
-  Paper Table 5 on rendered images: the 10 cm rig (rigs/paper_stereo_10cm.yaml) in a room with
+  Paper Table 5 on rendered images: the 10 cm rig (designs/paper_stereo_10cm.yaml) in a room with
   five grids of distinct sizes on three walls (scenes/room_five_grids.yaml, one static pose);
   the five grids are detected in both images (omni3d_board, several per image, named by their
   inner size), their corners matched by grid and corner index, triangulated with the DESIGN rig
@@ -16,7 +16,7 @@ stages:
     type: render
     params:
       scene: scenes/room_five_grids.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/room_static.yaml
       samples_per_axis: 8
       bits: "16"

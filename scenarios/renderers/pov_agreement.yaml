@@ -12,7 +12,7 @@ stages:
     type: compare_renderers
     params:
       scene: tests/sim/data/pov_agreement_scene.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensors: [low]
       samples_per_axis: 4
       povray_threads: 2

@@ -4,7 +4,7 @@ description: >-
   harder, one axis at a time from a base point (1 m between frames, moderate noise: read 0.01,
   shot 0.005, blur 0.6 px; no exposure change; the textured building front). The 30 m drive along
   the front (scenes/trajectories/facade_drive.yaml, its speed set by step_m) at 512 x 512
-  (rigs/paper_stereo_10cm_512.yaml), one sample per pixel, each point rendered by the slam stage
+  (designs/paper_stereo_10cm_512.yaml), one sample per pixel, each point rendered by the slam stage
   itself. Axes: the distance between frames (0.5-4 m), the noise and blur (low, moderate, heavy =
   the issue's read 0.04, shot 0.02, blur 1.2 px), the distance between frames with the heavy
   noise, an exposure change between frames (consecutive frames' gains differ by 30 %, 60 %), and
@@ -19,13 +19,13 @@ stages:
     params: &base
       render:
         scene: scenes/building_front.yaml
-        rig: rigs/paper_stereo_10cm_512.yaml
+        design: designs/paper_stereo_10cm_512.yaml
         trajectory: scenes/trajectories/facade_drive.yaml
         samples_per_axis: 1
         bits: "16"
         step_m: 1.0
         noise: {read_sigma: 0.01, shot_scale: 0.005, blur_sigma_px: 0.6, degradation: {frame_gain_change: 0.0}}
-      rig:
+      design:
         sensor:
           mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
           camera: {focal_px: 675, width: 512, height: 512, principal_point: [255.5, 255.5]}

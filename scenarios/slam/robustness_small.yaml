@@ -15,13 +15,13 @@ stages:
     params:
       render:
         scene: scenes/building_front.yaml
-        rig: rigs/paper_stereo_10cm_512.yaml
+        design: designs/paper_stereo_10cm_512.yaml
         trajectory: scenes/trajectories/facade_drive_short.yaml
         samples_per_axis: 1
         bits: "16"
         step_m: 1.0
         noise: {read_sigma: 0.01, shot_scale: 0.005, blur_sigma_px: 0.6, degradation: {frame_gain_change: 0.0}}
-      rig:
+      design:
         sensor:
           mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}
           camera: {focal_px: 675, width: 512, height: 512, principal_point: [255.5, 255.5]}

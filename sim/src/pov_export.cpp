@@ -321,7 +321,7 @@ std::string PovExporter::lights_text(double extent) const {
   return out.str();
 }
 
-std::string PovExporter::sensor_scene(const RigSensor& sensor, const Rigid3d& world_from_rig,
+std::string PovExporter::sensor_scene(const DesignSensor& sensor, const Rigid3d& world_from_rig,
                                       const std::string& title) const {
   const SensorSpec& spec = sensor.spec;
   if (spec.lens) {
@@ -365,7 +365,7 @@ std::string PovExporter::sensor_scene(const RigSensor& sensor, const Rigid3d& wo
   return out.str();
 }
 
-std::string PovExporter::ini_file(const RigSensor& sensor, const std::string& pov_name) const {
+std::string PovExporter::ini_file(const DesignSensor& sensor, const std::string& pov_name) const {
   const std::string stem = std::filesystem::path(pov_name).stem().string();
   std::ostringstream out;
   out << "; POV-Ray's own anti-aliasing: " << options_.samples_per_axis << " x "

@@ -43,7 +43,7 @@ void append_bits(double v, std::string* key) {
 
 // Everything the tracer's output depends on beyond the scene and the rig (render.cpp reads no
 // other field of RenderOptions; threads do not change the bytes).
-std::string image_key(const std::string& inputs, const RigSensor& sensor,
+std::string image_key(const std::string& inputs, const DesignSensor& sensor,
                       const Rigid3d& world_from_sensor, const RenderOptions& options) {
   std::string key = inputs + "|" + sensor.name + "|";
   const Eigen::Quaterniond& q = world_from_sensor.rotation;
@@ -75,7 +75,7 @@ std::size_t image_bytes(const RenderedImage& image) {
 }  // namespace
 
 RenderedImage RenderCache::render(const Renderer& renderer, const std::string& inputs,
-                                  const RigSensor& sensor, const Rigid3d& world_from_sensor,
+                                  const DesignSensor& sensor, const Rigid3d& world_from_sensor,
                                   const RenderOptions& options) {
   const std::string key = image_key(inputs, sensor, world_from_sensor, options);
   {
@@ -125,7 +125,7 @@ std::size_t RenderCache::bytes() const {
 }
 
 std::string render_inputs_digest(const fs::path& scene_file, const Scene& scene,
-                                 const fs::path& rig_file) {
+                                 const fs::path& design_file) {
   std::string digest = "scene " + file_digest(scene_file);
   for (const SceneObject& object : scene.objects) {
     if (const auto* mesh = std::get_if<MeshObject>(&object.shape)) {
@@ -140,7 +140,7 @@ std::string render_inputs_digest(const fs::path& scene_file, const Scene& scene,
       digest += " texture " + file_digest(image->file);
     }
   }
-  return digest + " rig " + file_digest(rig_file);
+  return digest + " rig " + file_digest(design_file);
 }
 
 }  // namespace omni3d::sim

@@ -129,12 +129,12 @@ nlohmann::json AgreementReport::to_json(bool with_times) const {
 }
 
 std::uintmax_t agreement_disk_bytes(const Scene& scene,
-                                    const std::vector<const RigSensor*>& sensors,
+                                    const std::vector<const DesignSensor*>& sensors,
                                     const TrajectoryFrame& frame, const AgreementOptions& options) {
   const PovExporter exporter(scene, options.pov_export);
   std::uintmax_t bytes = exporter.texture_bytes();
   const auto n = static_cast<std::uintmax_t>(options.samples_per_axis);
-  for (const RigSensor* sensor : sensors) {
+  for (const DesignSensor* sensor : sensors) {
     const auto pixels = static_cast<std::uintmax_t>(sensor->spec.camera.width) *
                         static_cast<std::uintmax_t>(sensor->spec.camera.height);
     bytes += exporter.sensor_scene(*sensor, frame.world_from_rig, "").size() +
@@ -143,8 +143,8 @@ std::uintmax_t agreement_disk_bytes(const Scene& scene,
   return bytes;
 }
 
-AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const RigSensor& sensor,
-                                  const TrajectoryFrame& frame,
+AgreementReport compare_renderers(const Scene& scene, const SensorDesign& design,
+                                  const DesignSensor& sensor, const TrajectoryFrame& frame,
                                   const std::filesystem::path& work_dir,
                                   const AgreementOptions& options) {
   if (std::string reason = options.invalid_reason(); !reason.empty()) {
@@ -188,7 +188,7 @@ AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const 
 
   const cv::Mat a = clamped(ours.radiance), b = clamped(pov.radiance);
   compare_pixels(a, b, ours.mask, &report);
-  const FrameTruth truth = frame_truth(renderer, scene, rig, frame, 0);
+  const FrameTruth truth = frame_truth(renderer, scene, design, frame, 0);
   for (const SensorFrameTruth& sensor_truth : truth.sensors) {
     if (sensor_truth.sensor == sensor.name) compare_corners(a, b, sensor_truth, options, &report);
   }

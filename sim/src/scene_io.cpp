@@ -1,5 +1,5 @@
-// YAML loaders of scenes, rigs and trajectories. Every value is read through ConfigNode, with
-// range checks; check_all_used() at the end turns unknown keys into file:line errors.
+// YAML loaders of scenes, sensor designs and trajectories. Every value is read through ConfigNode,
+// with range checks; check_all_used() at the end turns unknown keys into file:line errors.
 #include "omni3d/sim/scene_io.h"
 
 #include <algorithm>
@@ -348,9 +348,9 @@ SensorSpec parse_sensor(const ConfigNode& node) {
 
 }  // namespace
 
-RigSpec parse_rig(const ConfigNode& root) {
-  RigSpec rig;
-  rig.name = fs::path(root.file()).stem().string();
+SensorDesign parse_design(const ConfigNode& root) {
+  SensorDesign design;
+  design.name = fs::path(root.file()).stem().string();
   const bool separate = root.has("low");
   if (separate && root.has("sensor")) throw root.error("give `sensor` or `low`/`high`, not both");
   const SensorSpec low = parse_sensor(separate ? root.at("low") : root.at("sensor"));
@@ -358,7 +358,7 @@ RigSpec parse_rig(const ConfigNode& root) {
   const auto place = [&](double offset) {
     return low.has_lens() ? rig_from_lens(offset) : stacked_rig_from_sensor(offset);
   };
-  rig.sensors.push_back({"low", low, place(0.0)});
+  design.sensors.push_back({"low", low, place(0.0)});
   const bool stereo = separate || root.has("baseline") || root.has("high_from_low");
   if (stereo) {
     const SensorSpec high = separate ? parse_sensor(root.at("high")) : low;
@@ -370,17 +370,17 @@ RigSpec parse_rig(const ConfigNode& root) {
       if (root.has("high_from_low")) throw baseline->error("give baseline or high_from_low");
       rig_from_high = place(baseline->as_double(1e-4, 100.0));
     } else if (auto pose = root.find("high_from_low")) {
-      rig_from_high = rig.sensors[0].rig_from_sensor * parse_pose(*pose).inverse();
+      rig_from_high = design.sensors[0].rig_from_sensor * parse_pose(*pose).inverse();
     } else {
       throw root.error("a stereo rig needs `baseline` or `high_from_low`");
     }
-    rig.sensors.push_back({"high", high, rig_from_high});
+    design.sensors.push_back({"high", high, rig_from_high});
   }
   root.check_all_used();
-  return rig;
+  return design;
 }
 
-RigSpec load_rig(const fs::path& file) { return parse_rig(ConfigNode::load(file)); }
+SensorDesign load_design(const fs::path& file) { return parse_design(ConfigNode::load(file)); }
 
 TrajectorySpec parse_trajectory(const ConfigNode& root) {
   using Kind = TrajectorySpec::Kind;

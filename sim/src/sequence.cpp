@@ -54,7 +54,7 @@ Rigid3d pose_at_offset(const std::vector<TrajectoryFrame>& frames, size_t i, dou
 }
 
 // renderer.render of the sensor at a pose, through the cache when there is one.
-RenderedImage render_view(const Renderer& renderer, const RigSensor& sensor,
+RenderedImage render_view(const Renderer& renderer, const DesignSensor& sensor,
                           const Rigid3d& world_from_sensor, const RenderOptions& options,
                           const RenderCacheUse& cache) {
   if (cache.cache == nullptr) return renderer.render(sensor.spec, world_from_sensor, options);
@@ -63,7 +63,7 @@ RenderedImage render_view(const Renderer& renderer, const RigSensor& sensor,
 
 // One sensor's image of frame i; with motion blur, the mean radiance of renders spread over the
 // exposure (the mask and range are those at the frame's time).
-RenderedImage render_frame(const Renderer& renderer, const RigSensor& sensor,
+RenderedImage render_frame(const Renderer& renderer, const DesignSensor& sensor,
                            const std::vector<TrajectoryFrame>& frames, size_t i,
                            const RenderOptions& options, const RenderCacheUse& cache) {
   const Rigid3d world_from_sensor = frames[i].world_from_rig * sensor.rig_from_sensor;
@@ -91,14 +91,14 @@ RenderedImage render_frame(const Renderer& renderer, const RigSensor& sensor,
 
 // An upper bound of the bytes a sequence writes: its images uncompressed (PNG is never more than
 // about 1% above), plus the truth and trajectory text.
-std::uintmax_t sequence_bytes_bound(const RigSpec& rig, size_t frame_count,
+std::uintmax_t sequence_bytes_bound(const SensorDesign& design, size_t frame_count,
                                     const RenderOptions& options) {
   const std::uintmax_t image_bytes = options.bits == ImageBits::k8    ? 1
                                      : options.bits == ImageBits::k16 ? 2
                                                                       : 4;
   const std::uintmax_t per_pixel = image_bytes + (options.write_range ? 4 + 12 : 0);
   std::uintmax_t bytes = 1u << 20;
-  for (const RigSensor& sensor : rig.sensors) {
+  for (const DesignSensor& sensor : design.sensors) {
     const std::uintmax_t pixels = static_cast<std::uintmax_t>(sensor.spec.camera.width) *
                                   static_cast<std::uintmax_t>(sensor.spec.camera.height);
     bytes += frame_count * (pixels * per_pixel * 101 / 100 + (16u << 10)) + pixels;
@@ -122,7 +122,7 @@ std::string odometry_header(const OdometryNoise& noise, const Rigid3d& body_from
   return out.str();
 }
 
-SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
+SequenceTruth render_sequence(const Scene& scene, const SensorDesign& design,
                               const TrajectorySpec& trajectory, const RenderOptions& options,
                               const fs::path& out_dir, const SequenceExtraFiles& extra,
                               const RenderCacheUse& cache) {
@@ -130,26 +130,26 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
     throw std::invalid_argument("RenderOptions: " + reason);
   }
   const std::vector<TrajectoryFrame> frames = sample_trajectory(trajectory);
-  check_disk_space(out_dir, sequence_bytes_bound(rig, frames.size(), options));
+  check_disk_space(out_dir, sequence_bytes_bound(design, frames.size(), options));
   StagingDir staging(out_dir);
   // zlib level 1: on a 1024 x 1024 16-bit render with sensor noise, 90 ms a PNG instead of
   // 150 ms at the default 6, for files 1.5 % (4 % noise-free) larger; the pixels are the same.
   // Each pair's two PNGs are encoded at once (half the time of a render the cache answers).
-  SequenceWriter sequence(staging.path(), rig.sensors.size() > 1, 1,
+  SequenceWriter sequence(staging.path(), design.sensors.size() > 1, 1,
                           resolved_thread_count(options.threads, "threads"));
   const Renderer renderer(scene);
-  SequenceTruth truth = sequence_truth_header(scene, rig);
+  SequenceTruth truth = sequence_truth_header(scene, design);
   truth.trajectory = trajectory.name;
-  ProgressLine progress("render", static_cast<std::int64_t>(frames.size() * rig.sensors.size()),
+  ProgressLine progress("render", static_cast<std::int64_t>(frames.size() * design.sensors.size()),
                         "images", options.progress);
   for (size_t i = 0; i < frames.size(); ++i) {
-    FrameTruth frame = frame_truth(renderer, scene, rig, frames[i], static_cast<int>(i));
+    FrameTruth frame = frame_truth(renderer, scene, design, frames[i], static_cast<int>(i));
     const std::int64_t t_ns = sequence_time_ns(frames[i].time);
     cv::Mat images[2];
     sim::RenderOptions frame_options = options;  // the frame's own gain (an exposure change)
     frame_options.degradation.gain = options.degradation.gain_of_frame(i);
-    for (size_t s = 0; s < rig.sensors.size(); ++s) {
-      const RigSensor& sensor = rig.sensors[s];
+    for (size_t s = 0; s < design.sensors.size(); ++s) {
+      const DesignSensor& sensor = design.sensors[s];
       const RenderedImage image = render_frame(renderer, sensor, frames, i, options, cache);
       const std::uint64_t seed = mix64(options.seed ^ mix64(i * 16 + s + 1));
       frame.sensors[s].image = SequenceWriter::image_name(static_cast<int>(s), t_ns, options.bits);
@@ -171,7 +171,7 @@ SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
   write_file_atomic(staging.path() / "trajectory_truth.tum", tum_text(frames));
   write_file_atomic(
       staging.path() / "odometry.tum",
-      odometry_header(trajectory.odometry, rig.sensors.front().rig_from_sensor) +
+      odometry_header(trajectory.odometry, design.sensors.front().rig_from_sensor) +
           tum_text(simulate_odometry(frames, trajectory.odometry, mix64(options.seed))));
   if (extra) extra(staging.path(), truth);
   staging.commit();

@@ -168,7 +168,7 @@ inline void continue_octave(double* amplitude, double* total, double* scale) {
 // (Tables of at most 64 values were once looked up by AVX-512 permutes, vpermt2pd, written by
 // hand; they gained 3.6 % of the render's CPU on building_front, the scene with the most value
 // noise, under the 10 % hand-written vector code must gain (issue 28), and were removed: the
-// same bytes. `omni3d render scenes/building_front.yaml --rig rigs/paper_stereo_10cm.yaml
+// same bytes. `omni3d render scenes/building_front.yaml --rig designs/paper_stereo_10cm.yaml
 // --trajectory scenes/trajectories/facade_drive_short.yaml --threads 1 --spp-axis 3`, three runs
 // each: 5.83-5.91 s user with them, 6.01-6.16 s without.)
 void value_noise(const ValueNoiseTexture& n, const std::vector<std::uint64_t>& mixed_seeds,

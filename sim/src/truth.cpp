@@ -61,7 +61,7 @@ CornerTruth lens_corner_truth(const Renderer& renderer, const WideAngleLens& len
 }
 
 // The header's sensor: its unified model (exact or near the axis) and its image circle.
-SensorTruth sensor_truth(const RigSensor& rs) {
+SensorTruth sensor_truth(const DesignSensor& rs) {
   SensorTruth s;
   s.name = rs.name;
   s.spec = rs.spec;
@@ -83,7 +83,7 @@ SensorTruth sensor_truth(const RigSensor& rs) {
 }
 
 // The truth of every corner of one board in one sensor.
-BoardSightTruth board_sight(const Renderer& renderer, const RigSensor& rs,
+BoardSightTruth board_sight(const Renderer& renderer, const DesignSensor& rs,
                             const Rigid3d& world_from_sensor, const BoardTruth& board) {
   BoardSightTruth sight;
   sight.board = board.name;
@@ -102,14 +102,14 @@ BoardSightTruth board_sight(const Renderer& renderer, const RigSensor& rs,
 
 }  // namespace
 
-SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig) {
+SequenceTruth sequence_truth_header(const Scene& scene, const SensorDesign& design) {
   SequenceTruth truth;
   truth.scene = scene.name;
-  truth.rig = rig.name;
-  for (const RigSensor& rs : rig.sensors) truth.sensors.push_back(sensor_truth(rs));
-  if (rig.sensors.size() == 2) {
+  truth.design = design.name;
+  for (const DesignSensor& rs : design.sensors) truth.sensors.push_back(sensor_truth(rs));
+  if (design.sensors.size() == 2) {
     truth.has_high_from_low = true;
-    truth.high_from_low = rig.high_from_low();
+    truth.high_from_low = design.high_from_low();
   }
   for (const SceneObject& object : scene.objects) {
     const auto* board = std::get_if<BoardObject>(&object.shape);
@@ -128,15 +128,15 @@ SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig) {
   return truth;
 }
 
-FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const RigSpec& rig,
+FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const SensorDesign& design,
                        const TrajectoryFrame& frame, int index) {
   FrameTruth out;
   out.index = index;
   out.time = frame.time;
   out.world_from_rig = frame.world_from_rig;
-  const SequenceTruth header = sequence_truth_header(scene, rig);
-  for (size_t camera = 0; camera < rig.sensors.size(); ++camera) {
-    const RigSensor& rs = rig.sensors[camera];
+  const SequenceTruth header = sequence_truth_header(scene, design);
+  for (size_t camera = 0; camera < design.sensors.size(); ++camera) {
+    const DesignSensor& rs = design.sensors[camera];
     SensorFrameTruth s;
     s.sensor = rs.name;
     s.image = SequenceWriter::image_name(static_cast<int>(camera), sequence_time_ns(frame.time),
@@ -233,7 +233,7 @@ nlohmann::json to_json(const SequenceTruth& truth) {
   nlohmann::json out;
   out["format"] = "omni3d.truth/1";
   out["scene"] = truth.scene;
-  out["rig"] = truth.rig;
+  out["design"] = truth.design;
   out["trajectory"] = truth.trajectory;
   out["sensors"] = nlohmann::json::array();
   for (const SensorTruth& s : truth.sensors) out["sensors"].push_back(sensor_json(s));

@@ -50,7 +50,7 @@ omni3d_cli_test(cli_physical_tests cli_physical_test.cpp NO_INPUTS omni3d_calib 
 omni3d_cli_test(cli_progress_tests cli_progress_test.cpp)
 # Issue 22: mono sequences, coordinates, blurs, frame gaps, signals in a realtime replay's sleep,
 # SLAM that tracks nothing, object counts and POV-Ray texture sizes.
-omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp omni3d_stereo omni3d_camera_files)
+omni3d_cli_test(cli_bad_input_tests cli_bad_input_test.cpp omni3d_pipelines omni3d_camera_files)
 # Wide-angle lenses without a mirror (issue 26 part 5): render, stereo-calibrate, slam.
 omni3d_cli_test(cli_wide_angle_tests cli_wide_angle_test.cpp NO_INPUTS omni3d_io)
 # Issue 23: a map saved from one drive and a second drive localised in it (make_slam_map_inputs.sh

@@ -69,7 +69,7 @@ inline std::filesystem::path fresh_test_folder(const std::string& suite) {
 }
 
 // The folder of the cli_stereo fixture's inputs (make_inputs.sh): r/ (three rendered pairs of a
-// 512 x 512 rig), rig_512.yaml, poses_3.yaml, calib_512.yaml, RIG_fixture.yaml.
+// 512 x 512 rig), design_512.yaml, poses_3.yaml, calib_512.yaml, stereo_calib_fixture.yaml.
 inline const std::filesystem::path& cli_stereo_inputs() {
   static const std::filesystem::path d =
       std::filesystem::path(OMNI3D_BINARY_DIR) / "test_out" / "cli_stereo";
@@ -86,7 +86,7 @@ inline std::string rendered_frame(const std::string& folder, int index, const st
 // Makes the inputs unless ctest's fixture cli_stereo.inputs already did (a test binary run
 // directly). For SetUpTestSuite.
 inline void make_cli_stereo_inputs() {
-  if (std::filesystem::exists(cli_stereo_inputs() / "RIG_fixture.yaml") &&
+  if (std::filesystem::exists(cli_stereo_inputs() / "stereo_calib_fixture.yaml") &&
       std::filesystem::exists(cli_stereo_inputs() / "r8" / "truth.json")) {
     return;
   }

@@ -18,7 +18,7 @@
 #include "child_process.h"
 #include "cli.h"
 #include "omni3d/camera_files/files.h"
-#include "omni3d/stereo/rig_file.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 
 namespace omni3d {
 namespace {
@@ -107,7 +107,8 @@ class CliBadInput : public ::testing::Test {
 TEST_F(CliBadInput, WhatNeedsAStereoSequenceSaysSoForAMonoOne) {
   sequence("mono", {0, kSecond, 2 * kSecond}, /*stereo=*/false);
   const std::string message = "a stereo sequence is needed: mono has no cam1";
-  const std::string slam = "slam mono --rig " + input("RIG_fixture.yaml") + " --out out";
+  const std::string slam =
+      "slam mono --stereo-calib " + input("stereo_calib_fixture.yaml") + " --out out";
   expect_error(slam, 2, "SEQUENCE: " + message);
   expect_error(slam + " --realtime", 2, "SEQUENCE: " + message);
   const std::string stereo = "stereo-calibrate --sequence mono --board 9x6 --square 0.04 --out out";
@@ -115,31 +116,79 @@ TEST_F(CliBadInput, WhatNeedsAStereoSequenceSaysSoForAMonoOne) {
   expect_error(stereo + " --realtime", 2, "--sequence: " + message);
 }
 
-// Issue 23 part 5: a stereo render writes rig.yaml (its sensors' unified models, the rig's
-// high_from_low), and `omni3d slam SEQ` takes it when --rig is not given; without either, a clear
-// error.
-TEST_F(CliBadInput, SlamTakesTheRendersOwnRigYaml) {
-  const StereoRig own = read_rig_yaml(inputs() / "r" / "rig.yaml");
+// Issue 23 part 5: a stereo render writes stereo_calib.yaml (its sensors' unified models and
+// their high_from_low), and `omni3d slam SEQ` takes it when --stereo-calib is not given; without
+// either, a clear error.
+TEST_F(CliBadInput, SlamTakesTheRendersOwnStereoCalibration) {
+  const StereoRig own = pipelines::read_stereo_calib(inputs() / "r" / "stereo_calib.yaml");
   // calib_512.yaml is the render's unified model written by hand (cli_stereo_test.cpp).
   const UnifiedCamera<double> truth = read_calibration_file(inputs() / "calib_512.yaml");
   EXPECT_LT((own.low.params() - truth.params()).norm(), 1e-6) << own.low.params().transpose();
   EXPECT_LT((own.high.params() - truth.params()).norm(), 1e-6);
-  EXPECT_NEAR(own.baseline_m(), 0.10, 1e-12);  // tests/apps/data/rig_512.yaml
+  EXPECT_NEAR(own.baseline_m(), 0.10, 1e-12);  // tests/apps/data/design_512.yaml
   EXPECT_NEAR(own.high_from_low.rotation.angularDistance(Eigen::Quaterniond::Identity()), 0, 1e-12);
   const CliResult r = omni3d("slam " + input("r") + " --max-features 8 --out tracked");
   EXPECT_EQ(r.status, 3) << r.err;  // read the rig and ran: the board scene tracks nothing
   EXPECT_NE(r.out.find("slam: 0 poses of 3 frames"), std::string::npos) << r.out;
   sequence("norig", {0, kSecond});
   expect_error("slam norig --out out", 2,
-               "command line: --rig: give --rig RIG.yaml: norig has no rig.yaml");
+               "command line: --stereo-calib: give --stereo-calib STEREO_CALIB.yaml: norig has no "
+               "stereo_calib.yaml");
   expect_error("slam nosuch --out out", 2, "nosuch: no such sequence folder");
+}
+
+// Issue 28: the old spellings still work, each with one warning line naming the new one: slam's
+// and export-pov's --rig (now --stereo-calib and --design) and a sequence's rig.yaml (now
+// stereo_calib.yaml). Both spellings of one flag at once are refused.
+TEST_F(CliBadInput, OldSpellingsOfRenamedFlagsAndFilesWorkWithOneWarning) {
+  const auto warnings = [](const std::string& err) {
+    size_t n = 0;
+    for (size_t at = err.find("is deprecated"); at != std::string::npos;
+         at = err.find("is deprecated", at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  sequence("mono", {0, kSecond}, /*stereo=*/false);
+  CliResult r = omni3d("slam mono --rig " + input("stereo_calib_fixture.yaml") + " --out out");
+  EXPECT_EQ(r.status, 2) << r.err;  // the flag was taken: the refusal is the mono sequence's
+  EXPECT_NE(r.err.find("SEQUENCE: a stereo sequence is needed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("omni3d: warning: slam --rig is deprecated, use --stereo-calib\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(warnings(r.err), 1u) << r.err;
+
+  const std::string scene = kSource + "/scenes/stereo_pairs_board.yaml";
+  r = omni3d("export-pov " + scene + " --rig=" + input("design_512.yaml") +
+             " --frame 0 --sensor low --out pov");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("omni3d: warning: export-pov --rig is deprecated, use --design\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(warnings(r.err), 1u) << r.err;
+  EXPECT_TRUE(fs::is_directory(dir_ / "pov"));
+  r = omni3d("export-pov " + scene + " --rig " + input("design_512.yaml") + " --design " +
+             input("design_512.yaml") + " --frame 0 --out pov2");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--design"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "pov2"));
+
+  const fs::path old = sequence("old", {0, kSecond, 2 * kSecond});
+  fs::copy_file(inputs() / "r" / "stereo_calib.yaml", old / "rig.yaml");
+  r = omni3d("slam old --max-features 8 --out tracked");
+  EXPECT_EQ(r.status, 3) << r.err;  // read the calibration and ran: the board tracks nothing
+  EXPECT_NE(r.err.find("omni3d: warning: " + (fs::canonical(old) / "rig.yaml").string() +
+                       " is deprecated, use stereo_calib.yaml (the file's new name)\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(warnings(r.err), 1u) << r.err;
 }
 
 // Item 6: SLAM that tracked nothing said "0 poses of 3 frames" and exited 0. Now exit 3 with the
 // reason, and the outputs of what it did are written all the same.
 TEST_F(CliBadInput, SlamThatTracksNoFrameExitsThreeWithItsOutputs) {
-  const CliResult r = omni3d("slam " + input("r") + " --rig " + input("RIG_fixture.yaml") +
-                             " --max-features 8 --out out");
+  const CliResult r = omni3d("slam " + input("r") + " --stereo-calib " +
+                             input("stereo_calib_fixture.yaml") + " --max-features 8 --out out");
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.out.find("slam: 0 poses of 3 frames"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("omni3d: estimation failed: 0 poses of 3 frames (3 skipped, 0 lost): no "
@@ -154,8 +203,8 @@ TEST_F(CliBadInput, SlamThatTracksNoFrameExitsThreeWithItsOutputs) {
 // Item 4: a trajectory pose at 1e20 m aborted inside Embree (SIGABRT).
 TEST_F(CliBadInput, ACoordinateBeyondTheLimitIsRefusedBeforeRendering) {
   std::ofstream(dir_ / "far.yaml") << "kind: poses\nposes:\n  - {translation: [1.0e20, 0, 0]}\n";
-  expect_error("render " + kSource + "/scenes/stereo_pairs_board.yaml --rig " +
-                   input("rig_512.yaml") + " --trajectory far.yaml --out out",
+  expect_error("render " + kSource + "/scenes/stereo_pairs_board.yaml --design " +
+                   input("design_512.yaml") + " --trajectory far.yaml --out out",
                2,
                "far.yaml:3: poses[0].translation: 1e+20 m is above the limit of 100000 m of a "
                "coordinate or size");
@@ -163,8 +212,8 @@ TEST_F(CliBadInput, ACoordinateBeyondTheLimitIsRefusedBeforeRendering) {
 
 // Low: `render --blur 1e30` was a raw OpenCV assertion (exit 1), --blur 1e5 took 93 s.
 TEST_F(CliBadInput, ABlurAboveTheLimitIsRefusedBeforeRendering) {
-  const std::string render = "render " + kSource + "/scenes/stereo_pairs_board.yaml --rig " +
-                             input("rig_512.yaml") + " --out out --blur ";
+  const std::string render = "render " + kSource + "/scenes/stereo_pairs_board.yaml --design " +
+                             input("design_512.yaml") + " --out out --blur ";
   for (const std::string blur : {"1e30", "1e5", "50.5"}) expect_error(render + blur, 2, "--blur");
 }
 
@@ -173,7 +222,9 @@ TEST_F(CliBadInput, ABlurAboveTheLimitIsRefusedBeforeRendering) {
 TEST_F(CliBadInput, AGapBetweenFramesAboveTheLimitIsRefusedWhenTheSequenceIsRead) {
   sequence("gap", {0, kSecond, 9'000'000'000'000'000'000});
   const std::string where = "gap/cam0/data.csv:4: the frame at 9000000000000000000 ns comes";
-  expect_error("slam gap --realtime --rig " + input("RIG_fixture.yaml") + " --out out", 2, where);
+  expect_error(
+      "slam gap --realtime --stereo-calib " + input("stereo_calib_fixture.yaml") + " --out out", 2,
+      where);
   expect_error("calibrate --sequence gap --realtime --board 9x6 --square 0.04 --out out", 2, where);
   expect_error("stereo-calibrate --sequence gap --realtime --board 9x6 --square 0.04 --out out", 2,
                where);
@@ -186,9 +237,9 @@ TEST_F(CliBadInput, AGapBetweenFramesAboveTheLimitIsRefusedWhenTheSequenceIsRead
 // died of the signal.
 TEST_F(CliBadInput, ASignalEndsARealtimeReplayWhileItSleeps) {
   sequence("slow", {0, 1000 * kSecond, 1001 * kSecond});
-  const int slam = status_after_signal(
-      {"slam", "slow", "--realtime", "--rig", input("RIG_fixture.yaml"), "--out", "slam_out"},
-      SIGINT);
+  const int slam = status_after_signal({"slam", "slow", "--realtime", "--stereo-calib",
+                                        input("stereo_calib_fixture.yaml"), "--out", "slam_out"},
+                                       SIGINT);
   EXPECT_TRUE(slam == 0 || slam == 3) << slam;
   for (const char* file : {"trajectory.tum", "frames.csv", "summary.json"}) {
     EXPECT_TRUE(fs::is_regular_file(dir_ / "slam_out" / file)) << file;
@@ -197,20 +248,21 @@ TEST_F(CliBadInput, ASignalEndsARealtimeReplayWhileItSleeps) {
                                  "--square", "0.04", "--out", "calib.yaml"},
                                 SIGTERM),
             3);
-  EXPECT_EQ(status_after_signal({"stereo-calibrate", "--sequence", "slow", "--realtime", "--board",
-                                 "9x6", "--square", "0.04", "--calib-low", input("calib_512.yaml"),
-                                 "--calib-high", input("calib_512.yaml"), "--out", "rig.yaml"},
-                                SIGINT),
-            3);
+  EXPECT_EQ(
+      status_after_signal({"stereo-calibrate", "--sequence", "slow", "--realtime", "--board", "9x6",
+                           "--square", "0.04", "--calib-low", input("calib_512.yaml"),
+                           "--calib-high", input("calib_512.yaml"), "--out", "stereo_calib.yaml"},
+                          SIGINT),
+      3);
   EXPECT_FALSE(fs::exists(dir_ / "calib.yaml"));
-  EXPECT_FALSE(fs::exists(dir_ / "rig.yaml"));
+  EXPECT_FALSE(fs::exists(dir_ / "stereo_calib.yaml"));
 }
 
 // Low: `compare-renderers --texels-per-metre 1e9` ran past 120 s sampling 46 image maps of
 // 4096^2. The flag is bounded, the texels of all the maps together too, both before any work.
 TEST_F(CliBadInput, CompareRenderersRefusesTooManyTexelsAtOnce) {
   const std::string compare = "compare-renderers " + kSource +
-                              "/scenes/building_front.yaml --rig " + input("rig_512.yaml") +
+                              "/scenes/building_front.yaml --design " + input("design_512.yaml") +
                               " --out out --texels-per-metre ";
   expect_error(compare + "1e9", 2, "--texels-per-metre");
   expect_error(compare + "100000", 2,
@@ -222,8 +274,8 @@ TEST_F(CliBadInput, CompareRenderersRefusesTooManyTexelsAtOnce) {
 TEST_F(CliBadInput, CompareRenderersThatCannotFitOnTheDiskIsRefusedBeforeStaging) {
   const auto r = test_support::with_tmpfs(dir_, "size=200k", "true",
                                           "compare-renderers " + kSource +
-                                              "/scenes/stereo_pairs_board.yaml --rig " +
-                                              input("rig_512.yaml") + " --out mnt/cmp");
+                                              "/scenes/stereo_pairs_board.yaml --design " +
+                                              input("design_512.yaml") + " --out mnt/cmp");
   if (!r) GTEST_SKIP() << "cannot mount a tmpfs here (unshare -m)";
   EXPECT_EQ(r->status, 2) << r->err;
   EXPECT_NE(r->err.find("mnt/cmp: needs up to "), std::string::npos) << r->err;

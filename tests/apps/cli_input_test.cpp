@@ -32,7 +32,7 @@ std::string images(const std::string& sensor, const std::vector<int>& order = {0
 }
 
 std::string calib() { return (inputs() / "calib_512.yaml").string(); }
-std::string rig() { return (inputs() / "RIG_fixture.yaml").string(); }
+std::string rig() { return (inputs() / "stereo_calib_fixture.yaml").string(); }
 
 using test_support::tree;
 
@@ -87,14 +87,14 @@ TEST_F(CliInput, ACalibrationOfOtherImagesIsRefused) {
       write("wide.yaml", calib_text + "image_width: 1024\nimage_height: 512\n");
   const std::string huge = write("huge.yaml", calib_text + "image_width: 100000\n");
   const std::string pairs = " --low" + images("low") + " --high" + images("high") +
-                            " --board 9x6 --square 0.04 --out rig.yaml";
+                            " --board 9x6 --square 0.04 --out stereo_calib.yaml";
   expect_refused("stereo-calibrate --calib-low " + wide + " --calib-high " + calib() + pairs,
                  "wide.yaml:8: image_width: is 1024, but " + frame(0, "low") +
                      " is 512 x 512 pixels: a calibration of other images");
   expect_refused("stereo-calibrate --calib-low " + calib() + " --calib-high " + huge + pairs,
                  "huge.yaml:8: image_width: must be in [1, 16384], got 100000");
-  expect_refused("slam " + (inputs() / "r").string() + " --rig " + rig() + " --calib-high " + wide +
-                     " --out s",
+  expect_refused("slam " + (inputs() / "r").string() + " --stereo-calib " + rig() +
+                     " --calib-high " + wide + " --out s",
                  "wide.yaml:8: image_width: is 1024, but " + frame(0, "high") + " is 512 x 512");
   // The file's own size passes.
   const std::string same = write("same.yaml", calib_text + "image_width: 512\nimage_height: 512\n");
@@ -109,7 +109,7 @@ TEST_F(CliInput, ImplausibleCalibrationAndRigValuesAreRefused) {
   std::string k1 = calib_text + "k: [1e300, 0, 0, 0, 0]\n";
   expect_refused("stereo-calibrate --calib-low " + write("k1.yaml", k1) + " --calib-high " +
                      calib() + " --low" + images("low") + " --high" + images("high") +
-                     " --board 9x6 --square 0.04 --out rig.yaml",
+                     " --board 9x6 --square 0.04 --out stereo_calib.yaml",
                  "k1.yaml:8: k: k1 is 1.0000000000000001e+300, beyond the plausible bound of 100 "
                  "(docs/LIMITS.md): no real sensor's calibration");
   std::string rig_text = test_support::read_text(rig());
@@ -118,27 +118,27 @@ TEST_F(CliInput, ImplausibleCalibrationAndRigValuesAreRefused) {
   const std::string epipolar =
       " --low " + frame(0, "low") + " --high " + frame(0, "high") + " --pixels 300,200 --out e";
   expect_refused(
-      "epipolar --rig " + write("pp.yaml", rig_text) + epipolar,
+      "epipolar --stereo-calib " + write("pp.yaml", rig_text) + epipolar,
       "pp.yaml:" + std::to_string(1 + std::count(rig_text.begin(), rig_text.begin() + u0, '\n')) +
           ": low.u0: u0 is 1000000000, beyond the plausible bound of 65536");
   std::string far = test_support::read_text(rig());
   const size_t t = far.find("translation_m: [");
   far.replace(t, far.find('\n', t) - t, "translation_m: [1e300, 0, 0]");
-  expect_refused("epipolar --rig " + write("far.yaml", far) + epipolar,
+  expect_refused("epipolar --stereo-calib " + write("far.yaml", far) + epipolar,
                  ": high_from_low.translation_m[0]: must be in [-1000, 1000], got 1e+300");
-  std::string design = test_support::read_text(inputs() / "rig_512.yaml");
+  std::string design = test_support::read_text(inputs() / "design_512.yaml");
   const size_t camera = design.find("  camera:");
   ASSERT_NE(camera, std::string::npos) << design;
   design.insert(camera, "  placement: {offset: [1e300, 0, 0]}\n");
   expect_refused("render " + std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml" +
-                     " --rig " + write("offset.yaml", design) + " --out r",
+                     " --design " + write("offset.yaml", design) + " --out r",
                  "placement.offset[0]: must be in [-10, 10], got 1e+300");
 }
 
 // A pixel outside the image (lround overflowed for 1e308) is refused by flag.
 TEST_F(CliInput, EpipolarPixelsOutsideTheImageAreRefused) {
-  const std::string args = "epipolar --rig " + rig() + " --low " + frame(0, "low") + " --high " +
-                           frame(0, "high") + " --out e";
+  const std::string args = "epipolar --stereo-calib " + rig() + " --low " + frame(0, "low") +
+                           " --high " + frame(0, "high") + " --out e";
   expect_refused(args + " --pixels 1e308,1", "command line: --pixels: 1e+308,1 is outside " +
                                                  frame(0, "low") + " (512 x 512 pixels)");
   expect_refused(args + " --pixels 300,200 --pixels-high 10,512",
@@ -148,11 +148,11 @@ TEST_F(CliInput, EpipolarPixelsOutsideTheImageAreRefused) {
 }
 
 // Pairs given in the wrong order fit a rig that no real rig is; exit 3 with the reason, and no
-// RIG.yaml (was rms 8.35 px, a 1.006 m baseline, exit 0).
+// stereo_calib.yaml (was rms 8.35 px, a 1.006 m baseline, exit 0).
 TEST_F(CliInput, StereoCalibrationOfMismatchedPairsFailsTheSanityGate) {
   expect_refused("stereo-calibrate --low" + images("low") + " --high" + images("high", {1, 2, 0}) +
                      " --board 9x6 --square 0.04 --calib-low " + calib() + " --calib-high " +
-                     calib() + " --out rig.yaml",
+                     calib() + " --out stereo_calib.yaml",
                  "estimation failed: ", 1, 3);
 }
 
@@ -163,8 +163,8 @@ TEST_F(CliInput, FlagErrorsReadAsOmni3dErrors) {
                  "render, epipolar");
   const std::string scene = std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml";
   expect_refused("render " + scene + " --out x",
-                 "omni3d: error: command line: --rig is required\nRun with --help", 2);
-  const std::string scene_rig = scene + " --rig " + (inputs() / "rig_512.yaml").string();
+                 "omni3d: error: command line: --design is required\nRun with --help", 2);
+  const std::string scene_rig = scene + " --design " + (inputs() / "design_512.yaml").string();
   for (const std::string& command : {"render " + scene_rig + " --out x --seed -5",
                                      "export-pov " + scene_rig + " --out x --frame -1"}) {
     SCOPED_TRACE(command);
@@ -185,8 +185,8 @@ TEST_F(CliInput, ADamagedPngIsOneErrorWithoutLibpngLines) {
   damaged[damaged.find("IDAT") + 200] ^= '\xff';
   for (const std::string& file :
        {write("cut.png", png.substr(0, png.size() / 2)), write("damaged.png", damaged)}) {
-    expect_refused("epipolar --rig " + rig() + " --low " + file + " --high " + frame(0, "high") +
-                       " --pixels 300,200 --out e",
+    expect_refused("epipolar --stereo-calib " + rig() + " --low " + file + " --high " +
+                       frame(0, "high") + " --pixels 300,200 --out e",
                    file + ": cannot read image: ");  // one line: no "libpng error: ..." first
   }
 }
@@ -207,8 +207,8 @@ std::optional<CliResult> with_tmpfs(const fs::path& dir, const std::string& setu
 // A disk that this run's own output fills is no "command line: --out" error: an output that fits
 // exactly is committed, and one a page too big names the file that could not be written.
 TEST_F(CliInput, ADiskFilledDuringTheRunNamesWhatCouldNotBeWritten) {
-  const std::string args = "epipolar --rig " + rig() + " --low " + frame(0, "low") + " --high " +
-                           frame(0, "high") + " --pixels 300,200 --out ";
+  const std::string args = "epipolar --stereo-calib " + rig() + " --low " + frame(0, "low") +
+                           " --high " + frame(0, "high") + " --pixels 300,200 --out ";
   ASSERT_EQ(omni3d(args + "sized").status, 0);
   std::uintmax_t pages = 0;  // tmpfs gives each file whole 4 KiB pages; folders take none
   for (const auto& entry : fs::directory_iterator(dir_ / "sized")) {

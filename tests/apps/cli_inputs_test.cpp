@@ -62,14 +62,14 @@ class CliInputs : public ::testing::Test {
     const fs::path& fixture = test_support::cli_stereo_inputs();
     fs::copy(fixture / "r", dir_ / "in" / "r", fs::copy_options::recursive);
     for (const char* name :
-         {"rig_512.yaml", "poses_3.yaml", "calib_512.yaml", "RIG_fixture.yaml"}) {
+         {"design_512.yaml", "poses_3.yaml", "calib_512.yaml", "stereo_calib_fixture.yaml"}) {
       fs::copy_file(fixture / name, dir_ / "in" / name);
     }
     fs::copy_file(kScene, dir_ / "in" / "scene.yaml");
     std::ofstream(dir_ / "in" / "scenario.yaml")
         << "name: inputs\ndescription: \"a render stage\"\nseed: 1\nstages:\n"
            "  - name: render\n    type: render\n    params:\n      scene: in/scene.yaml\n"
-           "      rig: in/rig_512.yaml\n      trajectory: in/poses_3.yaml\n"
+           "      design: in/design_512.yaml\n      trajectory: in/poses_3.yaml\n"
            "      samples_per_axis: 1\n      bits: \"16\"\n";
     std::ofstream(dir_ / "in" / "video0") << "a camera\n";
     std::ofstream(dir_ / "in" / "video1") << "a camera\n";
@@ -95,11 +95,11 @@ class CliInputs : public ::testing::Test {
   std::uint64_t before_ = 0;
 };
 
-const std::string kEpipolar = "epipolar --rig in/RIG_fixture.yaml --low " + low(0) + " --high " +
-                              high(0) + " --pixels 300,200";
+const std::string kEpipolar = "epipolar --stereo-calib in/stereo_calib_fixture.yaml --low " +
+                              low(0) + " --high " + high(0) + " --pixels 300,200";
 
 TEST_F(CliInputs, TheIssuesReproducersAreRefusedAndTheInputsKept) {
-  expect_refused("slam in/r --rig in/RIG_fixture.yaml --out in/r",
+  expect_refused("slam in/r --stereo-calib in/stereo_calib_fixture.yaml --out in/r",
                  "command line: --out: 'in/r' is the input 'in/r' (SEQUENCE); omni3d never writes "
                  "over or beside what it reads, so choose an output outside every input");
   expect_refused(kEpipolar + " --out in/r",
@@ -124,15 +124,16 @@ TEST_F(CliInputs, NoOutputOfAnyCommandMayBeHoldOrLieInsideAnInput) {
   // Every subcommand that writes and each of its output flags; the inputs of one kind (the
   // files of a SceneFlags, the images of a list) share one code path, so one of each is run (each
   // run costs about 0.3 s of CPU, most of it loading omni3d's libraries).
-  const std::string scene = "in/scene.yaml --rig in/rig_512.yaml --trajectory in/poses_3.yaml ";
+  const std::string scene =
+      "in/scene.yaml --design in/design_512.yaml --trajectory in/poses_3.yaml ";
   const std::string board = " --board 9x6 --square 0.04 ";
   const std::string run = "run in/scenario.yaml --repo . ";
   const std::vector<Command> commands = {
       {"render " + scene + "--spp-axis 1 --quiet --out {}",
-       {"in/scene.yaml", "in/rig_512.yaml", "in/poses_3.yaml"}},
+       {"in/scene.yaml", "in/design_512.yaml", "in/poses_3.yaml"}},
       {"export-pov " + scene + "--out {}", {"in/scene.yaml"}},
-      {"compare-renderers " + scene + "--out {}", {"in/rig_512.yaml"}},
-      {kEpipolar + " --out {}", {"in/RIG_fixture.yaml", low(0), high(0)}},
+      {"compare-renderers " + scene + "--out {}", {"in/design_512.yaml"}},
+      {kEpipolar + " --out {}", {"in/stereo_calib_fixture.yaml", low(0), high(0)}},
       {"calibrate --images " + low(0) + " " + low(1) + board + "--out {}", {low(1)}},
       {"calibrate --images " + low(0) + board + "--out c.yaml --opencv-out {}", {low(0)}},
       {"calibrate --sequence in/r" + board + "--out {}", {"in/r"}},
@@ -141,14 +142,16 @@ TEST_F(CliInputs, NoOutputOfAnyCommandMayBeHoldOrLieInsideAnInput) {
            "--min-pairs 1 --calib-low in/calib_512.yaml --calib-high in/calib_512.yaml --out {}",
        {low(0), high(0), "in/calib_512.yaml"}},
       {"stereo-calibrate --sequence in/r" + board + "--out {}", {"in/r"}},
-      {"slam in/r --rig in/RIG_fixture.yaml --out {}", {"in/r", "in/RIG_fixture.yaml"}},
-      {"slam --live --low in/video0 --high in/video1 --rig in/RIG_fixture.yaml --out o "
+      {"slam in/r --stereo-calib in/stereo_calib_fixture.yaml --out {}",
+       {"in/r", "in/stereo_calib_fixture.yaml"}},
+      {"slam --live --low in/video0 --high in/video1 --stereo-calib in/stereo_calib_fixture.yaml "
+       "--out o "
        "--record {}",
        {"in/video0"}},
       {"capture --low in/video0 --high in/video1 --out {}", {"in/video1"}},
       {run + "--out {}", {"in/scenario.yaml", "in/scene.yaml"}},
       {run + "--out o --variant-cache {}", {"in/scenario.yaml"}},
-      {run + "--out o --check --update-baseline --baseline {}", {"in/rig_512.yaml"}},
+      {run + "--out o --check --update-baseline --baseline {}", {"in/design_512.yaml"}},
   };
   int refused = 0;
   for (const Command& command : commands) {

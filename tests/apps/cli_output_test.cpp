@@ -26,7 +26,7 @@ const fs::path& inputs() { return test_support::cli_stereo_inputs(); }
 const std::string kScene = std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml";
 
 std::string render_args() {
-  return "render " + kScene + " --rig " + (inputs() / "rig_512.yaml").string() +
+  return "render " + kScene + " --design " + (inputs() / "design_512.yaml").string() +
          " --spp-axis 1 --quiet --threads 1";
 }
 
@@ -93,14 +93,14 @@ TEST_F(CliOutput, RenderRefusesTheHomeFolderAFileAndAForeignFolder) {
 }
 
 TEST_F(CliOutput, EveryFolderCommandRefusesTheWorkingDirectory) {
-  const std::string rig = (inputs() / "rig_512.yaml").string();
+  const std::string rig = (inputs() / "design_512.yaml").string();
   const std::string scenario =
       std::string(OMNI3D_SOURCE_DIR) + "/scenarios/model/mirror_fidelity.yaml";
   for (const std::string& command : std::vector<std::string>{
-           "export-pov " + kScene + " --rig " + rig,
-           "compare-renderers " + kScene + " --rig " + rig,
-           "epipolar --rig " + (inputs() / "RIG_fixture.yaml").string() + " --low " +
-               frame(0, "low") + " --high " + frame(0, "high") + " --pixels 300,200",
+           "export-pov " + kScene + " --design " + rig,
+           "compare-renderers " + kScene + " --design " + rig,
+           "epipolar --stereo-calib " + (inputs() / "stereo_calib_fixture.yaml").string() +
+               " --low " + frame(0, "low") + " --high " + frame(0, "high") + " --pixels 300,200",
            "run " + scenario}) {
     expect_refused(command + " --out .", "is the working directory or a folder above it");
     expect_refused(command + " --out s", "holds files that omni3d did not write");
@@ -126,8 +126,8 @@ TEST_F(CliOutput, RenderReplacesItsOwnOutputAndCleansUpAfterAKilledRun) {
 
 TEST_F(CliOutput, FlagErrorsOfCli11ExitWith2) {
   // CLI11 adds "Run with --help for more information." (a second line).
-  expect_refused("render " + kScene + " --out x", "--rig is required", 2);   // was 106
-  expect_refused(render_args() + " --out x --spp-axis 0", "--spp-axis", 2);  // was 105
+  expect_refused("render " + kScene + " --out x", "--design is required", 2);  // was 106
+  expect_refused(render_args() + " --out x --spp-axis 0", "--spp-axis", 2);    // was 105
   expect_refused("calibrate --corners c.yaml --board 9x6 --square abc --out c.yaml", "--square",
                  2);                                                               // was 105
   expect_refused(render_args() + " --out x --no-such-flag", "--no-such-flag", 2);  // was 109
@@ -143,7 +143,7 @@ TEST_F(CliOutput, ImpossibleBoardsAreRefusedBeforeAnyImageIsRead) {
         "calibrate --images nothere.png --board " + board + " --square 0.04 --out c.yaml",
         "command line: --board: ");
     expect_refused("stereo-calibrate --low " + frame(0, "low") + " --high " + frame(0, "high") +
-                       " --board " + board + " --square 0.04 --out rig.yaml",
+                       " --board " + board + " --square 0.04 --out stereo_calib.yaml",
                    "command line: --board: ");
   }
   expect_refused("calibrate --images nothere.png --board 2x9 --square 0.04 --out c.yaml",
@@ -161,15 +161,16 @@ TEST_F(CliOutput, NumericFlagsAreCheckedBeforeAnyWork) {
   expect_refused("calibrate --images " + images("low") + " --board 9x6 --square nan --out c.yaml",
                  "--square", 2);
   expect_refused("stereo-calibrate --low " + images("low") + " --high " + images("high") +
-                     " --board 9x6 --square 0.04 --huber nan --out rig.yaml",
+                     " --board 9x6 --square 0.04 --huber nan --out stereo_calib.yaml",
                  "--huber", 2);
   expect_refused(render_args() + " --out x --read-noise nan", "--read-noise", 2);
   expect_refused(render_args() + " --out x --blur inf", "--blur", 2);
-  expect_refused("export-pov " + kScene + " --rig " + (inputs() / "rig_512.yaml").string() +
+  expect_refused("export-pov " + kScene + " --design " + (inputs() / "design_512.yaml").string() +
                      " --out x --exposure nan",
                  "--exposure", 2);
-  expect_refused("epipolar --rig " + (inputs() / "RIG_fixture.yaml").string() + " --low " +
-                     frame(0, "low") + " --high " + frame(0, "high") + " --pixels nan,nan --out x",
+  expect_refused("epipolar --stereo-calib " + (inputs() / "stereo_calib_fixture.yaml").string() +
+                     " --low " + frame(0, "low") + " --high " + frame(0, "high") +
+                     " --pixels nan,nan --out x",
                  "--pixels");
 }
 

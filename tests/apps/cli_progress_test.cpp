@@ -35,9 +35,9 @@ std::vector<Command> commands(const fs::path& dir) {
   const std::string in = inputs().string();
   return {
       {"render",
-       "render " + std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml --rig " + in +
-           "/rig_512.yaml --trajectory " + in + "/poses_3.yaml --spp-axis 1 --threads 2 --out " +
-           (dir / "r").string(),
+       "render " + std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml --design " +
+           in + "/design_512.yaml --trajectory " + in +
+           "/poses_3.yaml --spp-axis 1 --threads 2 --out " + (dir / "r").string(),
        "render: 6/6 images"},
       {"calibrate",
        "calibrate --images" + images("low") + " --board 9x6 --square 0.04 --out " +
@@ -46,11 +46,11 @@ std::vector<Command> commands(const fs::path& dir) {
       {"stereo-calibrate",
        "stereo-calibrate --low" + images("low") + " --high" + images("high") +
            " --board 9x6 --square 0.04 --calib-low " + in + "/calib_512.yaml --calib-high " + in +
-           "/calib_512.yaml --out " + (dir / "RIG.yaml").string(),
+           "/calib_512.yaml --out " + (dir / "stereo_calib.yaml").string(),
        "stereo-calibrate: 3/3 pairs"},
       {"slam",
-       "slam " + in + "/r --rig " + in + "/RIG_fixture.yaml --max-features 300 --out " +
-           (dir / "s").string(),
+       "slam " + in + "/r --stereo-calib " + in +
+           "/stereo_calib_fixture.yaml --max-features 300 --out " + (dir / "s").string(),
        "slam: 3/3 frames"},
   };
 }

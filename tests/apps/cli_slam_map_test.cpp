@@ -56,9 +56,9 @@ class CliSlamMap : public ::testing::Test {
   void SetUp() override { dir_ = test_support::fresh_test_folder("cli_slam_map"); }
   CliResult omni3d(const std::string& args) const { return test_support::run_omni3d(dir_, args); }
   std::string localise(const std::string& map, const std::string& rig = "") const {
-    return "slam " + input("drive_b") + " --rig " +
-           (rig.empty() ? input("RIG_design_512.yaml") : rig) + " --max-features 1500 --map " +
-           map + " --localise --out out --quiet";
+    return "slam " + input("drive_b") + " --stereo-calib " +
+           (rig.empty() ? input("stereo_calib_design_512.yaml") : rig) +
+           " --max-features 1500 --map " + map + " --localise --out out --quiet";
   }
   // A copy of the fixture's map that a test may damage.
   fs::path map_copy() const {
@@ -82,7 +82,7 @@ TEST_F(CliSlamMap, TheSavedMapHoldsTheFirstDrivesKeyframesAndLandmarks) {
   EXPECT_EQ(map["version"], 1);
   EXPECT_EQ(map["keyframes"].size(), summary["keyframes"].get<std::size_t>());
   EXPECT_EQ(map["landmarks"].size(), summary["landmarks"].get<std::size_t>());
-  for (const char* file : {".omni3d-output", "features.yml", "rig.yaml"}) {
+  for (const char* file : {".omni3d-output", "features.yml", "stereo_calib.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(inputs() / "map_a" / file)) << file;
   }
 }
@@ -94,9 +94,9 @@ TEST_F(CliSlamMap, OneThreadOrThreeGiveTheSameBytes) {
   for (const char* threads : {"1", "3"}) {
     SCOPED_TRACE(threads);
     const std::string out = std::string("out") + threads;
-    const CliResult r =
-        omni3d("slam " + input("drive_a") + " --rig " + input("RIG_design_512.yaml") +
-               " --max-features 1500 --out " + out + " --threads " + threads + " --quiet");
+    const CliResult r = omni3d(
+        "slam " + input("drive_a") + " --stereo-calib " + input("stereo_calib_design_512.yaml") +
+        " --max-features 1500 --out " + out + " --threads " + threads + " --quiet");
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* file : {"trajectory.tum", "map.ply", "frames.csv", "summary.json"}) {
       EXPECT_EQ(read_text(dir_ / out / file), read_text(inputs() / "slam_a" / file)) << file;
@@ -154,15 +154,15 @@ TEST_F(CliSlamMap, AMissingCorruptOrNewerMapIsRefusedNamingTheFileAndKey) {
 }
 
 TEST_F(CliSlamMap, AMapOfAnotherRigOrOtherFeaturesIsRefused) {
-  std::string rig = read_text(input("RIG_design_512.yaml"));
+  std::string rig = read_text(input("stereo_calib_design_512.yaml"));
   rig.replace(rig.find("gamma_u: 173.78525282351725"), 27, "gamma_u: 180.0");
   std::ofstream(dir_ / "RIG_other.yaml") << rig;
   expect_refused(localise(input("map_a"), (dir_ / "RIG_other.yaml").string()),
-                 input("map_a/rig.yaml") + ": low: differs");
+                 input("map_a/stereo_calib.yaml") + ": low: differs");
   expect_refused(localise(input("map_a")) + " --features orb",
                  input("map_a/map.json") + ": features");
-  expect_refused("slam " + input("drive_b") + " --rig " + input("RIG_design_512.yaml") +
-                     " --localise --out out",
+  expect_refused("slam " + input("drive_b") + " --stereo-calib " +
+                     input("stereo_calib_design_512.yaml") + " --localise --out out",
                  "--map");
 }
 

@@ -1,8 +1,8 @@
 // `omni3d stereo-calibrate` and `omni3d epipolar` through the real binary. Inputs: three pairs of
 // the Table 3 board scene rendered once (`omni3d render`) by a 512 x 512 version of the paper's
 // rig, 2 x 2 samples per pixel, and the sensors' exact unified model as calibration files.
-// Success writes RIG.yaml with the fields of issue 6 / the drawn images; bad input exits non-zero
-// with a message naming the file or flag and leaves nothing behind.
+// Success writes stereo_calib.yaml with the fields of issue 6 / the drawn images; bad input exits
+// non-zero with a message naming the file or flag and leaves nothing behind.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,11 +53,11 @@ TEST_F(CliStereo, RenderedInputsAgreeWithTheCalibrationFile) {
 }
 
 TEST_F(CliStereo, StereoCalibrateWritesTheRigFile) {
-  fs::remove(dir() / "RIG.yaml");
-  const Result r = omni3d(calibrate_args(3) + " --out RIG.yaml");
+  fs::remove(dir() / "stereo_calib.yaml");
+  const Result r = omni3d(calibrate_args(3) + " --out stereo_calib.yaml");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("wrote RIG.yaml"), std::string::npos) << r.out;
-  const ConfigNode rig = ConfigNode::load(dir() / "RIG.yaml");
+  EXPECT_NE(r.out.find("wrote stereo_calib.yaml"), std::string::npos) << r.out;
+  const ConfigNode rig = ConfigNode::load(dir() / "stereo_calib.yaml");
   for (const char* sensor : {"low", "high"}) {
     EXPECT_NEAR(rig.at(sensor).at("xi").as_double(), 0.96629, 1e-5);
     EXPECT_NEAR(rig.at(sensor).at("gamma_u").as_double(), 173.785, 1e-3);
@@ -85,14 +85,14 @@ TEST_F(CliStereo, StereoCalibrateWritesTheRigFile) {
 }
 
 // Issue 26: without --calib-*, each sensor is calibrated from its own images and its intrinsics
-// are then refined jointly with the rig (their standard deviations in RIG.yaml); a sensor read from
-// a calibration file is held as given (the fixture's RIG_fixture.yaml).
+// are then refined jointly with the rig (their standard deviations in stereo_calib.yaml); a sensor
+// read from a calibration file is held as given (the fixture's stereo_calib_fixture.yaml).
 TEST_F(CliStereo, StereoCalibrateWithoutCalibrationsRefinesTheIntrinsicsJointly) {
   const Result r = omni3d("stereo-calibrate --low" + frames(3, "low") + " --high" +
                           frames(3, "high") + " --board 9x6 --square 0.04 --out RIG_joint.yaml");
   ASSERT_EQ(r.status, 0) << r.err;
   const ConfigNode joint = ConfigNode::load(dir() / "RIG_joint.yaml");
-  const ConfigNode held = ConfigNode::load(dir() / "RIG_fixture.yaml");
+  const ConfigNode held = ConfigNode::load(dir() / "stereo_calib_fixture.yaml");
   for (const char* sensor : {"low", "high"}) {
     EXPECT_GT(joint.at("std_dev").at(sensor).at("xi").as_double(), 0.0) << sensor;
     EXPECT_GT(joint.at("std_dev").at(sensor).at("u0").as_double(), 0.0) << sensor;
@@ -102,7 +102,7 @@ TEST_F(CliStereo, StereoCalibrateWithoutCalibrationsRefinesTheIntrinsicsJointly)
 }
 
 // Issue 26: --low and --high exchanged fit a rig as well as the true one, upside down; and pairs
-// in the wrong order without calibration files. Both exit 3 with the reason, no RIG.yaml.
+// in the wrong order without calibration files. Both exit 3 with the reason, no stereo_calib.yaml.
 TEST_F(CliStereo, StereoCalibrateOfSwappedSensorsOrMismatchedPairsIsRefused) {
   const std::string board = " --board 9x6 --square 0.04";
   const std::string calibs = " --calib-low calib_512.yaml --calib-high calib_512.yaml";
@@ -130,7 +130,7 @@ TEST_F(CliStereo, StereoCalibrateOnASequenceFolderEqualsItsImageLists) {
       "stereo-calibrate --sequence r --board 9x6 --square 0.04 --calib-low calib_512.yaml "
       "--calib-high calib_512.yaml --out RIG_sequence.yaml");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(read_text(dir() / "RIG_sequence.yaml"), read_text(dir() / "RIG_fixture.yaml"));
+  EXPECT_EQ(read_text(dir() / "RIG_sequence.yaml"), read_text(dir() / "stereo_calib_fixture.yaml"));
   const Result both = omni3d(
       "stereo-calibrate --sequence r --low r/cam0/data/0.png --board 9x6 "
       "--square 0.04 --out RIG_both.yaml");
@@ -253,7 +253,7 @@ TEST_F(CliStereo, ThreadCountsAboveTheLimitAreRefusedBeforeAnythingIsStaged) {
   // Before: 40000 aborted (SIGABRT) leaving its staging folder; 10^9 threw std::bad_alloc.
   for (const std::string threads : {"40000", "1000000000", "-1", "4x"}) {
     const Result r = omni3d("render " + std::string(OMNI3D_SOURCE_DIR) +
-                            "/scenes/stereo_pairs_board.yaml --rig rig_512.yaml --out thr "
+                            "/scenes/stereo_pairs_board.yaml --design design_512.yaml --out thr "
                             "--spp-axis 1 --quiet --threads " +
                             threads);
     EXPECT_EQ(r.status, 2) << threads << ": " << r.err;
@@ -287,7 +287,7 @@ TEST_F(CliStereo, CornersFileWhoseSquareContradictsTheFlagIsRefused) {
 
 TEST_F(CliStereo, StereoCalibrateDecidesTheCornerOrderOfAnEvenBoard) {
   // An 8 x 6 board looks the same turned by 180 degrees: each pair's order is decided by the
-  // pairs' agreement (or by --rig-prior), and the rig comes out as with the 9 x 6 board.
+  // pairs' agreement (or by --stereo-calib-prior), and the rig comes out as with the 9 x 6 board.
   std::string images;
   for (const char* sensor : {"low", "high"}) {
     images += std::string(" --") + sensor;
@@ -296,7 +296,8 @@ TEST_F(CliStereo, StereoCalibrateDecidesTheCornerOrderOfAnEvenBoard) {
   const std::string args = "stereo-calibrate" + images +
                            " --board 8x6 --square 0.04 --calib-low calib_512.yaml --calib-high "
                            "calib_512.yaml";
-  for (const std::string& prior : {std::string(), std::string(" --rig-prior RIG_fixture.yaml")}) {
+  for (const std::string& prior :
+       {std::string(), std::string(" --stereo-calib-prior stereo_calib_fixture.yaml")}) {
     fs::remove(dir() / "RIG8.yaml");
     const Result r = omni3d(args + prior + " --out RIG8.yaml");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -327,7 +328,7 @@ int count_colour(const cv::Mat& image, int channel) {
 TEST_F(CliStereo, EpipolarDrawsCurvesOnBothImages) {
   fs::remove_all(dir() / "epi");
   const Result r = omni3d(
-      "epipolar --rig RIG_fixture.yaml --low r/cam0/data/0.png --high "
+      "epipolar --stereo-calib stereo_calib_fixture.yaml --low r/cam0/data/0.png --high "
       "r/cam1/data/0.png "
       "--pixels 400,256 --pixels 256,120 --pixels-high 150,300 --out epi");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -350,15 +351,21 @@ TEST_F(CliStereo, EpipolarBadInputNamesItAndWritesNothing) {
     std::string args, must_name;
   };
   const std::vector<Case> cases = {
-      {"epipolar --rig norig.yaml" + images + " --pixels 1,2 --out bad_epi", "norig.yaml"},
-      {"epipolar --rig calib_512.yaml" + images + " --pixels 1,2 --out bad_epi", "calib_512.yaml"},
-      {"epipolar --rig RIG_fixture.yaml --low nolow.png --high r/cam1/data/0.png --pixels "
+      {"epipolar --stereo-calib norig.yaml" + images + " --pixels 1,2 --out bad_epi", "norig.yaml"},
+      {"epipolar --stereo-calib calib_512.yaml" + images + " --pixels 1,2 --out bad_epi",
+       "calib_512.yaml"},
+      {"epipolar --stereo-calib stereo_calib_fixture.yaml --low nolow.png --high r/cam1/data/0.png "
+       "--pixels "
        "1,2 "
        "--out bad_epi",
        "nolow.png"},
-      {"epipolar --rig RIG_fixture.yaml" + images + " --pixels 12x5 --out bad_epi", "--pixels"},
-      {"epipolar --rig RIG_fixture.yaml" + images + " --pixels nan,nan --out bad_epi", "--pixels"},
-      {"epipolar --rig RIG_fixture.yaml" + images +
+      {"epipolar --stereo-calib stereo_calib_fixture.yaml" + images +
+           " --pixels 12x5 --out bad_epi",
+       "--pixels"},
+      {"epipolar --stereo-calib stereo_calib_fixture.yaml" + images +
+           " --pixels nan,nan --out bad_epi",
+       "--pixels"},
+      {"epipolar --stereo-calib stereo_calib_fixture.yaml" + images +
            " --pixels 1,2 --pixels-high inf,3 --out bad_epi",
        "--pixels-high"},
   };

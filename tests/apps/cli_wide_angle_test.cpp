@@ -1,5 +1,5 @@
 // Wide-angle cameras without a mirror through the command line (issue 26 part 5): renders of two
-// lenses side by side (tests/apps/data/lens_rig_320.yaml: the unified lens law, a 190-degree
+// lenses side by side (tests/apps/data/lens_design_320.yaml: the unified lens law, a 190-degree
 // field, 12 cm apart) through `stereo-calibrate --no-mirror` and `slam --no-mirror`.
 #include <gtest/gtest.h>
 
@@ -36,13 +36,13 @@ std::vector<std::vector<double>> poses_in(const std::filesystem::path& tum) {
   return poses;
 }
 
-// `omni3d render SCENE --rig lens_rig_320.yaml --trajectory TRAJECTORY --out OUT` in `dir`.
+// `omni3d render SCENE --design lens_design_320.yaml --trajectory TRAJECTORY --out OUT` in `dir`.
 void render(const std::filesystem::path& dir, const std::string& scene,
             const std::string& trajectory, const std::string& out) {
   const std::string src = std::string(OMNI3D_SOURCE_DIR) + "/";
-  const CliResult r = run_omni3d(dir, "render " + src + "scenes/" + scene + " --rig " + src +
-                                          "tests/apps/data/lens_rig_320.yaml --trajectory " + src +
-                                          "tests/apps/data/" + trajectory + " --out " + out +
+  const CliResult r = run_omni3d(dir, "render " + src + "scenes/" + scene + " --design " + src +
+                                          "tests/apps/data/lens_design_320.yaml --trajectory " +
+                                          src + "tests/apps/data/" + trajectory + " --out " + out +
                                           " --spp-axis 2 --quiet --threads 2");
   ASSERT_EQ(r.status, 0) << r.err;
 }
@@ -58,9 +58,9 @@ TEST(CliWideAngle, StereoCalibrateRecoversTheBaselineAndSlamTracks) {
       run_omni3d(dir,
                  "stereo-calibrate --no-mirror --low r/cam0/data/*.png --high "
                  "r/cam1/data/*.png --board 9x6 --square 0.04 --calib-low " +
-                     calib + " --calib-high " + calib + " --out RIG.yaml --quiet");
+                     calib + " --calib-high " + calib + " --out stereo_calib.yaml --quiet");
   ASSERT_EQ(stereo.status, 0) << stereo.out << stereo.err;
-  const ConfigNode rig = ConfigNode::load(dir / "RIG.yaml");
+  const ConfigNode rig = ConfigNode::load(dir / "stereo_calib.yaml");
   const std::vector<double> t = rig.at("high_from_low").at("translation_m").as_doubles(3);
   const double baseline = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
   std::cout << "[ figure ] wide-angle stereo baseline " << baseline << " m (true " << kTrueBaseline
@@ -69,8 +69,9 @@ TEST(CliWideAngle, StereoCalibrateRecoversTheBaselineAndSlamTracks) {
   EXPECT_NEAR(t[0], -kTrueBaseline, 1e-3);
 
   render(dir, "building_front.yaml", "lens_line_5.yaml", "d");
-  const CliResult slam =
-      run_omni3d(dir, "slam d --rig RIG.yaml --no-mirror --max-features 800 --out s --quiet");
+  const CliResult slam = run_omni3d(
+      dir,
+      "slam d --stereo-calib stereo_calib.yaml --no-mirror --max-features 800 --out s --quiet");
   ASSERT_EQ(slam.status, 0) << slam.out << slam.err;
   const std::vector<std::vector<double>> poses = poses_in(dir / "s" / "trajectory.tum");
   ASSERT_EQ(poses.size(), 5u) << slam.out;

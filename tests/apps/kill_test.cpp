@@ -67,16 +67,16 @@ std::string scenario_text(int seed) {
   return "name: kill_run\ndescription: \"a render stage, SIGKILLed by kill_tests\"\nseed: " +
          std::to_string(seed) +
          "\nstages:\n  - name: render\n    type: render\n    params:\n"
-         "      scene: scenes/stereo_pairs_board.yaml\n      rig: " +
-         input("rig_512.yaml") + "\n      trajectory: " + input("poses_3.yaml") +
+         "      scene: scenes/stereo_pairs_board.yaml\n      design: " +
+         input("design_512.yaml") + "\n      trajectory: " + input("poses_3.yaml") +
          "\n      samples_per_axis: 1\n      bits: \"16\"\n";
 }
 
 std::vector<KillCase> kill_cases() {
   const std::string scene = std::string(OMNI3D_SOURCE_DIR) + "/scenes/stereo_pairs_board.yaml";
-  const std::vector<std::string> render = {"render",     scene, "--rig",   input("rig_512.yaml"),
-                                           "--spp-axis", "1",   "--quiet", "--out",
-                                           "seq"};
+  const std::vector<std::string> render = {
+      "render",  scene,   "--design", input("design_512.yaml"), "--spp-axis", "1",
+      "--quiet", "--out", "seq"};
   const std::vector<std::string> run = {"run", "--repo", OMNI3D_SOURCE_DIR, "--out", "runs"};
   std::vector<std::string> calibrate = {
       "calibrate",  "--board",      "9x6",     "--square",      "0.04",         "--out",
@@ -85,12 +85,12 @@ std::vector<KillCase> kill_cases() {
     calibrate.push_back(input(test_support::rendered_frame("r", i, "low")));
   }
   // SLAM on the first frames of the façade drive rendered with the fixture's 512 x 512 rig, with
-  // the rig calibrated from the fixture's board pairs (RIG_fixture.yaml).
+  // the rig calibrated from the fixture's board pairs (stereo_calib_fixture.yaml).
   const std::vector<std::string> render_drive = {
       "render",
       std::string(OMNI3D_SOURCE_DIR) + "/scenes/building_front.yaml",
-      "--rig",
-      input("rig_512.yaml"),
+      "--design",
+      input("design_512.yaml"),
       "--trajectory",
       std::string(OMNI3D_SOURCE_DIR) + "/scenes/trajectories/facade_drive_short.yaml",
       "--spp-axis",
@@ -99,8 +99,8 @@ std::vector<KillCase> kill_cases() {
       "--out",
       "drive"};
   const std::vector<std::string> slam = {
-      "slam",         "drive", "--rig", input("RIG_fixture.yaml"),
-      "--max-frames", "6",     "--out", "slam_out"};
+      "slam",         "drive", "--stereo-calib", input("stereo_calib_fixture.yaml"),
+      "--max-frames", "6",     "--out",          "slam_out"};
   const auto with = [](std::vector<std::string> args, const std::vector<std::string>& more) {
     args.insert(args.end(), more.begin(), more.end());
     return args;

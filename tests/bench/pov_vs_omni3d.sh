@@ -28,7 +28,7 @@ times=$(mktemp)
 trap 'rm -f "$times"' EXIT
 for ((run = 1; run <= repeat; ++run)); do
   "$omni3d" compare-renderers "$repo/tests/sim/data/pov_agreement_scene.yaml" \
-    --rig "$repo/rigs/paper_stereo_10cm.yaml" --sensor low --frame 0 --samples 4 \
+    --design "$repo/designs/paper_stereo_10cm.yaml" --sensor low --frame 0 --samples 4 \
     --threads "$threads" --povray-threads "$threads" --texels-per-metre 500 --out "$out"
   jq -r '."0".low | "\(.omni3d_seconds) \(.povray_seconds)"' "$out/agreement.json" >>"$times"
 done

@@ -27,7 +27,7 @@ namespace {
 
 struct Setup {
   Scene scene;
-  RigSpec rig;
+  SensorDesign design;
   RenderOptions options;
   Rigid3d world_from_sensor;
   std::unique_ptr<Renderer> renderer;
@@ -36,17 +36,17 @@ struct Setup {
   Setup() {
     const std::filesystem::path root(OMNI3D_SOURCE_DIR);
     scene = load_scene(root / "scenes/room_five_grids.yaml");
-    rig = load_rig(root / "rigs/paper_stereo_10cm.yaml");
+    design = load_design(root / "designs/paper_stereo_10cm.yaml");
     options.samples_per_axis = 4;
     options.threads = 1;
     world_from_sensor = Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.8)) *
-                        rig.sensors[0].rig_from_sensor;
+                        design.sensors[0].rig_from_sensor;
     renderer = std::make_unique<Renderer>(scene);
   }
   // Computed on first use only (they take a while and a lot of memory).
   const std::vector<WorldRay>& all_rays() {
     if (rays.empty())
-      rays = renderer->reflected_rays(rig.sensors[0].spec, world_from_sensor, options);
+      rays = renderer->reflected_rays(design.sensors[0].spec, world_from_sensor, options);
     return rays;
   }
 };
@@ -54,12 +54,12 @@ struct Setup {
 // The scene and frame of tests/bench/pov_vs_omni3d.sh.
 struct PovSetup {
   Scene scene;
-  RigSpec rig;
+  SensorDesign design;
   RenderOptions options;
   PovSetup() {
     const std::filesystem::path root(OMNI3D_SOURCE_DIR);
     scene = load_scene(root / "tests/sim/data/pov_agreement_scene.yaml");
-    rig = load_rig(root / "rigs/paper_stereo_10cm.yaml");
+    design = load_design(root / "designs/paper_stereo_10cm.yaml");
     options.samples_per_axis = 4;
     options.sampling = PixelSampling::kGrid;
     options.threads = 1;
@@ -76,7 +76,8 @@ void BM_RenderPipeline(benchmark::State& state) {
   Setup& s = setup();
   s.all_rays();
   for (auto _ : state) {
-    RenderedImage image = s.renderer->render(s.rig.sensors[0].spec, s.world_from_sensor, s.options);
+    RenderedImage image =
+        s.renderer->render(s.design.sensors[0].spec, s.world_from_sensor, s.options);
     benchmark::DoNotOptimize(image.radiance.data);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.rays.size()));
@@ -119,12 +120,12 @@ void BM_EmbreePackets16(benchmark::State& state) {
 void BM_FacadeDrive(benchmark::State& state) {
   static const struct Drive {
     Scene scene;
-    RigSpec rig;
+    SensorDesign design;
     std::vector<TrajectoryFrame> frames;
     Drive() {
       const std::filesystem::path root(OMNI3D_SOURCE_DIR);
       scene = load_scene(root / "scenes/building_front.yaml");
-      rig = load_rig(root / "rigs/paper_stereo_10cm.yaml");
+      design = load_design(root / "designs/paper_stereo_10cm.yaml");
       const std::vector<TrajectoryFrame> all =
           sample_trajectory(load_trajectory(root / "scenes/trajectories/facade_drive.yaml"));
       for (size_t i = 0; i < all.size(); i += 10) frames.push_back(all[i]);
@@ -137,7 +138,7 @@ void BM_FacadeDrive(benchmark::State& state) {
   for (auto _ : state) {
     const Renderer renderer(drive.scene);
     for (const TrajectoryFrame& frame : drive.frames) {
-      for (const RigSensor& sensor : drive.rig.sensors) {
+      for (const DesignSensor& sensor : drive.design.sensors) {
         RenderedImage image =
             renderer.render(sensor.spec, frame.world_from_rig * sensor.rig_from_sensor, options);
         benchmark::DoNotOptimize(image.radiance.data);
@@ -151,7 +152,7 @@ void BM_FacadeDrive(benchmark::State& state) {
 
 void BM_PovAgreementFrame(benchmark::State& state) {
   static PovSetup s;
-  const RigSensor& low = s.rig.sensors[0];
+  const DesignSensor& low = s.design.sensors[0];
   RenderOptions options = s.options;
   options.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
@@ -171,7 +172,7 @@ void BM_SceneConstruction(benchmark::State& state) {
 
 void BM_ReflectedRaysFrontEnd(benchmark::State& state) {
   Setup& s = setup();
-  const SensorSpec& spec = s.rig.sensors[0].spec;
+  const SensorSpec& spec = s.design.sensors[0].spec;
   const ReflectedRays mirror(spec, s.world_from_sensor);
   PixelSamples samples(s.options.samples_per_axis, s.options.sampling);
   size_t count = 0;

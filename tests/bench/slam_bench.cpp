@@ -52,7 +52,7 @@ struct Frames {
   cv::Mat mask_low, mask_high;
 };
 
-// The design rig of rigs/paper_stereo_10cm.yaml, scaled to the images' width.
+// The design rig of designs/paper_stereo_10cm.yaml, scaled to the images' width.
 StereoRig design_rig(int width) {
   const double scale = width / 1024.0;
   PinholeCamera camera;

@@ -20,7 +20,7 @@ namespace omni3d {
 namespace {
 
 using sim::testing::facing_board;
-using sim::testing::mono_rig;
+using sim::testing::mono_design;
 using sim::testing::small_sensor;
 
 struct Errors {
@@ -65,9 +65,9 @@ struct BoardRender {
 
 BoardRender render_boards(const sim::Scene& scene, const sim::SensorSpec& spec, int corner_count,
                           int samples) {
-  const sim::RigSpec rig = mono_rig(spec);
+  const sim::SensorDesign design = mono_design(spec);
   const sim::Renderer renderer(scene);
-  const sim::FrameTruth truth = sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
+  const sim::FrameTruth truth = sim::frame_truth(renderer, scene, design, {0.0, Rigid3d()}, 0);
   sim::RenderOptions options;
   options.samples_per_axis = samples;
   options.threads = 2;
@@ -86,7 +86,8 @@ BoardRender render_boards(const sim::Scene& scene, const sim::SensorSpec& spec, 
     out.truths.push_back(corners);
     options.regions.push_back(box);
   }
-  const sim::RenderedImage image = renderer.render(spec, rig.sensors[0].rig_from_sensor, options);
+  const sim::RenderedImage image =
+      renderer.render(spec, design.sensors[0].rig_from_sensor, options);
   out.gray = to_gray_float(sim::finish_image(image, options, 1));
   return out;
 }
@@ -216,7 +217,7 @@ TEST_F(CornerRefineOnRenders, OutlyingStartsAreRefinedAgainFromTheNeighboursPred
 
 // Issue 26: under the detector's approximate model (xi = 1 from the mirror circle) a board line
 // stays curved in the tangent plane of a mirror unlike ours (xi 0.85: a 20 mm, b 30 mm, rim
-// 36 mm, focal 800 px, as scenarios/corners/rigs/unseen_wide.yaml), and the curve biases the
+// 36 mm, focal 800 px, as scenarios/corners/designs/unseen_wide.yaml), and the curve biases the
 // point-symmetry fit. Bending each patch along the parabolas through the neighbouring corners
 // takes it out: close to the exact model's error. Rendered at 8 x 8 samples per pixel, since at
 // 3 x 3 the render's own coverage error (about 0.02 px per corner) hides the difference.

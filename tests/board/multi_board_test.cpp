@@ -56,15 +56,16 @@ Render render(const std::vector<sim::SceneObject>& boards) {
   scene.lighting.ambient = 1.0;
   scene.objects = boards;
   const sim::SensorSpec spec = sim::testing::small_sensor(kSize);
-  const sim::RigSpec rig = sim::testing::mono_rig(spec);
+  const sim::SensorDesign design = sim::testing::mono_design(spec);
   const sim::Renderer renderer(scene);
   sim::RenderOptions options;
   options.samples_per_axis = 3;
   options.threads = 1;
   options.progress = false;
-  const sim::RenderedImage image = renderer.render(spec, rig.sensors[0].rig_from_sensor, options);
+  const sim::RenderedImage image =
+      renderer.render(spec, design.sensors[0].rig_from_sensor, options);
   return {sim::finish_image(image, options, 1),
-          sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0),
+          sim::frame_truth(renderer, scene, design, {0.0, Rigid3d()}, 0),
           spec.make_sensor().unified_camera()};
 }
 

@@ -72,8 +72,8 @@ inline Result render_drive(const std::string& name) {
                                        "waypoints: [[0, 0], [2.5, 0.1]]\n";
   const Result render =
       run("",
-          "render " + std::string(OMNI3D_SOURCE_DIR) + "/scenes/building_front.yaml --rig " +
-              (stereo_fixture() / "rig_512.yaml").string() + " --trajectory " + name +
+          "render " + std::string(OMNI3D_SOURCE_DIR) + "/scenes/building_front.yaml --design " +
+              (stereo_fixture() / "design_512.yaml").string() + " --trajectory " + name +
               "/drive.yaml --bits 8 --spp-axis 1 --quiet --out " + name + "/render",
           false);
   fs::remove(dir / "render" / "mask_low.png");

@@ -135,8 +135,8 @@ TEST(Capture, RoundTripOfARenderedSequenceGivesTheSameImages) {
     }
   }
   // The estimator on the capture gives the result it gives on the render as the 8-bit cameras
-  // see it (the render itself is 16 bit: its own calibration, RIG_fixture.yaml, differs by a few
-  // micrometres), although the capture holds each view twice.
+  // see it (the render itself is 16 bit: its own calibration, stereo_calib_fixture.yaml, differs by
+  // a few micrometres), although the capture holds each view twice.
   const std::string render_8bit = seq + "_render_8bit";
   fs::remove_all(work_dir() / render_8bit);
   {
@@ -151,12 +151,12 @@ TEST(Capture, RoundTripOfARenderedSequenceGivesTheSameImages) {
         run("",
             "stereo-calibrate --sequence " + input + " --board 9x6 --square 0.04 --calib-low " +
                 (fixture / "calib_512.yaml").string() + " --calib-high " +
-                (fixture / "calib_512.yaml").string() + " --out " + input + "_RIG.yaml",
+                (fixture / "calib_512.yaml").string() + " --out " + input + "_stereo_calib.yaml",
             false);
     ASSERT_EQ(calib.exit_code, 0) << calib.err;
   }
-  EXPECT_NEAR(baseline_m(work_dir() / (seq + "_RIG.yaml")),
-              baseline_m(work_dir() / (render_8bit + "_RIG.yaml")), 1e-9);
+  EXPECT_NEAR(baseline_m(work_dir() / (seq + "_stereo_calib.yaml")),
+              baseline_m(work_dir() / (render_8bit + "_stereo_calib.yaml")), 1e-9);
 }
 
 // The index in `rendered` of the frame whose low image equals `low` pixel for pixel, or -1.
@@ -173,7 +173,7 @@ int rendered_index(const cv::Mat& low, const std::vector<cv::Mat>& rendered) {
 // mirror disc the same way, from the images (a capture has no mask file).
 TEST(Capture, RoundTripThroughSlamGivesTheRendersTrajectory) {
   const fs::path fixture = stereo_fixture();
-  if (!fs::exists(fixture / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
+  if (!fs::exists(fixture / "stereo_calib_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
   const fs::path dir = work_dir() / name;
   const Result render = render_drive(name);
@@ -216,11 +216,11 @@ TEST(Capture, RoundTripThroughSlamGivesTheRendersTrajectory) {
   }
   // Vision alone on both: the capture has no odometry.tum (the render's would be its prior).
   for (const std::string seq : {"render", "one_pass"}) {
-    const Result slam =
-        run("",
-            "slam " + name + "/" + seq + " --rig " + (fixture / "RIG_fixture.yaml").string() +
-                " --max-features 800 --no-odometry --out " + name + "/slam_" + seq,
-            false);
+    const Result slam = run("",
+                            "slam " + name + "/" + seq + " --stereo-calib " +
+                                (fixture / "stereo_calib_fixture.yaml").string() +
+                                " --max-features 800 --no-odometry --out " + name + "/slam_" + seq,
+                            false);
     ASSERT_EQ(slam.exit_code, 0) << slam.err;
   }
   const std::vector<std::string> from_render = poses_of(dir / "slam_render" / "trajectory.tum");

@@ -48,7 +48,7 @@ void copy_frames(const fs::path& from, const std::vector<int>& numbers, const fs
   if (fs::exists(from / "odometry.tum")) fs::copy_file(from / "odometry.tum", to / "odometry.tum");
 }
 
-const std::string kSlamFlags = " --max-features 800 --rig ";
+const std::string kSlamFlags = " --max-features 800 --stereo-calib ";
 
 // SLAM on the frames that a paced or live run tracked, offline, gives that run's trajectory and
 // map byte for byte: a frame the tracker was too slow for is dropped, and the others are tracked
@@ -60,8 +60,8 @@ std::vector<int> expect_same_as_offline_on_tracked_frames(const std::string& nam
   copy_frames(work_dir() / name / sequence, tracked, work_dir() / name / (run_out + "_frames"));
   const Result offline = run("",
                              "slam " + name + "/" + run_out + "_frames" + kSlamFlags +
-                                 (stereo_fixture() / "RIG_fixture.yaml").string() + " --out " +
-                                 name + "/" + run_out + "_offline",
+                                 (stereo_fixture() / "stereo_calib_fixture.yaml").string() +
+                                 " --out " + name + "/" + run_out + "_offline",
                              false);
   EXPECT_EQ(offline.exit_code, 0) << offline.err;
   for (const char* file : {"trajectory.tum", "map.ply"}) {
@@ -83,7 +83,8 @@ std::vector<int> all_frames(size_t n) {
 // offline SLAM on those frames does; the frames it dropped are counted. When none was late (the
 // tracker kept up), that is the trajectory of the replay as fast as possible.
 TEST(Replay, RealtimeTracksTheFramesItDeliversAsOfflineSlamDoes) {
-  if (!fs::exists(stereo_fixture() / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
+  if (!fs::exists(stereo_fixture() / "stereo_calib_fixture.yaml"))
+    GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
   const Result render = render_drive(name);
   ASSERT_EQ(render.exit_code, 0) << render.err;
@@ -92,7 +93,8 @@ TEST(Replay, RealtimeTracksTheFramesItDeliversAsOfflineSlamDoes) {
   const double recorded_s =
       static_cast<double>(sequence.frames.back().t_ns - sequence.frames.front().t_ns) * 1e-9;
   const std::string slam = "slam " + name + "/render" + kSlamFlags +
-                           (stereo_fixture() / "RIG_fixture.yaml").string() + " --out " + name;
+                           (stereo_fixture() / "stereo_calib_fixture.yaml").string() + " --out " +
+                           name;
   const Result fast = run("", slam + "/fast", false);
   ASSERT_EQ(fast.exit_code, 0) << fast.err;
   const auto start = std::chrono::steady_clock::now();
@@ -128,8 +130,8 @@ std::string emulated_render(const std::string& name) {
 
 std::string live_slam() {
   return "slam --live --low /dev/video-emu0 --high /dev/video-emu1 --format GREY --size 512x512 "
-         "--fps 1 --rig " +
-         (stereo_fixture() / "RIG_fixture.yaml").string() + " --max-features 800";
+         "--fps 1 --stereo-calib " +
+         (stereo_fixture() / "stereo_calib_fixture.yaml").string() + " --max-features 800";
 }
 
 // Live SLAM on the emulated cameras, recording: the recording holds every pair, and offline SLAM
@@ -137,7 +139,8 @@ std::string live_slam() {
 // the mirror discs found in the same first pair). When the tracker kept up (1 s a frame), those
 // are all the pairs of the recording.
 TEST(LiveSlam, AgreesWithOfflineSlamOnTheRecordingItMade) {
-  if (!fs::exists(stereo_fixture() / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
+  if (!fs::exists(stereo_fixture() / "stereo_calib_fixture.yaml"))
+    GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
   const Result render = render_drive(name);
   ASSERT_EQ(render.exit_code, 0) << render.err;
@@ -159,7 +162,8 @@ TEST(LiveSlam, AgreesWithOfflineSlamOnTheRecordingItMade) {
 // (devices), no output folder.
 TEST(LiveSlam, BadFlagsAndMissingOrBusyDevicesAreNamedAndWriteNothing) {
   const std::string name = out_dir();
-  const std::string rig = " --rig " + (stereo_fixture() / "RIG_fixture.yaml").string();
+  const std::string rig =
+      " --stereo-calib " + (stereo_fixture() / "stereo_calib_fixture.yaml").string();
   const std::string out = " --out " + name + "/out";
   struct Case {
     std::string env, args, message;
@@ -191,7 +195,8 @@ TEST(LiveSlam, BadFlagsAndMissingOrBusyDevicesAreNamedAndWriteNothing) {
 // A camera unplugged mid-stream: the pairs tracked so far give the outputs, the recording keeps
 // every pair it listed, and the exit (5) names the device.
 TEST(LiveSlam, AnUnplugMidStreamKeepsTheOutputsAndTheRecording) {
-  if (!fs::exists(stereo_fixture() / "RIG_fixture.yaml")) GTEST_SKIP() << "no cli_stereo fixture";
+  if (!fs::exists(stereo_fixture() / "stereo_calib_fixture.yaml"))
+    GTEST_SKIP() << "no cli_stereo fixture";
   const std::string name = out_dir();
   const Result render = render_drive(name);
   ASSERT_EQ(render.exit_code, 0) << render.err;
@@ -217,9 +222,9 @@ TEST(LiveSlam, SigtermStopsCleanlyAndEveryPairIsTrackedOrCountedAsDropped) {
       "cd " + work_dir().string() + " && (env LD_PRELOAD=" + OMNI3D_EMU_LIB +
       " OMNI3D_EMU_FPS=15 " + OMNI3D_BINARY_DIR +
       "/apps/omni3d slam --live --low /dev/video-emu0 --high /dev/video-emu1 --format GREY "
-      "--fps 15 --rig " +
-      (stereo_fixture() / "RIG_fixture.yaml").string() + " --max-features 300 --record " + name +
-      "/rec --out " + name + "/live >" + name + "/out.txt 2>&1 & pid=$!; " +
+      "--fps 15 --stereo-calib " +
+      (stereo_fixture() / "stereo_calib_fixture.yaml").string() + " --max-features 300 --record " +
+      name + "/rec --out " + name + "/live >" + name + "/out.txt 2>&1 & pid=$!; " +
       "for i in $(seq 300); do [ $( (wc -l < " + name +
       "/rec/cam0/data.csv) 2>/dev/null || echo 0) -gt 8 ] && break; sleep 0.1; "
       "done; kill -TERM $pid; wait $pid)";

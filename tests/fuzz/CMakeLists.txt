@@ -3,7 +3,7 @@
 # tests, omni3d_fuzz_replay runs each target once on every file of its seed corpus and of its
 # regression inputs (fuzz.replay.TARGET in ctest).
 set(OMNI3D_FUZZ_TARGETS
-    scenario scene rig trajectory calibration opencv_omnidir kalibr corners stereo_rig image
+    scenario scene design trajectory calibration opencv_omnidir kalibr corners stereo_calib image
     sequence_index trajectory_file odometry baseline variant_result)
 
 add_library(omni3d_fuzz_targets STATIC fuzz_targets.cpp)

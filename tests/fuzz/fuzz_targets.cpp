@@ -16,12 +16,12 @@
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/odometry_file.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/runner/baseline.h"
 #include "omni3d/runner/run.h"
 #include "omni3d/runner/scenario.h"
 #include "omni3d/sim/scene_io.h"
 #include "omni3d/slam/sequence_slam.h"
-#include "omni3d/stereo/rig_file.h"
 
 namespace omni3d::fuzz {
 namespace fs = std::filesystem;
@@ -58,13 +58,14 @@ void load_sequence_index(const fs::path& file) {
 const std::array kTargets = {
     Target{"scenario", "scenario.yaml", [](const fs::path& f) { load_scenario(f); }},
     Target{"scene", "scene.yaml", [](const fs::path& f) { sim::load_scene(f); }},
-    Target{"rig", "rig.yaml", [](const fs::path& f) { sim::load_rig(f); }},
+    Target{"design", "design.yaml", [](const fs::path& f) { sim::load_design(f); }},
     Target{"trajectory", "trajectory.yaml", [](const fs::path& f) { sim::load_trajectory(f); }},
     Target{"calibration", "CALIB.yaml", [](const fs::path& f) { read_calibration_file(f); }},
     Target{"opencv_omnidir", "omnidir.yaml", [](const fs::path& f) { read_omnidir_file(f); }},
     Target{"kalibr", "camchain.yaml", [](const fs::path& f) { read_kalibr_file(f); }},
     Target{"corners", "corners.yaml", [](const fs::path& f) { read_corners_file(f); }},
-    Target{"stereo_rig", "RIG.yaml", [](const fs::path& f) { read_rig_yaml(f); }},
+    Target{"stereo_calib", "stereo_calib.yaml",
+           [](const fs::path& f) { pipelines::read_stereo_calib(f); }},
     // The extension does not restrict the format: OpenImageIO tries every reader it has when
     // the one of the extension refuses the file (the seeds hold PNG, EXR, JPEG and TIFF).
     Target{"image", "image.png", [](const fs::path& f) { read_image_gray_float(f); }},

@@ -2,7 +2,7 @@
 # An installed omni3d runs scenarios and draws their figures from its install prefix alone
 # (issue 28): BUILD is installed into a fresh prefix; the binary holds neither the source nor the
 # build folder's path; the prefix's own copy of a scenario runs from an unrelated folder, its
-# scenes and rigs resolved in <prefix>/share/omni3d, with its checks and its figures.
+# scenes and designs resolved in <prefix>/share/omni3d, with its checks and its figures.
 #   run_installed.sh BUILD SOURCE
 set -euo pipefail
 build=$(cd "$1" && pwd) source=$(cd "$2" && pwd)

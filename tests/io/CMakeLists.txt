@@ -6,7 +6,7 @@ omni3d_test(io_tests
   SOURCES output_path_test.cpp staging_dir_test.cpp config_test.cpp config_threads_test.cpp limits_test.cpp
           image_io_test.cpp json_file_test.cpp error_test.cpp enum_names_test.cpp
           sequence_test.cpp frame_source_test.cpp parallel_test.cpp progress_test.cpp
-          png_decode_test.cpp
+          png_decode_test.cpp renamed_test.cpp
   DEPS omni3d_io opencv_imgcodecs opencv_imgproc ZLIB::ZLIB)
 add_dependencies(io_tests sequence_writer_child)
 target_compile_definitions(io_tests

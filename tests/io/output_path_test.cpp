@@ -123,20 +123,21 @@ TEST_F(OutputPath, TrailingSeparatorsNameTheFolderItself) {
 // Issue 22 item 1: an output that is, holds or lies inside an input is refused, naming both.
 TEST_F(OutputPath, AnOutputThatIsHoldsOrLiesInsideAnInputIsRefused) {
   write("seq/cam0/data/0.png", "pixels");
-  write("rig.yaml", "rig");
+  write("stereo_calib.yaml", "rig");
   fs::create_directory_symlink("seq", "seq_link");
   const auto refused = [](const fs::path& out, const FlagPaths& inputs, const std::string& part) {
     SCOPED_TRACE(out);
     expect_refused([&] { check_outputs_against_inputs({{"--out", out}}, inputs); }, "--out", part);
   };
-  const FlagPaths seq = {{"--rig", "rig.yaml"}, {"SEQUENCE", "seq"}};
+  const FlagPaths seq = {{"--stereo-calib", "stereo_calib.yaml"}, {"SEQUENCE", "seq"}};
   refused("seq", seq, "'seq' is the input 'seq' (SEQUENCE); omni3d never writes over");
   refused("seq/", seq, "'seq/' is the input 'seq' (SEQUENCE)");
   refused("./seq/cam0/../", seq, "is the input 'seq' (SEQUENCE)");
   refused("seq_link", seq, "'seq_link' is the input 'seq' (SEQUENCE)");  // through a link
   refused(dir_ / "seq", seq, "is the input 'seq'");
   refused("seq/cam1", seq, "'seq/cam1' lies inside the input folder 'seq' (SEQUENCE)");
-  refused("rig.yaml", seq, "'rig.yaml' is the input 'rig.yaml' (--rig)");
+  refused("stereo_calib.yaml", seq,
+          "'stereo_calib.yaml' is the input 'stereo_calib.yaml' (--stereo-calib)");
   refused("seq_link/cam0/data/0.png", {{"--low", "seq/cam0/data/0.png"}},
           "is the input 'seq/cam0/data/0.png' (--low)");
   refused("seq", {{"--low", "seq/cam0/data/0.png"}},
@@ -149,7 +150,7 @@ TEST_F(OutputPath, AnOutputThatIsHoldsOrLiesInsideAnInputIsRefused) {
   // Names that merely start alike, and empty (absent) paths, are no clash.
   EXPECT_NO_THROW(check_outputs_against_inputs(
       {{"--out", "seq2"}, {"--corners-out", "seq.yaml"}, {"--record", ""}},
-      {{"SEQUENCE", "seq"}, {"--rig", "rig.yaml"}, {"--calib-low", ""}}));
+      {{"SEQUENCE", "seq"}, {"--stereo-calib", "stereo_calib.yaml"}, {"--calib-low", ""}}));
   EXPECT_TRUE(fs::exists("seq/cam0/data/0.png"));
 }
 
@@ -164,7 +165,7 @@ TEST_F(OutputPath, ALinkBeforeDotDotIsFollowedAsTheKernelDoes) {
             fs::path("../" + dir_.filename().string() + "/x"));
   expect_refused(
       [] {
-        check_outputs_against_inputs({{"--out", "link/.."}}, {{"--rig", "deep/r.yaml"}});
+        check_outputs_against_inputs({{"--out", "link/.."}}, {{"--stereo-calib", "deep/r.yaml"}});
       },
       "--out", "'link/..' holds the input 'deep/r.yaml'");  // "deep", not "."
 }

@@ -63,10 +63,11 @@ TEST(Sequence, StereoRoundTripGivesTheSameImagesAndTimes) {
     for (int i = 0; i < 4; ++i) out.add(time_of(i), frame_image(i, 0), frame_image(i, 1));
     EXPECT_EQ(out.size(), 4u);
   }
-  write_file_atomic(dir / "rig.yaml", "x: 1\n");
+  write_file_atomic(dir / "stereo_calib.yaml", "x: 1\n");
+  write_file_atomic(dir / "rig.yaml", "x: 1\n");  // the old name: the new one wins
   const Sequence seq = read_sequence(dir);
   ASSERT_EQ(seq.frames.size(), 4u);
-  EXPECT_EQ(seq.rig_file, seq.dir / "rig.yaml");
+  EXPECT_EQ(seq.stereo_calib_file, seq.dir / "stereo_calib.yaml");
   EXPECT_TRUE(seq.truth_file.empty());
   for (int i = 0; i < 4; ++i) {
     const SequenceFrame& f = seq.frames[i];

@@ -2,4 +2,5 @@ omni3d_test(pipelines_tests
   SOURCES
     odometry_file_test.cpp
     slam_test.cpp
+    stereo_calib_file_test.cpp
   DEPS omni3d_pipelines omni3d_io)

@@ -82,7 +82,7 @@ TEST(PovInjection, TheExporterWritesNoCallerStringRaw) {
   object.name = "b'\n#fopen F \"pwned.txt\" write\n//";
   object.shape = BoxObject{};
   scene.objects.push_back(object);
-  RigSensor sensor{"low\n#write", testing::small_sensor(32), Rigid3d()};
+  DesignSensor sensor{"low\n#write", testing::small_sensor(32), Rigid3d()};
   const PovExporter exporter(scene, PovExportOptions{});
   const std::string pov = exporter.sensor_scene(sensor, Rigid3d(), "t\n#fclose");
   size_t directives = 0;
@@ -146,15 +146,15 @@ TEST(RenderLimits, ARenderThatCannotFitOnTheDiskIsRefusedBeforeStaging) {
   object.name = "box";
   object.shape = BoxObject{};
   scene.objects.push_back(object);
-  RigSpec rig;
-  rig.sensors.push_back({"low", testing::small_sensor(8192), Rigid3d()});
+  SensorDesign design;
+  design.sensors.push_back({"low", testing::small_sensor(8192), Rigid3d()});
   TrajectorySpec trajectory;
   trajectory.poses.assign(limits::kMaxFrames, Rigid3d());  // 10^5 float frames: ~3e13 bytes
   RenderOptions options;
   options.bits = ImageBits::kFloat;
   options.write_range = true;
   const std::string message =
-      error_of([&] { render_sequence(scene, rig, trajectory, options, dir / "out"); });
+      error_of([&] { render_sequence(scene, design, trajectory, options, dir / "out"); });
   EXPECT_NE(message.find((dir / "out").string() + ": needs up to "), std::string::npos) << message;
   EXPECT_NE(message.find("are free on its disk"), std::string::npos) << message;
   EXPECT_TRUE(fs::is_empty(dir));  // no staging folder
@@ -208,7 +208,7 @@ TEST(Coordinates, BeyondTheLimitAreRefusedAtTheirLineAndKey) {
                   "     pose: {look_from: [0, 0, 1.0e20], look_at: [0, 0, 0]}}\n"),
             "s.yaml:3: objects[0].pose.look_from: 1e+20" + over);
   EXPECT_EQ(error_of([] {
-              parse_rig(
+              parse_design(
                   ConfigNode::parse("sensor:\n  mirror: {a: 0.03, b: 0.02, rim_radius: 0.03}\n"
                                     "  camera: {focal_px: 100, width: 64, height: 64}\n"
                                     "high_from_low: {translation: [0, 0, 1.0e20]}\n",

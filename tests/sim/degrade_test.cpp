@@ -190,9 +190,9 @@ TEST(Degradation, MotionBlurAveragesRendersAlongTheTrajectory) {
   Scene scene;
   scene.name = "blur";
   scene.objects.push_back(testing::facing_board("board", pattern, 0.5, 0.3, -0.2));
-  RigSpec rig;
-  rig.name = "mono";
-  rig.sensors.push_back({"low", testing::small_sensor(64), stacked_rig_from_sensor(0.0)});
+  SensorDesign design;
+  design.name = "mono";
+  design.sensors.push_back({"low", testing::small_sensor(64), stacked_rig_from_sensor(0.0)});
   TrajectorySpec line;
   line.name = "line";
   line.kind = TrajectorySpec::Kind::kLine;
@@ -203,9 +203,9 @@ TEST(Degradation, MotionBlurAveragesRendersAlongTheTrajectory) {
   options.bits = ImageBits::kFloat;
   options.progress = false;
   const fs::path base = fs::temp_directory_path() / ("omni3d_degrade_" + std::to_string(getpid()));
-  render_sequence(scene, rig, line, options, base / "sharp");
+  render_sequence(scene, design, line, options, base / "sharp");
   options.degradation.motion = {4.0, 2};
-  render_sequence(scene, rig, line, options, base / "blurred");
+  render_sequence(scene, design, line, options, base / "blurred");
   const std::vector<fs::path> sharp = sequence_images(read_sequence(base / "sharp"), 0);
   const std::vector<fs::path> blurred_frames = sequence_images(read_sequence(base / "blurred"), 0);
   ASSERT_EQ(sharp.size(), 3u);

@@ -26,7 +26,7 @@ std::filesystem::path test_dir(const std::string& name) {
 AgreementReport compare(const std::string& rig_file, const std::string& name,
                         PixelSampling sampling = PixelSampling::kGrid) {
   const Scene scene = load_scene(kData / "pov_agreement_scene.yaml");
-  const RigSpec rig = load_rig(kData / rig_file);
+  const SensorDesign design = load_design(kData / rig_file);
   AgreementOptions options;
   options.samples_per_axis = 4;
   options.threads = 2;
@@ -35,8 +35,8 @@ AgreementReport compare(const std::string& rig_file, const std::string& name,
   // 5 mm texels: a tenth of a pixel's footprint on the walls at this resolution, and quick to
   // write and for POV-Ray to read.
   options.pov_export.texels_per_metre = 200.0;
-  const AgreementReport report =
-      compare_renderers(scene, rig, rig.sensors[0], TrajectoryFrame{}, test_dir(name), options);
+  const AgreementReport report = compare_renderers(scene, design, design.sensors[0],
+                                                   TrajectoryFrame{}, test_dir(name), options);
   std::cout << report.brief() << "\n";
   return report;
 }
@@ -59,12 +59,13 @@ TEST(RendererAgreement, MeetsTargetsWithDisplacedTiltedCamera) {
 
 TEST(RendererAgreement, MissingPovrayIsAClearError) {
   const Scene scene = load_scene(kData / "pov_agreement_scene.yaml");
-  const RigSpec rig = load_rig(kData / "pov_agreement_rig.yaml");
+  const SensorDesign design = load_design(kData / "pov_agreement_rig.yaml");
   AgreementOptions options;
   options.povray.executable = "/nonexistent/povray";
   options.pov_export.texels_per_metre = 50.0;
   try {
-    compare_renderers(scene, rig, rig.sensors[0], TrajectoryFrame{}, test_dir("missing"), options);
+    compare_renderers(scene, design, design.sensors[0], TrajectoryFrame{}, test_dir("missing"),
+                      options);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("POV-Ray not found"), std::string::npos) << e.what();
@@ -73,10 +74,10 @@ TEST(RendererAgreement, MissingPovrayIsAClearError) {
 
 TEST(PovExport, RefusesLensDistortion) {
   const Scene scene = load_scene(kData / "pov_agreement_scene.yaml");
-  RigSpec rig = load_rig(kData / "pov_agreement_rig.yaml");
-  rig.sensors[0].spec.camera.k1 = -0.1;
+  SensorDesign design = load_design(kData / "pov_agreement_rig.yaml");
+  design.sensors[0].spec.camera.k1 = -0.1;
   const PovExporter exporter(scene, PovExportOptions{});
-  EXPECT_THROW(exporter.sensor_scene(rig.sensors[0], Rigid3d(), "k1"), InputError);
+  EXPECT_THROW(exporter.sensor_scene(design.sensors[0], Rigid3d(), "k1"), InputError);
 }
 
 TEST(PovExport, RefusesTexturedMeshes) {
@@ -96,8 +97,8 @@ TEST(PovExport, RefusesTexturedMeshes) {
   // With a constant texture the mesh is exported.
   std::get<MeshObject>(scene.objects[0].shape).material.texture = ConstantTexture{0.5};
   const PovExporter exporter(scene, PovExportOptions{});
-  const RigSpec rig = load_rig(kData / "pov_agreement_rig.yaml");
-  EXPECT_NE(exporter.sensor_scene(rig.sensors[0], Rigid3d(), "mesh").find("triangle {"),
+  const SensorDesign design = load_design(kData / "pov_agreement_rig.yaml");
+  EXPECT_NE(exporter.sensor_scene(design.sensors[0], Rigid3d(), "mesh").find("triangle {"),
             std::string::npos);
 }
 

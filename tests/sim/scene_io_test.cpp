@@ -83,7 +83,7 @@ TEST(SceneIo, BadValuesAreErrors) {
 
 TEST(SceneIo, RigErrors) {
   auto rig_error = [](const std::string& text) {
-    return error_of([&] { parse_rig(ConfigNode::parse(text, "rig.yaml")); });
+    return error_of([&] { parse_design(ConfigNode::parse(text, "rig.yaml")); });
   };
   const std::string sensor =
       "sensor:\n  mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.03}\n"
@@ -100,12 +100,12 @@ TEST(SceneIo, RigErrors) {
 }
 
 TEST(SceneIo, StereoRigFromBaseline) {
-  const RigSpec rig = parse_rig(
+  const SensorDesign design = parse_design(
       ConfigNode::parse("sensor:\n  mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.03}\n"
                         "  camera: {focal_px: 500, width: 256, height: 256}\nbaseline: 0.1\n",
                         "rig.yaml"));
-  ASSERT_EQ(rig.sensors.size(), 2u);
-  const Rigid3d high_from_low = rig.high_from_low();
+  ASSERT_EQ(design.sensors.size(), 2u);
+  const Rigid3d high_from_low = design.high_from_low();
   // Sensor z points down in the rig: the low focus is 10 cm along the high sensor's +z.
   EXPECT_LT((high_from_low.translation - Eigen::Vector3d(0, 0, 0.1)).norm(), 1e-12);
   EXPECT_LT(high_from_low.rotation.angularDistance(Eigen::Quaterniond::Identity()), 1e-12);
@@ -113,7 +113,7 @@ TEST(SceneIo, StereoRigFromBaseline) {
 
 TEST(SceneIo, ShippedFilesLoad) {
   const std::filesystem::path root(OMNI3D_SOURCE_DIR);
-  int scenes = 0, rigs = 0, trajectories = 0;
+  int scenes = 0, designs = 0, trajectories = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root / "scenes")) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string name = entry.path().string();
@@ -126,13 +126,13 @@ TEST(SceneIo, ShippedFilesLoad) {
       ++scenes;
     }
   }
-  for (const auto& entry : std::filesystem::directory_iterator(root / "rigs")) {
+  for (const auto& entry : std::filesystem::directory_iterator(root / "designs")) {
     SCOPED_TRACE(entry.path().string());
-    EXPECT_NO_THROW(load_rig(entry.path()));
-    ++rigs;
+    EXPECT_NO_THROW(load_design(entry.path()));
+    ++designs;
   }
   EXPECT_GT(scenes, 0);
-  EXPECT_GT(rigs, 0);
+  EXPECT_GT(designs, 0);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ int expect_same_files(const fs::path& a, const fs::path& b) {
 
 struct Fixture {
   Scene scene;
-  RigSpec rig;
+  SensorDesign design;
   TrajectorySpec trajectory;
   RenderOptions options;
 };
@@ -53,9 +53,9 @@ Fixture small_sequence() {
   pattern.square = 0.05;
   f.scene.name = "seq";
   f.scene.objects.push_back(facing_board("board", pattern, 0.5, 0.3, -0.2));
-  f.rig.name = "stereo";
-  f.rig.sensors.push_back({"low", small_sensor(64), stacked_rig_from_sensor(0.0)});
-  f.rig.sensors.push_back({"high", small_sensor(64), stacked_rig_from_sensor(0.1)});
+  f.design.name = "stereo";
+  f.design.sensors.push_back({"low", small_sensor(64), stacked_rig_from_sensor(0.0)});
+  f.design.sensors.push_back({"high", small_sensor(64), stacked_rig_from_sensor(0.1)});
   f.trajectory.name = "line";
   f.trajectory.kind = TrajectorySpec::Kind::kLine;
   f.trajectory.start = Eigen::Vector2d(0, 0);
@@ -73,7 +73,7 @@ Fixture small_sequence() {
 TEST(Sequence, WritesFramesTruthAndTrajectory) {
   Fixture f = small_sequence();
   const fs::path out = temp_dir("files");
-  const SequenceTruth truth = render_sequence(f.scene, f.rig, f.trajectory, f.options, out);
+  const SequenceTruth truth = render_sequence(f.scene, f.design, f.trajectory, f.options, out);
   ASSERT_EQ(truth.frames.size(), 3u);
   for (const char* file : {"cam0/data/0.png", "cam1/data/2000000000.png", "cam0/data.csv",
                            "truth.json", "trajectory_truth.tum", "odometry.tum", "mask_low.png"}) {
@@ -106,9 +106,9 @@ TEST(Sequence, SameBytesOnOneAndTwoThreads) {
   const fs::path a = temp_dir("t1"), b = temp_dir("t2");
   f.options.write_range = true;
   f.options.threads = 1;
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, a);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, a);
   f.options.threads = 2;
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, b);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, b);
   EXPECT_GE(expect_same_files(a, b), 10);
   fs::remove_all(a);
   fs::remove_all(b);
@@ -129,7 +129,7 @@ TEST(Sequence, FrameGainChangeAndTheOdometrysHeader) {
   const auto ratio = [&](double change) {
     f.options.degradation.frame_gain_change = change;
     const fs::path dir = temp_dir("gain" + std::to_string(change));
-    render_sequence(f.scene, f.rig, f.trajectory, f.options, dir);
+    render_sequence(f.scene, f.design, f.trajectory, f.options, dir);
     const Sequence seq = read_sequence(dir);
     const double r =
         cv::mean(read_image(seq.frames[1].low))[0] / cv::mean(read_image(seq.frames[0].low))[0];
@@ -138,7 +138,7 @@ TEST(Sequence, FrameGainChangeAndTheOdometrysHeader) {
   };
   EXPECT_NEAR(ratio(0.5) / ratio(0.0), 1.5, 0.01);
   const fs::path out = temp_dir("gain");
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, out);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, out);
   const std::string odometry = read_text_file(out / "odometry.tum");
   EXPECT_EQ(odometry.rfind("# omni3d odometry:", 0), 0u) << odometry;
   EXPECT_NE(odometry.find("\n# distance_sigma_per_m: 0.03\n"), std::string::npos) << odometry;
@@ -151,8 +151,8 @@ TEST(RenderCache, ViewsAreTracedOnceAndEveryRenderKeepsItsBytes) {
   RenderCache cache(std::size_t{1} << 30);
   const RenderCacheUse use{&cache, "scene and rig"};
   const fs::path direct = temp_dir("direct"), cached = temp_dir("cached");
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, direct);
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, cached, nullptr, use);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, direct);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, cached, nullptr, use);
   EXPECT_EQ(cache.hits(), 0u);
   EXPECT_EQ(cache.misses(), 6u);  // 3 frames, 2 sensors
   EXPECT_GE(expect_same_files(direct, cached), 10);
@@ -162,8 +162,8 @@ TEST(RenderCache, ViewsAreTracedOnceAndEveryRenderKeepsItsBytes) {
   f.options.noise.read_sigma = 0.03;
   f.options.bits = ImageBits::k8;
   const fs::path direct2 = temp_dir("direct2"), cached2 = temp_dir("cached2");
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, direct2);
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, cached2, nullptr, use);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, direct2);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, cached2, nullptr, use);
   EXPECT_EQ(cache.hits(), 6u);
   EXPECT_GE(expect_same_files(direct2, cached2), 10);
   EXPECT_FALSE(read_text_file(direct / "cam0/data/0.png") ==
@@ -171,8 +171,8 @@ TEST(RenderCache, ViewsAreTracedOnceAndEveryRenderKeepsItsBytes) {
   // Other samples per pixel or other inputs are traced again.
   const fs::path more = temp_dir("more"), other = temp_dir("other");
   f.options.samples_per_axis = 3;
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, more, nullptr, use);
-  render_sequence(f.scene, f.rig, f.trajectory, f.options, other, nullptr,
+  render_sequence(f.scene, f.design, f.trajectory, f.options, more, nullptr, use);
+  render_sequence(f.scene, f.design, f.trajectory, f.options, other, nullptr,
                   {&cache, "another scene"});
   EXPECT_EQ(cache.hits(), 6u);
   EXPECT_EQ(cache.misses(), 18u);
@@ -184,7 +184,7 @@ TEST(RenderCache, KeepsAtMostItsBytesDroppingTheLeastRecentlyUsed) {
   const Renderer renderer(f.scene);
   const std::size_t image_bytes = 64 * 64 * (4 + 1);  // radiance (float) and mask
   RenderCache cache(2 * image_bytes + 100);
-  const RigSensor& sensor = f.rig.sensors[0];
+  const DesignSensor& sensor = f.design.sensors[0];
   const Rigid3d a, b(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.01, 0, 0)),
       c(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.02, 0, 0));
   const RenderedImage first = cache.render(renderer, "in", sensor, a, f.options);

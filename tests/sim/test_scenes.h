@@ -2,13 +2,13 @@
 // Small scenes and sensors shared by the sim tests (kept small so the suite stays fast).
 #include <cmath>
 
+#include "omni3d/sim/design.h"
 #include "omni3d/sim/render.h"
-#include "omni3d/sim/rig.h"
 #include "omni3d/sim/scene.h"
 
 namespace omni3d::sim::testing {
 
-// The paper-like sensor (rigs/paper_stereo_10cm.yaml) scaled to `size` x `size` pixels.
+// The paper-like sensor (designs/paper_stereo_10cm.yaml) scaled to `size` x `size` pixels.
 inline SensorSpec small_sensor(int size, double body_radius = 0.015) {
   SensorSpec s;
   s.mirror = HyperbolicMirror{0.0281, 0.0234, 0.030};
@@ -40,11 +40,11 @@ inline SceneObject facing_board(const std::string& name, const CheckerboardPatte
   return object;
 }
 
-inline RigSpec mono_rig(const SensorSpec& spec) {
-  RigSpec rig;
-  rig.name = "test_mono";
-  rig.sensors.push_back({"low", spec, stacked_rig_from_sensor(0.0)});
-  return rig;
+inline SensorDesign mono_design(const SensorSpec& spec) {
+  SensorDesign design;
+  design.name = "test_mono";
+  design.sensors.push_back({"low", spec, stacked_rig_from_sensor(0.0)});
+  return design;
 }
 
 }  // namespace omni3d::sim::testing

@@ -12,7 +12,7 @@ namespace omni3d::sim {
 namespace {
 
 using testing::facing_board;
-using testing::mono_rig;
+using testing::mono_design;
 using testing::small_sensor;
 
 Scene boards_scene(const CheckerboardPattern& pattern) {
@@ -34,13 +34,13 @@ TEST(Truth, CornersAgreeWithUnifiedModelAtSecondFocus) {
   pattern.inner_rows = 5;
   pattern.square = 0.05;
   const Scene scene = boards_scene(pattern);
-  const RigSpec rig = mono_rig(small_sensor(1024));
+  const SensorDesign design = mono_design(small_sensor(1024));
   const Renderer renderer(scene);
   const TrajectoryFrame frame{0.0, Rigid3d()};
-  const FrameTruth truth = frame_truth(renderer, scene, rig, frame, 0);
-  const UnifiedCamera<double> unified = rig.sensors[0].spec.make_sensor().unified_camera();
-  const Rigid3d sensor_from_world = rig.sensors[0].rig_from_sensor.inverse();
-  const SequenceTruth header = sequence_truth_header(scene, rig);
+  const FrameTruth truth = frame_truth(renderer, scene, design, frame, 0);
+  const UnifiedCamera<double> unified = design.sensors[0].spec.make_sensor().unified_camera();
+  const Rigid3d sensor_from_world = design.sensors[0].rig_from_sensor.inverse();
+  const SequenceTruth header = sequence_truth_header(scene, design);
   ASSERT_TRUE(header.sensors[0].unified_is_exact);
   int compared = 0;
   double worst = 0.0;
@@ -74,9 +74,9 @@ TEST(Truth, CornerSubPixConvergesOntoTrueCorners) {
   pattern.square = 0.06;
   const Scene scene = boards_scene(pattern);
   const SensorSpec spec = small_sensor(1024);
-  const RigSpec rig = mono_rig(spec);
+  const SensorDesign design = mono_design(spec);
   const Renderer renderer(scene);
-  const FrameTruth truth = frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
+  const FrameTruth truth = frame_truth(renderer, scene, design, {0.0, Rigid3d()}, 0);
   const double rim_px = spec.make_sensor().rim_image_radius_px();
   const Eigen::Vector2d centre(spec.camera.cx, spec.camera.cy);
   const int kWindow = 4;  // half size: a 9 x 9 window
@@ -102,7 +102,7 @@ TEST(Truth, CornerSubPixConvergesOntoTrueCorners) {
     if (box.area()) options.regions.push_back(box);
   }
   ASSERT_GT(start.size(), 80u);
-  const RenderedImage image = renderer.render(spec, rig.sensors[0].rig_from_sensor, options);
+  const RenderedImage image = renderer.render(spec, design.sensors[0].rig_from_sensor, options);
   const cv::Mat gray = finish_image(image, options, 1);
   std::vector<cv::Point2f> refined = start;
   cv::cornerSubPix(gray, refined, cv::Size(kWindow, kWindow), cv::Size(-1, -1),
@@ -131,12 +131,12 @@ TEST(Truth, BoardBehindAnotherIsOccluded) {
   blocker.world_from_object = facing_board("x", pattern, 0.4, 0.0, -0.2).world_from_object;
   blocker.shape = wall;
   const Renderer clear_renderer(scene);
-  const RigSpec rig = mono_rig(small_sensor(256));
-  const FrameTruth clear = frame_truth(clear_renderer, scene, rig, {0.0, Rigid3d()}, 0);
+  const SensorDesign design = mono_design(small_sensor(256));
+  const FrameTruth clear = frame_truth(clear_renderer, scene, design, {0.0, Rigid3d()}, 0);
   EXPECT_EQ(clear.sensors[0].boards[0].visible_count, pattern.corner_count());
   scene.objects.push_back(blocker);
   const Renderer blocked_renderer(scene);
-  const FrameTruth blocked = frame_truth(blocked_renderer, scene, rig, {0.0, Rigid3d()}, 0);
+  const FrameTruth blocked = frame_truth(blocked_renderer, scene, design, {0.0, Rigid3d()}, 0);
   EXPECT_EQ(blocked.sensors[0].boards[0].visible_count, 0);
   EXPECT_TRUE(blocked.sensors[0].boards[0].corners[0].occluded);
   EXPECT_TRUE(blocked.sensors[0].boards[0].corners[0].in_mirror);

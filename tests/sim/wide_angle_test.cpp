@@ -136,9 +136,9 @@ TEST(WideAngle, LawsAndTheirInverses) {
 // points at the corner; a board behind the camera is outside the field.
 TEST(WideAngle, TruthCornersLieOnTheirRays) {
   const SensorSpec spec = lens_sensor(LensLaw::kEquidistant, 190.0, 256);
-  RigSpec rig;
-  rig.name = "lens";
-  rig.sensors.push_back({"low", spec, rig_from_lens(0.0)});
+  SensorDesign design;
+  design.name = "lens";
+  design.sensors.push_back({"low", spec, rig_from_lens(0.0)});
   Scene scene;
   const CheckerboardPattern pattern{6, 5, 0.05};
   // Rig x forward: one board ahead and to the side (80 degrees off the axis), one behind.
@@ -146,10 +146,10 @@ TEST(WideAngle, TruthCornersLieOnTheirRays) {
   scene.objects.push_back(testing::facing_board("behind", pattern, 0.8, M_PI, 0.0));
   const Renderer renderer(scene);
   TrajectoryFrame frame;
-  const FrameTruth truth = frame_truth(renderer, scene, rig, frame, 0);
+  const FrameTruth truth = frame_truth(renderer, scene, design, frame, 0);
   const WideAngleLens lens = spec.make_lens();
-  const Rigid3d sensor_from_world = rig.sensors[0].rig_from_sensor.inverse();
-  const SequenceTruth header = sequence_truth_header(scene, rig);
+  const Rigid3d sensor_from_world = design.sensors[0].rig_from_sensor.inverse();
+  const SequenceTruth header = sequence_truth_header(scene, design);
   EXPECT_FALSE(header.sensors[0].unified_is_exact);
   const BoardSightTruth& side = truth.sensors[0].boards[0];
   EXPECT_EQ(side.visible_count, pattern.corner_count());
@@ -166,7 +166,7 @@ TEST(WideAngle, TruthCornersLieOnTheirRays) {
 
 std::string rig_error(const std::string& text) {
   try {
-    parse_rig(ConfigNode::parse(text, "rig.yaml"));
+    parse_design(ConfigNode::parse(text, "rig.yaml"));
   } catch (const InputError& e) {
     return e.what();
   }
@@ -176,17 +176,17 @@ std::string rig_error(const std::string& text) {
 // The design file: a lens instead of a mirror; side by side with `baseline`.
 TEST(WideAngle, DesignFile) {
   const std::string camera = "  camera: {focal_px: 80, width: 256, height: 256}\n";
-  const RigSpec rig = parse_rig(ConfigNode::parse(
+  const SensorDesign design = parse_design(ConfigNode::parse(
       "sensor:\n  lens: {law: unified, xi: 1.1, fov_deg: 195}\n" + camera + "baseline: 0.12\n",
       "rig.yaml"));
-  ASSERT_EQ(rig.sensors.size(), 2u);
-  ASSERT_TRUE(rig.sensors[0].spec.has_lens());
-  EXPECT_EQ(rig.sensors[0].spec.lens->xi, 1.1);
-  const Rigid3d high_from_low = rig.high_from_low();
+  ASSERT_EQ(design.sensors.size(), 2u);
+  ASSERT_TRUE(design.sensors[0].spec.has_lens());
+  EXPECT_EQ(design.sensors[0].spec.lens->xi, 1.1);
+  const Rigid3d high_from_low = design.high_from_low();
   EXPECT_LT((high_from_low.translation - Eigen::Vector3d(-0.12, 0, 0)).norm(), 1e-12);
   EXPECT_LT(high_from_low.rotation.angularDistance(Eigen::Quaterniond::Identity()), 1e-12);
   // Rig x forward is the optical axis.
-  EXPECT_LT((rig.sensors[0].rig_from_sensor.rotation * Eigen::Vector3d::UnitZ() -
+  EXPECT_LT((design.sensors[0].rig_from_sensor.rotation * Eigen::Vector3d::UnitZ() -
              Eigen::Vector3d::UnitX())
                 .norm(),
             1e-12);
@@ -215,7 +215,7 @@ TEST(WideAngle, DesignFile) {
 TEST(WideAngle, PovExportRefusesALens) {
   const Scene scene = room();
   const PovExporter exporter(scene, PovExportOptions{});
-  const RigSensor sensor{"low", lens_sensor(LensLaw::kEquidistant, 180.0, 64), rig_from_lens(0)};
+  const DesignSensor sensor{"low", lens_sensor(LensLaw::kEquidistant, 180.0, 64), rig_from_lens(0)};
   try {
     exporter.sensor_scene(sensor, Rigid3d(), "t");
     FAIL() << "exported a lens";

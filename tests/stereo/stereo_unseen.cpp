@@ -2,11 +2,11 @@
 // cv::omnidir::stereoCalibrate on the same pairs, scored against the render's truth. Run by
 // tests/stereo/stereo_unseen.sh (which renders the pairs and runs `omni3d stereo-calibrate`).
 //
-//   build/tests/stereo/stereo_unseen RENDER_DIR RIG.yaml [--board 8x6] [--square 0.04]
+//   build/tests/stereo/stereo_unseen RENDER_DIR stereo_calib.yaml [--board 8x6] [--square 0.04]
 //                                   [--max-pct X] [--omnidir 0]
 // RENDER_DIR: an `omni3d render` stereo sequence (truth.json: its true high_from_low, read for the
-// scores only). RIG.yaml: `omni3d stereo-calibrate`'s output on its pairs without --calib-*
-// (the default path). The tool detects the board in the same pairs (omni3d_board, no
+// scores only). stereo_calib.yaml: `omni3d stereo-calibrate`'s output on its pairs without
+// --calib-* (the default path). The tool detects the board in the same pairs (omni3d_board, no
 // calibration), orders the corners of each pair by the default rig's cameras (board_order.h:
 // estimated, not true), and gives them to cv::omnidir::stereoCalibrate (the board mirrored,
 // y -> -y, for its gamma_v > 0: the baseline's length is the same). Prints the baseline error of
@@ -26,9 +26,9 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/stereo/board_order.h"
 #include "omni3d/stereo/board_pairs.h"
-#include "omni3d/stereo/rig_file.h"
 
 namespace omni3d {
 namespace {
@@ -44,7 +44,7 @@ struct Args {
 
 Args parse(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: stereo_unseen RENDER_DIR RIG.yaml [--board 8x6] [--square 0.04] "
+    std::cerr << "usage: stereo_unseen RENDER_DIR stereo_calib.yaml [--board 8x6] [--square 0.04] "
                  "[--max-pct X]\n";
     std::exit(2);
   }
@@ -123,7 +123,7 @@ void run_omnidir(const Args& a, const StereoRig& rig, double truth) {
 
 int run(const Args& a) {
   const double truth = true_baseline_m(a.render);
-  const StereoRig rig = read_rig_yaml(a.rig);
+  const StereoRig rig = pipelines::read_stereo_calib(a.rig);
   std::printf("true baseline %.4f mm\n", truth * 1e3);
   if (a.omnidir) run_omnidir(a, rig, truth);
   const double ours = 100.0 * (rig.baseline_m() - truth) / truth;

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Issue 26 part 3, rerunnable: 6 pairs of a mirror unlike the shipped rigs
-# (scenarios/corners/rigs/unseen_stereo.yaml: a = 30 mm, b = 22 mm, focal 1400 px, 1024 x 1024,
+# (scenarios/corners/designs/unseen_stereo.yaml: a = 30 mm, b = 22 mm, focal 1400 px, 1024 x 1024,
 # true baseline 100 mm; 8 x 6 board, scenes/stereo_pairs_board_8x6.yaml at the 6 rig poses of
 # scenes/trajectories/stereo_pairs.yaml) rendered, calibrated by `omni3d stereo-calibrate` without
 # --calib-low/--calib-high (the default path), and by cv::omnidir::stereoCalibrate on the same
@@ -27,14 +27,14 @@ fi
 rm -rf "$out"
 mkdir -p "$out"
 "$omni3d" render "$src/scenes/stereo_pairs_board_8x6.yaml" \
-  --rig "$src/scenarios/corners/rigs/unseen_stereo.yaml" \
+  --design "$src/scenarios/corners/designs/unseen_stereo.yaml" \
   --trajectory "$trajectory" --out "$out/r" --spp-axis 3 \
   --quiet --threads 1
 low=$(ls "$out"/r/cam0/data/*.png)
 high=$(ls "$out"/r/cam1/data/*.png)
 board="--board 8x6 --square 0.04 --quiet"
 # shellcheck disable=SC2086
-"$omni3d" stereo-calibrate --low $low --high $high $board --out "$out/RIG.yaml"
+"$omni3d" stereo-calibrate --low $low --high $high $board --out "$out/stereo_calib.yaml"
 refused() {
   status=0
   # shellcheck disable=SC2086
@@ -63,4 +63,4 @@ if ! grep -q "1 boards seen by one sensor only" "$out/single.out"; then
   cat "$out/single.out"
   exit 4
 fi
-exec "$tool" "$out/r" "$out/RIG.yaml" "$@"
+exec "$tool" "$out/r" "$out/stereo_calib.yaml" "$@"

@@ -39,7 +39,7 @@ USER_VARIABLES = {"LOW": "/dev/video-emu0", "HIGH": "/dev/video-emu1",
                   "BOARD_PAIRS": "3", "DRIVE_PAIRS": "5"}
 DRIVE_FRAMES = 10  # rendered: the capture may start a few frames late on a loaded machine (the
 # emulated cameras run on the wall clock) and must not wrap round to frame 0 before its last pair
-TRUE_BASELINE_M = 0.10  # tests/apps/data/rig_512.yaml
+TRUE_BASELINE_M = 0.10  # tests/apps/data/design_512.yaml
 MAX_DISTANCE_ERROR = 0.10  # the score against truth (the paper's SLAM: about 12 %)
 MAX_BASELINE_ERROR = 0.01
 
@@ -120,7 +120,7 @@ def render_drive(args):
         f.write("kind: spline\nframe_rate: 1\nspeed: 0.5\nheight: 0.8\n"
                 "waypoints: [[0, 0], [%g, 0.1]]\n" % (0.5 * (DRIVE_FRAMES - 1)))
     subprocess.run([args.omni3d, "render", os.path.join(args.source, "scenes/building_front.yaml"),
-                    "--rig", os.path.join(args.fixture, "rig_512.yaml"), "--trajectory",
+                    "--design", os.path.join(args.fixture, "design_512.yaml"), "--trajectory",
                     "drive_truth.yaml", "--bits", "8", "--spp-axis", "1", "--quiet", "--out",
                     "render_drive"], cwd=args.work, check=True)
     return os.path.join(args.work, "render_drive")
@@ -173,10 +173,10 @@ def check_score(render, work, score_stdout):
 
 
 def check_baseline(work):
-    text = open(os.path.join(work, "RIG.yaml")).read()
+    text = open(os.path.join(work, "stereo_calib.yaml")).read()
     m = re.search(r"^baseline_m: ([-0-9.e+]+)", text, re.M)
     if not m:
-        raise Failure("RIG.yaml has no baseline_m")
+        raise Failure("stereo_calib.yaml has no baseline_m")
     error = abs(float(m.group(1)) - TRUE_BASELINE_M) / TRUE_BASELINE_M
     print("rig: baseline %s m, truth %g m: error %.3f %%" % (m.group(1), TRUE_BASELINE_M,
                                                            100 * error))

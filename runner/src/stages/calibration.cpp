@@ -18,7 +18,7 @@
 //
 //   params:
 //     scene: scenes/calib_room.yaml      # one board (name `board`), any clutter
-//     rig: rigs/paper_stereo_10cm.yaml
+//     design: designs/paper_stereo_10cm.yaml
 //     sensor: low
 //     calibration_views: 20
 //     test_views: 10
@@ -44,6 +44,7 @@
 #include "omni3d/calib/detect_images.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/renamed.h"
 #include "omni3d/pipelines/calibrate.h"
 #include "omni3d/reports/format.h"
 #include "omni3d/reports/paper_values.h"
@@ -78,8 +79,8 @@ const sim::SceneObject& find_board(const sim::Scene& scene, const ConfigNode& wh
   throw where.error("the scene has no board object");
 }
 
-RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig,
-                       const sim::RigSensor& sensor, const sim::SceneObject& board_object,
+RenderedSet render_set(const sim::Scene& scene, const sim::SensorDesign& design,
+                       const sim::DesignSensor& sensor, const sim::SceneObject& board_object,
                        const BoardSpec& board, int views, const PoseSampling& sampling,
                        const sim::RenderOptions& render, std::uint64_t seed,
                        const std::filesystem::path& out_dir, const sim::RenderCacheUse& cache) {
@@ -97,7 +98,7 @@ RenderedSet render_set(const sim::Scene& scene, const sim::RigSpec& rig,
                                sensor.rig_from_sensor.inverse());
   }
   RenderedSet set;
-  set.truth = sim::render_sequence(scene, rig, trajectory, render, out_dir, nullptr, cache);
+  set.truth = sim::render_sequence(scene, design, trajectory, render, out_dir, nullptr, cache);
   for (const sim::FrameTruth& frame : set.truth.frames) {
     for (const sim::SensorFrameTruth& s : frame.sensors) {
       if (s.sensor == sensor.name) set.images.push_back(out_dir / s.image);
@@ -239,12 +240,13 @@ json radial_terms_json(const CalibrationReport& report) {
 
 json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   const std::filesystem::path scene_file = ctx.resolve(params.at("scene").as_string());
-  const std::filesystem::path rig_file = ctx.resolve(params.at("rig").as_string());
+  const std::filesystem::path design_file =
+      ctx.resolve(at_renamed(params, "design", "rig").as_string());
   const sim::Scene scene = sim::load_scene(scene_file);
-  const sim::RigSpec rig = sim::load_rig(rig_file);
+  const sim::SensorDesign design = sim::load_design(design_file);
   const std::string sensor_name = params.get_or<std::string>("sensor", "low");
-  const sim::RigSensor* sensor = rig.find(sensor_name);
-  if (!sensor) throw params.at("sensor").error("the rig has no sensor '" + sensor_name + "'");
+  const sim::DesignSensor* sensor = design.find(sensor_name);
+  if (!sensor) throw params.at("sensor").error("the design has no sensor '" + sensor_name + "'");
   const sim::SceneObject& board_object = find_board(scene, params.at("scene"));
   const auto& pattern = std::get<sim::BoardObject>(board_object.shape).pattern;
   const BoardSpec board{pattern.inner_cols, pattern.inner_rows, pattern.square};
@@ -271,12 +273,12 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   ctx.params_read();
 
   // 1. Render.
-  const sim::RenderCacheUse cache = stages::render_cache_use(ctx, scene_file, scene, rig_file);
+  const sim::RenderCacheUse cache = stages::render_cache_use(ctx, scene_file, scene, design_file);
   const RenderedSet calib_set =
-      render_set(scene, rig, *sensor, board_object, board, calibration_views, sampling, render,
+      render_set(scene, design, *sensor, board_object, board, calibration_views, sampling, render,
                  ctx.seed, ctx.out_dir / "calibration_set", cache);
   const RenderedSet test_set =
-      render_set(scene, rig, *sensor, board_object, board, test_views, sampling, render,
+      render_set(scene, design, *sensor, board_object, board, test_views, sampling, render,
                  ctx.seed + 7919, ctx.out_dir / "test_set", cache);
 
   // 2. Estimate, as on captured images.

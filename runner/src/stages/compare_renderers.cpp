@@ -6,7 +6,7 @@
 //     type: compare_renderers
 //     params:
 //       scene: scenes/calib_board.yaml
-//       rig: rigs/paper_mono.yaml
+//       design: designs/paper_mono.yaml
 //       trajectory: scenes/trajectories/calib_set_a.yaml # optional: rig at the origin
 //       frame: 0                                         # optional, default 0
 //       sensors: [low]                                   # optional, default every sensor
@@ -21,6 +21,7 @@
 #include "omni3d/io/enum_names.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
+#include "omni3d/io/renamed.h"
 #include "omni3d/sim/renderer_agreement.h"
 #include "omni3d/sim/scene_io.h"
 #include "stages.h"
@@ -29,7 +30,8 @@ namespace omni3d {
 
 nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContext& ctx) {
   const sim::Scene scene = sim::load_scene(ctx.resolve(params.at("scene").as_string()));
-  const sim::RigSpec rig = sim::load_rig(ctx.resolve(params.at("rig").as_string()));
+  const sim::SensorDesign design =
+      sim::load_design(ctx.resolve(at_renamed(params, "design", "rig").as_string()));
   std::vector<sim::TrajectoryFrame> frames(1);
   if (auto trajectory = params.find("trajectory")) {
     frames = sim::sample_trajectory(sim::load_trajectory(ctx.resolve(trajectory->as_string())));
@@ -38,15 +40,15 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
   if (frame < 0 || frame >= static_cast<int>(frames.size())) {
     throw params.at("frame").error("no such frame (" + std::to_string(frames.size()) + " frames)");
   }
-  std::vector<const sim::RigSensor*> sensors;
+  std::vector<const sim::DesignSensor*> sensors;
   if (auto names = params.find("sensors")) {
     for (const ConfigNode& name : names->items()) {
-      const sim::RigSensor* sensor = rig.find(name.as_string());
-      if (sensor == nullptr) throw name.error("the rig has no such sensor");
+      const sim::DesignSensor* sensor = design.find(name.as_string());
+      if (sensor == nullptr) throw name.error("the design has no such sensor");
       sensors.push_back(sensor);
     }
   } else {
-    for (const sim::RigSensor& sensor : rig.sensors) sensors.push_back(&sensor);
+    for (const sim::DesignSensor& sensor : design.sensors) sensors.push_back(&sensor);
   }
   sim::AgreementOptions options;
   if (auto n = params.find("samples_per_axis")) options.samples_per_axis = n->as_int(1, 9);
@@ -72,9 +74,9 @@ nlohmann::json run_compare_renderers_stage(const ConfigNode& params, StageContex
        "true corners in both images"}};
   nlohmann::json files = nlohmann::json::array({"timings.json"});
   nlohmann::json timings = nlohmann::json::object();
-  for (const sim::RigSensor* sensor : sensors) {
+  for (const sim::DesignSensor* sensor : sensors) {
     const sim::AgreementReport report =
-        sim::compare_renderers(scene, rig, *sensor, frames[frame], ctx.out_dir, options);
+        sim::compare_renderers(scene, design, *sensor, frames[frame], ctx.out_dir, options);
     metrics[sensor->name] = report.to_json(false);
     timings[sensor->name] = {{"omni3d_seconds", report.omni3d_seconds},
                              {"povray_seconds", report.povray_seconds},

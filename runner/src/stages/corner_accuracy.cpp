@@ -14,7 +14,7 @@
 // per board its mean: the largest, the median and their ratio (`boards_mean`).
 //
 //   params:
-//     rig: rigs/paper_stereo_10cm.yaml
+//     design: designs/paper_stereo_10cm.yaml
 //     sensor: low
 //     board: {cols: 9, rows: 6, square: 0.04}
 //     boards: 6
@@ -31,6 +31,7 @@
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/io/renamed.h"
 #include "omni3d/model/hyperbolic_mirror.h"
 #include "omni3d/sim/render.h"
 #include "omni3d/sim/scene_io.h"
@@ -121,10 +122,11 @@ Placement read_placement(const ConfigNode& params) {
 }  // namespace
 
 json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
-  const sim::RigSpec rig = sim::load_rig(ctx.resolve(params.at("rig").as_string()));
+  const sim::SensorDesign design =
+      sim::load_design(ctx.resolve(at_renamed(params, "design", "rig").as_string()));
   const std::string sensor_name = params.get_or<std::string>("sensor", "low");
-  const sim::RigSensor* sensor = rig.find(sensor_name);
-  if (!sensor) throw params.at("sensor").error("the rig has no sensor '" + sensor_name + "'");
+  const sim::DesignSensor* sensor = design.find(sensor_name);
+  if (!sensor) throw params.at("sensor").error("the design has no sensor '" + sensor_name + "'");
   const ConfigNode board_node = params.at("board");
   sim::CheckerboardPattern pattern;
   pattern.inner_cols = board_node.at("cols").as_int(4, 40);
@@ -155,7 +157,7 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
   }
   const sim::Renderer renderer(scene);
   const Rigid3d world_from_sensor = sensor->rig_from_sensor;  // the rig at the world origin
-  const sim::FrameTruth truth = sim::frame_truth(renderer, scene, rig, {0.0, Rigid3d()}, 0);
+  const sim::FrameTruth truth = sim::frame_truth(renderer, scene, design, {0.0, Rigid3d()}, 0);
   const sim::RenderedImage image = renderer.render(sensor->spec, world_from_sensor, render);
   const cv::Mat finished = sim::finish_image(image, render, render.seed);
   write_image(ctx.out_dir / "image.png", finished, ImageBits::k8);
@@ -174,7 +176,7 @@ json run_corner_accuracy_stage(const ConfigNode& params, StageContext& ctx) {
   std::vector<double> subpix_errors, gnomonic_errors, chosen_errors, smoother_errors;
   std::vector<double> subpix_means, chosen_means;
   int boards_used = 0, chosen_gnomonic = 0, smoother_gnomonic = 0;
-  const size_t s = static_cast<size_t>(sensor - rig.sensors.data());
+  const size_t s = static_cast<size_t>(sensor - design.sensors.data());
   for (const sim::BoardSightTruth& sight : truth.sensors.at(s).boards) {
     if (sight.visible_count != board.corner_count()) continue;  // the whole board only
     std::vector<Eigen::Vector2d> exact, start;

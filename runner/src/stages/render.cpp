@@ -4,7 +4,7 @@
 //
 //   - name: render
 //     type: render
-//     params: {scene: scenes/calib_board.yaml, rig: rigs/paper_stereo_10cm.yaml,
+//     params: {scene: scenes/calib_board.yaml, design: designs/paper_stereo_10cm.yaml,
 //              trajectory: scenes/trajectories/calib_set_a.yaml, samples_per_axis: 4,
 //              bits: 16, noise: {read_sigma: 0.002, shot_scale: 0.0, blur_sigma_px: 0.0},
 //              range: false, step_m: 0.5}
@@ -13,6 +13,7 @@
 //   noise may also hold `degradation: {...}` (render_options.h, sim/README.md).
 #include "omni3d/sim/render.h"
 #include "omni3d/io/enum_names.h"
+#include "omni3d/io/renamed.h"
 #include "omni3d/sim/scene_io.h"
 #include "render_options.h"
 #include "stages.h"
@@ -21,9 +22,10 @@ namespace omni3d {
 
 nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   const std::filesystem::path scene_file = ctx.resolve(params.at("scene").as_string());
-  const std::filesystem::path rig_file = ctx.resolve(params.at("rig").as_string());
+  const std::filesystem::path design_file =
+      ctx.resolve(at_renamed(params, "design", "rig").as_string());
   const sim::Scene scene = sim::load_scene(scene_file);
-  const sim::RigSpec rig = sim::load_rig(rig_file);
+  const sim::SensorDesign design = sim::load_design(design_file);
   sim::TrajectorySpec trajectory;
   if (auto file = params.find("trajectory")) {
     trajectory = sim::load_trajectory(ctx.resolve(file->as_string()));
@@ -46,8 +48,8 @@ nlohmann::json run_render_stage(const ConfigNode& params, StageContext& ctx) {
   options.threads = ctx.threads;
   ctx.params_read();
   const sim::SequenceTruth truth =
-      sim::render_sequence(scene, rig, trajectory, options, ctx.out_dir, nullptr,
-                           stages::render_cache_use(ctx, scene_file, scene, rig_file));
+      sim::render_sequence(scene, design, trajectory, options, ctx.out_dir, nullptr,
+                           stages::render_cache_use(ctx, scene_file, scene, design_file));
 
   int visible = 0, corner_views = 0;
   for (const sim::FrameTruth& frame : truth.frames) {

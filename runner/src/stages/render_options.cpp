@@ -45,9 +45,9 @@ void read_sensor_effects(const ConfigNode& node, sim::RenderOptions* options) {
 sim::RenderCacheUse render_cache_use(const StageContext& ctx,
                                      const std::filesystem::path& scene_file,
                                      const sim::Scene& scene,
-                                     const std::filesystem::path& rig_file) {
+                                     const std::filesystem::path& design_file) {
   if (ctx.render_cache == nullptr) return {};
-  return {ctx.render_cache, sim::render_inputs_digest(scene_file, scene, rig_file)};
+  return {ctx.render_cache, sim::render_inputs_digest(scene_file, scene, design_file)};
 }
 
 }  // namespace omni3d::stages

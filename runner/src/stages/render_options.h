@@ -21,11 +21,11 @@ sim::Degradation read_degradation(const ConfigNode& node);
 // `degradation` map, when present, into options->degradation.
 void read_sensor_effects(const ConfigNode& node, sim::RenderOptions* options);
 
-// The run's render cache (ctx.render_cache) for renders of this scene and rig file; none (and no
+// The run's render cache (ctx.render_cache) for renders of this scene and design file; none (and no
 // file read) when the run has none.
 sim::RenderCacheUse render_cache_use(const StageContext& ctx,
                                      const std::filesystem::path& scene_file,
                                      const sim::Scene& scene,
-                                     const std::filesystem::path& rig_file);
+                                     const std::filesystem::path& design_file);
 
 }  // namespace omni3d::stages

@@ -5,11 +5,13 @@
 //     type: slam
 //     params:
 //       render_stage: render             # an earlier render stage's sequence, or
-//       render: {scene: ..., rig: ..., trajectory: ..., step_m: ..., noise: {...}}
+//       render: {scene: ..., design: ..., trajectory: ..., step_m: ..., noise: {...}}
 //                                        # the render stage's params: this stage renders its own
 //                                        # sequence into render/ (a sweep varies its keys)
-//       rig: {sensor: {mirror: {...}, camera: {...}}, baseline: 0.10}   # the design rig, or
-//       rig_file: stereo/RIG.yaml        # an estimated rig (relative to the scenario's output)
+//       design: {sensor: {mirror: {...}, camera: {...}}, baseline: 0.10}  # the design's exact
+//                                        # unified models and relative pose, or
+//       stereo_calib: stereo/stereo_calib.yaml   # an estimated stereo calibration (relative to
+//                                        # the scenario's output)
 //       calib_low: calib_low/calib.yaml  # optional estimated intrinsics (ditto)
 //       calib_high: calib_high/calib.yaml
 //       features: sift      max_features: 2000     init: absolute_pose     noncentral: false
@@ -20,12 +22,14 @@
 //       loop_closure: false                        # place recognition, pose graph, global BA
 //       odometry: true                             # the render's odometry.tum as motion prior
 //       rpe_lengths: [2, 5, 10]
+//   (`rig` and `rig_file`, the old names of `design` and `stereo_calib`, still work, with a
+//   warning.)
 //
-// The estimator sees the images and the rig only. Scoring reads trajectory_truth.tum, odometry.tum
-// and truth.json's rig_from_sensor of the low sensor (the estimate is the low sensor's
-// trajectory, world = its first frame), and writes that truth of the low sensor beside the
-// estimate (trajectory_truth_low.tum): `omni3d eval slam/trajectory_truth_low.tum
-// slam/trajectory.tum --out DIR` gives the ATE of metrics.json.
+// The estimator sees the images and the stereo calibration only. Scoring reads
+// trajectory_truth.tum, odometry.tum and truth.json's rig_from_sensor of the low sensor (the
+// estimate is the low sensor's trajectory, world = its first frame), and writes that truth of the
+// low sensor beside the estimate (trajectory_truth_low.tum): `omni3d eval
+// slam/trajectory_truth_low.tum slam/trajectory.tum --out DIR` gives the ATE of metrics.json.
 #include <sstream>
 
 #include "omni3d/calib/calib_files.h"
@@ -34,11 +38,12 @@
 #include "omni3d/eval/tum.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/renamed.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/pipelines/slam.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/reports/paper_values.h"
-#include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
 #include "slam_figures.h"
 #include "stages.h"
@@ -49,10 +54,10 @@ namespace {
 
 StereoRig read_estimator_rig(const ConfigNode& params, const StageContext& ctx) {
   StereoRig rig;
-  const auto file = params.find("rig_file");
+  const auto file = find_renamed(params, "stereo_calib", "rig_file");
   const auto calib_low = params.find("calib_low"), calib_high = params.find("calib_high");
   if (!file) {
-    const ConfigNode design = params.at("rig");
+    const ConfigNode design = at_renamed(params, "design", "rig");
     const CatadioptricSensor sensor = stages::read_sensor(design.at("sensor"));
     const double baseline = design.at("baseline").as_double(1e-3, 10.0);
     rig.low = rig.high = sensor.unified_camera();
@@ -60,7 +65,7 @@ StereoRig read_estimator_rig(const ConfigNode& params, const StageContext& ctx) 
         stages::rig_from_sensor_at(baseline).inverse() * stages::rig_from_sensor_at(0.0);
   }
   if (ctx.check_only) return rig;  // the check pass: earlier stages' files do not exist yet
-  if (file) rig = read_rig_yaml(ctx.scenario_out_dir / file->as_string());
+  if (file) rig = pipelines::read_stereo_calib(ctx.scenario_out_dir / file->as_string());
   if (calib_low) rig.low = read_calibration_file(ctx.scenario_out_dir / calib_low->as_string());
   if (calib_high) rig.high = read_calibration_file(ctx.scenario_out_dir / calib_high->as_string());
   return rig;

@@ -12,15 +12,16 @@
 //
 // Observations: exact corner pixels through the real mirrors (no rendering or detection: the
 // stage isolates the relative pose). Estimator intrinsics: each sensor's exact unified model.
-// Writes RIG.yaml (the estimate). Scoring against the true rig happens here only.
+// Writes stereo_calib.yaml (the estimate, pipelines/stereo_calib_file.h). Scoring against the true
+// rig happens here only.
 #include <cmath>
 #include <iomanip>
 #include <random>
 #include <sstream>
 
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/reports/paper_values.h"
-#include "omni3d/stereo/rig_file.h"
 #include "omni3d/stereo/stereo_calibration.h"
 #include "pair_figures.h"
 #include "stages.h"
@@ -73,8 +74,9 @@ nlohmann::json table3_result(const StereoCalibrationReport& r, const Rigid3d& tr
                           {"columns", {"", "paper", "omni3d"}},
                           {"rows", rows},
                           {"note", note + " " + r.brief()}};
-  return {
-      {"metrics", metrics}, {"tables", nlohmann::json::array({table})}, {"files", {"RIG.yaml"}}};
+  return {{"metrics", metrics},
+          {"tables", nlohmann::json::array({table})},
+          {"files", {"stereo_calib.yaml"}}};
 }
 
 nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageContext& ctx) {
@@ -101,7 +103,7 @@ nlohmann::json run_stereo_relative_pose_stage(const ConfigNode& params, StageCon
   }
   const UnifiedCamera<double> unified = sensor.unified_camera();
   const StereoCalibrationReport r = calibrate_stereo(unified, unified, views, options);
-  write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
+  pipelines::write_stereo_calib(ctx.out_dir / "stereo_calib.yaml", r.rig, &r);
 
   std::ostringstream note;
   note << views.size() << " board pairs, true baseline "

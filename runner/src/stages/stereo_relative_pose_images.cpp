@@ -23,8 +23,8 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/stereo/board_pairs.h"
-#include "omni3d/stereo/rig_file.h"
 #include "pair_figures.h"
 #include "rendered_sequence.h"
 #include "stages.h"
@@ -112,7 +112,7 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   const BoardPairs pairs = detect_board_pairs(low, high, board, low_camera, high_camera, detection);
   if (pairs.views.empty()) throw EstimationError("no pair with the board detected in both images");
   const StereoCalibrationReport r = calibrate_stereo(low_camera, high_camera, pairs.views, {});
-  write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
+  pipelines::write_stereo_calib(ctx.out_dir / "stereo_calib.yaml", r.rig, &r);
 
   std::ostringstream note;
   note << pairs.views.size() << " of " << low.size() << " rendered pairs (" << render

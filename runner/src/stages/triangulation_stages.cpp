@@ -7,7 +7,8 @@
 //     params:
 //       sensor: {...}; baseline: 0.10; noise_px: 0.3
 //       grids: [{cols, rows, square, centre, facing}, ...]   # on the walls (stereo_scene.h)
-//       rig_from_stage: relpose      # optional: use that stage's RIG.yaml; else the exact rig
+//       stereo_calib_from_stage: relpose   # optional: that stage's stereo_calib.yaml (the old
+//                                          # key rig_from_stage still works); else the exact rig
 //   - name: distance
 //     type: triangulation_distance
 //     params:
@@ -26,9 +27,10 @@
 #include "omni3d/geometry/epipolar_curve.h"
 #include "omni3d/geometry/triangulation.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/renamed.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/reports/paper_values.h"
 #include "omni3d/stereo/board_order.h"
-#include "omni3d/stereo/rig_file.h"
 #include "rendered_sequence.h"
 #include "stages.h"
 #include "stereo_scene.h"
@@ -43,10 +45,11 @@ struct EstimatorRig {
 
 EstimatorRig estimator_rig(const ConfigNode& params, const StageContext& ctx,
                            const CatadioptricSensor& sensor, const Rigid3d& true_high_from_low) {
-  if (const auto from = params.find("rig_from_stage")) {
+  if (const auto from = find_renamed(params, "stereo_calib_from_stage", "rig_from_stage")) {
     if (ctx.check_only) return {};  // the check pass: the earlier stage has not run yet
-    const auto file = ctx.scenario_out_dir / from->as_string() / "RIG.yaml";
-    return {read_rig_yaml(file), "estimated (" + from->as_string() + "/RIG.yaml)"};
+    const auto file = ctx.scenario_out_dir / from->as_string() / "stereo_calib.yaml";
+    return {pipelines::read_stereo_calib(file),
+            "estimated (" + from->as_string() + "/stereo_calib.yaml)"};
   }
   return {StereoRig{sensor.unified_camera(), sensor.unified_camera(), true_high_from_low},
           "exact unified model and true relative pose (triangulation isolated)"};
@@ -298,7 +301,7 @@ nlohmann::json run_triangulation_grids_images_stage(const ConfigNode& params, St
   const std::filesystem::path folder = ctx.scenario_out_dir / render;
   const auto low_files = stages::frame_files(folder, "low", params.at("render_stage"));
   const auto high_files = stages::frame_files(folder, "high", params.at("render_stage"));
-  const std::string source = params.has("rig_from_stage")
+  const std::string source = has_renamed(params, "stereo_calib_from_stage", "rig_from_stage")
                                  ? setup.est.source
                                  : "the design rig (exact unified model, design baseline)";
 

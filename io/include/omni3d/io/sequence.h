@@ -1,7 +1,8 @@
 #pragma once
 // One sequence format for renders and captures (io/SEQUENCE.md): EuRoC's ASL layout,
 // cam0/data/<t_ns>.png + cam0/data.csv for the LOW sensor, cam1/... for the HIGH one, and our
-// files beside them (rig.yaml, truth.json, trajectory_truth.tum, odometry.tum, capture.json).
+// files beside them (stereo_calib.yaml, truth.json, trajectory_truth.tum, odometry.tum,
+// capture.json).
 //
 //   SequenceWriter out("seq", /*stereo=*/true);          // cam0/, cam1/ and their data.csv
 //   out.add(t_ns, low_image, high_image);                 // images renamed in, then listed
@@ -28,8 +29,10 @@ struct Sequence {
   std::filesystem::path dir;
   std::vector<SequenceFrame> frames;  // sorted by t_ns, paired low/high
   bool stereo = false;                // cam1 is there (the high images), even with no frame
-  // Files beside the images; empty path when absent.
-  std::filesystem::path rig_file, truth_file, trajectory_truth_file, odometry_file, capture_file;
+  // Files beside the images; empty path when absent. stereo_calib.yaml (a render's sensors as a
+  // stereo calibration, pipelines/stereo_calib_file.h), else rig.yaml, its name before issue 28.
+  std::filesystem::path stereo_calib_file, truth_file, trajectory_truth_file, odometry_file,
+      capture_file;
 };
 
 // The images of camera 0 (low, cam0) or 1 (high, cam1) in time order; empty high paths of a mono

@@ -16,7 +16,8 @@
 //                       angle, response, octave, class_id, as cv::KeyPoint), "bearings" (N x 3,
 //                       unit, in the sensor frame), "descriptors" (N rows), "landmarks" (N
 //                       indices into map.json's landmarks)
-//   MAP/rig.yaml        the rig the map was made with (RIG.yaml, stereo/rig_file.h)
+//   MAP/stereo_calib.yaml  the stereo calibration the map was made with (stereo_calib_file.h);
+//                       a map saved before issue 28 has it as MAP/rig.yaml, still read
 //
 // Reading checks every key (an InputError names the file and the key), the version, that the map
 // was made with `rig` and `features` (the run's), and that the parts agree
@@ -44,8 +45,9 @@ void write_slam_map(const std::filesystem::path& folder, const SlamMapFolder& ma
 SlamMapFolder read_slam_map(const std::filesystem::path& folder, const StereoRig& rig,
                             const std::string& features);
 
-// InputError naming MAP/rig.yaml and the part (low, high, high_from_low) when the map's rig is not
-// `rig` (the --rig and --calib-* of the run): parameters within 1e-6 relative, poses 1e-6 m / rad.
+// InputError naming MAP/stereo_calib.yaml and the part (low, high, high_from_low) when the map's
+// calibration is not `rig` (the --stereo-calib and --calib-* of the run): parameters within 1e-6
+// relative, poses 1e-6 m / rad.
 void check_same_rig(const std::filesystem::path& folder, const StereoRig& map_rig,
                     const StereoRig& rig);
 

@@ -8,7 +8,7 @@
 //   const BoardPairs pairs = detect_board_pairs_realtime(seq, board, {}, {}, low, high, quiet,
 //                                                        detection, stop);
 //   const StereoCalibrationRun run = calibrate_stereo_pairs(pairs, low, high, board, {}, {}, o);
-//   write_rig_yaml(out, run.report.rig, &run.report);
+//   write_stereo_calib(out, run.report.rig, &run.report);
 #include <atomic>
 #include <optional>
 #include <string>
@@ -40,8 +40,9 @@ struct StereoCalibratePipelineOptions {
   bool refine_intrinsics = false;  // also refine a sensor given by its calibration file
   bool no_mirror = false;          // wide-angle lenses: no mirror circle, image centre
   double huber_px = 0.0;
-  std::string rig_prior;  // a RIG.yaml whose high_from_low orders boards with cols + rows even
-  std::string out;        // the output named in a refusal ("no OUT written")
+  std::string stereo_calib_prior;  // a STEREO_CALIB.yaml whose high_from_low orders boards with
+                                   // cols + rows even
+  std::string out;                 // the output named in a refusal ("no OUT written")
 };
 
 struct StereoCalibrationRun {

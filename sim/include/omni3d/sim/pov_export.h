@@ -24,7 +24,7 @@
 //   PovExporter exporter(scene, options);
 //   exporter.write_textures(out_dir);                   // once, shared by sensors and frames
 //   write_file_atomic(out_dir / "f0_low.pov",
-//                     exporter.sensor_scene(rig.sensors[0], world_from_rig, "frame 0, low"));
+//                     exporter.sensor_scene(design.sensors[0], world_from_rig, "frame 0, low"));
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "omni3d/model/rigid3.h"
-#include "omni3d/sim/rig.h"
+#include "omni3d/sim/design.h"
 #include "omni3d/sim/scene.h"
 
 namespace omni3d::sim {
@@ -61,11 +61,11 @@ class PovExporter {
   // security lets a scene read only its own folder). Returns their file names.
   std::vector<std::string> write_textures(const std::filesystem::path& dir) const;
   // The whole .pov text for one sensor of the rig at world_from_rig.
-  std::string sensor_scene(const RigSensor& sensor, const Rigid3d& world_from_rig,
+  std::string sensor_scene(const DesignSensor& sensor, const Rigid3d& world_from_rig,
                            const std::string& title) const;
   // A .ini that renders `pov_name` as the sensor's image with POV-Ray's own anti-aliasing
   // (Sampling_Method 1, threshold 0, depth n, no jitter), linear EXR output.
-  std::string ini_file(const RigSensor& sensor, const std::string& pov_name) const;
+  std::string ini_file(const DesignSensor& sensor, const std::string& pov_name) const;
 
  private:
   struct TextureMap {       // one image map: a face of an object

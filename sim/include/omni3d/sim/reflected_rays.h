@@ -20,8 +20,8 @@
 #include <optional>
 #include <vector>
 
+#include "omni3d/sim/design.h"
 #include "omni3d/sim/render.h"
-#include "omni3d/sim/rig.h"
 
 namespace omni3d::sim {
 

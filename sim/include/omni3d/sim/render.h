@@ -7,10 +7,10 @@
 // the same for any thread count.
 //
 //   Scene scene = load_scene("scenes/calib_board.yaml");
-//   RigSpec rig = load_rig("rigs/paper_stereo_10cm.yaml");
+//   SensorDesign design = load_design("designs/paper_stereo_10cm.yaml");
 //   TrajectorySpec traj = load_trajectory("scenes/trajectories/calib_set_a.yaml");
 //   RenderOptions options;  options.samples_per_axis = 4;
-//   SequenceTruth truth = render_sequence(scene, rig, traj, options, "out/calib_a");
+//   SequenceTruth truth = render_sequence(scene, design, traj, options, "out/calib_a");
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
@@ -23,7 +23,7 @@
 
 #include "omni3d/io/image_io.h"
 #include "omni3d/sim/degrade.h"
-#include "omni3d/sim/rig.h"
+#include "omni3d/sim/design.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/trajectory.h"
 #include "omni3d/sim/truth.h"
@@ -120,10 +120,10 @@ Eigen::Vector2d pixel_sample(int x, int y, int a, int b, int n, PixelSampling sa
 cv::Mat finish_image(const RenderedImage& image, const RenderOptions& options, std::uint64_t seed);
 
 // Truth of one frame for every sensor (exact corner pixels, visibility).
-FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const RigSpec& rig,
+FrameTruth frame_truth(const Renderer& renderer, const Scene& scene, const SensorDesign& design,
                        const TrajectoryFrame& frame, int index);
 // The sequence-level truth (sensors, boards) without frames.
-SequenceTruth sequence_truth_header(const Scene& scene, const RigSpec& rig);
+SequenceTruth sequence_truth_header(const Scene& scene, const SensorDesign& design);
 
 // Renders every frame of the trajectory for every sensor of the rig into out_dir (written as a
 // whole through a StagingDir): the sequence layout of io/SEQUENCE.md
@@ -139,7 +139,7 @@ struct RenderCacheUse {
   RenderCache* cache = nullptr;  // none: every view is traced
   std::string inputs;            // render_inputs_digest() of the scene and the rig
 };
-SequenceTruth render_sequence(const Scene& scene, const RigSpec& rig,
+SequenceTruth render_sequence(const Scene& scene, const SensorDesign& design,
                               const TrajectorySpec& trajectory, const RenderOptions& options,
                               const std::filesystem::path& out_dir,
                               const SequenceExtraFiles& extra = nullptr,

@@ -6,10 +6,10 @@
 // only in noise, seed, blur, degradation or bits share it, and every output keeps its bytes.
 //
 //   RenderCache cache(1ull << 30);   // at most 1 GiB of images; the least recently used go first
-//   RenderCacheUse use{&cache, render_inputs_digest(scene_file, scene, rig_file)};
-//   render_sequence(scene, rig, trajectory, options, out_dir, use);   // traced once per view
+//   RenderCacheUse use{&cache, render_inputs_digest(scene_file, scene, design_file)};
+//   render_sequence(scene, design, trajectory, options, out_dir, use);   // traced once per view
 //
-// The key of an image: `inputs` (the digest of the scene file, every file it names and the rig
+// The key of an image: `inputs` (the digest of the scene file, every file it names and the design
 // file), the sensor's name, the exact bits of world_from_sensor and every render option the
 // tracer reads (samples_per_axis, sampling, tile_size, exposure, write_range, regions).
 // Thread-safe; an image is stored and returned as a deep copy.
@@ -30,8 +30,9 @@ class RenderCache {
 
   // renderer.render(sensor.spec, world_from_sensor, options), or the copy kept from an earlier
   // call with the same inputs, sensor name, pose and tracer options.
-  RenderedImage render(const Renderer& renderer, const std::string& inputs, const RigSensor& sensor,
-                       const Rigid3d& world_from_sensor, const RenderOptions& options);
+  RenderedImage render(const Renderer& renderer, const std::string& inputs,
+                       const DesignSensor& sensor, const Rigid3d& world_from_sensor,
+                       const RenderOptions& options);
 
   std::size_t hits() const;
   std::size_t misses() const;
@@ -52,9 +53,9 @@ class RenderCache {
   std::size_t bytes_ = 0, hits_ = 0, misses_ = 0;
 };
 
-// What a scene and a rig are made of: FNV-1a 64 digests of the contents of the scene file, of
-// every file it names (image textures, OBJ meshes) and of the rig file, with their sizes.
+// What a scene and a design are made of: FNV-1a 64 digests of the contents of the scene file, of
+// every file it names (image textures, OBJ meshes) and of the design file, with their sizes.
 std::string render_inputs_digest(const std::filesystem::path& scene_file, const Scene& scene,
-                                 const std::filesystem::path& rig_file);
+                                 const std::filesystem::path& design_file);
 
 }  // namespace omni3d::sim

@@ -6,7 +6,7 @@
 // corner pixels of the truth, in both images).
 //
 //   AgreementOptions options;  options.samples_per_axis = 4;
-//   AgreementReport report = compare_renderers(scene, rig, rig.sensors[0], frame, "out/cmp",
+//   AgreementReport report = compare_renderers(scene, design, design.sensors[0], frame, "out/cmp",
 //                                              options);
 //   std::cout << report.brief() << "\n";
 #include <Eigen/Core>
@@ -18,10 +18,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "omni3d/sim/design.h"
 #include "omni3d/sim/pov_export.h"
 #include "omni3d/sim/povray_runner.h"
 #include "omni3d/sim/render.h"
-#include "omni3d/sim/rig.h"
 #include "omni3d/sim/scene.h"
 #include "omni3d/sim/trajectory.h"
 
@@ -78,14 +78,14 @@ struct AgreementReport {
 // image (n x n times larger, RGBA float) and the three EXRs. Throws as PovExporter does (too
 // many texels), before anything is sampled or written.
 std::uintmax_t agreement_disk_bytes(const Scene& scene,
-                                    const std::vector<const RigSensor*>& sensors,
+                                    const std::vector<const DesignSensor*>& sensors,
                                     const TrajectoryFrame& frame, const AgreementOptions& options);
 
 // Renders `sensor` of `rig` at `frame` with both renderers (the POV-Ray files go to work_dir,
 // which must exist) and compares them. Throws InputError when the scene cannot be exported or
 // POV-Ray is missing.
-AgreementReport compare_renderers(const Scene& scene, const RigSpec& rig, const RigSensor& sensor,
-                                  const TrajectoryFrame& frame,
+AgreementReport compare_renderers(const Scene& scene, const SensorDesign& design,
+                                  const DesignSensor& sensor, const TrajectoryFrame& frame,
                                   const std::filesystem::path& work_dir,
                                   const AgreementOptions& options);
 

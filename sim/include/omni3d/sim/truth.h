@@ -14,7 +14,7 @@
 
 #include "omni3d/model/rigid3.h"
 #include "omni3d/model/unified_camera.h"
-#include "omni3d/sim/rig.h"
+#include "omni3d/sim/design.h"
 
 namespace omni3d::sim {
 
@@ -66,7 +66,7 @@ struct BoardTruth {
 };
 
 struct SequenceTruth {
-  std::string scene, rig, trajectory;
+  std::string scene, design, trajectory;
   std::vector<SensorTruth> sensors;
   bool has_high_from_low = false;
   Rigid3d high_from_low;

@@ -1,4 +1,4 @@
-#include "omni3d/stereo/rig_file.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 
 #include <cmath>
 #include <iomanip>
@@ -9,7 +9,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 
-namespace omni3d {
+namespace omni3d::pipelines {
 namespace {
 
 std::string number(double v) {
@@ -35,13 +35,14 @@ std::string intrinsics_std_text(const std::array<double, 11>& std_dev) {
 
 }  // namespace
 
-void write_rig_yaml(const std::filesystem::path& file, const StereoRig& rig,
-                    const StereoCalibrationReport* report) {
+void write_stereo_calib(const std::filesystem::path& file, const StereoRig& rig,
+                        const StereoCalibrationReport* report) {
   const Eigen::Quaterniond q = rig.high_from_low.rotation.normalized();
   const Eigen::Matrix3d r = q.toRotationMatrix();
   const Eigen::Vector3d t = rig.high_from_low.translation;
   std::ostringstream s;
-  s << "# omni3d stereo rig: x_in_high = high_from_low * x_in_low (metres, radians, pixels)\n";
+  s << "# omni3d stereo calibration: x_in_high = high_from_low * x_in_low (metres, radians, "
+       "pixels)\n";
   s << "low:\n" << unified_camera_yaml(rig.low, 2);
   s << "high:\n" << unified_camera_yaml(rig.high, 2);
   s << "high_from_low:\n";
@@ -72,7 +73,7 @@ void write_rig_yaml(const std::filesystem::path& file, const StereoRig& rig,
   write_file_atomic(file, s.str());
 }
 
-StereoRig read_rig_yaml(const std::filesystem::path& file) {
+StereoRig read_stereo_calib(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::load(file);
   StereoRig rig;
   rig.low = read_unified_camera(root.at("low"));
@@ -110,4 +111,4 @@ StereoRig read_rig_yaml(const std::filesystem::path& file) {
   return rig;
 }
 
-}  // namespace omni3d
+}  // namespace omni3d::pipelines

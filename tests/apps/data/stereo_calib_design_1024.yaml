@@ -1,4 +1,4 @@
-# The exact unified models and high_from_low of rigs/paper_stereo_10cm.yaml (truth.json of a
+# The exact unified models and high_from_low of designs/paper_stereo_10cm.yaml (truth.json of a
 # render with it): the calibration a perfect stereo-calibrate would give (docs/slam.md).
 low:
   xi: 0.9662890545572131

@@ -1,4 +1,4 @@
-#include "omni3d/stereo/rig_file.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,7 +13,7 @@ namespace {
 
 std::filesystem::path temp_file(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("omni3d_rig_file_test_" + std::to_string(::getpid()));
+                   ("omni3d_stereo_calib_file_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }
@@ -29,22 +29,22 @@ StereoRig sample_rig() {
   return rig;
 }
 
-TEST(RigFile, RoundTripIsExact) {
+TEST(StereoCalibFile, RoundTripIsExact) {
   const StereoRig rig = sample_rig();
   StereoCalibrationReport report;
   report.rms_px = 0.1;
   const auto file = temp_file("rig.yaml");
-  write_rig_yaml(file, rig, &report);
-  const StereoRig back = read_rig_yaml(file);
+  pipelines::write_stereo_calib(file, rig, &report);
+  const StereoRig back = pipelines::read_stereo_calib(file);
   EXPECT_EQ(back.low.params(), rig.low.params());
   EXPECT_EQ(back.high.params(), rig.high.params());
   EXPECT_LT(rotation_angle_between(back.high_from_low, rig.high_from_low), 1e-15);
   EXPECT_EQ(back.high_from_low.translation, rig.high_from_low.translation);
 }
 
-TEST(RigFile, BadFieldsNameTheKey) {
+TEST(StereoCalibFile, BadFieldsNameTheKey) {
   const auto file = temp_file("bad.yaml");
-  write_rig_yaml(file, sample_rig());
+  pipelines::write_stereo_calib(file, sample_rig());
   std::string text;
   {
     std::ifstream in(file);
@@ -54,7 +54,7 @@ TEST(RigFile, BadFieldsNameTheKey) {
     const auto bad = temp_file("bad_edit.yaml");
     std::ofstream(bad) << changed;
     try {
-      read_rig_yaml(bad);
+      pipelines::read_stereo_calib(bad);
       FAIL() << "no error for " << key;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();

@@ -1,4 +1,4 @@
-#include "omni3d/sim/rig.h"
+#include "omni3d/sim/design.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -52,14 +52,14 @@ std::string SensorSpec::invalid_reason() const {
   return "";
 }
 
-Rigid3d RigSpec::high_from_low() const {
+Rigid3d SensorDesign::high_from_low() const {
   const Rigid3d& rig_from_low = sensors.at(0).rig_from_sensor;
   const Rigid3d& rig_from_high = sensors.at(1).rig_from_sensor;
   return rig_from_high.inverse() * rig_from_low;
 }
 
-const RigSensor* RigSpec::find(const std::string& sensor_name) const {
-  for (const RigSensor& sensor : sensors) {
+const DesignSensor* SensorDesign::find(const std::string& sensor_name) const {
+  for (const DesignSensor& sensor : sensors) {
     if (sensor.name == sensor_name) return &sensor;
   }
   return nullptr;

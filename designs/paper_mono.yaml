@@ -1,4 +1,4 @@
-# One sensor of rigs/paper_stereo_10cm.yaml alone (paper Table 4: one sensor moves along the
+# One sensor of designs/paper_stereo_10cm.yaml alone (paper Table 4: one sensor moves along the
 # rail): hyperbolic mirror a = 28.1 mm, b = 23.4 mm, rim radius 30 mm, 1024 x 1024 camera at F'.
 sensor:
   mirror: {a: 0.0281, b: 0.0234, rim_radius: 0.030}

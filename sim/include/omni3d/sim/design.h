@@ -1,8 +1,9 @@
 #pragma once
-// The simulated sensors: a hyperbolic mirror, a perspective camera looking into it from F' (or
+// The sensor design, what is simulated (docs/ARCHITECTURE.md "Names": a design is given, a
+// calibration measured): a hyperbolic mirror, a perspective camera looking into it from F' (or
 // displaced and tilted by given amounts: a broken single viewpoint), a camera body that occludes
-// the image centre; or a wide-angle camera without a mirror (`lens`, wide_angle_lens.h); and a
-// rig of one or two of them, stacked vertically (mirrors) or side by side (lenses).
+// the image centre; or a wide-angle camera without a mirror (`lens`, wide_angle_lens.h); and one
+// or two of them in the rig, stacked vertically (mirrors) or side by side (lenses).
 //
 // Frames (docs/ARCHITECTURE.md): sensor frame at the mirror focus F, z from F toward the camera.
 // Rig frame: x forward, y left, z up; the mirror is above its camera, so rig_from_sensor is 180
@@ -11,9 +12,9 @@
 // rig x (rig_from_lens); a lens rig's `baseline` puts the second camera that far to the first's
 // right (rig -y), so high_from_low = (-baseline, 0, 0) in the camera frame.
 //
-//   RigSpec rig = load_rig("rigs/paper_stereo_10cm.yaml");  // scene_io.h
-//   CatadioptricSensor low = rig.sensors[0].spec.make_sensor();
-//   Rigid3d high_from_low = rig.high_from_low();
+//   SensorDesign design = load_design("designs/paper_stereo_10cm.yaml");  // scene_io.h
+//   CatadioptricSensor low = design.sensors[0].spec.make_sensor();
+//   Rigid3d high_from_low = design.high_from_low();
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -56,20 +57,20 @@ struct SensorSpec {
   std::string invalid_reason() const;      // empty when usable; names the bad field
 };
 
-struct RigSensor {
+struct DesignSensor {
   std::string name;  // "low", "high" (names the image files: NNNNNN_<name>.png)
   SensorSpec spec;
   Rigid3d rig_from_sensor;  // pose of the sensor frame (at F) in the rig frame
 };
 
-// One or two sensors. With two, sensors[0] is "low" and sensors[1] is "high".
-struct RigSpec {
+// One or two sensors in the rig. With two, sensors[0] is "low" and sensors[1] is "high".
+struct SensorDesign {
   std::string name;  // the file's stem
-  std::vector<RigSensor> sensors;
+  std::vector<DesignSensor> sensors;
 
   // x_in_high = high_from_low * x_in_low (paper eq 20). Requires two sensors.
   Rigid3d high_from_low() const;
-  const RigSensor* find(const std::string& sensor_name) const;
+  const DesignSensor* find(const std::string& sensor_name) const;
 };
 
 // The rig_from_sensor of a sensor whose focus is `height` metres above the rig origin, mirror up.

@@ -1,6 +1,9 @@
 #pragma once
-// RIG.yaml: both calibrations and their relative pose, named fields (docs/ARCHITECTURE.md "File
-// formats").
+// The stereo calibration file (STEREO_CALIB.yaml; a sequence's and a SLAM map's
+// stereo_calib.yaml): a StereoRig, i.e. both sensors' calibrations and their relative pose, as
+// named fields (docs/ARCHITECTURE.md "Names" and "File formats"). Kalibr's counterpart is its
+// camera-chain file (camchain.yaml). Omni3d's older name for it was RIG.yaml; the content is the
+// same.
 //
 //   low:                       # camera_files' named fields (files.h), as in CALIB.yaml
 //     xi: ..  gamma_u: ..  gamma_v: ..  u0: ..  v0: ..  skew: ..  k: [k1, k2, k3, k4, k5]
@@ -21,13 +24,13 @@
 #include "omni3d/model/stereo_rig.h"
 #include "omni3d/stereo/stereo_calibration.h"
 
-namespace omni3d {
+namespace omni3d::pipelines {
 
 // Writes atomically; `report` (optional) adds the quality and std_dev sections.
-void write_rig_yaml(const std::filesystem::path& file, const StereoRig& rig,
-                    const StereoCalibrationReport* report = nullptr);
+void write_stereo_calib(const std::filesystem::path& file, const StereoRig& rig,
+                        const StereoCalibrationReport* report = nullptr);
 
 // Throws InputError naming the file, line and key for anything wrong.
-StereoRig read_rig_yaml(const std::filesystem::path& file);
+StereoRig read_stereo_calib(const std::filesystem::path& file);
 
-}  // namespace omni3d
+}  // namespace omni3d::pipelines
