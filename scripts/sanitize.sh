@@ -41,5 +41,8 @@ SLOW+='|^install[.]runs_from_prefix$'
 SLOW+='|^PhysicalCalibration[.]NoiseFree|^PhysicalCalibration[.]WithoutTheRim|^CliPhysical[.]BadFlags'
 # A 1024 x 1024 stereo render and four stereo calibrations (about 14 s of CPU in Release).
 SLOW+='|^stereo[.]unseen_mirror_default$'
+# Issue 28's old spellings through the command line: two export-pov runs and two SLAM runs
+# (5.8 s in Release).
+SLOW+='|^CliBadInput[.]OldSpellingsOfRenamedFlagsAndFiles'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$SLOW"
 ctest --test-dir build-asan --output-on-failure -R '^e2e[.]mirror_fidelity$'

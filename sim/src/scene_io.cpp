@@ -354,7 +354,7 @@ SensorDesign parse_design(const ConfigNode& root) {
   const bool separate = root.has("low");
   if (separate && root.has("sensor")) throw root.error("give `sensor` or `low`/`high`, not both");
   const SensorSpec low = parse_sensor(separate ? root.at("low") : root.at("sensor"));
-  // Mirrors stacked vertically, lenses side by side (rig.h).
+  // Mirrors stacked vertically, lenses side by side (design.h).
   const auto place = [&](double offset) {
     return low.has_lens() ? rig_from_lens(offset) : stacked_rig_from_sensor(offset);
   };

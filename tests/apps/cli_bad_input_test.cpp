@@ -173,7 +173,7 @@ TEST_F(CliBadInput, OldSpellingsOfRenamedFlagsAndFilesWorkWithOneWarning) {
   EXPECT_NE(r.err.find("--design"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "pov2"));
 
-  const fs::path old = sequence("old", {0, kSecond, 2 * kSecond});
+  const fs::path old = sequence("old", {0, kSecond});
   fs::copy_file(inputs() / "r" / "stereo_calib.yaml", old / "rig.yaml");
   r = omni3d("slam old --max-features 8 --out tracked");
   EXPECT_EQ(r.status, 3) << r.err;  // read the calibration and ran: the board tracks nothing
