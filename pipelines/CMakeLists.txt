@@ -17,6 +17,7 @@ omni3d_library(omni3d_pipelines
     src/stereo_calibrate.cpp
     src/trajectory_files.cpp
     src/tum.cpp
+    src/stereo_calib_file.cpp
   DEPS
     omni3d_calib_report
     omni3d_slam

@@ -3,15 +3,15 @@ description: >-
   The whole chain on renders, nothing from truth: each sensor of the 10 cm rig is calibrated from
   rendered board views (automatic detection, no initial guess; the calibration stage), the relative
   pose is stereo-calibrated from six rendered board pairs with those intrinsics, and the SLAM runs
-  on the 30 m building front (slam_facade's drive) with that estimated RIG.yaml. Truth is read by
-  the scoring only. The figure a user of a real sensor would get.
+  on the 30 m building front (slam_facade's drive) with that estimated stereo calibration. Truth
+  is read by the scoring only. The figure a user of a real sensor would get.
 seed: 12
 stages:
   - name: calib_low
     type: calibration
     params:
       scene: scenes/calib_room.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: low
       calibration_views: 16
       test_views: 4
@@ -21,7 +21,7 @@ stages:
     type: calibration
     params:
       scene: scenes/calib_room.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       sensor: high
       calibration_views: 16
       test_views: 4
@@ -31,7 +31,7 @@ stages:
     type: render
     params:
       scene: scenes/stereo_pairs_board.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/stereo_pairs.yaml
       samples_per_axis: 3
       bits: "16"
@@ -49,7 +49,7 @@ stages:
     type: render
     params:
       scene: scenes/building_front.yaml
-      rig: rigs/paper_stereo_10cm.yaml
+      design: designs/paper_stereo_10cm.yaml
       trajectory: scenes/trajectories/facade_drive.yaml
       samples_per_axis: 2
       bits: "16"
@@ -58,7 +58,7 @@ stages:
     type: slam
     params:
       render_stage: render
-      rig_file: stereo/RIG.yaml
+      stereo_calib: stereo/stereo_calib.yaml
       rpe_lengths: [2, 5, 10]
 checks:
   - metric: slam.slam.drift_final_pct

@@ -5,4 +5,5 @@ omni3d_test(pipelines_tests
     stereo_calibrate_test.cpp
     trajectory_files_test.cpp
     tum_test.cpp
+    stereo_calib_file_test.cpp
   DEPS omni3d_pipelines omni3d_io)

@@ -43,13 +43,13 @@ TEST(StereoCalibratePipeline, SwappedSensorsAreRefusedUnlessTheCallerScoresThem)
     high_files.push_back(v.name + "_high.png");
   }
   StereoCalibratePipelineOptions options;
-  options.out = "RIG.yaml";
+  options.out = "stereo_calib.yaml";
   try {
     calibrate_stereo_pairs(pairs, low_files, high_files, board, high, low, options);
     FAIL() << "a rig with its sensors swapped was accepted";
   } catch (const EstimationError& e) {
     EXPECT_NE(std::string(e.what()).find("swapped"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("no RIG.yaml written"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no stereo_calib.yaml written"), std::string::npos) << e.what();
   }
   options.refuse_implausible = false;
   const StereoCalibrationRun run =

@@ -21,7 +21,7 @@
 //     placements: [...]
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/slam.h"
-#include "omni3d/sim/rig.h"
+#include "omni3d/sim/design.h"
 #include "omni3d/stereo/physical_stereo.h"
 #include "omni3d/stereo/stereo_calibration.h"
 #include "physical_setup.h"
@@ -65,13 +65,13 @@ Params read_params(const ConfigNode& params, const StageContext& ctx) {
 }
 
 // The render's rig: the setup's sensor with the placement's camera, the high one `baseline` above.
-sim::RigSpec render_rig(const Params& p, const stages::PhysicalPlacement& placement) {
+sim::SensorDesign render_design(const Params& p, const stages::PhysicalPlacement& placement) {
   sim::SensorSpec sensor;
   sensor.mirror = p.setup.mirror;
   sensor.camera = p.setup.camera;
   sensor.placement.offset = placement.offset_m;
   sensor.placement.tilt = Eigen::Vector3d(placement.tilt_rad.x(), placement.tilt_rad.y(), 0.0);
-  sim::RigSpec rig;
+  sim::SensorDesign rig;
   rig.name = std::string(kStage) + "_" + placement.name;
   rig.sensors = {{"low", sensor, sim::stacked_rig_from_sensor(0.0)},
                  {"high", sensor, sim::stacked_rig_from_sensor(p.baseline)}};
@@ -112,7 +112,7 @@ json placement_metrics(const Params& p, const stages::PhysicalPlacement& placeme
   const std::filesystem::path dir = ctx.out_dir / placement.name;
   const std::filesystem::path folder = dir / "render";
   std::filesystem::create_directories(folder);
-  sim::render_sequence(p.render.scene, render_rig(p, placement), p.render.trajectory,
+  sim::render_sequence(p.render.scene, render_design(p, placement), p.render.trajectory,
                        p.render.options, folder);
   const Sequence sequence = read_sequence(folder);
   const stages::LowSensorTruth truth = stages::read_low_sensor_truth(folder);

@@ -26,8 +26,8 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/pipelines/stereo_calibrate.h"
+#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/stereo/board_pairs.h"
-#include "omni3d/stereo/rig_file.h"
 #include "pair_figures.h"
 #include "rendered_sequence.h"
 #include "stages.h"
@@ -121,7 +121,7 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
       pipelines::calibrate_stereo_pairs(pairs, {low.begin(), low.end()}, {high.begin(), high.end()},
                                         board, low_camera, high_camera, options)
           .report;
-  write_rig_yaml(ctx.out_dir / "RIG.yaml", r.rig, &r);
+  pipelines::write_stereo_calib(ctx.out_dir / "stereo_calib.yaml", r.rig, &r);
 
   std::ostringstream note;
   note << pairs.views.size() << " of " << low.size() << " rendered pairs (" << render

@@ -5,7 +5,7 @@
 // the mirror's border in the first image used, when that image can be read.
 //
 //   write_calibrate_report("DIR", report, corners, board, {"9x6", 0.04, "CALIB.yaml"});
-//   write_stereo_calibrate_report("DIR", pairs, run, {low, high, "", "", "RIG.yaml"});
+//   write_stereo_calibrate_report("DIR", pairs, run, {low, high, "", "", "stereo_calib.yaml"});
 #include <filesystem>
 #include <string>
 #include <vector>
