@@ -85,7 +85,8 @@ foreach(entry IN ITEMS
         "omni3d_runner;runner/src/stages/calibration.cpp"
         "omni3d_runner;runner/src/stages/mirror_fidelity.cpp"
         "omni3d_runner;runner/src/stages/physical_calibration.cpp"
-        "omni3d_runner;runner/src/stages/design_tolerances.cpp")
+        "omni3d_runner;runner/src/stages/design_tolerances.cpp"
+        "omni3d_runner;runner/src/stages/physical_slam.cpp")
   list(GET entry 0 target)
   list(GET entry 1 file)
   set_source_files_properties(${file} TARGET_DIRECTORY ${target}
