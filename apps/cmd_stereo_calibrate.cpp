@@ -156,9 +156,9 @@ void run(StereoCalibrateArgs args) {
       args.realtime ? pipelines::detect_board_pairs_realtime(*sequence, board, low_cam, high_cam,
                                                              args.low, args.high, args.quiet,
                                                              detection, stop_on_signals())
-                    : detect_board_pairs({args.low.begin(), args.low.end()},
-                                         {args.high.begin(), args.high.end()}, board, low_cam,
-                                         high_cam, detection, [&progress] { progress.step(); });
+                    : pipelines::detect_board_pairs(
+                          {args.low.begin(), args.low.end()}, {args.high.begin(), args.high.end()},
+                          board, low_cam, high_cam, detection, [&progress] { progress.step(); });
   progress.finish();
   for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
   const pipelines::StereoCalibrationRun calibrated = pipelines::calibrate_stereo_pairs(

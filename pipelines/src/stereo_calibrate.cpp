@@ -5,9 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "omni3d/calib/view_checks.h"
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
+#include "omni3d/io/image_io.h"
 #include "omni3d/io/progress.h"
 #include "omni3d/pipelines/stereo_calib_file.h"
 
@@ -79,6 +81,27 @@ std::vector<SingleSensorView> single_sensor_views(const BoardPairs& pairs,
 
 }  // namespace
 
+BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
+                              const std::vector<std::filesystem::path>& high_files,
+                              const BoardSpec& board,
+                              const std::optional<UnifiedCamera<double>>& low_camera,
+                              const std::optional<UnifiedCamera<double>>& high_camera,
+                              const BoardDetectionOptions& detection,
+                              const std::function<void()>& on_pair) {
+  if (low_files.size() != high_files.size()) {
+    throw EstimationError("board pairs: " + std::to_string(low_files.size()) + " low images but " +
+                          std::to_string(high_files.size()) + " high images");
+  }
+  check_view_count(low_files.size(), "--low");
+  BoardPairDetector detector(board, low_camera, high_camera, detection);
+  for (size_t i = 0; i < low_files.size(); ++i) {
+    detector.add(low_files[i].string(), high_files[i].string(), read_image(low_files[i]),
+                 read_image(high_files[i]));
+    if (on_pair) on_pair();
+  }
+  return detector.pairs();
+}
+
 // The pairs of `sequence` at its recorded rate, each detected as it comes (--realtime); the
 // images of the pairs it delivered are appended to low_files / high_files.
 BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec& board,
@@ -108,7 +131,8 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
       progress.step("(late: dropped)");
       continue;
     }
-    detector.add(frames[k].low, frames[k].high);
+    detector.add(frames[k].low, frames[k].high, read_image(frames[k].low),
+                 read_image(frames[k].high));
     progress.step();
     low_files.push_back(frames[k].low);
     high_files.push_back(frames[k].high);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <random>
 #include <string>
 #include <utility>
@@ -9,6 +12,7 @@
 
 #include "../board/synthetic.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/image_io.h"
 
 namespace omni3d::pipelines {
 namespace {
@@ -49,7 +53,8 @@ TEST(StereoCalibratePipeline, SwappedSensorsAreRefusedUnlessTheCallerScoresThem)
     FAIL() << "a rig with its sensors swapped was accepted";
   } catch (const EstimationError& e) {
     EXPECT_NE(std::string(e.what()).find("swapped"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("no stereo_calib.yaml written"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no stereo_calib.yaml written"), std::string::npos)
+        << e.what();
   }
   options.refuse_implausible = false;
   const StereoCalibrationRun run =
@@ -62,6 +67,40 @@ TEST(StereoCalibratePipeline, SwappedSensorsAreRefusedUnlessTheCallerScoresThem)
   EXPECT_EQ(run.report.rig.high_from_low.rotation.coeffs(),
             direct.rig.high_from_low.rotation.coeffs());
   EXPECT_EQ(run.report.rms_px, direct.rms_px);
+}
+
+// detect_board_pairs over image files gives what BoardPairDetector gives for the same images
+// added one at a time, names each image by its path, and refuses an unreadable one by name.
+TEST(DetectBoardPairs, IsTheDetectorOverTheFilesNamedByTheirPaths) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("omni3d_detect_board_pairs_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<fs::path> low, high;
+  for (int i = 0; i < 2; ++i) {
+    for (auto* side : {&low, &high}) {
+      side->push_back(dir / ((side == &low ? "l" : "h") + std::to_string(i) + ".png"));
+      const cv::Mat blank(240, 240, CV_8UC1, cv::Scalar(20 + 10 * (2 * i + (side == &high))));
+      write_image(side->back(), blank, ImageBits::k8);
+    }
+  }
+  const BoardSpec board{9, 6, 0.04};
+  BoardPairDetector detector(board, std::nullopt, std::nullopt);
+  for (size_t i = 0; i < low.size(); ++i) {
+    detector.add(low[i].string(), high[i].string(), read_image(low[i]), read_image(high[i]));
+  }
+  const BoardPairs whole = detect_board_pairs(low, high, board, std::nullopt, std::nullopt);
+  EXPECT_EQ(whole.skipped, detector.pairs().skipped);
+  ASSERT_EQ(whole.skipped.size(), 4u);
+  EXPECT_EQ(whole.skipped[0].rfind(low[0].string() + ": no board: ", 0), 0u) << whole.skipped[0];
+  const std::vector<fs::path> missing = {low[0], dir / "missing.png"};
+  try {
+    detect_board_pairs(missing, high, board, std::nullopt, std::nullopt);
+    FAIL() << "a missing image was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir / "missing.png").string()) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

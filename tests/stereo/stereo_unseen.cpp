@@ -27,6 +27,7 @@
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/stereo_calib_file.h"
+#include "omni3d/pipelines/stereo_calibrate.h"
 #include "omni3d/stereo/board_order.h"
 #include "omni3d/stereo/board_pairs.h"
 
@@ -108,7 +109,8 @@ void run_omnidir(const Args& a, const StereoRig& rig, double truth) {
   const Sequence sequence = read_sequence(a.render);
   const std::vector<fs::path> low = sequence_images(sequence, 0),
                               high = sequence_images(sequence, 1);
-  BoardPairs pairs = detect_board_pairs(low, high, a.board, std::nullopt, std::nullopt, {});
+  BoardPairs pairs =
+      pipelines::detect_board_pairs(low, high, a.board, std::nullopt, std::nullopt, {});
   resolve_board_orders(rig.low, rig.high, std::nullopt, &pairs.views);
   const cv::Size size(pairs.first_low.cols, pairs.first_low.rows);
   auto pct = [truth](double b) { return 100.0 * (b - truth) / truth; };

@@ -7,7 +7,6 @@
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/view_checks.h"
 #include "omni3d/io/error.h"
-#include "omni3d/io/image_io.h"
 
 namespace omni3d {
 namespace {
@@ -20,18 +19,21 @@ std::size_t pixel_hash(const cv::Mat& image) {
 
 // A stereo pair is two sensors' images: the same image (or an identical copy) on both sides
 // would give a baseline of zero, silently.
-void check_not_on_the_other_side(const std::filesystem::path& file, std::size_t hash,
-                                 const std::vector<std::filesystem::path>& other_files,
+void check_not_on_the_other_side(const std::string& file, std::size_t hash,
+                                 const std::vector<std::string>& other_files,
                                  const std::vector<std::size_t>& other_hashes, bool file_is_high) {
   for (size_t i = 0; i < other_files.size(); ++i) {
     if (other_hashes[i] != hash) continue;
-    const std::filesystem::path& high = file_is_high ? file : other_files[i];
-    const std::filesystem::path& low = file_is_high ? other_files[i] : file;
-    throw InputError(high.string(), 0, "--high",
-                     "has the same pixels as the --low image " + low.string() +
+    const std::string& high = file_is_high ? file : other_files[i];
+    const std::string& low = file_is_high ? other_files[i] : file;
+    throw InputError(high, 0, "--high",
+                     "has the same pixels as the --low image " + low +
                          ": a stereo pair needs one image from each sensor");
   }
 }
+
+// The last component of a path (std::filesystem::path::filename for an image's path).
+std::string file_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
 BoardDetectionOptions with_camera(BoardDetectionOptions options,
                                   const std::optional<UnifiedCamera<double>>& camera) {
@@ -49,11 +51,9 @@ BoardPairDetector::BoardPairDetector(const BoardSpec& board,
       low_(BoardDetector(board, with_camera(detection, low_camera))),
       high_(BoardDetector(board, with_camera(detection, high_camera))) {}
 
-void BoardPairDetector::add(const std::filesystem::path& low_file,
-                            const std::filesystem::path& high_file) {
+void BoardPairDetector::add(const std::string& low_file, const std::string& high_file,
+                            const cv::Mat& low_image, const cv::Mat& high_image) {
   check_view_count(low_.files.size() + 1, "--low");
-  const cv::Mat low_image = read_image(low_file);
-  const cv::Mat high_image = read_image(high_file);
   for (auto [side, file, image] :
        {std::tuple{&low_, &low_file, &low_image}, std::tuple{&high_, &high_file, &high_image}}) {
     side->files.push_back(*file);
@@ -67,8 +67,8 @@ void BoardPairDetector::add(const std::filesystem::path& low_file,
   detect(low_, low_image);
   detect(high_, high_image);
   if (low_.corners.back() && high_.corners.back()) {
-    views_.push_back({low_file.filename().string() + " + " + high_file.filename().string(),
-                      board_.points(), *low_.corners.back(), *high_.corners.back(),
+    views_.push_back({file_name(low_file) + " + " + file_name(high_file), board_.points(),
+                      *low_.corners.back(), *high_.corners.back(),
                       low_.ambiguous.back() || high_.ambiguous.back()});
   }
 }
@@ -78,7 +78,7 @@ void BoardPairDetector::detect(Side& side, const cv::Mat& image) {
   const BoardDetection d = side.detector.detect(image);
   side.ambiguous.push_back(d.found && !d.order_unambiguous);
   if (!d.found) {
-    side.skipped.push_back(side.files.back().string() + ": no board: " + d.reason);
+    side.skipped.push_back(side.files.back() + ": no board: " + d.reason);
     side.corners.emplace_back();
   } else {
     side.corners.emplace_back(d.corners_px);
@@ -95,26 +95,6 @@ BoardPairs BoardPairDetector::pairs() const {
   pairs.first_low = low_.first;
   pairs.first_high = high_.first;
   return pairs;
-}
-
-BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
-                              const std::vector<std::filesystem::path>& high_files,
-                              const BoardSpec& board,
-                              const std::optional<UnifiedCamera<double>>& low_camera,
-                              const std::optional<UnifiedCamera<double>>& high_camera,
-                              const BoardDetectionOptions& detection,
-                              const std::function<void()>& on_pair) {
-  if (low_files.size() != high_files.size()) {
-    throw EstimationError("board pairs: " + std::to_string(low_files.size()) + " low images but " +
-                          std::to_string(high_files.size()) + " high images");
-  }
-  check_view_count(low_files.size(), "--low");
-  BoardPairDetector detector(board, low_camera, high_camera, detection);
-  for (size_t i = 0; i < low_files.size(); ++i) {
-    detector.add(low_files[i], high_files[i]);
-    if (on_pair) on_pair();
-  }
-  return detector.pairs();
 }
 
 }  // namespace omni3d

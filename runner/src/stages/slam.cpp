@@ -40,8 +40,8 @@
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/pipelines/slam.h"
-#include "omni3d/pipelines/tum.h"
 #include "omni3d/pipelines/stereo_calib_file.h"
+#include "omni3d/pipelines/tum.h"
 #include "omni3d/reports/paper_values.h"
 #include "rendered_sequence.h"
 #include "slam_figures.h"
@@ -94,7 +94,8 @@ LowSensorTruth read_low_sensor_truth(const std::filesystem::path& folder) {
     if (s.at("name") == "low")
       rig_from_low = stages::pose_from_json(s.at("sensor_from_rig")).inverse();
   }
-  return {low_sensor_trajectory(pipelines::read_tum_file(folder / "trajectory_truth.tum"), rig_from_low),
+  return {low_sensor_trajectory(pipelines::read_tum_file(folder / "trajectory_truth.tum"),
+                                rig_from_low),
           low_sensor_trajectory(pipelines::read_tum_file(folder / "odometry.tum"), rig_from_low)};
 }
 

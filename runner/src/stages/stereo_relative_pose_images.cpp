@@ -25,8 +25,8 @@
 #include "omni3d/camera_files/files.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
-#include "omni3d/pipelines/stereo_calibrate.h"
 #include "omni3d/pipelines/stereo_calib_file.h"
+#include "omni3d/pipelines/stereo_calibrate.h"
 #include "omni3d/stereo/board_pairs.h"
 #include "pair_figures.h"
 #include "rendered_sequence.h"
@@ -112,7 +112,8 @@ nlohmann::json run_stereo_relative_pose_images_stage(const ConfigNode& params, S
   if (calib_high) {
     high_camera = read_calibration_file(ctx.scenario_out_dir / calib_high->as_string());
   }
-  const BoardPairs pairs = detect_board_pairs(low, high, board, low_camera, high_camera, detection);
+  const BoardPairs pairs =
+      pipelines::detect_board_pairs(low, high, board, low_camera, high_camera, detection);
   if (pairs.views.empty()) throw EstimationError("no pair with the board detected in both images");
   pipelines::StereoCalibratePipelineOptions options;
   options.min_pairs = 1;

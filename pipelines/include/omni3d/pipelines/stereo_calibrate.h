@@ -10,6 +10,8 @@
 //   const StereoCalibrationRun run = calibrate_stereo_pairs(pairs, low, high, board, {}, {}, o);
 //   write_stereo_calib(out, run.report.rig, &run.report);
 #include <atomic>
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +24,19 @@
 #include "omni3d/stereo/stereo_calibration.h"
 
 namespace omni3d::pipelines {
+
+// The pairs of image files low_files[i], high_files[i], read with read_image (InputError naming
+// an unreadable one) and detected by one BoardPairDetector (its checks: stereo/board_pairs.h).
+// The cameras, when given, guide the detector (else it uses its approximate model from the mirror
+// circle); `detection`: the detector's other options (its camera is replaced by low_camera /
+// high_camera). `on_pair`, when given, is called after each pair (a progress line).
+BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
+                              const std::vector<std::filesystem::path>& high_files,
+                              const BoardSpec& board,
+                              const std::optional<UnifiedCamera<double>>& low_camera,
+                              const std::optional<UnifiedCamera<double>>& high_camera,
+                              const BoardDetectionOptions& detection = {},
+                              const std::function<void()>& on_pair = nullptr);
 
 // The pairs of `sequence` at its recorded rate, each detected as it comes (--realtime: a pair that
 // comes while the detector is still busy is dropped and counted on stdout; `stop`, a signal's

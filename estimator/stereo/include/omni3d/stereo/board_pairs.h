@@ -5,13 +5,13 @@
 // colours: calibrate_stereo resolves it, board_order.h). Pairs left out are listed with the
 // reason.
 //
-//   BoardPairs pairs = detect_board_pairs(low_files, high_files, board, low_cam, high_cam);
-//   calibrate_stereo(low, high, pairs.views, {});   // pairs.skipped: "file: reason"
+//   BoardPairDetector detector(board, low_cam, high_cam);
+//   detector.add("a_low.png", "a_high.png", low_image, high_image);   // ... for every pair
+//   calibrate_stereo(low, high, detector.pairs().views, {});   // pairs.skipped: "file: reason"
 //
-// Pairs that come one at a time (a replay, a live rig) go through BoardPairDetector, which
-// detect_board_pairs is a loop over: the same checks, the same views.
-#include <filesystem>
-#include <functional>
+// No file is read here: the names only name the images in messages. Pairs of image files
+// (pipelines::detect_board_pairs) and pairs that come one at a time (a replay, a live rig) are
+// loops over BoardPairDetector in pipelines/stereo_calibrate.h: the same checks, the same views.
 #include <optional>
 #include <string>
 #include <utility>
@@ -44,7 +44,9 @@ class BoardPairDetector {
   BoardPairDetector(const BoardSpec& board, const std::optional<UnifiedCamera<double>>& low_camera,
                     const std::optional<UnifiedCamera<double>>& high_camera,
                     const BoardDetectionOptions& detection = {});
-  void add(const std::filesystem::path& low_file, const std::filesystem::path& high_file);
+  // The pair of images named low_file and high_file (the names of the messages).
+  void add(const std::string& low_file, const std::string& high_file, const cv::Mat& low_image,
+           const cv::Mat& high_image);
   // The pairs so far; skipped lists the low images' reasons, then the high images'.
   BoardPairs pairs() const;
 
@@ -52,7 +54,7 @@ class BoardPairDetector {
   struct Side {
     explicit Side(BoardDetector d) : detector(std::move(d)) {}
     BoardDetector detector;
-    std::vector<std::filesystem::path> files;
+    std::vector<std::string> files;
     std::vector<cv::Size> sizes;
     std::vector<std::size_t> hashes;
     std::vector<std::optional<Corners>> corners;
@@ -66,17 +68,5 @@ class BoardPairDetector {
   Side low_, high_;
   std::vector<StereoView> views_;
 };
-
-// Images are read with read_image (InputError when unreadable). The cameras, when given, guide
-// the detector (else it uses its approximate model from the mirror circle). `detection`: the
-// detector's other options (its camera is replaced by low_camera / high_camera). `on_pair`, when
-// given, is called after each pair (a progress line).
-BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
-                              const std::vector<std::filesystem::path>& high_files,
-                              const BoardSpec& board,
-                              const std::optional<UnifiedCamera<double>>& low_camera,
-                              const std::optional<UnifiedCamera<double>>& high_camera,
-                              const BoardDetectionOptions& detection = {},
-                              const std::function<void()>& on_pair = nullptr);
 
 }  // namespace omni3d
