@@ -42,11 +42,13 @@ SLOW+='|^install[.]runs_from_prefix$'
 SLOW+='|^PhysicalCalibration[.]NoiseFree|^PhysicalCalibration[.]WithoutTheRim|^CliPhysical[.]BadFlags'
 # A 1024 x 1024 stereo render and four stereo calibrations (about 14 s of CPU in Release).
 SLOW+='|^stereo[.]unseen_mirror_default$'
-# The longest runs under ASan of paths that shorter tests here cover too (ASan seconds from a
-# cold .ci/run): the two live calibrations (26 s each: calibration and the pacer, covered by the
-# Calibration and Replay tests), a capture through SLAM and a realtime replay (26 and 25 s: the
-# SLAM tests), and the progress line when stderr is a file (26 s). All run in the Release suite.
-SLOW+='|^LiveCalibration[.]|^Capture[.]RoundTripThroughSlam|^Replay[.]RealtimeTracksTheFrames'
+# The longest runs under ASan of paths that shorter tests here cover too (ASan seconds of the cold
+# .ci/run of 41afd85): the two live calibrations that calibrate (21 and 25 s: calibration and the
+# pacer, covered by the Calibration and Replay tests; the live flag, signal and view-limit tests
+# still run), a capture through SLAM and a realtime replay (15 and 21 s: the SLAM tests), and the
+# progress line when stderr is a file (25 s). All run in the Release suite.
+SLOW+='|^LiveCalibration[.]KeepsViewsThatAddSomething|^LiveCalibration[.]RealtimeReplayOfASequence'
+SLOW+='|^Capture[.]RoundTripThroughSlam|^Replay[.]RealtimeTracksTheFrames'
 SLOW+='|^CliProgress[.]NothingWhenStderrIsAFileOrWithQuiet$'
 # Issue 28's old spellings through the command line: two export-pov runs and two SLAM runs
 # (5.8 s in Release).
