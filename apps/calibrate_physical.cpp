@@ -1,41 +1,11 @@
 #include "calibrate_physical.h"
 
 #include <algorithm>
-#include <filesystem>
-#include <iostream>
 
 #include "flag_checks.h"
-#include "omni3d/image/mirror_circle.h"
-#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
-#include "omni3d/io/image_io.h"
-#include "omni3d/pipelines/calib_files.h"
 
 namespace omni3d::apps {
-namespace {
-
-namespace fs = std::filesystem;
-
-// The border circle: --rim-circle, else found in the first image used (when it is a file).
-std::optional<RimObservation> rim_observation(const PhysicalFlags& flags,
-                                              const CalibrationReport& unified) {
-  if (!flags.rim_circle.empty()) {
-    return RimObservation{Eigen::Vector2d(flags.rim_circle[0], flags.rim_circle[1]),
-                          flags.rim_circle[2], flags.rim_sigma_px};
-  }
-  const std::string& first = unified.views.front().name;
-  std::string why = "no image file (corners given)";
-  if (fs::is_regular_file(first)) {
-    if (const auto circle = find_mirror_circle(to_gray_float(read_image(first)), &why)) {
-      return RimObservation{circle->centre, circle->radius_px, flags.rim_sigma_px};
-    }
-  }
-  std::cerr << "note: no rim circle (" << why
-            << "): the physical fit rests on the corners alone (give --rim-circle U,V,R)\n";
-  return std::nullopt;
-}
-
-}  // namespace
 
 void add_physical_flags(CLI::App* cmd, PhysicalFlags* flags) {
   cmd->add_option("--model", flags->model,
@@ -85,10 +55,16 @@ void check_physical_flags(const PhysicalFlags& flags, bool no_mirror, bool unifi
   physical_options(flags, 1);  // unknown --physical-fix names
 }
 
-PhysicalCalibrationOptions physical_options(const PhysicalFlags& flags, int threads) {
-  PhysicalCalibrationOptions options;
+pipelines::PhysicalCalibrateOptions physical_options(const PhysicalFlags& flags, int threads) {
+  pipelines::PhysicalCalibrateOptions physical;
+  PhysicalCalibrationOptions& options = physical.fit;
   options.mirror = HyperbolicMirror{flags.mirror[0], flags.mirror[1], flags.mirror[2]};
   options.threads = threads;
+  if (!flags.rim_circle.empty()) {
+    options.rim = RimObservation{Eigen::Vector2d(flags.rim_circle[0], flags.rim_circle[1]),
+                                 flags.rim_circle[2], flags.rim_sigma_px};
+  }
+  physical.rim_sigma_px = flags.rim_sigma_px;
   for (const std::string& name : flags.fix) {
     const auto& names = physical::names();
     if (std::find(names.begin(), names.end(), name) == names.end()) {
@@ -98,25 +74,7 @@ PhysicalCalibrationOptions physical_options(const PhysicalFlags& flags, int thre
     }
     options.fix(name);
   }
-  return options;
-}
-
-void run_physical_calibration(const PhysicalFlags& flags, const CalibrationReport& unified,
-                              const pipelines::CornersFile& corners, const BoardSpec& board,
-                              const std::string& out, int threads, bool verbose) {
-  PhysicalCalibrationOptions options = physical_options(flags, threads);
-  options.rim = rim_observation(flags, unified);
-  const PhysicalCalibrationReport report =
-      calibrate_physical(unified, corners.views, board, options);
-  write_file_atomic(
-      out, pipelines::physical_calibration_yaml(report, corners.image_width, corners.image_height));
-  std::cout << (verbose ? report.full() : report.brief() + "\n");
-  if (!report.covariance_ok) std::cerr << "warning: " << report.covariance_message << "\n";
-  if (report.scale_held) {
-    std::cerr << "note: a held at its nominal value: without the rim circle the corners do not "
-                 "tell the mirror's scale, so only its shape (b / a) was fitted\n";
-  }
-  std::cout << "wrote " << out << "\n";
+  return physical;
 }
 
 }  // namespace omni3d::apps

@@ -1,7 +1,7 @@
 #pragma once
-// `omni3d calibrate --model physical`: after the unified calibration, the physical (non-central)
-// model of the mirror and camera (estimator/calib/include/omni3d/calib/physical_calibration.h),
-// written to --out with both fits and the information criterion's verdict in words.
+// The flags of `omni3d calibrate --model physical`: after the unified calibration, the physical
+// (non-central) model of the mirror and camera, which pipelines/calibrate_physical.h fits and
+// writes to --out with both fits and the information criterion's verdict in words.
 //
 //   omni3d calibrate --images DIR --board 9x6 --square 0.04 --out PHYSICAL.yaml
 //       --model physical --mirror 0.0281,0.0234,0.03 [--rim-circle U,V,R] [--rim-sigma PX]
@@ -10,9 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "omni3d/calib/calibration.h"
-#include "omni3d/calib/physical_calibration.h"
-#include "omni3d/pipelines/calib_files.h"
+#include "omni3d/pipelines/calibrate_physical.h"
 
 namespace omni3d::apps {
 
@@ -30,11 +28,8 @@ void add_physical_flags(CLI::App* cmd, PhysicalFlags* flags);
 // The flags' combinations (FlagError), checked before any work; unified_outputs: --report,
 // --opencv-out or --kalibr-out given.
 void check_physical_flags(const PhysicalFlags& flags, bool no_mirror, bool unified_outputs);
-// The options of the physical fit (FlagError for an unknown --physical-fix name).
-PhysicalCalibrationOptions physical_options(const PhysicalFlags& flags, int threads);
-// The physical model from the unified calibration `unified` of `corners`, written to `out`.
-void run_physical_calibration(const PhysicalFlags& flags, const CalibrationReport& unified,
-                              const pipelines::CornersFile& corners, const BoardSpec& board,
-                              const std::string& out, int threads, bool verbose);
+// The options of the physical fit, with --rim-circle's observation when given (FlagError for an
+// unknown --physical-fix name).
+pipelines::PhysicalCalibrateOptions physical_options(const PhysicalFlags& flags, int threads);
 
 }  // namespace omni3d::apps

@@ -12,15 +12,11 @@
 //     from it
 // A folder given to --images stands for its image files in name order: every format that
 // read_image reads (is_image_file_name).
-#include <unistd.h>
-
+// This file parses and checks the flags (the outputs first: io/output_path.h); the command itself
+// is pipelines::run_calibrate_command (pipelines/calibrate.h: the corners, the solve, the files),
+// and --live's views folder pipelines::LiveViews (pipelines/calibrate_live.h).
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <memory>
-#include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,23 +24,15 @@
 #include "capture_flags.h"
 #include "commands.h"
 #include "flag_checks.h"
-#include "omni3d/calib/calibration.h"
-#include "omni3d/camera_files/files.h"
+#include "omni3d/board/board_detect.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/io/progress.h"
-#include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/calibrate.h"
 #include "omni3d/pipelines/calibrate_live.h"
-#include "omni3d/pipelines/calibration_reports.h"
-#include "omni3d/pipelines/detect_images.h"
 
 namespace omni3d::apps {
 namespace {
-
-namespace fs = std::filesystem;
-using Camera = UnifiedCamera<double>;
 
 struct CalibrateArgs {
   std::vector<std::string> images;
@@ -64,49 +52,6 @@ struct CalibrateArgs {
   std::string report;
   PhysicalFlags physical;
 };
-
-pipelines::CornersFile load_corners(const CalibrateArgs& args, const BoardSpec& board) {
-  if (args.images.empty() + args.corners.empty() + args.sequence.empty() != 2) {
-    throw FlagError("--images", "give one of --images, --sequence or --corners");
-  }
-  if (args.corners.empty()) {
-    BoardDetectionOptions detection;
-    detection.mirror_reflection = !args.no_mirror;
-    const std::vector<fs::path> images =
-        args.sequence.empty()
-            ? pipelines::expand_images(args.images)
-            : sequence_images(read_sequence(args.sequence), args.sensor == "high" ? 1 : 0);
-    if (images.empty()) throw InputError(args.sequence, 0, "--sensor", "no images of this sensor");
-    ProgressLine progress("calibrate", static_cast<std::int64_t>(images.size()), "images searched",
-                          !args.quiet);
-    pipelines::CornersFile corners = pipelines::detect_boards_in_images(
-        images, board, detection, args.threads, [&progress] { progress.step(); });
-    progress.finish();
-    if (!args.corners_out.empty()) pipelines::write_corners_file(args.corners_out, corners);
-    return corners;
-  }
-  pipelines::CornersFile corners = pipelines::read_corners_file(args.corners);
-  if (corners.board && (corners.board->cols != board.cols || corners.board->rows != board.rows)) {
-    throw InputError(args.corners, 0, "board",
-                     "the file's board is " + std::to_string(corners.board->cols) + "x" +
-                         std::to_string(corners.board->rows) + ", --board says " +
-                         std::to_string(board.cols) + "x" + std::to_string(board.rows));
-  }
-  // The file's own square size (as written, to 1e-9 relative) must be what --square says.
-  if (corners.board && std::abs(corners.board->square_m - board.square_m) > 1e-9 * board.square_m) {
-    std::ostringstream message;
-    message << "the file's square_m is " << corners.board->square_m << ", --square says "
-            << board.square_m;
-    throw InputError(args.corners, 0, "board.square_m", message.str());
-  }
-  return corners;
-}
-
-std::string list_rejected(const std::vector<RejectedView>& rejected) {
-  std::string out;
-  for (const RejectedView& r : rejected) out += "\n  " + r.name + ": " + r.reason;
-  return out;
-}
 
 // Every output is checked before any work: a bad --opencv-out must not cost a calibration, nor
 // leave CALIB.yaml written without it; none may be, hold or lie inside an input.
@@ -160,89 +105,56 @@ void run_live(CalibrateArgs args) {
   if (const std::string why = undetectable_board_reason(board); !why.empty()) {
     throw FlagError("--board", why);
   }
-  const bool keep = !args.views_out.empty();
-  const fs::path views =
-      keep ? fs::path(args.views_out)
-           : fs::temp_directory_path() / ("omni3d_live_views_" + std::to_string(::getpid()));
-  if (keep) check_output_folder(views, "--views-out");
+  pipelines::LiveViews views(args.views_out);
   args.live_options.mirror_reflection = !args.no_mirror;
   if (!args.realtime) apply_stream_flags(args.stream, &args.live_options.capture);
   {
     const std::unique_ptr<FrameSource> source = pipelines::open_live_calibration_source(
         args.realtime ? args.sequence : "", args.live_options.capture, stop_on_signals());
-    pipelines::collect_live_views(*source, args.sensor == "high" ? 1 : 0, args.live_options, board,
-                                  views, stop_on_signals());
+    views.collect(*source, args.sensor == "high" ? 1 : 0, args.live_options, board,
+                  stop_on_signals());
   }
   args.live = args.realtime = false;
-  args.sequence = views.string();
+  args.sequence = views.path().string();
   args.views_out.clear();  // now the input
   args.sensor = "low";
-  try {
-    run(args);
-  } catch (...) {
-    if (!keep) fs::remove_all(views);
-    throw;
-  }
-  if (!keep) fs::remove_all(views);
+  run(args);
+  views.remove();
 }
 
+// The flags as the pipeline's options (pipelines/calibrate.h), after the checks of the outputs
+// and of the flags' combinations.
 void run(const CalibrateArgs& args) {
   check_outputs(args);
   check_model_flags(args);
-  const std::optional<Eigen::Vector2d> principal_point =
-      args.principal_point.empty()
-          ? std::nullopt
-          : std::optional(parse_pixel_flag(args.principal_point, "--principal-point"));
-  const BoardSpec board = parse_board_size(args.board, args.square_m, "--board");
+  pipelines::CalibrateCommandOptions o;
+  if (!args.principal_point.empty()) {
+    o.principal_point = parse_pixel_flag(args.principal_point, "--principal-point");
+  }
+  o.board = parse_board_size(args.board, args.square_m, "--board");
   if (!args.images.empty()) {
-    if (const std::string why = undetectable_board_reason(board); !why.empty()) {
+    if (const std::string why = undetectable_board_reason(o.board); !why.empty()) {
       throw FlagError("--board", why);
     }
   }
-  CalibrationOptions options;
-  for (const std::string& name : args.free) options.unfix(name);
-  for (const std::string& name : args.fix) options.fix(name);
-  options.select_radial_terms = args.radial_terms == "auto";
-  // The peers' formats cannot hold k5 (OpenCV, Kalibr) or skew (Kalibr): hold them at 0.
-  if (!args.opencv_out.empty() || !args.kalibr_out.empty()) {
-    if (!options.fixed[Camera::kK5]) std::cerr << "note: k5 held at 0 for the OpenCV/Kalibr file\n";
-    options.fixed[Camera::kK5] = true;
-  }
-  if (!args.kalibr_out.empty()) {
-    if (!options.fixed[Camera::kAlpha]) std::cerr << "note: skew held at 0 for the Kalibr file\n";
-    options.fixed[Camera::kAlpha] = true;
-  }
-  options.huber_px = args.huber_px;
-  options.threads = std::max(1, args.threads);
-  options.init.mirror_reflection = !args.no_mirror;
-  // The physical model is compared with the unified one on the same views.
-  if (args.physical.physical()) options.outlier_factor = 0.0;
-
-  const pipelines::CornersFile corners = load_corners(args, board);
-  if (corners.views.empty()) {
-    throw EstimationError("no board found in any image" + list_rejected(corners.rejected));
-  }
-  const CalibrationReport report =
-      pipelines::calibrate_corners(corners, board, options, principal_point);
-  if (args.physical.physical()) {
-    std::cout << "unified model: " << report.brief() << "\n";
-    return run_physical_calibration(args.physical, report, corners, board, args.out,
-                                    options.threads, args.verbose);
-  }
-  pipelines::write_calibration_yaml(args.out, report, corners.image_width, corners.image_height);
-  const CameraFile file{report.camera, corners.image_width, corners.image_height};
-  if (!args.opencv_out.empty()) write_omnidir_file(args.opencv_out, file);
-  if (!args.kalibr_out.empty()) write_kalibr_file(args.kalibr_out, file);
-  std::cout << (args.verbose ? report.full() : report.brief() + "\n");
-  for (const std::string& w : report.correlation_warnings) std::cerr << "warning: " << w << "\n";
-  for (const RejectedView& r : report.rejected)
-    std::cout << "rejected " << r.name << ": " << r.reason << "\n";
-  std::cout << "wrote " << args.out << "\n";
-  if (!args.report.empty()) {
-    pipelines::write_calibrate_report(args.report, report, corners, board,
-                                      {args.board, args.square_m, args.out});
-    std::cout << "wrote " << args.report << "/report.html\n";
-  }
+  for (const std::string& name : args.free) o.calibration.unfix(name);
+  for (const std::string& name : args.fix) o.calibration.fix(name);
+  o.calibration.select_radial_terms = args.radial_terms == "auto";
+  o.calibration.huber_px = args.huber_px;
+  o.calibration.threads = std::max(1, args.threads);
+  o.source = {args.images, args.sequence, args.sensor == "high" ? 1 : 0, args.corners};
+  o.board_text = args.board;
+  o.mirror_reflection = !args.no_mirror;
+  o.threads = args.threads;
+  o.progress = !args.quiet;
+  o.verbose = args.verbose;
+  o.out = args.out;
+  o.opencv_out = args.opencv_out;
+  o.kalibr_out = args.kalibr_out;
+  o.corners_out = args.corners_out;
+  o.report = args.report;
+  if (args.physical.physical()) o.physical = physical_options(args.physical, o.calibration.threads);
+  pipelines::run_calibrate_command(o);
 }
 
 void add_live_flags(CLI::App* cmd, CalibrateArgs& args) {

@@ -5,6 +5,7 @@ omni3d_library(omni3d_pipelines
   SOURCES
     src/calib_files.cpp
     src/calibrate.cpp
+    src/calibrate_physical.cpp
     src/calibrate_live.cpp
     src/calibration_reports.cpp
     src/capture.cpp

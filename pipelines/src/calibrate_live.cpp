@@ -1,9 +1,12 @@
 #include "omni3d/pipelines/calibrate_live.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <system_error>
 #include <vector>
 
 #include "omni3d/board/board_detect.h"
@@ -12,6 +15,7 @@
 #include "omni3d/capture/live_source.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
 
 namespace omni3d::pipelines {
@@ -138,6 +142,31 @@ std::unique_ptr<FrameSource> open_live_calibration_source(const std::string& rea
   }
   return std::make_unique<capture::LiveCameraSource>(capture.low_device, capture.stream,
                                                      capture.stall_ms);
+}
+
+LiveViews::LiveViews(const std::string& views_out)
+    : path_(views_out.empty() ? std::filesystem::temp_directory_path() /
+                                    ("omni3d_live_views_" + std::to_string(::getpid()))
+                              : std::filesystem::path(views_out)),
+      temporary_(views_out.empty()) {
+  if (!temporary_) check_output_folder(path_, "--views-out");
+}
+
+LiveViews::~LiveViews() {
+  std::error_code ignored;
+  if (temporary_ && saved_) std::filesystem::remove_all(path_, ignored);
+}
+
+void LiveViews::collect(FrameSource& source, int camera, const LiveCalibrationOptions& options,
+                        const BoardSpec& board, const std::atomic<bool>& stop) {
+  collect_live_views(source, camera, options, board, path_, stop);
+  saved_ = true;
+}
+
+void LiveViews::remove() {
+  if (!temporary_) return;
+  std::filesystem::remove_all(path_);
+  saved_ = false;
 }
 
 }  // namespace omni3d::pipelines

@@ -81,6 +81,11 @@ std::vector<SingleSensorView> single_sensor_views(const BoardPairs& pairs,
 
 }  // namespace
 
+std::string board_pair_view_name(const std::filesystem::path& low_file,
+                                 const std::filesystem::path& high_file) {
+  return low_file.filename().string() + " + " + high_file.filename().string();
+}
+
 BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_files,
                               const std::vector<std::filesystem::path>& high_files,
                               const BoardSpec& board,
@@ -96,7 +101,7 @@ BoardPairs detect_board_pairs(const std::vector<std::filesystem::path>& low_file
   BoardPairDetector detector(board, low_camera, high_camera, detection);
   for (size_t i = 0; i < low_files.size(); ++i) {
     detector.add(low_files[i].string(), high_files[i].string(), read_image(low_files[i]),
-                 read_image(high_files[i]));
+                 read_image(high_files[i]), board_pair_view_name(low_files[i], high_files[i]));
     if (on_pair) on_pair();
   }
   return detector.pairs();
@@ -132,7 +137,7 @@ BoardPairs detect_board_pairs_realtime(const Sequence& sequence, const BoardSpec
       continue;
     }
     detector.add(frames[k].low, frames[k].high, read_image(frames[k].low),
-                 read_image(frames[k].high));
+                 read_image(frames[k].high), board_pair_view_name(frames[k].low, frames[k].high));
     progress.step();
     low_files.push_back(frames[k].low);
     high_files.push_back(frames[k].high);

@@ -1,5 +1,6 @@
 omni3d_test(pipelines_tests
   SOURCES
+    calibrate_test.cpp
     odometry_file_test.cpp
     slam_test.cpp
     stereo_calibrate_test.cpp

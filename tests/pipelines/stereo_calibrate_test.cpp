@@ -87,8 +87,10 @@ TEST(DetectBoardPairs, IsTheDetectorOverTheFilesNamedByTheirPaths) {
   const BoardSpec board{9, 6, 0.04};
   BoardPairDetector detector(board, std::nullopt, std::nullopt);
   for (size_t i = 0; i < low.size(); ++i) {
-    detector.add(low[i].string(), high[i].string(), read_image(low[i]), read_image(high[i]));
+    detector.add(low[i].string(), high[i].string(), read_image(low[i]), read_image(high[i]),
+                 board_pair_view_name(low[i], high[i]));
   }
+  EXPECT_EQ(board_pair_view_name(low[1], "/other/h1.png"), "l1.png + h1.png");
   const BoardPairs whole = detect_board_pairs(low, high, board, std::nullopt, std::nullopt);
   EXPECT_EQ(whole.skipped, detector.pairs().skipped);
   ASSERT_EQ(whole.skipped.size(), 4u);

@@ -29,7 +29,7 @@ class BoardPairDetectorTest : public ::testing::Test {
     return {name, cv::Mat(size, size, CV_8UC1, cv::Scalar(20 + 10 * ++made_))};
   }
   static void add(BoardPairDetector& detector, const Named& low, const Named& high) {
-    detector.add(low.name, high.name, low.image, high.image);
+    detector.add(low.name, high.name, low.image, high.image, low.name + " + " + high.name);
   }
 
   int made_ = 0;

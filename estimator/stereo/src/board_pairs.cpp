@@ -32,9 +32,6 @@ void check_not_on_the_other_side(const std::string& file, std::size_t hash,
   }
 }
 
-// The last component of a path (std::filesystem::path::filename for an image's path).
-std::string file_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
-
 BoardDetectionOptions with_camera(BoardDetectionOptions options,
                                   const std::optional<UnifiedCamera<double>>& camera) {
   options.camera = camera;
@@ -52,7 +49,8 @@ BoardPairDetector::BoardPairDetector(const BoardSpec& board,
       high_(BoardDetector(board, with_camera(detection, high_camera))) {}
 
 void BoardPairDetector::add(const std::string& low_file, const std::string& high_file,
-                            const cv::Mat& low_image, const cv::Mat& high_image) {
+                            const cv::Mat& low_image, const cv::Mat& high_image,
+                            const std::string& view_name) {
   check_view_count(low_.files.size() + 1, "--low");
   for (auto [side, file, image] :
        {std::tuple{&low_, &low_file, &low_image}, std::tuple{&high_, &high_file, &high_image}}) {
@@ -67,8 +65,7 @@ void BoardPairDetector::add(const std::string& low_file, const std::string& high
   detect(low_, low_image);
   detect(high_, high_image);
   if (low_.corners.back() && high_.corners.back()) {
-    views_.push_back({file_name(low_file) + " + " + file_name(high_file), board_.points(),
-                      *low_.corners.back(), *high_.corners.back(),
+    views_.push_back({view_name, board_.points(), *low_.corners.back(), *high_.corners.back(),
                       low_.ambiguous.back() || high_.ambiguous.back()});
   }
 }

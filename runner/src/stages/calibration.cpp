@@ -289,11 +289,8 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
       pipelines::detect_boards_in_images(calib_set.images, board, detector, threads);
   const auto t1 = std::chrono::steady_clock::now();
   options.threads = 1;
-  if (corners.views.size() < 2) {
-    std::string why;
-    for (const RejectedView& r : corners.rejected) why += "\n  " + r.name + ": " + r.reason;
-    throw EstimationError("calibration stage: boards found in fewer than 2 images" + why);
-  }
+  pipelines::check_boards_found(corners, 2,
+                                "calibration stage: boards found in fewer than 2 images");
   // From the mirror circle's principal point, as `omni3d calibrate` on the same images.
   const CalibrationReport report =
       pipelines::calibrate_corners(corners, board, options, corners.principal_point);

@@ -7,6 +7,12 @@
 // --max-views, --frames or --duration, or on SIGINT/SIGTERM. The kept views are saved as a mono
 // sequence folder (io/SEQUENCE.md), from which `calibrate --sequence` makes the calibration: the
 // result of the live run is that of the offline rerun by construction.
+//
+//   LiveViews views(views_out);   // --views-out, else a temporary folder
+//   views.collect(*open_live_calibration_source("", options.capture, stop), 0, options, board,
+//                 stop);
+//   ... calibrate views.path() as `calibrate --sequence` would ...
+//   views.remove();               // the temporary folder (also removed if the calibration throws)
 #include <atomic>
 #include <filesystem>
 #include <memory>
@@ -39,5 +45,30 @@ std::unique_ptr<FrameSource> open_live_calibration_source(const std::string& rea
 void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOptions& options,
                         const BoardSpec& board, const std::filesystem::path& views_out,
                         const std::atomic<bool>& stop);
+
+// The folder `calibrate --live` saves its views in: `views_out` when given (checked first as an
+// output folder, io/output_path.h), else a temporary folder named by the process, removed by
+// remove() or, once views were saved in it, when this goes out of scope (a failed calibration
+// of them leaves nothing behind).
+class LiveViews {
+ public:
+  explicit LiveViews(const std::string& views_out);
+  ~LiveViews();
+  LiveViews(const LiveViews&) = delete;
+  LiveViews& operator=(const LiveViews&) = delete;
+
+  // collect_live_views of `camera` (0 low, 1 high) from `source` (open_live_calibration_source)
+  // into path().
+  void collect(FrameSource& source, int camera, const LiveCalibrationOptions& options,
+               const BoardSpec& board, const std::atomic<bool>& stop);
+  const std::filesystem::path& path() const { return path_; }
+  // The temporary folder, now (its errors thrown); nothing for a --views-out folder.
+  void remove();
+
+ private:
+  std::filesystem::path path_;
+  bool temporary_ = false;
+  bool saved_ = false;
+};
 
 }  // namespace omni3d::pipelines

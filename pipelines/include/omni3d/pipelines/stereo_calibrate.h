@@ -25,6 +25,11 @@
 
 namespace omni3d::pipelines {
 
+// The name of the StereoView of a pair of image files: "LOW_NAME + HIGH_NAME", each the file's
+// name without its folders.
+std::string board_pair_view_name(const std::filesystem::path& low_file,
+                                 const std::filesystem::path& high_file);
+
 // The pairs of image files low_files[i], high_files[i], read with read_image (InputError naming
 // an unreadable one) and detected by one BoardPairDetector (its checks: stereo/board_pairs.h).
 // The cameras, when given, guide the detector (else it uses its approximate model from the mirror

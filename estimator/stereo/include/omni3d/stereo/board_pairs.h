@@ -6,7 +6,7 @@
 // reason.
 //
 //   BoardPairDetector detector(board, low_cam, high_cam);
-//   detector.add("a_low.png", "a_high.png", low_image, high_image);   // ... for every pair
+//   detector.add("a_low.png", "a_high.png", low_image, high_image, "a");   // ... for every pair
 //   calibrate_stereo(low, high, detector.pairs().views, {});   // pairs.skipped: "file: reason"
 //
 // No file is read here: the names only name the images in messages. Pairs of image files
@@ -44,9 +44,10 @@ class BoardPairDetector {
   BoardPairDetector(const BoardSpec& board, const std::optional<UnifiedCamera<double>>& low_camera,
                     const std::optional<UnifiedCamera<double>>& high_camera,
                     const BoardDetectionOptions& detection = {});
-  // The pair of images named low_file and high_file (the names of the messages).
+  // The pair of images named low_file and high_file (the names of the messages); its StereoView,
+  // when the board is found in both, is named view_name.
   void add(const std::string& low_file, const std::string& high_file, const cv::Mat& low_image,
-           const cv::Mat& high_image);
+           const cv::Mat& high_image, const std::string& view_name);
   // The pairs so far; skipped lists the low images' reasons, then the high images'.
   BoardPairs pairs() const;
 
