@@ -25,6 +25,7 @@
 #include "commands.h"
 #include "flag_checks.h"
 #include "omni3d/board/board_detect.h"
+#include "omni3d/calib/calibration.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
@@ -52,6 +53,14 @@ struct CalibrateArgs {
   std::string report;
   PhysicalFlags physical;
 };
+
+// An intrinsic's name given to --fix or --free (FlagError naming the flag for another name).
+const std::string& intrinsic(const std::string& name, const std::string& flag) {
+  if (const std::string why = unknown_intrinsic_reason(name); !why.empty()) {
+    throw FlagError(flag, why);
+  }
+  return name;
+}
 
 // Every output is checked before any work: a bad --opencv-out must not cost a calibration, nor
 // leave CALIB.yaml written without it; none may be, hold or lie inside an input.
@@ -137,8 +146,8 @@ void run(const CalibrateArgs& args) {
       throw FlagError("--board", why);
     }
   }
-  for (const std::string& name : args.free) o.calibration.unfix(name);
-  for (const std::string& name : args.fix) o.calibration.fix(name);
+  for (const std::string& name : args.free) o.calibration.unfix(intrinsic(name, "--free"));
+  for (const std::string& name : args.fix) o.calibration.fix(intrinsic(name, "--fix"));
   o.calibration.select_radial_terms = args.radial_terms == "auto";
   o.calibration.huber_px = args.huber_px;
   o.calibration.threads = std::max(1, args.threads);

@@ -23,7 +23,7 @@ int resolved_thread_count(std::int64_t requested, const std::string& flag) {
     throw FlagError(flag,
                     "must be 0 (all cores) or a positive count, got " + std::to_string(requested));
   }
-  check_limit(requested, limits::kMaxThreads, "command line", 0, flag);
+  check_limit(requested, limits::kMaxThreads, "", 0, flag);  // a flag: no file
   if (requested > 0) return static_cast<int>(requested);
   return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u,
                                      static_cast<unsigned>(limits::kMaxThreads)));

@@ -13,7 +13,7 @@ namespace omni3d {
 
 void for_each_index_in_parallel(size_t count, int threads,
                                 const std::function<void(size_t)>& work) {
-  check_limit(threads, limits::kMaxThreads, "command line", 0, "--threads");
+  check_limit(threads, limits::kMaxThreads, "", 0, "--threads");  // a flag: no file
   std::vector<std::exception_ptr> errors(count);
   std::atomic<size_t> next{0};
   std::atomic<bool> failed{false};

@@ -4,6 +4,10 @@
 // one call (zlib's inflate, which libpng calls row by row, was a tenth of `omni3d slam`'s CPU)
 // and the rows unfiltered (PNG specification, section 9). read_image (image_io.cpp) checks the
 // file's chunks (lengths, CRCs, which chunks) first and hands over what it collected.
+// What a user sees (issue 28's rule for code that re-implements a library; measured when it
+// landed, issue 23): `omni3d slam` on the facade's 61 frames at 1024^2, 6.1 s with libpng through
+// OpenCV against 5.5 s with this decoder (7.7 against 14.9 ms a 16-bit frame), about 11 % more
+// frames/s; libpng (through OpenImageIO) stays the reader of every other image.
 #include <cstdint>
 #include <filesystem>
 #include <string>

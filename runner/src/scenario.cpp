@@ -247,7 +247,7 @@ void apply_param_override(std::vector<Scenario>* scenarios, const std::string& a
   const size_t equals = assignment.find('=');
   const size_t dot = assignment.find('.');
   if (equals == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 >= equals) {
-    throw InputError("--set", 0, assignment, "expected STAGE.KEY=VALUE");
+    throw FlagError("--set", "expected STAGE.KEY=VALUE, got '" + assignment + "'");
   }
   const std::string stage = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, equals - dot - 1);
@@ -267,8 +267,8 @@ void apply_param_override(std::vector<Scenario>* scenarios, const std::string& a
     found = found || here;
   }
   if (!found) {
-    throw InputError("--set", 0, assignment,
-                     "no scenario of this run has a stage named '" + stage + "'");
+    throw FlagError("--set",
+                    assignment + ": no scenario of this run has a stage named '" + stage + "'");
   }
 }
 

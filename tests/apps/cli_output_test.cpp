@@ -158,6 +158,9 @@ TEST_F(CliOutput, NumericFlagsAreCheckedBeforeAnyWork) {
   expect_refused(calibrate + " --huber nan", "--huber", 2);
   expect_refused(calibrate + " --huber -1", "--huber", 2);
   expect_refused(calibrate + " --principal-point nan,3", "--principal-point");
+  // Issue 28: named by the flag (was "options: fix: ..."), before any image is read.
+  expect_refused(calibrate + " --fix k9", "command line: --fix: unknown parameter 'k9'");
+  expect_refused(calibrate + " --free k6", "command line: --free: unknown parameter 'k6'");
   expect_refused("calibrate --images " + images("low") + " --board 9x6 --square nan --out c.yaml",
                  "--square", 2);
   expect_refused("stereo-calibrate --low " + images("low") + " --high " + images("high") +

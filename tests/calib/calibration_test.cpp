@@ -179,7 +179,7 @@ TEST(Calibration, FixedParametersStayAtTheirStart) {
   CalibrationOptions options = options_with_guess({511.5, 511.5});
   options.fix("skew");
   options.fix("k5");
-  EXPECT_THROW(options.fix("k6"), InputError);
+  EXPECT_THROW(options.fix("k6"), std::invalid_argument);
   const CalibrationReport report = calibrate(set.views, kBoard, options);
   EXPECT_EQ(report.camera.params()[Camera::kAlpha], 0.0);
   EXPECT_EQ(report.camera.params()[Camera::kK5], 0.0);
@@ -197,12 +197,17 @@ TEST(Calibration, HoldsK5ByDefault) {
   CalibrationOptions options;
   options.unfix("k5");
   EXPECT_FALSE(options.fixed[Camera::kK5]);
+  // An unknown name is its reader's to refuse (unknown_intrinsic_reason); here, a broken contract.
+  EXPECT_EQ(unknown_intrinsic_reason("k5"), "");
+  EXPECT_NE(unknown_intrinsic_reason("k6").find("unknown parameter 'k6' (known: xi,"),
+            std::string::npos)
+      << unknown_intrinsic_reason("k6");
   try {
     options.unfix("k6");
     FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("free"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("k6"), std::string::npos) << e.what();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "CalibrationOptions::unfix: " + unknown_intrinsic_reason("k6"));
   }
 }
 

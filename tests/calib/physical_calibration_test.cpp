@@ -171,7 +171,7 @@ TEST(PhysicalCalibration, ATenthOfAPixelOfNoiseLiesWithinThreeSigma) {
 
 TEST(PhysicalCalibration, UnknownParameterNamesAreBadInput) {
   PhysicalCalibrationOptions options;
-  EXPECT_THROW(options.fix("xi"), InputError);
+  EXPECT_THROW(options.fix("xi"), std::invalid_argument);
   options.fix("offset_z");
   EXPECT_TRUE(options.fixed[kOffsetZ]);
 }

@@ -37,8 +37,8 @@ fs::path fresh_folder(const std::string& name) {
 CornersFile exact_corners(const Camera& camera) {
   CornersFile corners;
   corners.image_width = corners.image_height = 1024;
-  corners.principal_point = Eigen::Vector2d(camera.params()[Camera::kU0],
-                                            camera.params()[Camera::kV0]);
+  corners.principal_point =
+      Eigen::Vector2d(camera.params()[Camera::kU0], camera.params()[Camera::kV0]);
   corners.board = kBoard;
   std::mt19937 rng(11);
   while (corners.views.size() < 8) {

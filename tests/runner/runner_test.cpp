@@ -866,6 +866,10 @@ TEST_F(BaselineGateTest, ABadOverrideIsBadInput) {
   EXPECT_NE(read_text_file(dir_ / "stderr.txt").find("has no key"), std::string::npos)
       << read_text_file(dir_ / "stderr.txt");
   EXPECT_EQ(run_gate("--set numbers"), 2);
+  EXPECT_NE(read_text_file(dir_ / "stderr.txt")
+                .find("command line: --set: expected STAGE.KEY=VALUE, got 'numbers'"),
+            std::string::npos)
+      << read_text_file(dir_ / "stderr.txt");
   expect_no_output("demo");
 }
 

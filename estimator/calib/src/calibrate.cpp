@@ -49,14 +49,20 @@ std::vector<CalibrationView> usable_views(const std::vector<CalibrationView>& vi
   return usable;
 }
 
-// The UnifiedCamera index of a parameter's name; InputError(key) naming the known ones.
-int intrinsic_index(const std::string& name, const std::string& key) {
+// The UnifiedCamera index of a parameter's name, -1 for none.
+int intrinsic_index(const std::string& name) {
   for (int i = 0; i < Camera::N; ++i) {
     if (name == Camera::names()[i]) return i;
   }
-  std::string known;
-  for (const char* n : Camera::names()) known += std::string(known.empty() ? "" : ", ") + n;
-  throw InputError("options", 0, key, "unknown parameter '" + name + "' (known: " + known + ")");
+  return -1;
+}
+
+// A name that is no intrinsic's is a broken contract here: its reader checks it first.
+int checked_intrinsic_index(const std::string& name, const std::string& who) {
+  if (const std::string why = unknown_intrinsic_reason(name); !why.empty()) {
+    throw std::invalid_argument(who + ": " + why);
+  }
+  return intrinsic_index(name);
 }
 
 constexpr double kComparisonTolerance = 1e-10;
@@ -227,12 +233,19 @@ CalibrationReport reject_outlier_views(const CalibrationReport& report,
 
 }  // namespace
 
+std::string unknown_intrinsic_reason(const std::string& name) {
+  if (intrinsic_index(name) >= 0) return "";
+  std::string known;
+  for (const char* n : Camera::names()) known += std::string(known.empty() ? "" : ", ") + n;
+  return "unknown parameter '" + name + "' (known: " + known + ")";
+}
+
 void CalibrationOptions::fix(const std::string& name) {
-  fixed[intrinsic_index(name, "fix")] = true;
+  fixed[checked_intrinsic_index(name, "CalibrationOptions::fix")] = true;
 }
 
 void CalibrationOptions::unfix(const std::string& name) {
-  fixed[intrinsic_index(name, "free")] = false;
+  fixed[checked_intrinsic_index(name, "CalibrationOptions::unfix")] = false;
 }
 
 std::string CalibrationOptions::invalid_reason() const {

@@ -203,7 +203,9 @@ void PhysicalCalibrationOptions::fix(const std::string& name) {
   }
   std::string known;
   for (const char* n : names()) known += std::string(known.empty() ? "" : ", ") + n;
-  throw InputError("options", 0, "fix", "unknown parameter '" + name + "' (known: " + known + ")");
+  // Its reader checks the name first (`calibrate --physical-fix`: apps/calibrate_physical.cpp).
+  throw std::invalid_argument("PhysicalCalibrationOptions::fix: unknown parameter '" + name +
+                              "' (known: " + known + ")");
 }
 
 std::string PhysicalCalibrationOptions::invalid_reason() const {

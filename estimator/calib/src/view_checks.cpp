@@ -14,8 +14,7 @@ void for_each_image_in_parallel(size_t count, int threads,
 }
 
 void check_view_count(size_t count, const std::string& flag) {
-  check_limit(static_cast<std::int64_t>(count), limits::kMaxViews, "command line", 0,
-              flag + " (images)");
+  check_limit(static_cast<std::int64_t>(count), limits::kMaxViews, "", 0, flag + " (images)");
 }
 
 void check_same_image_size(const std::string& file, const cv::Size& size,

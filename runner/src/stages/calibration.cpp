@@ -152,6 +152,13 @@ void detection_errors(const std::vector<Eigen::Vector2d>& detected,
   }
 }
 
+// An intrinsic's name in `fix` or `free` (the file, line and key for another name).
+std::string intrinsic(const ConfigNode& name) {
+  const std::string text = name.as_string();
+  if (const std::string why = unknown_intrinsic_reason(text); !why.empty()) throw name.error(why);
+  return text;
+}
+
 sim::RenderOptions read_render(const ConfigNode& params, int threads) {
   sim::RenderOptions render;
   render.threads = threads;
@@ -263,10 +270,10 @@ json run_calibration_stage(const ConfigNode& params, StageContext& ctx) {
   const sim::RenderOptions render = read_render(params, ctx.threads);
   CalibrationOptions options;
   if (const auto free = params.find("free")) {
-    for (const ConfigNode& name : free->items()) options.unfix(name.as_string());
+    for (const ConfigNode& name : free->items()) options.unfix(intrinsic(name));
   }
   if (const auto fix = params.find("fix")) {
-    for (const ConfigNode& name : fix->items()) options.fix(name.as_string());
+    for (const ConfigNode& name : fix->items()) options.fix(intrinsic(name));
   }
   if (const auto node = params.find("radial_terms")) {
     options.select_radial_terms = node->as_choice({"auto", "all"}) == "auto";

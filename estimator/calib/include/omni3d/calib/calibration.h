@@ -75,6 +75,10 @@ inline std::array<bool, 11> default_fixed_intrinsics() {
   return fixed;
 }
 
+// "" when `name` names an intrinsic (CalibrationOptions::fix and unfix), else why not, with the
+// known names.
+std::string unknown_intrinsic_reason(const std::string& name);
+
 struct CalibrationOptions {
   InitialisationOptions init;  // used by calibrate(); refine_calibration() ignores it
   // true: hold that intrinsic (UnifiedCamera index) at its start.
@@ -104,10 +108,10 @@ struct CalibrationOptions {
   bool select_radial_terms = true;
 
   // Holds the named intrinsic ("xi", "k1".."k5", "skew", "gamma_u", "gamma_v", "u0", "v0") fixed;
-  // throws InputError(key "fix") for an unknown name.
+  // an unknown name is std::invalid_argument (its reader checks it with unknown_intrinsic_reason,
+  // naming the flag or the file, line and key).
   void fix(const std::string& name);
-  // Lets the named intrinsic vary (e.g. "k5", held by default); InputError(key "free") for an
-  // unknown name.
+  // Lets the named intrinsic vary (e.g. "k5", held by default); std::invalid_argument as fix().
   void unfix(const std::string& name);
   std::string invalid_reason() const;
 };

@@ -58,8 +58,8 @@ struct PhysicalCalibrationOptions {
   int max_iterations = 200;
   int threads = 1;  // Ceres threads (results do not depend on it)
 
-  // Holds the named parameter (physical::names()) fixed; InputError (key "fix") for an unknown
-  // name.
+  // Holds the named parameter (physical::names()) fixed; std::invalid_argument for an unknown
+  // name (its reader checks it first).
   void fix(const std::string& name);
   std::string invalid_reason() const;
 };
