@@ -5,6 +5,7 @@ add_subdirectory(sim)
 add_subdirectory(camera_files)
 add_subdirectory(costs)
 add_subdirectory(runner)
+add_subdirectory(calib_report)  # before reports: OMNI3D_CALIB_REPORTS
 add_subdirectory(reports)
 add_subdirectory(board)
 add_subdirectory(calib)

@@ -20,19 +20,8 @@ add_test(NAME report.browser_e2e_reports
 set_tests_properties(report.browser_e2e_reports PROPERTIES
   TIMEOUT 300 FIXTURES_REQUIRED e2e_reports)
 
-# The calibration report's data and folder (omni3d_calib_report), from synthetic calibrations.
-omni3d_test(calib_report_tests
-  SOURCES calib_report_test.cpp
-  DEPS omni3d_calib_report)
-target_include_directories(calib_report_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/board)
-# The reports of `calibrate --report` and `stereo-calibrate --report` on the cli_stereo fixture's
-# renders, then in the browser (each of their figures loaded and not blank).
-set(OMNI3D_CALIB_REPORTS ${CMAKE_BINARY_DIR}/test_out/calib_reports)
-add_test(NAME calib_report.cli_reports
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/calib_reports.sh $<TARGET_FILE:omni3d>
-                 ${CMAKE_BINARY_DIR}/test_out/cli_stereo ${OMNI3D_CALIB_REPORTS})
-set_tests_properties(calib_report.cli_reports PROPERTIES TIMEOUT 300
-  FIXTURES_REQUIRED cli_stereo_inputs FIXTURES_SETUP calib_reports)
+# The calibration reports that tests/calib_report writes (fixture calib_reports), in the browser
+# (each of their figures loaded and not blank).
 add_test(NAME report.browser_calib_reports
          COMMAND ${OMNI3D_PYTHON} ${OMNI3D_BROWSER_CHECK} --min-figures 20
                  --screenshots ${CMAKE_BINARY_DIR}/report_screenshots/calib ${OMNI3D_CALIB_REPORTS})
