@@ -34,14 +34,14 @@
 // --low and
 // --high swapped) is refused, exit 3, nothing written. The detection and the estimation are the
 // pipelines layer's (pipelines/stereo_calibrate.h); this file parses the flags, checks the paths
-// and writes STEREO_CALIB.yaml and the report.
+// and calls pipelines::run_stereo_calibrate_command, which reads the calibration files, detects
+// and calibrates, and writes STEREO_CALIB.yaml and the report.
 #include <algorithm>
-#include <array>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "capture_flags.h"
@@ -49,20 +49,11 @@
 #include "flag_checks.h"
 #include "omni3d/board/board.h"
 #include "omni3d/board/board_detect.h"
-#include "omni3d/calib/calibration.h"
-#include "omni3d/camera_files/calibration_file.h"
-#include "omni3d/camera_files/files.h"
-#include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/io/progress.h"
 #include "omni3d/io/sequence.h"
-#include "omni3d/pipelines/calibration_reports.h"
-#include "omni3d/pipelines/stereo_calib_file.h"
 #include "omni3d/pipelines/stereo_calibrate.h"
-#include "omni3d/stereo/board_pairs.h"
-#include "omni3d/stereo/stereo_calibration.h"
 
 namespace omni3d::apps {
 namespace {
@@ -136,43 +127,18 @@ void run(StereoCalibrateArgs args) {
   if (const std::string why = undetectable_board_reason(board); !why.empty()) {
     throw FlagError("--board", why);
   }
-  std::optional<UnifiedCamera<double>> low_cam, high_cam;
-  const bool listed = !args.low.empty();  // else the realtime replay of a stereo sequence
-  if (!args.calib_low.empty()) {
-    low_cam = read_calibration_file(args.calib_low);
-    check_calibration_image_size(args.calib_low, listed ? std::filesystem::path(args.low.front())
-                                                        : sequence->frames.front().low);
-  }
-  if (!args.calib_high.empty()) {
-    high_cam = read_calibration_file(args.calib_high);
-    check_calibration_image_size(args.calib_high, listed ? std::filesystem::path(args.high.front())
-                                                         : sequence->frames.front().high);
-  }
-  ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(args.low.size()), "pairs",
-                        !args.quiet && !args.realtime);
-  BoardDetectionOptions detection;
-  detection.mirror_reflection = !args.no_mirror;
-  const BoardPairs pairs =
-      args.realtime ? pipelines::detect_board_pairs_realtime(*sequence, board, low_cam, high_cam,
-                                                             args.low, args.high, args.quiet,
-                                                             detection, stop_on_signals())
-                    : pipelines::detect_board_pairs(
-                          {args.low.begin(), args.low.end()}, {args.high.begin(), args.high.end()},
-                          board, low_cam, high_cam, detection, [&progress] { progress.step(); });
-  progress.finish();
-  for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
-  const pipelines::StereoCalibrationRun calibrated = pipelines::calibrate_stereo_pairs(
-      pairs, args.low, args.high, board, low_cam, high_cam, pipeline_options(args));
-  const StereoCalibrationReport& report = calibrated.report;
-  pipelines::write_stereo_calib(args.out, report.rig, &report);
-  std::cout << report.brief() << " (" << pairs.views.size() << " of " << args.low.size()
-            << " pairs)\nwrote " << args.out << "\n";
-  if (!args.report.empty()) {
-    pipelines::write_stereo_calibrate_report(
-        args.report, pairs, calibrated,
-        {args.low, args.high, args.calib_low, args.calib_high, args.out});
-    std::cout << "wrote " << args.report << "/report.html\n";
-  }
+  pipelines::StereoCalibrateCommandOptions o;
+  o.low = args.low;
+  o.high = args.high;
+  o.sequence = std::move(sequence);
+  o.realtime = args.realtime;
+  o.board = board;
+  o.calib_low = args.calib_low;
+  o.calib_high = args.calib_high;
+  o.quiet = args.quiet;
+  o.calibration = pipeline_options(args);
+  o.report = args.report;
+  pipelines::run_stereo_calibrate_command(std::move(o), stop_on_signals());
 }
 
 }  // namespace

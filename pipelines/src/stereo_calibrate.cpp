@@ -6,11 +6,14 @@
 #include <vector>
 
 #include "omni3d/calib/view_checks.h"
+#include "omni3d/camera_files/calibration_file.h"
+#include "omni3d/camera_files/files.h"
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/io/progress.h"
+#include "omni3d/pipelines/calibration_reports.h"
 #include "omni3d/pipelines/stereo_calib_file.h"
 
 namespace omni3d::pipelines {
@@ -194,6 +197,45 @@ StereoCalibrationRun calibrate_stereo_pairs(const BoardPairs& pairs,
     if (!why.empty()) throw EstimationError(why + "; no " + options_in.out + " written");
   }
   return run;
+}
+
+void run_stereo_calibrate_command(StereoCalibrateCommandOptions o, const std::atomic<bool>& stop) {
+  std::optional<UnifiedCamera<double>> low_cam, high_cam;
+  const bool listed = !o.low.empty();  // else the realtime replay of a stereo sequence
+  if (!o.calib_low.empty()) {
+    low_cam = read_calibration_file(o.calib_low);
+    check_calibration_image_size(o.calib_low, listed ? std::filesystem::path(o.low.front())
+                                                     : o.sequence->frames.front().low);
+  }
+  if (!o.calib_high.empty()) {
+    high_cam = read_calibration_file(o.calib_high);
+    check_calibration_image_size(o.calib_high, listed ? std::filesystem::path(o.high.front())
+                                                      : o.sequence->frames.front().high);
+  }
+  ProgressLine progress("stereo-calibrate", static_cast<std::int64_t>(o.low.size()), "pairs",
+                        !o.quiet && !o.realtime);
+  BoardDetectionOptions detection;
+  detection.mirror_reflection = !o.calibration.no_mirror;
+  const BoardPairs pairs =
+      o.realtime ? detect_board_pairs_realtime(*o.sequence, o.board, low_cam, high_cam, o.low,
+                                               o.high, o.quiet, detection, stop)
+                 : detect_board_pairs({o.low.begin(), o.low.end()}, {o.high.begin(), o.high.end()},
+                                      o.board, low_cam, high_cam, detection,
+                                      [&progress] { progress.step(); });
+  progress.finish();
+  for (const std::string& why : pairs.skipped) std::cerr << "stereo-calibrate: " << why << "\n";
+  const StereoCalibrationRun calibrated =
+      calibrate_stereo_pairs(pairs, o.low, o.high, o.board, low_cam, high_cam, o.calibration);
+  const StereoCalibrationReport& report = calibrated.report;
+  const std::string& out = o.calibration.out;
+  write_stereo_calib(out, report.rig, &report);
+  std::cout << report.brief() << " (" << pairs.views.size() << " of " << o.low.size()
+            << " pairs)\nwrote " << out << "\n";
+  if (!o.report.empty()) {
+    write_stereo_calibrate_report(o.report, pairs, calibrated,
+                                  {o.low, o.high, o.calib_low, o.calib_high, out});
+    std::cout << "wrote " << o.report << "/report.html\n";
+  }
 }
 
 }  // namespace omni3d::pipelines

@@ -85,4 +85,21 @@ StereoCalibrationRun calibrate_stereo_pairs(const BoardPairs& pairs,
                                             std::optional<UnifiedCamera<double>> high_cam,
                                             const StereoCalibratePipelineOptions& options);
 
+// `omni3d stereo-calibrate` after its flags (apps/cmd_stereo_calibrate.cpp checked the outputs,
+// the image lists and the board first): the sensors' calibration files read and checked against
+// the images' size, the pairs detected (a progress line on stderr unless quiet or realtime), the
+// rig calibrated, STEREO_CALIB.yaml and the report written, the summary on stdout.
+struct StereoCalibrateCommandOptions {
+  std::vector<std::string> low, high;  // the pairs' images (a realtime replay appends to them)
+  std::optional<Sequence> sequence;    // --sequence; with realtime, replayed at its recorded rate
+  bool realtime = false;
+  BoardSpec board;
+  std::string calib_low, calib_high;  // a sensor's CALIB.yaml; empty: calibrated here
+  bool quiet = false;
+  StereoCalibratePipelineOptions calibration;  // its `out` is the STEREO_CALIB.yaml written
+  std::string report;                          // the report's folder; empty: none
+};
+
+void run_stereo_calibrate_command(StereoCalibrateCommandOptions o, const std::atomic<bool>& stop);
+
 }  // namespace omni3d::pipelines
