@@ -150,7 +150,9 @@ void run(const CalibrateArgs& args) {
   for (const std::string& name : args.fix) o.calibration.fix(intrinsic(name, "--fix"));
   o.calibration.select_radial_terms = args.radial_terms == "auto";
   o.calibration.huber_px = args.huber_px;
-  o.calibration.threads = std::max(1, args.threads);
+  // --threads is the detection's: Ceres' per-thread sums would make the solve's bytes depend on
+  // the thread count (and vary from run to run on 2), so the solve keeps one.
+  o.calibration.threads = 1;
   o.source = {args.images, args.sequence, args.sensor == "high" ? 1 : 0, args.corners};
   o.board_text = args.board;
   o.mirror_reflection = !args.no_mirror;
@@ -233,7 +235,8 @@ void add_calibrate_command(CLI::App& app) {
                   "guess 'u,v' (default: mirror circle)");
   cmd->add_flag("--no-mirror", args->no_mirror,
                 "the images are not seen through a mirror (fisheye)");
-  add_threads_option(cmd, "--threads", &args->threads, "threads for detection and the solver");
+  add_threads_option(cmd, "--threads", &args->threads,
+                     "threads for detection (the solve keeps one: same bytes on any count)");
   cmd->add_flag("--verbose", args->verbose, "print every parameter with its std and every view");
   cmd->add_flag("--quiet", args->quiet, "no progress line (shown only when stderr is a terminal)");
   add_live_flags(cmd, *args);

@@ -270,6 +270,23 @@ TEST_F(CliStereo, ThreadCountsAboveTheLimitAreRefusedBeforeAnythingIsStaged) {
       << big.err;
 }
 
+TEST_F(CliStereo, CalibrateGivesTheSameBytesOnAnyThreadCount) {
+  // --threads 2 once fed the Ceres solve, whose per-thread sums gave other bytes than 1 thread
+  // (and other bytes from run to run: 1 of 4 runs on tests/data's VMRImage differed).
+  const std::string calibrate = "calibrate --board 9x6 --square 0.04 --quiet";
+  const Result detect = omni3d(calibrate + " --images" + frames(3, "low") +
+                               " --corners-out threads_corners.yaml --out threads_1.yaml "
+                               "--threads 1");
+  ASSERT_EQ(detect.status, 0) << detect.err;
+  const std::string one = read_text(dir() / "threads_1.yaml");
+  for (int run = 0; run < 3; ++run) {
+    const std::string out = "threads_2_" + std::to_string(run) + ".yaml";
+    const Result r = omni3d(calibrate + " --corners threads_corners.yaml --threads 2 --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(read_text(dir() / out), one) << out;
+  }
+}
+
 TEST_F(CliStereo, CornersFileWhoseSquareContradictsTheFlagIsRefused) {
   std::ofstream(dir() / "corners_1000.yaml")
       << "image_width: 512\nimage_height: 512\nboard: {cols: 9, rows: 6, square_m: 1000}\n"

@@ -97,7 +97,9 @@ struct CalibrationOptions {
   // and far above the solver's residual on exact corners.
   double outlier_factor = 3.0;
   double outlier_floor_px = 0.02;
-  int threads = 1;  // Ceres threads (results do not depend on it)
+  // Ceres threads. Ceres sums in thread order: the result is bit-identical only on 1 (omni3d's
+  // commands and stages keep 1; CliStereo.CalibrateGivesTheSameBytesOnAnyThreadCount).
+  int threads = 1;
   // How many of the free radial terms (k1, k2, then k5 when freed) are estimated. true: the
   // Bayesian information criterion chooses among none, k1, k1 + k2, ... (each model refined from
   // the one before; the terms left out stay at their start, 0 after the initialisation). Where

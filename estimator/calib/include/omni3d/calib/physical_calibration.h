@@ -56,7 +56,7 @@ struct PhysicalCalibrationOptions {
   std::optional<RimObservation> rim;
   std::array<bool, physical::kParams> fixed = default_fixed_physical();
   int max_iterations = 200;
-  int threads = 1;  // Ceres threads (results do not depend on it)
+  int threads = 1;  // Ceres threads: bit-identical results only on 1 (calibration.h)
 
   // Holds the named parameter (physical::names()) fixed; std::invalid_argument for an unknown
   // name (its reader checks it first).
