@@ -34,8 +34,8 @@ struct Sample {
   cv::Mat image;
 };
 
-std::vector<Sample> make_samples(int count, unsigned seed) {
-  const Camera camera = small_camera();
+std::vector<Sample> make_samples(int count, unsigned seed, const Camera& camera = small_camera(),
+                                 int size = kSize) {
   std::mt19937 rng(seed);
   std::vector<Sample> samples;
   while (static_cast<int>(samples.size()) < count) {
@@ -47,7 +47,7 @@ std::vector<Sample> make_samples(int count, unsigned seed) {
       visible = visible && (s.pose * p).normalized().z() > kRimZs + 0.04;
     }
     if (!visible) continue;
-    s.image = testing::render_board_image(camera, kBoard, s.pose, kSize, kRimZs);
+    s.image = testing::render_board_image(camera, kBoard, s.pose, size, kRimZs);
     samples.push_back(s);
   }
   return samples;
@@ -181,21 +181,28 @@ TEST(BoardDetect, NamesTheWholeBoardSeenWhenTheBoardAskedIsLarger) {
   EXPECT_NE(d.reason.find("a checkerboard of 9x6"), std::string::npos) << d.reason;
 }
 
-// The classic detector finds these clean renders' boards first; the corners are then refined as
-// every detection's (refine_detected_corners), as accurate as through the views.
+// Issue 26: through a mirror too, OpenCV's classic detector runs first on the raw image, its grid
+// kept when repaired_grid_consistent. On a 1024 x 1024 render like realdata_detect's (blur 0.8 px,
+// noise 0.01; the 512 x 512 ones above are too small for it) it finds the board, and its
+// corners, refined as every detection's (refine_detected_corners), are as accurate as through
+// the views (0.0334 and 0.0337 px from the truth).
 TEST(BoardDetect, TheClassicDetectorFirstKeepsTheCornerAccuracy) {
+  Camera camera = Camera::ideal(0.9612, 347.6, -347.6, 511.5, 511.5);
+  camera.params()[Camera::kK1] = -0.02;
   BoardDetectionOptions without;
   without.try_classic = false;
-  for (const Sample& s : make_samples(2, 38)) {
-    const BoardDetection with_classic = BoardDetector(kBoard, {}).detect(s.image);
-    const BoardDetection views_only = BoardDetector(kBoard, without).detect(s.image);
-    ASSERT_TRUE(with_classic.found) << with_classic.reason;
-    ASSERT_TRUE(views_only.found) << views_only.reason;
-    EXPECT_LT(mean_error(with_classic.corners_px, s.truth), 0.12) << with_classic.method;
-    EXPECT_LT(mean_error(with_classic.corners_px, s.truth),
-              mean_error(views_only.corners_px, s.truth) + 0.01)
-        << with_classic.method << " vs " << views_only.method;
-  }
+  Sample s = make_samples(1, 38, camera, 1024)[0];
+  s.image = testing::degrade(s.image, 0.8, 0.01, 38);
+  const BoardDetection with_classic = BoardDetector(kBoard, {}).detect(s.image);
+  const BoardDetection views_only = BoardDetector(kBoard, without).detect(s.image);
+  ASSERT_TRUE(with_classic.found) << with_classic.reason;
+  ASSERT_TRUE(views_only.found) << views_only.reason;
+  EXPECT_EQ(with_classic.method, "raw image (findChessboardCorners)");
+  EXPECT_NE(views_only.method, with_classic.method);
+  EXPECT_LT(mean_error(with_classic.corners_px, s.truth), 0.05) << with_classic.method;
+  EXPECT_LT(mean_error(with_classic.corners_px, s.truth),
+            mean_error(views_only.corners_px, s.truth) + 0.002)
+      << with_classic.method << " vs " << views_only.method;
 }
 
 TEST(BoardDetect, ManualModeRefinesTheGridFromFourOuterCorners) {

@@ -253,6 +253,35 @@ TEST_F(CornerRefineOnRenders, AStartInTheMiddleOfASquareIsRepaired) {
   EXPECT_LT(worst, 0.5);
 }
 
+// Issue 26: through a mirror OpenCV's classic detector now runs first, and its grid is kept only
+// when repaired_grid_consistent (a render's classic grid had a corner 10 px off: CliStereo). A
+// corner 0.71 of a spacing off, in the middle of a square, is repaired: the grid is kept, every
+// corner within 0.5 px of the truth. A corner on its neighbour's saddle cannot be (the corner
+// found from the prediction is another saddle's distance away from one): the grid is refused and
+// left as it was, so the detector searches the views instead of refining a wrong corner.
+TEST_F(CornerRefineOnRenders, AGridIsKeptOnlyWhenItsRepairLeavesNoCornerOff) {
+  ASSERT_GE(truths_->size(), 3u);
+  const MirrorCircle circle{Eigen::Vector2d(511.5, 511.5), *rim_px_, 0.0};
+  const UnifiedCamera<double> approx = approximate_camera(circle, -0.3, true);
+  const int cols = kBoard.cols, k = kBoard.index(2, 4);
+  for (const auto& truth : *truths_) {
+    std::vector<Eigen::Vector2d> grid = truth;
+    EXPECT_TRUE(repaired_grid_consistent(*gray_, kBoard, approx, 7, &grid)) << "clean grid";
+    grid = truth;
+    grid[k] = (truth[k] + truth[k + 1] + truth[k + cols] + truth[k + cols + 1]) / 4;
+    ASSERT_GT((grid[k] - truth[k]).norm(), 5.0);
+    EXPECT_TRUE(repaired_grid_consistent(*gray_, kBoard, approx, 7, &grid));
+    double worst = 0;
+    for (size_t j = 0; j < grid.size(); ++j) worst = std::max(worst, (grid[j] - truth[j]).norm());
+    EXPECT_LT(worst, 0.5);
+    std::vector<Eigen::Vector2d> wrong = truth;
+    wrong[k] = truth[k + 1];
+    const std::vector<Eigen::Vector2d> given = wrong;
+    EXPECT_FALSE(repaired_grid_consistent(*gray_, kBoard, approx, 7, &wrong));
+    EXPECT_EQ(wrong, given);
+  }
+}
+
 // Issue 26: under the detector's approximate model (xi = 1 from the mirror circle) a board line
 // stays curved in the tangent plane of a mirror unlike ours (xi 0.85: a 20 mm, b 30 mm, rim
 // 36 mm, focal 800 px, as scenarios/corners/designs/unseen_wide.yaml), and the curve biases the

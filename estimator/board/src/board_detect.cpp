@@ -217,6 +217,19 @@ std::vector<double> neighbour_deviations(const BoardSpec& board, const Camera& c
   return deviation;
 }
 
+// The distance to its neighbours' prediction beyond which a corner is an outlier
+// (repair_grid_outliers): kRepairFactor x the median of `deviation` (neighbour_deviations'; -1
+// entries left out), at least kRepairMinPx; -1 when no corner has a prediction.
+double outlier_threshold(const std::vector<double>& deviation) {
+  std::vector<double> valid;
+  for (double d : deviation) {
+    if (d >= 0) valid.push_back(d);
+  }
+  if (valid.empty()) return -1;
+  std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+  return std::max(kRepairMinPx, kRepairFactor * valid[valid.size() / 2]);
+}
+
 }  // namespace
 
 void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
@@ -235,13 +248,8 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
   for (int attempt = 0; attempt < board.corner_count() / 4; ++attempt) {
     const std::vector<double> deviation =
         neighbour_deviations(board, camera, points, *corners, &predicted);
-    std::vector<double> valid;
-    for (double d : deviation) {
-      if (d >= 0) valid.push_back(d);
-    }
-    if (valid.empty()) return moved;
-    std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
-    const double threshold = std::max(kRepairMinPx, kRepairFactor * valid[valid.size() / 2]);
+    const double threshold = outlier_threshold(deviation);
+    if (threshold < 0) return moved;
     int worst = -1;
     for (size_t k = 0; k < deviation.size(); ++k) {
       if (!tried[k] && deviation[k] > threshold && (worst < 0 || deviation[k] > deviation[worst])) {
@@ -261,6 +269,22 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
     }
   }
   return moved;
+}
+
+bool repaired_grid_consistent(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
+                              int max_window, std::vector<Eigen::Vector2d>* corners) {
+  std::vector<Eigen::Vector2d> repaired = *corners;
+  repair_grid_outliers(gray, board, camera, max_window, &repaired);
+  std::vector<Eigen::Vector2d> predicted;
+  const std::vector<double> deviation =
+      neighbour_deviations(board, camera, board.points(), repaired, &predicted);
+  const double threshold = outlier_threshold(deviation);
+  if (threshold < 0) return false;
+  for (double d : deviation) {
+    if (d > threshold) return false;
+  }
+  *corners = std::move(repaired);
+  return true;
 }
 
 std::string undetectable_board_reason(const BoardSpec& board) {
@@ -426,20 +450,33 @@ bool GridSearch::try_grid(const cv::Mat& pixels8, const PerspectiveView* view, b
   return true;
 }
 
-// cv::findChessboardCorners on the raw image (OpenCV's classic detector: hundredths of a second
-// where the board is large and the distortion mild), its grid refused when the checker pattern
-// continues beyond it (a part of a larger board: board_views::grid_continues).
+// cv::findChessboardCorners on the raw image (OpenCV's classic detector: milliseconds where the
+// board is large and the distortion mild), its grid refused when the checker pattern continues
+// beyond it (a part of a larger board: board_views::grid_continues) and, through a mirror, when
+// it is not consistent under the approximate model once repaired (repaired_grid_consistent: a
+// corner the repair could not bring back sends the search on to the views).
+// Its flags: none first (its histogram and global thresholds only: 5-15 ms where it fails on
+// tests/data/realdata's images, where CALIB_CB_ADAPTIVE_THRESH | CALIB_CB_NORMALIZE_IMAGE takes
+// 70-500 ms; it finds 27 of the 31 boards that the adaptive one finds there, and MiniOmni2, which
+// the adaptive one misses). Then, without a mirror only, the adaptive threshold (Fisheye1_10,
+// Fisheye190deg6): through a mirror its failures would cost more than the views' search saves
+// (MiniOmni: 0.24 s per image, for no board more; KaidanOmni4 and 16 are left to the views).
 bool GridSearch::try_classic() {
-  if (!options_.try_classic || options_.mirror_reflection) return false;
-  if (!cv::findChessboardCorners(raw8_, cv::Size(board_.cols, board_.rows), found_,
-                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+  if (!options_.try_classic) return false;
+  const cv::Size size(board_.cols, board_.rows);
+  bool found = cv::findChessboardCorners(raw8_, size, found_, 0);
+  if (!found && !options_.mirror_reflection) {
+    found = cv::findChessboardCorners(raw8_, size, found_,
+                                      cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+  }
+  if (!found || static_cast<int>(found_.size()) != board_.corner_count()) return false;
+  start_from_classic();
+  if (board_views::grid_continues(gray_, board_, corners_)) {
+    ++parts_count_;
     return false;
   }
-  if (static_cast<int>(found_.size()) != board_.corner_count()) return false;
-  start_from_classic();
-  if (!board_views::grid_continues(gray_, board_, corners_)) return true;
-  ++parts_count_;
-  return false;
+  return !options_.mirror_reflection ||
+         repaired_grid_consistent(gray_, board_, camera_, options_.max_subpix_window, &corners_);
 }
 
 // findChessboardCorners' corners sit where its dilated quads meet, up to a pixel or more from the
@@ -701,11 +738,13 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   }
   std::vector<Eigen::Vector2d>& corners = search.corners();
   result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
-  // The classic detector runs only without a mirror (try_classic), where the approximate model is
-  // far off: repair_grid_outliers' predictions through it moved the classic corners of the
-  // fisheye set Fisheye1 by up to 70 px to other saddles, so they are not repaired.
+  // Without a mirror the approximate model is far off: repair_grid_outliers' predictions through
+  // it moved the classic corners of the fisheye set Fisheye1 by up to 70 px to other saddles, so
+  // they are not repaired there (through a mirror try_classic has repaired them already).
   BoardDetectionOptions refine_options = options_;
-  if (search.found_by_classic()) refine_options.repair_outliers = false;
+  if (search.found_by_classic() && !options_.mirror_reflection) {
+    refine_options.repair_outliers = false;
+  }
   refine_detected_corners(gray, board_, refine_options, camera, &corners);
   result.found = true;
   result.corners_px = std::move(corners);

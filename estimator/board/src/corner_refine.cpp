@@ -143,24 +143,88 @@ PatchBend make_bend(const TangentPatch& patch, const Camera& camera, const GridP
   return bend;
 }
 
+// The patch pixel (x, y)'s raw pixel: through the bend, the tangent plane and the model.
+bool patch_to_raw(const Camera& camera, const TangentPatch& patch, const PatchBend& bend, double x,
+                  double y, Eigen::Vector2d* px) {
+  const Eigen::Vector2d q = bend.warp(Eigen::Vector2d(x, y));
+  return patch.raw(patch.tangent(q.x(), q.y()), camera, px);
+}
+
+// The 4-point Lagrange interpolation along one axis of the patch (kMapStep pixels between nodes):
+// for each pixel, its stencil's first node and the four weights (exact for cubics).
+constexpr int kMapStep = 4;
+struct Stencil {
+  int first = 0;
+  double w[4] = {0, 0, 0, 0};
+};
+std::vector<Stencil> stencils(int size, int nodes) {
+  std::vector<Stencil> out(size);
+  for (int x = 0; x < size; ++x) {
+    Stencil& s = out[x];
+    s.first = std::clamp(x / kMapStep - 1, 0, nodes - 4);
+    const double u = static_cast<double>(x - s.first * kMapStep) / kMapStep;
+    s.w[0] = -(u - 1) * (u - 2) * (u - 3) / 6;
+    s.w[1] = u * (u - 2) * (u - 3) / 2;
+    s.w[2] = -u * (u - 1) * (u - 3) / 2;
+    s.w[3] = u * (u - 1) * (u - 2) / 6;
+  }
+  return out;
+}
+
+// The patch's map (patch pixel -> raw pixel): exact at every kMapStep-th pixel (and a node row
+// and column beyond the patch's edge), cubic between, separably. The map is smooth over a patch
+// (its largest error on tests/data/realdata and on renders: 7e-5 px, against cv::remap's 1/32 px
+// steps of its fixed-point coordinates), and 16 times fewer projections make the patches 2.5
+// times cheaper (issue 26). False when a node leaves the model's domain or a pixel the image.
+bool patch_map(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
+               const PatchBend& bend, cv::Mat* map_x, cv::Mat* map_y) {
+  const int size = patch.size;
+  const int nodes = std::max(4, (size - 1 + kMapStep - 1) / kMapStep + 1);
+  std::vector<Eigen::Vector2d> node(static_cast<size_t>(nodes) * nodes);
+  for (int j = 0; j < nodes; ++j) {
+    for (int i = 0; i < nodes; ++i) {
+      if (!patch_to_raw(camera, patch, bend, i * kMapStep, j * kMapStep, &node[j * nodes + i])) {
+        return false;
+      }
+    }
+  }
+  const std::vector<Stencil> along = stencils(size, nodes);
+  // Along x on every node row, then along y.
+  std::vector<Eigen::Vector2d> rows(static_cast<size_t>(nodes) * size);
+  for (int j = 0; j < nodes; ++j) {
+    for (int x = 0; x < size; ++x) {
+      const Stencil& s = along[x];
+      const Eigen::Vector2d* n = &node[j * nodes + s.first];
+      rows[j * size + x] = s.w[0] * n[0] + s.w[1] * n[1] + s.w[2] * n[2] + s.w[3] * n[3];
+    }
+  }
+  map_x->create(size, size, CV_32F);
+  map_y->create(size, size, CV_32F);
+  for (int y = 0; y < size; ++y) {
+    const Stencil& s = along[y];
+    float* mx = map_x->ptr<float>(y);
+    float* my = map_y->ptr<float>(y);
+    for (int x = 0; x < size; ++x) {
+      const Eigen::Vector2d* r = &rows[s.first * size + x];
+      const Eigen::Vector2d px =
+          s.w[0] * r[0] + s.w[1] * r[size] + s.w[2] * r[2 * size] + s.w[3] * r[3 * size];
+      if (px.x() < 1 || px.y() < 1 || px.x() > gray.cols - 2 || px.y() > gray.rows - 2) {
+        return false;
+      }
+      mx[x] = static_cast<float>(px.x());
+      my[x] = static_cast<float>(px.y());
+    }
+  }
+  return true;
+}
+
 // The patch resampled from the raw image; false when a sample falls off the image or off the
 // model's domain.
 bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
                   const PatchBend& bend, const CornerRefineOptions& options, double blur_sigma_px,
                   cv::Mat* out) {
-  cv::Mat map_x(patch.size, patch.size, CV_32F), map_y(patch.size, patch.size, CV_32F);
-  for (int y = 0; y < patch.size; ++y) {
-    for (int x = 0; x < patch.size; ++x) {
-      Eigen::Vector2d px;
-      const Eigen::Vector2d q = bend.warp(Eigen::Vector2d(x, y));
-      if (!patch.raw(patch.tangent(q.x(), q.y()), camera, &px)) return false;
-      if (px.x() < 1 || px.y() < 1 || px.x() > gray.cols - 2 || px.y() > gray.rows - 2) {
-        return false;
-      }
-      map_x.at<float>(y, x) = static_cast<float>(px.x());
-      map_y.at<float>(y, x) = static_cast<float>(px.y());
-    }
-  }
+  cv::Mat map_x, map_y;
+  if (!patch_map(gray, camera, patch, bend, &map_x, &map_y)) return false;
   cv::remap(gray, *out, map_x, map_y, options.interpolation, cv::BORDER_REPLICATE);
   if (blur_sigma_px > 0) {
     cv::GaussianBlur(*out, *out, cv::Size(0, 0), blur_sigma_px * options.oversampling);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -62,6 +63,38 @@ float nth_value_8bit(const cv::Mat& gray, const cv::Mat& result, size_t nth) {
   return 0.0f;  // not reached: some pixel has that level
 }
 
+// A float's bits as an unsigned key in the floats' order (negative floats reversed).
+uint32_t order_key(float value) {
+  uint32_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  return (bits & 0x80000000u) ? ~bits : bits | 0x80000000u;
+}
+
+// The value of rank `nth` (0-based, ascending) among the pixels of the CV_32F image `result`:
+// the same value as std::nth_element over a copy of its pixels, without the copy (a 1024 x 768
+// image: 10 ms of a detection, most of it the copy's new pages). The pixels are counted by the
+// upper 16 bits of their order key, and only those of the bin holding rank nth are sorted.
+float nth_value_float(const cv::Mat& result, size_t nth) {
+  std::vector<size_t> count(1 << 16, 0);
+  for (int v = 0; v < result.rows; ++v) {
+    const float* row = result.ptr<float>(v);
+    for (int u = 0; u < result.cols; ++u) ++count[order_key(row[u]) >> 16];
+  }
+  size_t bin = 0, below = 0;  // pixels in lower bins
+  while (below + count[bin] <= nth) below += count[bin++];
+  std::vector<float> in_bin;
+  in_bin.reserve(count[bin]);
+  for (int v = 0; v < result.rows; ++v) {
+    const float* row = result.ptr<float>(v);
+    for (int u = 0; u < result.cols; ++u) {
+      if ((order_key(row[u]) >> 16) == bin) in_bin.push_back(row[u]);
+    }
+  }
+  std::nth_element(in_bin.begin(), in_bin.begin() + static_cast<std::ptrdiff_t>(nth - below),
+                   in_bin.end());
+  return in_bin[nth - below];
+}
+
 // Whether a float image is already to_gray_float's output, so that it would map it onto itself:
 // no value above 1 and at least values - nth of them exactly 1 (its 99.5th percentile is then 1,
 // and x / 1 and min(x, 1) leave every pixel as it is).
@@ -102,11 +135,13 @@ cv::Mat to_gray_float(const cv::Mat& image) {
   } else if (gray.depth() == CV_32F && already_normalised(result, nth)) {
     return result;  // (the detectors pass their own gray images on to find_mirror_circle)
   } else {
-    std::vector<float> values(result.begin<float>(), result.end<float>());
-    std::nth_element(values.begin(), values.begin() + nth, values.end());
-    high = values[nth];
+    high = nth_value_float(result, nth);
   }
-  if (high > 1e-6f) result = cv::min(result / high, 1.0);
+  // In place (as result / high, then the minimum: the same bits without two new images).
+  if (high > 1e-6f) {
+    result.convertTo(result, CV_32F, 1.0 / high);
+    cv::min(result, 1.0, result);
+  }
   return result;
 }
 

@@ -5,20 +5,22 @@
 // 1. An approximate unified model: principal point at the mirror circle's centre, xi = 1, gamma
 //    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
 // 2. The search, in order (GridSearch in board_detect.cpp): cv::findChessboardCorners on the raw
-//    image (OpenCV's classic detector; its grid refused when the checker pattern goes on beyond
-//    it, board_views::grid_continues); then cv::findChessboardCornersSB, quickly, on perspective
-//    views rendered through that model centred where checker-like saddle points (negative
-//    Hessian determinant) cluster, on the raw image itself, and on a ring of views around the
-//    mirror axis. A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its
-//    size in the reason (a wrong --board is reported in a fraction of a second). A whole board of
-//    another size (its light margin all around) in a view at a saddle cluster ends it too: through
-//    a mirror before the ring of views, the grid looked at again in a wider view centred on it
-//    when its margin leaves the view (without a mirror after the ring) (a --board larger than the
-//    board, without the ring and the exhaustive search: issue 26). Through a mirror the raw
-//    image's exhaustive search then comes before the ring (a grid it finds is looked for again,
-//    quickly, in a view centred on it, whose corners are kept when it is found there). When the
-//    quick search saw no grid at all: an exhaustive search of the first few views (and, without a
-//    mirror, of the raw image).
+//    image (OpenCV's classic detector, without flags, then, without a mirror only, with its
+//    adaptive threshold; its grid refused when the checker pattern goes on beyond it,
+//    board_views::grid_continues, and through a mirror when a corner still stands out from its
+//    neighbours' prediction once repaired, repaired_grid_consistent: issue 26); then
+//    cv::findChessboardCornersSB, quickly, on perspective views rendered through that model
+//    centred where checker-like saddle points (negative Hessian determinant) cluster, on the raw
+//    image itself, and on a ring of views around the mirror axis. A grid larger than the board
+//    (CALIB_CB_LARGER) ends the search at once with its size in the reason (a wrong --board is
+//    reported in a fraction of a second). A whole board of another size (its light margin all
+//    around) in a view at a saddle cluster ends it too: through a mirror before the ring of views,
+//    the grid looked at again in a wider view centred on it when its margin leaves the view
+//    (without a mirror after the ring) (a --board larger than the board, without the ring and the
+//    exhaustive search: issue 26). Through a mirror the raw image's exhaustive search then comes
+//    before the ring (a grid it finds is looked for again, quickly, in a view centred on it, whose
+//    corners are kept when it is found there). When the quick search saw no grid at all: an
+//    exhaustive search of the first few views (and, without a mirror, of the raw image).
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
@@ -66,10 +68,10 @@ struct BoardDetectionOptions {
   double view_fov_deg = 100.0;                 // field of view of each perspective view
   int view_size_px = 640;                      // side of each perspective view
   bool try_raw = true;  // also search the raw image (after the views at saddle clusters)
-  // First of all, for a lens without a mirror (mirror_reflection false),
-  // cv::findChessboardCorners on the raw image (fast where the board is large and the distortion
-  // mild: every board OpenCV's classic detector finds is found at its speed). Not through a
-  // mirror: there a render's classic grid kept a corner 10 px off (CliStereo's renders).
+  // First of all, cv::findChessboardCorners on the raw image (fast where the board is large and
+  // the distortion mild: the boards OpenCV's classic detector finds are found at about its
+  // speed). Through a mirror its grid is kept only when repaired_grid_consistent (a render's
+  // classic grid had a corner 10 px off: CliStereo's renders).
   bool try_classic = true;
   // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
   // pass finds no grid at all; it costs about a second per view (fail fast: issue 12).
@@ -151,6 +153,16 @@ inline constexpr double kRepairMinPx = 2.0;
 int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board,
                          const UnifiedCamera<double>& camera, int max_window,
                          std::vector<Eigen::Vector2d>* corners);
+
+// Whether a grid (raw pixels, BoardSpec order or any of the board's row-major orders, as the
+// detectors find it) is consistent under `camera` once repaired:
+// repair_grid_outliers, then no corner farther from its neighbours' prediction than the repair's
+// threshold (kRepairFactor x the median distance, at least kRepairMinPx). *corners is repaired
+// when true, unchanged when false. Through a mirror the classic detector's grid is kept only so (a
+// render's classic grid had a corner 10 px off: CliStereo).
+bool repaired_grid_consistent(const cv::Mat& gray, const BoardSpec& board,
+                              const UnifiedCamera<double>& camera, int max_window,
+                              std::vector<Eigen::Vector2d>* corners);
 
 // The detectors' whole refinement of a found grid (BoardSpec order, raw pixels): refine_corners
 // with options.max_subpix_window, repair_grid_outliers when options.repair_outliers, then, when

@@ -9,7 +9,9 @@
 // exact model; nearly so with an approximate one over a patch of a few pixels). Per corner:
 //   1. lift the pixel to its bearing d; J = d pixel / d (tangent-plane coordinates) at d;
 //   2. resample a patch of the tangent plane through J^-1 (so that it looks like the raw image
-//      locally, `oversampling` patch pixels per raw pixel) with cv::remap (bicubic);
+//      locally, `oversampling` patch pixels per raw pixel) with cv::remap (`interpolation`), its
+//      map projected through the model at every 4th patch pixel and cubic between (at most
+//      7e-5 px from the projection on tests/data/realdata: issue 26);
 //   3. find the corner in the (blurred) patch: by default the centre of point symmetry (two
 //      straight lines crossing make a pattern point-symmetric about the crossing under any
 //      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2), or cv::cornerSubPix; map the
