@@ -15,6 +15,8 @@
 //   build/tests/bench/realdata_detect [--threads 2] [--set MiniOmni] [--dir tests/data/realdata]
 //                                     [--detect-only 1] [--absent 1|2] [--renders 6]
 //                                     [--opencv 0 (ours alone, to profile it)]
+//                                     [--fit 1280x1024 (each image resized to fit, aspect kept;
+//                                      no calibration then: the files are not the images)]
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -307,10 +309,28 @@ void print_speed_table(const std::vector<SetFigures>& sets) {
   }
 }
 
+// --fit WxH: each image resized (cv::INTER_LINEAR, its aspect kept) to the largest size within
+// W x H, so that sets of other sizes are timed at one size (issue 26's goal is per 1280 x 1024
+// image). 0 x 0: as read.
+cv::Size g_fit(0, 0);
+
+cv::Mat fitted(const cv::Mat& image) {
+  if (g_fit.area() == 0) return image;
+  const double scale = std::min(static_cast<double>(g_fit.width) / image.cols,
+                                static_cast<double>(g_fit.height) / image.rows);
+  cv::Mat out;
+  cv::resize(image, out,
+             cv::Size(static_cast<int>(std::lround(scale * image.cols)),
+                      static_cast<int>(std::lround(scale * image.rows))),
+             0, 0, cv::INTER_LINEAR);
+  return out;
+}
+
 std::vector<Input> file_inputs(const fs::path& dir, const std::string& prefix) {
   std::vector<Input> inputs;
   for (const fs::path& file : real_set_images(dir, prefix)) {
-    inputs.push_back({file.filename().string(), file, read_image(file)});
+    inputs.push_back(
+        {file.filename().string(), g_fit.area() ? fs::path() : file, fitted(read_image(file))});
   }
   return inputs;
 }
@@ -332,8 +352,9 @@ std::vector<Input> render_inputs(int count, const BoardSpec& board) {
     if (!visible) continue;
     const cv::Mat clean = testing::render_board_image(camera, board, pose, 1024, kRimZs);
     const unsigned seed = static_cast<unsigned>(inputs.size());
-    inputs.push_back(
-        {"render" + std::to_string(inputs.size()), {}, testing::degrade(clean, 0.8, 0.01, seed)});
+    inputs.push_back({"render" + std::to_string(inputs.size()),
+                      {},
+                      fitted(testing::degrade(clean, 0.8, 0.01, seed))});
   }
   return inputs;
 }
@@ -364,6 +385,9 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--renders")) renders = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--opencv")) omni3d::g_run_opencv = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--fit")) {
+      std::sscanf(argv[i + 1], "%dx%d", &omni3d::g_fit.width, &omni3d::g_fit.height);
+    }
   }
   using omni3d::Input;
   std::vector<omni3d::SetFigures> figures;

@@ -379,7 +379,15 @@ class GridSearch {
                                  std::vector<cv::Point2f>* grid, int extra_flags = 0) const;
   bool whole_board_of_other_size(size_t i);
   bool clear_of_rim(const BoardSpec& grid, const std::vector<Eigen::Vector2d>& corners) const;
+  // The raw image's largest grid (other_size_problem with the exhaustive search), found once.
+  struct RawProbe {
+    std::string problem;
+    cv::Size size;
+    std::vector<cv::Point2f> grid;
+  };
+  const RawProbe& raw_probe();
   bool whole_board_of_other_size_in_raw();
+  bool fallback_views_searched();
 
   const cv::Mat& gray_;
   const Camera& camera_;
@@ -394,6 +402,8 @@ class GridSearch {
   int outside_count_ = 0;
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
   bool found_by_classic_ = false;
+  std::optional<RawProbe> raw_probe_;
+  size_t views_searched_ = 0;             // views the quick search looked at
   std::vector<std::string> other_sizes_;  // grids of another size seen, e.g. "9x6 in view ..."
 };
 
@@ -476,6 +486,7 @@ void GridSearch::start_from_classic() {
 bool GridSearch::try_view(size_t i, bool exhaustive) {
   NamedView& v = views()[i];
   if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
+  if (!exhaustive) views_searched_ = std::max(views_searched_, i + 1);
   return try_grid(v.pixels, &v.view, exhaustive, v.method);
 }
 
@@ -582,18 +593,26 @@ bool GridSearch::clear_of_rim(const BoardSpec& grid,
   return true;
 }
 
-// Through a mirror, after the raw image's exhaustive search for the board failed: the largest grid
-// in the raw image (findChessboardCornersSB's exhaustive search for any grid of at least 3 x 3).
+const GridSearch::RawProbe& GridSearch::raw_probe() {
+  if (!raw_probe_) {
+    raw_probe_.emplace();
+    raw_probe_->problem =
+        other_size_problem(raw8_, &raw_probe_->size, &raw_probe_->grid, cv::CALIB_CB_EXHAUSTIVE);
+  }
+  return *raw_probe_;
+}
+
+// Through a mirror, before the raw image's exhaustive search for the board: the largest grid in
+// the raw image (raw_probe: findChessboardCornersSB's exhaustive search for any grid of at least
+// 3 x 3).
 // When it lies clear of the rim and the checker pattern surely ends at it on every side
 // (board_views::grid_ends_on_every_side), it is a whole board of another size, and the search
 // ends: a wrong --board is then reported without the ring of views (tests/data/realdata
 // KaidanOmni and MiniOmni show no light margin around their boards, which the views' probe needs:
-// whole_board_of_other_size). Not without a mirror: there the raw image's exhaustive search comes
-// last, and Fisheye190deg's boards cut by the image circle looked whole.
+// whole_board_of_other_size). Not without a mirror: there Fisheye190deg's boards cut by the image
+// circle looked whole (the probe then only decides fallback_views_searched).
 bool GridSearch::whole_board_of_other_size_in_raw() {
-  cv::Size size;
-  std::vector<cv::Point2f> grid;
-  const std::string problem = other_size_problem(raw8_, &size, &grid, cv::CALIB_CB_EXHAUSTIVE);
+  const auto& [problem, size, grid] = raw_probe();
   if (size.area() == 0 || problem == "the board's size") return false;
   const BoardSpec seen{size.width, size.height, 1.0};
   std::vector<Eigen::Vector2d> corners;
@@ -604,6 +623,17 @@ bool GridSearch::whole_board_of_other_size_in_raw() {
   other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
                          ", the checker pattern ending there on every side, in the raw image");
   return true;
+}
+
+// Whether the ring of views and the exhaustive search of views run, after the raw image's
+// searches failed: only when the raw image was not searched (try_raw false) or shows no grid at
+// all (raw_probe). Where the raw image shows a grid that its quick and exhaustive searches did not
+// take for the board, the views found none either: on tests/data/realdata (65 images, with and
+// without a mirror, the board asked and a wrong one), realdata_detect's renders and the tests'
+// renders (catadioptric and wide-angle), no board the raw image's searches missed, and they cost
+// 1.5-2.7 CPU s of a wrong --board's 2-4 s (issue 26).
+bool GridSearch::fallback_views_searched() {
+  return !options_.try_raw || raw_probe().size.area() == 0;
 }
 
 std::string GridSearch::run() {
@@ -627,29 +657,33 @@ std::string GridSearch::run() {
   for (size_t i = 0; i < candidates && other_sizes_.empty() && probe_first; ++i) {
     if (whole_board_of_other_size(i)) return "";
   }
-  // 5. Through a mirror, the raw image's exhaustive search: it finds every board of
-  // tests/data/realdata's catadioptric sets that the quick search misses, in a fifth of the
-  // ring's CPU (KaidanOmni: 0.3 s against 1.5 s, issue 26).
+  // 5. Through a mirror, the raw image's largest grid (an exhaustive search for any grid, a tenth
+  // of the CPU of the exhaustive search for the board: 0.05 s against 0.55 s on
+  // tests/data/realdata MiniOmni), a whole board of another size, ends it (a wrong --board on
+  // boards without a light margin, issue 26); 5b. else the raw image's exhaustive search for the
+  // board: it finds every board of tests/data/realdata's catadioptric sets that the quick search
+  // misses, in a fifth of the ring's CPU (KaidanOmni: 0.3 s against 1.5 s).
   const bool raw_exhaustive_first = options_.mirror_reflection;
-  if (raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
-    return "raw image, exhaustive search" + again_in_view_on_grid();
-  }
-  // 5b. Else the raw image's largest grid, a whole board of another size, ends it too (a wrong
-  // --board on boards without a light margin; the search order of board_detect.h otherwise).
   if (raw_exhaustive_first && options_.try_raw && other_sizes_.empty() &&
       whole_board_of_other_size_in_raw()) {
     return "";
   }
-  // 6. The quick search in the ring of views; 7. the exhaustive search of the first
-  // exhaustive_views views and (without a mirror) of the raw image.
-  for (size_t i = candidates; i < views_.size() && other_sizes_.empty(); ++i) {
+  if (raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
+    return "raw image, exhaustive search" + again_in_view_on_grid();
+  }
+  // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror
+  // the probe of 4; 8. the exhaustive search of the first exhaustive_views views (when
+  // fallback_views_searched) and (without a mirror) of the raw image.
+  const bool fallback = other_sizes_.empty() && fallback_views_searched();
+  for (size_t i = candidates; i < views_.size() && other_sizes_.empty() && fallback; ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
   if (!other_sizes_.empty()) return "";
   for (size_t i = 0; i < candidates && !probe_first; ++i) {
     if (whole_board_of_other_size(i)) return "";
   }
-  const size_t count = std::min(views_.size(), static_cast<size_t>(options_.exhaustive_views));
+  const size_t count =
+      fallback ? std::min(views_.size(), static_cast<size_t>(options_.exhaustive_views)) : 0;
   for (size_t i = 0; i < count && other_sizes_.empty(); ++i) {
     if (try_view(i, true)) return views_[i].method + ", exhaustive search";
   }
@@ -667,8 +701,9 @@ std::string GridSearch::failure_reason(const std::string& circle_note) const {
            << ": is the board size (inner corners, --board) right?";
     return reason.str();
   }
-  reason << " in " << views_.size() << " perspective views (at saddle-point clusters and around "
-         << "the axis" << (options_.try_raw ? ") nor in the raw image" : ")");
+  reason << " in " << views_searched_ << " perspective views (at saddle-point clusters"
+         << (views_searched_ > candidates_ ? " and around the axis" : "")
+         << (options_.try_raw ? ") nor in the raw image" : ")");
   if (outside_count_ > 0) reason << " (" << outside_count_ << " found but outside the image)";
   if (parts_count_ > 0) {
     reason << " (" << parts_count_
