@@ -43,6 +43,18 @@ std::vector<fs::path> set_images(const std::string& prefix,
   return images;
 }
 
+// The detection of `board` in tests/data/realdata/`file`, through a mirror or not.
+BoardDetection detect_real(const BoardSpec& board, const std::string& file, bool mirror = true) {
+  BoardDetectionOptions options;
+  options.mirror_reflection = mirror;
+  return BoardDetector(board, options)
+      .detect(read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata" / file));
+}
+
+// The end of the reason when the ring of views was not searched (issue 26 part 1).
+constexpr const char* kRingNotSearched =
+    "in 3 perspective views (at saddle-point clusters) nor in the raw image";
+
 TEST_P(RealData, FindsTheBoardsAndCalibrates) {
   const RealSet& set = GetParam();
   const std::vector<fs::path> images = set_images(set.prefix);
@@ -102,21 +114,15 @@ TEST(FisheyeRealData, FindsEveryBoardOpenCvFindsInFisheye1) {
   EXPECT_EQ(opencv_found, 15);  // the README's figure
 }
 
-// Issue 26 part 1, without a mirror: a wrong --board (10x7 on Fisheye1's 8x6) where the raw image
-// shows a grid ends without the ring of views and the exhaustive search of views (3.7 -> 1.7 CPU s
-// per image, docs/realdata.md); the raw image's exhaustive search still runs (it finds a board of
-// the wide-angle renders of CliWideAngle).
+// Issue 26 part 1, without a mirror: a wrong --board (9x7 on Fisheye190deg's 7x6) where the raw
+// image shows a grid ends without the ring of views and the exhaustive search of views
+// (docs/realdata.md); the raw image's exhaustive search still runs (it finds a board of the
+// wide-angle renders of CliWideAngle).
 TEST(FisheyeRealData, AWrongBoardWhereTheRawImageShowsAGridEndsBeforeTheRingOfViews) {
-  BoardDetectionOptions options;
-  options.mirror_reflection = false;
   const BoardDetection d =
-      BoardDetector({10, 7, 0.03}, options)
-          .detect(read_image(fs::path(OMNI3D_SOURCE_DIR) /
-                             "tests/data/realdata/fisheye/Fisheye1/Fisheye1_1.jpg"));
+      detect_real({9, 7, 0.03}, "fisheye/Fisheye190deg/Fisheye190deg1.jpg", /*mirror=*/false);
   EXPECT_FALSE(d.found);
-  EXPECT_NE(d.reason.find("in 3 perspective views (at saddle-point clusters) nor in the raw image"),
-            std::string::npos)
-      << d.reason;
+  EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
 }
 
 // Issue 26 part 1: a --board larger than the real board (9x7 on VMRImage's 7x6, as
@@ -197,23 +203,16 @@ TEST(RealDataKaidanOmniWrongBoard, ABoardLargerThanTheOneInViewIsNamedFromTheRaw
 // --board's CPU: docs/realdata.md). KaidanOmni16 with 13x8 (its board is 11x7, not seen whole in
 // the raw image): "no checkerboard" after the 3 views at saddle clusters and the raw image.
 TEST(RealDataKaidanOmniWrongBoard, AGridInTheRawImageThatIsNotTheBoardEndsBeforeTheRingOfViews) {
-  const BoardDetection d =
-      BoardDetector({13, 8, 0.03}, {})
-          .detect(read_image(fs::path(OMNI3D_SOURCE_DIR) /
-                             "tests/data/realdata/ocamcalib/KaidanOmni16.jpg"));
+  const BoardDetection d = detect_real({13, 8, 0.03}, "ocamcalib/KaidanOmni16.jpg");
   EXPECT_FALSE(d.found);
-  EXPECT_NE(d.reason.find("in 3 perspective views (at saddle-point clusters) nor in the raw image"),
-            std::string::npos)
-      << d.reason;
+  EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
 }
 
 // The raw image's largest grid now comes before its exhaustive search for the board (issue 26
 // part 1): where that grid is a part of the board (KaidanOmni3: 3x7 of its 11x7), the board is
 // still found by the exhaustive search.
 TEST(RealDataKaidanOmni, APartOfTheBoardAsTheRawImagesLargestGridLeavesItToTheExhaustiveSearch) {
-  const BoardDetection d = BoardDetector({11, 7, 0.03}, {})
-                               .detect(read_image(fs::path(OMNI3D_SOURCE_DIR) /
-                                                  "tests/data/realdata/ocamcalib/KaidanOmni3.jpg"));
+  const BoardDetection d = detect_real({11, 7, 0.03}, "ocamcalib/KaidanOmni3.jpg");
   ASSERT_TRUE(d.found) << d.reason;
   EXPECT_NE(d.method.find("raw image, exhaustive search"), std::string::npos) << d.method;
 }

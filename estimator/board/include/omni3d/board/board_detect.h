@@ -77,7 +77,8 @@ struct BoardDetectionOptions {
   // mirror: there a render's classic grid kept a corner 10 px off (CliStereo's renders).
   bool try_classic = true;
   // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
-  // pass finds no grid at all; it costs about a second per view (fail fast: issue 12).
+  // pass finds no grid at all and the raw image shows none (or try_raw is false), as the ring of
+  // view_count views; it costs about a second per view (fail fast: issue 12).
   int exhaustive_views = 3;
   int max_subpix_window = 7;        // half-size limit of cornerSubPix's window, pixels
   bool repair_outliers = true;      // repair_grid_outliers after cornerSubPix
