@@ -50,6 +50,10 @@ endif()
 include(cmake/sanitizers.cmake)
 
 include(cmake/omni3dInstall.cmake)
+# Where executables find omni3d_io's OpenImageIO module (io/CMakeLists.txt): the build tree's
+# lib/, and installed, the library folder beside their bin/.
+set(CMAKE_BUILD_RPATH ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # omni3d_library(NAME SOURCES... DEPS...): one library per folder, public headers in include/.
 function(omni3d_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})

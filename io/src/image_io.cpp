@@ -10,11 +10,10 @@
 #include <string>
 #include <string_view>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <libdeflate.h>
 #include <opencv2/core.hpp>
 
+#include "oiio_codec.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/enum_names.h"
 #include "omni3d/io/error.h"
@@ -26,18 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 using namespace std::string_view_literals;
-
-int cv_depth_for(const OIIO::TypeDesc& format) {
-  if (format == OIIO::TypeDesc::UINT8) return CV_8U;
-  if (format == OIIO::TypeDesc::UINT16) return CV_16U;
-  return CV_32F;
-}
-
-OIIO::TypeDesc oiio_format_for(int depth) {
-  if (depth == CV_8U) return OIIO::TypeDesc::UINT8;
-  if (depth == CV_16U) return OIIO::TypeDesc::UINT16;
-  return OIIO::TypeDesc::FLOAT;
-}
 
 // The OpenImageIO reader of the format that a file's first bytes name, or "" when they name none
 // of the formats omni3d reads. The content decides, not the name (a JPEG named .png reads), and
@@ -262,14 +249,24 @@ bool is_image_file_name(const fs::path& file) {
 
 namespace {
 
-// The first line of a reader's error (OpenImageIO appends its own "PNG library error").
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+// An image opened by OpenImageIO's reader (through the module of oiio_codec.h), closed with it.
+struct OpenedImage {
+  void* handle = nullptr;
+  oiio::ImageHeader header;
+
+  OpenedImage() = default;
+  OpenedImage(const OpenedImage&) = delete;
+  OpenedImage& operator=(const OpenedImage&) = delete;
+  ~OpenedImage() {
+    if (handle != nullptr) oiio::oiio_codec().close_image(handle);
+  }
+};
 
 // The file opened by its format's reader, its header checked (sizes it claims, the image size)
 // before anything is allocated for the pixels. With `plain_png`, a plain PNG is not opened by a
 // reader: nullptr, its header and pixel data in *plain_png (check_png_chunks).
-std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file,
-                                             std::optional<png::PlainPng>* plain_png = nullptr) {
+std::unique_ptr<OpenedImage> open_image(const fs::path& file,
+                                        std::optional<png::PlainPng>* plain_png = nullptr) {
   check_input_file(file, limits::kMaxImageFileBytes);
   std::ifstream head(file, std::ios::binary);
   const std::string reader = oiio_reader_for(head);
@@ -293,14 +290,11 @@ std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file,
   if (reader == "jpeg") check_jpeg_end(head, file_bytes, file);
   if (reader == "pnm") check_pnm_maxval(head, file);
   head.close();
-  auto in = OIIO::ImageInput::create(reader);
-  OIIO::ImageSpec opened;
-  if (!in || !in->open(file.string(), opened)) {
-    throw InputError(file.string(), 0, "",
-                     "cannot read image: " + first_line(in ? in->geterror() : OIIO::geterror()));
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  check_image_size(spec.width, spec.height, file.string(), 0, "image size");
+  auto in = std::make_unique<OpenedImage>();
+  const std::string error =
+      oiio::oiio_codec().open_image(file.string(), reader, &in->handle, &in->header);
+  if (!error.empty()) throw InputError(file.string(), 0, "", "cannot read image: " + error);
+  check_image_size(in->header.width, in->header.height, file.string(), 0, "image size");
   return in;
 }
 
@@ -308,7 +302,7 @@ std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& file,
 
 cv::Size read_image_size(const fs::path& file) {
   const auto in = open_image(file);
-  return {in->spec().width, in->spec().height};
+  return {in->header.width, in->header.height};
 }
 
 cv::Mat read_image(const fs::path& file) {
@@ -318,13 +312,12 @@ cv::Mat read_image(const fs::path& file) {
   std::optional<png::PlainPng> plain_png;
   const auto in = open_image(file, &plain_png);
   if (!in) return png::decode(*plain_png, file);
-  const OIIO::ImageSpec& spec = in->spec();
-  const int channels = spec.nchannels >= 3 ? 3 : 1;
-  const int depth = cv_depth_for(spec.format);
-  cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
-  if (!in->read_image(0, 0, 0, channels, oiio_format_for(depth), image.data)) {
-    throw InputError(file.string(), 0, "", "cannot decode image: " + first_line(in->geterror()));
-  }
+  const oiio::ImageHeader& header = in->header;
+  const int channels = header.channels >= 3 ? 3 : 1;
+  cv::Mat image(header.height, header.width, CV_MAKETYPE(header.depth, channels));
+  const std::string error =
+      oiio::oiio_codec().read_pixels(in->handle, channels, header.depth, image.data);
+  if (!error.empty()) throw InputError(file.string(), 0, "", "cannot decode image: " + error);
   return image;
 }
 
@@ -349,20 +342,12 @@ void write_image(const fs::path& file, const cv::Mat& image, ImageBits bits, int
     const double scale = image.depth() == CV_32F || image.depth() == CV_64F ? full : 1.0;
     image.convertTo(out, bits == ImageBits::k8 ? CV_8U : CV_16U, scale);  // saturates = clamps
   }
-  OIIO::ImageSpec spec(out.cols, out.rows, out.channels(), oiio_format_for(out.depth()));
-  // A fixed date: otherwise the EXR writer stamps the current time (capDate) and equal images
-  // would not give equal bytes.
-  spec.attribute("DateTime", "2000:01:01 00:00:00");
-  if (png_compression >= 0) spec.attribute("png:compressionLevel", std::min(png_compression, 9));
   // Encoded in memory, then written by write_file_atomic: one place writes files and reports
   // their errors in words (a full disk, a read-only folder).
-  OIIO::Filesystem::IOVecOutput encoded;
-  auto writer = OIIO::ImageOutput::create(file.string(), &encoded);
-  if (!writer || !writer->supports("ioproxy") || !writer->open(file.string(), spec) ||
-      !writer->write_image(spec.format, out.data) || !writer->close()) {
-    throw InputError(file.string(), 0, "", "cannot encode image: " + OIIO::geterror());
-  }
-  const std::vector<unsigned char>& bytes = encoded.buffer();
+  std::vector<unsigned char> bytes;
+  const std::string error =
+      oiio::oiio_codec().encode_image(file.string(), out, png_compression, &bytes);
+  if (!error.empty()) throw InputError(file.string(), 0, "", "cannot encode image: " + error);
   write_file_atomic(file,
                     std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
