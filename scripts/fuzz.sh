@@ -21,7 +21,8 @@ if [ ${#targets[@]} -eq 0 ]; then
 fi
 ./scripts/sanitize.sh --configure
 cmake --build build-asan -j "$(nproc)" --target omni3d_fuzz
-export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1
+# intercept_tls_get_addr=0: as scripts/sanitize.sh (LeakSanitizer's tracer and dynamic TLS).
+export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1:intercept_tls_get_addr=0
 export UBSAN_OPTIONS=print_stacktrace=1
 # Leaks inside Debian's libraries, each explained in the file.
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"

@@ -16,7 +16,12 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DOMNI3D_SANITIZE=ON -DOMNI3D_FUZZ=ON -DOMNI3D_BUILD_BENCH=OFF >/dev/null
 [ "${1:-}" = --configure ] && exit 0
 cmake --build build-asan -j "$(nproc)" --target omni3d_unit_tests omni3d
-export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1
+# intercept_tls_get_addr=0: up to LLVM 16 the runtime's __tls_get_addr interceptor takes a dynamic
+# TLS block whose start lies sizeof(Glibc_2_19_tls_header) past a page boundary for a pre-2.25 glibc
+# header and reads the two words before it as the block's bounds; LeakSanitizer's tracer then dies on
+# signal 11 at exit (a malloc'd block lands there by chance: it came with the OpenImageIO module's
+# 261 libraries, io/src/oiio_module.cpp). glibc 2.36 has no such header.
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1:intercept_tls_get_addr=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Leaks inside Debian's libraries, each explained in the file.
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
