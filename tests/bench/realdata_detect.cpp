@@ -32,6 +32,7 @@
 #include "omni3d/board/board_detect.h"
 #include "omni3d/calib/calibration.h"
 #include "omni3d/calib/view_checks.h"
+#include "omni3d/features/stereo_front_end.h"
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
@@ -369,6 +370,10 @@ BoardSpec absent_board(const BoardSpec& board) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line at a time: the sets take minutes
+  // glibc's heap kept for reuse, as omni3d does at its start (apps/main.cpp): without it a new
+  // image buffer of a few MB costs its page faults again every time, for OpenCV's detectors as
+  // for ours (both run in this process under the same setting).
+  omni3d::keep_freed_memory_for_reuse();
   // OpenCV's own worker threads (TBB) would run parts of every detector on threads whose CPU
   // the per-image thread CPU times below do not count: none (OpenCV runs on the calling thread).
   cv::setNumThreads(0);

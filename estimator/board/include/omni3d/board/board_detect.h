@@ -11,21 +11,21 @@
 //    neighbours' prediction once repaired, repaired_grid_consistent: issue 26); then
 //    cv::findChessboardCornersSB, quickly, on perspective views rendered through that model
 //    centred where checker-like saddle points (negative Hessian determinant) cluster, on the raw
-//    image itself, and on a ring of views around the mirror axis. A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its
-//    size in the reason (a wrong --board is reported in a fraction of a second). A whole board of
-//    another size (its light margin all around) in a view at a saddle cluster ends it too: through
-//    a mirror before the ring of views, the grid looked at again in a wider view centred on it
-//    when its margin leaves the view (without a mirror after the ring) (a --board larger than the
-//    board, without the ring and the exhaustive search: issue 26). Through a mirror the raw
-//    image's largest grid (an exhaustive search for any grid of at least 3 x 3) then ends it when
-//    the checker pattern ends there on every side, a whole board of another size; else the raw
-//    image's exhaustive search for the board (a grid it finds is looked for again, quickly, in a
-//    view centred on it, whose corners are kept when it is found there). The ring of views, and
-//    when the quick search saw no grid at all the exhaustive search of the first few views, run
-//    only when the raw image shows no grid at all (or is not searched, try_raw false): where it
-//    shows one that its searches did not take for the board, they found none on the real sets
-//    and renders measured (issue 26). Without a mirror the raw image's exhaustive search comes
-//    last.
+//    image itself, and on a ring of views around the mirror axis. A grid larger than the board
+//    (CALIB_CB_LARGER) ends the search at once with its size in the reason (a wrong --board is
+//    reported in a fraction of a second). A whole board of another size (its light margin all
+//    around) in a view at a saddle cluster ends it too: through a mirror before the ring of views,
+//    the grid looked at again in a wider view centred on it when its margin leaves the view
+//    (without a mirror after the ring) (a --board larger than the board, without the ring and the
+//    exhaustive search: issue 26). Through a mirror the raw image's largest grid (an exhaustive
+//    search for any grid of at least 3 x 3) then ends it when the checker pattern ends there on
+//    every side, a whole board of another size; else the raw image's exhaustive search for the
+//    board (a grid it finds is looked for again, quickly, in a view centred on it, whose corners
+//    are kept when it is found there). The ring of views, and when the quick search saw no grid at
+//    all the exhaustive search of the first few views, run only when the raw image shows no grid at
+//    all (or is not searched, try_raw false): where it shows one that its searches did not take for
+//    the board, they found none on the real sets and renders measured (issue 26). Without a mirror
+//    the raw image's exhaustive search comes last.
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
