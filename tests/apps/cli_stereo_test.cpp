@@ -275,13 +275,13 @@ TEST_F(CliStereo, CalibrateGivesTheSameBytesOnAnyThreadCount) {
   // (and other bytes from run to run: 1 of 4 runs on tests/data's VMRImage differed).
   const std::string calibrate = "calibrate --board 9x6 --square 0.04 --quiet";
   const Result detect = omni3d(calibrate + " --images" + frames(3, "low") +
-                               " --corners-out threads_corners.yaml --out threads_1.yaml "
+                               " --corners-out solve_corners.yaml --out solve_1.yaml "
                                "--threads 1");
   ASSERT_EQ(detect.status, 0) << detect.err;
-  const std::string one = read_text(dir() / "threads_1.yaml");
+  const std::string one = read_text(dir() / "solve_1.yaml");
   for (int run = 0; run < 3; ++run) {
-    const std::string out = "threads_2_" + std::to_string(run) + ".yaml";
-    const Result r = omni3d(calibrate + " --corners threads_corners.yaml --threads 2 --out " + out);
+    const std::string out = "solve_2_" + std::to_string(run) + ".yaml";
+    const Result r = omni3d(calibrate + " --corners solve_corners.yaml --threads 2 --out " + out);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(read_text(dir() / out), one) << out;
   }

@@ -181,19 +181,20 @@ TEST(BoardDetect, NamesTheWholeBoardSeenWhenTheBoardAskedIsLarger) {
   EXPECT_NE(d.reason.find("a checkerboard of 9x6"), std::string::npos) << d.reason;
 }
 
-// Issue 26: through a mirror too, OpenCV's classic detector runs first on the raw image, its grid
-// kept when repaired_grid_consistent. On a 1024 x 1024 render like realdata_detect's (blur 0.8 px,
-// noise 0.01; the 512 x 512 ones above are too small for it) it finds the board, and its
-// corners, refined as every detection's (refine_detected_corners), are as accurate as through
-// the views (0.0334 and 0.0337 px from the truth).
+// Issue 26: through a mirror too (classic_through_mirror), OpenCV's classic detector runs first on
+// the raw image, its grid kept when repaired_grid_consistent. On a 1024 x 1024 render like
+// realdata_detect's (blur 0.8 px, noise 0.01; the 512 x 512 ones above are too small for it) it
+// finds the board, and its corners, refined as every detection's (refine_detected_corners), are as
+// accurate as through the views (0.0334 and 0.0337 px from the truth).
 TEST(BoardDetect, TheClassicDetectorFirstKeepsTheCornerAccuracy) {
   Camera camera = Camera::ideal(0.9612, 347.6, -347.6, 511.5, 511.5);
   camera.params()[Camera::kK1] = -0.02;
-  BoardDetectionOptions without;
+  BoardDetectionOptions with, without;
+  with.classic_through_mirror = true;
   without.try_classic = false;
   Sample s = make_samples(1, 38, camera, 1024)[0];
   s.image = testing::degrade(s.image, 0.8, 0.01, 38);
-  const BoardDetection with_classic = BoardDetector(kBoard, {}).detect(s.image);
+  const BoardDetection with_classic = BoardDetector(kBoard, with).detect(s.image);
   const BoardDetection views_only = BoardDetector(kBoard, without).detect(s.image);
   ASSERT_TRUE(with_classic.found) << with_classic.reason;
   ASSERT_TRUE(views_only.found) << views_only.reason;

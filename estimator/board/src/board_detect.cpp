@@ -472,7 +472,9 @@ bool GridSearch::try_grid(const cv::Mat& pixels8, const PerspectiveView* view, b
 // Fisheye190deg6): through a mirror its failures would cost more than the views' search saves
 // (MiniOmni: 0.24 s per image, for no board more; KaidanOmni4 and 16 are left to the views).
 bool GridSearch::try_classic() {
-  if (!options_.try_classic) return false;
+  if (!options_.try_classic || (options_.mirror_reflection && !options_.classic_through_mirror)) {
+    return false;
+  }
   const cv::Size size(board_.cols, board_.rows);
   bool found = cv::findChessboardCorners(raw8_, size, found_, 0);
   if (!found && !options_.mirror_reflection) {

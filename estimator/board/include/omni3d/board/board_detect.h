@@ -6,26 +6,26 @@
 //    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
 // 2. The search, in order (GridSearch in board_detect.cpp): cv::findChessboardCorners on the raw
 //    image (OpenCV's classic detector, without flags, then, without a mirror only, with its
-//    adaptive threshold; its grid refused when the checker pattern goes on beyond it,
-//    board_views::grid_continues, and through a mirror when a corner still stands out from its
-//    neighbours' prediction once repaired, repaired_grid_consistent: issue 26); then
-//    cv::findChessboardCornersSB, quickly, on perspective views rendered through that model
-//    centred where checker-like saddle points (negative Hessian determinant) cluster, on the raw
-//    image itself, and on a ring of views around the mirror axis. A grid larger than the board
-//    (CALIB_CB_LARGER) ends the search at once with its size in the reason (a wrong --board is
-//    reported in a fraction of a second). A whole board of another size (its light margin all
-//    around) in a view at a saddle cluster ends it too: through a mirror before the ring of views,
-//    the grid looked at again in a wider view centred on it when its margin leaves the view
-//    (without a mirror after the ring) (a --board larger than the board, without the ring and the
-//    exhaustive search: issue 26). Through a mirror the raw image's largest grid (an exhaustive
-//    search for any grid of at least 3 x 3) then ends it when the checker pattern ends there on
-//    every side, a whole board of another size; else the raw image's exhaustive search for the
-//    board (a grid it finds is looked for again, quickly, in a view centred on it, whose corners
-//    are kept when it is found there). The ring of views, and when the quick search saw no grid at
-//    all the exhaustive search of the first few views, run only when the raw image shows no grid at
-//    all (or is not searched, try_raw false): where it shows one that its searches did not take for
-//    the board, they found none on the real sets and renders measured (issue 26). Without a mirror
-//    the raw image's exhaustive search comes last.
+//    adaptive threshold; through a mirror only when classic_through_mirror; its grid refused when
+//    the checker pattern goes on beyond it, board_views::grid_continues, and through a mirror when
+//    a corner still stands out from its neighbours' prediction once repaired,
+//    repaired_grid_consistent: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
+//    views rendered through that model centred where checker-like saddle points (negative Hessian
+//    determinant) cluster, on the raw image itself, and on a ring of views around the mirror axis.
+//    A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its size in the
+//    reason (a wrong --board is reported in a fraction of a second). A whole board of another size
+//    (its light margin all around) in a view at a saddle cluster ends it too: through a mirror
+//    before the ring of views, the grid looked at again in a wider view centred on it when its
+//    margin leaves the view (without a mirror after the ring) (a --board larger than the board,
+//    without the ring and the exhaustive search: issue 26). Through a mirror the raw image's
+//    largest grid (an exhaustive search for any grid of at least 3 x 3) then ends it when the
+//    checker pattern ends there on every side, a whole board of another size; else the raw image's
+//    exhaustive search for the board (a grid it finds is looked for again, quickly, in a view
+//    centred on it, whose corners are kept when it is found there). The ring of views, and when the
+//    quick search saw no grid at all the exhaustive search of the first few views, run only when
+//    the raw image shows no grid at all (or is not searched, try_raw false): where it shows one
+//    that its searches did not take for the board, they found none on the real sets and renders
+//    measured (issue 26). Without a mirror the raw image's exhaustive search comes last.
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
@@ -75,9 +75,14 @@ struct BoardDetectionOptions {
   bool try_raw = true;  // also search the raw image (after the views at saddle clusters)
   // First of all, cv::findChessboardCorners on the raw image (fast where the board is large and
   // the distortion mild: the boards OpenCV's classic detector finds are found at about its
-  // speed). Through a mirror its grid is kept only when repaired_grid_consistent (a render's
-  // classic grid had a corner 10 px off: CliStereo's renders).
+  // speed). Through a mirror only when classic_through_mirror, and its grid kept only when
+  // repaired_grid_consistent (a render's classic grid had a corner 10 px off: CliStereo's renders).
   bool try_classic = true;
+  // Off by default: on tests/walkthrough's emulated captures its refined corners differed from
+  // the views' by thousandths of a pixel, and the walkthrough's 5-frame SLAM drive went from
+  // 9.1 % to 12.1 % distance error (its gate: 10 %). On tests/data/realdata's catadioptric sets it
+  // gave the same calibration rms as the views at a fraction of their CPU (docs/realdata.md).
+  bool classic_through_mirror = false;
   // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
   // pass finds no grid at all and the raw image shows none (or try_raw is false), as the ring of
   // view_count views; it costs about a second per view (fail fast: issue 12).
