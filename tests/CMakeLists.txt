@@ -1,6 +1,7 @@
 add_subdirectory(io)
 add_subdirectory(capture)
 add_subdirectory(model)
+add_subdirectory(image)
 add_subdirectory(sim)
 add_subdirectory(camera_files)
 add_subdirectory(costs)
