@@ -1,17 +1,12 @@
 // omni3d: the command line. Thin: parses flags and calls the libraries.
 #include <CLI/CLI.hpp>
-#include <exception>
-#include <filesystem>
 #include <iostream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "commands.h"
-#include "omni3d/capture/v4l2_device.h"
+#include "exit_codes.h"
 #include "omni3d/features/stereo_front_end.h"
-#include "omni3d/io/error.h"
-#include "omni3d/runner/run.h"
 
 int main(int argc, char** argv) {
   // Process-wide, so here rather than in a library: SIFT's freed pyramids stay in the heap.
@@ -43,31 +38,8 @@ int main(int argc, char** argv) {
     // CLI11 prints the message (help to stdout); a bad flag is bad input: exit 2, not CLI11's
     // own codes (104-106 and so on), as the README promises.
     return app.exit(e) == 0 ? 0 : 2;
-  } catch (const omni3d::InputError& e) {
-    std::cerr << "omni3d: error: " << e.what() << "\n";
-    return 2;
-  } catch (const omni3d::ChecksFailed& e) {
-    std::cerr << "omni3d: checks failed: " << e.what() << "\n";
-    return 4;
-  } catch (const omni3d::capture::DeviceError& e) {
-    std::cerr << "omni3d: device error: " << e.what() << "\n";
-    return 5;
-  } catch (const omni3d::EstimationError& e) {
-    std::cerr << "omni3d: estimation failed: " << e.what() << "\n";
-    return 3;
-  } catch (const std::filesystem::filesystem_error& e) {
-    // A path the user gave that the checks before the work did not foresee.
-    std::cerr << "omni3d: error: " << e.path1().string() << ": " << e.code().message() << "\n";
-    return 2;
-  } catch (const std::logic_error& e) {
-    // A library's contract broken by its caller (io/include/omni3d/io/error.h): user input is
-    // checked before it reaches a library, so this is a bug of omni3d, not of the input.
-    std::cerr << "omni3d: internal error (a bug of omni3d; please report it with the command): "
-              << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "omni3d: error: " << e.what() << "\n";
-    return 1;
+  } catch (...) {
+    return omni3d::apps::report_current_error(std::cerr);
   }
   return 0;
 }

@@ -61,3 +61,8 @@ add_test(NAME cli_slam_map.inputs
 set_tests_properties(cli_slam_map.inputs PROPERTIES FIXTURES_SETUP cli_slam_map_inputs TIMEOUT 300)
 omni3d_cli_test(cli_slam_map_tests cli_slam_map_test.cpp FIXTURE cli_slam_map_inputs omni3d_eval omni3d_pipelines
                 nlohmann_json::nlohmann_json)
+# The exit codes' mapping (apps/exit_codes.h), every code of the README including 1.
+omni3d_test(exit_codes_tests
+  SOURCES exit_codes_test.cpp
+  DEPS omni3d_runner omni3d_capture omni3d_io)
+target_include_directories(exit_codes_tests PRIVATE ${CMAKE_SOURCE_DIR}/apps)
