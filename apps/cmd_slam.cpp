@@ -28,32 +28,25 @@
 // map (pipelines/slam_map_file.h); --map MAP --localise tracks against that fixed map instead of
 // mapping. A run that gave a pose to fewer than kMinTrackedShare of its frames (none, at worst) is
 // a failed estimation: its outputs are written, then exit 3 with the reason.
-// The source, the run and the outputs are the pipelines layer's (pipelines/slam.h:
-// open_slam_source, run_slam_to_folder); this file parses the flags and reads the rig, the
-// odometry and the map.
+// This file parses and checks the flags (the outputs first: io/output_path.h); the command itself
+// is pipelines::run_slam_command (pipelines/slam.h: the rig, the odometry and the map read, the
+// source opened, the run and its outputs).
 #include <unistd.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "capture_flags.h"
 #include "commands.h"
 #include "flag_checks.h"
-#include "omni3d/camera_files/files.h"
-#include "omni3d/io/config.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/io/sequence.h"
-#include "omni3d/pipelines/odometry_file.h"
 #include "omni3d/pipelines/slam.h"
-#include "omni3d/pipelines/slam_map_file.h"
-#include "omni3d/pipelines/stereo_calib_file.h"
 
 namespace omni3d::apps {
 namespace {
@@ -92,56 +85,6 @@ void check_source_flags(const SlamArgs& args) {
   }
 }
 
-// --map: the saved map, checked against the run's rig and features.
-std::shared_ptr<const FixedSlamMap> read_fixed_map(const SlamArgs& args, const StereoRig& rig) {
-  if (args.map.empty()) return nullptr;
-  return std::make_shared<const FixedSlamMap>(
-      pipelines::read_slam_map(args.map, rig, args.features).map);
-}
-
-// A --calib-low / --calib-high file must be of the sequence's images (its first pair).
-void check_calibration_sizes(const SlamArgs& args) {
-  if (args.sequence.empty() || (args.calib_low.empty() && args.calib_high.empty())) return;
-  const Sequence sequence = read_sequence(args.sequence);
-  if (sequence.frames.empty()) return;
-  const SequenceFrame& first = sequence.frames.front();
-  if (!args.calib_low.empty()) check_calibration_image_size(args.calib_low, first.low);
-  if (!args.calib_high.empty() && !first.high.empty()) {
-    check_calibration_image_size(args.calib_high, first.high);
-  }
-}
-
-// --stereo-calib, else the sequence's own stereo_calib.yaml (or rig.yaml, its old name).
-std::filesystem::path stereo_calib_file(const SlamArgs& args) {
-  if (!args.stereo_calib.empty()) return args.stereo_calib;
-  if (!args.live) {
-    const std::filesystem::path own = read_sequence(args.sequence).stereo_calib_file;
-    if (!own.empty()) return own;
-  }
-  throw FlagError("--stereo-calib",
-                  args.live ? "--live needs --stereo-calib STEREO_CALIB.yaml"
-                            : "give --stereo-calib STEREO_CALIB.yaml: " + args.sequence +
-                                  " has no stereo_calib.yaml (omni3d render writes one)");
-}
-
-// The motion prior: --odometry FILE, else the sequence's odometry.tum; the noise flags given
-// override the file's header.
-std::optional<Odometry> odometry(const SlamArgs& args) {
-  std::filesystem::path file = args.odometry;
-  if (file.empty() && !args.live) file = read_sequence(args.sequence).odometry_file;
-  if (args.no_odometry || file.empty()) return std::nullopt;
-  Odometry odometry = pipelines::read_odometry(file);
-  const std::pair<double, double*> flags[] = {
-      {args.distance_sigma, &odometry.noise.distance_sigma_per_m},
-      {args.heading_sigma_per_m, &odometry.noise.heading_sigma_per_m},
-      {args.heading_sigma_per_rad, &odometry.noise.heading_sigma_per_rad},
-      {args.out_of_plane_sigma, &odometry.noise.out_of_plane_sigma_per_m}};
-  for (const auto& [flag, value] : flags) {
-    if (flag >= 0) *value = flag;
-  }
-  return odometry;
-}
-
 void run(const SlamArgs& args) {
   check_source_flags(args);
   check_output_folder(args.out, "--out");
@@ -160,11 +103,8 @@ void run(const SlamArgs& args) {
        {"--calib-high", args.calib_high},
        {"--low", args.capture.low_device},
        {"--high", args.capture.high_device}});
-  StereoRig rig = pipelines::read_stereo_calib(stereo_calib_file(args));
-  if (!args.calib_low.empty()) rig.low = read_calibration_file(args.calib_low);
-  if (!args.calib_high.empty()) rig.high = read_calibration_file(args.calib_high);
-  check_calibration_sizes(args);
-  SequenceSlamOptions options;
+  pipelines::SlamCommandOptions o;
+  SequenceSlamOptions& options = o.slam;
   try {
     options.features.type = feature_type_from_string(args.features);
     options.slam.initialisation = motion_initialisation_from_string(args.init);
@@ -179,20 +119,24 @@ void run(const SlamArgs& args) {
   options.slam.keyframe_tracked_ratio = args.keyframe_tracked_ratio;
   options.global_bundle_adjustment = !args.no_global_ba;
   options.no_mirror = args.no_mirror;
-  options.odometry = odometry(args);
   options.slam.loop_closure = args.loop_closure;
-  options.fixed_map = read_fixed_map(args, rig);
   options.keep_keyframe_features = !args.save_map.empty();
   options.prepare_threads = resolved_thread_count(args.threads, "--threads");
   options.pipelined = options.prepare_threads > 1;
-  pipelines::SlamSource from{args.sequence, args.max_frames, args.realtime,
-                             args.live,     args.capture,    args.record};
-  if (args.live) apply_stream_flags(args.stream, &from.capture);
-  const std::unique_ptr<FrameSource> source =
-      pipelines::open_slam_source(from, stop_on_signals());  // a live capture starts here
-  pipelines::run_slam_to_folder(
-      from, *source, rig, options,
-      {args.out, args.save_map, args.features, !args.map.empty(), args.quiet}, std::cout);
+  o.source = {args.sequence, args.max_frames, args.realtime, args.live, args.capture, args.record};
+  if (args.live) apply_stream_flags(args.stream, &o.source.capture);
+  o.stereo_calib = args.stereo_calib;
+  o.calib_low = args.calib_low;
+  o.calib_high = args.calib_high;
+  o.odometry = args.odometry;
+  o.no_odometry = args.no_odometry;
+  o.distance_sigma_per_m = args.distance_sigma;
+  o.heading_sigma_per_m = args.heading_sigma_per_m;
+  o.heading_sigma_per_rad = args.heading_sigma_per_rad;
+  o.out_of_plane_sigma_per_m = args.out_of_plane_sigma;
+  o.map = args.map;
+  o.outputs = {args.out, args.save_map, args.features, !args.map.empty(), args.quiet};
+  pipelines::run_slam_command(std::move(o), stop_on_signals(), std::cout);  // live starts there
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ omni3d_library(omni3d_pipelines
     src/pose_lines.cpp
     src/slam_map_file.cpp
     src/slam.cpp
+    src/slam_command.cpp
     src/slam_run.cpp
     src/stereo_calibrate.cpp
     src/trajectory_files.cpp

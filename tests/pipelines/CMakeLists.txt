@@ -2,6 +2,7 @@ omni3d_test(pipelines_tests
   SOURCES
     calibrate_test.cpp
     odometry_file_test.cpp
+    slam_command_test.cpp
     slam_test.cpp
     stereo_calibrate_test.cpp
     trajectory_files_test.cpp

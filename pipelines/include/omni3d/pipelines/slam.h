@@ -8,12 +8,18 @@
 //   SequenceSource paced(read_sequence(dir), 0, std::make_unique<RealtimePacer>(...));
 //   SequenceSlamResult live = run_source_slam(paced, rig, SequenceSlamOptions{});
 //   write_slam_outputs(out_dir, r);   // trajectory.tum, map.ply, frames.csv, timing.json
+//
+// The whole command (apps/cmd_slam.cpp parses its flags and checks its outputs first):
+//
+//   SlamCommandOptions o;          // source, rig and odometry files, map, options, outputs
+//   run_slam_command(o, stop, std::cout);
 #include <opencv2/core.hpp>
 
 #include <atomic>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -70,6 +76,34 @@ struct SlamOutputs {
 void run_slam_to_folder(const SlamSource& from, FrameSource& source, const StereoRig& rig,
                         const SequenceSlamOptions& options, const SlamOutputs& outputs,
                         std::ostream& log);
+
+// `omni3d slam` after its flags: every output was checked (io/output_path.h) before this runs.
+struct SlamCommandOptions {
+  SlamSource source;
+  std::string stereo_calib;           // STEREO_CALIB.yaml; empty: the sequence's own
+  std::string calib_low, calib_high;  // a sensor's CALIB.yaml replacing the rig's; empty: none
+  std::string odometry;               // the motion prior; empty: the sequence's odometry.tum
+  bool no_odometry = false;           // vision alone
+  // The odometry noise given on the command line, each replacing the file's; < 0: not given.
+  double distance_sigma_per_m = -1, heading_sigma_per_m = -1, heading_sigma_per_rad = -1,
+         out_of_plane_sigma_per_m = -1;
+  std::string map;           // a --save-map folder to localise in; empty: mapping
+  SequenceSlamOptions slam;  // its odometry and fixed_map are read here
+  SlamOutputs outputs;
+};
+
+// The rig: the stereo calibration file (`stereo_calib`, else the sequence's stereo_calib.yaml;
+// FlagError naming --stereo-calib when there is none), each sensor replaced by its calibration
+// file when given, which must be of the sequence's first pair's size (InputError naming it).
+StereoRig read_slam_rig(const SlamCommandOptions& options);
+
+// The motion prior: `odometry`, else the sequence's odometry.tum (none live, nor with
+// no_odometry), its noise overridden by the sigmas given.
+std::optional<Odometry> read_slam_odometry(const SlamCommandOptions& options);
+
+// The rig, the odometry and the map read (in that order), the source opened (a live capture
+// starts there; `stop`: a signal's flag), then run_slam_to_folder.
+void run_slam_command(SlamCommandOptions options, std::atomic<bool>& stop, std::ostream& log);
 
 // trajectory.tum (TUM, world_from_low), map.ply (landmarks seen at least twice), frames.csv (one
 // row per frame: features, matches, inliers, keyframe, state, loop_frame, message), all three the
