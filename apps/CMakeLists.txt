@@ -16,7 +16,6 @@ add_executable(omni3d
   capture_flags.cpp
   calibrate_physical.cpp
   cmd_eval.cpp
-  eval_report.cpp
 )
 set_target_properties(omni3d PROPERTIES UNITY_BUILD ${OMNI3D_UNITY})
 target_link_libraries(omni3d PRIVATE

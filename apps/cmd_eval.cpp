@@ -10,6 +10,9 @@
 // rotation parts and evo's statistics, and the drift in % of the distance travelled. Writes
 // DIR/metrics.json (the results, in a scenario's layout: stages.eval.metrics), DIR/report.md,
 // DIR/report.html and with --plot the figures DIR/eval/*.png; prints the statistics.
+// This file parses and checks the flags (the output first: io/output_path.h); the command itself
+// is pipelines::run_eval_command (pipelines/eval_report.h: the trajectories read and scored, the
+// reports written).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -18,14 +21,11 @@
 #include <string>
 
 #include "commands.h"
-#include "eval_report.h"
 #include "flag_checks.h"
-#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/output_path.h"
+#include "omni3d/pipelines/eval_report.h"
 #include "omni3d/pipelines/trajectory_files.h"
-#include "omni3d/reports/figures.h"
-#include "omni3d/reports/report.h"
 
 namespace omni3d::apps {
 namespace {
@@ -65,44 +65,23 @@ eval::EvaluationOptions options_of(const EvalArgs& args) {
   return o;
 }
 
-nlohmann::json params_of(const EvalArgs& args, const eval::Trajectory& truth,
-                         const eval::Trajectory& estimate) {
-  return {{"reference", args.truth},
-          {"estimate", args.estimate},
-          {"reference_format", args.truth_format},
-          {"estimate_format", args.est_format},
-          {"reference_poses", truth.size()},
-          {"estimate_poses", estimate.size()},
-          {"align", args.align},
-          {"delta", args.delta},
-          {"delta_unit", args.delta_unit},
-          {"max_time_difference_s", args.max_time_diff_s}};
-}
-
 void run(const EvalArgs& args) {
   check_output_folder(args.out, "--out");
   check_input_outside(args.truth, args.out, "reference");
   check_input_outside(args.estimate, args.out, "estimate");
-  const eval::EvaluationOptions options = options_of(args);
-  const eval::Trajectory truth = pipelines::read_trajectory_file(
-      args.truth, pipelines::trajectory_format_from_string(args.truth_format));
-  const eval::Trajectory estimate = pipelines::read_trajectory_file(
-      args.estimate, pipelines::trajectory_format_from_string(args.est_format));
-  const eval::Evaluation e = eval::evaluate(truth, estimate, options);
-
-  StagingDir out(args.out);  // the folder appears, or is replaced, only when complete
-  nlohmann::json doc = eval_document(params_of(args, truth, estimate), e);
-  if (args.plot) {
-    const fs::path stage_dir = out.path() / kEvalStage;
-    fs::create_directories(stage_dir);
-    doc["stages"][kEvalStage]["figures"] = eval_figures(stage_dir, truth, e);
-  }
-  write_json_atomic(out.path() / "metrics.json", doc);
-  reports::draw_figures(out.path(), doc);
-  write_file_atomic(out.path() / "report.md", reports::markdown_report(doc));
-  write_file_atomic(out.path() / "report.html", reports::html_report(doc));
-  out.commit();
-  std::cout << eval_summary(e);
+  pipelines::EvalCommandOptions o;
+  o.evaluation = options_of(args);
+  o.truth = args.truth;
+  o.estimate = args.estimate;
+  o.truth_format = args.truth_format;
+  o.estimate_format = args.est_format;
+  o.align = args.align;
+  o.delta = args.delta;
+  o.delta_unit = args.delta_unit;
+  o.max_time_difference_s = args.max_time_diff_s;
+  o.plot = args.plot;
+  o.out = args.out;
+  pipelines::run_eval_command(o, std::cout);
 }
 
 }  // namespace

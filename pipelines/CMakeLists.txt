@@ -10,6 +10,7 @@ omni3d_library(omni3d_pipelines
     src/calibration_reports.cpp
     src/capture.cpp
     src/detect_images.cpp
+    src/eval_report.cpp
     src/odometry_file.cpp
     src/pose_lines.cpp
     src/slam_map_file.cpp
@@ -22,6 +23,7 @@ omni3d_library(omni3d_pipelines
     src/stereo_calib_file.cpp
   DEPS
     omni3d_calib_report
+    omni3d_reports
     omni3d_slam
     omni3d_features
     omni3d_stereo

@@ -1,12 +1,16 @@
-#include "eval_report.h"
+#include "omni3d/pipelines/eval_report.h"
 
 #include <Eigen/Geometry>
 #include <sstream>
 
 #include "omni3d/io/atomic_file.h"
+#include "omni3d/io/output_path.h"
+#include "omni3d/pipelines/trajectory_files.h"
+#include "omni3d/reports/figures.h"
 #include "omni3d/reports/format.h"
+#include "omni3d/reports/report.h"
 
-namespace omni3d::apps {
+namespace omni3d::pipelines {
 namespace {
 
 using nlohmann::json;
@@ -202,4 +206,44 @@ std::string eval_summary(const eval::Evaluation& e) {
   return out.str();
 }
 
-}  // namespace omni3d::apps
+namespace {
+
+json params_of(const EvalCommandOptions& o, const eval::Trajectory& truth,
+               const eval::Trajectory& estimate) {
+  return {{"reference", o.truth},
+          {"estimate", o.estimate},
+          {"reference_format", o.truth_format},
+          {"estimate_format", o.estimate_format},
+          {"reference_poses", truth.size()},
+          {"estimate_poses", estimate.size()},
+          {"align", o.align},
+          {"delta", o.delta},
+          {"delta_unit", o.delta_unit},
+          {"max_time_difference_s", o.max_time_difference_s}};
+}
+
+}  // namespace
+
+void run_eval_command(const EvalCommandOptions& o, std::ostream& log) {
+  const eval::Trajectory truth =
+      read_trajectory_file(o.truth, trajectory_format_from_string(o.truth_format));
+  const eval::Trajectory estimate =
+      read_trajectory_file(o.estimate, trajectory_format_from_string(o.estimate_format));
+  const eval::Evaluation e = eval::evaluate(truth, estimate, o.evaluation);
+
+  StagingDir out(o.out);  // the folder appears, or is replaced, only when complete
+  json doc = eval_document(params_of(o, truth, estimate), e);
+  if (o.plot) {
+    const std::filesystem::path stage_dir = out.path() / kEvalStage;
+    std::filesystem::create_directories(stage_dir);
+    doc["stages"][kEvalStage]["figures"] = eval_figures(stage_dir, truth, e);
+  }
+  write_json_atomic(out.path() / "metrics.json", doc);
+  reports::draw_figures(out.path(), doc);
+  write_file_atomic(out.path() / "report.md", reports::markdown_report(doc));
+  write_file_atomic(out.path() / "report.html", reports::html_report(doc));
+  out.commit();
+  log << eval_summary(e);
+}
+
+}  // namespace omni3d::pipelines
