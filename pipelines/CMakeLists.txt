@@ -10,6 +10,7 @@ omni3d_library(omni3d_pipelines
     src/calibration_reports.cpp
     src/capture.cpp
     src/detect_images.cpp
+    src/epipolar.cpp
     src/eval_report.cpp
     src/odometry_file.cpp
     src/pose_lines.cpp
@@ -27,6 +28,7 @@ omni3d_library(omni3d_pipelines
     omni3d_slam
     omni3d_features
     omni3d_stereo
+    omni3d_geometry
     omni3d_calib
     omni3d_camera_files
     omni3d_board
@@ -37,5 +39,6 @@ omni3d_library(omni3d_pipelines
     omni3d_io
   PRIVATE_DEPS
     opencv_core
+    opencv_imgproc
     nlohmann_json::nlohmann_json
 )

@@ -1,6 +1,7 @@
 omni3d_test(pipelines_tests
   SOURCES
     calibrate_test.cpp
+    epipolar_test.cpp
     eval_report_test.cpp
     odometry_file_test.cpp
     slam_command_test.cpp
