@@ -4,7 +4,6 @@
 #include "omni3d/pipelines/epipolar.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -14,17 +13,10 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
 #include "omni3d/pipelines/stereo_calib_file.h"
+#include "temp_dir.h"
 
 namespace omni3d::pipelines {
 namespace {
-
-std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("omni3d_epipolar_test_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 // The pixels of an RGB image whose `channel` is over 100 and the others under 50.
 int pixels_of(const cv::Mat& rgb, int channel) {
@@ -39,7 +31,7 @@ int pixels_of(const cv::Mat& rgb, int channel) {
 }
 
 TEST(RunEpipolarCommand, CrossesThePixelAndDrawsItsCurveOnTheOtherImage) {
-  const auto dir = temp_dir();
+  const auto dir = fresh_temp_dir("epipolar_test");
   StereoRig rig;  // the high sensor 10 cm above the low one, both looking up
   rig.low = UnifiedCamera<double>::ideal(0.9, 60.0, 60.0, 64.0, 64.0);
   rig.high = rig.low;

@@ -4,7 +4,6 @@
 #include "omni3d/pipelines/eval_report.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,17 +13,10 @@
 
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
+#include "temp_dir.h"
 
 namespace omni3d::pipelines {
 namespace {
-
-std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("omni3d_eval_report_test_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 // Ten poses at t = k s along x, each `dx` beyond x = k / 2.
 std::string line_tum(double dx) {
@@ -34,7 +26,7 @@ std::string line_tum(double dx) {
 }
 
 TEST(RunEvalCommand, ScoresTheEstimateAndWritesTheFolderWhole) {
-  const auto dir = temp_dir();
+  const auto dir = fresh_temp_dir("eval_report_test");
   write_file_atomic(dir / "truth.tum", line_tum(0.0));
   write_file_atomic(dir / "est.tum", line_tum(0.25));
   EvalCommandOptions o;

@@ -2,7 +2,6 @@
 // stereo calibration file with a sensor's calibration file replacing its camera, and the
 // odometry with the noise given on the command line replacing the file's.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -12,19 +11,13 @@
 #include "omni3d/io/error.h"
 #include "omni3d/pipelines/slam.h"
 #include "omni3d/pipelines/stereo_calib_file.h"
+#include "temp_dir.h"
 
 namespace omni3d::pipelines {
 namespace {
 
-std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("omni3d_slam_command_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 TEST(ReadSlamRig, ASensorsCalibrationFileReplacesItsCameraOnly) {
-  const auto dir = temp_dir();
+  const auto dir = fresh_temp_dir("slam_command_test");
   StereoRig rig;
   rig.low = UnifiedCamera<double>::ideal(0.95, 300.0, -301.0, 256.0, 255.0);
   rig.high = UnifiedCamera<double>::ideal(0.9, 310.0, -309.0, 250.0, 260.0);
@@ -57,7 +50,7 @@ TEST(ReadSlamRig, LiveWithoutAStereoCalibrationIsAFlagError) {
 }
 
 TEST(ReadSlamOdometry, TheSigmasGivenReplaceTheFilesAndNoOdometryDropsIt) {
-  const auto dir = temp_dir();
+  const auto dir = fresh_temp_dir("slam_command_test");
   write_file_atomic(dir / "odometry.tum",
                     "# distance_sigma_per_m: 0.05\n# heading_sigma_per_m: 0.03\n"
                     "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n");
