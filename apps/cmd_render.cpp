@@ -1,6 +1,8 @@
 // omni3d render SCENE.yaml --design DESIGN.yaml [--trajectory T.yaml] --out DIR: renders a sequence
 // with its ground truth (sim/README.md describes the folder).
-#include <filesystem>
+// This file parses and checks the flags (the output first: io/output_path.h); the command itself
+// is pipelines::run_render_command (pipelines/render.h: the files loaded, the sequence rendered,
+// its stereo_calib.yaml written).
 #include <memory>
 #include <string>
 
@@ -10,9 +12,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/pipelines/stereo_calib_file.h"
-#include "omni3d/sim/render.h"
-#include "omni3d/sim/scene_io.h"
+#include "omni3d/pipelines/render.h"
 #include "scene_flags.h"
 
 namespace omni3d::apps {
@@ -30,32 +30,12 @@ struct RenderFlags {
   bool quiet = false;
 };
 
-// A stereo render's stereo_calib.yaml (pipelines/stereo_calib_file.h): the unified models of its
-// sensors and their high_from_low, what `omni3d slam SEQ` takes by default.
-void write_sequence_stereo_calib(const std::filesystem::path& folder,
-                                 const sim::SequenceTruth& truth) {
-  if (truth.sensors.size() != 2) return;
-  const Rigid3d high_from_low =
-      truth.sensors[1].sensor_from_rig * truth.sensors[0].sensor_from_rig.inverse();
-  pipelines::write_stereo_calib(
-      folder / "stereo_calib.yaml",
-      StereoRig{truth.sensors[0].unified, truth.sensors[1].unified, high_from_low});
-}
-
 void run_render(const RenderFlags& flags) {
   check_output_folder(flags.out, "--out");
   check_outputs_against_inputs({{"--out", flags.out}},
                                scene_inputs(flags.scene, flags.design, flags.trajectory));
-  const sim::Scene scene = sim::load_scene(flags.scene);
-  const sim::SensorDesign design = sim::load_design(flags.design);
-  sim::TrajectorySpec trajectory;
-  if (!flags.trajectory.empty()) {
-    trajectory = sim::load_trajectory(flags.trajectory);
-  } else {
-    trajectory.name = "static";
-    trajectory.poses = {Rigid3d()};  // one frame, rig at the world origin
-  }
-  sim::RenderOptions options;
+  pipelines::RenderCommandOptions o{flags.scene, flags.design, flags.trajectory, {}, flags.out};
+  sim::RenderOptions& options = o.render;
   options.threads = flags.threads;
   options.samples_per_axis = flags.samples;
   options.bits = image_bits_names().parse(flags.bits, "bits");
@@ -66,7 +46,7 @@ void run_render(const RenderFlags& flags) {
   options.seed = flags.seed;
   options.write_range = flags.range;
   options.progress = !flags.quiet;
-  sim::render_sequence(scene, design, trajectory, options, flags.out, write_sequence_stereo_calib);
+  pipelines::run_render_command(o);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ omni3d_library(omni3d_pipelines
     src/eval_report.cpp
     src/odometry_file.cpp
     src/pose_lines.cpp
+    src/render.cpp
     src/slam_map_file.cpp
     src/slam.cpp
     src/slam_command.cpp
@@ -34,6 +35,7 @@ omni3d_library(omni3d_pipelines
     omni3d_board
     omni3d_image
     omni3d_capture
+    omni3d_sim
     omni3d_eval
     omni3d_model
     omni3d_io

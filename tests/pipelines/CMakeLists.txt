@@ -4,6 +4,7 @@ omni3d_test(pipelines_tests
     epipolar_test.cpp
     eval_report_test.cpp
     odometry_file_test.cpp
+    render_test.cpp
     slam_command_test.cpp
     slam_test.cpp
     stereo_calibrate_test.cpp
