@@ -4,14 +4,17 @@
 // NNNNNN_<sensor>.ini that renders it (linear EXR, POV-Ray's own anti-aliasing), plus the image
 // maps of the procedural textures, all in one folder (POV-Ray reads only its own folder):
 //   cd DIR && povray 000000_low.ini
+// This file parses and checks the flags (the output first: io/output_path.h); the command itself
+// is pipelines::run_export_pov_command (pipelines/export_pov.h).
 #include <iostream>
+#include <memory>
+#include <string>
 
 #include "commands.h"
 #include "flag_checks.h"
-#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/sim/pov_export.h"
+#include "omni3d/pipelines/export_pov.h"
 #include "scene_flags.h"
 
 namespace omni3d::apps {
@@ -41,28 +44,8 @@ void add_export_pov_command(CLI::App& app) {
   cmd->callback([flags]() {
     check_output_folder(flags->out, "--out");
     check_outputs_against_inputs({{"--out", flags->out}}, flags->scene.inputs());
-    const auto loaded = flags->scene.load();
-    const sim::PovExporter exporter(loaded->scene, flags->options);
-    StagingDir out(flags->out);
-    int written = 0;
-    for (int frame : loaded->frame_indices) {
-      for (const sim::DesignSensor* sensor : loaded->sensors) {
-        char stem[64];
-        std::snprintf(stem, sizeof(stem), "%06d_%s", frame, sensor->name.c_str());
-        const std::string title = "frame " + std::to_string(frame) + ", sensor " + sensor->name;
-        write_file_atomic(
-            out.path() / (std::string(stem) + ".pov"),
-            exporter.sensor_scene(*sensor, loaded->frames[frame].world_from_rig, title));
-        write_file_atomic(out.path() / (std::string(stem) + ".ini"),
-                          exporter.ini_file(*sensor, std::string(stem) + ".pov"));
-        ++written;
-      }
-    }
-    const auto textures = exporter.write_textures(out.path());
-    out.commit();
-    std::cout << "omni3d export-pov: " << written << " scene(s) and " << textures.size()
-              << " texture image(s) in " << flags->out << " (render: cd " << flags->out
-              << " && povray NNNNNN_<sensor>.ini)\n";
+    pipelines::run_export_pov_command({flags->scene.selection(), flags->options, flags->out},
+                                      std::cout);
   });
 }
 

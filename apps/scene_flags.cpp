@@ -1,8 +1,6 @@
 #include "scene_flags.h"
 
 #include "flag_checks.h"
-#include "omni3d/io/error.h"
-#include "omni3d/sim/scene_io.h"
 
 namespace omni3d::apps {
 
@@ -24,30 +22,12 @@ FlagPaths scene_inputs(const std::string& scene, const std::string& design,
 
 FlagPaths SceneFlags::inputs() const { return scene_inputs(scene, design, trajectory); }
 
+pipelines::SceneSelection SceneFlags::selection() const {
+  return {scene, design, trajectory, frame, sensor};
+}
+
 std::unique_ptr<SceneFlags::Loaded> SceneFlags::load() const {
-  auto out = std::make_unique<Loaded>();
-  out->scene = sim::load_scene(scene);
-  out->design = sim::load_design(design);
-  if (trajectory.empty()) {
-    out->frames.push_back(sim::TrajectoryFrame{});
-  } else {
-    out->frames = sim::sample_trajectory(sim::load_trajectory(trajectory));
-  }
-  if (frame >= static_cast<int>(out->frames.size())) {
-    throw InputError(trajectory.empty() ? "--frame" : trajectory, 0, "--frame",
-                     "frame " + std::to_string(frame) + " does not exist (" +
-                         std::to_string(out->frames.size()) + " frames)");
-  }
-  for (int i = 0; i < static_cast<int>(out->frames.size()); ++i) {
-    if (frame < 0 || i == frame) out->frame_indices.push_back(i);
-  }
-  for (const sim::DesignSensor& s : out->design.sensors) {
-    if (sensor.empty() || s.name == sensor) out->sensors.push_back(&s);
-  }
-  if (out->sensors.empty()) {
-    throw InputError(design, 0, "--sensor", "the design has no sensor named '" + sensor + "'");
-  }
-  return out;
+  return pipelines::load_scene_selection(selection());
 }
 
 }  // namespace omni3d::apps

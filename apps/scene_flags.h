@@ -4,12 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "omni3d/io/output_path.h"
-#include "omni3d/sim/design.h"
-#include "omni3d/sim/scene.h"
-#include "omni3d/sim/trajectory.h"
+#include "omni3d/pipelines/scene_selection.h"
 
 namespace omni3d::apps {
 
@@ -22,14 +19,10 @@ struct SceneFlags {
 
   void add_to(CLI::App* cmd);
 
-  struct Loaded {
-    sim::Scene scene;
-    sim::SensorDesign design;
-    std::vector<int> frame_indices;                 // the selected frames
-    std::vector<sim::TrajectoryFrame> frames;       // all frames
-    std::vector<const sim::DesignSensor*> sensors;  // the selected sensors
-  };
-  // Loads and checks everything; a bad file, frame or sensor is an InputError.
+  using Loaded = pipelines::LoadedScene;
+  pipelines::SceneSelection selection() const;
+  // Loads and checks everything (pipelines::load_scene_selection); a bad file, frame or sensor is
+  // an InputError.
   std::unique_ptr<Loaded> load() const;
   FlagPaths inputs() const;  // scene_inputs(scene, design, trajectory)
 };

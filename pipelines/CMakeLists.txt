@@ -11,10 +11,12 @@ omni3d_library(omni3d_pipelines
     src/capture.cpp
     src/detect_images.cpp
     src/epipolar.cpp
+    src/export_pov.cpp
     src/eval_report.cpp
     src/odometry_file.cpp
     src/pose_lines.cpp
     src/render.cpp
+    src/scene_selection.cpp
     src/slam_map_file.cpp
     src/slam.cpp
     src/slam_command.cpp

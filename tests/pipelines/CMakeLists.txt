@@ -5,6 +5,7 @@ omni3d_test(pipelines_tests
     eval_report_test.cpp
     odometry_file_test.cpp
     render_test.cpp
+    scene_selection_test.cpp
     slam_command_test.cpp
     slam_test.cpp
     stereo_calibrate_test.cpp
