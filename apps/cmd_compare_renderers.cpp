@@ -3,15 +3,18 @@
 // Renders the same scene, sensor and frame with omni3d and with POV-Ray at matched
 // anti-aliasing; prints PSNR in the mirror disc, the board-corner agreement and both times;
 // writes DIR/agreement.json, the two renders and their difference.
+// This file parses and checks the flags (the output first: io/output_path.h); the command itself
+// is pipelines::run_compare_renderers_command (pipelines/compare_renderers.h).
 #include <iostream>
+#include <memory>
+#include <string>
 
 #include "commands.h"
 #include "flag_checks.h"
-#include "omni3d/io/atomic_file.h"
 #include "omni3d/io/enum_names.h"
 #include "omni3d/io/limits.h"
 #include "omni3d/io/output_path.h"
-#include "omni3d/sim/renderer_agreement.h"
+#include "omni3d/pipelines/compare_renderers.h"
 #include "scene_flags.h"
 
 namespace omni3d::apps {
@@ -52,24 +55,8 @@ void add_compare_renderers_command(CLI::App& app) {
     flags->options.sampling = sim::pixel_sampling_names().parse(flags->sampling, "sampling");
     check_output_folder(flags->out, "--out");
     check_outputs_against_inputs({{"--out", flags->out}}, flags->scene.inputs());
-    const auto loaded = flags->scene.load();
-    check_disk_space(
-        flags->out,
-        sim::agreement_disk_bytes(loaded->scene, loaded->sensors,
-                                  loaded->frames[loaded->frame_indices.front()], flags->options));
-    StagingDir out(flags->out);
-    nlohmann::json result = nlohmann::json::object();
-    for (int frame : loaded->frame_indices) {
-      for (const sim::DesignSensor* sensor : loaded->sensors) {
-        const sim::AgreementReport report =
-            sim::compare_renderers(loaded->scene, loaded->design, *sensor, loaded->frames[frame],
-                                   out.path(), flags->options);
-        std::cout << "frame " << frame << " " << report.brief() << "\n";
-        result[std::to_string(frame)][sensor->name] = report.to_json();
-      }
-    }
-    write_json_atomic(out.path() / "agreement.json", result);
-    out.commit();
+    pipelines::run_compare_renderers_command({flags->scene.selection(), flags->options, flags->out},
+                                             std::cout);
   });
 }
 

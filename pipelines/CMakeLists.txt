@@ -9,6 +9,7 @@ omni3d_library(omni3d_pipelines
     src/calibrate_live.cpp
     src/calibration_reports.cpp
     src/capture.cpp
+    src/compare_renderers.cpp
     src/detect_images.cpp
     src/epipolar.cpp
     src/export_pov.cpp
