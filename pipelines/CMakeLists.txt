@@ -9,11 +9,18 @@ omni3d_library(omni3d_pipelines
     src/calibrate_live.cpp
     src/calibration_reports.cpp
     src/capture.cpp
+    src/compare_renderers.cpp
     src/detect_images.cpp
+    src/epipolar.cpp
+    src/export_pov.cpp
+    src/eval_report.cpp
     src/odometry_file.cpp
     src/pose_lines.cpp
+    src/render.cpp
+    src/scene_selection.cpp
     src/slam_map_file.cpp
     src/slam.cpp
+    src/slam_command.cpp
     src/slam_run.cpp
     src/stereo_calibrate.cpp
     src/trajectory_files.cpp
@@ -21,18 +28,22 @@ omni3d_library(omni3d_pipelines
     src/stereo_calib_file.cpp
   DEPS
     omni3d_calib_report
+    omni3d_reports
     omni3d_slam
     omni3d_features
     omni3d_stereo
+    omni3d_geometry
     omni3d_calib
     omni3d_camera_files
     omni3d_board
     omni3d_image
     omni3d_capture
+    omni3d_sim
     omni3d_eval
     omni3d_model
     omni3d_io
   PRIVATE_DEPS
     opencv_core
+    opencv_imgproc
     nlohmann_json::nlohmann_json
 )
