@@ -52,14 +52,13 @@ void check_physical_flags(const PhysicalFlags& flags, bool no_mirror, bool unifi
   if (!flags.rim_circle.empty() && (flags.rim_circle.size() != 3 || !(flags.rim_circle[2] > 0))) {
     throw FlagError("--rim-circle", "expected u,v,radius with a radius > 0 (pixels)");
   }
-  physical_options(flags, 1);  // unknown --physical-fix names
+  physical_options(flags);  // unknown --physical-fix names
 }
 
-pipelines::PhysicalCalibrateOptions physical_options(const PhysicalFlags& flags, int threads) {
+pipelines::PhysicalCalibrateOptions physical_options(const PhysicalFlags& flags) {
   pipelines::PhysicalCalibrateOptions physical;
   PhysicalCalibrationOptions& options = physical.fit;
   options.mirror = HyperbolicMirror{flags.mirror[0], flags.mirror[1], flags.mirror[2]};
-  options.threads = threads;
   if (!flags.rim_circle.empty()) {
     options.rim = RimObservation{Eigen::Vector2d(flags.rim_circle[0], flags.rim_circle[1]),
                                  flags.rim_circle[2], flags.rim_sigma_px};

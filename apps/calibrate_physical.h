@@ -30,6 +30,6 @@ void add_physical_flags(CLI::App* cmd, PhysicalFlags* flags);
 void check_physical_flags(const PhysicalFlags& flags, bool no_mirror, bool unified_outputs);
 // The options of the physical fit, with --rim-circle's observation when given (FlagError for an
 // unknown --physical-fix name).
-pipelines::PhysicalCalibrateOptions physical_options(const PhysicalFlags& flags, int threads);
+pipelines::PhysicalCalibrateOptions physical_options(const PhysicalFlags& flags);
 
 }  // namespace omni3d::apps

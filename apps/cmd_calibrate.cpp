@@ -151,8 +151,8 @@ void run(const CalibrateArgs& args) {
   o.calibration.select_radial_terms = args.radial_terms == "auto";
   o.calibration.huber_px = args.huber_px;
   // --threads is the detection's: Ceres' per-thread sums would make the solve's bytes depend on
-  // the thread count (and vary from run to run on 2), so the solve keeps one.
-  o.calibration.threads = 1;
+  // the thread count (and vary from run to run on 2), so the solves (CalibrationOptions and
+  // PhysicalCalibrationOptions) keep their one thread.
   o.source = {args.images, args.sequence, args.sensor == "high" ? 1 : 0, args.corners};
   o.board_text = args.board;
   o.mirror_reflection = !args.no_mirror;
@@ -164,7 +164,7 @@ void run(const CalibrateArgs& args) {
   o.kalibr_out = args.kalibr_out;
   o.corners_out = args.corners_out;
   o.report = args.report;
-  if (args.physical.physical()) o.physical = physical_options(args.physical, o.calibration.threads);
+  if (args.physical.physical()) o.physical = physical_options(args.physical);
   pipelines::run_calibrate_command(o);
 }
 
