@@ -15,6 +15,7 @@
 //   build/tests/bench/realdata_detect [--threads 2] [--set MiniOmni] [--dir tests/data/realdata]
 //                                     [--detect-only 1] [--absent 1|2] [--renders 6]
 //                                     [--opencv 0 (ours alone, to profile it)]
+//                                     [--classic-through-mirror 0|1]
 //                                     [--fit 1280x1024 (each image resized to fit, aspect kept;
 //                                      no calibration then: the files are not the images)]
 #include <algorithm>
@@ -58,6 +59,16 @@ struct ImageResult {
 
 // --opencv 0 (profiling ours alone: perf record -g): OpenCV's detectors are not run.
 bool g_run_opencv = true;
+// --classic-through-mirror 0|1: BoardDetectionOptions::classic_through_mirror (default: the
+// option's own default).
+int g_classic_through_mirror = -1;
+
+BoardDetectionOptions detection_options(bool mirror) {
+  BoardDetectionOptions options;
+  options.mirror_reflection = mirror;
+  if (g_classic_through_mirror >= 0) options.classic_through_mirror = g_classic_through_mirror != 0;
+  return options;
+}
 
 ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSpec& board,
                     bool mirror) {
@@ -72,9 +83,7 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
 
   // CPU seconds of this thread (the machine may be loaded: wall times say little).
   Stopwatch cpu(Stopwatch::kThreadCpu);
-  BoardDetectionOptions options;
-  options.mirror_reflection = mirror;
-  const BoardDetection d = BoardDetector(board, options).detect(image);
+  const BoardDetection d = BoardDetector(board, detection_options(mirror)).detect(image);
   r.ours_seconds = cpu.lap();
   if (d.found) {
     r.ours = d.corners_px;
@@ -248,10 +257,8 @@ SetFigures run_set(const std::string& name, const std::vector<Input>& inputs,
   try {
     std::vector<fs::path> images;
     for (const Input& in : inputs) images.push_back(in.file);
-    BoardDetectionOptions detection;
-    detection.mirror_reflection = mirror;
     const pipelines::CornersFile corners =
-        pipelines::detect_boards_in_images(images, board, detection, threads);
+        pipelines::detect_boards_in_images(images, board, detection_options(mirror), threads);
     CalibrationOptions options;
     options.init.principal_point = *corners.principal_point;
     options.init.mirror_reflection = mirror;
@@ -390,6 +397,9 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--renders")) renders = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--opencv")) omni3d::g_run_opencv = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--classic-through-mirror")) {
+      omni3d::g_classic_through_mirror = std::atoi(argv[i + 1]);
+    }
     if (!std::strcmp(argv[i], "--fit")) {
       std::sscanf(argv[i + 1], "%dx%d", &omni3d::g_fit.width, &omni3d::g_fit.height);
     }
