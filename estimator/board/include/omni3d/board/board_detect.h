@@ -6,9 +6,9 @@
 //    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
 // 2. The search, in order (GridSearch in board_detect.cpp): cv::findChessboardCorners on the raw
 //    image (OpenCV's classic detector, without flags, then, without a mirror only, with its
-//    adaptive threshold; through a mirror only when classic_through_mirror; its grid refused when
-//    the checker pattern goes on beyond it, board_views::grid_continues, and through a mirror when
-//    a corner still stands out from its neighbours' prediction once repaired,
+//    adaptive threshold; through a mirror too unless classic_through_mirror is off; its grid
+//    refused when the checker pattern goes on beyond it, board_views::grid_continues, and through
+//    a mirror when a corner still stands out from its neighbours' prediction once repaired,
 //    repaired_grid_consistent: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
 //    determinant) cluster, on the raw image itself, and on a ring of views around the mirror axis.
@@ -75,14 +75,16 @@ struct BoardDetectionOptions {
   bool try_raw = true;  // also search the raw image (after the views at saddle clusters)
   // First of all, cv::findChessboardCorners on the raw image (fast where the board is large and
   // the distortion mild: the boards OpenCV's classic detector finds are found at about its
-  // speed). Through a mirror only when classic_through_mirror, and its grid kept only when
-  // repaired_grid_consistent (a render's classic grid had a corner 10 px off: CliStereo's renders).
+  // speed). Through a mirror too unless classic_through_mirror is off, its grid kept there only
+  // when repaired_grid_consistent (a render's classic grid had a corner 10 px off: CliStereo's
+  // renders).
   bool try_classic = true;
-  // Off by default: on tests/walkthrough's emulated captures its refined corners differed from
-  // the views' by thousandths of a pixel, and the walkthrough's 5-frame SLAM drive went from
-  // 9.1 % to 12.1 % distance error (its gate: 10 %). On tests/data/realdata's catadioptric sets it
-  // gave the same calibration rms as the views at a fraction of their CPU (docs/realdata.md).
-  bool classic_through_mirror = false;
+  // On tests/data/realdata's catadioptric sets it gives the same boards and calibration rms as the
+  // views at a fraction of their CPU (docs/realdata.md). It was off until the walkthrough
+  // (tests/walkthrough) refined its rig's intrinsics jointly: with its two 3-view calibrations
+  // held, corners a thousandth of a pixel apart moved its 5-frame SLAM drive from 7.8 % to 12.1 %
+  // distance error (gate 10 %); jointly refined, 0.1 % with it and without (docs/walkthrough.md).
+  bool classic_through_mirror = true;
   // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
   // pass finds no grid at all and the raw image shows none (or try_raw is false), as the ring of
   // view_count views; it costs about a second per view (fail fast: issue 12).
