@@ -19,7 +19,7 @@ DRIVE_PAIRS) are set here to the emulated cameras and tiny captures. The board i
 fixture's render (three pairs of the Table 3 board, 512 x 512); the drive is rendered here along
 the building front. omni3d is found on PATH, as the user's would be. Then the walkthrough's score
 (the distance from the first to the last pose of the SLAM trajectory) is compared with the
-render's truth over the captured pairs, and the rig's baseline with the true one.
+render's truth over the captured pairs, and the rig's baseline and rotation with the true ones.
 Exit status: 0 the walkthrough ran and its results hold, 1 otherwise (the reason printed).
 """
 import argparse
@@ -42,6 +42,10 @@ DRIVE_FRAMES = 10  # rendered: the capture may start a few frames late on a load
 TRUE_BASELINE_M = 0.10  # tests/apps/data/design_512.yaml
 MAX_DISTANCE_ERROR = 0.10  # the score against truth (the paper's SLAM: about 12 %)
 MAX_BASELINE_ERROR = 0.01
+# The rig's rotation (truth: none), where a rig takes up its sensors' intrinsic errors: with the
+# two 3-view calibrations held (their skew and tangential terms) it was 2.6 mrad and the drive
+# 7.8-12.1 % short; refined jointly (the walkthrough's step 4) 0.3 mrad and 0.16 % long.
+MAX_ROTATION_ERROR_RAD = 1e-3
 
 
 class Failure(Exception):
@@ -172,7 +176,7 @@ def check_score(render, work, score_stdout):
                                                                  100 * MAX_DISTANCE_ERROR))
 
 
-def check_baseline(work):
+def check_rig(work):
     text = open(os.path.join(work, "stereo_calib.yaml")).read()
     m = re.search(r"^baseline_m: ([-0-9.e+]+)", text, re.M)
     if not m:
@@ -183,6 +187,16 @@ def check_baseline(work):
     if error > MAX_BASELINE_ERROR:
         raise Failure("baseline error %.3f %% above %.0f %%" % (100 * error,
                                                                100 * MAX_BASELINE_ERROR))
+    m = re.search(r"^high_from_low:\n  rotation: \{w: ([-0-9.e+]+), x: ([-0-9.e+]+), "
+                  r"y: ([-0-9.e+]+), z: ([-0-9.e+]+)\}", text, re.M)
+    if not m:
+        raise Failure("stereo_calib.yaml has no high_from_low rotation")
+    w, x, y, z = (float(v) for v in m.groups())
+    angle = 2 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w))
+    print("rig: rotation %.3f mrad, truth 0" % (1000 * angle))
+    if angle > MAX_ROTATION_ERROR_RAD:
+        raise Failure("rig rotation %.3f mrad above %g mrad" % (1000 * angle,
+                                                               1000 * MAX_ROTATION_ERROR_RAD))
 
 
 def main():
@@ -205,7 +219,7 @@ def main():
                for name, r in (("board", board), ("drive", drive))}
     try:
         outputs = [run_step(args, renders, step) for step in steps]
-        check_baseline(args.work)
+        check_rig(args.work)
         check_score(drive, args.work, outputs[-1])
     except Failure as e:
         print("FAIL: %s: %s" % (args.doc, e))
