@@ -154,10 +154,11 @@ double grid_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Ei
   return std::min(forward, reversed);
 }
 
-// Issue 26 part 1: through a mirror the raw image's exhaustive search runs before the ring of
-// views. On KaidanOmni17 (squares of about 7 px near the rim) its grid left a corner 1.5 px from
-// where the ring's view put it, too far for the refinement's window, so the grid is looked for
-// again in a view centred on it: the corners then agree with the ring's (without the raw image,
+// Issue 26 part 1: through a mirror the raw image's wide search runs before the views (and its
+// exhaustive search before the ring of views). On KaidanOmni17 (squares of about 7 px near the
+// rim) its grid left a corner 1.6 px from where the ring's view put it, too far for the
+// refinement's window; the grid, not consistent under the approximate model, is looked for again
+// in a view centred on it: the corners then agree with the ring's (without the raw image,
 // try_raw false) to a few hundredths of a pixel.
 TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspectiveView) {
   const std::vector<fs::path> images = set_images("KaidanOmni17");
@@ -170,7 +171,8 @@ TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspective
   const BoardDetection ring = BoardDetector(board, ring_only).detect(image);
   ASSERT_TRUE(raw_first.found) << raw_first.reason;
   ASSERT_TRUE(ring.found) << ring.reason;
-  EXPECT_NE(raw_first.method.find("raw image, exhaustive search"), std::string::npos)
+  EXPECT_NE(raw_first.method.find("raw image, wide search, then the view centred on it"),
+            std::string::npos)
       << raw_first.method;
   EXPECT_EQ(ring.method.find("raw image"), std::string::npos) << ring.method;
   const double distance = grid_distance(raw_first.corners_px, ring.corners_px);
@@ -210,11 +212,11 @@ TEST(RealDataKaidanOmniWrongBoard, AGridInTheRawImageThatIsNotTheBoardEndsBefore
 
 // The raw image's largest grid now comes before its exhaustive search for the board (issue 26
 // part 1): where that grid is a part of the board (KaidanOmni3: 3x7 of its 11x7), the board is
-// still found by the exhaustive search.
+// still found, by the raw image's wide search, which comes before both.
 TEST(RealDataKaidanOmni, APartOfTheBoardAsTheRawImagesLargestGridLeavesItToTheExhaustiveSearch) {
   const BoardDetection d = detect_real({11, 7, 0.03}, "ocamcalib/KaidanOmni3.jpg");
   ASSERT_TRUE(d.found) << d.reason;
-  EXPECT_NE(d.method.find("raw image, exhaustive search"), std::string::npos) << d.method;
+  EXPECT_NE(d.method.find("raw image, wide search"), std::string::npos) << d.method;
 }
 
 }  // namespace

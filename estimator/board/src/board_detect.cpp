@@ -25,6 +25,7 @@ using board_views::candidate_directions;
 using board_views::detection_camera;
 using board_views::direction;
 using board_views::find_grid;
+using board_views::GridMode;
 using board_views::inside;
 using board_views::make_view;
 using board_views::PerspectiveView;
@@ -392,12 +393,13 @@ class GridSearch {
     views_made_ = true;
     return views_;
   }
-  bool try_grid(const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
+  bool try_grid(const cv::Mat& pixels8, const PerspectiveView* view, GridMode mode,
                 const std::string& method);
   bool try_classic();
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
-  bool try_raw(bool exhaustive);
+  bool try_raw(GridMode mode);
+  std::string raw_wide_search();
   std::string again_in_view_on_grid();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
                                  std::vector<cv::Point2f>* grid, int extra_flags = 0) const;
@@ -432,9 +434,9 @@ class GridSearch {
 };
 
 // The grid in the view (or the raw image when view is null), mapped back to raw pixels.
-bool GridSearch::try_grid(const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
+bool GridSearch::try_grid(const cv::Mat& pixels8, const PerspectiveView* view, GridMode mode,
                           const std::string& method) {
-  const cv::Size size = find_grid(pixels8, board_, exhaustive, &found_);
+  const cv::Size size = find_grid(pixels8, board_, mode, &found_);
   if (size.area() == 0) return false;
   if (size != cv::Size(board_.cols, board_.rows)) {
     other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
@@ -526,11 +528,31 @@ bool GridSearch::try_view(size_t i, bool exhaustive) {
   NamedView& v = views()[i];
   if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
   if (!exhaustive) views_searched_ = std::max(views_searched_, i + 1);
-  return try_grid(v.pixels, &v.view, exhaustive, v.method);
+  return try_grid(v.pixels, &v.view, exhaustive ? GridMode::exhaustive : GridMode::quick, v.method);
 }
 
-bool GridSearch::try_raw(bool exhaustive) {
-  return options_.try_raw && try_grid(raw8_, nullptr, exhaustive, "raw image");
+bool GridSearch::try_raw(GridMode mode) {
+  return options_.try_raw && try_grid(raw8_, nullptr, mode, "raw image");
+}
+
+// Through a mirror, the raw image's wide search (GridMode::wide) before the views at saddle
+// clusters: on tests/data/realdata KaidanOmni it finds the 16 boards in 30-60 ms each, where
+// those views find none and the quick search misses 9 after 60-90 ms (realdata_detect
+// --classic-through-mirror 1: KaidanOmni 0.33 -> 0.15 CPU s per image, MiniOmni 0.27 -> 0.25);
+// its failures cost about twice the quick search's (an absent board, --absent 2 --fit
+// 1280x1024: KaidanOmni 1.00 -> 1.15 s). A grid not consistent under the approximate model once
+// repaired (repaired_grid_consistent) is looked for again in a view (again_in_view_on_grid:
+// KaidanOmni17's corner 1.6 px off). A grid of another size is not taken as the size seen (it
+// took VMRImage2's 7x6 for 6x8): the caller clears other_sizes_ and runs the quick search after
+// the views, as without a mirror. Returns the method, or empty.
+std::string GridSearch::raw_wide_search() {
+  if (!try_raw(GridMode::wide)) return "";
+  std::vector<Eigen::Vector2d> repaired = corners_;
+  const std::string method = "raw image, wide search";
+  if (repaired_grid_consistent(gray_, board_, camera_, options_.max_subpix_window, &repaired)) {
+    return method;
+  }
+  return method + again_in_view_on_grid();
 }
 
 // The grid found in the raw image (corners_) looked for again, quickly, in a view as wide as the
@@ -549,7 +571,7 @@ std::string GridSearch::again_in_view_on_grid() {
       make_view(sum.normalized(), options_.view_fov_deg, options_.view_size_px);
   const std::vector<Eigen::Vector2d> raw = corners_;
   const std::string method = "view centred on it";
-  if (try_grid(to_8bit(render_view(gray_, camera_, view)), &view, false, method)) {
+  if (try_grid(to_8bit(render_view(gray_, camera_, view)), &view, GridMode::quick, method)) {
     return ", then the " + method;
   }
   corners_ = raw;
@@ -683,11 +705,18 @@ std::string GridSearch::run() {
     found_by_classic_ = true;
     return "raw image (findChessboardCorners)";
   }
+  // Through a mirror, 3 comes first as the wide search (raw_wide_search).
+  bool raw_quick = !options_.mirror_reflection;
+  if (!raw_quick) {
+    if (const std::string method = raw_wide_search(); !method.empty()) return method;
+    raw_quick = !other_sizes_.empty();
+    other_sizes_.clear();
+  }
   const size_t candidates = (views(), candidates_);
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
-  if (other_sizes_.empty() && try_raw(false)) return "raw image";
+  if (raw_quick && other_sizes_.empty() && try_raw(GridMode::quick)) return "raw image";
   // 4. A whole board of another size at a saddle cluster ends the search (a --board larger than
   // the board is reported without the ring of views and the exhaustive search: issue 26; the same
   // probe of the raw image named no more boards on tests/data/realdata VMRImage).
@@ -707,7 +736,7 @@ std::string GridSearch::run() {
       whole_board_of_other_size_in_raw()) {
     return "";
   }
-  if (raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
+  if (raw_exhaustive_first && other_sizes_.empty() && try_raw(GridMode::exhaustive)) {
     return "raw image, exhaustive search" + again_in_view_on_grid();
   }
   // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror
@@ -726,7 +755,7 @@ std::string GridSearch::run() {
   for (size_t i = 0; i < count && other_sizes_.empty(); ++i) {
     if (try_view(i, true)) return views_[i].method + ", exhaustive search";
   }
-  if (!raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
+  if (!raw_exhaustive_first && other_sizes_.empty() && try_raw(GridMode::exhaustive)) {
     return "raw image, exhaustive search";
   }
   return "";

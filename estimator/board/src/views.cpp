@@ -51,14 +51,18 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
   return out;
 }
 
-cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, GridMode mode,
                    std::vector<cv::Point2f>* found) {
   // The quick search has no CALIB_CB_ACCURACY: it upsamples the view to refine the corners, which
   // the detector refines again in the raw image (cornerSubPix, gnomonic patches), and without it
   // a search takes half the time (detect_bench, issue 12). The exhaustive search keeps it: on
   // small boards the upsampled image is what finds the grid (tests/data/realdata MiniOmni12).
+  // The wide search (CALIB_CB_EXHAUSTIVE alone) costs the quick one's where both find the grid
+  // and finds more: on tests/data/realdata KaidanOmni's raw images all 16 boards in 30-60 ms,
+  // where the quick search misses 9 after 60-90 ms and the exhaustive one takes 250 ms.
   const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER |
-                    (exhaustive ? cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY : 0);
+                    (mode != GridMode::quick ? cv::CALIB_CB_EXHAUSTIVE : 0) |
+                    (mode == GridMode::exhaustive ? cv::CALIB_CB_ACCURACY : 0);
   cv::Mat meta;
   if (!find_chessboard_corners_sb(gray8, cv::Size(board.cols, board.rows), found, flags, &meta) ||
       meta.empty()) {

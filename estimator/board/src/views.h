@@ -38,11 +38,15 @@ Eigen::Vector3d direction(double azimuth, double zs);
 // The view's pixels sampled from the raw image through the camera model (0 off the model).
 cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const PerspectiveView& view);
 
+// How find_grid searches: quick (no CALIB_CB_EXHAUSTIVE), wide (CALIB_CB_EXHAUSTIVE without
+// CALIB_CB_ACCURACY) or exhaustive (both).
+enum class GridMode { quick, wide, exhaustive };
+
 // cv::findChessboardCornersSB for board.cols x board.rows inner corners, allowing a larger grid
-// (CALIB_CB_LARGER), with CALIB_CB_EXHAUSTIVE and CALIB_CB_ACCURACY when `exhaustive` (much slower,
-// finds more on poor images). The grid's size is returned (0 x 0 when none); *found holds its
-// corners when it is exactly the board's size.
-cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
+// (CALIB_CB_LARGER), searched as `mode` says (the exhaustive search is much slower and finds more
+// on poor images). The grid's size is returned (0 x 0 when none); *found holds its corners when it
+// is exactly the board's size.
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, GridMode mode,
                    std::vector<cv::Point2f>* found);
 
 // Directions (sensor frame) where checkerboard-like saddle points cluster, strongest first.
