@@ -19,6 +19,10 @@ set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
 # of a perspective view (KaidanOmni17, about 2 CPU s).
 add_test(NAME realdata_kaidan_exhaustive COMMAND realdata_tests --gtest_filter=RealDataKaidanOmni.*)
 set_tests_properties(realdata_kaidan_exhaustive PROPERTIES TIMEOUT 120)
+# Issue 26 part 1: the raw image's wide search, through a mirror, finds every board OpenCV finds
+# on three KaidanOmni images (about 1.5 CPU s).
+add_test(NAME realdata_kaidan_wide COMMAND realdata_tests --gtest_filter=RealDataKaidanOmniWide.*)
+set_tests_properties(realdata_kaidan_wide PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: a --board larger than KaidanOmni's is named from the raw image's largest grid
 # (two images, about 2 CPU s in all).
 add_test(NAME realdata_kaidan_wrong_board

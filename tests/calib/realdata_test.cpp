@@ -181,6 +181,41 @@ TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspective
   EXPECT_LT(distance, 0.1);
 }
 
+// Issue 26 part 1: through a mirror the raw image's wide search (findChessboardCornersSB's
+// exhaustive search without its upsampled refinement) comes before the views at saddle clusters.
+// On KaidanOmni images whose board the quick search missed (13: it went to the exhaustive search,
+// a third of a CPU second more) and the two findChessboardCorners finds (4, 16), every board that
+// OpenCV's findChessboardCornersSB (exhaustive, as realdata_detect) or findChessboardCorners
+// (adaptive threshold) finds is found by it, with the classic detector first or not.
+TEST(RealDataKaidanOmniWide, TheWideSearchFindsEveryBoardOpenCvFinds) {
+  const BoardSpec board{11, 7, 0.03};
+  const cv::Size size(board.cols, board.rows);
+  int opencv_found = 0;
+  for (const char* name : {"KaidanOmni4.jpg", "KaidanOmni13.jpg", "KaidanOmni16.jpg"}) {
+    const cv::Mat image =
+        read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib" / name);
+    cv::Mat gray8;
+    to_gray_float(image).convertTo(gray8, CV_8U, 255.0);
+    std::vector<cv::Point2f> found;
+    const bool sb = cv::findChessboardCornersSB(
+        gray8, size, found,
+        cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY);
+    const bool fcc = cv::findChessboardCorners(
+        gray8, size, found, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+    if (!sb && !fcc) continue;
+    ++opencv_found;
+    for (const bool classic_first : {false, true}) {
+      BoardDetectionOptions options;
+      options.classic_through_mirror = classic_first;
+      const BoardDetection d = BoardDetector(board, options).detect(image);
+      ASSERT_TRUE(d.found) << name << ": " << d.reason;
+      EXPECT_NE(d.method.find("raw image, wide search"), std::string::npos)
+          << name << ": " << d.method;
+    }
+  }
+  EXPECT_EQ(opencv_found, 3);  // SB finds all three (realdata_detect)
+}
+
 // Issue 26 part 1: a --board larger than the real board (13x8 on KaidanOmni's 11x7), through a
 // mirror, is reported with the size of the largest grid of the raw image's exhaustive search when
 // the checker pattern ends there on every side: before, after the ring of 16 views and the
