@@ -9,9 +9,14 @@
 //    adaptive threshold; through a mirror only when classic_through_mirror; its grid refused when
 //    the checker pattern goes on beyond it, board_views::grid_continues, and through a mirror when
 //    a corner still stands out from its neighbours' prediction once repaired,
-//    repaired_grid_consistent: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
+//    repaired_grid_consistent: issue 26); through a mirror, cv::findChessboardCornersSB's wide
+//    search on the raw image (CALIB_CB_EXHAUSTIVE without CALIB_CB_ACCURACY: as quick as the quick
+//    search where both find the board, and it finds more; its grid looked for again in a view
+//    centred on it when not repaired_grid_consistent; a grid of another size it finds is left to
+//    the quick search below: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
-//    determinant) cluster, on the raw image itself, and on a ring of views around the mirror axis.
+//    determinant) cluster, on the raw image itself (without a mirror, or where the wide search saw
+//    a grid of another size), and on a ring of views around the mirror axis.
 //    A grid larger than the board (CALIB_CB_LARGER) ends the search at once with its size in the
 //    reason (a wrong --board is reported in a fraction of a second). A whole board of another size
 //    (its light margin all around) in a view at a saddle cluster ends it too: through a mirror
