@@ -538,7 +538,7 @@ bool GridSearch::try_raw(GridMode mode) {
 // Through a mirror, the raw image's wide search (GridMode::wide) before the views at saddle
 // clusters: on tests/data/realdata KaidanOmni it finds the 16 boards in 30-60 ms each, where
 // those views find none and the quick search misses 9 after 60-90 ms (realdata_detect
-// --classic-through-mirror 1: KaidanOmni 0.33 -> 0.15 CPU s per image, MiniOmni 0.27 -> 0.25);
+// --classic-through-mirror 1: KaidanOmni 0.33 -> 0.14 CPU s per image, MiniOmni 0.27 -> 0.25);
 // its failures cost about twice the quick search's (an absent board, --absent 2 --fit
 // 1280x1024: KaidanOmni 1.00 -> 1.15 s). A grid not consistent under the approximate model once
 // repaired (repaired_grid_consistent) is looked for again in a view (again_in_view_on_grid:
