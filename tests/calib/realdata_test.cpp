@@ -154,10 +154,11 @@ double grid_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Ei
   return std::min(forward, reversed);
 }
 
-// Issue 26 part 1: through a mirror the raw image's exhaustive search runs before the ring of
-// views. On KaidanOmni17 (squares of about 7 px near the rim) its grid left a corner 1.5 px from
-// where the ring's view put it, too far for the refinement's window, so the grid is looked for
-// again in a view centred on it: the corners then agree with the ring's (without the raw image,
+// Issue 26 part 1: through a mirror the raw image's wide search runs before the views (and its
+// exhaustive search before the ring of views). On KaidanOmni17 (squares of about 7 px near the
+// rim) its grid left a corner 1.6 px from where the ring's view put it, too far for the
+// refinement's window; the grid, not consistent under the approximate model, is looked for again
+// in a view centred on it: the corners then agree with the ring's (without the raw image,
 // try_raw false) to a few hundredths of a pixel.
 TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspectiveView) {
   const std::vector<fs::path> images = set_images("KaidanOmni17");
@@ -170,13 +171,49 @@ TEST(RealDataKaidanOmni, TheRawImagesExhaustiveGridGivesTheCornersOfAPerspective
   const BoardDetection ring = BoardDetector(board, ring_only).detect(image);
   ASSERT_TRUE(raw_first.found) << raw_first.reason;
   ASSERT_TRUE(ring.found) << ring.reason;
-  EXPECT_NE(raw_first.method.find("raw image, exhaustive search"), std::string::npos)
+  EXPECT_NE(raw_first.method.find("raw image, wide search, then the view centred on it"),
+            std::string::npos)
       << raw_first.method;
   EXPECT_EQ(ring.method.find("raw image"), std::string::npos) << ring.method;
   const double distance = grid_distance(raw_first.corners_px, ring.corners_px);
   std::printf("[ figure ] KaidanOmni17: %s against %s: corners at most %.4f px apart\n",
               raw_first.method.c_str(), ring.method.c_str(), distance);
   EXPECT_LT(distance, 0.1);
+}
+
+// Issue 26 part 1: through a mirror the raw image's wide search (findChessboardCornersSB's
+// exhaustive search without its upsampled refinement) comes before the views at saddle clusters.
+// On KaidanOmni images whose board the quick search missed (13: it went to the exhaustive search,
+// a third of a CPU second more) and the two findChessboardCorners finds (4, 16), every board that
+// OpenCV's findChessboardCornersSB (exhaustive, as realdata_detect) or findChessboardCorners
+// (adaptive threshold) finds is found by it, with the classic detector first or not.
+TEST(RealDataKaidanOmniWide, TheWideSearchFindsEveryBoardOpenCvFinds) {
+  const BoardSpec board{11, 7, 0.03};
+  const cv::Size size(board.cols, board.rows);
+  int opencv_found = 0;
+  for (const char* name : {"KaidanOmni4.jpg", "KaidanOmni13.jpg", "KaidanOmni16.jpg"}) {
+    const cv::Mat image =
+        read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib" / name);
+    cv::Mat gray8;
+    to_gray_float(image).convertTo(gray8, CV_8U, 255.0);
+    std::vector<cv::Point2f> found;
+    const bool sb = cv::findChessboardCornersSB(
+        gray8, size, found,
+        cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY);
+    const bool fcc = cv::findChessboardCorners(
+        gray8, size, found, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+    if (!sb && !fcc) continue;
+    ++opencv_found;
+    for (const bool classic_first : {false, true}) {
+      BoardDetectionOptions options;
+      options.classic_through_mirror = classic_first;
+      const BoardDetection d = BoardDetector(board, options).detect(image);
+      ASSERT_TRUE(d.found) << name << ": " << d.reason;
+      EXPECT_NE(d.method.find("raw image, wide search"), std::string::npos)
+          << name << ": " << d.method;
+    }
+  }
+  EXPECT_EQ(opencv_found, 3);  // SB finds all three (realdata_detect)
 }
 
 // Issue 26 part 1: a --board larger than the real board (13x8 on KaidanOmni's 11x7), through a
@@ -210,11 +247,11 @@ TEST(RealDataKaidanOmniWrongBoard, AGridInTheRawImageThatIsNotTheBoardEndsBefore
 
 // The raw image's largest grid now comes before its exhaustive search for the board (issue 26
 // part 1): where that grid is a part of the board (KaidanOmni3: 3x7 of its 11x7), the board is
-// still found by the exhaustive search.
+// still found, by the raw image's wide search, which comes before both.
 TEST(RealDataKaidanOmni, APartOfTheBoardAsTheRawImagesLargestGridLeavesItToTheExhaustiveSearch) {
   const BoardDetection d = detect_real({11, 7, 0.03}, "ocamcalib/KaidanOmni3.jpg");
   ASSERT_TRUE(d.found) << d.reason;
-  EXPECT_NE(d.method.find("raw image, exhaustive search"), std::string::npos) << d.method;
+  EXPECT_NE(d.method.find("raw image, wide search"), std::string::npos) << d.method;
 }
 
 }  // namespace
