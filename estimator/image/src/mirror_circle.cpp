@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -110,9 +111,72 @@ bool already_normalised(const cv::Mat& result, size_t nth) {
   return ones >= result.total() - nth;
 }
 
-}  // namespace
+// On each ray from the image centre, the strongest bright-to-dark step outward between radii
+// r_min and r_max of the blurred image (samples 1.5 px inside and outside each radius, radii 0.5 px
+// apart): a sample outside one radius is the inside one of the radius 3 px on, where their
+// positions are the same bits, and is sampled once (issue 26: half the samples, the same edges).
+std::vector<Eigen::Vector2d> ray_edges(const cv::Mat& gray, const Eigen::Vector2d& image_centre,
+                                       double r_min, double r_max,
+                                       const MirrorCircleOptions& options) {
+  std::vector<double> radii;
+  for (double r = r_min; r < r_max; r += 0.5) radii.push_back(r);
+  constexpr size_t kOn = 6;  // radii 3 px apart
+  std::vector<bool> shared(radii.size(), false);
+  for (size_t k = kOn; k < radii.size(); ++k) shared[k] = radii[k] - 1.5 == radii[k - kOn] + 1.5;
+  std::vector<float> inner(radii.size());
+  std::vector<Eigen::Vector2d> edges;
+  for (int ray = 0; ray < options.rays; ++ray) {
+    const double angle = 2 * M_PI * ray / options.rays;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    const auto at = [&](double r) {
+      const Eigen::Vector2d p = image_centre + r * dir;
+      return sample(gray, p.x(), p.y());
+    };
+    double best_step = 0.05, best_r = -1;  // a step of 5 % of full scale at least
+    for (size_t k = 0; k < radii.size(); ++k) {
+      const double r = radii[k];
+      const float a = shared[k] ? inner[k] : at(r - 1.5), b = at(r + 1.5);
+      if (k + kOn < radii.size()) inner[k + kOn] = b;
+      if (a < 0 || b < 0) break;
+      if (a - b > best_step) std::tie(best_step, best_r) = std::make_pair(a - b, r);
+    }
+    if (best_r > 0) edges.push_back(image_centre + best_r * dir);
+  }
+  return edges;
+}
 
-cv::Mat to_gray_float(const cv::Mat& image) {
+// The edge points within 1.5 px of the RANSAC circle (fixed seed, 300 triples) that most lie
+// near; of circles as good, the first.
+std::vector<Eigen::Vector2d> ransac_inliers(const std::vector<Eigen::Vector2d>& edges) {
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<size_t> pick(0, edges.size() - 1);
+  const auto near = [](const Eigen::Vector2d& p, const Eigen::Vector2d& centre, double radius) {
+    return std::abs((p - centre).norm() - radius) < 1.5;
+  };
+  size_t best_count = 0;
+  Eigen::Vector2d best_centre = Eigen::Vector2d::Zero();
+  double best_radius = 0;
+  for (int iteration = 0; iteration < 300; ++iteration) {
+    Eigen::Vector2d centre;
+    double radius;
+    if (!fit_circle({edges[pick(rng)], edges[pick(rng)], edges[pick(rng)]}, &centre, &radius))
+      continue;
+    const auto count = static_cast<size_t>(
+        std::count_if(edges.begin(), edges.end(),
+                      [&](const Eigen::Vector2d& p) { return near(p, centre, radius); }));
+    if (count > best_count)
+      std::tie(best_count, best_centre, best_radius) = std::tuple(count, centre, radius);
+  }
+  std::vector<Eigen::Vector2d> inliers;
+  if (best_count == 0) return inliers;
+  for (const Eigen::Vector2d& p : edges) {
+    if (near(p, best_centre, best_radius)) inliers.push_back(p);
+  }
+  return inliers;
+}
+
+// One channel of the image (the image itself when it has one).
+cv::Mat one_channel(const cv::Mat& image) {
   cv::Mat gray;
   if (image.channels() == 3) {
     cv::cvtColor(image, gray, cv::COLOR_RGB2GRAY);
@@ -121,22 +185,26 @@ cv::Mat to_gray_float(const cv::Mat& image) {
   } else {
     gray = image;
   }
+  return gray;
+}
+
+size_t percentile_rank(const cv::Mat& image) {
+  return static_cast<size_t>(0.995 * static_cast<double>(image.total() - 1));
+}
+
+// to_gray_float's output, or the image itself (not a copy) when it is that already.
+cv::Mat gray_float_or_same(const cv::Mat& image) {
+  const cv::Mat gray = one_channel(image);
+  if (gray.empty()) return cv::Mat();
+  const size_t nth = percentile_rank(gray);
+  if (gray.depth() == CV_32F && already_normalised(gray, nth)) return gray;
   double scale = 1.0;
   if (gray.depth() == CV_8U) scale = 1.0 / 255.0;
   if (gray.depth() == CV_16U) scale = 1.0 / 65535.0;
   cv::Mat result;
   gray.convertTo(result, CV_32F, scale);
-  // Normalise by a high percentile, robust to a few saturated pixels.
-  if (result.empty()) return result;
-  const size_t nth = static_cast<size_t>(0.995 * static_cast<double>(result.total() - 1));
-  float high = 0;
-  if (gray.depth() == CV_8U) {
-    high = nth_value_8bit(gray, result, nth);
-  } else if (gray.depth() == CV_32F && already_normalised(result, nth)) {
-    return result;  // (the detectors pass their own gray images on to find_mirror_circle)
-  } else {
-    high = nth_value_float(result, nth);
-  }
+  const float high =
+      gray.depth() == CV_8U ? nth_value_8bit(gray, result, nth) : nth_value_float(result, nth);
   // In place (as result / high, then the minimum: the same bits without two new images).
   if (high > 1e-6f) {
     result.convertTo(result, CV_32F, 1.0 / high);
@@ -145,48 +213,29 @@ cv::Mat to_gray_float(const cv::Mat& image) {
   return result;
 }
 
+}  // namespace
+
+cv::Mat to_gray_float(const cv::Mat& image) {
+  cv::Mat result = gray_float_or_same(image);
+  return result.data == image.data ? result.clone() : result;
+}
+
 std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& image, std::string* why_not,
                                                const MirrorCircleOptions& options) {
   const auto fail = [&](const std::string& reason) -> std::optional<MirrorCircle> {
     if (why_not) *why_not = reason;
     return std::nullopt;
   };
-  cv::Mat gray = to_gray_float(image);
-  cv::GaussianBlur(gray, gray, cv::Size(0, 0), 1.5);
+  cv::Mat gray;
+  cv::GaussianBlur(gray_float_or_same(image), gray, cv::Size(0, 0), 1.5);
   const Eigen::Vector2d image_centre((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0);
   const double half = 0.5 * std::min(gray.cols, gray.rows);
   const double r_min = options.min_radius_fraction * half, r_max = image_centre.norm();
-  std::vector<Eigen::Vector2d> edges;
-  for (int ray = 0; ray < options.rays; ++ray) {
-    const double angle = 2 * M_PI * ray / options.rays;
-    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
-    double best_step = 0.05, best_r = -1;  // a step of 5 % of full scale at least
-    for (double r = r_min; r < r_max; r += 0.5) {
-      const Eigen::Vector2d in = image_centre + (r - 1.5) * dir,
-                            out = image_centre + (r + 1.5) * dir;
-      const float a = sample(gray, in.x(), in.y()), b = sample(gray, out.x(), out.y());
-      if (a < 0 || b < 0) break;
-      if (a - b > best_step) std::tie(best_step, best_r) = std::make_pair(a - b, r);
-    }
-    if (best_r > 0) edges.push_back(image_centre + best_r * dir);
-  }
+  const std::vector<Eigen::Vector2d> edges = ray_edges(gray, image_centre, r_min, r_max, options);
   if (edges.size() < static_cast<size_t>(options.rays / 4)) {
     return fail("no bright-to-dark border found on most rays from the image centre");
   }
-  std::mt19937 rng(1);
-  std::uniform_int_distribution<size_t> pick(0, edges.size() - 1);
-  std::vector<Eigen::Vector2d> best_inliers;
-  for (int iteration = 0; iteration < 300; ++iteration) {
-    Eigen::Vector2d centre;
-    double radius;
-    if (!fit_circle({edges[pick(rng)], edges[pick(rng)], edges[pick(rng)]}, &centre, &radius))
-      continue;
-    std::vector<Eigen::Vector2d> inliers;
-    for (const Eigen::Vector2d& p : edges) {
-      if (std::abs((p - centre).norm() - radius) < 1.5) inliers.push_back(p);
-    }
-    if (inliers.size() > best_inliers.size()) best_inliers = inliers;
-  }
+  const std::vector<Eigen::Vector2d> best_inliers = ransac_inliers(edges);
   MirrorCircle circle;
   if (!fit_circle(best_inliers, &circle.centre, &circle.radius_px)) {
     return fail("no circle fits the border points");
