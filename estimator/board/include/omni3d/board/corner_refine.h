@@ -16,7 +16,7 @@
 //      straight lines crossing make a pattern point-symmetric about the crossing under any
 //      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2), or cv::cornerSubPix; map the
 //      result back through the same model;
-//   4. repeat from the refined corner (`iterations`);
+//   4. repeat from the refined corner (`iterations`; once by default);
 //   5. (bend_lines) once more in a patch bent so that the board's two lines through the corner,
 //      parabolas through it and two neighbours each (from step 4's grid), are straight in it: a
 //      board line is straight in the tangent plane only under the exact central model, and its
@@ -67,7 +67,12 @@ struct CornerRefineOptions {
   // rms 0.469 -> 0.444 px). 4 was measured when the patch fit was cornerSubPix's.
   int min_window = 2;
   double oversampling = 1.5;  // patch pixels per raw pixel (>= 1)
-  int iterations = 2;         // patches re-centred on the refined corner (>= 1)
+  // Patches re-centred on the refined corner (>= 1). 1 (was 2, issue 26): a board line is straight
+  // in the plane tangent at any bearing near the corner, so the second patch gained nothing: in
+  // degradation_sweep.yaml the mean error was lower at 46 of 59 points, 0.00028 px higher at most
+  // (mean of the points' means 0.03571 -> 0.03566 px); the real sets' calibration rms and recall
+  // unchanged (realdata_detect); the refinement half (Fisheye1: 11 -> 5.7 ms per image).
+  int iterations = 1;
   // Gaussian blur of the patch before cornerSubPix (sigma in raw pixels; 0: none). An X-junction
   // is point-symmetric, so a symmetric blur keeps its centre while smoothing the box-filtered
   // edges that bias cornerSubPix's gradients.
