@@ -6,7 +6,11 @@
 // union; with --absent, each set again searched for a board that is not in it (a wrong --board:
 // two more columns and one more row than the set's; --absent 2: that alone). OpenCV runs on the
 // calling thread (cv::setNumThreads(0)), so the thread CPU times count all of each detector's
-// work. Without --detect-only, also the
+// work. fCC's time includes the conversion its user makes of the image as read (the input our
+// detector gets) to one 8-bit channel, which cornerSubPix needs: cv::cvtColor of a colour image,
+// convertTo of a float render (user_gray8); fCC itself still runs on the gray image made from our
+// to_gray_float outside the timing, so what it finds is unchanged (--fcc-conversion 0: the
+// conversion not timed, the rule before issue 26's classicfast). Without --detect-only, also the
 // calibration rms through our solver with our corners and with OpenCV's on the same views (our
 // grid refined by cornerSubPix 5 x 5 instead; SB's corners; findChessboardCorners +
 // cornerSubPix), and the time of what `omni3d calibrate` runs. Ends with Markdown tables
@@ -16,6 +20,8 @@
 //                                     [--detect-only 1] [--absent 1|2] [--renders 6]
 //                                     [--opencv 0 (ours alone, to profile it)]
 //                                     [--classic-through-mirror 0|1]
+//                                     [--fcc-conversion 0|1 (fCC's time includes the conversion
+//                                      of the image as read to 8-bit gray; default 1)]
 //                                     [--fit 1280x1024 (each image resized to fit, aspect kept;
 //                                      no calibration then: the files are not the images)]
 #include <algorithm>
@@ -53,6 +59,7 @@ struct ImageResult {
   std::optional<Corners> ours_subpix;  // our grid refined by cv::cornerSubPix 5 x 5 instead
   std::optional<MirrorCircle> circle;
   double ours_seconds = 0, opencv_seconds = 0, opencv_sb_seconds = 0;
+  double opencv_conversion_seconds = 0;  // user_gray8's, within opencv_seconds
   std::string reason, method;
   int width = 0, height = 0;
 };
@@ -62,12 +69,26 @@ bool g_run_opencv = true;
 // --classic-through-mirror 0|1: BoardDetectionOptions::classic_through_mirror (default: the
 // option's own default).
 int g_classic_through_mirror = -1;
+// --fcc-conversion 0|1: whether fCC's time includes user_gray8 (default 1).
+bool g_time_fcc_conversion = true;
 
 BoardDetectionOptions detection_options(bool mirror) {
   BoardDetectionOptions options;
   options.mirror_reflection = mirror;
   if (g_classic_through_mirror >= 0) options.classic_through_mirror = g_classic_through_mirror != 0;
   return options;
+}
+
+// What a user of findChessboardCorners + cornerSubPix does to the image as read: one 8-bit
+// channel (cornerSubPix takes one channel; fCC 8-bit images).
+cv::Mat user_gray8(const cv::Mat& image) {
+  cv::Mat gray = image;
+  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_RGB2GRAY);
+  if (image.channels() == 4) cv::cvtColor(image, gray, cv::COLOR_RGBA2GRAY);
+  if (gray.depth() == CV_8U) return gray;
+  cv::Mat out;
+  gray.convertTo(out, CV_8U, gray.depth() == CV_16U ? 1.0 / 257 : 255.0);
+  return out;
 }
 
 ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSpec& board,
@@ -100,6 +121,10 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
 
   if (!g_run_opencv) return r;
   cpu.lap();
+  if (g_time_fcc_conversion) {
+    const cv::Mat user_gray = user_gray8(image);
+    r.opencv_conversion_seconds = cpu.lap();
+  }
   std::vector<cv::Point2f> found;
   if (cv::findChessboardCorners(gray8, size, found,
                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
@@ -107,7 +132,7 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
     r.opencv = in_board_order(gray, board, found, mirror);
   }
-  r.opencv_seconds = cpu.lap();
+  r.opencv_seconds = cpu.lap() + r.opencv_conversion_seconds;
 
   if (cv::findChessboardCornersSB(
           gray8, size, found,
@@ -397,6 +422,9 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--renders")) renders = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--opencv")) omni3d::g_run_opencv = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--fcc-conversion")) {
+      omni3d::g_time_fcc_conversion = std::atoi(argv[i + 1]) != 0;
+    }
     if (!std::strcmp(argv[i], "--classic-through-mirror")) {
       omni3d::g_classic_through_mirror = std::atoi(argv[i + 1]);
     }

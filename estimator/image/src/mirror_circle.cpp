@@ -76,7 +76,7 @@ uint32_t order_key(float value) {
 // image: 10 ms of a detection, most of it the copy's new pages). The pixels are counted by the
 // upper 16 bits of their order key, and only those of the bin holding rank nth are sorted.
 float nth_value_float(const cv::Mat& result, size_t nth) {
-  std::vector<size_t> count(1 << 16, 0);
+  std::vector<uint32_t> count(1 << 16, 0);  // (an image has fewer than 2^32 pixels)
   for (int v = 0; v < result.rows; ++v) {
     const float* row = result.ptr<float>(v);
     for (int u = 0; u < result.cols; ++u) ++count[order_key(row[u]) >> 16];
