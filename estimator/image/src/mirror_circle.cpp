@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -96,19 +97,32 @@ float nth_value_float(const cv::Mat& result, size_t nth) {
   return in_bin[nth - below];
 }
 
-// Whether a float image is already to_gray_float's output, so that it would map it onto itself:
-// no value above 1 and at least values - nth of them exactly 1 (its 99.5th percentile is then 1,
-// and x / 1 and min(x, 1) leave every pixel as it is).
-bool already_normalised(const cv::Mat& result, size_t nth) {
-  size_t ones = 0;
+// The value of rank `nth` (ascending) of a CV_32F image when it is 1 or the largest value below
+// 1 and no pixel is above 1, from one pass; NaN otherwise (nth_value_float then). 1: the image is
+// already to_gray_float's output, which maps it onto itself (x / 1, min(x, 1)). The largest value
+// below 1: to_gray_float's output of an image whose 99.5th percentile x gave x * (1 / x) just
+// below 1 (tests/data/realdata VMRImage), which find_mirror_circle scales again (issue 26: the
+// two passes of nth_value_float saved: its mirror circle 8.7 -> 7.0 ms).
+float top_rank_value(const cv::Mat& result, size_t nth) {
+  constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
+  size_t ones = 0, at_below = 0;
+  float below = -std::numeric_limits<float>::infinity();  // the largest value below 1
   for (int v = 0; v < result.rows; ++v) {
     const float* row = result.ptr<float>(v);
     for (int u = 0; u < result.cols; ++u) {
-      if (!(row[u] <= 1.0f)) return false;
-      ones += row[u] == 1.0f;
+      const float x = row[u];
+      if (!(x <= 1.0f)) return kUnknown;
+      if (x == 1.0f) {
+        ++ones;
+      } else if (x >= below) {
+        at_below = x == below ? at_below + 1 : 1;
+        below = x;
+      }
     }
   }
-  return ones >= result.total() - nth;
+  const size_t from_top = result.total() - nth;  // pixels of rank nth and above
+  if (ones >= from_top) return 1.0f;
+  return ones + at_below >= from_top ? below : kUnknown;
 }
 
 // On each ray from the image centre, the strongest bright-to-dark step outward between radii
@@ -197,7 +211,16 @@ cv::Mat gray_float_or_same(const cv::Mat& image) {
   const cv::Mat gray = one_channel(image);
   if (gray.empty()) return cv::Mat();
   const size_t nth = percentile_rank(gray);
-  if (gray.depth() == CV_32F && already_normalised(gray, nth)) return gray;
+  if (gray.depth() == CV_32F) {
+    const float top = top_rank_value(gray, nth);
+    if (top == 1.0f) return gray;
+    if (top > 1e-6f) {  // as below, without nth_value_float
+      cv::Mat result;
+      gray.convertTo(result, CV_32F, 1.0 / top);
+      cv::min(result, 1.0, result);
+      return result;
+    }
+  }
   double scale = 1.0;
   if (gray.depth() == CV_8U) scale = 1.0 / 255.0;
   if (gray.depth() == CV_16U) scale = 1.0 / 65535.0;
