@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -375,9 +376,10 @@ std::vector<NamedView> search_views(const cv::Mat& gray, const Camera& camera,
 // One detection's search (BoardDetector::detect): the grids tried and what was seen.
 class GridSearch {
  public:
-  GridSearch(const cv::Mat& gray, const Camera& camera, const BoardSpec& board,
+  // raw8: gray in 8 bits (to_8bit).
+  GridSearch(const cv::Mat& gray, cv::Mat raw8, const Camera& camera, const BoardSpec& board,
              const BoardDetectionOptions& options)
-      : gray_(gray), camera_(camera), board_(board), options_(options), raw8_(to_8bit(gray)) {}
+      : gray_(gray), camera_(camera), board_(board), options_(options), raw8_(std::move(raw8)) {}
 
   // The method of the grid found (corners() holds it, raw pixels), or empty.
   std::string run();
@@ -758,16 +760,20 @@ std::string GridSearch::failure_reason(const std::string& circle_note) const {
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   BoardDetection result;
   const cv::Mat gray = to_gray_float(image);
+  cv::Mat gray8 = to_8bit(gray);
+  // The contrast of the 8-bit image, which the search needs anyway: a fortieth of the float
+  // image's CPU (0.04 against 1-2 ms at 1024 x 1024, issue 26); its rounding moves the standard
+  // deviation by 0.5 / 255 at most.
   cv::Scalar mean, stddev;
-  cv::meanStdDev(gray, mean, stddev);
-  if (stddev[0] < 0.01) {
+  cv::meanStdDev(gray8, mean, stddev);
+  if (stddev[0] < 0.01 * 255) {
     result.reason = "the image has no contrast (blank or saturated)";
     return result;
   }
   std::string circle_note;
   const Camera camera = detection_camera(gray, options_, &result.circle, &circle_note);
   const bool mirrored = camera.gamma_u() * camera.gamma_v() < 0;
-  GridSearch search(gray, camera, board_, options_);
+  GridSearch search(gray, std::move(gray8), camera, board_, options_);
   std::string method = search.run();
   if (method.empty()) {
     result.reason = search.failure_reason(circle_note);

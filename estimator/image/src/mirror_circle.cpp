@@ -206,34 +206,32 @@ size_t percentile_rank(const cv::Mat& image) {
   return static_cast<size_t>(0.995 * static_cast<double>(image.total() - 1));
 }
 
-// to_gray_float's output, or the image itself (not a copy) when it is that already.
+// to_gray_float's output, or the image itself (not a copy) when it is that already. A float
+// image is scaled from itself, without a copy first (the same bits).
 cv::Mat gray_float_or_same(const cv::Mat& image) {
   const cv::Mat gray = one_channel(image);
   if (gray.empty()) return cv::Mat();
   const size_t nth = percentile_rank(gray);
+  cv::Mat result = gray;  // the float pixels to scale by their 99.5th percentile
+  float high = 0;
   if (gray.depth() == CV_32F) {
-    const float top = top_rank_value(gray, nth);
-    if (top == 1.0f) return gray;
-    if (top > 1e-6f) {  // as below, without nth_value_float
-      cv::Mat result;
-      gray.convertTo(result, CV_32F, 1.0 / top);
-      cv::min(result, 1.0, result);
-      return result;
-    }
+    high = top_rank_value(gray, nth);
+    if (high == 1.0f) return gray;
+    if (std::isnan(high)) high = nth_value_float(gray, nth);
+  } else {
+    gray.convertTo(result, CV_32F,
+                   gray.depth() == CV_8U    ? 1.0 / 255.0
+                   : gray.depth() == CV_16U ? 1.0 / 65535.0
+                                            : 1.0);
+    high = gray.depth() == CV_8U ? nth_value_8bit(gray, result, nth) : nth_value_float(result, nth);
   }
-  double scale = 1.0;
-  if (gray.depth() == CV_8U) scale = 1.0 / 255.0;
-  if (gray.depth() == CV_16U) scale = 1.0 / 65535.0;
-  cv::Mat result;
-  gray.convertTo(result, CV_32F, scale);
-  const float high =
-      gray.depth() == CV_8U ? nth_value_8bit(gray, result, nth) : nth_value_float(result, nth);
-  // In place (as result / high, then the minimum: the same bits without two new images).
-  if (high > 1e-6f) {
-    result.convertTo(result, CV_32F, 1.0 / high);
-    cv::min(result, 1.0, result);
-  }
-  return result;
+  if (!(high > 1e-6f)) return result;
+  // In place unless it is the input (as result / high, then the minimum: the same bits without
+  // two new images).
+  cv::Mat scaled = result.data == gray.data ? cv::Mat() : result;
+  result.convertTo(scaled, CV_32F, 1.0 / high);
+  cv::min(scaled, 1.0, scaled);
+  return scaled;
 }
 
 }  // namespace
