@@ -232,15 +232,20 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
   return true;
 }
 
-// Bilinear sample of a CV_32F image; false outside it.
-bool sample(const cv::Mat& m, const Eigen::Vector2d& p, double* value) {
+// Bilinear samples of three CV_32F images of one size (the patch and its two gradients) at one
+// point; false outside them. One bounds check and one set of weights for the three (the same bits
+// as three samples; symmetric_centre a third cheaper: perf of realdata_detect --set renders,
+// issue 26).
+bool sample3(const cv::Mat* const m[3], const Eigen::Vector2d& p, double value[3]) {
   const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
-  if (x0 < 0 || y0 < 0 || x0 + 1 >= m.cols || y0 + 1 >= m.rows) return false;
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= m[0]->cols || y0 + 1 >= m[0]->rows) return false;
   const double fx = p.x() - x0, fy = p.y() - y0;
-  const float* r0 = m.ptr<float>(y0);
-  const float* r1 = m.ptr<float>(y0 + 1);
-  *value =
-      (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  for (int i = 0; i < 3; ++i) {
+    const float* r0 = m[i]->ptr<float>(y0);
+    const float* r1 = m[i]->ptr<float>(y0 + 1);
+    value[i] = (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+               fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  }
   return true;
 }
 
@@ -270,6 +275,7 @@ bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre)
   cv::Mat gx, gy;
   cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8);
   cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  const cv::Mat* const images[3] = {&image, &gx, &gy};
   const Eigen::Vector2d start = *centre;
   const std::vector<DiscOffset> offsets = half_disc(radius);
   Eigen::Vector2d c = start;
@@ -277,14 +283,11 @@ bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre)
     Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
     Eigen::Vector2d g = Eigen::Vector2d::Zero();
     for (const auto& [x, w] : offsets) {
-      double a, b, ax, ay, bx, by;
-      if (!sample(image, c + x, &a) || !sample(image, c - x, &b) || !sample(gx, c + x, &ax) ||
-          !sample(gy, c + x, &ay) || !sample(gx, c - x, &bx) || !sample(gy, c - x, &by)) {
-        return false;
-      }
-      const Eigen::Vector2d j(ax - bx, ay - by);
+      double plus[3], minus[3];  // the image and its gradients at c + x and c - x
+      if (!sample3(images, c + x, plus) || !sample3(images, c - x, minus)) return false;
+      const Eigen::Vector2d j(plus[1] - minus[1], plus[2] - minus[2]);
       h += w * j * j.transpose();
-      g += w * j * (a - b);
+      g += w * j * (plus[0] - minus[0]);
     }
     if (!(std::abs(h.determinant()) > 1e-12)) return false;
     const Eigen::Vector2d step = -h.ldlt().solve(g);
