@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -50,6 +53,102 @@ TEST(MirrorCircle, FindsTheRimOfARenderedImage) {
   EXPECT_NEAR(circle->radius_px, (rim - Eigen::Vector2d(camera.u0(), camera.v0())).norm(), 1.5);
   EXPECT_FALSE(find_mirror_circle(cv::Mat(64, 64, CV_32F, cv::Scalar(0.5)), &why));
   EXPECT_FALSE(why.empty());
+}
+
+// find_mirror_circle as it was written first (its own copy of the gray image blurred in place,
+// two samples per radius, every RANSAC circle's inliers built): the faster version must find the
+// same circle, to the bit.
+bool reference_fit(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* centre,
+                   double* radius) {
+  if (points.size() < 3) return false;
+  Eigen::MatrixXd a(points.size(), 3);
+  Eigen::VectorXd b(points.size());
+  for (size_t k = 0; k < points.size(); ++k) {
+    a.row(k) << points[k].x(), points[k].y(), 1.0;
+    b[k] = -points[k].squaredNorm();
+  }
+  const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
+  *centre = Eigen::Vector2d(-x[0] / 2, -x[1] / 2);
+  const double r2 = centre->squaredNorm() - x[2];
+  if (!(r2 > 0) || !std::isfinite(r2)) return false;
+  *radius = std::sqrt(r2);
+  return true;
+}
+
+float reference_sample(const cv::Mat& gray, const Eigen::Vector2d& p) {
+  const int i = static_cast<int>(std::floor(p.x())), j = static_cast<int>(std::floor(p.y()));
+  if (i < 0 || j < 0 || i + 1 >= gray.cols || j + 1 >= gray.rows) return -1.0f;
+  const float a = static_cast<float>(p.x() - i), b = static_cast<float>(p.y() - j);
+  const float* r0 = gray.ptr<float>(j);
+  const float* r1 = gray.ptr<float>(j + 1);
+  return (1 - b) * ((1 - a) * r0[i] + a * r0[i + 1]) + b * ((1 - a) * r1[i] + a * r1[i + 1]);
+}
+
+// The circle (its fraction of inliers; -1 where there is none).
+MirrorCircle reference_circle(const cv::Mat& image) {
+  cv::Mat gray = to_gray_float(image);
+  cv::GaussianBlur(gray, gray, cv::Size(0, 0), 1.5);
+  const Eigen::Vector2d centre((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0);
+  const double r_min = 0.2 * 0.5 * std::min(gray.cols, gray.rows), r_max = centre.norm();
+  std::vector<Eigen::Vector2d> edges;
+  for (int ray = 0; ray < 360; ++ray) {
+    const double angle = 2 * M_PI * ray / 360;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    double best_step = 0.05, best_r = -1;
+    for (double r = r_min; r < r_max; r += 0.5) {
+      const float a = reference_sample(gray, centre + (r - 1.5) * dir);
+      const float b = reference_sample(gray, centre + (r + 1.5) * dir);
+      if (a < 0 || b < 0) break;
+      if (a - b > best_step) std::tie(best_step, best_r) = std::make_pair(a - b, r);
+    }
+    if (best_r > 0) edges.push_back(centre + best_r * dir);
+  }
+  MirrorCircle circle{Eigen::Vector2d::Zero(), 0, -1};
+  if (edges.size() < 90) return circle;
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<size_t> pick(0, edges.size() - 1);
+  std::vector<Eigen::Vector2d> best;
+  for (int iteration = 0; iteration < 300; ++iteration) {
+    Eigen::Vector2d c;
+    double radius;
+    if (!reference_fit({edges[pick(rng)], edges[pick(rng)], edges[pick(rng)]}, &c, &radius)) {
+      continue;
+    }
+    std::vector<Eigen::Vector2d> inliers;
+    for (const Eigen::Vector2d& p : edges) {
+      if (std::abs((p - c).norm() - radius) < 1.5) inliers.push_back(p);
+    }
+    if (inliers.size() > best.size()) best = inliers;
+  }
+  if (!reference_fit(best, &circle.centre, &circle.radius_px)) return circle;
+  circle.inlier_fraction = static_cast<double>(best.size()) / 360;
+  return circle;
+}
+
+TEST(MirrorCircle, TheSameCircleToTheBitAsSamplingEveryRayPointTwice) {
+  Camera camera = Camera::ideal(0.95, 150.0, -150.5, 256.4, 255.2);
+  camera.params()[Camera::kK1] = -0.03;
+  const cv::Mat render = board_render(camera, 31);
+  cv::Mat render8, render16, colour8;
+  render.convertTo(render8, CV_8U, 255.0);
+  render.convertTo(render16, CV_16U, 65535.0);
+  cv::cvtColor(render8, colour8, cv::COLOR_GRAY2RGB);
+  // The detectors' gray images (find_mirror_circle scales some again: VMRImage's), a dimmer one.
+  const cv::Mat detector_gray = to_gray_float(render8);
+  const cv::Mat dimmer = 0.7 * to_gray_float(render);
+  int found = 0;
+  for (const cv::Mat& image : {render, render8, render16, colour8, detector_gray, dimmer}) {
+    const MirrorCircle reference = reference_circle(image);
+    const auto circle = find_mirror_circle(image);
+    ASSERT_EQ(circle.has_value(), reference.inlier_fraction >= 0.5);
+    if (!circle) continue;
+    ++found;
+    EXPECT_EQ(circle->centre.x(), reference.centre.x());
+    EXPECT_EQ(circle->centre.y(), reference.centre.y());
+    EXPECT_EQ(circle->radius_px, reference.radius_px);
+    EXPECT_EQ(circle->inlier_fraction, reference.inlier_fraction);
+  }
+  EXPECT_EQ(found, 6);
 }
 
 // to_gray_float as it was written first (a copy of every pixel, std::nth_element): the faster
