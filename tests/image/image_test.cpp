@@ -56,25 +56,8 @@ TEST(MirrorCircle, FindsTheRimOfARenderedImage) {
 }
 
 // find_mirror_circle as it was written first (its own copy of the gray image blurred in place,
-// two samples per radius, every RANSAC circle's inliers built): the faster version must find the
-// same circle, to the bit.
-bool reference_fit(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* centre,
-                   double* radius) {
-  if (points.size() < 3) return false;
-  Eigen::MatrixXd a(points.size(), 3);
-  Eigen::VectorXd b(points.size());
-  for (size_t k = 0; k < points.size(); ++k) {
-    a.row(k) << points[k].x(), points[k].y(), 1.0;
-    b[k] = -points[k].squaredNorm();
-  }
-  const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
-  *centre = Eigen::Vector2d(-x[0] / 2, -x[1] / 2);
-  const double r2 = centre->squaredNorm() - x[2];
-  if (!(r2 > 0) || !std::isfinite(r2)) return false;
-  *radius = std::sqrt(r2);
-  return true;
-}
-
+// two samples per radius, every RANSAC circle's inliers built; the same fit_circle): the faster
+// version must find the same circle, to the bit.
 float reference_sample(const cv::Mat& gray, const Eigen::Vector2d& p) {
   const int i = static_cast<int>(std::floor(p.x())), j = static_cast<int>(std::floor(p.y()));
   if (i < 0 || j < 0 || i + 1 >= gray.cols || j + 1 >= gray.rows) return -1.0f;
@@ -111,7 +94,7 @@ MirrorCircle reference_circle(const cv::Mat& image) {
   for (int iteration = 0; iteration < 300; ++iteration) {
     Eigen::Vector2d c;
     double radius;
-    if (!reference_fit({edges[pick(rng)], edges[pick(rng)], edges[pick(rng)]}, &c, &radius)) {
+    if (!fit_circle({edges[pick(rng)], edges[pick(rng)], edges[pick(rng)]}, &c, &radius)) {
       continue;
     }
     std::vector<Eigen::Vector2d> inliers;
@@ -120,7 +103,7 @@ MirrorCircle reference_circle(const cv::Mat& image) {
     }
     if (inliers.size() > best.size()) best = inliers;
   }
-  if (!reference_fit(best, &circle.centre, &circle.radius_px)) return circle;
+  if (!fit_circle(best, &circle.centre, &circle.radius_px)) return circle;
   circle.inlier_fraction = static_cast<double>(best.size()) / 360;
   return circle;
 }

@@ -25,24 +25,6 @@ float sample(const cv::Mat& gray, double u, double v) {
   return (1 - b) * ((1 - a) * r0[i] + a * r0[i + 1]) + b * ((1 - a) * r1[i] + a * r1[i + 1]);
 }
 
-// Algebraic (Kasa) circle through points: x^2 + y^2 + D x + E y + F = 0.
-bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* centre,
-                double* radius) {
-  if (points.size() < 3) return false;
-  Eigen::MatrixXd a(points.size(), 3);
-  Eigen::VectorXd b(points.size());
-  for (size_t k = 0; k < points.size(); ++k) {
-    a.row(k) << points[k].x(), points[k].y(), 1.0;
-    b[k] = -points[k].squaredNorm();
-  }
-  const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
-  *centre = Eigen::Vector2d(-x[0] / 2, -x[1] / 2);
-  const double r2 = centre->squaredNorm() - x[2];
-  if (!(r2 > 0) || !std::isfinite(r2)) return false;
-  *radius = std::sqrt(r2);
-  return true;
-}
-
 // The value of rank `nth` (0-based, ascending) among the pixels of `result`, the float image that
 // convertTo made of the 8-bit `gray`: from gray's histogram (convertTo maps each 8-bit value to one
 // float, in order), read back at a pixel of that value. The same value as std::nth_element over
@@ -235,6 +217,23 @@ cv::Mat gray_float_or_same(const cv::Mat& image) {
 }
 
 }  // namespace
+
+bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* centre,
+                double* radius) {
+  if (points.size() < 3) return false;
+  Eigen::MatrixXd a(points.size(), 3);
+  Eigen::VectorXd b(points.size());
+  for (size_t k = 0; k < points.size(); ++k) {
+    a.row(k) << points[k].x(), points[k].y(), 1.0;
+    b[k] = -points[k].squaredNorm();
+  }
+  const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
+  *centre = Eigen::Vector2d(-x[0] / 2, -x[1] / 2);
+  const double r2 = centre->squaredNorm() - x[2];
+  if (!(r2 > 0) || !std::isfinite(r2)) return false;
+  *radius = std::sqrt(r2);
+  return true;
+}
 
 cv::Mat to_gray_float(const cv::Mat& image) {
   cv::Mat result = gray_float_or_same(image);

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -32,6 +33,11 @@ struct MirrorCircleOptions {
 // gray: one channel, any depth. nullopt (and *why_not) when no circle is clear.
 std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& gray, std::string* why_not = nullptr,
                                                const MirrorCircleOptions& options = {});
+
+// The algebraic (Kasa) least-squares circle x^2 + y^2 + D x + E y + F = 0 through points (the
+// RANSAC's of find_mirror_circle); false with fewer than 3 points or a degenerate fit.
+bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* centre,
+                double* radius);
 
 // One channel, 32-bit float, values scaled to [0, 1] by the image's 99.5th percentile (so linear
 // renders and 16-bit images look alike). Accepts 8U/16U/32F, 1 or 3 channels.
