@@ -372,6 +372,24 @@ std::vector<NamedView> search_views(const cv::Mat& gray, const Camera& camera,
   return views;
 }
 
+// board_roi's reach beyond the raw probe's grid: the spacing of its outer corners times
+// kRoiGrowth per corner the board can add (the squares grow towards a mirror's rim), and
+// kRoiMarginSquares more; the whole image is searched when the region would cover more than
+// kRoiMaxAreaFraction of it.
+constexpr double kRoiGrowth = 1.5;
+constexpr double kRoiMarginSquares = 2;
+constexpr double kRoiMaxAreaFraction = 0.8;
+// findChessboardCornersSB with CALIB_CB_ACCURACY samples the image at twice its resolution and
+// takes corner candidates from grids of windows of 9, 17 and 33 samples laid from its top left
+// (OpenCV's chessboard.cpp): a crop whose top left is on multiples of 153 px (306 samples, 34 x 9
+// and 18 x 17) keeps the two finer grids the whole image's. Elsewhere the search's result changes
+// with the crop's offset: on tests/data/realdata MiniOmni7 it found the board for 10 of 23
+// offsets one pixel apart.
+constexpr int kRoiAlignPx = 153;
+
+// other_size_problem's answer when the grid has the board's size.
+constexpr const char* kBoardsSize = "the board's size";
+
 // One detection's search (BoardDetector::detect): the grids tried and what was seen.
 class GridSearch {
  public:
@@ -394,10 +412,12 @@ class GridSearch {
   }
   bool try_grid(const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
                 const std::string& method);
+  bool take_grid(cv::Size size, const PerspectiveView* view, const std::string& method);
   bool try_classic();
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
   bool try_raw(bool exhaustive);
+  bool try_raw_exhaustive();
   std::string again_in_view_on_grid();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
                                  std::vector<cv::Point2f>* grid, int extra_flags = 0) const;
@@ -410,6 +430,7 @@ class GridSearch {
     std::vector<cv::Point2f> grid;
   };
   const RawProbe& raw_probe();
+  cv::Rect board_roi();
   bool whole_board_of_other_size_in_raw();
   bool fallback_views_searched();
 
@@ -427,6 +448,7 @@ class GridSearch {
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
   bool found_by_classic_ = false;
   std::optional<RawProbe> raw_probe_;
+  std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
   size_t views_searched_ = 0;             // views the quick search looked at
   std::vector<std::string> other_sizes_;  // grids of another size seen, e.g. "9x6 in view ..."
 };
@@ -434,7 +456,13 @@ class GridSearch {
 // The grid in the view (or the raw image when view is null), mapped back to raw pixels.
 bool GridSearch::try_grid(const cv::Mat& pixels8, const PerspectiveView* view, bool exhaustive,
                           const std::string& method) {
-  const cv::Size size = find_grid(pixels8, board_, exhaustive, &found_);
+  return take_grid(find_grid(pixels8, board_, exhaustive, &found_), view, method);
+}
+
+// The grid find_grid found (its size; found_: pixels of the view, or of the raw image when view is
+// null), mapped back to raw pixels (corners_) when it is the board, inside the image and no part
+// of a larger checker pattern; else what was seen is counted.
+bool GridSearch::take_grid(cv::Size size, const PerspectiveView* view, const std::string& method) {
   if (size.area() == 0) return false;
   if (size != cv::Size(board_.cols, board_.rows)) {
     other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
@@ -533,6 +561,79 @@ bool GridSearch::try_raw(bool exhaustive) {
   return options_.try_raw && try_grid(raw8_, nullptr, exhaustive, "raw image");
 }
 
+// The raw image's exhaustive search for the board, within board_roi when the raw probe's grid
+// bounds where the board can lie: a crop of the raw image equalized whole (as
+// CALIB_CB_NORMALIZE_IMAGE equalizes it), so that the crop's pixels are the whole image's. The
+// search's CPU grows with the area searched (its CALIB_CB_ACCURACY samples the image at twice
+// the resolution): 0.9 s on a wrong --board's 1280 x 1024 image (issue 26).
+bool GridSearch::try_raw_exhaustive() {
+  if (!options_.try_raw) return false;
+  if (raw_probe().problem == kBoardsSize) {
+    found_ = raw_probe().grid;
+    if (take_grid(board_views::in_board_rows(board_, raw_probe().size, &found_), nullptr,
+                  "raw image")) {
+      method_suffix_ = " for any grid";
+      return true;
+    }
+  }
+  const cv::Rect roi = board_roi();
+  if (roi.area() == 0) return try_raw(true);
+  cv::Mat equalized;
+  cv::equalizeHist(raw8_, equalized);
+  const cv::Size size = find_grid(equalized(roi).clone(), board_, true, &found_, false);
+  for (cv::Point2f& p : found_)
+    p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
+  return take_grid(size, nullptr, "raw image");
+}
+
+// Where in the raw image the board can lie when the raw probe's grid (raw_probe) is a part of it:
+// the grid extended along each of its lines by the most corners the board can add there (the
+// board's sides laid along the grid's either way round, each at least as long as the grid's),
+// kRoiGrowth times the spacing of its outer corners, and kRoiMarginSquares more for the board's
+// margin, which findChessboardCornersSB needs. Empty (the whole image is searched) when the probe
+// saw no grid, when the grid fits the board neither way round (it is no part of it) or when the
+// region is most of the image.
+cv::Rect GridSearch::board_roi() {
+  const RawProbe& probe = raw_probe();
+  const int cols = probe.size.width, rows = probe.size.height;
+  if (cols * rows == 0) return {};
+  int add_along = -1, add_across = -1;  // corners the board can add along the grid's rows, columns
+  for (const auto& [along, across] :
+       {std::pair{board_.cols, board_.rows}, {board_.rows, board_.cols}}) {
+    if (along >= cols && across >= rows) {
+      add_along = std::max(add_along, along - cols);
+      add_across = std::max(add_across, across - rows);
+    }
+  }
+  if (add_along < 0) return {};
+  const float reach_along = static_cast<float>(kRoiGrowth * (add_along + kRoiMarginSquares));
+  const float reach_across = static_cast<float>(kRoiGrowth * (add_across + kRoiMarginSquares));
+  const auto at = [&](int r, int c) { return probe.grid[r * cols + c]; };
+  // Each corner on the grid's border pushed out along the line(s) that end there (the sides of a
+  // board seen through a mirror are arcs: their middles reach beyond the outer corners).
+  std::vector<cv::Point2f> reached;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const cv::Point2f p = at(r, c);
+      cv::Point2f along(0, 0), across(0, 0);
+      if (c == 0) along = p - at(r, 1);
+      if (c == cols - 1) along = p - at(r, cols - 2);
+      if (r == 0) across = p - at(1, c);
+      if (r == rows - 1) across = p - at(rows - 2, c);
+      along *= reach_along;
+      across *= reach_across;
+      for (const cv::Point2f& q : {p, p + along, p + across, p + along + across})
+        reached.push_back(q);
+    }
+  }
+  cv::Rect roi = cv::boundingRect(reached) & cv::Rect(0, 0, raw8_.cols, raw8_.rows);
+  // The region's top left on multiples of kRoiAlignPx.
+  const int x0 = roi.x / kRoiAlignPx * kRoiAlignPx, y0 = roi.y / kRoiAlignPx * kRoiAlignPx;
+  roi = cv::Rect(x0, y0, roi.br().x - x0, roi.br().y - y0);
+  if (roi.area() > kRoiMaxAreaFraction * raw8_.size().area()) return {};
+  return roi;
+}
+
 // The grid found in the raw image (corners_) looked for again, quickly, in a view as wide as the
 // ring's centred on it, where its squares are larger and its lines straight: its corners are then
 // the view's (the raw image's exhaustive search left a corner of tests/data/realdata KaidanOmni17,
@@ -575,7 +676,7 @@ std::string GridSearch::other_size_problem(const cv::Mat& pixels8, cv::Size* siz
   }
   *size = cv::Size(meta.cols, meta.rows);
   if (*size == cv::Size(board_.cols, board_.rows) || *size == cv::Size(board_.rows, board_.cols)) {
-    return "the board's size";
+    return kBoardsSize;
   }
   const cv::Mat h = board_views::grid_homography(size->width, size->height, *grid);
   if (h.empty()) return "no homography";
@@ -652,7 +753,7 @@ const GridSearch::RawProbe& GridSearch::raw_probe() {
 // circle looked whole (the probe then only decides fallback_views_searched).
 bool GridSearch::whole_board_of_other_size_in_raw() {
   const auto& [problem, size, grid] = raw_probe();
-  if (size.area() == 0 || problem == "the board's size") return false;
+  if (size.area() == 0 || problem == kBoardsSize) return false;
   const BoardSpec seen{size.width, size.height, 1.0};
   std::vector<Eigen::Vector2d> corners;
   for (const cv::Point2f& p : grid) corners.emplace_back(p.x, p.y);
@@ -707,8 +808,8 @@ std::string GridSearch::run() {
       whole_board_of_other_size_in_raw()) {
     return "";
   }
-  if (raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
-    return "raw image, exhaustive search" + again_in_view_on_grid();
+  if (raw_exhaustive_first && other_sizes_.empty() && try_raw_exhaustive()) {
+    return "raw image, exhaustive search" + method_suffix_ + again_in_view_on_grid();
   }
   // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror
   // the probe of 4; 8. the exhaustive search of the first exhaustive_views views (when
@@ -726,8 +827,8 @@ std::string GridSearch::run() {
   for (size_t i = 0; i < count && other_sizes_.empty(); ++i) {
     if (try_view(i, true)) return views_[i].method + ", exhaustive search";
   }
-  if (!raw_exhaustive_first && other_sizes_.empty() && try_raw(true)) {
-    return "raw image, exhaustive search";
+  if (!raw_exhaustive_first && other_sizes_.empty() && try_raw_exhaustive()) {
+    return "raw image, exhaustive search" + method_suffix_;
   }
   return "";
 }

@@ -52,12 +52,12 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
 }
 
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
-                   std::vector<cv::Point2f>* found) {
+                   std::vector<cv::Point2f>* found, bool normalize) {
   // The quick search has no CALIB_CB_ACCURACY: it upsamples the view to refine the corners, which
   // the detector refines again in the raw image (cornerSubPix, gnomonic patches), and without it
   // a search takes half the time (detect_bench, issue 12). The exhaustive search keeps it: on
   // small boards the upsampled image is what finds the grid (tests/data/realdata MiniOmni12).
-  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER |
+  const int flags = (normalize ? cv::CALIB_CB_NORMALIZE_IMAGE : 0) | cv::CALIB_CB_LARGER |
                     (exhaustive ? cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY : 0);
   cv::Mat meta;
   if (!find_chessboard_corners_sb(gray8, cv::Size(board.cols, board.rows), found, flags, &meta) ||
@@ -66,14 +66,18 @@ cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive
   }
   const cv::Size size(meta.cols, meta.rows);
   if (size.area() != static_cast<int>(found->size())) return {0, 0};
+  return in_board_rows(board, size, found);
+}
+
+cv::Size in_board_rows(const BoardSpec& board, cv::Size size, std::vector<cv::Point2f>* grid) {
   if (size == cv::Size(board.rows, board.cols) && board.rows != board.cols) {
     // The board's rows along the grid's columns: transpose to board.cols per row
     // (order_board_corners then fixes the handedness).
     std::vector<cv::Point2f> transposed;
     for (int r = 0; r < board.rows; ++r) {
-      for (int c = 0; c < board.cols; ++c) transposed.push_back((*found)[c * board.rows + r]);
+      for (int c = 0; c < board.cols; ++c) transposed.push_back((*grid)[c * board.rows + r]);
     }
-    *found = transposed;
+    *grid = transposed;
     return {board.cols, board.rows};
   }
   return size;

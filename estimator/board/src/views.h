@@ -41,9 +41,13 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
 // cv::findChessboardCornersSB for board.cols x board.rows inner corners, allowing a larger grid
 // (CALIB_CB_LARGER), with CALIB_CB_EXHAUSTIVE and CALIB_CB_ACCURACY when `exhaustive` (much slower,
 // finds more on poor images). The grid's size is returned (0 x 0 when none); *found holds its
-// corners when it is exactly the board's size.
+// corners when it is exactly the board's size. normalize false: gray8 is equalized already
+// (cv::equalizeHist, CALIB_CB_NORMALIZE_IMAGE's own step), e.g. a crop of an equalized image.
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
-                   std::vector<cv::Point2f>* found);
+                   std::vector<cv::Point2f>* found, bool normalize = true);
+// A row-major grid of `size` (findChessboardCornersSB's) with board.cols per row when it is the
+// board transposed (*grid transposed; board.cols x board.rows returned), else `size`.
+cv::Size in_board_rows(const BoardSpec& board, cv::Size size, std::vector<cv::Point2f>* grid);
 
 // Directions (sensor frame) where checkerboard-like saddle points cluster, strongest first.
 std::vector<Eigen::Vector3d> candidate_directions(const cv::Mat& gray, const Camera& camera,

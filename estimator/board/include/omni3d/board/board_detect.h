@@ -19,13 +19,15 @@
 //    margin leaves the view (without a mirror after the ring) (a --board larger than the board,
 //    without the ring and the exhaustive search: issue 26). Through a mirror the raw image's
 //    largest grid (an exhaustive search for any grid of at least 3 x 3) then ends it when the
-//    checker pattern ends there on every side, a whole board of another size; else the raw image's
-//    exhaustive search for the board (a grid it finds is looked for again, quickly, in a view
-//    centred on it, whose corners are kept when it is found there). The ring of views, and when the
-//    quick search saw no grid at all the exhaustive search of the first few views, run only when
-//    the raw image shows no grid at all (or is not searched, try_raw false): where it shows one
-//    that its searches did not take for the board, they found none on the real sets and renders
-//    measured (issue 26). Without a mirror the raw image's exhaustive search comes last.
+//    checker pattern ends there on every side, a whole board of another size; that grid is taken
+//    when it has the board's size; else the raw image's exhaustive search for the board, confined
+//    to where the board can lie when that grid is a part of it (a grid it finds is looked for
+//    again, quickly, in a view centred on it, whose corners are kept when it is found there). The
+//    ring of views, and when the quick search saw no grid at all the exhaustive search of the first
+//    few views, run only when the raw image shows no grid at all (or is not searched, try_raw
+//    false): where it shows one that its searches did not take for the board, they found none on
+//    the real sets and renders measured (issue 26). Without a mirror the raw image's exhaustive
+//    search comes last.
 // 3. The corners are mapped back to raw pixels through the same model and refined there with
 //    cv::cornerSubPix, a window sized from the local corner spacing; then, by default, again in
 //    local perspective patches under the same model (corner_refine.h), where the board's edges
