@@ -16,9 +16,14 @@ set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
 add_test(NAME realdata_fisheye COMMAND realdata_tests --gtest_filter=FisheyeRealData.*)
 set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: a grid of the raw image's exhaustive search, through a mirror, gives the corners
-# of a perspective view (KaidanOmni17, about 2 CPU s).
+# of a perspective view (KaidanOmni17, about 2 CPU s); the raw image's largest grid of the board's
+# size is the board (KaidanOmni15, about 1 CPU s).
 add_test(NAME realdata_kaidan_exhaustive COMMAND realdata_tests --gtest_filter=RealDataKaidanOmni.*)
 set_tests_properties(realdata_kaidan_exhaustive PROPERTIES TIMEOUT 120)
+# Issue 26 part 1: the raw image's exhaustive search, confined around a part of the board (its
+# largest grid), still finds MiniOmni12's board (about 0.5 CPU s).
+add_test(NAME realdata_miniomni_exhaustive COMMAND realdata_tests --gtest_filter=RealDataMiniOmni.*)
+set_tests_properties(realdata_miniomni_exhaustive PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: a --board larger than KaidanOmni's is named from the raw image's largest grid
 # (two images, about 2 CPU s in all).
 add_test(NAME realdata_kaidan_wrong_board

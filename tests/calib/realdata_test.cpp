@@ -217,5 +217,45 @@ TEST(RealDataKaidanOmni, APartOfTheBoardAsTheRawImagesLargestGridLeavesItToTheEx
   EXPECT_NE(d.method.find("raw image, exhaustive search"), std::string::npos) << d.method;
 }
 
+// Issue 26 part 1: where the raw image's largest grid (its exhaustive search for any grid) is a
+// part of the board (MiniOmni12: 6x11 of its 11x7), the raw image's exhaustive search for the
+// board is confined to where the board can lie around that grid; the board is still found there.
+TEST(RealDataMiniOmni, TheExhaustiveSearchAroundAPartOfTheBoardStillFindsIt) {
+  const BoardDetection d = detect_real({11, 7, 0.03}, "ocamcalib/MiniOmni12.jpg");
+  ASSERT_TRUE(d.found) << d.reason;
+  EXPECT_EQ(d.method, "raw image, exhaustive search");
+}
+
+// Issue 26 part 1: where the raw image's largest grid has the board's size (KaidanOmni15: 11x7),
+// it is the board, found without the raw image's exhaustive search for the board (0.4 s of CPU
+// on these 640 x 480 images, which found it before): each corner lies within a fifth of a square
+// (squares of about 10 px) of that search's (cv::findChessboardCornersSB, exhaustive, with
+// CALIB_CB_ACCURACY): the same corners of the same board, none a square off (measured: 1.43 px at
+// most, 0.21 px in the median, the two grids refined differently).
+TEST(RealDataKaidanOmni, TheRawImagesLargestGridOfTheBoardsSizeIsTheBoard) {
+  const cv::Mat image =
+      read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib/KaidanOmni15.jpg");
+  const BoardSpec board{11, 7, 0.03};
+  const BoardDetection d = BoardDetector(board, {}).detect(image);
+  ASSERT_TRUE(d.found) << d.reason;
+  EXPECT_EQ(d.method, "raw image, exhaustive search for any grid");
+  const cv::Mat gray = to_gray_float(image);
+  cv::Mat gray8;
+  gray.convertTo(gray8, CV_8U, 255.0);
+  std::vector<cv::Point2f> found;
+  ASSERT_TRUE(cv::findChessboardCornersSB(
+      gray8, cv::Size(board.cols, board.rows), found,
+      cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY));
+  std::vector<Eigen::Vector2d> sb;
+  for (const cv::Point2f& p : found) sb.emplace_back(p.x, p.y);
+  order_board_corners(gray, board, /*raw_mirrored=*/true, &sb);
+  const double distance = grid_distance(d.corners_px, sb);
+  std::printf(
+      "[ figure ] KaidanOmni15: %s against findChessboardCornersSB's exhaustive search: "
+      "corners at most %.4f px apart\n",
+      d.method.c_str(), distance);
+  EXPECT_LT(distance, 2.0);
+}
+
 }  // namespace
 }  // namespace omni3d
