@@ -372,9 +372,9 @@ std::vector<NamedView> search_views(const cv::Mat& gray, const Camera& camera,
   return views;
 }
 
-// board_roi's reach beyond the raw probe's grid: the spacing of its outer corners times
-// kRoiGrowth per corner the board can add (the squares grow towards a mirror's rim), and
-// kRoiMarginSquares more; the whole image is searched when the region would cover more than
+// board_roi's reach beyond the raw probe's grid, along each of its lines: (the corners the board
+// can add there + kRoiMarginSquares) x kRoiGrowth x the spacing at the grid's border (the squares
+// grow towards a mirror's rim); the whole image is searched when the region would cover more than
 // kRoiMaxAreaFraction of it.
 constexpr double kRoiGrowth = 1.5;
 constexpr double kRoiMarginSquares = 2;
@@ -588,9 +588,9 @@ bool GridSearch::try_raw_exhaustive() {
 
 // Where in the raw image the board can lie when the raw probe's grid (raw_probe) is a part of it:
 // the grid extended along each of its lines by the most corners the board can add there (the
-// board's sides laid along the grid's either way round, each at least as long as the grid's),
-// kRoiGrowth times the spacing of its outer corners, and kRoiMarginSquares more for the board's
-// margin, which findChessboardCornersSB needs. Empty (the whole image is searched) when the probe
+// board's sides laid along the grid's either way round, each at least as long as the grid's) and
+// kRoiMarginSquares more for the board's margin, which findChessboardCornersSB needs, each
+// kRoiGrowth x the spacing at the grid's border. Empty (the whole image is searched) when the probe
 // saw no grid, when the grid fits the board neither way round (it is no part of it) or when the
 // region is most of the image.
 cv::Rect GridSearch::board_roi() {
