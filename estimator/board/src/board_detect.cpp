@@ -372,6 +372,46 @@ std::vector<NamedView> search_views(const cv::Mat& gray, const Camera& camera,
   return views;
 }
 
+// The corners a board can add to a grid of `size` (row-major, size.width per row) that is a part
+// of it, along the grid's rows and along its columns, the board's sides laid along the grid's
+// either way round, each at least as long as the grid's; nullopt when the grid fits neither way
+// (or is empty).
+std::optional<std::pair<int, int>> corners_board_can_add(const BoardSpec& board, cv::Size size) {
+  if (size.area() == 0) return std::nullopt;
+  int add_along = -1, add_across = -1;
+  for (const auto& [along, across] :
+       {std::pair{board.cols, board.rows}, {board.rows, board.cols}}) {
+    if (along >= size.width && across >= size.height) {
+      add_along = std::max(add_along, along - size.width);
+      add_across = std::max(add_across, across - size.height);
+    }
+  }
+  if (add_along < 0) return std::nullopt;
+  return std::pair{add_along, add_across};
+}
+
+// The smallest distance between neighbouring corners of a row-major grid of `size`.
+double smallest_spacing(cv::Size size, const std::vector<cv::Point2f>& grid) {
+  double spacing = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < size.height; ++r) {
+    for (int c = 0; c < size.width; ++c) {
+      const cv::Point2f& p = grid[r * size.width + c];
+      if (c + 1 < size.width)
+        spacing = std::min(spacing, cv::norm(grid[r * size.width + c + 1] - p));
+      if (r + 1 < size.height)
+        spacing = std::min(spacing, cv::norm(grid[(r + 1) * size.width + c] - p));
+    }
+  }
+  return spacing;
+}
+
+// The squares (grid spacing, raw pixels) from which the raw image's exhaustive search for the
+// board runs without CALIB_CB_ACCURACY (try_raw_exhaustive): its upsampling is what finds small
+// squares' grids (tests/data/realdata MiniOmni12, about 10 px at 752 x 480). Measured: the same
+// boards found on every real set and render, native and fitted to 1280 x 1024; an absent board on
+// Fisheye1 at 1280 x 1024 (squares of 31-73 px) 1.5 -> 1.1 CPU s.
+constexpr double kLargeSquarePx = 30;
+
 // board_roi's reach beyond the raw probe's grid, along each of its lines: (the corners the board
 // can add there + kRoiMarginSquares) x kRoiGrowth x the spacing at the grid's border (the squares
 // grow towards a mirror's rim); the whole image is searched when the region would cover more than
@@ -416,7 +456,7 @@ class GridSearch {
   bool try_classic();
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
-  bool try_raw(bool exhaustive);
+  bool try_raw();
   bool try_raw_exhaustive();
   std::string again_in_view_on_grid();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
@@ -557,8 +597,9 @@ bool GridSearch::try_view(size_t i, bool exhaustive) {
   return try_grid(v.pixels, &v.view, exhaustive, v.method);
 }
 
-bool GridSearch::try_raw(bool exhaustive) {
-  return options_.try_raw && try_grid(raw8_, nullptr, exhaustive, "raw image");
+// The raw image's quick search for the board.
+bool GridSearch::try_raw() {
+  return options_.try_raw && try_grid(raw8_, nullptr, false, "raw image");
 }
 
 // The raw image's exhaustive search for the board, within board_roi when the raw probe's grid
@@ -576,11 +617,17 @@ bool GridSearch::try_raw_exhaustive() {
       return true;
     }
   }
-  const cv::Rect roi = board_roi();
-  if (roi.area() == 0) return try_raw(true);
+  cv::Rect roi = board_roi();
+  if (roi.area() == 0) roi = cv::Rect(0, 0, raw8_.cols, raw8_.rows);
   cv::Mat equalized;
   cv::equalizeHist(raw8_, equalized);
-  const cv::Size size = find_grid(equalized(roi).clone(), board_, true, &found_, false);
+  // CALIB_CB_ACCURACY (the image sampled at twice its resolution: 3 x the CPU) finds the grids of
+  // small squares; not where the board can be around the raw probe's grid and its squares are
+  // large.
+  const bool large_squares = corners_board_can_add(board_, raw_probe().size) &&
+                             smallest_spacing(raw_probe().size, raw_probe().grid) >= kLargeSquarePx;
+  const int flags = cv::CALIB_CB_EXHAUSTIVE | (large_squares ? 0 : cv::CALIB_CB_ACCURACY);
+  const cv::Size size = find_grid(equalized(roi).clone(), board_, flags, &found_);
   for (cv::Point2f& p : found_)
     p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
   return take_grid(size, nullptr, "raw image");
@@ -597,15 +644,9 @@ cv::Rect GridSearch::board_roi() {
   const RawProbe& probe = raw_probe();
   const int cols = probe.size.width, rows = probe.size.height;
   if (cols * rows == 0) return {};
-  int add_along = -1, add_across = -1;  // corners the board can add along the grid's rows, columns
-  for (const auto& [along, across] :
-       {std::pair{board_.cols, board_.rows}, {board_.rows, board_.cols}}) {
-    if (along >= cols && across >= rows) {
-      add_along = std::max(add_along, along - cols);
-      add_across = std::max(add_across, across - rows);
-    }
-  }
-  if (add_along < 0) return {};
+  const std::optional<std::pair<int, int>> add = corners_board_can_add(board_, probe.size);
+  if (!add) return {};
+  const auto [add_along, add_across] = *add;
   const float reach_along = static_cast<float>(kRoiGrowth * (add_along + kRoiMarginSquares));
   const float reach_across = static_cast<float>(kRoiGrowth * (add_across + kRoiMarginSquares));
   const auto at = [&](int r, int c) { return probe.grid[r * cols + c]; };
@@ -788,7 +829,7 @@ std::string GridSearch::run() {
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
-  if (other_sizes_.empty() && try_raw(false)) return "raw image";
+  if (other_sizes_.empty() && try_raw()) return "raw image";
   // 4. A whole board of another size at a saddle cluster ends the search (a --board larger than
   // the board is reported without the ring of views and the exhaustive search: issue 26; the same
   // probe of the raw image named no more boards on tests/data/realdata VMRImage).

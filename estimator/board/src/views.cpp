@@ -52,13 +52,20 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
 }
 
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
-                   std::vector<cv::Point2f>* found, bool normalize) {
+                   std::vector<cv::Point2f>* found) {
   // The quick search has no CALIB_CB_ACCURACY: it upsamples the view to refine the corners, which
   // the detector refines again in the raw image (cornerSubPix, gnomonic patches), and without it
   // a search takes half the time (detect_bench, issue 12). The exhaustive search keeps it: on
   // small boards the upsampled image is what finds the grid (tests/data/realdata MiniOmni12).
-  const int flags = (normalize ? cv::CALIB_CB_NORMALIZE_IMAGE : 0) | cv::CALIB_CB_LARGER |
-                    (exhaustive ? cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY : 0);
+  return find_grid(gray8, board,
+                   cv::CALIB_CB_NORMALIZE_IMAGE |
+                       (exhaustive ? cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY : 0),
+                   found);
+}
+
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, int flags,
+                   std::vector<cv::Point2f>* found) {
+  flags |= cv::CALIB_CB_LARGER;
   cv::Mat meta;
   if (!find_chessboard_corners_sb(gray8, cv::Size(board.cols, board.rows), found, flags, &meta) ||
       meta.empty()) {

@@ -41,10 +41,12 @@ cv::Mat render_view(const cv::Mat& gray, const Camera& camera, const Perspective
 // cv::findChessboardCornersSB for board.cols x board.rows inner corners, allowing a larger grid
 // (CALIB_CB_LARGER), with CALIB_CB_EXHAUSTIVE and CALIB_CB_ACCURACY when `exhaustive` (much slower,
 // finds more on poor images). The grid's size is returned (0 x 0 when none); *found holds its
-// corners when it is exactly the board's size. normalize false: gray8 is equalized already
-// (cv::equalizeHist, CALIB_CB_NORMALIZE_IMAGE's own step), e.g. a crop of an equalized image.
+// corners when it is exactly the board's size.
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, bool exhaustive,
-                   std::vector<cv::Point2f>* found, bool normalize = true);
+                   std::vector<cv::Point2f>* found);
+// The same with findChessboardCornersSB's flags given (CALIB_CB_LARGER added).
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, int flags,
+                   std::vector<cv::Point2f>* found);
 // A row-major grid of `size` (findChessboardCornersSB's) with board.cols per row when it is the
 // board transposed (*grid transposed; board.cols x board.rows returned), else `size`.
 cv::Size in_board_rows(const BoardSpec& board, cv::Size size, std::vector<cv::Point2f>* grid);

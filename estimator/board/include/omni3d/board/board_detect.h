@@ -21,7 +21,8 @@
 //    largest grid (an exhaustive search for any grid of at least 3 x 3) then ends it when the
 //    checker pattern ends there on every side, a whole board of another size; that grid is taken
 //    when it has the board's size; else the raw image's exhaustive search for the board, confined
-//    to where the board can lie when that grid is a part of it (a grid it finds is looked for
+//    to where the board can lie when that grid is a part of it, without the upsampling
+//    (CALIB_CB_ACCURACY) where its squares are large (a grid it finds is looked for
 //    again, quickly, in a view centred on it, whose corners are kept when it is found there). The
 //    ring of views, and when the quick search saw no grid at all the exhaustive search of the first
 //    few views, run only when the raw image shows no grid at all (or is not searched, try_raw
