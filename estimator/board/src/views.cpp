@@ -60,9 +60,16 @@ cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, GridMode mode,
   // The wide search (CALIB_CB_EXHAUSTIVE alone) costs the quick one's where both find the grid
   // and finds more: on tests/data/realdata KaidanOmni's raw images all 16 boards in 30-60 ms,
   // where the quick search misses 9 after 60-90 ms and the exhaustive one takes 250 ms.
-  const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_LARGER |
-                    (mode != GridMode::quick ? cv::CALIB_CB_EXHAUSTIVE : 0) |
-                    (mode == GridMode::exhaustive ? cv::CALIB_CB_ACCURACY : 0);
+  return find_grid(gray8, board,
+                   cv::CALIB_CB_NORMALIZE_IMAGE |
+                       (mode != GridMode::quick ? cv::CALIB_CB_EXHAUSTIVE : 0) |
+                       (mode == GridMode::exhaustive ? cv::CALIB_CB_ACCURACY : 0),
+                   found);
+}
+
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, int flags,
+                   std::vector<cv::Point2f>* found) {
+  flags |= cv::CALIB_CB_LARGER;
   cv::Mat meta;
   if (!find_chessboard_corners_sb(gray8, cv::Size(board.cols, board.rows), found, flags, &meta) ||
       meta.empty()) {
@@ -70,14 +77,18 @@ cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, GridMode mode,
   }
   const cv::Size size(meta.cols, meta.rows);
   if (size.area() != static_cast<int>(found->size())) return {0, 0};
+  return in_board_rows(board, size, found);
+}
+
+cv::Size in_board_rows(const BoardSpec& board, cv::Size size, std::vector<cv::Point2f>* grid) {
   if (size == cv::Size(board.rows, board.cols) && board.rows != board.cols) {
     // The board's rows along the grid's columns: transpose to board.cols per row
     // (order_board_corners then fixes the handedness).
     std::vector<cv::Point2f> transposed;
     for (int r = 0; r < board.rows; ++r) {
-      for (int c = 0; c < board.cols; ++c) transposed.push_back((*found)[c * board.rows + r]);
+      for (int c = 0; c < board.cols; ++c) transposed.push_back((*grid)[c * board.rows + r]);
     }
-    *found = transposed;
+    *grid = transposed;
     return {board.cols, board.rows};
   }
   return size;

@@ -48,6 +48,12 @@ enum class GridMode { quick, wide, exhaustive };
 // is exactly the board's size.
 cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, GridMode mode,
                    std::vector<cv::Point2f>* found);
+// The same with findChessboardCornersSB's flags given (CALIB_CB_LARGER added).
+cv::Size find_grid(const cv::Mat& gray8, const BoardSpec& board, int flags,
+                   std::vector<cv::Point2f>* found);
+// A row-major grid of `size` (findChessboardCornersSB's) with board.cols per row when it is the
+// board transposed (*grid transposed; board.cols x board.rows returned), else `size`.
+cv::Size in_board_rows(const BoardSpec& board, cv::Size size, std::vector<cv::Point2f>* grid);
 
 // Directions (sensor frame) where checkerboard-like saddle points cluster, strongest first.
 std::vector<Eigen::Vector3d> candidate_directions(const cv::Mat& gray, const Camera& camera,
