@@ -16,8 +16,7 @@ set_tests_properties(realdata_vmrimage PROPERTIES TIMEOUT 300)
 add_test(NAME realdata_fisheye COMMAND realdata_tests --gtest_filter=FisheyeRealData.*)
 set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: a grid of the raw image's exhaustive search, through a mirror, gives the corners
-# of a perspective view (KaidanOmni17, about 2 CPU s); the raw image's largest grid of the board's
-# size is the board (KaidanOmni15, about 1 CPU s).
+# of a perspective view (KaidanOmni17, about 2 CPU s).
 add_test(NAME realdata_kaidan_exhaustive COMMAND realdata_tests --gtest_filter=RealDataKaidanOmni.*)
 set_tests_properties(realdata_kaidan_exhaustive PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: the raw image's wide search, through a mirror, finds every board OpenCV finds

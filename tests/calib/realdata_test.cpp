@@ -263,35 +263,22 @@ TEST(RealDataMiniOmni, TheExhaustiveSearchAroundAPartOfTheBoardStillFindsIt) {
   EXPECT_EQ(d.method, "raw image, exhaustive search");
 }
 
-// Issue 26 part 1: where the raw image's largest grid has the board's size (KaidanOmni15: 11x7),
-// it is the board, found without the raw image's exhaustive search for the board (0.4 s of CPU
-// on these 640 x 480 images, which found it before): each corner lies within a fifth of a square
-// (squares of about 10 px) of that search's (cv::findChessboardCornersSB, exhaustive, with
-// CALIB_CB_ACCURACY): the same corners of the same board, none a square off (measured: 1.43 px at
-// most, 0.21 px in the median, the two grids refined differently).
-TEST(RealDataKaidanOmni, TheRawImagesLargestGridOfTheBoardsSizeIsTheBoard) {
-  const cv::Mat image =
-      read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib/KaidanOmni15.jpg");
-  const BoardSpec board{11, 7, 0.03};
-  const BoardDetection d = BoardDetector(board, {}).detect(image);
+// Issue 26 part 1: where the raw image's largest grid has the board's size, it is the board,
+// found without the raw image's exhaustive search for the board. Through a mirror the raw image's
+// wide search now comes first (it finds KaidanOmni15's board, where this was measured first);
+// without one, Fisheye190deg5 (7x6, about 190 degrees) is found so and by nothing before it (nor
+// by findChessboardCorners or findChessboardCornersSB's exhaustive search for 7x6:
+// realdata_detect). Its corners' accuracy is not asserted: in the
+// image's compressed top, up to 4.8 px from where cv::cornerSubPix (5 x 5) converges from them,
+// and this view raises the set's calibration rms from 0.160 to 0.458 px (with
+// findChessboardCornersSB's corners on the same five views: 0.706; docs/realdata.md).
+TEST(FisheyeRealData, TheRawImagesLargestGridOfTheBoardsSizeIsTheBoard) {
+  const BoardSpec board{7, 6, 0.03};
+  const BoardDetection d =
+      detect_real(board, "fisheye/Fisheye190deg/Fisheye190deg5.jpg", /*mirror=*/false);
   ASSERT_TRUE(d.found) << d.reason;
   EXPECT_EQ(d.method, "raw image, exhaustive search for any grid");
-  const cv::Mat gray = to_gray_float(image);
-  cv::Mat gray8;
-  gray.convertTo(gray8, CV_8U, 255.0);
-  std::vector<cv::Point2f> found;
-  ASSERT_TRUE(cv::findChessboardCornersSB(
-      gray8, cv::Size(board.cols, board.rows), found,
-      cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY));
-  std::vector<Eigen::Vector2d> sb;
-  for (const cv::Point2f& p : found) sb.emplace_back(p.x, p.y);
-  order_board_corners(gray, board, /*raw_mirrored=*/true, &sb);
-  const double distance = grid_distance(d.corners_px, sb);
-  std::printf(
-      "[ figure ] KaidanOmni15: %s against findChessboardCornersSB's exhaustive search: "
-      "corners at most %.4f px apart\n",
-      d.method.c_str(), distance);
-  EXPECT_LT(distance, 2.0);
+  EXPECT_EQ(d.corners_px.size(), static_cast<size_t>(board.corner_count()));
 }
 
 }  // namespace
