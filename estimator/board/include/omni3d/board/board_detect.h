@@ -80,7 +80,10 @@ struct BoardDetectionOptions {
   std::vector<double> view_zs = {0.15, 0.55};  // Zs of the views' centres, tried in order
   double view_fov_deg = 100.0;                 // field of view of each perspective view
   int view_size_px = 640;                      // side of each perspective view
-  bool try_raw = true;  // also search the raw image (after the views at saddle clusters)
+  // Also search the raw image: through a mirror its wide search before the views at saddle
+  // clusters, and its quick search after them (without a mirror, or where the wide search saw a
+  // grid of another size).
+  bool try_raw = true;
   // First of all, cv::findChessboardCorners on the raw image (fast where the board is large and
   // the distortion mild: the boards OpenCV's classic detector finds are found at about its
   // speed). Through a mirror too unless classic_through_mirror is off, its grid kept there only
