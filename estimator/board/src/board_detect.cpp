@@ -569,19 +569,7 @@ bool GridSearch::try_classic() {
 // brings them to the saddle first (as OpenCV's users do); a corner that runs more than half a
 // spacing keeps its start.
 void GridSearch::start_from_classic() {
-  double spacing = 1e30;
-  for (int r = 0; r < board_.rows; ++r) {
-    for (int c = 0; c + 1 < board_.cols; ++c) {
-      spacing =
-          std::min(spacing, cv::norm(found_[board_.index(r, c + 1)] - found_[board_.index(r, c)]));
-    }
-  }
-  for (int r = 0; r + 1 < board_.rows; ++r) {
-    for (int c = 0; c < board_.cols; ++c) {
-      spacing =
-          std::min(spacing, cv::norm(found_[board_.index(r + 1, c)] - found_[board_.index(r, c)]));
-    }
-  }
+  const double spacing = smallest_spacing(cv::Size(board_.cols, board_.rows), found_);
   const int window = std::clamp(static_cast<int>(0.35 * spacing), 2, options_.max_subpix_window);
   std::vector<cv::Point2f> refined = found_;
   cv::cornerSubPix(gray_, refined, cv::Size(window, window), cv::Size(-1, -1),
