@@ -266,12 +266,12 @@ TEST(RealDataMiniOmni, TheExhaustiveSearchAroundAPartOfTheBoardStillFindsIt) {
 // Issue 26 part 1: where the raw image's largest grid has the board's size, it is the board,
 // found without the raw image's exhaustive search for the board. Through a mirror the raw image's
 // wide search now comes first (it finds KaidanOmni15's board, where this was measured first);
-// without one, Fisheye190deg5 (7x6, about 190 degrees) is found so and by nothing before it (nor
-// by findChessboardCorners or findChessboardCornersSB's exhaustive search for 7x6:
-// realdata_detect). Its corners' accuracy is not asserted: in the
-// image's compressed top, up to 4.8 px from where cv::cornerSubPix (5 x 5) converges from them,
-// and this view raises the set's calibration rms from 0.160 to 0.458 px (with
-// findChessboardCornersSB's corners on the same five views: 0.706; docs/realdata.md).
+// without one, Fisheye190deg5 (7x6, about 190 degrees) is found so and by nothing before it
+// (findChessboardCorners misses it; cv::findChessboardCornersSB's own result on this image depends
+// on the RNG state, tests/board/opencv_sb_test.cpp). Its corners' accuracy is not asserted: in the
+// image's compressed top they lie up to 4.8 px from where cv::cornerSubPix (5 x 5) converges from
+// them, and this view raises the set's calibration rms from 0.160 px (4 views) to 0.458 px (5
+// views; cornerSubPix 5 x 5 of the same grids: 0.898 px; realdata_detect --threads 1).
 TEST(FisheyeRealData, TheRawImagesLargestGridOfTheBoardsSizeIsTheBoard) {
   const BoardSpec board{7, 6, 0.03};
   const BoardDetection d =
