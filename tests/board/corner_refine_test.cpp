@@ -11,6 +11,8 @@
 #include <iostream>
 #include <random>
 
+#include <opencv2/imgproc.hpp>
+
 #include "../sim/test_scenes.h"
 #include "omni3d/board/board_detect.h"
 #include "omni3d/board/corner_refine.h"
@@ -369,6 +371,68 @@ TEST(GridRoughness, TheSmootherGridIsChosenAndTiesKeepTheFirst) {
   EXPECT_FALSE(choose_smoother_grid(board, noisy, &chosen));
   EXPECT_EQ(chosen, clean);
   EXPECT_FALSE(choose_smoother_grid(board, clean, &chosen));  // a tie keeps the first
+}
+
+// A smooth image (two sinusoids, periods 7 and 11 pixels) and a patch-like map over it: 1.5
+// points per pixel, rotated and slightly curved, centred at (cx, cy).
+double smooth_image_at(double x, double y) {
+  return 0.5 + 0.2 * std::sin(0.9 * x + 0.3 * y) + 0.2 * std::cos(0.5 * x - 0.4 * y);
+}
+void patch_like_map(double cx, double cy, cv::Mat* map_x, cv::Mat* map_y) {
+  map_x->create(53, 53, CV_32F);
+  map_y->create(53, 53, CV_32F);
+  for (int y = 0; y < 53; ++y) {
+    for (int x = 0; x < 53; ++x) {
+      const double u = (x - 26) / 1.5, v = (y - 26) / 1.5;
+      map_x->at<float>(y, x) = static_cast<float>(cx + 0.96 * u - 0.28 * v + 0.004 * u * v);
+      map_y->at<float>(y, x) = static_cast<float>(cy + 0.28 * u + 0.96 * v + 0.003 * u * u);
+    }
+  }
+}
+
+TEST(ResampleLanczos4, CloserToASmoothImageThanCvRemapsLanczos) {
+  cv::Mat gray(240, 320, CV_32F);
+  for (int y = 0; y < gray.rows; ++y) {
+    for (int x = 0; x < gray.cols; ++x) gray.at<float>(y, x) = smooth_image_at(x, y);
+  }
+  double ours = 0, opencv = 0, largest_gap = 0;
+  int points = 0;
+  for (const auto& [cx, cy] : {std::pair{60.3, 50.7}, {160.55, 120.1}, {250.9, 180.45}}) {
+    cv::Mat map_x, map_y, resampled, reference;
+    patch_like_map(cx, cy, &map_x, &map_y);
+    ASSERT_TRUE(resample_lanczos4(gray, map_x, map_y, &resampled));
+    cv::remap(gray, reference, map_x, map_y, cv::INTER_LANCZOS4, cv::BORDER_REPLICATE);
+    for (int y = 0; y < 53; ++y) {
+      for (int x = 0; x < 53; ++x) {
+        const double truth = smooth_image_at(map_x.at<float>(y, x), map_y.at<float>(y, x));
+        ours += std::pow(resampled.at<float>(y, x) - truth, 2);
+        opencv += std::pow(reference.at<float>(y, x) - truth, 2);
+        largest_gap = std::max(
+            largest_gap, std::abs(double{resampled.at<float>(y, x)} - reference.at<float>(y, x)));
+        ++points;
+      }
+    }
+  }
+  // The same kernel, but the coordinates at 1/1024 pixel instead of cv::remap's 1/32.
+  EXPECT_LT(std::sqrt(ours / points), 0.7 * std::sqrt(opencv / points));
+  EXPECT_LT(largest_gap, 0.02);
+  EXPECT_GT(largest_gap, 1e-4);  // not cv::remap itself
+}
+
+TEST(ResampleLanczos4, KeepsAConstantAndRefusesTapsOffTheImage) {
+  const cv::Mat gray(100, 120, CV_32F, cv::Scalar(0.3));
+  cv::Mat map_x, map_y, resampled;
+  patch_like_map(60.2, 50.8, &map_x, &map_y);
+  ASSERT_TRUE(resample_lanczos4(gray, map_x, map_y, &resampled));
+  double lowest = 1, highest = 0;
+  cv::minMaxLoc(resampled, &lowest, &highest);
+  EXPECT_NEAR(lowest, 0.3, 1e-6);
+  EXPECT_NEAR(highest, 0.3, 1e-6);
+  // The map reaches x = 60.2 - 26 / 1.5 - 3 taps < 42 < 45: inside; moved to x = 20: outside.
+  patch_like_map(20.0, 50.8, &map_x, &map_y);
+  EXPECT_FALSE(resample_lanczos4(gray, map_x, map_y, &resampled));
+  patch_like_map(60.2, 88.0, &map_x, &map_y);
+  EXPECT_FALSE(resample_lanczos4(gray, map_x, map_y, &resampled));
 }
 
 }  // namespace

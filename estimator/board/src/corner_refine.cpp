@@ -3,8 +3,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "omni3d/io/error.h"
@@ -218,6 +220,72 @@ bool patch_map(const cv::Mat& gray, const Camera& camera, const TangentPatch& pa
   return true;
 }
 
+// Lanczos-4 weights (sinc(d) sinc(d / 4), normalised to sum 1) of the 8 taps at distances
+// u + 3 - k, per phase u = p / kLanczosPhases in [0, 1].
+constexpr int kLanczosPhases = 1024;
+std::vector<float> make_lanczos_weights() {
+  std::vector<float> table((kLanczosPhases + 1) * 8);
+  for (int p = 0; p <= kLanczosPhases; ++p) {
+    double w[8], sum = 0;
+    for (int k = 0; k < 8; ++k) {
+      const double a = std::numbers::pi * (static_cast<double>(p) / kLanczosPhases + 3 - k);
+      w[k] = std::abs(a) < 1e-9 ? 1.0 : 4 * std::sin(a) * std::sin(a / 4) / (a * a);
+      sum += w[k];
+    }
+    for (int k = 0; k < 8; ++k) table[p * 8 + k] = static_cast<float>(w[k] / sum);
+  }
+  return table;
+}
+
+// One Lanczos-4 sample: the 8 x 8 pixels from S (row step `step`), separable weights wx, wy.
+float lanczos_sample(const float* S, size_t step, const float* wx, const float* wy) {
+#if CV_SIMD128
+  const cv::v_float32x4 wx0 = cv::v_load(wx), wx1 = cv::v_load(wx + 4);
+  cv::v_float32x4 acc = cv::v_setzero_f32();
+  for (int r = 0; r < 8; ++r, S += step) {
+    const cv::v_float32x4 row = cv::v_load(S) * wx0 + cv::v_load(S + 4) * wx1;
+    acc = cv::v_muladd(row, cv::v_setall_f32(wy[r]), acc);
+  }
+  return cv::v_reduce_sum(acc);
+#else
+  float sum = 0;
+  for (int r = 0; r < 8; ++r, S += step) {
+    float row = 0;
+    for (int k = 0; k < 8; ++k) row += S[k] * wx[k];
+    sum += row * wy[r];
+  }
+  return sum;
+#endif
+}
+
+}  // namespace
+
+bool resample_lanczos4(const cv::Mat& gray, const cv::Mat& map_x, const cv::Mat& map_y,
+                       cv::Mat* out) {
+  static const std::vector<float> weights = make_lanczos_weights();
+  out->create(map_x.size(), CV_32F);
+  const size_t step = gray.step1();
+  for (int y = 0; y < map_x.rows; ++y) {
+    const float* mx = map_x.ptr<float>(y);
+    const float* my = map_y.ptr<float>(y);
+    float* o = out->ptr<float>(y);
+    for (int x = 0; x < map_x.cols; ++x) {
+      const long ix = std::lround(mx[x] * kLanczosPhases), iy = std::lround(my[x] * kLanczosPhases);
+      const long x0 = ix / kLanczosPhases - 3, y0 = iy / kLanczosPhases - 3;
+      if (!(ix >= 0 && iy >= 0 && x0 >= 0 && y0 >= 0 && x0 + 8 <= gray.cols &&
+            y0 + 8 <= gray.rows)) {
+        return false;
+      }
+      o[x] =
+          lanczos_sample(gray.ptr<float>(static_cast<int>(y0)) + x0, step,
+                         &weights[(ix % kLanczosPhases) * 8], &weights[(iy % kLanczosPhases) * 8]);
+    }
+  }
+  return true;
+}
+
+namespace {
+
 // The patch resampled from the raw image; false when a sample falls off the image or off the
 // model's domain.
 bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
@@ -225,7 +293,9 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
                   cv::Mat* out) {
   cv::Mat map_x, map_y;
   if (!patch_map(gray, camera, patch, bend, &map_x, &map_y)) return false;
-  cv::remap(gray, *out, map_x, map_y, options.interpolation, cv::BORDER_REPLICATE);
+  if (options.interpolation != cv::INTER_LANCZOS4 || !resample_lanczos4(gray, map_x, map_y, out)) {
+    cv::remap(gray, *out, map_x, map_y, options.interpolation, cv::BORDER_REPLICATE);
+  }
   if (blur_sigma_px > 0) {
     cv::GaussianBlur(*out, *out, cv::Size(0, 0), blur_sigma_px * options.oversampling);
   }

@@ -9,9 +9,10 @@
 // exact model; nearly so with an approximate one over a patch of a few pixels). Per corner:
 //   1. lift the pixel to its bearing d; J = d pixel / d (tangent-plane coordinates) at d;
 //   2. resample a patch of the tangent plane through J^-1 (so that it looks like the raw image
-//      locally, `oversampling` patch pixels per raw pixel) with cv::remap (`interpolation`), its
-//      map projected through the model at every 4th patch pixel and cubic between (at most
-//      7e-5 px from the projection on tests/data/realdata: issue 26);
+//      locally, `oversampling` patch pixels per raw pixel) by Lanczos-4 (resample_lanczos4;
+//      cv::remap for another `interpolation`, or where the taps leave the image), its map projected
+//      through the model at every 4th patch pixel and cubic between (at most 7e-5 px from the
+//      projection on tests/data/realdata: issue 26);
 //   3. find the corner in the (blurred) patch: by default the centre of point symmetry (two
 //      straight lines crossing make a pattern point-symmetric about the crossing under any
 //      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2), or cv::cornerSubPix; map the
@@ -78,7 +79,8 @@ struct CornerRefineOptions {
   // edges that bias cornerSubPix's gradients.
   double blur_sigma_px = 2.5;
   double max_blur_fraction = 0.35;  // the blur's sigma is at most this fraction of the window
-  int interpolation = 4;            // cv::remap's: 1 bilinear, 2 bicubic, 4 Lanczos
+  // cv::remap's codes: 1 bilinear, 2 bicubic (cv::remap), 4 Lanczos (resample_lanczos4).
+  int interpolation = 4;
   // Then the bent pass (step 5 above): the model's residual curvature (an approximate model, a
   // camera off the mirror's focus) taken out along the board's lines.
   bool bend_lines = true;
@@ -98,6 +100,14 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
                                             const UnifiedCamera<double>& camera,
                                             const CornerRefineOptions& options,
                                             std::vector<Eigen::Vector2d>* corners);
+
+// The raw image (CV_32F) at every point of a map (CV_32F, raw pixels) by Lanczos-4 interpolation
+// (8 x 8 taps, OpenCV's kernel) with weights at 1/1024 pixel steps: cv::remap's INTER_LANCZOS4
+// rounds its coordinates to 1/32 pixel, and its 64 weights per point are table reads (2-3 times
+// slower on the patches; issue 26). False, with `out` undefined, when a point's taps leave the
+// image.
+bool resample_lanczos4(const cv::Mat& gray, const cv::Mat& map_x, const cv::Mat& map_y,
+                       cv::Mat* out);
 
 // The roughness of a grid (BoardSpec order, pixels): the mean squared third difference
 // c[i] - 3 c[i+1] + 3 c[i+2] - c[i+3] along every row and column (px^2, both axes; its
