@@ -270,15 +270,15 @@ bool resample_lanczos4(const cv::Mat& gray, const cv::Mat& map_x, const cv::Mat&
     const float* my = map_y.ptr<float>(y);
     float* o = out->ptr<float>(y);
     for (int x = 0; x < map_x.cols; ++x) {
-      const long ix = std::lround(mx[x] * kLanczosPhases), iy = std::lround(my[x] * kLanczosPhases);
-      const long x0 = ix / kLanczosPhases - 3, y0 = iy / kLanczosPhases - 3;
+      // cvRound, not std::lround (a libm call; a tenth of the resampling).
+      const int ix = cvRound(mx[x] * kLanczosPhases), iy = cvRound(my[x] * kLanczosPhases);
+      const int x0 = ix / kLanczosPhases - 3, y0 = iy / kLanczosPhases - 3;
       if (!(ix >= 0 && iy >= 0 && x0 >= 0 && y0 >= 0 && x0 + 8 <= gray.cols &&
             y0 + 8 <= gray.rows)) {
         return false;
       }
-      o[x] =
-          lanczos_sample(gray.ptr<float>(static_cast<int>(y0)) + x0, step,
-                         &weights[(ix % kLanczosPhases) * 8], &weights[(iy % kLanczosPhases) * 8]);
+      o[x] = lanczos_sample(gray.ptr<float>(y0) + x0, step, &weights[(ix % kLanczosPhases) * 8],
+                            &weights[(iy % kLanczosPhases) * 8]);
     }
   }
   return true;
@@ -286,29 +286,51 @@ bool resample_lanczos4(const cv::Mat& gray, const cv::Mat& map_x, const cv::Mat&
 
 namespace {
 
-// The patch resampled from the raw image; false when a sample falls off the image or off the
-// model's domain.
+// The patch resampled from the raw image, blurred within `region` (elsewhere undefined: the
+// blur of the whole patch cost a third of the refinement, and the symmetry fit reads 55 % of it;
+// inside the region the same values as a blur of the whole patch); false when a sample falls off
+// the image or off the model's domain.
 bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
                   const PatchBend& bend, const CornerRefineOptions& options, double blur_sigma_px,
-                  cv::Mat* out) {
-  cv::Mat map_x, map_y;
+                  const cv::Rect& region, cv::Mat* out) {
+  cv::Mat map_x, map_y, resampled;
   if (!patch_map(gray, camera, patch, bend, &map_x, &map_y)) return false;
-  if (options.interpolation != cv::INTER_LANCZOS4 || !resample_lanczos4(gray, map_x, map_y, out)) {
-    cv::remap(gray, *out, map_x, map_y, options.interpolation, cv::BORDER_REPLICATE);
+  if (options.interpolation != cv::INTER_LANCZOS4 ||
+      !resample_lanczos4(gray, map_x, map_y, &resampled)) {
+    cv::remap(gray, resampled, map_x, map_y, options.interpolation, cv::BORDER_REPLICATE);
   }
-  if (blur_sigma_px > 0) {
-    cv::GaussianBlur(*out, *out, cv::Size(0, 0), blur_sigma_px * options.oversampling);
+  if (!(blur_sigma_px > 0)) {
+    *out = resampled;
+    return true;
   }
+  out->create(resampled.size(), CV_32F);
+  cv::Mat blurred = (*out)(region);
+  // On a view, GaussianBlur reads the pixels around it (the border only at the patch's edge).
+  cv::GaussianBlur(resampled(region), blurred, cv::Size(0, 0),
+                   blur_sigma_px * options.oversampling);
   return true;
+}
+
+// The part of a patch of `size` the symmetry fit reads from `start`, with a pixel around it for
+// the gradients: its points c stay within half a radius of the start (or it fails), its samples
+// c +- x within a radius of c, and a bilinear sample reads the next pixel.
+cv::Rect fit_region(const Eigen::Vector2d& start, int radius, int size) {
+  const int reach = static_cast<int>(std::ceil(1.5 * radius)) + 2;
+  const int x = static_cast<int>(std::floor(start.x())),
+            y = static_cast<int>(std::floor(start.y()));
+  return cv::Rect(x - reach, y - reach, 2 * reach + 2, 2 * reach + 2) & cv::Rect(0, 0, size, size);
 }
 
 // Bilinear samples of three CV_32F images of one size (the patch and its two gradients) at one
 // point; false outside them. One bounds check and one set of weights for the three (the same bits
 // as three samples; symmetric_centre a third cheaper: perf of realdata_detect --set renders,
 // issue 26).
-bool sample3(const cv::Mat* const m[3], const Eigen::Vector2d& p, double value[3]) {
+bool sample3(const cv::Mat* const m[3], const cv::Rect& inside, const Eigen::Vector2d& p,
+             double value[3]) {
   const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
-  if (x0 < 0 || y0 < 0 || x0 + 1 >= m[0]->cols || y0 + 1 >= m[0]->rows) return false;
+  if (x0 < inside.x || y0 < inside.y || x0 + 1 >= inside.br().x || y0 + 1 >= inside.br().y) {
+    return false;
+  }
   const double fx = p.x() - x0, fy = p.y() - y0;
   for (int i = 0; i < 3; ++i) {
     const float* r0 = m[i]->ptr<float>(y0);
@@ -341,10 +363,18 @@ std::vector<DiscOffset> half_disc(int radius) {
   return offsets;
 }
 
-bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre) {
-  cv::Mat gx, gy;
-  cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8);
-  cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+bool symmetric_centre(const cv::Mat& image, const cv::Rect& region, int radius,
+                      Eigen::Vector2d* centre) {
+  // The gradients a pixel inside the region (but to the image's edge), from the image around
+  // them: the fit reads only there.
+  const int left = region.x > 0, top = region.y > 0;
+  const int right = region.br().x < image.cols, bottom = region.br().y < image.rows;
+  const cv::Rect gradients(region.x + left, region.y + top, region.width - left - right,
+                           region.height - top - bottom);
+  cv::Mat gx(image.size(), CV_32F), gy(image.size(), CV_32F);
+  cv::Mat gx_part = gx(gradients), gy_part = gy(gradients);
+  cv::Sobel(image(gradients), gx_part, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(image(gradients), gy_part, CV_32F, 0, 1, 3, 1.0 / 8);
   const cv::Mat* const images[3] = {&image, &gx, &gy};
   const Eigen::Vector2d start = *centre;
   const std::vector<DiscOffset> offsets = half_disc(radius);
@@ -354,7 +384,9 @@ bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre)
     Eigen::Vector2d g = Eigen::Vector2d::Zero();
     for (const auto& [x, w] : offsets) {
       double plus[3], minus[3];  // the image and its gradients at c + x and c - x
-      if (!sample3(images, c + x, plus) || !sample3(images, c - x, minus)) return false;
+      if (!sample3(images, gradients, c + x, plus) || !sample3(images, gradients, c - x, minus)) {
+        return false;
+      }
       const Eigen::Vector2d j(plus[1] - minus[1], plus[2] - minus[2]);
       h += w * j * j.transpose();
       g += w * j * (plus[0] - minus[0]);
@@ -381,10 +413,11 @@ int window_at(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corner
   return std::clamp(static_cast<int>(options.window_factor * nearest), 2, options.max_window);
 }
 
-// The corner in the patch from the start *in_patch, by `fit`; false when it does not converge.
-bool fit_in_patch(const cv::Mat& image, int window_patch, CornerFit fit,
+// The corner in the patch from the start *in_patch, by `fit` (the symmetry fit reads `image` only
+// within `region`); false when it does not converge.
+bool fit_in_patch(const cv::Mat& image, const cv::Rect& region, int window_patch, CornerFit fit,
                   Eigen::Vector2d* in_patch) {
-  if (fit == CornerFit::kSymmetry) return symmetric_centre(image, window_patch, in_patch);
+  if (fit == CornerFit::kSymmetry) return symmetric_centre(image, region, window_patch, in_patch);
   std::vector<cv::Point2f> point = {
       cv::Point2f(static_cast<float>(in_patch->x()), static_cast<float>(in_patch->y()))};
   cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
@@ -413,10 +446,15 @@ bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
     const Eigen::Vector2d offset =
         patch.oversampling * (estimate - patch.centre_px) + Eigen::Vector2d::Constant(patch.centre);
     const PatchBend bend = place ? make_bend(patch, camera, *place, offset) : PatchBend{offset};
+    const cv::Rect region = options.fit == CornerFit::kSymmetry
+                                ? fit_region(offset, window_patch, patch.size)
+                                : cv::Rect(0, 0, patch.size, patch.size);
     cv::Mat image;
-    if (!sample_patch(gray, camera, patch, bend, options, blur_sigma_px, &image)) return false;
+    if (!sample_patch(gray, camera, patch, bend, options, blur_sigma_px, region, &image)) {
+      return false;
+    }
     Eigen::Vector2d in_patch = offset;
-    if (!fit_in_patch(image, window_patch, options.fit, &in_patch)) return false;
+    if (!fit_in_patch(image, region, window_patch, options.fit, &in_patch)) return false;
     const Eigen::Vector2d q = bend.warp(in_patch);
     if (!patch.raw(patch.tangent(q.x(), q.y()), camera, &estimate)) return false;
   }
