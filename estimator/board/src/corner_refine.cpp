@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -321,46 +322,82 @@ cv::Rect fit_region(const Eigen::Vector2d& start, int radius, int size) {
   return cv::Rect(x - reach, y - reach, 2 * reach + 2, 2 * reach + 2) & cv::Rect(0, 0, size, size);
 }
 
-// Bilinear samples of three CV_32F images of one size (the patch and its two gradients) at one
-// point; false outside them. One bounds check and one set of weights for the three (the same bits
-// as three samples; symmetric_centre a third cheaper: perf of realdata_detect --set renders,
-// issue 26).
-bool sample3(const cv::Mat* const m[3], const cv::Rect& inside, const Eigen::Vector2d& p,
-             double value[3]) {
-  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
-  if (x0 < inside.x || y0 < inside.y || x0 + 1 >= inside.br().x || y0 + 1 >= inside.br().y) {
-    return false;
-  }
-  const double fx = p.x() - x0, fy = p.y() - y0;
-  for (int i = 0; i < 3; ++i) {
-    const float* r0 = m[i]->ptr<float>(y0);
-    const float* r1 = m[i]->ptr<float>(y0 + 1);
-    value[i] = (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
-               fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
-  }
-  return true;
-}
-
 // The centre of point symmetry of `image` near *centre: the c minimising
 // sum_x w(x) (I(c + x) - I(c - x))^2 over a disc of `radius` pixels (Gauss-Newton, Gaussian
 // weights). Two straight lines crossing at c make a pattern point-symmetric about c under any
 // perspective, and a symmetric blur keeps it so. False when it does not converge near the start.
-// The offsets x of a half disc of `radius` pixels (x and -x pair up) and their Gaussian weights
-// (symmetric_centre's, the same at every iteration).
+// The offsets x of a half disc of `radius` pixels (x and -x pair up), their Gaussian weights
+// (symmetric_centre's, the same at every iteration) and their steps in a row-major image of
+// `width` pixels.
 struct DiscOffset {
-  Eigen::Vector2d x;
+  int index;
   double w;
 };
-std::vector<DiscOffset> half_disc(int radius) {
+std::vector<DiscOffset> half_disc(int radius, int width) {
   const double sigma2 = 0.25 * radius * radius;
   std::vector<DiscOffset> offsets;
   for (int dy = 0; dy <= radius; ++dy) {
     for (int dx = -radius; dx <= radius; ++dx) {
       if ((dy == 0 && dx <= 0) || dx * dx + dy * dy > radius * radius) continue;
-      offsets.push_back({Eigen::Vector2d(dx, dy), std::exp(-0.5 * (dx * dx + dy * dy) / sigma2)});
+      offsets.push_back({dy * width + dx, std::exp(-0.5 * (dx * dx + dy * dy) / sigma2)});
     }
   }
   return offsets;
+}
+
+// The patch and its two gradients (I, d/dx, d/dy), interleaved per pixel of `part`, row-major.
+struct FitImage {
+  cv::Rect part;
+  std::vector<std::array<float, 3>> pixels;
+};
+
+// image, gx, gy: views of `part` (its size).
+FitImage fit_image(const cv::Mat& image, const cv::Mat& gx, const cv::Mat& gy,
+                   const cv::Rect& part) {
+  FitImage f{part, std::vector<std::array<float, 3>>(static_cast<size_t>(part.area()))};
+  for (int y = 0; y < part.height; ++y) {
+    const float* i = image.ptr<float>(y);
+    const float* dx = gx.ptr<float>(y);
+    const float* dy = gy.ptr<float>(y);
+    for (int x = 0; x < part.width; ++x) f.pixels[y * part.width + x] = {i[x], dx[x], dy[x]};
+  }
+  return f;
+}
+
+// One Gauss-Newton step's sums at c: h = sum w j j^T and g = sum w j r, r = I(c + x) - I(c - x)
+// and j its gradient, by bilinear samples. c + x and c - x (x whole pixels) share c's fraction: one
+// set of weights and one bounds check (the disc's extremes) for all of them. False when a sample
+// leaves the image's part.
+bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, int radius,
+                   const Eigen::Vector2d& c, Eigen::Matrix2d* h, Eigen::Vector2d* g) {
+  const double floor_x = std::floor(c.x()), floor_y = std::floor(c.y());
+  const int x0 = static_cast<int>(floor_x) - f.part.x, y0 = static_cast<int>(floor_y) - f.part.y;
+  const int width = f.part.width;
+  if (x0 - radius < 0 || y0 - radius < 0 || x0 + radius + 1 >= width ||
+      y0 + radius + 1 >= f.part.height) {
+    return false;
+  }
+  const double fx = c.x() - floor_x, fy = c.y() - floor_y;
+  const double w[4] = {(1 - fy) * (1 - fx), (1 - fy) * fx, fy * (1 - fx), fy * fx};
+  const int corner[4] = {0, 1, width, width + 1};
+  const std::array<float, 3>* at = &f.pixels[static_cast<size_t>(y0 * width + x0)];
+  double hxx = 0, hxy = 0, hyy = 0, gx = 0, gy = 0;
+  for (const DiscOffset& o : offsets) {
+    double d[3] = {0, 0, 0};  // the image and its gradients at c + x less those at c - x
+    for (int k = 0; k < 4; ++k) {
+      const std::array<float, 3>& plus = at[o.index + corner[k]];
+      const std::array<float, 3>& minus = at[corner[k] - o.index];
+      for (int i = 0; i < 3; ++i) d[i] += w[k] * (plus[i] - minus[i]);
+    }
+    hxx += o.w * d[1] * d[1];
+    hxy += o.w * d[1] * d[2];
+    hyy += o.w * d[2] * d[2];
+    gx += o.w * d[1] * d[0];
+    gy += o.w * d[2] * d[0];
+  }
+  *h << hxx, hxy, hxy, hyy;
+  *g << gx, gy;
+  return true;
 }
 
 bool symmetric_centre(const cv::Mat& image, const cv::Rect& region, int radius,
@@ -369,28 +406,19 @@ bool symmetric_centre(const cv::Mat& image, const cv::Rect& region, int radius,
   // them: the fit reads only there.
   const int left = region.x > 0, top = region.y > 0;
   const int right = region.br().x < image.cols, bottom = region.br().y < image.rows;
-  const cv::Rect gradients(region.x + left, region.y + top, region.width - left - right,
-                           region.height - top - bottom);
-  cv::Mat gx(image.size(), CV_32F), gy(image.size(), CV_32F);
-  cv::Mat gx_part = gx(gradients), gy_part = gy(gradients);
-  cv::Sobel(image(gradients), gx_part, CV_32F, 1, 0, 3, 1.0 / 8);
-  cv::Sobel(image(gradients), gy_part, CV_32F, 0, 1, 3, 1.0 / 8);
-  const cv::Mat* const images[3] = {&image, &gx, &gy};
+  const cv::Rect part(region.x + left, region.y + top, region.width - left - right,
+                      region.height - top - bottom);
+  cv::Mat gx, gy;
+  cv::Sobel(image(part), gx, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(image(part), gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  const FitImage f = fit_image(image(part), gx, gy, part);
+  const std::vector<DiscOffset> offsets = half_disc(radius, part.width);
   const Eigen::Vector2d start = *centre;
-  const std::vector<DiscOffset> offsets = half_disc(radius);
   Eigen::Vector2d c = start;
   for (int it = 0; it < 30; ++it) {
-    Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d g = Eigen::Vector2d::Zero();
-    for (const auto& [x, w] : offsets) {
-      double plus[3], minus[3];  // the image and its gradients at c + x and c - x
-      if (!sample3(images, gradients, c + x, plus) || !sample3(images, gradients, c - x, minus)) {
-        return false;
-      }
-      const Eigen::Vector2d j(plus[1] - minus[1], plus[2] - minus[2]);
-      h += w * j * j.transpose();
-      g += w * j * (plus[0] - minus[0]);
-    }
+    Eigen::Matrix2d h;
+    Eigen::Vector2d g;
+    if (!symmetry_sums(f, offsets, radius, c, &h, &g)) return false;
     if (!(std::abs(h.determinant()) > 1e-12)) return false;
     const Eigen::Vector2d step = -h.ldlt().solve(g);
     c += step;
