@@ -288,9 +288,9 @@ bool resample_lanczos4(const cv::Mat& gray, const cv::Mat& map_x, const cv::Mat&
 namespace {
 
 // The patch resampled from the raw image, blurred within `region` (elsewhere undefined: the
-// blur of the whole patch cost a third of the refinement, and the symmetry fit reads 55 % of it;
-// inside the region the same values as a blur of the whole patch); false when a sample falls off
-// the image or off the model's domain.
+// blur of the whole patch cost a sixth of the refinement, and the symmetry fit reads 57 % of a
+// 53 x 53 patch; inside the region the same values as a blur of the whole patch); false when a
+// sample falls off the image or off the model's domain.
 bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
                   const PatchBend& bend, const CornerRefineOptions& options, double blur_sigma_px,
                   const cv::Rect& region, cv::Mat* out) {
