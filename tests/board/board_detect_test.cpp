@@ -102,13 +102,15 @@ TEST(BoardDetect, NeverReturnsAPartOfALargerBoard) {
 }
 
 // Issue 26: a --board larger than the board in view (so no grid of that size or larger exists)
-// is reported with the size of the whole board seen at a saddle cluster (its light margin all
-// around), without the exhaustive search.
+// is reported with the size of the whole board seen (since issue 26 part 1 in the raw image, right
+// after its wide search, either way round: 9x6 or 6x9), without the exhaustive search.
 TEST(BoardDetect, NamesTheWholeBoardSeenWhenTheBoardAskedIsLarger) {
   const Sample s = make_samples(1, 37)[0];
   const BoardDetection d = BoardDetector({11, 7, 0.05}, {}).detect(s.image);
   EXPECT_FALSE(d.found);
-  EXPECT_NE(d.reason.find("a checkerboard of 9x6"), std::string::npos) << d.reason;
+  EXPECT_TRUE(d.reason.find("a checkerboard of 9x6") != std::string::npos ||
+              d.reason.find("a checkerboard of 6x9") != std::string::npos)
+      << d.reason;
 }
 
 // Issue 26: through a mirror too (classic_through_mirror), OpenCV's classic detector runs first on

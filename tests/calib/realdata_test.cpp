@@ -237,12 +237,30 @@ TEST(RealDataKaidanOmniWrongBoard, ABoardLargerThanTheOneInViewIsNamedFromTheRaw
 // Issue 26 part 1: where the raw image shows a checker grid that its quick and exhaustive searches
 // did not take for the board, the ring of 16 views and the exhaustive search of views are not
 // run (they found no board there on any real set or render measured, and cost most of a wrong
-// --board's CPU: docs/realdata.md). KaidanOmni16 with 13x8 (its board is 11x7, not seen whole in
-// the raw image): "no checkerboard" after the 3 views at saddle clusters and the raw image.
+// --board's CPU: docs/realdata.md). KaidanOmni8 with 13x8 (its board is 11x7, of which the raw
+// image's largest grid is a 6x9 part, the checker pattern going on beyond it on two sides):
+// "no checkerboard" after the 3 views at saddle clusters and the raw image.
 TEST(RealDataKaidanOmniWrongBoard, AGridInTheRawImageThatIsNotTheBoardEndsBeforeTheRingOfViews) {
-  const BoardDetection d = detect_real({13, 8, 0.03}, "ocamcalib/KaidanOmni16.jpg");
+  const BoardDetection d = detect_real({13, 8, 0.03}, "ocamcalib/KaidanOmni8.jpg");
   EXPECT_FALSE(d.found);
   EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
+}
+
+// Issue 26 part 1: a --board that cannot contain the raw image's largest grid, the checker pattern
+// ending at the grid on both sides of a way the board is longer, is named from that grid right
+// after the raw image's wide search, without the views and the exhaustive search. KaidanOmni16
+// with 13x8: its 7x11 board is the grid, whose pattern ends at its first and last rows (13 > 11;
+// beyond one of its columns a square alternates faintly, so it is not seen whole). Before, "no
+// checkerboard" after the views and the raw image's exhaustive search (1.2 CPU s at 1280 x 1024,
+// 0.47 now: docs/realdata.md).
+TEST(RealDataKaidanOmniWrongBoard, ABoardThatCannotContainTheRawImagesGridIsNamedFromIt) {
+  const BoardDetection d = detect_real({13, 8, 0.03}, "ocamcalib/KaidanOmni16.jpg");
+  EXPECT_FALSE(d.found);
+  const bool named =
+      d.reason.find("a checkerboard of 11x7 in the raw image") != std::string::npos ||
+      d.reason.find("a checkerboard of 7x11 in the raw image") != std::string::npos;
+  EXPECT_TRUE(named) << d.reason;
+  EXPECT_NE(d.reason.find("ending there on both sides"), std::string::npos) << d.reason;
 }
 
 // The raw image's largest grid now comes before its exhaustive search for the board (issue 26

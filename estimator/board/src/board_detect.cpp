@@ -466,7 +466,8 @@ class GridSearch {
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
                                  std::vector<cv::Point2f>* grid, int extra_flags = 0) const;
   bool whole_board_of_other_size(size_t i);
-  bool clear_of_rim(const BoardSpec& grid, const std::vector<Eigen::Vector2d>& corners) const;
+  std::array<bool, 4> sides_clear_of_rim(const BoardSpec& grid,
+                                         const std::vector<Eigen::Vector2d>& corners) const;
   // The raw image's largest grid (other_size_problem with the exhaustive search), found once.
   struct RawProbe {
     std::string problem;
@@ -475,7 +476,7 @@ class GridSearch {
   };
   const RawProbe& raw_probe();
   cv::Rect board_roi();
-  bool whole_board_of_other_size_in_raw();
+  bool board_of_other_size_in_raw();
   bool fallback_views_searched();
 
   const cv::Mat& gray_;
@@ -761,28 +762,27 @@ bool GridSearch::whole_board_of_other_size(size_t i) {
   return true;
 }
 
-// Whether a grid (raw pixels, BoardSpec order) lies clear of the rim: 1.5 squares beyond each of
-// its outer corners, along both of its lines (the farthest that grid_ends_on_every_side looks),
-// the model still sees a direction inside the mirror's field (Zs above rim_zs). A checker pattern
-// seen to end at the rim may go on beyond it.
-bool GridSearch::clear_of_rim(const BoardSpec& grid,
-                              const std::vector<Eigen::Vector2d>& corners) const {
+// Per side of a grid (raw pixels, BoardSpec order; indexed by board_views::GridSide), whether it
+// lies clear of the rim: 1.5 squares beyond each of the side's two outer corners, away from the
+// grid (the farthest that sides_ending looks), the model still sees a direction inside the
+// mirror's field (Zs above rim_zs). A checker pattern seen to end at the rim may go on beyond it.
+std::array<bool, 4> GridSearch::sides_clear_of_rim(
+    const BoardSpec& grid, const std::vector<Eigen::Vector2d>& corners) const {
   const int last_r = grid.rows - 1, last_c = grid.cols - 1;
-  for (const auto& [r, c, dr, dc] :
-       {std::array{0, 0, 1, 1}, std::array{0, last_c, 1, -1}, std::array{last_r, 0, -1, 1},
-        std::array{last_r, last_c, -1, -1}}) {
-    const Eigen::Vector2d corner = corners[grid.index(r, c)];
-    for (const Eigen::Vector2d& inward :
-         {corners[grid.index(r + dr, c)], corners[grid.index(r, c + dc)]}) {
-      const Eigen::Vector2d beyond = corner + 1.5 * (corner - inward);
-      Eigen::Vector3d ray;
-      if (!inside(gray_, beyond, 1) || !camera_.lift(beyond, &ray) ||
-          !(ray.normalized().z() > options_.rim_zs)) {
-        return false;
-      }
-    }
-  }
-  return true;
+  const auto at = [&](int r, int c) { return corners[grid.index(r, c)]; };
+  const auto beyond_in_field = [&](const Eigen::Vector2d& corner, const Eigen::Vector2d& inward) {
+    const Eigen::Vector2d beyond = corner + 1.5 * (corner - inward);
+    Eigen::Vector3d ray;
+    return inside(gray_, beyond, 1) && camera_.lift(beyond, &ray) &&
+           ray.normalized().z() > options_.rim_zs;
+  };
+  // Each side: its two outer corners, each with its neighbour inward across the side.
+  const auto side = [&](int r0, int c0, int r1, int c1, int dr, int dc) {
+    return beyond_in_field(at(r0, c0), at(r0 + dr, c0 + dc)) &&
+           beyond_in_field(at(r1, c1), at(r1 + dr, c1 + dc));
+  };
+  return {side(0, 0, 0, last_c, 1, 0), side(last_r, 0, last_r, last_c, -1, 0),
+          side(0, 0, last_r, 0, 0, 1), side(0, last_c, last_r, last_c, 0, -1)};
 }
 
 const GridSearch::RawProbe& GridSearch::raw_probe() {
@@ -794,26 +794,53 @@ const GridSearch::RawProbe& GridSearch::raw_probe() {
   return *raw_probe_;
 }
 
-// Through a mirror, before the raw image's exhaustive search for the board: the largest grid in
-// the raw image (raw_probe: findChessboardCornersSB's exhaustive search for any grid of at least
-// 3 x 3).
-// When it lies clear of the rim and the checker pattern surely ends at it on every side
-// (board_views::grid_ends_on_every_side), it is a whole board of another size, and the search
-// ends: a wrong --board is then reported without the ring of views (tests/data/realdata
-// KaidanOmni and MiniOmni show no light margin around their boards, which the views' probe needs:
-// whole_board_of_other_size). Not without a mirror: there Fisheye190deg's boards cut by the image
-// circle looked whole (the probe then only decides fallback_views_searched).
-bool GridSearch::whole_board_of_other_size_in_raw() {
+// Whether the board can contain a grid (the raw probe's, of another size) whose checker pattern
+// surely ends at the sides marked in `ends` (indexed by board_views::GridSide): laid along the
+// grid either way round, each of its sides at least as long as the grid's, it must go on beyond
+// the grid across each of the grid's lines it is longer on, which it cannot where the pattern ends
+// on both sides. True when it fits the grid neither way round (it is then no part of it).
+bool board_can_contain(const BoardSpec& board, cv::Size size, const std::array<bool, 4>& ends) {
+  using board_views::GridSide;
+  const bool columns_end = ends[GridSide::kFirstColumn] && ends[GridSide::kLastColumn];
+  const bool rows_end = ends[GridSide::kFirstRow] && ends[GridSide::kLastRow];
+  bool fits = false;
+  for (const auto& [along, across] :
+       {std::pair{board.cols, board.rows}, {board.rows, board.cols}}) {
+    if (along < size.width || across < size.height) continue;
+    fits = true;
+    if (!(along > size.width && columns_end) && !(across > size.height && rows_end)) return true;
+  }
+  return !fits;
+}
+
+// Through a mirror, right after the raw image's wide search fails: the largest grid in the raw
+// image (raw_probe: findChessboardCornersSB's exhaustive search for any grid of at least 3 x 3)
+// names a board of another size, and the search ends, where the board asked cannot be that grid
+// or contain it: where the checker pattern surely ends at it (board_views::sides_ending), clear of
+// the rim (sides_clear_of_rim), on every side, or on both sides of each way the board is longer
+// than it (board_can_contain). A wrong --board is then reported without the views (tests/data/
+// realdata KaidanOmni and MiniOmni show no light margin around their boards, which the views'
+// probe needs: whole_board_of_other_size). Not without a mirror: there Fisheye190deg's boards cut
+// by the image circle looked whole (the probe then only decides fallback_views_searched).
+bool GridSearch::board_of_other_size_in_raw() {
   const auto& [problem, size, grid] = raw_probe();
   if (size.area() == 0 || problem == kBoardsSize) return false;
   const BoardSpec seen{size.width, size.height, 1.0};
   std::vector<Eigen::Vector2d> corners;
   for (const cv::Point2f& p : grid) corners.emplace_back(p.x, p.y);
-  if (!clear_of_rim(seen, corners) || !board_views::grid_ends_on_every_side(gray_, seen, corners)) {
-    return false;
-  }
-  other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
-                         ", the checker pattern ending there on every side, in the raw image");
+  std::array<bool, 4> ends = board_views::sides_ending(gray_, seen, corners);
+  const std::array<bool, 4> clear = sides_clear_of_rim(seen, corners);
+  for (size_t k = 0; k < ends.size(); ++k) ends[k] = ends[k] && clear[k];
+  const bool whole = std::all_of(ends.begin(), ends.end(), [](bool e) { return e; });
+  if (!whole && board_can_contain(board_, size, ends)) return false;
+  const std::string seen_size = std::to_string(size.width) + "x" + std::to_string(size.height);
+  other_sizes_.push_back(
+      seen_size +
+      (whole ? ", the checker pattern ending there on every side, in the raw image"
+             : " in the raw image, the checker pattern ending there on both sides of each way a "
+               "board of " +
+                   std::to_string(board_.cols) + "x" + std::to_string(board_.rows) +
+                   " would go on beyond it"));
   return true;
 }
 
@@ -842,6 +869,9 @@ std::string GridSearch::run() {
     if (const std::string method = raw_wide_search(); !method.empty()) return method;
     raw_quick = !other_sizes_.empty();
     other_sizes_.clear();
+    // 5 (below) first: the raw image's largest grid naming a board of another size ends the
+    // search before the views.
+    if (options_.try_raw && board_of_other_size_in_raw()) return "";
   }
   const size_t candidates = (views(), candidates_);
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
@@ -858,15 +888,12 @@ std::string GridSearch::run() {
   }
   // 5. Through a mirror, the raw image's largest grid (an exhaustive search for any grid, a tenth
   // of the CPU of the exhaustive search for the board: 0.05 s against 0.55 s on
-  // tests/data/realdata MiniOmni), a whole board of another size, ends it (a wrong --board on
-  // boards without a light margin, issue 26); 5b. else the raw image's exhaustive search for the
-  // board: it finds every board of tests/data/realdata's catadioptric sets that the quick search
-  // misses, in a fifth of the ring's CPU (KaidanOmni: 0.3 s against 1.5 s).
+  // tests/data/realdata MiniOmni), a board of another size, has ended it right after the wide
+  // search (a wrong --board on boards without a light margin, issue 26:
+  // board_of_other_size_in_raw); 5b. else the raw image's exhaustive search for the board: it
+  // finds every board of tests/data/realdata's catadioptric sets that the quick search misses, in
+  // a fifth of the ring's CPU (KaidanOmni: 0.3 s against 1.5 s).
   const bool raw_exhaustive_first = options_.mirror_reflection;
-  if (raw_exhaustive_first && options_.try_raw && other_sizes_.empty() &&
-      whole_board_of_other_size_in_raw()) {
-    return "";
-  }
   if (raw_exhaustive_first && other_sizes_.empty() && try_raw_exhaustive()) {
     return "raw image, exhaustive search" + method_suffix_ + again_in_view_on_grid();
   }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <tuple>
 
@@ -312,12 +313,20 @@ bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
   return false;
 }
 
+std::array<bool, 4> sides_ending(const cv::Mat& gray, const BoardSpec& board,
+                                 const std::vector<Eigen::Vector2d>& corners) {
+  const std::vector<SideCount> counts = beyond_sides(gray, board, corners);
+  std::array<bool, 4> ends{};
+  for (size_t k = 0; k < ends.size(); ++k) {
+    ends[k] = counts[k].compared >= 2 && counts[k].weakly_alternating == 0;
+  }
+  return ends;
+}
+
 bool grid_ends_on_every_side(const cv::Mat& gray, const BoardSpec& board,
                              const std::vector<Eigen::Vector2d>& corners) {
-  for (const SideCount& side : beyond_sides(gray, board, corners)) {
-    if (side.compared < 2 || side.weakly_alternating > 0) return false;
-  }
-  return true;
+  const std::array<bool, 4> ends = sides_ending(gray, board, corners);
+  return std::all_of(ends.begin(), ends.end(), [](bool e) { return e; });
 }
 
 }  // namespace omni3d::board_views

@@ -3,6 +3,7 @@
 // cv::findChessboardCornersSB looks for boards, and where to centre them. Shared by the
 // single-board detector (board_detect.cpp) and the multi-board one (multi_board.cpp).
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,10 +91,15 @@ inline constexpr const char* kMarginLeavesView = "its margin leaves the view";  
 bool grid_continues(const cv::Mat& gray, const BoardSpec& board,
                     const std::vector<Eigen::Vector2d>& corners);
 
-// Whether the checker pattern surely ends at a grid's outer corners (BoardSpec size as above): on
-// every side at least two pairs of the squares two rows beyond lie in the image, and none of them
-// alternates as the squares inside do, even with a quarter of their contrast. The grid is then a
-// whole board of that size.
+// Per side of a grid (BoardSpec size as above), whether the checker pattern surely ends there: at
+// least two pairs of the squares two rows beyond lie in the image, and none of them alternates as
+// the squares inside do, even with a quarter of their contrast. Indexed by GridSide.
+enum GridSide { kFirstRow, kLastRow, kFirstColumn, kLastColumn };
+std::array<bool, 4> sides_ending(const cv::Mat& gray, const BoardSpec& board,
+                                 const std::vector<Eigen::Vector2d>& corners);
+
+// Whether the checker pattern surely ends at a grid's outer corners on every side (sides_ending).
+// The grid is then a whole board of that size.
 bool grid_ends_on_every_side(const cv::Mat& gray, const BoardSpec& board,
                              const std::vector<Eigen::Vector2d>& corners);
 

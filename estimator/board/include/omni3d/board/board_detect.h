@@ -13,7 +13,11 @@
 //    search on the raw image (CALIB_CB_EXHAUSTIVE without CALIB_CB_ACCURACY: as quick as the quick
 //    search where both find the board, and it finds more; its grid looked for again in a view
 //    centred on it when not repaired_grid_consistent; a grid of another size it finds is left to
-//    the quick search below: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
+//    the quick search below: issue 26), and where it fails the raw image's largest grid (below)
+//    names a board of another size when the board asked cannot contain it: the checker pattern
+//    ending there on every side, clear of the rim, or on both sides of each way the board is
+//    longer than it (a wrong --board in half a CPU second at 1280 x 1024, without the views:
+//    issue 26); then cv::findChessboardCornersSB, quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
 //    determinant) cluster, on the raw image itself (without a mirror, or where the wide search saw
 //    a grid of another size), and on a ring of views around the mirror axis.
@@ -23,10 +27,9 @@
 //    before the ring of views, the grid looked at again in a wider view centred on it when its
 //    margin leaves the view (without a mirror after the ring) (a --board larger than the board,
 //    without the ring and the exhaustive search: issue 26). Through a mirror the raw image's
-//    largest grid (an exhaustive search for any grid of at least 3 x 3) then ends it when the
-//    checker pattern ends there on every side, a whole board of another size; that grid is taken
-//    when it has the board's size; else the raw image's exhaustive search for the board, confined
-//    to where the board can lie when that grid is a part of it, without the upsampling
+//    largest grid (an exhaustive search for any grid of at least 3 x 3, named above) is then
+//    taken when it has the board's size; else the raw image's exhaustive search for the board,
+//    confined to where the board can lie when that grid is a part of it, without the upsampling
 //    (CALIB_CB_ACCURACY) where its squares are large (a grid it finds is looked for
 //    again, quickly, in a view centred on it, whose corners are kept when it is found there). The
 //    ring of views, and when the quick search saw no grid at all the exhaustive search of the first
