@@ -117,12 +117,26 @@ TEST(FisheyeRealData, FindsEveryBoardOpenCvFindsInFisheye1) {
 // Issue 26 part 1, without a mirror: a wrong --board (9x7 on Fisheye190deg's 7x6) where the raw
 // image shows a grid ends without the ring of views and the exhaustive search of views
 // (docs/realdata.md); the raw image's exhaustive search still runs (it finds a board of the
-// wide-angle renders of CliWideAngle).
+// wide-angle renders of CliWideAngle). Fisheye190deg3, whose board no detector finds (the raw
+// image's largest grid is a 4x7 part of it, cut by the image circle).
 TEST(FisheyeRealData, AWrongBoardWhereTheRawImageShowsAGridEndsBeforeTheRingOfViews) {
+  const BoardDetection d =
+      detect_real({9, 7, 0.03}, "fisheye/Fisheye190deg/Fisheye190deg3.jpg", /*mirror=*/false);
+  EXPECT_FALSE(d.found);
+  EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
+}
+
+// Issue 26 part 1, without a mirror too: a wrong --board is named from the raw image's largest grid
+// when the checker pattern ends there on every side, clear of the image circle (Fisheye190deg1:
+// its 7x6 board, asked as 9x7), before the views (0.2 CPU s, against 0.6 before).
+TEST(FisheyeRealData, AWrongBoardIsNamedFromTheRawImagesWholeBoard) {
   const BoardDetection d =
       detect_real({9, 7, 0.03}, "fisheye/Fisheye190deg/Fisheye190deg1.jpg", /*mirror=*/false);
   EXPECT_FALSE(d.found);
-  EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
+  const bool named = d.reason.find("a checkerboard of 7x6") != std::string::npos ||
+                     d.reason.find("a checkerboard of 6x7") != std::string::npos;
+  EXPECT_TRUE(named) << d.reason;
+  EXPECT_NE(d.reason.find("ending there on every side"), std::string::npos) << d.reason;
 }
 
 // Issue 26 part 1: a --board larger than the real board (9x7 on VMRImage's 7x6, as

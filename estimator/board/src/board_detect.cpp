@@ -473,6 +473,9 @@ class GridSearch {
     std::string problem;
     cv::Size size;
     std::vector<cv::Point2f> grid;
+    // Per side of the grid (board_views::GridSide): the checker pattern surely ends there
+    // (board_views::sides_ending), clear of the rim (sides_clear_of_rim).
+    std::array<bool, 4> ends{};
   };
   const RawProbe& raw_probe();
   cv::Rect board_roi();
@@ -647,11 +650,12 @@ bool GridSearch::try_raw_exhaustive() {
 
 // Where in the raw image the board can lie when the raw probe's grid (raw_probe) is a part of it:
 // the grid extended along each of its lines by the most corners the board can add there (the
-// board's sides laid along the grid's either way round, each at least as long as the grid's) and
-// kRoiMarginSquares more for the board's margin, which findChessboardCornersSB needs, each
-// kRoiGrowth x the spacing at the grid's border. Empty (the whole image is searched) when the probe
-// saw no grid, when the grid fits the board neither way round (it is no part of it) or when the
-// region is most of the image.
+// board's sides laid along the grid's either way round, each at least as long as the grid's; none
+// beyond a side where the checker pattern surely ends, RawProbe::ends: the board goes on only
+// where its pattern does) and kRoiMarginSquares more for the board's margin, which
+// findChessboardCornersSB needs, each kRoiGrowth x the spacing at the grid's border. Empty (the
+// whole image is searched) when the probe saw no grid, when the grid fits the board neither way
+// round (it is no part of it) or when the region is most of the image.
 cv::Rect GridSearch::board_roi() {
   const RawProbe& probe = raw_probe();
   const int cols = probe.size.width, rows = probe.size.height;
@@ -659,8 +663,10 @@ cv::Rect GridSearch::board_roi() {
   const std::optional<std::pair<int, int>> add = corners_board_can_add(board_, probe.size);
   if (!add) return {};
   const auto [add_along, add_across] = *add;
-  const float reach_along = static_cast<float>(kRoiGrowth * (add_along + kRoiMarginSquares));
-  const float reach_across = static_cast<float>(kRoiGrowth * (add_across + kRoiMarginSquares));
+  using board_views::GridSide;
+  const auto reach = [&](GridSide side, int corners) {
+    return static_cast<float>(kRoiGrowth * ((probe.ends[side] ? 0 : corners) + kRoiMarginSquares));
+  };
   const auto at = [&](int r, int c) { return probe.grid[r * cols + c]; };
   // Each corner on the grid's border pushed out along the line(s) that end there (the sides of a
   // board seen through a mirror are arcs: their middles reach beyond the outer corners).
@@ -669,12 +675,10 @@ cv::Rect GridSearch::board_roi() {
     for (int c = 0; c < cols; ++c) {
       const cv::Point2f p = at(r, c);
       cv::Point2f along(0, 0), across(0, 0);
-      if (c == 0) along = p - at(r, 1);
-      if (c == cols - 1) along = p - at(r, cols - 2);
-      if (r == 0) across = p - at(1, c);
-      if (r == rows - 1) across = p - at(rows - 2, c);
-      along *= reach_along;
-      across *= reach_across;
+      if (c == 0) along = (p - at(r, 1)) * reach(GridSide::kFirstColumn, add_along);
+      if (c == cols - 1) along = (p - at(r, cols - 2)) * reach(GridSide::kLastColumn, add_along);
+      if (r == 0) across = (p - at(1, c)) * reach(GridSide::kFirstRow, add_across);
+      if (r == rows - 1) across = (p - at(rows - 2, c)) * reach(GridSide::kLastRow, add_across);
       for (const cv::Point2f& q : {p, p + along, p + across, p + along + across})
         reached.push_back(q);
     }
@@ -790,6 +794,14 @@ const GridSearch::RawProbe& GridSearch::raw_probe() {
     raw_probe_.emplace();
     raw_probe_->problem =
         other_size_problem(raw8_, &raw_probe_->size, &raw_probe_->grid, cv::CALIB_CB_EXHAUSTIVE);
+    if (raw_probe_->size.area() > 0) {
+      const BoardSpec seen{raw_probe_->size.width, raw_probe_->size.height, 1.0};
+      std::vector<Eigen::Vector2d> corners;
+      for (const cv::Point2f& p : raw_probe_->grid) corners.emplace_back(p.x, p.y);
+      const std::array<bool, 4> ends = board_views::sides_ending(gray_, seen, corners);
+      const std::array<bool, 4> clear = sides_clear_of_rim(seen, corners);
+      for (size_t k = 0; k < ends.size(); ++k) raw_probe_->ends[k] = ends[k] && clear[k];
+    }
   }
   return *raw_probe_;
 }
@@ -813,24 +825,19 @@ bool board_can_contain(const BoardSpec& board, cv::Size size, const std::array<b
   return !fits;
 }
 
-// Through a mirror, right after the raw image's wide search fails: the largest grid in the raw
-// image (raw_probe: findChessboardCornersSB's exhaustive search for any grid of at least 3 x 3)
-// names a board of another size, and the search ends, where the board asked cannot be that grid
-// or contain it: where the checker pattern surely ends at it (board_views::sides_ending), clear of
-// the rim (sides_clear_of_rim), on every side, or on both sides of each way the board is longer
-// than it (board_can_contain). A wrong --board is then reported without the views (tests/data/
-// realdata KaidanOmni and MiniOmni show no light margin around their boards, which the views'
-// probe needs: whole_board_of_other_size). Not without a mirror: there Fisheye190deg's boards cut
-// by the image circle looked whole (the probe then only decides fallback_views_searched).
+// Right after the classic detector and (through a mirror) the raw image's wide search fail: the
+// largest grid in the raw image (raw_probe: findChessboardCornersSB's exhaustive search for any
+// grid of at least 3 x 3) names a board of another size, and the search ends, where the board
+// asked cannot be that grid or contain it: where the checker pattern surely ends at it
+// (RawProbe::ends: board_views::sides_ending, clear of the rim) on every side, or on both sides of
+// each way the board is longer than it (board_can_contain). A wrong --board is then reported
+// without the views (tests/data/realdata KaidanOmni and MiniOmni show no light margin around their
+// boards, which the views' probe needs: whole_board_of_other_size). Measured on every real set and
+// render, native and fitted to 1280 x 1024, with and without a mirror: no board found before is
+// lost (docs/realdata.md; without a mirror the sides cut by the image circle are not clear of it).
 bool GridSearch::board_of_other_size_in_raw() {
-  const auto& [problem, size, grid] = raw_probe();
+  const auto& [problem, size, grid, ends] = raw_probe();
   if (size.area() == 0 || problem == kBoardsSize) return false;
-  const BoardSpec seen{size.width, size.height, 1.0};
-  std::vector<Eigen::Vector2d> corners;
-  for (const cv::Point2f& p : grid) corners.emplace_back(p.x, p.y);
-  std::array<bool, 4> ends = board_views::sides_ending(gray_, seen, corners);
-  const std::array<bool, 4> clear = sides_clear_of_rim(seen, corners);
-  for (size_t k = 0; k < ends.size(); ++k) ends[k] = ends[k] && clear[k];
   const bool whole = std::all_of(ends.begin(), ends.end(), [](bool e) { return e; });
   if (!whole && board_can_contain(board_, size, ends)) return false;
   const std::string seen_size = std::to_string(size.width) + "x" + std::to_string(size.height);
@@ -869,10 +876,10 @@ std::string GridSearch::run() {
     if (const std::string method = raw_wide_search(); !method.empty()) return method;
     raw_quick = !other_sizes_.empty();
     other_sizes_.clear();
-    // 5 (below) first: the raw image's largest grid naming a board of another size ends the
-    // search before the views.
-    if (options_.try_raw && board_of_other_size_in_raw()) return "";
   }
+  // 5 (below) first: the raw image's largest grid naming a board of another size ends the search
+  // before the views.
+  if (options_.try_raw && board_of_other_size_in_raw()) return "";
   const size_t candidates = (views(), candidates_);
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;

@@ -13,11 +13,12 @@
 //    search on the raw image (CALIB_CB_EXHAUSTIVE without CALIB_CB_ACCURACY: as quick as the quick
 //    search where both find the board, and it finds more; its grid looked for again in a view
 //    centred on it when not repaired_grid_consistent; a grid of another size it finds is left to
-//    the quick search below: issue 26), and where it fails the raw image's largest grid (below)
-//    names a board of another size when the board asked cannot contain it: the checker pattern
-//    ending there on every side, clear of the rim, or on both sides of each way the board is
-//    longer than it (a wrong --board in half a CPU second at 1280 x 1024, without the views:
-//    issue 26); then cv::findChessboardCornersSB, quickly, on perspective
+//    the quick search below: issue 26). Where they fail (with a mirror or without), the raw
+//    image's largest grid (below) names a board of another size when the board asked cannot
+//    contain it: the checker pattern ending there on every side, clear of the rim, or on both
+//    sides of each way the board is longer than it (a wrong --board in half a CPU second at 1280
+//    x 1024 through a mirror, without the views: issue 26); then cv::findChessboardCornersSB,
+//    quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
 //    determinant) cluster, on the raw image itself (without a mirror, or where the wide search saw
 //    a grid of another size), and on a ring of views around the mirror axis.
