@@ -905,14 +905,17 @@ std::string GridSearch::run() {
     return "raw image, exhaustive search" + method_suffix_ + again_in_view_on_grid();
   }
   // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror
-  // the probe of 4; 8. the exhaustive search of the first exhaustive_views views (when
-  // fallback_views_searched) and (without a mirror) of the raw image.
+  // the probe of 4, only where the raw image shows no grid (fallback_views_searched: where it
+  // shows one, the probe named no board on tests/data/realdata's fisheye sets, native or fitted to
+  // 1280 x 1024, and cost 0.12-0.22 CPU s of a wrong --board's there); 8. the exhaustive search of
+  // the first exhaustive_views views (when fallback_views_searched) and (without a mirror) of the
+  // raw image.
   const bool fallback = other_sizes_.empty() && fallback_views_searched();
   for (size_t i = candidates; i < views_.size() && other_sizes_.empty() && fallback; ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
   if (!other_sizes_.empty()) return "";
-  for (size_t i = 0; i < candidates && !probe_first; ++i) {
+  for (size_t i = 0; i < candidates && !probe_first && fallback; ++i) {
     if (whole_board_of_other_size(i)) return "";
   }
   const size_t count =
