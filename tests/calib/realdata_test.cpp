@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -214,6 +215,59 @@ TEST(RealDataKaidanOmniWide, TheWideSearchFindsEveryBoardOpenCvFinds) {
     }
   }
   EXPECT_EQ(opencv_found, 3);  // SB finds all three (realdata_detect)
+}
+
+// The largest distance from a corner of `a` to the nearest corner of `b` (any order).
+double farthest_corner(const std::vector<Eigen::Vector2d>& a,
+                       const std::vector<Eigen::Vector2d>& b) {
+  double farthest = 0;
+  for (const Eigen::Vector2d& p : a) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& q : b) nearest = std::min(nearest, (p - q).norm());
+    farthest = std::max(farthest, nearest);
+  }
+  return farthest;
+}
+
+// Issue 26 part 1: the wide search's grid is refined at once, and looked for again in a view
+// centred on it only where the refinement left a corner where it started (KaidanOmni17, above).
+// On KaidanOmni 4 and 16 (the views findChessboardCorners finds) the refinement reaches every
+// corner: no view is searched (it cost 45-65 ms of their 0.11-0.12 CPU s), and no corner is left
+// off: each is where the same refinement (refine_detected_corners under the same model: the
+// approximate one of the image's inscribed circle, as the detector's where it finds no mirror
+// circle, KaidanOmni's case) converges from other starts, the corners of findChessboardCornersSB's
+// exhaustive search with CALIB_CB_ACCURACY (themselves up to 0.8 px away).
+TEST(RealDataKaidanOmniWide, WhereTheRefinementReachesEveryCornerNoViewIsSearched) {
+  const BoardSpec board{11, 7, 0.03};
+  for (const char* name : {"KaidanOmni4.jpg", "KaidanOmni16.jpg"}) {
+    const cv::Mat image =
+        read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/ocamcalib" / name);
+    BoardDetectionOptions options;
+    const MirrorCircle inscribed{Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0),
+                                 0.5 * std::min(image.cols, image.rows), 0.0};
+    options.camera = approximate_camera(inscribed, options.rim_zs, options.mirror_reflection);
+    const BoardDetection d = BoardDetector(board, options).detect(image);
+    ASSERT_TRUE(d.found) << name << ": " << d.reason;
+    EXPECT_EQ(d.method, "raw image, wide search") << name;
+    const cv::Mat gray = to_gray_float(image);
+    cv::Mat gray8;
+    gray.convertTo(gray8, CV_8U, 255.0);
+    std::vector<cv::Point2f> sb;
+    ASSERT_TRUE(cv::findChessboardCornersSB(
+        gray8, cv::Size(board.cols, board.rows), sb,
+        cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY))
+        << name;
+    std::vector<Eigen::Vector2d> from_sb;
+    for (const cv::Point2f& p : sb) from_sb.emplace_back(p.x, p.y);
+    const double sb_own = farthest_corner(d.corners_px, from_sb);
+    refine_detected_corners(gray, board, options, *options.camera, &from_sb);
+    const double refined = farthest_corner(d.corners_px, from_sb);
+    std::printf(
+        "[ figure ] %s: every corner within %.4f px of the refinement from "
+        "findChessboardCornersSB's corners (%.3f px of those)\n",
+        name, refined, sb_own);
+    EXPECT_LT(refined, 0.01) << name;
+  }
 }
 
 // Issue 26 part 1: a --board larger than the real board (13x8 on KaidanOmni's 11x7), through a

@@ -444,6 +444,8 @@ class GridSearch {
   std::string run();
   std::vector<Eigen::Vector2d>& corners() { return corners_; }
   bool found_by_classic() const { return found_by_classic_; }
+  // Whether corners() are refined already (refine_detected_corners with the search's options).
+  bool corners_refined() const { return corners_refined_; }
   std::string failure_reason(const std::string& circle_note) const;
 
  private:
@@ -463,6 +465,7 @@ class GridSearch {
   std::string raw_wide_search();
   bool try_raw_exhaustive();
   std::string again_in_view_on_grid();
+  std::string refined_or_again_in_view();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
                                  std::vector<cv::Point2f>* grid, int extra_flags = 0) const;
   bool whole_board_of_other_size(size_t i);
@@ -491,6 +494,7 @@ class GridSearch {
   int outside_count_ = 0;
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
   bool found_by_classic_ = false;
+  bool corners_refined_ = false;
   std::optional<RawProbe> raw_probe_;
   std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
   size_t views_searched_ = 0;             // views the quick search looked at
@@ -598,19 +602,14 @@ bool GridSearch::try_raw(GridMode mode) {
 // those views find none and the quick search misses 9 after 60-90 ms (realdata_detect
 // --classic-through-mirror 1: KaidanOmni 0.33 -> 0.14 CPU s per image, MiniOmni 0.27 -> 0.25);
 // its failures cost about twice the quick search's (an absent board, --absent 2 --fit
-// 1280x1024: KaidanOmni 1.00 -> 1.15 s). A grid not consistent under the approximate model once
-// repaired (repaired_grid_consistent) is looked for again in a view (again_in_view_on_grid:
-// KaidanOmni17's corner 1.6 px off). A grid of another size is not taken as the size seen (it
-// took VMRImage2's 7x6 for 6x8): the caller clears other_sizes_ and runs the quick search after
-// the views, as without a mirror. Returns the method, or empty.
+// 1280x1024: KaidanOmni 1.00 -> 1.15 s). Its grid is refined at once, and looked for again in a
+// view where the refinement could not reach a corner (refined_or_again_in_view: KaidanOmni17's
+// corner 1.6 px off). A grid of another size is not taken as the size seen (it took VMRImage2's
+// 7x6 for 6x8): the caller clears other_sizes_ and runs the quick search after the views, as
+// without a mirror. Returns the method, or empty.
 std::string GridSearch::raw_wide_search() {
   if (!try_raw(GridMode::wide)) return "";
-  std::vector<Eigen::Vector2d> repaired = corners_;
-  const std::string method = "raw image, wide search";
-  if (repaired_grid_consistent(gray_, board_, camera_, options_.max_subpix_window, &repaired)) {
-    return method;
-  }
-  return method + again_in_view_on_grid();
+  return "raw image, wide search" + refined_or_again_in_view();
 }
 
 // The raw image's exhaustive search for the board, within board_roi when the raw probe's grid
@@ -707,6 +706,28 @@ std::string GridSearch::again_in_view_on_grid() {
   }
   corners_ = raw;
   return "";
+}
+
+// The grid found in the raw image (corners_) refined as the detector refines every grid
+// (refine_detected_corners, corners_refined_); where the refinement left a corner where it
+// started (every fit refused it: a start farther than the windows reach), the grid is looked for
+// again in a view centred on it instead (again_in_view_on_grid), whose corners detect refines.
+// On tests/data/realdata only KaidanOmni17's wide grid keeps corners so (2, 1.5-1.6 px from the
+// view's, squares of 7 px); the view was tried before on every grid not
+// repaired_grid_consistent (7 of KaidanOmni's 16 wide grids, 2 of MiniOmni's, and every grid of
+// the exhaustive search), where it moved no corner by more than 0.06 px once refined and cost
+// 45-65 ms (KaidanOmni4 and 16: 0.11-0.12 s per image). Returns again_in_view_on_grid's suffix.
+std::string GridSearch::refined_or_again_in_view() {
+  std::vector<Eigen::Vector2d> refined = corners_;
+  refine_detected_corners(gray_, board_, options_, camera_, &refined);
+  bool every_corner_moved = true;
+  for (size_t k = 0; k < refined.size(); ++k) every_corner_moved &= refined[k] != corners_[k];
+  const std::string suffix = every_corner_moved ? "" : again_in_view_on_grid();
+  if (suffix.empty()) {
+    corners_ = std::move(refined);
+    corners_refined_ = true;
+  }
+  return suffix;
 }
 
 // Where the light margin of a whole board is looked for, squares beyond its outer corners
@@ -868,7 +889,7 @@ std::string GridSearch::run() {
     return "";
   }
   if (raw_exhaustive_first && other_sizes_.empty() && try_raw_exhaustive()) {
-    return "raw image, exhaustive search" + method_suffix_ + again_in_view_on_grid();
+    return "raw image, exhaustive search" + method_suffix_ + refined_or_again_in_view();
   }
   // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror
   // the probe of 4; 8. the exhaustive search of the first exhaustive_views views (when
@@ -946,7 +967,9 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   if (search.found_by_classic() && !options_.mirror_reflection) {
     refine_options.repair_outliers = false;
   }
-  refine_detected_corners(gray, board_, refine_options, camera, &corners);
+  if (!search.corners_refined()) {
+    refine_detected_corners(gray, board_, refine_options, camera, &corners);
+  }
   result.found = true;
   result.corners_px = std::move(corners);
   result.method = std::move(method);

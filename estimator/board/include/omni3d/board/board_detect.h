@@ -11,9 +11,10 @@
 //    mirror when a corner still stands out from its neighbours' prediction once repaired,
 //    repaired_grid_consistent: issue 26); through a mirror, cv::findChessboardCornersSB's wide
 //    search on the raw image (CALIB_CB_EXHAUSTIVE without CALIB_CB_ACCURACY: as quick as the quick
-//    search where both find the board, and it finds more; its grid looked for again in a view
-//    centred on it when not repaired_grid_consistent; a grid of another size it finds is left to
-//    the quick search below: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
+//    search where both find the board, and it finds more; its grid refined at once
+//    (refine_detected_corners) and looked for again in a view centred on it only where the
+//    refinement left a corner where it started; a grid of another size it finds is left to the
+//    quick search below: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
 //    determinant) cluster, on the raw image itself (without a mirror, or where the wide search saw
 //    a grid of another size), and on a ring of views around the mirror axis.
@@ -27,8 +28,9 @@
 //    checker pattern ends there on every side, a whole board of another size; that grid is taken
 //    when it has the board's size; else the raw image's exhaustive search for the board, confined
 //    to where the board can lie when that grid is a part of it, without the upsampling
-//    (CALIB_CB_ACCURACY) where its squares are large (a grid it finds is looked for
-//    again, quickly, in a view centred on it, whose corners are kept when it is found there). The
+//    (CALIB_CB_ACCURACY) where its squares are large (a grid it finds is refined, and looked for
+//    again, quickly, in a view centred on it where a corner was left where it started, the view's
+//    corners kept when it is found there). The
 //    ring of views, and when the quick search saw no grid at all the exhaustive search of the first
 //    few views, run only when the raw image shows no grid at all (or is not searched, try_raw
 //    false): where it shows one that its searches did not take for the board, they found none on
