@@ -718,10 +718,14 @@ std::string GridSearch::again_in_view_on_grid() {
 // the exhaustive search), where it moved no corner by more than 0.06 px once refined and cost
 // 45-65 ms (KaidanOmni4 and 16: 0.11-0.12 s per image). Returns again_in_view_on_grid's suffix.
 std::string GridSearch::refined_or_again_in_view() {
-  std::vector<Eigen::Vector2d> refined = corners_;
+  // In BoardSpec order first, as detect refines every grid (the refinement's result depends a
+  // little on the order: MiniOmni's calibration rms 0.4333 -> 0.4336 px refined in the search's).
+  std::vector<Eigen::Vector2d> start = corners_;
+  order_board_corners(gray_, board_, camera_.gamma_u() * camera_.gamma_v() < 0, &start);
+  std::vector<Eigen::Vector2d> refined = start;
   refine_detected_corners(gray_, board_, options_, camera_, &refined);
   bool every_corner_moved = true;
-  for (size_t k = 0; k < refined.size(); ++k) every_corner_moved &= refined[k] != corners_[k];
+  for (size_t k = 0; k < refined.size(); ++k) every_corner_moved &= refined[k] != start[k];
   const std::string suffix = every_corner_moved ? "" : again_in_view_on_grid();
   if (suffix.empty()) {
     corners_ = std::move(refined);
