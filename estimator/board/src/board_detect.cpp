@@ -464,6 +464,7 @@ class GridSearch {
   bool try_raw(GridMode mode);
   std::string raw_wide_search();
   bool try_raw_exhaustive();
+  bool raw_exhaustive_around_part();
   std::string again_in_view_on_grid();
   std::string refined_or_again_in_view();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
@@ -495,6 +496,7 @@ class GridSearch {
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
   bool found_by_classic_ = false;
   bool corners_refined_ = false;
+  bool raw_exhaustive_tried_ = false;  // by raw_exhaustive_around_part
   std::optional<RawProbe> raw_probe_;
   std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
   size_t views_searched_ = 0;             // views the quick search looked at
@@ -641,6 +643,24 @@ bool GridSearch::try_raw_exhaustive() {
   for (cv::Point2f& p : found_)
     p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
   return take_grid(size, nullptr, "raw image");
+}
+
+// Through a mirror, right after the raw image's wide search failed: the raw image's exhaustive
+// search for the board (try_raw_exhaustive) where the raw probe's grid is a part of the board,
+// the checker pattern going on beyond it (no light margin), and the search can be confined around
+// it (board_roi). On tests/data/realdata MiniOmni 6 and 12 (6x11 of 11x7: a line of squares of
+// about 10 px, near the rim, that only the upsampling finds) it found the board after the views at
+// saddle clusters and their probes of another size, which found nothing there for 0.15-0.2 CPU s.
+// A search that fails here is not run again at step 5b.
+bool GridSearch::raw_exhaustive_around_part() {
+  if (!options_.try_raw) return false;
+  const RawProbe& probe = raw_probe();
+  if (probe.problem != board_views::kNoLightMargin || !corners_board_can_add(board_, probe.size) ||
+      board_roi().area() == 0) {
+    return false;
+  }
+  raw_exhaustive_tried_ = true;
+  return try_raw_exhaustive();
 }
 
 // Where in the raw image the board can lie when the raw probe's grid (raw_probe) is a part of it:
@@ -867,6 +887,11 @@ std::string GridSearch::run() {
     if (const std::string method = raw_wide_search(); !method.empty()) return method;
     raw_quick = !other_sizes_.empty();
     other_sizes_.clear();
+    // 3b. Where the raw image's largest grid is a part of the board, its exhaustive search (5b)
+    // around that grid now (raw_exhaustive_around_part).
+    if (!raw_quick && raw_exhaustive_around_part()) {
+      return "raw image, exhaustive search" + method_suffix_ + refined_or_again_in_view();
+    }
   }
   const size_t candidates = (views(), candidates_);
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
@@ -892,7 +917,8 @@ std::string GridSearch::run() {
       whole_board_of_other_size_in_raw()) {
     return "";
   }
-  if (raw_exhaustive_first && other_sizes_.empty() && try_raw_exhaustive()) {
+  if (raw_exhaustive_first && other_sizes_.empty() && !raw_exhaustive_tried_ &&
+      try_raw_exhaustive()) {
     return "raw image, exhaustive search" + method_suffix_ + refined_or_again_in_view();
   }
   // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror

@@ -229,7 +229,7 @@ std::string margin_problem(const cv::Mat& view, int cols, int rows, const cv::Ma
     if (!(at.x >= 0 && at.y >= 0 && at.x <= view.cols - 1 && at.y <= view.rows - 1)) {
       return kMarginLeavesView;
     }
-    if (sample(view, at) < threshold) return "no light margin around it (part of a larger board?)";
+    if (sample(view, at) < threshold) return kNoLightMargin;
   }
   return "";
 }

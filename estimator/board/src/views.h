@@ -81,6 +81,8 @@ std::vector<cv::Point2d> ring(int cols, int rows, double out, int per_square);
 // corners must be lighter than the middle of the squares' light and dark levels inside the grid.
 std::string margin_problem(const cv::Mat& view, int cols, int rows, const cv::Mat& h, double out);
 inline constexpr const char* kMarginLeavesView = "its margin leaves the view";  // one such reason
+// Another: the checker pattern (or something dark) goes on beyond the grid.
+inline constexpr const char* kNoLightMargin = "no light margin around it (part of a larger board?)";
 
 // Whether the checker pattern goes on beyond a grid (BoardSpec size, any corner order, raw
 // pixels): on some side, the squares two rows beyond the outer corners (past the board's border
