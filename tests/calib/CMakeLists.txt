@@ -20,7 +20,8 @@ set_tests_properties(realdata_fisheye PROPERTIES TIMEOUT 120)
 add_test(NAME realdata_kaidan_exhaustive COMMAND realdata_tests --gtest_filter=RealDataKaidanOmni.*)
 set_tests_properties(realdata_kaidan_exhaustive PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: the raw image's wide search, through a mirror, finds every board OpenCV finds
-# on three KaidanOmni images (about 1.5 CPU s).
+# on three KaidanOmni images, and on KaidanOmni 4 and 16 its refined grid is kept without a view
+# centred on it (about 2.5 CPU s).
 add_test(NAME realdata_kaidan_wide COMMAND realdata_tests --gtest_filter=RealDataKaidanOmniWide.*)
 set_tests_properties(realdata_kaidan_wide PROPERTIES TIMEOUT 120)
 # Issue 26 part 1: the raw image's exhaustive search, confined around a part of the board (its

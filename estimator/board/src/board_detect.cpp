@@ -247,9 +247,9 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
   std::vector<bool> tried(corners->size(), false);
   std::vector<Eigen::Vector2d> predicted;
   int moved = 0;
+  // The deviations change only when a corner moves (a refused repair leaves them as they were).
+  std::vector<double> deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
   for (int attempt = 0; attempt < board.corner_count() / 4; ++attempt) {
-    const std::vector<double> deviation =
-        neighbour_deviations(board, camera, points, *corners, &predicted);
     const double threshold = outlier_threshold(deviation);
     if (threshold < 0) return moved;
     int worst = -1;
@@ -268,6 +268,7 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
         repair_accepted(gray, board, trial, (*corners)[worst], worst)) {
       (*corners)[worst] = trial[worst];
       ++moved;
+      deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
     }
   }
   return moved;

@@ -14,7 +14,10 @@
 //    search where both find the board, and it finds more; its grid refined at once
 //    (refine_detected_corners) and looked for again in a view centred on it only where the
 //    refinement left a corner where it started; a grid of another size it finds is left to the
-//    quick search below: issue 26); then cv::findChessboardCornersSB, quickly, on perspective
+//    quick search below: issue 26); where it finds none and the raw image's largest grid (below)
+//    is a part of the board, the checker pattern going on beyond it, the raw image's exhaustive
+//    search confined around that grid (below) comes next (issue 26); then
+//    cv::findChessboardCornersSB, quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
 //    determinant) cluster, on the raw image itself (without a mirror, or where the wide search saw
 //    a grid of another size), and on a ring of views around the mirror axis.
