@@ -481,6 +481,7 @@ class GridSearch {
   const RawProbe& raw_probe();
   cv::Rect board_roi();
   bool whole_board_of_other_size_in_raw();
+  bool raw_probe_is_whole_board_of_other_size();
   bool fallback_views_searched();
 
   const cv::Mat& gray_;
@@ -647,17 +648,25 @@ bool GridSearch::try_raw_exhaustive() {
 }
 
 // Through a mirror, right after the raw image's wide search failed: the raw image's exhaustive
-// search for the board (try_raw_exhaustive) where the raw probe's grid is a part of the board,
-// the checker pattern going on beyond it (no light margin), and the search can be confined around
-// it (board_roi). On tests/data/realdata MiniOmni 6 and 12 (6x11 of 11x7: a line of squares of
-// about 10 px, near the rim, that only the upsampling finds) it found the board after the views at
-// saddle clusters and their probes of another size, which found nothing there for 0.15-0.2 CPU s.
-// A search that fails here is not run again at step 5b.
+// search for the board (try_raw_exhaustive) where the raw probe's grid is the board but for one
+// line of corners (corners_board_can_add), the checker pattern going on beyond it (no light
+// margin), and the search can be confined around it (board_roi). On tests/data/realdata MiniOmni 6
+// and 12 (6x11 of 11x7: a line of squares of about 10 px, near the rim, that only the upsampling
+// finds) it found the board after the views at saddle clusters and their probes of another size,
+// which found nothing there for 0.15-0.2 CPU s. Not where that grid is a whole board of another
+// size (raw_probe_is_whole_board_of_other_size: a wrong --board, named at step 5 without this
+// search; KaidanOmni's and MiniOmni's boards show no light margin either), nor where it lacks more
+// than one line (realdata_detect's absent boards, two columns and a row more than the board:
+// render5's 9x6, whose raw probe sees no light margin, cost 0.24 -> 0.74 s searched here, before
+// the view at a saddle cluster named it). The probe itself now runs before those views: an absent
+// board they name costs it too (0.05-0.1 s on VMRImage 3, 7, 8, 9 and renders 0, 1, 3). A search
+// that fails here is not run again at step 5b.
 bool GridSearch::raw_exhaustive_around_part() {
   if (!options_.try_raw) return false;
   const RawProbe& probe = raw_probe();
-  if (probe.problem != board_views::kNoLightMargin || !corners_board_can_add(board_, probe.size) ||
-      board_roi().area() == 0) {
+  const std::optional<std::pair<int, int>> add = corners_board_can_add(board_, probe.size);
+  if (probe.problem != board_views::kNoLightMargin || !add || add->first + add->second > 1 ||
+      board_roi().area() == 0 || raw_probe_is_whole_board_of_other_size()) {
     return false;
   }
   raw_exhaustive_tried_ = true;
@@ -850,17 +859,21 @@ const GridSearch::RawProbe& GridSearch::raw_probe() {
 // whole_board_of_other_size). Not without a mirror: there Fisheye190deg's boards cut by the image
 // circle looked whole (the probe then only decides fallback_views_searched).
 bool GridSearch::whole_board_of_other_size_in_raw() {
+  if (!raw_probe_is_whole_board_of_other_size()) return false;
+  const cv::Size size = raw_probe().size;
+  other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
+                         ", the checker pattern ending there on every side, in the raw image");
+  return true;
+}
+
+// Whether the raw probe's grid is a whole board of another size (whole_board_of_other_size_in_raw).
+bool GridSearch::raw_probe_is_whole_board_of_other_size() {
   const auto& [problem, size, grid] = raw_probe();
   if (size.area() == 0 || problem == kBoardsSize) return false;
   const BoardSpec seen{size.width, size.height, 1.0};
   std::vector<Eigen::Vector2d> corners;
   for (const cv::Point2f& p : grid) corners.emplace_back(p.x, p.y);
-  if (!clear_of_rim(seen, corners) || !board_views::grid_ends_on_every_side(gray_, seen, corners)) {
-    return false;
-  }
-  other_sizes_.push_back(std::to_string(size.width) + "x" + std::to_string(size.height) +
-                         ", the checker pattern ending there on every side, in the raw image");
-  return true;
+  return clear_of_rim(seen, corners) && board_views::grid_ends_on_every_side(gray_, seen, corners);
 }
 
 // Whether the ring of views and the exhaustive search of views run, after the raw image's
