@@ -247,9 +247,9 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
   std::vector<bool> tried(corners->size(), false);
   std::vector<Eigen::Vector2d> predicted;
   int moved = 0;
+  // The deviations change only when a corner moves (a refused repair leaves them as they were).
+  std::vector<double> deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
   for (int attempt = 0; attempt < board.corner_count() / 4; ++attempt) {
-    const std::vector<double> deviation =
-        neighbour_deviations(board, camera, points, *corners, &predicted);
     const double threshold = outlier_threshold(deviation);
     if (threshold < 0) return moved;
     int worst = -1;
@@ -268,6 +268,7 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
         repair_accepted(gray, board, trial, (*corners)[worst], worst)) {
       (*corners)[worst] = trial[worst];
       ++moved;
+      deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
     }
   }
   return moved;
@@ -444,6 +445,8 @@ class GridSearch {
   std::string run();
   std::vector<Eigen::Vector2d>& corners() { return corners_; }
   bool found_by_classic() const { return found_by_classic_; }
+  // Whether corners() are refined already (refine_detected_corners with the search's options).
+  bool corners_refined() const { return corners_refined_; }
   std::string failure_reason(const std::string& circle_note) const;
 
  private:
@@ -462,7 +465,9 @@ class GridSearch {
   bool try_raw(GridMode mode);
   std::string raw_wide_search();
   bool try_raw_exhaustive();
+  bool raw_exhaustive_around_part();
   std::string again_in_view_on_grid();
+  std::string refined_or_again_in_view();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
                                  std::vector<cv::Point2f>* grid, int extra_flags = 0) const;
   bool whole_board_of_other_size(size_t i);
@@ -495,6 +500,8 @@ class GridSearch {
   int outside_count_ = 0;
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
   bool found_by_classic_ = false;
+  bool corners_refined_ = false;
+  bool raw_exhaustive_tried_ = false;  // by raw_exhaustive_around_part
   std::optional<RawProbe> raw_probe_;
   std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
   size_t views_searched_ = 0;             // views the quick search looked at
@@ -602,19 +609,14 @@ bool GridSearch::try_raw(GridMode mode) {
 // those views find none and the quick search misses 9 after 60-90 ms (realdata_detect
 // --classic-through-mirror 1: KaidanOmni 0.33 -> 0.14 CPU s per image, MiniOmni 0.27 -> 0.25);
 // its failures cost about twice the quick search's (an absent board, --absent 2 --fit
-// 1280x1024: KaidanOmni 1.00 -> 1.15 s). A grid not consistent under the approximate model once
-// repaired (repaired_grid_consistent) is looked for again in a view (again_in_view_on_grid:
-// KaidanOmni17's corner 1.6 px off). A grid of another size is not taken as the size seen (it
-// took VMRImage2's 7x6 for 6x8): the caller clears other_sizes_ and runs the quick search after
-// the views, as without a mirror. Returns the method, or empty.
+// 1280x1024: KaidanOmni 1.00 -> 1.15 s). Its grid is refined at once, and looked for again in a
+// view where the refinement could not reach a corner (refined_or_again_in_view: KaidanOmni17's
+// corner 1.6 px off). A grid of another size is not taken as the size seen (it took VMRImage2's
+// 7x6 for 6x8): the caller clears other_sizes_ and runs the quick search after the views, as
+// without a mirror. Returns the method, or empty.
 std::string GridSearch::raw_wide_search() {
   if (!try_raw(GridMode::wide)) return "";
-  std::vector<Eigen::Vector2d> repaired = corners_;
-  const std::string method = "raw image, wide search";
-  if (repaired_grid_consistent(gray_, board_, camera_, options_.max_subpix_window, &repaired)) {
-    return method;
-  }
-  return method + again_in_view_on_grid();
+  return "raw image, wide search" + refined_or_again_in_view();
 }
 
 // The raw image's exhaustive search for the board, within board_roi when the raw probe's grid
@@ -646,6 +648,29 @@ bool GridSearch::try_raw_exhaustive() {
   for (cv::Point2f& p : found_)
     p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
   return take_grid(size, nullptr, "raw image");
+}
+
+// Through a mirror, right after the raw image's wide search failed: the raw image's exhaustive
+// search for the board (try_raw_exhaustive) where the raw probe's grid is the board but for one
+// line of corners (corners_board_can_add), the checker pattern going on beyond it (no light
+// margin), and the search can be confined around it (board_roi). On tests/data/realdata MiniOmni 6
+// and 12 (6x11 of 11x7: a line of squares of about 10 px, near the rim, that only the upsampling
+// finds) it found the board after the views at saddle clusters and their probes of another size,
+// which found nothing there for 0.15-0.2 CPU s. It runs after board_of_other_size_in_raw (a
+// wrong --board named from that grid ends the search first), and not where the grid lacks more
+// than one line (realdata_detect's absent boards, two columns and a row more than the board:
+// render5's 9x6, whose raw probe sees no light margin, cost 0.24 -> 0.74 s searched here, before
+// the view at a saddle cluster named it). A search that fails here is not run again at step 5b.
+bool GridSearch::raw_exhaustive_around_part() {
+  if (!options_.try_raw) return false;
+  const RawProbe& probe = raw_probe();
+  const std::optional<std::pair<int, int>> add = corners_board_can_add(board_, probe.size);
+  if (probe.problem != board_views::kNoLightMargin || !add || add->first + add->second > 1 ||
+      board_roi().area() == 0) {
+    return false;
+  }
+  raw_exhaustive_tried_ = true;
+  return try_raw_exhaustive();
 }
 
 // Where in the raw image the board can lie when the raw probe's grid (raw_probe) is a part of it:
@@ -712,6 +737,32 @@ std::string GridSearch::again_in_view_on_grid() {
   }
   corners_ = raw;
   return "";
+}
+
+// The grid found in the raw image (corners_) refined as the detector refines every grid
+// (refine_detected_corners, corners_refined_); where the refinement left a corner where it
+// started (every fit refused it: a start farther than the windows reach), the grid is looked for
+// again in a view centred on it instead (again_in_view_on_grid), whose corners detect refines.
+// On tests/data/realdata only KaidanOmni17's wide grid keeps corners so (2, 1.5-1.6 px from the
+// view's, squares of 7 px); the view was tried before on every grid not
+// repaired_grid_consistent (7 of KaidanOmni's 16 wide grids, 2 of MiniOmni's, and every grid of
+// the exhaustive search), where it moved no corner by more than 0.06 px once refined and cost
+// 45-65 ms (KaidanOmni4 and 16: 0.11-0.12 s per image). Returns again_in_view_on_grid's suffix.
+std::string GridSearch::refined_or_again_in_view() {
+  // In BoardSpec order first, as detect refines every grid (the refinement's result depends a
+  // little on the order: MiniOmni's calibration rms 0.4333 -> 0.4336 px refined in the search's).
+  std::vector<Eigen::Vector2d> start = corners_;
+  order_board_corners(gray_, board_, camera_.gamma_u() * camera_.gamma_v() < 0, &start);
+  std::vector<Eigen::Vector2d> refined = start;
+  refine_detected_corners(gray_, board_, options_, camera_, &refined);
+  bool every_corner_moved = true;
+  for (size_t k = 0; k < refined.size(); ++k) every_corner_moved &= refined[k] != start[k];
+  const std::string suffix = every_corner_moved ? "" : again_in_view_on_grid();
+  if (suffix.empty()) {
+    corners_ = std::move(refined);
+    corners_refined_ = true;
+  }
+  return suffix;
 }
 
 // Where the light margin of a whole board is looked for, squares beyond its outer corners
@@ -880,6 +931,11 @@ std::string GridSearch::run() {
   // 5 (below) first: the raw image's largest grid naming a board of another size ends the search
   // before the views.
   if (options_.try_raw && board_of_other_size_in_raw()) return "";
+  // 3b. Through a mirror, where that grid is the board but for one line, the raw image's
+  // exhaustive search (5b) around it now (raw_exhaustive_around_part).
+  if (options_.mirror_reflection && !raw_quick && raw_exhaustive_around_part()) {
+    return "raw image, exhaustive search" + method_suffix_ + refined_or_again_in_view();
+  }
   const size_t candidates = (views(), candidates_);
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;
@@ -901,8 +957,9 @@ std::string GridSearch::run() {
   // finds every board of tests/data/realdata's catadioptric sets that the quick search misses, in
   // a fifth of the ring's CPU (KaidanOmni: 0.3 s against 1.5 s).
   const bool raw_exhaustive_first = options_.mirror_reflection;
-  if (raw_exhaustive_first && other_sizes_.empty() && try_raw_exhaustive()) {
-    return "raw image, exhaustive search" + method_suffix_ + again_in_view_on_grid();
+  if (raw_exhaustive_first && other_sizes_.empty() && !raw_exhaustive_tried_ &&
+      try_raw_exhaustive()) {
+    return "raw image, exhaustive search" + method_suffix_ + refined_or_again_in_view();
   }
   // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror
   // the probe of 4, only where the raw image shows no grid (fallback_views_searched: where it
@@ -983,7 +1040,9 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   if (search.found_by_classic() && !options_.mirror_reflection) {
     refine_options.repair_outliers = false;
   }
-  refine_detected_corners(gray, board_, refine_options, camera, &corners);
+  if (!search.corners_refined()) {
+    refine_detected_corners(gray, board_, refine_options, camera, &corners);
+  }
   result.found = true;
   result.corners_px = std::move(corners);
   result.method = std::move(method);
