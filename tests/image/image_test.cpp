@@ -55,9 +55,10 @@ TEST(MirrorCircle, FindsTheRimOfARenderedImage) {
   EXPECT_FALSE(why.empty());
 }
 
-// find_mirror_circle as it was written first (its own copy of the gray image blurred in place,
-// two samples per radius, every RANSAC circle's inliers built; the same fit_circle): the faster
-// version must find the same circle, to the bit.
+// find_mirror_circle as it was written first, at full resolution (its own copy of the gray image
+// blurred by 1.5 px, two samples per radius on each ray, radii 0.5 px apart, every RANSAC circle's
+// inliers built; the same fit_circle): the coarse-to-fine scan at half resolution must find its
+// circles as well.
 float reference_sample(const cv::Mat& gray, const Eigen::Vector2d& p) {
   const int i = static_cast<int>(std::floor(p.x())), j = static_cast<int>(std::floor(p.y()));
   if (i < 0 || j < 0 || i + 1 >= gray.cols || j + 1 >= gray.rows) return -1.0f;
@@ -108,30 +109,68 @@ MirrorCircle reference_circle(const cv::Mat& image) {
   return circle;
 }
 
-TEST(MirrorCircle, TheSameCircleToTheBitAsSamplingEveryRayPointTwice) {
-  Camera camera = Camera::ideal(0.95, 150.0, -150.5, 256.4, 255.2);
-  camera.params()[Camera::kK1] = -0.03;
-  const cv::Mat render = board_render(camera, 31);
-  cv::Mat render8, render16, colour8;
-  render.convertTo(render8, CV_8U, 255.0);
-  render.convertTo(render16, CV_16U, 65535.0);
-  cv::cvtColor(render8, colour8, cv::COLOR_GRAY2RGB);
-  // The detectors' gray images (find_mirror_circle scales some again: VMRImage's), a dimmer one.
-  const cv::Mat detector_gray = to_gray_float(render8);
-  const cv::Mat dimmer = 0.7 * to_gray_float(render);
-  int found = 0;
-  for (const cv::Mat& image : {render, render8, render16, colour8, detector_gray, dimmer}) {
-    const MirrorCircle reference = reference_circle(image);
-    const auto circle = find_mirror_circle(image);
-    ASSERT_EQ(circle.has_value(), reference.inlier_fraction >= 0.5);
-    if (!circle) continue;
-    ++found;
-    EXPECT_EQ(circle->centre.x(), reference.centre.x());
-    EXPECT_EQ(circle->centre.y(), reference.centre.y());
-    EXPECT_EQ(circle->radius_px, reference.radius_px);
-    EXPECT_EQ(circle->inlier_fraction, reference.inlier_fraction);
+// A render of a 9 x 6 board through `camera` with its rim at rim_zs (size x size pixels).
+cv::Mat optic_render(const Camera& camera, double rim_zs, int size, unsigned seed) {
+  const BoardSpec board{9, 6, 0.04};
+  std::mt19937 rng(seed);
+  for (;;) {
+    const Rigid3d pose = testing::random_board_pose(rng, board, -0.15, 0.5, 0.5, 0.8, 0.6);
+    bool visible = true;
+    for (const Eigen::Vector3d& p : board.points()) {
+      visible = visible && (pose * p).normalized().z() > rim_zs + 0.05;
+    }
+    if (visible) return testing::render_board_image(camera, board, pose, size, rim_zs);
   }
-  EXPECT_EQ(found, 6);
+}
+
+TEST(MirrorCircle, FindsTheRimsOfMirrorsAndCamerasUnlikeOursAsWellAsAtFullResolution) {
+  // xi, gamma, the principal point's offset from the image centre, k1, the rim's Zs, the size:
+  // the paper's sensor; a shallower mirror whose rim leaves the image (its circle on 55 % of the
+  // rays); a parabolic one; a displaced camera; a rim at the horizon; odd sizes.
+  struct Optic {
+    double xi, gamma, du, dv, k1, rim_zs;
+    int size;
+  };
+  const Optic optics[] = {
+      {0.9612, 347.6, 0, 0, -0.02, -0.3, 1024}, {0.8, 140, 3.3, 2.1, 0, -0.3, 512},
+      {1.0, 120, -4.6, 1.7, 0.02, -0.5, 511},   {0.7, 300, 7.25, -5.5, 0, -0.1, 1023},
+      {0.85, 200, 1.1, 0.6, 0, 0.0, 640},       {0.95, 330, 10.3, -8.7, -0.02, -0.35, 1024}};
+  double error = 0, reference_error = 0;  // sums of the centre's and the radius' errors, px
+  int images = 0, both = 0;               // both: images where the reference finds the circle
+  for (const Optic& o : optics) {
+    const double c = (o.size - 1) / 2.0;
+    Camera camera = Camera::ideal(o.xi, o.gamma, -o.gamma, c + o.du, c + o.dv);
+    camera.params()[Camera::kK1] = o.k1;
+    Eigen::Vector2d rim(0, 0);
+    ASSERT_TRUE(
+        camera.project(Eigen::Vector3d(std::sqrt(1 - o.rim_zs * o.rim_zs), 0, o.rim_zs), &rim));
+    const Eigen::Vector2d truth(camera.u0(), camera.v0());
+    const double truth_radius = (rim - truth).norm();
+    const cv::Mat clean = optic_render(camera, o.rim_zs, o.size, 11 + images);
+    cv::Mat degraded8;  // blurred, vignetted, noisy, 8 bits
+    testing::degrade(clean, 1.0, 0.01, images).convertTo(degraded8, CV_8U, 255.0);
+    for (const cv::Mat& image : {clean, degraded8}) {
+      std::string why;
+      const auto circle = find_mirror_circle(image, &why);
+      ASSERT_TRUE(circle) << o.gamma << ": " << why;
+      EXPECT_LT((circle->centre - truth).norm(), 0.1) << o.gamma;
+      EXPECT_LT(std::abs(circle->radius_px - truth_radius), 0.2) << o.gamma;
+      EXPECT_GE(circle->inlier_fraction, 0.5);
+      ++images;
+      // The full-resolution scan misses the shallow mirror's degraded rim (on 49.7 % of the rays).
+      const MirrorCircle reference = reference_circle(image);
+      if (reference.inlier_fraction < 0.5) continue;
+      error += (circle->centre - truth).norm() + std::abs(circle->radius_px - truth_radius);
+      reference_error +=
+          (reference.centre - truth).norm() + std::abs(reference.radius_px - truth_radius);
+      ++both;
+    }
+  }
+  // As accurate as the full-resolution scan (0.075 against 0.071 px, the centre's error and the
+  // radius' together, in the mean).
+  EXPECT_GE(both, 10);
+  EXPECT_LT(error / both, reference_error / both + 0.01)
+      << error / both << " " << reference_error / both;
 }
 
 // to_gray_float as it was written first (a copy of every pixel, std::nth_element): the faster

@@ -107,47 +107,69 @@ float top_rank_value(const cv::Mat& result, size_t nth) {
   return ones + at_below >= from_top ? below : kUnknown;
 }
 
-// On each ray from the image centre, the strongest bright-to-dark step outward between radii
-// r_min and r_max of the blurred image (samples 1.5 px inside and outside each radius, radii 0.5 px
-// apart): a sample outside one radius is the inside one of the radius 3 px on, where their
-// positions are the same bits, and is sampled once (issue 26: half the samples, the same edges).
-std::vector<Eigen::Vector2d> ray_edges(const cv::Mat& gray, const Eigen::Vector2d& image_centre,
-                                       double r_min, double r_max,
-                                       const MirrorCircleOptions& options) {
-  std::vector<double> radii;
-  for (double r = r_min; r < r_max; r += 0.5) radii.push_back(r);
-  constexpr size_t kOn = 6;  // radii 3 px apart
-  std::vector<bool> shared(radii.size(), false);
-  for (size_t k = kOn; k < radii.size(); ++k) shared[k] = radii[k] - 1.5 == radii[k - kOn] + 1.5;
-  std::vector<float> inner(radii.size());
-  std::vector<Eigen::Vector2d> edges;
-  for (int ray = 0; ray < options.rays; ++ray) {
-    const double angle = 2 * M_PI * ray / options.rays;
-    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
-    const auto at = [&](double r) {
-      const Eigen::Vector2d p = image_centre + r * dir;
-      return sample(gray, p.x(), p.y());
-    };
-    double best_step = 0.05, best_r = -1;  // a step of 5 % of full scale at least
-    for (size_t k = 0; k < radii.size(); ++k) {
-      const double r = radii[k];
-      const float a = shared[k] ? inner[k] : at(r - 1.5), b = at(r + 1.5);
-      if (k + kOn < radii.size()) inner[k + kOn] = b;
-      if (a < 0 || b < 0) break;
-      if (a - b > best_step) std::tie(best_step, best_r) = std::make_pair(a - b, r);
+// The strongest bright-to-dark step outward on a ray (its radius; -1 where none is 5 % of full
+// scale at least) and its size.
+struct RayStep {
+  double r = -1, size = 0.05;
+};
+
+// The strongest step on the ray from `from` along the unit `dir`, among the radii r0 + k step
+// below r1 (the step between the samples `span` steps / 2 inside and outside each radius, each
+// sample taken once into *samples) and at most as far as both samples lie in the image; with
+// `interpolate`, its radius at the vertex of the parabola through the steps at it and at its two
+// neighbours (a fraction of a step; the fine scan's).
+RayStep strongest_step(const cv::Mat& gray, const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
+                       double r0, double r1, double step, int span, bool interpolate,
+                       std::vector<float>* samples) {
+  const double inside = 0.5 * span * step;
+  samples->clear();
+  RayStep best;
+  int best_k = -1, steps = 0;  // steps: the radii whose samples both lie in the image
+  const auto size_at = [&](int k) { return (*samples)[k] - (*samples)[k + span]; };
+  for (int k = 0; r0 + k * step < r1; ++k, ++steps) {
+    while (samples->size() <= static_cast<size_t>(k + span)) {
+      const Eigen::Vector2d p =
+          from + (r0 - inside + static_cast<double>(samples->size()) * step) * dir;
+      samples->push_back(sample(gray, p.x(), p.y()));
     }
-    if (best_r > 0) edges.push_back(image_centre + best_r * dir);
+    if ((*samples)[k] < 0 || (*samples)[k + span] < 0) break;
+    if (size_at(k) > best.size)
+      std::tie(best, best_k) = std::pair(RayStep{r0 + k * step, size_at(k)}, k);
   }
-  return edges;
+  if (interpolate && best_k > 0 && best_k + 1 < steps) {
+    const double before = size_at(best_k - 1), after = size_at(best_k + 1);
+    const double curvature = before - 2 * best.size + after;
+    if (curvature < 0) best.r += std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5) * step;
+  }
+  return best;
 }
 
-// The edge points within 1.5 px of the RANSAC circle (fixed seed, 300 triples) that most lie
-// near; of circles as good, the first.
-std::vector<Eigen::Vector2d> ransac_inliers(const std::vector<Eigen::Vector2d>& edges) {
+Eigen::Vector2d ray_direction(int ray, int rays) {
+  const double angle = 2 * M_PI * ray / rays;
+  return Eigen::Vector2d(std::cos(angle), std::sin(angle));
+}
+
+// On each ray from the image centre, the strongest step between radii r_min and r_max of the
+// blurred half-size image, the samples 0.75 px inside and outside radii 1.5 px apart (the coarse
+// scan: one sample per radius).
+std::vector<RayStep> coarse_steps(const cv::Mat& gray, const Eigen::Vector2d& image_centre,
+                                  double r_min, double r_max, int rays) {
+  std::vector<float> samples;
+  std::vector<RayStep> steps;
+  for (int ray = 0; ray < rays; ++ray) {
+    steps.push_back(strongest_step(gray, image_centre, ray_direction(ray, rays), r_min, r_max, 1.5,
+                                   1, false, &samples));
+  }
+  return steps;
+}
+
+// The edge points within `tolerance` px of the RANSAC circle (fixed seed, 300 triples) that most
+// lie near; of circles as good, the first.
+std::vector<size_t> ransac_inliers(const std::vector<Eigen::Vector2d>& edges, double tolerance) {
   std::mt19937 rng(1);
   std::uniform_int_distribution<size_t> pick(0, edges.size() - 1);
-  const auto near = [](const Eigen::Vector2d& p, const Eigen::Vector2d& centre, double radius) {
-    return std::abs((p - centre).norm() - radius) < 1.5;
+  const auto near = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& centre, double radius) {
+    return std::abs((p - centre).norm() - radius) < tolerance;
   };
   size_t best_count = 0;
   Eigen::Vector2d best_centre = Eigen::Vector2d::Zero();
@@ -163,12 +185,50 @@ std::vector<Eigen::Vector2d> ransac_inliers(const std::vector<Eigen::Vector2d>& 
     if (count > best_count)
       std::tie(best_count, best_centre, best_radius) = std::tuple(count, centre, radius);
   }
-  std::vector<Eigen::Vector2d> inliers;
-  if (best_count == 0) return inliers;
-  for (const Eigen::Vector2d& p : edges) {
-    if (near(p, best_centre, best_radius)) inliers.push_back(p);
+  std::vector<size_t> inliers;
+  for (size_t k = 0; k < edges.size() && best_count > 0; ++k) {
+    if (near(edges[k], best_centre, best_radius)) inliers.push_back(k);
   }
   return inliers;
+}
+
+// The distance from `from` along the unit `dir` to the circle (centre, radius); -1 when the ray
+// misses it.
+double distance_to_circle(const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
+                          const Eigen::Vector2d& centre, double radius) {
+  const Eigen::Vector2d d = from - centre;
+  const double b = d.dot(dir), c = d.squaredNorm() - radius * radius;
+  const double disc = b * b - c;
+  return disc < 0 ? -1 : -b + std::sqrt(disc);
+}
+
+// The fine scan: on each ray that meets the coarse circle, the strongest step within 2 px of it,
+// radii 0.25 px apart (the samples 0.75 px inside and outside each radius, as the coarse scan's),
+// kept where it is the ray's strongest: the coarse scan's lay within those 2 px too, or was no
+// stronger. The edge points (pixels of the half-size image, as the coarse scan's).
+std::vector<Eigen::Vector2d> fine_edges(const cv::Mat& gray, const Eigen::Vector2d& image_centre,
+                                        double r_min, const std::vector<RayStep>& coarse,
+                                        const Eigen::Vector2d& centre, double radius) {
+  std::vector<float> samples;
+  std::vector<Eigen::Vector2d> edges;
+  const int rays = static_cast<int>(coarse.size());
+  for (int ray = 0; ray < rays; ++ray) {
+    const Eigen::Vector2d dir = ray_direction(ray, rays);
+    const double at = distance_to_circle(image_centre, dir, centre, radius);
+    if (at < r_min) continue;
+    const RayStep fine = strongest_step(gray, image_centre, dir, std::max(r_min, at - 2.0),
+                                        at + 2.125, 0.25, 6, true, &samples);
+    const bool strongest = fine.size >= coarse[ray].size || std::abs(coarse[ray].r - at) <= 2.0;
+    if (fine.r > 0 && strongest) edges.push_back(image_centre + fine.r * dir);
+  }
+  return edges;
+}
+
+std::vector<Eigen::Vector2d> subset(const std::vector<Eigen::Vector2d>& points,
+                                    const std::vector<size_t>& indices) {
+  std::vector<Eigen::Vector2d> out;
+  for (const size_t k : indices) out.push_back(points[k]);
+  return out;
 }
 
 // One channel of the image (the image itself when it has one).
@@ -216,6 +276,16 @@ cv::Mat gray_float_or_same(const cv::Mat& image) {
   return scaled;
 }
 
+// The image's even part (its last row or column left out when odd) at half resolution, each pixel
+// the mean of 2 x 2 (cv::INTER_AREA's exact halving), one channel; empty when smaller than 2 x 2.
+cv::Mat half_size(const cv::Mat& image) {
+  if (image.cols < 4 || image.rows < 4) return cv::Mat();
+  cv::Mat half;
+  cv::resize(image(cv::Rect(0, 0, image.cols / 2 * 2, image.rows / 2 * 2)), half,
+             cv::Size(image.cols / 2, image.rows / 2), 0, 0, cv::INTER_AREA);
+  return one_channel(half);
+}
+
 }  // namespace
 
 bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* centre,
@@ -246,26 +316,52 @@ std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& image, std::string
     if (why_not) *why_not = reason;
     return std::nullopt;
   };
+  // At half resolution (the image's even part averaged over 2 x 2 pixels, whose centres lie at
+  // 2 x + 0.5 in the image), blurred by 0.6 of its pixels: with the averaging and its coarser
+  // bilinear samples, about the 1.5 px blur of the image that the scan had at full resolution.
+  // Every radius, span and tolerance below is in its pixels, half the image's. A coarse scan and
+  // circle, then a fine scan near it (issue 26: 5-9 -> 1.6-2.5 ms at 1024 x 768 to 1024 x 1024;
+  // the scan at full resolution sampled each ray every 0.5 px, as the fine scan does near the
+  // circle, and found its circles as well: tests/image/image_test.cpp).
+  const cv::Mat half = half_size(image);
+  if (half.empty()) return fail("the image is too small for a mirror border");
   cv::Mat gray;
-  cv::GaussianBlur(gray_float_or_same(image), gray, cv::Size(0, 0), 1.5);
+  cv::GaussianBlur(gray_float_or_same(half), gray, cv::Size(0, 0), 0.6);
   const Eigen::Vector2d image_centre((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0);
-  const double half = 0.5 * std::min(gray.cols, gray.rows);
-  const double r_min = options.min_radius_fraction * half, r_max = image_centre.norm();
-  const std::vector<Eigen::Vector2d> edges = ray_edges(gray, image_centre, r_min, r_max, options);
-  if (edges.size() < static_cast<size_t>(options.rays / 4)) {
+  const double r_min = options.min_radius_fraction * 0.5 * std::min(gray.cols, gray.rows);
+  const std::vector<RayStep> steps =
+      coarse_steps(gray, image_centre, r_min, image_centre.norm(), options.rays);
+  std::vector<Eigen::Vector2d> coarse;
+  for (int ray = 0; ray < options.rays; ++ray) {
+    if (steps[ray].r > 0)
+      coarse.push_back(image_centre + steps[ray].r * ray_direction(ray, options.rays));
+  }
+  if (coarse.size() < static_cast<size_t>(options.rays / 4)) {
     return fail("no bright-to-dark border found on most rays from the image centre");
   }
-  const std::vector<Eigen::Vector2d> best_inliers = ransac_inliers(edges);
+  // The coarse edges lie within 0.75 px of the fine ones: the coarse circle's tolerance is twice
+  // the fine one's.
+  Eigen::Vector2d coarse_centre;
+  double coarse_radius = 0;
+  if (!fit_circle(subset(coarse, ransac_inliers(coarse, 1.5)), &coarse_centre, &coarse_radius)) {
+    return fail("no circle fits the border points");
+  }
+  const std::vector<Eigen::Vector2d> fine =
+      fine_edges(gray, image_centre, r_min, steps, coarse_centre, coarse_radius);
+  const std::vector<Eigen::Vector2d> best_inliers =
+      fine.size() < 3 ? fine : subset(fine, ransac_inliers(fine, 0.75));
   MirrorCircle circle;
   if (!fit_circle(best_inliers, &circle.centre, &circle.radius_px)) {
     return fail("no circle fits the border points");
   }
+  circle.centre = 2 * circle.centre + Eigen::Vector2d(0.5, 0.5);
+  circle.radius_px *= 2;
   circle.inlier_fraction = static_cast<double>(best_inliers.size()) / options.rays;
   if (circle.inlier_fraction < options.min_inlier_fraction) {
     return fail("the border points do not lie on one circle (" +
                 std::to_string(static_cast<int>(100 * circle.inlier_fraction)) + " % of rays)");
   }
-  if (circle.radius_px < r_min) return fail("the border circle found is too small");
+  if (circle.radius_px < 2 * r_min) return fail("the border circle found is too small");
   return circle;
 }
 

@@ -5,7 +5,9 @@
 //
 // Method: rays from the image centre; on each, the strongest bright-to-dark step outward (the
 // disc of the mirror is bright, the housing beyond its rim dark); a RANSAC circle (fixed seed)
-// through those edge points, refined by least squares on the inliers.
+// through those edge points, refined by least squares on the inliers. On the image at half
+// resolution: a coarse scan of each whole ray and its circle, then a fine scan (sub-sample steps)
+// within 2 px of that circle, whose RANSAC circle it returns.
 //
 //   std::string why;
 //   if (auto circle = find_mirror_circle(gray, &why)) { circle->centre, circle->radius_px }
