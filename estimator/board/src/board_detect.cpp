@@ -241,20 +241,25 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
   }
 }
 
-int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
-                         int max_window, std::vector<Eigen::Vector2d>* corners) {
+namespace {
+
+// repair_grid_outliers, and *deviation: neighbour_deviations' of the grid it leaves (computed
+// again only after a corner moved: an attempt that moves none leaves them as they were).
+int repair_outliers(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
+                    int max_window, std::vector<Eigen::Vector2d>* corners,
+                    std::vector<double>* deviation) {
   const std::vector<Eigen::Vector3d> points = board.points();
   std::vector<bool> tried(corners->size(), false);
   std::vector<Eigen::Vector2d> predicted;
+  *deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
   int moved = 0;
   for (int attempt = 0; attempt < board.corner_count() / 4; ++attempt) {
-    const std::vector<double> deviation =
-        neighbour_deviations(board, camera, points, *corners, &predicted);
-    const double threshold = outlier_threshold(deviation);
+    const double threshold = outlier_threshold(*deviation);
     if (threshold < 0) return moved;
     int worst = -1;
-    for (size_t k = 0; k < deviation.size(); ++k) {
-      if (!tried[k] && deviation[k] > threshold && (worst < 0 || deviation[k] > deviation[worst])) {
+    for (size_t k = 0; k < deviation->size(); ++k) {
+      const double d = (*deviation)[k];
+      if (!tried[k] && d > threshold && (worst < 0 || d > (*deviation)[worst])) {
         worst = static_cast<int>(k);
       }
     }
@@ -268,18 +273,25 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
         repair_accepted(gray, board, trial, (*corners)[worst], worst)) {
       (*corners)[worst] = trial[worst];
       ++moved;
+      *deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
     }
   }
   return moved;
 }
 
+}  // namespace
+
+int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
+                         int max_window, std::vector<Eigen::Vector2d>* corners) {
+  std::vector<double> deviation;
+  return repair_outliers(gray, board, camera, max_window, corners, &deviation);
+}
+
 bool repaired_grid_consistent(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
                               int max_window, std::vector<Eigen::Vector2d>* corners) {
   std::vector<Eigen::Vector2d> repaired = *corners;
-  repair_grid_outliers(gray, board, camera, max_window, &repaired);
-  std::vector<Eigen::Vector2d> predicted;
-  const std::vector<double> deviation =
-      neighbour_deviations(board, camera, board.points(), repaired, &predicted);
+  std::vector<double> deviation;
+  repair_outliers(gray, board, camera, max_window, &repaired, &deviation);
   const double threshold = outlier_threshold(deviation);
   if (threshold < 0) return false;
   for (double d : deviation) {
