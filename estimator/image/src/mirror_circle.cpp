@@ -56,16 +56,38 @@ uint32_t order_key(float value) {
 
 // The value of rank `nth` (0-based, ascending) among the pixels of the CV_32F image `result`:
 // the same value as std::nth_element over a copy of its pixels, without the copy (a 1024 x 768
-// image: 10 ms of a detection, most of it the copy's new pages). The pixels are counted by the
-// upper 16 bits of their order key, and only those of the bin holding rank nth are sorted.
-float nth_value_float(const cv::Mat& result, size_t nth) {
+// image: 10 ms of a detection, most of it the copy's new pages), and *at_most_one: whether no
+// pixel is above 1 (nor NaN). One pass counts the pixels by the upper 16 bits of their order key;
+// a second sorts only those of the bin holding rank nth, unless the value is 1 or the largest
+// below 1 with no pixel above 1, which the first pass finds too: to_gray_float's own output
+// (which it maps onto itself: x / 1, min(x, 1)), or that of an image whose 99.5th percentile x gave
+// x * (1 / x) just below 1 (tests/data/realdata VMRImage), which it scales again. (Issue 26: that
+// pass was one of its own before the count; a float render's gray image 2.4 -> 1.6 ms.)
+float nth_value_float(const cv::Mat& result, size_t nth, bool* at_most_one) {
   std::vector<uint32_t> count(1 << 16, 0);  // (an image has fewer than 2^32 pixels)
+  size_t ones = 0, at_below = 0;
+  float below = -std::numeric_limits<float>::infinity();  // the largest value below 1
+  bool none_above = true;
   for (int v = 0; v < result.rows; ++v) {
     const float* row = result.ptr<float>(v);
-    for (int u = 0; u < result.cols; ++u) ++count[order_key(row[u]) >> 16];
+    for (int u = 0; u < result.cols; ++u) {
+      const float x = row[u];
+      ++count[order_key(x) >> 16];
+      none_above = none_above && x <= 1.0f;
+      if (x == 1.0f) {
+        ++ones;
+      } else if (x >= below && x < 1.0f) {
+        at_below = x == below ? at_below + 1 : 1;
+        below = x;
+      }
+    }
   }
-  size_t bin = 0, below = 0;  // pixels in lower bins
-  while (below + count[bin] <= nth) below += count[bin++];
+  *at_most_one = none_above;
+  const size_t from_top = result.total() - nth;  // pixels of rank nth and above
+  if (none_above && ones >= from_top) return 1.0f;
+  if (none_above && ones + at_below >= from_top) return below;
+  size_t bin = 0, below_bin = 0;  // pixels in lower bins
+  while (below_bin + count[bin] <= nth) below_bin += count[bin++];
   std::vector<float> in_bin;
   in_bin.reserve(count[bin]);
   for (int v = 0; v < result.rows; ++v) {
@@ -74,37 +96,9 @@ float nth_value_float(const cv::Mat& result, size_t nth) {
       if ((order_key(row[u]) >> 16) == bin) in_bin.push_back(row[u]);
     }
   }
-  std::nth_element(in_bin.begin(), in_bin.begin() + static_cast<std::ptrdiff_t>(nth - below),
+  std::nth_element(in_bin.begin(), in_bin.begin() + static_cast<std::ptrdiff_t>(nth - below_bin),
                    in_bin.end());
-  return in_bin[nth - below];
-}
-
-// The value of rank `nth` (ascending) of a CV_32F image when it is 1 or the largest value below
-// 1 and no pixel is above 1, from one pass; NaN otherwise (nth_value_float then). 1: the image is
-// already to_gray_float's output, which maps it onto itself (x / 1, min(x, 1)). The largest value
-// below 1: to_gray_float's output of an image whose 99.5th percentile x gave x * (1 / x) just
-// below 1 (tests/data/realdata VMRImage), which find_mirror_circle scales again (issue 26: the
-// two passes of nth_value_float saved: its mirror circle 8.7 -> 7.0 ms).
-float top_rank_value(const cv::Mat& result, size_t nth) {
-  constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
-  size_t ones = 0, at_below = 0;
-  float below = -std::numeric_limits<float>::infinity();  // the largest value below 1
-  for (int v = 0; v < result.rows; ++v) {
-    const float* row = result.ptr<float>(v);
-    for (int u = 0; u < result.cols; ++u) {
-      const float x = row[u];
-      if (!(x <= 1.0f)) return kUnknown;
-      if (x == 1.0f) {
-        ++ones;
-      } else if (x >= below) {
-        at_below = x == below ? at_below + 1 : 1;
-        below = x;
-      }
-    }
-  }
-  const size_t from_top = result.total() - nth;  // pixels of rank nth and above
-  if (ones >= from_top) return 1.0f;
-  return ones + at_below >= from_top ? below : kUnknown;
+  return in_bin[nth - below_bin];
 }
 
 // The strongest bright-to-dark step outward on a ray (its radius; -1 where none is 5 % of full
@@ -257,15 +251,17 @@ cv::Mat gray_float_or_same(const cv::Mat& image) {
   cv::Mat result = gray;  // the float pixels to scale by their 99.5th percentile
   float high = 0;
   if (gray.depth() == CV_32F) {
-    high = top_rank_value(gray, nth);
-    if (high == 1.0f) return gray;
-    if (std::isnan(high)) high = nth_value_float(gray, nth);
+    bool at_most_one = false;
+    high = nth_value_float(gray, nth, &at_most_one);
+    if (high == 1.0f && at_most_one) return gray;
   } else {
     gray.convertTo(result, CV_32F,
                    gray.depth() == CV_8U    ? 1.0 / 255.0
                    : gray.depth() == CV_16U ? 1.0 / 65535.0
                                             : 1.0);
-    high = gray.depth() == CV_8U ? nth_value_8bit(gray, result, nth) : nth_value_float(result, nth);
+    bool at_most_one = false;
+    high = gray.depth() == CV_8U ? nth_value_8bit(gray, result, nth)
+                                 : nth_value_float(result, nth, &at_most_one);
   }
   if (!(high > 1e-6f)) return result;
   // In place unless it is the input (as result / high, then the minimum: the same bits without
