@@ -62,7 +62,7 @@ uint32_t order_key(float value) {
 // below 1 with no pixel above 1, which the first pass finds too: to_gray_float's own output
 // (which it maps onto itself: x / 1, min(x, 1)), or that of an image whose 99.5th percentile x gave
 // x * (1 / x) just below 1 (tests/data/realdata VMRImage), which it scales again. (Issue 26: that
-// pass was one of its own before the count; a float render's gray image 2.4 -> 1.6 ms.)
+// pass was one of its own before the count; a float render's gray image 2.4 -> 2.2 ms.)
 float nth_value_float(const cv::Mat& result, size_t nth, bool* at_most_one) {
   std::vector<uint32_t> count(1 << 16, 0);  // (an image has fewer than 2^32 pixels)
   size_t ones = 0, at_below = 0;
