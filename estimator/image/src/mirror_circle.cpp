@@ -157,6 +157,21 @@ std::vector<RayStep> coarse_steps(const cv::Mat& gray, const Eigen::Vector2d& im
   return steps;
 }
 
+// The circle through three points (fit_circle's through them, in closed form: a RANSAC tries
+// hundreds); false when they are (nearly) on one line.
+bool circle_through(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                    Eigen::Vector2d* centre, double* radius) {
+  const Eigen::Vector2d ab = b - a, ac = c - a;
+  const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
+  const double d = 2 * (ab.x() * ac.y() - ab.y() * ac.x());
+  if (!(std::abs(d) > 1e-12 * std::sqrt(ab2 * ac2))) return false;
+  const Eigen::Vector2d offset((ac.y() * ab2 - ab.y() * ac2) / d,
+                               (ab.x() * ac2 - ac.x() * ab2) / d);
+  *centre = a + offset;
+  *radius = offset.norm();
+  return std::isfinite(*radius);
+}
+
 // The edge points within `tolerance` px of the RANSAC circle (fixed seed, 300 triples) that most
 // lie near; of circles as good, the first.
 std::vector<size_t> ransac_inliers(const std::vector<Eigen::Vector2d>& edges, double tolerance) {
@@ -171,8 +186,9 @@ std::vector<size_t> ransac_inliers(const std::vector<Eigen::Vector2d>& edges, do
   for (int iteration = 0; iteration < 300; ++iteration) {
     Eigen::Vector2d centre;
     double radius;
-    if (!fit_circle({edges[pick(rng)], edges[pick(rng)], edges[pick(rng)]}, &centre, &radius))
-      continue;
+    const Eigen::Vector2d& a = edges[pick(rng)];
+    const Eigen::Vector2d& b = edges[pick(rng)];
+    if (!circle_through(a, b, edges[pick(rng)], &centre, &radius)) continue;
     const auto count = static_cast<size_t>(
         std::count_if(edges.begin(), edges.end(),
                       [&](const Eigen::Vector2d& p) { return near(p, centre, radius); }));
