@@ -951,13 +951,14 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   }
   std::vector<Eigen::Vector2d>& corners = search.corners();
   result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
-  // Without a mirror the approximate model is far off: repair_grid_outliers' predictions through
-  // it moved the classic corners of the fisheye set Fisheye1 by up to 70 px to other saddles, so
-  // they are not repaired there (through a mirror try_classic has repaired them already).
+  // The classic detector's grid is not repaired again: through a mirror try_classic has repaired
+  // it (and refine_corners then moved no corner of tests/data/realdata's or realdata_detect's
+  // renders far enough for the repair to act: the same calibration rms and corners; issue 26,
+  // 0.25 ms per image); without one the approximate model is far off, and
+  // repair_grid_outliers' predictions through it moved the classic corners of the fisheye set
+  // Fisheye1 by up to 70 px to other saddles.
   BoardDetectionOptions refine_options = options_;
-  if (search.found_by_classic() && !options_.mirror_reflection) {
-    refine_options.repair_outliers = false;
-  }
+  if (search.found_by_classic()) refine_options.repair_outliers = false;
   refine_detected_corners(gray, board_, refine_options, camera, &corners);
   result.found = true;
   result.corners_px = std::move(corners);
