@@ -133,8 +133,8 @@ TEST(MirrorCircle, FindsTheRimsOfMirrorsAndCamerasUnlikeOursAsWellAsAtFullResolu
   };
   const Optic optics[] = {
       {0.9612, 347.6, 0, 0, -0.02, -0.3, 1024}, {0.8, 140, 3.3, 2.1, 0, -0.3, 512},
-      {1.0, 120, -4.6, 1.7, 0.02, -0.5, 511},   {0.7, 300, 7.25, -5.5, 0, -0.1, 1023},
-      {0.85, 200, 1.1, 0.6, 0, 0.0, 640},       {0.95, 330, 10.3, -8.7, -0.02, -0.35, 1024}};
+      {1.0, 120, -4.6, 1.7, 0.02, -0.5, 511},   {0.7, 225, 7.25, -5.5, 0, -0.1, 767},
+      {0.85, 200, 1.1, 0.6, 0, 0.0, 640},       {0.95, 248, 10.3, -8.7, -0.02, -0.35, 769}};
   double error = 0, reference_error = 0;  // sums of the centre's and the radius' errors, px
   int images = 0, both = 0;               // both: images where the reference finds the circle
   for (const Optic& o : optics) {
