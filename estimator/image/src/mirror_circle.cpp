@@ -157,6 +157,18 @@ std::vector<RayStep> coarse_steps(const cv::Mat& gray, const Eigen::Vector2d& im
   return steps;
 }
 
+// The edge points of the rays' steps (rays evenly spread from the image centre; those with no
+// step left out).
+std::vector<Eigen::Vector2d> edge_points(const Eigen::Vector2d& image_centre,
+                                         const std::vector<RayStep>& steps) {
+  std::vector<Eigen::Vector2d> points;
+  const int rays = static_cast<int>(steps.size());
+  for (int ray = 0; ray < rays; ++ray) {
+    if (steps[ray].r > 0) points.push_back(image_centre + steps[ray].r * ray_direction(ray, rays));
+  }
+  return points;
+}
+
 // The circle through three points (fit_circle's through them, in closed form: a RANSAC tries
 // hundreds); false when they are (nearly) on one line.
 bool circle_through(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
@@ -343,11 +355,7 @@ std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& image, std::string
   const double r_min = options.min_radius_fraction * 0.5 * std::min(gray.cols, gray.rows);
   const std::vector<RayStep> steps =
       coarse_steps(gray, image_centre, r_min, image_centre.norm(), options.rays);
-  std::vector<Eigen::Vector2d> coarse;
-  for (int ray = 0; ray < options.rays; ++ray) {
-    if (steps[ray].r > 0)
-      coarse.push_back(image_centre + steps[ray].r * ray_direction(ray, options.rays));
-  }
+  const std::vector<Eigen::Vector2d> coarse = edge_points(image_centre, steps);
   if (coarse.size() < static_cast<size_t>(options.rays / 4)) {
     return fail("no bright-to-dark border found on most rays from the image centre");
   }
