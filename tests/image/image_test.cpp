@@ -166,8 +166,8 @@ TEST(MirrorCircle, FindsTheRimsOfMirrorsAndCamerasUnlikeOursAsWellAsAtFullResolu
       ++both;
     }
   }
-  // As accurate as the full-resolution scan (0.075 against 0.071 px, the centre's error and the
-  // radius' together, in the mean).
+  // As accurate as the full-resolution scan (0.069 against 0.072 px on its 11 images, the centre's
+  // error and the radius' together, in the mean).
   EXPECT_GE(both, 10);
   EXPECT_LT(error / both, reference_error / both + 0.01)
       << error / both << " " << reference_error / both;
