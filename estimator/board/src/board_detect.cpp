@@ -241,20 +241,25 @@ void refine_corners(const cv::Mat& gray, const BoardSpec& board, int max_window,
   }
 }
 
-int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
-                         int max_window, std::vector<Eigen::Vector2d>* corners) {
+namespace {
+
+// repair_grid_outliers, and *deviation: neighbour_deviations' of the grid it leaves (computed
+// again only after a corner moved: an attempt that moves none leaves them as they were).
+int repair_outliers(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
+                    int max_window, std::vector<Eigen::Vector2d>* corners,
+                    std::vector<double>* deviation) {
   const std::vector<Eigen::Vector3d> points = board.points();
   std::vector<bool> tried(corners->size(), false);
   std::vector<Eigen::Vector2d> predicted;
+  *deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
   int moved = 0;
-  // The deviations change only when a corner moves (a refused repair leaves them as they were).
-  std::vector<double> deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
   for (int attempt = 0; attempt < board.corner_count() / 4; ++attempt) {
-    const double threshold = outlier_threshold(deviation);
+    const double threshold = outlier_threshold(*deviation);
     if (threshold < 0) return moved;
     int worst = -1;
-    for (size_t k = 0; k < deviation.size(); ++k) {
-      if (!tried[k] && deviation[k] > threshold && (worst < 0 || deviation[k] > deviation[worst])) {
+    for (size_t k = 0; k < deviation->size(); ++k) {
+      const double d = (*deviation)[k];
+      if (!tried[k] && d > threshold && (worst < 0 || d > (*deviation)[worst])) {
         worst = static_cast<int>(k);
       }
     }
@@ -268,19 +273,25 @@ int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Came
         repair_accepted(gray, board, trial, (*corners)[worst], worst)) {
       (*corners)[worst] = trial[worst];
       ++moved;
-      deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
+      *deviation = neighbour_deviations(board, camera, points, *corners, &predicted);
     }
   }
   return moved;
 }
 
+}  // namespace
+
+int repair_grid_outliers(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
+                         int max_window, std::vector<Eigen::Vector2d>* corners) {
+  std::vector<double> deviation;
+  return repair_outliers(gray, board, camera, max_window, corners, &deviation);
+}
+
 bool repaired_grid_consistent(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
                               int max_window, std::vector<Eigen::Vector2d>* corners) {
   std::vector<Eigen::Vector2d> repaired = *corners;
-  repair_grid_outliers(gray, board, camera, max_window, &repaired);
-  std::vector<Eigen::Vector2d> predicted;
-  const std::vector<double> deviation =
-      neighbour_deviations(board, camera, board.points(), repaired, &predicted);
+  std::vector<double> deviation;
+  repair_outliers(gray, board, camera, max_window, &repaired, &deviation);
   const double threshold = outlier_threshold(deviation);
   if (threshold < 0) return false;
   for (double d : deviation) {
@@ -1033,13 +1044,14 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   }
   std::vector<Eigen::Vector2d>& corners = search.corners();
   result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
-  // Without a mirror the approximate model is far off: repair_grid_outliers' predictions through
-  // it moved the classic corners of the fisheye set Fisheye1 by up to 70 px to other saddles, so
-  // they are not repaired there (through a mirror try_classic has repaired them already).
+  // The classic detector's grid is not repaired again: through a mirror try_classic has repaired
+  // it (and refine_corners then moved no corner of tests/data/realdata's or realdata_detect's
+  // renders far enough for the repair to act: the same calibration rms and corners; issue 26,
+  // 0.25 ms per image); without one the approximate model is far off, and
+  // repair_grid_outliers' predictions through it moved the classic corners of the fisheye set
+  // Fisheye1 by up to 70 px to other saddles.
   BoardDetectionOptions refine_options = options_;
-  if (search.found_by_classic() && !options_.mirror_reflection) {
-    refine_options.repair_outliers = false;
-  }
+  if (search.found_by_classic()) refine_options.repair_outliers = false;
   if (!search.corners_refined()) {
     refine_detected_corners(gray, board_, refine_options, camera, &corners);
   }
