@@ -461,6 +461,7 @@ class GridSearch {
   bool try_view(size_t i, bool exhaustive);
   bool try_raw(GridMode mode);
   std::string raw_wide_search();
+  bool take_raw_probe_grid();
   bool try_raw_exhaustive();
   std::string again_in_view_on_grid();
   std::string other_size_problem(const cv::Mat& pixels8, cv::Size* size,
@@ -496,6 +497,7 @@ class GridSearch {
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
   bool found_by_classic_ = false;
   std::optional<RawProbe> raw_probe_;
+  bool probe_grid_tried_ = false;         // take_raw_probe_grid ran
   std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
   size_t views_searched_ = 0;             // views the quick search looked at
   std::vector<std::string> other_sizes_;  // grids of another size seen, e.g. "9x6 in view ..."
@@ -617,6 +619,20 @@ std::string GridSearch::raw_wide_search() {
   return method + again_in_view_on_grid();
 }
 
+// The raw probe's grid (raw_probe) when it has the board's size and take_grid keeps it: the raw
+// image's exhaustive search for any grid has then found the board. Tried once.
+bool GridSearch::take_raw_probe_grid() {
+  if (probe_grid_tried_ || raw_probe().problem != kBoardsSize) return false;
+  probe_grid_tried_ = true;
+  found_ = raw_probe().grid;
+  if (!take_grid(board_views::in_board_rows(board_, raw_probe().size, &found_), nullptr,
+                 "raw image")) {
+    return false;
+  }
+  method_suffix_ = " for any grid";
+  return true;
+}
+
 // The raw image's exhaustive search for the board, within board_roi when the raw probe's grid
 // bounds where the board can lie: a crop of the raw image equalized whole (as
 // CALIB_CB_NORMALIZE_IMAGE equalizes it), so that the crop's pixels are the whole image's. The
@@ -624,14 +640,7 @@ std::string GridSearch::raw_wide_search() {
 // the resolution): 0.9 s on a wrong --board's 1280 x 1024 image (issue 26).
 bool GridSearch::try_raw_exhaustive() {
   if (!options_.try_raw) return false;
-  if (raw_probe().problem == kBoardsSize) {
-    found_ = raw_probe().grid;
-    if (take_grid(board_views::in_board_rows(board_, raw_probe().size, &found_), nullptr,
-                  "raw image")) {
-      method_suffix_ = " for any grid";
-      return true;
-    }
-  }
+  if (take_raw_probe_grid()) return true;
   cv::Rect roi = board_roi();
   if (roi.area() == 0) roi = cv::Rect(0, 0, raw8_.cols, raw8_.rows);
   cv::Mat equalized;
@@ -880,6 +889,13 @@ std::string GridSearch::run() {
   // 5 (below) first: the raw image's largest grid naming a board of another size ends the search
   // before the views.
   if (options_.try_raw && board_of_other_size_in_raw()) return "";
+  // Without a mirror, the raw probe's grid when it is the board (raw_probe's exhaustive search has
+  // found it in the raw image): taken before the views and the raw image's quick search, which
+  // searched for it again (tests/data/realdata Fisheye190deg5: 0.34 -> 0.17 CPU s). Through a
+  // mirror it is taken after them (try_raw_exhaustive).
+  if (!options_.mirror_reflection && options_.try_raw && take_raw_probe_grid()) {
+    return "raw image, exhaustive search" + method_suffix_;
+  }
   const size_t candidates = (views(), candidates_);
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;

@@ -17,7 +17,8 @@
 //    image's largest grid (below) names a board of another size when the board asked cannot
 //    contain it: the checker pattern ending there on every side, clear of the rim, or on both
 //    sides of each way the board is longer than it (a wrong --board in half a CPU second at 1280
-//    x 1024 through a mirror, without the views: issue 26); then cv::findChessboardCornersSB,
+//    x 1024 through a mirror, without the views: issue 26); without a mirror that grid is then
+//    taken when it has the board's size (issue 26); then cv::findChessboardCornersSB,
 //    quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
 //    determinant) cluster, on the raw image itself (without a mirror, or where the wide search saw
