@@ -138,6 +138,26 @@ TEST(BoardDetect, TheClassicDetectorFirstKeepsTheCornerAccuracy) {
       << with_classic.method << " vs " << views_only.method;
 }
 
+// Issue 26 part 1: without a mirror, the raw image's largest grid (its exhaustive search for any
+// grid) when it has the board's size is the board, taken right after it (before the views at
+// saddle clusters and the raw image's quick search, which searched for the board again). On a
+// clean 512 x 512 wide-angle render with the classic detector off: found so, as accurately as
+// the clean renders above.
+TEST(BoardDetect, WithoutAMirrorTheRawImagesGridOfTheBoardsSizeIsTakenBeforeTheViews) {
+  Camera camera = Camera::ideal(1.2, 260.0, 260.0, 256.4, 255.2);
+  camera.params()[Camera::kK1] = -0.05;
+  BoardDetectionOptions options;
+  options.mirror_reflection = false;
+  options.try_classic = false;
+  const BoardDetector detector(kBoard, options);
+  for (const Sample& s : make_samples(2, 39, camera)) {
+    const BoardDetection d = detector.detect(s.image);
+    ASSERT_TRUE(d.found) << d.reason;
+    EXPECT_EQ(d.method, "raw image, exhaustive search for any grid");
+    EXPECT_LT(mean_error(d.corners_px, s.truth), 0.12) << d.method;
+  }
+}
+
 TEST(BoardDetect, ManualModeRefinesTheGridFromFourOuterCorners) {
   const Sample s = make_samples(1, 35)[0];
   std::vector<Eigen::Vector2d> outer = {s.truth[0], s.truth[kBoard.cols - 1], s.truth.back(),
