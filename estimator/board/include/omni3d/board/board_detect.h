@@ -20,7 +20,8 @@
 //    sides of each way the board is longer than it (a wrong --board in half a CPU second at 1280
 //    x 1024 through a mirror, without the views: issue 26); through a mirror, where that grid is
 //    the board but for one line, the checker pattern going on beyond it, the raw image's
-//    exhaustive search confined around it (below) comes next (issue 26); then
+//    exhaustive search confined around it (below) comes next (issue 26); without a mirror that
+//    grid is then taken when it has the board's size (issue 26); then
 //    cv::findChessboardCornersSB, quickly, on perspective
 //    views rendered through that model centred where checker-like saddle points (negative Hessian
 //    determinant) cluster, on the raw image itself (without a mirror, or where the wide search saw
