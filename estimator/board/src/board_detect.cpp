@@ -491,8 +491,11 @@ class GridSearch {
     cv::Size size;
     std::vector<cv::Point2f> grid;
     // Per side of the grid (board_views::GridSide): the checker pattern surely ends there
-    // (board_views::sides_ending), clear of the rim (sides_clear_of_rim).
-    std::array<bool, 4> ends{};
+    // (board_views::sides_ending), clear of the rim (sides_clear_of_rim). No default member
+    // initializer: clang 14 then refuses std::optional<RawProbe>::emplace() inside GridSearch (its
+    // nested class is not default-constructible until GridSearch is complete); emplace()
+    // value-initializes it, all false.
+    std::array<bool, 4> ends;
   };
   const RawProbe& raw_probe();
   cv::Rect board_roi();
