@@ -140,6 +140,23 @@ TEST(FisheyeRealData, AWrongBoardIsNamedFromTheRawImagesWholeBoard) {
   EXPECT_NE(d.reason.find("ending there on every side"), std::string::npos) << d.reason;
 }
 
+// Issue 26 part 1 (absentfast3): where no rim is seen (no circle found: the approximate model's
+// rim is the image's inscribed circle, a guess), a side of the raw image's largest grid beyond
+// that guess still ends where the squares two rows out show the image's light (no rim's black).
+// Fisheye1_13 with 10x7, no mirror: its whole 8x6 board, whose first and last rows pass beyond the
+// guessed circle, is named from the raw image before the views (0.28 CPU s); on main "no
+// checkerboard" after the views and the raw image's exhaustive search (0.8-1.0 CPU s).
+TEST(FisheyeRealData, AWholeBoardBeyondAGuessedRimIsNamedFromTheRawImage) {
+  const BoardDetection d =
+      detect_real({10, 7, 0.03}, "fisheye/Fisheye1/Fisheye1_13.jpg", /*mirror=*/false);
+  EXPECT_FALSE(d.found);
+  EXPECT_FALSE(d.circle.has_value());  // the rim is the guess
+  const bool named = d.reason.find("a checkerboard of 8x6") != std::string::npos ||
+                     d.reason.find("a checkerboard of 6x8") != std::string::npos;
+  EXPECT_TRUE(named) << d.reason;
+  EXPECT_NE(d.reason.find("ending there on every side"), std::string::npos) << d.reason;
+}
+
 // Issue 26 part 1: a --board larger than the real board (9x7 on VMRImage's 7x6, as
 // tests/bench/realdata_detect --absent 1) is reported with the size of the whole board seen in a
 // view at a saddle cluster (or one centred on the grid seen there), before the ring of views and

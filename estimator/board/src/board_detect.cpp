@@ -448,9 +448,16 @@ constexpr const char* kBoardsSize = "the board's size";
 class GridSearch {
  public:
   // raw8: gray in 8 bits (to_8bit).
+  // rim_guessed: the model's rim is the image's inscribed circle (no mirror circle was found and
+  // options.camera is not set: detection_camera), not one seen in the image.
   GridSearch(const cv::Mat& gray, cv::Mat raw8, const Camera& camera, const BoardSpec& board,
-             const BoardDetectionOptions& options)
-      : gray_(gray), camera_(camera), board_(board), options_(options), raw8_(std::move(raw8)) {}
+             const BoardDetectionOptions& options, bool rim_guessed)
+      : gray_(gray),
+        camera_(camera),
+        board_(board),
+        options_(options),
+        raw8_(std::move(raw8)),
+        rim_guessed_(rim_guessed) {}
 
   // The method of the grid found (corners() holds it, raw pixels), or empty.
   std::string run();
@@ -491,7 +498,8 @@ class GridSearch {
     cv::Size size;
     std::vector<cv::Point2f> grid;
     // Per side of the grid (board_views::GridSide): the checker pattern surely ends there
-    // (board_views::sides_ending), clear of the rim (sides_clear_of_rim). No default member
+    // (board_views::sides_ending), clear of the rim (sides_clear_of_rim) or, where the rim is
+    // guessed, with the image's light beyond (board_views::sides_light_beyond). No default member
     // initializer: clang 14 then refuses std::optional<RawProbe>::emplace() inside GridSearch (its
     // nested class is not default-constructible until GridSearch is complete); emplace()
     // value-initializes it, all false.
@@ -507,6 +515,7 @@ class GridSearch {
   const BoardSpec& board_;
   const BoardDetectionOptions& options_;
   cv::Mat raw8_;
+  bool rim_guessed_;
   std::vector<NamedView> views_;
   bool views_made_ = false;
   size_t candidates_ = 0;  // the first views_, at saddle clusters
@@ -874,7 +883,17 @@ const GridSearch::RawProbe& GridSearch::raw_probe() {
       for (const cv::Point2f& p : raw_probe_->grid) corners.emplace_back(p.x, p.y);
       const std::array<bool, 4> ends = board_views::sides_ending(gray_, seen, corners);
       const std::array<bool, 4> clear = sides_clear_of_rim(seen, corners);
-      for (size_t k = 0; k < ends.size(); ++k) raw_probe_->ends[k] = ends[k] && clear[k];
+      // Where no rim was seen (rim_guessed_: the image's inscribed circle; tests/data/realdata
+      // VMRImage, MiniOmni and the fisheye sets), a side beyond that guess still ends where the
+      // squares two rows out show the image's light: the rim test guards against the black beyond
+      // a rim looking like the pattern's end, and light is no rim's black. At 1280 x 1024 this
+      // names VMRImage6 and Fisheye1_ 12, 13 and 15 (whole 7x6 and 8x6 boards cut only by the
+      // guess: 0.8-1.0 -> 0.3-0.35 CPU s each), MiniOmni12 (11x7, the light beyond its first
+      // column).
+      const std::array<bool, 4> light = board_views::sides_light_beyond(gray_, seen, corners);
+      for (size_t k = 0; k < ends.size(); ++k) {
+        raw_probe_->ends[k] = ends[k] && (clear[k] || (rim_guessed_ && light[k]));
+      }
     }
   }
   return *raw_probe_;
@@ -903,12 +922,13 @@ bool board_can_contain(const BoardSpec& board, cv::Size size, const std::array<b
 // largest grid in the raw image (raw_probe: findChessboardCornersSB's exhaustive search for any
 // grid of at least 3 x 3) names a board of another size, and the search ends, where the board
 // asked cannot be that grid or contain it: where the checker pattern surely ends at it
-// (RawProbe::ends: board_views::sides_ending, clear of the rim) on every side, or on both sides of
-// each way the board is longer than it (board_can_contain). A wrong --board is then reported
-// without the views (tests/data/realdata KaidanOmni and MiniOmni show no light margin around their
-// boards, which the views' probe needs: whole_board_of_other_size). Measured on every real set and
-// render, native and fitted to 1280 x 1024, with and without a mirror: no board found before is
-// lost (docs/realdata.md; without a mirror the sides cut by the image circle are not clear of it).
+// (RawProbe::ends: board_views::sides_ending, clear of the rim or light beyond) on every side, or
+// on both sides of each way the board is longer than it (board_can_contain). A wrong --board is
+// then reported without the views (tests/data/realdata KaidanOmni and MiniOmni show no light margin
+// around their boards, which the views' probe needs: whole_board_of_other_size). Measured on every
+// real set and render, native and fitted to 1280 x 1024, with and without a mirror: no board found
+// before is lost (docs/realdata.md; without a mirror the sides cut by the image circle are not
+// clear of it).
 bool GridSearch::board_of_other_size_in_raw() {
   const auto& [problem, size, grid, ends] = raw_probe();
   if (size.area() == 0 || problem == kBoardsSize) return false;
@@ -1055,7 +1075,8 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   std::string circle_note;
   const Camera camera = detection_camera(gray, options_, &result.circle, &circle_note);
   const bool mirrored = camera.gamma_u() * camera.gamma_v() < 0;
-  GridSearch search(gray, std::move(gray8), camera, board_, options_);
+  const bool rim_guessed = !options_.camera && !result.circle;
+  GridSearch search(gray, std::move(gray8), camera, board_, options_, rim_guessed);
   std::string method = search.run();
   if (method.empty()) {
     result.reason = search.failure_reason(circle_note);

@@ -258,6 +258,9 @@ namespace {
 // so; a larger board does), or at least a quarter of it (weakly: a larger board blurred there).
 struct SideCount {
   int compared = 0, alternating = 0, weakly_alternating = 0;
+  // Squares two rows out that lie in the image, and how many of them are lighter than the middle
+  // of the light and dark levels of the squares inside along that side.
+  int beyond = 0, light_beyond = 0;
 };
 
 std::vector<SideCount> beyond_sides(const cv::Mat& gray, const BoardSpec& board,
@@ -290,6 +293,17 @@ std::vector<SideCount> beyond_sides(const cv::Mat& gray, const BoardSpec& board,
       out[k] = spot(gray, outer, half);
     }
     SideCount count;
+    double darkest = 1e30, lightest = -1e30;
+    for (int k = 0; k < s.squares; ++k) {
+      if (out[k] < 0) continue;
+      darkest = std::min(darkest, in[k]);
+      lightest = std::max(lightest, in[k]);
+    }
+    for (int k = 0; k < s.squares; ++k) {
+      if (out[k] < 0) continue;
+      ++count.beyond;
+      if (out[k] > 0.5 * (darkest + lightest)) ++count.light_beyond;
+    }
     for (int k = 0; k + 1 < s.squares; ++k) {
       if (out[k] < 0 || out[k + 1] < 0) continue;
       const double d_in = in[k + 1] - in[k], d_out = out[k + 1] - out[k];
@@ -321,6 +335,16 @@ std::array<bool, 4> sides_ending(const cv::Mat& gray, const BoardSpec& board,
     ends[k] = counts[k].compared >= 2 && counts[k].weakly_alternating == 0;
   }
   return ends;
+}
+
+std::array<bool, 4> sides_light_beyond(const cv::Mat& gray, const BoardSpec& board,
+                                       const std::vector<Eigen::Vector2d>& corners) {
+  const std::vector<SideCount> counts = beyond_sides(gray, board, corners);
+  std::array<bool, 4> light{};
+  for (size_t k = 0; k < light.size(); ++k) {
+    light[k] = counts[k].beyond >= 2 && counts[k].light_beyond == counts[k].beyond;
+  }
+  return light;
 }
 
 bool grid_ends_on_every_side(const cv::Mat& gray, const BoardSpec& board,

@@ -100,6 +100,13 @@ enum GridSide { kFirstRow, kLastRow, kFirstColumn, kLastColumn };
 std::array<bool, 4> sides_ending(const cv::Mat& gray, const BoardSpec& board,
                                  const std::vector<Eigen::Vector2d>& corners);
 
+// Per side of a grid (as sides_ending), whether the squares two rows beyond it show the image's
+// light: at least two of them lie in the image, and each is lighter than the middle of the light
+// and dark levels of the squares inside along that side (a board's light margin; not the black
+// beyond a mirror's rim or an image circle). Indexed by GridSide.
+std::array<bool, 4> sides_light_beyond(const cv::Mat& gray, const BoardSpec& board,
+                                       const std::vector<Eigen::Vector2d>& corners);
+
 // Whether the checker pattern surely ends at a grid's outer corners on every side (sides_ending).
 // The grid is then a whole board of that size.
 bool grid_ends_on_every_side(const cv::Mat& gray, const BoardSpec& board,

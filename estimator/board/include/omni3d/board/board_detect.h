@@ -16,7 +16,8 @@
 //    refinement left a corner where it started; a grid of another size it finds is left to the
 //    quick search below: issue 26). Where they fail (with a mirror or without), the raw
 //    image's largest grid (below) names a board of another size when the board asked cannot
-//    contain it: the checker pattern ending there on every side, clear of the rim, or on both
+//    contain it: the checker pattern ending there on every side, clear of the rim (where no rim
+//    is seen, the image's light beyond it: issue 26), or on both
 //    sides of each way the board is longer than it (a wrong --board in half a CPU second at 1280
 //    x 1024 through a mirror, without the views: issue 26); through a mirror, where that grid is
 //    the board but for one line, the checker pattern going on beyond it, the raw image's
