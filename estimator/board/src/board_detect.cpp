@@ -448,16 +448,18 @@ constexpr const char* kBoardsSize = "the board's size";
 class GridSearch {
  public:
   // raw8: gray in 8 bits (to_8bit).
-  // rim_guessed: the model's rim is the image's inscribed circle (no mirror circle was found and
-  // options.camera is not set: detection_camera), not one seen in the image.
+  // circle: the mirror's (or image circle's) border found in the image (detection_camera), if
+  // any. Without it and without options.camera the model's rim is the image's inscribed circle, a
+  // guess (rim_guessed_).
   GridSearch(const cv::Mat& gray, cv::Mat raw8, const Camera& camera, const BoardSpec& board,
-             const BoardDetectionOptions& options, bool rim_guessed)
+             const BoardDetectionOptions& options, const std::optional<MirrorCircle>& circle)
       : gray_(gray),
         camera_(camera),
         board_(board),
         options_(options),
         raw8_(std::move(raw8)),
-        rim_guessed_(rim_guessed) {}
+        circle_(circle),
+        rim_guessed_(!options.camera && !circle) {}
 
   // The method of the grid found (corners() holds it, raw pixels), or empty.
   std::string run();
@@ -507,6 +509,7 @@ class GridSearch {
   };
   const RawProbe& raw_probe();
   cv::Rect board_roi();
+  cv::Rect field_roi() const;
   bool board_of_other_size_in_raw();
   bool fallback_views_searched();
 
@@ -515,6 +518,7 @@ class GridSearch {
   const BoardSpec& board_;
   const BoardDetectionOptions& options_;
   cv::Mat raw8_;
+  std::optional<MirrorCircle> circle_;
   bool rim_guessed_;
   std::vector<NamedView> views_;
   bool views_made_ = false;
@@ -668,6 +672,7 @@ bool GridSearch::try_raw_exhaustive() {
   if (take_raw_probe_grid()) return true;
   cv::Rect roi = board_roi();
   if (roi.area() == 0) roi = cv::Rect(0, 0, raw8_.cols, raw8_.rows);
+  roi &= field_roi();
   cv::Mat equalized;
   cv::equalizeHist(raw8_, equalized);
   // CALIB_CB_ACCURACY (the image sampled at twice its resolution: 3 x the CPU) finds the grids of
@@ -746,6 +751,24 @@ cv::Rect GridSearch::board_roi() {
   roi = cv::Rect(x0, y0, roi.br().x - x0, roi.br().y - y0);
   if (roi.area() > kRoiMaxAreaFraction * raw8_.size().area()) return {};
   return roi;
+}
+
+// The part of the raw image where a board can be seen: the bounding box of the circle found in the
+// image (circle_: nothing is imaged beyond a mirror's border or a lens's image circle), 2 px
+// wider, its top left on multiples of kRoiAlignPx (board_roi's reason); the whole image when no
+// circle was found. The exhaustive search's CPU grows with the area it searches: on
+// tests/data/realdata KaidanOmni at 1280 x 960 (circles of radius 446-480 px) a wrong --board's
+// whole-image search (0.7-0.75 CPU s) covers about a quarter less.
+cv::Rect GridSearch::field_roi() const {
+  const cv::Rect image(0, 0, raw8_.cols, raw8_.rows);
+  if (!circle_) return image;
+  const double r = circle_->radius_px + 2;
+  const int x0 = std::max(0, static_cast<int>(std::floor(circle_->centre.x() - r)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(circle_->centre.y() - r)));
+  const int x1 = static_cast<int>(std::ceil(circle_->centre.x() + r)) + 1;
+  const int y1 = static_cast<int>(std::ceil(circle_->centre.y() + r)) + 1;
+  const int ax = x0 / kRoiAlignPx * kRoiAlignPx, ay = y0 / kRoiAlignPx * kRoiAlignPx;
+  return cv::Rect(ax, ay, x1 - ax, y1 - ay) & image;
 }
 
 // The grid found in the raw image (corners_) looked for again, quickly, in a view as wide as the
@@ -1075,8 +1098,7 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   std::string circle_note;
   const Camera camera = detection_camera(gray, options_, &result.circle, &circle_note);
   const bool mirrored = camera.gamma_u() * camera.gamma_v() < 0;
-  const bool rim_guessed = !options_.camera && !result.circle;
-  GridSearch search(gray, std::move(gray8), camera, board_, options_, rim_guessed);
+  GridSearch search(gray, std::move(gray8), camera, board_, options_, result.circle);
   std::string method = search.run();
   if (method.empty()) {
     result.reason = search.failure_reason(circle_note);
