@@ -161,8 +161,9 @@ TEST(FisheyeRealData, AWholeBoardBeyondAGuessedRimIsNamedFromTheRawImage) {
 // tests/bench/realdata_detect --absent 1) is reported with the size of the whole board seen in a
 // view at a saddle cluster (or one centred on the grid seen there), before the ring of views and
 // the exhaustive search; now all three are named from the raw image's largest grid, before the
-// views (VMRImage8 since absentfast3: its side beyond the guessed rim shows the image's light). Before, VMRImage 7, 8 and 9 got "no checkerboard"
-// after seconds of search (the other six still do: docs/realdata.md).
+// views (VMRImage8 since absentfast3: its side beyond the guessed rim shows the image's light).
+// Before, VMRImage 7, 8 and 9 got "no checkerboard" after seconds of search (the other six still
+// do: docs/realdata.md).
 TEST(RealDataVMRImage, ABoardLargerThanTheOneInViewNamesTheBoardSeen) {
   const std::vector<fs::path> images = set_images("VMRImage");
   ASSERT_EQ(images.size(), 10u);
