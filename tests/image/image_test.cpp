@@ -226,5 +226,33 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsAndItsOwnOutputIsLeftAsItIs) {
   }
 }
 
+// Images large enough for nth_value_float's bracket (a sample of the pixels, then one pass):
+// the same bits as sorting the pixels, where the percentile lies among many equal pixels, on a
+// render's two levels with noise, on odd sizes, and where the sample misleads the bracket (its
+// pixels dark, the rest light: the counting pass then gives the value).
+TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
+  cv::RNG rng(5);
+  for (const cv::Size size : {cv::Size(803, 601), cv::Size(1024, 768)}) {
+    cv::Mat noise(size, CV_32FC1);
+    rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.2);
+    cv::Mat levels(size, CV_32FC1, cv::Scalar(0.1));  // a render: dark and light squares, noise
+    levels(cv::Rect(0, 0, size.width / 3, size.height)).setTo(cv::Scalar(0.8));
+    cv::Mat jitter(size, CV_32FC1);
+    rng.fill(jitter, cv::RNG::NORMAL, 0.0, 0.01);
+    levels += jitter;
+    cv::Mat ties = noise * 0.5;  // 3 % of the pixels at exactly 1, above the rest
+    ties(cv::Rect(0, 0, size.width, size.height * 3 / 100)).setTo(cv::Scalar(1.0));
+    cv::Mat misled(size, CV_32FC1, cv::Scalar(0.7));
+    for (int v = 4; v < size.height; v += 8) {
+      for (int u = 4; u < size.width; u += 8) misled.at<float>(v, u) = 0.0f;
+    }
+    cv::Mat bytes(size, CV_8UC1);
+    rng.fill(bytes, cv::RNG::UNIFORM, 0, 200);
+    for (const cv::Mat& image : {noise, levels, ties, misled, bytes}) {
+      EXPECT_TRUE(same_bits(to_gray_float(image), reference_gray_float(image))) << size;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace omni3d

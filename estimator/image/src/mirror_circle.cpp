@@ -16,32 +16,48 @@
 namespace omni3d {
 namespace {
 
-float sample(const cv::Mat& gray, double u, double v) {
+// The bilinear sample of the float image at (u, v) into *value; false (no sample) where a pixel
+// it needs leaves the image.
+bool sample(const cv::Mat& gray, double u, double v, float* value) {
   const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
-  if (i < 0 || j < 0 || i + 1 >= gray.cols || j + 1 >= gray.rows) return -1.0f;
+  if (i < 0 || j < 0 || i + 1 >= gray.cols || j + 1 >= gray.rows) return false;
   const float a = static_cast<float>(u - i), b = static_cast<float>(v - j);
   const float* r0 = gray.ptr<float>(j);
   const float* r1 = gray.ptr<float>(j + 1);
-  return (1 - b) * ((1 - a) * r0[i] + a * r0[i + 1]) + b * ((1 - a) * r1[i] + a * r1[i + 1]);
+  *value = (1 - b) * ((1 - a) * r0[i] + a * r0[i + 1]) + b * ((1 - a) * r1[i] + a * r1[i + 1]);
+  return true;
 }
 
 // The value of rank `nth` (0-based, ascending) among the pixels of `result`, the float image that
 // convertTo made of the 8-bit `gray`: from gray's histogram (convertTo maps each 8-bit value to one
-// float, in order), read back at a pixel of that value. The same value as std::nth_element over
-// result's pixels, without copying and partially sorting them.
+// float, in order), read back at the first pixel of that value. The same value as std::nth_element
+// over result's pixels, without copying and partially sorting them. Four histograms, one per pixel
+// of each group of four: a run of equal pixels then does not wait on one counter's increment
+// (with memchr finding the pixel: 0.39-0.73 -> 0.19-0.28 ms on tests/data/realdata's 1024 x 768
+// images, issue 26).
 float nth_value_8bit(const cv::Mat& gray, const cv::Mat& result, size_t nth) {
-  std::array<size_t, 256> count{};
+  std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
   for (int v = 0; v < gray.rows; ++v) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
-    for (int u = 0; u < gray.cols; ++u) ++count[row[u]];
+    int u = 0;
+    for (; u + 4 <= gray.cols; u += 4) {
+      ++counts[0][row[u]];
+      ++counts[1][row[u + 1]];
+      ++counts[2][row[u + 2]];
+      ++counts[3][row[u + 3]];
+    }
+    for (; u < gray.cols; ++u) ++counts[0][row[u]];
   }
+  const auto count = [&](int level) -> size_t {
+    return size_t{counts[0][level]} + counts[1][level] + counts[2][level] + counts[3][level];
+  };
   int level = 0;
   size_t below = 0;  // pixels darker than level
-  while (below + count[level] <= nth) below += count[level++];
+  while (below + count(level) <= nth) below += count(level++);
   for (int v = 0; v < gray.rows; ++v) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
-    for (int u = 0; u < gray.cols; ++u) {
-      if (row[u] == level) return result.at<float>(v, u);
+    if (const void* hit = std::memchr(row, level, static_cast<size_t>(gray.cols))) {
+      return result.at<float>(v, static_cast<int>(static_cast<const uint8_t*>(hit) - row));
     }
   }
   return 0.0f;  // not reached: some pixel has that level
@@ -54,6 +70,77 @@ uint32_t order_key(float value) {
   return (bits & 0x80000000u) ? ~bits : bits | 0x80000000u;
 }
 
+// nth_value_float from a bracket: a sample of the pixels (every kSampleStride-th of every
+// kSampleStride-th row) puts the value of rank nth between two of its values lo and hi, their
+// ranks kBracketSigmas standard deviations of a sampled rank (and kBracketSlack) either side of
+// nth's; a vectorised pass counts the pixels below lo and in [lo, hi], a second gathers those, and
+// nth_element among them gives the value when rank nth lies among them. The same value as
+// nth_value_float's counting pass over 2^16 bins (the exact rank, ties and all), in a third of its
+// time (a float render's gray image at 1024 x 1024: 1.8-1.9 -> 0.56-0.64 ms; the mirror circle's
+// half-size image 0.46-0.50 -> 0.15-0.17 ms; issue 26). False (nothing known) when the sample is
+// small, a pixel is NaN or the bracket misses rank nth; *at_most_one as nth_value_float's.
+constexpr int kSampleStride = 8;
+constexpr double kBracketSigmas = 8;
+constexpr size_t kBracketSlack = 4;
+constexpr size_t kMinSample = 256;
+
+bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* at_most_one) {
+  std::vector<float> sample;
+  for (int v = kSampleStride / 2; v < result.rows; v += kSampleStride) {
+    const float* row = result.ptr<float>(v);
+    for (int u = kSampleStride / 2; u < result.cols; u += kSampleStride) sample.push_back(row[u]);
+  }
+  if (sample.size() < kMinSample) return false;
+  const double n = static_cast<double>(sample.size());
+  const double p = static_cast<double>(nth) / static_cast<double>(result.total());
+  const double margin = kBracketSigmas * std::sqrt(n * p * (1 - p)) + kBracketSlack;
+  const auto rank_at = [&](double r) { return static_cast<size_t>(std::clamp(r, 0.0, n - 1)); };
+  const size_t low_rank = rank_at(p * n - margin), high_rank = rank_at(p * n + margin);
+  std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(low_rank),
+                   sample.end());
+  const float lo = sample[low_rank];
+  std::nth_element(sample.begin() + static_cast<std::ptrdiff_t>(low_rank),
+                   sample.begin() + static_cast<std::ptrdiff_t>(high_rank), sample.end());
+  const float hi = sample[high_rank];
+  // A first pass that the compiler vectorises (counts only, per row in ints), then the gathering
+  // in the rows that hold pixels in [lo, hi], without a branch per pixel.
+  size_t below = 0, within = 0, above_one = 0, nan = 0;
+  std::vector<int> row_within(static_cast<size_t>(result.rows), 0);
+  for (int v = 0; v < result.rows; ++v) {
+    const float* row = result.ptr<float>(v);
+    int row_below = 0, in_row = 0, row_above = 0, row_nan = 0;
+    for (int u = 0; u < result.cols; ++u) {
+      const float x = row[u];
+      row_nan += x != x;
+      row_above += x > 1.0f;
+      row_below += x < lo;
+      in_row += (x >= lo) & (x <= hi);
+    }
+    below += row_below;
+    within += in_row;
+    above_one += row_above;
+    nan += row_nan;
+    row_within[v] = in_row;
+  }
+  if (nan || nth < below || nth >= below + within) return false;
+  std::vector<float> between(within + 1);  // + 1: each pixel is written, the next one counted
+  size_t gathered = 0;
+  for (int v = 0; v < result.rows; ++v) {
+    if (row_within[v] == 0) continue;
+    const float* row = result.ptr<float>(v);
+    for (int u = 0; u < result.cols; ++u) {
+      between[gathered] = row[u];
+      gathered += (row[u] >= lo) & (row[u] <= hi);
+    }
+  }
+  between.resize(within);
+  std::nth_element(between.begin(), between.begin() + static_cast<std::ptrdiff_t>(nth - below),
+                   between.end());
+  *value = between[nth - below];
+  *at_most_one = above_one == 0;
+  return true;
+}
+
 // The value of rank `nth` (0-based, ascending) among the pixels of the CV_32F image `result`:
 // the same value as std::nth_element over a copy of its pixels, without the copy (a 1024 x 768
 // image: 10 ms of a detection, most of it the copy's new pages), and *at_most_one: whether no
@@ -64,6 +151,7 @@ uint32_t order_key(float value) {
 // x * (1 / x) just below 1 (tests/data/realdata VMRImage), which it scales again. (Issue 26: that
 // pass was one of its own before the count; a float render's gray image 2.4 -> 2.2 ms.)
 float nth_value_float(const cv::Mat& result, size_t nth, bool* at_most_one) {
+  if (float value = 0; nth_value_bracketed(result, nth, &value, at_most_one)) return value;
   std::vector<uint32_t> count(1 << 16, 0);  // (an image has fewer than 2^32 pixels)
   size_t ones = 0, at_below = 0;
   float below = -std::numeric_limits<float>::infinity();  // the largest value below 1
@@ -116,17 +204,25 @@ RayStep strongest_step(const cv::Mat& gray, const Eigen::Vector2d& from, const E
                        double r0, double r1, double step, int span, bool interpolate,
                        std::vector<float>* samples) {
   const double inside = 0.5 * span * step;
-  samples->clear();
+  int radii = 0;
+  while (r0 + radii * step < r1) ++radii;
+  // The samples first, up to the first that leaves the image, then the steps between them: the
+  // same as taking each sample when the step at a radius first needs it, without growing the
+  // vector sample by sample (the coarse scan on tests/data/realdata MiniOmni 0.35-0.61 -> 0.28-0.33
+  // ms, issue 26). A sample below 0 ends the steps, as one that leaves the image.
+  samples->resize(static_cast<size_t>(radii + span));
+  int taken = 0;
+  for (; taken < radii + span; ++taken) {
+    const Eigen::Vector2d p = from + (r0 - inside + static_cast<double>(taken) * step) * dir;
+    if (!sample(gray, p.x(), p.y(), &(*samples)[taken])) break;
+  }
+  const float* values = samples->data();
+  const auto size_at = [&](int k) { return values[k] - values[k + span]; };
   RayStep best;
   int best_k = -1, steps = 0;  // steps: the radii whose samples both lie in the image
-  const auto size_at = [&](int k) { return (*samples)[k] - (*samples)[k + span]; };
-  for (int k = 0; r0 + k * step < r1; ++k, ++steps) {
-    while (samples->size() <= static_cast<size_t>(k + span)) {
-      const Eigen::Vector2d p =
-          from + (r0 - inside + static_cast<double>(samples->size()) * step) * dir;
-      samples->push_back(sample(gray, p.x(), p.y()));
-    }
-    if ((*samples)[k] < 0 || (*samples)[k + span] < 0) break;
+  for (; steps < radii && steps + span < taken; ++steps) {
+    const int k = steps;
+    if (values[k] < 0 || values[k + span] < 0) break;
     if (size_at(k) > best.size)
       std::tie(best, best_k) = std::pair(RayStep{r0 + k * step, size_at(k)}, k);
   }
