@@ -33,8 +33,8 @@ bool sample(const cv::Mat& gray, double u, double v, float* value) {
 // float, in order), read back at the first pixel of that value. The same value as std::nth_element
 // over result's pixels, without copying and partially sorting them. Four histograms, one per pixel
 // of each group of four: a run of equal pixels then does not wait on one counter's increment
-// (with memchr finding the pixel: 0.39-0.73 -> 0.19-0.28 ms on tests/data/realdata's 1024 x 768
-// images, issue 26).
+// (with memchr finding the pixel: 0.43-0.53 -> 0.21-0.22 ms per image, the mean, on
+// tests/data/realdata VMRImage and Fisheye1_, about 1024 x 768; issue 26).
 float nth_value_8bit(const cv::Mat& gray, const cv::Mat& result, size_t nth) {
   std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
   for (int v = 0; v < gray.rows; ++v) {
@@ -76,9 +76,10 @@ uint32_t order_key(float value) {
 // nth's; a vectorised pass counts the pixels below lo and in [lo, hi], a second gathers those, and
 // nth_element among them gives the value when rank nth lies among them. The same value as
 // nth_value_float's counting pass over 2^16 bins (the exact rank, ties and all), in a third of its
-// time (a float render's gray image at 1024 x 1024: 1.8-1.9 -> 0.56-0.64 ms; the mirror circle's
-// half-size image 0.46-0.50 -> 0.15-0.17 ms; issue 26). False (nothing known) when the sample is
-// small, a pixel is NaN or the bracket misses rank nth; *at_most_one as nth_value_float's.
+// time (a float render's gray image at 1024 x 1024: 1.85 -> 0.54 ms, the mean; the mirror
+// circle's half-size image of it 0.48 -> 0.14 ms; issue 26). False (nothing known) when the
+// sample is small, a pixel is NaN or the bracket misses rank nth; *at_most_one as
+// nth_value_float's.
 constexpr int kSampleStride = 8;
 constexpr double kBracketSigmas = 8;
 constexpr size_t kBracketSlack = 4;
@@ -208,8 +209,9 @@ RayStep strongest_step(const cv::Mat& gray, const Eigen::Vector2d& from, const E
   while (r0 + radii * step < r1) ++radii;
   // The samples first, up to the first that leaves the image, then the steps between them: the
   // same as taking each sample when the step at a radius first needs it, without growing the
-  // vector sample by sample (the coarse scan on tests/data/realdata MiniOmni 0.35-0.61 -> 0.28-0.33
-  // ms, issue 26). A sample below 0 ends the steps, as one that leaves the image.
+  // vector sample by sample (the coarse scan: 0.37 -> 0.32 ms per image on tests/data/realdata
+  // MiniOmni, 0.55 -> 0.47 on Fisheye1_, the mean; issue 26). A sample below 0 ends the steps, as
+  // one that leaves the image.
   samples->resize(static_cast<size_t>(radii + span));
   int taken = 0;
   for (; taken < radii + span; ++taken) {
