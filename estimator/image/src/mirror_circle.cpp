@@ -299,9 +299,14 @@ std::vector<size_t> ransac_inliers(const std::vector<Eigen::Vector2d>& edges, do
     const Eigen::Vector2d& a = edges[pick(rng)];
     const Eigen::Vector2d& b = edges[pick(rng)];
     if (!circle_through(a, b, edges[pick(rng)], &centre, &radius)) continue;
-    const auto count = static_cast<size_t>(
-        std::count_if(edges.begin(), edges.end(),
-                      [&](const Eigen::Vector2d& p) { return near(p, centre, radius); }));
+    // Counted until the points left cannot lift the count above the best's (only a count above it
+    // is kept: the same circle; find_mirror_circle on tests/data/realdata KaidanOmni, whose rims
+    // are found, 0.97 -> 0.73 ms per image, the mean; VMRImage, where none is, 1.27 -> 1.21;
+    // issue 26).
+    size_t count = 0;
+    for (size_t k = 0; k < edges.size() && count + (edges.size() - k) > best_count; ++k) {
+      count += near(edges[k], centre, radius);
+    }
     if (count > best_count)
       std::tie(best_count, best_centre, best_radius) = std::tuple(count, centre, radius);
   }
