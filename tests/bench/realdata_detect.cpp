@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -413,24 +414,28 @@ int main(int argc, char** argv) {
   int threads = 2, renders = 6;
   bool detect_only = false;
   int absent = 0;  // 1: each set and its absent board; 2: the absent board alone
-  std::string only;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--set")) only = argv[i + 1];
-    if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
-    if (!std::strcmp(argv[i], "--detect-only")) detect_only = std::atoi(argv[i + 1]) != 0;
-    if (!std::strcmp(argv[i], "--absent")) absent = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--renders")) renders = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--opencv")) omni3d::g_run_opencv = std::atoi(argv[i + 1]) != 0;
-    if (!std::strcmp(argv[i], "--fcc-conversion")) {
-      omni3d::g_time_fcc_conversion = std::atoi(argv[i + 1]) != 0;
-    }
-    if (!std::strcmp(argv[i], "--classic-through-mirror")) {
-      omni3d::g_classic_through_mirror = std::atoi(argv[i + 1]);
-    }
-    if (!std::strcmp(argv[i], "--fit")) {
-      std::sscanf(argv[i + 1], "%dx%d", &omni3d::g_fit.width, &omni3d::g_fit.height);
-    }
+  std::string only, fit;
+  // CLI11, as omni3d's own flags: an unknown flag or a bad value is an error naming it (a typo
+  // once ran every set for minutes instead).
+  CLI::App app{"Boards found per real image set, ours beside OpenCV's detectors (CPU s per image)"};
+  app.add_option("--threads", threads, "worker threads (each image on one)")->check(CLI::Range(1, 64));
+  app.add_option("--set", only, "only this set (its file prefix, or renders)");
+  app.add_option("--dir", dir, "the real sets' folder")->check(CLI::ExistingDirectory);
+  app.add_option("--detect-only", detect_only, "1: detection only, no calibration");
+  app.add_option("--absent", absent, "1: each set and its absent board; 2: the absent board alone")
+      ->check(CLI::Range(0, 2));
+  app.add_option("--renders", renders, "rendered views added as a set")->check(CLI::Range(0, 64));
+  app.add_option("--opencv", omni3d::g_run_opencv, "0: OpenCV's detectors not run");
+  app.add_option("--fcc-conversion", omni3d::g_time_fcc_conversion,
+                 "1: fCC's time counts its user's conversion to 8-bit gray");
+  app.add_option("--classic-through-mirror", omni3d::g_classic_through_mirror,
+                 "the classic detector through a mirror (0/1)");
+  app.add_option("--fit", fit, "each image fitted into WxH first (e.g. 1280x1024)");
+  CLI11_PARSE(app, argc, argv);
+  if (!fit.empty() &&
+      std::sscanf(fit.c_str(), "%dx%d", &omni3d::g_fit.width, &omni3d::g_fit.height) != 2) {
+    std::fprintf(stderr, "--fit: expected WxH (e.g. 1280x1024), got '%s'\n", fit.c_str());
+    return 2;
   }
   using omni3d::Input;
   std::vector<omni3d::SetFigures> figures;
