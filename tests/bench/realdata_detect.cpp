@@ -418,7 +418,8 @@ int main(int argc, char** argv) {
   // CLI11, as omni3d's own flags: an unknown flag or a bad value is an error naming it (a typo
   // once ran every set for minutes instead).
   CLI::App app{"Boards found per real image set, ours beside OpenCV's detectors (CPU s per image)"};
-  app.add_option("--threads", threads, "worker threads (each image on one)")->check(CLI::Range(1, 64));
+  app.add_option("--threads", threads, "worker threads (each image on one)")
+      ->check(CLI::Range(1, 64));
   app.add_option("--set", only, "only this set (its file prefix, or renders)");
   app.add_option("--dir", dir, "the real sets' folder")->check(CLI::ExistingDirectory);
   app.add_option("--detect-only", detect_only, "1: detection only, no calibration");
