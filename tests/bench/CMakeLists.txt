@@ -32,3 +32,6 @@ add_executable(fisheye_calib fisheye_calib.cpp)
 target_link_libraries(fisheye_calib PRIVATE omni3d_board omni3d_calib omni3d_pipelines omni3d_io opencv_calib3d
                                             opencv_ccalib)
 target_compile_definitions(fisheye_calib PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The gnomonic corner refinement's CPU per corner on real views and a render (refine_corners_gnomonic).
+omni3d_bench(refine_bench SOURCES refine_bench.cpp DEPS omni3d_board omni3d_io opencv_imgproc)
+target_compile_definitions(refine_bench PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

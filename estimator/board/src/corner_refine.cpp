@@ -156,6 +156,9 @@ bool patch_to_raw(const Camera& camera, const TangentPatch& patch, const PatchBe
 // The 4-point Lagrange interpolation along one axis of the patch (kMapStep pixels between nodes):
 // for each pixel, its stencil's first node and the four weights (exact for cubics).
 constexpr int kMapStep = 4;
+constexpr int kWindowMargin = 2;
+constexpr int kFitMove = 2;  // patch pixels the symmetry fit may move in its first region  //
+                             // BlurredWindow's pixels beyond a patch's taps
 struct Stencil {
   int first = 0;
   double w[4] = {0, 0, 0, 0};
@@ -174,51 +177,155 @@ std::vector<Stencil> stencils(int size, int nodes) {
   return out;
 }
 
-// The patch's map (patch pixel -> raw pixel): exact at every kMapStep-th pixel (and a node row
-// and column beyond the patch's edge), cubic between, separably. The map is smooth over a patch
-// (its largest error on tests/data/realdata and on renders: 7e-5 px, against cv::remap's 1/32 px
-// steps of its fixed-point coordinates), and 16 times fewer projections make the patches 2.5
-// times cheaper (issue 26). False when a node leaves the model's domain or a pixel the image.
-bool patch_map(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
-               const PatchBend& bend, cv::Mat* map_x, cv::Mat* map_y) {
-  const int size = patch.size;
-  const int nodes = std::max(4, (size - 1 + kMapStep - 1) / kMapStep + 1);
-  std::vector<Eigen::Vector2d> node(static_cast<size_t>(nodes) * nodes);
-  for (int j = 0; j < nodes; ++j) {
-    for (int i = 0; i < nodes; ++i) {
-      if (!patch_to_raw(camera, patch, bend, i * kMapStep, j * kMapStep, &node[j * nodes + i])) {
+// The patch's map (patch pixel -> raw pixel) over `rect` of the patch: exact at every
+// kMapStep-th pixel from its corner (and a node row and column beyond its edge), cubic between,
+// separably. The map is smooth over a patch (its largest error on tests/data/realdata and on
+// renders: 7e-5 px, against cv::remap's 1/32 px steps of its fixed-point coordinates), and 16
+// times fewer projections make the patches 2.5 times cheaper (issue 26). False when a node leaves
+// the model's domain.
+struct PatchMap {
+  cv::Rect rect;                    // patch pixels
+  std::vector<Eigen::Vector2d> px;  // raw pixel of each, row-major
+  Eigen::Vector2d lo, hi;           // their bounding box
+};
+bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend& bend,
+               const cv::Rect& rect, PatchMap* map) {
+  const int nx = std::max(4, (rect.width - 1 + kMapStep - 1) / kMapStep + 1);
+  const int ny = std::max(4, (rect.height - 1 + kMapStep - 1) / kMapStep + 1);
+  std::vector<Eigen::Vector2d> node(static_cast<size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      if (!patch_to_raw(camera, patch, bend, rect.x + i * kMapStep, rect.y + j * kMapStep,
+                        &node[j * nx + i])) {
         return false;
       }
     }
   }
-  const std::vector<Stencil> along = stencils(size, nodes);
+  const std::vector<Stencil> along_x = stencils(rect.width, nx);
+  const std::vector<Stencil> along_y = stencils(rect.height, ny);
   // Along x on every node row, then along y.
-  std::vector<Eigen::Vector2d> rows(static_cast<size_t>(nodes) * size);
-  for (int j = 0; j < nodes; ++j) {
-    for (int x = 0; x < size; ++x) {
-      const Stencil& s = along[x];
-      const Eigen::Vector2d* n = &node[j * nodes + s.first];
-      rows[j * size + x] = s.w[0] * n[0] + s.w[1] * n[1] + s.w[2] * n[2] + s.w[3] * n[3];
+  const int w = rect.width;
+  std::vector<Eigen::Vector2d> rows(static_cast<size_t>(ny) * w);
+  for (int j = 0; j < ny; ++j) {
+    for (int x = 0; x < w; ++x) {
+      const Stencil& s = along_x[x];
+      const Eigen::Vector2d* n = &node[j * nx + s.first];
+      rows[j * w + x] = s.w[0] * n[0] + s.w[1] * n[1] + s.w[2] * n[2] + s.w[3] * n[3];
     }
   }
-  map_x->create(size, size, CV_32F);
-  map_y->create(size, size, CV_32F);
-  for (int y = 0; y < size; ++y) {
-    const Stencil& s = along[y];
-    float* mx = map_x->ptr<float>(y);
-    float* my = map_y->ptr<float>(y);
-    for (int x = 0; x < size; ++x) {
-      const Eigen::Vector2d* r = &rows[s.first * size + x];
+  map->rect = rect;
+  map->px.resize(static_cast<size_t>(rect.area()));
+  map->lo = Eigen::Vector2d::Constant(1e300);
+  map->hi = -map->lo;
+  for (int y = 0; y < rect.height; ++y) {
+    const Stencil& s = along_y[y];
+    for (int x = 0; x < w; ++x) {
+      const Eigen::Vector2d* r = &rows[s.first * w + x];
       const Eigen::Vector2d px =
-          s.w[0] * r[0] + s.w[1] * r[size] + s.w[2] * r[2 * size] + s.w[3] * r[3 * size];
-      if (px.x() < 1 || px.y() < 1 || px.x() > gray.cols - 2 || px.y() > gray.rows - 2) {
-        return false;
-      }
-      mx[x] = static_cast<float>(px.x());
-      my[x] = static_cast<float>(px.y());
+          s.w[0] * r[0] + s.w[1] * r[w] + s.w[2] * r[2 * w] + s.w[3] * r[3 * w];
+      map->px[y * w + x] = px;
+      map->lo = map->lo.cwiseMin(px);
+      map->hi = map->hi.cwiseMax(px);
     }
   }
   return true;
+}
+
+// The raw image blurred (Gaussian, `sigma` raw pixels) over `box`: the patches' blur, made once
+// per corner in raw space and shared by its straight and bent patches. A patch looks like the
+// raw image near the corner (its map is J^-1 then J, magnified by `oversampling`), so a Gaussian
+// of sigma raw pixels is the patch's Gaussian of sigma x oversampling patch pixels to first order.
+struct BlurredWindow {
+  cv::Rect box;    // raw pixels (empty: none yet)
+  cv::Mat pixels;  // CV_32F, box.size()
+};
+
+// The window's taps of a sample at raw pixels lo..hi: bilinear reads pixels floor .. floor + 1,
+// bicubic floor - 1 .. floor + 2.
+cv::Rect taps_box(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int interpolation) {
+  const int before = interpolation == cv::INTER_CUBIC ? 1 : 0;
+  const int x0 = static_cast<int>(std::floor(lo.x())) - before;
+  const int y0 = static_cast<int>(std::floor(lo.y())) - before;
+  const int x1 = static_cast<int>(std::floor(hi.x())) + before + 2;
+  const int y1 = static_cast<int>(std::floor(hi.y())) + before + 2;
+  return cv::Rect(x0, y0, x1 - x0, y1 - y0);
+}
+
+// *window made to cover `needed`: kept when it does, else blurred again over `needed` and
+// `margin` pixels around it (the bent patch is centred on the straight one's result, which moved
+// a little). False when `needed` leaves the image.
+bool cover(const cv::Mat& gray, const cv::Rect& needed, double sigma, int margin,
+           BlurredWindow* window) {
+  if (!window->box.empty() && (window->box & needed) == needed) return true;
+  const cv::Rect image(0, 0, gray.cols, gray.rows);
+  if ((needed & image) != needed) return false;
+  window->box = cv::Rect(needed.x - margin, needed.y - margin, needed.width + 2 * margin,
+                         needed.height + 2 * margin) &
+                image;
+  // On a view, GaussianBlur reads the pixels around it (the border only at the image's edge).
+  if (sigma > 0) {
+    cv::GaussianBlur(gray(window->box), window->pixels, cv::Size(0, 0), sigma);
+  } else {
+    window->pixels = gray(window->box);
+  }
+  return true;
+}
+
+// Keys' cubic convolution weights (a = -0.5, Catmull-Rom: exact for quadratics) of the taps at
+// floor - 1 .. floor + 2 for the fraction t.
+inline void cubic_weights(float t, float w[4]) {
+  w[0] = ((-0.5f * t + 1) * t - 0.5f) * t;
+  w[1] = (1.5f * t - 2.5f) * t * t + 1;
+  w[2] = ((-1.5f * t + 2) * t + 0.5f) * t;
+  w[3] = (0.5f * t - 0.5f) * t * t;
+}
+
+// One bicubic sample: the 4 x 4 pixels from S (row step `step`), separable weights wx, wy.
+inline float cubic_sample(const float* S, size_t step, const float wx[4], const float wy[4]) {
+#if CV_SIMD128
+  const cv::v_float32x4 w = cv::v_load(wx);
+  cv::v_float32x4 acc = cv::v_load(S) * cv::v_setall_f32(wy[0]);
+  acc = cv::v_muladd(cv::v_load(S + step), cv::v_setall_f32(wy[1]), acc);
+  acc = cv::v_muladd(cv::v_load(S + 2 * step), cv::v_setall_f32(wy[2]), acc);
+  acc = cv::v_muladd(cv::v_load(S + 3 * step), cv::v_setall_f32(wy[3]), acc);
+  return cv::v_reduce_sum(acc * w);
+#else
+  float sum = 0;
+  for (int r = 0; r < 4; ++r, S += step) {
+    sum += wy[r] * (wx[0] * S[0] + wx[1] * S[1] + wx[2] * S[2] + wx[3] * S[3]);
+  }
+  return sum;
+#endif
+}
+
+// The patch over map.rect from the window (which covers the map's taps) by bilinear or bicubic
+// (Keys) interpolation with exact weights (cv::remap rounds its coordinates to 1/32 pixel).
+cv::Mat sample_window(const BlurredWindow& window, const PatchMap& map, int interpolation) {
+  cv::Mat out(map.rect.size(), CV_32F);
+  const cv::Mat& src = window.pixels;
+  const size_t step = src.step1();
+  const float* origin = src.ptr<float>(0);
+  const bool cubic = interpolation == cv::INTER_CUBIC;
+  const Eigen::Vector2d* p = map.px.data();
+  for (int y = 0; y < out.rows; ++y) {
+    float* o = out.ptr<float>(y);
+    for (int x = 0; x < out.cols; ++x, ++p) {
+      const double u = p->x() - window.box.x, v = p->y() - window.box.y;
+      const int i = static_cast<int>(u), j = static_cast<int>(v);  // u, v >= 0 (cover)
+      const float tx = static_cast<float>(u - i), ty = static_cast<float>(v - j);
+      if (cubic) {
+        float wx[4], wy[4];
+        cubic_weights(tx, wx);
+        cubic_weights(ty, wy);
+        o[x] = cubic_sample(origin + (j - 1) * step + (i - 1), step, wx, wy);
+      } else {
+        const float* r0 = origin + j * step + i;
+        const float* r1 = r0 + step;
+        o[x] = (1 - ty) * ((1 - tx) * r0[0] + tx * r0[1]) + ty * ((1 - tx) * r1[0] + tx * r1[1]);
+      }
+    }
+  }
+  return out;
 }
 
 // Lanczos-4 weights (sinc(d) sinc(d / 4), normalised to sum 1) of the 8 taps at distances
@@ -287,39 +394,152 @@ bool resample_lanczos4(const cv::Mat& gray, const cv::Mat& map_x, const cv::Mat&
 
 namespace {
 
-// The patch resampled from the raw image, blurred within `region` (elsewhere undefined: the
-// blur of the whole patch cost a sixth of the refinement, and the symmetry fit reads 57 % of a
-// 53 x 53 patch; inside the region the same values as a blur of the whole patch); false when a
-// sample falls off the image or off the model's domain.
-bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
-                  const PatchBend& bend, const CornerRefineOptions& options, double blur_sigma_px,
-                  const cv::Rect& region, cv::Mat* out) {
-  cv::Mat map_x, map_y, resampled;
-  if (!patch_map(gray, camera, patch, bend, &map_x, &map_y)) return false;
-  if (options.interpolation != cv::INTER_LANCZOS4 ||
-      !resample_lanczos4(gray, map_x, map_y, &resampled)) {
-    cv::remap(gray, resampled, map_x, map_y, options.interpolation, cv::BORDER_REPLICATE);
+// The patch map's derivatives at patch pixel q0 (central differences over kMapStep pixels): its
+// Jacobian (raw pixels per patch pixel) and the second derivatives xx, xy, yy of its two
+// components (raw pixels per squared patch pixel).
+struct MapCurvature {
+  Eigen::Matrix2d jacobian;
+  double xx[2], xy[2], yy[2];
+};
+bool map_curvature(const Camera& camera, const TangentPatch& patch, const PatchBend& bend,
+                   const Eigen::Vector2d& q0, MapCurvature* k) {
+  const double h = kMapStep;
+  Eigen::Vector2d p[3][3];
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      if (!patch_to_raw(camera, patch, bend, q0.x() + (i - 1) * h, q0.y() + (j - 1) * h,
+                        &p[j][i])) {
+        return false;
+      }
+    }
   }
-  if (!(blur_sigma_px > 0)) {
-    *out = resampled;
-    return true;
+  k->jacobian << (p[1][2] - p[1][0]) / (2 * h), (p[2][1] - p[0][1]) / (2 * h);
+  const Eigen::Vector2d xx = (p[1][2] - 2 * p[1][1] + p[1][0]) / (h * h);
+  const Eigen::Vector2d yy = (p[2][1] - 2 * p[1][1] + p[0][1]) / (h * h);
+  const Eigen::Vector2d xy = (p[2][2] - p[0][2] - p[2][0] + p[0][0]) / (4 * h * h);
+  for (int c = 0; c < 2; ++c) {
+    k->xx[c] = xx[c];
+    k->xy[c] = xy[c];
+    k->yy[c] = yy[c];
   }
-  out->create(resampled.size(), CV_32F);
-  cv::Mat blurred = (*out)(region);
-  // On a view, GaussianBlur reads the pixels around it (the border only at the patch's edge).
-  cv::GaussianBlur(resampled(region), blurred, cv::Size(0, 0),
-                   blur_sigma_px * options.oversampling);
   return true;
 }
 
-// The part of a patch of `size` the symmetry fit reads from `start`, with a pixel around it for
-// the gradients: its points c stay within half a radius of the start (or it fails), its samples
-// c +- x within a radius of c, and a bilinear sample reads the next pixel.
-cv::Rect fit_region(const Eigen::Vector2d& start, int radius, int size) {
-  const int reach = static_cast<int>(std::ceil(1.5 * radius)) + 2;
+// The patch as if blurred in patch space (a Gaussian of s patch pixels), from `blurred`, the raw
+// image blurred by s / oversampling raw pixels and sampled through the map (a border of 2
+// pixels around the result, for the differences). Through the map's curvature k a raw Gaussian is,
+// in the patch, a kernel whose covariance varies across the patch (F: the map's Jacobian off its
+// value at q0) and that is skewed (third cumulant kappa); and its mean is shifted (returned by
+// the caller: the fit's centre + that shift is the patch blur's). To first order in k:
+//   I = B - kappa : d3 B / 6 + s^2 F : d2 B.
+cv::Mat undo_raw_blur_curvature(const cv::Mat& blurred, const MapCurvature& k, double s,
+                                double oversampling, const Eigen::Vector2d& q0) {
+  const int rows = blurred.rows - 4, cols = blurred.cols - 4;
+  cv::Mat out(rows, cols, CV_32F);
+  const double os = oversampling, s2 = s * s, c4 = os * s2 * s2;
+  const double kxxx = -3 * c4 * k.xx[0], kyyy = -3 * c4 * k.yy[1];
+  const double kxxy = -c4 * (k.xx[1] + 2 * k.xy[0]), kxyy = -c4 * (k.yy[0] + 2 * k.xy[1]);
+  const Eigen::Matrix2d f0 = os * k.jacobian - Eigen::Matrix2d::Identity();
+  // s^2 F : d2 B = s^2 (Fxx Bxx + (Fxy + Fyx) Bxy + Fyy Byy), F linear in (dx, dy).
+  const float axx = static_cast<float>(s2 * f0(0, 0)), bxx = static_cast<float>(s2 * os * k.xx[0]),
+              cxx = static_cast<float>(s2 * os * k.xy[0]);
+  const float ayy = static_cast<float>(s2 * f0(1, 1)), byy = static_cast<float>(s2 * os * k.xy[1]),
+              cyy = static_cast<float>(s2 * os * k.yy[1]);
+  const float axy = static_cast<float>(s2 * (f0(0, 1) + f0(1, 0))),
+              bxy = static_cast<float>(s2 * os * (k.xy[0] + k.xx[1])),
+              cxy = static_cast<float>(s2 * os * (k.yy[0] + k.xy[1]));
+  // -kappa : d3 B / 6 with the differences' factors (1/2) folded in.
+  const float kx3 = static_cast<float>(-kxxx / 12), ky3 = static_cast<float>(-kyyy / 12);
+  const float kx2y = static_cast<float>(-kxxy / 4), kxy2 = static_cast<float>(-kxyy / 4);
+  const int step = static_cast<int>(blurred.step1());
+  for (int y = 0; y < rows; ++y) {
+    const float* b = blurred.ptr<float>(y + 2) + 2;
+    float* o = out.ptr<float>(y);
+    const float dy = static_cast<float>(y + 2 - q0.y());
+    const float dx0 = static_cast<float>(2 - q0.x());
+    for (int x = 0; x < cols; ++x, ++b) {
+      const float dx = dx0 + static_cast<float>(x);
+      const float* up = b - step;
+      const float* down = b + step;
+      const float lx = b[1] - 2 * b[0] + b[-1], ly = down[0] - 2 * b[0] + up[0];
+      const float hxy = 0.25f * ((down[1] - down[-1]) - (up[1] - up[-1]));
+      const float d3x = b[2] - 2 * b[1] + 2 * b[-1] - b[-2];
+      const float d3y = b[2 * step] - 2 * down[0] + 2 * up[0] - b[-2 * step];
+      const float d2xy = (down[1] - 2 * down[0] + down[-1]) - (up[1] - 2 * up[0] + up[-1]);
+      const float dx2y = (down[1] - 2 * b[1] + up[1]) - (down[-1] - 2 * b[-1] + up[-1]);
+      const float blur = (axx + bxx * dx + cxx * dy) * lx + (axy + bxy * dx + cxy * dy) * hxy +
+                         (ayy + byy * dx + cyy * dy) * ly;
+      const float skew = kx3 * d3x + kx2y * d2xy + kxy2 * dx2y + ky3 * d3y;
+      o[x] = b[0] + blur + skew;
+    }
+  }
+  return out;
+}
+
+// The patch within `region`, blurred: from the corner's blurred raw window (bilinear or
+// bicubic), or (interpolation 4) Lanczos-resampled from the raw image over the whole patch and
+// blurred within the region. False when a sample falls off the image or off the model's domain.
+bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
+                  const PatchBend& bend, const CornerRefineOptions& options, double blur_sigma_px,
+                  const cv::Rect& region, const Eigen::Vector2d& start, BlurredWindow* window,
+                  cv::Mat* out, Eigen::Vector2d* shift) {
+  *shift = Eigen::Vector2d::Zero();
+  if (options.interpolation != cv::INTER_LANCZOS4) {
+    const int border = blur_sigma_px > 0 ? 2 : 0;
+    const cv::Rect sampled(region.x - border, region.y - border, region.width + 2 * border,
+                           region.height + 2 * border);
+    PatchMap map;
+    if (!patch_map(camera, patch, bend, sampled, &map)) return false;
+    if (!cover(gray, taps_box(map.lo, map.hi, options.interpolation), blur_sigma_px, kWindowMargin,
+               window)) {
+      return false;
+    }
+    const cv::Mat blurred = sample_window(*window, map, options.interpolation);
+    if (!border) {
+      *out = blurred;
+      return true;
+    }
+    MapCurvature k;
+    if (!map_curvature(camera, patch, bend, start, &k)) return false;
+    const double s = blur_sigma_px * options.oversampling;
+    *out = undo_raw_blur_curvature(blurred, k, s, options.oversampling,
+                                   start - Eigen::Vector2d(sampled.x, sampled.y));
+    *shift =
+        -0.5 * options.oversampling * s * s * Eigen::Vector2d(k.xx[0] + k.yy[0], k.xx[1] + k.yy[1]);
+    return true;
+  }
+  PatchMap map;
+  const cv::Rect whole(0, 0, patch.size, patch.size);
+  if ((region & whole) != region || !patch_map(camera, patch, bend, whole, &map)) return false;
+  if (!(map.lo.minCoeff() >= 1 && map.hi.x() <= gray.cols - 2 && map.hi.y() <= gray.rows - 2)) {
+    return false;
+  }
+  cv::Mat map_x(patch.size, patch.size, CV_32F), map_y(patch.size, patch.size, CV_32F);
+  for (int k = 0; k < patch.size * patch.size; ++k) {
+    map_x.at<float>(k) = static_cast<float>(map.px[k].x());
+    map_y.at<float>(k) = static_cast<float>(map.px[k].y());
+  }
+  cv::Mat resampled;
+  if (!resample_lanczos4(gray, map_x, map_y, &resampled)) {
+    cv::remap(gray, resampled, map_x, map_y, cv::INTER_LANCZOS4, cv::BORDER_REPLICATE);
+  }
+  if (!(blur_sigma_px > 0)) {
+    *out = resampled(region).clone();
+    return true;
+  }
+  // On a view, GaussianBlur reads the pixels around it (the border only at the patch's edge).
+  cv::GaussianBlur(resampled(region), *out, cv::Size(0, 0), blur_sigma_px * options.oversampling);
+  return true;
+}
+
+// The part of a patch the symmetry fit reads from `start`, with a pixel around it for the
+// gradients: its points c within `move` pixels of the start (else it fails), its samples c +- x
+// within a radius of c, and a bilinear sample reads the next pixel.
+cv::Rect fit_region(const Eigen::Vector2d& start, int radius, int move) {
+  const int reach = radius + move + 2;
   const int x = static_cast<int>(std::floor(start.x())),
             y = static_cast<int>(std::floor(start.y()));
-  return cv::Rect(x - reach, y - reach, 2 * reach + 2, 2 * reach + 2) & cv::Rect(0, 0, size, size);
+  return cv::Rect(x - reach, y - reach, 2 * reach + 2, 2 * reach + 2);
 }
 
 // The centre of point symmetry of `image` near *centre: the c minimising
@@ -410,16 +630,10 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   return true;
 }
 
-bool symmetric_centre(const cv::Mat& image, const cv::Rect& region, int radius,
-                      Eigen::Vector2d* centre) {
-  // The gradients a pixel inside the region (but to the image's edge), from the image around
-  // them: the fit reads only there.
-  const int left = region.x > 0, top = region.y > 0;
-  const int right = region.br().x < image.cols, bottom = region.br().y < image.rows;
-  const cv::Rect part(region.x + left, region.y + top, region.width - left - right,
-                      region.height - top - bottom);
-  const FitImage f = fit_image(image, part);
-  const std::vector<DiscOffset> offsets = half_disc(radius, part.width);
+bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre) {
+  // The gradients a pixel inside the image's edge, from the pixels around them.
+  const FitImage f = fit_image(image, cv::Rect(1, 1, image.cols - 2, image.rows - 2));
+  const std::vector<DiscOffset> offsets = half_disc(radius, f.part.width);
   const Eigen::Vector2d start = *centre;
   Eigen::Vector2d c = start;
   for (int it = 0; it < 30; ++it) {
@@ -448,26 +662,58 @@ int window_at(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corner
   return std::clamp(static_cast<int>(options.window_factor * nearest), 2, options.max_window);
 }
 
-// The corner in the patch from the start *in_patch, by `fit` (the symmetry fit reads `image` only
-// within `region`); false when it does not converge.
-bool fit_in_patch(const cv::Mat& image, const cv::Rect& region, int window_patch, CornerFit fit,
-                  Eigen::Vector2d* in_patch) {
-  if (fit == CornerFit::kSymmetry) return symmetric_centre(image, region, window_patch, in_patch);
+// The corner in `image` (the patch over the fit's region, in its pixels) from the start
+// *in_image, by `fit`; false when it does not converge.
+bool fit_in_patch(const cv::Mat& image, int window_patch, CornerFit fit,
+                  Eigen::Vector2d* in_image) {
+  if (fit == CornerFit::kSymmetry) return symmetric_centre(image, window_patch, in_image);
   std::vector<cv::Point2f> point = {
-      cv::Point2f(static_cast<float>(in_patch->x()), static_cast<float>(in_patch->y()))};
+      cv::Point2f(static_cast<float>(in_image->x()), static_cast<float>(in_image->y()))};
   cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
-  *in_patch = Eigen::Vector2d(point[0].x, point[0].y);
+  *in_image = Eigen::Vector2d(point[0].x, point[0].y);
   return true;
 }
 
+// The corner in one patch from `start` (patch pixels): the symmetry fit first over the region
+// for moves of up to kFitMove pixels (the fit's start is the previous estimate: on the real sets
+// and the sweep's renders the corner moves less), again over the region for half a window when
+// it leaves that one (the fit's own limit; the same samples, so the same result); cornerSubPix
+// over the whole patch. False when it does not converge.
+bool fit_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
+               const PatchBend& bend, const CornerRefineOptions& options, int window_patch,
+               double blur_sigma_px, const Eigen::Vector2d& start, BlurredWindow* blurred,
+               Eigen::Vector2d* in_patch) {
+  const int full_move = (window_patch + 1) / 2;
+  for (const int move : {std::min(kFitMove, full_move), full_move}) {
+    const cv::Rect region = options.fit == CornerFit::kSymmetry
+                                ? fit_region(start, window_patch, move)
+                                : cv::Rect(0, 0, patch.size, patch.size);
+    cv::Mat image;
+    Eigen::Vector2d shift;
+    if (!sample_patch(gray, camera, patch, bend, options, blur_sigma_px, region, start, blurred,
+                      &image, &shift)) {
+      return false;
+    }
+    const Eigen::Vector2d tl(region.x, region.y);
+    Eigen::Vector2d in_image = start - tl;
+    if (fit_in_patch(image, window_patch, options.fit, &in_image)) {
+      *in_patch = in_image + tl + shift;
+      return true;
+    }
+    if (options.fit != CornerFit::kSymmetry || move == full_move) return false;
+  }
+  return false;
+}
+
 // One corner: `iterations` patches, each centred on the previous estimate, and bent along the
-// board's lines through it (PatchBend) when `place` names the grid its neighbours are read from.
+// board's lines through it (PatchBend) when `place` names the grid its neighbours are read from;
+// *window: the corner's blurred raw pixels (made or extended here, kept for its next patch).
 // False when a patch cannot be built or the corner runs away (more than half a window from its
 // start).
 bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
                 const CornerRefineOptions& options, int iterations, const GridPlace* place,
-                Eigen::Vector2d* corner) {
+                BlurredWindow* blurred, Eigen::Vector2d* corner) {
   const int window_patch = static_cast<int>(std::lround(window * options.oversampling));
   // The blur stays well inside the window, away from the neighbouring corners.
   const double blur_sigma_px = std::min(options.blur_sigma_px, options.max_blur_fraction * window);
@@ -481,15 +727,11 @@ bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
     const Eigen::Vector2d offset =
         patch.oversampling * (estimate - patch.centre_px) + Eigen::Vector2d::Constant(patch.centre);
     const PatchBend bend = place ? make_bend(patch, camera, *place, offset) : PatchBend{offset};
-    const cv::Rect region = options.fit == CornerFit::kSymmetry
-                                ? fit_region(offset, window_patch, patch.size)
-                                : cv::Rect(0, 0, patch.size, patch.size);
-    cv::Mat image;
-    if (!sample_patch(gray, camera, patch, bend, options, blur_sigma_px, region, &image)) {
+    Eigen::Vector2d in_patch;
+    if (!fit_patch(gray, camera, patch, bend, options, window_patch, blur_sigma_px, offset, blurred,
+                   &in_patch)) {
       return false;
     }
-    Eigen::Vector2d in_patch = offset;
-    if (!fit_in_patch(image, region, window_patch, options.fit, &in_patch)) return false;
     const Eigen::Vector2d q = bend.warp(in_patch);
     if (!patch.raw(patch.tangent(q.x(), q.y()), camera, &estimate)) return false;
   }
@@ -504,14 +746,15 @@ bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
 // straight result.
 void refine_bent(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
                  const CornerRefineOptions& options, const std::vector<int>& windows,
-                 const std::vector<bool>& refined, std::vector<Eigen::Vector2d>* corners) {
+                 const std::vector<bool>& refined, std::vector<BlurredWindow>* blurred,
+                 std::vector<Eigen::Vector2d>* corners) {
   const std::vector<Eigen::Vector2d> straight = *corners;
   for (int r = 0; r < board.rows; ++r) {
     for (int c = 0; c < board.cols; ++c) {
       const int k = board.index(r, c);
       if (!refined[k]) continue;
       const GridPlace place{board, straight, r, c};
-      refine_one(gray, camera, windows[k], options, 1, &place, &(*corners)[k]);
+      refine_one(gray, camera, windows[k], options, 1, &place, &(*blurred)[k], &(*corners)[k]);
     }
   }
 }
@@ -552,6 +795,7 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
   CornerRefineSummary summary;
   std::vector<int> windows(corners->size());
   std::vector<bool> refined(corners->size(), false);
+  std::vector<BlurredWindow> blurred(corners->size());
   for (int r = 0; r < board.rows; ++r) {
     for (int c = 0; c < board.cols; ++c) {
       const int k = board.index(r, c);
@@ -559,7 +803,7 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
       if (windows[k] < options.min_window) {
         ++summary.small;
       } else if (refine_one(gray, camera, windows[k], options, options.iterations, nullptr,
-                            &(*corners)[k])) {
+                            &blurred[k], &(*corners)[k])) {
         ++summary.refined;
         refined[k] = true;
       } else {
@@ -567,7 +811,9 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
       }
     }
   }
-  if (options.bend_lines) refine_bent(gray, board, camera, options, windows, refined, corners);
+  if (options.bend_lines) {
+    refine_bent(gray, board, camera, options, windows, refined, &blurred, corners);
+  }
   return summary;
 }
 

@@ -79,8 +79,12 @@ struct CornerRefineOptions {
   // edges that bias cornerSubPix's gradients.
   double blur_sigma_px = 2.5;
   double max_blur_fraction = 0.35;  // the blur's sigma is at most this fraction of the window
-  // cv::remap's codes: 1 bilinear, 2 bicubic (cv::remap), 4 Lanczos (resample_lanczos4).
-  int interpolation = 4;
+  // How the patch is sampled (cv::remap's codes): 2 (default) bicubic, 1 bilinear, of the raw
+  // image blurred once per corner in raw space, its curvature's effect undone (step 2 above);
+  // 4: the reference, the raw image Lanczos-resampled over the whole patch (resample_lanczos4)
+  // and blurred in patch space (the method before issue 26's refinefast: 2-3 times the CPU, the
+  // same corners within 0.0002 px per sweep point; tests compare the two).
+  int interpolation = 2;
   // Then the bent pass (step 5 above): the model's residual curvature (an approximate model, a
   // camera off the mirror's focus) taken out along the board's lines.
   bool bend_lines = true;
