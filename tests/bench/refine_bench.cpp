@@ -54,7 +54,8 @@ void run(benchmark::State& state, const Case& c) {
   }
   for (auto _ : state) {
     std::vector<Eigen::Vector2d> corners = c.start;
-    benchmark::DoNotOptimize(refine_corners_gnomonic(c.gray, c.board, c.camera, c.options, &corners));
+    benchmark::DoNotOptimize(
+        refine_corners_gnomonic(c.gray, c.board, c.camera, c.options, &corners));
   }
   state.counters["us_per_corner"] = benchmark::Counter(
       1e-6 * static_cast<double>(c.start.size()) * static_cast<double>(state.iterations()),

@@ -174,6 +174,42 @@ TEST_F(CornerRefineOnRenders, GnomonicPatchesBeatRawCornerSubPix) {
   EXPECT_LT(approximate.max, 0.35 * raw.max);
 }
 
+// The default sampling (the raw image blurred once per corner, bicubic, the raw blur's curvature
+// undone to first order) against the reference (Lanczos patches blurred in patch space): on the
+// noise-free renders, exact and approximate models, the two agree corner by corner and score
+// alike against the truth. Without the curvature's correction the raw blur raised the mean error
+// of the degradation sweep's points by up to 0.019 px (docs/realdata.md, refinefast), ten times
+// this test's tolerance.
+TEST_F(CornerRefineOnRenders, TheBlurredRawWindowAgreesWithTheLanczosPatches) {
+  ASSERT_GE(truths_->size(), 3u);
+  const MirrorCircle circle{Eigen::Vector2d(511.5, 511.5), *rim_px_, 0.0};
+  const UnifiedCamera<double> approx = approximate_camera(circle, -0.3, true);
+  CornerRefineOptions reference;
+  reference.interpolation = 4;
+  for (const UnifiedCamera<double>* camera :
+       {static_cast<const UnifiedCamera<double>*>(exact_), &approx}) {
+    std::vector<Eigen::Vector2d> by_default, by_reference;
+    const auto collect = [&](const CornerRefineOptions& options,
+                             std::vector<Eigen::Vector2d>* all) {
+      return run([&](std::vector<Eigen::Vector2d>* c) {
+        const CornerRefineSummary s = refine_corners_gnomonic(*gray_, kBoard, *camera, options, c);
+        EXPECT_EQ(s.kept + s.small, 0);
+        all->insert(all->end(), c->begin(), c->end());
+      });
+    };
+    const Errors fast = collect({}, &by_default), slow = collect(reference, &by_reference);
+    const Errors apart = errors(by_default, by_reference);
+    std::cout << "[ figure ] " << (camera == exact_ ? "exact" : "approximate")
+              << " model: blurred raw window rms " << fast.rms << " max " << fast.max
+              << " px; Lanczos patches rms " << slow.rms << " max " << slow.max << " px; apart rms "
+              << apart.rms << " max " << apart.max << " px\n";
+    EXPECT_LT(fast.rms, 1.1 * slow.rms);
+    EXPECT_LT(fast.max, 1.2 * slow.max);
+    EXPECT_LT(apart.rms, 0.001);
+    EXPECT_LT(apart.max, 0.002);
+  }
+}
+
 // A few starts off by more than cornerSubPix's window (as the quick search's corners at a board's
 // end on tests/data/realdata MiniOmni): cornerSubPix refuses to run so far and leaves them;
 // repair_grid_outliers refines them again from their neighbours' prediction, and touches no
@@ -324,6 +360,17 @@ TEST(CornerRefineBend, BentPatchesTakeOutTheApproximateModelsCurvature) {
   EXPECT_LT(bent.rms, 0.75 * straight.rms);
   EXPECT_LT(bent.rms, 1.25 * exact.rms);
   EXPECT_LT(bent.max, straight.max);
+  // The reference sampling (Lanczos patches blurred in patch space) bent alike: the default's
+  // coarse straight pass and its raw blur bend the patches as well.
+  CornerRefineOptions reference;
+  reference.interpolation = 4;
+  const Errors reference_bent =
+      refine_from_displaced(render.truths, [&](std::vector<Eigen::Vector2d>* c) {
+        refine_corners_gnomonic(render.gray, board, approx, reference, c);
+      });
+  std::cout << "[ figure ] bent patches, reference sampling: rms " << reference_bent.rms << " max "
+            << reference_bent.max << " px\n";
+  EXPECT_LT(bent.rms, 1.1 * reference_bent.rms);
 }
 
 // A grid that is quadratic in (col, row), as a board's image is to second order.

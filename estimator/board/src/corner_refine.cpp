@@ -262,9 +262,17 @@ bool cover(const cv::Mat& gray, const cv::Rect& needed, double sigma, int margin
   window->box = cv::Rect(needed.x - margin, needed.y - margin, needed.width + 2 * margin,
                          needed.height + 2 * margin) &
                 image;
-  // On a view, GaussianBlur reads the pixels around it (the border only at the image's edge).
+  // On a view, sepFilter2D reads the pixels around it (the border only at the image's edge).
+  // GaussianBlur's kernel (cv::getGaussianKernel, in soft floating point) made once per sigma.
   if (sigma > 0) {
-    cv::GaussianBlur(gray(window->box), window->pixels, cv::Size(0, 0), sigma);
+    thread_local double kernel_sigma = -1;
+    thread_local cv::Mat kernel;
+    if (sigma != kernel_sigma) {
+      const int size = cvRound(sigma * 8 + 1) | 1;  // GaussianBlur's for a float image
+      kernel = cv::getGaussianKernel(size, sigma, CV_32F);
+      kernel_sigma = sigma;
+    }
+    cv::sepFilter2D(gray(window->box), window->pixels, CV_32F, kernel, kernel);
   } else {
     window->pixels = gray(window->box);
   }
@@ -481,20 +489,22 @@ cv::Mat undo_raw_blur_curvature(const cv::Mat& blurred, const MapCurvature& k, d
 // blurred within the region. False when a sample falls off the image or off the model's domain.
 bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
                   const PatchBend& bend, const CornerRefineOptions& options, double blur_sigma_px,
-                  const cv::Rect& region, const Eigen::Vector2d& start, BlurredWindow* window,
-                  cv::Mat* out, Eigen::Vector2d* shift) {
+                  bool coarse, const cv::Rect& region, const Eigen::Vector2d& start,
+                  BlurredWindow* window, cv::Mat* out, Eigen::Vector2d* shift) {
   *shift = Eigen::Vector2d::Zero();
   if (options.interpolation != cv::INTER_LANCZOS4) {
-    const int border = blur_sigma_px > 0 ? 2 : 0;
+    const int interpolation = coarse ? cv::INTER_LINEAR : options.interpolation;
+    const int border = blur_sigma_px > 0 && !coarse ? 2 : 0;
     const cv::Rect sampled(region.x - border, region.y - border, region.width + 2 * border,
                            region.height + 2 * border);
     PatchMap map;
     if (!patch_map(camera, patch, bend, sampled, &map)) return false;
+    // The coarse pass's window is made for the fine one (bicubic's taps) it precedes.
     if (!cover(gray, taps_box(map.lo, map.hi, options.interpolation), blur_sigma_px, kWindowMargin,
                window)) {
       return false;
     }
-    const cv::Mat blurred = sample_window(*window, map, options.interpolation);
+    const cv::Mat blurred = sample_window(*window, map, interpolation);
     if (!border) {
       *out = blurred;
       return true;
@@ -630,10 +640,17 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   return true;
 }
 
-bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre) {
+bool symmetric_centre(const cv::Mat& image, int radius, double tolerance, Eigen::Vector2d* centre) {
   // The gradients a pixel inside the image's edge, from the pixels around them.
   const FitImage f = fit_image(image, cv::Rect(1, 1, image.cols - 2, image.rows - 2));
-  const std::vector<DiscOffset> offsets = half_disc(radius, f.part.width);
+  // The offsets for this radius and width, made once (their Gaussian weights: 190 exp a patch).
+  thread_local std::vector<DiscOffset> offsets;
+  thread_local int offsets_radius = -1, offsets_width = -1;
+  if (radius != offsets_radius || f.part.width != offsets_width) {
+    offsets = half_disc(radius, f.part.width);
+    offsets_radius = radius;
+    offsets_width = f.part.width;
+  }
   const Eigen::Vector2d start = *centre;
   Eigen::Vector2d c = start;
   for (int it = 0; it < 30; ++it) {
@@ -644,7 +661,7 @@ bool symmetric_centre(const cv::Mat& image, int radius, Eigen::Vector2d* centre)
     const Eigen::Vector2d step = -h.ldlt().solve(g);
     c += step;
     if (!((c - start).norm() < 0.5 * radius)) return false;
-    if (step.norm() < 1e-4) break;
+    if (step.norm() < tolerance) break;
   }
   *centre = c;
   return true;
@@ -663,10 +680,13 @@ int window_at(const BoardSpec& board, const std::vector<Eigen::Vector2d>& corner
 }
 
 // The corner in `image` (the patch over the fit's region, in its pixels) from the start
-// *in_image, by `fit`; false when it does not converge.
-bool fit_in_patch(const cv::Mat& image, int window_patch, CornerFit fit,
+// *in_image, by `fit` (the symmetry fit to steps of `tolerance` pixels); false when it does not
+// converge.
+bool fit_in_patch(const cv::Mat& image, int window_patch, CornerFit fit, double tolerance,
                   Eigen::Vector2d* in_image) {
-  if (fit == CornerFit::kSymmetry) return symmetric_centre(image, window_patch, in_image);
+  if (fit == CornerFit::kSymmetry) {
+    return symmetric_centre(image, window_patch, tolerance, in_image);
+  }
   std::vector<cv::Point2f> point = {
       cv::Point2f(static_cast<float>(in_image->x()), static_cast<float>(in_image->y()))};
   cv::cornerSubPix(image, point, cv::Size(window_patch, window_patch), cv::Size(-1, -1),
@@ -679,11 +699,13 @@ bool fit_in_patch(const cv::Mat& image, int window_patch, CornerFit fit,
 // for moves of up to kFitMove pixels (the fit's start is the previous estimate: on the real sets
 // and the sweep's renders the corner moves less), again over the region for half a window when
 // it leaves that one (the fit's own limit; the same samples, so the same result); cornerSubPix
-// over the whole patch. False when it does not converge.
+// over the whole patch. `coarse` (the straight pass before the bent one, whose result only
+// bends and starts the bent patch): bilinear, the raw blur's curvature left (about 0.01 px) and
+// the fit's steps to 0.01 px. False when it does not converge.
 bool fit_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& patch,
                const PatchBend& bend, const CornerRefineOptions& options, int window_patch,
-               double blur_sigma_px, const Eigen::Vector2d& start, BlurredWindow* blurred,
-               Eigen::Vector2d* in_patch) {
+               double blur_sigma_px, bool coarse, const Eigen::Vector2d& start,
+               BlurredWindow* blurred, Eigen::Vector2d* in_patch) {
   const int full_move = (window_patch + 1) / 2;
   for (const int move : {std::min(kFitMove, full_move), full_move}) {
     const cv::Rect region = options.fit == CornerFit::kSymmetry
@@ -691,13 +713,13 @@ bool fit_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& pa
                                 : cv::Rect(0, 0, patch.size, patch.size);
     cv::Mat image;
     Eigen::Vector2d shift;
-    if (!sample_patch(gray, camera, patch, bend, options, blur_sigma_px, region, start, blurred,
-                      &image, &shift)) {
+    if (!sample_patch(gray, camera, patch, bend, options, blur_sigma_px, coarse, region, start,
+                      blurred, &image, &shift)) {
       return false;
     }
     const Eigen::Vector2d tl(region.x, region.y);
     Eigen::Vector2d in_image = start - tl;
-    if (fit_in_patch(image, window_patch, options.fit, &in_image)) {
+    if (fit_in_patch(image, window_patch, options.fit, coarse ? 1e-2 : 1e-4, &in_image)) {
       *in_patch = in_image + tl + shift;
       return true;
     }
@@ -712,8 +734,8 @@ bool fit_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch& pa
 // False when a patch cannot be built or the corner runs away (more than half a window from its
 // start).
 bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
-                const CornerRefineOptions& options, int iterations, const GridPlace* place,
-                BlurredWindow* blurred, Eigen::Vector2d* corner) {
+                const CornerRefineOptions& options, int iterations, bool coarse,
+                const GridPlace* place, BlurredWindow* blurred, Eigen::Vector2d* corner) {
   const int window_patch = static_cast<int>(std::lround(window * options.oversampling));
   // The blur stays well inside the window, away from the neighbouring corners.
   const double blur_sigma_px = std::min(options.blur_sigma_px, options.max_blur_fraction * window);
@@ -728,8 +750,8 @@ bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
         patch.oversampling * (estimate - patch.centre_px) + Eigen::Vector2d::Constant(patch.centre);
     const PatchBend bend = place ? make_bend(patch, camera, *place, offset) : PatchBend{offset};
     Eigen::Vector2d in_patch;
-    if (!fit_patch(gray, camera, patch, bend, options, window_patch, blur_sigma_px, offset, blurred,
-                   &in_patch)) {
+    if (!fit_patch(gray, camera, patch, bend, options, window_patch, blur_sigma_px, coarse, offset,
+                   blurred, &in_patch)) {
       return false;
     }
     const Eigen::Vector2d q = bend.warp(in_patch);
@@ -742,11 +764,12 @@ bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
 
 // The bent pass (CornerRefineOptions::bend_lines): every corner the straight pass refined, once
 // more in a patch bent along the lines through the straight pass's neighbours (a start's errors,
-// up to cornerSubPix's window, would bend it wrongly). A corner whose bent patch fails keeps its
-// straight result.
+// up to cornerSubPix's window, would bend it wrongly). A corner whose bent patch fails is refined
+// in a fine straight patch instead (when the straight pass was coarse), else keeps its straight
+// result.
 void refine_bent(const cv::Mat& gray, const BoardSpec& board, const Camera& camera,
                  const CornerRefineOptions& options, const std::vector<int>& windows,
-                 const std::vector<bool>& refined, std::vector<BlurredWindow>* blurred,
+                 const std::vector<bool>& refined, bool coarse, std::vector<BlurredWindow>* blurred,
                  std::vector<Eigen::Vector2d>* corners) {
   const std::vector<Eigen::Vector2d> straight = *corners;
   for (int r = 0; r < board.rows; ++r) {
@@ -754,7 +777,12 @@ void refine_bent(const cv::Mat& gray, const BoardSpec& board, const Camera& came
       const int k = board.index(r, c);
       if (!refined[k]) continue;
       const GridPlace place{board, straight, r, c};
-      refine_one(gray, camera, windows[k], options, 1, &place, &(*blurred)[k], &(*corners)[k]);
+      if (!refine_one(gray, camera, windows[k], options, 1, false, &place, &(*blurred)[k],
+                      &(*corners)[k]) &&
+          coarse) {
+        refine_one(gray, camera, windows[k], options, 1, false, nullptr, &(*blurred)[k],
+                   &(*corners)[k]);
+      }
     }
   }
 }
@@ -796,13 +824,16 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
   std::vector<int> windows(corners->size());
   std::vector<bool> refined(corners->size(), false);
   std::vector<BlurredWindow> blurred(corners->size());
+  // Before a bent pass the straight one is coarse (fit_patch), but not in the reference method.
+  const bool coarse = options.bend_lines && options.fit == CornerFit::kSymmetry &&
+                      options.interpolation != cv::INTER_LANCZOS4;
   for (int r = 0; r < board.rows; ++r) {
     for (int c = 0; c < board.cols; ++c) {
       const int k = board.index(r, c);
       windows[k] = window_at(board, start, r, c, options);
       if (windows[k] < options.min_window) {
         ++summary.small;
-      } else if (refine_one(gray, camera, windows[k], options, options.iterations, nullptr,
+      } else if (refine_one(gray, camera, windows[k], options, options.iterations, coarse, nullptr,
                             &blurred[k], &(*corners)[k])) {
         ++summary.refined;
         refined[k] = true;
@@ -812,7 +843,7 @@ CornerRefineSummary refine_corners_gnomonic(const cv::Mat& gray, const BoardSpec
     }
   }
   if (options.bend_lines) {
-    refine_bent(gray, board, camera, options, windows, refined, &blurred, corners);
+    refine_bent(gray, board, camera, options, windows, refined, coarse, &blurred, corners);
   }
   return summary;
 }

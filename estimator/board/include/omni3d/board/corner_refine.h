@@ -7,22 +7,36 @@
 // board line is a great circle of the viewing sphere, so in the gnomonic projection onto the plane
 // tangent to the sphere at the corner's bearing it is straight again (exactly with the sensor's
 // exact model; nearly so with an approximate one over a patch of a few pixels). Per corner:
-//   1. lift the pixel to its bearing d; J = d pixel / d (tangent-plane coordinates) at d;
-//   2. resample a patch of the tangent plane through J^-1 (so that it looks like the raw image
-//      locally, `oversampling` patch pixels per raw pixel) by Lanczos-4 (resample_lanczos4;
-//      cv::remap for another `interpolation`, or where the taps leave the image), its map projected
+//   1. lift the pixel to its bearing d; J = d pixel / d (tangent-plane coordinates) at d; the
+//      patch is the tangent plane seen through J^-1 (so that it looks like the raw image
+//      locally, `oversampling` patch pixels per raw pixel), its map to raw pixels projected
 //      through the model at every 4th patch pixel and cubic between (at most 7e-5 px from the
 //      projection on tests/data/realdata: issue 26);
-//   3. find the corner in the (blurred) patch: by default the centre of point symmetry (two
+//   2. the blurred patch (a Gaussian of blur_sigma_px raw pixels), by default (interpolation 2,
+//      issue 26's refinefast) without resampling the raw image: the raw image is blurred once
+//      per corner in raw space around it (shared by its patches), sampled bicubically through
+//      the map over the part the fit reads, and what a raw-space blur does differently from a
+//      patch-space one undone to first order in the map's curvature (a covariance varying
+//      across the patch, a skew, a shift: about 0.01-0.02 px on the sweep's mirror renders
+//      left in, 0.0002 px at most after; see undo_raw_blur_curvature); 2.3 times less CPU than
+//      the reference (interpolation 4: the raw image Lanczos-resampled over the whole patch,
+//      then blurred in patch space), corners within 0.0007 px of it on noise-free renders;
+//   3. find the corner in the blurred patch: by default the centre of point symmetry (two
 //      straight lines crossing make a pattern point-symmetric about the crossing under any
-//      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2), or cv::cornerSubPix; map the
-//      result back through the same model;
+//      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2, over a region for moves of up to
+//      2 patch pixels first), or cv::cornerSubPix; map the result back through the same model;
 //   4. repeat from the refined corner (`iterations`; once by default);
 //   5. (bend_lines) once more in a patch bent so that the board's two lines through the corner,
 //      parabolas through it and two neighbours each (from step 4's grid), are straight in it: a
 //      board line is straight in the tangent plane only under the exact central model, and its
 //      curve under the detector's approximate one (xi = 1 from the mirror circle) biased the fit
 //      by about 0.007 px on clean renders of mirrors unlike ours (issue 26; CornerRefineBend).
+//      Steps 1-4 are then coarse (bilinear, no curvature correction, steps to 0.01 px): they
+//      only bend and start this pass.
+// CPU per corner (build/tests/bench/refine_bench, issue 26 refinefast): VMRImage3 110 -> 49 us
+// (two patches), Fisheye1_1 58 -> 33 us (one), a 1024 x 1024 render 108 -> 48 us; the
+// degradation sweep's mean of point means 0.035413 -> 0.035268 px (144 of 144 checks), the real
+// sets' calibration rms and recall unchanged (docs/realdata.md).
 //
 //   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
 //
