@@ -153,22 +153,23 @@ bool patch_to_raw(const Camera& camera, const TangentPatch& patch, const PatchBe
   return patch.raw(patch.tangent(q.x(), q.y()), camera, px);
 }
 
-// The 4-point Lagrange interpolation along one axis of the patch (kMapStep pixels between nodes):
+// The 4-point Lagrange interpolation along one axis of the patch (`step` pixels between nodes):
 // for each pixel, its stencil's first node and the four weights (exact for cubics).
 constexpr int kMapStep = 4;
-constexpr int kWindowMargin = 2;
-constexpr int kFitMove = 2;  // patch pixels the symmetry fit may move in its first region  //
-                             // BlurredWindow's pixels beyond a patch's taps
+// The coarse pass's (fit_patch): 16 times kMapStep's error, about 1e-3 px, against its 0.01.
+constexpr int kCoarseMapStep = 8;
+constexpr int kWindowMargin = 2;  // BlurredWindow's pixels beyond a patch's taps
+constexpr int kFitMove = 2;       // patch pixels the symmetry fit may move in its first region
 struct Stencil {
   int first = 0;
   double w[4] = {0, 0, 0, 0};
 };
-std::vector<Stencil> stencils(int size, int nodes) {
+std::vector<Stencil> stencils(int size, int nodes, int step) {
   std::vector<Stencil> out(size);
   for (int x = 0; x < size; ++x) {
     Stencil& s = out[x];
-    s.first = std::clamp(x / kMapStep - 1, 0, nodes - 4);
-    const double u = static_cast<double>(x - s.first * kMapStep) / kMapStep;
+    s.first = std::clamp(x / step - 1, 0, nodes - 4);
+    const double u = static_cast<double>(x - s.first * step) / step;
     s.w[0] = -(u - 1) * (u - 2) * (u - 3) / 6;
     s.w[1] = u * (u - 2) * (u - 3) / 2;
     s.w[2] = -u * (u - 1) * (u - 3) / 2;
@@ -178,9 +179,9 @@ std::vector<Stencil> stencils(int size, int nodes) {
 }
 
 // The patch's map (patch pixel -> raw pixel) over `rect` of the patch: exact at every
-// kMapStep-th pixel from its corner (and a node row and column beyond its edge), cubic between,
-// separably. The map is smooth over a patch (its largest error on tests/data/realdata and on
-// renders: 7e-5 px, against cv::remap's 1/32 px steps of its fixed-point coordinates), and 16
+// step-th pixel (kMapStep) from its corner (and a node row and column beyond its edge), cubic
+// between, separably. The map is smooth over a patch (its largest error on tests/data/realdata and
+// on renders: 7e-5 px, against cv::remap's 1/32 px steps of its fixed-point coordinates), and 16
 // times fewer projections make the patches 2.5 times cheaper (issue 26). False when a node leaves
 // the model's domain.
 struct PatchMap {
@@ -189,20 +190,20 @@ struct PatchMap {
   Eigen::Vector2d lo, hi;           // their bounding box
 };
 bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend& bend,
-               const cv::Rect& rect, PatchMap* map) {
-  const int nx = std::max(4, (rect.width - 1 + kMapStep - 1) / kMapStep + 1);
-  const int ny = std::max(4, (rect.height - 1 + kMapStep - 1) / kMapStep + 1);
+               const cv::Rect& rect, int step, PatchMap* map) {
+  const int nx = std::max(4, (rect.width - 1 + step - 1) / step + 1);
+  const int ny = std::max(4, (rect.height - 1 + step - 1) / step + 1);
   std::vector<Eigen::Vector2d> node(static_cast<size_t>(nx) * ny);
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      if (!patch_to_raw(camera, patch, bend, rect.x + i * kMapStep, rect.y + j * kMapStep,
+      if (!patch_to_raw(camera, patch, bend, rect.x + i * step, rect.y + j * step,
                         &node[j * nx + i])) {
         return false;
       }
     }
   }
-  const std::vector<Stencil> along_x = stencils(rect.width, nx);
-  const std::vector<Stencil> along_y = stencils(rect.height, ny);
+  const std::vector<Stencil> along_x = stencils(rect.width, nx, step);
+  const std::vector<Stencil> along_y = stencils(rect.height, ny, step);
   // Along x on every node row, then along y.
   const int w = rect.width;
   std::vector<Eigen::Vector2d> rows(static_cast<size_t>(ny) * w);
@@ -498,7 +499,9 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
     const cv::Rect sampled(region.x - border, region.y - border, region.width + 2 * border,
                            region.height + 2 * border);
     PatchMap map;
-    if (!patch_map(camera, patch, bend, sampled, &map)) return false;
+    if (!patch_map(camera, patch, bend, sampled, coarse ? kCoarseMapStep : kMapStep, &map)) {
+      return false;
+    }
     // The coarse pass's window is made for the fine one (bicubic's taps) it precedes.
     if (!cover(gray, taps_box(map.lo, map.hi, options.interpolation), blur_sigma_px, kWindowMargin,
                window)) {
@@ -520,7 +523,9 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
   }
   PatchMap map;
   const cv::Rect whole(0, 0, patch.size, patch.size);
-  if ((region & whole) != region || !patch_map(camera, patch, bend, whole, &map)) return false;
+  if ((region & whole) != region || !patch_map(camera, patch, bend, whole, kMapStep, &map)) {
+    return false;
+  }
   if (!(map.lo.minCoeff() >= 1 && map.hi.x() <= gray.cols - 2 && map.hi.y() <= gray.rows - 2)) {
     return false;
   }
