@@ -18,9 +18,9 @@
 //      the map over the part the fit reads, and what a raw-space blur does differently from a
 //      patch-space one undone to first order in the map's curvature (a covariance varying
 //      across the patch, a skew, a shift: about 0.01-0.02 px on the sweep's mirror renders
-//      left in, 0.0002 px at most after; see undo_raw_blur_curvature); 2.3 times less CPU than
-//      the reference (interpolation 4: the raw image Lanczos-resampled over the whole patch,
-//      then blurred in patch space), corners within 0.0007 px of it on noise-free renders;
+//      left in, 0.0002 px at most after; see undo_raw_blur_curvature); the reference
+//      (interpolation 4: the raw image Lanczos-resampled over the whole patch, then blurred in
+//      patch space) is kept for the tests: corners within 0.0007 px of it on noise-free renders;
 //   3. find the corner in the blurred patch: by default the centre of point symmetry (two
 //      straight lines crossing make a pattern point-symmetric about the crossing under any
 //      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2, over a region for moves of up to
@@ -31,12 +31,12 @@
 //      board line is straight in the tangent plane only under the exact central model, and its
 //      curve under the detector's approximate one (xi = 1 from the mirror circle) biased the fit
 //      by about 0.007 px on clean renders of mirrors unlike ours (issue 26; CornerRefineBend).
-//      Steps 1-4 are then coarse (bilinear, no curvature correction, steps to 0.01 px): they
-//      only bend and start this pass.
-// CPU per corner (build/tests/bench/refine_bench, issue 26 refinefast): VMRImage3 110 -> 49 us
-// (two patches), Fisheye1_1 58 -> 33 us (one), a 1024 x 1024 render 108 -> 48 us; the
-// degradation sweep's mean of point means 0.035413 -> 0.035268 px (144 of 144 checks), the real
-// sets' calibration rms and recall unchanged (docs/realdata.md).
+//      Steps 1-4 are then coarse (bilinear, no curvature correction, map nodes every 8 patch
+//      pixels, steps to 0.01 px): they only bend and start this pass.
+// CPU per corner against the reference method (build/tests/bench/refine_bench, issue 26
+// refinefast): VMRImage3 130 -> 53 us (two patches), Fisheye1_1 68 -> 44 us (one), a 1024 x 1024
+// render 126 -> 52 us; the degradation sweep's mean of point means 0.035413 -> 0.035268 px (144
+// of 144 checks), the real sets' calibration rms and recall unchanged (docs/realdata.md).
 //
 //   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
 //
