@@ -216,6 +216,41 @@ void check_jpeg_end(std::istream& in, std::int64_t file_bytes, const fs::path& f
   }
 }
 
+// The JPEG's APP1 and APP13 segments before its first scan, each named by a zero-terminated string
+// ("Exif", XMP's namespace, "Photoshop 3.0"): OpenImageIO 2.4's reader compares their payloads
+// with strcmp, which reads past a payload that holds no zero byte (ASan's strict string checks
+// caught it in scripts/fuzz.sh's image target). Such a segment is refused; a file whose segments
+// cannot be walked is left to the reader's own reason.
+void check_jpeg_app_names(std::istream& in, const fs::path& file) {
+  in.clear();
+  in.seekg(2);  // after the start-of-image marker
+  std::string payload;
+  for (std::streamoff at = 2;;) {
+    int marker = in.get();
+    if (marker != 0xff) return;
+    while (marker == 0xff) marker = in.get();                            // fill bytes
+    if (marker == EOF || marker == 0xda || marker == 0xd9) return;       // the scan, or the end
+    if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) continue;  // no length
+    const int high = in.get(), low = in.get();
+    if (low == EOF || high == EOF) return;
+    const int length = (high << 8 | low) - 2;
+    if (length < 0) return;
+    at = in.tellg();
+    if (marker == 0xe1 || marker == 0xed) {
+      payload.resize(static_cast<size_t>(length));
+      if (!in.read(payload.data(), length)) return;
+      if (payload.find('\0') == std::string::npos) {
+        throw InputError(file.string(), 0, "",
+                         "cannot read image: the JPEG's APP" + std::to_string(marker - 0xe0) +
+                             " segment at byte " + std::to_string(at - 4) +
+                             " holds no zero-terminated name (a malformed file)");
+      }
+    } else if (!in.seekg(length, std::ios::cur)) {
+      return;
+    }
+  }
+}
+
 // The maximum value of a PNM (P5/P6) header, "P5 <width> <height> <maxval>" with whitespace and
 // # comments between: 1 to 65535 (the netpbm rule); OpenImageIO takes 0 and divides by it.
 void check_pnm_maxval(std::istream& in, const fs::path& file) {
@@ -287,7 +322,10 @@ std::unique_ptr<OpenedImage> open_image(const fs::path& file,
       return nullptr;
     }
   }
-  if (reader == "jpeg") check_jpeg_end(head, file_bytes, file);
+  if (reader == "jpeg") {
+    check_jpeg_end(head, file_bytes, file);
+    check_jpeg_app_names(head, file);
+  }
   if (reader == "pnm") check_pnm_maxval(head, file);
   head.close();
   auto in = std::make_unique<OpenedImage>();

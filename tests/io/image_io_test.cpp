@@ -166,6 +166,34 @@ TEST(ReadImage, ATruncatedJpegIsRefused) {
   fs::remove_all(dir);
 }
 
+// A JPEG whose APP13 (or APP1) segment holds no zero-terminated name is refused before
+// OpenImageIO's reader compares the payload with strcmp and reads past it (scripts/fuzz.sh's image
+// target under ASan's strict string checks). A named segment still reads.
+TEST(ReadImage, AJpegSegmentWithoutAZeroTerminatedNameIsRefused) {
+  const fs::path dir = scratch_dir("image_jpeg_app");
+  cv::Mat small(16, 16, CV_8UC1);
+  cv::randu(small, 0, 255);
+  write_image(dir / "ok.jpg", small, ImageBits::k8);
+  const std::string whole = read_text_file(dir / "ok.jpg");
+  const auto with_segment = [&](char marker, const std::string& payload) {
+    const auto length = static_cast<unsigned>(payload.size() + 2);
+    return whole.substr(0, 2) + '\xff' + marker + static_cast<char>(length >> 8) +
+           static_cast<char>(length & 0xff) + payload + whole.substr(2);
+  };
+  const fs::path named = dir / "named.jpg";
+  write_file_atomic(named, with_segment('\xed', std::string("Photoshop 3.0\0", 14) + "8BIM"));
+  EXPECT_EQ(read_image(named).size(), cv::Size(16, 16));
+  for (const char marker : {'\xed', '\xe1'}) {
+    const fs::path bad = dir / "unnamed.jpg";
+    write_file_atomic(bad, with_segment(marker, "Photoshop " + std::string(20, '\xcf')));
+    EXPECT_EQ(input_error_of([&] { read_image(bad); }),
+              bad.string() + ": cannot read image: the JPEG's APP" +
+                  std::to_string(static_cast<unsigned char>(marker) - 0xe0) +
+                  " segment at byte 2 holds no zero-terminated name (a malformed file)");
+  }
+  fs::remove_all(dir);
+}
+
 // Issue 22: a PGM whose maxval is 0 (OpenImageIO divides by it) or above 65535 is refused.
 TEST(ReadImage, APnmMaxvalOutsideOneTo65535IsRefused) {
   const fs::path dir = scratch_dir("image_pnm");
