@@ -225,7 +225,7 @@ void check_jpeg_app_names(std::istream& in, const fs::path& file) {
   in.clear();
   in.seekg(2);  // after the start-of-image marker
   std::string payload;
-  for (std::streamoff at = 2;;) {
+  for (;;) {
     int marker = in.get();
     if (marker != 0xff) return;
     while (marker == 0xff) marker = in.get();                            // fill bytes
@@ -235,7 +235,7 @@ void check_jpeg_app_names(std::istream& in, const fs::path& file) {
     if (low == EOF || high == EOF) return;
     const int length = (high << 8 | low) - 2;
     if (length < 0) return;
-    at = in.tellg();
+    const std::streamoff at = in.tellg();  // the payload's first byte
     if (marker == 0xe1 || marker == 0xed) {
       payload.resize(static_cast<size_t>(length));
       if (!in.read(payload.data(), length)) return;
