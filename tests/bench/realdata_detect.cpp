@@ -24,6 +24,9 @@
 //                                      of the image as read to 8-bit gray; default 1)]
 //                                     [--fit 1280x1024 (each image resized to fit, aspect kept;
 //                                      no calibration then: the files are not the images)]
+//                                     [--repeat N (ours and fCC + cornerSubPix each timed as the
+//                                      minimum over N runs on the image: a view of 2-3 ms is
+//                                      otherwise within the load's noise; SB runs once)]
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -72,6 +75,9 @@ bool g_run_opencv = true;
 int g_classic_through_mirror = -1;
 // --fcc-conversion 0|1: whether fCC's time includes user_gray8 (default 1).
 bool g_time_fcc_conversion = true;
+// --repeat N: ours and fCC's CPU per image the minimum over N runs (the same input each time, the
+// same result: every detector here is deterministic).
+int g_repeat = 1;
 
 BoardDetectionOptions detection_options(bool mirror) {
   BoardDetectionOptions options;
@@ -103,10 +109,16 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
   gray.convertTo(gray8, CV_8U, 255.0);
   const cv::Size size(board.cols, board.rows);
 
-  // CPU seconds of this thread (the machine may be loaded: wall times say little).
+  // CPU seconds of this thread (the machine may be loaded: wall times say little), the minimum
+  // over g_repeat runs.
   Stopwatch cpu(Stopwatch::kThreadCpu);
-  const BoardDetection d = BoardDetector(board, detection_options(mirror)).detect(image);
-  r.ours_seconds = cpu.lap();
+  BoardDetection d;
+  for (int run = 0; run < g_repeat; ++run) {
+    cpu.lap();
+    d = BoardDetector(board, detection_options(mirror)).detect(image);
+    const double seconds = cpu.lap();
+    r.ours_seconds = run == 0 ? seconds : std::min(r.ours_seconds, seconds);
+  }
   if (d.found) {
     r.ours = d.corners_px;
     std::vector<cv::Point2f> grid;
@@ -121,20 +133,30 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
   r.circle = d.circle;
 
   if (!g_run_opencv) return r;
-  cpu.lap();
-  if (g_time_fcc_conversion) {
-    const cv::Mat user_gray = user_gray8(image);
-    r.opencv_conversion_seconds = cpu.lap();
-  }
   std::vector<cv::Point2f> found;
-  if (cv::findChessboardCorners(gray8, size, found,
-                                cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
-    cv::cornerSubPix(gray8, found, cv::Size(5, 5), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
-    r.opencv = in_board_order(gray, board, found, mirror);
+  for (int run = 0; run < g_repeat; ++run) {
+    cpu.lap();
+    double conversion = 0;
+    if (g_time_fcc_conversion) {
+      const cv::Mat user_gray = user_gray8(image);
+      conversion = cpu.lap();
+    }
+    found.clear();
+    r.opencv.reset();
+    if (cv::findChessboardCorners(gray8, size, found,
+                                  cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+      cv::cornerSubPix(gray8, found, cv::Size(5, 5), cv::Size(-1, -1),
+                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+      r.opencv = in_board_order(gray, board, found, mirror);
+    }
+    const double seconds = cpu.lap() + conversion;
+    if (run == 0 || seconds < r.opencv_seconds) {
+      r.opencv_seconds = seconds;
+      r.opencv_conversion_seconds = conversion;
+    }
   }
-  r.opencv_seconds = cpu.lap() + r.opencv_conversion_seconds;
 
+  cpu.lap();
   if (cv::findChessboardCornersSB(
           gray8, size, found,
           cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY)) {
@@ -204,6 +226,14 @@ void common_rms(const std::vector<ImageResult>& results, const BoardSpec& board,
   *rms_other = calibration_rms(b, board, pp, &used, mirror);
 }
 
+// Two decimals: the views of goal (a) are timed to 0.1 ms (of 1-3 ms for fCC), the ratio to 2x.
+std::string ratio_cell(double ratio) {
+  if (ratio < 0) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", ratio);
+  return text;
+}
+
 // The detection figures of one set (recall, CPU per image, ratios), one line per image.
 void detection_figures(const std::vector<ImageResult>& results, SetFigures* f) {
   double fcc_views_ours = 0, fcc_views_fcc = 0;
@@ -220,12 +250,15 @@ void detection_figures(const std::vector<ImageResult>& results, SetFigures* f) {
       fcc_views_ours += r.ours_seconds;
       fcc_views_fcc += r.opencv_seconds;
       f->worst_view_ratio =
-          std::max(f->worst_view_ratio, r.ours_seconds / std::max(1e-4, r.opencv_seconds));
+          std::max(f->worst_view_ratio, r.ours_seconds / std::max(1e-6, r.opencv_seconds));
     }
-    std::printf("  %-18s ours %s (%.3f s)  findChessboardCorners %s (%.3f s)  SB %s (%.3f s)  %s\n",
-                r.name.c_str(), r.ours ? "yes" : "no ", r.ours_seconds, r.opencv ? "yes" : "no ",
-                r.opencv_seconds, r.opencv_sb ? "yes" : "no ", r.opencv_sb_seconds,
-                r.ours ? r.method.c_str() : r.reason.substr(0, 90).c_str());
+    // 0.1 ms: the views of goal (a) take 1-10 ms; the ratio on the views fCC finds.
+    std::printf(
+        "  %-18s ours %s (%.4f s)  findChessboardCorners %s (%.4f s)  SB %s (%.4f s)  %s  %s\n",
+        r.name.c_str(), r.ours ? "yes" : "no ", r.ours_seconds, r.opencv ? "yes" : "no ",
+        r.opencv_seconds, r.opencv_sb ? "yes" : "no ", r.opencv_sb_seconds,
+        r.opencv ? ("ratio " + ratio_cell(r.ours_seconds / r.opencv_seconds)).c_str() : "-",
+        r.ours ? r.method.c_str() : r.reason.substr(0, 90).c_str());
   }
   if (fcc_views_fcc > 0) f->fcc_views_ratio = fcc_views_ours / fcc_views_fcc;
   f->width = results.empty() ? 0 : results[0].width;
@@ -247,7 +280,7 @@ SetFigures run_set(const std::string& name, const std::vector<Input>& inputs,
   detection_figures(results, &f);
   std::printf(
       "%s (%dx%d): boards found ours %d/%zu, findChessboardCorners %d, findChessboardCornersSB "
-      "%d, union %d; CPU s per image ours %.3f, findChessboardCorners %.3f, SB %.3f; wall %.1f s "
+      "%d, union %d; CPU s per image ours %.4f, findChessboardCorners %.4f, SB %.4f; wall %.1f s "
       "on %d threads\n",
       name.c_str(), board.cols, board.rows, f.ours, inputs.size(), f.opencv, f.sb, f.either,
       f.ours_cpu, f.fcc_cpu, f.sb_cpu, wall, threads);
@@ -321,13 +354,6 @@ void print_table(const std::vector<SetFigures>& sets, int threads) {
   }
 }
 
-std::string ratio_cell(double ratio) {
-  if (ratio < 0) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", ratio);
-  return text;
-}
-
 // Recall and CPU per image of the three detectors (issue 26's goals: ours at most 2x fCC +
 // cornerSubPix where fCC finds the board, at most SB on the catadioptric sets, the union found).
 void print_speed_table(const std::vector<SetFigures>& sets) {
@@ -336,7 +362,7 @@ void print_speed_table(const std::vector<SetFigures>& sets) {
       "cornerSubPix / SB | views fCC finds: ours / fCC CPU, all (worst view) |\n"
       "|---|---|---|---|---|\n");
   for (const SetFigures& f : sets) {
-    std::printf("| %s | %dx%d | %d / %d / %d / %d of %zu (%d) | %.3f / %.3f / %.3f | %s (%s) |\n",
+    std::printf("| %s | %dx%d | %d / %d / %d / %d of %zu (%d) | %.4f / %.4f / %.4f | %s (%s) |\n",
                 f.name.c_str(), f.width, f.height, f.ours, f.opencv, f.sb, f.either, f.images,
                 f.missed, f.ours_cpu, f.fcc_cpu, f.sb_cpu, ratio_cell(f.fcc_views_ratio).c_str(),
                 ratio_cell(f.worst_view_ratio).c_str());
@@ -431,6 +457,9 @@ int main(int argc, char** argv) {
                  "1: fCC's time counts its user's conversion to 8-bit gray");
   app.add_option("--classic-through-mirror", omni3d::g_classic_through_mirror,
                  "the classic detector through a mirror (0/1)");
+  app.add_option("--repeat", omni3d::g_repeat,
+                 "ours and fCC timed as the minimum over this many runs per image")
+      ->check(CLI::Range(1, 100));
   app.add_option("--fit", fit, "each image fitted into WxH first (e.g. 1280x1024)");
   CLI11_PARSE(app, argc, argv);
   if (!fit.empty() &&
