@@ -333,6 +333,29 @@ TEST(RealDataKaidanOmniWrongBoard, AGridInTheRawImageThatIsNotTheBoardEndsBefore
   EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
 }
 
+// Issue 26 part 1 (absentomni): a wrong --board through a mirror where the raw image's largest grid
+// is only a part of the board seen (KaidanOmni8: 6x9 of its 11x7) or no board's grid at all
+// (KaidanOmni3: corners running off the board along its compressed edge; VMRImage0: a grid of the
+// scene) is reported without the raw image's upsampled exhaustive search for the board, which found
+// no board there on any set or render measured and was 0.4-0.8 of their 1.4-1.8 CPU s at 1280 x
+// 960 (docs/realdata.md); the reason names that grid. On main the reason ends at "nor in the raw
+// image", after that search.
+TEST(RealDataKaidanOmniWrongBoard, WhereTheRawImagesGridIsNoWholeBoardItsExhaustiveSearchIsNotRun) {
+  for (const auto& [file, board] :
+       {std::pair<const char*, BoardSpec>{"ocamcalib/KaidanOmni8.jpg", {13, 8, 0.03}},
+        {"ocamcalib/KaidanOmni3.jpg", {13, 8, 0.03}},
+        {"ocamcalib/VMRImage0.jpg", {9, 7, 0.03}}}) {
+    const BoardDetection d = detect_real(board, file);
+    EXPECT_FALSE(d.found) << file;
+    EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << file << ": " << d.reason;
+    EXPECT_NE(d.reason.find(", whose largest grid, "), std::string::npos)
+        << file << ": " << d.reason;
+    EXPECT_NE(d.reason.find("is no whole board (its exhaustive search for the board not run)"),
+              std::string::npos)
+        << file << ": " << d.reason;
+  }
+}
+
 // Issue 26 part 1: a --board that cannot contain the raw image's largest grid, the checker pattern
 // ending at the grid on both sides of a way the board is longer, is named from that grid right
 // after the raw image's wide search, without the views and the exhaustive search. KaidanOmni16

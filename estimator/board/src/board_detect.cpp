@@ -512,6 +512,7 @@ class GridSearch {
   cv::Rect field_roi() const;
   bool board_of_other_size_in_raw();
   bool fallback_views_searched();
+  bool raw_exhaustive_past_probe();
 
   const cv::Mat& gray_;
   const Camera& camera_;
@@ -529,7 +530,8 @@ class GridSearch {
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
   bool found_by_classic_ = false;
   bool corners_refined_ = false;
-  bool raw_exhaustive_tried_ = false;  // by raw_exhaustive_around_part
+  bool raw_exhaustive_tried_ = false;    // by raw_exhaustive_around_part
+  bool raw_exhaustive_skipped_ = false;  // by raw_exhaustive_past_probe
   std::optional<RawProbe> raw_probe_;
   bool probe_grid_tried_ = false;         // take_raw_probe_grid ran
   std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
@@ -979,6 +981,28 @@ bool GridSearch::fallback_views_searched() {
   return !options_.try_raw || raw_probe().size.area() == 0;
 }
 
+// Through a mirror, whether the raw image's exhaustive search for the board (upsampled:
+// try_raw_exhaustive) runs once the classic detector, the raw image's wide search, its largest
+// grid (raw_probe), the exhaustive search around a part of the board (raw_exhaustive_around_part)
+// and the views at saddle clusters failed: as the ring (fallback_views_searched), only where the
+// raw image was not searched or shows no grid at all. Where it shows a grid, that search found no
+// board the others missed (natively and fitted to 1280 x 1024, with and without
+// --classic-through-mirror, on tests/data/realdata's three catadioptric sets and realdata_detect's
+// renders; the board tests' renders), and it was 0.4-0.8 CPU s of a wrong --board's 1.4-1.8 s
+// at 1280 x 960 (KaidanOmni 1, 3, 8, 15, VMRImage0; docs/realdata.md, absentomni). Why on other
+// optics too: it is the wide search (the same exhaustive findChessboardCornersSB on the same
+// equalized pixels) with the image sampled at twice its resolution, which adds grids of small
+// squares only; a board the wide search misses for its small squares shows its larger squares to
+// the raw probe (the same search at the same resolution) as a part of it, and the exhaustive
+// search around that part (raw_exhaustive_around_part, upsampled) finds it where the part lacks
+// one line (MiniOmni 6, 8, 12, their rim's squares of about 10 px). Left: a board of which more
+// than one line has squares too small for the wide search (none on the sets). Records the skip
+// for failure_reason.
+bool GridSearch::raw_exhaustive_past_probe() {
+  raw_exhaustive_skipped_ = !fallback_views_searched();
+  return !raw_exhaustive_skipped_;
+}
+
 std::string GridSearch::run() {
   // 1. OpenCV's classic detector on the raw image; 2. the quick search (findChessboardCornersSB)
   // in the views at saddle clusters, 3. in the raw image; each stops at the first grid larger
@@ -1026,12 +1050,13 @@ std::string GridSearch::run() {
   // of the CPU of the exhaustive search for the board: 0.05 s against 0.55 s on
   // tests/data/realdata MiniOmni), a board of another size, has ended it right after the wide
   // search (a wrong --board on boards without a light margin, issue 26:
-  // board_of_other_size_in_raw); 5b. else the raw image's exhaustive search for the board: it
-  // finds every board of tests/data/realdata's catadioptric sets that the quick search misses, in
-  // a fifth of the ring's CPU (KaidanOmni: 0.3 s against 1.5 s).
+  // board_of_other_size_in_raw); 5b. else the raw image's exhaustive search for the board, only
+  // where the raw image shows no grid (raw_exhaustive_past_probe; where it shows one, only the
+  // probe's grid when it has the board's size): in a fifth of the ring's CPU (KaidanOmni: 0.3 s
+  // against 1.5 s).
   const bool raw_exhaustive_first = options_.mirror_reflection;
   if (raw_exhaustive_first && other_sizes_.empty() && !raw_exhaustive_tried_ &&
-      try_raw_exhaustive()) {
+      (raw_exhaustive_past_probe() ? try_raw_exhaustive() : take_raw_probe_grid())) {
     return "raw image, exhaustive search" + method_suffix_ + refined_or_again_in_view();
   }
   // 6. The quick search in the ring of views (when fallback_views_searched); 7. without a mirror
@@ -1070,6 +1095,10 @@ std::string GridSearch::failure_reason(const std::string& circle_note) const {
   reason << " in " << views_searched_ << " perspective views (at saddle-point clusters"
          << (views_searched_ > candidates_ ? " and around the axis" : "")
          << (options_.try_raw ? ") nor in the raw image" : ")");
+  if (raw_exhaustive_skipped_) {
+    reason << ", whose largest grid, " << raw_probe_->size.width << "x" << raw_probe_->size.height
+           << ", is no whole board (its exhaustive search for the board not run)";
+  }
   if (outside_count_ > 0) reason << " (" << outside_count_ << " found but outside the image)";
   if (parts_count_ > 0) {
     reason << " (" << parts_count_
