@@ -28,8 +28,9 @@ set_tests_properties(realdata_kaidan_wide PROPERTIES TIMEOUT 120)
 # largest grid), still finds MiniOmni12's board (about 0.5 CPU s).
 add_test(NAME realdata_miniomni_exhaustive COMMAND realdata_tests --gtest_filter=RealDataMiniOmni.*)
 set_tests_properties(realdata_miniomni_exhaustive PROPERTIES TIMEOUT 120)
-# Issue 26 part 1: a --board larger than KaidanOmni's is named from the raw image's largest grid
-# (two images, about 2 CPU s in all).
+# Issue 26 part 1: a --board larger than KaidanOmni's is named from the raw image's largest grid,
+# or reported without the raw image's exhaustive search where that grid is no whole board (seven
+# detections, KaidanOmni3, 8 and VMRImage0 among them, about 4 CPU s in all).
 add_test(NAME realdata_kaidan_wrong_board
          COMMAND realdata_tests --gtest_filter=RealDataKaidanOmniWrongBoard.*)
 set_tests_properties(realdata_kaidan_wrong_board PROPERTIES TIMEOUT 120)
