@@ -158,6 +158,42 @@ TEST(BoardDetect, WithoutAMirrorTheRawImagesGridOfTheBoardsSizeIsTakenBeforeTheV
   }
 }
 
+// A row-major grid of `cols` x `rows` corners `spacing` px apart, its top left at (x0, y0).
+std::vector<cv::Point2f> regular_grid(int cols, int rows, float spacing, float x0 = 100,
+                                      float y0 = 50) {
+  std::vector<cv::Point2f> grid;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) grid.emplace_back(x0 + spacing * c, y0 + spacing * r);
+  }
+  return grid;
+}
+
+// Issue 26 part 1 (absentfish): the squares the raw image's largest grid measures, without its
+// border (where findChessboardCornersSB's grown rows and columns leave the board: there, on
+// tests/data/realdata Fisheye190deg7 at 1280 x 817, two corners lay on one point).
+TEST(InteriorGridSpacing, LeavesOutTheBordersCorners) {
+  // 3x8 (as Fisheye190deg7's): a border corner on its neighbour, one far off; the interior column
+  // evenly 40 px apart but for one step of 30 px.
+  std::vector<cv::Point2f> grid = regular_grid(3, 8, 40);
+  grid[1 * 3 + 2] = grid[1 * 3 + 1];                    // border corner on an interior one
+  grid[0] = cv::Point2f(900, 700);                      // border corner off the grid
+  for (int r = 4; r < 8; ++r) grid[r * 3 + 1].y -= 10;  // interior rows 3 -> 4: 30 px
+  EXPECT_FLOAT_EQ(interior_grid_spacing(cv::Size(3, 8), grid), 30.0f);
+  // 4x4: the interior 2x2, its smallest step along either line.
+  std::vector<cv::Point2f> square = regular_grid(4, 4, 25);
+  square[0] = square[1];
+  square[2 * 4 + 2].x += 5;  // interior (2, 2): 30 px from (2, 1), 25.5 from (1, 2)
+  EXPECT_NEAR(interior_grid_spacing(cv::Size(4, 4), square), 25.0, 1e-4);
+}
+
+TEST(InteriorGridSpacing, AGridWithFewerThanTwoInteriorCornersGivesItsSmallestSpacing) {
+  std::vector<cv::Point2f> grid = regular_grid(3, 3, 50);
+  grid[8].x -= 20;  // a border corner 30 px from its left neighbour
+  EXPECT_FLOAT_EQ(interior_grid_spacing(cv::Size(3, 3), grid), 30.0f);
+  // 5x3: three interior corners in a row, 50 px apart.
+  EXPECT_FLOAT_EQ(interior_grid_spacing(cv::Size(5, 3), regular_grid(5, 3, 50)), 50.0f);
+}
+
 TEST(BoardDetect, ManualModeRefinesTheGridFromFourOuterCorners) {
   const Sample s = make_samples(1, 35)[0];
   std::vector<Eigen::Vector2d> outer = {s.truth[0], s.truth[kBoard.cols - 1], s.truth.back(),

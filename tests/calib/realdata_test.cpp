@@ -116,15 +116,18 @@ TEST(FisheyeRealData, FindsEveryBoardOpenCvFindsInFisheye1) {
 }
 
 // Issue 26 part 1, without a mirror: a wrong --board (9x7 on Fisheye190deg's 7x6) where the raw
-// image shows a grid ends without the ring of views and the exhaustive search of views
-// (docs/realdata.md); the raw image's exhaustive search still runs (it finds a board of the
-// wide-angle renders of CliWideAngle). Fisheye190deg3, whose board no detector finds (the raw
-// image's largest grid is a 4x7 part of it, cut by the image circle).
-TEST(FisheyeRealData, AWrongBoardWhereTheRawImageShowsAGridEndsBeforeTheRingOfViews) {
+// image shows a grid ends without any view, neither the ring, the exhaustive search of views nor
+// (absentfish) the views at saddle clusters (docs/realdata.md); the raw image's exhaustive search
+// still runs (it finds a board of the wide-angle renders of CliWideAngle). Fisheye190deg3, whose
+// board no detector finds (the raw image's largest grid is a 4x7 part of it, cut by the image
+// circle). On main before absentfish: "... in 3 perspective views (at saddle-point clusters) nor
+// in the raw image".
+TEST(FisheyeRealData, AWrongBoardWhereTheRawImageShowsAGridEndsWithoutAnyView) {
   const BoardDetection d =
       detect_real({9, 7, 0.03}, "fisheye/Fisheye190deg/Fisheye190deg3.jpg", /*mirror=*/false);
   EXPECT_FALSE(d.found);
-  EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
+  EXPECT_NE(d.reason.find("inner corners found in the raw image"), std::string::npos) << d.reason;
+  EXPECT_EQ(d.reason.find("perspective views"), std::string::npos) << d.reason;
 }
 
 // Issue 26 part 1, without a mirror too: a wrong --board is named from the raw image's largest grid
@@ -138,6 +141,27 @@ TEST(FisheyeRealData, AWrongBoardIsNamedFromTheRawImagesWholeBoard) {
                      d.reason.find("a checkerboard of 6x7") != std::string::npos;
   EXPECT_TRUE(named) << d.reason;
   EXPECT_NE(d.reason.find("ending there on every side"), std::string::npos) << d.reason;
+}
+
+// Issue 26 part 1 (absentfish): without a mirror, where the raw image shows a grid, its wide search
+// (findChessboardCornersSB with CALIB_CB_EXHAUSTIVE) runs in place of the views at saddle clusters
+// and its quick search. Fisheye190deg6 (7x6) resized to 1280 x 817 as realdata_detect --fit
+// 1280x1024 resizes it: found so (the wide search 0.14 CPU s); on main not found (the classic
+// detector, the views, the quick search and the exhaustive search of the whole image at twice
+// its resolution all missed it, 2.5 CPU s).
+TEST(FisheyeRealData, TheRawImagesWideSearchFindsABoardTheViewsAndTheQuickSearchMissed) {
+  const BoardSpec board{7, 6, 0.03};
+  const cv::Mat image = read_image(fs::path(OMNI3D_SOURCE_DIR) /
+                                   "tests/data/realdata/fisheye/Fisheye190deg/Fisheye190deg6.jpg");
+  ASSERT_EQ(image.size(), cv::Size(752, 480));
+  cv::Mat fitted;
+  cv::resize(image, fitted, cv::Size(1280, 817), 0, 0, cv::INTER_LINEAR);
+  BoardDetectionOptions options;
+  options.mirror_reflection = false;
+  const BoardDetection d = BoardDetector(board, options).detect(fitted);
+  ASSERT_TRUE(d.found) << d.reason;
+  EXPECT_EQ(d.method, "raw image, wide search");
+  EXPECT_EQ(d.corners_px.size(), static_cast<size_t>(board.corner_count()));
 }
 
 // Issue 26 part 1 (absentfast3): where no rim is seen (no circle found: the approximate model's

@@ -485,6 +485,7 @@ class GridSearch {
   bool try_raw(GridMode mode);
   std::string raw_wide_search();
   bool take_raw_probe_grid();
+  double probe_spacing();
   bool try_raw_exhaustive();
   bool raw_exhaustive_around_part();
   std::string again_in_view_on_grid();
@@ -512,6 +513,8 @@ class GridSearch {
   cv::Rect field_roi() const;
   bool board_of_other_size_in_raw();
   bool fallback_views_searched();
+  bool saddle_views_searched();
+  bool raw_wide_for_quick();
 
   const cv::Mat& gray_;
   const Camera& camera_;
@@ -530,6 +533,7 @@ class GridSearch {
   bool found_by_classic_ = false;
   bool corners_refined_ = false;
   bool raw_exhaustive_tried_ = false;  // by raw_exhaustive_around_part
+  bool raw_wide_tried_ = false;        // the raw image's wide search failed (raw_wide_for_quick)
   std::optional<RawProbe> raw_probe_;
   bool probe_grid_tried_ = false;         // take_raw_probe_grid ran
   std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
@@ -650,6 +654,18 @@ std::string GridSearch::raw_wide_search() {
 
 // The raw probe's grid (raw_probe) when it has the board's size and take_grid keeps it: the raw
 // image's exhaustive search for any grid has then found the board. Tried once.
+// The raw probe's grid's spacing (raw pixels), the squares seen where the board can be: through a
+// mirror its smallest (smallest_spacing), without one that of its interior (interior_grid_spacing:
+// its border's corners off the board were 0-14 px apart on tests/data/realdata Fisheye190deg at
+// 1280 x 817, which made the raw image's exhaustive search sample the whole image at twice its
+// resolution, 0.4-0.5 CPU s more per absent board). Through a mirror not measured (the smallest
+// is kept).
+double GridSearch::probe_spacing() {
+  const RawProbe& probe = raw_probe();
+  return options_.mirror_reflection ? smallest_spacing(probe.size, probe.grid)
+                                    : interior_grid_spacing(probe.size, probe.grid);
+}
+
 bool GridSearch::take_raw_probe_grid() {
   if (probe_grid_tried_ || raw_probe().problem != kBoardsSize) return false;
   probe_grid_tried_ = true;
@@ -673,14 +689,18 @@ bool GridSearch::try_raw_exhaustive() {
   cv::Rect roi = board_roi();
   if (roi.area() == 0) roi = cv::Rect(0, 0, raw8_.cols, raw8_.rows);
   roi &= field_roi();
-  cv::Mat equalized;
-  cv::equalizeHist(raw8_, equalized);
   // CALIB_CB_ACCURACY (the image sampled at twice its resolution: 3 x the CPU) finds the grids of
   // small squares; not where the board can be around the raw probe's grid and its squares are
   // large.
-  const bool large_squares = corners_board_can_add(board_, raw_probe().size) &&
-                             smallest_spacing(raw_probe().size, raw_probe().grid) >= kLargeSquarePx;
+  const bool large_squares =
+      corners_board_can_add(board_, raw_probe().size) && probe_spacing() >= kLargeSquarePx;
   const int flags = cv::CALIB_CB_EXHAUSTIVE | (large_squares ? 0 : cv::CALIB_CB_ACCURACY);
+  // Without the upsampling over the whole image this is the raw image's wide search, which failed
+  // (raw_wide_for_quick); over a part of it (board_roi, field_roi) it is that search confined to
+  // bound its CPU, which the wide search has spent already.
+  if (raw_wide_tried_ && large_squares) return false;
+  cv::Mat equalized;
+  cv::equalizeHist(raw8_, equalized);
   const cv::Size size = find_grid(equalized(roi).clone(), board_, flags, &found_);
   for (cv::Point2f& p : found_)
     p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
@@ -979,6 +999,39 @@ bool GridSearch::fallback_views_searched() {
   return !options_.try_raw || raw_probe().size.area() == 0;
 }
 
+// Whether the quick search in the views at saddle clusters runs (before the raw image's quick
+// search). Through a mirror, or with a camera given (options.camera: the views are then true
+// perspective views), always: through a mirror they find boards that the raw image's searches
+// miss (tests/data/realdata VMRImage's, realdata_detect's renders). Without a mirror and without a
+// camera only as the ring (fallback_views_searched: where the raw image shows no grid at all).
+// There the raw image is the lens's own image and the model behind a view is a guess
+// (approximate_camera: xi = 1, its rim on the image circle found or the image's inscribed circle),
+// so a view straightens the board's lines only as far as the lens happens to fit that guess,
+// while the raw image's own searches (findChessboardCornersSB, quick and exhaustive) take the
+// lens's distortion as it is, whatever its law. Measured without a mirror (tests/data/realdata's
+// fisheye sets natively and fitted to 1280 x 1024, the board asked and a wrong one; board_tests'
+// and CliWideAngle's wide-angle renders): no board found by a view at a saddle cluster that the
+// raw image's searches after it miss, and an absent board paid the three views 0.15-0.3 CPU s at
+// 1280 x 1024 (docs/realdata.md, absentfish).
+// Without a mirror, where no view at a saddle cluster was searched (saddle_views_searched), the raw
+// image's wide search (GridMode::wide: findChessboardCornersSB with CALIB_CB_EXHAUSTIVE, as
+// through a mirror) in place of its quick search: both search the same raw image for the board;
+// where the wide search fails, it is the same call as the raw image's exhaustive search without
+// CALIB_CB_ACCURACY over the whole image (the image equalized first, as CALIB_CB_NORMALIZE_IMAGE
+// does: the same corners, bit for bit, on tests/data/realdata's fisheye images), which
+// try_raw_exhaustive then does not repeat. Where the quick search finds the board the wide one
+// does too, at its cost (Fisheye190deg4 at 752 x 480: 0.046 s each); where it fails it costs
+// more (0.12-0.13 against 0.07-0.10 s there), but an absent board no longer pays both (at 1280 x
+// 817: the quick search 0.11-0.17 s before the exhaustive one). At 1280 x 817 it finds
+// Fisheye190deg6, which no search found there before.
+bool GridSearch::raw_wide_for_quick() {
+  return !options_.mirror_reflection && !saddle_views_searched();
+}
+
+bool GridSearch::saddle_views_searched() {
+  return options_.mirror_reflection || options_.camera || fallback_views_searched();
+}
+
 std::string GridSearch::run() {
   // 1. OpenCV's classic detector on the raw image; 2. the quick search (findChessboardCornersSB)
   // in the views at saddle clusters, 3. in the raw image; each stops at the first grid larger
@@ -1009,11 +1062,16 @@ std::string GridSearch::run() {
   if (!options_.mirror_reflection && options_.try_raw && take_raw_probe_grid()) {
     return "raw image, exhaustive search" + method_suffix_;
   }
-  const size_t candidates = (views(), candidates_);
+  const size_t candidates = saddle_views_searched() ? (views(), candidates_) : 0;
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
-  if (raw_quick && other_sizes_.empty() && try_raw(GridMode::quick)) return "raw image";
+  if (raw_quick && other_sizes_.empty() && raw_wide_for_quick()) {
+    raw_wide_tried_ = true;
+    if (try_raw(GridMode::wide)) return "raw image, wide search";
+  } else if (raw_quick && other_sizes_.empty() && try_raw(GridMode::quick)) {
+    return "raw image";
+  }
   // 4. A whole board of another size at a saddle cluster ends the search (a --board larger than
   // the board is reported without the ring of views and the exhaustive search: issue 26; the same
   // probe of the raw image named no more boards on tests/data/realdata VMRImage).
@@ -1067,9 +1125,13 @@ std::string GridSearch::failure_reason(const std::string& circle_note) const {
            << ": is the board size (inner corners, --board) right?";
     return reason.str();
   }
-  reason << " in " << views_searched_ << " perspective views (at saddle-point clusters"
-         << (views_searched_ > candidates_ ? " and around the axis" : "")
-         << (options_.try_raw ? ") nor in the raw image" : ")");
+  if (views_searched_ == 0 && options_.try_raw) {
+    reason << " in the raw image";  // no view searched (saddle_views_searched)
+  } else {
+    reason << " in " << views_searched_ << " perspective views (at saddle-point clusters"
+           << (views_searched_ > candidates_ ? " and around the axis" : "")
+           << (options_.try_raw ? ") nor in the raw image" : ")");
+  }
   if (outside_count_ > 0) reason << " (" << outside_count_ << " found but outside the image)";
   if (parts_count_ > 0) {
     reason << " (" << parts_count_
@@ -1081,6 +1143,17 @@ std::string GridSearch::failure_reason(const std::string& circle_note) const {
 }
 
 }  // namespace
+
+double interior_grid_spacing(cv::Size size, const std::vector<cv::Point2f>& grid) {
+  if (size.width < 3 || size.height < 3 || (size.width - 2) * (size.height - 2) < 2) {
+    return smallest_spacing(size, grid);
+  }
+  std::vector<cv::Point2f> inner;
+  for (int r = 1; r + 1 < size.height; ++r) {
+    for (int c = 1; c + 1 < size.width; ++c) inner.push_back(grid[r * size.width + c]);
+  }
+  return smallest_spacing(cv::Size(size.width - 2, size.height - 2), inner);
+}
 
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   BoardDetection result;

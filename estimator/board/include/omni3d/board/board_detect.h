@@ -198,6 +198,18 @@ bool repaired_grid_consistent(const cv::Mat& gray, const BoardSpec& board,
                               const UnifiedCamera<double>& camera, int max_window,
                               std::vector<Eigen::Vector2d>* corners);
 
+// The smallest distance between neighbouring corners of a row-major grid of `size` (cols x rows)
+// among its interior corners (those with a neighbour on every side), or among all of its corners
+// when fewer than two lie inside. cv::findChessboardCornersSB grows its grid from a seed outward
+// and, with CALIB_CB_LARGER, adds rows and columns on its border that it checks from one side
+// only: there its grids leave the board (tests/data/realdata Fisheye190deg 2, 6 and 7 asked as
+// 9x7 at 1280 x 817: the raw image's largest grids, 3x8 and 3x5, have border corners 0-14 px from
+// a neighbour, two of them on one point, off the board, where the corners between lie 55-130 px
+// apart on its squares). Such corners measure no square (two corners of a board never coincide).
+// Without a mirror the detector takes the squares seen near that grid from it (whether the raw
+// image's exhaustive search samples the image at twice its resolution).
+double interior_grid_spacing(cv::Size size, const std::vector<cv::Point2f>& grid);
+
 // The detectors' whole refinement of a found grid (BoardSpec order, raw pixels): refine_corners
 // with options.max_subpix_window, repair_grid_outliers when options.repair_outliers, then, when
 // options.gnomonic_refinement, refine_corners_gnomonic
