@@ -652,8 +652,6 @@ std::string GridSearch::raw_wide_search() {
   return "raw image, wide search" + refined_or_again_in_view();
 }
 
-// The raw probe's grid (raw_probe) when it has the board's size and take_grid keeps it: the raw
-// image's exhaustive search for any grid has then found the board. Tried once.
 // The raw probe's grid's spacing (raw pixels), the squares seen where the board can be: through a
 // mirror its smallest (smallest_spacing), without one that of its interior (interior_grid_spacing:
 // its border's corners off the board were 0-14 px apart on tests/data/realdata Fisheye190deg at
@@ -666,6 +664,8 @@ double GridSearch::probe_spacing() {
                                     : interior_grid_spacing(probe.size, probe.grid);
 }
 
+// The raw probe's grid (raw_probe) when it has the board's size and take_grid keeps it: the raw
+// image's exhaustive search for any grid has then found the board. Tried once.
 bool GridSearch::take_raw_probe_grid() {
   if (probe_grid_tried_ || raw_probe().problem != kBoardsSize) return false;
   probe_grid_tried_ = true;
@@ -1007,29 +1007,29 @@ bool GridSearch::fallback_views_searched() {
 // There the raw image is the lens's own image and the model behind a view is a guess
 // (approximate_camera: xi = 1, its rim on the image circle found or the image's inscribed circle),
 // so a view straightens the board's lines only as far as the lens happens to fit that guess,
-// while the raw image's own searches (findChessboardCornersSB, quick and exhaustive) take the
+// while the raw image's own searches (findChessboardCornersSB, wide and exhaustive) take the
 // lens's distortion as it is, whatever its law. Measured without a mirror (tests/data/realdata's
 // fisheye sets natively and fitted to 1280 x 1024, the board asked and a wrong one; board_tests'
 // and CliWideAngle's wide-angle renders): no board found by a view at a saddle cluster that the
 // raw image's searches after it miss, and an absent board paid the three views 0.15-0.3 CPU s at
 // 1280 x 1024 (docs/realdata.md, absentfish).
+bool GridSearch::saddle_views_searched() {
+  return options_.mirror_reflection || options_.camera || fallback_views_searched();
+}
+
 // Without a mirror, where no view at a saddle cluster was searched (saddle_views_searched), the raw
 // image's wide search (GridMode::wide: findChessboardCornersSB with CALIB_CB_EXHAUSTIVE, as
 // through a mirror) in place of its quick search: both search the same raw image for the board;
 // where the wide search fails, it is the same call as the raw image's exhaustive search without
 // CALIB_CB_ACCURACY over the whole image (the image equalized first, as CALIB_CB_NORMALIZE_IMAGE
 // does: the same corners, bit for bit, on tests/data/realdata's fisheye images), which
-// try_raw_exhaustive then does not repeat. Where the quick search finds the board the wide one
-// does too, at its cost (Fisheye190deg4 at 752 x 480: 0.046 s each); where it fails it costs
-// more (0.12-0.13 against 0.07-0.10 s there), but an absent board no longer pays both (at 1280 x
-// 817: the quick search 0.11-0.17 s before the exhaustive one). At 1280 x 817 it finds
-// Fisheye190deg6, which no search found there before.
+// try_raw_exhaustive then does not repeat. Where the quick search found the board the wide one
+// does too, at its cost (on tests/data/realdata the one such board, Fisheye190deg4 at 752 x 480:
+// 0.046 s each); where it fails it costs more (0.12-0.13 against 0.07-0.10 s there), but an
+// absent board no longer pays both (at 1280 x 817: the quick search 0.11-0.17 s before the
+// exhaustive one). At 1280 x 817 it finds Fisheye190deg6, which no search found there before.
 bool GridSearch::raw_wide_for_quick() {
   return !options_.mirror_reflection && !saddle_views_searched();
-}
-
-bool GridSearch::saddle_views_searched() {
-  return options_.mirror_reflection || options_.camera || fallback_views_searched();
 }
 
 std::string GridSearch::run() {
