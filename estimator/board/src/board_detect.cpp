@@ -688,19 +688,19 @@ bool GridSearch::take_raw_probe_grid() {
 bool GridSearch::try_raw_exhaustive() {
   if (!options_.try_raw) return false;
   if (take_raw_probe_grid()) return true;
-  cv::Rect roi = board_roi();
-  if (roi.area() == 0) roi = cv::Rect(0, 0, raw8_.cols, raw8_.rows);
-  roi &= field_roi();
   // CALIB_CB_ACCURACY (the image sampled at twice its resolution: 3 x the CPU) finds the grids of
   // small squares; not where the board can be around the raw probe's grid and its squares are
   // large.
   const bool large_squares =
       corners_board_can_add(board_, raw_probe().size) && probe_spacing() >= kLargeSquarePx;
-  const int flags = cv::CALIB_CB_EXHAUSTIVE | (large_squares ? 0 : cv::CALIB_CB_ACCURACY);
   // Without the upsampling over the whole image this is the raw image's wide search, which failed
   // (raw_wide_for_quick); over a part of it (board_roi, field_roi) it is that search confined to
   // bound its CPU, which the wide search has spent already.
   if (raw_wide_tried_ && large_squares) return false;
+  const int flags = cv::CALIB_CB_EXHAUSTIVE | (large_squares ? 0 : cv::CALIB_CB_ACCURACY);
+  cv::Rect roi = board_roi();
+  if (roi.area() == 0) roi = cv::Rect(0, 0, raw8_.cols, raw8_.rows);
+  roi &= field_roi();
   cv::Mat equalized;
   cv::equalizeHist(raw8_, equalized);
   const cv::Size size = find_grid(equalized(roi).clone(), board_, flags, &found_);
@@ -1090,11 +1090,13 @@ std::string GridSearch::run() {
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
     if (try_view(i, false)) return views_[i].method;
   }
-  if (raw_quick && other_sizes_.empty() && raw_wide_for_quick()) {
-    raw_wide_tried_ = true;
-    if (try_raw(GridMode::wide)) return "raw image, wide search";
-  } else if (raw_quick && other_sizes_.empty() && try_raw(GridMode::quick)) {
-    return "raw image";
+  if (raw_quick && other_sizes_.empty()) {
+    if (raw_wide_for_quick()) {
+      raw_wide_tried_ = true;
+      if (try_raw(GridMode::wide)) return "raw image, wide search";
+    } else if (try_raw(GridMode::quick)) {
+      return "raw image";
+    }
   }
   // 4. A whole board of another size at a saddle cluster ends the search (a --board larger than
   // the board is reported without the ring of views and the exhaustive search: issue 26; the same
