@@ -17,6 +17,7 @@
 #include "omni3d/io/error.h"
 #include "omni3d/io/output_path.h"
 #include "omni3d/io/sequence.h"
+#include "omni3d/pipelines/detect_images.h"
 
 namespace omni3d::pipelines {
 namespace {
@@ -88,6 +89,7 @@ void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOp
   std::optional<ViewCoverage> coverage;
   Eigen::Vector2d principal_point = Eigen::Vector2d::Zero();
   bool have_circle = false;  // the coverage's disc and the principal point guess are the mirror's
+  size_t frames = 0;         // frames searched (image_circle's index) before have_circle
   std::vector<KeptView> kept;
   Progress progress;
   const auto start = std::chrono::steady_clock::now();
@@ -105,15 +107,17 @@ void collect_live_views(FrameSource& source, int camera, const LiveCalibrationOp
     const cv::Mat image = camera == 0 ? source_frame->low : source_frame->high;
     if (image.empty()) continue;  // unreadable: source_frame->unreadable says why
     const BoardDetection found = detector.detect(image);
-    if (!coverage || (found.circle && !have_circle)) {
-      have_circle = found.circle.has_value();
+    // The frames' first circle (image_circle: the detector's, or looked for in the first frames).
+    const std::optional<MirrorCircle> circle =
+        have_circle ? std::nullopt : image_circle(found.circle, image, frames++, detection);
+    if (!coverage || (circle && !have_circle)) {
+      have_circle = circle.has_value();
       std::optional<std::pair<Eigen::Vector2d, double>> disc;
-      if (found.circle) disc = std::pair(found.circle->centre, found.circle->radius_px);
+      if (circle) disc = std::pair(circle->centre, circle->radius_px);
       coverage.emplace(image.cols, image.rows, ViewCoverageOptions{}, disc);
       for (const KeptView& v : kept) coverage->keep(v.corners_px, board.cols);
-      principal_point = found.circle
-                            ? found.circle->centre
-                            : Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
+      principal_point =
+          circle ? circle->centre : Eigen::Vector2d((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
     }
     if (!found.found || !coverage->adds(found.corners_px, board.cols)) continue;
     coverage->keep(found.corners_px, board.cols);

@@ -25,7 +25,8 @@ omni3d_bench(detect_bench SOURCES detect_bench.cpp DEPS omni3d_board omni3d_cali
 omni3d_bench(slam_bench SOURCES slam_bench.cpp DEPS omni3d_pipelines omni3d_slam omni3d_features)
 # Corner refinements compared on the real sets through our solver (its own main; a tool, no truth).
 add_executable(corner_compare corner_compare.cpp)
-target_link_libraries(corner_compare PRIVATE omni3d_board omni3d_calib omni3d_io opencv_calib3d)
+target_link_libraries(corner_compare PRIVATE omni3d_board omni3d_calib omni3d_io omni3d_pipelines
+                      opencv_calib3d)
 target_compile_definitions(corner_compare PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The real fisheye sets through cv::omnidir and omni3d's calibrate on OpenCV's corners (a tool).
 add_executable(fisheye_calib fisheye_calib.cpp)

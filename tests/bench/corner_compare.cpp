@@ -25,6 +25,7 @@
 #include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/image_io.h"
+#include "omni3d/pipelines/detect_images.h"
 #include "real_sets.h"
 
 namespace omni3d {
@@ -187,7 +188,7 @@ void print_residuals_by_corner(const std::vector<const Image*>& common, const Bo
   std::map<int, std::array<double, 3>> by_window, by_radius;  // n, sum ours^2, sum SB^2
   for (size_t v = 0; v < common.size(); ++v) {
     const Image& im = *common[v];
-    // As the detector's approximate camera: the image's inscribed circle when none is found.
+    // The image's circle (image_circle), else its inscribed circle.
     const Eigen::Vector2d centre =
         im.circle ? im.circle->centre
                   : Eigen::Vector2d((im.gray.cols - 1) / 2.0, (im.gray.rows - 1) / 2.0);
@@ -248,7 +249,9 @@ int main(int argc, char** argv) {
       im.gray = to_gray_float(image);
       im.gray.convertTo(im.gray8, CV_8U, 255.0);
       const BoardDetection d = BoardDetector(board, plain).detect(image);
-      im.circle = d.circle;
+      // The set's circles as the calibration pipeline's (pipelines::image_circle); the detector's
+      // model from its own circle (none where the classic detector found the board).
+      im.circle = pipelines::image_circle(d.circle, image, i, plain);
       const MirrorCircle used =
           d.circle
               ? *d.circle
@@ -265,19 +268,12 @@ int main(int argc, char** argv) {
         im.sb = in_board_order(im.gray, board, found);
       }
     });
-    std::vector<double> cu, cvv;
-    for (const Image& im : images) {
-      if (im.circle) {
-        cu.push_back(im.circle->centre.x());
-        cvv.push_back(im.circle->centre.y());
-      }
-    }
-    Eigen::Vector2d pp((images[0].gray.cols - 1) / 2.0, (images[0].gray.rows - 1) / 2.0);
-    if (!cu.empty()) {
-      std::nth_element(cu.begin(), cu.begin() + cu.size() / 2, cu.end());
-      std::nth_element(cvv.begin(), cvv.begin() + cvv.size() / 2, cvv.end());
-      pp = Eigen::Vector2d(cu[cu.size() / 2], cvv[cvv.size() / 2]);
-    }
+    std::vector<std::optional<MirrorCircle>> circles;
+    for (const Image& im : images) circles.push_back(im.circle);
+    const std::optional<MirrorCircle> circle = pipelines::set_mirror_circle(circles);
+    const Eigen::Vector2d pp =
+        circle ? circle->centre
+               : Eigen::Vector2d((images[0].gray.cols - 1) / 2.0, (images[0].gray.rows - 1) / 2.0);
     std::vector<const Image*> common;
     for (const Image& im : images) {
       if (im.subpix && im.sb && im.ours) common.push_back(&im);

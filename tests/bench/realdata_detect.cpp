@@ -286,24 +286,20 @@ SetFigures run_set(const std::string& name, const std::vector<Input>& inputs,
       f.ours_cpu, f.fcc_cpu, f.sb_cpu, wall, threads);
   if (detect_only || inputs[0].file.empty()) return f;
   std::vector<CalibrationView> ours_views, ours_subpix_views;
-  std::vector<double> cu, cv;
+  std::vector<std::optional<MirrorCircle>> circles;
   for (const ImageResult& r : results) {
-    if (r.circle) {
-      cu.push_back(r.circle->centre.x());
-      cv.push_back(r.circle->centre.y());
-    }
+    circles.push_back(pipelines::image_circle(r.circle, inputs[circles.size()].image,
+                                              circles.size(), detection_options(mirror)));
     if (r.ours) {
       ours_views.push_back({r.name, *r.ours});
       ours_subpix_views.push_back({r.name, *r.ours_subpix});
     }
   }
-  // As pipelines::detect_boards_in_images: the median mirror-circle centre, else the image centre.
-  Eigen::Vector2d pp((results[0].width - 1) / 2.0, (results[0].height - 1) / 2.0);
-  if (!cu.empty()) {
-    std::nth_element(cu.begin(), cu.begin() + cu.size() / 2, cu.end());
-    std::nth_element(cv.begin(), cv.begin() + cv.size() / 2, cv.end());
-    pp = Eigen::Vector2d(cu[cu.size() / 2], cv[cv.size() / 2]);
-  }
+  // As pipelines::detect_boards_in_images: the set's mirror circle's centre, else the image centre.
+  const std::optional<MirrorCircle> circle = pipelines::set_mirror_circle(circles);
+  const Eigen::Vector2d pp =
+      circle ? circle->centre
+             : Eigen::Vector2d((results[0].width - 1) / 2.0, (results[0].height - 1) / 2.0);
   int used = 0;
   f.rms_ours = calibration_rms(ours_views, board, pp, &used, mirror);
   f.rms_ours_subpix = calibration_rms(ours_subpix_views, board, pp, &used, mirror);

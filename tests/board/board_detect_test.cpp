@@ -138,6 +138,38 @@ TEST(BoardDetect, TheClassicDetectorFirstKeepsTheCornerAccuracy) {
       << with_classic.method << " vs " << views_only.method;
 }
 
+// Issue 26 part 1 (circlelazy): where the classic detector finds the board, the mirror circle is
+// not looked for (BoardDetection::circle empty) and the grid is checked and refined under the
+// guessed model (the image's inscribed circle). With the principal point 31 px off the image
+// centre (-25, +18 px), where that guess is as far wrong, the corners stay as accurate as under
+// the circle's model (options.camera from find_mirror_circle: the model the detector used before):
+// on the five of seeds 40-45 it finds, 0.0183-0.0407 px from the truth, +0.00008 px at most.
+TEST(BoardDetect, TheGuessedModelKeepsTheClassicCornersAccuracy) {
+  Camera camera = Camera::ideal(0.9612, 347.6, -347.6, 511.5 - 25, 511.5 + 18);
+  camera.params()[Camera::kK1] = -0.02;
+  int classic = 0;
+  for (unsigned seed = 40; seed < 46; ++seed) {
+    Sample s = make_samples(1, seed, camera, 1024)[0];
+    s.image = testing::degrade(s.image, 0.8, 0.01, seed);
+    const BoardDetection guessed = BoardDetector(kBoard, {}).detect(s.image);
+    ASSERT_TRUE(guessed.found) << seed << ": " << guessed.reason;
+    if (guessed.method != "raw image (findChessboardCorners)") continue;
+    ++classic;
+    EXPECT_FALSE(guessed.circle.has_value()) << seed;
+    const std::optional<MirrorCircle> circle = find_mirror_circle(to_gray_float(s.image));
+    ASSERT_TRUE(circle) << seed;
+    EXPECT_GT((circle->centre - Eigen::Vector2d(511.5, 511.5)).norm(), 25) << seed;
+    BoardDetectionOptions known;
+    known.camera = approximate_camera(*circle, kRimZs, true);
+    const BoardDetection with_circle = BoardDetector(kBoard, known).detect(s.image);
+    ASSERT_EQ(with_circle.method, guessed.method) << seed;
+    const double error = mean_error(guessed.corners_px, s.truth);
+    EXPECT_LT(error, 0.05) << seed;
+    EXPECT_LT(error, mean_error(with_circle.corners_px, s.truth) + 0.001) << seed;
+  }
+  EXPECT_GE(classic, 3);
+}
+
 // Issue 26 part 1: without a mirror, the raw image's largest grid (its exhaustive search for any
 // grid) when it has the board's size is the board, taken right after it (before the views at
 // saddle clusters and the raw image's quick search, which searched for the board again). On a

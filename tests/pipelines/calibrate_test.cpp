@@ -9,13 +9,17 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "../board/synthetic.h"
 #include "../board/synthetic_image.h"
+#include "omni3d/image/mirror_circle.h"
 #include "omni3d/io/atomic_file.h"
 #include "omni3d/io/error.h"
 #include "omni3d/io/frame_source.h"
 #include "omni3d/io/sequence.h"
 #include "omni3d/pipelines/calibrate_live.h"
+#include "omni3d/pipelines/detect_images.h"
 
 namespace omni3d::pipelines {
 namespace {
@@ -125,6 +129,51 @@ TEST(CalibrateCommand, TooFewViewsAreAFailedEstimationListingEveryRejectedImage)
   corners.views.push_back({"c.png", {}});
   EXPECT_NO_THROW(check_boards_found(corners, 1, "none"));
   EXPECT_THROW(check_boards_found(corners, 2, "fewer than 2"), EstimationError);
+}
+
+// Issue 26 part 1 (circlelazy): BoardDetector does not look for the mirror circle where the
+// classic detector finds the board, so detect_boards_in_images looks for it in the set's first
+// images (image_circle). On five 1024 x 1024 renders that the classic detector finds, with the
+// principal point 31 px off the image centre (-25, +18 px), the principal point's start is still
+// the mirror circle's centre: within 0.05 px of the median of every image's circle (the start
+// before; 0.003 px here, the five centres 0.02 px apart), not the image centre (where a set
+// without a circle starts, and where this one started were the circle not looked for).
+TEST(DetectImages, ASetTheClassicDetectorFindsStartsAtTheMirrorCirclesCentre) {
+  const fs::path dir = fresh_folder("pipelines_set_circle_test");
+  Camera camera = Camera::ideal(0.9612, 347.6, -347.6, 511.5 - 25, 511.5 + 18);
+  camera.params()[Camera::kK1] = -0.02;
+  const BoardSpec board{9, 6, 0.05};
+  const BoardDetector detector(board, {});
+  std::mt19937 rng(7);
+  std::vector<fs::path> images;
+  std::vector<double> u, v;
+  while (images.size() < 5) {
+    const Rigid3d pose = testing::random_board_pose(rng, board, -0.15, 0.5, 0.5, 0.8, 0.6);
+    std::vector<Eigen::Vector2d> px;
+    if (!testing::project_board(camera, pose, board, &px)) continue;
+    cv::Mat image;
+    testing::degrade(testing::render_board_image(camera, board, pose, 1024, -0.3), 0.8, 0.01,
+                     static_cast<unsigned>(images.size()))
+        .convertTo(image, CV_16U, 65535);
+    const BoardDetection d = detector.detect(image);
+    if (d.method != "raw image (findChessboardCorners)") continue;
+    EXPECT_FALSE(d.circle.has_value());
+    const std::optional<MirrorCircle> circle = find_mirror_circle(to_gray_float(image));
+    ASSERT_TRUE(circle);
+    u.push_back(circle->centre.x());
+    v.push_back(circle->centre.y());
+    images.push_back(dir / ("view" + std::to_string(images.size()) + ".png"));
+    ASSERT_TRUE(cv::imwrite(images.back().string(), image));
+  }
+  std::nth_element(u.begin(), u.begin() + 2, u.end());
+  std::nth_element(v.begin(), v.begin() + 2, v.end());
+  const CornersFile corners = detect_boards_in_images(images, board, {}, /*threads=*/2);
+  EXPECT_EQ(corners.views.size(), 5u);
+  ASSERT_TRUE(corners.principal_point);
+  EXPECT_LT((*corners.principal_point - Eigen::Vector2d(u[2], v[2])).norm(), 0.05)
+      << corners.principal_point->transpose() << " vs " << u[2] << " " << v[2];
+  EXPECT_GT((*corners.principal_point - Eigen::Vector2d(511.5, 511.5)).norm(), 25);
+  fs::remove_all(dir);
 }
 
 // Three rendered board views as a mono sequence: a temporary views folder holds the kept views

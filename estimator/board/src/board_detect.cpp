@@ -27,6 +27,7 @@ using board_views::detection_camera;
 using board_views::direction;
 using board_views::find_grid;
 using board_views::GridMode;
+using board_views::guessed_camera;
 using board_views::inside;
 using board_views::make_view;
 using board_views::PerspectiveView;
@@ -447,20 +448,29 @@ constexpr const char* kBoardsSize = "the board's size";
 // One detection's search (BoardDetector::detect): the grids tried and what was seen.
 class GridSearch {
  public:
-  // raw8: gray in 8 bits (to_8bit).
-  // circle: the mirror's (or image circle's) border found in the image (detection_camera), if
-  // any. Without it and without options.camera the model's rim is the image's inscribed circle, a
-  // guess (rim_guessed_).
+  // raw8: gray in 8 bits (to_8bit). camera: the model, until use_model (no circle until then).
   GridSearch(const cv::Mat& gray, cv::Mat raw8, const Camera& camera, const BoardSpec& board,
-             const BoardDetectionOptions& options, const std::optional<MirrorCircle>& circle)
+             const BoardDetectionOptions& options)
       : gray_(gray),
         camera_(camera),
         board_(board),
         options_(options),
         raw8_(std::move(raw8)),
-        circle_(circle),
-        rim_guessed_(!options.camera && !circle) {}
+        rim_guessed_(!options.camera) {}
 
+  // The classic detector's method where it finds the board (try_classic; corners() holds it),
+  // else empty; it runs once: run() does not try it again.
+  std::string classic();
+  // The model for the rest of the search (BoardDetector::detect looks for the circle only where
+  // the classic detector fails: detection_camera). circle: the mirror's (or image circle's)
+  // border found in the image, if any; without it and without options.camera the model's rim is
+  // the image's inscribed circle, a guess (rim_guessed_).
+  void use_model(const Camera& camera, const std::optional<MirrorCircle>& circle) {
+    camera_ = camera;
+    circle_ = circle;
+    rim_guessed_ = !options_.camera && !circle;
+  }
+  const Camera& camera() const { return camera_; }
   // The method of the grid found (corners() holds it, raw pixels), or empty.
   std::string run();
   std::vector<Eigen::Vector2d>& corners() { return corners_; }
@@ -518,7 +528,7 @@ class GridSearch {
   bool raw_wide_for_quick();
 
   const cv::Mat& gray_;
-  const Camera& camera_;
+  Camera camera_;
   const BoardSpec& board_;
   const BoardDetectionOptions& options_;
   cv::Mat raw8_;
@@ -531,6 +541,7 @@ class GridSearch {
   std::vector<Eigen::Vector2d> corners_;
   int outside_count_ = 0;
   int parts_count_ = 0;  // grids refused as parts of a larger checker pattern
+  bool classic_tried_ = false;
   bool found_by_classic_ = false;
   bool corners_refined_ = false;
   bool raw_exhaustive_tried_ = false;    // by raw_exhaustive_around_part
@@ -1056,14 +1067,18 @@ bool GridSearch::raw_wide_for_quick() {
   return !options_.mirror_reflection && !saddle_views_searched();
 }
 
+std::string GridSearch::classic() {
+  if (classic_tried_) return "";
+  classic_tried_ = true;
+  found_by_classic_ = try_classic();
+  return found_by_classic_ ? "raw image (findChessboardCorners)" : "";
+}
+
 std::string GridSearch::run() {
   // 1. OpenCV's classic detector on the raw image; 2. the quick search (findChessboardCornersSB)
   // in the views at saddle clusters, 3. in the raw image; each stops at the first grid larger
   // than the board (the board asked for is not the one in view).
-  if (try_classic()) {
-    found_by_classic_ = true;
-    return "raw image (findChessboardCorners)";
-  }
+  if (std::string method = classic(); !method.empty()) return method;
   // Through a mirror, 3 comes first as the wide search (raw_wide_search).
   bool raw_quick = !options_.mirror_reflection;
   if (!raw_quick) {
@@ -1199,15 +1214,32 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
     result.reason = "the image has no contrast (blank or saturated)";
     return result;
   }
+  // The classic detector first, under the guessed model (guessed_camera: the mirror circle, 1.4-1.7
+  // ms of a 4-11 ms detection on tests/data/realdata's small views, is looked for only where it
+  // fails; result.circle is then empty). The classic detector itself needs no model; the model
+  // only predicts a corner from its neighbours within 2 rows and columns (repaired_grid_consistent,
+  // its threshold relative to the grid's own median distance) and straightens the board's lines
+  // in a patch around each corner (refine_corners_gnomonic, whose bend_lines pass bends out the
+  // curve a model leaves, from the corner's neighbours). Both are local: where the optics'
+  // principal point is off the image centre or its rim not the inscribed circle (optics unlike
+  // ours, a shifted sensor), the guess's error over a patch is a smooth map close to a
+  // homography, which the refinement absorbs. Measured on renders with the principal point 0, 18
+  // and 31 px off the centre (seeds 40-51, fastview): the mean corner error with the guess within
+  // 0.00009 px of that with the circle's model (TheGuessedModelKeepsTheClassicCornersAccuracy).
   std::string circle_note;
-  const Camera camera = detection_camera(gray, options_, &result.circle, &circle_note);
-  const bool mirrored = camera.gamma_u() * camera.gamma_v() < 0;
-  GridSearch search(gray, std::move(gray8), camera, board_, options_, result.circle);
-  std::string method = search.run();
+  GridSearch search(gray, std::move(gray8), guessed_camera(gray.size(), options_), board_,
+                    options_);
+  std::string method = search.classic();
+  if (method.empty()) {
+    search.use_model(detection_camera(gray, options_, &result.circle, &circle_note), result.circle);
+    method = search.run();
+  }
   if (method.empty()) {
     result.reason = search.failure_reason(circle_note);
     return result;
   }
+  const Camera& camera = search.camera();
+  const bool mirrored = camera.gamma_u() * camera.gamma_v() < 0;
   std::vector<Eigen::Vector2d>& corners = search.corners();
   result.order_unambiguous = order_board_corners(gray, board_, mirrored, &corners);
   // The classic detector's grid is not repaired again: through a mirror try_classic has repaired

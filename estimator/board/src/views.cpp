@@ -156,15 +156,16 @@ Camera detection_camera(const cv::Mat& gray, const BoardDetectionOptions& option
   if (options.camera) return *options.camera;
   std::string why;
   *circle = find_mirror_circle(gray, &why);
-  MirrorCircle used;
-  if (*circle) {
-    used = **circle;
-  } else {
-    used = MirrorCircle{Eigen::Vector2d((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0),
-                        0.5 * std::min(gray.cols, gray.rows), 0.0};
-    *note = " (no mirror circle: " + why + "; image centre used)";
-  }
-  return approximate_camera(used, options.rim_zs, options.mirror_reflection);
+  if (*circle) return approximate_camera(**circle, options.rim_zs, options.mirror_reflection);
+  *note = " (no mirror circle: " + why + "; image centre used)";
+  return guessed_camera(gray.size(), options);
+}
+
+Camera guessed_camera(cv::Size image, const BoardDetectionOptions& options) {
+  if (options.camera) return *options.camera;
+  const MirrorCircle inscribed{Eigen::Vector2d((image.width - 1) / 2.0, (image.height - 1) / 2.0),
+                               0.5 * std::min(image.width, image.height), 0.0};
+  return approximate_camera(inscribed, options.rim_zs, options.mirror_reflection);
 }
 
 cv::Mat grid_homography(int cols, int rows, const std::vector<cv::Point2f>& corners) {

@@ -61,10 +61,13 @@ std::vector<Eigen::Vector3d> candidate_directions(const cv::Mat& gray, const Cam
                                                   int max_candidates);
 
 // The model the views are sampled through: options.camera when set, else approximate_camera()
-// from the mirror circle (*circle, when found), else from the image's inscribed circle (*note
-// says so).
+// from the mirror circle (*circle, when found), else the guess (guessed_camera: *note says so).
 Camera detection_camera(const cv::Mat& gray, const BoardDetectionOptions& options,
                         std::optional<MirrorCircle>* circle, std::string* note);
+
+// options.camera when set, else approximate_camera() from the image's inscribed circle (centred
+// on the image): the model without the mirror circle.
+Camera guessed_camera(cv::Size image, const BoardDetectionOptions& options);
 
 // The homography from board units (one unit = one square; corner (r, c) at (c, r)) to the pixels
 // of a row-major cols x rows grid.

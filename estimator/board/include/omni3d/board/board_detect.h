@@ -3,7 +3,9 @@
 // orientation, near the rim).
 //
 // 1. An approximate unified model: principal point at the mirror circle's centre, xi = 1, gamma
-//    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera()).
+//    such that the rim (direction with Zs = rim_zs) falls on the circle (approximate_camera());
+//    for the classic detector (step 2's first) the image's inscribed circle instead, the mirror
+//    circle looked for only where it fails (BoardDetection::circle).
 // 2. The search, in order (GridSearch in board_detect.cpp): cv::findChessboardCorners on the raw
 //    image (OpenCV's classic detector, without flags, then, without a mirror only, with its
 //    adaptive threshold; through a mirror too unless classic_through_mirror is off; its grid
@@ -126,7 +128,13 @@ struct BoardDetection {
   std::string method;                       // e.g. "perspective view 3 (azimuth 135 deg)"
   std::string reason;                       // why not found (empty when found)
   bool order_unambiguous = false;           // false when the 180-degree ambiguity remains
-  std::optional<MirrorCircle> circle;       // the mirror's border circle, when found
+  // The mirror's border circle (find_mirror_circle), when looked for and found. BoardDetector
+  // looks for it only where the classic detector (cv::findChessboardCorners, step 2's first)
+  // does not find the board: where it does, circle is empty and the detection's model is the
+  // guess (the image's inscribed circle). A set's circle (the principal point's start, a coverage
+  // disc) is pipelines::set_mirror_circle's (pipelines/detect_images.h), looked for there in a
+  // few images. MultiBoardDetector always looks for it (empty with options.camera).
+  std::optional<MirrorCircle> circle;
 };
 
 // The approximate model of step 1.
