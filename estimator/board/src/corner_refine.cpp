@@ -159,7 +159,7 @@ constexpr int kMapStep = 4;
 // The coarse pass's (fit_patch): 16 times kMapStep's error, about 1e-3 px, against its 0.01.
 constexpr int kCoarseMapStep = 8;
 constexpr int kWindowMargin = 2;  // BlurredWindow's pixels beyond a patch's taps
-constexpr int kFitMove = 2;       // patch pixels the symmetry fit may move in its first region
+constexpr int kFitMove = 0;       // patch pixels the symmetry fit may move in its first region
 struct Stencil {
   int first = 0;
   double w[4] = {0, 0, 0, 0};
@@ -185,50 +185,92 @@ std::vector<Stencil> stencils(int size, int nodes, int step) {
 // times fewer projections make the patches 2.5 times cheaper (issue 26). False when a node leaves
 // the model's domain.
 struct PatchMap {
-  cv::Rect rect;                    // patch pixels
-  std::vector<Eigen::Vector2d> px;  // raw pixel of each, row-major
-  Eigen::Vector2d lo, hi;           // their bounding box
+  cv::Rect rect;            // patch pixels
+  Eigen::Vector2d origin;   // raw pixel of the rect's first node
+  std::vector<float> x, y;  // raw pixel of each less the origin, row-major (float: within
+                            // 32 px of it, rounding 4e-6 px against the map's 7e-5)
+  Eigen::Vector2d lo, hi;   // their bounding box, raw pixels
 };
+// The y pass: out = sum_k w_k rows[k * w], four rows of w floats `w` apart, and the running
+// bounds of the outputs.
+void interpolate_rows(const float* rows, int w, const double wy[4], float* out, float* lo,
+                      float* hi) {
+  const float w0 = static_cast<float>(wy[0]), w1 = static_cast<float>(wy[1]),
+              w2 = static_cast<float>(wy[2]), w3 = static_cast<float>(wy[3]);
+  int x = 0;
+#if CV_SIMD128
+  cv::v_float32x4 vlo = cv::v_setall_f32(*lo), vhi = cv::v_setall_f32(*hi);
+  for (; x + 4 <= w; x += 4) {
+    const float* r = rows + x;
+    cv::v_float32x4 v = cv::v_load(r) * cv::v_setall_f32(w0);
+    v = cv::v_muladd(cv::v_load(r + w), cv::v_setall_f32(w1), v);
+    v = cv::v_muladd(cv::v_load(r + 2 * w), cv::v_setall_f32(w2), v);
+    v = cv::v_muladd(cv::v_load(r + 3 * w), cv::v_setall_f32(w3), v);
+    cv::v_store(out + x, v);
+    vlo = cv::v_min(vlo, v);
+    vhi = cv::v_max(vhi, v);
+  }
+  *lo = cv::v_reduce_min(vlo);
+  *hi = cv::v_reduce_max(vhi);
+#endif
+  for (; x < w; ++x) {
+    const float* r = rows + x;
+    out[x] = w0 * r[0] + w1 * r[w] + w2 * r[2 * w] + w3 * r[3 * w];
+    *lo = std::min(*lo, out[x]);
+    *hi = std::max(*hi, out[x]);
+  }
+}
 bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend& bend,
                const cv::Rect& rect, int step, PatchMap* map) {
   const int nx = std::max(4, (rect.width - 1 + step - 1) / step + 1);
   const int ny = std::max(4, (rect.height - 1 + step - 1) / step + 1);
-  std::vector<Eigen::Vector2d> node(static_cast<size_t>(nx) * ny);
+  std::array<float, 2 * 16 * 16> node_storage;
+  std::vector<float> node_heap;
+  float* node = node_storage.data();
+  if (2 * nx * ny > static_cast<int>(node_storage.size())) {
+    node_heap.resize(static_cast<size_t>(2 * nx * ny));
+    node = node_heap.data();
+  }
+  float* node_y = node + nx * ny;
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      if (!patch_to_raw(camera, patch, bend, rect.x + i * step, rect.y + j * step,
-                        &node[j * nx + i])) {
+      Eigen::Vector2d px;
+      if (!patch_to_raw(camera, patch, bend, rect.x + i * step, rect.y + j * step, &px)) {
         return false;
       }
+      if (i == 0 && j == 0) map->origin = px;
+      node[j * nx + i] = static_cast<float>(px.x() - map->origin.x());
+      node_y[j * nx + i] = static_cast<float>(px.y() - map->origin.y());
     }
   }
   const std::vector<Stencil> along_x = stencils(rect.width, nx, step);
   const std::vector<Stencil> along_y = stencils(rect.height, ny, step);
-  // Along x on every node row, then along y.
+  // Along x on every node row (both components), then along y.
   const int w = rect.width;
-  std::vector<Eigen::Vector2d> rows(static_cast<size_t>(ny) * w);
+  std::vector<float> rows(static_cast<size_t>(2 * ny * w));
+  float* rows_y = rows.data() + ny * w;
   for (int j = 0; j < ny; ++j) {
     for (int x = 0; x < w; ++x) {
-      const Stencil& s = along_x[x];
-      const Eigen::Vector2d* n = &node[j * nx + s.first];
-      rows[j * w + x] = s.w[0] * n[0] + s.w[1] * n[1] + s.w[2] * n[2] + s.w[3] * n[3];
+      const Stencil& st = along_x[x];
+      const float* n = node + j * nx + st.first;
+      const float* m = node_y + j * nx + st.first;
+      const float w0 = static_cast<float>(st.w[0]), w1 = static_cast<float>(st.w[1]),
+                  w2 = static_cast<float>(st.w[2]), w3 = static_cast<float>(st.w[3]);
+      rows[j * w + x] = w0 * n[0] + w1 * n[1] + w2 * n[2] + w3 * n[3];
+      rows_y[j * w + x] = w0 * m[0] + w1 * m[1] + w2 * m[2] + w3 * m[3];
     }
   }
   map->rect = rect;
-  map->px.resize(static_cast<size_t>(rect.area()));
-  map->lo = Eigen::Vector2d::Constant(1e300);
-  map->hi = -map->lo;
+  map->x.resize(static_cast<size_t>(rect.area()));
+  map->y.resize(static_cast<size_t>(rect.area()));
+  float lo[2] = {1e30f, 1e30f}, hi[2] = {-1e30f, -1e30f};
   for (int y = 0; y < rect.height; ++y) {
-    const Stencil& s = along_y[y];
-    for (int x = 0; x < w; ++x) {
-      const Eigen::Vector2d* r = &rows[s.first * w + x];
-      const Eigen::Vector2d px =
-          s.w[0] * r[0] + s.w[1] * r[w] + s.w[2] * r[2 * w] + s.w[3] * r[3 * w];
-      map->px[y * w + x] = px;
-      map->lo = map->lo.cwiseMin(px);
-      map->hi = map->hi.cwiseMax(px);
-    }
+    const Stencil& st = along_y[y];
+    interpolate_rows(&rows[st.first * w], w, st.w, &map->x[y * w], &lo[0], &hi[0]);
+    interpolate_rows(&rows_y[st.first * w], w, st.w, &map->y[y * w], &lo[1], &hi[1]);
   }
+  map->lo = map->origin + Eigen::Vector2d(lo[0], lo[1]);
+  map->hi = map->origin + Eigen::Vector2d(hi[0], hi[1]);
   return true;
 }
 
@@ -252,6 +294,50 @@ cv::Rect taps_box(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int inte
   return cv::Rect(x0, y0, x1 - x0, y1 - y0);
 }
 
+// One separable pass of the symmetric kernel k[0..2r] (k[r + i] == k[r - i]): out[x] =
+// sum_i k[r + i] in[x + i * stride] for i in -r..r, over n outputs.
+void symmetric_pass(const float* in, int stride, const float* k, int r, int n, float* out) {
+  int x = 0;
+#if CV_SIMD128
+  for (; x + 4 <= n; x += 4) {
+    const float* c = in + x;
+    cv::v_float32x4 sum = cv::v_load(c) * cv::v_setall_f32(k[r]);
+    for (int i = 1; i <= r; ++i) {
+      sum = cv::v_muladd(cv::v_load(c - i * stride) + cv::v_load(c + i * stride),
+                         cv::v_setall_f32(k[r + i]), sum);
+    }
+    cv::v_store(out + x, sum);
+  }
+#endif
+  for (; x < n; ++x) {
+    const float* c = in + x;
+    float sum = c[0] * k[r];
+    for (int i = 1; i <= r; ++i) sum += (c[-i * stride] + c[i * stride]) * k[r + i];
+    out[x] = sum;
+  }
+}
+
+// `box` of the image blurred by the separable kernel (CV_32F, 2r + 1 taps), rows then columns, as
+// cv::sepFilter2D on a view whose taps stay inside the image (up to float rounding; a third of its
+// CPU on these 30 x 30 windows, whose cost was OpenCV's per-call set-up). False when the taps
+// leave the image (then sepFilter2D's border is needed).
+bool blur_inside(const cv::Mat& gray, const cv::Rect& box, const cv::Mat& kernel, cv::Mat* out) {
+  const int r = kernel.rows / 2;
+  const cv::Rect taps(box.x - r, box.y - r, box.width + 2 * r, box.height + 2 * r);
+  if ((taps & cv::Rect(0, 0, gray.cols, gray.rows)) != taps) return false;
+  const float* k = kernel.ptr<float>(0);
+  cv::Mat rows(taps.height, box.width, CV_32F);
+  for (int y = 0; y < taps.height; ++y) {
+    symmetric_pass(gray.ptr<float>(taps.y + y) + box.x, 1, k, r, box.width, rows.ptr<float>(y));
+  }
+  out->create(box.size(), CV_32F);
+  const int stride = static_cast<int>(rows.step1());
+  for (int y = 0; y < box.height; ++y) {
+    symmetric_pass(rows.ptr<float>(y + r), stride, k, r, box.width, out->ptr<float>(y));
+  }
+  return true;
+}
+
 // *window made to cover `needed`: kept when it does, else blurred again over `needed` and
 // `margin` pixels around it (the bent patch is centred on the straight one's result, which moved
 // a little). False when `needed` leaves the image.
@@ -273,7 +359,9 @@ bool cover(const cv::Mat& gray, const cv::Rect& needed, double sigma, int margin
       kernel = cv::getGaussianKernel(size, sigma, CV_32F);
       kernel_sigma = sigma;
     }
-    cv::sepFilter2D(gray(window->box), window->pixels, CV_32F, kernel, kernel);
+    if (!blur_inside(gray, window->box, kernel, &window->pixels)) {
+      cv::sepFilter2D(gray(window->box), window->pixels, CV_32F, kernel, kernel);
+    }
   } else {
     window->pixels = gray(window->box);
   }
@@ -307,6 +395,41 @@ inline float cubic_sample(const float* S, size_t step, const float wx[4], const 
 #endif
 }
 
+#if CV_SIMD128
+// Four bicubic samples at window coordinates (u, v) (>= 1, their taps inside the window): the
+// weights of the four pixels computed at once (Keys, as cubic_weights), each pixel's 4 x 4 taps
+// reduced by rows, the four results stored at `out` (half the CPU of one sample at a time).
+inline void cubic_samples4(const float* origin, size_t step, const cv::v_float32x4& u,
+                           const cv::v_float32x4& v, float* out) {
+  const cv::v_int32x4 iu = cv::v_trunc(u), iv = cv::v_trunc(v);
+  const auto weights = [](const cv::v_float32x4& t, cv::v_float32x4 w[4]) {
+    const cv::v_float32x4 half = cv::v_setall_f32(0.5f), one = cv::v_setall_f32(1.f);
+    const cv::v_float32x4 t2 = t * t;
+    w[0] = ((one - half * t) * t - half) * t;
+    w[1] = (cv::v_setall_f32(1.5f) * t - cv::v_setall_f32(2.5f)) * t2 + one;
+    w[2] = ((cv::v_setall_f32(2.f) - cv::v_setall_f32(1.5f) * t) * t + half) * t;
+    w[3] = (half * t - half) * t2;
+  };
+  cv::v_float32x4 wx[4], wy[4], px[4], py[4];
+  weights(u - cv::v_cvt_f32(iu), wx);
+  weights(v - cv::v_cvt_f32(iv), wy);
+  cv::v_transpose4x4(wx[0], wx[1], wx[2], wx[3], px[0], px[1], px[2], px[3]);
+  cv::v_transpose4x4(wy[0], wy[1], wy[2], wy[3], py[0], py[1], py[2], py[3]);
+  int i[4], j[4];
+  cv::v_store(i, iu);
+  cv::v_store(j, iv);
+  cv::v_float32x4 rows[4];
+  for (int k = 0; k < 4; ++k) {
+    const float* S = origin + (j[k] - 1) * step + (i[k] - 1);
+    const cv::v_float32x4 h =
+        cv::v_reduce_sum4(cv::v_load(S) * px[k], cv::v_load(S + step) * px[k],
+                          cv::v_load(S + 2 * step) * px[k], cv::v_load(S + 3 * step) * px[k]);
+    rows[k] = h * py[k];
+  }
+  cv::v_store(out, cv::v_reduce_sum4(rows[0], rows[1], rows[2], rows[3]));
+}
+#endif
+
 // The patch over map.rect from the window (which covers the map's taps) by bilinear or bicubic
 // (Keys) interpolation with exact weights (cv::remap rounds its coordinates to 1/32 pixel).
 cv::Mat sample_window(const BlurredWindow& window, const PatchMap& map, int interpolation) {
@@ -315,13 +438,26 @@ cv::Mat sample_window(const BlurredWindow& window, const PatchMap& map, int inte
   const size_t step = src.step1();
   const float* origin = src.ptr<float>(0);
   const bool cubic = interpolation == cv::INTER_CUBIC;
-  const Eigen::Vector2d* p = map.px.data();
+  // Window coordinates: the map's relative to the window's corner (u, v >= 0: cover).
+  const float ox = static_cast<float>(map.origin.x() - window.box.x),
+              oy = static_cast<float>(map.origin.y() - window.box.y);
+  const float* px = map.x.data();
+  const float* py = map.y.data();
   for (int y = 0; y < out.rows; ++y) {
     float* o = out.ptr<float>(y);
-    for (int x = 0; x < out.cols; ++x, ++p) {
-      const double u = p->x() - window.box.x, v = p->y() - window.box.y;
-      const int i = static_cast<int>(u), j = static_cast<int>(v);  // u, v >= 0 (cover)
-      const float tx = static_cast<float>(u - i), ty = static_cast<float>(v - j);
+    int x = 0;
+#if CV_SIMD128
+    if (cubic) {
+      for (; x + 4 <= out.cols; x += 4, px += 4, py += 4) {
+        cubic_samples4(origin, step, cv::v_load(px) + cv::v_setall_f32(ox),
+                       cv::v_load(py) + cv::v_setall_f32(oy), o + x);
+      }
+    }
+#endif
+    for (; x < out.cols; ++x, ++px, ++py) {
+      const float u = *px + ox, v = *py + oy;
+      const int i = static_cast<int>(u), j = static_cast<int>(v);
+      const float tx = u - static_cast<float>(i), ty = v - static_cast<float>(j);
       if (cubic) {
         float wx[4], wy[4];
         cubic_weights(tx, wx);
@@ -531,8 +667,8 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
   }
   cv::Mat map_x(patch.size, patch.size, CV_32F), map_y(patch.size, patch.size, CV_32F);
   for (int k = 0; k < patch.size * patch.size; ++k) {
-    map_x.at<float>(k) = static_cast<float>(map.px[k].x());
-    map_y.at<float>(k) = static_cast<float>(map.px[k].y());
+    map_x.at<float>(k) = static_cast<float>(map.origin.x() + map.x[k]);
+    map_y.at<float>(k) = static_cast<float>(map.origin.y() + map.y[k]);
   }
   cv::Mat resampled;
   if (!resample_lanczos4(gray, map_x, map_y, &resampled)) {
@@ -567,6 +703,7 @@ cv::Rect fit_region(const Eigen::Vector2d& start, int radius, int move) {
 struct DiscOffset {
   int index;
   double w;
+  float wf;  // w in float, for the SIMD sums
 };
 std::vector<DiscOffset> half_disc(int radius, int width) {
   const double sigma2 = 0.25 * radius * radius;
@@ -574,16 +711,18 @@ std::vector<DiscOffset> half_disc(int radius, int width) {
   for (int dy = 0; dy <= radius; ++dy) {
     for (int dx = -radius; dx <= radius; ++dx) {
       if ((dy == 0 && dx <= 0) || dx * dx + dy * dy > radius * radius) continue;
-      offsets.push_back({dy * width + dx, std::exp(-0.5 * (dx * dx + dy * dy) / sigma2)});
+      const double w = std::exp(-0.5 * (dx * dx + dy * dy) / sigma2);
+      offsets.push_back({dy * width + dx, w, static_cast<float>(w)});
     }
   }
   return offsets;
 }
 
-// The patch and its two gradients (I, d/dx, d/dy), interleaved per pixel of `part`, row-major.
+// The patch and its two gradients (I, d/dx, d/dy, and a 0 for SIMD loads), interleaved per
+// pixel of `part`, row-major.
 struct FitImage {
   cv::Rect part;
-  std::vector<std::array<float, 3>> pixels;
+  std::vector<std::array<float, 4>> pixels;
 };
 
 // The patch within `part` and its 3 x 3 Sobel gradients (/ 8; the image mirrored at its edge
@@ -591,7 +730,7 @@ struct FitImage {
 // the time of two cv::Sobel calls on the part).
 FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
   const auto mirrored = [](int i, int n) { return i < 0 ? -i : i >= n ? 2 * n - 2 - i : i; };
-  FitImage f{part, std::vector<std::array<float, 3>>(static_cast<size_t>(part.area()))};
+  FitImage f{part, std::vector<std::array<float, 4>>(static_cast<size_t>(part.area()))};
   for (int y = 0; y < part.height; ++y) {
     const int row = part.y + y;
     const float* above = image.ptr<float>(mirrored(row - 1, image.rows));
@@ -603,7 +742,7 @@ FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
       const float dx = (above[r] - above[l]) + 2 * (here[r] - here[l]) + (below[r] - below[l]);
       const float dy =
           (below[l] - above[l]) + 2 * (below[col] - above[col]) + (below[r] - above[r]);
-      f.pixels[y * part.width + x] = {here[col], dx / 8, dy / 8};
+      f.pixels[y * part.width + x] = {here[col], dx / 8, dy / 8, 0.f};
     }
   }
   return f;
@@ -625,13 +764,39 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   const double fx = c.x() - floor_x, fy = c.y() - floor_y;
   const double w[4] = {(1 - fy) * (1 - fx), (1 - fy) * fx, fy * (1 - fx), fy * fx};
   const int corner[4] = {0, 1, width, width + 1};
-  const std::array<float, 3>* at = &f.pixels[static_cast<size_t>(y0 * width + x0)];
+  const std::array<float, 4>* at = &f.pixels[static_cast<size_t>(y0 * width + x0)];
+#if CV_SIMD128
+  // The same sums in float, four channels at once: d = (r, dr/dx, dr/dy, 0), and the two columns
+  // w d dr/dx and w d dr/dy of the outer product (float's rounding, 1e-7 of the sums, moves the
+  // converged centre by far less than the fit's 1e-4 px steps).
+  cv::v_float32x4 wk[4];
+  for (int k = 0; k < 4; ++k) wk[k] = cv::v_setall_f32(static_cast<float>(w[k]));
+  cv::v_float32x4 by_x = cv::v_setzero_f32(), by_y = cv::v_setzero_f32();
+  for (const DiscOffset& o : offsets) {
+    cv::v_float32x4 d = cv::v_setzero_f32();
+    for (int k = 0; k < 4; ++k) {
+      d = cv::v_muladd(
+          wk[k],
+          cv::v_load(at[o.index + corner[k]].data()) - cv::v_load(at[corner[k] - o.index].data()),
+          d);
+    }
+    const cv::v_float32x4 wd = d * cv::v_setall_f32(o.wf);
+    by_x = cv::v_muladd(wd, cv::v_setall_f32(cv::v_extract_n<1>(d)), by_x);
+    by_y = cv::v_muladd(wd, cv::v_setall_f32(cv::v_extract_n<2>(d)), by_y);
+  }
+  float sx[4], sy[4];
+  cv::v_store(sx, by_x);
+  cv::v_store(sy, by_y);
+  *h << sx[1], sx[2], sx[2], sy[2];
+  *g << sx[0], sy[0];
+  return true;
+#else
   double hxx = 0, hxy = 0, hyy = 0, gx = 0, gy = 0;
   for (const DiscOffset& o : offsets) {
     double d[3] = {0, 0, 0};  // the image and its gradients at c + x less those at c - x
     for (int k = 0; k < 4; ++k) {
-      const std::array<float, 3>& plus = at[o.index + corner[k]];
-      const std::array<float, 3>& minus = at[corner[k] - o.index];
+      const std::array<float, 4>& plus = at[o.index + corner[k]];
+      const std::array<float, 4>& minus = at[corner[k] - o.index];
       for (int i = 0; i < 3; ++i) d[i] += w[k] * (plus[i] - minus[i]);
     }
     hxx += o.w * d[1] * d[1];
@@ -643,6 +808,7 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   *h << hxx, hxy, hxy, hyy;
   *g << gx, gy;
   return true;
+#endif
 }
 
 bool symmetric_centre(const cv::Mat& image, int radius, double tolerance, Eigen::Vector2d* centre) {
