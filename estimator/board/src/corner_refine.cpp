@@ -158,7 +158,7 @@ bool patch_to_raw(const Camera& camera, const TangentPatch& patch, const PatchBe
 constexpr int kMapStep = 4;
 // The coarse pass's (fit_patch): 16 times kMapStep's error, about 1e-3 px, against its 0.01.
 constexpr int kCoarseMapStep = 8;
-constexpr int kWindowMargin = 2;  // BlurredWindow's pixels beyond a patch's taps
+constexpr int kWindowMargin = 2;  // BlurredWindow's pixels beyond the coarse patch's taps
 constexpr int kFitMove = 0;       // patch pixels the symmetry fit may move in its first region
 struct Stencil {
   int first = 0;
@@ -638,9 +638,11 @@ bool sample_patch(const cv::Mat& gray, const Camera& camera, const TangentPatch&
     if (!patch_map(camera, patch, bend, sampled, coarse ? kCoarseMapStep : kMapStep, &map)) {
       return false;
     }
-    // The coarse pass's window is made for the fine one (bicubic's taps) it precedes.
-    if (!cover(gray, taps_box(map.lo, map.hi, options.interpolation), blur_sigma_px, kWindowMargin,
-               window)) {
+    // The coarse pass's window is made for the fine one (bicubic's taps, a margin for its move)
+    // it precedes; a fine pass's only for itself (without a bent pass, the only patch: a quarter
+    // less blur on Fisheye1_1's 25 x 25 windows).
+    if (!cover(gray, taps_box(map.lo, map.hi, options.interpolation), blur_sigma_px,
+               coarse ? kWindowMargin : 0, window)) {
       return false;
     }
     const cv::Mat blurred = sample_window(*window, map, interpolation);
@@ -736,7 +738,25 @@ FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
     const float* above = image.ptr<float>(mirrored(row - 1, image.rows));
     const float* here = image.ptr<float>(row);
     const float* below = image.ptr<float>(mirrored(row + 1, image.rows));
-    for (int x = 0; x < part.width; ++x) {
+    int x = 0;
+#if CV_SIMD128
+    // Four pixels at once where their neighbours are inside the image (no mirroring; the same
+    // sums in the same order, so the same bits as below).
+    const cv::v_float32x4 eighth = cv::v_setall_f32(0.125f), two = cv::v_setall_f32(2.f);
+    for (; part.x >= 1 && x + 4 <= part.width && part.x + x + 5 <= image.cols; x += 4) {
+      const int col = part.x + x;
+      const auto at = [col](const float* p, int dx) { return cv::v_load(p + col + dx); };
+      const cv::v_float32x4 dx = (at(above, 1) - at(above, -1)) +
+                                 two * (at(here, 1) - at(here, -1)) +
+                                 (at(below, 1) - at(below, -1));
+      const cv::v_float32x4 dy = (at(below, -1) - at(above, -1)) +
+                                 two * (at(below, 0) - at(above, 0)) +
+                                 (at(below, 1) - at(above, 1));
+      cv::v_store_interleave(f.pixels[y * part.width + x].data(), at(here, 0), dx * eighth,
+                             dy * eighth, cv::v_setzero_f32());
+    }
+#endif
+    for (; x < part.width; ++x) {
       const int col = part.x + x;
       const int l = mirrored(col - 1, image.cols), r = mirrored(col + 1, image.cols);
       const float dx = (above[r] - above[l]) + 2 * (here[r] - here[l]) + (below[r] - below[l]);
