@@ -159,7 +159,11 @@ constexpr int kMapStep = 4;
 // The coarse pass's (fit_patch): 16 times kMapStep's error, about 1e-3 px, against its 0.01.
 constexpr int kCoarseMapStep = 8;
 constexpr int kWindowMargin = 2;  // BlurredWindow's pixels beyond the coarse patch's taps
-constexpr int kFitMove = 0;       // patch pixels the symmetry fit may move in its first region
+// Patch pixels the symmetry fit may move in its first region (fit_region). 0 (was 2, issue 26
+// refinehalf): the region still lets the centre move about a pixel (its pixel's neighbours), more
+// than any fit moved on refine_bench's three views (none of their 240 fits needed the full
+// region), and a 28 x 28 region instead of 32 x 32 is a quarter fewer samples.
+constexpr int kFitMove = 0;
 struct Stencil {
   int first = 0;
   double w[4] = {0, 0, 0, 0};
@@ -182,8 +186,10 @@ std::vector<Stencil> stencils(int size, int nodes, int step) {
 // step-th pixel (kMapStep) from its corner (and a node row and column beyond its edge), cubic
 // between, separably. The map is smooth over a patch (its largest error on tests/data/realdata and
 // on renders: 7e-5 px, against cv::remap's 1/32 px steps of its fixed-point coordinates), and 16
-// times fewer projections make the patches 2.5 times cheaper (issue 26). False when a node leaves
-// the model's domain.
+// times fewer projections make the patches 2.5 times cheaper (issue 26). Interpolated in float
+// from the first node, in planes of x and y, four pixels at once (issue 26 refinehalf: in double,
+// a pixel at a time, the interpolation cost more than the projections; per patch 25 -> 11 k
+// cycles coarse, 49 -> 24 k fine on refine_bench). False when a node leaves the model's domain.
 struct PatchMap {
   cv::Rect rect;            // patch pixels
   Eigen::Vector2d origin;   // raw pixel of the rect's first node

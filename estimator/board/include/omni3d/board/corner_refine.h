@@ -23,8 +23,8 @@
 //      patch space) is kept for the tests: corners within 0.0007 px of it on noise-free renders;
 //   3. find the corner in the blurred patch: by default the centre of point symmetry (two
 //      straight lines crossing make a pattern point-symmetric about the crossing under any
-//      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2, over a region for moves of up to
-//      2 patch pixels first), or cv::cornerSubPix; map the result back through the same model;
+//      perspective; Gauss-Newton on sum w (I(c+x) - I(c-x))^2, over a region for moves within
+//      about a pixel first), or cv::cornerSubPix; map the result back through the same model;
 //   4. repeat from the refined corner (`iterations`; once by default);
 //   5. (bend_lines) once more in a patch bent so that the board's two lines through the corner,
 //      parabolas through it and two neighbours each (from step 4's grid), are straight in it: a
@@ -36,7 +36,11 @@
 // CPU per corner against the reference method (build/tests/bench/refine_bench, issue 26
 // refinefast): VMRImage3 130 -> 53 us (two patches), Fisheye1_1 68 -> 44 us (one), a 1024 x 1024
 // render 126 -> 52 us; the degradation sweep's mean of point means 0.035413 -> 0.035268 px (144
-// of 144 checks), the real sets' calibration rms and recall unchanged (docs/realdata.md).
+// of 144 checks), the real sets' calibration rms and recall unchanged (docs/realdata.md). Then
+// (issue 26 refinehalf) the same method at under half that CPU, on the same machine beside
+// refinefast's build: VMRImage3 55 -> 25 us, Fisheye1_1 40 -> 18 us, the render 53 -> 25 us
+// (the map in float, bicubic samples, the blur, the Sobel gradients and the Gauss-Newton sums
+// four at a time in SIMD, a smaller first fit region); every sweep point's mean within 5e-8 px.
 //
 //   refine_corners_gnomonic(gray, board, camera, {}, &corners);   // gray: float image
 //
