@@ -147,7 +147,10 @@ TEST(DetectImages, ASetTheClassicDetectorFindsStartsAtTheMirrorCirclesCentre) {
   std::mt19937 rng(7);
   std::vector<fs::path> images;
   std::vector<double> u, v;
-  while (images.size() < 5) {
+  // A bound on the poses drawn, so that a detector that stops finding these boards fails the
+  // test instead of hanging it.
+  for (int attempt = 0; images.size() < 5; ++attempt) {
+    ASSERT_LT(attempt, 100) << "the classic detector found only " << images.size() << " of 5";
     const Rigid3d pose = testing::random_board_pose(rng, board, -0.15, 0.5, 0.5, 0.8, 0.6);
     std::vector<Eigen::Vector2d> px;
     if (!testing::project_board(camera, pose, board, &px)) continue;
