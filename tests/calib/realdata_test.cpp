@@ -359,16 +359,15 @@ TEST(RealDataKaidanOmniWrongBoard, AGridInTheRawImageThatIsNotTheBoardEndsBefore
 
 // Issue 26 part 1 (absentomni): a wrong --board through a mirror where the raw image's largest grid
 // is only a part of the board seen (KaidanOmni8: 6x9 of its 11x7) or no board's grid at all
-// (KaidanOmni3: corners running off the board along its compressed edge; VMRImage0: a grid of the
-// scene) is reported without the raw image's upsampled exhaustive search for the board, which found
-// no board there on any set or render measured and was 0.4-0.8 of their 1.4-1.8 CPU s at 1280 x
-// 960 (docs/realdata.md); the reason names that grid. On main the reason ends at "nor in the raw
-// image", after that search.
+// (KaidanOmni3: corners running off the board along its compressed edge) is reported without the
+// raw image's upsampled exhaustive search for the board, which found no board there on any set or
+// render measured and was 0.4-0.8 of their 1.4-1.8 CPU s at 1280 x 960 (docs/realdata.md); the
+// reason names that grid. On main the reason ends at "nor in the raw image", after that search.
+// (VMRImage0 with 9x7, measured here too, is now named from a view: the next test.)
 TEST(RealDataKaidanOmniWrongBoard, WhereTheRawImagesGridIsNoWholeBoardItsExhaustiveSearchIsNotRun) {
   for (const auto& [file, board] :
        {std::pair<const char*, BoardSpec>{"ocamcalib/KaidanOmni8.jpg", {13, 8, 0.03}},
-        {"ocamcalib/KaidanOmni3.jpg", {13, 8, 0.03}},
-        {"ocamcalib/VMRImage0.jpg", {9, 7, 0.03}}}) {
+        {"ocamcalib/KaidanOmni3.jpg", {13, 8, 0.03}}}) {
     const BoardDetection d = detect_real(board, file);
     EXPECT_FALSE(d.found) << file;
     EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << file << ": " << d.reason;
@@ -378,6 +377,21 @@ TEST(RealDataKaidanOmniWrongBoard, WhereTheRawImagesGridIsNoWholeBoardItsExhaust
               std::string::npos)
         << file << ": " << d.reason;
   }
+}
+
+// Issue 26 part 1 (absent4): the views' probe for a whole board of another size searches the view
+// at half its side (a third of its CPU). VMRImage0 with 9x7 (its board is 7x6): the probe of the
+// view centred on the grid seen in a view at a saddle cluster now sees the whole 7x6 board with
+// its light margin all around and names it; on main (the view probed at its full side) the reason
+// was "no checkerboard of 9x7 ... nor in the raw image, whose largest grid, 6x4, is no whole
+// board".
+TEST(RealDataKaidanOmniWrongBoard, TheViewsProbeAtHalfTheirSideNamesAWholeBoardWithItsMargin) {
+  const BoardDetection d = detect_real({9, 7, 0.03}, "ocamcalib/VMRImage0.jpg");
+  EXPECT_FALSE(d.found);
+  EXPECT_NE(d.reason.find("a checkerboard of 7x6 with its margin all around in the view centred "
+                          "on the grid seen in the view at a saddle cluster"),
+            std::string::npos)
+      << d.reason;
 }
 
 // Issue 26 part 1: a --board that cannot contain the raw image's largest grid, the checker pattern

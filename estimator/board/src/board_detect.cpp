@@ -445,6 +445,12 @@ constexpr int kRoiAlignPx = 153;
 // other_size_problem's answer when the grid has the board's size.
 constexpr const char* kBoardsSize = "the board's size";
 
+// The side of the views that whole_board_of_other_size probes, relative to the view's: a quarter
+// of the pixels, where findChessboardCornersSB's CPU mostly goes (its corner detector's feature
+// maps): 0.02-0.04 against 0.05-0.08 CPU s on tests/data/realdata KaidanOmni's 739 px views at
+// saddle clusters (1280 x 960).
+constexpr double kProbeScale = 0.5;
+
 // One detection's search (BoardDetector::detect): the grids tried and what was seen.
 class GridSearch {
  public:
@@ -881,21 +887,37 @@ std::string GridSearch::other_size_problem(const cv::Mat& pixels8, cv::Size* siz
 
 // A whole board of another size than the one asked, in view i: the size asked is then wrong. A
 // grid whose margin leaves the view (the views at saddle clusters are narrow) is looked at again
-// in a view as wide as the ring's centred on it, through a mirror.
+// in a view as wide as the ring's centred on it, through a mirror. Both are probed at kProbeScale
+// of the view's side (the view downsampled, the wide view rendered so). Why that holds on other
+// optics: the probe never finds the board asked, it only names a whole board of another size with
+// its light margin all around, which ends the search; a board it misses at that sampling leaves
+// the reason unnamed and the search goes on as before. The views at saddle clusters are sampled
+// 1.5 x finer than the raw image (candidate_zoom), so at half their side still at 0.75 x the raw
+// image's, where the raw probe (full resolution) has looked for grids already. Measured: the
+// same boards found (the per-image method lines) on every real set and render, native and fitted
+// to 1280 x 1024; an absent board (realdata_detect --absent 2) names the same boards and
+// VMRImage0's 7x6 besides (its wide view), the probes 0.20-0.25 -> 0.03-0.08 CPU s on KaidanOmni
+// 3, 8, 15 and VMRImage0 at 1280 x 960 (docs/realdata.md, absent4).
 bool GridSearch::whole_board_of_other_size(size_t i) {
   NamedView& v = views()[i];
   if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
   cv::Size size;
   std::vector<cv::Point2f> grid;
-  std::string problem = other_size_problem(v.pixels, &size, &grid);
+  cv::Mat probed;
+  cv::resize(v.pixels, probed, cv::Size(), kProbeScale, kProbeScale, cv::INTER_AREA);
+  std::string problem = other_size_problem(probed, &size, &grid);
   std::string where = "the " + v.method;
   // Through a mirror only: without one the wide views of the approximate model cost more than
   // they name (tests/data/realdata Fisheye190deg: an absent board 2.8 -> 3.7 s, none named).
   if (problem == board_views::kMarginLeavesView && options_.mirror_reflection) {
     cv::Point2f middle(0, 0);
     for (const cv::Point2f& p : grid) middle += p / static_cast<float>(grid.size());
-    const PerspectiveView wide = make_view(v.view.ray(middle.x, middle.y).normalized(),
-                                           options_.view_fov_deg, options_.view_size_px);
+    // From the downsampled view's pixels to the view's (pixel centres: cv::INTER_AREA).
+    const cv::Point2f centre(0.5F, 0.5F);
+    middle = (middle + centre) / static_cast<float>(kProbeScale) - centre;
+    const PerspectiveView wide =
+        make_view(v.view.ray(middle.x, middle.y).normalized(), options_.view_fov_deg,
+                  static_cast<int>(kProbeScale * options_.view_size_px));
     problem = other_size_problem(to_8bit(render_view(gray_, camera_, wide)), &size, &grid);
     where = "view centred on the grid seen in the " + v.method;
   }
