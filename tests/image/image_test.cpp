@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -184,8 +186,13 @@ cv::Mat reference_gray_float(const cv::Mat& image) {
   std::vector<float> values(result.begin<float>(), result.end<float>());
   const size_t nth = static_cast<size_t>(0.995 * static_cast<double>(values.size() - 1));
   std::nth_element(values.begin(), values.begin() + nth, values.end());
-  if (values[nth] > 1e-6f) result = cv::min(result / values[nth], 1.0);
-  return result;
+  if (!(values[nth] > 1e-6f)) return result;
+  // convertTo then cv::min (not cv::min(result / values[nth], 1.0): a MatExpr divided by 1 adds 0,
+  // turning -0 into +0, where convertTo copies).
+  cv::Mat scaled;
+  result.convertTo(scaled, CV_32F, 1.0 / values[nth]);
+  cv::min(scaled, 1.0, scaled);
+  return scaled;
 }
 
 bool same_bits(const cv::Mat& a, const cv::Mat& b) {
@@ -252,6 +259,74 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
       EXPECT_TRUE(same_bits(to_gray_float(image), reference_gray_float(image))) << size;
     }
   }
+}
+
+// The 8-bit copy the detector makes of its gray image (board_views::to_8bit).
+cv::Mat reference_8bit(const cv::Mat& gray) {
+  cv::Mat out;
+  gray.convertTo(out, CV_8U, 255.0);
+  return out;
+}
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
+}
+
+// to_gray_float's one pass (convertTo to float, by 1 / the percentile, cv::min and the 8-bit
+// copy fused): the float image and its 8 bits the same as sorting the pixels, convertTo and
+// cv::min give, on every input depth, widths with and without a tail past the SIMD loop, a
+// percentile of exactly 1 with pixels above it (convertTo's copy), every 8-bit level, and values
+// at the 8-bit rounding's halves, negative, -0, infinite or above 1.
+TEST(GrayFloat, OnePassGivesTheBitsOfConvertToAndMin) {
+  cv::RNG rng(7);
+  const auto check = [](const cv::Mat& image, const std::string& what) {
+    cv::Mat gray8;
+    const cv::Mat gray = to_gray_float(image, &gray8);
+    const cv::Mat reference = reference_gray_float(image);
+    EXPECT_TRUE(same_bits(gray, reference)) << what;
+    EXPECT_TRUE(same_bits(to_gray_float(image), reference)) << what;
+    EXPECT_TRUE(same_bytes(gray8, reference_8bit(reference))) << what;
+  };
+  for (const int width : {1, 7, 8, 131, 1029}) {
+    for (const int type : {CV_8UC1, CV_8UC3, CV_16UC1, CV_32FC1}) {
+      for (const double high : {40.0, 255.0, 3000.0}) {
+        cv::Mat image(13, width, type);
+        rng.fill(image, cv::RNG::UNIFORM, 0, high);
+        check(image,
+              std::to_string(width) + " " + std::to_string(type) + " " + std::to_string(high));
+      }
+    }
+  }
+  for (int level = 1; level < 256; ++level) {
+    cv::Mat image(9, 37, CV_8UC1);
+    rng.fill(image, cv::RNG::UNIFORM, 0, level + 1);
+    check(image, "level " + std::to_string(level));
+  }
+  // Floats at and next to each 8-bit level's half, then scaled by a percentile of 1 (a copy) or of
+  // 0.9, with a few negative, -0, infinite and > 1 pixels.
+  for (const float percentile : {1.0f, 0.9f}) {
+    std::vector<float> values;
+    for (int k = 0; k < 255; ++k) {  // (255.5 / 255 would be above the percentile)
+      const float half = (static_cast<float>(k) + 0.5f) / 255.0f * percentile;
+      values.insert(values.end(), {std::nextafter(half, 0.0f), half, std::nextafter(half, 2.0f)});
+    }
+    values.insert(values.end(), {-0.0f, -0.3f, -std::numeric_limits<float>::infinity(),
+                                 std::numeric_limits<float>::infinity(), 1.7f, 1e30f});
+    // Four pixels above the percentile (of about 790: the 99.5th's rank has five above it).
+    values.insert(values.end(), 15, percentile);
+    values.push_back(2.0f);
+    cv::Mat image(1, static_cast<int>(values.size()), CV_32FC1, values.data());
+    check(image.clone(), "halves " + std::to_string(percentile));
+    check(image.colRange(1, image.cols).clone(), "halves, shifted");
+    EXPECT_NEAR(to_gray_float(image).at<float>(0, 771), 1.0f, 1e-6f);  // scaled by `percentile`
+  }
+  // A NaN: the image as before (convertTo, cv::min), its 8 bits from it.
+  cv::Mat image(5, 40, CV_32FC1);
+  rng.fill(image, cv::RNG::UNIFORM, 0.0, 2.0);
+  image.at<float>(2, 3) = std::numeric_limits<float>::quiet_NaN();
+  cv::Mat gray8;
+  const cv::Mat gray = to_gray_float(image, &gray8);
+  EXPECT_TRUE(same_bytes(gray8, reference_8bit(gray)));
 }
 
 }  // namespace

@@ -1203,8 +1203,10 @@ double interior_grid_spacing(cv::Size size, const std::vector<cv::Point2f>& grid
 
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   BoardDetection result;
-  const cv::Mat gray = to_gray_float(image);
-  cv::Mat gray8 = to_8bit(gray);
+  // to_8bit(gray), the same bits, made in the pass that scales gray (realdata_detect --repeat 5,
+  // render0: 4.9 -> 4.5 ms with nth_value_bracketed's faster gathering; issue 26).
+  cv::Mat gray8;
+  const cv::Mat gray = to_gray_float(image, &gray8);
   // The contrast of the 8-bit image, which the search needs anyway: a fortieth of the float
   // image's CPU (0.04 against 1-2 ms at 1024 x 1024, issue 26); its rounding moves the standard
   // deviation by 0.5 / 255 at most.

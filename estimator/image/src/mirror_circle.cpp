@@ -3,14 +3,17 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace omni3d {
@@ -28,14 +31,12 @@ bool sample(const cv::Mat& gray, double u, double v, float* value) {
   return true;
 }
 
-// The value of rank `nth` (0-based, ascending) among the pixels of `result`, the float image that
-// convertTo made of the 8-bit `gray`: from gray's histogram (convertTo maps each 8-bit value to one
-// float, in order), read back at the first pixel of that value. The same value as std::nth_element
-// over result's pixels, without copying and partially sorting them. Four histograms, one per pixel
-// of each group of four: a run of equal pixels then does not wait on one counter's increment
-// (with memchr finding the pixel: 0.43-0.53 -> 0.21-0.22 ms per image, the mean, on
+// The level of rank `nth` (0-based, ascending) among the pixels of the 8-bit `gray`, from its
+// histogram: the same value as std::nth_element over its pixels, without copying and partially
+// sorting them. Four histograms, one per pixel of each group of four: a run of equal pixels then
+// does not wait on one counter's increment (0.43-0.53 -> 0.21-0.22 ms per image, the mean, on
 // tests/data/realdata VMRImage and Fisheye1_, about 1024 x 768; issue 26).
-float nth_value_8bit(const cv::Mat& gray, const cv::Mat& result, size_t nth) {
+int nth_level_8bit(const cv::Mat& gray, size_t nth) {
   std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
   for (int v = 0; v < gray.rows; ++v) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
@@ -54,13 +55,7 @@ float nth_value_8bit(const cv::Mat& gray, const cv::Mat& result, size_t nth) {
   int level = 0;
   size_t below = 0;  // pixels darker than level
   while (below + count(level) <= nth) below += count(level++);
-  for (int v = 0; v < gray.rows; ++v) {
-    const uint8_t* row = gray.ptr<uint8_t>(v);
-    if (const void* hit = std::memchr(row, level, static_cast<size_t>(gray.cols))) {
-      return result.at<float>(v, static_cast<int>(static_cast<const uint8_t*>(hit) - row));
-    }
-  }
-  return 0.0f;  // not reached: some pixel has that level
+  return level;
 }
 
 // A float's bits as an unsigned key in the floats' order (negative floats reversed).
@@ -73,7 +68,7 @@ uint32_t order_key(float value) {
 // nth_value_float from a bracket: a sample of the pixels (every kSampleStride-th of every
 // kSampleStride-th row) puts the value of rank nth between two of its values lo and hi, their
 // ranks kBracketSigmas standard deviations of a sampled rank (and kBracketSlack) either side of
-// nth's; a vectorised pass counts the pixels below lo and in [lo, hi], a second gathers those, and
+// nth's; one vectorised pass counts the pixels below lo and gathers those in [lo, hi], and
 // nth_element among them gives the value when rank nth lies among them. The same value as
 // nth_value_float's counting pass over 2^16 bins (the exact rank, ties and all), in a third of its
 // time (a float render's gray image at 1024 x 1024: 1.85 -> 0.54 ms, the mean; the mirror
@@ -129,7 +124,22 @@ bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* 
   for (int v = 0; v < result.rows; ++v) {
     if (row_within[v] == 0) continue;
     const float* row = result.ptr<float>(v);
-    for (int u = 0; u < result.cols; ++u) {
+    int u = 0;
+#if CV_SIMD128
+    // Four pixels at a time past those outside [lo, hi] (about 1 % are inside), the same pixels in
+    // the same order: realdata_detect's render0 (1024 x 1024), to_gray_float and its 8 bits, 0.65
+    // -> 0.53 ms (thread CPU, the minimum of 2000 calls; issue 26).
+    const cv::v_float32x4 vlo = cv::v_setall_f32(lo), vhi = cv::v_setall_f32(hi);
+    for (; u + 4 <= result.cols; u += 4) {
+      const cv::v_float32x4 x = cv::v_load(row + u);
+      if (!cv::v_check_any((x >= vlo) & (x <= vhi))) continue;
+      for (int k = u; k < u + 4; ++k) {
+        between[gathered] = row[k];
+        gathered += (row[k] >= lo) & (row[k] <= hi);
+      }
+    }
+#endif
+    for (; u < result.cols; ++u) {
       between[gathered] = row[u];
       gathered += (row[u] >= lo) & (row[u] <= hi);
     }
@@ -373,34 +383,139 @@ size_t percentile_rank(const cv::Mat& image) {
   return static_cast<size_t>(0.995 * static_cast<double>(image.total() - 1));
 }
 
-// to_gray_float's output, or the image itself (not a copy) when it is that already. A float
-// image is scaled from itself, without a copy first (the same bits).
-cv::Mat gray_float_or_same(const cv::Mat& image) {
+// The conversions gray_float_or_same makes, fused (scaled_row applies them).
+struct GrayScaling {
+  float to_unit = 1;   // an 8-bit input's convertTo to CV_32F by 1 / 255
+  bool scale = false;  // convertTo by 1 / high: a copy where that is 1 (within DBL_EPSILON)
+  float inv_high = 1;  // 1 / high as convertTo takes it (its double alpha cast to float)
+};
+
+GrayScaling scaling_by(float high, float to_unit) {
+  const double alpha = 1.0 / high;
+  return {to_unit, !(std::abs(alpha - 1) < DBL_EPSILON), static_cast<float>(alpha)};
+}
+
+#if CV_SIMD128
+cv::v_float32x4 load_float4(const float* p) { return cv::v_load(p); }
+cv::v_float32x4 load_float4(const uint8_t* p) {
+  return cv::v_cvt_f32(cv::v_reinterpret_as_s32(cv::v_load_expand_q(p)));
+}
+#endif
+
+// One row of gray_float_or_same's scaled image in one pass, eight pixels at a time: each pixel x
+// as convertTo to CV_32F (an 8-bit input: x * to_unit + 0), convertTo by 1 / high (x * inv_high +
+// 0, unless a copy) and cv::min(x, 1) make it, into dst, and to_8bit's convertTo(CV_8U, 255)
+// (saturate(round(x * 255 + 0)), to nearest even as cvRound) into dst8 unless null. OpenCV 4's
+// convertTo of and to CV_32F computes x * alpha + beta in float, each product rounded once (a
+// fused multiply-add with beta 0 rounds as the product does; + 0 turns -0 into +0 as it does): the
+// same bits (GrayFloat.OnePassGivesTheBitsOfConvertToAndMin proves them on every depth). One pass
+// instead of three or four (a float render at 1024 x 1024: convertTo, cv::min and to_8bit's
+// convertTo, each a full pass of 4 MB; issue 26). False where a pixel is NaN (cv::min keeps it
+// in its scalar tail but gives 1 in its SIMD body): the caller then makes the image as before.
+template <typename T>
+bool scaled_row(const T* src, int cols, const GrayScaling& s, float* dst, uint8_t* dst8) {
+  constexpr bool kInteger = std::is_same_v<T, uint8_t>;
+  int u = 0;
+  bool nan = false;
+#if CV_SIMD128
+  const cv::v_float32x4 unit = cv::v_setall_f32(s.to_unit), inv = cv::v_setall_f32(s.inv_high);
+  const cv::v_float32x4 zero = cv::v_setzero_f32(), one = cv::v_setall_f32(1.0f);
+  const cv::v_float32x4 full = cv::v_setall_f32(255.0f);
+  cv::v_float32x4 nans = zero;
+  for (; u + 8 <= cols; u += 8) {
+    cv::v_float32x4 x0 = load_float4(src + u), x1 = load_float4(src + u + 4);
+    if constexpr (kInteger) {
+      x0 = x0 * unit + zero;
+      x1 = x1 * unit + zero;
+    }
+    if (s.scale) {
+      x0 = x0 * inv + zero;
+      x1 = x1 * inv + zero;
+    }
+    if constexpr (!kInteger) nans = nans | (x0 != x0) | (x1 != x1);
+    x0 = cv::v_min(x0, one);
+    x1 = cv::v_min(x1, one);
+    cv::v_store(dst + u, x0);
+    cv::v_store(dst + u + 4, x1);
+    if (dst8) {
+      cv::v_pack_u_store(dst8 + u,
+                         cv::v_pack(cv::v_round(x0 * full + zero), cv::v_round(x1 * full + zero)));
+    }
+  }
+  nan = cv::v_check_any(nans);
+#endif
+  for (; u < cols; ++u) {
+    float x = static_cast<float>(src[u]);
+    if constexpr (kInteger) x = x * s.to_unit + 0.0f;
+    if (s.scale) x = x * s.inv_high + 0.0f;
+    nan = nan || x != x;
+    x = std::min(x, 1.0f);
+    dst[u] = x;
+    if (dst8) dst8[u] = cv::saturate_cast<uint8_t>(x * 255.0f + 0.0f);
+  }
+  return !nan;
+}
+
+// gray_float_or_same's scaled image of the one-channel `src` (8-bit or float) into *dst (which may
+// be src when it is float) and its 8 bits into *gray8 unless null (scaled_row); false where a
+// pixel is NaN (*dst and *gray8 then partly written).
+bool scaled_image(const cv::Mat& src, const GrayScaling& scaling, cv::Mat* dst, cv::Mat* gray8) {
+  dst->create(src.size(), CV_32F);
+  if (gray8) gray8->create(src.size(), CV_8U);
+  for (int v = 0; v < src.rows; ++v) {
+    float* row = dst->ptr<float>(v);
+    uint8_t* row8 = gray8 ? gray8->ptr<uint8_t>(v) : nullptr;
+    const bool number = src.depth() == CV_8U
+                            ? scaled_row(src.ptr<uint8_t>(v), src.cols, scaling, row, row8)
+                            : scaled_row(src.ptr<float>(v), src.cols, scaling, row, row8);
+    if (!number) return false;
+  }
+  return true;
+}
+
+// The gray float image, and its 8 bits (board_views::to_8bit's convertTo(CV_8U, 255)) into
+// *gray8 unless null.
+cv::Mat with_8bit(const cv::Mat& gray, cv::Mat* gray8) {
+  if (gray8) gray.convertTo(*gray8, CV_8U, 255.0);
+  return gray;
+}
+
+// to_gray_float's output, or the image itself (not a copy) when it is that already, and its 8
+// bits into *gray8 unless null. A float image is scaled from itself, without a copy first; an
+// 8-bit one converted and scaled in one pass (scaled_row: the same bits).
+cv::Mat gray_float_or_same(const cv::Mat& image, cv::Mat* gray8) {
   const cv::Mat gray = one_channel(image);
   if (gray.empty()) return cv::Mat();
   const size_t nth = percentile_rank(gray);
+  constexpr double kUnit8 = 1.0 / 255.0;
   cv::Mat result = gray;  // the float pixels to scale by their 99.5th percentile
   float high = 0;
-  if (gray.depth() == CV_32F) {
+  if (gray.depth() == CV_8U) {
+    // The percentile's level as convertTo makes it (level x (float)(1 / 255) + 0).
+    const float to_unit = static_cast<float>(kUnit8);
+    high = static_cast<float>(nth_level_8bit(gray, nth)) * to_unit + 0.0f;
+    cv::Mat scaled;
+    if (high > 1e-6f && scaled_image(gray, scaling_by(high, to_unit), &scaled, gray8)) {
+      return scaled;
+    }
+    gray.convertTo(result, CV_32F, kUnit8);
+  } else if (gray.depth() == CV_32F) {
     bool at_most_one = false;
     high = nth_value_float(gray, nth, &at_most_one);
-    if (high == 1.0f && at_most_one) return gray;
+    if (high == 1.0f && at_most_one) return with_8bit(gray, gray8);
   } else {
-    gray.convertTo(result, CV_32F,
-                   gray.depth() == CV_8U    ? 1.0 / 255.0
-                   : gray.depth() == CV_16U ? 1.0 / 65535.0
-                                            : 1.0);
+    gray.convertTo(result, CV_32F, gray.depth() == CV_16U ? 1.0 / 65535.0 : 1.0);
     bool at_most_one = false;
-    high = gray.depth() == CV_8U ? nth_value_8bit(gray, result, nth)
-                                 : nth_value_float(result, nth, &at_most_one);
+    high = nth_value_float(result, nth, &at_most_one);
   }
-  if (!(high > 1e-6f)) return result;
-  // In place unless it is the input (as result / high, then the minimum: the same bits without
-  // two new images).
+  if (!(high > 1e-6f)) return with_8bit(result, gray8);
+  // In place unless it is the input (the same bits without a new image).
   cv::Mat scaled = result.data == gray.data ? cv::Mat() : result;
+  if (scaled_image(result, scaling_by(high, 1.0f), &scaled, gray8)) return scaled;
+  // A NaN (only in a float input, which scaled_image left as it was): as before.
   result.convertTo(scaled, CV_32F, 1.0 / high);
   cv::min(scaled, 1.0, scaled);
-  return scaled;
+  return with_8bit(scaled, gray8);
 }
 
 // The image's even part (its last row or column left out when odd) at half resolution, each pixel
@@ -432,8 +547,8 @@ bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* cen
   return true;
 }
 
-cv::Mat to_gray_float(const cv::Mat& image) {
-  cv::Mat result = gray_float_or_same(image);
+cv::Mat to_gray_float(const cv::Mat& image, cv::Mat* gray8) {
+  cv::Mat result = gray_float_or_same(image, gray8);
   return result.data == image.data ? result.clone() : result;
 }
 
@@ -453,7 +568,7 @@ std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& image, std::string
   const cv::Mat half = half_size(image);
   if (half.empty()) return fail("the image is too small for a mirror border");
   cv::Mat gray;
-  cv::GaussianBlur(gray_float_or_same(half), gray, cv::Size(0, 0), 0.6);
+  cv::GaussianBlur(gray_float_or_same(half, nullptr), gray, cv::Size(0, 0), 0.6);
   const Eigen::Vector2d image_centre((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0);
   const double r_min = options.min_radius_fraction * 0.5 * std::min(gray.cols, gray.rows);
   const std::vector<RayStep> steps =

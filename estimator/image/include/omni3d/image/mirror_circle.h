@@ -42,7 +42,9 @@ bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* cen
                 double* radius);
 
 // One channel, 32-bit float, values scaled to [0, 1] by the image's 99.5th percentile (so linear
-// renders and 16-bit images look alike). Accepts 8U/16U/32F, 1 or 3 channels.
-cv::Mat to_gray_float(const cv::Mat& image);
+// renders and 16-bit images look alike). Accepts 8U/16U/32F, 1 or 3 channels. gray8: unless null,
+// its 8 bits as convertTo(CV_8U, 255) makes them (board_views::to_8bit of the result), the same
+// bits, made in the same pass as the scaling.
+cv::Mat to_gray_float(const cv::Mat& image, cv::Mat* gray8 = nullptr);
 
 }  // namespace omni3d
