@@ -255,7 +255,23 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
     }
     cv::Mat bytes(size, CV_8UC1);
     rng.fill(bytes, cv::RNG::UNIFORM, 0, 200);
-    for (const cv::Mat& image : {noise, levels, ties, misled, bytes}) {
+    // 8-bit images for nth_level_from_sample: the same scenes, and one whose sample misleads it (a
+    // fifth of the sampled pixels at 255, 0.3 % of the image: the level found from the sample is
+    // above the percentile's, the full histogram then gives it).
+    std::vector<cv::Mat> images = {noise, levels, ties, misled, bytes};
+    for (const cv::Mat& scene : {noise, levels, ties}) {
+      cv::Mat scene8;
+      scene.convertTo(scene8, CV_8U, 230.0);
+      images.push_back(scene8);
+    }
+    cv::Mat misled8(size, CV_8UC1, cv::Scalar(100));
+    for (int v = 4; v < size.height; v += 8) {
+      for (int u = 4; u < size.width; u += 8) {
+        if ((u / 8 + v / 8) % 5 == 0) misled8.at<uint8_t>(v, u) = 255;
+      }
+    }
+    images.push_back(misled8);
+    for (const cv::Mat& image : images) {
       EXPECT_TRUE(same_bits(to_gray_float(image), reference_gray_float(image))) << size;
     }
   }

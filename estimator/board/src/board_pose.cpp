@@ -80,7 +80,11 @@ Eigen::Matrix3d sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
     for (int r = 0; r < 3; ++r) {
       for (int j = 0; j < 3; ++j) rows.block<1, 3>(r, 3 * j) = skew(r, j) * p.transpose();
     }
-    normal.noalias() += rows.transpose() * rows;
+    // Coefficient by coefficient (lazyProduct): the same sums in the same order as the general
+    // product's kernel (the same bits on 20000 random sets of 24 points), without its set-up per
+    // point: 3.2 -> 2.2 us for 24 points, the normal matrix of repaired_grid_consistent's
+    // prediction of each corner from its neighbours (issue 26).
+    normal += rows.transpose().lazyProduct(rows);
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
   const Eigen::Matrix<double, 9, 1> squared = eigen.eigenvalues();  // ascending

@@ -31,33 +31,6 @@ bool sample(const cv::Mat& gray, double u, double v, float* value) {
   return true;
 }
 
-// The level of rank `nth` (0-based, ascending) among the pixels of the 8-bit `gray`, from its
-// histogram: the same value as std::nth_element over its pixels, without copying and partially
-// sorting them. Four histograms, one per pixel of each group of four: a run of equal pixels then
-// does not wait on one counter's increment (0.43-0.53 -> 0.21-0.22 ms per image, the mean, on
-// tests/data/realdata VMRImage and Fisheye1_, about 1024 x 768; issue 26).
-int nth_level_8bit(const cv::Mat& gray, size_t nth) {
-  std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
-  for (int v = 0; v < gray.rows; ++v) {
-    const uint8_t* row = gray.ptr<uint8_t>(v);
-    int u = 0;
-    for (; u + 4 <= gray.cols; u += 4) {
-      ++counts[0][row[u]];
-      ++counts[1][row[u + 1]];
-      ++counts[2][row[u + 2]];
-      ++counts[3][row[u + 3]];
-    }
-    for (; u < gray.cols; ++u) ++counts[0][row[u]];
-  }
-  const auto count = [&](int level) -> size_t {
-    return size_t{counts[0][level]} + counts[1][level] + counts[2][level] + counts[3][level];
-  };
-  int level = 0;
-  size_t below = 0;  // pixels darker than level
-  while (below + count(level) <= nth) below += count(level++);
-  return level;
-}
-
 // A float's bits as an unsigned key in the floats' order (negative floats reversed).
 uint32_t order_key(float value) {
   uint32_t bits = 0;
@@ -150,6 +123,90 @@ bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* 
   *value = between[nth - below];
   *at_most_one = above_one == 0;
   return true;
+}
+
+// nth_level_8bit from the pixels at and above a level `lo` below rank nth's: a sample of the
+// pixels (every kSampleStride-th of every kSampleStride-th row, as nth_value_bracketed's) gives lo,
+// kBracketSigmas standard deviations of a sampled rank (and kBracketSlack) below nth's; one pass,
+// sixteen pixels at a time, counts the pixels below lo and histograms the others only in the
+// groups that hold one (the bright pixels are few, and together in the image). The exact level
+// when rank nth is at or above lo, else false (nth_level_8bit's full histogram then gives it).
+// to_gray_float of tests/data/realdata VMRImage7, Fisheye1_3 and KaidanOmni1 (colour JPEGs, its
+// cvtColor included): 0.46-0.50 -> 0.37-0.42, 0.46 -> 0.35-0.41, 0.21 -> 0.15 ms (thread CPU, the
+// minimum of 500 calls; issue 26).
+bool nth_level_from_sample(const cv::Mat& gray, size_t nth, int* level) {
+  std::array<uint32_t, 256> sampled{};
+  size_t n = 0;
+  for (int v = kSampleStride / 2; v < gray.rows; v += kSampleStride) {
+    const uint8_t* row = gray.ptr<uint8_t>(v);
+    for (int u = kSampleStride / 2; u < gray.cols; u += kSampleStride, ++n) ++sampled[row[u]];
+  }
+  if (n < kMinSample) return false;
+  const double p = static_cast<double>(nth) / static_cast<double>(gray.total());
+  const double margin =
+      kBracketSigmas * std::sqrt(static_cast<double>(n) * p * (1 - p)) + kBracketSlack;
+  const double low_rank = p * static_cast<double>(n) - margin;
+  int lo = 0;
+  for (double below = 0; lo < 255 && below + sampled[lo] <= low_rank; ++lo) below += sampled[lo];
+  // Of the pixels at or above lo, four histograms as nth_level_8bit's (a run of equal pixels).
+  std::array<std::array<uint32_t, 256>, 4> counts{};
+  size_t at_or_above = 0;  // (counted where they are histogrammed: no popcount in the baseline ISA)
+  for (int v = 0; v < gray.rows; ++v) {
+    const uint8_t* row = gray.ptr<uint8_t>(v);
+    int u = 0;
+#if CV_SIMD128
+    const cv::v_uint8x16 vlo = cv::v_setall_u8(static_cast<uint8_t>(lo));
+    for (; u + 16 <= gray.cols; u += 16) {
+      if (!cv::v_check_any(cv::v_load(row + u) >= vlo)) continue;
+      for (int k = u; k < u + 16; ++k) {
+        counts[k & 3][row[k]] += row[k] >= lo;
+        at_or_above += row[k] >= lo;
+      }
+    }
+#endif
+    for (; u < gray.cols; ++u) {
+      counts[0][row[u]] += row[u] >= lo;
+      at_or_above += row[u] >= lo;
+    }
+  }
+  size_t below = gray.total() - at_or_above;
+  if (below > nth) return false;
+  int at = lo;
+  const auto count = [&](int l) -> size_t {
+    return size_t{counts[0][l]} + counts[1][l] + counts[2][l] + counts[3][l];
+  };
+  while (at < 255 && below + count(at) <= nth) below += count(at++);
+  *level = at;
+  return true;
+}
+
+// The level of rank `nth` (0-based, ascending) among the pixels of the 8-bit `gray`, from its
+// histogram: the same value as std::nth_element over its pixels, without copying and partially
+// sorting them (first from a sample: nth_level_from_sample). Four histograms, one per pixel of each
+// group of four: a run of equal pixels then does not wait on one counter's increment (0.43-0.53 ->
+// 0.21-0.22 ms per image, the mean, on tests/data/realdata VMRImage and Fisheye1_, about 1024 x
+// 768; issue 26).
+int nth_level_8bit(const cv::Mat& gray, size_t nth) {
+  if (int level = 0; nth_level_from_sample(gray, nth, &level)) return level;
+  std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
+  for (int v = 0; v < gray.rows; ++v) {
+    const uint8_t* row = gray.ptr<uint8_t>(v);
+    int u = 0;
+    for (; u + 4 <= gray.cols; u += 4) {
+      ++counts[0][row[u]];
+      ++counts[1][row[u + 1]];
+      ++counts[2][row[u + 2]];
+      ++counts[3][row[u + 3]];
+    }
+    for (; u < gray.cols; ++u) ++counts[0][row[u]];
+  }
+  const auto count = [&](int level) -> size_t {
+    return size_t{counts[0][level]} + counts[1][level] + counts[2][level] + counts[3][level];
+  };
+  int level = 0;
+  size_t below = 0;  // pixels darker than level
+  while (below + count(level) <= nth) below += count(level++);
+  return level;
 }
 
 // The value of rank `nth` (0-based, ascending) among the pixels of the CV_32F image `result`:
