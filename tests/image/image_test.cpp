@@ -328,13 +328,16 @@ TEST(GrayFloat, OnePassGivesTheBitsOfConvertToAndMin) {
     }
     values.insert(values.end(), {-0.0f, -0.3f, -std::numeric_limits<float>::infinity(),
                                  std::numeric_limits<float>::infinity(), 1.7f, 1e30f});
-    // Four pixels above the percentile (of about 790: the 99.5th's rank has five above it).
+    // Four pixels above the percentile (of about 796: the 99.5th's rank has five above it).
     values.insert(values.end(), 15, percentile);
     values.push_back(2.0f);
+    // -0 in every lane of the SIMD loop's first eight pixels, shifted or not, and in its tail.
+    values.insert(values.begin(), 9, -0.0f);
+    values.push_back(-0.0f);
     cv::Mat image(1, static_cast<int>(values.size()), CV_32FC1, values.data());
     check(image.clone(), "halves " + std::to_string(percentile));
     check(image.colRange(1, image.cols).clone(), "halves, shifted");
-    EXPECT_NEAR(to_gray_float(image).at<float>(0, 771), 1.0f, 1e-6f);  // scaled by `percentile`
+    EXPECT_NEAR(to_gray_float(image).at<float>(0, 780), 1.0f, 1e-6f);  // scaled by `percentile`
   }
   // A NaN: the image as before (convertTo, cv::min), its 8 bits from it.
   cv::Mat image(5, 40, CV_32FC1);
