@@ -496,6 +496,8 @@ class GridSearch {
                 const std::string& method);
   bool take_grid(cv::Size size, const PerspectiveView* view, const std::string& method);
   bool try_classic();
+  bool classic_grid_kept();
+  bool classic_on_local_threshold();
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
   bool try_raw(GridMode mode);
@@ -616,7 +618,13 @@ bool GridSearch::try_classic() {
     found = cv::findChessboardCorners(raw8_, size, found_,
                                       cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
   }
-  if (!found || static_cast<int>(found_.size()) != board_.corner_count()) return false;
+  return found && classic_grid_kept();
+}
+
+// The classic detector's grid (found_) checked as try_classic's: the board's corner count, not a
+// part of a larger checker pattern, through a mirror consistent under the model once repaired.
+bool GridSearch::classic_grid_kept() {
+  if (static_cast<int>(found_.size()) != board_.corner_count()) return false;
   start_from_classic();
   if (board_views::grid_continues(gray_, board_, corners_)) {
     ++parts_count_;
@@ -624,6 +632,40 @@ bool GridSearch::try_classic() {
   }
   return !options_.mirror_reflection ||
          repaired_grid_consistent(gray_, board_, camera_, options_.max_subpix_window, &corners_);
+}
+
+// Through a mirror, where the flagless classic detector failed and the mirror's disc is found:
+// findChessboardCorners on one binarisation of the disc's box against its local mean
+// (cv::adaptiveThreshold, as OpenCV's adaptive pass: the block a fifth of the smaller side, here
+// the disc's, which the board's squares scale with through a mirror; the offset 5 of its third
+// try, which keeps the noise of a flat square white: failures 15-25 % cheaper than offset 0 on
+// tests/data/realdata and the renders). The flagless call keeps a binary image binary (its
+// histogram and global thresholds fall between the two levels): one adaptive threshold where
+// CALIB_CB_ADAPTIVE_THRESH runs up to six, each recomputed per dilation (MiniOmni: 0.2-0.8 s per
+// failure, fastview). Light that varies over the disc defeats every global threshold
+// (realdata_detect's render2: found by the wide search in 198 ms, by OpenCV's adaptive call in
+// 66); a local mean over a block of many squares follows it on any optics. Without a disc
+// nothing sets the block's scale: not run (the wide search follows, as before).
+bool GridSearch::classic_on_local_threshold() {
+  if (!options_.try_classic || !options_.classic_through_mirror || !circle_) return false;
+  const double r = circle_->radius_px;
+  const cv::Point2d c(circle_->centre.x(), circle_->centre.y());
+  const cv::Rect disc =
+      cv::Rect(cv::Point(static_cast<int>(c.x - r), static_cast<int>(c.y - r)),
+               cv::Point(static_cast<int>(c.x + r) + 1, static_cast<int>(c.y + r) + 1)) &
+      cv::Rect(0, 0, raw8_.cols, raw8_.rows);
+  if (disc.area() == 0) return false;
+  const int block = cvRound(0.2 * std::min(disc.width, disc.height)) | 1;
+  cv::Mat binary;
+  cv::adaptiveThreshold(raw8_(disc), binary, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY,
+                        block, 5);
+  if (!cv::findChessboardCorners(binary, cv::Size(board_.cols, board_.rows), found_, 0)) {
+    return false;
+  }
+  for (cv::Point2f& p : found_)
+    p += cv::Point2f(static_cast<float>(disc.x), static_cast<float>(disc.y));
+  found_by_classic_ = classic_grid_kept();
+  return found_by_classic_;
 }
 
 // findChessboardCorners' corners sit where its dilated quads meet, up to a pixel or more from the
@@ -1103,6 +1145,10 @@ std::string GridSearch::run() {
   if (std::string method = classic(); !method.empty()) return method;
   // Through a mirror, 3 comes first as the wide search (raw_wide_search).
   bool raw_quick = !options_.mirror_reflection;
+  // 1b. Through a mirror, the classic detector again on the disc's local threshold.
+  if (!raw_quick && classic_on_local_threshold()) {
+    return "raw image (findChessboardCorners, local threshold)";
+  }
   if (!raw_quick) {
     if (const std::string method = raw_wide_search(); !method.empty()) return method;
     raw_quick = !other_sizes_.empty();
