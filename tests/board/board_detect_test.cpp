@@ -170,6 +170,42 @@ TEST(BoardDetect, TheGuessedModelKeepsTheClassicCornersAccuracy) {
   EXPECT_GE(classic, 3);
 }
 
+// Issue 26 part 1 (adaptgate): realdata_detect's third render (its camera, poses and
+// degradation), where the flagless classic detector fails through the mirror and the wide
+// search found the board in 150-198 ms: found by the classic detector on the disc's local
+// threshold, its corners as accurate as the wide search's (the search without the classic
+// detector: the same refinement, 0.0154 px from the truth on both).
+TEST(BoardDetect, TheLocalThresholdFindsTheBoardTheGlobalOnesMissThroughAMirror) {
+  const BoardSpec board{9, 6, 0.04};
+  Camera camera = Camera::ideal(0.9612, 347.6, -347.6, 511.5, 511.5);
+  camera.params()[Camera::kK1] = -0.02;
+  std::mt19937 rng(7);
+  Rigid3d pose;
+  for (int visible_poses = 0; visible_poses < 3;) {
+    pose = testing::random_board_pose(rng, board, -0.15, 0.45, 0.45, 0.8, 0.6);
+    bool visible = true;
+    for (const Eigen::Vector3d& p : board.points()) {
+      visible = visible && (pose * p).normalized().z() > kRimZs + 0.05;
+    }
+    visible_poses += visible;
+  }
+  std::vector<Eigen::Vector2d> truth;
+  ASSERT_TRUE(testing::project_board(camera, pose, board, &truth));
+  const cv::Mat image = testing::degrade(
+      testing::render_board_image(camera, board, pose, 1024, kRimZs), 0.8, 0.01, 2);
+  const BoardDetection d = BoardDetector(board, {}).detect(image);
+  ASSERT_TRUE(d.found) << d.reason;
+  EXPECT_EQ(d.method, "raw image (findChessboardCorners, local threshold)");
+  BoardDetectionOptions no_classic;
+  no_classic.classic_through_mirror = false;
+  const BoardDetection wide = BoardDetector(board, no_classic).detect(image);
+  ASSERT_TRUE(wide.found) << wide.reason;
+  EXPECT_EQ(wide.method, "raw image, wide search");
+  const double error = mean_error(d.corners_px, truth);
+  EXPECT_LT(error, 0.05);
+  EXPECT_LT(error, mean_error(wide.corners_px, truth) + 0.001);
+}
+
 // Issue 26 part 1: without a mirror, the raw image's largest grid (its exhaustive search for any
 // grid) when it has the board's size is the board, taken right after it (before the views at
 // saddle clusters and the raw image's quick search, which searched for the board again). On a

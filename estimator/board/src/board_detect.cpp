@@ -659,6 +659,12 @@ bool GridSearch::classic_on_local_threshold() {
   cv::Mat binary;
   cv::adaptiveThreshold(raw8_(disc), binary, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY,
                         block, 5);
+  // Its two levels 236 and 246, not 0 and 255: the flagless call's histogram pass thresholds
+  // between them (OpenCV 4.6 calibinit.cpp: two maxima, their mean), its fallback, a global
+  // threshold at the mean - 10, then sees one level only and finds no quad in its 8 dilations (0
+  // and 255 would give it the same binary image again): a failure 35 -> 20 ms on the renders and
+  // KaidanOmni at 1280 x 1024, the same corners where it finds the board.
+  binary.convertTo(binary, CV_8U, 10.0 / 255, 236);
   if (!cv::findChessboardCorners(binary, cv::Size(board_.cols, board_.rows), found_, 0)) {
     return false;
   }
