@@ -498,6 +498,7 @@ class GridSearch {
   bool try_classic();
   bool classic_grid_kept();
   bool classic_on_local_threshold();
+  bool classic_on_local_threshold_of(const cv::Rect& region);
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
   bool try_raw(GridMode mode);
@@ -612,13 +613,11 @@ bool GridSearch::try_classic() {
   if (!options_.try_classic || (options_.mirror_reflection && !options_.classic_through_mirror)) {
     return false;
   }
-  const cv::Size size(board_.cols, board_.rows);
-  bool found = cv::findChessboardCorners(raw8_, size, found_, 0);
-  if (!found && !options_.mirror_reflection) {
-    found = cv::findChessboardCorners(raw8_, size, found_,
-                                      cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+  if (cv::findChessboardCorners(raw8_, cv::Size(board_.cols, board_.rows), found_, 0)) {
+    return classic_grid_kept();
   }
-  return found && classic_grid_kept();
+  return !options_.mirror_reflection &&
+         classic_on_local_threshold_of(cv::Rect(0, 0, raw8_.cols, raw8_.rows));
 }
 
 // The classic detector's grid (found_) checked as try_classic's: the board's corner count, not a
@@ -655,9 +654,17 @@ bool GridSearch::classic_on_local_threshold() {
                cv::Point(static_cast<int>(c.x + r) + 1, static_cast<int>(c.y + r) + 1)) &
       cv::Rect(0, 0, raw8_.cols, raw8_.rows);
   if (disc.area() == 0) return false;
-  const int block = cvRound(0.2 * std::min(disc.width, disc.height)) | 1;
+  found_by_classic_ = classic_on_local_threshold_of(disc);
+  return found_by_classic_;
+}
+
+// findChessboardCorners (no flags) on one binarisation of raw8_(region) against its local mean,
+// the block a fifth of the region's smaller side, the offset 5 (classic_on_local_threshold), its
+// grid in raw pixels and checked as try_classic's (classic_grid_kept).
+bool GridSearch::classic_on_local_threshold_of(const cv::Rect& region) {
+  const int block = cvRound(0.2 * std::min(region.width, region.height)) | 1;
   cv::Mat binary;
-  cv::adaptiveThreshold(raw8_(disc), binary, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY,
+  cv::adaptiveThreshold(raw8_(region), binary, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY,
                         block, 5);
   // Its two levels 236 and 246, not 0 and 255: the flagless call's histogram pass thresholds
   // between them (OpenCV 4.6 calibinit.cpp: two maxima, their mean), its fallback, a global
@@ -669,9 +676,8 @@ bool GridSearch::classic_on_local_threshold() {
     return false;
   }
   for (cv::Point2f& p : found_)
-    p += cv::Point2f(static_cast<float>(disc.x), static_cast<float>(disc.y));
-  found_by_classic_ = classic_grid_kept();
-  return found_by_classic_;
+    p += cv::Point2f(static_cast<float>(region.x), static_cast<float>(region.y));
+  return classic_grid_kept();
 }
 
 // findChessboardCorners' corners sit where its dilated quads meet, up to a pixel or more from the
