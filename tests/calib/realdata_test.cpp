@@ -143,21 +143,49 @@ TEST(FisheyeRealData, AWrongBoardIsNamedFromTheRawImagesWholeBoard) {
   EXPECT_NE(d.reason.find("ending there on every side"), std::string::npos) << d.reason;
 }
 
+// Fisheye190deg<k> (752 x 480) resized to 1280 x 817 as realdata_detect --fit 1280x1024 resizes it.
+cv::Mat fisheye190deg_fitted(int k) {
+  const cv::Mat image =
+      read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata/fisheye/Fisheye190deg" /
+                 ("Fisheye190deg" + std::to_string(k) + ".jpg"));
+  EXPECT_EQ(image.size(), cv::Size(752, 480));
+  cv::Mat fitted;
+  cv::resize(image, fitted, cv::Size(1280, 817), 0, 0, cv::INTER_LINEAR);
+  return fitted;
+}
+
+// Issue 26 part 1 (fishlocal): without a mirror, where the classic detector's flagless call fails,
+// one binarisation of the image against its local mean (GridSearch::classic_on_local_threshold_of)
+// in place of OpenCV's adaptive call. At 1280 x 817 it finds Fisheye190deg 4, 6 and 8 (0.02-0.03
+// CPU s each); on main 4 and 8 were not found (1.3 and 0.8 CPU s of search), 6 by the wide search
+// (0.85 s).
+TEST(FisheyeRealData, TheClassicDetectorsLocalThresholdFindsBoardsAt1280x817) {
+  const BoardSpec board{7, 6, 0.03};
+  BoardDetectionOptions options;
+  options.mirror_reflection = false;
+  const BoardDetector detector(board, options);
+  for (const int k : {4, 6, 8}) {
+    const BoardDetection d = detector.detect(fisheye190deg_fitted(k));
+    ASSERT_TRUE(d.found) << k << ": " << d.reason;
+    EXPECT_EQ(d.method, "raw image (findChessboardCorners)") << k;
+    EXPECT_EQ(d.corners_px.size(), static_cast<size_t>(board.corner_count())) << k;
+  }
+}
+
 // Issue 26 part 1 (absentfish): without a mirror, where the raw image shows a grid, its wide search
 // (findChessboardCornersSB with CALIB_CB_EXHAUSTIVE) runs in place of the views at saddle clusters
 // and its quick search. Fisheye190deg6 (7x6) resized to 1280 x 817 as realdata_detect --fit
 // 1280x1024 resizes it: found so (the wide search 0.14 CPU s); on main not found (the classic
 // detector, the views, the quick search and the exhaustive search of the whole image at twice
-// its resolution all missed it, 2.5 CPU s).
+// its resolution all missed it, 2.5 CPU s). Since fishlocal the classic detector's local threshold
+// finds it first (FisheyeRealData.TheClassicDetectorsLocalThresholdFindsBoardsAt1280x817): here
+// without the classic detector, so that the wide search is what is tested.
 TEST(FisheyeRealData, TheRawImagesWideSearchFindsABoardTheViewsAndTheQuickSearchMissed) {
   const BoardSpec board{7, 6, 0.03};
-  const cv::Mat image = read_image(fs::path(OMNI3D_SOURCE_DIR) /
-                                   "tests/data/realdata/fisheye/Fisheye190deg/Fisheye190deg6.jpg");
-  ASSERT_EQ(image.size(), cv::Size(752, 480));
-  cv::Mat fitted;
-  cv::resize(image, fitted, cv::Size(1280, 817), 0, 0, cv::INTER_LINEAR);
+  const cv::Mat fitted = fisheye190deg_fitted(6);
   BoardDetectionOptions options;
   options.mirror_reflection = false;
+  options.try_classic = false;
   const BoardDetection d = BoardDetector(board, options).detect(fitted);
   ASSERT_TRUE(d.found) << d.reason;
   EXPECT_EQ(d.method, "raw image, wide search");
