@@ -606,9 +606,17 @@ bool GridSearch::take_grid(cv::Size size, const PerspectiveView* view, const std
 // Its flags: none first (its histogram and global thresholds only: 5-15 ms where it fails on
 // tests/data/realdata's images, where CALIB_CB_ADAPTIVE_THRESH | CALIB_CB_NORMALIZE_IMAGE takes
 // 70-500 ms; it finds 27 of the 31 boards that the adaptive one finds there, and MiniOmni2, which
-// the adaptive one misses). Then, without a mirror only, the adaptive threshold (Fisheye1_10,
-// Fisheye190deg6): through a mirror its failures would cost more than the views' search saves
-// (MiniOmni: 0.24 s per image, for no board more; KaidanOmni4 and 16 are left to the views).
+// the adaptive one misses). Then, without a mirror only, the flagless call again on one
+// binarisation of the whole image against its local mean (classic_on_local_threshold_of: the
+// block a fifth of the image's smaller side, OpenCV's own first adaptive block, which scales with
+// the board's squares wherever the lens's image fills much of the sensor, as a fisheye's does),
+// in place of OpenCV's CALIB_CB_ADAPTIVE_THRESH | CALIB_CB_NORMALIZE_IMAGE call (up to six
+// binarisations, each dilated up to seven times: 0.18-0.62 CPU s where it fails, every absent
+// board without a mirror). It finds what that call found (Fisheye1_10, Fisheye190deg6: 0.046 ->
+// 0.027 and 0.047 -> 0.017 s) and, at 1280 x 817, Fisheye190deg 4, 6 and 8, which that call
+// missed. Through a mirror the adaptive call's failures would cost more than the views' search
+// saves (MiniOmni: 0.24 s per image, for no board more; KaidanOmni4 and 16 are left to the
+// views): there classic_on_local_threshold runs once the disc is found.
 bool GridSearch::try_classic() {
   if (!options_.try_classic || (options_.mirror_reflection && !options_.classic_through_mirror)) {
     return false;
