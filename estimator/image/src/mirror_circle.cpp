@@ -453,9 +453,18 @@ GrayScaling scaling_by(float high, float to_unit) {
 }
 
 #if CV_SIMD128
-cv::v_float32x4 load_float4(const float* p) { return cv::v_load(p); }
-cv::v_float32x4 load_float4(const uint8_t* p) {
-  return cv::v_cvt_f32(cv::v_reinterpret_as_s32(cv::v_load_expand_q(p)));
+// Eight pixels from p as floats, in *x0 (the first four) and *x1. The 8-bit ones through
+// v_load_expand (_mm_loadl_epi64: any alignment), not v_load_expand_q, whose SSE form reads its
+// four bytes as an int (undefined at an address not a multiple of 4: UBSan, scripts/sanitize.sh).
+void load_float8(const float* p, cv::v_float32x4* x0, cv::v_float32x4* x1) {
+  *x0 = cv::v_load(p);
+  *x1 = cv::v_load(p + 4);
+}
+void load_float8(const uint8_t* p, cv::v_float32x4* x0, cv::v_float32x4* x1) {
+  cv::v_uint32x4 low, high;
+  cv::v_expand(cv::v_load_expand(p), low, high);
+  *x0 = cv::v_cvt_f32(cv::v_reinterpret_as_s32(low));
+  *x1 = cv::v_cvt_f32(cv::v_reinterpret_as_s32(high));
 }
 #endif
 
@@ -480,7 +489,8 @@ bool scaled_row(const T* src, int cols, const GrayScaling& s, float* dst, uint8_
   const cv::v_float32x4 full = cv::v_setall_f32(255.0f);
   cv::v_float32x4 nans = zero;
   for (; u + 8 <= cols; u += 8) {
-    cv::v_float32x4 x0 = load_float4(src + u), x1 = load_float4(src + u + 4);
+    cv::v_float32x4 x0, x1;
+    load_float8(src + u, &x0, &x1);
     if constexpr (kInteger) {
       x0 = x0 * unit + zero;
       x1 = x1 * unit + zero;
