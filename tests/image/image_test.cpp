@@ -235,8 +235,10 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsAndItsOwnOutputIsLeftAsItIs) {
 
 // Images large enough for nth_value_float's bracket (a sample of the pixels, then one pass):
 // the same bits as sorting the pixels, where the percentile lies among many equal pixels, on a
-// render's two levels with noise, on odd sizes, and where the sample misleads the bracket (its
-// pixels dark, the rest light: the counting pass then gives the value).
+// render's two levels with noise, on odd sizes, where the sample misleads the bracket (its
+// pixels dark, the rest light: the counting pass then gives the value), and with sparks above 1
+// (0.2 % of the pixels at 1.5, above the percentile, alone in groups of dark pixels: the bracket's
+// pass, which skips groups of pixels all below the bracket, must still see them and clip them).
 TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
   cv::RNG rng(5);
   for (const cv::Size size : {cv::Size(803, 601), cv::Size(1024, 768)}) {
@@ -253,12 +255,16 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
     for (int v = 4; v < size.height; v += 8) {
       for (int u = 4; u < size.width; u += 8) misled.at<float>(v, u) = 0.0f;
     }
+    cv::Mat sparks = levels.clone();
+    for (int k = 0; k < static_cast<int>(size.area() / 500); ++k) {
+      sparks.at<float>(rng.uniform(0, size.height), rng.uniform(0, size.width)) = 1.5f;
+    }
     cv::Mat bytes(size, CV_8UC1);
     rng.fill(bytes, cv::RNG::UNIFORM, 0, 200);
     // 8-bit images for nth_level_from_sample: the same scenes, and one whose sample misleads it (a
     // fifth of the sampled pixels at 255, 0.3 % of the image: the level found from the sample is
     // above the percentile's, the full histogram then gives it).
-    std::vector<cv::Mat> images = {noise, levels, ties, misled, bytes};
+    std::vector<cv::Mat> images = {noise, levels, ties, misled, sparks, bytes};
     for (const cv::Mat& scene : {noise, levels, ties}) {
       cv::Mat scene8;
       scene.convertTo(scene8, CV_8U, 230.0);

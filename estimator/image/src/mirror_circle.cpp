@@ -41,7 +41,7 @@ uint32_t order_key(float value) {
 // nth_value_float from a bracket: a sample of the pixels (every kSampleStride-th of every
 // kSampleStride-th row) puts the value of rank nth between two of its values lo and hi, their
 // ranks kBracketSigmas standard deviations of a sampled rank (and kBracketSlack) either side of
-// nth's; one vectorised pass counts the pixels below lo and gathers those in [lo, hi], and
+// nth's; one pass counts the pixels below lo and gathers those in [lo, hi] (bracket_pass), and
 // nth_element among them gives the value when rank nth lies among them. The same value as
 // nth_value_float's counting pass over 2^16 bins (the exact rank, ties and all), in a third of its
 // time (a float render's gray image at 1024 x 1024: 1.85 -> 0.54 ms, the mean; the mirror
@@ -52,6 +52,61 @@ constexpr int kSampleStride = 8;
 constexpr double kBracketSigmas = 8;
 constexpr size_t kBracketSlack = 4;
 constexpr size_t kMinSample = 256;
+
+// What bracket_pass counts and gathers.
+struct BracketCounts {
+  size_t below = 0;               // pixels below lo
+  size_t above_one = 0, nan = 0;  // (above_one: of the pixels at or above lo, or in a tail)
+  std::vector<float> between;     // the pixels in [lo, hi], in the image's order
+};
+
+// One pass over the float image for nth_value_bracketed: the pixels below lo counted, those in
+// [lo, hi] gathered (in the image's order), the NaN counted and those above 1 where they decide
+// whether any is. Sixteen pixels at a time, the groups whose pixels are all below lo (so not NaN:
+// most of the image, the bracket being near the top) only counted; the others pixel by pixel. A
+// skipped pixel may be above 1 only when lo is, and then so is every pixel at or above lo,
+// which the pass counts: whether any pixel is above 1 is known either way. It was a counting pass
+// over every pixel (four compares each), then a gathering pass over the rows holding one in [lo,
+// hi]: realdata_detect's render0 (1024 x 1024), to_gray_float and its 8 bits 0.65-0.76 -> 0.39
+// ms (thread CPU, the minimum of 500 calls; the same bits; issue 26). `expected`: the number of
+// pixels in [lo, hi] the sample suggests (the buffer grows past it).
+BracketCounts bracket_pass(const cv::Mat& result, float lo, float hi, size_t expected) {
+  BracketCounts counts;
+  std::vector<float>& between = counts.between;
+  between.resize(2 * expected + 64);
+  size_t gathered = 0;
+  const auto take = [&](float x) {
+    between[gathered] = x;
+    gathered += (x >= lo) & (x <= hi);
+    counts.below += x < lo;
+    counts.above_one += x > 1.0f;
+    counts.nan += x != x;
+  };
+  for (int v = 0; v < result.rows; ++v) {
+    const float* row = result.ptr<float>(v);
+    int u = 0;
+#if CV_SIMD128
+    const cv::v_float32x4 vlo = cv::v_setall_f32(lo);
+    for (; u + 16 <= result.cols; u += 16) {
+      const cv::v_float32x4 all_below =
+          (cv::v_load(row + u) < vlo) & (cv::v_load(row + u + 4) < vlo) &
+          (cv::v_load(row + u + 8) < vlo) & (cv::v_load(row + u + 12) < vlo);
+      if (cv::v_check_all(all_below)) {
+        counts.below += 16;
+        continue;
+      }
+      if (between.size() < gathered + 16) between.resize(2 * between.size() + 16);
+      for (int k = u; k < u + 16; ++k) take(row[k]);
+    }
+#endif
+    for (; u < result.cols; ++u) {
+      if (between.size() < gathered + 1) between.resize(2 * between.size() + 16);
+      take(row[u]);
+    }
+  }
+  between.resize(gathered);
+  return counts;
+}
 
 bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* at_most_one) {
   std::vector<float> sample;
@@ -71,57 +126,16 @@ bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* 
   std::nth_element(sample.begin() + static_cast<std::ptrdiff_t>(low_rank),
                    sample.begin() + static_cast<std::ptrdiff_t>(high_rank), sample.end());
   const float hi = sample[high_rank];
-  // A first pass that the compiler vectorises (counts only, per row in ints), then the gathering
-  // in the rows that hold pixels in [lo, hi], without a branch per pixel.
-  size_t below = 0, within = 0, above_one = 0, nan = 0;
-  std::vector<int> row_within(static_cast<size_t>(result.rows), 0);
-  for (int v = 0; v < result.rows; ++v) {
-    const float* row = result.ptr<float>(v);
-    int row_below = 0, in_row = 0, row_above = 0, row_nan = 0;
-    for (int u = 0; u < result.cols; ++u) {
-      const float x = row[u];
-      row_nan += x != x;
-      row_above += x > 1.0f;
-      row_below += x < lo;
-      in_row += (x >= lo) & (x <= hi);
-    }
-    below += row_below;
-    within += in_row;
-    above_one += row_above;
-    nan += row_nan;
-    row_within[v] = in_row;
-  }
-  if (nan || nth < below || nth >= below + within) return false;
-  std::vector<float> between(within + 1);  // + 1: each pixel is written, the next one counted
-  size_t gathered = 0;
-  for (int v = 0; v < result.rows; ++v) {
-    if (row_within[v] == 0) continue;
-    const float* row = result.ptr<float>(v);
-    int u = 0;
-#if CV_SIMD128
-    // Four pixels at a time past those outside [lo, hi] (about 1 % are inside), the same pixels in
-    // the same order: realdata_detect's render0 (1024 x 1024), to_gray_float and its 8 bits, 0.65
-    // -> 0.53 ms (thread CPU, the minimum of 2000 calls; issue 26).
-    const cv::v_float32x4 vlo = cv::v_setall_f32(lo), vhi = cv::v_setall_f32(hi);
-    for (; u + 4 <= result.cols; u += 4) {
-      const cv::v_float32x4 x = cv::v_load(row + u);
-      if (!cv::v_check_any((x >= vlo) & (x <= vhi))) continue;
-      for (int k = u; k < u + 4; ++k) {
-        between[gathered] = row[k];
-        gathered += (row[k] >= lo) & (row[k] <= hi);
-      }
-    }
-#endif
-    for (; u < result.cols; ++u) {
-      between[gathered] = row[u];
-      gathered += (row[u] >= lo) & (row[u] <= hi);
-    }
-  }
-  between.resize(within);
-  std::nth_element(between.begin(), between.begin() + static_cast<std::ptrdiff_t>(nth - below),
+  const double expected =
+      static_cast<double>(high_rank - low_rank + 1) / n * static_cast<double>(result.total());
+  BracketCounts counts = bracket_pass(result, lo, hi, static_cast<size_t>(expected));
+  std::vector<float>& between = counts.between;
+  if (counts.nan || nth < counts.below || nth >= counts.below + between.size()) return false;
+  std::nth_element(between.begin(),
+                   between.begin() + static_cast<std::ptrdiff_t>(nth - counts.below),
                    between.end());
-  *value = between[nth - below];
-  *at_most_one = above_one == 0;
+  *value = between[nth - counts.below];
+  *at_most_one = counts.above_one == 0;
   return true;
 }
 
