@@ -122,5 +122,48 @@ TEST(BoardPose, RejectsBadInput) {
                EstimationError);
 }
 
+// local_sphere_homography is sphere_homography's minimiser: on each corner's 5 x 5 neighbourhood of
+// a board (as board_detect's neighbour_deviations takes it: 8 to 24 corners, noise-free and with
+// 0.3 px of noise) both predict the corner left out within 1e-8 px, with the same sign; on
+// collinear points it throws as sphere_homography does.
+TEST(BoardPose, TheLocalHomographyIsTheSphereHomographysMinimiser) {
+  const UnifiedCamera<double> camera = testing::distorted_test_camera();
+  std::mt19937 rng(14);
+  const std::vector<Eigen::Vector3d> points = kBoard.points();
+  int compared = 0;
+  for (int i = 0; i < 20; ++i) {
+    const Rigid3d truth = testing::random_board_pose(rng, kBoard);
+    std::vector<Eigen::Vector2d> corners;
+    if (!testing::project_board(camera, truth, kBoard, &corners)) continue;
+    if (i % 2) testing::add_pixel_noise(rng, 0.3, &corners);
+    for (int r = 0; r < kBoard.rows; ++r) {
+      for (int c = 0; c < kBoard.cols; ++c) {
+        std::vector<Eigen::Vector3d> near_bearings, near_points;
+        for (int rr = std::max(0, r - 2); rr <= std::min(kBoard.rows - 1, r + 2); ++rr) {
+          for (int cc = std::max(0, c - 2); cc <= std::min(kBoard.cols - 1, c + 2); ++cc) {
+            Eigen::Vector3d bearing;
+            if ((rr == r && cc == c) || !camera.lift(corners[kBoard.index(rr, cc)], &bearing)) {
+              continue;
+            }
+            near_bearings.push_back(bearing);
+            near_points.push_back(points[kBoard.index(rr, cc)]);
+          }
+        }
+        const Eigen::Vector3d p(points[kBoard.index(r, c)].x(), points[kBoard.index(r, c)].y(), 1);
+        Eigen::Vector2d expected, got;
+        ASSERT_TRUE(camera.project(sphere_homography(near_bearings, near_points) * p, &expected));
+        ASSERT_TRUE(camera.project(local_sphere_homography(near_bearings, near_points) * p, &got));
+        EXPECT_LT((got - expected).norm(), 1e-8) << i << " " << r << " " << c;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 15 * kBoard.corner_count());
+  const std::vector<Eigen::Vector3d> line = {{0, 0, 0}, {0.04, 0, 0}, {0.08, 0, 0}, {0.12, 0, 0}};
+  const std::vector<Eigen::Vector3d> rays = {{0, 0, 1}, {0.1, 0, 1}, {0.2, 0, 1}, {0.3, 0, 1}};
+  EXPECT_THROW(sphere_homography(rays, line), EstimationError);
+  EXPECT_THROW(local_sphere_homography(rays, line), EstimationError);
+}
+
 }  // namespace
 }  // namespace omni3d

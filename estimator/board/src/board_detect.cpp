@@ -210,7 +210,13 @@ std::vector<double> neighbour_deviations(const BoardSpec& board, const Camera& c
       }
       if (near_points.size() < 6) continue;
       const int k = board.index(r, c);
-      const Eigen::Matrix3d h = sphere_homography(near_bearings, near_points);
+      // sphere_homography's minimiser at under half its CPU (its 9 x 9 eigensolver was 4.4 of its
+      // 6.4 us, 54 calls a view through a mirror; repaired_grid_consistent on realdata_detect's
+      // renders 0.31 -> 0.12-0.16 ms): its predictions within 8e-12 px of sphere_homography's,
+      // and the same repairs, accepted grids and corners, bit for bit, on every image of
+      // tests/data/realdata and realdata_detect's renders, native and fitted to 1280 x 1024
+      // (issue 26).
+      const Eigen::Matrix3d h = local_sphere_homography(near_bearings, near_points);
       Eigen::Vector2d px = Eigen::Vector2d::Zero();
       if (!camera.project(h * Eigen::Vector3d(points[k].x(), points[k].y(), 1), &px)) continue;
       (*predicted)[k] = px;

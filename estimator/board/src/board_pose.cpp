@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
@@ -44,6 +45,29 @@ Eigen::Matrix3d normalising_transform(const std::vector<Eigen::Vector3d>& board_
   t << s, 0, -s * centroid.x(), 0, s, -s * centroid.y(), 0, 0, 1;
   return t;
 }
+
+// The homography of the normalised points' vec(H') (row-major) taken back to the board's (X, Y, 1)
+// (H' N), its sign chosen to put the points in front of their bearings.
+Eigen::Matrix3d oriented_homography(const Eigen::Matrix<double, 9, 1>& h,
+                                    const Eigen::Matrix3d& normaliser,
+                                    const std::vector<Eigen::Vector3d>& bearings,
+                                    const std::vector<Eigen::Vector3d>& board_points) {
+  Eigen::Matrix3d homography;
+  homography << h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8];
+  homography = homography * normaliser;  // now maps (X, Y, 1) of the board to the sphere
+  double facing = 0.0;
+  for (size_t k = 0; k < bearings.size(); ++k) {
+    facing +=
+        bearings[k].dot(homography * Eigen::Vector3d(board_points[k].x(), board_points[k].y(), 1));
+  }
+  if (facing < 0) homography = -homography;
+  return homography;
+}
+
+// local_sphere_homography's inverse iteration: its steps at most, and the change of the unit
+// vector below which a step ends it.
+constexpr int kInverseSteps = 12;
+constexpr double kInverseTolerance = 1e-13;
 
 }  // namespace
 
@@ -93,18 +117,51 @@ Eigen::Matrix3d sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
   if (!(squared[1] > 1e-12 * squared[8])) {
     throw EstimationError("board pose: degenerate corners (collinear?)");
   }
-  const Eigen::Matrix<double, 9, 1> h = eigen.eigenvectors().col(0);
-  Eigen::Matrix3d homography;
-  homography << h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8];
-  homography = homography * normaliser;  // now maps (X, Y, 1) of the board to the sphere
-  // Choose the sign that puts the points in front of their bearings.
-  double facing = 0.0;
+  return oriented_homography(eigen.eigenvectors().col(0), normaliser, bearings, board_points);
+}
+
+Eigen::Matrix3d local_sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
+                                        const std::vector<Eigen::Vector3d>& board_points) {
+  check_inputs(bearings.size(), board_points);
+  const Eigen::Matrix3d normaliser = normalising_transform(board_points);
+  // A^T A = sum_k (skew_k^T skew_k) kron (p_k p_k^T), skew_k^T skew_k = I - b_k b_k^T (b_k unit):
+  // its 3 x 3 block (i, j) is sum_k (I - b_k b_k^T)(i, j) p_k p_k^T, 36 products a point where
+  // the 3 x 9 rows' product takes 243.
+  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
   for (size_t k = 0; k < bearings.size(); ++k) {
-    facing +=
-        bearings[k].dot(homography * Eigen::Vector3d(board_points[k].x(), board_points[k].y(), 1));
+    const Eigen::Vector3d p =
+        normaliser * Eigen::Vector3d(board_points[k].x(), board_points[k].y(), 1);
+    const Eigen::Vector3d b = bearings[k].normalized();
+    const Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - b * b.transpose();
+    const Eigen::Matrix3d pp = p * p.transpose();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i; j < 3; ++j) normal.block<3, 3>(3 * i, 3 * j) += m(i, j) * pp;
+    }
   }
-  if (facing < 0) homography = -homography;
-  return homography;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < i; ++j) normal.block<3, 3>(3 * i, 3 * j) = normal.block<3, 3>(3 * j, 3 * i);
+  }
+  // Inverse iteration: x <- normal^-1 x converges on the smallest eigenvalue's eigenvector by
+  // the ratio of the two smallest eigenvalues each step (a neighbourhood's noise against its
+  // spread: the change below kInverseTolerance after 4-6 solves on most of tests/data/realdata's
+  // and realdata_detect's renders' neighbourhoods, 11 at most, none falling back). The
+  // shift (1e-14 of the trace) keeps the factorisation's last pivot off zero where the points
+  // fit exactly; it moves no eigenvector.
+  const double shift = 1e-14 * normal.trace();
+  const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> ldlt(
+      normal + shift * Eigen::Matrix<double, 9, 9>::Identity());
+  Eigen::Matrix<double, 9, 1> h = Eigen::Matrix<double, 9, 1>::Constant(1.0 / 3);
+  for (int step = 0; ldlt.info() == Eigen::Success && step < kInverseSteps; ++step) {
+    Eigen::Matrix<double, 9, 1> next = ldlt.solve(h);
+    next.normalize();
+    if (next.dot(h) < 0) next = -next;
+    const double change = (next - h).norm();
+    h = next;
+    if (change < kInverseTolerance) {
+      return oriented_homography(h, normaliser, bearings, board_points);
+    }
+  }
+  return sphere_homography(bearings, board_points);  // not converged (or degenerate): as it says
 }
 
 Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,

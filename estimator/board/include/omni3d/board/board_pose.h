@@ -49,6 +49,13 @@ struct BoardPoseReport {
 Eigen::Matrix3d sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
                                   const std::vector<Eigen::Vector3d>& board_points);
 
+// sphere_homography's H (the same minimiser, to rounding), cheaper: the normal matrix from its
+// Kronecker structure and its smallest eigenvector by inverse iteration; where that does not
+// converge (two near-null directions: a degenerate set), sphere_homography itself. For many
+// small sets, e.g. each corner predicted from its grid neighbours (board_detect.cpp).
+Eigen::Matrix3d local_sphere_homography(const std::vector<Eigen::Vector3d>& bearings,
+                                        const std::vector<Eigen::Vector3d>& board_points);
+
 // Pose from unit bearings (sensor frame) of planar board points (z = 0 in the board frame),
 // linear only (step 2 above). Needs >= 4 points not all on a line.
 Rigid3d board_pose_from_bearings(const std::vector<Eigen::Vector3d>& bearings,
