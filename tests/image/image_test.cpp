@@ -255,7 +255,7 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
     }
     cv::Mat bytes(size, CV_8UC1);
     rng.fill(bytes, cv::RNG::UNIFORM, 0, 200);
-    // 8-bit images for nth_level_from_sample: the same scenes, and one whose sample misleads it (a
+    // 8-bit images for sampled_level_below: the same scenes, and one whose sample misleads it (a
     // fifth of the sampled pixels at 255, 0.3 % of the image: the level found from the sample is
     // above the percentile's, the full histogram then gives it).
     std::vector<cv::Mat> images = {noise, levels, ties, misled, bytes};

@@ -125,31 +125,36 @@ bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* 
   return true;
 }
 
-// nth_level_8bit from the pixels at and above a level `lo` below rank nth's: a sample of the
-// pixels (every kSampleStride-th of every kSampleStride-th row, as nth_value_bracketed's) gives lo,
-// kBracketSigmas standard deviations of a sampled rank (and kBracketSlack) below nth's; one pass,
-// sixteen pixels at a time, counts the pixels below lo and histograms the others only in the
-// groups that hold one (the bright pixels are few, and together in the image). The exact level
-// when rank nth is at or above lo, else false (nth_level_8bit's full histogram then gives it).
-// to_gray_float of tests/data/realdata VMRImage7, Fisheye1_3 and KaidanOmni1 (colour JPEGs, its
-// cvtColor included): 0.46-0.50 -> 0.37-0.42, 0.46 -> 0.35-0.41, 0.21 -> 0.15 ms (thread CPU, the
-// minimum of 500 calls; issue 26).
-bool nth_level_from_sample(const cv::Mat& gray, size_t nth, int* level) {
+// A level `lo` below the level of rank nth among the 8-bit `gray`'s pixels, from a sample (every
+// kSampleStride-th pixel of every kSampleStride-th row, as nth_value_bracketed's): kBracketSigmas
+// standard deviations of a sampled rank (and kBracketSlack) below nth's. 0 where the sample is too
+// small to bound anything (nth_level_at_or_above then histograms every pixel).
+int sampled_level_below(const cv::Mat& gray, size_t nth) {
   std::array<uint32_t, 256> sampled{};
   size_t n = 0;
   for (int v = kSampleStride / 2; v < gray.rows; v += kSampleStride) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
     for (int u = kSampleStride / 2; u < gray.cols; u += kSampleStride, ++n) ++sampled[row[u]];
   }
-  if (n < kMinSample) return false;
+  if (n < kMinSample) return 0;
   const double p = static_cast<double>(nth) / static_cast<double>(gray.total());
   const double margin =
       kBracketSigmas * std::sqrt(static_cast<double>(n) * p * (1 - p)) + kBracketSlack;
   const double low_rank = p * static_cast<double>(n) - margin;
   int lo = 0;
   for (double below = 0; lo < 255 && below + sampled[lo] <= low_rank; ++lo) below += sampled[lo];
-  // Of the pixels at or above lo, four histograms as nth_level_8bit's (a run of equal pixels).
-  std::array<std::array<uint32_t, 256>, 4> counts{};
+  return lo;
+}
+
+// The level of rank nth among the 8-bit `gray`'s pixels from the histogram of those at or above
+// `lo` only: one pass, sixteen pixels at a time, skips the groups with no such pixel (the bright
+// pixels are few, and together in the image) and histograms the others. Four histograms, one per
+// pixel of each group of four: a run of equal pixels then does not wait on one counter's increment
+// (0.43-0.53 -> 0.21-0.22 ms per image for the full histogram, the mean, on tests/data/realdata
+// VMRImage and Fisheye1_, about 1024 x 768; issue 26). False where rank nth is below lo (the
+// sample misled); with lo = 0 it always holds.
+bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) {
+  std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
   size_t at_or_above = 0;  // (counted where they are histogrammed: no popcount in the baseline ISA)
   for (int v = 0; v < gray.rows; ++v) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
@@ -169,7 +174,7 @@ bool nth_level_from_sample(const cv::Mat& gray, size_t nth, int* level) {
       at_or_above += row[u] >= lo;
     }
   }
-  size_t below = gray.total() - at_or_above;
+  size_t below = gray.total() - at_or_above;  // pixels darker than `at`
   if (below > nth) return false;
   int at = lo;
   const auto count = [&](int l) -> size_t {
@@ -182,30 +187,16 @@ bool nth_level_from_sample(const cv::Mat& gray, size_t nth, int* level) {
 
 // The level of rank `nth` (0-based, ascending) among the pixels of the 8-bit `gray`, from its
 // histogram: the same value as std::nth_element over its pixels, without copying and partially
-// sorting them (first from a sample: nth_level_from_sample). Four histograms, one per pixel of each
-// group of four: a run of equal pixels then does not wait on one counter's increment (0.43-0.53 ->
-// 0.21-0.22 ms per image, the mean, on tests/data/realdata VMRImage and Fisheye1_, about 1024 x
-// 768; issue 26).
+// sorting them. First only the pixels at or above a sampled level (to_gray_float of
+// tests/data/realdata VMRImage7, Fisheye1_3 and KaidanOmni1, colour JPEGs, its cvtColor included:
+// 0.46-0.50 -> 0.37-0.42, 0.46 -> 0.35-0.41, 0.21 -> 0.15 ms, thread CPU, the minimum of 500
+// calls; issue 26), then, where the sample misled, every pixel.
 int nth_level_8bit(const cv::Mat& gray, size_t nth) {
-  if (int level = 0; nth_level_from_sample(gray, nth, &level)) return level;
-  std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
-  for (int v = 0; v < gray.rows; ++v) {
-    const uint8_t* row = gray.ptr<uint8_t>(v);
-    int u = 0;
-    for (; u + 4 <= gray.cols; u += 4) {
-      ++counts[0][row[u]];
-      ++counts[1][row[u + 1]];
-      ++counts[2][row[u + 2]];
-      ++counts[3][row[u + 3]];
-    }
-    for (; u < gray.cols; ++u) ++counts[0][row[u]];
-  }
-  const auto count = [&](int level) -> size_t {
-    return size_t{counts[0][level]} + counts[1][level] + counts[2][level] + counts[3][level];
-  };
   int level = 0;
-  size_t below = 0;  // pixels darker than level
-  while (below + count(level) <= nth) below += count(level++);
+  if (const int lo = sampled_level_below(gray, nth);
+      lo > 0 && nth_level_at_or_above(gray, nth, lo, &level))
+    return level;
+  nth_level_at_or_above(gray, nth, 0, &level);
   return level;
 }
 
