@@ -52,9 +52,18 @@ BoardDetection detect_real(const BoardSpec& board, const std::string& file, bool
       .detect(read_image(fs::path(OMNI3D_SOURCE_DIR) / "tests/data/realdata" / file));
 }
 
-// The end of the reason when the ring of views was not searched (issue 26 part 1).
-constexpr const char* kRingNotSearched =
-    "in 3 perspective views (at saddle-point clusters) nor in the raw image";
+// Whether the reason says that the ring of views was not searched (issue 26 part 1): only views at
+// saddle-point clusters and the raw image, all 3 ("in 3 perspective views (at saddle-point
+// clusters) nor in the raw image") or some of them left out for cutting the raw image's largest
+// grid ("in 0 of 3 perspective views at saddle-point clusters (3 of them cutting ...) nor in the
+// raw image", absent5).
+bool ring_not_searched(const std::string& reason) {
+  return (reason.find("in 3 perspective views (at saddle-point clusters) nor in the raw image") !=
+          std::string::npos) ||
+         (reason.find(" of 3 perspective views at saddle-point clusters (") != std::string::npos &&
+          reason.find("cutting the raw image's largest grid) nor in the raw image") !=
+              std::string::npos);
+}
 
 TEST_P(RealData, FindsTheBoardsAndCalibrates) {
   const RealSet& set = GetParam();
@@ -382,7 +391,7 @@ TEST(RealDataKaidanOmniWrongBoard, ABoardLargerThanTheOneInViewIsNamedFromTheRaw
 TEST(RealDataKaidanOmniWrongBoard, AGridInTheRawImageThatIsNotTheBoardEndsBeforeTheRingOfViews) {
   const BoardDetection d = detect_real({13, 8, 0.03}, "ocamcalib/KaidanOmni8.jpg");
   EXPECT_FALSE(d.found);
-  EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << d.reason;
+  EXPECT_TRUE(ring_not_searched(d.reason)) << d.reason;
 }
 
 // Issue 26 part 1 (absentomni): a wrong --board through a mirror where the raw image's largest grid
@@ -398,13 +407,30 @@ TEST(RealDataKaidanOmniWrongBoard, WhereTheRawImagesGridIsNoWholeBoardItsExhaust
         {"ocamcalib/KaidanOmni3.jpg", {13, 8, 0.03}}}) {
     const BoardDetection d = detect_real(board, file);
     EXPECT_FALSE(d.found) << file;
-    EXPECT_NE(d.reason.find(kRingNotSearched), std::string::npos) << file << ": " << d.reason;
+    EXPECT_TRUE(ring_not_searched(d.reason)) << file << ": " << d.reason;
     EXPECT_NE(d.reason.find(", whose largest grid, "), std::string::npos)
         << file << ": " << d.reason;
     EXPECT_NE(d.reason.find("is no whole board (its exhaustive search for the board not run)"),
               std::string::npos)
         << file << ": " << d.reason;
   }
+}
+
+// Issue 26 part 1 (absent5): a wrong --board through a mirror where the raw image's largest grid
+// can be a part of the board asked (KaidanOmni8 with 13x8: its 6x9 part of the 11x7 board) is not
+// looked for in a view at a saddle cluster that cuts that grid (the board, when present, contains
+// it, so such a view cannot hold the whole board): KaidanOmni8's three views each cut it. On main
+// "in 3 perspective views (at saddle-point clusters) nor in the raw image", after the three quick
+// searches (0.055-0.075 CPU s each at 1280 x 960).
+TEST(RealDataKaidanOmniWrongBoard, AViewAtASaddleClusterCuttingTheRawImagesGridIsNotSearched) {
+  const BoardDetection d = detect_real({13, 8, 0.03}, "ocamcalib/KaidanOmni8.jpg");
+  EXPECT_FALSE(d.found);
+  EXPECT_NE(d.reason.find(" of 3 perspective views at saddle-point clusters ("), std::string::npos)
+      << d.reason;
+  EXPECT_NE(d.reason.find(" of them cutting the raw image's largest grid) nor in the raw image"),
+            std::string::npos)
+      << d.reason;
+  EXPECT_NE(d.reason.find(", whose largest grid, 6x9, "), std::string::npos) << d.reason;
 }
 
 // Issue 26 part 1 (absent4): the views' probe for a whole board of another size searches the view

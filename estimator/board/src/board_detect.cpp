@@ -501,6 +501,7 @@ class GridSearch {
   bool classic_on_local_threshold_of(const cv::Rect& region);
   void start_from_classic();
   bool try_view(size_t i, bool exhaustive);
+  bool view_can_hold_probe_grid(size_t i);
   bool try_raw(GridMode mode);
   std::string raw_wide_search();
   bool take_raw_probe_grid();
@@ -560,6 +561,7 @@ class GridSearch {
   bool probe_grid_tried_ = false;         // take_raw_probe_grid ran
   std::string method_suffix_;             // " for any grid" when the raw probe's grid is the board
   size_t views_searched_ = 0;             // views the quick search looked at
+  size_t views_cutting_probe_grid_ = 0;   // views at saddle clusters left out for it
   std::vector<std::string> other_sizes_;  // grids of another size seen, e.g. "9x6 in view ..."
 };
 
@@ -710,8 +712,36 @@ void GridSearch::start_from_classic() {
 bool GridSearch::try_view(size_t i, bool exhaustive) {
   NamedView& v = views()[i];
   if (v.pixels.empty()) v.pixels = to_8bit(render_view(gray_, camera_, v.view));
-  if (!exhaustive) views_searched_ = std::max(views_searched_, i + 1);
+  if (!exhaustive) ++views_searched_;
   return try_grid(v.pixels, &v.view, exhaustive ? GridMode::exhaustive : GridMode::quick, v.method);
+}
+
+// Whether view i (at a saddle cluster) can show the whole board asked, when the raw image's largest
+// grid (raw_probe) can be a part of it (corners_board_can_add): only where every corner of that
+// grid falls inside the view (lifted through the model the view is rendered through). The premise
+// is board_roi's and board_of_other_size_in_raw's: the board, when present, contains that grid; so
+// a view that cuts the grid cuts the board, and the quick search needs the whole board in view. It
+// holds on any optics: it only compares the view's footprint with where the raw image shows the
+// grid. Where the raw image shows no grid, or one the board cannot contain, every view is searched
+// as before. Measured (docs/realdata.md, absent5): an absent board at 1280 x 1024 leaves out all 3
+// views' quick searches on tests/data/realdata KaidanOmni 1, 3, 8, 15 (0.055-0.075 CPU s each), and
+// no board found before is lost (native and fitted, every set and render).
+bool GridSearch::view_can_hold_probe_grid(size_t i) {
+  if (!options_.try_raw) return true;
+  const RawProbe& probe = raw_probe();
+  if (probe.size.area() == 0 || !corners_board_can_add(board_, probe.size)) return true;
+  const PerspectiveView& view = views()[i].view;
+  const Eigen::Matrix3d view_from_sensor = view.sensor_from_view.transpose();
+  for (const cv::Point2f& p : probe.grid) {
+    Eigen::Vector3d ray;
+    if (!camera_.lift(Eigen::Vector2d(p.x, p.y), &ray)) return true;
+    const Eigen::Vector3d v = view_from_sensor * ray;
+    if (!(v.z() > 0)) return false;
+    const double x = view.centre + view.focal * v.x() / v.z();
+    const double y = view.centre + view.focal * v.y() / v.z();
+    if (!(x >= 0 && y >= 0 && x <= view.size - 1 && y <= view.size - 1)) return false;
+  }
+  return true;
 }
 
 bool GridSearch::try_raw(GridMode mode) {
@@ -1191,6 +1221,10 @@ std::string GridSearch::run() {
   }
   const size_t candidates = saddle_views_searched() ? (views(), candidates_) : 0;
   for (size_t i = 0; i < candidates && other_sizes_.empty(); ++i) {
+    if (!view_can_hold_probe_grid(i)) {
+      ++views_cutting_probe_grid_;
+      continue;
+    }
     if (try_view(i, false)) return views_[i].method;
   }
   if (raw_quick && other_sizes_.empty()) {
@@ -1255,7 +1289,12 @@ std::string GridSearch::failure_reason(const std::string& circle_note) const {
            << ": is the board size (inner corners, --board) right?";
     return reason.str();
   }
-  if (views_searched_ == 0 && options_.try_raw) {
+  if (views_cutting_probe_grid_ > 0) {
+    // Views at saddle clusters left out by view_can_hold_probe_grid.
+    reason << " in " << views_searched_ << " of " << candidates_
+           << " perspective views at saddle-point clusters (" << views_cutting_probe_grid_
+           << " of them cutting the raw image's largest grid) nor in the raw image";
+  } else if (views_searched_ == 0 && options_.try_raw) {
     reason << " in the raw image";  // no view searched (saddle_views_searched)
   } else {
     reason << " in " << views_searched_ << " perspective views (at saddle-point clusters"
