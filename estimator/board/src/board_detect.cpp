@@ -1190,8 +1190,9 @@ std::string GridSearch::classic() {
 
 std::string GridSearch::run() {
   // 1. OpenCV's classic detector on the raw image; 2. the quick search (findChessboardCornersSB)
-  // in the views at saddle clusters, 3. in the raw image; each stops at the first grid larger
-  // than the board (the board asked for is not the one in view).
+  // in the views at saddle clusters (those that do not cut the raw image's largest grid:
+  // view_can_hold_probe_grid), 3. in the raw image; each stops at the first grid larger than the
+  // board (the board asked for is not the one in view).
   if (std::string method = classic(); !method.empty()) return method;
   // Through a mirror, 3 comes first as the wide search (raw_wide_search).
   bool raw_quick = !options_.mirror_reflection;
