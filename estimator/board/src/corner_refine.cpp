@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -35,11 +36,11 @@ struct TangentPatch {
   bool raw(const Eigen::Vector2d& t, const Camera& camera, Eigen::Vector2d* px) const {
     return camera.project(d + t.x() * e1 + t.y() * e2, px);
   }
-  // Raw pixel -> patch pixel, through its ray's point in the tangent plane; false off the
-  // model's domain or behind the plane.
-  bool in_patch(const Eigen::Vector2d& pixel, const Camera& camera, Eigen::Vector2d* q) const {
-    Eigen::Vector3d ray;
-    if (!camera.lift(pixel, &ray) || !(ray.dot(d) > 1e-6)) return false;
+  // Raw pixel -> patch pixel, through its ray's point in the tangent plane; false behind the
+  // plane.
+  // `ray`: camera.lift of the pixel.
+  bool in_patch(const Eigen::Vector3d& ray, Eigen::Vector2d* q) const {
+    if (!(ray.dot(d) > 1e-6)) return false;
     const Eigen::Vector3d t = ray / ray.dot(d) - d;
     *q = oversampling * raw_from_tangent * Eigen::Vector2d(t.dot(e1), t.dot(e2)) +
          Eigen::Vector2d::Constant(centre);
@@ -84,9 +85,10 @@ void line_parabola(const int s[3], const Eigen::Vector2d p[3], Eigen::Vector2d* 
   *bend = (b - b.dot(along) * along) / a->squaredNorm();
 }
 
-bool make_patch(const Camera& camera, const Eigen::Vector2d& corner, double oversampling,
+// The patch tangent at ray d (camera.lift of the corner's pixel).
+bool make_patch(const Camera& camera, const Eigen::Vector3d& ray, double oversampling,
                 int half_size, TangentPatch* patch) {
-  if (!camera.lift(corner, &patch->d)) return false;
+  patch->d = ray;
   const Eigen::Vector3d& d = patch->d;
   const Eigen::Vector3d helper =
       std::abs(d.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
@@ -106,16 +108,29 @@ bool make_patch(const Camera& camera, const Eigen::Vector2d& corner, double over
 }
 
 // A corner's place in its board: the grid the neighbours are read from and its row and column.
+// The grid's rays are lifted once (`GridRays`) and read by the corner's own patch and its up to
+// four neighbours' bends: 2 lifts a corner in the bent pass instead of 6 (the same calls on the
+// same pixels, so the same bits; the model's iterative undistortion was 4.5 % of render 0's
+// refinement in perf).
+struct GridRays {
+  std::vector<Eigen::Vector3d> ray;
+  std::vector<char> lifted;  // camera.lift succeeded
+};
+GridRays lift_grid(const Camera& camera, const std::vector<Eigen::Vector2d>& grid) {
+  GridRays rays{std::vector<Eigen::Vector3d>(grid.size()), std::vector<char>(grid.size())};
+  for (size_t k = 0; k < grid.size(); ++k) rays.lifted[k] = camera.lift(grid[k], &rays.ray[k]);
+  return rays;
+}
 struct GridPlace {
   const BoardSpec& board;
-  const std::vector<Eigen::Vector2d>& grid;
+  const GridRays& rays;  // of the grid the neighbours are read from
   int row, col;
 };
 
 // The bend of the patch at corner `place` (PatchBend), from its current estimate (patch pixel
 // `here`) and two neighbours along each line (both sides, or two on one side at the board's
 // edge). No bend (the plain tangent patch) when a neighbour cannot be put in the patch.
-PatchBend make_bend(const TangentPatch& patch, const Camera& camera, const GridPlace& place,
+PatchBend make_bend(const TangentPatch& patch, const GridPlace& place,
                     const Eigen::Vector2d& here) {
   PatchBend bend;
   bend.centre = here;
@@ -131,10 +146,11 @@ PatchBend make_bend(const TangentPatch& patch, const Camera& camera, const GridP
       steps[i] = first + i;
       if (steps[i] == 0) {
         points[i] = here;
-      } else if (!patch.in_patch(place.grid[place.board.index(place.row + dr * steps[i],
-                                                              place.col + dc * steps[i])],
-                                 camera, &points[i])) {
-        return PatchBend{here};
+      } else {
+        const int k = place.board.index(place.row + dr * steps[i], place.col + dc * steps[i]);
+        if (!place.rays.lifted[k] || !patch.in_patch(place.rays.ray[k], &points[i])) {
+          return PatchBend{here};
+        }
       }
     }
     Eigen::Vector2d a;
@@ -180,6 +196,17 @@ std::vector<Stencil> stencils(int size, int nodes, int step) {
     s.w[3] = u * (u - 1) * (u - 2) / 6;
   }
   return out;
+}
+
+// stencils(size, nodes, step), made once per thread: a patch's sizes follow its window (a few
+// dozen keys), and making them with their vector was 2 % of render 0's refinement in perf. A
+// std::map, so the reference to one stays valid when another is added.
+const std::vector<Stencil>& cached_stencils(int size, int nodes, int step) {
+  thread_local std::map<std::array<int, 3>, std::vector<Stencil>> made;
+  const std::array<int, 3> key{size, nodes, step};
+  auto it = made.find(key);
+  if (it == made.end()) it = made.emplace(key, stencils(size, nodes, step)).first;
+  return it->second;
 }
 
 // The patch's map (patch pixel -> raw pixel) over `rect` of the patch: exact at every
@@ -249,8 +276,8 @@ bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend&
       node_y[j * nx + i] = static_cast<float>(px.y() - map->origin.y());
     }
   }
-  const std::vector<Stencil> along_x = stencils(rect.width, nx, step);
-  const std::vector<Stencil> along_y = stencils(rect.height, ny, step);
+  const std::vector<Stencil>& along_x = cached_stencils(rect.width, nx, step);
+  const std::vector<Stencil>& along_y = cached_stencils(rect.height, ny, step);
   // Along x on every node row (both components), then along y.
   const int w = rect.width;
   std::vector<float> rows(static_cast<size_t>(2 * ny * w));
@@ -940,12 +967,21 @@ bool refine_one(const cv::Mat& gray, const Camera& camera, int window,
                         static_cast<int>(std::ceil(options.oversampling * (1 + 3 * blur_sigma_px)));
   Eigen::Vector2d estimate = *corner;
   for (int it = 0; it < iterations; ++it) {
+    // The first patch of a bent pass is at the grid's pixel, whose ray `place` holds.
+    Eigen::Vector3d ray;
+    const int k = place ? place->board.index(place->row, place->col) : 0;
+    if (place && it == 0) {
+      if (!place->rays.lifted[k]) return false;
+      ray = place->rays.ray[k];
+    } else if (!camera.lift(estimate, &ray)) {
+      return false;
+    }
     TangentPatch patch;
-    if (!make_patch(camera, estimate, options.oversampling, half_size, &patch)) return false;
+    if (!make_patch(camera, ray, options.oversampling, half_size, &patch)) return false;
     // Start at the current estimate's place in the patch (its centre up to the lift's error).
     const Eigen::Vector2d offset =
         patch.oversampling * (estimate - patch.centre_px) + Eigen::Vector2d::Constant(patch.centre);
-    const PatchBend bend = place ? make_bend(patch, camera, *place, offset) : PatchBend{offset};
+    const PatchBend bend = place ? make_bend(patch, *place, offset) : PatchBend{offset};
     Eigen::Vector2d in_patch;
     if (!fit_patch(gray, camera, patch, bend, options, window_patch, blur_sigma_px, coarse, offset,
                    blurred, &in_patch)) {
@@ -968,7 +1004,7 @@ void refine_bent(const cv::Mat& gray, const BoardSpec& board, const Camera& came
                  const CornerRefineOptions& options, const std::vector<int>& windows,
                  const std::vector<bool>& refined, bool coarse, std::vector<BlurredWindow>* blurred,
                  std::vector<Eigen::Vector2d>* corners) {
-  const std::vector<Eigen::Vector2d> straight = *corners;
+  const GridRays straight = lift_grid(camera, *corners);
   for (int r = 0; r < board.rows; ++r) {
     for (int c = 0; c < board.cols; ++c) {
       const int k = board.index(r, c);
