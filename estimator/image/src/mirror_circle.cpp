@@ -653,13 +653,19 @@ bool one_pass_scaling(const cv::Mat& gray, GrayScaling* scaling) {
 GrayFloatRows::GrayFloatRows(const cv::Mat& image) {
   const cv::Mat gray = one_channel(image);
   GrayScaling scaling;
-  if (one_pass_scaling(gray, &scaling)) {
+  // An 8-bit input: both images in one pass (scaled_image), as to_gray_float makes them. Its real
+  // views' boards fill most rows (tests/data/realdata Fisheye1_: every row of the classic grid's
+  // band), where a second pass over the input costs more than the rows left out save
+  // (realdata_detect --set Fisheye1_ --repeat 5: Fisheye1_12 1.97-1.99 -> 2.02-2.06 x fCC).
+  if (gray.depth() == CV_8U && one_pass_scaling(gray, &scaling)) {
+    scaled_image(gray, scaling, &gray_, &gray8_);  // (an 8-bit pixel is never NaN)
+    return;
+  }
+  if (gray.depth() == CV_32F && one_pass_scaling(gray, &scaling)) {
     gray8_.create(gray.size(), CV_8U);
     bool number = true;
     for (int v = 0; v < gray.rows && number; ++v) {
-      number = gray.depth() == CV_8U
-                   ? scaled_row(gray.ptr<uint8_t>(v), gray.cols, scaling, nullptr, gray8_.ptr(v))
-                   : scaled_row(gray.ptr<float>(v), gray.cols, scaling, nullptr, gray8_.ptr(v));
+      number = scaled_row(gray.ptr<float>(v), gray.cols, scaling, nullptr, gray8_.ptr(v));
     }
     if (number) {
       source_ = gray;
@@ -681,12 +687,7 @@ void GrayFloatRows::fill_rows(int begin, int end) {
   const GrayScaling scaling{to_unit_, scale_, inv_high_};
   for (int v = std::max(begin, 0); v < std::min(end, gray_.rows); ++v) {
     if (filled_[v]) continue;
-    float* row = gray_.ptr<float>(v);
-    if (source_.depth() == CV_8U) {
-      scaled_row(source_.ptr<uint8_t>(v), source_.cols, scaling, row, nullptr);
-    } else {
-      scaled_row(source_.ptr<float>(v), source_.cols, scaling, row, nullptr);
-    }
+    scaled_row(source_.ptr<float>(v), source_.cols, scaling, gray_.ptr<float>(v), nullptr);
     filled_[v] = 1;
     --unfilled_;
   }

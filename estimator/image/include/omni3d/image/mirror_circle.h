@@ -51,8 +51,10 @@ cv::Mat to_gray_float(const cv::Mat& image, cv::Mat* gray8 = nullptr);
 // filled): the 8-bit image and the percentile are made at once, the float rows only where
 // fill_rows asks. The classic detector reads the 8-bit image only, and on a board it finds the
 // float image is read near the board's rows only (BoardDetector::detect; a float render at 1024 x
-// 1024 is 4 MB to write, issue 26 lazyfloat). Where to_gray_float would not scale the input in
-// one pass (16-bit, a NaN, a percentile at 0) the float image is made whole at once.
+// 1024 is 4 MB to write, issue 26 lazyfloat). A float input only: an 8-bit one (1 byte a pixel
+// to read again, its real views' boards filling most rows) and where to_gray_float would not
+// scale the input in one pass (16-bit, a NaN, a percentile at 0) have the float image whole at
+// once, as to_gray_float makes it.
 class GrayFloatRows {
  public:
   explicit GrayFloatRows(const cv::Mat& image);
