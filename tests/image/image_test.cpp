@@ -201,27 +201,6 @@ bool same_bits(const cv::Mat& a, const cv::Mat& b) {
                     [](float x, float y) { return std::memcmp(&x, &y, sizeof x) == 0; });
 }
 
-bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
-}
-
-// GrayFloatRows against to_gray_float: its 8 bits before any float row is made, then the float
-// image filled by two overlapping bands and the rest (each row made once, wherever it lies).
-bool rows_give_the_same_bits(const cv::Mat& image) {
-  cv::Mat gray8;
-  const cv::Mat gray = to_gray_float(image, &gray8);
-  GrayFloatRows rows(image);
-  const bool bytes = same_bytes(rows.gray8(), gray8);
-  const int n = image.rows;
-  rows.fill_rows(n / 3, n / 2 + 1);
-  rows.fill_rows(n / 4, n / 3 + 2);
-  const bool band =
-      same_bits(rows.gray().rowRange(n / 4, n / 2 + 1), gray.rowRange(n / 4, n / 2 + 1));
-  rows.fill_rows(-5, 3);
-  rows.fill_all();
-  return bytes && band && rows.all_filled() && same_bits(rows.gray(), gray);
-}
-
 TEST(GrayFloat, SameBitsAsSortingThePixelsAndItsOwnOutputIsLeftAsItIs) {
   cv::RNG rng(3);
   for (const int type : {CV_8UC1, CV_8UC3, CV_16UC1, CV_32FC1}) {
@@ -242,7 +221,6 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsAndItsOwnOutputIsLeftAsItIs) {
   }
   const cv::Mat black(8, 8, CV_8UC1, cv::Scalar(0));
   EXPECT_TRUE(same_bits(to_gray_float(black), reference_gray_float(black)));
-  EXPECT_TRUE(rows_give_the_same_bits(black));  // a percentile at 0: made whole
   // An 8-bit image's gray image, whatever level its 99.5th percentile is (its value 1 then, or
   // just below 1 for some levels: their gray image is scaled again, as before).
   for (int level = 1; level < 256; ++level) {
@@ -301,7 +279,6 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
     images.push_back(misled8);
     for (const cv::Mat& image : images) {
       EXPECT_TRUE(same_bits(to_gray_float(image), reference_gray_float(image))) << size;
-      EXPECT_TRUE(rows_give_the_same_bits(image)) << size;
     }
   }
 }
@@ -311,6 +288,10 @@ cv::Mat reference_8bit(const cv::Mat& gray) {
   cv::Mat out;
   gray.convertTo(out, CV_8U, 255.0);
   return out;
+}
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
 }
 
 // to_gray_float's one pass (convertTo to float, by 1 / the percentile, cv::min and the 8-bit
@@ -327,7 +308,6 @@ TEST(GrayFloat, OnePassGivesTheBitsOfConvertToAndMin) {
     EXPECT_TRUE(same_bits(gray, reference)) << what;
     EXPECT_TRUE(same_bits(to_gray_float(image), reference)) << what;
     EXPECT_TRUE(same_bytes(gray8, reference_8bit(reference))) << what;
-    EXPECT_TRUE(rows_give_the_same_bits(image)) << what;
   };
   for (const int width : {1, 7, 8, 131, 1029}) {
     for (const int type : {CV_8UC1, CV_8UC3, CV_16UC1, CV_32FC1}) {
@@ -372,7 +352,6 @@ TEST(GrayFloat, OnePassGivesTheBitsOfConvertToAndMin) {
   cv::Mat gray8;
   const cv::Mat gray = to_gray_float(image, &gray8);
   EXPECT_TRUE(same_bytes(gray8, reference_8bit(gray)));
-  EXPECT_TRUE(rows_give_the_same_bits(image));  // made whole, as to_gray_float makes it
 }
 
 }  // namespace

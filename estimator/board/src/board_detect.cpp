@@ -426,36 +426,6 @@ double smallest_spacing(cv::Size size, const std::vector<cv::Point2f>& grid) {
   return spacing;
 }
 
-// The rows of the float image that a classic grid's checks and refinement read, [first, end):
-// the grid's rows and a margin of 3 of its largest spacings and 4 windows. Its readers reach
-// around the corners: grid_continues' squares beyond each side to 1.5 spacings past the outer
-// corners (a linear extrapolation of the last two rows) and 0.15 spacing more; cornerSubPix (start,
-// refine_corners, the repair's) a window (at most max_window) and 2 pixels of gradient around
-// its iterate, which moves half a spacing at most (start_from_classic) or a window
-// (refine_corners); the gnomonic patches a window, its blur (3 sigma, sigma at most 0.35
-// window) and 2 pixels; repair_grid_outliers predicts a corner from neighbours within the grid.
-// Ratios of the grid's own spacing and window, so they hold for any optics' scale.
-std::pair<int, int> classic_float_rows(cv::Size size, const std::vector<cv::Point2f>& grid,
-                                       int max_window) {
-  double spacing = 0, top = std::numeric_limits<double>::infinity(), bottom = -top;
-  for (int r = 0; r < size.height; ++r) {
-    for (int c = 0; c < size.width; ++c) {
-      const cv::Point2f& p = grid[r * size.width + c];
-      top = std::min(top, static_cast<double>(p.y));
-      bottom = std::max(bottom, static_cast<double>(p.y));
-      if (c + 1 < size.width)
-        spacing = std::max(spacing, cv::norm(grid[r * size.width + c + 1] - p));
-      if (r + 1 < size.height)
-        spacing = std::max(spacing, cv::norm(grid[(r + 1) * size.width + c] - p));
-    }
-  }
-  const double margin = 3 * spacing + 4 * max_window + 16;
-  if (!std::isfinite(top - margin) || !std::isfinite(bottom + margin))
-    return {0, std::numeric_limits<int>::max()};
-  return {static_cast<int>(std::max(top - margin, -1.0)),
-          static_cast<int>(std::min(bottom + margin, 1e9)) + 1};
-}
-
 // The squares (grid spacing, raw pixels) from which the raw image's exhaustive search for the
 // board runs without CALIB_CB_ACCURACY (try_raw_exhaustive): its upsampling is what finds small
 // squares' grids (tests/data/realdata MiniOmni12, about 10 px at 752 x 480). Measured: the same
@@ -491,16 +461,13 @@ constexpr double kProbeScale = 0.5;
 class GridSearch {
  public:
   // raw8: gray in 8 bits (to_8bit). camera: the model, until use_model (no circle until then).
-  // images: the float image's rows are filled where the classic detector's grid is checked
-  // (classic_grid_kept); BoardDetector::detect fills them all before run().
-  GridSearch(GrayFloatRows& images, const Camera& camera, const BoardSpec& board,
+  GridSearch(const cv::Mat& gray, cv::Mat raw8, const Camera& camera, const BoardSpec& board,
              const BoardDetectionOptions& options)
-      : images_(images),
-        gray_(images.gray()),
+      : gray_(gray),
         camera_(camera),
         board_(board),
         options_(options),
-        raw8_(images.gray8()),
+        raw8_(std::move(raw8)),
         rim_guessed_(!options.camera) {}
 
   // The classic detector's method where it finds the board (try_classic; corners() holds it),
@@ -576,7 +543,6 @@ class GridSearch {
   bool saddle_views_searched();
   bool raw_wide_for_quick();
 
-  GrayFloatRows& images_;
   const cv::Mat& gray_;
   Camera camera_;
   const BoardSpec& board_;
@@ -674,9 +640,6 @@ bool GridSearch::try_classic() {
 // part of a larger checker pattern, through a mirror consistent under the model once repaired.
 bool GridSearch::classic_grid_kept() {
   if (static_cast<int>(found_.size()) != board_.corner_count()) return false;
-  const auto [begin, end] =
-      classic_float_rows(cv::Size(board_.cols, board_.rows), found_, options_.max_subpix_window);
-  images_.fill_rows(begin, end);
   start_from_classic();
   if (board_views::grid_continues(gray_, board_, corners_)) {
     ++parts_count_;
@@ -1375,14 +1338,9 @@ double interior_grid_spacing(cv::Size size, const std::vector<cv::Point2f>& grid
 BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   BoardDetection result;
   // to_8bit(gray), the same bits, made in the pass that scales gray (realdata_detect --repeat 5,
-  // render0: 4.9 -> 4.5 ms with nth_value_bracketed's faster gathering; issue 26). The float
-  // image by rows (GrayFloatRows): the classic detector reads the 8-bit image only, and the
-  // classic grid's checks and refinement the float rows around the grid (classic_float_rows:
-  // 30-45 % of a render's rows; realdata_detect's render0 4.1-4.3 -> 3.5-3.6 ms, lazyfloat);
-  // the rest of the search has them all (fill_all).
-  GrayFloatRows images(image);
-  const cv::Mat& gray = images.gray();
-  const cv::Mat& gray8 = images.gray8();
+  // render0: 4.9 -> 4.5 ms with nth_value_bracketed's faster gathering; issue 26).
+  cv::Mat gray8;
+  const cv::Mat gray = to_gray_float(image, &gray8);
   // The contrast of the 8-bit image, which the search needs anyway: a fortieth of the float
   // image's CPU (0.04 against 1-2 ms at 1024 x 1024, issue 26); its rounding moves the standard
   // deviation by 0.5 / 255 at most.
@@ -1405,10 +1363,10 @@ BoardDetection BoardDetector::detect(const cv::Mat& image) const {
   // and 31 px off the centre (seeds 40-51, fastview): the mean corner error with the guess within
   // 0.00009 px of that with the circle's model (TheGuessedModelKeepsTheClassicCornersAccuracy).
   std::string circle_note;
-  GridSearch search(images, guessed_camera(gray.size(), options_), board_, options_);
+  GridSearch search(gray, std::move(gray8), guessed_camera(gray.size(), options_), board_,
+                    options_);
   std::string method = search.classic();
   if (method.empty()) {
-    images.fill_all();
     search.use_model(detection_camera(gray, options_, &result.circle, &circle_note), result.circle);
     method = search.run();
   }

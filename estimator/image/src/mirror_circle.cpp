@@ -475,8 +475,8 @@ void load_float8(const uint8_t* p, cv::v_float32x4* x0, cv::v_float32x4* x1) {
 
 // One row of gray_float_or_same's scaled image in one pass, eight pixels at a time: each pixel x
 // as convertTo to CV_32F (an 8-bit input: x * to_unit + 0), convertTo by 1 / high (x * inv_high +
-// 0, unless a copy) and cv::min(x, 1) make it, into dst unless null, and to_8bit's convertTo(CV_8U,
-// 255) (saturate(round(x * 255 + 0)), to nearest even as cvRound) into dst8 unless null. OpenCV 4's
+// 0, unless a copy) and cv::min(x, 1) make it, into dst, and to_8bit's convertTo(CV_8U, 255)
+// (saturate(round(x * 255 + 0)), to nearest even as cvRound) into dst8 unless null. OpenCV 4's
 // convertTo of and to CV_32F computes x * alpha + beta in float, each product rounded once (a
 // fused multiply-add with beta 0 rounds as the product does; + 0 turns -0 into +0 as it does): the
 // same bits (GrayFloat.OnePassGivesTheBitsOfConvertToAndMin proves them on every depth). One pass
@@ -507,10 +507,8 @@ bool scaled_row(const T* src, int cols, const GrayScaling& s, float* dst, uint8_
     if constexpr (!kInteger) nans = nans | (x0 != x0) | (x1 != x1);
     x0 = cv::v_min(x0, one);
     x1 = cv::v_min(x1, one);
-    if (dst) {
-      cv::v_store(dst + u, x0);
-      cv::v_store(dst + u + 4, x1);
-    }
+    cv::v_store(dst + u, x0);
+    cv::v_store(dst + u + 4, x1);
     if (dst8) {
       cv::v_pack_u_store(dst8 + u,
                          cv::v_pack(cv::v_round(x0 * full + zero), cv::v_round(x1 * full + zero)));
@@ -524,7 +522,7 @@ bool scaled_row(const T* src, int cols, const GrayScaling& s, float* dst, uint8_
     if (s.scale) x = x * s.inv_high + 0.0f;
     nan = nan || x != x;
     x = std::min(x, 1.0f);
-    if (dst) dst[u] = x;
+    dst[u] = x;
     if (dst8) dst8[u] = cv::saturate_cast<uint8_t>(x * 255.0f + 0.0f);
   }
   return !nan;
@@ -624,74 +622,6 @@ bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* cen
 cv::Mat to_gray_float(const cv::Mat& image, cv::Mat* gray8) {
   cv::Mat result = gray_float_or_same(image, gray8);
   return result.data == image.data ? result.clone() : result;
-}
-
-namespace {
-
-// The scaling gray_float_or_same applies in one pass (scaled_image), found as it finds it; false
-// where it would not scale in one pass (the percentile at 0, a depth not 8 or 32 bits). A float
-// image at most 1 whose percentile is 1 is copied there (to_gray_float's clone): scaled_row without
-// a scale (cv::min(x, 1) keeps every such x, -0 too) gives the same bits.
-bool one_pass_scaling(const cv::Mat& gray, GrayScaling* scaling) {
-  if (gray.empty()) return false;
-  const size_t nth = percentile_rank(gray);
-  if (gray.depth() == CV_8U) {
-    const float to_unit = static_cast<float>(1.0 / 255.0);
-    const float high = static_cast<float>(nth_level_8bit(gray, nth)) * to_unit + 0.0f;
-    *scaling = scaling_by(high, to_unit);
-    return high > 1e-6f;
-  }
-  if (gray.depth() != CV_32F) return false;
-  bool at_most_one = false;
-  const float high = nth_value_float(gray, nth, &at_most_one);
-  *scaling = high == 1.0f && at_most_one ? GrayScaling{} : scaling_by(high, 1.0f);
-  return high > 1e-6f;
-}
-
-}  // namespace
-
-GrayFloatRows::GrayFloatRows(const cv::Mat& image) {
-  const cv::Mat gray = one_channel(image);
-  GrayScaling scaling;
-  // An 8-bit input: both images in one pass (scaled_image), as to_gray_float makes them. Its real
-  // views' boards fill most rows (tests/data/realdata Fisheye1_: every row of the classic grid's
-  // band), where a second pass over the input costs more than the rows left out save
-  // (realdata_detect --set Fisheye1_ --repeat 5: Fisheye1_12 1.97-1.99 -> 2.02-2.06 x fCC).
-  if (gray.depth() == CV_8U && one_pass_scaling(gray, &scaling)) {
-    scaled_image(gray, scaling, &gray_, &gray8_);  // (an 8-bit pixel is never NaN)
-    return;
-  }
-  if (gray.depth() == CV_32F && one_pass_scaling(gray, &scaling)) {
-    gray8_.create(gray.size(), CV_8U);
-    bool number = true;
-    for (int v = 0; v < gray.rows && number; ++v) {
-      number = scaled_row(gray.ptr<float>(v), gray.cols, scaling, nullptr, gray8_.ptr(v));
-    }
-    if (number) {
-      source_ = gray;
-      to_unit_ = scaling.to_unit;
-      scale_ = scaling.scale;
-      inv_high_ = scaling.inv_high;
-      gray_.create(gray.size(), CV_32F);
-      filled_.assign(gray.rows, 0);
-      unfilled_ = gray.rows;
-      return;
-    }
-  }
-  // As to_gray_float makes it (a NaN, 16 bits, a percentile at 0): whole.
-  gray_ = to_gray_float(image, &gray8_);
-}
-
-void GrayFloatRows::fill_rows(int begin, int end) {
-  if (unfilled_ == 0) return;
-  const GrayScaling scaling{to_unit_, scale_, inv_high_};
-  for (int v = std::max(begin, 0); v < std::min(end, gray_.rows); ++v) {
-    if (filled_[v]) continue;
-    scaled_row(source_.ptr<float>(v), source_.cols, scaling, gray_.ptr<float>(v), nullptr);
-    filled_[v] = 1;
-    --unfilled_;
-  }
-  if (unfilled_ == 0) source_.release();
 }
 
 std::optional<MirrorCircle> find_mirror_circle(const cv::Mat& image, std::string* why_not,

@@ -47,32 +47,4 @@ bool fit_circle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* cen
 // bits, made in the same pass as the scaling.
 cv::Mat to_gray_float(const cv::Mat& image, cv::Mat* gray8 = nullptr);
 
-// to_gray_float's two images, the float one filled by rows on demand (the same bits where
-// filled): the 8-bit image and the percentile are made at once, the float rows only where
-// fill_rows asks. The classic detector reads the 8-bit image only, and on a board it finds the
-// float image is read near the board's rows only (BoardDetector::detect; a float render at 1024 x
-// 1024 is 4 MB to write, issue 26 lazyfloat). A float input only: an 8-bit one (1 byte a pixel
-// to read again, its real views' boards filling most rows) and where to_gray_float would not
-// scale the input in one pass (16-bit, a NaN, a percentile at 0) have the float image whole at
-// once, as to_gray_float makes it.
-class GrayFloatRows {
- public:
-  explicit GrayFloatRows(const cv::Mat& image);
-  // Full size, CV_32F; rows not filled yet are uninitialised.
-  const cv::Mat& gray() const { return gray_; }
-  const cv::Mat& gray8() const { return gray8_; }
-  // Rows [begin, end) (clipped to the image) filled, once each.
-  void fill_rows(int begin, int end);
-  void fill_all() { fill_rows(0, gray_.rows); }
-  bool all_filled() const { return unfilled_ == 0; }
-
- private:
-  cv::Mat source_;  // the one-channel input the rows are made from (empty once all are)
-  float to_unit_ = 1, inv_high_ = 1;
-  bool scale_ = false;
-  cv::Mat gray_, gray8_;
-  std::vector<uint8_t> filled_;  // per row
-  int unfilled_ = 0;
-};
-
 }  // namespace omni3d
