@@ -737,15 +737,14 @@ bool GridSearch::view_can_hold_probe_grid(size_t i) {
   const RawProbe& probe = raw_probe();
   if (probe.size.area() == 0 || !corners_board_can_add(board_, probe.size)) return true;
   const PerspectiveView& view = views()[i].view;
-  const Eigen::Matrix3d view_from_sensor = view.sensor_from_view.transpose();
   for (const cv::Point2f& p : probe.grid) {
     Eigen::Vector3d ray;
     if (!camera_.lift(Eigen::Vector2d(p.x, p.y), &ray)) return true;
-    const Eigen::Vector3d v = view_from_sensor * ray;
-    if (!(v.z() > 0)) return false;
-    const double x = view.centre + view.focal * v.x() / v.z();
-    const double y = view.centre + view.focal * v.y() / v.z();
-    if (!(x >= 0 && y >= 0 && x <= view.size - 1 && y <= view.size - 1)) return false;
+    Eigen::Vector2d px;
+    if (!view.pixel(ray, &px)) return false;
+    if (!(px.x() >= 0 && px.y() >= 0 && px.x() <= view.size - 1 && px.y() <= view.size - 1)) {
+      return false;
+    }
   }
   return true;
 }

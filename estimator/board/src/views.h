@@ -29,6 +29,13 @@ struct PerspectiveView {
   Eigen::Vector3d ray(double x, double y) const {
     return sensor_from_view * Eigen::Vector3d((x - centre) / focal, (y - centre) / focal, 1.0);
   }
+  // ray's inverse: the view pixel of a sensor-frame ray, false behind the view.
+  bool pixel(const Eigen::Vector3d& sensor_ray, Eigen::Vector2d* px) const {
+    const Eigen::Vector3d v = sensor_from_view.transpose() * sensor_ray;
+    if (!(v.z() > 0)) return false;
+    *px = Eigen::Vector2d(centre + focal * v.x() / v.z(), centre + focal * v.y() / v.z());
+    return true;
+  }
 };
 
 PerspectiveView make_view(const Eigen::Vector3d& ahead, double fov_deg, int size);

@@ -53,6 +53,13 @@ constexpr double kBracketSigmas = 8;
 constexpr size_t kBracketSlack = 4;
 constexpr size_t kMinSample = 256;
 
+// The bracket's half-width in ranks of a sample of n pixels around the rank p x n: kBracketSigmas
+// standard deviations of a sampled rank, and kBracketSlack (nth_value_bracketed and
+// sampled_level_below).
+double sampled_rank_margin(double n, double p) {
+  return kBracketSigmas * std::sqrt(n * p * (1 - p)) + kBracketSlack;
+}
+
 // What bracket_pass counts and gathers.
 struct BracketCounts {
   size_t below = 0;               // pixels below lo
@@ -117,7 +124,7 @@ bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* 
   if (sample.size() < kMinSample) return false;
   const double n = static_cast<double>(sample.size());
   const double p = static_cast<double>(nth) / static_cast<double>(result.total());
-  const double margin = kBracketSigmas * std::sqrt(n * p * (1 - p)) + kBracketSlack;
+  const double margin = sampled_rank_margin(n, p);
   const auto rank_at = [&](double r) { return static_cast<size_t>(std::clamp(r, 0.0, n - 1)); };
   const size_t low_rank = rank_at(p * n - margin), high_rank = rank_at(p * n + margin);
   std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(low_rank),
@@ -152,8 +159,7 @@ int sampled_level_below(const cv::Mat& gray, size_t nth) {
   }
   if (n < kMinSample) return 0;
   const double p = static_cast<double>(nth) / static_cast<double>(gray.total());
-  const double margin =
-      kBracketSigmas * std::sqrt(static_cast<double>(n) * p * (1 - p)) + kBracketSlack;
+  const double margin = sampled_rank_margin(static_cast<double>(n), p);
   const double low_rank = p * static_cast<double>(n) - margin;
   int lo = 0;
   for (double below = 0; lo < 255 && below + sampled[lo] <= low_rank; ++lo) below += sampled[lo];
