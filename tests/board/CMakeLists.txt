@@ -1,5 +1,5 @@
 omni3d_test(board_tests
-  SOURCES board_pose_test.cpp board_detect_test.cpp
+  SOURCES board_pose_test.cpp board_detect_test.cpp checker_box_test.cpp
   DEPS omni3d_board omni3d_calib opencv_imgproc)
 omni3d_test(opencv_sb_tests
   SOURCES opencv_sb_test.cpp

@@ -193,7 +193,11 @@ TEST(BoardDetect, TheLocalThresholdFindsTheBoardTheGlobalOnesMissThroughAMirror)
   ASSERT_TRUE(testing::project_board(camera, pose, board, &truth));
   const cv::Mat image = testing::degrade(
       testing::render_board_image(camera, board, pose, 1024, kRimZs), 0.8, 0.01, 2);
-  const BoardDetection d = BoardDetector(board, {}).detect(image);
+  // On the whole image: on the box that holds the board (the default, checker_box) the flagless
+  // call finds it (CheckerBox.TheDetectorFindsTheSameCornersOnTheBoxAsOnTheWholeImage).
+  BoardDetectionOptions whole_image;
+  whole_image.classic_in_checker_box = false;
+  const BoardDetection d = BoardDetector(board, whole_image).detect(image);
   ASSERT_TRUE(d.found) << d.reason;
   EXPECT_EQ(d.method, "raw image (findChessboardCorners, local threshold)");
   BoardDetectionOptions no_classic;

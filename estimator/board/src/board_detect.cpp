@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "omni3d/board/board_pose.h"
+#include "omni3d/board/checker_box.h"
 #include "omni3d/board/opencv_sb.h"
 #include "omni3d/io/error.h"
 #include "views.h"
@@ -448,6 +449,10 @@ constexpr double kRoiMaxAreaFraction = 0.8;
 // offsets one pixel apart.
 constexpr int kRoiAlignPx = 153;
 
+// classic_in_checker_box's largest box, as a fraction of the image: beyond it the box saves
+// little and a failure there costs its part again.
+constexpr double kCheckerBoxMaxAreaFraction = 0.8;
+
 // other_size_problem's answer when the grid has the board's size.
 constexpr const char* kBoardsSize = "the board's size";
 
@@ -502,6 +507,8 @@ class GridSearch {
                 const std::string& method);
   bool take_grid(cv::Size size, const PerspectiveView* view, const std::string& method);
   bool try_classic();
+  bool classic_on(const cv::Mat& pixels8, cv::Point offset);
+  bool classic_in_checker_box();
   bool classic_grid_kept();
   bool classic_on_local_threshold();
   bool classic_on_local_threshold_of(const cv::Rect& region);
@@ -629,11 +636,37 @@ bool GridSearch::try_classic() {
   if (!options_.try_classic || (options_.mirror_reflection && !options_.classic_through_mirror)) {
     return false;
   }
+  if (classic_in_checker_box()) return true;
   if (cv::findChessboardCorners(raw8_, cv::Size(board_.cols, board_.rows), found_, 0)) {
     return classic_grid_kept();
   }
   return !options_.mirror_reflection &&
          classic_on_local_threshold_of(cv::Rect(0, 0, raw8_.cols, raw8_.rows));
+}
+
+// findChessboardCorners (no flags) on `pixels8`, the raw image's pixels from `offset`, its grid in
+// raw pixels and checked as try_classic's (classic_grid_kept).
+bool GridSearch::classic_on(const cv::Mat& pixels8, cv::Point offset) {
+  if (!cv::findChessboardCorners(pixels8, cv::Size(board_.cols, board_.rows), found_, 0)) {
+    return false;
+  }
+  for (cv::Point2f& p : found_) p += cv::Point2f(offset);
+  return classic_grid_kept();
+}
+
+// The flagless classic detector on the box where the raw image can hold a checkerboard
+// (checker_box) first, where the box leaves out more than a fifth of the image: its
+// contours and quads cost in proportion to the pixels, and through a mirror the board is a small
+// part of the disc (realdata_detect's renders: boxes of 7-15 % of the image). Where it fails or
+// its grid is refused, the whole image follows (try_classic): the boards found are at least the
+// whole image's. On the box the histogram OpenCV thresholds at is mostly the board's own two
+// levels; it found the board the whole image's global thresholds missed on render2 (light that
+// varies over the disc), before the disc's local threshold. Figures: docs/realdata.md "checkerbox".
+bool GridSearch::classic_in_checker_box() {
+  if (!options_.classic_in_checker_box) return false;
+  const cv::Rect box = checker_box(raw8_, board_);
+  return box.area() <= kCheckerBoxMaxAreaFraction * static_cast<double>(raw8_.total()) &&
+         classic_on(raw8_(box), box.tl());
 }
 
 // The classic detector's grid (found_) checked as try_classic's: the board's corner count, not a
@@ -688,12 +721,7 @@ bool GridSearch::classic_on_local_threshold_of(const cv::Rect& region) {
   // and 255 would give it the same binary image again): a failure 35 -> 20 ms on the renders and
   // KaidanOmni at 1280 x 1024, the same corners where it finds the board.
   binary.convertTo(binary, CV_8U, 10.0 / 255, 236);
-  if (!cv::findChessboardCorners(binary, cv::Size(board_.cols, board_.rows), found_, 0)) {
-    return false;
-  }
-  for (cv::Point2f& p : found_)
-    p += cv::Point2f(static_cast<float>(region.x), static_cast<float>(region.y));
-  return classic_grid_kept();
+  return classic_on(binary, region.tl());
 }
 
 // findChessboardCorners' corners sit where its dilated quads meet, up to a pixel or more from the

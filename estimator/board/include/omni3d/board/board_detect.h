@@ -7,7 +7,9 @@
 //    for the classic detector (step 2's first) the image's inscribed circle instead, the mirror
 //    circle looked for only where it fails (BoardDetection::circle).
 // 2. The search, in order (GridSearch in board_detect.cpp): cv::findChessboardCorners on the raw
-//    image (OpenCV's classic detector, without flags, then, without a mirror only, with its
+//    image (OpenCV's classic detector, without flags: first on the box where the image can hold
+//    a checkerboard where that box is small, checker_box.h, then on the whole image; then,
+//    without a mirror only, with its
 //    adaptive threshold; through a mirror too unless classic_through_mirror is off; its grid
 //    refused when the checker pattern goes on beyond it, board_views::grid_continues, and through a
 //    mirror when a corner still stands out from its neighbours' prediction once repaired,
@@ -108,6 +110,10 @@ struct BoardDetectionOptions {
   // held, corners a thousandth of a pixel apart moved its 5-frame SLAM drive from 7.8 % to 12.1 %
   // distance error (gate 10 %); jointly refined, 0.1 % with it and without (docs/walkthrough.md).
   bool classic_through_mirror = true;
+  // The classic detector first on the box where the image can hold a checkerboard (its blocks
+  // that look like checker corners, and a margin), where that box is small: the same boards, a
+  // box's share of its CPU (issue 26).
+  bool classic_in_checker_box = true;
   // Views (in the order above) searched a second time with CALIB_CB_EXHAUSTIVE when the quick
   // pass finds no grid at all and the raw image shows none (or try_raw is false), as the ring of
   // view_count views; it costs about a second per view (fail fast: issue 12).
