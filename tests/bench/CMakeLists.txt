@@ -20,7 +20,8 @@ add_executable(realdata_detect realdata_detect.cpp)
 target_link_libraries(realdata_detect PRIVATE omni3d_board omni3d_calib omni3d_features omni3d_pipelines
                       omni3d_io opencv_calib3d CLI11::CLI11)
 target_compile_definitions(realdata_detect PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-omni3d_bench(detect_bench SOURCES detect_bench.cpp DEPS omni3d_board omni3d_calib opencv_imgproc)
+omni3d_bench(detect_bench SOURCES detect_bench.cpp DEPS omni3d_board omni3d_calib omni3d_io opencv_imgproc)
+target_compile_definitions(detect_bench PRIVATE OMNI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # SLAM front end and tracking on a rendered sequence (OMNI3D_SLAM_SEQUENCE), per stage.
 omni3d_bench(slam_bench SOURCES slam_bench.cpp DEPS omni3d_pipelines omni3d_slam omni3d_features)
 # Corner refinements compared on the real sets through our solver (its own main; a tool, no truth).

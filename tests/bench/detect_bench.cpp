@@ -4,6 +4,9 @@
 //   BM_DetectMissingBoard      the same image searched for a 7x5 board that is not in it, one
 //                              thread (issue 12: must report "not found", with the reason, in
 //                              under 2 s)
+//   BM_CheckerBox/0..1         checker_box (where BoardDetector's classic call looks first) on
+//                              the first image's 8 bits, and on tests/data/realdata Fisheye1_12
+//                              (a fisheye view the board fills much of: the whole image)
 //   BM_DetectTwentyViews/2     20 different views on 2 threads (for_each_image_in_parallel),
 //                              issue 12: under 5 s
 //
@@ -17,7 +20,10 @@
 #include "../board/synthetic.h"
 #include "../board/synthetic_image.h"
 #include "omni3d/board/board_detect.h"
+#include "omni3d/board/checker_box.h"
 #include "omni3d/calib/view_checks.h"
+#include "omni3d/image/mirror_circle.h"
+#include "omni3d/io/image_io.h"
 
 namespace omni3d {
 namespace {
@@ -76,6 +82,23 @@ void BM_DetectMissingBoard(benchmark::State& state) {
   state.SetLabel(d.reason.substr(0, 60));
 }
 BENCHMARK(BM_DetectMissingBoard)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_CheckerBox(benchmark::State& state) {
+  cv::Mat gray8;
+  const BoardSpec fisheye_board{8, 6, 0.03};
+  if (state.range(0) == 0) {
+    to_gray_float(images(1)[0], &gray8);
+  } else {
+    to_gray_float(read_image(std::string(OMNI3D_SOURCE_DIR) +
+                             "/tests/data/realdata/fisheye/Fisheye1/Fisheye1_12.jpg"),
+                  &gray8);
+  }
+  const BoardSpec& board = state.range(0) == 0 ? kBoard : fisheye_board;
+  cv::Rect box;
+  for (auto _ : state) box = checker_box(gray8, board, 0.8);
+  state.counters["area_fraction"] = box.area() / static_cast<double>(gray8.total());
+}
+BENCHMARK(BM_CheckerBox)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 void BM_DetectTwentyViews(benchmark::State& state) {
   const std::vector<cv::Mat>& views = images(20);

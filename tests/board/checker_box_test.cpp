@@ -59,8 +59,8 @@ cv::Mat gray8_of(const cv::Mat& image) {
 
 // How far p is inside the box (negative outside).
 double depth_inside(const cv::Rect& box, const Eigen::Vector2d& p) {
-  return std::min({p.x() - box.x, box.x + box.width - p.x(), p.y() - box.y,
-                   box.y + box.height - p.y()});
+  return std::min(
+      {p.x() - box.x, box.x + box.width - p.x(), p.y() - box.y, box.y + box.height - p.y()});
 }
 
 // The largest distance between neighbouring corners of the board (its largest square's side).
@@ -69,8 +69,10 @@ double largest_spacing(const BoardSpec& board, const std::vector<Eigen::Vector2d
   for (int r = 0; r < board.rows; ++r) {
     for (int c = 0; c < board.cols; ++c) {
       const Eigen::Vector2d& p = corners[board.index(r, c)];
-      if (c + 1 < board.cols) largest = std::max(largest, (corners[board.index(r, c + 1)] - p).norm());
-      if (r + 1 < board.rows) largest = std::max(largest, (corners[board.index(r + 1, c)] - p).norm());
+      if (c + 1 < board.cols)
+        largest = std::max(largest, (corners[board.index(r, c + 1)] - p).norm());
+      if (r + 1 < board.rows)
+        largest = std::max(largest, (corners[board.index(r + 1, c)] - p).norm());
     }
   }
   return largest;
@@ -85,7 +87,8 @@ TEST(CheckerBox, HoldsTheBoardWithASquareToSpareAndLittleElseThroughAMirror) {
     const cv::Mat gray8 = gray8_of(v.image);
     const cv::Rect box = checker_box(gray8, board);
     const double square = largest_spacing(board, v.truth);
-    for (const Eigen::Vector2d& p : v.truth) EXPECT_GE(depth_inside(box, p), square) << p.transpose();
+    for (const Eigen::Vector2d& p : v.truth)
+      EXPECT_GE(depth_inside(box, p), square) << p.transpose();
     EXPECT_LT(box.area(), 0.2 * static_cast<double>(gray8.total()));
   }
 }

@@ -664,9 +664,8 @@ bool GridSearch::classic_on(const cv::Mat& pixels8, cv::Point offset) {
 // varies over the disc), before the disc's local threshold. Figures: docs/realdata.md "checkerbox".
 bool GridSearch::classic_in_checker_box() {
   if (!options_.classic_in_checker_box) return false;
-  const cv::Rect box = checker_box(raw8_, board_);
-  return box.area() <= kCheckerBoxMaxAreaFraction * static_cast<double>(raw8_.total()) &&
-         classic_on(raw8_(box), box.tl());
+  const cv::Rect box = checker_box(raw8_, board_, kCheckerBoxMaxAreaFraction);
+  return box.area() < raw8_.cols * raw8_.rows && classic_on(raw8_(box), box.tl());
 }
 
 // The classic detector's grid (found_) checked as try_classic's: the board's corner count, not a
