@@ -71,7 +71,7 @@ BlockExtremes block_extremes(const cv::Mat& gray8) {
 // state before it.
 int border_level_changes(const cv::Mat& gray8, int i, int j, int mid, int band) {
   const int x0 = i * B, y0 = j * B, x1 = x0 + B - 1, y1 = y0 + B - 1;
-  std::array<uint8_t, 4 * B - 4> border;
+  std::array<uint8_t, 4 * B - 4> border{};
   size_t n = 0;
   const uint8_t* top = gray8.ptr<uint8_t>(y0);
   const uint8_t* bottom = gray8.ptr<uint8_t>(y1);
