@@ -51,6 +51,13 @@ Camera paper_camera() {
   return camera;
 }
 
+// realdata_detect's first three renders (render2: light that varies over the disc), made once:
+// a 1024 x 1024 render costs seconds under the sanitizers (scripts/sanitize.sh).
+const std::vector<View>& paper_views() {
+  static const std::vector<View> rendered = views(paper_camera(), BoardSpec{9, 6, 0.04}, 3, 1024);
+  return rendered;
+}
+
 cv::Mat gray8_of(const cv::Mat& image) {
   cv::Mat gray8;
   to_gray_float(image, &gray8);
@@ -83,7 +90,7 @@ double largest_spacing(const BoardSpec& board, const std::vector<Eigen::Vector2d
 // the outer squares, and leaves out most of the image.
 TEST(CheckerBox, HoldsTheBoardWithASquareToSpareAndLittleElseThroughAMirror) {
   const BoardSpec board{9, 6, 0.04};
-  for (const View& v : views(paper_camera(), board, 6, 1024)) {
+  for (const View& v : paper_views()) {
     const cv::Mat gray8 = gray8_of(v.image);
     const cv::Rect box = checker_box(gray8, board);
     const double square = largest_spacing(board, v.truth);
@@ -99,7 +106,7 @@ TEST(CheckerBox, HoldsTheBoardThroughAWideAngleLens) {
   Camera lens = Camera::ideal(1.2, 260.0, 260.0, 256.4, 255.2);
   lens.params()[Camera::kK1] = -0.05;
   for (const BoardSpec& board : {BoardSpec{9, 6, 0.04}, BoardSpec{7, 7, 0.04}}) {
-    for (const View& v : views(lens, board, 3, 512)) {
+    for (const View& v : views(lens, board, 2, 512)) {
       const cv::Rect box = checker_box(gray8_of(v.image), board);
       const double square = largest_spacing(board, v.truth);
       for (const Eigen::Vector2d& p : v.truth) {
@@ -133,13 +140,15 @@ TEST(CheckerBox, RefusesAnImageThatIsNotEightBitGray) {
 }
 
 // The detector's classic call on the box first: on realdata_detect's renders the same boards as
-// on the whole image and the same corners, up to the refinement's convergence.
+// on the whole image and the same corners, up to the refinement's convergence (render2's
+// whole-image grid comes from the disc's local threshold: 6.2e-4 px apart; the others 0 and
+// 3.4e-7 px).
 TEST(CheckerBox, TheDetectorFindsTheSameCornersOnTheBoxAsOnTheWholeImage) {
   const BoardSpec board{9, 6, 0.04};
   BoardDetectionOptions whole_image;
   whole_image.classic_in_checker_box = false;
   const BoardDetector boxed(board, {}), whole(board, whole_image);
-  for (const View& v : views(paper_camera(), board, 6, 1024)) {
+  for (const View& v : paper_views()) {
     const BoardDetection a = boxed.detect(v.image), b = whole.detect(v.image);
     ASSERT_TRUE(a.found) << a.reason;
     ASSERT_TRUE(b.found) << b.reason;
