@@ -45,11 +45,7 @@ const std::vector<cv::Mat>& images(int count) {
   std::mt19937 rng(7);
   while (static_cast<int>(cache.size()) < count) {
     const Rigid3d pose = testing::random_board_pose(rng, kBoard, -0.15, 0.45, 0.45, 0.8, 0.6);
-    bool visible = true;
-    for (const Eigen::Vector3d& p : kBoard.points()) {
-      visible = visible && (pose * p).normalized().z() > kRimZs + 0.05;
-    }
-    if (!visible) continue;
+    if (!testing::board_above_zs(pose, kBoard, kRimZs + 0.05)) continue;
     const cv::Mat clean = testing::render_board_image(paper_camera(), kBoard, pose, kSize, kRimZs);
     cache.push_back(testing::degrade(clean, 0.8, 0.01, static_cast<unsigned>(cache.size())));
   }

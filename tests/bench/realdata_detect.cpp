@@ -401,11 +401,7 @@ std::vector<Input> render_inputs(int count, const BoardSpec& board) {
   std::vector<Input> inputs;
   while (static_cast<int>(inputs.size()) < count) {
     const Rigid3d pose = testing::random_board_pose(rng, board, -0.15, 0.45, 0.45, 0.8, 0.6);
-    bool visible = true;
-    for (const Eigen::Vector3d& p : board.points()) {
-      visible = visible && (pose * p).normalized().z() > kRimZs + 0.05;
-    }
-    if (!visible) continue;
+    if (!testing::board_above_zs(pose, board, kRimZs + 0.05)) continue;
     const cv::Mat clean = testing::render_board_image(camera, board, pose, 1024, kRimZs);
     const unsigned seed = static_cast<unsigned>(inputs.size());
     inputs.push_back({"render" + std::to_string(inputs.size()),

@@ -41,11 +41,7 @@ std::vector<Sample> make_samples(int count, unsigned seed, const Camera& camera 
     Sample s;
     s.pose = testing::random_board_pose(rng, kBoard, -0.15, 0.5, 0.5, 0.8, 0.6);
     if (!testing::project_board(camera, s.pose, kBoard, &s.truth)) continue;
-    bool visible = true;
-    for (const Eigen::Vector3d& p : kBoard.points()) {
-      visible = visible && (s.pose * p).normalized().z() > kRimZs + 0.04;
-    }
-    if (!visible) continue;
+    if (!testing::board_above_zs(s.pose, kBoard, kRimZs + 0.04)) continue;
     s.image = testing::render_board_image(camera, kBoard, s.pose, size, kRimZs);
     samples.push_back(s);
   }
@@ -183,11 +179,7 @@ TEST(BoardDetect, TheLocalThresholdFindsTheBoardTheGlobalOnesMissThroughAMirror)
   Rigid3d pose;
   for (int visible_poses = 0; visible_poses < 3;) {
     pose = testing::random_board_pose(rng, board, -0.15, 0.45, 0.45, 0.8, 0.6);
-    bool visible = true;
-    for (const Eigen::Vector3d& p : board.points()) {
-      visible = visible && (pose * p).normalized().z() > kRimZs + 0.05;
-    }
-    visible_poses += visible;
+    visible_poses += testing::board_above_zs(pose, board, kRimZs + 0.05);
   }
   std::vector<Eigen::Vector2d> truth;
   ASSERT_TRUE(testing::project_board(camera, pose, board, &truth));

@@ -32,12 +32,11 @@ std::vector<View> views(const Camera& camera, const BoardSpec& board, int count,
   std::vector<View> out;
   while (static_cast<int>(out.size()) < count) {
     const Rigid3d pose = testing::random_board_pose(rng, board, -0.15, 0.45, 0.45, 0.8, 0.6);
-    bool visible = true;
-    for (const Eigen::Vector3d& p : board.points()) {
-      visible = visible && (pose * p).normalized().z() > kRimZs + 0.05;
-    }
     View v;
-    if (!visible || !testing::project_board(camera, pose, board, &v.truth)) continue;
+    if (!testing::board_above_zs(pose, board, kRimZs + 0.05) ||
+        !testing::project_board(camera, pose, board, &v.truth)) {
+      continue;
+    }
     const cv::Mat clean = testing::render_board_image(camera, board, pose, size, kRimZs);
     v.image = testing::degrade(clean, 0.8, 0.01, static_cast<unsigned>(out.size()));
     out.push_back(v);

@@ -40,6 +40,16 @@ inline Rigid3d random_board_pose(std::mt19937& rng, const BoardSpec& board) {
   return random_board_pose(rng, board, -0.25, 0.6, 0.5, 1.2, 0.7);
 }
 
+// Whether every corner of the board at sensor_from_board is seen above Zs = min_zs (a mirror's
+// rim plus a margin: the renders keep the board inside the disc).
+inline bool board_above_zs(const Rigid3d& sensor_from_board, const BoardSpec& board,
+                           double min_zs) {
+  for (const Eigen::Vector3d& p : board.points()) {
+    if (!((sensor_from_board * p).normalized().z() > min_zs)) return false;
+  }
+  return true;
+}
+
 // Exact pixels of every board corner; false if one does not project.
 inline bool project_board(const UnifiedCamera<double>& camera, const Rigid3d& sensor_from_board,
                           const BoardSpec& board, std::vector<Eigen::Vector2d>* corners_px) {

@@ -33,11 +33,8 @@ cv::Mat board_render(const Camera& camera, unsigned seed) {
     const Rigid3d pose = testing::random_board_pose(rng, board, -0.15, 0.5, 0.5, 0.8, 0.6);
     std::vector<Eigen::Vector2d> corners;
     if (!testing::project_board(camera, pose, board, &corners)) continue;
-    bool visible = true;
-    for (const Eigen::Vector3d& p : board.points()) {
-      visible = visible && (pose * p).normalized().z() > kRimZs + 0.04;
-    }
-    if (visible) return testing::render_board_image(camera, board, pose, 512, kRimZs);
+    if (testing::board_above_zs(pose, board, kRimZs + 0.04))
+      return testing::render_board_image(camera, board, pose, 512, kRimZs);
   }
 }
 
