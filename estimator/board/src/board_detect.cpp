@@ -507,6 +507,7 @@ class GridSearch {
                 const std::string& method);
   bool take_grid(cv::Size size, const PerspectiveView* view, const std::string& method);
   bool try_classic();
+  bool classic_found(const cv::Mat& pixels8, cv::Point offset);
   bool classic_on(const cv::Mat& pixels8, cv::Point offset);
   bool classic_in_checker_box();
   bool classic_grid_kept();
@@ -637,21 +638,24 @@ bool GridSearch::try_classic() {
     return false;
   }
   if (classic_in_checker_box()) return true;
-  if (cv::findChessboardCorners(raw8_, cv::Size(board_.cols, board_.rows), found_, 0)) {
-    return classic_grid_kept();
-  }
+  if (classic_found(raw8_, cv::Point(0, 0))) return classic_grid_kept();
   return !options_.mirror_reflection &&
          classic_on_local_threshold_of(cv::Rect(0, 0, raw8_.cols, raw8_.rows));
 }
 
-// findChessboardCorners (no flags) on `pixels8`, the raw image's pixels from `offset`, its grid in
-// raw pixels and checked as try_classic's (classic_grid_kept).
-bool GridSearch::classic_on(const cv::Mat& pixels8, cv::Point offset) {
+// findChessboardCorners (no flags) on `pixels8`, the raw image's pixels from `offset`: whether it
+// finds a grid, in found_ in raw pixels.
+bool GridSearch::classic_found(const cv::Mat& pixels8, cv::Point offset) {
   if (!cv::findChessboardCorners(pixels8, cv::Size(board_.cols, board_.rows), found_, 0)) {
     return false;
   }
   for (cv::Point2f& p : found_) p += cv::Point2f(offset);
-  return classic_grid_kept();
+  return true;
+}
+
+// classic_found's grid, checked as try_classic's (classic_grid_kept).
+bool GridSearch::classic_on(const cv::Mat& pixels8, cv::Point offset) {
+  return classic_found(pixels8, offset) && classic_grid_kept();
 }
 
 // The flagless classic detector on the box where the raw image can hold a checkerboard
