@@ -274,6 +274,27 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
       }
     }
     images.push_back(misled8);
+    // Light squares that saturate (a real camera's: tests/data/realdata Fisheye1_): groups of
+    // sixteen pixels all at 255 beside groups with some at 255, the percentile at 255 (its image
+    // unscaled) or, with fewer of them, below it (scaled).
+    for (const int saturated_rows : {size.height / 2, size.height / 400}) {
+      cv::Mat saturated8 = bytes.clone();
+      saturated8(cv::Rect(0, 0, size.width, saturated_rows)).setTo(cv::Scalar(255));
+      for (int k = 0; k < static_cast<int>(size.area() / 300); ++k) {
+        saturated8.at<uint8_t>(rng.uniform(0, size.height), rng.uniform(0, size.width)) = 255;
+      }
+      images.push_back(saturated8);
+    }
+    // Exactly as many pixels at 255 as put rank nth there, most of them in groups all at 255: one
+    // fewer and the percentile is below 255.
+    const size_t at_255 = size.area() - static_cast<size_t>(0.995 * (size.area() - 1));
+    cv::Mat boundary8 = bytes.clone();
+    for (size_t k = 0; k < at_255; ++k) {
+      const int u = static_cast<int>(k < at_255 - 13 ? k % 512 : 600 + 7 * k % 200);
+      const int v = static_cast<int>(k < at_255 - 13 ? 10 + k / 512 : 500);
+      boundary8.at<uint8_t>(v, u) = 255;
+    }
+    images.push_back(boundary8);
     for (const cv::Mat& image : images) {
       EXPECT_TRUE(same_bits(to_gray_float(image), reference_gray_float(image))) << size;
     }
@@ -342,6 +363,20 @@ TEST(GrayFloat, OnePassGivesTheBitsOfConvertToAndMin) {
     check(image.colRange(1, image.cols).clone(), "halves, shifted");
     EXPECT_NEAR(to_gray_float(image).at<float>(0, 780), 1.0f, 1e-6f);  // scaled by `percentile`
   }
+  // An 8-bit image whose percentile is 255 (its scaled image OpenCV's conversion alone): its 8 bits
+  // the same, a copy of a one-channel input, not the input itself.
+  cv::Mat saturated(31, 45, CV_8UC1);
+  rng.fill(saturated, cv::RNG::UNIFORM, 0, 256);
+  saturated(cv::Rect(0, 0, 45, 3)).setTo(cv::Scalar(255));
+  for (const cv::Mat& input : {saturated, cv::Mat(saturated.t())}) {
+    check(input, "saturated");
+    cv::Mat bits;
+    to_gray_float(input, &bits);
+    EXPECT_NE(bits.data, input.data);
+  }
+  cv::Mat colour;
+  cv::merge(std::vector<cv::Mat>{saturated, saturated, saturated}, colour);
+  check(colour, "saturated, three channels");
   // A NaN: the image as before (convertTo, cv::min), its 8 bits from it.
   cv::Mat image(5, 40, CV_32FC1);
   rng.fill(image, cv::RNG::UNIFORM, 0.0, 2.0);

@@ -171,18 +171,27 @@ int sampled_level_below(const cv::Mat& gray, size_t nth) {
 // pixels are few, and together in the image) and histograms the others. Four histograms, one per
 // pixel of each group of four: a run of equal pixels then does not wait on one counter's increment
 // (0.43-0.53 -> 0.21-0.22 ms per image for the full histogram, the mean, on tests/data/realdata
-// VMRImage and Fisheye1_, about 1024 x 768; issue 26). False where rank nth is below lo (the
-// sample misled); with lo = 0 it always holds.
+// VMRImage and Fisheye1_, about 1024 x 768; issue 26). A group all at 255 is counted at once:
+// where the light squares saturate most groups at or above lo are (tests/data/realdata
+// Fisheye1_12: 47 % of its pixels at 255, 57 % of its groups at or above lo). False where rank nth
+// is below lo (the sample misled); with lo = 0 it always holds.
 bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) {
   std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
   size_t at_or_above = 0;  // (counted where they are histogrammed: no popcount in the baseline ISA)
+  size_t saturated_count = 0;  // the pixels of groups all at 255
   for (int v = 0; v < gray.rows; ++v) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
     int u = 0;
 #if CV_SIMD128
     const cv::v_uint8x16 vlo = cv::v_setall_u8(static_cast<uint8_t>(lo));
+    const cv::v_uint8x16 saturated = cv::v_setall_u8(255);
     for (; u + 16 <= gray.cols; u += 16) {
-      if (!cv::v_check_any(cv::v_load(row + u) >= vlo)) continue;
+      const cv::v_uint8x16 pixels = cv::v_load(row + u);
+      if (!cv::v_check_any(pixels >= vlo)) continue;
+      if (cv::v_check_all(pixels == saturated)) {
+        saturated_count += 16;
+        continue;
+      }
       for (int k = u; k < u + 16; ++k) {
         counts[k & 3][row[k]] += row[k] >= lo;
         at_or_above += row[k] >= lo;
@@ -194,6 +203,8 @@ bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) 
       at_or_above += row[u] >= lo;
     }
   }
+  counts[0][255] += static_cast<uint32_t>(saturated_count);
+  at_or_above += saturated_count;
   size_t below = gray.total() - at_or_above;  // pixels darker than `at`
   if (below > nth) return false;
   int at = lo;
@@ -558,6 +569,33 @@ cv::Mat with_8bit(const cv::Mat& gray, cv::Mat* gray8) {
   return gray;
 }
 
+// Whether every 8-bit level converted to float as convertTo(CV_32F, 1 / 255) makes it is at most
+// 1 and comes back to itself under to_8bit's convertTo(CV_8U, 255): then an 8-bit image whose
+// 99.5th percentile is 255 (no scale: scaling_by) has that conversion for its scaled image
+// (scaled_row's cv::min leaves it) and its own levels for its 8 bits.
+bool unit_levels_round_trip() {
+  static const bool round_trip = [] {
+    const auto to_unit = static_cast<float>(1.0 / 255.0);
+    for (int level = 0; level < 256; ++level) {
+      const float x = static_cast<float>(level) * to_unit + 0.0f;
+      if (!(x <= 1.0f) || cv::saturate_cast<uint8_t>(x * 255.0f + 0.0f) != level) return false;
+    }
+    return true;
+  }();
+  return round_trip;
+}
+
+// The 8-bit one-channel `gray`'s scaled image when unit_levels_round_trip holds and its
+// percentile is 255: OpenCV's own conversion (0.05 against the fused pass's 0.18 ms at 1032 x
+// 778), and *gray8 (unless null) gray's levels, a copy when gray is the caller's `image`.
+// Real images whose light squares saturate (tests/data/realdata Fisheye1_) take it.
+cv::Mat unit_scaled(const cv::Mat& gray, const cv::Mat& image, cv::Mat* gray8) {
+  cv::Mat scaled;
+  gray.convertTo(scaled, CV_32F, 1.0 / 255.0);
+  if (gray8) *gray8 = gray.data == image.data ? gray.clone() : gray;
+  return scaled;
+}
+
 // to_gray_float's output, or the image itself (not a copy) when it is that already, and its 8
 // bits into *gray8 unless null. A float image is scaled from itself, without a copy first; an
 // 8-bit one converted and scaled in one pass (scaled_row: the same bits).
@@ -573,6 +611,9 @@ cv::Mat gray_float_or_same(const cv::Mat& image, cv::Mat* gray8) {
     const float to_unit = static_cast<float>(kUnit8);
     high = static_cast<float>(nth_level_8bit(gray, nth)) * to_unit + 0.0f;
     cv::Mat scaled;
+    if (high > 1e-6f && !scaling_by(high, to_unit).scale && unit_levels_round_trip()) {
+      return unit_scaled(gray, image, gray8);
+    }
     if (high > 1e-6f && scaled_image(gray, scaling_by(high, to_unit), &scaled, gray8)) {
       return scaled;
     }
