@@ -295,6 +295,17 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
       boundary8.at<uint8_t>(v, u) = 255;
     }
     images.push_back(boundary8);
+    // As many (or one fewer) at 255, every one where the sample looks: the sample puts the
+    // percentile at 255, the count of the pixels below 255 decides.
+    for (const size_t count : {at_255, at_255 - 1}) {
+      cv::Mat sampled8 = bytes.clone();
+      for (size_t k = 0; k < count; ++k) {
+        const int per_row = (size.width - 4 + 7) / 8;
+        sampled8.at<uint8_t>(4 + 8 * static_cast<int>(k / per_row),
+                             4 + 8 * static_cast<int>(k % per_row)) = 255;
+      }
+      images.push_back(sampled8);
+    }
     for (const cv::Mat& image : images) {
       EXPECT_TRUE(same_bits(to_gray_float(image), reference_gray_float(image))) << size;
     }

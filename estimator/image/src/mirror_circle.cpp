@@ -221,12 +221,17 @@ bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) 
 // sorting them. First only the pixels at or above a sampled level (to_gray_float of
 // tests/data/realdata VMRImage7, Fisheye1_3 and KaidanOmni1, colour JPEGs, its cvtColor included:
 // 0.46-0.50 -> 0.37-0.42, 0.46 -> 0.35-0.41, 0.21 -> 0.15 ms, thread CPU, the minimum of 500
-// calls; issue 26), then, where the sample misled, every pixel.
+// calls; issue 26), then, where the sample misled, every pixel. Where the sample puts it at 255
+// (light squares that saturate), the pixels below 255 counted suffice (cv::compare and
+// cv::countNonZero: tests/data/realdata Fisheye1_12, 47 % of its pixels at 255, 57 % of its
+// groups of sixteen with one).
 int nth_level_8bit(const cv::Mat& gray, size_t nth) {
   int level = 0;
-  if (const int lo = sampled_level_below(gray, nth);
-      lo > 0 && nth_level_at_or_above(gray, nth, lo, &level))
-    return level;
+  const int lo = sampled_level_below(gray, nth);
+  if (lo == 255 && gray.total() - static_cast<size_t>(cv::countNonZero(gray == 255)) <= nth) {
+    return 255;
+  }
+  if (lo > 0 && nth_level_at_or_above(gray, nth, lo, &level)) return level;
   nth_level_at_or_above(gray, nth, 0, &level);
   return level;
 }
