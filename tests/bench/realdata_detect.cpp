@@ -98,6 +98,33 @@ cv::Mat user_gray8(const cv::Mat& image) {
   return out;
 }
 
+// Run `run` of fCC (its user's conversion to 8-bit gray when timed, findChessboardCorners and
+// cornerSubPix) on the image: its grid in r->opencv, its CPU the minimum so far in
+// r->opencv_seconds.
+void time_fcc(const cv::Mat& image, const cv::Mat& gray, const cv::Mat& gray8,
+              const BoardSpec& board, bool mirror, int run, std::vector<cv::Point2f>* found,
+              ImageResult* r) {
+  Stopwatch cpu(Stopwatch::kThreadCpu);
+  double conversion = 0;
+  if (g_time_fcc_conversion) {
+    const cv::Mat user_gray = user_gray8(image);
+    conversion = cpu.lap();
+  }
+  found->clear();
+  r->opencv.reset();
+  if (cv::findChessboardCorners(gray8, cv::Size(board.cols, board.rows), *found,
+                                cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+    cv::cornerSubPix(gray8, *found, cv::Size(5, 5), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+    r->opencv = in_board_order(gray, board, *found, mirror);
+  }
+  const double seconds = cpu.lap() + conversion;
+  if (run == 0 || seconds < r->opencv_seconds) {
+    r->opencv_seconds = seconds;
+    r->opencv_conversion_seconds = conversion;
+  }
+}
+
 ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSpec& board,
                     bool mirror) {
   ImageResult r;
@@ -110,14 +137,19 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
   const cv::Size size(board.cols, board.rows);
 
   // CPU seconds of this thread (the machine may be loaded: wall times say little), the minimum
-  // over g_repeat runs.
+  // over g_repeat runs. Ours and fCC take turns, one run each, so that a slow spell of the
+  // machine (another process on the other core, its memory traffic) falls on both alike: run
+  // one after the other, 20 of ours then 20 of fCC's, the worst view's ratio moved by up to 0.7
+  // between two runs under load (Fisheye1_9 1.38 / 2.09, --repeat 20).
   Stopwatch cpu(Stopwatch::kThreadCpu);
   BoardDetection d;
+  std::vector<cv::Point2f> found;
   for (int run = 0; run < g_repeat; ++run) {
     cpu.lap();
     d = BoardDetector(board, detection_options(mirror)).detect(image);
     const double seconds = cpu.lap();
     r.ours_seconds = run == 0 ? seconds : std::min(r.ours_seconds, seconds);
+    if (g_run_opencv) time_fcc(image, gray, gray8, board, mirror, run, &found, &r);
   }
   if (d.found) {
     r.ours = d.corners_px;
@@ -133,29 +165,6 @@ ImageResult measure(const std::string& name, const cv::Mat& image, const BoardSp
   r.circle = d.circle;
 
   if (!g_run_opencv) return r;
-  std::vector<cv::Point2f> found;
-  for (int run = 0; run < g_repeat; ++run) {
-    cpu.lap();
-    double conversion = 0;
-    if (g_time_fcc_conversion) {
-      const cv::Mat user_gray = user_gray8(image);
-      conversion = cpu.lap();
-    }
-    found.clear();
-    r.opencv.reset();
-    if (cv::findChessboardCorners(gray8, size, found,
-                                  cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
-      cv::cornerSubPix(gray8, found, cv::Size(5, 5), cv::Size(-1, -1),
-                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
-      r.opencv = in_board_order(gray, board, found, mirror);
-    }
-    const double seconds = cpu.lap() + conversion;
-    if (run == 0 || seconds < r.opencv_seconds) {
-      r.opencv_seconds = seconds;
-      r.opencv_conversion_seconds = conversion;
-    }
-  }
-
   cpu.lap();
   if (cv::findChessboardCornersSB(
           gray8, size, found,
