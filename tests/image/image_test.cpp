@@ -306,6 +306,16 @@ TEST(GrayFloat, SameBitsAsSortingThePixelsOnLargeImages) {
       }
       images.push_back(sampled8);
     }
+    // ... or every one where it does not look: the sample's level is then the one below 255, and
+    // it has exactly rank nth - 1 at its top.
+    cv::Mat hidden8 = bytes.clone();
+    for (size_t k = 0, v = 0; k < at_255; ++v) {
+      if (v % 8 == 4) continue;
+      for (int u = 0; u < size.width && k < at_255; ++u, ++k) {
+        hidden8.at<uint8_t>(static_cast<int>(v), u) = 255;
+      }
+    }
+    images.push_back(hidden8);
     for (const cv::Mat& image : images) {
       EXPECT_TRUE(same_bits(to_gray_float(image), reference_gray_float(image))) << size;
     }

@@ -146,24 +146,102 @@ bool nth_value_bracketed(const cv::Mat& result, size_t nth, float* value, bool* 
   return true;
 }
 
-// A level `lo` below the level of rank nth among the 8-bit `gray`'s pixels, from a sample (every
-// kSampleStride-th pixel of every kSampleStride-th row, as nth_value_bracketed's): kBracketSigmas
-// standard deviations of a sampled rank (and kBracketSlack) below nth's. 0 where the sample is too
-// small to bound anything (nth_level_at_or_above then histograms every pixel).
-int sampled_level_below(const cv::Mat& gray, size_t nth) {
+// The 8-bit `gray`'s sample (every kSampleStride-th pixel of every kSampleStride-th row, as
+// nth_value_bracketed's): its histogram, and in *n its size.
+std::array<uint32_t, 256> sampled_histogram(const cv::Mat& gray, size_t* n) {
   std::array<uint32_t, 256> sampled{};
-  size_t n = 0;
+  *n = 0;
   for (int v = kSampleStride / 2; v < gray.rows; v += kSampleStride) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
-    for (int u = kSampleStride / 2; u < gray.cols; u += kSampleStride, ++n) ++sampled[row[u]];
+    for (int u = kSampleStride / 2; u < gray.cols; u += kSampleStride, ++*n) ++sampled[row[u]];
   }
+  return sampled;
+}
+
+// The level of the sample's rank `rank` (a fraction of a rank is rounded down).
+int sampled_level_of_rank(const std::array<uint32_t, 256>& sampled, double rank) {
+  int level = 0;
+  for (double below = 0; level < 255 && below + sampled[level] <= rank; ++level) {
+    below += sampled[level];
+  }
+  return level;
+}
+
+// The rank nth's share of the 8-bit `gray`'s pixels.
+double rank_fraction(const cv::Mat& gray, size_t nth) {
+  return static_cast<double>(nth) / static_cast<double>(gray.total());
+}
+
+// A level `lo` below the level of rank nth among the 8-bit `gray`'s pixels, from its sample
+// (sampled_histogram): kBracketSigmas standard deviations of a sampled rank (and kBracketSlack)
+// below nth's. 0 where the sample is too small to bound anything (nth_level_at_or_above then
+// histograms every pixel).
+int sampled_level_below(const cv::Mat& gray, size_t nth) {
+  size_t n = 0;
+  const std::array<uint32_t, 256> sampled = sampled_histogram(gray, &n);
   if (n < kMinSample) return 0;
-  const double p = static_cast<double>(nth) / static_cast<double>(gray.total());
+  const double p = rank_fraction(gray, nth);
   const double margin = sampled_rank_margin(static_cast<double>(n), p);
-  const double low_rank = p * static_cast<double>(n) - margin;
-  int lo = 0;
-  for (double below = 0; lo < 255 && below + sampled[lo] <= low_rank; ++lo) below += sampled[lo];
-  return lo;
+  return sampled_level_of_rank(sampled, p * static_cast<double>(n) - margin);
+}
+
+// The 8-bit `gray`'s pixels below `level` and above it, in one pass: sixteen at a time, counted
+// per lane in bytes (summed every 255 groups, before they could wrap).
+struct LevelCounts {
+  size_t below = 0, above = 0;
+};
+LevelCounts pixels_around(const cv::Mat& gray, int level) {
+  LevelCounts counts;
+  const auto l = static_cast<uint8_t>(level);
+  for (int v = 0; v < gray.rows; ++v) {
+    const uint8_t* row = gray.ptr<uint8_t>(v);
+    int u = 0;
+#if CV_SIMD128
+    const cv::v_uint8x16 vl = cv::v_setall_u8(l);
+    while (u + 16 <= gray.cols) {
+      cv::v_uint8x16 below = cv::v_setzero_u8(), above = cv::v_setzero_u8();
+      for (int k = 0; k < 255 && u + 16 <= gray.cols; ++k, u += 16) {
+        const cv::v_uint8x16 pixels = cv::v_load(row + u);
+        below = cv::v_sub_wrap(below, pixels < vl);  // (a true lane is 0xFF: -1)
+        above = cv::v_sub_wrap(above, pixels > vl);
+      }
+      counts.below += cv::v_reduce_sum(below);
+      counts.above += cv::v_reduce_sum(above);
+    }
+#endif
+    for (; u < gray.cols; ++u) {
+      counts.below += row[u] < l;
+      counts.above += row[u] > l;
+    }
+  }
+  return counts;
+}
+
+// The level of rank nth among the 8-bit `gray`'s pixels where the sample's own (at its rank p x
+// n, sampled_histogram) or a level next to it is that level: each guess checked by counting the
+// pixels below and above it (pixels_around), at most two. The sample's level has a rank within a
+// fraction of a level's pixels of nth's on these images (its rank's standard deviation: 8 of the
+// 12 000 pixels of a 1024 x 768 sample, 0.06 % of the image), so one pass of counts usually gives
+// it (tests/data/realdata VMRImage3: its 99.5th percentile's level 222, 9.8 % of the pixels at
+// or above it in 16.5 % of the groups of sixteen that nth_level_at_or_above histograms). False
+// (nothing known) where both guesses miss or the sample is small.
+bool nth_level_from_sample(const cv::Mat& gray, size_t nth, int* level) {
+  size_t n = 0;
+  const std::array<uint32_t, 256> sampled = sampled_histogram(gray, &n);
+  if (n < kMinSample) return false;
+  int guess = sampled_level_of_rank(sampled, rank_fraction(gray, nth) * static_cast<double>(n));
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const LevelCounts counts = pixels_around(gray, guess);
+    if (counts.below > nth) {
+      --guess;
+    } else if (gray.total() - counts.above <= nth) {
+      ++guess;
+    } else {
+      *level = guess;
+      return true;
+    }
+  }
+  return false;
 }
 
 // The level of rank nth among the 8-bit `gray`'s pixels from the histogram of those at or above
@@ -216,22 +294,20 @@ bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) 
   return true;
 }
 
-// The level of rank `nth` (0-based, ascending) among the pixels of the 8-bit `gray`, from its
-// histogram: the same value as std::nth_element over its pixels, without copying and partially
-// sorting them. First only the pixels at or above a sampled level (to_gray_float of
+// The level of rank `nth` (0-based, ascending) among the pixels of the 8-bit `gray`: the same
+// value as std::nth_element over its pixels, without copying and partially sorting them. First
+// the sample's guesses, each checked by one pass of counts (nth_level_from_sample); where they
+// miss, the histogram of the pixels at or above a sampled level (to_gray_float of
 // tests/data/realdata VMRImage7, Fisheye1_3 and KaidanOmni1, colour JPEGs, its cvtColor included:
 // 0.46-0.50 -> 0.37-0.42, 0.46 -> 0.35-0.41, 0.21 -> 0.15 ms, thread CPU, the minimum of 500
-// calls; issue 26), then, where the sample misled, every pixel. Where the sample puts it at 255
-// (light squares that saturate), the pixels below 255 counted suffice (cv::compare and
-// cv::countNonZero: tests/data/realdata Fisheye1_12, 47 % of its pixels at 255, 57 % of its
-// groups of sixteen with one).
+// calls; issue 26), then, where the sample misled that too, of every pixel.
 int nth_level_8bit(const cv::Mat& gray, size_t nth) {
   int level = 0;
-  const int lo = sampled_level_below(gray, nth);
-  if (lo == 255 && gray.total() - static_cast<size_t>(cv::countNonZero(gray == 255)) <= nth) {
-    return 255;
+  if (nth_level_from_sample(gray, nth, &level)) return level;
+  if (const int lo = sampled_level_below(gray, nth);
+      lo > 0 && nth_level_at_or_above(gray, nth, lo, &level)) {
+    return level;
   }
-  if (lo > 0 && nth_level_at_or_above(gray, nth, lo, &level)) return level;
   nth_level_at_or_above(gray, nth, 0, &level);
   return level;
 }
