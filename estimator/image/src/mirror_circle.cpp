@@ -382,7 +382,7 @@ RayStep strongest_step(const cv::Mat& gray, const Eigen::Vector2d& from, const E
   // vector sample by sample (the coarse scan: 0.37 -> 0.32 ms per image on tests/data/realdata
   // MiniOmni, 0.55 -> 0.47 on Fisheye1_, the mean; issue 26). A sample below 0 ends the steps, as
   // one that leaves the image.
-  samples->resize(static_cast<size_t>(radii + span));
+  samples->resize(static_cast<size_t>(radii) + static_cast<size_t>(span));
   int taken = 0;
   for (; taken < radii + span; ++taken) {
     const Eigen::Vector2d p = from + (r0 - inside + static_cast<double>(taken) * step) * dir;
@@ -395,8 +395,9 @@ RayStep strongest_step(const cv::Mat& gray, const Eigen::Vector2d& from, const E
   for (; steps < radii && steps + span < taken; ++steps) {
     const int k = steps;
     if (values[k] < 0 || values[k + span] < 0) break;
-    if (size_at(k) > best.size)
+    if (size_at(k) > best.size) {
       std::tie(best, best_k) = std::pair(RayStep{r0 + k * step, size_at(k)}, k);
+    }
   }
   if (interpolate && best_k > 0 && best_k + 1 < steps) {
     const double before = size_at(best_k - 1), after = size_at(best_k + 1);
@@ -418,6 +419,7 @@ std::vector<RayStep> coarse_steps(const cv::Mat& gray, const Eigen::Vector2d& im
                                   double r_min, double r_max, int rays) {
   std::vector<float> samples;
   std::vector<RayStep> steps;
+  steps.reserve(static_cast<size_t>(std::max(rays, 0)));
   for (int ray = 0; ray < rays; ++ray) {
     steps.push_back(strongest_step(gray, image_centre, ray_direction(ray, rays), r_min, r_max, 1.5,
                                    1, false, &samples));
@@ -477,8 +479,9 @@ std::vector<size_t> ransac_inliers(const std::vector<Eigen::Vector2d>& edges, do
     for (size_t k = 0; k < edges.size() && count + (edges.size() - k) > best_count; ++k) {
       count += near(edges[k], centre, radius);
     }
-    if (count > best_count)
+    if (count > best_count) {
       std::tie(best_count, best_centre, best_radius) = std::tuple(count, centre, radius);
+    }
   }
   std::vector<size_t> inliers;
   for (size_t k = 0; k < edges.size() && best_count > 0; ++k) {
@@ -522,6 +525,7 @@ std::vector<Eigen::Vector2d> fine_edges(const cv::Mat& gray, const Eigen::Vector
 std::vector<Eigen::Vector2d> subset(const std::vector<Eigen::Vector2d>& points,
                                     const std::vector<size_t>& indices) {
   std::vector<Eigen::Vector2d> out;
+  out.reserve(indices.size());
   for (const size_t k : indices) out.push_back(points[k]);
   return out;
 }
