@@ -62,8 +62,9 @@ std::string BoardDetectionOptions::invalid_reason() const {
   if (view_size_px < 64) return "view_size_px must be >= 64";
   if (candidates < 0) return "candidates must be >= 0";
   if (exhaustive_views < 0) return "exhaustive_views must be >= 0";
-  if (!(candidate_fov_deg > 10 && candidate_fov_deg < 170))
+  if (!(candidate_fov_deg > 10 && candidate_fov_deg < 170)) {
     return "candidate_fov_deg must be in (10, 170)";
+  }
   if (!(candidate_zoom > 0)) return "candidate_zoom must be > 0";
   if (max_subpix_window < 2) return "max_subpix_window must be >= 2";
   if (camera && !camera->is_valid()) return "camera: " + camera->invalid_reason();
@@ -310,7 +311,7 @@ bool repaired_grid_consistent(const cv::Mat& gray, const BoardSpec& board, const
 }
 
 std::string undetectable_board_reason(const BoardSpec& board) {
-  if (const std::string reason = board.invalid_reason(); !reason.empty()) return reason;
+  if (std::string reason = board.invalid_reason(); !reason.empty()) return reason;
   if (board.cols < 3 || board.rows < 3) {
     return "a board is found in images only with at least 3x3 inner corners (OpenCV's "
            "findChessboardCornersSB), got " +
@@ -418,10 +419,12 @@ double smallest_spacing(cv::Size size, const std::vector<cv::Point2f>& grid) {
   for (int r = 0; r < size.height; ++r) {
     for (int c = 0; c < size.width; ++c) {
       const cv::Point2f& p = grid[r * size.width + c];
-      if (c + 1 < size.width)
+      if (c + 1 < size.width) {
         spacing = std::min(spacing, cv::norm(grid[r * size.width + c + 1] - p));
-      if (r + 1 < size.height)
+      }
+      if (r + 1 < size.height) {
         spacing = std::min(spacing, cv::norm(grid[(r + 1) * size.width + c] - p));
+      }
     }
   }
   return spacing;
@@ -530,6 +533,7 @@ class GridSearch {
   std::array<bool, 4> sides_clear_of_rim(const BoardSpec& grid,
                                          const std::vector<Eigen::Vector2d>& corners) const;
   // The raw image's largest grid (other_size_problem with the exhaustive search), found once.
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): `ends`, below
   struct RawProbe {
     std::string problem;
     cv::Size size;
@@ -849,8 +853,9 @@ bool GridSearch::try_raw_exhaustive() {
   cv::Mat equalized;
   cv::equalizeHist(raw8_, equalized);
   const cv::Size size = find_grid(equalized(roi).clone(), board_, flags, &found_);
-  for (cv::Point2f& p : found_)
+  for (cv::Point2f& p : found_) {
     p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
+  }
   return take_grid(size, nullptr, "raw image");
 }
 
@@ -908,8 +913,9 @@ cv::Rect GridSearch::board_roi() {
       if (c == cols - 1) along = (p - at(r, cols - 2)) * reach(GridSide::kLastColumn, add_along);
       if (r == 0) across = (p - at(1, c)) * reach(GridSide::kFirstRow, add_across);
       if (r == rows - 1) across = (p - at(rows - 2, c)) * reach(GridSide::kLastRow, add_across);
-      for (const cv::Point2f& q : {p, p + along, p + across, p + along + across})
+      for (const cv::Point2f& q : {p, p + along, p + across, p + along + across}) {
         reached.push_back(q);
+      }
     }
   }
   cv::Rect roi = cv::boundingRect(reached) & cv::Rect(0, 0, raw8_.cols, raw8_.rows);
@@ -979,7 +985,7 @@ std::string GridSearch::refined_or_again_in_view() {
   refine_detected_corners(gray_, board_, options_, camera_, &refined);
   bool every_corner_moved = true;
   for (size_t k = 0; k < refined.size(); ++k) every_corner_moved &= refined[k] != start[k];
-  const std::string suffix = every_corner_moved ? "" : again_in_view_on_grid();
+  std::string suffix = every_corner_moved ? "" : again_in_view_on_grid();
   if (suffix.empty()) {
     corners_ = std::move(refined);
     corners_refined_ = true;
@@ -1237,7 +1243,7 @@ std::string GridSearch::run() {
     return "raw image (findChessboardCorners, local threshold)";
   }
   if (!raw_quick) {
-    if (const std::string method = raw_wide_search(); !method.empty()) return method;
+    if (std::string method = raw_wide_search(); !method.empty()) return method;
     raw_quick = !other_sizes_.empty();
     other_sizes_.clear();
   }
