@@ -7,6 +7,11 @@
 //   BM_CheckerBox/0..1         checker_box (where BoardDetector's classic call looks first) on
 //                              the first image's 8 bits, and on tests/data/realdata Fisheye1_12
 //                              (a fisheye view the board fills much of: the whole image)
+//   BM_ToGrayFloat/0..2        to_gray_float with its 8 bits (the detector's first step) on
+//                              tests/data/realdata VMRImage7, Fisheye1_12 (47 % of its pixels at
+//                              255) and KaidanOmni1, colour JPEGs; BM_CvtColorGray/0..2 OpenCV's
+//                              cvtColor to gray on the same (what fCC's user pays, and part of
+//                              ours), one thread
 //   BM_DetectTwentyViews/2     20 different views on 2 threads (for_each_image_in_parallel),
 //                              issue 12: under 5 s
 //
@@ -16,6 +21,9 @@
 #include <sys/resource.h>
 
 #include <random>
+
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "../board/synthetic.h"
 #include "../board/synthetic_image.h"
@@ -95,6 +103,42 @@ void BM_CheckerBox(benchmark::State& state) {
   state.counters["area_fraction"] = box.area() / static_cast<double>(gray8.total());
 }
 BENCHMARK(BM_CheckerBox)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+
+// tests/data/realdata's image `index` of BM_ToGrayFloat's three, as read.
+const cv::Mat& real_image(int64_t index) {
+  static const std::vector<cv::Mat> cache = [] {
+    std::vector<cv::Mat> images;
+    for (const char* name : {"ocamcalib/VMRImage7.jpg", "fisheye/Fisheye1/Fisheye1_12.jpg",
+                             "ocamcalib/KaidanOmni1.jpg"}) {
+      images.push_back(read_image(std::string(OMNI3D_SOURCE_DIR) + "/tests/data/realdata/" + name));
+    }
+    return images;
+  }();
+  return cache.at(static_cast<size_t>(index));
+}
+
+void BM_ToGrayFloat(benchmark::State& state) {
+  const cv::Mat& image = real_image(state.range(0));
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(0);  // (cvtColor on this thread, as in realdata_detect)
+  cv::Mat gray8;
+  for (auto _ : state) benchmark::DoNotOptimize(to_gray_float(image, &gray8).data);
+  cv::setNumThreads(threads);
+}
+BENCHMARK(BM_ToGrayFloat)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+void BM_CvtColorGray(benchmark::State& state) {
+  const cv::Mat& image = real_image(state.range(0));
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(0);
+  cv::Mat gray;
+  for (auto _ : state) {
+    cv::cvtColor(image, gray, cv::COLOR_RGB2GRAY);
+    benchmark::DoNotOptimize(gray.data);
+  }
+  cv::setNumThreads(threads);
+}
+BENCHMARK(BM_CvtColorGray)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 void BM_DetectTwentyViews(benchmark::State& state) {
   const std::vector<cv::Mat>& views = images(20);
