@@ -329,17 +329,42 @@ cv::Rect taps_box(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int inte
 
 // One separable pass of the symmetric kernel k[0..2r] (k[r + i] == k[r - i]): out[x] =
 // sum_i k[r + i] in[x + i * stride] for i in -r..r, over n outputs.
+#if CV_SIMD128
+// kVectors vectors of outputs from x: each lane's sum in symmetric_pass's order, so its bits. One
+// vector a pass was bound by its sum's chain (an add's latency a tap, 21 taps): 4 independent
+// sums, one broadcast of each tap for them, take about a quarter of the cycles (issue 26 refine4).
+template <int kVectors>
+inline void symmetric_block(const float* in, int stride, const float* k, int r, float* out) {
+  cv::v_float32x4 sum[kVectors];
+  const cv::v_float32x4 centre = cv::v_setall_f32(k[r]);
+  for (int v = 0; v < kVectors; ++v) sum[v] = cv::v_load(in + 4 * v) * centre;
+  for (int i = 1; i <= r; ++i) {
+    const cv::v_float32x4 tap = cv::v_setall_f32(k[r + i]);
+    const float* before = in - i * stride;
+    const float* after = in + i * stride;
+    for (int v = 0; v < kVectors; ++v) {
+      sum[v] = cv::v_muladd(cv::v_load(before + 4 * v) + cv::v_load(after + 4 * v), tap, sum[v]);
+    }
+  }
+  for (int v = 0; v < kVectors; ++v) cv::v_store(out + 4 * v, sum[v]);
+}
+#endif
 void symmetric_pass(const float* in, int stride, const float* k, int r, int n, float* out) {
   int x = 0;
 #if CV_SIMD128
-  for (; x + 4 <= n; x += 4) {
-    const float* c = in + x;
-    cv::v_float32x4 sum = cv::v_load(c) * cv::v_setall_f32(k[r]);
-    for (int i = 1; i <= r; ++i) {
-      sum = cv::v_muladd(cv::v_load(c - i * stride) + cv::v_load(c + i * stride),
-                         cv::v_setall_f32(k[r + i]), sum);
+  // Blocks of 16 outputs, the last one ending at n (it recomputes a few outputs of the one
+  // before: each output depends on its own taps only, so the same values); then 4 at a time.
+  if (n >= 16) {
+    for (;; x += 16) {
+      x = std::min(x, n - 16);
+      symmetric_block<4>(in + x, stride, k, r, out + x);
+      if (x + 16 >= n) return;
     }
-    cv::v_store(out + x, sum);
+  }
+  for (; x + 4 <= n; x += 4) symmetric_block<1>(in + x, stride, k, r, out + x);
+  if (x < n && n >= 4) {
+    symmetric_block<1>(in + n - 4, stride, k, r, out + n - 4);
+    return;
   }
 #endif
   for (; x < n; ++x) {
