@@ -183,6 +183,7 @@ constexpr int kFitMove = 0;
 struct Stencil {
   int first = 0;
   double w[4] = {0, 0, 0, 0};
+  float wf[4] = {0, 0, 0, 0};  // w in float, the map's
 };
 std::vector<Stencil> stencils(int size, int nodes, int step) {
   std::vector<Stencil> out(size);
@@ -194,6 +195,7 @@ std::vector<Stencil> stencils(int size, int nodes, int step) {
     s.w[1] = u * (u - 2) * (u - 3) / 2;
     s.w[2] = -u * (u - 1) * (u - 3) / 2;
     s.w[3] = u * (u - 1) * (u - 2) / 6;
+    for (int k = 0; k < 4; ++k) s.wf[k] = static_cast<float>(s.w[k]);
   }
   return out;
 }
@@ -253,6 +255,36 @@ void interpolate_rows(const float* rows, int w, const double wy[4], float* out, 
     *hi = std::max(*hi, out[x]);
   }
 }
+// The x pass: rows[j * w + x] = sum_k along_x[x].wf[k] node[j * nx + along_x[x].first + k] on
+// each of the ny node rows. Four pixels whose stencils share their first node (every group of 4
+// from x = 0 at a step of 4) at once, each lane the scalar sum's order, so its bits: a pixel at a
+// time it was about a tenth of the fine patch (32 x 9 pixels, two components).
+void interpolate_node_rows(const float* node, int nx, int ny, const std::vector<Stencil>& along_x,
+                           int w, float* rows) {
+  int x = 0;
+#if CV_SIMD128
+  for (; x + 4 <= w && along_x[x].first == along_x[x + 3].first; x += 4) {
+    cv::v_float32x4 wk[4];
+    cv::v_transpose4x4(cv::v_load(along_x[x].wf), cv::v_load(along_x[x + 1].wf),
+                       cv::v_load(along_x[x + 2].wf), cv::v_load(along_x[x + 3].wf), wk[0], wk[1],
+                       wk[2], wk[3]);
+    for (int j = 0; j < ny; ++j) {
+      const float* n = node + j * nx + along_x[x].first;
+      cv::v_float32x4 v = wk[0] * cv::v_setall_f32(n[0]);
+      for (int k = 1; k < 4; ++k) v = cv::v_muladd(wk[k], cv::v_setall_f32(n[k]), v);
+      cv::v_store(rows + j * w + x, v);
+    }
+  }
+#endif
+  for (; x < w; ++x) {
+    const Stencil& st = along_x[x];
+    const float w0 = st.wf[0], w1 = st.wf[1], w2 = st.wf[2], w3 = st.wf[3];
+    for (int j = 0; j < ny; ++j) {
+      const float* n = node + j * nx + st.first;
+      rows[j * w + x] = w0 * n[0] + w1 * n[1] + w2 * n[2] + w3 * n[3];
+    }
+  }
+}
 bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend& bend,
                const cv::Rect& rect, int step, PatchMap* map) {
   const int nx = std::max(4, (rect.width - 1 + step - 1) / step + 1);
@@ -281,18 +313,8 @@ bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend&
   // Along x on every node row (both components), then along y.
   const int w = rect.width;
   std::vector<float> rows(static_cast<size_t>(2 * ny * w));
-  float* rows_y = rows.data() + ny * w;
-  for (int j = 0; j < ny; ++j) {
-    for (int x = 0; x < w; ++x) {
-      const Stencil& st = along_x[x];
-      const float* n = node + j * nx + st.first;
-      const float* m = node_y + j * nx + st.first;
-      const float w0 = static_cast<float>(st.w[0]), w1 = static_cast<float>(st.w[1]),
-                  w2 = static_cast<float>(st.w[2]), w3 = static_cast<float>(st.w[3]);
-      rows[j * w + x] = w0 * n[0] + w1 * n[1] + w2 * n[2] + w3 * n[3];
-      rows_y[j * w + x] = w0 * m[0] + w1 * m[1] + w2 * m[2] + w3 * m[3];
-    }
-  }
+  interpolate_node_rows(node, nx, ny, along_x, w, rows.data());
+  interpolate_node_rows(node_y, nx, ny, along_x, w, rows.data() + ny * w);
   map->rect = rect;
   map->x.resize(static_cast<size_t>(rect.area()));
   map->y.resize(static_cast<size_t>(rect.area()));
@@ -300,7 +322,7 @@ bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend&
   for (int y = 0; y < rect.height; ++y) {
     const Stencil& st = along_y[y];
     interpolate_rows(&rows[st.first * w], w, st.w, &map->x[y * w], &lo[0], &hi[0]);
-    interpolate_rows(&rows_y[st.first * w], w, st.w, &map->y[y * w], &lo[1], &hi[1]);
+    interpolate_rows(&rows[(ny + st.first) * w], w, st.w, &map->y[y * w], &lo[1], &hi[1]);
   }
   map->lo = map->origin + Eigen::Vector2d(lo[0], lo[1]);
   map->hi = map->origin + Eigen::Vector2d(hi[0], hi[1]);
