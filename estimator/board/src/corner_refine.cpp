@@ -312,7 +312,8 @@ bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend&
   const std::vector<Stencil>& along_y = cached_stencils(rect.height, ny, step);
   // Along x on every node row (both components), then along y.
   const int w = rect.width;
-  std::vector<float> rows(static_cast<size_t>(2 * ny * w));
+  thread_local std::vector<float> rows;  // reused (every element is written)
+  rows.resize(static_cast<size_t>(2 * ny * w));
   interpolate_node_rows(node, nx, ny, along_x, w, rows.data());
   interpolate_node_rows(node_y, nx, ny, along_x, w, rows.data() + ny * w);
   map->rect = rect;
@@ -406,7 +407,8 @@ bool blur_inside(const cv::Mat& gray, const cv::Rect& box, const cv::Mat& kernel
   const cv::Rect taps(box.x - r, box.y - r, box.width + 2 * r, box.height + 2 * r);
   if ((taps & cv::Rect(0, 0, gray.cols, gray.rows)) != taps) return false;
   const float* k = kernel.ptr<float>(0);
-  cv::Mat rows(taps.height, box.width, CV_32F);
+  thread_local cv::Mat rows;  // reused: a window's size repeats corner to corner
+  rows.create(taps.height, box.width, CV_32F);
   for (int y = 0; y < taps.height; ++y) {
     symmetric_pass(gray.ptr<float>(taps.y + y) + box.x, 1, k, r, box.width, rows.ptr<float>(y));
   }
@@ -804,15 +806,18 @@ std::vector<DiscOffset> half_disc(int radius, int width) {
 // pixel of `part`, row-major.
 struct FitImage {
   cv::Rect part;
-  std::vector<std::array<float, 4>> pixels;
+  std::vector<float> pixels;  // 4 a pixel
 };
 
 // The patch within `part` and its 3 x 3 Sobel gradients (/ 8; the image mirrored at its edge
 // without repeating the edge pixel, as cv::Sobel: the same up to float rounding, in a third of
 // the time of two cv::Sobel calls on the part).
-FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
+// *out's storage is reused (every pixel is written): zeroing a new one was a tenth of fit_patch.
+void fit_image(const cv::Mat& image, const cv::Rect& part, FitImage* out) {
   const auto mirrored = [](int i, int n) { return i < 0 ? -i : i >= n ? 2 * n - 2 - i : i; };
-  FitImage f{part, std::vector<std::array<float, 4>>(static_cast<size_t>(part.area()))};
+  FitImage& f = *out;
+  f.part = part;
+  f.pixels.resize(4 * static_cast<size_t>(part.area()));
   for (int y = 0; y < part.height; ++y) {
     const int row = part.y + y;
     const float* above = image.ptr<float>(mirrored(row - 1, image.rows));
@@ -832,8 +837,8 @@ FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
       const cv::v_float32x4 dy = (at(below, -1) - at(above, -1)) +
                                  two * (at(below, 0) - at(above, 0)) +
                                  (at(below, 1) - at(above, 1));
-      cv::v_store_interleave(f.pixels[y * part.width + x].data(), at(here, 0), dx * eighth,
-                             dy * eighth, cv::v_setzero_f32());
+      cv::v_store_interleave(&f.pixels[4 * static_cast<size_t>(y * part.width + x)], at(here, 0),
+                             dx * eighth, dy * eighth, cv::v_setzero_f32());
     }
 #endif
     for (; x < part.width; ++x) {
@@ -842,10 +847,13 @@ FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
       const float dx = (above[r] - above[l]) + 2 * (here[r] - here[l]) + (below[r] - below[l]);
       const float dy =
           (below[l] - above[l]) + 2 * (below[col] - above[col]) + (below[r] - above[r]);
-      f.pixels[y * part.width + x] = {here[col], dx / 8, dy / 8, 0.f};
+      float* p = &f.pixels[4 * static_cast<size_t>(y * part.width + x)];
+      p[0] = here[col];
+      p[1] = dx / 8;
+      p[2] = dy / 8;
+      p[3] = 0.f;
     }
   }
-  return f;
 }
 
 // One Gauss-Newton step's sums at c: h = sum w j j^T and g = sum w j r, r = I(c + x) - I(c - x)
@@ -863,8 +871,7 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   }
   const double fx = c.x() - floor_x, fy = c.y() - floor_y;
   const double w[4] = {(1 - fy) * (1 - fx), (1 - fy) * fx, fy * (1 - fx), fy * fx};
-  const int corner[4] = {0, 1, width, width + 1};
-  const std::array<float, 4>* at = &f.pixels[static_cast<size_t>(y0 * width + x0)];
+  const float* at = &f.pixels[4 * static_cast<size_t>(y0 * width + x0)];
 #if CV_SIMD128
   // The same sums in float, four channels at once: d = (r, dr/dx, dr/dy, 0), and the two columns
   // w d dr/dx and w d dr/dy of the outer product (float's rounding, 1e-7 of the sums, moves the
@@ -872,13 +879,15 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   cv::v_float32x4 wk[4];
   for (int k = 0; k < 4; ++k) wk[k] = cv::v_setall_f32(static_cast<float>(w[k]));
   cv::v_float32x4 by_x = cv::v_setzero_f32(), by_y = cv::v_setzero_f32();
+  // The four taps of c + x and of c - x from one pointer each (an index a tap cost three
+  // instructions of address arithmetic).
+  const ptrdiff_t tap[4] = {0, 4, 4 * static_cast<ptrdiff_t>(width), 4 * (width + 1)};
   for (const DiscOffset& o : offsets) {
+    const float* plus = at + 4 * static_cast<ptrdiff_t>(o.index);
+    const float* minus = at - 4 * static_cast<ptrdiff_t>(o.index);
     cv::v_float32x4 d = cv::v_setzero_f32();
     for (int k = 0; k < 4; ++k) {
-      d = cv::v_muladd(
-          wk[k],
-          cv::v_load(at[o.index + corner[k]].data()) - cv::v_load(at[corner[k] - o.index].data()),
-          d);
+      d = cv::v_muladd(wk[k], cv::v_load(plus + tap[k]) - cv::v_load(minus + tap[k]), d);
     }
     const cv::v_float32x4 wd = d * cv::v_setall_f32(o.wf);
     by_x = cv::v_muladd(wd, cv::v_setall_f32(cv::v_extract_n<1>(d)), by_x);
@@ -891,12 +900,13 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   *g << sx[0], sy[0];
   return true;
 #else
+  const int corner[4] = {0, 1, width, width + 1};
   double hxx = 0, hxy = 0, hyy = 0, gx = 0, gy = 0;
   for (const DiscOffset& o : offsets) {
     double d[3] = {0, 0, 0};  // the image and its gradients at c + x less those at c - x
     for (int k = 0; k < 4; ++k) {
-      const std::array<float, 4>& plus = at[o.index + corner[k]];
-      const std::array<float, 4>& minus = at[corner[k] - o.index];
+      const float* plus = at + 4 * (o.index + corner[k]);
+      const float* minus = at + 4 * (corner[k] - o.index);
       for (int i = 0; i < 3; ++i) d[i] += w[k] * (plus[i] - minus[i]);
     }
     hxx += o.w * d[1] * d[1];
@@ -913,7 +923,8 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
 
 bool symmetric_centre(const cv::Mat& image, int radius, double tolerance, Eigen::Vector2d* centre) {
   // The gradients a pixel inside the image's edge, from the pixels around them.
-  const FitImage f = fit_image(image, cv::Rect(1, 1, image.cols - 2, image.rows - 2));
+  thread_local FitImage f;
+  fit_image(image, cv::Rect(1, 1, image.cols - 2, image.rows - 2), &f);
   // The offsets for this radius and width, made once (their Gaussian weights: 190 exp a patch).
   thread_local std::vector<DiscOffset> offsets;
   thread_local int offsets_radius = -1, offsets_width = -1;
