@@ -375,19 +375,28 @@ inline void symmetric_block(const float* in, int stride, const float* k, int r, 
 void symmetric_pass(const float* in, int stride, const float* k, int r, int n, float* out) {
   int x = 0;
 #if CV_SIMD128
-  // Blocks of 16 outputs, the last one ending at n (it recomputes a few outputs of the one
-  // before: each output depends on its own taps only, so the same values); then 4 at a time.
-  if (n >= 16) {
-    for (;; x += 16) {
-      x = std::min(x, n - 16);
-      symmetric_block<4>(in + x, stride, k, r, out + x);
-      if (x + 16 >= n) return;
+  // Blocks of up to 16 outputs; the last one ends at n and may recompute a few outputs of the one
+  // before (each output depends on its own taps only, so the same values): 25 outputs (the
+  // windows' width) as 16 + 12.
+  while (n >= 4 && x < n) {
+    int vectors = std::min(4, (n - x + 3) / 4);
+    while (4 * vectors > n) --vectors;
+    const int at = std::min(x, n - 4 * vectors);
+    switch (vectors) {
+      case 4:
+        symmetric_block<4>(in + at, stride, k, r, out + at);
+        break;
+      case 3:
+        symmetric_block<3>(in + at, stride, k, r, out + at);
+        break;
+      case 2:
+        symmetric_block<2>(in + at, stride, k, r, out + at);
+        break;
+      default:
+        symmetric_block<1>(in + at, stride, k, r, out + at);
+        break;
     }
-  }
-  for (; x + 4 <= n; x += 4) symmetric_block<1>(in + x, stride, k, r, out + x);
-  if (x < n && n >= 4) {
-    symmetric_block<1>(in + n - 4, stride, k, r, out + n - 4);
-    return;
+    x = at + 4 * vectors;
   }
 #endif
   for (; x < n; ++x) {
