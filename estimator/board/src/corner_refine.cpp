@@ -183,6 +183,7 @@ constexpr int kFitMove = 0;
 struct Stencil {
   int first = 0;
   double w[4] = {0, 0, 0, 0};
+  float wf[4] = {0, 0, 0, 0};  // w in float, the map's
 };
 std::vector<Stencil> stencils(int size, int nodes, int step) {
   std::vector<Stencil> out(size);
@@ -194,6 +195,7 @@ std::vector<Stencil> stencils(int size, int nodes, int step) {
     s.w[1] = u * (u - 2) * (u - 3) / 2;
     s.w[2] = -u * (u - 1) * (u - 3) / 2;
     s.w[3] = u * (u - 1) * (u - 2) / 6;
+    for (int k = 0; k < 4; ++k) s.wf[k] = static_cast<float>(s.w[k]);
   }
   return out;
 }
@@ -253,6 +255,36 @@ void interpolate_rows(const float* rows, int w, const double wy[4], float* out, 
     *hi = std::max(*hi, out[x]);
   }
 }
+// The x pass: rows[j * w + x] = sum_k along_x[x].wf[k] node[j * nx + along_x[x].first + k] on
+// each of the ny node rows. Four pixels whose stencils share their first node (every group of 4
+// from x = 0 at a step of 4) at once, each lane the scalar sum's order, so its bits: a pixel at a
+// time it was about a tenth of the fine patch (32 x 9 pixels, two components).
+void interpolate_node_rows(const float* node, int nx, int ny, const std::vector<Stencil>& along_x,
+                           int w, float* rows) {
+  int x = 0;
+#if CV_SIMD128
+  for (; x + 4 <= w && along_x[x].first == along_x[x + 3].first; x += 4) {
+    cv::v_float32x4 wk[4];
+    cv::v_transpose4x4(cv::v_load(along_x[x].wf), cv::v_load(along_x[x + 1].wf),
+                       cv::v_load(along_x[x + 2].wf), cv::v_load(along_x[x + 3].wf), wk[0], wk[1],
+                       wk[2], wk[3]);
+    for (int j = 0; j < ny; ++j) {
+      const float* n = node + j * nx + along_x[x].first;
+      cv::v_float32x4 v = wk[0] * cv::v_setall_f32(n[0]);
+      for (int k = 1; k < 4; ++k) v = cv::v_muladd(wk[k], cv::v_setall_f32(n[k]), v);
+      cv::v_store(rows + j * w + x, v);
+    }
+  }
+#endif
+  for (; x < w; ++x) {
+    const Stencil& st = along_x[x];
+    const float w0 = st.wf[0], w1 = st.wf[1], w2 = st.wf[2], w3 = st.wf[3];
+    for (int j = 0; j < ny; ++j) {
+      const float* n = node + j * nx + st.first;
+      rows[j * w + x] = w0 * n[0] + w1 * n[1] + w2 * n[2] + w3 * n[3];
+    }
+  }
+}
 bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend& bend,
                const cv::Rect& rect, int step, PatchMap* map) {
   const int nx = std::max(4, (rect.width - 1 + step - 1) / step + 1);
@@ -280,19 +312,10 @@ bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend&
   const std::vector<Stencil>& along_y = cached_stencils(rect.height, ny, step);
   // Along x on every node row (both components), then along y.
   const int w = rect.width;
-  std::vector<float> rows(static_cast<size_t>(2 * ny * w));
-  float* rows_y = rows.data() + ny * w;
-  for (int j = 0; j < ny; ++j) {
-    for (int x = 0; x < w; ++x) {
-      const Stencil& st = along_x[x];
-      const float* n = node + j * nx + st.first;
-      const float* m = node_y + j * nx + st.first;
-      const float w0 = static_cast<float>(st.w[0]), w1 = static_cast<float>(st.w[1]),
-                  w2 = static_cast<float>(st.w[2]), w3 = static_cast<float>(st.w[3]);
-      rows[j * w + x] = w0 * n[0] + w1 * n[1] + w2 * n[2] + w3 * n[3];
-      rows_y[j * w + x] = w0 * m[0] + w1 * m[1] + w2 * m[2] + w3 * m[3];
-    }
-  }
+  thread_local std::vector<float> rows;  // reused (every element is written)
+  rows.resize(static_cast<size_t>(2 * ny * w));
+  interpolate_node_rows(node, nx, ny, along_x, w, rows.data());
+  interpolate_node_rows(node_y, nx, ny, along_x, w, rows.data() + ny * w);
   map->rect = rect;
   map->x.resize(static_cast<size_t>(rect.area()));
   map->y.resize(static_cast<size_t>(rect.area()));
@@ -300,7 +323,7 @@ bool patch_map(const Camera& camera, const TangentPatch& patch, const PatchBend&
   for (int y = 0; y < rect.height; ++y) {
     const Stencil& st = along_y[y];
     interpolate_rows(&rows[st.first * w], w, st.w, &map->x[y * w], &lo[0], &hi[0]);
-    interpolate_rows(&rows_y[st.first * w], w, st.w, &map->y[y * w], &lo[1], &hi[1]);
+    interpolate_rows(&rows[(ny + st.first) * w], w, st.w, &map->y[y * w], &lo[1], &hi[1]);
   }
   map->lo = map->origin + Eigen::Vector2d(lo[0], lo[1]);
   map->hi = map->origin + Eigen::Vector2d(hi[0], hi[1]);
@@ -329,17 +352,51 @@ cv::Rect taps_box(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int inte
 
 // One separable pass of the symmetric kernel k[0..2r] (k[r + i] == k[r - i]): out[x] =
 // sum_i k[r + i] in[x + i * stride] for i in -r..r, over n outputs.
+#if CV_SIMD128
+// kVectors vectors of outputs from x: each lane's sum in symmetric_pass's order, so its bits. One
+// vector a pass was bound by its sum's chain (an add's latency a tap, 21 taps): 4 independent
+// sums, one broadcast of each tap for them, take about a quarter of the cycles (issue 26 refine4).
+template <int kVectors>
+inline void symmetric_block(const float* in, int stride, const float* k, int r, float* out) {
+  cv::v_float32x4 sum[kVectors];
+  const cv::v_float32x4 centre = cv::v_setall_f32(k[r]);
+  for (int v = 0; v < kVectors; ++v) sum[v] = cv::v_load(in + 4 * v) * centre;
+  for (int i = 1; i <= r; ++i) {
+    const cv::v_float32x4 tap = cv::v_setall_f32(k[r + i]);
+    const float* before = in - i * stride;
+    const float* after = in + i * stride;
+    for (int v = 0; v < kVectors; ++v) {
+      sum[v] = cv::v_muladd(cv::v_load(before + 4 * v) + cv::v_load(after + 4 * v), tap, sum[v]);
+    }
+  }
+  for (int v = 0; v < kVectors; ++v) cv::v_store(out + 4 * v, sum[v]);
+}
+#endif
 void symmetric_pass(const float* in, int stride, const float* k, int r, int n, float* out) {
   int x = 0;
 #if CV_SIMD128
-  for (; x + 4 <= n; x += 4) {
-    const float* c = in + x;
-    cv::v_float32x4 sum = cv::v_load(c) * cv::v_setall_f32(k[r]);
-    for (int i = 1; i <= r; ++i) {
-      sum = cv::v_muladd(cv::v_load(c - i * stride) + cv::v_load(c + i * stride),
-                         cv::v_setall_f32(k[r + i]), sum);
+  // Blocks of up to 16 outputs; the last one ends at n and may recompute a few outputs of the one
+  // before (each output depends on its own taps only, so the same values): 25 outputs (the
+  // windows' width) as 16 + 12.
+  while (n >= 4 && x < n) {
+    int vectors = std::min(4, (n - x + 3) / 4);
+    while (4 * vectors > n) --vectors;
+    const int at = std::min(x, n - 4 * vectors);
+    switch (vectors) {
+      case 4:
+        symmetric_block<4>(in + at, stride, k, r, out + at);
+        break;
+      case 3:
+        symmetric_block<3>(in + at, stride, k, r, out + at);
+        break;
+      case 2:
+        symmetric_block<2>(in + at, stride, k, r, out + at);
+        break;
+      default:
+        symmetric_block<1>(in + at, stride, k, r, out + at);
+        break;
     }
-    cv::v_store(out + x, sum);
+    x = at + 4 * vectors;
   }
 #endif
   for (; x < n; ++x) {
@@ -359,7 +416,8 @@ bool blur_inside(const cv::Mat& gray, const cv::Rect& box, const cv::Mat& kernel
   const cv::Rect taps(box.x - r, box.y - r, box.width + 2 * r, box.height + 2 * r);
   if ((taps & cv::Rect(0, 0, gray.cols, gray.rows)) != taps) return false;
   const float* k = kernel.ptr<float>(0);
-  cv::Mat rows(taps.height, box.width, CV_32F);
+  thread_local cv::Mat rows;  // reused: a window's size repeats corner to corner
+  rows.create(taps.height, box.width, CV_32F);
   for (int y = 0; y < taps.height; ++y) {
     symmetric_pass(gray.ptr<float>(taps.y + y) + box.x, 1, k, r, box.width, rows.ptr<float>(y));
   }
@@ -757,15 +815,18 @@ std::vector<DiscOffset> half_disc(int radius, int width) {
 // pixel of `part`, row-major.
 struct FitImage {
   cv::Rect part;
-  std::vector<std::array<float, 4>> pixels;
+  std::vector<float> pixels;  // 4 a pixel
 };
 
 // The patch within `part` and its 3 x 3 Sobel gradients (/ 8; the image mirrored at its edge
 // without repeating the edge pixel, as cv::Sobel: the same up to float rounding, in a third of
 // the time of two cv::Sobel calls on the part).
-FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
+// *out's storage is reused (every pixel is written): zeroing a new one was a tenth of fit_patch.
+void fit_image(const cv::Mat& image, const cv::Rect& part, FitImage* out) {
   const auto mirrored = [](int i, int n) { return i < 0 ? -i : i >= n ? 2 * n - 2 - i : i; };
-  FitImage f{part, std::vector<std::array<float, 4>>(static_cast<size_t>(part.area()))};
+  FitImage& f = *out;
+  f.part = part;
+  f.pixels.resize(4 * static_cast<size_t>(part.area()));
   for (int y = 0; y < part.height; ++y) {
     const int row = part.y + y;
     const float* above = image.ptr<float>(mirrored(row - 1, image.rows));
@@ -785,8 +846,8 @@ FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
       const cv::v_float32x4 dy = (at(below, -1) - at(above, -1)) +
                                  two * (at(below, 0) - at(above, 0)) +
                                  (at(below, 1) - at(above, 1));
-      cv::v_store_interleave(f.pixels[y * part.width + x].data(), at(here, 0), dx * eighth,
-                             dy * eighth, cv::v_setzero_f32());
+      cv::v_store_interleave(&f.pixels[4 * static_cast<size_t>(y * part.width + x)], at(here, 0),
+                             dx * eighth, dy * eighth, cv::v_setzero_f32());
     }
 #endif
     for (; x < part.width; ++x) {
@@ -795,10 +856,13 @@ FitImage fit_image(const cv::Mat& image, const cv::Rect& part) {
       const float dx = (above[r] - above[l]) + 2 * (here[r] - here[l]) + (below[r] - below[l]);
       const float dy =
           (below[l] - above[l]) + 2 * (below[col] - above[col]) + (below[r] - above[r]);
-      f.pixels[y * part.width + x] = {here[col], dx / 8, dy / 8, 0.f};
+      float* p = &f.pixels[4 * static_cast<size_t>(y * part.width + x)];
+      p[0] = here[col];
+      p[1] = dx / 8;
+      p[2] = dy / 8;
+      p[3] = 0.f;
     }
   }
-  return f;
 }
 
 // One Gauss-Newton step's sums at c: h = sum w j j^T and g = sum w j r, r = I(c + x) - I(c - x)
@@ -816,8 +880,7 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   }
   const double fx = c.x() - floor_x, fy = c.y() - floor_y;
   const double w[4] = {(1 - fy) * (1 - fx), (1 - fy) * fx, fy * (1 - fx), fy * fx};
-  const int corner[4] = {0, 1, width, width + 1};
-  const std::array<float, 4>* at = &f.pixels[static_cast<size_t>(y0 * width + x0)];
+  const float* at = &f.pixels[4 * static_cast<size_t>(y0 * width + x0)];
 #if CV_SIMD128
   // The same sums in float, four channels at once: d = (r, dr/dx, dr/dy, 0), and the two columns
   // w d dr/dx and w d dr/dy of the outer product (float's rounding, 1e-7 of the sums, moves the
@@ -825,13 +888,15 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   cv::v_float32x4 wk[4];
   for (int k = 0; k < 4; ++k) wk[k] = cv::v_setall_f32(static_cast<float>(w[k]));
   cv::v_float32x4 by_x = cv::v_setzero_f32(), by_y = cv::v_setzero_f32();
+  // The four taps of c + x and of c - x from one pointer each (an index a tap cost three
+  // instructions of address arithmetic).
+  const ptrdiff_t tap[4] = {0, 4, 4 * static_cast<ptrdiff_t>(width), 4 * (width + 1)};
   for (const DiscOffset& o : offsets) {
+    const float* plus = at + 4 * static_cast<ptrdiff_t>(o.index);
+    const float* minus = at - 4 * static_cast<ptrdiff_t>(o.index);
     cv::v_float32x4 d = cv::v_setzero_f32();
     for (int k = 0; k < 4; ++k) {
-      d = cv::v_muladd(
-          wk[k],
-          cv::v_load(at[o.index + corner[k]].data()) - cv::v_load(at[corner[k] - o.index].data()),
-          d);
+      d = cv::v_muladd(wk[k], cv::v_load(plus + tap[k]) - cv::v_load(minus + tap[k]), d);
     }
     const cv::v_float32x4 wd = d * cv::v_setall_f32(o.wf);
     by_x = cv::v_muladd(wd, cv::v_setall_f32(cv::v_extract_n<1>(d)), by_x);
@@ -844,12 +909,13 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
   *g << sx[0], sy[0];
   return true;
 #else
+  const int corner[4] = {0, 1, width, width + 1};
   double hxx = 0, hxy = 0, hyy = 0, gx = 0, gy = 0;
   for (const DiscOffset& o : offsets) {
     double d[3] = {0, 0, 0};  // the image and its gradients at c + x less those at c - x
     for (int k = 0; k < 4; ++k) {
-      const std::array<float, 4>& plus = at[o.index + corner[k]];
-      const std::array<float, 4>& minus = at[corner[k] - o.index];
+      const float* plus = at + 4 * (o.index + corner[k]);
+      const float* minus = at + 4 * (corner[k] - o.index);
       for (int i = 0; i < 3; ++i) d[i] += w[k] * (plus[i] - minus[i]);
     }
     hxx += o.w * d[1] * d[1];
@@ -866,7 +932,8 @@ bool symmetry_sums(const FitImage& f, const std::vector<DiscOffset>& offsets, in
 
 bool symmetric_centre(const cv::Mat& image, int radius, double tolerance, Eigen::Vector2d* centre) {
   // The gradients a pixel inside the image's edge, from the pixels around them.
-  const FitImage f = fit_image(image, cv::Rect(1, 1, image.cols - 2, image.rows - 2));
+  thread_local FitImage f;
+  fit_image(image, cv::Rect(1, 1, image.cols - 2, image.rows - 2), &f);
   // The offsets for this radius and width, made once (their Gaussian weights: 190 exp a patch).
   thread_local std::vector<DiscOffset> offsets;
   thread_local int offsets_radius = -1, offsets_width = -1;
