@@ -25,8 +25,8 @@
 //                                     [--fit 1280x1024 (each image resized to fit, aspect kept;
 //                                      no calibration then: the files are not the images)]
 //                                     [--repeat N (ours and fCC + cornerSubPix each timed as the
-//                                      minimum over N runs on the image: a view of 2-3 ms is
-//                                      otherwise within the load's noise; SB runs once)]
+//                                      minimum over N runs on the image, taking turns: a view of
+//                                      2-3 ms is otherwise within the load's noise; SB runs once)]
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
