@@ -117,26 +117,29 @@ const cv::Mat& real_image(int64_t index) {
   return cache.at(static_cast<size_t>(index));
 }
 
+// OpenCV's functions on the calling thread while it lives (cvtColor, as in realdata_detect).
+struct OpenCvOnThisThread {
+  const int threads = cv::getNumThreads();
+  OpenCvOnThisThread() { cv::setNumThreads(0); }
+  ~OpenCvOnThisThread() { cv::setNumThreads(threads); }
+};
+
 void BM_ToGrayFloat(benchmark::State& state) {
   const cv::Mat& image = real_image(state.range(0));
-  const int threads = cv::getNumThreads();
-  cv::setNumThreads(0);  // (cvtColor on this thread, as in realdata_detect)
+  const OpenCvOnThisThread one_thread;
   cv::Mat gray8;
   for (auto _ : state) benchmark::DoNotOptimize(to_gray_float(image, &gray8).data);
-  cv::setNumThreads(threads);
 }
 BENCHMARK(BM_ToGrayFloat)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 void BM_CvtColorGray(benchmark::State& state) {
   const cv::Mat& image = real_image(state.range(0));
-  const int threads = cv::getNumThreads();
-  cv::setNumThreads(0);
+  const OpenCvOnThisThread one_thread;
   cv::Mat gray;
   for (auto _ : state) {
     cv::cvtColor(image, gray, cv::COLOR_RGB2GRAY);
     benchmark::DoNotOptimize(gray.data);
   }
-  cv::setNumThreads(threads);
 }
 BENCHMARK(BM_CvtColorGray)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 

@@ -173,12 +173,11 @@ double rank_fraction(const cv::Mat& gray, size_t nth) {
 }
 
 // A level `lo` below the level of rank nth among the 8-bit `gray`'s pixels, from its sample
-// (sampled_histogram): kBracketSigmas standard deviations of a sampled rank (and kBracketSlack)
-// below nth's. 0 where the sample is too small to bound anything (nth_level_at_or_above then
-// histograms every pixel).
-int sampled_level_below(const cv::Mat& gray, size_t nth) {
-  size_t n = 0;
-  const std::array<uint32_t, 256> sampled = sampled_histogram(gray, &n);
+// (sampled_histogram, of n pixels): kBracketSigmas standard deviations of a sampled rank (and
+// kBracketSlack) below nth's. 0 where the sample is too small to bound anything
+// (nth_level_at_or_above then histograms every pixel).
+int sampled_level_below(const cv::Mat& gray, size_t nth, const std::array<uint32_t, 256>& sampled,
+                        size_t n) {
   if (n < kMinSample) return 0;
   const double p = rank_fraction(gray, nth);
   const double margin = sampled_rank_margin(static_cast<double>(n), p);
@@ -224,10 +223,9 @@ LevelCounts pixels_around(const cv::Mat& gray, int level) {
 // 12 000 pixels of a 1024 x 768 sample, 0.06 % of the image), so one pass of counts usually gives
 // it (tests/data/realdata VMRImage3: its 99.5th percentile's level 222, 9.8 % of the pixels at
 // or above it in 16.5 % of the groups of sixteen that nth_level_at_or_above histograms). False
-// (nothing known) where both guesses miss or the sample is small.
-bool nth_level_from_sample(const cv::Mat& gray, size_t nth, int* level) {
-  size_t n = 0;
-  const std::array<uint32_t, 256> sampled = sampled_histogram(gray, &n);
+// (nothing known) where both guesses miss or the sample (of n pixels) is small.
+bool nth_level_from_sample(const cv::Mat& gray, size_t nth,
+                           const std::array<uint32_t, 256>& sampled, size_t n, int* level) {
   if (n < kMinSample) return false;
   int guess = sampled_level_of_rank(sampled, rank_fraction(gray, nth) * static_cast<double>(n));
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -249,27 +247,18 @@ bool nth_level_from_sample(const cv::Mat& gray, size_t nth, int* level) {
 // pixels are few, and together in the image) and histograms the others. Four histograms, one per
 // pixel of each group of four: a run of equal pixels then does not wait on one counter's increment
 // (0.43-0.53 -> 0.21-0.22 ms per image for the full histogram, the mean, on tests/data/realdata
-// VMRImage and Fisheye1_, about 1024 x 768; issue 26). A group all at 255 is counted at once:
-// where the light squares saturate most groups at or above lo are (tests/data/realdata
-// Fisheye1_12: 47 % of its pixels at 255, 57 % of its groups at or above lo). False where rank nth
-// is below lo (the sample misled); with lo = 0 it always holds.
+// VMRImage and Fisheye1_, about 1024 x 768; issue 26). False where rank nth is below lo (the
+// sample misled); with lo = 0 it always holds.
 bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) {
   std::array<std::array<uint32_t, 256>, 4> counts{};  // (fewer than 2^32 pixels per level)
   size_t at_or_above = 0;  // (counted where they are histogrammed: no popcount in the baseline ISA)
-  size_t saturated_count = 0;  // the pixels of groups all at 255
   for (int v = 0; v < gray.rows; ++v) {
     const uint8_t* row = gray.ptr<uint8_t>(v);
     int u = 0;
 #if CV_SIMD128
     const cv::v_uint8x16 vlo = cv::v_setall_u8(static_cast<uint8_t>(lo));
-    const cv::v_uint8x16 saturated = cv::v_setall_u8(255);
     for (; u + 16 <= gray.cols; u += 16) {
-      const cv::v_uint8x16 pixels = cv::v_load(row + u);
-      if (!cv::v_check_any(pixels >= vlo)) continue;
-      if (cv::v_check_all(pixels == saturated)) {
-        saturated_count += 16;
-        continue;
-      }
+      if (!cv::v_check_any(cv::v_load(row + u) >= vlo)) continue;
       for (int k = u; k < u + 16; ++k) {
         counts[k & 3][row[k]] += row[k] >= lo;
         at_or_above += row[k] >= lo;
@@ -281,8 +270,6 @@ bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) 
       at_or_above += row[u] >= lo;
     }
   }
-  counts[0][255] += static_cast<uint32_t>(saturated_count);
-  at_or_above += saturated_count;
   size_t below = gray.total() - at_or_above;  // pixels darker than `at`
   if (below > nth) return false;
   int at = lo;
@@ -303,8 +290,10 @@ bool nth_level_at_or_above(const cv::Mat& gray, size_t nth, int lo, int* level) 
 // calls; issue 26), then, where the sample misled that too, of every pixel.
 int nth_level_8bit(const cv::Mat& gray, size_t nth) {
   int level = 0;
-  if (nth_level_from_sample(gray, nth, &level)) return level;
-  if (const int lo = sampled_level_below(gray, nth);
+  size_t n = 0;
+  const std::array<uint32_t, 256> sampled = sampled_histogram(gray, &n);
+  if (nth_level_from_sample(gray, nth, sampled, n, &level)) return level;
+  if (const int lo = sampled_level_below(gray, nth, sampled, n);
       lo > 0 && nth_level_at_or_above(gray, nth, lo, &level)) {
     return level;
   }
